@@ -291,12 +291,12 @@ static void test_create_reopen(void) {
   if (!a) return;
   CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
   CHECK(count(a, "passages") == 0);
-  CHECK(count(a, "schema_migrations") == 1);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "1");
+  CHECK_STR(v, "2");
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
@@ -314,15 +314,29 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 1);
-  CHECK(count(a, "schema_migrations") == 1);
+  CHECK(sw_archive_schema_version(a) == 2);
+  CHECK(count(a, "schema_migrations") == 2);
   sw_archive_close(a);
+  /* an archive of version 1 (as the first release wrote it: no strain areas) is
+   * migrated to 2 on opening, in its own transaction */
+  CHECK(raw_exec(path, "ALTER TABLE sensor_features DROP COLUMN area_ue_s; DELETE FROM schema_migrations "
+                       "WHERE version = 2; PRAGMA user_version = 1;") == SQLITE_OK);
+  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v, sizeof v);
+  CHECK_STR(v, "0");
+  a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  CHECK(sw_archive_schema_version(a) == 2);
+  CHECK(count(a, "schema_migrations") == 2);
+  sw_archive_close(a);
+  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v, sizeof v);
+  CHECK_STR(v, "1");
   /* a zero-length file (touch, mktemp) is a new archive */
   path_in(path, sizeof path, "empty.db");
   fclose(fopen(path, "wb"));
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
-  if (a) CHECK(sw_archive_schema_version(a) == 1);
+  if (a) CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
 }
 
@@ -681,17 +695,17 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 2;"
+  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 3;"
                        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                        "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 2");
+  CHECK_CONTAINS(ctx.msg, "schema version 3");
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "2");
+  CHECK_STR(v, "3");
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");

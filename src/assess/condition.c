@@ -12,6 +12,12 @@ void sw_condition_rules_default(sw_condition_rules_t *r) {
   r->watch_on_f1_drop = true;
 }
 
+void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t *r) {
+  r->alert_alpha_pct = cfg->assessment.alert_alpha_pct;
+  r->watch_alpha_pct = cfg->assessment.watch_alpha_pct;
+  r->watch_on_f1_drop = cfg->assessment.watch_on_f1_drop;
+}
+
 const char *sw_condition_name(sw_condition_t c) {
   switch (c) {
   case SW_CONDITION_ALERT:

@@ -1170,6 +1170,10 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       see += E * E;
     }
     f->sensor[c].peak_ue = pk;
+    /* the strain area over the passage (enter − 0.2 s to leave + 0.2 s) */
+    double area = 0;
+    for (size_t k = f0; k < f1; k++) area += yl[k];
+    f->sensor[c].area_ue_s = np && f1 > f0 ? area * Ts : NAN;
     for (size_t p = 0; p < o->n_ref; p++) {
       double kref = (t0 + o->ref_pos[p] * L / v) / Ts;
       f->profile_ue[p * nch + c] = np ? at(yl, n, kref) : NAN;
@@ -1178,6 +1182,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   for (size_t c = 0; c < nch; c++)
     if (f->sensor[c].faulty) {
       f->sensor[c].peak_ue = NAN;
+      f->sensor[c].area_ue_s = NAN;
       for (size_t p = 0; p < o->n_ref; p++) f->profile_ue[p * nch + c] = NAN;
     }
   if (have_t) {

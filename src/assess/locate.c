@@ -15,14 +15,31 @@ void sw_locate_options_default(sw_locate_options_t *o) {
   o->min_level = 0.2;
 }
 
+/* The compared quantity of passage p at sensor j: its strain area when the location
+ * runs on areas (k ignored), else its profile at reference position k. */
+static double value(const sw_passage_features_t *p, bool area, size_t k, size_t j) {
+  return area ? p->sensor[j].area_ue_s : p->profile_ue[k * p->n_sensors + j];
+}
+
+/* Whether every passage has a strain area at some sensor (archives before schema
+ * version 2 have none: their profiles are compared instead). */
+static bool all_have_area(const sw_passage_features_t *const *p, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    bool any = false;
+    for (size_t j = 0; j < p[i]->n_sensors && !any; j++) any = isfinite(p[i]->sensor[j].area_ue_s);
+    if (!any) return false;
+  }
+  return true;
+}
+
 /* Normalised deviation of a passage from the baseline mean B at reference k:
  * D(j) = (s(j)/B(j)) / g − 1 with g the median ratio over the sensors that carry
  * enough strain; NAN where a sensor is faulty or carries too little. */
-static void deviation(const sw_passage_features_t *p, size_t k, const double *B, const char *use, double *D,
-                      double *work) {
+static void deviation(const sw_passage_features_t *p, bool area, size_t k, const double *B, const char *use,
+                      double *D, double *work) {
   size_t n = p->n_sensors, m = 0;
   for (size_t j = 0; j < n; j++) {
-    double s = p->profile_ue[k * n + j];
+    double s = value(p, area, k, j);
     D[j] = use[j] && isfinite(s) && !p->sensor[j].faulty ? s / B[j] : NAN;
     if (isfinite(D[j])) work[m++] = D[j];
   }
@@ -62,14 +79,19 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
   memset(cnt_c, 0, sizeof cnt_c);
   double dsum[SW_LOCATE_MAX_SENSORS];
   memset(dsum, 0, sizeof dsum);
-  /* every reference position (the same axle at the same place) is a comparison */
-  for (size_t k = 0; k < nr; k++) {
+  /* the strain area is one comparison that does not depend on where the axles stand
+   * (a profile near an axle is steep, so instants scatter); without areas every
+   * reference position (the same axle at the same place) is a comparison */
+  bool area = all_have_area(base, nb) && all_have_area(cur, nc);
+  out->by_area = area;
+  size_t nk = area ? 1 : nr;
+  for (size_t k = 0; k < nk; k++) {
     double peak = 0;
     for (size_t j = 0; j < n; j++) {
       double s = 0;
       size_t c = 0;
       for (size_t i = 0; i < nb; i++) {
-        double v = base[i]->profile_ue[k * n + j];
+        double v = value(base[i], area, k, j);
         if (isfinite(v) && !base[i]->sensor[j].faulty) s += v, c++;
       }
       B[j] = c ? s / (double)c : NAN;
@@ -77,12 +99,12 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
     }
     for (size_t j = 0; j < n; j++) use[j] = isfinite(B[j]) && fabs(B[j]) >= o->min_level * peak;
     for (size_t i = 0; i < nb; i++) {
-      deviation(base[i], k, B, use, D, work);
+      deviation(base[i], area, k, B, use, D, work);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) sum_b[j] += D[j], sum2_b[j] += D[j] * D[j], cnt_b[j]++;
     }
     for (size_t i = 0; i < nc; i++) {
-      deviation(cur[i], k, B, use, D, work);
+      deviation(cur[i], area, k, B, use, D, work);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) {
           sum_c[j] += D[j], cnt_c[j]++;
@@ -104,6 +126,14 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
     double mc = sum_c[j] / (double)cnt_c[j];
     r->change = mc - mb;
     r->delta_ue = dsum[j] / (double)cnt_c[j];
+    if (area) {
+      /* areas are µε·s: the change of the peak strain instead, from the baseline's mean peak */
+      double sp = 0;
+      size_t cp = 0;
+      for (size_t i = 0; i < nb; i++)
+        if (isfinite(base[i]->sensor[j].peak_ue)) sp += base[i]->sensor[j].peak_ue, cp++;
+      r->delta_ue = cp ? r->change * sp / (double)cp : NAN;
+    }
     /* the scatter of a mean of current passages against the baseline's mean */
     double se = sb * sqrt(1.0 / (double)cnt_c[j] + 1.0 / (double)cnt_b[j]);
     r->z = se > 0 ? r->change / se : (r->change > 0 ? INFINITY : 0);

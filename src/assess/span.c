@@ -45,23 +45,70 @@ static double passage_dmax(const sw_span_model_t *sp, const sw_passage_features_
   return best;
 }
 
-/* Median over passages of the strain-mode ratio amp_j / amp_b: of the trusted free
- * vibrations, or of all when weak_too (too few trusted, as for the frequency). */
+/* Median over passages of the strain-mode ratio amp_j / amp_b (of the trusted free
+ * vibrations, or of all when weak_too) and its standard error (1.2533 σ/√n, the
+ * median's efficiency under normal scatter). */
 static double mode_ratio(const sw_passage_features_t *const *p, size_t n, size_t j, size_t b, bool weak_too,
-                         double *work) {
+                         double *work, double *se) {
   size_t k = 0;
   for (size_t i = 0; i < n; i++) {
     if ((!weak_too && p[i]->free_weak) || j >= p[i]->n_sensors || b >= p[i]->n_sensors) continue;
     double a = p[i]->sensor[j].mode_amp, r = p[i]->sensor[b].mode_amp;
     if (isfinite(a) && isfinite(r) && r != 0) work[k++] = a / r;
   }
-  return k ? sw_median_sort(work, k) : NAN;
+  *se = NAN;
+  if (!k) return NAN;
+  double m = sw_median_sort(work, k);
+  *se = k > 1 ? 1.2533 * sw_mad_sigma(work, k, m) / sqrt((double)k) : NAN;
+  return m;
 }
 
-/* β at every flagged sensor, against the reference of largest healthy mode amplitude
- * away from the flagged ones. */
-static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *const *base,
-                                  size_t nb, const sw_passage_features_t *const *cur, size_t nc, double *work,
+/* The location index of the sensor named id, or SIZE_MAX. */
+static size_t location_index(const sw_location_t *loc, const char *id) {
+  for (size_t i = 0; i < loc->n_sensors; i++)
+    if (strcmp(loc->sensor[i].id, id) == 0) return i;
+  return SIZE_MAX;
+}
+
+/* α at finding d from the calibration: through β(α) when β was computed, and
+ * through the strain change in every case; the reported one and whether they
+ * disagree. */
+static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_sensor_t *ls,
+                            sw_damage_finding_t *d) {
+  const sw_degree_estimate_t none = {NAN, NAN, NAN, false};
+  d->alpha_beta = d->alpha_strain = none;
+  d->alpha_pct = d->alpha_lo_pct = d->alpha_hi_pct = NAN;
+  d->alpha_basis = "not calibrated";
+  const sw_degree_curve_t *c = cal ? sw_span_calibration_curve(cal, ls->id) : NULL;
+  if (!c || c->n == 0) return;
+  double hi = c->alpha_pct[c->n - 1];
+  /* the change's standard error is the change over its z-score */
+  double sig = isfinite(ls->z) && ls->z > 0 ? 100 * ls->change / ls->z : 0;
+  d->alpha_strain = sw_degree_estimate(&c->change_fit, 100 * ls->change, sig, hi);
+  if (isfinite(d->beta_pct) && strcmp(d->beta_reference, c->reference) == 0)
+    d->alpha_beta = sw_degree_estimate(&c->beta_fit, d->beta_pct, d->beta_sigma_pct, hi);
+  const sw_degree_estimate_t *e = NULL;
+  if (isfinite(d->alpha_beta.alpha_pct)) {
+    e = &d->alpha_beta;
+    d->alpha_basis = "strain mode";
+  } else if (isfinite(d->alpha_strain.alpha_pct)) {
+    e = &d->alpha_strain;
+    d->alpha_basis = "quasi-static strain";
+  }
+  if (!e) return;
+  d->alpha_pct = e->alpha_pct;
+  d->alpha_lo_pct = e->lo_pct;
+  d->alpha_hi_pct = e->hi_pct;
+  d->disagree = isfinite(d->alpha_beta.alpha_pct) && isfinite(d->alpha_strain.alpha_pct) &&
+                (d->alpha_beta.lo_pct > d->alpha_strain.hi_pct || d->alpha_strain.lo_pct > d->alpha_beta.hi_pct);
+}
+
+/* β at every flagged sensor — against the calibration's reference for that sensor
+ * when it is usable (so β(α) applies), else the one of largest healthy mode
+ * amplitude away from the flagged ones — and α from the calibration. */
+static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+                                  const sw_passage_features_t *const *base, size_t nb,
+                                  const sw_passage_features_t *const *cur, size_t nc, double *work,
                                   sw_span_assessment_t *a) {
   const sw_location_t *loc = &a->location;
   size_t n = loc->n_sensors;
@@ -81,18 +128,30 @@ static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
         work[k++] = fabs(base[i]->sensor[j].mode_amp);
     amp[j] = k ? sw_median_sort(work, k) : NAN;
   }
-  size_t b = st == SW_OK ? sw_beta_reference(amp, xs, flag, faulty, n, REF_GAP_M) : SIZE_MAX;
-  a->beta_ref = b;
+  size_t b0 = st == SW_OK ? sw_beta_reference(amp, xs, flag, faulty, n, REF_GAP_M) : SIZE_MAX;
+  a->beta_ref = b0;
   for (size_t j = 0; st == SW_OK && j < n; j++) {
     if (!flag[j]) continue;
+    sw_damage_finding_t *d = &a->finding[a->n_findings++];
+    memset(d, 0, sizeof *d);
+    d->sensor = j;
+    d->x_m = xs[j];
+    d->beta_pct = d->beta_sigma_pct = NAN;
+    const sw_degree_curve_t *c = cal ? sw_span_calibration_curve(cal, loc->sensor[j].id) : NULL;
+    size_t b = c ? location_index(loc, c->reference) : SIZE_MAX;
+    if (b == SIZE_MAX || flag[b] || faulty[b]) b = b0;
+    if (b != SIZE_MAX) snprintf(d->beta_reference, sizeof d->beta_reference, "%s", loc->sensor[b].id);
     /* β from weak free vibrations is noise (a sign flip is common): not given */
-    double beta = NAN;
     if (b != SIZE_MAX && !weak_too) {
-      double ph[2] = {1, mode_ratio(base, nb, j, b, weak_too, work)},
-             pd[2] = {1, mode_ratio(cur, nc, j, b, weak_too, work)};
-      beta = sw_beta_index(ph, pd, 0, 1);
+      double seh, sed;
+      double ph[2] = {1, mode_ratio(base, nb, j, b, weak_too, work, &seh)},
+             pd[2] = {1, mode_ratio(cur, nc, j, b, weak_too, work, &sed)};
+      d->beta_pct = sw_beta_index(ph, pd, 0, 1);
+      /* β = (pd/ph − 1)·100: the relative errors of the two medians add */
+      double r = pd[1] / ph[1];
+      d->beta_sigma_pct = 100 * fabs(r) * sqrt(pow(sed / pd[1], 2) + pow(seh / ph[1], 2));
     }
-    a->finding[a->n_findings++] = (sw_damage_finding_t){j, xs[j], beta};
+    estimate_degree(cal, &loc->sensor[j], d);
   }
   free(flag);
   free(faulty);
@@ -102,6 +161,7 @@ static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
 }
 
 sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_code_table_t *codes,
+                           const sw_span_calibration_t *cal, const sw_condition_rules_t *rules,
                            const sw_passage_features_t *const *base, size_t nb,
                            const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t **out) {
   *out = NULL;
@@ -163,13 +223,18 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     if (!a->located) sw_log(ctx, SW_LOG_WARN, "span %u: degradation not located: %s", sp->number, lctx.msg);
   }
   a->beta_from_weak = !a->have_frequency || a->freq.from_weak;
-  if (a->located && a->location.n_flagged) st = index_findings(ctx, sp, base, nb, cur, nc, work, a);
+  if (a->located && a->location.n_flagged) st = index_findings(ctx, sp, cal, base, nb, cur, nc, work, a);
 
-  /* condition: the degree is not calibrated yet, so every finding is unquantified */
-  sw_condition_rules_t rules;
-  sw_condition_rules_default(&rules);
-  a->condition = sw_condition_decide(&rules, a->checks, a->n_checks, NULL, 0, a->n_findings,
-                                     a->have_frequency ? &a->freq : NULL, a->why, sizeof a->why);
+  /* condition: from the degrees where the calibration gave them */
+  sw_condition_rules_t def;
+  sw_condition_rules_default(&def);
+  double alpha[SW_LOCATE_MAX_SENSORS];
+  size_t n_alpha = 0;
+  for (size_t i = 0; i < a->n_findings; i++)
+    if (isfinite(a->finding[i].alpha_pct)) alpha[n_alpha++] = a->finding[i].alpha_pct;
+  a->condition = sw_condition_decide(rules ? rules : &def, a->checks, a->n_checks, alpha, n_alpha,
+                                     a->n_findings - n_alpha, a->have_frequency ? &a->freq : NULL, a->why,
+                                     sizeof a->why);
 done:
   free(match);
   free(n_match);

@@ -175,13 +175,14 @@ void sw_locate_options_default(sw_locate_options_t *o);
 typedef struct sw_location_sensor {
   char id[SW_ID_MAX];
   double change;   /* relative change of the strain against the baseline, global factor removed */
-  double delta_ue; /* the same in microstrain (mean over the reference positions) */
+  double delta_ue; /* the same in microstrain (of the profiles: mean over the reference positions; of areas: µε·s) */
   double z;        /* the change over its standard error from the baseline's scatter */
   bool flagged, faulty;
 } sw_location_sensor_t;
 
 typedef struct sw_location {
   size_t n_sensors, n_flagged;
+  bool by_area; /* compared by strain areas (else by the profiles at the reference positions) */
   sw_location_sensor_t sensor[SW_LOCATE_MAX_SENSORS];
 } sw_location_t;
 
@@ -229,7 +230,91 @@ double sw_beta_eval(const sw_beta_fit_t *f, double alpha);
  * there. */
 double sw_beta_invert(const sw_beta_fit_t *f, double beta, double lo, double hi);
 
+/* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
+
+/* Model updating of one span to its healthy baseline: the effective stiffness
+ * factor from the quasi-static strain (measured profiles against the static strain
+ * of the identified trains at their nominal "normal" loads — the median train of a
+ * baseline is taken to carry them), then the mass per metre so the model's f1 equals
+ * the baseline's median (when at least 3 passages gave one). */
+typedef struct sw_model_update {
+  size_t n_passages;                    /* baseline passages whose strain was compared */
+  double stiffness_factor_before, stiffness_factor;
+  double mass_before_kg_m, mass_kg_m;
+  bool stiffness_updated, mass_updated;
+  double strain_scale;        /* median over passages of measured / model strain, before updating */
+  double strain_scale_spread; /* its passage-to-passage scatter (1.4826 MAD) */
+  double shape_residual;      /* median over passages of the relative RMS misfit left after scaling */
+  double f1_measured_hz;      /* baseline median; NAN if not measured */
+  double f1_model_before_hz, f1_model_hz;
+  char note[256];             /* what was not updated and why; "" if all was */
+} sw_model_update_t;
+
+/* Updates span `span` (1-based) of cfg — sets its per-span stiffness factor and mass
+ * overrides — from the baseline passages, and rebuilds the model to report the
+ * updated f1. lib gives the trains' nominal loads. SW_EDATA when no baseline passage
+ * has an identified train. */
+sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_library_t *lib, unsigned span,
+                            const sw_passage_features_t *const *base, size_t nb, sw_model_update_t *out);
+
+#define SW_CAL_MAX_DEGREES 200
+
+/* The calibration at one sensor: degradation zones centred on it with degrees α,
+ * the strain-mode index β (paper Eq. 10, against the reference sensor) and the
+ * quasi-static strain change at the sensor with the global factor removed (as the
+ * location computes it), each fitted by least squares. */
+typedef struct sw_degree_curve {
+  char sensor[SW_ID_MAX];
+  double x_m;                  /* local, from the start bearing */
+  char reference[SW_ID_MAX];   /* β reference sensor */
+  size_t n;
+  double alpha_pct[SW_CAL_MAX_DEGREES], beta_pct[SW_CAL_MAX_DEGREES], change_pct[SW_CAL_MAX_DEGREES];
+  sw_beta_fit_t beta_fit, change_fit;
+} sw_degree_curve_t;
+
+typedef struct sw_span_calibration {
+  unsigned span;
+  char baseline[16];
+  sw_model_update_t update;
+  double zone_length_m;
+  unsigned degree;
+  size_t n_curves;
+  sw_degree_curve_t *curve; /* one per sensor of the span, in the model's order */
+} sw_span_calibration_t;
+
+/* Progress of a long computation: done of total units. */
+typedef void (*sw_progress_fn_t)(void *user, size_t done, size_t total);
+
+/* Simulates the degrees of opt (alpha_min_pct ... alpha_max_pct by alpha_step_pct)
+ * over a zone of opt->zone_length_m centred on every sensor of span `span` of the
+ * (updated) configuration cfg, on n_threads threads, and fits β(α) and the strain
+ * change at each. cal->curve is allocated (free with sw_span_calibration_free);
+ * cal->span, zone and degree are set, update and baseline are left to the caller. */
+sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned span,
+                                 const sw_cfg_calibration_t *opt, size_t n_threads, sw_progress_fn_t progress,
+                                 void *user, sw_span_calibration_t *cal);
+void sw_span_calibration_free(sw_span_calibration_t *cal);
+
+/* The calibration as JSON text (malloc'd, caller frees; NULL when out of memory) and
+ * back: SW_EDATA naming what is missing from a text that is not a calibration. */
+char *sw_span_calibration_to_json(const sw_span_calibration_t *cal);
+sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_span_calibration_t *cal);
+
+/* The curve of a sensor id, or NULL. */
+const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *cal, const char *sensor);
+
+/* An estimate of the degree from a measured index: α at the fit's value y (percent)
+ * with the interval of y ± 1.96 √(sigma² + fit rms²), inverted over [0, hi]. */
+typedef struct sw_degree_estimate {
+  double alpha_pct, lo_pct, hi_pct; /* NAN when not estimated */
+  bool beyond;                      /* the index lies beyond the calibrated range */
+} sw_degree_estimate_t;
+
+sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct, double hi_pct);
+
 /* ---- condition of a span ---- */
+/* (sw_condition_rules_t below; sw_condition_rules_from_config reads them from the
+ * configuration's assessment section) */
 
 typedef enum sw_condition { SW_CONDITION_GOOD, SW_CONDITION_WATCH, SW_CONDITION_ALERT } sw_condition_t;
 
@@ -240,6 +325,7 @@ typedef struct sw_condition_rules {
 } sw_condition_rules_t;
 
 void sw_condition_rules_default(sw_condition_rules_t *r);
+void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t *r);
 
 /* "good", "watch", "alert" */
 const char *sw_condition_name(sw_condition_t c);
@@ -260,6 +346,13 @@ typedef struct sw_damage_finding {
   size_t sensor;   /* index in the location's sensors */
   double x_m;      /* local, from the start bearing (NAN if the sensor is not in the model) */
   double beta_pct; /* strain-mode index; NAN when not computed */
+  double beta_sigma_pct;         /* its standard error from the passages' scatter */
+  char beta_reference[SW_ID_MAX]; /* the reference sensor of β ("" if none) */
+  sw_degree_estimate_t alpha_beta;   /* α from β through the calibrated β(α) */
+  sw_degree_estimate_t alpha_strain; /* α from the quasi-static strain change */
+  double alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the one reported: β's when computed, else the strain's */
+  const char *alpha_basis;       /* "strain mode", "quasi-static strain" or "not calibrated" */
+  bool disagree;                 /* both estimated and their intervals do not overlap */
 } sw_damage_finding_t;
 
 typedef struct sw_span_assessment {
@@ -285,6 +378,7 @@ typedef struct sw_span_assessment {
  * *out is the caller's (free). Problems of one part (no frequency, too few
  * matches) leave that part empty; only SW_ENOMEM fails. */
 sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_code_table_t *codes,
+                           const sw_span_calibration_t *cal, const sw_condition_rules_t *rules,
                            const sw_passage_features_t *const *base, size_t nb,
                            const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t **out);
 

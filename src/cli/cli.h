@@ -41,6 +41,7 @@ int cli_cmd_modes(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_config(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 
 #endif

@@ -16,12 +16,26 @@
 
 static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
+static json_t *interval(double lo, double hi) {
+  return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
+}
+
 /* The span's part of the assessment JSON (README, "assess"). */
-static json_t *span_json(const sw_span_assessment_t *a) {
+static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal) {
   const sw_frequency_summary_t *fq = &a->freq;
   bool hf = a->have_frequency;
   json_t *js = json_object();
   json_object_set_new(js, "span", json_integer(a->span));
+  json_object_set_new(js, "baseline", json_string(baseline));
+  json_object_set_new(js, "calibrated", json_boolean(cal != NULL));
+  if (cal) {
+    const sw_model_update_t *u = &cal->update;
+    json_object_set_new(js, "model_update",
+                        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor),
+                                  "mass_kg_m", num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz),
+                                  "strain_scale", num_or_null(u->strain_scale), "shape_residual",
+                                  num_or_null(u->shape_residual)));
+  }
   json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
   json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
   json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
@@ -67,19 +81,73 @@ static json_t *span_json(const sw_span_assessment_t *a) {
     json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
     json_object_set_new(o, "z_score", num_or_null(ls->z));
     json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
-    json_object_set_new(o, "beta_reference",
-                        a->beta_ref != SIZE_MAX ? json_string(a->location.sensor[a->beta_ref].id) : json_null());
+    json_object_set_new(o, "beta_reference", d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
     json_object_set_new(o, "beta_basis", json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
                                                                        : "trusted free vibrations"));
-    /* α needs the calibration (strainwatch calibrate), not in this version */
-    json_object_set_new(o, "alpha_pct", json_null());
-    json_object_set_new(o, "alpha_ci_pct", json_null());
+    json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
+    json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
+    json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
+    json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
+    json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
+    json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
+    json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
+    json_object_set_new(o, "alpha_from_strain_ci_pct", interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
+    json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
+    json_object_set_new(o, "beyond_calibration", json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
     json_array_append_new(jd, o);
   }
   json_object_set_new(js, "damage", jd);
   json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
   json_object_set_new(js, "condition_reasons", json_string(a->why));
   return js;
+}
+
+/* Assesses one span: its baseline (given, or that of its latest calibration), the
+ * calibration against it if any, the passages of both periods. *js NULL when the
+ * span has no passages in the period. */
+static sw_status_t assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
+                               const sw_bridge_model_t *model, const sw_code_table_t *codes,
+                               const sw_span_model_t *sp, const char *period, const char *baseline, json_t **js,
+                               char *used_baseline, size_t ub_len, sw_span_assessment_t **sa) {
+  *js = NULL;
+  *sa = NULL;
+  sw_passage_features_t **cur = NULL, **base = NULL;
+  size_t nc = 0, nb = 0;
+  sw_span_calibration_t cal = {0};
+  bool have_cal = false;
+  char *text = NULL;
+  sw_status_t st = sw_archive_get_passages(&g->ctx, a, sp->number, period, &cur, &nc);
+  if (st || nc == 0) goto done;
+  st = sw_archive_get_calibration(&g->ctx, a, model->name, sp->number, baseline, &have_cal, used_baseline, ub_len,
+                                  &text);
+  if (st == SW_OK && have_cal) st = sw_span_calibration_from_json(&g->ctx, text, &cal);
+  if (st == SW_OK && !have_cal) {
+    if (!baseline) {
+      st = sw_fail(&g->ctx, SW_EDATA,
+                   "span %u: no baseline: run 'strainwatch calibrate --baseline ID' first or give --baseline",
+                   sp->number);
+      goto done;
+    }
+    snprintf(used_baseline, ub_len, "%s", baseline);
+    sw_log(&g->ctx, SW_LOG_WARN, "span %u: not calibrated against %s: degradation degrees not estimated", sp->number,
+           baseline);
+  }
+  if (st == SW_OK) st = sw_archive_get_passages(&g->ctx, a, sp->number, used_baseline, &base, &nb);
+  if (st == SW_OK && !nb)
+    sw_log(&g->ctx, SW_LOG_WARN, "span %u: no passages in the baseline %s; nothing compared", sp->number,
+           used_baseline);
+  sw_condition_rules_t rules;
+  sw_condition_rules_from_config(cfg, &rules);
+  if (st == SW_OK)
+    st = sw_assess_span(&g->ctx, sp, codes, have_cal ? &cal : NULL, &rules, (const sw_passage_features_t *const *)base,
+                        nb, (const sw_passage_features_t *const *)cur, nc, sa);
+  if (st == SW_OK) *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL);
+done:
+  free(text);
+  sw_span_calibration_free(&cal);
+  sw_archive_free_passages(cur, nc);
+  sw_archive_free_passages(base, nb);
+  return st;
 }
 
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
@@ -101,14 +169,16 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     case 'b': baseline = optarg; break;
     case 'o': output = optarg; break;
     case 'h':
-      printf("usage: strainwatch assess [-c CONFIG] -a ARCHIVE --period ID --baseline ID [-o FILE.json]\n"
-             "Assesses every span for the monitoring period ID against the healthy period of\n"
-             "--baseline: first frequency and damping with the change and its significance,\n"
-             "mid-span deflection from strain, design-code checks, degradation located sensor by\n"
-             "sensor (matched passages, load and speed removed) with its strain-mode index beta,\n"
-             "and the condition good/watch/alert with its reasons. Writes the assessment JSON to\n"
-             "FILE.json (atomically) or stdout. The degree alpha needs 'calibrate' (not in this\n"
-             "version) and is null.\n");
+      printf("usage: strainwatch assess [-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]\n"
+             "Assesses every span for the monitoring period ID against its healthy baseline (the\n"
+             "one of its latest 'calibrate', or --baseline): first frequency and damping with the\n"
+             "change and its significance, mid-span deflection from strain, design-code checks,\n"
+             "degradation located sensor by sensor (matched passages, load and speed removed),\n"
+             "its strain-mode index beta and degree alpha with a 95 %% interval from the\n"
+             "calibration (alpha also from the quasi-static strain change, and whether the two\n"
+             "disagree), and the condition good/watch/alert with its reasons (rules: the\n"
+             "configuration's assessment section). Writes the assessment JSON to FILE.json\n"
+             "(atomically) or stdout and stores each span's in the archive.\n");
       return 0;
     case ':': return cli_usage_error(g, "assess", "option '%s' needs a value", argv[optind - 1]);
     default: return cli_usage_error(g, "assess", "unknown option '%s'", argv[optind - 1]);
@@ -117,12 +187,10 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
   if (optind < argc) return cli_usage_error(g, "assess", "unexpected argument '%s'", argv[optind]);
   if (!archive) return cli_usage_error(g, "assess", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "assess", "--period ID is required");
-  if (!baseline)
-    return cli_usage_error(g, "assess", "--baseline ID is required (calibrate, which marks one, is not in this version)");
   long long t0, t1;
   sw_period_unit_t u;
   if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
-      sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK)
+      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
     return cli_usage_error(g, "assess", "%s", g->ctx.msg);
   FILE *probe = fopen(archive, "rb");
   if (!probe) return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
@@ -141,32 +209,40 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     root = json_object();
     json_object_set_new(root, "bridge", json_string(model->name));
     json_object_set_new(root, "period", json_string(period));
-    json_object_set_new(root, "baseline", json_string(baseline));
     json_t *spans = json_array();
-    json_object_set_new(root, "spans", spans);
     size_t n_any = 0;
+    char first_base[16] = "";
+    /* the spans' assessments go into the archive together or not at all */
+    st = sw_archive_begin(&g->ctx, a);
     for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
       const sw_span_model_t *sp = &model->spans[i];
-      sw_passage_features_t **cur = NULL, **base = NULL;
-      size_t nc = 0, nb = 0;
       if (!sp->n_sensors) continue;
-      st = sw_archive_get_passages(&g->ctx, a, sp->number, period, &cur, &nc);
-      if (st == SW_OK) st = sw_archive_get_passages(&g->ctx, a, sp->number, baseline, &base, &nb);
-      if (st == SW_OK && nc) {
-        if (!nb)
-          sw_log(&g->ctx, SW_LOG_WARN, "span %u: no passages in the baseline %s; nothing compared", sp->number,
-                 baseline);
-        sw_span_assessment_t *sa = NULL;
-        st = sw_assess_span(&g->ctx, sp, codes, (const sw_passage_features_t *const *)base, nb,
-                            (const sw_passage_features_t *const *)cur, nc, &sa);
-        if (st == SW_OK) json_array_append_new(spans, span_json(sa)), n_any++;
-        free(sa);
+      json_t *js = NULL;
+      sw_span_assessment_t *sa = NULL;
+      char used[16] = "";
+      st = assess_span(g, a, cfg, model, codes, sp, period, baseline, &js, used, sizeof used, &sa);
+      if (st == SW_OK && js) {
+        char *text = json_dumps(js, JSON_COMPACT | JSON_REAL_PRECISION(15));
+        st = text ? sw_archive_put_assessment(&g->ctx, a, model->name, sp->number, period, used,
+                                              (long long)sa->n_used, (long long)(sa->n_passages - sa->n_used),
+                                              sw_condition_name(sa->condition), text)
+                  : sw_fail(&g->ctx, SW_ENOMEM, "out of memory writing the assessment");
+        free(text);
+        if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", used);
+        json_array_append(spans, js);
+        n_any++;
       }
-      sw_archive_free_passages(cur, nc);
-      sw_archive_free_passages(base, nb);
+      json_decref(js);
+      free(sa);
     }
     if (st == SW_OK && !n_any)
       st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
+    if (st == SW_OK)
+      st = sw_archive_commit(&g->ctx, a);
+    else
+      sw_archive_rollback(a);
+    json_object_set_new(root, "baseline", json_string(baseline ? baseline : first_base));
+    json_object_set_new(root, "spans", spans);
   }
   if (st == SW_OK) {
     sw_atomic_file_t af = {0};

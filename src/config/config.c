@@ -150,8 +150,20 @@ static const cyaml_schema_field_t simulation_fields[] = {
     CYAML_FIELD_FLOAT("approach_m", OPT, sw_cfg_simulation_t, approach_m),
     CYAML_FIELD_FLOAT("modes_max_hz", OPT, sw_cfg_simulation_t, modes_max_hz), CYAML_FIELD_END};
 
+static const cyaml_schema_field_t calibration_fields[] = {
+    CYAML_FIELD_FLOAT("alpha_min_pct", OPT, sw_cfg_calibration_t, alpha_min_pct),
+    CYAML_FIELD_FLOAT("alpha_max_pct", OPT, sw_cfg_calibration_t, alpha_max_pct),
+    CYAML_FIELD_FLOAT("alpha_step_pct", OPT, sw_cfg_calibration_t, alpha_step_pct),
+    CYAML_FIELD_FLOAT("zone_length_m", OPT, sw_cfg_calibration_t, zone_length_m),
+    CYAML_FIELD_UINT("fit_degree", OPT, sw_cfg_calibration_t, fit_degree), CYAML_FIELD_END};
+
 static const cyaml_schema_field_t assessment_fields[] = {
-    ENUMF("period", OPT, sw_cfg_assessment_t, period, sw_cfg_period_sv), CYAML_FIELD_END};
+    ENUMF("period", OPT, sw_cfg_assessment_t, period, sw_cfg_period_sv),
+    CYAML_FIELD_FLOAT("alert_alpha_pct", OPT, sw_cfg_assessment_t, alert_alpha_pct),
+    CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
+    CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
+    CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
+    CYAML_FIELD_END};
 
 
 static const cyaml_schema_value_t float_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};

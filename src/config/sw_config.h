@@ -145,8 +145,19 @@ typedef struct sw_cfg_simulation {
 
 typedef enum sw_period_kind { SW_PERIOD_MONTH, SW_PERIOD_WEEK, SW_PERIOD_DAY } sw_period_kind_t;
 
+/* Degradation calibration (strainwatch calibrate): degrees simulated at every sensor. */
+typedef struct sw_cfg_calibration {
+  double alpha_min_pct, alpha_max_pct, alpha_step_pct; /* 5, 50, 5 */
+  double zone_length_m; /* length of the simulated degradation zone, centred on the sensor (1.0) */
+  unsigned fit_degree;  /* of the least-squares beta(alpha) polynomial: 1 or 2 (2, as the paper) */
+} sw_cfg_calibration_t;
+
 typedef struct sw_cfg_assessment {
   sw_period_kind_t period; /* how passages are grouped into monitoring periods */
+  double alert_alpha_pct;  /* condition alert when some degradation degree reaches this (25) */
+  double watch_alpha_pct;  /* condition watch when some degree reaches this (10) */
+  bool watch_on_f1_drop;   /* condition watch when f1 dropped significantly (true) */
+  sw_cfg_calibration_t calibration;
 } sw_cfg_assessment_t;
 
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */

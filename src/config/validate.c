@@ -519,6 +519,43 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
   return SW_OK;
 }
 
+/* condition rules and the degradation calibration (defaults: the issue's rules and the
+ * paper's 5 ... 50 % in steps of 5 with a quadratic fit) */
+static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
+  sw_status_t st;
+  sw_cfg_calibration_t *c = &a->calibration;
+  if (!has(v, "assessment.alert_alpha_pct")) a->alert_alpha_pct = 25.0;
+  if (!has(v, "assessment.watch_alpha_pct")) a->watch_alpha_pct = 10.0;
+  if (!has(v, "assessment.watch_on_f1_drop")) a->watch_on_f1_drop = true;
+  if (!has(v, "assessment.calibration.alpha_min_pct")) c->alpha_min_pct = 5.0;
+  if (!has(v, "assessment.calibration.alpha_max_pct")) c->alpha_max_pct = 50.0;
+  if (!has(v, "assessment.calibration.alpha_step_pct")) c->alpha_step_pct = 5.0;
+  if (!has(v, "assessment.calibration.zone_length_m")) c->zone_length_m = 1.0;
+  if (!has(v, "assessment.calibration.fit_degree")) c->fit_degree = 2;
+  if ((st = in_range(v, "assessment.alert_alpha_pct", a->alert_alpha_pct, 0.0, 95.0, "a degree in percent")))
+    return st;
+  if ((st = in_range(v, "assessment.watch_alpha_pct", a->watch_alpha_pct, 0.0, a->alert_alpha_pct,
+                     "a degree in percent, at most assessment.alert_alpha_pct")))
+    return st;
+  if ((st = in_range(v, "assessment.calibration.alpha_min_pct", c->alpha_min_pct, 0.1, 90.0, "a degree in percent")))
+    return st;
+  if ((st = in_range(v, "assessment.calibration.alpha_max_pct", c->alpha_max_pct, c->alpha_min_pct, 95.0,
+                     "a degree in percent, at least alpha_min_pct")))
+    return st;
+  if ((st = in_range(v, "assessment.calibration.alpha_step_pct", c->alpha_step_pct, 0.1, 50.0, "a step in percent")))
+    return st;
+  if ((st = in_range(v, "assessment.calibration.zone_length_m", c->zone_length_m, 0.01, 50.0, "a length in m")))
+    return st;
+  if (c->fit_degree != 1 && c->fit_degree != 2)
+    return bad(v, "assessment.calibration.fit_degree", "%u, expected 1 (straight line) or 2 (quadratic)",
+               c->fit_degree);
+  double n_pts = floor((c->alpha_max_pct - c->alpha_min_pct) / c->alpha_step_pct + 1e-9) + 1;
+  if (n_pts < c->fit_degree + 2 || n_pts > 200)
+    return bad(v, "assessment.calibration.alpha_step_pct", "gives %.0f degrees from %g to %g %%, expected %u to 200",
+               n_pts, c->alpha_min_pct, c->alpha_max_pct, c->fit_degree + 2);
+  return SW_OK;
+}
+
 sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -533,5 +570,6 @@ sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_in
   if ((st = check_damage(&v, cfg))) return st;
   if ((st = check_trains(&v, "trains", cfg->trains, cfg->trains_count))) return st;
   if ((st = check_dialects(&v, cfg))) return st;
+  if ((st = check_assessment(&v, &cfg->assessment))) return st;
   return check_rest(&v, cfg);
 }

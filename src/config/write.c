@@ -205,8 +205,16 @@ void sw_config_write(const sw_config_t *cfg, FILE *f) {
       }
     }
   }
+  const sw_cfg_assessment_t *as = &cfg->assessment;
+  const sw_cfg_calibration_t *ca = &as->calibration;
   fprintf(f, "assessment:\n  period: %s\n",
-          sw_cfg_enum_name(sw_cfg_period_sv, SW_NSV(sw_cfg_period_sv), (int)cfg->assessment.period));
+          sw_cfg_enum_name(sw_cfg_period_sv, SW_NSV(sw_cfg_period_sv), (int)as->period));
+  fprintf(f, "  alert_alpha_pct: %s\n  watch_alpha_pct: %s\n  watch_on_f1_drop: %s\n", num(b1, as->alert_alpha_pct),
+          num(b2, as->watch_alpha_pct), as->watch_on_f1_drop ? "true" : "false");
+  fprintf(f, "  calibration:\n    alpha_min_pct: %s\n    alpha_max_pct: %s\n", num(b1, ca->alpha_min_pct),
+          num(b2, ca->alpha_max_pct));
+  fprintf(f, "    alpha_step_pct: %s\n    zone_length_m: %s\n    fit_degree: %u\n", num(b1, ca->alpha_step_pct),
+          num(b2, ca->zone_length_m), ca->fit_degree);
 }
 
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,

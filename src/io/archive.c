@@ -165,6 +165,12 @@ static const char *const schema_v1[] = {
     NULL};
 /* clang-format on */
 
+/* version 2: the strain area of a sensor in a passage (locating degradation by an
+ * integral that does not depend on where the axles stand) */
+static const char *const schema_v2[] = {
+    "ALTER TABLE sensor_features ADD COLUMN area_ue_s ANY CHECK (typeof(area_ue_s) IN ('real', 'null'));\n",
+    NULL};
+
 /* The migrations, in order: entry i takes the archive from version i to i + 1. A
  * later issue appends a step (ALTER TABLE, CREATE TABLE, data conversion) and bumps
  * SW_ARCHIVE_SCHEMA_VERSION. Each runs in its own transaction. */
@@ -177,6 +183,7 @@ static const migration_t migrations[] = {
     {"files, periods, passages, sensor features, profiles, rejections; room for baselines, calibrations, "
      "assessments",
      schema_v1},
+    {"sensor_features.area_ue_s: quasi-static strain integrated over the passage", schema_v2},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -245,7 +252,7 @@ static const char *const stmt_sql[ST_COUNT] = {
         "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
-        "mode_phase_rad) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+        "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_REJECTION] =
@@ -257,7 +264,7 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_GET_SPAN] = "SELECT " PASSAGE_COLUMNS "WHERE span = ?1" PASSAGE_ORDER,
     [ST_GET_PERIOD] = "SELECT " PASSAGE_COLUMNS "WHERE period = ?2" PASSAGE_ORDER,
     [ST_GET_SPAN_PERIOD] = "SELECT " PASSAGE_COLUMNS "WHERE span = ?1 AND period = ?2" PASSAGE_ORDER,
-    [ST_GET_SENSORS] = "SELECT idx, sensor, faulty, fault, peak_ue, mode_amp, mode_phase_rad "
+    [ST_GET_SENSORS] = "SELECT idx, sensor, faulty, fault, peak_ue, mode_amp, mode_phase_rad, area_ue_s "
                        "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
         "SELECT ref_index, ref_pos, strain_ue FROM profiles WHERE passage_id = ?1 ORDER BY ref_index",
@@ -857,6 +864,7 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
     bind_f64(st, 6, x->peak_ue);
     bind_f64(st, 7, x->mode_amp);
     bind_f64(st, 8, x->mode_phase_rad);
+    bind_f64(st, 9, x->area_ue_s);
     if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   }
 
@@ -1001,6 +1009,7 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
       x->peak_ue = column_f64(q, 4);
       x->mode_amp = column_f64(q, 5);
       x->mode_phase_rad = column_f64(q, 6);
+      x->area_ue_s = column_f64(q, 7);
       k++;
     }
     if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading sensor features");
@@ -1145,4 +1154,191 @@ sw_status_t sw_archive_count(sw_ctx_t *ctx, sw_archive_t *a, const char *table, 
   char what[96];
   snprintf(what, sizeof what, "counting %s", count_tables[k]);
   return pragma_int(ctx, a, sql, n, what);
+}
+
+/* ---- baselines, calibrations and assessments ---- */
+
+/* Prepares sql once for a rarely used statement; finalize with sqlite3_finalize. */
+static sw_status_t prepare(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, sqlite3_stmt **st, const char *what) {
+  int rc = sqlite3_prepare_v2(a->db, sql, -1, st, NULL);
+  return rc == SQLITE_OK ? SW_OK : db_fail(ctx, a, rc, what);
+}
+
+/* Runs sql with the bindings set by bind (user data u) to its end, inside the
+ * caller's transaction. */
+static sw_status_t exec_bound(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, void (*bind)(sqlite3_stmt *, const void *),
+                              const void *u, const char *what) {
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a, sql, &st, what);
+  if (s) return s;
+  bind(st, u);
+  int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  return rc == SQLITE_DONE || rc == SQLITE_ROW ? SW_OK : db_fail(ctx, a, rc, what);
+}
+
+typedef struct baseline_row {
+  const char *period, *bridge, *note;
+  unsigned span;
+  long long passages, now;
+  double f1, damping;
+} baseline_row_t;
+
+static void bind_baseline(sqlite3_stmt *st, const void *u) {
+  const baseline_row_t *r = u;
+  bind_str(st, 1, r->period);
+  bind_str(st, 2, r->bridge);
+  sqlite3_bind_int64(st, 3, r->span);
+  sqlite3_bind_int64(st, 4, r->now);
+  sqlite3_bind_int64(st, 5, r->passages);
+  bind_f64(st, 6, r->f1);
+  bind_f64(st, 7, r->damping);
+  bind_str(st, 8, r->note ? r->note : "");
+}
+
+static void bind_baseline_period(sqlite3_stmt *st, const void *u) {
+  const baseline_row_t *r = u;
+  bind_str(st, 1, r->period);
+  bind_str(st, 2, r->bridge);
+  sqlite3_bind_int64(st, 3, r->span);
+}
+
+sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *period, const char *bridge,
+                                    unsigned span, long long passages, double f1_hz, double damping_ratio,
+                                    const char *note) {
+  char what[160];
+  snprintf(what, sizeof what, "marking period %s as the baseline of span %u", period, span);
+  baseline_row_t r = {period, bridge, note, span, passages, archive_now_s(), f1_hz, damping_ratio};
+  bool own;
+  sw_status_t s = tx_begin(ctx, a, &own, what);
+  if (s) return s;
+  s = exec_bound(ctx, a,
+                 "INSERT INTO baselines(id, bridge, span, created_s, passages, f1_hz, damping_ratio, note) "
+                 "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) ON CONFLICT(id, bridge, span) DO UPDATE SET "
+                 "created_s = excluded.created_s, passages = excluded.passages, f1_hz = excluded.f1_hz, "
+                 "damping_ratio = excluded.damping_ratio, note = excluded.note",
+                 bind_baseline, &r, what);
+  if (!s)
+    s = exec_bound(ctx, a,
+                   "INSERT OR IGNORE INTO baseline_periods(baseline, bridge, span, period) VALUES (?1, ?2, ?3, ?1)",
+                   bind_baseline_period, &r, what);
+  if (s) {
+    tx_abort(a, own);
+    return s;
+  }
+  return tx_end(ctx, a, own, what);
+}
+
+typedef struct calibration_row {
+  const char *baseline, *bridge, *method, *json;
+  unsigned span;
+  long long now;
+  double objective;
+} calibration_row_t;
+
+static void bind_calibration(sqlite3_stmt *st, const void *u) {
+  const calibration_row_t *r = u;
+  bind_str(st, 1, r->baseline);
+  bind_str(st, 2, r->bridge);
+  sqlite3_bind_int64(st, 3, r->span);
+  sqlite3_bind_int64(st, 4, r->now);
+  bind_str(st, 5, r->method);
+  bind_str(st, 6, r->json);
+  bind_f64(st, 7, r->objective);
+}
+
+sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline, const char *bridge,
+                                       unsigned span, const char *method, const char *parameters_json,
+                                       double objective) {
+  char what[160];
+  snprintf(what, sizeof what, "storing the calibration of span %u against %s", span, baseline);
+  calibration_row_t r = {baseline, bridge, method, parameters_json, span, archive_now_s(), objective};
+  bool own;
+  sw_status_t s = tx_begin(ctx, a, &own, what);
+  if (s) return s;
+  s = exec_bound(ctx, a,
+                 "INSERT INTO calibrations(baseline, bridge, span, created_s, method, parameters, objective) "
+                 "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+                 bind_calibration, &r, what);
+  if (s) {
+    tx_abort(a, own);
+    return s;
+  }
+  return tx_end(ctx, a, own, what);
+}
+
+sw_status_t sw_archive_get_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                       const char *baseline, bool *found, char *baseline_out, size_t baseline_len,
+                                       char **parameters_json) {
+  *found = false;
+  *parameters_json = NULL;
+  char what[160];
+  snprintf(what, sizeof what, "reading the calibration of span %u", span);
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT baseline, parameters FROM calibrations WHERE bridge = ?1 AND span = ?2 "
+                          "AND (?3 IS NULL OR baseline = ?3) ORDER BY id DESC LIMIT 1",
+                          &st, what);
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  sqlite3_bind_int64(st, 2, span);
+  if (baseline)
+    bind_str(st, 3, baseline);
+  else
+    sqlite3_bind_null(st, 3);
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    const char *b = (const char *)sqlite3_column_text(st, 0), *j = (const char *)sqlite3_column_text(st, 1);
+    snprintf(baseline_out, baseline_len, "%s", b ? b : "");
+    *parameters_json = sw_strdup(ctx, j ? j : "{}");
+    s = *parameters_json ? SW_OK : SW_ENOMEM;
+    *found = s == SW_OK;
+  } else if (rc != SQLITE_DONE) {
+    s = db_fail(ctx, a, rc, what);
+  }
+  sqlite3_finalize(st);
+  return s;
+}
+
+typedef struct assessment_row {
+  const char *bridge, *period, *baseline, *condition, *json;
+  unsigned span;
+  long long now, used, rejected;
+} assessment_row_t;
+
+static void bind_assessment(sqlite3_stmt *st, const void *u) {
+  const assessment_row_t *r = u;
+  bind_str(st, 1, r->bridge);
+  sqlite3_bind_int64(st, 2, r->span);
+  bind_str(st, 3, r->period);
+  bind_str(st, 4, r->baseline);
+  sqlite3_bind_int64(st, 5, r->now);
+  sqlite3_bind_int64(st, 6, r->used);
+  sqlite3_bind_int64(st, 7, r->rejected);
+  bind_str(st, 8, r->condition);
+  bind_str(st, 9, r->json);
+}
+
+sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                      const char *period, const char *baseline, long long passages_used,
+                                      long long passages_rejected, const char *condition, const char *result_json) {
+  char what[160];
+  snprintf(what, sizeof what, "storing the assessment of span %u for %s", span, period);
+  assessment_row_t r = {bridge, period, baseline, condition, result_json, span, archive_now_s(), passages_used,
+                        passages_rejected};
+  bool own;
+  sw_status_t s = tx_begin(ctx, a, &own, what);
+  if (s) return s;
+  s = exec_bound(ctx, a,
+                 "INSERT INTO assessments(bridge, span, period, baseline, created_s, passages_used, "
+                 "passages_rejected, condition, result) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) "
+                 "ON CONFLICT(bridge, span, period, baseline) DO UPDATE SET created_s = excluded.created_s, "
+                 "passages_used = excluded.passages_used, passages_rejected = excluded.passages_rejected, "
+                 "condition = excluded.condition, result = excluded.result",
+                 bind_assessment, &r, what);
+  if (s) {
+    tx_abort(a, own);
+    return s;
+  }
+  return tx_end(ctx, a, own, what);
 }

@@ -41,6 +41,7 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
     f->ref_pos[k] = NAN;
   for (size_t s = 0; s < n_sensors; s++) {
     f->sensor[s].peak_ue = NAN;
+    f->sensor[s].area_ue_s = NAN;
     f->sensor[s].mode_amp = NAN;
     f->sensor[s].mode_phase_rad = NAN;
   }

@@ -90,6 +90,9 @@ typedef struct sw_sensor_features {
   bool faulty;           /* flat, clipped or dropping out: left out of this passage */
   char fault[64];        /* why ("flat", "clipped at 1999.9 ue", "dropout 3.1 s") */
   double peak_ue;        /* largest quasi-static strain in the forced stage, trend removed */
+  double area_ue_s;      /* quasi-static strain integrated over the passage (µε·s; NAN if not measured):
+                            on a simply supported span Σ P_a/v times the influence-line area, so
+                            its ratio between two states is the local section's, wherever the axles are */
   double mode_amp;       /* signed strain mode-shape amplitude at f1 (free vibration) */
   double mode_phase_rad; /* its phase */
 } sw_sensor_features_t;
@@ -223,7 +226,7 @@ bool sw_is_hdf5_file(const char *path);
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 1
+#define SW_ARCHIVE_SCHEMA_VERSION 2
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
@@ -298,5 +301,34 @@ sw_status_t sw_sha256_file(sw_ctx_t *ctx, const char *path, char out[65]);
 /* Appends x with exactly `decimals` decimals (rounded half away from zero) to buf,
  * returning the new end. Deterministic and much faster than printf. |x| < 9e15. */
 char *sw_format_fixed(char *buf, double x, int decimals);
+
+/* ---- baselines, calibrations and assessments ---- */
+
+/* Marks period as the healthy baseline of a span (baseline id = the period id):
+ * the baselines row with its passage count, f1 and damping (NAN: not measured) and
+ * the baseline_periods row, replacing an earlier marking of the same id. */
+sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *period, const char *bridge,
+                                    unsigned span, long long passages, double f1_hz, double damping_ratio,
+                                    const char *note);
+
+/* Stores a calibration of a span against a marked baseline: the method name, its
+ * parameters and curves as JSON text, and the objective (a residual; NAN if none).
+ * Calibrations accumulate; the latest counts. */
+sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline, const char *bridge,
+                                       unsigned span, const char *method, const char *parameters_json,
+                                       double objective);
+
+/* The latest calibration of a span: against baseline (NULL: any baseline). *found
+ * false if there is none; otherwise *baseline_out (the baseline id, of
+ * baseline_len bytes) and *parameters_json (malloc'd, caller frees) are set. */
+sw_status_t sw_archive_get_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                       const char *baseline, bool *found, char *baseline_out, size_t baseline_len,
+                                       char **parameters_json);
+
+/* Stores the assessment of a span for a period against a baseline (the span's
+ * assessment JSON), replacing an earlier one of the same four keys. */
+sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                      const char *period, const char *baseline, long long passages_used,
+                                      long long passages_rejected, const char *condition, const char *result_json);
 
 #endif

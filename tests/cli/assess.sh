@@ -82,7 +82,8 @@ check 'cmp -s "$T/dam.json" "$T/dam2.json"' "deterministic, the same on stdout a
 "$BIN" -q assess -a "$T/none.db" --period 2026-11 --baseline 2026-09 -o "$T/x.json" 2> "$T/err"
 check '[ $? -eq 66 ] && grep -q "none.db" "$T/err" && [ ! -e "$T/x.json" ]' "missing archive: 66, named, no output"
 "$BIN" -q assess -a "$T/a.db" --period 2026-11 -o "$T/x.json" 2> "$T/err"
-check '[ $? -eq 64 ] && grep -q -- "--baseline" "$T/err"' "no baseline: 64"
+check '[ $? -eq 65 ] && grep -q -- "calibrate" "$T/err" && [ ! -e "$T/x.json" ]' \
+  "no baseline given and none calibrated: 65, says to calibrate, no output"
 "$BIN" -q assess -a "$T/a.db" --period 2026-13 --baseline 2026-09 2> "$T/err"
 check '[ $? -eq 64 ] && grep -q "2026-13" "$T/err"' "bad period id: 64, named"
 "$BIN" -q assess -a "$T/a.db" --period 2025-01 --baseline 2026-09 -o "$T/x.json" 2> "$T/err"

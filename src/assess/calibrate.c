@@ -1,0 +1,501 @@
+/* Calibration of a span to its healthy baseline (strainwatch calibrate): model
+ * updating of the effective stiffness and mass, then the paper's Eq. (10) computed
+ * on the updated model — degradation of each degree at each sensor, the strain-mode
+ * index β and the quasi-static strain change there, fitted against the degree. */
+#include <jansson.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sw_assess.h"
+#include "sw_signal.h"
+
+/* sensors nearer than this to the degraded one do not serve as the β reference
+ * (the same gap as the assessment's) */
+#define CAL_REF_GAP_M 3.0
+/* trains cached while comparing a baseline's strain with the model */
+#define CAL_MAX_TRAINS 16
+/* at least this many frequencies before the mass is updated */
+#define CAL_MIN_F1 3
+
+/* ---- model updating ---- */
+
+typedef struct train_cache {
+  size_t n;
+  char name[CAL_MAX_TRAINS][SW_ID_MAX];
+  sw_train_model_t *t[CAL_MAX_TRAINS];
+} train_cache_t;
+
+static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t *cfg, const sw_train_library_t *lib,
+                                            const char *name) {
+  for (size_t i = 0; i < c->n; i++)
+    if (strcmp(c->name[i], name) == 0) return c->t[i];
+  if (c->n == CAL_MAX_TRAINS) return NULL;
+  sw_ctx_t tctx;
+  sw_ctx_init(&tctx);
+  sw_train_model_t *t = NULL;
+  if (sw_train_create(&tctx, cfg, lib, name, SW_LOAD_NORMAL, &t) != SW_OK) return NULL;
+  snprintf(c->name[c->n], SW_ID_MAX, "%s", name);
+  c->t[c->n++] = t;
+  return t;
+}
+
+/* Static strain (µε) at the span's sensors with the train's first axle ref·L past the
+ * entry bearing, travelling in direction dir: E[n_sensors]. f and u of n_dof. */
+static void static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir, double *f,
+                           double *u, double *E) {
+  memset(f, 0, sp->n_dof * sizeof *f);
+  double lo = sp->x_node[0], hi = sp->x_node[sp->n_nodes - 1], L = sp->span_m;
+  for (size_t a = 0; a < t->n_axles; a++) {
+    double s = ref * L - t->axle_m[a];
+    double x = dir >= 0 ? s : L - s;
+    if (x >= lo && x <= hi) sw_span_add_point_load(sp, x, t->axle_load_N[a], f);
+  }
+  sw_span_static(sp, f, u);
+  for (size_t j = 0; j < sp->n_sensors; j++) E[j] = 1e6 * sw_span_sensor_strain(sp, j, u);
+}
+
+sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_library_t *lib, unsigned span,
+                            const sw_passage_features_t *const *base, size_t nb, sw_model_update_t *out) {
+  memset(out, 0, sizeof *out);
+  out->strain_scale = out->strain_scale_spread = out->shape_residual = NAN;
+  out->f1_measured_hz = out->f1_model_before_hz = out->f1_model_hz = NAN;
+  if (span < 1 || span > cfg->bridge.spans_count)
+    return sw_fail(ctx, SW_EUSAGE, "model updating: span %u, the bridge has %u", span, cfg->bridge.spans_count);
+  sw_bridge_model_t *m = NULL;
+  sw_status_t st = sw_bridge_model_create(ctx, cfg, NULL, 0, &m);
+  if (st) return st;
+  const sw_span_model_t *sp = &m->spans[span - 1];
+  size_t ns = sp->n_sensors, nd = sp->n_dof;
+  train_cache_t tc = {0};
+  double *f = sw_calloc(ctx, nd, sizeof *f), *u = sw_calloc(ctx, nd, sizeof *u);
+  double *E = sw_calloc(ctx, (ns + 1) * SW_MAX_REF_POSITIONS, sizeof *E);
+  double *scale = sw_calloc(ctx, nb + 1, sizeof *scale), *resid = sw_calloc(ctx, nb + 1, sizeof *resid);
+  int *idx = sw_calloc(ctx, ns + 1, sizeof *idx);
+  st = f && u && E && scale && resid && idx ? SW_OK : SW_ENOMEM;
+  out->stiffness_factor_before = out->stiffness_factor = sp->stiffness_factor;
+  out->mass_before_kg_m = out->mass_kg_m = sp->mass_kg_m;
+  out->f1_model_before_hz = sp->n_modes ? sp->freq_hz[0] : NAN;
+
+  /* each passage's best scale s = Σ y·E / Σ E² over its sensors and reference
+   * positions, and what the scaled model leaves unexplained */
+  size_t n = 0;
+  for (size_t i = 0; st == SW_OK && i < nb; i++) {
+    const sw_passage_features_t *p = base[i];
+    if (p->span != span || !p->train[0]) continue;
+    const sw_train_model_t *t = cached_train(&tc, cfg, lib, p->train);
+    if (!t) continue;
+    for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++) idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
+    double sye = 0, see = 0, syy = 0;
+    for (size_t k = 0; k < p->n_ref && k < SW_MAX_REF_POSITIONS; k++) {
+      static_profile(sp, t, p->ref_pos[k], p->direction, f, u, E);
+      for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++) {
+        double y = p->profile_ue[k * p->n_sensors + j];
+        if (idx[j] < 0 || p->sensor[j].faulty || !isfinite(y)) continue;
+        double e = E[idx[j]];
+        sye += y * e, see += e * e, syy += y * y;
+      }
+    }
+    if (!(see > 0) || !(syy > 0)) continue;
+    double s = sye / see;
+    scale[n] = s;
+    resid[n] = sqrt(fmax(0.0, syy - 2 * s * sye + s * s * see) / syy);
+    n++;
+  }
+  out->n_passages = n;
+  if (st == SW_OK && n == 0)
+    st = sw_fail(ctx, SW_EDATA,
+                 "model updating of span %u: none of the %zu baseline passages has an identified train, so its "
+                 "strain cannot be compared with the model",
+                 span, nb);
+  if (st == SW_OK) {
+    out->shape_residual = sw_median_sort(resid, n);
+    out->strain_scale = sw_median_sort(scale, n);
+    out->strain_scale_spread = n > 1 ? sw_mad_sigma(scale, n, out->strain_scale) : 0;
+  }
+  /* the stiffness: static strain goes as 1/EI, so the model's strains scaled by s
+   * come from the factor divided by s */
+  if (st == SW_OK && out->strain_scale > 0) {
+    out->stiffness_factor = sp->stiffness_factor / out->strain_scale;
+    out->stiffness_updated = true;
+  }
+  /* the mass: f1 goes as sqrt(EI/m) */
+  if (st == SW_OK) {
+    sw_frequency_summary_t fq;
+    sw_ctx_t fctx;
+    sw_ctx_init(&fctx);
+    bool have = sw_frequency_summary(&fctx, NULL, 0, base, nb, 3.0, &fq) == SW_OK && fq.n_used >= CAL_MIN_F1;
+    if (have) {
+      out->f1_measured_hz = fq.f1_hz;
+      double f1_scaled = out->f1_model_before_hz * sqrt(out->stiffness_factor / sp->stiffness_factor);
+      out->mass_kg_m = sp->mass_kg_m * (f1_scaled / fq.f1_hz) * (f1_scaled / fq.f1_hz);
+      out->mass_updated = true;
+      if (fq.from_weak)
+        snprintf(out->note, sizeof out->note,
+                 "f1 from weak free vibrations only (too few trusted ones in the baseline)");
+    } else {
+      snprintf(out->note, sizeof out->note, "mass kept: fewer than %d baseline passages gave a first frequency",
+               CAL_MIN_F1);
+    }
+  }
+  if (st == SW_OK) {
+    sw_cfg_span_t *cs = &cfg->bridge.spans[span - 1];
+    cs->stiffness_factor = out->stiffness_factor;
+    cs->has_stiffness_factor = true;
+    cs->mass_kg_m = out->mass_kg_m;
+    cs->has_mass = true;
+  }
+  for (size_t i = 0; i < tc.n; i++) sw_train_destroy(tc.t[i]);
+  free(f);
+  free(u);
+  free(E);
+  free(scale);
+  free(resid);
+  free(idx);
+  sw_bridge_model_destroy(m);
+  if (st) return st;
+  /* the updated model's own f1 */
+  st = sw_bridge_model_create(ctx, cfg, NULL, 0, &m);
+  if (st) return st;
+  out->f1_model_hz = m->spans[span - 1].n_modes ? m->spans[span - 1].freq_hz[0] : NAN;
+  sw_bridge_model_destroy(m);
+  return SW_OK;
+}
+
+/* ---- degradation calibration ---- */
+
+/* What one model of a span gives: its first strain mode and its static strain under
+ * a uniform load at every sensor (the span is statically determinate, so the strain
+ * ratio at a degraded section does not depend on where the load is). */
+static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *zone, unsigned span,
+                                 double *mode, double *qs) {
+  sw_bridge_model_t *m = NULL;
+  sw_status_t st = sw_bridge_model_create(ctx, cfg, zone, zone ? 1 : 0, &m);
+  if (st) return st;
+  const sw_span_model_t *sp = &m->spans[span - 1];
+  double *u = sw_calloc(ctx, sp->n_dof, sizeof *u);
+  if (!u) {
+    sw_bridge_model_destroy(m);
+    return SW_ENOMEM;
+  }
+  sw_span_add_uniform_load(sp, 1e5, u);
+  sw_span_static(sp, u, u);
+  for (size_t j = 0; j < sp->n_sensors; j++) {
+    mode[j] = sp->mode_strain[j * sp->n_modes];
+    qs[j] = 1e6 * sw_span_sensor_strain(sp, j, u);
+  }
+  free(u);
+  sw_bridge_model_destroy(m);
+  return SW_OK;
+}
+
+typedef struct cal_job {
+  const sw_config_t *cfg;
+  unsigned span;
+  size_t ns, na;
+  const double *alpha_pct;
+  double zone_m;
+  const sw_sensor_model_t *const *sensors;
+  double *mode, *qs; /* (ns · na) × ns: the responses, job-major */
+  pthread_mutex_t lock;
+  size_t next, done;
+  sw_status_t status;
+  char msg[SW_MSG_MAX];
+  sw_progress_fn_t progress;
+  void *user;
+} cal_job_t;
+
+static void *cal_worker(void *arg) {
+  cal_job_t *J = arg;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  ctx.verbosity = SW_QUIET;
+  for (;;) {
+    pthread_mutex_lock(&J->lock);
+    size_t k = J->status == SW_OK ? J->next++ : SIZE_MAX;
+    pthread_mutex_unlock(&J->lock);
+    if (k >= J->ns * J->na) break;
+    const sw_sensor_model_t *s = J->sensors[k / J->na];
+    sw_cfg_damage_t z = {J->span, s->x_fixed_m, J->zone_m, J->alpha_pct[k % J->na] / 100.0};
+    sw_status_t st = span_response(&ctx, J->cfg, &z, J->span, J->mode + k * J->ns, J->qs + k * J->ns);
+    pthread_mutex_lock(&J->lock);
+    if (st != SW_OK && J->status == SW_OK) {
+      J->status = st;
+      snprintf(J->msg, sizeof J->msg, "%s", ctx.msg);
+    }
+    size_t done = ++J->done;
+    if (J->progress && st == SW_OK) J->progress(J->user, done, J->ns * J->na);
+    pthread_mutex_unlock(&J->lock);
+  }
+  return NULL;
+}
+
+/* The strain change (percent) at sensor j of a degraded response against the
+ * healthy one, the global factor (the median ratio over the sensors carrying at
+ * least min_level of the peak) removed, as sw_locate_damage does. */
+static double strain_change_pct(const double *qs_h, const double *qs_d, size_t n, size_t j, double min_level,
+                                double *work) {
+  double peak = 0;
+  for (size_t i = 0; i < n; i++) peak = fmax(peak, fabs(qs_h[i]));
+  size_t m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (fabs(qs_h[i]) >= min_level * peak && qs_h[i] != 0) work[m++] = qs_d[i] / qs_h[i];
+  if (!m || qs_h[j] == 0) return NAN;
+  double g = sw_median_sort(work, m);
+  return (qs_d[j] / qs_h[j] / g - 1) * 100.0;
+}
+
+sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned span,
+                                 const sw_cfg_calibration_t *opt, size_t n_threads, sw_progress_fn_t progress,
+                                 void *user, sw_span_calibration_t *cal) {
+  memset(cal, 0, sizeof *cal);
+  cal->span = span;
+  cal->zone_length_m = opt->zone_length_m;
+  cal->degree = opt->fit_degree;
+  if (span < 1 || span > cfg->bridge.spans_count)
+    return sw_fail(ctx, SW_EUSAGE, "calibration: span %u, the bridge has %u", span, cfg->bridge.spans_count);
+  double alpha[SW_CAL_MAX_DEGREES];
+  size_t na = 0;
+  for (double a = opt->alpha_min_pct; a <= opt->alpha_max_pct + 1e-9 && na < SW_CAL_MAX_DEGREES;
+       a = opt->alpha_min_pct + opt->alpha_step_pct * (double)na)
+    alpha[na++] = a;
+  if (na < opt->fit_degree + 2)
+    return sw_fail(ctx, SW_ECONFIG, "calibration: %zu degrees from %g to %g %%, a degree-%u fit needs %u", na,
+                   opt->alpha_min_pct, opt->alpha_max_pct, opt->fit_degree, opt->fit_degree + 2);
+
+  sw_bridge_model_t *m = NULL;
+  sw_status_t st = sw_bridge_model_create(ctx, cfg, NULL, 0, &m);
+  if (st) return st;
+  const sw_span_model_t *sp = &m->spans[span - 1];
+  size_t ns = sp->n_sensors;
+  if (!ns) {
+    sw_bridge_model_destroy(m);
+    return sw_fail(ctx, SW_EDATA, "calibration: span %u has no sensors", span);
+  }
+  if (n_threads < 1) n_threads = 1;
+  if (n_threads > 64) n_threads = 64;
+  cal_job_t J = {.cfg = cfg, .span = span, .ns = ns, .na = na, .alpha_pct = alpha, .zone_m = opt->zone_length_m,
+                 .sensors = sp->sensors, .progress = progress, .user = user};
+  double *mode_h = sw_calloc(ctx, ns, sizeof *mode_h), *qs_h = sw_calloc(ctx, ns, sizeof *qs_h);
+  double *work = sw_calloc(ctx, ns, sizeof *work), *xs = sw_calloc(ctx, ns, sizeof *xs);
+  bool *flag = sw_calloc(ctx, ns, sizeof *flag);
+  J.mode = sw_calloc(ctx, ns * na * ns, sizeof *J.mode);
+  J.qs = sw_calloc(ctx, ns * na * ns, sizeof *J.qs);
+  cal->curve = sw_calloc(ctx, ns, sizeof *cal->curve);
+  st = mode_h && qs_h && work && xs && flag && J.mode && J.qs && cal->curve ? SW_OK : SW_ENOMEM;
+  if (st == SW_OK) st = span_response(ctx, cfg, NULL, span, mode_h, qs_h);
+  if (st == SW_OK) {
+    pthread_t th[64];
+    size_t started = 0;
+    pthread_mutex_init(&J.lock, NULL);
+    for (size_t t = 1; t < n_threads; t++)
+      if (pthread_create(&th[started], NULL, cal_worker, &J) == 0) started++;
+    cal_worker(&J);
+    for (size_t t = 0; t < started; t++) pthread_join(th[t], NULL);
+    pthread_mutex_destroy(&J.lock);
+    if (J.status != SW_OK) st = sw_fail(ctx, J.status, "calibration of span %u: %s", span, J.msg);
+  }
+  sw_locate_options_t lo;
+  sw_locate_options_default(&lo);
+  for (size_t j = 0; j < ns; j++) xs[j] = sp->sensors[j]->x_m;
+  for (size_t j = 0; st == SW_OK && j < ns; j++) {
+    sw_degree_curve_t *c = &cal->curve[j];
+    snprintf(c->sensor, sizeof c->sensor, "%s", sp->sensors[j]->id);
+    c->x_m = xs[j];
+    for (size_t i = 0; i < ns; i++) flag[i] = i == j;
+    size_t b = sw_beta_reference(mode_h, xs, flag, NULL, ns, CAL_REF_GAP_M);
+    if (b != SIZE_MAX) snprintf(c->reference, sizeof c->reference, "%s", sp->sensors[b]->id);
+    c->n = na;
+    for (size_t k = 0; k < na; k++) {
+      const double *md = J.mode + (j * na + k) * ns, *qd = J.qs + (j * na + k) * ns;
+      c->alpha_pct[k] = alpha[k];
+      c->beta_pct[k] = b != SIZE_MAX ? sw_beta_index(mode_h, md, b, j) : NAN;
+      c->change_pct[k] = strain_change_pct(qs_h, qd, ns, j, lo.min_level, work);
+    }
+    sw_ctx_t fctx;
+    sw_ctx_init(&fctx);
+    if (b == SIZE_MAX || sw_beta_fit(&fctx, c->alpha_pct, c->beta_pct, na, opt->fit_degree, &c->beta_fit) != SW_OK)
+      memset(&c->beta_fit, 0, sizeof c->beta_fit);
+    if (sw_beta_fit(&fctx, c->alpha_pct, c->change_pct, na, opt->fit_degree, &c->change_fit) != SW_OK)
+      memset(&c->change_fit, 0, sizeof c->change_fit);
+  }
+  cal->n_curves = st == SW_OK ? ns : 0;
+  free(mode_h);
+  free(qs_h);
+  free(work);
+  free(xs);
+  free(flag);
+  free(J.mode);
+  free(J.qs);
+  sw_bridge_model_destroy(m);
+  if (st) sw_span_calibration_free(cal);
+  return st;
+}
+
+void sw_span_calibration_free(sw_span_calibration_t *cal) {
+  if (!cal) return;
+  free(cal->curve);
+  cal->curve = NULL;
+  cal->n_curves = 0;
+}
+
+const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *cal, const char *sensor) {
+  for (size_t i = 0; i < cal->n_curves; i++)
+    if (strcmp(cal->curve[i].sensor, sensor) == 0) return &cal->curve[i];
+  return NULL;
+}
+
+sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct, double hi_pct) {
+  sw_degree_estimate_t e = {NAN, NAN, NAN, false};
+  if (!fit || fit->n == 0 || !isfinite(y_pct)) return e;
+  double s = 1.96 * sqrt((isfinite(sigma_pct) ? sigma_pct * sigma_pct : 0) + fit->rms * fit->rms);
+  e.alpha_pct = sw_beta_invert(fit, y_pct, 0, hi_pct);
+  if (!isfinite(e.alpha_pct)) return e;
+  e.lo_pct = sw_beta_invert(fit, y_pct - s, 0, hi_pct);
+  e.hi_pct = sw_beta_invert(fit, y_pct + s, 0, hi_pct);
+  e.beyond = y_pct > sw_beta_eval(fit, hi_pct);
+  return e;
+}
+
+/* ---- JSON ---- */
+
+static json_t *num_json(double v) { return isfinite(v) ? json_real(v) : json_null(); }
+static double json_num(const json_t *o, const char *k) {
+  const json_t *v = json_object_get(o, k);
+  return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+static const char *jstr(const json_t *o, const char *k) {
+  const char *s = json_string_value(json_object_get(o, k));
+  return s ? s : "";
+}
+
+static json_t *fit_json(const sw_beta_fit_t *f) {
+  json_t *o = json_object();
+  json_object_set_new(o, "degree", json_integer(f->degree));
+  json_object_set_new(o, "c", json_pack("[fff]", f->c[0], f->c[1], f->c[2]));
+  json_object_set_new(o, "correlation", num_json(f->correlation));
+  json_object_set_new(o, "rms_pct", num_json(f->rms));
+  json_object_set_new(o, "n", json_integer((json_int_t)f->n));
+  return o;
+}
+
+static void fit_from_json(const json_t *o, sw_beta_fit_t *f) {
+  memset(f, 0, sizeof *f);
+  const json_t *c = json_object_get(o, "c");
+  if (!json_is_object(o) || !json_is_array(c) || json_array_size(c) != 3) return;
+  f->degree = (unsigned)json_integer_value(json_object_get(o, "degree"));
+  for (size_t i = 0; i < 3; i++) f->c[i] = json_number_value(json_array_get(c, i));
+  f->correlation = json_num(o, "correlation");
+  f->rms = json_num(o, "rms_pct");
+  f->n = (size_t)json_integer_value(json_object_get(o, "n"));
+}
+
+char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
+  const sw_model_update_t *u = &cal->update;
+  json_t *root = json_object();
+  json_object_set_new(root, "span", json_integer(cal->span));
+  json_object_set_new(root, "baseline", json_string(cal->baseline));
+  json_t *ju = json_object();
+  json_object_set_new(ju, "passages", json_integer((json_int_t)u->n_passages));
+  json_object_set_new(ju, "stiffness_factor_before", num_json(u->stiffness_factor_before));
+  json_object_set_new(ju, "stiffness_factor", num_json(u->stiffness_factor));
+  json_object_set_new(ju, "stiffness_updated", json_boolean(u->stiffness_updated));
+  json_object_set_new(ju, "mass_before_kg_m", num_json(u->mass_before_kg_m));
+  json_object_set_new(ju, "mass_kg_m", num_json(u->mass_kg_m));
+  json_object_set_new(ju, "mass_updated", json_boolean(u->mass_updated));
+  json_object_set_new(ju, "strain_scale", num_json(u->strain_scale));
+  json_object_set_new(ju, "strain_scale_spread", num_json(u->strain_scale_spread));
+  json_object_set_new(ju, "shape_residual", num_json(u->shape_residual));
+  json_object_set_new(ju, "f1_measured_hz", num_json(u->f1_measured_hz));
+  json_object_set_new(ju, "f1_model_before_hz", num_json(u->f1_model_before_hz));
+  json_object_set_new(ju, "f1_model_hz", num_json(u->f1_model_hz));
+  json_object_set_new(ju, "note", json_string(u->note));
+  json_object_set_new(root, "model_update", ju);
+  json_object_set_new(root, "zone_length_m", json_real(cal->zone_length_m));
+  json_object_set_new(root, "fit_degree", json_integer(cal->degree));
+  json_t *jc = json_array();
+  for (size_t i = 0; i < cal->n_curves; i++) {
+    const sw_degree_curve_t *c = &cal->curve[i];
+    json_t *o = json_object(), *a = json_array(), *b = json_array(), *q = json_array();
+    json_object_set_new(o, "sensor", json_string(c->sensor));
+    json_object_set_new(o, "x_m", num_json(c->x_m));
+    json_object_set_new(o, "reference", json_string(c->reference));
+    for (size_t k = 0; k < c->n; k++) {
+      json_array_append_new(a, json_real(c->alpha_pct[k]));
+      json_array_append_new(b, num_json(c->beta_pct[k]));
+      json_array_append_new(q, num_json(c->change_pct[k]));
+    }
+    json_object_set_new(o, "alpha_pct", a);
+    json_object_set_new(o, "beta_pct", b);
+    json_object_set_new(o, "strain_change_pct", q);
+    json_object_set_new(o, "beta_fit", fit_json(&c->beta_fit));
+    json_object_set_new(o, "strain_change_fit", fit_json(&c->change_fit));
+    json_array_append_new(jc, o);
+  }
+  json_object_set_new(root, "curves", jc);
+  char *s = json_dumps(root, JSON_COMPACT | JSON_REAL_PRECISION(17));
+  json_decref(root);
+  return s;
+}
+
+sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_span_calibration_t *cal) {
+  memset(cal, 0, sizeof *cal);
+  json_error_t err;
+  json_t *root = json_loads(text, 0, &err);
+  const json_t *ju = json_object_get(root, "model_update"), *jc = json_object_get(root, "curves");
+  if (!json_is_object(root) || !json_is_object(ju) || !json_is_array(jc)) {
+    json_decref(root);
+    return sw_fail(ctx, SW_EDATA, "calibration in the archive is not readable (%s)",
+                   root ? "model_update or curves missing" : err.text);
+  }
+  cal->span = (unsigned)json_integer_value(json_object_get(root, "span"));
+  snprintf(cal->baseline, sizeof cal->baseline, "%s", jstr(root, "baseline"));
+  sw_model_update_t *u = &cal->update;
+  u->n_passages = (size_t)json_integer_value(json_object_get(ju, "passages"));
+  u->stiffness_factor_before = json_num(ju, "stiffness_factor_before");
+  u->stiffness_factor = json_num(ju, "stiffness_factor");
+  u->stiffness_updated = json_is_true(json_object_get(ju, "stiffness_updated"));
+  u->mass_before_kg_m = json_num(ju, "mass_before_kg_m");
+  u->mass_kg_m = json_num(ju, "mass_kg_m");
+  u->mass_updated = json_is_true(json_object_get(ju, "mass_updated"));
+  u->strain_scale = json_num(ju, "strain_scale");
+  u->strain_scale_spread = json_num(ju, "strain_scale_spread");
+  u->shape_residual = json_num(ju, "shape_residual");
+  u->f1_measured_hz = json_num(ju, "f1_measured_hz");
+  u->f1_model_before_hz = json_num(ju, "f1_model_before_hz");
+  u->f1_model_hz = json_num(ju, "f1_model_hz");
+  snprintf(u->note, sizeof u->note, "%s", jstr(ju, "note"));
+  cal->zone_length_m = json_num(root, "zone_length_m");
+  cal->degree = (unsigned)json_integer_value(json_object_get(root, "fit_degree"));
+  size_t n = json_array_size(jc);
+  cal->curve = n ? sw_calloc(ctx, n, sizeof *cal->curve) : NULL;
+  if (n && !cal->curve) {
+    json_decref(root);
+    return SW_ENOMEM;
+  }
+  for (size_t i = 0; i < n; i++) {
+    const json_t *o = json_array_get(jc, i);
+    sw_degree_curve_t *c = &cal->curve[i];
+    snprintf(c->sensor, sizeof c->sensor, "%s", jstr(o, "sensor"));
+    snprintf(c->reference, sizeof c->reference, "%s", jstr(o, "reference"));
+    c->x_m = json_num(o, "x_m");
+    const json_t *a = json_object_get(o, "alpha_pct"), *b = json_object_get(o, "beta_pct"),
+                 *q = json_object_get(o, "strain_change_pct");
+    c->n = json_array_size(a) < SW_CAL_MAX_DEGREES ? json_array_size(a) : SW_CAL_MAX_DEGREES;
+    for (size_t k = 0; k < c->n; k++) {
+      const json_t *vb = json_array_get(b, k), *vq = json_array_get(q, k);
+      c->alpha_pct[k] = json_number_value(json_array_get(a, k));
+      c->beta_pct[k] = json_is_number(vb) ? json_number_value(vb) : NAN;
+      c->change_pct[k] = json_is_number(vq) ? json_number_value(vq) : NAN;
+    }
+    fit_from_json(json_object_get(o, "beta_fit"), &c->beta_fit);
+    fit_from_json(json_object_get(o, "strain_change_fit"), &c->change_fit);
+  }
+  cal->n_curves = n;
+  json_decref(root);
+  return SW_OK;
+}
