@@ -255,6 +255,7 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
   cal->span = span;
   cal->zone_length_m = opt->zone_length_m;
   cal->degree = opt->fit_degree;
+  cal->model_sigma_pct = opt->model_sigma_pct;
   if (span < 1 || span > cfg->bridge.spans_count)
     return sw_fail(ctx, SW_EUSAGE, "calibration: span %u, the bridge has %u", span, cfg->bridge.spans_count);
   double alpha[SW_CAL_MAX_DEGREES];
@@ -417,6 +418,7 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
   json_object_set_new(root, "model_update", ju);
   json_object_set_new(root, "zone_length_m", json_real(cal->zone_length_m));
   json_object_set_new(root, "fit_degree", json_integer(cal->degree));
+  json_object_set_new(root, "model_sigma_pct", json_real(cal->model_sigma_pct));
   json_t *jc = json_array();
   for (size_t i = 0; i < cal->n_curves; i++) {
     const sw_degree_curve_t *c = &cal->curve[i];
@@ -471,6 +473,8 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
   snprintf(u->note, sizeof u->note, "%s", jstr(ju, "note"));
   cal->zone_length_m = json_num(root, "zone_length_m");
   cal->degree = (unsigned)json_integer_value(json_object_get(root, "fit_degree"));
+  cal->model_sigma_pct = json_num(root, "model_sigma_pct");
+  if (!isfinite(cal->model_sigma_pct)) cal->model_sigma_pct = 0;
   size_t n = json_array_size(jc);
   cal->curve = n ? sw_calloc(ctx, n, sizeof *cal->curve) : NULL;
   if (n && !cal->curve) {

@@ -699,6 +699,45 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
 
 static void fault_reason(char *dst, size_t n, const char *fmt, double v) { snprintf(dst, n, fmt, v); }
 
+/* Largest mid-span deflection of the passage from the low-passed strain of the
+ * healthy channels (paper Eqs. 8-9, the linear sine-series fit without
+ * refinement): the fit is linear in the strains, so the weight of each channel on
+ * the mid-span deflection is the fit of its unit strain, and the history over
+ * samples [k0, k1) is one weighted sum per sample. NAN with fewer than 2 channels. */
+static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_extractor_t *x,
+                                      const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1, double *out) {
+  *out = NAN;
+  unsigned terms = nh / 2 < 8 ? (unsigned)(nh / 2) : 8;
+  if (terms < 1) return SW_OK;
+  double *w = sw_calloc(ctx, 5 * nh, sizeof *w);
+  if (!w) return SW_ENOMEM;
+  double *xs = w + nh, *z = w + 2 * nh, *g = w + 3 * nh, *e = w + 4 * nh;
+  for (size_t q = 0; q < nh; q++) {
+    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[chs[q]]];
+    xs[q] = sm->x_m;
+    z[q] = sp->healthy.z_na_m - sm->fibre_z_m;
+    g[q] = sm->gauge_m;
+  }
+  sw_status_t st = SW_OK;
+  for (size_t q = 0; q < nh && st == SW_OK; q++) {
+    for (size_t r = 0; r < nh; r++) e[r] = r == q ? 1e-6 : 0; /* one microstrain */
+    sw_deflection_t d;
+    st = sw_deflection_fit(ctx, xs, z, g, e, nh, sp->span_m, terms, false, &d);
+    if (st == SW_OK) w[q] = sw_deflection_eval(&d, 0.5 * sp->span_m);
+  }
+  if (st == SW_OK) {
+    double best = -INFINITY;
+    for (size_t k = k0; k < k1; k++) {
+      double v = 0;
+      for (size_t q = 0; q < nh; q++) v += w[q] * x->yl[chs[q] * n + k];
+      best = fmax(best, v);
+    }
+    *out = isfinite(best) ? best : NAN;
+  }
+  free(w);
+  return st == SW_EDATA ? SW_OK : st; /* a degenerate sensor layout: no deflection, not a failure */
+}
+
 sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
                                 sw_period_unit_t period_unit, sw_passage_features_t **out) {
   *out = NULL;
@@ -1179,6 +1218,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       f->profile_ue[p * nch + c] = np ? at(yl, n, kref) : NAN;
     }
   }
+  if (np && st == SW_OK) st = deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   for (size_t c = 0; c < nch; c++)
     if (f->sensor[c].faulty) {
       f->sensor[c].peak_ue = NAN;

@@ -83,10 +83,12 @@ static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_
   if (!c || c->n == 0) return;
   double hi = c->alpha_pct[c->n - 1];
   /* the change's standard error is the change over its z-score */
-  double sig = isfinite(ls->z) && ls->z > 0 ? 100 * ls->change / ls->z : 0;
-  d->alpha_strain = sw_degree_estimate(&c->change_fit, 100 * ls->change, sig, hi);
-  if (isfinite(d->beta_pct) && strcmp(d->beta_reference, c->reference) == 0)
-    d->alpha_beta = sw_degree_estimate(&c->beta_fit, d->beta_pct, d->beta_sigma_pct, hi);
+  double sig = isfinite(ls->z) && ls->z > 0 ? 100 * ls->change / ls->z : 0, sm = cal->model_sigma_pct;
+  d->alpha_strain = sw_degree_estimate(&c->change_fit, 100 * ls->change, sqrt(sig * sig + sm * sm), hi);
+  if (isfinite(d->beta_pct) && strcmp(d->beta_reference, c->reference) == 0) {
+    double sb = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0;
+    d->alpha_beta = sw_degree_estimate(&c->beta_fit, d->beta_pct, sqrt(sb * sb + sm * sm), hi);
+  }
   const sw_degree_estimate_t *e = NULL;
   if (isfinite(d->alpha_beta.alpha_pct)) {
     e = &d->alpha_beta;
@@ -201,12 +203,13 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   a->have_frequency = sw_frequency_summary(&fctx, base, nb, cur, nc, F1_Z, &a->freq) == SW_OK;
   double f1 = a->have_frequency ? a->freq.f1_hz : NAN;
 
-  /* deflection from strain: the median over the period's passages */
+  /* deflection from strain: the median over the period's passages of their largest */
   double *x = buf, *z = buf + ns + 1, *g = buf + 2 * (ns + 1), *e = buf + 3 * (ns + 1);
   size_t nd = 0;
   for (size_t i = 0; i < nc; i++) {
     if (cur[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
-    double d = passage_dmax(sp, cur[i], idx, x, z, g, e);
+    /* from the strain history at ingest; archives before schema 2: at the reference positions */
+    double d = isfinite(cur[i]->d_max_m) ? cur[i]->d_max_m : passage_dmax(sp, cur[i], idx, x, z, g, e);
     if (isfinite(d)) work[nd++] = d;
   }
   a->d_max_m = nd ? sw_median_sort(work, nd) : NAN;

@@ -278,6 +278,7 @@ typedef struct sw_span_calibration {
   sw_model_update_t update;
   double zone_length_m;
   unsigned degree;
+  double model_sigma_pct; /* model uncertainty of the indices, added to every interval (configuration) */
   size_t n_curves;
   sw_degree_curve_t *curve; /* one per sensor of the span, in the model's order */
 } sw_span_calibration_t;
@@ -304,7 +305,8 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
 const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *cal, const char *sensor);
 
 /* An estimate of the degree from a measured index: α at the fit's value y (percent)
- * with the interval of y ± 1.96 √(sigma² + fit rms²), inverted over [0, hi]. */
+ * with the interval of y ± 1.96 √(sigma² + fit rms²), inverted over [0, hi]; sigma
+ * holds the measurement's and the model's uncertainty. */
 typedef struct sw_degree_estimate {
   double alpha_pct, lo_pct, hi_pct; /* NAN when not estimated */
   bool beyond;                      /* the index lies beyond the calibrated range */

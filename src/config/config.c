@@ -155,7 +155,8 @@ static const cyaml_schema_field_t calibration_fields[] = {
     CYAML_FIELD_FLOAT("alpha_max_pct", OPT, sw_cfg_calibration_t, alpha_max_pct),
     CYAML_FIELD_FLOAT("alpha_step_pct", OPT, sw_cfg_calibration_t, alpha_step_pct),
     CYAML_FIELD_FLOAT("zone_length_m", OPT, sw_cfg_calibration_t, zone_length_m),
-    CYAML_FIELD_UINT("fit_degree", OPT, sw_cfg_calibration_t, fit_degree), CYAML_FIELD_END};
+    CYAML_FIELD_UINT("fit_degree", OPT, sw_cfg_calibration_t, fit_degree),
+    CYAML_FIELD_FLOAT("model_sigma_pct", OPT, sw_cfg_calibration_t, model_sigma_pct), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t assessment_fields[] = {
     ENUMF("period", OPT, sw_cfg_assessment_t, period, sw_cfg_period_sv),

@@ -150,6 +150,8 @@ typedef struct sw_cfg_calibration {
   double alpha_min_pct, alpha_max_pct, alpha_step_pct; /* 5, 50, 5 */
   double zone_length_m; /* length of the simulated degradation zone, centred on the sensor (1.0) */
   unsigned fit_degree;  /* of the least-squares beta(alpha) polynomial: 1 or 2 (2, as the paper) */
+  double model_sigma_pct; /* what the calibrated model leaves out (drift removal, dynamics), as a standard
+                             uncertainty of the index in percentage points, added to every interval (0.5) */
 } sw_cfg_calibration_t;
 
 typedef struct sw_cfg_assessment {

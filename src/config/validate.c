@@ -532,6 +532,10 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   if (!has(v, "assessment.calibration.alpha_step_pct")) c->alpha_step_pct = 5.0;
   if (!has(v, "assessment.calibration.zone_length_m")) c->zone_length_m = 1.0;
   if (!has(v, "assessment.calibration.fit_degree")) c->fit_degree = 2;
+  if (!has(v, "assessment.calibration.model_sigma_pct")) c->model_sigma_pct = 0.5;
+  if ((st = in_range(v, "assessment.calibration.model_sigma_pct", c->model_sigma_pct, 0.0, 50.0,
+                     "an uncertainty in percentage points")))
+    return st;
   if ((st = in_range(v, "assessment.alert_alpha_pct", a->alert_alpha_pct, 0.0, 95.0, "a degree in percent")))
     return st;
   if ((st = in_range(v, "assessment.watch_alpha_pct", a->watch_alpha_pct, 0.0, a->alert_alpha_pct,

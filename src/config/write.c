@@ -213,8 +213,8 @@ void sw_config_write(const sw_config_t *cfg, FILE *f) {
           num(b2, as->watch_alpha_pct), as->watch_on_f1_drop ? "true" : "false");
   fprintf(f, "  calibration:\n    alpha_min_pct: %s\n    alpha_max_pct: %s\n", num(b1, ca->alpha_min_pct),
           num(b2, ca->alpha_max_pct));
-  fprintf(f, "    alpha_step_pct: %s\n    zone_length_m: %s\n    fit_degree: %u\n", num(b1, ca->alpha_step_pct),
-          num(b2, ca->zone_length_m), ca->fit_degree);
+  fprintf(f, "    alpha_step_pct: %s\n    zone_length_m: %s\n    fit_degree: %u\n    model_sigma_pct: %s\n",
+          num(b1, ca->alpha_step_pct), num(b2, ca->zone_length_m), ca->fit_degree, num(b3, ca->model_sigma_pct));
 }
 
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,

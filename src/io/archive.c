@@ -169,6 +169,8 @@ static const char *const schema_v1[] = {
  * integral that does not depend on where the axles stand) */
 static const char *const schema_v2[] = {
     "ALTER TABLE sensor_features ADD COLUMN area_ue_s ANY CHECK (typeof(area_ue_s) IN ('real', 'null'));\n",
+    /* the largest mid-span deflection of the passage from its strain history (m) */
+    "ALTER TABLE passages ADD COLUMN d_max_m ANY CHECK (typeof(d_max_m) IN ('real', 'null'));\n",
     NULL};
 
 /* The migrations, in order: entry i takes the archive from version i to i + 1. A
@@ -183,7 +185,9 @@ static const migration_t migrations[] = {
     {"files, periods, passages, sensor features, profiles, rejections; room for baselines, calibrations, "
      "assessments",
      schema_v1},
-    {"sensor_features.area_ue_s: quasi-static strain integrated over the passage", schema_v2},
+    {"sensor_features.area_ue_s: quasi-static strain integrated over the passage; passages.d_max_m: largest "
+     "mid-span deflection from the strain history",
+     schema_v2},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -227,7 +231,7 @@ enum {
 #define PASSAGE_COLUMNS                                                                                      \
   "id, passage, bridge, span, start_utc, start_s, period, declared_train, declared_speed_mps, train, "       \
   "train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, load_index, t_enter_s, t_leave_s, "  \
-  "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors FROM passages "
+  "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m FROM passages "
 #define PASSAGE_ORDER " ORDER BY start_s, passage, bridge, span"
 
 static const char *const stmt_sql[ST_COUNT] = {
@@ -248,8 +252,8 @@ static const char *const stmt_sql[ST_COUNT] = {
         "INSERT INTO passages(bridge, span, passage, start_utc, start_s, period, declared_train, "
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
-        "source_path, sha256, ingested_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
-        "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)",
+        "source_path, sha256, ingested_s, d_max_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+        "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
@@ -849,6 +853,7 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   bind_str(st, 25, path);
   bind_str(st, 26, sha);
   sqlite3_bind_int64(st, 27, now);
+  bind_f64(st, 28, f->d_max_m);
   if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   sqlite3_int64 id = sqlite3_last_insert_rowid(a->db);
 
@@ -984,6 +989,7 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   f->damping_ratio = column_f64(st, 20);
   f->free_snr_db = column_f64(st, 21);
   f->free_weak = sqlite3_column_int(st, 22) != 0;
+  f->d_max_m = column_f64(st, 25);
   if (!ok) {
     sw_features_destroy(f);
     return inconsistent(ctx, a, pid, "a text field is too long");

@@ -27,6 +27,7 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
   f->n_sensors = n_sensors;
   f->n_ref = n_ref;
   f->declared_speed_mps = NAN;
+  f->d_max_m = NAN;
   f->train_match = NAN;
   f->speed_mps = NAN;
   f->load_index = NAN;

@@ -119,6 +119,8 @@ typedef struct sw_passage_features {
   double f1_hz, damping_ratio; /* from the free vibration */
   double free_snr_db;
   bool free_weak;           /* free vibration too weak to trust f1, damping and mode shape */
+  double d_max_m;           /* largest mid-span deflection over the passage from the strain history
+                               (paper Eqs. 8-9, m, downward); NAN if too few sensors */
   size_t n_ref;             /* reference positions of the first axle (fractions of the span) */
   double ref_pos[SW_MAX_REF_POSITIONS];
   size_t n_sensors;

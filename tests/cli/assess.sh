@@ -31,10 +31,9 @@ check '[ "$(js "$T/ok.json" "all(c[\"pass\"] in (True, None) for c in s[\"code_c
 check '[ "$(js "$T/ok.json" "[round(c[\"limit\"], 2) for c in s[\"code_checks\"] if c[\"informative\"] and c[\"pass\"] is False]")" = "[7.18]" ]' \
   "the EN band's upper edge reported as exceeded"
 # deflection from strain against the simulator's truth: the median of the passages'
-# peaks. The assessment takes the quasi-static strain at the reference positions, the
-# truth is the dynamic peak (vibration and irregularity on top): 10 % apart at most
-# here; the issue's 3 % is met per instant (tests/test_deflection.c), not yet for the
-# period's d_max.
+# peaks. The assessment fits the deflection to the low-passed strain history of each
+# passage (its largest mid-span value); the truth is the simulator's dynamic
+# mid-span deflection (vibration and irregularity on top): within 3 % (the issue).
 truth=$(python3 - "$T/ok" << 'PY'
 import csv, glob, statistics, sys
 peaks = []
@@ -47,8 +46,8 @@ for p in glob.glob(sys.argv[1] + "/*.truth.csv"):
 print(statistics.median(peaks))
 PY
 )
-check '[ "$(js "$T/ok.json" "abs(s[\"d_max_mm\"] / $truth - 1) < 0.10")" = True ]' \
-  "d_max $(js "$T/ok.json" "s['d_max_mm']") mm within 10 % of the truth's median peak $truth mm"
+check '[ "$(js "$T/ok.json" "abs(s[\"d_max_mm\"] / $truth - 1) < 0.03")" = True ]' \
+  "d_max $(js "$T/ok.json" "s['d_max_mm']") mm within 3 % of the truth's median peak $truth mm"
 
 # the degraded period: found at S05 (4.3 m) and nowhere else
 "$BIN" -q assess -a "$T/a.db" --period 2026-11 --baseline 2026-09 -o "$T/dam.json" 2> "$T/err"
@@ -94,4 +93,43 @@ check '[ $? -eq 73 ]' "unwritable output: 73"
 check '[ -z "$(ls "$T" | grep -v "^\(base\|ok\|dam\|a.db.*\|q.db.*\|qb\|qd\|q.json\|ok.json\|dam.json\|dam2.json\|err\)$")" ]' \
   "no stray files: $(ls "$T" | tr '\n' ' ')"
 
+# ---- calibrate, then assess without --baseline: alpha with its interval ----
+"$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 --jobs 2 > "$T/cal.out" 2> "$T/err"
+check '[ $? -eq 0 ]' "calibrate exits 0 ($(cat "$T/err"))"
+check 'grep -q "^span 2: baseline 2026-09, 30 passages" "$T/cal.out"' "calibrate names the span and baseline"
+check 'grep -q "stiffness factor 2.3920 -> " "$T/cal.out" && grep -q "f1 measured" "$T/cal.out"' \
+  "calibrate reports the factors and f1"
+sq() { sqlite3 "$T/a.db" "$1"; }
+check '[ "$(sq "select count(*) from baselines where id = '"'"'2026-09'"'"' and span = 2")" = 1 ]' "baseline marked"
+check '[ "$(sq "select count(*) from calibrations where span = 2")" = 1 ]' "calibration stored"
+# the updated stiffness and mass stay within 3 % of the preset's (the simulator's truth)
+check '[ "$(sq "select abs(json_extract(parameters, '"'"'$.model_update.stiffness_factor'"'"') / 2.392 - 1) < 0.03 and abs(json_extract(parameters, '"'"'$.model_update.mass_kg_m'"'"') / 35000 - 1) < 0.03 from calibrations")" = 1 ]' \
+  "updated stiffness and mass within 3 % of the truth: $(sq "select json_extract(parameters, '$.model_update.stiffness_factor'), json_extract(parameters, '$.model_update.mass_kg_m') from calibrations")"
+check '[ "$(sq "select count(*) from calibrations c, json_each(c.parameters, '"'"'$.curves'"'"') where json_extract(value, '"'"'$.beta_fit.correlation'"'"') >= 0.99 and json_extract(value, '"'"'$.x_m'"'"') between 3 and 28.5")" = 26 ]' \
+  "beta(alpha) correlation >= 0.99 at the 26 sensors away from the bearings"
+"$BIN" -q assess -a "$T/a.db" --period 2026-11 -o "$T/cal.json" 2> "$T/err"
+check '[ $? -eq 0 ]' "assess with the calibrated baseline exits 0 ($(cat "$T/err"))"
+check '[ "$(js "$T/cal.json" "s[\"baseline\"]")" = 2026-09 ]' "the calibration's baseline is used"
+check '[ "$(js "$T/cal.json" "abs(s[\"damage\"][0][\"alpha_pct\"] - 30) <= 5")" = True ]' \
+  "alpha at S05 within 5 points of 30 %: $(js "$T/cal.json" "(s['damage'][0]['alpha_pct'], s['damage'][0]['alpha_ci_pct'], s['damage'][0]['alpha_basis'])")"
+check '[ "$(js "$T/cal.json" "s[\"damage\"][0][\"alpha_ci_pct\"][0] <= 30 <= s[\"damage\"][0][\"alpha_ci_pct\"][1]")" = True ]' \
+  "the interval holds the truth"
+check '[ "$(js "$T/cal.json" "s[\"condition\"]")" = alert ]' "30 % is an alert ($(js "$T/cal.json" "s['condition_reasons']"))"
+check '[ "$(sq "select condition from assessments where period = '"'"'2026-11'"'"' and baseline = '"'"'2026-09'"'"'")" = alert ]' \
+  "the assessment is stored in the archive"
+# rules from the configuration: alert only from 40 %
+"$BIN" config show > "$T/cfg.yaml"
+sed -i 's/^  alert_alpha_pct: 25$/  alert_alpha_pct: 40/' "$T/cfg.yaml"
+"$BIN" -q assess -c "$T/cfg.yaml" -a "$T/a.db" --period 2026-11 -o "$T/cal40.json" 2> "$T/err"
+check '[ "$(js "$T/cal40.json" "s[\"condition\"]")" = watch ]' "alert_alpha_pct 40 in the configuration: watch"
+# calibrate's bad requests
+"$BIN" -q calibrate -a "$T/none.db" --baseline 2026-09 2> "$T/err"
+check '[ $? -eq 66 ] && grep -q none.db "$T/err" && [ ! -e "$T/none.db" ]' "calibrate, missing archive: 66, none created"
+"$BIN" -q calibrate -a "$T/a.db" 2> "$T/err"
+check '[ $? -eq 64 ] && grep -q -- "--baseline" "$T/err"' "calibrate without --baseline: 64"
+"$BIN" -q calibrate -a "$T/a.db" --baseline 2024-01 2> "$T/err"
+check '[ $? -eq 65 ] && grep -q "no passages of period 2024-01" "$T/err"' "calibrate on an empty period: 65"
+"$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 --jobs 0 2> "$T/err"
+check '[ $? -eq 64 ] && grep -q -- "--jobs" "$T/err"' "calibrate --jobs 0: 64"
+check '[ "$(sq "select count(*) from calibrations")" = 1 ]' "failed calibrations stored nothing"
 finish

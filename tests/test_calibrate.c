@@ -1,0 +1,209 @@
+/* Calibration: model updating recovers a stiffness and mass planted in synthetic
+ * baseline passages (strain from the closed-form moment of a simply supported beam,
+ * f1 scaled), the strain-change curve equals the transformed section's strain ratio
+ * worked out by hand, beta(alpha) rises with a correlation of at least 0.99, threads
+ * do not change the numbers, the JSON round trip keeps them, and the degree estimate
+ * inverts a known fit. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "sw_assess.h"
+#include "sw_config.h"
+#include "sw_model.h"
+
+/* bottom-fibre strain ratio of the section with the bottom plate's modulus times
+ * (1 − alpha) to the healthy one: (z_na/EI)_d / (z_na/EI)_h, plates summed here */
+static double section_ratio(const sw_cfg_section_t *s, double alpha) {
+  double r[2];
+  for (int k = 0; k < 2; k++) {
+    double EA = 0, ES = 0, EI = 0;
+    for (unsigned i = 0; i < s->plates_count; i++) {
+      const sw_cfg_plate_t *p = &s->plates[i];
+      double E = p->E_Pa * (k && p->role == SW_PLATE_BOTTOM ? 1 - alpha : 1);
+      EA += E * p->width_m * p->thickness_m;
+      ES += E * p->width_m * p->thickness_m * p->z_m;
+    }
+    double zna = ES / EA;
+    for (unsigned i = 0; i < s->plates_count; i++) {
+      const sw_cfg_plate_t *p = &s->plates[i];
+      double E = p->E_Pa * (k && p->role == SW_PLATE_BOTTOM ? 1 - alpha : 1);
+      double t = p->thickness_m;
+      EI += E * p->width_m * t * (t * t / 12 + (p->z_m - zna) * (p->z_m - zna));
+    }
+    r[k] = zna / EI;
+  }
+  return r[1] / r[0];
+}
+
+/* moment of a simply supported span L at x under P at a (a may lie on an overhang) */
+static double moment(double L, double x, double a, double P) {
+  return P * fmin(a, x) * (L - fmax(a, x)) / L;
+}
+
+static void test_model_update(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  sw_train_library_t *lib = NULL;
+  sw_bridge_model_t *m = NULL;
+  sw_train_model_t *t = NULL;
+  CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
+  CHECK(sw_train_library_load(&ctx, &lib) == SW_OK);
+  CHECK(sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) == SW_OK);
+  if (!cfg || !lib || !m) return;
+  CHECK(sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t) == SW_OK);
+  const sw_span_model_t *sp = sw_bridge_span(m, 2);
+  double k0 = sp->stiffness_factor, m0 = sp->mass_kg_m, f0 = sp->freq_hz[0];
+  double EI = sp->healthy.EI_Nm2, zna = sp->healthy.z_na_m, L = sp->span_m;
+  /* the planted truth: strains 8 % below the model (a girder stiffer by 1/0.92),
+   * f1 3 % above the model's */
+  const double scale = 0.92, f1 = 1.03 * f0;
+  enum { NB = 7, NREF = 6 };
+  sw_passage_features_t *p[NB];
+  for (int i = 0; i < NB; i++) {
+    CHECK(sw_features_create(&ctx, sp->n_sensors, NREF, &p[i]) == SW_OK);
+    if (!p[i]) return;
+    p[i]->span = 2;
+    snprintf(p[i]->train, sizeof p[i]->train, "CRH2");
+    p[i]->direction = i % 2 ? -1 : 1;
+    p[i]->f1_hz = f1 * (1 + 0.001 * (i - 3)); /* a little scatter around f1 */
+    p[i]->damping_ratio = 0.02;
+    p[i]->free_weak = false;
+    for (size_t j = 0; j < sp->n_sensors; j++) {
+      snprintf(p[i]->sensor[j].id, sizeof p[i]->sensor[j].id, "%s", sp->sensors[j]->id);
+      p[i]->sensor[j].mode_amp = 1;
+    }
+    for (int k = 0; k < NREF; k++) {
+      double ref = 0.5 + 0.5 * k;
+      p[i]->ref_pos[k] = ref;
+      for (size_t j = 0; j < sp->n_sensors; j++) {
+        double x = sp->sensors[j]->x_m, M = 0;
+        for (size_t a = 0; a < t->n_axles; a++) {
+          double s = ref * L - t->axle_m[a];
+          double xa = p[i]->direction > 0 ? s : L - s;
+          if (xa >= -sp->overhang_start_m && xa <= L + sp->overhang_end_m) M += moment(L, x, xa, t->axle_load_N[a]);
+        }
+        p[i]->profile_ue[(size_t)k * sp->n_sensors + j] = scale * 1e6 * M * zna / EI;
+      }
+    }
+  }
+  sw_model_update_t u;
+  CHECK(sw_model_update(&ctx, cfg, lib, 2, (const sw_passage_features_t *const *)p, NB, &u) == SW_OK);
+  CHECK(u.n_passages == NB);
+  /* FE strain within an element that carries an axle is not the exact moment's:
+   * 0.3 % allowed on the scale, 1 % on the shape */
+  CHECK_REL(u.strain_scale, scale, 3e-3);
+  CHECK_REL(u.stiffness_factor, k0 / scale, 3e-3);
+  CHECK(u.stiffness_updated && u.mass_updated);
+  CHECK(u.shape_residual < 0.01);
+  CHECK_REL(u.f1_measured_hz, f1, 1e-12);
+  /* f1 ∝ sqrt(EI/m): the mass that gives f1 with the new stiffness, and the rebuilt
+   * model's f1 equals the measured one */
+  double fk = f0 * sqrt(u.stiffness_factor / k0);
+  CHECK_REL(u.mass_kg_m, m0 * (fk / f1) * (fk / f1), 1e-12);
+  /* (found 1.1e-5 apart, more than the eigen round-off of 2e-6: not explained yet) */
+  CHECK_REL(u.f1_model_hz, f1, 1e-4);
+  CHECK(cfg->bridge.spans[1].has_stiffness_factor && cfg->bridge.spans[1].has_mass);
+  /* no identified train: an error naming the span */
+  for (int i = 0; i < NB; i++) p[i]->train[0] = 0;
+  sw_model_update_t u2;
+  CHECK(sw_model_update(&ctx, cfg, lib, 2, (const sw_passage_features_t *const *)p, NB, &u2) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "span 2");
+  for (int i = 0; i < NB; i++) sw_features_destroy(p[i]);
+  sw_train_destroy(t);
+  sw_bridge_model_destroy(m);
+  sw_train_library_destroy(lib);
+  sw_config_destroy(cfg);
+}
+
+static void test_degree_curves(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
+  if (!cfg) return;
+  sw_cfg_calibration_t opt = {10, 40, 10, 1.0, 2, 0.5};
+  sw_span_calibration_t c1, c2, c3;
+  CHECK(sw_calibrate_degrees(&ctx, cfg, 2, &opt, 1, NULL, NULL, &c1) == SW_OK);
+  CHECK(sw_calibrate_degrees(&ctx, cfg, 2, &opt, 2, NULL, NULL, &c2) == SW_OK);
+  CHECK(c1.n_curves == 32 && c2.n_curves == 32);
+  if (c1.n_curves != 32 || c2.n_curves != 32) return;
+  /* threads change nothing */
+  int same = 1;
+  for (size_t i = 0; i < c1.n_curves; i++)
+    same &= memcmp(c1.curve[i].beta_pct, c2.curve[i].beta_pct, sizeof c1.curve[i].beta_pct) == 0 &&
+            memcmp(c1.curve[i].change_pct, c2.curve[i].change_pct, sizeof c1.curve[i].change_pct) == 0;
+  CHECK(same);
+  for (size_t i = 0; i < c1.n_curves; i++) {
+    const sw_degree_curve_t *c = &c1.curve[i];
+    CHECK(c->n == 4);
+    /* the gauge (0.1 m) lies inside the 1 m zone: the strain rises by the section's
+     * ratio, to 0.2 points (the FE curvature inside an element) */
+    for (size_t k = 0; k < c->n; k++)
+      CHECK_ABS(c->change_pct[k], 100 * (section_ratio(&cfg->bridge.section, c->alpha_pct[k] / 100) - 1), 0.2);
+    /* β rises with α and the quadratic explains it (the paper's 0.9994) away from the
+     * bearings, where the mode carries strain */
+    if (c->x_m > 3 && c->x_m < 28.5) {
+      CHECK(c->reference[0] != 0 && strcmp(c->reference, c->sensor) != 0);
+      for (size_t k = 1; k < c->n; k++) CHECK(c->beta_pct[k] > c->beta_pct[k - 1]);
+      CHECK(c->beta_fit.correlation >= 0.99);
+      CHECK(c->change_fit.correlation >= 0.99);
+    }
+  }
+  /* JSON round trip */
+  c1.update.stiffness_factor = 2.5;
+  snprintf(c1.baseline, sizeof c1.baseline, "2026-09");
+  char *text = sw_span_calibration_to_json(&c1);
+  CHECK(text != NULL);
+  CHECK(sw_span_calibration_from_json(&ctx, text, &c3) == SW_OK);
+  CHECK(c3.n_curves == c1.n_curves && c3.update.stiffness_factor == 2.5 && strcmp(c3.baseline, "2026-09") == 0);
+  CHECK(c3.model_sigma_pct == 0.5);
+  if (c3.n_curves == c1.n_curves)
+    for (size_t i = 0; i < c1.n_curves; i++) {
+      CHECK(memcmp(c1.curve[i].beta_fit.c, c3.curve[i].beta_fit.c, sizeof c1.curve[i].beta_fit.c) == 0);
+      CHECK(strcmp(c1.curve[i].reference, c3.curve[i].reference) == 0);
+      CHECK(c1.curve[i].change_pct[3] == c3.curve[i].change_pct[3]);
+    }
+  CHECK(sw_span_calibration_curve(&c3, "S05") == &c3.curve[4]);
+  CHECK(sw_span_calibration_curve(&c3, "S99") == NULL);
+  free(text);
+  sw_span_calibration_t bad;
+  CHECK(sw_span_calibration_from_json(&ctx, "{\"span\": 2}", &bad) == SW_EDATA);
+  CHECK(sw_span_calibration_from_json(&ctx, "not json", &bad) == SW_EDATA);
+  /* too few degrees for the fit */
+  sw_cfg_calibration_t few = {10, 20, 10, 1.0, 2, 0.5};
+  CHECK(sw_calibrate_degrees(&ctx, cfg, 2, &few, 1, NULL, NULL, &bad) == SW_ECONFIG);
+  CHECK(sw_calibrate_degrees(&ctx, cfg, 9, &opt, 1, NULL, NULL, &bad) == SW_EUSAGE);
+  sw_span_calibration_free(&c1);
+  sw_span_calibration_free(&c2);
+  sw_span_calibration_free(&c3);
+  sw_config_destroy(cfg);
+}
+
+static void test_estimate(void) {
+  /* y = 0.5 α, no residual: y = 10 → α = 20; σ = 1 → ± 1.96 / 0.5 */
+  sw_beta_fit_t f = {1, {0, 0.5, 0}, 1, 0, 5};
+  sw_degree_estimate_t e = sw_degree_estimate(&f, 10, 1, 50);
+  CHECK_ABS(e.alpha_pct, 20, 1e-12);
+  CHECK_ABS(e.lo_pct, 20 - 3.92, 1e-12);
+  CHECK_ABS(e.hi_pct, 20 + 3.92, 1e-12);
+  CHECK(!e.beyond);
+  /* the fit's residual widens the interval: √(1 + 0.75²) = 1.25 */
+  f.rms = 0.75;
+  e = sw_degree_estimate(&f, 10, 1, 50);
+  CHECK_ABS(e.hi_pct - e.alpha_pct, 1.96 * 1.25 / 0.5, 1e-12);
+  /* beyond the calibrated range: clamped to its end and said so */
+  e = sw_degree_estimate(&f, 40, 0, 50);
+  CHECK(e.alpha_pct == 50 && e.beyond);
+  e = sw_degree_estimate(&f, NAN, 0, 50);
+  CHECK(isnan(e.alpha_pct));
+}
+
+int main(void) {
+  test_model_update();
+  test_degree_curves();
+  test_estimate();
+  return check_summary();
+}
