@@ -134,6 +134,25 @@ void sw_time_format_utc(long long t, char *buf, size_t n);
 /* Parses "YYYY-MM-DDTHH:MM:SSZ" (fractional seconds allowed and dropped into frac_s). */
 sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double *frac_s);
 
+/* ---- files written atomically ---- */
+
+/* A file written under a temporary name in the same folder ("DIR/.NAME.tmpPID") and
+ * renamed into place on commit, so no half-written file ever has the final name.
+ * Modules below io (plot) use this one; io has its own sw_atomic_* of the same shape. */
+typedef struct sw_file_tmp {
+  FILE *f;
+  char path[4096];
+  char tmp[4096];
+} sw_file_tmp_t;
+
+/* Opens path for writing through a temporary file. SW_ECANTCREAT, naming path and
+ * the reason, on failure. */
+sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t);
+/* Flushes, syncs and renames into place; SW_EIO naming the path on a write error. */
+sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t);
+/* Closes and removes the temporary file. Safe after a failed open or a commit. */
+void sw_file_tmp_abort(sw_file_tmp_t *t);
+
 /* Version string of the program, e.g. "0.1.0". */
 const char *sw_version(void);
 

@@ -1,9 +1,17 @@
 /* strainwatch plot: colour maps and palettes shared by the Cairo charts and the
- * OSMesa render (colour-blind safe: Okabe–Ito for lines, viridis and cividis for maps). */
+ * OSMesa render (colour-blind safe: Okabe–Ito for lines, viridis and cividis for maps),
+ * a small chart API (panels, nice ticks, series, bands, reference lines, legends,
+ * colour bars; text through Pango markup; one drawing path for PNG, PDF and a
+ * caller's cairo_t) and the report's figures built on it. */
 #ifndef SW_PLOT_H
 #define SW_PLOT_H
 
+#include <cairo.h>
+#include <pango/pangocairo.h>
+#include <stdbool.h>
 #include <stddef.h>
+
+#include "sw_core.h"
 
 typedef enum sw_colormap_id { SW_COLORMAP_VIRIDIS, SW_COLORMAP_CIVIDIS } sw_colormap_id_t;
 
@@ -17,5 +25,292 @@ void sw_colormap(sw_colormap_id_t m, double t, double rgb[3]);
  * then orange, sky blue, bluish green, yellow, blue, vermillion, reddish purple. i is
  * taken modulo 8. */
 void sw_palette_okabe_ito(size_t i, double rgb[3]);
+
+/* ======================================================================= ticks ==== */
+
+/* "Nice" ticks on [lo, hi]: the smallest step of the form {1, 2, 5} x 10^k giving at
+ * most max_ticks ticks from floor(lo/step)*step to ceil(hi/step)*step, so the ticks
+ * cover the range. Writes up to cap ticks to out (each computed as i*step, not by
+ * accumulation), their count to *n and the step to *step (may be NULL).
+ * SW_EDATA for non-finite or reversed bounds, max_ticks < 2 or cap too small.
+ * lo == hi is widened to a unit of its magnitude first. */
+sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_ticks, double *out, size_t cap,
+                               size_t *n, double *step);
+
+/* Decade ticks of a log axis on [lo, hi] (both > 0): 10^floor(log10 lo) ... 10^ceil(log10 hi),
+ * every every-th decade (every >= 1). SW_EDATA for non-positive or non-finite bounds. */
+sw_status_t sw_plot_ticks_log(sw_ctx_t *ctx, double lo, double hi, size_t every, double *out, size_t cap,
+                              size_t *n);
+
+/* Tick label text (Pango markup) of value v on a linear axis of the given step:
+ * as many decimals as the step needs, U+2212 minus, "0" never "-0", and
+ * "m×10<sup>k</sup>" when the numbers are very small or very large. */
+void sw_plot_tick_format(double v, double step, char *buf, size_t n);
+
+/* ======================================================================= chart ==== */
+
+typedef struct sw_chart sw_chart_t;
+typedef struct sw_axes sw_axes_t; /* one panel of a chart; owned by the chart */
+
+typedef enum sw_axis_id { SW_AXIS_X, SW_AXIS_Y, SW_AXIS_COLORBAR } sw_axis_id_t;
+typedef enum sw_scale { SW_SCALE_LINEAR, SW_SCALE_LOG } sw_scale_t;
+typedef enum sw_dash { SW_DASH_SOLID, SW_DASH_DASHED, SW_DASH_DOTTED, SW_DASH_DASHDOT } sw_dash_t;
+typedef enum sw_marker {
+  SW_MARKER_NONE,
+  SW_MARKER_CIRCLE,
+  SW_MARKER_SQUARE,
+  SW_MARKER_TRIANGLE,
+  SW_MARKER_DIAMOND,
+  SW_MARKER_CROSS
+} sw_marker_t;
+typedef enum sw_legend_pos {
+  SW_LEGEND_BEST, /* the corner covering the fewest data points */
+  SW_LEGEND_UPPER_RIGHT,
+  SW_LEGEND_UPPER_LEFT,
+  SW_LEGEND_LOWER_RIGHT,
+  SW_LEGEND_LOWER_LEFT,
+  SW_LEGEND_NONE
+} sw_legend_pos_t;
+
+/* How a series, bar or line is drawn. Sizes in points (1/72 in); they scale with the
+ * DPI of a PNG. line_width_pt 0 draws no line (markers only: a scatter). */
+typedef struct sw_style {
+  double rgb[3];
+  double alpha; /* opacity in [0, 1] */
+  double line_width_pt;
+  sw_dash_t dash;
+  sw_marker_t marker;
+  double marker_size_pt; /* diameter */
+  bool marker_open;      /* outline only */
+} sw_style_t;
+
+/* A solid 1.5 pt line in Okabe–Ito colour i (sw_palette_okabe_ito), no markers. */
+sw_style_t sw_style_line(size_t i);
+/* Filled markers of Okabe–Ito colour i, no line. */
+sw_style_t sw_style_scatter(size_t i, sw_marker_t m);
+
+/* A box in the drawing's units (points; PNG pixels are points x dpi/72), origin at the
+ * top left of the rectangle the chart was drawn into, y down. */
+typedef struct sw_plot_box {
+  double x, y, w, h;
+} sw_plot_box_t;
+
+/* Creates a chart of n_panels panels stacked top to bottom (1..8). Text uses the font
+ * family (fontconfig name, "DejaVu Sans" if NULL) at base_pt points for tick labels
+ * (axis labels and title a little larger; 9 if <= 0). The chart makes its own Pango
+ * font map unless one is given with sw_chart_font_map_set. Caller destroys with
+ * sw_chart_destroy. */
+sw_status_t sw_chart_create(sw_ctx_t *ctx, size_t n_panels, const char *font_family, double base_pt,
+                            sw_chart_t **out);
+/* Frees the chart and its panels; NULL and half-built charts are fine. */
+void sw_chart_destroy(sw_chart_t *c);
+/* Uses the caller's font map (borrowed; must outlive the chart) instead of the chart's own,
+ * so many charts on one report share font caches. */
+void sw_chart_font_map_set(sw_chart_t *c, PangoFontMap *fm);
+/* Title above the panels (Pango markup, copied; NULL removes it). SW_EDATA on bad markup. */
+sw_status_t sw_chart_title_set(sw_ctx_t *ctx, sw_chart_t *c, const char *markup);
+/* Panels share the x axis: same limits, x tick labels and x label on the bottom one only. */
+void sw_chart_share_x(sw_chart_t *c, bool share);
+/* Relative height of panel i (default 1). */
+void sw_chart_panel_weight_set(sw_chart_t *c, size_t i, double weight);
+size_t sw_chart_panels(const sw_chart_t *c);
+/* Panel i (0 = top), or NULL if out of range. */
+sw_axes_t *sw_chart_axes(sw_chart_t *c, size_t i);
+
+/* Draws the chart onto the caller's cairo context into the rectangle (x, y, w, h) of its
+ * user space, whose units are taken as points. The context's state is restored. SW_EDATA
+ * when a panel has nothing to draw or the rectangle is too small for the text. The tick
+ * label boxes of this drawing can be read afterwards (sw_axes_tick_labels). */
+sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, double y, double w, double h);
+/* Writes a PNG of w_px x h_px pixels at dpi (text sizes are points, so they scale
+ * with dpi), white background, atomically (temporary file then rename). */
+sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px, double dpi);
+/* Writes a one-page vector PDF of w_pt x h_pt points, fonts embedded, atomically. The
+ * creation and modification dates are SOURCE_DATE_EPOCH when it is set (reproducible
+ * builds convention), so the same chart gives the same bytes. */
+sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, double w_pt, double h_pt);
+
+/* ---- axes of a panel ---- */
+
+/* Axis label (Pango markup, copied), e.g. "Strain ε (µε)", "f<sub>1</sub> (Hz)". */
+sw_status_t sw_axes_label_set(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis, const char *markup);
+/* Linear (default) or log scale; a log axis skips values <= 0. */
+void sw_axes_scale_set(sw_axes_t *ax, sw_axis_id_t axis, sw_scale_t scale);
+/* Fixed limits instead of the automatic ones (which are the nice ticks covering the data
+ * and the reference lines). lo < hi, both finite; ticks are then the nice ones inside. */
+sw_status_t sw_axes_limits_set(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis, double lo, double hi);
+/* Categories on the x axis: x = 0..n-1 are labelled with these texts (copied, markup),
+ * limits -0.5..n-0.5; labels are thinned to every k-th when they would overlap. */
+sw_status_t sw_axes_categories_set(sw_ctx_t *ctx, sw_axes_t *ax, const char *const *labels, size_t n);
+/* Grid lines at the major ticks (default on). */
+void sw_axes_grid_set(sw_axes_t *ax, bool on);
+void sw_axes_legend_set(sw_axes_t *ax, sw_legend_pos_t pos);
+/* Limits of the last drawing (after sw_chart_draw); the colour bar's are its data range. */
+void sw_axes_limits_get(const sw_axes_t *ax, sw_axis_id_t axis, double *lo, double *hi);
+/* Tick values and label boxes of the last drawing; returns how many ticks are labelled
+ * (writes at most cap of each; either pointer may be NULL). */
+size_t sw_axes_tick_labels(const sw_axes_t *ax, sw_axis_id_t axis, double *values, sw_plot_box_t *boxes,
+                           size_t cap);
+
+/* ---- what a panel shows (arrays are copied; NaN points are skipped, a line breaks
+ * there; legend texts are markup, NULL for no legend entry) ---- */
+
+/* Line and/or markers through (x[i], y[i]). */
+sw_status_t sw_axes_series_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *y, size_t n,
+                               const sw_style_t *style, const char *legend);
+/* Error bars: (x[i], y[i]) with vertical [ylo, yhi] and/or horizontal [xlo, xhi] intervals
+ * (NULL arrays for none), capped; markers drawn with the style. */
+sw_status_t sw_axes_errorbars_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *y,
+                                  const double *xlo, const double *xhi, const double *ylo, const double *yhi,
+                                  size_t n, const sw_style_t *style, const char *legend);
+/* Bars from 0 to y[i] centred on x[i], width in data units. When values is not NULL each
+ * bar is coloured by values[i] through the panel's colour bar (sw_axes_colorbar_set);
+ * outline[i] (may be NULL) != 0 draws that bar's outline thick in the style's colour. */
+sw_status_t sw_axes_bars_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *y, size_t n,
+                             double width, const double *values, const unsigned char *outline,
+                             const sw_style_t *style, const char *legend);
+/* Short vertical marks along the top edge at x[i] (axle passages, events). */
+sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_t n, const sw_style_t *style,
+                            const char *legend);
+/* Shaded x-interval [x0, x1] over the whole height, with an optional label at its top. */
+sw_status_t sw_axes_xspan_add(sw_ctx_t *ctx, sw_axes_t *ax, double x0, double x1, const double rgb[3],
+                              double alpha, const char *label);
+/* Shaded y-band [y0, y1] over the whole width. */
+sw_status_t sw_axes_yband_add(sw_ctx_t *ctx, sw_axes_t *ax, double y0, double y1, const double rgb[3],
+                              double alpha, const char *legend);
+/* Horizontal (axis SW_AXIS_Y, at y = v) or vertical (SW_AXIS_X, x = v) reference line
+ * over the whole panel with its label at the end (code limits, thresholds). It counts in
+ * the automatic limits, so it is always visible. */
+sw_status_t sw_axes_refline_add(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis, double v,
+                                const sw_style_t *style, const char *label);
+/* Text (markup) at data point (x, y); halign/valign in [0, 1] (0 left/top, 0.5 centre).
+ * Kept inside the panel. */
+sw_status_t sw_axes_text_add(sw_ctx_t *ctx, sw_axes_t *ax, double x, double y, double halign, double valign,
+                             const char *markup);
+/* Text (markup) placed dx_pt, dy_pt points from data point (x, y) (y up), with an arrow
+ * from the text to the point. */
+sw_status_t sw_axes_annotate(sw_ctx_t *ctx, sw_axes_t *ax, double x, double y, double dx_pt, double dy_pt,
+                             const char *markup, const double rgb[3]);
+/* Colour bar at the right of the panel for the map over [lo, hi] (lo < hi, finite:
+ * normally the data's range), with its label (markup). */
+sw_status_t sw_axes_colorbar_set(sw_ctx_t *ctx, sw_axes_t *ax, sw_colormap_id_t map, double lo, double hi,
+                                 const char *label);
+
+/* ===================================================================== figures ==== */
+/* Each builds a chart from plain arrays (borrowed for the call only; all copied) and labels.
+ * NaN values are skipped. Caller destroys the chart with sw_chart_destroy. SW_EDATA names
+ * the field when required data are missing or inconsistent. Strain in µε, x along the span
+ * in m from the fixed bearing, deflection in mm (downward positive), frequency in Hz. */
+
+/* 1) Strain time history at a sensor (paper Fig. 13). */
+typedef struct sw_plot_history {
+  const char *title;  /* markup or NULL */
+  const char *sensor; /* e.g. "S05 (mid-span, bottom flange)" */
+  const double *t_s, *strain_ue;
+  size_t n;
+  double forced_t0_s, forced_t1_s; /* forced-vibration stage (train on the span); NaN: none */
+  double free_t0_s, free_t1_s;     /* free-vibration stage; NaN: none */
+  const double *axle_t_s;          /* times the axles pass the sensor */
+  size_t n_axles;
+} sw_plot_history_t;
+sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw_chart_t **out);
+
+/* 2) Free-vibration spectrum with the identified f1 and the half-power band (Fig. 15);
+ * the free-vibration signal in a panel above when n_t > 0. */
+typedef struct sw_plot_spectrum {
+  const char *title;
+  const double *t_s, *strain_ue; /* free vibration (optional) */
+  size_t n_t;
+  const double *f_hz, *amplitude_ue; /* amplitude spectrum */
+  size_t n_f;
+  double f1_hz;                  /* identified first frequency */
+  double band_lo_hz, band_hi_hz; /* half-power band; NaN: none */
+  double damping_ratio;          /* from the band; NaN: not shown */
+  bool log_amplitude;            /* log amplitude axis */
+} sw_plot_spectrum_t;
+sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out);
+
+/* 3) Deflection along the span derived from strain (Figs. 14, 16), the true one when given,
+ * the code limit as a line. */
+typedef struct sw_plot_deflection {
+  const char *title;
+  double span_m;
+  const double *x_m, *derived_mm;
+  size_t n;
+  const double *true_x_m, *true_mm; /* optional (simulation) */
+  size_t n_true;
+  const double *sensor_x_m; /* sensor positions marked along the axis (optional) */
+  size_t n_sensors;
+  double limit_mm;         /* NaN: none */
+  const char *limit_label; /* e.g. "EN 1990 A2: L/1600" */
+} sw_plot_deflection_t;
+sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out);
+
+/* 4) Peak-strain envelope along the span, baseline against current (Fig. 17). */
+typedef struct sw_plot_envelope {
+  const char *title;
+  double span_m;
+  const double *x_m, *baseline_ue, *current_ue; /* per sensor */
+  size_t n;
+  const char *baseline_label, *current_label; /* e.g. period ids */
+} sw_plot_envelope_t;
+sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, sw_chart_t **out);
+
+/* 5) Degradation map (Figs. 18-19): score per sensor along the span (bars coloured by the
+ * score, with a colour bar), the threshold line; flagged sensors outlined and labelled
+ * "α = 28 ± 4 %" when their degree is known. */
+typedef struct sw_plot_degradation {
+  const char *title;
+  double span_m;
+  const double *x_m, *score; /* per sensor */
+  size_t n;
+  const char *const *sensor_ids; /* optional */
+  const char *score_label;       /* axis label, e.g. "z-score of Δε" */
+  double threshold;
+  const unsigned char *flagged;                   /* per sensor, optional */
+  const double *alpha_pct, *alpha_ci_pct;         /* per sensor degree and its ± (NaN: unknown), optional */
+} sw_plot_degradation_t;
+sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out);
+
+/* 6) Strain mode shapes, baseline against current, with β per sensor as bars below. */
+typedef struct sw_plot_modes {
+  const char *title;
+  double span_m;
+  const double *x_m, *baseline, *current; /* normalised mode shapes per sensor */
+  size_t n;
+  const double *beta_pct; /* per sensor, optional */
+  const char *baseline_label, *current_label;
+} sw_plot_modes_t;
+sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out);
+
+/* 7) Calibration curve β(α) (Fig. 20): simulated points, fitted β = c0 + c1 α + c2 α² with
+ * its equation, the estimate with its interval. α and β in %. */
+typedef struct sw_plot_calibration {
+  const char *title;
+  const double *alpha_pct, *beta_pct; /* simulated */
+  size_t n;
+  double coef[3];      /* c0, c1, c2 */
+  double correlation;  /* r of the fit; NaN: not shown */
+  double beta_est_pct; /* observed β; NaN: no estimate */
+  double beta_lo_pct, beta_hi_pct;
+  double alpha_est_pct, alpha_lo_pct, alpha_hi_pct;
+} sw_plot_calibration_t;
+sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out);
+
+/* 8) Trends across monitoring periods: f1, d_max and α at flagged locations in panels
+ * sharing the period axis, code limits as lines. */
+typedef struct sw_plot_trends {
+  const char *title;
+  const char *const *periods; /* labels of the x axis */
+  size_t n_periods;
+  const double *f1_hz, *d_max_mm; /* per period */
+  double f1_limit_hz, d_limit_mm; /* NaN: none */
+  const char *f1_limit_label, *d_limit_label;
+  size_t n_locations;                  /* flagged locations (may be 0: no α panel) */
+  const char *const *location_labels;  /* e.g. "S05 (4.3 m)" */
+  const double *alpha_pct;             /* n_locations x n_periods, row-major */
+  const double *alpha_ci_pct;          /* same shape, ± ; optional */
+} sw_plot_trends_t;
+sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out);
 
 #endif
