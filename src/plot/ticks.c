@@ -1,0 +1,116 @@
+/* Nice tick values (1-2-5 steps, log decades) and their label texts. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot-private.h"
+
+/* relative slack for floor/ceil of lo/step so 7.3/0.1 = 72.99999 does not add a tick */
+#define TICK_EPS 1e-9
+
+static const char MINUS[] = "\xe2\x88\x92"; /* U+2212 MINUS SIGN */
+
+/* k * m * 10^e computed so that 0.1-steps give the shortest decimals (divide by 10^-e). */
+static double tick_value(long long k, double m, int e) {
+  double km = (double)k * m;
+  return e >= 0 ? km * pow(10, e) : km / pow(10, -e);
+}
+
+sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_ticks, double *out, size_t cap,
+                               size_t *n, double *step) {
+  if (!isfinite(lo) || !isfinite(hi) || lo > hi)
+    return sw_fail(ctx, SW_EDATA, "ticks: range [%g, %g] is not a finite increasing interval", lo, hi);
+  if (max_ticks < 2) return sw_fail(ctx, SW_EDATA, "ticks: at most %zu ticks asked, need at least 2", max_ticks);
+  if (lo == hi) {
+    double m = lo != 0 ? pow(10, floor(log10(fabs(lo)))) : 1;
+    lo -= m / 2;
+    hi += m / 2;
+  }
+  static const double mant[3] = {1, 2, 5};
+  double raw = (hi - lo) / (double)(max_ticks - 1);
+  int e = (int)floor(log10(raw)) - 1;
+  for (int tries = 0; tries < 40; tries++, e++) {
+    for (int j = 0; j < 3; j++) {
+      double s = tick_value(1, mant[j], e);
+      double i0 = floor(lo / s + TICK_EPS), i1 = ceil(hi / s - TICK_EPS);
+      if (i1 - i0 + 1 > (double)max_ticks) continue;
+      size_t cnt = (size_t)(i1 - i0) + 1;
+      if (cnt > cap) return sw_fail(ctx, SW_EDATA, "ticks: %zu ticks do not fit in %zu", cnt, cap);
+      for (size_t k = 0; k < cnt; k++) {
+        out[k] = tick_value((long long)i0 + (long long)k, mant[j], e);
+        if (out[k] == 0) out[k] = 0; /* no -0 */
+      }
+      *n = cnt;
+      if (step) *step = s;
+      return SW_OK;
+    }
+  }
+  return sw_fail(ctx, SW_ENUMERIC, "ticks: no step found for [%g, %g]", lo, hi);
+}
+
+sw_status_t sw_plot_ticks_log(sw_ctx_t *ctx, double lo, double hi, size_t every, double *out, size_t cap,
+                              size_t *n) {
+  if (!isfinite(lo) || !isfinite(hi) || !(lo > 0) || lo > hi)
+    return sw_fail(ctx, SW_EDATA, "log ticks: range [%g, %g] is not positive and increasing", lo, hi);
+  if (every < 1) every = 1;
+  double e = (double)every;
+  double d0 = floor(log10(lo) + TICK_EPS), d1 = ceil(log10(hi) - TICK_EPS);
+  if (d1 <= d0) d1 = d0 + 1;
+  d0 = floor(d0 / e) * e;
+  d1 = ceil(d1 / e) * e;
+  size_t cnt = (size_t)((d1 - d0) / e) + 1;
+  if (cnt > cap) return sw_fail(ctx, SW_EDATA, "log ticks: %zu decades do not fit in %zu", cnt, cap);
+  for (size_t k = 0; k < cnt; k++) out[k] = pow(10, d0 + e * (double)k);
+  *n = cnt;
+  return SW_OK;
+}
+
+/* Replaces a leading '-' of s by U+2212. */
+static void minus_fix(char *s, size_t n) {
+  if (s[0] != '-') return;
+  size_t len = strlen(s);
+  if (len + 3 > n) return;
+  memmove(s + 3, s + 1, len); /* includes the NUL */
+  memcpy(s, MINUS, 3);
+}
+
+void sw_plot_tick_format(double v, double step, char *buf, size_t n) {
+  if (!(step > 0) || !isfinite(v)) {
+    snprintf(buf, n, "%g", v);
+    return;
+  }
+  if (fabs(v) < step * 1e-6) {
+    snprintf(buf, n, "0");
+    return;
+  }
+  int e = (int)floor(log10(step) + TICK_EPS);
+  int mag = (int)floor(log10(fabs(v)) + TICK_EPS);
+  if (e <= -5 || mag >= 6) {
+    /* mantissa x 10^mag with the digits the step needs */
+    double m = v / pow(10, mag);
+    int dec = mag - e;
+    if (dec < 0) dec = 0;
+    if (dec > 6) dec = 6;
+    char mb[48], eb[16];
+    snprintf(mb, sizeof mb, "%.*f", dec, m);
+    minus_fix(mb, sizeof mb);
+    snprintf(eb, sizeof eb, "%d", mag);
+    minus_fix(eb, sizeof eb);
+    snprintf(buf, n, "%s×10<sup>%s</sup>", mb, eb);
+    return;
+  }
+  int dec = e < 0 ? -e : 0;
+  snprintf(buf, n, "%.*f", dec, v);
+  minus_fix(buf, n);
+}
+
+void plot_log_format(int decade, char *buf, size_t n) {
+  if (decade >= -3 && decade <= 4) {
+    snprintf(buf, n, "%.*f", decade < 0 ? -decade : 0, pow(10, decade));
+    return;
+  }
+  char eb[16];
+  snprintf(eb, sizeof eb, "%d", decade);
+  minus_fix(eb, sizeof eb);
+  snprintf(buf, n, "10<sup>%s</sup>", eb);
+}
