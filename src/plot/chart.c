@@ -225,6 +225,10 @@ size_t sw_axes_tick_labels(const sw_axes_t *ax, sw_axis_id_t axis, double *value
   return m;
 }
 
+void sw_axes_plot_area(const sw_axes_t *ax, sw_plot_box_t *box) {
+  *box = (sw_plot_box_t){ax->px, ax->py, ax->pw, ax->ph};
+}
+
 /* ---- items ---- */
 
 static plot_item_t *item_new(sw_ctx_t *ctx, sw_axes_t *ax, plot_item_kind_t kind, const char *text) {
@@ -314,14 +318,15 @@ sw_status_t sw_axes_bars_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, cons
   return SW_OK;
 }
 
-sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_t n, const sw_style_t *style,
-                            const char *legend) {
+sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_t n, bool at_top,
+                            const sw_style_t *style, const char *legend) {
   if (n == 0 || !x) return sw_fail(ctx, SW_EDATA, "marks \"%s\": none given", legend ? legend : "");
   if (style_check(ctx, style) != SW_OK) return SW_EDATA;
   plot_item_t *it = item_new(ctx, ax, PLOT_RUG, legend);
   if (!it) return ctx ? ctx->status : SW_ENOMEM;
   if (style) it->style = *style;
   it->n = n;
+  it->a = at_top ? 1 : 0;
   sw_status_t st = copy_arr(ctx, &it->x, x, n);
   if (st) return item_drop(ax, st);
   return SW_OK;

@@ -28,7 +28,25 @@ typedef struct text_box {
 
 /* ------------------------------------------------------------------ text ---- */
 
-static PangoLayout *layout_make(const sw_chart_t *c, const char *markup, double size_pt, bool bold) {
+/* Pango 1.50 sizes <sub>/<sup> (font_scale attributes) wrongly under a scaled cairo
+ * matrix (a PNG at 150 dpi drew subscripts twice too large), so they become spans of a
+ * smaller size with an explicit rise, which scale correctly. Caller g_free()s. */
+static char *markup_rewrite(const char *in, double size_pt) {
+  GString *g = g_string_sized_new(strlen(in) + 64);
+  char sub[80], sup[80];
+  snprintf(sub, sizeof sub, "<span size='smaller' rise='%ld'>", lround(-0.22 * size_pt * PANGO_SCALE));
+  snprintf(sup, sizeof sup, "<span size='smaller' rise='%ld'>", lround(0.40 * size_pt * PANGO_SCALE));
+  for (const char *p = in; *p;) {
+    if (strncmp(p, "<sub>", 5) == 0) g_string_append(g, sub), p += 5;
+    else if (strncmp(p, "<sup>", 5) == 0) g_string_append(g, sup), p += 5;
+    else if (strncmp(p, "</sub>", 6) == 0 || strncmp(p, "</sup>", 6) == 0) g_string_append(g, "</span>"), p += 6;
+    else g_string_append_c(g, *p++);
+  }
+  return g_string_free(g, FALSE);
+}
+
+static PangoLayout *layout_make(const sw_chart_t *c, const char *markup, double size_pt, bool bold,
+                                PangoAlignment align) {
   PangoLayout *l = pango_layout_new(c->pctx);
   PangoFontDescription *fd = pango_font_description_new();
   pango_font_description_set_family(fd, c->family);
@@ -36,12 +54,15 @@ static PangoLayout *layout_make(const sw_chart_t *c, const char *markup, double 
   if (bold) pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
   pango_layout_set_font_description(l, fd);
   pango_font_description_free(fd);
-  pango_layout_set_markup(l, markup, -1);
+  pango_layout_set_alignment(l, align); /* of multi-line texts */
+  char *m = markup_rewrite(markup, size_pt);
+  pango_layout_set_markup(l, m, -1);
+  g_free(m);
   return l;
 }
 
 static text_box_t text_measure(const sw_chart_t *c, const char *markup, double size_pt, bool bold) {
-  PangoLayout *l = layout_make(c, markup, size_pt, bold);
+  PangoLayout *l = layout_make(c, markup, size_pt, bold, PANGO_ALIGN_LEFT);
   PangoRectangle r;
   pango_layout_get_extents(l, NULL, &r);
   g_object_unref(l);
@@ -54,7 +75,7 @@ static text_box_t text_measure(const sw_chart_t *c, const char *markup, double s
 static sw_plot_box_t text_draw(cairo_t *cr, const sw_chart_t *c, const char *markup, double size_pt, bool bold,
                                double x, double y, double halign, double valign, const double rgb[3],
                                double angle) {
-  PangoLayout *l = layout_make(c, markup, size_pt, bold);
+  PangoLayout *l = layout_make(c, markup, size_pt, bold, halign == 0.5 ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT);
   PangoRectangle r;
   pango_layout_get_extents(l, NULL, &r);
   double w = (double)r.width / PANGO_SCALE, h = (double)r.height / PANGO_SCALE;
@@ -158,6 +179,22 @@ static void panel_range(const sw_axes_t *ax, int which, sw_scale_t sx, sw_scale_
       if (usable(it->p, sx) && usable(it->q, sy)) range_add(r, which ? it->q : it->p, which ? sy : sx);
       break;
     }
+  }
+}
+
+/* Keeps reference lines off the frame: the range reaches 3 % past each line. */
+static void refline_margin(const sw_axes_t *ax, int which, sw_scale_t s, range_t *r) {
+  if (!r->any) return;
+  double t0 = s == SW_SCALE_LOG ? log10(r->lo) : r->lo, t1 = s == SW_SCALE_LOG ? log10(r->hi) : r->hi;
+  double m = 0.03 * (t1 - t0);
+  for (size_t i = 0; i < ax->n_items; i++) {
+    const plot_item_t *it = &ax->items[i];
+    if (it->kind != PLOT_REFLINE || (which == 0) != (it->axis == SW_AXIS_X) || !usable(it->a, s)) continue;
+    double t = s == SW_SCALE_LOG ? log10(it->a) : it->a;
+    double lo = t - m, hi = t + m;
+    if (s == SW_SCALE_LOG) lo = pow(10, lo), hi = pow(10, hi);
+    if (t + m > t1) range_add(r, hi, s);
+    if (t - m < t0) range_add(r, lo, s);
   }
 }
 
@@ -378,6 +415,8 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
                      sy == SW_SCALE_LOG || sx == SW_SCALE_LOG ? " (a log axis skips values <= 0)" : "");
     panel_range(ax, 0, sx, sy, &xr[i]);
     panel_range(ax, 1, sx, sy, &yr[i]);
+    refline_margin(ax, 0, sx, &xr[i]);
+    refline_margin(ax, 1, sy, &yr[i]);
     if (xr[i].any) range_add(&shared, xr[i].lo, sx), range_add(&shared, xr[i].hi, sx);
   }
 
@@ -558,6 +597,21 @@ static void marker_draw(cairo_t *cr, const sw_style_t *s, double x, double y) {
   cairo_stroke(cr);
 }
 
+static bool inside(const plot_axis_t *a, double v) {
+  double eps = 1e-9 * fabs(a->hi - a->lo);
+  return v >= a->lo - eps && v <= a->hi + eps;
+}
+
+/* Markers are drawn after the clip is lifted, so a point on the frame is whole; points
+ * outside the limits are not drawn. */
+static void markers_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
+  const plot_axis_t *xa = &ax->axis[SW_AXIS_X], *ya = &ax->axis[SW_AXIS_Y];
+  if (it->style.marker == SW_MARKER_NONE) return;
+  for (size_t k = 0; k < it->n; k++)
+    if (usable(it->x[k], xa->scale) && usable(it->y[k], ya->scale) && inside(xa, it->x[k]) && inside(ya, it->y[k]))
+      marker_draw(cr, &it->style, map_x(ax, it->x[k]), map_y(ax, it->y[k]));
+}
+
 static void series_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
   sw_scale_t sx = ax->axis[SW_AXIS_X].scale, sy = ax->axis[SW_AXIS_Y].scale;
   const sw_style_t *s = &it->style;
@@ -602,8 +656,6 @@ static void series_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it)
     }
     cairo_stroke(cr);
   }
-  for (size_t k = 0; k < it->n; k++)
-    if (usable(it->x[k], sx) && usable(it->y[k], sy)) marker_draw(cr, s, map_x(ax, it->x[k]), map_y(ax, it->y[k]));
 }
 
 static void bars_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
@@ -654,23 +706,29 @@ static void refline_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it
   cairo_stroke(cr);
 }
 
+/* Where a reference line's label goes: (X, Y) with alignment (ha, va) and its box. */
+static sw_plot_box_t refline_label_at(const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it, double *X,
+                                      double *Y, double *ha, double *va) {
+  double fs = c->base_pt;
+  text_box_t b = text_measure(c, it->text, 0.95 * fs, false);
+  if (it->axis == SW_AXIS_Y) {
+    *X = ax->px + ax->pw - 0.4 * fs, *ha = 1;
+    *Y = map_y(ax, it->a) - 0.15 * fs, *va = 1;
+    if (*Y - b.h < ax->py) *Y = map_y(ax, it->a) + 0.15 * fs, *va = 0;
+  } else {
+    *X = map_x(ax, it->a) + 0.3 * fs, *ha = 0;
+    *Y = ax->py + 0.3 * fs, *va = 0;
+    if (*X + b.w > ax->px + ax->pw) *X = map_x(ax, it->a) - 0.3 * fs, *ha = 1;
+  }
+  return (sw_plot_box_t){*X - *ha * b.w, *Y - *va * b.h, b.w, b.h};
+}
+
 static void refline_label(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it) {
   if (!it->text) return;
-  double fs = c->base_pt, f = 0.95 * fs;
-  text_box_t b = text_measure(c, it->text, f, false);
   double X, Y, ha, va;
-  if (it->axis == SW_AXIS_Y) {
-    X = ax->px + ax->pw - 0.4 * fs, ha = 1;
-    Y = map_y(ax, it->a) - 0.15 * fs, va = 1;
-    if (Y - b.h < ax->py) Y = map_y(ax, it->a) + 0.15 * fs, va = 0;
-  } else {
-    X = map_x(ax, it->a) + 0.3 * fs, ha = 0;
-    Y = ax->py + ax->ph - 0.3 * fs, va = 1;
-    if (X + b.w > ax->px + ax->pw) X = map_x(ax, it->a) - 0.3 * fs, ha = 1;
-  }
-  sw_plot_box_t box = {X - ha * b.w, Y - va * b.h, b.w, b.h};
-  backing(cr, box, fs);
-  text_draw(cr, c, it->text, f, false, X, Y, ha, va, it->style.rgb, 0);
+  sw_plot_box_t box = refline_label_at(c, ax, it, &X, &Y, &ha, &va);
+  backing(cr, box, c->base_pt);
+  text_draw(cr, c, it->text, 0.95 * c->base_pt, false, X, Y, ha, va, it->style.rgb, 0);
 }
 
 /* Where the segment from the box's centre towards (px, py) leaves the box (margin m). */
@@ -684,20 +742,26 @@ static void box_exit(sw_plot_box_t b, double m, double px, double py, double *ex
   *ex = cx + s * dx, *ey = cy + s * dy;
 }
 
-static void annot_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it) {
-  double fs = c->base_pt, f = 0.95 * fs;
-  sw_scale_t sx = ax->axis[SW_AXIS_X].scale, sy = ax->axis[SW_AXIS_Y].scale;
-  if (!usable(it->p, sx) || !usable(it->q, sy)) return;
+/* Box of an annotation's text: offset from its point, kept inside the plot area. */
+static bool annot_box(const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it, sw_plot_box_t *b) {
+  double fs = c->base_pt;
+  if (!usable(it->p, ax->axis[SW_AXIS_X].scale) || !usable(it->q, ax->axis[SW_AXIS_Y].scale)) return false;
   double X = map_x(ax, it->p), Y = map_y(ax, it->q);
-  text_box_t tb = text_measure(c, it->text, f, false);
-  double cx = X + it->a, cy = Y - it->b;
-  /* keep the text inside the plot area */
-  double m = 0.3 * fs;
+  text_box_t tb = text_measure(c, it->text, 0.95 * fs, false);
+  double cx = X + it->a, cy = Y - it->b, m = 0.3 * fs;
   if (cx - tb.w / 2 < ax->px + m) cx = ax->px + m + tb.w / 2;
   if (cx + tb.w / 2 > ax->px + ax->pw - m) cx = ax->px + ax->pw - m - tb.w / 2;
   if (cy - tb.h / 2 < ax->py + m) cy = ax->py + m + tb.h / 2;
   if (cy + tb.h / 2 > ax->py + ax->ph - m) cy = ax->py + ax->ph - m - tb.h / 2;
-  sw_plot_box_t b = {cx - tb.w / 2, cy - tb.h / 2, tb.w, tb.h};
+  *b = (sw_plot_box_t){cx - tb.w / 2, cy - tb.h / 2, tb.w, tb.h};
+  return true;
+}
+
+static void annot_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it) {
+  double fs = c->base_pt;
+  sw_plot_box_t b;
+  if (!annot_box(c, ax, it, &b)) return;
+  double X = map_x(ax, it->p), Y = map_y(ax, it->q);
   double ex, ey;
   box_exit(b, 0.2 * fs, X, Y, &ex, &ey);
   double dx = X - ex, dy = Y - ey, L = hypot(dx, dy);
@@ -718,20 +782,44 @@ static void annot_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, co
     cairo_fill(cr);
   }
   backing(cr, b, fs);
-  text_draw(cr, c, it->text, f, false, cx, cy, 0.5, 0.5, it->style.rgb, 0);
+  text_draw(cr, c, it->text, 0.95 * fs, false, b.x + b.w / 2, b.y + b.h / 2, 0.5, 0.5, it->style.rgb, 0);
 }
 
-static void text_item_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it) {
-  double fs = c->base_pt, f = 0.95 * fs;
-  if (!usable(it->p, ax->axis[SW_AXIS_X].scale) || !usable(it->q, ax->axis[SW_AXIS_Y].scale)) return;
-  text_box_t tb = text_measure(c, it->text, f, false);
+static bool text_box(const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it, sw_plot_box_t *b) {
+  double fs = c->base_pt;
+  if (!usable(it->p, ax->axis[SW_AXIS_X].scale) || !usable(it->q, ax->axis[SW_AXIS_Y].scale)) return false;
+  text_box_t tb = text_measure(c, it->text, 0.95 * fs, false);
   double x = map_x(ax, it->p) - it->a * tb.w, y = map_y(ax, it->q) - it->b * tb.h, m = 0.3 * fs;
   if (x + tb.w > ax->px + ax->pw - m) x = ax->px + ax->pw - m - tb.w;
   if (x < ax->px + m) x = ax->px + m;
   if (y + tb.h > ax->py + ax->ph - m) y = ax->py + ax->ph - m - tb.h;
   if (y < ax->py + m) y = ax->py + m;
-  backing(cr, (sw_plot_box_t){x, y, tb.w, tb.h}, fs);
-  text_draw(cr, c, it->text, f, false, x, y, 0, 0, it->style.rgb, 0);
+  *b = (sw_plot_box_t){x, y, tb.w, tb.h};
+  return true;
+}
+
+static void text_item_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it) {
+  sw_plot_box_t b;
+  if (!text_box(c, ax, it, &b)) return;
+  backing(cr, b, c->base_pt);
+  text_draw(cr, c, it->text, 0.95 * c->base_pt, false, b.x, b.y, 0, 0, it->style.rgb, 0);
+}
+
+/* Boxes of the texts placed over the data (reference-line labels, texts, annotations). */
+static size_t label_boxes(const sw_chart_t *c, const sw_axes_t *ax, sw_plot_box_t *out, size_t cap) {
+  size_t n = 0;
+  for (size_t i = 0; i < ax->n_items && n < cap; i++) {
+    const plot_item_t *it = &ax->items[i];
+    double X, Y, ha, va;
+    if (it->kind == PLOT_REFLINE && it->text) out[n++] = refline_label_at(c, ax, it, &X, &Y, &ha, &va);
+    else if (it->kind == PLOT_TEXT && text_box(c, ax, it, &out[n])) n++;
+    else if (it->kind == PLOT_ANNOT && annot_box(c, ax, it, &out[n])) n++;
+  }
+  return n;
+}
+
+static bool boxes_meet(sw_plot_box_t a, sw_plot_box_t b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 }
 
 /* ------------------------------------------------------------- legend ---- */
@@ -784,13 +872,27 @@ static void legend_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax) {
   double row = fmax(th, 1.1 * fs);
   double w = 2 * pad + sample + 0.5 * fs + tw, h = 2 * pad + (double)n * row;
   double inset = 0.5 * fs;
-  double cx[4] = {ax->px + ax->pw - inset - w, ax->px + inset, ax->px + ax->pw - inset - w, ax->px + inset};
-  double cy[4] = {ax->py + inset, ax->py + inset, ax->py + ax->ph - inset - h, ax->py + ax->ph - inset - h};
+  /* corners first (preferred on ties), then the middles of the edges and the centre */
+  double L = ax->px + inset, C = ax->px + (ax->pw - w) / 2, R = ax->px + ax->pw - inset - w;
+  double T = ax->py + inset, M = ax->py + (ax->ph - h) / 2, B = ax->py + ax->ph - inset - h;
+  double cx[9] = {R, L, R, L, C, C, L, R, C}, cy[9] = {T, T, B, B, T, B, M, M, M};
   int pick = 0;
   if (ax->legend == SW_LEGEND_BEST) {
     size_t best = (size_t)-1;
-    for (int k = 0; k < 4; k++) {
+    sw_plot_box_t obst[32];
+    size_t nob = label_boxes(c, ax, obst, 32);
+    for (int k = 0; k < 9; k++) {
       size_t cnt = points_inside(ax, cx[k], cy[k], w, h);
+      sw_plot_box_t me = {cx[k], cy[k], w, h};
+      for (size_t j = 0; j < nob; j++)
+        if (boxes_meet(me, obst[j])) cnt += 1000; /* never cover a label */
+      for (size_t i = 0; i < ax->n_items; i++) {
+        const plot_item_t *it = &ax->items[i];
+        if (it->kind != PLOT_REFLINE) continue;
+        double v = it->axis == SW_AXIS_Y ? map_y(ax, it->a) : map_x(ax, it->a);
+        bool cross = it->axis == SW_AXIS_Y ? v >= me.y && v <= me.y + h : v >= me.x && v <= me.x + w;
+        if (cross) cnt += 200; /* nor hide a code limit */
+      }
       if (cnt < best) best = cnt, pick = k;
     }
   } else {
@@ -919,7 +1021,7 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
       if (!isfinite(y0) || !isfinite(y1)) continue;
       cairo_rectangle(cr, ax->px, y1, ax->pw, y0 - y1);
     } else {
-      if (it->kind == PLOT_RUG) has_rug = true;
+      if (it->kind == PLOT_RUG && it->a != 0) has_rug = true;
       continue;
     }
     source_style(cr, &it->style);
@@ -961,8 +1063,8 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
       source_style(cr, &it->style);
       for (size_t k = 0; k < it->n; k++) {
         if (!usable(it->x[k], xa->scale)) continue;
-        double X = map_x(ax, it->x[k]);
-        cairo_move_to(cr, X, ax->py), cairo_line_to(cr, X, ax->py + RUG_FS * fs);
+        double X = map_x(ax, it->x[k]), y0 = it->a != 0 ? ax->py : ax->py + ax->ph;
+        cairo_move_to(cr, X, y0), cairo_line_to(cr, X, y0 + (it->a != 0 ? 1 : -1) * RUG_FS * fs);
       }
       cairo_stroke(cr);
       break;
@@ -970,6 +1072,8 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
     }
   }
   cairo_restore(cr);
+  for (size_t i = 0; i < ax->n_items; i++)
+    if (ax->items[i].kind == PLOT_SERIES || ax->items[i].kind == PLOT_ERRORBARS) markers_draw(cr, ax, &ax->items[i]);
 
   /* frame and ticks */
   cairo_set_source_rgb(cr, 0, 0, 0);

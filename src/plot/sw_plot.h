@@ -151,6 +151,8 @@ void sw_axes_limits_get(const sw_axes_t *ax, sw_axis_id_t axis, double *lo, doub
  * (writes at most cap of each; either pointer may be NULL). */
 size_t sw_axes_tick_labels(const sw_axes_t *ax, sw_axis_id_t axis, double *values, sw_plot_box_t *boxes,
                            size_t cap);
+/* Plot area (inside the frame) of the last drawing, for placing things over a figure. */
+void sw_axes_plot_area(const sw_axes_t *ax, sw_plot_box_t *box);
 
 /* ---- what a panel shows (arrays are copied; NaN points are skipped, a line breaks
  * there; legend texts are markup, NULL for no legend entry) ---- */
@@ -169,9 +171,10 @@ sw_status_t sw_axes_errorbars_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x,
 sw_status_t sw_axes_bars_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *y, size_t n,
                              double width, const double *values, const unsigned char *outline,
                              const sw_style_t *style, const char *legend);
-/* Short vertical marks along the top edge at x[i] (axle passages, events). */
-sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_t n, const sw_style_t *style,
-                            const char *legend);
+/* Short vertical marks along the top (at_top) or bottom edge at x[i] (axle passages,
+ * sensor positions). */
+sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_t n, bool at_top,
+                            const sw_style_t *style, const char *legend);
 /* Shaded x-interval [x0, x1] over the whole height, with an optional label at its top. */
 sw_status_t sw_axes_xspan_add(sw_ctx_t *ctx, sw_axes_t *ax, double x0, double x1, const double rgb[3],
                               double alpha, const char *label);

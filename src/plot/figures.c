@@ -1,0 +1,496 @@
+/* The report's figures (paper Figs. 13-20 and the trends), each a chart built from a
+ * plain data struct with the chart API; no drawing of its own. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot-private.h"
+
+/* Okabe–Ito indices (sw_palette_okabe_ito) by role */
+enum { C_BLACK = 0, C_ORANGE = 1, C_SKY = 2, C_GREEN = 3, C_BLUE = 5, C_VERMILLION = 6, C_PURPLE = 7 };
+
+#define FIG_FONT_PT 9.0 /* tick labels; a figure at 160 mm wide keeps them at print size */
+
+static const char *const X_SPAN = "Position along the span <i>x</i> (m)";
+
+/* Plain text made safe for markup; caller g_free()s. */
+static char *esc(const char *s) { return g_markup_escape_text(s ? s : "", -1); }
+
+static bool any_finite(const double *v, size_t n) {
+  if (!v) return false;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(v[i])) return true;
+  return false;
+}
+
+/* Checks a required array: present, n > 0 and at least one finite value. */
+static sw_status_t need(sw_ctx_t *ctx, const char *fig, const char *field, const double *v, size_t n) {
+  if (!v || n == 0) return sw_fail(ctx, SW_EDATA, "%s figure: %s is empty (no values given)", fig, field);
+  if (!any_finite(v, n)) return sw_fail(ctx, SW_EDATA, "%s figure: %s has no finite values (all NaN)", fig, field);
+  return SW_OK;
+}
+
+static void finite_range(const double *v, size_t n, double *lo, double *hi) {
+  *lo = INFINITY, *hi = -INFINITY;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(v[i])) *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
+}
+
+static sw_status_t chart_new(sw_ctx_t *ctx, size_t panels, const char *title, sw_chart_t **out) {
+  sw_status_t st = sw_chart_create(ctx, panels, NULL, FIG_FONT_PT, out);
+  if (st == SW_OK && title) st = sw_chart_title_set(ctx, *out, title);
+  return st;
+}
+
+static sw_style_t style_of(size_t colour, double lw, sw_dash_t dash, sw_marker_t m, double ms) {
+  sw_style_t s = sw_style_line(colour);
+  s.line_width_pt = lw, s.dash = dash, s.marker = m, s.marker_size_pt = ms;
+  return s;
+}
+
+/* "28 ± 4 %" from a degree and its half-width */
+static void alpha_text(char *buf, size_t n, double a, double ci) {
+  if (isfinite(ci)) snprintf(buf, n, "<i>α</i> = %.0f ± %.0f %%", a, ci);
+  else snprintf(buf, n, "<i>α</i> = %.0f %%", a);
+}
+
+static double min_spacing(const double *x, size_t n, double fallback) {
+  double m = INFINITY;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++)
+      if (isfinite(x[i]) && isfinite(x[j]) && fabs(x[i] - x[j]) > 0) m = fmin(m, fabs(x[i] - x[j]));
+  return isfinite(m) ? m : fallback;
+}
+
+#define TRY(expr)                                                                                            \
+  do {                                                                                                       \
+    if ((st = (expr)) != SW_OK) goto fail;                                                                   \
+  } while (0)
+
+/* ------------------------------------------------------ 1) time history ---- */
+
+sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "strain history", "t_s", d->t_s, d->n)) || (st = need(ctx, "strain history", "strain_ue", d->strain_ue, d->n)))
+    return st;
+  sw_chart_t *c = NULL;
+  char *sensor = esc(d->sensor), buf[256];
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  double pale_sky[3], pale_green[3];
+  sw_palette_okabe_ito(C_SKY, pale_sky);
+  sw_palette_okabe_ito(C_GREEN, pale_green);
+  if (isfinite(d->forced_t0_s) && isfinite(d->forced_t1_s) && d->forced_t1_s > d->forced_t0_s)
+    TRY(sw_axes_xspan_add(ctx, ax, d->forced_t0_s, d->forced_t1_s, pale_sky, 0.18, "forced vibration"));
+  if (isfinite(d->free_t0_s) && isfinite(d->free_t1_s) && d->free_t1_s > d->free_t0_s)
+    TRY(sw_axes_xspan_add(ctx, ax, d->free_t0_s, d->free_t1_s, pale_green, 0.16, "free vibration"));
+  sw_style_t s = style_of(C_BLUE, 0.8, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  snprintf(buf, sizeof buf, "strain at %s", sensor);
+  TRY(sw_axes_series_add(ctx, ax, d->t_s, d->strain_ue, d->n, &s, d->sensor ? buf : NULL));
+  if (d->axle_t_s && d->n_axles) {
+    sw_style_t r = style_of(C_VERMILLION, 0.9, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_rug_add(ctx, ax, d->axle_t_s, d->n_axles, true, &r, "axle passages"));
+  }
+  double lo, hi;
+  finite_range(d->t_s, d->n, &lo, &hi);
+  if (hi > lo) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, lo, hi));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Time <i>t</i> (s)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain <i>ε</i> (µε)"));
+  g_free(sensor);
+  *out = c;
+  return SW_OK;
+fail:
+  g_free(sensor);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* ----------------------------------------------------------- 2) spectrum ---- */
+
+/* Amplitude at f by linear interpolation in the (sorted) spectrum; NaN outside. */
+static double interp(const double *x, const double *y, size_t n, double f) {
+  for (size_t i = 0; i + 1 < n; i++)
+    if (x[i] <= f && f <= x[i + 1] && isfinite(y[i]) && isfinite(y[i + 1]))
+      return x[i + 1] > x[i] ? y[i] + (y[i + 1] - y[i]) * (f - x[i]) / (x[i + 1] - x[i]) : y[i];
+  return NAN;
+}
+
+sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "spectrum", "f_hz", d->f_hz, d->n_f)) || (st = need(ctx, "spectrum", "amplitude_ue", d->amplitude_ue, d->n_f)))
+    return st;
+  if (d->n_t && ((st = need(ctx, "spectrum", "t_s", d->t_s, d->n_t)) ||
+                 (st = need(ctx, "spectrum", "strain_ue", d->strain_ue, d->n_t))))
+    return st;
+  sw_chart_t *c = NULL;
+  char buf[256];
+  size_t np = d->n_t ? 2 : 1;
+  TRY(chart_new(ctx, np, d->title, &c));
+  if (d->n_t) {
+    sw_axes_t *tx = sw_chart_axes(c, 0);
+    sw_style_t s = style_of(C_BLUE, 0.8, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, tx, d->t_s, d->strain_ue, d->n_t, &s, NULL));
+    double lo, hi;
+    finite_range(d->t_s, d->n_t, &lo, &hi);
+    if (hi > lo) TRY(sw_axes_limits_set(ctx, tx, SW_AXIS_X, lo, hi));
+    TRY(sw_axes_label_set(ctx, tx, SW_AXIS_X, "Time <i>t</i> (s), free vibration"));
+    TRY(sw_axes_label_set(ctx, tx, SW_AXIS_Y, "<i>ε</i> (µε)"));
+    sw_chart_panel_weight_set(c, 1, 1.4);
+  }
+  sw_axes_t *ax = sw_chart_axes(c, np - 1);
+  if (d->log_amplitude) sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
+  double band[3];
+  sw_palette_okabe_ito(C_ORANGE, band);
+  bool has_band = isfinite(d->band_lo_hz) && isfinite(d->band_hi_hz) && d->band_hi_hz > d->band_lo_hz;
+  if (has_band) TRY(sw_axes_xspan_add(ctx, ax, d->band_lo_hz, d->band_hi_hz, band, 0.25, NULL));
+  sw_style_t s = style_of(C_BLUE, 1.2, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_series_add(ctx, ax, d->f_hz, d->amplitude_ue, d->n_f, &s, "amplitude spectrum"));
+  if (isfinite(d->f1_hz)) {
+    double peak = interp(d->f_hz, d->amplitude_ue, d->n_f, d->f1_hz);
+    if (has_band && isfinite(peak)) {
+      double hx[2] = {d->band_lo_hz, d->band_hi_hz}, hy[2] = {peak / sqrt(2), peak / sqrt(2)};
+      sw_style_t h = style_of(C_ORANGE, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+      TRY(sw_axes_series_add(ctx, ax, hx, hy, 2, &h, "half-power band (<i>A</i><sub>max</sub>/√2)"));
+    }
+    sw_style_t r = style_of(C_VERMILLION, 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    if (isfinite(d->damping_ratio))
+      snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> = %.3f Hz, <i>ζ</i> = %.1f %%", d->f1_hz, 100 * d->damping_ratio);
+    else
+      snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> = %.3f Hz", d->f1_hz);
+    TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->f1_hz, &r, buf));
+  }
+  double lo, hi;
+  finite_range(d->f_hz, d->n_f, &lo, &hi);
+  if (hi > lo) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, lo, hi));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Frequency <i>f</i> (Hz)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Amplitude (µε)"));
+  *out = c;
+  return SW_OK;
+fail:
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* --------------------------------------------------------- 3) deflection ---- */
+
+sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "deflection", "x_m", d->x_m, d->n)) || (st = need(ctx, "deflection", "derived_mm", d->derived_mm, d->n)))
+    return st;
+  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "deflection figure: span_m = %g must be > 0", d->span_m);
+  sw_chart_t *c = NULL;
+  char buf[256];
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  if (d->true_x_m && d->true_mm && d->n_true) {
+    sw_style_t t = style_of(C_BLACK, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, ax, d->true_x_m, d->true_mm, d->n_true, &t, "true (simulation)"));
+  }
+  sw_style_t s = style_of(C_BLUE, 2.0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->derived_mm, d->n, &s, "derived from strain"));
+  if (d->sensor_x_m && d->n_sensors) {
+    sw_style_t r = style_of(C_GREEN, 1.2, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_rug_add(ctx, ax, d->sensor_x_m, d->n_sensors, false, &r, "strain sensors"));
+  }
+  if (isfinite(d->limit_mm)) {
+    char *lab = esc(d->limit_label);
+    snprintf(buf, sizeof buf, "limit %.2f mm%s%s", d->limit_mm, d->limit_label ? " — " : "", lab);
+    g_free(lab);
+    sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, d->limit_mm, &r, buf));
+  }
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Deflection <i>w</i>, downward (mm)"));
+  *out = c;
+  return SW_OK;
+fail:
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* ----------------------------------------------------------- 4) envelope ---- */
+
+sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "envelope", "x_m", d->x_m, d->n)) ||
+      (st = need(ctx, "envelope", "baseline_ue", d->baseline_ue, d->n)) ||
+      (st = need(ctx, "envelope", "current_ue", d->current_ue, d->n)))
+    return st;
+  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "envelope figure: span_m = %g must be > 0", d->span_m);
+  sw_chart_t *c = NULL;
+  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"), *cl = esc(d->current_label ? d->current_label : "current");
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  sw_style_t b = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
+  sw_style_t k = style_of(C_VERMILLION, 1.4, SW_DASH_SOLID, SW_MARKER_SQUARE, 5);
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->baseline_ue, d->n, &b, bl));
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->current_ue, d->n, &k, cl));
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Peak strain <i>ε</i><sub>max</sub> (µε)"));
+  g_free(bl), g_free(cl);
+  *out = c;
+  return SW_OK;
+fail:
+  g_free(bl), g_free(cl);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* -------------------------------------------------------- 5) degradation ---- */
+
+sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "degradation", "x_m", d->x_m, d->n)) || (st = need(ctx, "degradation", "score", d->score, d->n)))
+    return st;
+  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "degradation figure: span_m = %g must be > 0", d->span_m);
+  sw_chart_t *c = NULL;
+  char buf[256];
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  double lo, hi;
+  finite_range(d->score, d->n, &lo, &hi);
+  if (!(hi > lo)) lo -= 0.5, hi += 0.5; /* one value: a unit-wide bar of colour */
+  const char *label = d->score_label ? d->score_label : "Score";
+  TRY(sw_axes_colorbar_set(ctx, ax, SW_COLORMAP_CIVIDIS, lo, hi, label));
+  double w = 0.6 * min_spacing(d->x_m, d->n, d->span_m / 10);
+  if (w > d->span_m / 15) w = d->span_m / 15;
+  sw_style_t bs = style_of(C_VERMILLION, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_bars_add(ctx, ax, d->x_m, d->score, d->n, w, d->score, d->flagged, &bs, NULL));
+  if (isfinite(d->threshold)) {
+    snprintf(buf, sizeof buf, "threshold %.3g", d->threshold);
+    sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, d->threshold, &r, buf));
+  }
+  /* room above the bars for the labels of flagged sensors */
+  double top = fmax(hi, isfinite(d->threshold) ? d->threshold : hi);
+  double bottom = fmin(0, lo);
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, bottom, top + 0.45 * (top - bottom)));
+  double ink[3] = {0, 0, 0};
+  for (size_t i = 0; d->flagged && i < d->n; i++) {
+    if (!d->flagged[i] || !isfinite(d->x_m[i]) || !isfinite(d->score[i])) continue;
+    char *id = esc(d->sensor_ids ? d->sensor_ids[i] : NULL), deg[96];
+    if (d->alpha_pct && isfinite(d->alpha_pct[i])) {
+      alpha_text(deg, sizeof deg, d->alpha_pct[i], d->alpha_ci_pct ? d->alpha_ci_pct[i] : NAN);
+      snprintf(buf, sizeof buf, "%s%s%s", id, *id ? "\n" : "", deg);
+    } else {
+      snprintf(buf, sizeof buf, "%s%sflagged", id, *id ? "\n" : "");
+    }
+    g_free(id);
+    /* to the side with more room along the span */
+    double dx = d->x_m[i] < d->span_m / 2 ? 40 : -40;
+    TRY(sw_axes_annotate(ctx, ax, d->x_m[i], d->score[i], dx, 22, buf, ink));
+  }
+  sw_axes_legend_set(ax, SW_LEGEND_NONE);
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, label));
+  *out = c;
+  return SW_OK;
+fail:
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* -------------------------------------------------------------- 6) modes ---- */
+
+sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "mode shape", "x_m", d->x_m, d->n)) || (st = need(ctx, "mode shape", "baseline", d->baseline, d->n)) ||
+      (st = need(ctx, "mode shape", "current", d->current, d->n)))
+    return st;
+  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "mode shape figure: span_m = %g must be > 0", d->span_m);
+  bool beta = d->beta_pct && any_finite(d->beta_pct, d->n);
+  sw_chart_t *c = NULL;
+  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"), *cl = esc(d->current_label ? d->current_label : "current");
+  TRY(chart_new(ctx, beta ? 2 : 1, d->title, &c));
+  sw_chart_share_x(c, true);
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  sw_style_t b = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
+  sw_style_t k = style_of(C_VERMILLION, 1.4, SW_DASH_DASHED, SW_MARKER_SQUARE, 5);
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->baseline, d->n, &b, bl));
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->current, d->n, &k, cl));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
+  sw_axes_t *bx = ax;
+  if (beta) {
+    sw_chart_panel_weight_set(c, 0, 1.6);
+    bx = sw_chart_axes(c, 1);
+    double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
+    sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs, "<i>β</i> per sensor"));
+    TRY(sw_axes_label_set(ctx, bx, SW_AXIS_Y, "<i>β</i> (%)"));
+    sw_axes_legend_set(bx, SW_LEGEND_NONE);
+  }
+  TRY(sw_axes_limits_set(ctx, bx, SW_AXIS_X, 0, d->span_m));
+  TRY(sw_axes_label_set(ctx, bx, SW_AXIS_X, X_SPAN));
+  g_free(bl), g_free(cl);
+  *out = c;
+  return SW_OK;
+fail:
+  g_free(bl), g_free(cl);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* -------------------------------------------------------- 7) calibration ---- */
+
+/* " + 0.98α" / " − 0.004α²": coefficient to 3 significant digits with its sign */
+static void term(char *buf, size_t n, double c, const char *var, bool first) {
+  char num[32];
+  snprintf(num, sizeof num, "%.3g", fabs(c));
+  if (first) snprintf(buf, n, "%s%s%s", c < 0 ? "−" : "", num, var);
+  else snprintf(buf, n, " %s %s%s", c < 0 ? "−" : "+", num, var);
+}
+
+sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if ((st = need(ctx, "calibration", "alpha_pct", d->alpha_pct, d->n)) ||
+      (st = need(ctx, "calibration", "beta_pct", d->beta_pct, d->n)))
+    return st;
+  for (int k = 0; k < 3; k++)
+    if (!isfinite(d->coef[k]))
+      return sw_fail(ctx, SW_EDATA, "calibration figure: coefficient c%d = %g is not finite", k, d->coef[k]);
+  sw_chart_t *c = NULL;
+  char buf[512];
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  double lo, hi;
+  finite_range(d->alpha_pct, d->n, &lo, &hi);
+  if (isfinite(d->alpha_hi_pct)) hi = fmax(hi, d->alpha_hi_pct);
+  lo = fmin(lo, 0);
+  enum { NFIT = 101 };
+  double fx[NFIT], fy[NFIT];
+  for (int i = 0; i < NFIT; i++) {
+    double a = lo + (hi - lo) * i / (NFIT - 1);
+    fx[i] = a, fy[i] = d->coef[0] + d->coef[1] * a + d->coef[2] * a * a;
+  }
+  sw_style_t f = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_series_add(ctx, ax, fx, fy, NFIT, &f, "fitted quadratic"));
+  sw_style_t p = sw_style_scatter(C_BLUE, SW_MARKER_CIRCLE);
+  p.marker_size_pt = 6;
+  p.marker_open = true;
+  TRY(sw_axes_series_add(ctx, ax, d->alpha_pct, d->beta_pct, d->n, &p, "simulated degradation"));
+  char t0[64], t1[64], t2[64];
+  term(t0, sizeof t0, d->coef[0], "", true);
+  term(t1, sizeof t1, d->coef[1], "<i>α</i>", false);
+  term(t2, sizeof t2, d->coef[2], "<i>α</i>²", false);
+  int m = snprintf(buf, sizeof buf, "<i>β</i> = %s%s%s", t0, t1, t2);
+  if (isfinite(d->correlation) && m > 0 && (size_t)m < sizeof buf)
+    snprintf(buf + m, sizeof buf - (size_t)m, "\n<i>r</i> = %.4f", d->correlation);
+  double ylo, yhi;
+  finite_range(d->beta_pct, d->n, &ylo, &yhi);
+  TRY(sw_axes_text_add(ctx, ax, lo, yhi, 0, 0, buf));
+  if (isfinite(d->beta_est_pct) && isfinite(d->alpha_est_pct)) {
+    double x = d->alpha_est_pct, y = d->beta_est_pct;
+    double xl = d->alpha_lo_pct, xh = d->alpha_hi_pct, yl = d->beta_lo_pct, yh = d->beta_hi_pct;
+    sw_style_t e = sw_style_scatter(C_VERMILLION, SW_MARKER_DIAMOND);
+    e.marker_size_pt = 8;
+    TRY(sw_axes_errorbars_add(ctx, ax, &x, &y, isfinite(xl) ? &xl : NULL, isfinite(xh) ? &xh : NULL,
+                              isfinite(yl) ? &yl : NULL, isfinite(yh) ? &yh : NULL, 1, &e, "estimate with interval"));
+    if (isfinite(xl) && isfinite(xh) && fabs((xh - x) - (x - xl)) < 0.5)
+      alpha_text(buf, sizeof buf, x, (xh - xl) / 2);
+    else if (isfinite(xl) && isfinite(xh))
+      snprintf(buf, sizeof buf, "<i>α</i> = %.0f %% (%.0f–%.0f %%)", x, xl, xh);
+    else
+      alpha_text(buf, sizeof buf, x, NAN);
+    double ink[3];
+    sw_palette_okabe_ito(C_VERMILLION, ink);
+    TRY(sw_axes_annotate(ctx, ax, x, y, 45, -30, buf, ink));
+  }
+  sw_axes_legend_set(ax, SW_LEGEND_LOWER_RIGHT);
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Degradation degree <i>α</i> (%)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Degradation index <i>β</i> (%)"));
+  *out = c;
+  return SW_OK;
+fail:
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* ------------------------------------------------------------- 8) trends ---- */
+
+sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out) {
+  *out = NULL;
+  sw_status_t st;
+  if (!d->periods || d->n_periods == 0) return sw_fail(ctx, SW_EDATA, "trends figure: periods is empty");
+  if ((st = need(ctx, "trends", "f1_hz", d->f1_hz, d->n_periods)) ||
+      (st = need(ctx, "trends", "d_max_mm", d->d_max_mm, d->n_periods)))
+    return st;
+  if (d->n_locations && (!d->alpha_pct || !d->location_labels))
+    return sw_fail(ctx, SW_EDATA, "trends figure: %zu locations but no alpha_pct or location_labels", d->n_locations);
+  bool alpha = d->n_locations && any_finite(d->alpha_pct, d->n_locations * d->n_periods);
+  size_t np = alpha ? 3 : 2, n = d->n_periods;
+  sw_chart_t *c = NULL;
+  char buf[256], **cats = NULL;
+  double *x = NULL, *xs = NULL, *lo = NULL, *hi = NULL;
+  if (!(cats = sw_calloc(ctx, n, sizeof *cats)) || !(x = sw_calloc(ctx, n, sizeof *x)) ||
+      !(xs = sw_calloc(ctx, n, sizeof *xs)) ||
+      !(lo = sw_calloc(ctx, n, sizeof *lo)) || !(hi = sw_calloc(ctx, n, sizeof *hi))) {
+    st = SW_ENOMEM;
+    goto fail;
+  }
+  for (size_t i = 0; i < n; i++) cats[i] = esc(d->periods[i]), x[i] = (double)i;
+  TRY(chart_new(ctx, np, d->title, &c));
+  sw_chart_share_x(c, true);
+  sw_axes_t *a0 = sw_chart_axes(c, 0), *a1 = sw_chart_axes(c, 1), *last = sw_chart_axes(c, np - 1);
+  sw_style_t s0 = style_of(C_BLUE, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
+  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, NULL));
+  sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+  if (isfinite(d->f1_limit_hz)) {
+    char *lab = esc(d->f1_limit_label);
+    snprintf(buf, sizeof buf, "limit %.2f Hz%s%s", d->f1_limit_hz, d->f1_limit_label ? " — " : "", lab);
+    g_free(lab);
+    TRY(sw_axes_refline_add(ctx, a0, SW_AXIS_Y, d->f1_limit_hz, &r, buf));
+  }
+  TRY(sw_axes_label_set(ctx, a0, SW_AXIS_Y, "<i>f</i><sub>1</sub> (Hz)"));
+  sw_style_t s1 = style_of(C_ORANGE, 1.4, SW_DASH_SOLID, SW_MARKER_SQUARE, 5);
+  TRY(sw_axes_series_add(ctx, a1, x, d->d_max_mm, n, &s1, NULL));
+  if (isfinite(d->d_limit_mm)) {
+    char *lab = esc(d->d_limit_label);
+    snprintf(buf, sizeof buf, "limit %.2f mm%s%s", d->d_limit_mm, d->d_limit_label ? " — " : "", lab);
+    g_free(lab);
+    TRY(sw_axes_refline_add(ctx, a1, SW_AXIS_Y, d->d_limit_mm, &r, buf));
+  }
+  TRY(sw_axes_label_set(ctx, a1, SW_AXIS_Y, "<i>d</i><sub>max</sub> (mm)"));
+  if (alpha) {
+    static const size_t colours[] = {C_VERMILLION, C_BLUE, C_GREEN, C_PURPLE, C_ORANGE, C_SKY};
+    static const sw_marker_t marks[] = {SW_MARKER_DIAMOND, SW_MARKER_CIRCLE, SW_MARKER_SQUARE, SW_MARKER_TRIANGLE};
+    sw_axes_t *a2 = sw_chart_axes(c, 2);
+    for (size_t l = 0; l < d->n_locations; l++) {
+      const double *a = d->alpha_pct + l * n;
+      const double *ci = d->alpha_ci_pct ? d->alpha_ci_pct + l * n : NULL;
+      /* locations side by side around each period so their intervals do not hide each other */
+      double shift = d->n_locations > 1 ? 0.16 * ((double)l / (double)(d->n_locations - 1) - 0.5) : 0;
+      for (size_t i = 0; i < n; i++) {
+        double h = ci && isfinite(ci[i]) ? ci[i] : 0;
+        lo[i] = a[i] - h, hi[i] = a[i] + h;
+        xs[i] = (double)i + shift;
+      }
+      sw_style_t s = style_of(colours[l % 6], 1.2, SW_DASH_SOLID, marks[l % 4], 5.5);
+      char *lab = esc(d->location_labels[l]);
+      st = sw_axes_errorbars_add(ctx, a2, xs, a, NULL, NULL, ci ? lo : NULL, ci ? hi : NULL, n, &s, lab);
+      g_free(lab);
+      if (st != SW_OK) goto fail;
+    }
+    TRY(sw_axes_label_set(ctx, a2, SW_AXIS_Y, "<i>α</i> (%)"));
+  }
+  TRY(sw_axes_categories_set(ctx, last, (const char *const *)cats, n));
+  TRY(sw_axes_label_set(ctx, last, SW_AXIS_X, "Monitoring period"));
+  for (size_t i = 0; i < n; i++) g_free(cats[i]);
+  free(cats), free(x), free(xs), free(lo), free(hi);
+  *out = c;
+  return SW_OK;
+fail:
+  for (size_t i = 0; cats && i < n; i++) g_free(cats[i]);
+  free(cats), free(x), free(xs), free(lo), free(hi);
+  sw_chart_destroy(c);
+  return st;
+}

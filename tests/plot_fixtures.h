@@ -1,0 +1,236 @@
+/* Fixed synthetic data for the eight report figures, shared by tests/test_plot.c (golden
+ * images, properties) and bench/bench_plot.c. Shapes follow the paper's Yang Zhuang
+ * bridge (32 m simply supported span, CRH2 at 80 m/s, f1 = 8.158 Hz, Li et al. 2015). */
+#ifndef SW_PLOT_FIXTURES_H
+#define SW_PLOT_FIXTURES_H
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "sw_plot.h"
+
+#define FX_RATE_HZ 400.0
+#define FX_N_T 8000  /* 20 s at 400 Hz */
+#define FX_N_FREE 1600
+#define FX_N_F 501   /* 0..25 Hz by 0.05 Hz */
+#define FX_SPAN_M 32.0
+#define FX_N_S 11    /* sensors */
+#define FX_N_X 65    /* points of a deflection line */
+#define FX_N_CAL 11
+#define FX_N_P 8     /* monitoring periods */
+#define FX_N_FIG 8
+
+typedef struct plot_fixture {
+  double t[FX_N_T], e[FX_N_T], axles[64];
+  size_t n_axles;
+  double ft[FX_N_FREE], fe[FX_N_FREE], f[FX_N_F], amp[FX_N_F];
+  double x[FX_N_X], w[FX_N_X], wtrue[FX_N_X];
+  double xs[FX_N_S], base[FX_N_S], cur[FX_N_S], z[FX_N_S], alpha[FX_N_S], alpha_ci[FX_N_S];
+  double mb[FX_N_S], mc[FX_N_S], beta[FX_N_S];
+  unsigned char flag[FX_N_S];
+  const char *ids[FX_N_S];
+  double ca[FX_N_CAL], cb[FX_N_CAL];
+  const char *periods[FX_N_P];
+  double f1[FX_N_P], dmax[FX_N_P], pa[2 * FX_N_P], pci[2 * FX_N_P];
+  const char *locs[2];
+  sw_plot_history_t history;
+  sw_plot_spectrum_t spectrum;
+  sw_plot_deflection_t deflection;
+  sw_plot_envelope_t envelope;
+  sw_plot_degradation_t degradation;
+  sw_plot_modes_t modes;
+  sw_plot_calibration_t calibration;
+  sw_plot_trends_t trends;
+} plot_fixture_t;
+
+static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
+                                               "degradation", "modes",    "calibration", "trends"};
+
+/* deterministic pseudo-noise in [-1, 1] (a hash of i; no library random numbers) */
+static double fx_noise(unsigned i) {
+  unsigned long long z = (unsigned long long)i * 0x9e3779b97f4a7c15ull + 0x632be59bd9b4e019ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return (double)(z >> 11) / 4503599627370496.0 - 1.0;
+}
+
+static void plot_fixture_fill(plot_fixture_t *f) {
+  const double L = FX_SPAN_M, v = 80.0, f1 = 8.158, zeta = 0.02, t_enter = 6.5;
+  /* CRH2: 8 cars of 25 m, bogies 17.5 m apart, axles 2.5 m apart in a bogie */
+  double ax_pos[32];
+  size_t na = 0;
+  for (int car = 0; car < 8; car++)
+    for (int b = 0; b < 2; b++)
+      for (int a = 0; a < 2; a++) ax_pos[na++] = 25.0 * car + 3.75 + 17.5 * b + 2.5 * a;
+  double t_leave = t_enter + (ax_pos[na - 1] + L) / v;
+  f->n_axles = na;
+  for (size_t k = 0; k < na; k++) f->axles[k] = t_enter + (ax_pos[k] + L / 2) / v;
+  for (size_t i = 0; i < FX_N_T; i++) {
+    double t = (double)i / FX_RATE_HZ, e = 0;
+    for (size_t k = 0; k < na; k++) {
+      double p = v * (t - t_enter) - ax_pos[k]; /* axle position on the span */
+      if (p > 0 && p < L) e += 9.5 * (p < L / 2 ? p / (L / 2) : (L - p) / (L / 2)); /* mid-span influence line */
+    }
+    if (t > t_enter && t < t_leave) e += 4.0 * sin(2 * SW_PI * f1 * (t - t_enter)) * sin(SW_PI * (t - t_enter) / (t_leave - t_enter));
+    if (t >= t_leave) e += 6.0 * exp(-zeta * 2 * SW_PI * f1 * (t - t_leave)) * sin(2 * SW_PI * f1 * (t - t_leave));
+    f->t[i] = t;
+    f->e[i] = e + 0.25 * fx_noise((unsigned)i);
+  }
+  f->e[1234] = NAN; /* a dropped sample: skipped, not drawn */
+  f->history = (sw_plot_history_t){.title = "Mid-span strain, span 2, CRH2 at 80 m/s",
+                                   .sensor = "S06",
+                                   .t_s = f->t,
+                                   .strain_ue = f->e,
+                                   .n = FX_N_T,
+                                   .forced_t0_s = t_enter,
+                                   .forced_t1_s = t_leave,
+                                   .free_t0_s = t_leave,
+                                   .free_t1_s = 20.0,
+                                   .axle_t_s = f->axles,
+                                   .n_axles = na};
+
+  size_t i0 = (size_t)(t_leave * FX_RATE_HZ) + 1;
+  for (size_t i = 0; i < FX_N_FREE; i++) f->ft[i] = f->t[i0 + i], f->fe[i] = f->e[i0 + i];
+  for (size_t k = 0; k < FX_N_F; k++) {
+    double fr = 0.05 * (double)k, r = fr / f1, r2 = fr / 24.6;
+    f->f[k] = fr;
+    f->amp[k] = 0.9 / sqrt((1 - r * r) * (1 - r * r) + (2 * zeta * r) * (2 * zeta * r)) * 0.05 +
+                0.004 / sqrt((1 - r2 * r2) * (1 - r2 * r2) + (0.06 * r2) * (0.06 * r2)) + 0.004 * (1.2 + fx_noise(9000u + (unsigned)k));
+  }
+  f->spectrum = (sw_plot_spectrum_t){.title = "Free vibration and its spectrum, S06",
+                                     .t_s = f->ft,
+                                     .strain_ue = f->fe,
+                                     .n_t = FX_N_FREE,
+                                     .f_hz = f->f,
+                                     .amplitude_ue = f->amp,
+                                     .n_f = FX_N_F,
+                                     .f1_hz = f1,
+                                     .band_lo_hz = f1 * (1 - zeta),
+                                     .band_hi_hz = f1 * (1 + zeta),
+                                     .damping_ratio = zeta,
+                                     .log_amplitude = false};
+
+  for (size_t i = 0; i < FX_N_X; i++) {
+    double x = L * (double)i / (FX_N_X - 1);
+    f->x[i] = x;
+    f->wtrue[i] = 1.62 * sin(SW_PI * x / L) + 0.05 * sin(3 * SW_PI * x / L);
+    f->w[i] = 1.60 * sin(SW_PI * x / L) + 0.04 * sin(3 * SW_PI * x / L) + 0.01 * sin(5 * SW_PI * x / L);
+  }
+  for (size_t s = 0; s < FX_N_S; s++) {
+    static const char *const id[FX_N_S] = {"S01", "S02", "S03", "S04", "S05", "S06", "S07", "S08", "S09", "S10", "S11"};
+    double x = 1.4 + 2.9 * (double)s; /* S02 at 4.3 m: the paper's section b */
+    f->xs[s] = x;
+    f->ids[s] = id[s];
+    double shape = sin(SW_PI * x / L);
+    f->base[s] = 42.0 * shape + 0.4 * fx_noise(100u + (unsigned)s);
+    f->cur[s] = f->base[s] * (s == 1 ? 1.31 : 1.0) + 0.5 * fx_noise(200u + (unsigned)s);
+    f->z[s] = s == 1 ? 6.2 : 1.2 * fabs(fx_noise(300u + (unsigned)s));
+    f->flag[s] = s == 1;
+    f->alpha[s] = s == 1 ? 28 : NAN;
+    f->alpha_ci[s] = s == 1 ? 4 : NAN;
+    f->mb[s] = shape;
+    f->mc[s] = shape * (s == 1 ? 1.27 : 1.0) + 0.01 * fx_noise(400u + (unsigned)s);
+    f->beta[s] = s == 1 ? 27.5 : 1.5 * fx_noise(500u + (unsigned)s);
+  }
+  f->deflection = (sw_plot_deflection_t){.title = "Deflection along span 2 at the mid-span peak (t = 8.36 s)",
+                                         .span_m = L,
+                                         .x_m = f->x,
+                                         .derived_mm = f->w,
+                                         .n = FX_N_X,
+                                         .true_x_m = f->x,
+                                         .true_mm = f->wtrue,
+                                         .n_true = FX_N_X,
+                                         .sensor_x_m = f->xs,
+                                         .n_sensors = FX_N_S,
+                                         .limit_mm = L / 1600 * 1000,
+                                         .limit_label = "L/1600 (TB 10621)"};
+  f->envelope = (sw_plot_envelope_t){.title = "Peak strain along span 2",
+                                     .span_m = L,
+                                     .x_m = f->xs,
+                                     .baseline_ue = f->base,
+                                     .current_ue = f->cur,
+                                     .n = FX_N_S,
+                                     .baseline_label = "baseline 2026-04",
+                                     .current_label = "current 2026-11"};
+  f->degradation = (sw_plot_degradation_t){.title = "Degradation location, span 2",
+                                           .span_m = L,
+                                           .x_m = f->xs,
+                                           .score = f->z,
+                                           .n = FX_N_S,
+                                           .sensor_ids = f->ids,
+                                           .score_label = "<i>z</i>-score of Δ<i>ε</i>",
+                                           .threshold = 3.0,
+                                           .flagged = f->flag,
+                                           .alpha_pct = f->alpha,
+                                           .alpha_ci_pct = f->alpha_ci};
+  f->modes = (sw_plot_modes_t){.title = "First strain mode shape and degradation index",
+                               .span_m = L,
+                               .x_m = f->xs,
+                               .baseline = f->mb,
+                               .current = f->mc,
+                               .n = FX_N_S,
+                               .beta_pct = f->beta,
+                               .baseline_label = "baseline 2026-04",
+                               .current_label = "current 2026-11"};
+  for (size_t i = 0; i < FX_N_CAL; i++) {
+    double a = 5.0 * (double)i;
+    f->ca[i] = a;
+    f->cb[i] = 0.01 + 0.98 * a + 0.004 * a * a + 0.6 * fx_noise(600u + (unsigned)i);
+  }
+  f->calibration = (sw_plot_calibration_t){.title = "Calibration of <i>β</i>(<i>α</i>) at S02 (4.3 m)",
+                                           .alpha_pct = f->ca,
+                                           .beta_pct = f->cb,
+                                           .n = FX_N_CAL,
+                                           .coef = {0.01, 0.98, 0.004},
+                                           .correlation = 0.9994,
+                                           .beta_est_pct = 30.6,
+                                           .beta_lo_pct = 27.1,
+                                           .beta_hi_pct = 34.2,
+                                           .alpha_est_pct = 28,
+                                           .alpha_lo_pct = 24,
+                                           .alpha_hi_pct = 32};
+  static const char *const per[FX_N_P] = {"2026-04", "2026-05", "2026-06", "2026-07",
+                                          "2026-08", "2026-09", "2026-10", "2026-11"};
+  for (size_t p = 0; p < FX_N_P; p++) {
+    f->periods[p] = per[p];
+    f->f1[p] = 8.16 - (p >= 5 ? 0.05 * (double)(p - 4) : 0) + 0.01 * fx_noise(700u + (unsigned)p);
+    f->dmax[p] = 1.60 + (p >= 5 ? 0.06 * (double)(p - 4) : 0) + 0.02 * fx_noise(800u + (unsigned)p);
+    f->pa[p] = p >= 5 ? 9.0 * (double)(p - 4) + 1 : 1.0 + fabs(fx_noise(900u + (unsigned)p));
+    f->pci[p] = 4;
+    f->pa[FX_N_P + p] = 2.0 + 1.5 * fabs(fx_noise(1000u + (unsigned)p));
+    f->pci[FX_N_P + p] = 3;
+  }
+  f->pa[FX_N_P + 3] = NAN; /* a period without an estimate */
+  f->locs[0] = "S02 (4.3 m)";
+  f->locs[1] = "S08 (21.7 m)";
+  f->trends = (sw_plot_trends_t){.title = "Span 2 across monitoring periods",
+                                 .periods = f->periods,
+                                 .n_periods = FX_N_P,
+                                 .f1_hz = f->f1,
+                                 .d_max_mm = f->dmax,
+                                 .f1_limit_hz = 23.58 * pow(L, -0.592),
+                                 .d_limit_mm = L / 1600 * 1000,
+                                 .f1_limit_label = "EN 1991-2 lower bound",
+                                 .d_limit_label = "L/1600",
+                                 .n_locations = 2,
+                                 .location_labels = f->locs,
+                                 .alpha_pct = f->pa,
+                                 .alpha_ci_pct = f->pci};
+}
+
+/* Builds figure `which` (index into fx_names) of the fixture. */
+static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, int which, sw_chart_t **out) {
+  switch (which) {
+  case 0: return sw_plot_history_create(ctx, &f->history, out);
+  case 1: return sw_plot_spectrum_create(ctx, &f->spectrum, out);
+  case 2: return sw_plot_deflection_create(ctx, &f->deflection, out);
+  case 3: return sw_plot_envelope_create(ctx, &f->envelope, out);
+  case 4: return sw_plot_degradation_create(ctx, &f->degradation, out);
+  case 5: return sw_plot_modes_create(ctx, &f->modes, out);
+  case 6: return sw_plot_calibration_create(ctx, &f->calibration, out);
+  default: return sw_plot_trends_create(ctx, &f->trends, out);
+  }
+}
+
+#endif
