@@ -19,6 +19,7 @@
 #define CBAR_GAP_FS 0.9   /* plot to colour bar */
 #define CBAR_W_FS 1.0     /* colour bar width */
 #define RUG_FS 0.9        /* axle marks length */
+#define MIN_PANEL_FS 3.5  /* least panel height */
 
 static const double GRID_GREY = 0.86, FRAME_W = 0.8, GRID_W = 0.5;
 
@@ -448,6 +449,10 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     ax->py = y;
     ax->ph = avail * ax->weight / weights;
     y += ax->ph + bottom;
+    /* under about three lines of text a panel cannot show two y labels */
+    if (ax->ph < MIN_PANEL_FS * fs)
+      return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small: panel %zu would be %.0f pt high, under %.0f pt for %.3g pt text",
+                     W, H, i + 1, ax->ph, MIN_PANEL_FS * fs, fs);
   }
 
   /* y and colour-bar ticks, then the left and right margins */

@@ -33,7 +33,8 @@ void sw_palette_okabe_ito(size_t i, double rgb[3]);
  * cover the range. Writes up to cap ticks to out (each computed as i*step, not by
  * accumulation), their count to *n and the step to *step (may be NULL).
  * SW_EDATA for non-finite or reversed bounds, max_ticks < 2 or cap too small.
- * lo == hi is widened to a unit of its magnitude first. */
+ * lo == hi is widened to a unit of its magnitude first; a range across zero always
+ * takes at least 3 ticks (-s, 0, s), whatever max_ticks. */
 sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_ticks, double *out, size_t cap,
                                size_t *n, double *step);
 

@@ -16,6 +16,17 @@ static double tick_value(long long k, double m, int e) {
   return e >= 0 ? km * pow(10, e) : km / pow(10, -e);
 }
 
+/* floor and ceil that treat a quotient within rounding of an integer as that integer,
+ * so 0.7/0.1 = 6.999999999999999 gives 7 and not a tick beyond the data */
+static double snap_floor(double q) {
+  double r = round(q);
+  return fabs(q - r) <= TICK_EPS * fmax(1, fabs(q)) ? r : floor(q);
+}
+static double snap_ceil(double q) {
+  double r = round(q);
+  return fabs(q - r) <= TICK_EPS * fmax(1, fabs(q)) ? r : ceil(q);
+}
+
 sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_ticks, double *out, size_t cap,
                                size_t *n, double *step) {
   if (!isfinite(lo) || !isfinite(hi) || lo > hi)
@@ -26,13 +37,15 @@ sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_t
     lo -= m / 2;
     hi += m / 2;
   }
+  /* ticks covering a range across zero are at least -s, 0, s */
+  if (max_ticks == 2 && lo < 0 && hi > 0) max_ticks = 3;
   static const double mant[3] = {1, 2, 5};
   double raw = (hi - lo) / (double)(max_ticks - 1);
   int e = (int)floor(log10(raw)) - 1;
   for (int tries = 0; tries < 40; tries++, e++) {
     for (int j = 0; j < 3; j++) {
       double s = tick_value(1, mant[j], e);
-      double i0 = floor(lo / s + TICK_EPS), i1 = ceil(hi / s - TICK_EPS);
+      double i0 = snap_floor(lo / s), i1 = snap_ceil(hi / s);
       if (i1 - i0 + 1 > (double)max_ticks) continue;
       size_t cnt = (size_t)(i1 - i0) + 1;
       if (cnt > cap) return sw_fail(ctx, SW_EDATA, "ticks: %zu ticks do not fit in %zu", cnt, cap);
@@ -84,11 +97,18 @@ void sw_plot_tick_format(double v, double step, char *buf, size_t n) {
     return;
   }
   int e = (int)floor(log10(step) + TICK_EPS);
+  /* exponent of the step's last digit: 0.25 -> -2, 2.5 -> -1, 5 -> 0, 1.5e7 -> 6 */
+  int last = e;
+  while (last > e - 12) {
+    double q = step / pow(10, last);
+    if (fabs(q - round(q)) <= 1e-6 * q) break;
+    last--;
+  }
   int mag = (int)floor(log10(fabs(v)) + TICK_EPS);
   if (e <= -5 || mag >= 6) {
     /* mantissa x 10^mag with the digits the step needs */
     double m = v / pow(10, mag);
-    int dec = mag - e;
+    int dec = mag - last;
     if (dec < 0) dec = 0;
     if (dec > 6) dec = 6;
     char mb[48], eb[16];
@@ -99,7 +119,7 @@ void sw_plot_tick_format(double v, double step, char *buf, size_t n) {
     snprintf(buf, n, "%s×10<sup>%s</sup>", mb, eb);
     return;
   }
-  int dec = e < 0 ? -e : 0;
+  int dec = last < 0 ? -last : 0;
   snprintf(buf, n, "%.*f", dec, v);
   minus_fix(buf, n);
 }
