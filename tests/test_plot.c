@@ -301,17 +301,48 @@ static void check_covers(sw_axes_t *ax, sw_axis_id_t axis, const double *v, size
   if (m >= 2) CHECK(t[0] >= alo && t[m - 1] <= ahi);
 }
 
+/* Charts whose labels do not fit at the first-guess tick spacing, so the measured
+ * thinning has to act: long x numbers with a log y axis of 24 decades, and 40 weekly
+ * period labels on a category axis. */
+#define N_STRESS 2
+static const char *const stress_names[N_STRESS] = {"stress-numbers", "stress-weeks"};
+
+static sw_status_t stress_chart(sw_ctx_t *ctx, int which, sw_chart_t **out) {
+  sw_status_t st = sw_chart_create(ctx, 1, NULL, 9, out);
+  if (st != SW_OK) return st;
+  sw_axes_t *ax = sw_chart_axes(*out, 0);
+  double x[40], y[40];
+  if (which == 0) {
+    for (int i = 0; i < 40; i++) x[i] = 1000000.5 + 0.5 * i, y[i] = pow(10, -12 + 24.0 * i / 39);
+    sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
+    st = sw_axes_series_add(ctx, ax, x, y, 40, NULL, "wide numbers");
+  } else {
+    char names[40][16];
+    const char *lab[40];
+    for (int i = 0; i < 40; i++) {
+      snprintf(names[i], sizeof names[i], "2026-W%02d", i + 1);
+      lab[i] = names[i];
+      x[i] = i, y[i] = sin(i / 5.0);
+    }
+    st = sw_axes_categories_set(ctx, ax, lab, 40);
+    if (st == SW_OK) st = sw_axes_series_add(ctx, ax, x, y, 40, NULL, NULL);
+  }
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, "stress");
+  return st;
+}
+
 static void test_layout_properties(const plot_fixture_t *f) {
   static const int sizes[][2] = {{800, 500}, {1600, 1000}, {3200, 2000}};
   static const double dpis[] = {72, 150, 300};
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   size_t overlaps = 0, outside = 0, drawn = 0;
-  for (int i = 0; i < FX_N_FIG; i++)
+  for (int i = 0; i < FX_N_FIG + N_STRESS; i++)
     for (int s = 0; s < 3; s++)
       for (int d = 0; d < 3; d++) {
         sw_chart_t *c = NULL;
-        CHECK(plot_fixture_chart(&ctx, f, i, &c) == SW_OK);
+        const char *name = i < FX_N_FIG ? fx_names[i] : stress_names[i - FX_N_FIG];
+        CHECK((i < FX_N_FIG ? plot_fixture_chart(&ctx, f, i, &c) : stress_chart(&ctx, i - FX_N_FIG, &c)) == SW_OK);
         int w = sizes[s][0], h = sizes[s][1];
         double dpi = dpis[d];
         sw_status_t st = draw_pixels(&ctx, c, w, h, dpi, NULL);
@@ -333,7 +364,7 @@ static void test_layout_properties(const plot_fixture_t *f) {
             sw_plot_box_t b[64];
             size_t m = sw_axes_tick_labels(ax, (sw_axis_id_t)a, NULL, b, 64);
             if (a == SW_AXIS_Y) CHECK(m >= 2);
-            if (a == SW_AXIS_Y && m < 2) fprintf(stderr, "  %s %dx%d@%g panel %zu: %zu y labels\n", fx_names[i], w, h, dpi, p, m);
+            if (a == SW_AXIS_Y && m < 2) fprintf(stderr, "  %s %dx%d@%g panel %zu: %zu y labels\n", name, w, h, dpi, p, m);
             for (size_t k = 0; k < m && k < 64 && na < 512; k++) all[na++] = b[k];
           }
         }
@@ -344,7 +375,7 @@ static void test_layout_properties(const plot_fixture_t *f) {
               overlaps++;
               if (overlaps < 5)
                 fprintf(stderr, "%s %dx%d@%g: tick labels overlap: (%.1f %.1f %.1f %.1f) (%.1f %.1f %.1f %.1f)\n",
-                        fx_names[i], w, h, dpi, all[a].x, all[a].y, all[a].w, all[a].h, all[b].x, all[b].y, all[b].w,
+                        name, w, h, dpi, all[a].x, all[a].y, all[a].w, all[a].h, all[b].x, all[b].y, all[b].w,
                         all[b].h);
             }
         }
@@ -371,12 +402,12 @@ static void test_layout_properties(const plot_fixture_t *f) {
           check_covers(sw_chart_axes(c, 1), SW_AXIS_Y, f->dmax, FX_N_P);
           check_covers(sw_chart_axes(c, 2), SW_AXIS_Y, f->pa, 2 * FX_N_P);
         }
-        if (check_failed_ > failed_before) fprintf(stderr, "  (%s at %dx%d, %g dpi)\n", fx_names[i], w, h, dpi);
+        if (check_failed_ > failed_before) fprintf(stderr, "  (%s at %dx%d, %g dpi)\n", name, w, h, dpi);
         sw_chart_destroy(c);
       }
   CHECK(overlaps == 0);
   CHECK(outside == 0);
-  CHECK(drawn >= 8 * 7); /* all but the smallest print sizes draw */
+  CHECK(drawn >= (FX_N_FIG + N_STRESS) * 7); /* all but the smallest print sizes draw */
   printf("layout: %zu drawings checked, %zu overlapping label pairs, %zu labels outside\n", drawn, overlaps, outside);
 }
 

@@ -387,6 +387,15 @@ static void axis_layout_copy(plot_axis_t *dst, const plot_axis_t *src) {
 
 /* ------------------------------------------------------------- layout ---- */
 
+/* Distance from the bottom of the plot area to the top of the x tick labels: past the
+ * ticks, and past the lower half of the bottom y tick label, so a wide first x label
+ * cannot touch it. */
+static double xlabels_offset(const sw_chart_t *c, double fs) {
+  double half = text_measure(c, "0", fs, false).h / 2 + YSEP_FS * fs;
+  double off = (TICK_FS + GAP_FS) * fs;
+  return off > half ? off : half;
+}
+
 /* The axis that defines panel i's x axis: its own, or the bottom panel's when shared. */
 static plot_axis_t *xdef(sw_chart_t *c, size_t i) {
   return c->share_x ? &c->panels[c->n_panels - 1]->axis[SW_AXIS_X] : &c->panels[i]->axis[SW_AXIS_X];
@@ -430,7 +439,7 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     ax->axis[SW_AXIS_X].show_labels = xl;
     double bottom = TICK_FS * fs;
     if (xl) {
-      bottom += GAP_FS * fs + tick_h;
+      bottom = xlabels_offset(c, fs) + tick_h;
       const char *lab = xdef(c, i)->label;
       if (lab) bottom += GAP_FS * fs + text_measure(c, lab, 1.1 * fs, false).h;
     }
@@ -515,7 +524,7 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     for (size_t k = 0; k < xa->n_ticks; k++) {
       text_box_t b = text_measure(c, xa->text[k], fs, false);
       double xc = map_x(ax, xa->ticks[k]);
-      xa->box[k] = (sw_plot_box_t){xc - b.w / 2, ax->py + ax->ph + (TICK_FS + GAP_FS) * fs, b.w, b.h};
+      xa->box[k] = (sw_plot_box_t){xc - b.w / 2, ax->py + ax->ph + xlabels_offset(c, fs), b.w, b.h};
     }
     for (size_t k = 0; k < ya->n_ticks; k++) {
       text_box_t b = text_measure(c, ya->text[k], fs, false);
@@ -1117,7 +1126,7 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
   /* axis labels: x centred under the plot, y rotated at the chart's left margin */
   const char *xlab = c->share_x ? c->panels[c->n_panels - 1]->axis[SW_AXIS_X].label : xa->label;
   if (xa->show_labels && xlab) {
-    double y = ax->py + ax->ph + (TICK_FS + GAP_FS) * fs + text_measure(c, "0", fs, false).h + GAP_FS * fs;
+    double y = ax->py + ax->ph + xlabels_offset(c, fs) + text_measure(c, "0", fs, false).h + GAP_FS * fs;
     text_draw(cr, c, xlab, 1.1 * fs, false, ax->px + ax->pw / 2, y, 0.5, 0, BLACK, 0);
   }
   if (ya->label) text_draw(cr, c, ya->label, 1.1 * fs, false, x_label_left, ax->py + ax->ph / 2, 0.5, 0, BLACK, -SW_PI / 2);
