@@ -36,13 +36,15 @@ int main(void) {
   char png[64], pdf[64];
   snprintf(png, sizeof png, "/tmp/bench_plot_%ld.png", (long)getpid());
   snprintf(pdf, sizeof pdf, "/tmp/bench_plot_%ld.pdf", (long)getpid());
-  printf("figure        PNG 1600x1000@150 (ms)   draw only (ms)   PDF 576x360 pt (ms)   median of %d\n", RUNS);
+  printf("figure        PNG 1600x1000@150 (ms)   draw only (ms)   PDF 576x360 pt (ms)   median of %d\n",
+         RUNS);
   for (int i = 0; i < FX_N_FIG; i++) {
     double tp[RUNS], td[RUNS], tf[RUNS];
     for (int r = 0; r < RUNS; r++) {
       sw_chart_t *c = NULL;
       double t0 = now_s();
-      if (plot_fixture_chart(&ctx, f, i, &c) != SW_OK || sw_chart_write_png(&ctx, c, png, 1600, 1000, 150) != SW_OK) {
+      if (plot_fixture_chart(&ctx, f, i, &c) != SW_OK ||
+          sw_chart_write_png(&ctx, c, png, 1600, 1000, 150) != SW_OK) {
         fprintf(stderr, "%s: %s\n", fx_names[i], ctx.msg);
         return 1;
       }

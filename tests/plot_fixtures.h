@@ -10,14 +10,14 @@
 #include "sw_plot.h"
 
 #define FX_RATE_HZ 400.0
-#define FX_N_T 8000  /* 20 s at 400 Hz */
+#define FX_N_T 8000 /* 20 s at 400 Hz */
 #define FX_N_FREE 1600
-#define FX_N_F 501   /* 0..25 Hz by 0.05 Hz */
+#define FX_N_F 501 /* 0..25 Hz by 0.05 Hz */
 #define FX_SPAN_M 32.0
-#define FX_N_S 11    /* sensors */
-#define FX_N_X 65    /* points of a deflection line */
+#define FX_N_S 11 /* sensors */
+#define FX_N_X 65 /* points of a deflection line */
 #define FX_N_CAL 11
-#define FX_N_P 8     /* monitoring periods */
+#define FX_N_P 8 /* monitoring periods */
 #define FX_N_FIG 8
 
 typedef struct plot_fixture {
@@ -62,18 +62,23 @@ static void plot_fixture_fill(plot_fixture_t *f) {
   size_t na = 0;
   for (int car = 0; car < 8; car++)
     for (int b = 0; b < 2; b++)
-      for (int a = 0; a < 2; a++) ax_pos[na++] = 25.0 * car + 3.75 + 17.5 * b + 2.5 * a;
+      for (int a = 0; a < 2; a++)
+        ax_pos[na++] = 25.0 * car + 3.75 + 17.5 * b + 2.5 * a;
   double t_leave = t_enter + (ax_pos[na - 1] + L) / v;
   f->n_axles = na;
-  for (size_t k = 0; k < na; k++) f->axles[k] = t_enter + (ax_pos[k] + L / 2) / v;
+  for (size_t k = 0; k < na; k++)
+    f->axles[k] = t_enter + (ax_pos[k] + L / 2) / v;
   for (size_t i = 0; i < FX_N_T; i++) {
     double t = (double)i / FX_RATE_HZ, e = 0;
     for (size_t k = 0; k < na; k++) {
       double p = v * (t - t_enter) - ax_pos[k]; /* axle position on the span */
-      if (p > 0 && p < L) e += 9.5 * (p < L / 2 ? p / (L / 2) : (L - p) / (L / 2)); /* mid-span influence line */
+      if (p > 0 && p < L)
+        e += 9.5 * (p < L / 2 ? p / (L / 2) : (L - p) / (L / 2)); /* mid-span influence line */
     }
-    if (t > t_enter && t < t_leave) e += 4.0 * sin(2 * SW_PI * f1 * (t - t_enter)) * sin(SW_PI * (t - t_enter) / (t_leave - t_enter));
-    if (t >= t_leave) e += 6.0 * exp(-zeta * 2 * SW_PI * f1 * (t - t_leave)) * sin(2 * SW_PI * f1 * (t - t_leave));
+    if (t > t_enter && t < t_leave)
+      e += 4.0 * sin(2 * SW_PI * f1 * (t - t_enter)) * sin(SW_PI * (t - t_enter) / (t_leave - t_enter));
+    if (t >= t_leave)
+      e += 6.0 * exp(-zeta * 2 * SW_PI * f1 * (t - t_leave)) * sin(2 * SW_PI * f1 * (t - t_leave));
     f->t[i] = t;
     f->e[i] = e + 0.25 * fx_noise((unsigned)i);
   }
@@ -91,12 +96,14 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                                    .n_axles = na};
 
   size_t i0 = (size_t)(t_leave * FX_RATE_HZ) + 1;
-  for (size_t i = 0; i < FX_N_FREE; i++) f->ft[i] = f->t[i0 + i], f->fe[i] = f->e[i0 + i];
+  for (size_t i = 0; i < FX_N_FREE; i++)
+    f->ft[i] = f->t[i0 + i], f->fe[i] = f->e[i0 + i];
   for (size_t k = 0; k < FX_N_F; k++) {
     double fr = 0.05 * (double)k, r = fr / f1, r2 = fr / 24.6;
     f->f[k] = fr;
     f->amp[k] = 0.9 / sqrt((1 - r * r) * (1 - r * r) + (2 * zeta * r) * (2 * zeta * r)) * 0.05 +
-                0.004 / sqrt((1 - r2 * r2) * (1 - r2 * r2) + (0.06 * r2) * (0.06 * r2)) + 0.004 * (1.2 + fx_noise(9000u + (unsigned)k));
+                0.004 / sqrt((1 - r2 * r2) * (1 - r2 * r2) + (0.06 * r2) * (0.06 * r2)) +
+                0.004 * (1.2 + fx_noise(9000u + (unsigned)k));
   }
   f->spectrum = (sw_plot_spectrum_t){.title = "Free vibration and its spectrum, S06",
                                      .t_s = f->ft,
@@ -118,7 +125,8 @@ static void plot_fixture_fill(plot_fixture_t *f) {
     f->w[i] = 1.60 * sin(SW_PI * x / L) + 0.04 * sin(3 * SW_PI * x / L) + 0.01 * sin(5 * SW_PI * x / L);
   }
   for (size_t s = 0; s < FX_N_S; s++) {
-    static const char *const id[FX_N_S] = {"S01", "S02", "S03", "S04", "S05", "S06", "S07", "S08", "S09", "S10", "S11"};
+    static const char *const id[FX_N_S] = {"S01", "S02", "S03", "S04", "S05", "S06",
+                                           "S07", "S08", "S09", "S10", "S11"};
     double x = 1.4 + 2.9 * (double)s; /* S02 at 4.3 m: the paper's section b */
     f->xs[s] = x;
     f->ids[s] = id[s];

@@ -62,7 +62,8 @@ static int copy_file(const char *from, const char *to) {
   }
   char buf[65536];
   size_t n;
-  while ((n = fread(buf, 1, sizeof buf, a)) > 0) fwrite(buf, 1, n, b);
+  while ((n = fread(buf, 1, sizeof buf, a)) > 0)
+    fwrite(buf, 1, n, b);
   fclose(a);
   return fclose(b);
 }
@@ -95,25 +96,30 @@ static bool image_compare(const char *got, const char *name) {
     return true;
   }
   if (!file_exists(ref)) {
-    fprintf(stderr, "%s: reference image missing (%s); new image kept at %s; run with SW_UPDATE_REFERENCE=1 to create it\n",
+    fprintf(stderr,
+            "%s: reference image missing (%s); new image kept at %s; run with SW_UPDATE_REFERENCE=1 to "
+            "create it\n",
             name, ref, got);
     return false;
   }
-  cairo_surface_t *a = cairo_image_surface_create_from_png(got), *b = cairo_image_surface_create_from_png(ref);
+  cairo_surface_t *a = cairo_image_surface_create_from_png(got),
+                  *b = cairo_image_surface_create_from_png(ref);
   bool ok = false;
   if (cairo_surface_status(a) || cairo_surface_status(b)) {
     fprintf(stderr, "%s: cannot read %s or %s\n", name, got, ref);
   } else if (cairo_image_surface_get_width(a) != cairo_image_surface_get_width(b) ||
              cairo_image_surface_get_height(a) != cairo_image_surface_get_height(b)) {
-    fprintf(stderr, "%s: size %dx%d, reference %dx%d; new image at %s\n", name, cairo_image_surface_get_width(a),
-            cairo_image_surface_get_height(a), cairo_image_surface_get_width(b), cairo_image_surface_get_height(b), got);
+    fprintf(stderr, "%s: size %dx%d, reference %dx%d; new image at %s\n", name,
+            cairo_image_surface_get_width(a), cairo_image_surface_get_height(a),
+            cairo_image_surface_get_width(b), cairo_image_surface_get_height(b), got);
   } else {
     int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
     cairo_surface_t *d = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_surface_flush(a), cairo_surface_flush(b), cairo_surface_flush(d);
     const unsigned char *pa = cairo_image_surface_get_data(a), *pb = cairo_image_surface_get_data(b);
     unsigned char *pd = cairo_image_surface_get_data(d);
-    int sa = cairo_image_surface_get_stride(a), sb = cairo_image_surface_get_stride(b), sd = cairo_image_surface_get_stride(d);
+    int sa = cairo_image_surface_get_stride(a), sb = cairo_image_surface_get_stride(b),
+        sd = cairo_image_surface_get_stride(d);
     size_t bad = 0;
     int worst = 0;
     for (int y = 0; y < h; y++)
@@ -121,7 +127,8 @@ static bool image_compare(const char *got, const char *name) {
         const unsigned char *qa = pa + y * sa + 4 * x, *qb = pb + y * sb + 4 * x;
         unsigned char *qd = pd + y * sd + 4 * x;
         int m = 0;
-        for (int k = 0; k < 3; k++) m = abs(qa[k] - qb[k]) > m ? abs(qa[k] - qb[k]) : m;
+        for (int k = 0; k < 3; k++)
+          m = abs(qa[k] - qb[k]) > m ? abs(qa[k] - qb[k]) : m;
         if (m > worst) worst = m;
         if (m > TOL_COUNTS) {
           bad++;
@@ -136,7 +143,9 @@ static bool image_compare(const char *got, const char *name) {
     ok = frac <= TOL_FRACTION;
     if (!ok) {
       cairo_surface_write_to_png(d, diff);
-      fprintf(stderr, "%s: %zu pixels (%.3f %%) differ by more than %d counts (worst %d), allowed %.2f %%\n  new:  %s\n  diff: %s\n  ref:  %s\n",
+      fprintf(stderr,
+              "%s: %zu pixels (%.3f %%) differ by more than %d counts (worst %d), allowed %.2f %%\n  new:  "
+              "%s\n  diff: %s\n  ref:  %s\n",
               name, bad, 100 * frac, TOL_COUNTS, worst, 100 * TOL_FRACTION, got, diff, ref);
     }
     cairo_surface_destroy(d);
@@ -156,7 +165,8 @@ static void test_ticks_nice(void) {
 
   CHECK(sw_plot_ticks_nice(&ctx, 0, 7.3, 10, t, 64, &n, &step) == SW_OK);
   CHECK(n == 9 && step == 1);
-  for (size_t k = 0; k < n && k < 9; k++) CHECK(t[k] == (double)k);
+  for (size_t k = 0; k < n && k < 9; k++)
+    CHECK(t[k] == (double)k);
 
   CHECK(sw_plot_ticks_nice(&ctx, 0, 7.3, 5, t, 64, &n, &step) == SW_OK);
   CHECK(n == 5 && step == 2);
@@ -231,7 +241,8 @@ static void test_ticks_log_and_format(void) {
   sw_plot_tick_format(-1e-17, 0.1, b, sizeof b); /* rounding residue, never "-0.0" */
   CHECK_STR(b, "0");
   sw_plot_tick_format(-2, 1, b, sizeof b);
-  CHECK_STR(b, "\xe2\x88\x92" "2");
+  CHECK_STR(b, "\xe2\x88\x92"
+               "2");
   sw_plot_tick_format(0.3, 0.1, b, sizeof b);
   CHECK_STR(b, "0.3");
   sw_plot_tick_format(12.5, 2.5, b, sizeof b); /* not a 1-2-5 step: still its digits */
@@ -239,7 +250,8 @@ static void test_ticks_log_and_format(void) {
   sw_plot_tick_format(40, 20, b, sizeof b);
   CHECK_STR(b, "40");
   sw_plot_tick_format(2.5e-6, 5e-7, b, sizeof b);
-  CHECK_STR(b, "2.5×10<sup>\xe2\x88\x92" "6</sup>");
+  CHECK_STR(b, "2.5×10<sup>\xe2\x88\x92"
+               "6</sup>");
   sw_plot_tick_format(3e7, 1e7, b, sizeof b);
   CHECK_STR(b, "3×10<sup>7</sup>");
 }
@@ -268,7 +280,8 @@ static bool boxes_meet(sw_plot_box_t a, sw_plot_box_t b) {
 }
 
 /* Draws c as sw_chart_write_png would, without encoding; returns the status. */
-static sw_status_t draw_pixels(sw_ctx_t *ctx, sw_chart_t *c, int w, int h, double dpi, cairo_surface_t **keep) {
+static sw_status_t draw_pixels(sw_ctx_t *ctx, sw_chart_t *c, int w, int h, double dpi,
+                               cairo_surface_t **keep) {
   cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   cairo_t *cr = cairo_create(s);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -276,8 +289,10 @@ static sw_status_t draw_pixels(sw_ctx_t *ctx, sw_chart_t *c, int w, int h, doubl
   cairo_scale(cr, dpi / 72, dpi / 72);
   sw_status_t st = sw_chart_draw(ctx, c, cr, 0, 0, w * 72 / dpi, h * 72 / dpi);
   cairo_destroy(cr);
-  if (keep) *keep = s;
-  else cairo_surface_destroy(s);
+  if (keep)
+    *keep = s;
+  else
+    cairo_surface_destroy(s);
   return st;
 }
 
@@ -313,7 +328,8 @@ static sw_status_t stress_chart(sw_ctx_t *ctx, int which, sw_chart_t **out) {
   sw_axes_t *ax = sw_chart_axes(*out, 0);
   double x[40], y[40];
   if (which == 0) {
-    for (int i = 0; i < 40; i++) x[i] = 1000000.5 + 0.5 * i, y[i] = pow(10, -12 + 24.0 * i / 39);
+    for (int i = 0; i < 40; i++)
+      x[i] = 1000000.5 + 0.5 * i, y[i] = pow(10, -12 + 24.0 * i / 39);
     sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
     st = sw_axes_series_add(ctx, ax, x, y, 40, NULL, "wide numbers");
   } else {
@@ -342,7 +358,8 @@ static void test_layout_properties(const plot_fixture_t *f) {
       for (int d = 0; d < 3; d++) {
         sw_chart_t *c = NULL;
         const char *name = i < FX_N_FIG ? fx_names[i] : stress_names[i - FX_N_FIG];
-        CHECK((i < FX_N_FIG ? plot_fixture_chart(&ctx, f, i, &c) : stress_chart(&ctx, i - FX_N_FIG, &c)) == SW_OK);
+        CHECK((i < FX_N_FIG ? plot_fixture_chart(&ctx, f, i, &c) : stress_chart(&ctx, i - FX_N_FIG, &c)) ==
+              SW_OK);
         int w = sizes[s][0], h = sizes[s][1];
         double dpi = dpis[d];
         sw_status_t st = draw_pixels(&ctx, c, w, h, dpi, NULL);
@@ -364,8 +381,10 @@ static void test_layout_properties(const plot_fixture_t *f) {
             sw_plot_box_t b[64];
             size_t m = sw_axes_tick_labels(ax, (sw_axis_id_t)a, NULL, b, 64);
             if (a == SW_AXIS_Y) CHECK(m >= 2);
-            if (a == SW_AXIS_Y && m < 2) fprintf(stderr, "  %s %dx%d@%g panel %zu: %zu y labels\n", name, w, h, dpi, p, m);
-            for (size_t k = 0; k < m && k < 64 && na < 512; k++) all[na++] = b[k];
+            if (a == SW_AXIS_Y && m < 2)
+              fprintf(stderr, "  %s %dx%d@%g panel %zu: %zu y labels\n", name, w, h, dpi, p, m);
+            for (size_t k = 0; k < m && k < 64 && na < 512; k++)
+              all[na++] = b[k];
           }
         }
         for (size_t a = 0; a < na; a++) {
@@ -374,7 +393,8 @@ static void test_layout_properties(const plot_fixture_t *f) {
             if (boxes_meet(all[a], all[b])) {
               overlaps++;
               if (overlaps < 5)
-                fprintf(stderr, "%s %dx%d@%g: tick labels overlap: (%.1f %.1f %.1f %.1f) (%.1f %.1f %.1f %.1f)\n",
+                fprintf(stderr,
+                        "%s %dx%d@%g: tick labels overlap: (%.1f %.1f %.1f %.1f) (%.1f %.1f %.1f %.1f)\n",
                         name, w, h, dpi, all[a].x, all[a].y, all[a].w, all[a].h, all[b].x, all[b].y, all[b].w,
                         all[b].h);
             }
@@ -408,7 +428,8 @@ static void test_layout_properties(const plot_fixture_t *f) {
   CHECK(overlaps == 0);
   CHECK(outside == 0);
   CHECK(drawn >= (FX_N_FIG + N_STRESS) * 7); /* all but the smallest print sizes draw */
-  printf("layout: %zu drawings checked, %zu overlapping label pairs, %zu labels outside\n", drawn, overlaps, outside);
+  printf("layout: %zu drawings checked, %zu overlapping label pairs, %zu labels outside\n", drawn, overlaps,
+         outside);
 }
 
 /* A log amplitude axis: decades only, covering the data. */
@@ -425,7 +446,8 @@ static void test_log_axis(const plot_fixture_t *f) {
   double t[64], lo, hi, dlo, dhi;
   size_t m = sw_axes_tick_labels(ax, SW_AXIS_Y, t, NULL, 64);
   CHECK(m >= 2);
-  for (size_t k = 0; k < m; k++) CHECK_ABS(log10(t[k]), round(log10(t[k])), 1e-12);
+  for (size_t k = 0; k < m; k++)
+    CHECK_ABS(log10(t[k]), round(log10(t[k])), 1e-12);
   sw_axes_limits_get(ax, SW_AXIS_Y, &lo, &hi);
   finite_minmax(f->amp, FX_N_F, &dlo, &dhi);
   CHECK(lo <= dlo && hi >= dhi);
@@ -484,11 +506,14 @@ static void test_pdf(const plot_fixture_t *f) {
       if (++lines <= 2) continue; /* header and rule */
       char *tok[32];
       int nt = 0;
-      for (char *s = strtok(line, " \t\n"); s && nt < 32; s = strtok(NULL, " \t\n")) tok[nt++] = s;
+      for (char *s = strtok(line, " \t\n"); s && nt < 32; s = strtok(NULL, " \t\n"))
+        tok[nt++] = s;
       if (nt < 6) continue;
       fonts++;
-      if (strcmp(tok[nt - 5], "yes") == 0) embedded++; /* columns from the end: emb sub uni object ID */
-      else fprintf(stderr, "pdffonts: font %s not embedded\n", tok[0]);
+      if (strcmp(tok[nt - 5], "yes") == 0)
+        embedded++; /* columns from the end: emb sub uni object ID */
+      else
+        fprintf(stderr, "pdffonts: font %s not embedded\n", tok[0]);
     }
     CHECK(pp && pclose(pp) == 0);
     CHECK(fonts >= 1 && embedded == fonts);
@@ -571,8 +596,10 @@ static void test_nan_skipped(void) {
     double X2 = pa.x + (2 - xlo) / (xhi - xlo) * pa.w, X05 = pa.x + (0.5 - xlo) / (xhi - xlo) * pa.w;
     double Y1 = pa.y + pa.h - (1 - ylo) / (yhi - ylo) * pa.h;
     CHECK(pixel_grey(img, X05, Y1, 1) < 64); /* the line is there */
-    if (pass == 0) CHECK(pixel_grey(img, X2, Y1, 1) > 240); /* and broken at the NaN */
-    else CHECK(pixel_grey(img, X2, Y1, 1) < 64);
+    if (pass == 0)
+      CHECK(pixel_grey(img, X2, Y1, 1) > 240); /* and broken at the NaN */
+    else
+      CHECK(pixel_grey(img, X2, Y1, 1) < 64);
     cairo_surface_destroy(img);
     sw_chart_destroy(c);
   }
@@ -714,13 +741,15 @@ static void test_draw_on_page(const plot_fixture_t *f) {
     sw_plot_box_t b[64];
     size_t m = sw_axes_tick_labels(sw_chart_axes(c, 0), SW_AXIS_X, NULL, b, 64);
     CHECK(m >= 2);
-    for (size_t k = 0; k < m; k++) CHECK(b[k].x >= 0 && b[k].x + b[k].w <= 515 && b[k].y + b[k].h <= 340);
+    for (size_t k = 0; k < m; k++)
+      CHECK(b[k].x >= 0 && b[k].x + b[k].w <= 515 && b[k].y + b[k].h <= 340);
     sw_chart_destroy(c);
   }
   cairo_get_matrix(cr, &after);
   double rgb[3];
   cairo_pattern_get_rgba(cairo_get_source(cr), &rgb[0], &rgb[1], &rgb[2], NULL);
-  CHECK(memcmp(&before, &after, sizeof before) == 0 && cairo_get_line_width(cr) == 3 && rgb[2] == 0.6); /* restored */
+  CHECK(memcmp(&before, &after, sizeof before) == 0 && cairo_get_line_width(cr) == 3 &&
+        rgb[2] == 0.6); /* restored */
   char path[1200];
   snprintf(path, sizeof path, "%s/page.png", out_dir);
   cairo_surface_write_to_png(s, path);

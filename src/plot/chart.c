@@ -29,8 +29,8 @@ static sw_status_t text_set(sw_ctx_t *ctx, char **dst, const char *markup) {
 }
 
 sw_style_t sw_style_line(size_t i) {
-  sw_style_t s = {.alpha = 1, .line_width_pt = 1.5, .dash = SW_DASH_SOLID, .marker = SW_MARKER_NONE,
-                  .marker_size_pt = 5};
+  sw_style_t s = {
+      .alpha = 1, .line_width_pt = 1.5, .dash = SW_DASH_SOLID, .marker = SW_MARKER_NONE, .marker_size_pt = 5};
   sw_palette_okabe_ito(i, s.rgb);
   return s;
 }
@@ -52,7 +52,8 @@ static void axes_destroy(sw_axes_t *ax) {
   free(ax->items);
   for (int a = 0; a < 3; a++) {
     free(ax->axis[a].label);
-    for (size_t k = 0; k < ax->axis[a].n_cats; k++) free(ax->axis[a].cats[k]);
+    for (size_t k = 0; k < ax->axis[a].n_cats; k++)
+      free(ax->axis[a].cats[k]);
     free(ax->axis[a].cats);
   }
   free(ax);
@@ -60,7 +61,8 @@ static void axes_destroy(sw_axes_t *ax) {
 
 void sw_chart_destroy(sw_chart_t *c) {
   if (!c) return;
-  for (size_t i = 0; i < c->n_panels; i++) axes_destroy(c->panels[i]);
+  for (size_t i = 0; i < c->n_panels; i++)
+    axes_destroy(c->panels[i]);
   if (c->pctx) g_object_unref(c->pctx);
   if (c->fm && c->own_fm) g_object_unref(c->fm);
   free(c->family);
@@ -104,7 +106,8 @@ sw_status_t sw_chart_create(sw_ctx_t *ctx, size_t n_panels, const char *font_fam
     ax->grid = true;
     ax->legend = SW_LEGEND_BEST;
     ax->weight = 1;
-    for (int a = 0; a < 3; a++) ax->axis[a].show_labels = true;
+    for (int a = 0; a < 3; a++)
+      ax->axis[a].show_labels = true;
   }
   c->fm = pango_cairo_font_map_new();
   c->own_fm = true;
@@ -181,11 +184,13 @@ sw_status_t sw_axes_categories_set(sw_ctx_t *ctx, sw_axes_t *ax, const char *con
   if (!c) return SW_ENOMEM;
   for (size_t k = 0; k < n; k++)
     if (!(c[k] = sw_strdup(ctx, labels[k]))) {
-      for (size_t j = 0; j < k; j++) free(c[j]);
+      for (size_t j = 0; j < k; j++)
+        free(c[j]);
       free(c);
       return SW_ENOMEM;
     }
-  for (size_t k = 0; k < a->n_cats; k++) free(a->cats[k]);
+  for (size_t k = 0; k < a->n_cats; k++)
+    free(a->cats[k]);
   free(a->cats);
   a->cats = c;
   a->n_cats = n;
@@ -335,8 +340,8 @@ sw_status_t sw_axes_rug_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, size_
 static sw_status_t region_add(sw_ctx_t *ctx, sw_axes_t *ax, plot_item_kind_t kind, double v0, double v1,
                               const double rgb[3], double alpha, const char *label) {
   if (!isfinite(v0) || !isfinite(v1) || !(v0 < v1))
-    return sw_fail(ctx, SW_EDATA, "shaded %s [%g, %g]: need finite lo < hi", kind == PLOT_XSPAN ? "interval" : "band",
-                   v0, v1);
+    return sw_fail(ctx, SW_EDATA, "shaded %s [%g, %g]: need finite lo < hi",
+                   kind == PLOT_XSPAN ? "interval" : "band", v0, v1);
   plot_item_t *it = item_new(ctx, ax, kind, label);
   if (!it) return ctx ? ctx->status : SW_ENOMEM;
   it->a = v0;
@@ -360,7 +365,8 @@ sw_status_t sw_axes_refline_add(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis,
                                 const sw_style_t *style, const char *label) {
   if (axis != SW_AXIS_X && axis != SW_AXIS_Y)
     return sw_fail(ctx, SW_EDATA, "reference line: axis must be x or y");
-  if (!isfinite(v)) return sw_fail(ctx, SW_EDATA, "reference line \"%s\": value %g is not finite", label ? label : "", v);
+  if (!isfinite(v))
+    return sw_fail(ctx, SW_EDATA, "reference line \"%s\": value %g is not finite", label ? label : "", v);
   if (style_check(ctx, style) != SW_OK) return SW_EDATA;
   plot_item_t *it = item_new(ctx, ax, PLOT_REFLINE, label);
   if (!it) return ctx ? ctx->status : SW_ENOMEM;

@@ -7,19 +7,19 @@
 #include "plot-private.h"
 
 /* Proportions of the layout, in units of the tick-label font size fs. */
-#define PAD_FS 0.7        /* outer margin */
-#define TICK_FS 0.4       /* tick length */
-#define GAP_FS 0.3        /* tick to label, label to axis label */
-#define XSEP_FS 0.6       /* least free space between neighbouring x tick labels */
-#define YSEP_FS 0.2       /* ... between y tick labels */
-#define XSPACING_FS 4.0   /* first guess of the x tick spacing; thinned from there */
-#define YSPACING_FS 2.6   /* ... of the y tick spacing */
-#define MAX_TICKS 20      /* more would be clutter at any size */
-#define PANEL_GAP_FS 1.2  /* between stacked panels */
-#define CBAR_GAP_FS 0.9   /* plot to colour bar */
-#define CBAR_W_FS 1.0     /* colour bar width */
-#define RUG_FS 0.9        /* axle marks length */
-#define MIN_PANEL_FS 3.5  /* least panel height */
+#define PAD_FS 0.7       /* outer margin */
+#define TICK_FS 0.4      /* tick length */
+#define GAP_FS 0.3       /* tick to label, label to axis label */
+#define XSEP_FS 0.6      /* least free space between neighbouring x tick labels */
+#define YSEP_FS 0.2      /* ... between y tick labels */
+#define XSPACING_FS 4.0  /* first guess of the x tick spacing; thinned from there */
+#define YSPACING_FS 2.6  /* ... of the y tick spacing */
+#define MAX_TICKS 20     /* more would be clutter at any size */
+#define PANEL_GAP_FS 1.2 /* between stacked panels */
+#define CBAR_GAP_FS 0.9  /* plot to colour bar */
+#define CBAR_W_FS 1.0    /* colour bar width */
+#define RUG_FS 0.9       /* axle marks length */
+#define MIN_PANEL_FS 3.5 /* least panel height */
 
 static const double GRID_GREY = 0.86, FRAME_W = 0.8, GRID_W = 0.5;
 
@@ -38,10 +38,14 @@ static char *markup_rewrite(const char *in, double size_pt) {
   snprintf(sub, sizeof sub, "<span size='smaller' rise='%ld'>", lround(-0.22 * size_pt * PANGO_SCALE));
   snprintf(sup, sizeof sup, "<span size='smaller' rise='%ld'>", lround(0.40 * size_pt * PANGO_SCALE));
   for (const char *p = in; *p;) {
-    if (strncmp(p, "<sub>", 5) == 0) g_string_append(g, sub), p += 5;
-    else if (strncmp(p, "<sup>", 5) == 0) g_string_append(g, sup), p += 5;
-    else if (strncmp(p, "</sub>", 6) == 0 || strncmp(p, "</sup>", 6) == 0) g_string_append(g, "</span>"), p += 6;
-    else g_string_append_c(g, *p++);
+    if (strncmp(p, "<sub>", 5) == 0)
+      g_string_append(g, sub), p += 5;
+    else if (strncmp(p, "<sup>", 5) == 0)
+      g_string_append(g, sup), p += 5;
+    else if (strncmp(p, "</sub>", 6) == 0 || strncmp(p, "</sup>", 6) == 0)
+      g_string_append(g, "</span>"), p += 6;
+    else
+      g_string_append_c(g, *p++);
   }
   return g_string_free(g, FALSE);
 }
@@ -73,10 +77,11 @@ static text_box_t text_measure(const sw_chart_t *c, const char *markup, double s
 
 /* Draws markup with its box's (halign, valign) point at (x, y), rotated by angle (radians,
  * about that point). Returns the unrotated box. */
-static sw_plot_box_t text_draw(cairo_t *cr, const sw_chart_t *c, const char *markup, double size_pt, bool bold,
-                               double x, double y, double halign, double valign, const double rgb[3],
-                               double angle) {
-  PangoLayout *l = layout_make(c, markup, size_pt, bold, halign == 0.5 ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT);
+static sw_plot_box_t text_draw(cairo_t *cr, const sw_chart_t *c, const char *markup, double size_pt,
+                               bool bold, double x, double y, double halign, double valign,
+                               const double rgb[3], double angle) {
+  PangoLayout *l =
+      layout_make(c, markup, size_pt, bold, halign == 0.5 ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT);
   PangoRectangle r;
   pango_layout_get_extents(l, NULL, &r);
   double w = (double)r.width / PANGO_SCALE, h = (double)r.height / PANGO_SCALE;
@@ -164,7 +169,8 @@ static void panel_range(const sw_axes_t *ax, int which, sw_scale_t sx, sw_scale_
       break;
     case PLOT_RUG:
       if (which == 0)
-        for (size_t k = 0; k < it->n; k++) range_add(r, it->x[k], sx);
+        for (size_t k = 0; k < it->n; k++)
+          range_add(r, it->x[k], sx);
       break;
     case PLOT_XSPAN:
       if (which == 0) range_add(r, it->a, sx), range_add(r, it->b, sx);
@@ -242,11 +248,13 @@ static void labels_thin(plot_axis_t *a, const text_box_t *tb, double len, bool h
     if (fabs(a->ticks[k]) < fabs(a->ticks[origin])) origin = k;
   if (a->scale == SW_SCALE_LOG || a->n_cats) origin = 0;
   for (size_t every = 1; every <= a->n_ticks; every++) {
-    for (size_t k = 0; k < a->n_ticks; k++) a->labelled[k] = (k + a->n_ticks * every - origin) % every == 0;
+    for (size_t k = 0; k < a->n_ticks; k++)
+      a->labelled[k] = (k + a->n_ticks * every - origin) % every == 0;
     if (labels_fit(a, tb, len, horizontal, fs)) return;
   }
   /* not even one label per axis fits two apart: keep just one */
-  for (size_t k = 0; k < a->n_ticks; k++) a->labelled[k] = k == origin;
+  for (size_t k = 0; k < a->n_ticks; k++)
+    a->labelled[k] = k == origin;
 }
 
 /* Fills ticks and label texts of a linear axis with the given step candidate. */
@@ -312,8 +320,8 @@ static sw_status_t log_try(sw_ctx_t *ctx, plot_axis_t *a, const range_t *data, s
 /* Chooses ticks and limits of axis a over data range r for an axis len points long: the
  * densest nice ticks (up to the first-guess spacing) whose labels, measured with Pango,
  * do not overlap; labels are thinned when even the sparsest do. */
-static sw_status_t axis_ticks(sw_ctx_t *ctx, const sw_chart_t *c, plot_axis_t *a, const range_t *r, double len,
-                              bool horizontal, double fs) {
+static sw_status_t axis_ticks(sw_ctx_t *ctx, const sw_chart_t *c, plot_axis_t *a, const range_t *r,
+                              double len, bool horizontal, double fs) {
   text_box_t tb[SW_PLOT_MAX_TICKS];
   if (a->n_cats) {
     a->lo = a->fix_lo, a->hi = a->fix_hi;
@@ -449,8 +457,8 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     ax->ph = bottom; /* kept for the next loop */
   }
   if (avail < 2 * fs * (double)np)
-    return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small for %zu panels with %.3g pt text", W, H, np,
-                   fs);
+    return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small for %zu panels with %.3g pt text", W,
+                   H, np, fs);
   double y = top;
   for (size_t i = 0; i < np; i++) {
     sw_axes_t *ax = c->panels[i];
@@ -460,7 +468,9 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     y += ax->ph + bottom;
     /* under about three lines of text a panel cannot show two y labels */
     if (ax->ph < MIN_PANEL_FS * fs)
-      return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small: panel %zu would be %.0f pt high, under %.0f pt for %.3g pt text",
+      return sw_fail(ctx, SW_EDATA,
+                     "chart of %.0f x %.0f pt is too small: panel %zu would be %.0f pt high, under %.0f pt "
+                     "for %.3g pt text",
                      W, H, i + 1, ax->ph, MIN_PANEL_FS * fs, fs);
   }
 
@@ -492,7 +502,8 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
   /* x ticks; the last label may stick out past the plot, so widen the right margin and redo */
   for (int pass = 0; pass < 3; pass++) {
     double pw = W - left - right;
-    if (pw < 3 * fs) return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too narrow for its text", W, H);
+    if (pw < 3 * fs)
+      return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too narrow for its text", W, H);
     double over = 0;
     for (size_t i = 0; i < np; i++) {
       sw_axes_t *ax = c->panels[i];
@@ -515,7 +526,8 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     right += over;
   }
   if (c->share_x)
-    for (size_t i = 0; i + 1 < np; i++) axis_layout_copy(&c->panels[i]->axis[SW_AXIS_X], xdef(c, i));
+    for (size_t i = 0; i + 1 < np; i++)
+      axis_layout_copy(&c->panels[i]->axis[SW_AXIS_X], xdef(c, i));
 
   /* label boxes in final positions */
   for (size_t i = 0; i < np; i++) {
@@ -562,9 +574,11 @@ static void dash_set(cairo_t *cr, sw_dash_t d, double lw) {
   case SW_DASH_DASHDOT: src = dashdot, n = 4; break;
   default: break;
   }
-  for (int i = 0; i < n; i++) p[i] = src[i] * k;
+  for (int i = 0; i < n; i++)
+    p[i] = src[i] * k;
   cairo_set_dash(cr, n ? p : NULL, n, 0);
-  cairo_set_line_cap(cr, d == SW_DASH_DOTTED || d == SW_DASH_DASHDOT ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+  cairo_set_line_cap(cr, d == SW_DASH_DOTTED || d == SW_DASH_DASHDOT ? CAIRO_LINE_CAP_ROUND
+                                                                     : CAIRO_LINE_CAP_BUTT);
 }
 
 static void marker_path(cairo_t *cr, sw_marker_t m, double x, double y, double size) {
@@ -603,8 +617,10 @@ static void marker_draw(cairo_t *cr, const sw_style_t *s, double x, double y) {
     cairo_stroke(cr);
     return;
   }
-  if (s->marker_open) cairo_set_source_rgb(cr, 1, 1, 1);
-  else source_style(cr, s);
+  if (s->marker_open)
+    cairo_set_source_rgb(cr, 1, 1, 1);
+  else
+    source_style(cr, s);
   cairo_fill_preserve(cr);
   source_style(cr, s);
   cairo_set_line_width(cr, s->marker_open ? 1.2 : 0.5);
@@ -622,7 +638,8 @@ static void markers_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it
   const plot_axis_t *xa = &ax->axis[SW_AXIS_X], *ya = &ax->axis[SW_AXIS_Y];
   if (it->style.marker == SW_MARKER_NONE) return;
   for (size_t k = 0; k < it->n; k++)
-    if (usable(it->x[k], xa->scale) && usable(it->y[k], ya->scale) && inside(xa, it->x[k]) && inside(ya, it->y[k]))
+    if (usable(it->x[k], xa->scale) && usable(it->y[k], ya->scale) && inside(xa, it->x[k]) &&
+        inside(ya, it->y[k]))
       marker_draw(cr, &it->style, map_x(ax, it->x[k]), map_y(ax, it->y[k]));
 }
 
@@ -637,8 +654,10 @@ static void series_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it)
         continue;
       }
       double X = map_x(ax, it->x[k]), Y = map_y(ax, it->y[k]);
-      if (pen) cairo_line_to(cr, X, Y);
-      else cairo_move_to(cr, X, Y);
+      if (pen)
+        cairo_line_to(cr, X, Y);
+      else
+        cairo_move_to(cr, X, Y);
       pen = true;
     }
     cairo_set_line_width(cr, s->line_width_pt);
@@ -692,8 +711,10 @@ static void bars_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
     cairo_fill_preserve(cr);
     bool thick = it->outline && it->outline[k];
     cairo_set_line_width(cr, thick ? 2.4 : 0.6);
-    if (thick) cairo_set_source_rgb(cr, it->style.rgb[0], it->style.rgb[1], it->style.rgb[2]);
-    else cairo_set_source_rgba(cr, 0, 0, 0, 0.6);
+    if (thick)
+      cairo_set_source_rgb(cr, it->style.rgb[0], it->style.rgb[1], it->style.rgb[2]);
+    else
+      cairo_set_source_rgba(cr, 0, 0, 0, 0.6);
     cairo_stroke(cr);
   }
 }
@@ -721,8 +742,8 @@ static void refline_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it
 }
 
 /* Where a reference line's label goes: (X, Y) with alignment (ha, va) and its box. */
-static sw_plot_box_t refline_label_at(const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it, double *X,
-                                      double *Y, double *ha, double *va) {
+static sw_plot_box_t refline_label_at(const sw_chart_t *c, const sw_axes_t *ax, const plot_item_t *it,
+                                      double *X, double *Y, double *ha, double *va) {
   double fs = c->base_pt;
   text_box_t b = text_measure(c, it->text, 0.95 * fs, false);
   if (it->axis == SW_AXIS_Y) {
@@ -750,8 +771,10 @@ static void box_exit(sw_plot_box_t b, double m, double px, double py, double *ex
   double cx = b.x + b.w / 2, cy = b.y + b.h / 2, dx = px - cx, dy = py - cy;
   double hx = b.w / 2 + m, hy = b.h / 2 + m;
   double s = 1;
-  if (fabs(dx) * hy > fabs(dy) * hx) s = dx != 0 ? hx / fabs(dx) : 1;
-  else s = dy != 0 ? hy / fabs(dy) : 1;
+  if (fabs(dx) * hy > fabs(dy) * hx)
+    s = dx != 0 ? hx / fabs(dx) : 1;
+  else
+    s = dy != 0 ? hy / fabs(dy) : 1;
   if (s > 1) s = 1;
   *ex = cx + s * dx, *ey = cy + s * dy;
 }
@@ -825,9 +848,12 @@ static size_t label_boxes(const sw_chart_t *c, const sw_axes_t *ax, sw_plot_box_
   for (size_t i = 0; i < ax->n_items && n < cap; i++) {
     const plot_item_t *it = &ax->items[i];
     double X, Y, ha, va;
-    if (it->kind == PLOT_REFLINE && it->text) out[n++] = refline_label_at(c, ax, it, &X, &Y, &ha, &va);
-    else if (it->kind == PLOT_TEXT && text_box(c, ax, it, &out[n])) n++;
-    else if (it->kind == PLOT_ANNOT && annot_box(c, ax, it, &out[n])) n++;
+    if (it->kind == PLOT_REFLINE && it->text)
+      out[n++] = refline_label_at(c, ax, it, &X, &Y, &ha, &va);
+    else if (it->kind == PLOT_TEXT && text_box(c, ax, it, &out[n]))
+      n++;
+    else if (it->kind == PLOT_ANNOT && annot_box(c, ax, it, &out[n]))
+      n++;
   }
   return n;
 }
@@ -860,8 +886,8 @@ static size_t points_inside(const sw_axes_t *ax, double x, double y, double w, d
         n++;
       }
       /* the segment's midpoint too, so a line crossing the box counts */
-      if (it->kind == PLOT_SERIES && it->style.line_width_pt > 0 && k + 1 < it->n && usable(it->x[k + 1], sx) &&
-          usable(it->y[k + 1], sy)) {
+      if (it->kind == PLOT_SERIES && it->style.line_width_pt > 0 && k + 1 < it->n &&
+          usable(it->x[k + 1], sx) && usable(it->y[k + 1], sy)) {
         double Xm = (X + map_x(ax, it->x[k + 1])) / 2, Ym = (Y + map_y(ax, it->y[k + 1])) / 2;
         if (Xm >= x && Xm <= x + w && Ym >= y && Ym <= y + h) n++;
       }
@@ -940,7 +966,8 @@ static void legend_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax) {
         cairo_set_dash(cr, NULL, 0, 0);
         cairo_set_line_width(cr, 1.0);
         source_style(cr, s);
-        cairo_move_to(cr, (sx0 + sx1) / 2, ym - 0.45 * row), cairo_line_to(cr, (sx0 + sx1) / 2, ym + 0.45 * row);
+        cairo_move_to(cr, (sx0 + sx1) / 2, ym - 0.45 * row),
+            cairo_line_to(cr, (sx0 + sx1) / 2, ym + 0.45 * row);
         cairo_stroke(cr);
       }
       marker_draw(cr, s, (sx0 + sx1) / 2, ym);
@@ -1010,7 +1037,8 @@ static void colorbar_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax)
     if (cb->box[k].x + cb->box[k].w > lab_right) lab_right = cb->box[k].x + cb->box[k].w;
   }
   if (cb->label)
-    text_draw(cr, c, cb->label, 1.1 * fs, false, lab_right + GAP_FS * fs, y0 + h / 2, 0.5, 0, BLACK, -SW_PI / 2);
+    text_draw(cr, c, cb->label, 1.1 * fs, false, lab_right + GAP_FS * fs, y0 + h / 2, 0.5, 0, BLACK,
+              -SW_PI / 2);
 }
 
 /* --------------------------------------------------------------- panel ---- */
@@ -1087,7 +1115,8 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
   }
   cairo_restore(cr);
   for (size_t i = 0; i < ax->n_items; i++)
-    if (ax->items[i].kind == PLOT_SERIES || ax->items[i].kind == PLOT_ERRORBARS) markers_draw(cr, ax, &ax->items[i]);
+    if (ax->items[i].kind == PLOT_SERIES || ax->items[i].kind == PLOT_ERRORBARS)
+      markers_draw(cr, ax, &ax->items[i]);
 
   /* frame and ticks */
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -1119,7 +1148,8 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
   /* tick labels */
   if (xa->show_labels)
     for (size_t k = 0; k < xa->n_ticks; k++)
-      if (xa->labelled[k]) text_draw(cr, c, xa->text[k], fs, false, xa->box[k].x, xa->box[k].y, 0, 0, BLACK, 0);
+      if (xa->labelled[k])
+        text_draw(cr, c, xa->text[k], fs, false, xa->box[k].x, xa->box[k].y, 0, 0, BLACK, 0);
   for (size_t k = 0; k < ya->n_ticks; k++)
     if (ya->labelled[k]) text_draw(cr, c, ya->text[k], fs, false, ya->box[k].x, ya->box[k].y, 0, 0, BLACK, 0);
 
@@ -1129,7 +1159,9 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
     double y = ax->py + ax->ph + xlabels_offset(c, fs) + text_measure(c, "0", fs, false).h + GAP_FS * fs;
     text_draw(cr, c, xlab, 1.1 * fs, false, ax->px + ax->pw / 2, y, 0.5, 0, BLACK, 0);
   }
-  if (ya->label) text_draw(cr, c, ya->label, 1.1 * fs, false, x_label_left, ax->py + ax->ph / 2, 0.5, 0, BLACK, -SW_PI / 2);
+  if (ya->label)
+    text_draw(cr, c, ya->label, 1.1 * fs, false, x_label_left, ax->py + ax->ph / 2, 0.5, 0, BLACK,
+              -SW_PI / 2);
 
   /* labels over the data */
   for (size_t i = 0; i < ax->n_items; i++) {
@@ -1147,9 +1179,12 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
   }
   for (size_t i = 0; i < ax->n_items; i++) {
     const plot_item_t *it = &ax->items[i];
-    if (it->kind == PLOT_REFLINE) refline_label(cr, c, ax, it);
-    else if (it->kind == PLOT_TEXT) text_item_draw(cr, c, ax, it);
-    else if (it->kind == PLOT_ANNOT) annot_draw(cr, c, ax, it);
+    if (it->kind == PLOT_REFLINE)
+      refline_label(cr, c, ax, it);
+    else if (it->kind == PLOT_TEXT)
+      text_item_draw(cr, c, ax, it);
+    else if (it->kind == PLOT_ANNOT)
+      annot_draw(cr, c, ax, it);
   }
   legend_draw(cr, c, ax);
   colorbar_draw(cr, c, ax);
@@ -1160,7 +1195,8 @@ sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, d
   if (!(w > 0) || !(h > 0) || !isfinite(w) || !isfinite(h))
     return sw_fail(ctx, SW_EDATA, "chart draw: rectangle %g x %g is empty", w, h);
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-    return sw_fail(ctx, SW_ESOFTWARE, "chart draw: cairo context in error: %s", cairo_status_to_string(cairo_status(cr)));
+    return sw_fail(ctx, SW_ESOFTWARE, "chart draw: cairo context in error: %s",
+                   cairo_status_to_string(cairo_status(cr)));
   cairo_save(cr);
   cairo_translate(cr, x, y);
   /* text metrics follow this context's transformation and target */
@@ -1175,10 +1211,13 @@ sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, d
   cairo_clip(cr);
   double fs = c->base_pt;
   if (c->title)
-    text_draw(cr, c, c->title, 1.3 * fs, true, c->panels[0]->px + c->panels[0]->pw / 2, PAD_FS * fs, 0.5, 0, BLACK, 0);
-  for (size_t i = 0; i < c->n_panels; i++) panel_draw(cr, c, c->panels[i], PAD_FS * fs);
+    text_draw(cr, c, c->title, 1.3 * fs, true, c->panels[0]->px + c->panels[0]->pw / 2, PAD_FS * fs, 0.5, 0,
+              BLACK, 0);
+  for (size_t i = 0; i < c->n_panels; i++)
+    panel_draw(cr, c, c->panels[i], PAD_FS * fs);
   cairo_restore(cr);
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-    return sw_fail(ctx, SW_ESOFTWARE, "chart draw: cairo failed: %s", cairo_status_to_string(cairo_status(cr)));
+    return sw_fail(ctx, SW_ESOFTWARE, "chart draw: cairo failed: %s",
+                   cairo_status_to_string(cairo_status(cr)));
   return SW_OK;
 }

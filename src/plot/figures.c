@@ -26,7 +26,8 @@ static bool any_finite(const double *v, size_t n) {
 /* Checks a required array: present, n > 0 and at least one finite value. */
 static sw_status_t need(sw_ctx_t *ctx, const char *fig, const char *field, const double *v, size_t n) {
   if (!v || n == 0) return sw_fail(ctx, SW_EDATA, "%s figure: %s is empty (no values given)", fig, field);
-  if (!any_finite(v, n)) return sw_fail(ctx, SW_EDATA, "%s figure: %s has no finite values (all NaN)", fig, field);
+  if (!any_finite(v, n))
+    return sw_fail(ctx, SW_EDATA, "%s figure: %s has no finite values (all NaN)", fig, field);
   return SW_OK;
 }
 
@@ -50,8 +51,10 @@ static sw_style_t style_of(size_t colour, double lw, sw_dash_t dash, sw_marker_t
 
 /* "28 ± 4 %" from a degree and its half-width */
 static void alpha_text(char *buf, size_t n, double a, double ci) {
-  if (isfinite(ci)) snprintf(buf, n, "<i>α</i> = %.0f ± %.0f %%", a, ci);
-  else snprintf(buf, n, "<i>α</i> = %.0f %%", a);
+  if (isfinite(ci))
+    snprintf(buf, n, "<i>α</i> = %.0f ± %.0f %%", a, ci);
+  else
+    snprintf(buf, n, "<i>α</i> = %.0f %%", a);
 }
 
 static double min_spacing(const double *x, size_t n, double fallback) {
@@ -72,7 +75,8 @@ static double min_spacing(const double *x, size_t n, double fallback) {
 sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw_chart_t **out) {
   *out = NULL;
   sw_status_t st;
-  if ((st = need(ctx, "strain history", "t_s", d->t_s, d->n)) || (st = need(ctx, "strain history", "strain_ue", d->strain_ue, d->n)))
+  if ((st = need(ctx, "strain history", "t_s", d->t_s, d->n)) ||
+      (st = need(ctx, "strain history", "strain_ue", d->strain_ue, d->n)))
     return st;
   sw_chart_t *c = NULL;
   char *sensor = esc(d->sensor), buf[256];
@@ -119,7 +123,8 @@ static double interp(const double *x, const double *y, size_t n, double f) {
 sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out) {
   *out = NULL;
   sw_status_t st;
-  if ((st = need(ctx, "spectrum", "f_hz", d->f_hz, d->n_f)) || (st = need(ctx, "spectrum", "amplitude_ue", d->amplitude_ue, d->n_f)))
+  if ((st = need(ctx, "spectrum", "f_hz", d->f_hz, d->n_f)) ||
+      (st = need(ctx, "spectrum", "amplitude_ue", d->amplitude_ue, d->n_f)))
     return st;
   if (d->n_t && ((st = need(ctx, "spectrum", "t_s", d->t_s, d->n_t)) ||
                  (st = need(ctx, "spectrum", "strain_ue", d->strain_ue, d->n_t))))
@@ -156,7 +161,8 @@ sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, 
     }
     sw_style_t r = style_of(C_VERMILLION, 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     if (isfinite(d->damping_ratio))
-      snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> = %.3f Hz, <i>ζ</i> = %.1f %%", d->f1_hz, 100 * d->damping_ratio);
+      snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> = %.3f Hz, <i>ζ</i> = %.1f %%", d->f1_hz,
+               100 * d->damping_ratio);
     else
       snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> = %.3f Hz", d->f1_hz);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->f1_hz, &r, buf));
@@ -178,9 +184,11 @@ fail:
 sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out) {
   *out = NULL;
   sw_status_t st;
-  if ((st = need(ctx, "deflection", "x_m", d->x_m, d->n)) || (st = need(ctx, "deflection", "derived_mm", d->derived_mm, d->n)))
+  if ((st = need(ctx, "deflection", "x_m", d->x_m, d->n)) ||
+      (st = need(ctx, "deflection", "derived_mm", d->derived_mm, d->n)))
     return st;
-  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "deflection figure: span_m = %g must be > 0", d->span_m);
+  if (!(d->span_m > 0))
+    return sw_fail(ctx, SW_EDATA, "deflection figure: span_m = %g must be > 0", d->span_m);
   sw_chart_t *c = NULL;
   char buf[256];
   TRY(chart_new(ctx, 1, d->title, &c));
@@ -223,7 +231,8 @@ sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, 
     return st;
   if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "envelope figure: span_m = %g must be > 0", d->span_m);
   sw_chart_t *c = NULL;
-  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"), *cl = esc(d->current_label ? d->current_label : "current");
+  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
+       *cl = esc(d->current_label ? d->current_label : "current");
   TRY(chart_new(ctx, 1, d->title, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);
   sw_style_t b = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
@@ -247,9 +256,11 @@ fail:
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out) {
   *out = NULL;
   sw_status_t st;
-  if ((st = need(ctx, "degradation", "x_m", d->x_m, d->n)) || (st = need(ctx, "degradation", "score", d->score, d->n)))
+  if ((st = need(ctx, "degradation", "x_m", d->x_m, d->n)) ||
+      (st = need(ctx, "degradation", "score", d->score, d->n)))
     return st;
-  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "degradation figure: span_m = %g must be > 0", d->span_m);
+  if (!(d->span_m > 0))
+    return sw_fail(ctx, SW_EDATA, "degradation figure: span_m = %g must be > 0", d->span_m);
   sw_chart_t *c = NULL;
   char buf[256];
   TRY(chart_new(ctx, 1, d->title, &c));
@@ -303,13 +314,16 @@ fail:
 sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out) {
   *out = NULL;
   sw_status_t st;
-  if ((st = need(ctx, "mode shape", "x_m", d->x_m, d->n)) || (st = need(ctx, "mode shape", "baseline", d->baseline, d->n)) ||
+  if ((st = need(ctx, "mode shape", "x_m", d->x_m, d->n)) ||
+      (st = need(ctx, "mode shape", "baseline", d->baseline, d->n)) ||
       (st = need(ctx, "mode shape", "current", d->current, d->n)))
     return st;
-  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "mode shape figure: span_m = %g must be > 0", d->span_m);
+  if (!(d->span_m > 0))
+    return sw_fail(ctx, SW_EDATA, "mode shape figure: span_m = %g must be > 0", d->span_m);
   bool beta = d->beta_pct && any_finite(d->beta_pct, d->n);
   sw_chart_t *c = NULL;
-  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"), *cl = esc(d->current_label ? d->current_label : "current");
+  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
+       *cl = esc(d->current_label ? d->current_label : "current");
   TRY(chart_new(ctx, beta ? 2 : 1, d->title, &c));
   sw_chart_share_x(c, true);
   sw_axes_t *ax = sw_chart_axes(c, 0);
@@ -345,8 +359,10 @@ fail:
 static void term(char *buf, size_t n, double c, const char *var, bool first) {
   char num[32];
   snprintf(num, sizeof num, "%.3g", fabs(c));
-  if (first) snprintf(buf, n, "%s%s%s", c < 0 ? "−" : "", num, var);
-  else snprintf(buf, n, " %s %s%s", c < 0 ? "−" : "+", num, var);
+  if (first)
+    snprintf(buf, n, "%s%s%s", c < 0 ? "−" : "", num, var);
+  else
+    snprintf(buf, n, " %s %s%s", c < 0 ? "−" : "+", num, var);
 }
 
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out) {
@@ -394,7 +410,8 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
     sw_style_t e = sw_style_scatter(C_VERMILLION, SW_MARKER_DIAMOND);
     e.marker_size_pt = 8;
     TRY(sw_axes_errorbars_add(ctx, ax, &x, &y, isfinite(xl) ? &xl : NULL, isfinite(xh) ? &xh : NULL,
-                              isfinite(yl) ? &yl : NULL, isfinite(yh) ? &yh : NULL, 1, &e, "estimate with interval"));
+                              isfinite(yl) ? &yl : NULL, isfinite(yh) ? &yh : NULL, 1, &e,
+                              "estimate with interval"));
     if (isfinite(xl) && isfinite(xh) && fabs((xh - x) - (x - xl)) < 0.5)
       alpha_text(buf, sizeof buf, x, (xh - xl) / 2);
     else if (isfinite(xl) && isfinite(xh))
@@ -425,19 +442,21 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
       (st = need(ctx, "trends", "d_max_mm", d->d_max_mm, d->n_periods)))
     return st;
   if (d->n_locations && (!d->alpha_pct || !d->location_labels))
-    return sw_fail(ctx, SW_EDATA, "trends figure: %zu locations but no alpha_pct or location_labels", d->n_locations);
+    return sw_fail(ctx, SW_EDATA, "trends figure: %zu locations but no alpha_pct or location_labels",
+                   d->n_locations);
   bool alpha = d->n_locations && any_finite(d->alpha_pct, d->n_locations * d->n_periods);
   size_t np = alpha ? 3 : 2, n = d->n_periods;
   sw_chart_t *c = NULL;
   char buf[256], **cats = NULL;
   double *x = NULL, *xs = NULL, *lo = NULL, *hi = NULL;
   if (!(cats = sw_calloc(ctx, n, sizeof *cats)) || !(x = sw_calloc(ctx, n, sizeof *x)) ||
-      !(xs = sw_calloc(ctx, n, sizeof *xs)) ||
-      !(lo = sw_calloc(ctx, n, sizeof *lo)) || !(hi = sw_calloc(ctx, n, sizeof *hi))) {
+      !(xs = sw_calloc(ctx, n, sizeof *xs)) || !(lo = sw_calloc(ctx, n, sizeof *lo)) ||
+      !(hi = sw_calloc(ctx, n, sizeof *hi))) {
     st = SW_ENOMEM;
     goto fail;
   }
-  for (size_t i = 0; i < n; i++) cats[i] = esc(d->periods[i]), x[i] = (double)i;
+  for (size_t i = 0; i < n; i++)
+    cats[i] = esc(d->periods[i]), x[i] = (double)i;
   TRY(chart_new(ctx, np, d->title, &c));
   sw_chart_share_x(c, true);
   sw_axes_t *a0 = sw_chart_axes(c, 0), *a1 = sw_chart_axes(c, 1), *last = sw_chart_axes(c, np - 1);
@@ -462,7 +481,8 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   TRY(sw_axes_label_set(ctx, a1, SW_AXIS_Y, "<i>d</i><sub>max</sub> (mm)"));
   if (alpha) {
     static const size_t colours[] = {C_VERMILLION, C_BLUE, C_GREEN, C_PURPLE, C_ORANGE, C_SKY};
-    static const sw_marker_t marks[] = {SW_MARKER_DIAMOND, SW_MARKER_CIRCLE, SW_MARKER_SQUARE, SW_MARKER_TRIANGLE};
+    static const sw_marker_t marks[] = {SW_MARKER_DIAMOND, SW_MARKER_CIRCLE, SW_MARKER_SQUARE,
+                                        SW_MARKER_TRIANGLE};
     sw_axes_t *a2 = sw_chart_axes(c, 2);
     for (size_t l = 0; l < d->n_locations; l++) {
       const double *a = d->alpha_pct + l * n;
@@ -484,12 +504,14 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   }
   TRY(sw_axes_categories_set(ctx, last, (const char *const *)cats, n));
   TRY(sw_axes_label_set(ctx, last, SW_AXIS_X, "Monitoring period"));
-  for (size_t i = 0; i < n; i++) g_free(cats[i]);
+  for (size_t i = 0; i < n; i++)
+    g_free(cats[i]);
   free(cats), free(x), free(xs), free(lo), free(hi);
   *out = c;
   return SW_OK;
 fail:
-  for (size_t i = 0; cats && i < n; i++) g_free(cats[i]);
+  for (size_t i = 0; cats && i < n; i++)
+    g_free(cats[i]);
   free(cats), free(x), free(xs), free(lo), free(hi);
   sw_chart_destroy(c);
   return st;

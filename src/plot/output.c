@@ -19,7 +19,8 @@ static cairo_status_t file_write(void *closure, const unsigned char *data, unsig
   return fwrite(data, 1, length, f) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px, double dpi) {
+sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px,
+                               double dpi) {
   if (w_px < 16 || h_px < 16 || w_px > PNG_MAX_PX || h_px > PNG_MAX_PX)
     return sw_fail(ctx, SW_EDATA, "%s: image size %d x %d px: each side must be 16 to %d", path, w_px, h_px,
                    PNG_MAX_PX);
@@ -66,7 +67,8 @@ static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
   errno = 0;
   long long v = strtoll(e, &end, 10);
   if (errno || *end || v < 0)
-    return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970 (a non-negative integer)", e);
+    return sw_fail(ctx, SW_EUSAGE,
+                   "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970 (a non-negative integer)", e);
   time_t t = (time_t)v;
   struct tm tm;
   if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=%s: out of range", e);

@@ -125,7 +125,8 @@ sw_axes_t *sw_chart_axes(sw_chart_t *c, size_t i);
 sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, double y, double w, double h);
 /* Writes a PNG of w_px x h_px pixels at dpi (text sizes are points, so they scale
  * with dpi), white background, atomically (temporary file then rename). */
-sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px, double dpi);
+sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px,
+                               double dpi);
 /* Writes a one-page vector PDF of w_pt x h_pt points, fonts embedded, atomically. The
  * creation and modification dates are SOURCE_DATE_EPOCH when it is set (reproducible
  * builds convention), so the same chart gives the same bytes. */
@@ -271,8 +272,8 @@ typedef struct sw_plot_degradation {
   const char *const *sensor_ids; /* optional */
   const char *score_label;       /* axis label, e.g. "z-score of Δε" */
   double threshold;
-  const unsigned char *flagged;                   /* per sensor, optional */
-  const double *alpha_pct, *alpha_ci_pct;         /* per sensor degree and its ± (NaN: unknown), optional */
+  const unsigned char *flagged;           /* per sensor, optional */
+  const double *alpha_pct, *alpha_ci_pct; /* per sensor degree and its ± (NaN: unknown), optional */
 } sw_plot_degradation_t;
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out);
 
@@ -310,10 +311,10 @@ typedef struct sw_plot_trends {
   const double *f1_hz, *d_max_mm; /* per period */
   double f1_limit_hz, d_limit_mm; /* NaN: none */
   const char *f1_limit_label, *d_limit_label;
-  size_t n_locations;                  /* flagged locations (may be 0: no α panel) */
-  const char *const *location_labels;  /* e.g. "S05 (4.3 m)" */
-  const double *alpha_pct;             /* n_locations x n_periods, row-major */
-  const double *alpha_ci_pct;          /* same shape, ± ; optional */
+  size_t n_locations;                 /* flagged locations (may be 0: no α panel) */
+  const char *const *location_labels; /* e.g. "S05 (4.3 m)" */
+  const double *alpha_pct;            /* n_locations x n_periods, row-major */
+  const double *alpha_ci_pct;         /* same shape, ± ; optional */
 } sw_plot_trends_t;
 sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out);
 

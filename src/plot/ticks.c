@@ -31,7 +31,8 @@ sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_t
                                size_t *n, double *step) {
   if (!isfinite(lo) || !isfinite(hi) || lo > hi)
     return sw_fail(ctx, SW_EDATA, "ticks: range [%g, %g] is not a finite increasing interval", lo, hi);
-  if (max_ticks < 2) return sw_fail(ctx, SW_EDATA, "ticks: at most %zu ticks asked, need at least 2", max_ticks);
+  if (max_ticks < 2)
+    return sw_fail(ctx, SW_EDATA, "ticks: at most %zu ticks asked, need at least 2", max_ticks);
   if (lo == hi) {
     double m = lo != 0 ? pow(10, floor(log10(fabs(lo)))) : 1;
     lo -= m / 2;
@@ -73,7 +74,8 @@ sw_status_t sw_plot_ticks_log(sw_ctx_t *ctx, double lo, double hi, size_t every,
   d1 = ceil(d1 / e) * e;
   size_t cnt = (size_t)((d1 - d0) / e) + 1;
   if (cnt > cap) return sw_fail(ctx, SW_EDATA, "log ticks: %zu decades do not fit in %zu", cnt, cap);
-  for (size_t k = 0; k < cnt; k++) out[k] = pow(10, d0 + e * (double)k);
+  for (size_t k = 0; k < cnt; k++)
+    out[k] = pow(10, d0 + e * (double)k);
   *n = cnt;
   return SW_OK;
 }
