@@ -367,6 +367,7 @@ static void test_layout_properties(const plot_fixture_t *f) {
           /* only a figure too small for its text may refuse, and it says so */
           CHECK(st == SW_EDATA && strstr(ctx.msg, "too") != NULL);
           CHECK(w * 72 / dpi < 300);
+          if (w * 72 / dpi >= 300) fprintf(stderr, "  %s %dx%d@%g: %s\n", name, w, h, dpi, ctx.msg);
           sw_ctx_clear(&ctx);
           sw_chart_destroy(c);
           continue;

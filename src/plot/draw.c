@@ -417,11 +417,19 @@ static double colorbar_extent(const sw_chart_t *c, const sw_axes_t *ax, double f
   return w;
 }
 
+/* Title size: 1.3 fs, smaller (down to 0.8 fs) when the title is wider than the chart. */
+static double title_size(const sw_chart_t *c, double W) {
+  double fs = c->base_pt, size = 1.3 * fs, avail = W - 2 * PAD_FS * fs;
+  double tw = text_measure(c, c->title, size, true).w;
+  if (tw > avail && tw > 0) size = fmax(0.8 * fs, 0.98 * size * avail / tw); /* 2 % for rounding of sizes */
+  return size;
+}
+
 static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
   double fs = c->base_pt, pad = PAD_FS * fs;
   size_t np = c->n_panels;
   double top = pad + 0.6 * fs;
-  if (c->title) top += text_measure(c, c->title, 1.3 * fs, true).h + 0.4 * fs;
+  if (c->title) top += text_measure(c, c->title, title_size(c, W), true).h + 0.4 * fs;
 
   /* ranges */
   range_t xr[SW_PLOT_MAX_PANELS] = {{0}}, yr[SW_PLOT_MAX_PANELS] = {{0}}, shared = {0};
@@ -472,6 +480,21 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
                      "chart of %.0f x %.0f pt is too small: panel %zu would be %.0f pt high, under %.0f pt "
                      "for %.3g pt text",
                      W, H, i + 1, ax->ph, MIN_PANEL_FS * fs, fs);
+  }
+
+  /* texts that cannot be fitted make the chart too small rather than clipped */
+  if (c->title && text_measure(c, c->title, title_size(c, W), true).w > W - 2 * pad)
+    return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small for its title", W, H);
+  for (size_t i = 0; i < np; i++) {
+    sw_axes_t *ax = c->panels[i];
+    const char *lab = ax->axis[SW_AXIS_Y].label;
+    if (lab && text_measure(c, lab, 1.1 * fs, false).w > ax->ph + 2 * fs)
+      return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small for the y label of panel %zu", W, H,
+                     i + 1);
+    lab = xdef(c, i)->label;
+    if (lab && text_measure(c, lab, 1.1 * fs, false).w > W - 2 * pad)
+      return sw_fail(ctx, SW_EDATA, "chart of %.0f x %.0f pt is too small for the x label of panel %zu", W, H,
+                     i + 1);
   }
 
   /* y and colour-bar ticks, then the left and right margins */
@@ -911,6 +934,8 @@ static void legend_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax) {
   if (!n) return;
   double row = fmax(th, 1.1 * fs);
   double w = 2 * pad + sample + 0.5 * fs + tw, h = 2 * pad + (double)n * row;
+  /* in a plot this small the legend would hide the data: the caption has to say it */
+  if (w > 0.6 * ax->pw || h > 0.6 * ax->ph) return;
   double inset = 0.5 * fs;
   /* corners first (preferred on ties), then the middles of the edges and the centre */
   double L = ax->px + inset, C = ax->px + (ax->pw - w) / 2, R = ax->px + ax->pw - inset - w;
@@ -1163,7 +1188,9 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
     text_draw(cr, c, ya->label, 1.1 * fs, false, x_label_left, ax->py + ax->ph / 2, 0.5, 0, BLACK,
               -SW_PI / 2);
 
-  /* labels over the data */
+  /* labels over the data; a span label that would run into another one is left out */
+  sw_plot_box_t spans[16];
+  size_t n_spans = 0;
   for (size_t i = 0; i < ax->n_items; i++) {
     const plot_item_t *it = &ax->items[i];
     if (it->kind == PLOT_XSPAN && it->text) {
@@ -1174,6 +1201,12 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
       if (xc - b.w / 2 < ax->px + 0.3 * fs) xc = ax->px + 0.3 * fs + b.w / 2;
       if (xc + b.w / 2 > ax->px + ax->pw - 0.3 * fs) xc = ax->px + ax->pw - 0.3 * fs - b.w / 2;
       double y = ax->py + (has_rug ? RUG_FS + 0.3 : 0.3) * fs;
+      sw_plot_box_t me = {xc - b.w / 2 - 0.3 * fs, y, b.w + 0.6 * fs, b.h};
+      bool clash = false;
+      for (size_t k = 0; k < n_spans; k++)
+        clash = clash || boxes_meet(me, spans[k]);
+      if (clash) continue;
+      if (n_spans < 16) spans[n_spans++] = me;
       text_draw(cr, c, it->text, 0.95 * fs, false, xc, y, 0.5, 0, DARK, 0);
     }
   }
@@ -1210,9 +1243,13 @@ sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, d
   cairo_rectangle(cr, 0, 0, w, h);
   cairo_clip(cr);
   double fs = c->base_pt;
-  if (c->title)
-    text_draw(cr, c, c->title, 1.3 * fs, true, c->panels[0]->px + c->panels[0]->pw / 2, PAD_FS * fs, 0.5, 0,
-              BLACK, 0);
+  if (c->title) {
+    /* centred over the plots when it fits there, else over the chart */
+    double size = title_size(c, w), tw = text_measure(c, c->title, size, true).w;
+    double xc = c->panels[0]->px + c->panels[0]->pw / 2;
+    if (xc - tw / 2 < PAD_FS * fs || xc + tw / 2 > w - PAD_FS * fs) xc = w / 2;
+    text_draw(cr, c, c->title, size, true, xc, PAD_FS * fs, 0.5, 0, BLACK, 0);
+  }
   for (size_t i = 0; i < c->n_panels; i++)
     panel_draw(cr, c, c->panels[i], PAD_FS * fs);
   cairo_restore(cr);
