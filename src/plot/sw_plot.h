@@ -146,6 +146,9 @@ sw_status_t sw_axes_limits_set(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis, 
 sw_status_t sw_axes_categories_set(sw_ctx_t *ctx, sw_axes_t *ax, const char *const *labels, size_t n);
 /* Grid lines at the major ticks (default on). */
 void sw_axes_grid_set(sw_axes_t *ax, bool on);
+/* Legend position (default SW_LEGEND_BEST: of nine places, the one covering the fewest
+ * points, no label and no reference line). A legend wider or taller than 60 % of its plot
+ * is left out (tiny figures): the caption must then carry it. */
 void sw_axes_legend_set(sw_axes_t *ax, sw_legend_pos_t pos);
 /* Limits of the last drawing (after sw_chart_draw); the colour bar's are its data range. */
 void sw_axes_limits_get(const sw_axes_t *ax, sw_axis_id_t axis, double *lo, double *hi);
