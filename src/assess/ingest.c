@@ -33,6 +33,8 @@ typedef struct ingest {
   /* what the preparation of a file found, for its commit */
   prep_kind_t kind;
   char reason[SW_MSG_MAX + 512];
+  unsigned reject_span;  /* span and period of a rejected record whose header was read (0, "") */
+  char reject_period[16];
   sw_passage_features_t *f;
 } ingest_t;
 
@@ -44,15 +46,38 @@ static sw_period_unit_t period_unit(const sw_config_t *cfg) {
   }
 }
 
-/* Turns a record away: logged, archived with its reason, counted. */
-static sw_status_t reject(ingest_t *in, const char *hash, const char *reason) {
+/* Turns a record away: logged, archived with its reason and, when its header could
+ * be read, its span and period (0, NULL otherwise), counted. */
+static sw_status_t reject_at(ingest_t *in, const char *hash, const char *reason, unsigned span,
+                             const char *period) {
   sw_log(in->ctx, SW_LOG_WARN, "rejected %s", reason);
   in->st->rejected++;
   sw_ctx_t actx;
   sw_ctx_init(&actx);
-  sw_status_t s = sw_archive_put_rejection(&actx, in->a, in->path, hash, reason);
+  sw_status_t s = sw_archive_put_rejection_at(&actx, in->a, in->path, hash, reason, span, period);
   if (s != SW_OK) return sw_fail(in->ctx, s, "%s", actx.msg);
   return SW_OK;
+}
+
+static sw_status_t reject(ingest_t *in, const char *hash, const char *reason) {
+  return reject_at(in, hash, reason, 0, NULL);
+}
+
+/* The span and period of a record whose header was read: false if it names none. */
+static bool record_period(const ingest_t *in, const sw_record_t *r, unsigned *span, char *period, size_t n) {
+  long long t;
+  if (!r->span || sw_time_parse_utc(NULL, r->start_utc, &t, NULL) != SW_OK) return false;
+  *span = r->span;
+  sw_period_id(t, period_unit(in->cfg), period, n);
+  return true;
+}
+
+/* The same for a record whose header was read. */
+static sw_status_t reject_record(ingest_t *in, const char *hash, const char *reason, const sw_record_t *r) {
+  char period[16] = "";
+  unsigned span = 0;
+  bool known = record_period(in, r, &span, period, sizeof period);
+  return reject_at(in, hash, reason, known ? span : 0, known ? period : NULL);
 }
 
 /* Puts a passage's features into the archive (its warnings logged first). */
@@ -73,7 +98,7 @@ static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, co
   if (s == SW_EDATA) {
     char why[SW_MSG_MAX + 512];
     snprintf(why, sizeof why, "%s: %s", where, actx.msg);
-    return reject(in, hash, why);
+    return reject_at(in, hash, why, f->span, f->period);
   }
   if (s != SW_OK) return sw_fail(in->ctx, s, "%s", actx.msg);
   in->st->ingested++;
@@ -96,7 +121,7 @@ static sw_status_t extract(ingest_t *in, const sw_record_t *r, const char *where
 static sw_status_t take_record(ingest_t *in, const sw_record_t *r, const char *hash, const char *where) {
   sw_passage_features_t *f = NULL;
   char why[SW_MSG_MAX + 512];
-  if (extract(in, r, where, &f, why, sizeof why) != SW_OK) return reject(in, hash, why);
+  if (extract(in, r, where, &f, why, sizeof why) != SW_OK) return reject_record(in, hash, why, r);
   sw_status_t s = put_features(in, f, hash, where);
   sw_features_destroy(f);
   return s;
@@ -153,6 +178,8 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   in->path = path;
   in->f = NULL;
   in->reason[0] = '\0';
+  in->reject_span = 0;
+  in->reject_period[0] = '\0';
   in->kind = PREP_SKIP;
   if (has_ext(path, ".truth.csv")) return SW_OK;
   const char *base = strrchr(path, '/');
@@ -222,6 +249,8 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     return SW_OK;
   }
   in->kind = extract(in, r, path, &in->f, in->reason, sizeof in->reason) == SW_OK ? PREP_PASSAGE : PREP_REJECT;
+  if (in->kind == PREP_REJECT && !record_period(in, r, &in->reject_span, in->reject_period, sizeof in->reject_period))
+    in->reject_span = 0;
   sw_record_destroy(r);
   return SW_OK;
 }
@@ -231,7 +260,9 @@ static sw_status_t ingest_commit(ingest_t *in) {
   sw_status_t s = SW_OK;
   switch (in->kind) {
   case PREP_SKIP: in->st->skipped++; break;
-  case PREP_REJECT: s = reject(in, in->hash, in->reason); break;
+  case PREP_REJECT:
+    s = reject_at(in, in->hash, in->reason, in->reject_span, in->reject_period[0] ? in->reject_period : NULL);
+    break;
   case PREP_DUP:
     in->st->duplicates++;
     sw_log(in->ctx, SW_LOG_INFO, "%s: already in the archive, skipped", in->path);

@@ -21,7 +21,8 @@ static json_t *interval(double lo, double hi) {
 }
 
 /* The span's part of the assessment JSON (README, "assess"). */
-static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal) {
+static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
+                         long long rejected) {
   const sw_frequency_summary_t *fq = &a->freq;
   bool hf = a->have_frequency;
   json_t *js = json_object();
@@ -39,6 +40,7 @@ static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, co
   json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
   json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
   json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
+  json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
   json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
   json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
   json_object_set_new(js, "f1_spread_hz", num_or_null(hf ? fq->f1_spread_hz : NAN));
@@ -108,7 +110,7 @@ static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, co
 static sw_status_t assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
                                const sw_bridge_model_t *model, const sw_code_table_t *codes,
                                const sw_span_model_t *sp, const char *period, const char *baseline, json_t **js,
-                               char *used_baseline, size_t ub_len, sw_span_assessment_t **sa) {
+                               char *used_baseline, size_t ub_len, sw_span_assessment_t **sa, long long *rejected) {
   *js = NULL;
   *sa = NULL;
   sw_passage_features_t **cur = NULL, **base = NULL;
@@ -141,7 +143,8 @@ static sw_status_t assess_span(cli_globals_t *g, sw_archive_t *a, const sw_confi
   if (st == SW_OK)
     st = sw_assess_span(&g->ctx, sp, codes, have_cal ? &cal : NULL, &rules, (const sw_passage_features_t *const *)base,
                         nb, (const sw_passage_features_t *const *)cur, nc, sa);
-  if (st == SW_OK) *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL);
+  if (st == SW_OK) st = sw_archive_count_rejections(&g->ctx, a, sp->number, period, rejected);
+  if (st == SW_OK) *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
 done:
   free(text);
   sw_span_calibration_free(&cal);
@@ -220,11 +223,12 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
       json_t *js = NULL;
       sw_span_assessment_t *sa = NULL;
       char used[16] = "";
-      st = assess_span(g, a, cfg, model, codes, sp, period, baseline, &js, used, sizeof used, &sa);
+      long long rejected = 0;
+      st = assess_span(g, a, cfg, model, codes, sp, period, baseline, &js, used, sizeof used, &sa, &rejected);
       if (st == SW_OK && js) {
         char *text = json_dumps(js, JSON_COMPACT | JSON_REAL_PRECISION(15));
         st = text ? sw_archive_put_assessment(&g->ctx, a, model->name, sp->number, period, used,
-                                              (long long)sa->n_used, (long long)(sa->n_passages - sa->n_used),
+                                              (long long)sa->n_used, rejected,
                                               sw_condition_name(sa->condition), text)
                   : sw_fail(&g->ctx, SW_ENOMEM, "out of memory writing the assessment");
         free(text);

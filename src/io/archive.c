@@ -171,6 +171,10 @@ static const char *const schema_v2[] = {
     "ALTER TABLE sensor_features ADD COLUMN area_ue_s ANY CHECK (typeof(area_ue_s) IN ('real', 'null'));\n",
     /* the largest mid-span deflection of the passage from its strain history (m) */
     "ALTER TABLE passages ADD COLUMN d_max_m ANY CHECK (typeof(d_max_m) IN ('real', 'null'));\n",
+    /* the span and period of a rejected record when its header could be read */
+    "ALTER TABLE rejections ADD COLUMN span INTEGER;\n",
+    "ALTER TABLE rejections ADD COLUMN period TEXT;\n",
+    "CREATE INDEX rejections_by_span_period ON rejections(span, period);\n",
     NULL};
 
 /* The migrations, in order: entry i takes the archive from version i to i + 1. A
@@ -186,7 +190,7 @@ static const migration_t migrations[] = {
      "assessments",
      schema_v1},
     {"sensor_features.area_ue_s: quasi-static strain integrated over the passage; passages.d_max_m: largest "
-     "mid-span deflection from the strain history",
+     "mid-span deflection from the strain history; rejections.span, period",
      schema_v2},
 };
 
@@ -260,7 +264,7 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_REJECTION] =
-        "INSERT INTO rejections(sha256, path, reason, rejected_s) VALUES (?1, ?2, ?3, ?4) "
+        "INSERT INTO rejections(sha256, path, reason, rejected_s, span, period) VALUES (?1, ?2, ?3, ?4, ?5, ?6) "
         "ON CONFLICT (sha256, reason) DO NOTHING",
     [ST_FIND_HASH] = "SELECT (SELECT p.passage FROM passages p WHERE p.sha256 = f.sha256 "
                      "ORDER BY p.start_s, p.passage LIMIT 1) FROM files f WHERE f.sha256 = ?1",
@@ -915,6 +919,12 @@ sw_status_t sw_archive_put_passage(sw_ctx_t *ctx, sw_archive_t *a, const sw_pass
 
 sw_status_t sw_archive_put_rejection(sw_ctx_t *ctx, sw_archive_t *a, const char *source_path,
                                      const char *sha256_hex, const char *reason) {
+  return sw_archive_put_rejection_at(ctx, a, source_path, sha256_hex, reason, 0, NULL);
+}
+
+sw_status_t sw_archive_put_rejection_at(sw_ctx_t *ctx, sw_archive_t *a, const char *source_path,
+                                        const char *sha256_hex, const char *reason, unsigned span,
+                                        const char *period) {
   if (!source_path || !reason || !reason[0])
     return sw_fail(ctx, SW_ESOFTWARE, "%s: a rejection needs a source path and a reason", a->path);
   if (!sha_ok(sha256_hex))
@@ -934,6 +944,14 @@ sw_status_t sw_archive_put_rejection(sw_ctx_t *ctx, sw_archive_t *a, const char 
     bind_str(st, 2, source_path);
     bind_str(st, 3, reason);
     sqlite3_bind_int64(st, 4, now);
+    if (span)
+      sqlite3_bind_int64(st, 5, span);
+    else
+      sqlite3_bind_null(st, 5);
+    if (period && period[0])
+      bind_str(st, 6, period);
+    else
+      sqlite3_bind_null(st, 6);
     int rc = step_done(st);
     if (rc != SQLITE_OK) s = db_fail(ctx, a, rc, what);
   }
@@ -1347,4 +1365,22 @@ sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char
     return s;
   }
   return tx_end(ctx, a, own, what);
+}
+
+sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
+                                        long long *n) {
+  *n = 0;
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a, "SELECT count(*) FROM rejections WHERE span = ?1 AND period = ?2", &st,
+                          "counting rejections");
+  if (s) return s;
+  sqlite3_bind_int64(st, 1, span);
+  bind_str(st, 2, period);
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW)
+    *n = sqlite3_column_int64(st, 0);
+  else
+    s = db_fail(ctx, a, rc, "counting rejections");
+  sqlite3_finalize(st);
+  return s;
 }

@@ -252,6 +252,14 @@ sw_status_t sw_archive_put_passage(sw_ctx_t *ctx, sw_archive_t *a, const sw_pass
 /* Stores a rejected file with its reason, in one transaction. */
 sw_status_t sw_archive_put_rejection(sw_ctx_t *ctx, sw_archive_t *a, const char *source_path,
                                      const char *sha256_hex, const char *reason);
+/* The same with the span (0: unknown) and period (NULL: unknown) of the rejected
+ * record, when its header could be read. */
+sw_status_t sw_archive_put_rejection_at(sw_ctx_t *ctx, sw_archive_t *a, const char *source_path,
+                                        const char *sha256_hex, const char *reason, unsigned span,
+                                        const char *period);
+/* Rejected records of a span and period (those whose header named them). */
+sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
+                                        long long *n);
 
 /* Passages of a span (0: every span) and period (NULL: every period), ordered by
  * start time then passage id. *out is an array of *n features (NULL if none), freed

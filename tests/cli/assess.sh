@@ -93,6 +93,25 @@ check '[ $? -eq 73 ]' "unwritable output: 73"
 check '[ -z "$(ls "$T" | grep -v "^\(base\|ok\|dam\|a.db.*\|q.db.*\|qb\|qd\|q.json\|ok.json\|dam.json\|dam2.json\|err\)$")" ]' \
   "no stray files: $(ls "$T" | tr '\n' ' ')"
 
+# a record of the degraded period whose header reads but whose channels are all flat:
+# rejected, and counted in the period's assessment
+python3 - "$T/dam" "$T/flat" << 'PY'
+import glob, os, sys
+src = sorted(glob.glob(sys.argv[1] + "/*.csv"))[0]
+os.makedirs(sys.argv[2], exist_ok=True)
+with open(src) as f, open(sys.argv[2] + "/flat.csv", "w") as o:
+    for line in f:
+        if line.startswith("# passage:"):
+            line = line.rstrip("\n") + "-flat\n"
+        elif not line.startswith("#") and not line.startswith("time_s"):
+            cells = line.rstrip("\n").split(",")
+            line = ",".join([cells[0]] + ["0.0"] * (len(cells) - 1)) + "\n"
+        o.write(line)
+PY
+"$BIN" -q ingest -a "$T/a.db" "$T/flat" > /dev/null 2> "$T/err"
+check '[ $? -eq 1 ] && [ "$(sqlite3 "$T/a.db" "select span || '"'"' '"'"'  || period from rejections")" = "2 2026-11" ]' \
+  "the flat record is rejected with its span and period ($(head -c 200 "$T/err"))"
+
 # ---- calibrate, then assess without --baseline: alpha with its interval ----
 "$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 --jobs 2 > "$T/cal.out" 2> "$T/err"
 check '[ $? -eq 0 ]' "calibrate exits 0 ($(cat "$T/err"))"
@@ -110,6 +129,7 @@ check '[ "$(sq "select count(*) from calibrations c, json_each(c.parameters, '"'
 "$BIN" -q assess -a "$T/a.db" --period 2026-11 -o "$T/cal.json" 2> "$T/err"
 check '[ $? -eq 0 ]' "assess with the calibrated baseline exits 0 ($(cat "$T/err"))"
 check '[ "$(js "$T/cal.json" "s[\"baseline\"]")" = 2026-09 ]' "the calibration's baseline is used"
+check '[ "$(js "$T/cal.json" "s[\"passages_rejected\"]")" = 1 ]' "the rejected record is counted"
 check '[ "$(js "$T/cal.json" "abs(s[\"damage\"][0][\"alpha_pct\"] - 30) <= 5")" = True ]' \
   "alpha at S05 within 5 points of 30 %: $(js "$T/cal.json" "(s['damage'][0]['alpha_pct'], s['damage'][0]['alpha_ci_pct'], s['damage'][0]['alpha_basis'])")"
 check '[ "$(js "$T/cal.json" "s[\"damage\"][0][\"alpha_ci_pct\"][0] <= 30 <= s[\"damage\"][0][\"alpha_ci_pct\"][1]")" = True ]' \
