@@ -921,8 +921,37 @@ static void test_short_elements(void) {
   sw_config_destroy(cfg);
 }
 
+/* One span built alone (the calibration's degraded models) is the same span, to the
+ * bit, as in the whole bridge; the others are left unbuilt. */
+static void test_single_span(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  sw_bridge_model_t *all = NULL, *one = NULL;
+  CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
+  if (!cfg) return;
+  sw_cfg_damage_t z = {2, 4.3, 1.0, 0.3};
+  CHECK(sw_bridge_model_create(&ctx, cfg, &z, 1, &all) == SW_OK);
+  CHECK(sw_bridge_model_create_span(&ctx, cfg, &z, 1, 2, &one) == SW_OK);
+  if (all && one) {
+    const sw_span_model_t *a = &all->spans[1], *b = &one->spans[1];
+    CHECK(a->n_dof == b->n_dof && a->n_modes == b->n_modes && a->n_sensors == b->n_sensors);
+    if (a->n_dof == b->n_dof && a->n_modes == b->n_modes && a->n_sensors == b->n_sensors) {
+      CHECK(memcmp(a->freq_hz, b->freq_hz, a->n_modes * sizeof *a->freq_hz) == 0);
+      CHECK(memcmp(a->mode_strain, b->mode_strain, a->n_sensors * a->n_modes * sizeof *a->mode_strain) == 0);
+      CHECK(memcmp(a->strain_op, b->strain_op, a->n_sensors * a->n_dof * sizeof *a->strain_op) == 0);
+    }
+    CHECK(one->spans[0].n_nodes == 0 && one->spans[0].n_modes == 0 && one->spans[2].n_dof == 0);
+    CHECK(one->spans[0].span_m == all->spans[0].span_m && one->line_length_m == all->line_length_m);
+  }
+  sw_bridge_model_destroy(all);
+  sw_bridge_model_destroy(one);
+  sw_config_destroy(cfg);
+}
+
 int main(void) {
   sw_bridge_model_destroy(NULL); /* accepted, does nothing */
+  test_single_span();
   test_uniform_span();
   test_overhangs();
   test_sensor_strain();

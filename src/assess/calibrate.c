@@ -173,7 +173,7 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
 static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *zone, unsigned span,
                                  double *mode, double *qs) {
   sw_bridge_model_t *m = NULL;
-  sw_status_t st = sw_bridge_model_create(ctx, cfg, zone, zone ? 1 : 0, &m);
+  sw_status_t st = sw_bridge_model_create_span(ctx, cfg, zone, zone ? 1 : 0, span, &m);
   if (st) return st;
   const sw_span_model_t *sp = &m->spans[span - 1];
   double *u = sw_calloc(ctx, sp->n_dof, sizeof *u);

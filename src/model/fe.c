@@ -389,6 +389,11 @@ static sw_status_t build_sensor_ops(sw_ctx_t *ctx, sw_span_model_t *s) {
 
 sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                    size_t n_extra, sw_bridge_model_t **out) {
+  return sw_bridge_model_create_span(ctx, cfg, extra, n_extra, 0, out);
+}
+
+sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
+                                        size_t n_extra, unsigned only_span, sw_bridge_model_t **out) {
   *out = NULL;
   sw_bridge_model_t *m = sw_calloc(ctx, 1, sizeof *m);
   if (!m) return SW_ENOMEM;
@@ -449,6 +454,7 @@ sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const 
       double c = sw_span_local_x(s, dz->x_m);
       zones[nz++] = (zone_t){c - dz->length_m / 2, c + dz->length_m / 2, dz->alpha};
     }
+    if (only_span && s->number != only_span) continue;
     st = build_mesh(ctx, s, cfg->mesh.max_element_m, zones, nz);
     if (st == SW_OK) st = assemble_and_solve(ctx, s, &cfg->bridge.section, zones, nz, cfg->mesh.modes);
     if (st == SW_OK) st = build_sensor_ops(ctx, s);

@@ -93,6 +93,12 @@ typedef struct sw_bridge_model {
  * cfg must outlive the model. Caller destroys with sw_bridge_model_destroy. */
 sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                    size_t n_extra, sw_bridge_model_t **out);
+/* The same, but only span only_span (1-based; 0: every span) is meshed and solved:
+ * the others keep their geometry, properties and sensor lists with no elements,
+ * matrices or modes (n_nodes 0). For work on one span, e.g. the calibration's many
+ * degraded models. */
+sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
+                                        size_t n_extra, unsigned only_span, sw_bridge_model_t **out);
 /* Frees a model; accepts NULL and half-built models. */
 void sw_bridge_model_destroy(sw_bridge_model_t *m);
 
