@@ -9,7 +9,9 @@
 # - healthy against healthy over many seeds, and conditions III/IV (one speed, one
 #   load class), report nothing;
 # - Table 6: f1 falls and d_max rises with alpha at mid-span.
-# SW_QUICK=1 (the sanitizer build) runs a subset.
+# SW_QUICK=1 (the sanitizer build, some ten times slower) runs a subset: conditions
+# V, IX, XI, II, one healthy seed, III healthy, two repetitions, three degrees of the
+# trend.
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
 QUICK=${SW_QUICK:-0}
@@ -25,32 +27,34 @@ sim() {
 }
 dmg() { echo "--damage span=2,x=$1,length=1,alpha=$2"; }
 
+# full QUICK PERIOD ...: simulate only in the full run unless QUICK says "q"
+full() { if [ "$QUICK" != 1 ] || [ "$1" = q ]; then shift; sim "$@"; fi; }
 sim 2026-01 1 base
 # Table 7, single and multiple zones at sensors (alpha chosen across the range)
-sim 2027-01 11 4.3:30 $(dmg 4.3 0.30)
-sim 2027-02 12 12.3:20 $(dmg 12.3 0.20)
-sim 2027-03 13 16.3:40 $(dmg 16.3 0.40)
-sim 2027-04 14 22.3:15 $(dmg 22.3 0.15)
-sim 2027-05 15 4.3:25,22.3:35 $(dmg 4.3 0.25) $(dmg 22.3 0.35)
-sim 2027-06 16 12.3:30,26.3:20 $(dmg 12.3 0.30) $(dmg 26.3 0.20)
-sim 2027-07 17 4.3:15,12.3:30,26.3:45 $(dmg 4.3 0.15) $(dmg 12.3 0.30) $(dmg 26.3 0.45)
-sim 2027-08 18 8.3:20,12.3:35,23.3:10 $(dmg 8.3 0.20) $(dmg 12.3 0.35) $(dmg 23.3 0.10)
+full q 2027-01 11 4.3:30 $(dmg 4.3 0.30)
+full - 2027-02 12 12.3:20 $(dmg 12.3 0.20)
+full - 2027-03 13 16.3:40 $(dmg 16.3 0.40)
+full - 2027-04 14 22.3:15 $(dmg 22.3 0.15)
+full q 2027-05 15 4.3:25,22.3:35 $(dmg 4.3 0.25) $(dmg 22.3 0.35)
+full - 2027-06 16 12.3:30,26.3:20 $(dmg 12.3 0.30) $(dmg 26.3 0.20)
+full q 2027-07 17 4.3:15,12.3:30,26.3:45 $(dmg 4.3 0.15) $(dmg 12.3 0.30) $(dmg 26.3 0.45)
+full - 2027-08 18 8.3:20,12.3:35,23.3:10 $(dmg 8.3 0.20) $(dmg 12.3 0.35) $(dmg 23.3 0.10)
 # Table 4: I at mid-span (section a, 15.75 m: between sensors, so only the location is
 # judged), II at sections b and c (4.3 m, 9.7 m from the sliding bearing = 21.8 m),
 # III at one speed, IV all full load
-sim 2027-09 19 15.75:30~ $(dmg 15.75 0.30)
-sim 2027-10 20 4.3:30,21.8:30~ $(dmg 4.3 0.30) $(dmg 21.8 0.30)
-sim 2027-11 21 16.3:30 --speed 74 $(dmg 16.3 0.30)
-sim 2027-12 22 16.3:30 --load full $(dmg 16.3 0.30)
+full - 2027-09 19 15.75:30~ $(dmg 15.75 0.30)
+full q 2027-10 20 4.3:30,21.8:30~ $(dmg 4.3 0.30) $(dmg 21.8 0.30)
+full - 2027-11 21 16.3:30 --speed 74 $(dmg 16.3 0.30)
+full - 2027-12 22 16.3:30 --load full $(dmg 16.3 0.30)
 # III and IV healthy: one speed, one load class
-sim 2028-01 31 - --speed 73
-sim 2028-02 32 - --speed 82
-sim 2028-03 33 - --load full
-sim 2028-04 34 - --load partial
+full q 2028-01 31 - --speed 73
+full - 2028-02 32 - --speed 82
+full - 2028-03 33 - --load full
+full - 2028-04 34 - --load partial
 # healthy against healthy, other seeds (20 of them)
 n_healthy=20
 n_rep=10
-[ "$QUICK" = 1 ] && n_healthy=4 && n_rep=4
+[ "$QUICK" = 1 ] && n_healthy=1 && n_rep=2
 # month I (1-based) counted from January of year Y: month Y I
 month() { echo "$(($1 + ($2 - 1) / 12))-$(printf %02d $((($2 - 1) % 12 + 1)))"; }
 i=1
@@ -67,7 +71,9 @@ done
 # Table 6: alpha 0, 10 ... 50 % at mid-span (sensor S17), the same passages (seed)
 # each time, as the paper keeps speed and load
 sim 2034-12 300 - --passages 30
-for a in 10 20 30 40 50; do
+degrees="10 20 30 40 50"
+[ "$QUICK" = 1 ] && degrees="20 40"
+for a in $degrees; do
   sim "2034-$(printf %02d $((a / 10)))" 300 16.3:$a $(dmg 16.3 "0.$a")
 done
 
@@ -127,7 +133,7 @@ if any(b >= a for a, b in zip(f1s, f1s[1:])):
     fails.append(f"Table 6: f1 does not fall monotonically: {trend}")
 if any(b <= a for a, b in zip(dms, dms[1:])):
     fails.append(f"Table 6: d_max does not rise monotonically: {trend}")
-if cover[1] == 0 or cover[0] < 0.9 * cover[1]:
+if cover[1] == 0 or cover[0] < (0.9 if cover[1] >= 10 else 1.0) * cover[1]:
     fails.append(f"interval coverage {cover[0]}/{cover[1]} below 9 in 10")
 print(f"alpha error: max {max(abs(e) for e in alpha_err):.2f} points, mean {sum(alpha_err)/len(alpha_err):+.2f}, "
       f"{len(alpha_err)} estimates; interval coverage {cover[0]}/{cover[1]}")
