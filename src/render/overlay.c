@@ -55,6 +55,20 @@ void sw_render_ticks(double lo, double hi, sw_render_info_t *in) {
   in->n_ticks = n + 1;
 }
 
+/* Width in pixels of s set at size. */
+static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
+  PangoFontDescription *fd = pango_font_description_new();
+  pango_font_description_set_family(fd, r->font);
+  pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
+  pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
+  pango_layout_set_font_description(r->layout, fd);
+  pango_font_description_free(fd);
+  pango_layout_set_text(r->layout, s, -1);
+  PangoRectangle logical;
+  pango_layout_get_pixel_extents(r->layout, NULL, &logical);
+  return logical.width;
+}
+
 /* Draws text with its logical box aligned at (x, y): ax, ay 0 = left/top, 0.5 =
  * centre, 1 = right/bottom. Returns the width drawn in pixels. */
 static double text(sw_renderer_t *r, cairo_t *cr, const char *s, double x, double y, double size, bool bold,
@@ -78,6 +92,7 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
   const sw_render_layout_t *L = &r->lay;
   const sw_render_info_t *in = &r->info;
   const sw_bridge_model_t *m = sc->model;
+  memset(r->info.colorbar_px, 0, sizeof r->info.colorbar_px);
   double fp = r->font_px;
   cairo_t *cr = cairo_create(r->surf);
   pango_cairo_update_context(cr, r->pctx);
@@ -108,7 +123,10 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
       double qx, qy;
       if (sw_render_project_world(r, X, yz[q][0], yz[q][1], &qx, &qy) && qy < py) px = qx, py = qy;
     }
-    if (!isfinite(py)) continue;
+    /* only over a deck in the picture (a focused figure cuts its neighbours) */
+    if (!isfinite(py) || px < L->view_x || px > L->view_x + L->view_w || py < L->view_y ||
+        py > L->view_y + L->view_h)
+      continue;
     char b[32];
     snprintf(b, sizeof b, "span %u", s->number);
     text(r, cr, b, px, py - 0.5 * fp, fp, true, 0.5, 1, INK);
@@ -116,9 +134,15 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
 
   if (in->has_colorbar) {
     /* caption, then the bar one pixel row at a time in the map's own colours */
-    text(r, cr, "bottom-fibre", L->bar_x, L->bar_y - 2.4 * fp, 0.9 * fp, false, 0, 1, INK);
-    text(r, cr, "strain (\u00b5\u03b5)", L->bar_x, L->bar_y - 0.8 * fp, 0.9 * fp, false, 0, 1, INK);
+    /* caption over the bar, moved left as far as it must to stay inside the image */
+    const char *cap[2] = {"bottom-fibre", "strain (\u00b5\u03b5)"};
+    for (int k = 0; k < 2; k++) {
+      double cw = measure(r, cap[k], 0.9 * fp, false), cx = fmin(L->bar_x, (double)r->w - 0.4 * fp - cw);
+      text(r, cr, cap[k], cx, L->bar_y - (k ? 0.8 : 2.4) * fp, 0.9 * fp, false, 0, 1, INK);
+    }
     double y0 = round(L->bar_y), y1 = round(L->bar_y + L->bar_h), x0 = round(L->bar_x), bw = round(L->bar_w);
+    r->info.colorbar_px[0] = x0, r->info.colorbar_px[1] = y0, r->info.colorbar_px[2] = bw;
+    r->info.colorbar_px[3] = y1 - y0;
     for (double y = y0; y < y1; y++) {
       double rgb[3];
       sw_colormap(SW_COLORMAP_VIRIDIS, (y1 - 1 - y) / (y1 - 1 - y0), rgb);

@@ -34,6 +34,11 @@ typedef struct sw_render_layout {
   double legend_y;              /* baseline band of the legend */
 } sw_render_layout_t;
 
+/* A vertex of the arrays handed to glDrawArrays. */
+typedef struct sw_render_vertex {
+  GLfloat p[3], n[3], c[3];
+} sw_render_vertex_t;
+
 struct sw_renderer {
   size_t w, h;   /* final image */
   size_t ss;     /* supersampling factor */
@@ -56,6 +61,8 @@ struct sw_renderer {
   size_t work_n;
   size_t *offs;   /* first node of each span in work */
   size_t offs_n;
+  sw_render_vertex_t *tri, *lin; /* lit triangles and unlit line segments, grown as needed */
+  size_t n_tri, cap_tri, n_lin, cap_lin;
 
   double view[16], proj[16]; /* camera of the last draw, column-major as GL */
   sw_render_layout_t lay;

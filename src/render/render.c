@@ -163,6 +163,8 @@ void sw_renderer_destroy(sw_renderer_t *r) {
   free(r->rgb);
   free(r->work);
   free(r->offs);
+  free(r->tri);
+  free(r->lin);
   free(r);
 }
 

@@ -233,7 +233,69 @@ static void camera(sw_renderer_t *r, block_t *blocks, size_t nb, const sw_bridge
   }
 }
 
-/* ---- drawing ---- */
+/* ---- drawing ----
+ * Geometry is collected into vertex arrays and drawn with one glDrawArrays per kind.
+ * Drawn with glBegin/glEnd, the same figure came out with a handful of pixels changed
+ * from one draw to the next in one context (Mesa 22.3 llvmpipe; the changes did not
+ * follow a period, as if they came from where the immediate-mode buffer wraps), so a
+ * reused renderer did not repeat a fresh one's bytes; with arrays it does. */
+
+typedef struct em {
+  sw_renderer_t *r;
+  int mode; /* EM_QUADS: 4 vertices make two triangles; EM_LOOP: a closed polyline */
+  GLfloat n[3], c[3];
+  sw_render_vertex_t q[4], first, prev;
+  size_t nq;
+  bool oom;
+} em_t;
+
+enum { EM_QUADS, EM_LOOP };
+
+static void em_push(em_t *e, sw_render_vertex_t **buf, size_t *n, size_t *cap, const sw_render_vertex_t *v) {
+  if (e->oom) return;
+  if (*n == *cap) {
+    size_t nc = *cap ? 2 * *cap : 4096;
+    sw_render_vertex_t *p = sw_realloc(NULL, *buf, nc, sizeof *p);
+    if (!p) {
+      e->oom = true;
+      return;
+    }
+    *buf = p, *cap = nc;
+  }
+  (*buf)[(*n)++] = *v;
+}
+
+static void em_begin(em_t *e, int mode) { e->mode = mode, e->nq = 0; }
+static void em_color(em_t *e, const double rgb[3]) {
+  for (int i = 0; i < 3; i++) e->c[i] = (GLfloat)rgb[i];
+}
+static void em_normal(em_t *e, double x, double y, double z) {
+  e->n[0] = (GLfloat)x, e->n[1] = (GLfloat)y, e->n[2] = (GLfloat)z;
+}
+static void em_vertex(em_t *e, double x, double y, double z) {
+  sw_render_vertex_t v = {{(GLfloat)x, (GLfloat)y, (GLfloat)z}, {e->n[0], e->n[1], e->n[2]}, {e->c[0], e->c[1], e->c[2]}};
+  sw_renderer_t *r = e->r;
+  if (e->mode == EM_QUADS) {
+    e->q[e->nq++] = v;
+    if (e->nq == 4) {
+      const int idx[6] = {0, 1, 2, 0, 2, 3};
+      for (int k = 0; k < 6; k++) em_push(e, &r->tri, &r->n_tri, &r->cap_tri, &e->q[idx[k]]);
+      e->nq = 0;
+    }
+  } else {
+    if (e->nq++ == 0)
+      e->first = v;
+    else
+      em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->prev), em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &v);
+    e->prev = v;
+  }
+}
+static void em_end(em_t *e) {
+  sw_renderer_t *r = e->r;
+  if (e->mode == EM_LOOP && e->nq > 1)
+    em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->prev), em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->first);
+  e->nq = 0;
+}
 
 static void colour_of(double t, double rgb[3]) {
   if (isnan(t))
@@ -242,27 +304,27 @@ static void colour_of(double t, double rgb[3]) {
     sw_colormap(SW_COLORMAP_VIRIDIS, t, rgb);
 }
 
-static void box(double x0, double x1, double y0, double y1, double z0, double z1, const double rgb[3]) {
-  glColor3dv(rgb);
-  glBegin(GL_QUADS);
-  glNormal3d(0, 0, -1);
-  glVertex3d(x0, y0, z0), glVertex3d(x1, y0, z0), glVertex3d(x1, y1, z0), glVertex3d(x0, y1, z0);
-  glNormal3d(0, 0, 1);
-  glVertex3d(x0, y0, z1), glVertex3d(x0, y1, z1), glVertex3d(x1, y1, z1), glVertex3d(x1, y0, z1);
-  glNormal3d(0, -1, 0);
-  glVertex3d(x0, y0, z0), glVertex3d(x0, y0, z1), glVertex3d(x1, y0, z1), glVertex3d(x1, y0, z0);
-  glNormal3d(0, 1, 0);
-  glVertex3d(x0, y1, z0), glVertex3d(x1, y1, z0), glVertex3d(x1, y1, z1), glVertex3d(x0, y1, z1);
-  glNormal3d(-1, 0, 0);
-  glVertex3d(x0, y0, z0), glVertex3d(x0, y1, z0), glVertex3d(x0, y1, z1), glVertex3d(x0, y0, z1);
-  glNormal3d(1, 0, 0);
-  glVertex3d(x1, y0, z0), glVertex3d(x1, y0, z1), glVertex3d(x1, y1, z1), glVertex3d(x1, y1, z0);
-  glEnd();
+static void box(em_t *e, double x0, double x1, double y0, double y1, double z0, double z1, const double rgb[3]) {
+  em_color(e, rgb);
+  em_begin(e, EM_QUADS);
+  em_normal(e, 0, 0, -1);
+  em_vertex(e, x0, y0, z0), em_vertex(e, x1, y0, z0), em_vertex(e, x1, y1, z0), em_vertex(e, x0, y1, z0);
+  em_normal(e, 0, 0, 1);
+  em_vertex(e, x0, y0, z1), em_vertex(e, x0, y1, z1), em_vertex(e, x1, y1, z1), em_vertex(e, x1, y0, z1);
+  em_normal(e, 0, -1, 0);
+  em_vertex(e, x0, y0, z0), em_vertex(e, x0, y0, z1), em_vertex(e, x1, y0, z1), em_vertex(e, x1, y0, z0);
+  em_normal(e, 0, 1, 0);
+  em_vertex(e, x0, y1, z0), em_vertex(e, x1, y1, z0), em_vertex(e, x1, y1, z1), em_vertex(e, x0, y1, z1);
+  em_normal(e, -1, 0, 0);
+  em_vertex(e, x0, y0, z0), em_vertex(e, x0, y1, z0), em_vertex(e, x0, y1, z1), em_vertex(e, x0, y0, z1);
+  em_normal(e, 1, 0, 0);
+  em_vertex(e, x1, y0, z0), em_vertex(e, x1, y0, z1), em_vertex(e, x1, y1, z1), em_vertex(e, x1, y1, z0);
+  em_end(e);
 }
 
 /* A pier column with rounded ends (semicircles of radius = half its thickness along
  * the line), the usual shape of the piers of Chinese high-speed lines. */
-static void column(const block_t *b, const double rgb[3]) {
+static void column(em_t *e, const block_t *b, const double rgb[3]) {
   enum { SEG = 10 }; /* segments per semicircle */
   double xc = (b->x0 + b->x1) / 2, rad = (b->x1 - b->x0) / 2;
   double yc[2] = {b->y1 - rad, b->y0 + rad};
@@ -275,56 +337,56 @@ static void column(const block_t *b, const double rgb[3]) {
       px[n] = xc + rad * nx[n], py[n] = yc[end] + rad * ny[n];
       n++;
     }
-  glColor3dv(rgb);
-  glBegin(GL_QUADS);
+  em_color(e, rgb);
+  em_begin(e, EM_QUADS);
   for (size_t k = 0; k < n; k++) {
     size_t j = (k + 1) % n;
-    glNormal3d(nx[k], ny[k], 0);
-    glVertex3d(px[k], py[k], b->z0), glVertex3d(px[k], py[k], b->z1);
-    glNormal3d(nx[j], ny[j], 0);
-    glVertex3d(px[j], py[j], b->z1), glVertex3d(px[j], py[j], b->z0);
+    em_normal(e, nx[k], ny[k], 0);
+    em_vertex(e, px[k], py[k], b->z0), em_vertex(e, px[k], py[k], b->z1);
+    em_normal(e, nx[j], ny[j], 0);
+    em_vertex(e, px[j], py[j], b->z1), em_vertex(e, px[j], py[j], b->z0);
   }
-  glEnd();
+  em_end(e);
 }
 
 /* One rectangle of the section extruded over the span's nodes, each node lowered by
  * its (magnified) deflection; colour per node, normal per face. */
-static void girder_rect(const sw_span_model_t *s, const sw_render_rect_t *q, const double *w, const double *t) {
+static void girder_rect(em_t *e, const sw_span_model_t *s, const sw_render_rect_t *q, const double *w, const double *t) {
   size_t n = s->n_nodes;
   double X0 = s->line_start_m;
   double c0[3], c1[3];
-  glBegin(GL_QUADS);
+  em_begin(e, EM_QUADS);
   for (size_t i = 0; i + 1 < n; i++) {
     double xa = X0 + s->x_node[i], xb = X0 + s->x_node[i + 1];
     double da = -w[i], db = -w[i + 1], slope = (db - da) / (xb - xa), nl = sqrt(1 + slope * slope);
     colour_of(t[i], c0), colour_of(t[i + 1], c1);
     /* soffit */
-    glNormal3d(slope / nl, 0, -1 / nl);
-    glColor3dv(c0), glVertex3d(xa, q->y0, q->z0 + da), glVertex3d(xa, q->y1, q->z0 + da);
-    glColor3dv(c1), glVertex3d(xb, q->y1, q->z0 + db), glVertex3d(xb, q->y0, q->z0 + db);
+    em_normal(e, slope / nl, 0, -1 / nl);
+    em_color(e, c0), em_vertex(e, xa, q->y0, q->z0 + da), em_vertex(e, xa, q->y1, q->z0 + da);
+    em_color(e, c1), em_vertex(e, xb, q->y1, q->z0 + db), em_vertex(e, xb, q->y0, q->z0 + db);
     /* top */
-    glNormal3d(-slope / nl, 0, 1 / nl);
-    glColor3dv(c0), glVertex3d(xa, q->y0, q->z1 + da), glVertex3d(xa, q->y1, q->z1 + da);
-    glColor3dv(c1), glVertex3d(xb, q->y1, q->z1 + db), glVertex3d(xb, q->y0, q->z1 + db);
+    em_normal(e, -slope / nl, 0, 1 / nl);
+    em_color(e, c0), em_vertex(e, xa, q->y0, q->z1 + da), em_vertex(e, xa, q->y1, q->z1 + da);
+    em_color(e, c1), em_vertex(e, xb, q->y1, q->z1 + db), em_vertex(e, xb, q->y0, q->z1 + db);
     /* sides */
-    glNormal3d(0, -1, 0);
-    glColor3dv(c0), glVertex3d(xa, q->y0, q->z0 + da), glVertex3d(xa, q->y0, q->z1 + da);
-    glColor3dv(c1), glVertex3d(xb, q->y0, q->z1 + db), glVertex3d(xb, q->y0, q->z0 + db);
-    glNormal3d(0, 1, 0);
-    glColor3dv(c0), glVertex3d(xa, q->y1, q->z0 + da), glVertex3d(xa, q->y1, q->z1 + da);
-    glColor3dv(c1), glVertex3d(xb, q->y1, q->z1 + db), glVertex3d(xb, q->y1, q->z0 + db);
+    em_normal(e, 0, -1, 0);
+    em_color(e, c0), em_vertex(e, xa, q->y0, q->z0 + da), em_vertex(e, xa, q->y0, q->z1 + da);
+    em_color(e, c1), em_vertex(e, xb, q->y0, q->z1 + db), em_vertex(e, xb, q->y0, q->z0 + db);
+    em_normal(e, 0, 1, 0);
+    em_color(e, c0), em_vertex(e, xa, q->y1, q->z0 + da), em_vertex(e, xa, q->y1, q->z1 + da);
+    em_color(e, c1), em_vertex(e, xb, q->y1, q->z1 + db), em_vertex(e, xb, q->y1, q->z0 + db);
   }
   /* end faces */
   for (int end = 0; end < 2; end++) {
     size_t i = end ? n - 1 : 0;
     double x = X0 + s->x_node[i], d = -w[i];
     colour_of(t[i], c0);
-    glNormal3d(end ? 1 : -1, 0, 0);
-    glColor3dv(c0);
-    glVertex3d(x, q->y0, q->z0 + d), glVertex3d(x, q->y1, q->z0 + d), glVertex3d(x, q->y1, q->z1 + d),
-        glVertex3d(x, q->y0, q->z1 + d);
+    em_normal(e, end ? 1 : -1, 0, 0);
+    em_color(e, c0);
+    em_vertex(e, x, q->y0, q->z0 + d), em_vertex(e, x, q->y1, q->z0 + d), em_vertex(e, x, q->y1, q->z1 + d),
+        em_vertex(e, x, q->y0, q->z1 + d);
   }
-  glEnd();
+  em_end(e);
 }
 
 /* Drawn (magnified) deflection at local x, linear between nodes like the surface. */
@@ -346,34 +408,34 @@ static double w_at(const sw_span_model_t *s, const double *w, double x) {
 
 /* A polyline along the girder from x0 to x1 (through the nodes between) at lateral y
  * and height z above the deflected soffit. */
-static void along(const sw_span_model_t *s, const double *w, double x0, double x1, double y, double z) {
+static void along(em_t *e, const sw_span_model_t *s, const double *w, double x0, double x1, double y, double z) {
   double X0 = s->line_start_m;
-  glVertex3d(X0 + x0, y, z - w_at(s, w, x0));
+  em_vertex(e, X0 + x0, y, z - w_at(s, w, x0));
   if (x0 < x1) {
     for (size_t i = 0; i < s->n_nodes; i++)
-      if (s->x_node[i] > x0 && s->x_node[i] < x1) glVertex3d(X0 + s->x_node[i], y, z - w[i]);
+      if (s->x_node[i] > x0 && s->x_node[i] < x1) em_vertex(e, X0 + s->x_node[i], y, z - w[i]);
   } else {
     for (size_t i = s->n_nodes; i-- > 0;)
-      if (s->x_node[i] < x0 && s->x_node[i] > x1) glVertex3d(X0 + s->x_node[i], y, z - w[i]);
+      if (s->x_node[i] < x0 && s->x_node[i] > x1) em_vertex(e, X0 + s->x_node[i], y, z - w[i]);
   }
-  glVertex3d(X0 + x1, y, z - w_at(s, w, x1));
+  em_vertex(e, X0 + x1, y, z - w_at(s, w, x1));
 }
 
 /* The outline of a zone [x0, x1] on the soffit and on both webs' outer faces. */
-static void zone_outline(const sw_span_model_t *s, const sw_render_section_t *sec, const double *w, double x0,
+static void zone_outline(em_t *e, const sw_span_model_t *s, const sw_render_section_t *sec, const double *w, double x0,
                          double x1) {
   double g = OUTLINE_GAP * sec->depth_m, hb = sec->bottom_w_m / 2, zb = sec->soffit_m - g;
   double zt = sec->web_top_m;
-  glBegin(GL_LINE_LOOP); /* soffit */
-  along(s, w, x0, x1, -hb, zb);
-  along(s, w, x1, x0, hb, zb);
-  glEnd();
+  em_begin(e, EM_LOOP); /* soffit */
+  along(e, s, w, x0, x1, -hb, zb);
+  along(e, s, w, x1, x0, hb, zb);
+  em_end(e);
   for (int side = -1; side <= 1; side += 2) {
     double y = side * (hb + g);
-    glBegin(GL_LINE_LOOP);
-    along(s, w, x0, x1, y, sec->soffit_m);
-    along(s, w, x1, x0, y, zt);
-    glEnd();
+    em_begin(e, EM_LOOP);
+    along(e, s, w, x0, x1, y, sec->soffit_m);
+    along(e, s, w, x1, x0, y, zt);
+    em_end(e);
   }
 }
 
@@ -390,7 +452,7 @@ sw_status_t sw_render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_
   sw_render_layout_t *L = &r->lay;
   double fp = r->font_px, W = (double)r->w, H = (double)r->h;
   L->title_h = 3.4 * fp;
-  double bar_band = fmax(8.5 * fp, 0.1 * W);
+  double bar_band = fmax(9.5 * fp, 0.1 * W);
   L->view_x = 0.8 * fp;
   L->view_y = L->title_h + 2.0 * fp; /* room for the span numbers above the deck */
   L->view_w = W - bar_band - L->view_x;
@@ -445,23 +507,25 @@ sw_status_t sw_render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1, 1);
 
+  em_t em = {.r = r};
+  r->n_tri = r->n_lin = 0;
   for (size_t i = 0; i < m->n_spans; i++) {
     const sw_span_model_t *s = &m->spans[i];
-    for (size_t k = 0; k < sec->n_rect; k++) girder_rect(s, &sec->rect[k], w + off[i], t + off[i]);
+    for (size_t k = 0; k < sec->n_rect; k++) girder_rect(&em, s, &sec->rect[k], w + off[i], t + off[i]);
     /* bearings: one under each web at both ends (they do not deflect) */
     double hb = BEARING_L * D / 2, yb = sec->bottom_w_m / 2 - sec->bottom_w_m / 8;
     for (int e = 0; e < 2; e++) {
       double x = s->line_start_m + (e ? s->span_m : 0);
       for (int side = -1; side <= 1; side += 2)
-        box(x - hb, x + hb, side * yb - hb, side * yb + hb, sec->soffit_m - BEARING_H * D, sec->soffit_m,
+        box(&em, x - hb, x + hb, side * yb - hb, side * yb + hb, sec->soffit_m - BEARING_H * D, sec->soffit_m,
             GREY_BEARING);
     }
   }
   for (size_t k = 0; k < nb; k++) {
     if (bl[k].kind == 1)
-      column(&bl[k], GREY_CONCRETE);
+      column(&em, &bl[k], GREY_CONCRETE);
     else
-      box(bl[k].x0, bl[k].x1, bl[k].y0, bl[k].y1, bl[k].z0, bl[k].z1, GREY_CONCRETE);
+      box(&em, bl[k].x0, bl[k].x1, bl[k].y0, bl[k].y1, bl[k].z0, bl[k].z1, GREY_CONCRETE);
   }
   if (!sc->hide_sensors) {
     double rgb[3], h = SENSOR_L / 2;
@@ -471,22 +535,42 @@ sw_status_t sw_render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_
       const sw_span_model_t *s = &m->spans[sn->span - 1];
       double x = s->line_start_m + sn->x_m, d = -w_at(s, w + off[sn->span - 1], sn->x_m);
       double z = sec->soffit_m + d;
-      box(x - h, x + h, -h, h, z - SENSOR_H * D, z, rgb);
+      box(&em, x - h, x + h, -h, h, z - SENSOR_H * D, z, rgb);
     }
   }
 
   /* zone outlines, unlit, drawn over the surfaces they lie on */
-  glDisable(GL_LIGHTING);
-  glLineWidth((GLfloat)(2.0 * ss));
   double rgb[3];
   sw_palette_okabe_ito(6, rgb); /* vermillion: far from every viridis colour */
-  glColor3dv(rgb);
+  em_color(&em, rgb);
   for (size_t k = 0; k < m->cfg->damage_count + sc->n_damage; k++) {
     const sw_cfg_damage_t *dz = k < m->cfg->damage_count ? &m->cfg->damage[k] : &sc->damage[k - m->cfg->damage_count];
     const sw_span_model_t *s = &m->spans[dz->span - 1];
     double c = sw_span_local_x(s, dz->x_m);
-    zone_outline(s, sec, w + off[dz->span - 1], c - dz->length_m / 2, c + dz->length_m / 2);
+    zone_outline(&em, s, sec, w + off[dz->span - 1], c - dz->length_m / 2, c + dz->length_m / 2);
   }
+  if (em.oom) return sw_fail(ctx, SW_ENOMEM, "render: out of memory for the vertex arrays");
+
+  const GLsizei stride = (GLsizei)sizeof(sw_render_vertex_t);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  if (r->n_tri) {
+    glVertexPointer(3, GL_FLOAT, stride, r->tri[0].p);
+    glNormalPointer(GL_FLOAT, stride, r->tri[0].n);
+    glColorPointer(3, GL_FLOAT, stride, r->tri[0].c);
+    glDrawArrays(GL_TRIANGLES, 0, (GLsizei)r->n_tri);
+  }
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisable(GL_LIGHTING);
+  glLineWidth((GLfloat)(2.0 * ss));
+  if (r->n_lin) {
+    glVertexPointer(3, GL_FLOAT, stride, r->lin[0].p);
+    glColorPointer(3, GL_FLOAT, stride, r->lin[0].c);
+    glDrawArrays(GL_LINES, 0, (GLsizei)r->n_lin);
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
   glFinish();
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) return sw_fail(ctx, SW_ESOFTWARE, "render: OpenGL error 0x%x", (unsigned)err);

@@ -122,6 +122,7 @@ typedef struct sw_render_info {
   size_t n_ticks;             /* colour bar labels, bottom (min) first, top (max) last */
   double tick_ue[SW_RENDER_TICKS_MAX];
   char tick_label[SW_RENDER_TICKS_MAX][32];
+  double colorbar_px[4];      /* the bar's x, y (top), width, height in image pixels */
   char title[512];            /* first line as printed */
   char gl_renderer[128];      /* GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" */
 } sw_render_info_t;
