@@ -34,7 +34,7 @@
  * anywhere (rounding of lighting and of the box filter, glyph coverage), and at most
  * GOLD_MAX_BAD pixels differing more (edge pixels that a different rasterisation rule
  * flips). 50 px is below the ink of the smallest element, a 10 px span label
- * (~110 px), so a missing or moved label, zone or girder fails. */
+ * (~150 px), so a missing or moved label, zone or girder fails. */
 #define GOLD_CHANNEL_TOL 2
 #define GOLD_MAX_BAD 50
 

@@ -191,6 +191,7 @@ static void format_factor(char *buf, size_t n, double f) {
 }
 
 sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *sc) {
+  r->info.drawn = false; /* until this figure is complete */
   if (!sc || !sc->model || !sc->model->cfg)
     return sw_fail(ctx, SW_EUSAGE, "render: the scene has no bridge model");
   const sw_bridge_model_t *m = sc->model;
@@ -264,7 +265,6 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
   }
 
   sw_render_info_t *in = &r->info;
-  in->drawn = false;
   in->peak_deflection_m = peak;
   double mag = sc->magnification;
   if (mag == 0) mag = peak > 0 ? nice_125(r->sec.depth_m / 20.0 / peak) : 1.0;

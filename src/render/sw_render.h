@@ -104,9 +104,11 @@ typedef struct sw_render_scene {
 } sw_render_scene_t;
 
 /* Draws a figure into the renderer's image (replacing the previous one). SW_EUSAGE
- * for a scene without a model or an empty/inverted given strain range; SW_EDATA,
- * naming span and node, for a non-finite deflection or strain; SW_ECONFIG for a
- * section without plates. */
+ * for a scene without a model, a magnification < 0, an empty/inverted given strain
+ * range, a focus or zone span the bridge does not have, or an image too small for its
+ * labels; SW_EDATA, naming span and node, for a non-finite deflection or strain;
+ * SW_ECONFIG for a section without plates; SW_EUNAVAILABLE if OSMesa cannot bind the
+ * context; SW_ENOMEM. After a failure no figure is drawn (info->drawn is false). */
 sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *scene);
 
 #define SW_RENDER_TICKS_MAX 16
