@@ -2,8 +2,12 @@
 #ifndef SW_CLI_H
 #define SW_CLI_H
 
+#include <jansson.h>
+
+#include "sw_assess.h"
 #include "sw_config.h"
 #include "sw_core.h"
+#include "sw_io.h"
 
 typedef enum cli_progress { CLI_PROGRESS_AUTO, CLI_PROGRESS_ALWAYS, CLI_PROGRESS_NEVER } cli_progress_t;
 
@@ -41,6 +45,30 @@ int cli_cmd_modes(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_config(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv);
+/* One span's assessment for a period (cmd_assess.c): its JSON, the assessment, the
+ * baseline used and the rejections counted; with keep set before the call, also the
+ * passages and calibration it was made from (for the report's figures). */
+typedef struct cli_span_result {
+  bool keep;
+  json_t *json; /* NULL: the span has no passages in the period */
+  sw_span_assessment_t *assessment;
+  char baseline[16];
+  long long rejected;
+  sw_span_calibration_t cal;
+  bool have_cal;
+  sw_passage_features_t **cur, **base;
+  size_t nc, nb;
+} cli_span_result_t;
+
+sw_status_t cli_assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
+                            const sw_bridge_model_t *model, const sw_code_table_t *codes, const sw_span_model_t *sp,
+                            const char *period, const char *baseline, cli_span_result_t *res);
+/* Stores it in the archive's assessments. */
+sw_status_t cli_store_assessment(cli_globals_t *g, sw_archive_t *a, const char *bridge, unsigned span,
+                                 const char *period, const cli_span_result_t *res);
+void cli_span_result_free(cli_span_result_t *res);
+
+int cli_cmd_report(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 

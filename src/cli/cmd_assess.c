@@ -104,15 +104,23 @@ static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, co
   return js;
 }
 
+/* whether the caller wants the passages and calibration kept (report) */
+static bool keep_inputs(const cli_span_result_t *res) { return res->keep; }
+
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
  * span has no passages in the period. */
-static sw_status_t assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
-                               const sw_bridge_model_t *model, const sw_code_table_t *codes,
-                               const sw_span_model_t *sp, const char *period, const char *baseline, json_t **js,
-                               char *used_baseline, size_t ub_len, sw_span_assessment_t **sa, long long *rejected) {
-  *js = NULL;
-  *sa = NULL;
+sw_status_t cli_assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
+                            const sw_bridge_model_t *model, const sw_code_table_t *codes, const sw_span_model_t *sp,
+                            const char *period, const char *baseline, cli_span_result_t *res) {
+  bool keep = res->keep;
+  memset(res, 0, sizeof *res);
+  res->keep = keep;
+  json_t **js = &res->json;
+  sw_span_assessment_t **sa = &res->assessment;
+  char *used_baseline = res->baseline;
+  size_t ub_len = sizeof res->baseline;
+  long long *rejected = &res->rejected;
   sw_passage_features_t **cur = NULL, **base = NULL;
   size_t nc = 0, nb = 0;
   sw_span_calibration_t cal = {0};
@@ -147,9 +155,35 @@ static sw_status_t assess_span(cli_globals_t *g, sw_archive_t *a, const sw_confi
   if (st == SW_OK) *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
 done:
   free(text);
+  if (st == SW_OK && keep_inputs(res)) {
+    res->cal = cal;
+    res->have_cal = have_cal;
+    res->cur = cur, res->nc = nc, res->base = base, res->nb = nb;
+    return st;
+  }
   sw_span_calibration_free(&cal);
   sw_archive_free_passages(cur, nc);
   sw_archive_free_passages(base, nb);
+  return st;
+}
+
+void cli_span_result_free(cli_span_result_t *res) {
+  json_decref(res->json);
+  free(res->assessment);
+  sw_span_calibration_free(&res->cal);
+  sw_archive_free_passages(res->cur, res->nc);
+  sw_archive_free_passages(res->base, res->nb);
+  memset(res, 0, sizeof *res);
+}
+
+sw_status_t cli_store_assessment(cli_globals_t *g, sw_archive_t *a, const char *bridge, unsigned span,
+                                 const char *period, const cli_span_result_t *res) {
+  char *text = json_dumps(res->json, JSON_COMPACT | JSON_REAL_PRECISION(15));
+  sw_status_t st = text ? sw_archive_put_assessment(&g->ctx, a, bridge, span, period, res->baseline,
+                                                    (long long)res->assessment->n_used, res->rejected,
+                                                    sw_condition_name(res->assessment->condition), text)
+                        : sw_fail(&g->ctx, SW_ENOMEM, "out of memory writing the assessment");
+  free(text);
   return st;
 }
 
@@ -220,24 +254,15 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
       const sw_span_model_t *sp = &model->spans[i];
       if (!sp->n_sensors) continue;
-      json_t *js = NULL;
-      sw_span_assessment_t *sa = NULL;
-      char used[16] = "";
-      long long rejected = 0;
-      st = assess_span(g, a, cfg, model, codes, sp, period, baseline, &js, used, sizeof used, &sa, &rejected);
-      if (st == SW_OK && js) {
-        char *text = json_dumps(js, JSON_COMPACT | JSON_REAL_PRECISION(15));
-        st = text ? sw_archive_put_assessment(&g->ctx, a, model->name, sp->number, period, used,
-                                              (long long)sa->n_used, rejected,
-                                              sw_condition_name(sa->condition), text)
-                  : sw_fail(&g->ctx, SW_ENOMEM, "out of memory writing the assessment");
-        free(text);
-        if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", used);
-        json_array_append(spans, js);
+      cli_span_result_t res = {0};
+      st = cli_assess_span(g, a, cfg, model, codes, sp, period, baseline, &res);
+      if (st == SW_OK && res.json) {
+        st = cli_store_assessment(g, a, model->name, sp->number, period, &res);
+        if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", res.baseline);
+        json_array_append(spans, res.json);
         n_any++;
       }
-      json_decref(js);
-      free(sa);
+      cli_span_result_free(&res);
     }
     if (st == SW_OK && !n_any)
       st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);

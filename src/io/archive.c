@@ -1384,3 +1384,83 @@ sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned
   sqlite3_finalize(st);
   return s;
 }
+
+sw_status_t sw_archive_passage_source(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                      const char *passage, bool *found, char *path, size_t path_len) {
+  *found = false;
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a, "SELECT source_path FROM passages WHERE bridge = ?1 AND span = ?2 AND passage = ?3",
+                          &st, "reading a passage's source");
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  sqlite3_bind_int64(st, 2, span);
+  bind_str(st, 3, passage);
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    const char *p = (const char *)sqlite3_column_text(st, 0);
+    snprintf(path, path_len, "%s", p ? p : "");
+    *found = true;
+  } else if (rc != SQLITE_DONE) {
+    s = db_fail(ctx, a, rc, "reading a passage's source");
+  }
+  sqlite3_finalize(st);
+  return s;
+}
+
+void sw_archive_free_strings(char **s, size_t n) {
+  for (size_t i = 0; s && i < n; i++) free(s[i]);
+  free(s);
+}
+
+sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                       const char *baseline, const char *up_to, char ***periods, char ***results,
+                                       size_t *n) {
+  *periods = *results = NULL;
+  *n = 0;
+  const char *what = "reading the span's assessments";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT s.period, s.result FROM assessments s JOIN periods p ON p.id = s.period "
+                          "WHERE s.bridge = ?1 AND s.span = ?2 AND s.baseline = ?3 AND p.start_s <= "
+                          "(SELECT start_s FROM periods WHERE id = ?4) ORDER BY p.start_s, s.period",
+                          &st, what);
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  sqlite3_bind_int64(st, 2, span);
+  bind_str(st, 3, baseline);
+  bind_str(st, 4, up_to);
+  size_t cap = 0;
+  int rc;
+  while (s == SW_OK && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+    if (*n == cap) {
+      size_t nc = cap ? 2 * cap : 16;
+      char **p = realloc(*periods, nc * sizeof *p), **r = p ? realloc(*results, nc * sizeof *r) : NULL;
+      if (p) *periods = p;
+      if (r) *results = r;
+      if (!p || !r) {
+        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
+        break;
+      }
+      cap = nc;
+    }
+    const char *pe = (const char *)sqlite3_column_text(st, 0), *re = (const char *)sqlite3_column_text(st, 1);
+    (*periods)[*n] = sw_strdup(ctx, pe ? pe : "");
+    (*results)[*n] = sw_strdup(ctx, re ? re : "{}");
+    if (!(*periods)[*n] || !(*results)[*n]) {
+      free((*periods)[*n]);
+      free((*results)[*n]);
+      s = SW_ENOMEM;
+      break;
+    }
+    (*n)++;
+  }
+  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  sqlite3_finalize(st);
+  if (s) {
+    sw_archive_free_strings(*periods, *n);
+    sw_archive_free_strings(*results, *n);
+    *periods = *results = NULL;
+    *n = 0;
+  }
+  return s;
+}

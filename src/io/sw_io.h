@@ -341,4 +341,17 @@ sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char
                                       const char *period, const char *baseline, long long passages_used,
                                       long long passages_rejected, const char *condition, const char *result_json);
 
+/* Where passage (bridge, span, passage id) came from: its source path ("FILE" or, for
+ * HDF5, as stored). *found false if the archive has no such passage. */
+sw_status_t sw_archive_passage_source(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                      const char *passage, bool *found, char *path, size_t path_len);
+
+/* The stored assessments of a span against baseline for the periods up to and
+ * including up_to (ordered by the periods' start): *periods and *results are arrays
+ * of *n malloc'd strings, freed with sw_archive_free_strings. */
+sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                       const char *baseline, const char *up_to, char ***periods, char ***results,
+                                       size_t *n);
+void sw_archive_free_strings(char **s, size_t n);
+
 #endif

@@ -1,0 +1,372 @@
+/* strainwatch report: for each span with passages in a period, its assessment
+ * (stored in the archive, as assess does) and the figures of its condition report —
+ * PNG and vector PDF charts, the rendered 3-D girder — in
+ * OUT/<bridge>/span-<n>/<period>/, written into a temporary folder that replaces
+ * the final one only when complete. The paged PDF report arrives with the reports
+ * issue. */
+#include <dirent.h>
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "sw_report.h"
+
+#define REPORT_PATH_MAX 4096
+/* room for a file name after a folder path (checked to leave it) */
+#define REPORT_FILE_MAX (REPORT_PATH_MAX + 512)
+
+typedef struct report_opts {
+  int w_px, h_px, dpi;
+  double pdf_w_pt, pdf_h_pt;
+} report_opts_t;
+
+static sw_status_t mkdir_p(sw_ctx_t *ctx, const char *path) {
+  char buf[REPORT_PATH_MAX];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+    return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", path);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+      return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
+  return SW_OK;
+}
+
+/* Removes a folder of files (the report folders hold no subfolders). */
+static void remove_dir(const char *path) {
+  DIR *d = opendir(path);
+  if (!d) return;
+  struct dirent *e;
+  char p[REPORT_FILE_MAX];
+  while ((e = readdir(d)))
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+      snprintf(p, sizeof p, "%s/%s", path, e->d_name);
+      remove(p);
+    }
+  closedir(d);
+  rmdir(path);
+}
+
+/* Writes chart c as DIR/NAME.png and DIR/NAME.pdf and destroys it; prints the paths. */
+static sw_status_t write_chart(sw_ctx_t *ctx, sw_chart_t *c, const char *dir, const char *final_dir,
+                               const char *name, const report_opts_t *o, size_t *n_written) {
+  char p[REPORT_FILE_MAX];
+  snprintf(p, sizeof p, "%s/%s.png", dir, name);
+  sw_status_t st = sw_chart_write_png(ctx, c, p, o->w_px, o->h_px, o->dpi);
+  if (st == SW_OK) {
+    snprintf(p, sizeof p, "%s/%s.pdf", dir, name);
+    st = sw_chart_write_pdf(ctx, c, p, o->pdf_w_pt, o->pdf_h_pt);
+  }
+  sw_chart_destroy(c);
+  if (st == SW_OK) {
+    printf("%s/%s.png\n%s/%s.pdf\n", final_dir, name, final_dir, name);
+    *n_written += 2;
+  }
+  return st;
+}
+
+/* A figure that cannot be drawn from this period's data (no free vibration, no
+ * calibration, record file gone) is left out with a warning; other failures stop. */
+static sw_status_t figure_done(cli_globals_t *g, sw_status_t st, sw_ctx_t *fctx, unsigned span, const char *name) {
+  if (st == SW_EDATA || st == SW_ENOINPUT) {
+    sw_log(&g->ctx, SW_LOG_WARN, "span %u: figure %s left out: %s", span, name, fctx->msg);
+    return SW_OK;
+  }
+  if (st != SW_OK) return sw_fail(&g->ctx, st, "span %u: figure %s: %s", span, name, fctx->msg);
+  return SW_OK;
+}
+
+/* Reads the record of passage f from its source file (CSV in the built-in dialect). */
+static sw_status_t read_record(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const sw_passage_features_t *f,
+                               sw_record_t **out) {
+  *out = NULL;
+  char path[REPORT_PATH_MAX];
+  bool found = false;
+  sw_status_t st = sw_archive_passage_source(ctx, a, bridge, f->span, f->passage, &found, path, sizeof path);
+  if (st) return st;
+  if (!found) return sw_fail(ctx, SW_EDATA, "passage %s is not in the archive", f->passage);
+  char *data = NULL;
+  size_t len = 0;
+  st = sw_file_read_all(ctx, path, SW_RECORD_MAX_BYTES, &data, &len);
+  if (st) return sw_fail(ctx, SW_ENOINPUT, "the record of passage %s (%s) cannot be read again: %s", f->passage,
+                         path, ctx->msg);
+  sw_dialect_t d;
+  sw_dialect_default(&d);
+  st = sw_record_parse_csv(ctx, data, len, path, &d, NULL, 0, out);
+  free(data);
+  if (st) return sw_fail(ctx, SW_EDATA, "the record of passage %s is not a strainwatch CSV record: %s", f->passage,
+                         ctx->msg);
+  return SW_OK;
+}
+
+/* The strictest normative deflection limit of the checks (m), its label in lab. */
+static double deflection_limit(const sw_span_assessment_t *a, char *lab, size_t n) {
+  double lim = NAN;
+  for (size_t i = 0; i < a->n_checks; i++) {
+    const sw_code_check_t *c = &a->checks[i];
+    if (c->quantity != SW_CHECK_DEFLECTION || c->informative || !(c->limit < lim || isnan(lim))) continue;
+    lim = c->limit;
+    snprintf(lab, n, "%s %s", c->code, c->name);
+  }
+  return lim;
+}
+
+static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_bridge_model_t *model,
+                                const sw_train_library_t *lib, const sw_span_model_t *sp, const char *period,
+                                cli_span_result_t *res, sw_renderer_t **rdr, const char *dir, const char *final_dir,
+                                const report_opts_t *o, size_t *n_written) {
+  const sw_span_assessment_t *sa = res->assessment;
+  const sw_passage_features_t *const *cur = (const sw_passage_features_t *const *)res->cur;
+  const sw_passage_features_t *const *base = (const sw_passage_features_t *const *)res->base;
+  sw_status_t st = SW_OK;
+  sw_chart_t *c = NULL;
+  sw_ctx_t f;
+  char name[64];
+  const sw_passage_features_t *rep = sw_report_median_passage(cur, res->nc);
+  /* 1, 2: a representative passage's record, at the sensor nearest mid-span */
+  sw_record_t *r = NULL;
+  const char *mid = NULL;
+  for (size_t j = 0; j < sp->n_sensors; j++)
+    if (!mid || fabs(sp->sensors[j]->x_m - 0.5 * sp->span_m) <
+                    fabs(sp->sensors[sw_span_sensor_index(sp, mid)]->x_m - 0.5 * sp->span_m))
+      mid = sp->sensors[j]->id;
+  sw_ctx_init(&f);
+  sw_status_t rs = rep ? read_record(&f, a, model->name, rep, &r)
+                       : sw_fail(&f, SW_EDATA, "no passage of the period has an identified train and a deflection");
+  if (rs == SW_OK) {
+    sw_ctx_init(&f);
+    rs = sw_fig_history(&f, sp, r, rep, mid, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "1 (strain history)");
+    sw_feature_options_t fo;
+    sw_feature_options_default(&fo);
+    sw_ctx_init(&f);
+    rs = st ? st : sw_fig_spectrum(&f, r, rep, &fo, mid, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written);
+    if (st == SW_OK) st = figure_done(g, rs, &f, sp->number, "2 (spectrum)");
+  } else {
+    st = figure_done(g, rs, &f, sp->number, "1, 2 (strain history, spectrum)");
+  }
+  sw_record_destroy(r);
+  /* 3: deflection from strain */
+  char lab[160] = "";
+  double lim = deflection_limit(sa, lab, sizeof lab);
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    rs = rep ? sw_fig_deflection(&f, sp, rep, lim, lab, &c) : sw_fail(&f, SW_EDATA, "no representative passage");
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "3 (deflection)");
+  }
+  /* 4, 5, 6 */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    rs = sw_fig_envelope(&f, sp, base, res->nb, cur, res->nc, res->baseline, period, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "4 (strain envelope)");
+  }
+  if (st == SW_OK) {
+    sw_locate_options_t lo;
+    sw_locate_options_default(&lo);
+    sw_ctx_init(&f);
+    rs = sw_fig_degradation(&f, sp, sa, lo.z_threshold, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "5 (degradation map)");
+  }
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    rs = sw_fig_modes(&f, sp, sa, base, res->nb, cur, res->nc, res->baseline, period, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "6 (strain mode shapes)");
+  }
+  /* 7: one calibration figure per finding */
+  for (size_t i = 0; st == SW_OK && i < sa->n_findings; i++) {
+    sw_ctx_init(&f);
+    rs = res->have_cal ? sw_fig_calibration(&f, &res->cal, sa, i, &c)
+                       : sw_fail(&f, SW_EDATA, "the span is not calibrated");
+    snprintf(name, sizeof name, "fig-7-calibration-%s", sa->location.sensor[sa->finding[i].sensor].id);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, name, o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "7 (calibration)");
+  }
+  /* 8: trends over the stored assessments up to this period */
+  if (st == SW_OK) {
+    char **per = NULL, **txt = NULL;
+    size_t n = 0;
+    sw_ctx_init(&f);
+    rs = sw_archive_get_assessments(&f, a, model->name, sp->number, res->baseline, period, &per, &txt, &n);
+    char title[128];
+    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number, res->baseline);
+    if (rs == SW_OK) rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written);
+    st = figure_done(g, rs, &f, sp->number, "8 (trends)");
+    sw_archive_free_strings(per, n);
+    sw_archive_free_strings(txt, n);
+  }
+  /* 9: the girder */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    rs = SW_OK;
+    if (!*rdr) {
+      sw_render_opts_t ro;
+      sw_render_opts_default(&ro);
+      rs = sw_renderer_create(&f, (size_t)o->w_px, (size_t)o->h_px, &ro, rdr);
+    }
+    if (rs == SW_OK)
+      rs = rep ? sw_fig_render(&f, *rdr, model, lib, sp, rep, sa, model->cfg->assessment.calibration.zone_length_m,
+                               period)
+               : sw_fail(&f, SW_EDATA, "no representative passage");
+    char p[REPORT_FILE_MAX];
+    snprintf(p, sizeof p, "%s/fig-9-girder.png", dir);
+    if (rs == SW_OK) rs = sw_render_write_png(&f, *rdr, p);
+    if (rs == SW_OK) printf("%s/fig-9-girder.png\n", final_dir), (*n_written)++;
+    st = figure_done(g, rs, &f, sp->number, "9 (3-D girder)");
+  }
+  return st;
+}
+
+int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
+  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
+                                       {"archive", required_argument, NULL, 'a'},
+                                       {"period", required_argument, NULL, 'p'},
+                                       {"baseline", required_argument, NULL, 'b'},
+                                       {"output", required_argument, NULL, 'o'},
+                                       {"span", required_argument, NULL, 's'},
+                                       {"dpi", required_argument, NULL, 'd'},
+                                       {"render-threads", required_argument, NULL, 't'},
+                                       {"help", no_argument, NULL, 'h'},
+                                       {NULL, 0, NULL, 0}};
+  const char *cfg_path = NULL, *archive = NULL, *period = NULL, *baseline = NULL, *out = NULL;
+  long only_span = 0, dpi = 150, threads = 1;
+  char *end;
+  int c;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":c:a:o:h", opts, NULL)) != -1) {
+    switch (c) {
+    case 'c': cfg_path = optarg; break;
+    case 'a': archive = optarg; break;
+    case 'p': period = optarg; break;
+    case 'b': baseline = optarg; break;
+    case 'o': out = optarg; break;
+    case 's':
+      only_span = strtol(optarg, &end, 10);
+      if (*end || only_span < 1) return cli_usage_error(g, "report", "--span %s: expected a span number", optarg);
+      break;
+    case 'd':
+      dpi = strtol(optarg, &end, 10);
+      if (*end || dpi < 50 || dpi > 600) return cli_usage_error(g, "report", "--dpi %s: expected 50 to 600", optarg);
+      break;
+    case 't':
+      threads = strtol(optarg, &end, 10);
+      if (*end || threads < 0 || threads > 32)
+        return cli_usage_error(g, "report", "--render-threads %s: expected 0 to 32", optarg);
+      break;
+    case 'h':
+      printf("usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
+             "                          [--dpi D] [--render-threads N]\n"
+             "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
+             "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
+             "history and free-vibration spectrum of the period's median passage (its record file\n"
+             "read again), deflection from strain, peak-strain envelope, degradation map, strain\n"
+             "mode shapes, the calibration curve of each finding, the trends over the periods, as\n"
+             "PNG (1600x1000 at --dpi, default 150) and vector PDF, and the 3-D girder\n"
+             "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1). The\n"
+             "folder appears complete or not at all. The paged PDF report arrives with the\n"
+             "reports issue.\n");
+      return 0;
+    case ':': return cli_usage_error(g, "report", "option '%s' needs a value", argv[optind - 1]);
+    default: return cli_usage_error(g, "report", "unknown option '%s'", argv[optind - 1]);
+    }
+  }
+  if (optind < argc) return cli_usage_error(g, "report", "unexpected argument '%s'", argv[optind]);
+  if (!archive) return cli_usage_error(g, "report", "-a ARCHIVE is required");
+  if (!period) return cli_usage_error(g, "report", "--period ID is required");
+  if (!out) return cli_usage_error(g, "report", "-o DIR is required");
+  long long t0, t1;
+  sw_period_unit_t u;
+  if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
+      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
+    return cli_usage_error(g, "report", "%s", g->ctx.msg);
+  if (access(archive, F_OK) != 0)
+    return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
+  /* library-global state: the Mesa driver and its threads, before any renderer */
+  if (sw_render_setup_env(&g->ctx, (int)threads) != SW_OK) return cli_fail(g, g->ctx.status);
+
+  report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625};
+  o.w_px = (int)(1600 * dpi / 150), o.h_px = (int)(1000 * dpi / 150);
+  sw_config_t *cfg = NULL;
+  sw_bridge_model_t *model = NULL;
+  sw_code_table_t *codes = NULL;
+  sw_train_library_t *lib = NULL;
+  sw_archive_t *a = NULL;
+  sw_renderer_t *rdr = NULL;
+  sw_status_t st = cli_load_config(g, cfg_path, &cfg);
+  if (st == SW_OK) st = sw_bridge_model_create(&g->ctx, cfg, NULL, 0, &model);
+  if (st == SW_OK) st = sw_code_table_load(&g->ctx, NULL, &codes);
+  if (st == SW_OK) st = sw_train_library_load(&g->ctx, &lib);
+  if (st == SW_OK) st = sw_archive_open(&g->ctx, archive, &a);
+  size_t n_spans = 0, n_written = 0;
+  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
+    const sw_span_model_t *sp = &model->spans[i];
+    if (!sp->n_sensors || (only_span && sp->number != (unsigned)only_span)) continue;
+    cli_span_result_t res = {.keep = true};
+    st = cli_assess_span(g, a, cfg, model, codes, sp, period, baseline, &res);
+    if (st == SW_OK && res.json) st = cli_store_assessment(g, a, model->name, sp->number, period, &res);
+    char final_dir[REPORT_PATH_MAX], tmp[REPORT_PATH_MAX + 32], old[REPORT_PATH_MAX + 32];
+    if (st == SW_OK && snprintf(final_dir, sizeof final_dir, "%s/%s/span-%u/%s", out, model->name, sp->number,
+                                period) >= (int)sizeof final_dir - 256)
+      st = sw_fail(&g->ctx, SW_ECANTCREAT, "%.80s...: output path too long", out);
+    snprintf(tmp, sizeof tmp, "%s.tmp-%ld", final_dir, (long)getpid());
+    snprintf(old, sizeof old, "%s.old-%ld", final_dir, (long)getpid());
+    if (st == SW_OK && res.json) {
+      remove_dir(tmp);
+      st = mkdir_p(&g->ctx, tmp);
+      if (st == SW_OK) {
+        char p[REPORT_FILE_MAX];
+        snprintf(p, sizeof p, "%s/assessment.json", tmp);
+        sw_atomic_file_t af = {0};
+        st = sw_atomic_open(&g->ctx, p, &af);
+        if (st == SW_OK && (json_dumpf(res.json, af.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) != 0 ||
+                            fputc('\n', af.f) == EOF))
+          st = sw_fail(&g->ctx, SW_EIO, "%s: cannot write", p);
+        if (st == SW_OK) st = sw_atomic_commit(&g->ctx, &af);
+        sw_atomic_abort(&af);
+        if (st == SW_OK) printf("%s/assessment.json\n", final_dir), n_written++;
+      }
+      if (st == SW_OK) st = span_figures(g, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written);
+      /* the complete folder takes the final name; an earlier one is removed after */
+      if (st == SW_OK) {
+        struct stat sb;
+        bool had = stat(final_dir, &sb) == 0;
+        if (had && rename(final_dir, old) != 0)
+          st = sw_fail(&g->ctx, SW_ECANTCREAT, "%s: cannot replace: %s", final_dir, strerror(errno));
+        if (st == SW_OK && rename(tmp, final_dir) != 0)
+          st = sw_fail(&g->ctx, SW_ECANTCREAT, "%s: cannot create: %s", final_dir, strerror(errno));
+        if (had) remove_dir(st == SW_OK ? old : tmp);
+        if (had && st != SW_OK) rename(old, final_dir);
+      } else {
+        remove_dir(tmp);
+      }
+      n_spans++;
+    }
+    cli_span_result_free(&res);
+  }
+  if (st == SW_OK && n_spans == 0)
+    st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
+  if (st == SW_OK) sw_log(&g->ctx, SW_LOG_INFO, "%zu span(s) reported, %zu files", n_spans, n_written);
+  sw_renderer_destroy(rdr);
+  sw_archive_close(a);
+  sw_train_library_destroy(lib);
+  sw_code_table_destroy(codes);
+  sw_bridge_model_destroy(model);
+  sw_config_destroy(cfg);
+  return st == SW_OK ? 0 : cli_fail(g, st);
+}

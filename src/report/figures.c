@@ -1,0 +1,506 @@
+/* The report's figures from the program's data: each function gathers what its
+ * chart shows from records, features, the assessment and the calibration, and hands
+ * it to the plot or render module. */
+#include <jansson.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sw_report.h"
+#include "sw_signal.h"
+
+/* points of the deflection curve along the span */
+#define DEFL_POINTS 121
+/* sine-series terms of the deflection fit (paper: r = 8) */
+#define DEFL_TERMS 8
+/* a code limit more than this many times the largest value is named, not drawn: a
+ * line that far up flattens the data to the axis */
+#define LIMIT_OFF_SCALE 5.0
+
+static int channel_of(const sw_record_t *r, const char *id) {
+  for (size_t c = 0; c < r->n_channels; c++)
+    if (strcmp(r->channel[c], id) == 0) return (int)c;
+  return -1;
+}
+
+/* Channel c of r with the median of its first second removed, into y (n_samples). */
+static void channel_zeroed(const sw_record_t *r, size_t c, double *y, double *work) {
+  size_t n = r->n_samples, m = (size_t)fmin((double)n, r->rate_hz);
+  for (size_t k = 0; k < m; k++) work[k] = r->ue[k * r->n_channels + c];
+  double off = m ? sw_median_sort(work, m) : 0;
+  for (size_t k = 0; k < n; k++) y[k] = r->ue[k * r->n_channels + c] - off;
+}
+
+sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_record_t *r,
+                           const sw_passage_features_t *f, const char *sensor, sw_chart_t **out) {
+  *out = NULL;
+  int c = channel_of(r, sensor), j = sw_span_sensor_index(sp, sensor);
+  if (c < 0 || j < 0)
+    return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s on span %u", r->passage, sensor, sp->number);
+  size_t n = r->n_samples;
+  double *t = sw_calloc(ctx, 3 * n + SW_MAX_AXLES, sizeof *t);
+  if (!t) return SW_ENOMEM;
+  double *y = t + n, *work = t + 2 * n, *axle_t = t + 3 * n;
+  for (size_t k = 0; k < n; k++) t[k] = (double)k / r->rate_hz;
+  channel_zeroed(r, (size_t)c, y, work);
+  /* an axle passes the sensor when it has travelled the sensor's distance from the
+   * entry bearing */
+  double x = sp->sensors[j]->x_m, u = f->direction >= 0 ? x : sp->span_m - x;
+  size_t na = 0;
+  if (isfinite(f->speed_mps) && f->speed_mps > 0)
+    for (unsigned a = 0; a < f->n_axles && na < SW_MAX_AXLES; a++)
+      axle_t[na++] = f->t_enter_s + (u + f->axle_m[a]) / f->speed_mps;
+  char title[256];
+  snprintf(title, sizeof title, "Strain at %s, span %u — %s at %.1f m/s", sensor, sp->number,
+           f->train[0] ? f->train : "unidentified train", f->speed_mps);
+  char label[128];
+  snprintf(label, sizeof label, "%s (x = %.2f m)", sensor, x);
+  double free0 = f->t_leave_s, free1 = fmin((double)(n - 1) / r->rate_hz, f->t_leave_s + 4.0);
+  sw_plot_history_t d = {title, label, t, y, n, f->t_enter_s, f->t_leave_s, free0, free1, axle_t, na};
+  sw_status_t st = sw_plot_history_create(ctx, &d, out);
+  free(t);
+  return st;
+}
+
+sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passage_features_t *f,
+                            const sw_feature_options_t *o, const char *sensor, sw_chart_t **out) {
+  *out = NULL;
+  int c = channel_of(r, sensor);
+  if (c < 0) return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s", r->passage, sensor);
+  size_t n = r->n_samples;
+  size_t k0 = (size_t)ceil((f->t_leave_s + o->free_skip_s) * r->rate_hz), m = (size_t)(o->free_s * r->rate_hz);
+  if (!isfinite(f->t_leave_s) || k0 >= n || m < 16)
+    return sw_fail(ctx, SW_EDATA, "figure: passage %s has no free vibration in its record", f->passage);
+  if (k0 + m > n) m = n - k0;
+  double *y = sw_calloc(ctx, 2 * n, sizeof *y);
+  sw_fft_t *fft = NULL;
+  sw_status_t st = y ? sw_fft_create(ctx, sw_fft_good_size(8 * m), &fft) : SW_ENOMEM;
+  double *amp = NULL, *fr = NULL, *ts = NULL;
+  if (st == SW_OK) {
+    channel_zeroed(r, (size_t)c, y, y + n);
+    double *seg = y + k0, mean = 0;
+    for (size_t k = 0; k < m; k++) mean += seg[k] / (double)m;
+    for (size_t k = 0; k < m; k++) seg[k] -= mean;
+    size_t nb = sw_fft_bins(fft);
+    amp = sw_calloc(ctx, nb, sizeof *amp);
+    fr = sw_calloc(ctx, nb, sizeof *fr);
+    ts = sw_calloc(ctx, m, sizeof *ts);
+    st = amp && fr && ts ? sw_fft_amplitude(ctx, fft, seg, m, SW_WINDOW_HANN, amp) : SW_ENOMEM;
+    double df = sw_fft_resolution_hz(fft, r->rate_hz);
+    /* the bins up to 4 f1 (or 40 Hz): the band where the first modes are */
+    size_t shown = nb;
+    double f_top = isfinite(f->f1_hz) ? fmax(4 * f->f1_hz, 20) : 40;
+    while (shown > 2 && (double)(shown - 1) * df > f_top) shown--;
+    for (size_t b = 0; b < shown; b++) fr[b] = (double)b * df;
+    for (size_t k = 0; k < m; k++) ts[k] = (double)(k0 + k) / r->rate_hz;
+    char title[256];
+    snprintf(title, sizeof title, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s", sensor, f->f1_hz,
+             f->free_weak ? " (weak)" : "");
+    double z = f->damping_ratio;
+    sw_plot_spectrum_t d = {title, ts, seg, m, fr, amp, shown, f->f1_hz,
+                            isfinite(z) ? f->f1_hz * (1 - z) : NAN, isfinite(z) ? f->f1_hz * (1 + z) : NAN, z,
+                            false};
+    if (st == SW_OK) st = sw_plot_spectrum_create(ctx, &d, out);
+  }
+  sw_fft_destroy(fft);
+  free(y);
+  free(amp);
+  free(fr);
+  free(ts);
+  return st;
+}
+
+sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *f,
+                              double limit_m, const char *limit_label, sw_chart_t **out) {
+  *out = NULL;
+  size_t ns = f->n_sensors;
+  double *buf = sw_calloc(ctx, 5 * (ns + 1) + 2 * DEFL_POINTS, sizeof *buf);
+  if (!buf) return SW_ENOMEM;
+  double *x = buf, *z = x + ns + 1, *g = z + ns + 1, *e = g + ns + 1, *sx = e + ns + 1;
+  double *px = sx + ns + 1, *py = px + DEFL_POINTS;
+  sw_deflection_t best;
+  double best_mid = -INFINITY;
+  size_t best_k = 0, n_used = 0;
+  for (size_t k = 0; k < f->n_ref; k++) {
+    size_t n = 0;
+    for (size_t j = 0; j < ns; j++) {
+      int m = sw_span_sensor_index(sp, f->sensor[j].id);
+      double v = f->profile_ue[k * ns + j];
+      if (m < 0 || f->sensor[j].faulty || !isfinite(v)) continue;
+      x[n] = sp->sensors[m]->x_m;
+      z[n] = sp->healthy.z_na_m - sp->sensors[m]->fibre_z_m;
+      g[n] = sp->sensors[m]->gauge_m;
+      e[n] = 1e-6 * v;
+      n++;
+    }
+    unsigned terms = n / 2 < DEFL_TERMS ? (unsigned)(n / 2) : DEFL_TERMS;
+    sw_deflection_t d;
+    sw_ctx_t dctx;
+    sw_ctx_init(&dctx);
+    if (terms < 1 || sw_deflection_fit(&dctx, x, z, g, e, n, sp->span_m, terms, true, &d) != SW_OK) continue;
+    double w = sw_deflection_eval(&d, 0.5 * sp->span_m);
+    if (w > best_mid) best_mid = w, best = d, best_k = k, n_used = n;
+  }
+  sw_status_t st = SW_OK;
+  if (!isfinite(best_mid))
+    st = sw_fail(ctx, SW_EDATA, "figure: passage %s has too few sensors with strain for a deflection", f->passage);
+  if (st == SW_OK) {
+    for (size_t i = 0; i < DEFL_POINTS; i++) {
+      px[i] = sp->span_m * (double)i / (DEFL_POINTS - 1);
+      py[i] = 1e3 * sw_deflection_eval(&best, px[i]);
+    }
+    for (size_t j = 0; j < sp->n_sensors; j++) sx[j] = sp->sensors[j]->x_m;
+    char title[320];
+    int len = snprintf(title, sizeof title, "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu sensors)",
+                       sp->number, f->ref_pos[best_k], n_used);
+    /* a limit far above the curve would flatten it: named in the title instead */
+    double lim_mm = isfinite(limit_m) ? 1e3 * limit_m : NAN;
+    if (isfinite(lim_mm) && lim_mm > LIMIT_OFF_SCALE * 1e3 * best_mid && len > 0 && (size_t)len < sizeof title) {
+      snprintf(title + len, sizeof title - (size_t)len, "\nlimit %.1f mm (%s): %.1f %% of it used", lim_mm,
+               limit_label ? limit_label : "", 100 * 1e3 * best_mid / lim_mm);
+      lim_mm = NAN;
+    }
+    sw_plot_deflection_t d = {title, sp->span_m, px, py, DEFL_POINTS, NULL, NULL, 0, sx, sp->n_sensors, lim_mm,
+                              limit_label};
+    st = sw_plot_deflection_create(ctx, &d, out);
+  }
+  free(buf);
+  return st;
+}
+
+/* The median over passages of a per-sensor feature (the sensor at index j of each
+ * passage; faulty and non-finite values left out). */
+typedef double (*feature_fn)(const sw_sensor_features_t *s);
+static double peak_of(const sw_sensor_features_t *s) { return s->peak_ue; }
+static double mode_of(const sw_sensor_features_t *s) { return s->mode_amp; }
+
+static double median_feature(const sw_passage_features_t *const *p, size_t n, const char *id, feature_fn fn,
+                             bool trusted_only, double *work) {
+  size_t k = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (trusted_only && p[i]->free_weak) continue;
+    for (size_t j = 0; j < p[i]->n_sensors; j++)
+      if (strcmp(p[i]->sensor[j].id, id) == 0) {
+        double v = fn(&p[i]->sensor[j]);
+        if (!p[i]->sensor[j].faulty && isfinite(v)) work[k++] = v;
+        break;
+      }
+  }
+  return k ? sw_median_sort(work, k) : NAN;
+}
+
+sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *const *base,
+                            size_t nb, const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+                            const char *cur_label, sw_chart_t **out) {
+  *out = NULL;
+  size_t ns = sp->n_sensors;
+  double *buf = sw_calloc(ctx, 3 * ns + nb + nc + 1, sizeof *buf);
+  if (!buf) return SW_ENOMEM;
+  double *x = buf, *b = x + ns, *c = b + ns, *work = c + ns;
+  for (size_t j = 0; j < ns; j++) {
+    x[j] = sp->sensors[j]->x_m;
+    b[j] = median_feature(base, nb, sp->sensors[j]->id, peak_of, false, work);
+    c[j] = median_feature(cur, nc, sp->sensors[j]->id, peak_of, false, work);
+  }
+  char title[128];
+  snprintf(title, sizeof title, "Peak strain along span %u (median over the passages)", sp->number);
+  sw_plot_envelope_t d = {title, sp->span_m, x, b, c, ns, base_label, cur_label};
+  sw_status_t st = sw_plot_envelope_create(ctx, &d, out);
+  free(buf);
+  return st;
+}
+
+sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+                               double threshold, sw_chart_t **out) {
+  *out = NULL;
+  const sw_location_t *loc = &a->location;
+  size_t n = loc->n_sensors;
+  if (!a->located || n == 0)
+    return sw_fail(ctx, SW_EDATA, "figure: span %u: degradation was not located (too few matched passages)",
+                   sp->number);
+  double *buf = sw_calloc(ctx, 4 * n, sizeof *buf);
+  unsigned char *flag = sw_calloc(ctx, n, 1);
+  const char **ids = sw_calloc(ctx, n, sizeof *ids);
+  sw_status_t st = buf && flag && ids ? SW_OK : SW_ENOMEM;
+  if (st == SW_OK) {
+    double *x = buf, *score = x + n, *al = score + n, *ci = al + n;
+    for (size_t j = 0; j < n; j++) {
+      int m = sw_span_sensor_index(sp, loc->sensor[j].id);
+      x[j] = m >= 0 ? sp->sensors[m]->x_m : NAN;
+      score[j] = loc->sensor[j].z;
+      flag[j] = loc->sensor[j].flagged;
+      ids[j] = loc->sensor[j].id;
+      al[j] = ci[j] = NAN;
+    }
+    for (size_t i = 0; i < a->n_findings; i++) {
+      const sw_damage_finding_t *d = &a->finding[i];
+      al[d->sensor] = d->alpha_pct;
+      ci[d->sensor] = 0.5 * (d->alpha_hi_pct - d->alpha_lo_pct);
+    }
+    char title[128];
+    snprintf(title, sizeof title, "Degradation location, span %u%s", sp->number,
+             loc->by_area ? " (strain areas)" : "");
+    sw_plot_degradation_t d = {title, sp->span_m, x, score, n, ids, "z-score of Δε", threshold, flag, al, ci};
+    st = sw_plot_degradation_create(ctx, &d, out);
+  }
+  free(buf);
+  free(flag);
+  free(ids);
+  return st;
+}
+
+sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+                         const sw_passage_features_t *const *base, size_t nb,
+                         const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+                         const char *cur_label, sw_chart_t **out) {
+  *out = NULL;
+  size_t ns = sp->n_sensors;
+  double *buf = sw_calloc(ctx, 4 * ns + nb + nc + 1, sizeof *buf);
+  if (!buf) return SW_ENOMEM;
+  double *x = buf, *b = x + ns, *c = b + ns, *beta = c + ns, *work = beta + ns;
+  /* trusted free vibrations only, as β; all of them when no passage is trusted */
+  bool trusted = !a->beta_from_weak;
+  size_t ref = SIZE_MAX;
+  const char *ref_id = a->beta_ref != SIZE_MAX ? a->location.sensor[a->beta_ref].id : NULL;
+  for (size_t j = 0; j < ns; j++) {
+    x[j] = sp->sensors[j]->x_m;
+    b[j] = median_feature(base, nb, sp->sensors[j]->id, mode_of, trusted, work);
+    c[j] = median_feature(cur, nc, sp->sensors[j]->id, mode_of, trusted, work);
+    beta[j] = NAN;
+    if (ref_id && strcmp(sp->sensors[j]->id, ref_id) == 0) ref = j;
+  }
+  /* normalised at the reference (else at the largest baseline amplitude) */
+  if (ref == SIZE_MAX)
+    for (size_t j = 0; j < ns; j++)
+      if (isfinite(b[j]) && (ref == SIZE_MAX || fabs(b[j]) > fabs(b[ref]))) ref = j;
+  sw_status_t st = SW_OK;
+  if (ref == SIZE_MAX || !(b[ref] != 0) || !isfinite(c[ref]) || c[ref] == 0)
+    st = sw_fail(ctx, SW_EDATA, "figure: span %u: no strain mode shape (no free vibration measured)", sp->number);
+  if (st == SW_OK) {
+    double nb0 = b[ref], nc0 = c[ref];
+    for (size_t j = 0; j < ns; j++) b[j] /= nb0, c[j] /= nc0;
+    for (size_t i = 0; i < a->n_findings; i++) {
+      int m = sw_span_sensor_index(sp, a->location.sensor[a->finding[i].sensor].id);
+      if (m >= 0) beta[m] = a->finding[i].beta_pct;
+    }
+    char title[160];
+    snprintf(title, sizeof title, "First strain mode shape, span %u (normalised at %s%s)", sp->number,
+             sp->sensors[ref]->id, trusted ? "" : "; weak free vibrations");
+    sw_plot_modes_t d = {title, sp->span_m, x, b, c, ns, beta, base_label, cur_label};
+    st = sw_plot_modes_create(ctx, &d, out);
+  }
+  free(buf);
+  return st;
+}
+
+sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
+                               size_t i, sw_chart_t **out) {
+  *out = NULL;
+  if (!cal || i >= a->n_findings) return sw_fail(ctx, SW_EDATA, "figure: no calibration or no finding %zu", i);
+  const sw_damage_finding_t *d = &a->finding[i];
+  const char *id = a->location.sensor[d->sensor].id;
+  const sw_degree_curve_t *c = sw_span_calibration_curve(cal, id);
+  if (!c || c->beta_fit.n == 0) return sw_fail(ctx, SW_EDATA, "figure: no calibration curve at %s", id);
+  const sw_beta_fit_t *f = &c->beta_fit;
+  bool from_beta = isfinite(d->alpha_beta.alpha_pct);
+  double be = NAN, blo = NAN, bhi = NAN;
+  if (from_beta) {
+    be = d->beta_pct;
+    double s = 1.96 * (isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0);
+    blo = be - s, bhi = be + s;
+  } else if (isfinite(d->alpha_pct)) {
+    be = sw_beta_eval(f, d->alpha_pct);
+    blo = sw_beta_eval(f, d->alpha_lo_pct);
+    bhi = sw_beta_eval(f, d->alpha_hi_pct);
+  }
+  char title[200];
+  snprintf(title, sizeof title, "Calibration of β(α) at %s (%.1f m)%s", id, c->x_m,
+           from_beta ? "" : " — α from the strain change, shown on β(α)");
+  sw_plot_calibration_t p = {title, c->alpha_pct, c->beta_pct, c->n, {f->c[0], f->c[1], f->c[2]}, f->correlation,
+                             be, blo, bhi, d->alpha_pct, d->alpha_lo_pct, d->alpha_hi_pct};
+  return sw_plot_calibration_create(ctx, &p, out);
+}
+
+/* ---- trends ---- */
+
+static double jnum(const json_t *o, const char *k) {
+  const json_t *v = json_object_get(o, k);
+  return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+#define TREND_MAX_LOC 16
+
+sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
+                          const char *title, sw_chart_t **out) {
+  *out = NULL;
+  if (n == 0) return sw_fail(ctx, SW_EDATA, "figure: no assessments for the trends");
+  json_t **js = sw_calloc(ctx, n, sizeof *js);
+  double *buf = sw_calloc(ctx, 2 * n + 2 * TREND_MAX_LOC * n, sizeof *buf);
+  sw_status_t st = js && buf ? SW_OK : SW_ENOMEM;
+  double *f1 = buf, *dm = f1 + n, *al = dm + n, *ci = al + TREND_MAX_LOC * n;
+  char loc[TREND_MAX_LOC][SW_ID_MAX + 32];
+  const char *loc_p[TREND_MAX_LOC];
+  char sid[TREND_MAX_LOC][SW_ID_MAX];
+  size_t nl = 0;
+  double f_lim = NAN, d_lim = NAN;
+  char f_lab[96] = "", d_lab[96] = "";
+  for (size_t i = 0; st == SW_OK && i < n; i++) {
+    js[i] = json_loads(span_json[i], 0, NULL);
+    if (!json_is_object(js[i])) {
+      st = sw_fail(ctx, SW_EDATA, "figure: the assessment of %s is not readable", periods[i]);
+      break;
+    }
+    f1[i] = jnum(js[i], "f1_hz");
+    dm[i] = jnum(js[i], "d_max_mm");
+    /* the strictest normative limits: the highest frequency bound, the lowest deflection bound */
+    size_t k;
+    json_t *c;
+    json_array_foreach(json_object_get(js[i], "code_checks"), k, c) {
+      if (json_is_true(json_object_get(c, "informative"))) continue;
+      const char *q = json_string_value(json_object_get(c, "quantity"));
+      const char *code = json_string_value(json_object_get(c, "code"));
+      double lim = jnum(c, "limit");
+      if (!q || !isfinite(lim)) continue;
+      if (strcmp(q, "frequency") == 0 && !(lim <= f_lim)) {
+        f_lim = lim;
+        snprintf(f_lab, sizeof f_lab, "%s", code ? code : "");
+      } else if (strcmp(q, "deflection") == 0 && !(1e3 * lim >= d_lim)) {
+        d_lim = 1e3 * lim;
+        snprintf(d_lab, sizeof d_lab, "%s", code ? code : "");
+      }
+    }
+    json_t *dmg;
+    json_array_foreach(json_object_get(js[i], "damage"), k, dmg) {
+      const char *s = json_string_value(json_object_get(dmg, "sensor"));
+      if (!s) continue;
+      size_t l = 0;
+      while (l < nl && strcmp(sid[l], s) != 0) l++;
+      if (l == nl && nl < TREND_MAX_LOC) {
+        snprintf(sid[nl], SW_ID_MAX, "%s", s);
+        snprintf(loc[nl], sizeof loc[nl], "%s (%.1f m)", s, jnum(dmg, "x_m"));
+        loc_p[nl] = loc[nl];
+        nl++;
+      }
+    }
+  }
+  if (st == SW_OK) {
+    for (size_t l = 0; l < nl; l++)
+      for (size_t i = 0; i < n; i++) {
+        al[l * n + i] = ci[l * n + i] = NAN;
+        size_t k;
+        json_t *dmg;
+        json_array_foreach(json_object_get(js[i], "damage"), k, dmg) {
+          const char *s = json_string_value(json_object_get(dmg, "sensor"));
+          if (!s || strcmp(s, sid[l]) != 0) continue;
+          al[l * n + i] = jnum(dmg, "alpha_pct");
+          const json_t *iv = json_object_get(dmg, "alpha_ci_pct");
+          if (json_is_array(iv) && json_array_size(iv) == 2)
+            ci[l * n + i] = 0.5 * (json_number_value(json_array_get(iv, 1)) - json_number_value(json_array_get(iv, 0)));
+        }
+      }
+    double dmax = 0;
+    for (size_t i = 0; i < n; i++)
+      if (isfinite(dm[i])) dmax = fmax(dmax, dm[i]);
+    char full[320];
+    snprintf(full, sizeof full, "%s", title ? title : "");
+    if (isfinite(d_lim) && d_lim > LIMIT_OFF_SCALE * dmax) {
+      size_t len = strlen(full);
+      snprintf(full + len, sizeof full - len, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale", d_lim, d_lab);
+      d_lim = NAN;
+    }
+    sw_plot_trends_t d = {full, periods, n, f1, dm, f_lim, d_lim, f_lab, d_lab, nl, loc_p, al, ci};
+    st = sw_plot_trends_create(ctx, &d, out);
+  }
+  for (size_t i = 0; js && i < n; i++) json_decref(js[i]);
+  free(js);
+  free(buf);
+  return st;
+}
+
+/* ---- the 3-D girder ---- */
+
+sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model_t *model,
+                          const sw_train_library_t *lib, const sw_span_model_t *sp, const sw_passage_features_t *f,
+                          const sw_span_assessment_t *a, double zone_m, const char *period) {
+  if (!f->train[0])
+    return sw_fail(ctx, SW_EDATA, "figure: passage %s has no identified train to load the model with", f->passage);
+  sw_train_model_t *t = NULL;
+  sw_status_t st = sw_train_create(ctx, model->cfg, lib, f->train, SW_LOAD_NORMAL, &t);
+  if (st) return st;
+  size_t nd = sp->n_dof, ns = f->n_sensors;
+  double *u = sw_calloc(ctx, 2 * nd, sizeof *u), *strain = sw_calloc(ctx, sp->n_nodes, sizeof *strain);
+  sw_render_span_t *spans = sw_calloc(ctx, model->n_spans, sizeof *spans);
+  sw_cfg_damage_t *zones = sw_calloc(ctx, a->n_findings + 1, sizeof *zones);
+  st = u && strain && spans && zones ? SW_OK : SW_ENOMEM;
+  /* the reference position where the mid-span sensor (the one nearest mid-span) strains most */
+  size_t kb = 0;
+  if (st == SW_OK) {
+    size_t jm = 0;
+    for (size_t j = 0; j < ns; j++) {
+      int m = sw_span_sensor_index(sp, f->sensor[j].id), mm = sw_span_sensor_index(sp, f->sensor[jm].id);
+      if (m >= 0 && (mm < 0 || fabs(sp->sensors[m]->x_m - 0.5 * sp->span_m) < fabs(sp->sensors[mm]->x_m - 0.5 * sp->span_m)))
+        jm = j;
+    }
+    for (size_t k = 1; k < f->n_ref; k++)
+      if (f->profile_ue[k * ns + jm] > f->profile_ue[kb * ns + jm]) kb = k;
+    /* the train there, loads as identified (nominal loads times the load index's ratio
+     * is left out: the picture shows the shape, its scale is printed) */
+    double *fl = u + nd, L = sp->span_m, lo = sp->x_node[0], hi = sp->x_node[sp->n_nodes - 1];
+    for (size_t ax = 0; ax < t->n_axles; ax++) {
+      double s = f->ref_pos[kb] * L - t->axle_m[ax], x = f->direction >= 0 ? s : L - s;
+      if (x >= lo && x <= hi) sw_span_add_point_load(sp, x, t->axle_load_N[ax], fl);
+    }
+    sw_span_static(sp, fl, u);
+    /* bottom-fibre strain at the nodes from the curvature: ε = −z_na w'' (w downward,
+     * as the model's sensor operator) */
+    for (size_t i = 0; i < sp->n_nodes; i++) {
+      double ddN[4], xn = sp->x_node[i];
+      size_t e = sw_span_shape(sp, xn, NULL, NULL, ddN);
+      double kappa = 0;
+      for (int q = 0; q < 4; q++) {
+        int dof = sp->dof[2 * (e + (size_t)(q / 2)) + (size_t)(q % 2)];
+        if (dof >= 0) kappa += ddN[q] * u[dof];
+      }
+      strain[i] = -1e6 * kappa * sp->z_na_elem[e < sp->n_elem ? e : sp->n_elem - 1];
+    }
+    spans[sp->number - 1] = (sw_render_span_t){u, NULL, strain};
+    size_t nz = 0;
+    for (size_t i = 0; i < a->n_findings; i++) {
+      int m = sw_span_sensor_index(sp, a->location.sensor[a->finding[i].sensor].id);
+      if (m >= 0) zones[nz++] = (sw_cfg_damage_t){sp->number, sp->sensors[m]->x_fixed_m, zone_m, 0};
+    }
+    char span_s[16], note[160];
+    snprintf(span_s, sizeof span_s, "%u", sp->number);
+    snprintf(note, sizeof note, "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation",
+             f->train, f->speed_mps, f->ref_pos[kb]);
+    sw_render_scene_t sc = {.model = model, .spans = spans, .damage = zones, .n_damage = nz,
+                            .focus_span = sp->number, .bridge = model->name, .span = span_s, .period = period,
+                            .note = note};
+    st = sw_renderer_draw(ctx, r, &sc);
+  }
+  sw_train_destroy(t);
+  free(u);
+  free(strain);
+  free(spans);
+  free(zones);
+  return st;
+}
+
+const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n) {
+  const sw_passage_features_t *best = NULL;
+  size_t n_ok = 0;
+  for (size_t i = 0; i < n; i++) n_ok += isfinite(p[i]->d_max_m) && p[i]->train[0];
+  /* the passage ranked at the middle by d_max (ties by order) */
+  size_t want = n_ok / 2;
+  for (size_t i = 0; i < n && !best; i++) {
+    if (!isfinite(p[i]->d_max_m) || !p[i]->train[0]) continue;
+    size_t below = 0;
+    for (size_t k = 0; k < n; k++)
+      if (isfinite(p[k]->d_max_m) && p[k]->train[0] && (p[k]->d_max_m < p[i]->d_max_m || (p[k]->d_max_m == p[i]->d_max_m && k < i)))
+        below++;
+    if (below == want) best = p[i];
+  }
+  return best;
+}
