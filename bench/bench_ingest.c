@@ -14,12 +14,6 @@
 #include "sw_assess.h"
 #include "sw_sim.h"
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int main(int argc, char **argv) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   size_t n_pass = argc > 1 ? (size_t)atol(argv[1]) : 200;
@@ -95,11 +89,11 @@ int main(int argc, char **argv) {
   sw_feature_options_t fo;
   sw_feature_options_default(&fo);
   sw_extractor_t *x[2] = {NULL, NULL};
-  double ts = now_s();
+  double ts = sw_clock_s();
   for (int k = 0; k < 2; k++) sw_extractor_create(&ctx, m, lib, &fo, 20000, &x[k]);
   printf("ingest benchmark: %zu passages, 32 sensors, 40 s at 400 Hz (preset, default noise); extractor set-up "
          "%.0f ms each\n",
-         n_pass, 1e3 * (now_s() - ts) / 2);
+         n_pass, 1e3 * (sw_clock_s() - ts) / 2);
   const char *kinds[2] = {"CSV", "HDF5"};
   const char *dirs[2] = {csv, h5};
   size_t bytes[2] = {bytes_csv, bytes_h5};
@@ -114,9 +108,9 @@ int main(int argc, char **argv) {
       }
       sw_ingest_stats_t st;
       const char *paths[1] = {dirs[kind]};
-      double t = now_s();
+      double t = sw_clock_s();
       sw_ingest_paths(&ctx, a, x, (size_t)w, cfg, paths, 1, &st);
-      double el = now_s() - t;
+      double el = sw_clock_s() - t;
       printf("  %-4s on %ld core%s: %zu passages in %.2f s: %.1f MB/s, %.1f passages/s (%.1f ms each)\n", kinds[kind], w,
              w > 1 ? "s" : " ", st.ingested, el, (double)bytes[kind] / 1e6 / el, (double)st.ingested / el,
              1e3 * el / (double)(st.ingested ? st.ingested : 1));

@@ -11,12 +11,6 @@
 
 #define RUNS 9
 
-static double now_s(void) {
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -42,13 +36,13 @@ int main(void) {
     double tp[RUNS], td[RUNS], tf[RUNS];
     for (int r = 0; r < RUNS; r++) {
       sw_chart_t *c = NULL;
-      double t0 = now_s();
+      double t0 = sw_clock_s();
       if (plot_fixture_chart(&ctx, f, i, &c) != SW_OK ||
           sw_chart_write_png(&ctx, c, png, 1600, 1000, 150) != SW_OK) {
         fprintf(stderr, "%s: %s\n", fx_names[i], ctx.msg);
         return 1;
       }
-      tp[r] = now_s() - t0;
+      tp[r] = sw_clock_s() - t0;
       sw_chart_destroy(c);
 
       /* drawing only: onto an image surface, no encoding */
@@ -56,18 +50,18 @@ int main(void) {
       cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1600, 1000);
       cairo_t *cr = cairo_create(s);
       cairo_scale(cr, 150 / 72.0, 150 / 72.0);
-      t0 = now_s();
+      t0 = sw_clock_s();
       sw_chart_draw(&ctx, c, cr, 0, 0, 1600 * 72 / 150.0, 1000 * 72 / 150.0);
       cairo_surface_flush(s);
-      td[r] = now_s() - t0;
+      td[r] = sw_clock_s() - t0;
       cairo_destroy(cr);
       cairo_surface_destroy(s);
       sw_chart_destroy(c);
 
       plot_fixture_chart(&ctx, f, i, &c);
-      t0 = now_s();
+      t0 = sw_clock_s();
       sw_chart_write_pdf(&ctx, c, pdf, 576, 360);
-      tf[r] = now_s() - t0;
+      tf[r] = sw_clock_s() - t0;
       sw_chart_destroy(c);
     }
     printf("%-12s  %10.1f               %8.1f          %8.1f\n", fx_names[i], 1e3 * median(tp, RUNS),

@@ -21,12 +21,6 @@
 #define W_PX 1600
 #define H_PX 1000
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -69,9 +63,9 @@ static int run(int threads, const char *dir) {
   }
   sw_render_scene_t sc = {.model = m, .spans = spans, .damage = &zone, .n_damage = 1, .span = "all",
                           .period = "bench", .note = "1 MN at each midspan"};
-  double t0 = now_s();
+  double t0 = sw_clock_s();
   if (sw_renderer_create(&ctx, W_PX, H_PX, NULL, &r)) goto out;
-  double t_create = now_s() - t0;
+  double t_create = sw_clock_s() - t0;
   char path[4096];
   if (dir)
     snprintf(path, sizeof path, "%s/render-t%d.png", dir, threads);
@@ -79,11 +73,11 @@ static int run(int threads, const char *dir) {
     snprintf(path, sizeof path, "/tmp/bench_render_%ld_t%d.png", (long)getpid(), threads);
   double draw[RUNS], png[RUNS], total[RUNS];
   for (int k = -1; k < RUNS; k++) { /* k = -1: warm-up (shader compilation, font loading) */
-    double a = now_s();
+    double a = sw_clock_s();
     if (sw_renderer_draw(&ctx, r, &sc)) goto out;
-    double b = now_s();
+    double b = sw_clock_s();
     if (sw_render_write_png(&ctx, r, path)) goto out;
-    double c = now_s();
+    double c = sw_clock_s();
     if (k >= 0) draw[k] = b - a, png[k] = c - b, total[k] = c - a;
   }
   if (!dir) remove(path);

@@ -9,12 +9,6 @@
 
 #define RATE_HZ 400.0
 
-static double now_s(void) {
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int main(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -27,11 +21,11 @@ int main(void) {
   sw_fft_t *fft;
   if (sw_fft_create(&ctx, sw_fft_good_size(4 * n_rec), &fft) != SW_OK) return 1;
   double *amp = calloc(sw_fft_bins(fft), sizeof *amp);
-  double t0 = now_s();
+  double t0 = sw_clock_s();
   for (size_t r = 0; r < reps; r++)
     sw_fft_amplitude(&ctx, fft, x, n_rec, SW_WINDOW_HANN, amp);
   printf("fft amplitude   n=%zu padded to %zu: %8.3f ms\n", n_rec, sw_fft_size(fft),
-         1e3 * (now_s() - t0) / (double)reps);
+         1e3 * (sw_clock_s() - t0) / (double)reps);
 
   /* zero-phase band-pass order 4 */
   sw_filter_opts_t fo;
@@ -43,10 +37,10 @@ int main(void) {
   fo.rate_hz = RATE_HZ;
   sw_filter_t *flt;
   if (sw_filter_create(&ctx, &fo, n_rec, &flt) != SW_OK) return 1;
-  t0 = now_s();
+  t0 = sw_clock_s();
   for (size_t r = 0; r < reps; r++)
     sw_filter_apply(&ctx, flt, x, n_rec);
-  printf("filter bandpass n=%zu order 4:          %8.3f ms\n", n_rec, 1e3 * (now_s() - t0) / (double)reps);
+  printf("filter bandpass n=%zu order 4:          %8.3f ms\n", n_rec, 1e3 * (sw_clock_s() - t0) / (double)reps);
 
   /* damped-sine fit of 10 s segments */
   size_t chans[2] = {3, 16};
@@ -65,11 +59,11 @@ int main(void) {
     sw_signal_view_t v = {y, n_seg, nch, 1, n_seg, RATE_HZ};
     sw_dsfit_result_t res = {0};
     size_t nrep = 20;
-    t0 = now_s();
+    t0 = sw_clock_s();
     for (size_t r = 0; r < nrep; r++)
       sw_dsfit_run(&ctx, fit, &v, 5.0, 12.0, &res);
     printf("dsfit n=%zu × %2zu channels:             %8.3f ms (%u evaluations)\n", n_seg, nch,
-           1e3 * (now_s() - t0) / (double)nrep, res.n_evals);
+           1e3 * (sw_clock_s() - t0) / (double)nrep, res.n_evals);
     sw_dsfit_destroy(fit);
     free(y);
   }

@@ -13,12 +13,6 @@
 #include "sw_io.h"
 #include "sw_sim.h"
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp_d(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -99,16 +93,16 @@ int main(void) {
   double ms[RUNS], msw[RUNS], mss[RUNS];
   size_t steps = 0;
   for (int k = 0; k < RUNS; k++) {
-    double t0 = now_s();
+    double t0 = sw_clock_s();
     const sw_sim_output_t *so;
     sw_sim_run(s, t, 80.0, 1, p, &so);
-    mss[k] = 1e3 * (now_s() - t0);
-    t0 = now_s();
+    mss[k] = 1e3 * (sw_clock_s() - t0);
+    t0 = sw_clock_s();
     passage(&ctx, s, &a, r, (unsigned long long)k, NULL);
-    ms[k] = 1e3 * (now_s() - t0);
-    t0 = now_s();
+    ms[k] = 1e3 * (sw_clock_s() - t0);
+    t0 = sw_clock_s();
     passage(&ctx, s, &a, r, (unsigned long long)k, "/tmp/strainwatch-bench.csv");
-    msw[k] = 1e3 * (now_s() - t0);
+    msw[k] = 1e3 * (sw_clock_s() - t0);
   }
   const sw_sim_output_t *out;
   sw_sim_run(s, t, 80.0, 1, p, &out);
@@ -129,10 +123,10 @@ int main(void) {
     a.next = 0;
     a.write = write;
     pthread_t th[64];
-    double t0 = now_s();
+    double t0 = sw_clock_s();
     for (long k = 0; k < ncpu && k < 64; k++) pthread_create(&th[k], NULL, worker, &a);
     for (long k = 0; k < ncpu && k < 64; k++) pthread_join(th[k], NULL);
-    double el = now_s() - t0;
+    double el = sw_clock_s() - t0;
     printf("200-passage period on %ld cores%s: %.2f s, %.1f passages/s\n", ncpu,
            write ? " with CSV records written" : "", el, 200 / el);
   }

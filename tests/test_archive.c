@@ -31,12 +31,6 @@ static void remove_archive(const char *path) {
   remove(p);
 }
 
-static double now_s(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void sleep_ms(long ms) {
   struct timespec t = {ms / 1000, (ms % 1000) * 1000000L};
   nanosleep(&t, NULL);
@@ -941,9 +935,9 @@ static void test_two_writers(void) {
   if (!a) return;
   sw_passage_features_t *f = make_passage("W-2", 1, utc("2026-11-20T13:00:00Z"), 4, 2, 100);
   sha_of("W-2", sha);
-  double t0 = now_s();
+  double t0 = sw_clock_s();
   CHECK(sw_archive_put_passage(&ctx, a, f, "W-2", sha) == SW_OK);
-  double waited = now_s() - t0;
+  double waited = sw_clock_s() - t0;
   CHECK(waited >= 0.3); /* lower bound only: it cannot have gone through while the lock was held */
   int status = 0;
   waitpid(pid, &status, 0);
@@ -969,9 +963,9 @@ static void test_two_writers(void) {
   sw_archive_set_busy_timeout(a, 300);
   f = make_passage("W-4", 1, utc("2026-11-20T14:00:00Z"), 4, 2, 101);
   sha_of("W-4", sha);
-  t0 = now_s();
+  t0 = sw_clock_s();
   CHECK(sw_archive_put_passage(&ctx, a, f, "W-4", sha) == SW_EIO);
-  waited = now_s() - t0;
+  waited = sw_clock_s() - t0;
   CHECK(waited >= 0.25);
   CHECK_CONTAINS(ctx.msg, "archive is locked by another strainwatch process");
   CHECK_CONTAINS(ctx.msg, path);
@@ -1005,38 +999,38 @@ static void timings(void) {
     f[k] =
         make_passage(id, 1, utc("2026-10-30T14:40:00Z") + 600 * (long long)k, 32, 5, k); /* 200 in 2026-10 */
   }
-  double t0 = now_s();
+  double t0 = sw_clock_s();
   for (size_t k = 0; k < n; k++) {
     char text[32];
     snprintf(text, sizeof text, "t%zu", k);
     sha_of(text, sha);
     sw_archive_put_passage(&ctx, a, f[k], "x.csv", sha);
   }
-  double put = now_s() - t0;
-  t0 = now_s();
+  double put = sw_clock_s() - t0;
+  t0 = sw_clock_s();
   for (size_t k = 0; k < n; k++) {
     char text[32];
     snprintf(text, sizeof text, "t%zu", k);
     sha_of(text, sha);
     sw_archive_put_passage(&ctx, a, f[k], "x.csv", sha);
   }
-  double again = now_s() - t0;
-  t0 = now_s();
+  double again = sw_clock_s() - t0;
+  t0 = sw_clock_s();
   sw_passage_features_t **got = NULL;
   size_t ng = 0;
   sw_archive_get_passages(&ctx, a, 1, "2026-10", &got, &ng);
-  double get = now_s() - t0;
+  double get = sw_clock_s() - t0;
   sw_archive_free_passages(got, ng);
-  t0 = now_s();
+  t0 = sw_clock_s();
   size_t nall = 0;
   sw_archive_get_passages(&ctx, a, 0, NULL, &got, &nall);
-  double get_all = now_s() - t0;
+  double get_all = sw_clock_s() - t0;
   sw_archive_free_passages(got, nall);
   sw_archive_close(a);
   /* the same passages in one enclosing transaction (one HDF5 file) */
   path_in(path, sizeof path, "timing2.db");
   sw_archive_open(&ctx, path, &a);
-  t0 = now_s();
+  t0 = sw_clock_s();
   sw_archive_begin(&ctx, a);
   for (size_t k = 0; k < n; k++) {
     char text[32];
@@ -1045,7 +1039,7 @@ static void timings(void) {
     sw_archive_put_passage(&ctx, a, f[k], "x.h5", sha);
   }
   sw_archive_commit(&ctx, a);
-  double batch = now_s() - t0;
+  double batch = sw_clock_s() - t0;
   printf(
       "timing: put_passage (32 sensors, 5 positions): %.1f us each, %.1f us inside one transaction, %.1f us "
       "again (no-op); get_passages of %zu: %.2f ms, of %zu: %.2f ms\n",

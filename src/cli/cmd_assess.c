@@ -274,10 +274,10 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     json_object_set_new(root, "spans", spans);
   }
   if (st == SW_OK) {
-    sw_atomic_file_t af = {0};
+    sw_file_tmp_t af = {0};
     FILE *f = stdout;
     if (output) {
-      st = sw_atomic_open(&g->ctx, output, &af);
+      st = sw_file_tmp_open(&g->ctx, output, &af);
       f = af.f;
     }
     if (st == SW_OK) {
@@ -285,8 +285,8 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
         st = sw_fail(&g->ctx, SW_EIO, "%s: cannot write the assessment", output ? output : "stdout");
       if (output) {
         if (st == SW_OK)
-          st = sw_atomic_commit(&g->ctx, &af);
-        sw_atomic_abort(&af);
+          st = sw_file_tmp_commit(&g->ctx, &af);
+        sw_file_tmp_abort(&af);
       }
     }
   }

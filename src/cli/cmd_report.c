@@ -332,13 +332,13 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
       if (st == SW_OK) {
         char p[REPORT_FILE_MAX];
         snprintf(p, sizeof p, "%s/assessment.json", tmp);
-        sw_atomic_file_t af = {0};
-        st = sw_atomic_open(&g->ctx, p, &af);
+        sw_file_tmp_t af = {0};
+        st = sw_file_tmp_open(&g->ctx, p, &af);
         if (st == SW_OK && (json_dumpf(res.json, af.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) != 0 ||
                             fputc('\n', af.f) == EOF))
           st = sw_fail(&g->ctx, SW_EIO, "%s: cannot write", p);
-        if (st == SW_OK) st = sw_atomic_commit(&g->ctx, &af);
-        sw_atomic_abort(&af);
+        if (st == SW_OK) st = sw_file_tmp_commit(&g->ctx, &af);
+        sw_file_tmp_abort(&af);
         if (st == SW_OK) printf("%s/assessment.json\n", final_dir), n_written++;
       }
       if (st == SW_OK) st = span_figures(g, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written);

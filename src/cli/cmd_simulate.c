@@ -58,8 +58,8 @@ static void compact_id(const char *id, char *out, size_t n) {
 
 static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
                                const sw_train_model_t *t, const sw_sim_output_t *o, const char *path) {
-  sw_atomic_file_t af;
-  sw_status_t st = sw_atomic_open(ctx, path, &af);
+  sw_file_tmp_t af;
+  sw_status_t st = sw_file_tmp_open(ctx, path, &af);
   if (st != SW_OK) return st;
   FILE *f = af.f;
   const sw_bridge_model_t *m = job->model;
@@ -86,7 +86,7 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   size_t cap = 64 + (m->n_sensors + 2 * m->n_spans) * 24;
   char *line = sw_calloc(ctx, cap, 1);
   if (!line) {
-    sw_atomic_abort(&af);
+    sw_file_tmp_abort(&af);
     return SW_ENOMEM;
   }
   for (size_t k = 0; k < o->n_samples; k++) {
@@ -107,7 +107,7 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
     fwrite(line, 1, (size_t)(q - line), f);
   }
   free(line);
-  return sw_atomic_commit(ctx, &af);
+  return sw_file_tmp_commit(ctx, &af);
 }
 
 /* Simulates passage i and writes one record per span with sensors (and the truth). */

@@ -134,11 +134,14 @@ void sw_time_format_utc(long long t, char *buf, size_t n);
 /* Parses "YYYY-MM-DDTHH:MM:SSZ" (fractional seconds allowed and dropped into frac_s). */
 sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double *frac_s);
 
+/* Seconds on a monotonic clock (CLOCK_MONOTONIC), for timing: benchmarks, progress. */
+double sw_clock_s(void);
+
 /* ---- files written atomically ---- */
 
 /* A file written under a temporary name in the same folder ("DIR/.NAME.tmpPID") and
  * renamed into place on commit, so no half-written file ever has the final name.
- * Modules below io (plot) use this one; io has its own sw_atomic_* of the same shape. */
+ * Every module that writes a file uses it. */
 typedef struct sw_file_tmp {
   FILE *f;
   char path[4096];

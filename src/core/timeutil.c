@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <time.h>
+
 #include "sw_core.h"
 
 /* Days since 1970-01-01 of a proleptic Gregorian date. */
@@ -118,4 +120,10 @@ void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n) {
     long long w = (days - iso_week1_monday(yy)) / 7 + 1;
     snprintf(buf, n, "%04lld-W%02lld", yy, w);
   }
+}
+
+double sw_clock_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }

@@ -421,10 +421,10 @@ sw_status_t sw_record_write_hdf5(sw_ctx_t *ctx, const sw_record_t *const *record
   sw_status_t st = check_unique_passages(ctx, records, n, path);
   if (st) return st;
 
-  /* the temporary name of sw_atomic_open (a dot file in the same folder), created by
+  /* the temporary name of sw_file_tmp_open (a dot file in the same folder), created by
    * it, then handed to HDF5, which writes its own file */
-  sw_atomic_file_t af;
-  if ((st = sw_atomic_open(ctx, path, &af))) return st;
+  sw_file_tmp_t af;
+  if ((st = sw_file_tmp_open(ctx, path, &af))) return st;
   int e = 0;
   if (fclose(af.f) != 0) e = errno;
   af.f = NULL;
@@ -441,7 +441,7 @@ sw_status_t sw_record_write_hdf5(sw_ctx_t *ctx, const sw_record_t *const *record
     st = sw_fail(ctx, SW_EIO, "%s: cannot rename into place: %s", path, strerror(e));
   }
   if (st == SW_OK) af.tmp[0] = '\0'; /* renamed: nothing left to remove */
-  sw_atomic_abort(&af);
+  sw_file_tmp_abort(&af);
   return st;
 }
 

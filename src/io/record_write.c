@@ -35,55 +35,6 @@ void sw_record_destroy(sw_record_t *r) {
   free(r);
 }
 
-sw_status_t sw_atomic_open(sw_ctx_t *ctx, const char *path, sw_atomic_file_t *af) {
-  memset(af, 0, sizeof *af);
-  if (strlen(path) + 32 >= sizeof af->path)
-    return sw_fail(ctx, SW_ECANTCREAT, "%.64s...: path too long", path);
-  snprintf(af->path, sizeof af->path, "%s", path);
-  /* the temporary name is a dot file in the same folder, so rename is atomic and a
-   * folder scan (ingest) skips it */
-  const char *slash = strrchr(path, '/');
-  size_t dir = slash ? (size_t)(slash - path) + 1 : 0;
-  snprintf(af->tmp, sizeof af->tmp, "%.*s.%s.tmp%ld", (int)dir, path, path + dir, (long)getpid());
-  af->f = fopen(af->tmp, "wb");
-  if (!af->f) {
-    int e = errno;
-    af->tmp[0] = '\0';
-    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create: %s", path, strerror(e));
-  }
-  return SW_OK;
-}
-
-sw_status_t sw_atomic_commit(sw_ctx_t *ctx, sw_atomic_file_t *af) {
-  if (!af->f) return sw_fail(ctx, SW_EIO, "%s: not open", af->path);
-  int bad = ferror(af->f);
-  if (fflush(af->f) != 0) bad = 1;
-  int e = errno;
-  if (!bad && fsync(fileno(af->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
-  if (fclose(af->f) != 0) bad = 1, e = errno;
-  af->f = NULL;
-  if (bad) {
-    remove(af->tmp);
-    af->tmp[0] = '\0';
-    return sw_fail(ctx, SW_EIO, "%s: write failed: %s", af->path, strerror(e));
-  }
-  if (rename(af->tmp, af->path) != 0) {
-    e = errno;
-    remove(af->tmp);
-    af->tmp[0] = '\0';
-    return sw_fail(ctx, SW_EIO, "%s: cannot rename into place: %s", af->path, strerror(e));
-  }
-  af->tmp[0] = '\0';
-  return SW_OK;
-}
-
-void sw_atomic_abort(sw_atomic_file_t *af) {
-  if (af->f) fclose(af->f);
-  af->f = NULL;
-  if (af->tmp[0]) remove(af->tmp);
-  af->tmp[0] = '\0';
-}
-
 char *sw_format_fixed(char *buf, double x, int decimals) {
   static const double pow10[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
   if (!isfinite(x)) {
@@ -113,8 +64,8 @@ char *sw_format_fixed(char *buf, double x, int decimals) {
 }
 
 sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char *path) {
-  sw_atomic_file_t af;
-  sw_status_t st = sw_atomic_open(ctx, path, &af);
+  sw_file_tmp_t af;
+  sw_status_t st = sw_file_tmp_open(ctx, path, &af);
   if (st != SW_OK) return st;
   FILE *f = af.f;
   char num[32];
@@ -135,7 +86,7 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
   size_t cap = 32 + r->n_channels * 24;
   char *line = sw_calloc(ctx, cap, 1);
   if (!line) {
-    sw_atomic_abort(&af);
+    sw_file_tmp_abort(&af);
     return SW_ENOMEM;
   }
   /* time to 0.1 ms where the sample interval is a whole number of them (400 Hz:
@@ -153,5 +104,5 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
     fwrite(line, 1, (size_t)(p - line), f);
   }
   free(line);
-  return sw_atomic_commit(ctx, &af);
+  return sw_file_tmp_commit(ctx, &af);
 }

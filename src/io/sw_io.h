@@ -136,20 +136,7 @@ void sw_features_destroy(sw_passage_features_t *f);
 sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples, sw_record_t **out);
 void sw_record_destroy(sw_record_t *r);
 
-/* A file written under a temporary name in the same folder and renamed into place
- * on commit, so no half-written file ever has the final name. */
-typedef struct sw_atomic_file {
-  FILE *f;
-  char path[4096];
-  char tmp[4096];
-} sw_atomic_file_t;
-
-/* Opens path for writing through a temporary file. SW_ECANTCREAT on failure. */
-sw_status_t sw_atomic_open(sw_ctx_t *ctx, const char *path, sw_atomic_file_t *af);
-/* Flushes, syncs and renames into place; SW_EIO on a write error (disk full). */
-sw_status_t sw_atomic_commit(sw_ctx_t *ctx, sw_atomic_file_t *af);
-/* Closes and removes the temporary file. Safe after a failed open or a commit. */
-void sw_atomic_abort(sw_atomic_file_t *af);
+/* (Files written atomically: sw_file_tmp_* of sw_core.h.) */
 
 /* Writes a record in the "strainwatch-record 1" CSV dialect: '#' header lines,
  * then "time_s,ID,..." and one line per sample, strain to 0.001 µε. */

@@ -383,8 +383,8 @@ sw_status_t sw_render_write_png(sw_ctx_t *ctx, const sw_renderer_t *r, const cha
       q[2] = (unsigned char)p;
     }
   }
-  sw_atomic_file_t af;
-  sw_status_t st = sw_atomic_open(ctx, path, &af);
+  sw_file_tmp_t af;
+  sw_status_t st = sw_file_tmp_open(ctx, path, &af);
   if (st) return st;
   png_image im;
   memset(&im, 0, sizeof im);
@@ -395,11 +395,11 @@ sw_status_t sw_render_write_png(sw_ctx_t *ctx, const sw_renderer_t *r, const cha
   if (!png_image_write_to_stdio(&im, af.f, 0, r->rgb, (png_int_32)(r->w * 3), NULL)) {
     st = sw_fail(ctx, SW_EIO, "%s: cannot write the PNG: %s", path, im.message);
     png_image_free(&im);
-    sw_atomic_abort(&af);
+    sw_file_tmp_abort(&af);
     return st;
   }
   png_image_free(&im);
-  st = sw_atomic_commit(ctx, &af);
-  sw_atomic_abort(&af);
+  st = sw_file_tmp_commit(ctx, &af);
+  sw_file_tmp_abort(&af);
   return st;
 }

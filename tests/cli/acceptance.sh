@@ -9,19 +9,21 @@
 # - healthy against healthy over many seeds, and conditions III/IV (one speed, one
 #   load class), report nothing;
 # - Table 6: f1 falls and d_max rises with alpha at mid-span.
-# SW_QUICK=1 (the sanitizer build, some ten times slower) runs a subset: conditions
-# V, IX, XI, II, one healthy seed, III healthy, two repetitions, three degrees of the
-# trend.
+# SW_QUICK=1 (the sanitizer build, some ten times slower) runs a subset with 16
+# passages a period: conditions V and XI, III healthy, one healthy seed, one
+# repetition, two degrees of the trend.
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
 QUICK=${SW_QUICK:-0}
+NP=30
+[ "$QUICK" = 1 ] && NP=16
 M="$T/manifest"
 : > "$M"
 # sim PERIOD SEED TRUTH [simulate options]: TRUTH is "x:alpha,x:alpha" or "-" (healthy)
 sim() {
   p=$1 s=$2 truth=$3
   shift 3
-  "$BIN" -q simulate -o "$T/rec/$p" --period "$p" --passages 30 --seed "$s" "$@" > /dev/null 2> "$T/sim.err" ||
+  "$BIN" -q simulate -o "$T/rec/$p" --period "$p" --passages "$NP" --seed "$s" "$@" > /dev/null 2> "$T/sim.err" ||
     bad "simulate $p: $(cat "$T/sim.err")"
   echo "$p $truth" >> "$M"
 }
@@ -35,7 +37,7 @@ full q 2027-01 11 4.3:30 $(dmg 4.3 0.30)
 full - 2027-02 12 12.3:20 $(dmg 12.3 0.20)
 full - 2027-03 13 16.3:40 $(dmg 16.3 0.40)
 full - 2027-04 14 22.3:15 $(dmg 22.3 0.15)
-full q 2027-05 15 4.3:25,22.3:35 $(dmg 4.3 0.25) $(dmg 22.3 0.35)
+full - 2027-05 15 4.3:25,22.3:35 $(dmg 4.3 0.25) $(dmg 22.3 0.35)
 full - 2027-06 16 12.3:30,26.3:20 $(dmg 12.3 0.30) $(dmg 26.3 0.20)
 full q 2027-07 17 4.3:15,12.3:30,26.3:45 $(dmg 4.3 0.15) $(dmg 12.3 0.30) $(dmg 26.3 0.45)
 full - 2027-08 18 8.3:20,12.3:35,23.3:10 $(dmg 8.3 0.20) $(dmg 12.3 0.35) $(dmg 23.3 0.10)
@@ -43,7 +45,7 @@ full - 2027-08 18 8.3:20,12.3:35,23.3:10 $(dmg 8.3 0.20) $(dmg 12.3 0.35) $(dmg 
 # judged), II at sections b and c (4.3 m, 9.7 m from the sliding bearing = 21.8 m),
 # III at one speed, IV all full load
 full - 2027-09 19 15.75:30~ $(dmg 15.75 0.30)
-full q 2027-10 20 4.3:30,21.8:30~ $(dmg 4.3 0.30) $(dmg 21.8 0.30)
+full - 2027-10 20 4.3:30,21.8:30~ $(dmg 4.3 0.30) $(dmg 21.8 0.30)
 full - 2027-11 21 16.3:30 --speed 74 $(dmg 16.3 0.30)
 full - 2027-12 22 16.3:30 --load full $(dmg 16.3 0.30)
 # III and IV healthy: one speed, one load class
@@ -54,7 +56,7 @@ full - 2028-04 34 - --load partial
 # healthy against healthy, other seeds (20 of them)
 n_healthy=20
 n_rep=10
-[ "$QUICK" = 1 ] && n_healthy=1 && n_rep=2
+[ "$QUICK" = 1 ] && n_healthy=1 && n_rep=1
 # month I (1-based) counted from January of year Y: month Y I
 month() { echo "$(($1 + ($2 - 1) / 12))-$(printf %02d $((($2 - 1) % 12 + 1)))"; }
 i=1
@@ -70,9 +72,9 @@ while [ $i -le $n_rep ]; do
 done
 # Table 6: alpha 0, 10 ... 50 % at mid-span (sensor S17), the same passages (seed)
 # each time, as the paper keeps speed and load
-sim 2034-12 300 - --passages 30
+sim 2034-12 300 -
 degrees="10 20 30 40 50"
-[ "$QUICK" = 1 ] && degrees="20 40"
+[ "$QUICK" = 1 ] && degrees="40"
 for a in $degrees; do
   sim "2034-$(printf %02d $((a / 10)))" 300 16.3:$a $(dmg 16.3 "0.$a")
 done
