@@ -69,6 +69,7 @@ sw_status_t cli_store_assessment(cli_globals_t *g, sw_archive_t *a, const char *
 void cli_span_result_free(cli_span_result_t *res);
 
 int cli_cmd_report(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_demo(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 

@@ -12,7 +12,7 @@
 static const cli_command_t commands[] = {
     {"demo", "[-o DIR]",
      "whole pipeline on the built-in bridge: healthy and degraded periods simulated, assessed, reported",
-     NULL, "the reports issue"},
+     cli_cmd_demo, NULL},
     {"modes", "[-c CONFIG] [--json]", "natural frequencies, mode shapes and section properties per span",
      cli_cmd_modes, NULL},
     {"simulate",
