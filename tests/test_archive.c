@@ -315,7 +315,7 @@ static void test_create_reopen(void) {
    * migrated to 2 on opening, in its own transaction */
   CHECK(raw_exec(path, "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
                        "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
-                       "ALTER TABLE rejections DROP COLUMN period; "
+                       "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
                        "DELETE FROM schema_migrations "
                        "WHERE version = 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v, sizeof v);

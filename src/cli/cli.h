@@ -70,6 +70,7 @@ void cli_span_result_free(cli_span_result_t *res);
 
 int cli_cmd_report(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_demo(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_run(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -55,6 +56,32 @@ static void remove_dir(const char *path) {
     }
   closedir(d);
   rmdir(path);
+}
+
+/* Removes what a killed report left next to final_dir: "<period>.tmp-PID" and
+ * "<period>.old-PID" folders of processes that no longer run. */
+static void remove_stale(const char *final_dir) {
+  char parent[REPORT_PATH_MAX];
+  snprintf(parent, sizeof parent, "%s", final_dir);
+  char *slash = strrchr(parent, '/');
+  if (!slash) return;
+  *slash = '\0';
+  const char *base = slash + 1;
+  size_t nb = strlen(base);
+  DIR *d = opendir(parent);
+  if (!d) return;
+  struct dirent *e;
+  char p[REPORT_FILE_MAX];
+  while ((e = readdir(d))) {
+    const char *n = e->d_name;
+    if (strncmp(n, base, nb) != 0 || (strncmp(n + nb, ".tmp-", 5) != 0 && strncmp(n + nb, ".old-", 5) != 0)) continue;
+    char *end;
+    long pid = strtol(n + nb + 5, &end, 10);
+    if (*end || pid <= 0 || (kill((pid_t)pid, 0) == 0 || errno != ESRCH)) continue;
+    snprintf(p, sizeof p, "%s/%s", parent, n);
+    remove_dir(p);
+  }
+  closedir(d);
 }
 
 /* Writes chart c as DIR/NAME.png and DIR/NAME.pdf and destroys it; prints the paths. */
@@ -131,7 +158,7 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   sw_status_t st = SW_OK;
   sw_chart_t *c = NULL;
   sw_ctx_t f;
-  char name[64];
+  char name[SW_ID_MAX + 32];
   const sw_passage_features_t *rep = sw_report_median_passage(cur, res->nc);
   /* 1, 2: a representative passage's record, at the sensor nearest mid-span */
   sw_record_t *r = NULL;
@@ -327,6 +354,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     snprintf(tmp, sizeof tmp, "%s.tmp-%ld", final_dir, (long)getpid());
     snprintf(old, sizeof old, "%s.old-%ld", final_dir, (long)getpid());
     if (st == SW_OK && res.json) {
+      remove_stale(final_dir);
       remove_dir(tmp);
       st = mkdir_p(&g->ctx, tmp);
       if (st == SW_OK) {

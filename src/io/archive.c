@@ -175,6 +175,16 @@ static const char *const schema_v2[] = {
     "ALTER TABLE rejections ADD COLUMN span INTEGER;\n",
     "ALTER TABLE rejections ADD COLUMN period TEXT;\n",
     "CREATE INDEX rejections_by_span_period ON rejections(span, period);\n",
+    /* the reports written (strainwatch run): a span's period needs a new one when a
+     * passage newer than last_passage_id arrived */
+    "CREATE TABLE reports(\n"
+    "  bridge          TEXT NOT NULL,\n"
+    "  span            INTEGER NOT NULL,\n"
+    "  period          TEXT NOT NULL REFERENCES periods(id),\n"
+    "  last_passage_id INTEGER NOT NULL,\n"
+    "  written_s       INTEGER NOT NULL,\n"
+    "  PRIMARY KEY (bridge, span, period)\n"
+    ") STRICT, WITHOUT ROWID;\n",
     NULL};
 
 /* The migrations, in order: entry i takes the archive from version i to i + 1. A
@@ -190,7 +200,7 @@ static const migration_t migrations[] = {
      "assessments",
      schema_v1},
     {"sensor_features.area_ue_s: quasi-static strain integrated over the passage; passages.d_max_m: largest "
-     "mid-span deflection from the strain history; rejections.span, period",
+     "mid-span deflection from the strain history; rejections.span, period; reports",
      schema_v2},
 };
 
@@ -201,7 +211,7 @@ _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VER
 static const char *const count_tables[] = {
     "files",       "periods",           "passages",  "sensor_features",  "faulty_sensors",
     "profiles",    "rejections",        "baselines", "baseline_periods", "calibrations",
-    "assessments", "schema_migrations", "meta",
+    "assessments", "schema_migrations", "meta",        "reports",
 };
 
 /* ---- cached statements ---- */
@@ -1463,4 +1473,79 @@ sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const cha
     *n = 0;
   }
   return s;
+}
+
+sw_status_t sw_archive_stale_reports(sw_ctx_t *ctx, sw_archive_t *a, sw_report_due_t **out, size_t *n) {
+  *out = NULL;
+  *n = 0;
+  const char *what = "finding the periods with new passages";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT p.bridge, p.span, p.period, max(p.id) FROM passages p JOIN periods q ON q.id = "
+                          "p.period LEFT JOIN reports r ON r.bridge = p.bridge AND r.span = p.span AND r.period = "
+                          "p.period GROUP BY p.bridge, p.span, p.period HAVING max(p.id) > coalesce(max(r.last_passage_id), 0) "
+                          "ORDER BY p.bridge, p.span, min(q.start_s)",
+                          &st, what);
+  if (s) return s;
+  size_t cap = 0;
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    if (*n == cap) {
+      size_t nc = cap ? 2 * cap : 16;
+      sw_report_due_t *p = realloc(*out, nc * sizeof *p);
+      if (!p) {
+        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
+        break;
+      }
+      *out = p;
+      cap = nc;
+    }
+    sw_report_due_t *d = &(*out)[(*n)++];
+    const char *b = (const char *)sqlite3_column_text(st, 0), *pe = (const char *)sqlite3_column_text(st, 2);
+    snprintf(d->bridge, sizeof d->bridge, "%s", b ? b : "");
+    d->span = (unsigned)sqlite3_column_int64(st, 1);
+    snprintf(d->period, sizeof d->period, "%s", pe ? pe : "");
+    d->last_passage_id = sqlite3_column_int64(st, 3);
+  }
+  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  sqlite3_finalize(st);
+  if (s) {
+    free(*out);
+    *out = NULL;
+    *n = 0;
+  }
+  return s;
+}
+
+typedef struct report_row {
+  const sw_report_due_t *d;
+  long long now;
+} report_row_t;
+
+static void bind_report(sqlite3_stmt *st, const void *u) {
+  const report_row_t *r = u;
+  bind_str(st, 1, r->d->bridge);
+  sqlite3_bind_int64(st, 2, r->d->span);
+  bind_str(st, 3, r->d->period);
+  sqlite3_bind_int64(st, 4, r->d->last_passage_id);
+  sqlite3_bind_int64(st, 5, r->now);
+}
+
+sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_report_due_t *d) {
+  char what[160];
+  snprintf(what, sizeof what, "recording the report of span %u for %s", d->span, d->period);
+  report_row_t r = {d, archive_now_s()};
+  bool own;
+  sw_status_t s = tx_begin(ctx, a, &own, what);
+  if (s) return s;
+  s = exec_bound(ctx, a,
+                 "INSERT INTO reports(bridge, span, period, last_passage_id, written_s) VALUES (?1, ?2, ?3, ?4, ?5) "
+                 "ON CONFLICT(bridge, span, period) DO UPDATE SET last_passage_id = excluded.last_passage_id, "
+                 "written_s = excluded.written_s",
+                 bind_report, &r, what);
+  if (s) {
+    tx_abort(a, own);
+    return s;
+  }
+  return tx_end(ctx, a, own, what);
 }

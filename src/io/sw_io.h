@@ -341,4 +341,18 @@ sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const cha
                                        size_t *n);
 void sw_archive_free_strings(char **s, size_t n);
 
+/* A span's period whose report is due: passages up to last_passage_id are in it. */
+typedef struct sw_report_due {
+  char bridge[SW_ID_MAX];
+  unsigned span;
+  char period[16];
+  long long last_passage_id;
+} sw_report_due_t;
+
+/* The span periods holding a passage newer than their last recorded report, by
+ * bridge, span and period start; *out (malloc'd, caller frees) of *n. */
+sw_status_t sw_archive_stale_reports(sw_ctx_t *ctx, sw_archive_t *a, sw_report_due_t **out, size_t *n);
+/* Records that the report of d is written (up to its last_passage_id). */
+sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_report_due_t *d);
+
 #endif
