@@ -16,25 +16,32 @@
 /* z-score from which a change of f1 is significant */
 #define F1_Z 3.0
 
+size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x, double *z,
+                         double *g, double *e) {
+  size_t n = 0;
+  for (size_t j = 0; j < p->n_sensors; j++) {
+    double v = p->profile_ue[k * p->n_sensors + j];
+    int m = sw_span_sensor_index(sp, p->sensor[j].id);
+    if (m < 0 || p->sensor[j].faulty || !isfinite(v)) continue;
+    const sw_sensor_model_t *s = sp->sensors[m];
+    x[n] = s->x_m;
+    z[n] = sp->healthy.z_na_m - s->fibre_z_m;
+    g[n] = s->gauge_m;
+    e[n] = v * 1e-6;
+    n++;
+  }
+  return n;
+}
+
 /* The largest mid-span deflection (m) over the reference positions of a passage,
- * from the strain there (paper Eqs. 8-9); NAN when too few sensors carry strain.
- * Workspaces of n_sensors + 1: model index per passage sensor, x, z, gauge, strain. */
-static double passage_dmax(const sw_span_model_t *sp, const sw_passage_features_t *p, int *idx, double *x,
-                           double *z, double *g, double *e) {
-  for (size_t j = 0; j < p->n_sensors; j++) idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
+ * from the strain there (paper Eqs. 8-9), for archives without the passage's own
+ * d_max; NAN when too few sensors carry strain. Workspaces of n_sensors + 1: x, z,
+ * gauge, strain. */
+static double passage_dmax(const sw_span_model_t *sp, const sw_passage_features_t *p, double *x, double *z,
+                           double *g, double *e) {
   double best = NAN;
   for (size_t k = 0; k < p->n_ref; k++) {
-    size_t n = 0;
-    for (size_t j = 0; j < p->n_sensors; j++) {
-      double v = p->profile_ue[k * p->n_sensors + j];
-      if (idx[j] < 0 || p->sensor[j].faulty || !isfinite(v)) continue;
-      const sw_sensor_model_t *s = sp->sensors[idx[j]];
-      x[n] = s->x_m;
-      z[n] = sp->healthy.z_na_m - s->fibre_z_m;
-      g[n] = s->gauge_m;
-      e[n] = v * 1e-6;
-      n++;
-    }
+    size_t n = sw_profile_gauges(sp, p, k, x, z, g, e);
     unsigned terms = n / 2 < DEFLECTION_TERMS ? (unsigned)(n / 2) : DEFLECTION_TERMS;
     if (terms < 1) continue;
     sw_deflection_t d;
@@ -173,10 +180,9 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   size_t *n_match = sw_calloc(ctx, nc ? nc : 1, sizeof *n_match);
   double *work = sw_calloc(ctx, nmax, sizeof *work);
   double *buf = sw_calloc(ctx, 4 * (ns + 1), sizeof *buf);
-  int *idx = sw_calloc(ctx, ns + 1, sizeof *idx);
   const sw_passage_features_t **mc = sw_calloc(ctx, nc ? nc : 1, sizeof *mc);
   const sw_passage_features_t **mb = sw_calloc(ctx, nb ? nb : 1, sizeof *mb);
-  sw_status_t st = a && match && n_match && work && buf && idx && mc && mb ? SW_OK : SW_ENOMEM;
+  sw_status_t st = a && match && n_match && work && buf && mc && mb ? SW_OK : SW_ENOMEM;
   if (st != SW_OK) goto done;
   a->span = sp->number;
   a->n_passages = nc;
@@ -209,7 +215,7 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   for (size_t i = 0; i < nc; i++) {
     if (cur[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
     /* from the strain history at ingest; archives before schema 2: at the reference positions */
-    double d = isfinite(cur[i]->d_max_m) ? cur[i]->d_max_m : passage_dmax(sp, cur[i], idx, x, z, g, e);
+    double d = isfinite(cur[i]->d_max_m) ? cur[i]->d_max_m : passage_dmax(sp, cur[i], x, z, g, e);
     if (isfinite(d)) work[nd++] = d;
   }
   a->d_max_m = nd ? sw_median_sort(work, nd) : NAN;
@@ -243,7 +249,6 @@ done:
   free(n_match);
   free(work);
   free(buf);
-  free(idx);
   free(mc);
   free(mb);
   if (st == SW_OK)

@@ -342,6 +342,12 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
 
 /* ---- the assessment of one span for a monitoring period ---- */
 
+/* The gauges of passage p's healthy sensors with strain at reference position k, for
+ * the deflection fit: x (local, m), z (neutral axis above the fibre, m), gauge (m)
+ * and strain (dimensionless) into arrays of p->n_sensors; returns how many. */
+size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x, double *z,
+                         double *g, double *e);
+
 #define SW_MAX_CODE_CHECKS 64
 
 typedef struct sw_damage_finding {

@@ -41,6 +41,11 @@ int cli_fail(cli_globals_t *g, sw_status_t st);
 int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Runs command fn with the NULL-terminated argv (argv[0] its name), getopt reset,
+ * its stdout sent to descriptor stdout_fd for the time (1: left alone; -1:
+ * /dev/null). Returns its exit code. */
+int cli_run_command(cli_globals_t *g, cli_handler_t fn, char **argv, int stdout_fd);
+
 int cli_cmd_modes(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_config(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv);

@@ -21,25 +21,11 @@
 #define DEMO_PASSAGES "30"
 static const char *const demo_damage[] = {"span=2,x=16.3,length=1,alpha=0.30", "span=2,x=4.3,length=1,alpha=0.15"};
 
-typedef int (*step_fn)(cli_globals_t *, int, char **);
-
-/* Runs one command with its arguments, its stdout sent to /dev/null (the demo prints
- * its own summary); getopt is reset for it. Returns its exit code. */
-static int step(cli_globals_t *g, const char *what, step_fn fn, char **argv) {
-  int argc = 0;
-  while (argv[argc]) argc++;
+/* Runs one command with its stdout sent to /dev/null (the demo prints its own
+ * summary). Returns its exit code. */
+static int step(cli_globals_t *g, const char *what, cli_handler_t fn, char **argv) {
   if (g->ctx.verbosity >= SW_NORMAL) fprintf(stderr, "strainwatch demo: %s\n", what);
-  fflush(stdout);
-  int saved = dup(1), null = open("/dev/null", O_WRONLY);
-  if (saved >= 0 && null >= 0) dup2(null, 1);
-  if (null >= 0) close(null);
-  optind = 0; /* glibc: a full reinitialisation of getopt */
-  int rc = fn(g, argc, argv);
-  fflush(stdout);
-  if (saved >= 0) {
-    dup2(saved, 1);
-    close(saved);
-  }
+  int rc = cli_run_command(g, fn, argv, -1);
   if (rc != 0) fprintf(stderr, "strainwatch demo: step '%s' failed (exit %d)\n", what, rc);
   return rc;
 }

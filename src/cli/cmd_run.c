@@ -10,24 +10,6 @@
 
 #include "cli.h"
 
-/* Runs a command with its stdout sent to stderr (run's stdout carries the paths of
- * the reports only). */
-static int quiet_step(cli_globals_t *g, int (*fn)(cli_globals_t *, int, char **), char **argv) {
-  int argc = 0;
-  while (argv[argc]) argc++;
-  fflush(stdout);
-  int saved = dup(1);
-  if (saved >= 0) dup2(2, 1);
-  optind = 0;
-  int rc = fn(g, argc, argv);
-  fflush(stdout);
-  if (saved >= 0) {
-    dup2(saved, 1);
-    close(saved);
-  }
-  return rc;
-}
-
 int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
                                        {"archive", required_argument, NULL, 'a'},
@@ -71,7 +53,8 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   if (cfg_path) ing[k++] = "-c", ing[k++] = (char *)cfg_path;
   ing[k++] = (char *)inbox;
   ing[k] = NULL;
-  int rc_ingest = quiet_step(g, cli_cmd_ingest, ing);
+  /* run's stdout carries the paths of the reports only: ingest's goes to stderr */
+  int rc_ingest = cli_run_command(g, cli_cmd_ingest, ing, 2);
   if (rc_ingest != 0 && rc_ingest != 1) return rc_ingest;
 
   /* 2. the span periods due */
@@ -101,11 +84,7 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
     k = 9;
     if (cfg_path) rep[k++] = "-c", rep[k++] = (char *)cfg_path;
     rep[k] = NULL;
-    optind = 0;
-    int argc_r = 0;
-    while (rep[argc_r]) argc_r++;
-    int rc = cli_cmd_report(g, argc_r, rep);
-    fflush(stdout);
+    int rc = cli_run_command(g, cli_cmd_report, rep, 1);
     if (rc != 0) {
       n_failed++;
       sw_log(&g->ctx, SW_LOG_ERROR, "span %u, period %s: not reported (exit %d); it stays due", d->span, d->period,

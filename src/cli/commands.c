@@ -1,9 +1,11 @@
 /* Global options, the command table and dispatch. */
+#include <fcntl.h>
 #include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <hdf5.h>
 
@@ -137,4 +139,25 @@ int sw_cli_main(int argc, char **argv) {
     return commands[k].run(&g, argc - i, argv + i);
   }
   return cli_usage_error(&g, NULL, "unknown command '%s'", name);
+}
+
+int cli_run_command(cli_globals_t *g, cli_handler_t fn, char **argv, int stdout_fd) {
+  int argc = 0;
+  while (argv[argc]) argc++;
+  fflush(stdout);
+  int saved = -1;
+  if (stdout_fd != 1) {
+    int to = stdout_fd >= 0 ? stdout_fd : open("/dev/null", O_WRONLY);
+    saved = dup(1);
+    if (saved >= 0 && to >= 0) dup2(to, 1);
+    if (stdout_fd < 0 && to >= 0) close(to);
+  }
+  optind = 0; /* glibc: a full reinitialisation of getopt */
+  int rc = fn(g, argc, argv);
+  fflush(stdout);
+  if (saved >= 0) {
+    dup2(saved, 1);
+    close(saved);
+  }
+  return rc;
 }

@@ -124,17 +124,7 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
   double best_mid = -INFINITY;
   size_t best_k = 0, n_used = 0;
   for (size_t k = 0; k < f->n_ref; k++) {
-    size_t n = 0;
-    for (size_t j = 0; j < ns; j++) {
-      int m = sw_span_sensor_index(sp, f->sensor[j].id);
-      double v = f->profile_ue[k * ns + j];
-      if (m < 0 || f->sensor[j].faulty || !isfinite(v)) continue;
-      x[n] = sp->sensors[m]->x_m;
-      z[n] = sp->healthy.z_na_m - sp->sensors[m]->fibre_z_m;
-      g[n] = sp->sensors[m]->gauge_m;
-      e[n] = 1e-6 * v;
-      n++;
-    }
+    size_t n = sw_profile_gauges(sp, f, k, x, z, g, e);
     unsigned terms = n / 2 < DEFL_TERMS ? (unsigned)(n / 2) : DEFL_TERMS;
     sw_deflection_t d;
     sw_ctx_t dctx;
