@@ -50,15 +50,18 @@ sw_require(GLIB       glib-2.0     libglib2.0-dev)
 find_library(SW_LIBM m REQUIRED)
 find_package(Threads REQUIRED)
 
-# ---- assets compiled into the binary (presets, trains, design codes) ----
+# ---- assets compiled into the binary (presets, trains, design codes, the built-in
+# report templates; these are named "templates/<file>") ----
 file(GLOB_RECURSE SW_ASSET_FILES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/assets/*.yaml ${CMAKE_SOURCE_DIR}/assets/*.csv)
+     ${CMAKE_SOURCE_DIR}/assets/*.yaml ${CMAKE_SOURCE_DIR}/assets/*.csv
+     ${CMAKE_SOURCE_DIR}/templates/*.tmpl)
 list(SORT SW_ASSET_FILES)
 string(REPLACE ";" "|" SW_ASSET_LIST "${SW_ASSET_FILES}")
 set(SW_ASSETS_C ${CMAKE_BINARY_DIR}/generated/sw_assets_data.c)
 add_custom_command(
   OUTPUT ${SW_ASSETS_C}
   COMMAND ${CMAKE_COMMAND} -DOUT=${SW_ASSETS_C} -DROOT=${CMAKE_SOURCE_DIR}/assets
+          -DTEMPLATES=${CMAKE_SOURCE_DIR}/templates
           "-DFILES=${SW_ASSET_LIST}" -P ${CMAKE_SOURCE_DIR}/cmake/SwEmbed.cmake
   DEPENDS ${SW_ASSET_FILES} ${CMAKE_SOURCE_DIR}/cmake/SwEmbed.cmake
   COMMENT "Embedding assets" VERBATIM)

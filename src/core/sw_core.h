@@ -83,9 +83,9 @@ void *sw_realloc(sw_ctx_t *ctx, void *p, size_t n, size_t size);
 /* strdup that records an out-of-memory failure on ctx. */
 char *sw_strdup(sw_ctx_t *ctx, const char *s);
 
-/* A file compiled into the binary from assets/ (cmake/SwEmbed.cmake). */
+/* A file compiled into the binary from assets/ or templates/ (cmake/SwEmbed.cmake). */
 typedef struct sw_asset {
-  const char *name;           /* path below assets/, e.g. "presets/yang-zhuang.yaml" */
+  const char *name;           /* path below assets/, e.g. "presets/yang-zhuang.yaml"; templates/<file> */
   const unsigned char *data;  /* NUL-terminated after size bytes */
   size_t size;
 } sw_asset_t;

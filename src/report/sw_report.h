@@ -1,11 +1,14 @@
 /* strainwatch report: the figures of a span's condition report built from the
  * program's own data — records and passage features, the span assessment, the
- * calibration, earlier assessments — on the plot and render modules. */
+ * calibration, earlier assessments — on the plot and render modules; the report
+ * templates (templates/README.md) and the paged PDF/PNG layout of a span's report. */
 #ifndef SW_REPORT_H
 #define SW_REPORT_H
 
 #include <stdbool.h>
 #include <stddef.h>
+
+#include <jansson.h>
 
 #include "sw_assess.h"
 #include "sw_io.h"
@@ -73,5 +76,123 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
 /* The passage of a period whose d_max is the period's median (the representative
  * passage of the report's single-passage figures); NULL if none has one. */
 const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n);
+
+/* ==================================================================== templates ==== */
+/* A report template: a line-oriented layout description (format in templates/README.md),
+ * parsed once, then laid out for each span. */
+
+typedef enum sw_template_op {
+  SW_TEMPLATE_HEADING,   /* level, text */
+  SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup) */
+  SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
+  SW_TEMPLATE_TABLE,     /* name: code_checks, findings or passages */
+  SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
+  SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
+  SW_TEMPLATE_PAGEBREAK,
+  SW_TEMPLATE_SPACE      /* height in points */
+} sw_template_op_t;
+
+typedef struct sw_template_item {
+  sw_template_op_t op;
+  size_t line; /* of the directive in the template file */
+  int level;   /* heading 1..3 */
+  char *text;  /* heading, paragraph or caption (placeholders unexpanded); may be NULL */
+  char *name;  /* table, figure or logo path */
+  double height;
+} sw_template_item_t;
+
+/* Labels a template may set (`label NAME TEXT`): the fixed words of the layout. */
+#define SW_TEMPLATE_LABELS(X)                                                            \
+  X(good, "good") X(watch, "watch") X(alert, "alert") X(pass, "pass") X(fail, "fail")    \
+  X(informative, "informative") X(not_evaluated, "not evaluated") X(yes, "yes")         \
+  X(no, "no") X(none, "none") X(figure_missing, "Figure not available for this period: ") \
+  X(no_findings, "No degradation located.") X(condition, "Condition")                    \
+  X(cc_code, "Code") X(cc_check, "Check") X(cc_value, "Value") X(cc_limit, "Limit")       \
+  X(cc_margin, "Margin") X(cc_result, "Result") X(fd_sensor, "Sensor")                   \
+  X(fd_x, "x (m)") X(fd_delta, "Δε (µε)") X(fd_z, "z") X(fd_beta, "β (%)")               \
+  X(fd_alpha, "α ± interval (%)") X(fd_basis, "Basis") X(ps_item, "Passages")            \
+  X(ps_count, "Count") X(ps_total, "in the period") X(ps_used, "used")                   \
+  X(ps_unmatched, "unmatched to the baseline") X(ps_rejected, "rejected")
+
+typedef enum sw_template_label {
+#define SW_TEMPLATE_LABEL_ENUM(name, dflt) SW_LABEL_##name,
+  SW_TEMPLATE_LABELS(SW_TEMPLATE_LABEL_ENUM)
+#undef SW_TEMPLATE_LABEL_ENUM
+      SW_LABEL_COUNT
+} sw_template_label_t;
+
+typedef enum sw_template_meta {
+  SW_TEMPLATE_META_TITLE,
+  SW_TEMPLATE_META_SUBJECT,
+  SW_TEMPLATE_META_KEYWORDS,
+  SW_TEMPLATE_META_AUTHOR,
+  SW_TEMPLATE_META_COUNT
+} sw_template_meta_t;
+
+typedef struct sw_template {
+  char *path;   /* the file name errors are reported against */
+  char *font;   /* Pango family list, default "DejaVu Sans" */
+  char *lang;   /* Pango language tag, default "en" */
+  char *header; /* page header and footer (placeholders, {page}, {pages}) */
+  char *footer;
+  size_t header_line, footer_line;
+  char *meta[SW_TEMPLATE_META_COUNT];
+  size_t meta_line[SW_TEMPLATE_META_COUNT];
+  char *label[SW_LABEL_COUNT];
+  sw_template_item_t *item;
+  size_t n_items;
+} sw_template_t;
+
+/* Parses a template from text (len bytes, UTF-8); name is the file name used in errors.
+ * SW_ECONFIG "NAME:LINE: ..." for an unknown directive, label, table, figure or
+ * placeholder, a bad option or value, bad Pango markup. Caller destroys the template. */
+sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const char *name,
+                              sw_template_t **out);
+/* Reads and parses the template file at path (SW_ENOINPUT when it cannot be read). */
+sw_status_t sw_template_load(sw_ctx_t *ctx, const char *path, sw_template_t **out);
+/* The template compiled into the program for language lang ("en" or "zh-CN");
+ * SW_EUSAGE for another language. */
+sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t **out);
+/* Frees a template; NULL and half-built ones are fine. */
+void sw_template_destroy(sw_template_t *t);
+/* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
+ * strain-envelope, degradation, strain-modes, calibration, trends, girder). */
+bool sw_template_figure_known(const char *name);
+
+/* Expands the placeholders of text (of template line `line`) from vars, a JSON object
+ * holding the span assessment and bridge, period, program_version, generated (and page,
+ * pages in headers and footers). Numbers are printed with the decimals of {key:N},
+ * otherwise as many as needed up to 4 significant digits; null and absent values as
+ * "—", booleans as the template's yes/no. With markup the values are escaped for Pango
+ * markup. Returns a new string (caller frees), or NULL with SW_ECONFIG in ctx. */
+char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line, const json_t *vars,
+                         bool markup);
+
+/* ======================================================================= layout ==== */
+
+/* One figure handed to the layout by name (several may share a name: one calibration
+ * chart per finding). Either a chart (vector, drawn with sw_chart_draw) or an ARGB32
+ * image (drawn as a raster); both borrowed for the call. */
+typedef struct sw_report_figure {
+  const char *name;
+  sw_chart_t *chart;
+  const unsigned char *argb;
+  size_t w_px, h_px, stride;
+} sw_report_figure_t;
+
+typedef struct sw_report_layout_opts {
+  const char *pdf_path; /* report.pdf, written atomically; NULL: none */
+  const char *png_dir;  /* page-1.png ... written here; NULL: none */
+  double png_dpi;       /* resolution of the page PNGs, 30 to 600 */
+} sw_report_layout_opts_t;
+
+/* Lays template t out on A4 portrait pages for the span assessment in vars (see
+ * sw_template_expand) with figures figs[0..n_figs): a vector PDF (fonts embedded,
+ * metadata, one bookmark per heading, dates from SOURCE_DATE_EPOCH when set) and a PNG
+ * of every page. A figure the template names that is not in figs gets the
+ * figure_missing note. Writes the page count to *n_pages (may be NULL). */
+sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t *vars,
+                             const sw_report_figure_t *figs, size_t n_figs, const sw_report_layout_opts_t *o,
+                             size_t *n_pages);
 
 #endif

@@ -1,0 +1,723 @@
+/* The paged condition report: a template laid out on A4 portrait pages with Cairo and
+ * Pango — header and footer with the page count, headings (PDF bookmarks), wrapped
+ * text, the condition light, tables, charts as vector drawings and the girder as an
+ * image — into a PDF and a PNG of every page. The same layout runs three times: to
+ * count the pages, onto the PDF surface, onto one image surface per page; text is
+ * measured in one Pango context with unhinted metrics, so the page breaks of all
+ * three agree. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <cairo-pdf.h>
+
+#include "sw_report.h"
+
+/* A4 in points (ISO 216: 210 x 297 mm) */
+#define PT_PER_MM (72.0 / 25.4)
+#define PAGE_W (210.0 * PT_PER_MM)
+#define PAGE_H (297.0 * PT_PER_MM)
+#define MARGIN_X (20.0 * PT_PER_MM)
+#define MARGIN_TOP (22.0 * PT_PER_MM)
+#define MARGIN_BOTTOM (20.0 * PT_PER_MM)
+#define CONTENT_W (PAGE_W - 2 * MARGIN_X)
+#define CONTENT_TOP MARGIN_TOP
+#define CONTENT_BOTTOM (PAGE_H - MARGIN_BOTTOM)
+#define CONTENT_H (CONTENT_BOTTOM - CONTENT_TOP)
+/* type sizes (pt) */
+#define BODY_PT 9.5
+#define SMALL_PT 7.5
+#define TABLE_PT 8.5
+static const double heading_pt[4] = {0, 15, 12, 10.5};
+/* a heading is kept with at least this much of what follows (pt) */
+#define KEEP_WITH_NEXT 90.0
+/* vertical gap after a block (pt) */
+#define GAP 7.0
+#define CELL_PAD 3.0
+#define LIGHT_R 13.0
+
+typedef enum sink { SINK_MEASURE, SINK_PDF, SINK_PNG } sink_t;
+
+typedef struct lay {
+  sw_ctx_t *ctx;
+  const sw_template_t *t;
+  json_t *vars; /* the caller's, copied, with page and pages */
+  const sw_report_figure_t *figs;
+  size_t n_figs;
+  PangoFontMap *fm;
+  PangoContext *pc;
+  sink_t sink;
+  cairo_surface_t *surface; /* PDF, or the page image */
+  cairo_t *cr;
+  double dpi;
+  const char *png_dir;
+  size_t page, pages;
+  double y;
+  int outline[4]; /* bookmark id of the last heading of each level */
+  sw_status_t st;
+} lay_t;
+
+static cairo_status_t file_write(void *closure, const unsigned char *data, unsigned int length) {
+  return fwrite(data, 1, length, closure) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+/* A Pango layout of markup at size_pt in the template's font, wrapped at width_pt
+ * (<= 0: unwrapped). Bad markup falls back to the text as it is. */
+static PangoLayout *text_layout(lay_t *L, const char *markup, double size_pt, bool bold, bool italic,
+                                double width_pt) {
+  PangoLayout *pl = pango_layout_new(L->pc);
+  PangoFontDescription *fd = pango_font_description_from_string(L->t->font);
+  pango_font_description_set_size(fd, (gint)lround(size_pt * PANGO_SCALE));
+  if (bold) pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
+  if (italic) pango_font_description_set_style(fd, PANGO_STYLE_ITALIC);
+  pango_layout_set_font_description(pl, fd);
+  pango_font_description_free(fd);
+  if (width_pt > 0) {
+    pango_layout_set_width(pl, (int)lround(width_pt * PANGO_SCALE));
+    pango_layout_set_wrap(pl, PANGO_WRAP_WORD_CHAR);
+  }
+  pango_layout_set_markup(pl, markup, -1);
+  return pl;
+}
+
+static double layout_h(PangoLayout *pl) {
+  int w, h;
+  pango_layout_get_size(pl, &w, &h);
+  return (double)h / PANGO_SCALE;
+}
+static double layout_w(PangoLayout *pl) {
+  int w, h;
+  pango_layout_get_size(pl, &w, &h);
+  return (double)w / PANGO_SCALE;
+}
+
+static void show(lay_t *L, PangoLayout *pl, double x, double y, double r, double g, double b) {
+  if (L->sink == SINK_MEASURE) return;
+  cairo_save(L->cr);
+  cairo_set_source_rgb(L->cr, r, g, b);
+  cairo_move_to(L->cr, x, y);
+  pango_cairo_show_layout(L->cr, pl);
+  cairo_restore(L->cr);
+}
+
+static char *expand(lay_t *L, const char *text, size_t line, bool markup) {
+  char *s = sw_template_expand(L->ctx, L->t, text ? text : "", line, L->vars, markup);
+  if (!s && L->st == SW_OK) L->st = L->ctx->status ? L->ctx->status : SW_ENOMEM;
+  return s;
+}
+
+/* Markup-escaped copy of plain text (a label, a value). */
+static char *esc(const char *s) { return g_markup_escape_text(s ? s : "", -1); }
+
+/* Header (left | right) at the top and footer at the bottom of the page. */
+static void header_footer(lay_t *L) {
+  json_object_set_new(L->vars, "page", json_integer((json_int_t)L->page));
+  json_object_set_new(L->vars, "pages", json_integer((json_int_t)L->pages));
+  const char *txt[2] = {L->t->header, L->t->footer};
+  size_t line[2] = {L->t->header_line, L->t->footer_line};
+  for (int k = 0; k < 2; k++) {
+    if (!txt[k]) continue;
+    char *s = expand(L, txt[k], line[k], true);
+    if (!s) return;
+    char *bar = strstr(s, " | ");
+    if (bar) *bar = '\0';
+    double yb = k == 0 ? MARGIN_TOP - 9.0 * PT_PER_MM : PAGE_H - MARGIN_BOTTOM + 5.0 * PT_PER_MM;
+    PangoLayout *left = text_layout(L, s, SMALL_PT, false, false, -1);
+    PangoLayout *right = bar ? text_layout(L, bar + 3, SMALL_PT, false, false, -1) : NULL;
+    show(L, left, MARGIN_X, yb, 0.3, 0.3, 0.3);
+    if (right) show(L, right, PAGE_W - MARGIN_X - layout_w(right), yb, 0.3, 0.3, 0.3);
+    if (L->sink != SINK_MEASURE) {
+      double yl = k == 0 ? yb + layout_h(left) + 2 : yb - 3;
+      cairo_save(L->cr);
+      cairo_set_source_rgb(L->cr, 0.6, 0.6, 0.6);
+      cairo_set_line_width(L->cr, 0.5);
+      cairo_move_to(L->cr, MARGIN_X, yl);
+      cairo_line_to(L->cr, PAGE_W - MARGIN_X, yl);
+      cairo_stroke(L->cr);
+      cairo_restore(L->cr);
+    }
+    g_object_unref(left);
+    if (right) g_object_unref(right);
+    free(s);
+  }
+}
+
+static void page_begin(lay_t *L) {
+  L->page++;
+  L->y = CONTENT_TOP;
+  if (L->sink == SINK_PNG) {
+    double k = L->dpi / 72;
+    L->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)lround(PAGE_W * k), (int)lround(PAGE_H * k));
+    L->cr = cairo_create(L->surface);
+    cairo_set_source_rgb(L->cr, 1, 1, 1);
+    cairo_paint(L->cr);
+    cairo_scale(L->cr, k, k);
+  }
+  header_footer(L);
+}
+
+static void page_end(lay_t *L) {
+  if (L->sink == SINK_PDF) {
+    cairo_show_page(L->cr);
+  } else if (L->sink == SINK_PNG) {
+    cairo_destroy(L->cr);
+    L->cr = NULL;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/page-%zu.png", L->png_dir, L->page);
+    sw_file_tmp_t f;
+    sw_status_t st = L->st ? L->st : sw_file_tmp_open(L->ctx, path, &f);
+    if (st == SW_OK) {
+      cairo_status_t cs = cairo_surface_write_to_png_stream(L->surface, file_write, f.f);
+      if (cs != CAIRO_STATUS_SUCCESS) {
+        sw_file_tmp_abort(&f);
+        st = sw_fail(L->ctx, SW_EIO, "%s: cannot write PNG: %s", path, cairo_status_to_string(cs));
+      } else {
+        st = sw_file_tmp_commit(L->ctx, &f);
+      }
+    }
+    if (L->st == SW_OK) L->st = st;
+    cairo_surface_destroy(L->surface);
+    L->surface = NULL;
+  }
+}
+
+/* Starts a new page unless h points fit below (or the page is still empty). */
+static void ensure(lay_t *L, double h) {
+  if (L->y + h <= CONTENT_BOTTOM || L->y <= CONTENT_TOP + 0.5) return;
+  page_end(L);
+  page_begin(L);
+}
+
+/* The plain text of markup (for bookmarks). */
+static char *plain_text(const char *markup) {
+  char *txt = NULL;
+  if (!pango_parse_markup(markup, -1, 0, NULL, &txt, NULL, NULL)) txt = g_strdup(markup);
+  return txt;
+}
+
+static void do_heading(lay_t *L, const sw_template_item_t *it) {
+  char *s = expand(L, it->text, it->line, true);
+  if (!s) return;
+  PangoLayout *pl = text_layout(L, s, heading_pt[it->level], true, false, CONTENT_W);
+  double h = layout_h(pl);
+  double before = it->level == 1 ? 6 : 4;
+  if (L->y > CONTENT_TOP + 0.5) L->y += before;
+  ensure(L, h + KEEP_WITH_NEXT);
+  show(L, pl, MARGIN_X, L->y, 0.05, 0.2, 0.4);
+  if (L->sink == SINK_PDF) {
+    char *plain = plain_text(s);
+    char attr[96];
+    snprintf(attr, sizeof attr, "page=%zu pos=[%.1f %.1f]", L->page, MARGIN_X, L->y);
+    int parent = CAIRO_PDF_OUTLINE_ROOT;
+    for (int l = it->level - 1; l >= 1; l--)
+      if (L->outline[l]) {
+        parent = L->outline[l];
+        break;
+      }
+    L->outline[it->level] = cairo_pdf_surface_add_outline(L->surface, parent, plain, attr, 0);
+    for (int l = it->level + 1; l < 4; l++) L->outline[l] = 0;
+    g_free(plain);
+  }
+  if (it->level == 1 && L->sink != SINK_MEASURE) {
+    cairo_save(L->cr);
+    cairo_set_source_rgb(L->cr, 0.05, 0.2, 0.4);
+    cairo_set_line_width(L->cr, 1.0);
+    cairo_move_to(L->cr, MARGIN_X, L->y + h + 2);
+    cairo_line_to(L->cr, PAGE_W - MARGIN_X, L->y + h + 2);
+    cairo_stroke(L->cr);
+    cairo_restore(L->cr);
+  }
+  L->y += h + (it->level == 1 ? 8 : 4);
+  g_object_unref(pl);
+  free(s);
+}
+
+static void paragraph(lay_t *L, const char *markup, double size_pt, bool italic, double indent) {
+  PangoLayout *pl = text_layout(L, markup, size_pt, false, italic, CONTENT_W - indent);
+  double h = layout_h(pl);
+  ensure(L, h);
+  show(L, pl, MARGIN_X + indent, L->y, 0.1, 0.1, 0.1);
+  L->y += h + GAP;
+  g_object_unref(pl);
+}
+
+static void do_text(lay_t *L, const sw_template_item_t *it) {
+  char *s = expand(L, it->text, it->line, true);
+  if (!s) return;
+  paragraph(L, s, BODY_PT, false, 0);
+  free(s);
+}
+
+static const char *json_str(const json_t *o, const char *key) {
+  const json_t *v = json_object_get(o, key);
+  return json_is_string(v) ? json_string_value(v) : NULL;
+}
+
+/* The traffic light: a coloured disc (Okabe–Ito bluish green, orange, vermillion:
+ * distinguishable with colour-blindness; the word says it too), the condition word
+ * and the reasons. */
+static void do_condition(lay_t *L) {
+  const char *c = json_str(L->vars, "condition");
+  const char *word = "—";
+  double rgb[3] = {0.6, 0.6, 0.6};
+  if (c && strcmp(c, "good") == 0) word = L->t->label[SW_LABEL_good], sw_palette_okabe_ito(3, rgb);
+  if (c && strcmp(c, "watch") == 0) word = L->t->label[SW_LABEL_watch], sw_palette_okabe_ito(1, rgb);
+  if (c && strcmp(c, "alert") == 0) word = L->t->label[SW_LABEL_alert], sw_palette_okabe_ito(6, rgb);
+  char *lab = esc(L->t->label[SW_LABEL_condition]), *w = esc(word);
+  char *head = g_strdup_printf("%s: <b>%s</b>", lab, w);
+  const char *reasons = json_str(L->vars, "condition_reasons");
+  char *rs = esc(reasons && *reasons ? reasons : "");
+  double tx = 2 * LIGHT_R + 16;
+  PangoLayout *hl = text_layout(L, head, 14, false, false, CONTENT_W - tx - 8);
+  PangoLayout *rl = text_layout(L, rs, BODY_PT, false, false, CONTENT_W - tx - 8);
+  double h = fmax(2 * LIGHT_R + 12, layout_h(hl) + (*rs ? layout_h(rl) + 3 : 0) + 12);
+  ensure(L, h);
+  if (L->sink != SINK_MEASURE) {
+    cairo_t *cr = L->cr;
+    cairo_save(cr);
+    cairo_rectangle(cr, MARGIN_X, L->y, CONTENT_W, h);
+    cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    cairo_arc(cr, MARGIN_X + 8 + LIGHT_R, L->y + h / 2, LIGHT_R, 0, 2 * G_PI);
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+  }
+  show(L, hl, MARGIN_X + tx, L->y + 6, 0.1, 0.1, 0.1);
+  if (*rs) show(L, rl, MARGIN_X + tx, L->y + 6 + layout_h(hl) + 3, 0.15, 0.15, 0.15);
+  L->y += h + GAP + 2;
+  g_object_unref(hl);
+  g_object_unref(rl);
+  g_free(lab);
+  g_free(w);
+  g_free(head);
+  g_free(rs);
+}
+
+/* ---- tables ---- */
+
+typedef struct column {
+  double frac; /* of the content width */
+  bool right;  /* numbers: right-aligned */
+} column_t;
+
+/* One row of cells (markup) drawn at L->y; header rows shaded. Returns its height. */
+static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *cells, bool header, bool measure_only) {
+  PangoLayout *pl[16];
+  double h = 0;
+  for (size_t j = 0; j < nc; j++) {
+    double w = col[j].frac * CONTENT_W - 2 * CELL_PAD;
+    pl[j] = text_layout(L, cells[j] ? cells[j] : "", TABLE_PT, header, false, w);
+    pango_layout_set_alignment(pl[j], col[j].right ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
+    h = fmax(h, layout_h(pl[j]));
+  }
+  h += 2 * CELL_PAD;
+  if (!measure_only) {
+    if (L->sink != SINK_MEASURE) {
+      cairo_save(L->cr);
+      if (header) {
+        cairo_rectangle(L->cr, MARGIN_X, L->y, CONTENT_W, h);
+        cairo_set_source_rgb(L->cr, 0.88, 0.91, 0.95);
+        cairo_fill(L->cr);
+      }
+      cairo_set_source_rgb(L->cr, 0.7, 0.7, 0.7);
+      cairo_set_line_width(L->cr, 0.5);
+      cairo_move_to(L->cr, MARGIN_X, L->y + h);
+      cairo_line_to(L->cr, MARGIN_X + CONTENT_W, L->y + h);
+      cairo_stroke(L->cr);
+      cairo_restore(L->cr);
+    }
+    double x = MARGIN_X;
+    for (size_t j = 0; j < nc; j++) {
+      show(L, pl[j], x + CELL_PAD, L->y + CELL_PAD, 0.1, 0.1, 0.1);
+      x += col[j].frac * CONTENT_W;
+    }
+    L->y += h;
+  }
+  for (size_t j = 0; j < nc; j++) g_object_unref(pl[j]);
+  return h;
+}
+
+/* A table: header, then rows; a row that does not fit starts a new page with the
+ * header again. rows[i * nc + j] are markup (freed here). */
+static void table(lay_t *L, const column_t *col, size_t nc, char **head, char **rows, size_t nr) {
+  double hh = table_row(L, col, nc, head, true, true);
+  double first = nr ? table_row(L, col, nc, rows, false, true) : 0;
+  ensure(L, hh + first);
+  table_row(L, col, nc, head, true, false);
+  for (size_t i = 0; i < nr; i++) {
+    double rh = table_row(L, col, nc, rows + i * nc, false, true);
+    if (L->y + rh > CONTENT_BOTTOM) {
+      page_end(L);
+      page_begin(L);
+      table_row(L, col, nc, head, true, false);
+    }
+    table_row(L, col, nc, rows + i * nc, false, false);
+  }
+  L->y += GAP + 2;
+  for (size_t j = 0; j < nc; j++) g_free(head[j]);
+  for (size_t i = 0; i < nr * nc; i++) g_free(rows[i]);
+}
+
+/* A number of o[key] with the given decimals, or "—". */
+static char *num(const json_t *o, const char *key, int decimals) {
+  const json_t *v = json_object_get(o, key);
+  if (!json_is_number(v)) return g_strdup("—");
+  char *s = g_strdup_printf("%.*f", decimals, json_number_value(v));
+  /* "-0.0" is zero; otherwise U+2212 minus, as the charts print it */
+  if (s[0] == '-' && strspn(s + 1, "0.") == strlen(s + 1)) memmove(s, s + 1, strlen(s));
+  if (s[0] == '-') {
+    char *m = g_strdup_printf("−%s", s + 1);
+    g_free(s);
+    s = m;
+  }
+  return s;
+}
+
+static char *lab(lay_t *L, sw_template_label_t l) { return esc(L->t->label[l]); }
+
+static void table_code_checks(lay_t *L) {
+  static const column_t col[] = {{0.17, false}, {0.33, false}, {0.12, true}, {0.12, true}, {0.11, true},
+                                 {0.15, false}};
+  char *head[6] = {lab(L, SW_LABEL_cc_code),  lab(L, SW_LABEL_cc_check),  lab(L, SW_LABEL_cc_value),
+                   lab(L, SW_LABEL_cc_limit), lab(L, SW_LABEL_cc_margin), lab(L, SW_LABEL_cc_result)};
+  const json_t *a = json_object_get(L->vars, "code_checks");
+  size_t n = json_is_array(a) ? json_array_size(a) : 0;
+  char **rows = calloc(n * 6 + 1, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < 6; j++) g_free(head[j]);
+    return;
+  }
+  for (size_t i = 0; i < n; i++) {
+    const json_t *c = json_array_get(a, i);
+    const char *q = json_str(c, "quantity");
+    bool defl = q && strcmp(q, "deflection") == 0;
+    /* deflections are stored in m, shown in mm; frequencies in Hz */
+    const char *unit = defl ? " mm" : q && strcmp(q, "frequency") == 0 ? " Hz" : "";
+    double k = defl ? 1000 : 1;
+    const json_t *v = json_object_get(c, "value"), *lim = json_object_get(c, "limit");
+    char **r = rows + i * 6;
+    r[0] = esc(json_str(c, "code"));
+    r[1] = esc(json_str(c, "name"));
+    r[2] = json_is_number(v) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(v), unit)
+                             : g_strdup("—");
+    r[3] = json_is_number(lim) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(lim), unit)
+                               : g_strdup("—");
+    const json_t *m = json_object_get(c, "margin");
+    r[4] = json_is_number(m) ? g_strdup_printf("%.0f %%", 100 * json_number_value(m)) : g_strdup("—");
+    bool evaluated = !json_is_false(json_object_get(c, "evaluated"));
+    bool informative = json_is_true(json_object_get(c, "informative"));
+    bool pass = json_is_true(json_object_get(c, "pass"));
+    char *word = esc(L->t->label[!evaluated ? SW_LABEL_not_evaluated : pass ? SW_LABEL_pass : SW_LABEL_fail]);
+    char *inf = esc(L->t->label[SW_LABEL_informative]);
+    r[5] = !evaluated ? g_strdup(word)
+           : pass     ? g_strdup_printf("<span foreground=\"#007a56\">%s</span>%s%s%s", word, informative ? " (" : "",
+                                        informative ? inf : "", informative ? ")" : "")
+                      : g_strdup_printf("<span foreground=\"#b34700\" weight=\"bold\">%s</span>%s%s%s", word,
+                                        informative ? " (" : "", informative ? inf : "", informative ? ")" : "");
+    g_free(word);
+    g_free(inf);
+  }
+  table(L, col, 6, head, rows, n);
+  free(rows);
+}
+
+static void table_findings(lay_t *L) {
+  const json_t *a = json_object_get(L->vars, "damage");
+  size_t n = json_is_array(a) ? json_array_size(a) : 0;
+  if (n == 0) {
+    char *s = lab(L, SW_LABEL_no_findings);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(s);
+    return;
+  }
+  static const column_t col[] = {{0.10, false}, {0.09, true}, {0.11, true}, {0.09, true},
+                                 {0.09, true},  {0.22, true}, {0.30, false}};
+  char *head[7] = {lab(L, SW_LABEL_fd_sensor), lab(L, SW_LABEL_fd_x),     lab(L, SW_LABEL_fd_delta),
+                   lab(L, SW_LABEL_fd_z),      lab(L, SW_LABEL_fd_beta),  lab(L, SW_LABEL_fd_alpha),
+                   lab(L, SW_LABEL_fd_basis)};
+  char **rows = calloc(n * 7 + 1, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < 7; j++) g_free(head[j]);
+    return;
+  }
+  for (size_t i = 0; i < n; i++) {
+    const json_t *d = json_array_get(a, i);
+    char **r = rows + i * 7;
+    r[0] = g_markup_printf_escaped("<b>%s</b>", json_str(d, "sensor") ? json_str(d, "sensor") : "?");
+    r[1] = num(d, "x_m", 1);
+    r[2] = num(d, "delta_strain_ue", 2);
+    r[3] = num(d, "z_score", 1);
+    r[4] = num(d, "beta_pct", 1);
+    char *al = num(d, "alpha_pct", 1);
+    const json_t *ci = json_object_get(d, "alpha_ci_pct");
+    if (json_is_array(ci) && json_array_size(ci) == 2 && json_is_number(json_array_get(ci, 0)) &&
+        json_is_number(json_array_get(ci, 1)))
+      r[5] = g_strdup_printf("<b>%s</b> (%.1f–%.1f)", al, json_number_value(json_array_get(ci, 0)),
+                             json_number_value(json_array_get(ci, 1)));
+    else
+      r[5] = g_strdup_printf("<b>%s</b>", al);
+    g_free(al);
+    bool disagree = json_is_true(json_object_get(d, "alpha_disagree"));
+    char *basis = esc(json_str(d, "alpha_basis") ? json_str(d, "alpha_basis") : "—");
+    r[6] = g_strdup_printf("%s%s", basis, disagree ? " (β and strain disagree)" : "");
+    g_free(basis);
+  }
+  table(L, col, 7, head, rows, n);
+  free(rows);
+}
+
+static void table_passages(lay_t *L) {
+  static const column_t col[] = {{0.55, false}, {0.15, true}};
+  char *head[2] = {lab(L, SW_LABEL_ps_item), lab(L, SW_LABEL_ps_count)};
+  static const char *const keys[] = {"passages", "passages_used", "passages_unmatched", "passages_rejected"};
+  const sw_template_label_t labels[] = {SW_LABEL_ps_total, SW_LABEL_ps_used, SW_LABEL_ps_unmatched,
+                                        SW_LABEL_ps_rejected};
+  char *rows[8];
+  for (size_t i = 0; i < 4; i++) {
+    rows[2 * i] = lab(L, labels[i]);
+    rows[2 * i + 1] = num(L->vars, keys[i], 0);
+  }
+  /* a narrower table: scale the columns' fractions into the content width */
+  table(L, col, 2, head, rows, 4);
+}
+
+/* ---- figures ---- */
+
+static void missing_figure(lay_t *L, const char *name) {
+  char *m = esc(L->t->label[SW_LABEL_figure_missing]), *n = esc(name);
+  char *s = g_strdup_printf("<span foreground=\"#666666\">%s%s</span>", m, n);
+  paragraph(L, s, BODY_PT, true, 0);
+  g_free(m);
+  g_free(n);
+  g_free(s);
+}
+
+static void draw_image(lay_t *L, const sw_report_figure_t *f, double x, double y, double w, double h) {
+  cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)f->w_px, (int)f->h_px);
+  unsigned char *dst = cairo_image_surface_get_data(img);
+  int ds = cairo_image_surface_get_stride(img);
+  if (!dst) {
+    cairo_surface_destroy(img);
+    return;
+  }
+  cairo_surface_flush(img);
+  for (size_t r = 0; r < f->h_px; r++) memcpy(dst + r * (size_t)ds, f->argb + r * f->stride, 4 * f->w_px);
+  cairo_surface_mark_dirty(img);
+  double k = fmin(w / (double)f->w_px, h / (double)f->h_px);
+  double dw = k * (double)f->w_px, dh = k * (double)f->h_px;
+  cairo_save(L->cr);
+  cairo_translate(L->cr, x + (w - dw) / 2, y + (h - dh) / 2);
+  cairo_scale(L->cr, k, k);
+  cairo_set_source_surface(L->cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(L->cr), CAIRO_FILTER_GOOD);
+  cairo_paint(L->cr);
+  cairo_restore(L->cr);
+  cairo_surface_destroy(img);
+}
+
+static void do_figure(lay_t *L, const sw_template_item_t *it) {
+  char *cap = it->text ? expand(L, it->text, it->line, true) : NULL;
+  if (it->text && !cap) return;
+  size_t found = 0;
+  for (size_t i = 0; i < L->n_figs && L->st == SW_OK; i++) {
+    const sw_report_figure_t *f = &L->figs[i];
+    if (strcmp(f->name, it->name) != 0) continue;
+    found++;
+    double h = it->height * CONTENT_H;
+    PangoLayout *cl = cap ? text_layout(L, cap, SMALL_PT + 0.5, false, false, CONTENT_W) : NULL;
+    double ch = cl ? layout_h(cl) + 3 : 0;
+    ensure(L, h + ch);
+    if (L->sink != SINK_MEASURE) {
+      if (f->chart) {
+        sw_ctx_t c;
+        sw_ctx_init(&c);
+        if (sw_chart_draw(&c, f->chart, L->cr, MARGIN_X, L->y, CONTENT_W, h) != SW_OK)
+          L->st = sw_fail(L->ctx, c.status, "%s:%zu: figure %s: %s", L->t->path, it->line, it->name, c.msg);
+      } else if (f->argb) {
+        draw_image(L, f, MARGIN_X, L->y, CONTENT_W, h);
+      }
+    }
+    L->y += h + 3;
+    if (cl) {
+      show(L, cl, MARGIN_X, L->y, 0.25, 0.25, 0.25);
+      L->y += ch;
+      g_object_unref(cl);
+    }
+    L->y += GAP;
+  }
+  if (!found) missing_figure(L, it->name);
+  free(cap);
+}
+
+static void do_logo(lay_t *L, const sw_template_item_t *it) {
+  cairo_surface_t *img = cairo_image_surface_create_from_png(it->name);
+  if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+    L->st = sw_fail(L->ctx, SW_ECONFIG, "%s:%zu: logo %s: cannot read it as PNG: %s", L->t->path, it->line,
+                    it->name, cairo_status_to_string(cairo_surface_status(img)));
+    cairo_surface_destroy(img);
+    return;
+  }
+  double h = it->height * PT_PER_MM;
+  double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
+  double k = h / ih;
+  if (k * iw > CONTENT_W) k = CONTENT_W / iw;
+  ensure(L, k * ih);
+  if (L->sink != SINK_MEASURE) {
+    cairo_save(L->cr);
+    cairo_translate(L->cr, MARGIN_X, L->y);
+    cairo_scale(L->cr, k, k);
+    cairo_set_source_surface(L->cr, img, 0, 0);
+    cairo_paint(L->cr);
+    cairo_restore(L->cr);
+  }
+  L->y += k * ih + GAP;
+  cairo_surface_destroy(img);
+}
+
+/* One pass of the whole layout onto L's sink. */
+static void run(lay_t *L) {
+  memset(L->outline, 0, sizeof L->outline);
+  L->page = 0;
+  page_begin(L);
+  for (size_t i = 0; i < L->t->n_items && L->st == SW_OK; i++) {
+    const sw_template_item_t *it = &L->t->item[i];
+    switch (it->op) {
+    case SW_TEMPLATE_HEADING: do_heading(L, it); break;
+    case SW_TEMPLATE_TEXT: do_text(L, it); break;
+    case SW_TEMPLATE_CONDITION: do_condition(L); break;
+    case SW_TEMPLATE_TABLE:
+      if (strcmp(it->name, "code_checks") == 0) table_code_checks(L);
+      else if (strcmp(it->name, "findings") == 0) table_findings(L);
+      else table_passages(L);
+      break;
+    case SW_TEMPLATE_FIGURE: do_figure(L, it); break;
+    case SW_TEMPLATE_LOGO: do_logo(L, it); break;
+    case SW_TEMPLATE_PAGEBREAK:
+      if (L->y > CONTENT_TOP + 0.5) {
+        page_end(L);
+        page_begin(L);
+      }
+      break;
+    case SW_TEMPLATE_SPACE: L->y += it->height; break;
+    }
+  }
+  page_end(L);
+}
+
+/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset; SW_EUSAGE when
+ * malformed (it is set for reproducibility, so it is not ignored). */
+static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
+  *set = false;
+  const char *e = getenv("SOURCE_DATE_EPOCH");
+  if (!e || !*e) return SW_OK;
+  char *end;
+  errno = 0;
+  long long v = strtoll(e, &end, 10);
+  struct tm tm;
+  time_t t = (time_t)v;
+  if (errno || *end || v < 0 || !gmtime_r(&t, &tm))
+    return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970", e);
+  strftime(buf, n, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  *set = true;
+  return SW_OK;
+}
+
+static sw_status_t pdf_pass(lay_t *L, const char *path) {
+  char date[32];
+  bool dated;
+  sw_status_t st = source_date(L->ctx, date, sizeof date, &dated);
+  if (st) return st;
+  sw_file_tmp_t f;
+  st = sw_file_tmp_open(L->ctx, path, &f);
+  if (st) return st;
+  L->surface = cairo_pdf_surface_create_for_stream(file_write, f.f, PAGE_W, PAGE_H);
+  if (dated) {
+    cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_MOD_DATE, date);
+  }
+  char creator[64];
+  snprintf(creator, sizeof creator, "strainwatch %s", sw_version());
+  cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_CREATOR, creator);
+  static const cairo_pdf_metadata_t meta[SW_TEMPLATE_META_COUNT] = {
+      CAIRO_PDF_METADATA_TITLE, CAIRO_PDF_METADATA_SUBJECT, CAIRO_PDF_METADATA_KEYWORDS, CAIRO_PDF_METADATA_AUTHOR};
+  for (size_t m = 0; m < SW_TEMPLATE_META_COUNT && L->st == SW_OK; m++) {
+    if (!L->t->meta[m]) continue;
+    char *s = expand(L, L->t->meta[m], L->t->meta_line[m], false);
+    if (s) cairo_pdf_surface_set_metadata(L->surface, meta[m], s);
+    free(s);
+  }
+  L->cr = cairo_create(L->surface);
+  L->sink = SINK_PDF;
+  if (L->st == SW_OK) run(L);
+  cairo_destroy(L->cr);
+  L->cr = NULL;
+  cairo_surface_finish(L->surface);
+  cairo_status_t cs = cairo_surface_status(L->surface);
+  cairo_surface_destroy(L->surface);
+  L->surface = NULL;
+  if (L->st != SW_OK) {
+    sw_file_tmp_abort(&f);
+    return L->st;
+  }
+  if (cs != CAIRO_STATUS_SUCCESS) {
+    sw_file_tmp_abort(&f);
+    return sw_fail(L->ctx, SW_EIO, "%s: cannot write PDF: %s", path, cairo_status_to_string(cs));
+  }
+  return sw_file_tmp_commit(L->ctx, &f);
+}
+
+sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t *vars,
+                             const sw_report_figure_t *figs, size_t n_figs, const sw_report_layout_opts_t *o,
+                             size_t *n_pages) {
+  if (o->png_dir && !(o->png_dpi >= 30 && o->png_dpi <= 600))
+    return sw_fail(ctx, SW_EUSAGE, "page PNG resolution %g dpi: expected 30 to 600", o->png_dpi);
+  for (size_t i = 0; i < n_figs; i++)
+    if (!figs[i].chart && (!figs[i].argb || figs[i].w_px < 1 || figs[i].h_px < 1 || figs[i].stride < 4 * figs[i].w_px))
+      return sw_fail(ctx, SW_ESOFTWARE, "figure %s: neither a chart nor an image", figs[i].name);
+  lay_t L = {.ctx = ctx, .t = t, .figs = figs, .n_figs = n_figs, .dpi = o->png_dpi, .png_dir = o->png_dir};
+  L.vars = json_copy((json_t *)vars);
+  if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
+  /* one font map and context for every pass: the same metrics, so the same page breaks */
+  L.fm = pango_cairo_font_map_new();
+  L.pc = pango_font_map_create_context(L.fm);
+  pango_cairo_context_set_resolution(L.pc, 72);
+  cairo_font_options_t *fo = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+  pango_cairo_context_set_font_options(L.pc, fo);
+  cairo_font_options_destroy(fo);
+  pango_context_set_language(L.pc, pango_language_from_string(t->lang));
+  pango_context_set_round_glyph_positions(L.pc, FALSE);
+
+  /* pass 1: count the pages */
+  L.sink = SINK_MEASURE;
+  L.pages = 0;
+  run(&L);
+  L.pages = L.page;
+  sw_status_t st = L.st;
+  if (st == SW_OK && o->pdf_path) st = pdf_pass(&L, o->pdf_path);
+  if (st == SW_OK && o->png_dir) {
+    L.sink = SINK_PNG;
+    run(&L);
+    st = L.st;
+    if (L.cr) cairo_destroy(L.cr);
+    if (L.surface) cairo_surface_destroy(L.surface);
+  }
+  if (n_pages) *n_pages = L.pages;
+  g_object_unref(L.pc);
+  g_object_unref(L.fm);
+  json_decref(L.vars);
+  return st;
+}

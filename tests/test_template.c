@@ -1,0 +1,181 @@
+/* Report templates: a good template parses into its directives; every error names
+ * the file, the line and the offending word; placeholders are filled from a span
+ * assessment; the built-in templates parse; the layout writes its pages. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "sw_report.h"
+
+#define LEN(s) strlen(s)
+
+/* Parses text as "t.tmpl"; returns the status and leaves the message in ctx. */
+static sw_status_t parse(sw_ctx_t *ctx, const char *text, sw_template_t **t) {
+  sw_ctx_init(ctx);
+  return sw_template_parse(ctx, text, LEN(text), "t.tmpl", t);
+}
+
+/* text must fail with SW_ECONFIG and a message holding both where and what. */
+static void bad(const char *text, const char *where, const char *what) {
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
+  CHECK(parse(&ctx, text, &t) == SW_ECONFIG);
+  CHECK(t == NULL);
+  CHECK_CONTAINS(ctx.msg, where);
+  CHECK_CONTAINS(ctx.msg, what);
+}
+
+static const char *good =
+    "# a comment\n"
+    "font DejaVu Sans\n"
+    "meta title Report {bridge} span {span}\n"
+    "header {bridge} | page {page} of {pages}\n"
+    "label alert ALARM\n"
+    "\n"
+    "heading 1 Span {span}\n"
+    "condition\n"
+    "text f1 = <b>{f1_hz:2} Hz</b>, \\\n"
+    "  d = {d_max_mm} mm\n"
+    "table code_checks\n"
+    "figure degradation height=0.3 The map.\n"
+    "figure girder\n"
+    "pagebreak\n"
+    "space 12\n"
+    "heading 2 Braces {{literal}}\n";
+
+int main(void) {
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
+
+  /* ---- a good template ---- */
+  CHECK(parse(&ctx, good, &t) == SW_OK);
+  if (t) {
+    CHECK(t->n_items == 9);
+    CHECK(t->item[0].op == SW_TEMPLATE_HEADING && t->item[0].level == 1 && t->item[0].line == 7);
+    CHECK_STR(t->item[0].text, "Span {span}");
+    CHECK(t->item[1].op == SW_TEMPLATE_CONDITION);
+    /* a continued line keeps the number of its first line */
+    CHECK(t->item[2].op == SW_TEMPLATE_TEXT && t->item[2].line == 9);
+    CHECK_STR(t->item[2].text, "f1 = <b>{f1_hz:2} Hz</b>,    d = {d_max_mm} mm");
+    CHECK(t->item[3].op == SW_TEMPLATE_TABLE);
+    CHECK_STR(t->item[3].name, "code_checks");
+    CHECK(t->item[4].op == SW_TEMPLATE_FIGURE);
+    CHECK_STR(t->item[4].name, "degradation");
+    CHECK_ABS(t->item[4].height, 0.3, 0);
+    CHECK_STR(t->item[4].text, "The map.");
+    CHECK(t->item[5].op == SW_TEMPLATE_FIGURE && t->item[5].text == NULL);
+    CHECK_ABS(t->item[5].height, 0.4, 0); /* the default */
+    CHECK(t->item[6].op == SW_TEMPLATE_PAGEBREAK);
+    CHECK(t->item[7].op == SW_TEMPLATE_SPACE);
+    CHECK_ABS(t->item[7].height, 12, 0);
+    CHECK_STR(t->label[SW_LABEL_alert], "ALARM");
+    CHECK_STR(t->label[SW_LABEL_good], "good"); /* the default */
+    CHECK_STR(t->meta[SW_TEMPLATE_META_TITLE], "Report {bridge} span {span}");
+
+    /* ---- placeholders from an assessment ---- */
+    json_error_t je;
+    json_t *v = json_loads("{\"span\": 2, \"bridge\": \"yang-zhuang\", \"f1_hz\": 8.13421, \"d_max_mm\": 0.36249,"
+                           " \"f1_z\": -5.04, \"f1_significant\": true, \"baseline\": null, \"f1_change_pct\": -0.0001,"
+                           " \"condition_reasons\": \"a < b & c\","
+                           " \"model_update\": {\"stiffness_factor\": 1.0412}, \"page\": 3, \"pages\": 7}",
+                           0, &je);
+    CHECK(v != NULL);
+    char *s = sw_template_expand(&ctx, t, "{bridge} span {span}: f1 {f1_hz:2} Hz, d {d_max_mm} mm", 1, v, false);
+    CHECK_STR(s, "yang-zhuang span 2: f1 8.13 Hz, d 0.3625 mm");
+    free(s);
+    s = sw_template_expand(&ctx, t, "{f1_z:1} {f1_significant} {baseline} {located} {model_update.stiffness_factor:3}",
+                           1, v, false);
+    CHECK_STR(s, "-5.0 yes — — 1.041");
+    free(s);
+    s = sw_template_expand(&ctx, t, "{f1_change_pct:2} {span:1} {{x}}", 1, v, false);
+    CHECK_STR(s, "0.00 2.0 {x}"); /* no "-0.00" */
+    free(s);
+    /* values are escaped for markup, not the template's own markup */
+    s = sw_template_expand(&ctx, t, "<b>{condition_reasons}</b>", 1, v, true);
+    CHECK_STR(s, "<b>a &lt; b &amp; c</b>");
+    free(s);
+    s = sw_template_expand(&ctx, t, "{page}/{pages}", 1, v, false);
+    CHECK_STR(s, "3/7");
+    free(s);
+
+    /* ---- the layout of this template (no figures: their notes) ---- */
+    char dir[] = "/tmp/sw-test-template-XXXXXX";
+    CHECK(mkdtemp(dir) != NULL);
+    char pdf[256], png[256];
+    snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
+    json_object_set_new(v, "condition", json_string("alert"));
+    json_object_set_new(v, "code_checks",
+                        json_loads("[{\"code\":\"EN\",\"name\":\"f1\",\"quantity\":\"frequency\",\"limit\":3.1,"
+                                   "\"value\":8.1,\"margin\":1.6,\"evaluated\":true,\"pass\":true}]",
+                                   0, &je));
+    sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = 40};
+    size_t pages = 0;
+    sw_ctx_init(&ctx);
+    CHECK(sw_report_layout(&ctx, t, v, NULL, 0, &lo, &pages) == SW_OK);
+    CHECK(pages == 2);
+    struct stat sb;
+    CHECK(stat(pdf, &sb) == 0 && sb.st_size > 1000);
+    for (size_t i = 1; i <= 2; i++) {
+      snprintf(png, sizeof png, "%s/page-%zu.png", dir, i);
+      CHECK(stat(png, &sb) == 0 && sb.st_size > 100);
+      remove(png);
+    }
+    snprintf(png, sizeof png, "%s/page-3.png", dir);
+    CHECK(stat(png, &sb) != 0);
+    remove(pdf);
+    /* a bad resolution */
+    lo.png_dpi = 5;
+    CHECK(sw_report_layout(&ctx, t, v, NULL, 0, &lo, &pages) == SW_EUSAGE);
+    rmdir(dir);
+    json_decref(v);
+  }
+  sw_template_destroy(t);
+  sw_template_destroy(NULL);
+
+  /* ---- every error names file:line and the offending word ---- */
+  bad("text ok\nparagraph hello\n", "t.tmpl:2:", "unknown directive 'paragraph'");
+  bad("\n\ntext f1 is {f1_hzz}\n", "t.tmpl:3:", "unknown placeholder {f1_hzz}");
+  bad("text {page}\n", "t.tmpl:1:", "{page}");
+  bad("heading 1 x {span\n", "t.tmpl:1:", "not closed");
+  bad("text a } b\n", "t.tmpl:1:", "'}'");
+  bad("text {f1_hz:x}\n", "t.tmpl:1:", "{f1_hz:x}");
+  bad("text x\nfigure girders\n", "t.tmpl:2:", "unknown figure 'girders'");
+  bad("figure trends height=2\n", "t.tmpl:1:", "height=2");
+  bad("table damage\n", "t.tmpl:1:", "unknown table 'damage'");
+  bad("table\n", "t.tmpl:1:", "table");
+  bad("heading 4 x\n", "t.tmpl:1:", "LEVEL 1, 2 or 3");
+  bad("heading 1\n", "t.tmpl:1:", "no text");
+  bad("label colour red\n", "t.tmpl:1:", "unknown label 'colour'");
+  bad("meta date today\n", "t.tmpl:1:", "meta 'date'");
+  bad("text <b>open\n", "t.tmpl:1:", "bad markup");
+  bad("space -3\n", "t.tmpl:1:", "space '-3'");
+  bad("condition now\n", "t.tmpl:1:", "condition takes nothing");
+  bad("header {nope}\n", "t.tmpl:1:", "unknown placeholder {nope}");
+  bad("# only comments\n\n", "t.tmpl", "lays out nothing");
+  bad("text \xff\n", "t.tmpl", "not UTF-8");
+
+  /* ---- a file that is not there; the built-in templates ---- */
+  sw_ctx_init(&ctx);
+  CHECK(sw_template_load(&ctx, "/nonexistent/x.tmpl", &t) == SW_ENOINPUT);
+  CHECK(t == NULL);
+  const char *langs[] = {"en", "zh-CN"};
+  for (size_t i = 0; i < 2; i++) {
+    sw_ctx_init(&ctx);
+    CHECK(sw_template_builtin(&ctx, langs[i], &t) == SW_OK);
+    if (!t) {
+      fprintf(stderr, "%s\n", ctx.msg);
+      continue;
+    }
+    CHECK(t->n_items > 10);
+    size_t figs = 0;
+    for (size_t j = 0; j < t->n_items; j++) figs += t->item[j].op == SW_TEMPLATE_FIGURE;
+    CHECK(figs == 9);
+    sw_template_destroy(t);
+  }
+  CHECK(sw_template_builtin(&ctx, "fr", &t) == SW_EUSAGE);
+  CHECK(sw_template_figure_known("girder") && !sw_template_figure_known("girders"));
+  return check_summary();
+}
