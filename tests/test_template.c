@@ -44,7 +44,9 @@ static const char *good =
     "figure girder\n"
     "pagebreak\n"
     "space 12\n"
-    "heading 2 Braces {{literal}}\n";
+    "heading 2 Braces {{literal}}\n"
+    "text 中文\\\n"
+    "   继续\n";
 
 int main(void) {
   sw_ctx_t ctx;
@@ -53,13 +55,14 @@ int main(void) {
   /* ---- a good template ---- */
   CHECK(parse(&ctx, good, &t) == SW_OK);
   if (t) {
-    CHECK(t->n_items == 9);
+    CHECK(t->n_items == 10);
+    CHECK_STR(t->item[9].text, "中文继续"); /* joined without a space */
     CHECK(t->item[0].op == SW_TEMPLATE_HEADING && t->item[0].level == 1 && t->item[0].line == 7);
     CHECK_STR(t->item[0].text, "Span {span}");
     CHECK(t->item[1].op == SW_TEMPLATE_CONDITION);
     /* a continued line keeps the number of its first line */
     CHECK(t->item[2].op == SW_TEMPLATE_TEXT && t->item[2].line == 9);
-    CHECK_STR(t->item[2].text, "f1 = <b>{f1_hz:2} Hz</b>,    d = {d_max_mm} mm");
+    CHECK_STR(t->item[2].text, "f1 = <b>{f1_hz:2} Hz</b>, d = {d_max_mm} mm");
     CHECK(t->item[3].op == SW_TEMPLATE_TABLE);
     CHECK_STR(t->item[3].name, "code_checks");
     CHECK(t->item[4].op == SW_TEMPLATE_FIGURE);

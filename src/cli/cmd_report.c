@@ -1,9 +1,9 @@
 /* strainwatch report: for each span with passages in a period, its assessment
  * (stored in the archive, as assess does) and the figures of its condition report —
  * PNG and vector PDF charts, the rendered 3-D girder — in
- * OUT/<bridge>/span-<n>/<period>/, written into a temporary folder that replaces
- * the final one only when complete. The paged PDF report arrives with the reports
- * issue. */
+ * OUT/<bridge>/span-<n>/<period>/, and the paged condition report laid out from a
+ * template (report.pdf, page-N.png) with those charts as vector drawings — written
+ * into a temporary folder that replaces the final one only when complete. */
 #include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <signal.h>
+#include <time.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -26,6 +27,24 @@ typedef struct report_opts {
   int w_px, h_px, dpi;
   double pdf_w_pt, pdf_h_pt;
 } report_opts_t;
+
+/* most figures of one span's report: 8 charts and the girder, and one calibration
+ * chart per finding */
+#define REPORT_FIGS_MAX (16 + SW_LOCATE_MAX_SENSORS)
+
+/* The figures of a span kept for its paged report: charts owned (destroyed with the
+ * table), the girder's pixels copied. */
+typedef struct fig_table {
+  sw_report_figure_t f[REPORT_FIGS_MAX];
+  size_t n;
+  unsigned char *pixels;
+} fig_table_t;
+
+static void fig_table_clear(fig_table_t *t) {
+  for (size_t i = 0; i < t->n; i++) sw_chart_destroy(t->f[i].chart);
+  free(t->pixels);
+  memset(t, 0, sizeof *t);
+}
 
 static sw_status_t mkdir_p(sw_ctx_t *ctx, const char *path) {
   char buf[REPORT_PATH_MAX];
@@ -84,9 +103,11 @@ static void remove_stale(const char *final_dir) {
   closedir(d);
 }
 
-/* Writes chart c as DIR/NAME.png and DIR/NAME.pdf and destroys it; prints the paths. */
+/* Writes chart c as DIR/NAME.png and DIR/NAME.pdf, prints the paths and hands the
+ * chart to figs as figure fig (destroys it on failure). */
 static sw_status_t write_chart(sw_ctx_t *ctx, sw_chart_t *c, const char *dir, const char *final_dir,
-                               const char *name, const report_opts_t *o, size_t *n_written) {
+                               const char *name, const report_opts_t *o, size_t *n_written, fig_table_t *figs,
+                               const char *fig) {
   char p[REPORT_FILE_MAX];
   snprintf(p, sizeof p, "%s/%s.png", dir, name);
   sw_status_t st = sw_chart_write_png(ctx, c, p, o->w_px, o->h_px, o->dpi);
@@ -94,7 +115,11 @@ static sw_status_t write_chart(sw_ctx_t *ctx, sw_chart_t *c, const char *dir, co
     snprintf(p, sizeof p, "%s/%s.pdf", dir, name);
     st = sw_chart_write_pdf(ctx, c, p, o->pdf_w_pt, o->pdf_h_pt);
   }
-  sw_chart_destroy(c);
+  if (st != SW_OK || figs->n == REPORT_FIGS_MAX) {
+    sw_chart_destroy(c);
+  } else {
+    figs->f[figs->n++] = (sw_report_figure_t){.name = fig, .chart = c};
+  }
   if (st == SW_OK) {
     printf("%s/%s.png\n%s/%s.pdf\n", final_dir, name, final_dir, name);
     *n_written += 2;
@@ -151,7 +176,7 @@ static double deflection_limit(const sw_span_assessment_t *a, char *lab, size_t 
 static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_bridge_model_t *model,
                                 const sw_train_library_t *lib, const sw_span_model_t *sp, const char *period,
                                 cli_span_result_t *res, sw_renderer_t **rdr, const char *dir, const char *final_dir,
-                                const report_opts_t *o, size_t *n_written) {
+                                const report_opts_t *o, size_t *n_written, fig_table_t *figs) {
   const sw_span_assessment_t *sa = res->assessment;
   const sw_passage_features_t *const *cur = (const sw_passage_features_t *const *)res->cur;
   const sw_passage_features_t *const *base = (const sw_passage_features_t *const *)res->base;
@@ -173,13 +198,13 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   if (rs == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_history(&f, sp, r, rep, mid, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written, figs, "strain-history");
     st = figure_done(g, rs, &f, sp->number, "1 (strain history)");
     sw_feature_options_t fo;
     sw_feature_options_default(&fo);
     sw_ctx_init(&f);
     rs = st ? st : sw_fig_spectrum(&f, r, rep, &fo, mid, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written, figs, "spectrum");
     if (st == SW_OK) st = figure_done(g, rs, &f, sp->number, "2 (spectrum)");
   } else {
     st = figure_done(g, rs, &f, sp->number, "1, 2 (strain history, spectrum)");
@@ -191,14 +216,14 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   if (st == SW_OK) {
     sw_ctx_init(&f);
     rs = rep ? sw_fig_deflection(&f, sp, rep, lim, lab, &c) : sw_fail(&f, SW_EDATA, "no representative passage");
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written, figs, "deflection");
     st = figure_done(g, rs, &f, sp->number, "3 (deflection)");
   }
   /* 4, 5, 6 */
   if (st == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_envelope(&f, sp, base, res->nb, cur, res->nc, res->baseline, period, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written, figs, "strain-envelope");
     st = figure_done(g, rs, &f, sp->number, "4 (strain envelope)");
   }
   if (st == SW_OK) {
@@ -206,13 +231,13 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
     sw_locate_options_default(&lo);
     sw_ctx_init(&f);
     rs = sw_fig_degradation(&f, sp, sa, lo.z_threshold, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written, figs, "degradation");
     st = figure_done(g, rs, &f, sp->number, "5 (degradation map)");
   }
   if (st == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_modes(&f, sp, sa, base, res->nb, cur, res->nc, res->baseline, period, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written, figs, "strain-modes");
     st = figure_done(g, rs, &f, sp->number, "6 (strain mode shapes)");
   }
   /* 7: one calibration figure per finding */
@@ -221,7 +246,7 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
     rs = res->have_cal ? sw_fig_calibration(&f, &res->cal, sa, i, &c)
                        : sw_fail(&f, SW_EDATA, "the span is not calibrated");
     snprintf(name, sizeof name, "fig-7-calibration-%s", sa->location.sensor[sa->finding[i].sensor].id);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, name, o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, name, o, n_written, figs, "calibration");
     st = figure_done(g, rs, &f, sp->number, "7 (calibration)");
   }
   /* 8: trends over the stored assessments up to this period */
@@ -233,7 +258,7 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
     char title[128];
     snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number, res->baseline);
     if (rs == SW_OK) rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
     st = figure_done(g, rs, &f, sp->number, "8 (trends)");
     sw_archive_free_strings(per, n);
     sw_archive_free_strings(txt, n);
@@ -255,9 +280,62 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
     snprintf(p, sizeof p, "%s/fig-9-girder.png", dir);
     if (rs == SW_OK) rs = sw_render_write_png(&f, *rdr, p);
     if (rs == SW_OK) printf("%s/fig-9-girder.png\n", final_dir), (*n_written)++;
+    size_t w, h, stride;
+    const unsigned char *px = rs == SW_OK ? sw_renderer_pixels(*rdr, &w, &h, &stride) : NULL;
+    if (px && figs->n < REPORT_FIGS_MAX && (figs->pixels = malloc(h * stride))) {
+      memcpy(figs->pixels, px, h * stride);
+      figs->f[figs->n++] = (sw_report_figure_t){
+          .name = "girder", .argb = figs->pixels, .w_px = w, .h_px = h, .stride = stride};
+    }
     st = figure_done(g, rs, &f, sp->number, "9 (3-D girder)");
   }
   return st;
+}
+
+/* The time of {generated}: SOURCE_DATE_EPOCH when set (the same bytes on a rerun),
+ * otherwise now. SW_EUSAGE when it is malformed. */
+static sw_status_t generated_time(sw_ctx_t *ctx, char *buf, size_t n) {
+  const char *e = getenv("SOURCE_DATE_EPOCH");
+  time_t t = time(NULL);
+  if (e && *e) {
+    char *end;
+    errno = 0;
+    long long v = strtoll(e, &end, 10);
+    if (errno || *end || v < 0)
+      return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970", e);
+    t = (time_t)v;
+  }
+  struct tm tm;
+  if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "the time %lld is out of range", (long long)t);
+  strftime(buf, n, "%Y-%m-%d %H:%M UTC", &tm);
+  return SW_OK;
+}
+
+/* The paged report of a span: template tmpl laid out over the span's assessment json
+ * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
+static sw_status_t paged_report(cli_globals_t *g, const sw_template_t *tmpl, const json_t *json, const char *bridge,
+                                const char *period, const fig_table_t *figs, const char *dir, const char *final_dir,
+                                double page_dpi, size_t *n_written) {
+  char gen[64];
+  sw_status_t st = generated_time(&g->ctx, gen, sizeof gen);
+  if (st) return st;
+  json_t *vars = json_copy((json_t *)json);
+  if (!vars) return sw_fail(&g->ctx, SW_ENOMEM, "out of memory");
+  json_object_set_new(vars, "bridge", json_string(bridge));
+  json_object_set_new(vars, "period", json_string(period));
+  json_object_set_new(vars, "program_version", json_string(sw_version()));
+  json_object_set_new(vars, "generated", json_string(gen));
+  char pdf[REPORT_FILE_MAX];
+  snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
+  sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi};
+  size_t pages = 0;
+  st = sw_report_layout(&g->ctx, tmpl, vars, figs->f, figs->n, &lo, &pages);
+  json_decref(vars);
+  if (st) return st;
+  printf("%s/report.pdf\n", final_dir);
+  for (size_t i = 1; i <= pages; i++) printf("%s/page-%zu.png\n", final_dir, i);
+  *n_written += 1 + pages;
+  return SW_OK;
 }
 
 int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
@@ -269,10 +347,14 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
                                        {"span", required_argument, NULL, 's'},
                                        {"dpi", required_argument, NULL, 'd'},
                                        {"render-threads", required_argument, NULL, 't'},
+                                       {"template", required_argument, NULL, 'T'},
+                                       {"lang", required_argument, NULL, 'L'},
+                                       {"page-dpi", required_argument, NULL, 'P'},
                                        {"help", no_argument, NULL, 'h'},
                                        {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *archive = NULL, *period = NULL, *baseline = NULL, *out = NULL;
-  long only_span = 0, dpi = 150, threads = 1;
+  const char *tmpl_path = NULL, *lang = NULL;
+  long only_span = 0, dpi = 150, threads = 1, page_dpi = 100;
   char *end;
   int c;
   opterr = 0;
@@ -296,18 +378,32 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
       if (*end || threads < 0 || threads > 32)
         return cli_usage_error(g, "report", "--render-threads %s: expected 0 to 32", optarg);
       break;
+    case 'T': tmpl_path = optarg; break;
+    case 'L':
+      lang = optarg;
+      if (strcmp(lang, "en") != 0 && strcmp(lang, "zh-CN") != 0)
+        return cli_usage_error(g, "report", "--lang %s: expected en or zh-CN", optarg);
+      break;
+    case 'P':
+      page_dpi = strtol(optarg, &end, 10);
+      if (*end || page_dpi < 30 || page_dpi > 600)
+        return cli_usage_error(g, "report", "--page-dpi %s: expected 30 to 600", optarg);
+      break;
     case 'h':
       printf("usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
-             "                          [--dpi D] [--render-threads N]\n"
+             "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
+             "                          [--page-dpi D]\n"
              "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
              "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
              "history and free-vibration spectrum of the period's median passage (its record file\n"
              "read again), deflection from strain, peak-strain envelope, degradation map, strain\n"
              "mode shapes, the calibration curve of each finding, the trends over the periods, as\n"
              "PNG (1600x1000 at --dpi, default 150) and vector PDF, and the 3-D girder\n"
-             "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1). The\n"
-             "folder appears complete or not at all. The paged PDF report arrives with the\n"
-             "reports issue.\n");
+             "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1), and the\n"
+             "paged condition report laid out from a template with those figures: report.pdf\n"
+             "(A4, vector charts) and page-1.png ... (--page-dpi, default 100). The template\n"
+             "is the built-in one of --lang (default en; zh-CN: Chinese) or --template FILE\n"
+             "(format: templates/README.md). The folder appears complete or not at all.\n");
       return 0;
     case ':': return cli_usage_error(g, "report", "option '%s' needs a value", argv[optind - 1]);
     default: return cli_usage_error(g, "report", "unknown option '%s'", argv[optind - 1]);
@@ -317,6 +413,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   if (!archive) return cli_usage_error(g, "report", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "report", "--period ID is required");
   if (!out) return cli_usage_error(g, "report", "-o DIR is required");
+  if (tmpl_path && lang) return cli_usage_error(g, "report", "--template and --lang: give one (--lang picks a built-in template)");
   long long t0, t1;
   sw_period_unit_t u;
   if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
@@ -326,6 +423,11 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
   /* library-global state: the Mesa driver and its threads, before any renderer */
   if (sw_render_setup_env(&g->ctx, (int)threads) != SW_OK) return cli_fail(g, g->ctx.status);
+  /* the template first: a broken one stops before any work */
+  sw_template_t *tmpl = NULL;
+  if ((tmpl_path ? sw_template_load(&g->ctx, tmpl_path, &tmpl) : sw_template_builtin(&g->ctx, lang ? lang : "en", &tmpl)) !=
+      SW_OK)
+    return cli_fail(g, g->ctx.status);
 
   report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625};
   o.w_px = (int)(1600 * dpi / 150), o.h_px = (int)(1000 * dpi / 150);
@@ -369,7 +471,12 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
         sw_file_tmp_abort(&af);
         if (st == SW_OK) printf("%s/assessment.json\n", final_dir), n_written++;
       }
-      if (st == SW_OK) st = span_figures(g, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written);
+      fig_table_t figs = {0};
+      if (st == SW_OK)
+        st = span_figures(g, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written, &figs);
+      if (st == SW_OK)
+        st = paged_report(g, tmpl, res.json, model->name, period, &figs, tmp, final_dir, (double)page_dpi, &n_written);
+      fig_table_clear(&figs);
       /* the complete folder takes the final name; an earlier one is removed after */
       if (st == SW_OK) {
         struct stat sb;
@@ -391,6 +498,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
   if (st == SW_OK) sw_log(&g->ctx, SW_LOG_INFO, "%zu span(s) reported, %zu files", n_spans, n_written);
   sw_renderer_destroy(rdr);
+  sw_template_destroy(tmpl);
   sw_archive_close(a);
   sw_train_library_destroy(lib);
   sw_code_table_destroy(codes);

@@ -32,8 +32,12 @@
 #define SMALL_PT 7.5
 #define TABLE_PT 8.5
 static const double heading_pt[4] = {0, 15, 12, 10.5};
-/* a heading is kept with at least this much of what follows (pt) */
+/* a heading is kept with at least this much of what follows (pt), or with the whole
+ * figure that follows it */
 #define KEEP_WITH_NEXT 90.0
+/* charts are drawn at this scale of their size on the page: their text, sized for the
+ * stand-alone figures, at 0.85 of it (about 8 pt) suits a report page */
+#define CHART_SCALE 0.85
 /* vertical gap after a block (pt) */
 #define GAP 7.0
 #define CELL_PAD 3.0
@@ -198,14 +202,16 @@ static char *plain_text(const char *markup) {
   return txt;
 }
 
-static void do_heading(lay_t *L, const sw_template_item_t *it) {
+static void do_heading(lay_t *L, const sw_template_item_t *it, const sw_template_item_t *next) {
   char *s = expand(L, it->text, it->line, true);
   if (!s) return;
   PangoLayout *pl = text_layout(L, s, heading_pt[it->level], true, false, CONTENT_W);
   double h = layout_h(pl);
   double before = it->level == 1 ? 6 : 4;
   if (L->y > CONTENT_TOP + 0.5) L->y += before;
-  ensure(L, h + KEEP_WITH_NEXT);
+  double keep = KEEP_WITH_NEXT;
+  if (next && next->op == SW_TEMPLATE_FIGURE) keep = fmax(keep, next->height * CONTENT_H + 24);
+  ensure(L, h + keep);
   show(L, pl, MARGIN_X, L->y, 0.05, 0.2, 0.4);
   if (L->sink == SINK_PDF) {
     char *plain = plain_text(s);
@@ -321,18 +327,20 @@ static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *c
     h = fmax(h, layout_h(pl[j]));
   }
   h += 2 * CELL_PAD;
+  double tw = 0; /* the table's width: its columns' */
+  for (size_t j = 0; j < nc; j++) tw += col[j].frac * CONTENT_W;
   if (!measure_only) {
     if (L->sink != SINK_MEASURE) {
       cairo_save(L->cr);
       if (header) {
-        cairo_rectangle(L->cr, MARGIN_X, L->y, CONTENT_W, h);
+        cairo_rectangle(L->cr, MARGIN_X, L->y, tw, h);
         cairo_set_source_rgb(L->cr, 0.88, 0.91, 0.95);
         cairo_fill(L->cr);
       }
       cairo_set_source_rgb(L->cr, 0.7, 0.7, 0.7);
       cairo_set_line_width(L->cr, 0.5);
       cairo_move_to(L->cr, MARGIN_X, L->y + h);
-      cairo_line_to(L->cr, MARGIN_X + CONTENT_W, L->y + h);
+      cairo_line_to(L->cr, MARGIN_X + tw, L->y + h);
       cairo_stroke(L->cr);
       cairo_restore(L->cr);
     }
@@ -489,7 +497,6 @@ static void table_passages(lay_t *L) {
     rows[2 * i] = lab(L, labels[i]);
     rows[2 * i + 1] = num(L->vars, keys[i], 0);
   }
-  /* a narrower table: scale the columns' fractions into the content width */
   table(L, col, 2, head, rows, 4);
 }
 
@@ -543,7 +550,12 @@ static void do_figure(lay_t *L, const sw_template_item_t *it) {
       if (f->chart) {
         sw_ctx_t c;
         sw_ctx_init(&c);
-        if (sw_chart_draw(&c, f->chart, L->cr, MARGIN_X, L->y, CONTENT_W, h) != SW_OK)
+        cairo_save(L->cr);
+        cairo_translate(L->cr, MARGIN_X, L->y);
+        cairo_scale(L->cr, CHART_SCALE, CHART_SCALE);
+        sw_status_t cs = sw_chart_draw(&c, f->chart, L->cr, 0, 0, CONTENT_W / CHART_SCALE, h / CHART_SCALE);
+        cairo_restore(L->cr);
+        if (cs != SW_OK)
           L->st = sw_fail(L->ctx, c.status, "%s:%zu: figure %s: %s", L->t->path, it->line, it->name, c.msg);
       } else if (f->argb) {
         draw_image(L, f, MARGIN_X, L->y, CONTENT_W, h);
@@ -594,7 +606,7 @@ static void run(lay_t *L) {
   for (size_t i = 0; i < L->t->n_items && L->st == SW_OK; i++) {
     const sw_template_item_t *it = &L->t->item[i];
     switch (it->op) {
-    case SW_TEMPLATE_HEADING: do_heading(L, it); break;
+    case SW_TEMPLATE_HEADING: do_heading(L, it, i + 1 < L->t->n_items ? &L->t->item[i + 1] : NULL); break;
     case SW_TEMPLATE_TEXT: do_text(L, it); break;
     case SW_TEMPLATE_CONDITION: do_condition(L); break;
     case SW_TEMPLATE_TABLE:

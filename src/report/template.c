@@ -345,19 +345,31 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
   for (size_t i = 0; st == SW_OK && i < SW_LABEL_COUNT; i++) st = set_string(ctx, &t->label[i], label_defaults[i]);
   size_t cap = 0, line = 0;
   GString *logical = g_string_new(NULL);
-  size_t first = 0; /* line where the logical line began */
+  size_t first = 0;    /* line where the logical line began */
+  bool joined = false; /* the previous line ended in a backslash */
   const char *p = text, *end = text + len;
   while (st == SW_OK && p < end) {
     const char *nl = memchr(p, '\n', (size_t)(end - p));
     size_t n = nl ? (size_t)(nl - p) : (size_t)(end - p);
     line++;
     if (n && p[n - 1] == '\r') n--;
-    if (!logical->len) first = line;
-    /* a line ending in a backslash continues on the next (long paragraphs) */
-    bool cont = n && p[n - 1] == '\\';
-    g_string_append_len(logical, p, (gssize)(cont ? n - 1 : n));
+    bool continuing = logical->len > 0 || joined;
+    if (!continuing) first = line;
+    /* a continued line's indentation is not text */
+    const char *q = p;
+    if (continuing)
+      while (q < p + n && (*q == ' ' || *q == '\t')) q++;
+    n -= (size_t)(q - p);
+    /* a line ending in a backslash continues on the next (long paragraphs): " \" joins
+     * with one space, "word\" with none (Chinese text has no spaces) */
+    bool cont = n && q[n - 1] == '\\';
+    size_t keep = cont ? n - 1 : n;
+    bool spaced = cont && keep && (q[keep - 1] == ' ' || q[keep - 1] == '\t');
+    while (spaced && keep && (q[keep - 1] == ' ' || q[keep - 1] == '\t')) keep--;
+    g_string_append_len(logical, q, (gssize)keep);
+    joined = cont;
     if (cont) {
-      g_string_append_c(logical, ' ');
+      if (spaced) g_string_append_c(logical, ' ');
     } else {
       for (char *c = logical->str; *c; c++)
         if (*c == '\t') *c = ' ';
