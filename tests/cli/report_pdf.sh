@@ -1,0 +1,99 @@
+#!/bin/sh
+# strainwatch report: the paged condition report of a simulated, calibrated, degraded
+# period — report.pdf has its pages, metadata and embedded fonts and carries the
+# assessment's condition and numbers as text; every page has a PNG that is a
+# picture; SOURCE_DATE_EPOCH makes a rerun byte-identical; a department's own template
+# is used; a broken template stops with 78 naming file:line; the Chinese report
+# embeds a CJK font.
+BIN=$1
+. "$(dirname "$0")/lib/harness.sh"
+"$BIN" -q simulate -o "$T/base" --period 2026-09 --passages 12 --seed 1 > /dev/null 2>&1 || bad "simulate baseline"
+"$BIN" -q simulate -o "$T/dam" --period 2026-11 --passages 12 --seed 3 \
+  --damage span=2,x=4.3,length=1,alpha=0.3 > /dev/null 2>&1 || bad "simulate degraded"
+"$BIN" -q ingest -a "$T/a.db" "$T/base" "$T/dam" > /dev/null 2>&1 || bad "ingest"
+"$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 > /dev/null 2>&1 || bad "calibrate"
+
+export SOURCE_DATE_EPOCH=1765000000
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > "$T/paths" 2> "$T/err"
+check '[ $? -eq 0 ]' "report exits 0 ($(head -c 300 "$T/err"))"
+D="$T/out/yang-zhuang/span-2/2026-11"
+P="$D/report.pdf"
+check '[ -s "$P" ] && grep -qx "$P" "$T/paths"' "report.pdf written and printed"
+pdfinfo "$P" > "$T/info" 2> /dev/null
+pages=$(sed -n 's/^Pages: *//p' "$T/info")
+check '[ "${pages:-0}" -ge 3 ]' "at least 3 pages ($pages)"
+check 'grep -q "^Title: *Condition report yang-zhuang span 2, period 2026-11" "$T/info"' "Title metadata"
+check 'grep -q "^Creator: *strainwatch [0-9]" "$T/info"' "Creator metadata: strainwatch VERSION"
+check 'grep -q "^Page size: *595.* x 841.* (A4)" "$T/info"' "A4 portrait"
+check 'grep -q "^CreationDate:.*Dec  6 05:46:40 2025" "$T/info"' "creation date from SOURCE_DATE_EPOCH"
+check '[ "$(pdffonts "$P" | tail -n +3 | wc -l)" -ge 1 ] && ! pdffonts "$P" | tail -n +3 | grep -qv " yes "' \
+  "every font embedded"
+# the assessment's words and numbers are text in the PDF
+pdftotext "$P" "$T/text.txt"
+python3 - "$D/assessment.json" > "$T/want" << 'EOF'
+import json, sys
+s = json.load(open(sys.argv[1]))
+d = s["damage"][0]
+print(s["condition"]); print("%.2f Hz" % s["f1_hz"]); print(d["sensor"]); print("%.1f" % d["alpha_pct"])
+EOF
+while read -r w; do
+  check 'grep -qF "$w" "$T/text.txt"' "the PDF text has '$w' from assessment.json"
+done < "$T/want"
+check 'grep -q "Condition: alert" "$T/text.txt"' "the condition light says alert"
+check 'grep -q "page 1 of $pages" "$T/text.txt"' "footer: page 1 of $pages"
+check 'grep -q "Strain at S" "$T/text.txt"' "charts are vector text, not pictures"
+# a PNG of every page, a picture each
+n=0
+for i in $(seq 1 "${pages:-0}"); do
+  f="$D/page-$i.png"
+  if [ -s "$f" ] && [ "$(identify -format %k "$f")" -gt 20 ] && grep -qx "$f" "$T/paths"; then n=$((n + 1)); fi
+done
+check '[ "$n" = "$pages" ] && [ ! -e "$D/page-$((pages + 1)).png" ]' "a PNG of every page with more than 20 colours ($n of $pages)"
+check '[ "$(identify -format %w "$D/page-1.png")" = 827 ]' "pages at 100 dpi by default (827 px wide)"
+# the same bytes again
+cp "$P" "$T/first.pdf"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > /dev/null 2>&1
+check 'cmp -s "$T/first.pdf" "$P"' "a rerun gives a byte-identical report.pdf"
+# a department's own template, pages at another resolution
+cat > "$T/own.tmpl" << 'EOF'
+# our layout
+header Bridge department | {period}
+heading 1 Span {span} of {bridge}
+condition
+text Frequency {f1_hz:3} Hz against {f1_baseline_hz:3} Hz.
+table findings
+figure girder height=0.5
+EOF
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/own" --template "$T/own.tmpl" --page-dpi 50 > /dev/null 2> "$T/err"
+check '[ $? -eq 0 ]' "own template: exit 0 ($(head -c 200 "$T/err"))"
+O="$T/own/yang-zhuang/span-2/2026-11"
+f1=$(python3 -c 'import json,sys; print("%.3f" % json.load(open(sys.argv[1]))["f1_hz"])' "$O/assessment.json")
+check 'pdftotext "$O/report.pdf" - | grep -q "Frequency $f1 Hz"' "own template's text with {f1_hz:3} = $f1"
+check 'pdftotext "$O/report.pdf" - | grep -q "Bridge department"' "own template's header"
+check '[ "$(pdfinfo "$O/report.pdf" | sed -n "s/^Pages: *//p")" = 1 ] && [ "$(identify -format %w "$O/page-1.png")" = 413 ]' \
+  "one page, its PNG at 50 dpi"
+# a broken template stops before anything is written, naming file and line
+printf 'heading 1 Span {span}\n\ntext f1 = {f1_hzz}\n' > "$T/broken.tmpl"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --template "$T/broken.tmpl" > /dev/null 2> "$T/err"
+check '[ $? -eq 78 ] && grep -q "broken.tmpl:3: unknown placeholder {f1_hzz}" "$T/err" && [ ! -e "$T/o2" ]' \
+  "unknown placeholder: 78, file:line named, nothing written ($(cat "$T/err"))"
+printf 'text ok\nfigure fig-9\n' > "$T/broken.tmpl"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --template "$T/broken.tmpl" > /dev/null 2> "$T/err"
+check '[ $? -eq 78 ] && grep -q "broken.tmpl:2: unknown figure .fig-9." "$T/err"' "unknown figure: 78, named"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --template "$T/none.tmpl" > /dev/null 2> "$T/err"
+check '[ $? -eq 66 ] && grep -q "none.tmpl" "$T/err"' "missing template: 66"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --lang fr > /dev/null 2> "$T/err"
+check '[ $? -eq 64 ] && grep -q -- "--lang fr" "$T/err"' "unknown language: 64"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --lang en --template "$T/own.tmpl" > /dev/null 2>&1
+check '[ $? -eq 64 ]' "--lang with --template: 64"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --page-dpi 5 > /dev/null 2>&1
+check '[ $? -eq 64 ]' "--page-dpi 5: 64"
+# the Chinese report
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/zh" --lang zh-CN > /dev/null 2> "$T/err"
+check '[ $? -eq 0 ]' "zh-CN report: exit 0 ($(head -c 200 "$T/err"))"
+Z="$T/zh/yang-zhuang/span-2/2026-11/report.pdf"
+check 'pdffonts "$Z" | grep -q "NotoSansCJK"' "zh-CN: a Noto Sans CJK font ($(pdffonts "$Z" | grep -o "NotoSansCJK[^ ]*" | head -1))"
+check '! pdffonts "$Z" | tail -n +3 | grep -qv " yes "' "zh-CN: every font embedded"
+check 'pdftotext "$Z" - | grep -q "状态: 警报"' "zh-CN: the condition in Chinese"
+check 'pdfinfo "$Z" | grep -q "^Title:.*状态评估报告"' "zh-CN: the Chinese title"
+finish
