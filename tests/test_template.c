@@ -28,25 +28,24 @@ static void bad(const char *text, const char *where, const char *what) {
   CHECK_CONTAINS(ctx.msg, what);
 }
 
-static const char *good =
-    "# a comment\n"
-    "font DejaVu Sans\n"
-    "meta title Report {bridge} span {span}\n"
-    "header {bridge} | page {page} of {pages}\n"
-    "label alert ALARM\n"
-    "\n"
-    "heading 1 Span {span}\n"
-    "condition\n"
-    "text f1 = <b>{f1_hz:2} Hz</b>, \\\n"
-    "  d = {d_max_mm} mm\n"
-    "table code_checks\n"
-    "figure degradation height=0.3 The map.\n"
-    "figure girder\n"
-    "pagebreak\n"
-    "space 12\n"
-    "heading 2 Braces {{literal}}\n"
-    "text 中文\\\n"
-    "   继续\n";
+static const char *good = "# a comment\n"
+                          "font DejaVu Sans\n"
+                          "meta title Report {bridge} span {span}\n"
+                          "header {bridge} | page {page} of {pages}\n"
+                          "label alert ALARM\n"
+                          "\n"
+                          "heading 1 Span {span}\n"
+                          "condition\n"
+                          "text f1 = <b>{f1_hz:2} Hz</b>, \\\n"
+                          "  d = {d_max_mm} mm\n"
+                          "table code_checks\n"
+                          "figure degradation height=0.3 The map.\n"
+                          "figure girder\n"
+                          "pagebreak\n"
+                          "space 12\n"
+                          "heading 2 Braces {{literal}}\n"
+                          "text 中文\\\n"
+                          "   继续\n";
 
 int main(void) {
   sw_ctx_t ctx;
@@ -80,16 +79,19 @@ int main(void) {
 
     /* ---- placeholders from an assessment ---- */
     json_error_t je;
-    json_t *v = json_loads("{\"span\": 2, \"bridge\": \"yang-zhuang\", \"f1_hz\": 8.13421, \"d_max_mm\": 0.36249,"
-                           " \"f1_z\": -5.04, \"f1_significant\": true, \"baseline\": null, \"f1_change_pct\": -0.0001,"
-                           " \"condition_reasons\": \"a < b & c\","
-                           " \"model_update\": {\"stiffness_factor\": 1.0412}, \"page\": 3, \"pages\": 7}",
-                           0, &je);
+    json_t *v = json_loads(
+        "{\"span\": 2, \"bridge\": \"yang-zhuang\", \"f1_hz\": 8.13421, \"d_max_mm\": 0.36249,"
+        " \"f1_z\": -5.04, \"f1_significant\": true, \"baseline\": null, \"f1_change_pct\": -0.0001,"
+        " \"condition_reasons\": \"a < b & c\","
+        " \"model_update\": {\"stiffness_factor\": 1.0412}, \"page\": 3, \"pages\": 7}",
+        0, &je);
     CHECK(v != NULL);
-    char *s = sw_template_expand(&ctx, t, "{bridge} span {span}: f1 {f1_hz:2} Hz, d {d_max_mm} mm", 1, v, false);
+    char *s =
+        sw_template_expand(&ctx, t, "{bridge} span {span}: f1 {f1_hz:2} Hz, d {d_max_mm} mm", 1, v, false);
     CHECK_STR(s, "yang-zhuang span 2: f1 8.13 Hz, d 0.3625 mm");
     free(s);
-    s = sw_template_expand(&ctx, t, "{f1_z:1} {f1_significant} {baseline} {located} {model_update.stiffness_factor:3}",
+    s = sw_template_expand(&ctx, t,
+                           "{f1_z:1} {f1_significant} {baseline} {located} {model_update.stiffness_factor:3}",
                            1, v, false);
     CHECK_STR(s, "-5.0 yes — — 1.041");
     free(s);
@@ -110,10 +112,11 @@ int main(void) {
     char pdf[256], png[256];
     snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
     json_object_set_new(v, "condition", json_string("alert"));
-    json_object_set_new(v, "code_checks",
-                        json_loads("[{\"code\":\"EN\",\"name\":\"f1\",\"quantity\":\"frequency\",\"limit\":3.1,"
-                                   "\"value\":8.1,\"margin\":1.6,\"evaluated\":true,\"pass\":true}]",
-                                   0, &je));
+    json_object_set_new(
+        v, "code_checks",
+        json_loads("[{\"code\":\"EN\",\"name\":\"f1\",\"quantity\":\"frequency\",\"limit\":3.1,"
+                   "\"value\":8.1,\"margin\":1.6,\"evaluated\":true,\"pass\":true}]",
+                   0, &je));
     sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = 40};
     size_t pages = 0;
     sw_ctx_init(&ctx);
@@ -174,7 +177,8 @@ int main(void) {
     }
     CHECK(t->n_items > 10);
     size_t figs = 0;
-    for (size_t j = 0; j < t->n_items; j++) figs += t->item[j].op == SW_TEMPLATE_FIGURE;
+    for (size_t j = 0; j < t->n_items; j++)
+      figs += t->item[j].op == SW_TEMPLATE_FIGURE;
     CHECK(figs == 9);
     sw_template_destroy(t);
   }

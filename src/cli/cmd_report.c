@@ -198,7 +198,8 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   if (rs == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_history(&f, sp, r, rep, mid, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written, figs, "strain-history");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written, figs, "strain-history");
     st = figure_done(g, rs, &f, sp->number, "1 (strain history)");
     sw_feature_options_t fo;
     sw_feature_options_default(&fo);
@@ -223,7 +224,8 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   if (st == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_envelope(&f, sp, base, res->nb, cur, res->nc, res->baseline, period, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written, figs, "strain-envelope");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written, figs, "strain-envelope");
     st = figure_done(g, rs, &f, sp->number, "4 (strain envelope)");
   }
   if (st == SW_OK) {
@@ -413,7 +415,8 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   if (!archive) return cli_usage_error(g, "report", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "report", "--period ID is required");
   if (!out) return cli_usage_error(g, "report", "-o DIR is required");
-  if (tmpl_path && lang) return cli_usage_error(g, "report", "--template and --lang: give one (--lang picks a built-in template)");
+  if (tmpl_path && lang)
+    return cli_usage_error(g, "report", "--template and --lang: give one (--lang picks a built-in template)");
   long long t0, t1;
   sw_period_unit_t u;
   if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
@@ -425,9 +428,9 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   if (sw_render_setup_env(&g->ctx, (int)threads) != SW_OK) return cli_fail(g, g->ctx.status);
   /* the template first: a broken one stops before any work */
   sw_template_t *tmpl = NULL;
-  if ((tmpl_path ? sw_template_load(&g->ctx, tmpl_path, &tmpl) : sw_template_builtin(&g->ctx, lang ? lang : "en", &tmpl)) !=
-      SW_OK)
-    return cli_fail(g, g->ctx.status);
+  sw_status_t ts = tmpl_path ? sw_template_load(&g->ctx, tmpl_path, &tmpl)
+                             : sw_template_builtin(&g->ctx, lang ? lang : "en", &tmpl);
+  if (ts != SW_OK) return cli_fail(g, ts);
 
   report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625};
   o.w_px = (int)(1600 * dpi / 150), o.h_px = (int)(1000 * dpi / 150);

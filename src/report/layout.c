@@ -154,7 +154,8 @@ static void page_begin(lay_t *L) {
   L->y = CONTENT_TOP;
   if (L->sink == SINK_PNG) {
     double k = L->dpi / 72;
-    L->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)lround(PAGE_W * k), (int)lround(PAGE_H * k));
+    L->surface =
+        cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)lround(PAGE_W * k), (int)lround(PAGE_H * k));
     L->cr = cairo_create(L->surface);
     cairo_set_source_rgb(L->cr, 1, 1, 1);
     cairo_paint(L->cr);
@@ -224,7 +225,8 @@ static void do_heading(lay_t *L, const sw_template_item_t *it, const sw_template
         break;
       }
     L->outline[it->level] = cairo_pdf_surface_add_outline(L->surface, parent, plain, attr, 0);
-    for (int l = it->level + 1; l < 4; l++) L->outline[l] = 0;
+    for (int l = it->level + 1; l < 4; l++)
+      L->outline[l] = 0;
     g_free(plain);
   }
   if (it->level == 1 && L->sink != SINK_MEASURE) {
@@ -317,7 +319,8 @@ typedef struct column {
 } column_t;
 
 /* One row of cells (markup) drawn at L->y; header rows shaded. Returns its height. */
-static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *cells, bool header, bool measure_only) {
+static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *cells, bool header,
+                        bool measure_only) {
   PangoLayout *pl[16];
   double h = 0;
   for (size_t j = 0; j < nc; j++) {
@@ -328,7 +331,8 @@ static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *c
   }
   h += 2 * CELL_PAD;
   double tw = 0; /* the table's width: its columns' */
-  for (size_t j = 0; j < nc; j++) tw += col[j].frac * CONTENT_W;
+  for (size_t j = 0; j < nc; j++)
+    tw += col[j].frac * CONTENT_W;
   if (!measure_only) {
     if (L->sink != SINK_MEASURE) {
       cairo_save(L->cr);
@@ -351,7 +355,8 @@ static double table_row(lay_t *L, const column_t *col, size_t nc, char *const *c
     }
     L->y += h;
   }
-  for (size_t j = 0; j < nc; j++) g_object_unref(pl[j]);
+  for (size_t j = 0; j < nc; j++)
+    g_object_unref(pl[j]);
   return h;
 }
 
@@ -372,8 +377,10 @@ static void table(lay_t *L, const column_t *col, size_t nc, char **head, char **
     table_row(L, col, nc, rows + i * nc, false, false);
   }
   L->y += GAP + 2;
-  for (size_t j = 0; j < nc; j++) g_free(head[j]);
-  for (size_t i = 0; i < nr * nc; i++) g_free(rows[i]);
+  for (size_t j = 0; j < nc; j++)
+    g_free(head[j]);
+  for (size_t i = 0; i < nr * nc; i++)
+    g_free(rows[i]);
 }
 
 /* A number of o[key] with the given decimals, or "—". */
@@ -394,8 +401,8 @@ static char *num(const json_t *o, const char *key, int decimals) {
 static char *lab(lay_t *L, sw_template_label_t l) { return esc(L->t->label[l]); }
 
 static void table_code_checks(lay_t *L) {
-  static const column_t col[] = {{0.17, false}, {0.33, false}, {0.12, true}, {0.12, true}, {0.11, true},
-                                 {0.15, false}};
+  static const column_t col[] = {{0.17, false}, {0.33, false}, {0.12, true},
+                                 {0.12, true},  {0.11, true},  {0.15, false}};
   char *head[6] = {lab(L, SW_LABEL_cc_code),  lab(L, SW_LABEL_cc_check),  lab(L, SW_LABEL_cc_value),
                    lab(L, SW_LABEL_cc_limit), lab(L, SW_LABEL_cc_margin), lab(L, SW_LABEL_cc_result)};
   const json_t *a = json_object_get(L->vars, "code_checks");
@@ -403,7 +410,8 @@ static void table_code_checks(lay_t *L) {
   char **rows = calloc(n * 6 + 1, sizeof *rows);
   if (!rows) {
     L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
-    for (size_t j = 0; j < 6; j++) g_free(head[j]);
+    for (size_t j = 0; j < 6; j++)
+      g_free(head[j]);
     return;
   }
   for (size_t i = 0; i < n; i++) {
@@ -429,10 +437,10 @@ static void table_code_checks(lay_t *L) {
     char *word = esc(L->t->label[!evaluated ? SW_LABEL_not_evaluated : pass ? SW_LABEL_pass : SW_LABEL_fail]);
     char *inf = esc(L->t->label[SW_LABEL_informative]);
     r[5] = !evaluated ? g_strdup(word)
-           : pass     ? g_strdup_printf("<span foreground=\"#007a56\">%s</span>%s%s%s", word, informative ? " (" : "",
-                                        informative ? inf : "", informative ? ")" : "")
+           : pass     ? g_strdup_printf("<span foreground=\"#007a56\">%s</span>%s%s%s", word,
+                                    informative ? " (" : "", informative ? inf : "", informative ? ")" : "")
                       : g_strdup_printf("<span foreground=\"#b34700\" weight=\"bold\">%s</span>%s%s%s", word,
-                                        informative ? " (" : "", informative ? inf : "", informative ? ")" : "");
+                                    informative ? " (" : "", informative ? inf : "", informative ? ")" : "");
     g_free(word);
     g_free(inf);
   }
@@ -451,13 +459,14 @@ static void table_findings(lay_t *L) {
   }
   static const column_t col[] = {{0.10, false}, {0.09, true}, {0.11, true}, {0.09, true},
                                  {0.09, true},  {0.22, true}, {0.30, false}};
-  char *head[7] = {lab(L, SW_LABEL_fd_sensor), lab(L, SW_LABEL_fd_x),     lab(L, SW_LABEL_fd_delta),
-                   lab(L, SW_LABEL_fd_z),      lab(L, SW_LABEL_fd_beta),  lab(L, SW_LABEL_fd_alpha),
+  char *head[7] = {lab(L, SW_LABEL_fd_sensor), lab(L, SW_LABEL_fd_x),    lab(L, SW_LABEL_fd_delta),
+                   lab(L, SW_LABEL_fd_z),      lab(L, SW_LABEL_fd_beta), lab(L, SW_LABEL_fd_alpha),
                    lab(L, SW_LABEL_fd_basis)};
   char **rows = calloc(n * 7 + 1, sizeof *rows);
   if (!rows) {
     L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
-    for (size_t j = 0; j < 7; j++) g_free(head[j]);
+    for (size_t j = 0; j < 7; j++)
+      g_free(head[j]);
     return;
   }
   for (size_t i = 0; i < n; i++) {
@@ -520,7 +529,8 @@ static void draw_image(lay_t *L, const sw_report_figure_t *f, double x, double y
     return;
   }
   cairo_surface_flush(img);
-  for (size_t r = 0; r < f->h_px; r++) memcpy(dst + r * (size_t)ds, f->argb + r * f->stride, 4 * f->w_px);
+  for (size_t r = 0; r < f->h_px; r++)
+    memcpy(dst + r * (size_t)ds, f->argb + r * f->stride, 4 * f->w_px);
   cairo_surface_mark_dirty(img);
   double k = fmin(w / (double)f->w_px, h / (double)f->h_px);
   double dw = k * (double)f->w_px, dh = k * (double)f->h_px;
@@ -610,9 +620,12 @@ static void run(lay_t *L) {
     case SW_TEMPLATE_TEXT: do_text(L, it); break;
     case SW_TEMPLATE_CONDITION: do_condition(L); break;
     case SW_TEMPLATE_TABLE:
-      if (strcmp(it->name, "code_checks") == 0) table_code_checks(L);
-      else if (strcmp(it->name, "findings") == 0) table_findings(L);
-      else table_passages(L);
+      if (strcmp(it->name, "code_checks") == 0)
+        table_code_checks(L);
+      else if (strcmp(it->name, "findings") == 0)
+        table_findings(L);
+      else
+        table_passages(L);
       break;
     case SW_TEMPLATE_FIGURE: do_figure(L, it); break;
     case SW_TEMPLATE_LOGO: do_logo(L, it); break;
@@ -663,7 +676,8 @@ static sw_status_t pdf_pass(lay_t *L, const char *path) {
   snprintf(creator, sizeof creator, "strainwatch %s", sw_version());
   cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_CREATOR, creator);
   static const cairo_pdf_metadata_t meta[SW_TEMPLATE_META_COUNT] = {
-      CAIRO_PDF_METADATA_TITLE, CAIRO_PDF_METADATA_SUBJECT, CAIRO_PDF_METADATA_KEYWORDS, CAIRO_PDF_METADATA_AUTHOR};
+      CAIRO_PDF_METADATA_TITLE, CAIRO_PDF_METADATA_SUBJECT, CAIRO_PDF_METADATA_KEYWORDS,
+      CAIRO_PDF_METADATA_AUTHOR};
   for (size_t m = 0; m < SW_TEMPLATE_META_COUNT && L->st == SW_OK; m++) {
     if (!L->t->meta[m]) continue;
     char *s = expand(L, L->t->meta[m], L->t->meta_line[m], false);
@@ -696,7 +710,8 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   if (o->png_dir && !(o->png_dpi >= 30 && o->png_dpi <= 600))
     return sw_fail(ctx, SW_EUSAGE, "page PNG resolution %g dpi: expected 30 to 600", o->png_dpi);
   for (size_t i = 0; i < n_figs; i++)
-    if (!figs[i].chart && (!figs[i].argb || figs[i].w_px < 1 || figs[i].h_px < 1 || figs[i].stride < 4 * figs[i].w_px))
+    if (!figs[i].chart &&
+        (!figs[i].argb || figs[i].w_px < 1 || figs[i].h_px < 1 || figs[i].stride < 4 * figs[i].w_px))
       return sw_fail(ctx, SW_ESOFTWARE, "figure %s: neither a chart nor an image", figs[i].name);
   lay_t L = {.ctx = ctx, .t = t, .figs = figs, .n_figs = n_figs, .dpi = o->png_dpi, .png_dir = o->png_dir};
   L.vars = json_copy((json_t *)vars);

@@ -31,15 +31,34 @@ static const char *const meta_names[SW_TEMPLATE_META_COUNT] = {"title", "subject
 /* The placeholders a template may use: the stable keys of a span assessment (README,
  * "Assessment") and what the report adds. Checked when the template is read, so a
  * template that works for one span works for all. */
-static const char *const known_keys[] = {
-    "span", "baseline", "calibrated", "model_update.stiffness_factor", "model_update.mass_kg_m",
-    "model_update.f1_model_hz", "passages", "passages_used", "passages_unmatched", "passages_rejected", "f1_hz",
-    "f1_baseline_hz", "f1_change_pct", "f1_z", "f1_significant", "damping_ratio", "d_max_mm", "located",
-    "condition", "condition_reasons", "bridge", "period", "program_version", "generated"};
+static const char *const known_keys[] = {"span",
+                                         "baseline",
+                                         "calibrated",
+                                         "model_update.stiffness_factor",
+                                         "model_update.mass_kg_m",
+                                         "model_update.f1_model_hz",
+                                         "passages",
+                                         "passages_used",
+                                         "passages_unmatched",
+                                         "passages_rejected",
+                                         "f1_hz",
+                                         "f1_baseline_hz",
+                                         "f1_change_pct",
+                                         "f1_z",
+                                         "f1_significant",
+                                         "damping_ratio",
+                                         "d_max_mm",
+                                         "located",
+                                         "condition",
+                                         "condition_reasons",
+                                         "bridge",
+                                         "period",
+                                         "program_version",
+                                         "generated"};
 /* only in header and footer */
 static const char *const page_keys[] = {"page", "pages"};
 
-static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",
+static const char *const figure_names[] = {"strain-history",  "spectrum",    "deflection",
                                            "strain-envelope", "degradation", "strain-modes",
                                            "calibration",     "trends",      "girder"};
 static const char *const table_names[] = {"code_checks", "findings", "passages"};
@@ -63,8 +82,10 @@ void sw_template_destroy(sw_template_t *t) {
   free(t->lang);
   free(t->header);
   free(t->footer);
-  for (size_t i = 0; i < SW_TEMPLATE_META_COUNT; i++) free(t->meta[i]);
-  for (size_t i = 0; i < SW_LABEL_COUNT; i++) free(t->label[i]);
+  for (size_t i = 0; i < SW_TEMPLATE_META_COUNT; i++)
+    free(t->meta[i]);
+  for (size_t i = 0; i < SW_LABEL_COUNT; i++)
+    free(t->label[i]);
   for (size_t i = 0; i < t->n_items; i++) {
     free(t->item[i].text);
     free(t->item[i].name);
@@ -92,26 +113,31 @@ static bool placeholder_split(const char *s, size_t n, size_t *key_n, int *decim
 
 /* Checks every {placeholder} of text: known (page keys too when paged), well formed,
  * braces balanced ({{ and }} are literal braces). */
-static sw_status_t check_placeholders(sw_ctx_t *ctx, const char *file, size_t line, const char *text, bool paged) {
+static sw_status_t check_placeholders(sw_ctx_t *ctx, const char *file, size_t line, const char *text,
+                                      bool paged) {
   for (const char *p = text; *p; p++) {
     if ((p[0] == '{' && p[1] == '{') || (p[0] == '}' && p[1] == '}')) {
       p++;
       continue;
     }
-    if (*p == '}') return sw_fail(ctx, SW_ECONFIG, "%s:%zu: a '}' without its '{' (write }} for a brace)", file, line);
+    if (*p == '}')
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: a '}' without its '{' (write }} for a brace)", file, line);
     if (*p != '{') continue;
     const char *end = strchr(p + 1, '}');
-    if (!end) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: placeholder '%.20s' is not closed by '}'", file, line, p);
+    if (!end)
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: placeholder '%.20s' is not closed by '}'", file, line, p);
     size_t n = (size_t)(end - p - 1), kn;
     int dec;
     if (!placeholder_split(p + 1, n, &kn, &dec))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: placeholder {%.*s}: expected {key} or {key:N} (N decimals, 0-9)",
-                     file, line, (int)n, p + 1);
+      return sw_fail(ctx, SW_ECONFIG,
+                     "%s:%zu: placeholder {%.*s}: expected {key} or {key:N} (N decimals, 0-9)", file, line,
+                     (int)n, p + 1);
     if (!in_list(p + 1, kn, known_keys, COUNT(known_keys)) &&
         !(paged && in_list(p + 1, kn, page_keys, COUNT(page_keys))))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown placeholder {%.*s}%s", file, line, (int)kn, p + 1,
-                     in_list(p + 1, kn, page_keys, COUNT(page_keys)) ? " (page and pages: in header and footer only)"
-                                                                     : " (see templates/README.md)");
+                     in_list(p + 1, kn, page_keys, COUNT(page_keys))
+                         ? " (page and pages: in header and footer only)"
+                         : " (see templates/README.md)");
     p = end;
   }
   return SW_OK;
@@ -121,8 +147,8 @@ static sw_status_t check_placeholders(sw_ctx_t *ctx, const char *file, size_t li
 static sw_status_t check_markup(sw_ctx_t *ctx, const char *file, size_t line, const char *text) {
   GError *err = NULL;
   if (pango_parse_markup(text, -1, 0, NULL, NULL, NULL, &err)) return SW_OK;
-  sw_status_t st = sw_fail(ctx, SW_ECONFIG, "%s:%zu: bad markup: %s (write &amp; for &, &lt; for <)", file, line,
-                           err ? err->message : "?");
+  sw_status_t st = sw_fail(ctx, SW_ECONFIG, "%s:%zu: bad markup: %s (write &amp; for &, &lt; for <)", file,
+                           line, err ? err->message : "?");
   g_clear_error(&err);
   return st;
 }
@@ -130,25 +156,30 @@ static sw_status_t check_markup(sw_ctx_t *ctx, const char *file, size_t line, co
 /* The next whitespace-separated word of *s (advanced past it) as [w, w+n). */
 static bool next_word(const char **s, const char **w, size_t *n) {
   const char *p = *s;
-  while (*p == ' ' || *p == '\t') p++;
+  while (*p == ' ' || *p == '\t')
+    p++;
   if (!*p) return false;
   *w = p;
-  while (*p && *p != ' ' && *p != '\t') p++;
+  while (*p && *p != ' ' && *p != '\t')
+    p++;
   *n = (size_t)(p - *w);
   *s = p;
   return true;
 }
 
 static const char *skip_space(const char *p) {
-  while (*p == ' ' || *p == '\t') p++;
+  while (*p == ' ' || *p == '\t')
+    p++;
   return p;
 }
 
-static bool word_is(const char *w, size_t n, const char *s) { return strlen(s) == n && strncmp(w, s, n) == 0; }
+static bool word_is(const char *w, size_t n, const char *s) {
+  return strlen(s) == n && strncmp(w, s, n) == 0;
+}
 
 /* Parses "height=F" with F in (lo, hi]; false if w is not a height option. */
-static sw_status_t height_option(sw_ctx_t *ctx, const char *file, size_t line, const char *w, size_t n, double lo,
-                                 double hi, double *h, bool *was) {
+static sw_status_t height_option(sw_ctx_t *ctx, const char *file, size_t line, const char *w, size_t n,
+                                 double lo, double hi, double *h, bool *was) {
   *was = n > 7 && strncmp(w, "height=", 7) == 0;
   if (!*was) return SW_OK;
   char buf[32];
@@ -157,8 +188,8 @@ static sw_status_t height_option(sw_ctx_t *ctx, const char *file, size_t line, c
   errno = 0;
   double v = strtod(buf, &end);
   if (errno || *end || !(v > lo && v <= hi))
-    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: height=%s: expected a number above %g and at most %g", file, line, buf,
-                   lo, hi);
+    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: height=%s: expected a number above %g and at most %g", file,
+                   line, buf, lo, hi);
   *h = v;
   return SW_OK;
 }
@@ -200,7 +231,8 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     const char *lw;
     size_t ln;
     if (!next_word(&p, &lw, &ln) || ln != 1 || lw[0] < '1' || lw[0] > '3')
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: heading: expected 'heading LEVEL TEXT', LEVEL 1, 2 or 3", file, line);
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: heading: expected 'heading LEVEL TEXT', LEVEL 1, 2 or 3", file,
+                     line);
     it.op = SW_TEMPLATE_HEADING;
     it.level = lw[0] - '0';
     rest = skip_space(p);
@@ -209,28 +241,32 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     it.op = SW_TEMPLATE_TEXT;
   } else if (word_is(w, n, "condition")) {
     it.op = SW_TEMPLATE_CONDITION;
-    if (*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: condition takes nothing after it ('%s')", file, line, rest);
+    if (*rest)
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: condition takes nothing after it ('%s')", file, line, rest);
   } else if (word_is(w, n, "pagebreak")) {
     it.op = SW_TEMPLATE_PAGEBREAK;
-    if (*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: pagebreak takes nothing after it ('%s')", file, line, rest);
+    if (*rest)
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: pagebreak takes nothing after it ('%s')", file, line, rest);
   } else if (word_is(w, n, "space")) {
     it.op = SW_TEMPLATE_SPACE;
     char *end;
     errno = 0;
     it.height = strtod(rest, &end);
     if (errno || end == rest || *skip_space(end) || !(it.height > 0 && it.height <= 400))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: space '%s': expected points, above 0 and at most 400", file, line,
-                     rest);
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: space '%s': expected points, above 0 and at most 400", file,
+                     line, rest);
     rest = "";
   } else if (word_is(w, n, "table")) {
     const char *nw;
     size_t nn;
     if (!next_word(&p, &nw, &nn))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: expected code_checks, findings or passages", file, line);
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: expected code_checks, findings or passages", file,
+                     line);
     if (!in_list(nw, nn, table_names, COUNT(table_names)))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown table '%.*s' (code_checks, findings or passages)", file, line,
-                     (int)nn, nw);
-    if (*skip_space(p)) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown table '%.*s' (code_checks, findings or passages)",
+                     file, line, (int)nn, nw);
+    if (*skip_space(p))
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
     it.op = SW_TEMPLATE_TABLE;
     it.name = g_strndup(nw, nn);
     rest = "";
@@ -283,12 +319,13 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     size_t kn;
     size_t m = 0;
     if (next_word(&p, &kw, &kn))
-      while (m < SW_TEMPLATE_META_COUNT && !word_is(kw, kn, meta_names[m])) m++;
+      while (m < SW_TEMPLATE_META_COUNT && !word_is(kw, kn, meta_names[m]))
+        m++;
     else
       kw = "", kn = 0;
     if (m == SW_TEMPLATE_META_COUNT || !kn)
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: meta '%.*s': expected title, subject, keywords or author", file,
-                     line, (int)kn, kw);
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: meta '%.*s': expected title, subject, keywords or author",
+                     file, line, (int)kn, kw);
     rest = skip_space(p);
     st = check_placeholders(ctx, file, line, rest, false);
     if (st == SW_OK) st = set_string(ctx, &t->meta[m], rest);
@@ -299,20 +336,22 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     size_t kn;
     size_t m = 0;
     if (next_word(&p, &kw, &kn))
-      while (m < SW_LABEL_COUNT && !word_is(kw, kn, label_names[m])) m++;
+      while (m < SW_LABEL_COUNT && !word_is(kw, kn, label_names[m]))
+        m++;
     else
       kw = "", kn = 0;
     if (m == SW_LABEL_COUNT || !kn)
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown label '%.*s' (see templates/README.md)", file, line, (int)kn,
-                     kw);
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown label '%.*s' (see templates/README.md)", file, line,
+                     (int)kn, kw);
     rest = skip_space(p);
     if (!*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: label %s: no text", file, line, label_names[m]);
     return set_string(ctx, &t->label[m], rest);
   } else {
-    return sw_fail(ctx, SW_ECONFIG,
-                   "%s:%zu: unknown directive '%.*s' (heading, text, condition, table, figure, logo, pagebreak, "
-                   "space, font, lang, header, footer, meta, label)",
-                   file, line, (int)(n > 40 ? 40 : n), w);
+    return sw_fail(
+        ctx, SW_ECONFIG,
+        "%s:%zu: unknown directive '%.*s' (heading, text, condition, table, figure, logo, pagebreak, "
+        "space, font, lang, header, footer, meta, label)",
+        file, line, (int)(n > 40 ? 40 : n), w);
   }
   if (*rest) {
     st = check_placeholders(ctx, file, line, rest, false);
@@ -333,8 +372,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
 sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const char *name,
                               sw_template_t **out) {
   *out = NULL;
-  if (!g_utf8_validate(text, (gssize)len, NULL))
-    return sw_fail(ctx, SW_ECONFIG, "%s: not UTF-8 text", name);
+  if (!g_utf8_validate(text, (gssize)len, NULL)) return sw_fail(ctx, SW_ECONFIG, "%s: not UTF-8 text", name);
   if (memchr(text, '\0', len)) return sw_fail(ctx, SW_ECONFIG, "%s: a NUL byte: not a template", name);
   sw_template_t *t = sw_calloc(ctx, 1, sizeof *t);
   if (!t) return SW_ENOMEM;
@@ -342,7 +380,8 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
   if (st == SW_OK) st = set_string(ctx, &t->font, "DejaVu Sans");
   if (st == SW_OK) st = set_string(ctx, &t->lang, "en");
   if (st == SW_OK) st = set_string(ctx, &t->footer, "{bridge} · span {span} · {period} | {page} / {pages}");
-  for (size_t i = 0; st == SW_OK && i < SW_LABEL_COUNT; i++) st = set_string(ctx, &t->label[i], label_defaults[i]);
+  for (size_t i = 0; st == SW_OK && i < SW_LABEL_COUNT; i++)
+    st = set_string(ctx, &t->label[i], label_defaults[i]);
   size_t cap = 0, line = 0;
   GString *logical = g_string_new(NULL);
   size_t first = 0;    /* line where the logical line began */
@@ -358,14 +397,16 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
     /* a continued line's indentation is not text */
     const char *q = p;
     if (continuing)
-      while (q < p + n && (*q == ' ' || *q == '\t')) q++;
+      while (q < p + n && (*q == ' ' || *q == '\t'))
+        q++;
     n -= (size_t)(q - p);
     /* a line ending in a backslash continues on the next (long paragraphs): " \" joins
      * with one space, "word\" with none (Chinese text has no spaces) */
     bool cont = n && q[n - 1] == '\\';
     size_t keep = cont ? n - 1 : n;
     bool spaced = cont && keep && (q[keep - 1] == ' ' || q[keep - 1] == '\t');
-    while (spaced && keep && (q[keep - 1] == ' ' || q[keep - 1] == '\t')) keep--;
+    while (spaced && keep && (q[keep - 1] == ' ' || q[keep - 1] == '\t'))
+      keep--;
     g_string_append_len(logical, q, (gssize)keep);
     joined = cont;
     if (cont) {
@@ -380,7 +421,8 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
   }
   if (st == SW_OK && logical->len) st = parse_line(ctx, t, &cap, name, first, logical->str);
   g_string_free(logical, TRUE);
-  if (st == SW_OK && t->n_items == 0) st = sw_fail(ctx, SW_ECONFIG, "%s: the template lays out nothing", name);
+  if (st == SW_OK && t->n_items == 0)
+    st = sw_fail(ctx, SW_ECONFIG, "%s: the template lays out nothing", name);
   if (st != SW_OK) {
     sw_template_destroy(t);
     return st;
@@ -432,7 +474,8 @@ static void format_number(double v, int decimals, char *buf, size_t n) {
     snprintf(buf, n, "%.*f", d, v);
     if (strchr(buf, '.')) {
       size_t l = strlen(buf);
-      while (l && buf[l - 1] == '0') buf[--l] = '\0';
+      while (l && buf[l - 1] == '0')
+        buf[--l] = '\0';
       if (l && buf[l - 1] == '.') buf[--l] = '\0';
     }
   }
@@ -440,8 +483,8 @@ static void format_number(double v, int decimals, char *buf, size_t n) {
   if (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1)) memmove(buf, buf + 1, strlen(buf));
 }
 
-char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line, const json_t *vars,
-                         bool markup) {
+char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line,
+                         const json_t *vars, bool markup) {
   GString *s = g_string_new(NULL);
   for (const char *p = text; *p; p++) {
     if ((p[0] == '{' && p[1] == '{') || (p[0] == '}' && p[1] == '}')) {
