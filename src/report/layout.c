@@ -400,43 +400,52 @@ static char *num(const json_t *o, const char *key, int decimals) {
 
 static char *lab(lay_t *L, sw_template_label_t l) { return esc(L->t->label[l]); }
 
+/* a signed percentage with U+2212 for the minus */
+static char *percent(double frac) {
+  double v = 100 * frac;
+  return g_strdup_printf("%s%.0f %%", v <= -0.5 ? "−" : "", fabs(v));
+}
+
 static void table_code_checks(lay_t *L) {
-  static const column_t col[] = {{0.17, false}, {0.33, false}, {0.12, true},
-                                 {0.12, true},  {0.11, true},  {0.15, false}};
-  char *head[6] = {lab(L, SW_LABEL_cc_code),  lab(L, SW_LABEL_cc_check),  lab(L, SW_LABEL_cc_value),
-                   lab(L, SW_LABEL_cc_limit), lab(L, SW_LABEL_cc_margin), lab(L, SW_LABEL_cc_result)};
+  enum { NC = 7 };
+  static const column_t col[NC] = {{0.17, false}, {0.27, false}, {0.11, false}, {0.11, true},
+                                   {0.12, true},  {0.09, true},  {0.13, false}};
+  char *head[NC] = {lab(L, SW_LABEL_cc_code),  lab(L, SW_LABEL_cc_check), lab(L, SW_LABEL_cc_quantity),
+                    lab(L, SW_LABEL_cc_value), lab(L, SW_LABEL_cc_limit), lab(L, SW_LABEL_cc_margin),
+                    lab(L, SW_LABEL_cc_result)};
   const json_t *a = json_object_get(L->vars, "code_checks");
   size_t n = json_is_array(a) ? json_array_size(a) : 0;
-  char **rows = calloc(n * 6 + 1, sizeof *rows);
+  char **rows = calloc(n * NC + 1, sizeof *rows);
   if (!rows) {
     L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
-    for (size_t j = 0; j < 6; j++)
+    for (size_t j = 0; j < NC; j++)
       g_free(head[j]);
     return;
   }
   for (size_t i = 0; i < n; i++) {
     const json_t *c = json_array_get(a, i);
     const char *q = json_str(c, "quantity");
-    bool defl = q && strcmp(q, "deflection") == 0;
+    bool defl = q && strcmp(q, "deflection") == 0, freq = q && strcmp(q, "frequency") == 0;
     /* deflections are stored in m, shown in mm; frequencies in Hz */
-    const char *unit = defl ? " mm" : q && strcmp(q, "frequency") == 0 ? " Hz" : "";
+    const char *unit = defl ? " mm" : freq ? " Hz" : "";
     double k = defl ? 1000 : 1;
     const json_t *v = json_object_get(c, "value"), *lim = json_object_get(c, "limit");
-    char **r = rows + i * 6;
+    char **r = rows + i * NC;
     r[0] = esc(json_str(c, "code"));
     r[1] = esc(json_str(c, "name"));
-    r[2] = json_is_number(v) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(v), unit)
+    r[2] = esc(defl ? L->t->label[SW_LABEL_deflection] : freq ? L->t->label[SW_LABEL_frequency] : q);
+    r[3] = json_is_number(v) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(v), unit)
                              : g_strdup("—");
-    r[3] = json_is_number(lim) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(lim), unit)
+    r[4] = json_is_number(lim) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(lim), unit)
                                : g_strdup("—");
     const json_t *m = json_object_get(c, "margin");
-    r[4] = json_is_number(m) ? g_strdup_printf("%.0f %%", 100 * json_number_value(m)) : g_strdup("—");
+    r[5] = json_is_number(m) ? percent(json_number_value(m)) : g_strdup("—");
     bool evaluated = !json_is_false(json_object_get(c, "evaluated"));
     bool informative = json_is_true(json_object_get(c, "informative"));
     bool pass = json_is_true(json_object_get(c, "pass"));
     char *word = esc(L->t->label[!evaluated ? SW_LABEL_not_evaluated : pass ? SW_LABEL_pass : SW_LABEL_fail]);
     char *inf = esc(L->t->label[SW_LABEL_informative]);
-    r[5] = !evaluated ? g_strdup(word)
+    r[6] = !evaluated ? g_strdup(word)
            : pass     ? g_strdup_printf("<span foreground=\"#007a56\">%s</span>%s%s%s", word,
                                     informative ? " (" : "", informative ? inf : "", informative ? ")" : "")
                       : g_strdup_printf("<span foreground=\"#b34700\" weight=\"bold\">%s</span>%s%s%s", word,
@@ -444,7 +453,7 @@ static void table_code_checks(lay_t *L) {
     g_free(word);
     g_free(inf);
   }
-  table(L, col, 6, head, rows, n);
+  table(L, col, NC, head, rows, n);
   free(rows);
 }
 

@@ -105,9 +105,10 @@ typedef struct sw_template_item {
 #define SW_TEMPLATE_LABELS(X)                                                            \
   X(good, "good") X(watch, "watch") X(alert, "alert") X(pass, "pass") X(fail, "fail")    \
   X(informative, "informative") X(not_evaluated, "not evaluated") X(yes, "yes")         \
-  X(no, "no") X(none, "none") X(figure_missing, "Figure not available for this period: ") \
+  X(no, "no") X(figure_missing, "Figure not available for this period: ") \
   X(no_findings, "No degradation located.") X(condition, "Condition")                    \
-  X(cc_code, "Code") X(cc_check, "Check") X(cc_value, "Value") X(cc_limit, "Limit")       \
+  X(cc_code, "Code") X(cc_check, "Check") X(cc_quantity, "Quantity") X(frequency, "frequency") \
+  X(deflection, "deflection") X(cc_value, "Value") X(cc_limit, "Limit")       \
   X(cc_margin, "Margin") X(cc_result, "Result") X(fd_sensor, "Sensor")                   \
   X(fd_x, "x (m)") X(fd_delta, "Δε (µε)") X(fd_z, "z") X(fd_beta, "β (%)")               \
   X(fd_alpha, "α ± interval (%)") X(fd_basis, "Basis") X(ps_item, "Passages")            \
