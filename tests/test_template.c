@@ -43,9 +43,7 @@ static const char *good = "# a comment\n"
                           "figure girder\n"
                           "pagebreak\n"
                           "space 12\n"
-                          "heading 2 Braces {{literal}}\n"
-                          "text 中文\\\n"
-                          "   继续\n";
+                          "heading 2 Braces {{literal}}\n";
 
 int main(void) {
   sw_ctx_t ctx;
@@ -54,8 +52,7 @@ int main(void) {
   /* ---- a good template ---- */
   CHECK(parse(&ctx, good, &t) == SW_OK);
   if (t) {
-    CHECK(t->n_items == 10);
-    CHECK_STR(t->item[9].text, "中文继续"); /* joined without a space */
+    CHECK(t->n_items == 9);
     CHECK(t->item[0].op == SW_TEMPLATE_HEADING && t->item[0].level == 1 && t->item[0].line == 7);
     CHECK_STR(t->item[0].text, "Span {span}");
     CHECK(t->item[1].op == SW_TEMPLATE_CONDITION);
@@ -140,6 +137,12 @@ int main(void) {
   }
   sw_template_destroy(t);
   sw_template_destroy(NULL);
+
+  /* "word\\" joins without a space (Chinese), " \\" with one; not laid out here: cairo 1.16
+   * leaks in finishing a PDF with a CJK font subset, and LSan would report it */
+  CHECK(parse(&ctx, "text 中文\\\n   继续 \\\n  next\n", &t) == SW_OK);
+  if (t) CHECK_STR(t->item[0].text, "中文继续 next");
+  sw_template_destroy(t);
 
   /* ---- every error names file:line and the offending word ---- */
   bad("text ok\nparagraph hello\n", "t.tmpl:2:", "unknown directive 'paragraph'");
