@@ -461,7 +461,9 @@ static void table_findings(lay_t *L) {
   const json_t *a = json_object_get(L->vars, "damage");
   size_t n = json_is_array(a) ? json_array_size(a) : 0;
   if (n == 0) {
-    char *s = lab(L, SW_LABEL_no_findings);
+    /* "located" says whether the location ran (enough passages matched the baseline) */
+    bool ran = !json_is_false(json_object_get(L->vars, "located"));
+    char *s = lab(L, ran ? SW_LABEL_no_findings : SW_LABEL_not_located);
     paragraph(L, s, BODY_PT, true, 0);
     g_free(s);
     return;

@@ -102,17 +102,19 @@ typedef struct sw_template_item {
 } sw_template_item_t;
 
 /* Labels a template may set (`label NAME TEXT`): the fixed words of the layout. */
-#define SW_TEMPLATE_LABELS(X)                                                            \
-  X(good, "good") X(watch, "watch") X(alert, "alert") X(pass, "pass") X(fail, "fail")    \
-  X(informative, "informative") X(not_evaluated, "not evaluated") X(yes, "yes")         \
-  X(no, "no") X(figure_missing, "Figure not available for this period: ") \
-  X(no_findings, "No degradation located.") X(condition, "Condition")                    \
-  X(cc_code, "Code") X(cc_check, "Check") X(cc_quantity, "Quantity") X(frequency, "frequency") \
-  X(deflection, "deflection") X(cc_value, "Value") X(cc_limit, "Limit")       \
-  X(cc_margin, "Margin") X(cc_result, "Result") X(fd_sensor, "Sensor")                   \
-  X(fd_x, "x (m)") X(fd_delta, "Δε (µε)") X(fd_z, "z") X(fd_beta, "β (%)")               \
-  X(fd_alpha, "α ± interval (%)") X(fd_basis, "Basis") X(ps_item, "Passages")            \
-  X(ps_count, "Count") X(ps_total, "in the period") X(ps_used, "used")                   \
+#define SW_TEMPLATE_LABELS(X)                                                                     \
+  X(good, "good") X(watch, "watch") X(alert, "alert") X(pass, "pass") X(fail, "fail")             \
+  X(informative, "informative") X(not_evaluated, "not evaluated") X(yes, "yes") X(no, "no")       \
+  X(figure_missing, "Figure not available for this period: ")                                     \
+  X(no_findings, "No degradation located.")                                                       \
+  X(not_located, "Degradation was not located: too few passages matched the baseline.")           \
+  X(condition, "Condition")                                                                       \
+  X(cc_code, "Code") X(cc_check, "Check") X(cc_quantity, "Quantity") X(frequency, "frequency")    \
+  X(deflection, "deflection") X(cc_value, "Value") X(cc_limit, "Limit") X(cc_margin, "Margin")    \
+  X(cc_result, "Result")                                                                          \
+  X(fd_sensor, "Sensor") X(fd_x, "x (m)") X(fd_delta, "Δε (µε)") X(fd_z, "z") X(fd_beta, "β (%)") \
+  X(fd_alpha, "α ± interval (%)") X(fd_basis, "Basis")                                            \
+  X(ps_item, "Passages") X(ps_count, "Count") X(ps_total, "in the period") X(ps_used, "used")     \
   X(ps_unmatched, "unmatched to the baseline") X(ps_rejected, "rejected")
 
 typedef enum sw_template_label {
