@@ -564,6 +564,8 @@ static void do_figure(lay_t *L, const sw_template_item_t *it) {
     if (strcmp(f->name, it->name) != 0) continue;
     found++;
     double h = it->height * CONTENT_H;
+    /* an image is no taller than the text width gives it: no gap above and below */
+    if (!f->chart) h = fmin(h, CONTENT_W * (double)f->h_px / (double)f->w_px);
     PangoLayout *cl = cap ? text_layout(L, cap, SMALL_PT + 0.5, false, false, CONTENT_W) : NULL;
     double ch = cl ? layout_h(cl) + 3 : 0;
     ensure(L, h + ch);

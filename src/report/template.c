@@ -194,6 +194,14 @@ static sw_status_t height_option(sw_ctx_t *ctx, const char *file, size_t line, c
   return SW_OK;
 }
 
+/* A malloc'd copy of a GLib string, which is freed (the template's strings are all
+ * freed with free). */
+static char *from_glib(char *g) {
+  char *c = g ? strdup(g) : NULL;
+  g_free(g);
+  return c;
+}
+
 static sw_status_t set_string(sw_ctx_t *ctx, char **dst, const char *s) {
   char *c = sw_strdup(ctx, s);
   if (!c) return SW_ENOMEM;
@@ -268,7 +276,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (*skip_space(p))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
     it.op = SW_TEMPLATE_TABLE;
-    it.name = g_strndup(nw, nn);
+    it.name = from_glib(g_strndup(nw, nn));
     rest = "";
   } else if (word_is(w, n, "figure") || word_is(w, n, "logo")) {
     bool fig = word_is(w, n, "figure");
@@ -296,12 +304,12 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     rest = skip_space(p);
     if (!fig && *rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: logo: unexpected '%s'", file, line, rest);
     if (fig) {
-      it.name = g_strndup(nw, nn);
+      it.name = from_glib(g_strndup(nw, nn));
     } else {
       /* a relative logo path is the template's neighbour */
       char *dir = g_path_get_dirname(file);
       char *nm = g_strndup(nw, nn);
-      it.name = g_path_is_absolute(nm) ? g_strdup(nm) : g_build_filename(dir, nm, NULL);
+      it.name = from_glib(g_path_is_absolute(nm) ? g_strdup(nm) : g_build_filename(dir, nm, NULL));
       g_free(nm);
       g_free(dir);
     }
@@ -353,6 +361,8 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
         "space, font, lang, header, footer, meta, label)",
         file, line, (int)(n > 40 ? 40 : n), w);
   }
+  if ((it.op == SW_TEMPLATE_TABLE || it.op == SW_TEMPLATE_FIGURE || it.op == SW_TEMPLATE_LOGO) && !it.name)
+    return sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
   if (*rest) {
     st = check_placeholders(ctx, file, line, rest, false);
     if (st == SW_OK) st = check_markup(ctx, file, line, rest);

@@ -42,6 +42,7 @@ done < "$T/want"
 check 'grep -q "Condition: alert" "$T/text.txt"' "the condition light says alert"
 check 'grep -q "page 1 of $pages" "$T/text.txt"' "footer: page 1 of $pages"
 check 'grep -q "Strain at S" "$T/text.txt"' "charts are vector text, not pictures"
+check 'grep -aq "/Title (Design code checks)" "$P" && grep -aq "/Title (Evidence)" "$P"' "a bookmark per heading"
 # a PNG of every page, a picture each
 n=0
 for i in $(seq 1 "${pages:-0}"); do
@@ -55,9 +56,11 @@ cp "$P" "$T/first.pdf"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > /dev/null 2>&1
 check 'cmp -s "$T/first.pdf" "$P"' "a rerun gives a byte-identical report.pdf"
 # a department's own template, pages at another resolution
+convert -size 240x60 gradient:navy-orange "$T/logo.png" 2> /dev/null || bad "make a logo"
 cat > "$T/own.tmpl" << 'EOF'
 # our layout
 header Bridge department | {period}
+logo logo.png height=12
 heading 1 Span {span} of {bridge}
 condition
 text Frequency {f1_hz:3} Hz against {f1_baseline_hz:3} Hz.
@@ -70,6 +73,7 @@ O="$T/own/yang-zhuang/span-2/2026-11"
 f1=$(python3 -c 'import json,sys; print("%.3f" % json.load(open(sys.argv[1]))["f1_hz"])' "$O/assessment.json")
 check 'pdftotext "$O/report.pdf" - | grep -q "Frequency $f1 Hz"' "own template's text with {f1_hz:3} = $f1"
 check 'pdftotext "$O/report.pdf" - | grep -q "Bridge department"' "own template's header"
+check '[ "$(pdfimages -list "$O/report.pdf" 2> /dev/null | tail -n +3 | wc -l)" -ge 2 ]' "the logo and the girder are images in it"
 check '[ "$(pdfinfo "$O/report.pdf" | sed -n "s/^Pages: *//p")" = 1 ] && [ "$(identify -format %w "$O/page-1.png")" = 413 ]' \
   "one page, its PNG at 50 dpi"
 # a broken template stops before anything is written, naming file and line
@@ -82,6 +86,10 @@ printf 'text ok\nfigure fig-9\n' > "$T/broken.tmpl"
 check '[ $? -eq 78 ] && grep -q "broken.tmpl:2: unknown figure .fig-9." "$T/err"' "unknown figure: 78, named"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --template "$T/none.tmpl" > /dev/null 2> "$T/err"
 check '[ $? -eq 66 ] && grep -q "none.tmpl" "$T/err"' "missing template: 66"
+printf 'text ok\nlogo nologo.png\n' > "$T/broken.tmpl"
+"$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --template "$T/broken.tmpl" > /dev/null 2> "$T/err"
+check '[ $? -eq 78 ] && grep -q "broken.tmpl:2: logo .*nologo.png" "$T/err" && [ ! -e "$T/o2/yang-zhuang/span-2/2026-11" ]' \
+  "unreadable logo: 78, file:line named, no report folder"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --lang fr > /dev/null 2> "$T/err"
 check '[ $? -eq 64 ] && grep -q -- "--lang fr" "$T/err"' "unknown language: 64"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/o2" --lang en --template "$T/own.tmpl" > /dev/null 2>&1
