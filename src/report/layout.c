@@ -579,7 +579,9 @@ static void do_figure(lay_t *L, const sw_template_item_t *it) {
         sw_status_t cs = sw_chart_draw(&c, f->chart, L->cr, 0, 0, CONTENT_W / CHART_SCALE, h / CHART_SCALE);
         cairo_restore(L->cr);
         if (cs != SW_OK)
-          L->st = sw_fail(L->ctx, c.status, "%s:%zu: figure %s: %s", L->t->path, it->line, it->name, c.msg);
+          L->st = sw_fail(L->ctx, c.status == SW_EDATA ? SW_ECONFIG : c.status,
+                          "%s:%zu: figure %s: %s (a larger height= may help)", L->t->path, it->line, it->name,
+                          c.msg);
       } else if (f->argb) {
         draw_image(L, f, MARGIN_X, L->y, CONTENT_W, h);
       }
