@@ -30,7 +30,7 @@ static const cli_command_t commands[] = {
     {"assess", "[-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]",
      "assess each span for a monitoring period", cli_cmd_assess, NULL},
     {"report", "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--span N]",
-     "assess a period and write each span's figures (the paged PDF report: not yet)", cli_cmd_report, NULL},
+     "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON", cli_cmd_report, NULL},
     {"run", "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR",
      "the nightly job: ingest what is new, assess, report", cli_cmd_run, NULL},
     {"config", "show [-c CONFIG]", "print the effective configuration as YAML", cli_cmd_config, NULL},
