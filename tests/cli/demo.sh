@@ -22,6 +22,9 @@ check '[ "$(js "$R/2026-11/assessment.json" "all(abs(d[\"alpha_pct\"] - {\"S05\"
   "their degrees within 5 points of 15 and 30 %: $(js "$R/2026-11/assessment.json" "[(d['sensor'], round(d['alpha_pct'], 1)) for d in s['damage']]")"
 check '[ "$(js "$R/2026-11/assessment.json" "s[\"condition\"]")" = alert ]' "graded alert"
 check '[ -s "$R/2026-11/fig-9-girder.png" ] && [ -s "$R/2026-11/fig-7-calibration-S17.pdf" ]' "its figures written"
+check 'pdftotext "$R/2026-11/report.pdf" - | grep -q "S05" && pdftotext "$R/2026-11/report.pdf" - | grep -q "S17"' \
+  "the degraded month's report.pdf names S05 and S17"
+check 'pdftotext "$R/2026-11/report.pdf" - | grep -q "Methods"' "and has its methods section"
 "$BIN" -q demo -o "$T/d" 2> "$T/err"
 check '[ $? -eq 73 ] && grep -q "earlier demo" "$T/err"' "a folder with an earlier demo: 73"
 finish
