@@ -297,16 +297,11 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
 /* The time of {generated}: SOURCE_DATE_EPOCH when set (the same bytes on a rerun),
  * otherwise now. SW_EUSAGE when it is malformed. */
 static sw_status_t generated_time(sw_ctx_t *ctx, char *buf, size_t n) {
-  const char *e = getenv("SOURCE_DATE_EPOCH");
-  time_t t = time(NULL);
-  if (e && *e) {
-    char *end;
-    errno = 0;
-    long long v = strtoll(e, &end, 10);
-    if (errno || *end || v < 0)
-      return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970", e);
-    t = (time_t)v;
-  }
+  long long sde;
+  bool set;
+  sw_status_t st = sw_source_date(ctx, &sde, &set);
+  if (st) return st;
+  time_t t = set ? (time_t)sde : time(NULL);
   struct tm tm;
   if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "the time %lld is out of range", (long long)t);
   strftime(buf, n, "%Y-%m-%d %H:%M UTC", &tm);
@@ -499,6 +494,14 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   }
   if (st == SW_OK && n_spans == 0)
     st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
+  /* the line overview: every span's latest condition */
+  if (st == SW_OK) {
+    char bdir[REPORT_PATH_MAX], gen[64];
+    snprintf(bdir, sizeof bdir, "%s/%s", out, model->name);
+    st = generated_time(&g->ctx, gen, sizeof gen);
+    if (st == SW_OK) st = sw_report_line_index(&g->ctx, a, model->name, bdir, gen);
+    if (st == SW_OK) printf("%s/index.json\n%s/index.pdf\n", bdir, bdir), n_written += 2;
+  }
   if (st == SW_OK) sw_log(&g->ctx, SW_LOG_INFO, "%zu span(s) reported, %zu files", n_spans, n_written);
   sw_renderer_destroy(rdr);
   sw_template_destroy(tmpl);

@@ -4,6 +4,7 @@
 #define SW_CORE_H
 
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -133,6 +134,11 @@ void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n);
 void sw_time_format_utc(long long t, char *buf, size_t n);
 /* Parses "YYYY-MM-DDTHH:MM:SSZ" (fractional seconds allowed and dropped into frac_s). */
 sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double *frac_s);
+
+/* SOURCE_DATE_EPOCH (seconds since 1970, the reproducible-builds convention) in *t
+ * when set (*set true), else *set false. A malformed value is SW_EUSAGE naming it: it
+ * is set for reproducibility and must not be ignored. */
+sw_status_t sw_source_date(sw_ctx_t *ctx, long long *t, bool *set);
 
 /* Seconds on a monotonic clock (CLOCK_MONOTONIC), for timing: benchmarks, progress. */
 double sw_clock_s(void);

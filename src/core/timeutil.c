@@ -1,5 +1,6 @@
 /* UTC time stamps and monitoring-period ids, without the process time zone: all
  * conversions use days-from-civil arithmetic (H. Hinnant's algorithm). */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,4 +127,20 @@ double sw_clock_s(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+sw_status_t sw_source_date(sw_ctx_t *ctx, long long *t, bool *set) {
+  *set = false;
+  *t = 0;
+  const char *e = getenv("SOURCE_DATE_EPOCH");
+  if (!e || !*e) return SW_OK;
+  char *end;
+  errno = 0;
+  long long v = strtoll(e, &end, 10);
+  if (errno || *end || v < 0 || v > 253402300799LL) /* up to 9999-12-31 */
+    return sw_fail(ctx, SW_EUSAGE,
+                   "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970 (a non-negative integer)", e);
+  *t = v;
+  *set = true;
+  return SW_OK;
 }

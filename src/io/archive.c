@@ -1549,3 +1549,63 @@ sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_repor
   }
   return tx_end(ctx, a, own, what);
 }
+
+sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned **spans,
+                                          char ***periods, char ***baselines, char ***results, size_t *n) {
+  *spans = NULL;
+  *periods = *baselines = *results = NULL;
+  *n = 0;
+  const char *what = "reading the latest assessments";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT s.span, s.period, s.baseline, s.result FROM assessments s JOIN periods p ON p.id = "
+                          "s.period WHERE s.bridge = ?1 ORDER BY s.span, p.start_s DESC, s.created_s DESC, s.id DESC",
+                          &st, what);
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  size_t cap = 0;
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    unsigned span = (unsigned)sqlite3_column_int64(st, 0);
+    if (*n && (*spans)[*n - 1] == span) continue; /* the first row of a span is its latest */
+    if (*n == cap) {
+      size_t nc = cap ? 2 * cap : 16;
+      unsigned *sp = realloc(*spans, nc * sizeof *sp);
+      if (sp) *spans = sp;
+      char **p = sp ? realloc(*periods, nc * sizeof *p) : NULL;
+      if (p) *periods = p;
+      char **b = p ? realloc(*baselines, nc * sizeof *b) : NULL;
+      if (b) *baselines = b;
+      char **r = b ? realloc(*results, nc * sizeof *r) : NULL;
+      if (r) *results = r;
+      if (!r) {
+        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
+        break;
+      }
+      cap = nc;
+    }
+    const char *pe = (const char *)sqlite3_column_text(st, 1), *ba = (const char *)sqlite3_column_text(st, 2),
+               *re = (const char *)sqlite3_column_text(st, 3);
+    (*spans)[*n] = span;
+    (*periods)[*n] = sw_strdup(ctx, pe ? pe : "");
+    (*baselines)[*n] = sw_strdup(ctx, ba ? ba : "");
+    (*results)[*n] = sw_strdup(ctx, re ? re : "{}");
+    (*n)++;
+    if (!(*periods)[*n - 1] || !(*baselines)[*n - 1] || !(*results)[*n - 1]) {
+      s = SW_ENOMEM;
+      break;
+    }
+  }
+  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  sqlite3_finalize(st);
+  if (s) {
+    free(*spans);
+    sw_archive_free_strings(*periods, *n);
+    sw_archive_free_strings(*baselines, *n);
+    sw_archive_free_strings(*results, *n);
+    *spans = NULL;
+    *periods = *baselines = *results = NULL;
+    *n = 0;
+  }
+  return s;
+}

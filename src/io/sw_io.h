@@ -341,6 +341,12 @@ sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const cha
                                        size_t *n);
 void sw_archive_free_strings(char **s, size_t n);
 
+/* The latest stored assessment of every span of bridge (of its latest period; of
+ * those, the latest written), by span: *spans (malloc'd), *periods, *baselines,
+ * *results (freed with sw_archive_free_strings) of *n. */
+sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned **spans,
+                                          char ***periods, char ***baselines, char ***results, size_t *n);
+
 /* A span's period whose report is due: passages up to last_passage_id are in it. */
 typedef struct sw_report_due {
   char bridge[SW_ID_MAX];

@@ -57,24 +57,16 @@ sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, i
   return sw_file_tmp_commit(ctx, &t);
 }
 
-/* SOURCE_DATE_EPOCH as an ISO-8601 date for the PDF metadata; false when unset.
- * A malformed value is an error: it is set for reproducibility and must not be ignored. */
+/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset. */
 static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
-  *set = false;
-  const char *e = getenv("SOURCE_DATE_EPOCH");
-  if (!e || !*e) return SW_OK;
-  char *end;
-  errno = 0;
-  long long v = strtoll(e, &end, 10);
-  if (errno || *end || v < 0)
-    return sw_fail(ctx, SW_EUSAGE,
-                   "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970 (a non-negative integer)", e);
-  time_t t = (time_t)v;
-  struct tm tm;
-  if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=%s: out of range", e);
-  strftime(buf, n, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  *set = true;
-  return SW_OK;
+  long long t;
+  sw_status_t st = sw_source_date(ctx, &t, set);
+  if (st == SW_OK && *set) {
+    char iso[32];
+    sw_time_format_utc(t, iso, sizeof iso);
+    snprintf(buf, n, "%s", iso);
+  }
+  return st;
 }
 
 sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, double w_pt, double h_pt) {

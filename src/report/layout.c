@@ -656,22 +656,16 @@ static void run(lay_t *L) {
   page_end(L);
 }
 
-/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset; SW_EUSAGE when
- * malformed (it is set for reproducibility, so it is not ignored). */
+/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset. */
 static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
-  *set = false;
-  const char *e = getenv("SOURCE_DATE_EPOCH");
-  if (!e || !*e) return SW_OK;
-  char *end;
-  errno = 0;
-  long long v = strtoll(e, &end, 10);
-  struct tm tm;
-  time_t t = (time_t)v;
-  if (errno || *end || v < 0 || !gmtime_r(&t, &tm))
-    return sw_fail(ctx, SW_EUSAGE, "SOURCE_DATE_EPOCH=\"%s\": expected seconds since 1970", e);
-  strftime(buf, n, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  *set = true;
-  return SW_OK;
+  long long t;
+  sw_status_t st = sw_source_date(ctx, &t, set);
+  if (st == SW_OK && *set) {
+    char iso[32];
+    sw_time_format_utc(t, iso, sizeof iso);
+    snprintf(buf, n, "%s", iso);
+  }
+  return st;
 }
 
 static sw_status_t pdf_pass(lay_t *L, const char *path) {

@@ -73,6 +73,13 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
                           const sw_train_library_t *lib, const sw_span_model_t *sp, const sw_passage_features_t *f,
                           const sw_span_assessment_t *a, double zone_m, const char *period);
 
+/* The line overview of bridge in dir (OUT/<bridge>/): index.json and index.pdf with
+ * the latest stored assessment of every span — period, baseline, condition, f1,
+ * d_max, findings with α — and the relative path of its report; generated is the
+ * time printed. Both written atomically; PDF dates from SOURCE_DATE_EPOCH. */
+sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
+                                 const char *generated);
+
 /* The passage of a period whose d_max is the period's median (the representative
  * passage of the report's single-passage figures); NULL if none has one. */
 const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n);

@@ -34,10 +34,18 @@ check '[ "$(ls "$D" | grep -c "^fig-7-")" = 2 ]' "one calibration figure per fin
 check 'python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s[\"span\"] == 2 and s[\"damage\"][0][\"sensor\"] == \"S05\"" "$D/assessment.json"' \
   "assessment.json is the span's assessment"
 check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v "^2026-11$")" ]' "no temporary folder left"
+# the line overview: every span's latest condition, with the path of its report
+I="$T/out/yang-zhuang"
+check 'python3 -c "import json,sys,os; d=json.load(open(sys.argv[1])); s=d[\"spans\"]; assert d[\"bridge\"] == \"yang-zhuang\" and [x[\"span\"] for x in s] == [2] and s[0][\"period\"] == \"2026-11\" and s[0][\"condition\"] in (\"watch\", \"alert\") and os.path.exists(os.path.join(os.path.dirname(sys.argv[1]), s[0][\"report\"]))" "$I/index.json"' \
+  "index.json: span 2's latest period and condition, its report path exists"
+check 'pdftotext "$I/index.pdf" - | grep -q "S05" && pdftotext "$I/index.pdf" - | grep -qE "alert|watch"' \
+  "index.pdf names the condition and the finding"
+check 'grep -qx "$I/index.pdf" "$T/paths"' "index paths printed"
+cp "$I/index.pdf" "$T/index1.pdf"
 # the same bytes again (PDF dates from SOURCE_DATE_EPOCH)
 cp -r "$D" "$T/first"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > /dev/null 2>&1
-check 'diff -r "$T/first" "$D" > /dev/null' "a rerun writes the same bytes"
+check 'diff -r "$T/first" "$D" > /dev/null && cmp -s "$T/index1.pdf" "$I/index.pdf"' "a rerun writes the same bytes (index too)"
 check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v "^2026-11$")" ]' "the rerun replaced the folder, nothing left over"
 # the records moved away: the history and spectrum are left out with a warning, the rest is written
 mv "$T/dam" "$T/dam-moved"
