@@ -151,8 +151,18 @@ sw_status_t cli_assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t
   if (st == SW_OK)
     st = sw_assess_span(&g->ctx, sp, codes, have_cal ? &cal : NULL, &rules, (const sw_passage_features_t *const *)base,
                         nb, (const sw_passage_features_t *const *)cur, nc, sa);
-  if (st == SW_OK) st = sw_archive_count_rejections(&g->ctx, a, sp->number, period, rejected);
-  if (st == SW_OK) *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
+  char **rp = NULL, **rr = NULL;
+  size_t nr = 0;
+  if (st == SW_OK) st = sw_archive_get_rejections(&g->ctx, a, sp->number, period, &rp, &rr, &nr);
+  *rejected = (long long)nr;
+  if (st == SW_OK) {
+    *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
+    json_t *jr = json_array();
+    for (size_t i = 0; i < nr; i++) json_array_append_new(jr, json_pack("{s:s,s:s}", "path", rp[i], "reason", rr[i]));
+    json_object_set_new(*js, "rejections", jr);
+  }
+  sw_archive_free_strings(rp, nr);
+  sw_archive_free_strings(rr, nr);
 done:
   free(text);
   if (st == SW_OK && keep_inputs(res)) {

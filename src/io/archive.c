@@ -1609,3 +1609,50 @@ sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const 
   }
   return s;
 }
+
+sw_status_t sw_archive_get_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
+                                      char ***paths, char ***reasons, size_t *n) {
+  *paths = *reasons = NULL;
+  *n = 0;
+  const char *what = "reading the rejections";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT path, reason FROM rejections WHERE span = ?1 AND period = ?2 ORDER BY rejected_s, id",
+                          &st, what);
+  if (s) return s;
+  sqlite3_bind_int64(st, 1, span);
+  bind_str(st, 2, period);
+  size_t cap = 0;
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    if (*n == cap) {
+      size_t nc = cap ? 2 * cap : 8;
+      char **p = realloc(*paths, nc * sizeof *p);
+      if (p) *paths = p;
+      char **r = p ? realloc(*reasons, nc * sizeof *r) : NULL;
+      if (r) *reasons = r;
+      if (!r) {
+        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
+        break;
+      }
+      cap = nc;
+    }
+    const char *pa = (const char *)sqlite3_column_text(st, 0), *re = (const char *)sqlite3_column_text(st, 1);
+    (*paths)[*n] = sw_strdup(ctx, pa ? pa : "");
+    (*reasons)[*n] = sw_strdup(ctx, re ? re : "");
+    (*n)++;
+    if (!(*paths)[*n - 1] || !(*reasons)[*n - 1]) {
+      s = SW_ENOMEM;
+      break;
+    }
+  }
+  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  sqlite3_finalize(st);
+  if (s) {
+    sw_archive_free_strings(*paths, *n);
+    sw_archive_free_strings(*reasons, *n);
+    *paths = *reasons = NULL;
+    *n = 0;
+  }
+  return s;
+}

@@ -244,6 +244,11 @@ sw_status_t sw_archive_put_rejection(sw_ctx_t *ctx, sw_archive_t *a, const char 
 sw_status_t sw_archive_put_rejection_at(sw_ctx_t *ctx, sw_archive_t *a, const char *source_path,
                                         const char *sha256_hex, const char *reason, unsigned span,
                                         const char *period);
+/* The rejected records of a span and period (those whose header named them): their
+ * paths and reasons, *paths and *reasons of *n (freed with sw_archive_free_strings),
+ * oldest first. */
+sw_status_t sw_archive_get_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
+                                      char ***paths, char ***reasons, size_t *n);
 /* Rejected records of a span and period (those whose header named them). */
 sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
                                         long long *n);

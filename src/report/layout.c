@@ -518,6 +518,26 @@ static void table_passages(lay_t *L) {
     rows[2 * i + 1] = num(L->vars, keys[i], 0);
   }
   table(L, col, 2, head, rows, 4);
+  /* each rejected record with its reason (cut to a paragraph's length) */
+  size_t k;
+  const json_t *r;
+  json_array_foreach(json_object_get(L->vars, "rejections"), k, r) {
+    const char *path = json_string_value(json_object_get(r, "path")), *why = json_string_value(json_object_get(r, "reason"));
+    const char *base = path ? strrchr(path, '/') : NULL;
+    char cut[320];
+    snprintf(cut, sizeof cut, "%s", why ? why : "");
+    if (why && strlen(why) >= sizeof cut) {
+      size_t at = sizeof cut - 4;
+      while (at > 0 && ((unsigned char)cut[at] & 0xC0) == 0x80) at--; /* not inside a UTF-8 character */
+      memcpy(cut + at, "...", 4);
+    }
+    char *ep = esc(base ? base + 1 : path), *ew = esc(cut);
+    char *s = g_strdup_printf("<span foreground=\"#666666\">%s: %s</span>", ep, ew);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(ep);
+    g_free(ew);
+    g_free(s);
+  }
 }
 
 /* ---- figures ---- */

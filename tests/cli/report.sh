@@ -11,6 +11,21 @@ BIN=$1
   --damage span=2,x=4.3,length=1,alpha=0.3 > /dev/null 2>&1 || bad "simulate degraded"
 "$BIN" -q ingest -a "$T/a.db" "$T/base" "$T/dam" > /dev/null 2>&1 || bad "ingest"
 "$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 > /dev/null 2>&1 || bad "calibrate"
+# a record of november whose channels are all flat: rejected, and named with its reason in the report
+python3 - "$T/dam" "$T/flat" << 'PY'
+import glob, os, sys
+src = sorted(glob.glob(sys.argv[1] + "/*.csv"))[0]
+os.makedirs(sys.argv[2], exist_ok=True)
+with open(src) as f, open(sys.argv[2] + "/flat.csv", "w") as o:
+    for line in f:
+        if line.startswith("# passage:"):
+            line = line.rstrip("\n") + "-flat\n"
+        elif not line.startswith("#") and not line.startswith("time_s"):
+            cells = line.rstrip("\n").split(",")
+            line = ",".join([cells[0]] + ["0.0"] * (len(cells) - 1)) + "\n"
+        o.write(line)
+PY
+"$BIN" -q ingest -a "$T/a.db" "$T/flat" > /dev/null 2>&1
 "$BIN" -q assess -a "$T/a.db" --period 2026-09 -o "$T/base.json" 2> /dev/null || bad "assess the baseline"
 
 export SOURCE_DATE_EPOCH=1765000000
@@ -28,6 +43,7 @@ done
 check '[ "$(identify -format "%wx%h" "$D/fig-9-girder.png")" = 1600x1000 ] && [ "$(identify -format %k "$D/fig-9-girder.png")" -gt 1000 ]' \
   "the 3-D girder: 1600x1000, $(identify -format %k "$D/fig-9-girder.png") colours"
 check 'pdftotext "$D/fig-5-degradation.pdf" - | grep -q "S05"' "the degradation map names S05"
+check 'pdftotext "$D/report.pdf" - | grep -q "flat.csv: .*sensors usable"' "the report names the rejected record and why"
 check 'pdftotext "$D/fig-5-degradation.pdf" - | grep -q "Position along the span"' "its axis label is text in the PDF"
 check 'pdftotext "$D/fig-7-calibration-S05.pdf" - | grep -q "α = "' "the calibration figure gives the estimate"
 check '[ "$(ls "$D" | grep -c "^fig-7-")" = 2 ]' "one calibration figure per finding (S05 only)"
