@@ -1422,6 +1422,47 @@ void sw_archive_free_strings(char **s, size_t n) {
   free(s);
 }
 
+/* Steps st to its end, collecting its first ncols (≤ 4) text columns of every row
+ * into cols[c] (arrays of *n malloc'd strings; freed with sw_archive_free_strings). */
+static sw_status_t collect_text_rows(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st, size_t ncols, char ***cols,
+                                     size_t *n, const char *what) {
+  for (size_t c = 0; c < ncols; c++) cols[c] = NULL;
+  *n = 0;
+  size_t cap = 0;
+  sw_status_t s = SW_OK;
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    if (*n == cap) {
+      size_t nc = cap ? 2 * cap : 16;
+      for (size_t c = 0; c < ncols && s == SW_OK; c++) {
+        char **p = realloc(cols[c], nc * sizeof *p);
+        if (p)
+          cols[c] = p;
+        else
+          s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
+      }
+      if (s) break;
+      cap = nc;
+    }
+    for (size_t c = 0; c < ncols; c++) {
+      const char *t = (const char *)sqlite3_column_text(st, (int)c);
+      cols[c][*n] = sw_strdup(ctx, t ? t : "");
+      if (!cols[c][*n]) s = SW_ENOMEM;
+    }
+    (*n)++;
+    if (s) break;
+  }
+  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  if (s) {
+    for (size_t c = 0; c < ncols; c++) {
+      sw_archive_free_strings(cols[c], *n);
+      cols[c] = NULL;
+    }
+    *n = 0;
+  }
+  return s;
+}
+
 sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
                                        const char *baseline, const char *up_to, char ***periods, char ***results,
                                        size_t *n) {
@@ -1439,39 +1480,11 @@ sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const cha
   sqlite3_bind_int64(st, 2, span);
   bind_str(st, 3, baseline);
   bind_str(st, 4, up_to);
-  size_t cap = 0;
-  int rc;
-  while (s == SW_OK && (rc = sqlite3_step(st)) == SQLITE_ROW) {
-    if (*n == cap) {
-      size_t nc = cap ? 2 * cap : 16;
-      char **p = realloc(*periods, nc * sizeof *p), **r = p ? realloc(*results, nc * sizeof *r) : NULL;
-      if (p) *periods = p;
-      if (r) *results = r;
-      if (!p || !r) {
-        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
-        break;
-      }
-      cap = nc;
-    }
-    const char *pe = (const char *)sqlite3_column_text(st, 0), *re = (const char *)sqlite3_column_text(st, 1);
-    (*periods)[*n] = sw_strdup(ctx, pe ? pe : "");
-    (*results)[*n] = sw_strdup(ctx, re ? re : "{}");
-    if (!(*periods)[*n] || !(*results)[*n]) {
-      free((*periods)[*n]);
-      free((*results)[*n]);
-      s = SW_ENOMEM;
-      break;
-    }
-    (*n)++;
-  }
-  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  char **cols[2];
+  s = collect_text_rows(ctx, a, st, 2, cols, n, what);
   sqlite3_finalize(st);
-  if (s) {
-    sw_archive_free_strings(*periods, *n);
-    sw_archive_free_strings(*results, *n);
-    *periods = *results = NULL;
-    *n = 0;
-  }
+  *periods = cols[0];
+  *results = cols[1];
   return s;
 }
 
@@ -1622,37 +1635,10 @@ sw_status_t sw_archive_get_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned s
   if (s) return s;
   sqlite3_bind_int64(st, 1, span);
   bind_str(st, 2, period);
-  size_t cap = 0;
-  int rc;
-  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-    if (*n == cap) {
-      size_t nc = cap ? 2 * cap : 8;
-      char **p = realloc(*paths, nc * sizeof *p);
-      if (p) *paths = p;
-      char **r = p ? realloc(*reasons, nc * sizeof *r) : NULL;
-      if (r) *reasons = r;
-      if (!r) {
-        s = sw_fail(ctx, SW_ENOMEM, "out of memory %s", what);
-        break;
-      }
-      cap = nc;
-    }
-    const char *pa = (const char *)sqlite3_column_text(st, 0), *re = (const char *)sqlite3_column_text(st, 1);
-    (*paths)[*n] = sw_strdup(ctx, pa ? pa : "");
-    (*reasons)[*n] = sw_strdup(ctx, re ? re : "");
-    (*n)++;
-    if (!(*paths)[*n - 1] || !(*reasons)[*n - 1]) {
-      s = SW_ENOMEM;
-      break;
-    }
-  }
-  if (s == SW_OK && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  char **cols[2];
+  s = collect_text_rows(ctx, a, st, 2, cols, n, what);
   sqlite3_finalize(st);
-  if (s) {
-    sw_archive_free_strings(*paths, *n);
-    sw_archive_free_strings(*reasons, *n);
-    *paths = *reasons = NULL;
-    *n = 0;
-  }
+  *paths = cols[0];
+  *reasons = cols[1];
   return s;
 }
