@@ -101,7 +101,7 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
   if (g->ctx.verbosity >= SW_NORMAL)
     fprintf(stderr,
             "strainwatch demo: done. The reports are in %s/yang-zhuang/span-2/ (%s healthy, %s degraded);\n"
-            "  start with fig-5-degradation.png and assessment.json of %s.\n",
+            "  start with report.pdf of %s.\n",
             rep, DEMO_BASELINE, DEMO_PERIOD, DEMO_PERIOD);
   return 0;
 }
