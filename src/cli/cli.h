@@ -41,6 +41,12 @@ int cli_fail(cli_globals_t *g, sw_status_t st);
 int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* The checks a command on an existing archive makes before any work: the period ids
+ * (either may be NULL) are well formed (else a usage error, 64) and the archive can
+ * be opened for reading (else 66, "no such archive"). Returns 0 or the exit code. */
+int cli_check_request(cli_globals_t *g, const char *command, const char *period, const char *baseline,
+                      const char *archive);
+
 /* Runs command fn with the NULL-terminated argv (argv[0] its name), getopt reset,
  * its stdout sent to descriptor stdout_fd for the time (1: left alone; -1:
  * /dev/null). Returns its exit code. */

@@ -104,9 +104,6 @@ static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, co
   return js;
 }
 
-/* whether the caller wants the passages and calibration kept (report) */
-static bool keep_inputs(const cli_span_result_t *res) { return res->keep; }
-
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
  * span has no passages in the period. */
@@ -165,7 +162,7 @@ sw_status_t cli_assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t
   sw_archive_free_strings(rr, nr);
 done:
   free(text);
-  if (st == SW_OK && keep_inputs(res)) {
+  if (st == SW_OK && res->keep) { /* the report's figures need them */
     res->cal = cal;
     res->have_cal = have_cal;
     res->cur = cur, res->nc = nc, res->base = base, res->nb = nb;
@@ -234,14 +231,8 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
   if (optind < argc) return cli_usage_error(g, "assess", "unexpected argument '%s'", argv[optind]);
   if (!archive) return cli_usage_error(g, "assess", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "assess", "--period ID is required");
-  long long t0, t1;
-  sw_period_unit_t u;
-  if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
-      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
-    return cli_usage_error(g, "assess", "%s", g->ctx.msg);
-  FILE *probe = fopen(archive, "rb");
-  if (!probe) return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
-  fclose(probe);
+  int rc = cli_check_request(g, "assess", period, baseline, archive);
+  if (rc) return rc;
 
   sw_config_t *cfg = NULL;
   sw_bridge_model_t *model = NULL;

@@ -4,6 +4,7 @@
  * storing all of it in the archive. */
 #include <getopt.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,14 +29,6 @@ static void show_progress(void *user, size_t done, size_t total) {
   p->last_pct = pct;
   fprintf(stderr, "\rstrainwatch: calibrating span %u: %zu/%zu degraded models (%d %%)", p->span, done, total, pct);
   if (done == total) fputc('\n', stderr);
-}
-
-/* The curve nearest mid-span: the one the summary line quotes (the paper's Eq. 10). */
-static const sw_degree_curve_t *mid_curve(const sw_span_calibration_t *c, double span_m) {
-  const sw_degree_curve_t *best = NULL;
-  for (size_t i = 0; i < c->n_curves; i++)
-    if (!best || fabs(c->curve[i].x_m - 0.5 * span_m) < fabs(best->x_m - 0.5 * span_m)) best = &c->curve[i];
-  return best;
 }
 
 /* Calibrates one span; SW_EDATA (logged, the others go on) when its baseline
@@ -82,7 +75,9 @@ static sw_status_t calibrate_span(cli_globals_t *g, sw_config_t *cfg, const sw_t
       sw_archive_rollback(a);
   }
   if (st == SW_OK) {
-    const sw_degree_curve_t *c = mid_curve(&cal, sp0->span_m);
+    /* the curve nearest mid-span (curves are in the span's sensor order): the paper's Eq. 10 */
+    size_t jm = sw_span_mid_sensor(sp0);
+    const sw_degree_curve_t *c = jm < cal.n_curves ? &cal.curve[jm] : NULL;
     printf("span %u: baseline %s, %zu passages (%zu compared with the model)\n", sp0->number, baseline, nb,
            up.n_passages);
     printf("  stiffness factor %.4f -> %.4f (strain measured/model %.4f, scatter %.4f, shape residual %.1f %%)\n",
@@ -154,12 +149,8 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
   if (optind < argc) return cli_usage_error(g, "calibrate", "unexpected argument '%s'", argv[optind]);
   if (!archive) return cli_usage_error(g, "calibrate", "-a ARCHIVE is required");
   if (!baseline) return cli_usage_error(g, "calibrate", "--baseline ID is required (a monitoring period)");
-  long long t0, t1;
-  sw_period_unit_t u;
-  if (sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK)
-    return cli_usage_error(g, "calibrate", "%s", g->ctx.msg);
-  if (access(archive, F_OK) != 0)
-    return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
+  int rc = cli_check_request(g, "calibrate", NULL, baseline, archive);
+  if (rc) return rc;
 
   sw_config_t *cfg = NULL;
   sw_train_library_t *lib = NULL;

@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -187,11 +188,8 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   const sw_passage_features_t *rep = sw_report_median_passage(cur, res->nc);
   /* 1, 2: a representative passage's record, at the sensor nearest mid-span */
   sw_record_t *r = NULL;
-  const char *mid = NULL;
-  for (size_t j = 0; j < sp->n_sensors; j++)
-    if (!mid || fabs(sp->sensors[j]->x_m - 0.5 * sp->span_m) <
-                    fabs(sp->sensors[sw_span_sensor_index(sp, mid)]->x_m - 0.5 * sp->span_m))
-      mid = sp->sensors[j]->id;
+  size_t jm = sw_span_mid_sensor(sp);
+  const char *mid = jm != SIZE_MAX ? sp->sensors[jm]->id : "";
   sw_ctx_init(&f);
   sw_status_t rs = rep ? read_record(&f, a, model->name, rep, &r)
                        : sw_fail(&f, SW_EDATA, "no passage of the period has an identified train and a deflection");
@@ -412,13 +410,8 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   if (!out) return cli_usage_error(g, "report", "-o DIR is required");
   if (tmpl_path && lang)
     return cli_usage_error(g, "report", "--template and --lang: give one (--lang picks a built-in template)");
-  long long t0, t1;
-  sw_period_unit_t u;
-  if (sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK ||
-      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
-    return cli_usage_error(g, "report", "%s", g->ctx.msg);
-  if (access(archive, F_OK) != 0)
-    return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
+  int rc = cli_check_request(g, "report", period, baseline, archive);
+  if (rc) return rc;
   /* library-global state: the Mesa driver and its threads, before any renderer */
   if (sw_render_setup_env(&g->ctx, (int)threads) != SW_OK) return cli_fail(g, g->ctx.status);
   /* the template first: a broken one stops before any work */

@@ -57,15 +57,17 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   int rc_ingest = cli_run_command(g, cli_cmd_ingest, ing, 2);
   if (rc_ingest != 0 && rc_ingest != 1) return rc_ingest;
 
-  /* 2. the span periods due */
+  /* 2. the span periods due; the connection stays open (holding no transaction
+   * between statements) to record each report as it is written */
   sw_archive_t *a = NULL;
   sw_report_due_t *due = NULL;
   size_t n_due = 0;
   sw_status_t st = sw_archive_open(&g->ctx, archive, &a);
   if (st == SW_OK) st = sw_archive_stale_reports(&g->ctx, a, &due, &n_due);
-  sw_archive_close(a);
-  a = NULL;
-  if (st) return cli_fail(g, st);
+  if (st) {
+    sw_archive_close(a);
+    return cli_fail(g, st);
+  }
   bool tty = g->progress == CLI_PROGRESS_ALWAYS || (g->progress == CLI_PROGRESS_AUTO && isatty(2));
   bool show = g->ctx.verbosity >= SW_NORMAL && g->progress != CLI_PROGRESS_NEVER;
   size_t n_written = 0, n_failed = 0;
@@ -91,18 +93,15 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
              rc);
       continue;
     }
-    sw_ctx_t actx;
-    sw_ctx_init(&actx);
-    st = sw_archive_open(&actx, archive, &a);
-    if (st == SW_OK) st = sw_archive_put_report(&actx, a, d);
-    sw_archive_close(a);
-    a = NULL;
+    st = sw_archive_put_report(&g->ctx, a, d);
     if (st) {
+      sw_archive_close(a);
       free(due);
-      return cli_fail(g, sw_fail(&g->ctx, st, "%s", actx.msg));
+      return cli_fail(g, st);
     }
     n_written++;
   }
+  sw_archive_close(a);
   if (show && tty && n_due) fputc('\n', stderr);
   if (g->ctx.verbosity >= SW_NORMAL)
     fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu not%s\n", n_due, n_written, n_failed,

@@ -161,3 +161,16 @@ int cli_run_command(cli_globals_t *g, cli_handler_t fn, char **argv, int stdout_
   }
   return rc;
 }
+
+int cli_check_request(cli_globals_t *g, const char *command, const char *period, const char *baseline,
+                      const char *archive) {
+  long long t0, t1;
+  sw_period_unit_t u;
+  if ((period && sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK) ||
+      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
+    return cli_usage_error(g, command, "%s", g->ctx.msg);
+  FILE *probe = fopen(archive, "rb");
+  if (!probe) return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
+  fclose(probe);
+  return 0;
+}

@@ -2,6 +2,7 @@
  * elements with consistent mass, LAPACK eigensolution, sensor strain operators. */
 #include <lapacke.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,6 +35,14 @@ static int cmp_mesh_pt(const void *a, const void *b) {
 
 double sw_span_local_x(const sw_span_model_t *s, double x_from_fixed_m) {
   return s->fixed_at_start ? x_from_fixed_m : s->span_m - x_from_fixed_m;
+}
+
+size_t sw_span_mid_sensor(const sw_span_model_t *s) {
+  size_t best = SIZE_MAX;
+  for (size_t j = 0; j < s->n_sensors; j++)
+    if (best == SIZE_MAX || fabs(s->sensors[j]->x_m - 0.5 * s->span_m) < fabs(s->sensors[best]->x_m - 0.5 * s->span_m))
+      best = j;
+  return best;
 }
 
 const sw_span_model_t *sw_bridge_span(const sw_bridge_model_t *m, unsigned number) {

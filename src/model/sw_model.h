@@ -125,6 +125,10 @@ double sw_span_sensor_strain(const sw_span_model_t *s, size_t j, const double *u
 /* The index in s->sensors of the sensor named id, or -1 if it is not on this span. */
 int sw_span_sensor_index(const sw_span_model_t *s, const char *id);
 
+/* The index in s->sensors of the sensor nearest mid-span (the first of equals), or
+ * SIZE_MAX when the span has none. */
+size_t sw_span_mid_sensor(const sw_span_model_t *s);
+
 /* Span by 1-based number, or NULL. */
 const sw_span_model_t *sw_bridge_span(const sw_bridge_model_t *m, unsigned number);
 

@@ -427,12 +427,9 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
   /* the reference position where the mid-span sensor (the one nearest mid-span) strains most */
   size_t kb = 0;
   if (st == SW_OK) {
-    size_t jm = 0;
-    for (size_t j = 0; j < ns; j++) {
-      int m = sw_span_sensor_index(sp, f->sensor[j].id), mm = sw_span_sensor_index(sp, f->sensor[jm].id);
-      if (m >= 0 && (mm < 0 || fabs(sp->sensors[m]->x_m - 0.5 * sp->span_m) < fabs(sp->sensors[mm]->x_m - 0.5 * sp->span_m)))
-        jm = j;
-    }
+    size_t mid = sw_span_mid_sensor(sp), jm = 0;
+    for (size_t j = 0; mid != SIZE_MAX && j < ns; j++)
+      if (strcmp(f->sensor[j].id, sp->sensors[mid]->id) == 0) jm = j;
     for (size_t k = 1; k < f->n_ref; k++)
       if (f->profile_ue[k * ns + jm] > f->profile_ue[kb * ns + jm]) kb = k;
     /* the train there, loads as identified (nominal loads times the load index's ratio

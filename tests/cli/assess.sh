@@ -95,19 +95,7 @@ check '[ -z "$(ls "$T" | grep -v "^\(base\|ok\|dam\|a.db.*\|q.db.*\|qb\|qd\|q.js
 
 # a record of the degraded period whose header reads but whose channels are all flat:
 # rejected, and counted in the period's assessment
-python3 - "$T/dam" "$T/flat" << 'PY'
-import glob, os, sys
-src = sorted(glob.glob(sys.argv[1] + "/*.csv"))[0]
-os.makedirs(sys.argv[2], exist_ok=True)
-with open(src) as f, open(sys.argv[2] + "/flat.csv", "w") as o:
-    for line in f:
-        if line.startswith("# passage:"):
-            line = line.rstrip("\n") + "-flat\n"
-        elif not line.startswith("#") and not line.startswith("time_s"):
-            cells = line.rstrip("\n").split(",")
-            line = ",".join([cells[0]] + ["0.0"] * (len(cells) - 1)) + "\n"
-        o.write(line)
-PY
+flat_record "$T/dam" "$T/flat"
 "$BIN" -q ingest -a "$T/a.db" "$T/flat" > /dev/null 2> "$T/err"
 check '[ $? -eq 1 ] && [ "$(sqlite3 "$T/a.db" "select span || '"'"' '"'"'  || period from rejections")" = "2 2026-11" ]' \
   "the flat record is rejected with its span and period ($(head -c 200 "$T/err"))"

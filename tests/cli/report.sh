@@ -12,19 +12,7 @@ BIN=$1
 "$BIN" -q ingest -a "$T/a.db" "$T/base" "$T/dam" > /dev/null 2>&1 || bad "ingest"
 "$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 > /dev/null 2>&1 || bad "calibrate"
 # a record of november whose channels are all flat: rejected, and named with its reason in the report
-python3 - "$T/dam" "$T/flat" << 'PY'
-import glob, os, sys
-src = sorted(glob.glob(sys.argv[1] + "/*.csv"))[0]
-os.makedirs(sys.argv[2], exist_ok=True)
-with open(src) as f, open(sys.argv[2] + "/flat.csv", "w") as o:
-    for line in f:
-        if line.startswith("# passage:"):
-            line = line.rstrip("\n") + "-flat\n"
-        elif not line.startswith("#") and not line.startswith("time_s"):
-            cells = line.rstrip("\n").split(",")
-            line = ",".join([cells[0]] + ["0.0"] * (len(cells) - 1)) + "\n"
-        o.write(line)
-PY
+flat_record "$T/dam" "$T/flat"
 "$BIN" -q ingest -a "$T/a.db" "$T/flat" > /dev/null 2>&1
 "$BIN" -q assess -a "$T/a.db" --period 2026-09 -o "$T/base.json" 2> /dev/null || bad "assess the baseline"
 

@@ -12,3 +12,21 @@ finish() {
   echo "$pass passed, $fail failed"
   [ "$fail" -eq 0 ]
 }
+# flat_record SRC_DIR DEST_DIR: DEST_DIR/flat.csv, a copy of SRC_DIR's first record
+# (its header, a passage id of its own) with every channel flat at 0: a record that
+# reads but that ingest rejects with its span and period
+flat_record() {
+  python3 - "$1" "$2" << 'PY'
+import glob, os, sys
+src = sorted(glob.glob(sys.argv[1] + "/*.csv"))[0]
+os.makedirs(sys.argv[2], exist_ok=True)
+with open(src) as f, open(sys.argv[2] + "/flat.csv", "w") as o:
+    for line in f:
+        if line.startswith("# passage:"):
+            line = line.rstrip("\n") + "-flat\n"
+        elif not line.startswith("#") and not line.startswith("time_s"):
+            cells = line.rstrip("\n").split(",")
+            line = ",".join([cells[0]] + ["0.0"] * (len(cells) - 1)) + "\n"
+        o.write(line)
+PY
+}
