@@ -109,7 +109,7 @@ int main(int argc, char **argv) {
       sw_ingest_stats_t st;
       const char *paths[1] = {dirs[kind]};
       double t = sw_clock_s();
-      sw_ingest_paths(&ctx, a, x, (size_t)w, cfg, paths, 1, &st);
+      sw_ingest_paths(&ctx, a, x, (size_t)w, cfg, NULL, paths, 1, &st);
       double el = sw_clock_s() - t;
       printf("  %-4s on %ld core%s: %zu passages in %.2f s: %.1f MB/s, %.1f passages/s (%.1f ms each)\n", kinds[kind], w,
              w > 1 ? "s" : " ", st.ingested, el, (double)bytes[kind] / 1e6 / el, (double)st.ingested / el,

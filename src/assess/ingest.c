@@ -30,6 +30,7 @@ typedef struct ingest {
   const sw_dialect_t *dialects; /* the configuration's, tried in order before the built-in one */
   const char *const *dialect_files; /* their file-name patterns */
   size_t n_dialects;
+  const sw_ingest_filter_t *filter; /* NULL: every record is this archive's */
   /* what the preparation of a file found, for its commit */
   prep_kind_t kind;
   char reason[SW_MSG_MAX + 512];
@@ -117,6 +118,17 @@ static sw_status_t extract(ingest_t *in, const sw_record_t *r, const char *where
   return s;
 }
 
+/* The filter's verdict on a record (bridge NULL: not readable as one); a record
+ * claimed by nobody gets its reason in in->reason. */
+static sw_ingest_claim_t claim(ingest_t *in, const char *bridge, unsigned span) {
+  if (!in->filter) return SW_CLAIM_TAKE;
+  char why[SW_MSG_MAX];
+  why[0] = '\0';
+  sw_ingest_claim_t c = in->filter->claim(in->filter->user, in->path, bridge, span, why, sizeof why);
+  if (c == SW_CLAIM_REJECT) snprintf(in->reason, sizeof in->reason, "%s: %s", in->path, why);
+  return c;
+}
+
 /* Features and the archive for one parsed record. */
 static sw_status_t take_record(ingest_t *in, const sw_record_t *r, const char *hash, const char *where) {
   sw_passage_features_t *f = NULL;
@@ -145,7 +157,11 @@ static sw_status_t hdf5_sink(void *user, const char *source, const char *group, 
     in->st->duplicates++;
     return SW_OK;
   }
-  s = st != SW_OK ? reject(in, hash, reason) : take_record(in, r, hash, where);
+  sw_ingest_claim_t cl = claim(in, st == SW_OK ? r->bridge : NULL, st == SW_OK ? r->span : 0);
+  if (cl == SW_CLAIM_SKIP) return SW_OK; /* another archive's passage */
+  s = cl == SW_CLAIM_REJECT ? reject(in, hash, in->reason)
+      : st != SW_OK         ? reject(in, hash, reason)
+                            : take_record(in, r, hash, where);
   if (s != SW_OK) in->fatal = s;
   return s;
 }
@@ -159,6 +175,32 @@ static int is_truth(const char *data, size_t len) {
 static int has_ext(const char *p, const char *ext) {
   size_t n = strlen(p), e = strlen(ext);
   return n > e && strcmp(p + n - e, ext) == 0;
+}
+
+/* The bridge and span of a "strainwatch-record 1" file from its comment header,
+ * without parsing the record: false unless both are there, plainly written. */
+static bool peek_header(const char *data, size_t len, char *bridge, size_t nb, unsigned *span) {
+  bridge[0] = '\0';
+  *span = 0;
+  size_t i = len >= 3 && (unsigned char)data[0] == 0xEF && (unsigned char)data[1] == 0xBB ? 3 : 0;
+  for (int lines = 0; i < len && data[i] == '#' && lines < 64; lines++) {
+    const char *ln = data + i, *eol = memchr(ln, '\n', len - i);
+    size_t n = eol ? (size_t)(eol - ln) : len - i;
+    char buf[256];
+    if (n < sizeof buf) {
+      memcpy(buf, ln, n);
+      buf[n] = '\0';
+      char *cr = strchr(buf, '\r');
+      if (cr) *cr = '\0';
+      char val[128];
+      unsigned u;
+      char tail;
+      if (sscanf(buf, "# bridge: %127s %c", val, &tail) == 1 && strlen(val) < nb) snprintf(bridge, nb, "%s", val);
+      else if (sscanf(buf, "# span: %u %c", &u, &tail) == 1) *span = u;
+    }
+    i += n + 1;
+  }
+  return bridge[0] && *span;
 }
 
 static sw_status_t find_hash(ingest_t *in, const char *hash, bool *known, char *passage, size_t n) {
@@ -202,9 +244,23 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   if (s != SW_OK) {
     /* unreadable or oversized: turned away like a bad record, known by its path */
     sw_sha256_hex(path, strlen(path), in->hash);
+    if (claim(in, NULL, 0) == SW_CLAIM_SKIP) {
+      in->st->files--;
+      return SW_OK;
+    }
     in->kind = PREP_REJECT;
     snprintf(in->reason, sizeof in->reason, "%s", rctx.msg);
     return SW_OK;
+  }
+  if (in->filter && !dl) {
+    /* another archive's record is known by its header alone: not hashed, not parsed */
+    char bridge[SW_ID_MAX];
+    unsigned span;
+    if (peek_header(data, len, bridge, sizeof bridge, &span) && claim(in, bridge, span) == SW_CLAIM_SKIP) {
+      free(data);
+      in->st->files--;
+      return SW_OK;
+    }
   }
   in->st->bytes += len;
   sw_sha256_hex(data, len, in->hash);
@@ -244,8 +300,19 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   free(data);
   free(side);
   if (s != SW_OK) {
+    if (claim(in, NULL, 0) == SW_CLAIM_SKIP) {
+      in->st->files--;
+      return SW_OK;
+    }
     in->kind = PREP_REJECT;
     snprintf(in->reason, sizeof in->reason, "%s", rctx.msg);
+    return SW_OK;
+  }
+  sw_ingest_claim_t cl = claim(in, r->bridge, r->span);
+  if (cl != SW_CLAIM_TAKE) {
+    if (cl == SW_CLAIM_SKIP) in->st->files--;
+    else in->kind = PREP_REJECT;
+    sw_record_destroy(r);
     return SW_OK;
   }
   in->kind = extract(in, r, path, &in->f, in->reason, sizeof in->reason) == SW_OK ? PREP_PASSAGE : PREP_REJECT;
@@ -296,8 +363,10 @@ static sw_status_t ingest_commit(ingest_t *in) {
     s = sw_record_read_hdf5(&rctx, in->path, hdf5_sink, in);
     if (in->fatal != SW_OK)
       s = in->fatal; /* the archive failed */
-    else if (s != SW_OK)
+    else if (s != SW_OK && claim(in, NULL, 0) != SW_CLAIM_SKIP)
       s = reject(in, in->hash, rctx.msg); /* the file itself is broken */
+    else
+      s = SW_OK;
     break;
   }
   }
@@ -443,6 +512,7 @@ typedef struct pool {
   const sw_config_t *cfg;
   sw_ingest_stats_t *stats;
   const dialect_set_t *ds;
+  const sw_ingest_filter_t *filter;
 } pool_t;
 
 typedef struct worker_arg {
@@ -477,6 +547,7 @@ static void *ingest_worker(void *arg) {
     in.dialects = p->ds->d;
     in.dialect_files = p->ds->files;
     in.n_dialects = p->ds->n;
+    in.filter = p->filter;
     sw_status_t s = ingest_prepare(&in, p->files->path[i]);
     /* commit in this file's turn; the other workers prepare the next files */
     pthread_mutex_lock(&p->lock);
@@ -509,7 +580,8 @@ static void *ingest_worker(void *arg) {
 }
 
 sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *const *x, size_t n_workers,
-                            const sw_config_t *cfg, const char *const *paths, size_t n_paths, sw_ingest_stats_t *stats) {
+                            const sw_config_t *cfg, const sw_ingest_filter_t *filter, const char *const *paths,
+                            size_t n_paths, sw_ingest_stats_t *stats) {
   memset(stats, 0, sizeof *stats);
   file_list_t files = {NULL, 0, 0};
   dialect_set_t ds;
@@ -517,7 +589,7 @@ sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *cons
   for (size_t i = 0; s == SW_OK && i < n_paths; i++) s = collect(ctx, paths[i], 0, &files);
   if (s == SW_OK && files.n) {
     pool_t p = {&files, 0, 0, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, PTHREAD_MUTEX_INITIALIZER,
-                SW_OK, "", ctx, a, cfg, stats, &ds};
+                SW_OK, "", ctx, a, cfg, stats, &ds, filter};
     if (n_workers < 1) n_workers = 1;
     if (n_workers > files.n) n_workers = files.n;
     pthread_t th[SW_INGEST_MAX_WORKERS];

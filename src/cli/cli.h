@@ -35,6 +35,9 @@ int sw_cli_main(int argc, char **argv);
 
 /* Loads -c PATH, or the built-in preset when path is NULL. */
 sw_status_t cli_load_config(cli_globals_t *g, const char *path, sw_config_t **out);
+/* The time printed as "generated" in reports: SOURCE_DATE_EPOCH when set (the same
+ * bytes on a rerun), otherwise now; "2026-11-30 06:00 UTC". SW_EUSAGE if malformed. */
+sw_status_t cli_generated_time(sw_ctx_t *ctx, char *buf, size_t n);
 /* Reports the recorded failure on stderr and returns its exit code. */
 int cli_fail(cli_globals_t *g, sw_status_t st);
 /* Reports a usage error for a command and returns 64. */
@@ -56,6 +59,10 @@ int cli_cmd_modes(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_config(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv);
+/* Ingests the records at paths into archive (created if missing) with jobs workers;
+ * filter as sw_ingest_paths. The statistics are logged. */
+sw_status_t cli_ingest(cli_globals_t *g, const sw_config_t *cfg, const char *archive, const char *const *paths,
+                       size_t n_paths, long jobs, const sw_ingest_filter_t *filter, sw_ingest_stats_t *stats);
 /* One span's assessment for a period (cmd_assess.c): its JSON, the assessment, the
  * baseline used and the rejections counted; with keep set before the call, also the
  * passages and calibration it was made from (for the report's figures). */
@@ -82,6 +89,12 @@ void cli_span_result_free(cli_span_result_t *res);
 int cli_cmd_report(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_demo(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_run(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_index(cli_globals_t *g, int argc, char **argv);
+/* The archive of one span of a line: ADIR/<bridge>/span-<n>.sqlite. */
+sw_status_t cli_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const char *adir, const char *bridge, unsigned span);
+/* The overviews of a line from its span archives under adir: OUT/<bridge>/index.json
+ * and index.pdf for every bridge, OUT/index.json and index.pdf; prints the paths. */
+sw_status_t cli_line_index(cli_globals_t *g, const sw_line_t *line, const char *adir, const char *out);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 

@@ -47,22 +47,6 @@ static void fig_table_clear(fig_table_t *t) {
   memset(t, 0, sizeof *t);
 }
 
-static sw_status_t mkdir_p(sw_ctx_t *ctx, const char *path) {
-  char buf[REPORT_PATH_MAX];
-  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
-    return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", path);
-  for (char *p = buf + 1; *p; p++) {
-    if (*p != '/') continue;
-    *p = '\0';
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-      return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
-    *p = '/';
-  }
-  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
-  return SW_OK;
-}
-
 /* Removes a folder of files (the report folders hold no subfolders). */
 static void remove_dir(const char *path) {
   DIR *d = opendir(path);
@@ -292,27 +276,13 @@ static sw_status_t span_figures(cli_globals_t *g, sw_archive_t *a, const sw_brid
   return st;
 }
 
-/* The time of {generated}: SOURCE_DATE_EPOCH when set (the same bytes on a rerun),
- * otherwise now. SW_EUSAGE when it is malformed. */
-static sw_status_t generated_time(sw_ctx_t *ctx, char *buf, size_t n) {
-  long long sde;
-  bool set;
-  sw_status_t st = sw_source_date(ctx, &sde, &set);
-  if (st) return st;
-  time_t t = set ? (time_t)sde : time(NULL);
-  struct tm tm;
-  if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "the time %lld is out of range", (long long)t);
-  strftime(buf, n, "%Y-%m-%d %H:%M UTC", &tm);
-  return SW_OK;
-}
-
 /* The paged report of a span: template tmpl laid out over the span's assessment json
  * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
 static sw_status_t paged_report(cli_globals_t *g, const sw_template_t *tmpl, const json_t *json, const char *bridge,
                                 const char *period, const fig_table_t *figs, const char *dir, const char *final_dir,
                                 double page_dpi, size_t *n_written) {
   char gen[64];
-  sw_status_t st = generated_time(&g->ctx, gen, sizeof gen);
+  sw_status_t st = cli_generated_time(&g->ctx, gen, sizeof gen);
   if (st) return st;
   json_t *vars = json_copy((json_t *)json);
   if (!vars) return sw_fail(&g->ctx, SW_ENOMEM, "out of memory");
@@ -345,11 +315,13 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
                                        {"template", required_argument, NULL, 'T'},
                                        {"lang", required_argument, NULL, 'L'},
                                        {"page-dpi", required_argument, NULL, 'P'},
+                                       {"no-index", no_argument, NULL, 'N'},
                                        {"help", no_argument, NULL, 'h'},
                                        {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *archive = NULL, *period = NULL, *baseline = NULL, *out = NULL;
   const char *tmpl_path = NULL, *lang = NULL;
   long only_span = 0, dpi = 150, threads = 1, page_dpi = 100;
+  bool with_index = true;
   char *end;
   int c;
   opterr = 0;
@@ -374,6 +346,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "report", "--render-threads %s: expected 0 to 32", optarg);
       break;
     case 'T': tmpl_path = optarg; break;
+    case 'N': with_index = false; break;
     case 'L':
       lang = optarg;
       if (strcmp(lang, "en") != 0 && strcmp(lang, "zh-CN") != 0)
@@ -387,7 +360,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     case 'h':
       printf("usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
              "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
-             "                          [--page-dpi D]\n"
+             "                          [--page-dpi D] [--no-index]\n"
              "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
              "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
              "history and free-vibration spectrum of the period's median passage (its record file\n"
@@ -398,7 +371,10 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
              "paged condition report laid out from a template with those figures: report.pdf\n"
              "(A4, vector charts) and page-1.png ... (--page-dpi, default 100). The template\n"
              "is the built-in one of --lang (default en; zh-CN: Chinese) or --template FILE\n"
-             "(format: templates/README.md). The folder appears complete or not at all.\n");
+             "(format: templates/README.md). The folder appears complete or not at all.\n"
+             "Then the bridge's overview DIR/<bridge>/index.json and index.pdf, the latest\n"
+             "condition of every span in the archive; --no-index leaves it out (a line run with\n"
+             "an archive per span builds the overviews with 'strainwatch index').\n");
       return 0;
     case ':': return cli_usage_error(g, "report", "option '%s' needs a value", argv[optind - 1]);
     default: return cli_usage_error(g, "report", "unknown option '%s'", argv[optind - 1]);
@@ -449,7 +425,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     if (st == SW_OK && res.json) {
       remove_stale(final_dir);
       remove_dir(tmp);
-      st = mkdir_p(&g->ctx, tmp);
+      st = sw_mkdir_p(&g->ctx, tmp);
       if (st == SW_OK) {
         char p[REPORT_FILE_MAX];
         snprintf(p, sizeof p, "%s/assessment.json", tmp);
@@ -487,11 +463,11 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   }
   if (st == SW_OK && n_spans == 0)
     st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
-  /* the line overview: every span's latest condition */
-  if (st == SW_OK) {
+  /* the bridge's overview: every span's latest condition */
+  if (st == SW_OK && with_index) {
     char bdir[REPORT_PATH_MAX], gen[64];
     snprintf(bdir, sizeof bdir, "%s/%s", out, model->name);
-    st = generated_time(&g->ctx, gen, sizeof gen);
+    st = cli_generated_time(&g->ctx, gen, sizeof gen);
     if (st == SW_OK) st = sw_report_line_index(&g->ctx, a, model->name, bdir, gen);
     if (st == SW_OK) printf("%s/index.json\n%s/index.pdf\n", bdir, bdir), n_written += 2;
   }

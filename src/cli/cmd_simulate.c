@@ -208,22 +208,6 @@ static int parse_double(const char *s, double *out) {
   return 0;
 }
 
-/* mkdir -p for the output folder */
-static int make_dirs(const char *path) {
-  char buf[4096];
-  if (strlen(path) >= sizeof buf) return -1;
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *p = buf + 1; *p; p++) {
-    if (*p != '/') continue;
-    *p = '\0';
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-    *p = '/';
-  }
-  if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-  struct stat sb;
-  return stat(buf, &sb) == 0 && S_ISDIR(sb.st_mode) ? 0 : -1;
-}
-
 static void usage_text(void) {
   printf("usage: strainwatch simulate [-c CONFIG] -o DIR [--period ID] [--passages N] [--seed S]\n"
          "         [--train NAME] [--speed MPS] [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE]\n"
@@ -422,9 +406,8 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
     st = sw_profile_create(&g->ctx, spectrum, cfg->irregularity.min_wavelength_m, cfg->irregularity.max_wavelength_m,
                            -margin, model->line_length_m + margin, 0.1, sw_rng_derive(seed, 0x1e9), &profile);
   }
-  if (st == SW_OK && make_dirs(dir) != 0) {
-    st = sw_fail(&g->ctx, SW_ECANTCREAT, "%s: cannot create the output folder: %s", dir, strerror(errno));
-  } else if (st == SW_OK) {
+  if (st == SW_OK) st = sw_mkdir_p(&g->ctx, dir);
+  if (st == SW_OK) {
     /* writable? */
     char probe[4096];
     snprintf(probe, sizeof probe, "%s/.strainwatch-probe.%ld", dir, (long)getpid());

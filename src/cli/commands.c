@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -31,8 +32,11 @@ static const cli_command_t commands[] = {
      "assess each span for a monitoring period", cli_cmd_assess, NULL},
     {"report", "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--span N]",
      "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON", cli_cmd_report, NULL},
-    {"run", "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR",
-     "the nightly job: ingest what is new, assess, report", cli_cmd_run, NULL},
+    {"run", "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR\n"
+     "             | --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]",
+     "the nightly job: ingest what is new, calibrate, assess, report", cli_cmd_run, NULL},
+    {"index", "--line LINE -a ARCHIVE_DIR -o DIR",
+     "the overviews of a line run in shards (every bridge's and the line's)", cli_cmd_index, NULL},
     {"config", "show [-c CONFIG]", "print the effective configuration as YAML", cli_cmd_config, NULL},
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
@@ -80,6 +84,20 @@ int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
 sw_status_t cli_load_config(cli_globals_t *g, const char *path, sw_config_t **out) {
   if (path) return sw_config_load_file(&g->ctx, path, out);
   return sw_config_load_preset(&g->ctx, SW_CONFIG_DEFAULT_PRESET, out);
+}
+
+/* The time of {generated}: SOURCE_DATE_EPOCH when set (the same bytes on a rerun),
+ * otherwise now. SW_EUSAGE when it is malformed. */
+sw_status_t cli_generated_time(sw_ctx_t *ctx, char *buf, size_t n) {
+  long long sde;
+  bool set;
+  sw_status_t st = sw_source_date(ctx, &sde, &set);
+  if (st) return st;
+  time_t t = set ? (time_t)sde : time(NULL);
+  struct tm tm;
+  if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "the time %lld is out of range", (long long)t);
+  strftime(buf, n, "%Y-%m-%d %H:%M UTC", &tm);
+  return SW_OK;
 }
 
 void cli_thread_setup(void) {

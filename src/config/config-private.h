@@ -46,6 +46,9 @@ sw_status_t sw_config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *r
  * failures are SW_ECONFIG with "LABEL:LINE:COLUMN: path: message". */
 sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx);
 
+/* Checks a line file's names and inbox subfolders. */
+sw_status_t sw_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label);
+
 /* Checks the train library (same rules as a configuration's custom trains). */
 sw_status_t sw_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
                                       const char *label);

@@ -164,6 +164,7 @@ static const cyaml_schema_field_t assessment_fields[] = {
     CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
     CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
     CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
+    STR("baseline", OPT, sw_cfg_assessment_t, baseline),
     CYAML_FIELD_END};
 
 
@@ -596,18 +597,19 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
 /* Largest configuration file read; real ones are a few kB. */
 #define MAX_CONFIG_BYTES (64u << 20)
 
-sw_status_t sw_config_load_file(sw_ctx_t *ctx, const char *path, sw_config_t **out) {
+/* Reads a YAML file (what: "configuration", "line file") into a buffer of its own. */
+static sw_status_t read_yaml_file(sw_ctx_t *ctx, const char *path, const char *what, char **out, size_t *out_len) {
   *out = NULL;
+  *out_len = 0;
   FILE *f = fopen(path, "rb");
-  if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open configuration: %s", path, strerror(errno));
+  if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open %s: %s", path, what, strerror(errno));
   size_t cap = 1 << 16, len = 0;
   char *buf = sw_calloc(ctx, cap, 1);
   sw_status_t st = buf ? SW_OK : SW_ENOMEM;
   while (st == SW_OK) {
     if (len == cap) {
       if (cap >= MAX_CONFIG_BYTES) {
-        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a configuration file",
-                     path, MAX_CONFIG_BYTES >> 20);
+        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a %s", path, MAX_CONFIG_BYTES >> 20, what);
         break;
       }
       char *nb = sw_realloc(ctx, buf, cap * 2, 1);
@@ -626,6 +628,20 @@ sw_status_t sw_config_load_file(sw_ctx_t *ctx, const char *path, sw_config_t **o
     }
   }
   fclose(f);
+  if (st != SW_OK) {
+    free(buf);
+    return st;
+  }
+  *out = buf;
+  *out_len = len;
+  return SW_OK;
+}
+
+sw_status_t sw_config_load_file(sw_ctx_t *ctx, const char *path, sw_config_t **out) {
+  *out = NULL;
+  char *buf;
+  size_t len;
+  sw_status_t st = read_yaml_file(ctx, path, "configuration", &buf, &len);
   if (st == SW_OK) {
     if (len == 0)
       st = sw_fail(ctx, SW_ECONFIG, "%s:1:1: empty file, expected a configuration with a 'bridge' section",
@@ -803,5 +819,151 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
     }
   }
   *out = t;
+  return SW_OK;
+}
+
+/* ---- line files ---- */
+
+static const cyaml_schema_field_t line_bridge_fields[] = {
+    CYAML_FIELD_STRING_PTR("config", CYAML_FLAG_POINTER, sw_cfg_line_bridge_t, config, 0, 4000),
+    STR("inbox", OPT, sw_cfg_line_bridge_t, inbox), CYAML_FIELD_END};
+static const cyaml_schema_value_t line_bridge_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_line_bridge_t, line_bridge_fields)};
+static const cyaml_schema_field_t line_fields[] = {
+    STR("name", REQ, sw_cfg_line_t, name),
+    CYAML_FIELD_SEQUENCE("bridges", CYAML_FLAG_POINTER, sw_cfg_line_t, bridges, &line_bridge_schema, 1,
+                         SW_LINE_MAX_BRIDGES),
+    CYAML_FIELD_END};
+typedef struct line_top {
+  sw_cfg_line_t line;
+} line_top_t;
+static const cyaml_schema_field_t line_top_fields[] = {CYAML_FIELD_MAPPING("line", REQ, line_top_t, line, line_fields),
+                                                       CYAML_FIELD_END};
+static const cyaml_schema_value_t line_top_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, line_top_t, line_top_fields)};
+
+void sw_line_destroy(sw_line_t *line) {
+  if (!line) return;
+  for (unsigned i = 0; line->file && i < line->file->bridges_count; i++) {
+    if (line->cfg) sw_config_destroy(line->cfg[i]);
+    if (line->config_path) free(line->config_path[i]);
+  }
+  free(line->cfg);
+  free(line->config_path);
+  free(line->units);
+  free(line->source);
+  if (line->file) {
+    log_buf_t log = {.len = 0};
+    cyaml_config_t c;
+    cyaml_free(cyaml_cfg(&log, &c), &line_top_schema, line->file, 0); /* file is the top's first member */
+  }
+  free(line);
+}
+
+sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) {
+  *out = NULL;
+  char *buf;
+  size_t len;
+  sw_status_t st = read_yaml_file(ctx, path, "line file", &buf, &len);
+  if (st) return st;
+  if (len == 0 || memchr(buf, '\0', len)) {
+    free(buf);
+    return sw_fail(ctx, SW_ECONFIG, "%s:1:1: %s, expected a line file with a 'line' section", path,
+                   len ? "contains a NUL byte" : "empty file");
+  }
+  sw_yaml_index_t idx;
+  st = sw_yaml_index_build(ctx, buf, len, path, &idx);
+  if (st) {
+    free(buf);
+    return st;
+  }
+  log_buf_t log = {.len = 0};
+  log.text[0] = '\0';
+  cyaml_config_t c;
+  line_top_t *top = NULL;
+  cyaml_err_t err =
+      cyaml_load_data((const uint8_t *)buf, len, cyaml_cfg(&log, &c), &line_top_schema, (cyaml_data_t **)&top, NULL);
+  free(buf);
+  if (err != CYAML_OK || !top) {
+    st = err == CYAML_ERR_OOM ? sw_fail(ctx, SW_ENOMEM, "%s: out of memory", path)
+         : err != CYAML_OK    ? cyaml_diagnose(ctx, &line_top_schema, path, &log, err, &idx)
+                              : sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a 'line' section", path);
+    sw_yaml_index_free(&idx);
+    return st;
+  }
+  sw_line_t *line = sw_calloc(ctx, 1, sizeof *line);
+  if (!line) {
+    cyaml_free(cyaml_cfg(&log, &c), &line_top_schema, top, 0);
+    sw_yaml_index_free(&idx);
+    return SW_ENOMEM;
+  }
+  line->file = &top->line;
+  st = sw_line_validate(ctx, line->file, &idx, path);
+  unsigned nb = line->file->bridges_count;
+  line->source = sw_strdup(ctx, path);
+  line->config_path = sw_calloc(ctx, nb, sizeof *line->config_path);
+  line->cfg = sw_calloc(ctx, nb, sizeof *line->cfg);
+  if (st == SW_OK && (!line->source || !line->config_path || !line->cfg)) st = SW_ENOMEM;
+  /* configurations are relative to the line file's folder */
+  const char *slash = strrchr(path, '/');
+  int dir_len = slash ? (int)(slash - path) : 0;
+  size_t n_units = 0;
+  for (unsigned i = 0; st == SW_OK && i < nb; i++) {
+    const char *cp = line->file->bridges[i].config;
+    size_t need = strlen(cp) + (size_t)dir_len + 2;
+    line->config_path[i] = sw_calloc(ctx, need, 1);
+    if (!line->config_path[i]) {
+      st = SW_ENOMEM;
+      break;
+    }
+    if (cp[0] == '/' || !slash)
+      snprintf(line->config_path[i], need, "%s", cp);
+    else
+      snprintf(line->config_path[i], need, "%.*s/%s", dir_len, path, cp);
+    sw_ctx_t cctx;
+    sw_ctx_init(&cctx);
+    st = sw_config_load_file(&cctx, line->config_path[i], &line->cfg[i]);
+    if (st) {
+      char where[128];
+      snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
+      const sw_yaml_entry_t *e = sw_yaml_index_find(&idx, where);
+      st = sw_fail(ctx, st, "%s:%zu:%zu: bridge %u: %s", path, e ? e->value.line : 0, e ? e->value.column : 0, i + 1,
+                   cctx.msg);
+      break;
+    }
+    for (unsigned k = 0; k < i; k++)
+      if (strcmp(line->cfg[k]->bridge.name, line->cfg[i]->bridge.name) == 0) {
+        char where[128];
+        snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
+        const sw_yaml_entry_t *e = sw_yaml_index_find(&idx, where);
+        st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: bridge '%s' is in the line twice (bridges %u and %u), expected "
+                     "every bridge name once", path, e ? e->value.line : 0, e ? e->value.column : 0,
+                     line->cfg[i]->bridge.name, k + 1, i + 1);
+        break;
+      }
+    n_units += line->cfg[i] ? line->cfg[i]->bridge.spans_count : 0;
+  }
+  sw_yaml_index_free(&idx);
+  if (st == SW_OK) {
+    line->units = sw_calloc(ctx, n_units ? n_units : 1, sizeof *line->units);
+    if (!line->units) st = SW_ENOMEM;
+  }
+  /* the units: spans with sensors (a span without is never assessed) */
+  for (unsigned i = 0; st == SW_OK && i < nb; i++) {
+    const sw_config_t *cfg = line->cfg[i];
+    for (unsigned s = 1; s <= cfg->bridge.spans_count; s++) {
+      bool sensed = false;
+      for (unsigned k = 0; k < cfg->sensors_count && !sensed; k++) sensed = cfg->sensors[k].span == s;
+      if (sensed) line->units[line->n_units++] = (sw_line_unit_t){i, s};
+    }
+  }
+  if (st == SW_OK && line->n_units == 0)
+    st = sw_fail(ctx, SW_ECONFIG, "%s: no bridge of line '%s' has a span with sensors, expected at least one", path,
+                 line->file->name);
+  if (st) {
+    sw_line_destroy(line);
+    return st;
+  }
+  *out = line;
   return SW_OK;
 }

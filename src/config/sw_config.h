@@ -160,6 +160,7 @@ typedef struct sw_cfg_assessment {
   double watch_alpha_pct;  /* condition watch when some degree reaches this (10) */
   bool watch_on_f1_drop;   /* condition watch when f1 dropped significantly (true) */
   sw_cfg_calibration_t calibration;
+  char *baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */
 } sw_cfg_assessment_t;
 
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
@@ -295,6 +296,45 @@ const char *const *sw_config_presets(void);
  * it against the bridge of cfg. */
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,
                                    sw_cfg_damage_t *out);
+
+/* ---- a railway line: several bridges, each with its own configuration ---- */
+
+/* One bridge of a line file: its configuration file (relative to the line file's
+ * folder) and, optionally, the inbox subfolder its records arrive in. */
+typedef struct sw_cfg_line_bridge {
+  char *config;
+  char *inbox; /* relative to run's --inbox; NULL: the whole inbox */
+} sw_cfg_line_bridge_t;
+
+typedef struct sw_cfg_line {
+  char *name;
+  sw_cfg_line_bridge_t *bridges;
+  unsigned bridges_count;
+} sw_cfg_line_t;
+
+/* A work unit of a line: one span with sensors of one bridge. */
+typedef struct sw_line_unit {
+  unsigned bridge; /* index into the line's bridges */
+  unsigned span;   /* 1-based */
+} sw_line_unit_t;
+
+#define SW_LINE_MAX_BRIDGES 10000
+
+typedef struct sw_line {
+  sw_cfg_line_t *file;   /* as read */
+  char *source;          /* the line file's path */
+  char **config_path;    /* each bridge's configuration, resolved against the line file's folder */
+  sw_config_t **cfg;     /* loaded and validated */
+  sw_line_unit_t *units; /* bridge by bridge in file order, spans ascending */
+  size_t n_units;
+} sw_line_t;
+
+/* Loads a line file ("line: {name, bridges: [{config, inbox}]}") and every bridge
+ * configuration it names. Bridge names must differ, inbox subfolders stay inside
+ * the inbox. Errors: SW_ENOINPUT, SW_ECONFIG located at FILE:LINE:COLUMN (a bridge
+ * configuration's own errors name that file). *out freed with sw_line_destroy. */
+sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out);
+void sw_line_destroy(sw_line_t *line);
 
 /* ---- design codes (assets/codes/design-codes.yaml) ---- */
 

@@ -553,6 +553,19 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   if (c->fit_degree != 1 && c->fit_degree != 2)
     return bad(v, "assessment.calibration.fit_degree", "%u, expected 1 (straight line) or 2 (quadratic)",
                c->fit_degree);
+  if (a->baseline) {
+    sw_ctx_t pctx;
+    sw_ctx_init(&pctx);
+    long long t0, t1;
+    sw_period_unit_t unit;
+    if (sw_period_parse(&pctx, a->baseline, &t0, &t1, &unit) != SW_OK)
+      return bad(v, "assessment.baseline", "'%s' is not a period id, expected e.g. 2026-10, 2026-W41 or 2026-10-05",
+                 a->baseline);
+    static const sw_period_unit_t want[3] = {SW_PERIOD_UNIT_MONTH, SW_PERIOD_UNIT_WEEK, SW_PERIOD_UNIT_DAY};
+    if (unit != want[a->period])
+      return bad(v, "assessment.baseline", "'%s' is not a period of assessment.period, expected one like %s", a->baseline,
+                 a->period == SW_PERIOD_WEEK ? "2026-W41" : a->period == SW_PERIOD_DAY ? "2026-10-05" : "2026-10");
+  }
   double n_pts = floor((c->alpha_max_pct - c->alpha_min_pct) / c->alpha_step_pct + 1e-9) + 1;
   if (n_pts < c->fit_degree + 2 || n_pts > 200)
     return bad(v, "assessment.calibration.alpha_step_pct", "gives %.0f degrees from %g to %g %%, expected %u to 200",
@@ -576,4 +589,35 @@ sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_in
   if ((st = check_dialects(&v, cfg))) return st;
   if ((st = check_assessment(&v, &cfg->assessment))) return st;
   return check_rest(&v, cfg);
+}
+
+/* A line file: a plain line name, a configuration per bridge, inbox subfolders that
+ * stay inside the inbox. */
+sw_status_t sw_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label) {
+  vctx_t v = {ctx, idx, label};
+  sw_status_t st;
+  char p[128];
+  if ((st = plain_name(&v, "line.name", line->name, 64))) return st;
+  for (unsigned i = 0; i < line->bridges_count; i++) {
+    const sw_cfg_line_bridge_t *b = &line->bridges[i];
+    PATH(p, "line.bridges[%u].config", i + 1);
+    if (!b->config[0]) return bad(&v, p, "empty, expected the path of a bridge configuration file");
+    if (!b->inbox) continue;
+    PATH(p, "line.bridges[%u].inbox", i + 1);
+    if (b->inbox[0] == '/') return bad(&v, p, "'%s' is absolute, expected a folder inside run's --inbox", b->inbox);
+    /* each component a plain name: no "..", no hidden folders */
+    char part[256];
+    const char *q = b->inbox;
+    do {
+      size_t n = strcspn(q, "/");
+      if (n == 0 || n >= sizeof part)
+        return bad(&v, p, "'%s': expected folder names separated by single '/'", b->inbox);
+      memcpy(part, q, n);
+      part[n] = '\0';
+      if ((st = plain_name(&v, p, part, 128))) return st;
+      q += n;
+    } while (*q && *++q);
+    if (q[-1] == '/') return bad(&v, p, "'%s' ends with '/', expected a folder name", b->inbox);
+  }
+  return SW_OK;
 }

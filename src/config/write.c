@@ -211,6 +211,11 @@ void sw_config_write(const sw_config_t *cfg, FILE *f) {
           sw_cfg_enum_name(sw_cfg_period_sv, SW_NSV(sw_cfg_period_sv), (int)as->period));
   fprintf(f, "  alert_alpha_pct: %s\n  watch_alpha_pct: %s\n  watch_on_f1_drop: %s\n", num(b1, as->alert_alpha_pct),
           num(b2, as->watch_alpha_pct), as->watch_on_f1_drop ? "true" : "false");
+  if (as->baseline) {
+    fprintf(f, "  baseline: ");
+    qstr(f, as->baseline);
+    fprintf(f, "\n");
+  }
   fprintf(f, "  calibration:\n    alpha_min_pct: %s\n    alpha_max_pct: %s\n", num(b1, ca->alpha_min_pct),
           num(b2, ca->alpha_max_pct));
   fprintf(f, "    alpha_step_pct: %s\n    zone_length_m: %s\n    fit_degree: %u\n    model_sigma_pct: %s\n",

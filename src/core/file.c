@@ -1,6 +1,7 @@
 /* Files written atomically: a temporary name in the same folder, renamed into place. */
 #include <errno.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "sw_core.h"
@@ -52,4 +53,23 @@ void sw_file_tmp_abort(sw_file_tmp_t *t) {
   t->f = NULL;
   if (t->tmp[0]) remove(t->tmp);
   t->tmp[0] = '\0';
+}
+
+sw_status_t sw_mkdir_p(sw_ctx_t *ctx, const char *path) {
+  char buf[4096];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+    return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", path);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+      return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the folder: %s", buf, strerror(errno));
+  struct stat sb;
+  if (stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode))
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: exists and is not a folder", buf);
+  return SW_OK;
 }

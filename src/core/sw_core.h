@@ -140,6 +140,26 @@ sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double
  * is set for reproducibility and must not be ignored. */
 sw_status_t sw_source_date(sw_ctx_t *ctx, long long *t, bool *set);
 
+/* ---- shards: a deterministic share of a list of work units ---- */
+
+/* Shard index of count (index 0-based), e.g. from "--shard 2/4" (index 1, count 4). */
+typedef struct sw_shard {
+  unsigned index, count;
+} sw_shard_t;
+
+#define SW_SHARD_MAX 100000
+
+/* Parses "I/N" (1 <= I <= N <= SW_SHARD_MAX); SW_EUSAGE naming what was expected. */
+sw_status_t sw_shard_parse(sw_ctx_t *ctx, const char *s, sw_shard_t *out);
+/* The shard of a Slurm array task: SLURM_ARRAY_TASK_ID with SLURM_ARRAY_TASK_COUNT
+ * and SLURM_ARRAY_TASK_MIN (the index is ID - MIN), or with MIN and MAX alone
+ * (count MAX - MIN + 1). *found is false outside an array job. A malformed or
+ * inconsistent value is SW_EUSAGE naming the variable. */
+sw_status_t sw_shard_from_env(sw_ctx_t *ctx, sw_shard_t *out, bool *found);
+/* Whether work unit k (0-based, in the list's fixed order) belongs to the shard:
+ * round robin, so neighbouring units (spans of one bridge) spread over the shards. */
+bool sw_shard_has(const sw_shard_t *sh, size_t k);
+
 /* Seconds on a monotonic clock (CLOCK_MONOTONIC), for timing: benchmarks, progress. */
 double sw_clock_s(void);
 
@@ -161,6 +181,11 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t);
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t);
 /* Closes and removes the temporary file. Safe after a failed open or a commit. */
 void sw_file_tmp_abort(sw_file_tmp_t *t);
+
+/* mkdir -p: creates path and its missing parents (another process creating them at
+ * the same time is fine). SW_ECANTCREAT naming the folder that could not be made,
+ * or path when it exists but is no folder. */
+sw_status_t sw_mkdir_p(sw_ctx_t *ctx, const char *path);
 
 /* Version string of the program, e.g. "0.1.0". */
 const char *sw_version(void);

@@ -1,6 +1,6 @@
-/* The line overview of a bridge: every span's latest assessment in the archive, as
- * index.json and a one-table index.pdf (a traffic light per span), written into
- * OUT/<bridge>/ next to the span folders. */
+/* Overviews: every span's latest assessment, as index.json and a one-table
+ * index.pdf (a traffic light per span), for one bridge (OUT/<bridge>/, next to the
+ * span folders) or a whole line (OUT/, a row per span of every bridge). */
 #include <cairo-pdf.h>
 #include <jansson.h>
 #include <math.h>
@@ -49,30 +49,102 @@ static double jnum(const json_t *o, const char *k) {
   return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
-sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
-                                 const char *generated) {
+static sw_status_t rows_push(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_index_row_t **out) {
+  if (rows->n == rows->cap) {
+    size_t cap = rows->cap ? 2 * rows->cap : 16;
+    sw_index_row_t *nr = sw_realloc(ctx, rows->row, cap, sizeof *nr);
+    if (!nr) return SW_ENOMEM;
+    rows->row = nr;
+    rows->cap = cap;
+  }
+  *out = &rows->row[rows->n++];
+  memset(*out, 0, sizeof **out);
+  return SW_OK;
+}
+
+sw_status_t sw_index_rows_add_empty(sw_ctx_t *ctx, sw_index_rows_t *rows, const char *bridge, unsigned span) {
+  sw_index_row_t *r;
+  sw_status_t st = rows_push(ctx, rows, &r);
+  if (st) return st;
+  snprintf(r->bridge, sizeof r->bridge, "%s", bridge);
+  r->span = span;
+  return SW_OK;
+}
+
+sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a, const char *bridge) {
   char **per = NULL, **res = NULL, **base = NULL;
   unsigned *spans = NULL;
   size_t n = 0;
   sw_status_t st = sw_archive_latest_assessments(ctx, a, bridge, &spans, &per, &base, &res, &n);
-  if (st) return st;
-  json_t *root = json_object(), *arr = json_array();
-  json_object_set_new(root, "bridge", json_string(bridge));
-  json_object_set_new(root, "generated", json_string(generated));
-  json_t **js = sw_calloc(ctx, n ? n : 1, sizeof *js);
-  if (!js) st = SW_ENOMEM;
   for (size_t i = 0; st == SW_OK && i < n; i++) {
-    js[i] = json_loads(res[i], 0, NULL);
-    if (!json_is_object(js[i])) {
-      st = sw_fail(ctx, SW_EDATA, "the stored assessment of span %u, %s is not readable", spans[i], per[i]);
-      break;
+    sw_index_row_t *r;
+    st = rows_push(ctx, rows, &r);
+    if (st) break;
+    snprintf(r->bridge, sizeof r->bridge, "%s", bridge);
+    r->span = spans[i];
+    snprintf(r->period, sizeof r->period, "%s", per[i]);
+    snprintf(r->baseline, sizeof r->baseline, "%s", base[i]);
+    r->json = res[i];
+    res[i] = NULL;
+  }
+  free(spans);
+  sw_archive_free_strings(per, n);
+  sw_archive_free_strings(base, n);
+  sw_archive_free_strings(res, n);
+  return st;
+}
+
+void sw_index_rows_free(sw_index_rows_t *rows) {
+  for (size_t i = 0; i < rows->n; i++) free(rows->row[i].json);
+  free(rows->row);
+  memset(rows, 0, sizeof *rows);
+}
+
+/* The table's columns: the bridge's own overview, and the line's with a bridge column. */
+typedef struct idx_cols {
+  int n;
+  const char *head[8];
+  double x[8], w[8];
+  bool right[8];
+} idx_cols_t;
+
+static const idx_cols_t bridge_cols = {7,
+                                       {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
+                                       {0, 36, 90, 150, 222, 272, 340},
+                                       {34, 52, 58, 70, 46, 62, 142},
+                                       {false, false, false, false, true, true, false}};
+static const idx_cols_t line_cols = {
+    8,
+    {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
+    {0, 80, 110, 158, 210, 270, 314, 386},
+    {78, 28, 46, 50, 58, 42, 64, 96},
+    {false, false, false, false, false, true, true, false}};
+
+static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
+                              const char *bridge, const char *dir, const char *generated) {
+  json_t *root = json_object(), *arr = json_array();
+  json_object_set_new(root, line ? "line" : "bridge", json_string(line ? line : bridge));
+  json_object_set_new(root, "generated", json_string(generated));
+  for (size_t i = 0; i < rows->n; i++) {
+    const sw_index_row_t *r = &rows->row[i];
+    json_t *o = json_object();
+    if (line) json_object_set_new(o, "bridge", json_string(r->bridge));
+    json_object_set_new(o, "span", json_integer(r->span));
+    if (!js[i]) {
+      json_object_set_new(o, "period", json_null());
+      json_object_set_new(o, "condition", json_null());
+      json_object_set_new(o, "note", json_string("not assessed yet"));
+      json_array_append_new(arr, o);
+      continue;
     }
-    json_t *o = json_object(), *fd = json_array();
-    char rep[96];
-    snprintf(rep, sizeof rep, "span-%u/%s/report.pdf", spans[i], per[i]);
-    json_object_set_new(o, "span", json_integer(spans[i]));
-    json_object_set_new(o, "period", json_string(per[i]));
-    json_object_set_new(o, "baseline", json_string(base[i]));
+    json_t *fd = json_array();
+    char rep[200];
+    if (line)
+      snprintf(rep, sizeof rep, "%s/span-%u/%s/report.pdf", r->bridge, r->span, r->period);
+    else
+      snprintf(rep, sizeof rep, "span-%u/%s/report.pdf", r->span, r->period);
+    json_object_set_new(o, "period", json_string(r->period));
+    json_object_set_new(o, "baseline", json_string(r->baseline));
     json_object_set(o, "condition", json_object_get(js[i], "condition"));
     json_object_set(o, "condition_reasons", json_object_get(js[i], "condition_reasons"));
     json_object_set(o, "f1_hz", json_object_get(js[i], "f1_hz"));
@@ -90,117 +162,169 @@ sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bri
   }
   json_object_set_new(root, "spans", arr);
   char path[4200];
-  if (st == SW_OK) {
-    snprintf(path, sizeof path, "%s/index.json", dir);
-    sw_file_tmp_t f;
-    st = sw_file_tmp_open(ctx, path, &f);
-    if (st == SW_OK && (json_dumpf(root, f.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) || fputc('\n', f.f) == EOF))
-      st = sw_fail(ctx, SW_EIO, "%s: cannot write", path);
-    if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
-    sw_file_tmp_abort(&f);
+  snprintf(path, sizeof path, "%s/index.json", dir);
+  sw_file_tmp_t f;
+  sw_status_t st = sw_file_tmp_open(ctx, path, &f);
+  if (st == SW_OK && (json_dumpf(root, f.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) || fputc('\n', f.f) == EOF))
+    st = sw_fail(ctx, SW_EIO, "%s: cannot write", path);
+  if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
+  sw_file_tmp_abort(&f);
+  json_decref(root);
+  return st;
+}
+
+static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double x0, double y,
+                     const sw_index_row_t *r, const json_t *j) {
+  const char *cond = j ? json_string_value(json_object_get(j, "condition")) : NULL;
+  char span[16], f1s[32] = "—", dms[32] = "—", finds[256] = "";
+  snprintf(span, sizeof span, "%u", r->span);
+  const char *cell[8];
+  int c = 0;
+  if (cols->n == 8) cell[c++] = r->bridge;
+  cell[c++] = span;
+  cell[c++] = j ? r->period : "—";
+  cell[c++] = j ? r->baseline : "—";
+  int cond_col = c;
+  cell[c++] = j ? (cond ? cond : "?") : "not assessed";
+  double f1 = j ? jnum(j, "f1_hz") : NAN, dm = j ? jnum(j, "d_max_mm") : NAN;
+  if (isfinite(f1)) snprintf(f1s, sizeof f1s, "%.3f", f1);
+  if (isfinite(dm)) snprintf(dms, sizeof dms, "%.3f", dm);
+  cell[c++] = f1s;
+  cell[c++] = dms;
+  size_t k, len = 0;
+  json_t *d;
+  json_array_foreach(j ? json_object_get(j, "damage") : NULL, k, d) {
+    const char *sn = json_string_value(json_object_get(d, "sensor"));
+    double al = jnum(d, "alpha_pct");
+    int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "", sn ? sn : "?", al)
+                         : snprintf(finds + len, sizeof finds - len, "%s%s", len ? ", " : "", sn ? sn : "?");
+    if (m > 0 && (size_t)m < sizeof finds - len) len += (size_t)m;
   }
-  if (st == SW_OK) {
-    long long sde;
-    bool dated;
-    st = sw_source_date(ctx, &sde, &dated);
-    snprintf(path, sizeof path, "%s/index.pdf", dir);
-    sw_file_tmp_t f;
-    if (st == SW_OK) st = sw_file_tmp_open(ctx, path, &f);
-    if (st == SW_OK) {
-      cairo_surface_t *s = cairo_pdf_surface_create_for_stream(idx_write, f.f, IDX_PAGE_W, IDX_PAGE_H);
-      char title[160], date[32];
-      snprintf(title, sizeof title, "Line overview: %s", bridge);
-      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
-      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "strainwatch " SW_VERSION);
-      if (dated) {
-        sw_time_format_utc(sde, date, sizeof date);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
-      }
-      cairo_t *cr = cairo_create(s);
-      PangoLayout *l = pango_cairo_create_layout(cr);
-      /* sizes in points on a points surface */
-      pango_cairo_context_set_resolution(pango_layout_get_context(l), 72);
-      pango_layout_context_changed(l);
-      double x0 = IDX_MARGIN, w = IDX_PAGE_W - 2 * IDX_MARGIN, y = IDX_MARGIN;
-      cairo_set_source_rgb(cr, 0, 0.2, 0.45);
-      idx_text(cr, l, x0, y, w, "DejaVu Sans Bold 16", title, false);
-      y += 28;
-      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-      char sub[200];
-      snprintf(sub, sizeof sub, "Latest assessment of every span · generated %s", generated);
-      idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sub, false);
-      y += 26;
-      static const char *const head[] = {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)",
-                                         "Findings (α)"};
-      static const double colx[] = {0, 36, 90, 150, 222, 272, 340}, colw[] = {34, 52, 58, 70, 46, 62, 142};
+  if (!len) snprintf(finds, sizeof finds, j ? "none" : "");
+  cell[c++] = finds;
+  if (j) {
+    double rgb[3];
+    condition_rgb(cond ? cond : "?", rgb);
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    cairo_new_path(cr);
+    cairo_arc(cr, x0 + cols->x[cond_col] + 6, y + 6.5, 5.5, 0, 2 * SW_PI);
+    cairo_fill(cr);
+  }
+  for (int i = 0; i < cols->n; i++) {
+    bool is_cond = i == cond_col;
+    double g = j ? 0.0 : 0.45; /* a span not assessed yet in grey */
+    cairo_set_source_rgb(cr, g, g, g);
+    double dx = is_cond && j ? 16 : 0;
+    idx_text(cr, l, x0 + cols->x[i] + dx, y, cols->w[i] - dx, is_cond && j ? "DejaVu Sans Bold 9" : "DejaVu Sans 9",
+             cell[i], cols->right[i]);
+  }
+}
+
+static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
+                             const char *bridge, const char *dir, const char *generated) {
+  long long sde;
+  bool dated;
+  sw_status_t st = sw_source_date(ctx, &sde, &dated);
+  char path[4200];
+  snprintf(path, sizeof path, "%s/index.pdf", dir);
+  sw_file_tmp_t f;
+  if (st == SW_OK) st = sw_file_tmp_open(ctx, path, &f);
+  if (st) return st;
+  const idx_cols_t *cols = line ? &line_cols : &bridge_cols;
+  cairo_surface_t *s = cairo_pdf_surface_create_for_stream(idx_write, f.f, IDX_PAGE_W, IDX_PAGE_H);
+  char title[160], date[32];
+  snprintf(title, sizeof title, "Line overview: %s", line ? line : bridge);
+  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
+  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "strainwatch " SW_VERSION);
+  if (dated) {
+    sw_time_format_utc(sde, date, sizeof date);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
+  }
+  cairo_t *cr = cairo_create(s);
+  PangoLayout *l = pango_cairo_create_layout(cr);
+  /* sizes in points on a points surface */
+  pango_cairo_context_set_resolution(pango_layout_get_context(l), 72);
+  pango_layout_context_changed(l);
+  double x0 = IDX_MARGIN, w = IDX_PAGE_W - 2 * IDX_MARGIN, y = IDX_MARGIN;
+  cairo_set_source_rgb(cr, 0, 0.2, 0.45);
+  idx_text(cr, l, x0, y, w, "DejaVu Sans Bold 16", title, false);
+  y += 28;
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  char sub[240];
+  size_t n_bad = 0, n_none = 0;
+  for (size_t i = 0; i < rows->n; i++) {
+    const char *cond = js[i] ? json_string_value(json_object_get(js[i], "condition")) : NULL;
+    if (!js[i]) n_none++;
+    else if (!cond || strcmp(cond, "good") != 0) n_bad++;
+  }
+  snprintf(sub, sizeof sub, "%zu span(s): %zu on watch or alert, %zu not assessed · generated %s",
+           rows->n, n_bad, n_none, generated);
+  idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sub, false);
+  y += 26;
+  for (size_t i = 0; i <= rows->n; i++) {
+    bool header = i == 0 || y > IDX_PAGE_H - IDX_MARGIN - IDX_ROW_H;
+    if (header && i > 0) {
+      cairo_show_page(cr);
+      y = IDX_MARGIN;
+    }
+    if (header) { /* the column heads on every page */
       cairo_set_source_rgb(cr, 0.88, 0.91, 0.95);
       cairo_rectangle(cr, x0, y - 3, w, IDX_ROW_H);
       cairo_fill(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      for (int c = 0; c < 7; c++)
-        idx_text(cr, l, x0 + colx[c], y, colw[c], "DejaVu Sans Bold 9", head[c], c == 4 || c == 5);
+      for (int c = 0; c < cols->n; c++)
+        idx_text(cr, l, x0 + cols->x[c], y, cols->w[c], "DejaVu Sans Bold 9", cols->head[c], cols->right[c]);
       y += IDX_ROW_H;
-      for (size_t i = 0; i < n; i++) {
-        if (y > IDX_PAGE_H - IDX_MARGIN - IDX_ROW_H) {
-          cairo_show_page(cr);
-          y = IDX_MARGIN;
-        }
-        const char *cond = json_string_value(json_object_get(js[i], "condition"));
-        cond = cond ? cond : "?";
-        char cell[4][64], finds[256] = "";
-        snprintf(cell[0], sizeof cell[0], "%u", spans[i]);
-        double f1 = jnum(js[i], "f1_hz"), dm = jnum(js[i], "d_max_mm");
-        if (isfinite(f1)) snprintf(cell[1], sizeof cell[1], "%.3f", f1); else snprintf(cell[1], sizeof cell[1], "—");
-        if (isfinite(dm)) snprintf(cell[2], sizeof cell[2], "%.3f", dm); else snprintf(cell[2], sizeof cell[2], "—");
-        size_t k, len = 0;
-        json_t *d;
-        json_array_foreach(json_object_get(js[i], "damage"), k, d) {
-          const char *sn = json_string_value(json_object_get(d, "sensor"));
-          double al = jnum(d, "alpha_pct");
-          int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "", sn ? sn : "?", al)
-                               : snprintf(finds + len, sizeof finds - len, "%s%s", len ? ", " : "", sn ? sn : "?");
-          if (m > 0 && (size_t)m < sizeof finds - len) len += (size_t)m;
-        }
-        if (!len) snprintf(finds, sizeof finds, "none");
-        double rgb[3];
-        condition_rgb(cond, rgb);
-        cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-        cairo_new_path(cr);
-        cairo_arc(cr, x0 + colx[3] + 6, y + 6.5, 5.5, 0, 2 * SW_PI);
-        cairo_fill(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        idx_text(cr, l, x0 + colx[0], y, colw[0], "DejaVu Sans 9", cell[0], false);
-        idx_text(cr, l, x0 + colx[1], y, colw[1], "DejaVu Sans 9", per[i], false);
-        idx_text(cr, l, x0 + colx[2], y, colw[2], "DejaVu Sans 9", base[i], false);
-        idx_text(cr, l, x0 + colx[3] + 16, y, colw[3] - 16, "DejaVu Sans Bold 9", cond, false);
-        idx_text(cr, l, x0 + colx[4], y, colw[4], "DejaVu Sans 9", cell[1], true);
-        idx_text(cr, l, x0 + colx[5], y, colw[5], "DejaVu Sans 9", cell[2], true);
-        idx_text(cr, l, x0 + colx[6], y, colw[6], "DejaVu Sans 9", finds, false);
-        cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
-        cairo_set_line_width(cr, 0.5);
-        cairo_move_to(cr, x0, y + IDX_ROW_H - 4);
-        cairo_line_to(cr, x0 + w, y + IDX_ROW_H - 4);
-        cairo_stroke(cr);
-        y += IDX_ROW_H;
-      }
-      if (n == 0) idx_text(cr, l, x0, y, w, "DejaVu Sans 9", "No span has been assessed yet.", false);
-      g_object_unref(l);
-      cairo_destroy(cr);
-      cairo_surface_finish(s);
-      cairo_status_t cs = cairo_surface_status(s);
-      cairo_surface_destroy(s);
-      if (cs != CAIRO_STATUS_SUCCESS) st = sw_fail(ctx, SW_EIO, "%s: %s", path, cairo_status_to_string(cs));
-      if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
-      sw_file_tmp_abort(&f);
+    }
+    if (i == rows->n) break;
+    draw_row(cr, l, cols, x0, y, &rows->row[i], js[i]);
+    cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
+    cairo_set_line_width(cr, 0.5);
+    cairo_move_to(cr, x0, y + IDX_ROW_H - 4);
+    cairo_line_to(cr, x0 + w, y + IDX_ROW_H - 4);
+    cairo_stroke(cr);
+    y += IDX_ROW_H;
+  }
+  if (rows->n == 0) idx_text(cr, l, x0, y, w, "DejaVu Sans 9", "No span has been assessed yet.", false);
+  g_object_unref(l);
+  cairo_destroy(cr);
+  cairo_surface_finish(s);
+  cairo_status_t cs = cairo_surface_status(s);
+  cairo_surface_destroy(s);
+  if (cs != CAIRO_STATUS_SUCCESS) st = sw_fail(ctx, SW_EIO, "%s: %s", path, cairo_status_to_string(cs));
+  if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
+  sw_file_tmp_abort(&f);
+  return st;
+}
+
+sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line, const char *bridge,
+                                  const char *dir, const char *generated) {
+  json_t **js = sw_calloc(ctx, rows->n ? rows->n : 1, sizeof *js);
+  if (!js) return SW_ENOMEM;
+  sw_status_t st = SW_OK;
+  for (size_t i = 0; i < rows->n; i++) {
+    const sw_index_row_t *r = &rows->row[i];
+    if (!r->json) continue;
+    js[i] = json_loads(r->json, 0, NULL);
+    if (!json_is_object(js[i])) {
+      st = sw_fail(ctx, SW_EDATA, "the stored assessment of bridge %s, span %u, %s is not readable", r->bridge, r->span,
+                   r->period);
+      break;
     }
   }
-  for (size_t i = 0; js && i < n; i++) json_decref(js[i]);
+  if (st == SW_OK) st = write_json(ctx, rows, js, line, bridge, dir, generated);
+  if (st == SW_OK) st = write_pdf(ctx, rows, js, line, bridge, dir, generated);
+  for (size_t i = 0; i < rows->n; i++) json_decref(js[i]);
   free(js);
-  json_decref(root);
-  free(spans);
-  sw_archive_free_strings(per, n);
-  sw_archive_free_strings(base, n);
-  sw_archive_free_strings(res, n);
+  return st;
+}
+
+sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
+                                 const char *generated) {
+  sw_index_rows_t rows = {0};
+  sw_status_t st = sw_index_rows_add_archive(ctx, &rows, a, bridge);
+  if (st == SW_OK) st = sw_report_index_write(ctx, &rows, NULL, bridge, dir, generated);
+  sw_index_rows_free(&rows);
   return st;
 }

@@ -73,10 +73,37 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
                           const sw_train_library_t *lib, const sw_span_model_t *sp, const sw_passage_features_t *f,
                           const sw_span_assessment_t *a, double zone_m, const char *period);
 
-/* The line overview of bridge in dir (OUT/<bridge>/): index.json and index.pdf with
- * the latest stored assessment of every span — period, baseline, condition, f1,
- * d_max, findings with α — and the relative path of its report; generated is the
+/* ---- overviews: the latest condition of many spans ---- */
+
+/* One row: a span's latest stored assessment (json NULL: none yet). */
+typedef struct sw_index_row {
+  char bridge[SW_ID_MAX];
+  unsigned span;
+  char period[16], baseline[16];
+  char *json;
+} sw_index_row_t;
+
+typedef struct sw_index_rows {
+  sw_index_row_t *row;
+  size_t n, cap;
+} sw_index_rows_t;
+
+/* Appends the latest stored assessment of every span of bridge in archive a. */
+sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a, const char *bridge);
+/* Appends a span that has no assessment yet. */
+sw_status_t sw_index_rows_add_empty(sw_ctx_t *ctx, sw_index_rows_t *rows, const char *bridge, unsigned span);
+void sw_index_rows_free(sw_index_rows_t *rows);
+
+/* Writes an overview into dir: index.json and index.pdf, a row per span with period,
+ * baseline, condition, f1, d_max, findings with α and the relative path of its
+ * report. For one bridge (line NULL; dir is OUT/<bridge>/) or for a whole line (line
+ * its name; dir is OUT/, rows of several bridges, a bridge column). generated is the
  * time printed. Both written atomically; PDF dates from SOURCE_DATE_EPOCH. */
+sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line, const char *bridge,
+                                  const char *dir, const char *generated);
+
+/* The overview of bridge in dir (OUT/<bridge>/) from the latest stored assessment of
+ * every span in archive a. */
 sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
                                  const char *generated);
 
