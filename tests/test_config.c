@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "check.h"
 #include "sw_config.h"
@@ -503,7 +504,131 @@ static void test_errors(void) {
   }
 }
 
+/* ---- line files ---- */
+
+static void write_text(const char *path, const char *text) {
+  FILE *f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (!f) return;
+  fputs(text, f);
+  fclose(f);
+}
+
+/* the minimal bridge under another name, with or without a sensor on span 2 */
+static void write_bridge(const char *dir, const char *file, const char *name, bool span2) {
+  char path[512], *text = malloc(sizeof minimal_yaml + 256);
+  const char *rest = strstr(minimal_yaml, "  section:");
+  snprintf(text, sizeof minimal_yaml + 256, "bridge:\n  name: %s\n%s%s", name, rest,
+           span2 ? "  - {id: B1, span: 2, x_m: 9.5}\n" : "");
+  snprintf(path, sizeof path, "%s/%s", dir, file);
+  write_text(path, text);
+  free(text);
+}
+
+static sw_status_t load_line(const char *dir, const char *text, sw_line_t **line, sw_ctx_t *ctx) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/line.yaml", dir);
+  write_text(path, text);
+  sw_ctx_init(ctx);
+  return sw_line_load_file(ctx, path, line);
+}
+
+static void bad_line(const char *dir, const char *text, sw_status_t want, const char *fragment) {
+  sw_ctx_t ctx;
+  sw_line_t *line = (sw_line_t *)1;
+  sw_status_t st = load_line(dir, text, &line, &ctx);
+  CHECK(st == want);
+  CHECK(line == NULL);
+  CHECK_CONTAINS(ctx.msg, "line.yaml");
+  CHECK_CONTAINS(ctx.msg, fragment);
+  if (st == SW_OK) sw_line_destroy(line);
+}
+
+static void test_line(void) {
+  char dir[] = "/tmp/sw-test-line-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  char sub[600];
+  snprintf(sub, sizeof sub, "%s/conf", dir);
+  CHECK(mkdir(sub, 0777) == 0);
+  write_bridge(sub, "a.yaml", "bridge-a", true);
+  write_bridge(dir, "b.yaml", "bridge-b", false);
+  write_bridge(dir, "c.yaml", "bridge-a", false);
+  sw_ctx_t ctx;
+  sw_line_t *line = NULL;
+  CHECK(load_line(dir,
+                  "line:\n  name: l-1\n  bridges:\n    - {config: conf/a.yaml, inbox: a/in}\n"
+                  "    - {config: b.yaml}\n",
+                  &line, &ctx) == SW_OK);
+  if (line) {
+    CHECK_STR(line->file->name, "l-1");
+    CHECK(line->file->bridges_count == 2);
+    CHECK_STR(line->cfg[0]->bridge.name, "bridge-a");
+    CHECK_STR(line->file->bridges[0].inbox, "a/in");
+    CHECK(line->file->bridges[1].inbox == NULL);
+    /* configurations relative to the line file's folder */
+    char want[600];
+    snprintf(want, sizeof want, "%s/conf/a.yaml", dir);
+    CHECK_STR(line->config_path[0], want);
+    /* units: spans with sensors, bridge by bridge, spans ascending */
+    CHECK(line->n_units == 3);
+    if (line->n_units == 3) {
+      CHECK(line->units[0].bridge == 0 && line->units[0].span == 1);
+      CHECK(line->units[1].bridge == 0 && line->units[1].span == 2);
+      CHECK(line->units[2].bridge == 1 && line->units[2].span == 1);
+    }
+  }
+  sw_line_destroy(line);
+  sw_line_destroy(NULL);
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: conf/a.yaml}\n    - {config: c.yaml}\n", SW_ECONFIG,
+           "line.yaml:5:16: bridge 'bridge-a' is in the line twice (bridges 1 and 2)");
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: none.yaml}\n", SW_ENOINPUT, "line.yaml:4:16: bridge 1:");
+  bad_line(dir, "line:\n  name: ../up\n  bridges:\n    - {config: b.yaml}\n", SW_ECONFIG, "line.name");
+  static const char *const inboxes[] = {"/abs", "../x", "a/../b", "a//b", "a/", ".hidden", "a b"};
+  for (size_t i = 0; i < sizeof inboxes / sizeof inboxes[0]; i++) {
+    char text[256];
+    snprintf(text, sizeof text, "line:\n  name: l\n  bridges:\n    - {config: b.yaml, inbox: \"%s\"}\n", inboxes[i]);
+    bad_line(dir, text, SW_ECONFIG, "line.bridges[1].inbox");
+  }
+  bad_line(dir, "line:\n  name: l\n  bridges: []\n", SW_ECONFIG, "line.yaml:3:");
+  bad_line(dir, "line:\n  name: l\n  bridge:\n    - {config: b.yaml}\n", SW_ECONFIG, "line.yaml:3:");
+  bad_line(dir, "", SW_ECONFIG, "empty file");
+  /* a bridge's own error names its file */
+  char bad_cfg[700];
+  snprintf(bad_cfg, sizeof bad_cfg, "%s/broken.yaml", dir);
+  write_text(bad_cfg, "bridge:\n  name: x\n");
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: broken.yaml}\n", SW_ECONFIG, "broken.yaml");
+  /* a bridge with no sensed span gives no unit; a line of such none at all */
+  write_text(bad_cfg, minimal_yaml);
+  char nos[700];
+  snprintf(nos, sizeof nos, "%s/nosens.yaml", dir);
+  {
+    char *t = strdup(minimal_yaml);
+    char *cut = strstr(t, "sensors:");
+    *cut = '\0';
+    write_text(nos, t);
+    free(t);
+  }
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: nosens.yaml}\n", SW_ECONFIG, "no bridge of line 'l' has a span with sensors");
+  /* the baseline period of a configuration */
+  sw_config_t *cfg = NULL;
+  char *y = malloc(sizeof minimal_yaml + 64);
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {baseline: \"2026-10\"}\n", minimal_yaml);
+  sw_ctx_init(&ctx);
+  CHECK(sw_config_load_string(&ctx, y, strlen(y), "b.yaml", &cfg) == SW_OK);
+  if (cfg) CHECK_STR(cfg->assessment.baseline, "2026-10");
+  sw_config_destroy(cfg);
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {baseline: \"2026-W41\"}\n", minimal_yaml);
+  bad_yaml(y, strlen(y), "not a period of assessment.period");
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {baseline: \"October\"}\n", minimal_yaml);
+  bad_yaml(y, strlen(y), "assessment.baseline: 'October' is not a period id");
+  free(y);
+  char cmd[700];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  CHECK(system(cmd) == 0);
+}
+
 int main(void) {
+  test_line();
   test_preset();
   test_defaults();
   test_round_trip();

@@ -132,7 +132,65 @@ static void test_time(void) {
   CHECK_STR(b, "2026-W53"); /* 2027-01-01 is a Friday of the 53rd week of 2026 */
 }
 
+static void shard_env(const char *id, const char *count, const char *lo, const char *hi) {
+  const char *names[4] = {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN",
+                          "SLURM_ARRAY_TASK_MAX"};
+  const char *vals[4] = {id, count, lo, hi};
+  for (int i = 0; i < 4; i++)
+    if (vals[i]) setenv(names[i], vals[i], 1);
+    else unsetenv(names[i]);
+}
+
+static void test_shard(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_shard_t sh;
+  CHECK(sw_shard_parse(&ctx, "2/4", &sh) == SW_OK && sh.index == 1 && sh.count == 4);
+  CHECK(sw_shard_parse(&ctx, "1/1", &sh) == SW_OK && sh.index == 0 && sh.count == 1);
+  static const char *const bad[] = {"0/4", "5/4", "1/0", "x", "1/", "/2", "-1/3", "1/2x", "2 /3", "1/100001", ""};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    sw_ctx_clear(&ctx);
+    CHECK(sw_shard_parse(&ctx, bad[i], &sh) == SW_EUSAGE);
+    CHECK_CONTAINS(ctx.msg, "expected I/N");
+  }
+  CHECK(sw_shard_parse(&ctx, NULL, &sh) == SW_EUSAGE);
+  /* every unit in exactly one shard, round robin */
+  for (unsigned n = 1; n <= 7; n++)
+    for (size_t k = 0; k < 30; k++) {
+      unsigned owners = 0, owner = 0;
+      for (unsigned i = 0; i < n; i++) {
+        sw_shard_t s = {i, n};
+        if (sw_shard_has(&s, k)) owners++, owner = i;
+      }
+      CHECK(owners == 1 && owner == k % n);
+    }
+  /* Slurm's variables */
+  bool found = true;
+  shard_env(NULL, NULL, NULL, NULL);
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_OK && !found);
+  shard_env("4", "3", "2", "4");
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_OK && found && sh.index == 2 && sh.count == 3);
+  shard_env("0", "5", NULL, NULL);
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_OK && found && sh.index == 0 && sh.count == 5);
+  shard_env("11", NULL, "10", "12");
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_OK && found && sh.index == 1 && sh.count == 3);
+  sw_ctx_clear(&ctx);
+  shard_env("7", NULL, NULL, NULL);
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_EUSAGE && !found);
+  CHECK_CONTAINS(ctx.msg, "give --shard");
+  sw_ctx_clear(&ctx);
+  shard_env("9", "3", "0", "8"); /* a stepped array 0-8:4 has 3 tasks but id 9 - 0 >= 3 */
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "does not fit");
+  sw_ctx_clear(&ctx);
+  shard_env("x", "3", NULL, NULL);
+  CHECK(sw_shard_from_env(&ctx, &sh, &found) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "SLURM_ARRAY_TASK_ID=\"x\"");
+  shard_env(NULL, NULL, NULL, NULL);
+}
+
 int main(void) {
+  test_shard();
   test_status();
   test_format();
   test_rng();
