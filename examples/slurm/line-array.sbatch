@@ -14,7 +14,7 @@
 #SBATCH --job-name=strainwatch-line
 #SBATCH --array=0-15
 #SBATCH --cpus-per-task=1
-#SBATCH --mem-per-cpu=2G
+#SBATCH --mem-per-cpu=1G
 #SBATCH --time=02:00:00
 #SBATCH --output=strainwatch-line-%A_%a.log
 set -u

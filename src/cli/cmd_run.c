@@ -91,6 +91,53 @@ static int exit_code(const run_tally_t *t, bool rejected) {
   return t->failed || t->uncalibrated || rejected ? 1 : 0;
 }
 
+/* Calibrates span of archive against the configuration's assessment.baseline when
+ * it has none yet and a later period has passages (the baseline period is over).
+ * False when the calibration failed (counted in t and logged, naming the span). */
+static bool calibrate_if_due(cli_globals_t *g, const sw_config_t *cfg, const char *cfg_path, const char *archive,
+                             unsigned span, long jobs, run_tally_t *t) {
+  const char *base = cfg->assessment.baseline, *bridge = cfg->bridge.name;
+  if (!base || access(archive, F_OK) != 0) return true;
+  sw_archive_t *a = NULL;
+  bool have = false, later = false, in_base = false;
+  char cb[16], *params = NULL;
+  sw_period_info_t *pi = NULL;
+  size_t np = 0;
+  long long b0, b1;
+  sw_period_unit_t pu;
+  sw_status_t st = sw_archive_open(&g->ctx, archive, &a);
+  if (st == SW_OK) st = sw_archive_get_calibration(&g->ctx, a, bridge, span, base, &have, cb, sizeof cb, &params);
+  if (st == SW_OK) st = sw_archive_list_periods(&g->ctx, a, &pi, &np);
+  if (st == SW_OK) st = sw_period_parse(&g->ctx, base, &b0, &b1, &pu);
+  for (size_t i = 0; st == SW_OK && i < np; i++) {
+    if (pi[i].span != span) continue;
+    if (strcmp(pi[i].id, base) == 0) in_base = true;
+    if (pi[i].first_start_s >= b1) later = true;
+  }
+  free(pi);
+  free(params);
+  sw_archive_close(a);
+  int rc = st == SW_OK ? 0 : sw_status_exit_code(st);
+  if (st == SW_OK && !have && later && in_base) {
+    char span_s[16], jobs_s[16];
+    snprintf(span_s, sizeof span_s, "%u", span);
+    snprintf(jobs_s, sizeof jobs_s, "%ld", jobs);
+    char *cal[14] = {"calibrate", "-a", (char *)archive, "--baseline", (char *)base, "--span", span_s,
+                     "--jobs", jobs_s, NULL};
+    if (cfg_path) cal[9] = "-c", cal[10] = (char *)cfg_path, cal[11] = NULL;
+    if (g->ctx.verbosity >= SW_NORMAL)
+      fprintf(stderr, "strainwatch run: %s span %u: calibrating against baseline %s\n", bridge, span, base);
+    rc = cli_run_command(g, cli_cmd_calibrate, cal, g->ctx.verbosity >= SW_NORMAL ? 2 : -1);
+  }
+  if (rc == 0) return true;
+  t->failed++;
+  if (!t->worst) t->worst = rc == 1 ? 70 : rc;
+  sw_log(&g->ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span, base,
+         rc, st ? ": " : "", st ? g->ctx.msg : "");
+  sw_ctx_clear(&g->ctx);
+  return false;
+}
+
 /* ---- a whole line ---- */
 
 typedef struct unit_claim {
@@ -158,45 +205,7 @@ static void run_unit(cli_globals_t *g, const sw_line_t *line, char **roots, size
     sw_log(&g->ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
   }
   /* 2. the baseline's calibration, once a later period has passages */
-  const char *base = cfg->assessment.baseline;
-  if (st == SW_OK && base && access(archive, F_OK) == 0) {
-    sw_archive_t *a = NULL;
-    bool have = false, later = false, in_base = false;
-    char cb[16], *params = NULL;
-    sw_period_info_t *pi = NULL;
-    size_t np = 0;
-    long long b0, b1;
-    sw_period_unit_t pu;
-    st = sw_archive_open(&g->ctx, archive, &a);
-    if (st == SW_OK) st = sw_archive_get_calibration(&g->ctx, a, bridge, un->span, base, &have, cb, sizeof cb, &params);
-    if (st == SW_OK) st = sw_archive_list_periods(&g->ctx, a, &pi, &np);
-    if (st == SW_OK) st = sw_period_parse(&g->ctx, base, &b0, &b1, &pu);
-    for (size_t i = 0; st == SW_OK && i < np; i++) {
-      if (pi[i].span != un->span) continue;
-      if (strcmp(pi[i].id, base) == 0) in_base = true;
-      if (pi[i].first_start_s >= b1) later = true;
-    }
-    free(pi);
-    free(params);
-    sw_archive_close(a);
-    if (st == SW_OK && !have && later && in_base) {
-      char span_s[16], jobs_s[16];
-      snprintf(span_s, sizeof span_s, "%u", un->span);
-      snprintf(jobs_s, sizeof jobs_s, "%ld", jobs);
-      char *cal[] = {"calibrate", "-c", (char *)cfg_path, "-a", archive, "--baseline", (char *)base,
-                     "--span", span_s, "--jobs", jobs_s, NULL};
-      if (g->ctx.verbosity >= SW_NORMAL)
-        fprintf(stderr, "strainwatch run: %s span %u: calibrating against baseline %s\n", bridge, un->span, base);
-      int rc = cli_run_command(g, cli_cmd_calibrate, cal, 2);
-      if (rc != 0) {
-        t->failed++;
-        if (!t->worst) t->worst = rc == 1 ? 70 : rc;
-        sw_log(&g->ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)", bridge, un->span,
-               base, rc);
-        return;
-      }
-    }
-  }
+  if (st == SW_OK && !calibrate_if_due(g, cfg, cfg_path, archive, un->span, jobs, t)) return;
   /* 3. the reports of the periods that changed; the overviews come from 'index' */
   char threads[16];
   snprintf(threads, sizeof threads, "%ld", jobs);
@@ -363,6 +372,9 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   run_tally_t t = {0};
   sw_config_t *cfg = NULL;
   sw_status_t st = cli_load_config(g, cfg_path, &cfg);
+  long cal_jobs = jobs ? jobs : sysconf(_SC_NPROCESSORS_ONLN);
+  for (unsigned s = 1; st == SW_OK && s <= cfg->bridge.spans_count; s++)
+    if (sw_config_span_sensed(cfg, s)) calibrate_if_due(g, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t);
   if (st == SW_OK) st = report_due(g, cfg_path, cfg->bridge.name, archive, out, 0, NULL, &t);
   sw_config_destroy(cfg);
   bool tty = g->progress == CLI_PROGRESS_ALWAYS || (g->progress == CLI_PROGRESS_AUTO && isatty(2));

@@ -667,6 +667,12 @@ sw_status_t sw_config_load_preset(sw_ctx_t *ctx, const char *name, sw_config_t *
   return sw_config_load_string(ctx, (const char *)a->data, a->size, label, out);
 }
 
+bool sw_config_span_sensed(const sw_config_t *cfg, unsigned span) {
+  for (unsigned k = 0; k < cfg->sensors_count; k++)
+    if (cfg->sensors[k].span == span) return true;
+  return false;
+}
+
 double sw_config_span_stiffness_factor(const sw_config_t *cfg, unsigned i) {
   const sw_cfg_span_t *s = &cfg->bridge.spans[i];
   return s->has_stiffness_factor ? s->stiffness_factor : cfg->bridge.section.stiffness_factor;
@@ -951,11 +957,8 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
   /* the units: spans with sensors (a span without is never assessed) */
   for (unsigned i = 0; st == SW_OK && i < nb; i++) {
     const sw_config_t *cfg = line->cfg[i];
-    for (unsigned s = 1; s <= cfg->bridge.spans_count; s++) {
-      bool sensed = false;
-      for (unsigned k = 0; k < cfg->sensors_count && !sensed; k++) sensed = cfg->sensors[k].span == s;
-      if (sensed) line->units[line->n_units++] = (sw_line_unit_t){i, s};
-    }
+    for (unsigned s = 1; s <= cfg->bridge.spans_count; s++)
+      if (sw_config_span_sensed(cfg, s)) line->units[line->n_units++] = (sw_line_unit_t){i, s};
   }
   if (st == SW_OK && line->n_units == 0)
     st = sw_fail(ctx, SW_ECONFIG, "%s: no bridge of line '%s' has a span with sensors, expected at least one", path,

@@ -282,6 +282,8 @@ sw_status_t sw_config_load_preset(sw_ctx_t *ctx, const char *name, sw_config_t *
 /* Loads from memory; label names the source in messages. */
 sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
                                   sw_config_t **out);
+/* Whether span (1-based) has at least one sensor. */
+bool sw_config_span_sensed(const sw_config_t *cfg, unsigned span);
 /* Frees a configuration; accepts NULL. */
 void sw_config_destroy(sw_config_t *cfg);
 

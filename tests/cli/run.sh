@@ -74,4 +74,15 @@ check '[ $? -eq 64 ]' "no --inbox: 64"
 check '[ $? -eq 1 ] && grep -q "span 2, period 2026-09: not reported" "$T/err" && grep -q calibrate "$T/err"' \
   "uncalibrated: named, exit 1"
 check '[ "$(sqlite3 "$T/u.db" "select count(*) from reports")" = 0 ]' "and left due"
+# a configured baseline: calibrated by run once a later period has passages
+"$BIN" config show | sed 's/^  period: month$/  period: month\n  baseline: "2026-09"/; s/^    alpha_min_pct: 5$/    alpha_min_pct: 10/;
+  s/^    alpha_max_pct: 50$/    alpha_max_pct: 40/; s/^    alpha_step_pct: 5$/    alpha_step_pct: 15/; s/^    fit_degree: 2$/    fit_degree: 1/' > "$T/based.yaml"
+"$BIN" -q run -c "$T/based.yaml" -a "$T/b.db" --inbox "$T/in2" -o "$T/b" > /dev/null 2> "$T/err"
+check '[ $? -eq 1 ] && [ "$(sqlite3 "$T/b.db" "select count(*) from calibrations")" = 0 ]' \
+  "baseline period not over yet: no calibration, left due ($(tail -c 200 "$T/err"))"
+"$BIN" -q simulate -o "$T/in2" --period 2026-10 --passages 3 --seed 2 > /dev/null 2>&1
+"$BIN" -q run -c "$T/based.yaml" -a "$T/b.db" --inbox "$T/in2" -o "$T/b" > "$T/paths" 2> "$T/err"
+check '[ $? -eq 0 ] && [ "$(sqlite3 "$T/b.db" "select baseline, span from calibrations")" = "2026-09|2" ] &&
+       [ "$(sqlite3 "$T/b.db" "select count(*) from reports")" = 2 ]' \
+  "assessment.baseline: run calibrates span 2 once 2026-10 arrived, reports both periods ($(tail -c 300 "$T/err"))"
 finish
