@@ -190,6 +190,11 @@ static void run_unit(cli_globals_t *g, const sw_line_t *line, char **roots, size
   if (st == SW_OK && snprintf(dir, sizeof dir, "%s/%s", adir, bridge) >= (int)sizeof dir)
     st = sw_fail(&g->ctx, SW_ECANTCREAT, "%.80s...: path too long", adir);
   if (st == SW_OK) st = sw_mkdir_p(&g->ctx, dir);
+  /* one run at a time on an archive: another on this span stops it here */
+  sw_lock_t lock = {-1};
+  char lock_path[4300];
+  snprintf(lock_path, sizeof lock_path, "%s.run-lock", archive);
+  if (st == SW_OK) st = sw_lock_take(&g->ctx, lock_path, archive, &lock);
   /* 1. what is new in the bridge's inbox folder */
   if (st == SW_OK && access(roots[un->bridge], R_OK | X_OK) == 0) {
     unit_claim_t c = {line, roots, u};
@@ -205,7 +210,10 @@ static void run_unit(cli_globals_t *g, const sw_line_t *line, char **roots, size
     sw_log(&g->ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
   }
   /* 2. the baseline's calibration, once a later period has passages */
-  if (st == SW_OK && !calibrate_if_due(g, cfg, cfg_path, archive, un->span, jobs, t)) return;
+  if (st == SW_OK && !calibrate_if_due(g, cfg, cfg_path, archive, un->span, jobs, t)) {
+    sw_lock_release(&lock);
+    return;
+  }
   /* 3. the reports of the periods that changed; the overviews come from 'index' */
   char threads[16];
   snprintf(threads, sizeof threads, "%ld", jobs);
@@ -218,6 +226,7 @@ static void run_unit(cli_globals_t *g, const sw_line_t *line, char **roots, size
     sw_log(&g->ctx, SW_LOG_ERROR, "bridge %s, span %u: %s", bridge, un->span, g->ctx.msg);
     sw_ctx_clear(&g->ctx);
   }
+  sw_lock_release(&lock);
 }
 
 static int run_line(cli_globals_t *g, const char *line_path, const char *adir, const char *inbox, const char *out,
@@ -271,6 +280,9 @@ static int run_line(cli_globals_t *g, const char *line_path, const char *adir, c
             t.due, t.written, t.uncalibrated, t.failed, rejected ? "; some records were rejected (see above)" : "");
   return exit_code(&t, rejected);
 }
+
+static int run_bridge(cli_globals_t *g, const char *cfg_path, const char *archive, const char *inbox, const char *out,
+                      long jobs);
 
 int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
@@ -358,7 +370,19 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
     return run_line(g, line_path, archive, inbox, out, &sh, sharded, jobs);
   }
 
-  /* one bridge, one archive */
+  /* one bridge, one archive, one run at a time on it */
+  sw_lock_t lock = {-1};
+  char lock_path[4200];
+  if (snprintf(lock_path, sizeof lock_path, "%s.run-lock", archive) >= (int)sizeof lock_path)
+    return cli_usage_error(g, "run", "-a %.80s...: path too long", archive);
+  if (sw_lock_take(&g->ctx, lock_path, archive, &lock) != SW_OK) return cli_fail(g, g->ctx.status);
+  int rc = run_bridge(g, cfg_path, archive, inbox, out, jobs);
+  sw_lock_release(&lock);
+  return rc;
+}
+
+static int run_bridge(cli_globals_t *g, const char *cfg_path, const char *archive, const char *inbox, const char *out,
+                      long jobs) {
   char *ing[8] = {"ingest", "-a", (char *)archive, NULL};
   int k = 3;
   char jobs_s[16];

@@ -1,6 +1,7 @@
 /* Global options, the command table and dispatch. */
 #include <fcntl.h>
 #include <getopt.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -107,6 +108,9 @@ void cli_thread_setup(void) {
 }
 
 int sw_cli_main(int argc, char **argv) {
+  /* a file size limit (ulimit -f) then fails the write with EFBIG, reported like a
+   * full disk, instead of killing the process halfway through */
+  signal(SIGXFSZ, SIG_IGN);
   cli_thread_setup();
   cli_globals_t g;
   sw_ctx_init(&g.ctx);

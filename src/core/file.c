@@ -1,7 +1,11 @@
 /* Files written atomically: a temporary name in the same folder, renamed into place. */
 #include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "sw_core.h"
@@ -27,8 +31,17 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t) 
 
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
   if (!t->f) return sw_fail(ctx, SW_EIO, "%s: not open", t->path);
-  int bad = ferror(t->f);
-  int e = bad ? EIO : 0;
+  int bad = ferror(t->f) || t->err;
+  int e = bad ? (t->err ? t->err : EIO) : 0;
+  if (bad && !t->err) {
+    /* a write failed earlier and its errno is gone: name the usual cause */
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", t->path);
+    char *slash = strrchr(dir, '/');
+    if (slash) *slash = '\0'; else snprintf(dir, sizeof dir, ".");
+    struct statvfs v;
+    if (statvfs(dir, &v) == 0 && (unsigned long long)v.f_bavail * v.f_frsize < (1ull << 20)) e = ENOSPC;
+  }
   if (fflush(t->f) != 0) bad = 1, e = errno;
   if (!bad && fsync(fileno(t->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
   if (fclose(t->f) != 0 && !bad) bad = 1, e = errno;
@@ -46,6 +59,13 @@ sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
   }
   t->tmp[0] = '\0';
   return SW_OK;
+}
+
+bool sw_file_tmp_write(sw_file_tmp_t *t, const void *data, size_t n) {
+  errno = 0;
+  if (fwrite(data, 1, n, t->f) == n) return true;
+  if (!t->err) t->err = errno ? errno : EIO;
+  return false;
 }
 
 void sw_file_tmp_abort(sw_file_tmp_t *t) {
@@ -72,4 +92,36 @@ sw_status_t sw_mkdir_p(sw_ctx_t *ctx, const char *path) {
   if (stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode))
     return sw_fail(ctx, SW_ECANTCREAT, "%s: exists and is not a folder", buf);
   return SW_OK;
+}
+
+sw_status_t sw_lock_take(sw_ctx_t *ctx, const char *path, const char *what, sw_lock_t *l) {
+  l->fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (l->fd < 0) return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the lock file: %s", path, strerror(errno));
+  if (flock(l->fd, LOCK_EX | LOCK_NB) != 0) {
+    int e = errno;
+    char buf[32] = "";
+    ssize_t n = pread(l->fd, buf, sizeof buf - 1, 0);
+    buf[n > 0 ? n : 0] = '\0';
+    long pid = strtol(buf, NULL, 10);
+    close(l->fd);
+    l->fd = -1;
+    if (e != EWOULDBLOCK)
+      return sw_fail(ctx, SW_EIO, "%s: cannot lock: %s", path, strerror(e));
+    if (pid > 0)
+      return sw_fail(ctx, SW_EBUSY, "%s: another strainwatch process (pid %ld) is at work on it; this one stops, "
+                     "try again when that one has finished", what, pid);
+    return sw_fail(ctx, SW_EBUSY, "%s: another strainwatch process is at work on it; this one stops, try again "
+                   "when that one has finished", what);
+  }
+  char buf[32];
+  int n = snprintf(buf, sizeof buf, "%ld\n", (long)getpid());
+  if (ftruncate(l->fd, 0) != 0 || pwrite(l->fd, buf, (size_t)n, 0) != n) {
+    /* the lock holds without the pid; only the message loses it */
+  }
+  return SW_OK;
+}
+
+void sw_lock_release(sw_lock_t *l) {
+  if (l->fd >= 0) close(l->fd); /* closing releases the flock */
+  l->fd = -1;
 }

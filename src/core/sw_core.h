@@ -21,7 +21,8 @@
   X(SW_EIO, 74, "input/output error")                                            \
   X(SW_ECONFIG, 78, "bad configuration")                                         \
   X(SW_ENOMEM, 71, "out of memory")                                              \
-  X(SW_ENUMERIC, 70, "numerical failure")
+  X(SW_ENUMERIC, 70, "numerical failure")                                       \
+  X(SW_EBUSY, 75, "busy: another process is at work on it, try again later")
 
 typedef enum sw_status {
 #define SW_X_ENUM(name, code, msg) name,
@@ -172,6 +173,7 @@ typedef struct sw_file_tmp {
   FILE *f;
   char path[4096];
   char tmp[4096];
+  int err; /* errno of the first failed sw_file_tmp_write (0: none) */
 } sw_file_tmp_t;
 
 /* Opens path for writing through a temporary file. SW_ECANTCREAT, naming path and
@@ -181,6 +183,21 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t);
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t);
 /* Closes and removes the temporary file. Safe after a failed open or a commit. */
 void sw_file_tmp_abort(sw_file_tmp_t *t);
+/* Writes n bytes; false on a short write, its errno kept in t->err for the message of
+ * sw_file_tmp_commit (a full disk, a file size limit). */
+bool sw_file_tmp_write(sw_file_tmp_t *t, const void *data, size_t n);
+
+/* An exclusive lock held through a lock file (flock), released by sw_lock_release or
+ * by the end of the process however it ends (a SIGKILL included). */
+typedef struct sw_lock {
+  int fd;
+} sw_lock_t;
+
+/* Takes the lock of lock file path (created if missing; the holder's process id is
+ * written in it) without waiting. SW_EBUSY naming what and the holder's pid when
+ * another process holds it; SW_ECANTCREAT when the file cannot be made. */
+sw_status_t sw_lock_take(sw_ctx_t *ctx, const char *path, const char *what, sw_lock_t *l);
+void sw_lock_release(sw_lock_t *l);
 
 /* mkdir -p: creates path and its missing parents (another process creating them at
  * the same time is fine). SW_ECANTCREAT naming the folder that could not be made,

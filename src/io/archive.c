@@ -358,6 +358,12 @@ static sw_status_t db_fail(sw_ctx_t *ctx, const sw_archive_t *a, int rc, const c
   case SQLITE_READONLY: return sw_fail(ctx, SW_EIO, "%s: %s: archive is read-only (%s)", a->path, what, why);
   case SQLITE_NOMEM: return sw_fail(ctx, SW_ENOMEM, "%s: %s: out of memory", a->path, what);
   case SQLITE_CONSTRAINT: return sw_fail(ctx, SW_EDATA, "%s: %s: %s", a->path, what, why);
+  case SQLITE_IOERR: {
+    /* the system's reason: a file size limit, a vanished disk */
+    int e = a->db ? sqlite3_system_errno(a->db) : 0;
+    if (e) return sw_fail(ctx, SW_EIO, "%s: %s: %s (%s)", a->path, what, why, strerror(e));
+    return sw_fail(ctx, SW_EIO, "%s: %s: %s", a->path, what, why);
+  }
   default: return sw_fail(ctx, SW_EIO, "%s: %s: %s", a->path, what, why);
   }
 }

@@ -14,9 +14,16 @@
 /* PNGs larger than this on either side are refused (a typo, not a figure). */
 #define PNG_MAX_PX 20000
 
-static cairo_status_t file_write(void *closure, const unsigned char *data, unsigned int length) {
-  FILE *f = closure;
-  return fwrite(data, 1, length, f) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+cairo_status_t sw_cairo_write_tmp(void *closure, const unsigned char *data, unsigned int n) {
+  return sw_file_tmp_write(closure, data, n) ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+sw_status_t sw_cairo_write_failed(sw_ctx_t *ctx, sw_file_tmp_t *t, const char *kind, cairo_status_t cs) {
+  int e = t->err;
+  char path[sizeof t->path];
+  snprintf(path, sizeof path, "%s", t->path);
+  sw_file_tmp_abort(t);
+  return sw_fail(ctx, SW_EIO, "%s: cannot write %s: %s", path, kind, e ? strerror(e) : cairo_status_to_string(cs));
 }
 
 sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px,
@@ -48,12 +55,9 @@ sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, i
     cairo_surface_destroy(s);
     return st;
   }
-  cairo_status_t cs = cairo_surface_write_to_png_stream(s, file_write, t.f);
+  cairo_status_t cs = cairo_surface_write_to_png_stream(s, sw_cairo_write_tmp, &t);
   cairo_surface_destroy(s);
-  if (cs != CAIRO_STATUS_SUCCESS) {
-    sw_file_tmp_abort(&t);
-    return sw_fail(ctx, SW_EIO, "%s: cannot write PNG: %s", path, cairo_status_to_string(cs));
-  }
+  if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(ctx, &t, "PNG", cs);
   return sw_file_tmp_commit(ctx, &t);
 }
 
@@ -79,7 +83,7 @@ sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, d
   sw_file_tmp_t t;
   st = sw_file_tmp_open(ctx, path, &t);
   if (st != SW_OK) return st;
-  cairo_surface_t *s = cairo_pdf_surface_create_for_stream(file_write, t.f, w_pt, h_pt);
+  cairo_surface_t *s = cairo_pdf_surface_create_for_stream(sw_cairo_write_tmp, &t, w_pt, h_pt);
   if (dated) {
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
@@ -97,9 +101,6 @@ sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, d
     sw_file_tmp_abort(&t);
     return sw_fail_prefix(ctx, "%s", path);
   }
-  if (cs != CAIRO_STATUS_SUCCESS) {
-    sw_file_tmp_abort(&t);
-    return sw_fail(ctx, SW_EIO, "%s: cannot write PDF: %s", path, cairo_status_to_string(cs));
-  }
+  if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(ctx, &t, "PDF", cs);
   return sw_file_tmp_commit(ctx, &t);
 }

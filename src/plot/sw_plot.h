@@ -123,6 +123,11 @@ sw_axes_t *sw_chart_axes(sw_chart_t *c, size_t i);
  * when a panel has nothing to draw or the rectangle is too small for the text. The tick
  * label boxes of this drawing can be read afterwards (sw_axes_tick_labels). */
 sw_status_t sw_chart_draw(sw_ctx_t *ctx, sw_chart_t *c, cairo_t *cr, double x, double y, double w, double h);
+/* Cairo's stream writer onto an atomic file (closure: the sw_file_tmp_t), for PNG and
+ * PDF surfaces; a failed write keeps its errno for the message. */
+cairo_status_t sw_cairo_write_tmp(void *closure, const unsigned char *data, unsigned int n);
+/* SW_EIO "PATH: cannot write KIND: why" after cairo failed writing t (aborted). */
+sw_status_t sw_cairo_write_failed(sw_ctx_t *ctx, sw_file_tmp_t *t, const char *kind, cairo_status_t cs);
 /* Writes a PNG of w_px x h_px pixels at dpi (text sizes are points, so they scale
  * with dpi), white background, atomically (temporary file then rename). */
 sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px,

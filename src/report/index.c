@@ -16,9 +16,6 @@
 #define IDX_MARGIN 56.7 /* 20 mm */
 #define IDX_ROW_H 22.0
 
-static cairo_status_t idx_write(void *closure, const unsigned char *data, unsigned int len) {
-  return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
 
 static void idx_text(cairo_t *cr, PangoLayout *l, double x, double y, double w, const char *font, const char *s,
                      bool right) {
@@ -231,7 +228,7 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t 
   if (st == SW_OK) st = sw_file_tmp_open(ctx, path, &f);
   if (st) return st;
   const idx_cols_t *cols = line ? &line_cols : &bridge_cols;
-  cairo_surface_t *s = cairo_pdf_surface_create_for_stream(idx_write, f.f, IDX_PAGE_W, IDX_PAGE_H);
+  cairo_surface_t *s = cairo_pdf_surface_create_for_stream(sw_cairo_write_tmp, &f, IDX_PAGE_W, IDX_PAGE_H);
   char title[160], date[32];
   snprintf(title, sizeof title, "Line overview: %s", line ? line : bridge);
   cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
@@ -292,7 +289,7 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t 
   cairo_surface_finish(s);
   cairo_status_t cs = cairo_surface_status(s);
   cairo_surface_destroy(s);
-  if (cs != CAIRO_STATUS_SUCCESS) st = sw_fail(ctx, SW_EIO, "%s: %s", path, cairo_status_to_string(cs));
+  if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(ctx, &f, "PDF", cs);
   if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
   sw_file_tmp_abort(&f);
   return st;

@@ -64,9 +64,6 @@ typedef struct lay {
   sw_status_t st;
 } lay_t;
 
-static cairo_status_t file_write(void *closure, const unsigned char *data, unsigned int length) {
-  return fwrite(data, 1, length, closure) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
 
 /* A Pango layout of markup at size_pt in the template's font, wrapped at width_pt
  * (<= 0: unwrapped). Bad markup falls back to the text as it is. */
@@ -175,10 +172,9 @@ static void page_end(lay_t *L) {
     sw_file_tmp_t f;
     sw_status_t st = L->st ? L->st : sw_file_tmp_open(L->ctx, path, &f);
     if (st == SW_OK) {
-      cairo_status_t cs = cairo_surface_write_to_png_stream(L->surface, file_write, f.f);
+      cairo_status_t cs = cairo_surface_write_to_png_stream(L->surface, sw_cairo_write_tmp, &f);
       if (cs != CAIRO_STATUS_SUCCESS) {
-        sw_file_tmp_abort(&f);
-        st = sw_fail(L->ctx, SW_EIO, "%s: cannot write PNG: %s", path, cairo_status_to_string(cs));
+        st = sw_cairo_write_failed(L->ctx, &f, "PNG", cs);
       } else {
         st = sw_file_tmp_commit(L->ctx, &f);
       }
@@ -696,7 +692,7 @@ static sw_status_t pdf_pass(lay_t *L, const char *path) {
   sw_file_tmp_t f;
   st = sw_file_tmp_open(L->ctx, path, &f);
   if (st) return st;
-  L->surface = cairo_pdf_surface_create_for_stream(file_write, f.f, PAGE_W, PAGE_H);
+  L->surface = cairo_pdf_surface_create_for_stream(sw_cairo_write_tmp, &f, PAGE_W, PAGE_H);
   if (dated) {
     cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
     cairo_pdf_surface_set_metadata(L->surface, CAIRO_PDF_METADATA_MOD_DATE, date);
@@ -726,10 +722,7 @@ static sw_status_t pdf_pass(lay_t *L, const char *path) {
     sw_file_tmp_abort(&f);
     return L->st;
   }
-  if (cs != CAIRO_STATUS_SUCCESS) {
-    sw_file_tmp_abort(&f);
-    return sw_fail(L->ctx, SW_EIO, "%s: cannot write PDF: %s", path, cairo_status_to_string(cs));
-  }
+  if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(L->ctx, &f, "PDF", cs);
   return sw_file_tmp_commit(L->ctx, &f);
 }
 
