@@ -758,7 +758,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
                    r->rate_hz, x->rate_hz);
   size_t n = r->n_samples, nch = r->n_channels;
   if (n > x->max_samples)
-    return sw_fail(ctx, SW_EDATA, "%zu samples, more than the %zu this run handles", n, x->max_samples);
+    return sw_fail(ctx, SW_EDATA, "%zu samples, more than the %zu (%.0f s at %g Hz) a record may have", n, x->max_samples,
+                   (double)x->max_samples / x->rate_hz, x->rate_hz);
   if (nch > sp->n_sensors)
     return sw_fail(ctx, SW_EDATA, "%zu channels, but span %u has %zu sensors", nch, r->span, sp->n_sensors);
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;

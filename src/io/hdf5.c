@@ -960,8 +960,16 @@ sw_status_t sw_record_read_hdf5(sw_ctx_t *ctx, const char *path, sw_record_sink_
 
 bool sw_is_hdf5_file(const char *path) {
   static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-  FILE *f = fopen(path, "rb");
-  if (!f) return false;
+  /* a regular file only, opened without blocking: a FIFO with no writer would
+   * otherwise hold the caller forever */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat sb;
+  FILE *f = fstat(fd, &sb) == 0 && S_ISREG(sb.st_mode) ? fdopen(fd, "rb") : NULL;
+  if (!f) {
+    close(fd);
+    return false;
+  }
   bool found = false;
   /* HDF5 looks at 0 and then at 512, 1024, 2048, ... (after a user block) */
   for (long off = 0; !found && off >= 0 && off < (1L << 40); off = off ? 2 * off : 512) {

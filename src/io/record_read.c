@@ -2,10 +2,12 @@
  * of loggers described in the configuration. One pass over the bytes; every
  * problem is reported with file, line and column. */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "sw_io.h"
 
@@ -29,17 +31,29 @@ void sw_dialect_default(sw_dialect_t *d) {
 sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char **data, size_t *len) {
   *data = NULL;
   *len = 0;
-  FILE *f = fopen(path, "rb");
-  if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open: %s", path, strerror(errno));
+  /* O_NONBLOCK: opening a FIFO with no writer would otherwise wait for one forever */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open: %s", path, strerror(errno));
   struct stat sb;
-  if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) {
-    fclose(f);
-    return sw_fail(ctx, SW_ENOINPUT, "%s: not a regular file", path);
+  if (fstat(fd, &sb) != 0) {
+    int e = errno;
+    close(fd);
+    return sw_fail(ctx, SW_ENOINPUT, "%s: cannot read: %s", path, strerror(e));
+  }
+  if (!S_ISREG(sb.st_mode)) {
+    close(fd);
+    return sw_fail(ctx, SW_ENOINPUT, "%s: not a regular file (%s), expected a record file", path,
+                   S_ISDIR(sb.st_mode) ? "a folder" : S_ISFIFO(sb.st_mode) ? "a FIFO" : "a device or socket");
+  }
+  FILE *f = fdopen(fd, "rb");
+  if (!f) {
+    close(fd);
+    return sw_fail(ctx, SW_ENOMEM, "%s: cannot open: %s", path, strerror(errno));
   }
   if ((unsigned long long)sb.st_size > max) {
     fclose(f);
-    return sw_fail(ctx, SW_EDATA, "%s: %lld bytes, more than the %zu a record may have", path, (long long)sb.st_size,
-                   max);
+    return sw_fail(ctx, SW_EDATA, "%s: %lld bytes, more than the %zu bytes (%.0f MiB) a file of this kind may have",
+                   path, (long long)sb.st_size, max, (double)max / 1048576.0);
   }
   size_t n = (size_t)sb.st_size;
   char *buf = sw_calloc(ctx, n + 1, 1);
@@ -226,6 +240,26 @@ typedef struct parser {
   const sw_dialect_t *d;
 } parser_t;
 
+/* Replaces control characters and bytes that are not UTF-8 with '?', in place: a
+ * message quotes what the file holds, and it goes to a terminal, the archive and
+ * the reports (whose text layout needs valid UTF-8). */
+static void printable_utf8(char *s) {
+  unsigned char *p = (unsigned char *)s;
+  while (*p) {
+    size_t n = *p < 0x80 ? 1 : (*p & 0xE0) == 0xC0 && *p >= 0xC2 ? 2 : (*p & 0xF0) == 0xE0 ? 3
+                              : (*p & 0xF8) == 0xF0 && *p <= 0xF4                  ? 4
+                                                                                    : 0;
+    size_t k = 1;
+    while (k < n && (p[k] & 0xC0) == 0x80) k++;
+    if (n == 0 || k < n) {
+      *p++ = '?'; /* a stray or cut-short sequence: one '?' a byte */
+      continue;
+    }
+    if (n == 1 && (*p < 0x20 || *p == 0x7f)) *p = '?';
+    p += n;
+  }
+}
+
 static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char *fmt, ...) {
@@ -234,15 +268,23 @@ static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char 
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
+  printable_utf8(what);
   if (line && col) return sw_fail(ps->ctx, SW_EDATA, "%s:%zu:%zu: %s", ps->label, line, col, what);
   if (line) return sw_fail(ps->ctx, SW_EDATA, "%s:%zu: %s", ps->label, line, what);
   return sw_fail(ps->ctx, SW_EDATA, "%s: %s", ps->label, what);
 }
 
-/* Copies a header value into an id field, refusing one that does not fit. */
+/* Copies a header value into an id field, refusing one that does not fit or holds a
+ * control character (ids are printed in logs and reports). */
 static sw_status_t copy_id(const parser_t *ps, const kv_t *k, char *dst, size_t n) {
   size_t len = strlen(k->value);
   if (len >= n) return perr(ps, k->line, 0, "%s: value of %zu characters, expected at most %zu", k->key, len, n - 1);
+  for (size_t i = 0; i < len; i++) {
+    unsigned char c = (unsigned char)k->value[i];
+    if (c < 0x20 || c == 0x7f)
+      return perr(ps, k->line, 0, "%s: control character 0x%02x at character %zu, expected printable text", k->key, c,
+                  i + 1);
+  }
   memcpy(dst, k->value, len + 1);
   return SW_OK;
 }
@@ -299,6 +341,15 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   size_t col_line = 0;
   while (next_line(&p, end, &b, &e, &nl)) {
     line++;
+    /* the column line's length is checked after its columns are counted, which
+     * gives the clearer message */
+    bool header_line = (pre && (size_t)(e - b) >= pre && memcmp(b, d->comment_prefix, pre) == 0) ||
+                       plain_headers < d->header_lines;
+    if (header_line && (size_t)(e - b) > SW_RECORD_MAX_LINE_BYTES) {
+      free(kv);
+      return perr(&ps, line, 0, "header line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(e - b),
+                  nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+    }
     if (pre && (size_t)(e - b) >= pre && memcmp(b, d->comment_prefix, pre) == 0) {
       kv_parse_line(kv, b + pre, e, line);
       continue;
@@ -337,6 +388,11 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   if (ncol > SW_RECORD_MAX_CHANNELS + 1) {
     free(kv);
     return perr(&ps, col_line, 0, "%zu columns, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
+  }
+  if ((size_t)(col_e - col_b) > SW_RECORD_MAX_LINE_BYTES) {
+    free(kv);
+    return perr(&ps, col_line, 0, "column line of %zu bytes%s, expected lines of at most %zu bytes",
+                (size_t)(col_e - col_b), nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
   }
   const char **fb = sw_calloc(ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ctx, ncol + 1, sizeof *fe);
   int *role = sw_calloc(ctx, ncol + 1, sizeof *role); /* -1 time, else channel index */
@@ -438,10 +494,17 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   }
 
   /* data: count lines to size the record */
-  size_t max_rows = 0;
-  for (const char *q = p; q < end; q++) max_rows += *q == '\n';
-  max_rows++;
+  size_t n_lines = 0;
+  for (const char *q = p; q < end; q++) n_lines += *q == '\n';
+  size_t max_rows = n_lines + 1;
   if (max_rows > SW_RECORD_MAX_SAMPLES) max_rows = SW_RECORD_MAX_SAMPLES + 1;
+  if (max_rows > SW_RECORD_MAX_VALUES / nch) {
+    /* refused before the values are allocated */
+    st = perr(&ps, col_line, 0, "%zu lines after the column line, %zu strain columns: more than the %zu values a record "
+                                "may hold",
+              n_lines, nch, SW_RECORD_MAX_VALUES);
+    goto fail;
+  }
   st = sw_record_create(ctx, nch, max_rows, &r);
   if (st != SW_OK) goto fail;
   for (size_t c = 0; c < nch; c++) snprintf(r->channel[c], SW_ID_MAX, "%s", ids[c]);
@@ -455,6 +518,11 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   size_t nrow = 0;
   while (next_line(&p, end, &b, &e, &nl)) {
     line++;
+    if ((size_t)(e - b) > SW_RECORD_MAX_LINE_BYTES) {
+      st = perr(&ps, line, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(e - b),
+                nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+      goto fail;
+    }
     if (b == e) {
       /* blank lines are allowed only at the end */
       const char *q = p;

@@ -62,11 +62,19 @@ typedef struct sw_dialect {
 /* The "strainwatch-record 1" dialect of DESIGN.md. */
 void sw_dialect_default(sw_dialect_t *d);
 
-/* Limits on what a record may claim, so no input makes the reader allocate without
- * bound: at most SW_RECORD_MAX_CHANNELS columns and SW_RECORD_MAX_SAMPLES rows. */
+/* Limits of a CSV record, so that no input makes the reader allocate without bound:
+ * at most SW_RECORD_MAX_CHANNELS columns, SW_RECORD_MAX_SAMPLES rows and
+ * SW_RECORD_MAX_VALUES strain values (rows x channels, checked from the lines
+ * present before the values are allocated: 512 MiB of float64, as for HDF5), lines of
+ * at most SW_RECORD_MAX_LINE_BYTES, files of at most SW_RECORD_MAX_BYTES (refused
+ * from their size, before anything is read). Reading a record takes its file's bytes
+ * plus 8 bytes a value (and 8 a row for the time column). A record of the preset is
+ * 3.5 MB: 32 channels x 16000 samples. */
 #define SW_RECORD_MAX_CHANNELS 4096
 #define SW_RECORD_MAX_SAMPLES 4000000
-#define SW_RECORD_MAX_BYTES (1ull << 31)
+#define SW_RECORD_MAX_VALUES ((size_t)1 << 26)
+#define SW_RECORD_MAX_LINE_BYTES ((size_t)1 << 20)
+#define SW_RECORD_MAX_BYTES (512ull << 20)
 
 /* Parses a CSV record from memory (a file's bytes; label names it in messages).
  * Accepts a UTF-8 byte-order mark and CRLF line ends. Every problem is SW_EDATA with
@@ -76,7 +84,10 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
                                 const sw_dialect_t *d, const char *sidecar, size_t sidecar_len,
                                 sw_record_t **out);
 
-/* Reads a whole file into memory (NUL-terminated), refusing more than max bytes. */
+/* Reads a whole file into memory (NUL-terminated), refusing more than max bytes
+ * (SW_EDATA, from the file's size before reading) and anything but a regular file
+ * (SW_ENOINPUT: a folder, a FIFO, a device; opened without blocking, so a FIFO with no
+ * writer does not hang the caller). */
 sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char **data, size_t *len);
 
 /* ---- passage features: computed once at ingest (assess module), archived here ---- */
