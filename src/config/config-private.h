@@ -26,10 +26,15 @@ typedef struct sw_yaml_index {
 
 /* Limits that keep a hostile file from exhausting the loader. */
 #define SW_YAML_MAX_DEPTH 32
-#define SW_YAML_MAX_NODES 4000000u
+#define SW_YAML_MAX_NODES 1000000u
+/* Entries of one list: the largest sequence any schema takes (MAX_SENSORS), so a
+ * list of a million sensors stops at its 10 001st entry, before the node index and
+ * libcyaml grow with it. */
+#define SW_YAML_MAX_ENTRIES 10000u
 
 /* Builds the index of every node's position. Fails with SW_ECONFIG and a located
- * message on a syntax error, an alias, or a nesting deeper than SW_YAML_MAX_DEPTH. */
+ * message on a syntax error, an alias, a nesting deeper than SW_YAML_MAX_DEPTH, a list
+ * longer than SW_YAML_MAX_ENTRIES or more than SW_YAML_MAX_NODES nodes. */
 sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
                                 sw_yaml_index_t *idx);
 void sw_yaml_index_free(sw_yaml_index_t *idx);

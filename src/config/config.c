@@ -45,6 +45,7 @@ const char *sw_cfg_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
 #define MAX_SHARES 64
 #define MAX_CARS 64
 #define MAX_AXLES 256
+_Static_assert(MAX_SENSORS <= SW_YAML_MAX_ENTRIES, "the index must let the longest list through");
 
 static const cyaml_schema_field_t plate_fields[] = {
     STR("name", REQ, sw_cfg_plate_t, name),
@@ -529,6 +530,22 @@ sw_status_t sw_config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *r
   return SW_OK;
 }
 
+/* Refuses a string longer than its field takes, located: libcyaml would quote the
+ * whole value in its message and lose the field's path. */
+static sw_status_t check_string_lengths(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
+                                        const sw_yaml_index_t *idx) {
+  for (size_t i = 0; i < idx->count; i++) {
+    const sw_yaml_entry_t *e = &idx->entries[i];
+    if (!e->text) continue;
+    const cyaml_schema_value_t *v = schema_at(root, e->path);
+    size_t n = strlen(e->text);
+    if (v && v->type == CYAML_STRING && n > v->string.max)
+      return sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: '%.32s...' is %zu characters long, expected at most %u", label,
+                     e->value.line, e->value.column, e->path, e->text, n, (unsigned)v->string.max);
+  }
+  return SW_OK;
+}
+
 static const cyaml_config_t *cyaml_cfg(log_buf_t *log, cyaml_config_t *c) {
   memset(c, 0, sizeof *c);
   c->log_fn = capture_log;
@@ -559,6 +576,11 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
   sw_status_t st = sw_yaml_index_build(ctx, yaml, len, label, &idx);
   if (st != SW_OK) return st;
 
+  st = check_string_lengths(ctx, &top_schema, label, &idx);
+  if (st != SW_OK) {
+    sw_yaml_index_free(&idx);
+    return st;
+  }
   log_buf_t log = {.len = 0};
   log.text[0] = '\0';
   cyaml_config_t c;
@@ -768,7 +790,9 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
   }
   sw_yaml_index_t idx;
   sw_status_t st = sw_yaml_index_build(ctx, data, len, label, &idx);
+  if (st == SW_OK) st = check_string_lengths(ctx, &code_table_schema, label, &idx);
   if (st != SW_OK) {
+    sw_yaml_index_free(&idx);
     free(buf);
     return st;
   }

@@ -1,7 +1,7 @@
 /* Index of YAML node positions by field path, built with libyaml's event parser, so
  * that checks made after loading can point at FILE:LINE:COLUMN. It is also the guard
  * against hostile input: aliases are refused (they can expand exponentially) and the
- * nesting depth and node count are bounded. */
+ * nesting depth, list length and node count are bounded. */
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
@@ -102,8 +102,8 @@ sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, con
                    label, m.line, m.column, path[0] ? path : "(top level)",
                    (const char *)ev.data.alias.anchor);
     } else if (is_node && ++nodes > SW_YAML_MAX_NODES) {
-      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: more than %u YAML nodes: file too large", label,
-                   m.line, m.column, SW_YAML_MAX_NODES);
+      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: more than %u YAML nodes, expected a configuration of fewer",
+                   label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_NODES);
     } else if (is_node && top && top->is_map && top->expect_key) {
       if (ev.type != YAML_SCALAR_EVENT) {
         st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: a mapping key must be a plain name", label,
@@ -122,7 +122,11 @@ sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, con
       if (top && !top->is_map) {
         plen = top->path_len;
         path[plen] = '\0';
-        if (path_push(path, PATH_CAP, &plen, NULL, top->seq_next++) != 0)
+        if (top->seq_next > SW_YAML_MAX_ENTRIES)
+          st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: more than %u entries in one list, expected at most %u",
+                       label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_ENTRIES,
+                       SW_YAML_MAX_ENTRIES);
+        else if (path_push(path, PATH_CAP, &plen, NULL, top->seq_next++) != 0)
           st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: key path too long", label, m.line, m.column);
         key_mark = m;
       } else if (!top) {
