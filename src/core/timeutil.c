@@ -72,8 +72,20 @@ sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double
   return SW_OK;
 }
 
+/* Whether id has digits wherever the pattern has '9' and the pattern's other
+ * characters elsewhere: sscanf alone would take " 5" and "+5" for numbers, and a
+ * period id names a folder of the reports. */
+static bool matches(const char *id, const char *pattern) {
+  for (; *pattern; id++, pattern++)
+    if (*pattern == '9' ? !(*id >= '0' && *id <= '9') : *id != *pattern) return false;
+  return *id == '\0';
+}
+
 sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start, long long *end, sw_period_unit_t *unit) {
   int y, a, b, used = 0;
+  if (!matches(id, "9999-W99") && !matches(id, "9999-99-99") && !matches(id, "9999-99"))
+    return sw_fail(ctx, SW_EUSAGE,
+                   "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)", id);
   if (sscanf(id, "%4d-W%2d%n", &y, &a, &used) == 2 && (size_t)used == strlen(id) && strlen(id) == 8) {
     long long w1 = iso_week1_monday(y), next = iso_week1_monday(y + 1);
     long long nweeks = (next - w1) / 7;
