@@ -101,6 +101,10 @@ sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, con
                    "write the values out",
                    label, m.line, m.column, path[0] ? path : "(top level)",
                    (const char *)ev.data.alias.anchor);
+    } else if (ev.type == YAML_SCALAR_EVENT && memchr(ev.data.scalar.value, '\0', ev.data.scalar.length)) {
+      /* a "\0" escape: every C string after it would end early, silently */
+      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: NUL character (\"\\0\") in a value, expected text", label, m.line,
+                   m.column, path[0] ? path : "(top level)");
     } else if (is_node && ++nodes > SW_YAML_MAX_NODES) {
       st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: more than %u YAML nodes, expected a configuration of fewer",
                    label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_NODES);
