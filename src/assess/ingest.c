@@ -421,7 +421,7 @@ static sw_status_t collect(sw_ctx_t *ctx, const char *path, int depth, file_list
     free(full);
   }
   closedir(dir);
-  if (s == SW_OK) qsort(here.path, here.n, sizeof *here.path, cmp_str);
+  if (s == SW_OK && here.n) qsort(here.path, here.n, sizeof *here.path, cmp_str); /* empty folder: path is NULL */
   for (size_t i = 0; s == SW_OK && i < here.n; i++) s = collect(ctx, here.path[i], depth + 1, out);
   for (size_t i = 0; i < here.n; i++) free(here.path[i]);
   free(here.path);
