@@ -57,7 +57,11 @@ gen() {
   bom-crlf) f=$G/bom-crlf.csv; { printf '\357\273\277'; sed 's/$/\r/' "$OTHER"; } > "$f" ;;
   line-1gb) # a header, then one line of 10^9 bytes with no line end
     f=$G/line-1gb.csv
-    { hdr; xs $([ "$QUICK" = 1 ] && echo 600000000 || echo 1000000000); } > "$f" ;;
+    if [ "$QUICK" = 1 ]; then # a sparse file: refused from its size all the same
+      hdr > "$f" && truncate -s 1000000000 "$f"
+    else
+      { hdr; xs 1000000000; } > "$f"
+    fi ;;
   line-100mb)
     f=$G/line-100mb.csv
     { hdr; printf 'time_s,'; xs $([ "$QUICK" = 1 ] && echo 4000000 || echo 100000000); } > "$f" ;;
@@ -119,6 +123,12 @@ while IFS='|' read -r name cmd input code passages frag <&3; do
   gen:*) path=$(gen "${input#gen:}") || continue ;;
   *) bad "$name: input '$input' is neither files/... nor gen:..."; continue ;;
   esac
+  if [ "$QUICK" = 1 ] && [ "$cmd" = ingest ] && [ "$code" = 1 ]; then
+    # the sanitizer build ingests the rejected records in one call (checked below)
+    echo "$path" >> "$T/batch.paths"
+    printf '%s|%s\n' "$name" "$frag" >> "$T/batch.frags"
+    continue
+  fi
   db=$T/$name.db
   t0=$(date +%s)
   case $cmd in
@@ -156,6 +166,24 @@ while IFS='|' read -r name cmd input code passages frag <&3; do
   rm -f "$db" "$db-wal" "$db-shm"
 done
 exec 3<&-
+if [ -s "$T/batch.paths" ]; then
+  # one ingest call, the sound record first: every case rejected with its reason
+  # (each fragment names its file), the sound record in
+  nb=$(wc -l < "$T/batch.paths")
+  # shellcheck disable=SC2046 # the generated paths hold no spaces
+  timeout $((LIMIT_S * 4)) "$BIN" ingest --jobs 1 -a "$T/batch.db" "$GOOD" $(cat "$T/batch.paths") \
+    > "$T/out" 2> "$T/err" < /dev/null
+  rc=$?
+  if [ $rc -eq 1 ]; then ok; else bad "batch of $nb rejected records: exit $rc, expected 1: $(head -c 600 "$T/err")"; fi
+  got=$(sqlite3 "$T/batch.db" "select count(*) from passages" 2>&1)
+  if [ "$got" = 1 ]; then ok; else bad "batch: $got passages archived, expected the sound record's"; fi
+  got=$(sqlite3 "$T/batch.db" "select count(*) from rejections" 2>&1)
+  if [ "$got" = "$nb" ]; then ok; else bad "batch: $got rejections archived, expected $nb"; fi
+  sqlite3 "$T/batch.db" "select reason from rejections" > "$T/reasons"
+  while IFS='|' read -r name frag; do
+    if grep -qF -- "$frag" "$T/reasons" && grep -qF -- "$frag" "$T/err"; then ok; else bad "$name: no \"$frag\" among the rejections"; fi
+  done < "$T/batch.frags"
+fi
 if [ "$cases" -ge 50 ]; then ok; else bad "only $cases cases run from $CORPUS/cases.txt"; fi
 echo "bad_input: $cases cases in $(($(date +%s) - start)) s" >&2
 
