@@ -8,7 +8,7 @@ PKGS="build-essential cmake pkg-config ninja-build git
   libfftw3-dev libnlopt-dev libcyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-noto-cjk
-  poppler-utils sqlite3 hdf5-tools python3"
+  poppler-utils sqlite3 hdf5-tools python3 valgrind"
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -1,0 +1,60 @@
+#!/bin/sh
+# Runs the unit tests that draw no OSMesa scene under valgrind memcheck, on the release
+# build (scripts/test.sh calls it after the sanitizer stage): any invalid read or write,
+# use of an uninitialised value, bad free or leak fails the stage. The suppressions in
+# tests/valgrind.supp cover one-time allocations of system libraries only.
+# Usage: sh scripts/valgrind.sh [BUILD_DIR]   (default build; it must be built)
+set -eu
+cd "$(dirname "$0")/.."
+# --one TEST: memcheck over one test program, its log and status kept in $logs (for
+# the xargs below, which exports build, supp and logs)
+if [ "${1:-}" = --one ]; then
+  t=$2
+  t0=$(date +%s)
+  if [ ! -x "$build/tests/$t" ]; then
+    echo "not built" > "$logs/$t.status"
+  elif (cd "$build/tests" && valgrind -q --error-exitcode=1 --leak-check=full --suppressions="$supp" "./$t") \
+    > "$logs/$t.log" 2>&1; then
+    echo "clean ($(($(date +%s) - t0)) s)" > "$logs/$t.status"
+  else
+    echo "FAILED ($(($(date +%s) - t0)) s)" > "$logs/$t.status"
+  fi
+  exit 0
+fi
+build=${1:-build}
+command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (scripts/setup.sh installs it)" >&2; exit 1; }
+
+# Left out: test_render (OSMesa: llvmpipe's JIT and its threads, the module the stage
+# excludes); and, as too slow under memcheck's 30-100x for this stage (release time
+# in brackets), test_calibrate (25 s: 320 degraded models), test_locate (14 s),
+# test_archive (5 s), test_sim (5 s), test_model (4 s), test_features (4 s) and
+# test_deflection (1.4 s, 87 s under valgrind): their code runs under AddressSanitizer
+# and UndefinedBehaviorSanitizer in scripts/test.sh. None has a reduced mode.
+# test_plot (Cairo and Pango, no OSMesa) is in: about two minutes, beside the others.
+TESTS=${SW_VALGRIND_TESTS:-"test_plot test_signal test_hdf5 test_template test_core test_config test_degree
+  test_codes test_frequency test_match test_condition"}
+
+export SW_TEST_DATA="$(pwd)/tests/data"
+export SW_BIN="$(pwd)/$build/strainwatch"
+supp="$(pwd)/tests/valgrind.supp"
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
+# two at a time, longest first: the stage takes about as long as its longest test
+export build supp logs
+start=$(date +%s)
+# shellcheck disable=SC2086 # one test name a line
+printf '%s\n' $TESTS | xargs -P "${SW_VALGRIND_JOBS:-2}" -n 1 sh "$(pwd)/scripts/valgrind.sh" --one
+failed=""
+for t in $TESTS; do
+  st=$(cat "$logs/$t.status" 2> /dev/null || echo "not run")
+  echo "valgrind: $t $st" >&2
+  case $st in
+  clean*) ;;
+  *)
+    grep '^==' "$logs/$t.log" 2> /dev/null | head -60 >&2
+    failed="$failed $t"
+    ;;
+  esac
+done
+echo "valgrind: $(echo $TESTS | wc -w) test programs in $(($(date +%s) - start)) s${failed:+, failed:$failed}" >&2
+[ -z "$failed" ]
