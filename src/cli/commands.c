@@ -62,7 +62,8 @@ static void print_help(FILE *f) {
           "\n"
           "exit codes: 0 success, 1 finished but some inputs were rejected, 64 usage error,\n"
           "65 bad data, 66 missing input, 69 command not in this version, 70 internal error,\n"
-          "73 cannot create output, 74 I/O error, 78 bad configuration\n",
+          "73 cannot create output, 74 I/O error (disk full), 75 archive busy (another run),\n"
+          "78 bad configuration\n",
           SW_CONFIG_DEFAULT_PRESET);
 }
 

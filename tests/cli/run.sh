@@ -1,8 +1,8 @@
 #!/bin/sh
 # strainwatch run, the nightly job: new records in the inbox are ingested and the span
 # periods that received passages are reported; a second run does nothing; new records
-# of one period rewrite that period's report only; a run killed with SIGKILL and run
-# again gives the same reports as one that was not; bad requests exit as documented.
+# of one period rewrite that period's report only; bad requests exit as documented
+# (crash.sh kills it).
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
 export SOURCE_DATE_EPOCH=1765000000
@@ -34,27 +34,7 @@ check '[ $? -eq 0 ] && grep -q "/2026-11/" "$T/paths3" && ! grep -q "/2026-09/" 
 check '[ "$(js() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[\"passages\"])" "$1"; }; js "$T/out/yang-zhuang/span-2/2026-11/assessment.json")" = $((NP + 1)) ]' \
   "november's report counts the new passage"
 
-# killed at many points, then run again: the same reports as the uninterrupted run
-rm -rf "$T/in/nov2"
-for delay in 0.5 2 4 7; do
-  cp "$T/calibrated.db" "$T/k.db"
-  rm -rf "$T/k"
-  "$BIN" -q run -a "$T/k.db" --inbox "$T/in" -o "$T/k" > /dev/null 2>&1 &
-  pid=$!
-  sleep $delay
-  kill -9 $pid 2> /dev/null
-  wait $pid 2> /dev/null
-  "$BIN" -q run -a "$T/k.db" --inbox "$T/in" -o "$T/k" > /dev/null 2> "$T/err"
-  check '[ $? -eq 0 ]' "rerun after kill -9 at $delay s exits 0 ($(tail -c 200 "$T/err"))"
-  check '[ "$(sqlite3 "$T/k.db" "pragma integrity_check")" = ok ]' "archive intact after kill at $delay s"
-  check '[ "$(sqlite3 "$T/k.db" "select count(*) from passages")" = $((2 * NP)) ]' "no passage lost or doubled (kill at $delay s)"
-  if [ $delay = 0.5 ]; then
-    cp "$T/calibrated.db" "$T/ref.db"
-    "$BIN" -q run -a "$T/ref.db" --inbox "$T/in" -o "$T/ref" > /dev/null 2>&1 || bad "uninterrupted run"
-  fi
-  check 'diff -r "$T/ref" "$T/k" > /dev/null' "the same reports as an uninterrupted run (kill at $delay s)"
-  check '[ -z "$(find "$T/k" -name "*.tmp-*" -o -name "*.old-*" -o -name ".*.tmp*")" ]' "no temporary left (kill at $delay s)"
-done
+# killed with SIGKILL at many points: tests/cli/crash.sh
 
 # the example nightly wrapper, pointed at this archive (nothing new: exit 0, logged)
 "$BIN" config show > "$T/cfg.yaml"
