@@ -566,6 +566,32 @@ void sw_config_destroy(sw_config_t *cfg) {
   cyaml_free(cyaml_cfg(&log, &c), &top_schema, cfg, 0);
 }
 
+/* Indexes a YAML text (bounding depth and node count, refusing aliases, checking
+ * string lengths against the schema) and loads it with libcyaml: *out, NULL for a
+ * text with no document; idx stays for the caller's checks and is the caller's to
+ * free. On an error (located SW_ECONFIG, SW_ENOMEM) nothing is left allocated. */
+static sw_status_t schema_load(sw_ctx_t *ctx, const char *data, size_t len, const char *label,
+                               const cyaml_schema_value_t *schema, void **out, sw_yaml_index_t *idx) {
+  *out = NULL;
+  sw_status_t st = sw_yaml_index_build(ctx, data, len, label, idx);
+  if (st != SW_OK) return st;
+  st = check_string_lengths(ctx, schema, label, idx);
+  if (st != SW_OK) {
+    sw_yaml_index_free(idx);
+    return st;
+  }
+  log_buf_t log = {.len = 0};
+  log.text[0] = '\0';
+  cyaml_config_t c;
+  cyaml_err_t err = cyaml_load_data((const uint8_t *)data, len, cyaml_cfg(&log, &c), schema, (cyaml_data_t **)out, NULL);
+  if (err == CYAML_OK) return SW_OK;
+  *out = NULL;
+  st = err == CYAML_ERR_OOM ? sw_fail(ctx, SW_ENOMEM, "%s: out of memory", label)
+                            : cyaml_diagnose(ctx, schema, label, &log, err, idx);
+  sw_yaml_index_free(idx);
+  return st;
+}
+
 sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
                                   sw_config_t **out) {
   *out = NULL;
@@ -574,29 +600,9 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
   /* Index first: it bounds depth, node count and refuses aliases before libcyaml
    * builds anything. */
   sw_yaml_index_t idx;
-  sw_status_t st = sw_yaml_index_build(ctx, yaml, len, label, &idx);
-  if (st != SW_OK) return st;
-
-  st = check_string_lengths(ctx, &top_schema, label, &idx);
-  if (st != SW_OK) {
-    sw_yaml_index_free(&idx);
-    return st;
-  }
-  log_buf_t log = {.len = 0};
-  log.text[0] = '\0';
-  cyaml_config_t c;
   sw_config_t *cfg = NULL;
-  cyaml_err_t err = cyaml_load_data((const uint8_t *)yaml, len, cyaml_cfg(&log, &c), &top_schema,
-                                    (cyaml_data_t **)&cfg, NULL);
-  if (err != CYAML_OK) {
-    if (err == CYAML_ERR_OOM) {
-      sw_yaml_index_free(&idx);
-      return sw_fail(ctx, SW_ENOMEM, "%s: out of memory", label);
-    }
-    st = cyaml_diagnose(ctx, &top_schema, label, &log, err, &idx);
-    sw_yaml_index_free(&idx);
-    return st;
-  }
+  sw_status_t st = schema_load(ctx, yaml, len, label, &top_schema, (void **)&cfg, &idx);
+  if (st != SW_OK) return st;
   if (!cfg) {
     /* only comments or blank lines: libcyaml loads no document and reports success */
     sw_yaml_index_free(&idx);
@@ -724,19 +730,9 @@ sw_status_t sw_train_library_load(sw_ctx_t *ctx, sw_train_library_t **out) {
   if (!a) return sw_fail(ctx, SW_ESOFTWARE, "built-in asset %s missing", name);
   const char *label = "assets/trains/library.yaml";
   sw_yaml_index_t idx;
-  sw_status_t st = sw_yaml_index_build(ctx, (const char *)a->data, a->size, label, &idx);
-  if (st != SW_OK) return st;
-  log_buf_t log = {.len = 0};
-  log.text[0] = '\0';
-  cyaml_config_t c;
   sw_train_library_t *lib = NULL;
-  cyaml_err_t err = cyaml_load_data(a->data, a->size, cyaml_cfg(&log, &c), &library_schema,
-                                    (cyaml_data_t **)&lib, NULL);
-  if (err != CYAML_OK) {
-    st = cyaml_diagnose(ctx, &library_schema, label, &log, err, &idx);
-    sw_yaml_index_free(&idx);
-    return st;
-  }
+  sw_status_t st = schema_load(ctx, (const char *)a->data, a->size, label, &library_schema, (void **)&lib, &idx);
+  if (st != SW_OK) return st;
   st = sw_train_library_validate(ctx, lib, &idx, label);
   sw_yaml_index_free(&idx);
   if (st != SW_OK) {
@@ -811,24 +807,13 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
     len = a->size;
   }
   sw_yaml_index_t idx;
-  sw_status_t st = sw_yaml_index_build(ctx, data, len, label, &idx);
-  if (st == SW_OK) st = check_string_lengths(ctx, &code_table_schema, label, &idx);
-  if (st != SW_OK) {
-    sw_yaml_index_free(&idx);
-    free(buf);
-    return st;
-  }
-  log_buf_t log = {.len = 0};
-  log.text[0] = '\0';
-  cyaml_config_t c;
   sw_code_table_t *t = NULL;
-  cyaml_err_t err = cyaml_load_data((const uint8_t *)data, len, cyaml_cfg(&log, &c), &code_table_schema,
-                                    (cyaml_data_t **)&t, NULL);
+  sw_status_t st = schema_load(ctx, data, len, label, &code_table_schema, (void **)&t, &idx);
   free(buf);
-  if (err != CYAML_OK) {
-    st = cyaml_diagnose(ctx, &code_table_schema, label, &log, err, &idx);
+  if (st != SW_OK) return st;
+  if (!t) {
     sw_yaml_index_free(&idx);
-    return st;
+    return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a table of design codes", label);
   }
   sw_yaml_index_free(&idx);
   for (unsigned i = 0; i < t->codes_count; i++) {
@@ -902,24 +887,15 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
                    len ? "contains a NUL byte" : "empty file");
   }
   sw_yaml_index_t idx;
-  st = sw_yaml_index_build(ctx, buf, len, path, &idx);
-  if (st) {
-    free(buf);
-    return st;
-  }
-  log_buf_t log = {.len = 0};
-  log.text[0] = '\0';
-  cyaml_config_t c;
   line_top_t *top = NULL;
-  cyaml_err_t err =
-      cyaml_load_data((const uint8_t *)buf, len, cyaml_cfg(&log, &c), &line_top_schema, (cyaml_data_t **)&top, NULL);
+  st = schema_load(ctx, buf, len, path, &line_top_schema, (void **)&top, &idx);
   free(buf);
-  if (err != CYAML_OK || !top) {
-    st = err == CYAML_ERR_OOM ? sw_fail(ctx, SW_ENOMEM, "%s: out of memory", path)
-         : err != CYAML_OK    ? cyaml_diagnose(ctx, &line_top_schema, path, &log, err, &idx)
-                              : sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a 'line' section", path);
+  if (st) return st;
+  log_buf_t log = {.len = 0};
+  cyaml_config_t c;
+  if (!top) {
     sw_yaml_index_free(&idx);
-    return st;
+    return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a 'line' section", path);
   }
   sw_line_t *line = sw_calloc(ctx, 1, sizeof *line);
   if (!line) {
