@@ -43,22 +43,7 @@ sw_status_t cli_line_index(cli_globals_t *g, const sw_line_t *line, const char *
     if (st == SW_OK) st = sw_mkdir_p(&g->ctx, dir);
     if (st == SW_OK) st = sw_report_index_write(&g->ctx, &rows, NULL, name, dir, gen);
     if (st == SW_OK) printf("%s/index.json\n%s/index.pdf\n", dir, dir);
-    for (size_t i = 0; st == SW_OK && i < rows.n; i++) {
-      sw_index_row_t *r = NULL;
-      if (all.n == all.cap) {
-        size_t cap = all.cap ? 2 * all.cap : 64;
-        sw_index_row_t *nr = sw_realloc(&g->ctx, all.row, cap, sizeof *nr);
-        if (!nr) {
-          st = SW_ENOMEM;
-          break;
-        }
-        all.row = nr;
-        all.cap = cap;
-      }
-      r = &all.row[all.n++];
-      *r = rows.row[i];
-      rows.row[i].json = NULL; /* moved */
-    }
+    if (st == SW_OK) st = sw_index_rows_take(&g->ctx, &all, &rows);
     sw_index_rows_free(&rows);
   }
   if (st == SW_OK) st = sw_mkdir_p(&g->ctx, out);

@@ -91,6 +91,18 @@ sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_a
   return st;
 }
 
+sw_status_t sw_index_rows_take(sw_ctx_t *ctx, sw_index_rows_t *dst, sw_index_rows_t *src) {
+  for (size_t i = 0; i < src->n; i++) {
+    sw_index_row_t *r;
+    sw_status_t st = rows_push(ctx, dst, &r);
+    if (st) return st;
+    *r = src->row[i];
+    src->row[i].json = NULL; /* moved */
+  }
+  sw_index_rows_free(src);
+  return SW_OK;
+}
+
 void sw_index_rows_free(sw_index_rows_t *rows) {
   for (size_t i = 0; i < rows->n; i++) free(rows->row[i].json);
   free(rows->row);

@@ -92,6 +92,8 @@ typedef struct sw_index_rows {
 sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a, const char *bridge);
 /* Appends a span that has no assessment yet. */
 sw_status_t sw_index_rows_add_empty(sw_ctx_t *ctx, sw_index_rows_t *rows, const char *bridge, unsigned span);
+/* Moves the rows of src to the end of dst (src is left empty). */
+sw_status_t sw_index_rows_take(sw_ctx_t *ctx, sw_index_rows_t *dst, sw_index_rows_t *src);
 void sw_index_rows_free(sw_index_rows_t *rows);
 
 /* Writes an overview into dir: index.json and index.pdf, a row per span with period,
