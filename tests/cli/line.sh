@@ -72,7 +72,9 @@ check 'grep -q "shard 3/3: 1 of 4 span(s), 1 thread(s)" "$T/e3"' "MIN/MAX withou
 SLURM_ARRAY_TASK_ID=7 "$BIN" run --line "$T/l/line.yaml" -a "$T/a2" --inbox "$T/in" -o "$T/o2" > /dev/null 2> "$T/e3"
 check '[ $? -eq 64 ] && grep -q "SLURM_ARRAY_TASK_ID=7 without SLURM_ARRAY_TASK_COUNT" "$T/e3"' "an array id alone: 64, explained"
 
-# a span that fails: named with its shard, the others done; rerunning that shard repairs it
+# a span that fails: named with its shard, the others done; rerunning that shard
+# repairs it (the release build; the sanitizer build has seen these paths above)
+if [ "${SW_QUICK:-0}" != 1 ]; then
 mkdir -p "$T/o3/viaduct-2"
 : > "$T/o3/viaduct-2/span-1" # a file where the span's report folder goes
 for i in 1 2 3; do
@@ -88,6 +90,8 @@ rm "$T/o3/viaduct-2/span-1"
 check '[ $? -le 1 ] && grep -q "2 span period(s) due, 2 reported" "$T/e5"' "rerunning shard 3 alone: $(grep "span period(s) due" "$T/e5")"
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a3" -o "$T/o3" > /dev/null 2>&1
 check 'diff -r "$T/o1" "$T/o3" > "$T/d13"' "after the repair the line's reports equal the one-process run: $(head -5 "$T/d13")"
+
+fi
 
 # an overview before any span is assessed lists every span as not assessed
 mkdir -p "$T/empty"
