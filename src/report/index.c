@@ -125,8 +125,8 @@ static const idx_cols_t bridge_cols = {7,
 static const idx_cols_t line_cols = {
     8,
     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
-    {0, 80, 110, 158, 210, 270, 314, 386},
-    {78, 28, 46, 50, 58, 42, 64, 96},
+    {0, 90, 120, 164, 214, 274, 316, 386},
+    {86, 28, 42, 48, 58, 40, 62, 96},
     {false, false, false, false, false, true, true, false}};
 
 static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
@@ -194,7 +194,7 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   cell[c++] = j ? r->period : "—";
   cell[c++] = j ? r->baseline : "—";
   int cond_col = c;
-  cell[c++] = j ? (cond ? cond : "?") : "not assessed";
+  cell[c++] = j ? (cond ? cond : "?") : "not assessed yet";
   double f1 = j ? jnum(j, "f1_hz") : NAN, dm = j ? jnum(j, "d_max_mm") : NAN;
   if (isfinite(f1)) snprintf(f1s, sizeof f1s, "%.3f", f1);
   if (isfinite(dm)) snprintf(dms, sizeof dms, "%.3f", dm);
@@ -221,11 +221,13 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   }
   for (int i = 0; i < cols->n; i++) {
     bool is_cond = i == cond_col;
-    double g = j ? 0.0 : 0.45; /* a span not assessed yet in grey */
+    double g = j ? 0.0 : 0.45; /* a span not assessed yet in grey, its note across the rest of the row */
     cairo_set_source_rgb(cr, g, g, g);
     double dx = is_cond && j ? 16 : 0;
-    idx_text(cr, l, x0 + cols->x[i] + dx, y, cols->w[i] - dx, is_cond && j ? "DejaVu Sans Bold 9" : "DejaVu Sans 9",
-             cell[i], cols->right[i]);
+    double w = is_cond && !j ? cols->x[cols->n - 1] + cols->w[cols->n - 1] - cols->x[i] : cols->w[i] - dx;
+    idx_text(cr, l, x0 + cols->x[i] + dx, y, w, is_cond && j ? "DejaVu Sans Bold 9" : "DejaVu Sans 9", cell[i],
+             cols->right[i] && j);
+    if (is_cond && !j) break;
   }
 }
 
