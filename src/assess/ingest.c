@@ -5,10 +5,12 @@
 #include <fnmatch.h>
 #include <pthread.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "sw_assess.h"
 
@@ -203,6 +205,16 @@ static bool peek_header(const char *data, size_t len, char *bridge, size_t nb, u
   return bridge[0] && *span;
 }
 
+/* The first n bytes of a regular file (0 for anything else: a FIFO is not waited on). */
+static size_t read_head(const char *path, char *buf, size_t n) {
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return 0;
+  struct stat sb;
+  ssize_t got = fstat(fd, &sb) == 0 && S_ISREG(sb.st_mode) ? read(fd, buf, n) : 0;
+  close(fd);
+  return got > 0 ? (size_t)got : 0;
+}
+
 static sw_status_t find_hash(ingest_t *in, const char *hash, bool *known, char *passage, size_t n) {
   sw_ctx_t actx;
   sw_ctx_init(&actx);
@@ -238,6 +250,17 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   }
   char *data = NULL;
   size_t len = 0;
+  if (in->filter && !dl) {
+    /* another archive's record is known by its header alone: only its first
+     * kilobytes read, not hashed, not parsed */
+    char head[8192], bridge[SW_ID_MAX];
+    unsigned span;
+    size_t hn = read_head(path, head, sizeof head);
+    if (peek_header(head, hn, bridge, sizeof bridge, &span) && claim(in, bridge, span) == SW_CLAIM_SKIP) {
+      in->st->files--;
+      return SW_OK;
+    }
+  }
   sw_ctx_t rctx;
   sw_ctx_init(&rctx);
   sw_status_t s = sw_file_read_all(&rctx, path, SW_RECORD_MAX_BYTES, &data, &len);
@@ -251,16 +274,6 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     in->kind = PREP_REJECT;
     snprintf(in->reason, sizeof in->reason, "%s", rctx.msg);
     return SW_OK;
-  }
-  if (in->filter && !dl) {
-    /* another archive's record is known by its header alone: not hashed, not parsed */
-    char bridge[SW_ID_MAX];
-    unsigned span;
-    if (peek_header(data, len, bridge, sizeof bridge, &span) && claim(in, bridge, span) == SW_CLAIM_SKIP) {
-      free(data);
-      in->st->files--;
-      return SW_OK;
-    }
   }
   in->st->bytes += len;
   sw_sha256_hex(data, len, in->hash);
