@@ -1,7 +1,10 @@
 /* Core: status table, number formatting, random numbers, time and period ids. */
 #include <math.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "sw_core.h"
@@ -189,7 +192,38 @@ static void test_shard(void) {
   shard_env(NULL, NULL, NULL, NULL);
 }
 
+/* An atomic file onto a FIFO (as onto /dev/null or /dev/stdout) is written in place:
+ * the FIFO is still there afterwards and got the bytes; a folder is refused. */
+static void test_file_tmp_special(void) {
+  char dir[] = "/tmp/sw-test-core-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  char fifo[600];
+  snprintf(fifo, sizeof fifo, "%s/pipe", dir);
+  CHECK(mkfifo(fifo, 0600) == 0);
+  int rd = open(fifo, O_RDWR | O_NONBLOCK); /* a reader, so opening for writing does not wait */
+  CHECK(rd >= 0);
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_file_tmp_t t;
+  CHECK(sw_file_tmp_open(&ctx, fifo, &t) == SW_OK);
+  CHECK(t.direct);
+  CHECK(sw_file_tmp_write(&t, "hello", 5));
+  CHECK(sw_file_tmp_commit(&ctx, &t) == SW_OK);
+  char buf[16] = "";
+  CHECK(read(rd, buf, sizeof buf - 1) == 5);
+  CHECK_STR(buf, "hello");
+  struct stat sb;
+  CHECK(stat(fifo, &sb) == 0 && S_ISFIFO(sb.st_mode));
+  close(rd);
+  sw_ctx_clear(&ctx);
+  CHECK(sw_file_tmp_open(&ctx, dir, &t) == SW_ECANTCREAT);
+  CHECK_CONTAINS(ctx.msg, "is a folder");
+  remove(fifo);
+  rmdir(dir);
+}
+
 int main(void) {
+  test_file_tmp_special();
   test_shard();
   test_status();
   test_format();

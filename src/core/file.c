@@ -16,6 +16,16 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t) 
   if (strlen(path) + 32 >= sizeof t->path)
     return sw_fail(ctx, SW_ECANTCREAT, "%.64s...: path too long", path);
   snprintf(t->path, sizeof t->path, "%s", path);
+  struct stat sb;
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) return sw_fail(ctx, SW_ECANTCREAT, "%s: is a folder", path);
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
+    /* a device or a pipe (/dev/null, /dev/stdout, a FIFO): written in place, never
+     * replaced by a renamed file */
+    t->f = fopen(path, "wb");
+    if (!t->f) return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot open: %s", path, strerror(errno));
+    t->direct = true;
+    return SW_OK;
+  }
   /* a dot file in the same folder: rename is atomic there and folder scans skip it */
   const char *slash = strrchr(path, '/');
   size_t dir = slash ? (size_t)(slash - path) + 1 : 0;
@@ -43,9 +53,13 @@ sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
     if (statvfs(dir, &v) == 0 && (unsigned long long)v.f_bavail * v.f_frsize < (1ull << 20)) e = ENOSPC;
   }
   if (fflush(t->f) != 0) bad = 1, e = errno;
-  if (!bad && fsync(fileno(t->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
+  if (!bad && !t->direct && fsync(fileno(t->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
   if (fclose(t->f) != 0 && !bad) bad = 1, e = errno;
   t->f = NULL;
+  if (t->direct) {
+    if (bad) return sw_fail(ctx, SW_EIO, "%s: write failed: %s", t->path, strerror(e));
+    return SW_OK;
+  }
   if (bad) {
     remove(t->tmp);
     t->tmp[0] = '\0';

@@ -173,11 +173,13 @@ typedef struct sw_file_tmp {
   FILE *f;
   char path[4096];
   char tmp[4096];
-  int err; /* errno of the first failed sw_file_tmp_write (0: none) */
+  int err;    /* errno of the first failed sw_file_tmp_write (0: none) */
+  bool direct; /* path is a device or pipe (/dev/null, /dev/stdout): written in place */
 } sw_file_tmp_t;
 
-/* Opens path for writing through a temporary file. SW_ECANTCREAT, naming path and
- * the reason, on failure. */
+/* Opens path for writing through a temporary file (a device or pipe such as
+ * /dev/null or /dev/stdout is written in place, never replaced). SW_ECANTCREAT,
+ * naming path and the reason, on failure (a folder included). */
 sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t);
 /* Flushes, syncs and renames into place; SW_EIO naming the path on a write error. */
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t);
