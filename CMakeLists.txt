@@ -11,6 +11,7 @@ endif()
 
 option(SW_WERROR "Treat warnings as errors" ON)
 option(SW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SW_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; with ASan and UBSan)" OFF)
 
 # Warnings of STYLE.md; -ffp-contract=off keeps floating-point results identical
 # across optimisation levels (deterministic output).
@@ -24,6 +25,15 @@ add_compile_options(-ffp-contract=off)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(SW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SW_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SW_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang")
+  endif()
+  # everything instrumented for coverage; the harnesses add libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -21,3 +21,5 @@ foreach(script ${SW_SHELL_TESTS})
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "SW_QUICK=1")
   endif()
 endforeach()
+
+add_subdirectory(fuzz)
