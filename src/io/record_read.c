@@ -178,6 +178,9 @@ static num_kind_t parse_number(const char *b, const char *e, char dec, double *o
 
 /* ---- the parser ---- */
 
+/* Highest sample rate a record may have, declared or from its time column. */
+#define RATE_MAX_HZ 1e6
+
 static double unit_factor(sw_unit_t u) {
   switch (u) {
   case SW_UNIT_STRAIN: return 1e6;
@@ -239,9 +242,11 @@ static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char 
   return sw_fail(ps->ctx, SW_EDATA, "%s: %s", ps->label, what);
 }
 
-/* Copies a header value into an id field, refusing one that does not fit. */
-static sw_status_t copy_id(const parser_t *ps, const kv_t *k, char *dst, size_t n) {
+/* Copies a header value into an id field, refusing one that does not fit and, when
+ * the id names something (bridge, passage), an empty one. */
+static sw_status_t copy_id(const parser_t *ps, const kv_t *k, char *dst, size_t n, bool required) {
   size_t len = strlen(k->value);
+  if (required && len == 0) return perr(ps, k->line, 0, "%s: empty, expected a name", k->key);
   if (len >= n) return perr(ps, k->line, 0, "%s: value of %zu characters, expected at most %zu", k->key, len, n - 1);
   memcpy(dst, k->value, len + 1);
   return SW_OK;
@@ -494,10 +499,18 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
                     what, cell, d->decimal);
         goto fail;
       }
-      if (role[c] == -1)
+      if (role[c] == -1) {
         tcol[nrow] = v;
-      else
+      } else {
         row[role[c]] = v * scale[c];
+        if (!isfinite(row[role[c]])) { /* a finite number in strain, beyond any double in microstrain */
+          char cell[40];
+          copy_field(cell, sizeof cell, fp, q);
+          st = perr(&ps, line, (size_t)(fp - b) + 1, "%s: '%s' is out of range in microstrain, expected a strain",
+                    ids[role[c]], cell);
+          goto fail;
+        }
+      }
       fp = q + 1;
     }
     if (c != ncol) {
@@ -522,8 +535,9 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   double rate = d->rate_hz;
   if (kr) {
     double v;
-    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) || v > 1e6) {
-      st = perr(&ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most 1e6)", d->key_rate, kr->value);
+    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) || v > RATE_MAX_HZ) {
+      st = perr(&ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most %g)", d->key_rate, kr->value,
+                RATE_MAX_HZ);
       goto fail;
     }
     if (d->rate_hz > 0 && fabs(v - d->rate_hz) > 1e-9 * v) {
@@ -548,6 +562,11 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
         goto fail;
       }
       rate = 1.0 / dt_mean;
+      if (!(rate <= RATE_MAX_HZ)) {
+        st = perr(&ps, col_line + 2, 1, "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz",
+                  d->time_column, dt_mean, rate, RATE_MAX_HZ);
+        goto fail;
+      }
     } else if (nrow > 1 && fabs(dt_mean * rate - 1) > 1e-3) {
       st = perr(&ps, kr ? kr->line : 0, 0, "sample-rate mismatch: %s is %g Hz but the time column advances at %.6g Hz",
                 d->key_rate, rate, 1.0 / dt_mean);
@@ -581,7 +600,7 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
   const kv_t *kp = kv_find(kv, d->key_passage);
   if (kp) {
-    if ((st = copy_id(&ps, kp, r->passage, sizeof r->passage)) != SW_OK) goto fail;
+    if ((st = copy_id(&ps, kp, r->passage, sizeof r->passage, true)) != SW_OK) goto fail;
   } else if (strcmp(d->name, "strainwatch-record 1") == 0) {
     st = perr(&ps, 0, 0, "missing header field '%s', expected the passage id", d->key_passage);
     goto fail;
@@ -604,7 +623,7 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   }
   const kv_t *kb = kv_find(kv, d->key_bridge);
   if (kb) {
-    if ((st = copy_id(&ps, kb, r->bridge, sizeof r->bridge)) != SW_OK) goto fail;
+    if ((st = copy_id(&ps, kb, r->bridge, sizeof r->bridge, true)) != SW_OK) goto fail;
   } else if (d->bridge[0])
     snprintf(r->bridge, sizeof r->bridge, "%s", d->bridge);
   else {
@@ -612,7 +631,7 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
     goto fail;
   }
   const kv_t *kt = kv_find(kv, d->key_train);
-  if (kt && (st = copy_id(&ps, kt, r->train, sizeof r->train)) != SW_OK) goto fail;
+  if (kt && (st = copy_id(&ps, kt, r->train, sizeof r->train, false)) != SW_OK) goto fail;
   const kv_t *kvs = kv_find(kv, d->key_speed);
   if (kvs) {
     double v;
