@@ -387,6 +387,33 @@ static void test_round_trip(void) {
   sw_config_destroy(cfg);
 }
 
+/* Strings with characters a YAML file may not hold raw (DEL, C1 controls, U+FFFE) or
+ * that it reads as line breaks (U+0085, U+2028): written escaped, they read back
+ * (found by tests/fuzz/fuzz_yaml; crasher tests/fuzz/crashers/yaml/). */
+static void test_round_trip_escapes(void) {
+  const char *from = "name: rail,", *to = "name: \"r\\x7fa\\x85i\\u2028l\\ufffe\\x9f\",";
+  const char *at = strstr(full_yaml, from);
+  CHECK(at != NULL);
+  if (!at) return;
+  char yaml[sizeof full_yaml + 64];
+  snprintf(yaml, sizeof yaml, "%.*s%s%s", (int)(at - full_yaml), full_yaml, to, at + strlen(from));
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_status_t st;
+  sw_config_t *cfg = load_str(&ctx, yaml, &st);
+  CHECK(st == SW_OK);
+  if (!cfg) {
+    fprintf(stderr, "  %s\n", ctx.msg);
+    return;
+  }
+  CHECK_STR(cfg->bridge.section.plates[3].name, "r\x7f" "a\xc2\x85i\xe2\x80\xa8l\xef\xbf\xbe\xc2\x9f");
+  char *text = write_str(cfg);
+  CHECK_CONTAINS(text, "{name: \"r\\x7fa\\x85i\\u2028l\\ufffe\\x9f\", role: other");
+  free(text);
+  round_trip(cfg);
+  sw_config_destroy(cfg);
+}
+
 /* ---- damage SPECs (DESIGN.md: span=2,x=16.0,length=1.0,alpha=0.30) ---- */
 
 static void bad_spec(const sw_config_t *cfg, const char *spec, const char *fragment) {
@@ -507,6 +534,7 @@ int main(void) {
   test_preset();
   test_defaults();
   test_round_trip();
+  test_round_trip_escapes();
   test_parse_damage();
   test_errors();
   return check_summary();

@@ -1,6 +1,7 @@
 /* "config show": the effective configuration written back as YAML, defaults
  * filled in, numbers in the shortest form that reads back exactly. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -11,17 +12,32 @@ static const char *num(char *buf, double x) {
   return buf;
 }
 
-/* Strings are written double-quoted with YAML escapes, so any value reads back. */
+/* Strings are written double-quoted with YAML escapes, so any value reads back: the
+ * characters YAML 1.1 does not allow in a file (C0 and C1 controls, DEL, U+FFFE,
+ * U+FFFF) and those it reads as line breaks, which a quoted scalar folds (U+0085,
+ * U+2028, U+2029), are escaped. Strings are UTF-8 as libyaml checked them. */
 static void qstr(FILE *f, const char *s) {
   fputc('"', f);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\')
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    unsigned char c = *p;
+    int extra = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0, k = 1;
+    unsigned long cp = extra ? c & (0x3Fu >> extra) : c;
+    for (; k <= extra && p[k]; k++)
+      cp = cp << 6 | (p[k] & 0x3Fu);
+    bool whole = k == extra + 1;
+    if (c == '"' || c == '\\') {
       fprintf(f, "\\%c", c);
-    else if (c < 0x20)
+    } else if (c < 0x20 || c == 0x7F) {
       fprintf(f, "\\x%02x", c);
-    else
+    } else if (extra && whole && cp >= 0x80 && cp <= 0x9F) {
+      fprintf(f, "\\x%02lx", cp);
+      p += extra;
+    } else if (extra && whole && (cp == 0x2028 || cp == 0x2029 || cp == 0xFEFF || cp == 0xFFFE || cp == 0xFFFF)) {
+      fprintf(f, "\\u%04lx", cp);
+      p += extra;
+    } else {
       fputc(c, f);
+    }
   }
   fputc('"', f);
 }
