@@ -146,6 +146,12 @@ int main(void) {
 
   /* ---- every error names file:line and the offending word ---- */
   bad("text ok\nparagraph hello\n", "t.tmpl:2:", "unknown directive 'paragraph'");
+  /* header and footer are markup too, each side of " | " on its own (the layout sets
+   * them apart); found by tests/fuzz/fuzz_template */
+  bad("text x\nheader a & b\n", "t.tmpl:2:", "bad markup");
+  bad("footer <b>{bridge} | {page}</b>\ntext x\n", "t.tmpl:1:", "bad markup");
+  CHECK(parse(&ctx, "header <b>{bridge}</b> | <i>{page}</i> of {pages}\ntext x\n", &t) == SW_OK);
+  sw_template_destroy(t);
   bad("\n\ntext f1 is {f1_hzz}\n", "t.tmpl:3:", "unknown placeholder {f1_hzz}");
   bad("text {page}\n", "t.tmpl:1:", "{page}");
   bad("heading 1 x {span\n", "t.tmpl:1:", "not closed");

@@ -124,13 +124,20 @@ static void header_footer(lay_t *L) {
   size_t line[2] = {L->t->header_line, L->t->footer_line};
   for (int k = 0; k < 2; k++) {
     if (!txt[k]) continue;
-    char *s = expand(L, txt[k], line[k], true);
-    if (!s) return;
-    char *bar = strstr(s, " | ");
-    if (bar) *bar = '\0';
+    /* split at " | " before expanding: a value with " | " in it stays whole, and each
+     * side is the markup the template parser checked */
+    const char *bar = strstr(txt[k], " | ");
+    char *raw = g_strndup(txt[k], bar ? (gsize)(bar - txt[k]) : strlen(txt[k]));
+    char *s = expand(L, raw, line[k], true);
+    g_free(raw);
+    char *sr = bar && s ? expand(L, bar + 3, line[k], true) : NULL;
+    if (!s || (bar && !sr)) {
+      free(s);
+      return;
+    }
     double yb = k == 0 ? MARGIN_TOP - 9.0 * PT_PER_MM : PAGE_H - MARGIN_BOTTOM + 5.0 * PT_PER_MM;
     PangoLayout *left = text_layout(L, s, SMALL_PT, false, false, -1);
-    PangoLayout *right = bar ? text_layout(L, bar + 3, SMALL_PT, false, false, -1) : NULL;
+    PangoLayout *right = sr ? text_layout(L, sr, SMALL_PT, false, false, -1) : NULL;
     show(L, left, MARGIN_X, yb, 0.3, 0.3, 0.3);
     if (right) show(L, right, PAGE_W - MARGIN_X - layout_w(right), yb, 0.3, 0.3, 0.3);
     if (L->sink != SINK_MEASURE) {
@@ -146,6 +153,7 @@ static void header_footer(lay_t *L) {
     g_object_unref(left);
     if (right) g_object_unref(right);
     free(s);
+    free(sr);
   }
 }
 

@@ -319,6 +319,14 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
   } else if (word_is(w, n, "header") || word_is(w, n, "footer")) {
     bool h = word_is(w, n, "header");
     st = check_placeholders(ctx, file, line, rest, true);
+    /* markup on each side of " | ", which the layout sets apart */
+    const char *bar = strstr(rest, " | ");
+    if (st == SW_OK) {
+      char *left = g_strndup(rest, bar ? (gsize)(bar - rest) : strlen(rest));
+      st = check_markup(ctx, file, line, left);
+      g_free(left);
+    }
+    if (st == SW_OK && bar) st = check_markup(ctx, file, line, bar + 3);
     if (st == SW_OK) st = set_string(ctx, h ? &t->header : &t->footer, rest);
     if (st == SW_OK) *(h ? &t->header_line : &t->footer_line) = line;
     return st;

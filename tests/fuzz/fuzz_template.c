@@ -49,15 +49,20 @@ static char *expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, siz
   return s;
 }
 
-/* The layout's header_footer: expanded as markup, then split at the first " | ". */
+/* The layout's header_footer: split at the first " | ", each side expanded as markup. */
 static void check_header(sw_ctx_t *ctx, const sw_template_t *t, const char *what, const char *text, size_t line) {
   if (!text) return;
-  char *s = expand(ctx, t, text, line, true);
-  char *bar = strstr(s, " | ");
-  if (bar) *bar = '\0';
+  const char *bar = strstr(text, " | ");
+  char *left = g_strndup(text, bar ? (gsize)(bar - text) : strlen(text));
+  char *s = expand(ctx, t, left, line, true);
   check_markup(what, line, s);
-  if (bar) check_markup(what, line, bar + 3);
   free(s);
+  g_free(left);
+  if (bar) {
+    s = expand(ctx, t, bar + 3, line, true);
+    check_markup(what, line, s);
+    free(s);
+  }
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
