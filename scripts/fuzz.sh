@@ -6,6 +6,8 @@
 #   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes)
 #   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
+#   SW_FUZZ_CC        the clang to build with (default: clang-14, whose libFuzzer
+#                     libclang-rt-14-dev ships)
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${SW_FUZZ_SECONDS:-25}
@@ -13,7 +15,7 @@ targets=${SW_FUZZ_TARGETS:-"csv hdf5 yaml template"}
 jobs=${SW_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 echo "== fuzzing: clang, libFuzzer, ASan + UBSan, ${seconds} s per harness ==" >&2
-CC=clang cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSW_FUZZ=ON -DSW_WERROR=ON >/dev/null
+CC=${SW_FUZZ_CC:-clang-14} cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSW_FUZZ=ON -DSW_WERROR=ON >/dev/null
 build_targets=""
 for t in $targets; do build_targets="$build_targets fuzz_$t"; done
 # shellcheck disable=SC2086
@@ -28,6 +30,11 @@ max_len() {
   *) echo 16384 ;;
   esac
 }
+
+# symbolised stacks in a report (llvm-14)
+if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
+fi
 
 status=0
 summary=""

@@ -1,5 +1,7 @@
 #!/bin/sh
-# Installs the Debian 12 packages that strainwatch needs to build, test and run.
+# Installs the Debian 12 packages that strainwatch needs to build, test and run
+# (clang-14 with libclang-rt-14-dev, which holds libFuzzer and the sanitizer
+# runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh).
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
 
@@ -8,7 +10,8 @@ PKGS="build-essential cmake pkg-config ninja-build git
   libfftw3-dev libnlopt-dev libcyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-noto-cjk
-  poppler-utils sqlite3 hdf5-tools python3"
+  poppler-utils sqlite3 hdf5-tools python3
+  clang-14 libclang-rt-14-dev llvm-14"
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -1,7 +1,9 @@
 #!/bin/sh
 # Builds strainwatch twice from scratch-or-incremental and runs the whole test suite:
 # once as released (warnings are errors), once with AddressSanitizer and
-# UndefinedBehaviorSanitizer. Run scripts/setup.sh first on a new machine.
+# UndefinedBehaviorSanitizer; then fuzzes the input readers for a bounded time
+# (scripts/fuzz.sh, SW_FUZZ_SECONDS per harness). Run scripts/setup.sh first on a new
+# machine.
 set -eu
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -18,3 +20,6 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+echo "== fuzzing (clang, libFuzzer) ==" >&2
+sh scripts/fuzz.sh
