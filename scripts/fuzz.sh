@@ -3,6 +3,8 @@
 # build-fuzz/ and runs each for a bounded time on a copy of its seed corpus (the
 # committed corpus never grows here). Fails if any harness finds a crash, a hang, a
 # leak or a broken contract; the input is left in build-fuzz/findings/<target>/.
+# One exception, reported but not failed: a fault inside libhdf5 itself on a damaged
+# file (inside_libhdf5 below; README, "Fuzzing"), which strainwatch cannot prevent.
 #   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes)
 #   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
@@ -21,12 +23,11 @@ for t in $targets; do build_targets="$build_targets fuzz_$t"; done
 # shellcheck disable=SC2086
 cmake --build build-fuzz -j "$jobs" --target $build_targets
 
-# record sizes: a CSV or HDF5 record of the fuzzing is a few kB (the seeds are 1-18 kB);
-# configurations and templates are a few kB too
+# longest input: the seeds are 1-18 kB (records cut to a few dozen samples, the
+# preset, the templates); room to grow, small enough to stay fast
 max_len() {
   case $1 in
   hdf5) echo 65536 ;;
-  csv) echo 16384 ;;
   *) echo 16384 ;;
   esac
 }
@@ -36,35 +37,82 @@ if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; the
   export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
 fi
 
+# Whether the report in log $1 is of a fault inside libhdf5 itself (the system's
+# uninstrumented 1.10.8): every frame of the faulting stack, down to the first of
+# ours, is in libhdf5 (or libc and the sanitizer runtime called from it); the first
+# of ours is the HDF5 reader (src/io/hdf5.c) calling the library; and the memory
+# involved, where the report names its allocation, was allocated by libhdf5, not by
+# us (a buffer of ours that libhdf5 overran would show our frame there). Leaks and
+# contract failures are never libhdf5's.
+inside_libhdf5() {
+  grep -q 'LeakSanitizer\|contract broken\|runtime error' "$1" && return 1
+  awk '
+    /ERROR: (AddressSanitizer|libFuzzer)/ { err = 1 }
+    !err { next }
+    /^ *#[0-9]+ / {
+      if (!instack) { nstack++; instack = 1; decided = 0 }
+      if (decided) next
+      runtime = ($0 ~ /fuzz_hdf5\+0x|libc\.so|\/sysdeps\/|\/csu\/|fuzzer::|__sanitizer|__asan|__interceptor/) && $0 !~ /\/src\//
+      if (runtime) next
+      if ($0 ~ /libhdf5/) { hdf5++; next }
+      decided = 1
+      if (nstack == 1) { ok = hdf5 > 0 && $0 ~ /\/src\/io\/hdf5\.c:/ }
+      else if (hdf5 == 0) ok = 0
+      next
+    }
+    { if (instack) { instack = 0; if (!decided && nstack > 1 && hdf5 == 0) ok = 0; hdf5 = 0 } }
+    END { exit !(err && ok) }
+  ' "$1"
+}
+
 status=0
 summary=""
 for t in $targets; do
   work=build-fuzz/findings/$t
-  rm -rf "$work" "build-fuzz/corpus-run/$t"
-  mkdir -p "$work" "build-fuzz/corpus-run/$t"
-  cp tests/fuzz/corpus/"$t"/* "build-fuzz/corpus-run/$t/"
-  log=$work/fuzz.log
+  corpus=build-fuzz/corpus-run/$t
+  rm -rf "$work" "$corpus"
+  mkdir -p "$work" "$corpus"
+  cp tests/fuzz/corpus/"$t"/* "$corpus/"
   echo "-- fuzz_$t" >&2
-  # leaks are findings too; the system libraries' one-time allocations are not ours
-  rc=0
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1 \
-  LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ./build-fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -max_len="$(max_len "$t")" \
-      -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-      -artifact_prefix="$work/" "build-fuzz/corpus-run/$t" > "$log" 2>&1 || rc=$?
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  secs=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
-  if [ "$rc" -ne 0 ]; then
-    status=1
-    tail -n 60 "$log" >&2
-    echo "fuzz_$t: FAILED (exit $rc); input and log in $work/" >&2
-    summary="$summary
-fuzz_$t: FAILED after ${runs:-?} executions (input in $work/)"
-  else
-    summary="$summary
-fuzz_$t: ${runs:-?} executions in ${seconds} s (${secs:-?}/s), no crash"
-  fi
+  start=$(date +%s)
+  left=$seconds
+  runs=0
+  known=0
+  result="no crash"
+  n=0
+  # a fault inside libhdf5 (see inside_libhdf5) is kept and the fuzzing goes on for
+  # the rest of the time; anything else fails the run
+  while [ "$left" -gt 0 ]; do
+    n=$((n + 1))
+    log=$work/fuzz-$n.log
+    rc=0
+    # leaks are findings too; the system libraries' one-time allocations are not ours
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1 \
+    LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ./build-fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$left" -max_len="$(max_len "$t")" \
+        -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+        -artifact_prefix="$work/" "$corpus" > "$log" 2>&1 || rc=$?
+    r=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+    runs=$((runs + ${r:-0}))
+    [ "$rc" -eq 0 ] && break
+    unit=$(sed -n 's/.*Test unit written to //p' "$log" | tail -n 1)
+    if [ "$t" = hdf5 ] && inside_libhdf5 "$log"; then
+      known=$((known + 1))
+      echo "fuzz_$t: a fault inside libhdf5, not in strainwatch (kept: ${unit:-?}, $log):" >&2
+      grep -m 1 'ERROR:' "$log" >&2 || true
+      result="no crash of ours; $known fault(s) inside libhdf5 kept in $work/"
+    else
+      status=1
+      tail -n 60 "$log" >&2
+      echo "fuzz_$t: FAILED (exit $rc); input ${unit:-?}, log $log" >&2
+      result="FAILED: input ${unit:-?}"
+      break
+    fi
+    left=$((seconds - ($(date +%s) - start)))
+  done
+  summary="$summary
+fuzz_$t: $runs executions in $(($(date +%s) - start)) s, $result"
 done
 echo "$summary" | sed '/^$/d'
 exit $status
