@@ -32,6 +32,17 @@ max_len() {
   esac
 }
 
+# libhdf5 asks for whatever size a damaged file claims (tens of GB seen): let malloc
+# say no, as it would outside the sanitizer, so that the library's error path runs
+# (the reader bounds its own allocations, and -malloc_limit_mb still catches any
+# allocation above 2 GB that succeeds)
+asan_extra() {
+  case $1 in
+  hdf5) echo ":allocator_may_return_null=1" ;;
+  *) echo "" ;;
+  esac
+}
+
 # symbolised stacks in a report (llvm-14)
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; then
   export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
@@ -87,7 +98,7 @@ for t in $targets; do
     log=$work/fuzz-$n.log
     rc=0
     # leaks are findings too; the system libraries' one-time allocations are not ours
-    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1 \
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1$(asan_extra "$t") \
     LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ./build-fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$left" -max_len="$(max_len "$t")" \

@@ -50,7 +50,8 @@ static sw_status_t sink(void *user, const char *source, const char *group, const
   s->groups++;
   if (fuzz_verbose()) fprintf(stderr, "fuzz_hdf5: group %s: %s\n", group, st == SW_OK ? "a record" : reason);
   FUZZ_ASSERT(strcmp(source, path) == 0, "source '%s'", source);
-  FUZZ_ASSERT(group && group[0], "a group without a name");
+  /* a damaged link table can list a link without a name: refused like any broken group */
+  FUZZ_ASSERT(group && (group[0] || st != SW_OK), "a record from a group without a name");
   if (st != SW_OK) {
     FUZZ_ASSERT(r == NULL, "a record with status %d", (int)st);
     FUZZ_ASSERT(st == SW_EDATA, "status %d (%s)", (int)st, reason);
