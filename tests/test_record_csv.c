@@ -36,8 +36,11 @@ int main(void) {
   sw_record_t *r = NULL;
 
   /* a good record: ids, rate from the time column, strain in strain converted */
-  CHECK(parse(&ctx, HEAD "# bridge: b\n# passage: p1\n# train:\n# unit: strain\ntime_s,S1,S2\n0,1e-6,-2e-6\n0.0025,0,0\n",
-              &r) == SW_OK);
+  CHECK(
+      parse(&ctx,
+            HEAD
+            "# bridge: b\n# passage: p1\n# train:\n# unit: strain\ntime_s,S1,S2\n0,1e-6,-2e-6\n0.0025,0,0\n",
+            &r) == SW_OK);
   if (r) {
     CHECK_STR(r->bridge, "b");
     CHECK_STR(r->passage, "p1");
@@ -49,18 +52,21 @@ int main(void) {
   sw_record_destroy(r);
 
   /* ids that name something may not be empty (they become archive keys and folders) */
-  bad(HEAD "# bridge:\n# passage: p1\ntime_s,S1\n0,1\n0.0025,1\n", "r.csv:4:", "bridge: empty, expected a name");
-  bad(HEAD "# bridge: b\n# passage:   \ntime_s,S1\n0,1\n0.0025,1\n", "r.csv:5:", "passage: empty, expected a name");
+  bad(HEAD "# bridge:\n# passage: p1\ntime_s,S1\n0,1\n0.0025,1\n",
+      "r.csv:4:", "bridge: empty, expected a name");
+  bad(HEAD "# bridge: b\n# passage:   \ntime_s,S1\n0,1\n0.0025,1\n",
+      "r.csv:5:", "passage: empty, expected a name");
 
   /* the rate from the time column has the header's bound: 1e6 Hz */
   bad(HEAD "# bridge: b\n# passage: p1\ntime_s,S1\n0,1\n1e-300,1\n", "r.csv:8:1:",
       "time_s: advances by 1e-300 s a sample (1e+300 Hz), expected a sample rate of at most 1e+06 Hz");
   bad(HEAD "# bridge: b\n# passage: p1\ntime_s,S1\n0,1\n5e-324,1\n", "r.csv:8:1:", "(inf Hz)");
-  CHECK(parse(&ctx, HEAD "# bridge: b\n# passage: p1\ntime_s,S1\n0,1\n1e-6,1\n", &r) == SW_OK); /* 1 MHz: allowed */
+  CHECK(parse(&ctx, HEAD "# bridge: b\n# passage: p1\ntime_s,S1\n0,1\n1e-6,1\n", &r) ==
+        SW_OK); /* 1 MHz: allowed */
   sw_record_destroy(r);
 
   /* 1e303 strain is a finite number, but 1e309 microstrain is not */
-  bad(HEAD "# bridge: b\n# passage: p1\n# unit: strain\ntime_s,S1\n0,1\n0.0025,-1e303\n", "r.csv:9:8:",
-      "S1: '-1e303' is out of range in microstrain");
+  bad(HEAD "# bridge: b\n# passage: p1\n# unit: strain\ntime_s,S1\n0,1\n0.0025,-1e303\n",
+      "r.csv:9:8:", "S1: '-1e303' is out of range in microstrain");
   return check_summary();
 }

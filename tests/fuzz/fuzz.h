@@ -15,14 +15,14 @@ int LLVMFuzzerInitialize(int *argc, char ***argv);
 
 /* A broken contract is a finding like a crash: say which and abort, so that libFuzzer
  * saves the input and the replay test fails. */
-#define FUZZ_ASSERT(cond, ...)                                                       \
-  do {                                                                               \
-    if (!(cond)) {                                                                   \
-      fprintf(stderr, "%s:%d: contract broken: %s: ", __FILE__, __LINE__, #cond);    \
-      fprintf(stderr, __VA_ARGS__);                                                  \
-      fputc('\n', stderr);                                                           \
-      abort();                                                                       \
-    }                                                                                \
+#define FUZZ_ASSERT(cond, ...)                                                                               \
+  do {                                                                                                       \
+    if (!(cond)) {                                                                                           \
+      fprintf(stderr, "%s:%d: contract broken: %s: ", __FILE__, __LINE__, #cond);                            \
+      fprintf(stderr, __VA_ARGS__);                                                                          \
+      fputc('\n', stderr);                                                                                   \
+      abort();                                                                                               \
+    }                                                                                                        \
   } while (0)
 
 /* With SW_FUZZ_VERBOSE set, harnesses print what the code under test answered (why an

@@ -101,7 +101,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (ctl[0] & 128) copy_cut(d.bridge, sizeof d.bridge, str[2], len[2]);
     if (!d.bridge[0]) snprintf(d.bridge, sizeof d.bridge, "fuzz-bridge"); /* the configuration's */
     if (ctl[1] & 32) {
-      char *keys[7] = {d.key_start, d.key_train, d.key_speed, d.key_passage, d.key_span, d.key_rate, d.key_bridge};
+      char *keys[7] = {d.key_start, d.key_train, d.key_speed, d.key_passage,
+                       d.key_span,  d.key_rate,  d.key_bridge};
       for (size_t k = 0; k < 7; k++)
         copy_cut(keys[k], SW_ID_MAX, str[3 + k], len[3 + k]);
     }
@@ -133,9 +134,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   ctx.log = NULL;
   sw_record_t *r = NULL;
   const char *label = "fuzz.csv";
-  sw_status_t st = sw_record_parse_csv(&ctx, (const char *)p, (size_t)(end - p), label, &d, sidecar, sidecar_len, &r);
-  if (fuzz_verbose())
-    fprintf(stderr, "fuzz_csv: %s\n", st == SW_OK ? "a record" : ctx.msg);
+  sw_status_t st =
+      sw_record_parse_csv(&ctx, (const char *)p, (size_t)(end - p), label, &d, sidecar, sidecar_len, &r);
+  if (fuzz_verbose()) fprintf(stderr, "fuzz_csv: %s\n", st == SW_OK ? "a record" : ctx.msg);
   if (st == SW_OK) {
     FUZZ_ASSERT(r != NULL, "SW_OK without a record");
     check_record(r);

@@ -44,8 +44,8 @@ typedef struct seen {
   size_t groups, records;
 } seen_t;
 
-static sw_status_t sink(void *user, const char *source, const char *group, const sw_record_t *r, sw_status_t st,
-                        const char *reason) {
+static sw_status_t sink(void *user, const char *source, const char *group, const sw_record_t *r,
+                        sw_status_t st, const char *reason) {
   seen_t *s = user;
   s->groups++;
   if (fuzz_verbose()) fprintf(stderr, "fuzz_hdf5: group %s: %s\n", group, st == SW_OK ? "a record" : reason);
@@ -85,7 +85,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   seen_t s = {0, 0};
   sw_status_t st = sw_record_read_hdf5(&ctx, path, sink, &s);
   if (fuzz_verbose())
-    fprintf(stderr, "fuzz_hdf5: %zu groups, %zu records: %s\n", s.groups, s.records, st == SW_OK ? "read" : ctx.msg);
+    fprintf(stderr, "fuzz_hdf5: %zu groups, %zu records: %s\n", s.groups, s.records,
+            st == SW_OK ? "read" : ctx.msg);
   if (st != SW_OK) {
     FUZZ_ASSERT(st == SW_EDATA || st == SW_ENOMEM, "status %d (%s)", (int)st, ctx.msg);
     FUZZ_ASSERT(strncmp(ctx.msg, path, strlen(path)) == 0, "message does not name the file: %s", ctx.msg);

@@ -20,16 +20,17 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
   (void)argc;
   (void)argv;
   json_error_t je;
-  vars = json_loads("{\"span\": 2, \"bridge\": \"yang-zhuang\", \"period\": \"2026-12\", \"baseline\": null,"
-                    " \"calibrated\": true, \"model_update\": {\"stiffness_factor\": 1.0412, \"mass_kg_m\": 35541,"
-                    " \"f1_model_hz\": 8.1586}, \"passages\": 30, \"passages_used\": 29, \"passages_unmatched\": 1,"
-                    " \"passages_rejected\": 0, \"f1_hz\": 8.13421, \"f1_baseline_hz\": 8.1586,"
-                    " \"f1_change_pct\": -0.0001, \"f1_z\": -5.04, \"f1_significant\": false,"
-                    " \"damping_ratio\": 0.021, \"d_max_mm\": 1e300, \"located\": \"16.3 m & 4.3 m <2>\","
-                    " \"condition\": \"alert\", \"condition_reasons\": \"alpha > 25 % & \\\"f1\\\" < 'x'\","
-                    " \"program_version\": \"0.1.0\", \"generated\": \"2026-12-15T03:00:00Z\","
-                    " \"page\": 3, \"pages\": 7}",
-                    0, &je);
+  vars = json_loads(
+      "{\"span\": 2, \"bridge\": \"yang-zhuang\", \"period\": \"2026-12\", \"baseline\": null,"
+      " \"calibrated\": true, \"model_update\": {\"stiffness_factor\": 1.0412, \"mass_kg_m\": 35541,"
+      " \"f1_model_hz\": 8.1586}, \"passages\": 30, \"passages_used\": 29, \"passages_unmatched\": 1,"
+      " \"passages_rejected\": 0, \"f1_hz\": 8.13421, \"f1_baseline_hz\": 8.1586,"
+      " \"f1_change_pct\": -0.0001, \"f1_z\": -5.04, \"f1_significant\": false,"
+      " \"damping_ratio\": 0.021, \"d_max_mm\": 1e300, \"located\": \"16.3 m & 4.3 m <2>\","
+      " \"condition\": \"alert\", \"condition_reasons\": \"alpha > 25 % & \\\"f1\\\" < 'x'\","
+      " \"program_version\": \"0.1.0\", \"generated\": \"2026-12-15T03:00:00Z\","
+      " \"page\": 3, \"pages\": 7}",
+      0, &je);
   if (!vars) {
     fprintf(stderr, "fuzz_template: fixed JSON: %s\n", je.text);
     exit(1);
@@ -40,7 +41,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
 static void check_markup(const char *what, size_t line, const char *s) {
   GError *err = NULL;
   gboolean ok = pango_parse_markup(s, -1, 0, NULL, NULL, NULL, &err);
-  FUZZ_ASSERT(ok, "%s of line %zu, expanded, is not markup: %s: \"%s\"", what, line, err ? err->message : "?", s);
+  FUZZ_ASSERT(ok, "%s of line %zu, expanded, is not markup: %s: \"%s\"", what, line, err ? err->message : "?",
+              s);
 }
 
 static char *expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line, bool markup) {
@@ -50,7 +52,8 @@ static char *expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, siz
 }
 
 /* The layout's header_footer: split at the first " | ", each side expanded as markup. */
-static void check_header(sw_ctx_t *ctx, const sw_template_t *t, const char *what, const char *text, size_t line) {
+static void check_header(sw_ctx_t *ctx, const sw_template_t *t, const char *what, const char *text,
+                         size_t line) {
   if (!text) return;
   const char *bar = strstr(text, " | ");
   char *left = g_strndup(text, bar ? (gsize)(bar - text) : strlen(text));

@@ -47,7 +47,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (!text1) return 0;
   sw_config_t *back = NULL;
   st = sw_config_load_string(&ctx, text1, len1, LABEL, &back);
-  FUZZ_ASSERT(st == SW_OK, "what config show wrote does not load again: %s\n--- written:\n%s", ctx.msg, text1);
+  FUZZ_ASSERT(st == SW_OK, "what config show wrote does not load again: %s\n--- written:\n%s", ctx.msg,
+              text1);
   char *text2 = written(back, &len2);
   sw_config_destroy(back);
   if (text2)
