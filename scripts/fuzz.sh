@@ -126,4 +126,7 @@ for t in $targets; do
 fuzz_$t: $runs executions in $(($(date +%s) - start)) s, $result"
 done
 echo "$summary" | sed '/^$/d'
+n_all=$(echo "$targets" | wc -w)
+n_failed=$(echo "$summary" | grep -c 'FAILED' || true)
+echo "fuzz: $((n_all - n_failed)) passed, $n_failed failed"
 exit $status
