@@ -5,7 +5,8 @@
 # leak or a broken contract; the input is left in build-fuzz/findings/<target>/.
 # One exception, reported but not failed: a fault inside libhdf5 itself on a damaged
 # file (inside_libhdf5 below; README, "Fuzzing"), which strainwatch cannot prevent.
-#   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes)
+#   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes,
+#                     and the first clang build 1.5 more on 2 cores)
 #   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
 #   SW_FUZZ_CC        the clang to build with (default: clang-14, whose libFuzzer
