@@ -33,10 +33,22 @@ max_len() {
   esac
 }
 
+# Memory limits. The HDF5 reader's largest allocation is a record at the limits of
+# sw_io.h (512 MiB of strain, plus a 64 MiB chunk); libhdf5 allocates what a damaged
+# file claims, up to 4 GiB at a time and two at once: one allocation above 1 GiB is
+# reported with its stack (and so recognised as libhdf5's), and the resident limit
+# leaves room for two just below it.
+mem_limits() {
+  case $1 in
+  hdf5) echo "-rss_limit_mb=4096 -malloc_limit_mb=1024" ;;
+  *) echo "-rss_limit_mb=2048 -malloc_limit_mb=2048" ;;
+  esac
+}
+
 # libhdf5 asks for whatever size a damaged file claims (tens of GB seen): let malloc
 # say no, as it would outside the sanitizer, so that the library's error path runs
-# (the reader bounds its own allocations, and -malloc_limit_mb still catches any
-# allocation above 2 GB that succeeds)
+# (the reader bounds its own allocations, and -malloc_limit_mb of mem_limits still
+# reports any larger allocation that succeeds)
 asan_extra() {
   case $1 in
   hdf5) echo ":allocator_may_return_null=1" ;;
@@ -103,7 +115,7 @@ for t in $targets; do
     LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ./build-fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$left" -max_len="$(max_len "$t")" \
-        -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+        $(mem_limits "$t") -timeout=10 -print_final_stats=1 \
         -artifact_prefix="$work/" "$corpus" > "$log" 2>&1 || rc=$?
     r=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
     runs=$((runs + ${r:-0}))
