@@ -373,7 +373,8 @@ static sw_status_t ingest_commit(ingest_t *in) {
     struct stat sb;
     if (stat(in->path, &sb) == 0) in->st->bytes += (size_t)sb.st_size;
     in->fatal = SW_OK;
-    s = sw_record_read_hdf5(&rctx, in->path, hdf5_sink, in);
+    size_t n_read = 0;
+    s = sw_record_read_hdf5_isolated(&rctx, in->path, hdf5_sink, in, &n_read);
     if (in->fatal != SW_OK)
       s = in->fatal; /* the archive failed */
     else if (s != SW_OK && claim(in, NULL, 0) != SW_CLAIM_SKIP)

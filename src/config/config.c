@@ -637,7 +637,8 @@ static sw_status_t read_yaml_file(sw_ctx_t *ctx, const char *path, const char *w
   while (st == SW_OK) {
     if (len == cap) {
       if (cap >= MAX_CONFIG_BYTES) {
-        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a %s", path, MAX_CONFIG_BYTES >> 20, what);
+        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a %s%s", path, MAX_CONFIG_BYTES >> 20, what,
+                     strstr(what, "file") ? "" : " file");
         break;
       }
       char *nb = sw_realloc(ctx, buf, cap * 2, 1);

@@ -221,6 +221,14 @@ sw_status_t sw_record_read_hdf5(sw_ctx_t *ctx, const char *path, sw_record_sink_
  * for a file that cannot be read. */
 bool sw_is_hdf5_file(const char *path);
 
+/* sw_record_read_hdf5 in a child process with a memory and a time limit, the
+ * passages streamed back to fn in this process: libhdf5 can crash or exhaust memory
+ * on a damaged file before the reader can check it, and this way the caller goes on.
+ * A crash, a limit or a stop of the child is SW_EDATA naming the file and how many
+ * passages came before (those were given to fn); *n_passages counts them. */
+sw_status_t sw_record_read_hdf5_isolated(sw_ctx_t *ctx, const char *path, sw_record_sink_t fn, void *user,
+                                         size_t *n_passages);
+
 /* ---- the archive (SQLite, WAL) ---- */
 
 typedef struct sw_archive sw_archive_t;
