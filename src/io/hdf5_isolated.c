@@ -4,7 +4,9 @@
  * nightly ingest at the same place. So the reading happens in a forked child with a
  * memory and a time limit, which streams each passage back through a pipe; a crash
  * or a limit of the child ends that file with a rejection, and the parent goes on. */
+#define _GNU_SOURCE /* F_SETPIPE_SZ */
 #include <errno.h>
+#include <fcntl.h>
 #include <hdf5.h>
 #include <signal.h>
 #include <stdint.h>
@@ -121,6 +123,9 @@ sw_status_t sw_record_read_hdf5_isolated(sw_ctx_t *ctx, const char *path, sw_rec
   unsigned timeout_s = 60u + (unsigned)((unsigned long long)sb.st_size / (5u << 20)); /* 60 s and 5 MB/s */
   int p[2];
   if (pipe(p) != 0) return sw_fail(ctx, SW_EIO, "%s: cannot make a pipe: %s", path, strerror(errno));
+  /* a passage in a few writes, not fifty 64 kB turns of the two processes (best
+   * effort: the system's pipe-max-size, 1 MiB by default, may cap it) */
+  if (fcntl(p[1], F_SETPIPE_SZ, 1 << 22) < 0) (void)fcntl(p[1], F_SETPIPE_SZ, 1 << 20);
   fflush(NULL);
   pid_t pid = fork();
   if (pid < 0) {

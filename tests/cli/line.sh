@@ -51,7 +51,9 @@ check 'pdftotext "$T/o1/index.pdf" - | grep -q "Line overview: test-line"' "the 
 "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a1" --inbox "$T/in" -o "$T/o1" > "$T/p1b" 2> "$T/e1b"
 check 'grep -q "0 span period(s) due" "$T/e1b" && ! grep -q span- "$T/p1b"' "a second run reports nothing again"
 
-# the same line in three shards, one after the other, then the overview
+# the same line in three shards, one after the other, then the overview (the
+# release build; the sanitizer build runs two shards from the environment below)
+if [ "${SW_QUICK:-0}" != 1 ]; then
 for i in 1 2 3; do
   "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a2" --inbox "$T/in" -o "$T/o2" --shard $i/3 > "$T/p2" 2> "$T/e2-$i"
   echo $? > "$T/rc2-$i"
@@ -62,6 +64,7 @@ check '[ $? -eq 0 ] && grep -q "/index.pdf$" "$T/pi"' "index: exit 0 ($(cat "$T/
 check 'diff -r "$T/o1" "$T/o2" > "$T/d12"' "three shards give the same bytes as one process: $(head -5 "$T/d12" 2> /dev/null)"
 check 'grep -q "shard 2/3: 1 of 4 span(s)" "$T/e2-2" && grep -q "shard 1/3: 2 of 4 span(s)" "$T/e2-1"' \
   "round robin: shard 1 gets two spans, shard 2 one"
+fi
 # a Slurm array task's environment picks the same share
 SLURM_ARRAY_TASK_ID=11 SLURM_ARRAY_TASK_MIN=10 SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=2 \
   "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a2" --inbox "$T/in" -o "$T/o2" > /dev/null 2> "$T/e3"
