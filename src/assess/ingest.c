@@ -33,6 +33,7 @@ typedef struct ingest {
   const char *const *dialect_files; /* their file-name patterns */
   size_t n_dialects;
   const sw_ingest_filter_t *filter; /* NULL: every record is this archive's */
+  sw_hdf5_reader_t *h5; /* the reader process of HDF5 files (shared; used in commit turn only) */
   /* what the preparation of a file found, for its commit */
   prep_kind_t kind;
   char reason[SW_MSG_MAX + 512];
@@ -374,7 +375,7 @@ static sw_status_t ingest_commit(ingest_t *in) {
     if (stat(in->path, &sb) == 0) in->st->bytes += (size_t)sb.st_size;
     in->fatal = SW_OK;
     size_t n_read = 0;
-    s = sw_record_read_hdf5_isolated(&rctx, in->path, hdf5_sink, in, &n_read);
+    s = sw_hdf5_reader_read(&rctx, in->h5, in->path, hdf5_sink, in, &n_read);
     if (in->fatal != SW_OK)
       s = in->fatal; /* the archive failed */
     else if (s != SW_OK && claim(in, NULL, 0) != SW_CLAIM_SKIP)
@@ -527,6 +528,7 @@ typedef struct pool {
   sw_ingest_stats_t *stats;
   const dialect_set_t *ds;
   const sw_ingest_filter_t *filter;
+  sw_hdf5_reader_t *h5;
 } pool_t;
 
 typedef struct worker_arg {
@@ -562,6 +564,7 @@ static void *ingest_worker(void *arg) {
     in.dialect_files = p->ds->files;
     in.n_dialects = p->ds->n;
     in.filter = p->filter;
+    in.h5 = p->h5;
     sw_status_t s = ingest_prepare(&in, p->files->path[i]);
     /* commit in this file's turn; the other workers prepare the next files */
     pthread_mutex_lock(&p->lock);
@@ -603,8 +606,10 @@ sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *cons
   for (size_t i = 0; s == SW_OK && i < n_paths; i++) s = collect(ctx, paths[i], 0, &files);
   if (s == SW_OK && files.n) {
     pool_t p = {&files, 0, 0, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, PTHREAD_MUTEX_INITIALIZER,
-                SW_OK, "", ctx, a, cfg, stats, &ds, filter};
-    if (n_workers < 1) n_workers = 1;
+                SW_OK, "", ctx, a, cfg, stats, &ds, filter, NULL};
+    s = sw_hdf5_reader_create(ctx, &p.h5);
+    if (s != SW_OK) n_workers = 0;
+    if (n_workers < 1 && s == SW_OK) n_workers = 1;
     if (n_workers > files.n) n_workers = files.n;
     pthread_t th[SW_INGEST_MAX_WORKERS];
     worker_arg_t wa[SW_INGEST_MAX_WORKERS];
@@ -614,8 +619,9 @@ sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *cons
     for (size_t k = 1; k < n_workers; k++)
       if (pthread_create(&th[k], NULL, ingest_worker, &wa[k]) == 0) started = k + 1;
       else break;
-    ingest_worker(&wa[0]);
+    if (n_workers) ingest_worker(&wa[0]);
     for (size_t k = 1; k < started; k++) pthread_join(th[k], NULL);
+    sw_hdf5_reader_destroy(p.h5);
     if (p.fatal != SW_OK) s = sw_fail(ctx, p.fatal, "%s", p.msg);
     pthread_mutex_destroy(&p.lock);
     pthread_mutex_destroy(&p.alock);

@@ -228,6 +228,14 @@ bool sw_is_hdf5_file(const char *path);
  * passages came before (those were given to fn); *n_passages counts them. */
 sw_status_t sw_record_read_hdf5_isolated(sw_ctx_t *ctx, const char *path, sw_record_sink_t fn, void *user,
                                          size_t *n_passages);
+/* The same for many files: one reader process serves them in turn (a fork per file
+ * of a large process costs more than the reading), a new one started after one is
+ * lost. Not for concurrent use. */
+typedef struct sw_hdf5_reader sw_hdf5_reader_t;
+sw_status_t sw_hdf5_reader_create(sw_ctx_t *ctx, sw_hdf5_reader_t **out);
+sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *path, sw_record_sink_t fn,
+                                void *user, size_t *n_passages);
+void sw_hdf5_reader_destroy(sw_hdf5_reader_t *h);
 
 /* ---- the archive (SQLite, WAL) ---- */
 
