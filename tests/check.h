@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int check_passed_, check_failed_;
@@ -70,6 +71,15 @@ static int check_passed_, check_failed_;
               #hay, n_ ? n_ : "(null)", h_ ? h_ : "(null)");                                   \
     }                                                                                          \
   } while (0)
+
+/* The reduced mode of the slow test programs, selected by SW_VALGRIND=1 (set by
+ * scripts/valgrind.sh, where memcheck runs them 50-150 times slower): the same code
+ * paths and checks on a smaller problem (fewer passages, sensors, degrees or
+ * samples). Each test says what it reduces; the normal run is the full problem. */
+static inline int check_reduced(void) {
+  const char *v = getenv("SW_VALGRIND");
+  return v && v[0] == '1' && v[1] == 0;
+}
 
 static inline int check_summary(void) {
   printf("%d passed, %d failed\n", check_passed_, check_failed_);

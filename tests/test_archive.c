@@ -787,8 +787,9 @@ static sw_passage_features_t *crash_passage(size_t i, char sha[65]) {
                       CRASH_SENSORS, CRASH_REFS, i);
 }
 
-/* Stores passages 0 .. n-1 (those already there are no-ops) and exits. */
-static void crash_writer(const char *path, size_t n) {
+/* Stores passages 0 .. n-1 (those already there are no-ops) and exits; writes a
+ * byte to opened (when >= 0) once the archive is open, its schema committed. */
+static void crash_writer(const char *path, size_t n, int opened) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_archive_t *a;
@@ -796,6 +797,7 @@ static void crash_writer(const char *path, size_t n) {
     fprintf(stderr, "writer: %s\n", ctx.msg);
     _exit(3);
   }
+  if (opened >= 0 && write(opened, "o", 1) != 1) _exit(5);
   for (size_t i = 0; i < n; i++) {
     char sha[65];
     sw_passage_features_t *f = crash_passage(i, sha);
@@ -809,19 +811,29 @@ static void crash_writer(const char *path, size_t n) {
   _exit(0);
 }
 
-/* Every archived passage is complete and equal to what was put. */
+/* Every archived passage is complete and equal to what was put. A writer killed
+ * before its schema transaction committed (the first open of the file) leaves an
+ * empty database: schema version 0 and no table at all, nothing half made; the
+ * open below then creates the schema. */
 static void check_complete(const char *path, long long *n_out) {
   char v[256];
   raw_query(path, "PRAGMA integrity_check", v, sizeof v);
   CHECK_STR(v, "ok");
   raw_query(path, "SELECT count(*) FROM pragma_foreign_key_check", v, sizeof v);
   CHECK_STR(v, "0");
-  raw_query(path,
+  raw_query(path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'passages'", v, sizeof v);
+  if (strcmp(v, "0") == 0) {
+    raw_query(path, "SELECT count(*) FROM sqlite_master", v, sizeof v);
+    CHECK_STR(v, "0");
+    raw_query(path, "PRAGMA user_version", v, sizeof v);
+    CHECK_STR(v, "0");
+  } else
+    raw_query(path,
             "SELECT count(*) FROM passages p WHERE "
             "(SELECT count(*) FROM sensor_features s WHERE s.passage_id = p.id) <> p.n_sensors OR "
             "(SELECT count(*) FROM profiles r WHERE r.passage_id = p.id) <> p.n_ref OR "
-            "NOT EXISTS (SELECT 1 FROM files f WHERE f.sha256 = p.sha256)",
-            v, sizeof v);
+              "NOT EXISTS (SELECT 1 FROM files f WHERE f.sha256 = p.sha256)",
+              v, sizeof v);
   CHECK_STR(v, "0");
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -845,19 +857,32 @@ static void check_complete(const char *path, long long *n_out) {
   sw_archive_close(a);
 }
 
+/* Eight writers killed with SIGKILL at random moments: the even rounds from the
+ * fork (anywhere, the schema's creation included), the odd ones from the moment the
+ * writer has the archive open, so that at least four land among the puts however
+ * slowly the writer starts (memcheck takes longer than 200 ms to open it). */
 static void test_crash_safety(void) {
   char path[512];
   path_in(path, sizeof path, "crash.db");
-  const size_t n_total = 3000;
+  /* reduced mode: 1500 passages, half the rerun's work under memcheck; still
+   * more than eight rounds store without it (100-250 a round natively, a few under
+   * memcheck), so the writers are killed among their puts */
+  const size_t n_total = check_reduced() ? 1500 : 3000;
   sw_rng_t r;
   sw_rng_seed(&r, 20261103);
-  int killed = 0;
+  int killed = 0, opened[2];
   long long before = 0;
+  CHECK(pipe(opened) == 0);
   for (int round = 0; round < 8; round++) {
     pid_t pid = fork();
-    if (pid == 0) crash_writer(path, n_total);
+    if (pid == 0) {
+      close(opened[0]);
+      crash_writer(path, n_total, round % 2 ? opened[1] : -1);
+    }
     CHECK(pid > 0);
     if (pid < 0) return;
+    char c;
+    if (round % 2) CHECK(read(opened[0], &c, 1) == 1);
     sleep_ms(20 + (long)(180 * sw_rng_uniform(&r)));
     kill(pid, SIGKILL);
     int status = 0;
@@ -874,9 +899,11 @@ static void test_crash_safety(void) {
   printf("crash safety: %d of 8 writers killed, %lld of %zu passages archived before the rerun\n", killed,
          before, n_total);
   CHECK(killed >= 4);
+  close(opened[0]);
+  close(opened[1]);
   /* the rerun completes the work */
   pid_t pid = fork();
-  if (pid == 0) crash_writer(path, n_total);
+  if (pid == 0) crash_writer(path, n_total, -1);
   int status = 0;
   waitpid(pid, &status, 0);
   CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0);
