@@ -42,6 +42,39 @@ static double moment(double L, double x, double a, double P) {
   return P * fmin(a, x) * (L - fmax(a, x)) / L;
 }
 
+/* Reduced mode (check.h): span 2 keeps four of its 32 sensors, S01 by the bearing,
+ * S05, S16 at mid-span and S28, so that a degraded model is smaller (fewer gauge-end
+ * nodes; its dense eigenproblem is most of the time) and a calibration builds 4 × 4
+ * of them instead of 32 × 4. The strings stay the configuration's: the full array
+ * is put back before sw_config_destroy. */
+static const char *const reduced_ids[] = {"S01", "S05", "S16", "S28"};
+static sw_cfg_sensor_t *all_sensors;
+static unsigned all_count;
+
+static void reduce_sensors(sw_config_t *cfg) {
+  all_sensors = cfg->sensors;
+  all_count = cfg->sensors_count;
+  if (!check_reduced()) return;
+  sw_cfg_sensor_t *keep = calloc(4, sizeof *keep);
+  unsigned n = 0;
+  for (unsigned i = 0; keep && i < all_count; i++)
+    for (size_t k = 0; k < 4; k++)
+      if (strcmp(all_sensors[i].id, reduced_ids[k]) == 0) keep[n++] = all_sensors[i];
+  CHECK(keep && n == 4);
+  if (!keep || n != 4) {
+    free(keep);
+    return;
+  }
+  cfg->sensors = keep;
+  cfg->sensors_count = n;
+}
+
+static void restore_sensors(sw_config_t *cfg) {
+  if (cfg->sensors != all_sensors) free(cfg->sensors);
+  cfg->sensors = all_sensors;
+  cfg->sensors_count = all_count;
+}
+
 static void test_model_update(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -50,9 +83,11 @@ static void test_model_update(void) {
   sw_bridge_model_t *m = NULL;
   sw_train_model_t *t = NULL;
   CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
+  if (!cfg) return;
+  reduce_sensors(cfg);
   CHECK(sw_train_library_load(&ctx, &lib) == SW_OK);
   CHECK(sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) == SW_OK);
-  if (!cfg || !lib || !m) return;
+  if (!lib || !m) return;
   CHECK(sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t) == SW_OK);
   const sw_span_model_t *sp = sw_bridge_span(m, 2);
   double k0 = sp->stiffness_factor, m0 = sp->mass_kg_m, f0 = sp->freq_hz[0];
@@ -115,6 +150,7 @@ static void test_model_update(void) {
   sw_train_destroy(t);
   sw_bridge_model_destroy(m);
   sw_train_library_destroy(lib);
+  restore_sensors(cfg);
   sw_config_destroy(cfg);
 }
 
@@ -124,12 +160,14 @@ static void test_degree_curves(void) {
   sw_config_t *cfg = NULL;
   CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
   if (!cfg) return;
+  reduce_sensors(cfg);
+  const size_t ns = cfg->sensors_count, i05 = check_reduced() ? 1 : 4; /* S05's curve */
   sw_cfg_calibration_t opt = {10, 40, 10, 1.0, 2, 0.5};
   sw_span_calibration_t c1, c2, c3;
   CHECK(sw_calibrate_degrees(&ctx, cfg, 2, &opt, 1, NULL, NULL, &c1) == SW_OK);
   CHECK(sw_calibrate_degrees(&ctx, cfg, 2, &opt, 2, NULL, NULL, &c2) == SW_OK);
-  CHECK(c1.n_curves == 32 && c2.n_curves == 32);
-  if (c1.n_curves != 32 || c2.n_curves != 32) return;
+  CHECK(c1.n_curves == ns && c2.n_curves == ns);
+  if (c1.n_curves != ns || c2.n_curves != ns) return;
   /* threads change nothing */
   int same = 1;
   for (size_t i = 0; i < c1.n_curves; i++)
@@ -166,7 +204,7 @@ static void test_degree_curves(void) {
       CHECK(strcmp(c1.curve[i].reference, c3.curve[i].reference) == 0);
       CHECK(c1.curve[i].change_pct[3] == c3.curve[i].change_pct[3]);
     }
-  CHECK(sw_span_calibration_curve(&c3, "S05") == &c3.curve[4]);
+  CHECK(sw_span_calibration_curve(&c3, "S05") == &c3.curve[i05]);
   CHECK(sw_span_calibration_curve(&c3, "S99") == NULL);
   free(text);
   sw_span_calibration_t bad;
@@ -179,6 +217,7 @@ static void test_degree_curves(void) {
   sw_span_calibration_free(&c1);
   sw_span_calibration_free(&c2);
   sw_span_calibration_free(&c3);
+  restore_sensors(cfg);
   sw_config_destroy(cfg);
 }
 
