@@ -53,7 +53,13 @@ static void test_train_static(const sw_bridge_model_t *m, const sw_train_model_t
   size_t n = sensors(sp, x, z, g);
   double *f = calloc(sp->n_dof, sizeof *f), *u = calloc(sp->n_dof, sizeof *u);
   const double heads[] = {8.0, 20.0, 31.0, 60.0};
-  for (size_t h = 0; h < sizeof heads / sizeof heads[0]; h++) {
+  /* reduced mode (check.h): two positions, one with two axles on the span (no noisy
+   * fit) and one with the span loaded (both fits); each refined fit is an NLopt run */
+  static const size_t reduced[] = {0, 2}, full[] = {0, 1, 2, 3};
+  const size_t *which = check_reduced() ? reduced : full;
+  size_t n_heads = check_reduced() ? 2 : 4;
+  for (size_t i = 0; i < n_heads; i++) {
+    size_t h = which[i];
     memset(f, 0, sp->n_dof * sizeof *f);
     for (size_t a = 0; a < t->n_axles; a++) {
       double xa = heads[h] - t->axle_m[a];
@@ -90,6 +96,9 @@ static void test_train_static(const sw_bridge_model_t *m, const sw_train_model_t
 static void test_truth(const sw_config_t *cfg, const sw_bridge_model_t *m, const sw_train_model_t *t) {
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
+  /* reduced mode: a 12 s record instead of the configured 40 s; the peak at mid-span
+   * comes about 7.7 s in */
+  if (check_reduced()) o.window_s = 12.0;
   sw_sim_t *s = NULL;
   const sw_sim_output_t *out = NULL;
   CHECK(sw_sim_create(&ctx, m, &o, t->n_axles, &s) == SW_OK);
