@@ -201,9 +201,11 @@ static void test_quasi_static(void) {
         x = fmin(fmax(x, e0), e1);
         /* moment from a load at x on a simply supported span with overhangs,
          * averaged over the sensor's gauge as the gauge averages strain (the moment
-         * has a kink under the load: the midpoint rule over 400 pieces is exact to
-         * P·g/(8·400²)) */
-        const int np = 400;
+         * has a kink under the load: the midpoint rule over np pieces is exact to
+         * P·g/(8·np²); in reduced mode (check.h) 40 pieces, whose P·g/12800 is still
+         * 1e-6 of the moment P·L/4 against the 0.5 % checked, and a tenth of the
+         * test's time) */
+        const int np = check_reduced() ? 40 : 400;
         double g = sp->sensors[j]->gauge_m, M = 0;
         for (int q = 0; q < np; q++) {
           double xq = xs - g / 2 + g * (q + 0.5) / np;
@@ -238,6 +240,8 @@ static void test_quasi_static(void) {
 static void test_profiles(void) {
   const sw_spectrum_t sp[3] = {SW_SPECTRUM_TBT3352, SW_SPECTRUM_GERMAN_LOW, SW_SPECTRUM_GERMAN_HIGH};
   for (int i = 0; i < 3; i++) {
+    /* reduced mode (check.h): the same and another seed of the first spectrum only */
+    int repeat = !check_reduced() || i == 0;
     sw_profile_t *p = NULL;
     CHECK(sw_profile_create(&ctx, sp[i], 2.0, 80.0, 0.0, 20000.0, 0.1, 11, &p) == SW_OK);
     if (!p) continue;
@@ -253,6 +257,10 @@ static void test_profiles(void) {
     printf("profile %d: rms %.4g mm, sqrt(int S) %.4g mm\n", i, rms * 1e3, sqrt(I) * 1e3);
     CHECK_REL(rms, sqrt(I), 0.05);
     sw_profile_t *q = NULL, *u = NULL;
+    if (!repeat) {
+      sw_profile_destroy(p);
+      continue;
+    }
     CHECK(sw_profile_create(&ctx, sp[i], 2.0, 80.0, 0.0, 20000.0, 0.1, 11, &q) == SW_OK);
     CHECK(sw_profile_create(&ctx, sp[i], 2.0, 80.0, 0.0, 20000.0, 0.1, 12, &u) == SW_OK);
     if (q && u) {
@@ -488,10 +496,11 @@ static void test_damage_local(void) {
 
 int main(void) {
   sw_ctx_init(&ctx);
-  test_moving_force(0.1, 0.0);
+  /* reduced mode (check.h): three of the five, undamped, damped and the cancellation */
+  if (!check_reduced()) test_moving_force(0.1, 0.0);
   test_moving_force(0.5, 0.0);
   test_moving_force(0.1, 0.02);
-  test_moving_force(0.5, 0.02);
+  if (!check_reduced()) test_moving_force(0.5, 0.02);
   test_moving_force(1.0 / 3.0, 0.0); /* a cancellation speed: free vibration nearly vanishes */
   test_quasi_static();
   test_profiles();
