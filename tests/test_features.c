@@ -23,6 +23,11 @@ static sw_record_t *passage(const char *train, double v, int dir, double noise, 
   if (sw_train_create(&ctx, cfg, lib, train, SW_LOAD_NORMAL, &t) != SW_OK) return NULL;
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
+  /* reduced mode (check.h): 24 s records instead of the configured 40 s: the train
+   * has left span 2 after about 8 s and the free vibration (2 % damping at 8 Hz) has
+   * decayed to e⁻⁵ within 5 s more; the dropout of test_faults (samples 8000-8200)
+   * still lies inside */
+  if (check_reduced()) o.window_s = 24.0;
   sw_sim_t *s = NULL;
   const sw_sim_output_t *out = NULL;
   sw_record_t *r = NULL;
@@ -73,6 +78,9 @@ static void test_trains(void) {
   const char *trains[] = {"CRH2",    "CRH380A", "HSLM-A1", "HSLM-A2", "HSLM-A3", "HSLM-A4",
                           "HSLM-A5", "HSLM-A6", "HSLM-A7", "HSLM-A8", "HSLM-A9", "HSLM-A10"};
   for (size_t i = 0; i < sizeof trains / sizeof trains[0]; i++) {
+    /* reduced mode (check.h): CRH2, CRH380A, HSLM-A1 and HSLM-A10, both directions,
+     * 72-82.5 m/s */
+    if (check_reduced() && i > 2 && i < 11) continue;
     double v = 72.0 + (double)(i % 6) * 2.1; /* across the default 72-83 m/s band */
     int dir = i % 2 ? -1 : 1;
     size_t na = 0;
@@ -111,6 +119,9 @@ static void test_free_vibration(void) {
     int dir;
   } cases[] = {{68, 0, 1}, {68, 0.5, 1}, {68, 0.5, -1}, {75, 0.5, 1}, {80, 0, 1}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    /* reduced mode (check.h): strong free vibration without and with noise (the
+     * other direction), and the weak one */
+    if (check_reduced() && (i == 1 || i == 3)) continue;
     sw_sim_output_t tr;
     sw_record_t *r = passage("CRH2", cases[i].v, cases[i].dir, cases[i].noise, 7 + i, &tr, NULL);
     CHECK(r != NULL);
