@@ -12,6 +12,14 @@
 
 #define N_PASSAGES 24
 
+/* Reduced mode (check.h): periods of N_REDUCED passages with 24 s records (the train
+ * has left span 2 after about 8 s; location uses the forced response), and the
+ * healthy case and condition IX (two zones) only. Fewer passages widen the
+ * standard errors of the medians, so z falls by about √(24/N_REDUCED); the checks
+ * are the same. */
+#define N_REDUCED 6
+static size_t n_passages = N_PASSAGES;
+
 static sw_ctx_t ctx;
 static sw_config_t *cfg;
 static sw_train_library_t *lib;
@@ -26,16 +34,17 @@ static size_t period(const sw_bridge_model_t *m, unsigned long long seed, sw_pas
   long long t0, t1;
   sw_period_unit_t u;
   sw_period_parse(&ctx, "2026-11", &t0, &t1, &u);
-  sw_sim_plan_period(&ctx, cfg, t0, t1, N_PASSAGES, seed, NULL, plan);
+  sw_sim_plan_period(&ctx, cfg, t0, t1, n_passages, seed, NULL, plan);
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
+  if (check_reduced()) o.window_s = 24.0;
   sw_sim_t *s = NULL;
   sw_sim_create(&ctx, m, &o, 64, &s);
   const sw_span_model_t *sp = &m->spans[1];
   sw_record_t *r = NULL;
   sw_record_create(&ctx, sp->n_sensors, (size_t)(o.window_s * o.rate_hz + 0.5), &r);
   size_t k = 0;
-  for (size_t i = 0; i < N_PASSAGES; i++) {
+  for (size_t i = 0; i < n_passages; i++) {
     sw_train_model_t *t = NULL;
     const sw_sim_output_t *out = NULL;
     if (sw_train_create(&ctx, cfg, lib, plan[i].train, plan[i].load, &t) != SW_OK ||
@@ -73,7 +82,7 @@ static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_
   }
   sw_passage_features_t *cur[N_PASSAGES];
   size_t nc = period(m, seed, cur);
-  CHECK(nc >= N_PASSAGES - 2);
+  CHECK(nc >= n_passages - 2);
   sw_locate_options_t o;
   sw_locate_options_default(&o);
   sw_location_t *loc = calloc(1, sizeof *loc);
@@ -115,14 +124,15 @@ int main(void) {
   sw_feature_options_t fo;
   sw_feature_options_default(&fo);
   if (sw_extractor_create(&ctx, healthy, lib, &fo, 20000, &ex) != SW_OK) return 1;
+  if (check_reduced()) n_passages = N_REDUCED;
   sw_passage_features_t *base[N_PASSAGES];
   size_t nb = period(healthy, 1001, base);
-  CHECK(nb >= N_PASSAGES - 2);
+  CHECK(nb >= n_passages - 2);
   run_case("healthy against healthy", NULL, 0, base, nb, 2002);
   const sw_cfg_damage_t mid = {2, 15.75, 1.0, 0.3};
-  run_case("30 % at mid-span (condition I)", &mid, 1, base, nb, 3003);
+  if (!check_reduced()) run_case("30 % at mid-span (condition I)", &mid, 1, base, nb, 3003);
   const sw_cfg_damage_t b43 = {2, 4.3, 1.0, 0.2};
-  run_case("20 % at 4.3 m (condition V)", &b43, 1, base, nb, 4004);
+  if (!check_reduced()) run_case("20 % at 4.3 m (condition V)", &b43, 1, base, nb, 4004);
   const sw_cfg_damage_t two[2] = {{2, 4.3, 1.0, 0.3}, {2, 22.3, 1.0, 0.3}};
   run_case("30 % at 4.3 and 22.3 m (condition IX)", two, 2, base, nb, 5005);
   /* too few passages */
