@@ -830,16 +830,23 @@ static void test_preset_and_damage(void) {
 
   /* sensors closer than two elements: the mesh refines between them (gauges of 1 cm,
    * whose ends are too close to be nodes of their own, so only the rule puts nodes
-   * between the sensors) */
+   * between the sensors). The refinement applies to the whole span: 0.075 m
+   * elements, 400 of them on 30 m, whose dense eigenproblem (802 DOF) is most of
+   * this program's time; the reduced mode (check.h) puts the same sensors on a 12 m
+   * span (160 elements), the same rule and check. */
+#define SENSORS3                                               \
+  "mesh: {max_element_m: 0.5, modes: 2}\n"                     \
+  "sensors:\n"                                                 \
+  "  - {id: A, span: 1, x_m: 10.0, gauge_m: 0.01}\n"           \
+  "  - {id: B, span: 1, x_m: 10.3, gauge_m: 0.01}\n"           \
+  "  - {id: C, span: 1, x_m: 10.45, gauge_m: 0.01}\n"
   static const char yaml3[] = U_SECTION
       "  spans:\n"
-      "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
-      "mesh: {max_element_m: 0.5, modes: 2}\n"
-      "sensors:\n"
-      "  - {id: A, span: 1, x_m: 10.0, gauge_m: 0.01}\n"
-      "  - {id: B, span: 1, x_m: 10.3, gauge_m: 0.01}\n"
-      "  - {id: C, span: 1, x_m: 10.45, gauge_m: 0.01}\n";
-  sw_config_t *c3 = load(yaml3);
+      "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
+  static const char yaml3_short[] = U_SECTION
+      "  spans:\n"
+      "    - {length_m: 12, span_m: 12, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
+  sw_config_t *c3 = load(check_reduced() ? yaml3_short : yaml3);
   sw_bridge_model_t *m3 = build(c3, NULL, 0);
   if (m3) check_sensor_spacing(&m3->spans[0], 0.5);
   sw_bridge_model_destroy(m3);
