@@ -25,15 +25,19 @@ build=${1:-build}
 command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (scripts/setup.sh installs it)" >&2; exit 1; }
 
 # Left out: test_render (OSMesa: llvmpipe's JIT and its threads, the module the stage
-# excludes); and, as too slow under memcheck's 30-100x for this stage (release time
-# in brackets), test_calibrate (25 s: 320 degraded models), test_locate (14 s),
-# test_archive (5 s), test_sim (5 s), test_model (4 s), test_features (4 s) and
-# test_deflection (1.4 s, 87 s under valgrind): their code runs under AddressSanitizer
-# and UndefinedBehaviorSanitizer in scripts/test.sh. None has a reduced mode.
+# excludes). The seven slowest programs run in their reduced mode (SW_VALGRIND=1, see
+# tests/check.h: the same code paths and checks on a smaller problem; each says what
+# it reduces): test_calibrate (4 of 32 sensors), test_locate (6-passage periods, two
+# of the four cases), test_archive (1500 passages through the crash writers),
+# test_sim, test_model, test_features and test_deflection. Their full problems run
+# under AddressSanitizer and UndefinedBehaviorSanitizer in scripts/test.sh.
 # test_plot (Cairo and Pango, no OSMesa) is in: about two minutes, beside the others.
-TESTS=${SW_VALGRIND_TESTS:-"test_plot test_signal test_hdf5 test_template test_core test_config test_degree
-  test_codes test_frequency test_match test_condition"}
+# Longest first: xargs starts them in this order, two at a time.
+TESTS=${SW_VALGRIND_TESTS:-"test_plot test_model test_locate test_sim test_features test_calibrate test_deflection
+  test_archive test_signal test_hdf5 test_template test_core test_config test_degree test_codes test_frequency
+  test_match test_condition"}
 
+export SW_VALGRIND=1 # the reduced mode of the slow test programs
 export SW_TEST_DATA="$(pwd)/tests/data"
 export SW_BIN="$(pwd)/$build/strainwatch"
 supp="$(pwd)/tests/valgrind.supp"
