@@ -812,29 +812,32 @@ static void crash_writer(const char *path, size_t n, int opened) {
 }
 
 /* Every archived passage is complete and equal to what was put. A writer killed
- * before its schema transaction committed (the first open of the file) leaves an
- * empty database: schema version 0 and no table at all, nothing half made; the
- * open below then creates the schema. */
+ * before it created the file leaves none; one killed before its schema transaction
+ * committed (the first open of the file) leaves an empty database: schema version 0
+ * and no table at all, nothing half made. The open below then creates the schema. */
 static void check_complete(const char *path, long long *n_out) {
   char v[256];
-  raw_query(path, "PRAGMA integrity_check", v, sizeof v);
-  CHECK_STR(v, "ok");
-  raw_query(path, "SELECT count(*) FROM pragma_foreign_key_check", v, sizeof v);
-  CHECK_STR(v, "0");
-  raw_query(path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'passages'", v, sizeof v);
-  if (strcmp(v, "0") == 0) {
-    raw_query(path, "SELECT count(*) FROM sqlite_master", v, sizeof v);
+  if (access(path, F_OK) == 0) {
+    raw_query(path, "PRAGMA integrity_check", v, sizeof v);
+    CHECK_STR(v, "ok");
+    raw_query(path, "SELECT count(*) FROM pragma_foreign_key_check", v, sizeof v);
     CHECK_STR(v, "0");
-    raw_query(path, "PRAGMA user_version", v, sizeof v);
-    CHECK_STR(v, "0");
-  } else
-    raw_query(path,
-            "SELECT count(*) FROM passages p WHERE "
-            "(SELECT count(*) FROM sensor_features s WHERE s.passage_id = p.id) <> p.n_sensors OR "
-            "(SELECT count(*) FROM profiles r WHERE r.passage_id = p.id) <> p.n_ref OR "
-              "NOT EXISTS (SELECT 1 FROM files f WHERE f.sha256 = p.sha256)",
-              v, sizeof v);
-  CHECK_STR(v, "0");
+    raw_query(path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'passages'", v, sizeof v);
+    if (strcmp(v, "0") == 0) {
+      raw_query(path, "SELECT count(*) FROM sqlite_master", v, sizeof v);
+      CHECK_STR(v, "0");
+      raw_query(path, "PRAGMA user_version", v, sizeof v);
+      CHECK_STR(v, "0");
+    } else {
+      raw_query(path,
+                "SELECT count(*) FROM passages p WHERE "
+                "(SELECT count(*) FROM sensor_features s WHERE s.passage_id = p.id) <> p.n_sensors OR "
+                "(SELECT count(*) FROM profiles r WHERE r.passage_id = p.id) <> p.n_ref OR "
+                "NOT EXISTS (SELECT 1 FROM files f WHERE f.sha256 = p.sha256)",
+                v, sizeof v);
+      CHECK_STR(v, "0");
+    }
+  }
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_archive_t *a = NULL;
@@ -958,11 +961,14 @@ static void test_two_writers(void) {
   if (pid == 0) lock_holder(path, "W-1", ready[1], go[0], 500);
   char c;
   CHECK(read(ready[0], &c, 1) == 1);
+  /* timed from the holder's signal, which it sends with the lock held 500 ms more:
+   * timed from the put alone, a slow open (memcheck on a busy machine took over
+   * 200 ms) would eat the margin */
+  double t0 = sw_clock_s();
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
   sw_passage_features_t *f = make_passage("W-2", 1, utc("2026-11-20T13:00:00Z"), 4, 2, 100);
   sha_of("W-2", sha);
-  double t0 = sw_clock_s();
   CHECK(sw_archive_put_passage(&ctx, a, f, "W-2", sha) == SW_OK);
   double waited = sw_clock_s() - t0;
   CHECK(waited >= 0.3); /* lower bound only: it cannot have gone through while the lock was held */
