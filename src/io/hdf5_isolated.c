@@ -87,6 +87,7 @@ static sw_status_t child_sink(void *user, const char *source, const char *group,
  * the parent closes the request pipe. Never returns. */
 static void child(int req, int fd) {
   signal(SIGPIPE, SIG_DFL);
+  signal(SIGALRM, SIG_DFL); /* the time limit ends it even if the parent ignored SIGALRM */
 #ifndef __SANITIZE_ADDRESS__
   /* memory: what the process has now and 3 GiB more (the reader's own bounds are
    * 64 MiB a chunk and 512 MiB of samples a passage); not under AddressSanitizer,
