@@ -65,9 +65,10 @@ fi
 # uninstrumented 1.10.8): every frame of the faulting stack, down to the first of
 # ours, is in libhdf5 (or libc and the sanitizer runtime called from it); the first
 # of ours is the HDF5 reader (src/io/hdf5.c) calling the library; and the memory
-# involved, where the report names its allocation, was allocated by libhdf5, not by
-# us (a buffer of ours that libhdf5 overran would show our frame there). Leaks and
-# contract failures are never libhdf5's.
+# involved, where the report names its allocation or release, was not allocated or
+# freed by us (a buffer of ours that libhdf5 overran would show our frame there;
+# libhdf5 reading memory it freed and the fuzzer reused shows the fuzzer's). Leaks
+# and contract failures are never libhdf5's.
 inside_libhdf5() {
   grep -q 'LeakSanitizer\|contract broken\|runtime error' "$1" && return 1
   awk '
@@ -81,10 +82,10 @@ inside_libhdf5() {
       if ($0 ~ /libhdf5/) { hdf5++; next }
       decided = 1
       if (nstack == 1) { ok = hdf5 > 0 && $0 ~ /\/src\/io\/hdf5\.c:/ }
-      else if (hdf5 == 0) ok = 0
+      else if (hdf5 == 0 && $0 ~ /\/src\//) ok = 0
       next
     }
-    { if (instack) { instack = 0; if (!decided && nstack > 1 && hdf5 == 0) ok = 0; hdf5 = 0 } }
+    { if (instack) { instack = 0; hdf5 = 0 } }
     END { exit !(err && ok) }
   ' "$1"
 }
