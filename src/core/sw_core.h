@@ -140,6 +140,9 @@ sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double
  * when set (*set true), else *set false. A malformed value is SW_EUSAGE naming it: it
  * is set for reproducibility and must not be ignored. */
 sw_status_t sw_source_date(sw_ctx_t *ctx, long long *t, bool *set);
+/* The same formatted as "2026-11-03T08:15:02Z" into buf (21 bytes at least), for
+ * the dates of a PDF; *set false (buf untouched) when unset. */
+sw_status_t sw_source_date_utc(sw_ctx_t *ctx, char *buf, size_t n, bool *set);
 
 /* ---- shards: a deterministic share of a list of work units ---- */
 

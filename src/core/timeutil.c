@@ -156,3 +156,10 @@ sw_status_t sw_source_date(sw_ctx_t *ctx, long long *t, bool *set) {
   *set = true;
   return SW_OK;
 }
+
+sw_status_t sw_source_date_utc(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
+  long long t;
+  sw_status_t st = sw_source_date(ctx, &t, set);
+  if (st == SW_OK && *set) sw_time_format_utc(t, buf, n);
+  return st;
+}

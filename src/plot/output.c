@@ -61,24 +61,13 @@ sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, i
   return sw_file_tmp_commit(ctx, &t);
 }
 
-/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset. */
-static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
-  long long t;
-  sw_status_t st = sw_source_date(ctx, &t, set);
-  if (st == SW_OK && *set) {
-    char iso[32];
-    sw_time_format_utc(t, iso, sizeof iso);
-    snprintf(buf, n, "%s", iso);
-  }
-  return st;
-}
 
 sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, double w_pt, double h_pt) {
   if (!(w_pt >= 36 && h_pt >= 36 && w_pt <= 14400 && h_pt <= 14400))
     return sw_fail(ctx, SW_EDATA, "%s: page %g x %g pt: each side must be 36 to 14400", path, w_pt, h_pt);
   char date[32];
   bool dated;
-  sw_status_t st = source_date(ctx, date, sizeof date, &dated);
+  sw_status_t st = sw_source_date_utc(ctx, date, sizeof date, &dated);
   if (st != SW_OK) return st;
   sw_file_tmp_t t;
   st = sw_file_tmp_open(ctx, path, &t);

@@ -233,9 +233,9 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
 
 static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
                              const char *bridge, const char *dir, const char *generated) {
-  long long sde;
+  char date[32];
   bool dated;
-  sw_status_t st = sw_source_date(ctx, &sde, &dated);
+  sw_status_t st = sw_source_date_utc(ctx, date, sizeof date, &dated);
   char path[4200];
   snprintf(path, sizeof path, "%s/index.pdf", dir);
   sw_file_tmp_t f;
@@ -243,12 +243,11 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t 
   if (st) return st;
   const idx_cols_t *cols = line ? &line_cols : &bridge_cols;
   cairo_surface_t *s = cairo_pdf_surface_create_for_stream(sw_cairo_write_tmp, &f, IDX_PAGE_W, IDX_PAGE_H);
-  char title[160], date[32];
+  char title[160];
   snprintf(title, sizeof title, "Line overview: %s", line ? line : bridge);
   cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
   cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "strainwatch " SW_VERSION);
   if (dated) {
-    sw_time_format_utc(sde, date, sizeof date);
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
   }

@@ -680,22 +680,11 @@ static void run(lay_t *L) {
   page_end(L);
 }
 
-/* SOURCE_DATE_EPOCH as ISO 8601 for the PDF dates; false when unset. */
-static sw_status_t source_date(sw_ctx_t *ctx, char *buf, size_t n, bool *set) {
-  long long t;
-  sw_status_t st = sw_source_date(ctx, &t, set);
-  if (st == SW_OK && *set) {
-    char iso[32];
-    sw_time_format_utc(t, iso, sizeof iso);
-    snprintf(buf, n, "%s", iso);
-  }
-  return st;
-}
 
 static sw_status_t pdf_pass(lay_t *L, const char *path) {
   char date[32];
   bool dated;
-  sw_status_t st = source_date(L->ctx, date, sizeof date, &dated);
+  sw_status_t st = sw_source_date_utc(L->ctx, date, sizeof date, &dated);
   if (st) return st;
   sw_file_tmp_t f;
   st = sw_file_tmp_open(L->ctx, path, &f);
