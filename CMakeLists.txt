@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(SW_WERROR "Treat warnings as errors" ON)
+option(SW_WERROR "Treat warnings as errors (scripts/test.sh and CI switch it on; off for users and packagers)" OFF)
 option(SW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SW_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; with ASan and UBSan)" OFF)
 

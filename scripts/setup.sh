@@ -5,12 +5,12 @@
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
 
-PKGS="build-essential cmake pkg-config ninja-build git
-  libcairo2-dev libpango1.0-dev libosmesa6-dev libpng-dev
-  libfftw3-dev libnlopt-dev libcyaml-dev libsqlite3-dev libjansson-dev
+PKGS="build-essential cmake pkg-config ninja-build
+  libcairo2-dev libpango1.0-dev libglib2.0-dev libosmesa6-dev libpng-dev
+  libfftw3-dev libnlopt-dev libcyaml-dev libyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
-  fonts-dejavu-core fonts-noto-cjk
-  poppler-utils sqlite3 hdf5-tools python3 valgrind
+  fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk
+  poppler-utils imagemagick sqlite3 python3 valgrind
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14"
 

@@ -39,6 +39,7 @@ TESTS=${SW_VALGRIND_TESTS:-"test_plot test_model test_locate test_sim test_featu
 
 export SW_VALGRIND=1 # the reduced mode of the slow test programs
 export SW_TEST_DATA="$(pwd)/tests/data"
+export FONTCONFIG_FILE="$(pwd)/tests/fonts.conf" # the fonts ctest gives the tests
 export SW_BIN="$(pwd)/$build/strainwatch"
 supp="$(pwd)/tests/valgrind.supp"
 logs=$(mktemp -d)

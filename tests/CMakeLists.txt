@@ -1,5 +1,7 @@
 # Every tests/test_*.c is a test program linked with the static library; every
 # tests/cli/*.sh is a shell test given the path of the strainwatch binary.
+# Every test sees the same fonts, whatever else the machine has (fonts.conf).
+set(SW_TEST_FONTS "FONTCONFIG_FILE=${CMAKE_CURRENT_SOURCE_DIR}/fonts.conf")
 file(GLOB SW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${SW_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -9,7 +11,7 @@ foreach(src ${SW_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE swcore)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "SW_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;SW_BIN=$<TARGET_FILE:strainwatch>")
+    ENVIRONMENT "SW_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;SW_BIN=$<TARGET_FILE:strainwatch>;${SW_TEST_FONTS}")
 endforeach()
 
 file(GLOB SW_SHELL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -18,7 +20,9 @@ foreach(script ${SW_SHELL_TESTS})
   add_test(NAME cli_${name} COMMAND sh ${script} $<TARGET_FILE:strainwatch> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   # the sanitizer build runs the long end-to-end tests on a subset (SW_QUICK)
   if(SW_SANITIZE)
-    set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "SW_QUICK=1")
+    set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "SW_QUICK=1;${SW_TEST_FONTS}")
+  else()
+    set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${SW_TEST_FONTS}")
   endif()
 endforeach()
 

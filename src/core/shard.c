@@ -42,7 +42,7 @@ static sw_status_t env_uint(sw_ctx_t *ctx, const char *name, unsigned long *v, b
 
 sw_status_t sw_shard_from_env(sw_ctx_t *ctx, sw_shard_t *out, bool *found) {
   *found = false;
-  unsigned long id, cnt = 0, lo = 0, hi = 0;
+  unsigned long id = 0, cnt = 0, lo = 0, hi = 0;
   bool has_id, has_cnt, has_lo, has_hi;
   sw_status_t st = env_uint(ctx, "SLURM_ARRAY_TASK_ID", &id, &has_id);
   if (st || !has_id) return st;

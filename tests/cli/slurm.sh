@@ -67,6 +67,11 @@ SlurmdLogFile=$S/slurmd.log
 NodeName=$H NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$mem_mb State=UNKNOWN
 PartitionName=test Nodes=$H Default=YES MaxTime=INFINITE State=UP
 CONF
+# Slurm 22.05's slurmd loads a cgroup plugin even when no plugin uses cgroups, and its
+# default (autodetect) refuses to start where no cgroup file system is mounted
+# (containers, chroots); the v1 plugin named outright touches no mount unless a
+# cgroup plugin above needs one, and none does here.
+printf 'CgroupPlugin=cgroup/v1\n' > "$S/cgroup.conf"
 export SLURM_CONF="$S/slurm.conf"
 munged -F --force --socket="$S/munge/sock" --key-file="$S/munge/munge.key" --pid-file="$S/munge/pid" \
   --log-file="$S/munge/log" --seed-file="$S/munge/seed" > "$S/munged.out" 2>&1 &
