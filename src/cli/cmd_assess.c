@@ -214,6 +214,7 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     case 'o': output = optarg; break;
     case 'h':
       printf("usage: strainwatch assess [-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]\n"
+             "       (-c, -a, -o are also --config, --archive, --output)\n"
              "Assesses every span for the monitoring period ID against its healthy baseline (the\n"
              "one of its latest 'calibrate', or --baseline): first frequency and damping with the\n"
              "change and its significance, mid-span deflection from strain, design-code checks,\n"

@@ -133,6 +133,7 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
       break;
     case 'h':
       printf("usage: strainwatch calibrate [-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]\n"
+             "       (-c, -a are also --config, --archive)\n"
              "Marks the monitoring period ID as the healthy baseline of every span with passages in\n"
              "it (or of span N) and calibrates the span to it: the effective stiffness factor from\n"
              "the quasi-static strain of the identified trains (nominal loads), the mass per metre\n"

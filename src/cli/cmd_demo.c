@@ -52,6 +52,7 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
     case 'o': out = optarg; break;
     case 'h':
       printf("usage: strainwatch demo [-o DIR]\n"
+             "       (-o is also --output)\n"
              "The whole pipeline on the built-in bridge (yang-zhuang), nothing else needed:\n"
              "simulates a healthy month (%s) and a later one (%s) with degradation on span 2 —\n"
              "30 %% over 1 m at 16.3 m (mid-span sensor S17) and 15 %% at 4.3 m — %s passages\n"

@@ -69,6 +69,7 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
     case 'o': out = optarg; break;
     case 'h':
       printf("usage: strainwatch index -l LINE -a ARCHIVE_DIR -o DIR\n"
+             "       (-l, -a, -o are also --line, --archive, --output)\n"
              "Builds the overviews of the line: DIR/<bridge>/index.json and index.pdf for every\n"
              "bridge and DIR/index.json and index.pdf for the whole line, the latest assessment\n"
              "of every span from its archive ARCHIVE_DIR/<bridge>/span-<n>.sqlite (a span with\n"

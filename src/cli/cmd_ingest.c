@@ -62,6 +62,7 @@ int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv) {
       break;
     case 'h':
       printf("usage: strainwatch ingest [-c CONFIG] -a ARCHIVE [--jobs N] PATH...\n"
+             "       (-c, -a are also --config, --archive)\n"
              "Reads every record at PATH (a file, or a folder searched recursively: CSV records\n"
              "of the configured dialects and HDF5 files), checks it, extracts the passage's\n"
              "features and stores them in the SQLite archive ARCHIVE (created if missing), one\n"

@@ -361,6 +361,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
       printf("usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
              "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
              "                          [--page-dpi D] [--no-index]\n"
+             "       (-c, -a, -o are also --config, --archive, --output)\n"
              "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
              "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
              "history and free-vibration spectrum of the period's median passage (its record file\n"

@@ -314,8 +314,9 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "run", "--jobs %s: expected 1 to 64 threads", optarg);
       break;
     case 'h':
-      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR\n"
+      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
              "       strainwatch run --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]\n"
+             "       (-c, -a, -o, -l are also --config, --archive, --output, --line)\n"
              "The nightly job: ingests the records in the inbox that the archive does not have\n"
              "yet (by content), then assesses and reports every span period that received\n"
              "passages since its last report, into DIR as 'report' does. Spans without a\n"

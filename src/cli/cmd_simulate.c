@@ -213,6 +213,7 @@ static void usage_text(void) {
          "         [--train NAME] [--speed MPS] [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE]\n"
          "         [--irregularity SPECTRUM|none] [--drift UE] [--offset UE] [--truth] [--format csv|hdf5]\n"
          "         [--jobs N]\n"
+         "       (-c, -o are also --config, --output)\n"
          "Simulates N passages spread over the monitoring period ID (2026-11, 2026-W45 or\n"
          "2026-11-03) and writes one record per passage and span with sensors into DIR, in the\n"
          "strainwatch-record 1 CSV dialect (or HDF5, one file per record); --truth adds the\n"
