@@ -99,6 +99,8 @@ add_executable(strainwatch ${SW_CLI_SOURCES})
 target_compile_options(strainwatch PRIVATE ${SW_WARNINGS})
 target_link_libraries(strainwatch PRIVATE swcore)
 
+add_subdirectory(man)
+
 # ---- tests and benchmarks ----
 enable_testing()
 add_subdirectory(tests)

@@ -10,7 +10,7 @@ PKGS="build-essential cmake pkg-config ninja-build git
   libfftw3-dev libnlopt-dev libcyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-noto-cjk
-  poppler-utils sqlite3 hdf5-tools python3 valgrind
+  poppler-utils sqlite3 hdf5-tools python3 valgrind scdoc
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14"
 
