@@ -100,6 +100,7 @@ target_compile_options(strainwatch PRIVATE ${SW_WARNINGS})
 target_link_libraries(strainwatch PRIVATE swcore)
 
 add_subdirectory(man)
+add_subdirectory(completions)
 
 # ---- tests and benchmarks ----
 enable_testing()
