@@ -10,7 +10,7 @@ PKGS="build-essential cmake pkg-config ninja-build
   libfftw3-dev libnlopt-dev libcyaml-dev libyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk
-  poppler-utils imagemagick sqlite3 python3 valgrind
+  poppler-utils imagemagick sqlite3 python3 valgrind scdoc
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14"
 
