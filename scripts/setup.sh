@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs the Debian 12 packages that strainwatch needs to build, test and run
 # (clang-14 with libclang-rt-14-dev, which holds libFuzzer and the sanitizer
-# runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh).
+# runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh; systemd for
+# systemd-analyze, which tests/cli/systemd_units.sh runs on examples/systemd).
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
 
@@ -10,7 +11,7 @@ PKGS="build-essential cmake pkg-config ninja-build git
   libfftw3-dev libnlopt-dev libcyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-noto-cjk
-  poppler-utils sqlite3 hdf5-tools python3 valgrind
+  poppler-utils sqlite3 hdf5-tools python3 valgrind systemd
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14"
 
