@@ -103,3 +103,6 @@ target_link_libraries(strainwatch PRIVATE swcore)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# ---- install rules (cmake --install) ----
+include(cmake/SwInstall.cmake)
