@@ -104,5 +104,6 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
 
-# ---- install rules (cmake --install) ----
+# ---- install rules (cmake --install) and the Debian package (cpack -G DEB) ----
 include(cmake/SwInstall.cmake)
+include(cmake/SwPackage.cmake)
