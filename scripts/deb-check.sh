@@ -5,8 +5,9 @@
 # nothing of this machine) `apt-get install ./strainwatch_*.deb`, with apt taking the
 # dependencies from the mirror. There, in an empty folder, `strainwatch demo` from
 # PATH must write its reports, `--version` and `report --help` must work, a report
-# with the installed zh-CN template must be set in Noto Sans CJK, and `man
-# strainwatch` must show the manual page.
+# with the installed zh-CN template must be set in Noto Sans CJK, `man strainwatch`
+# must show the manual page, and once systemd is installed there the package's
+# postinst must make the strainwatch user, leaving the timer disabled.
 #
 # Usage, as root, from anywhere in the checkout:  sh scripts/deb-check.sh
 # The base system is made once (a few minutes) and kept in $DEB_CHECK_DIR (default:
@@ -201,6 +202,21 @@ if command -v systemd-analyze > /dev/null; then
   fi
 else
   result ok "systemd-analyze verify of the installed units: skipped, no systemd-analyze on the host"
+fi
+
+# the postinst on a machine with systemd: the strainwatch user of sysusers.d, and
+# the units as installed verified by the chroot's own systemd-analyze
+start
+log=$DIR/systemd.log
+inside "apt-get install -y systemd && apt-get install -y --reinstall /srv/deb/$(basename "$deb") &&
+  getent passwd strainwatch && systemd-analyze verify /usr/lib/systemd/system/strainwatch-nightly.service \
+  /usr/lib/systemd/system/strainwatch-nightly.timer && ! systemctl is-enabled strainwatch-nightly.timer" > "$log" 2>&1
+rc=$?
+if [ $rc = 0 ] && grep -q "^strainwatch:x:" "$log" && grep -qx disabled "$log"; then
+  result ok "with systemd: postinst makes the strainwatch user, units verify, timer disabled"
+else
+  result FAIL "with systemd: postinst makes the strainwatch user, units verify, timer disabled (see $log)" \
+    "$(tail -n 5 "$log")"
 fi
 
 echo "deb-check: $fails check(s) failed, $(($(date +%s) - t_all)) s in all; logs in $DIR"
