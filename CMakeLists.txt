@@ -106,3 +106,7 @@ add_subdirectory(completions)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# ---- install rules (cmake --install) and the Debian package (cpack -G DEB) ----
+include(cmake/SwInstall.cmake)
+include(cmake/SwPackage.cmake)
