@@ -13,7 +13,7 @@ option(SW_WERROR "Treat warnings as errors (scripts/test.sh and CI switch it on;
 option(SW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SW_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; with ASan and UBSan)" OFF)
 
-# Warnings of STYLE.md; -ffp-contract=off keeps floating-point results identical
+# The project's warning set; -ffp-contract=off keeps floating-point results identical
 # across optimisation levels (deterministic output).
 set(SW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes
                 -Wmissing-prototypes)

@@ -31,7 +31,7 @@ int main(void) {
   CHECK(k && fabs(k->limit - 120.0 / 31.5) < 1e-12);
   k = find(c, n, "UIC", SW_CHECK_FREQUENCY, SW_CHECK_AT_LEAST);
   CHECK(k && fabs(k->limit - 23.58 * pow(31.5, -0.592)) < 1e-12);
-  CHECK(k && fabs(k->limit - 3.0597) < 1e-3); /* PHYSICS.md §5: 3.06 Hz at 31.5 m */
+  CHECK(k && fabs(k->limit - 3.0597) < 1e-3); /* EN 1991-2 §6.4.4: 3.06 Hz at 31.5 m */
   k = find(c, n, "JP-260-300", SW_CHECK_FREQUENCY, SW_CHECK_AT_LEAST);
   CHECK(k && fabs(k->limit - 80 * pow(31.5, -0.8)) < 1e-12);
   CHECK(k && fabs(k->limit - 5.06) < 0.01); /* the paper rounds 80 L^-0.8 to "5 Hz" */
@@ -40,7 +40,7 @@ int main(void) {
   CHECK(k && k->pass && fabs(k->margin - (31.5 / 1700 - d) / (31.5 / 1700)) < 1e-12);
   k = find(c, n, "EN1991-2-band", SW_CHECK_FREQUENCY, SW_CHECK_AT_MOST);
   CHECK(k && fabs(k->limit - 94.76 * pow(31.5, -0.748)) < 1e-12);
-  CHECK(k && fabs(k->limit - 7.18) < 0.01); /* PHYSICS.md §5: 7.18 Hz */
+  CHECK(k && fabs(k->limit - 7.18) < 0.01); /* EN 1991-2 §6.4.4: 7.18 Hz */
   CHECK(k && !k->pass && k->informative); /* 8.158 Hz is above the band: a dynamic analysis is needed */
   /* the paper: every index is met by the healthy bridge (§4.2) */
   for (size_t i = 0; i < n; i++)

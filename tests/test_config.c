@@ -415,7 +415,7 @@ static void test_round_trip_escapes(void) {
   sw_config_destroy(cfg);
 }
 
-/* ---- damage SPECs (DESIGN.md: span=2,x=16.0,length=1.0,alpha=0.30) ---- */
+/* ---- damage SPECs (README: span=2,x=16.0,length=1.0,alpha=0.30) ---- */
 
 static void bad_spec(const sw_config_t *cfg, const char *spec, const char *fragment) {
   sw_ctx_t ctx;

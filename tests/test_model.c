@@ -526,7 +526,8 @@ static void test_section(void) {
   CHECK_REL(p.EI_Nm2, 3.886057e11, 2e-6);
   CHECK_REL(p.bottom_fibre_m, p.z_na_m, 1e-15);
   CHECK_REL(p.height_m, 3.05, 1e-12);
-  /* against the published section properties (PHYSICS.md §2), which the plates were
+  /* against the published section properties (the standard 32 m PC box girder of the
+   * Beijing–Shanghai line, as a public 3×32 m train–bridge code gives them), which the plates were
    * chosen to reproduce: A 8.889 m^2, I 10.947 m^4, centroid 1.91 m */
   CHECK_REL(p.EA_N / 3.55e10, 8.889, 1e-4);
   CHECK_REL(p.EI_Nm2 / 3.55e10, 10.947, 1e-4);

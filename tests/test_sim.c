@@ -272,7 +272,7 @@ static void test_profiles(void) {
     sw_profile_destroy(p);
   }
   /* the paper's published values: TB/T 3352 about 0.5 mm, German low about 2.1 mm
-   * RMS over 2–80 m (PHYSICS.md §3) */
+   * RMS over 2–80 m (TB/T 3352-2014; the German spectrum of the same literature) */
   double I = 0, a = log(1.0 / 80), b = log(1.0 / 2.0);
   for (int k = 0; k < 20000; k++) {
     double n = exp(a + (k + 0.5) * (b - a) / 20000);
@@ -324,8 +324,8 @@ static void test_free_frequency(void) {
   double res = out->rate_hz / (double)n; /* FFT resolution of the free-vibration record */
   printf("free vibration peak %.4f Hz, model f1 %.4f Hz, resolution %.4f Hz\n", fbest, m->spans[1].freq_hz[0], res);
   CHECK_ABS(fbest, m->spans[1].freq_hz[0], res);
-  /* the passage produces strain of the expected size at mid-span (PHYSICS §7: a few
-   * µε under CRH2 with the calibrated stiffness) */
+  /* the passage produces strain of the expected size at mid-span (by hand, a few
+   * µε: the CRH2's mid-span moment over the section modulus of the calibrated girder) */
   double peak = 0;
   for (size_t k = 0; k < out->n_samples; k++) peak = fmax(peak, out->strain[k * out->n_sensors + 15]);
   printf("peak mid-span strain %.3f ue, deflection %.3f mm\n", peak * 1e6, 0.0);
@@ -341,7 +341,7 @@ static void test_free_frequency(void) {
   sw_config_destroy(cfg);
 }
 
-/* Sprung mass crossing a beam (Biggs; Yang & Yau 1997, PHYSICS.md §4): L = 25 m,
+/* Sprung mass crossing a beam (Biggs 1964; Yang & Yau 1997): L = 25 m,
  * EI = 2.87e9 × 2.9 N m², μ = 2303 kg/m, 5750 kg on 1.595e6 N/m at 100 km/h, against
  * an independent two-DOF solution (first beam mode + sprung mass, RK4) written here. */
 static void test_sprung_mass(void) {

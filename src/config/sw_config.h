@@ -294,7 +294,7 @@ void sw_config_write(const sw_config_t *cfg, FILE *f);
 /* Names of the built-in presets, NULL-terminated. */
 const char *const *sw_config_presets(void);
 
-/* Parses a damage SPEC "span=2,x=16.0,length=1.0,alpha=0.30" (DESIGN.md) and checks
+/* Parses a damage SPEC "span=2,x=16.0,length=1.0,alpha=0.30" (README, A tour) and checks
  * it against the bridge of cfg. */
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,
                                    sw_cfg_damage_t *out);

@@ -9,7 +9,7 @@
 #include <stdio.h>
 
 /* One status type for the whole program. Each entry: name, exit code of the CLI
- * (<sysexits.h> numbers, DESIGN.md), message. SW_OK must stay first. */
+ * (<sysexits.h> numbers; README, Exit codes), message. SW_OK must stay first. */
 #define SW_STATUS_MAP(X)                                                         \
   X(SW_OK, 0, "success")                                                         \
   X(SW_EUSAGE, 64, "command line usage error")                                   \
@@ -35,7 +35,7 @@ typedef enum sw_status {
 const char *sw_status_text(sw_status_t s);
 /* Name of a status code ("SW_ECONFIG"); never NULL. */
 const char *sw_status_name(sw_status_t s);
-/* Process exit code for a status (DESIGN.md "Exit codes"). */
+/* Process exit code for a status (README, "Exit codes"). */
 int sw_status_exit_code(sw_status_t s);
 
 /* Verbosity of the log on stderr. */

@@ -159,7 +159,7 @@ static const char *const schema_v1[] = {
     "  passages_used     INTEGER NOT NULL,\n"
     "  passages_rejected INTEGER NOT NULL,\n"
     "  condition         TEXT NOT NULL CHECK (condition IN ('good', 'watch', 'alert')),\n"
-    "  result            TEXT NOT NULL,\n" /* the span's assessment JSON (DESIGN.md) */
+    "  result            TEXT NOT NULL,\n" /* the span's assessment JSON (README, The archive) */
     "  UNIQUE (bridge, span, period, baseline)\n"
     ") STRICT;\n",
     NULL};

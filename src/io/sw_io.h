@@ -1,5 +1,5 @@
 /* strainwatch input/output: passage records (the "strainwatch-record 1" CSV dialect
- * of DESIGN.md), the simulator's truth files, atomic file writing and fast,
+ * of the README's Record formats), the simulator's truth files, atomic file writing and fast,
  * deterministic number formatting. */
 #ifndef SW_IO_H
 #define SW_IO_H
@@ -59,7 +59,7 @@ typedef struct sw_dialect {
   const sw_column_map_t *columns; /* borrowed; NULL: column names are sensor ids */
 } sw_dialect_t;
 
-/* The "strainwatch-record 1" dialect of DESIGN.md. */
+/* The "strainwatch-record 1" dialect (README, Record formats). */
 void sw_dialect_default(sw_dialect_t *d);
 
 /* Limits of a CSV record, so that no input makes the reader allocate without bound:

@@ -299,7 +299,8 @@ static int invert10(double *A) {
  * the participation of the bridge modes and the profile under it (ṡ = rate of
  * change of s). A girder takes the share clamp((s - s0 + d)/2d) · clamp((s1 + d - s)/2d)
  * of a wheel at s, acting at the nearest point of the girder: the rail spreads the
- * load over ±d = π/(2β) (PHYSICS.md §3), so a wheel crossing a joint hands its load
+ * load over ±d = π/(2β), β = (k/4EI)^¼ of the rail on its fasteners (a Winkler beam; the
+ * paper's Table 3 track), so a wheel crossing a joint hands its load
  * over gradually instead of as a step. */
 static void locate_axles(sw_sim_t *s, const sw_train_model_t *t, double s_first, int dir, double sdot,
                          const sw_profile_t *prof) {

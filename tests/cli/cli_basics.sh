@@ -1,5 +1,5 @@
 #!/bin/sh
-# The command line as DESIGN.md describes it: help, version, usage errors (64),
+# The command line as the README and the man page describe it: help, version, usage errors (64),
 # commands not built yet (69), `modes` as JSON and text, `config show` loading back to
 # the same model, -q / -v. Usage: sh cli_basics.sh BIN DATADIR
 BIN=$1
@@ -27,7 +27,7 @@ empty() { # empty FILE what
   if [ ! -s "$1" ]; then ok; else no "$2: expected nothing, got: $(head -c 200 "$1")"; fi
 }
 
-# ---- help: every subcommand of DESIGN.md and config ----
+# ---- help: every subcommand and config ----
 for h in --help -h; do
   run 0 $h
   for c in demo modes simulate ingest calibrate assess report run config; do

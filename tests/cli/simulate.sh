@@ -16,7 +16,7 @@ a1=$(ls "$T"/a/*span2*.csv | head -1)
 c1=$(ls "$T"/c/*span2*.csv | head -1)
 check '! cmp -s "$a1" "$c1"' "different seeds give different records"
 
-# the record dialect of DESIGN.md
+# the record dialect of the README (Record formats)
 check 'head -1 "$a1" | grep -qx "# strainwatch-record: 1"' "first line names the dialect"
 for key in bridge span passage start_utc sample_rate_hz unit train speed_mps; do
   check 'grep -q "^# $key: " "$a1"' "header has $key"
