@@ -1,12 +1,17 @@
-/* Core: status table, number formatting, random numbers, time and period ids. */
+/* Core: status table, number formatting, random numbers, time and period ids,
+ * shards, atomic files, the thread pool. */
+#include <errno.h>
 #include <math.h>
 #include <fcntl.h>
+#include <pthread.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
+#include "core-private.h"
 #include "sw_core.h"
 #include "sw_io.h"
 
@@ -222,7 +227,237 @@ static void test_file_tmp_special(void) {
   rmdir(dir);
 }
 
+/* ---- the thread pool ---- */
+
+#define POOL_ITEMS_MAX 2000
+
+/* What the workers of a pool run did: runs of each item, worker indices seen. */
+typedef struct pool_probe {
+  pthread_mutex_t lock;
+  size_t n;
+  int runs[POOL_ITEMS_MAX];
+  bool seen[SW_POOL_MAX_THREADS];
+  size_t bad_index; /* items done by a worker whose index is not below the pool's threads (or the cap) */
+  size_t bad_local; /* items done without the workspace init set */
+  size_t inits, finis;
+  size_t fail_from; /* items from this one on fail (SIZE_MAX: none) */
+  long fail_init;   /* the worker whose init fails (-1: none) */
+} pool_probe_t;
+
+static sw_status_t probe_init(void *user, sw_pool_worker_t *w) {
+  pool_probe_t *pp = user;
+  pthread_mutex_lock(&pp->lock);
+  pp->inits++;
+  pthread_mutex_unlock(&pp->lock);
+  w->local = pp;
+  if ((long)w->index == pp->fail_init) return sw_fail(w->ctx, SW_ECONFIG, "init of worker %zu failed", w->index);
+  return SW_OK;
+}
+
+static void probe_fini(void *user, sw_pool_worker_t *w) {
+  pool_probe_t *pp = user;
+  (void)w;
+  pthread_mutex_lock(&pp->lock);
+  pp->finis++;
+  pthread_mutex_unlock(&pp->lock);
+}
+
+static sw_status_t probe_item(void *user, sw_pool_worker_t *w, size_t i) {
+  pool_probe_t *pp = user;
+  pthread_mutex_lock(&pp->lock);
+  if (i < POOL_ITEMS_MAX) pp->runs[i]++;
+  if (w->index < w->threads && w->index < SW_POOL_MAX_THREADS)
+    pp->seen[w->index] = true;
+  else
+    pp->bad_index++;
+  if (w->local != pp) pp->bad_local++;
+  pthread_mutex_unlock(&pp->lock);
+  if (i >= pp->fail_from) return sw_fail(w->ctx, SW_EDATA, "item %zu failed", i);
+  return SW_OK;
+}
+
+/* A thread creation that lets ok_max threads start (through pthread_create), then fails. */
+typedef struct fake_create {
+  size_t calls, ok, ok_max;
+} fake_create_t;
+
+static int fake_create(void *user, pthread_t *th, void *(*start)(void *), void *arg) {
+  fake_create_t *fc = user;
+  fc->calls++;
+  if (fc->ok == fc->ok_max) return EAGAIN;
+  int e = pthread_create(th, NULL, start, arg);
+  if (e == 0) fc->ok++;
+  return e;
+}
+
+static pool_probe_t *probe_new(size_t n) {
+  pool_probe_t *pp = calloc(1, sizeof *pp);
+  pthread_mutex_init(&pp->lock, NULL);
+  pp->n = n;
+  pp->fail_from = SIZE_MAX;
+  pp->fail_init = -1;
+  return pp;
+}
+
+static void probe_free(pool_probe_t *pp) {
+  pthread_mutex_destroy(&pp->lock);
+  free(pp);
+}
+
+static size_t probe_distinct(const pool_probe_t *pp) {
+  size_t d = 0;
+  for (size_t k = 0; k < SW_POOL_MAX_THREADS; k++) d += pp->seen[k];
+  return d;
+}
+
+static bool probe_each_once(const pool_probe_t *pp) {
+  for (size_t i = 0; i < pp->n; i++)
+    if (pp->runs[i] != 1) return false;
+  return true;
+}
+
+static sw_status_t probe_run(pool_probe_t *pp, sw_ctx_t *ctx, long jobs, fake_create_t *fc, size_t *started) {
+  sw_pool_task_t task = {pp->n, probe_item, probe_init, probe_fini, pp};
+  return sw_pool_run_with(ctx, &task, jobs, fc ? fake_create : NULL, fc, started);
+}
+
+static void test_pool(void) {
+  /* the number of workers: at least 1, at most the items and the cap */
+  CHECK(sw_pool_threads(1, 10) == 1);
+  CHECK(sw_pool_threads(7, 10) == 7);
+  CHECK(sw_pool_threads(7, 3) == 3);
+  CHECK(sw_pool_threads(0, 10) == 1);
+  CHECK(sw_pool_threads(-1, 10) == 1);
+  CHECK(sw_pool_threads(100000, 1000) == SW_POOL_MAX_THREADS);
+  CHECK(sw_pool_threads(4, 0) == 0);
+
+  /* every item exactly once, whatever the count asked for */
+  const long jobs[] = {1, 2, 7, 60, 100000, 0, -5};
+  for (size_t c = 0; c < sizeof jobs / sizeof jobs[0]; c++) {
+    pool_probe_t *pp = probe_new(50);
+    sw_ctx_t ctx;
+    sw_ctx_init(&ctx);
+    size_t started = 0;
+    CHECK(probe_run(pp, &ctx, jobs[c], NULL, &started) == SW_OK);
+    CHECK(ctx.status == SW_OK);
+    CHECK(probe_each_once(pp));
+    CHECK(pp->bad_index == 0);
+    CHECK(pp->bad_local == 0);
+    CHECK(started == sw_pool_threads(jobs[c], 50));
+    CHECK(probe_distinct(pp) >= 1 && probe_distinct(pp) <= started);
+    CHECK(pp->inits == started && pp->finis == started);
+    probe_free(pp);
+  }
+  /* a huge request is capped: no more than the cap threads start */
+  {
+    pool_probe_t *pp = probe_new(POOL_ITEMS_MAX);
+    fake_create_t fc = {0, 0, SIZE_MAX};
+    size_t started = 0;
+    CHECK(probe_run(pp, NULL, 100000, &fc, &started) == SW_OK);
+    CHECK(probe_each_once(pp));
+    CHECK(fc.calls == SW_POOL_MAX_THREADS - 1); /* the calling thread is the first worker */
+    CHECK(started == SW_POOL_MAX_THREADS);
+    CHECK(probe_distinct(pp) <= SW_POOL_MAX_THREADS);
+    CHECK(pp->bad_index == 0);
+    probe_free(pp);
+  }
+  /* the public entry point with a huge request */
+  {
+    pool_probe_t *pp = probe_new(POOL_ITEMS_MAX);
+    sw_pool_task_t task = {pp->n, probe_item, probe_init, probe_fini, pp};
+    CHECK(sw_pool_run(NULL, &task, 100000) == SW_OK);
+    CHECK(probe_each_once(pp));
+    CHECK(pp->inits <= SW_POOL_MAX_THREADS && probe_distinct(pp) <= SW_POOL_MAX_THREADS);
+    probe_free(pp);
+  }
+  /* no items: nothing runs */
+  {
+    pool_probe_t *pp = probe_new(0);
+    size_t started = 9;
+    CHECK(probe_run(pp, NULL, 4, NULL, &started) == SW_OK);
+    CHECK(started == 0 && pp->inits == 0);
+    probe_free(pp);
+  }
+  /* an item fails: its status and message reach the caller's context; with one
+   * worker no item after it is taken */
+  {
+    pool_probe_t *pp = probe_new(100);
+    pp->fail_from = 37;
+    sw_ctx_t ctx;
+    sw_ctx_init(&ctx);
+    CHECK(probe_run(pp, &ctx, 1, NULL, NULL) == SW_EDATA);
+    CHECK(ctx.status == SW_EDATA);
+    CHECK_STR(ctx.msg, "item 37 failed");
+    for (size_t i = 0; i < 100; i++) CHECK(pp->runs[i] == (i <= 37));
+    CHECK(pp->finis == 1);
+    probe_free(pp);
+  }
+  /* with several workers: the failure is reported, no item runs twice, and the
+   * items handed out after the failure are few (at most one per other worker) */
+  {
+    pool_probe_t *pp = probe_new(POOL_ITEMS_MAX);
+    pp->fail_from = 10;
+    sw_ctx_t ctx;
+    sw_ctx_init(&ctx);
+    CHECK(probe_run(pp, &ctx, 4, NULL, NULL) == SW_EDATA);
+    CHECK_CONTAINS(ctx.msg, " failed");
+    CHECK(strncmp(ctx.msg, "item ", 5) == 0);
+    size_t ran = 0;
+    for (size_t i = 0; i < POOL_ITEMS_MAX; i++) {
+      CHECK(pp->runs[i] <= 1);
+      ran += (size_t)pp->runs[i];
+    }
+    CHECK(pp->runs[10] == 1);
+    CHECK(ran <= 10 + 4);
+    probe_free(pp);
+  }
+  /* an init fails: reported, its fini still called */
+  {
+    pool_probe_t *pp = probe_new(20);
+    pp->fail_init = 0;
+    sw_ctx_t ctx;
+    sw_ctx_init(&ctx);
+    CHECK(probe_run(pp, &ctx, 1, NULL, NULL) == SW_ECONFIG);
+    CHECK_STR(ctx.msg, "init of worker 0 failed");
+    CHECK(pp->runs[0] == 0 && pp->finis == 1);
+    probe_free(pp);
+  }
+  /* no thread can be created: the calling thread does all the work alone, no
+   * further creation is tried */
+  {
+    pool_probe_t *pp = probe_new(40);
+    fake_create_t fc = {0, 0, 0};
+    size_t started = 0;
+    sw_ctx_t ctx;
+    sw_ctx_init(&ctx);
+    CHECK(probe_run(pp, &ctx, 8, &fc, &started) == SW_OK);
+    CHECK(ctx.status == SW_OK);
+    CHECK(probe_each_once(pp));
+    CHECK(fc.calls == 1);
+    CHECK(started == 1);
+    CHECK(probe_distinct(pp) == 1 && pp->seen[0]);
+    CHECK(pp->inits == 1 && pp->finis == 1);
+    probe_free(pp);
+  }
+  /* the third thread cannot be created: the work is done by the calling thread and
+   * the two started (only those are joined) */
+  {
+    pool_probe_t *pp = probe_new(POOL_ITEMS_MAX);
+    fake_create_t fc = {0, 0, 2};
+    size_t started = 0;
+    CHECK(probe_run(pp, NULL, 7, &fc, &started) == SW_OK);
+    CHECK(probe_each_once(pp));
+    CHECK(fc.calls == 3 && fc.ok == 2);
+    CHECK(started == 3);
+    CHECK(probe_distinct(pp) <= 3);
+    for (size_t k = 3; k < SW_POOL_MAX_THREADS; k++) CHECK(!pp->seen[k]);
+    CHECK(pp->inits == 3 && pp->finis == 3);
+    probe_free(pp);
+  }
+}
+
 int main(void) {
+  test_pool();
   test_file_tmp_special();
   test_shard();
   test_status();

@@ -164,6 +164,49 @@ sw_status_t sw_shard_from_env(sw_ctx_t *ctx, sw_shard_t *out, bool *found);
  * round robin, so neighbouring units (spans of one bridge) spread over the shards. */
 bool sw_shard_has(const sw_shard_t *sh, size_t k);
 
+/* ---- a pool of worker threads over a list of work items ---- */
+
+/* The most threads a pool runs, whatever is asked for (--jobs, the CPU count). */
+#define SW_POOL_MAX_THREADS 64
+
+/* What a worker is: its index (0 on the calling thread, 1.. on the threads started,
+ * always below threads), the number of workers planned, its own context (the
+ * caller's verbosity and log, no failure; a failure of the worker is recorded on
+ * it) and a pointer of its own, NULL until the init hook sets it. */
+typedef struct sw_pool_worker {
+  size_t index;
+  size_t threads;
+  sw_ctx_t *ctx;
+  void *local;
+} sw_pool_worker_t;
+
+/* The work: n_items items, item i done by item(user, w, i). init (NULL: none) runs
+ * on each worker's own thread before it takes an item (per-thread setup, a
+ * workspace kept in w->local), fini (NULL: none) on that thread after its last item,
+ * also when init failed (to free what it left in w->local). A failure (item or init returning other than SW_OK,
+ * its message on w->ctx) stops the handing out of items: the items taken run to
+ * their end, no new one is taken. */
+typedef struct sw_pool_task {
+  size_t n_items;
+  sw_status_t (*item)(void *user, sw_pool_worker_t *w, size_t i);
+  sw_status_t (*init)(void *user, sw_pool_worker_t *w);
+  void (*fini)(void *user, sw_pool_worker_t *w);
+  void *user;
+} sw_pool_task_t;
+
+/* The number of workers a pool runs for jobs asked for n_items items: jobs below 1
+ * (a failed CPU count) is 1, never more than n_items nor SW_POOL_MAX_THREADS; 0 for
+ * no items. Arrays of per-worker workspaces of this size are indexed by w->index. */
+size_t sw_pool_threads(long jobs, size_t n_items);
+/* Runs the task on sw_pool_threads(jobs, n) workers, the calling thread being worker
+ * 0, and returns when all are done. Items are handed out one at a time in index
+ * order (item i is taken only after every item before it was), each exactly once.
+ * The thread array is on the heap; a thread that cannot be created (or no memory
+ * for the array) leaves the work to the workers already there, down to the calling
+ * thread alone. Returns SW_OK, or the first failure with its status and message
+ * recorded on ctx. */
+sw_status_t sw_pool_run(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs);
+
 /* Seconds on a monotonic clock (CLOCK_MONOTONIC), for timing: benchmarks, progress. */
 double sw_clock_s(void);
 
