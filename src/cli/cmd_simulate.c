@@ -2,12 +2,12 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -35,13 +35,8 @@ typedef struct sim_job {
   const char *damage_text;
   const char *irregularity_text;
   unsigned long long seed;
-  atomic_size_t next;
-  atomic_int failed;
   char (*paths)[4096]; /* n × spans+1 written paths, "" where none */
   size_t paths_per;
-  sw_status_t status;
-  char msg[SW_MSG_MAX];
-  pthread_mutex_t lock;
   atomic_size_t done;
   int progress;
 } sim_job_t;
@@ -164,39 +159,35 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size
   return st;
 }
 
-static void *worker(void *arg) {
+/* A worker's simulator, sized for the longest train of the plan (w->local). */
+static sw_status_t worker_init(void *arg, sw_pool_worker_t *w) {
   sim_job_t *job = arg;
   cli_thread_setup();
-  sw_ctx_t ctx;
-  sw_ctx_init(&ctx);
   sw_sim_t *sim = NULL;
   size_t max_axles = 0;
   for (size_t i = 0; i < job->n; i++) {
     sw_train_model_t *t = NULL;
-    if (sw_train_create(&ctx, job->cfg, job->lib, job->plan[i].train, job->plan[i].load, &t) == SW_OK &&
+    if (sw_train_create(w->ctx, job->cfg, job->lib, job->plan[i].train, job->plan[i].load, &t) == SW_OK &&
         t->n_axles > max_axles)
       max_axles = t->n_axles;
     sw_train_destroy(t);
   }
-  sw_status_t st = sw_sim_create(&ctx, job->model, job->opt, max_axles, &sim);
-  while (st == SW_OK && !atomic_load(&job->failed)) {
-    size_t i = atomic_fetch_add(&job->next, 1);
-    if (i >= job->n) break;
-    st = do_passage(&ctx, job, sim, i);
-    size_t d = atomic_fetch_add(&job->done, 1) + 1;
-    if (st == SW_OK && job->progress) fprintf(stderr, "\rstrainwatch: simulated %zu/%zu passages", d, job->n);
-  }
-  if (st != SW_OK) {
-    pthread_mutex_lock(&job->lock);
-    if (!atomic_load(&job->failed)) {
-      job->status = st;
-      snprintf(job->msg, sizeof job->msg, "%s", ctx.msg);
-      atomic_store(&job->failed, 1);
-    }
-    pthread_mutex_unlock(&job->lock);
-  }
-  sw_sim_destroy(sim);
-  return NULL;
+  sw_status_t st = sw_sim_create(w->ctx, job->model, job->opt, max_axles, &sim);
+  w->local = sim;
+  return st;
+}
+
+static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
+  sim_job_t *job = arg;
+  sw_status_t st = do_passage(w->ctx, job, w->local, i);
+  size_t d = atomic_fetch_add(&job->done, 1) + 1;
+  if (st == SW_OK && job->progress) fprintf(stderr, "\rstrainwatch: simulated %zu/%zu passages", d, job->n);
+  return st;
+}
+
+static void worker_fini(void *arg, sw_pool_worker_t *w) {
+  (void)arg;
+  sw_sim_destroy(w->local);
 }
 
 static int parse_double(const char *s, double *out) {
@@ -444,26 +435,20 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   job.paths = sw_calloc(&g->ctx, job.n * job.paths_per, sizeof *job.paths);
   job.progress = g->ctx.verbosity >= SW_NORMAL &&
                  (g->progress == CLI_PROGRESS_ALWAYS || (g->progress == CLI_PROGRESS_AUTO && isatty(2)));
-  pthread_mutex_init(&job.lock, NULL);
   if (!job.paths) {
     rc = cli_fail(g, SW_ENOMEM);
     goto done;
   }
-  size_t nthreads = (size_t)jobs < job.n ? (size_t)jobs : job.n;
-  pthread_t th[256];
-  for (size_t k = 1; k < nthreads; k++) pthread_create(&th[k], NULL, worker, &job);
-  worker(&job);
-  for (size_t k = 1; k < nthreads; k++) pthread_join(th[k], NULL);
+  sw_pool_task_t task = {job.n, worker, worker_init, worker_fini, &job};
+  st = sw_pool_run(&g->ctx, &task, jobs);
   if (job.progress) fputc('\n', stderr);
   for (size_t i = 0; i < job.n * job.paths_per; i++)
     if (job.paths[i][0]) printf("%s\n", job.paths[i]);
-  if (atomic_load(&job.failed)) {
-    snprintf(g->ctx.msg, sizeof g->ctx.msg, "%s", job.msg);
-    rc = cli_fail(g, job.status);
+  if (st != SW_OK) {
+    rc = cli_fail(g, st);
   } else {
     sw_log(&g->ctx, SW_LOG_INFO, "%zu passages of %s over period %s written to %s", job.n, model->name, period, dir);
   }
-  pthread_mutex_destroy(&job.lock);
 done:
   free(job.paths);
   free(plan);
