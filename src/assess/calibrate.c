@@ -200,37 +200,29 @@ typedef struct cal_job {
   double zone_m;
   const sw_sensor_model_t *const *sensors;
   double *mode, *qs; /* (ns · na) × ns: the responses, job-major */
-  pthread_mutex_t lock;
-  size_t next, done;
-  sw_status_t status;
-  char msg[SW_MSG_MAX];
+  pthread_mutex_t lock; /* the progress count and callback */
+  size_t done;
   sw_progress_fn_t progress;
   void *user;
 } cal_job_t;
 
-static void *cal_worker(void *arg) {
+static sw_status_t cal_worker_init(void *arg, sw_pool_worker_t *w) {
+  (void)arg;
+  w->ctx->verbosity = SW_QUIET;
+  return SW_OK;
+}
+
+/* Job k: degree k % na in the zone around sensor k / na. */
+static sw_status_t cal_worker(void *arg, sw_pool_worker_t *w, size_t k) {
   cal_job_t *J = arg;
-  sw_ctx_t ctx;
-  sw_ctx_init(&ctx);
-  ctx.verbosity = SW_QUIET;
-  for (;;) {
-    pthread_mutex_lock(&J->lock);
-    size_t k = J->status == SW_OK ? J->next++ : SIZE_MAX;
-    pthread_mutex_unlock(&J->lock);
-    if (k >= J->ns * J->na) break;
-    const sw_sensor_model_t *s = J->sensors[k / J->na];
-    sw_cfg_damage_t z = {J->span, s->x_fixed_m, J->zone_m, J->alpha_pct[k % J->na] / 100.0};
-    sw_status_t st = span_response(&ctx, J->cfg, &z, J->span, J->mode + k * J->ns, J->qs + k * J->ns);
-    pthread_mutex_lock(&J->lock);
-    if (st != SW_OK && J->status == SW_OK) {
-      J->status = st;
-      snprintf(J->msg, sizeof J->msg, "%s", ctx.msg);
-    }
-    size_t done = ++J->done;
-    if (J->progress && st == SW_OK) J->progress(J->user, done, J->ns * J->na);
-    pthread_mutex_unlock(&J->lock);
-  }
-  return NULL;
+  const sw_sensor_model_t *s = J->sensors[k / J->na];
+  sw_cfg_damage_t z = {J->span, s->x_fixed_m, J->zone_m, J->alpha_pct[k % J->na] / 100.0};
+  sw_status_t st = span_response(w->ctx, J->cfg, &z, J->span, J->mode + k * J->ns, J->qs + k * J->ns);
+  pthread_mutex_lock(&J->lock);
+  size_t done = ++J->done;
+  if (J->progress && st == SW_OK) J->progress(J->user, done, J->ns * J->na);
+  pthread_mutex_unlock(&J->lock);
+  return st;
 }
 
 /* The strain change (percent) at sensor j of a degraded response against the
@@ -276,8 +268,6 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
     sw_bridge_model_destroy(m);
     return sw_fail(ctx, SW_EDATA, "calibration: span %u has no sensors", span);
   }
-  if (n_threads < 1) n_threads = 1;
-  if (n_threads > 64) n_threads = 64;
   cal_job_t J = {.cfg = cfg, .span = span, .ns = ns, .na = na, .alpha_pct = alpha, .zone_m = opt->zone_length_m,
                  .sensors = sp->sensors, .progress = progress, .user = user};
   double *mode_h = sw_calloc(ctx, ns, sizeof *mode_h), *qs_h = sw_calloc(ctx, ns, sizeof *qs_h);
@@ -289,15 +279,11 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
   st = mode_h && qs_h && work && xs && flag && J.mode && J.qs && cal->curve ? SW_OK : SW_ENOMEM;
   if (st == SW_OK) st = span_response(ctx, cfg, NULL, span, mode_h, qs_h);
   if (st == SW_OK) {
-    pthread_t th[64];
-    size_t started = 0;
+    sw_pool_task_t task = {ns * na, cal_worker, cal_worker_init, NULL, &J};
     pthread_mutex_init(&J.lock, NULL);
-    for (size_t t = 1; t < n_threads; t++)
-      if (pthread_create(&th[started], NULL, cal_worker, &J) == 0) started++;
-    cal_worker(&J);
-    for (size_t t = 0; t < started; t++) pthread_join(th[t], NULL);
+    st = sw_pool_run(ctx, &task, n_threads > SW_POOL_MAX_THREADS ? SW_POOL_MAX_THREADS : (long)n_threads);
     pthread_mutex_destroy(&J.lock);
-    if (J.status != SW_OK) st = sw_fail(ctx, J.status, "calibration of span %u: %s", span, J.msg);
+    if (st != SW_OK) sw_fail_prefix(ctx, "calibration of span %u", span);
   }
   sw_locate_options_t lo;
   sw_locate_options_default(&lo);
