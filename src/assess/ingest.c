@@ -515,85 +515,75 @@ static sw_status_t collect(sw_ctx_t *ctx, const char *path, int depth, file_list
 /* Shared by the workers: the file list, the turn of the next commit, the archive. */
 typedef struct pool {
   const file_list_t *files;
-  size_t next;       /* next file to take */
   size_t turn;       /* file whose results go into the archive next */
   pthread_mutex_t lock;
   pthread_cond_t cv;
   pthread_mutex_t alock; /* the archive connection */
   sw_status_t fatal;
-  char msg[SW_MSG_MAX];
-  sw_ctx_t *log;     /* where rejections are logged */
   sw_archive_t *a;
   const sw_config_t *cfg;
   sw_ingest_stats_t *stats;
   const dialect_set_t *ds;
   const sw_ingest_filter_t *filter;
   sw_hdf5_reader_t *h5;
+  sw_extractor_t *const *x; /* one per worker */
 } pool_t;
 
-typedef struct worker_arg {
-  pool_t *pool;
-  sw_extractor_t *x;
-} worker_arg_t;
-
-/* Each file is read, checked and reduced to features in parallel; its results
- * go into the archive in file order (a worker waits for its turn), so the archive
- * is the same whatever the number of workers. */
-static void *ingest_worker(void *arg) {
-  worker_arg_t *wa = arg;
-  pool_t *p = wa->pool;
-  for (;;) {
-    pthread_mutex_lock(&p->lock);
-    size_t i = p->next++;
-    int stop = p->fatal != SW_OK;
-    pthread_mutex_unlock(&p->lock);
-    if (stop || i >= p->files->n) break;
-    sw_ctx_t ctx = *p->log;
-    sw_ctx_clear(&ctx);
-    sw_ingest_stats_t st;
-    memset(&st, 0, sizeof st);
-    ingest_t in;
-    memset(&in, 0, sizeof in);
-    in.ctx = &ctx;
-    in.a = p->a;
-    in.x = wa->x;
-    in.cfg = p->cfg;
-    in.st = &st;
-    in.lock = &p->alock;
-    in.dialects = p->ds->d;
-    in.dialect_files = p->ds->files;
-    in.n_dialects = p->ds->n;
-    in.filter = p->filter;
-    in.h5 = p->h5;
-    sw_status_t s = ingest_prepare(&in, p->files->path[i]);
-    /* commit in this file's turn; the other workers prepare the next files */
-    pthread_mutex_lock(&p->lock);
-    while (p->turn != i && p->fatal == SW_OK) pthread_cond_wait(&p->cv, &p->lock);
-    int go = p->fatal == SW_OK;
-    pthread_mutex_unlock(&p->lock);
-    if (s == SW_OK && go) {
-      pthread_mutex_lock(&p->alock);
-      in.lock = NULL; /* held already */
-      s = ingest_commit(&in);
-      pthread_mutex_unlock(&p->alock);
-    }
-    sw_features_destroy(in.f);
-    pthread_mutex_lock(&p->lock);
-    p->stats->files += st.files;
-    p->stats->ingested += st.ingested;
-    p->stats->duplicates += st.duplicates;
-    p->stats->rejected += st.rejected;
-    p->stats->skipped += st.skipped;
-    p->stats->bytes += st.bytes;
-    if (s != SW_OK && p->fatal == SW_OK) {
-      p->fatal = s;
-      snprintf(p->msg, sizeof p->msg, "%s", ctx.msg);
-    }
-    p->turn = i + 1;
-    pthread_cond_broadcast(&p->cv);
-    pthread_mutex_unlock(&p->lock);
+/* File i, on a worker of sw_pool_run (files are handed out in order): read,
+ * checked and reduced to features in parallel with the other workers; its results
+ * go into the archive in file order (the worker waits for its turn), so the
+ * archive is the same whatever the number of workers. Rejections are logged on the
+ * worker's context, which has the caller's log. */
+static sw_status_t ingest_file(void *arg, sw_pool_worker_t *w, size_t i) {
+  pool_t *p = arg;
+  pthread_mutex_lock(&p->lock);
+  int stop = p->fatal != SW_OK;
+  pthread_mutex_unlock(&p->lock);
+  if (stop) return SW_OK; /* taken after the failure: left alone */
+  sw_ctx_t *ctx = w->ctx;
+  sw_ctx_clear(ctx);
+  sw_ingest_stats_t st;
+  memset(&st, 0, sizeof st);
+  ingest_t in;
+  memset(&in, 0, sizeof in);
+  in.ctx = ctx;
+  in.a = p->a;
+  in.x = p->x[w->index];
+  in.cfg = p->cfg;
+  in.st = &st;
+  in.lock = &p->alock;
+  in.dialects = p->ds->d;
+  in.dialect_files = p->ds->files;
+  in.n_dialects = p->ds->n;
+  in.filter = p->filter;
+  in.h5 = p->h5;
+  sw_status_t s = ingest_prepare(&in, p->files->path[i]);
+  /* commit in this file's turn; the other workers prepare the next files */
+  pthread_mutex_lock(&p->lock);
+  while (p->turn != i && p->fatal == SW_OK) pthread_cond_wait(&p->cv, &p->lock);
+  int go = p->fatal == SW_OK;
+  pthread_mutex_unlock(&p->lock);
+  if (s == SW_OK && go) {
+    pthread_mutex_lock(&p->alock);
+    in.lock = NULL; /* held already */
+    s = ingest_commit(&in);
+    pthread_mutex_unlock(&p->alock);
   }
-  return NULL;
+  sw_features_destroy(in.f);
+  pthread_mutex_lock(&p->lock);
+  p->stats->files += st.files;
+  p->stats->ingested += st.ingested;
+  p->stats->duplicates += st.duplicates;
+  p->stats->rejected += st.rejected;
+  p->stats->skipped += st.skipped;
+  p->stats->bytes += st.bytes;
+  int first = s != SW_OK && p->fatal == SW_OK;
+  if (first) p->fatal = s;
+  p->turn = i + 1;
+  pthread_cond_broadcast(&p->cv);
+  pthread_mutex_unlock(&p->lock);
+  /* only the first failure in file order is reported: the others follow from it */
+  return first ? s : SW_OK;
 }
 
 sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *const *x, size_t n_workers,
@@ -605,24 +595,15 @@ sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *cons
   sw_status_t s = dialects_build(ctx, cfg, &ds);
   for (size_t i = 0; s == SW_OK && i < n_paths; i++) s = collect(ctx, paths[i], 0, &files);
   if (s == SW_OK && files.n) {
-    pool_t p = {&files, 0, 0, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, PTHREAD_MUTEX_INITIALIZER,
-                SW_OK, "", ctx, a, cfg, stats, &ds, filter, NULL};
+    pool_t p = {&files, 0, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, PTHREAD_MUTEX_INITIALIZER,
+                SW_OK, a, cfg, stats, &ds, filter, NULL, x};
     s = sw_hdf5_reader_create(ctx, &p.h5);
-    if (s != SW_OK) n_workers = 0;
-    if (n_workers < 1 && s == SW_OK) n_workers = 1;
-    if (n_workers > files.n) n_workers = files.n;
-    pthread_t th[SW_INGEST_MAX_WORKERS];
-    worker_arg_t wa[SW_INGEST_MAX_WORKERS];
-    if (n_workers > SW_INGEST_MAX_WORKERS) n_workers = SW_INGEST_MAX_WORKERS;
-    size_t started = 1;
-    for (size_t k = 0; k < n_workers; k++) wa[k] = (worker_arg_t){&p, x[k]};
-    for (size_t k = 1; k < n_workers; k++)
-      if (pthread_create(&th[k], NULL, ingest_worker, &wa[k]) == 0) started = k + 1;
-      else break;
-    if (n_workers) ingest_worker(&wa[0]);
-    for (size_t k = 1; k < started; k++) pthread_join(th[k], NULL);
+    if (s == SW_OK) {
+      /* x holds n_workers extractors (0 workers: one, x[0]); the pool runs no more */
+      sw_pool_task_t task = {files.n, ingest_file, NULL, NULL, &p};
+      s = sw_pool_run(ctx, &task, n_workers > SW_POOL_MAX_THREADS ? SW_POOL_MAX_THREADS : (long)n_workers);
+    }
     sw_hdf5_reader_destroy(p.h5);
-    if (p.fatal != SW_OK) s = sw_fail(ctx, p.fatal, "%s", p.msg);
     pthread_mutex_destroy(&p.lock);
     pthread_mutex_destroy(&p.alock);
     pthread_cond_destroy(&p.cv);

@@ -401,7 +401,8 @@ typedef struct sw_ingest_stats {
   size_t bytes;      /* bytes of record files read */
 } sw_ingest_stats_t;
 
-#define SW_INGEST_MAX_WORKERS 64
+/* the most workers (and extractors) of sw_ingest_paths: the pool's maximum */
+#define SW_INGEST_MAX_WORKERS SW_POOL_MAX_THREADS
 
 /* Whose a record is when the archives of several spans share an inbox (a line run
  * with an archive per span): asked for every record read with its bridge and span,
