@@ -3,7 +3,6 @@
  * 400 Hz, 32 sensors). Prints the median milliseconds per passage on one core, with
  * and without writing the CSV record, and passages per second for a 200-passage
  * period on every core. Figures only; nothing is asserted. */
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,9 +22,6 @@ typedef struct ctx_all {
   const sw_train_model_t *t;
   const sw_profile_t *p;
   sw_sim_options_t o;
-  size_t n_passages;
-  size_t next;
-  pthread_mutex_t lock;
   int write;
 } ctx_all_t;
 
@@ -43,28 +39,41 @@ static int passage(sw_ctx_t *ctx, sw_sim_t *s, const ctx_all_t *a, sw_record_t *
   return 0;
 }
 
-static void *worker(void *arg) {
-  ctx_all_t *a = arg;
-  sw_ctx_t ctx;
-  sw_ctx_init(&ctx);
-  sw_sim_t *s = NULL;
-  sw_record_t *r = NULL;
-  if (sw_sim_create(&ctx, a->m, &a->o, a->t->n_axles, &s) != SW_OK) return NULL;
-  sw_record_create(&ctx, a->m->spans[1].n_sensors, s ? (size_t)(a->o.window_s * a->o.rate_hz + 0.5) : 0, &r);
-  r->rate_hz = a->o.rate_hz;
-  for (;;) {
-    pthread_mutex_lock(&a->lock);
-    size_t i = a->next++;
-    pthread_mutex_unlock(&a->lock);
-    if (i >= a->n_passages) break;
-    char path[256];
-    snprintf(path, sizeof path, "/tmp/strainwatch-bench-%ld-%zu.csv", (long)getpid(), i);
-    passage(&ctx, s, a, r, i, a->write ? path : NULL);
-    if (a->write) remove(path);
-  }
-  sw_record_destroy(r);
-  sw_sim_destroy(s);
-  return NULL;
+/* a worker's simulator and record, made on its own thread, reused for its passages */
+typedef struct worker_ws {
+  sw_sim_t *s;
+  sw_record_t *r;
+} worker_ws_t;
+
+static sw_status_t worker_init(void *user, sw_pool_worker_t *w) {
+  const ctx_all_t *a = user;
+  worker_ws_t *ws = calloc(1, sizeof *ws);
+  if (!ws) return sw_fail(w->ctx, SW_ENOMEM, "bench_sim: worker workspace");
+  w->local = ws;
+  sw_status_t st = sw_sim_create(w->ctx, a->m, &a->o, a->t->n_axles, &ws->s);
+  if (!st) st = sw_record_create(w->ctx, a->m->spans[1].n_sensors, (size_t)(a->o.window_s * a->o.rate_hz + 0.5), &ws->r);
+  if (!st) ws->r->rate_hz = a->o.rate_hz;
+  return st;
+}
+
+static sw_status_t worker_item(void *user, sw_pool_worker_t *w, size_t i) {
+  const ctx_all_t *a = user;
+  worker_ws_t *ws = w->local;
+  char path[256];
+  snprintf(path, sizeof path, "/tmp/strainwatch-bench-%ld-%zu.csv", (long)getpid(), i);
+  int rc = passage(w->ctx, ws->s, a, ws->r, i, a->write ? path : NULL);
+  if (a->write) remove(path);
+  return rc ? sw_fail(w->ctx, SW_ESOFTWARE, "bench_sim: passage %zu failed", i) : SW_OK;
+}
+
+static void worker_fini(void *user, sw_pool_worker_t *w) {
+  (void)user;
+  worker_ws_t *ws = w->local;
+  if (!ws) return;
+  sw_record_destroy(ws->r);
+  sw_sim_destroy(ws->s);
+  free(ws);
+  w->local = NULL;
 }
 
 int main(void) {
@@ -81,9 +90,8 @@ int main(void) {
     fprintf(stderr, "bench_sim: %s\n", ctx.msg);
     return 1;
   }
-  ctx_all_t a = {.m = m, .t = t, .p = p, .n_passages = 0};
+  ctx_all_t a = {.m = m, .t = t, .p = p};
   sw_sim_options_default(cfg, &a.o);
-  pthread_mutex_init(&a.lock, NULL);
   sw_sim_t *s = NULL;
   sw_record_t *r = NULL;
   sw_sim_create(&ctx, m, &a.o, t->n_axles, &s);
@@ -119,13 +127,13 @@ int main(void) {
   printf("  plus writing the CSV record:     %.1f ms per passage\n", msw[RUNS / 2]);
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   for (int write = 0; write <= 1; write++) {
-    a.n_passages = 200;
-    a.next = 0;
     a.write = write;
-    pthread_t th[64];
+    sw_pool_task_t task = {200, worker_item, worker_init, worker_fini, &a};
     double t0 = sw_clock_s();
-    for (long k = 0; k < ncpu && k < 64; k++) pthread_create(&th[k], NULL, worker, &a);
-    for (long k = 0; k < ncpu && k < 64; k++) pthread_join(th[k], NULL);
+    if (sw_pool_run(&ctx, &task, ncpu) != SW_OK) {
+      fprintf(stderr, "bench_sim: %s\n", ctx.msg);
+      return 1;
+    }
     double el = sw_clock_s() - t0;
     printf("200-passage period on %ld cores%s: %.2f s, %.1f passages/s\n", ncpu,
            write ? " with CSV records written" : "", el, 200 / el);
