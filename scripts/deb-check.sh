@@ -59,7 +59,7 @@ done
 log=$DIR/build.log
 if cmake -S "$proj" -B "$W/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSW_WERROR=OFF \
   -DCMAKE_INSTALL_PREFIX=/usr > "$log" 2>&1 &&
-  cmake --build "$W/build" --target strainwatch >> "$log" 2>&1 &&
+  cmake --build "$W/build" --target strainwatch man >> "$log" 2>&1 &&
   (cd "$W/build" && cpack -G DEB) >> "$log" 2>&1; then
   deb=$(ls "$W/build"/strainwatch_*.deb 2> /dev/null | head -n 1)
 fi
@@ -182,8 +182,7 @@ out=$(inside "man -P cat strainwatch" 2>&1)
 rc=$?
 if [ $rc = 0 ] && printf '%s' "$out" | grep -q "strainwatch"; then result ok "man strainwatch"; else
   result FAIL "man strainwatch: exit $rc: no manual page in the package" \
-    "$(printf '%s' "$out" | head -n 2)
-(the man page's install rules, man/, are not in this checkout: expected until they are merged)"; fi
+    "$(printf '%s' "$out" | head -n 2)"; fi
 
 # optional: the units as installed, verified by the host's systemd-analyze (the
 # chroot has no systemd) with ExecStart pointing at the chroot's program
