@@ -76,23 +76,54 @@ add_custom_command(
   DEPENDS ${SW_ASSET_FILES} ${CMAKE_SOURCE_DIR}/cmake/SwEmbed.cmake
   COMMENT "Embedding assets" VERBATIM)
 
-# ---- the static library: every module but cli ----
+# ---- the modules: a static library each, sw_<module> ----
+# A module's public header is src/<module>/include/sw_<module>.h; everything else in
+# src/<module>/ is private to it. SW_USES_<module> are the modules it may use (the
+# layering of docs/architecture.md): linking them is what puts their public headers
+# on its include path, so an include against the layering does not compile.
+# SW_LIBS_<module> are the Debian libraries it calls.
 set(SW_MODULES core config model sim io signal assess plot render report)
-set(SW_LIB_SOURCES ${SW_ASSETS_C})
+set(SW_USES_core)
+set(SW_USES_config core)
+set(SW_USES_model config)
+set(SW_USES_sim model)
+set(SW_USES_io core)
+set(SW_USES_signal core)
+set(SW_USES_assess model io signal)
+set(SW_USES_plot core)
+set(SW_USES_render model io plot)
+set(SW_USES_report assess render)
+set(SW_LIBS_core ${SW_LIBM} Threads::Threads)
+set(SW_LIBS_config PkgConfig::CYAML PkgConfig::YAML)
+set(SW_LIBS_model PkgConfig::LAPACKE PkgConfig::LAPACK)
+set(SW_LIBS_sim PkgConfig::FFTW PkgConfig::LAPACKE)
+set(SW_LIBS_io PkgConfig::HDF5 PkgConfig::SQLITE PkgConfig::GLIB)
+set(SW_LIBS_signal PkgConfig::FFTW PkgConfig::NLOPT)
+set(SW_LIBS_assess PkgConfig::JANSSON PkgConfig::LAPACKE PkgConfig::NLOPT)
+set(SW_LIBS_plot PkgConfig::CAIRO PkgConfig::CAIRO_PDF PkgConfig::CAIRO_PNG PkgConfig::PANGOCAIRO PkgConfig::GLIB)
+set(SW_LIBS_render PkgConfig::OSMESA PkgConfig::PNG PkgConfig::CAIRO PkgConfig::PANGOCAIRO)
+set(SW_LIBS_report PkgConfig::JANSSON PkgConfig::CAIRO PkgConfig::CAIRO_PDF PkgConfig::PANGOCAIRO PkgConfig::GLIB)
 foreach(m ${SW_MODULES})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${m}/*.c)
-  list(APPEND SW_LIB_SOURCES ${_src})
+  add_library(sw_${m} STATIC ${_src})
+  target_compile_options(sw_${m} PRIVATE ${SW_WARNINGS})
+  target_include_directories(sw_${m} PUBLIC ${CMAKE_SOURCE_DIR}/src/${m}/include
+                                     PRIVATE ${CMAKE_SOURCE_DIR}/src/${m})
+  foreach(d ${SW_USES_${m}})
+    target_link_libraries(sw_${m} PUBLIC sw_${d})
+  endforeach()
+  target_link_libraries(sw_${m} PUBLIC ${SW_LIBS_${m}})
 endforeach()
-add_library(swcore STATIC ${SW_LIB_SOURCES})
-target_compile_options(swcore PRIVATE ${SW_WARNINGS})
-foreach(m ${SW_MODULES})
-  target_include_directories(swcore PUBLIC ${CMAKE_SOURCE_DIR}/src/${m})
-endforeach()
-target_compile_definitions(swcore PUBLIC SW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swcore PUBLIC
-  ${SW_DEP_TARGETS} ${SW_LIBM} Threads::Threads)
-# the generated asset table is data only; keep -Wpedantic off it (long string literals)
+# core holds the asset table (sw_core.h declares it); the generated table is data
+# only: keep -Wpedantic off it (long string literals)
+target_sources(sw_core PRIVATE ${SW_ASSETS_C})
+target_compile_definitions(sw_core PUBLIC SW_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(${SW_ASSETS_C} PROPERTIES COMPILE_OPTIONS "-w")
+# every module, for the program, the tests and the benchmarks
+add_library(swcore INTERFACE)
+foreach(m ${SW_MODULES})
+  target_link_libraries(swcore INTERFACE sw_${m})
+endforeach()
 
 file(GLOB SW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
 add_executable(strainwatch ${SW_CLI_SOURCES})

@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "core-private.h"
+#include "../src/core/core-private.h"
 #include "sw_core.h"
 #include "sw_io.h"
 
