@@ -31,6 +31,28 @@ static sw_status_t need(sw_ctx_t *ctx, const char *fig, const char *field, const
   return SW_OK;
 }
 
+/* A required array of a figure: its field name, values and count. */
+typedef struct fig_field {
+  const char *name;
+  const double *v;
+  size_t n;
+} fig_field_t;
+
+/* What every figure does first: *out cleared, then each required array of req (ended by
+ * an entry with no name) checked in order (need), then, when span_m is not NULL, the
+ * span checked to be > 0. The first failure is returned; nothing is allocated. */
+static sw_status_t figure_begin(sw_ctx_t *ctx, sw_chart_t **out, const char *fig, const fig_field_t *req,
+                                const double *span_m) {
+  *out = NULL;
+  for (; req && req->name; req++) {
+    sw_status_t st = need(ctx, fig, req->name, req->v, req->n);
+    if (st != SW_OK) return st;
+  }
+  if (span_m && !(*span_m > 0))
+    return sw_fail(ctx, SW_EDATA, "%s figure: span_m = %g must be > 0", fig, *span_m);
+  return SW_OK;
+}
+
 static void finite_range(const double *v, size_t n, double *lo, double *hi) {
   *lo = INFINITY, *hi = -INFINITY;
   for (size_t i = 0; i < n; i++)
@@ -73,11 +95,10 @@ static double min_spacing(const double *x, size_t n, double fallback) {
 /* ------------------------------------------------------ 1) time history ---- */
 
 sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "strain history", "t_s", d->t_s, d->n)) ||
-      (st = need(ctx, "strain history", "strain_ue", d->strain_ue, d->n)))
-    return st;
+  sw_status_t st = figure_begin(
+      ctx, out, "strain history",
+      (const fig_field_t[]){{"t_s", d->t_s, d->n}, {"strain_ue", d->strain_ue, d->n}, {0}}, NULL);
+  if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char *sensor = esc(d->sensor), buf[256];
   TRY(chart_new(ctx, 1, d->title, &c));
@@ -121,13 +142,14 @@ static double interp(const double *x, const double *y, size_t n, double f) {
 }
 
 sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "spectrum", "f_hz", d->f_hz, d->n_f)) ||
-      (st = need(ctx, "spectrum", "amplitude_ue", d->amplitude_ue, d->n_f)))
-    return st;
-  if (d->n_t && ((st = need(ctx, "spectrum", "t_s", d->t_s, d->n_t)) ||
-                 (st = need(ctx, "spectrum", "strain_ue", d->strain_ue, d->n_t))))
+  sw_status_t st = figure_begin(
+      ctx, out, "spectrum",
+      (const fig_field_t[]){{"f_hz", d->f_hz, d->n_f}, {"amplitude_ue", d->amplitude_ue, d->n_f}, {0}}, NULL);
+  if (st != SW_OK) return st;
+  if (d->n_t && (st = figure_begin(
+                     ctx, out, "spectrum",
+                     (const fig_field_t[]){{"t_s", d->t_s, d->n_t}, {"strain_ue", d->strain_ue, d->n_t}, {0}},
+                     NULL)) != SW_OK)
     return st;
   sw_chart_t *c = NULL;
   char buf[256];
@@ -182,13 +204,10 @@ fail:
 /* --------------------------------------------------------- 3) deflection ---- */
 
 sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "deflection", "x_m", d->x_m, d->n)) ||
-      (st = need(ctx, "deflection", "derived_mm", d->derived_mm, d->n)))
-    return st;
-  if (!(d->span_m > 0))
-    return sw_fail(ctx, SW_EDATA, "deflection figure: span_m = %g must be > 0", d->span_m);
+  sw_status_t st = figure_begin(
+      ctx, out, "deflection",
+      (const fig_field_t[]){{"x_m", d->x_m, d->n}, {"derived_mm", d->derived_mm, d->n}, {0}}, &d->span_m);
+  if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char buf[256];
   TRY(chart_new(ctx, 1, d->title, &c));
@@ -223,13 +242,13 @@ fail:
 /* ----------------------------------------------------------- 4) envelope ---- */
 
 sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "envelope", "x_m", d->x_m, d->n)) ||
-      (st = need(ctx, "envelope", "baseline_ue", d->baseline_ue, d->n)) ||
-      (st = need(ctx, "envelope", "current_ue", d->current_ue, d->n)))
-    return st;
-  if (!(d->span_m > 0)) return sw_fail(ctx, SW_EDATA, "envelope figure: span_m = %g must be > 0", d->span_m);
+  sw_status_t st = figure_begin(ctx, out, "envelope",
+                                (const fig_field_t[]){{"x_m", d->x_m, d->n},
+                                                      {"baseline_ue", d->baseline_ue, d->n},
+                                                      {"current_ue", d->current_ue, d->n},
+                                                      {0}},
+                                &d->span_m);
+  if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
        *cl = esc(d->current_label ? d->current_label : "current");
@@ -254,13 +273,10 @@ fail:
 /* -------------------------------------------------------- 5) degradation ---- */
 
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "degradation", "x_m", d->x_m, d->n)) ||
-      (st = need(ctx, "degradation", "score", d->score, d->n)))
-    return st;
-  if (!(d->span_m > 0))
-    return sw_fail(ctx, SW_EDATA, "degradation figure: span_m = %g must be > 0", d->span_m);
+  sw_status_t st =
+      figure_begin(ctx, out, "degradation",
+                   (const fig_field_t[]){{"x_m", d->x_m, d->n}, {"score", d->score, d->n}, {0}}, &d->span_m);
+  if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char buf[256];
   TRY(chart_new(ctx, 1, d->title, &c));
@@ -312,14 +328,12 @@ fail:
 /* -------------------------------------------------------------- 6) modes ---- */
 
 sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "mode shape", "x_m", d->x_m, d->n)) ||
-      (st = need(ctx, "mode shape", "baseline", d->baseline, d->n)) ||
-      (st = need(ctx, "mode shape", "current", d->current, d->n)))
-    return st;
-  if (!(d->span_m > 0))
-    return sw_fail(ctx, SW_EDATA, "mode shape figure: span_m = %g must be > 0", d->span_m);
+  sw_status_t st = figure_begin(
+      ctx, out, "mode shape",
+      (const fig_field_t[]){
+          {"x_m", d->x_m, d->n}, {"baseline", d->baseline, d->n}, {"current", d->current, d->n}, {0}},
+      &d->span_m);
+  if (st != SW_OK) return st;
   bool beta = d->beta_pct && any_finite(d->beta_pct, d->n);
   sw_chart_t *c = NULL;
   char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
@@ -366,11 +380,10 @@ static void term(char *buf, size_t n, double c, const char *var, bool first) {
 }
 
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out) {
-  *out = NULL;
-  sw_status_t st;
-  if ((st = need(ctx, "calibration", "alpha_pct", d->alpha_pct, d->n)) ||
-      (st = need(ctx, "calibration", "beta_pct", d->beta_pct, d->n)))
-    return st;
+  sw_status_t st = figure_begin(
+      ctx, out, "calibration",
+      (const fig_field_t[]){{"alpha_pct", d->alpha_pct, d->n}, {"beta_pct", d->beta_pct, d->n}, {0}}, NULL);
+  if (st != SW_OK) return st;
   for (int k = 0; k < 3; k++)
     if (!isfinite(d->coef[k]))
       return sw_fail(ctx, SW_EDATA, "calibration figure: coefficient c%d = %g is not finite", k, d->coef[k]);
@@ -436,11 +449,12 @@ fail:
 
 sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out) {
   *out = NULL;
-  sw_status_t st;
   if (!d->periods || d->n_periods == 0) return sw_fail(ctx, SW_EDATA, "trends figure: periods is empty");
-  if ((st = need(ctx, "trends", "f1_hz", d->f1_hz, d->n_periods)) ||
-      (st = need(ctx, "trends", "d_max_mm", d->d_max_mm, d->n_periods)))
-    return st;
+  sw_status_t st = figure_begin(
+      ctx, out, "trends",
+      (const fig_field_t[]){{"f1_hz", d->f1_hz, d->n_periods}, {"d_max_mm", d->d_max_mm, d->n_periods}, {0}},
+      NULL);
+  if (st != SW_OK) return st;
   if (d->n_locations && (!d->alpha_pct || !d->location_labels))
     return sw_fail(ctx, SW_EDATA, "trends figure: %zu locations but no alpha_pct or location_labels",
                    d->n_locations);
