@@ -43,6 +43,15 @@ sw_status_t sw_plot_ticks_nice(sw_ctx_t *ctx, double lo, double hi, size_t max_t
 sw_status_t sw_plot_ticks_log(sw_ctx_t *ctx, double lo, double hi, size_t every, double *out, size_t cap,
                               size_t *n);
 
+/* Ticks of a colour bar whose ends are its data range [lo, hi] (lo < hi, finite): lo
+ * and hi themselves, labelled with up to two more decimals than the step so they print
+ * exactly, and between them the multiples of the {1, 2, 5} x 10^k step nearest
+ * (hi - lo) / 5 that lie more than a third of a step from either end. Labels are plain
+ * text (U+2212 minus, no "-0"), label k at labels + k * label_n (label_n bytes each,
+ * 32 is enough). Writes at most cap (>= 2) values and labels; returns how many. Unlike
+ * sw_plot_ticks_nice the ticks do not cover a wider range: the bar ends at the data. */
+size_t sw_plot_ticks_bar(double lo, double hi, double *values, char *labels, size_t label_n, size_t cap);
+
 /* Tick label text (Pango markup) of value v on a linear axis of the given step:
  * as many decimals as the step needs, U+2212 minus, "0" never "-0", and
  * "m×10<sup>k</sup>" when the numbers are very small or very large. */

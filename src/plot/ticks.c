@@ -1,6 +1,7 @@
-/* Nice tick values (1-2-5 steps, log decades) and their label texts. */
+/* Nice tick values (1-2-5 steps, log decades, colour bars) and their label texts. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "plot-private.h"
@@ -135,4 +136,49 @@ void plot_log_format(int decade, char *buf, size_t n) {
   snprintf(eb, sizeof eb, "%d", decade);
   minus_fix(eb, sizeof eb);
   snprintf(buf, n, "10<sup>%s</sup>", eb);
+}
+
+/* ---- colour bar ticks (the 3-D render's strain bar) ---- */
+
+/* Decimals that print v exactly (to 1e-9 relative), from lo up to hi. */
+static int decimals_for(double v, int lo, int hi) {
+  for (int d = lo; d < hi; d++) {
+    char b[64];
+    snprintf(b, sizeof b, "%.*f", d, v);
+    if (fabs(strtod(b, NULL) - v) <= 1e-9 * fmax(1.0, fabs(v))) return d;
+  }
+  return hi;
+}
+
+/* "%.*f" (at most 27 bytes) with a typographic minus and no "-0": plain text. */
+static void bar_format(char *buf, size_t n, double v, int dec) {
+  char b[28];
+  snprintf(b, sizeof b, "%.*f", dec, v);
+  if (b[0] == '-' && strtod(b, NULL) == 0) memmove(b, b + 1, strlen(b));
+  snprintf(buf, n, "%s", b);
+  minus_fix(buf, n);
+}
+
+size_t sw_plot_ticks_bar(double lo, double hi, double *values, char *labels, size_t label_n, size_t cap) {
+  /* steps of 1, 2 or 5 × 10^k giving about five intervals */
+  double raw = (hi - lo) / 5, e = pow(10.0, floor(log10(raw))), q = raw / e;
+  double step = (q < 1.5 ? 1 : q < 3 ? 2 : q < 7 ? 5 : 10) * e;
+  int dec = (int)fmax(0.0, -floor(log10(step) + TICK_EPS));
+  size_t n = 0;
+  int d_lo = decimals_for(lo, dec, dec + 2), d_hi = decimals_for(hi, dec, dec + 2);
+  values[n] = lo;
+  bar_format(labels + n * label_n, label_n, lo, d_lo);
+  n++;
+  /* inner ticks, kept clear of the end labels by a third of a step */
+  for (double k = ceil(lo / step); n + 1 < cap; k++) {
+    double v = k * step;
+    if (v > hi - step / 3) break;
+    if (v < lo + step / 3) continue;
+    values[n] = v;
+    bar_format(labels + n * label_n, label_n, v, dec);
+    n++;
+  }
+  values[n] = hi;
+  bar_format(labels + n * label_n, label_n, hi, d_hi);
+  return n + 1;
 }

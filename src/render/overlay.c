@@ -10,49 +10,9 @@
 static const double INK[3] = {0.10, 0.10, 0.10};
 static const double INK_SOFT[3] = {0.30, 0.30, 0.30};
 
-/* Decimals that print v exactly (to 1e-9 relative), from lo up to hi. */
-static int decimals_for(double v, int lo, int hi) {
-  for (int d = lo; d < hi; d++) {
-    char b[64];
-    snprintf(b, sizeof b, "%.*f", d, v);
-    if (fabs(strtod(b, NULL) - v) <= 1e-9 * fmax(1.0, fabs(v))) return d;
-  }
-  return hi;
-}
-
-/* "%.*f" with a typographic minus and no "-0". */
-static void format_ue(char *buf, size_t n, double v, int dec) {
-  char b[28]; /* tick labels are at most 31 bytes with the 3-byte minus */
-  snprintf(b, sizeof b, "%.*f", dec, v);
-  if (b[0] == '-' && strtod(b, NULL) == 0) memmove(b, b + 1, strlen(b));
-  if (b[0] == '-')
-    snprintf(buf, n, "\u2212%s", b + 1);
-  else
-    snprintf(buf, n, "%s", b);
-}
-
 void sw_render_ticks(double lo, double hi, sw_render_info_t *in) {
-  /* steps of 1, 2 or 5 × 10^k giving about five intervals */
-  double raw = (hi - lo) / 5, e = pow(10.0, floor(log10(raw))), q = raw / e;
-  double step = (q < 1.5 ? 1 : q < 3 ? 2 : q < 7 ? 5 : 10) * e;
-  int dec = (int)fmax(0.0, -floor(log10(step) + 1e-9));
-  size_t n = 0;
-  int d_lo = decimals_for(lo, dec, dec + 2), d_hi = decimals_for(hi, dec, dec + 2);
-  in->tick_ue[n] = lo;
-  format_ue(in->tick_label[n], sizeof in->tick_label[n], lo, d_lo);
-  n++;
-  /* inner ticks, kept clear of the end labels by a third of a step */
-  for (double k = ceil(lo / step); n + 1 < SW_RENDER_TICKS_MAX; k++) {
-    double v = k * step;
-    if (v > hi - step / 3) break;
-    if (v < lo + step / 3) continue;
-    in->tick_ue[n] = v;
-    format_ue(in->tick_label[n], sizeof in->tick_label[n], v, dec);
-    n++;
-  }
-  in->tick_ue[n] = hi;
-  format_ue(in->tick_label[n], sizeof in->tick_label[n], hi, d_hi);
-  in->n_ticks = n + 1;
+  in->n_ticks = sw_plot_ticks_bar(lo, hi, in->tick_ue, in->tick_label[0], sizeof in->tick_label[0],
+                                  SW_RENDER_TICKS_MAX);
 }
 
 /* Width in pixels of s set at size. */
