@@ -75,16 +75,8 @@ void sw_chart_destroy(sw_chart_t *c) {
  * per inch (so font sizes in points are user units). */
 static sw_status_t context_make(sw_ctx_t *ctx, sw_chart_t *c) {
   if (c->pctx) g_object_unref(c->pctx);
-  c->pctx = pango_font_map_create_context(c->fm);
+  c->pctx = sw_plot_text_context(c->fm, 72, CAIRO_ANTIALIAS_GRAY, false);
   if (!c->pctx) return sw_fail(ctx, SW_ESOFTWARE, "chart: cannot create a Pango context");
-  pango_cairo_context_set_resolution(c->pctx, 72);
-  pango_context_set_round_glyph_positions(c->pctx, FALSE);
-  cairo_font_options_t *fo = cairo_font_options_create();
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-  pango_cairo_context_set_font_options(c->pctx, fo);
-  cairo_font_options_destroy(fo);
   return SW_OK;
 }
 

@@ -82,20 +82,8 @@ static sw_plot_box_t text_draw(cairo_t *cr, const sw_chart_t *c, const char *mar
                                const double rgb[3], double angle) {
   PangoLayout *l =
       layout_make(c, markup, size_pt, bold, halign == 0.5 ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT);
-  PangoRectangle r;
-  pango_layout_get_extents(l, NULL, &r);
-  double w = (double)r.width / PANGO_SCALE, h = (double)r.height / PANGO_SCALE;
-  double ox = (double)r.x / PANGO_SCALE, oy = (double)r.y / PANGO_SCALE;
-  cairo_save(cr);
-  cairo_translate(cr, x, y);
-  if (angle != 0) cairo_rotate(cr, angle);
-  cairo_move_to(cr, -halign * w - ox, -valign * h - oy);
-  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  pango_cairo_update_layout(cr, l);
-  pango_cairo_show_layout(cr, l);
-  cairo_restore(cr);
+  sw_plot_box_t b = sw_plot_text_show(cr, l, x, y, halign, valign, SW_PLOT_TEXT_LOGICAL, rgb, angle);
   g_object_unref(l);
-  sw_plot_box_t b = {x - halign * w, y - valign * h, w, h};
   return b;
 }
 

@@ -57,6 +57,48 @@ size_t sw_plot_ticks_bar(double lo, double hi, double *values, char *labels, siz
  * "m×10<sup>k</sup>" when the numbers are very small or very large. */
 void sw_plot_tick_format(double v, double step, char *buf, size_t n);
 
+/* ======================================================================== text ==== */
+/* Used by the charts, by the 3-D render's overlay and by the report's page layout: the
+ * render module depends on plot (both are drawing layers; render already takes its
+ * colour map and palette from here), report on both. */
+
+/* A box in the drawing's units (points; PNG pixels are points x dpi/72), origin at the
+ * top left of the rectangle the chart was drawn into, y down. */
+typedef struct sw_plot_box {
+  double x, y, w, h;
+} sw_plot_box_t;
+
+/* A Pango context on the font map fm whose text does not depend on the device: no
+ * hinting, no metric hinting, antialiasing aa (CAIRO_ANTIALIAS_DEFAULT leaves the
+ * surface's), resolution units per inch (<= 0 keeps Pango's default of 96; 72 makes
+ * font sizes in points user units), glyph positions rounded to whole device units or
+ * not. NULL when Pango cannot make it (or fm is NULL). Caller g_object_unref()s. */
+PangoContext *sw_plot_text_context(PangoFontMap *fm, double resolution, cairo_antialias_t aa,
+                                   bool round_glyphs);
+
+/* Which box of a layout sw_plot_text_show aligns, and how it places it. */
+typedef enum sw_plot_text_box {
+  /* the logical box in Pango units, placed through cairo_translate (and rotated by the
+   * angle), the layout first updated to cr's matrix (pango_cairo_update_layout): the
+   * charts, whose text scales with the DPI of a PNG */
+  SW_PLOT_TEXT_LOGICAL,
+  /* the logical box rounded to whole pixels (pango_layout_get_pixel_extents), placed
+   * directly in cr's user space; the caller keeps the layout updated (the 3-D overlay
+   * does so once per cairo_t) */
+  SW_PLOT_TEXT_PIXELS,
+  /* the layout's origin and its logical size (pango_layout_get_size), placed directly;
+   * no update (the report lays out in one context for all its surfaces) */
+  SW_PLOT_TEXT_ORIGIN
+} sw_plot_text_box_t;
+
+/* Draws layout l in colour rgb with the (halign, valign) point of its box (0 left/top,
+ * 0.5 centre, 1 right/bottom) at (x, y) of cr's user space, rotated by angle radians
+ * about that point (a rotated text is always placed through cairo_translate). cr's
+ * state (source, matrix) is restored; its current path keeps the move to the text.
+ * Returns the unrotated box: (x - halign w, y - valign h, w, h). */
+sw_plot_box_t sw_plot_text_show(cairo_t *cr, PangoLayout *l, double x, double y, double halign, double valign,
+                                sw_plot_text_box_t box, const double rgb[3], double angle);
+
 /* ======================================================================= chart ==== */
 
 typedef struct sw_chart sw_chart_t;
@@ -98,12 +140,6 @@ typedef struct sw_style {
 sw_style_t sw_style_line(size_t i);
 /* Filled markers of Okabe–Ito colour i, no line. */
 sw_style_t sw_style_scatter(size_t i, sw_marker_t m);
-
-/* A box in the drawing's units (points; PNG pixels are points x dpi/72), origin at the
- * top left of the rectangle the chart was drawn into, y down. */
-typedef struct sw_plot_box {
-  double x, y, w, h;
-} sw_plot_box_t;
 
 /* Creates a chart of n_panels panels stacked top to bottom (1..8). Text uses the font
  * family (fontconfig name, "DejaVu Sans" if NULL) at base_pt points for tick labels

@@ -15,8 +15,8 @@ void sw_render_ticks(double lo, double hi, sw_render_info_t *in) {
                                   SW_RENDER_TICKS_MAX);
 }
 
-/* Width in pixels of s set at size. */
-static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
+/* Sets plain text s at size pixels in the renderer's layout. */
+static void text_set(sw_renderer_t *r, const char *s, double size, bool bold) {
   PangoFontDescription *fd = pango_font_description_new();
   pango_font_description_set_family(fd, r->font);
   pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
@@ -24,28 +24,22 @@ static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
   pango_layout_set_font_description(r->layout, fd);
   pango_font_description_free(fd);
   pango_layout_set_text(r->layout, s, -1);
+}
+
+/* Width in pixels of s set at size. */
+static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
+  text_set(r, s, size, bold);
   PangoRectangle logical;
   pango_layout_get_pixel_extents(r->layout, NULL, &logical);
   return logical.width;
 }
 
-/* Draws text with its logical box aligned at (x, y): ax, ay 0 = left/top, 0.5 =
- * centre, 1 = right/bottom. Returns the width drawn in pixels. */
+/* Draws text with its logical box (whole pixels) aligned at (x, y): ax, ay 0 =
+ * left/top, 0.5 = centre, 1 = right/bottom. Returns the width drawn in pixels. */
 static double text(sw_renderer_t *r, cairo_t *cr, const char *s, double x, double y, double size, bool bold,
                    double ax, double ay, const double rgb[3]) {
-  PangoFontDescription *fd = pango_font_description_new();
-  pango_font_description_set_family(fd, r->font);
-  pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
-  pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
-  pango_layout_set_font_description(r->layout, fd);
-  pango_font_description_free(fd);
-  pango_layout_set_text(r->layout, s, -1);
-  PangoRectangle ink, logical;
-  pango_layout_get_pixel_extents(r->layout, &ink, &logical);
-  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  cairo_move_to(cr, x - ax * logical.width - logical.x, y - ay * logical.height - logical.y);
-  pango_cairo_show_layout(cr, r->layout);
-  return logical.width;
+  text_set(r, s, size, bold);
+  return sw_plot_text_show(cr, r->layout, x, y, ax, ay, SW_PLOT_TEXT_PIXELS, rgb, 0).w;
 }
 
 void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone, bool any_sensor) {
@@ -117,6 +111,8 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
     double lo = in->strain_min_ue, hi = in->strain_max_ue;
     for (size_t k = 0; k < in->n_ticks; k++) {
       double y = (y1 - 0.5) - (in->tick_ue[k] - lo) / (hi - lo) * (y1 - y0 - 1);
+      /* the marks after the first in the labels' ink, as they always were drawn */
+      if (k > 0) cairo_set_source_rgb(cr, INK[0], INK[1], INK[2]);
       cairo_move_to(cr, x0 + bw, round(y) + 0.5);
       cairo_line_to(cr, x0 + bw + 0.4 * fp, round(y) + 0.5);
       cairo_stroke(cr);

@@ -10,6 +10,7 @@
 
 #include "render-private.h"
 #include "sw_io.h"
+#include "sw_plot.h"
 
 /* OSMesa's largest buffer side (OSMESA_MAX_WIDTH/HEIGHT of Mesa 22 gallium). */
 #define SW_RENDER_GL_MAX_PX 16384
@@ -135,17 +136,12 @@ sw_status_t sw_renderer_create(sw_ctx_t *ctx, size_t w_px, size_t h_px, const sw
   /* A font map of our own rather than Pango's process-wide default (no global state
    * here); text without hinting so glyphs do not depend on the user's fontconfig. */
   r->fontmap = pango_cairo_font_map_new();
-  r->pctx = r->fontmap ? pango_font_map_create_context(r->fontmap) : NULL;
+  /* Pango's resolution (sizes are absolute pixels) and rounded glyph positions */
+  r->pctx = sw_plot_text_context(r->fontmap, 0, CAIRO_ANTIALIAS_GRAY, true);
   if (!r->pctx) {
     sw_renderer_destroy(r);
     return sw_fail(ctx, SW_EUNAVAILABLE, "render: Pango cannot make a font map");
   }
-  cairo_font_options_t *fo = cairo_font_options_create();
-  cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  pango_cairo_context_set_font_options(r->pctx, fo);
-  cairo_font_options_destroy(fo);
   r->layout = pango_layout_new(r->pctx);
   *out = r;
   return SW_OK;

@@ -97,11 +97,8 @@ static double layout_w(PangoLayout *pl) {
 
 static void show(lay_t *L, PangoLayout *pl, double x, double y, double r, double g, double b) {
   if (L->sink == SINK_MEASURE) return;
-  cairo_save(L->cr);
-  cairo_set_source_rgb(L->cr, r, g, b);
-  cairo_move_to(L->cr, x, y);
-  pango_cairo_show_layout(L->cr, pl);
-  cairo_restore(L->cr);
+  const double rgb[3] = {r, g, b};
+  sw_plot_text_show(L->cr, pl, x, y, 0, 0, SW_PLOT_TEXT_ORIGIN, rgb, 0);
 }
 
 static char *expand(lay_t *L, const char *text, size_t line, bool markup) {
@@ -737,15 +734,8 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   /* one font map and context for every pass: the same metrics, so the same page breaks */
   L.fm = pango_cairo_font_map_new();
-  L.pc = pango_font_map_create_context(L.fm);
-  pango_cairo_context_set_resolution(L.pc, 72);
-  cairo_font_options_t *fo = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  pango_cairo_context_set_font_options(L.pc, fo);
-  cairo_font_options_destroy(fo);
+  L.pc = sw_plot_text_context(L.fm, 72, CAIRO_ANTIALIAS_DEFAULT, false);
   pango_context_set_language(L.pc, pango_language_from_string(t->lang));
-  pango_context_set_round_glyph_positions(L.pc, FALSE);
 
   /* pass 1: count the pages */
   L.sink = SINK_MEASURE;
