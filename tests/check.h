@@ -1,6 +1,6 @@
 /* Minimal typed checks for strainwatch's test programs: each failed check prints
  * file, line, the expression and both values; the program ends with the line
- * "N passed, N failed" and exits non-zero if any failed. */
+ * "N passed, N failed" and exits non-zero if any failed or none ran. */
 #ifndef SW_CHECK_H
 #define SW_CHECK_H
 
@@ -72,6 +72,21 @@ static int check_passed_, check_failed_;
     }                                                                                          \
   } while (0)
 
+/* A set-up step that must succeed: expr is a call returning a status (0 is success).
+ * Otherwise a failed check naming the call and printing msg (the context's message, read
+ * after the call), and the value is 0 so the caller can stop before using what the
+ * call did not make: if (!CHECK_SETUP(sw_x_create(&ctx, ..., &x), ctx.msg)) goto done; */
+#define CHECK_SETUP(expr, msg) check_setup_((expr) == 0, #expr, (msg), __FILE__, __LINE__)
+static inline int check_setup_(int ok, const char *what, const char *msg, const char *file, int line) {
+  if (ok) {
+    check_passed_++;
+    return 1;
+  }
+  check_failed_++;
+  fprintf(stderr, "%s:%d: set-up %s failed: %s\n", file, line, what, msg ? msg : "(no message)");
+  return 0;
+}
+
 /* The reduced mode of the slow test programs, selected by SW_VALGRIND=1 (set by
  * scripts/valgrind.sh, where memcheck runs them 50-150 times slower): the same code
  * paths and checks on a smaller problem (fewer passages, sensors, degrees or
@@ -81,8 +96,15 @@ static inline int check_reduced(void) {
   return v && v[0] == '1' && v[1] == 0;
 }
 
+/* Ends a test program: prints the counts and returns its exit status, non-zero when a
+ * check failed or when no check ran at all (a program that tested nothing has not
+ * passed). */
 static inline int check_summary(void) {
   printf("%d passed, %d failed\n", check_passed_, check_failed_);
+  if (check_passed_ + check_failed_ == 0) {
+    fprintf(stderr, "no check ran\n");
+    return 1;
+  }
   return check_failed_ ? 1 : 0;
 }
 

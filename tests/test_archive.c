@@ -1062,7 +1062,12 @@ static void timings(void) {
   sw_archive_close(a);
   /* the same passages in one enclosing transaction (one HDF5 file) */
   path_in(path, sizeof path, "timing2.db");
-  sw_archive_open(&ctx, path, &a);
+  if (!CHECK_SETUP(sw_archive_open(&ctx, path, &a), ctx.msg)) {
+    for (size_t k = 0; k < n; k++)
+      sw_features_destroy(f[k]);
+    free(f);
+    return;
+  }
   t0 = sw_clock_s();
   sw_archive_begin(&ctx, a);
   for (size_t k = 0; k < n; k++) {

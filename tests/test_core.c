@@ -123,14 +123,14 @@ static void test_time(void) {
   CHECK(sw_period_parse(&ctx, "2026-W54", &s, &e, &u) == SW_EUSAGE);
   CHECK(sw_period_parse(&ctx, "2026-13", &s, &e, &u) == SW_EUSAGE);
   CHECK(sw_period_parse(&ctx, "Nov 2026", &s, &e, &u) == SW_EUSAGE);
-  sw_time_parse_utc(&ctx, "2026-11-03T08:15:02Z", &t, NULL);
+  CHECK(sw_time_parse_utc(&ctx, "2026-11-03T08:15:02Z", &t, NULL) == SW_OK);
   sw_period_id(t, SW_PERIOD_UNIT_MONTH, b, sizeof b);
   CHECK_STR(b, "2026-11");
   sw_period_id(t, SW_PERIOD_UNIT_WEEK, b, sizeof b);
   CHECK_STR(b, "2026-W45");
   sw_period_id(t, SW_PERIOD_UNIT_DAY, b, sizeof b);
   CHECK_STR(b, "2026-11-03");
-  sw_time_parse_utc(&ctx, "2027-01-01T00:00:00Z", &t, NULL);
+  CHECK(sw_time_parse_utc(&ctx, "2027-01-01T00:00:00Z", &t, NULL) == SW_OK);
   sw_period_id(t, SW_PERIOD_UNIT_WEEK, b, sizeof b);
   CHECK_STR(b, "2026-W53"); /* 2027-01-01 is a Friday of the 53rd week of 2026 */
 }

@@ -150,7 +150,7 @@ static void test_free_vibration(void) {
     CHECK_ABS(f->t_enter_s, t_enter, 0.01); /* 10 ms: under a metre at line speed */
     /* load: the mean axle load of CRH2 at normal load, within 2 % */
     sw_train_model_t *t = NULL;
-    sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t);
+    CHECK_SETUP(sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t), ctx.msg);
     double P = 0;
     for (size_t a = 0; t && a < t->n_axles; a++) P += t->axle_load_N[a] / (double)t->n_axles;
     CHECK_REL(f->load_index, P / 1e3, 0.02);

@@ -26,6 +26,7 @@ static sw_train_library_t *lib;
 static sw_bridge_model_t *healthy;
 static sw_extractor_t *ex;
 static sw_profile_t *prof;
+static int setup_failed; /* a set-up step of period() failed: the program stops */
 
 /* A period simulated on the bridge model m (healthy or degraded), its passages'
  * features extracted with the healthy model as ingest would. */
@@ -33,18 +34,21 @@ static size_t period(const sw_bridge_model_t *m, unsigned long long seed, sw_pas
   sw_passage_plan_t plan[N_PASSAGES];
   long long t0, t1;
   sw_period_unit_t u;
-  sw_period_parse(&ctx, "2026-11", &t0, &t1, &u);
-  sw_sim_plan_period(&ctx, cfg, t0, t1, n_passages, seed, NULL, plan);
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
   if (check_reduced()) o.window_s = 24.0;
   sw_sim_t *s = NULL;
-  sw_sim_create(&ctx, m, &o, 64, &s);
   const sw_span_model_t *sp = &m->spans[1];
   sw_record_t *r = NULL;
-  sw_record_create(&ctx, sp->n_sensors, (size_t)(o.window_s * o.rate_hz + 0.5), &r);
   size_t k = 0;
-  for (size_t i = 0; i < n_passages; i++) {
+  if (!CHECK_SETUP(sw_period_parse(&ctx, "2026-11", &t0, &t1, &u), ctx.msg) ||
+      !CHECK_SETUP(sw_sim_plan_period(&ctx, cfg, t0, t1, n_passages, seed, NULL, plan), ctx.msg) ||
+      !CHECK_SETUP(sw_sim_create(&ctx, m, &o, 64, &s), ctx.msg) ||
+      !CHECK_SETUP(sw_record_create(&ctx, sp->n_sensors, (size_t)(o.window_s * o.rate_hz + 0.5), &r),
+                   ctx.msg)) {
+    setup_failed = 1;
+  }
+  for (size_t i = 0; !setup_failed && i < n_passages; i++) {
     sw_train_model_t *t = NULL;
     const sw_sim_output_t *out = NULL;
     if (sw_train_create(&ctx, cfg, lib, plan[i].train, plan[i].load, &t) != SW_OK ||
@@ -82,6 +86,10 @@ static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_
   }
   sw_passage_features_t *cur[N_PASSAGES];
   size_t nc = period(m, seed, cur);
+  if (setup_failed) {
+    if (m != healthy) sw_bridge_model_destroy(m);
+    return;
+  }
   CHECK(nc >= n_passages - 2);
   sw_locate_options_t o;
   sw_locate_options_default(&o);
@@ -115,18 +123,20 @@ static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_
 
 int main(void) {
   sw_ctx_init(&ctx);
-  if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) || sw_train_library_load(&ctx, &lib) ||
-      sw_bridge_model_create(&ctx, cfg, NULL, 0, &healthy) ||
-      sw_profile_create(&ctx, SW_SPECTRUM_TBT3352, 2, 80, -1600, 1700, 0.1, 9, &prof)) {
-    fprintf(stderr, "setup: %s\n", ctx.msg);
-    return 1;
-  }
   sw_feature_options_t fo;
   sw_feature_options_default(&fo);
-  if (sw_extractor_create(&ctx, healthy, lib, &fo, 20000, &ex) != SW_OK) return 1;
-  if (check_reduced()) n_passages = N_REDUCED;
   sw_passage_features_t *base[N_PASSAGES];
-  size_t nb = period(healthy, 1001, base);
+  size_t nb = 0;
+  if (!CHECK_SETUP(sw_config_load_preset(&ctx, "yang-zhuang", &cfg), ctx.msg) ||
+      !CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_create(&ctx, cfg, NULL, 0, &healthy), ctx.msg) ||
+      !CHECK_SETUP(sw_profile_create(&ctx, SW_SPECTRUM_TBT3352, 2, 80, -1600, 1700, 0.1, 9, &prof),
+                   ctx.msg) ||
+      !CHECK_SETUP(sw_extractor_create(&ctx, healthy, lib, &fo, 20000, &ex), ctx.msg))
+    goto done;
+  if (check_reduced()) n_passages = N_REDUCED;
+  nb = period(healthy, 1001, base);
+  if (setup_failed) goto done;
   CHECK(nb >= n_passages - 2);
   run_case("healthy against healthy", NULL, 0, base, nb, 2002);
   const sw_cfg_damage_t mid = {2, 15.75, 1.0, 0.3};
@@ -135,6 +145,7 @@ int main(void) {
   if (!check_reduced()) run_case("20 % at 4.3 m (condition V)", &b43, 1, base, nb, 4004);
   const sw_cfg_damage_t two[2] = {{2, 4.3, 1.0, 0.3}, {2, 22.3, 1.0, 0.3}};
   run_case("30 % at 4.3 and 22.3 m (condition IX)", two, 2, base, nb, 5005);
+  if (setup_failed) goto done;
   /* too few passages */
   sw_location_t *loc = calloc(1, sizeof *loc);
   sw_locate_options_t o;
@@ -142,6 +153,7 @@ int main(void) {
   CHECK(sw_locate_damage(&ctx, (const sw_passage_features_t *const *)base, 2,
                          (const sw_passage_features_t *const *)base, 1, &o, loc) == SW_EDATA);
   free(loc);
+done:
   for (size_t i = 0; i < nb; i++) sw_features_destroy(base[i]);
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
