@@ -10,53 +10,13 @@
 static const double INK[3] = {0.10, 0.10, 0.10};
 static const double INK_SOFT[3] = {0.30, 0.30, 0.30};
 
-/* Decimals that print v exactly (to 1e-9 relative), from lo up to hi. */
-static int decimals_for(double v, int lo, int hi) {
-  for (int d = lo; d < hi; d++) {
-    char b[64];
-    snprintf(b, sizeof b, "%.*f", d, v);
-    if (fabs(strtod(b, NULL) - v) <= 1e-9 * fmax(1.0, fabs(v))) return d;
-  }
-  return hi;
-}
-
-/* "%.*f" with a typographic minus and no "-0". */
-static void format_ue(char *buf, size_t n, double v, int dec) {
-  char b[28]; /* tick labels are at most 31 bytes with the 3-byte minus */
-  snprintf(b, sizeof b, "%.*f", dec, v);
-  if (b[0] == '-' && strtod(b, NULL) == 0) memmove(b, b + 1, strlen(b));
-  if (b[0] == '-')
-    snprintf(buf, n, "\u2212%s", b + 1);
-  else
-    snprintf(buf, n, "%s", b);
-}
-
 void sw_render_ticks(double lo, double hi, sw_render_info_t *in) {
-  /* steps of 1, 2 or 5 × 10^k giving about five intervals */
-  double raw = (hi - lo) / 5, e = pow(10.0, floor(log10(raw))), q = raw / e;
-  double step = (q < 1.5 ? 1 : q < 3 ? 2 : q < 7 ? 5 : 10) * e;
-  int dec = (int)fmax(0.0, -floor(log10(step) + 1e-9));
-  size_t n = 0;
-  int d_lo = decimals_for(lo, dec, dec + 2), d_hi = decimals_for(hi, dec, dec + 2);
-  in->tick_ue[n] = lo;
-  format_ue(in->tick_label[n], sizeof in->tick_label[n], lo, d_lo);
-  n++;
-  /* inner ticks, kept clear of the end labels by a third of a step */
-  for (double k = ceil(lo / step); n + 1 < SW_RENDER_TICKS_MAX; k++) {
-    double v = k * step;
-    if (v > hi - step / 3) break;
-    if (v < lo + step / 3) continue;
-    in->tick_ue[n] = v;
-    format_ue(in->tick_label[n], sizeof in->tick_label[n], v, dec);
-    n++;
-  }
-  in->tick_ue[n] = hi;
-  format_ue(in->tick_label[n], sizeof in->tick_label[n], hi, d_hi);
-  in->n_ticks = n + 1;
+  in->n_ticks = sw_plot_ticks_bar(lo, hi, in->tick_ue, in->tick_label[0], sizeof in->tick_label[0],
+                                  SW_RENDER_TICKS_MAX);
 }
 
-/* Width in pixels of s set at size. */
-static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
+/* Sets plain text s at size pixels in the renderer's layout. */
+static void text_set(sw_renderer_t *r, const char *s, double size, bool bold) {
   PangoFontDescription *fd = pango_font_description_new();
   pango_font_description_set_family(fd, r->font);
   pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
@@ -64,28 +24,22 @@ static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
   pango_layout_set_font_description(r->layout, fd);
   pango_font_description_free(fd);
   pango_layout_set_text(r->layout, s, -1);
+}
+
+/* Width in pixels of s set at size. */
+static double measure(sw_renderer_t *r, const char *s, double size, bool bold) {
+  text_set(r, s, size, bold);
   PangoRectangle logical;
   pango_layout_get_pixel_extents(r->layout, NULL, &logical);
   return logical.width;
 }
 
-/* Draws text with its logical box aligned at (x, y): ax, ay 0 = left/top, 0.5 =
- * centre, 1 = right/bottom. Returns the width drawn in pixels. */
+/* Draws text with its logical box (whole pixels) aligned at (x, y): ax, ay 0 =
+ * left/top, 0.5 = centre, 1 = right/bottom. Returns the width drawn in pixels. */
 static double text(sw_renderer_t *r, cairo_t *cr, const char *s, double x, double y, double size, bool bold,
                    double ax, double ay, const double rgb[3]) {
-  PangoFontDescription *fd = pango_font_description_new();
-  pango_font_description_set_family(fd, r->font);
-  pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
-  pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
-  pango_layout_set_font_description(r->layout, fd);
-  pango_font_description_free(fd);
-  pango_layout_set_text(r->layout, s, -1);
-  PangoRectangle ink, logical;
-  pango_layout_get_pixel_extents(r->layout, &ink, &logical);
-  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  cairo_move_to(cr, x - ax * logical.width - logical.x, y - ay * logical.height - logical.y);
-  pango_cairo_show_layout(cr, r->layout);
-  return logical.width;
+  text_set(r, s, size, bold);
+  return sw_plot_text_show(cr, r->layout, x, y, ax, ay, SW_PLOT_TEXT_PIXELS, rgb, 0).w;
 }
 
 void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone, bool any_sensor) {
@@ -157,6 +111,8 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
     double lo = in->strain_min_ue, hi = in->strain_max_ue;
     for (size_t k = 0; k < in->n_ticks; k++) {
       double y = (y1 - 0.5) - (in->tick_ue[k] - lo) / (hi - lo) * (y1 - y0 - 1);
+      /* the marks after the first in the labels' ink, as they always were drawn */
+      if (k > 0) cairo_set_source_rgb(cr, INK[0], INK[1], INK[2]);
       cairo_move_to(cr, x0 + bw, round(y) + 0.5);
       cairo_line_to(cr, x0 + bw + 0.4 * fp, round(y) + 0.5);
       cairo_stroke(cr);
