@@ -318,7 +318,7 @@ static bool probe_each_once(const pool_probe_t *pp) {
 
 static sw_status_t probe_run(pool_probe_t *pp, sw_ctx_t *ctx, long jobs, fake_create_t *fc, size_t *started) {
   sw_pool_task_t task = {pp->n, probe_item, probe_init, probe_fini, pp};
-  return sw_pool_run_with(ctx, &task, jobs, fc ? fake_create : NULL, fc, started);
+  return core_pool_run_with(ctx, &task, jobs, fc ? fake_create : NULL, fc, started);
 }
 
 static void test_pool(void) {

@@ -131,12 +131,12 @@ char *sw_strdup(sw_ctx_t *ctx, const char *s) {
   return d;
 }
 
-extern const sw_asset_t sw_assets[];
+extern const sw_asset_t core_assets[];
 
-const sw_asset_t *sw_asset_table(void) { return sw_assets; }
+const sw_asset_t *sw_asset_table(void) { return core_assets; }
 
 const sw_asset_t *sw_asset_find(const char *name) {
-  for (const sw_asset_t *a = sw_assets; a->name; a++)
+  for (const sw_asset_t *a = core_assets; a->name; a++)
     if (strcmp(a->name, name) == 0) return a;
   return NULL;
 }

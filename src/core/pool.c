@@ -61,7 +61,7 @@ static int create_pthread(void *create_user, pthread_t *th, void *(*start)(void 
   return pthread_create(th, NULL, start, arg);
 }
 
-sw_status_t sw_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs, sw_pool_create_fn create,
+sw_status_t core_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs, sw_pool_create_fn create,
                              void *create_user, size_t *started) {
   if (started) *started = 0;
   size_t n = sw_pool_threads(jobs, task->n_items);
@@ -112,5 +112,5 @@ sw_status_t sw_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long job
 }
 
 sw_status_t sw_pool_run(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs) {
-  return sw_pool_run_with(ctx, task, jobs, NULL, NULL, NULL);
+  return core_pool_run_with(ctx, task, jobs, NULL, NULL, NULL);
 }

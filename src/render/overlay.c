@@ -10,7 +10,7 @@
 static const double INK[3] = {0.10, 0.10, 0.10};
 static const double INK_SOFT[3] = {0.30, 0.30, 0.30};
 
-void sw_render_ticks(double lo, double hi, sw_render_info_t *in) {
+void render_ticks(double lo, double hi, sw_render_info_t *in) {
   in->n_ticks = sw_plot_ticks_bar(lo, hi, in->tick_ue, in->tick_label[0], sizeof in->tick_label[0],
                                   SW_RENDER_TICKS_MAX);
 }
@@ -42,7 +42,7 @@ static double text(sw_renderer_t *r, cairo_t *cr, const char *s, double x, doubl
   return sw_plot_text_show(cr, r->layout, x, y, ax, ay, SW_PLOT_TEXT_PIXELS, rgb, 0).w;
 }
 
-void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone, bool any_sensor) {
+void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone, bool any_sensor) {
   const sw_render_layout_t *L = &r->lay;
   const sw_render_info_t *in = &r->info;
   const sw_bridge_model_t *m = sc->model;
@@ -75,7 +75,7 @@ void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_z
                              {r->sec.bottom_w_m / 2, r->sec.soffit_m}};
     for (int q = 0; q < 4; q++) {
       double qx, qy;
-      if (sw_render_project_world(r, X, yz[q][0], yz[q][1], &qx, &qy) && qy < py) px = qx, py = qy;
+      if (render_project_world(r, X, yz[q][0], yz[q][1], &qx, &qy) && qy < py) px = qx, py = qy;
     }
     /* only over a deck in the picture (a focused figure cuts its neighbours) */
     if (!isfinite(py) || px < L->view_x || px > L->view_x + L->view_w || py < L->view_y ||

@@ -71,22 +71,22 @@ struct sw_renderer {
 };
 
 /* Builds the section outline from the configuration's plates. SW_ECONFIG without plates. */
-sw_status_t sw_render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_render_section_t *sec);
+sw_status_t render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_render_section_t *sec);
 
 /* Draws the GL part of the scene into r->glbuf and sets the camera. w and t are the
  * per-span deflections (m) and colour parameters (NaN: no strain) at the nodes,
  * span i's at offsets[i]. */
-sw_status_t sw_render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *scene,
+sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *scene,
                                const double *w, const double *t, const size_t *offsets);
 
 /* Composites the labels, the colour bar and the legend onto r->img. */
-void sw_render_overlay(sw_renderer_t *r, const sw_render_scene_t *scene, bool any_zone, bool any_sensor);
+void render_overlay(sw_renderer_t *r, const sw_render_scene_t *scene, bool any_zone, bool any_sensor);
 
 /* Colour bar ticks of [lo, hi] into info (ends always labelled). */
-void sw_render_ticks(double lo, double hi, sw_render_info_t *info);
+void render_ticks(double lo, double hi, sw_render_info_t *info);
 
 /* Projects a world point (line coordinate X, lateral Y, height Z) with the camera of
  * the last draw; false behind the camera. */
-bool sw_render_project_world(const sw_renderer_t *r, double X, double Y, double Z, double *px, double *py);
+bool render_project_world(const sw_renderer_t *r, double X, double Y, double Z, double *px, double *py);
 
 #endif

@@ -206,7 +206,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
     if (sc->damage[k].span < 1 || sc->damage[k].span > m->n_spans)
       return sw_fail(ctx, SW_EUSAGE, "render: damage zone %zu is on span %u, the bridge has spans 1 to %zu",
                      k + 1, sc->damage[k].span, m->n_spans);
-  sw_status_t st = sw_render_section_build(ctx, &m->cfg->bridge.section, &r->sec);
+  sw_status_t st = render_section_build(ctx, &m->cfg->bridge.section, &r->sec);
   if (st) return st;
 
   /* scratch: deflection w and colour parameter t per node, plus the span offsets */
@@ -284,7 +284,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
     in->strain_max_ue = hi;
     for (size_t k = 0; k < total; k++)
       if (!isnan(t[k])) t[k] = fmin(1.0, fmax(0.0, (t[k] - lo) / (hi - lo)));
-    sw_render_ticks(lo, hi, in);
+    render_ticks(lo, hi, in);
   } else {
     in->strain_min_ue = in->strain_max_ue = 0;
   }
@@ -298,7 +298,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
   if (sc->period && n >= 0 && (size_t)n < sizeof in->title)
     snprintf(in->title + n, sizeof in->title - (size_t)n, " \u00b7 period %s", sc->period);
 
-  st = sw_render_scene_gl(ctx, r, sc, w, t, off);
+  st = render_scene_gl(ctx, r, sc, w, t, off);
   if (st) return st;
 
   /* box filter: mean of each ss × ss block, rounded, into the Cairo image */
@@ -320,7 +320,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
 
   bool any_zone = sc->n_damage > 0 || m->cfg->damage_count > 0;
   bool any_sensor = !sc->hide_sensors && m->n_sensors > 0;
-  sw_render_overlay(r, sc, any_zone, any_sensor);
+  render_overlay(r, sc, any_zone, any_sensor);
   cairo_surface_flush(r->surf);
   in->drawn = true;
   return SW_OK;
@@ -328,7 +328,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
 
 const sw_render_info_t *sw_renderer_info(const sw_renderer_t *r) { return &r->info; }
 
-bool sw_render_project_world(const sw_renderer_t *r, double X, double Y, double Z, double *px, double *py) {
+bool render_project_world(const sw_renderer_t *r, double X, double Y, double Z, double *px, double *py) {
   double p[4] = {X, Y, Z, 1}, e[4], c[4];
   for (int i = 0; i < 4; i++) e[i] = r->view[i] * p[0] + r->view[4 + i] * p[1] + r->view[8 + i] * p[2] + r->view[12 + i];
   for (int i = 0; i < 4; i++)
@@ -343,7 +343,7 @@ bool sw_render_project_world(const sw_renderer_t *r, double X, double Y, double 
 sw_status_t sw_renderer_project(const sw_renderer_t *r, const sw_span_model_t *s, double x_m, double y_m,
                                 double z_m, double *px, double *py) {
   if (!r->info.drawn) return sw_fail(NULL, SW_EUSAGE, "render: nothing drawn yet");
-  if (!sw_render_project_world(r, s->line_start_m + x_m, y_m, z_m, px, py)) return SW_EUSAGE;
+  if (!render_project_world(r, s->line_start_m + x_m, y_m, z_m, px, py)) return SW_EUSAGE;
   return SW_OK;
 }
 

@@ -29,7 +29,7 @@ static const double GREY_CONCRETE[3] = {0.74, 0.74, 0.72};
 static const double GREY_BEARING[3] = {0.30, 0.30, 0.32};
 static const double GREY_NOSTRAIN[3] = {0.80, 0.80, 0.80};
 
-sw_status_t sw_render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_render_section_t *sec) {
+sw_status_t render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_render_section_t *sec) {
   memset(sec, 0, sizeof *sec);
   if (cfg->plates_count == 0) return sw_fail(ctx, SW_ECONFIG, "render: the section has no plates");
   double bottom_w = 0, web_w = 0, soffit = INFINITY, depth = -INFINITY, web_top = -INFINITY, top_w = 0;
@@ -439,7 +439,7 @@ static void zone_outline(em_t *e, const sw_span_model_t *s, const sw_render_sect
   }
 }
 
-sw_status_t sw_render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *sc, const double *w,
+sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *sc, const double *w,
                                const double *t, const size_t *off) {
   const sw_bridge_model_t *m = sc->model;
   const sw_render_section_t *sec = &r->sec;
