@@ -741,11 +741,14 @@ static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, 
   return st == SW_EDATA ? SW_OK : st; /* a degenerate sensor layout: no deflection, not a failure */
 }
 
-sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
-                                sw_period_unit_t period_unit, sw_passage_features_t **out) {
-  *out = NULL;
+
+/* ---- the stages of sw_extract_features, in their order ---- */
+
+/* Stage 1: the record against the configuration (bridge, span, sample rate, length,
+ * channels). *span gets the record's span, x->ch_sensor the sensor of each channel. */
+static sw_status_t check_record(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
+                                const sw_span_model_t **span) {
   const sw_bridge_model_t *m = x->model;
-  const sw_feature_options_t *o = &x->opt;
   if (strcmp(r->bridge, m->name) != 0)
     return sw_fail(ctx, SW_EDATA, "bridge '%s', but the configuration is for '%s'", r->bridge, m->name);
   const sw_span_model_t *sp = sw_bridge_span(m, r->span);
@@ -762,7 +765,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
                    (double)x->max_samples / x->rate_hz, x->rate_hz);
   if (nch > sp->n_sensors)
     return sw_fail(ctx, SW_EDATA, "%zu channels, but span %u has %zu sensors", nch, r->span, sp->n_sensors);
-  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  double Ts = 1.0 / x->rate_hz;
   if ((double)n * Ts < 2.0)
     return sw_fail(ctx, SW_EDATA, "record shorter than one passage: %.3f s, expected at least a train's passage",
                    (double)n * Ts);
@@ -772,8 +775,17 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       return sw_fail(ctx, SW_EDATA, "unknown sensor column '%s': not a sensor of span %u in the configuration",
                      r->channel[c], r->span);
   }
+  *span = sp;
+  return SW_OK;
+}
+
+/* Stage 2: the features of the record's passage (sw_features_create) with what the
+ * record says of it (ids, start, period, declared train and speed) and the
+ * reference positions of the options. */
+static sw_status_t new_passage_features(sw_ctx_t *ctx, const sw_feature_options_t *o, const sw_record_t *r,
+                                        sw_period_unit_t period_unit, sw_passage_features_t **out) {
   sw_passage_features_t *f = NULL;
-  sw_status_t st = sw_features_create(ctx, nch, o->n_ref, &f);
+  sw_status_t st = sw_features_create(ctx, r->n_channels, o->n_ref, &f);
   if (st != SW_OK) return st;
   snprintf(f->passage, sizeof f->passage, "%s", r->passage);
   snprintf(f->bridge, sizeof f->bridge, "%s", r->bridge);
@@ -784,9 +796,48 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   snprintf(f->declared_train, sizeof f->declared_train, "%s", r->train);
   f->declared_speed_mps = r->speed_mps;
   for (size_t q = 0; q < o->n_ref; q++) f->ref_pos[q] = o->ref_pos[q];
+  *out = f;
+  return SW_OK;
+}
 
-  /* channel-major copies, faulty channels */
-  size_t n_ok = 0;
+/* Whether a channel (its n samples y, lo and hi their extremes) is faulty: flat,
+ * clipped or dropping out; if so sf says why. work: scratch for n values. */
+static bool channel_faulty(const sw_feature_options_t *o, double Ts, const double *y, size_t n, double lo, double hi,
+                           double *work, sw_sensor_features_t *sf) {
+  size_t at_lo = 0, at_hi = 0, run = 1, longest = 1;
+  for (size_t k = 0; k < n; k++) {
+    at_lo += y[k] == lo;
+    at_hi += y[k] == hi;
+    if (k && y[k] == y[k - 1]) {
+      if (++run > longest) longest = run;
+    } else {
+      run = 1;
+    }
+  }
+  double sig = noise_sigma(y, n, work);
+  if (hi - lo < o->flat_ue) {
+    sf->faulty = true;
+    fault_reason(sf->fault, sizeof sf->fault, "flat (spread %.3g ue)", hi - lo);
+  } else if ((double)at_hi >= o->clip_fraction * (double)n && at_hi >= 5) {
+    sf->faulty = true;
+    fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", hi);
+  } else if ((double)at_lo >= o->clip_fraction * (double)n && at_lo >= 5) {
+    sf->faulty = true;
+    fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", lo);
+  } else if (sig > NOISE_FREE_UE && (double)longest * Ts >= o->dropout_s) {
+    /* a noisy channel holding one value exactly: the interrogator lost it (a
+     * noise-free simulated channel holds its zero legitimately) */
+    sf->faulty = true;
+    fault_reason(sf->fault, sizeof sf->fault, "dropout: one value held for %.3g s", (double)longest * Ts);
+  }
+  return sf->faulty;
+}
+
+/* Stage 3: the record's channels copied channel-major into x->y, each named in f
+ * and screened (channel_faulty). Returns how many are healthy. */
+static size_t screen_channels(sw_extractor_t *x, const sw_record_t *r, sw_passage_features_t *f) {
+  size_t n = r->n_samples, nch = r->n_channels, n_ok = 0;
+  double Ts = 1.0 / x->rate_hz;
   for (size_t c = 0; c < nch; c++) {
     sw_sensor_features_t *sf = &f->sensor[c];
     snprintf(sf->id, sizeof sf->id, "%s", r->channel[c]);
@@ -797,35 +848,16 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       lo = fmin(lo, y[k]);
       hi = fmax(hi, y[k]);
     }
-    size_t at_lo = 0, at_hi = 0, run = 1, longest = 1;
-    for (size_t k = 0; k < n; k++) {
-      at_lo += y[k] == lo;
-      at_hi += y[k] == hi;
-      if (k && y[k] == y[k - 1]) {
-        if (++run > longest) longest = run;
-      } else {
-        run = 1;
-      }
-    }
-    double sig = noise_sigma(y, n, x->tmp);
-    if (hi - lo < o->flat_ue) {
-      sf->faulty = true;
-      fault_reason(sf->fault, sizeof sf->fault, "flat (spread %.3g ue)", hi - lo);
-    } else if ((double)at_hi >= o->clip_fraction * (double)n && at_hi >= 5) {
-      sf->faulty = true;
-      fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", hi);
-    } else if ((double)at_lo >= o->clip_fraction * (double)n && at_lo >= 5) {
-      sf->faulty = true;
-      fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", lo);
-    } else if (sig > NOISE_FREE_UE && (double)longest * Ts >= o->dropout_s) {
-      /* a noisy channel holding one value exactly: the interrogator lost it (a
-       * noise-free simulated channel holds its zero legitimately) */
-      sf->faulty = true;
-      fault_reason(sf->fault, sizeof sf->fault, "dropout: one value held for %.3g s", (double)longest * Ts);
-    } else {
-      n_ok++;
-    }
+    if (!channel_faulty(&x->opt, Ts, y, n, lo, hi, x->tmp, sf)) n_ok++;
   }
+  return n_ok;
+}
+
+/* Stage 4: the healthy channels of f (n_ok of them) listed in *chs (the caller's to
+ * free), *nh of them; SW_EDATA naming the faulty ones when too few are left. */
+static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o, const sw_passage_features_t *f,
+                                    size_t n_ok, size_t **chs, size_t *nh) {
+  size_t nch = f->n_sensors;
   if (n_ok < 2 || (double)n_ok < o->min_sensor_fraction * (double)nch) {
     char list[512] = "";
     size_t len = 0;
@@ -833,25 +865,25 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       if (f->sensor[c].faulty)
         len += (size_t)snprintf(list + len, sizeof list - len, "%s%s %s", len ? "; " : "", f->sensor[c].id,
                                 f->sensor[c].fault);
-    sw_features_destroy(f);
     return sw_fail(ctx, SW_EDATA, "only %zu of %zu sensors usable (at least %.0f %% needed): %s", n_ok, nch,
                    100 * o->min_sensor_fraction, list);
   }
-  size_t *chs = sw_calloc(ctx, nch, sizeof *chs);
-  if (!chs) {
-    sw_features_destroy(f);
-    return SW_ENOMEM;
-  }
-  size_t nh = 0;
+  size_t *list = sw_calloc(ctx, nch, sizeof *list);
+  if (!list) return SW_ENOMEM;
+  size_t m = 0;
   for (size_t c = 0; c < nch; c++) {
     if (f->sensor[c].faulty) continue;
-    chs[nh++] = c;
+    list[m++] = c;
   }
+  *chs = list;
+  *nh = m;
+  return SW_OK;
+}
 
-  /* activity: the mean strain of the healthy sensors (tension below the neutral
-   * axis counted positive), low-passed at 5 Hz, less a quadratic trend (offset and
-   * thermal drift) fitted robustly: fitted, the passage found and left out, fitted
-   * again on what is quiet */
+/* The activity into x->stack: the mean strain of the healthy sensors (tension below
+ * the neutral axis counted positive), low-passed at 5 Hz. */
+static sw_status_t activity(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                            size_t nh, size_t n) {
   double *A = x->stack;
   memset(A, 0, n * sizeof *A);
   for (size_t q = 0; q < nh; q++) {
@@ -861,8 +893,43 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     const double *y = x->y + c * n;
     for (size_t k = 0; k < n; k++) A[k] += sg * y[k] / (double)nh;
   }
-  st = sw_filter_apply(ctx, x->act, A, n);
-  size_t ka = 0, kb = n - 1, kmax = 0;
+  return sw_filter_apply(ctx, x->act, A, n);
+}
+
+/* The passage in R (the activity less its trend, n samples): around the peak, as
+ * long as the activity stays above ACTIVITY_EDGE of it somewhere within the next
+ * agap samples: [*ka, *kb]. Returns the peak. */
+static double passage_around_peak(const double *R, size_t n, size_t agap, size_t *ka, size_t *kb) {
+  size_t kmax = 0;
+  for (size_t k = 0; k < n; k++)
+    if (R[k] > R[kmax]) kmax = k;
+  double amax = R[kmax];
+  double thr = ACTIVITY_EDGE * amax;
+  size_t a = kmax, b = kmax;
+  for (size_t k = kmax; k-- > 0;) {
+    if (R[k] > thr) a = k;
+    if (a - k > agap) break;
+  }
+  for (size_t k = kmax; k < n; k++) {
+    if (R[k] > thr) b = k;
+    if (k - b > agap) break;
+  }
+  *ka = a;
+  *kb = b;
+  return amax;
+}
+
+/* Stage 5: the passage [*ka_out, *kb_out] in the activity less a quadratic trend
+ * (offset and thermal drift) fitted robustly: fitted, the passage found and left
+ * out, fitted again on what is quiet. SW_EDATA when no train stands out of the
+ * activity's noise or the train is on the span at the record's start or end. */
+static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                                size_t nh, size_t n, size_t *ka_out, size_t *kb_out) {
+  const sw_feature_options_t *o = &x->opt;
+  double Ts = 1.0 / x->rate_hz;
+  sw_status_t st = activity(ctx, x, sp, chs, nh, n);
+  const double *A = x->stack;
+  size_t ka = 0, kb = n - 1;
   double amax = 0, sA = 0;
   const size_t agap = (size_t)(ACTIVITY_GAP_S / Ts), margin = (size_t)(ACTIVITY_MARGIN_S / Ts);
   double *R = x->pred; /* A less its trend */
@@ -879,28 +946,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     double coef[SW_DETREND_MAX_ORDER + 1];
     if (nrg) st = sw_detrend_poly(ctx, R, n, nrg == 2 || it == 0 ? 2 : 0, rg, nrg, coef);
     if (st != SW_OK) break;
-    kmax = 0;
-    for (size_t k = 0; k < n; k++)
-      if (R[k] > R[kmax]) kmax = k;
-    amax = R[kmax];
-    /* the passage: around the peak, as long as the activity stays above 5 % of it
-     * somewhere within the next gap */
-    double thr = ACTIVITY_EDGE * amax;
-    ka = kb = kmax;
-    for (size_t k = kmax; k-- > 0;) {
-      if (R[k] > thr) ka = k;
-      if (ka - k > agap) break;
-    }
-    for (size_t k = kmax; k < n; k++) {
-      if (R[k] > thr) kb = k;
-      if (k - kb > agap) break;
-    }
+    amax = passage_around_peak(R, n, agap, &ka, &kb);
   }
-  if (st != SW_OK) {
-    free(chs);
-    sw_features_destroy(f);
-    return st;
-  }
+  if (st != SW_OK) return st;
   /* noise of the activity from the quiet parts (robust) */
   size_t nq = 0;
   for (size_t k = 0; k < n; k++)
@@ -908,22 +956,24 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (nq > 10) {
     sA = 1.4826 * select_kth(x->tmp, nq, nq / 2);
   }
-  if (!(amax > o->detect_snr * sA) || amax <= 0 || nq <= 10) {
-    free(chs);
-    sw_features_destroy(f);
+  if (!(amax > o->detect_snr * sA) || amax <= 0 || nq <= 10)
     return sw_fail(ctx, SW_EDATA,
                    "no train in the record: the strain never rises above the quiet level (peak %.3g ue, noise %.3g ue)",
                    amax, sA);
-  }
-  if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s) {
-    free(chs);
-    sw_features_destroy(f);
+  if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s)
     return sw_fail(ctx, SW_EDATA, "record shorter than one passage: the train is on the span at the %s of the record",
                    (double)ka * Ts < o->edge_s ? "start" : "end");
-  }
+  *ka_out = ka;
+  *kb_out = kb;
+  return SW_OK;
+}
 
-  /* trend (offset and thermal drift): a quadratic fitted on the quiet parts before
-   * the train and after its free vibration has died out, subtracted everywhere */
+/* Stage 6: the trend (offset and thermal drift) of the healthy channels in x->y, a
+ * quadratic fitted on the quiet parts before the passage [ka, kb] and after its free
+ * vibration has died out, subtracted everywhere. */
+static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t ka,
+                                size_t kb) {
+  double Ts = 1.0 / x->rate_hz;
   size_t q0 = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : ka / 2;
   size_t q1 = kb + (size_t)(4.0 / Ts);
   sw_index_range_t ranges[2];
@@ -933,15 +983,24 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (q0 >= 10) ranges[nr++] = (sw_index_range_t){q0 > tfit ? q0 - tfit : 0, q0};
   if (q1 + 10 < n) ranges[nr++] = (sw_index_range_t){q1, q1 + tfit < n ? q1 + tfit : n};
   unsigned order = nr == 2 && (double)q0 * Ts > 2 && (double)(n - q1) * Ts > 2 ? 2 : 0;
+  sw_status_t st = SW_OK;
   for (size_t q = 0; q < nh && nr; q++) {
     size_t c = chs[q];
     double coef[SW_DETREND_MAX_ORDER + 1];
     st = sw_detrend_poly(ctx, x->y + c * n, n, order, ranges, nr, coef);
     if (st != SW_OK) break;
   }
-  /* quasi-static strain: low-passed over the passage and a few seconds around it */
+  return st;
+}
+
+/* Stage 7: the quasi-static strain of the healthy channels into x->yl: x->y
+ * low-passed over the passage [ka, kb] and a few seconds around it, 0 elsewhere. */
+static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                       size_t ka, size_t kb) {
+  double Ts = 1.0 / x->rate_hz;
   size_t lp0 = ka > (size_t)(LP_BEFORE_S / Ts) ? ka - (size_t)(LP_BEFORE_S / Ts) : 0;
   size_t lp1 = kb + (size_t)(LP_AFTER_S / Ts) < n ? kb + (size_t)(LP_AFTER_S / Ts) : n;
+  sw_status_t st = SW_OK;
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     size_t c = chs[q];
     double *yl = x->yl + c * n;
@@ -949,231 +1008,294 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     memcpy(yl + lp0, x->y + c * n + lp0, (lp1 - lp0) * sizeof *yl);
     st = sw_filter_apply(ctx, x->lp, yl + lp0, lp1 - lp0);
   }
-  if (st != SW_OK) {
-    free(chs);
-    sw_features_destroy(f);
-    return st;
-  }
+  return st;
+}
 
-  /* the train by its signature: every known train's quasi-static strain fitted to
-   * the record; a good fit gives the train, its speed and entry time at once */
-  size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0, w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
-  tresult_t tr;
-  template_search(x, sp, chs, nh, n, ka, kb, &tr);
-  int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
-  double v = tr.v;
-  int best_dir = tr.dir;
-  if (!have_t) {
-    /* the axle-kink signal: −d²ε/dt² of the band-passed strain; every axle passing
-     * a section bends its influence line by the same amount, so each sensor sees
-     * the same impulse train, delayed by u/v */
-    for (size_t q = 0; st == SW_OK && q < nh; q++) {
-      size_t c = chs[q];
-      const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
-      double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
-      double *kk = x->kink + c * n;
-      memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
-      st = sw_filter_apply(ctx, x->band, x->tmp, n);
-      kk[0] = kk[n - 1] = 0;
-      for (size_t k = 1; k + 1 < n; k++) kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
-    }
-    /* the bridge's own vibration is a standing wave, in phase at every sensor but
-     * for the mode shape, and with evenly spaced sensors it stacks coherently at
-     * false speeds (spatial aliasing); the axle kinks are local. Project the modes
-     * within the kink band out of the sensor vector at every instant. */
-    if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n);
-    if (st != SW_OK) {
-      free(chs);
-      sw_features_destroy(f);
-      return st;
-    }
-    /* speed and direction: the delay-and-sum stack of the kink signals is most
-     * energetic at the true speed; a coarse scan with a few sensors, then a fine
-     * scan with all of them and a parabola through the best three */
-    size_t sub[COARSE_SENSORS], nsub = nh < COARSE_SENSORS ? nh : COARSE_SENSORS;
-    for (size_t q = 0; q < nsub; q++) sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
-    double best_E = -1, best_v = 0;
-    for (int dir = 1; dir >= -1; dir -= 2) {
-      for (size_t q = 0; q < nch; q++) {
-        double xs = sp->sensors[x->ch_sensor[q]]->x_m;
-        x->u[q] = dir > 0 ? xs : L - xs;
-      }
-      for (double vc = o->speed_min_mps; vc <= o->speed_max_mps; vc *= 1 + COARSE_STEP) {
-        double E = stack_energy(x, sub, nsub, n, w0, w1, vc);
-        if (E > best_E) {
-          best_E = E;
-          best_v = vc;
-          best_dir = dir;
-        }
-      }
-    }
-    double vb = best_v, Eb = -1;
-    double lo_v = best_v * (1 - 2 * COARSE_STEP), hi_v = best_v * (1 + 2 * COARSE_STEP);
-    double Em = 0, Ep = 0, step_v = best_v * FINE_STEP;
-    for (double vc = lo_v; vc <= hi_v; vc += step_v) {
-      double E = stack_energy(x, chs, nh, n, w0, w1, vc);
-      if (E > Eb) {
-        Eb = E;
-        vb = vc;
-      }
-    }
-    Em = stack_energy(x, chs, nh, n, w0, w1, vb - step_v);
-    Ep = stack_energy(x, chs, nh, n, w0, w1, vb + step_v);
-    double den = Em - 2 * Eb + Ep;
-    v = den < 0 ? vb + 0.5 * step_v * (Em - Ep) / den : vb;
+/* (Stage 8, the train by its signature, is template_search.) */
+
+/* Stage 9, no train recognised by its signature: the axle-kink signal of the healthy
+ * channels into x->kink, −d²ε/dt² of the band-passed strain; every axle passing a
+ * section bends its influence line by the same amount, so each sensor sees the same
+ * impulse train, delayed by u/v. The bridge's own vibration is a standing wave, in
+ * phase at every sensor but for the mode shape, and with evenly spaced sensors it
+ * stacks coherently at false speeds (spatial aliasing); the axle kinks are local:
+ * the modes within the kink band are projected out of the sensor vector at every
+ * instant (remove_modes). */
+static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                                size_t nh, size_t n) {
+  sw_status_t st = SW_OK;
+  for (size_t q = 0; st == SW_OK && q < nh; q++) {
+    size_t c = chs[q];
+    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
+    double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+    double *kk = x->kink + c * n;
+    memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
+    st = sw_filter_apply(ctx, x->band, x->tmp, n);
+    kk[0] = kk[n - 1] = 0;
+    for (size_t k = 1; k + 1 < n; k++) kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
   }
+  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n);
+  return st;
+}
+
+/* x->u: the travel distance of each of the nch channels' sensors from the entry
+ * bearing for the direction dir (+1 up, -1 down). */
+static void travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_t nch, int dir) {
+  double L = sp->span_m;
   for (size_t q = 0; q < nch; q++) {
     double xs = sp->sensors[x->ch_sensor[q]]->x_m;
-    x->u[q] = best_dir > 0 ? xs : L - xs;
+    x->u[q] = dir > 0 ? xs : L - xs;
   }
-  f->speed_mps = v;
-  f->direction = best_dir;
+}
 
-  double peak_t[SW_MAX_AXLES * 2];
+/* Stage 10, no train recognised by its signature: the speed (returned) and the
+ * direction (*dir) at which the delay-and-sum stack of the kink signals over samples
+ * [w0, w1) is most energetic: a coarse scan with a few sensors in both directions,
+ * then a fine scan with all of them and a parabola through the best three. The fine
+ * scan runs with x->u as the coarse scan left it (for the last direction scanned,
+ * down), not for *dir. */
+static double kink_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t nch,
+                         size_t n, size_t w0, size_t w1, int *dir) {
+  const sw_feature_options_t *o = &x->opt;
+  size_t sub[COARSE_SENSORS], nsub = nh < COARSE_SENSORS ? nh : COARSE_SENSORS;
+  for (size_t q = 0; q < nsub; q++) sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
+  double best_E = -1, best_v = 0;
+  for (int d = 1; d >= -1; d -= 2) {
+    travel_distances(x, sp, nch, d);
+    for (double vc = o->speed_min_mps; vc <= o->speed_max_mps; vc *= 1 + COARSE_STEP) {
+      double E = stack_energy(x, sub, nsub, n, w0, w1, vc);
+      if (E > best_E) {
+        best_E = E;
+        best_v = vc;
+        *dir = d;
+      }
+    }
+  }
+  double vb = best_v, Eb = -1;
+  double lo_v = best_v * (1 - 2 * COARSE_STEP), hi_v = best_v * (1 + 2 * COARSE_STEP);
+  double Em = 0, Ep = 0, step_v = best_v * FINE_STEP;
+  for (double vc = lo_v; vc <= hi_v; vc += step_v) {
+    double E = stack_energy(x, chs, nh, n, w0, w1, vc);
+    if (E > Eb) {
+      Eb = E;
+      vb = vc;
+    }
+  }
+  Em = stack_energy(x, chs, nh, n, w0, w1, vb - step_v);
+  Ep = stack_energy(x, chs, nh, n, w0, w1, vb + step_v);
+  double den = Em - 2 * Eb + Ep;
+  return den < 0 ? vb + 0.5 * step_v * (Em - Ep) / den : vb;
+}
+
+/* Stage 11, a train recognised by its signature: its axles at the fitted speed v and
+ * entry time, its name and match in f; *bp its pattern. Returns the number of axles,
+ * their times at the entry bearing in peak_t. */
+static size_t axles_from_signature(const sw_extractor_t *x, const tresult_t *tr, double v, sw_passage_features_t *f,
+                                   double *peak_t, const pattern_t **bp) {
+  const pattern_t *p = &x->pat[tr->pattern];
+  size_t np = p->n;
+  for (size_t a = 0; a < np; a++) {
+    peak_t[a] = tr->t0 + p->axle_m[a] / v;
+    f->axle_m[a] = p->axle_m[a];
+  }
+  f->n_axles = (unsigned)np;
+  snprintf(f->train, sizeof f->train, "%s", p->name);
+  f->train_match = tr->resid;
+  *bp = p;
+  return np;
+}
+
+/* Axles carry comparable loads: of the np peaks (times peak_t, heights peak_h) those
+ * far below the typical one are dropped. Returns how many are left. */
+static size_t drop_weak_peaks(double *peak_t, double *peak_h, size_t np) {
+  double hs[SW_MAX_AXLES * 2];
+  memcpy(hs, peak_h, np * sizeof *hs);
+  sw_sort_doubles(hs, np);
+  double typical = hs[(np * 3) / 4];
+  size_t k = 0;
+  for (size_t i = 0; i < np; i++)
+    if (peak_h[i] >= 0.3 * typical) {
+      peak_t[k] = peak_t[i];
+      peak_h[k] = peak_h[i];
+      k++;
+    }
+  return k;
+}
+
+/* The axles as the peaks of the kink stack at the entry bearing (speed v, samples
+ * [w0, w1)), the largest within gap samples on either side, comparable in height:
+ * their times into peak_t (room for 2·SW_MAX_AXLES). Returns how many, 0 when none
+ * or more than SW_MAX_AXLES (an unknown train on a noisy record). */
+static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, double v,
+                         size_t gap, double *peak_t) {
+  double Ts = 1.0 / x->rate_hz;
+  double *S = x->stack;
+  for (size_t k = 0; k < n; k++) {
+    double s = 0;
+    if (k >= w0 && k < w1)
+      for (size_t q = 0; q < nh; q++) s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
+    S[k] = s;
+  }
+  for (size_t k = w0; k < w1; k++) x->tmp[k - w0] = fabs(S[k]);
+  double sS = 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
+  double peak_h[SW_MAX_AXLES * 2];
   size_t np = 0;
-  const pattern_t *bp = NULL;
-  if (have_t) {
-    /* the recognised train's axles at the fitted speed and entry time */
-    bp = &x->pat[tr.pattern];
-    np = bp->n;
-    for (size_t a = 0; a < np; a++) {
-      peak_t[a] = tr.t0 + bp->axle_m[a] / v;
-      f->axle_m[a] = bp->axle_m[a];
-    }
-    f->n_axles = (unsigned)np;
-    snprintf(f->train, sizeof f->train, "%s", bp->name);
-    f->train_match = tr.resid;
-  } else {
-    /* axles: peaks of the stack at the entry bearing */
-    double *S = x->stack;
-    for (size_t k = 0; k < n; k++) {
-      double s = 0;
-      if (k >= w0 && k < w1)
-        for (size_t q = 0; q < nh; q++) s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
-      S[k] = s;
-    }
-    for (size_t k = w0; k < w1; k++) x->tmp[k - w0] = fabs(S[k]);
-    double sS = 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
-    size_t gap = (size_t)ceil(o->axle_min_gap_m / v * x->rate_hz);
-    double peak_h[SW_MAX_AXLES * 2];
-    for (size_t k = w0 + 1; k + 1 < w1 && np < SW_MAX_AXLES * 2; k++) {
-      if (!(S[k] > 4 * sS && S[k] >= S[k - 1] && S[k] > S[k + 1])) continue;
-      /* the largest within the minimum gap on either side */
-      int keep = 1;
-      for (size_t j = k > gap ? k - gap : 0; j <= k + gap && j < w1; j++)
-        if (j != k && S[j] > S[k]) keep = 0;
-      if (!keep) continue;
-      double a = S[k - 1], b = S[k], c = S[k + 1], d2 = a - 2 * b + c;
-      peak_t[np] = ((double)k + (d2 < 0 ? 0.5 * (a - c) / d2 : 0)) * Ts;
-      peak_h[np] = b;
-      np++;
-    }
-    /* axles carry comparable loads: drop peaks far below the typical one */
-    if (np) {
-      double hs[SW_MAX_AXLES * 2];
-      memcpy(hs, peak_h, np * sizeof *hs);
-      sw_sort_doubles(hs, np);
-      double typical = hs[(np * 3) / 4];
-      size_t k = 0;
-      for (size_t i = 0; i < np; i++)
-        if (peak_h[i] >= 0.3 * typical) {
-          peak_t[k] = peak_t[i];
-          peak_h[k] = peak_h[i];
-          k++;
-        }
-      np = k;
-    }
-    if (np < 1 || np > SW_MAX_AXLES) np = 0; /* no axles to be found: an unknown train on a noisy record */
-    if (np) {
-      /* refine the speed by the timing of every axle at every sensor: each kink is
-       * located near t_j + u/v, and t_js = t_j + u_s·p is fitted by least squares for
-       * the slowness p = 1/v (one shared) and the passage times t_j (one per axle) */
-      for (int pass = 0; pass < 2; pass++) {
-        double sxy = 0, sxx = 0;
-        double *tj_sum = x->pred; /* per axle: Σ t, Σ u, count */
-        memset(tj_sum, 0, 3 * np * sizeof(double));
-        size_t half = gap / 2 > 1 ? gap / 2 : 1;
-        for (int stage = 0; stage < 2; stage++) {
-          for (size_t a = 0; a < np; a++) {
-            double mu = tj_sum[3 * a + 2] > 0 ? tj_sum[3 * a + 1] / tj_sum[3 * a + 2] : 0;
-            double mt = tj_sum[3 * a + 2] > 0 ? tj_sum[3 * a] / tj_sum[3 * a + 2] : 0;
-            for (size_t q = 0; q < nh; q++) {
-              size_t c = chs[q];
-              /* near the girder ends the rail hands the load over and the kink is
-               * not a clean one: those sensors are left out of the timing */
-              if (x->u[c] < TIMING_END_MARGIN_M || x->u[c] > L - TIMING_END_MARGIN_M) continue;
-              const double *kk = x->kink + c * n;
-              double tau = (peak_t[a] + x->u[c] / v) / Ts;
-              long c0 = (long)floor(tau) - (long)half, c1 = (long)ceil(tau) + (long)half;
-              if (c0 < 1 || c1 + 1 >= (long)n) continue;
-              long kb2 = c0;
-              for (long k = c0; k <= c1; k++)
-                if (kk[k] > kk[kb2]) kb2 = k;
-              if (kb2 == c0 || kb2 == c1 || kk[kb2] <= 0) continue; /* no peak inside the window */
-              double a1 = kk[kb2 - 1], b1 = kk[kb2], c2 = kk[kb2 + 1], d2 = a1 - 2 * b1 + c2;
-              double tk = ((double)kb2 + (d2 < 0 ? 0.5 * (a1 - c2) / d2 : 0)) * Ts;
-              if (stage == 0) {
-                tj_sum[3 * a] += tk;
-                tj_sum[3 * a + 1] += x->u[c];
-                tj_sum[3 * a + 2] += 1;
-              } else {
-                sxy += (x->u[c] - mu) * (tk - mt);
-                sxx += (x->u[c] - mu) * (x->u[c] - mu);
-              }
-            }
-          }
-        }
-        if (!(sxx > 0) || !(sxy > 0)) break;
-        double pslow = sxy / sxx;
-        double vn = 1.0 / pslow;
-        if (!(vn > 0.9 * v && vn < 1.1 * v)) break; /* the refinement must stay near the scan */
-        v = vn;
-        for (size_t a = 0; a < np; a++)
-          if (tj_sum[3 * a + 2] > 0) peak_t[a] = tj_sum[3 * a] / tj_sum[3 * a + 2] - pslow * tj_sum[3 * a + 1] / tj_sum[3 * a + 2];
-      }
-      f->speed_mps = v;
-      f->n_axles = (unsigned)np;
-      for (size_t i = 0; i < np; i++) f->axle_m[i] = v * (peak_t[i] - peak_t[0]);
+  for (size_t k = w0 + 1; k + 1 < w1 && np < SW_MAX_AXLES * 2; k++) {
+    if (!(S[k] > 4 * sS && S[k] >= S[k - 1] && S[k] > S[k + 1])) continue;
+    /* the largest within the minimum gap on either side */
+    int keep = 1;
+    for (size_t j = k > gap ? k - gap : 0; j <= k + gap && j < w1; j++)
+      if (j != k && S[j] > S[k]) keep = 0;
+    if (!keep) continue;
+    double a = S[k - 1], b = S[k], c = S[k + 1], d2 = a - 2 * b + c;
+    peak_t[np] = ((double)k + (d2 < 0 ? 0.5 * (a - c) / d2 : 0)) * Ts;
+    peak_h[np] = b;
+    np++;
+  }
+  if (np) np = drop_weak_peaks(peak_t, peak_h, np);
+  if (np < 1 || np > SW_MAX_AXLES) np = 0;
+  return np;
+}
 
-      /* the train: the library pattern closest to the axles found. The axle positions
-       * are v·Δt, so a small speed error scales them: each pattern is compared at its
-       * best scale s = Σ d_T·d / Σ d² (within ±PATTERN_SCALE), and the recognised
-       * train's exact geometry then corrects the speed by s */
-      double best_rms = INFINITY, best_scale = 1;
-      for (size_t i = 0; i < x->n_pat; i++) {
-        const pattern_t *p = &x->pat[i];
-        if (p->n != np || np < 2) continue;
-        double sdd = 0, std = 0;
-        for (size_t j = 0; j < np; j++) {
-          sdd += f->axle_m[j] * f->axle_m[j];
-          std += p->axle_m[j] * f->axle_m[j];
-        }
-        double sc = sdd > 0 ? std / sdd : 1;
-        if (fabs(sc - 1) > PATTERN_SCALE) continue;
-        double ss = 0;
-        for (size_t j = 0; j < np; j++) ss += (p->axle_m[j] - sc * f->axle_m[j]) * (p->axle_m[j] - sc * f->axle_m[j]);
-        double rms = sqrt(ss / (double)np);
-        if (rms < best_rms) {
-          best_rms = rms;
-          best_scale = sc;
-          bp = p;
-        }
-      }
-      f->train_match = bp ? best_rms : NAN;
-      if (bp && best_rms <= o->train_match_m) {
-        snprintf(f->train, sizeof f->train, "%s", bp->name);
-        v *= best_scale;
-        f->speed_mps = v;
-        for (size_t j = 0; j < np; j++) f->axle_m[j] *= best_scale;
+/* Where the kink kk (n samples) peaks within half samples of the fractional sample
+ * tau: *tk its time (parabola through the best three); false when the window leaves
+ * the record or holds no peak. */
+static bool kink_peak_time(const double *kk, size_t n, double tau, size_t half, double Ts, double *tk) {
+  long c0 = (long)floor(tau) - (long)half, c1 = (long)ceil(tau) + (long)half;
+  if (c0 < 1 || c1 + 1 >= (long)n) return false;
+  long kb2 = c0;
+  for (long k = c0; k <= c1; k++)
+    if (kk[k] > kk[kb2]) kb2 = k;
+  if (kb2 == c0 || kb2 == c1 || kk[kb2] <= 0) return false; /* no peak inside the window */
+  double a1 = kk[kb2 - 1], b1 = kk[kb2], c2 = kk[kb2 + 1], d2 = a1 - 2 * b1 + c2;
+  *tk = ((double)kb2 + (d2 < 0 ? 0.5 * (a1 - c2) / d2 : 0)) * Ts;
+  return true;
+}
+
+/* One stage of the axle-timing fit over the np axles (times peak_t at speed v) and
+ * the healthy channels away from the girder ends: stage 0 sums per axle Σ t, Σ u and
+ * the count into tj_sum (3 per axle); stage 1 adds Σ (u − ū)(t − t̄) to *sxy and
+ * Σ (u − ū)² to *sxx about each axle's means from stage 0. */
+static void timing_sums(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, double L, size_t half,
+                        size_t np, const double *peak_t, double v, int stage, double *tj_sum, double *sxy,
+                        double *sxx) {
+  double Ts = 1.0 / x->rate_hz;
+  for (size_t a = 0; a < np; a++) {
+    double mu = tj_sum[3 * a + 2] > 0 ? tj_sum[3 * a + 1] / tj_sum[3 * a + 2] : 0;
+    double mt = tj_sum[3 * a + 2] > 0 ? tj_sum[3 * a] / tj_sum[3 * a + 2] : 0;
+    for (size_t q = 0; q < nh; q++) {
+      size_t c = chs[q];
+      /* near the girder ends the rail hands the load over and the kink is
+       * not a clean one: those sensors are left out of the timing */
+      if (x->u[c] < TIMING_END_MARGIN_M || x->u[c] > L - TIMING_END_MARGIN_M) continue;
+      double tau = (peak_t[a] + x->u[c] / v) / Ts, tk;
+      if (!kink_peak_time(x->kink + c * n, n, tau, half, Ts, &tk)) continue;
+      if (stage == 0) {
+        tj_sum[3 * a] += tk;
+        tj_sum[3 * a + 1] += x->u[c];
+        tj_sum[3 * a + 2] += 1;
+      } else {
+        *sxy += (x->u[c] - mu) * (tk - mt);
+        *sxx += (x->u[c] - mu) * (x->u[c] - mu);
       }
     }
   }
+}
+
+/* The speed v refined by the timing of every axle at every sensor: each kink is
+ * located near t_j + u/v, and t_js = t_j + u_s·p is fitted by least squares for the
+ * slowness p = 1/v (one shared) and the passage times t_j (one per axle, refined in
+ * peak_t); two passes, a pass kept only within 10 % of the speed before it. Returns
+ * the speed. */
+static double refine_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
+                           size_t gap, size_t np, double *peak_t, double v) {
+  for (int pass = 0; pass < 2; pass++) {
+    double sxy = 0, sxx = 0;
+    double *tj_sum = x->pred; /* per axle: Σ t, Σ u, count */
+    memset(tj_sum, 0, 3 * np * sizeof(double));
+    size_t half = gap / 2 > 1 ? gap / 2 : 1;
+    for (int stage = 0; stage < 2; stage++)
+      timing_sums(x, chs, nh, n, sp->span_m, half, np, peak_t, v, stage, tj_sum, &sxy, &sxx);
+    if (!(sxx > 0) || !(sxy > 0)) break;
+    double pslow = sxy / sxx;
+    double vn = 1.0 / pslow;
+    if (!(vn > 0.9 * v && vn < 1.1 * v)) break; /* the refinement must stay near the scan */
+    v = vn;
+    for (size_t a = 0; a < np; a++)
+      if (tj_sum[3 * a + 2] > 0) peak_t[a] = tj_sum[3 * a] / tj_sum[3 * a + 2] - pslow * tj_sum[3 * a + 1] / tj_sum[3 * a + 2];
+  }
+  return v;
+}
+
+/* The train: the library pattern closest to the np axles found (f->axle_m). The axle
+ * positions are v·Δt, so a small speed error scales them: each pattern is compared
+ * at its best scale s = Σ d_T·d / Σ d² (within ±PATTERN_SCALE), and the recognised
+ * train's exact geometry then corrects the speed (*v, f->speed_mps) and the axles by
+ * s. Sets f->train_match, and f->train when the match is close enough. Returns the
+ * closest pattern, NULL if none compares. */
+static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, double *v, sw_passage_features_t *f) {
+  const pattern_t *bp = NULL;
+  double best_rms = INFINITY, best_scale = 1;
+  for (size_t i = 0; i < x->n_pat; i++) {
+    const pattern_t *p = &x->pat[i];
+    if (p->n != np || np < 2) continue;
+    double sdd = 0, std = 0;
+    for (size_t j = 0; j < np; j++) {
+      sdd += f->axle_m[j] * f->axle_m[j];
+      std += p->axle_m[j] * f->axle_m[j];
+    }
+    double sc = sdd > 0 ? std / sdd : 1;
+    if (fabs(sc - 1) > PATTERN_SCALE) continue;
+    double ss = 0;
+    for (size_t j = 0; j < np; j++) ss += (p->axle_m[j] - sc * f->axle_m[j]) * (p->axle_m[j] - sc * f->axle_m[j]);
+    double rms = sqrt(ss / (double)np);
+    if (rms < best_rms) {
+      best_rms = rms;
+      best_scale = sc;
+      bp = p;
+    }
+  }
+  f->train_match = bp ? best_rms : NAN;
+  if (bp && best_rms <= x->opt.train_match_m) {
+    snprintf(f->train, sizeof f->train, "%s", bp->name);
+    *v *= best_scale;
+    f->speed_mps = *v;
+    for (size_t j = 0; j < np; j++) f->axle_m[j] *= best_scale;
+  }
+  return bp;
+}
+
+/* Stage 11, no train recognised by its signature: the axles from the kinks at speed
+ * *v over samples [w0, w1) (kink_peaks), the speed refined by their timing
+ * (refine_speed), the train recognised by their pattern (closest_pattern). Fills f's
+ * speed, axles and train; *bp gets the closest pattern (left alone without axles).
+ * Returns the number of axles (0: none found), their times at the entry bearing in
+ * peak_t. */
+static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
+                               size_t w0, size_t w1, double *v, sw_passage_features_t *f, double *peak_t,
+                               const pattern_t **bp) {
+  size_t gap = (size_t)ceil(x->opt.axle_min_gap_m / *v * x->rate_hz);
+  size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, peak_t);
+  if (!np) return 0;
+  *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
+  f->speed_mps = *v;
+  f->n_axles = (unsigned)np;
+  for (size_t i = 0; i < np; i++) f->axle_m[i] = *v * (peak_t[i] - peak_t[0]);
+  *bp = closest_pattern(x, np, v, f);
+  return np;
+}
+
+/* Stage 12: whether the train disagrees with the declared one, and the passage's
+ * stages in f: the first axle enters at peak_t[0], the last leaves (axles[np − 1] +
+ * L)/v later. Without axles (np = 0: neither a known train's signature nor the axle
+ * kinks) the passage is kept for what needs no speed (peaks, the free vibration):
+ * no speed (*v NAN), its stages from the activity [ka, kb]. Returns the axle
+ * positions used from here on: the recognised pattern bp's, else the axles found. */
+static const double *passage_stages(sw_passage_features_t *f, const pattern_t *bp, size_t np, size_t ka, size_t kb,
+                                    double Ts, double L, double *v, double *peak_t) {
   f->train_disagrees = f->declared_train[0] && strcmp(f->declared_train, f->train) != 0;
-  /* positions used from here on: the recognised pattern, else the axles found */
   if (np == 0) {
-    /* neither a known train's signature nor the axle kinks: the passage is kept for
-     * what needs no speed (peaks, the free vibration), its stages from the activity */
-    v = NAN;
+    *v = NAN;
     f->speed_mps = NAN;
     f->n_axles = 0;
     f->t_enter_s = (double)ka * Ts;
@@ -1183,35 +1305,25 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   const double *axles = f->train[0] ? bp->axle_m : f->axle_m;
   double t0 = peak_t[0];
   f->t_enter_s = t0;
-  if (np) f->t_leave_s = t0 + (axles[np - 1] + L) / v;
+  if (np) f->t_leave_s = t0 + (axles[np - 1] + L) / *v;
+  return axles;
+}
 
-  /* gross-load index: the mean axle load (kN) that best explains the quasi-static
-   * strain with the model's influence lines, λ = Σ y·E / Σ E² (for a recognised
-   * train the signature fit has made this already); peaks and profiles */
-  const span_infl_t *in = &x->infl[sp->number - 1];
-  size_t f0 = (size_t)fmax(0.0, floor((f->t_enter_s - 0.2) / Ts)), f1 = (size_t)fmin((double)n, ceil((f->t_leave_s + 0.2) / Ts));
-  double sye = 0, see = 0;
+/* Stage 13: per healthy channel its peak quasi-static strain and strain area over
+ * samples [f0, f1), and its profile (the strain with the first axle at each
+ * reference position; the first axle entering at t0, speed v). Without axles (np =
+ * 0) no area and no profile. */
+static void strain_features(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                            size_t n, size_t f0, size_t f1, size_t np, double v, double t0,
+                            sw_passage_features_t *f) {
+  const sw_feature_options_t *o = &x->opt;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  size_t nch = f->n_sensors;
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
-    size_t j = (size_t)x->ch_sensor[c];
-    const double *G = in->G + j * in->n_grid;
     const double *yl = x->yl + c * n;
     double pk = -INFINITY;
-    for (size_t k = f0; k < f1; k++) {
-      pk = fmax(pk, yl[k]);
-      if (have_t || np == 0) continue; /* the signature fit gave the load already; no axles, no load */
-      double tt = (double)k * Ts, E = 0;
-      for (size_t a = 0; a < np; a++) {
-        double uu = v * (tt - t0) - axles[a];
-        double xx = best_dir > 0 ? uu : L - uu;
-        double g = (xx - in->x0) / INFL_STEP_M;
-        if (g < 0 || g > (double)(in->n_grid - 1)) continue;
-        E += at(G, in->n_grid, g);
-      }
-      E *= 1e6; /* microstrain per newton */
-      sye += yl[k] * E;
-      see += E * E;
-    }
+    for (size_t k = f0; k < f1; k++) pk = fmax(pk, yl[k]);
     f->sensor[c].peak_ue = pk;
     /* the strain area over the passage (enter − 0.2 s to leave + 0.2 s) */
     double area = 0;
@@ -1222,55 +1334,177 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       f->profile_ue[p * nch + c] = np ? at(yl, n, kref) : NAN;
     }
   }
-  if (np && st == SW_OK) st = deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
+}
+
+/* Stage 13: NAN peaks, areas and profiles for the faulty channels. */
+static void blank_faulty_channels(sw_passage_features_t *f) {
+  size_t nch = f->n_sensors;
   for (size_t c = 0; c < nch; c++)
     if (f->sensor[c].faulty) {
       f->sensor[c].peak_ue = NAN;
       f->sensor[c].area_ue_s = NAN;
-      for (size_t p = 0; p < o->n_ref; p++) f->profile_ue[p * nch + c] = NAN;
+      for (size_t p = 0; p < f->n_ref; p++) f->profile_ue[p * nch + c] = NAN;
     }
-  if (have_t) {
-    /* the fitted multiple of the recognised train's nominal loads, as a mean axle load */
-    double P = 0;
-    for (size_t a = 0; a < bp->n; a++) P += bp->load_N[a] / (double)bp->n;
-    f->load_index = tr.lambda * P / 1e3;
-  } else {
-    f->load_index = see > 0 ? sye / see / 1e3 : NAN;
-  }
+}
 
-  /* free vibration: the first mode fitted to every healthy channel at once */
+/* The static strain (µε) at the sensor of influence line G of a newton on each of the
+ * np axles (positions axles behind the first) at time tt, the first axle entering at
+ * t0 at speed v in the direction dir. */
+static double axles_unit_strain(const span_infl_t *in, const double *G, const double *axles, size_t np, double v,
+                                double tt, double t0, int dir, double L) {
+  double E = 0;
+  for (size_t a = 0; a < np; a++) {
+    double uu = v * (tt - t0) - axles[a];
+    double xx = dir > 0 ? uu : L - uu;
+    double g = (xx - in->x0) / INFL_STEP_M;
+    if (g < 0 || g > (double)(in->n_grid - 1)) continue;
+    E += at(G, in->n_grid, g);
+  }
+  E *= 1e6; /* microstrain per newton */
+  return E;
+}
+
+/* Stage 13, axles from the kinks: the gross-load index, the mean axle load (kN) that
+ * best explains the quasi-static strain over samples [f0, f1) with the model's
+ * influence lines, λ = Σ y·E / Σ E²; NAN if nothing explains it. */
+static double kink_load_index(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                              size_t n, size_t f0, size_t f1, const double *axles, size_t np, double v, double t0,
+                              int dir) {
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double sye = 0, see = 0;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    size_t j = (size_t)x->ch_sensor[c];
+    const double *G = in->G + j * in->n_grid;
+    const double *yl = x->yl + c * n;
+    for (size_t k = f0; k < f1; k++) {
+      double tt = (double)k * Ts;
+      double E = axles_unit_strain(in, G, axles, np, v, tt, t0, dir, L);
+      sye += yl[k] * E;
+      see += E * E;
+    }
+  }
+  return see > 0 ? sye / see / 1e3 : NAN;
+}
+
+/* Stage 13, a train recognised by its signature: the gross-load index from the fitted
+ * multiple lambda of its nominal loads (bp), as a mean axle load (kN). */
+static double signature_load_index(const pattern_t *bp, double lambda) {
+  double P = 0;
+  for (size_t a = 0; a < bp->n; a++) P += bp->load_N[a] / (double)bp->n;
+  return lambda * P / 1e3;
+}
+
+/* Stage 14: the free vibration after the train leaves (f->t_leave_s): the first mode
+ * fitted to every healthy channel at once — f1, damping, the mode shape, its SNR and
+ * whether it is too weak to trust. */
+static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
+                           sw_passage_features_t *f) {
+  const sw_feature_options_t *o = &x->opt;
+  double Ts = 1.0 / x->rate_hz;
+  size_t nch = f->n_sensors;
   size_t k0 = (size_t)ceil((f->t_leave_s + o->free_skip_s) / Ts), nf = (size_t)(o->free_s / Ts);
   if (k0 + nf > n) nf = k0 < n ? n - k0 : 0;
   f->f1_hz = f->damping_ratio = NAN;
   f->free_snr_db = -INFINITY;
   f->free_weak = true;
   for (size_t c = 0; c < nch; c++) f->sensor[c].mode_amp = f->sensor[c].mode_phase_rad = NAN;
-  if ((double)nf * Ts >= 1.0) {
-    /* the view strides over the channel-major buffer; when some channels are
-     * faulty the healthy ones are packed side by side first */
-    sw_signal_view_t view = {x->y + k0, nf, nh, 1, n, x->rate_hz};
-    if (nh != nch) {
-      for (size_t q = 0; q < nh; q++) memcpy(x->kink + q * nf, x->y + chs[q] * n + k0, nf * sizeof(double));
-      view = (sw_signal_view_t){x->kink, nf, nh, 1, nf, x->rate_hz};
-    }
-    double f1m = sp->freq_hz[0];
-    sw_dsfit_result_t res;
-    sw_ctx_t fctx;
-    sw_ctx_init(&fctx);
-    if (sw_dsfit_run(&fctx, x->fit, &view, 0.6 * f1m, 1.6 * f1m, &res) == SW_OK) {
-      f->f1_hz = res.freq_hz;
-      f->damping_ratio = res.zeta;
-      double a2 = 0;
-      for (size_t q = 0; q < nh; q++) {
-        f->sensor[chs[q]].mode_amp = res.amplitude[q];
-        f->sensor[chs[q]].mode_phase_rad = res.phase_rad[q];
-        a2 += res.amplitude[q] * res.amplitude[q];
-      }
-      double snr = res.rms_residual > 0 ? sqrt(a2) / res.rms_residual : INFINITY;
-      f->free_snr_db = 20 * log10(snr);
-      f->free_weak = !(snr >= o->free_min_snr) || res.freq_at_bound || res.zeta_at_bound;
-    }
+  if (!((double)nf * Ts >= 1.0)) return;
+  /* the view strides over the channel-major buffer; when some channels are
+   * faulty the healthy ones are packed side by side first */
+  sw_signal_view_t view = {x->y + k0, nf, nh, 1, n, x->rate_hz};
+  if (nh != nch) {
+    for (size_t q = 0; q < nh; q++) memcpy(x->kink + q * nf, x->y + chs[q] * n + k0, nf * sizeof(double));
+    view = (sw_signal_view_t){x->kink, nf, nh, 1, nf, x->rate_hz};
   }
+  double f1m = sp->freq_hz[0];
+  sw_dsfit_result_t res;
+  sw_ctx_t fctx;
+  sw_ctx_init(&fctx);
+  if (sw_dsfit_run(&fctx, x->fit, &view, 0.6 * f1m, 1.6 * f1m, &res) != SW_OK) return;
+  f->f1_hz = res.freq_hz;
+  f->damping_ratio = res.zeta;
+  double a2 = 0;
+  for (size_t q = 0; q < nh; q++) {
+    f->sensor[chs[q]].mode_amp = res.amplitude[q];
+    f->sensor[chs[q]].mode_phase_rad = res.phase_rad[q];
+    a2 += res.amplitude[q] * res.amplitude[q];
+  }
+  double snr = res.rms_residual > 0 ? sqrt(a2) / res.rms_residual : INFINITY;
+  f->free_snr_db = 20 * log10(snr);
+  f->free_weak = !(snr >= o->free_min_snr) || res.freq_at_bound || res.zeta_at_bound;
+}
+
+/* The features of a failed extraction and its list of healthy channels freed; st. */
+static sw_status_t discard(sw_passage_features_t *f, size_t *chs, sw_status_t st) {
+  free(chs);
+  sw_features_destroy(f);
+  return st;
+}
+
+sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
+                                sw_period_unit_t period_unit, sw_passage_features_t **out) {
+  *out = NULL;
+  const sw_feature_options_t *o = &x->opt;
+  const sw_span_model_t *sp = NULL;
+  sw_status_t st = check_record(ctx, x, r, &sp);
+  if (st != SW_OK) return st;
+  size_t n = r->n_samples, nch = r->n_channels;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  sw_passage_features_t *f = NULL;
+  st = new_passage_features(ctx, o, r, period_unit, &f);
+  if (st != SW_OK) return st;
+
+  /* the healthy channels, the passage in the record, the strain less its trend and
+   * low-passed */
+  size_t *chs = NULL, nh = 0, ka = 0, kb = 0;
+  st = healthy_channels(ctx, o, f, screen_channels(x, r, f), &chs, &nh);
+  if (st == SW_OK) st = find_passage(ctx, x, sp, chs, nh, n, &ka, &kb);
+  if (st == SW_OK) st = remove_trend(ctx, x, chs, nh, n, ka, kb);
+  if (st == SW_OK) st = quasi_static_strain(ctx, x, chs, nh, n, ka, kb);
+  if (st != SW_OK) return discard(f, chs, st);
+
+  /* the train by its signature: every known train's quasi-static strain fitted to
+   * the record; a good fit gives the train, its speed and entry time at once; else
+   * the speed and direction from the axle kinks */
+  size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0, w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
+  tresult_t tr;
+  template_search(x, sp, chs, nh, n, ka, kb, &tr);
+  int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
+  double v = tr.v;
+  int dir = tr.dir;
+  if (!have_t) {
+    st = kink_signals(ctx, x, sp, chs, nh, n);
+    if (st != SW_OK) return discard(f, chs, st);
+    v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
+  }
+  travel_distances(x, sp, nch, dir);
+  f->speed_mps = v;
+  f->direction = dir;
+
+  /* the axles and the train, the passage's stages */
+  double peak_t[SW_MAX_AXLES * 2];
+  const pattern_t *bp = NULL;
+  size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
+                     : axles_from_kinks(x, sp, chs, nh, n, w0, w1, &v, f, peak_t, &bp);
+  const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
+  double t0 = peak_t[0];
+
+  /* peaks, areas, profiles, the largest deflection and the gross-load index over the
+   * passage (enter − 0.2 s to leave + 0.2 s) */
+  size_t f0 = (size_t)fmax(0.0, floor((f->t_enter_s - 0.2) / Ts)), f1 = (size_t)fmin((double)n, ceil((f->t_leave_s + 0.2) / Ts));
+  strain_features(x, sp, chs, nh, n, f0, f1, np, v, t0, f);
+  /* not checked: an allocation failure there leaves d_max NAN (as before the stages
+   * were split out of this function) */
+  if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
+  blank_faulty_channels(f);
+  if (have_t)
+    f->load_index = signature_load_index(bp, tr.lambda);
+  else
+    f->load_index = np ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir) : NAN;
+
+  free_vibration(x, sp, chs, nh, n, f);
   free(chs);
   *out = f;
   return SW_OK;
