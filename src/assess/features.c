@@ -564,6 +564,132 @@ typedef struct tresult {
   double floor;                 /* the share noise alone would leave */
 } tresult_t;
 
+/* The direction from the onset of the passage at sample ka: while the first axle is
+ * near its entry bearing the strain at a section grows with its distance from the
+ * far bearing, so the sensors on the entry side rise first. 0 up, 1 down; -1 when it
+ * cannot be told (sensors only mid-span: both directions are tried). */
+static int onset_direction(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, size_t ka) {
+  const double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  int dir_only = -1;
+  size_t kend = ka + (size_t)(ONSET_S / Ts) < n ? ka + (size_t)(ONSET_S / Ts) : n;
+  double e1 = 0, e3 = 0;
+  size_t n1 = 0, n3 = 0;
+  for (size_t q = 0; q < nh; q++) {
+    double xs = sp->sensors[x->ch_sensor[chs[q]]]->x_m, acc = 0;
+    for (size_t k = ka; k < kend; k++) acc += x->yl[chs[q] * n + k];
+    if (xs < L / 3) e1 += acc, n1++;
+    if (xs > 2 * L / 3) e3 += acc, n3++;
+  }
+  if (n1 >= 2 && n3 >= 2) {
+    e1 /= (double)n1;
+    e3 /= (double)n3;
+    if (e1 > 1.5 * e3 && e1 > 0) dir_only = 0;
+    if (e3 > 1.5 * e1 && e3 > 0) dir_only = 1;
+  }
+  return dir_only;
+}
+
+/* A candidate of the coarse signature search: pattern, direction (0 up, 1 down),
+ * speed, entry time and the fit's objective. */
+typedef struct tcand {
+  size_t p;
+  int d;
+  double v, t0, C;
+} tcand_t;
+
+/* The coarse grid of one pattern p and direction d (the fit fd) around the speed v0
+ * from the passage's duration and the onset time ta, kept in best[0] (the best) and
+ * best[1] (the best of another pattern or direction). A quick look first (the speed
+ * from the duration, five entry times): a pattern far below the second best so far
+ * is not searched further. */
+static void coarse_pattern_scan(tfit_t *fd, size_t p, int d, double v0, double ta, tcand_t best[2]) {
+  double quick = 0;
+  for (int it = -4; it <= 8; it += 3) quick = fmax(quick, tfit_eval(fd, v0, ta + 0.02 * it, NULL, NULL));
+  if (best[1].C > 0 && quick < QUICK_REJECT * best[1].C) return;
+  for (int iv = -5; iv <= 5; iv++) { /* v0 from the duration is within a few % */
+    double v = v0 * (1 + 0.02 * iv);
+    for (int it = -5; it <= 10; it++) {
+      double t0 = ta + 0.02 * it;
+      double C = tfit_eval(fd, v, t0, NULL, NULL);
+      tcand_t c = {p, d, v, t0, C};
+      if (C > best[0].C) {
+        if (best[0].p != p || best[0].d != d) best[1] = best[0];
+        best[0] = c;
+      } else if (C > best[1].C && (best[0].p != p || best[0].d != d)) {
+        best[1] = c;
+      }
+    }
+  }
+}
+
+/* The variance of the quiet record before the passage at sample ka (low-passed, per
+ * channel about its mean, averaged over the nh channels); 0 if too short. */
+static double quiet_variance(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t ka) {
+  const double Ts = 1.0 / x->rate_hz;
+  size_t qe = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : 0;
+  size_t qb = ka > (size_t)(LP_BEFORE_S / Ts) ? ka - (size_t)(LP_BEFORE_S / Ts) : 0;
+  /* the low-passed window starts LP_BEFORE_S before the passage; skip the
+   * filter's start-up there */
+  qb += (qe - qb) / 4;
+  double var = 0;
+  if (qe > qb + 10) {
+    for (size_t q = 0; q < nh; q++) {
+      const double *y = x->yl + chs[q] * n;
+      double m1 = 0, m2 = 0;
+      for (size_t k = qb; k < qe; k++) m1 += y[k];
+      m1 /= (double)(qe - qb);
+      for (size_t k = qb; k < qe; k++) m2 += (y[k] - m1) * (y[k] - m1);
+      var += m2 / (double)(qe - qb) / (double)nh;
+    }
+  }
+  return var;
+}
+
+/* The candidate b refined by NLopt (BOBYQA, speed within ±4 %, entry time within
+ * ±0.05 s) with all sensors (the fit fd), judged over every sample, and kept in res
+ * if it leaves less of the strain unexplained than what res holds; ka: the
+ * passage's start (for the noise floor). */
+static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t *b, size_t ka, tresult_t *res) {
+  size_t nh = fd->nch;
+  double xx[2] = {b->v, b->t0};
+  double lb[2] = {b->v * 0.96, b->t0 - 0.05}, ub[2] = {b->v * 1.04, b->t0 + 0.05};
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 2);
+  double val = 0;
+  if (opt) {
+    nlopt_set_max_objective(opt, tfit_nlopt, fd);
+    nlopt_set_lower_bounds(opt, lb);
+    nlopt_set_upper_bounds(opt, ub);
+    nlopt_set_xtol_rel(opt, FIT_XTOL);
+    nlopt_set_maxeval(opt, FIT_MAXEVAL);
+    double dx[2] = {b->v * 0.005, 0.005};
+    nlopt_set_initial_step(opt, dx);
+    if (nlopt_optimize(opt, xx, &val) < 0) xx[0] = b->v, xx[1] = b->t0;
+    nlopt_destroy(opt);
+  }
+  double lam, yy;
+  fd->step = 1;
+  double C = tfit_eval(fd, xx[0], xx[1], &lam, &yy);
+  /* noise floor: the quiet record's variance (low-passed, first mode removed,
+   * nh − 1 degrees of freedom per instant) over the samples fitted */
+  double var = quiet_variance(x, fd->chs, nh, fd->n, ka);
+  double floor_share = yy > 0 ? var * (double)(nh > 1 ? nh - 1 : 1) * (double)(fd->k1 - fd->k0) / yy : 0;
+  double full = yy > 0 ? 1 - C / yy : INFINITY;
+  double rs[SW_LOCATE_MAX_SENSORS], ys[SW_LOCATE_MAX_SENSORS];
+  double resid = nh <= SW_LOCATE_MAX_SENSORS ? tfit_trimmed_resid(fd, xx[0], xx[1], lam, rs, ys) : full;
+  if (full < res->full) {
+    res->full = full;
+    res->found = 1;
+    res->pattern = b->p;
+    res->dir = b->d == 0 ? 1 : -1;
+    res->v = xx[0];
+    res->t0 = xx[1];
+    res->lambda = lam;
+    res->resid = resid;
+    res->floor = floor_share;
+  }
+}
+
 /* Fits every known train's signature to the low-passed strain: a coarse grid in
  * speed (from the passage's duration) and entry time (from its onset) on a few
  * sensors at a low rate, then NLopt (BOBYQA) on the best two with all sensors. */
@@ -583,32 +709,8 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
   mode_unit(x, sp, chs, nh, uall);
   double a0 = sp->overhang_start_m + sp->overhang_end_m;
   size_t coarse_step = (size_t)(x->rate_hz / COARSE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / COARSE_RATE_HZ) : 1;
-  /* direction: while the first axle is near its entry bearing the strain at a
-   * section grows with its distance from the far bearing, so the sensors on the
-   * entry side rise first; with sensors only mid-span both directions are tried */
-  int dir_only = -1;
-  {
-    size_t kend = ka + (size_t)(ONSET_S / Ts) < n ? ka + (size_t)(ONSET_S / Ts) : n;
-    double e1 = 0, e3 = 0;
-    size_t n1 = 0, n3 = 0;
-    for (size_t q = 0; q < nh; q++) {
-      double xs = sp->sensors[x->ch_sensor[chs[q]]]->x_m, acc = 0;
-      for (size_t k = ka; k < kend; k++) acc += x->yl[chs[q] * n + k];
-      if (xs < L / 3) e1 += acc, n1++;
-      if (xs > 2 * L / 3) e3 += acc, n3++;
-    }
-    if (n1 >= 2 && n3 >= 2) {
-      e1 /= (double)n1;
-      e3 /= (double)n3;
-      if (e1 > 1.5 * e3 && e1 > 0) dir_only = 0;
-      if (e3 > 1.5 * e1 && e3 > 0) dir_only = 1;
-    }
-  }
-  struct cand {
-    size_t p;
-    int d;
-    double v, t0, C;
-  } best[2] = {{0, 0, 0, 0, -1}, {0, 0, 0, 0, -1}};
+  int dir_only = onset_direction(x, sp, chs, nh, n, ka);
+  tcand_t best[2] = {{0, 0, 0, 0, -1}, {0, 0, 0, 0, -1}};
   for (size_t p = 0; p < x->n_pat; p++) {
     const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + p];
     if (!t->H[0]) continue;
@@ -617,25 +719,7 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
     for (int d = 0; d < 2; d++) {
       if (dir_only >= 0 && d != dir_only) continue;
       tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0};
-      /* a quick look first (the speed from the duration, five entry times): a
-       * pattern far below the best so far is not searched further */
-      double quick = 0;
-      for (int it = -4; it <= 8; it += 3) quick = fmax(quick, tfit_eval(&fd, v0, ta + 0.02 * it, NULL, NULL));
-      if (best[1].C > 0 && quick < QUICK_REJECT * best[1].C) continue;
-      for (int iv = -5; iv <= 5; iv++) { /* v0 from the duration is within a few % */
-        double v = v0 * (1 + 0.02 * iv);
-        for (int it = -5; it <= 10; it++) {
-          double t0 = ta + 0.02 * it;
-          double C = tfit_eval(&fd, v, t0, NULL, NULL);
-          struct cand c = {p, d, v, t0, C};
-          if (C > best[0].C) {
-            if (best[0].p != p || best[0].d != d) best[1] = best[0];
-            best[0] = c;
-          } else if (C > best[1].C && (best[0].p != p || best[0].d != d)) {
-            best[1] = c;
-          }
-        }
-      }
+      coarse_pattern_scan(&fd, p, d, v0, ta, best);
     }
   }
   for (int b = 0; b < 2; b++) {
@@ -643,57 +727,7 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
     const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + best[b].p];
     size_t fine = (size_t)(x->rate_hz / FINE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / FINE_RATE_HZ) : 1;
     tfit_t fd = {t, best[b].d, chs, nh, x->ch_sensor, x->yl, uall, n, k0, k1, fine, Ts, 0};
-    double xx[2] = {best[b].v, best[b].t0};
-    double lb[2] = {best[b].v * 0.96, best[b].t0 - 0.05}, ub[2] = {best[b].v * 1.04, best[b].t0 + 0.05};
-    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 2);
-    double val = 0;
-    if (opt) {
-      nlopt_set_max_objective(opt, tfit_nlopt, &fd);
-      nlopt_set_lower_bounds(opt, lb);
-      nlopt_set_upper_bounds(opt, ub);
-      nlopt_set_xtol_rel(opt, FIT_XTOL);
-      nlopt_set_maxeval(opt, FIT_MAXEVAL);
-      double dx[2] = {best[b].v * 0.005, 0.005};
-      nlopt_set_initial_step(opt, dx);
-      if (nlopt_optimize(opt, xx, &val) < 0) xx[0] = best[b].v, xx[1] = best[b].t0;
-      nlopt_destroy(opt);
-    }
-    double lam, yy;
-    fd.step = 1;
-    double C = tfit_eval(&fd, xx[0], xx[1], &lam, &yy);
-    /* noise floor: the quiet record's variance (low-passed, first mode removed,
-     * nh − 1 degrees of freedom per instant) over the samples fitted */
-    size_t qe = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : 0;
-    size_t qb = ka > (size_t)(LP_BEFORE_S / Ts) ? ka - (size_t)(LP_BEFORE_S / Ts) : 0;
-    /* the low-passed window starts LP_BEFORE_S before the passage; skip the
-     * filter's start-up there */
-    qb += (qe - qb) / 4;
-    double var = 0;
-    if (qe > qb + 10) {
-      for (size_t q = 0; q < nh; q++) {
-        const double *y = x->yl + chs[q] * n;
-        double m1 = 0, m2 = 0;
-        for (size_t k = qb; k < qe; k++) m1 += y[k];
-        m1 /= (double)(qe - qb);
-        for (size_t k = qb; k < qe; k++) m2 += (y[k] - m1) * (y[k] - m1);
-        var += m2 / (double)(qe - qb) / (double)nh;
-      }
-    }
-    double floor_share = yy > 0 ? var * (double)(nh > 1 ? nh - 1 : 1) * (double)(k1 - k0) / yy : 0;
-    double full = yy > 0 ? 1 - C / yy : INFINITY;
-    double rs[SW_LOCATE_MAX_SENSORS], ys[SW_LOCATE_MAX_SENSORS];
-    double resid = nh <= SW_LOCATE_MAX_SENSORS ? tfit_trimmed_resid(&fd, xx[0], xx[1], lam, rs, ys) : full;
-    if (full < res->full) {
-      res->full = full;
-      res->found = 1;
-      res->pattern = best[b].p;
-      res->dir = best[b].d == 0 ? 1 : -1;
-      res->v = xx[0];
-      res->t0 = xx[1];
-      res->lambda = lam;
-      res->resid = resid;
-      res->floor = floor_share;
-    }
+    refine_candidate(x, &fd, &best[b], ka, res);
   }
 }
 
