@@ -188,6 +188,21 @@ static double infl_at(const span_infl_t *in, size_t j, double xx) {
   return G[i] + fr * (G[i + 1] - G[i]);
 }
 
+/* The signature H (t->n_grid values) of the pattern pt at sensor j of span s (its
+ * influence lines in) for the direction d (0 up, 1 down), in microstrain. */
+static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt, const tmpl_t *t,
+                          size_t j, int d, double *H) {
+  for (size_t g = 0; g < t->n_grid; g++) {
+    double u = t->u0 + (double)g * TMPL_STEP_M, acc = 0;
+    for (size_t a = 0; a < pt->n; a++) {
+      double ua = u - pt->axle_m[a];
+      if (ua < t->u0 || ua > s->span_m - t->u0) continue;
+      acc += pt->load_N[a] * infl_at(in, j, d == 0 ? ua : s->span_m - ua);
+    }
+    H[g] = acc * 1e6; /* microstrain */
+  }
+}
+
 static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
   const sw_bridge_model_t *m = x->model;
   x->tm = sw_calloc(ctx, m->n_spans * (x->n_pat ? x->n_pat : 1), sizeof *x->tm);
@@ -205,18 +220,7 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
       for (int d = 0; d < 2; d++) {
         t->H[d] = sw_calloc(ctx, s->n_sensors * t->n_grid, sizeof(double));
         if (!t->H[d]) return SW_ENOMEM;
-        for (size_t j = 0; j < s->n_sensors; j++) {
-          double *H = t->H[d] + j * t->n_grid;
-          for (size_t g = 0; g < t->n_grid; g++) {
-            double u = t->u0 + (double)g * TMPL_STEP_M, acc = 0;
-            for (size_t a = 0; a < pt->n; a++) {
-              double ua = u - pt->axle_m[a];
-              if (ua < t->u0 || ua > s->span_m - t->u0) continue;
-              acc += pt->load_N[a] * infl_at(in, j, d == 0 ? ua : s->span_m - ua);
-            }
-            H[g] = acc * 1e6; /* microstrain */
-          }
-        }
+        for (size_t j = 0; j < s->n_sensors; j++) signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
       }
     }
   }

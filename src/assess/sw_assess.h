@@ -48,7 +48,8 @@ void sw_extractor_destroy(sw_extractor_t *x);
 /* Checks a record against the configuration and extracts its features. A record
  * that cannot be used is SW_EDATA with the reason in ctx (file-less: the caller
  * prefixes the file). Faulty channels are marked in the features, not rejected,
- * as long as enough sensors remain. *out is the caller's (sw_features_destroy). */
+ * as long as enough sensors remain. *out is the caller's (sw_features_destroy). The
+ * features' type is sw_io.h's: the archive (io, below assess) stores it. */
 sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
                                 sw_period_unit_t period_unit, sw_passage_features_t **out);
 

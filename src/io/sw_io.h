@@ -90,7 +90,13 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
  * writer does not hang the caller). */
 sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char **data, size_t *len);
 
-/* ---- passage features: computed once at ingest (assess module), archived here ---- */
+/* ---- passage features: computed once at ingest (assess module), archived here ----
+ * The type and its create/destroy live here, with the archive that stores them and
+ * reads them back (sw_archive_put_passage, sw_archive_get_passages), and not with
+ * the extraction (sw_extract_features, sw_assess.h): the modules are layered core →
+ * config → model → sim → io → signal → assess → ..., io may not depend on assess, so
+ * the type must live at or below io. This header is its one owner; assess includes
+ * it and fills the features (src/assess/features.c). */
 
 #define SW_MAX_AXLES 128
 #define SW_MAX_REF_POSITIONS 8
