@@ -319,407 +319,472 @@ static int next_line(const char **p, const char *end, const char **b, const char
   return 1;
 }
 
+/* ---- the stages of sw_record_parse_csv ---- */
+
+/* Where the reading stands: the bytes not yet read, the number of the last line
+ * read and whether that line had a line end. */
+typedef struct cursor {
+  const char *p, *end;
+  size_t line;
+  int nl;
+} cursor_t;
+
+/* One line [b, e) of the file, its number and whether it had a line end. */
+typedef struct text_line {
+  const char *b, *e;
+  size_t no;
+  int nl;
+} text_line_t;
+
+/* The column line resolved: which field is the time (time_idx, role -1), which
+ * are channels (role = channel index, scale = factor to microstrain, ids). */
+typedef struct colmap {
+  size_t line; /* the column line's number */
+  size_t ncol, nch, time_idx;
+  int *role;
+  double *scale;
+  char (*ids)[SW_ID_MAX];
+} colmap_t;
+
+static void colmap_free(colmap_t *cm) {
+  free(cm->ids);
+  free(cm->role);
+  free(cm->scale);
+}
+
+static int cursor_next(cursor_t *cur, text_line_t *ln) {
+  if (!next_line(&cur->p, cur->end, &ln->b, &ln->e, &cur->nl)) return 0;
+  ln->no = ++cur->line;
+  ln->nl = cur->nl;
+  return 1;
+}
+
+static bool has_prefix(const char *b, const char *e, const char *prefix, size_t pre) {
+  return pre && (size_t)(e - b) >= pre && memcmp(b, prefix, pre) == 0;
+}
+
+/* An empty file or one with a NUL byte is not a text record. */
+static sw_status_t check_text(const parser_t *ps, const char *data, size_t len) {
+  if (len == 0) return perr(ps, 0, 0, "empty file, expected a strain record");
+  const char *z = memchr(data, '\0', len);
+  if (!z) return SW_OK;
+  size_t line = 1;
+  for (const char *p = data; p < z; p++) line += *p == '\n';
+  return perr(ps, line, 0, "NUL byte: binary data, expected a text CSV record");
+}
+
+/* Header lines (comment lines and the dialect's plain header lines) into kv, up to
+ * the column line, which it gives in *col. */
+static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *kv, text_line_t *col) {
+  const sw_dialect_t *d = ps->d;
+  size_t pre = strlen(d->comment_prefix);
+  unsigned plain_headers = 0;
+  text_line_t ln;
+  while (cursor_next(cur, &ln)) {
+    bool comment = has_prefix(ln.b, ln.e, d->comment_prefix, pre);
+    /* the column line's length is checked after its columns are counted, which
+     * gives the clearer message */
+    bool header_line = comment || plain_headers < d->header_lines;
+    if (header_line && (size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
+      return perr(ps, ln.no, 0, "header line of %zu bytes%s, expected lines of at most %zu bytes",
+                  (size_t)(ln.e - ln.b), ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+    if (comment) {
+      kv_parse_line(kv, ln.b + pre, ln.e, ln.no);
+      continue;
+    }
+    if (plain_headers < d->header_lines) {
+      plain_headers++;
+      kv_parse_line(kv, ln.b, ln.e, ln.no);
+      continue;
+    }
+    if (ln.b == ln.e) continue; /* blank line before the columns */
+    *col = ln;
+    return SW_OK;
+  }
+  return perr(ps, cur->line, 0, "no column line: the file ends after %zu header lines, expected \"%s,SENSOR,...\" and "
+                                "data",
+              cur->line, d->time_column[0] ? d->time_column : "SENSOR");
+}
+
+/* The sidecar's "key: value" lines, after the file's own header fields (which are
+ * found first). */
+static void read_sidecar(kvs_t *kv, const sw_dialect_t *d, const char *sidecar, size_t sidecar_len) {
+  if (!sidecar) return;
+  size_t pre = strlen(d->comment_prefix);
+  const char *sp = sidecar, *se = sidecar + sidecar_len, *sb, *sen;
+  int snl;
+  size_t sl = 0;
+  while (next_line(&sp, se, &sb, &sen, &snl)) {
+    sl++;
+    const char *x = sb;
+    if (has_prefix(sb, sen, d->comment_prefix, pre)) x += pre;
+    kv_parse_line(kv, x, sen, sl);
+  }
+}
+
+/* "name [unit]": cuts the unit off name into unit (left empty without one). */
+static void split_name_unit(char *name, char *unit, size_t unit_size) {
+  char *lb = strrchr(name, '[');
+  char *rb = lb ? strchr(lb, ']') : NULL;
+  if (!lb || !rb || rb[1] != '\0') return;
+  *rb = '\0';
+  snprintf(unit, unit_size, "%s", lb + 1);
+  *lb = '\0';
+  const char *nb = name, *ne = name + strlen(name);
+  trim(&nb, &ne);
+  memmove(name, nb, (size_t)(ne - nb));
+  name[ne - nb] = '\0';
+}
+
+/* The sensor a column name stands for: the name itself, or through the dialect's
+ * column map (NULL when the map does not have it). */
+static const char *column_sensor(const sw_dialect_t *d, const char *name) {
+  if (!d->columns) return name;
+  const char *sensor = NULL;
+  for (size_t k = 0; k < d->n_columns; k++)
+    if (strcmp(d->columns[k].column, name) == 0) sensor = d->columns[k].sensor;
+  return sensor;
+}
+
+/* Column c, the field [fb, fe) of the column line col: the time column or the
+ * next channel. */
+static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const char *fb, const char *fe,
+                              const text_line_t *col) {
+  const sw_dialect_t *d = ps->d;
+  char name[256], unit[64] = "";
+  copy_field(name, sizeof name, fb, fe);
+  if (d->unit_in_names) split_name_unit(name, unit, sizeof unit);
+  size_t colpos = (size_t)(fb - col->b) + 1;
+  if (!name[0]) return perr(ps, col->no, colpos, "column %zu has no name, expected a sensor id", c + 1);
+  if (d->time_column[0] && strcmp(name, d->time_column) == 0) {
+    if (cm->time_idx != (size_t)-1) return perr(ps, col->no, colpos, "time column '%s' appears twice", name);
+    cm->time_idx = c;
+    cm->role[c] = -1;
+    return SW_OK;
+  }
+  const char *sensor = column_sensor(d, name);
+  if (!sensor)
+    return perr(ps, col->no, colpos, "unknown column '%s': not in dialect %s's column map", name, d->name);
+  if (strlen(sensor) >= SW_ID_MAX)
+    return perr(ps, col->no, colpos, "column name '%.32s...' too long for a sensor id", sensor);
+  for (size_t k = 0; k < cm->nch; k++)
+    if (strcmp(cm->ids[k], sensor) == 0)
+      return perr(ps, col->no, colpos, "sensor '%s' appears twice in the columns", sensor);
+  sw_unit_t u = d->unit;
+  if (unit[0] && unit_parse(unit, &u) != 0)
+    return perr(ps, col->no, colpos, "column '%s': unknown unit [%s], expected microstrain/ue, strain or nanostrain",
+                name, unit);
+  cm->scale[c] = unit_factor(u);
+  memcpy(cm->ids[cm->nch], sensor, strlen(sensor) + 1); /* length checked above */
+  cm->role[c] = (int)cm->nch++;
+  return SW_OK;
+}
+
+/* The column line col into the column map cm (which the caller frees, also on
+ * failure). */
+static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colmap_t *cm) {
+  const sw_dialect_t *d = ps->d;
+  cm->line = col->no;
+  cm->time_idx = (size_t)-1;
+  size_t ncol = split(col->b, col->e, d->delimiter, NULL, NULL, 0);
+  if (ncol > SW_RECORD_MAX_CHANNELS + 1)
+    return perr(ps, col->no, 0, "%zu columns, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
+  if ((size_t)(col->e - col->b) > SW_RECORD_MAX_LINE_BYTES)
+    return perr(ps, col->no, 0, "column line of %zu bytes%s, expected lines of at most %zu bytes",
+                (size_t)(col->e - col->b), col->nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+  cm->ncol = ncol;
+  const char **fb = sw_calloc(ps->ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ps->ctx, ncol + 1, sizeof *fe);
+  cm->role = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->role);
+  cm->scale = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->scale);
+  cm->ids = sw_calloc(ps->ctx, ncol, SW_ID_MAX);
+  sw_status_t st = SW_OK;
+  if (!fb || !fe || !cm->role || !cm->scale || !cm->ids) st = SW_ENOMEM;
+  if (st == SW_OK) split(col->b, col->e, d->delimiter, fb, fe, ncol);
+  for (size_t c = 0; st == SW_OK && c < ncol; c++) st = map_column(ps, cm, c, fb[c], fe[c], col);
+  free(fb);
+  free(fe);
+  if (st == SW_OK && cm->nch == 0)
+    st = perr(ps, col->no, 0, "no strain columns, expected at least one sensor column");
+  return st;
+}
+
+/* The header fields that bear on the whole file: its unit (unless the column names
+ * carry units) and, in the strainwatch dialect, the format version. */
+static sw_status_t apply_file_header(const parser_t *ps, const kvs_t *kv, colmap_t *cm) {
+  const sw_dialect_t *d = ps->d;
+  const kv_t *k_unit = kv_find(kv, "unit");
+  sw_unit_t file_unit = d->unit;
+  if (k_unit && !d->unit_in_names) {
+    if (unit_parse(k_unit->value, &file_unit) != 0)
+      return perr(ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain", k_unit->value);
+    for (size_t c = 0; c < cm->ncol; c++)
+      if (cm->role[c] >= 0) cm->scale[c] = unit_factor(file_unit);
+  }
+  if (strcmp(d->name, "strainwatch-record 1") != 0) return SW_OK;
+  const kv_t *fmt = kv_find(kv, "strainwatch-record");
+  if (!fmt)
+    return perr(ps, 1, 0, "missing header field 'strainwatch-record', expected \"# strainwatch-record: 1\" first");
+  if (strcmp(fmt->value, "1") != 0)
+    return perr(ps, fmt->line, 0, "strainwatch-record: '%s', this program reads version 1", fmt->value);
+  return SW_OK;
+}
+
+/* A field [fb, q) of data line ln that is not a finite number (kind). */
+static sw_status_t cell_error(const parser_t *ps, const colmap_t *cm, const text_line_t *ln, size_t c,
+                              const char *fb, const char *q, num_kind_t kind) {
+  const sw_dialect_t *d = ps->d;
+  char cell[40];
+  copy_field(cell, sizeof cell, fb, q);
+  const char *what = cm->role[c] == -1 ? d->time_column : cm->ids[cm->role[c]];
+  size_t colpos = (size_t)(fb - ln->b) + 1;
+  if (kind == NUM_NAN || kind == NUM_INF)
+    return perr(ps, ln->no, colpos, "%s: %s, expected a finite number", what, kind == NUM_NAN ? "NaN" : "infinite value");
+  return perr(ps, ln->no, colpos, "%s: '%s' is not a number, expected a number with '%c' as decimal separator", what,
+              cell, d->decimal);
+}
+
+/* Data line ln with another number of fields than the column line. */
+static sw_status_t field_count_error(const parser_t *ps, const colmap_t *cm, const text_line_t *ln) {
+  size_t n = split(ln->b, ln->e, ps->d->delimiter, NULL, NULL, 0);
+  if (!ln->nl && n < cm->ncol)
+    return perr(ps, ln->no, (size_t)(ln->e - ln->b) + 1,
+                "truncated: the last line has %zu of %zu columns and no line end (file cut short?)", n, cm->ncol);
+  return perr(ps, ln->no, 0, "%zu columns, expected %zu as in the column line %zu", n, cm->ncol, cm->line);
+}
+
+/* One data line: its strains into row (in microstrain), its time into *t. One
+ * pass: each field parsed where it stands; a count that does not match is worked
+ * out again in full for the message. */
+static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const text_line_t *ln, double *row,
+                                   double *t) {
+  const char *fp = ln->b, *e = ln->e;
+  for (size_t c = 0; c < cm->ncol; c++) {
+    const char *q = memchr(fp, ps->d->delimiter, (size_t)(e - fp));
+    if (!q) q = e;
+    if ((c + 1 < cm->ncol && q == e) || (c + 1 == cm->ncol && q != e)) return field_count_error(ps, cm, ln);
+    double v = 0;
+    num_kind_t kind = parse_number(fp, q, ps->d->decimal, &v);
+    if (kind != NUM_OK) return cell_error(ps, cm, ln, c, fp, q, kind);
+    if (cm->role[c] == -1) {
+      *t = v;
+    } else {
+      row[cm->role[c]] = v * cm->scale[c];
+      if (!isfinite(row[cm->role[c]])) { /* a finite number in strain, beyond any double in microstrain */
+        char cell[40];
+        copy_field(cell, sizeof cell, fp, q);
+        return perr(ps, ln->no, (size_t)(fp - ln->b) + 1, "%s: '%s' is out of range in microstrain, expected a strain",
+                    cm->ids[cm->role[c]], cell);
+      }
+    }
+    fp = q + 1;
+  }
+  return SW_OK;
+}
+
+/* The record sized for the lines left after the column line, with its channels
+ * named, and the time column's array when there is one (both freed by the caller,
+ * also on failure). */
+static sw_status_t create_record(const parser_t *ps, const cursor_t *cur, const colmap_t *cm, sw_record_t **r,
+                                 double **tcol, size_t *max_rows) {
+  size_t n_lines = 0;
+  for (const char *q = cur->p; q < cur->end; q++) n_lines += *q == '\n';
+  *max_rows = n_lines + 1;
+  if (*max_rows > SW_RECORD_MAX_SAMPLES) *max_rows = SW_RECORD_MAX_SAMPLES + 1;
+  if (*max_rows > SW_RECORD_MAX_VALUES / cm->nch) /* refused before the values are allocated */
+    return perr(ps, cm->line, 0, "%zu lines after the column line, %zu strain columns: more than the %zu values a record "
+                                 "may hold",
+                n_lines, cm->nch, SW_RECORD_MAX_VALUES);
+  sw_status_t st = sw_record_create(ps->ctx, cm->nch, *max_rows, r);
+  if (st != SW_OK) return st;
+  for (size_t c = 0; c < cm->nch; c++) snprintf((*r)->channel[c], SW_ID_MAX, "%s", cm->ids[c]);
+  if (cm->time_idx != (size_t)-1) {
+    *tcol = sw_calloc(ps->ctx, *max_rows, sizeof **tcol);
+    if (!*tcol) return SW_ENOMEM;
+  }
+  return SW_OK;
+}
+
+/* The data lines after the column line into a new record *r (samples and n_samples)
+ * and *tcol (the time column, NULL without one); both freed by the caller, also on
+ * failure. */
+static sw_status_t read_data_rows(const parser_t *ps, cursor_t *cur, const colmap_t *cm, sw_record_t **r,
+                                  double **tcol) {
+  size_t max_rows;
+  sw_status_t st = create_record(ps, cur, cm, r, tcol, &max_rows);
+  if (st != SW_OK) return st;
+  size_t nrow = 0;
+  double t_unused;
+  text_line_t ln;
+  while (cursor_next(cur, &ln)) {
+    if ((size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
+      return perr(ps, ln.no, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(ln.e - ln.b),
+                  ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+    if (ln.b == ln.e) {
+      /* blank lines are allowed only at the end */
+      const char *q = cur->p;
+      while (q < cur->end && (*q == '\n' || *q == '\r' || *q == ' ')) q++;
+      if (q == cur->end) break;
+      return perr(ps, ln.no, 1, "blank line inside the data");
+    }
+    if (nrow >= SW_RECORD_MAX_SAMPLES)
+      return perr(ps, ln.no, 0, "more than %d samples, expected at most that many", SW_RECORD_MAX_SAMPLES);
+    st = parse_data_line(ps, cm, &ln, (*r)->ue + nrow * cm->nch, *tcol ? &(*tcol)[nrow] : &t_unused);
+    if (st != SW_OK) return st;
+    nrow++;
+  }
+  if (nrow == 0) return perr(ps, cur->line, 0, "no data lines after the column line, expected samples");
+  (*r)->n_samples = nrow;
+  return SW_OK;
+}
+
+/* The time column tcol of nrow samples (data from line col_line + 1): strictly
+ * increasing; at the declared *rate if one is declared (> 0), else *rate becomes
+ * the mean interval's, and every interval within half a sample of it. kr is the
+ * rate's header field, if any. */
+static sw_status_t check_time_column(const parser_t *ps, const double *tcol, size_t nrow, size_t col_line,
+                                     const kv_t *kr, double *rate) {
+  const sw_dialect_t *d = ps->d;
+  for (size_t k = 1; k < nrow; k++)
+    if (!(tcol[k] > tcol[k - 1]))
+      return perr(ps, col_line + 1 + k, 1, "%s: %g after %g, expected time increasing", d->time_column, tcol[k],
+                  tcol[k - 1]);
+  double dt_mean = nrow > 1 ? (tcol[nrow - 1] - tcol[0]) / (double)(nrow - 1) : 0;
+  if (!(*rate > 0)) {
+    if (!(dt_mean > 0))
+      return perr(ps, col_line + 1, 0, "one sample and no sample rate: expected %s or more samples", d->key_rate);
+    *rate = 1.0 / dt_mean;
+    if (!(*rate <= RATE_MAX_HZ))
+      return perr(ps, col_line + 2, 1, "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz",
+                  d->time_column, dt_mean, *rate, RATE_MAX_HZ);
+  } else if (nrow > 1 && fabs(dt_mean * *rate - 1) > 1e-3) {
+    return perr(ps, kr ? kr->line : 0, 0, "sample-rate mismatch: %s is %g Hz but the time column advances at %.6g Hz",
+                d->key_rate, *rate, 1.0 / dt_mean);
+  }
+  for (size_t k = 0; k < nrow; k++) {
+    double want = tcol[0] + (double)k / *rate;
+    if (fabs(tcol[k] - want) > 0.5 / *rate)
+      return perr(ps, col_line + 1 + k, 1, "%s: %g, expected %g at %g Hz (sample missing or duplicated?)",
+                  d->time_column, tcol[k], want, *rate);
+  }
+  return SW_OK;
+}
+
+/* The sample rate: the header field's, else the dialect's, checked against the
+ * time column tcol (NULL without one) or worked out from it. */
+static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const double *tcol, size_t nrow,
+                                size_t col_line, double *rate) {
+  const sw_dialect_t *d = ps->d;
+  const kv_t *kr = kv_find(kv, d->key_rate);
+  *rate = d->rate_hz;
+  if (kr) {
+    double v;
+    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) || v > RATE_MAX_HZ)
+      return perr(ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most %g)", d->key_rate, kr->value,
+                  RATE_MAX_HZ);
+    if (d->rate_hz > 0 && fabs(v - d->rate_hz) > 1e-9 * v)
+      return perr(ps, kr->line, 0, "%s: %g Hz, but dialect %s declares %g Hz", d->key_rate, v, d->name, d->rate_hz);
+    *rate = v;
+  }
+  if (tcol) {
+    sw_status_t st = check_time_column(ps, tcol, nrow, col_line, kr, rate);
+    if (st != SW_OK) return st;
+  }
+  if (!(*rate > 0))
+    return perr(ps, 0, 0, "missing header field '%s' and no time column, expected the sample rate", d->key_rate);
+  return SW_OK;
+}
+
+/* The passage's start time and id into r. */
+static sw_status_t passage_start_and_id(const parser_t *ps, const kvs_t *kv, sw_record_t *r) {
+  const sw_dialect_t *d = ps->d;
+  const kv_t *ks = kv_find(kv, d->key_start);
+  if (!ks)
+    return perr(ps, 0, 0, "missing header field '%s', expected the passage's start time YYYY-MM-DDTHH:MM:SSZ",
+                d->key_start);
+  long long t0;
+  double frac;
+  if (sw_time_parse_utc(NULL, ks->value, &t0, &frac) != SW_OK)
+    return perr(ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start, ks->value);
+  sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
+  const kv_t *kp = kv_find(kv, d->key_passage);
+  if (kp) return copy_id(ps, kp, r->passage, sizeof r->passage, true);
+  if (strcmp(d->name, "strainwatch-record 1") == 0)
+    return perr(ps, 0, 0, "missing header field '%s', expected the passage id", d->key_passage);
+  snprintf(r->passage, sizeof r->passage, "%s", r->start_utc); /* the logger's trigger time names it */
+  return SW_OK;
+}
+
+/* The span, bridge, train and speed header fields (or the dialect's span and
+ * bridge) into r. */
+static sw_status_t passage_place_and_train(const parser_t *ps, const kvs_t *kv, sw_record_t *r) {
+  const sw_dialect_t *d = ps->d;
+  sw_status_t st;
+  const kv_t *kspan = kv_find(kv, d->key_span);
+  if (kspan) {
+    char *x;
+    long v = strtol(kspan->value, &x, 10);
+    if (x == kspan->value || *x || v < 1 || v > 100000)
+      return perr(ps, kspan->line, 0, "%s: '%s', expected a span number (1, 2, ...)", d->key_span, kspan->value);
+    r->span = (unsigned)v;
+  } else if (d->span) {
+    r->span = d->span;
+  } else {
+    return perr(ps, 0, 0, "missing header field '%s', expected the span number", d->key_span);
+  }
+  const kv_t *kb = kv_find(kv, d->key_bridge);
+  if (kb) {
+    if ((st = copy_id(ps, kb, r->bridge, sizeof r->bridge, true)) != SW_OK) return st;
+  } else if (d->bridge[0]) {
+    snprintf(r->bridge, sizeof r->bridge, "%s", d->bridge);
+  } else {
+    return perr(ps, 0, 0, "missing header field '%s', expected the bridge name", d->key_bridge);
+  }
+  const kv_t *kt = kv_find(kv, d->key_train);
+  if (kt && (st = copy_id(ps, kt, r->train, sizeof r->train, false)) != SW_OK) return st;
+  const kv_t *kvs = kv_find(kv, d->key_speed);
+  if (kvs) {
+    double v;
+    if (parse_number(kvs->value, kvs->value + strlen(kvs->value), '.', &v) != NUM_OK || !(v > 0) || v > 200)
+      return perr(ps, kvs->line, 0, "%s: '%s', expected a speed in m/s above 0", d->key_speed, kvs->value);
+    r->speed_mps = v;
+  }
+  return SW_OK;
+}
+
+/* The stages in order: text check, header lines (and the sidecar's), the column
+ * line, the file-wide header fields, the data lines, the sample rate against the
+ * time column, the passage's fields. The first problem stops it. */
 sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, const char *label,
                                 const sw_dialect_t *d, const char *sidecar, size_t sidecar_len,
                                 sw_record_t **out) {
   *out = NULL;
   parser_t ps = {ctx, label, d};
-  if (len == 0) return perr(&ps, 0, 0, "empty file, expected a strain record");
-  if (memchr(data, '\0', len)) {
-    const char *z = memchr(data, '\0', len);
-    size_t line = 1;
-    for (const char *p = data; p < z; p++) line += *p == '\n';
-    return perr(&ps, line, 0, "NUL byte: binary data, expected a text CSV record");
-  }
-  const char *p = data, *end = data + len;
-  if (len >= 3 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB && (unsigned char)p[2] == 0xBF) p += 3;
-
+  sw_status_t st = check_text(&ps, data, len);
+  if (st != SW_OK) return st;
+  cursor_t cur = {data, data + len, 0, 1};
+  if (len >= 3 && (unsigned char)data[0] == 0xEF && (unsigned char)data[1] == 0xBB && (unsigned char)data[2] == 0xBF)
+    cur.p += 3;
   kvs_t *kv = sw_calloc(ctx, 1, sizeof *kv);
   if (!kv) return SW_ENOMEM;
-  size_t line = 0, pre = strlen(d->comment_prefix);
-  const char *b, *e;
-  int nl = 1;
-  unsigned plain_headers = 0;
-  sw_status_t st = SW_OK;
-  /* header lines, then the column line */
-  const char *col_b = NULL, *col_e = NULL;
-  size_t col_line = 0;
-  while (next_line(&p, end, &b, &e, &nl)) {
-    line++;
-    /* the column line's length is checked after its columns are counted, which
-     * gives the clearer message */
-    bool header_line = (pre && (size_t)(e - b) >= pre && memcmp(b, d->comment_prefix, pre) == 0) ||
-                       plain_headers < d->header_lines;
-    if (header_line && (size_t)(e - b) > SW_RECORD_MAX_LINE_BYTES) {
-      free(kv);
-      return perr(&ps, line, 0, "header line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(e - b),
-                  nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
-    }
-    if (pre && (size_t)(e - b) >= pre && memcmp(b, d->comment_prefix, pre) == 0) {
-      kv_parse_line(kv, b + pre, e, line);
-      continue;
-    }
-    if (plain_headers < d->header_lines) {
-      plain_headers++;
-      kv_parse_line(kv, b, e, line);
-      continue;
-    }
-    if (b == e) continue; /* blank line before the columns */
-    col_b = b;
-    col_e = e;
-    col_line = line;
-    break;
-  }
-  if (sidecar) {
-    const char *sp = sidecar, *se = sidecar + sidecar_len, *sb, *sen;
-    int snl;
-    size_t sl = 0;
-    while (next_line(&sp, se, &sb, &sen, &snl)) {
-      sl++;
-      const char *x = sb;
-      if (pre && (size_t)(sen - sb) >= pre && memcmp(sb, d->comment_prefix, pre) == 0) x += pre;
-      kv_parse_line(kv, x, sen, sl);
-    }
-  }
-  if (!col_b) {
-    free(kv);
-    return perr(&ps, line, 0, "no column line: the file ends after %zu header lines, expected \"%s,SENSOR,...\" and "
-                              "data",
-                line, d->time_column[0] ? d->time_column : "SENSOR");
-  }
-
-  /* columns */
-  size_t ncol = split(col_b, col_e, d->delimiter, NULL, NULL, 0);
-  if (ncol > SW_RECORD_MAX_CHANNELS + 1) {
-    free(kv);
-    return perr(&ps, col_line, 0, "%zu columns, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
-  }
-  if ((size_t)(col_e - col_b) > SW_RECORD_MAX_LINE_BYTES) {
-    free(kv);
-    return perr(&ps, col_line, 0, "column line of %zu bytes%s, expected lines of at most %zu bytes",
-                (size_t)(col_e - col_b), nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
-  }
-  const char **fb = sw_calloc(ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ctx, ncol + 1, sizeof *fe);
-  int *role = sw_calloc(ctx, ncol + 1, sizeof *role); /* -1 time, else channel index */
-  double *scale = sw_calloc(ctx, ncol + 1, sizeof *scale);
-  char (*ids)[SW_ID_MAX] = sw_calloc(ctx, ncol, SW_ID_MAX);
+  colmap_t cm = {0};
   sw_record_t *r = NULL;
-  double *tcol = NULL;
-  size_t nch = 0, time_idx = (size_t)-1;
-  if (!fb || !fe || !role || !scale || !ids) {
-    st = SW_ENOMEM;
-    goto fail;
-  }
-  split(col_b, col_e, d->delimiter, fb, fe, ncol);
-  for (size_t c = 0; c < ncol; c++) {
-    char name[256], unit[64] = "";
-    copy_field(name, sizeof name, fb[c], fe[c]);
-    if (d->unit_in_names) {
-      char *lb = strrchr(name, '[');
-      char *rb = lb ? strchr(lb, ']') : NULL;
-      if (lb && rb && rb[1] == '\0') {
-        *rb = '\0';
-        snprintf(unit, sizeof unit, "%s", lb + 1);
-        *lb = '\0';
-        const char *nb = name, *ne = name + strlen(name);
-        trim(&nb, &ne);
-        memmove(name, nb, (size_t)(ne - nb));
-        name[ne - nb] = '\0';
-      }
-    }
-    size_t colpos = (size_t)(fb[c] - col_b) + 1;
-    if (!name[0]) {
-      st = perr(&ps, col_line, colpos, "column %zu has no name, expected a sensor id", c + 1);
-      goto fail;
-    }
-    if (d->time_column[0] && strcmp(name, d->time_column) == 0) {
-      if (time_idx != (size_t)-1) {
-        st = perr(&ps, col_line, colpos, "time column '%s' appears twice", name);
-        goto fail;
-      }
-      time_idx = c;
-      role[c] = -1;
-      continue;
-    }
-    const char *sensor = name;
-    if (d->columns) {
-      sensor = NULL;
-      for (size_t k = 0; k < d->n_columns; k++)
-        if (strcmp(d->columns[k].column, name) == 0) sensor = d->columns[k].sensor;
-      if (!sensor) {
-        st = perr(&ps, col_line, colpos, "unknown column '%s': not in dialect %s's column map", name, d->name);
-        goto fail;
-      }
-    }
-    if (strlen(sensor) >= SW_ID_MAX) {
-      st = perr(&ps, col_line, colpos, "column name '%.32s...' too long for a sensor id", sensor);
-      goto fail;
-    }
-    for (size_t k = 0; k < nch; k++)
-      if (strcmp(ids[k], sensor) == 0) {
-        st = perr(&ps, col_line, colpos, "sensor '%s' appears twice in the columns", sensor);
-        goto fail;
-      }
-    sw_unit_t u = d->unit;
-    if (unit[0] && unit_parse(unit, &u) != 0) {
-      st = perr(&ps, col_line, colpos, "column '%s': unknown unit [%s], expected microstrain/ue, strain or nanostrain",
-                name, unit);
-      goto fail;
-    }
-    scale[c] = unit_factor(u);
-    memcpy(ids[nch], sensor, strlen(sensor) + 1); /* length checked above */
-    role[c] = (int)nch++;
-  }
-  if (nch == 0) {
-    st = perr(&ps, col_line, 0, "no strain columns, expected at least one sensor column");
-    goto fail;
-  }
-
-  /* header fields */
-  const kv_t *k_unit = kv_find(kv, "unit");
-  sw_unit_t file_unit = d->unit;
-  if (k_unit && !d->unit_in_names) {
-    if (unit_parse(k_unit->value, &file_unit) != 0) {
-      st = perr(&ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain", k_unit->value);
-      goto fail;
-    }
-    for (size_t c = 0; c < ncol; c++)
-      if (role[c] >= 0) scale[c] = unit_factor(file_unit);
-  }
-  if (strcmp(d->name, "strainwatch-record 1") == 0) {
-    const kv_t *fmt = kv_find(kv, "strainwatch-record");
-    if (!fmt) {
-      st = perr(&ps, 1, 0, "missing header field 'strainwatch-record', expected \"# strainwatch-record: 1\" first");
-      goto fail;
-    }
-    if (strcmp(fmt->value, "1") != 0) {
-      st = perr(&ps, fmt->line, 0, "strainwatch-record: '%s', this program reads version 1", fmt->value);
-      goto fail;
-    }
-  }
-
-  /* data: count lines to size the record */
-  size_t n_lines = 0;
-  for (const char *q = p; q < end; q++) n_lines += *q == '\n';
-  size_t max_rows = n_lines + 1;
-  if (max_rows > SW_RECORD_MAX_SAMPLES) max_rows = SW_RECORD_MAX_SAMPLES + 1;
-  if (max_rows > SW_RECORD_MAX_VALUES / nch) {
-    /* refused before the values are allocated */
-    st = perr(&ps, col_line, 0, "%zu lines after the column line, %zu strain columns: more than the %zu values a record "
-                                "may hold",
-              n_lines, nch, SW_RECORD_MAX_VALUES);
-    goto fail;
-  }
-  st = sw_record_create(ctx, nch, max_rows, &r);
-  if (st != SW_OK) goto fail;
-  for (size_t c = 0; c < nch; c++) snprintf(r->channel[c], SW_ID_MAX, "%s", ids[c]);
-  if (time_idx != (size_t)-1) {
-    tcol = sw_calloc(ctx, max_rows, sizeof *tcol);
-    if (!tcol) {
-      st = SW_ENOMEM;
-      goto fail;
-    }
-  }
-  size_t nrow = 0;
-  while (next_line(&p, end, &b, &e, &nl)) {
-    line++;
-    if ((size_t)(e - b) > SW_RECORD_MAX_LINE_BYTES) {
-      st = perr(&ps, line, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(e - b),
-                nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
-      goto fail;
-    }
-    if (b == e) {
-      /* blank lines are allowed only at the end */
-      const char *q = p;
-      while (q < end && (*q == '\n' || *q == '\r' || *q == ' ')) q++;
-      if (q == end) break;
-      st = perr(&ps, line, 1, "blank line inside the data");
-      goto fail;
-    }
-    if (nrow >= SW_RECORD_MAX_SAMPLES) {
-      st = perr(&ps, line, 0, "more than %d samples, expected at most that many", SW_RECORD_MAX_SAMPLES);
-      goto fail;
-    }
-    /* one pass: each field parsed where it stands; a count that does not match
-     * is worked out again in full for the message */
-    double *row = r->ue + nrow * nch;
-    const char *fp = b;
-    size_t c = 0;
-    for (; c < ncol; c++) {
-      const char *q = memchr(fp, d->delimiter, (size_t)(e - fp));
-      if (!q) q = e;
-      if (c + 1 < ncol && q == e) break; /* too few fields */
-      if (c + 1 == ncol && q != e) {     /* too many */
-        c = ncol + 1;
-        break;
-      }
-      double v = 0;
-      num_kind_t kind = parse_number(fp, q, d->decimal, &v);
-      if (kind != NUM_OK) {
-        char cell[40];
-        copy_field(cell, sizeof cell, fp, q);
-        const char *what = role[c] == -1 ? d->time_column : ids[role[c]];
-        size_t colpos = (size_t)(fp - b) + 1;
-        if (kind == NUM_NAN || kind == NUM_INF)
-          st = perr(&ps, line, colpos, "%s: %s, expected a finite number", what, kind == NUM_NAN ? "NaN" : "infinite value");
-        else
-          st = perr(&ps, line, colpos, "%s: '%s' is not a number, expected a number with '%c' as decimal separator",
-                    what, cell, d->decimal);
-        goto fail;
-      }
-      if (role[c] == -1) {
-        tcol[nrow] = v;
-      } else {
-        row[role[c]] = v * scale[c];
-        if (!isfinite(row[role[c]])) { /* a finite number in strain, beyond any double in microstrain */
-          char cell[40];
-          copy_field(cell, sizeof cell, fp, q);
-          st = perr(&ps, line, (size_t)(fp - b) + 1, "%s: '%s' is out of range in microstrain, expected a strain",
-                    ids[role[c]], cell);
-          goto fail;
-        }
-      }
-      fp = q + 1;
-    }
-    if (c != ncol) {
-      size_t n = split(b, e, d->delimiter, fb, fe, ncol);
-      if (!nl && n < ncol)
-        st = perr(&ps, line, (size_t)(e - b) + 1,
-                  "truncated: the last line has %zu of %zu columns and no line end (file cut short?)", n, ncol);
-      else
-        st = perr(&ps, line, 0, "%zu columns, expected %zu as in the column line %zu", n, ncol, col_line);
-      goto fail;
-    }
-    nrow++;
-  }
-  if (nrow == 0) {
-    st = perr(&ps, line, 0, "no data lines after the column line, expected samples");
-    goto fail;
-  }
-  r->n_samples = nrow;
-
-  /* the passage's fields */
-  const kv_t *kr = kv_find(kv, d->key_rate);
-  double rate = d->rate_hz;
-  if (kr) {
-    double v;
-    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) || v > RATE_MAX_HZ) {
-      st = perr(&ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most %g)", d->key_rate, kr->value,
-                RATE_MAX_HZ);
-      goto fail;
-    }
-    if (d->rate_hz > 0 && fabs(v - d->rate_hz) > 1e-9 * v) {
-      st = perr(&ps, kr->line, 0, "%s: %g Hz, but dialect %s declares %g Hz", d->key_rate, v, d->name, d->rate_hz);
-      goto fail;
-    }
-    rate = v;
-  }
-  if (tcol) {
-    /* time strictly increasing; at the declared rate if one is declared, else the
-     * rate is the mean interval, and every interval within half a sample of it */
-    for (size_t k = 1; k < nrow; k++)
-      if (!(tcol[k] > tcol[k - 1])) {
-        st = perr(&ps, col_line + 1 + k, 1, "%s: %g after %g, expected time increasing", d->time_column, tcol[k],
-                  tcol[k - 1]);
-        goto fail;
-      }
-    double dt_mean = nrow > 1 ? (tcol[nrow - 1] - tcol[0]) / (double)(nrow - 1) : 0;
-    if (!(rate > 0)) {
-      if (!(dt_mean > 0)) {
-        st = perr(&ps, col_line + 1, 0, "one sample and no sample rate: expected %s or more samples", d->key_rate);
-        goto fail;
-      }
-      rate = 1.0 / dt_mean;
-      if (!(rate <= RATE_MAX_HZ)) {
-        st = perr(&ps, col_line + 2, 1, "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz",
-                  d->time_column, dt_mean, rate, RATE_MAX_HZ);
-        goto fail;
-      }
-    } else if (nrow > 1 && fabs(dt_mean * rate - 1) > 1e-3) {
-      st = perr(&ps, kr ? kr->line : 0, 0, "sample-rate mismatch: %s is %g Hz but the time column advances at %.6g Hz",
-                d->key_rate, rate, 1.0 / dt_mean);
-      goto fail;
-    }
-    for (size_t k = 0; k < nrow; k++) {
-      double want = tcol[0] + (double)k / rate;
-      if (fabs(tcol[k] - want) > 0.5 / rate) {
-        st = perr(&ps, col_line + 1 + k, 1, "%s: %g, expected %g at %g Hz (sample missing or duplicated?)",
-                  d->time_column, tcol[k], want, rate);
-        goto fail;
-      }
-    }
-  }
-  if (!(rate > 0)) {
-    st = perr(&ps, 0, 0, "missing header field '%s' and no time column, expected the sample rate", d->key_rate);
-    goto fail;
-  }
+  double *tcol = NULL, rate = 0;
+  text_line_t col = {0};
+  if ((st = read_header_lines(&ps, &cur, kv, &col)) != SW_OK) goto done;
+  read_sidecar(kv, d, sidecar, sidecar_len);
+  if ((st = map_columns(&ps, &col, &cm)) != SW_OK) goto done;
+  if ((st = apply_file_header(&ps, kv, &cm)) != SW_OK) goto done;
+  if ((st = read_data_rows(&ps, &cur, &cm, &r, &tcol)) != SW_OK) goto done;
+  if ((st = resolve_rate(&ps, kv, tcol, r->n_samples, cm.line, &rate)) != SW_OK) goto done;
   r->rate_hz = rate;
-  const kv_t *ks = kv_find(kv, d->key_start);
-  if (!ks) {
-    st = perr(&ps, 0, 0, "missing header field '%s', expected the passage's start time YYYY-MM-DDTHH:MM:SSZ", d->key_start);
-    goto fail;
-  }
-  long long t0;
-  double frac;
-  if (sw_time_parse_utc(NULL, ks->value, &t0, &frac) != SW_OK) {
-    st = perr(&ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start, ks->value);
-    goto fail;
-  }
-  sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
-  const kv_t *kp = kv_find(kv, d->key_passage);
-  if (kp) {
-    if ((st = copy_id(&ps, kp, r->passage, sizeof r->passage, true)) != SW_OK) goto fail;
-  } else if (strcmp(d->name, "strainwatch-record 1") == 0) {
-    st = perr(&ps, 0, 0, "missing header field '%s', expected the passage id", d->key_passage);
-    goto fail;
-  } else
-    snprintf(r->passage, sizeof r->passage, "%s", r->start_utc); /* the logger's trigger time names it */
-  const kv_t *kspan = kv_find(kv, d->key_span);
-  if (kspan) {
-    char *x;
-    long v = strtol(kspan->value, &x, 10);
-    if (x == kspan->value || *x || v < 1 || v > 100000) {
-      st = perr(&ps, kspan->line, 0, "%s: '%s', expected a span number (1, 2, ...)", d->key_span, kspan->value);
-      goto fail;
-    }
-    r->span = (unsigned)v;
-  } else if (d->span) {
-    r->span = d->span;
-  } else {
-    st = perr(&ps, 0, 0, "missing header field '%s', expected the span number", d->key_span);
-    goto fail;
-  }
-  const kv_t *kb = kv_find(kv, d->key_bridge);
-  if (kb) {
-    if ((st = copy_id(&ps, kb, r->bridge, sizeof r->bridge, true)) != SW_OK) goto fail;
-  } else if (d->bridge[0])
-    snprintf(r->bridge, sizeof r->bridge, "%s", d->bridge);
-  else {
-    st = perr(&ps, 0, 0, "missing header field '%s', expected the bridge name", d->key_bridge);
-    goto fail;
-  }
-  const kv_t *kt = kv_find(kv, d->key_train);
-  if (kt && (st = copy_id(&ps, kt, r->train, sizeof r->train, false)) != SW_OK) goto fail;
-  const kv_t *kvs = kv_find(kv, d->key_speed);
-  if (kvs) {
-    double v;
-    if (parse_number(kvs->value, kvs->value + strlen(kvs->value), '.', &v) != NUM_OK || !(v > 0) || v > 200) {
-      st = perr(&ps, kvs->line, 0, "%s: '%s', expected a speed in m/s above 0", d->key_speed, kvs->value);
-      goto fail;
-    }
-    r->speed_mps = v;
-  }
+  if ((st = passage_start_and_id(&ps, kv, r)) != SW_OK) goto done;
+  if ((st = passage_place_and_train(&ps, kv, r)) != SW_OK) goto done;
   *out = r;
   r = NULL;
-  st = SW_OK;
-fail:
+done:
   sw_record_destroy(r); /* NULL once handed out */
   free(tcol);
-  free(ids);
-  free(fb);
-  free(fe);
-  free(role);
-  free(scale);
+  colmap_free(&cm);
   free(kv);
   if (st == SW_OK && !*out) st = SW_ESOFTWARE; /* a failure path that forgot its status */
   return st;
