@@ -58,6 +58,10 @@ sw_status_t sw_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_
 sw_status_t sw_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
                                       const char *label);
 
+/* The configuration's schema, the top mapping's fields (config.c): what the loader
+ * reads, and what "config show" (write.c) writes, in this order. */
+extern const cyaml_schema_field_t *const sw_cfg_top_fields;
+
 /* Enum tables shared by the schema and the writer. */
 extern const cyaml_strval_t sw_cfg_bearing_sv[2];
 extern const cyaml_strval_t sw_cfg_role_sv[4];

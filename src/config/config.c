@@ -36,6 +36,9 @@ const char *sw_cfg_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
   CYAML_FIELD_STRING_PTR(key, (flags) | CYAML_FLAG_POINTER, type, member, 0, 256)
 #define ENUMF(key, flags, type, member, sv) \
   CYAML_FIELD_ENUM(key, (flags) | CYAML_FLAG_STRICT, type, member, sv, NSV(sv))
+/* Loading ignores it; "config show" (write.c) writes these mappings and sequences on
+ * one line, {key: value, ...} and [a, b]. */
+#define FLOW CYAML_FLAG_FLOW
 
 /* Limits on list sizes keep a hostile file from exhausting memory. */
 #define MAX_SPANS 1000
@@ -56,7 +59,7 @@ static const cyaml_schema_field_t plate_fields[] = {
     CYAML_FIELD_FLOAT("E_Pa", REQ, sw_cfg_plate_t, E_Pa),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t plate_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_plate_t, plate_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_plate_t, plate_fields)};
 
 static const cyaml_schema_field_t section_fields[] = {
     CYAML_FIELD_SEQUENCE("plates", CYAML_FLAG_POINTER, sw_cfg_section_t, plates, &plate_schema, 1,
@@ -73,7 +76,7 @@ static const cyaml_schema_field_t bearings_fields[] = {
 static const cyaml_schema_field_t span_fields[] = {
     CYAML_FIELD_FLOAT("length_m", REQ, sw_cfg_span_t, length_m),
     CYAML_FIELD_FLOAT("span_m", REQ, sw_cfg_span_t, span_m),
-    CYAML_FIELD_MAPPING("bearings", REQ, sw_cfg_span_t, bearings, bearings_fields),
+    CYAML_FIELD_MAPPING("bearings", REQ | FLOW, sw_cfg_span_t, bearings, bearings_fields),
     CYAML_FIELD_FLOAT("stiffness_factor", OPT, sw_cfg_span_t, stiffness_factor),
     CYAML_FIELD_FLOAT("mass_kg_m", OPT, sw_cfg_span_t, mass_kg_m),
     CYAML_FIELD_FLOAT("damping_ratio", OPT, sw_cfg_span_t, damping_ratio),
@@ -97,7 +100,7 @@ static const cyaml_schema_field_t sensor_fields[] = {
     CYAML_FIELD_FLOAT("gauge_m", OPT, sw_cfg_sensor_t, gauge_m),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t sensor_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_sensor_t, sensor_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_sensor_t, sensor_fields)};
 
 static const cyaml_schema_field_t damage_fields[] = {
     CYAML_FIELD_UINT("span", REQ, sw_cfg_damage_t, span),
@@ -106,7 +109,7 @@ static const cyaml_schema_field_t damage_fields[] = {
     CYAML_FIELD_FLOAT("alpha", REQ, sw_cfg_damage_t, alpha),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t damage_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_damage_t, damage_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_damage_t, damage_fields)};
 
 static const cyaml_schema_field_t mesh_fields[] = {
     CYAML_FIELD_FLOAT("max_element_m", OPT, sw_cfg_mesh_t, max_element_m),
@@ -116,7 +119,7 @@ static const cyaml_schema_field_t share_fields[] = {
     STR("name", REQ, sw_cfg_train_share_t, name),
     CYAML_FIELD_FLOAT("share", REQ, sw_cfg_train_share_t, share), CYAML_FIELD_END};
 static const cyaml_schema_value_t share_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_train_share_t, share_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_train_share_t, share_fields)};
 
 static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_cfg_traffic_t, trains, &share_schema,
@@ -164,8 +167,8 @@ static const cyaml_schema_field_t assessment_fields[] = {
     CYAML_FIELD_FLOAT("alert_alpha_pct", OPT, sw_cfg_assessment_t, alert_alpha_pct),
     CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
     CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
-    CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
     STR("baseline", OPT, sw_cfg_assessment_t, baseline),
+    CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
     CYAML_FIELD_END};
 
 
@@ -183,19 +186,19 @@ static const cyaml_schema_field_t suspension_fields[] = {
     CYAML_FIELD_FLOAT("c2_Ns_m", REQ, sw_cfg_suspension_t, c2_Ns_m),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t suspension_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_suspension_t, suspension_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_suspension_t, suspension_fields)};
 
 static const cyaml_schema_field_t car_fields[] = {
     STR("name", OPT, sw_cfg_car_t, name),
     CYAML_FIELD_FLOAT("length_m", REQ, sw_cfg_car_t, length_m),
-    CYAML_FIELD_SEQUENCE("axles_m", CYAML_FLAG_POINTER, sw_cfg_car_t, axles_m, &float_entry, 1, MAX_AXLES),
+    CYAML_FIELD_SEQUENCE("axles_m", CYAML_FLAG_POINTER | FLOW, sw_cfg_car_t, axles_m, &float_entry, 1, MAX_AXLES),
     CYAML_FIELD_FLOAT("curb_kg", OPT, sw_cfg_car_t, curb_kg),
     CYAML_FIELD_UINT("seats", OPT, sw_cfg_car_t, seats),
     STR("suspension", OPT, sw_cfg_car_t, suspension),
-    CYAML_FIELD_SEQUENCE("axle_loads_N", CYAML_FLAG_POINTER | OPT, sw_cfg_car_t, axle_loads_N, &float_entry,
+    CYAML_FIELD_SEQUENCE("axle_loads_N", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_car_t, axle_loads_N, &float_entry,
                          1, MAX_AXLES),
     CYAML_FIELD_END};
-static const cyaml_schema_value_t car_schema = {CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_car_t, car_fields)};
+static const cyaml_schema_value_t car_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_car_t, car_fields)};
 
 static const cyaml_schema_field_t load_factor_fields[] = {
     CYAML_FIELD_FLOAT("empty", REQ, sw_cfg_load_factors_t, empty),
@@ -207,7 +210,7 @@ static const cyaml_schema_field_t train_fields[] = {
     STR("name", REQ, sw_cfg_train_t, name),
     CYAML_FIELD_STRING_PTR("source", OPT | CYAML_FLAG_POINTER, sw_cfg_train_t, source, 0, 4096),
     CYAML_FIELD_FLOAT("passenger_kg", OPT, sw_cfg_train_t, passenger_kg),
-    CYAML_FIELD_MAPPING("load_factors", OPT, sw_cfg_train_t, load_factors, load_factor_fields),
+    CYAML_FIELD_MAPPING("load_factors", OPT | FLOW, sw_cfg_train_t, load_factors, load_factor_fields),
     CYAML_FIELD_SEQUENCE("suspensions", CYAML_FLAG_POINTER | OPT, sw_cfg_train_t, suspensions,
                          &suspension_schema, 1, MAX_SHARES),
     CYAML_FIELD_SEQUENCE("cars", CYAML_FLAG_POINTER, sw_cfg_train_t, cars, &car_schema, 1, MAX_CARS),
@@ -237,7 +240,7 @@ static const cyaml_strval_t unit_sv[] = {{"microstrain", SW_CFG_UNIT_MICROSTRAIN
 static const cyaml_schema_field_t column_fields[] = {
     STR("column", REQ, sw_cfg_column_t, column), STR("sensor", REQ, sw_cfg_column_t, sensor), CYAML_FIELD_END};
 static const cyaml_schema_value_t column_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_column_t, column_fields)};
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_column_t, column_fields)};
 
 static const cyaml_schema_field_t keys_fields[] = {
     STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc), STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
@@ -258,14 +261,15 @@ static const cyaml_schema_field_t dialect_fields[] = {
     CYAML_FIELD_FLOAT("rate_hz", OPT, sw_cfg_dialect_t, rate_hz),
     CYAML_FIELD_UINT("span", OPT, sw_cfg_dialect_t, span),
     STR("bridge", OPT, sw_cfg_dialect_t, bridge),
-    CYAML_FIELD_MAPPING("keys", OPT, sw_cfg_dialect_t, keys, keys_fields),
     STR("sidecar", OPT, sw_cfg_dialect_t, sidecar),
+    CYAML_FIELD_MAPPING("keys", OPT, sw_cfg_dialect_t, keys, keys_fields),
     CYAML_FIELD_SEQUENCE("columns", CYAML_FLAG_POINTER | OPT, sw_cfg_dialect_t, columns, &column_schema, 1,
                          MAX_SENSORS),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t dialect_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_dialect_t, dialect_fields)};
 
+/* Every table's order is also the order "config show" writes the keys in. */
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
     CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema,
@@ -278,11 +282,12 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("irregularity", OPT, sw_config_t, irregularity, irregularity_fields),
     CYAML_FIELD_MAPPING("records", OPT, sw_config_t, records, records_fields),
     CYAML_FIELD_MAPPING("simulation", OPT, sw_config_t, simulation, simulation_fields),
-    CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_config_t, trains, &train_schema, 1, MAX_SHARES),
     CYAML_FIELD_SEQUENCE("dialects", CYAML_FLAG_POINTER | OPT, sw_config_t, dialects, &dialect_schema, 1,
                          MAX_SHARES),
+    CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_END};
+const cyaml_schema_field_t *const sw_cfg_top_fields = top_fields;
 
 static const cyaml_schema_value_t top_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_config_t, top_fields)};
