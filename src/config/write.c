@@ -1,16 +1,16 @@
 /* "config show": the effective configuration written back as YAML, defaults
- * filled in, numbers in the shortest form that reads back exactly. */
+ * filled in, numbers in the shortest form that reads back exactly. What is written
+ * comes from the loader's schema (config.c): its keys in its order, each value read
+ * from the struct at the field's offset and written by its type; mappings and
+ * sequences the schema marks CYAML_FLAG_FLOW on one line. What the schema cannot
+ * say is in the table of exceptions below. */
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "config-private.h"
-
-static const char *num(char *buf, double x) {
-  sw_format_double(buf, 32, x);
-  return buf;
-}
 
 /* Strings are written double-quoted with YAML escapes, so any value reads back: the
  * characters YAML 1.1 does not allow in a file (C0 and C1 controls, DEL, U+FFFE,
@@ -42,200 +42,217 @@ static void qstr(FILE *f, const char *s) {
   fputc('"', f);
 }
 
-static void shares(FILE *f, const char *key, const sw_cfg_train_share_t *s, unsigned n) {
+/* ---- what the schema cannot say ---- */
+
+static bool span_has_stiffness(const void *s) { return ((const sw_cfg_span_t *)s)->has_stiffness_factor; }
+static bool span_has_mass(const void *s) { return ((const sw_cfg_span_t *)s)->has_mass; }
+static bool span_has_damping(const void *s) { return ((const sw_cfg_span_t *)s)->has_damping; }
+static bool dialect_has_rate(const void *d) { return ((const sw_cfg_dialect_t *)d)->rate_hz > 0; } /* 0: from the file */
+static bool dialect_has_span(const void *d) { return ((const sw_cfg_dialect_t *)d)->span > 0; }
+static bool car_has_suspension(const void *c) { return ((const sw_cfg_car_t *)c)->suspension != NULL; }
+
+/* By field path: keys joined by '.', "[]" for an entry of a sequence. */
+typedef struct exception {
+  const char *path;
+  const char *comment;              /* "# ..." after the key (and a scalar's value) */
+  bool (*written)(const void *obj); /* NULL: always; else only when true of the mapping holding the key */
+  bool break_before;                /* in a flow mapping: the line is broken before this key */
+} exception_t;
+
+static const exception_t exceptions[] = {
+    {"bridge.joint_gap_m", "gap between neighbouring girders, m", NULL, false},
+    {"bridge.section.plates", "width_m horizontal, thickness_m vertical, z_m centroid above soffit", NULL, false},
+    /* a span's values that override the section's are written only where the file gave them */
+    {"bridge.spans[].stiffness_factor", NULL, span_has_stiffness, false},
+    {"bridge.spans[].mass_kg_m", NULL, span_has_mass, false},
+    {"bridge.spans[].damping_ratio", NULL, span_has_damping, false},
+    {"sensors", "x_m from the fixed bearing; fibre: bottom or height above soffit, m", NULL, false},
+    {"damage", "bottom-flange modulus reduced by alpha over length_m centred at x_m", NULL, false},
+    {"simulation.step_s", "0: a quarter of the sample interval", NULL, false},
+    {"trains[].suspensions[].k1_N_m", NULL, NULL, true},
+    /* a car's mass and seats go with its suspension (the passenger model) */
+    {"trains[].cars[].curb_kg", NULL, car_has_suspension, false},
+    {"trains[].cars[].seats", NULL, car_has_suspension, false},
+    {"dialects[].rate_hz", NULL, dialect_has_rate, false},
+    {"dialects[].span", NULL, dialect_has_span, false},
+};
+
+static const exception_t *exception_at(const char *path) {
+  for (size_t i = 0; i < sizeof exceptions / sizeof exceptions[0]; i++)
+    if (strcmp(exceptions[i].path, path) == 0) return &exceptions[i];
+  return NULL;
+}
+
+/* ---- the walk of the schema ---- */
+
+typedef struct writer {
+  FILE *f;
+  char path[256];
+} writer_t;
+
+/* Appends ".key" (or "[]" for key NULL) to the path; returns the old length to cut back to. */
+static size_t path_push(writer_t *w, const char *key) {
+  size_t n = strlen(w->path);
+  snprintf(w->path + n, sizeof w->path - n, "%s%s", key && n ? "." : "", key ? key : "[]");
+  return n;
+}
+
+static void indent(FILE *f, unsigned n) { fprintf(f, "%*s", (int)n, ""); }
+
+static unsigned long long read_uint(const void *p, uint32_t size) {
+  switch (size) {
+  case 1: return *(const uint8_t *)p;
+  case 2: return *(const uint16_t *)p;
+  case 4: return *(const uint32_t *)p;
+  default: return *(const uint64_t *)p;
+  }
+}
+
+static long long read_int(const void *p, uint32_t size) {
+  switch (size) {
+  case 1: return *(const int8_t *)p;
+  case 2: return *(const int16_t *)p;
+  case 4: return *(const int32_t *)p;
+  default: return *(const int64_t *)p;
+  }
+}
+
+/* A scalar of schema v at p (for a string: the characters). */
+static void write_scalar(FILE *f, const cyaml_schema_value_t *v, const void *p) {
   char b[32];
-  fprintf(f, "  %s:\n", key);
-  for (unsigned i = 0; i < n; i++) {
-    fprintf(f, "    - {name: ");
-    qstr(f, s[i].name);
-    fprintf(f, ", share: %s}\n", num(b, s[i].share));
+  switch (v->type) {
+  case CYAML_FLOAT:
+    sw_format_double(b, sizeof b, v->data_size == sizeof(float) ? (double)*(const float *)p : *(const double *)p);
+    fputs(b, f);
+    break;
+  case CYAML_UINT: fprintf(f, "%llu", read_uint(p, v->data_size)); break;
+  case CYAML_INT: fprintf(f, "%lld", read_int(p, v->data_size)); break;
+  case CYAML_BOOL: fputs(read_uint(p, v->data_size) ? "true" : "false", f); break;
+  case CYAML_ENUM:
+    fputs(sw_cfg_enum_name(v->enumeration.strings, v->enumeration.count, (int)read_int(p, v->data_size)), f);
+    break;
+  case CYAML_STRING: qstr(f, p); break;
+  default: break; /* the configuration's schema has no other scalars */
+  }
+}
+
+static bool is_scalar(const cyaml_schema_value_t *v) { return v->type != CYAML_MAPPING && v->type != CYAML_SEQUENCE; }
+
+/* A field's data in the mapping at obj: NULL for a pointer that is not set. */
+static const void *field_data(const cyaml_schema_field_t *fd, const void *obj) {
+  const char *p = (const char *)obj + fd->data_offset;
+  return fd->value.flags & CYAML_FLAG_POINTER ? *(const void *const *)p : p;
+}
+
+/* Whether a field of the mapping at obj is written: set, not empty (unless its
+ * sequence may be empty: "[]"), and not left out by an exception. */
+static bool field_written(const cyaml_schema_field_t *fd, const void *obj, const exception_t *x, size_t *count) {
+  *count = 0;
+  if (x && x->written && !x->written(obj)) return false;
+  const void *data = field_data(fd, obj);
+  if (fd->value.type == CYAML_SEQUENCE) {
+    *count = (size_t)read_uint((const char *)obj + fd->count_offset, fd->count_size);
+    return *count > 0 || fd->value.sequence.min == 0;
+  }
+  return data != NULL;
+}
+
+static void write_flow_value(writer_t *w, const cyaml_schema_value_t *v, const void *data, size_t count,
+                             unsigned col);
+
+/* {key: value, ...}: the mapping of fields at obj; col is the column of the '{'. */
+static void write_flow_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned col) {
+  fputc('{', w->f);
+  bool first = true;
+  for (const cyaml_schema_field_t *fd = fields; fd->key; fd++) {
+    size_t old = path_push(w, fd->key), count;
+    const exception_t *x = exception_at(w->path);
+    if (field_written(fd, obj, x, &count)) {
+      if (!first) fputs(x && x->break_before ? ",\n" : ", ", w->f);
+      if (!first && x && x->break_before) indent(w->f, col + 1);
+      fprintf(w->f, "%s: ", fd->key);
+      write_flow_value(w, &fd->value, field_data(fd, obj), count, col);
+      first = false;
+    }
+    w->path[old] = '\0';
+  }
+  fputc('}', w->f);
+}
+
+/* A value in flow style: a scalar, {...} or [...]. */
+static void write_flow_value(writer_t *w, const cyaml_schema_value_t *v, const void *data, size_t count,
+                             unsigned col) {
+  if (v->type == CYAML_MAPPING) {
+    write_flow_mapping(w, v->mapping.fields, data, col);
+  } else if (v->type == CYAML_SEQUENCE) {
+    const cyaml_schema_value_t *e = v->sequence.entry;
+    size_t old = path_push(w, NULL);
+    fputc('[', w->f);
+    for (size_t i = 0; i < count; i++) {
+      if (i) fputs(", ", w->f);
+      write_flow_value(w, e, (const char *)data + i * e->data_size, 0, col);
+    }
+    fputc(']', w->f);
+    w->path[old] = '\0';
+  } else {
+    write_scalar(w->f, v, data);
+  }
+}
+
+static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned ind,
+                                bool entry);
+
+/* The entries of a block sequence under a key at column ind. */
+static void write_block_sequence(writer_t *w, const cyaml_schema_value_t *v, const void *data, size_t count,
+                                 unsigned ind) {
+  const cyaml_schema_value_t *e = v->sequence.entry;
+  size_t old = path_push(w, NULL);
+  for (size_t i = 0; i < count; i++) {
+    const void *item = (const char *)data + i * e->data_size;
+    if (e->type == CYAML_MAPPING && !(e->flags & CYAML_FLAG_FLOW)) {
+      write_block_mapping(w, e->mapping.fields, item, ind + 4, true);
+      continue;
+    }
+    indent(w->f, ind + 2);
+    fputs("- ", w->f);
+    write_flow_value(w, e, item, 0, ind + 4);
+    fputc('\n', w->f);
+  }
+  w->path[old] = '\0';
+}
+
+/* The fields of the mapping at obj, one a line at column ind; entry: the mapping is
+ * an entry of a block sequence, its first line begins "- " two columns before. */
+static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned ind,
+                                bool entry) {
+  for (const cyaml_schema_field_t *fd = fields; fd->key; fd++) {
+    size_t old = path_push(w, fd->key), count;
+    const exception_t *x = exception_at(w->path);
+    if (field_written(fd, obj, x, &count)) {
+      const cyaml_schema_value_t *v = &fd->value;
+      const void *data = field_data(fd, obj);
+      indent(w->f, entry ? ind - 2 : ind);
+      fprintf(w->f, "%s%s:", entry ? "- " : "", fd->key);
+      entry = false;
+      bool block = !is_scalar(v) && !(v->flags & CYAML_FLAG_FLOW) && !(v->type == CYAML_SEQUENCE && count == 0);
+      if (!block) {
+        fputc(' ', w->f);
+        write_flow_value(w, v, data, count, ind + (unsigned)strlen(fd->key) + 2);
+      }
+      if (x && x->comment && (block || is_scalar(v))) fprintf(w->f, "  # %s", x->comment);
+      fputc('\n', w->f);
+      if (block && v->type == CYAML_MAPPING) write_block_mapping(w, v->mapping.fields, data, ind + 2, false);
+      if (block && v->type == CYAML_SEQUENCE) write_block_sequence(w, v, data, count, ind);
+    }
+    w->path[old] = '\0';
   }
 }
 
 void sw_config_write(const sw_config_t *cfg, FILE *f) {
-  char b1[32], b2[32], b3[32], b4[32];
-  const sw_cfg_bridge_t *br = &cfg->bridge;
-  const sw_cfg_section_t *sec = &br->section;
   fprintf(f, "# strainwatch configuration (effective values, defaults filled in)\n");
   fprintf(f, "# from: %s\n", cfg->source ? cfg->source : "(memory)");
-  fprintf(f, "bridge:\n  name: ");
-  qstr(f, br->name);
-  fprintf(f, "\n  joint_gap_m: %s  # gap between neighbouring girders, m\n", num(b1, br->joint_gap_m));
-  fprintf(f, "  section:\n    plates:  # width_m horizontal, thickness_m vertical, z_m centroid above soffit\n");
-  for (unsigned i = 0; i < sec->plates_count; i++) {
-    const sw_cfg_plate_t *p = &sec->plates[i];
-    fprintf(f, "      - {name: ");
-    qstr(f, p->name);
-    fprintf(f, ", role: %s, width_m: %s, thickness_m: %s, z_m: %s, E_Pa: %s}\n",
-            sw_cfg_enum_name(sw_cfg_role_sv, SW_NSV(sw_cfg_role_sv), (int)p->role), num(b1, p->width_m),
-            num(b2, p->thickness_m), num(b3, p->z_m), num(b4, p->E_Pa));
-  }
-  fprintf(f, "    mass_kg_m: %s\n", num(b1, sec->mass_kg_m));
-  fprintf(f, "    damping_ratio: %s\n", num(b1, sec->damping_ratio));
-  fprintf(f, "    stiffness_factor: %s\n", num(b1, sec->stiffness_factor));
-  fprintf(f, "  spans:\n");
-  for (unsigned i = 0; i < br->spans_count; i++) {
-    const sw_cfg_span_t *s = &br->spans[i];
-    fprintf(f, "    - length_m: %s\n      span_m: %s\n      bearings: {start: %s, end: %s}\n",
-            num(b1, s->length_m), num(b2, s->span_m),
-            sw_cfg_enum_name(sw_cfg_bearing_sv, 2, (int)s->bearings.start),
-            sw_cfg_enum_name(sw_cfg_bearing_sv, 2, (int)s->bearings.end));
-    if (s->has_stiffness_factor) fprintf(f, "      stiffness_factor: %s\n", num(b1, s->stiffness_factor));
-    if (s->has_mass) fprintf(f, "      mass_kg_m: %s\n", num(b1, s->mass_kg_m));
-    if (s->has_damping) fprintf(f, "      damping_ratio: %s\n", num(b1, s->damping_ratio));
-  }
-  if (cfg->sensors_count) {
-    fprintf(f, "sensors:  # x_m from the fixed bearing; fibre: bottom or height above soffit, m\n");
-    for (unsigned i = 0; i < cfg->sensors_count; i++) {
-      const sw_cfg_sensor_t *s = &cfg->sensors[i];
-      fprintf(f, "  - {id: ");
-      qstr(f, s->id);
-      fprintf(f, ", span: %u, x_m: %s, fibre: ", s->span, num(b1, s->x_m));
-      qstr(f, s->fibre);
-      fprintf(f, ", gauge_m: %s}\n", num(b2, s->gauge_m));
-    }
-  } else {
-    fprintf(f, "sensors: []\n");
-  }
-  if (cfg->damage_count) {
-    fprintf(f, "damage:  # bottom-flange modulus reduced by alpha over length_m centred at x_m\n");
-    for (unsigned i = 0; i < cfg->damage_count; i++) {
-      const sw_cfg_damage_t *d = &cfg->damage[i];
-      fprintf(f, "  - {span: %u, x_m: %s, length_m: %s, alpha: %s}\n", d->span, num(b1, d->x_m),
-              num(b2, d->length_m), num(b3, d->alpha));
-    }
-  } else {
-    fprintf(f, "damage: []\n");
-  }
-  fprintf(f, "mesh:\n  max_element_m: %s\n  modes: %u\n", num(b1, cfg->mesh.max_element_m), cfg->mesh.modes);
-  const sw_cfg_traffic_t *t = &cfg->traffic;
-  fprintf(f, "traffic:\n");
-  shares(f, "trains", t->trains, t->trains_count);
-  fprintf(f, "  speed_min_mps: %s\n  speed_max_mps: %s\n", num(b1, t->speed_min_mps), num(b2, t->speed_max_mps));
-  shares(f, "loads", t->loads, t->loads_count);
-  fprintf(f, "track:\n  model: %s\n  contact: %s\n",
-          sw_cfg_enum_name(sw_cfg_track_sv, SW_NSV(sw_cfg_track_sv), (int)cfg->track.model),
-          sw_cfg_enum_name(sw_cfg_contact_sv, SW_NSV(sw_cfg_contact_sv), (int)cfg->track.contact));
-  fprintf(f, "irregularity:\n  spectrum: %s\n  min_wavelength_m: %s\n  max_wavelength_m: %s\n",
-          sw_cfg_enum_name(sw_cfg_spectrum_sv, SW_NSV(sw_cfg_spectrum_sv), (int)cfg->irregularity.spectrum),
-          num(b1, cfg->irregularity.min_wavelength_m), num(b2, cfg->irregularity.max_wavelength_m));
-  const sw_cfg_records_t *r = &cfg->records;
-  fprintf(f, "records:\n  rate_hz: %s\n  window_s: %s\n  trigger_distance_m: %s\n  noise_ue: %s\n",
-          num(b1, r->rate_hz), num(b2, r->window_s), num(b3, r->trigger_distance_m), num(b4, r->noise_ue));
-  fprintf(f, "  drift_ue: %s\n  offset_ue: %s\n  dialect: ", num(b1, r->drift_ue), num(b2, r->offset_ue));
-  qstr(f, r->dialect);
-  fprintf(f, "\nsimulation:\n  step_s: %s  # 0: a quarter of the sample interval\n  approach_m: %s\n  modes_max_hz: %s\n",
-          num(b1, cfg->simulation.step_s), num(b2, cfg->simulation.approach_m), num(b3, cfg->simulation.modes_max_hz));
-  if (cfg->trains_count) {
-    fprintf(f, "trains:\n");
-    for (unsigned i = 0; i < cfg->trains_count; i++) {
-      const sw_cfg_train_t *tn = &cfg->trains[i];
-      fprintf(f, "  - name: ");
-      qstr(f, tn->name);
-      if (tn->source) {
-        fprintf(f, "\n    source: ");
-        qstr(f, tn->source);
-      }
-      fprintf(f, "\n    passenger_kg: %s\n", num(b1, tn->passenger_kg));
-      fprintf(f, "    load_factors: {empty: %s, partial: %s, normal: %s, full: %s}\n", num(b1, tn->load_factors.empty),
-              num(b2, tn->load_factors.partial), num(b3, tn->load_factors.normal), num(b4, tn->load_factors.full));
-      if (tn->suspensions_count) fprintf(f, "    suspensions:\n");
-      for (unsigned k = 0; k < tn->suspensions_count; k++) {
-        const sw_cfg_suspension_t *su = &tn->suspensions[k];
-        fprintf(f, "      - {name: ");
-        qstr(f, su->name);
-        fprintf(f, ", wheelset_kg: %s, bogie_kg: %s, bogie_pitch_kgm2: %s,", num(b1, su->wheelset_kg),
-                num(b2, su->bogie_kg), num(b3, su->bogie_pitch_kgm2));
-        fprintf(f, " body_pitch_radius_m: %s,\n         k1_N_m: %s,", num(b1, su->body_pitch_radius_m),
-                num(b2, su->k1_N_m));
-        fprintf(f, " c1_Ns_m: %s, k2_N_m: %s,", num(b1, su->c1_Ns_m), num(b2, su->k2_N_m));
-        fprintf(f, " c2_Ns_m: %s}\n", num(b1, su->c2_Ns_m));
-      }
-      fprintf(f, "    cars:\n");
-      for (unsigned c = 0; c < tn->cars_count; c++) {
-        const sw_cfg_car_t *car = &tn->cars[c];
-        fprintf(f, "      - {");
-        if (car->name) {
-          fprintf(f, "name: ");
-          qstr(f, car->name);
-          fprintf(f, ", ");
-        }
-        fprintf(f, "length_m: %s, axles_m: [", num(b1, car->length_m));
-        for (unsigned a = 0; a < car->axles_m_count; a++) fprintf(f, "%s%s", a ? ", " : "", num(b1, car->axles_m[a]));
-        fprintf(f, "]");
-        if (car->suspension) {
-          fprintf(f, ", curb_kg: %s, seats: %u, suspension: ", num(b1, car->curb_kg), car->seats);
-          qstr(f, car->suspension);
-        }
-        if (car->axle_loads_N) {
-          fprintf(f, ", axle_loads_N: [");
-          for (unsigned a = 0; a < car->axle_loads_N_count; a++)
-            fprintf(f, "%s%s", a ? ", " : "", num(b1, car->axle_loads_N[a]));
-          fprintf(f, "]");
-        }
-        fprintf(f, "}\n");
-      }
-    }
-  }
-  if (cfg->dialects_count) {
-    static const char *const units[] = {"microstrain", "strain", "nanostrain"};
-    fprintf(f, "dialects:\n");
-    for (unsigned i = 0; i < cfg->dialects_count; i++) {
-      const sw_cfg_dialect_t *d = &cfg->dialects[i];
-      fprintf(f, "  - name: ");
-      qstr(f, d->name);
-      fprintf(f, "\n    files: ");
-      qstr(f, d->files);
-      fprintf(f, "\n    delimiter: ");
-      qstr(f, d->delimiter);
-      fprintf(f, "\n    decimal: ");
-      qstr(f, d->decimal);
-      fprintf(f, "\n    header_lines: %u\n    comment_prefix: ", d->header_lines);
-      qstr(f, d->comment_prefix);
-      fprintf(f, "\n    unit_in_names: %s\n    unit: %s\n    time_column: ", d->unit_in_names ? "true" : "false",
-              units[d->unit]);
-      qstr(f, d->time_column);
-      fputc('\n', f);
-      if (d->rate_hz > 0) fprintf(f, "    rate_hz: %s\n", num(b1, d->rate_hz)); /* 0: from the file */
-      if (d->span > 0) fprintf(f, "    span: %u\n", d->span);
-      fprintf(f, "    bridge: ");
-      qstr(f, d->bridge);
-      fprintf(f, "\n    sidecar: ");
-      qstr(f, d->sidecar);
-      fprintf(f, "\n    keys:\n");
-      const char *kn[] = {"start_utc", "passage", "train", "speed_mps", "span", "rate_hz", "bridge"};
-      const char *kv[] = {d->keys.start_utc, d->keys.passage, d->keys.train, d->keys.speed_mps,
-                          d->keys.span,      d->keys.rate_hz, d->keys.bridge};
-      for (int k = 0; k < 7; k++) {
-        fprintf(f, "      %s: ", kn[k]);
-        qstr(f, kv[k]);
-        fputc('\n', f);
-      }
-      if (d->columns_count) fprintf(f, "    columns:\n");
-      for (unsigned c = 0; c < d->columns_count; c++) {
-        fprintf(f, "      - {column: ");
-        qstr(f, d->columns[c].column);
-        fprintf(f, ", sensor: ");
-        qstr(f, d->columns[c].sensor);
-        fprintf(f, "}\n");
-      }
-    }
-  }
-  const sw_cfg_assessment_t *as = &cfg->assessment;
-  const sw_cfg_calibration_t *ca = &as->calibration;
-  fprintf(f, "assessment:\n  period: %s\n",
-          sw_cfg_enum_name(sw_cfg_period_sv, SW_NSV(sw_cfg_period_sv), (int)as->period));
-  fprintf(f, "  alert_alpha_pct: %s\n  watch_alpha_pct: %s\n  watch_on_f1_drop: %s\n", num(b1, as->alert_alpha_pct),
-          num(b2, as->watch_alpha_pct), as->watch_on_f1_drop ? "true" : "false");
-  if (as->baseline) {
-    fprintf(f, "  baseline: ");
-    qstr(f, as->baseline);
-    fprintf(f, "\n");
-  }
-  fprintf(f, "  calibration:\n    alpha_min_pct: %s\n    alpha_max_pct: %s\n", num(b1, ca->alpha_min_pct),
-          num(b2, ca->alpha_max_pct));
-  fprintf(f, "    alpha_step_pct: %s\n    zone_length_m: %s\n    fit_degree: %u\n    model_sigma_pct: %s\n",
-          num(b1, ca->alpha_step_pct), num(b2, ca->zone_length_m), ca->fit_degree, num(b3, ca->model_sigma_pct));
+  writer_t w = {f, ""};
+  write_block_mapping(&w, sw_cfg_top_fields, cfg, 0, false);
 }
 
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,
