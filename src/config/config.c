@@ -7,23 +7,23 @@
 
 #include "config-private.h"
 
-const cyaml_strval_t sw_cfg_bearing_sv[2] = {{"fixed", SW_BEARING_FIXED},
+const cyaml_strval_t config_bearing_sv[2] = {{"fixed", SW_BEARING_FIXED},
                                              {"sliding", SW_BEARING_SLIDING}};
-const cyaml_strval_t sw_cfg_role_sv[4] = {{"top", SW_PLATE_TOP},
+const cyaml_strval_t config_role_sv[4] = {{"top", SW_PLATE_TOP},
                                           {"web", SW_PLATE_WEB},
                                           {"bottom", SW_PLATE_BOTTOM},
                                           {"other", SW_PLATE_OTHER}};
-const cyaml_strval_t sw_cfg_track_sv[1] = {{"crts3", SW_TRACK_CRTS3}};
-const cyaml_strval_t sw_cfg_contact_sv[2] = {{"elastic", SW_CONTACT_ELASTIC},
+const cyaml_strval_t config_track_sv[1] = {{"crts3", SW_TRACK_CRTS3}};
+const cyaml_strval_t config_contact_sv[2] = {{"elastic", SW_CONTACT_ELASTIC},
                                              {"rigid", SW_CONTACT_RIGID}};
-const cyaml_strval_t sw_cfg_spectrum_sv[4] = {{"tbt3352", SW_SPECTRUM_TBT3352},
+const cyaml_strval_t config_spectrum_sv[4] = {{"tbt3352", SW_SPECTRUM_TBT3352},
                                               {"german-low", SW_SPECTRUM_GERMAN_LOW},
                                               {"german-high", SW_SPECTRUM_GERMAN_HIGH},
                                               {"none", SW_SPECTRUM_NONE}};
-const cyaml_strval_t sw_cfg_period_sv[3] = {
+const cyaml_strval_t config_period_sv[3] = {
     {"month", SW_PERIOD_MONTH}, {"week", SW_PERIOD_WEEK}, {"day", SW_PERIOD_DAY}};
 
-const char *sw_cfg_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
+const char *config_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
   for (size_t i = 0; i < n; i++)
     if (sv[i].val == value) return sv[i].str;
   return "?";
@@ -52,7 +52,7 @@ _Static_assert(MAX_SENSORS <= SW_YAML_MAX_ENTRIES, "the index must let the longe
 
 static const cyaml_schema_field_t plate_fields[] = {
     STR("name", REQ, sw_cfg_plate_t, name),
-    ENUMF("role", REQ, sw_cfg_plate_t, role, sw_cfg_role_sv),
+    ENUMF("role", REQ, sw_cfg_plate_t, role, config_role_sv),
     CYAML_FIELD_FLOAT("width_m", REQ, sw_cfg_plate_t, width_m),
     CYAML_FIELD_FLOAT("thickness_m", REQ, sw_cfg_plate_t, thickness_m),
     CYAML_FIELD_FLOAT("z_m", REQ, sw_cfg_plate_t, z_m),
@@ -70,8 +70,8 @@ static const cyaml_schema_field_t section_fields[] = {
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t bearings_fields[] = {
-    ENUMF("start", REQ, sw_cfg_bearings_t, start, sw_cfg_bearing_sv),
-    ENUMF("end", REQ, sw_cfg_bearings_t, end, sw_cfg_bearing_sv), CYAML_FIELD_END};
+    ENUMF("start", REQ, sw_cfg_bearings_t, start, config_bearing_sv),
+    ENUMF("end", REQ, sw_cfg_bearings_t, end, config_bearing_sv), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t span_fields[] = {
     CYAML_FIELD_FLOAT("length_m", REQ, sw_cfg_span_t, length_m),
@@ -131,11 +131,11 @@ static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t track_fields[] = {
-    ENUMF("model", OPT, sw_cfg_track_t, model, sw_cfg_track_sv),
-    ENUMF("contact", OPT, sw_cfg_track_t, contact, sw_cfg_contact_sv), CYAML_FIELD_END};
+    ENUMF("model", OPT, sw_cfg_track_t, model, config_track_sv),
+    ENUMF("contact", OPT, sw_cfg_track_t, contact, config_contact_sv), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t irregularity_fields[] = {
-    ENUMF("spectrum", OPT, sw_cfg_irregularity_t, spectrum, sw_cfg_spectrum_sv),
+    ENUMF("spectrum", OPT, sw_cfg_irregularity_t, spectrum, config_spectrum_sv),
     CYAML_FIELD_FLOAT("min_wavelength_m", OPT, sw_cfg_irregularity_t, min_wavelength_m),
     CYAML_FIELD_FLOAT("max_wavelength_m", OPT, sw_cfg_irregularity_t, max_wavelength_m),
     CYAML_FIELD_END};
@@ -163,7 +163,7 @@ static const cyaml_schema_field_t calibration_fields[] = {
     CYAML_FIELD_FLOAT("model_sigma_pct", OPT, sw_cfg_calibration_t, model_sigma_pct), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t assessment_fields[] = {
-    ENUMF("period", OPT, sw_cfg_assessment_t, period, sw_cfg_period_sv),
+    ENUMF("period", OPT, sw_cfg_assessment_t, period, config_period_sv),
     CYAML_FIELD_FLOAT("alert_alpha_pct", OPT, sw_cfg_assessment_t, alert_alpha_pct),
     CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
     CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
@@ -287,7 +287,7 @@ static const cyaml_schema_field_t top_fields[] = {
                          MAX_SHARES),
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_END};
-const cyaml_schema_field_t *const sw_cfg_top_fields = top_fields;
+const cyaml_schema_field_t *const config_top_fields = top_fields;
 
 static const cyaml_schema_value_t top_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_config_t, top_fields)};
@@ -443,7 +443,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
   if (!line && !path[0]) {
     /* a problem of the document as a whole (not a mapping, no 'bridge'): libcyaml
      * gives no position, the index has the top-level node's */
-    const sw_yaml_entry_t *doc = sw_yaml_index_find(idx, "");
+    const sw_yaml_entry_t *doc = config_yaml_index_find(idx, "");
     if (doc) {
       line = doc->value.line;
       col = doc->value.column;
@@ -468,7 +468,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
     const char *key = problem + strlen(unknown_prefix);
     char kpath[1300];
     snprintf(kpath, sizeof kpath, "%s%s%s", path, path[0] ? "." : "", key);
-    const sw_yaml_entry_t *ke = sw_yaml_index_find(idx, kpath);
+    const sw_yaml_entry_t *ke = config_yaml_index_find(idx, kpath);
     if (ke)
       snprintf(where, sizeof where, "%s:%zu:%zu: %s", label, ke->key.line, ke->key.column,
                path[0] ? path : "(top)");
@@ -481,7 +481,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
     /* libcyaml names the repeated key in the path but gives the position of the node
      * read before it; every occurrence is in the index under that path, and the
      * repeat is the last of them in the text */
-    const sw_yaml_entry_t *e = sw_yaml_index_find(idx, path), *rep = e;
+    const sw_yaml_entry_t *e = config_yaml_index_find(idx, path), *rep = e;
     if (e) {
       const sw_yaml_entry_t *begin = idx->entries, *end = idx->entries + idx->count;
       while (e > begin && strcmp(e[-1].path, path) == 0) e--;
@@ -509,7 +509,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
                  exp ? ", expected " : "", exp ? exp : "");
 }
 
-sw_status_t sw_config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
+sw_status_t config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
                                     const sw_yaml_index_t *idx) {
   for (size_t i = 0; i < idx->count; i++) {
     const sw_yaml_entry_t *e = &idx->entries[i];
@@ -578,11 +578,11 @@ void sw_config_destroy(sw_config_t *cfg) {
 static sw_status_t schema_load(sw_ctx_t *ctx, const char *data, size_t len, const char *label,
                                const cyaml_schema_value_t *schema, void **out, sw_yaml_index_t *idx) {
   *out = NULL;
-  sw_status_t st = sw_yaml_index_build(ctx, data, len, label, idx);
+  sw_status_t st = config_yaml_index_build(ctx, data, len, label, idx);
   if (st != SW_OK) return st;
   st = check_string_lengths(ctx, schema, label, idx);
   if (st != SW_OK) {
-    sw_yaml_index_free(idx);
+    config_yaml_index_free(idx);
     return st;
   }
   log_buf_t log = {.len = 0};
@@ -593,7 +593,7 @@ static sw_status_t schema_load(sw_ctx_t *ctx, const char *data, size_t len, cons
   *out = NULL;
   st = err == CYAML_ERR_OOM ? sw_fail(ctx, SW_ENOMEM, "%s: out of memory", label)
                             : cyaml_diagnose(ctx, schema, label, &log, err, idx);
-  sw_yaml_index_free(idx);
+  config_yaml_index_free(idx);
   return st;
 }
 
@@ -610,15 +610,15 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
   if (st != SW_OK) return st;
   if (!cfg) {
     /* only comments or blank lines: libcyaml loads no document and reports success */
-    sw_yaml_index_free(&idx);
+    config_yaml_index_free(&idx);
     return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a configuration with a 'bridge' section",
                    label);
   }
   cfg->source = sw_strdup(ctx, label);
   if (!cfg->source) st = SW_ENOMEM;
-  if (st == SW_OK) st = sw_config_check_numbers(ctx, &top_schema, label, &idx);
-  if (st == SW_OK) st = sw_config_validate(ctx, cfg, &idx);
-  sw_yaml_index_free(&idx);
+  if (st == SW_OK) st = config_check_numbers(ctx, &top_schema, label, &idx);
+  if (st == SW_OK) st = config_validate(ctx, cfg, &idx);
+  config_yaml_index_free(&idx);
   if (st != SW_OK) {
     sw_config_destroy(cfg);
     return st;
@@ -739,8 +739,8 @@ sw_status_t sw_train_library_load(sw_ctx_t *ctx, sw_train_library_t **out) {
   sw_train_library_t *lib = NULL;
   sw_status_t st = schema_load(ctx, (const char *)a->data, a->size, label, &library_schema, (void **)&lib, &idx);
   if (st != SW_OK) return st;
-  st = sw_train_library_validate(ctx, lib, &idx, label);
-  sw_yaml_index_free(&idx);
+  st = config_train_library_validate(ctx, lib, &idx, label);
+  config_yaml_index_free(&idx);
   if (st != SW_OK) {
     sw_train_library_destroy(lib);
     return st;
@@ -818,10 +818,10 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
   free(buf);
   if (st != SW_OK) return st;
   if (!t) {
-    sw_yaml_index_free(&idx);
+    config_yaml_index_free(&idx);
     return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a table of design codes", label);
   }
-  sw_yaml_index_free(&idx);
+  config_yaml_index_free(&idx);
   for (unsigned i = 0; i < t->codes_count; i++) {
     const sw_cfg_code_t *k = &t->codes[i];
     const sw_cfg_power_law_t *pl[3] = {k->frequency, k->frequency_short, k->frequency_upper};
@@ -900,17 +900,17 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
   log_buf_t log = {.len = 0};
   cyaml_config_t c;
   if (!top) {
-    sw_yaml_index_free(&idx);
+    config_yaml_index_free(&idx);
     return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a 'line' section", path);
   }
   sw_line_t *line = sw_calloc(ctx, 1, sizeof *line);
   if (!line) {
     cyaml_free(cyaml_cfg(&log, &c), &line_top_schema, top, 0);
-    sw_yaml_index_free(&idx);
+    config_yaml_index_free(&idx);
     return SW_ENOMEM;
   }
   line->file = &top->line;
-  st = sw_line_validate(ctx, line->file, &idx, path);
+  st = config_line_validate(ctx, line->file, &idx, path);
   unsigned nb = line->file->bridges_count;
   line->source = sw_strdup(ctx, path);
   line->config_path = sw_calloc(ctx, nb, sizeof *line->config_path);
@@ -938,7 +938,7 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
     if (st) {
       char where[128];
       snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
-      const sw_yaml_entry_t *e = sw_yaml_index_find(&idx, where);
+      const sw_yaml_entry_t *e = config_yaml_index_find(&idx, where);
       st = sw_fail(ctx, st, "%s:%zu:%zu: bridge %u: %s", path, e ? e->value.line : 0, e ? e->value.column : 0, i + 1,
                    cctx.msg);
       break;
@@ -947,7 +947,7 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
       if (strcmp(line->cfg[k]->bridge.name, line->cfg[i]->bridge.name) == 0) {
         char where[128];
         snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
-        const sw_yaml_entry_t *e = sw_yaml_index_find(&idx, where);
+        const sw_yaml_entry_t *e = config_yaml_index_find(&idx, where);
         st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: bridge '%s' is in the line twice (bridges %u and %u), expected "
                      "every bridge name once", path, e ? e->value.line : 0, e ? e->value.column : 0,
                      line->cfg[i]->bridge.name, k + 1, i + 1);
@@ -955,7 +955,7 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
       }
     n_units += line->cfg[i] ? line->cfg[i]->bridge.spans_count : 0;
   }
-  sw_yaml_index_free(&idx);
+  config_yaml_index_free(&idx);
   if (st == SW_OK) {
     line->units = sw_calloc(ctx, n_units ? n_units : 1, sizeof *line->units);
     if (!line->units) st = SW_ENOMEM;

@@ -27,7 +27,7 @@ static sw_status_t bad(const vctx_t *v, const char *path, const char *fmt, ...) 
   snprintf(p, sizeof p, "%s", path);
   const sw_yaml_entry_t *e = NULL;
   for (;;) {
-    e = sw_yaml_index_find(v->idx, p);
+    e = config_yaml_index_find(v->idx, p);
     if (e || !p[0]) break;
     char *cut = strrchr(p, '.');
     char *br = strrchr(p, '[');
@@ -43,7 +43,7 @@ static sw_status_t bad(const vctx_t *v, const char *path, const char *fmt, ...) 
   return sw_fail(v->ctx, SW_ECONFIG, "%s: %s: %s", v->label, path, what);
 }
 
-static int has(const vctx_t *v, const char *path) { return sw_yaml_index_find(v->idx, path) != NULL; }
+static int has(const vctx_t *v, const char *path) { return config_yaml_index_find(v->idx, path) != NULL; }
 
 #define PATH(buf, ...) snprintf(buf, sizeof buf, __VA_ARGS__)
 
@@ -131,8 +131,8 @@ static sw_status_t check_spans(const vctx_t *v, sw_cfg_bridge_t *b) {
     PATH(p, "bridge.spans[%u].bearings", i + 1);
     if ((s->bearings.start == SW_BEARING_FIXED) == (s->bearings.end == SW_BEARING_FIXED))
       return bad(v, p, "start: %s, end: %s; expected one fixed and one sliding bearing",
-                 sw_cfg_enum_name(sw_cfg_bearing_sv, 2, (int)s->bearings.start),
-                 sw_cfg_enum_name(sw_cfg_bearing_sv, 2, (int)s->bearings.end));
+                 config_enum_name(config_bearing_sv, 2, (int)s->bearings.start),
+                 config_enum_name(config_bearing_sv, 2, (int)s->bearings.end));
     PATH(p, "bridge.spans[%u].stiffness_factor", i + 1);
     s->has_stiffness_factor = has(v, p);
     if (s->has_stiffness_factor && (st = positive(v, p, s->stiffness_factor, ""))) return st;
@@ -434,7 +434,7 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
   return SW_OK;
 }
 
-sw_status_t sw_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
+sw_status_t config_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
                                       const char *label) {
   vctx_t v = {ctx, idx, label};
   sw_status_t st = check_trains(&v, "trains", lib->trains, lib->trains_count);
@@ -573,7 +573,7 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   return SW_OK;
 }
 
-sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
+sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
   if ((st = plain_name(&v, "bridge.name", cfg->bridge.name, 64))) return st;
@@ -593,7 +593,7 @@ sw_status_t sw_config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_in
 
 /* A line file: a plain line name, a configuration per bridge, inbox subfolders that
  * stay inside the inbox. */
-sw_status_t sw_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label) {
+sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label) {
   vctx_t v = {ctx, idx, label};
   sw_status_t st;
   char p[128];

@@ -129,7 +129,7 @@ static void write_scalar(FILE *f, const cyaml_schema_value_t *v, const void *p) 
   case CYAML_INT: fprintf(f, "%lld", read_int(p, v->data_size)); break;
   case CYAML_BOOL: fputs(read_uint(p, v->data_size) ? "true" : "false", f); break;
   case CYAML_ENUM:
-    fputs(sw_cfg_enum_name(v->enumeration.strings, v->enumeration.count, (int)read_int(p, v->data_size)), f);
+    fputs(config_enum_name(v->enumeration.strings, v->enumeration.count, (int)read_int(p, v->data_size)), f);
     break;
   case CYAML_STRING: qstr(f, p); break;
   default: break; /* the configuration's schema has no other scalars */
@@ -252,7 +252,7 @@ void sw_config_write(const sw_config_t *cfg, FILE *f) {
   fprintf(f, "# strainwatch configuration (effective values, defaults filled in)\n");
   fprintf(f, "# from: %s\n", cfg->source ? cfg->source : "(memory)");
   writer_t w = {f, ""};
-  write_block_mapping(&w, sw_cfg_top_fields, cfg, 0, false);
+  write_block_mapping(&w, config_top_fields, cfg, 0, false);
 }
 
 sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *spec,

@@ -55,7 +55,7 @@ static int path_push(char *path, size_t cap, size_t *len, const char *key, size_
   return 0;
 }
 
-sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
+sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
                                 sw_yaml_index_t *idx) {
   memset(idx, 0, sizeof *idx);
   yaml_parser_t parser;
@@ -161,14 +161,14 @@ sw_status_t sw_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, con
   }
   yaml_parser_delete(&parser);
   if (st != SW_OK) {
-    sw_yaml_index_free(idx);
+    config_yaml_index_free(idx);
     return st;
   }
   if (idx->count) qsort(idx->entries, idx->count, sizeof *idx->entries, entry_cmp); /* empty: entries is NULL */
   return SW_OK;
 }
 
-void sw_yaml_index_free(sw_yaml_index_t *idx) {
+void config_yaml_index_free(sw_yaml_index_t *idx) {
   if (!idx) return;
   for (size_t i = 0; i < idx->count; i++) {
     free(idx->entries[i].path);
@@ -178,7 +178,7 @@ void sw_yaml_index_free(sw_yaml_index_t *idx) {
   memset(idx, 0, sizeof *idx);
 }
 
-const sw_yaml_entry_t *sw_yaml_index_find(const sw_yaml_index_t *idx, const char *path) {
+const sw_yaml_entry_t *config_yaml_index_find(const sw_yaml_index_t *idx, const char *path) {
   sw_yaml_entry_t key = {.path = (char *)path};
   if (!idx->count) return NULL;
   return bsearch(&key, idx->entries, idx->count, sizeof key, entry_cmp);
