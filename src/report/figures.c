@@ -315,18 +315,13 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
 
 /* ---- trends ---- */
 
-static double jnum(const json_t *o, const char *k) {
-  const json_t *v = json_object_get(o, k);
-  return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
 #define TREND_MAX_LOC 16
 
 sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
                           const char *title, sw_chart_t **out) {
   *out = NULL;
   if (n == 0) return sw_fail(ctx, SW_EDATA, "figure: no assessments for the trends");
-  json_t **js = sw_calloc(ctx, n, sizeof *js);
+  sw_stored_assessment_t *js = sw_calloc(ctx, n, sizeof *js);
   double *buf = sw_calloc(ctx, 2 * n + 2 * TREND_MAX_LOC * n, sizeof *buf);
   sw_status_t st = js && buf ? SW_OK : SW_ENOMEM;
   double *f1 = buf, *dm = f1 + n, *al = dm + n, *ci = al + TREND_MAX_LOC * n;
@@ -337,39 +332,34 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
   double f_lim = NAN, d_lim = NAN;
   char f_lab[96] = "", d_lab[96] = "";
   for (size_t i = 0; st == SW_OK && i < n; i++) {
-    js[i] = json_loads(span_json[i], 0, NULL);
-    if (!json_is_object(js[i])) {
+    sw_ctx_t e;
+    sw_ctx_init(&e);
+    if (sw_assessment_from_json(&e, span_json[i], periods[i], &js[i]) != SW_OK) {
       st = sw_fail(ctx, SW_EDATA, "figure: the assessment of %s is not readable", periods[i]);
       break;
     }
-    f1[i] = jnum(js[i], "f1_hz");
-    dm[i] = jnum(js[i], "d_max_mm");
+    f1[i] = js[i].f1_hz;
+    dm[i] = js[i].d_max_mm;
     /* the strictest normative limits: the highest frequency bound, the lowest deflection bound */
-    size_t k;
-    json_t *c;
-    json_array_foreach(json_object_get(js[i], "code_checks"), k, c) {
-      if (json_is_true(json_object_get(c, "informative"))) continue;
-      const char *q = json_string_value(json_object_get(c, "quantity"));
-      const char *code = json_string_value(json_object_get(c, "code"));
-      double lim = jnum(c, "limit");
-      if (!q || !isfinite(lim)) continue;
-      if (strcmp(q, "frequency") == 0 && !(lim <= f_lim)) {
-        f_lim = lim;
-        snprintf(f_lab, sizeof f_lab, "%s", code ? code : "");
-      } else if (strcmp(q, "deflection") == 0 && !(1e3 * lim >= d_lim)) {
-        d_lim = 1e3 * lim;
-        snprintf(d_lab, sizeof d_lab, "%s", code ? code : "");
+    for (size_t k = 0; k < js[i].n_checks; k++) {
+      const sw_stored_check_t *c = &js[i].check[k];
+      if (c->informative || !c->has_quantity || !isfinite(c->limit)) continue;
+      if (c->quantity == SW_CHECK_FREQUENCY && !(c->limit <= f_lim)) {
+        f_lim = c->limit;
+        snprintf(f_lab, sizeof f_lab, "%s", c->code);
+      } else if (c->quantity == SW_CHECK_DEFLECTION && !(1e3 * c->limit >= d_lim)) {
+        d_lim = 1e3 * c->limit;
+        snprintf(d_lab, sizeof d_lab, "%s", c->code);
       }
     }
-    json_t *dmg;
-    json_array_foreach(json_object_get(js[i], "damage"), k, dmg) {
-      const char *s = json_string_value(json_object_get(dmg, "sensor"));
-      if (!s) continue;
+    for (size_t k = 0; k < js[i].n_findings; k++) {
+      const sw_stored_finding_t *d = &js[i].finding[k];
+      if (!d->has_sensor) continue;
       size_t l = 0;
-      while (l < nl && strcmp(sid[l], s) != 0) l++;
+      while (l < nl && strcmp(sid[l], d->sensor) != 0) l++;
       if (l == nl && nl < TREND_MAX_LOC) {
-        snprintf(sid[nl], SW_ID_MAX, "%s", s);
-        snprintf(loc[nl], sizeof loc[nl], "%s (%.1f m)", s, jnum(dmg, "x_m"));
+        snprintf(sid[nl], SW_ID_MAX, "%s", d->sensor);
+        snprintf(loc[nl], sizeof loc[nl], "%s (%.1f m)", d->sensor, d->x_m);
         loc_p[nl] = loc[nl];
         nl++;
       }
@@ -379,15 +369,12 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
     for (size_t l = 0; l < nl; l++)
       for (size_t i = 0; i < n; i++) {
         al[l * n + i] = ci[l * n + i] = NAN;
-        size_t k;
-        json_t *dmg;
-        json_array_foreach(json_object_get(js[i], "damage"), k, dmg) {
-          const char *s = json_string_value(json_object_get(dmg, "sensor"));
-          if (!s || strcmp(s, sid[l]) != 0) continue;
-          al[l * n + i] = jnum(dmg, "alpha_pct");
-          const json_t *iv = json_object_get(dmg, "alpha_ci_pct");
-          if (json_is_array(iv) && json_array_size(iv) == 2)
-            ci[l * n + i] = 0.5 * (json_number_value(json_array_get(iv, 1)) - json_number_value(json_array_get(iv, 0)));
+        for (size_t k = 0; k < js[i].n_findings; k++) {
+          const sw_stored_finding_t *d = &js[i].finding[k];
+          if (!d->has_sensor || strcmp(d->sensor, sid[l]) != 0) continue;
+          al[l * n + i] = d->alpha_pct;
+          if (isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct))
+            ci[l * n + i] = 0.5 * (d->alpha_hi_pct - d->alpha_lo_pct);
         }
       }
     double dmax = 0;
@@ -403,7 +390,7 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
     sw_plot_trends_t d = {full, periods, n, f1, dm, f_lim, d_lim, f_lab, d_lab, nl, loc_p, al, ci};
     st = sw_plot_trends_create(ctx, &d, out);
   }
-  for (size_t i = 0; js && i < n; i++) json_decref(js[i]);
+  for (size_t i = 0; js && i < n; i++) sw_stored_assessment_free(&js[i]);
   free(js);
   free(buf);
   return st;

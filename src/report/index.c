@@ -41,10 +41,7 @@ static void condition_rgb(const char *c, double rgb[3]) {
     sw_palette_okabe_ito(3, rgb);
 }
 
-static double jnum(const json_t *o, const char *k) {
-  const json_t *v = json_object_get(o, k);
-  return json_is_number(v) ? json_number_value(v) : NAN;
-}
+static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
 static sw_status_t rows_push(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_index_row_t **out) {
   if (rows->n == rows->cap) {
@@ -129,7 +126,8 @@ static const idx_cols_t line_cols = {
     {86, 28, 42, 48, 58, 40, 62, 96},
     {false, false, false, false, false, true, true, false}};
 
-static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
+static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, const sw_stored_assessment_t *const *js,
+                              const char *line,
                               const char *bridge, const char *dir, const char *generated) {
   json_t *root = json_object(), *arr = json_array();
   json_object_set_new(root, line ? "line" : "bridge", json_string(line ? line : bridge));
@@ -154,16 +152,18 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t
       snprintf(rep, sizeof rep, "span-%u/%s/report.pdf", r->span, r->period);
     json_object_set_new(o, "period", json_string(r->period));
     json_object_set_new(o, "baseline", json_string(r->baseline));
-    json_object_set(o, "condition", json_object_get(js[i], "condition"));
-    json_object_set(o, "condition_reasons", json_object_get(js[i], "condition_reasons"));
-    json_object_set(o, "f1_hz", json_object_get(js[i], "f1_hz"));
-    json_object_set(o, "d_max_mm", json_object_get(js[i], "d_max_mm"));
-    size_t k;
-    json_t *d;
-    json_array_foreach(json_object_get(js[i], "damage"), k, d) {
-      json_array_append_new(fd, json_pack("{s:O?,s:O?,s:O?,s:O?}", "sensor", json_object_get(d, "sensor"), "x_m",
-                                          json_object_get(d, "x_m"), "alpha_pct", json_object_get(d, "alpha_pct"),
-                                          "alpha_ci_pct", json_object_get(d, "alpha_ci_pct")));
+    const sw_stored_assessment_t *sa = js[i];
+    if (sa->has_condition) json_object_set_new(o, "condition", json_string(sw_condition_name(sa->condition)));
+    if (sa->has_reasons) json_object_set_new(o, "condition_reasons", json_string(sa->reasons));
+    json_object_set_new(o, "f1_hz", num_or_null(sa->f1_hz));
+    json_object_set_new(o, "d_max_mm", num_or_null(sa->d_max_mm));
+    for (size_t k = 0; k < sa->n_findings; k++) {
+      const sw_stored_finding_t *d = &sa->finding[k];
+      bool ci = isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct);
+      json_array_append_new(fd, json_pack("{s:o,s:o,s:o,s:o}", "sensor",
+                                          d->has_sensor ? json_string(d->sensor) : json_null(), "x_m",
+                                          num_or_null(d->x_m), "alpha_pct", num_or_null(d->alpha_pct), "alpha_ci_pct",
+                                          ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null()));
     }
     json_object_set_new(o, "findings", fd);
     json_object_set_new(o, "report", json_string(rep));
@@ -183,8 +183,8 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t
 }
 
 static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double x0, double y,
-                     const sw_index_row_t *r, const json_t *j) {
-  const char *cond = j ? json_string_value(json_object_get(j, "condition")) : NULL;
+                     const sw_index_row_t *r, const sw_stored_assessment_t *j) {
+  const char *cond = j && j->has_condition ? sw_condition_name(j->condition) : NULL;
   char span[16], f1s[32] = "—", dms[32] = "—", finds[256] = "";
   snprintf(span, sizeof span, "%u", r->span);
   const char *cell[8];
@@ -195,16 +195,15 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   cell[c++] = j ? r->baseline : "—";
   int cond_col = c;
   cell[c++] = j ? (cond ? cond : "?") : "not assessed yet";
-  double f1 = j ? jnum(j, "f1_hz") : NAN, dm = j ? jnum(j, "d_max_mm") : NAN;
+  double f1 = j ? j->f1_hz : NAN, dm = j ? j->d_max_mm : NAN;
   if (isfinite(f1)) snprintf(f1s, sizeof f1s, "%.3f", f1);
   if (isfinite(dm)) snprintf(dms, sizeof dms, "%.3f", dm);
   cell[c++] = f1s;
   cell[c++] = dms;
-  size_t k, len = 0;
-  json_t *d;
-  json_array_foreach(j ? json_object_get(j, "damage") : NULL, k, d) {
-    const char *sn = json_string_value(json_object_get(d, "sensor"));
-    double al = jnum(d, "alpha_pct");
+  size_t len = 0;
+  for (size_t k = 0; j && k < j->n_findings; k++) {
+    const char *sn = j->finding[k].has_sensor ? j->finding[k].sensor : NULL;
+    double al = j->finding[k].alpha_pct;
     int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "", sn ? sn : "?", al)
                          : snprintf(finds + len, sizeof finds - len, "%s%s", len ? ", " : "", sn ? sn : "?");
     if (m > 0 && (size_t)m < sizeof finds - len) len += (size_t)m;
@@ -231,7 +230,8 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   }
 }
 
-static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t *const *js, const char *line,
+static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, const sw_stored_assessment_t *const *js,
+                             const char *line,
                              const char *bridge, const char *dir, const char *generated) {
   char date[32];
   bool dated;
@@ -264,9 +264,8 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t 
   char sub[240];
   size_t n_bad = 0, n_none = 0;
   for (size_t i = 0; i < rows->n; i++) {
-    const char *cond = js[i] ? json_string_value(json_object_get(js[i], "condition")) : NULL;
     if (!js[i]) n_none++;
-    else if (!cond || strcmp(cond, "good") != 0) n_bad++;
+    else if (!js[i]->has_condition || js[i]->condition != SW_CONDITION_GOOD) n_bad++;
   }
   snprintf(sub, sizeof sub, "%zu span(s): %zu on watch or alert, %zu not assessed · generated %s",
            rows->n, n_bad, n_none, generated);
@@ -310,22 +309,23 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, json_t 
 
 sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line, const char *bridge,
                                   const char *dir, const char *generated) {
-  json_t **js = sw_calloc(ctx, rows->n ? rows->n : 1, sizeof *js);
-  if (!js) return SW_ENOMEM;
-  sw_status_t st = SW_OK;
-  for (size_t i = 0; i < rows->n; i++) {
+  /* every row's stored assessment, read through its codec (any version) */
+  size_t n = rows->n ? rows->n : 1;
+  sw_stored_assessment_t *sa = sw_calloc(ctx, n, sizeof *sa);
+  const sw_stored_assessment_t **js = sw_calloc(ctx, n, sizeof *js);
+  sw_status_t st = sa && js ? SW_OK : SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < rows->n; i++) {
     const sw_index_row_t *r = &rows->row[i];
     if (!r->json) continue;
-    js[i] = json_loads(r->json, 0, NULL);
-    if (!json_is_object(js[i])) {
-      st = sw_fail(ctx, SW_EDATA, "the stored assessment of bridge %s, span %u, %s is not readable", r->bridge, r->span,
-                   r->period);
-      break;
-    }
+    char what[SW_ID_MAX + 48];
+    snprintf(what, sizeof what, "bridge %s, span %u, %s", r->bridge, r->span, r->period);
+    st = sw_assessment_from_json(ctx, r->json, what, &sa[i]);
+    if (st == SW_OK) js[i] = &sa[i];
   }
   if (st == SW_OK) st = write_json(ctx, rows, js, line, bridge, dir, generated);
   if (st == SW_OK) st = write_pdf(ctx, rows, js, line, bridge, dir, generated);
-  for (size_t i = 0; i < rows->n; i++) json_decref(js[i]);
+  for (size_t i = 0; sa && i < rows->n; i++) sw_stored_assessment_free(&sa[i]);
+  free(sa);
   free(js);
   return st;
 }

@@ -6,6 +6,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <jansson.h>
+
 #include "sw_config.h"
 #include "sw_core.h"
 #include "sw_io.h"
@@ -390,6 +392,58 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
                            const sw_span_calibration_t *cal, const sw_condition_rules_t *rules,
                            const sw_passage_features_t *const *base, size_t nb,
                            const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t **out);
+
+/* ---- the stored assessment: its JSON, written and read here only ---- */
+
+/* The version written into every stored assessment as "schema". 1 is the JSON of
+ * strainwatch 0.1, which had no "schema" key; 2 added the key. A change of a key's
+ * meaning or a removed key is a new version, and sw_assessment_from_json keeps
+ * reading every older one (docs/architecture.md lists them). */
+#define SW_ASSESSMENT_SCHEMA 2
+
+/* The span's assessment as the JSON object stored in the archive and written as
+ * assessment.json (README, "assess"): a against baseline, with the calibration's
+ * model update when cal is not NULL, rejected records counted. NULL when out of
+ * memory; the caller owns it (json_decref). */
+json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
+                              long long rejected);
+
+/* What the overviews and the trends read back from a stored assessment. A number
+ * the JSON does not have, or has as null, is NAN. */
+typedef struct sw_stored_check {
+  char code[SW_ID_MAX];
+  bool has_quantity; /* "frequency" or "deflection" */
+  sw_check_quantity_t quantity;
+  double limit; /* Hz or m */
+  bool informative;
+} sw_stored_check_t;
+
+typedef struct sw_stored_finding {
+  bool has_sensor;
+  char sensor[SW_ID_MAX];
+  double x_m, alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the interval NAN when the JSON has none */
+} sw_stored_finding_t;
+
+typedef struct sw_stored_assessment {
+  int schema; /* the version read, 1 ... SW_ASSESSMENT_SCHEMA */
+  unsigned span;
+  char baseline[16];
+  bool has_condition;
+  sw_condition_t condition;
+  bool has_reasons;
+  char reasons[1024];
+  double f1_hz, d_max_mm;
+  size_t n_checks;
+  sw_stored_check_t check[SW_MAX_CODE_CHECKS];
+  size_t n_findings;
+  sw_stored_finding_t *finding; /* n_findings, owned: sw_stored_assessment_free */
+} sw_stored_assessment_t;
+
+/* Reads the JSON text of a stored assessment of any version; what names it in the
+ * message ("bridge b, span 2, 2026-11"). SW_EDATA when it is not an assessment or is
+ * of a newer schema than this program writes. */
+sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what, sw_stored_assessment_t *out);
+void sw_stored_assessment_free(sw_stored_assessment_t *s);
 
 /* ---- ingest: files in, features and rejections into the archive ---- */
 

@@ -1,0 +1,205 @@
+/* The stored assessment of a span and period: its one owner. The JSON that goes
+ * into the archive's assessments.result, the report's assessment.json and the
+ * templates' variables is written here and read back here, with its version in the
+ * data ("schema"); every version the archive may hold is read (docs/architecture.md,
+ * "The assessment's versions"). */
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sw_assess.h"
+
+static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
+
+static json_t *interval(double lo, double hi) {
+  return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
+}
+
+json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
+                              long long rejected) {
+  const sw_frequency_summary_t *fq = &a->freq;
+  bool hf = a->have_frequency;
+  json_t *js = json_object();
+  json_object_set_new(js, "schema", json_integer(SW_ASSESSMENT_SCHEMA));
+  json_object_set_new(js, "span", json_integer(a->span));
+  json_object_set_new(js, "baseline", json_string(baseline));
+  json_object_set_new(js, "calibrated", json_boolean(cal != NULL));
+  if (cal) {
+    const sw_model_update_t *u = &cal->update;
+    json_object_set_new(js, "model_update",
+                        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor),
+                                  "mass_kg_m", num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz),
+                                  "strain_scale", num_or_null(u->strain_scale), "shape_residual",
+                                  num_or_null(u->shape_residual)));
+  }
+  json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
+  json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
+  json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
+  json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
+  json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
+  json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
+  json_object_set_new(js, "f1_spread_hz", num_or_null(hf ? fq->f1_spread_hz : NAN));
+  json_object_set_new(js, "f1_baseline_hz", num_or_null(hf ? fq->base_f1_hz : NAN));
+  json_object_set_new(js, "f1_change_pct", num_or_null(hf ? 100 * fq->change : NAN));
+  json_object_set_new(js, "f1_z", num_or_null(hf ? fq->z : NAN));
+  json_object_set_new(js, "f1_significant", json_boolean(hf && fq->significant));
+  json_object_set_new(js, "damping_ratio", num_or_null(hf ? fq->damping : NAN));
+  json_object_set_new(js, "free_vibration_weak", json_integer((json_int_t)(hf ? fq->n_weak : a->n_passages)));
+  json_object_set_new(js, "f1_from_weak", json_boolean(hf && fq->from_weak));
+  json_object_set_new(js, "d_max_mm", num_or_null(1e3 * a->d_max_m));
+
+  json_t *jc = json_array();
+  for (size_t i = 0; i < a->n_checks; i++) {
+    const sw_code_check_t *k = &a->checks[i];
+    json_t *o = json_object();
+    json_object_set_new(o, "code", json_string(k->code));
+    json_object_set_new(o, "name", json_string(k->name));
+    json_object_set_new(o, "quantity", json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
+    json_object_set_new(o, "limit", num_or_null(k->limit));
+    json_object_set_new(o, "value", num_or_null(k->value));
+    json_object_set_new(o, "margin", num_or_null(k->margin));
+    json_object_set_new(o, "evaluated", json_boolean(k->evaluated));
+    json_object_set_new(o, "informative", json_boolean(k->informative));
+    json_object_set_new(o, "pass", k->evaluated ? json_boolean(k->pass) : json_null());
+    json_object_set_new(o, "source", json_string(k->source));
+    json_array_append_new(jc, o);
+  }
+  json_object_set_new(js, "code_checks", jc);
+
+  json_object_set_new(js, "located", json_boolean(a->located));
+  json_t *jd = json_array();
+  for (size_t i = 0; i < a->n_findings; i++) {
+    const sw_damage_finding_t *d = &a->finding[i];
+    const sw_location_sensor_t *ls = &a->location.sensor[d->sensor];
+    json_t *o = json_object();
+    json_object_set_new(o, "sensor", json_string(ls->id));
+    json_object_set_new(o, "x_m", num_or_null(d->x_m));
+    json_object_set_new(o, "delta_strain_ue", num_or_null(ls->delta_ue));
+    json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
+    json_object_set_new(o, "z_score", num_or_null(ls->z));
+    json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
+    json_object_set_new(o, "beta_reference", d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
+    json_object_set_new(o, "beta_basis", json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
+                                                                       : "trusted free vibrations"));
+    json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
+    json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
+    json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
+    json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
+    json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
+    json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
+    json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
+    json_object_set_new(o, "alpha_from_strain_ci_pct", interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
+    json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
+    json_object_set_new(o, "beyond_calibration", json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
+    json_array_append_new(jd, o);
+  }
+  json_object_set_new(js, "damage", jd);
+  json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
+  json_object_set_new(js, "condition_reasons", json_string(a->why));
+  return js;
+}
+
+/* ---- reading ---- */
+
+static double jnum(const json_t *o, const char *k) {
+  const json_t *v = json_object_get(o, k);
+  return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+static void jstr(char *dst, size_t n, const json_t *o, const char *k) {
+  const char *s = json_string_value(json_object_get(o, k));
+  snprintf(dst, n, "%s", s ? s : "");
+}
+
+static bool condition_parse(const char *s, sw_condition_t *c) {
+  for (int i = SW_CONDITION_GOOD; s && i <= SW_CONDITION_ALERT; i++)
+    if (strcmp(s, sw_condition_name((sw_condition_t)i)) == 0) {
+      *c = (sw_condition_t)i;
+      return true;
+    }
+  return false;
+}
+
+static void read_checks(const json_t *j, sw_stored_assessment_t *out) {
+  size_t k;
+  json_t *c;
+  json_array_foreach(json_object_get(j, "code_checks"), k, c) {
+    if (out->n_checks == SW_MAX_CODE_CHECKS) break;
+    sw_stored_check_t *s = &out->check[out->n_checks++];
+    jstr(s->code, sizeof s->code, c, "code");
+    const char *q = json_string_value(json_object_get(c, "quantity"));
+    s->has_quantity = q && (strcmp(q, "frequency") == 0 || strcmp(q, "deflection") == 0);
+    s->quantity = q && strcmp(q, "deflection") == 0 ? SW_CHECK_DEFLECTION : SW_CHECK_FREQUENCY;
+    s->limit = jnum(c, "limit");
+    s->informative = json_is_true(json_object_get(c, "informative"));
+  }
+}
+
+static sw_status_t read_findings(sw_ctx_t *ctx, const json_t *j, sw_stored_assessment_t *out) {
+  const json_t *arr = json_object_get(j, "damage");
+  size_t n = json_is_array(arr) ? json_array_size(arr) : 0;
+  if (n == 0) return SW_OK;
+  out->finding = sw_calloc(ctx, n, sizeof *out->finding);
+  if (!out->finding) return SW_ENOMEM;
+  size_t k;
+  json_t *d;
+  json_array_foreach(arr, k, d) {
+    sw_stored_finding_t *f = &out->finding[out->n_findings++];
+    const char *s = json_string_value(json_object_get(d, "sensor"));
+    f->has_sensor = s != NULL;
+    snprintf(f->sensor, sizeof f->sensor, "%s", s ? s : "");
+    f->x_m = jnum(d, "x_m");
+    f->alpha_pct = jnum(d, "alpha_pct");
+    f->alpha_lo_pct = f->alpha_hi_pct = NAN;
+    const json_t *iv = json_object_get(d, "alpha_ci_pct");
+    if (json_is_array(iv) && json_array_size(iv) == 2) {
+      f->alpha_lo_pct = json_number_value(json_array_get(iv, 0));
+      f->alpha_hi_pct = json_number_value(json_array_get(iv, 1));
+    }
+  }
+  return SW_OK;
+}
+
+sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what, sw_stored_assessment_t *out) {
+  memset(out, 0, sizeof *out);
+  json_error_t err;
+  json_t *j = json_loads(text ? text : "", 0, &err);
+  if (!json_is_object(j)) {
+    json_decref(j);
+    return sw_fail(ctx, SW_EDATA, "the stored assessment of %s is not readable", what);
+  }
+  /* version 1 (strainwatch 0.1) has no "schema" key; the keys read here are the
+   * same in versions 1 and 2 */
+  const json_t *sv = json_object_get(j, "schema");
+  json_int_t schema = sv ? (json_is_integer(sv) ? json_integer_value(sv) : -1) : 1;
+  if (schema < 1 || schema > SW_ASSESSMENT_SCHEMA) {
+    json_decref(j);
+    return sw_fail(ctx, SW_EDATA,
+                   "the stored assessment of %s has schema %lld; this strainwatch reads schemas 1 to %d (a newer "
+                   "strainwatch wrote it)",
+                   what, (long long)schema, SW_ASSESSMENT_SCHEMA);
+  }
+  out->schema = (int)schema;
+  out->span = (unsigned)json_integer_value(json_object_get(j, "span"));
+  jstr(out->baseline, sizeof out->baseline, j, "baseline");
+  out->has_condition = condition_parse(json_string_value(json_object_get(j, "condition")), &out->condition);
+  const char *why = json_string_value(json_object_get(j, "condition_reasons"));
+  out->has_reasons = why != NULL;
+  snprintf(out->reasons, sizeof out->reasons, "%s", why ? why : "");
+  out->f1_hz = jnum(j, "f1_hz");
+  out->d_max_mm = jnum(j, "d_max_mm");
+  read_checks(j, out);
+  sw_status_t st = read_findings(ctx, j, out);
+  json_decref(j);
+  if (st) sw_stored_assessment_free(out);
+  return st;
+}
+
+void sw_stored_assessment_free(sw_stored_assessment_t *s) {
+  if (!s) return;
+  free(s->finding);
+  s->finding = NULL;
+  s->n_findings = 0;
+}

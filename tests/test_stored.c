@@ -1,0 +1,163 @@
+/* The stored assessment's codec: the JSON of every version the archive may hold is
+ * read (version 1, strainwatch 0.1, written here as it wrote it: no "schema" key),
+ * the current writer's JSON reads back to the assessment it came from, and what is
+ * not an assessment, or of a newer schema, is refused with a message. */
+#include <jansson.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "sw_assess.h"
+
+/* An assessment as strainwatch 0.1 stored it (assessments.result): keys in its
+ * order, numbers as it printed them, one finding with an interval and one whose
+ * degree was not estimated (nulls), one informative check. */
+static const char *const v1_text =
+    "{\"span\":2,\"baseline\":\"2026-09\",\"calibrated\":true,\"passages\":30,\"passages_used\":28,"
+    "\"passages_unmatched\":2,\"passages_rejected\":1,\"baseline_passages\":30,\"f1_hz\":8.1142,"
+    "\"f1_spread_hz\":0.0123,\"f1_baseline_hz\":8.158,\"f1_change_pct\":-0.539,\"f1_z\":-4.2,"
+    "\"f1_significant\":true,\"damping_ratio\":0.0201,\"free_vibration_weak\":3,\"f1_from_weak\":false,"
+    "\"d_max_mm\":1.734,\"code_checks\":["
+    "{\"code\":\"TB10621-f\",\"name\":\"f1 lower limit\",\"quantity\":\"frequency\",\"limit\":3.81,"
+    "\"value\":8.11,\"margin\":1.13,\"evaluated\":true,\"informative\":false,\"pass\":true,\"source\":\"x\"},"
+    "{\"code\":\"EN1991-2-band\",\"name\":\"band\",\"quantity\":\"frequency\",\"limit\":7.18,\"value\":8.11,"
+    "\"margin\":-0.13,\"evaluated\":true,\"informative\":true,\"pass\":false,\"source\":\"y\"},"
+    "{\"code\":\"TB10621-d\",\"name\":\"deflection\",\"quantity\":\"deflection\",\"limit\":0.0197,"
+    "\"value\":null,\"margin\":null,\"evaluated\":false,\"informative\":false,\"pass\":null,\"source\":\"z\"}],"
+    "\"located\":true,\"damage\":["
+    "{\"sensor\":\"S17\",\"x_m\":16.3,\"delta_strain_ue\":4.1,\"change_pct\":29.1,\"z_score\":31.0,"
+    "\"beta_pct\":null,\"alpha_pct\":29.8,\"alpha_ci_pct\":[28.7,30.9],\"alpha_basis\":\"quasi-static strain\"},"
+    "{\"sensor\":\"S05\",\"x_m\":null,\"alpha_pct\":null,\"alpha_ci_pct\":null}],"
+    "\"condition\":\"alert\",\"condition_reasons\":\"degradation degree 29.8 % reaches the alert level 25 %\"}";
+
+static void test_version_1(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  CHECK(sw_assessment_from_json(&ctx, v1_text, "v1", &s) == SW_OK);
+  CHECK(s.schema == 1);
+  CHECK(s.span == 2);
+  CHECK_STR(s.baseline, "2026-09");
+  CHECK(s.has_condition && s.condition == SW_CONDITION_ALERT);
+  CHECK(s.has_reasons && strstr(s.reasons, "alert level 25 %") != NULL);
+  CHECK_ABS(s.f1_hz, 8.1142, 0);
+  CHECK_ABS(s.d_max_mm, 1.734, 0);
+  CHECK(s.n_checks == 3);
+  if (s.n_checks == 3) {
+    CHECK_STR(s.check[0].code, "TB10621-f");
+    CHECK(s.check[0].has_quantity && s.check[0].quantity == SW_CHECK_FREQUENCY && !s.check[0].informative);
+    CHECK(s.check[1].informative);
+    CHECK(s.check[2].quantity == SW_CHECK_DEFLECTION);
+    CHECK_ABS(s.check[2].limit, 0.0197, 0);
+  }
+  CHECK(s.n_findings == 2);
+  if (s.n_findings == 2) {
+    CHECK(s.finding[0].has_sensor);
+    CHECK_STR(s.finding[0].sensor, "S17");
+    CHECK_ABS(s.finding[0].x_m, 16.3, 0);
+    CHECK_ABS(s.finding[0].alpha_pct, 29.8, 0);
+    CHECK_ABS(s.finding[0].alpha_lo_pct, 28.7, 0);
+    CHECK_ABS(s.finding[0].alpha_hi_pct, 30.9, 0);
+    CHECK_STR(s.finding[1].sensor, "S05");
+    CHECK(isnan(s.finding[1].x_m) && isnan(s.finding[1].alpha_pct));
+    CHECK(isnan(s.finding[1].alpha_lo_pct) && isnan(s.finding[1].alpha_hi_pct));
+  }
+  sw_stored_assessment_free(&s);
+  /* nothing found, no frequency: a span's quiet month in version 1 */
+  CHECK(sw_assessment_from_json(&ctx,
+                                "{\"span\":1,\"baseline\":\"2026-W40\",\"f1_hz\":null,\"d_max_mm\":null,"
+                                "\"code_checks\":[],\"damage\":[],\"condition\":\"good\",\"condition_reasons\":\"\"}",
+                                "quiet", &s) == SW_OK);
+  CHECK(s.schema == 1 && s.span == 1 && s.condition == SW_CONDITION_GOOD && s.n_findings == 0 && !s.finding);
+  CHECK(isnan(s.f1_hz) && isnan(s.d_max_mm));
+  sw_stored_assessment_free(&s);
+}
+
+/* A span assessment made by hand, written by the codec and read back. */
+static void test_round_trip(void) {
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  CHECK(a != NULL);
+  if (!a) return;
+  a->span = 3;
+  a->n_passages = 31;
+  a->n_used = 29;
+  a->n_base = 30;
+  a->have_frequency = true;
+  a->freq.f1_hz = 7.25;
+  a->freq.base_f1_hz = 7.5;
+  a->freq.change = -1.0 / 30;
+  a->d_max_m = 2.0625e-3;
+  a->n_checks = 1;
+  a->checks[0] = (sw_code_check_t){.code = "DE", .name = "L/1700", .source = "s", .quantity = SW_CHECK_DEFLECTION,
+                                   .limit = 31.5 / 1700, .value = 2.0625e-3, .evaluated = true, .pass = true};
+  a->located = true;
+  a->location.n_sensors = 2;
+  snprintf(a->location.sensor[0].id, SW_ID_MAX, "S01");
+  snprintf(a->location.sensor[1].id, SW_ID_MAX, "S09");
+  a->beta_ref = SIZE_MAX;
+  a->n_findings = 1;
+  a->finding[0] = (sw_damage_finding_t){.sensor = 1, .x_m = 8.3, .beta_pct = NAN, .beta_sigma_pct = NAN,
+                                        .alpha_pct = 12.5, .alpha_lo_pct = 10.25, .alpha_hi_pct = 14.75,
+                                        .alpha_basis = "quasi-static strain"};
+  a->finding[0].alpha_beta.alpha_pct = a->finding[0].alpha_beta.lo_pct = a->finding[0].alpha_beta.hi_pct = NAN;
+  a->finding[0].alpha_strain.alpha_pct = 12.5;
+  a->finding[0].alpha_strain.lo_pct = 10.25;
+  a->finding[0].alpha_strain.hi_pct = 14.75;
+  a->condition = SW_CONDITION_WATCH;
+  snprintf(a->why, sizeof a->why, "degradation degree 12.5 %% reaches the watch level 10 %%");
+
+  json_t *j = sw_assessment_to_json(a, "2026-10", NULL, 2);
+  CHECK(j != NULL);
+  CHECK(json_integer_value(json_object_get(j, "schema")) == SW_ASSESSMENT_SCHEMA);
+  CHECK(json_integer_value(json_object_get(j, "passages_rejected")) == 2);
+  char *text = j ? json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(15)) : NULL;
+  json_decref(j);
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  CHECK(text && sw_assessment_from_json(&ctx, text, "round trip", &s) == SW_OK);
+  free(text);
+  CHECK(s.schema == SW_ASSESSMENT_SCHEMA);
+  CHECK(s.span == 3);
+  CHECK_STR(s.baseline, "2026-10");
+  CHECK(s.condition == SW_CONDITION_WATCH);
+  CHECK_STR(s.reasons, a->why);
+  CHECK_ABS(s.f1_hz, 7.25, 0);
+  CHECK_ABS(s.d_max_mm, 2.0625, 0); /* stored in mm */
+  CHECK(s.n_checks == 1 && s.check[0].quantity == SW_CHECK_DEFLECTION);
+  CHECK_REL(s.check[0].limit, 31.5 / 1700, 1e-14); /* 15 significant digits */
+  CHECK(s.n_findings == 1);
+  if (s.n_findings == 1) {
+    CHECK_STR(s.finding[0].sensor, "S09"); /* the finding's sensor by its index in the location */
+    CHECK_ABS(s.finding[0].x_m, 8.3, 0);
+    CHECK_ABS(s.finding[0].alpha_pct, 12.5, 0);
+    CHECK_ABS(s.finding[0].alpha_lo_pct, 10.25, 0);
+    CHECK_ABS(s.finding[0].alpha_hi_pct, 14.75, 0);
+  }
+  sw_stored_assessment_free(&s);
+  free(a);
+}
+
+static void test_refused(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  CHECK(sw_assessment_from_json(&ctx, "{\"schema\":99,\"span\":1}", "bridge b, span 1, 2026-11", &s) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "bridge b, span 1, 2026-11 has schema 99");
+  sw_ctx_init(&ctx);
+  CHECK(sw_assessment_from_json(&ctx, "[1, 2]", "bridge b, span 2, 2026-11", &s) == SW_EDATA);
+  CHECK_STR(ctx.msg, "the stored assessment of bridge b, span 2, 2026-11 is not readable");
+  sw_ctx_init(&ctx);
+  CHECK(sw_assessment_from_json(&ctx, "{\"span\":1,", "cut", &s) == SW_EDATA);
+  sw_ctx_init(&ctx);
+  CHECK(sw_assessment_from_json(&ctx, "{\"schema\":\"2\"}", "text schema", &s) == SW_EDATA);
+}
+
+int main(void) {
+  test_version_1();
+  test_round_trip();
+  test_refused();
+  return check_summary();
+}
