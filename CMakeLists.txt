@@ -77,7 +77,7 @@ add_custom_command(
   COMMENT "Embedding assets" VERBATIM)
 
 # ---- the static library: every module but cli ----
-set(SW_MODULES core config model sim io signal assess plot render report)
+set(SW_MODULES core config model sim io signal assess plot render report pipeline)
 set(SW_LIB_SOURCES ${SW_ASSETS_C})
 foreach(m ${SW_MODULES})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${m}/*.c)

@@ -1,198 +1,12 @@
-/* strainwatch assess: one monitoring period of every span against the healthy
- * baseline — frequency, deflection from strain, code checks, degradation located
- * and indexed, the condition — as the assessment JSON of the README. */
+/* strainwatch assess: the options of sw_pipeline_assess, the JSON on stdout or in FILE. */
 #include <getopt.h>
 #include <jansson.h>
-#include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
-#include "sw_assess.h"
-#include "sw_io.h"
-#include "sw_model.h"
-
-static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
-
-static json_t *interval(double lo, double hi) {
-  return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
-}
-
-/* The span's part of the assessment JSON (README, "assess"). */
-static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
-                         long long rejected) {
-  const sw_frequency_summary_t *fq = &a->freq;
-  bool hf = a->have_frequency;
-  json_t *js = json_object();
-  json_object_set_new(js, "span", json_integer(a->span));
-  json_object_set_new(js, "baseline", json_string(baseline));
-  json_object_set_new(js, "calibrated", json_boolean(cal != NULL));
-  if (cal) {
-    const sw_model_update_t *u = &cal->update;
-    json_object_set_new(js, "model_update",
-                        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor),
-                                  "mass_kg_m", num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz),
-                                  "strain_scale", num_or_null(u->strain_scale), "shape_residual",
-                                  num_or_null(u->shape_residual)));
-  }
-  json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
-  json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
-  json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
-  json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
-  json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
-  json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
-  json_object_set_new(js, "f1_spread_hz", num_or_null(hf ? fq->f1_spread_hz : NAN));
-  json_object_set_new(js, "f1_baseline_hz", num_or_null(hf ? fq->base_f1_hz : NAN));
-  json_object_set_new(js, "f1_change_pct", num_or_null(hf ? 100 * fq->change : NAN));
-  json_object_set_new(js, "f1_z", num_or_null(hf ? fq->z : NAN));
-  json_object_set_new(js, "f1_significant", json_boolean(hf && fq->significant));
-  json_object_set_new(js, "damping_ratio", num_or_null(hf ? fq->damping : NAN));
-  json_object_set_new(js, "free_vibration_weak", json_integer((json_int_t)(hf ? fq->n_weak : a->n_passages)));
-  json_object_set_new(js, "f1_from_weak", json_boolean(hf && fq->from_weak));
-  json_object_set_new(js, "d_max_mm", num_or_null(1e3 * a->d_max_m));
-
-  json_t *jc = json_array();
-  for (size_t i = 0; i < a->n_checks; i++) {
-    const sw_code_check_t *k = &a->checks[i];
-    json_t *o = json_object();
-    json_object_set_new(o, "code", json_string(k->code));
-    json_object_set_new(o, "name", json_string(k->name));
-    json_object_set_new(o, "quantity", json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
-    json_object_set_new(o, "limit", num_or_null(k->limit));
-    json_object_set_new(o, "value", num_or_null(k->value));
-    json_object_set_new(o, "margin", num_or_null(k->margin));
-    json_object_set_new(o, "evaluated", json_boolean(k->evaluated));
-    json_object_set_new(o, "informative", json_boolean(k->informative));
-    json_object_set_new(o, "pass", k->evaluated ? json_boolean(k->pass) : json_null());
-    json_object_set_new(o, "source", json_string(k->source));
-    json_array_append_new(jc, o);
-  }
-  json_object_set_new(js, "code_checks", jc);
-
-  json_object_set_new(js, "located", json_boolean(a->located));
-  json_t *jd = json_array();
-  for (size_t i = 0; i < a->n_findings; i++) {
-    const sw_damage_finding_t *d = &a->finding[i];
-    const sw_location_sensor_t *ls = &a->location.sensor[d->sensor];
-    json_t *o = json_object();
-    json_object_set_new(o, "sensor", json_string(ls->id));
-    json_object_set_new(o, "x_m", num_or_null(d->x_m));
-    json_object_set_new(o, "delta_strain_ue", num_or_null(ls->delta_ue));
-    json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
-    json_object_set_new(o, "z_score", num_or_null(ls->z));
-    json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
-    json_object_set_new(o, "beta_reference", d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
-    json_object_set_new(o, "beta_basis", json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
-                                                                       : "trusted free vibrations"));
-    json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
-    json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
-    json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
-    json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
-    json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
-    json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
-    json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
-    json_object_set_new(o, "alpha_from_strain_ci_pct", interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
-    json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
-    json_object_set_new(o, "beyond_calibration", json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
-    json_array_append_new(jd, o);
-  }
-  json_object_set_new(js, "damage", jd);
-  json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
-  json_object_set_new(js, "condition_reasons", json_string(a->why));
-  return js;
-}
-
-/* Assesses one span: its baseline (given, or that of its latest calibration), the
- * calibration against it if any, the passages of both periods. *js NULL when the
- * span has no passages in the period. */
-sw_status_t cli_assess_span(cli_globals_t *g, sw_archive_t *a, const sw_config_t *cfg,
-                            const sw_bridge_model_t *model, const sw_code_table_t *codes, const sw_span_model_t *sp,
-                            const char *period, const char *baseline, cli_span_result_t *res) {
-  bool keep = res->keep;
-  memset(res, 0, sizeof *res);
-  res->keep = keep;
-  json_t **js = &res->json;
-  sw_span_assessment_t **sa = &res->assessment;
-  char *used_baseline = res->baseline;
-  size_t ub_len = sizeof res->baseline;
-  long long *rejected = &res->rejected;
-  sw_passage_features_t **cur = NULL, **base = NULL;
-  size_t nc = 0, nb = 0;
-  sw_span_calibration_t cal = {0};
-  bool have_cal = false;
-  char *text = NULL;
-  sw_status_t st = sw_archive_get_passages(&g->ctx, a, sp->number, period, &cur, &nc);
-  if (st || nc == 0) goto done;
-  st = sw_archive_get_calibration(&g->ctx, a, model->name, sp->number, baseline, &have_cal, used_baseline, ub_len,
-                                  &text);
-  if (st == SW_OK && have_cal) st = sw_span_calibration_from_json(&g->ctx, text, &cal);
-  if (st == SW_OK && !have_cal) {
-    if (!baseline) {
-      st = sw_fail(&g->ctx, SW_EDATA,
-                   "span %u: no baseline: run 'strainwatch calibrate --baseline ID' first or give --baseline",
-                   sp->number);
-      goto done;
-    }
-    snprintf(used_baseline, ub_len, "%s", baseline);
-    sw_log(&g->ctx, SW_LOG_WARN, "span %u: not calibrated against %s: degradation degrees not estimated", sp->number,
-           baseline);
-  }
-  if (st == SW_OK) st = sw_archive_get_passages(&g->ctx, a, sp->number, used_baseline, &base, &nb);
-  if (st == SW_OK && !nb)
-    sw_log(&g->ctx, SW_LOG_WARN, "span %u: no passages in the baseline %s; nothing compared", sp->number,
-           used_baseline);
-  sw_condition_rules_t rules;
-  sw_condition_rules_from_config(cfg, &rules);
-  if (st == SW_OK)
-    st = sw_assess_span(&g->ctx, sp, codes, have_cal ? &cal : NULL, &rules, (const sw_passage_features_t *const *)base,
-                        nb, (const sw_passage_features_t *const *)cur, nc, sa);
-  char **rp = NULL, **rr = NULL;
-  size_t nr = 0;
-  if (st == SW_OK) st = sw_archive_get_rejections(&g->ctx, a, sp->number, period, &rp, &rr, &nr);
-  *rejected = (long long)nr;
-  if (st == SW_OK) {
-    *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
-    json_t *jr = json_array();
-    for (size_t i = 0; i < nr; i++) json_array_append_new(jr, json_pack("{s:s,s:s}", "path", rp[i], "reason", rr[i]));
-    json_object_set_new(*js, "rejections", jr);
-  }
-  sw_archive_free_strings(rp, nr);
-  sw_archive_free_strings(rr, nr);
-done:
-  free(text);
-  if (st == SW_OK && res->keep) { /* the report's figures need them */
-    res->cal = cal;
-    res->have_cal = have_cal;
-    res->cur = cur, res->nc = nc, res->base = base, res->nb = nb;
-    return st;
-  }
-  sw_span_calibration_free(&cal);
-  sw_archive_free_passages(cur, nc);
-  sw_archive_free_passages(base, nb);
-  return st;
-}
-
-void cli_span_result_free(cli_span_result_t *res) {
-  json_decref(res->json);
-  free(res->assessment);
-  sw_span_calibration_free(&res->cal);
-  sw_archive_free_passages(res->cur, res->nc);
-  sw_archive_free_passages(res->base, res->nb);
-  memset(res, 0, sizeof *res);
-}
-
-sw_status_t cli_store_assessment(cli_globals_t *g, sw_archive_t *a, const char *bridge, unsigned span,
-                                 const char *period, const cli_span_result_t *res) {
-  char *text = json_dumps(res->json, JSON_COMPACT | JSON_REAL_PRECISION(15));
-  sw_status_t st = text ? sw_archive_put_assessment(&g->ctx, a, bridge, span, period, res->baseline,
-                                                    (long long)res->assessment->n_used, res->rejected,
-                                                    sw_condition_name(res->assessment->condition), text)
-                        : sw_fail(&g->ctx, SW_ENOMEM, "out of memory writing the assessment");
-  free(text);
-  return st;
-}
+#include "sw_pipeline.h"
 
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
@@ -235,67 +49,14 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
   int rc = cli_check_request(g, "assess", period, baseline, archive);
   if (rc) return rc;
 
-  sw_config_t *cfg = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_code_table_t *codes = NULL;
-  sw_archive_t *a = NULL;
+  sw_assess_options_t o;
+  sw_assess_options_init(&o);
+  o.config_path = cfg_path, o.archive = archive, o.period = period, o.baseline = baseline, o.output = output;
   json_t *root = NULL;
-  sw_status_t st = cli_load_config(g, cfg_path, &cfg);
-  if (st == SW_OK) st = sw_bridge_model_create(&g->ctx, cfg, NULL, 0, &model);
-  if (st == SW_OK) st = sw_code_table_load(&g->ctx, NULL, &codes);
-  if (st == SW_OK) st = sw_archive_open(&g->ctx, archive, &a);
-  if (st == SW_OK) {
-    root = json_object();
-    json_object_set_new(root, "bridge", json_string(model->name));
-    json_object_set_new(root, "period", json_string(period));
-    json_t *spans = json_array();
-    size_t n_any = 0;
-    char first_base[16] = "";
-    /* the spans' assessments go into the archive together or not at all */
-    st = sw_archive_begin(&g->ctx, a);
-    for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
-      const sw_span_model_t *sp = &model->spans[i];
-      if (!sp->n_sensors) continue;
-      cli_span_result_t res = {0};
-      st = cli_assess_span(g, a, cfg, model, codes, sp, period, baseline, &res);
-      if (st == SW_OK && res.json) {
-        st = cli_store_assessment(g, a, model->name, sp->number, period, &res);
-        if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", res.baseline);
-        json_array_append(spans, res.json);
-        n_any++;
-      }
-      cli_span_result_free(&res);
-    }
-    if (st == SW_OK && !n_any)
-      st = sw_fail(&g->ctx, SW_EDATA, "%s: no passages of period %s in the archive", archive, period);
-    if (st == SW_OK)
-      st = sw_archive_commit(&g->ctx, a);
-    else
-      sw_archive_rollback(a);
-    json_object_set_new(root, "baseline", json_string(baseline ? baseline : first_base));
-    json_object_set_new(root, "spans", spans);
-  }
-  if (st == SW_OK) {
-    sw_file_tmp_t af = {0};
-    FILE *f = stdout;
-    if (output) {
-      st = sw_file_tmp_open(&g->ctx, output, &af);
-      f = af.f;
-    }
-    if (st == SW_OK) {
-      if (json_dumpf(root, f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) != 0 || fputc('\n', f) == EOF)
-        st = sw_fail(&g->ctx, SW_EIO, "%s: cannot write the assessment", output ? output : "stdout");
-      if (output) {
-        if (st == SW_OK)
-          st = sw_file_tmp_commit(&g->ctx, &af);
-        sw_file_tmp_abort(&af);
-      }
-    }
-  }
+  sw_status_t st = sw_pipeline_assess(&g->ctx, &o, &root);
+  if (st == SW_OK && !output &&
+      (json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) != 0 || fputc('\n', stdout) == EOF))
+    st = sw_fail(&g->ctx, SW_EIO, "%s: cannot write the assessment", "stdout");
   json_decref(root);
-  sw_archive_close(a);
-  sw_code_table_destroy(codes);
-  sw_bridge_model_destroy(model);
-  sw_config_destroy(cfg);
   return st == SW_OK ? 0 : cli_fail(g, st);
 }

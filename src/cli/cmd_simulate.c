@@ -1,203 +1,21 @@
-/* strainwatch simulate: a period of passages written as a monitoring system would. */
+/* strainwatch simulate: the options of sw_pipeline_simulate; the paths written on stdout. */
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
-#include "sw_io.h"
 #include "sw_model.h"
+#include "sw_pipeline.h"
 #include "sw_sim.h"
 
 /* Sane bound on speed: 150 m/s (540 km/h) is above every operating train. */
 #define MAX_SPEED_MPS 150.0
-#define MAX_DAMAGE_ARGS 64
+#define MAX_DAMAGE_ARGS SW_SIMULATE_MAX_DAMAGE
 #define MAX_PASSAGES 100000
-
-typedef struct sim_job {
-  const sw_config_t *cfg;
-  const sw_train_library_t *lib;
-  const sw_bridge_model_t *model;
-  const sw_profile_t *profile;
-  const sw_sim_options_t *opt;
-  const sw_passage_plan_t *plan;
-  size_t n;
-  const char *dir;
-  int truth;
-  int hdf5; /* records as HDF5 files (one passage each) instead of CSV */
-  sw_synth_options_t synth; /* seed replaced per passage */
-  const char *damage_text;
-  const char *irregularity_text;
-  unsigned long long seed;
-  atomic_size_t next;
-  atomic_int failed;
-  char (*paths)[4096]; /* n × spans+1 written paths, "" where none */
-  size_t paths_per;
-  sw_status_t status;
-  char msg[SW_MSG_MAX];
-  pthread_mutex_t lock;
-  atomic_size_t done;
-  int progress;
-} sim_job_t;
-
-/* "2026-11-03T08:15:02Z-0042" -> "20261103T081502Z-0042" for file names */
-static void compact_id(const char *id, char *out, size_t n) {
-  size_t k = 0;
-  for (const char *p = id; *p && k + 1 < n; p++) {
-    if (p < id + 20 && (*p == '-' || *p == ':')) continue;
-    out[k++] = *p;
-  }
-  out[k] = '\0';
-}
-
-static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
-                               const sw_train_model_t *t, const sw_sim_output_t *o, const char *path) {
-  sw_file_tmp_t af;
-  sw_status_t st = sw_file_tmp_open(ctx, path, &af);
-  if (st != SW_OK) return st;
-  FILE *f = af.f;
-  const sw_bridge_model_t *m = job->model;
-  fprintf(f, "# strainwatch-truth: 1\n# bridge: %s\n# passage: %s\n# start_utc: %s\n", m->name, p->id,
-          p->start_utc);
-  fprintf(f, "# train: %s\n# load: %s\n# speed_mps: %.2f\n# direction: %s\n", p->train, sw_load_class_name(p->load),
-          p->speed_mps, p->direction > 0 ? "up" : "down");
-  char num[32];
-  sw_format_double(num, sizeof num, o->rate_hz);
-  fprintf(f, "# sample_rate_hz: %s\n# t_enter_s: %.6f\n# t_leave_s: %.6f\n", num, o->t_enter_s, o->t_leave_s);
-  fprintf(f, "# damage: %s\n# irregularity: %s (seed %llu)\n", job->damage_text, job->irregularity_text, job->seed);
-  fprintf(f, "# axles_behind_first_m: ");
-  for (size_t a = 0; a < t->n_axles; a++) {
-    sw_format_double(num, sizeof num, t->axle_m[a]);
-    fprintf(f, "%s%s", a ? "," : "", num);
-  }
-  fprintf(f, "\n# axle_loads_kN: ");
-  for (size_t a = 0; a < t->n_axles; a++) fprintf(f, "%s%.3f", a ? "," : "", t->axle_load_N[a] / 1e3);
-  fprintf(f, "\n# columns: clean strain in microstrain; mid-span deflection (mm, downward) and acceleration (m/s^2)\n");
-  fprintf(f, "time_s,first_axle_s_m");
-  for (size_t j = 0; j < m->n_sensors; j++) fprintf(f, ",%s", m->sensors[j].id);
-  for (size_t i = 0; i < m->n_spans; i++) fprintf(f, ",defl_mid_mm_span%zu,acc_mid_mps2_span%zu", i + 1, i + 1);
-  fputc('\n', f);
-  size_t cap = 64 + (m->n_sensors + 2 * m->n_spans) * 24;
-  char *line = sw_calloc(ctx, cap, 1);
-  if (!line) {
-    sw_file_tmp_abort(&af);
-    return SW_ENOMEM;
-  }
-  for (size_t k = 0; k < o->n_samples; k++) {
-    char *q = sw_format_fixed(line, (double)k / o->rate_hz, 6);
-    *q++ = ',';
-    q = sw_format_fixed(q, o->first_axle_s_m[k], 4);
-    for (size_t j = 0; j < m->n_sensors; j++) {
-      *q++ = ',';
-      q = sw_format_fixed(q, o->strain[k * o->n_sensors + j] * 1e6, 4);
-    }
-    for (size_t i = 0; i < m->n_spans; i++) {
-      *q++ = ',';
-      q = sw_format_fixed(q, o->defl_mid_m[k * m->n_spans + i] * 1e3, 5);
-      *q++ = ',';
-      q = sw_format_fixed(q, o->acc_mid_mps2[k * m->n_spans + i], 5);
-    }
-    *q++ = '\n';
-    fwrite(line, 1, (size_t)(q - line), f);
-  }
-  free(line);
-  return sw_file_tmp_commit(ctx, &af);
-}
-
-/* Simulates passage i and writes one record per span with sensors (and the truth). */
-static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size_t i) {
-  const sw_passage_plan_t *p = &job->plan[i];
-  const sw_bridge_model_t *m = job->model;
-  sw_train_model_t *t = NULL;
-  sw_status_t st = sw_train_create(ctx, job->cfg, job->lib, p->train, p->load, &t);
-  if (st != SW_OK) return st;
-  const sw_sim_output_t *o = NULL;
-  st = sw_sim_run(sim, t, p->speed_mps, p->direction, job->profile, &o);
-  char cid[64];
-  compact_id(p->id, cid, sizeof cid);
-  for (size_t sp = 0; st == SW_OK && sp < m->n_spans; sp++) {
-    const sw_span_model_t *span = &m->spans[sp];
-    if (!span->n_sensors) continue;
-    sw_record_t *r = NULL;
-    st = sw_record_create(ctx, span->n_sensors, o->n_samples, &r);
-    if (st != SW_OK) break;
-    snprintf(r->bridge, sizeof r->bridge, "%s", m->name);
-    r->span = span->number;
-    snprintf(r->passage, sizeof r->passage, "%s", p->id);
-    snprintf(r->start_utc, sizeof r->start_utc, "%s", p->start_utc);
-    r->rate_hz = o->rate_hz;
-    snprintf(r->train, sizeof r->train, "%s", p->train);
-    r->speed_mps = p->speed_mps;
-    size_t sel[SW_ID_MAX * 64];
-    size_t ns = span->n_sensors < sizeof sel / sizeof sel[0] ? span->n_sensors : sizeof sel / sizeof sel[0];
-    for (size_t j = 0; j < ns; j++) {
-      sel[j] = span->sensors[j]->index;
-      snprintf(r->channel[j], sizeof r->channel[j], "%s", span->sensors[j]->id);
-    }
-    sw_synth_options_t so = job->synth;
-    so.seed = sw_rng_derive(p->seed, span->number);
-    sw_sim_synthesize(o, sel, ns, &so, r->ue);
-    char *path = job->paths[i * job->paths_per + sp];
-    snprintf(path, 4096, "%s/%s_span%u_%s.%s", job->dir, m->name, span->number, cid, job->hdf5 ? "h5" : "csv");
-    if (job->hdf5) {
-      const sw_record_t *one[1] = {r};
-      st = sw_record_write_hdf5(ctx, one, 1, path);
-    } else {
-      st = sw_record_write_csv(ctx, r, path);
-    }
-    if (st != SW_OK) path[0] = '\0';
-    sw_record_destroy(r);
-  }
-  if (st == SW_OK && job->truth) {
-    char *path = job->paths[i * job->paths_per + m->n_spans];
-    snprintf(path, 4096, "%s/%s_%s.truth.csv", job->dir, m->name, cid);
-    st = write_truth(ctx, job, p, t, o, path);
-    if (st != SW_OK) path[0] = '\0';
-  }
-  sw_train_destroy(t);
-  return st;
-}
-
-static void *worker(void *arg) {
-  sim_job_t *job = arg;
-  cli_thread_setup();
-  sw_ctx_t ctx;
-  sw_ctx_init(&ctx);
-  sw_sim_t *sim = NULL;
-  size_t max_axles = 0;
-  for (size_t i = 0; i < job->n; i++) {
-    sw_train_model_t *t = NULL;
-    if (sw_train_create(&ctx, job->cfg, job->lib, job->plan[i].train, job->plan[i].load, &t) == SW_OK &&
-        t->n_axles > max_axles)
-      max_axles = t->n_axles;
-    sw_train_destroy(t);
-  }
-  sw_status_t st = sw_sim_create(&ctx, job->model, job->opt, max_axles, &sim);
-  while (st == SW_OK && !atomic_load(&job->failed)) {
-    size_t i = atomic_fetch_add(&job->next, 1);
-    if (i >= job->n) break;
-    st = do_passage(&ctx, job, sim, i);
-    size_t d = atomic_fetch_add(&job->done, 1) + 1;
-    if (st == SW_OK && job->progress) fprintf(stderr, "\rstrainwatch: simulated %zu/%zu passages", d, job->n);
-  }
-  if (st != SW_OK) {
-    pthread_mutex_lock(&job->lock);
-    if (!atomic_load(&job->failed)) {
-      job->status = st;
-      snprintf(job->msg, sizeof job->msg, "%s", ctx.msg);
-      atomic_store(&job->failed, 1);
-    }
-    pthread_mutex_unlock(&job->lock);
-  }
-  sw_sim_destroy(sim);
-  return NULL;
-}
 
 static int parse_double(const char *s, double *out) {
   char *end = NULL;
@@ -328,148 +146,14 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   if (!dir) return cli_usage_error(g, "simulate", "-o DIR is required");
   if (jobs < 1) jobs = 1;
 
-  /* everything that can be wrong with the arguments is found before anything is written */
-  long long t0, t1;
-  sw_period_unit_t unit;
-  char period_buf[16];
-  if (!period) {
-    const char *sde = getenv("SOURCE_DATE_EPOCH");
-    long long now = sde ? strtoll(sde, NULL, 10) : (long long)time(NULL);
-    sw_period_id(now, SW_PERIOD_UNIT_MONTH, period_buf, sizeof period_buf);
-    period = period_buf;
-  }
-  if (sw_period_parse(&g->ctx, period, &t0, &t1, &unit) != SW_OK)
-    return cli_usage_error(g, "simulate", "--period: %s", g->ctx.msg);
-  sw_config_t *cfg = NULL;
-  sw_status_t st = cli_load_config(g, cfg_path, &cfg);
-  if (st != SW_OK) return cli_fail(g, st);
-  sw_cfg_damage_t damage[MAX_DAMAGE_ARGS];
-  char damage_text[2048] = "";
-  size_t dlen = 0;
-  for (unsigned k = 0; k < cfg->damage_count; k++)
-    dlen += (size_t)snprintf(damage_text + dlen, dlen < sizeof damage_text ? sizeof damage_text - dlen : 0,
-                             "%sspan=%u,x=%g,length=%g,alpha=%g", dlen ? ";" : "", cfg->damage[k].span,
-                             cfg->damage[k].x_m, cfg->damage[k].length_m, cfg->damage[k].alpha);
-  for (size_t k = 0; k < n_damage; k++) {
-    st = sw_config_parse_damage(&g->ctx, cfg, damage_args[k], &damage[k]);
-    if (st != SW_OK) {
-      sw_config_destroy(cfg);
-      return cli_usage_error(g, "simulate", "%s", g->ctx.msg);
-    }
-    if (dlen < sizeof damage_text)
-      dlen += (size_t)snprintf(damage_text + dlen, sizeof damage_text - dlen, "%s%s", dlen ? ";" : "", damage_args[k]);
-  }
-  if (!damage_text[0]) snprintf(damage_text, sizeof damage_text, "none");
-  sw_spectrum_t spectrum = cfg->irregularity.spectrum;
-  if (irr) {
-    static const char *const names[] = {"tbt3352", "german-low", "german-high", "none"};
-    int k = 0;
-    while (k < 4 && strcmp(names[k], irr) != 0) k++;
-    if (k == 4) {
-      sw_config_destroy(cfg);
-      return cli_usage_error(g, "simulate", "--irregularity %s: expected tbt3352, german-low, german-high or none",
-                             irr);
-    }
-    spectrum = (sw_spectrum_t)k;
-  }
-  static const char *const spectrum_names[] = {"tbt3352", "german-low", "german-high", "none"};
-  sw_train_library_t *lib = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_profile_t *profile = NULL;
-  sw_passage_plan_t *plan = NULL;
-  sim_job_t job;
-  memset(&job, 0, sizeof job);
-  int rc = 0;
-  st = sw_train_library_load(&g->ctx, &lib);
-  if (st == SW_OK) st = sw_bridge_model_create(&g->ctx, cfg, damage, n_damage, &model);
-  if (st == SW_OK) {
-    plan = sw_calloc(&g->ctx, (size_t)passages, sizeof *plan);
-    st = plan ? SW_OK : SW_ENOMEM;
-  }
-  sw_plan_pins_t pins = {train, speed, load};
-  if (st == SW_OK) st = sw_sim_plan_period(&g->ctx, cfg, t0, t1, (size_t)passages, seed, &pins, plan);
-  /* every train of the plan must exist */
-  for (size_t i = 0; st == SW_OK && i < (size_t)passages; i++) {
-    sw_train_model_t *t = NULL;
-    st = sw_train_create(&g->ctx, cfg, lib, plan[i].train, plan[i].load, &t);
-    sw_train_destroy(t);
-  }
-  if (st == SW_EUSAGE) {
-    rc = cli_usage_error(g, "simulate", "%s", g->ctx.msg);
-    goto done;
-  }
-  sw_sim_options_t opt;
-  sw_sim_options_default(cfg, &opt);
-  if (st == SW_OK) {
-    /* one profile along the whole line that every wheel runs over, long enough for
-     * the approach and the train on either side */
-    double margin = opt.trigger_distance_m + 1000.0;
-    st = sw_profile_create(&g->ctx, spectrum, cfg->irregularity.min_wavelength_m, cfg->irregularity.max_wavelength_m,
-                           -margin, model->line_length_m + margin, 0.1, sw_rng_derive(seed, 0x1e9), &profile);
-  }
-  if (st == SW_OK) st = sw_mkdir_p(&g->ctx, dir);
-  if (st == SW_OK) {
-    /* writable? */
-    char probe[4096];
-    snprintf(probe, sizeof probe, "%s/.strainwatch-probe.%ld", dir, (long)getpid());
-    FILE *f = fopen(probe, "wb");
-    if (!f)
-      st = sw_fail(&g->ctx, SW_ECANTCREAT, "%s: cannot write into the output folder: %s", dir, strerror(errno));
-    else {
-      fclose(f);
-      remove(probe);
-    }
-  }
-  if (st != SW_OK) {
-    rc = cli_fail(g, st);
-    goto done;
-  }
-  job.cfg = cfg;
-  job.lib = lib;
-  job.model = model;
-  job.profile = profile;
-  job.opt = &opt;
-  job.plan = plan;
-  job.n = (size_t)passages;
-  job.dir = dir;
-  job.truth = truth;
-  job.hdf5 = hdf5;
-  job.synth.noise_ue = isfinite(noise) ? noise : cfg->records.noise_ue;
-  job.synth.drift_ue = isfinite(drift) ? drift : cfg->records.drift_ue;
-  job.synth.offset_ue = isfinite(offset) ? offset : cfg->records.offset_ue;
-  job.damage_text = damage_text;
-  job.irregularity_text = spectrum_names[spectrum];
-  job.seed = seed;
-  job.paths_per = model->n_spans + 1;
-  job.paths = sw_calloc(&g->ctx, job.n * job.paths_per, sizeof *job.paths);
-  job.progress = g->ctx.verbosity >= SW_NORMAL &&
-                 (g->progress == CLI_PROGRESS_ALWAYS || (g->progress == CLI_PROGRESS_AUTO && isatty(2)));
-  pthread_mutex_init(&job.lock, NULL);
-  if (!job.paths) {
-    rc = cli_fail(g, SW_ENOMEM);
-    goto done;
-  }
-  size_t nthreads = (size_t)jobs < job.n ? (size_t)jobs : job.n;
-  pthread_t th[256];
-  for (size_t k = 1; k < nthreads; k++) pthread_create(&th[k], NULL, worker, &job);
-  worker(&job);
-  for (size_t k = 1; k < nthreads; k++) pthread_join(th[k], NULL);
-  if (job.progress) fputc('\n', stderr);
-  for (size_t i = 0; i < job.n * job.paths_per; i++)
-    if (job.paths[i][0]) printf("%s\n", job.paths[i]);
-  if (atomic_load(&job.failed)) {
-    snprintf(g->ctx.msg, sizeof g->ctx.msg, "%s", job.msg);
-    rc = cli_fail(g, job.status);
-  } else {
-    sw_log(&g->ctx, SW_LOG_INFO, "%zu passages of %s over period %s written to %s", job.n, model->name, period, dir);
-  }
-  pthread_mutex_destroy(&job.lock);
-done:
-  free(job.paths);
-  free(plan);
-  sw_profile_destroy(profile);
-  sw_bridge_model_destroy(model);
-  sw_train_library_destroy(lib);
-  sw_config_destroy(cfg);
-  return rc;
+  sw_simulate_options_t o;
+  sw_simulate_options_init(&o);
+  o.config_path = cfg_path, o.out_dir = dir, o.period = period, o.passages = (size_t)passages, o.seed = seed;
+  o.train = train, o.speed_mps = speed, o.load = load, o.damage = damage_args, o.n_damage = n_damage;
+  o.noise_ue = noise, o.drift_ue = drift, o.offset_ue = offset, o.irregularity = irr;
+  o.truth = truth, o.hdf5 = hdf5, o.jobs = jobs;
+  o.progress = cli_progress_mode(g), o.thread_init = cli_thread_setup, o.out = stdout;
+  sw_status_t st = sw_pipeline_simulate(&g->ctx, &o);
+  if (st == SW_EUSAGE) return cli_usage_error(g, "simulate", "%s", g->ctx.msg);
+  return st == SW_OK ? 0 : cli_fail(g, st);
 }

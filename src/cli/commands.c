@@ -1,12 +1,9 @@
 /* Global options, the command table and dispatch. */
-#include <fcntl.h>
-#include <getopt.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -85,22 +82,13 @@ int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
 }
 
 sw_status_t cli_load_config(cli_globals_t *g, const char *path, sw_config_t **out) {
-  if (path) return sw_config_load_file(&g->ctx, path, out);
-  return sw_config_load_preset(&g->ctx, SW_CONFIG_DEFAULT_PRESET, out);
+  return sw_pipeline_load_config(&g->ctx, path, out);
 }
 
-/* The time of {generated}: SOURCE_DATE_EPOCH when set (the same bytes on a rerun),
- * otherwise now. SW_EUSAGE when it is malformed. */
-sw_status_t cli_generated_time(sw_ctx_t *ctx, char *buf, size_t n) {
-  long long sde;
-  bool set;
-  sw_status_t st = sw_source_date(ctx, &sde, &set);
-  if (st) return st;
-  time_t t = set ? (time_t)sde : time(NULL);
-  struct tm tm;
-  if (!gmtime_r(&t, &tm)) return sw_fail(ctx, SW_EUSAGE, "the time %lld is out of range", (long long)t);
-  strftime(buf, n, "%Y-%m-%d %H:%M UTC", &tm);
-  return SW_OK;
+sw_progress_t cli_progress_mode(const cli_globals_t *g) {
+  if (g->ctx.verbosity < SW_NORMAL || g->progress == CLI_PROGRESS_NEVER) return SW_PROGRESS_NONE;
+  bool tty = g->progress == CLI_PROGRESS_ALWAYS || (g->progress == CLI_PROGRESS_AUTO && isatty(2));
+  return tty ? SW_PROGRESS_TTY : SW_PROGRESS_LINES;
 }
 
 void cli_thread_setup(void) {
@@ -159,31 +147,9 @@ int sw_cli_main(int argc, char **argv) {
               commands[k].arrives);
       return sw_status_exit_code(SW_EUNAVAILABLE);
     }
-    optind = 1; /* getopt for the command's own options */
     return commands[k].run(&g, argc - i, argv + i);
   }
   return cli_usage_error(&g, NULL, "unknown command '%s'", name);
-}
-
-int cli_run_command(cli_globals_t *g, cli_handler_t fn, char **argv, int stdout_fd) {
-  int argc = 0;
-  while (argv[argc]) argc++;
-  fflush(stdout);
-  int saved = -1;
-  if (stdout_fd != 1) {
-    int to = stdout_fd >= 0 ? stdout_fd : open("/dev/null", O_WRONLY);
-    saved = dup(1);
-    if (saved >= 0 && to >= 0) dup2(to, 1);
-    if (stdout_fd < 0 && to >= 0) close(to);
-  }
-  optind = 0; /* glibc: a full reinitialisation of getopt */
-  int rc = fn(g, argc, argv);
-  fflush(stdout);
-  if (saved >= 0) {
-    dup2(saved, 1);
-    close(saved);
-  }
-  return rc;
 }
 
 int cli_check_request(cli_globals_t *g, const char *command, const char *period, const char *baseline,

@@ -1,0 +1,341 @@
+/* The nightly run. Ingests what is new in the inbox, then reports every span
+ * period that received passages since its last report (the archive's reports table
+ * says which: a run killed at any point leaves them due, and the rerun writes
+ * them), printing the paths written and a summary line.
+ *
+ * With a line the work is a railway line of several bridges, split into units of
+ * one span each with an archive of its own (ARCHIVE_DIR/<bridge>/span-<n>.sqlite):
+ * ingest of that span's records, calibration against the configured baseline once
+ * it is over, reports of the periods that changed. A shard I/N does a deterministic
+ * share of the units, so tasks on many nodes never write the same file;
+ * sw_pipeline_index then builds the overviews. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sw_pipeline.h"
+
+/* How the reports of one archive went. */
+typedef sw_run_result_t run_tally_t;
+
+/* The exit code a failure is named with (a failed step's code; 1 is not a failure's). */
+static int exit_of(sw_status_t st) {
+  int rc = sw_status_exit_code(st);
+  return rc == 1 ? 70 : rc;
+}
+
+/* A failed step reports its failure as the command would. */
+static void report_failure(sw_ctx_t *ctx, sw_status_t st) {
+  sw_log(ctx, SW_LOG_ERROR, "%s", ctx->msg[0] ? ctx->msg : sw_status_text(st));
+}
+
+static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge, unsigned span, const char *period) {
+  if (mode == SW_PROGRESS_NONE) return;
+  if (mode == SW_PROGRESS_TTY)
+    fprintf(stderr, "\rstrainwatch run: [%zu/%zu] span %u, %s, %s ", i + 1, n, span, period, bridge);
+  else
+    fprintf(stderr, "strainwatch run: %zu/%zu span %u period %s, bridge %s\n", i + 1, n, span, period, bridge);
+}
+
+/* Reports the span periods of archive that are due (only span only_span when not
+ * 0), recording each written one; with_index: also the bridge's overview. */
+static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const char *cfg_path, const char *bridge,
+                              const char *archive, unsigned only_span, bool with_index, run_tally_t *t) {
+  sw_archive_t *a = NULL;
+  sw_report_due_t *due = NULL;
+  size_t n_due = 0;
+  /* the connection stays open (holding no transaction between statements) to
+   * record each report as it is written */
+  sw_status_t st = sw_archive_open(ctx, archive, &a);
+  if (st == SW_OK) st = sw_archive_stale_reports(ctx, a, &due, &n_due);
+  for (size_t i = 0; st == SW_OK && i < n_due; i++) {
+    const sw_report_due_t *d = &due[i];
+    if (only_span && d->span != only_span) continue;
+    t->due++;
+    progress(o->progress, i, n_due, bridge, d->span, d->period);
+    sw_report_options_t ro;
+    sw_report_options_init(&ro);
+    ro.config_path = cfg_path, ro.archive = archive, ro.period = d->period, ro.out_dir = o->out_dir;
+    ro.span = d->span, ro.index = with_index, ro.out = o->out;
+    /* no calibration yet: the span waits for one (not a failure) */
+    bool calibrated = false;
+    char cb[16], *params = NULL;
+    st = sw_archive_get_calibration(ctx, a, bridge, d->span, NULL, &calibrated, cb, sizeof cb, &params);
+    free(params);
+    if (st) break;
+    if (!calibrated) {
+      t->uncalibrated++;
+      sw_log(ctx, SW_LOG_ERROR,
+             "bridge %s, span %u, period %s: not reported: no calibrated baseline yet ('strainwatch calibrate', "
+             "or assessment.baseline in the configuration); it stays due",
+             bridge, d->span, d->period);
+      continue;
+    }
+    if (o->out) fflush(o->out);
+    sw_status_t rs = sw_pipeline_report(ctx, &ro, NULL);
+    if (o->out) fflush(o->out);
+    if (rs != SW_OK) {
+      report_failure(ctx, rs);
+      t->failed++;
+      if (!t->worst) t->worst = rs;
+      sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u, period %s: not reported (exit %d); it stays due", bridge,
+             d->span, d->period, exit_of(rs));
+      continue;
+    }
+    st = sw_archive_put_report(ctx, a, d);
+    if (st == SW_OK) t->written++;
+  }
+  sw_archive_close(a);
+  free(due);
+  return st;
+}
+
+/* Calibrates span of archive against the configuration's assessment.baseline when
+ * it has none yet and a later period has passages (the baseline period is over).
+ * False when the calibration failed (counted in t and logged, naming the span). */
+static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_config_t *cfg, const char *cfg_path,
+                             const char *archive, unsigned span, long jobs, run_tally_t *t) {
+  const char *base = cfg->assessment.baseline, *bridge = cfg->bridge.name;
+  if (!base || access(archive, F_OK) != 0) return true;
+  sw_archive_t *a = NULL;
+  bool have = false, later = false, in_base = false;
+  char cb[16], *params = NULL;
+  sw_period_info_t *pi = NULL;
+  size_t np = 0;
+  long long b0, b1;
+  sw_period_unit_t pu;
+  sw_status_t st = sw_archive_open(ctx, archive, &a);
+  if (st == SW_OK) st = sw_archive_get_calibration(ctx, a, bridge, span, base, &have, cb, sizeof cb, &params);
+  if (st == SW_OK) st = sw_archive_list_periods(ctx, a, &pi, &np);
+  if (st == SW_OK) st = sw_period_parse(ctx, base, &b0, &b1, &pu);
+  for (size_t i = 0; st == SW_OK && i < np; i++) {
+    if (pi[i].span != span) continue;
+    if (strcmp(pi[i].id, base) == 0) in_base = true;
+    if (pi[i].first_start_s >= b1) later = true;
+  }
+  free(pi);
+  free(params);
+  sw_archive_close(a);
+  sw_status_t rs = st;
+  if (st == SW_OK && !have && later && in_base) {
+    sw_calibrate_options_t co;
+    sw_calibrate_options_init(&co);
+    co.config_path = cfg_path, co.archive = archive, co.baseline = base, co.span = span, co.jobs = jobs;
+    co.progress = o->progress, co.out = ctx->verbosity >= SW_NORMAL ? stderr : NULL;
+    if (ctx->verbosity >= SW_NORMAL)
+      fprintf(stderr, "strainwatch run: %s span %u: calibrating against baseline %s\n", bridge, span, base);
+    rs = sw_pipeline_calibrate(ctx, &co, NULL);
+    if (rs != SW_OK) report_failure(ctx, rs);
+  }
+  if (rs == SW_OK) return true;
+  int rc = exit_of(rs);
+  t->failed++;
+  if (!t->worst) t->worst = rs;
+  sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span, base,
+         rc, st ? ": " : "", st ? ctx->msg : "");
+  sw_ctx_clear(ctx);
+  return false;
+}
+
+/* ---- a whole line ---- */
+
+typedef struct unit_claim {
+  const sw_line_t *line;
+  char **roots; /* per bridge: the inbox folder its spans read */
+  size_t unit;
+} unit_claim_t;
+
+static bool inside(const char *path, const char *root) {
+  size_t n = strlen(root);
+  return strncmp(path, root, n) == 0 && (path[n] == '/' || path[n] == '\0');
+}
+
+/* A record belongs to the unit of its bridge and span when it lies in that
+ * bridge's inbox folder. What belongs to nobody (unreadable, a bridge or span not
+ * in the line, a record outside its bridge's folder) is kept by the first unit
+ * whose folder holds it, so it is rejected exactly once over the whole line. */
+static sw_ingest_claim_t unit_claim(void *user, const char *path, const char *bridge, unsigned span, char *why,
+                                    size_t n) {
+  const unit_claim_t *c = user;
+  const sw_line_t *L = c->line;
+  size_t owner = L->n_units;
+  for (size_t v = 0; v < L->n_units && owner == L->n_units; v++)
+    if (inside(path, c->roots[L->units[v].bridge])) owner = v;
+  if (!bridge) return owner == c->unit ? SW_CLAIM_TAKE : SW_CLAIM_SKIP;
+  for (size_t v = 0; v < L->n_units; v++) {
+    const sw_line_unit_t *u = &L->units[v];
+    if (u->span != span || strcmp(L->cfg[u->bridge]->bridge.name, bridge) != 0) continue;
+    if (inside(path, c->roots[u->bridge])) return v == c->unit ? SW_CLAIM_TAKE : SW_CLAIM_SKIP;
+    if (owner != c->unit) return SW_CLAIM_SKIP;
+    snprintf(why, n, "a record of bridge %s, span %u outside that bridge's inbox folder %s", bridge, span,
+             c->roots[u->bridge]);
+    return SW_CLAIM_REJECT;
+  }
+  if (owner != c->unit) return SW_CLAIM_SKIP;
+  snprintf(why, n, "bridge '%s', span %u is not a span with sensors of line %s (%s)", bridge, span, L->file->name,
+           L->source);
+  return SW_CLAIM_REJECT;
+}
+
+/* One unit: ingest, calibration once the baseline is over, reports. Failures are
+ * counted in t and logged naming the span; the other units go on. */
+static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *line, char **roots, size_t u,
+                     const char *adir, long jobs, bool *rejected, run_tally_t *t) {
+  const sw_line_unit_t *un = &line->units[u];
+  const sw_config_t *cfg = line->cfg[un->bridge];
+  const char *bridge = cfg->bridge.name, *cfg_path = line->config_path[un->bridge];
+  char archive[4200], dir[4200];
+  sw_status_t st = sw_pipeline_unit_archive(ctx, archive, sizeof archive, adir, bridge, un->span);
+  if (st == SW_OK && snprintf(dir, sizeof dir, "%s/%s", adir, bridge) >= (int)sizeof dir)
+    st = sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", adir);
+  if (st == SW_OK) st = sw_mkdir_p(ctx, dir);
+  /* one run at a time on an archive: another on this span stops it here */
+  sw_lock_t lock = {-1};
+  char lock_path[4300];
+  snprintf(lock_path, sizeof lock_path, "%s.run-lock", archive);
+  if (st == SW_OK) st = sw_lock_take(ctx, lock_path, archive, &lock);
+  /* 1. what is new in the bridge's inbox folder */
+  if (st == SW_OK && access(roots[un->bridge], R_OK | X_OK) == 0) {
+    unit_claim_t c = {line, roots, u};
+    sw_ingest_filter_t f = {unit_claim, &c};
+    sw_ingest_stats_t stats;
+    const char *paths[1] = {roots[un->bridge]};
+    sw_ingest_options_t io;
+    sw_ingest_options_init(&io);
+    io.config = cfg, io.archive = archive, io.paths = paths, io.n_paths = 1, io.jobs = jobs, io.filter = &f;
+    st = sw_pipeline_ingest(ctx, &io, &stats);
+    if (st == SW_OK && stats.rejected) *rejected = true;
+    if (st == SW_OK && ctx->verbosity >= SW_NORMAL)
+      fprintf(stderr, "strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n", bridge, un->span,
+              stats.ingested, stats.duplicates, stats.rejected);
+  } else if (st == SW_OK) {
+    sw_log(ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
+  }
+  /* 2. the baseline's calibration, once a later period has passages */
+  if (st == SW_OK && !calibrate_if_due(ctx, o, cfg, cfg_path, archive, un->span, jobs, t)) {
+    sw_lock_release(&lock);
+    return;
+  }
+  /* 3. the reports of the periods that changed; the overviews come from 'index' */
+  if (st == SW_OK && access(archive, F_OK) == 0) st = report_due(ctx, o, cfg_path, bridge, archive, un->span, false, t);
+  if (st != SW_OK) {
+    t->failed++;
+    if (!t->worst) t->worst = st;
+    sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: %s", bridge, un->span, ctx->msg);
+    sw_ctx_clear(ctx);
+  }
+  sw_lock_release(&lock);
+}
+
+static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result) {
+  const char *adir = o->archive, *inbox = o->inbox, *out = o->out_dir;
+  const sw_shard_t *sh = &o->shard;
+  bool sharded = o->sharded;
+  long jobs = o->jobs;
+  sw_line_t *line = NULL;
+  sw_status_t st = sw_line_load_file(ctx, o->line_path, &line);
+  if (st) return st;
+  unsigned nb = line->file->bridges_count;
+  char **roots = sw_calloc(ctx, nb, sizeof *roots);
+  for (unsigned b = 0; roots && b < nb; b++) {
+    const char *sub = line->file->bridges[b].inbox;
+    size_t need = strlen(inbox) + (sub ? strlen(sub) : 0) + 2;
+    roots[b] = sw_calloc(ctx, need, 1);
+    if (!roots[b]) break;
+    if (sub)
+      snprintf(roots[b], need, "%s/%s", inbox, sub);
+    else
+      snprintf(roots[b], need, "%s", inbox);
+  }
+  bool ok = roots && (nb == 0 || roots[nb - 1]);
+  if (ok) st = sw_mkdir_p(ctx, adir);
+  size_t mine = 0;
+  for (size_t u = 0; u < line->n_units; u++) mine += sw_shard_has(sh, u);
+  if (ok && st == SW_OK && ctx->verbosity >= SW_NORMAL)
+    fprintf(stderr, "strainwatch run: line %s, shard %u/%u: %zu of %zu span(s), %ld thread(s)\n", line->file->name,
+            sh->index + 1, sh->count, mine, line->n_units, jobs);
+  run_tally_t t = {0};
+  bool rejected = false;
+  for (size_t u = 0; ok && st == SW_OK && u < line->n_units; u++) {
+    if (!sw_shard_has(sh, u)) continue;
+    run_tally_t tu = {0};
+    run_unit(ctx, o, line, roots, u, adir, jobs, &rejected, &tu);
+    if (tu.failed) {
+      const sw_line_unit_t *un = &line->units[u];
+      fprintf(stderr, "strainwatch run: FAILED bridge %s span %u (exit %d): rerun with --shard %u/%u%s\n",
+              line->cfg[un->bridge]->bridge.name, un->span, exit_of(tu.worst), sh->index + 1, sh->count,
+              sharded ? "" : " or without --shard");
+    }
+    t.due += tu.due, t.written += tu.written, t.failed += tu.failed, t.uncalibrated += tu.uncalibrated;
+    if (!t.worst) t.worst = tu.worst;
+  }
+  if (!ok) st = SW_ENOMEM;
+  /* one process doing the whole line builds the overviews itself */
+  if (st == SW_OK && !sharded) st = sw_pipeline_line_index(ctx, line, adir, out, o->out);
+  for (unsigned b = 0; roots && b < nb; b++) free(roots[b]);
+  free(roots);
+  sw_line_destroy(line);
+  t.rejected = rejected;
+  *result = t;
+  if (st != SW_OK) return st;
+  if (ctx->verbosity >= SW_NORMAL)
+    fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu waiting for a calibration, %zu failed%s\n",
+            t.due, t.written, t.uncalibrated, t.failed, rejected ? "; some records were rejected (see above)" : "");
+  return SW_OK;
+}
+
+static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result) {
+  const char *cfg_path = o->config_path, *archive = o->archive;
+  long jobs = o->jobs;
+  sw_ingest_options_t io;
+  sw_ingest_options_init(&io);
+  io.config_path = cfg_path, io.archive = archive, io.paths = &o->inbox, io.n_paths = 1;
+  if (jobs) io.jobs = jobs;
+  sw_ingest_stats_t stats;
+  sw_status_t st = sw_pipeline_ingest(ctx, &io, &stats);
+  if (st != SW_OK) return st;
+  /* run's stdout carries the paths of the reports only: ingest's line goes to stderr */
+  fprintf(stderr, "ingested=%zu duplicates=%zu rejected=%zu skipped=%zu\n", stats.ingested, stats.duplicates,
+          stats.rejected, stats.skipped);
+  bool rejected = stats.rejected != 0;
+  run_tally_t t = {0};
+  sw_config_t *cfg = NULL;
+  st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
+  long cal_jobs = jobs ? jobs : sysconf(_SC_NPROCESSORS_ONLN);
+  for (unsigned s = 1; st == SW_OK && s <= cfg->bridge.spans_count; s++)
+    if (sw_config_span_sensed(cfg, s)) calibrate_if_due(ctx, o, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t);
+  if (st == SW_OK) st = report_due(ctx, o, cfg_path, cfg->bridge.name, archive, 0, true, &t);
+  sw_config_destroy(cfg);
+  if (o->progress == SW_PROGRESS_TTY && t.due) fputc('\n', stderr);
+  t.rejected = rejected;
+  *result = t;
+  if (st) return st;
+  if (ctx->verbosity >= SW_NORMAL)
+    fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu not%s\n", t.due, t.written,
+            t.failed + t.uncalibrated, rejected ? "; some records were rejected (see above)" : "");
+  return SW_OK;
+}
+
+void sw_run_options_init(sw_run_options_t *o) {
+  memset(o, 0, sizeof *o);
+  o->shard = (sw_shard_t){0, 1};
+}
+
+sw_status_t sw_pipeline_run(sw_ctx_t *ctx, const sw_run_options_t *o, sw_run_result_t *result) {
+  sw_run_result_t dummy;
+  if (!result) result = &dummy;
+  memset(result, 0, sizeof *result);
+  if (access(o->inbox, R_OK) != 0) return sw_fail(ctx, SW_ENOINPUT, "%s: the inbox cannot be read", o->inbox);
+  if (o->line_path) return run_line(ctx, o, result);
+  /* one bridge, one archive, one run at a time on it */
+  sw_lock_t lock = {-1};
+  char lock_path[4200];
+  if (snprintf(lock_path, sizeof lock_path, "%s.run-lock", o->archive) >= (int)sizeof lock_path)
+    return sw_fail(ctx, SW_EUSAGE, "-a %.80s...: path too long", o->archive);
+  sw_status_t st = sw_lock_take(ctx, lock_path, o->archive, &lock);
+  if (st != SW_OK) return st;
+  st = run_bridge(ctx, o, result);
+  sw_lock_release(&lock);
+  return st;
+}

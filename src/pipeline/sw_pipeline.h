@@ -1,0 +1,251 @@
+/* The pipeline: every stage of strainwatch as a C function — simulate, ingest,
+ * calibrate, assess, report, the nightly run (one archive, a line, a shard), the
+ * line's overviews and the demo. Each takes an options struct (set up by its
+ * _init function) and returns a status with the message on the context, as the
+ * rest of the library does; the command line (src/cli) only parses options into
+ * these structs, calls one of them and maps the status to an exit code.
+ *
+ * The stages that write files print the paths written, one a line, on the stream
+ * `out` of their options (NULL: not printed); log and progress lines go to the
+ * context's log at its verbosity. Library-global state (HDF5's error printing, the
+ * Mesa driver's environment) is the caller's: stages that start threads call the
+ * options' thread_init in each of them. Only src/cli uses this module. */
+#ifndef SW_PIPELINE_H
+#define SW_PIPELINE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include <jansson.h>
+
+#include "sw_assess.h"
+#include "sw_config.h"
+#include "sw_core.h"
+#include "sw_io.h"
+#include "sw_model.h"
+
+/* How progress is shown on stderr: not at all, as a line redrawn in place (a
+ * terminal), or one line per step (a log file). */
+typedef enum sw_progress { SW_PROGRESS_NONE, SW_PROGRESS_TTY, SW_PROGRESS_LINES } sw_progress_t;
+
+/* Called first in every thread a stage starts (library-global per-thread state). */
+typedef void (*sw_thread_init_fn)(void);
+
+/* Loads the configuration at path, or the built-in preset when path is NULL. */
+sw_status_t sw_pipeline_load_config(sw_ctx_t *ctx, const char *path, sw_config_t **out);
+/* The time printed as "generated" in reports: SOURCE_DATE_EPOCH when set (the same
+ * bytes on a rerun), otherwise now; "2026-11-30 06:00 UTC". SW_EUSAGE if malformed. */
+sw_status_t sw_pipeline_generated_time(sw_ctx_t *ctx, char *buf, size_t n);
+
+/* ---- simulate: a period of passages written as record files ---- */
+
+typedef struct sw_simulate_options {
+  const char *config_path;   /* NULL: the built-in preset */
+  const char *out_dir;       /* required */
+  const char *period;        /* NULL: the month of SOURCE_DATE_EPOCH, else the current month */
+  size_t passages;           /* 30 */
+  unsigned long long seed;   /* 1 */
+  const char *train;         /* pins, NULL / NAN / -1: the configuration's traffic mix */
+  double speed_mps;
+  int load;                  /* sw_load_class_t or -1 */
+  const char *const *damage; /* n_damage damage specs "span=S,x=X,length=L,alpha=A" */
+  size_t n_damage;
+  double noise_ue, drift_ue, offset_ue; /* NAN: the configuration's */
+  const char *irregularity;  /* tbt3352|german-low|german-high|none; NULL: the configuration's */
+  bool truth;                /* also the truth files */
+  bool hdf5;                 /* records as HDF5 instead of CSV */
+  long jobs;                 /* threads (the processors) */
+  sw_progress_t progress;
+  sw_thread_init_fn thread_init;
+  FILE *out;                 /* the paths written */
+} sw_simulate_options_t;
+
+#define SW_SIMULATE_MAX_DAMAGE 64
+
+void sw_simulate_options_init(sw_simulate_options_t *o);
+/* Simulates and writes the passages. SW_EUSAGE: the options are wrong (nothing
+ * written), the message saying which. */
+sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o);
+
+/* ---- ingest: records in, features out, into the archive ---- */
+
+typedef struct sw_ingest_options {
+  const char *config_path;       /* NULL: the built-in preset (unless config) */
+  const sw_config_t *config;     /* used instead of config_path when set */
+  const char *archive;           /* created if missing */
+  const char *const *paths;      /* files or folders */
+  size_t n_paths;
+  long jobs;                     /* worker threads (the processors), at most SW_INGEST_MAX_WORKERS */
+  const sw_ingest_filter_t *filter; /* NULL: every record */
+} sw_ingest_options_t;
+
+void sw_ingest_options_init(sw_ingest_options_t *o);
+/* Ingests; the statistics are logged and returned. */
+sw_status_t sw_pipeline_ingest(sw_ctx_t *ctx, const sw_ingest_options_t *o, sw_ingest_stats_t *stats);
+
+/* ---- calibrate: model updating to a baseline period and beta(alpha) ---- */
+
+typedef struct sw_calibrate_options {
+  const char *config_path;
+  sw_config_t *config;      /* used instead of config_path when set (e.g. fewer degrees) */
+  const char *archive;
+  const char *baseline;     /* the period */
+  unsigned span;            /* 0: every span with passages in it */
+  long jobs;                /* threads (the processors, at most 64) */
+  sw_progress_t progress;   /* shown when SW_PROGRESS_TTY */
+  FILE *out;                /* each span's summary */
+} sw_calibrate_options_t;
+
+typedef struct sw_calibrate_result {
+  size_t n_calibrated, n_failed;
+} sw_calibrate_result_t;
+
+void sw_calibrate_options_init(sw_calibrate_options_t *o);
+/* SW_EDATA when no span had passages of the baseline or some could not be
+ * calibrated (each logged). result may be NULL. */
+sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o, sw_calibrate_result_t *result);
+
+/* ---- assess: a span, a period ---- */
+
+/* One span's assessment for a period: its JSON, the assessment, the baseline used
+ * and the rejections counted; with keep set before the call, also the passages and
+ * calibration it was made from (for the report's figures). */
+typedef struct sw_span_result {
+  bool keep;
+  json_t *json; /* NULL: the span has no passages in the period */
+  sw_span_assessment_t *assessment;
+  char baseline[16];
+  long long rejected;
+  sw_span_calibration_t cal;
+  bool have_cal;
+  sw_passage_features_t **cur, **base;
+  size_t nc, nb;
+} sw_span_result_t;
+
+/* Assesses span sp for period against baseline (NULL: that of its latest
+ * calibration). */
+sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_config_t *cfg,
+                                    const sw_bridge_model_t *model, const sw_code_table_t *codes,
+                                    const sw_span_model_t *sp, const char *period, const char *baseline,
+                                    sw_span_result_t *res);
+/* Stores it in the archive's assessments. */
+sw_status_t sw_pipeline_store_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                         const char *period, const sw_span_result_t *res);
+void sw_span_result_free(sw_span_result_t *res);
+
+typedef struct sw_assess_options {
+  const char *config_path;
+  const sw_config_t *config; /* used instead of config_path when set */
+  const char *archive;
+  const char *period;
+  const char *baseline;      /* NULL: each span's latest calibration */
+  const char *output;        /* the JSON written there atomically; NULL: not written */
+} sw_assess_options_t;
+
+void sw_assess_options_init(sw_assess_options_t *o);
+/* Assesses every span with passages in the period, stores the assessments and
+ * returns the assessment JSON (README, "assess") in *result (json_decref it; may be
+ * NULL). SW_EDATA when no span has passages in the period. */
+sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json_t **result);
+
+/* ---- report: a span-period or a period's spans ---- */
+
+typedef struct sw_report_options {
+  const char *config_path;
+  const char *archive;
+  const char *period;
+  const char *baseline;      /* NULL: each span's latest calibration */
+  const char *out_dir;       /* OUT/<bridge>/span-<n>/<period>/ */
+  unsigned span;             /* 0: every span with passages in the period */
+  int dpi;                   /* of the PNG figures (150) */
+  int page_dpi;              /* of the page PNGs (100) */
+  const char *template_path; /* NULL: the built-in template of lang */
+  const char *lang;          /* NULL: en */
+  bool index;                /* also the bridge's overview (true) */
+  FILE *out;                 /* the paths written */
+} sw_report_options_t;
+
+typedef struct sw_report_result {
+  size_t n_spans, n_written;
+} sw_report_result_t;
+
+void sw_report_options_init(sw_report_options_t *o);
+/* The caller has set up the renderer's environment (sw_render_setup_env). result
+ * may be NULL. */
+sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *o, sw_report_result_t *result);
+
+/* ---- the overviews of a line ---- */
+
+/* The archive of one span of a line: ADIR/<bridge>/span-<n>.sqlite. */
+sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const char *adir, const char *bridge,
+                                     unsigned span);
+/* OUT/<bridge>/index.json and index.pdf for every bridge, OUT/index.json and
+ * index.pdf, from the span archives under adir; the paths printed on out. */
+sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir, const char *out_dir,
+                                   FILE *out);
+
+typedef struct sw_index_options {
+  const char *line_path;
+  const char *archive_dir;
+  const char *out_dir;
+  FILE *out;
+} sw_index_options_t;
+
+void sw_index_options_init(sw_index_options_t *o);
+sw_status_t sw_pipeline_index(sw_ctx_t *ctx, const sw_index_options_t *o);
+
+/* ---- the nightly run ---- */
+
+typedef struct sw_run_options {
+  const char *config_path;  /* one archive: the bridge's configuration */
+  const char *archive;      /* one archive; with line_path the folder of the span archives */
+  const char *inbox;
+  const char *out_dir;
+  const char *line_path;    /* NULL: one archive */
+  sw_shard_t shard;         /* with line_path: the share of the spans ({0, 1}: all) */
+  bool sharded;             /* no overviews (they come from sw_pipeline_index) */
+  long jobs;                /* threads; 0 (one archive only): the processors */
+  sw_progress_t progress;
+  FILE *out;                /* the paths of the reports (and overviews) */
+} sw_run_options_t;
+
+/* How the reports went. */
+typedef struct sw_run_result {
+  size_t due, written, failed, uncalibrated;
+  sw_status_t worst; /* the status of the first failure, else SW_OK */
+  bool rejected;     /* records were rejected */
+} sw_run_result_t;
+
+void sw_run_options_init(sw_run_options_t *o);
+/* Ingests what is new, calibrates what is due, reports what changed. A failure of
+ * one span (logged and counted in result) does not stop the others; a failure
+ * returned stops the run. The caller has set up the renderer's environment. */
+sw_status_t sw_pipeline_run(sw_ctx_t *ctx, const sw_run_options_t *o, sw_run_result_t *result);
+
+/* ---- the demo ---- */
+
+typedef struct sw_demo_options {
+  const char *out_dir;  /* strainwatch-demo */
+  sw_progress_t progress;
+  sw_thread_init_fn thread_init;
+  FILE *out;            /* where the reports are */
+} sw_demo_options_t;
+
+typedef struct sw_demo_result {
+  const char *failed_step; /* NULL, or the step that failed (the status and message are its own) */
+  bool rejected;           /* the step failed as records were rejected (the status is SW_OK) */
+} sw_demo_result_t;
+
+void sw_demo_options_init(sw_demo_options_t *o);
+/* The whole pipeline on the built-in bridge: a healthy month and a degraded one
+ * simulated into OUT/records/, ingested into OUT/archive.db, calibrated, assessed
+ * and reported into OUT/reports/. The caller has set up the renderer's environment. */
+sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_result_t *result);
+
+/* The demo's scenario (its help text names them). */
+#define SW_DEMO_BASELINE "2026-09"
+#define SW_DEMO_PERIOD "2026-11"
+#define SW_DEMO_PASSAGES 30
+
+#endif
