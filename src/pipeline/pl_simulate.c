@@ -49,7 +49,6 @@ typedef struct sim_job {
   atomic_size_t done;
   int progress;
   sw_thread_init_fn thread_init; /* per-thread library state, or NULL */
-  FILE *out;
 } sim_job_t;
 
 /* "2026-11-03T08:15:02Z-0042" -> "20261103T081502Z-0042" for file names */
@@ -344,7 +343,6 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   job.paths = sw_calloc(ctx, job.n * job.paths_per, sizeof *job.paths);
   job.progress = o->progress == SW_PROGRESS_TTY;
   job.thread_init = o->thread_init;
-  job.out = o->out;
   pthread_mutex_init(&job.lock, NULL);
   if (!job.paths) {
     rc = SW_ENOMEM;
@@ -357,7 +355,7 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   for (size_t k = 1; k < nthreads; k++) pthread_join(th[k], NULL);
   if (job.progress) fputc('\n', stderr);
   for (size_t i = 0; i < job.n * job.paths_per; i++)
-    if (job.paths[i][0] && job.out) fprintf(job.out, "%s\n", job.paths[i]);
+    if (job.paths[i][0] && o->out) fprintf(o->out, "%s\n", job.paths[i]);
   if (atomic_load(&job.failed)) {
     snprintf(ctx->msg, sizeof ctx->msg, "%s", job.msg);
     rc = job.status;
