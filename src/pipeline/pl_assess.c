@@ -10,96 +10,6 @@
 
 #include "sw_pipeline.h"
 
-static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
-
-static json_t *interval(double lo, double hi) {
-  return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
-}
-
-/* The span's part of the assessment JSON (README, "assess"). */
-static json_t *span_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
-                         long long rejected) {
-  const sw_frequency_summary_t *fq = &a->freq;
-  bool hf = a->have_frequency;
-  json_t *js = json_object();
-  json_object_set_new(js, "span", json_integer(a->span));
-  json_object_set_new(js, "baseline", json_string(baseline));
-  json_object_set_new(js, "calibrated", json_boolean(cal != NULL));
-  if (cal) {
-    const sw_model_update_t *u = &cal->update;
-    json_object_set_new(js, "model_update",
-                        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor),
-                                  "mass_kg_m", num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz),
-                                  "strain_scale", num_or_null(u->strain_scale), "shape_residual",
-                                  num_or_null(u->shape_residual)));
-  }
-  json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
-  json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
-  json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
-  json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
-  json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
-  json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
-  json_object_set_new(js, "f1_spread_hz", num_or_null(hf ? fq->f1_spread_hz : NAN));
-  json_object_set_new(js, "f1_baseline_hz", num_or_null(hf ? fq->base_f1_hz : NAN));
-  json_object_set_new(js, "f1_change_pct", num_or_null(hf ? 100 * fq->change : NAN));
-  json_object_set_new(js, "f1_z", num_or_null(hf ? fq->z : NAN));
-  json_object_set_new(js, "f1_significant", json_boolean(hf && fq->significant));
-  json_object_set_new(js, "damping_ratio", num_or_null(hf ? fq->damping : NAN));
-  json_object_set_new(js, "free_vibration_weak", json_integer((json_int_t)(hf ? fq->n_weak : a->n_passages)));
-  json_object_set_new(js, "f1_from_weak", json_boolean(hf && fq->from_weak));
-  json_object_set_new(js, "d_max_mm", num_or_null(1e3 * a->d_max_m));
-
-  json_t *jc = json_array();
-  for (size_t i = 0; i < a->n_checks; i++) {
-    const sw_code_check_t *k = &a->checks[i];
-    json_t *o = json_object();
-    json_object_set_new(o, "code", json_string(k->code));
-    json_object_set_new(o, "name", json_string(k->name));
-    json_object_set_new(o, "quantity", json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
-    json_object_set_new(o, "limit", num_or_null(k->limit));
-    json_object_set_new(o, "value", num_or_null(k->value));
-    json_object_set_new(o, "margin", num_or_null(k->margin));
-    json_object_set_new(o, "evaluated", json_boolean(k->evaluated));
-    json_object_set_new(o, "informative", json_boolean(k->informative));
-    json_object_set_new(o, "pass", k->evaluated ? json_boolean(k->pass) : json_null());
-    json_object_set_new(o, "source", json_string(k->source));
-    json_array_append_new(jc, o);
-  }
-  json_object_set_new(js, "code_checks", jc);
-
-  json_object_set_new(js, "located", json_boolean(a->located));
-  json_t *jd = json_array();
-  for (size_t i = 0; i < a->n_findings; i++) {
-    const sw_damage_finding_t *d = &a->finding[i];
-    const sw_location_sensor_t *ls = &a->location.sensor[d->sensor];
-    json_t *o = json_object();
-    json_object_set_new(o, "sensor", json_string(ls->id));
-    json_object_set_new(o, "x_m", num_or_null(d->x_m));
-    json_object_set_new(o, "delta_strain_ue", num_or_null(ls->delta_ue));
-    json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
-    json_object_set_new(o, "z_score", num_or_null(ls->z));
-    json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
-    json_object_set_new(o, "beta_reference", d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
-    json_object_set_new(o, "beta_basis", json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
-                                                                       : "trusted free vibrations"));
-    json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
-    json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
-    json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
-    json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
-    json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
-    json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
-    json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
-    json_object_set_new(o, "alpha_from_strain_ci_pct", interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
-    json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
-    json_object_set_new(o, "beyond_calibration", json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
-    json_array_append_new(jd, o);
-  }
-  json_object_set_new(js, "damage", jd);
-  json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
-  json_object_set_new(js, "condition_reasons", json_string(a->why));
-  return js;
-}
-
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
  * span has no passages in the period. */
@@ -150,7 +60,7 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);
   *rejected = (long long)nr;
   if (st == SW_OK) {
-    *js = span_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
+    *js = sw_assessment_to_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
     json_t *jr = json_array();
     for (size_t i = 0; i < nr; i++) json_array_append_new(jr, json_pack("{s:s,s:s}", "path", rp[i], "reason", rr[i]));
     json_object_set_new(*js, "rejections", jr);
