@@ -12,6 +12,7 @@
 #include <hdf5.h>
 
 #include "sw_assess.h"
+#include "sw_pipeline.h"
 #include "sw_sim.h"
 
 int main(int argc, char **argv) {

@@ -445,45 +445,4 @@ typedef struct sw_stored_assessment {
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what, sw_stored_assessment_t *out);
 void sw_stored_assessment_free(sw_stored_assessment_t *s);
 
-/* ---- ingest: files in, features and rejections into the archive ---- */
-
-typedef struct sw_ingest_stats {
-  size_t files;      /* record files seen */
-  size_t ingested;   /* passages added */
-  size_t duplicates; /* files already in the archive */
-  size_t rejected;   /* files turned away (each logged and archived with its reason) */
-  size_t skipped;    /* truth files and files that are not records */
-  size_t bytes;      /* bytes of record files read */
-} sw_ingest_stats_t;
-
-/* the most workers (and extractors) of sw_ingest_paths: the pool's maximum */
-#define SW_INGEST_MAX_WORKERS SW_POOL_MAX_THREADS
-
-/* Whose a record is when the archives of several spans share an inbox (a line run
- * with an archive per span): asked for every record read with its bridge and span,
- * and with bridge NULL for a file that could not be read as a record. */
-typedef enum sw_ingest_claim {
-  SW_CLAIM_TAKE,   /* this archive's: ingested (or rejected for what is wrong with it) */
-  SW_CLAIM_SKIP,   /* another archive's: left alone, counted as skipped */
-  SW_CLAIM_REJECT, /* nobody's, and this archive keeps such: rejected with the reason written into why */
-} sw_ingest_claim_t;
-
-typedef struct sw_ingest_filter {
-  sw_ingest_claim_t (*claim)(void *user, const char *path, const char *bridge, unsigned span, char *why, size_t n);
-  void *user;
-} sw_ingest_filter_t;
-
-/* Ingests the records at paths (files, or folders searched recursively in name
- * order) into the archive: each record in one transaction, a file already
- * archived (by content) skipped as a duplicate, a bad record logged on ctx->log,
- * archived with its reason and counted, never stopping the others. Files are read
- * and reduced to features by n_workers threads, one extractor each (x[0..n-1]),
- * and archived in file order, so the archive does not depend on n_workers.
- * With a filter (NULL: every record is this archive's) only the records it claims
- * are taken. Returns SW_OK when every file was handled (even if some were
- * rejected), an error only when the archive itself fails. */
-sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *const *x, size_t n_workers,
-                            const sw_config_t *cfg, const sw_ingest_filter_t *filter, const char *const *paths,
-                            size_t n_paths, sw_ingest_stats_t *stats);
-
 #endif

@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "sw_assess.h"
+#include "sw_pipeline.h"
 
 /* A sidecar file is a few header lines. */
 #define SIDECAR_MAX_BYTES (1u << 20)
