@@ -37,6 +37,11 @@ sw_status_t cli_load_config(cli_globals_t *g, const char *path, sw_config_t **ou
 sw_progress_t cli_progress_mode(const cli_globals_t *g);
 /* Reports the recorded failure on stderr and returns its exit code. */
 int cli_fail(cli_globals_t *g, sw_status_t st);
+/* The usage error (64) of an option getopt_long did not take, its answer c: ':' a
+ * missing value, anything else an unknown option. */
+int cli_option_error(cli_globals_t *g, const char *command, int c, char **argv);
+/* The usage error (64) of a word after the options of a command that takes none. */
+int cli_extra_argument(cli_globals_t *g, const char *command, const char *arg);
 /* Reports a usage error for a command and returns 64. */
 int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

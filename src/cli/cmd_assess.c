@@ -39,11 +39,10 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
              "configuration's assessment section). Writes the assessment JSON to FILE.json\n"
              "(atomically) or stdout and stores each span's in the archive.\n");
       return 0;
-    case ':': return cli_usage_error(g, "assess", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "assess", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "assess", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "assess", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "assess", argv[optind]);
   if (!archive) return cli_usage_error(g, "assess", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "assess", "--period ID is required");
   int rc = cli_check_request(g, "assess", period, baseline, archive);

@@ -56,11 +56,10 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
              "fitted by least squares. Stored in the archive; assess then uses the latest\n"
              "calibration of each span. --jobs: threads (default: the processors).\n");
       return 0;
-    case ':': return cli_usage_error(g, "calibrate", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "calibrate", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "calibrate", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "calibrate", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "calibrate", argv[optind]);
   if (!archive) return cli_usage_error(g, "calibrate", "-a ARCHIVE is required");
   if (!baseline) return cli_usage_error(g, "calibrate", "--baseline ID is required (a monitoring period)");
   int rc = cli_check_request(g, "calibrate", NULL, baseline, archive);

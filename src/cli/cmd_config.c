@@ -21,13 +21,12 @@ int cli_cmd_config(cli_globals_t *g, int argc, char **argv) {
              "Prints the effective configuration (the file or the built-in preset, with every\n"
              "default filled in) as YAML, to start a configuration of your own from.\n");
       return 0;
-    case ':': return cli_usage_error(g, "config", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "config", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "config", c, argv);
     }
   }
   if (optind >= argc || strcmp(argv[optind], "show") != 0)
     return cli_usage_error(g, "config", "expected 'show'");
-  if (optind + 1 < argc) return cli_usage_error(g, "config", "unexpected argument '%s'", argv[optind + 1]);
+  if (optind + 1 < argc) return cli_extra_argument(g, "config", argv[optind + 1]);
   sw_config_t *cfg = NULL;
   sw_status_t st = cli_load_config(g, cfg_path, &cfg);
   if (st != SW_OK) return cli_fail(g, st);

@@ -35,11 +35,10 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
              "prints where the reports are.\n",
              SW_DEMO_BASELINE, SW_DEMO_PERIOD, SW_DEMO_PASSAGES);
       return 0;
-    case ':': return cli_usage_error(g, "demo", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "demo", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "demo", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "demo", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "demo", argv[optind]);
   if (strlen(out) > DEMO_PATH_MAX - 64) return cli_usage_error(g, "demo", "-o: path too long");
   /* library-global state: the Mesa driver, before any renderer */
   if (sw_render_setup_env(&g->ctx, 1) != SW_OK) return cli_fail(g, g->ctx.status);

@@ -34,11 +34,10 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
              "shards ('run --line ... --shard I/N', a Slurm array): submit it with\n"
              "--dependency=afterok on the array. Prints the paths written.\n");
       return 0;
-    case ':': return cli_usage_error(g, "index", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "index", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "index", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "index", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "index", argv[optind]);
   if (!line_path) return cli_usage_error(g, "index", "-l LINE is required (the line file)");
   if (!adir) return cli_usage_error(g, "index", "-a ARCHIVE_DIR is required (the folder of the span archives)");
   if (!out) return cli_usage_error(g, "index", "-o DIR is required");

@@ -41,8 +41,7 @@ int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv) {
              "(default: the machine's cores); the archive is the same for any number.\n"
              "stdout: ingested=N duplicates=N rejected=N skipped=N\n");
       return 0;
-    case ':': return cli_usage_error(g, "ingest", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "ingest", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "ingest", c, argv);
     }
   }
   if (!archive) return cli_usage_error(g, "ingest", "-a ARCHIVE is required");

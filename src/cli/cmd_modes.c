@@ -116,11 +116,10 @@ int cli_cmd_modes(cli_globals_t *g, int argc, char **argv) {
              "Natural frequencies (Hz), mode shapes and strain mode shapes at the sensors, and the\n"
              "section properties of every span. --json writes them as JSON on stdout.\n");
       return 0;
-    case ':': return cli_usage_error(g, "modes", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "modes", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "modes", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "modes", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "modes", argv[optind]);
   sw_config_t *cfg = NULL;
   sw_status_t st = cli_load_config(g, cfg_path, &cfg);
   if (st != SW_OK) return cli_fail(g, st);

@@ -89,11 +89,10 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
              "condition of every span in the archive; --no-index leaves it out (a line run with\n"
              "an archive per span builds the overviews with 'strainwatch index').\n");
       return 0;
-    case ':': return cli_usage_error(g, "report", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "report", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "report", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "report", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "report", argv[optind]);
   if (!archive) return cli_usage_error(g, "report", "-a ARCHIVE is required");
   if (!period) return cli_usage_error(g, "report", "--period ID is required");
   if (!out) return cli_usage_error(g, "report", "-o DIR is required");

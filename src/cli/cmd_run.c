@@ -70,11 +70,10 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
              "Exit 0: all reported; 1: records were rejected or spans wait for a calibration;\n"
              "another code: a span failed (named on stderr with the shard to rerun).\n");
       return 0;
-    case ':': return cli_usage_error(g, "run", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "run", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "run", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "run", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "run", argv[optind]);
   if (!archive) return cli_usage_error(g, "run", line_path ? "-a ARCHIVE_DIR is required" : "-a ARCHIVE is required");
   if (!inbox) return cli_usage_error(g, "run", "--inbox DIR is required");
   if (!out) return cli_usage_error(g, "run", "-o DIR is required");

@@ -138,11 +138,10 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "simulate", "--jobs %s: expected 1 to 256", optarg);
       break;
     case 'h': usage_text(); return 0;
-    case ':': return cli_usage_error(g, "simulate", "option '%s' needs a value", argv[optind - 1]);
-    default: return cli_usage_error(g, "simulate", "unknown option '%s'", argv[optind - 1]);
+    default: return cli_option_error(g, "simulate", c, argv);
     }
   }
-  if (optind < argc) return cli_usage_error(g, "simulate", "unexpected argument '%s'", argv[optind]);
+  if (optind < argc) return cli_extra_argument(g, "simulate", argv[optind]);
   if (!dir) return cli_usage_error(g, "simulate", "-o DIR is required");
   if (jobs < 1) jobs = 1;
 

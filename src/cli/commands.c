@@ -81,6 +81,15 @@ int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
   return sw_status_exit_code(SW_EUSAGE);
 }
 
+int cli_option_error(cli_globals_t *g, const char *command, int c, char **argv) {
+  if (c == ':') return cli_usage_error(g, command, "option '%s' needs a value", argv[optind - 1]);
+  return cli_usage_error(g, command, "unknown option '%s'", argv[optind - 1]);
+}
+
+int cli_extra_argument(cli_globals_t *g, const char *command, const char *arg) {
+  return cli_usage_error(g, command, "unexpected argument '%s'", arg);
+}
+
 sw_status_t cli_load_config(cli_globals_t *g, const char *path, sw_config_t **out) {
   return sw_pipeline_load_config(&g->ctx, path, out);
 }

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sw_pipeline.h"
+#include "pipeline-private.h"
 
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
@@ -106,19 +106,12 @@ void sw_assess_options_init(sw_assess_options_t *o) { memset(o, 0, sizeof *o); }
 sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json_t **result) {
   if (result) *result = NULL;
   const char *archive = o->archive, *period = o->period, *baseline = o->baseline, *output = o->output;
-  const sw_config_t *cfg = o->config;
-  sw_config_t *own = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_code_table_t *codes = NULL;
+  pl_setup_t s;
   sw_archive_t *a = NULL;
   json_t *root = NULL;
-  sw_status_t st = SW_OK;
-  if (!cfg) {
-    st = sw_pipeline_load_config(ctx, o->config_path, &own);
-    cfg = own;
-  }
-  if (st == SW_OK) st = sw_bridge_model_create(ctx, cfg, NULL, 0, &model);
-  if (st == SW_OK) st = sw_code_table_load(ctx, NULL, &codes);
+  sw_status_t st = pl_setup_open(ctx, &s, o->config, o->config_path, PL_MODEL | PL_CODES);
+  const sw_config_t *cfg = s.cfg;
+  const sw_bridge_model_t *model = s.model;
   if (st == SW_OK) st = sw_archive_open(ctx, archive, &a);
   if (st == SW_OK) {
     root = json_object();
@@ -133,7 +126,7 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
       const sw_span_model_t *sp = &model->spans[i];
       if (!sp->n_sensors) continue;
       sw_span_result_t res = {0};
-      st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, sp, period, baseline, &res);
+      st = sw_pipeline_assess_span(ctx, a, cfg, model, s.codes, sp, period, baseline, &res);
       if (st == SW_OK && res.json) {
         st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);
         if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", res.baseline);
@@ -166,8 +159,6 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
   else
     json_decref(root);
   sw_archive_close(a);
-  sw_code_table_destroy(codes);
-  sw_bridge_model_destroy(model);
-  sw_config_destroy(own);
+  pl_setup_close(&s);
   return st;
 }

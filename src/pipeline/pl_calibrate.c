@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "sw_pipeline.h"
+#include "pipeline-private.h"
 
 #define CAL_MAX_JOBS 64
 
@@ -107,17 +107,13 @@ void sw_calibrate_options_init(sw_calibrate_options_t *o) {
 }
 
 sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o, sw_calibrate_result_t *result) {
-  sw_config_t *cfg = o->config, *own = NULL;
-  sw_train_library_t *lib = NULL;
-  sw_bridge_model_t *model = NULL;
+  /* the model updating changes the configuration: the caller's, or the one loaded here */
+  pl_setup_t set;
   sw_archive_t *a = NULL;
-  sw_status_t st = SW_OK;
-  if (!cfg) {
-    st = sw_pipeline_load_config(ctx, o->config_path, &own);
-    cfg = own;
-  }
-  if (st == SW_OK) st = sw_train_library_load(ctx, &lib);
-  if (st == SW_OK) st = sw_bridge_model_create(ctx, cfg, NULL, 0, &model);
+  sw_status_t st = pl_setup_open(ctx, &set, o->config, o->config_path, PL_TRAINS | PL_MODEL);
+  sw_config_t *cfg = o->config ? o->config : set.own;
+  const sw_train_library_t *lib = set.lib;
+  const sw_bridge_model_t *model = set.model;
   if (st == SW_OK && o->span && o->span > model->n_spans)
     st = sw_fail(ctx, SW_EUSAGE, "--span %u: the bridge %s has %zu spans", o->span, model->name, model->n_spans);
   if (st == SW_OK) st = sw_archive_open(ctx, o->archive, &a);
@@ -144,8 +140,6 @@ sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o
   if (st == SW_OK && n_failed) st = sw_fail(ctx, SW_EDATA, "%zu span(s) not calibrated (see above)", n_failed);
   if (result) result->n_calibrated = n_done, result->n_failed = n_failed;
   sw_archive_close(a);
-  sw_bridge_model_destroy(model);
-  sw_train_library_destroy(lib);
-  sw_config_destroy(own);
+  pl_setup_close(&set);
   return st;
 }

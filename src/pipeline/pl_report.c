@@ -16,7 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "sw_pipeline.h"
+#include "pipeline-private.h"
 #include "sw_report.h"
 
 #define REPORT_PATH_MAX 4096
@@ -328,16 +328,14 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
 
   report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625, paths};
   o.w_px = (int)(1600 * dpi / 150), o.h_px = (int)(1000 * dpi / 150);
-  sw_config_t *cfg = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_code_table_t *codes = NULL;
-  sw_train_library_t *lib = NULL;
+  pl_setup_t s;
   sw_archive_t *a = NULL;
   sw_renderer_t *rdr = NULL;
-  sw_status_t st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
-  if (st == SW_OK) st = sw_bridge_model_create(ctx, cfg, NULL, 0, &model);
-  if (st == SW_OK) st = sw_code_table_load(ctx, NULL, &codes);
-  if (st == SW_OK) st = sw_train_library_load(ctx, &lib);
+  sw_status_t st = pl_setup_open(ctx, &s, NULL, cfg_path, PL_TRAINS | PL_MODEL | PL_CODES);
+  const sw_config_t *cfg = s.cfg;
+  const sw_bridge_model_t *model = s.model;
+  const sw_code_table_t *codes = s.codes;
+  const sw_train_library_t *lib = s.lib;
   if (st == SW_OK) st = sw_archive_open(ctx, archive, &a);
   size_t n_spans = 0, n_written = 0;
   for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
@@ -407,10 +405,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
   sw_renderer_destroy(rdr);
   sw_template_destroy(tmpl);
   sw_archive_close(a);
-  sw_train_library_destroy(lib);
-  sw_code_table_destroy(codes);
-  sw_bridge_model_destroy(model);
-  sw_config_destroy(cfg);
+  pl_setup_close(&s);
   if (result) result->n_spans = n_spans, result->n_written = n_written;
   return st;
 }
