@@ -91,10 +91,12 @@ int main(int argc, char **argv) {
   sw_feature_options_default(&fo);
   sw_extractor_t *x[2] = {NULL, NULL};
   double ts = sw_clock_s();
-  for (int k = 0; k < 2; k++) sw_extractor_create(&ctx, m, lib, &fo, 20000, &x[k]);
-  printf("ingest benchmark: %zu passages, 32 sensors, 40 s at 400 Hz (preset, default noise); extractor set-up "
-         "%.0f ms each\n",
-         n_pass, 1e3 * (sw_clock_s() - ts) / 2);
+  for (int k = 0; k < 2; k++)
+    sw_extractor_create(&ctx, m, lib, &fo, 20000, &x[k]);
+  printf(
+      "ingest benchmark: %zu passages, 32 sensors, 40 s at 400 Hz (preset, default noise); extractor set-up "
+      "%.0f ms each\n",
+      n_pass, 1e3 * (sw_clock_s() - ts) / 2);
   const char *kinds[2] = {"CSV", "HDF5"};
   const char *dirs[2] = {csv, h5};
   size_t bytes[2] = {bytes_csv, bytes_h5};
@@ -112,16 +114,17 @@ int main(int argc, char **argv) {
       double t = sw_clock_s();
       sw_ingest_paths(&ctx, a, x, (size_t)w, cfg, NULL, paths, 1, &st);
       double el = sw_clock_s() - t;
-      printf("  %-4s on %ld core%s: %zu passages in %.2f s: %.1f MB/s, %.1f passages/s (%.1f ms each)\n", kinds[kind], w,
-             w > 1 ? "s" : " ", st.ingested, el, (double)bytes[kind] / 1e6 / el, (double)st.ingested / el,
-             1e3 * el / (double)(st.ingested ? st.ingested : 1));
+      printf("  %-4s on %ld core%s: %zu passages in %.2f s: %.1f MB/s, %.1f passages/s (%.1f ms each)\n",
+             kinds[kind], w, w > 1 ? "s" : " ", st.ingested, el, (double)bytes[kind] / 1e6 / el,
+             (double)st.ingested / el, 1e3 * el / (double)(st.ingested ? st.ingested : 1));
       sw_archive_close(a);
     }
   }
   char cmd[400];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
-  for (int k = 0; k < 2; k++) sw_extractor_destroy(x[k]);
+  for (int k = 0; k < 2; k++)
+    sw_extractor_destroy(x[k]);
   free(plan);
   sw_profile_destroy(p);
   sw_bridge_model_destroy(m);

@@ -58,11 +58,17 @@ static int run(int threads, const char *dir) {
     if (!u[i] || !e[i]) goto out;
     sw_span_add_point_load(s, s->span_m / 2, 1.0e6, u[i]);
     sw_span_static(s, u[i], u[i]);
-    for (size_t j = 0; j < s->n_nodes; j++) e[i][j] = node_strain_ue(s, u[i], j);
+    for (size_t j = 0; j < s->n_nodes; j++)
+      e[i][j] = node_strain_ue(s, u[i], j);
     spans[i] = (sw_render_span_t){.u = u[i], .strain_ue = e[i]};
   }
-  sw_render_scene_t sc = {.model = m, .spans = spans, .damage = &zone, .n_damage = 1, .span = "all",
-                          .period = "bench", .note = "1 MN at each midspan"};
+  sw_render_scene_t sc = {.model = m,
+                          .spans = spans,
+                          .damage = &zone,
+                          .n_damage = 1,
+                          .span = "all",
+                          .period = "bench",
+                          .note = "1 MN at each midspan"};
   double t0 = sw_clock_s();
   if (sw_renderer_create(&ctx, W_PX, H_PX, NULL, &r)) goto out;
   double t_create = sw_clock_s() - t0;
@@ -92,7 +98,8 @@ static int run(int threads, const char *dir) {
 out:
   if (rc) fprintf(stderr, "bench_render: %s\n", ctx.msg);
   sw_renderer_destroy(r);
-  for (size_t i = 0; i < 8; i++) free(u[i]), free(e[i]);
+  for (size_t i = 0; i < 8; i++)
+    free(u[i]), free(e[i]);
   sw_bridge_model_destroy(m);
   sw_config_destroy(cfg);
   return rc;

@@ -40,7 +40,8 @@ int main(void) {
   t0 = sw_clock_s();
   for (size_t r = 0; r < reps; r++)
     sw_filter_apply(&ctx, flt, x, n_rec);
-  printf("filter bandpass n=%zu order 4:          %8.3f ms\n", n_rec, 1e3 * (sw_clock_s() - t0) / (double)reps);
+  printf("filter bandpass n=%zu order 4:          %8.3f ms\n", n_rec,
+         1e3 * (sw_clock_s() - t0) / (double)reps);
 
   /* damped-sine fit of 10 s segments */
   size_t chans[2] = {3, 16};

@@ -32,7 +32,8 @@ static int passage(sw_ctx_t *ctx, sw_sim_t *s, const ctx_all_t *a, sw_record_t *
   if (sw_sim_run(s, a->t, 80.0, 1, a->p, &out) != SW_OK) return -1;
   const sw_span_model_t *sp = &a->m->spans[1];
   size_t sel[64];
-  for (size_t j = 0; j < sp->n_sensors; j++) sel[j] = sp->sensors[j]->index;
+  for (size_t j = 0; j < sp->n_sensors; j++)
+    sel[j] = sp->sensors[j]->index;
   sw_synth_options_t so = {0.5, 2.0, 5.0, seed};
   sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
   if (path && sw_record_write_csv(ctx, r, path) != SW_OK) return -1;
@@ -51,7 +52,9 @@ static sw_status_t worker_init(void *user, sw_pool_worker_t *w) {
   if (!ws) return sw_fail(w->ctx, SW_ENOMEM, "bench_sim: worker workspace");
   w->local = ws;
   sw_status_t st = sw_sim_create(w->ctx, a->m, &a->o, a->t->n_axles, &ws->s);
-  if (!st) st = sw_record_create(w->ctx, a->m->spans[1].n_sensors, (size_t)(a->o.window_s * a->o.rate_hz + 0.5), &ws->r);
+  if (!st)
+    st = sw_record_create(w->ctx, a->m->spans[1].n_sensors, (size_t)(a->o.window_s * a->o.rate_hz + 0.5),
+                          &ws->r);
   if (!st) ws->r->rate_hz = a->o.rate_hz;
   return st;
 }
@@ -85,7 +88,8 @@ int main(void) {
   sw_train_model_t *t = NULL;
   sw_profile_t *p = NULL;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) || sw_train_library_load(&ctx, &lib) ||
-      sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) || sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t) ||
+      sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) ||
+      sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t) ||
       sw_profile_create(&ctx, SW_SPECTRUM_TBT3352, 2, 80, -1500, 1600, 0.1, 1, &p)) {
     fprintf(stderr, "bench_sim: %s\n", ctx.msg);
     return 1;
@@ -119,9 +123,10 @@ int main(void) {
   qsort(ms, RUNS, sizeof ms[0], cmp_d);
   qsort(msw, RUNS, sizeof msw[0], cmp_d);
   qsort(mss, RUNS, sizeof mss[0], cmp_d);
-  printf("simulate one passage (preset, 3 spans, CRH2 normal, 80 m/s, irregularity and noise, 40 s at 400 Hz, "
-         "32 sensors, %zu Newmark steps), one core, median of %d:\n",
-         steps, RUNS);
+  printf(
+      "simulate one passage (preset, 3 spans, CRH2 normal, 80 m/s, irregularity and noise, 40 s at 400 Hz, "
+      "32 sensors, %zu Newmark steps), one core, median of %d:\n",
+      steps, RUNS);
   printf("  simulation alone:                %.1f ms per passage\n", mss[RUNS / 2]);
   printf("  simulation and record synthesis: %.1f ms per passage\n", ms[RUNS / 2]);
   printf("  plus writing the CSV record:     %.1f ms per passage\n", msw[RUNS / 2]);

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs the Debian 12 packages that strainwatch needs to build, test and run
 # (clang-14 with libclang-rt-14-dev, which holds libFuzzer and the sanitizer
-# runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh; systemd for
+# runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh; clang-format-14 for
+# the format check of scripts/test.sh; systemd for
 # systemd-analyze, which tests/cli/systemd_units.sh runs on examples/systemd).
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
@@ -13,7 +14,7 @@ PKGS="build-essential cmake pkg-config ninja-build
   fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk
   poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd
   slurm-wlm munge
-  clang-14 libclang-rt-14-dev llvm-14"
+  clang-14 libclang-rt-14-dev llvm-14 clang-format-14"
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

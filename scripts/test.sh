@@ -1,12 +1,18 @@
 #!/bin/sh
-# Builds strainwatch twice from scratch-or-incremental and runs the whole test suite:
-# once as released (warnings are errors), once with AddressSanitizer and
+# Checks the formatting, builds strainwatch twice from scratch-or-incremental and runs
+# the whole test suite: once as released (warnings are errors), once with AddressSanitizer and
 # UndefinedBehaviorSanitizer; then fuzzes the input readers for a bounded time
 # (scripts/fuzz.sh, SW_FUZZ_SECONDS per harness). Run scripts/setup.sh first on a new
 # machine.
 set -eu
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
+
+echo "== format (clang-format, .clang-format) ==" >&2
+cf=$(command -v clang-format-14 || command -v clang-format || true)
+[ -n "$cf" ] || { echo "test: clang-format not found (scripts/setup.sh installs clang-format-14)" >&2; exit 1; }
+# every C file of the project; a difference fails with the places named
+find src tests bench -name '*.c' -o -name '*.h' | sort | xargs "$cf" --dry-run --Werror
 
 echo "== release build (warnings as errors) ==" >&2
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSW_WERROR=ON >/dev/null

@@ -11,65 +11,65 @@
 
 static int check_passed_, check_failed_;
 
-#define CHECK(expr)                                                                  \
-  do {                                                                               \
-    if (expr) {                                                                      \
-      check_passed_++;                                                               \
-    } else {                                                                         \
-      check_failed_++;                                                               \
-      fprintf(stderr, "%s:%d: CHECK(%s) failed\n", __FILE__, __LINE__, #expr);       \
-    }                                                                                \
+#define CHECK(expr)                                                                                          \
+  do {                                                                                                       \
+    if (expr) {                                                                                              \
+      check_passed_++;                                                                                       \
+    } else {                                                                                                 \
+      check_failed_++;                                                                                       \
+      fprintf(stderr, "%s:%d: CHECK(%s) failed\n", __FILE__, __LINE__, #expr);                               \
+    }                                                                                                        \
   } while (0)
 
 /* |got - want| <= relerr * |want| */
-#define CHECK_REL(got, want, relerr)                                                          \
-  do {                                                                                        \
-    double g_ = (got), w_ = (want), r_ = (relerr);                                            \
-    if (isfinite(g_) && fabs(g_ - w_) <= r_ * fabs(w_)) {                                     \
-      check_passed_++;                                                                        \
-    } else {                                                                                  \
-      check_failed_++;                                                                        \
-      fprintf(stderr, "%s:%d: CHECK_REL(%s, %s, %g) failed: got %.17g, want %.17g (rel %.3g)\n", \
-              __FILE__, __LINE__, #got, #want, r_, g_, w_, fabs(g_ - w_) / fabs(w_));         \
-    }                                                                                         \
+#define CHECK_REL(got, want, relerr)                                                                         \
+  do {                                                                                                       \
+    double g_ = (got), w_ = (want), r_ = (relerr);                                                           \
+    if (isfinite(g_) && fabs(g_ - w_) <= r_ * fabs(w_)) {                                                    \
+      check_passed_++;                                                                                       \
+    } else {                                                                                                 \
+      check_failed_++;                                                                                       \
+      fprintf(stderr, "%s:%d: CHECK_REL(%s, %s, %g) failed: got %.17g, want %.17g (rel %.3g)\n", __FILE__,   \
+              __LINE__, #got, #want, r_, g_, w_, fabs(g_ - w_) / fabs(w_));                                  \
+    }                                                                                                        \
   } while (0)
 
 /* |got - want| <= abserr */
-#define CHECK_ABS(got, want, abserr)                                                          \
-  do {                                                                                        \
-    double g_ = (got), w_ = (want), a_ = (abserr);                                            \
-    if (isfinite(g_) && fabs(g_ - w_) <= a_) {                                                \
-      check_passed_++;                                                                        \
-    } else {                                                                                  \
-      check_failed_++;                                                                        \
-      fprintf(stderr, "%s:%d: CHECK_ABS(%s, %s, %g) failed: got %.17g, want %.17g (diff %.3g)\n", \
-              __FILE__, __LINE__, #got, #want, a_, g_, w_, fabs(g_ - w_));                     \
-    }                                                                                         \
+#define CHECK_ABS(got, want, abserr)                                                                         \
+  do {                                                                                                       \
+    double g_ = (got), w_ = (want), a_ = (abserr);                                                           \
+    if (isfinite(g_) && fabs(g_ - w_) <= a_) {                                                               \
+      check_passed_++;                                                                                       \
+    } else {                                                                                                 \
+      check_failed_++;                                                                                       \
+      fprintf(stderr, "%s:%d: CHECK_ABS(%s, %s, %g) failed: got %.17g, want %.17g (diff %.3g)\n", __FILE__,  \
+              __LINE__, #got, #want, a_, g_, w_, fabs(g_ - w_));                                             \
+    }                                                                                                        \
   } while (0)
 
-#define CHECK_STR(got, want)                                                              \
-  do {                                                                                    \
-    const char *g_ = (got), *w_ = (want);                                                 \
-    if (g_ && w_ && strcmp(g_, w_) == 0) {                                                \
-      check_passed_++;                                                                    \
-    } else {                                                                              \
-      check_failed_++;                                                                    \
-      fprintf(stderr, "%s:%d: CHECK_STR(%s, %s) failed: got \"%s\", want \"%s\"\n", __FILE__, \
-              __LINE__, #got, #want, g_ ? g_ : "(null)", w_ ? w_ : "(null)");             \
-    }                                                                                     \
+#define CHECK_STR(got, want)                                                                                 \
+  do {                                                                                                       \
+    const char *g_ = (got), *w_ = (want);                                                                    \
+    if (g_ && w_ && strcmp(g_, w_) == 0) {                                                                   \
+      check_passed_++;                                                                                       \
+    } else {                                                                                                 \
+      check_failed_++;                                                                                       \
+      fprintf(stderr, "%s:%d: CHECK_STR(%s, %s) failed: got \"%s\", want \"%s\"\n", __FILE__, __LINE__,      \
+              #got, #want, g_ ? g_ : "(null)", w_ ? w_ : "(null)");                                          \
+    }                                                                                                        \
   } while (0)
 
 /* Substring check for messages. */
-#define CHECK_CONTAINS(hay, needle)                                                            \
-  do {                                                                                         \
-    const char *h_ = (hay), *n_ = (needle);                                                    \
-    if (h_ && n_ && strstr(h_, n_)) {                                                          \
-      check_passed_++;                                                                         \
-    } else {                                                                                   \
-      check_failed_++;                                                                         \
-      fprintf(stderr, "%s:%d: CHECK_CONTAINS(%s, \"%s\") failed: in \"%s\"\n", __FILE__, __LINE__, \
-              #hay, n_ ? n_ : "(null)", h_ ? h_ : "(null)");                                   \
-    }                                                                                          \
+#define CHECK_CONTAINS(hay, needle)                                                                          \
+  do {                                                                                                       \
+    const char *h_ = (hay), *n_ = (needle);                                                                  \
+    if (h_ && n_ && strstr(h_, n_)) {                                                                        \
+      check_passed_++;                                                                                       \
+    } else {                                                                                                 \
+      check_failed_++;                                                                                       \
+      fprintf(stderr, "%s:%d: CHECK_CONTAINS(%s, \"%s\") failed: in \"%s\"\n", __FILE__, __LINE__, #hay,     \
+              n_ ? n_ : "(null)", h_ ? h_ : "(null)");                                                       \
+    }                                                                                                        \
   } while (0)
 
 /* A set-up step that must succeed: expr is a call returning a status (0 is success).

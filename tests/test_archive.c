@@ -313,12 +313,15 @@ static void test_create_reopen(void) {
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
-  CHECK(raw_exec(path, "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
-                       "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
-                       "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
-                       "DELETE FROM schema_migrations "
-                       "WHERE version = 2; PRAGMA user_version = 1;") == SQLITE_OK);
-  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v, sizeof v);
+  CHECK(
+      raw_exec(path,
+               "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
+               "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
+               "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
+               "DELETE FROM schema_migrations "
+               "WHERE version = 2; PRAGMA user_version = 1;") == SQLITE_OK);
+  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
+            sizeof v);
   CHECK_STR(v, "0");
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
@@ -326,7 +329,8 @@ static void test_create_reopen(void) {
   CHECK(sw_archive_schema_version(a) == 2);
   CHECK(count(a, "schema_migrations") == 2);
   sw_archive_close(a);
-  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v, sizeof v);
+  raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
+            sizeof v);
   CHECK_STR(v, "1");
   /* a zero-length file (touch, mktemp) is a new archive */
   path_in(path, sizeof path, "empty.db");
@@ -822,7 +826,8 @@ static void check_complete(const char *path, long long *n_out) {
     CHECK_STR(v, "ok");
     raw_query(path, "SELECT count(*) FROM pragma_foreign_key_check", v, sizeof v);
     CHECK_STR(v, "0");
-    raw_query(path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'passages'", v, sizeof v);
+    raw_query(path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'passages'", v,
+              sizeof v);
     if (strcmp(v, "0") == 0) {
       raw_query(path, "SELECT count(*) FROM sqlite_master", v, sizeof v);
       CHECK_STR(v, "0");

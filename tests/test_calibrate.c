@@ -38,9 +38,7 @@ static double section_ratio(const sw_cfg_section_t *s, double alpha) {
 }
 
 /* moment of a simply supported span L at x under P at a (a may lie on an overhang) */
-static double moment(double L, double x, double a, double P) {
-  return P * fmin(a, x) * (L - fmax(a, x)) / L;
-}
+static double moment(double L, double x, double a, double P) { return P * fmin(a, x) * (L - fmax(a, x)) / L; }
 
 /* Reduced mode (check.h): span 2 keeps four of its 32 sensors, S01 by the bearing,
  * S05, S16 at mid-span and S28, so that a degraded model is smaller (fewer gauge-end
@@ -118,7 +116,8 @@ static void test_model_update(void) {
         for (size_t a = 0; a < t->n_axles; a++) {
           double s = ref * L - t->axle_m[a];
           double xa = p[i]->direction > 0 ? s : L - s;
-          if (xa >= -sp->overhang_start_m && xa <= L + sp->overhang_end_m) M += moment(L, x, xa, t->axle_load_N[a]);
+          if (xa >= -sp->overhang_start_m && xa <= L + sp->overhang_end_m)
+            M += moment(L, x, xa, t->axle_load_N[a]);
         }
         p[i]->profile_ue[(size_t)k * sp->n_sensors + j] = scale * 1e6 * M * zna / EI;
       }
@@ -142,11 +141,13 @@ static void test_model_update(void) {
   CHECK_REL(u.f1_model_hz, f1, 1e-4);
   CHECK(cfg->bridge.spans[1].has_stiffness_factor && cfg->bridge.spans[1].has_mass);
   /* no identified train: an error naming the span */
-  for (int i = 0; i < NB; i++) p[i]->train[0] = 0;
+  for (int i = 0; i < NB; i++)
+    p[i]->train[0] = 0;
   sw_model_update_t u2;
   CHECK(sw_model_update(&ctx, cfg, lib, 2, (const sw_passage_features_t *const *)p, NB, &u2) == SW_EDATA);
   CHECK_CONTAINS(ctx.msg, "span 2");
-  for (int i = 0; i < NB; i++) sw_features_destroy(p[i]);
+  for (int i = 0; i < NB; i++)
+    sw_features_destroy(p[i]);
   sw_train_destroy(t);
   sw_bridge_model_destroy(m);
   sw_train_library_destroy(lib);
@@ -180,12 +181,14 @@ static void test_degree_curves(void) {
     /* the gauge (0.1 m) lies inside the 1 m zone: the strain rises by the section's
      * ratio, to 0.2 points (the FE curvature inside an element) */
     for (size_t k = 0; k < c->n; k++)
-      CHECK_ABS(c->change_pct[k], 100 * (section_ratio(&cfg->bridge.section, c->alpha_pct[k] / 100) - 1), 0.2);
+      CHECK_ABS(c->change_pct[k], 100 * (section_ratio(&cfg->bridge.section, c->alpha_pct[k] / 100) - 1),
+                0.2);
     /* β rises with α and the quadratic explains it (the paper's 0.9994) away from the
      * bearings, where the mode carries strain */
     if (c->x_m > 3 && c->x_m < 28.5) {
       CHECK(c->reference[0] != 0 && strcmp(c->reference, c->sensor) != 0);
-      for (size_t k = 1; k < c->n; k++) CHECK(c->beta_pct[k] > c->beta_pct[k - 1]);
+      for (size_t k = 1; k < c->n; k++)
+        CHECK(c->beta_pct[k] > c->beta_pct[k - 1]);
       CHECK(c->beta_fit.correlation >= 0.99);
       CHECK(c->change_fit.correlation >= 0.99);
     }
@@ -196,7 +199,8 @@ static void test_degree_curves(void) {
   char *text = sw_span_calibration_to_json(&c1);
   CHECK(text != NULL);
   CHECK(sw_span_calibration_from_json(&ctx, text, &c3) == SW_OK);
-  CHECK(c3.n_curves == c1.n_curves && c3.update.stiffness_factor == 2.5 && strcmp(c3.baseline, "2026-09") == 0);
+  CHECK(c3.n_curves == c1.n_curves && c3.update.stiffness_factor == 2.5 &&
+        strcmp(c3.baseline, "2026-09") == 0);
   CHECK(c3.model_sigma_pct == 0.5);
   if (c3.n_curves == c1.n_curves)
     for (size_t i = 0; i < c1.n_curves; i++) {

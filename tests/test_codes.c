@@ -5,8 +5,8 @@
 #include "check.h"
 #include "sw_assess.h"
 
-static const sw_code_check_t *find(const sw_code_check_t *c, size_t n, const char *code, sw_check_quantity_t q,
-                                   sw_check_sense_t s) {
+static const sw_code_check_t *find(const sw_code_check_t *c, size_t n, const char *code,
+                                   sw_check_quantity_t q, sw_check_sense_t s) {
   for (size_t i = 0; i < n; i++)
     if (strcmp(c[i].code, code) == 0 && c[i].quantity == q && c[i].sense == s) return &c[i];
   return NULL;
@@ -41,7 +41,7 @@ int main(void) {
   k = find(c, n, "EN1991-2-band", SW_CHECK_FREQUENCY, SW_CHECK_AT_MOST);
   CHECK(k && fabs(k->limit - 94.76 * pow(31.5, -0.748)) < 1e-12);
   CHECK(k && fabs(k->limit - 7.18) < 0.01); /* EN 1991-2 §6.4.4: 7.18 Hz */
-  CHECK(k && !k->pass && k->informative); /* 8.158 Hz is above the band: a dynamic analysis is needed */
+  CHECK(k && !k->pass && k->informative);   /* 8.158 Hz is above the band: a dynamic analysis is needed */
   /* the paper: every index is met by the healthy bridge (§4.2) */
   for (size_t i = 0; i < n; i++)
     if (!c[i].informative) CHECK(c[i].pass);
@@ -55,7 +55,8 @@ int main(void) {
   /* failing values fail */
   size_t nf = sw_code_checks(t, L, 2.0, 0.03, c, 64);
   int failed = 0;
-  for (size_t i = 0; i < nf; i++) failed += !c[i].pass;
+  for (size_t i = 0; i < nf; i++)
+    failed += !c[i].pass;
   CHECK(failed >= 10);
   sw_code_table_destroy(t);
   /* a broken table is refused with its file and code named */

@@ -16,8 +16,10 @@ int main(void) {
   CHECK_STR(sw_condition_name(SW_CONDITION_WATCH), "watch");
   CHECK_STR(sw_condition_name(SW_CONDITION_ALERT), "alert");
 
-  sw_code_check_t ok = {.name = "f1 lower limit", .evaluated = true, .pass = true, .value = 8.1, .limit = 4.7};
-  sw_code_check_t bad = {.name = "deflection L/1600", .evaluated = true, .pass = false, .value = 0.03, .limit = 0.02};
+  sw_code_check_t ok = {
+      .name = "f1 lower limit", .evaluated = true, .pass = true, .value = 8.1, .limit = 4.7};
+  sw_code_check_t bad = {
+      .name = "deflection L/1600", .evaluated = true, .pass = false, .value = 0.03, .limit = 0.02};
   sw_code_check_t info = bad, unev = bad;
   info.informative = true;
   unev.evaluated = false;

@@ -76,7 +76,8 @@ static void test_preset(void) {
     CHECK(sw_config_span_damping(cfg, i) == 0.02);
   }
   CHECK(b->section.plates_count == 3);
-  CHECK(b->section.mass_kg_m == 35000 && b->section.damping_ratio == 0.02 && b->section.stiffness_factor == 2.392);
+  CHECK(b->section.mass_kg_m == 35000 && b->section.damping_ratio == 0.02 &&
+        b->section.stiffness_factor == 2.392);
   unsigned bottom = 0;
   for (unsigned i = 0; i < b->section.plates_count; i++) {
     CHECK(b->section.plates[i].E_Pa == 3.55e10); /* C50, paper */
@@ -215,7 +216,8 @@ static const char full_yaml[] =
     "  joint_gap_m: 0.25\n"
     "  section:\n"
     "    plates:\n"
-    "      - {name: \"deck \\\"A\\\" \\\\ 1\", role: top, width_m: 11.9, thickness_m: 0.30000000000000004, z_m: 2.9, E_Pa: 3.45e10}\n"
+    "      - {name: \"deck \\\"A\\\" \\\\ 1\", role: top, width_m: 11.9, thickness_m: 0.30000000000000004, "
+    "z_m: 2.9, E_Pa: 3.45e10}\n"
     "      - {name: webs, role: web, width_m: 1.2, thickness_m: 2.45, z_m: 1.525, E_Pa: 3.55e10}\n"
     "      - {name: bottom, role: bottom, width_m: 5.4, thickness_m: 0.3, z_m: 0.15, E_Pa: 3.6e10}\n"
     "      - {name: rail, role: other, width_m: 0.1, thickness_m: 0.1, z_m: 3.2, E_Pa: 2.06e11}\n"
@@ -226,7 +228,8 @@ static const char full_yaml[] =
     "    - {length_m: 24.6, span_m: 23.5, bearings: {start: sliding, end: fixed}}\n"
     "    - {length_m: 32.6, span_m: 31.5, bearings: {start: fixed, end: sliding},\n"
     "       stiffness_factor: 2.25, mass_kg_m: 36000, damping_ratio: 0.03}\n"
-    "    - {length_m: 1e1, span_m: 9.999999999999998, bearings: {start: fixed, end: sliding}, mass_kg_m: 1e5}\n"
+    "    - {length_m: 1e1, span_m: 9.999999999999998, bearings: {start: fixed, end: sliding}, mass_kg_m: "
+    "1e5}\n"
     "sensors:\n"
     "  - {id: S01, span: 1, x_m: 4.3}\n"
     "  - {id: T-2.b, span: 2, x_m: 15.75, fibre: \"1.25\", gauge_m: 0.5}\n"
@@ -267,7 +270,8 @@ static void compare_configs(const sw_config_t *a, const sw_config_t *b) {
     const sw_cfg_plate_t *p = &x->section.plates[i], *q = &y->section.plates[i];
     CHECK_STR(p->name, q->name);
     CHECK(p->role == q->role);
-    CHECK(p->width_m == q->width_m && p->thickness_m == q->thickness_m && p->z_m == q->z_m && p->E_Pa == q->E_Pa);
+    CHECK(p->width_m == q->width_m && p->thickness_m == q->thickness_m && p->z_m == q->z_m &&
+          p->E_Pa == q->E_Pa);
   }
   CHECK(x->section.mass_kg_m == y->section.mass_kg_m);
   CHECK(x->section.damping_ratio == y->section.damping_ratio);
@@ -305,7 +309,8 @@ static void compare_configs(const sw_config_t *a, const sw_config_t *b) {
   CHECK(a->irregularity.min_wavelength_m == b->irregularity.min_wavelength_m);
   CHECK(a->irregularity.max_wavelength_m == b->irregularity.max_wavelength_m);
   const sw_cfg_records_t *r = &a->records, *s = &b->records;
-  CHECK(r->rate_hz == s->rate_hz && r->window_s == s->window_s && r->trigger_distance_m == s->trigger_distance_m);
+  CHECK(r->rate_hz == s->rate_hz && r->window_s == s->window_s &&
+        r->trigger_distance_m == s->trigger_distance_m);
   CHECK(r->noise_ue == s->noise_ue && r->drift_ue == s->drift_ue);
   CHECK_STR(r->dialect, s->dialect);
   CHECK(a->assessment.period == b->assessment.period);
@@ -353,7 +358,8 @@ static void test_round_trip(void) {
   CHECK(cfg->bridge.spans[2].span_m == 9.999999999999998);
   CHECK(cfg->bridge.spans[0].bearings.start == SW_BEARING_SLIDING);
   CHECK(cfg->bridge.spans[1].has_stiffness_factor && cfg->bridge.spans[1].has_mass &&
-        cfg->bridge.spans[1].has_damping && cfg->bridge.spans[2].has_mass && !cfg->bridge.spans[2].has_damping);
+        cfg->bridge.spans[1].has_damping && cfg->bridge.spans[2].has_mass &&
+        !cfg->bridge.spans[2].has_damping);
   CHECK(cfg->sensors[1].fibre_z_m == 1.25 && cfg->sensors[1].gauge_m == 0.5);
   CHECK(cfg->damage_count == 3 && cfg->damage[2].alpha == 0.95);
   CHECK(cfg->traffic.trains_count == 2 && cfg->traffic.loads_count == 2);
@@ -407,7 +413,8 @@ static void test_round_trip_escapes(void) {
     fprintf(stderr, "  %s\n", ctx.msg);
     return;
   }
-  CHECK_STR(cfg->bridge.section.plates[3].name, "r\x7f" "a\xc2\x85i\xe2\x80\xa8l\xef\xbf\xbe\xc2\x9f");
+  CHECK_STR(cfg->bridge.section.plates[3].name, "r\x7f"
+                                                "a\xc2\x85i\xe2\x80\xa8l\xef\xbf\xbe\xc2\x9f");
   char *text = write_str(cfg);
   CHECK_CONTAINS(text, "{name: \"r\\x7fa\\x85i\\u2028l\\ufffe\\x9f\", role: other");
   free(text);
@@ -606,14 +613,16 @@ static void test_line(void) {
   }
   sw_line_destroy(line);
   sw_line_destroy(NULL);
-  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: conf/a.yaml}\n    - {config: c.yaml}\n", SW_ECONFIG,
-           "line.yaml:5:16: bridge 'bridge-a' is in the line twice (bridges 1 and 2)");
-  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: none.yaml}\n", SW_ENOINPUT, "line.yaml:4:16: bridge 1:");
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: conf/a.yaml}\n    - {config: c.yaml}\n",
+           SW_ECONFIG, "line.yaml:5:16: bridge 'bridge-a' is in the line twice (bridges 1 and 2)");
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: none.yaml}\n", SW_ENOINPUT,
+           "line.yaml:4:16: bridge 1:");
   bad_line(dir, "line:\n  name: ../up\n  bridges:\n    - {config: b.yaml}\n", SW_ECONFIG, "line.name");
   static const char *const inboxes[] = {"/abs", "../x", "a/../b", "a//b", "a/", ".hidden", "a b"};
   for (size_t i = 0; i < sizeof inboxes / sizeof inboxes[0]; i++) {
     char text[256];
-    snprintf(text, sizeof text, "line:\n  name: l\n  bridges:\n    - {config: b.yaml, inbox: \"%s\"}\n", inboxes[i]);
+    snprintf(text, sizeof text, "line:\n  name: l\n  bridges:\n    - {config: b.yaml, inbox: \"%s\"}\n",
+             inboxes[i]);
     bad_line(dir, text, SW_ECONFIG, "line.bridges[1].inbox");
   }
   bad_line(dir, "line:\n  name: l\n  bridges: []\n", SW_ECONFIG, "line.yaml:3:");
@@ -635,7 +644,8 @@ static void test_line(void) {
     write_text(nos, t);
     free(t);
   }
-  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: nosens.yaml}\n", SW_ECONFIG, "no bridge of line 'l' has a span with sensors");
+  bad_line(dir, "line:\n  name: l\n  bridges:\n    - {config: nosens.yaml}\n", SW_ECONFIG,
+           "no bridge of line 'l' has a span with sensors");
   /* the baseline period of a configuration */
   sw_config_t *cfg = NULL;
   char *y = malloc(sizeof minimal_yaml + 64);

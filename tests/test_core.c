@@ -1,8 +1,8 @@
 /* Core: status table, number formatting, random numbers, time and period ids,
  * shards, atomic files, the thread pool. */
 #include <errno.h>
-#include <math.h>
 #include <fcntl.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -10,8 +10,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "check.h"
 #include "../src/core/core-private.h"
+#include "check.h"
 #include "sw_core.h"
 #include "sw_io.h"
 
@@ -23,7 +23,8 @@ static void test_status(void) {
   CHECK(sw_status_exit_code(SW_ECANTCREAT) == 73);
   CHECK(sw_status_exit_code(SW_EIO) == 74);
   CHECK(sw_status_exit_code(SW_ECONFIG) == 78);
-  for (int s = 0; s < SW_STATUS_COUNT; s++) CHECK(strlen(sw_status_text((sw_status_t)s)) > 0);
+  for (int s = 0; s < SW_STATUS_COUNT; s++)
+    CHECK(strlen(sw_status_text((sw_status_t)s)) > 0);
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   CHECK(sw_fail(&ctx, SW_EDATA, "f.csv:%d: bad", 3) == SW_EDATA);
@@ -75,7 +76,8 @@ static void test_rng(void) {
   sw_rng_seed(&a, 42);
   sw_rng_seed(&b, 42);
   int same = 1;
-  for (int i = 0; i < 1000; i++) same &= sw_rng_u64(&a) == sw_rng_u64(&b);
+  for (int i = 0; i < 1000; i++)
+    same &= sw_rng_u64(&a) == sw_rng_u64(&b);
   CHECK(same);
   sw_rng_seed(&b, 43);
   CHECK(sw_rng_u64(&a) != sw_rng_u64(&b));
@@ -99,7 +101,8 @@ static void test_rng(void) {
   CHECK_ABS(kurt, 3, 0.03);
   CHECK_ABS((double)tail / n, 0.0026998, 5 * sqrt(0.0027 / n)); /* 2(1 − Φ(3)) */
   double u = 0;
-  for (int i = 0; i < n; i++) u += sw_rng_uniform(&a);
+  for (int i = 0; i < n; i++)
+    u += sw_rng_uniform(&a);
   CHECK_ABS(u / n, 0.5, 5 * 0.2887 / sqrt(n));
   CHECK(sw_rng_derive(1, 2) != sw_rng_derive(1, 3));
 }
@@ -120,7 +123,8 @@ static void test_time(void) {
   CHECK(e - s == 30 * 86400LL);
   CHECK(sw_period_parse(&ctx, "2024-02", &s, &e, &u) == SW_OK && e - s == 29 * 86400LL); /* leap year */
   CHECK(sw_period_parse(&ctx, "2026-12", &s, &e, &u) == SW_OK && e - s == 31 * 86400LL);
-  CHECK(sw_period_parse(&ctx, "2026-11-03", &s, &e, &u) == SW_OK && u == SW_PERIOD_UNIT_DAY && e - s == 86400);
+  CHECK(sw_period_parse(&ctx, "2026-11-03", &s, &e, &u) == SW_OK && u == SW_PERIOD_UNIT_DAY &&
+        e - s == 86400);
   /* ISO week 1 of 2026 starts on Monday 2025-12-29 */
   CHECK(sw_period_parse(&ctx, "2026-W01", &s, &e, &u) == SW_OK && u == SW_PERIOD_UNIT_WEEK);
   sw_time_format_utc(s, b, sizeof b);
@@ -145,8 +149,10 @@ static void shard_env(const char *id, const char *count, const char *lo, const c
                           "SLURM_ARRAY_TASK_MAX"};
   const char *vals[4] = {id, count, lo, hi};
   for (int i = 0; i < 4; i++)
-    if (vals[i]) setenv(names[i], vals[i], 1);
-    else unsetenv(names[i]);
+    if (vals[i])
+      setenv(names[i], vals[i], 1);
+    else
+      unsetenv(names[i]);
 }
 
 static void test_shard(void) {
@@ -155,7 +161,8 @@ static void test_shard(void) {
   sw_shard_t sh;
   CHECK(sw_shard_parse(&ctx, "2/4", &sh) == SW_OK && sh.index == 1 && sh.count == 4);
   CHECK(sw_shard_parse(&ctx, "1/1", &sh) == SW_OK && sh.index == 0 && sh.count == 1);
-  static const char *const bad[] = {"0/4", "5/4", "1/0", "x", "1/", "/2", "-1/3", "1/2x", "2 /3", "1/100001", ""};
+  static const char *const bad[] = {"0/4",  "5/4",  "1/0",  "x",        "1/", "/2",
+                                    "-1/3", "1/2x", "2 /3", "1/100001", ""};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     sw_ctx_clear(&ctx);
     CHECK(sw_shard_parse(&ctx, bad[i], &sh) == SW_EUSAGE);
@@ -250,7 +257,8 @@ static sw_status_t probe_init(void *user, sw_pool_worker_t *w) {
   pp->inits++;
   pthread_mutex_unlock(&pp->lock);
   w->local = pp;
-  if ((long)w->index == pp->fail_init) return sw_fail(w->ctx, SW_ECONFIG, "init of worker %zu failed", w->index);
+  if ((long)w->index == pp->fail_init)
+    return sw_fail(w->ctx, SW_ECONFIG, "init of worker %zu failed", w->index);
   return SW_OK;
 }
 
@@ -306,7 +314,8 @@ static void probe_free(pool_probe_t *pp) {
 
 static size_t probe_distinct(const pool_probe_t *pp) {
   size_t d = 0;
-  for (size_t k = 0; k < SW_POOL_MAX_THREADS; k++) d += pp->seen[k];
+  for (size_t k = 0; k < SW_POOL_MAX_THREADS; k++)
+    d += pp->seen[k];
   return d;
 }
 
@@ -388,7 +397,8 @@ static void test_pool(void) {
     CHECK(probe_run(pp, &ctx, 1, NULL, NULL) == SW_EDATA);
     CHECK(ctx.status == SW_EDATA);
     CHECK_STR(ctx.msg, "item 37 failed");
-    for (size_t i = 0; i < 100; i++) CHECK(pp->runs[i] == (i <= 37));
+    for (size_t i = 0; i < 100; i++)
+      CHECK(pp->runs[i] == (i <= 37));
     CHECK(pp->finis == 1);
     probe_free(pp);
   }
@@ -450,7 +460,8 @@ static void test_pool(void) {
     CHECK(fc.calls == 3 && fc.ok == 2);
     CHECK(started == 3);
     CHECK(probe_distinct(pp) <= 3);
-    for (size_t k = 3; k < SW_POOL_MAX_THREADS; k++) CHECK(!pp->seen[k]);
+    for (size_t k = 3; k < SW_POOL_MAX_THREADS; k++)
+      CHECK(!pp->seen[k]);
     CHECK(pp->inits == 3 && pp->finis == 3);
     probe_free(pp);
   }

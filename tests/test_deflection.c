@@ -38,7 +38,8 @@ static void test_uniform(const sw_span_model_t *sp) {
     CHECK(sw_deflection_fit(&ctx, x, z, g, e, n, L, 8, refine, &d) == SW_OK);
     double got = sw_deflection_eval(&d, L / 2);
     printf("uniform load, %s: mid-span %.5f mm, closed form %.5f mm (%+.3f %%), misfit %.3g 1/m\n",
-           refine ? "refined" : "sine series", got * 1e3, want * 1e3, 100 * (got - want) / want, d.rms_curvature);
+           refine ? "refined" : "sine series", got * 1e3, want * 1e3, 100 * (got - want) / want,
+           d.rms_curvature);
     /* 8 sine terms represent the quartic to 0.1 % at mid-span */
     CHECK_REL(got, want, 0.001);
     CHECK_ABS(sw_deflection_eval(&d, 0), 0, 1e-3 * want);
@@ -67,7 +68,8 @@ static void test_train_static(const sw_bridge_model_t *m, const sw_train_model_t
         sw_span_add_point_load(sp, xa, t->axle_load_N[a], f);
     }
     sw_span_static(sp, f, u);
-    for (size_t j = 0; j < n; j++) e[j] = sw_span_sensor_strain(sp, j, u);
+    for (size_t j = 0; j < n; j++)
+      e[j] = sw_span_sensor_strain(sp, j, u);
     double want = sw_span_deflection(sp, u, sp->span_m / 2);
     sw_deflection_t d;
     CHECK(sw_deflection_fit(&ctx, x, z, g, e, n, sp->span_m, 8, true, &d) == SW_OK);
@@ -82,7 +84,8 @@ static void test_train_static(const sw_bridge_model_t *m, const sw_train_model_t
     sw_rng_t rng;
     sw_rng_seed(&rng, 100 + h);
     double en[64];
-    for (size_t j = 0; j < n; j++) en[j] = e[j] + 0.5e-6 * sw_rng_normal(&rng);
+    for (size_t j = 0; j < n; j++)
+      en[j] = e[j] + 0.5e-6 * sw_rng_normal(&rng);
     CHECK(sw_deflection_fit(&ctx, x, z, g, en, n, sp->span_m, 8, true, &d) == SW_OK);
     CHECK_REL(sw_deflection_eval(&d, sp->span_m / 2), want, 0.03);
   }
@@ -109,12 +112,13 @@ static void test_truth(const sw_config_t *cfg, const sw_bridge_model_t *m, const
   size_t n = sensors(sp, x, z, g), kp = 0;
   for (size_t k = 0; k < out->n_samples; k++)
     if (out->strain[k * out->n_sensors + 15] > out->strain[kp * out->n_sensors + 15]) kp = k;
-  for (size_t j = 0; j < n; j++) e[j] = out->strain[kp * out->n_sensors + sp->sensors[j]->index];
+  for (size_t j = 0; j < n; j++)
+    e[j] = out->strain[kp * out->n_sensors + sp->sensors[j]->index];
   sw_deflection_t d;
   CHECK(sw_deflection_fit(&ctx, x, z, g, e, n, sp->span_m, 8, true, &d) == SW_OK);
   double got = sw_deflection_eval(&d, sp->span_m / 2), want = out->defl_mid_m[kp * out->n_spans + 1];
-  printf("simulated passage at t = %.3f s: %.4f mm from strain, %.4f mm true (%+.2f %%)\n", (double)kp / o.rate_hz,
-         got * 1e3, want * 1e3, 100 * (got - want) / want);
+  printf("simulated passage at t = %.3f s: %.4f mm from strain, %.4f mm true (%+.2f %%)\n",
+         (double)kp / o.rate_hz, got * 1e3, want * 1e3, 100 * (got - want) / want);
   CHECK_REL(got, want, 0.03);
   sw_sim_destroy(s);
 }
@@ -139,7 +143,8 @@ int main(void) {
   sw_bridge_model_t *m = NULL;
   sw_train_model_t *t = NULL;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) || sw_train_library_load(&ctx, &lib) ||
-      sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) || sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t)) {
+      sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) ||
+      sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t)) {
     fprintf(stderr, "setup: %s\n", ctx.msg);
     return 1;
   }

@@ -31,7 +31,8 @@ static sw_record_t *passage(const char *train, double v, int dir, double noise, 
   sw_sim_t *s = NULL;
   const sw_sim_output_t *out = NULL;
   sw_record_t *r = NULL;
-  if (sw_sim_create(&ctx, model, &o, t->n_axles, &s) == SW_OK && sw_sim_run(s, t, v, dir, prof, &out) == SW_OK) {
+  if (sw_sim_create(&ctx, model, &o, t->n_axles, &s) == SW_OK &&
+      sw_sim_run(s, t, v, dir, prof, &out) == SW_OK) {
     const sw_span_model_t *sp = &model->spans[1];
     if (sw_record_create(&ctx, sp->n_sensors, out->n_samples, &r) == SW_OK) {
       snprintf(r->bridge, sizeof r->bridge, "%s", model->name);
@@ -95,8 +96,9 @@ static void test_trains(void) {
       sw_record_destroy(r);
       continue;
     }
-    printf("%-8s %5.1f m/s dir %+d: found %-8s %.3f m/s (%+.3f %%), %u axles (%zu), load %.1f kN\n", trains[i], v,
-           dir, f->train, f->speed_mps, 100 * (f->speed_mps - v) / v, f->n_axles, na, f->load_index);
+    printf("%-8s %5.1f m/s dir %+d: found %-8s %.3f m/s (%+.3f %%), %u axles (%zu), load %.1f kN\n",
+           trains[i], v, dir, f->train, f->speed_mps, 100 * (f->speed_mps - v) / v, f->n_axles, na,
+           f->load_index);
     CHECK_STR(f->train, trains[i]);
     CHECK_REL(f->speed_mps, v, 0.005);
     CHECK(f->n_axles == na);
@@ -134,8 +136,9 @@ static void test_free_vibration(void) {
       continue;
     }
     double m = mac(f, sp);
-    printf("CRH2 %.0f m/s noise %.1f: f1 %.4f Hz (%+.3f %%), zeta %.4f, MAC %.5f, weak %d, snr %.1f dB\n", cases[i].v,
-           cases[i].noise, f->f1_hz, 100 * (f->f1_hz - f1) / f1, f->damping_ratio, m, f->free_weak, f->free_snr_db);
+    printf("CRH2 %.0f m/s noise %.1f: f1 %.4f Hz (%+.3f %%), zeta %.4f, MAC %.5f, weak %d, snr %.1f dB\n",
+           cases[i].v, cases[i].noise, f->f1_hz, 100 * (f->f1_hz - f1) / f1, f->damping_ratio, m,
+           f->free_weak, f->free_snr_db);
     if (!f->free_weak) {
       CHECK_REL(f->f1_hz, f1, cases[i].noise == 0 ? 0.001 : 0.005);
       CHECK_REL(f->damping_ratio, zeta, 0.2);
@@ -152,7 +155,8 @@ static void test_free_vibration(void) {
     sw_train_model_t *t = NULL;
     CHECK_SETUP(sw_train_create(&ctx, cfg, lib, "CRH2", SW_LOAD_NORMAL, &t), ctx.msg);
     double P = 0;
-    for (size_t a = 0; t && a < t->n_axles; a++) P += t->axle_load_N[a] / (double)t->n_axles;
+    for (size_t a = 0; t && a < t->n_axles; a++)
+      P += t->axle_load_N[a] / (double)t->n_axles;
     CHECK_REL(f->load_index, P / 1e3, 0.02);
     sw_train_destroy(t);
     sw_features_destroy(f);
@@ -167,11 +171,12 @@ static void test_faults(void) {
   if (!r) return;
   size_t n = r->n_samples, nc = r->n_channels;
   double hi = -INFINITY;
-  for (size_t k = 0; k < n; k++) hi = fmax(hi, r->ue[k * nc + 9]);
+  for (size_t k = 0; k < n; k++)
+    hi = fmax(hi, r->ue[k * nc + 9]);
   for (size_t k = 0; k < n; k++) {
-    r->ue[k * nc + 2] = 12.5;                                    /* S03 flat */
+    r->ue[k * nc + 2] = 12.5;                                       /* S03 flat */
     if (r->ue[k * nc + 9] > hi - 2.0) r->ue[k * nc + 9] = hi - 2.0; /* S10 clipped 2 ue below its peak */
-    if (k > 8000 && k < 8200) r->ue[k * nc + 20] = 0.0;          /* S21 drops out for 0.5 s */
+    if (k > 8000 && k < 8200) r->ue[k * nc + 20] = 0.0;             /* S21 drops out for 0.5 s */
   }
   sw_passage_features_t *f = NULL;
   CHECK(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) == SW_OK);
@@ -183,7 +188,8 @@ static void test_faults(void) {
     CHECK(f->sensor[20].faulty);
     CHECK_CONTAINS(f->sensor[20].fault, "dropout");
     size_t bad = 0;
-    for (size_t c = 0; c < nc; c++) bad += f->sensor[c].faulty;
+    for (size_t c = 0; c < nc; c++)
+      bad += f->sensor[c].faulty;
     CHECK(bad == 3);
     CHECK(isnan(f->sensor[2].peak_ue));
     CHECK_STR(f->train, "CRH2");
@@ -191,7 +197,8 @@ static void test_faults(void) {
   }
   /* most sensors flat: rejected, naming them */
   for (size_t k = 0; k < n; k++)
-    for (size_t c = 0; c < 20; c++) r->ue[k * nc + c] = 1.0;
+    for (size_t c = 0; c < 20; c++)
+      r->ue[k * nc + c] = 1.0;
   CHECK(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) == SW_EDATA);
   CHECK_CONTAINS(ctx.msg, "sensors usable");
   sw_record_destroy(r);
@@ -242,7 +249,8 @@ static void test_rejections(void) {
 
 int main(void) {
   sw_ctx_init(&ctx);
-  if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK || sw_train_library_load(&ctx, &lib) != SW_OK ||
+  if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK ||
+      sw_train_library_load(&ctx, &lib) != SW_OK ||
       sw_bridge_model_create(&ctx, cfg, NULL, 0, &model) != SW_OK ||
       sw_profile_create(&ctx, SW_SPECTRUM_TBT3352, 2, 80, -1600, 1700, 0.1, 1, &prof) != SW_OK) {
     fprintf(stderr, "setup: %s\n", ctx.msg);

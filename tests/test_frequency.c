@@ -36,13 +36,17 @@ int main(void) {
   /* baseline 8.10 … 8.18 (median 8.14, |dev| 0.04 0.02 0 0.02 0.04 -> MAD 0.02) */
   enum { NB = 5, NC = 7 };
   sw_passage_features_t *b[NB], *c[NC];
-  for (int i = 0; i < NB; i++) b[i] = mk(&ctx, 8.10 + 0.02 * i, 0.010 + 0.001 * i, false);
+  for (int i = 0; i < NB; i++)
+    b[i] = mk(&ctx, 8.10 + 0.02 * i, 0.010 + 0.001 * i, false);
   /* current 8.00 … 8.08, damping 0.02 … 0.024, one weak passage, one without f1 */
-  for (int i = 0; i < 5; i++) c[i] = mk(&ctx, 8.00 + 0.02 * i, 0.020 + 0.001 * i, false);
+  for (int i = 0; i < 5; i++)
+    c[i] = mk(&ctx, 8.00 + 0.02 * i, 0.020 + 0.001 * i, false);
   c[5] = mk(&ctx, 9.0, 0.5, true);
   c[6] = mk(&ctx, NAN, NAN, false);
-  for (int i = 0; i < NB; i++) CHECK(b[i] != NULL);
-  for (int i = 0; i < NC; i++) CHECK(c[i] != NULL);
+  for (int i = 0; i < NB; i++)
+    CHECK(b[i] != NULL);
+  for (int i = 0; i < NC; i++)
+    CHECK(c[i] != NULL);
 
   sw_frequency_summary_t s;
   CHECK(sw_frequency_summary(&ctx, CP(b), NB, CP(c), NC, 3.0, &s) == SW_OK);
@@ -89,18 +93,22 @@ int main(void) {
   CHECK(sw_frequency_summary(&ctx, CP(b), NB, CP(c + 4), 3, 3.0, &s) == SW_OK);
   CHECK(s.from_weak && s.n_used == 2 && s.n_weak == 1);
   CHECK_ABS(s.f1_hz, 0.5 * (8.08 + 9.0), 1e-12);
-  for (int i = 0; i < NB; i++) b[i]->free_weak = true;
+  for (int i = 0; i < NB; i++)
+    b[i]->free_weak = true;
   CHECK(sw_frequency_summary(&ctx, CP(b), NB, CP(c), NC, 3.0, &s) == SW_OK);
   CHECK(s.from_weak && s.n_used == 6 && s.base_n == 5);
   CHECK_ABS(s.base_f1_hz, 8.14, 1e-12);
   CHECK_ABS(s.f1_hz, 8.05, 1e-12);
-  for (int i = 0; i < NB; i++) b[i]->free_weak = false;
+  for (int i = 0; i < NB; i++)
+    b[i]->free_weak = false;
 
   /* no frequency at all: a clear failure */
   CHECK(sw_frequency_summary(&ctx, CP(b), NB, CP(c + 6), 1, 3.0, &s) == SW_EDATA);
   CHECK(strstr(ctx.msg, "free vibration with a frequency") != NULL);
 
-  for (int i = 0; i < NB; i++) sw_features_destroy(b[i]);
-  for (int i = 0; i < NC; i++) sw_features_destroy(c[i]);
+  for (int i = 0; i < NB; i++)
+    sw_features_destroy(b[i]);
+  for (int i = 0; i < NC; i++)
+    sw_features_destroy(c[i]);
   return check_summary();
 }

@@ -66,7 +66,8 @@ static size_t period(const sw_bridge_model_t *m, unsigned long long seed, sw_pas
       sel[j] = sp->sensors[j]->index;
       snprintf(r->channel[j], sizeof r->channel[j], "%s", sp->sensors[j]->id);
     }
-    sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue, plan[i].seed};
+    sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue,
+                             plan[i].seed};
     sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
     if (sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f[k]) == SW_OK) k++;
     sw_train_destroy(t);
@@ -77,8 +78,8 @@ static size_t period(const sw_bridge_model_t *m, unsigned long long seed, sw_pas
 }
 
 /* Runs a case: every flagged sensor within 1.0 m of a zone centre, every zone found. */
-static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_passage_features_t **base, size_t nb,
-                     unsigned long long seed) {
+static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_passage_features_t **base,
+                     size_t nb, unsigned long long seed) {
   sw_bridge_model_t *m = healthy;
   if (nz && sw_bridge_model_create(&ctx, cfg, dz, nz, &m) != SW_OK) {
     CHECK(0);
@@ -102,9 +103,11 @@ static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_
   for (size_t j = 0; j < loc->n_sensors; j++) {
     double x = sp->sensors[j]->x_fixed_m;
     int near = 0;
-    for (size_t q = 0; q < nz; q++) near |= fabs(x - dz[q].x_m) <= 1.0;
-    if (loc->sensor[j].flagged) printf(" %s (x %.1f, %+.1f %%, z %.1f)", loc->sensor[j].id, x, 100 * loc->sensor[j].change,
-                                       loc->sensor[j].z);
+    for (size_t q = 0; q < nz; q++)
+      near |= fabs(x - dz[q].x_m) <= 1.0;
+    if (loc->sensor[j].flagged)
+      printf(" %s (x %.1f, %+.1f %%, z %.1f)", loc->sensor[j].id, x, 100 * loc->sensor[j].change,
+             loc->sensor[j].z);
     if (loc->sensor[j].flagged) CHECK(near);
     if (!near && isfinite(loc->sensor[j].z)) zmax_other = fmax(zmax_other, loc->sensor[j].z);
   }
@@ -117,7 +120,8 @@ static void run_case(const char *what, const sw_cfg_damage_t *dz, size_t nz, sw_
   }
   if (nz == 0) CHECK(loc->n_flagged == 0);
   free(loc);
-  for (size_t i = 0; i < nc; i++) sw_features_destroy(cur[i]);
+  for (size_t i = 0; i < nc; i++)
+    sw_features_destroy(cur[i]);
   if (m != healthy) sw_bridge_model_destroy(m);
 }
 
@@ -154,7 +158,8 @@ int main(void) {
                          (const sw_passage_features_t *const *)base, 1, &o, loc) == SW_EDATA);
   free(loc);
 done:
-  for (size_t i = 0; i < nb; i++) sw_features_destroy(base[i]);
+  for (size_t i = 0; i < nb; i++)
+    sw_features_destroy(base[i]);
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(healthy);

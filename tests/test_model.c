@@ -44,7 +44,8 @@ static size_t node_at(const sw_span_model_t *s, double x) {
 
 static double max_element(const sw_span_model_t *s) {
   double h = 0;
-  for (size_t e = 0; e < s->n_elem; e++) h = fmax(h, s->x_node[e + 1] - s->x_node[e]);
+  for (size_t e = 0; e < s->n_elem; e++)
+    h = fmax(h, s->x_node[e + 1] - s->x_node[e]);
   return h;
 }
 
@@ -57,22 +58,22 @@ static double max_element(const sw_span_model_t *s) {
 #define U_MU 1.0e4
 #define U_EI (1.5 * 3.0e10 * 1.0 * 2.0 * 2.0 * 2.0 / 12.0)
 #define U_YB 1.0
-#define U_SECTION                                                                                  \
-  "bridge:\n"                                                                                      \
-  "  name: uniform\n"                                                                              \
-  "  section:\n"                                                                                   \
-  "    plates:\n"                                                                                  \
-  "      - {name: block, role: bottom, width_m: 1.0, thickness_m: 2.0, z_m: 1.0, E_Pa: 3.0e10}\n"   \
-  "    mass_kg_m: 10000\n"                                                                         \
-  "    damping_ratio: 0.02\n"                                                                      \
+#define U_SECTION                                                                                            \
+  "bridge:\n"                                                                                                \
+  "  name: uniform\n"                                                                                        \
+  "  section:\n"                                                                                             \
+  "    plates:\n"                                                                                            \
+  "      - {name: block, role: bottom, width_m: 1.0, thickness_m: 2.0, z_m: 1.0, E_Pa: 3.0e10}\n"            \
+  "    mass_kg_m: 10000\n"                                                                                   \
+  "    damping_ratio: 0.02\n"                                                                                \
   "    stiffness_factor: 1.5\n"
 
-static const char uniform_yaml[] = U_SECTION
-    "  spans:\n"
-    "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
-    "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding},\n"
-    "       stiffness_factor: 3.0, mass_kg_m: 5000, damping_ratio: 0.05}\n"
-    "mesh: {max_element_m: 0.5, modes: 10}\n";
+static const char uniform_yaml[] =
+    U_SECTION "  spans:\n"
+              "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
+              "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding},\n"
+              "       stiffness_factor: 3.0, mass_kg_m: 5000, damping_ratio: 0.05}\n"
+              "mesh: {max_element_m: 0.5, modes: 10}\n";
 
 /* Exact deflections of a simply supported beam (w down, loads down). */
 static double w_uniform(double q, double L, double EI, double x) {
@@ -137,7 +138,8 @@ static void test_uniform_span(void) {
     CHECK(s->freq_hz[n - 1] >= fe * (1 - 1e-12));
     CHECK_REL(s->omega_rad_s[n - 1], 2 * SW_PI * fe, 1e-5);
   }
-  for (size_t r = 1; r < s->n_modes; r++) CHECK(s->freq_hz[r] > s->freq_hz[r - 1]);
+  for (size_t r = 1; r < s->n_modes; r++)
+    CHECK(s->freq_hz[r] > s->freq_hz[r - 1]);
 
   /* Span 2 overrides stiffness factor (3.0 instead of 1.5) and mass (5000 instead of
    * 1e4): f scales by sqrt(2 * 2) = 2. Same mesh, so only rounding differs: an
@@ -174,7 +176,8 @@ static void test_uniform_span(void) {
   sw_span_add_uniform_load(s, g_q, t);
   sw_span_static(s, t, t);
   double dmax = 0;
-  for (size_t i = 0; i < n; i++) dmax = fmax(dmax, fabs(t[i] - u[i]));
+  for (size_t i = 0; i < n; i++)
+    dmax = fmax(dmax, fabs(t[i] - u[i]));
   CHECK(dmax == 0);
 
   /* Point load at mid-span: P L^3 / 48 EI, and the exact curve. */
@@ -199,7 +202,8 @@ static void test_uniform_span(void) {
   sw_span_add_point_load(s, 0.0, g_P, f);
   sw_span_add_point_load(s, U_L, g_P, f);
   dmax = 0;
-  for (size_t i = 0; i < n; i++) dmax = fmax(dmax, fabs(f[i]));
+  for (size_t i = 0; i < n; i++)
+    dmax = fmax(dmax, fabs(f[i]));
   CHECK(dmax == 0);
 
   /* M-orthonormality: LAPACK dsygvd returns Z' M Z = I to rounding (~n eps). */
@@ -209,7 +213,8 @@ static void test_uniform_span(void) {
       double acc = 0;
       for (size_t i = 0; i < n; i++) {
         double Mb = 0;
-        for (size_t j = 0; j < n; j++) Mb += s->M[j * n + i] * s->phi[b * n + j];
+        for (size_t j = 0; j < n; j++)
+          Mb += s->M[j * n + i] * s->phi[b * n + j];
         acc += s->phi[a * n + i] * Mb;
       }
       orth = fmax(orth, fabs(acc - (a == b ? 1.0 : 0.0)));
@@ -281,10 +286,10 @@ static void test_uniform_span(void) {
  * slope is theta0 = q L^3 / 24EI - M0 L / 2EI; the overhang tip moves by -a theta0
  * (rigid rotation, up) plus the cantilever's own q a^4 / 8EI (down). */
 static void test_overhangs(void) {
-  static const char yaml[] = U_SECTION
-      "  spans:\n"
-      "    - {length_m: 32, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
-      "mesh: {max_element_m: 0.5, modes: 4}\n";
+  static const char yaml[] =
+      U_SECTION "  spans:\n"
+                "    - {length_m: 32, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
+                "mesh: {max_element_m: 0.5, modes: 4}\n";
   sw_config_t *cfg = load(yaml);
   sw_bridge_model_t *m = build(cfg, NULL, 0);
   if (!m) {
@@ -307,7 +312,8 @@ static void test_overhangs(void) {
     double x = s->x_node[i];
     if (x < 0 || x > L) continue;
     double we = w_uniform(q, L, EI, x) + M0 * x * (x - L) / (2 * EI);
-    if (!(fabs(sw_span_deflection(s, f, x) - we) <= NODAL_EXACT * fmax(fabs(we), 1e-3 * fabs(w_uniform(q, L, EI, L / 2)))))
+    if (!(fabs(sw_span_deflection(s, f, x) - we) <=
+          NODAL_EXACT * fmax(fabs(we), 1e-3 * fabs(w_uniform(q, L, EI, L / 2)))))
       bad++;
   }
   CHECK(bad == 0);
@@ -375,7 +381,8 @@ static void test_sensor_strain(void) {
   const sw_span_model_t *s = &m->spans[0];
   const double L = U_L, EI = U_EI, q = 2.0e5;
   CHECK(s->n_sensors == 32 && m->spans[1].n_sensors == 1 && m->n_sensors == 33);
-  for (size_t j = 0; j < s->n_sensors; j++) CHECK(node_at(s, s->sensors[j]->x_m) != (size_t)-1);
+  for (size_t j = 0; j < s->n_sensors; j++)
+    CHECK(node_at(s, s->sensors[j]->x_m) != (size_t)-1);
   CHECK(max_element(s) <= 0.5 + 1e-12);
 
   double *u = calloc(s->n_dof, sizeof *u);
@@ -422,10 +429,14 @@ static void test_sensor_strain(void) {
     double d = y * q / (24 * EI) * ((hR - g / 2) * (hR - g) + (hL - g / 2) * (hL - g));
     double bound = fabs(y) * q * (0.5 - g / 2) * (0.5 - g) / (12 * EI);
     /* the bound is attained where hL = hR = 0.5 m: allow rounding on top */
-    if (fabs(eps - exact) <= bound + STRAIN_ROUNDING * fabs(exact)) within++;
-    else fprintf(stderr, "  %s: |eps - exact| = %.3g > bound %.3g\n", sen->id, fabs(eps - exact), bound);
-    if (fabs(eps - (exact + d)) <= STRAIN_ROUNDING * fabs(exact)) predicted++;
-    else fprintf(stderr, "  %s: eps %.17g, exact %.17g + predicted FE error %.3g\n", sen->id, eps, exact, d);
+    if (fabs(eps - exact) <= bound + STRAIN_ROUNDING * fabs(exact))
+      within++;
+    else
+      fprintf(stderr, "  %s: |eps - exact| = %.3g > bound %.3g\n", sen->id, fabs(eps - exact), bound);
+    if (fabs(eps - (exact + d)) <= STRAIN_ROUNDING * fabs(exact))
+      predicted++;
+    else
+      fprintf(stderr, "  %s: eps %.17g, exact %.17g + predicted FE error %.3g\n", sen->id, eps, exact, d);
     if (strcmp(sen->id, "T16") == 0) {
       /* 1.5 m above the soffit is 0.5 m above the neutral axis: compression */
       CHECK(eps < 0);
@@ -515,7 +526,10 @@ static const sw_cfg_plate_t preset_plates[3] = {
 static void test_section(void) {
   sw_cfg_plate_t plates[3];
   memcpy(plates, preset_plates, sizeof plates);
-  sw_cfg_section_t sec = {.plates = plates, .plates_count = 3, .mass_kg_m = 35000, .damping_ratio = 0.02,
+  sw_cfg_section_t sec = {.plates = plates,
+                          .plates_count = 3,
+                          .mass_kg_m = 35000,
+                          .damping_ratio = 0.02,
                           .stiffness_factor = 2.392};
   sw_section_props_t p, d, f;
   sw_section_compute(&sec, 1.0, 1.0, &p);
@@ -550,7 +564,8 @@ static void test_section(void) {
   CHECK_REL(d.z_na_m, 2.083072, 2e-6);
   CHECK_REL(d.EI_Nm2, 2.921142e11, 2e-6);
   CHECK_REL(d.EA_N, 3.55e10 * 8.097066, 1e-12);
-  double dEI = d.EI_Nm2 / p.EI_Nm2 - 1, dstrain = (d.bottom_fibre_m / d.EI_Nm2) / (p.bottom_fibre_m / p.EI_Nm2) - 1;
+  double dEI = d.EI_Nm2 / p.EI_Nm2 - 1,
+         dstrain = (d.bottom_fibre_m / d.EI_Nm2) / (p.bottom_fibre_m / p.EI_Nm2) - 1;
   CHECK_ABS(dEI, -0.2483, 1e-4);
   CHECK_ABS(dstrain, 0.4506, 1e-4);
   /* the moduli of the other plates are untouched by the bottom factor */
@@ -626,7 +641,8 @@ static double tm_det(const seg_t *sg, size_t n, double mu, double omega) {
     for (int i = 0; i < 4; i++)
       for (int j = 0; j < 4; j++) {
         R[i][j] = 0;
-        for (int q = 0; q < 4; q++) R[i][j] += F[i][q] * P[q][j];
+        for (int q = 0; q < 4; q++)
+          R[i][j] += F[i][q] * P[q][j];
       }
     memcpy(P, R, sizeof P);
   }
@@ -676,7 +692,10 @@ static void test_damage_exact(void) {
   if (m) {
     sw_cfg_plate_t plates[3];
     memcpy(plates, preset_plates, sizeof plates);
-    sw_cfg_section_t sec = {.plates = plates, .plates_count = 3, .mass_kg_m = 35000, .damping_ratio = 0.02,
+    sw_cfg_section_t sec = {.plates = plates,
+                            .plates_count = 3,
+                            .mass_kg_m = 35000,
+                            .damping_ratio = 0.02,
                             .stiffness_factor = 2.392};
     sw_section_props_t h, d;
     sw_section_compute(&sec, 1.0, 2.392, &h);
@@ -789,11 +808,16 @@ static void test_preset_and_damage(void) {
       CHECK(a->n_nodes == b->n_nodes && a->n_dof == b->n_dof && a->n_modes == b->n_modes);
       if (a->n_nodes != b->n_nodes || a->n_dof != b->n_dof || a->n_modes != b->n_modes) continue;
       int diff = 0;
-      for (size_t i = 0; i < a->n_nodes; i++) diff += a->x_node[i] != b->x_node[i];
-      for (size_t e = 0; e < a->n_elem; e++) diff += a->EI_elem[e] != b->EI_elem[e];
-      for (size_t r = 0; r < a->n_modes; r++) diff += a->freq_hz[r] != b->freq_hz[r];
-      for (size_t i = 0; i < a->n_sensors * a->n_dof; i++) diff += a->strain_op[i] != b->strain_op[i];
-      for (size_t i = 0; i < a->n_sensors * a->n_modes; i++) diff += a->mode_strain[i] != b->mode_strain[i];
+      for (size_t i = 0; i < a->n_nodes; i++)
+        diff += a->x_node[i] != b->x_node[i];
+      for (size_t e = 0; e < a->n_elem; e++)
+        diff += a->EI_elem[e] != b->EI_elem[e];
+      for (size_t r = 0; r < a->n_modes; r++)
+        diff += a->freq_hz[r] != b->freq_hz[r];
+      for (size_t i = 0; i < a->n_sensors * a->n_dof; i++)
+        diff += a->strain_op[i] != b->strain_op[i];
+      for (size_t i = 0; i < a->n_sensors * a->n_modes; i++)
+        diff += a->mode_strain[i] != b->mode_strain[i];
       CHECK(diff == 0);
     }
   }
@@ -803,12 +827,12 @@ static void test_preset_and_damage(void) {
 
   /* zone on a span whose fixed bearing is at the end: 5 m from the fixed bearing is
    * local [24.5, 25.5] */
-  static const char yaml2[] = U_SECTION
-      "  spans:\n"
-      "    - {length_m: 30, span_m: 30, bearings: {start: sliding, end: fixed}}\n"
-      "mesh: {max_element_m: 0.7, modes: 2}\n"
-      "damage:\n"
-      "  - {span: 1, x_m: 5.0, length_m: 1.0, alpha: 0.3}\n";
+  static const char yaml2[] =
+      U_SECTION "  spans:\n"
+                "    - {length_m: 30, span_m: 30, bearings: {start: sliding, end: fixed}}\n"
+                "mesh: {max_element_m: 0.7, modes: 2}\n"
+                "damage:\n"
+                "  - {span: 1, x_m: 5.0, length_m: 1.0, alpha: 0.3}\n";
   sw_config_t *c2 = load(yaml2);
   sw_bridge_model_t *m2 = build(c2, NULL, 0);
   if (m2) {
@@ -835,18 +859,18 @@ static void test_preset_and_damage(void) {
    * elements, 400 of them on 30 m, whose dense eigenproblem (802 DOF) is most of
    * this program's time; the reduced mode (check.h) puts the same sensors on a 12 m
    * span (160 elements), the same rule and check. */
-#define SENSORS3                                               \
-  "mesh: {max_element_m: 0.5, modes: 2}\n"                     \
-  "sensors:\n"                                                 \
-  "  - {id: A, span: 1, x_m: 10.0, gauge_m: 0.01}\n"           \
-  "  - {id: B, span: 1, x_m: 10.3, gauge_m: 0.01}\n"           \
+#define SENSORS3                                                                                             \
+  "mesh: {max_element_m: 0.5, modes: 2}\n"                                                                   \
+  "sensors:\n"                                                                                               \
+  "  - {id: A, span: 1, x_m: 10.0, gauge_m: 0.01}\n"                                                         \
+  "  - {id: B, span: 1, x_m: 10.3, gauge_m: 0.01}\n"                                                         \
   "  - {id: C, span: 1, x_m: 10.45, gauge_m: 0.01}\n"
-  static const char yaml3[] = U_SECTION
-      "  spans:\n"
-      "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
-  static const char yaml3_short[] = U_SECTION
-      "  spans:\n"
-      "    - {length_m: 12, span_m: 12, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
+  static const char yaml3[] =
+      U_SECTION "  spans:\n"
+                "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
+  static const char yaml3_short[] =
+      U_SECTION "  spans:\n"
+                "    - {length_m: 12, span_m: 12, bearings: {start: fixed, end: sliding}}\n" SENSORS3;
   sw_config_t *c3 = load(check_reduced() ? yaml3_short : yaml3);
   sw_bridge_model_t *m3 = build(c3, NULL, 0);
   if (m3) check_sensor_spacing(&m3->spans[0], 0.5);
@@ -861,7 +885,8 @@ static void test_preset_and_damage(void) {
 
 static double min_element(const sw_span_model_t *s) {
   double h = INFINITY;
-  for (size_t e = 0; e < s->n_elem; e++) h = fmin(h, s->x_node[e + 1] - s->x_node[e]);
+  for (size_t e = 0; e < s->n_elem; e++)
+    h = fmin(h, s->x_node[e + 1] - s->x_node[e]);
   return h;
 }
 
@@ -895,16 +920,16 @@ static void test_short_elements(void) {
 
   /* a 5 mm gauge on the uniform span: f1 from the closed form as in test_uniform_span,
    * and the strain within the discretisation bound of test_sensor_strain */
-  static const char yaml[] = U_SECTION
-      "  spans:\n"
-      "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
-      "mesh: {max_element_m: 0.5, modes: 3}\n"
-      "sensors:\n"
-      "  - {id: F1, span: 1, x_m: 12.0, gauge_m: 0.005}\n"
-      "  - {id: F2, span: 1, x_m: 12.0004, gauge_m: 0.005}\n"
-      /* gauge ends 1 cm from a bearing, on either side of the span */
-      "  - {id: E1, span: 1, x_m: 0.06, gauge_m: 0.1}\n"
-      "  - {id: E2, span: 1, x_m: 29.94, gauge_m: 0.1}\n";
+  static const char yaml[] =
+      U_SECTION "  spans:\n"
+                "    - {length_m: 30, span_m: 30, bearings: {start: fixed, end: sliding}}\n"
+                "mesh: {max_element_m: 0.5, modes: 3}\n"
+                "sensors:\n"
+                "  - {id: F1, span: 1, x_m: 12.0, gauge_m: 0.005}\n"
+                "  - {id: F2, span: 1, x_m: 12.0004, gauge_m: 0.005}\n"
+                /* gauge ends 1 cm from a bearing, on either side of the span */
+                "  - {id: E1, span: 1, x_m: 0.06, gauge_m: 0.1}\n"
+                "  - {id: E2, span: 1, x_m: 29.94, gauge_m: 0.1}\n";
   sw_config_t *cfg = load(yaml);
   sw_bridge_model_t *m = build(cfg, NULL, 0);
   if (m) {

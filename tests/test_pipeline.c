@@ -163,7 +163,8 @@ static void test_pipeline(void) {
       CHECK(cond && (!strcmp(cond, "good") || !strcmp(cond, "watch") || !strcmp(cond, "alert")));
       CHECK(json_is_true(json_object_get(s2, "calibrated")));
       CHECK(json_integer_value(json_object_get(s2, "passages")) == (json_int_t)nc2);
-      CHECK(json_integer_value(json_object_get(s2, "baseline_passages")) == (json_int_t)count_records(rec_b, "_span2_"));
+      CHECK(json_integer_value(json_object_get(s2, "baseline_passages")) ==
+            (json_int_t)count_records(rec_b, "_span2_"));
       CHECK(json_integer_value(json_object_get(s2, "passages_rejected")) == 0);
     }
     json_decref(res);

@@ -74,11 +74,17 @@ static int fixture_make(fixture_t *f) {
     if (!f->u[i] || !f->e[i]) goto fail;
     sw_span_add_point_load(s, a, P, f->u[i]);
     sw_span_static(s, f->u[i], f->u[i]);
-    for (size_t j = 0; j < s->n_nodes; j++) f->e[i][j] = statics_strain_ue(s, P, a, j);
+    for (size_t j = 0; j < s->n_nodes; j++)
+      f->e[i][j] = statics_strain_ue(s, P, a, j);
     f->spans[i] = (sw_render_span_t){.u = f->u[i], .strain_ue = f->e[i]};
   }
-  f->sc = (sw_render_scene_t){.model = f->m, .spans = f->spans, .damage = &f->zone, .n_damage = 1,
-                              .focus_span = 2, .span = "2", .period = "2026-11",
+  f->sc = (sw_render_scene_t){.model = f->m,
+                              .spans = f->spans,
+                              .damage = &f->zone,
+                              .n_damage = 1,
+                              .focus_span = 2,
+                              .span = "2",
+                              .period = "2026-11",
                               .note = "static 2 MN at mid-span"};
   return 0;
 fail:
@@ -87,7 +93,8 @@ fail:
 }
 
 static void fixture_free(fixture_t *f) {
-  for (size_t i = 0; i < 3; i++) free(f->u[i]), free(f->e[i]);
+  for (size_t i = 0; i < 3; i++)
+    free(f->u[i]), free(f->e[i]);
   sw_bridge_model_destroy(f->m);
   sw_config_destroy(f->cfg);
 }
@@ -126,7 +133,8 @@ static bool is_background(const unsigned char *p) { return p[0] >= 250 && p[1] >
 
 static double rgb_dist(const unsigned char *p, const double rgb[3]) {
   double d = 0;
-  for (int i = 0; i < 3; i++) d += pow(p[i] - 255.0 * rgb[i], 2);
+  for (int i = 0; i < 3; i++)
+    d += pow(p[i] - 255.0 * rgb[i], 2);
   return sqrt(d);
 }
 
@@ -187,7 +195,8 @@ static void test_determinism(void) {
   }
   size_t n[3];
   unsigned char *b[3];
-  for (int k = 0; k < 3; k++) b[k] = slurp(path[k], &n[k]);
+  for (int k = 0; k < 3; k++)
+    b[k] = slurp(path[k], &n[k]);
   CHECK(b[0] && b[1] && b[2]);
   if (b[0] && b[1] && b[2]) {
     CHECK(n[0] == n[1] && memcmp(b[0], b[1], n[0]) == 0); /* same input, same bytes */
@@ -196,7 +205,8 @@ static void test_determinism(void) {
            n[0] == n[1] && !memcmp(b[0], b[1], n[0]) ? "identical" : "DIFFERENT",
            n[0] == n[2] && !memcmp(b[0], b[2], n[0]) ? "identical" : "DIFFERENT");
   }
-  for (int k = 0; k < 3; k++) free(b[k]), remove(path[k]);
+  for (int k = 0; k < 3; k++)
+    free(b[k]), remove(path[k]);
 }
 
 /* ---- errors ---- */
@@ -333,11 +343,15 @@ static void test_golden(const fixture_t *f, sw_renderer_t *r) {
     unsigned char *d = malloc((size_t)GW * GH * 4);
     for (size_t k = 0; k < (size_t)GW * GH; k++) {
       int m = 0;
-      for (int c = 0; c < 3; c++) m = abs(have[4 * k + (size_t)c] - want[4 * k + (size_t)c]) > m ? abs(have[4 * k + (size_t)c] - want[4 * k + (size_t)c]) : m;
+      for (int c = 0; c < 3; c++)
+        m = abs(have[4 * k + (size_t)c] - want[4 * k + (size_t)c]) > m
+                ? abs(have[4 * k + (size_t)c] - want[4 * k + (size_t)c])
+                : m;
       worst = m > worst ? m : worst;
       if (m > GOLD_CHANNEL_TOL) bad++;
       if (d) { /* the reference faded, differences in red */
-        unsigned char g = (unsigned char)(200 + (want[4 * k] + want[4 * k + 1] + want[4 * k + 2]) / 3 * 55 / 255);
+        unsigned char g =
+            (unsigned char)(200 + (want[4 * k] + want[4 * k + 1] + want[4 * k + 2]) / 3 * 55 / 255);
         d[4 * k] = m > GOLD_CHANNEL_TOL ? 255 : g;
         d[4 * k + 1] = m > GOLD_CHANNEL_TOL ? 0 : g;
         d[4 * k + 2] = m > GOLD_CHANNEL_TOL ? 0 : g;
@@ -395,7 +409,8 @@ static void test_image_properties(const fixture_t *f, sw_renderer_t *r) {
   /* colour bar: ends labelled with the data range, drawn in the map's end colours */
   double lo = INFINITY, hi = -INFINITY;
   for (size_t i = 0; i < 3; i++)
-    for (size_t j = 0; j < f->m->spans[i].n_nodes; j++) lo = fmin(lo, f->e[i][j]), hi = fmax(hi, f->e[i][j]);
+    for (size_t j = 0; j < f->m->spans[i].n_nodes; j++)
+      lo = fmin(lo, f->e[i][j]), hi = fmax(hi, f->e[i][j]);
   CHECK(in->has_colorbar && in->n_ticks >= 3);
   CHECK_ABS(in->strain_min_ue, lo, 0);
   CHECK_ABS(in->strain_max_ue, hi, 0);
@@ -420,7 +435,8 @@ static void test_image_properties(const fixture_t *f, sw_renderer_t *r) {
   CHECK(in->n_ticks >= 3);
   CHECK_STR(in->tick_label[0], "\u221212.5");
   CHECK_STR(in->tick_label[in->n_ticks - 1], "87.25");
-  for (size_t k = 1; k + 1 < in->n_ticks; k++) CHECK(in->tick_ue[k] > -12.5 && in->tick_ue[k] < 87.25);
+  for (size_t k = 1; k + 1 < in->n_ticks; k++)
+    CHECK(in->tick_ue[k] > -12.5 && in->tick_ue[k] < 87.25);
   CHECK_STR(in->tick_label[1], "0");
 
   /* magnification: as given, printed; automatic: 1, 2 or 5 × 10^k, peak ≈ depth/20 */
@@ -454,7 +470,8 @@ static double silhouette_row(const unsigned char *p, long x, long y_from) {
 static void test_deformation(const fixture_t *f, sw_renderer_t *r) {
   const sw_span_model_t *s = &f->m->spans[1];
   sw_render_span_t flat[3];
-  for (int i = 0; i < 3; i++) flat[i] = (sw_render_span_t){.strain_ue = f->e[i]};
+  for (int i = 0; i < 3; i++)
+    flat[i] = (sw_render_span_t){.strain_ue = f->e[i]};
   sw_render_scene_t sc = f->sc;
   sc.magnification = 800; /* fixed: the same for both pictures */
   sc.spans = flat;
@@ -479,13 +496,16 @@ static void test_deformation(const fixture_t *f, sw_renderer_t *r) {
   }
   long col = lround(px - 0.5), from = lround(top0 + 2);
   double m0 = silhouette_row(p0, col, from), m1 = silhouette_row(p1, col, from);
-  printf("deformation: span 2 silhouette at x = %.2f m moves %.1f px (camera predicts %.1f px for w = %.2f mm "
-         "× 800)\n", x, m1 - m0, low1 - low0, w / 800 * 1e3);
-  CHECK(low1 - low0 > 8);                 /* visibly */
-  CHECK_ABS(m0, low0, 1.5);               /* where the camera puts it, within the AA edge */
+  printf(
+      "deformation: span 2 silhouette at x = %.2f m moves %.1f px (camera predicts %.1f px for w = %.2f mm "
+      "× 800)\n",
+      x, m1 - m0, low1 - low0, w / 800 * 1e3);
+  CHECK(low1 - low0 > 8);   /* visibly */
+  CHECK_ABS(m0, low0, 1.5); /* where the camera puts it, within the AA edge */
   CHECK_ABS(m1 - m0, low1 - low0, 1.5);
   size_t changed = 0;
-  for (size_t k = 0; k < (size_t)GW * GH * 4; k++) changed += p0[k] != p1[k];
+  for (size_t k = 0; k < (size_t)GW * GH * 4; k++)
+    changed += p0[k] != p1[k];
   CHECK(changed > 1000);
   free(p0);
   free(p1);

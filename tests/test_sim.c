@@ -39,8 +39,8 @@ static const char *uniform_yaml(double damping) {
 }
 
 /* Fryba (1999) moving force on a simply supported beam, undamped, modal series. */
-static void fryba(double P, double L, double EI, double mu, double v, double x, double t, double yb, double *w,
-                  double *eps) {
+static void fryba(double P, double L, double EI, double mu, double v, double x, double t, double yb,
+                  double *w, double *eps) {
   double w1 = SW_PI * SW_PI / (L * L) * sqrt(EI / mu), om = SW_PI * v / L, a = om / w1;
   double w0 = 2 * P * L * L * L / (pow(SW_PI, 4) * EI);
   *w = 0;
@@ -124,8 +124,9 @@ static void test_moving_force(double alpha, double zeta) {
   /* 1 % of the peak (issue 3): the FE (0.25 m elements, modes + static correction)
    * and Newmark at 1 ms are far inside that; the 0.02 m gauge averages the strain
    * kink under the force over 0.1 % of the span */
-  printf("moving force alpha %.3f zeta %.3f: deflection err %.3g of peak %.3g mm, strain err %.3g of %.3g ue\n",
-         alpha, zeta, err_w, peak_w * 1e3, err_e, peak_e * 1e6);
+  printf(
+      "moving force alpha %.3f zeta %.3f: deflection err %.3g of peak %.3g mm, strain err %.3g of %.3g ue\n",
+      alpha, zeta, err_w, peak_w * 1e3, err_e, peak_e * 1e6);
   CHECK(err_w <= 0.01 * peak_w);
   CHECK(err_e <= 0.01 * peak_e);
   if (zeta == 0) {
@@ -218,7 +219,9 @@ static void test_quasi_static(void) {
     }
     worst = fmax(worst, err / peak);
     peak_all = fmax(peak_all, peak);
-    if (err > 0.005 * peak) printf("  sensor %s x %.2f: err %.3g ue of peak %.3g ue\n", sp->sensors[j]->id, xs, err * 1e6, peak * 1e6);
+    if (err > 0.005 * peak)
+      printf("  sensor %s x %.2f: err %.3g ue of peak %.3g ue\n", sp->sensors[j]->id, xs, err * 1e6,
+             peak * 1e6);
     CHECK(err <= 0.005 * peak);
   }
   printf("quasi-static CRH2 at 1 m/s: worst sensor error %.3g %% of its peak (mid-span peak %.3g ue)\n",
@@ -246,7 +249,8 @@ static void test_profiles(void) {
     CHECK(sw_profile_create(&ctx, sp[i], 2.0, 80.0, 0.0, 20000.0, 0.1, 11, &p) == SW_OK);
     if (!p) continue;
     double ss = 0;
-    for (size_t k = 0; k < p->n; k++) ss += p->r_m[k] * p->r_m[k];
+    for (size_t k = 0; k < p->n; k++)
+      ss += p->r_m[k] * p->r_m[k];
     double rms = sqrt(ss / (double)p->n);
     double I = 0, a = log(1.0 / 80), b = log(1.0 / 2.0);
     const int N = 100000;
@@ -311,7 +315,8 @@ static void test_free_frequency(void) {
   fftw_complex *X = fftw_alloc_complex(nfft / 2 + 1);
   fftw_plan pl = fftw_plan_dft_r2c_1d((int)nfft, x, X, FFTW_ESTIMATE);
   memset(x, 0, nfft * sizeof *x);
-  for (size_t k = 0; k < n; k++) x[k] = out->strain[(k0 + k) * out->n_sensors + 15];
+  for (size_t k = 0; k < n; k++)
+    x[k] = out->strain[(k0 + k) * out->n_sensors + 15];
   fftw_execute(pl);
   double best = 0, fbest = 0, df = out->rate_hz / (double)nfft;
   for (size_t k = 1; k < nfft / 2; k++) {
@@ -322,12 +327,14 @@ static void test_free_frequency(void) {
     }
   }
   double res = out->rate_hz / (double)n; /* FFT resolution of the free-vibration record */
-  printf("free vibration peak %.4f Hz, model f1 %.4f Hz, resolution %.4f Hz\n", fbest, m->spans[1].freq_hz[0], res);
+  printf("free vibration peak %.4f Hz, model f1 %.4f Hz, resolution %.4f Hz\n", fbest, m->spans[1].freq_hz[0],
+         res);
   CHECK_ABS(fbest, m->spans[1].freq_hz[0], res);
   /* the passage produces strain of the expected size at mid-span (by hand, a few
    * µε: the CRH2's mid-span moment over the section modulus of the calibrated girder) */
   double peak = 0;
-  for (size_t k = 0; k < out->n_samples; k++) peak = fmax(peak, out->strain[k * out->n_sensors + 15]);
+  for (size_t k = 0; k < out->n_samples; k++)
+    peak = fmax(peak, out->strain[k * out->n_sensors + 15]);
   printf("peak mid-span strain %.3f ue, deflection %.3f mm\n", peak * 1e6, 0.0);
   CHECK(peak > 2e-6 && peak < 20e-6);
   fftw_destroy_plan(pl);
@@ -416,14 +423,16 @@ static void test_sprung_mass(void) {
       double dt = fmin(h, tk - tt), kk[4][4], yy[4];
       for (int st = 0; st < 4; st++) {
         double ts = tt + (st == 0 ? 0 : st == 3 ? dt : dt / 2);
-        for (int i = 0; i < 4; i++) yy[i] = y[i] + (st == 0 ? 0 : (st == 3 ? dt : dt / 2) * kk[st - 1][i]);
+        for (int i = 0; i < 4; i++)
+          yy[i] = y[i] + (st == 0 ? 0 : (st == 3 ? dt : dt / 2) * kk[st - 1][i]);
         double sn = sin(SW_PI * v * ts / L), F = P + kv * (yy[2] - yy[0] * sn);
         kk[st][0] = yy[1];
         kk[st][1] = -w1 * w1 * yy[0] + 2 / (mu * L) * sn * F;
         kk[st][2] = yy[3];
         kk[st][3] = -kv / mv * (yy[2] - yy[0] * sn);
       }
-      for (int i = 0; i < 4; i++) y[i] += dt / 6 * (kk[0][i] + 2 * kk[1][i] + 2 * kk[2][i] + kk[3][i]);
+      for (int i = 0; i < 4; i++)
+        y[i] += dt / 6 * (kk[0][i] + 2 * kk[1][i] + 2 * kk[2][i] + kk[3][i]);
       tt += dt;
     }
     peak = fmax(peak, fabs(y[0]));
@@ -431,7 +440,8 @@ static void test_sprung_mass(void) {
   }
   /* one mode under-represents the mid-span deflection of a point load by 1.5 %
    * (2/π⁴ against 1/48 of PL³/EI): allow 3 % of the peak */
-  printf("sprung mass: peak mid-span deflection %.4f mm (2-DOF), max difference %.4f mm\n", peak * 1e3, err * 1e3);
+  printf("sprung mass: peak mid-span deflection %.4f mm (2-DOF), max difference %.4f mm\n", peak * 1e3,
+         err * 1e3);
   CHECK(err <= 0.03 * peak);
   CHECK(peak > 2.0e-3 && peak < 3.0e-3);
   sw_sim_destroy(s);
@@ -482,8 +492,8 @@ static void test_damage_local(void) {
   sw_section_compute(&cfg->bridge.section, 1.0, 1.0, &h);
   sw_section_compute(&cfg->bridge.section, 0.7, 1.0, &d);
   double want = (d.bottom_fibre_m / d.EI_Nm2) / (h.bottom_fibre_m / h.EI_Nm2);
-  printf("damage 30 %% at mid-span: S16 strain ratio %.4f (section %.4f), S17 %.4f, S05 %.4f\n", peak[1][15] / peak[0][15],
-         want, peak[1][16] / peak[0][16], peak[1][4] / peak[0][4]);
+  printf("damage 30 %% at mid-span: S16 strain ratio %.4f (section %.4f), S17 %.4f, S05 %.4f\n",
+         peak[1][15] / peak[0][15], want, peak[1][16] / peak[0][16], peak[1][4] / peak[0][4]);
   CHECK_REL(peak[1][15] / peak[0][15], want, 0.005); /* quasi-static: the moment is unchanged */
   for (int j = 0; j < 32; j++)
     if (j != 15) CHECK_ABS(peak[1][j] / peak[0][j], 1.0, 0.002); /* elsewhere: no change */

@@ -25,12 +25,15 @@ static const char *const v1_text =
     "{\"code\":\"EN1991-2-band\",\"name\":\"band\",\"quantity\":\"frequency\",\"limit\":7.18,\"value\":8.11,"
     "\"margin\":-0.13,\"evaluated\":true,\"informative\":true,\"pass\":false,\"source\":\"y\"},"
     "{\"code\":\"TB10621-d\",\"name\":\"deflection\",\"quantity\":\"deflection\",\"limit\":0.0197,"
-    "\"value\":null,\"margin\":null,\"evaluated\":false,\"informative\":false,\"pass\":null,\"source\":\"z\"}],"
+    "\"value\":null,\"margin\":null,\"evaluated\":false,\"informative\":false,\"pass\":null,\"source\":\"z\"}"
+    "],"
     "\"located\":true,\"damage\":["
     "{\"sensor\":\"S17\",\"x_m\":16.3,\"delta_strain_ue\":4.1,\"change_pct\":29.1,\"z_score\":31.0,"
-    "\"beta_pct\":null,\"alpha_pct\":29.8,\"alpha_ci_pct\":[28.7,30.9],\"alpha_basis\":\"quasi-static strain\"},"
+    "\"beta_pct\":null,\"alpha_pct\":29.8,\"alpha_ci_pct\":[28.7,30.9],\"alpha_basis\":\"quasi-static "
+    "strain\"},"
     "{\"sensor\":\"S05\",\"x_m\":null,\"alpha_pct\":null,\"alpha_ci_pct\":null}],"
-    "\"condition\":\"alert\",\"condition_reasons\":\"degradation degree 29.8 % reaches the alert level 25 %\"}";
+    "\"condition\":\"alert\",\"condition_reasons\":\"degradation degree 29.8 % reaches the alert level 25 "
+    "%\"}";
 
 static void test_version_1(void) {
   sw_ctx_t ctx;
@@ -66,10 +69,11 @@ static void test_version_1(void) {
   }
   sw_stored_assessment_free(&s);
   /* nothing found, no frequency: a span's quiet month in version 1 */
-  CHECK(sw_assessment_from_json(&ctx,
-                                "{\"span\":1,\"baseline\":\"2026-W40\",\"f1_hz\":null,\"d_max_mm\":null,"
-                                "\"code_checks\":[],\"damage\":[],\"condition\":\"good\",\"condition_reasons\":\"\"}",
-                                "quiet", &s) == SW_OK);
+  CHECK(sw_assessment_from_json(
+            &ctx,
+            "{\"span\":1,\"baseline\":\"2026-W40\",\"f1_hz\":null,\"d_max_mm\":null,"
+            "\"code_checks\":[],\"damage\":[],\"condition\":\"good\",\"condition_reasons\":\"\"}",
+            "quiet", &s) == SW_OK);
   CHECK(s.schema == 1 && s.span == 1 && s.condition == SW_CONDITION_GOOD && s.n_findings == 0 && !s.finding);
   CHECK(isnan(s.f1_hz) && isnan(s.d_max_mm));
   sw_stored_assessment_free(&s);
@@ -90,18 +94,30 @@ static void test_round_trip(void) {
   a->freq.change = -1.0 / 30;
   a->d_max_m = 2.0625e-3;
   a->n_checks = 1;
-  a->checks[0] = (sw_code_check_t){.code = "DE", .name = "L/1700", .source = "s", .quantity = SW_CHECK_DEFLECTION,
-                                   .limit = 31.5 / 1700, .value = 2.0625e-3, .evaluated = true, .pass = true};
+  a->checks[0] = (sw_code_check_t){.code = "DE",
+                                   .name = "L/1700",
+                                   .source = "s",
+                                   .quantity = SW_CHECK_DEFLECTION,
+                                   .limit = 31.5 / 1700,
+                                   .value = 2.0625e-3,
+                                   .evaluated = true,
+                                   .pass = true};
   a->located = true;
   a->location.n_sensors = 2;
   snprintf(a->location.sensor[0].id, SW_ID_MAX, "S01");
   snprintf(a->location.sensor[1].id, SW_ID_MAX, "S09");
   a->beta_ref = SIZE_MAX;
   a->n_findings = 1;
-  a->finding[0] = (sw_damage_finding_t){.sensor = 1, .x_m = 8.3, .beta_pct = NAN, .beta_sigma_pct = NAN,
-                                        .alpha_pct = 12.5, .alpha_lo_pct = 10.25, .alpha_hi_pct = 14.75,
+  a->finding[0] = (sw_damage_finding_t){.sensor = 1,
+                                        .x_m = 8.3,
+                                        .beta_pct = NAN,
+                                        .beta_sigma_pct = NAN,
+                                        .alpha_pct = 12.5,
+                                        .alpha_lo_pct = 10.25,
+                                        .alpha_hi_pct = 14.75,
                                         .alpha_basis = "quasi-static strain"};
-  a->finding[0].alpha_beta.alpha_pct = a->finding[0].alpha_beta.lo_pct = a->finding[0].alpha_beta.hi_pct = NAN;
+  a->finding[0].alpha_beta.alpha_pct = a->finding[0].alpha_beta.lo_pct = a->finding[0].alpha_beta.hi_pct =
+      NAN;
   a->finding[0].alpha_strain.alpha_pct = 12.5;
   a->finding[0].alpha_strain.lo_pct = 10.25;
   a->finding[0].alpha_strain.hi_pct = 14.75;
@@ -144,7 +160,8 @@ static void test_refused(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_stored_assessment_t s;
-  CHECK(sw_assessment_from_json(&ctx, "{\"schema\":99,\"span\":1}", "bridge b, span 1, 2026-11", &s) == SW_EDATA);
+  CHECK(sw_assessment_from_json(&ctx, "{\"schema\":99,\"span\":1}", "bridge b, span 1, 2026-11", &s) ==
+        SW_EDATA);
   CHECK_CONTAINS(ctx.msg, "bridge b, span 1, 2026-11 has schema 99");
   sw_ctx_init(&ctx);
   CHECK(sw_assessment_from_json(&ctx, "[1, 2]", "bridge b, span 2, 2026-11", &s) == SW_EDATA);

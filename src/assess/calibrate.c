@@ -22,8 +22,8 @@
 /* What one model of a span gives: its first strain mode and its static strain under
  * a uniform load at every sensor (the span is statically determinate, so the strain
  * ratio at a degraded section does not depend on where the load is). */
-static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *zone, unsigned span,
-                                 double *mode, double *qs) {
+static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *zone,
+                                 unsigned span, double *mode, double *qs) {
   sw_bridge_model_t *m = NULL;
   sw_status_t st = sw_bridge_model_create_span(ctx, cfg, zone, zone ? 1 : 0, span, &m);
   if (st) return st;
@@ -51,7 +51,7 @@ typedef struct cal_job {
   const double *alpha_pct;
   double zone_m;
   const sw_sensor_model_t *const *sensors;
-  double *mode, *qs; /* (ns · na) × ns: the responses, job-major */
+  double *mode, *qs;    /* (ns · na) × ns: the responses, job-major */
   pthread_mutex_t lock; /* the progress count and callback */
   size_t done;
   sw_progress_fn_t progress;
@@ -83,7 +83,8 @@ static sw_status_t cal_worker(void *arg, sw_pool_worker_t *w, size_t k) {
 static double strain_change_pct(const double *qs_h, const double *qs_d, size_t n, size_t j, double min_level,
                                 double *work) {
   double peak = 0;
-  for (size_t i = 0; i < n; i++) peak = fmax(peak, fabs(qs_h[i]));
+  for (size_t i = 0; i < n; i++)
+    peak = fmax(peak, fabs(qs_h[i]));
   size_t m = 0;
   for (size_t i = 0; i < n; i++)
     if (fabs(qs_h[i]) >= min_level * peak && qs_h[i] != 0) work[m++] = qs_d[i] / qs_h[i];
@@ -120,8 +121,15 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
     sw_bridge_model_destroy(m);
     return sw_fail(ctx, SW_EDATA, "calibration: span %u has no sensors", span);
   }
-  cal_job_t J = {.cfg = cfg, .span = span, .ns = ns, .na = na, .alpha_pct = alpha, .zone_m = opt->zone_length_m,
-                 .sensors = sp->sensors, .progress = progress, .user = user};
+  cal_job_t J = {.cfg = cfg,
+                 .span = span,
+                 .ns = ns,
+                 .na = na,
+                 .alpha_pct = alpha,
+                 .zone_m = opt->zone_length_m,
+                 .sensors = sp->sensors,
+                 .progress = progress,
+                 .user = user};
   double *mode_h = sw_calloc(ctx, ns, sizeof *mode_h), *qs_h = sw_calloc(ctx, ns, sizeof *qs_h);
   double *work = sw_calloc(ctx, ns, sizeof *work), *xs = sw_calloc(ctx, ns, sizeof *xs);
   bool *flag = sw_calloc(ctx, ns, sizeof *flag);
@@ -139,12 +147,14 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
   }
   sw_locate_options_t lo;
   sw_locate_options_default(&lo);
-  for (size_t j = 0; j < ns; j++) xs[j] = sp->sensors[j]->x_m;
+  for (size_t j = 0; j < ns; j++)
+    xs[j] = sp->sensors[j]->x_m;
   for (size_t j = 0; st == SW_OK && j < ns; j++) {
     sw_degree_curve_t *c = &cal->curve[j];
     snprintf(c->sensor, sizeof c->sensor, "%s", sp->sensors[j]->id);
     c->x_m = xs[j];
-    for (size_t i = 0; i < ns; i++) flag[i] = i == j;
+    for (size_t i = 0; i < ns; i++)
+      flag[i] = i == j;
     size_t b = sw_beta_reference(mode_h, xs, flag, NULL, ns, CAL_REF_GAP_M);
     if (b != SIZE_MAX) snprintf(c->reference, sizeof c->reference, "%s", sp->sensors[b]->id);
     c->n = na;
@@ -156,7 +166,8 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
     }
     sw_ctx_t fctx;
     sw_ctx_init(&fctx);
-    if (b == SIZE_MAX || sw_beta_fit(&fctx, c->alpha_pct, c->beta_pct, na, opt->fit_degree, &c->beta_fit) != SW_OK)
+    if (b == SIZE_MAX ||
+        sw_beta_fit(&fctx, c->alpha_pct, c->beta_pct, na, opt->fit_degree, &c->beta_fit) != SW_OK)
       memset(&c->beta_fit, 0, sizeof c->beta_fit);
     if (sw_beta_fit(&fctx, c->alpha_pct, c->change_pct, na, opt->fit_degree, &c->change_fit) != SW_OK)
       memset(&c->change_fit, 0, sizeof c->change_fit);
@@ -187,7 +198,8 @@ const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *
   return NULL;
 }
 
-sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct, double hi_pct) {
+sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct,
+                                        double hi_pct) {
   sw_degree_estimate_t e = {NAN, NAN, NAN, false};
   if (!fit || fit->n == 0 || !isfinite(y_pct)) return e;
   double s = 1.96 * sqrt((isfinite(sigma_pct) ? sigma_pct * sigma_pct : 0) + fit->rms * fit->rms);
@@ -227,7 +239,8 @@ static void fit_from_json(const json_t *o, sw_beta_fit_t *f) {
   const json_t *c = json_object_get(o, "c");
   if (!json_is_object(o) || !json_is_array(c) || json_array_size(c) != 3) return;
   f->degree = (unsigned)json_integer_value(json_object_get(o, "degree"));
-  for (size_t i = 0; i < 3; i++) f->c[i] = json_number_value(json_array_get(c, i));
+  for (size_t i = 0; i < 3; i++)
+    f->c[i] = json_number_value(json_array_get(c, i));
   f->correlation = json_num(o, "correlation");
   f->rms = json_num(o, "rms_pct");
   f->n = (size_t)json_integer_value(json_object_get(o, "n"));

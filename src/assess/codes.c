@@ -35,14 +35,14 @@ static void row(sw_code_check_t *c, const sw_cfg_code_t *k, sw_check_quantity_t 
   c->pass = c->margin >= 0;
 }
 
-size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, double d_max_m, sw_code_check_t *out,
-                      size_t cap) {
+size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, double d_max_m,
+                      sw_code_check_t *out, size_t cap) {
   size_t n = 0;
   for (unsigned i = 0; i < t->codes_count; i++) {
     const sw_cfg_code_t *k = &t->codes[i];
-    const sw_cfg_power_law_t *lo = applies(k->frequency, span_m) ? k->frequency
+    const sw_cfg_power_law_t *lo = applies(k->frequency, span_m)         ? k->frequency
                                    : applies(k->frequency_short, span_m) ? k->frequency_short
-                                                                          : NULL;
+                                                                         : NULL;
     if (lo && n < cap)
       row(&out[n++], k, SW_CHECK_FREQUENCY, SW_CHECK_AT_LEAST, lo->a * pow(span_m, lo->b), f1_hz);
     if (applies(k->frequency_upper, span_m) && n < cap)

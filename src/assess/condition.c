@@ -20,13 +20,10 @@ void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t
 
 const char *sw_condition_name(sw_condition_t c) {
   switch (c) {
-  case SW_CONDITION_ALERT:
-    return "alert";
-  case SW_CONDITION_WATCH:
-    return "watch";
+  case SW_CONDITION_ALERT: return "alert";
+  case SW_CONDITION_WATCH: return "watch";
   case SW_CONDITION_GOOD:
-  default:
-    return "good";
+  default: return "good";
   }
 }
 
@@ -43,9 +40,10 @@ static void reason(char *why, size_t n, const char *fmt, ...) {
   va_end(ap);
 }
 
-sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_check_t *checks, size_t n_checks,
-                                   const double *alpha_pct, size_t n_alpha, size_t n_unquantified,
-                                   const sw_frequency_summary_t *freq, char *why, size_t why_len) {
+sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_check_t *checks,
+                                   size_t n_checks, const double *alpha_pct, size_t n_alpha,
+                                   size_t n_unquantified, const sw_frequency_summary_t *freq, char *why,
+                                   size_t why_len) {
   sw_condition_t c = SW_CONDITION_GOOD;
   if (why && why_len) why[0] = '\0';
   for (size_t i = 0; i < n_checks; i++) {
@@ -59,10 +57,12 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
     if (isfinite(alpha_pct[i]) && !(alpha_pct[i] <= amax)) amax = alpha_pct[i];
   if (isfinite(amax) && amax >= r->alert_alpha_pct) {
     c = SW_CONDITION_ALERT;
-    reason(why, why_len, "degradation degree %.1f %% reaches the alert level %g %%", amax, r->alert_alpha_pct);
+    reason(why, why_len, "degradation degree %.1f %% reaches the alert level %g %%", amax,
+           r->alert_alpha_pct);
   } else if (isfinite(amax) && amax >= r->watch_alpha_pct) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;
-    reason(why, why_len, "degradation degree %.1f %% reaches the watch level %g %%", amax, r->watch_alpha_pct);
+    reason(why, why_len, "degradation degree %.1f %% reaches the watch level %g %%", amax,
+           r->watch_alpha_pct);
   }
   if (r->watch_on_f1_drop && freq && freq->significant && freq->change < 0) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;

@@ -24,10 +24,11 @@ sw_status_t sw_deflection_fit(sw_ctx_t *ctx, const double *x_m, const double *z_
                               sw_deflection_t *out) {
   memset(out, 0, sizeof *out);
   if (n_terms < 1 || n_terms > SW_DEFLECTION_MAX_TERMS)
-    return sw_fail(ctx, SW_EUSAGE, "deflection fit: %u terms, expected 1 to %d", n_terms, SW_DEFLECTION_MAX_TERMS);
+    return sw_fail(ctx, SW_EUSAGE, "deflection fit: %u terms, expected 1 to %d", n_terms,
+                   SW_DEFLECTION_MAX_TERMS);
   if (n < n_terms)
-    return sw_fail(ctx, SW_EDATA, "deflection fit: %zu sensors for %u terms, expected at least as many sensors", n,
-                   n_terms);
+    return sw_fail(ctx, SW_EDATA,
+                   "deflection fit: %zu sensors for %u terms, expected at least as many sensors", n, n_terms);
   if (!(span_m > 0)) return sw_fail(ctx, SW_EUSAGE, "deflection fit: span %g m", span_m);
   out->n_terms = n_terms;
   out->span_m = span_m;
@@ -43,12 +44,13 @@ sw_status_t sw_deflection_fit(sw_ctx_t *ctx, const double *x_m, const double *z_
     for (unsigned r = 0; r < n_terms; r++)
       A[r * n + j] = term_curv(1.0, (r + 1) * SW_PI / span_m, 0.0, x_m[j], gauge_m[j]);
   }
-  lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)n_terms, 1, A, (lapack_int)n,
-                                  rhs, (lapack_int)n);
+  lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)n_terms, 1, A,
+                                  (lapack_int)n, rhs, (lapack_int)n);
   free(A);
   if (info != 0) {
     free(rhs);
-    return sw_fail(ctx, SW_ENUMERIC, "deflection fit: sine-series least squares failed (dgels %d)", (int)info);
+    return sw_fail(ctx, SW_ENUMERIC, "deflection fit: sine-series least squares failed (dgels %d)",
+                   (int)info);
   }
   for (unsigned r = 0; r < n_terms; r++) {
     out->a[r] = rhs[r];
@@ -65,16 +67,18 @@ sw_status_t sw_deflection_fit(sw_ctx_t *ctx, const double *x_m, const double *z_
 
 double sw_deflection_eval(const sw_deflection_t *d, double x) {
   double y = d->C;
-  for (unsigned r = 0; r < d->n_terms; r++) y += d->a[r] * sin(d->b[r] * x + d->c[r]);
+  for (unsigned r = 0; r < d->n_terms; r++)
+    y += d->a[r] * sin(d->b[r] * x + d->c[r]);
   return y;
 }
 
-double sw_deflection_residual(const sw_deflection_t *d, const double *x_m, const double *z_m, const double *gauge_m,
-                              const double *strain, size_t n) {
+double sw_deflection_residual(const sw_deflection_t *d, const double *x_m, const double *z_m,
+                              const double *gauge_m, const double *strain, size_t n) {
   double ss = 0;
   for (size_t j = 0; j < n; j++) {
     double k = 0;
-    for (unsigned r = 0; r < d->n_terms; r++) k += term_curv(d->a[r], d->b[r], d->c[r], x_m[j], gauge_m[j]);
+    for (unsigned r = 0; r < d->n_terms; r++)
+      k += term_curv(d->a[r], d->b[r], d->c[r], x_m[j], gauge_m[j]);
     double res = k + strain[j] / z_m[j];
     ss += res * res;
   }
@@ -152,10 +156,13 @@ static double bearing(unsigned np, const double *p, double *grad, void *data) {
 sw_status_t sw_deflection_refine(sw_ctx_t *ctx, sw_deflection_t *d, const double *x_m, const double *z_m,
                                  const double *gauge_m, const double *strain, size_t n) {
   unsigned nt = d->n_terms, np = 1 + 3 * nt;
-  double p[1 + 3 * SW_DEFLECTION_MAX_TERMS], lb[1 + 3 * SW_DEFLECTION_MAX_TERMS], ub[1 + 3 * SW_DEFLECTION_MAX_TERMS];
+  double p[1 + 3 * SW_DEFLECTION_MAX_TERMS], lb[1 + 3 * SW_DEFLECTION_MAX_TERMS],
+      ub[1 + 3 * SW_DEFLECTION_MAX_TERMS];
   double amp = 0, k2 = 0;
-  for (size_t j = 0; j < n; j++) k2 += (strain[j] / z_m[j]) * (strain[j] / z_m[j]);
-  for (unsigned r = 0; r < nt; r++) amp = fmax(amp, fabs(d->a[r]));
+  for (size_t j = 0; j < n; j++)
+    k2 += (strain[j] / z_m[j]) * (strain[j] / z_m[j]);
+  for (unsigned r = 0; r < nt; r++)
+    amp = fmax(amp, fabs(d->a[r]));
   if (!(k2 > 0) || !(amp > 0)) return SW_OK; /* nothing to refine: a zero record */
   p[0] = d->C;
   lb[0] = -10 * amp;
@@ -195,7 +202,7 @@ sw_status_t sw_deflection_refine(sw_ctx_t *ctx, sw_deflection_t *d, const double
     memcpy(p, keep, np * sizeof *p);
     d->stop = SW_DEFLECTION_KEPT_LINEAR;
   } else {
-    d->stop = res == NLOPT_FTOL_REACHED ? SW_DEFLECTION_FTOL_REACHED
+    d->stop = res == NLOPT_FTOL_REACHED      ? SW_DEFLECTION_FTOL_REACHED
               : res == NLOPT_MAXEVAL_REACHED ? SW_DEFLECTION_MAXEVAL_REACHED
                                              : SW_DEFLECTION_CONVERGED;
   }

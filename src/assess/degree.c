@@ -3,19 +3,20 @@
  * on the updated model (the paper's Eq. 10 for its own bridge), and its inverse. */
 #include <lapacke.h>
 #include <math.h>
-#include <stdlib.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sw_assess.h"
 
-size_t sw_beta_reference(const double *phi_h, const double *x_m, const bool *flagged, const bool *faulty, size_t n,
-                         double min_gap_m) {
+size_t sw_beta_reference(const double *phi_h, const double *x_m, const bool *flagged, const bool *faulty,
+                         size_t n, double min_gap_m) {
   size_t best = SIZE_MAX;
   for (size_t i = 0; i < n; i++) {
     if (flagged[i] || (faulty && faulty[i]) || !isfinite(phi_h[i]) || phi_h[i] == 0) continue;
     bool near = false;
-    for (size_t k = 0; k < n && !near; k++) near = flagged[k] && fabs(x_m[k] - x_m[i]) < min_gap_m;
+    for (size_t k = 0; k < n && !near; k++)
+      near = flagged[k] && fabs(x_m[k] - x_m[i]) < min_gap_m;
     if (near) continue;
     if (best == SIZE_MAX || fabs(phi_h[i]) > fabs(phi_h[best])) best = i;
   }
@@ -34,12 +35,13 @@ sw_status_t sw_beta_fit(sw_ctx_t *ctx, const double *alpha, const double *beta, 
                         sw_beta_fit_t *out) {
   memset(out, 0, sizeof *out);
   if (degree < 1 || degree > 2)
-    return sw_fail(ctx, SW_EDATA, "degradation calibration: fit degree %u, expected 1 (linear) or 2 (quadratic)",
-                   degree);
+    return sw_fail(ctx, SW_EDATA,
+                   "degradation calibration: fit degree %u, expected 1 (linear) or 2 (quadratic)", degree);
   size_t p = degree + 1;
   if (n < p + 1)
-    return sw_fail(ctx, SW_EDATA, "degradation calibration: %zu degrees simulated, a degree-%u fit needs at least %zu",
-                   n, degree, p + 1);
+    return sw_fail(ctx, SW_EDATA,
+                   "degradation calibration: %zu degrees simulated, a degree-%u fit needs at least %zu", n,
+                   degree, p + 1);
   double *A = sw_calloc(ctx, n * p, sizeof *A), *y = sw_calloc(ctx, n, sizeof *y);
   if (!A || !y) {
     free(A);
@@ -48,7 +50,8 @@ sw_status_t sw_beta_fit(sw_ctx_t *ctx, const double *alpha, const double *beta, 
   }
   /* columns 1, α, α² scaled by the largest |α| so the system stays well conditioned */
   double s = 0;
-  for (size_t i = 0; i < n; i++) s = fmax(s, fabs(alpha[i]));
+  for (size_t i = 0; i < n; i++)
+    s = fmax(s, fabs(alpha[i]));
   if (s == 0) s = 1;
   for (size_t i = 0; i < n; i++) {
     double a = alpha[i] / s;
@@ -57,20 +60,23 @@ sw_status_t sw_beta_fit(sw_ctx_t *ctx, const double *alpha, const double *beta, 
     if (p == 3) A[2 * n + i] = a * a;
     y[i] = beta[i];
   }
-  lapack_int info =
-      LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)p, 1, A, (lapack_int)n, y, (lapack_int)n);
+  lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)p, 1, A, (lapack_int)n, y,
+                                  (lapack_int)n);
   sw_status_t st = SW_OK;
   if (info != 0) {
-    st = sw_fail(ctx, SW_ENUMERIC,
-                 "degradation calibration: the degrees do not determine a degree-%u fit (LAPACK dgels info %d)",
-                 degree, (int)info);
+    st = sw_fail(
+        ctx, SW_ENUMERIC,
+        "degradation calibration: the degrees do not determine a degree-%u fit (LAPACK dgels info %d)",
+        degree, (int)info);
   } else {
     out->degree = degree;
     out->n = n;
-    for (size_t k = 0; k < p; k++) out->c[k] = y[k] / pow(s, (double)k);
+    for (size_t k = 0; k < p; k++)
+      out->c[k] = y[k] / pow(s, (double)k);
     /* residual and correlation between fitted and given β */
     double mb = 0, mf = 0;
-    for (size_t i = 0; i < n; i++) mb += beta[i], mf += sw_beta_eval(out, alpha[i]);
+    for (size_t i = 0; i < n; i++)
+      mb += beta[i], mf += sw_beta_eval(out, alpha[i]);
     mb /= (double)n;
     mf /= (double)n;
     double sbb = 0, sff = 0, sbf = 0, rr = 0;

@@ -79,7 +79,8 @@ void sw_feature_options_default(sw_feature_options_t *o) {
   /* the first axle at half the span and then every half span up to four spans on:
    * from 1.0 on the span carries the train over its whole length */
   o->n_ref = 8;
-  for (size_t k = 0; k < 8; k++) o->ref_pos[k] = 0.5 * (double)(k + 1);
+  for (size_t k = 0; k < 8; k++)
+    o->ref_pos[k] = 0.5 * (double)(k + 1);
 }
 
 /* A known axle pattern. */
@@ -127,7 +128,8 @@ struct sw_extractor {
 void sw_extractor_destroy(sw_extractor_t *x) {
   if (!x) return;
   if (x->infl)
-    for (size_t i = 0; i < x->model->n_spans; i++) free(x->infl[i].G);
+    for (size_t i = 0; i < x->model->n_spans; i++)
+      free(x->infl[i].G);
   free(x->infl);
   if (x->tm)
     for (size_t i = 0; i < x->model->n_spans * x->n_pat; i++) {
@@ -157,10 +159,13 @@ static sw_status_t add_patterns(sw_ctx_t *ctx, sw_extractor_t *x, const sw_confi
   x->pat = sw_calloc(ctx, cap, sizeof *x->pat);
   if (!x->pat) return SW_ENOMEM;
   for (unsigned pass = 0; pass < 3; pass++) {
-    unsigned n = pass == 0 ? (cfg ? cfg->trains_count : 0) : pass == 1 ? (lib ? lib->trains_count : 0)
-                                                                        : (lib ? lib->hslm_count : 0);
+    unsigned n = pass == 0   ? (cfg ? cfg->trains_count : 0)
+                 : pass == 1 ? (lib ? lib->trains_count : 0)
+                             : (lib ? lib->hslm_count : 0);
     for (unsigned i = 0; i < n; i++) {
-      const char *name = pass == 0 ? cfg->trains[i].name : pass == 1 ? lib->trains[i].name : lib->hslm[i].name;
+      const char *name = pass == 0   ? cfg->trains[i].name
+                         : pass == 1 ? lib->trains[i].name
+                                     : lib->hslm[i].name;
       sw_train_model_t *t = NULL;
       sw_status_t st = sw_train_create(ctx, cfg, lib, name, SW_LOAD_NORMAL, &t);
       if (st != SW_OK) return st;
@@ -190,8 +195,8 @@ static double infl_at(const span_infl_t *in, size_t j, double xx) {
 
 /* The signature H (t->n_grid values) of the pattern pt at sensor j of span s (its
  * influence lines in) for the direction d (0 up, 1 down), in microstrain. */
-static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt, const tmpl_t *t,
-                          size_t j, int d, double *H) {
+static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt,
+                          const tmpl_t *t, size_t j, int d, double *H) {
   for (size_t g = 0; g < t->n_grid; g++) {
     double u = t->u0 + (double)g * TMPL_STEP_M, acc = 0;
     for (size_t a = 0; a < pt->n; a++) {
@@ -220,15 +225,16 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
       for (int d = 0; d < 2; d++) {
         t->H[d] = sw_calloc(ctx, s->n_sensors * t->n_grid, sizeof(double));
         if (!t->H[d]) return SW_ENOMEM;
-        for (size_t j = 0; j < s->n_sensors; j++) signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
+        for (size_t j = 0; j < s->n_sensors; j++)
+          signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
       }
     }
   }
   return SW_OK;
 }
 
-static sw_status_t make_filter(sw_ctx_t *ctx, sw_filter_kind_t kind, double lo, double hi, double rate, size_t n,
-                               sw_filter_t **f) {
+static sw_status_t make_filter(sw_ctx_t *ctx, sw_filter_kind_t kind, double lo, double hi, double rate,
+                               size_t n, sw_filter_t **f) {
   sw_filter_opts_t o;
   sw_filter_opts_default(&o);
   o.kind = kind;
@@ -283,10 +289,11 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     free(h);
   }
   if (st == SW_OK) st = build_templates(ctx, x);
-  if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, opt->lowpass_hz, x->rate_hz, max_samples, &x->lp);
   if (st == SW_OK)
-    st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz, max_samples,
-                     &x->band);
+    st = make_filter(ctx, SW_FILTER_LOWPASS, 0, opt->lowpass_hz, x->rate_hz, max_samples, &x->lp);
+  if (st == SW_OK)
+    st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
+                     max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
@@ -304,7 +311,8 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->pred = sw_calloc(ctx, max_samples, sizeof(double));
     x->ch_sensor = sw_calloc(ctx, x->max_ch, sizeof(int));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
-    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->u) st = SW_ENOMEM;
+    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->u)
+      st = SW_ENOMEM;
   }
   if (st != SW_OK) {
     sw_extractor_destroy(x);
@@ -326,8 +334,10 @@ static double select_kth(double *v, size_t n, size_t k) {
     double piv = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
     size_t i = lo, j = hi;
     while (i <= j) {
-      while (v[i] < piv) i++;
-      while (v[j] > piv) j--;
+      while (v[i] < piv)
+        i++;
+      while (v[j] > piv)
+        j--;
       if (i <= j) {
         double t = v[i];
         v[i] = v[j];
@@ -353,7 +363,8 @@ static double noise_sigma(const double *y, size_t n, double *work) {
   if (n < 4) return 0;
   /* every NOISE_STRIDE-th difference: thousands are plenty for a median */
   size_t m = 0;
-  for (size_t k = 1; k + 1 < n; k += NOISE_STRIDE) work[m++] = fabs(y[k + 1] - 2 * y[k] + y[k - 1]);
+  for (size_t k = 1; k + 1 < n; k += NOISE_STRIDE)
+    work[m++] = fabs(y[k + 1] - 2 * y[k] + y[k - 1]);
   return 1.4826 * select_kth(work, m, m / 2) / sqrt(6.0);
 }
 
@@ -368,8 +379,8 @@ static double at(const double *y, size_t n, double t) {
 
 /* Energy of the kink stack for speed v and direction dir over [k0, k1): the sum
  * over channels of kink(t + u/v), squared and summed. */
-static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nch, size_t n, size_t k0, size_t k1,
-                           double v) {
+static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nch, size_t n, size_t k0,
+                           size_t k1, double v) {
   double E = 0;
   for (size_t k = k0; k < k1; k++) {
     double s = 0;
@@ -385,29 +396,33 @@ static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nc
 /* Removes from the kink signals of the healthy channels their projection on the
  * strain mode shapes (at those sensors) of the modes below twice the kink band's
  * upper edge: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
-static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                                size_t nh, size_t n) {
+static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n) {
   enum { MAXM = 8 };
   size_t nm = 0;
-  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * x->opt.kink_band_hi_hz) nm++;
+  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * x->opt.kink_band_hi_hz)
+    nm++;
   if (nm == 0 || nh < 2 * nm) return SW_OK;
   double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
   if (!Psi) return SW_ENOMEM;
   for (size_t q = 0; q < nh; q++) {
     size_t j = (size_t)x->ch_sensor[chs[q]];
-    for (size_t r = 0; r < nm; r++) Psi[q * nm + r] = sp->mode_strain[j * sp->n_modes + r];
+    for (size_t r = 0; r < nm; r++)
+      Psi[q * nm + r] = sp->mode_strain[j * sp->n_modes + r];
   }
   /* Gram matrix and its Cholesky factor (nm ≤ 8) */
   double Gm[MAXM * MAXM];
   for (size_t a = 0; a < nm; a++)
     for (size_t b = 0; b < nm; b++) {
       double v = 0;
-      for (size_t q = 0; q < nh; q++) v += Psi[q * nm + a] * Psi[q * nm + b];
+      for (size_t q = 0; q < nh; q++)
+        v += Psi[q * nm + a] * Psi[q * nm + b];
       Gm[a * nm + b] = v;
     }
   for (size_t j = 0; j < nm; j++) {
     double d = Gm[j * nm + j];
-    for (size_t k = 0; k < j; k++) d -= Gm[j * nm + k] * Gm[j * nm + k];
+    for (size_t k = 0; k < j; k++)
+      d -= Gm[j * nm + k] * Gm[j * nm + k];
     if (!(d > 0)) {
       free(Psi);
       return SW_OK; /* shapes not independent at these sensors: leave the signals */
@@ -415,7 +430,8 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     Gm[j * nm + j] = sqrt(d);
     for (size_t i = j + 1; i < nm; i++) {
       double v = Gm[i * nm + j];
-      for (size_t k = 0; k < j; k++) v -= Gm[i * nm + k] * Gm[j * nm + k];
+      for (size_t k = 0; k < j; k++)
+        v -= Gm[i * nm + k] * Gm[j * nm + k];
       Gm[i * nm + j] = v / Gm[j * nm + j];
     }
   }
@@ -423,20 +439,24 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double c[MAXM];
     for (size_t r = 0; r < nm; r++) {
       double v = 0;
-      for (size_t q = 0; q < nh; q++) v += Psi[q * nm + r] * x->kink[chs[q] * n + k];
+      for (size_t q = 0; q < nh; q++)
+        v += Psi[q * nm + r] * x->kink[chs[q] * n + k];
       c[r] = v;
     }
     for (size_t i = 0; i < nm; i++) { /* solve L Lᵀ c = Ψᵀk */
-      for (size_t j = 0; j < i; j++) c[i] -= Gm[i * nm + j] * c[j];
+      for (size_t j = 0; j < i; j++)
+        c[i] -= Gm[i * nm + j] * c[j];
       c[i] /= Gm[i * nm + i];
     }
     for (size_t i = nm; i-- > 0;) {
-      for (size_t j = i + 1; j < nm; j++) c[i] -= Gm[j * nm + i] * c[j];
+      for (size_t j = i + 1; j < nm; j++)
+        c[i] -= Gm[j * nm + i] * c[j];
       c[i] /= Gm[i * nm + i];
     }
     for (size_t q = 0; q < nh; q++) {
       double v = 0;
-      for (size_t r = 0; r < nm; r++) v += Psi[q * nm + r] * c[r];
+      for (size_t r = 0; r < nm; r++)
+        v += Psi[q * nm + r] * c[r];
       x->kink[chs[q] * n + k] -= v;
     }
   }
@@ -448,8 +468,8 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
 
 typedef struct tfit {
   const tmpl_t *t;
-  int d;              /* 0 up, 1 down */
-  const size_t *chs;  /* channels used */
+  int d;             /* 0 up, 1 down */
+  const size_t *chs; /* channels used */
   size_t nch;
   const int *sensor;  /* channel -> span sensor */
   const double *yl;   /* low-passed strain, channel-major */
@@ -499,14 +519,16 @@ static double tfit_eval(tfit_t *f, double v, double t0, double *lambda, double *
 }
 
 /* The first strain mode shape over the given channels, scaled to unit length. */
-static void mode_unit(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nch, double *u) {
+static void mode_unit(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nch,
+                      double *u) {
   double n2 = 0;
   for (size_t q = 0; q < nch; q++) {
     u[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes];
     n2 += u[q] * u[q];
   }
   double nn = n2 > 0 ? sqrt(n2) : 1;
-  for (size_t q = 0; q < nch; q++) u[q] /= nn;
+  for (size_t q = 0; q < nch; q++)
+    u[q] /= nn;
 }
 
 static double tfit_nlopt(unsigned nx, const double *xx, double *grad, void *data) {
@@ -519,7 +541,8 @@ static double tfit_nlopt(unsigned nx, const double *xx, double *grad, void *data
  * the sensors of the largest residual (TRIM_SHARE of them) left out: a local
  * degradation changes the strain at a sensor or two, and must not make a train
  * unrecognisable. */
-static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, double lambda, double *rs, double *ys) {
+static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, double lambda, double *rs,
+                                 double *ys) {
   const tmpl_t *t = f->t;
   double inv = 1.0 / TMPL_STEP_M;
   const double *H0 = t->H[f->d];
@@ -564,8 +587,8 @@ typedef struct tresult {
   size_t pattern;
   int dir;
   double v, t0, lambda, resid; /* resid: |y − λp|² / |y|², trimmed (tfit_trimmed_resid) */
-  double full;                  /* the same over all sensors: the trains are told apart by it */
-  double floor;                 /* the share noise alone would leave */
+  double full;                 /* the same over all sensors: the trains are told apart by it */
+  double floor;                /* the share noise alone would leave */
 } tresult_t;
 
 /* The direction from the onset of the passage at sample ka: while the first axle is
@@ -581,7 +604,8 @@ static int onset_direction(const sw_extractor_t *x, const sw_span_model_t *sp, c
   size_t n1 = 0, n3 = 0;
   for (size_t q = 0; q < nh; q++) {
     double xs = sp->sensors[x->ch_sensor[chs[q]]]->x_m, acc = 0;
-    for (size_t k = ka; k < kend; k++) acc += x->yl[chs[q] * n + k];
+    for (size_t k = ka; k < kend; k++)
+      acc += x->yl[chs[q] * n + k];
     if (xs < L / 3) e1 += acc, n1++;
     if (xs > 2 * L / 3) e3 += acc, n3++;
   }
@@ -609,7 +633,8 @@ typedef struct tcand {
  * is not searched further. */
 static void coarse_pattern_scan(tfit_t *fd, size_t p, int d, double v0, double ta, tcand_t best[2]) {
   double quick = 0;
-  for (int it = -4; it <= 8; it += 3) quick = fmax(quick, tfit_eval(fd, v0, ta + 0.02 * it, NULL, NULL));
+  for (int it = -4; it <= 8; it += 3)
+    quick = fmax(quick, tfit_eval(fd, v0, ta + 0.02 * it, NULL, NULL));
   if (best[1].C > 0 && quick < QUICK_REJECT * best[1].C) return;
   for (int iv = -5; iv <= 5; iv++) { /* v0 from the duration is within a few % */
     double v = v0 * (1 + 0.02 * iv);
@@ -641,9 +666,11 @@ static double quiet_variance(const sw_extractor_t *x, const size_t *chs, size_t 
     for (size_t q = 0; q < nh; q++) {
       const double *y = x->yl + chs[q] * n;
       double m1 = 0, m2 = 0;
-      for (size_t k = qb; k < qe; k++) m1 += y[k];
+      for (size_t k = qb; k < qe; k++)
+        m1 += y[k];
       m1 /= (double)(qe - qb);
-      for (size_t k = qb; k < qe; k++) m2 += (y[k] - m1) * (y[k] - m1);
+      for (size_t k = qb; k < qe; k++)
+        m2 += (y[k] - m1) * (y[k] - m1);
       var += m2 / (double)(qe - qb) / (double)nh;
     }
   }
@@ -654,7 +681,8 @@ static double quiet_variance(const sw_extractor_t *x, const size_t *chs, size_t 
  * ±0.05 s) with all sensors (the fit fd), judged over every sample, and kept in res
  * if it leaves less of the strain unexplained than what res holds; ka: the
  * passage's start (for the noise floor). */
-static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t *b, size_t ka, tresult_t *res) {
+static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t *b, size_t ka,
+                             tresult_t *res) {
   size_t nh = fd->nch;
   double xx[2] = {b->v, b->t0};
   double lb[2] = {b->v * 0.96, b->t0 - 0.05}, ub[2] = {b->v * 1.04, b->t0 + 0.05};
@@ -697,8 +725,8 @@ static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t 
 /* Fits every known train's signature to the low-passed strain: a coarse grid in
  * speed (from the passage's duration) and entry time (from its onset) on a few
  * sensors at a low rate, then NLopt (BOBYQA) on the best two with all sensors. */
-static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
-                            size_t ka, size_t kb, tresult_t *res) {
+static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                            size_t n, size_t ka, size_t kb, tresult_t *res) {
   const double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   memset(res, 0, sizeof *res);
   res->resid = INFINITY;
@@ -706,7 +734,8 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
   size_t k0 = ka > (size_t)(0.3 / Ts) ? ka - (size_t)(0.3 / Ts) : 0;
   size_t k1 = kb + (size_t)(0.3 / Ts) < n ? kb + (size_t)(0.3 / Ts) : n;
   size_t sub[COARSE_SENSORS], nsub = nh < COARSE_SENSORS ? nh : COARSE_SENSORS;
-  for (size_t q = 0; q < nsub; q++) sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
+  for (size_t q = 0; q < nsub; q++)
+    sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
   double Tf = (double)(kb - ka) * Ts, ta = (double)ka * Ts;
   double usub[COARSE_SENSORS], *uall = x->tmp; /* tmp is free here */
   mode_unit(x, sp, sub, nsub, usub);
@@ -746,7 +775,8 @@ static void fault_reason(char *dst, size_t n, const char *fmt, double v) { snpri
  * 60 ms a passage, more than the rest of the features. NAN with fewer than 2
  * channels. */
 static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_extractor_t *x,
-                                      const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1, double *out) {
+                                      const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1,
+                                      double *out) {
   *out = NAN;
   unsigned terms = nh / 2 < 8 ? (unsigned)(nh / 2) : 8;
   if (terms < 1) return SW_OK;
@@ -761,7 +791,8 @@ static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, 
   }
   sw_status_t st = SW_OK;
   for (size_t q = 0; q < nh && st == SW_OK; q++) {
-    for (size_t r = 0; r < nh; r++) e[r] = r == q ? 1e-6 : 0; /* one microstrain */
+    for (size_t r = 0; r < nh; r++)
+      e[r] = r == q ? 1e-6 : 0; /* one microstrain */
     sw_deflection_t d;
     st = sw_deflection_fit(ctx, xs, z, g, e, nh, sp->span_m, terms, false, &d);
     if (st == SW_OK) w[q] = sw_deflection_eval(&d, 0.5 * sp->span_m);
@@ -770,7 +801,8 @@ static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, 
     double best = -INFINITY;
     for (size_t k = k0; k < k1; k++) {
       double v = 0;
-      for (size_t q = 0; q < nh; q++) v += w[q] * x->yl[chs[q] * n + k];
+      for (size_t q = 0; q < nh; q++)
+        v += w[q] * x->yl[chs[q] * n + k];
       best = fmax(best, v);
     }
     *out = isfinite(best) ? best : NAN;
@@ -778,7 +810,6 @@ static sw_status_t deflection_history(sw_ctx_t *ctx, const sw_span_model_t *sp, 
   free(w);
   return st == SW_EDATA ? SW_OK : st; /* a degenerate sensor layout: no deflection, not a failure */
 }
-
 
 /* ---- the stages of sw_extract_features, in their order ---- */
 
@@ -793,24 +824,27 @@ static sw_status_t check_record(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (!sp) return sw_fail(ctx, SW_EDATA, "span %u, but %s has spans 1 to %zu", r->span, m->name, m->n_spans);
   if (!sp->n_sensors) return sw_fail(ctx, SW_EDATA, "span %u has no sensors in the configuration", r->span);
   if (fabs(r->rate_hz - x->rate_hz) > 1e-6 * x->rate_hz)
-    return sw_fail(ctx, SW_EDATA,
-                   "sample-rate mismatch: the record is at %g Hz, the monitoring system of the configuration at %g Hz "
-                   "(records.rate_hz)",
-                   r->rate_hz, x->rate_hz);
+    return sw_fail(
+        ctx, SW_EDATA,
+        "sample-rate mismatch: the record is at %g Hz, the monitoring system of the configuration at %g Hz "
+        "(records.rate_hz)",
+        r->rate_hz, x->rate_hz);
   size_t n = r->n_samples, nch = r->n_channels;
   if (n > x->max_samples)
-    return sw_fail(ctx, SW_EDATA, "%zu samples, more than the %zu (%.0f s at %g Hz) a record may have", n, x->max_samples,
-                   (double)x->max_samples / x->rate_hz, x->rate_hz);
+    return sw_fail(ctx, SW_EDATA, "%zu samples, more than the %zu (%.0f s at %g Hz) a record may have", n,
+                   x->max_samples, (double)x->max_samples / x->rate_hz, x->rate_hz);
   if (nch > sp->n_sensors)
     return sw_fail(ctx, SW_EDATA, "%zu channels, but span %u has %zu sensors", nch, r->span, sp->n_sensors);
   double Ts = 1.0 / x->rate_hz;
   if ((double)n * Ts < 2.0)
-    return sw_fail(ctx, SW_EDATA, "record shorter than one passage: %.3f s, expected at least a train's passage",
+    return sw_fail(ctx, SW_EDATA,
+                   "record shorter than one passage: %.3f s, expected at least a train's passage",
                    (double)n * Ts);
   for (size_t c = 0; c < nch; c++) {
     x->ch_sensor[c] = sw_span_sensor_index(sp, r->channel[c]);
     if (x->ch_sensor[c] < 0)
-      return sw_fail(ctx, SW_EDATA, "unknown sensor column '%s': not a sensor of span %u in the configuration",
+      return sw_fail(ctx, SW_EDATA,
+                     "unknown sensor column '%s': not a sensor of span %u in the configuration",
                      r->channel[c], r->span);
   }
   *span = sp;
@@ -833,15 +867,16 @@ static sw_status_t new_passage_features(sw_ctx_t *ctx, const sw_feature_options_
   sw_period_id(f->start_s, period_unit, f->period, sizeof f->period);
   snprintf(f->declared_train, sizeof f->declared_train, "%s", r->train);
   f->declared_speed_mps = r->speed_mps;
-  for (size_t q = 0; q < o->n_ref; q++) f->ref_pos[q] = o->ref_pos[q];
+  for (size_t q = 0; q < o->n_ref; q++)
+    f->ref_pos[q] = o->ref_pos[q];
   *out = f;
   return SW_OK;
 }
 
 /* Whether a channel (its n samples y, lo and hi their extremes) is faulty: flat,
  * clipped or dropping out; if so sf says why. work: scratch for n values. */
-static bool channel_faulty(const sw_feature_options_t *o, double Ts, const double *y, size_t n, double lo, double hi,
-                           double *work, sw_sensor_features_t *sf) {
+static bool channel_faulty(const sw_feature_options_t *o, double Ts, const double *y, size_t n, double lo,
+                           double hi, double *work, sw_sensor_features_t *sf) {
   size_t at_lo = 0, at_hi = 0, run = 1, longest = 1;
   for (size_t k = 0; k < n; k++) {
     at_lo += y[k] == lo;
@@ -893,8 +928,8 @@ static size_t screen_channels(sw_extractor_t *x, const sw_record_t *r, sw_passag
 
 /* Stage 4: the healthy channels of f (n_ok of them) listed in *chs (the caller's to
  * free), *nh of them; SW_EDATA naming the faulty ones when too few are left. */
-static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o, const sw_passage_features_t *f,
-                                    size_t n_ok, size_t **chs, size_t *nh) {
+static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o,
+                                    const sw_passage_features_t *f, size_t n_ok, size_t **chs, size_t *nh) {
   size_t nch = f->n_sensors;
   if (n_ok < 2 || (double)n_ok < o->min_sensor_fraction * (double)nch) {
     char list[512] = "";
@@ -929,7 +964,8 @@ static sw_status_t activity(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mode
     const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
     double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
     const double *y = x->y + c * n;
-    for (size_t k = 0; k < n; k++) A[k] += sg * y[k] / (double)nh;
+    for (size_t k = 0; k < n; k++)
+      A[k] += sg * y[k] / (double)nh;
   }
   return sw_filter_apply(ctx, x->act, A, n);
 }
@@ -961,8 +997,8 @@ static double passage_around_peak(const double *R, size_t n, size_t agap, size_t
  * (offset and thermal drift) fitted robustly: fitted, the passage found and left
  * out, fitted again on what is quiet. SW_EDATA when no train stands out of the
  * activity's noise or the train is on the span at the record's start or end. */
-static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                                size_t nh, size_t n, size_t *ka_out, size_t *kb_out) {
+static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t *ka_out, size_t *kb_out) {
   const sw_feature_options_t *o = &x->opt;
   double Ts = 1.0 / x->rate_hz;
   sw_status_t st = activity(ctx, x, sp, chs, nh, n);
@@ -995,11 +1031,13 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     sA = 1.4826 * select_kth(x->tmp, nq, nq / 2);
   }
   if (!(amax > o->detect_snr * sA) || amax <= 0 || nq <= 10)
-    return sw_fail(ctx, SW_EDATA,
-                   "no train in the record: the strain never rises above the quiet level (peak %.3g ue, noise %.3g ue)",
-                   amax, sA);
+    return sw_fail(
+        ctx, SW_EDATA,
+        "no train in the record: the strain never rises above the quiet level (peak %.3g ue, noise %.3g ue)",
+        amax, sA);
   if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s)
-    return sw_fail(ctx, SW_EDATA, "record shorter than one passage: the train is on the span at the %s of the record",
+    return sw_fail(ctx, SW_EDATA,
+                   "record shorter than one passage: the train is on the span at the %s of the record",
                    (double)ka * Ts < o->edge_s ? "start" : "end");
   *ka_out = ka;
   *kb_out = kb;
@@ -1009,8 +1047,8 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
 /* Stage 6: the trend (offset and thermal drift) of the healthy channels in x->y, a
  * quadratic fitted on the quiet parts before the passage [ka, kb] and after its free
  * vibration has died out, subtracted everywhere. */
-static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t ka,
-                                size_t kb) {
+static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                size_t ka, size_t kb) {
   double Ts = 1.0 / x->rate_hz;
   size_t q0 = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : ka / 2;
   size_t q1 = kb + (size_t)(4.0 / Ts);
@@ -1033,8 +1071,8 @@ static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *
 
 /* Stage 7: the quasi-static strain of the healthy channels into x->yl: x->y
  * low-passed over the passage [ka, kb] and a few seconds around it, 0 elsewhere. */
-static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
-                                       size_t ka, size_t kb) {
+static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh,
+                                       size_t n, size_t ka, size_t kb) {
   double Ts = 1.0 / x->rate_hz;
   size_t lp0 = ka > (size_t)(LP_BEFORE_S / Ts) ? ka - (size_t)(LP_BEFORE_S / Ts) : 0;
   size_t lp1 = kb + (size_t)(LP_AFTER_S / Ts) < n ? kb + (size_t)(LP_AFTER_S / Ts) : n;
@@ -1059,8 +1097,8 @@ static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const s
  * stacks coherently at false speeds (spatial aliasing); the axle kinks are local:
  * the modes within the kink band are projected out of the sensor vector at every
  * instant (remove_modes). */
-static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                                size_t nh, size_t n) {
+static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n) {
   sw_status_t st = SW_OK;
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     size_t c = chs[q];
@@ -1070,7 +1108,8 @@ static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
     st = sw_filter_apply(ctx, x->band, x->tmp, n);
     kk[0] = kk[n - 1] = 0;
-    for (size_t k = 1; k + 1 < n; k++) kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
+    for (size_t k = 1; k + 1 < n; k++)
+      kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
   }
   if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n);
   return st;
@@ -1092,11 +1131,12 @@ static void travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_
  * then a fine scan with all of them and a parabola through the best three. The fine
  * scan runs with x->u as the coarse scan left it (for the last direction scanned,
  * down), not for *dir. */
-static double kink_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t nch,
-                         size_t n, size_t w0, size_t w1, int *dir) {
+static double kink_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                         size_t nch, size_t n, size_t w0, size_t w1, int *dir) {
   const sw_feature_options_t *o = &x->opt;
   size_t sub[COARSE_SENSORS], nsub = nh < COARSE_SENSORS ? nh : COARSE_SENSORS;
-  for (size_t q = 0; q < nsub; q++) sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
+  for (size_t q = 0; q < nsub; q++)
+    sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
   double best_E = -1, best_v = 0;
   for (int d = 1; d >= -1; d -= 2) {
     travel_distances(x, sp, nch, d);
@@ -1128,8 +1168,8 @@ static double kink_speed(sw_extractor_t *x, const sw_span_model_t *sp, const siz
 /* Stage 11, a train recognised by its signature: its axles at the fitted speed v and
  * entry time, its name and match in f; *bp its pattern. Returns the number of axles,
  * their times at the entry bearing in peak_t. */
-static size_t axles_from_signature(const sw_extractor_t *x, const tresult_t *tr, double v, sw_passage_features_t *f,
-                                   double *peak_t, const pattern_t **bp) {
+static size_t axles_from_signature(const sw_extractor_t *x, const tresult_t *tr, double v,
+                                   sw_passage_features_t *f, double *peak_t, const pattern_t **bp) {
   const pattern_t *p = &x->pat[tr->pattern];
   size_t np = p->n;
   for (size_t a = 0; a < np; a++) {
@@ -1164,17 +1204,19 @@ static size_t drop_weak_peaks(double *peak_t, double *peak_h, size_t np) {
  * [w0, w1)), the largest within gap samples on either side, comparable in height:
  * their times into peak_t (room for 2·SW_MAX_AXLES). Returns how many, 0 when none
  * or more than SW_MAX_AXLES (an unknown train on a noisy record). */
-static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, double v,
-                         size_t gap, double *peak_t) {
+static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
+                         double v, size_t gap, double *peak_t) {
   double Ts = 1.0 / x->rate_hz;
   double *S = x->stack;
   for (size_t k = 0; k < n; k++) {
     double s = 0;
     if (k >= w0 && k < w1)
-      for (size_t q = 0; q < nh; q++) s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
+      for (size_t q = 0; q < nh; q++)
+        s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
     S[k] = s;
   }
-  for (size_t k = w0; k < w1; k++) x->tmp[k - w0] = fabs(S[k]);
+  for (size_t k = w0; k < w1; k++)
+    x->tmp[k - w0] = fabs(S[k]);
   double sS = 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
   double peak_h[SW_MAX_AXLES * 2];
   size_t np = 0;
@@ -1214,9 +1256,9 @@ static bool kink_peak_time(const double *kk, size_t n, double tau, size_t half, 
  * the healthy channels away from the girder ends: stage 0 sums per axle Σ t, Σ u and
  * the count into tj_sum (3 per axle); stage 1 adds Σ (u − ū)(t − t̄) to *sxy and
  * Σ (u − ū)² to *sxx about each axle's means from stage 0. */
-static void timing_sums(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, double L, size_t half,
-                        size_t np, const double *peak_t, double v, int stage, double *tj_sum, double *sxy,
-                        double *sxx) {
+static void timing_sums(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, double L,
+                        size_t half, size_t np, const double *peak_t, double v, int stage, double *tj_sum,
+                        double *sxy, double *sxx) {
   double Ts = 1.0 / x->rate_hz;
   for (size_t a = 0; a < np; a++) {
     double mu = tj_sum[3 * a + 2] > 0 ? tj_sum[3 * a + 1] / tj_sum[3 * a + 2] : 0;
@@ -1245,8 +1287,8 @@ static void timing_sums(const sw_extractor_t *x, const size_t *chs, size_t nh, s
  * slowness p = 1/v (one shared) and the passage times t_j (one per axle, refined in
  * peak_t); two passes, a pass kept only within 10 % of the speed before it. Returns
  * the speed. */
-static double refine_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
-                           size_t gap, size_t np, double *peak_t, double v) {
+static double refine_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, size_t gap, size_t np, double *peak_t, double v) {
   for (int pass = 0; pass < 2; pass++) {
     double sxy = 0, sxx = 0;
     double *tj_sum = x->pred; /* per axle: Σ t, Σ u, count */
@@ -1260,7 +1302,8 @@ static double refine_speed(sw_extractor_t *x, const sw_span_model_t *sp, const s
     if (!(vn > 0.9 * v && vn < 1.1 * v)) break; /* the refinement must stay near the scan */
     v = vn;
     for (size_t a = 0; a < np; a++)
-      if (tj_sum[3 * a + 2] > 0) peak_t[a] = tj_sum[3 * a] / tj_sum[3 * a + 2] - pslow * tj_sum[3 * a + 1] / tj_sum[3 * a + 2];
+      if (tj_sum[3 * a + 2] > 0)
+        peak_t[a] = tj_sum[3 * a] / tj_sum[3 * a + 2] - pslow * tj_sum[3 * a + 1] / tj_sum[3 * a + 2];
   }
   return v;
 }
@@ -1271,7 +1314,8 @@ static double refine_speed(sw_extractor_t *x, const sw_span_model_t *sp, const s
  * train's exact geometry then corrects the speed (*v, f->speed_mps) and the axles by
  * s. Sets f->train_match, and f->train when the match is close enough. Returns the
  * closest pattern, NULL if none compares. */
-static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, double *v, sw_passage_features_t *f) {
+static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, double *v,
+                                        sw_passage_features_t *f) {
   const pattern_t *bp = NULL;
   double best_rms = INFINITY, best_scale = 1;
   for (size_t i = 0; i < x->n_pat; i++) {
@@ -1285,7 +1329,8 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
     double sc = sdd > 0 ? std / sdd : 1;
     if (fabs(sc - 1) > PATTERN_SCALE) continue;
     double ss = 0;
-    for (size_t j = 0; j < np; j++) ss += (p->axle_m[j] - sc * f->axle_m[j]) * (p->axle_m[j] - sc * f->axle_m[j]);
+    for (size_t j = 0; j < np; j++)
+      ss += (p->axle_m[j] - sc * f->axle_m[j]) * (p->axle_m[j] - sc * f->axle_m[j]);
     double rms = sqrt(ss / (double)np);
     if (rms < best_rms) {
       best_rms = rms;
@@ -1298,7 +1343,8 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
     snprintf(f->train, sizeof f->train, "%s", bp->name);
     *v *= best_scale;
     f->speed_mps = *v;
-    for (size_t j = 0; j < np; j++) f->axle_m[j] *= best_scale;
+    for (size_t j = 0; j < np; j++)
+      f->axle_m[j] *= best_scale;
   }
   return bp;
 }
@@ -1309,16 +1355,17 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
  * speed, axles and train; *bp gets the closest pattern (left alone without axles).
  * Returns the number of axles (0: none found), their times at the entry bearing in
  * peak_t. */
-static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
-                               size_t w0, size_t w1, double *v, sw_passage_features_t *f, double *peak_t,
-                               const pattern_t **bp) {
+static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                               size_t n, size_t w0, size_t w1, double *v, sw_passage_features_t *f,
+                               double *peak_t, const pattern_t **bp) {
   size_t gap = (size_t)ceil(x->opt.axle_min_gap_m / *v * x->rate_hz);
   size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, peak_t);
   if (!np) return 0;
   *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
   f->speed_mps = *v;
   f->n_axles = (unsigned)np;
-  for (size_t i = 0; i < np; i++) f->axle_m[i] = *v * (peak_t[i] - peak_t[0]);
+  for (size_t i = 0; i < np; i++)
+    f->axle_m[i] = *v * (peak_t[i] - peak_t[0]);
   *bp = closest_pattern(x, np, v, f);
   return np;
 }
@@ -1329,8 +1376,8 @@ static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, con
  * kinks) the passage is kept for what needs no speed (peaks, the free vibration):
  * no speed (*v NAN), its stages from the activity [ka, kb]. Returns the axle
  * positions used from here on: the recognised pattern bp's, else the axles found. */
-static const double *passage_stages(sw_passage_features_t *f, const pattern_t *bp, size_t np, size_t ka, size_t kb,
-                                    double Ts, double L, double *v, double *peak_t) {
+static const double *passage_stages(sw_passage_features_t *f, const pattern_t *bp, size_t np, size_t ka,
+                                    size_t kb, double Ts, double L, double *v, double *peak_t) {
   f->train_disagrees = f->declared_train[0] && strcmp(f->declared_train, f->train) != 0;
   if (np == 0) {
     *v = NAN;
@@ -1361,11 +1408,13 @@ static void strain_features(const sw_extractor_t *x, const sw_span_model_t *sp, 
     size_t c = chs[q];
     const double *yl = x->yl + c * n;
     double pk = -INFINITY;
-    for (size_t k = f0; k < f1; k++) pk = fmax(pk, yl[k]);
+    for (size_t k = f0; k < f1; k++)
+      pk = fmax(pk, yl[k]);
     f->sensor[c].peak_ue = pk;
     /* the strain area over the passage (enter − 0.2 s to leave + 0.2 s) */
     double area = 0;
-    for (size_t k = f0; k < f1; k++) area += yl[k];
+    for (size_t k = f0; k < f1; k++)
+      area += yl[k];
     f->sensor[c].area_ue_s = np && f1 > f0 ? area * Ts : NAN;
     for (size_t p = 0; p < o->n_ref; p++) {
       double kref = (t0 + o->ref_pos[p] * L / v) / Ts;
@@ -1381,15 +1430,16 @@ static void blank_faulty_channels(sw_passage_features_t *f) {
     if (f->sensor[c].faulty) {
       f->sensor[c].peak_ue = NAN;
       f->sensor[c].area_ue_s = NAN;
-      for (size_t p = 0; p < f->n_ref; p++) f->profile_ue[p * nch + c] = NAN;
+      for (size_t p = 0; p < f->n_ref; p++)
+        f->profile_ue[p * nch + c] = NAN;
     }
 }
 
 /* The static strain (µε) at the sensor of influence line G of a newton on each of the
  * np axles (positions axles behind the first) at time tt, the first axle entering at
  * t0 at speed v in the direction dir. */
-static double axles_unit_strain(const span_infl_t *in, const double *G, const double *axles, size_t np, double v,
-                                double tt, double t0, int dir, double L) {
+static double axles_unit_strain(const span_infl_t *in, const double *G, const double *axles, size_t np,
+                                double v, double tt, double t0, int dir, double L) {
   double E = 0;
   for (size_t a = 0; a < np; a++) {
     double uu = v * (tt - t0) - axles[a];
@@ -1405,9 +1455,9 @@ static double axles_unit_strain(const span_infl_t *in, const double *G, const do
 /* Stage 13, axles from the kinks: the gross-load index, the mean axle load (kN) that
  * best explains the quasi-static strain over samples [f0, f1) with the model's
  * influence lines, λ = Σ y·E / Σ E²; NAN if nothing explains it. */
-static double kink_load_index(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                              size_t n, size_t f0, size_t f1, const double *axles, size_t np, double v, double t0,
-                              int dir) {
+static double kink_load_index(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t f0, size_t f1, const double *axles, size_t np,
+                              double v, double t0, int dir) {
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   const span_infl_t *in = &x->infl[sp->number - 1];
   double sye = 0, see = 0;
@@ -1430,15 +1480,16 @@ static double kink_load_index(const sw_extractor_t *x, const sw_span_model_t *sp
  * multiple lambda of its nominal loads (bp), as a mean axle load (kN). */
 static double signature_load_index(const pattern_t *bp, double lambda) {
   double P = 0;
-  for (size_t a = 0; a < bp->n; a++) P += bp->load_N[a] / (double)bp->n;
+  for (size_t a = 0; a < bp->n; a++)
+    P += bp->load_N[a] / (double)bp->n;
   return lambda * P / 1e3;
 }
 
 /* Stage 14: the free vibration after the train leaves (f->t_leave_s): the first mode
  * fitted to every healthy channel at once — f1, damping, the mode shape, its SNR and
  * whether it is too weak to trust. */
-static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
-                           sw_passage_features_t *f) {
+static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, sw_passage_features_t *f) {
   const sw_feature_options_t *o = &x->opt;
   double Ts = 1.0 / x->rate_hz;
   size_t nch = f->n_sensors;
@@ -1447,13 +1498,15 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
   f->f1_hz = f->damping_ratio = NAN;
   f->free_snr_db = -INFINITY;
   f->free_weak = true;
-  for (size_t c = 0; c < nch; c++) f->sensor[c].mode_amp = f->sensor[c].mode_phase_rad = NAN;
+  for (size_t c = 0; c < nch; c++)
+    f->sensor[c].mode_amp = f->sensor[c].mode_phase_rad = NAN;
   if (!((double)nf * Ts >= 1.0)) return;
   /* the view strides over the channel-major buffer; when some channels are
    * faulty the healthy ones are packed side by side first */
   sw_signal_view_t view = {x->y + k0, nf, nh, 1, n, x->rate_hz};
   if (nh != nch) {
-    for (size_t q = 0; q < nh; q++) memcpy(x->kink + q * nf, x->y + chs[q] * n + k0, nf * sizeof(double));
+    for (size_t q = 0; q < nh; q++)
+      memcpy(x->kink + q * nf, x->y + chs[q] * n + k0, nf * sizeof(double));
     view = (sw_signal_view_t){x->kink, nf, nh, 1, nf, x->rate_hz};
   }
   double f1m = sp->freq_hz[0];
@@ -1506,7 +1559,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* the train by its signature: every known train's quasi-static strain fitted to
    * the record; a good fit gives the train, its speed and entry time at once; else
    * the speed and direction from the axle kinks */
-  size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0, w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
+  size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0,
+         w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
   tresult_t tr;
   template_search(x, sp, chs, nh, n, ka, kb, &tr);
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
@@ -1531,7 +1585,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
 
   /* peaks, areas, profiles, the largest deflection and the gross-load index over the
    * passage (enter − 0.2 s to leave + 0.2 s) */
-  size_t f0 = (size_t)fmax(0.0, floor((f->t_enter_s - 0.2) / Ts)), f1 = (size_t)fmin((double)n, ceil((f->t_leave_s + 0.2) / Ts));
+  size_t f0 = (size_t)fmax(0.0, floor((f->t_enter_s - 0.2) / Ts)),
+         f1 = (size_t)fmin((double)n, ceil((f->t_leave_s + 0.2) / Ts));
   strain_features(x, sp, chs, nh, n, f0, f1, np, v, t0, f);
   /* not checked: an allocation failure there leaves d_max NAN (as before the stages
    * were split out of this function) */

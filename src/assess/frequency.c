@@ -16,7 +16,8 @@ static bool has_f1(const sw_passage_features_t *p, bool weak_too) {
 
 static size_t count_f1(const sw_passage_features_t *const *p, size_t n, bool weak_too) {
   size_t k = 0;
-  for (size_t i = 0; i < n; i++) k += has_f1(p[i], weak_too);
+  for (size_t i = 0; i < n; i++)
+    k += has_f1(p[i], weak_too);
   return k;
 }
 
@@ -61,7 +62,8 @@ sw_status_t sw_frequency_summary(sw_ctx_t *ctx, const sw_passage_features_t *con
   if (nb) out->base_n = summarise(base, nb, 0, out->from_weak, v, &out->base_f1_hz, &out->base_spread_hz);
   free(v);
   if (!out->n_used)
-    return sw_fail(ctx, SW_EDATA, "frequency: none of the %zu passages has a free vibration with a frequency", nc);
+    return sw_fail(ctx, SW_EDATA, "frequency: none of the %zu passages has a free vibration with a frequency",
+                   nc);
   if (out->base_n) {
     out->change = (out->f1_hz - out->base_f1_hz) / out->base_f1_hz;
     /* standard error of a median: √(π/2) σ/√n; the baseline's scatter also stands

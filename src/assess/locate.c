@@ -26,7 +26,8 @@ static double value(const sw_passage_features_t *p, bool area, size_t k, size_t 
 static bool all_have_area(const sw_passage_features_t *const *p, size_t n) {
   for (size_t i = 0; i < n; i++) {
     bool any = false;
-    for (size_t j = 0; j < p[i]->n_sensors && !any; j++) any = isfinite(p[i]->sensor[j].area_ue_s);
+    for (size_t j = 0; j < p[i]->n_sensors && !any; j++)
+      any = isfinite(p[i]->sensor[j].area_ue_s);
     if (!any) return false;
   }
   return true;
@@ -54,18 +55,20 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
                              sw_location_t *out) {
   memset(out, 0, sizeof *out);
   if (nb < 3 || nc < 1)
-    return sw_fail(ctx, SW_EDATA, "damage location: %zu baseline and %zu current passages, expected at least 3 and 1",
-                   nb, nc);
+    return sw_fail(ctx, SW_EDATA,
+                   "damage location: %zu baseline and %zu current passages, expected at least 3 and 1", nb,
+                   nc);
   size_t n = base[0]->n_sensors, nr = base[0]->n_ref;
-  if (n > SW_LOCATE_MAX_SENSORS) return sw_fail(ctx, SW_EDATA, "damage location: %zu sensors, at most %d", n,
-                                                SW_LOCATE_MAX_SENSORS);
+  if (n > SW_LOCATE_MAX_SENSORS)
+    return sw_fail(ctx, SW_EDATA, "damage location: %zu sensors, at most %d", n, SW_LOCATE_MAX_SENSORS);
   for (size_t i = 0; i < nb + nc; i++) {
     const sw_passage_features_t *p = i < nb ? base[i] : cur[i - nb];
     if (p->n_sensors != n || p->n_ref != nr || p->span != base[0]->span)
       return sw_fail(ctx, SW_EDATA, "damage location: passage %s has another span or sensor set", p->passage);
     for (size_t j = 0; j < n; j++)
       if (strcmp(p->sensor[j].id, base[0]->sensor[j].id) != 0)
-        return sw_fail(ctx, SW_EDATA, "damage location: passage %s has its sensors in another order", p->passage);
+        return sw_fail(ctx, SW_EDATA, "damage location: passage %s has its sensors in another order",
+                       p->passage);
   }
   out->n_sensors = n;
   double B[SW_LOCATE_MAX_SENSORS], D[SW_LOCATE_MAX_SENSORS], work[SW_LOCATE_MAX_SENSORS];
@@ -97,7 +100,8 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
       B[j] = c ? s / (double)c : NAN;
       if (isfinite(B[j])) peak = fmax(peak, fabs(B[j]));
     }
-    for (size_t j = 0; j < n; j++) use[j] = isfinite(B[j]) && fabs(B[j]) >= o->min_level * peak;
+    for (size_t j = 0; j < n; j++)
+      use[j] = isfinite(B[j]) && fabs(B[j]) >= o->min_level * peak;
     for (size_t i = 0; i < nb; i++) {
       deviation(base[i], area, k, B, use, D, work);
       for (size_t j = 0; j < n; j++)
@@ -116,13 +120,15 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
     sw_location_sensor_t *r = &out->sensor[j];
     snprintf(r->id, sizeof r->id, "%s", base[0]->sensor[j].id);
     r->faulty = false;
-    for (size_t i = 0; i < nc; i++) r->faulty |= cur[i]->sensor[j].faulty;
+    for (size_t i = 0; i < nc; i++)
+      r->faulty |= cur[i]->sensor[j].faulty;
     if (cnt_b[j] < 3 || cnt_c[j] < 1) {
       r->change = r->z = r->delta_ue = NAN;
       continue;
     }
     double mb = sum_b[j] / (double)cnt_b[j];
-    double sb = sqrt(fmax(sum2_b[j] / (double)cnt_b[j] - mb * mb, 0) * (double)cnt_b[j] / (double)(cnt_b[j] - 1));
+    double sb =
+        sqrt(fmax(sum2_b[j] / (double)cnt_b[j] - mb * mb, 0) * (double)cnt_b[j] / (double)(cnt_b[j] - 1));
     double mc = sum_c[j] / (double)cnt_c[j];
     r->change = mc - mb;
     r->delta_ue = dsum[j] / (double)cnt_c[j];

@@ -17,8 +17,9 @@ static bool within(double a, double b, double share) {
   return isfinite(a) && isfinite(b) && b > 0 && fabs(a - b) <= share * b;
 }
 
-size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb, const sw_passage_features_t *const *cur,
-                         size_t nc, const sw_match_options_t *o, bool *match, size_t *n_match) {
+size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb,
+                         const sw_passage_features_t *const *cur, size_t nc, const sw_match_options_t *o,
+                         bool *match, size_t *n_match) {
   size_t matched = 0;
   for (size_t i = 0; i < nc; i++) {
     const sw_passage_features_t *c = cur[i];
@@ -27,7 +28,8 @@ size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb, co
     for (size_t j = 0; j < nb; j++) {
       const sw_passage_features_t *b = base[j];
       row[j] = c->train[0] != '\0' && strcmp(c->train, b->train) == 0 && b->span == c->span &&
-               within(c->speed_mps, b->speed_mps, o->speed_band) && within(c->load_index, b->load_index, o->load_band);
+               within(c->speed_mps, b->speed_mps, o->speed_band) &&
+               within(c->load_index, b->load_index, o->load_band);
       k += row[j];
     }
     if (k < o->min_base) {

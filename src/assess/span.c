@@ -16,8 +16,8 @@
 /* z-score from which a change of f1 is significant */
 #define F1_Z 3.0
 
-size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x, double *z,
-                         double *g, double *e) {
+size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x,
+                         double *z, double *g, double *e) {
   size_t n = 0;
   for (size_t j = 0; j < p->n_sensors; j++) {
     double v = p->profile_ue[k * p->n_sensors + j];
@@ -108,8 +108,9 @@ static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_
   d->alpha_pct = e->alpha_pct;
   d->alpha_lo_pct = e->lo_pct;
   d->alpha_hi_pct = e->hi_pct;
-  d->disagree = isfinite(d->alpha_beta.alpha_pct) && isfinite(d->alpha_strain.alpha_pct) &&
-                (d->alpha_beta.lo_pct > d->alpha_strain.hi_pct || d->alpha_strain.lo_pct > d->alpha_beta.hi_pct);
+  d->disagree =
+      isfinite(d->alpha_beta.alpha_pct) && isfinite(d->alpha_strain.alpha_pct) &&
+      (d->alpha_beta.lo_pct > d->alpha_strain.hi_pct || d->alpha_strain.lo_pct > d->alpha_beta.hi_pct);
 }
 
 /* β at every flagged sensor — against the calibration's reference for that sensor
@@ -133,7 +134,8 @@ static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
     /* the healthy mode's size at j: the median |amp| of the baseline */
     size_t k = 0;
     for (size_t i = 0; i < nb; i++)
-      if ((weak_too || !base[i]->free_weak) && j < base[i]->n_sensors && isfinite(base[i]->sensor[j].mode_amp))
+      if ((weak_too || !base[i]->free_weak) && j < base[i]->n_sensors &&
+          isfinite(base[i]->sensor[j].mode_amp))
         work[k++] = fabs(base[i]->sensor[j].mode_amp);
     amp[j] = k ? sw_median_sort(work, k) : NAN;
   }
@@ -199,7 +201,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     if (n_match[i]) mc[k++] = cur[i];
   for (size_t j = 0; j < nb; j++) {
     bool any = false;
-    for (size_t i = 0; i < nc && !any; i++) any = match[i * nb + j];
+    for (size_t i = 0; i < nc && !any; i++)
+      any = match[i * nb + j];
     if (any) mb[nmb++] = base[j];
   }
 

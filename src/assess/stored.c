@@ -17,8 +17,8 @@ static json_t *interval(double lo, double hi) {
   return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
 }
 
-json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
-                              long long rejected) {
+json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline,
+                              const sw_span_calibration_t *cal, long long rejected) {
   const sw_frequency_summary_t *fq = &a->freq;
   bool hf = a->have_frequency;
   json_t *js = json_object();
@@ -28,11 +28,11 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "calibrated", json_boolean(cal != NULL));
   if (cal) {
     const sw_model_update_t *u = &cal->update;
-    json_object_set_new(js, "model_update",
-                        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor),
-                                  "mass_kg_m", num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz),
-                                  "strain_scale", num_or_null(u->strain_scale), "shape_residual",
-                                  num_or_null(u->shape_residual)));
+    json_object_set_new(
+        js, "model_update",
+        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor), "mass_kg_m",
+                  num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz), "strain_scale",
+                  num_or_null(u->strain_scale), "shape_residual", num_or_null(u->shape_residual)));
   }
   json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
   json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
@@ -56,7 +56,8 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_t *o = json_object();
     json_object_set_new(o, "code", json_string(k->code));
     json_object_set_new(o, "name", json_string(k->name));
-    json_object_set_new(o, "quantity", json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
+    json_object_set_new(o, "quantity",
+                        json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
     json_object_set_new(o, "limit", num_or_null(k->limit));
     json_object_set_new(o, "value", num_or_null(k->value));
     json_object_set_new(o, "margin", num_or_null(k->margin));
@@ -80,9 +81,11 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
     json_object_set_new(o, "z_score", num_or_null(ls->z));
     json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
-    json_object_set_new(o, "beta_reference", d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
-    json_object_set_new(o, "beta_basis", json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
-                                                                       : "trusted free vibrations"));
+    json_object_set_new(o, "beta_reference",
+                        d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
+    json_object_set_new(o, "beta_basis",
+                        json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
+                                                      : "trusted free vibrations"));
     json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
     json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
     json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
@@ -90,9 +93,11 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
     json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
     json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
-    json_object_set_new(o, "alpha_from_strain_ci_pct", interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
+    json_object_set_new(o, "alpha_from_strain_ci_pct",
+                        interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
     json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
-    json_object_set_new(o, "beyond_calibration", json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
+    json_object_set_new(o, "beyond_calibration",
+                        json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
     json_array_append_new(jd, o);
   }
   json_object_set_new(js, "damage", jd);
@@ -162,7 +167,8 @@ static sw_status_t read_findings(sw_ctx_t *ctx, const json_t *j, sw_stored_asses
   return SW_OK;
 }
 
-sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what, sw_stored_assessment_t *out) {
+sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
+                                    sw_stored_assessment_t *out) {
   memset(out, 0, sizeof *out);
   json_error_t err;
   json_t *j = json_loads(text ? text : "", 0, &err);
@@ -176,10 +182,11 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   json_int_t schema = sv ? (json_is_integer(sv) ? json_integer_value(sv) : -1) : 1;
   if (schema < 1 || schema > SW_ASSESSMENT_SCHEMA) {
     json_decref(j);
-    return sw_fail(ctx, SW_EDATA,
-                   "the stored assessment of %s has schema %lld; this strainwatch reads schemas 1 to %d (a newer "
-                   "strainwatch wrote it)",
-                   what, (long long)schema, SW_ASSESSMENT_SCHEMA);
+    return sw_fail(
+        ctx, SW_EDATA,
+        "the stored assessment of %s has schema %lld; this strainwatch reads schemas 1 to %d (a newer "
+        "strainwatch wrote it)",
+        what, (long long)schema, SW_ASSESSMENT_SCHEMA);
   }
   out->schema = (int)schema;
   out->span = (unsigned)json_integer_value(json_object_get(j, "span"));

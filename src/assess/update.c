@@ -22,8 +22,8 @@ typedef struct train_cache {
   sw_train_model_t *t[CAL_MAX_TRAINS];
 } train_cache_t;
 
-static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t *cfg, const sw_train_library_t *lib,
-                                            const char *name) {
+static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t *cfg,
+                                            const sw_train_library_t *lib, const char *name) {
   for (size_t i = 0; i < c->n; i++)
     if (strcmp(c->name[i], name) == 0) return c->t[i];
   if (c->n == CAL_MAX_TRAINS) return NULL;
@@ -38,8 +38,8 @@ static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t 
 
 /* Static strain (µε) at the span's sensors with the train's first axle ref·L past the
  * entry bearing, travelling in direction dir: E[n_sensors]. f and u of n_dof. */
-static void static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir, double *f,
-                           double *u, double *E) {
+static void static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir,
+                           double *f, double *u, double *E) {
   memset(f, 0, sp->n_dof * sizeof *f);
   double lo = sp->x_node[0], hi = sp->x_node[sp->n_nodes - 1], L = sp->span_m;
   for (size_t a = 0; a < t->n_axles; a++) {
@@ -48,7 +48,8 @@ static void static_profile(const sw_span_model_t *sp, const sw_train_model_t *t,
     if (x >= lo && x <= hi) sw_span_add_point_load(sp, x, t->axle_load_N[a], f);
   }
   sw_span_static(sp, f, u);
-  for (size_t j = 0; j < sp->n_sensors; j++) E[j] = 1e6 * sw_span_sensor_strain(sp, j, u);
+  for (size_t j = 0; j < sp->n_sensors; j++)
+    E[j] = 1e6 * sw_span_sensor_strain(sp, j, u);
 }
 
 sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_library_t *lib, unsigned span,
@@ -57,7 +58,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
   out->strain_scale = out->strain_scale_spread = out->shape_residual = NAN;
   out->f1_measured_hz = out->f1_model_before_hz = out->f1_model_hz = NAN;
   if (span < 1 || span > cfg->bridge.spans_count)
-    return sw_fail(ctx, SW_EUSAGE, "model updating: span %u, the bridge has %u", span, cfg->bridge.spans_count);
+    return sw_fail(ctx, SW_EUSAGE, "model updating: span %u, the bridge has %u", span,
+                   cfg->bridge.spans_count);
   sw_bridge_model_t *m = NULL;
   sw_status_t st = sw_bridge_model_create(ctx, cfg, NULL, 0, &m);
   if (st) return st;
@@ -81,7 +83,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
     if (p->span != span || !p->train[0]) continue;
     const sw_train_model_t *t = cached_train(&tc, cfg, lib, p->train);
     if (!t) continue;
-    for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++) idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
+    for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++)
+      idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
     double sye = 0, see = 0, syy = 0;
     for (size_t k = 0; k < p->n_ref && k < SW_MAX_REF_POSITIONS; k++) {
       static_profile(sp, t, p->ref_pos[k], p->direction, f, u, E);
@@ -100,10 +103,11 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
   }
   out->n_passages = n;
   if (st == SW_OK && n == 0)
-    st = sw_fail(ctx, SW_EDATA,
-                 "model updating of span %u: none of the %zu baseline passages has an identified train, so its "
-                 "strain cannot be compared with the model",
-                 span, nb);
+    st = sw_fail(
+        ctx, SW_EDATA,
+        "model updating of span %u: none of the %zu baseline passages has an identified train, so its "
+        "strain cannot be compared with the model",
+        span, nb);
   if (st == SW_OK) {
     out->shape_residual = sw_median_sort(resid, n);
     out->strain_scale = sw_median_sort(scale, n);
@@ -130,8 +134,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
         snprintf(out->note, sizeof out->note,
                  "f1 from weak free vibrations only (too few trusted ones in the baseline)");
     } else {
-      snprintf(out->note, sizeof out->note, "mass kept: fewer than %d baseline passages gave a first frequency",
-               CAL_MIN_F1);
+      snprintf(out->note, sizeof out->note,
+               "mass kept: fewer than %d baseline passages gave a first frequency", CAL_MIN_F1);
     }
   }
   if (st == SW_OK) {
@@ -141,7 +145,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
     cs->mass_kg_m = out->mass_kg_m;
     cs->has_mass = true;
   }
-  for (size_t i = 0; i < tc.n; i++) sw_train_destroy(tc.t[i]);
+  for (size_t i = 0; i < tc.n; i++)
+    sw_train_destroy(tc.t[i]);
   free(f);
   free(u);
   free(E);
@@ -157,4 +162,3 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
   sw_bridge_model_destroy(m);
   return SW_OK;
 }
-

@@ -37,7 +37,8 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
     case 'b': baseline = optarg; break;
     case 's':
       only_span = strtol(optarg, &end, 10);
-      if (*end || only_span < 1) return cli_usage_error(g, "calibrate", "--span %s: expected a span number", optarg);
+      if (*end || only_span < 1)
+        return cli_usage_error(g, "calibrate", "--span %s: expected a span number", optarg);
       break;
     case 'j':
       jobs = strtol(optarg, &end, 10);

@@ -6,9 +6,8 @@
 #include "cli.h"
 
 int cli_cmd_config(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
+  static const struct option opts[] = {
+      {"config", required_argument, NULL, 'c'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL;
   int c;
   opterr = 0;

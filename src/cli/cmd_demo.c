@@ -14,9 +14,8 @@
 #define DEMO_PATH_MAX 4096
 
 int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"output", required_argument, NULL, 'o'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
+  static const struct option opts[] = {
+      {"output", required_argument, NULL, 'o'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
   const char *out = "strainwatch-demo";
   int c;
   opterr = 0;

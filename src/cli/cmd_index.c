@@ -39,7 +39,8 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
   }
   if (optind < argc) return cli_extra_argument(g, "index", argv[optind]);
   if (!line_path) return cli_usage_error(g, "index", "-l LINE is required (the line file)");
-  if (!adir) return cli_usage_error(g, "index", "-a ARCHIVE_DIR is required (the folder of the span archives)");
+  if (!adir)
+    return cli_usage_error(g, "index", "-a ARCHIVE_DIR is required (the folder of the span archives)");
   if (!out) return cli_usage_error(g, "index", "-o DIR is required");
   sw_index_options_t o;
   sw_index_options_init(&o);

@@ -13,7 +13,8 @@
 
 static json_t *array_of(const double *v, size_t n, size_t stride) {
   json_t *a = json_array();
-  for (size_t i = 0; i < n; i++) json_array_append_new(a, json_real(v[i * stride]));
+  for (size_t i = 0; i < n; i++)
+    json_array_append_new(a, json_real(v[i * stride]));
   return a;
 }
 
@@ -50,7 +51,8 @@ static json_t *modes_json(const sw_bridge_model_t *m) {
       json_object_set_new(jm, "mode", json_integer((json_int_t)(r + 1)));
       json_object_set_new(jm, "frequency_hz", json_real(s->freq_hz[r]));
       json_object_set_new(jm, "shape_at_sensors_m", array_of(s->mode_disp + r, s->n_sensors, s->n_modes));
-      json_object_set_new(jm, "strain_shape_at_sensors", array_of(s->mode_strain + r, s->n_sensors, s->n_modes));
+      json_object_set_new(jm, "strain_shape_at_sensors",
+                          array_of(s->mode_strain + r, s->n_sensors, s->n_modes));
       json_array_append_new(modes, jm);
     }
     json_object_set_new(js, "modes", modes);
@@ -63,7 +65,8 @@ static json_t *modes_json(const sw_bridge_model_t *m) {
 
 static double max_abs(const double *v, size_t n, size_t stride) {
   double m = 0;
-  for (size_t i = 0; i < n; i++) m = fmax(m, fabs(v[i * stride]));
+  for (size_t i = 0; i < n; i++)
+    m = fmax(m, fabs(v[i * stride]));
   return m > 0 ? m : 1;
 }
 
@@ -73,23 +76,27 @@ static void modes_text(const sw_bridge_model_t *m, FILE *f) {
     const sw_span_model_t *s = &m->spans[i];
     fprintf(f, "\nspan %u: calculation span %.3f m, girder %.3f m, fixed bearing at the %s\n", s->number,
             s->span_m, s->length_m, s->fixed_at_start ? "start" : "end");
-    fprintf(f, "  EI %.4e N m^2 (stiffness factor %.4g), mass %.6g kg/m, damping %.3g %%\n", s->healthy.EI_Nm2,
-            s->stiffness_factor, s->mass_kg_m, 100 * s->damping_ratio);
+    fprintf(f, "  EI %.4e N m^2 (stiffness factor %.4g), mass %.6g kg/m, damping %.3g %%\n",
+            s->healthy.EI_Nm2, s->stiffness_factor, s->mass_kg_m, 100 * s->damping_ratio);
     fprintf(f, "  neutral axis %.4f m above the soffit (bottom fibre %.4f m), %zu elements\n",
             s->healthy.z_na_m, s->healthy.bottom_fibre_m, s->n_elem);
     fprintf(f, "  mode  frequency (Hz)\n");
-    for (size_t r = 0; r < s->n_modes; r++) fprintf(f, "  %4zu  %12.4f\n", r + 1, s->freq_hz[r]);
+    for (size_t r = 0; r < s->n_modes; r++)
+      fprintf(f, "  %4zu  %12.4f\n", r + 1, s->freq_hz[r]);
     if (!s->n_sensors) continue;
     size_t nm = s->n_modes < TEXT_SHAPE_MODES ? s->n_modes : TEXT_SHAPE_MODES;
     fprintf(f, "  mode shapes at the sensors, each scaled to a largest value of 1:\n  %-8s %8s", "sensor",
             "x (m)");
-    for (size_t r = 0; r < nm; r++) fprintf(f, "   phi%zu  ", r + 1);
-    for (size_t r = 0; r < nm; r++) fprintf(f, "   eps%zu  ", r + 1);
+    for (size_t r = 0; r < nm; r++)
+      fprintf(f, "   phi%zu  ", r + 1);
+    for (size_t r = 0; r < nm; r++)
+      fprintf(f, "   eps%zu  ", r + 1);
     fputc('\n', f);
     for (size_t j = 0; j < s->n_sensors; j++) {
       fprintf(f, "  %-8s %8.3f", s->sensors[j]->id, s->sensors[j]->x_fixed_m);
       for (size_t r = 0; r < nm; r++)
-        fprintf(f, " %8.4f ", s->mode_disp[j * s->n_modes + r] / max_abs(s->mode_disp + r, s->n_sensors, s->n_modes));
+        fprintf(f, " %8.4f ",
+                s->mode_disp[j * s->n_modes + r] / max_abs(s->mode_disp + r, s->n_sensors, s->n_modes));
       for (size_t r = 0; r < nm; r++)
         fprintf(f, " %8.4f ",
                 s->mode_strain[j * s->n_modes + r] / max_abs(s->mode_strain + r, s->n_sensors, s->n_modes));

@@ -16,20 +16,14 @@
 #include "sw_render.h"
 
 int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
-                                       {"archive", required_argument, NULL, 'a'},
-                                       {"period", required_argument, NULL, 'p'},
-                                       {"baseline", required_argument, NULL, 'b'},
-                                       {"output", required_argument, NULL, 'o'},
-                                       {"span", required_argument, NULL, 's'},
-                                       {"dpi", required_argument, NULL, 'd'},
-                                       {"render-threads", required_argument, NULL, 't'},
-                                       {"template", required_argument, NULL, 'T'},
-                                       {"lang", required_argument, NULL, 'L'},
-                                       {"page-dpi", required_argument, NULL, 'P'},
-                                       {"no-index", no_argument, NULL, 'N'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
+  static const struct option opts[] = {
+      {"config", required_argument, NULL, 'c'},   {"archive", required_argument, NULL, 'a'},
+      {"period", required_argument, NULL, 'p'},   {"baseline", required_argument, NULL, 'b'},
+      {"output", required_argument, NULL, 'o'},   {"span", required_argument, NULL, 's'},
+      {"dpi", required_argument, NULL, 'd'},      {"render-threads", required_argument, NULL, 't'},
+      {"template", required_argument, NULL, 'T'}, {"lang", required_argument, NULL, 'L'},
+      {"page-dpi", required_argument, NULL, 'P'}, {"no-index", no_argument, NULL, 'N'},
+      {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *archive = NULL, *period = NULL, *baseline = NULL, *out = NULL;
   const char *tmpl_path = NULL, *lang = NULL;
   long only_span = 0, dpi = 150, threads = 1, page_dpi = 100;
@@ -46,11 +40,13 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     case 'o': out = optarg; break;
     case 's':
       only_span = strtol(optarg, &end, 10);
-      if (*end || only_span < 1) return cli_usage_error(g, "report", "--span %s: expected a span number", optarg);
+      if (*end || only_span < 1)
+        return cli_usage_error(g, "report", "--span %s: expected a span number", optarg);
       break;
     case 'd':
       dpi = strtol(optarg, &end, 10);
-      if (*end || dpi < 50 || dpi > 600) return cli_usage_error(g, "report", "--dpi %s: expected 50 to 600", optarg);
+      if (*end || dpi < 50 || dpi > 600)
+        return cli_usage_error(g, "report", "--dpi %s: expected 50 to 600", optarg);
       break;
     case 't':
       threads = strtol(optarg, &end, 10);
@@ -70,24 +66,25 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "report", "--page-dpi %s: expected 30 to 600", optarg);
       break;
     case 'h':
-      printf("usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
-             "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
-             "                          [--page-dpi D] [--no-index]\n"
-             "       (-c, -a, -o are also --config, --archive, --output)\n"
-             "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
-             "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
-             "history and free-vibration spectrum of the period's median passage (its record file\n"
-             "read again), deflection from strain, peak-strain envelope, degradation map, strain\n"
-             "mode shapes, the calibration curve of each finding, the trends over the periods, as\n"
-             "PNG (1600x1000 at --dpi, default 150) and vector PDF, and the 3-D girder\n"
-             "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1), and the\n"
-             "paged condition report laid out from a template with those figures: report.pdf\n"
-             "(A4, vector charts) and page-1.png ... (--page-dpi, default 100). The template\n"
-             "is the built-in one of --lang (default en; zh-CN: Chinese) or --template FILE\n"
-             "(format: templates/README.md). The folder appears complete or not at all.\n"
-             "Then the bridge's overview DIR/<bridge>/index.json and index.pdf, the latest\n"
-             "condition of every span in the archive; --no-index leaves it out (a line run with\n"
-             "an archive per span builds the overviews with 'strainwatch index').\n");
+      printf(
+          "usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
+          "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
+          "                          [--page-dpi D] [--no-index]\n"
+          "       (-c, -a, -o are also --config, --archive, --output)\n"
+          "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
+          "and writes its figures to DIR/<bridge>/span-<n>/<ID>/: assessment.json, the strain\n"
+          "history and free-vibration spectrum of the period's median passage (its record file\n"
+          "read again), deflection from strain, peak-strain envelope, degradation map, strain\n"
+          "mode shapes, the calibration curve of each finding, the trends over the periods, as\n"
+          "PNG (1600x1000 at --dpi, default 150) and vector PDF, and the 3-D girder\n"
+          "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1), and the\n"
+          "paged condition report laid out from a template with those figures: report.pdf\n"
+          "(A4, vector charts) and page-1.png ... (--page-dpi, default 100). The template\n"
+          "is the built-in one of --lang (default en; zh-CN: Chinese) or --template FILE\n"
+          "(format: templates/README.md). The folder appears complete or not at all.\n"
+          "Then the bridge's overview DIR/<bridge>/index.json and index.pdf, the latest\n"
+          "condition of every span in the archive; --no-index leaves it out (a line run with\n"
+          "an archive per span builds the overviews with 'strainwatch index').\n");
       return 0;
     default: return cli_option_error(g, "report", c, argv);
     }
@@ -105,7 +102,8 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
   sw_report_options_t o;
   sw_report_options_init(&o);
   o.config_path = cfg_path, o.archive = archive, o.period = period, o.baseline = baseline, o.out_dir = out;
-  o.span = only_span > UINT_MAX ? UINT_MAX : (unsigned)only_span, o.dpi = (int)dpi, o.page_dpi = (int)page_dpi;
+  o.span = only_span > UINT_MAX ? UINT_MAX : (unsigned)only_span, o.dpi = (int)dpi,
+  o.page_dpi = (int)page_dpi;
   o.template_path = tmpl_path, o.lang = lang, o.index = with_index, o.out = stdout;
   sw_status_t st = sw_pipeline_report(&g->ctx, &o, NULL);
   return st == SW_OK ? 0 : cli_fail(g, st);

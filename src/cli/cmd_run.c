@@ -74,11 +74,13 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
     }
   }
   if (optind < argc) return cli_extra_argument(g, "run", argv[optind]);
-  if (!archive) return cli_usage_error(g, "run", line_path ? "-a ARCHIVE_DIR is required" : "-a ARCHIVE is required");
+  if (!archive)
+    return cli_usage_error(g, "run", line_path ? "-a ARCHIVE_DIR is required" : "-a ARCHIVE is required");
   if (!inbox) return cli_usage_error(g, "run", "--inbox DIR is required");
   if (!out) return cli_usage_error(g, "run", "-o DIR is required");
   if (line_path && cfg_path)
-    return cli_usage_error(g, "run", "--line and -c: give one (the line file names each bridge's configuration)");
+    return cli_usage_error(g, "run",
+                           "--line and -c: give one (the line file names each bridge's configuration)");
   if (!line_path && shard_s)
     return cli_usage_error(g, "run", "--shard needs --line (each span then has an archive of its own)");
   if (access(inbox, R_OK) != 0)

@@ -47,8 +47,22 @@ static void usage_text(void) {
 }
 
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
-  enum { O_PERIOD = 256, O_PASSAGES, O_SEED, O_TRAIN, O_SPEED, O_LOAD, O_DAMAGE, O_NOISE, O_IRR, O_DRIFT, O_TRUTH,
-         O_FORMAT, O_JOBS, O_OFFSET };
+  enum {
+    O_PERIOD = 256,
+    O_PASSAGES,
+    O_SEED,
+    O_TRAIN,
+    O_SPEED,
+    O_LOAD,
+    O_DAMAGE,
+    O_NOISE,
+    O_IRR,
+    O_DRIFT,
+    O_TRUTH,
+    O_FORMAT,
+    O_JOBS,
+    O_OFFSET
+  };
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
                                        {"output", required_argument, NULL, 'o'},
                                        {"period", required_argument, NULL, O_PERIOD},
@@ -120,7 +134,8 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
       break;
     case O_OFFSET:
       if (parse_double(optarg, &offset) || offset < 0 || offset > 1e4)
-        return cli_usage_error(g, "simulate", "--offset %s: expected an offset spread in microstrain >= 0", optarg);
+        return cli_usage_error(g, "simulate", "--offset %s: expected an offset spread in microstrain >= 0",
+                               optarg);
       break;
     case O_IRR: irr = optarg; break;
     case O_TRUTH: truth = 1; break;

@@ -20,18 +20,20 @@ static const cli_command_t commands[] = {
      "[-c CONFIG] -o DIR [--period ID] [--passages N] [--seed S] [--train NAME] [--speed MPS]\n"
      "             [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE] [--irregularity SPECTRUM|none]\n"
      "             [--drift UE] [--offset UE] [--truth] [--format csv|hdf5] [--jobs N]",
-     "simulate train passages and write strain records as a monitoring system would", cli_cmd_simulate,
-     NULL},
-    {"ingest", "[-c CONFIG] -a ARCHIVE [--jobs N] PATH...", "validate records, extract features, store them", cli_cmd_ingest,
-     NULL},
+     "simulate train passages and write strain records as a monitoring system would", cli_cmd_simulate, NULL},
+    {"ingest", "[-c CONFIG] -a ARCHIVE [--jobs N] PATH...", "validate records, extract features, store them",
+     cli_cmd_ingest, NULL},
     {"calibrate", "[-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]",
      "model updating to the healthy baseline and the degradation curve beta(alpha)", cli_cmd_calibrate, NULL},
     {"assess", "[-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]",
      "assess each span for a monitoring period", cli_cmd_assess, NULL},
-    {"report", "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N] [--dpi D]\n"
+    {"report",
+     "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N] [--dpi D]\n"
      "             [--render-threads N] [--template FILE | --lang en|zh-CN] [--page-dpi D] [--no-index]",
-     "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON", cli_cmd_report, NULL},
-    {"run", "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
+     "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON",
+     cli_cmd_report, NULL},
+    {"run",
+     "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
      "             | --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]",
      "the nightly job: ingest what is new, calibrate, assess, report", cli_cmd_run, NULL},
     {"index", "--line LINE -a ARCHIVE_DIR -o DIR",
@@ -169,7 +171,8 @@ int cli_check_request(cli_globals_t *g, const char *command, const char *period,
       (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
     return cli_usage_error(g, command, "%s", g->ctx.msg);
   FILE *probe = fopen(archive, "rb");
-  if (!probe) return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
+  if (!probe)
+    return cli_fail(g, sw_fail(&g->ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", archive));
   fclose(probe);
   return 0;
 }

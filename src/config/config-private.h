@@ -36,7 +36,7 @@ typedef struct sw_yaml_index {
  * message on a syntax error, an alias, a nesting deeper than SW_YAML_MAX_DEPTH, a list
  * longer than SW_YAML_MAX_ENTRIES or more than SW_YAML_MAX_NODES nodes. */
 sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
-                                sw_yaml_index_t *idx);
+                                    sw_yaml_index_t *idx);
 void config_yaml_index_free(sw_yaml_index_t *idx);
 /* The entry for a path, or NULL. */
 const sw_yaml_entry_t *config_yaml_index_find(const sw_yaml_index_t *idx, const char *path);
@@ -45,18 +45,19 @@ const sw_yaml_entry_t *config_yaml_index_find(const sw_yaml_index_t *idx, const 
  * libcyaml 1.3 takes "31.5 m" as 31.5 and "2.5" as the whole number 2 without a word.
  * Fails with SW_ECONFIG at the scalar's position. */
 sw_status_t config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
-                                    const sw_yaml_index_t *idx);
+                                 const sw_yaml_index_t *idx);
 
 /* Fills documented defaults for what the file left out and checks every value;
  * failures are SW_ECONFIG with "LABEL:LINE:COLUMN: path: message". */
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx);
 
 /* Checks a line file's names and inbox subfolders. */
-sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label);
+sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx,
+                                 const char *label);
 
 /* Checks the train library (same rules as a configuration's custom trains). */
 sw_status_t config_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
-                                      const char *label);
+                                          const char *label);
 
 /* The configuration's schema, the top mapping's fields (config.c): what the loader
  * reads, and what "config show" (write.c) writes, in this order. */

@@ -7,15 +7,11 @@
 
 #include "config-private.h"
 
-const cyaml_strval_t config_bearing_sv[2] = {{"fixed", SW_BEARING_FIXED},
-                                             {"sliding", SW_BEARING_SLIDING}};
-const cyaml_strval_t config_role_sv[4] = {{"top", SW_PLATE_TOP},
-                                          {"web", SW_PLATE_WEB},
-                                          {"bottom", SW_PLATE_BOTTOM},
-                                          {"other", SW_PLATE_OTHER}};
+const cyaml_strval_t config_bearing_sv[2] = {{"fixed", SW_BEARING_FIXED}, {"sliding", SW_BEARING_SLIDING}};
+const cyaml_strval_t config_role_sv[4] = {
+    {"top", SW_PLATE_TOP}, {"web", SW_PLATE_WEB}, {"bottom", SW_PLATE_BOTTOM}, {"other", SW_PLATE_OTHER}};
 const cyaml_strval_t config_track_sv[1] = {{"crts3", SW_TRACK_CRTS3}};
-const cyaml_strval_t config_contact_sv[2] = {{"elastic", SW_CONTACT_ELASTIC},
-                                             {"rigid", SW_CONTACT_RIGID}};
+const cyaml_strval_t config_contact_sv[2] = {{"elastic", SW_CONTACT_ELASTIC}, {"rigid", SW_CONTACT_RIGID}};
 const cyaml_strval_t config_spectrum_sv[4] = {{"tbt3352", SW_SPECTRUM_TBT3352},
                                               {"german-low", SW_SPECTRUM_GERMAN_LOW},
                                               {"german-high", SW_SPECTRUM_GERMAN_HIGH},
@@ -32,9 +28,9 @@ const char *config_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
 #define NSV(a) (sizeof(a) / sizeof((a)[0]))
 #define REQ CYAML_FLAG_DEFAULT
 #define OPT CYAML_FLAG_OPTIONAL
-#define STR(key, flags, type, member) \
+#define STR(key, flags, type, member)                                                                        \
   CYAML_FIELD_STRING_PTR(key, (flags) | CYAML_FLAG_POINTER, type, member, 0, 256)
-#define ENUMF(key, flags, type, member, sv) \
+#define ENUMF(key, flags, type, member, sv)                                                                  \
   CYAML_FIELD_ENUM(key, (flags) | CYAML_FLAG_STRICT, type, member, sv, NSV(sv))
 /* Loading ignores it; "config show" (write.c) writes these mappings and sequences on
  * one line, {key: value, ...} and [a, b]. */
@@ -58,16 +54,14 @@ static const cyaml_schema_field_t plate_fields[] = {
     CYAML_FIELD_FLOAT("z_m", REQ, sw_cfg_plate_t, z_m),
     CYAML_FIELD_FLOAT("E_Pa", REQ, sw_cfg_plate_t, E_Pa),
     CYAML_FIELD_END};
-static const cyaml_schema_value_t plate_schema = {
-    CYAML_VALUE_MAPPING(FLOW, sw_cfg_plate_t, plate_fields)};
+static const cyaml_schema_value_t plate_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_plate_t, plate_fields)};
 
 static const cyaml_schema_field_t section_fields[] = {
     CYAML_FIELD_SEQUENCE("plates", CYAML_FLAG_POINTER, sw_cfg_section_t, plates, &plate_schema, 1,
                          MAX_PLATES),
     CYAML_FIELD_FLOAT("mass_kg_m", REQ, sw_cfg_section_t, mass_kg_m),
     CYAML_FIELD_FLOAT("damping_ratio", REQ, sw_cfg_section_t, damping_ratio),
-    CYAML_FIELD_FLOAT("stiffness_factor", OPT, sw_cfg_section_t, stiffness_factor),
-    CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("stiffness_factor", OPT, sw_cfg_section_t, stiffness_factor), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t bearings_fields[] = {
     ENUMF("start", REQ, sw_cfg_bearings_t, start, config_bearing_sv),
@@ -88,8 +82,7 @@ static const cyaml_schema_field_t bridge_fields[] = {
     STR("name", REQ, sw_cfg_bridge_t, name),
     CYAML_FIELD_FLOAT("joint_gap_m", OPT, sw_cfg_bridge_t, joint_gap_m),
     CYAML_FIELD_MAPPING("section", REQ, sw_cfg_bridge_t, section, section_fields),
-    CYAML_FIELD_SEQUENCE("spans", CYAML_FLAG_POINTER, sw_cfg_bridge_t, spans, &span_schema, 1,
-                         MAX_SPANS),
+    CYAML_FIELD_SEQUENCE("spans", CYAML_FLAG_POINTER, sw_cfg_bridge_t, spans, &span_schema, 1, MAX_SPANS),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t sensor_fields[] = {
@@ -99,17 +92,13 @@ static const cyaml_schema_field_t sensor_fields[] = {
     STR("fibre", OPT, sw_cfg_sensor_t, fibre),
     CYAML_FIELD_FLOAT("gauge_m", OPT, sw_cfg_sensor_t, gauge_m),
     CYAML_FIELD_END};
-static const cyaml_schema_value_t sensor_schema = {
-    CYAML_VALUE_MAPPING(FLOW, sw_cfg_sensor_t, sensor_fields)};
+static const cyaml_schema_value_t sensor_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_sensor_t, sensor_fields)};
 
 static const cyaml_schema_field_t damage_fields[] = {
-    CYAML_FIELD_UINT("span", REQ, sw_cfg_damage_t, span),
-    CYAML_FIELD_FLOAT("x_m", REQ, sw_cfg_damage_t, x_m),
+    CYAML_FIELD_UINT("span", REQ, sw_cfg_damage_t, span), CYAML_FIELD_FLOAT("x_m", REQ, sw_cfg_damage_t, x_m),
     CYAML_FIELD_FLOAT("length_m", REQ, sw_cfg_damage_t, length_m),
-    CYAML_FIELD_FLOAT("alpha", REQ, sw_cfg_damage_t, alpha),
-    CYAML_FIELD_END};
-static const cyaml_schema_value_t damage_schema = {
-    CYAML_VALUE_MAPPING(FLOW, sw_cfg_damage_t, damage_fields)};
+    CYAML_FIELD_FLOAT("alpha", REQ, sw_cfg_damage_t, alpha), CYAML_FIELD_END};
+static const cyaml_schema_value_t damage_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_damage_t, damage_fields)};
 
 static const cyaml_schema_field_t mesh_fields[] = {
     CYAML_FIELD_FLOAT("max_element_m", OPT, sw_cfg_mesh_t, max_element_m),
@@ -122,12 +111,12 @@ static const cyaml_schema_value_t share_schema = {
     CYAML_VALUE_MAPPING(FLOW, sw_cfg_train_share_t, share_fields)};
 
 static const cyaml_schema_field_t traffic_fields[] = {
-    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_cfg_traffic_t, trains, &share_schema,
-                         1, MAX_SHARES),
+    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_cfg_traffic_t, trains, &share_schema, 1,
+                         MAX_SHARES),
     CYAML_FIELD_FLOAT("speed_min_mps", OPT, sw_cfg_traffic_t, speed_min_mps),
     CYAML_FIELD_FLOAT("speed_max_mps", OPT, sw_cfg_traffic_t, speed_max_mps),
-    CYAML_FIELD_SEQUENCE("loads", CYAML_FLAG_POINTER | OPT, sw_cfg_traffic_t, loads, &share_schema,
-                         1, MAX_SHARES),
+    CYAML_FIELD_SEQUENCE("loads", CYAML_FLAG_POINTER | OPT, sw_cfg_traffic_t, loads, &share_schema, 1,
+                         MAX_SHARES),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t track_fields[] = {
@@ -137,8 +126,7 @@ static const cyaml_schema_field_t track_fields[] = {
 static const cyaml_schema_field_t irregularity_fields[] = {
     ENUMF("spectrum", OPT, sw_cfg_irregularity_t, spectrum, config_spectrum_sv),
     CYAML_FIELD_FLOAT("min_wavelength_m", OPT, sw_cfg_irregularity_t, min_wavelength_m),
-    CYAML_FIELD_FLOAT("max_wavelength_m", OPT, sw_cfg_irregularity_t, max_wavelength_m),
-    CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("max_wavelength_m", OPT, sw_cfg_irregularity_t, max_wavelength_m), CYAML_FIELD_END};
 
 static const cyaml_schema_field_t records_fields[] = {
     CYAML_FIELD_FLOAT("rate_hz", OPT, sw_cfg_records_t, rate_hz),
@@ -147,7 +135,8 @@ static const cyaml_schema_field_t records_fields[] = {
     CYAML_FIELD_FLOAT("noise_ue", OPT, sw_cfg_records_t, noise_ue),
     CYAML_FIELD_FLOAT("drift_ue", OPT, sw_cfg_records_t, drift_ue),
     CYAML_FIELD_FLOAT("offset_ue", OPT, sw_cfg_records_t, offset_ue),
-    STR("dialect", OPT, sw_cfg_records_t, dialect), CYAML_FIELD_END};
+    STR("dialect", OPT, sw_cfg_records_t, dialect),
+    CYAML_FIELD_END};
 
 static const cyaml_schema_field_t simulation_fields[] = {
     CYAML_FIELD_FLOAT("step_s", OPT, sw_cfg_simulation_t, step_s),
@@ -160,7 +149,8 @@ static const cyaml_schema_field_t calibration_fields[] = {
     CYAML_FIELD_FLOAT("alpha_step_pct", OPT, sw_cfg_calibration_t, alpha_step_pct),
     CYAML_FIELD_FLOAT("zone_length_m", OPT, sw_cfg_calibration_t, zone_length_m),
     CYAML_FIELD_UINT("fit_degree", OPT, sw_cfg_calibration_t, fit_degree),
-    CYAML_FIELD_FLOAT("model_sigma_pct", OPT, sw_cfg_calibration_t, model_sigma_pct), CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("model_sigma_pct", OPT, sw_cfg_calibration_t, model_sigma_pct),
+    CYAML_FIELD_END};
 
 static const cyaml_schema_field_t assessment_fields[] = {
     ENUMF("period", OPT, sw_cfg_assessment_t, period, config_period_sv),
@@ -170,7 +160,6 @@ static const cyaml_schema_field_t assessment_fields[] = {
     STR("baseline", OPT, sw_cfg_assessment_t, baseline),
     CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
     CYAML_FIELD_END};
-
 
 static const cyaml_schema_value_t float_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
 
@@ -191,12 +180,13 @@ static const cyaml_schema_value_t suspension_schema = {
 static const cyaml_schema_field_t car_fields[] = {
     STR("name", OPT, sw_cfg_car_t, name),
     CYAML_FIELD_FLOAT("length_m", REQ, sw_cfg_car_t, length_m),
-    CYAML_FIELD_SEQUENCE("axles_m", CYAML_FLAG_POINTER | FLOW, sw_cfg_car_t, axles_m, &float_entry, 1, MAX_AXLES),
+    CYAML_FIELD_SEQUENCE("axles_m", CYAML_FLAG_POINTER | FLOW, sw_cfg_car_t, axles_m, &float_entry, 1,
+                         MAX_AXLES),
     CYAML_FIELD_FLOAT("curb_kg", OPT, sw_cfg_car_t, curb_kg),
     CYAML_FIELD_UINT("seats", OPT, sw_cfg_car_t, seats),
     STR("suspension", OPT, sw_cfg_car_t, suspension),
-    CYAML_FIELD_SEQUENCE("axle_loads_N", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_car_t, axle_loads_N, &float_entry,
-                         1, MAX_AXLES),
+    CYAML_FIELD_SEQUENCE("axle_loads_N", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_car_t, axle_loads_N,
+                         &float_entry, 1, MAX_AXLES),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t car_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_car_t, car_fields)};
 
@@ -223,13 +213,18 @@ static const cyaml_schema_field_t hslm_fields[] = {
     CYAML_FIELD_UINT("coaches", REQ, sw_cfg_hslm_t, coaches),
     CYAML_FIELD_FLOAT("coach_m", REQ, sw_cfg_hslm_t, coach_m),
     CYAML_FIELD_FLOAT("bogie_axle_m", REQ, sw_cfg_hslm_t, bogie_axle_m),
-    CYAML_FIELD_FLOAT("axle_kN", REQ, sw_cfg_hslm_t, axle_kN), CYAML_FIELD_END};
-static const cyaml_schema_value_t hslm_schema = {CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_hslm_t, hslm_fields)};
+    CYAML_FIELD_FLOAT("axle_kN", REQ, sw_cfg_hslm_t, axle_kN),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t hslm_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_hslm_t, hslm_fields)};
 
 static const cyaml_schema_field_t library_fields[] = {
-    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER, sw_train_library_t, trains, &train_schema, 1, MAX_SHARES),
-    CYAML_FIELD_SEQUENCE("hslm", CYAML_FLAG_POINTER | OPT, sw_train_library_t, hslm, &hslm_schema, 1, MAX_SHARES),
-    CYAML_FIELD_STRING_PTR("hslm_source", OPT | CYAML_FLAG_POINTER, sw_train_library_t, hslm_source, 0, 4096), CYAML_FIELD_END};
+    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER, sw_train_library_t, trains, &train_schema, 1,
+                         MAX_SHARES),
+    CYAML_FIELD_SEQUENCE("hslm", CYAML_FLAG_POINTER | OPT, sw_train_library_t, hslm, &hslm_schema, 1,
+                         MAX_SHARES),
+    CYAML_FIELD_STRING_PTR("hslm_source", OPT | CYAML_FLAG_POINTER, sw_train_library_t, hslm_source, 0, 4096),
+    CYAML_FIELD_END};
 static const cyaml_schema_value_t library_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_train_library_t, library_fields)};
 
@@ -237,16 +232,19 @@ static const cyaml_strval_t unit_sv[] = {{"microstrain", SW_CFG_UNIT_MICROSTRAIN
                                          {"strain", SW_CFG_UNIT_STRAIN},
                                          {"nanostrain", SW_CFG_UNIT_NANOSTRAIN}};
 
-static const cyaml_schema_field_t column_fields[] = {
-    STR("column", REQ, sw_cfg_column_t, column), STR("sensor", REQ, sw_cfg_column_t, sensor), CYAML_FIELD_END};
-static const cyaml_schema_value_t column_schema = {
-    CYAML_VALUE_MAPPING(FLOW, sw_cfg_column_t, column_fields)};
+static const cyaml_schema_field_t column_fields[] = {STR("column", REQ, sw_cfg_column_t, column),
+                                                     STR("sensor", REQ, sw_cfg_column_t, sensor),
+                                                     CYAML_FIELD_END};
+static const cyaml_schema_value_t column_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_column_t, column_fields)};
 
-static const cyaml_schema_field_t keys_fields[] = {
-    STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc), STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
-    STR("train", OPT, sw_cfg_dialect_keys_t, train),         STR("speed_mps", OPT, sw_cfg_dialect_keys_t, speed_mps),
-    STR("span", OPT, sw_cfg_dialect_keys_t, span),           STR("rate_hz", OPT, sw_cfg_dialect_keys_t, rate_hz),
-    STR("bridge", OPT, sw_cfg_dialect_keys_t, bridge),       CYAML_FIELD_END};
+static const cyaml_schema_field_t keys_fields[] = {STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc),
+                                                   STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
+                                                   STR("train", OPT, sw_cfg_dialect_keys_t, train),
+                                                   STR("speed_mps", OPT, sw_cfg_dialect_keys_t, speed_mps),
+                                                   STR("span", OPT, sw_cfg_dialect_keys_t, span),
+                                                   STR("rate_hz", OPT, sw_cfg_dialect_keys_t, rate_hz),
+                                                   STR("bridge", OPT, sw_cfg_dialect_keys_t, bridge),
+                                                   CYAML_FIELD_END};
 
 static const cyaml_schema_field_t dialect_fields[] = {
     STR("name", REQ, sw_cfg_dialect_t, name),
@@ -272,8 +270,8 @@ static const cyaml_schema_value_t dialect_schema = {
 /* Every table's order is also the order "config show" writes the keys in. */
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
-    CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema,
-                         0, MAX_SENSORS),
+    CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema, 0,
+                         MAX_SENSORS),
     CYAML_FIELD_SEQUENCE("damage", CYAML_FLAG_POINTER | OPT, sw_config_t, damage, &damage_schema, 0,
                          MAX_DAMAGE),
     CYAML_FIELD_MAPPING("mesh", OPT, sw_config_t, mesh, mesh_fields),
@@ -282,7 +280,8 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("irregularity", OPT, sw_config_t, irregularity, irregularity_fields),
     CYAML_FIELD_MAPPING("records", OPT, sw_config_t, records, records_fields),
     CYAML_FIELD_MAPPING("simulation", OPT, sw_config_t, simulation, simulation_fields),
-    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_config_t, trains, &train_schema, 1, MAX_SHARES),
+    CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_config_t, trains, &train_schema, 1,
+                         MAX_SHARES),
     CYAML_FIELD_SEQUENCE("dialects", CYAML_FLAG_POINTER | OPT, sw_config_t, dialects, &dialect_schema, 1,
                          MAX_SHARES),
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
@@ -434,8 +433,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
   size_t plen = 0;
   for (size_t i = nbt; i-- > first;) {
     int w = bt[i].is_entry ? snprintf(path + plen, sizeof path - plen, "[%s]", bt[i].name)
-                           : snprintf(path + plen, sizeof path - plen, "%s%s", plen ? "." : "",
-                                      bt[i].name);
+                           : snprintf(path + plen, sizeof path - plen, "%s%s", plen ? "." : "", bt[i].name);
     if (w < 0 || (size_t)w >= sizeof path - plen) break;
     plen += (size_t)w;
   }
@@ -484,14 +482,15 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
     const sw_yaml_entry_t *e = config_yaml_index_find(idx, path), *rep = e;
     if (e) {
       const sw_yaml_entry_t *begin = idx->entries, *end = idx->entries + idx->count;
-      while (e > begin && strcmp(e[-1].path, path) == 0) e--;
+      while (e > begin && strcmp(e[-1].path, path) == 0)
+        e--;
       for (; e < end && strcmp(e->path, path) == 0; e++)
         if (e->key.line > rep->key.line || (e->key.line == rep->key.line && e->key.column > rep->key.column))
           rep = e;
       snprintf(where, sizeof where, "%s:%zu:%zu: %s", label, rep->key.line, rep->key.column, path);
     }
-    return sw_fail(ctx, SW_ECONFIG, "%s: key '%s' appears twice in its mapping, expected each key once", where,
-                   problem + strlen(dup_prefix));
+    return sw_fail(ctx, SW_ECONFIG, "%s: key '%s' appears twice in its mapping, expected each key once",
+                   where, problem + strlen(dup_prefix));
   }
   const char *leaf = plen ? path : "";
   const char *dot = strrchr(leaf, '.');
@@ -510,7 +509,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
 }
 
 sw_status_t config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
-                                    const sw_yaml_index_t *idx) {
+                                 const sw_yaml_index_t *idx) {
   for (size_t i = 0; i < idx->count; i++) {
     const sw_yaml_entry_t *e = &idx->entries[i];
     if (!e->text) continue;
@@ -546,7 +545,8 @@ static sw_status_t check_string_lengths(sw_ctx_t *ctx, const cyaml_schema_value_
     const cyaml_schema_value_t *v = schema_at(root, e->path);
     size_t n = strlen(e->text);
     if (v && v->type == CYAML_STRING && n > v->string.max)
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: '%.32s...' is %zu characters long, expected at most %u", label,
+      return sw_fail(ctx, SW_ECONFIG,
+                     "%s:%zu:%zu: %s: '%.32s...' is %zu characters long, expected at most %u", label,
                      e->value.line, e->value.column, e->path, e->text, n, (unsigned)v->string.max);
   }
   return SW_OK;
@@ -588,7 +588,8 @@ static sw_status_t schema_load(sw_ctx_t *ctx, const char *data, size_t len, cons
   log_buf_t log = {.len = 0};
   log.text[0] = '\0';
   cyaml_config_t c;
-  cyaml_err_t err = cyaml_load_data((const uint8_t *)data, len, cyaml_cfg(&log, &c), schema, (cyaml_data_t **)out, NULL);
+  cyaml_err_t err =
+      cyaml_load_data((const uint8_t *)data, len, cyaml_cfg(&log, &c), schema, (cyaml_data_t **)out, NULL);
   if (err == CYAML_OK) return SW_OK;
   *out = NULL;
   st = err == CYAML_ERR_OOM ? sw_fail(ctx, SW_ENOMEM, "%s: out of memory", label)
@@ -611,8 +612,8 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
   if (!cfg) {
     /* only comments or blank lines: libcyaml loads no document and reports success */
     config_yaml_index_free(&idx);
-    return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a configuration with a 'bridge' section",
-                   label);
+    return sw_fail(ctx, SW_ECONFIG,
+                   "%s:1:1: no YAML document, expected a configuration with a 'bridge' section", label);
   }
   cfg->source = sw_strdup(ctx, label);
   if (!cfg->source) st = SW_ENOMEM;
@@ -631,7 +632,8 @@ sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, c
 #define MAX_CONFIG_BYTES (64u << 20)
 
 /* Reads a YAML file (what: "configuration", "line file") into a buffer of its own. */
-static sw_status_t read_yaml_file(sw_ctx_t *ctx, const char *path, const char *what, char **out, size_t *out_len) {
+static sw_status_t read_yaml_file(sw_ctx_t *ctx, const char *path, const char *what, char **out,
+                                  size_t *out_len) {
   *out = NULL;
   *out_len = 0;
   FILE *f = fopen(path, "rb");
@@ -642,8 +644,8 @@ static sw_status_t read_yaml_file(sw_ctx_t *ctx, const char *path, const char *w
   while (st == SW_OK) {
     if (len == cap) {
       if (cap >= MAX_CONFIG_BYTES) {
-        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a %s%s", path, MAX_CONFIG_BYTES >> 20, what,
-                     strstr(what, "file") ? "" : " file");
+        st = sw_fail(ctx, SW_ECONFIG, "%s: larger than %u MiB, expected a %s%s", path, MAX_CONFIG_BYTES >> 20,
+                     what, strstr(what, "file") ? "" : " file");
         break;
       }
       char *nb = sw_realloc(ctx, buf, cap * 2, 1);
@@ -737,7 +739,8 @@ sw_status_t sw_train_library_load(sw_ctx_t *ctx, sw_train_library_t **out) {
   const char *label = "assets/trains/library.yaml";
   sw_yaml_index_t idx;
   sw_train_library_t *lib = NULL;
-  sw_status_t st = schema_load(ctx, (const char *)a->data, a->size, label, &library_schema, (void **)&lib, &idx);
+  sw_status_t st =
+      schema_load(ctx, (const char *)a->data, a->size, label, &library_schema, (void **)&lib, &idx);
   if (st != SW_OK) return st;
   st = config_train_library_validate(ctx, lib, &idx, label);
   config_yaml_index_free(&idx);
@@ -768,7 +771,8 @@ static const cyaml_schema_field_t code_fields[] = {
     CYAML_FIELD_FLOAT("deflection_ratio", OPT, sw_cfg_code_t, deflection_ratio),
     CYAML_FIELD_BOOL("informative", OPT, sw_cfg_code_t, informative),
     CYAML_FIELD_END};
-static const cyaml_schema_value_t code_schema = {CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_code_t, code_fields)};
+static const cyaml_schema_value_t code_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_code_t, code_fields)};
 
 static const cyaml_schema_field_t code_table_fields[] = {
     CYAML_FIELD_SEQUENCE("codes", CYAML_FLAG_POINTER, sw_code_table_t, codes, &code_schema, 1, 1000),
@@ -832,9 +836,10 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
         bad = 1;
     if (!k->frequency && !k->frequency_upper && !(k->deflection_ratio > 0)) bad = 1;
     if (bad) {
-      st = sw_fail(ctx, SW_ECONFIG,
-                   "%s: code %s: expected a frequency rule {a > 0, b} and/or a deflection_ratio of at least 10", label,
-                   k->id);
+      st = sw_fail(
+          ctx, SW_ECONFIG,
+          "%s: code %s: expected a frequency rule {a > 0, b} and/or a deflection_ratio of at least 10", label,
+          k->id);
       sw_code_table_destroy(t);
       return st;
     }
@@ -858,8 +863,8 @@ static const cyaml_schema_field_t line_fields[] = {
 typedef struct line_top {
   sw_cfg_line_t line;
 } line_top_t;
-static const cyaml_schema_field_t line_top_fields[] = {CYAML_FIELD_MAPPING("line", REQ, line_top_t, line, line_fields),
-                                                       CYAML_FIELD_END};
+static const cyaml_schema_field_t line_top_fields[] = {
+    CYAML_FIELD_MAPPING("line", REQ, line_top_t, line, line_fields), CYAML_FIELD_END};
 static const cyaml_schema_value_t line_top_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, line_top_t, line_top_fields)};
 
@@ -939,8 +944,8 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
       char where[128];
       snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
       const sw_yaml_entry_t *e = config_yaml_index_find(&idx, where);
-      st = sw_fail(ctx, st, "%s:%zu:%zu: bridge %u: %s", path, e ? e->value.line : 0, e ? e->value.column : 0, i + 1,
-                   cctx.msg);
+      st = sw_fail(ctx, st, "%s:%zu:%zu: bridge %u: %s", path, e ? e->value.line : 0, e ? e->value.column : 0,
+                   i + 1, cctx.msg);
       break;
     }
     for (unsigned k = 0; k < i; k++)
@@ -948,9 +953,11 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
         char where[128];
         snprintf(where, sizeof where, "line.bridges[%u].config", i + 1);
         const sw_yaml_entry_t *e = config_yaml_index_find(&idx, where);
-        st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: bridge '%s' is in the line twice (bridges %u and %u), expected "
-                     "every bridge name once", path, e ? e->value.line : 0, e ? e->value.column : 0,
-                     line->cfg[i]->bridge.name, k + 1, i + 1);
+        st = sw_fail(ctx, SW_ECONFIG,
+                     "%s:%zu:%zu: bridge '%s' is in the line twice (bridges %u and %u), expected "
+                     "every bridge name once",
+                     path, e ? e->value.line : 0, e ? e->value.column : 0, line->cfg[i]->bridge.name, k + 1,
+                     i + 1);
         break;
       }
     n_units += line->cfg[i] ? line->cfg[i]->bridge.spans_count : 0;
@@ -967,8 +974,8 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
       if (sw_config_span_sensed(cfg, s)) line->units[line->n_units++] = (sw_line_unit_t){i, s};
   }
   if (st == SW_OK && line->n_units == 0)
-    st = sw_fail(ctx, SW_ECONFIG, "%s: no bridge of line '%s' has a span with sensors, expected at least one", path,
-                 line->file->name);
+    st = sw_fail(ctx, SW_ECONFIG, "%s: no bridge of line '%s' has a span with sensors, expected at least one",
+                 path, line->file->name);
   if (st) {
     sw_line_destroy(line);
     return st;

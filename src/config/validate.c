@@ -38,8 +38,8 @@ static sw_status_t bad(const vctx_t *v, const char *path, const char *fmt, ...) 
       p[0] = '\0';
   }
   if (e)
-    return sw_fail(v->ctx, SW_ECONFIG, "%s:%zu:%zu: %s: %s", v->label, e->value.line,
-                   e->value.column, path, what);
+    return sw_fail(v->ctx, SW_ECONFIG, "%s:%zu:%zu: %s: %s", v->label, e->value.line, e->value.column, path,
+                   what);
   return sw_fail(v->ctx, SW_ECONFIG, "%s: %s: %s", v->label, path, what);
 }
 
@@ -69,8 +69,8 @@ static sw_status_t plain_name(const vctx_t *v, const char *path, const char *s, 
   for (size_t i = 0; i < n; i++) {
     unsigned char c = (unsigned char)s[i];
     if (!(isalnum(c) || c == '_' || c == '-' || c == '.'))
-      return bad(v, path, "'%s' has the character '%c', expected letters, digits, '_', '-' or '.'",
-                 s, isprint(c) ? c : '?');
+      return bad(v, path, "'%s' has the character '%c', expected letters, digits, '_', '-' or '.'", s,
+                 isprint(c) ? c : '?');
   }
   return SW_OK;
 }
@@ -126,8 +126,10 @@ static sw_status_t check_spans(const vctx_t *v, sw_cfg_bridge_t *b) {
     PATH(p, "bridge.spans[%u].span_m", i + 1);
     if ((st = positive(v, p, s->span_m, "m"))) return st;
     if (s->span_m > s->length_m)
-      return bad(v, p, "calculation span %g m is longer than the girder (length_m %g m), expected span_m <= length_m",
-                 s->span_m, s->length_m);
+      return bad(
+          v, p,
+          "calculation span %g m is longer than the girder (length_m %g m), expected span_m <= length_m",
+          s->span_m, s->length_m);
     PATH(p, "bridge.spans[%u].bearings", i + 1);
     if ((s->bearings.start == SW_BEARING_FIXED) == (s->bearings.end == SW_BEARING_FIXED))
       return bad(v, p, "start: %s, end: %s; expected one fixed and one sliding bearing",
@@ -146,7 +148,6 @@ static sw_status_t check_spans(const vctx_t *v, sw_cfg_bridge_t *b) {
   }
   return SW_OK;
 }
-
 
 typedef struct id_ref {
   const char *id;
@@ -204,7 +205,8 @@ static sw_status_t check_sensors(const vctx_t *v, sw_config_t *cfg, double heigh
   if (cfg->sensors_count > 1) {
     id_ref_t *r = sw_calloc(v->ctx, cfg->sensors_count, sizeof *r);
     if (!r) return SW_ENOMEM;
-    for (unsigned i = 0; i < cfg->sensors_count; i++) r[i] = (id_ref_t){cfg->sensors[i].id, i};
+    for (unsigned i = 0; i < cfg->sensors_count; i++)
+      r[i] = (id_ref_t){cfg->sensors[i].id, i};
     qsort(r, cfg->sensors_count, sizeof *r, cmp_id_ref);
     for (unsigned i = 1; i < cfg->sensors_count; i++) {
       if (strcmp(r[i].id, r[i - 1].id) == 0) {
@@ -244,8 +246,8 @@ static sw_status_t check_damage(const vctx_t *v, sw_config_t *cfg) {
   return SW_OK;
 }
 
-static sw_status_t check_shares(const vctx_t *v, const char *list, sw_cfg_train_share_t *s,
-                                unsigned n, const char *const *allowed) {
+static sw_status_t check_shares(const vctx_t *v, const char *list, sw_cfg_train_share_t *s, unsigned n,
+                                const char *const *allowed) {
   char p[256];
   double total = 0;
   for (unsigned i = 0; i < n; i++) {
@@ -255,11 +257,11 @@ static sw_status_t check_shares(const vctx_t *v, const char *list, sw_cfg_train_
     total += s[i].share;
     if (allowed) {
       size_t k = 0;
-      while (allowed[k] && strcmp(allowed[k], s[i].name) != 0) k++;
+      while (allowed[k] && strcmp(allowed[k], s[i].name) != 0)
+        k++;
       if (!allowed[k]) {
         PATH(p, "%s[%u].name", list, i + 1);
-        return bad(v, p, "unknown load class '%s', expected one of: empty, normal, full, partial",
-                   s[i].name);
+        return bad(v, p, "unknown load class '%s', expected one of: empty, normal, full, partial", s[i].name);
       }
     }
   }
@@ -344,24 +346,24 @@ static sw_status_t check_rest(const vctx_t *v, sw_config_t *cfg) {
   if ((st = in_range(v, "records.noise_ue", r->noise_ue, 0.0, 1e4, "a noise level in microstrain")))
     return st;
   if ((st = in_range(v, "records.drift_ue", r->drift_ue, 0.0, 1e4, "a drift in microstrain"))) return st;
-  if ((st = in_range(v, "records.offset_ue", r->offset_ue, 0.0, 1e4, "an offset spread in microstrain"))) return st;
+  if ((st = in_range(v, "records.offset_ue", r->offset_ue, 0.0, 1e4, "an offset spread in microstrain")))
+    return st;
   /* simulation: the step must resolve the record (issue: at most a quarter of the
    * sample interval by default) */
   sw_cfg_simulation_t *sim = &cfg->simulation;
   if (!has(v, "simulation.step_s")) sim->step_s = 0;
   if (!has(v, "simulation.approach_m")) sim->approach_m = 200.0;
   if (!has(v, "simulation.modes_max_hz")) sim->modes_max_hz = 120.0;
-  if ((st = in_range(v, "simulation.step_s", sim->step_s, 0.0, 1.0 / r->rate_hz, "a step in s, at most the sample interval (0: automatic)")))
+  if ((st = in_range(v, "simulation.step_s", sim->step_s, 0.0, 1.0 / r->rate_hz,
+                     "a step in s, at most the sample interval (0: automatic)")))
     return st;
-  if ((st = in_range(v, "simulation.approach_m", sim->approach_m, 1.0, 1e4, "a distance in m")))
-    return st;
+  if ((st = in_range(v, "simulation.approach_m", sim->approach_m, 1.0, 1e4, "a distance in m"))) return st;
   if ((st = in_range(v, "simulation.modes_max_hz", sim->modes_max_hz, 1.0, 1e4, "a frequency in Hz")))
     return st;
   if (strcmp(r->dialect, "strainwatch-record 1") != 0)
     return bad(v, "records.dialect", "unknown dialect '%s', expected \"strainwatch-record 1\"", r->dialect);
   return SW_OK;
 }
-
 
 static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_t *t, unsigned n) {
   char p[256];
@@ -384,8 +386,8 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
     for (unsigned k = 0; k < tr->suspensions_count; k++) {
       const sw_cfg_suspension_t *s = &tr->suspensions[k];
       PATH(p, "%s[%u].suspensions[%u]", list, i + 1, k + 1);
-      const double pos[] = {s->wheelset_kg, s->bogie_kg, s->bogie_pitch_kgm2, s->body_pitch_radius_m,
-                            s->k1_N_m, s->k2_N_m};
+      const double pos[] = {s->wheelset_kg,         s->bogie_kg, s->bogie_pitch_kgm2,
+                            s->body_pitch_radius_m, s->k1_N_m,   s->k2_N_m};
       for (size_t q = 0; q < sizeof pos / sizeof pos[0]; q++)
         if (!isfinite(pos[q]) || pos[q] <= 0)
           return bad(v, p, "masses, inertias, radius and stiffnesses must be > 0 (found %g)", pos[q]);
@@ -400,15 +402,17 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
       for (unsigned a = 0; a < car->axles_m_count; a++) {
         double x = car->axles_m[a];
         if (!isfinite(x) || x < 0 || x > car->length_m || (a && x <= car->axles_m[a - 1]))
-          return bad(v, p, "axle %u at %g m: expected ascending positions within the car (0 to %g m)", a + 1, x,
-                     car->length_m);
+          return bad(v, p, "axle %u at %g m: expected ascending positions within the car (0 to %g m)", a + 1,
+                     x, car->length_m);
       }
       if (car->suspension) {
         const sw_cfg_suspension_t *s = NULL;
         for (unsigned k = 0; k < tr->suspensions_count; k++)
           if (strcmp(tr->suspensions[k].name, car->suspension) == 0) s = &tr->suspensions[k];
         PATH(p, "%s[%u].cars[%u].suspension", list, i + 1, c + 1);
-        if (!s) return bad(v, p, "unknown suspension '%s', expected one of the train's suspensions", car->suspension);
+        if (!s)
+          return bad(v, p, "unknown suspension '%s', expected one of the train's suspensions",
+                     car->suspension);
         if (car->axles_m_count != 4 && car->axles_m_count != 1)
           return bad(v, p,
                      "a car with a suspension needs 4 axles in two bogies (10-DOF car) or 1 (a sprung mass), "
@@ -419,8 +423,8 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
         PATH(p, "%s[%u].cars[%u].curb_kg", list, i + 1, c + 1);
         double running = car->axles_m_count == 1 ? s->wheelset_kg : 2 * s->bogie_kg + 4 * s->wheelset_kg;
         if (!isfinite(car->curb_kg) || car->curb_kg <= running)
-          return bad(v, p, "curb mass %g kg, expected more than its bogies and wheelsets (%g kg)", car->curb_kg,
-                     running);
+          return bad(v, p, "curb mass %g kg, expected more than its bogies and wheelsets (%g kg)",
+                     car->curb_kg, running);
       } else {
         PATH(p, "%s[%u].cars[%u].axle_loads_N", list, i + 1, c + 1);
         if (car->axle_loads_N_count != car->axles_m_count)
@@ -435,7 +439,7 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
 }
 
 sw_status_t config_train_library_validate(sw_ctx_t *ctx, sw_train_library_t *lib, const sw_yaml_index_t *idx,
-                                      const char *label) {
+                                          const char *label) {
   vctx_t v = {ctx, idx, label};
   sw_status_t st = check_trains(&v, "trains", lib->trains, lib->trains_count);
   if (st != SW_OK) return st;
@@ -482,7 +486,8 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     if (strcmp(d->decimal, d->delimiter) == 0)
       return bad(v, p, "the decimal separator equals the delimiter, expected them to differ");
     PATH(p, "dialects[%u].comment_prefix", i + 1);
-    if (strlen(d->comment_prefix) >= 8) return bad(v, p, "'%s', expected at most 7 characters", d->comment_prefix);
+    if (strlen(d->comment_prefix) >= 8)
+      return bad(v, p, "'%s', expected at most 7 characters", d->comment_prefix);
     PATH(p, "dialects[%u].header_lines", i + 1);
     if (d->header_lines > 1000) return bad(v, p, "%u, expected at most 1000", d->header_lines);
     PATH(p, "dialects[%u].rate_hz", i + 1);
@@ -495,8 +500,8 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
       return bad(v, p, "'%s', expected a file extension such as \".meta\"", d->sidecar);
     char **keys[] = {&d->keys.start_utc, &d->keys.passage, &d->keys.train, &d->keys.speed_mps,
                      &d->keys.span,      &d->keys.rate_hz, &d->keys.bridge};
-    static const char *const defaults[] = {"start_utc", "passage", "train", "speed_mps", "span", "sample_rate_hz",
-                                           "bridge"};
+    static const char *const defaults[] = {"start_utc", "passage",        "train", "speed_mps",
+                                           "span",      "sample_rate_hz", "bridge"};
     for (size_t k = 0; k < 7; k++)
       if ((st = str_default(v, keys[k], defaults[k]))) return st;
     PATH(p, "dialects[%u].keys", i + 1);
@@ -505,16 +510,19 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     for (unsigned c = 0; c < d->columns_count; c++) {
       PATH(p, "dialects[%u].columns[%u].sensor", i + 1, c + 1);
       unsigned k = 0;
-      while (k < cfg->sensors_count && strcmp(cfg->sensors[k].id, d->columns[c].sensor) != 0) k++;
+      while (k < cfg->sensors_count && strcmp(cfg->sensors[k].id, d->columns[c].sensor) != 0)
+        k++;
       if (k == cfg->sensors_count)
         return bad(v, p, "'%s' is not a sensor of the configuration", d->columns[c].sensor);
       PATH(p, "dialects[%u].columns[%u].column", i + 1, c + 1);
       if (!d->columns[c].column[0] || strlen(d->columns[c].column) >= 64)
         return bad(v, p, "expected a column name of 1 to 63 characters");
     }
-    if (!d->time_column[0] && !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) && !has(v, (PATH(p, "dialects[%u].keys.rate_hz", i + 1), p)))
-      return bad(v, (PATH(p, "dialects[%u]", i + 1), p),
-                 "no time_column and no rate_hz: expected one of them (or keys.rate_hz naming the header field)");
+    if (!d->time_column[0] && !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) &&
+        !has(v, (PATH(p, "dialects[%u].keys.rate_hz", i + 1), p)))
+      return bad(
+          v, (PATH(p, "dialects[%u]", i + 1), p),
+          "no time_column and no rate_hz: expected one of them (or keys.rate_hz naming the header field)");
   }
   return SW_OK;
 }
@@ -541,14 +549,17 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   if ((st = in_range(v, "assessment.watch_alpha_pct", a->watch_alpha_pct, 0.0, a->alert_alpha_pct,
                      "a degree in percent, at most assessment.alert_alpha_pct")))
     return st;
-  if ((st = in_range(v, "assessment.calibration.alpha_min_pct", c->alpha_min_pct, 0.1, 90.0, "a degree in percent")))
+  if ((st = in_range(v, "assessment.calibration.alpha_min_pct", c->alpha_min_pct, 0.1, 90.0,
+                     "a degree in percent")))
     return st;
   if ((st = in_range(v, "assessment.calibration.alpha_max_pct", c->alpha_max_pct, c->alpha_min_pct, 95.0,
                      "a degree in percent, at least alpha_min_pct")))
     return st;
-  if ((st = in_range(v, "assessment.calibration.alpha_step_pct", c->alpha_step_pct, 0.1, 50.0, "a step in percent")))
+  if ((st = in_range(v, "assessment.calibration.alpha_step_pct", c->alpha_step_pct, 0.1, 50.0,
+                     "a step in percent")))
     return st;
-  if ((st = in_range(v, "assessment.calibration.zone_length_m", c->zone_length_m, 0.01, 50.0, "a length in m")))
+  if ((st = in_range(v, "assessment.calibration.zone_length_m", c->zone_length_m, 0.01, 50.0,
+                     "a length in m")))
     return st;
   if (c->fit_degree != 1 && c->fit_degree != 2)
     return bad(v, "assessment.calibration.fit_degree", "%u, expected 1 (straight line) or 2 (quadratic)",
@@ -559,17 +570,21 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
     long long t0, t1;
     sw_period_unit_t unit;
     if (sw_period_parse(&pctx, a->baseline, &t0, &t1, &unit) != SW_OK)
-      return bad(v, "assessment.baseline", "'%s' is not a period id, expected e.g. 2026-10, 2026-W41 or 2026-10-05",
-                 a->baseline);
+      return bad(v, "assessment.baseline",
+                 "'%s' is not a period id, expected e.g. 2026-10, 2026-W41 or 2026-10-05", a->baseline);
     static const sw_period_unit_t want[3] = {SW_PERIOD_UNIT_MONTH, SW_PERIOD_UNIT_WEEK, SW_PERIOD_UNIT_DAY};
     if (unit != want[a->period])
-      return bad(v, "assessment.baseline", "'%s' is not a period of assessment.period, expected one like %s", a->baseline,
-                 a->period == SW_PERIOD_WEEK ? "2026-W41" : a->period == SW_PERIOD_DAY ? "2026-10-05" : "2026-10");
+      return bad(v, "assessment.baseline", "'%s' is not a period of assessment.period, expected one like %s",
+                 a->baseline,
+                 a->period == SW_PERIOD_WEEK  ? "2026-W41"
+                 : a->period == SW_PERIOD_DAY ? "2026-10-05"
+                                              : "2026-10");
   }
   double n_pts = floor((c->alpha_max_pct - c->alpha_min_pct) / c->alpha_step_pct + 1e-9) + 1;
   if (n_pts < c->fit_degree + 2 || n_pts > 200)
-    return bad(v, "assessment.calibration.alpha_step_pct", "gives %.0f degrees from %g to %g %%, expected %u to 200",
-               n_pts, c->alpha_min_pct, c->alpha_max_pct, c->fit_degree + 2);
+    return bad(v, "assessment.calibration.alpha_step_pct",
+               "gives %.0f degrees from %g to %g %%, expected %u to 200", n_pts, c->alpha_min_pct,
+               c->alpha_max_pct, c->fit_degree + 2);
   return SW_OK;
 }
 
@@ -578,8 +593,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   sw_status_t st;
   if ((st = plain_name(&v, "bridge.name", cfg->bridge.name, 64))) return st;
   if (!has(&v, "bridge.joint_gap_m")) cfg->bridge.joint_gap_m = 0.1;
-  if ((st = in_range(&v, "bridge.joint_gap_m", cfg->bridge.joint_gap_m, 0.0, 10.0, "a gap in m")))
-    return st;
+  if ((st = in_range(&v, "bridge.joint_gap_m", cfg->bridge.joint_gap_m, 0.0, 10.0, "a gap in m"))) return st;
   double height_m = 0;
   if ((st = check_section(&v, &cfg->bridge.section, &height_m))) return st;
   if ((st = check_spans(&v, &cfg->bridge))) return st;
@@ -593,7 +607,8 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
 
 /* A line file: a plain line name, a configuration per bridge, inbox subfolders that
  * stay inside the inbox. */
-sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx, const char *label) {
+sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const sw_yaml_index_t *idx,
+                                 const char *label) {
   vctx_t v = {ctx, idx, label};
   sw_status_t st;
   char p[128];
@@ -604,7 +619,8 @@ sw_status_t config_line_validate(sw_ctx_t *ctx, const sw_cfg_line_t *line, const
     if (!b->config[0]) return bad(&v, p, "empty, expected the path of a bridge configuration file");
     if (!b->inbox) continue;
     PATH(p, "line.bridges[%u].inbox", i + 1);
-    if (b->inbox[0] == '/') return bad(&v, p, "'%s' is absolute, expected a folder inside run's --inbox", b->inbox);
+    if (b->inbox[0] == '/')
+      return bad(&v, p, "'%s' is absolute, expected a folder inside run's --inbox", b->inbox);
     /* each component a plain name: no "..", no hidden folders */
     char part[256];
     const char *q = b->inbox;

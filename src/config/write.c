@@ -32,7 +32,8 @@ static void qstr(FILE *f, const char *s) {
     } else if (extra && whole && cp >= 0x80 && cp <= 0x9F) {
       fprintf(f, "\\x%02lx", cp);
       p += extra;
-    } else if (extra && whole && (cp == 0x2028 || cp == 0x2029 || cp == 0xFEFF || cp == 0xFFFE || cp == 0xFFFF)) {
+    } else if (extra && whole &&
+               (cp == 0x2028 || cp == 0x2029 || cp == 0xFEFF || cp == 0xFFFE || cp == 0xFFFF)) {
       fprintf(f, "\\u%04lx", cp);
       p += extra;
     } else {
@@ -47,7 +48,9 @@ static void qstr(FILE *f, const char *s) {
 static bool span_has_stiffness(const void *s) { return ((const sw_cfg_span_t *)s)->has_stiffness_factor; }
 static bool span_has_mass(const void *s) { return ((const sw_cfg_span_t *)s)->has_mass; }
 static bool span_has_damping(const void *s) { return ((const sw_cfg_span_t *)s)->has_damping; }
-static bool dialect_has_rate(const void *d) { return ((const sw_cfg_dialect_t *)d)->rate_hz > 0; } /* 0: from the file */
+static bool dialect_has_rate(const void *d) {
+  return ((const sw_cfg_dialect_t *)d)->rate_hz > 0;
+} /* 0: from the file */
 static bool dialect_has_span(const void *d) { return ((const sw_cfg_dialect_t *)d)->span > 0; }
 static bool car_has_suspension(const void *c) { return ((const sw_cfg_car_t *)c)->suspension != NULL; }
 
@@ -61,7 +64,8 @@ typedef struct exception {
 
 static const exception_t exceptions[] = {
     {"bridge.joint_gap_m", "gap between neighbouring girders, m", NULL, false},
-    {"bridge.section.plates", "width_m horizontal, thickness_m vertical, z_m centroid above soffit", NULL, false},
+    {"bridge.section.plates", "width_m horizontal, thickness_m vertical, z_m centroid above soffit", NULL,
+     false},
     /* a span's values that override the section's are written only where the file gave them */
     {"bridge.spans[].stiffness_factor", NULL, span_has_stiffness, false},
     {"bridge.spans[].mass_kg_m", NULL, span_has_mass, false},
@@ -122,7 +126,8 @@ static void write_scalar(FILE *f, const cyaml_schema_value_t *v, const void *p) 
   char b[32];
   switch (v->type) {
   case CYAML_FLOAT:
-    sw_format_double(b, sizeof b, v->data_size == sizeof(float) ? (double)*(const float *)p : *(const double *)p);
+    sw_format_double(b, sizeof b,
+                     v->data_size == sizeof(float) ? (double)*(const float *)p : *(const double *)p);
     fputs(b, f);
     break;
   case CYAML_UINT: fprintf(f, "%llu", read_uint(p, v->data_size)); break;
@@ -136,7 +141,9 @@ static void write_scalar(FILE *f, const cyaml_schema_value_t *v, const void *p) 
   }
 }
 
-static bool is_scalar(const cyaml_schema_value_t *v) { return v->type != CYAML_MAPPING && v->type != CYAML_SEQUENCE; }
+static bool is_scalar(const cyaml_schema_value_t *v) {
+  return v->type != CYAML_MAPPING && v->type != CYAML_SEQUENCE;
+}
 
 /* A field's data in the mapping at obj: NULL for a pointer that is not set. */
 static const void *field_data(const cyaml_schema_field_t *fd, const void *obj) {
@@ -146,7 +153,8 @@ static const void *field_data(const cyaml_schema_field_t *fd, const void *obj) {
 
 /* Whether a field of the mapping at obj is written: set, not empty (unless its
  * sequence may be empty: "[]"), and not left out by an exception. */
-static bool field_written(const cyaml_schema_field_t *fd, const void *obj, const exception_t *x, size_t *count) {
+static bool field_written(const cyaml_schema_field_t *fd, const void *obj, const exception_t *x,
+                          size_t *count) {
   *count = 0;
   if (x && x->written && !x->written(obj)) return false;
   const void *data = field_data(fd, obj);
@@ -161,7 +169,8 @@ static void write_flow_value(writer_t *w, const cyaml_schema_value_t *v, const v
                              unsigned col);
 
 /* {key: value, ...}: the mapping of fields at obj; col is the column of the '{'. */
-static void write_flow_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned col) {
+static void write_flow_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj,
+                               unsigned col) {
   fputc('{', w->f);
   bool first = true;
   for (const cyaml_schema_field_t *fd = fields; fd->key; fd++) {
@@ -199,8 +208,8 @@ static void write_flow_value(writer_t *w, const cyaml_schema_value_t *v, const v
   }
 }
 
-static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned ind,
-                                bool entry);
+static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj,
+                                unsigned ind, bool entry);
 
 /* The entries of a block sequence under a key at column ind. */
 static void write_block_sequence(writer_t *w, const cyaml_schema_value_t *v, const void *data, size_t count,
@@ -223,8 +232,8 @@ static void write_block_sequence(writer_t *w, const cyaml_schema_value_t *v, con
 
 /* The fields of the mapping at obj, one a line at column ind; entry: the mapping is
  * an entry of a block sequence, its first line begins "- " two columns before. */
-static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj, unsigned ind,
-                                bool entry) {
+static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields, const void *obj,
+                                unsigned ind, bool entry) {
   for (const cyaml_schema_field_t *fd = fields; fd->key; fd++) {
     size_t old = path_push(w, fd->key), count;
     const exception_t *x = exception_at(w->path);
@@ -234,7 +243,8 @@ static void write_block_mapping(writer_t *w, const cyaml_schema_field_t *fields,
       indent(w->f, entry ? ind - 2 : ind);
       fprintf(w->f, "%s%s:", entry ? "- " : "", fd->key);
       entry = false;
-      bool block = !is_scalar(v) && !(v->flags & CYAML_FLAG_FLOW) && !(v->type == CYAML_SEQUENCE && count == 0);
+      bool block =
+          !is_scalar(v) && !(v->flags & CYAML_FLAG_FLOW) && !(v->type == CYAML_SEQUENCE && count == 0);
       if (!block) {
         fputc(' ', w->f);
         write_flow_value(w, v, data, count, ind + (unsigned)strlen(fd->key) + 2);
@@ -264,17 +274,18 @@ sw_status_t sw_config_parse_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const 
   while (*p) {
     size_t n = strcspn(p, ",");
     char item[128];
-    if (n >= sizeof item)
-      return sw_fail(ctx, SW_EUSAGE, "--damage '%s': item too long", spec);
+    if (n >= sizeof item) return sw_fail(ctx, SW_EUSAGE, "--damage '%s': item too long", spec);
     memcpy(item, p, n);
     item[n] = '\0';
     char *eq = strchr(item, '=');
     if (!eq)
-      return sw_fail(ctx, SW_EUSAGE, "--damage '%s': '%s' is not key=value, expected span=S,x=X,length=L,alpha=A",
-                     spec, item);
+      return sw_fail(ctx, SW_EUSAGE,
+                     "--damage '%s': '%s' is not key=value, expected span=S,x=X,length=L,alpha=A", spec,
+                     item);
     *eq = '\0';
     int k = 0;
-    while (k < 4 && strcmp(item, keys[k]) != 0) k++;
+    while (k < 4 && strcmp(item, keys[k]) != 0)
+      k++;
     if (k == 4)
       return sw_fail(ctx, SW_EUSAGE, "--damage '%s': unknown key '%s', expected span, x, length, alpha", spec,
                      item);

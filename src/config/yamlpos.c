@@ -19,8 +19,8 @@ static int entry_cmp(const void *a, const void *b) {
   return strcmp(((const sw_yaml_entry_t *)a)->path, ((const sw_yaml_entry_t *)b)->path);
 }
 
-static sw_status_t add_entry(sw_ctx_t *ctx, sw_yaml_index_t *idx, const char *path,
-                             sw_yaml_mark_t key, sw_yaml_mark_t value, const char *text) {
+static sw_status_t add_entry(sw_ctx_t *ctx, sw_yaml_index_t *idx, const char *path, sw_yaml_mark_t key,
+                             sw_yaml_mark_t value, const char *text) {
   if (idx->count == idx->cap) {
     size_t cap = idx->cap ? 2 * idx->cap : 256;
     sw_yaml_entry_t *e = sw_realloc(ctx, idx->entries, cap, sizeof *e);
@@ -39,9 +39,7 @@ static sw_status_t add_entry(sw_ctx_t *ctx, sw_yaml_index_t *idx, const char *pa
   return SW_OK;
 }
 
-static sw_yaml_mark_t to_mark(yaml_mark_t m) {
-  return (sw_yaml_mark_t){m.line + 1, m.column + 1};
-}
+static sw_yaml_mark_t to_mark(yaml_mark_t m) { return (sw_yaml_mark_t){m.line + 1, m.column + 1}; }
 
 /* Appends ".key" or "[n]" to the path buffer; fails on absurd length. */
 static int path_push(char *path, size_t cap, size_t *len, const char *key, size_t n) {
@@ -56,7 +54,7 @@ static int path_push(char *path, size_t cap, size_t *len, const char *key, size_
 }
 
 sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
-                                sw_yaml_index_t *idx) {
+                                    sw_yaml_index_t *idx) {
   memset(idx, 0, sizeof *idx);
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser)) return sw_fail(ctx, SW_ENOMEM, "cannot start YAML parser");
@@ -78,8 +76,8 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
     if (!yaml_parser_parse(&parser, &ev)) {
       st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: YAML syntax error: %s%s%s", label,
                    parser.problem_mark.line + 1, parser.problem_mark.column + 1,
-                   parser.problem ? parser.problem : "unreadable",
-                   parser.context ? " " : "", parser.context ? parser.context : "");
+                   parser.problem ? parser.problem : "unreadable", parser.context ? " " : "",
+                   parser.context ? parser.context : "");
       break;
     }
     sw_yaml_mark_t m = to_mark(ev.start_mark);
@@ -103,15 +101,16 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
                    (const char *)ev.data.alias.anchor);
     } else if (ev.type == YAML_SCALAR_EVENT && memchr(ev.data.scalar.value, '\0', ev.data.scalar.length)) {
       /* a "\0" escape: every C string after it would end early, silently */
-      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: NUL character (\"\\0\") in a value, expected text", label, m.line,
-                   m.column, path[0] ? path : "(top level)");
+      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: NUL character (\"\\0\") in a value, expected text",
+                   label, m.line, m.column, path[0] ? path : "(top level)");
     } else if (is_node && ++nodes > SW_YAML_MAX_NODES) {
-      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: more than %u YAML nodes, expected a configuration of fewer",
-                   label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_NODES);
+      st = sw_fail(ctx, SW_ECONFIG,
+                   "%s:%zu:%zu: %s: more than %u YAML nodes, expected a configuration of fewer", label,
+                   m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_NODES);
     } else if (is_node && top && top->is_map && top->expect_key) {
       if (ev.type != YAML_SCALAR_EVENT) {
-        st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: a mapping key must be a plain name", label,
-                     m.line, m.column, path[0] ? path : "(top level)");
+        st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: a mapping key must be a plain name", label, m.line,
+                     m.column, path[0] ? path : "(top level)");
       } else {
         const char *key = (const char *)ev.data.scalar.value;
         plen = top->path_len;
@@ -127,9 +126,9 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
         plen = top->path_len;
         path[plen] = '\0';
         if (top->seq_next > SW_YAML_MAX_ENTRIES)
-          st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: more than %u entries in one list, expected at most %u",
-                       label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_ENTRIES,
-                       SW_YAML_MAX_ENTRIES);
+          st = sw_fail(ctx, SW_ECONFIG,
+                       "%s:%zu:%zu: %s: more than %u entries in one list, expected at most %u", label, m.line,
+                       m.column, path[0] ? path : "(top level)", SW_YAML_MAX_ENTRIES, SW_YAML_MAX_ENTRIES);
         else if (path_push(path, PATH_CAP, &plen, NULL, top->seq_next++) != 0)
           st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: key path too long", label, m.line, m.column);
         key_mark = m;
@@ -164,7 +163,8 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
     config_yaml_index_free(idx);
     return st;
   }
-  if (idx->count) qsort(idx->entries, idx->count, sizeof *idx->entries, entry_cmp); /* empty: entries is NULL */
+  if (idx->count)
+    qsort(idx->entries, idx->count, sizeof *idx->entries, entry_cmp); /* empty: entries is NULL */
   return SW_OK;
 }
 

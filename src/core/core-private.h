@@ -15,6 +15,6 @@ typedef int (*sw_pool_create_fn)(void *create_user, pthread_t *th, void *(*start
  * *started (NULL: not wanted) gets the number of workers that ran, the calling
  * thread included. */
 sw_status_t core_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs, sw_pool_create_fn create,
-                             void *create_user, size_t *started);
+                               void *create_user, size_t *started);
 
 #endif

@@ -17,7 +17,8 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t) 
     return sw_fail(ctx, SW_ECANTCREAT, "%.64s...: path too long", path);
   snprintf(t->path, sizeof t->path, "%s", path);
   struct stat sb;
-  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) return sw_fail(ctx, SW_ECANTCREAT, "%s: is a folder", path);
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: is a folder", path);
   if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
     /* a device or a pipe (/dev/null, /dev/stdout, a FIFO): written in place, never
      * replaced by a renamed file */
@@ -48,7 +49,10 @@ sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
     char dir[4096];
     snprintf(dir, sizeof dir, "%s", t->path);
     char *slash = strrchr(dir, '/');
-    if (slash) *slash = '\0'; else snprintf(dir, sizeof dir, ".");
+    if (slash)
+      *slash = '\0';
+    else
+      snprintf(dir, sizeof dir, ".");
     struct statvfs v;
     if (statvfs(dir, &v) == 0 && (unsigned long long)v.f_bavail * v.f_frsize < (1ull << 20)) e = ENOSPC;
   }
@@ -110,7 +114,8 @@ sw_status_t sw_mkdir_p(sw_ctx_t *ctx, const char *path) {
 
 sw_status_t sw_lock_take(sw_ctx_t *ctx, const char *path, const char *what, sw_lock_t *l) {
   l->fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (l->fd < 0) return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the lock file: %s", path, strerror(errno));
+  if (l->fd < 0)
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the lock file: %s", path, strerror(errno));
   if (flock(l->fd, LOCK_EX | LOCK_NB) != 0) {
     int e = errno;
     char buf[32] = "";
@@ -119,13 +124,16 @@ sw_status_t sw_lock_take(sw_ctx_t *ctx, const char *path, const char *what, sw_l
     long pid = strtol(buf, NULL, 10);
     close(l->fd);
     l->fd = -1;
-    if (e != EWOULDBLOCK)
-      return sw_fail(ctx, SW_EIO, "%s: cannot lock: %s", path, strerror(e));
+    if (e != EWOULDBLOCK) return sw_fail(ctx, SW_EIO, "%s: cannot lock: %s", path, strerror(e));
     if (pid > 0)
-      return sw_fail(ctx, SW_EBUSY, "%s: another strainwatch process (pid %ld) is at work on it; this one stops, "
-                     "try again when that one has finished", what, pid);
-    return sw_fail(ctx, SW_EBUSY, "%s: another strainwatch process is at work on it; this one stops, try again "
-                   "when that one has finished", what);
+      return sw_fail(ctx, SW_EBUSY,
+                     "%s: another strainwatch process (pid %ld) is at work on it; this one stops, "
+                     "try again when that one has finished",
+                     what, pid);
+    return sw_fail(ctx, SW_EBUSY,
+                   "%s: another strainwatch process is at work on it; this one stops, try again "
+                   "when that one has finished",
+                   what);
   }
   char buf[32];
   int n = snprintf(buf, sizeof buf, "%ld\n", (long)getpid());

@@ -62,7 +62,7 @@ static int create_pthread(void *create_user, pthread_t *th, void *(*start)(void 
 }
 
 sw_status_t core_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long jobs, sw_pool_create_fn create,
-                             void *create_user, size_t *started) {
+                               void *create_user, size_t *started) {
   if (started) *started = 0;
   size_t n = sw_pool_threads(jobs, task->n_items);
   if (n == 0) return SW_OK;
@@ -103,7 +103,8 @@ sw_status_t core_pool_run_with(sw_ctx_t *ctx, const sw_pool_task_t *task, long j
     }
   }
   pool_worker(&slots[0]);
-  for (size_t k = 1; k < running; k++) pthread_join(slots[k].th, NULL); /* only the threads that started */
+  for (size_t k = 1; k < running; k++)
+    pthread_join(slots[k].th, NULL); /* only the threads that started */
   if (started) *started = running;
   if (slots != &one) free(slots);
   pthread_mutex_destroy(&p.lock);

@@ -13,7 +13,8 @@ static unsigned long long splitmix64(unsigned long long *x) {
 
 void sw_rng_seed(sw_rng_t *r, unsigned long long seed) {
   unsigned long long x = seed;
-  for (int i = 0; i < 4; i++) r->s[i] = splitmix64(&x);
+  for (int i = 0; i < 4; i++)
+    r->s[i] = splitmix64(&x);
 }
 
 static unsigned long long rotl(unsigned long long x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -51,9 +52,11 @@ static void zig_build(zig_tables_t *z) {
   double f = exp(-0.5 * zig_r * zig_r);
   z->x[0] = zig_v / f;
   z->x[1] = zig_r;
-  for (int i = 1; i < ZIG_N - 1; i++) z->x[i + 1] = sqrt(-2 * log(zig_v / z->x[i] + exp(-0.5 * z->x[i] * z->x[i])));
+  for (int i = 1; i < ZIG_N - 1; i++)
+    z->x[i + 1] = sqrt(-2 * log(zig_v / z->x[i] + exp(-0.5 * z->x[i] * z->x[i])));
   z->x[ZIG_N] = 0;
-  for (int i = 0; i <= ZIG_N; i++) z->f[i] = exp(-0.5 * z->x[i] * z->x[i]);
+  for (int i = 0; i <= ZIG_N; i++)
+    z->f[i] = exp(-0.5 * z->x[i] * z->x[i]);
 }
 
 double sw_rng_normal(sw_rng_t *r) {

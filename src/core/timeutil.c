@@ -81,11 +81,13 @@ static bool matches(const char *id, const char *pattern) {
   return *id == '\0';
 }
 
-sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start, long long *end, sw_period_unit_t *unit) {
+sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start, long long *end,
+                            sw_period_unit_t *unit) {
   int y, a, b, used = 0;
   if (!matches(id, "9999-W99") && !matches(id, "9999-99-99") && !matches(id, "9999-99"))
     return sw_fail(ctx, SW_EUSAGE,
-                   "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)", id);
+                   "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)",
+                   id);
   if (sscanf(id, "%4d-W%2d%n", &y, &a, &used) == 2 && (size_t)used == strlen(id) && strlen(id) == 8) {
     long long w1 = iso_week1_monday(y), next = iso_week1_monday(y + 1);
     long long nweeks = (next - w1) / 7;
@@ -101,22 +103,23 @@ sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start, lon
     char buf[32];
     snprintf(buf, sizeof buf, "%s", id);
     snprintf(buf + 10, sizeof buf - 10, "T00:00:00Z");
-    if (sw_time_parse_utc(NULL, buf, &t, NULL) != SW_OK) return sw_fail(ctx, SW_EUSAGE, "period '%s': no such day", id);
+    if (sw_time_parse_utc(NULL, buf, &t, NULL) != SW_OK)
+      return sw_fail(ctx, SW_EUSAGE, "period '%s': no such day", id);
     *start = t;
     *end = t + 86400;
     *unit = SW_PERIOD_UNIT_DAY;
     return SW_OK;
   }
   used = 0;
-  if (sscanf(id, "%4d-%2d%n", &y, &a, &used) == 2 && (size_t)used == strlen(id) && strlen(id) == 7 && a >= 1 &&
-      a <= 12 && y >= 1970) {
+  if (sscanf(id, "%4d-%2d%n", &y, &a, &used) == 2 && (size_t)used == strlen(id) && strlen(id) == 7 &&
+      a >= 1 && a <= 12 && y >= 1970) {
     *start = days_from_civil(y, (unsigned)a, 1) * 86400;
     *end = (a == 12 ? days_from_civil(y + 1, 1, 1) : days_from_civil(y, (unsigned)a + 1, 1)) * 86400;
     *unit = SW_PERIOD_UNIT_MONTH;
     return SW_OK;
   }
-  return sw_fail(ctx, SW_EUSAGE, "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)",
-                 id);
+  return sw_fail(ctx, SW_EUSAGE,
+                 "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)", id);
 }
 
 void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n) {
@@ -129,7 +132,8 @@ void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n) {
     snprintf(buf, n, "%04lld-%02u-%02u", y, m, d);
   } else {
     long long yy = y + 1;
-    while (days < iso_week1_monday(yy)) yy--;
+    while (days < iso_week1_monday(yy))
+      yy--;
     long long w = (days - iso_week1_monday(yy)) / 7 + 1;
     snprintf(buf, n, "%04lld-W%02lld", yy, w);
   }

@@ -172,8 +172,7 @@ static const char *const schema_v2[] = {
     /* the largest mid-span deflection of the passage from its strain history (m) */
     "ALTER TABLE passages ADD COLUMN d_max_m ANY CHECK (typeof(d_max_m) IN ('real', 'null'));\n",
     /* the span and period of a rejected record when its header could be read */
-    "ALTER TABLE rejections ADD COLUMN span INTEGER;\n",
-    "ALTER TABLE rejections ADD COLUMN period TEXT;\n",
+    "ALTER TABLE rejections ADD COLUMN span INTEGER;\n", "ALTER TABLE rejections ADD COLUMN period TEXT;\n",
     "CREATE INDEX rejections_by_span_period ON rejections(span, period);\n",
     /* the reports written (strainwatch run): a span's period needs a new one when a
      * passage newer than last_passage_id arrived */
@@ -211,7 +210,7 @@ _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VER
 static const char *const count_tables[] = {
     "files",       "periods",           "passages",  "sensor_features",  "faulty_sensors",
     "profiles",    "rejections",        "baselines", "baseline_periods", "calibrations",
-    "assessments", "schema_migrations", "meta",        "reports",
+    "assessments", "schema_migrations", "meta",      "reports",
 };
 
 /* ---- cached statements ---- */
@@ -266,16 +265,17 @@ static const char *const stmt_sql[ST_COUNT] = {
         "INSERT INTO passages(bridge, span, passage, start_utc, start_s, period, declared_train, "
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
-        "source_path, sha256, ingested_s, d_max_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+        "source_path, sha256, ingested_s, d_max_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+        "?12, "
         "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
-    [ST_INSERT_REJECTION] =
-        "INSERT INTO rejections(sha256, path, reason, rejected_s, span, period) VALUES (?1, ?2, ?3, ?4, ?5, ?6) "
-        "ON CONFLICT (sha256, reason) DO NOTHING",
+    [ST_INSERT_REJECTION] = "INSERT INTO rejections(sha256, path, reason, rejected_s, span, period) VALUES "
+                            "(?1, ?2, ?3, ?4, ?5, ?6) "
+                            "ON CONFLICT (sha256, reason) DO NOTHING",
     [ST_FIND_HASH] = "SELECT (SELECT p.passage FROM passages p WHERE p.sha256 = f.sha256 "
                      "ORDER BY p.start_s, p.passage LIMIT 1) FROM files f WHERE f.sha256 = ?1",
     [ST_GET_ALL] = "SELECT " PASSAGE_COLUMNS PASSAGE_ORDER,
@@ -1199,15 +1199,16 @@ sw_status_t sw_archive_count(sw_ctx_t *ctx, sw_archive_t *a, const char *table, 
 /* ---- baselines, calibrations and assessments ---- */
 
 /* Prepares sql once for a rarely used statement; finalize with sqlite3_finalize. */
-static sw_status_t prepare(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, sqlite3_stmt **st, const char *what) {
+static sw_status_t prepare(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, sqlite3_stmt **st,
+                           const char *what) {
   int rc = sqlite3_prepare_v2(a->db, sql, -1, st, NULL);
   return rc == SQLITE_OK ? SW_OK : db_fail(ctx, a, rc, what);
 }
 
 /* Runs sql with the bindings set by bind (user data u) to its end, inside the
  * caller's transaction. */
-static sw_status_t exec_bound(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, void (*bind)(sqlite3_stmt *, const void *),
-                              const void *u, const char *what) {
+static sw_status_t exec_bound(sw_ctx_t *ctx, sw_archive_t *a, const char *sql,
+                              void (*bind)(sqlite3_stmt *, const void *), const void *u, const char *what) {
   sqlite3_stmt *st = NULL;
   sw_status_t s = prepare(ctx, a, sql, &st, what);
   if (s) return s;
@@ -1259,9 +1260,10 @@ sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *
                  "damping_ratio = excluded.damping_ratio, note = excluded.note",
                  bind_baseline, &r, what);
   if (!s)
-    s = exec_bound(ctx, a,
-                   "INSERT OR IGNORE INTO baseline_periods(baseline, bridge, span, period) VALUES (?1, ?2, ?3, ?1)",
-                   bind_baseline_period, &r, what);
+    s = exec_bound(
+        ctx, a,
+        "INSERT OR IGNORE INTO baseline_periods(baseline, bridge, span, period) VALUES (?1, ?2, ?3, ?1)",
+        bind_baseline_period, &r, what);
   if (s) {
     tx_abort(a, own);
     return s;
@@ -1287,9 +1289,9 @@ static void bind_calibration(sqlite3_stmt *st, const void *u) {
   bind_f64(st, 7, r->objective);
 }
 
-sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline, const char *bridge,
-                                       unsigned span, const char *method, const char *parameters_json,
-                                       double objective) {
+sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline,
+                                       const char *bridge, unsigned span, const char *method,
+                                       const char *parameters_json, double objective) {
   char what[160];
   snprintf(what, sizeof what, "storing the calibration of span %u against %s", span, baseline);
   calibration_row_t r = {baseline, bridge, method, parameters_json, span, archive_now_s(), objective};
@@ -1308,8 +1310,8 @@ sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const cha
 }
 
 sw_status_t sw_archive_get_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
-                                       const char *baseline, bool *found, char *baseline_out, size_t baseline_len,
-                                       char **parameters_json) {
+                                       const char *baseline, bool *found, char *baseline_out,
+                                       size_t baseline_len, char **parameters_json) {
   *found = false;
   *parameters_json = NULL;
   char what[160];
@@ -1361,11 +1363,12 @@ static void bind_assessment(sqlite3_stmt *st, const void *u) {
 
 sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
                                       const char *period, const char *baseline, long long passages_used,
-                                      long long passages_rejected, const char *condition, const char *result_json) {
+                                      long long passages_rejected, const char *condition,
+                                      const char *result_json) {
   char what[160];
   snprintf(what, sizeof what, "storing the assessment of span %u for %s", span, period);
-  assessment_row_t r = {bridge, period, baseline, condition, result_json, span, archive_now_s(), passages_used,
-                        passages_rejected};
+  assessment_row_t r = {bridge, period,          baseline,      condition,        result_json,
+                        span,   archive_now_s(), passages_used, passages_rejected};
   bool own;
   sw_status_t s = tx_begin(ctx, a, &own, what);
   if (s) return s;
@@ -1405,8 +1408,9 @@ sw_status_t sw_archive_passage_source(sw_ctx_t *ctx, sw_archive_t *a, const char
                                       const char *passage, bool *found, char *path, size_t path_len) {
   *found = false;
   sqlite3_stmt *st = NULL;
-  sw_status_t s = prepare(ctx, a, "SELECT source_path FROM passages WHERE bridge = ?1 AND span = ?2 AND passage = ?3",
-                          &st, "reading a passage's source");
+  sw_status_t s =
+      prepare(ctx, a, "SELECT source_path FROM passages WHERE bridge = ?1 AND span = ?2 AND passage = ?3",
+              &st, "reading a passage's source");
   if (s) return s;
   bind_str(st, 1, bridge);
   sqlite3_bind_int64(st, 2, span);
@@ -1424,15 +1428,17 @@ sw_status_t sw_archive_passage_source(sw_ctx_t *ctx, sw_archive_t *a, const char
 }
 
 void sw_archive_free_strings(char **s, size_t n) {
-  for (size_t i = 0; s && i < n; i++) free(s[i]);
+  for (size_t i = 0; s && i < n; i++)
+    free(s[i]);
   free(s);
 }
 
 /* Steps st to its end, collecting its first ncols (≤ 4) text columns of every row
  * into cols[c] (arrays of *n malloc'd strings; freed with sw_archive_free_strings). */
-static sw_status_t collect_text_rows(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st, size_t ncols, char ***cols,
-                                     size_t *n, const char *what) {
-  for (size_t c = 0; c < ncols; c++) cols[c] = NULL;
+static sw_status_t collect_text_rows(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st, size_t ncols,
+                                     char ***cols, size_t *n, const char *what) {
+  for (size_t c = 0; c < ncols; c++)
+    cols[c] = NULL;
   *n = 0;
   size_t cap = 0;
   sw_status_t s = SW_OK;
@@ -1470,8 +1476,8 @@ static sw_status_t collect_text_rows(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stm
 }
 
 sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
-                                       const char *baseline, const char *up_to, char ***periods, char ***results,
-                                       size_t *n) {
+                                       const char *baseline, const char *up_to, char ***periods,
+                                       char ***results, size_t *n) {
   *periods = *results = NULL;
   *n = 0;
   const char *what = "reading the span's assessments";
@@ -1499,12 +1505,13 @@ sw_status_t sw_archive_stale_reports(sw_ctx_t *ctx, sw_archive_t *a, sw_report_d
   *n = 0;
   const char *what = "finding the periods with new passages";
   sqlite3_stmt *st = NULL;
-  sw_status_t s = prepare(ctx, a,
-                          "SELECT p.bridge, p.span, p.period, max(p.id) FROM passages p JOIN periods q ON q.id = "
-                          "p.period LEFT JOIN reports r ON r.bridge = p.bridge AND r.span = p.span AND r.period = "
-                          "p.period GROUP BY p.bridge, p.span, p.period HAVING max(p.id) > coalesce(max(r.last_passage_id), 0) "
-                          "ORDER BY p.bridge, p.span, min(q.start_s)",
-                          &st, what);
+  sw_status_t s = prepare(
+      ctx, a,
+      "SELECT p.bridge, p.span, p.period, max(p.id) FROM passages p JOIN periods q ON q.id = "
+      "p.period LEFT JOIN reports r ON r.bridge = p.bridge AND r.span = p.span AND r.period = "
+      "p.period GROUP BY p.bridge, p.span, p.period HAVING max(p.id) > coalesce(max(r.last_passage_id), 0) "
+      "ORDER BY p.bridge, p.span, min(q.start_s)",
+      &st, what);
   if (s) return s;
   size_t cap = 0;
   int rc;
@@ -1557,11 +1564,12 @@ sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_repor
   bool own;
   sw_status_t s = tx_begin(ctx, a, &own, what);
   if (s) return s;
-  s = exec_bound(ctx, a,
-                 "INSERT INTO reports(bridge, span, period, last_passage_id, written_s) VALUES (?1, ?2, ?3, ?4, ?5) "
-                 "ON CONFLICT(bridge, span, period) DO UPDATE SET last_passage_id = excluded.last_passage_id, "
-                 "written_s = excluded.written_s",
-                 bind_report, &r, what);
+  s = exec_bound(
+      ctx, a,
+      "INSERT INTO reports(bridge, span, period, last_passage_id, written_s) VALUES (?1, ?2, ?3, ?4, ?5) "
+      "ON CONFLICT(bridge, span, period) DO UPDATE SET last_passage_id = excluded.last_passage_id, "
+      "written_s = excluded.written_s",
+      bind_report, &r, what);
   if (s) {
     tx_abort(a, own);
     return s;
@@ -1569,17 +1577,19 @@ sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_repor
   return tx_end(ctx, a, own, what);
 }
 
-sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned **spans,
-                                          char ***periods, char ***baselines, char ***results, size_t *n) {
+sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge,
+                                          unsigned **spans, char ***periods, char ***baselines,
+                                          char ***results, size_t *n) {
   *spans = NULL;
   *periods = *baselines = *results = NULL;
   *n = 0;
   const char *what = "reading the latest assessments";
   sqlite3_stmt *st = NULL;
-  sw_status_t s = prepare(ctx, a,
-                          "SELECT s.span, s.period, s.baseline, s.result FROM assessments s JOIN periods p ON p.id = "
-                          "s.period WHERE s.bridge = ?1 ORDER BY s.span, p.start_s DESC, s.created_s DESC, s.id DESC",
-                          &st, what);
+  sw_status_t s =
+      prepare(ctx, a,
+              "SELECT s.span, s.period, s.baseline, s.result FROM assessments s JOIN periods p ON p.id = "
+              "s.period WHERE s.bridge = ?1 ORDER BY s.span, p.start_s DESC, s.created_s DESC, s.id DESC",
+              &st, what);
   if (s) return s;
   bind_str(st, 1, bridge);
   size_t cap = 0;
@@ -1635,9 +1645,9 @@ sw_status_t sw_archive_get_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned s
   *n = 0;
   const char *what = "reading the rejections";
   sqlite3_stmt *st = NULL;
-  sw_status_t s = prepare(ctx, a,
-                          "SELECT path, reason FROM rejections WHERE span = ?1 AND period = ?2 ORDER BY rejected_s, id",
-                          &st, what);
+  sw_status_t s = prepare(
+      ctx, a, "SELECT path, reason FROM rejections WHERE span = ?1 AND period = ?2 ORDER BY rejected_s, id",
+      &st, what);
   if (s) return s;
   sqlite3_bind_int64(st, 1, span);
   bind_str(st, 2, period);

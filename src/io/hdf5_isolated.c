@@ -59,12 +59,13 @@ static bool get(int fd, void *p, size_t n) {
   return true;
 }
 
-static sw_status_t child_sink(void *user, const char *source, const char *group, const sw_record_t *r, sw_status_t st,
-                              const char *reason) {
+static sw_status_t child_sink(void *user, const char *source, const char *group, const sw_record_t *r,
+                              sw_status_t st, const char *reason) {
   (void)source;
   int fd = *(int *)user;
-  msg_head_t h = {r ? MSG_RECORD : MSG_BROKEN, (int32_t)st, (uint32_t)strlen(group),
-                  (uint32_t)(reason ? strlen(reason) : 0), r ? r->n_channels : 0, r ? r->n_samples : 0};
+  msg_head_t h = {r ? MSG_RECORD : MSG_BROKEN, (int32_t)st,
+                  (uint32_t)strlen(group),     (uint32_t)(reason ? strlen(reason) : 0),
+                  r ? r->n_channels : 0,       r ? r->n_samples : 0};
   bool ok = put(fd, &h, sizeof h) && put(fd, group, h.group_len) && put(fd, reason ? reason : "", h.text_len);
   if (ok && r) {
     msg_meta_t m;
@@ -105,7 +106,8 @@ static void child(int req, int fd) {
   for (;;) {
     uint32_t n, timeout_s;
     char path[4096];
-    if (!get(req, &n, sizeof n) || n >= sizeof path || !get(req, &timeout_s, sizeof timeout_s) || !get(req, path, n))
+    if (!get(req, &n, sizeof n) || n >= sizeof path || !get(req, &timeout_s, sizeof timeout_s) ||
+        !get(req, path, n))
       _exit(0);
     path[n] = '\0';
     alarm(timeout_s);
@@ -217,8 +219,10 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
     if (mh.kind == MSG_END) {
       ended = true;
       end = (sw_status_t)mh.status;
-      if (end != SW_OK && end < SW_STATUS_COUNT) sw_fail(ctx, end, "%s", text);
-      else if (end != SW_OK) end = sw_fail(ctx, SW_ESOFTWARE, "%s: the HDF5 reader ended oddly", path);
+      if (end != SW_OK && end < SW_STATUS_COUNT)
+        sw_fail(ctx, end, "%s", text);
+      else if (end != SW_OK)
+        end = sw_fail(ctx, SW_ESOFTWARE, "%s: the HDF5 reader ended oddly", path);
       break;
     }
     if (mh.kind == MSG_BROKEN) {
@@ -249,7 +253,8 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
       r = NULL;
       break;
     }
-    for (size_t c = 0; c < r->n_channels; c++) r->channel[c][SW_ID_MAX - 1] = '\0';
+    for (size_t c = 0; c < r->n_channels; c++)
+      r->channel[c][SW_ID_MAX - 1] = '\0';
     st = fn(user, path, group, r, SW_OK, NULL);
     sw_record_destroy(r);
     r = NULL;
@@ -263,12 +268,15 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
   if (st != SW_OK) return st; /* the sink's own failure (the archive) */
   if (!text) return SW_ENOMEM;
   if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGALRM)
-    return sw_fail(ctx, SW_EDATA, "%s: the HDF5 library took more than %u s on this file (damaged?); read %zu passage(s) "
-                   "before", path, (unsigned)timeout_s, *n_passages);
-  if (WIFSIGNALED(ws) && WTERMSIG(ws) != SIGKILL)
     return sw_fail(ctx, SW_EDATA,
-                   "%s: the HDF5 library failed on this file (%s): the file is damaged; read %zu passage(s) before",
-                   path, strsignal(WTERMSIG(ws)), *n_passages);
+                   "%s: the HDF5 library took more than %u s on this file (damaged?); read %zu passage(s) "
+                   "before",
+                   path, (unsigned)timeout_s, *n_passages);
+  if (WIFSIGNALED(ws) && WTERMSIG(ws) != SIGKILL)
+    return sw_fail(
+        ctx, SW_EDATA,
+        "%s: the HDF5 library failed on this file (%s): the file is damaged; read %zu passage(s) before",
+        path, strsignal(WTERMSIG(ws)), *n_passages);
   return sw_fail(ctx, SW_EDATA,
                  "%s: the HDF5 reader stopped without finishing (out of memory on a damaged file?); read %zu "
                  "passage(s) before",

@@ -43,7 +43,9 @@ sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char *
   if (!S_ISREG(sb.st_mode)) {
     close(fd);
     return sw_fail(ctx, SW_ENOINPUT, "%s: not a regular file (%s), expected a record file", path,
-                   S_ISDIR(sb.st_mode) ? "a folder" : S_ISFIFO(sb.st_mode) ? "a FIFO" : "a device or socket");
+                   S_ISDIR(sb.st_mode)    ? "a folder"
+                   : S_ISFIFO(sb.st_mode) ? "a FIFO"
+                                          : "a device or socket");
   }
   FILE *f = fdopen(fd, "rb");
   if (!f) {
@@ -52,8 +54,9 @@ sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char *
   }
   if ((unsigned long long)sb.st_size > max) {
     fclose(f);
-    return sw_fail(ctx, SW_EDATA, "%s: %lld bytes, more than the %zu bytes (%.0f MiB) a file of this kind may have",
-                   path, (long long)sb.st_size, max, (double)max / 1048576.0);
+    return sw_fail(ctx, SW_EDATA,
+                   "%s: %lld bytes, more than the %zu bytes (%.0f MiB) a file of this kind may have", path,
+                   (long long)sb.st_size, max, (double)max / 1048576.0);
   }
   size_t n = (size_t)sb.st_size;
   char *buf = sw_calloc(ctx, n + 1, 1);
@@ -90,8 +93,10 @@ typedef struct kvs {
 } kvs_t;
 
 static void trim(const char **b, const char **e) {
-  while (*b < *e && (**b == ' ' || **b == '\t')) (*b)++;
-  while (*e > *b && ((*e)[-1] == ' ' || (*e)[-1] == '\t' || (*e)[-1] == '\r')) (*e)--;
+  while (*b < *e && (**b == ' ' || **b == '\t'))
+    (*b)++;
+  while (*e > *b && ((*e)[-1] == ' ' || (*e)[-1] == '\t' || (*e)[-1] == '\r'))
+    (*e)--;
 }
 
 /* "key: value" or "key=value"; other lines are ignored (free-text comments). */
@@ -135,8 +140,10 @@ typedef enum num_kind { NUM_OK, NUM_BAD, NUM_NAN, NUM_INF } num_kind_t;
  * doubles, so one multiplication or division rounds correctly; anything longer goes
  * to strtod. */
 static num_kind_t parse_number(const char *b, const char *e, char dec, double *out) {
-  if (b < e && (*b == ' ' || *b == '\t')) trim(&b, &e);
-  else if (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) trim(&b, &e);
+  if (b < e && (*b == ' ' || *b == '\t'))
+    trim(&b, &e);
+  else if (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
+    trim(&b, &e);
   if (b == e) return NUM_BAD;
   /* fast path: [-+]digits[.digits] with at most 15 digits in all */
   const char *p = b;
@@ -165,7 +172,8 @@ static num_kind_t parse_number(const char *b, const char *e, char dec, double *o
    * and infinities */
   char w[8];
   size_t n = (size_t)(e - b) < sizeof w - 1 ? (size_t)(e - b) : sizeof w - 1;
-  for (size_t i = 0; i < n; i++) w[i] = (char)(b[i] >= 'A' && b[i] <= 'Z' ? b[i] + 32 : b[i]);
+  for (size_t i = 0; i < n; i++)
+    w[i] = (char)(b[i] >= 'A' && b[i] <= 'Z' ? b[i] + 32 : b[i]);
   w[n] = '\0';
   const char *sw = w[0] == '-' || w[0] == '+' ? w + 1 : w;
   if (strcmp(sw, "nan") == 0) return NUM_NAN;
@@ -178,8 +186,10 @@ static num_kind_t parse_number(const char *b, const char *e, char dec, double *o
   /* only digits, one sign, one separator and an exponent may stand in a number */
   for (size_t i = 0; i < n; i++) {
     char ch = buf[i];
-    if (ch == dec) buf[i] = '.';
-    else if (!((unsigned)(ch - '0') < 10 || ch == '-' || ch == '+' || ch == 'e' || ch == 'E')) return NUM_BAD;
+    if (ch == dec)
+      buf[i] = '.';
+    else if (!((unsigned)(ch - '0') < 10 || ch == '-' || ch == '+' || ch == 'e' || ch == 'E'))
+      return NUM_BAD;
   }
   char *end;
   errno = 0;
@@ -207,10 +217,11 @@ static int unit_parse(const char *s, sw_unit_t *u) {
   static const struct {
     const char *name;
     sw_unit_t u;
-  } t[] = {{"microstrain", SW_UNIT_MICROSTRAIN}, {"ue", SW_UNIT_MICROSTRAIN}, {"µε", SW_UNIT_MICROSTRAIN},
-           {"με", SW_UNIT_MICROSTRAIN},          {"um/m", SW_UNIT_MICROSTRAIN}, {"µm/m", SW_UNIT_MICROSTRAIN},
-           {"strain", SW_UNIT_STRAIN},           {"m/m", SW_UNIT_STRAIN},     {"nanostrain", SW_UNIT_NANOSTRAIN},
-           {"ne", SW_UNIT_NANOSTRAIN},           {"nε", SW_UNIT_NANOSTRAIN},  {"nm/m", SW_UNIT_NANOSTRAIN}};
+  } t[] = {
+      {"microstrain", SW_UNIT_MICROSTRAIN}, {"ue", SW_UNIT_MICROSTRAIN},   {"µε", SW_UNIT_MICROSTRAIN},
+      {"με", SW_UNIT_MICROSTRAIN},          {"um/m", SW_UNIT_MICROSTRAIN}, {"µm/m", SW_UNIT_MICROSTRAIN},
+      {"strain", SW_UNIT_STRAIN},           {"m/m", SW_UNIT_STRAIN},       {"nanostrain", SW_UNIT_NANOSTRAIN},
+      {"ne", SW_UNIT_NANOSTRAIN},           {"nε", SW_UNIT_NANOSTRAIN},    {"nm/m", SW_UNIT_NANOSTRAIN}};
   for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
     if (strcmp(s, t[i].name) == 0) {
       *u = t[i].u;
@@ -225,7 +236,8 @@ static size_t split(const char *b, const char *e, char delim, const char **fb, c
   const char *p = b;
   for (;;) {
     const char *q = p;
-    while (q < e && *q != delim) q++;
+    while (q < e && *q != delim)
+      q++;
     if (n < cap) {
       fb[n] = p;
       fe[n] = q;
@@ -249,11 +261,14 @@ typedef struct parser {
 static void printable_utf8(char *s) {
   unsigned char *p = (unsigned char *)s;
   while (*p) {
-    size_t n = *p < 0x80 ? 1 : (*p & 0xE0) == 0xC0 && *p >= 0xC2 ? 2 : (*p & 0xF0) == 0xE0 ? 3
-                              : (*p & 0xF8) == 0xF0 && *p <= 0xF4                  ? 4
-                                                                                    : 0;
+    size_t n = *p < 0x80                           ? 1
+               : (*p & 0xE0) == 0xC0 && *p >= 0xC2 ? 2
+               : (*p & 0xF0) == 0xE0               ? 3
+               : (*p & 0xF8) == 0xF0 && *p <= 0xF4 ? 4
+                                                   : 0;
     size_t k = 1;
-    while (k < n && (p[k] & 0xC0) == 0x80) k++;
+    while (k < n && (p[k] & 0xC0) == 0x80)
+      k++;
     if (n == 0 || k < n) {
       *p++ = '?'; /* a stray or cut-short sequence: one '?' a byte */
       continue;
@@ -283,12 +298,13 @@ static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char 
 static sw_status_t copy_id(const parser_t *ps, const kv_t *k, char *dst, size_t n, bool required) {
   size_t len = strlen(k->value);
   if (required && len == 0) return perr(ps, k->line, 0, "%s: empty, expected a name", k->key);
-  if (len >= n) return perr(ps, k->line, 0, "%s: value of %zu characters, expected at most %zu", k->key, len, n - 1);
+  if (len >= n)
+    return perr(ps, k->line, 0, "%s: value of %zu characters, expected at most %zu", k->key, len, n - 1);
   for (size_t i = 0; i < len; i++) {
     unsigned char c = (unsigned char)k->value[i];
     if (c < 0x20 || c == 0x7f)
-      return perr(ps, k->line, 0, "%s: control character 0x%02x at character %zu, expected printable text", k->key, c,
-                  i + 1);
+      return perr(ps, k->line, 0, "%s: control character 0x%02x at character %zu, expected printable text",
+                  k->key, c, i + 1);
   }
   memcpy(dst, k->value, len + 1);
   return SW_OK;
@@ -369,7 +385,8 @@ static sw_status_t check_text(const parser_t *ps, const char *data, size_t len) 
   const char *z = memchr(data, '\0', len);
   if (!z) return SW_OK;
   size_t line = 1;
-  for (const char *p = data; p < z; p++) line += *p == '\n';
+  for (const char *p = data; p < z; p++)
+    line += *p == '\n';
   return perr(ps, line, 0, "NUL byte: binary data, expected a text CSV record");
 }
 
@@ -401,8 +418,9 @@ static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *k
     *col = ln;
     return SW_OK;
   }
-  return perr(ps, cur->line, 0, "no column line: the file ends after %zu header lines, expected \"%s,SENSOR,...\" and "
-                                "data",
+  return perr(ps, cur->line, 0,
+              "no column line: the file ends after %zu header lines, expected \"%s,SENSOR,...\" and "
+              "data",
               cur->line, d->time_column[0] ? d->time_column : "SENSOR");
 }
 
@@ -472,8 +490,8 @@ static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const 
       return perr(ps, col->no, colpos, "sensor '%s' appears twice in the columns", sensor);
   sw_unit_t u = d->unit;
   if (unit[0] && unit_parse(unit, &u) != 0)
-    return perr(ps, col->no, colpos, "column '%s': unknown unit [%s], expected microstrain/ue, strain or nanostrain",
-                name, unit);
+    return perr(ps, col->no, colpos,
+                "column '%s': unknown unit [%s], expected microstrain/ue, strain or nanostrain", name, unit);
   cm->scale[c] = unit_factor(u);
   memcpy(cm->ids[cm->nch], sensor, strlen(sensor) + 1); /* length checked above */
   cm->role[c] = (int)cm->nch++;
@@ -500,7 +518,8 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
   sw_status_t st = SW_OK;
   if (!fb || !fe || !cm->role || !cm->scale || !cm->ids) st = SW_ENOMEM;
   if (st == SW_OK) split(col->b, col->e, d->delimiter, fb, fe, ncol);
-  for (size_t c = 0; st == SW_OK && c < ncol; c++) st = map_column(ps, cm, c, fb[c], fe[c], col);
+  for (size_t c = 0; st == SW_OK && c < ncol; c++)
+    st = map_column(ps, cm, c, fb[c], fe[c], col);
   free(fb);
   free(fe);
   if (st == SW_OK && cm->nch == 0)
@@ -516,14 +535,16 @@ static sw_status_t apply_file_header(const parser_t *ps, const kvs_t *kv, colmap
   sw_unit_t file_unit = d->unit;
   if (k_unit && !d->unit_in_names) {
     if (unit_parse(k_unit->value, &file_unit) != 0)
-      return perr(ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain", k_unit->value);
+      return perr(ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain",
+                  k_unit->value);
     for (size_t c = 0; c < cm->ncol; c++)
       if (cm->role[c] >= 0) cm->scale[c] = unit_factor(file_unit);
   }
   if (strcmp(d->name, "strainwatch-record 1") != 0) return SW_OK;
   const kv_t *fmt = kv_find(kv, "strainwatch-record");
   if (!fmt)
-    return perr(ps, 1, 0, "missing header field 'strainwatch-record', expected \"# strainwatch-record: 1\" first");
+    return perr(ps, 1, 0,
+                "missing header field 'strainwatch-record', expected \"# strainwatch-record: 1\" first");
   if (strcmp(fmt->value, "1") != 0)
     return perr(ps, fmt->line, 0, "strainwatch-record: '%s', this program reads version 1", fmt->value);
   return SW_OK;
@@ -538,9 +559,11 @@ static sw_status_t cell_error(const parser_t *ps, const colmap_t *cm, const text
   const char *what = cm->role[c] == -1 ? d->time_column : cm->ids[cm->role[c]];
   size_t colpos = (size_t)(fb - ln->b) + 1;
   if (kind == NUM_NAN || kind == NUM_INF)
-    return perr(ps, ln->no, colpos, "%s: %s, expected a finite number", what, kind == NUM_NAN ? "NaN" : "infinite value");
-  return perr(ps, ln->no, colpos, "%s: '%s' is not a number, expected a number with '%c' as decimal separator", what,
-              cell, d->decimal);
+    return perr(ps, ln->no, colpos, "%s: %s, expected a finite number", what,
+                kind == NUM_NAN ? "NaN" : "infinite value");
+  return perr(ps, ln->no, colpos,
+              "%s: '%s' is not a number, expected a number with '%c' as decimal separator", what, cell,
+              d->decimal);
 }
 
 /* Data line ln with another number of fields than the column line. */
@@ -548,7 +571,8 @@ static sw_status_t field_count_error(const parser_t *ps, const colmap_t *cm, con
   size_t n = split(ln->b, ln->e, ps->d->delimiter, NULL, NULL, 0);
   if (!ln->nl && n < cm->ncol)
     return perr(ps, ln->no, (size_t)(ln->e - ln->b) + 1,
-                "truncated: the last line has %zu of %zu columns and no line end (file cut short?)", n, cm->ncol);
+                "truncated: the last line has %zu of %zu columns and no line end (file cut short?)", n,
+                cm->ncol);
   return perr(ps, ln->no, 0, "%zu columns, expected %zu as in the column line %zu", n, cm->ncol, cm->line);
 }
 
@@ -572,8 +596,8 @@ static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const
       if (!isfinite(row[cm->role[c]])) { /* a finite number in strain, beyond any double in microstrain */
         char cell[40];
         copy_field(cell, sizeof cell, fp, q);
-        return perr(ps, ln->no, (size_t)(fp - ln->b) + 1, "%s: '%s' is out of range in microstrain, expected a strain",
-                    cm->ids[cm->role[c]], cell);
+        return perr(ps, ln->no, (size_t)(fp - ln->b) + 1,
+                    "%s: '%s' is out of range in microstrain, expected a strain", cm->ids[cm->role[c]], cell);
       }
     }
     fp = q + 1;
@@ -587,16 +611,19 @@ static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const
 static sw_status_t create_record(const parser_t *ps, const cursor_t *cur, const colmap_t *cm, sw_record_t **r,
                                  double **tcol, size_t *max_rows) {
   size_t n_lines = 0;
-  for (const char *q = cur->p; q < cur->end; q++) n_lines += *q == '\n';
+  for (const char *q = cur->p; q < cur->end; q++)
+    n_lines += *q == '\n';
   *max_rows = n_lines + 1;
   if (*max_rows > SW_RECORD_MAX_SAMPLES) *max_rows = SW_RECORD_MAX_SAMPLES + 1;
   if (*max_rows > SW_RECORD_MAX_VALUES / cm->nch) /* refused before the values are allocated */
-    return perr(ps, cm->line, 0, "%zu lines after the column line, %zu strain columns: more than the %zu values a record "
-                                 "may hold",
+    return perr(ps, cm->line, 0,
+                "%zu lines after the column line, %zu strain columns: more than the %zu values a record "
+                "may hold",
                 n_lines, cm->nch, SW_RECORD_MAX_VALUES);
   sw_status_t st = sw_record_create(ps->ctx, cm->nch, *max_rows, r);
   if (st != SW_OK) return st;
-  for (size_t c = 0; c < cm->nch; c++) snprintf((*r)->channel[c], SW_ID_MAX, "%s", cm->ids[c]);
+  for (size_t c = 0; c < cm->nch; c++)
+    snprintf((*r)->channel[c], SW_ID_MAX, "%s", cm->ids[c]);
   if (cm->time_idx != (size_t)-1) {
     *tcol = sw_calloc(ps->ctx, *max_rows, sizeof **tcol);
     if (!*tcol) return SW_ENOMEM;
@@ -617,12 +644,13 @@ static sw_status_t read_data_rows(const parser_t *ps, cursor_t *cur, const colma
   text_line_t ln;
   while (cursor_next(cur, &ln)) {
     if ((size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
-      return perr(ps, ln.no, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes", (size_t)(ln.e - ln.b),
-                  ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+      return perr(ps, ln.no, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes",
+                  (size_t)(ln.e - ln.b), ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
     if (ln.b == ln.e) {
       /* blank lines are allowed only at the end */
       const char *q = cur->p;
-      while (q < cur->end && (*q == '\n' || *q == '\r' || *q == ' ')) q++;
+      while (q < cur->end && (*q == '\n' || *q == '\r' || *q == ' '))
+        q++;
       if (q == cur->end) break;
       return perr(ps, ln.no, 1, "blank line inside the data");
     }
@@ -646,19 +674,22 @@ static sw_status_t check_time_column(const parser_t *ps, const double *tcol, siz
   const sw_dialect_t *d = ps->d;
   for (size_t k = 1; k < nrow; k++)
     if (!(tcol[k] > tcol[k - 1]))
-      return perr(ps, col_line + 1 + k, 1, "%s: %g after %g, expected time increasing", d->time_column, tcol[k],
-                  tcol[k - 1]);
+      return perr(ps, col_line + 1 + k, 1, "%s: %g after %g, expected time increasing", d->time_column,
+                  tcol[k], tcol[k - 1]);
   double dt_mean = nrow > 1 ? (tcol[nrow - 1] - tcol[0]) / (double)(nrow - 1) : 0;
   if (!(*rate > 0)) {
     if (!(dt_mean > 0))
-      return perr(ps, col_line + 1, 0, "one sample and no sample rate: expected %s or more samples", d->key_rate);
+      return perr(ps, col_line + 1, 0, "one sample and no sample rate: expected %s or more samples",
+                  d->key_rate);
     *rate = 1.0 / dt_mean;
     if (!(*rate <= RATE_MAX_HZ))
-      return perr(ps, col_line + 2, 1, "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz",
+      return perr(ps, col_line + 2, 1,
+                  "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz",
                   d->time_column, dt_mean, *rate, RATE_MAX_HZ);
   } else if (nrow > 1 && fabs(dt_mean * *rate - 1) > 1e-3) {
-    return perr(ps, kr ? kr->line : 0, 0, "sample-rate mismatch: %s is %g Hz but the time column advances at %.6g Hz",
-                d->key_rate, *rate, 1.0 / dt_mean);
+    return perr(ps, kr ? kr->line : 0, 0,
+                "sample-rate mismatch: %s is %g Hz but the time column advances at %.6g Hz", d->key_rate,
+                *rate, 1.0 / dt_mean);
   }
   for (size_t k = 0; k < nrow; k++) {
     double want = tcol[0] + (double)k / *rate;
@@ -678,11 +709,13 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
   *rate = d->rate_hz;
   if (kr) {
     double v;
-    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) || v > RATE_MAX_HZ)
-      return perr(ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most %g)", d->key_rate, kr->value,
-                  RATE_MAX_HZ);
+    if (parse_number(kr->value, kr->value + strlen(kr->value), '.', &v) != NUM_OK || !(v > 0) ||
+        v > RATE_MAX_HZ)
+      return perr(ps, kr->line, 0, "%s: '%s', expected a sample rate in Hz > 0 (at most %g)", d->key_rate,
+                  kr->value, RATE_MAX_HZ);
     if (d->rate_hz > 0 && fabs(v - d->rate_hz) > 1e-9 * v)
-      return perr(ps, kr->line, 0, "%s: %g Hz, but dialect %s declares %g Hz", d->key_rate, v, d->name, d->rate_hz);
+      return perr(ps, kr->line, 0, "%s: %g Hz, but dialect %s declares %g Hz", d->key_rate, v, d->name,
+                  d->rate_hz);
     *rate = v;
   }
   if (tcol) {
@@ -690,7 +723,8 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
     if (st != SW_OK) return st;
   }
   if (!(*rate > 0))
-    return perr(ps, 0, 0, "missing header field '%s' and no time column, expected the sample rate", d->key_rate);
+    return perr(ps, 0, 0, "missing header field '%s' and no time column, expected the sample rate",
+                d->key_rate);
   return SW_OK;
 }
 
@@ -704,7 +738,8 @@ static sw_status_t passage_start_and_id(const parser_t *ps, const kvs_t *kv, sw_
   long long t0;
   double frac;
   if (sw_time_parse_utc(NULL, ks->value, &t0, &frac) != SW_OK)
-    return perr(ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start, ks->value);
+    return perr(ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start,
+                ks->value);
   sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
   const kv_t *kp = kv_find(kv, d->key_passage);
   if (kp) return copy_id(ps, kp, r->passage, sizeof r->passage, true);
@@ -724,7 +759,8 @@ static sw_status_t passage_place_and_train(const parser_t *ps, const kvs_t *kv, 
     char *x;
     long v = strtol(kspan->value, &x, 10);
     if (x == kspan->value || *x || v < 1 || v > 100000)
-      return perr(ps, kspan->line, 0, "%s: '%s', expected a span number (1, 2, ...)", d->key_span, kspan->value);
+      return perr(ps, kspan->line, 0, "%s: '%s', expected a span number (1, 2, ...)", d->key_span,
+                  kspan->value);
     r->span = (unsigned)v;
   } else if (d->span) {
     r->span = d->span;
@@ -762,7 +798,8 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   sw_status_t st = check_text(&ps, data, len);
   if (st != SW_OK) return st;
   cursor_t cur = {data, data + len, 0, 1};
-  if (len >= 3 && (unsigned char)data[0] == 0xEF && (unsigned char)data[1] == 0xBB && (unsigned char)data[2] == 0xBF)
+  if (len >= 3 && (unsigned char)data[0] == 0xEF && (unsigned char)data[1] == 0xBB &&
+      (unsigned char)data[2] == 0xBF)
     cur.p += 3;
   kvs_t *kv = sw_calloc(ctx, 1, sizeof *kv);
   if (!kv) return SW_ENOMEM;

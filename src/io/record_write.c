@@ -59,7 +59,8 @@ char *sw_format_fixed(char *buf, double x, int decimals) {
     tmp[n++] = (char)('0' + v % 10);
     v /= 10;
   } while (v);
-  while (n) *buf++ = tmp[--n];
+  while (n)
+    *buf++ = tmp[--n];
   return buf;
 }
 
@@ -70,8 +71,8 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
   FILE *f = af.f;
   char num[32];
   sw_format_double(num, sizeof num, r->rate_hz);
-  fprintf(f, "# strainwatch-record: 1\n# bridge: %s\n# span: %u\n# passage: %s\n# start_utc: %s\n",
-          r->bridge, r->span, r->passage, r->start_utc);
+  fprintf(f, "# strainwatch-record: 1\n# bridge: %s\n# span: %u\n# passage: %s\n# start_utc: %s\n", r->bridge,
+          r->span, r->passage, r->start_utc);
   fprintf(f, "# sample_rate_hz: %s\n# unit: microstrain\n", num);
   if (r->train[0]) fprintf(f, "# train: %s\n", r->train);
   if (isfinite(r->speed_mps)) {
@@ -80,7 +81,8 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
     fprintf(f, "# speed_mps: %s\n", num);
   }
   fputs("time_s", f);
-  for (size_t c = 0; c < r->n_channels; c++) fprintf(f, ",%s", r->channel[c]);
+  for (size_t c = 0; c < r->n_channels; c++)
+    fprintf(f, ",%s", r->channel[c]);
   fputc('\n', f);
   /* one line at a time into a buffer: the formatting dominates the cost */
   size_t cap = 32 + r->n_channels * 24;

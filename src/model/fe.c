@@ -40,7 +40,8 @@ double sw_span_local_x(const sw_span_model_t *s, double x_from_fixed_m) {
 size_t sw_span_mid_sensor(const sw_span_model_t *s) {
   size_t best = SIZE_MAX;
   for (size_t j = 0; j < s->n_sensors; j++)
-    if (best == SIZE_MAX || fabs(s->sensors[j]->x_m - 0.5 * s->span_m) < fabs(s->sensors[best]->x_m - 0.5 * s->span_m))
+    if (best == SIZE_MAX ||
+        fabs(s->sensors[j]->x_m - 0.5 * s->span_m) < fabs(s->sensors[best]->x_m - 0.5 * s->span_m))
       best = j;
   return best;
 }
@@ -150,7 +151,8 @@ int sw_span_sensor_index(const sw_span_model_t *s, const char *id) {
 double sw_span_sensor_strain(const sw_span_model_t *s, size_t j, const double *u) {
   const double *row = s->strain_op + j * s->n_dof;
   double e = 0;
-  for (size_t d = 0; d < s->n_dof; d++) e += row[d] * u[d];
+  for (size_t d = 0; d < s->n_dof; d++)
+    e += row[d] * u[d];
   return e;
 }
 
@@ -174,7 +176,8 @@ static void span_free(sw_span_model_t *s) {
 void sw_bridge_model_destroy(sw_bridge_model_t *m) {
   if (!m) return;
   if (m->spans)
-    for (size_t i = 0; i < m->n_spans; i++) span_free(&m->spans[i]);
+    for (size_t i = 0; i < m->n_spans; i++)
+      span_free(&m->spans[i]);
   free(m->spans);
   free(m->sensors);
   free(m);
@@ -216,8 +219,10 @@ static sw_status_t build_mesh(sw_ctx_t *ctx, sw_span_model_t *s, double hmax, co
     for (size_t i = 0; i < np; i++) {
       if (pt[i].rank != rank) continue;
       int near = 0; /* a kept point closer than lim on either side */
-      for (size_t j = i; !near && j-- > 0 && pt[i].x - pt[j].x < lim;) near = pt[j].keep;
-      for (size_t j = i + 1; !near && j < np && pt[j].x - pt[i].x < lim; j++) near = pt[j].keep;
+      for (size_t j = i; !near && j-- > 0 && pt[i].x - pt[j].x < lim;)
+        near = pt[j].keep;
+      for (size_t j = i + 1; !near && j < np && pt[j].x - pt[i].x < lim; j++)
+        near = pt[j].keep;
       pt[i].keep = !near;
     }
   }
@@ -231,7 +236,8 @@ static sw_status_t build_mesh(sw_ctx_t *ctx, sw_span_model_t *s, double hmax, co
       free(pt);
       return SW_ENOMEM;
     }
-    for (size_t j = 0; j < s->n_sensors; j++) xs[j] = s->sensors[j]->x_m;
+    for (size_t j = 0; j < s->n_sensors; j++)
+      xs[j] = s->sensors[j]->x_m;
     sw_sort_doubles(xs, s->n_sensors);
     for (size_t j = 1; j < s->n_sensors; j++) {
       double d = xs[j] - xs[j - 1];
@@ -242,7 +248,8 @@ static sw_status_t build_mesh(sw_ctx_t *ctx, sw_span_model_t *s, double hmax, co
     free(xs);
   }
   size_t ne = 0;
-  for (size_t i = 1; i < nu; i++) ne += (size_t)ceil((pt[i].x - pt[i - 1].x) / hmax - 1e-9);
+  for (size_t i = 1; i < nu; i++)
+    ne += (size_t)ceil((pt[i].x - pt[i - 1].x) / hmax - 1e-9);
   s->n_nodes = ne + 1;
   s->n_elem = ne;
   s->x_node = sw_calloc(ctx, s->n_nodes, sizeof *s->x_node);
@@ -255,7 +262,8 @@ static sw_status_t build_mesh(sw_ctx_t *ctx, sw_span_model_t *s, double hmax, co
   for (size_t i = 1; i < nu; i++) {
     double a = pt[i - 1].x, b = pt[i].x;
     size_t n = (size_t)ceil((b - a) / hmax - 1e-9);
-    for (size_t q = 1; q <= n; q++) s->x_node[k++] = q == n ? b : a + (b - a) * (double)q / (double)n;
+    for (size_t q = 1; q <= n; q++)
+      s->x_node[k++] = q == n ? b : a + (b - a) * (double)q / (double)n;
   }
   free(pt);
   return SW_OK;
@@ -352,7 +360,8 @@ static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const s
         if (d >= 0 && fabs(col[d]) > fabs(big)) big = col[d];
       }
       double sg = big < 0 ? -1.0 : 1.0;
-      for (size_t i = 0; i < n; i++) s->phi[r * n + i] = sg * col[i];
+      for (size_t i = 0; i < n; i++)
+        s->phi[r * n + i] = sg * col[i];
     }
   }
   free(A);

@@ -32,9 +32,15 @@ void sw_track_crts3(double wheelset_load_N, bool rigid, sw_track_element_t *out)
   double k = 1.0 / (1.0 / kc + 1.0 / kr + 1.0 / ks);
   /* series Kelvin elements, small-loss limit: c = k² Σ c_i / k_i² [derived] */
   double c = k * k * (cr / (kr * kr) + cs / (ks * ks));
-  *out = (sw_track_element_t){.k_N_m = k, .c_Ns_m = c, .k_contact_N_m = kc, .k_rail_N_m = kr, .c_rail_Ns_m = cr,
-                            .k_support_N_m = ks, .c_support_Ns_m = cs, .spread_half_m = SW_PI / (2 * beta),
-                            .rigid = rigid};
+  *out = (sw_track_element_t){.k_N_m = k,
+                              .c_Ns_m = c,
+                              .k_contact_N_m = kc,
+                              .k_rail_N_m = kr,
+                              .c_rail_Ns_m = cr,
+                              .k_support_N_m = ks,
+                              .c_support_Ns_m = cs,
+                              .spread_half_m = SW_PI / (2 * beta),
+                              .rigid = rigid};
   if (rigid) {
     out->k_N_m = RIGID_K_N_M;
     out->c_Ns_m = 0;
@@ -50,7 +56,8 @@ double sw_irregularity_psd(sw_spectrum_t spectrum, double n) {
     static const double A[4] = {1.0544e-5, 3.5588e-3, 1.9784e-2, 3.9488e-4};
     static const double K[4] = {3.3891, 1.9271, 1.3643, 3.4516};
     int i = 0;
-    while (i < 3 && n >= br[i]) i++;
+    while (i < 3 && n >= br[i])
+      i++;
     return A[i] / pow(n, K[i]) * 1e-6;
   }
   case SW_SPECTRUM_GERMAN_LOW:

@@ -48,9 +48,11 @@ static double load_factor(const sw_cfg_load_factors_t *f, sw_load_class_t c) {
   }
 }
 
-static sw_status_t from_cfg(sw_ctx_t *ctx, const sw_cfg_train_t *ct, sw_load_class_t load, sw_train_model_t **out) {
+static sw_status_t from_cfg(sw_ctx_t *ctx, const sw_cfg_train_t *ct, sw_load_class_t load,
+                            sw_train_model_t **out) {
   size_t na = 0;
-  for (unsigned c = 0; c < ct->cars_count; c++) na += ct->cars[c].axles_m_count;
+  for (unsigned c = 0; c < ct->cars_count; c++)
+    na += ct->cars[c].axles_m_count;
   sw_train_model_t *t;
   sw_status_t st = alloc_train(ctx, ct->cars_count, na, &t);
   if (st != SW_OK) return st;
@@ -102,7 +104,8 @@ static sw_status_t from_cfg(sw_ctx_t *ctx, const sw_cfg_train_t *ct, sw_load_cla
       /* body centre midway between the bogies: each wheelset carries a quarter of
        * the body, half its bogie and itself */
       double P = SW_GRAVITY_MPS2 * (car->m_body_kg / 4 + car->m_bogie_kg / 2 + car->m_wheelset_kg);
-      for (int a = 0; a < 4; a++) t->axle_load_N[k + (size_t)a] = P;
+      for (int a = 0; a < 4; a++)
+        t->axle_load_N[k + (size_t)a] = P;
       t->mass_kg += car->m_body_kg + 2 * car->m_bogie_kg + 4 * car->m_wheelset_kg;
     } else {
       car->sprung = false;
@@ -134,7 +137,8 @@ static sw_status_t from_hslm(sw_ctx_t *ctx, const sw_cfg_hslm_t *h, sw_train_mod
   size_t k = 0;
   const double pc[4] = {0, 3, 14, 17};
   const double overhangs_m = 2 * 3.525, gap_m = h->coach_m / 2; /* gap: end coach to first articulation */
-  for (int a = 0; a < 4; a++) t->axle_m[k++] = pc[a];
+  for (int a = 0; a < 4; a++)
+    t->axle_m[k++] = pc[a];
   double x = 17 + overhangs_m; /* leading end-coach bogie */
   t->axle_m[k++] = x;
   t->axle_m[k++] = x + 3.0;
@@ -147,12 +151,14 @@ static sw_status_t from_hslm(sw_ctx_t *ctx, const sw_cfg_hslm_t *h, sw_train_mod
   t->axle_m[k++] = x;
   t->axle_m[k++] = x + 3.0;
   x += 3.0 + overhangs_m;
-  for (int a = 0; a < 4; a++) t->axle_m[k++] = x + pc[a];
+  for (int a = 0; a < 4; a++)
+    t->axle_m[k++] = x + pc[a];
   for (size_t a = 0; a < na; a++) {
     t->axle_load_N[a] = h->axle_kN * 1e3;
     t->mass_kg += t->axle_load_N[a] / SW_GRAVITY_MPS2;
   }
-  t->cars[0] = (sw_car_model_t){.sprung = false, .first_axle = 0, .n_axles = na, .centre_m = t->axle_m[na - 1] / 2};
+  t->cars[0] =
+      (sw_car_model_t){.sprung = false, .first_axle = 0, .n_axles = na, .centre_m = t->axle_m[na - 1] / 2};
   t->length_m = t->axle_m[na - 1];
   *out = t;
   return SW_OK;
@@ -173,8 +179,9 @@ sw_status_t sw_train_create(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_trai
   char known[1024] = "";
   size_t len = 0;
   for (unsigned pass = 0; pass < 3; pass++) {
-    unsigned n = pass == 0 ? (cfg ? cfg->trains_count : 0) : pass == 1 ? (lib ? lib->trains_count : 0)
-                                                                        : (lib ? lib->hslm_count : 0);
+    unsigned n = pass == 0   ? (cfg ? cfg->trains_count : 0)
+                 : pass == 1 ? (lib ? lib->trains_count : 0)
+                             : (lib ? lib->hslm_count : 0);
     for (unsigned i = 0; i < n; i++) {
       const char *nm = pass == 0 ? cfg->trains[i].name : pass == 1 ? lib->trains[i].name : lib->hslm[i].name;
       int w = snprintf(known + len, sizeof known - len, "%s%s", len ? ", " : "", nm);

@@ -43,8 +43,8 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
       goto done;
     }
     snprintf(used_baseline, ub_len, "%s", baseline);
-    sw_log(ctx, SW_LOG_WARN, "span %u: not calibrated against %s: degradation degrees not estimated", sp->number,
-           baseline);
+    sw_log(ctx, SW_LOG_WARN, "span %u: not calibrated against %s: degradation degrees not estimated",
+           sp->number, baseline);
   }
   if (st == SW_OK) st = sw_archive_get_passages(ctx, a, sp->number, used_baseline, &base, &nb);
   if (st == SW_OK && !nb)
@@ -53,8 +53,9 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
   sw_condition_rules_t rules;
   sw_condition_rules_from_config(cfg, &rules);
   if (st == SW_OK)
-    st = sw_assess_span(ctx, sp, codes, have_cal ? &cal : NULL, &rules, (const sw_passage_features_t *const *)base,
-                        nb, (const sw_passage_features_t *const *)cur, nc, sa);
+    st = sw_assess_span(ctx, sp, codes, have_cal ? &cal : NULL, &rules,
+                        (const sw_passage_features_t *const *)base, nb,
+                        (const sw_passage_features_t *const *)cur, nc, sa);
   char **rp = NULL, **rr = NULL;
   size_t nr = 0;
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);
@@ -62,7 +63,8 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
   if (st == SW_OK) {
     *js = sw_assessment_to_json(*sa, used_baseline, have_cal ? &cal : NULL, *rejected);
     json_t *jr = json_array();
-    for (size_t i = 0; i < nr; i++) json_array_append_new(jr, json_pack("{s:s,s:s}", "path", rp[i], "reason", rr[i]));
+    for (size_t i = 0; i < nr; i++)
+      json_array_append_new(jr, json_pack("{s:s,s:s}", "path", rp[i], "reason", rr[i]));
     json_object_set_new(*js, "rejections", jr);
   }
   sw_archive_free_strings(rp, nr);

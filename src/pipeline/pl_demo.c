@@ -14,7 +14,8 @@
 #define DEMO_PATH_MAX 4096
 
 /* The scenario: the paper's working-condition style, on the preset. */
-static const char *const demo_damage[] = {"span=2,x=16.3,length=1,alpha=0.30", "span=2,x=4.3,length=1,alpha=0.15"};
+static const char *const demo_damage[] = {"span=2,x=16.3,length=1,alpha=0.30",
+                                          "span=2,x=4.3,length=1,alpha=0.15"};
 
 static int dir_is_empty_or_absent(const char *path) {
   struct stat st;
@@ -44,12 +45,14 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
   const char *out = o->out_dir;
   if (strlen(out) > DEMO_PATH_MAX - 64) return sw_fail(ctx, SW_EUSAGE, "-o: path too long");
   if (!dir_is_empty_or_absent(out))
-    return sw_fail(ctx, SW_ECANTCREAT,
-                   "%s: holds an earlier demo (archive.db) or is not a folder; remove it or give another -o DIR", out);
+    return sw_fail(
+        ctx, SW_ECANTCREAT,
+        "%s: holds an earlier demo (archive.db) or is not a folder; remove it or give another -o DIR", out);
   if (mkdir(out, 0777) != 0 && errno != EEXIST)
     return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create: %s", out, strerror(errno));
 
-  char rec_b[DEMO_PATH_MAX], rec_c[DEMO_PATH_MAX], arch[DEMO_PATH_MAX], rec[DEMO_PATH_MAX], rep[DEMO_PATH_MAX];
+  char rec_b[DEMO_PATH_MAX], rec_c[DEMO_PATH_MAX], arch[DEMO_PATH_MAX], rec[DEMO_PATH_MAX],
+      rep[DEMO_PATH_MAX];
   snprintf(rec, sizeof rec, "%s/records", out);
   snprintf(rec_b, sizeof rec_b, "%s/records/%s", out, SW_DEMO_BASELINE);
   snprintf(rec_c, sizeof rec_c, "%s/records/%s", out, SW_DEMO_PERIOD);

@@ -9,14 +9,15 @@
 #include "sw_pipeline.h"
 #include "sw_report.h"
 
-sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const char *adir, const char *bridge, unsigned span) {
+sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const char *adir, const char *bridge,
+                                     unsigned span) {
   if (snprintf(buf, n, "%s/%s/span-%u.sqlite", adir, bridge, span) >= (int)n)
     return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: archive path too long", adir);
   return SW_OK;
 }
 
-sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir, const char *out_dir,
-                                   FILE *out) {
+sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir,
+                                   const char *out_dir, FILE *out) {
   char gen[64], path[4200], dir[4200];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   sw_index_rows_t all = {0};

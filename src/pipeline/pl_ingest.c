@@ -24,15 +24,18 @@ sw_status_t sw_pipeline_ingest(sw_ctx_t *ctx, const sw_ingest_options_t *o, sw_i
     /* records of up to ten minutes at the configured rate */
     size_t max_samples = (size_t)(cfg->records.rate_hz * 600.0);
     /* one extractor per worker, made here: their FFTW plans must not be made in threads */
-    for (long k = 0; st == SW_OK && k < jobs; k++) st = sw_extractor_create(ctx, s.model, s.lib, &fo, max_samples, &x[k]);
+    for (long k = 0; st == SW_OK && k < jobs; k++)
+      st = sw_extractor_create(ctx, s.model, s.lib, &fo, max_samples, &x[k]);
   }
   if (st == SW_OK) st = sw_archive_open(ctx, o->archive, &a);
   if (st == SW_OK) st = sw_ingest_paths(ctx, a, x, (size_t)jobs, cfg, o->filter, o->paths, o->n_paths, stats);
   if (st == SW_OK)
-    sw_log(ctx, SW_LOG_INFO, "%zu record files (%.1f MB): %zu passages ingested, %zu already archived, %zu rejected",
+    sw_log(ctx, SW_LOG_INFO,
+           "%zu record files (%.1f MB): %zu passages ingested, %zu already archived, %zu rejected",
            stats->files, (double)stats->bytes / 1e6, stats->ingested, stats->duplicates, stats->rejected);
   sw_archive_close(a);
-  for (long k = 0; k < jobs; k++) sw_extractor_destroy(x[k]);
+  for (long k = 0; k < jobs; k++)
+    sw_extractor_destroy(x[k]);
   pl_setup_close(&s);
   return st;
 }

@@ -2,11 +2,11 @@
  * reduced to features and archived, one transaction per passage; bad ones are
  * turned away with their reason, duplicates are recognised by content. */
 #include <dirent.h>
-#include <fnmatch.h>
-#include <pthread.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -28,16 +28,16 @@ typedef struct ingest {
   const char *path; /* file being read */
   char hash[65];
   sw_status_t fatal;
-  pthread_mutex_t *lock; /* guards the archive when workers share it (NULL: alone) */
-  const sw_dialect_t *dialects; /* the configuration's, tried in order before the built-in one */
+  pthread_mutex_t *lock;            /* guards the archive when workers share it (NULL: alone) */
+  const sw_dialect_t *dialects;     /* the configuration's, tried in order before the built-in one */
   const char *const *dialect_files; /* their file-name patterns */
   size_t n_dialects;
   const sw_ingest_filter_t *filter; /* NULL: every record is this archive's */
-  sw_hdf5_reader_t *h5; /* the reader process of HDF5 files (shared; used in commit turn only) */
+  sw_hdf5_reader_t *h5;             /* the reader process of HDF5 files (shared; used in commit turn only) */
   /* what the preparation of a file found, for its commit */
   prep_kind_t kind;
   char reason[SW_MSG_MAX + 512];
-  unsigned reject_span;  /* span and period of a rejected record whose header was read (0, "") */
+  unsigned reject_span; /* span and period of a rejected record whose header was read (0, "") */
   char reject_period[16];
   sw_passage_features_t *f;
 } ingest_t;
@@ -85,11 +85,12 @@ static sw_status_t reject_record(ingest_t *in, const char *hash, const char *rea
 }
 
 /* Puts a passage's features into the archive (its warnings logged first). */
-static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, const char *hash, const char *where) {
+static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, const char *hash,
+                                const char *where) {
   for (size_t c = 0; c < f->n_sensors; c++)
     if (f->sensor[c].faulty)
-      sw_log(in->ctx, SW_LOG_WARN, "%s: sensor %s left out of passage %s: %s", where, f->sensor[c].id, f->passage,
-             f->sensor[c].fault);
+      sw_log(in->ctx, SW_LOG_WARN, "%s: sensor %s left out of passage %s: %s", where, f->sensor[c].id,
+             f->passage, f->sensor[c].fault);
   if (f->train_disagrees)
     sw_log(in->ctx, SW_LOG_WARN, "%s: declared train %s, identified %s", where, f->declared_train,
            f->train[0] ? f->train : "none");
@@ -142,8 +143,8 @@ static sw_status_t take_record(ingest_t *in, const sw_record_t *r, const char *h
   return s;
 }
 
-static sw_status_t hdf5_sink(void *user, const char *source, const char *group, const sw_record_t *r, sw_status_t st,
-                             const char *reason) {
+static sw_status_t hdf5_sink(void *user, const char *source, const char *group, const sw_record_t *r,
+                             sw_status_t st, const char *reason) {
   ingest_t *in = user;
   char hash[65], where[4200], key[200];
   /* a passage of an HDF5 file is known by the file's content and its group */
@@ -198,8 +199,10 @@ static bool peek_header(const char *data, size_t len, char *bridge, size_t nb, u
       char val[128];
       unsigned u;
       char tail;
-      if (sscanf(buf, "# bridge: %127s %c", val, &tail) == 1 && strlen(val) < nb) snprintf(bridge, nb, "%s", val);
-      else if (sscanf(buf, "# span: %u %c", &u, &tail) == 1) *span = u;
+      if (sscanf(buf, "# bridge: %127s %c", val, &tail) == 1 && strlen(val) < nb)
+        snprintf(bridge, nb, "%s", val);
+      else if (sscanf(buf, "# span: %u %c", &u, &tail) == 1)
+        *span = u;
     }
     i += n + 1;
   }
@@ -305,7 +308,8 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     if (sw_file_read_all(&rctx, sp, SIDECAR_MAX_BYTES, &side, &side_len) != SW_OK) {
       free(data);
       in->kind = PREP_REJECT;
-      snprintf(in->reason, sizeof in->reason, "%s: dialect %s needs its sidecar file: %s", path, dl->name, rctx.msg);
+      snprintf(in->reason, sizeof in->reason, "%s: dialect %s needs its sidecar file: %s", path, dl->name,
+               rctx.msg);
       return SW_OK;
     }
   }
@@ -324,13 +328,17 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   }
   sw_ingest_claim_t cl = claim(in, r->bridge, r->span);
   if (cl != SW_CLAIM_TAKE) {
-    if (cl == SW_CLAIM_SKIP) in->st->files--;
-    else in->kind = PREP_REJECT;
+    if (cl == SW_CLAIM_SKIP)
+      in->st->files--;
+    else
+      in->kind = PREP_REJECT;
     sw_record_destroy(r);
     return SW_OK;
   }
-  in->kind = extract(in, r, path, &in->f, in->reason, sizeof in->reason) == SW_OK ? PREP_PASSAGE : PREP_REJECT;
-  if (in->kind == PREP_REJECT && !record_period(in, r, &in->reject_span, in->reject_period, sizeof in->reject_period))
+  in->kind =
+      extract(in, r, path, &in->f, in->reason, sizeof in->reason) == SW_OK ? PREP_PASSAGE : PREP_REJECT;
+  if (in->kind == PREP_REJECT &&
+      !record_period(in, r, &in->reject_span, in->reject_period, sizeof in->reject_period))
     in->reject_span = 0;
   sw_record_destroy(r);
   return SW_OK;
@@ -392,7 +400,6 @@ static sw_status_t ingest_commit(ingest_t *in) {
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
-
 /* The configuration's dialects in the reader's terms (maps borrow cfg's strings). */
 typedef struct dialect_set {
   sw_dialect_t *d;
@@ -406,7 +413,8 @@ static void copy_key(char *dst, size_t n, const char *src) { snprintf(dst, n, "%
 static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect_set_t *ds) {
   memset(ds, 0, sizeof *ds);
   size_t nmap = 0;
-  for (unsigned i = 0; i < cfg->dialects_count; i++) nmap += cfg->dialects[i].columns_count;
+  for (unsigned i = 0; i < cfg->dialects_count; i++)
+    nmap += cfg->dialects[i].columns_count;
   ds->d = sw_calloc(ctx, cfg->dialects_count, sizeof *ds->d);
   ds->files = sw_calloc(ctx, cfg->dialects_count, sizeof *ds->files);
   ds->maps = sw_calloc(ctx, nmap, sizeof *ds->maps);
@@ -422,8 +430,9 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
     d->header_lines = c->header_lines;
     copy_key(d->comment_prefix, sizeof d->comment_prefix, c->comment_prefix);
     d->unit_in_names = c->unit_in_names;
-    d->unit = c->unit == SW_CFG_UNIT_STRAIN ? SW_UNIT_STRAIN : c->unit == SW_CFG_UNIT_NANOSTRAIN ? SW_UNIT_NANOSTRAIN
-                                                                                                : SW_UNIT_MICROSTRAIN;
+    d->unit = c->unit == SW_CFG_UNIT_STRAIN       ? SW_UNIT_STRAIN
+              : c->unit == SW_CFG_UNIT_NANOSTRAIN ? SW_UNIT_NANOSTRAIN
+                                                  : SW_UNIT_MICROSTRAIN;
     copy_key(d->time_column, sizeof d->time_column, c->time_column);
     d->rate_hz = c->rate_hz;
     d->span = c->span;
@@ -481,7 +490,8 @@ static sw_status_t list_add(sw_ctx_t *ctx, file_list_t *l, const char *p) {
 /* The files under path in name order (a file itself, or a folder's tree). */
 static sw_status_t collect(sw_ctx_t *ctx, const char *path, int depth, file_list_t *out) {
   struct stat sb;
-  if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode)) return list_add(ctx, out, path); /* errors reported when read */
+  if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode))
+    return list_add(ctx, out, path); /* errors reported when read */
   if (depth > MAX_DEPTH) return SW_OK;
   DIR *dir = opendir(path);
   if (!dir) {
@@ -501,13 +511,17 @@ static sw_status_t collect(sw_ctx_t *ctx, const char *path, int depth, file_list
     }
     snprintf(full, len, "%s/%s", path, e->d_name);
     struct stat lb;
-    if (lstat(full, &lb) == 0 && !S_ISLNK(lb.st_mode)) s = list_add(ctx, &here, full); /* links are not followed */
+    if (lstat(full, &lb) == 0 && !S_ISLNK(lb.st_mode))
+      s = list_add(ctx, &here, full); /* links are not followed */
     free(full);
   }
   closedir(dir);
-  if (s == SW_OK && here.n) qsort(here.path, here.n, sizeof *here.path, cmp_str); /* empty folder: path is NULL */
-  for (size_t i = 0; s == SW_OK && i < here.n; i++) s = collect(ctx, here.path[i], depth + 1, out);
-  for (size_t i = 0; i < here.n; i++) free(here.path[i]);
+  if (s == SW_OK && here.n)
+    qsort(here.path, here.n, sizeof *here.path, cmp_str); /* empty folder: path is NULL */
+  for (size_t i = 0; s == SW_OK && i < here.n; i++)
+    s = collect(ctx, here.path[i], depth + 1, out);
+  for (size_t i = 0; i < here.n; i++)
+    free(here.path[i]);
   free(here.path);
   return s;
 }
@@ -515,7 +529,7 @@ static sw_status_t collect(sw_ctx_t *ctx, const char *path, int depth, file_list
 /* Shared by the workers: the file list, the turn of the next commit, the archive. */
 typedef struct pool {
   const file_list_t *files;
-  size_t turn;       /* file whose results go into the archive next */
+  size_t turn; /* file whose results go into the archive next */
   pthread_mutex_t lock;
   pthread_cond_t cv;
   pthread_mutex_t alock; /* the archive connection */
@@ -560,7 +574,8 @@ static sw_status_t ingest_file(void *arg, sw_pool_worker_t *w, size_t i) {
   sw_status_t s = ingest_prepare(&in, p->files->path[i]);
   /* commit in this file's turn; the other workers prepare the next files */
   pthread_mutex_lock(&p->lock);
-  while (p->turn != i && p->fatal == SW_OK) pthread_cond_wait(&p->cv, &p->lock);
+  while (p->turn != i && p->fatal == SW_OK)
+    pthread_cond_wait(&p->cv, &p->lock);
   int go = p->fatal == SW_OK;
   pthread_mutex_unlock(&p->lock);
   if (s == SW_OK && go) {
@@ -587,16 +602,28 @@ static sw_status_t ingest_file(void *arg, sw_pool_worker_t *w, size_t i) {
 }
 
 sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *const *x, size_t n_workers,
-                            const sw_config_t *cfg, const sw_ingest_filter_t *filter, const char *const *paths,
-                            size_t n_paths, sw_ingest_stats_t *stats) {
+                            const sw_config_t *cfg, const sw_ingest_filter_t *filter,
+                            const char *const *paths, size_t n_paths, sw_ingest_stats_t *stats) {
   memset(stats, 0, sizeof *stats);
   file_list_t files = {NULL, 0, 0};
   dialect_set_t ds;
   sw_status_t s = dialects_build(ctx, cfg, &ds);
-  for (size_t i = 0; s == SW_OK && i < n_paths; i++) s = collect(ctx, paths[i], 0, &files);
+  for (size_t i = 0; s == SW_OK && i < n_paths; i++)
+    s = collect(ctx, paths[i], 0, &files);
   if (s == SW_OK && files.n) {
-    pool_t p = {&files, 0, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, PTHREAD_MUTEX_INITIALIZER,
-                SW_OK, a, cfg, stats, &ds, filter, NULL, x};
+    pool_t p = {&files,
+                0,
+                PTHREAD_MUTEX_INITIALIZER,
+                PTHREAD_COND_INITIALIZER,
+                PTHREAD_MUTEX_INITIALIZER,
+                SW_OK,
+                a,
+                cfg,
+                stats,
+                &ds,
+                filter,
+                NULL,
+                x};
     s = sw_hdf5_reader_create(ctx, &p.h5);
     if (s == SW_OK) {
       /* x holds n_workers extractors (0 workers: one, x[0]); the pool runs no more */
@@ -608,7 +635,8 @@ sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *cons
     pthread_mutex_destroy(&p.alock);
     pthread_cond_destroy(&p.cv);
   }
-  for (size_t i = 0; i < files.n; i++) free(files.path[i]);
+  for (size_t i = 0; i < files.n; i++)
+    free(files.path[i]);
   free(files.path);
   dialects_free(&ds);
   return s;

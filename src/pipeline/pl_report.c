@@ -7,13 +7,13 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <signal.h>
-#include <time.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "pipeline-private.h"
@@ -42,7 +42,8 @@ typedef struct fig_table {
 } fig_table_t;
 
 static void fig_table_clear(fig_table_t *t) {
-  for (size_t i = 0; i < t->n; i++) sw_chart_destroy(t->f[i].chart);
+  for (size_t i = 0; i < t->n; i++)
+    sw_chart_destroy(t->f[i].chart);
   free(t->pixels);
   memset(t, 0, sizeof *t);
 }
@@ -78,7 +79,8 @@ static void remove_stale(const char *final_dir) {
   char p[REPORT_FILE_MAX];
   while ((e = readdir(d))) {
     const char *n = e->d_name;
-    if (strncmp(n, base, nb) != 0 || (strncmp(n + nb, ".tmp-", 5) != 0 && strncmp(n + nb, ".old-", 5) != 0)) continue;
+    if (strncmp(n, base, nb) != 0 || (strncmp(n + nb, ".tmp-", 5) != 0 && strncmp(n + nb, ".old-", 5) != 0))
+      continue;
     char *end;
     long pid = strtol(n + nb + 5, &end, 10);
     if (*end || pid <= 0 || (kill((pid_t)pid, 0) == 0 || errno != ESRCH)) continue;
@@ -114,7 +116,8 @@ static sw_status_t write_chart(sw_ctx_t *ctx, sw_chart_t *c, const char *dir, co
 
 /* A figure that cannot be drawn from this period's data (no free vibration, no
  * calibration, record file gone) is left out with a warning; other failures stop. */
-static sw_status_t figure_done(sw_ctx_t *ctx, sw_status_t st, sw_ctx_t *fctx, unsigned span, const char *name) {
+static sw_status_t figure_done(sw_ctx_t *ctx, sw_status_t st, sw_ctx_t *fctx, unsigned span,
+                               const char *name) {
   if (st == SW_EDATA || st == SW_ENOINPUT) {
     sw_log(ctx, SW_LOG_WARN, "span %u: figure %s left out: %s", span, name, fctx->msg);
     return SW_OK;
@@ -124,8 +127,8 @@ static sw_status_t figure_done(sw_ctx_t *ctx, sw_status_t st, sw_ctx_t *fctx, un
 }
 
 /* Reads the record of passage f from its source file (CSV in the built-in dialect). */
-static sw_status_t read_record(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const sw_passage_features_t *f,
-                               sw_record_t **out) {
+static sw_status_t read_record(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge,
+                               const sw_passage_features_t *f, sw_record_t **out) {
   *out = NULL;
   char path[REPORT_PATH_MAX];
   bool found = false;
@@ -135,14 +138,16 @@ static sw_status_t read_record(sw_ctx_t *ctx, sw_archive_t *a, const char *bridg
   char *data = NULL;
   size_t len = 0;
   st = sw_file_read_all(ctx, path, SW_RECORD_MAX_BYTES, &data, &len);
-  if (st) return sw_fail(ctx, SW_ENOINPUT, "the record of passage %s (%s) cannot be read again: %s", f->passage,
-                         path, ctx->msg);
+  if (st)
+    return sw_fail(ctx, SW_ENOINPUT, "the record of passage %s (%s) cannot be read again: %s", f->passage,
+                   path, ctx->msg);
   sw_dialect_t d;
   sw_dialect_default(&d);
   st = sw_record_parse_csv(ctx, data, len, path, &d, NULL, 0, out);
   free(data);
-  if (st) return sw_fail(ctx, SW_EDATA, "the record of passage %s is not a strainwatch CSV record: %s", f->passage,
-                         ctx->msg);
+  if (st)
+    return sw_fail(ctx, SW_EDATA, "the record of passage %s is not a strainwatch CSV record: %s", f->passage,
+                   ctx->msg);
   return SW_OK;
 }
 
@@ -160,8 +165,9 @@ static double deflection_limit(const sw_span_assessment_t *a, char *lab, size_t 
 
 static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_model_t *model,
                                 const sw_train_library_t *lib, const sw_span_model_t *sp, const char *period,
-                                sw_span_result_t *res, sw_renderer_t **rdr, const char *dir, const char *final_dir,
-                                const report_opts_t *o, size_t *n_written, fig_table_t *figs) {
+                                sw_span_result_t *res, sw_renderer_t **rdr, const char *dir,
+                                const char *final_dir, const report_opts_t *o, size_t *n_written,
+                                fig_table_t *figs) {
   const sw_span_assessment_t *sa = res->assessment;
   const sw_passage_features_t *const *cur = (const sw_passage_features_t *const *)res->cur;
   const sw_passage_features_t *const *base = (const sw_passage_features_t *const *)res->base;
@@ -175,8 +181,9 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   size_t jm = sw_span_mid_sensor(sp);
   const char *mid = jm != SIZE_MAX ? sp->sensors[jm]->id : "";
   sw_ctx_init(&f);
-  sw_status_t rs = rep ? read_record(&f, a, model->name, rep, &r)
-                       : sw_fail(&f, SW_EDATA, "no passage of the period has an identified train and a deflection");
+  sw_status_t rs =
+      rep ? read_record(&f, a, model->name, rep, &r)
+          : sw_fail(&f, SW_EDATA, "no passage of the period has an identified train and a deflection");
   if (rs == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_history(&f, sp, r, rep, mid, &c);
@@ -187,7 +194,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     sw_feature_options_default(&fo);
     sw_ctx_init(&f);
     rs = st ? st : sw_fig_spectrum(&f, r, rep, &fo, mid, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written, figs, "spectrum");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written, figs, "spectrum");
     if (st == SW_OK) st = figure_done(ctx, rs, &f, sp->number, "2 (spectrum)");
   } else {
     st = figure_done(ctx, rs, &f, sp->number, "1, 2 (strain history, spectrum)");
@@ -198,8 +206,10 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   double lim = deflection_limit(sa, lab, sizeof lab);
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = rep ? sw_fig_deflection(&f, sp, rep, lim, lab, &c) : sw_fail(&f, SW_EDATA, "no representative passage");
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written, figs, "deflection");
+    rs = rep ? sw_fig_deflection(&f, sp, rep, lim, lab, &c)
+             : sw_fail(&f, SW_EDATA, "no representative passage");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written, figs, "deflection");
     st = figure_done(ctx, rs, &f, sp->number, "3 (deflection)");
   }
   /* 4, 5, 6 */
@@ -215,13 +225,15 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     sw_locate_options_default(&lo);
     sw_ctx_init(&f);
     rs = sw_fig_degradation(&f, sp, sa, lo.z_threshold, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written, figs, "degradation");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written, figs, "degradation");
     st = figure_done(ctx, rs, &f, sp->number, "5 (degradation map)");
   }
   if (st == SW_OK) {
     sw_ctx_init(&f);
     rs = sw_fig_modes(&f, sp, sa, base, res->nb, cur, res->nc, res->baseline, period, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written, figs, "strain-modes");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written, figs, "strain-modes");
     st = figure_done(ctx, rs, &f, sp->number, "6 (strain mode shapes)");
   }
   /* 7: one calibration figure per finding */
@@ -240,7 +252,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     sw_ctx_init(&f);
     rs = sw_archive_get_assessments(&f, a, model->name, sp->number, res->baseline, period, &per, &txt, &n);
     char title[128];
-    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number, res->baseline);
+    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number,
+             res->baseline);
     if (rs == SW_OK) rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
     st = figure_done(ctx, rs, &f, sp->number, "8 (trends)");
@@ -257,8 +270,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
       rs = sw_renderer_create(&f, (size_t)o->w_px, (size_t)o->h_px, &ro, rdr);
     }
     if (rs == SW_OK)
-      rs = rep ? sw_fig_render(&f, *rdr, model, lib, sp, rep, sa, model->cfg->assessment.calibration.zone_length_m,
-                               period)
+      rs = rep ? sw_fig_render(&f, *rdr, model, lib, sp, rep, sa,
+                               model->cfg->assessment.calibration.zone_length_m, period)
                : sw_fail(&f, SW_EDATA, "no representative passage");
     char p[REPORT_FILE_MAX];
     snprintf(p, sizeof p, "%s/fig-9-girder.png", dir);
@@ -279,9 +292,10 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
 
 /* The paged report of a span: template tmpl laid out over the span's assessment json
  * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
-static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json, const char *bridge,
-                                const char *period, const fig_table_t *figs, const char *dir, const char *final_dir,
-                                double page_dpi, FILE *out, size_t *n_written) {
+static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json,
+                                const char *bridge, const char *period, const fig_table_t *figs,
+                                const char *dir, const char *final_dir, double page_dpi, FILE *out,
+                                size_t *n_written) {
   char gen[64];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   if (st) return st;
@@ -300,7 +314,8 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
   if (st) return st;
   if (out) {
     fprintf(out, "%s/report.pdf\n", final_dir);
-    for (size_t i = 1; i <= pages; i++) fprintf(out, "%s/page-%zu.png\n", final_dir, i);
+    for (size_t i = 1; i <= pages; i++)
+      fprintf(out, "%s/page-%zu.png\n", final_dir, i);
   }
   *n_written += 1 + pages;
   return SW_OK;
@@ -314,7 +329,8 @@ void sw_report_options_init(sw_report_options_t *o) {
 }
 
 sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw_report_result_t *result) {
-  const char *cfg_path = opt->config_path, *archive = opt->archive, *period = opt->period, *baseline = opt->baseline;
+  const char *cfg_path = opt->config_path, *archive = opt->archive, *period = opt->period,
+             *baseline = opt->baseline;
   const char *out = opt->out_dir, *tmpl_path = opt->template_path, *lang = opt->lang;
   unsigned only_span = opt->span;
   long dpi = opt->dpi, page_dpi = opt->page_dpi;
@@ -343,7 +359,8 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
     if (!sp->n_sensors || (only_span && sp->number != only_span)) continue;
     sw_span_result_t res = {.keep = true};
     st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, sp, period, baseline, &res);
-    if (st == SW_OK && res.json) st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);
+    if (st == SW_OK && res.json)
+      st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);
     char final_dir[REPORT_PATH_MAX], tmp[REPORT_PATH_MAX + 32], old[REPORT_PATH_MAX + 32];
     if (st == SW_OK && snprintf(final_dir, sizeof final_dir, "%s/%s/span-%u/%s", out, model->name, sp->number,
                                 period) >= (int)sizeof final_dir - 256)
@@ -371,7 +388,8 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
       if (st == SW_OK)
         st = span_figures(ctx, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written, &figs);
       if (st == SW_OK)
-        st = paged_report(ctx, tmpl, res.json, model->name, period, &figs, tmp, final_dir, (double)page_dpi, paths, &n_written);
+        st = paged_report(ctx, tmpl, res.json, model->name, period, &figs, tmp, final_dir, (double)page_dpi,
+                          paths, &n_written);
       fig_table_clear(&figs);
       /* the complete folder takes the final name; an earlier one is removed after */
       if (st == SW_OK) {

@@ -30,18 +30,21 @@ static void report_failure(sw_ctx_t *ctx, sw_status_t st) {
   sw_log(ctx, SW_LOG_ERROR, "%s", ctx->msg[0] ? ctx->msg : sw_status_text(st));
 }
 
-static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge, unsigned span, const char *period) {
+static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge, unsigned span,
+                     const char *period) {
   if (mode == SW_PROGRESS_NONE) return;
   if (mode == SW_PROGRESS_TTY)
     fprintf(stderr, "\rstrainwatch run: [%zu/%zu] span %u, %s, %s ", i + 1, n, span, period, bridge);
   else
-    fprintf(stderr, "strainwatch run: %zu/%zu span %u period %s, bridge %s\n", i + 1, n, span, period, bridge);
+    fprintf(stderr, "strainwatch run: %zu/%zu span %u period %s, bridge %s\n", i + 1, n, span, period,
+            bridge);
 }
 
 /* Reports the span periods of archive that are due (only span only_span when not
  * 0), recording each written one; with_index: also the bridge's overview. */
-static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const char *cfg_path, const char *bridge,
-                              const char *archive, unsigned only_span, bool with_index, run_tally_t *t) {
+static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const char *cfg_path,
+                              const char *bridge, const char *archive, unsigned only_span, bool with_index,
+                              run_tally_t *t) {
   sw_archive_t *a = NULL;
   sw_report_due_t *due = NULL;
   size_t n_due = 0;
@@ -66,10 +69,11 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
     if (st) break;
     if (!calibrated) {
       t->uncalibrated++;
-      sw_log(ctx, SW_LOG_ERROR,
-             "bridge %s, span %u, period %s: not reported: no calibrated baseline yet ('strainwatch calibrate', "
-             "or assessment.baseline in the configuration); it stays due",
-             bridge, d->span, d->period);
+      sw_log(
+          ctx, SW_LOG_ERROR,
+          "bridge %s, span %u, period %s: not reported: no calibrated baseline yet ('strainwatch calibrate', "
+          "or assessment.baseline in the configuration); it stays due",
+          bridge, d->span, d->period);
       continue;
     }
     if (o->out) fflush(o->out);
@@ -94,8 +98,9 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
 /* Calibrates span of archive against the configuration's assessment.baseline when
  * it has none yet and a later period has passages (the baseline period is over).
  * False when the calibration failed (counted in t and logged, naming the span). */
-static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_config_t *cfg, const char *cfg_path,
-                             const char *archive, unsigned span, long jobs, run_tally_t *t) {
+static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_config_t *cfg,
+                             const char *cfg_path, const char *archive, unsigned span, long jobs,
+                             run_tally_t *t) {
   const char *base = cfg->assessment.baseline, *bridge = cfg->bridge.name;
   if (!base || access(archive, F_OK) != 0) return true;
   sw_archive_t *a = NULL;
@@ -132,8 +137,8 @@ static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_
   int rc = exit_of(rs);
   t->failed++;
   if (!t->worst) t->worst = rs;
-  sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span, base,
-         rc, st ? ": " : "", st ? ctx->msg : "");
+  sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span,
+         base, rc, st ? ": " : "", st ? ctx->msg : "");
   sw_ctx_clear(ctx);
   return false;
 }
@@ -155,8 +160,8 @@ static bool inside(const char *path, const char *root) {
  * bridge's inbox folder. What belongs to nobody (unreadable, a bridge or span not
  * in the line, a record outside its bridge's folder) is kept by the first unit
  * whose folder holds it, so it is rejected exactly once over the whole line. */
-static sw_ingest_claim_t unit_claim(void *user, const char *path, const char *bridge, unsigned span, char *why,
-                                    size_t n) {
+static sw_ingest_claim_t unit_claim(void *user, const char *path, const char *bridge, unsigned span,
+                                    char *why, size_t n) {
   const unit_claim_t *c = user;
   const sw_line_t *L = c->line;
   size_t owner = L->n_units;
@@ -173,8 +178,8 @@ static sw_ingest_claim_t unit_claim(void *user, const char *path, const char *br
     return SW_CLAIM_REJECT;
   }
   if (owner != c->unit) return SW_CLAIM_SKIP;
-  snprintf(why, n, "bridge '%s', span %u is not a span with sensors of line %s (%s)", bridge, span, L->file->name,
-           L->source);
+  snprintf(why, n, "bridge '%s', span %u is not a span with sensors of line %s (%s)", bridge, span,
+           L->file->name, L->source);
   return SW_CLAIM_REJECT;
 }
 
@@ -207,8 +212,8 @@ static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *
     st = sw_pipeline_ingest(ctx, &io, &stats);
     if (st == SW_OK && stats.rejected) *rejected = true;
     if (st == SW_OK && ctx->verbosity >= SW_NORMAL)
-      fprintf(stderr, "strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n", bridge, un->span,
-              stats.ingested, stats.duplicates, stats.rejected);
+      fprintf(stderr, "strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n", bridge,
+              un->span, stats.ingested, stats.duplicates, stats.rejected);
   } else if (st == SW_OK) {
     sw_log(ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
   }
@@ -218,7 +223,8 @@ static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *
     return;
   }
   /* 3. the reports of the periods that changed; the overviews come from 'index' */
-  if (st == SW_OK && access(archive, F_OK) == 0) st = report_due(ctx, o, cfg_path, bridge, archive, un->span, false, t);
+  if (st == SW_OK && access(archive, F_OK) == 0)
+    st = report_due(ctx, o, cfg_path, bridge, archive, un->span, false, t);
   if (st != SW_OK) {
     t->failed++;
     if (!t->worst) t->worst = st;
@@ -251,10 +257,11 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   bool ok = roots && (nb == 0 || roots[nb - 1]);
   if (ok) st = sw_mkdir_p(ctx, adir);
   size_t mine = 0;
-  for (size_t u = 0; u < line->n_units; u++) mine += sw_shard_has(sh, u);
+  for (size_t u = 0; u < line->n_units; u++)
+    mine += sw_shard_has(sh, u);
   if (ok && st == SW_OK && ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr, "strainwatch run: line %s, shard %u/%u: %zu of %zu span(s), %ld thread(s)\n", line->file->name,
-            sh->index + 1, sh->count, mine, line->n_units, jobs);
+    fprintf(stderr, "strainwatch run: line %s, shard %u/%u: %zu of %zu span(s), %ld thread(s)\n",
+            line->file->name, sh->index + 1, sh->count, mine, line->n_units, jobs);
   run_tally_t t = {0};
   bool rejected = false;
   for (size_t u = 0; ok && st == SW_OK && u < line->n_units; u++) {
@@ -273,15 +280,19 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   if (!ok) st = SW_ENOMEM;
   /* one process doing the whole line builds the overviews itself */
   if (st == SW_OK && !sharded) st = sw_pipeline_line_index(ctx, line, adir, out, o->out);
-  for (unsigned b = 0; roots && b < nb; b++) free(roots[b]);
+  for (unsigned b = 0; roots && b < nb; b++)
+    free(roots[b]);
   free(roots);
   sw_line_destroy(line);
   t.rejected = rejected;
   *result = t;
   if (st != SW_OK) return st;
   if (ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu waiting for a calibration, %zu failed%s\n",
-            t.due, t.written, t.uncalibrated, t.failed, rejected ? "; some records were rejected (see above)" : "");
+    fprintf(stderr,
+            "strainwatch run: %zu span period(s) due, %zu reported, %zu waiting for a calibration, %zu "
+            "failed%s\n",
+            t.due, t.written, t.uncalibrated, t.failed,
+            rejected ? "; some records were rejected (see above)" : "");
   return SW_OK;
 }
 
@@ -304,7 +315,8 @@ static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tall
   st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
   long cal_jobs = jobs ? jobs : sysconf(_SC_NPROCESSORS_ONLN);
   for (unsigned s = 1; st == SW_OK && s <= cfg->bridge.spans_count; s++)
-    if (sw_config_span_sensed(cfg, s)) calibrate_if_due(ctx, o, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t);
+    if (sw_config_span_sensed(cfg, s))
+      calibrate_if_due(ctx, o, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t);
   if (st == SW_OK) st = report_due(ctx, o, cfg_path, cfg->bridge.name, archive, 0, true, &t);
   sw_config_destroy(cfg);
   if (o->progress == SW_PROGRESS_TTY && t.due) fputc('\n', stderr);

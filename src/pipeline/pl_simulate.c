@@ -33,7 +33,7 @@ typedef struct sim_job {
   size_t n;
   const char *dir;
   int truth;
-  int hdf5; /* records as HDF5 files (one passage each) instead of CSV */
+  int hdf5;                 /* records as HDF5 files (one passage each) instead of CSV */
   sw_synth_options_t synth; /* seed replaced per passage */
   const char *damage_text;
   const char *irregularity_text;
@@ -64,23 +64,28 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   const sw_bridge_model_t *m = job->model;
   fprintf(f, "# strainwatch-truth: 1\n# bridge: %s\n# passage: %s\n# start_utc: %s\n", m->name, p->id,
           p->start_utc);
-  fprintf(f, "# train: %s\n# load: %s\n# speed_mps: %.2f\n# direction: %s\n", p->train, sw_load_class_name(p->load),
-          p->speed_mps, p->direction > 0 ? "up" : "down");
+  fprintf(f, "# train: %s\n# load: %s\n# speed_mps: %.2f\n# direction: %s\n", p->train,
+          sw_load_class_name(p->load), p->speed_mps, p->direction > 0 ? "up" : "down");
   char num[32];
   sw_format_double(num, sizeof num, o->rate_hz);
   fprintf(f, "# sample_rate_hz: %s\n# t_enter_s: %.6f\n# t_leave_s: %.6f\n", num, o->t_enter_s, o->t_leave_s);
-  fprintf(f, "# damage: %s\n# irregularity: %s (seed %llu)\n", job->damage_text, job->irregularity_text, job->seed);
+  fprintf(f, "# damage: %s\n# irregularity: %s (seed %llu)\n", job->damage_text, job->irregularity_text,
+          job->seed);
   fprintf(f, "# axles_behind_first_m: ");
   for (size_t a = 0; a < t->n_axles; a++) {
     sw_format_double(num, sizeof num, t->axle_m[a]);
     fprintf(f, "%s%s", a ? "," : "", num);
   }
   fprintf(f, "\n# axle_loads_kN: ");
-  for (size_t a = 0; a < t->n_axles; a++) fprintf(f, "%s%.3f", a ? "," : "", t->axle_load_N[a] / 1e3);
-  fprintf(f, "\n# columns: clean strain in microstrain; mid-span deflection (mm, downward) and acceleration (m/s^2)\n");
+  for (size_t a = 0; a < t->n_axles; a++)
+    fprintf(f, "%s%.3f", a ? "," : "", t->axle_load_N[a] / 1e3);
+  fprintf(f, "\n# columns: clean strain in microstrain; mid-span deflection (mm, downward) and acceleration "
+             "(m/s^2)\n");
   fprintf(f, "time_s,first_axle_s_m");
-  for (size_t j = 0; j < m->n_sensors; j++) fprintf(f, ",%s", m->sensors[j].id);
-  for (size_t i = 0; i < m->n_spans; i++) fprintf(f, ",defl_mid_mm_span%zu,acc_mid_mps2_span%zu", i + 1, i + 1);
+  for (size_t j = 0; j < m->n_sensors; j++)
+    fprintf(f, ",%s", m->sensors[j].id);
+  for (size_t i = 0; i < m->n_spans; i++)
+    fprintf(f, ",defl_mid_mm_span%zu,acc_mid_mps2_span%zu", i + 1, i + 1);
   fputc('\n', f);
   size_t cap = 64 + (m->n_sensors + 2 * m->n_spans) * 24;
   char *line = sw_calloc(ctx, cap, 1);
@@ -143,7 +148,8 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size
     so.seed = sw_rng_derive(p->seed, span->number);
     sw_sim_synthesize(o, sel, ns, &so, r->ue);
     char *path = job->paths[i * job->paths_per + sp];
-    snprintf(path, 4096, "%s/%s_span%u_%s.%s", job->dir, m->name, span->number, cid, job->hdf5 ? "h5" : "csv");
+    snprintf(path, 4096, "%s/%s_span%u_%s.%s", job->dir, m->name, span->number, cid,
+             job->hdf5 ? "h5" : "csv");
     if (job->hdf5) {
       const sw_record_t *one[1] = {r};
       st = sw_record_write_hdf5(ctx, one, 1, path);
@@ -204,6 +210,73 @@ void sw_simulate_options_init(sw_simulate_options_t *o) {
   o->jobs = sysconf(_SC_NPROCESSORS_ONLN);
 }
 
+/* The period to simulate: the option's, or the month of SOURCE_DATE_EPOCH (else
+ * now) when none is given; its bounds in t0, t1. SW_EUSAGE naming --period. */
+static sw_status_t simulate_period(sw_ctx_t *ctx, const char **period, char *buf, size_t n, long long *t0,
+                                   long long *t1) {
+  sw_period_unit_t unit;
+  if (!*period) {
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    long long now = sde ? strtoll(sde, NULL, 10) : (long long)time(NULL);
+    sw_period_id(now, SW_PERIOD_UNIT_MONTH, buf, n);
+    *period = buf;
+  }
+  if (sw_period_parse(ctx, *period, t0, t1, &unit) != SW_OK) {
+    sw_fail_prefix(ctx, "--period");
+    return as_usage(ctx);
+  }
+  return SW_OK;
+}
+
+/* The --damage SPECs parsed into damage[], and the text of all the degradation the
+ * records say they have (the configuration's zones and the options'; "none"). */
+static sw_status_t simulate_damage(sw_ctx_t *ctx, const sw_config_t *cfg, const char *const *args,
+                                   size_t n_args, sw_cfg_damage_t *damage, char *text, size_t text_n) {
+  size_t dlen = 0;
+  text[0] = '\0';
+  for (unsigned k = 0; k < cfg->damage_count; k++)
+    dlen += (size_t)snprintf(text + dlen, dlen < text_n ? text_n - dlen : 0,
+                             "%sspan=%u,x=%g,length=%g,alpha=%g", dlen ? ";" : "", cfg->damage[k].span,
+                             cfg->damage[k].x_m, cfg->damage[k].length_m, cfg->damage[k].alpha);
+  for (size_t k = 0; k < n_args; k++) {
+    if (sw_config_parse_damage(ctx, cfg, args[k], &damage[k]) != SW_OK) return as_usage(ctx);
+    if (dlen < text_n) dlen += (size_t)snprintf(text + dlen, text_n - dlen, "%s%s", dlen ? ";" : "", args[k]);
+  }
+  if (!text[0]) snprintf(text, text_n, "none");
+  return SW_OK;
+}
+
+static const char *const spectrum_names[] = {"tbt3352", "german-low", "german-high", "none"};
+
+/* The irregularity spectrum: --irregularity's, or the configuration's. */
+static sw_status_t simulate_spectrum(sw_ctx_t *ctx, const sw_config_t *cfg, const char *irr,
+                                     sw_spectrum_t *out) {
+  *out = cfg->irregularity.spectrum;
+  if (!irr) return SW_OK;
+  int k = 0;
+  while (k < 4 && strcmp(spectrum_names[k], irr) != 0)
+    k++;
+  if (k == 4)
+    return sw_fail(ctx, SW_EUSAGE, "--irregularity %s: expected tbt3352, german-low, german-high or none",
+                   irr);
+  *out = (sw_spectrum_t)k;
+  return SW_OK;
+}
+
+/* The output folder made, and found writable, before any passage is simulated. */
+static sw_status_t simulate_output_dir(sw_ctx_t *ctx, const char *dir) {
+  sw_status_t st = sw_mkdir_p(ctx, dir);
+  if (st != SW_OK) return st;
+  char probe[4096];
+  snprintf(probe, sizeof probe, "%s/.strainwatch-probe.%ld", dir, (long)getpid());
+  FILE *f = fopen(probe, "wb");
+  if (!f)
+    return sw_fail(ctx, SW_ECANTCREAT, "%s: cannot write into the output folder: %s", dir, strerror(errno));
+  fclose(f);
+  remove(probe);
+  return SW_OK;
+}
+
 sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) {
   const char *cfg_path = o->config_path, *dir = o->out_dir, *period = o->period, *train = o->train;
   const char *irr = o->irregularity;
@@ -214,55 +287,27 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   unsigned long long seed = o->seed;
   int load = o->load, truth = o->truth, hdf5 = o->hdf5;
   if (!dir) return sw_fail(ctx, SW_EUSAGE, "-o DIR is required");
-  if (n_damage > MAX_DAMAGE_ARGS) return sw_fail(ctx, SW_EUSAGE, "more than %d --damage options", MAX_DAMAGE_ARGS);
+  if (n_damage > MAX_DAMAGE_ARGS)
+    return sw_fail(ctx, SW_EUSAGE, "more than %d --damage options", MAX_DAMAGE_ARGS);
   if (jobs < 1) jobs = 1;
 
   /* everything that can be wrong with the arguments is found before anything is written */
   long long t0, t1;
-  sw_period_unit_t unit;
   char period_buf[16];
-  if (!period) {
-    const char *sde = getenv("SOURCE_DATE_EPOCH");
-    long long now = sde ? strtoll(sde, NULL, 10) : (long long)time(NULL);
-    sw_period_id(now, SW_PERIOD_UNIT_MONTH, period_buf, sizeof period_buf);
-    period = period_buf;
-  }
-  if (sw_period_parse(ctx, period, &t0, &t1, &unit) != SW_OK) {
-    sw_fail_prefix(ctx, "--period");
-    return as_usage(ctx);
-  }
+  sw_status_t st = simulate_period(ctx, &period, period_buf, sizeof period_buf, &t0, &t1);
+  if (st != SW_OK) return st;
   sw_config_t *cfg = NULL;
-  sw_status_t st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
+  st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
   if (st != SW_OK) return st;
   sw_cfg_damage_t damage[MAX_DAMAGE_ARGS];
-  char damage_text[2048] = "";
-  size_t dlen = 0;
-  for (unsigned k = 0; k < cfg->damage_count; k++)
-    dlen += (size_t)snprintf(damage_text + dlen, dlen < sizeof damage_text ? sizeof damage_text - dlen : 0,
-                             "%sspan=%u,x=%g,length=%g,alpha=%g", dlen ? ";" : "", cfg->damage[k].span,
-                             cfg->damage[k].x_m, cfg->damage[k].length_m, cfg->damage[k].alpha);
-  for (size_t k = 0; k < n_damage; k++) {
-    st = sw_config_parse_damage(ctx, cfg, damage_args[k], &damage[k]);
-    if (st != SW_OK) {
-      sw_config_destroy(cfg);
-      return as_usage(ctx);
-    }
-    if (dlen < sizeof damage_text)
-      dlen += (size_t)snprintf(damage_text + dlen, sizeof damage_text - dlen, "%s%s", dlen ? ";" : "", damage_args[k]);
+  char damage_text[2048];
+  sw_spectrum_t spectrum;
+  st = simulate_damage(ctx, cfg, damage_args, n_damage, damage, damage_text, sizeof damage_text);
+  if (st == SW_OK) st = simulate_spectrum(ctx, cfg, irr, &spectrum);
+  if (st != SW_OK) {
+    sw_config_destroy(cfg);
+    return st;
   }
-  if (!damage_text[0]) snprintf(damage_text, sizeof damage_text, "none");
-  sw_spectrum_t spectrum = cfg->irregularity.spectrum;
-  if (irr) {
-    static const char *const names[] = {"tbt3352", "german-low", "german-high", "none"};
-    int k = 0;
-    while (k < 4 && strcmp(names[k], irr) != 0) k++;
-    if (k == 4) {
-      sw_config_destroy(cfg);
-      return sw_fail(ctx, SW_EUSAGE, "--irregularity %s: expected tbt3352, german-low, german-high or none", irr);
-    }
-    spectrum = (sw_spectrum_t)k;
-  }
-  static const char *const spectrum_names[] = {"tbt3352", "german-low", "german-high", "none"};
   sw_train_library_t *lib = NULL;
   sw_bridge_model_t *model = NULL;
   sw_profile_t *profile = NULL;
@@ -294,22 +339,11 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
     /* one profile along the whole line that every wheel runs over, long enough for
      * the approach and the train on either side */
     double margin = opt.trigger_distance_m + 1000.0;
-    st = sw_profile_create(ctx, spectrum, cfg->irregularity.min_wavelength_m, cfg->irregularity.max_wavelength_m,
-                           -margin, model->line_length_m + margin, 0.1, sw_rng_derive(seed, 0x1e9), &profile);
+    st = sw_profile_create(ctx, spectrum, cfg->irregularity.min_wavelength_m,
+                           cfg->irregularity.max_wavelength_m, -margin, model->line_length_m + margin, 0.1,
+                           sw_rng_derive(seed, 0x1e9), &profile);
   }
-  if (st == SW_OK) st = sw_mkdir_p(ctx, dir);
-  if (st == SW_OK) {
-    /* writable? */
-    char probe[4096];
-    snprintf(probe, sizeof probe, "%s/.strainwatch-probe.%ld", dir, (long)getpid());
-    FILE *f = fopen(probe, "wb");
-    if (!f)
-      st = sw_fail(ctx, SW_ECANTCREAT, "%s: cannot write into the output folder: %s", dir, strerror(errno));
-    else {
-      fclose(f);
-      remove(probe);
-    }
-  }
+  if (st == SW_OK) st = simulate_output_dir(ctx, dir);
   if (st != SW_OK) {
     rc = st;
     goto done;
@@ -344,7 +378,8 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   for (size_t i = 0; i < job.n * job.paths_per; i++)
     if (job.paths[i][0] && o->out) fprintf(o->out, "%s\n", job.paths[i]);
   if (rc == SW_OK)
-    sw_log(ctx, SW_LOG_INFO, "%zu passages of %s over period %s written to %s", job.n, model->name, period, dir);
+    sw_log(ctx, SW_LOG_INFO, "%zu passages of %s over period %s written to %s", job.n, model->name, period,
+           dir);
 done:
   free(job.paths);
   free(plan);

@@ -23,11 +23,13 @@ void sw_colormap(sw_colormap_id_t m, double t, double rgb[3]) {
   int i = (int)floor(s);
   if (i >= SW_MAP_ANCHORS - 1) i = SW_MAP_ANCHORS - 2;
   double w = s - i;
-  for (int k = 0; k < 3; k++) rgb[k] = ((1 - w) * tab[i][k] + w * tab[i + 1][k]) / 255.0;
+  for (int k = 0; k < 3; k++)
+    rgb[k] = ((1 - w) * tab[i][k] + w * tab[i + 1][k]) / 255.0;
 }
 
 void sw_palette_okabe_ito(size_t i, double rgb[3]) {
-  static const unsigned char pal[8][3] = {{0, 0, 0},     {230, 159, 0},  {86, 180, 233}, {0, 158, 115},
+  static const unsigned char pal[8][3] = {{0, 0, 0},      {230, 159, 0}, {86, 180, 233}, {0, 158, 115},
                                           {240, 228, 66}, {0, 114, 178}, {213, 94, 0},   {204, 121, 167}};
-  for (int k = 0; k < 3; k++) rgb[k] = pal[i % 8][k] / 255.0;
+  for (int k = 0; k < 3; k++)
+    rgb[k] = pal[i % 8][k] / 255.0;
 }

@@ -23,7 +23,8 @@ sw_status_t sw_cairo_write_failed(sw_ctx_t *ctx, sw_file_tmp_t *t, const char *k
   char path[sizeof t->path];
   snprintf(path, sizeof path, "%s", t->path);
   sw_file_tmp_abort(t);
-  return sw_fail(ctx, SW_EIO, "%s: cannot write %s: %s", path, kind, e ? strerror(e) : cairo_status_to_string(cs));
+  return sw_fail(ctx, SW_EIO, "%s: cannot write %s: %s", path, kind,
+                 e ? strerror(e) : cairo_status_to_string(cs));
 }
 
 sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, int w_px, int h_px,
@@ -60,7 +61,6 @@ sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, i
   if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(ctx, &t, "PNG", cs);
   return sw_file_tmp_commit(ctx, &t);
 }
-
 
 sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, double w_pt, double h_pt) {
   if (!(w_pt >= 36 && h_pt >= 36 && w_pt <= 14400 && h_pt <= 14400))

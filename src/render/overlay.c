@@ -60,8 +60,9 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
              in->has_colorbar ? "; colour: bottom-fibre strain" : "", sc->note ? "; " : "",
              sc->note ? sc->note : "");
   else
-    snprintf(line, sizeof line, "Undeformed shape%s%s%s", in->has_colorbar ? "; colour: bottom-fibre strain" : "",
-             sc->note ? "; " : "", sc->note ? sc->note : "");
+    snprintf(line, sizeof line, "Undeformed shape%s%s%s",
+             in->has_colorbar ? "; colour: bottom-fibre strain" : "", sc->note ? "; " : "",
+             sc->note ? sc->note : "");
   text(r, cr, line, 0.8 * fp, 2.25 * fp, fp, false, 0, 0, INK_SOFT);
 
   /* span numbers above the middle of each deck */

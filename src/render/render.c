@@ -45,9 +45,11 @@ static sw_status_t check_opts(sw_ctx_t *ctx, const sw_render_opts_t *o) {
   if (!(fabs(o->azimuth_deg) <= 89))
     return sw_fail(ctx, SW_EUSAGE, "render: azimuth %g° is out of range, expected -89 to 89", o->azimuth_deg);
   if (!(fabs(o->elevation_deg) <= 80))
-    return sw_fail(ctx, SW_EUSAGE, "render: elevation %g° is out of range, expected -80 to 80", o->elevation_deg);
+    return sw_fail(ctx, SW_EUSAGE, "render: elevation %g° is out of range, expected -80 to 80",
+                   o->elevation_deg);
   if (!(o->fov_deg >= 1 && o->fov_deg <= 120))
-    return sw_fail(ctx, SW_EUSAGE, "render: field of view %g° is out of range, expected 1 to 120", o->fov_deg);
+    return sw_fail(ctx, SW_EUSAGE, "render: field of view %g° is out of range, expected 1 to 120",
+                   o->fov_deg);
   if (!(o->ambient >= 0 && o->ambient <= 1) || !(o->diffuse >= 0 && o->diffuse <= 1))
     return sw_fail(ctx, SW_EUSAGE, "render: ambient %g and diffuse %g light must be in [0, 1]", o->ambient,
                    o->diffuse);
@@ -108,8 +110,15 @@ sw_status_t sw_renderer_create(sw_ctx_t *ctx, size_t w_px, size_t h_px, const sw
     return SW_ENOMEM;
   }
 
-  const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                      OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+  const int attr[] = {OSMESA_FORMAT,
+                      OSMESA_RGBA,
+                      OSMESA_DEPTH_BITS,
+                      24,
+                      OSMESA_STENCIL_BITS,
+                      0,
+                      OSMESA_PROFILE,
+                      OSMESA_COMPAT_PROFILE,
+                      0};
   r->gl = OSMesaCreateContextAttribs(attr, NULL);
   if (!r->gl) {
     sw_renderer_destroy(r);
@@ -211,7 +220,8 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
 
   /* scratch: deflection w and colour parameter t per node, plus the span offsets */
   size_t total = 0;
-  for (size_t i = 0; i < m->n_spans; i++) total += m->spans[i].n_nodes;
+  for (size_t i = 0; i < m->n_spans; i++)
+    total += m->spans[i].n_nodes;
   if (2 * total > r->work_n) {
     double *p = sw_realloc(ctx, r->work, 2 * total, sizeof *p);
     if (!p) return SW_ENOMEM;
@@ -288,7 +298,8 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
   } else {
     in->strain_min_ue = in->strain_max_ue = 0;
   }
-  for (size_t k = 0; k < total; k++) w[k] *= mag;
+  for (size_t k = 0; k < total; k++)
+    w[k] *= mag;
 
   /* title: "Bridge X · span N · period P" */
   const char *bridge = sc->bridge ? sc->bridge : (m->name ? m->name : "");
@@ -309,7 +320,8 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
       unsigned sum[3] = {0, 0, 0};
       for (size_t j = 0; j < ss; j++) {
         const unsigned char *p = r->glbuf + ((y * ss + j) * r->W + x * ss) * 4;
-        for (size_t i = 0; i < ss; i++, p += 4) sum[0] += p[0], sum[1] += p[1], sum[2] += p[2];
+        for (size_t i = 0; i < ss; i++, p += 4)
+          sum[0] += p[0], sum[1] += p[1], sum[2] += p[2];
       }
       uint32_t R = (uint32_t)((sum[0] + nn / 2) / nn), G = (uint32_t)((sum[1] + nn / 2) / nn),
                B = (uint32_t)((sum[2] + nn / 2) / nn);
@@ -330,7 +342,8 @@ const sw_render_info_t *sw_renderer_info(const sw_renderer_t *r) { return &r->in
 
 bool render_project_world(const sw_renderer_t *r, double X, double Y, double Z, double *px, double *py) {
   double p[4] = {X, Y, Z, 1}, e[4], c[4];
-  for (int i = 0; i < 4; i++) e[i] = r->view[i] * p[0] + r->view[4 + i] * p[1] + r->view[8 + i] * p[2] + r->view[12 + i];
+  for (int i = 0; i < 4; i++)
+    e[i] = r->view[i] * p[0] + r->view[4 + i] * p[1] + r->view[8 + i] * p[2] + r->view[12 + i];
   for (int i = 0; i < 4; i++)
     c[i] = r->proj[i] * e[0] + r->proj[4 + i] * e[1] + r->proj[8 + i] * e[2] + r->proj[12 + i] * e[3];
   if (!(c[3] > 0)) return false;

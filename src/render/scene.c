@@ -16,13 +16,13 @@
 #define BEARING_H 0.08
 #define CAP_H 0.5
 #define CAP_OVER 0.35 /* cap beyond the bearings, along the line */
-#define PIER_H 4.0 /* first guess; extended to the frame */
+#define PIER_H 4.0    /* first guess; extended to the frame */
 #define COLUMN_T 0.75 /* column thickness along the line */
 #define FIT_BELOW 0.9
 #define ABUT_L 0.8
 #define BACKWALL_T 0.3
-#define SENSOR_L 0.3   /* m: marker length and width */
-#define SENSOR_H 0.03  /* of D */
+#define SENSOR_L 0.3     /* m: marker length and width */
+#define SENSOR_H 0.03    /* of D */
 #define OUTLINE_GAP 0.01 /* of D: outlines sit this far off the surface */
 
 static const double GREY_CONCRETE[3] = {0.74, 0.74, 0.72};
@@ -39,7 +39,8 @@ sw_status_t render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_
     depth = fmax(depth, p->z_m + p->thickness_m / 2);
     top_w = fmax(top_w, p->width_m);
     if (p->role == SW_PLATE_BOTTOM) bottom_w = fmax(bottom_w, p->width_m);
-    if (p->role == SW_PLATE_WEB) web_w = fmax(web_w, p->width_m), web_top = fmax(web_top, p->z_m + p->thickness_m / 2);
+    if (p->role == SW_PLATE_WEB)
+      web_w = fmax(web_w, p->width_m), web_top = fmax(web_top, p->z_m + p->thickness_m / 2);
   }
   if (bottom_w == 0) bottom_w = top_w;
   for (unsigned i = 0; i < cfg->plates_count && sec->n_rect + 2 <= SW_RENDER_RECTS_MAX; i++) {
@@ -70,11 +71,13 @@ sw_status_t render_section_build(sw_ctx_t *ctx, const sw_cfg_section_t *cfg, sw_
 static void look_at(const double eye[3], const double at[3], double M[16]) {
   double f[3] = {at[0] - eye[0], at[1] - eye[1], at[2] - eye[2]};
   double fl = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-  for (int i = 0; i < 3; i++) f[i] /= fl;
+  for (int i = 0; i < 3; i++)
+    f[i] /= fl;
   const double up[3] = {0, 0, 1};
   double s[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]};
   double sl = sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-  for (int i = 0; i < 3; i++) s[i] /= sl;
+  for (int i = 0; i < 3; i++)
+    s[i] /= sl;
   double u[3] = {s[1] * f[2] - s[2] * f[1], s[2] * f[0] - s[0] * f[2], s[0] * f[1] - s[1] * f[0]};
   memset(M, 0, 16 * sizeof *M);
   for (int i = 0; i < 3; i++) {
@@ -117,14 +120,16 @@ static size_t substructure(const sw_bridge_model_t *m, const sw_render_section_t
     const sw_span_model_t *a = &m->spans[i], *c = &m->spans[i + 1];
     double xa = a->line_start_m + a->span_m, xc = c->line_start_m, xm = (xa + xc) / 2;
     double h = BEARING_L * D / 2 + CAP_OVER * D;
-    b[n++] = (block_t){fmin(xa, xc) - h, fmax(xa, xc) + h, -half_cap, half_cap, z_seat - CAP_H * D, z_seat, 0};
+    b[n++] =
+        (block_t){fmin(xa, xc) - h, fmax(xa, xc) + h, -half_cap, half_cap, z_seat - CAP_H * D, z_seat, 0};
     double t = COLUMN_T * D / 2, wcol = sec->bottom_w_m / 2 + 0.05 * D;
     b[n++] = (block_t){xm - t, xm + t, -wcol, wcol, z_ground, z_seat - CAP_H * D, 1};
   }
   /* abutments: a wall under the end bearings and a backwall behind the girder end */
   const sw_span_model_t *f = &m->spans[0], *l = &m->spans[m->n_spans - 1];
   double half_w = sec->top_w_m / 2, top = sec->soffit_m + sec->depth_m;
-  double g0 = f->line_start_m - f->overhang_start_m - gap, x0b = f->line_start_m + BEARING_L * D / 2 + CAP_OVER * D;
+  double g0 = f->line_start_m - f->overhang_start_m - gap,
+         x0b = f->line_start_m + BEARING_L * D / 2 + CAP_OVER * D;
   b[n++] = (block_t){fmin(g0 - ABUT_L * D, x0b - ABUT_L * D), x0b, -half_w, half_w, z_ground, z_seat, 0};
   b[n++] = (block_t){g0 - BACKWALL_T * D, g0, -half_w, half_w, z_seat, top, 0};
   double g1 = l->line_start_m + l->span_m + l->overhang_end_m + gap;
@@ -162,7 +167,8 @@ static bool fit_box(const sw_renderer_t *r, const block_t *blocks, size_t nb, co
 }
 
 static void to_eye(const double V[16], const double p[3], double ev[3]) {
-  for (int i = 0; i < 3; i++) ev[i] = V[i] * p[0] + V[4 + i] * p[1] + V[8 + i] * p[2] + V[12 + i];
+  for (int i = 0; i < 3; i++)
+    ev[i] = V[i] * p[0] + V[4 + i] * p[1] + V[8 + i] * p[2] + V[12 + i];
 }
 
 /* Places the camera: direction from the options, distance from the size of what it
@@ -178,7 +184,8 @@ static void camera(sw_renderer_t *r, block_t *blocks, size_t nb, const sw_bridge
   size_t nbox = nb + m->n_spans;
   for (size_t k = 0; k < nbox; k++)
     if (fit_box(r, blocks, nb, m, focus, k, lo, hi))
-      for (int i = 0; i < 3; i++) blo[i] = fmin(blo[i], lo[i]), bhi[i] = fmax(bhi[i], hi[i]);
+      for (int i = 0; i < 3; i++)
+        blo[i] = fmin(blo[i], lo[i]), bhi[i] = fmax(bhi[i], hi[i]);
   double at[3], diag = 0;
   for (int i = 0; i < 3; i++) {
     at[i] = (blo[i] + bhi[i]) / 2;
@@ -267,19 +274,22 @@ static void em_push(em_t *e, sw_render_vertex_t **buf, size_t *n, size_t *cap, c
 
 static void em_begin(em_t *e, int mode) { e->mode = mode, e->nq = 0; }
 static void em_color(em_t *e, const double rgb[3]) {
-  for (int i = 0; i < 3; i++) e->c[i] = (GLfloat)rgb[i];
+  for (int i = 0; i < 3; i++)
+    e->c[i] = (GLfloat)rgb[i];
 }
 static void em_normal(em_t *e, double x, double y, double z) {
   e->n[0] = (GLfloat)x, e->n[1] = (GLfloat)y, e->n[2] = (GLfloat)z;
 }
 static void em_vertex(em_t *e, double x, double y, double z) {
-  sw_render_vertex_t v = {{(GLfloat)x, (GLfloat)y, (GLfloat)z}, {e->n[0], e->n[1], e->n[2]}, {e->c[0], e->c[1], e->c[2]}};
+  sw_render_vertex_t v = {
+      {(GLfloat)x, (GLfloat)y, (GLfloat)z}, {e->n[0], e->n[1], e->n[2]}, {e->c[0], e->c[1], e->c[2]}};
   sw_renderer_t *r = e->r;
   if (e->mode == EM_QUADS) {
     e->q[e->nq++] = v;
     if (e->nq == 4) {
       const int idx[6] = {0, 1, 2, 0, 2, 3};
-      for (int k = 0; k < 6; k++) em_push(e, &r->tri, &r->n_tri, &r->cap_tri, &e->q[idx[k]]);
+      for (int k = 0; k < 6; k++)
+        em_push(e, &r->tri, &r->n_tri, &r->cap_tri, &e->q[idx[k]]);
       e->nq = 0;
     }
   } else {
@@ -293,7 +303,8 @@ static void em_vertex(em_t *e, double x, double y, double z) {
 static void em_end(em_t *e) {
   sw_renderer_t *r = e->r;
   if (e->mode == EM_LOOP && e->nq > 1)
-    em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->prev), em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->first);
+    em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->prev),
+        em_push(e, &r->lin, &r->n_lin, &r->cap_lin, &e->first);
   e->nq = 0;
 }
 
@@ -304,7 +315,8 @@ static void colour_of(double t, double rgb[3]) {
     sw_colormap(SW_COLORMAP_VIRIDIS, t, rgb);
 }
 
-static void box(em_t *e, double x0, double x1, double y0, double y1, double z0, double z1, const double rgb[3]) {
+static void box(em_t *e, double x0, double x1, double y0, double y1, double z0, double z1,
+                const double rgb[3]) {
   em_color(e, rgb);
   em_begin(e, EM_QUADS);
   em_normal(e, 0, 0, -1);
@@ -351,7 +363,8 @@ static void column(em_t *e, const block_t *b, const double rgb[3]) {
 
 /* One rectangle of the section extruded over the span's nodes, each node lowered by
  * its (magnified) deflection; colour per node, normal per face. */
-static void girder_rect(em_t *e, const sw_span_model_t *s, const sw_render_rect_t *q, const double *w, const double *t) {
+static void girder_rect(em_t *e, const sw_span_model_t *s, const sw_render_rect_t *q, const double *w,
+                        const double *t) {
   size_t n = s->n_nodes;
   double X0 = s->line_start_m;
   double c0[3], c1[3];
@@ -408,7 +421,8 @@ static double w_at(const sw_span_model_t *s, const double *w, double x) {
 
 /* A polyline along the girder from x0 to x1 (through the nodes between) at lateral y
  * and height z above the deflected soffit. */
-static void along(em_t *e, const sw_span_model_t *s, const double *w, double x0, double x1, double y, double z) {
+static void along(em_t *e, const sw_span_model_t *s, const double *w, double x0, double x1, double y,
+                  double z) {
   double X0 = s->line_start_m;
   em_vertex(e, X0 + x0, y, z - w_at(s, w, x0));
   if (x0 < x1) {
@@ -422,8 +436,8 @@ static void along(em_t *e, const sw_span_model_t *s, const double *w, double x0,
 }
 
 /* The outline of a zone [x0, x1] on the soffit and on both webs' outer faces. */
-static void zone_outline(em_t *e, const sw_span_model_t *s, const sw_render_section_t *sec, const double *w, double x0,
-                         double x1) {
+static void zone_outline(em_t *e, const sw_span_model_t *s, const sw_render_section_t *sec, const double *w,
+                         double x0, double x1) {
   double g = OUTLINE_GAP * sec->depth_m, hb = sec->bottom_w_m / 2, zb = sec->soffit_m - g;
   double zt = sec->web_top_m;
   em_begin(e, EM_LOOP); /* soffit */
@@ -440,7 +454,7 @@ static void zone_outline(em_t *e, const sw_span_model_t *s, const sw_render_sect
 }
 
 sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_scene_t *sc, const double *w,
-                               const double *t, const size_t *off) {
+                            const double *t, const size_t *off) {
   const sw_bridge_model_t *m = sc->model;
   const sw_render_section_t *sec = &r->sec;
   double D = sec->depth_m;
@@ -463,8 +477,10 @@ sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sce
   L->bar_y = L->title_h + 3.6 * fp;
   L->bar_h = H - L->bar_y - 3.0 * fp;
   if (L->view_w < 8 || L->view_h < 8)
-    return sw_fail(ctx, SW_EUSAGE, "render: image %zu × %zu px leaves no room for the bridge beside its labels "
-                   "(font %g px)", r->w, r->h, fp);
+    return sw_fail(ctx, SW_EUSAGE,
+                   "render: image %zu × %zu px leaves no room for the bridge beside its labels "
+                   "(font %g px)",
+                   r->w, r->h, fp);
 
   block_t blocks[256];
   block_t *bl = blocks;
@@ -511,7 +527,8 @@ sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sce
   r->n_tri = r->n_lin = 0;
   for (size_t i = 0; i < m->n_spans; i++) {
     const sw_span_model_t *s = &m->spans[i];
-    for (size_t k = 0; k < sec->n_rect; k++) girder_rect(&em, s, &sec->rect[k], w + off[i], t + off[i]);
+    for (size_t k = 0; k < sec->n_rect; k++)
+      girder_rect(&em, s, &sec->rect[k], w + off[i], t + off[i]);
     /* bearings: one under each web at both ends (they do not deflect) */
     double hb = BEARING_L * D / 2, yb = sec->bottom_w_m / 2 - sec->bottom_w_m / 8;
     for (int e = 0; e < 2; e++) {
@@ -544,7 +561,8 @@ sw_status_t render_scene_gl(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sce
   sw_palette_okabe_ito(6, rgb); /* vermillion: far from every viridis colour */
   em_color(&em, rgb);
   for (size_t k = 0; k < m->cfg->damage_count + sc->n_damage; k++) {
-    const sw_cfg_damage_t *dz = k < m->cfg->damage_count ? &m->cfg->damage[k] : &sc->damage[k - m->cfg->damage_count];
+    const sw_cfg_damage_t *dz =
+        k < m->cfg->damage_count ? &m->cfg->damage[k] : &sc->damage[k - m->cfg->damage_count];
     const sw_span_model_t *s = &m->spans[dz->span - 1];
     double c = sw_span_local_x(s, dz->x_m);
     zone_outline(&em, s, sec, w + off[dz->span - 1], c - dz->length_m / 2, c + dz->length_m / 2);

@@ -28,9 +28,11 @@ static int channel_of(const sw_record_t *r, const char *id) {
 /* Channel c of r with the median of its first second removed, into y (n_samples). */
 static void channel_zeroed(const sw_record_t *r, size_t c, double *y, double *work) {
   size_t n = r->n_samples, m = (size_t)fmin((double)n, r->rate_hz);
-  for (size_t k = 0; k < m; k++) work[k] = r->ue[k * r->n_channels + c];
+  for (size_t k = 0; k < m; k++)
+    work[k] = r->ue[k * r->n_channels + c];
   double off = m ? sw_median_sort(work, m) : 0;
-  for (size_t k = 0; k < n; k++) y[k] = r->ue[k * r->n_channels + c] - off;
+  for (size_t k = 0; k < n; k++)
+    y[k] = r->ue[k * r->n_channels + c] - off;
 }
 
 sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_record_t *r,
@@ -38,12 +40,14 @@ sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_re
   *out = NULL;
   int c = channel_of(r, sensor), j = sw_span_sensor_index(sp, sensor);
   if (c < 0 || j < 0)
-    return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s on span %u", r->passage, sensor, sp->number);
+    return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s on span %u", r->passage, sensor,
+                   sp->number);
   size_t n = r->n_samples;
   double *t = sw_calloc(ctx, 3 * n + SW_MAX_AXLES, sizeof *t);
   if (!t) return SW_ENOMEM;
   double *y = t + n, *work = t + 2 * n, *axle_t = t + 3 * n;
-  for (size_t k = 0; k < n; k++) t[k] = (double)k / r->rate_hz;
+  for (size_t k = 0; k < n; k++)
+    t[k] = (double)k / r->rate_hz;
   channel_zeroed(r, (size_t)c, y, work);
   /* an axle passes the sensor when it has travelled the sensor's distance from the
    * entry bearing */
@@ -70,7 +74,8 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
   int c = channel_of(r, sensor);
   if (c < 0) return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s", r->passage, sensor);
   size_t n = r->n_samples;
-  size_t k0 = (size_t)ceil((f->t_leave_s + o->free_skip_s) * r->rate_hz), m = (size_t)(o->free_s * r->rate_hz);
+  size_t k0 = (size_t)ceil((f->t_leave_s + o->free_skip_s) * r->rate_hz),
+         m = (size_t)(o->free_s * r->rate_hz);
   if (!isfinite(f->t_leave_s) || k0 >= n || m < 16)
     return sw_fail(ctx, SW_EDATA, "figure: passage %s has no free vibration in its record", f->passage);
   if (k0 + m > n) m = n - k0;
@@ -81,8 +86,10 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
   if (st == SW_OK) {
     channel_zeroed(r, (size_t)c, y, y + n);
     double *seg = y + k0, mean = 0;
-    for (size_t k = 0; k < m; k++) mean += seg[k] / (double)m;
-    for (size_t k = 0; k < m; k++) seg[k] -= mean;
+    for (size_t k = 0; k < m; k++)
+      mean += seg[k] / (double)m;
+    for (size_t k = 0; k < m; k++)
+      seg[k] -= mean;
     size_t nb = sw_fft_bins(fft);
     amp = sw_calloc(ctx, nb, sizeof *amp);
     fr = sw_calloc(ctx, nb, sizeof *fr);
@@ -92,15 +99,27 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
     /* the bins up to 4 f1 (or 40 Hz): the band where the first modes are */
     size_t shown = nb;
     double f_top = isfinite(f->f1_hz) ? fmax(4 * f->f1_hz, 20) : 40;
-    while (shown > 2 && (double)(shown - 1) * df > f_top) shown--;
-    for (size_t b = 0; b < shown; b++) fr[b] = (double)b * df;
-    for (size_t k = 0; k < m; k++) ts[k] = (double)(k0 + k) / r->rate_hz;
+    while (shown > 2 && (double)(shown - 1) * df > f_top)
+      shown--;
+    for (size_t b = 0; b < shown; b++)
+      fr[b] = (double)b * df;
+    for (size_t k = 0; k < m; k++)
+      ts[k] = (double)(k0 + k) / r->rate_hz;
     char title[256];
     snprintf(title, sizeof title, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s", sensor, f->f1_hz,
              f->free_weak ? " (weak)" : "");
     double z = f->damping_ratio;
-    sw_plot_spectrum_t d = {title, ts, seg, m, fr, amp, shown, f->f1_hz,
-                            isfinite(z) ? f->f1_hz * (1 - z) : NAN, isfinite(z) ? f->f1_hz * (1 + z) : NAN, z,
+    sw_plot_spectrum_t d = {title,
+                            ts,
+                            seg,
+                            m,
+                            fr,
+                            amp,
+                            shown,
+                            f->f1_hz,
+                            isfinite(z) ? f->f1_hz * (1 - z) : NAN,
+                            isfinite(z) ? f->f1_hz * (1 + z) : NAN,
+                            z,
                             false};
     if (st == SW_OK) st = sw_plot_spectrum_create(ctx, &d, out);
   }
@@ -135,25 +154,29 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
   }
   sw_status_t st = SW_OK;
   if (!isfinite(best_mid))
-    st = sw_fail(ctx, SW_EDATA, "figure: passage %s has too few sensors with strain for a deflection", f->passage);
+    st = sw_fail(ctx, SW_EDATA, "figure: passage %s has too few sensors with strain for a deflection",
+                 f->passage);
   if (st == SW_OK) {
     for (size_t i = 0; i < DEFL_POINTS; i++) {
       px[i] = sp->span_m * (double)i / (DEFL_POINTS - 1);
       py[i] = 1e3 * sw_deflection_eval(&best, px[i]);
     }
-    for (size_t j = 0; j < sp->n_sensors; j++) sx[j] = sp->sensors[j]->x_m;
+    for (size_t j = 0; j < sp->n_sensors; j++)
+      sx[j] = sp->sensors[j]->x_m;
     char title[320];
-    int len = snprintf(title, sizeof title, "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu sensors)",
+    int len = snprintf(title, sizeof title,
+                       "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu sensors)",
                        sp->number, f->ref_pos[best_k], n_used);
     /* a limit far above the curve would flatten it: named in the title instead */
     double lim_mm = isfinite(limit_m) ? 1e3 * limit_m : NAN;
-    if (isfinite(lim_mm) && lim_mm > LIMIT_OFF_SCALE * 1e3 * best_mid && len > 0 && (size_t)len < sizeof title) {
+    if (isfinite(lim_mm) && lim_mm > LIMIT_OFF_SCALE * 1e3 * best_mid && len > 0 &&
+        (size_t)len < sizeof title) {
       snprintf(title + len, sizeof title - (size_t)len, "\nlimit %.1f mm (%s): %.1f %% of it used", lim_mm,
                limit_label ? limit_label : "", 100 * 1e3 * best_mid / lim_mm);
       lim_mm = NAN;
     }
-    sw_plot_deflection_t d = {title, sp->span_m, px, py, DEFL_POINTS, NULL, NULL, 0, sx, sp->n_sensors, lim_mm,
-                              limit_label};
+    sw_plot_deflection_t d = {title, sp->span_m,    px,     py,         DEFL_POINTS, NULL, NULL, 0,
+                              sx,    sp->n_sensors, lim_mm, limit_label};
     st = sw_plot_deflection_create(ctx, &d, out);
   }
   free(buf);
@@ -181,8 +204,9 @@ static double median_feature(const sw_passage_features_t *const *p, size_t n, co
   return k ? sw_median_sort(work, k) : NAN;
 }
 
-sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *const *base,
-                            size_t nb, const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
+                            const sw_passage_features_t *const *base, size_t nb,
+                            const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
                             const char *cur_label, sw_chart_t **out) {
   *out = NULL;
   size_t ns = sp->n_sensors;
@@ -267,10 +291,12 @@ sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span
       if (isfinite(b[j]) && (ref == SIZE_MAX || fabs(b[j]) > fabs(b[ref]))) ref = j;
   sw_status_t st = SW_OK;
   if (ref == SIZE_MAX || !(b[ref] != 0) || !isfinite(c[ref]) || c[ref] == 0)
-    st = sw_fail(ctx, SW_EDATA, "figure: span %u: no strain mode shape (no free vibration measured)", sp->number);
+    st = sw_fail(ctx, SW_EDATA, "figure: span %u: no strain mode shape (no free vibration measured)",
+                 sp->number);
   if (st == SW_OK) {
     double nb0 = b[ref], nc0 = c[ref];
-    for (size_t j = 0; j < ns; j++) b[j] /= nb0, c[j] /= nc0;
+    for (size_t j = 0; j < ns; j++)
+      b[j] /= nb0, c[j] /= nc0;
     for (size_t i = 0; i < a->n_findings; i++) {
       int m = sw_span_sensor_index(sp, a->location.sensor[a->finding[i].sensor].id);
       if (m >= 0) beta[m] = a->finding[i].beta_pct;
@@ -288,7 +314,8 @@ sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span
 sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
                                size_t i, sw_chart_t **out) {
   *out = NULL;
-  if (!cal || i >= a->n_findings) return sw_fail(ctx, SW_EDATA, "figure: no calibration or no finding %zu", i);
+  if (!cal || i >= a->n_findings)
+    return sw_fail(ctx, SW_EDATA, "figure: no calibration or no finding %zu", i);
   const sw_damage_finding_t *d = &a->finding[i];
   const char *id = a->location.sensor[d->sensor].id;
   const sw_degree_curve_t *c = sw_span_calibration_curve(cal, id);
@@ -308,8 +335,18 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
   char title[200];
   snprintf(title, sizeof title, "Calibration of β(α) at %s (%.1f m)%s", id, c->x_m,
            from_beta ? "" : " — α from the strain change, shown on β(α)");
-  sw_plot_calibration_t p = {title, c->alpha_pct, c->beta_pct, c->n, {f->c[0], f->c[1], f->c[2]}, f->correlation,
-                             be, blo, bhi, d->alpha_pct, d->alpha_lo_pct, d->alpha_hi_pct};
+  sw_plot_calibration_t p = {title,
+                             c->alpha_pct,
+                             c->beta_pct,
+                             c->n,
+                             {f->c[0], f->c[1], f->c[2]},
+                             f->correlation,
+                             be,
+                             blo,
+                             bhi,
+                             d->alpha_pct,
+                             d->alpha_lo_pct,
+                             d->alpha_hi_pct};
   return sw_plot_calibration_create(ctx, &p, out);
 }
 
@@ -356,7 +393,8 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
       const sw_stored_finding_t *d = &js[i].finding[k];
       if (!d->has_sensor) continue;
       size_t l = 0;
-      while (l < nl && strcmp(sid[l], d->sensor) != 0) l++;
+      while (l < nl && strcmp(sid[l], d->sensor) != 0)
+        l++;
       if (l == nl && nl < TREND_MAX_LOC) {
         snprintf(sid[nl], SW_ID_MAX, "%s", d->sensor);
         snprintf(loc[nl], sizeof loc[nl], "%s (%.1f m)", d->sensor, d->x_m);
@@ -384,13 +422,15 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
     snprintf(full, sizeof full, "%s", title ? title : "");
     if (isfinite(d_lim) && d_lim > LIMIT_OFF_SCALE * dmax) {
       size_t len = strlen(full);
-      snprintf(full + len, sizeof full - len, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale", d_lim, d_lab);
+      snprintf(full + len, sizeof full - len, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale", d_lim,
+               d_lab);
       d_lim = NAN;
     }
     sw_plot_trends_t d = {full, periods, n, f1, dm, f_lim, d_lim, f_lab, d_lab, nl, loc_p, al, ci};
     st = sw_plot_trends_create(ctx, &d, out);
   }
-  for (size_t i = 0; js && i < n; i++) sw_stored_assessment_free(&js[i]);
+  for (size_t i = 0; js && i < n; i++)
+    sw_stored_assessment_free(&js[i]);
   free(js);
   free(buf);
   return st;
@@ -399,10 +439,12 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
 /* ---- the 3-D girder ---- */
 
 sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model_t *model,
-                          const sw_train_library_t *lib, const sw_span_model_t *sp, const sw_passage_features_t *f,
-                          const sw_span_assessment_t *a, double zone_m, const char *period) {
+                          const sw_train_library_t *lib, const sw_span_model_t *sp,
+                          const sw_passage_features_t *f, const sw_span_assessment_t *a, double zone_m,
+                          const char *period) {
   if (!f->train[0])
-    return sw_fail(ctx, SW_EDATA, "figure: passage %s has no identified train to load the model with", f->passage);
+    return sw_fail(ctx, SW_EDATA, "figure: passage %s has no identified train to load the model with",
+                   f->passage);
   sw_train_model_t *t = NULL;
   sw_status_t st = sw_train_create(ctx, model->cfg, lib, f->train, SW_LOAD_NORMAL, &t);
   if (st) return st;
@@ -447,10 +489,17 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
     }
     char span_s[16], note[160];
     snprintf(span_s, sizeof span_s, "%u", sp->number);
-    snprintf(note, sizeof note, "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation",
-             f->train, f->speed_mps, f->ref_pos[kb]);
-    sw_render_scene_t sc = {.model = model, .spans = spans, .damage = zones, .n_damage = nz,
-                            .focus_span = sp->number, .bridge = model->name, .span = span_s, .period = period,
+    snprintf(note, sizeof note,
+             "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation", f->train,
+             f->speed_mps, f->ref_pos[kb]);
+    sw_render_scene_t sc = {.model = model,
+                            .spans = spans,
+                            .damage = zones,
+                            .n_damage = nz,
+                            .focus_span = sp->number,
+                            .bridge = model->name,
+                            .span = span_s,
+                            .period = period,
                             .note = note};
     st = sw_renderer_draw(ctx, r, &sc);
   }
@@ -465,14 +514,16 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
 const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n) {
   const sw_passage_features_t *best = NULL;
   size_t n_ok = 0;
-  for (size_t i = 0; i < n; i++) n_ok += isfinite(p[i]->d_max_m) && p[i]->train[0];
+  for (size_t i = 0; i < n; i++)
+    n_ok += isfinite(p[i]->d_max_m) && p[i]->train[0];
   /* the passage ranked at the middle by d_max (ties by order) */
   size_t want = n_ok / 2;
   for (size_t i = 0; i < n && !best; i++) {
     if (!isfinite(p[i]->d_max_m) || !p[i]->train[0]) continue;
     size_t below = 0;
     for (size_t k = 0; k < n; k++)
-      if (isfinite(p[k]->d_max_m) && p[k]->train[0] && (p[k]->d_max_m < p[i]->d_max_m || (p[k]->d_max_m == p[i]->d_max_m && k < i)))
+      if (isfinite(p[k]->d_max_m) && p[k]->train[0] &&
+          (p[k]->d_max_m < p[i]->d_max_m || (p[k]->d_max_m == p[i]->d_max_m && k < i)))
         below++;
     if (below == want) best = p[i];
   }

@@ -16,9 +16,8 @@
 #define IDX_MARGIN 56.7 /* 20 mm */
 #define IDX_ROW_H 22.0
 
-
-static void idx_text(cairo_t *cr, PangoLayout *l, double x, double y, double w, const char *font, const char *s,
-                     bool right) {
+static void idx_text(cairo_t *cr, PangoLayout *l, double x, double y, double w, const char *font,
+                     const char *s, bool right) {
   PangoFontDescription *fd = pango_font_description_from_string(font);
   pango_layout_set_font_description(l, fd);
   pango_font_description_free(fd);
@@ -65,7 +64,8 @@ sw_status_t sw_index_rows_add_empty(sw_ctx_t *ctx, sw_index_rows_t *rows, const 
   return SW_OK;
 }
 
-sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a, const char *bridge) {
+sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a,
+                                      const char *bridge) {
   char **per = NULL, **res = NULL, **base = NULL;
   unsigned *spans = NULL;
   size_t n = 0;
@@ -101,7 +101,8 @@ sw_status_t sw_index_rows_take(sw_ctx_t *ctx, sw_index_rows_t *dst, sw_index_row
 }
 
 void sw_index_rows_free(sw_index_rows_t *rows) {
-  for (size_t i = 0; i < rows->n; i++) free(rows->row[i].json);
+  for (size_t i = 0; i < rows->n; i++)
+    free(rows->row[i].json);
   free(rows->row);
   memset(rows, 0, sizeof *rows);
 }
@@ -114,11 +115,12 @@ typedef struct idx_cols {
   bool right[8];
 } idx_cols_t;
 
-static const idx_cols_t bridge_cols = {7,
-                                       {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
-                                       {0, 36, 90, 150, 222, 272, 340},
-                                       {34, 52, 58, 70, 46, 62, 142},
-                                       {false, false, false, false, true, true, false}};
+static const idx_cols_t bridge_cols = {
+    7,
+    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
+    {0, 36, 90, 150, 222, 272, 340},
+    {34, 52, 58, 70, 46, 62, 142},
+    {false, false, false, false, true, true, false}};
 static const idx_cols_t line_cols = {
     8,
     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
@@ -126,9 +128,9 @@ static const idx_cols_t line_cols = {
     {86, 28, 42, 48, 58, 40, 62, 96},
     {false, false, false, false, false, true, true, false}};
 
-static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, const sw_stored_assessment_t *const *js,
-                              const char *line,
-                              const char *bridge, const char *dir, const char *generated) {
+static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
+                              const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
+                              const char *dir, const char *generated) {
   json_t *root = json_object(), *arr = json_array();
   json_object_set_new(root, line ? "line" : "bridge", json_string(line ? line : bridge));
   json_object_set_new(root, "generated", json_string(generated));
@@ -160,10 +162,10 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, const 
     for (size_t k = 0; k < sa->n_findings; k++) {
       const sw_stored_finding_t *d = &sa->finding[k];
       bool ci = isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct);
-      json_array_append_new(fd, json_pack("{s:o,s:o,s:o,s:o}", "sensor",
-                                          d->has_sensor ? json_string(d->sensor) : json_null(), "x_m",
-                                          num_or_null(d->x_m), "alpha_pct", num_or_null(d->alpha_pct), "alpha_ci_pct",
-                                          ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null()));
+      json_array_append_new(
+          fd, json_pack("{s:o,s:o,s:o,s:o}", "sensor", d->has_sensor ? json_string(d->sensor) : json_null(),
+                        "x_m", num_or_null(d->x_m), "alpha_pct", num_or_null(d->alpha_pct), "alpha_ci_pct",
+                        ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null()));
     }
     json_object_set_new(o, "findings", fd);
     json_object_set_new(o, "report", json_string(rep));
@@ -174,7 +176,8 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows, const 
   snprintf(path, sizeof path, "%s/index.json", dir);
   sw_file_tmp_t f;
   sw_status_t st = sw_file_tmp_open(ctx, path, &f);
-  if (st == SW_OK && (json_dumpf(root, f.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) || fputc('\n', f.f) == EOF))
+  if (st == SW_OK &&
+      (json_dumpf(root, f.f, JSON_INDENT(2) | JSON_REAL_PRECISION(15)) || fputc('\n', f.f) == EOF))
     st = sw_fail(ctx, SW_EIO, "%s: cannot write", path);
   if (st == SW_OK) st = sw_file_tmp_commit(ctx, &f);
   sw_file_tmp_abort(&f);
@@ -204,7 +207,8 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   for (size_t k = 0; j && k < j->n_findings; k++) {
     const char *sn = j->finding[k].has_sensor ? j->finding[k].sensor : NULL;
     double al = j->finding[k].alpha_pct;
-    int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "", sn ? sn : "?", al)
+    int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "",
+                                    sn ? sn : "?", al)
                          : snprintf(finds + len, sizeof finds - len, "%s%s", len ? ", " : "", sn ? sn : "?");
     if (m > 0 && (size_t)m < sizeof finds - len) len += (size_t)m;
   }
@@ -224,15 +228,15 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
     cairo_set_source_rgb(cr, g, g, g);
     double dx = is_cond && j ? 16 : 0;
     double w = is_cond && !j ? cols->x[cols->n - 1] + cols->w[cols->n - 1] - cols->x[i] : cols->w[i] - dx;
-    idx_text(cr, l, x0 + cols->x[i] + dx, y, w, is_cond && j ? "DejaVu Sans Bold 9" : "DejaVu Sans 9", cell[i],
-             cols->right[i] && j);
+    idx_text(cr, l, x0 + cols->x[i] + dx, y, w, is_cond && j ? "DejaVu Sans Bold 9" : "DejaVu Sans 9",
+             cell[i], cols->right[i] && j);
     if (is_cond && !j) break;
   }
 }
 
-static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, const sw_stored_assessment_t *const *js,
-                             const char *line,
-                             const char *bridge, const char *dir, const char *generated) {
+static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
+                             const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
+                             const char *dir, const char *generated) {
   char date[32];
   bool dated;
   sw_status_t st = sw_source_date_utc(ctx, date, sizeof date, &dated);
@@ -264,11 +268,13 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, const s
   char sub[240];
   size_t n_bad = 0, n_none = 0;
   for (size_t i = 0; i < rows->n; i++) {
-    if (!js[i]) n_none++;
-    else if (!js[i]->has_condition || js[i]->condition != SW_CONDITION_GOOD) n_bad++;
+    if (!js[i])
+      n_none++;
+    else if (!js[i]->has_condition || js[i]->condition != SW_CONDITION_GOOD)
+      n_bad++;
   }
-  snprintf(sub, sizeof sub, "%zu span(s): %zu on watch or alert, %zu not assessed · generated %s",
-           rows->n, n_bad, n_none, generated);
+  snprintf(sub, sizeof sub, "%zu span(s): %zu on watch or alert, %zu not assessed · generated %s", rows->n,
+           n_bad, n_none, generated);
   idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sub, false);
   y += 26;
   for (size_t i = 0; i <= rows->n; i++) {
@@ -307,8 +313,8 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows, const s
   return st;
 }
 
-sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line, const char *bridge,
-                                  const char *dir, const char *generated) {
+sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line,
+                                  const char *bridge, const char *dir, const char *generated) {
   /* every row's stored assessment, read through its codec (any version) */
   size_t n = rows->n ? rows->n : 1;
   sw_stored_assessment_t *sa = sw_calloc(ctx, n, sizeof *sa);
@@ -324,7 +330,8 @@ sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, co
   }
   if (st == SW_OK) st = write_json(ctx, rows, js, line, bridge, dir, generated);
   if (st == SW_OK) st = write_pdf(ctx, rows, js, line, bridge, dir, generated);
-  for (size_t i = 0; sa && i < rows->n; i++) sw_stored_assessment_free(&sa[i]);
+  for (size_t i = 0; sa && i < rows->n; i++)
+    sw_stored_assessment_free(&sa[i]);
   free(sa);
   free(js);
   return st;

@@ -64,7 +64,6 @@ typedef struct lay {
   sw_status_t st;
 } lay_t;
 
-
 /* A Pango layout of markup at size_pt in the template's font, wrapped at width_pt
  * (<= 0: unwrapped). Bad markup falls back to the text as it is. */
 static PangoLayout *text_layout(lay_t *L, const char *markup, double size_pt, bool bold, bool italic,
@@ -523,13 +522,15 @@ static void table_passages(lay_t *L) {
   size_t k;
   const json_t *r;
   json_array_foreach(json_object_get(L->vars, "rejections"), k, r) {
-    const char *path = json_string_value(json_object_get(r, "path")), *why = json_string_value(json_object_get(r, "reason"));
+    const char *path = json_string_value(json_object_get(r, "path")),
+               *why = json_string_value(json_object_get(r, "reason"));
     const char *base = path ? strrchr(path, '/') : NULL;
     char cut[320];
     snprintf(cut, sizeof cut, "%s", why ? why : "");
     if (why && strlen(why) >= sizeof cut) {
       size_t at = sizeof cut - 4;
-      while (at > 0 && ((unsigned char)cut[at] & 0xC0) == 0x80) at--; /* not inside a UTF-8 character */
+      while (at > 0 && ((unsigned char)cut[at] & 0xC0) == 0x80)
+        at--; /* not inside a UTF-8 character */
       memcpy(cut + at, "...", 4);
     }
     char *ep = esc(base ? base + 1 : path), *ew = esc(cut);
@@ -676,7 +677,6 @@ static void run(lay_t *L) {
   }
   page_end(L);
 }
-
 
 static sw_status_t pdf_pass(lay_t *L, const char *path) {
   char date[32];

@@ -13,7 +13,8 @@ double sw_median_sort(double *v, size_t n) {
 
 double sw_mad_sigma(double *v, size_t n, double m) {
   if (n < 2) return 0;
-  for (size_t i = 0; i < n; i++) v[i] = fabs(v[i] - m);
+  for (size_t i = 0; i < n; i++)
+    v[i] = fabs(v[i] - m);
   /* 1 / Φ⁻¹(3/4): the MAD of a normal distribution is 0.6745 σ */
   return 1.482602218505602 * sw_median_sort(v, n);
 }

@@ -18,7 +18,8 @@ sw_status_t sw_profile_create(sw_ctx_t *ctx, sw_spectrum_t spectrum, double lmin
   if (!(ds > 0) || !(s1 > s0) || !(lmin > 0) || !(lmax > lmin))
     return sw_fail(ctx, SW_EUSAGE, "profile: need ds > 0, s1 > s0, 0 < min wavelength < max wavelength");
   if (lmin < 2 * ds)
-    return sw_fail(ctx, SW_EUSAGE, "profile: shortest wavelength %g m needs a grid finer than %g m", lmin, lmin / 2);
+    return sw_fail(ctx, SW_EUSAGE, "profile: shortest wavelength %g m needs a grid finer than %g m", lmin,
+                   lmin / 2);
   /* the period must hold the longest wavelength twice so its component is resolved */
   double len = fmax(s1 - s0, 2 * lmax);
   size_t n = (size_t)ceil(len / ds) + 1;

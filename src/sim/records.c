@@ -5,8 +5,8 @@
 
 #include "sw_sim.h"
 
-void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel, const sw_synth_options_t *so,
-                       double *ue) {
+void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
+                       const sw_synth_options_t *so, double *ue) {
   sw_rng_t rng;
   sw_rng_seed(&rng, so->seed);
   /* common temperature trend: a·τ + b·τ² over τ = t/T, a and b ~ N(0, drift);
@@ -33,7 +33,8 @@ void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel
 
 static size_t pick(sw_rng_t *rng, const sw_cfg_train_share_t *s, unsigned n) {
   double total = 0;
-  for (unsigned i = 0; i < n; i++) total += s[i].share;
+  for (unsigned i = 0; i < n; i++)
+    total += s[i].share;
   double u = sw_rng_uniform(rng) * total, acc = 0;
   for (unsigned i = 0; i < n; i++) {
     acc += s[i].share;
@@ -51,8 +52,9 @@ static int cmp_ll(const void *a, const void *b) {
 #define SERVICE_START_S (6 * 3600)
 #define SERVICE_HOURS_S (18 * 3600)
 
-sw_status_t sw_sim_plan_period(sw_ctx_t *ctx, const sw_config_t *cfg, long long start_s, long long end_s, size_t n,
-                               unsigned long long seed, const sw_plan_pins_t *pins, sw_passage_plan_t *plan) {
+sw_status_t sw_sim_plan_period(sw_ctx_t *ctx, const sw_config_t *cfg, long long start_s, long long end_s,
+                               size_t n, unsigned long long seed, const sw_plan_pins_t *pins,
+                               sw_passage_plan_t *plan) {
   if (n == 0) return SW_OK;
   long long days = (end_s - start_s) / 86400;
   if (days < 1) days = 1;

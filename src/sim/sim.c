@@ -11,32 +11,32 @@
 /* Per-span data of the bridge side. */
 typedef struct span_sim {
   const sw_span_model_t *m;
-  size_t n_dyn;    /* modes integrated */
-  size_t q0;       /* offset of its modes in the global modal vector */
-  double *h_sens;  /* n_sensors × n_dof: residual-flexibility strain vectors */
-  double *h_mid;   /* n_dof: residual-flexibility mid-span deflection vector */
-  double *phi_mid; /* n_dyn: mode shapes at mid-span */
+  size_t n_dyn;                /* modes integrated */
+  size_t q0;                   /* offset of its modes in the global modal vector */
+  double *h_sens;              /* n_sensors × n_dof: residual-flexibility strain vectors */
+  double *h_mid;               /* n_dof: residual-flexibility mid-span deflection vector */
+  double *phi_mid;             /* n_dyn: mode shapes at mid-span */
   double girder_s0, girder_s1; /* line coordinates of the girder ends */
 } span_sim_t;
 
 /* A wheel's load share on one girder. */
 typedef struct contact {
   int span;
-  double x;    /* local coordinate where the share acts */
-  double f;    /* share of the wheel load */
+  double x; /* local coordinate where the share acts */
+  double f; /* share of the wheel load */
   size_t elem;
   double N[4];
 } contact_t;
 
 /* A sprung car's matrices and state for the current passage. */
 typedef struct car_sim {
-  double M[NV];          /* diagonal mass */
-  double K[NV * NV];     /* suspension stiffness (column-major) */
-  double C[NV * NV];     /* suspension damping */
-  double Ainv[NV * NV];  /* inverse of the effective matrix of the car */
+  double M[NV];         /* diagonal mass */
+  double K[NV * NV];    /* suspension stiffness (column-major) */
+  double C[NV * NV];    /* suspension damping */
+  double Ainv[NV * NV]; /* inverse of the effective matrix of the car */
   double z[NV], zd[NV], zdd[NV];
-  double y[NV];          /* workspace */
-  int active;            /* integrated now: from approach_m before the bridge until it has left */
+  double y[NV]; /* workspace */
+  int active;   /* integrated now: from approach_m before the bridge until it has left */
 } car_sim_t;
 
 struct sw_sim {
@@ -45,20 +45,20 @@ struct sw_sim {
   sw_sim_options_t opt;
   size_t n_spans;
   span_sim_t *spans;
-  size_t nb;         /* bridge modal DOFs */
+  size_t nb;            /* bridge modal DOFs */
   double *omega, *zeta; /* per global mode */
   double *q, *qd, *qdd, *rb, *S, *Uq, *Vq;
   double *tr_s, *tr_dt; /* per mode: exact free-vibration transition over a sample and a step (4 each) */
   size_t max_axles;
   /* per axle: up to two contacts with girders (near a joint the rail shares the
    * wheel load between the girder ends) and the participation of every bridge mode */
-  contact_t *ax_c;   /* max_axles × 2 */
-  int *ax_nc;        /* contacts in use */
-  double *ax_phi;    /* max_axles × nb: w_bridge under the wheel = ϕ_jᵀ q */
-  size_t *ax_lo, *ax_hi; /* nonzero range of ϕ_j */
+  contact_t *ax_c;            /* max_axles × 2 */
+  int *ax_nc;                 /* contacts in use */
+  double *ax_phi;             /* max_axles × nb: w_bridge under the wheel = ϕ_jᵀ q */
+  size_t *ax_lo, *ax_hi;      /* nonzero range of ϕ_j */
   unsigned char *ax_car_idle; /* the axle's car is not integrated at present */
-  double *ax_r, *ax_rd; /* profile and its rate under the axle */
-  double *ax_F;      /* contact force */
+  double *ax_r, *ax_rd;       /* profile and its rate under the axle */
+  double *ax_F;               /* contact force */
   car_sim_t *cars;
   size_t max_cars;
   sw_track_element_t track;
@@ -126,9 +126,11 @@ static void residual_vector(const span_sim_t *sp, const double *b, double *h) {
   for (size_t r = 0; r < sp->n_dyn; r++) {
     const double *phi = m->phi + r * n;
     double c = 0;
-    for (size_t d = 0; d < n; d++) c += b[d] * phi[d];
+    for (size_t d = 0; d < n; d++)
+      c += b[d] * phi[d];
     c /= m->omega_rad_s[r] * m->omega_rad_s[r];
-    for (size_t d = 0; d < n; d++) h[d] -= c * phi[d];
+    for (size_t d = 0; d < n; d++)
+      h[d] -= c * phi[d];
   }
 }
 
@@ -152,7 +154,8 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
     const sw_span_model_t *m = &model->spans[i];
     sp->m = m;
     size_t nd = 0;
-    while (nd < m->n_modes && m->freq_hz[nd] <= opt->dyn_max_hz) nd++;
+    while (nd < m->n_modes && m->freq_hz[nd] <= opt->dyn_max_hz)
+      nd++;
     if (nd == 0) nd = 1;
     sp->n_dyn = nd;
     sp->q0 = s->nb;
@@ -169,11 +172,13 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
       free(b);
       goto oom;
     }
-    for (size_t j = 0; j < m->n_sensors; j++) residual_vector(sp, m->strain_op + j * n, sp->h_sens + j * n);
+    for (size_t j = 0; j < m->n_sensors; j++)
+      residual_vector(sp, m->strain_op + j * n, sp->h_sens + j * n);
     memset(b, 0, n * sizeof *b);
     sw_span_add_point_load(m, m->span_m / 2, 1.0, b);
     residual_vector(sp, b, sp->h_mid);
-    for (size_t r = 0; r < nd; r++) sp->phi_mid[r] = sw_span_deflection(m, m->phi + r * n, m->span_m / 2);
+    for (size_t r = 0; r < nd; r++)
+      sp->phi_mid[r] = sw_span_deflection(m, m->phi + r * n, m->span_m / 2);
     free(b);
   }
   size_t nb = s->nb;
@@ -188,7 +193,9 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
   s->S = sw_calloc(ctx, nb * nb, sizeof(double));
   s->tr_s = sw_calloc(ctx, 4 * nb, sizeof(double));
   s->tr_dt = sw_calloc(ctx, 4 * nb, sizeof(double));
-  if (!s->tr_s || !s->tr_dt || !s->omega || !s->zeta || !s->q || !s->qd || !s->qdd || !s->rb || !s->S || !s->Uq || !s->Vq) goto oom;
+  if (!s->tr_s || !s->tr_dt || !s->omega || !s->zeta || !s->q || !s->qd || !s->qdd || !s->rb || !s->S ||
+      !s->Uq || !s->Vq)
+    goto oom;
   for (size_t i = 0; i < s->n_spans; i++) {
     const span_sim_t *sp = &s->spans[i];
     for (size_t r = 0; r < sp->n_dyn; r++) {
@@ -208,8 +215,8 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
   s->ax_rd = sw_calloc(ctx, max_axles, sizeof(double));
   s->ax_F = sw_calloc(ctx, max_axles, sizeof(double));
   s->cars = sw_calloc(ctx, s->max_cars, sizeof(car_sim_t));
-  if (!s->ax_c || !s->ax_nc || !s->ax_phi || !s->ax_lo || !s->ax_hi || !s->ax_car_idle || !s->ax_r || !s->ax_rd || !s->ax_F ||
-      !s->cars)
+  if (!s->ax_c || !s->ax_nc || !s->ax_phi || !s->ax_lo || !s->ax_hi || !s->ax_car_idle || !s->ax_r ||
+      !s->ax_rd || !s->ax_F || !s->cars)
     goto oom;
   /* output buffers for the window */
   size_t ns = (size_t)floor(opt->window_s * opt->rate_hz + 0.5);
@@ -235,7 +242,8 @@ oom:
 /* Adds k·b·bᵀ to the 10×10 column-major matrix A. */
 static void add_outer(double *A, const double b[NV], double k) {
   for (int j = 0; j < NV; j++)
-    for (int i = 0; i < NV; i++) A[j * NV + i] += k * b[i] * b[j];
+    for (int i = 0; i < NV; i++)
+      A[j * NV + i] += k * b[i] * b[j];
 }
 
 /* Suspension stiffness and damping of a 10-DOF car. DOFs: body bounce, body pitch,
@@ -262,8 +270,9 @@ static void car_matrices(const sw_car_model_t *c, double ds, car_sim_t *cs) {
     add_outer(cs->C, b, c->c1_Ns_m * ds);
     return;
   }
-  const double M[NV] = {c->m_body_kg, c->J_body_kgm2, c->m_bogie_kg, c->J_bogie_kgm2, c->m_bogie_kg,
-                        c->J_bogie_kgm2, c->m_wheelset_kg, c->m_wheelset_kg, c->m_wheelset_kg, c->m_wheelset_kg};
+  const double M[NV] = {c->m_body_kg,     c->J_body_kgm2,  c->m_bogie_kg,    c->J_bogie_kgm2,
+                        c->m_bogie_kg,    c->J_bogie_kgm2, c->m_wheelset_kg, c->m_wheelset_kg,
+                        c->m_wheelset_kg, c->m_wheelset_kg};
   memcpy(cs->M, M, sizeof M);
   for (int i = 0; i < 2; i++) {
     double sg = i == 0 ? 1.0 : -1.0;
@@ -309,13 +318,15 @@ static void locate_axles(sw_sim_t *s, const sw_train_model_t *t, double s_first,
     if (s->ax_car_idle[j]) continue; /* a car not integrated now is off the bridge */
     double sj = s_first - dir * t->axle_m[j];
     double *ph = s->ax_phi + j * s->nb;
-    for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++) ph[r] = 0; /* forget the last position */
+    for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++)
+      ph[r] = 0; /* forget the last position */
     int nc = 0;
     size_t lo = s->nb, hi = 0;
     for (size_t i = 0; i < s->n_spans && nc < 2; i++) {
       const span_sim_t *sp = &s->spans[i];
       if (sj < sp->girder_s0 - d || sj > sp->girder_s1 + d) continue;
-      double f = d > 0 ? fmin(1.0, (sj - sp->girder_s0 + d) / (2 * d)) * fmin(1.0, (sp->girder_s1 + d - sj) / (2 * d))
+      double f = d > 0 ? fmin(1.0, (sj - sp->girder_s0 + d) / (2 * d)) *
+                             fmin(1.0, (sp->girder_s1 + d - sj) / (2 * d))
                        : 1.0;
       if (f <= 0) continue;
       contact_t *c = &s->ax_c[2 * j + (size_t)nc];
@@ -351,14 +362,16 @@ static void locate_axles(sw_sim_t *s, const sw_train_model_t *t, double s_first,
 static double phi_dot(const sw_sim_t *s, size_t j, const double *v) {
   const double *ph = s->ax_phi + j * s->nb;
   double acc = 0;
-  for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++) acc += ph[r] * v[r];
+  for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++)
+    acc += ph[r] * v[r];
   return acc;
 }
 
 /* v += a ϕ_j */
 static void phi_axpy(const sw_sim_t *s, size_t j, double a, double *v) {
   const double *ph = s->ax_phi + j * s->nb;
-  for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++) v[r] += a * ph[r];
+  for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++)
+    v[r] += a * ph[r];
 }
 
 /* ---- the time step ---- */
@@ -370,8 +383,8 @@ typedef struct nm {
 /* Newmark average acceleration (γ = 1/2, β = 1/4) coefficients, Bathe's notation. */
 static nm_t newmark(double dt) {
   const double g = 0.5, b = 0.25;
-  return (nm_t){1 / (b * dt * dt), g / (b * dt), 1 / (b * dt), 1 / (2 * b) - 1, g / b - 1, dt / 2 * (g / b - 2),
-                dt * (1 - g), g * dt};
+  return (nm_t){1 / (b * dt * dt), g / (b * dt),         1 / (b * dt), 1 / (2 * b) - 1,
+                g / b - 1,         dt / 2 * (g / b - 2), dt * (1 - g), g * dt};
 }
 
 /* Effective matrices of every sprung car for this passage. */
@@ -382,9 +395,12 @@ static sw_status_t prepare_cars(sw_sim_t *s, const sw_train_model_t *t, const nm
     if (!car->sprung) continue;
     car_sim_t *cs = &s->cars[i];
     car_matrices(car, ds, cs);
-    for (int k = 0; k < NV * NV; k++) cs->Ainv[k] = cs->K[k] + c->a1 * cs->C[k];
-    for (int k = 0; k < NV; k++) cs->Ainv[k * NV + k] += c->a0 * cs->M[k];
-    for (int w = 0; w < (int)car->n_axles; w++) cs->Ainv[(6 + w) * NV + 6 + w] += kt + c->a1 * ct;
+    for (int k = 0; k < NV * NV; k++)
+      cs->Ainv[k] = cs->K[k] + c->a1 * cs->C[k];
+    for (int k = 0; k < NV; k++)
+      cs->Ainv[k * NV + k] += c->a0 * cs->M[k];
+    for (int w = 0; w < (int)car->n_axles; w++)
+      cs->Ainv[(6 + w) * NV + 6 + w] += kt + c->a1 * ct;
     if (invert10(cs->Ainv) != 0)
       return sw_fail(s->ctx, SW_ENUMERIC, "train %s car %zu: singular vehicle matrix", t->name, i + 1);
   }
@@ -429,7 +445,8 @@ static sw_status_t update_active_cars(sw_sim_t *s, const sw_train_model_t *t, do
     int want = u_front >= -s->opt.approach_m && u_rear <= L + spread;
     if (want == cs->active) continue;
     cs->active = want;
-    for (size_t a = 0; a < car->n_axles; a++) s->ax_car_idle[car->first_axle + a] = (unsigned char)!want;
+    for (size_t a = 0; a < car->n_axles; a++)
+      s->ax_car_idle[car->first_axle + a] = (unsigned char)!want;
     if (want) {
       locate_axles(s, t, s_first, dir, sdot, prof);
       sw_status_t st = init_car_static(s, t, i, kt);
@@ -438,7 +455,8 @@ static sw_status_t update_active_cars(sw_sim_t *s, const sw_train_model_t *t, do
       for (size_t a = 0; a < car->n_axles; a++) {
         size_t j = car->first_axle + a;
         double *ph = s->ax_phi + j * s->nb;
-        for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++) ph[r] = 0;
+        for (size_t r = s->ax_lo[j]; r < s->ax_hi[j]; r++)
+          ph[r] = 0;
         s->ax_nc[j] = 0;
         s->ax_lo[j] = s->ax_hi[j] = 0;
       }
@@ -480,24 +498,28 @@ static void step_free_exact(sw_sim_t *s, const double *tr, double ds) {
 static int cholesky_solve(double *A, size_t n, double *b) {
   for (size_t j = 0; j < n; j++) {
     double d = A[j * n + j];
-    for (size_t k = 0; k < j; k++) d -= A[k * n + j] * A[k * n + j];
+    for (size_t k = 0; k < j; k++)
+      d -= A[k * n + j] * A[k * n + j];
     if (!(d > 0)) return -1;
     d = sqrt(d);
     A[j * n + j] = d;
     for (size_t i = j + 1; i < n; i++) {
       double v = A[j * n + i];
-      for (size_t k = 0; k < j; k++) v -= A[k * n + i] * A[k * n + j];
+      for (size_t k = 0; k < j; k++)
+        v -= A[k * n + i] * A[k * n + j];
       A[j * n + i] = v / d;
     }
   }
   for (size_t i = 0; i < n; i++) {
     double v = b[i];
-    for (size_t k = 0; k < i; k++) v -= A[k * n + i] * b[k];
+    for (size_t k = 0; k < i; k++)
+      v -= A[k * n + i] * b[k];
     b[i] = v / A[i * n + i];
   }
   for (size_t i = n; i-- > 0;) {
     double v = b[i];
-    for (size_t k = i + 1; k < n; k++) v -= A[i * n + k] * b[k];
+    for (size_t k = i + 1; k < n; k++)
+      v -= A[i * n + k] * b[k];
     b[i] = v / A[i * n + i];
   }
   return 0;
@@ -521,14 +543,16 @@ static sw_status_t step_coupled(sw_sim_t *s, const sw_train_model_t *t, const nm
         rv[k] = cs->M[k] * (c->a0 * cs->z[k] + c->a2 * cs->zd[k] + c->a3 * cs->zdd[k]);
       }
       for (int k = 0; k < NV; k++)
-        for (int l = 0; l < NV; l++) rv[k] += cs->C[l * NV + k] * U[l];
+        for (int l = 0; l < NV; l++)
+          rv[k] += cs->C[l * NV + k] * U[l];
       for (size_t w = 0; w < car->n_axles; w++) {
         size_t j = car->first_axle + w;
         rv[6 + w] += kt * s->ax_r[j] + ct * s->ax_rd[j] + ct * U[6 + w];
       }
       for (int k = 0; k < NV; k++) {
         double zn = 0;
-        for (int l = 0; l < NV; l++) zn += cs->Ainv[l * NV + k] * rv[l];
+        for (int l = 0; l < NV; l++)
+          zn += cs->Ainv[l * NV + k] * rv[l];
         double an = c->a0 * (zn - cs->z[k]) - c->a2 * cs->zd[k] - c->a3 * cs->zdd[k];
         cs->zd[k] += c->a6 * cs->zdd[k] + c->a7 * an;
         cs->zdd[k] = an;
@@ -565,7 +589,8 @@ static sw_status_t step_coupled(sw_sim_t *s, const sw_train_model_t *t, const nm
     }
     for (int k = 0; k < NV; k++) {
       double acc = 0;
-      for (int l = 0; l < NV; l++) acc += cs->C[l * NV + k] * U[l];
+      for (int l = 0; l < NV; l++)
+        acc += cs->C[l * NV + k] * U[l];
       rv[k] += acc;
     }
     int on = 0;
@@ -582,7 +607,8 @@ static sw_status_t step_coupled(sw_sim_t *s, const sw_train_model_t *t, const nm
     /* y = A_vv⁻¹ r_v; bridge rhs gets κ Φᵀ y_w; S gets Φᵀ(κI − κ²W)Φ */
     for (int k = 0; k < NV; k++) {
       double acc = 0;
-      for (int l = 0; l < NV; l++) acc += cs->Ainv[l * NV + k] * rv[l];
+      for (int l = 0; l < NV; l++)
+        acc += cs->Ainv[l * NV + k] * rv[l];
       cs->y[k] = acc;
     }
     if (!on) continue;
@@ -600,7 +626,8 @@ static sw_status_t step_coupled(sw_sim_t *s, const sw_train_model_t *t, const nm
         const double *ph2 = s->ax_phi + j2 * nb;
         double q = -kap * kap * cs->Ainv[(6 + w2) * NV + 6 + w1] + (w1 == w2 ? kap : 0.0);
         for (size_t b = s->ax_lo[j2]; b < s->ax_hi[j2]; b++)
-          for (size_t a = s->ax_lo[j1]; a < s->ax_hi[j1]; a++) s->S[b * nb + a] += q * ph1[a] * ph2[b];
+          for (size_t a = s->ax_lo[j1]; a < s->ax_hi[j1]; a++)
+            s->S[b * nb + a] += q * ph1[a] * ph2[b];
       }
     }
   }
@@ -627,7 +654,8 @@ static sw_status_t step_coupled(sw_sim_t *s, const sw_train_model_t *t, const nm
       size_t j = car->first_axle + (size_t)w;
       double pq = phi_dot(s, j, s->q);
       if (pq == 0) continue;
-      for (int k = 0; k < NV; k++) zn[k] += kap * cs->Ainv[(6 + w) * NV + k] * pq;
+      for (int k = 0; k < NV; k++)
+        zn[k] += kap * cs->Ainv[(6 + w) * NV + k] * pq;
     }
     for (int k = 0; k < NV; k++) {
       double an = c->a0 * (zn[k] - cs->z[k]) - c->a2 * cs->zd[k] - c->a3 * cs->zdd[k];
@@ -671,7 +699,8 @@ static void sample(sw_sim_t *s, const sw_train_model_t *t, size_t k, int any_on)
     for (size_t j = 0; j < m->n_sensors; j++) {
       const double *psi = m->mode_strain + j * m->n_modes;
       double e = 0;
-      for (size_t r = 0; r < sp->n_dyn; r++) e += psi[r] * s->q[sp->q0 + r];
+      for (size_t r = 0; r < sp->n_dyn; r++)
+        e += psi[r] * s->q[sp->q0 + r];
       o->strain[k * o->n_sensors + m->sensors[j]->index] = e;
     }
     if (any_on) {
@@ -708,7 +737,8 @@ static int any_axle_on(const sw_sim_t *s, const sw_train_model_t *t) {
 
 static void track_for(const sw_sim_t *s, const sw_train_model_t *t, sw_track_element_t *tr) {
   double P = 0;
-  for (size_t j = 0; j < t->n_axles; j++) P += t->axle_load_N[j];
+  for (size_t j = 0; j < t->n_axles; j++)
+    P += t->axle_load_N[j];
   sw_track_crts3(t->n_axles ? P / (double)t->n_axles : 0.0, s->opt.rigid_contact, tr);
 }
 
@@ -734,7 +764,8 @@ sw_status_t sw_sim_run(sw_sim_t *s, const sw_train_model_t *t, double v, int dir
   const double entry = dir > 0 ? 0.0 : L;
   /* line coordinate of the first axle at record time t */
 #define S_FIRST(time) (entry + dir * (-D + v * (time)))
-  for (size_t k = 0; k < ns; k++) res->first_axle_s_m[k] = S_FIRST((double)k / o->rate_hz);
+  for (size_t k = 0; k < ns; k++)
+    res->first_axle_s_m[k] = S_FIRST((double)k / o->rate_hz);
   const span_sim_t *first_sp = dir > 0 ? &s->spans[0] : &s->spans[s->n_spans - 1];
   const span_sim_t *last_sp = dir > 0 ? &s->spans[s->n_spans - 1] : &s->spans[0];
   double first_bearing = dir > 0 ? first_sp->girder_s0 + first_sp->m->overhang_start_m
@@ -770,7 +801,8 @@ sw_status_t sw_sim_run(sw_sim_t *s, const sw_train_model_t *t, double v, int dir
     for (size_t a = 0; a < t->cars[i].n_axles; a++)
       s->ax_car_idle[t->cars[i].first_axle + a] = (unsigned char)t->cars[i].sprung;
   }
-  for (size_t j = 0; j < t->n_axles; j++) s->ax_nc[j] = 0, s->ax_lo[j] = s->ax_hi[j] = 0;
+  for (size_t j = 0; j < t->n_axles; j++)
+    s->ax_nc[j] = 0, s->ax_lo[j] = s->ax_hi[j] = 0;
   memset(s->ax_phi, 0, t->n_axles * s->nb * sizeof(double));
 #define U_FIRST(time) (-D + v * (time))
   st = update_active_cars(s, t, U_FIRST(time), L, spread, kt, S_FIRST(time), dir, dir * v, prof);
@@ -818,7 +850,8 @@ sw_status_t sw_sim_energy_check(sw_sim_t *s, const sw_train_model_t *t, double s
   if (st != SW_OK) return st;
   for (size_t i = 0; i < t->n_cars; i++) {
     s->cars[i].active = t->cars[i].sprung;
-    for (size_t a = 0; a < t->cars[i].n_axles; a++) s->ax_car_idle[t->cars[i].first_axle + a] = 0;
+    for (size_t a = 0; a < t->cars[i].n_axles; a++)
+      s->ax_car_idle[t->cars[i].first_axle + a] = 0;
   }
   locate_axles(s, t, s_first, 1, 0.0, NULL);
   sw_rng_t rng;
@@ -842,7 +875,8 @@ sw_status_t sw_sim_energy_check(sw_sim_t *s, const sw_train_model_t *t, double s
    * energy exactly only from a consistent start) */
   double *Fq = s->Uq;
   memset(Fq, 0, s->nb * sizeof(double));
-  for (size_t r = 0; r < s->nb; r++) Fq[r] = -s->omega[r] * s->omega[r] * s->q[r];
+  for (size_t r = 0; r < s->nb; r++)
+    Fq[r] = -s->omega[r] * s->omega[r] * s->q[r];
   for (size_t ci = 0; ci < t->n_cars; ci++) {
     const sw_car_model_t *car = &t->cars[ci];
     for (size_t a = 0; a < car->n_axles; a++) {
@@ -855,12 +889,15 @@ sw_status_t sw_sim_energy_check(sw_sim_t *s, const sw_train_model_t *t, double s
     car_sim_t *cs = &s->cars[ci];
     for (int k = 0; k < NV; k++) {
       double f = 0;
-      for (int l = 0; l < NV; l++) f -= cs->K[l * NV + k] * cs->z[l];
-      if (k >= 6 && k < 6 + (int)car->n_axles) f -= kt * (cs->z[k] - phi_dot(s, car->first_axle + (size_t)(k - 6), s->q));
+      for (int l = 0; l < NV; l++)
+        f -= cs->K[l * NV + k] * cs->z[l];
+      if (k >= 6 && k < 6 + (int)car->n_axles)
+        f -= kt * (cs->z[k] - phi_dot(s, car->first_axle + (size_t)(k - 6), s->q));
       cs->zdd[k] = f / cs->M[k];
     }
   }
-  for (size_t r = 0; r < s->nb; r++) s->qdd[r] = Fq[r];
+  for (size_t r = 0; r < s->nb; r++)
+    s->qdd[r] = Fq[r];
 
   for (int pass = 0; pass < 2; pass++) {
     /* energy: ½ẋᵀMẋ + ½xᵀKx (suspension, bridge, track springs) − Σ P_j ϕ_jᵀq */
@@ -882,7 +919,8 @@ sw_status_t sw_sim_energy_check(sw_sim_t *s, const sw_train_model_t *t, double s
       const car_sim_t *cs = &s->cars[ci];
       for (int k = 0; k < NV; k++) {
         E += 0.5 * cs->M[k] * cs->zd[k] * cs->zd[k];
-        for (int l = 0; l < NV; l++) E += 0.5 * cs->z[k] * cs->K[l * NV + k] * cs->z[l];
+        for (int l = 0; l < NV; l++)
+          E += 0.5 * cs->z[k] * cs->K[l * NV + k] * cs->z[l];
       }
     }
     if (pass == 0) {

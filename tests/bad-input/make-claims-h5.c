@@ -2,7 +2,8 @@
  * preset (yang-zhuang, span 2, 400 Hz, S01..S32) whose strain_ue claims 32 x 10^9
  * samples. The dataset is chunked and no chunk is written, so the file is a few kB;
  * the reader must refuse it from its shape, before allocating anything.
- *   cc make-claims-h5.c $(pkg-config --cflags --libs hdf5) -o /tmp/mk && /tmp/mk files/claims-1e9-samples.h5 */
+ *   cc make-claims-h5.c $(pkg-config --cflags --libs hdf5) -o /tmp/mk && /tmp/mk files/claims-1e9-samples.h5
+ */
 #include <hdf5.h>
 #include <stdio.h>
 #include <string.h>

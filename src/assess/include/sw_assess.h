@@ -18,20 +18,22 @@
 typedef struct sw_feature_options {
   double min_sensor_fraction; /* keep a passage when at least this share of its sensors is usable (0.5) */
   double flat_ue;             /* a channel whose sample-to-sample spread is below this is flat (1e-3 µε) */
-  double clip_fraction;       /* a channel with this share of samples at its extreme value is clipped (0.002) */
-  double dropout_s;           /* a run of one repeated value this long is a dropout (0.05 s) */
-  double detect_snr;          /* a passage must stand this many noise levels above the quiet record (8) */
-  double edge_s;              /* a train within this of the record's start or end: record too short (0.25 s) */
+  double clip_fraction; /* a channel with this share of samples at its extreme value is clipped (0.002) */
+  double dropout_s;     /* a run of one repeated value this long is a dropout (0.05 s) */
+  double detect_snr;    /* a passage must stand this many noise levels above the quiet record (8) */
+  double edge_s;        /* a train within this of the record's start or end: record too short (0.25 s) */
   double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (8, 45 Hz) */
   double speed_min_mps, speed_max_mps;     /* speeds searched (20, 150 m/s) */
-  double axle_min_gap_m;      /* axles closer than this are one (1.2 m) */
-  double train_match_m;       /* RMS mismatch of axle positions accepted as a train (0.25 m) */
-  double train_max_resid;     /* share of the strain a train's signature may leave unexplained beyond noise (0.05) */
-  double lowpass_hz;          /* quasi-static strain for peaks and profiles (20 Hz) */
-  double free_s;              /* free-vibration segment analysed after the train (4 s) */
-  double free_skip_s;         /* skipped after the last axle leaves (0.1 s) */
-  double free_min_snr;        /* fitted first-mode amplitude (RSS over sensors) over the residual below which it is weak (10) */
-  size_t n_ref;               /* reference positions of the first axle past the entry bearing, in spans */
+  double axle_min_gap_m;                   /* axles closer than this are one (1.2 m) */
+  double train_match_m;                    /* RMS mismatch of axle positions accepted as a train (0.25 m) */
+  double
+      train_max_resid; /* share of the strain a train's signature may leave unexplained beyond noise (0.05) */
+  double lowpass_hz;   /* quasi-static strain for peaks and profiles (20 Hz) */
+  double free_s;       /* free-vibration segment analysed after the train (4 s) */
+  double free_skip_s;  /* skipped after the last axle leaves (0.1 s) */
+  double free_min_snr; /* fitted first-mode amplitude (RSS over sensors) over the residual below which it is
+                          weak (10) */
+  size_t n_ref;        /* reference positions of the first axle past the entry bearing, in spans */
   double ref_pos[SW_MAX_REF_POSITIONS]; /* (0.5, 1.0, 1.5, ..., 4.0) */
 } sw_feature_options_t;
 
@@ -95,8 +97,8 @@ sw_status_t sw_deflection_refine(sw_ctx_t *ctx, sw_deflection_t *d, const double
 /* Deflection at x (m, downward). */
 double sw_deflection_eval(const sw_deflection_t *d, double x);
 /* RMS misfit of the curve's gauge-mean curvature against −ε/z at the sensors. */
-double sw_deflection_residual(const sw_deflection_t *d, const double *x_m, const double *z_m, const double *gauge_m,
-                              const double *strain, size_t n);
+double sw_deflection_residual(const sw_deflection_t *d, const double *x_m, const double *z_m,
+                              const double *gauge_m, const double *strain, size_t n);
 
 /* ---- design-code checks (paper Table 5, EN 1991-2) ---- */
 
@@ -116,8 +118,8 @@ typedef struct sw_code_check {
 /* Every check of the table that applies to a span of span_m with first frequency
  * f1_hz and mid-span deflection d_max_m (NAN: not measured, reported unevaluated).
  * Writes at most cap rows; returns how many. */
-size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, double d_max_m, sw_code_check_t *out,
-                      size_t cap);
+size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, double d_max_m,
+                      sw_code_check_t *out, size_t cap);
 
 /* ---- matching passages with "similar external excitations" (paper §3.2) ---- */
 
@@ -135,8 +137,9 @@ void sw_match_options_default(sw_match_options_t *o);
  * passage i matches baseline passage j; n_match[i] counts them, and is 0 when fewer
  * than min_base match (the passage is unmatched: counted, not used). Returns the
  * number of matched current passages. */
-size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb, const sw_passage_features_t *const *cur,
-                         size_t nc, const sw_match_options_t *o, bool *match, size_t *n_match);
+size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb,
+                         const sw_passage_features_t *const *cur, size_t nc, const sw_match_options_t *o,
+                         bool *match, size_t *n_match);
 
 /* ---- frequency of a monitoring period against the baseline ---- */
 
@@ -148,8 +151,8 @@ typedef struct sw_frequency_summary {
   double damping, damping_spread; /* the same for the damping ratio */
   size_t base_n;                  /* baseline passages used (0: no baseline given) */
   double base_f1_hz, base_spread_hz;
-  double change; /* (f1 − base) / base */
-  double z;      /* the change over its standard error from both scatters */
+  double change;    /* (f1 − base) / base */
+  double z;         /* the change over its standard error from both scatters */
   bool significant; /* |z| ≥ the threshold */
 } sw_frequency_summary_t;
 
@@ -178,7 +181,8 @@ void sw_locate_options_default(sw_locate_options_t *o);
 typedef struct sw_location_sensor {
   char id[SW_ID_MAX];
   double change;   /* relative change of the strain against the baseline, global factor removed */
-  double delta_ue; /* the same in microstrain (of the profiles: mean over the reference positions; of areas: µε·s) */
+  double delta_ue; /* the same in microstrain (of the profiles: mean over the reference positions; of areas:
+                      µε·s) */
   double z;        /* the change over its standard error from the baseline's scatter */
   bool flagged, faulty;
 } sw_location_sensor_t;
@@ -204,8 +208,8 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
  * healthy mode amplitude |phi_h| that is neither faulty nor flagged nor within
  * min_gap_m of a flagged sensor (its own strain must not carry the degradation).
  * faulty may be NULL. SIZE_MAX when none qualifies. */
-size_t sw_beta_reference(const double *phi_h, const double *x_m, const bool *flagged, const bool *faulty, size_t n,
-                         double min_gap_m);
+size_t sw_beta_reference(const double *phi_h, const double *x_m, const bool *flagged, const bool *faulty,
+                         size_t n, double min_gap_m);
 
 /* The degradation index of sensor j in percent: β = (φ*_j/φ*_b − φ_j/φ_b) / (φ_j/φ_b) × 100,
  * φ healthy, φ* degraded, b the reference sensor. NAN if a ratio is undefined. */
@@ -241,7 +245,7 @@ double sw_beta_invert(const sw_beta_fit_t *f, double beta, double lo, double hi)
  * baseline is taken to carry them), then the mass per metre so the model's f1 equals
  * the baseline's median (when at least 3 passages gave one). */
 typedef struct sw_model_update {
-  size_t n_passages;                    /* baseline passages whose strain was compared */
+  size_t n_passages; /* baseline passages whose strain was compared */
   double stiffness_factor_before, stiffness_factor;
   double mass_before_kg_m, mass_kg_m;
   bool stiffness_updated, mass_updated;
@@ -250,7 +254,7 @@ typedef struct sw_model_update {
   double shape_residual;      /* median over passages of the relative RMS misfit left after scaling */
   double f1_measured_hz;      /* baseline median; NAN if not measured */
   double f1_model_before_hz, f1_model_hz;
-  char note[256];             /* what was not updated and why; "" if all was */
+  char note[256]; /* what was not updated and why; "" if all was */
 } sw_model_update_t;
 
 /* Updates span `span` (1-based) of cfg — sets its per-span stiffness factor and mass
@@ -268,8 +272,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
  * location computes it), each fitted by least squares. */
 typedef struct sw_degree_curve {
   char sensor[SW_ID_MAX];
-  double x_m;                  /* local, from the start bearing */
-  char reference[SW_ID_MAX];   /* β reference sensor */
+  double x_m;                /* local, from the start bearing */
+  char reference[SW_ID_MAX]; /* β reference sensor */
   size_t n;
   double alpha_pct[SW_CAL_MAX_DEGREES], beta_pct[SW_CAL_MAX_DEGREES], change_pct[SW_CAL_MAX_DEGREES];
   sw_beta_fit_t beta_fit, change_fit;
@@ -315,7 +319,8 @@ typedef struct sw_degree_estimate {
   bool beyond;                      /* the index lies beyond the calibrated range */
 } sw_degree_estimate_t;
 
-sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct, double hi_pct);
+sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, double sigma_pct,
+                                        double hi_pct);
 
 /* ---- condition of a span ---- */
 /* (sw_condition_rules_t below; sw_condition_rules_from_config reads them from the
@@ -339,31 +344,32 @@ const char *sw_condition_name(sw_condition_t c);
  * raises an alert; informative rows do not), the degrees found (NAN entries are
  * ignored), the number of degradations located but without a degree (watched at
  * least) and the frequency; why gets the deciding reasons in words. */
-sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_check_t *checks, size_t n_checks,
-                                   const double *alpha_pct, size_t n_alpha, size_t n_unquantified,
-                                   const sw_frequency_summary_t *freq, char *why, size_t why_len);
+sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_check_t *checks,
+                                   size_t n_checks, const double *alpha_pct, size_t n_alpha,
+                                   size_t n_unquantified, const sw_frequency_summary_t *freq, char *why,
+                                   size_t why_len);
 
 /* ---- the assessment of one span for a monitoring period ---- */
 
 /* The gauges of passage p's healthy sensors with strain at reference position k, for
  * the deflection fit: x (local, m), z (neutral axis above the fibre, m), gauge (m)
  * and strain (dimensionless) into arrays of p->n_sensors; returns how many. */
-size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x, double *z,
-                         double *g, double *e);
+size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t *p, size_t k, double *x,
+                         double *z, double *g, double *e);
 
 #define SW_MAX_CODE_CHECKS 64
 
 typedef struct sw_damage_finding {
-  size_t sensor;   /* index in the location's sensors */
-  double x_m;      /* local, from the start bearing (NAN if the sensor is not in the model) */
-  double beta_pct; /* strain-mode index; NAN when not computed */
-  double beta_sigma_pct;         /* its standard error from the passages' scatter */
-  char beta_reference[SW_ID_MAX]; /* the reference sensor of β ("" if none) */
-  sw_degree_estimate_t alpha_beta;   /* α from β through the calibrated β(α) */
-  sw_degree_estimate_t alpha_strain; /* α from the quasi-static strain change */
+  size_t sensor;                   /* index in the location's sensors */
+  double x_m;                      /* local, from the start bearing (NAN if the sensor is not in the model) */
+  double beta_pct;                 /* strain-mode index; NAN when not computed */
+  double beta_sigma_pct;           /* its standard error from the passages' scatter */
+  char beta_reference[SW_ID_MAX];  /* the reference sensor of β ("" if none) */
+  sw_degree_estimate_t alpha_beta; /* α from β through the calibrated β(α) */
+  sw_degree_estimate_t alpha_strain;            /* α from the quasi-static strain change */
   double alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the one reported: β's when computed, else the strain's */
-  const char *alpha_basis;       /* "strain mode", "quasi-static strain" or "not calibrated" */
-  bool disagree;                 /* both estimated and their intervals do not overlap */
+  const char *alpha_basis;                      /* "strain mode", "quasi-static strain" or "not calibrated" */
+  bool disagree;                                /* both estimated and their intervals do not overlap */
 } sw_damage_finding_t;
 
 typedef struct sw_span_assessment {
@@ -374,7 +380,7 @@ typedef struct sw_span_assessment {
   double d_max_m; /* median over the passages of the largest mid-span deflection; NAN if none */
   size_t n_checks;
   sw_code_check_t checks[SW_MAX_CODE_CHECKS];
-  bool located;   /* the location ran (enough matched passages) */
+  bool located; /* the location ran (enough matched passages) */
   sw_location_t location;
   bool beta_from_weak; /* too few trusted free vibrations: β not computed */
   size_t beta_ref;     /* reference sensor of β (index in the location), SIZE_MAX if none */
@@ -405,8 +411,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
  * assessment.json (README, "assess"): a against baseline, with the calibration's
  * model update when cal is not NULL, rejected records counted. NULL when out of
  * memory; the caller owns it (json_decref). */
-json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline, const sw_span_calibration_t *cal,
-                              long long rejected);
+json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline,
+                              const sw_span_calibration_t *cal, long long rejected);
 
 /* What the overviews and the trends read back from a stored assessment. A number
  * the JSON does not have, or has as null, is NAN. */
@@ -442,7 +448,8 @@ typedef struct sw_stored_assessment {
 /* Reads the JSON text of a stored assessment of any version; what names it in the
  * message ("bridge b, span 2, 2026-11"). SW_EDATA when it is not an assessment or is
  * of a newer schema than this program writes. */
-sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what, sw_stored_assessment_t *out);
+sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
+                                    sw_stored_assessment_t *out);
 void sw_stored_assessment_free(sw_stored_assessment_t *s);
 
 #endif

@@ -80,9 +80,9 @@ typedef struct sw_cfg_sensor {
 /* A zone of the bottom flange whose modulus is reduced by the fraction alpha. */
 typedef struct sw_cfg_damage {
   unsigned span;
-  double x_m;      /* centre, from the fixed bearing */
+  double x_m; /* centre, from the fixed bearing */
   double length_m;
-  double alpha;    /* in [0, 0.95] */
+  double alpha; /* in [0, 0.95] */
 } sw_cfg_damage_t;
 
 typedef struct sw_cfg_mesh {
@@ -133,13 +133,13 @@ typedef struct sw_cfg_records {
   double noise_ue;
   double drift_ue;
   double offset_ue; /* standard deviation of the sensors' zero offsets in simulated records */
-  char *dialect; /* "strainwatch-record 1" */
+  char *dialect;    /* "strainwatch-record 1" */
 } sw_cfg_records_t;
 
 /* Time integration of the simulator. */
 typedef struct sw_cfg_simulation {
-  double step_s;      /* Newmark step; 0: a quarter of the record's sample interval */
-  double approach_m;  /* cars start in static equilibrium this far before the bridge */
+  double step_s;       /* Newmark step; 0: a quarter of the record's sample interval */
+  double approach_m;   /* cars start in static equilibrium this far before the bridge */
   double modes_max_hz; /* bridge modes integrated; the rest added quasi-statically */
 } sw_cfg_simulation_t;
 
@@ -148,8 +148,8 @@ typedef enum sw_period_kind { SW_PERIOD_MONTH, SW_PERIOD_WEEK, SW_PERIOD_DAY } s
 /* Degradation calibration (strainwatch calibrate): degrees simulated at every sensor. */
 typedef struct sw_cfg_calibration {
   double alpha_min_pct, alpha_max_pct, alpha_step_pct; /* 5, 50, 5 */
-  double zone_length_m; /* length of the simulated degradation zone, centred on the sensor (1.0) */
-  unsigned fit_degree;  /* of the least-squares beta(alpha) polynomial: 1 or 2 (2, as the paper) */
+  double zone_length_m;   /* length of the simulated degradation zone, centred on the sensor (1.0) */
+  unsigned fit_degree;    /* of the least-squares beta(alpha) polynomial: 1 or 2 (2, as the paper) */
   double model_sigma_pct; /* what the calibrated model leaves out (drift removal, dynamics), as a standard
                              uncertainty of the index in percentage points, added to every interval (0.5) */
 } sw_cfg_calibration_t;
@@ -160,7 +160,8 @@ typedef struct sw_cfg_assessment {
   double watch_alpha_pct;  /* condition watch when some degree reaches this (10) */
   bool watch_on_f1_drop;   /* condition watch when f1 dropped significantly (true) */
   sw_cfg_calibration_t calibration;
-  char *baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */
+  char *
+      baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */
 } sw_cfg_assessment_t;
 
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
@@ -232,23 +233,27 @@ typedef struct sw_cfg_dialect_keys {
   char *start_utc, *passage, *train, *speed_mps, *span, *rate_hz, *bridge;
 } sw_cfg_dialect_keys_t;
 
-typedef enum sw_cfg_unit { SW_CFG_UNIT_MICROSTRAIN, SW_CFG_UNIT_STRAIN, SW_CFG_UNIT_NANOSTRAIN } sw_cfg_unit_t;
+typedef enum sw_cfg_unit {
+  SW_CFG_UNIT_MICROSTRAIN,
+  SW_CFG_UNIT_STRAIN,
+  SW_CFG_UNIT_NANOSTRAIN
+} sw_cfg_unit_t;
 
 typedef struct sw_cfg_dialect {
   char *name;
-  char *files;          /* file-name pattern (fnmatch) that selects it */
-  char *delimiter;      /* ",", ";" or "tab" */
-  char *decimal;        /* "." or "," */
+  char *files;     /* file-name pattern (fnmatch) that selects it */
+  char *delimiter; /* ",", ";" or "tab" */
+  char *decimal;   /* "." or "," */
   unsigned header_lines;
   char *comment_prefix; /* "" for none */
   bool unit_in_names;   /* columns named "name [unit]" */
   sw_cfg_unit_t unit;
-  char *time_column;    /* "" for none */
-  double rate_hz;       /* 0: from the file */
-  unsigned span;        /* 0: from the file */
-  char *bridge;         /* "": the configuration's bridge */
+  char *time_column; /* "" for none */
+  double rate_hz;    /* 0: from the file */
+  unsigned span;     /* 0: from the file */
+  char *bridge;      /* "": the configuration's bridge */
   sw_cfg_dialect_keys_t keys;
-  char *sidecar;        /* "": none; else the extension of a sidecar file with "key: value" lines */
+  char *sidecar; /* "": none; else the extension of a sidecar file with "key: value" lines */
   sw_cfg_column_t *columns;
   unsigned columns_count;
 } sw_cfg_dialect_t;

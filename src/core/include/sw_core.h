@@ -10,18 +10,18 @@
 
 /* One status type for the whole program. Each entry: name, exit code of the CLI
  * (<sysexits.h> numbers; README, Exit codes), message. SW_OK must stay first. */
-#define SW_STATUS_MAP(X)                                                         \
-  X(SW_OK, 0, "success")                                                         \
-  X(SW_EUSAGE, 64, "command line usage error")                                   \
-  X(SW_EDATA, 65, "bad input data")                                              \
-  X(SW_ENOINPUT, 66, "input missing or unreadable")                              \
-  X(SW_EUNAVAILABLE, 69, "not available in this version")                        \
-  X(SW_ESOFTWARE, 70, "internal error")                                          \
-  X(SW_ECANTCREAT, 73, "cannot create output")                                   \
-  X(SW_EIO, 74, "input/output error")                                            \
-  X(SW_ECONFIG, 78, "bad configuration")                                         \
-  X(SW_ENOMEM, 71, "out of memory")                                              \
-  X(SW_ENUMERIC, 70, "numerical failure")                                       \
+#define SW_STATUS_MAP(X)                                                                                     \
+  X(SW_OK, 0, "success")                                                                                     \
+  X(SW_EUSAGE, 64, "command line usage error")                                                               \
+  X(SW_EDATA, 65, "bad input data")                                                                          \
+  X(SW_ENOINPUT, 66, "input missing or unreadable")                                                          \
+  X(SW_EUNAVAILABLE, 69, "not available in this version")                                                    \
+  X(SW_ESOFTWARE, 70, "internal error")                                                                      \
+  X(SW_ECANTCREAT, 73, "cannot create output")                                                               \
+  X(SW_EIO, 74, "input/output error")                                                                        \
+  X(SW_ECONFIG, 78, "bad configuration")                                                                     \
+  X(SW_ENOMEM, 71, "out of memory")                                                                          \
+  X(SW_ENUMERIC, 70, "numerical failure")                                                                    \
   X(SW_EBUSY, 75, "busy: another process is at work on it, try again later")
 
 typedef enum sw_status {
@@ -52,10 +52,10 @@ typedef enum sw_log_level { SW_LOG_ERROR, SW_LOG_WARN, SW_LOG_INFO, SW_LOG_DEBUG
 /* Error and logging context, one per thread of work. It holds the message of the
  * last failure and where log lines go. Not a global: passed to whatever can fail. */
 typedef struct sw_ctx {
-  sw_status_t status;     /* last failure recorded by sw_fail, SW_OK if none */
-  char msg[SW_MSG_MAX];   /* its message */
+  sw_status_t status;   /* last failure recorded by sw_fail, SW_OK if none */
+  char msg[SW_MSG_MAX]; /* its message */
   sw_verbosity_t verbosity;
-  FILE *log;              /* borrowed; stderr by default */
+  FILE *log; /* borrowed; stderr by default */
 } sw_ctx_t;
 
 /* Initialises a context logging to stderr at normal verbosity. */
@@ -87,8 +87,8 @@ char *sw_strdup(sw_ctx_t *ctx, const char *s);
 
 /* A file compiled into the binary from assets/ or templates/ (cmake/SwEmbed.cmake). */
 typedef struct sw_asset {
-  const char *name;           /* path below assets/, e.g. "presets/yang-zhuang.yaml"; templates/<file> */
-  const unsigned char *data;  /* NUL-terminated after size bytes */
+  const char *name;          /* path below assets/, e.g. "presets/yang-zhuang.yaml"; templates/<file> */
+  const unsigned char *data; /* NUL-terminated after size bytes */
   size_t size;
 } sw_asset_t;
 
@@ -122,7 +122,11 @@ unsigned long long sw_rng_derive(unsigned long long seed, unsigned long long ind
 /* ---- time and monitoring periods (UTC) ---- */
 
 /* Kinds of monitoring period; same order as the configuration's enum. */
-typedef enum sw_period_unit { SW_PERIOD_UNIT_MONTH, SW_PERIOD_UNIT_WEEK, SW_PERIOD_UNIT_DAY } sw_period_unit_t;
+typedef enum sw_period_unit {
+  SW_PERIOD_UNIT_MONTH,
+  SW_PERIOD_UNIT_WEEK,
+  SW_PERIOD_UNIT_DAY
+} sw_period_unit_t;
 
 /* Parses a period id — "2026-11" (month), "2026-W45" (ISO week) or "2026-11-03"
  * (day) — into [start, end) in seconds since the epoch. SW_EUSAGE if malformed. */
@@ -183,9 +187,9 @@ typedef struct sw_pool_worker {
 /* The work: n_items items, item i done by item(user, w, i). init (NULL: none) runs
  * on each worker's own thread before it takes an item (per-thread setup, a
  * workspace kept in w->local), fini (NULL: none) on that thread after its last item,
- * also when init failed (to free what it left in w->local). A failure (item or init returning other than SW_OK,
- * its message on w->ctx) stops the handing out of items: the items taken run to
- * their end, no new one is taken. */
+ * also when init failed (to free what it left in w->local). A failure (item or init returning other than
+ * SW_OK, its message on w->ctx) stops the handing out of items: the items taken run to their end, no new one
+ * is taken. */
 typedef struct sw_pool_task {
   size_t n_items;
   sw_status_t (*item)(void *user, sw_pool_worker_t *w, size_t i);
@@ -219,7 +223,7 @@ typedef struct sw_file_tmp {
   FILE *f;
   char path[4096];
   char tmp[4096];
-  int err;    /* errno of the first failed sw_file_tmp_write (0: none) */
+  int err;     /* errno of the first failed sw_file_tmp_write (0: none) */
   bool direct; /* path is a device or pipe (/dev/null, /dev/stdout): written in place */
 } sw_file_tmp_t;
 

@@ -19,12 +19,12 @@ typedef struct sw_record {
   char passage[SW_ID_MAX]; /* "2026-11-03T08:15:02Z-0042" */
   char start_utc[32];      /* "2026-11-03T08:15:02Z" */
   double rate_hz;
-  char train[SW_ID_MAX];   /* declared train, "" if not given */
-  double speed_mps;        /* declared speed, NAN if not given */
+  char train[SW_ID_MAX]; /* declared train, "" if not given */
+  double speed_mps;      /* declared speed, NAN if not given */
   size_t n_channels;
   char (*channel)[SW_ID_MAX]; /* sensor ids */
   size_t n_samples;
-  double *ue;              /* n_samples × n_channels, sample-major, microstrain */
+  double *ue; /* n_samples × n_channels, sample-major, microstrain */
 } sw_record_t;
 
 /* ---- reading CSV records ---- */
@@ -41,15 +41,15 @@ typedef struct sw_column_map {
  * sw_dialect_default(); others come from the configuration. */
 typedef struct sw_dialect {
   char name[SW_ID_MAX];
-  char delimiter;       /* ',', ';' or '\t' */
-  char decimal;         /* '.' or ',' */
-  unsigned header_lines; /* lines before the column line (besides comment lines) */
-  char comment_prefix[8]; /* header lines start with it ("#"); "" for none */
-  bool unit_in_names;   /* column names look like "name [unit]" */
-  sw_unit_t unit;       /* of the strain columns unless the names say */
+  char delimiter;              /* ',', ';' or '\t' */
+  char decimal;                /* '.' or ',' */
+  unsigned header_lines;       /* lines before the column line (besides comment lines) */
+  char comment_prefix[8];      /* header lines start with it ("#"); "" for none */
+  bool unit_in_names;          /* column names look like "name [unit]" */
+  sw_unit_t unit;              /* of the strain columns unless the names say */
   char time_column[SW_ID_MAX]; /* "" if the file has no time column */
-  double rate_hz;       /* declared rate when there is no time column or header key (0: from the header) */
-  unsigned span;        /* span when the file does not say (0: it must) */
+  double rate_hz;         /* declared rate when there is no time column or header key (0: from the header) */
+  unsigned span;          /* span when the file does not say (0: it must) */
   char bridge[SW_ID_MAX]; /* bridge when the file does not say ("": it must) */
   /* header keys that carry the passage's fields ("key: value" or "key=value") */
   char key_start[SW_ID_MAX], key_train[SW_ID_MAX], key_speed[SW_ID_MAX], key_passage[SW_ID_MAX];
@@ -121,28 +121,28 @@ typedef struct sw_passage_features {
   unsigned span;
   char start_utc[32];
   long long start_s;
-  char period[16];          /* monitoring period id (month, week or day) */
+  char period[16];                /* monitoring period id (month, week or day) */
   char declared_train[SW_ID_MAX]; /* "" if the record did not say */
   double declared_speed_mps;      /* NAN if not given */
-  char train[SW_ID_MAX];    /* identified from the axle pattern ("" if none matched) */
-  double train_match;       /* share of the strain the train's signature leaves unexplained */
-  bool train_disagrees;     /* declared and identified differ */
-  double speed_mps;         /* identified from the signals */
-  int direction;            /* +1 up (towards the last span), -1 down */
+  char train[SW_ID_MAX];          /* identified from the axle pattern ("" if none matched) */
+  double train_match;             /* share of the strain the train's signature leaves unexplained */
+  bool train_disagrees;           /* declared and identified differ */
+  double speed_mps;               /* identified from the signals */
+  int direction;                  /* +1 up (towards the last span), -1 down */
   unsigned n_axles;
   double axle_m[SW_MAX_AXLES]; /* identified axle positions behind the first (m) */
-  double load_index;        /* gross-load index: quasi-static strain area relative to the train's nominal */
+  double load_index; /* gross-load index: quasi-static strain area relative to the train's nominal */
   double t_enter_s, t_leave_s; /* first axle enters, last axle leaves the span */
   double f1_hz, damping_ratio; /* from the free vibration */
   double free_snr_db;
-  bool free_weak;           /* free vibration too weak to trust f1, damping and mode shape */
-  double d_max_m;           /* largest mid-span deflection over the passage from the strain history
-                               (paper Eqs. 8-9, m, downward); NAN if too few sensors */
-  size_t n_ref;             /* reference positions of the first axle (fractions of the span) */
+  bool free_weak; /* free vibration too weak to trust f1, damping and mode shape */
+  double d_max_m; /* largest mid-span deflection over the passage from the strain history
+                     (paper Eqs. 8-9, m, downward); NAN if too few sensors */
+  size_t n_ref;   /* reference positions of the first axle (fractions of the span) */
   double ref_pos[SW_MAX_REF_POSITIONS];
   size_t n_sensors;
   sw_sensor_features_t *sensor; /* n_sensors */
-  double *profile_ue;       /* n_ref × n_sensors: strain with the first axle at each reference position */
+  double *profile_ue; /* n_ref × n_sensors: strain with the first axle at each reference position */
 } sw_passage_features_t;
 
 /* Allocates features for n_sensors sensors and n_ref reference positions. */
@@ -196,7 +196,7 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
 #define SW_HDF5_MAX_CHUNK_BYTES ((size_t)1 << 26) /* one chunk of a chunked dataset: 64 MiB */
 #define SW_HDF5_RATE_MIN_HZ 1.0                   /* the range of records.rate_hz */
 #define SW_HDF5_RATE_MAX_HZ 100000.0
-#define SW_HDF5_SPEED_MAX_MPS 200.0               /* 720 km/h: above any train on rails */
+#define SW_HDF5_SPEED_MAX_MPS 200.0 /* 720 km/h: above any train on rails */
 
 /* Writes the records into a new HDF5 file at path (atomically: temporary name,
  * then rename; an existing file is replaced only on success). Every record is
@@ -205,13 +205,14 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
  * are the passage ids, which name the groups: unique within the file, no '/'.
  * Same records, same bytes (no timestamps are stored). SW_EDATA for a bad record,
  * SW_ECANTCREAT if the file cannot be created, SW_EIO if writing fails. */
-sw_status_t sw_record_write_hdf5(sw_ctx_t *ctx, const sw_record_t *const *records, size_t n, const char *path);
+sw_status_t sw_record_write_hdf5(sw_ctx_t *ctx, const sw_record_t *const *records, size_t n,
+                                 const char *path);
 
 /* Called for each passage group of an HDF5 file: st is SW_OK and r the record, or
  * st is the error (SW_EDATA ...) with ctx-style message in reason and r NULL. The
  * record is borrowed for the call. Returning non-OK stops the reading. */
-typedef sw_status_t (*sw_record_sink_t)(void *user, const char *source, const char *group, const sw_record_t *r,
-                                        sw_status_t st, const char *reason);
+typedef sw_status_t (*sw_record_sink_t)(void *user, const char *source, const char *group,
+                                        const sw_record_t *r, sw_status_t st, const char *reason);
 
 /* Reads every passage of an HDF5 file. A broken group is reported to fn and the
  * others still read; a file that is not HDF5 or has no /passages is an error of
@@ -349,22 +350,23 @@ sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *
 /* Stores a calibration of a span against a marked baseline: the method name, its
  * parameters and curves as JSON text, and the objective (a residual; NAN if none).
  * Calibrations accumulate; the latest counts. */
-sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline, const char *bridge,
-                                       unsigned span, const char *method, const char *parameters_json,
-                                       double objective);
+sw_status_t sw_archive_put_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *baseline,
+                                       const char *bridge, unsigned span, const char *method,
+                                       const char *parameters_json, double objective);
 
 /* The latest calibration of a span: against baseline (NULL: any baseline). *found
  * false if there is none; otherwise *baseline_out (the baseline id, of
  * baseline_len bytes) and *parameters_json (malloc'd, caller frees) are set. */
 sw_status_t sw_archive_get_calibration(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
-                                       const char *baseline, bool *found, char *baseline_out, size_t baseline_len,
-                                       char **parameters_json);
+                                       const char *baseline, bool *found, char *baseline_out,
+                                       size_t baseline_len, char **parameters_json);
 
 /* Stores the assessment of a span for a period against a baseline (the span's
  * assessment JSON), replacing an earlier one of the same four keys. */
 sw_status_t sw_archive_put_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
                                       const char *period, const char *baseline, long long passages_used,
-                                      long long passages_rejected, const char *condition, const char *result_json);
+                                      long long passages_rejected, const char *condition,
+                                      const char *result_json);
 
 /* Where passage (bridge, span, passage id) came from: its source path ("FILE" or, for
  * HDF5, as stored). *found false if the archive has no such passage. */
@@ -375,15 +377,16 @@ sw_status_t sw_archive_passage_source(sw_ctx_t *ctx, sw_archive_t *a, const char
  * including up_to (ordered by the periods' start): *periods and *results are arrays
  * of *n malloc'd strings, freed with sw_archive_free_strings. */
 sw_status_t sw_archive_get_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
-                                       const char *baseline, const char *up_to, char ***periods, char ***results,
-                                       size_t *n);
+                                       const char *baseline, const char *up_to, char ***periods,
+                                       char ***results, size_t *n);
 void sw_archive_free_strings(char **s, size_t n);
 
 /* The latest stored assessment of every span of bridge (of its latest period; of
  * those, the latest written), by span: *spans (malloc'd), *periods, *baselines,
  * *results (freed with sw_archive_free_strings) of *n. */
-sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned **spans,
-                                          char ***periods, char ***baselines, char ***results, size_t *n);
+sw_status_t sw_archive_latest_assessments(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge,
+                                          unsigned **spans, char ***periods, char ***baselines,
+                                          char ***results, size_t *n);
 
 /* A span's period whose report is due: passages up to last_passage_id are in it. */
 typedef struct sw_report_due {

@@ -47,12 +47,12 @@ typedef struct sw_sensor_model {
  * (w, dw/dx) per node; the two bearing deflections are removed. Matrices are dense
  * column-major n_dof × n_dof (a few hundred DOF: dense is simple and fast enough). */
 typedef struct sw_span_model {
-  unsigned number;       /* 1-based */
-  double span_m;         /* calculation span */
-  double length_m;       /* girder length */
+  unsigned number; /* 1-based */
+  double span_m;   /* calculation span */
+  double length_m; /* girder length */
   double overhang_start_m, overhang_end_m;
-  double line_start_m;   /* line coordinate of the start bearing */
-  bool fixed_at_start;   /* the fixed bearing is at x = 0 */
+  double line_start_m; /* line coordinate of the start bearing */
+  bool fixed_at_start; /* the fixed bearing is at x = 0 */
   double mass_kg_m, damping_ratio, stiffness_factor;
   sw_section_props_t healthy; /* section without damage */
 
@@ -60,7 +60,7 @@ typedef struct sw_span_model {
   double *x_node; /* node coordinates, ascending, from -overhang_start_m to span_m + overhang_end_m */
   size_t n_elem;  /* n_nodes - 1 */
   double *EI_elem, *z_na_elem; /* per element, with damage */
-  int *dof;       /* 2 per node: free-DOF index, or -1 where a bearing fixes it */
+  int *dof;                    /* 2 per node: free-DOF index, or -1 where a bearing fixes it */
   size_t n_dof;
   double *K, *M;  /* reduced stiffness and consistent mass */
   double *K_chol; /* Cholesky factor of K (lower), for static solutions */
@@ -68,13 +68,13 @@ typedef struct sw_span_model {
   size_t n_modes;
   double *omega_rad_s; /* ascending */
   double *freq_hz;
-  double *phi;    /* n_dof × n_modes, M-orthonormal: phi' M phi = I */
+  double *phi; /* n_dof × n_modes, M-orthonormal: phi' M phi = I */
 
-  size_t n_sensors;           /* sensors on this span */
+  size_t n_sensors;                  /* sensors on this span */
   const sw_sensor_model_t **sensors; /* borrowed from the bridge model */
-  double *strain_op;          /* n_sensors × n_dof row-major: strain = strain_op · u */
-  double *mode_strain;        /* n_sensors × n_modes: strain mode shapes (per unit modal coordinate) */
-  double *mode_disp;          /* n_sensors × n_modes: mode shapes (deflection) at the sensors */
+  double *strain_op;                 /* n_sensors × n_dof row-major: strain = strain_op · u */
+  double *mode_strain; /* n_sensors × n_modes: strain mode shapes (per unit modal coordinate) */
+  double *mode_disp;   /* n_sensors × n_modes: mode shapes (deflection) at the sensors */
 } sw_span_model_t;
 
 typedef struct sw_bridge_model {
@@ -83,7 +83,7 @@ typedef struct sw_bridge_model {
   sw_span_model_t *spans;
   size_t n_sensors;
   sw_sensor_model_t *sensors;
-  double line_length_m; /* from the first girder's start to the last girder's end */
+  double line_length_m;   /* from the first girder's start to the last girder's end */
   const sw_config_t *cfg; /* borrowed: the configuration it was built from */
 } sw_bridge_model_t;
 
@@ -150,8 +150,8 @@ typedef struct sw_car_model {
   size_t first_axle, n_axles; /* into the train's axle arrays */
   double m_body_kg, J_body_kgm2, m_bogie_kg, J_bogie_kgm2, m_wheelset_kg;
   double k1_N_m, c1_Ns_m, k2_N_m, c2_Ns_m;
-  double lc_m; /* half the bogie pitch */
-  double lt_m; /* half the wheelbase */
+  double lc_m;     /* half the bogie pitch */
+  double lt_m;     /* half the wheelbase */
   double centre_m; /* body centre behind the first axle of the train */
 } sw_car_model_t;
 
@@ -183,7 +183,7 @@ typedef struct sw_track_element {
   double k_N_m, c_Ns_m;
   double k_contact_N_m, k_rail_N_m, c_rail_Ns_m, k_support_N_m, c_support_Ns_m; /* the parts */
   double spread_half_m; /* half the length over which the rail spreads a wheel load, π/(2β) */
-  bool rigid; /* wheels follow the rail */
+  bool rigid;           /* wheels follow the rail */
 } sw_track_element_t;
 
 /* Builds the CRTS III element for a static wheelset load (the Hertz contact is

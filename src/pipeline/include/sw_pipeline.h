@@ -41,24 +41,24 @@ sw_status_t sw_pipeline_generated_time(sw_ctx_t *ctx, char *buf, size_t n);
 /* ---- simulate: a period of passages written as record files ---- */
 
 typedef struct sw_simulate_options {
-  const char *config_path;   /* NULL: the built-in preset */
-  const char *out_dir;       /* required */
-  const char *period;        /* NULL: the month of SOURCE_DATE_EPOCH, else the current month */
-  size_t passages;           /* 30 */
-  unsigned long long seed;   /* 1 */
-  const char *train;         /* pins, NULL / NAN / -1: the configuration's traffic mix */
+  const char *config_path; /* NULL: the built-in preset */
+  const char *out_dir;     /* required */
+  const char *period;      /* NULL: the month of SOURCE_DATE_EPOCH, else the current month */
+  size_t passages;         /* 30 */
+  unsigned long long seed; /* 1 */
+  const char *train;       /* pins, NULL / NAN / -1: the configuration's traffic mix */
   double speed_mps;
   int load;                  /* sw_load_class_t or -1 */
   const char *const *damage; /* n_damage damage specs "span=S,x=X,length=L,alpha=A" */
   size_t n_damage;
   double noise_ue, drift_ue, offset_ue; /* NAN: the configuration's */
-  const char *irregularity;  /* tbt3352|german-low|german-high|none; NULL: the configuration's */
-  bool truth;                /* also the truth files */
-  bool hdf5;                 /* records as HDF5 instead of CSV */
-  long jobs;                 /* threads (the processors) */
+  const char *irregularity;             /* tbt3352|german-low|german-high|none; NULL: the configuration's */
+  bool truth;                           /* also the truth files */
+  bool hdf5;                            /* records as HDF5 instead of CSV */
+  long jobs;                            /* threads (the processors) */
   sw_progress_t progress;
   sw_thread_init_fn thread_init;
-  FILE *out;                 /* the paths written */
+  FILE *out; /* the paths written */
 } sw_simulate_options_t;
 
 #define SW_SIMULATE_MAX_DAMAGE 64
@@ -92,7 +92,8 @@ typedef enum sw_ingest_claim {
 } sw_ingest_claim_t;
 
 typedef struct sw_ingest_filter {
-  sw_ingest_claim_t (*claim)(void *user, const char *path, const char *bridge, unsigned span, char *why, size_t n);
+  sw_ingest_claim_t (*claim)(void *user, const char *path, const char *bridge, unsigned span, char *why,
+                             size_t n);
   void *user;
 } sw_ingest_filter_t;
 
@@ -106,18 +107,18 @@ typedef struct sw_ingest_filter {
  * are taken. Returns SW_OK when every file was handled (even if some were
  * rejected), an error only when the archive itself fails. */
 sw_status_t sw_ingest_paths(sw_ctx_t *ctx, sw_archive_t *a, sw_extractor_t *const *x, size_t n_workers,
-                            const sw_config_t *cfg, const sw_ingest_filter_t *filter, const char *const *paths,
-                            size_t n_paths, sw_ingest_stats_t *stats);
+                            const sw_config_t *cfg, const sw_ingest_filter_t *filter,
+                            const char *const *paths, size_t n_paths, sw_ingest_stats_t *stats);
 
 /* ---- ingest: records in, features out, into the archive ---- */
 
 typedef struct sw_ingest_options {
-  const char *config_path;       /* NULL: the built-in preset (unless config) */
-  const sw_config_t *config;     /* used instead of config_path when set */
-  const char *archive;           /* created if missing */
-  const char *const *paths;      /* files or folders */
+  const char *config_path;   /* NULL: the built-in preset (unless config) */
+  const sw_config_t *config; /* used instead of config_path when set */
+  const char *archive;       /* created if missing */
+  const char *const *paths;  /* files or folders */
   size_t n_paths;
-  long jobs;                     /* worker threads (the processors), at most SW_INGEST_MAX_WORKERS */
+  long jobs;                        /* worker threads (the processors), at most SW_INGEST_MAX_WORKERS */
   const sw_ingest_filter_t *filter; /* NULL: every record */
 } sw_ingest_options_t;
 
@@ -129,13 +130,13 @@ sw_status_t sw_pipeline_ingest(sw_ctx_t *ctx, const sw_ingest_options_t *o, sw_i
 
 typedef struct sw_calibrate_options {
   const char *config_path;
-  sw_config_t *config;      /* used instead of config_path when set (e.g. fewer degrees) */
+  sw_config_t *config; /* used instead of config_path when set (e.g. fewer degrees) */
   const char *archive;
-  const char *baseline;     /* the period */
-  unsigned span;            /* 0: every span with passages in it */
-  long jobs;                /* threads (the processors, at most 64) */
-  sw_progress_t progress;   /* shown when SW_PROGRESS_TTY */
-  FILE *out;                /* each span's summary */
+  const char *baseline;   /* the period */
+  unsigned span;          /* 0: every span with passages in it */
+  long jobs;              /* threads (the processors, at most 64) */
+  sw_progress_t progress; /* shown when SW_PROGRESS_TTY */
+  FILE *out;              /* each span's summary */
 } sw_calibrate_options_t;
 
 typedef struct sw_calibrate_result {
@@ -145,7 +146,8 @@ typedef struct sw_calibrate_result {
 void sw_calibrate_options_init(sw_calibrate_options_t *o);
 /* SW_EDATA when no span had passages of the baseline or some could not be
  * calibrated (each logged). result may be NULL. */
-sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o, sw_calibrate_result_t *result);
+sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o,
+                                  sw_calibrate_result_t *result);
 
 /* ---- assess: a span, a period ---- */
 
@@ -180,8 +182,8 @@ typedef struct sw_assess_options {
   const sw_config_t *config; /* used instead of config_path when set */
   const char *archive;
   const char *period;
-  const char *baseline;      /* NULL: each span's latest calibration */
-  const char *output;        /* the JSON written there atomically; NULL: not written */
+  const char *baseline; /* NULL: each span's latest calibration */
+  const char *output;   /* the JSON written there atomically; NULL: not written */
 } sw_assess_options_t;
 
 void sw_assess_options_init(sw_assess_options_t *o);
@@ -223,8 +225,8 @@ sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const c
                                      unsigned span);
 /* OUT/<bridge>/index.json and index.pdf for every bridge, OUT/index.json and
  * index.pdf, from the span archives under adir; the paths printed on out. */
-sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir, const char *out_dir,
-                                   FILE *out);
+sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir,
+                                   const char *out_dir, FILE *out);
 
 typedef struct sw_index_options {
   const char *line_path;
@@ -239,16 +241,16 @@ sw_status_t sw_pipeline_index(sw_ctx_t *ctx, const sw_index_options_t *o);
 /* ---- the nightly run ---- */
 
 typedef struct sw_run_options {
-  const char *config_path;  /* one archive: the bridge's configuration */
-  const char *archive;      /* one archive; with line_path the folder of the span archives */
+  const char *config_path; /* one archive: the bridge's configuration */
+  const char *archive;     /* one archive; with line_path the folder of the span archives */
   const char *inbox;
   const char *out_dir;
-  const char *line_path;    /* NULL: one archive */
-  sw_shard_t shard;         /* with line_path: the share of the spans ({0, 1}: all) */
-  bool sharded;             /* no overviews (they come from sw_pipeline_index) */
-  long jobs;                /* threads; 0 (one archive only): the processors */
+  const char *line_path; /* NULL: one archive */
+  sw_shard_t shard;      /* with line_path: the share of the spans ({0, 1}: all) */
+  bool sharded;          /* no overviews (they come from sw_pipeline_index) */
+  long jobs;             /* threads; 0 (one archive only): the processors */
   sw_progress_t progress;
-  FILE *out;                /* the paths of the reports (and overviews) */
+  FILE *out; /* the paths of the reports (and overviews) */
 } sw_run_options_t;
 
 /* How the reports went. */
@@ -267,10 +269,10 @@ sw_status_t sw_pipeline_run(sw_ctx_t *ctx, const sw_run_options_t *o, sw_run_res
 /* ---- the demo ---- */
 
 typedef struct sw_demo_options {
-  const char *out_dir;  /* strainwatch-demo */
+  const char *out_dir; /* strainwatch-demo */
   sw_progress_t progress;
   sw_thread_init_fn thread_init;
-  FILE *out;            /* where the reports are */
+  FILE *out; /* where the reports are */
 } sw_demo_options_t;
 
 typedef struct sw_demo_result {

@@ -35,21 +35,21 @@ sw_status_t sw_render_setup_env(sw_ctx_t *ctx, int threads);
 
 /* Options of a renderer; sw_render_opts_default fills the documented defaults. */
 typedef struct sw_render_opts {
-  unsigned supersample;  /* anti-aliasing: the scene is drawn at this many times the
-                            size and box-filtered down, 1..4; default 3 */
-  double azimuth_deg;    /* camera direction from the bridge's normal, turned toward
-                            the start of the line; default 32 */
-  double elevation_deg;  /* camera height angle; negative looks up at the soffit (the
-                            bottom flange carries the sensors); default -26 */
-  double fov_deg;        /* vertical field of view, sets the perspective; default 24 */
-  double ambient;        /* ambient light, 0..1; default 0.40 */
-  double diffuse;        /* directional (key) light, 0..1; default 0.80. The key light
-                            comes from below the viewer so the soffit is lit at 0.76 of
-                            full: ambient + 0.76·diffuse = 1 shows it in the colour
-                            bar's own colours */
-  const char *font;      /* Pango family; default "DejaVu Sans" (borrowed) */
-  double font_px;        /* label size in pixels; 0 (default): image height / 48, at
-                            least 10 */
+  unsigned supersample; /* anti-aliasing: the scene is drawn at this many times the
+                           size and box-filtered down, 1..4; default 3 */
+  double azimuth_deg;   /* camera direction from the bridge's normal, turned toward
+                           the start of the line; default 32 */
+  double elevation_deg; /* camera height angle; negative looks up at the soffit (the
+                           bottom flange carries the sensors); default -26 */
+  double fov_deg;       /* vertical field of view, sets the perspective; default 24 */
+  double ambient;       /* ambient light, 0..1; default 0.40 */
+  double diffuse;       /* directional (key) light, 0..1; default 0.80. The key light
+                           comes from below the viewer so the soffit is lit at 0.76 of
+                           full: ambient + 0.76·diffuse = 1 shows it in the colour
+                           bar's own colours */
+  const char *font;     /* Pango family; default "DejaVu Sans" (borrowed) */
+  double font_px;       /* label size in pixels; 0 (default): image height / 48, at
+                           least 10 */
 } sw_render_opts_t;
 
 void sw_render_opts_default(sw_render_opts_t *o);
@@ -91,16 +91,16 @@ typedef struct sw_render_scene {
                                      a constant strain gets a 1 µε range around it];
                                      strains outside draw in the end colours */
   double strain_min_ue, strain_max_ue;
-  const sw_cfg_damage_t *damage;  /* zones outlined besides model->cfg->damage (e.g.
-                                     the extra zones the model was built with) */
+  const sw_cfg_damage_t *damage; /* zones outlined besides model->cfg->damage (e.g.
+                                    the extra zones the model was built with) */
   size_t n_damage;
-  unsigned focus_span;            /* 1-based span the camera frames, its neighbours cut
-                                     by the frame [0: the whole bridge] */
-  bool hide_sensors;              /* [sensors of the model drawn as markers] */
-  const char *bridge;             /* title: bridge name [model->name] */
-  const char *span;               /* title: "span …" part, e.g. "2" [omitted] */
-  const char *period;             /* title: "period …" part, e.g. "2026-11" [omitted] */
-  const char *note;               /* appended to the second line [nothing] */
+  unsigned focus_span; /* 1-based span the camera frames, its neighbours cut
+                          by the frame [0: the whole bridge] */
+  bool hide_sensors;   /* [sensors of the model drawn as markers] */
+  const char *bridge;  /* title: bridge name [model->name] */
+  const char *span;    /* title: "span …" part, e.g. "2" [omitted] */
+  const char *period;  /* title: "period …" part, e.g. "2026-11" [omitted] */
+  const char *note;    /* appended to the second line [nothing] */
 } sw_render_scene_t;
 
 /* Draws a figure into the renderer's image (replacing the previous one). SW_EUSAGE
@@ -115,18 +115,18 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
 
 /* What the last draw put on the image, for reports and tests. */
 typedef struct sw_render_info {
-  bool drawn;                 /* a figure has been drawn */
-  double magnification;       /* used (given or automatic) */
-  double peak_deflection_m;   /* largest |w| of the scene */
-  char magnification_label[64]; /* as printed, e.g. "deflection × 2000" */
-  bool has_colorbar;          /* some span had strains */
+  bool drawn;                          /* a figure has been drawn */
+  double magnification;                /* used (given or automatic) */
+  double peak_deflection_m;            /* largest |w| of the scene */
+  char magnification_label[64];        /* as printed, e.g. "deflection × 2000" */
+  bool has_colorbar;                   /* some span had strains */
   double strain_min_ue, strain_max_ue; /* colour bar range */
-  size_t n_ticks;             /* colour bar labels, bottom (min) first, top (max) last */
+  size_t n_ticks;                      /* colour bar labels, bottom (min) first, top (max) last */
   double tick_ue[SW_RENDER_TICKS_MAX];
   char tick_label[SW_RENDER_TICKS_MAX][32];
-  double colorbar_px[4];      /* the bar's x, y (top), width, height in image pixels */
-  char title[512];            /* first line as printed */
-  char gl_renderer[128];      /* GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" */
+  double colorbar_px[4]; /* the bar's x, y (top), width, height in image pixels */
+  char title[512];       /* first line as printed */
+  char gl_renderer[128]; /* GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" */
 } sw_render_info_t;
 
 /* The renderer's record of the last draw; never NULL. */

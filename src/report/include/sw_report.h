@@ -36,8 +36,9 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
                               double limit_m, const char *limit_label, sw_chart_t **out);
 
 /* 4) Median peak strain per sensor of the baseline and of the period. */
-sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *const *base,
-                            size_t nb, const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
+                            const sw_passage_features_t *const *base, size_t nb,
+                            const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
                             const char *cur_label, sw_chart_t **out);
 
 /* 5) Degradation map: the z-score of every sensor's change, the threshold, the
@@ -70,8 +71,9 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
  * coloured by bottom-fibre strain, the located degradation (a zone of zone_m at each
  * finding) outlined; drawn with renderer r focused on the span. */
 sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model_t *model,
-                          const sw_train_library_t *lib, const sw_span_model_t *sp, const sw_passage_features_t *f,
-                          const sw_span_assessment_t *a, double zone_m, const char *period);
+                          const sw_train_library_t *lib, const sw_span_model_t *sp,
+                          const sw_passage_features_t *f, const sw_span_assessment_t *a, double zone_m,
+                          const char *period);
 
 /* ---- overviews: the latest condition of many spans ---- */
 
@@ -89,7 +91,8 @@ typedef struct sw_index_rows {
 } sw_index_rows_t;
 
 /* Appends the latest stored assessment of every span of bridge in archive a. */
-sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a, const char *bridge);
+sw_status_t sw_index_rows_add_archive(sw_ctx_t *ctx, sw_index_rows_t *rows, sw_archive_t *a,
+                                      const char *bridge);
 /* Appends a span that has no assessment yet. */
 sw_status_t sw_index_rows_add_empty(sw_ctx_t *ctx, sw_index_rows_t *rows, const char *bridge, unsigned span);
 /* Moves the rows of src to the end of dst (src is left empty). */
@@ -101,8 +104,8 @@ void sw_index_rows_free(sw_index_rows_t *rows);
  * report. For one bridge (line NULL; dir is OUT/<bridge>/) or for a whole line (line
  * its name; dir is OUT/, rows of several bridges, a bridge column). generated is the
  * time printed. Both written atomically; PDF dates from SOURCE_DATE_EPOCH. */
-sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line, const char *bridge,
-                                  const char *dir, const char *generated);
+sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line,
+                                  const char *bridge, const char *dir, const char *generated);
 
 /* The overview of bridge in dir (OUT/<bridge>/) from the latest stored assessment of
  * every span in archive a. */
@@ -125,7 +128,7 @@ typedef enum sw_template_op {
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
   SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
   SW_TEMPLATE_PAGEBREAK,
-  SW_TEMPLATE_SPACE      /* height in points */
+  SW_TEMPLATE_SPACE /* height in points */
 } sw_template_op_t;
 
 typedef struct sw_template_item {
@@ -138,20 +141,44 @@ typedef struct sw_template_item {
 } sw_template_item_t;
 
 /* Labels a template may set (`label NAME TEXT`): the fixed words of the layout. */
-#define SW_TEMPLATE_LABELS(X)                                                                     \
-  X(good, "good") X(watch, "watch") X(alert, "alert") X(pass, "pass") X(fail, "fail")             \
-  X(informative, "informative") X(not_evaluated, "not evaluated") X(yes, "yes") X(no, "no")       \
-  X(figure_missing, "Figure not available for this period: ")                                     \
-  X(no_findings, "No degradation located.")                                                       \
-  X(not_located, "Degradation was not located: too few passages matched the baseline.")           \
-  X(condition, "Condition")                                                                       \
-  X(cc_code, "Code") X(cc_check, "Check") X(cc_quantity, "Quantity") X(frequency, "frequency")    \
-  X(deflection, "deflection") X(cc_value, "Value") X(cc_limit, "Limit") X(cc_margin, "Margin")    \
-  X(cc_result, "Result")                                                                          \
-  X(fd_sensor, "Sensor") X(fd_x, "x (m)") X(fd_delta, "Δε (µε)") X(fd_z, "z") X(fd_beta, "β (%)") \
-  X(fd_alpha, "α ± interval (%)") X(fd_basis, "Basis")                                            \
-  X(ps_item, "Passages") X(ps_count, "Count") X(ps_total, "in the period") X(ps_used, "used")     \
-  X(ps_unmatched, "unmatched to the baseline") X(ps_rejected, "rejected")
+// clang-format off: one label a line (clang-format folds this X-macro list differently on every run)
+#define SW_TEMPLATE_LABELS(X)                                                                                \
+  X(good, "good")                                                                                            \
+  X(watch, "watch")                                                                                          \
+  X(alert, "alert")                                                                                          \
+  X(pass, "pass")                                                                                            \
+  X(fail, "fail")                                                                                            \
+  X(informative, "informative")                                                                              \
+  X(not_evaluated, "not evaluated")                                                                          \
+  X(yes, "yes")                                                                                              \
+  X(no, "no")                                                                                                \
+  X(figure_missing, "Figure not available for this period: ")                                                \
+  X(no_findings, "No degradation located.")                                                                  \
+  X(not_located, "Degradation was not located: too few passages matched the baseline.")                      \
+  X(condition, "Condition")                                                                                  \
+  X(cc_code, "Code")                                                                                         \
+  X(cc_check, "Check")                                                                                       \
+  X(cc_quantity, "Quantity")                                                                                 \
+  X(frequency, "frequency")                                                                                  \
+  X(deflection, "deflection")                                                                                \
+  X(cc_value, "Value")                                                                                       \
+  X(cc_limit, "Limit")                                                                                       \
+  X(cc_margin, "Margin")                                                                                     \
+  X(cc_result, "Result")                                                                                     \
+  X(fd_sensor, "Sensor")                                                                                     \
+  X(fd_x, "x (m)")                                                                                           \
+  X(fd_delta, "Δε (µε)")                                                                                     \
+  X(fd_z, "z")                                                                                               \
+  X(fd_beta, "β (%)")                                                                                        \
+  X(fd_alpha, "α ± interval (%)")                                                                            \
+  X(fd_basis, "Basis")                                                                                       \
+  X(ps_item, "Passages")                                                                                     \
+  X(ps_count, "Count")                                                                                       \
+  X(ps_total, "in the period")                                                                               \
+  X(ps_used, "used")                                                                                         \
+  X(ps_unmatched, "unmatched to the baseline")                                                               \
+  X(ps_rejected, "rejected")
+// clang-format on
 
 typedef enum sw_template_label {
 #define SW_TEMPLATE_LABEL_ENUM(name, dflt) SW_LABEL_##name,
@@ -204,8 +231,8 @@ bool sw_template_figure_known(const char *name);
  * otherwise as many as needed up to 4 significant digits; null and absent values as
  * "—", booleans as the template's yes/no. With markup the values are escaped for Pango
  * markup. Returns a new string (caller frees), or NULL with SW_ECONFIG in ctx. */
-char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line, const json_t *vars,
-                         bool markup);
+char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line,
+                         const json_t *vars, bool markup);
 
 /* ======================================================================= layout ==== */
 

@@ -47,7 +47,7 @@ typedef struct sw_sim_options {
   double approach_m;         /* vehicles start in static equilibrium this far before the bridge */
   double dyn_max_hz;         /* bridge modes up to this frequency are integrated */
   double damping_scale;      /* multiplies every damping (1; 0 for energy checks) */
-  double spread_half_m;      /* rail load spreading at girder ends, ±d; < 0: the track's π/(2β); 0: point loads */
+  double spread_half_m; /* rail load spreading at girder ends, ±d; < 0: the track's π/(2β); 0: point loads */
   bool rigid_contact;
 } sw_sim_options_t;
 
@@ -60,8 +60,8 @@ void sw_sim_options_default(const sw_config_t *cfg, sw_sim_options_t *o);
 typedef struct sw_sim_output {
   size_t n_samples;
   double rate_hz;
-  size_t n_sensors;       /* all sensors of the bridge, in configuration order */
-  double *strain;         /* n_samples × n_sensors, sample-major, dimensionless */
+  size_t n_sensors; /* all sensors of the bridge, in configuration order */
+  double *strain;   /* n_samples × n_sensors, sample-major, dimensionless */
   size_t n_spans;
   double *defl_mid_m;     /* n_samples × n_spans: mid-span deflection, downward positive */
   double *acc_mid_mps2;   /* n_samples × n_spans: mid-span acceleration */
@@ -109,18 +109,18 @@ typedef struct sw_synth_options {
  * and switched off by a zero. ue is n_samples × n_sel, sample-major (at most
  * SW_SYNTH_MAX_CHANNELS channels). The drift is a common quadratic trend over the
  * window (temperature) with ±30 % per sensor. */
-void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel, const sw_synth_options_t *so,
-                       double *ue);
+void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
+                       const sw_synth_options_t *so, double *ue);
 
 /* One planned passage of a simulated period. */
 typedef struct sw_passage_plan {
-  char id[48];        /* start time and sequence number: "2026-11-03T08:15:02Z-0042" */
+  char id[48]; /* start time and sequence number: "2026-11-03T08:15:02Z-0042" */
   char start_utc[24];
-  long long start_s;  /* seconds since the epoch */
+  long long start_s; /* seconds since the epoch */
   char train[64];
   sw_load_class_t load;
   double speed_mps;
-  int direction;      /* +1 from span 1 on, -1 the other way */
+  int direction;           /* +1 from span 1 on, -1 the other way */
   unsigned long long seed; /* of its noise */
 } sw_passage_plan_t;
 
@@ -134,7 +134,8 @@ typedef struct sw_plan_pins {
 /* Spreads n passages over [start_s, end_s) during operating hours (06:00-24:00 UTC),
  * with train types, passenger loads and speeds drawn from the configuration's
  * traffic mix (seeded), both directions alike. plan has room for n. */
-sw_status_t sw_sim_plan_period(sw_ctx_t *ctx, const sw_config_t *cfg, long long start_s, long long end_s, size_t n,
-                               unsigned long long seed, const sw_plan_pins_t *pins, sw_passage_plan_t *plan);
+sw_status_t sw_sim_plan_period(sw_ctx_t *ctx, const sw_config_t *cfg, long long start_s, long long end_s,
+                               size_t n, unsigned long long seed, const sw_plan_pins_t *pins,
+                               sw_passage_plan_t *plan);
 
 #endif
