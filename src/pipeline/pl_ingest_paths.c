@@ -232,6 +232,17 @@ static sw_status_t find_hash(ingest_t *in, const char *hash, bool *known, char *
 /* Reads a file, checks it and extracts its features, writing nothing: what it
  * found is left in in->kind (and in->f, in->reason) for ingest_commit. Runs in
  * parallel with other files' preparation. */
+/* A file that could not be read as a record: another archive's when the filter says
+ * so (not counted), else turned away with why. */
+static void not_a_record(ingest_t *in, const char *why) {
+  if (claim(in, NULL, 0) == SW_CLAIM_SKIP) {
+    in->st->files--;
+    return;
+  }
+  in->kind = PREP_REJECT;
+  snprintf(in->reason, sizeof in->reason, "%s", why);
+}
+
 static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   in->path = path;
   in->f = NULL;
@@ -271,12 +282,7 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   if (s != SW_OK) {
     /* unreadable or oversized: turned away like a bad record, known by its path */
     sw_sha256_hex(path, strlen(path), in->hash);
-    if (claim(in, NULL, 0) == SW_CLAIM_SKIP) {
-      in->st->files--;
-      return SW_OK;
-    }
-    in->kind = PREP_REJECT;
-    snprintf(in->reason, sizeof in->reason, "%s", rctx.msg);
+    not_a_record(in, rctx.msg);
     return SW_OK;
   }
   in->st->bytes += len;
@@ -318,12 +324,7 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   free(data);
   free(side);
   if (s != SW_OK) {
-    if (claim(in, NULL, 0) == SW_CLAIM_SKIP) {
-      in->st->files--;
-      return SW_OK;
-    }
-    in->kind = PREP_REJECT;
-    snprintf(in->reason, sizeof in->reason, "%s", rctx.msg);
+    not_a_record(in, rctx.msg);
     return SW_OK;
   }
   sw_ingest_claim_t cl = claim(in, r->bridge, r->span);
