@@ -53,7 +53,7 @@ inside() {
 
 # ---- 1. the package ----
 start
-for t in cmake ninja cpack dpkg-shlibdeps; do
+for t in cmake ninja cpack dpkg-shlibdeps file scdoc; do
   command -v "$t" > /dev/null || { result FAIL "build tools: $t missing (sh scripts/setup.sh)"; exit 1; }
 done
 log=$DIR/build.log

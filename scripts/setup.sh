@@ -3,7 +3,8 @@
 # (clang-14 with libclang-rt-14-dev, which holds libFuzzer and the sanitizer
 # runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh; clang-format-14 for
 # the format check of scripts/test.sh; systemd for
-# systemd-analyze, which tests/cli/systemd_units.sh runs on examples/systemd).
+# systemd-analyze, which tests/cli/systemd_units.sh runs on examples/systemd; file,
+# which cpack -G DEB needs to find the programs whose libraries dpkg-shlibdeps lists).
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
 
@@ -12,7 +13,7 @@ PKGS="build-essential cmake pkg-config ninja-build
   libfftw3-dev libnlopt-dev libcyaml-dev libyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk
-  poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd
+  poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd file
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14 clang-format-14"
 

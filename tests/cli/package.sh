@@ -12,8 +12,8 @@ BIN=$1
 if [ "${SW_QUICK:-0}" = 1 ]; then echo "skipped: the package test runs in the release build"; exit 0; fi
 B=$(cd "$(dirname "$BIN")" && pwd)
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-for p in cpack dpkg-deb dpkg-shlibdeps; do
-  command -v "$p" > /dev/null || { bad "$p not installed (scripts/setup.sh installs build-essential, cmake)"; finish; exit 1; }
+for p in cpack dpkg-deb dpkg-shlibdeps file objdump; do
+  command -v "$p" > /dev/null || { bad "$p not installed (scripts/setup.sh installs build-essential, cmake, file)"; finish; exit 1; }
 done
 ver=$(sed -n 's/^project(strainwatch VERSION \([0-9][0-9.]*\).*/\1/p' "$ROOT/CMakeLists.txt")
 arch=$(dpkg --print-architecture)
