@@ -25,7 +25,8 @@ build=${1:-build}
 command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (scripts/setup.sh installs it)" >&2; exit 1; }
 
 # Left out: test_render (OSMesa: llvmpipe's JIT and its threads, the module the stage
-# excludes). The seven slowest programs run in their reduced mode (SW_VALGRIND=1, see
+# excludes) and test_pipeline (simulation, ingest and calibration end to end: minutes
+# under memcheck; it runs under the sanitizers like the command-line tests). The seven slowest programs run in their reduced mode (SW_VALGRIND=1, see
 # tests/check.h: the same code paths and checks on a smaller problem; each says what
 # it reduces): test_calibrate (4 of 32 sensors), test_locate (6-passage periods, two
 # of the four cases), test_archive (1500 passages through the crash writers),
@@ -35,7 +36,7 @@ command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (
 # Longest first: xargs starts them in this order, two at a time.
 TESTS=${SW_VALGRIND_TESTS:-"test_plot test_model test_locate test_sim test_features test_calibrate test_deflection
   test_archive test_signal test_hdf5 test_template test_core test_config test_degree test_codes test_frequency
-  test_match test_condition"}
+  test_match test_condition test_stored"}
 
 export SW_VALGRIND=1 # the reduced mode of the slow test programs
 export SW_TEST_DATA="$(pwd)/tests/data"
