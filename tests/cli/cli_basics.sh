@@ -4,10 +4,6 @@
 # the same model, -q / -v. Usage: sh cli_basics.sh BIN DATADIR
 BIN=$1
 DATA=$2
-if [ -z "$BIN" ] || [ -z "$DATA" ]; then
-  echo "usage: sh $0 BIN DATADIR" >&2
-  exit 2
-fi
 . "$(dirname "$0")/lib/harness.sh"
 tmp=$T
 no() { bad "$@"; }

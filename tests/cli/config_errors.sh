@@ -11,10 +11,6 @@
 # directory and a file with a NUL byte are checked here explicitly.
 BIN=$1
 DATA=$2
-if [ -z "$BIN" ] || [ -z "$DATA" ]; then
-  echo "usage: sh $0 BIN DATADIR" >&2
-  exit 2
-fi
 DIR=$DATA/config
 . "$(dirname "$0")/lib/harness.sh"
 tmp=$T

@@ -6,10 +6,6 @@
 # and what the man page names. Usage: sh man_help.sh BIN DATADIR
 BIN=$1
 DATA=$2
-if [ -z "$BIN" ] || [ -z "$DATA" ]; then
-  echo "usage: sh $0 BIN DATADIR" >&2
-  exit 2
-fi
 . "$(dirname "$0")/lib/harness.sh"
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 

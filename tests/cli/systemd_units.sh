@@ -8,10 +8,6 @@
 # Usage: sh systemd_units.sh BIN DATADIR
 BIN=$1
 DATA=$2
-if [ -z "$BIN" ] || [ -z "$DATA" ]; then
-  echo "usage: sh $0 BIN DATADIR" >&2
-  exit 2
-fi
 . "$(dirname "$0")/lib/harness.sh"
 U=$(cd "$DATA/../../examples/systemd" && pwd)
 if ! command -v systemd-analyze > /dev/null; then

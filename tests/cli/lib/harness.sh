@@ -1,5 +1,11 @@
 # Shared by the shell tests under tests/cli (sourced, not run): a scratch folder $T
 # removed on exit, pass/fail counting, and the summary line with the exit status.
+# Every test is run as `sh TEST BIN DATADIR` (tests/CMakeLists.txt); a sourced file
+# sees the caller's arguments.
+if [ -z "${1:-}" ] || [ -z "${2:-}" ]; then
+  echo "usage: sh $0 BIN DATADIR" >&2
+  exit 2
+fi
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0
