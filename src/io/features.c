@@ -30,6 +30,7 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
   f->d_max_m = NAN;
   f->train_match = NAN;
   f->speed_mps = NAN;
+  f->speed_u_mps = NAN;
   f->load_index = NAN;
   f->t_enter_s = NAN;
   f->t_leave_s = NAN;
@@ -56,5 +57,6 @@ void sw_features_destroy(sw_passage_features_t *f) {
   if (!f) return;
   free(f->sensor);
   free(f->profile_ue);
+  free(f->aux);
   free(f);
 }

@@ -16,8 +16,9 @@ sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples,
     sw_record_destroy(r);
     return sw_fail(ctx, SW_ENOMEM, "record of %zu x %zu samples is too large", n_channels, n_samples);
   }
-  r->ue = sw_calloc(ctx, n_channels * n_samples, sizeof(double)); /* sw_calloc takes 0 as 1 */
-  if (!r->channel || !r->ue) {
+  r->ue = sw_calloc(ctx, n_channels * n_samples, sizeof(double));         /* sw_calloc takes 0 as 1 */
+  r->kind = sw_calloc(ctx, n_channels ? n_channels : 1, sizeof *r->kind); /* 0: strain */
+  if (!r->channel || !r->ue || !r->kind) {
     sw_record_destroy(r);
     return SW_ENOMEM;
   }
@@ -28,9 +29,19 @@ sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples,
   return SW_OK;
 }
 
+const char *sw_channel_kind_name(sw_channel_kind_t k) {
+  switch (k) {
+  case SW_KIND_DISPLACEMENT: return "displacement";
+  case SW_KIND_TEMPERATURE: return "temperature";
+  case SW_KIND_ACCELERATION: return "acceleration";
+  default: return "strain";
+  }
+}
+
 void sw_record_destroy(sw_record_t *r) {
   if (!r) return;
   free(r->channel);
+  free(r->kind);
   free(r->ue);
   free(r);
 }

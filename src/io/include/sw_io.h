@@ -12,7 +12,19 @@
 
 #define SW_ID_MAX 64
 
-/* One passage record of one span: a header and channels of microstrain. */
+/* What a channel of a record measures, and the unit its values are in. */
+typedef enum sw_channel_kind {
+  SW_KIND_STRAIN,       /* microstrain, tension positive */
+  SW_KIND_DISPLACEMENT, /* millimetres */
+  SW_KIND_TEMPERATURE,  /* degrees Celsius */
+  SW_KIND_ACCELERATION, /* m/s² */
+} sw_channel_kind_t;
+#define SW_KIND_COUNT 4
+/* "strain", "displacement", "temperature", "acceleration". */
+const char *sw_channel_kind_name(sw_channel_kind_t k);
+
+/* One passage record of one span: a header and channels, strain in microstrain and
+ * the other kinds in their units (sw_channel_kind_t). */
 typedef struct sw_record {
   char bridge[SW_ID_MAX];
   unsigned span;
@@ -23,8 +35,9 @@ typedef struct sw_record {
   double speed_mps;      /* declared speed, NAN if not given */
   size_t n_channels;
   char (*channel)[SW_ID_MAX]; /* sensor ids */
+  sw_channel_kind_t *kind;    /* n_channels; zeroed (all strain) by sw_record_create */
   size_t n_samples;
-  double *ue; /* n_samples × n_channels, sample-major, microstrain */
+  double *ue; /* n_samples × n_channels, sample-major, in each channel's unit (strain: microstrain) */
 } sw_record_t;
 
 /* ---- reading CSV records ---- */
@@ -112,7 +125,21 @@ typedef struct sw_sensor_features {
                             its ratio between two states is the local section's, wherever the axles are */
   double mode_amp;       /* signed strain mode-shape amplitude at f1 (free vibration) */
   double mode_phase_rad; /* its phase */
+  bool sign_disagrees;   /* its quasi-static strain has the other sign than its declared fibre implies */
 } sw_sensor_features_t;
+
+/* Per channel of another kind than strain (displacement, temperature, acceleration),
+ * in its unit, trend not removed. */
+typedef struct sw_aux_features {
+  char id[SW_ID_MAX];
+  sw_channel_kind_t kind;
+  double peak;         /* value of largest magnitude over the passage (t_enter_s .. t_leave_s) */
+  double mean;         /* mean over the passage */
+  double quiet_median; /* median of the quiet record before the passage */
+} sw_aux_features_t;
+
+/* The train of a passage measured from the strain alone, matching no known train. */
+#define SW_TRAIN_UNKNOWN "unknown"
 
 /* What a passage record says, reduced to what assessment needs. */
 typedef struct sw_passage_features {
@@ -128,9 +155,15 @@ typedef struct sw_passage_features {
   double train_match;             /* share of the strain the train's signature leaves unexplained */
   bool train_disagrees;           /* declared and identified differ */
   double speed_mps;               /* identified from the signals */
+  double speed_u_mps;             /* its standard uncertainty (NAN when not estimated) */
+  char method[64];                /* how train, speed and axles were found ("signature", "axle pattern",
+                                     "measured: ..." for an unknown train) */
   int direction;                  /* +1 up (towards the last span), -1 down */
   unsigned n_axles;
-  double axle_m[SW_MAX_AXLES]; /* identified axle positions behind the first (m) */
+  double axle_m[SW_MAX_AXLES];              /* identified axle positions behind the first (m) */
+  unsigned n_vehicles;                      /* of a measured layout (train SW_TRAIN_UNKNOWN); 0 otherwise */
+  unsigned char axle_bogie[SW_MAX_AXLES];   /* measured layout: each axle's bogie, 0-based over the train */
+  unsigned char axle_vehicle[SW_MAX_AXLES]; /* measured layout: each axle's vehicle, 0-based */
   double load_index; /* gross-load index: quasi-static strain area relative to the train's nominal */
   double t_enter_s, t_leave_s; /* first axle enters, last axle leaves the span */
   double f1_hz, damping_ratio; /* from the free vibration */
@@ -143,6 +176,8 @@ typedef struct sw_passage_features {
   size_t n_sensors;
   sw_sensor_features_t *sensor; /* n_sensors */
   double *profile_ue; /* n_ref × n_sensors: strain with the first axle at each reference position */
+  size_t n_aux;       /* channels of other kinds than strain */
+  sw_aux_features_t *aux;
 } sw_passage_features_t;
 
 /* Allocates features for n_sensors sensors and n_ref reference positions. */
