@@ -164,6 +164,8 @@ typedef struct sw_passage_features {
   unsigned n_vehicles;                      /* of a measured layout (train SW_TRAIN_UNKNOWN); 0 otherwise */
   unsigned char axle_bogie[SW_MAX_AXLES];   /* measured layout: each axle's bogie, 0-based over the train */
   unsigned char axle_vehicle[SW_MAX_AXLES]; /* measured layout: each axle's vehicle, 0-based */
+  double axle_load_N[SW_MAX_AXLES]; /* measured layout: each axle's static load from the influence lines
+                                       (N; NAN when not measured) */
   double load_index; /* gross-load index: quasi-static strain area relative to the train's nominal */
   double t_enter_s, t_leave_s; /* first axle enters, last axle leaves the span */
   double f1_hz, damping_ratio; /* from the free vibration */
