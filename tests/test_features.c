@@ -247,6 +247,130 @@ static void test_rejections(void) {
   sw_record_destroy(r);
 }
 
+/* Half the gauges read the other way round (wired reversed, or declared on the
+ * wrong fibre): a mean of signed strains cancels (the old detector said "no train"),
+ * the energy does not. The passage is found, the train recognised at the same speed
+ * as from the untouched record, and exactly the reversed gauges are marked, their
+ * extreme negative. */
+static void test_reversed_gauges(void) {
+  sw_record_t *r = passage("CRH2", 76, 1, 0.5, 41, NULL, NULL);
+  CHECK(r != NULL);
+  if (!r) return;
+  size_t n = r->n_samples, nc = r->n_channels;
+  sw_passage_features_t *f0 = NULL, *f = NULL;
+  CHECK(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f0) == SW_OK);
+  for (size_t k = 0; k < n; k++)
+    for (size_t c = 0; c < nc; c += 2)
+      r->ue[k * nc + c] = -r->ue[k * nc + c];
+  /* the signed mean over the gauges now nearly cancels: what fooled the old detector */
+  double mean_peak = 0, chan_peak = 0;
+  for (size_t k = 0; k < n; k++) {
+    double m = 0;
+    for (size_t c = 0; c < nc; c++) {
+      m += r->ue[k * nc + c] / (double)nc;
+      chan_peak = fmax(chan_peak, fabs(r->ue[k * nc + c]));
+    }
+    mean_peak = fmax(mean_peak, fabs(m));
+  }
+  CHECK(mean_peak < 0.15 * chan_peak);
+  sw_status_t st = sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f);
+  CHECK(st == SW_OK);
+  if (st != SW_OK) fprintf(stderr, "reversed gauges: %s\n", ctx.msg);
+  if (f && f0) {
+    CHECK_STR(f->train, "CRH2");
+    CHECK_REL(f->speed_mps, f0->speed_mps, 0.002);
+    CHECK_ABS(f->t_enter_s, f0->t_enter_s, 0.01);
+    /* a gauge is marked when its reading is clear: here every gauge with a peak
+     * above 3 ue (the noise is 0.5 ue); a reversed gauge marked is used turned
+     * round, its peak as untouched */
+    size_t marked = 0, clear = 0, wrong = 0;
+    for (size_t c = 0; c < nc; c++) {
+      CHECK(!f0->sensor[c].sign_disagrees);
+      bool reversed = c % 2 == 0, big = fabs(f0->sensor[c].peak_ue) > 3;
+      marked += f->sensor[c].sign_disagrees;
+      clear += reversed && big;
+      if (f->sensor[c].sign_disagrees != reversed && (big || !reversed)) wrong++;
+      if (f->sensor[c].sign_disagrees) CHECK_REL(f->sensor[c].peak_ue, f0->sensor[c].peak_ue, 0.02);
+    }
+    printf("reversed gauges: %zu marked (%zu reversed with a clear reading), %zu wrong; speed %.3f m/s "
+           "(untouched %.3f)\n",
+           marked, clear, wrong, f->speed_mps, f0->speed_mps);
+    CHECK(wrong == 0);
+    CHECK(clear >= nc / 4);
+  }
+  sw_features_destroy(f);
+  sw_features_destroy(f0);
+  sw_record_destroy(r);
+}
+
+/* Channels of other kinds ride along: a displacement and a temperature channel are
+ * summarised (quiet median, mean, largest departure) and do not count as gauges. */
+static void test_aux_channels(void) {
+  sw_record_t *r0 = passage("CRH2", 74, -1, 0.5, 43, NULL, NULL), *r = NULL;
+  CHECK(r0 != NULL);
+  if (!r0) return;
+  size_t n = r0->n_samples, nc = r0->n_channels;
+  CHECK_SETUP(sw_record_create(&ctx, nc + 2, n, &r), ctx.msg);
+  snprintf(r->bridge, sizeof r->bridge, "%s", r0->bridge);
+  r->span = r0->span;
+  snprintf(r->passage, sizeof r->passage, "%s", r0->passage);
+  snprintf(r->start_utc, sizeof r->start_utc, "%s", r0->start_utc);
+  r->rate_hz = r0->rate_hz;
+  /* D01 first, T01 in the middle: the strain channels keep their order */
+  snprintf(r->channel[0], SW_ID_MAX, "D01");
+  r->kind[0] = SW_KIND_DISPLACEMENT;
+  size_t tpos = 1 + nc / 2;
+  for (size_t c = 0, o = 1; c < nc; c++, o++) {
+    if (o == tpos) o++;
+    snprintf(r->channel[o], SW_ID_MAX, "%s", r0->channel[c]);
+  }
+  snprintf(r->channel[tpos], SW_ID_MAX, "T01");
+  r->kind[tpos] = SW_KIND_TEMPERATURE;
+  double dt = 1.0 / r->rate_hz;
+  for (size_t k = 0; k < n; k++) {
+    for (size_t c = 0, o = 1; c < nc; c++, o++) {
+      if (o == tpos) o++;
+      r->ue[k * (nc + 2) + o] = r0->ue[k * nc + c];
+    }
+    /* the displacement: 3.0 mm quiet, -1.5 mm between 10 and 12 s; 21.5 °C throughout */
+    double t = (double)k * dt;
+    r->ue[k * (nc + 2)] = t >= 10 && t < 12 ? -1.5 : 3.0;
+    r->ue[k * (nc + 2) + tpos] = 21.5;
+  }
+  sw_passage_features_t *f0 = NULL, *f = NULL;
+  CHECK(sw_extract_features(&ctx, ex, r0, SW_PERIOD_UNIT_MONTH, &f0) == SW_OK);
+  sw_status_t st = sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f);
+  CHECK(st == SW_OK);
+  if (st != SW_OK) fprintf(stderr, "aux channels: %s\n", ctx.msg);
+  if (f && f0) {
+    CHECK(f->n_sensors == nc);
+    CHECK(f->n_aux == 2);
+    CHECK_STR(f->train, f0->train);
+    CHECK_ABS(f->speed_mps, f0->speed_mps, 1e-9);
+    for (size_t c = 0; c < nc; c++)
+      CHECK_STR(f->sensor[c].id, f0->sensor[c].id);
+    if (f->n_aux == 2) {
+      CHECK_STR(f->aux[0].id, "D01");
+      CHECK(f->aux[0].kind == SW_KIND_DISPLACEMENT);
+      CHECK_ABS(f->aux[0].quiet_median, 3.0, 1e-12);
+      /* the passage (enter - 0.2 s to leave + 0.2 s) holds the dip if it spans 10-12 s */
+      double a = f->t_enter_s - 0.2, b = f->t_leave_s + 0.2;
+      double lo = fmax(a, 10.0), hi = fmin(b, 12.0);
+      double want_mean = hi > lo ? (3.0 * (b - a - (hi - lo)) - 1.5 * (hi - lo)) / (b - a) : 3.0;
+      CHECK_ABS(f->aux[0].mean, want_mean, 0.02);
+      CHECK_ABS(f->aux[0].peak, hi > lo ? -1.5 : 3.0, 1e-12);
+      CHECK_STR(f->aux[1].id, "T01");
+      CHECK(f->aux[1].kind == SW_KIND_TEMPERATURE);
+      CHECK_ABS(f->aux[1].mean, 21.5, 1e-12);
+      CHECK_ABS(f->aux[1].quiet_median, 21.5, 1e-12);
+    }
+  }
+  sw_features_destroy(f);
+  sw_features_destroy(f0);
+  sw_record_destroy(r);
+  sw_record_destroy(r0);
+}
+
 int main(void) {
   sw_ctx_init(&ctx);
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK ||
@@ -266,6 +390,8 @@ int main(void) {
   test_free_vibration();
   test_faults();
   test_rejections();
+  test_reversed_gauges();
+  test_aux_channels();
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(model);

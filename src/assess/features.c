@@ -121,8 +121,11 @@ struct sw_extractor {
   sw_filter_t *lp, *band, *act;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
-  int *ch_sensor; /* channel -> span sensor index */
-  double *u;      /* travel distance of each channel's sensor from the entry bearing */
+  int *ch_sensor; /* strain channel -> span sensor index */
+  size_t *rec_ch; /* strain channel -> the record's channel */
+  size_t n_strain;
+  double *sign; /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
+  double *u;    /* travel distance of each channel's sensor from the entry bearing */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -149,6 +152,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->stack);
   free(x->pred);
   free(x->ch_sensor);
+  free(x->rec_ch);
+  free(x->sign);
   free(x->u);
   free(x);
 }
@@ -310,8 +315,11 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->stack = sw_calloc(ctx, max_samples, sizeof(double));
     x->pred = sw_calloc(ctx, max_samples, sizeof(double));
     x->ch_sensor = sw_calloc(ctx, x->max_ch, sizeof(int));
+    x->rec_ch = sw_calloc(ctx, x->max_ch, sizeof(size_t));
+    x->sign = sw_calloc(ctx, x->max_ch, sizeof(double));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
-    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->u)
+    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->rec_ch ||
+        !x->sign || !x->u)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -829,23 +837,31 @@ static sw_status_t check_record(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
         "sample-rate mismatch: the record is at %g Hz, the monitoring system of the configuration at %g Hz "
         "(records.rate_hz)",
         r->rate_hz, x->rate_hz);
-  size_t n = r->n_samples, nch = r->n_channels;
+  size_t n = r->n_samples, nch = 0;
+  for (size_t c = 0; c < r->n_channels; c++)
+    nch += r->kind[c] == SW_KIND_STRAIN;
   if (n > x->max_samples)
     return sw_fail(ctx, SW_EDATA, "%zu samples, more than the %zu (%.0f s at %g Hz) a record may have", n,
                    x->max_samples, (double)x->max_samples / x->rate_hz, x->rate_hz);
   if (nch > sp->n_sensors)
-    return sw_fail(ctx, SW_EDATA, "%zu channels, but span %u has %zu sensors", nch, r->span, sp->n_sensors);
+    return sw_fail(ctx, SW_EDATA, "%zu strain channels, but span %u has %zu strain gauges", nch, r->span,
+                   sp->n_sensors);
+  if (nch == 0) return sw_fail(ctx, SW_EDATA, "no strain channels, expected the span's strain gauges");
   double Ts = 1.0 / x->rate_hz;
   if ((double)n * Ts < 2.0)
     return sw_fail(ctx, SW_EDATA,
                    "record shorter than one passage: %.3f s, expected at least a train's passage",
                    (double)n * Ts);
-  for (size_t c = 0; c < nch; c++) {
-    x->ch_sensor[c] = sw_span_sensor_index(sp, r->channel[c]);
+  x->n_strain = 0;
+  for (size_t rc = 0; rc < r->n_channels; rc++) {
+    if (r->kind[rc] != SW_KIND_STRAIN) continue;
+    size_t c = x->n_strain++;
+    x->rec_ch[c] = rc;
+    x->ch_sensor[c] = sw_span_sensor_index(sp, r->channel[rc]);
     if (x->ch_sensor[c] < 0)
       return sw_fail(ctx, SW_EDATA,
-                     "unknown sensor column '%s': not a sensor of span %u in the configuration",
-                     r->channel[c], r->span);
+                     "unknown sensor column '%s': not a strain gauge of span %u in the configuration",
+                     r->channel[rc], r->span);
   }
   *span = sp;
   return SW_OK;
@@ -857,8 +873,25 @@ static sw_status_t check_record(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
 static sw_status_t new_passage_features(sw_ctx_t *ctx, const sw_feature_options_t *o, const sw_record_t *r,
                                         sw_period_unit_t period_unit, sw_passage_features_t **out) {
   sw_passage_features_t *f = NULL;
-  sw_status_t st = sw_features_create(ctx, r->n_channels, o->n_ref, &f);
+  size_t n_strain = 0;
+  for (size_t c = 0; c < r->n_channels; c++)
+    n_strain += r->kind[c] == SW_KIND_STRAIN;
+  sw_status_t st = sw_features_create(ctx, n_strain, o->n_ref, &f);
   if (st != SW_OK) return st;
+  if (n_strain < r->n_channels) {
+    f->aux = sw_calloc(ctx, r->n_channels - n_strain, sizeof *f->aux);
+    if (!f->aux) {
+      sw_features_destroy(f);
+      return SW_ENOMEM;
+    }
+    for (size_t c = 0; c < r->n_channels; c++)
+      if (r->kind[c] != SW_KIND_STRAIN) {
+        sw_aux_features_t *ax = &f->aux[f->n_aux++];
+        snprintf(ax->id, sizeof ax->id, "%s", r->channel[c]);
+        ax->kind = r->kind[c];
+        ax->peak = ax->mean = ax->quiet_median = NAN;
+      }
+  }
   snprintf(f->passage, sizeof f->passage, "%s", r->passage);
   snprintf(f->bridge, sizeof f->bridge, "%s", r->bridge);
   f->span = r->span;
@@ -909,15 +942,16 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
 /* Stage 3: the record's channels copied channel-major into x->y, each named in f
  * and screened (channel_faulty). Returns how many are healthy. */
 static size_t screen_channels(sw_extractor_t *x, const sw_record_t *r, sw_passage_features_t *f) {
-  size_t n = r->n_samples, nch = r->n_channels, n_ok = 0;
+  size_t n = r->n_samples, nch = x->n_strain, nrc = r->n_channels, n_ok = 0;
   double Ts = 1.0 / x->rate_hz;
   for (size_t c = 0; c < nch; c++) {
     sw_sensor_features_t *sf = &f->sensor[c];
-    snprintf(sf->id, sizeof sf->id, "%s", r->channel[c]);
+    size_t rc = x->rec_ch[c];
+    snprintf(sf->id, sizeof sf->id, "%s", r->channel[rc]);
     double *y = x->y + c * n;
     double lo = INFINITY, hi = -INFINITY;
     for (size_t k = 0; k < n; k++) {
-      y[k] = r->ue[k * nch + c];
+      y[k] = r->ue[k * nrc + rc];
       lo = fmin(lo, y[k]);
       hi = fmax(hi, y[k]);
     }
@@ -953,21 +987,27 @@ static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o
   return SW_OK;
 }
 
-/* The activity into x->stack: the mean strain of the healthy sensors (tension below
- * the neutral axis counted positive), low-passed at 5 Hz. */
-static sw_status_t activity(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                            size_t nh, size_t n) {
+/* The activity into x->stack: the root mean square over the healthy channels of
+ * their strain less a trend (a polynomial of the given order fitted over the ranges
+ * rg), low-passed at 5 Hz. It is sign-free: gauges in compression, on webs or
+ * diagonals, or declared on the wrong fibre add to it like the others, where a mean
+ * of signed strains would cancel. x->tmp is scratch. */
+static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                   unsigned order, const sw_index_range_t *rg, size_t nrg) {
   double *A = x->stack;
   memset(A, 0, n * sizeof *A);
-  for (size_t q = 0; q < nh; q++) {
-    size_t c = chs[q];
-    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
-    double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
-    const double *y = x->y + c * n;
+  sw_status_t st = SW_OK;
+  for (size_t q = 0; st == SW_OK && q < nh; q++) {
+    memcpy(x->tmp, x->y + chs[q] * n, n * sizeof *x->tmp);
+    double coef[SW_DETREND_MAX_ORDER + 1];
+    st = sw_detrend_poly(ctx, x->tmp, n, order, rg, nrg, coef);
     for (size_t k = 0; k < n; k++)
-      A[k] += sg * y[k] / (double)nh;
+      A[k] += x->tmp[k] * x->tmp[k] / (double)nh;
   }
-  return sw_filter_apply(ctx, x->act, A, n);
+  if (st == SW_OK) st = sw_filter_apply(ctx, x->act, A, n);
+  for (size_t k = 0; k < n; k++)
+    A[k] = sqrt(fmax(A[k], 0.0));
+  return st;
 }
 
 /* The passage in R (the activity less its trend, n samples): around the peak, as
@@ -993,20 +1033,160 @@ static double passage_around_peak(const double *R, size_t n, size_t agap, size_t
   return amax;
 }
 
-/* Stage 5: the passage [*ka_out, *kb_out] in the activity less a quadratic trend
- * (offset and thermal drift) fitted robustly: fitted, the passage found and left
- * out, fitted again on what is quiet. SW_EDATA when no train stands out of the
- * activity's noise or the train is on the span at the record's start or end. */
+/* The quiet ranges around the passage [ka, kb] (margin samples away from it): *nrg
+ * of them into rg, and the order of the trend they support (a quadratic with quiet
+ * record on both sides, else a constant). */
+static unsigned quiet_ranges(size_t n, size_t ka, size_t kb, size_t margin, sw_index_range_t rg[2],
+                             size_t *nrg) {
+  *nrg = 0;
+  if (ka > margin + 10) rg[(*nrg)++] = (sw_index_range_t){0, ka - margin};
+  if (kb + margin + 10 < n) rg[(*nrg)++] = (sw_index_range_t){kb + margin, n};
+  return *nrg == 2 ? 2 : 0;
+}
+
+/* The passage by the sign-free activity (its root mean square over the channels):
+ * [*ka, *kb], its peak *amax over the quiet level and the noise *sA of the quiet
+ * parts; fitted, the passage found and left out, fitted again on what is quiet. */
+static sw_status_t passage_by_energy(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                     size_t *ka, size_t *kb, double *amax, double *sA) {
+  double Ts = 1.0 / x->rate_hz;
+  const size_t agap = (size_t)(ACTIVITY_GAP_S / Ts), margin = (size_t)(ACTIVITY_MARGIN_S / Ts);
+  double *R = x->pred; /* the activity less its quiet level */
+  sw_status_t st = SW_OK;
+  *ka = 0;
+  *kb = n - 1;
+  for (int it = 0; st == SW_OK && it < 4; it++) {
+    sw_index_range_t rg[2];
+    size_t nrg = 0;
+    unsigned order = 0;
+    if (it == 0) {
+      /* at first a straight line through the record's first and last tenths, which a
+       * triggered record has quiet: squared, what a trend fitted through the passage
+       * leaves would count as activity */
+      rg[nrg++] = (sw_index_range_t){0, n / 10 + 1};
+      rg[nrg++] = (sw_index_range_t){n - n / 10 - 1, n};
+      order = 1;
+    } else {
+      order = quiet_ranges(n, *ka, *kb, margin, rg, &nrg);
+    }
+    if (!nrg) break;
+    st = energy_activity(ctx, x, chs, nh, n, order, rg, nrg);
+    if (st != SW_OK) break;
+    /* the quiet level: the activity's median over the quiet ranges */
+    size_t nq = 0;
+    for (size_t g = 0; g < nrg; g++)
+      for (size_t k = rg[g].begin; k < rg[g].end; k++)
+        x->tmp[nq++] = x->stack[k];
+    double level = select_kth(x->tmp, nq, nq / 2);
+    for (size_t k = 0; k < n; k++)
+      R[k] = x->stack[k] - level;
+    *amax = passage_around_peak(R, n, agap, ka, kb);
+  }
+  if (st != SW_OK) return st;
+  /* noise of the activity from the quiet parts (robust) */
+  size_t nq = 0;
+  for (size_t k = 0; k < n; k++)
+    if (k + margin < *ka || k > *kb + margin) x->tmp[nq++] = fabs(R[k]);
+  *sA = nq > 10 ? 1.4826 * select_kth(x->tmp, nq, nq / 2) : NAN;
+  return SW_OK;
+}
+
+/* Each healthy channel's sign under load (x->sign) is the one its declared fibre
+ * implies (tension below the neutral axis, +1). A channel whose larger excursion over
+ * the passage [ka, kb] (trend removed on the quiet record around it) clearly has the
+ * other sign (SIGN_CLEAR times the other excursion and SIGN_MIN_SNR times its noise)
+ * is marked in f and turned round in x->y. */
+#define SIGN_CLEAR 2.0
+#define SIGN_MIN_SNR 8.0
+static sw_status_t measure_signs(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                 const size_t *chs, size_t nh, size_t n, size_t ka, size_t kb,
+                                 sw_passage_features_t *f) {
+  const size_t margin = (size_t)(ACTIVITY_MARGIN_S * x->rate_hz);
+  sw_index_range_t rg[2];
+  size_t nrg;
+  unsigned order = quiet_ranges(n, ka, kb, margin, rg, &nrg);
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
+    double declared = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+    x->sign[c] = declared;
+    f->sensor[c].sign_disagrees = false;
+    if (!nrg) continue;
+    memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
+    double coef[SW_DETREND_MAX_ORDER + 1];
+    sw_status_t st = sw_detrend_poly(ctx, x->tmp, n, order, rg, nrg, coef);
+    if (st != SW_OK) return st;
+    /* the excursions of the strain low-passed at lowpass_hz, against the white
+     * noise left in that band */
+    double sig = noise_sigma(x->tmp, ka > 16 ? ka : n, x->stack) * sqrt(2 * x->opt.lowpass_hz / x->rate_hz);
+    st = sw_filter_apply(ctx, x->lp, x->tmp, n);
+    if (st != SW_OK) return st;
+    double hi = 0, lo = 0;
+    for (size_t k = ka; k <= kb && k < n; k++) {
+      hi = fmax(hi, x->tmp[k]);
+      lo = fmin(lo, x->tmp[k]);
+    }
+    double big = fmax(hi, -lo), small = fmin(hi, -lo);
+    if (!(big > SIGN_CLEAR * small) || !(big > SIGN_MIN_SNR * sig)) continue;
+    double measured = hi > -lo ? 1.0 : -1.0;
+    if (measured == declared) continue;
+    /* read the other way round: marked, and turned to what the fibre implies, so
+     * the train's signature, the kinks and the comparison with the baseline see the
+     * gauge as declared (its peak is then the declared sign's; the reading was its
+     * negative) */
+    f->sensor[c].sign_disagrees = true;
+    double *y = x->y + c * n;
+    for (size_t k = 0; k < n; k++)
+      y[k] = -y[k];
+  }
+  return SW_OK;
+}
+
+/* The signed activity into x->stack: the mean strain of the healthy channels, each
+ * with its sign under load (x->sign), low-passed at 5 Hz. */
+static sw_status_t signed_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n) {
+  double *A = x->stack;
+  memset(A, 0, n * sizeof *A);
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const double *y = x->y + c * n;
+    for (size_t k = 0; k < n; k++)
+      A[k] += x->sign[c] * y[k] / (double)nh;
+  }
+  return sw_filter_apply(ctx, x->act, A, n);
+}
+
+/* Stage 5: the passage [*ka_out, *kb_out]. A train is detected from the sign-free
+ * activity (passage_by_energy): SW_EDATA when none stands out of its noise or the
+ * train is on the span at the record's start or end. Each channel's sign under load
+ * is then measured (measure_signs), and the passage's edges are taken from the
+ * signed activity less a quadratic trend (offset and thermal drift) fitted
+ * robustly: fitted, the passage found and left out, fitted again on what is quiet. */
 static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, size_t *ka_out, size_t *kb_out) {
+                                const size_t *chs, size_t nh, size_t n, sw_passage_features_t *f,
+                                size_t *ka_out, size_t *kb_out) {
   const sw_feature_options_t *o = &x->opt;
   double Ts = 1.0 / x->rate_hz;
-  sw_status_t st = activity(ctx, x, sp, chs, nh, n);
-  const double *A = x->stack;
   size_t ka = 0, kb = n - 1;
-  double amax = 0, sA = 0;
+  double amax = 0, sA = NAN;
+  sw_status_t st = passage_by_energy(ctx, x, chs, nh, n, &ka, &kb, &amax, &sA);
+  if (st != SW_OK) return st;
+  if (!(amax > o->detect_snr * sA) || amax <= 0)
+    return sw_fail(
+        ctx, SW_EDATA,
+        "no train in the record: the strain never rises above the quiet level (peak %.3g ue rms over "
+        "the gauges, noise %.3g ue)",
+        amax, sA);
+  if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s)
+    return sw_fail(ctx, SW_EDATA,
+                   "record shorter than one passage: the train is on the span at the %s of the record",
+                   (double)ka * Ts < o->edge_s ? "start" : "end");
+  st = measure_signs(ctx, x, sp, chs, nh, n, ka, kb, f);
+  if (st == SW_OK) st = signed_activity(ctx, x, chs, nh, n);
+  const double *A = x->stack;
   const size_t agap = (size_t)(ACTIVITY_GAP_S / Ts), margin = (size_t)(ACTIVITY_MARGIN_S / Ts);
   double *R = x->pred; /* A less its trend */
+  size_t ea = ka, eb = kb;
   for (int it = 0; st == SW_OK && it < 4; it++) {
     sw_index_range_t rg[2];
     size_t nrg = 0;
@@ -1020,25 +1200,15 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double coef[SW_DETREND_MAX_ORDER + 1];
     if (nrg) st = sw_detrend_poly(ctx, R, n, nrg == 2 || it == 0 ? 2 : 0, rg, nrg, coef);
     if (st != SW_OK) break;
-    amax = passage_around_peak(R, n, agap, &ka, &kb);
+    passage_around_peak(R, n, agap, &ka, &kb);
   }
   if (st != SW_OK) return st;
-  /* noise of the activity from the quiet parts (robust) */
-  size_t nq = 0;
-  for (size_t k = 0; k < n; k++)
-    if (k + margin < ka || k > kb + margin) x->tmp[nq++] = fabs(R[k]);
-  if (nq > 10) {
-    sA = 1.4826 * select_kth(x->tmp, nq, nq / 2);
+  /* the signed edges stay where the energy put the train: a record too short for them
+   * keeps the energy's */
+  if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s || kb <= ka) {
+    ka = ea;
+    kb = eb;
   }
-  if (!(amax > o->detect_snr * sA) || amax <= 0 || nq <= 10)
-    return sw_fail(
-        ctx, SW_EDATA,
-        "no train in the record: the strain never rises above the quiet level (peak %.3g ue, noise %.3g ue)",
-        amax, sA);
-  if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s)
-    return sw_fail(ctx, SW_EDATA,
-                   "record shorter than one passage: the train is on the span at the %s of the record",
-                   (double)ka * Ts < o->edge_s ? "start" : "end");
   *ka_out = ka;
   *kb_out = kb;
   return SW_OK;
@@ -1102,8 +1272,7 @@ static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   sw_status_t st = SW_OK;
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     size_t c = chs[q];
-    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
-    double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+    double sg = x->sign[c];
     double *kk = x->kink + c * n;
     memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
     st = sw_filter_apply(ctx, x->band, x->tmp, n);
@@ -1407,9 +1576,12 @@ static void strain_features(const sw_extractor_t *x, const sw_span_model_t *sp, 
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
     const double *yl = x->yl + c * n;
+    /* the extreme under load: the largest tension, or the largest compression of a
+     * gauge in compression (x->sign) */
     double pk = -INFINITY;
     for (size_t k = f0; k < f1; k++)
-      pk = fmax(pk, yl[k]);
+      pk = fmax(pk, x->sign[c] * yl[k]);
+    pk *= x->sign[c];
     f->sensor[c].peak_ue = pk;
     /* the strain area over the passage (enter − 0.2 s to leave + 0.2 s) */
     double area = 0;
@@ -1527,6 +1699,32 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
   f->free_weak = !(snr >= o->free_min_snr) || res.freq_at_bound || res.zeta_at_bound;
 }
 
+/* Stage 15: the channels of other kinds than strain (displacement, temperature,
+ * acceleration) over the passage [f0, f1) of the record r: the median of the quiet
+ * record before it (up to k_quiet), the mean over the passage and the largest
+ * departure from that median. Trend not removed: a temperature is a level. */
+static void aux_features(const sw_extractor_t *x, const sw_record_t *r, size_t f0, size_t f1, size_t k_quiet,
+                         sw_passage_features_t *f) {
+  size_t n = r->n_samples, nrc = r->n_channels, a = 0;
+  for (size_t rc = 0; rc < nrc && a < f->n_aux; rc++) {
+    if (r->kind[rc] == SW_KIND_STRAIN) continue;
+    sw_aux_features_t *ax = &f->aux[a++];
+    size_t nq = 0;
+    for (size_t k = 0; k < k_quiet && k < n; k++)
+      x->tmp[nq++] = r->ue[k * nrc + rc];
+    ax->quiet_median = nq ? select_kth(x->tmp, nq, nq / 2) : NAN;
+    double sum = 0, dev = 0;
+    size_t m = 0;
+    for (size_t k = f0; k < f1 && k < n; k++, m++) {
+      double v = r->ue[k * nrc + rc];
+      sum += v;
+      if (nq && fabs(v - ax->quiet_median) > fabs(dev)) dev = v - ax->quiet_median;
+    }
+    ax->mean = m ? sum / (double)m : NAN;
+    ax->peak = nq && m ? ax->quiet_median + dev : NAN;
+  }
+}
+
 /* The features of a failed extraction and its list of healthy channels freed; st. */
 static sw_status_t discard(sw_passage_features_t *f, size_t *chs, sw_status_t st) {
   free(chs);
@@ -1541,7 +1739,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   const sw_span_model_t *sp = NULL;
   sw_status_t st = check_record(ctx, x, r, &sp);
   if (st != SW_OK) return st;
-  size_t n = r->n_samples, nch = r->n_channels;
+  size_t n = r->n_samples, nch = x->n_strain;
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   sw_passage_features_t *f = NULL;
   st = new_passage_features(ctx, o, r, period_unit, &f);
@@ -1551,7 +1749,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * low-passed */
   size_t *chs = NULL, nh = 0, ka = 0, kb = 0;
   st = healthy_channels(ctx, o, f, screen_channels(x, r, f), &chs, &nh);
-  if (st == SW_OK) st = find_passage(ctx, x, sp, chs, nh, n, &ka, &kb);
+  if (st == SW_OK) st = find_passage(ctx, x, sp, chs, nh, n, f, &ka, &kb);
   if (st == SW_OK) st = remove_trend(ctx, x, chs, nh, n, ka, kb);
   if (st == SW_OK) st = quasi_static_strain(ctx, x, chs, nh, n, ka, kb);
   if (st != SW_OK) return discard(f, chs, st);
@@ -1598,6 +1796,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     f->load_index = np ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir) : NAN;
 
   free_vibration(x, sp, chs, nh, n, f);
+  size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
+  aux_features(x, r, f0, f1, k_quiet, f);
   free(chs);
   *out = f;
   return SW_OK;

@@ -84,13 +84,33 @@ static sw_status_t reject_record(ingest_t *in, const char *hash, const char *rea
   return reject_at(in, hash, reason, known ? span : 0, known ? period : NULL);
 }
 
+/* The configuration's sensor id of span span, NULL if it has none. */
+static const sw_cfg_sensor_t *cfg_sensor(const sw_config_t *cfg, unsigned span, const char *id) {
+  for (unsigned i = 0; i < cfg->sensors_count; i++)
+    if (cfg->sensors[i].span == span && strcmp(cfg->sensors[i].id, id) == 0) return &cfg->sensors[i];
+  return NULL;
+}
+
 /* Puts a passage's features into the archive (its warnings logged first). */
 static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, const char *hash,
                                 const char *where) {
-  for (size_t c = 0; c < f->n_sensors; c++)
-    if (f->sensor[c].faulty)
-      sw_log(in->ctx, SW_LOG_WARN, "%s: sensor %s left out of passage %s: %s", where, f->sensor[c].id,
-             f->passage, f->sensor[c].fault);
+  for (size_t c = 0; c < f->n_sensors; c++) {
+    const sw_sensor_features_t *sf = &f->sensor[c];
+    if (sf->faulty)
+      sw_log(in->ctx, SW_LOG_WARN, "%s: sensor %s left out of passage %s: %s", where, sf->id, f->passage,
+             sf->fault);
+    if (sf->sign_disagrees) {
+      /* a common installation mistake: the gauge wired the other way round, or its
+       * fibre declared on the wrong side of the neutral axis */
+      const sw_cfg_sensor_t *cs = cfg_sensor(in->cfg, f->span, sf->id);
+      sw_log(
+          in->ctx, SW_LOG_WARN,
+          "%s: sensor %s: declared on fibre %s (%s under load) but reads %+.1f ue at its extreme in passage "
+          "%s: wired the other way round, or the fibre declared wrong? Used turned round",
+          where, sf->id, cs && cs->fibre ? cs->fibre : "?", sf->peak_ue >= 0 ? "tension" : "compression",
+          -sf->peak_ue, f->passage);
+    }
+  }
   if (f->train_disagrees)
     sw_log(in->ctx, SW_LOG_WARN, "%s: declared train %s, identified %s", where, f->declared_train,
            f->train[0] ? f->train : "none");

@@ -119,7 +119,8 @@ typedef struct sw_sensor_features {
   char id[SW_ID_MAX];
   bool faulty;           /* flat, clipped or dropping out: left out of this passage */
   char fault[64];        /* why ("flat", "clipped at 1999.9 ue", "dropout 3.1 s") */
-  double peak_ue;        /* largest quasi-static strain in the forced stage, trend removed */
+  double peak_ue;        /* largest quasi-static strain in the forced stage, trend removed: the largest
+                            compression (negative) for a gauge in compression */
   double area_ue_s;      /* quasi-static strain integrated over the passage (µε·s; NAN if not measured):
                             on a simply supported span Σ P_a/v times the influence-line area, so
                             its ratio between two states is the local section's, wherever the axles are */
@@ -133,9 +134,10 @@ typedef struct sw_sensor_features {
 typedef struct sw_aux_features {
   char id[SW_ID_MAX];
   sw_channel_kind_t kind;
-  double peak;         /* value of largest magnitude over the passage (t_enter_s .. t_leave_s) */
+  double peak;         /* the value farthest from quiet_median over the passage (t_enter_s − 0.2 s to
+                          t_leave_s + 0.2 s); NAN without a quiet record before the passage */
   double mean;         /* mean over the passage */
-  double quiet_median; /* median of the quiet record before the passage */
+  double quiet_median; /* median of the quiet record before the passage (up to 1 s before it) */
 } sw_aux_features_t;
 
 /* The train of a passage measured from the strain alone, matching no known train. */
