@@ -371,6 +371,107 @@ static void test_aux_channels(void) {
   sw_record_destroy(r0);
 }
 
+/* A logger's long file: three passages with quiet record between them, one record
+ * of 3 x 24 s + 4 x 30 s; split into three ranges, each holding its whole passage
+ * with quiet record around it, each then extracted as its own record (train and
+ * speed as from the passage's own record). Cut inside the third passage, the third
+ * range reaches the file's end and its extraction turns it away. */
+static void test_split(void) {
+  sw_record_t *p[3] = {NULL, NULL, NULL}, *r = NULL;
+  const double v[3] = {72, 78, 82.5};
+  sw_sim_output_t tr[3];
+  for (int i = 0; i < 3; i++) {
+    p[i] = passage(i == 1 ? "CRH380A" : "CRH2", v[i], i == 1 ? -1 : 1, 0.5, 60 + (unsigned)i, &tr[i], NULL);
+    CHECK(p[i] != NULL);
+    if (!p[i]) goto done;
+  }
+  size_t nc = p[0]->n_channels, gap = (size_t)(30 * p[0]->rate_hz), total = 4 * gap, off[3];
+  for (int i = 0; i < 3; i++)
+    total += p[i]->n_samples;
+  CHECK_SETUP(sw_record_create(&ctx, nc, total, &r), ctx.msg);
+  snprintf(r->bridge, sizeof r->bridge, "%s", p[0]->bridge);
+  r->span = p[0]->span;
+  snprintf(r->passage, sizeof r->passage, "logger-hour");
+  snprintf(r->start_utc, sizeof r->start_utc, "2026-11-03T08:00:00Z");
+  r->rate_hz = p[0]->rate_hz;
+  memcpy(r->channel, p[0]->channel, nc * sizeof *r->channel);
+  /* quiet record: the first 2 s of the first passage's record (before its train
+   * arrives), repeated; every block shifted to go on from the level where the one
+   * before ended, as a logger's channel does (the records' zero offsets and drifts
+   * differ by their seeds) */
+  size_t at = 0, quiet = (size_t)(2.0 * r->rate_hz);
+  double *last = calloc(nc, sizeof *last);
+  CHECK(last != NULL);
+  if (!last) goto done;
+  for (int i = 0; i <= 3; i++) {
+    for (size_t k = 0; k < gap; k++, at++)
+      for (size_t c = 0; c < nc; c++)
+        r->ue[at * nc + c] = p[0]->ue[(k % quiet) * nc + c] - p[0]->ue[c] + last[c];
+    for (size_t c = 0; c < nc; c++)
+      last[c] = r->ue[(at - 1) * nc + c];
+    if (i == 3) break;
+    off[i] = at;
+    for (size_t k = 0; k < p[i]->n_samples; k++, at++)
+      for (size_t c = 0; c < nc; c++)
+        r->ue[at * nc + c] = p[i]->ue[k * nc + c] - p[i]->ue[c] + last[c];
+    for (size_t c = 0; c < nc; c++)
+      last[c] = r->ue[(at - 1) * nc + c];
+  }
+  free(last);
+  sw_split_options_t so;
+  sw_split_options_default(&so);
+  sw_index_range_t *seg = NULL;
+  size_t ns = 0;
+  CHECK(sw_record_split(&ctx, r, &so, &seg, &ns) == SW_OK);
+  CHECK(ns == 3);
+  for (size_t i = 0; i < ns && i < 3; i++) {
+    /* the range holds the passage's record from where the first axle reaches the
+     * bridge to where the last leaves it, with 8 s of quiet record before */
+    double t_on = (double)off[i] / r->rate_hz + tr[i].t_enter_s,
+           t_off = (double)off[i] / r->rate_hz + tr[i].t_leave_s;
+    double b = (double)seg[i].begin / r->rate_hz, e = (double)seg[i].end / r->rate_hz;
+    printf("split: passage %zu in %.1f-%.1f s, range %.1f-%.1f s\n", i + 1, t_on, t_off, b, e);
+    CHECK(b <= t_on - 8.0);
+    CHECK(e >= t_off + 8.0);
+    sw_record_t *sub = NULL;
+    CHECK_SETUP(sw_record_slice(&ctx, r, seg[i].begin, seg[i].end, "sub", &sub), ctx.msg);
+    sw_passage_features_t *f = NULL, *f0 = NULL;
+    CHECK(sw_extract_features(&ctx, ex, sub, SW_PERIOD_UNIT_MONTH, &f) == SW_OK);
+    CHECK(sw_extract_features(&ctx, ex, p[i], SW_PERIOD_UNIT_MONTH, &f0) == SW_OK);
+    if (f && f0) {
+      CHECK_STR(f->train, f0->train);
+      CHECK_REL(f->speed_mps, v[i], 0.005);
+    }
+    sw_features_destroy(f);
+    sw_features_destroy(f0);
+    sw_record_destroy(sub);
+  }
+  free(seg);
+  /* cut 3 s after the third train reaches the span */
+  r->n_samples = off[2] + (size_t)((tr[2].t_enter_s + 3.0) * r->rate_hz);
+  CHECK(sw_record_split(&ctx, r, &so, &seg, &ns) == SW_OK);
+  CHECK(ns == 3);
+  if (ns == 3) {
+    CHECK(seg[2].end == r->n_samples);
+    sw_record_t *sub = NULL;
+    CHECK_SETUP(sw_record_slice(&ctx, r, seg[2].begin, seg[2].end, "cut", &sub), ctx.msg);
+    sw_passage_features_t *f = NULL;
+    CHECK(sw_extract_features(&ctx, ex, sub, SW_PERIOD_UNIT_MONTH, &f) == SW_EDATA);
+    CHECK_CONTAINS(ctx.msg, "on the span at the end of the record");
+    sw_features_destroy(f);
+    sw_record_destroy(sub);
+  }
+  free(seg);
+  /* a record of one passage (under two minutes) is one range, the whole */
+  CHECK(sw_record_split(&ctx, p[0], &so, &seg, &ns) == SW_OK);
+  CHECK(ns == 1 && seg[0].begin == 0 && seg[0].end == p[0]->n_samples);
+  free(seg);
+done:
+  sw_record_destroy(r);
+  for (int i = 0; i < 3; i++)
+    sw_record_destroy(p[i]);
+}
+
 int main(void) {
   sw_ctx_init(&ctx);
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK ||
@@ -392,6 +493,7 @@ int main(void) {
   test_rejections();
   test_reversed_gauges();
   test_aux_channels();
+  test_split();
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(model);

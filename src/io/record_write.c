@@ -29,6 +29,32 @@ sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples,
   return SW_OK;
 }
 
+sw_status_t sw_record_slice(sw_ctx_t *ctx, const sw_record_t *r, size_t begin, size_t end,
+                            const char *passage, sw_record_t **out) {
+  *out = NULL;
+  if (begin >= end || end > r->n_samples)
+    return sw_fail(ctx, SW_ESOFTWARE, "record slice [%zu, %zu) of %zu samples", begin, end, r->n_samples);
+  long long t0;
+  if (sw_time_parse_utc(NULL, r->start_utc, &t0, NULL) != SW_OK)
+    return sw_fail(ctx, SW_EDATA, "start time '%s' is not a UTC time", r->start_utc);
+  sw_record_t *s = NULL;
+  sw_status_t st = sw_record_create(ctx, r->n_channels, end - begin, &s);
+  if (st != SW_OK) return st;
+  snprintf(s->bridge, sizeof s->bridge, "%s", r->bridge);
+  s->span = r->span;
+  snprintf(s->passage, sizeof s->passage, "%s", passage);
+  sw_time_format_utc(t0 + (long long)floor((double)begin / r->rate_hz + 1e-9), s->start_utc,
+                     sizeof s->start_utc);
+  s->rate_hz = r->rate_hz;
+  snprintf(s->train, sizeof s->train, "%s", r->train);
+  s->speed_mps = r->speed_mps;
+  memcpy(s->channel, r->channel, r->n_channels * sizeof *r->channel);
+  memcpy(s->kind, r->kind, r->n_channels * sizeof *r->kind);
+  memcpy(s->ue, r->ue + begin * r->n_channels, (end - begin) * r->n_channels * sizeof *s->ue);
+  *out = s;
+  return SW_OK;
+}
+
 const char *sw_channel_kind_name(sw_channel_kind_t k) {
   switch (k) {
   case SW_KIND_DISPLACEMENT: return "displacement";

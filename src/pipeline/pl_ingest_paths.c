@@ -17,7 +17,7 @@
 /* A sidecar file is a few header lines. */
 #define SIDECAR_MAX_BYTES (1u << 20)
 
-typedef enum prep_kind { PREP_SKIP, PREP_DUP, PREP_REJECT, PREP_PASSAGE, PREP_HDF5 } prep_kind_t;
+typedef enum prep_kind { PREP_SKIP, PREP_DUP, PREP_REJECT, PREP_PASSAGE, PREP_HDF5, PREP_SPLIT } prep_kind_t;
 
 typedef struct ingest {
   sw_ctx_t *ctx;
@@ -40,6 +40,9 @@ typedef struct ingest {
   unsigned reject_span; /* span and period of a rejected record whose header was read (0, "") */
   char reject_period[16];
   sw_passage_features_t *f;
+  sw_record_t *rec;       /* PREP_SPLIT: a long record of several passages, */
+  sw_index_range_t *segs; /* the samples of each */
+  size_t n_segs;
 } ingest_t;
 
 static sw_period_unit_t period_unit(const sw_config_t *cfg) {
@@ -356,6 +359,22 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     sw_record_destroy(r);
     return SW_OK;
   }
+  /* a logger's long file of several passages: split at the quiet gaps, each passage
+   * extracted and archived in the commit turn */
+  sw_split_options_t so;
+  sw_split_options_default(&so);
+  s = sw_record_split(&rctx, r, &so, &in->segs, &in->n_segs);
+  if (s != SW_OK) {
+    sw_record_destroy(r);
+    return sw_fail(in->ctx, s, "%s: %s", path, rctx.msg);
+  }
+  if (in->n_segs > 1 || in->segs[0].begin > 0 || in->segs[0].end < r->n_samples) {
+    in->kind = PREP_SPLIT;
+    in->rec = r;
+    return SW_OK;
+  }
+  free(in->segs);
+  in->segs = NULL;
   in->kind =
       extract(in, r, path, &in->f, in->reason, sizeof in->reason) == SW_OK ? PREP_PASSAGE : PREP_REJECT;
   if (in->kind == PREP_REJECT &&
@@ -363,6 +382,48 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     in->reject_span = 0;
   sw_record_destroy(r);
   return SW_OK;
+}
+
+/* The passages of a long record (in->rec, split into in->segs): each its own record,
+ * known by the file's content and its samples, named by its start time (when the
+ * record was named by its own) or the record's id and its number. */
+static sw_status_t commit_split(ingest_t *in) {
+  const sw_record_t *r = in->rec;
+  bool named_by_start = strcmp(r->passage, r->start_utc) == 0;
+  sw_status_t s = SW_OK;
+  for (size_t i = 0; s == SW_OK && i < in->n_segs; i++) {
+    char key[200], hash[65], where[4300], pid[SW_ID_MAX];
+    snprintf(key, sizeof key, "%s:%zu-%zu", in->hash, in->segs[i].begin, in->segs[i].end);
+    sw_sha256_hex(key, strlen(key), hash);
+    bool known = false;
+    char passage[SW_ID_MAX];
+    s = find_hash(in, hash, &known, passage, sizeof passage);
+    if (s != SW_OK) break;
+    if (known) {
+      in->st->duplicates++;
+      continue;
+    }
+    if (named_by_start || strlen(r->passage) > 40)
+      pid[0] = '\0'; /* named by its start below */
+    else
+      snprintf(pid, sizeof pid, "%.40s-%zu", r->passage, i + 1);
+    sw_ctx_t rctx;
+    sw_ctx_init(&rctx);
+    sw_record_t *sub = NULL;
+    s = sw_record_slice(&rctx, r, in->segs[i].begin, in->segs[i].end, pid, &sub);
+    if (s != SW_OK) {
+      s = sw_fail(in->ctx, s, "%s: %s", in->path, rctx.msg);
+      break;
+    }
+    if (!pid[0]) snprintf(sub->passage, sizeof sub->passage, "%s", sub->start_utc);
+    snprintf(where, sizeof where, "%s: passage %zu of %zu (%.1f to %.1f s)", in->path, i + 1, in->n_segs,
+             (double)in->segs[i].begin / r->rate_hz, (double)in->segs[i].end / r->rate_hz);
+    s = take_record(in, sub, hash, where);
+    sw_record_destroy(sub);
+  }
+  sw_log(in->ctx, SW_LOG_INFO, "%s: %zu passages in one record, split at the quiet gaps", in->path,
+         in->n_segs);
+  return s;
 }
 
 /* Writes what ingest_prepare found into the archive, in file order. */
@@ -390,6 +451,7 @@ static sw_status_t ingest_commit(ingest_t *in) {
     }
     break;
   }
+  case PREP_SPLIT: s = commit_split(in); break;
   case PREP_HDF5: {
     /* HDF5 files can be large: hashed streaming, read by the HDF5 library */
     sw_ctx_t rctx;
@@ -416,6 +478,11 @@ static sw_status_t ingest_commit(ingest_t *in) {
   }
   sw_features_destroy(in->f);
   in->f = NULL;
+  sw_record_destroy(in->rec);
+  in->rec = NULL;
+  free(in->segs);
+  in->segs = NULL;
+  in->n_segs = 0;
   return s;
 }
 

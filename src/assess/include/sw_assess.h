@@ -12,6 +12,7 @@
 #include "sw_core.h"
 #include "sw_io.h"
 #include "sw_model.h"
+#include "sw_signal.h"
 
 /* Tunables of feature extraction, with documented defaults
  * (sw_feature_options_default). */
@@ -56,6 +57,31 @@ void sw_extractor_destroy(sw_extractor_t *x);
  * features' type is sw_io.h's: the archive (io, below assess) stores it. */
 sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
                                 sw_period_unit_t period_unit, sw_passage_features_t **out);
+
+/* ---- long records of many passages ---- */
+
+/* How a long record is split into passages (sw_record_split). */
+typedef struct sw_split_options {
+  double min_record_s; /* records up to this long are one passage, as today (120 s) */
+  double detect_snr;   /* a second is active above the quiet level by this many spreads (8) */
+  double min_share;    /* ... and by this share of the largest activity (0.02) */
+  double gap_s;        /* quiet gaps up to this long do not separate passages (10 s) */
+  double before_s;     /* quiet record kept before a passage (10 s) and after it (12 s), */
+  double after_s;      /* at most up to the middle of the gap to the next */
+  double base_s;       /* the quiet level is a running median over this long (61 s) */
+} sw_split_options_t;
+
+void sw_split_options_default(sw_split_options_t *o);
+
+/* The passages of record r as sample ranges *out (the caller frees), *n_out of them,
+ * in order: where the sign-free activity of the strain channels (the root mean
+ * square, per second, of each channel less a running median of its one-second means)
+ * stands out, grouped across short quiet gaps and padded with quiet record. A record
+ * no longer than min_record_s, or without any activity, is one range, the whole. A
+ * passage cut by the record's start or end is a range at that edge: its extraction
+ * turns it away as it does a short record. */
+sw_status_t sw_record_split(sw_ctx_t *ctx, const sw_record_t *r, const sw_split_options_t *o,
+                            sw_index_range_t **out, size_t *n_out);
 
 /* ---- deflection from strain (paper §3.1, Eqs. 8-9) ---- */
 

@@ -192,6 +192,12 @@ void sw_features_destroy(sw_passage_features_t *f);
 sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples, sw_record_t **out);
 void sw_record_destroy(sw_record_t *r);
 
+/* A new record *out of the samples [begin, end) of r: its header and channels, its
+ * start_utc advanced by begin samples (rounded down to the whole second: at an
+ * integer rate, begin a multiple of it, exact) and its passage id passage. */
+sw_status_t sw_record_slice(sw_ctx_t *ctx, const sw_record_t *r, size_t begin, size_t end,
+                            const char *passage, sw_record_t **out);
+
 /* (Files written atomically: sw_file_tmp_* of sw_core.h.) */
 
 /* Writes a record in the "strainwatch-record 1" CSV dialect: '#' header lines,
