@@ -109,6 +109,32 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
     f->profile_ue[1] = from_bits(0x7ff8000000000123ULL); /* a NaN with a payload */
     f->profile_ue[2] = INFINITY;
   }
+  /* a measured layout: 8 vehicles of two bogies of two axles, one load not measured */
+  f->speed_u_mps = 0.2 + 0.1 * sw_rng_uniform(&r);
+  snprintf(f->method, sizeof f->method, "measured: axle kinks, loads from the influence lines");
+  f->n_vehicles = 8;
+  for (unsigned k = 0; k < f->n_axles; k++) {
+    f->axle_bogie[k] = (unsigned char)(k / 2);
+    f->axle_vehicle[k] = (unsigned char)(k / 4);
+    f->axle_load_N[k] = 140e3 + 5e3 * sw_rng_normal(&r);
+  }
+  f->axle_load_N[5] = NAN;
+  f->axle_load_N[6] = -0.0;
+  /* one auxiliary channel of each kind other than strain */
+  static const sw_channel_kind_t kinds[] = {SW_KIND_DISPLACEMENT, SW_KIND_TEMPERATURE, SW_KIND_ACCELERATION};
+  f->n_aux = 3;
+  f->aux = calloc(f->n_aux, sizeof *f->aux);
+  if (!f->aux) abort();
+  for (size_t k = 0; k < f->n_aux; k++) {
+    sw_aux_features_t *x = &f->aux[k];
+    snprintf(x->id, sizeof x->id, "%s%zu", k == 0 ? "D" : k == 1 ? "T" : "A", k + 1);
+    x->kind = kinds[k];
+    x->peak = sw_rng_normal(&r);
+    x->mean = 0.1 * sw_rng_normal(&r);
+    x->quiet_median = 0.01 * sw_rng_normal(&r);
+  }
+  f->aux[1].quiet_median = NAN;
+  f->aux[2].mean = -0.0;
   return f;
 }
 
@@ -154,6 +180,23 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
   }
   for (size_t k = 0; k < want->n_ref * want->n_sensors; k++)
     CHECK(bits(got->profile_ue[k]) == bits(want->profile_ue[k]));
+  CHECK(same(got->speed_u_mps, want->speed_u_mps));
+  CHECK_STR(got->method, want->method);
+  CHECK(got->n_vehicles == want->n_vehicles);
+  for (unsigned k = 0; k < want->n_axles && k < got->n_axles; k++) {
+    CHECK(got->axle_bogie[k] == want->axle_bogie[k]);
+    CHECK(got->axle_vehicle[k] == want->axle_vehicle[k]);
+    CHECK(same(got->axle_load_N[k], want->axle_load_N[k]));
+  }
+  CHECK(got->n_aux == want->n_aux);
+  for (size_t k = 0; k < want->n_aux && k < got->n_aux; k++) {
+    const sw_aux_features_t *g = &got->aux[k], *w = &want->aux[k];
+    CHECK_STR(g->id, w->id);
+    CHECK(g->kind == w->kind);
+    CHECK(same(g->peak, w->peak));
+    CHECK(same(g->mean, w->mean));
+    CHECK(same(g->quiet_median, w->quiet_median));
+  }
 }
 
 /* The same comparison as a yes/no, for loops over many passages. */
@@ -180,6 +223,15 @@ static int passage_equal(const sw_passage_features_t *g, const sw_passage_featur
          same(g->sensor[s].mode_phase_rad, w->sensor[s].mode_phase_rad);
   for (size_t k = 0; ok && k < w->n_ref * w->n_sensors; k++)
     ok = bits(g->profile_ue[k]) == bits(w->profile_ue[k]);
+  ok = ok && same(g->speed_u_mps, w->speed_u_mps) && strcmp(g->method, w->method) == 0 &&
+       g->n_vehicles == w->n_vehicles && g->n_aux == w->n_aux;
+  for (unsigned k = 0; ok && k < w->n_axles; k++)
+    ok = g->axle_bogie[k] == w->axle_bogie[k] && g->axle_vehicle[k] == w->axle_vehicle[k] &&
+         same(g->axle_load_N[k], w->axle_load_N[k]);
+  for (size_t k = 0; ok && k < w->n_aux; k++)
+    ok = strcmp(g->aux[k].id, w->aux[k].id) == 0 && g->aux[k].kind == w->aux[k].kind &&
+         same(g->aux[k].peak, w->aux[k].peak) && same(g->aux[k].mean, w->aux[k].mean) &&
+         same(g->aux[k].quiet_median, w->aux[k].quiet_median);
   return ok;
 }
 
@@ -290,15 +342,16 @@ static void test_create_reopen(void) {
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "2");
+  CHECK_STR(v, "3");
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
   CHECK_STR(v, sw_version());
   /* every table of the issue is there */
-  static const char *const tables[] = {"files",        "periods",     "passages",      "sensor_features",
-                                       "profiles",     "rejections",  "baselines",     "baseline_periods",
-                                       "calibrations", "assessments", "faulty_sensors"};
+  static const char *const tables[] = {"files",        "periods",     "passages",       "sensor_features",
+                                       "profiles",     "rejections",  "baselines",      "baseline_periods",
+                                       "calibrations", "assessments", "faulty_sensors", "axles",
+                                       "aux_features"};
   for (size_t k = 0; k < sizeof tables / sizeof *tables; k++) {
     char sql[160];
     snprintf(sql, sizeof sql, "SELECT count(*) FROM sqlite_master WHERE name = '%s'", tables[k]);
@@ -308,8 +361,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 2);
-  CHECK(count(a, "schema_migrations") == 2);
+  CHECK(sw_archive_schema_version(a) == 3);
+  CHECK(count(a, "schema_migrations") == 3);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -318,16 +371,19 @@ static void test_create_reopen(void) {
                "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
                "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
                "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
+               "DROP TABLE axles; DROP TABLE aux_features; ALTER TABLE passages DROP COLUMN speed_u_mps; "
+               "ALTER TABLE passages DROP COLUMN method; ALTER TABLE passages DROP COLUMN n_vehicles; "
+               "ALTER TABLE passages DROP COLUMN n_aux; "
                "DELETE FROM schema_migrations "
-               "WHERE version = 2; PRAGMA user_version = 1;") == SQLITE_OK);
+               "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
   CHECK_STR(v, "0");
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 2);
-  CHECK(count(a, "schema_migrations") == 2);
+  CHECK(sw_archive_schema_version(a) == 3);
+  CHECK(count(a, "schema_migrations") == 3);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -384,6 +440,214 @@ static void test_round_trip(void) {
   raw_query(path, "SELECT fault FROM faulty_sensors WHERE sensor = 'S11'", v, sizeof v);
   CHECK_STR(v, "clipped at 1999.9 ue");
   sw_features_destroy(f);
+}
+
+/* The measured layout and the auxiliary channels: a passage with no axles and one
+ * with SW_MAX_AXLES, every new field including NAN and -0.0, the rows as stored, the
+ * lookup by passage id, and the integrity rules (a strain channel among the auxiliary
+ * ones, an axle on a vehicle the layout does not have, a failure half-way through the
+ * rows: nothing stored). */
+static void test_layout_aux(void) {
+  char path[512], sha[3][65], v[128];
+  path_in(path, sizeof path, "layout.db");
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_archive_t *a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  sw_passage_features_t *none = make_passage("L-0", 1, utc("2026-11-04T01:00:00Z"), 4, 2, 7);
+  none->n_axles = 0;
+  none->n_vehicles = 0;
+  none->n_aux = 0;
+  snprintf(none->train, sizeof none->train, "%s", SW_TRAIN_UNKNOWN);
+  sw_passage_features_t *full = make_passage("L-128", 1, utc("2026-11-04T02:00:00Z"), 4, 2, 8);
+  full->n_axles = SW_MAX_AXLES;
+  full->n_vehicles = SW_MAX_AXLES / 4;
+  for (unsigned k = 0; k < SW_MAX_AXLES; k++) {
+    full->axle_m[k] = 2.5 * k;
+    full->axle_bogie[k] = (unsigned char)(k / 2);
+    full->axle_vehicle[k] = (unsigned char)(k / 4);
+    full->axle_load_N[k] = k % 9 == 4 ? NAN : 100e3 + 250.5 * k;
+  }
+  full->axle_load_N[SW_MAX_AXLES - 1] = 5e-324;
+  full->speed_u_mps = NAN;
+  snprintf(full->train, sizeof full->train, "%s", SW_TRAIN_UNKNOWN);
+  sha_of("layout 0", sha[0]);
+  sha_of("layout 128", sha[1]);
+  sha_of("layout bad", sha[2]);
+  CHECK(sw_archive_put_passage(&ctx, a, none, "l0.csv", sha[0]) == SW_OK);
+  CHECK(sw_archive_put_passage(&ctx, a, full, "l128.csv", sha[1]) == SW_OK);
+  for (int pass = 0; pass < 2; pass++) { /* from the open connection, then from disk */
+    sw_passage_features_t **got = NULL;
+    size_t n = 0;
+    CHECK(sw_archive_get_passages(&ctx, a, 1, "2026-11", &got, &n) == SW_OK);
+    CHECK(n == 2);
+    if (n == 2) {
+      check_same_passage(got[0], none);
+      check_same_passage(got[1], full);
+      CHECK(got[0]->n_aux == 0 && got[0]->n_axles == 0);
+    }
+    sw_archive_free_passages(got, n);
+    sw_archive_close(a);
+    a = NULL;
+    CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+    if (!a) break;
+  }
+  if (!a) return;
+  /* found by its id */
+  sw_passage_features_t **got = NULL;
+  size_t n = 9;
+  CHECK(sw_archive_find_passages(&ctx, a, "L-128", &got, &n) == SW_OK);
+  CHECK(n == 1);
+  if (n == 1) check_same_passage(got[0], full);
+  sw_archive_free_passages(got, n);
+  CHECK(sw_archive_find_passages(&ctx, a, "no-such-passage", &got, &n) == SW_OK);
+  CHECK(n == 0 && got == NULL);
+  CHECK(count(a, "axles") == SW_MAX_AXLES);
+  CHECK(count(a, "aux_features") == 3); /* L-0 has none */
+  sw_archive_close(a);
+  a = NULL;
+  /* as stored: loads not measured as NULL, kinds as words, positions repeated */
+  raw_query(path, "SELECT count(*) FROM axles WHERE load_N IS NULL", v, sizeof v);
+  CHECK_STR(v, "14"); /* k % 9 == 4 for k < 128 */
+  raw_query(path,
+            "SELECT group_concat(kind, ' ') FROM (SELECT kind FROM aux_features ORDER BY passage_id, idx)", v,
+            sizeof v);
+  CHECK_STR(v, "displacement temperature acceleration");
+  raw_query(path, "SELECT position_m || ' ' || vehicle || ' ' || bogie FROM axles WHERE idx = 127", v,
+            sizeof v);
+  CHECK_STR(v, "317.5 31 63");
+  raw_query(path, "SELECT method || '|' || n_vehicles || '|' || n_aux FROM passages WHERE passage = 'L-128'",
+            v, sizeof v);
+  CHECK_STR(v, "measured: axle kinks, loads from the influence lines|32|3");
+  raw_query(path, "SELECT speed_u_mps IS NULL FROM passages WHERE passage = 'L-128'", v, sizeof v);
+  CHECK_STR(v, "1");
+  /* the schema refuses what the program would never write */
+  CHECK(raw_exec(path, "UPDATE axles SET bogie = 256 WHERE idx = 0") != SQLITE_OK);
+  CHECK(raw_exec(path, "UPDATE axles SET load_N = 'heavy' WHERE idx = 0") != SQLITE_OK);
+  CHECK(raw_exec(path, "UPDATE aux_features SET kind = 'strain' WHERE idx = 0") != SQLITE_OK);
+  CHECK(raw_exec(path, "UPDATE passages SET n_vehicles = 129") != SQLITE_OK);
+
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  sw_passage_features_t *bad = make_passage("L-bad", 1, utc("2026-11-04T03:00:00Z"), 4, 2, 9);
+  /* a strain channel among the auxiliary ones */
+  bad->aux[1].kind = SW_KIND_STRAIN;
+  CHECK(sw_archive_put_passage(&ctx, a, bad, "bad.csv", sha[2]) == SW_ESOFTWARE);
+  CHECK_CONTAINS(ctx.msg, "T2");
+  bad->aux[1].kind = SW_KIND_TEMPERATURE;
+  /* the same channel twice */
+  snprintf(bad->aux[2].id, sizeof bad->aux[2].id, "D1");
+  CHECK(sw_archive_put_passage(&ctx, a, bad, "bad.csv", sha[2]) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "D1 appears twice");
+  snprintf(bad->aux[2].id, sizeof bad->aux[2].id, "A3");
+  /* an axle on a vehicle beyond the layout's */
+  bad->axle_vehicle[31] = 8;
+  CHECK(sw_archive_put_passage(&ctx, a, bad, "bad.csv", sha[2]) == SW_ESOFTWARE);
+  bad->axle_vehicle[31] = 7;
+  /* a failure after the passage row, its axles and two channels went in: nothing stays */
+  sw_archive_close(a);
+  a = NULL;
+  CHECK(raw_exec(path, "CREATE TRIGGER fail_aux BEFORE INSERT ON aux_features WHEN NEW.idx = 2 "
+                       "BEGIN SELECT RAISE(ABORT, 'injected failure'); END;") == SQLITE_OK);
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  CHECK(sw_archive_put_passage(&ctx, a, bad, "bad.csv", sha[2]) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "injected failure");
+  CHECK(count(a, "passages") == 2);
+  CHECK(count(a, "axles") == SW_MAX_AXLES);
+  CHECK(count(a, "aux_features") == 3);
+  CHECK(count(a, "sensor_features") == 8);
+  CHECK(count(a, "files") == 2);
+  sw_archive_close(a);
+  CHECK(raw_exec(path, "DROP TRIGGER fail_aux") == SQLITE_OK);
+  a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (a) CHECK(sw_archive_put_passage(&ctx, a, bad, "bad.csv", sha[2]) == SW_OK);
+  if (a) CHECK(count(a, "aux_features") == 6);
+  sw_archive_close(a);
+  sw_features_destroy(none);
+  sw_features_destroy(full);
+  sw_features_destroy(bad);
+}
+
+/* An archive that the previous version (schema 2) wrote, from its SQL dump
+ * (tests/data/archive/schema-v2.sql), opened with this one: migrated to 3 in one
+ * step, its passage read back with its axles (no layout, no loads measured), and new
+ * passages stored beside it. */
+static void test_migrate_v2(void) {
+  const char *data = getenv("SW_TEST_DATA");
+  char sql_path[512], path[512], v[128], sha[65];
+  snprintf(sql_path, sizeof sql_path, "%s/archive/schema-v2.sql", data ? data : "tests/data");
+  char *sql = NULL;
+  size_t len = 0;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  CHECK(sw_file_read_all(&ctx, sql_path, 1 << 20, &sql, &len) == SW_OK);
+  if (!sql) {
+    fprintf(stderr, "%s\n", ctx.msg);
+    return;
+  }
+  path_in(path, sizeof path, "v2.db");
+  CHECK(raw_exec(path, sql) == SQLITE_OK);
+  free(sql);
+  raw_query(path, "PRAGMA user_version", v, sizeof v);
+  CHECK_STR(v, "2");
+  raw_query(path, "SELECT count(*) FROM sqlite_master WHERE name = 'axles'", v, sizeof v);
+  CHECK_STR(v, "0");
+  sw_archive_t *a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) {
+    fprintf(stderr, "%s\n", ctx.msg);
+    return;
+  }
+  CHECK(sw_archive_schema_version(a) == 3);
+  CHECK(count(a, "schema_migrations") == 3);
+  CHECK(count(a, "axles") == 32);
+  CHECK(count(a, "aux_features") == 0);
+  sw_passage_features_t **got = NULL;
+  size_t n = 0;
+  CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
+  CHECK(n == 1);
+  if (n == 1) {
+    const sw_passage_features_t *f = got[0];
+    CHECK_STR(f->passage, "2026-11-21T17:31:49Z-0001");
+    CHECK_STR(f->train, "CRH2");
+    CHECK(f->n_axles == 32 && f->n_sensors == 32 && f->n_ref == 8);
+    CHECK_ABS(f->axle_m[0], 0.0, 0);
+    CHECK_ABS(f->axle_m[1], 2.5, 1e-12);
+    CHECK_ABS(f->axle_m[2], 17.5, 1e-12);
+    CHECK(isnan(f->speed_u_mps));
+    CHECK_STR(f->method, "");
+    CHECK(f->n_vehicles == 0 && f->n_aux == 0);
+    int layout_zero = 1, loads_nan = 1;
+    for (unsigned k = 0; k < f->n_axles; k++) {
+      layout_zero = layout_zero && f->axle_bogie[k] == 0 && f->axle_vehicle[k] == 0;
+      loads_nan = loads_nan && isnan(f->axle_load_N[k]);
+    }
+    CHECK(layout_zero);
+    CHECK(loads_nan);
+    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s)); /* version 2's columns kept */
+  }
+  sw_archive_free_passages(got, n);
+  /* the positions of the rows are those of the BLOB */
+  sw_archive_close(a);
+  a = NULL;
+  raw_query(path, "SELECT position_m FROM axles WHERE idx = 3", v, sizeof v);
+  CHECK_STR(v, "20.0");
+  raw_query(path, "SELECT applied_by FROM schema_migrations WHERE version = 3", v, sizeof v);
+  CHECK_STR(v, sw_version());
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  sw_passage_features_t *f = make_passage("after-migration", 2, utc("2026-11-22T10:00:00Z"), 32, 8, 11);
+  sha_of("after migration", sha);
+  CHECK(sw_archive_put_passage(&ctx, a, f, "new.csv", sha) == SW_OK);
+  CHECK(sw_archive_find_passages(&ctx, a, "after-migration", &got, &n) == SW_OK);
+  CHECK(n == 1);
+  if (n == 1) check_same_passage(got[0], f);
+  sw_archive_free_passages(got, n);
+  sw_features_destroy(f);
+  sw_archive_close(a);
 }
 
 static void test_find_hash(void) {
@@ -696,17 +960,17 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 3;"
+  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 4;"
                        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                        "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 3");
+  CHECK_CONTAINS(ctx.msg, "schema version 4");
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "3");
+  CHECK_STR(v, "4");
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");
@@ -1105,6 +1369,8 @@ int main(void) {
   test_sha256();
   test_create_reopen();
   test_round_trip();
+  test_layout_aux();
+  test_migrate_v2();
   test_find_hash();
   test_duplicate_passage();
   test_queries();
@@ -1116,10 +1382,10 @@ int main(void) {
   const char *t = getenv("SW_ARCHIVE_TIMING");
   if (t && *t == '1') timings();
   /* clean up the folder (named files only) */
-  static const char *const dbs[] = {"create.db", "empty.db",   "roundtrip.db", "hash.db",
-                                    "dup.db",    "queries.db", "bad.db",       "tx.db",
-                                    "newer.db",  "other.db",   "other-app.db", "corrupt.db",
-                                    "crash.db",  "writers.db", "timing.db",    "timing2.db"};
+  static const char *const dbs[] = {"create.db",    "empty.db",   "roundtrip.db", "hash.db",    "dup.db",
+                                    "queries.db",   "bad.db",     "tx.db",        "newer.db",   "other.db",
+                                    "other-app.db", "corrupt.db", "crash.db",     "writers.db", "timing.db",
+                                    "timing2.db",   "layout.db",  "v2.db"};
   char p[512];
   for (size_t k = 0; k < sizeof dbs / sizeof *dbs; k++) {
     path_in(p, sizeof p, dbs[k]);

@@ -186,21 +186,63 @@ static const char *const schema_v2[] = {
     ") STRICT, WITHOUT ROWID;\n",
     NULL};
 
+/* version 3 (issue 16, trains in no library): the speed's uncertainty and how train,
+ * speed and axles were found; the measured layout of a passage, axle by axle (bogie,
+ * vehicle, static load; the positions repeat passages.axle_m, which stays what is
+ * read, for queries); the channels of other kinds than strain, per passage */
+/* clang-format off */
+static const char *const schema_v3[] = {
+    "ALTER TABLE passages ADD COLUMN " F64("speed_u_mps") ";\n",
+    "ALTER TABLE passages ADD COLUMN method TEXT NOT NULL DEFAULT '';\n",
+    "ALTER TABLE passages ADD COLUMN n_vehicles INTEGER NOT NULL DEFAULT 0 CHECK (n_vehicles BETWEEN 0 AND 128);\n",
+    "ALTER TABLE passages ADD COLUMN n_aux INTEGER NOT NULL DEFAULT 0 CHECK (n_aux >= 0);\n",
+    "CREATE TABLE axles(\n"
+    "  passage_id INTEGER NOT NULL REFERENCES passages(id) ON DELETE CASCADE,\n"
+    "  idx        INTEGER NOT NULL CHECK (idx BETWEEN 0 AND 127),\n" /* 0: the first axle */
+    "  " F64("position_m") ",\n" /* behind the first axle */
+    "  bogie      INTEGER NOT NULL CHECK (bogie BETWEEN 0 AND 255),\n"   /* 0-based over the train */
+    "  vehicle    INTEGER NOT NULL CHECK (vehicle BETWEEN 0 AND 255),\n" /* 0-based */
+    "  " F64("load_N") ",\n" /* measured static axle load; NULL: not measured */
+    "  PRIMARY KEY (passage_id, idx)\n"
+    ") STRICT, WITHOUT ROWID;\n",
+    "CREATE TABLE aux_features(\n"
+    "  passage_id   INTEGER NOT NULL REFERENCES passages(id) ON DELETE CASCADE,\n"
+    "  idx          INTEGER NOT NULL CHECK (idx >= 0),\n" /* position in the passage's aux list */
+    "  channel      TEXT NOT NULL CHECK (channel <> ''),\n"
+    "  kind         TEXT NOT NULL CHECK (kind IN ('displacement', 'temperature', 'acceleration')),\n"
+    "  " F64("peak") ",\n"
+    "  " F64("mean") ",\n"
+    "  " F64("quiet_median") ",\n"
+    "  PRIMARY KEY (passage_id, idx),\n"
+    "  UNIQUE (passage_id, channel)\n"
+    ") STRICT, WITHOUT ROWID;\n",
+    NULL};
+/* clang-format on */
+
+/* Version 3's data step: every passage archived before gets its axle rows from
+ * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
+ * them whatever version stored it. Inside the migration's transaction. */
+static sw_status_t migrate_axles_v3(sw_ctx_t *ctx, sw_archive_t *a);
+
 /* The migrations, in order: entry i takes the archive from version i to i + 1. A
  * later issue appends a step (ALTER TABLE, CREATE TABLE, data conversion) and bumps
  * SW_ARCHIVE_SCHEMA_VERSION. Each runs in its own transaction. */
 typedef struct migration {
   const char *description;
-  const char *const *sql; /* statements, NULL-terminated */
+  const char *const *sql;                             /* statements, NULL-terminated */
+  sw_status_t (*convert)(sw_ctx_t *, sw_archive_t *); /* after the statements; NULL: none */
 } migration_t;
 
 static const migration_t migrations[] = {
     {"files, periods, passages, sensor features, profiles, rejections; room for baselines, calibrations, "
      "assessments",
-     schema_v1},
+     schema_v1, NULL},
     {"sensor_features.area_ue_s: quasi-static strain integrated over the passage; passages.d_max_m: largest "
      "mid-span deflection from the strain history; rejections.span, period; reports",
-     schema_v2},
+     schema_v2, NULL},
+    {"passages.speed_u_mps, method, n_vehicles, n_aux; axles: each axle's position, bogie, vehicle and "
+     "measured load; aux_features: displacement, temperature and acceleration channels per passage",
+     schema_v3, migrate_axles_v3},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -208,9 +250,10 @@ _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VER
 
 /* Tables (and views) sw_archive_count may count. */
 static const char *const count_tables[] = {
-    "files",       "periods",           "passages",  "sensor_features",  "faulty_sensors",
-    "profiles",    "rejections",        "baselines", "baseline_periods", "calibrations",
-    "assessments", "schema_migrations", "meta",      "reports",
+    "files",        "periods",           "passages",  "sensor_features",  "faulty_sensors",
+    "profiles",     "rejections",        "baselines", "baseline_periods", "calibrations",
+    "assessments",  "schema_migrations", "meta",      "reports",          "axles",
+    "aux_features",
 };
 
 /* ---- cached statements ---- */
@@ -229,6 +272,8 @@ enum {
   ST_INSERT_PASSAGE,
   ST_INSERT_SENSOR,
   ST_INSERT_PROFILE,
+  ST_INSERT_AXLE,
+  ST_INSERT_AUX,
   ST_INSERT_REJECTION,
   ST_FIND_HASH,
   ST_GET_ALL,
@@ -237,6 +282,9 @@ enum {
   ST_GET_SPAN_PERIOD,
   ST_GET_SENSORS,
   ST_GET_PROFILES,
+  ST_GET_AXLES,
+  ST_GET_AUX,
+  ST_GET_BY_PASSAGE,
   ST_LIST_PERIODS,
   ST_COUNT
 };
@@ -244,7 +292,8 @@ enum {
 #define PASSAGE_COLUMNS                                                                                      \
   "id, passage, bridge, span, start_utc, start_s, period, declared_train, declared_speed_mps, train, "       \
   "train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, load_index, t_enter_s, t_leave_s, "  \
-  "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m FROM passages "
+  "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m, speed_u_mps, method, "           \
+  "n_vehicles, n_aux FROM passages "
 #define PASSAGE_ORDER " ORDER BY start_s, passage, bridge, span"
 
 static const char *const stmt_sql[ST_COUNT] = {
@@ -265,14 +314,19 @@ static const char *const stmt_sql[ST_COUNT] = {
         "INSERT INTO passages(bridge, span, passage, start_utc, start_s, period, declared_train, "
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
-        "source_path, sha256, ingested_s, d_max_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
-        "?12, "
-        "?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)",
+        "source_path, sha256, ingested_s, d_max_m, speed_u_mps, method, n_vehicles, n_aux) VALUES (?1, ?2, "
+        "?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, "
+        "?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
+    [ST_INSERT_AXLE] =
+        "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N) VALUES (?1, ?2, "
+        "?3, ?4, ?5, ?6)",
+    [ST_INSERT_AUX] = "INSERT INTO aux_features(passage_id, idx, channel, kind, peak, mean, quiet_median) "
+                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
     [ST_INSERT_REJECTION] = "INSERT INTO rejections(sha256, path, reason, rejected_s, span, period) VALUES "
                             "(?1, ?2, ?3, ?4, ?5, ?6) "
                             "ON CONFLICT (sha256, reason) DO NOTHING",
@@ -286,6 +340,10 @@ static const char *const stmt_sql[ST_COUNT] = {
                        "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
         "SELECT ref_index, ref_pos, strain_ue FROM profiles WHERE passage_id = ?1 ORDER BY ref_index",
+    [ST_GET_AXLES] = "SELECT idx, bogie, vehicle, load_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_AUX] = "SELECT idx, channel, kind, peak, mean, quiet_median FROM aux_features "
+                   "WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_BY_PASSAGE] = "SELECT " PASSAGE_COLUMNS "WHERE passage = ?1" PASSAGE_ORDER,
     [ST_LIST_PERIODS] = "SELECT p.period, p.span, count(*), min(p.start_s), max(p.start_s) "
                         "FROM passages p JOIN periods q ON q.id = p.period "
                         "GROUP BY p.span, p.period ORDER BY p.span, min(q.start_s), min(q.end_s), p.period",
@@ -478,6 +536,37 @@ static sw_status_t exec(sw_ctx_t *ctx, sw_archive_t *a, const char *sql, const c
   return rc == SQLITE_OK ? SW_OK : db_fail(ctx, a, rc, what);
 }
 
+static sw_status_t migrate_axles_v3(sw_ctx_t *ctx, sw_archive_t *a) {
+  const char *what = "migrating the archive to schema version 3: the axles of the archived passages";
+  sqlite3_stmt *sel = NULL, *ins = NULL;
+  int rc = sqlite3_prepare_v2(a->db, "SELECT id, n_axles, axle_m FROM passages ORDER BY id", -1, &sel, NULL);
+  if (rc == SQLITE_OK)
+    rc = sqlite3_prepare_v2(a->db,
+                            "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N) "
+                            "VALUES (?1, ?2, ?3, 0, 0, NULL)",
+                            -1, &ins, NULL);
+  while ((rc == SQLITE_OK || rc == SQLITE_ROW) && (rc = sqlite3_step(sel)) == SQLITE_ROW) {
+    sqlite3_int64 id = sqlite3_column_int64(sel, 0), n = sqlite3_column_int64(sel, 1);
+    const unsigned char *b = sqlite3_column_blob(sel, 2);
+    if (n < 0 || n > SW_MAX_AXLES || sqlite3_column_bytes(sel, 2) != 8 * n) {
+      sqlite3_finalize(sel);
+      sqlite3_finalize(ins);
+      return sw_fail(ctx, SW_EIO, "%s: %s: passage row %lld has %lld axles in %d bytes", a->path, what,
+                     (long long)id, (long long)n, sqlite3_column_bytes(sel, 2));
+    }
+    for (sqlite3_int64 k = 0; rc == SQLITE_ROW && k < n; k++) {
+      sqlite3_bind_int64(ins, 1, id);
+      sqlite3_bind_int64(ins, 2, k);
+      bind_f64(ins, 3, get_le64(b + 8 * k));
+      if ((rc = step_done(ins)) == SQLITE_OK) rc = SQLITE_ROW; /* go on */
+    }
+  }
+  if (rc == SQLITE_DONE) rc = SQLITE_OK;
+  sqlite3_finalize(sel);
+  sqlite3_finalize(ins);
+  return rc == SQLITE_OK ? SW_OK : db_fail(ctx, a, rc, what);
+}
+
 /* The strainwatch version that last migrated an archive, for the message about a
  * newer archive ("" if unknown). */
 static void written_by(sw_archive_t *a, char *buf, size_t n) {
@@ -515,6 +604,7 @@ static sw_status_t migrate_one(sw_ctx_t *ctx, sw_archive_t *a, int version, long
   }
   for (const char *const *q = migrations[version - 1].sql; !s && *q; q++)
     s = exec(ctx, a, *q, what);
+  if (!s && migrations[version - 1].convert) s = migrations[version - 1].convert(ctx, a);
   if (!s) {
     char *sql = sqlite3_mprintf("INSERT INTO schema_migrations(version, description, applied_by, applied_s) "
                                 "VALUES (%d, %Q, %Q, %lld);"
@@ -734,7 +824,8 @@ static sw_status_t check_passage(sw_ctx_t *ctx, const sw_passage_features_t *f, 
                    sha ? sha : "(null)");
   if (!terminated(f->passage, sizeof f->passage) || !terminated(f->bridge, sizeof f->bridge) ||
       !terminated(f->start_utc, sizeof f->start_utc) || !terminated(f->period, sizeof f->period) ||
-      !terminated(f->declared_train, sizeof f->declared_train) || !terminated(f->train, sizeof f->train))
+      !terminated(f->declared_train, sizeof f->declared_train) || !terminated(f->train, sizeof f->train) ||
+      !terminated(f->method, sizeof f->method))
     return sw_fail(ctx, SW_ESOFTWARE, "%s: passage features with an unterminated string", path);
   if (!f->passage[0] || !f->bridge[0] || f->span < 1)
     return sw_fail(ctx, SW_EDATA,
@@ -759,6 +850,33 @@ static sw_status_t check_passage(sw_ctx_t *ctx, const sw_passage_features_t *f, 
     for (size_t j = 0; j < k; j++)
       if (strcmp(f->sensor[j].id, s->id) == 0)
         return sw_fail(ctx, SW_EDATA, "%s: passage %s: sensor %s appears twice", path, f->passage, s->id);
+  }
+  if (f->n_vehicles > SW_MAX_AXLES)
+    return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: %u vehicles (at most %d)", path, f->passage,
+                   f->n_vehicles, SW_MAX_AXLES);
+  for (unsigned k = 0; f->n_vehicles && k < f->n_axles; k++)
+    if (f->axle_vehicle[k] >= f->n_vehicles)
+      return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: axle %u on vehicle %u of %u", path, f->passage, k,
+                     f->axle_vehicle[k], f->n_vehicles);
+  if ((f->n_aux && !f->aux) || f->n_aux > SW_RECORD_MAX_CHANNELS)
+    return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: %zu auxiliary channels but no array (at most %d)",
+                   path, f->passage, f->n_aux, SW_RECORD_MAX_CHANNELS);
+  for (size_t k = 0; k < f->n_aux; k++) {
+    const sw_aux_features_t *x = &f->aux[k];
+    if (!terminated(x->id, sizeof x->id))
+      return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: auxiliary channel %zu has an unterminated id", path,
+                     f->passage, k);
+    if (!x->id[0])
+      return sw_fail(ctx, SW_EDATA, "%s: passage %s: auxiliary channel %zu has no id", path, f->passage, k);
+    if (x->kind == SW_KIND_STRAIN || (int)x->kind < 0 || (int)x->kind >= SW_KIND_COUNT)
+      return sw_fail(ctx, SW_ESOFTWARE,
+                     "%s: passage %s: auxiliary channel %s of kind %d, expected displacement, temperature or "
+                     "acceleration",
+                     path, f->passage, x->id, (int)x->kind);
+    for (size_t j = 0; j < k; j++)
+      if (strcmp(f->aux[j].id, x->id) == 0)
+        return sw_fail(ctx, SW_EDATA, "%s: passage %s: auxiliary channel %s appears twice", path, f->passage,
+                       x->id);
   }
   for (size_t k = 0; k < f->n_ref; k++)
     if (isnan(f->ref_pos[k]))
@@ -874,8 +992,38 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   bind_str(st, 26, sha);
   sqlite3_bind_int64(st, 27, now);
   bind_f64(st, 28, f->d_max_m);
+  bind_f64(st, 29, f->speed_u_mps);
+  bind_str(st, 30, f->method);
+  sqlite3_bind_int64(st, 31, f->n_vehicles);
+  sqlite3_bind_int64(st, 32, (sqlite3_int64)f->n_aux);
   if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   sqlite3_int64 id = sqlite3_last_insert_rowid(a->db);
+
+  s = stmt_get(ctx, a, ST_INSERT_AXLE, &st);
+  if (s) return s;
+  for (unsigned k = 0; k < f->n_axles; k++) {
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, k);
+    bind_f64(st, 3, f->axle_m[k]);
+    sqlite3_bind_int(st, 4, f->axle_bogie[k]);
+    sqlite3_bind_int(st, 5, f->axle_vehicle[k]);
+    bind_f64(st, 6, f->axle_load_N[k]);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  }
+
+  s = stmt_get(ctx, a, ST_INSERT_AUX, &st);
+  if (s) return s;
+  for (size_t k = 0; k < f->n_aux; k++) {
+    const sw_aux_features_t *x = &f->aux[k];
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, (sqlite3_int64)k);
+    bind_str(st, 3, x->id);
+    bind_str(st, 4, sw_channel_kind_name(x->kind));
+    bind_f64(st, 5, x->peak);
+    bind_f64(st, 6, x->mean);
+    bind_f64(st, 7, x->quiet_median);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  }
 
   s = stmt_get(ctx, a, ST_INSERT_SENSOR, &st);
   if (s) return s;
@@ -984,6 +1132,69 @@ static sw_status_t inconsistent(sw_ctx_t *ctx, const sw_archive_t *a, const char
   return sw_fail(ctx, SW_EIO, "%s: passage %s: archive is inconsistent: %s", a->path, passage, why);
 }
 
+/* The axle rows of passage id: one per axle, in order (bogie, vehicle, load; the
+ * positions are the row's axle_m). */
+static sw_status_t read_axles(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, const char *pid,
+                              sw_passage_features_t *f) {
+  sqlite3_stmt *q;
+  sw_status_t s = stmt_get(ctx, a, ST_GET_AXLES, &q);
+  if (s) return s;
+  sqlite3_bind_int64(q, 1, id);
+  unsigned k = 0;
+  int rc;
+  while (!s && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+    sqlite3_int64 bogie = sqlite3_column_int64(q, 1), vehicle = sqlite3_column_int64(q, 2);
+    if (k >= f->n_axles || sqlite3_column_int64(q, 0) != (sqlite3_int64)k || bogie < 0 || bogie > 255 ||
+        vehicle < 0 || vehicle > 255 || (f->n_vehicles && vehicle >= f->n_vehicles)) {
+      s = inconsistent(ctx, a, pid, "axle rows do not match its axle and vehicle counts");
+      break;
+    }
+    f->axle_bogie[k] = (unsigned char)bogie;
+    f->axle_vehicle[k] = (unsigned char)vehicle;
+    f->axle_load_N[k] = column_f64(q, 3);
+    k++;
+  }
+  if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading axles");
+  if (!s && k != f->n_axles) s = inconsistent(ctx, a, pid, "axle rows missing");
+  stmt_done(q);
+  return s;
+}
+
+/* The auxiliary channel rows of passage id into f->aux (allocated for f->n_aux). */
+static sw_status_t read_aux(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, const char *pid,
+                            sw_passage_features_t *f) {
+  sqlite3_stmt *q;
+  sw_status_t s = stmt_get(ctx, a, ST_GET_AUX, &q);
+  if (s) return s;
+  sqlite3_bind_int64(q, 1, id);
+  size_t k = 0;
+  int rc;
+  while (!s && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+    if (k >= f->n_aux || sqlite3_column_int64(q, 0) != (sqlite3_int64)k) {
+      s = inconsistent(ctx, a, pid, "auxiliary channel rows do not match its channel count");
+      break;
+    }
+    sw_aux_features_t *x = &f->aux[k];
+    const char *kind = (const char *)sqlite3_column_text(q, 2);
+    int kk = SW_KIND_COUNT;
+    for (int j = SW_KIND_DISPLACEMENT; kind && j < SW_KIND_COUNT; j++)
+      if (strcmp(kind, sw_channel_kind_name((sw_channel_kind_t)j)) == 0) kk = j;
+    if (!column_str(q, 1, x->id, sizeof x->id) || kk == SW_KIND_COUNT) {
+      s = inconsistent(ctx, a, pid, "an auxiliary channel id is too long or its kind unknown");
+      break;
+    }
+    x->kind = (sw_channel_kind_t)kk;
+    x->peak = column_f64(q, 3);
+    x->mean = column_f64(q, 4);
+    x->quiet_median = column_f64(q, 5);
+    k++;
+  }
+  if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading auxiliary channels");
+  if (!s && k != f->n_aux) s = inconsistent(ctx, a, pid, "auxiliary channel rows missing");
+  stmt_done(q);
+  return s;
+}
+
 /* Reads the passage row under st, then its sensors and profiles, into a new *out. */
 static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st,
                                 sw_passage_features_t **out) {
@@ -991,11 +1202,14 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   sqlite3_int64 id = sqlite3_column_int64(st, 0);
   sqlite3_int64 n_ref = sqlite3_column_int64(st, 23), n_sensors = sqlite3_column_int64(st, 24);
   sqlite3_int64 n_axles = sqlite3_column_int64(st, 14);
+  sqlite3_int64 n_vehicles = sqlite3_column_int64(st, 28), n_aux = sqlite3_column_int64(st, 29);
   char pid[SW_ID_MAX];
   if (!column_str(st, 1, pid, sizeof pid)) snprintf(pid, sizeof pid, "(row %lld)", (long long)id);
   if (n_ref < 0 || n_ref > SW_MAX_REF_POSITIONS || n_sensors < 0 || n_sensors > (1 << 20) || n_axles < 0 ||
-      n_axles > SW_MAX_AXLES || sqlite3_column_bytes(st, 15) != 8 * n_axles)
-    return inconsistent(ctx, a, pid, "sensor, reference or axle count out of range");
+      n_axles > SW_MAX_AXLES || sqlite3_column_bytes(st, 15) != 8 * n_axles || n_vehicles < 0 ||
+      n_vehicles > SW_MAX_AXLES || n_aux < 0 || n_aux > SW_RECORD_MAX_CHANNELS)
+    return inconsistent(ctx, a, pid,
+                        "sensor, reference, axle, vehicle or auxiliary channel count out of range");
   sw_passage_features_t *f;
   sw_status_t s = sw_features_create(ctx, (size_t)n_sensors, (size_t)n_ref, &f);
   if (s) return s;
@@ -1024,6 +1238,14 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   f->free_snr_db = column_f64(st, 21);
   f->free_weak = sqlite3_column_int(st, 22) != 0;
   f->d_max_m = column_f64(st, 25);
+  f->speed_u_mps = column_f64(st, 26);
+  ok = ok && column_str(st, 27, f->method, sizeof f->method);
+  f->n_vehicles = (unsigned)n_vehicles;
+  f->n_aux = (size_t)n_aux;
+  if (n_aux > 0 && !(f->aux = sw_calloc(ctx, (size_t)n_aux, sizeof *f->aux))) {
+    sw_features_destroy(f);
+    return SW_ENOMEM;
+  }
   if (!ok) {
     sw_features_destroy(f);
     return inconsistent(ctx, a, pid, "a text field is too long");
@@ -1076,6 +1298,8 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
     if (!s && r != f->n_ref) s = inconsistent(ctx, a, pid, "profile rows missing");
     stmt_done(q);
   }
+  if (!s) s = read_axles(ctx, a, id, pid, f);
+  if (!s) s = read_aux(ctx, a, id, pid, f);
   if (s) {
     sw_features_destroy(f);
     return s;
@@ -1084,11 +1308,13 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   return SW_OK;
 }
 
-sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
-                                    sw_passage_features_t ***out, size_t *n) {
+/* The passages of statement which (ST_GET_*), its parameters ?1 span (0: not
+ * bound), ?2 period and, for ST_GET_BY_PASSAGE, ?1 the passage id. */
+static sw_status_t collect_passages(sw_ctx_t *ctx, sw_archive_t *a, int which, unsigned span,
+                                    const char *period, const char *passage, sw_passage_features_t ***out,
+                                    size_t *n) {
   *out = NULL;
   *n = 0;
-  int which = span ? (period ? ST_GET_SPAN_PERIOD : ST_GET_SPAN) : (period ? ST_GET_PERIOD : ST_GET_ALL);
   /* one read transaction: a consistent snapshot while an ingest writes */
   bool own = sqlite3_get_autocommit(a->db) != 0;
   sw_status_t s = own ? run(ctx, a, ST_BEGIN_READ, "reading passages") : SW_OK;
@@ -1100,6 +1326,7 @@ sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned spa
   if (!s) {
     if (span) sqlite3_bind_int64(st, 1, span);
     if (period) bind_str(st, 2, period);
+    if (passage) bind_str(st, 1, passage);
     int rc;
     while (!s && (rc = sqlite3_step(st)) == SQLITE_ROW) {
       if (nv == cap) {
@@ -1126,6 +1353,20 @@ sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned spa
   *out = v;
   *n = nv;
   return SW_OK;
+}
+
+sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
+                                    sw_passage_features_t ***out, size_t *n) {
+  int which = span ? (period ? ST_GET_SPAN_PERIOD : ST_GET_SPAN) : (period ? ST_GET_PERIOD : ST_GET_ALL);
+  return collect_passages(ctx, a, which, span, period, NULL, out, n);
+}
+
+sw_status_t sw_archive_find_passages(sw_ctx_t *ctx, sw_archive_t *a, const char *passage,
+                                     sw_passage_features_t ***out, size_t *n) {
+  *out = NULL;
+  *n = 0;
+  if (!passage) return sw_fail(ctx, SW_ESOFTWARE, "%s: no passage id to look up", a->path);
+  return collect_passages(ctx, a, ST_GET_BY_PASSAGE, 0, NULL, passage, out, n);
 }
 
 void sw_archive_free_passages(sw_passage_features_t **p, size_t n) {
@@ -1187,7 +1428,7 @@ sw_status_t sw_archive_count(sw_ctx_t *ctx, sw_archive_t *a, const char *table, 
     return sw_fail(ctx, SW_EUSAGE,
                    "%s: no table '%s' in the archive (tables: files, periods, passages, "
                    "sensor_features, faulty_sensors, profiles, rejections, baselines, baseline_periods, "
-                   "calibrations, assessments, schema_migrations, meta)",
+                   "calibrations, assessments, schema_migrations, meta, reports, axles, aux_features)",
                    a->path, table ? table : "(null)");
   char sql[96];
   snprintf(sql, sizeof sql, "SELECT count(*) FROM \"%s\"", count_tables[k]);

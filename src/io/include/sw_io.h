@@ -286,7 +286,7 @@ void sw_hdf5_reader_destroy(sw_hdf5_reader_t *h);
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 2
+#define SW_ARCHIVE_SCHEMA_VERSION 3
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
@@ -301,8 +301,10 @@ int sw_archive_schema_version(const sw_archive_t *a);
 sw_status_t sw_archive_find_hash(sw_ctx_t *ctx, sw_archive_t *a, const char *sha256_hex, bool *known,
                                  char *passage, size_t n);
 
-/* Stores one passage — features, faulty sensors, reference profiles, its period,
- * the source path and content hash — in one transaction: all or nothing. A passage
+/* Stores one passage — features, faulty sensors, reference profiles, its axles
+ * (position, bogie, vehicle, measured load), its auxiliary channels, its period,
+ * the source path and content hash — in one transaction: all or nothing. An
+ * auxiliary channel must be of another kind than strain. A passage
  * (bridge, span, passage id) already archived from other content is SW_EDATA. */
 sw_status_t sw_archive_put_passage(sw_ctx_t *ctx, sw_archive_t *a, const sw_passage_features_t *f,
                                    const char *source_path, const char *sha256_hex);
@@ -330,6 +332,11 @@ sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned
 sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
                                     sw_passage_features_t ***out, size_t *n);
 void sw_archive_free_passages(sw_passage_features_t **p, size_t n);
+/* The passages whose id is passage, of every bridge and span (a passage recorded on
+ * several spans has a row for each), in the order of sw_archive_get_passages; *n 0
+ * when there is none. Freed with sw_archive_free_passages. */
+sw_status_t sw_archive_find_passages(sw_ctx_t *ctx, sw_archive_t *a, const char *passage,
+                                     sw_passage_features_t ***out, size_t *n);
 
 /* A monitoring period present in the archive. */
 typedef struct sw_period_info {
