@@ -79,6 +79,21 @@ static void test_version_1(void) {
   sw_stored_assessment_free(&s);
 }
 
+/* Version 2 (the "schema" key; the unmatched passages counting the measured trains
+ * too): read as such. */
+static void test_version_2(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  const char *v2 = "{\"schema\":2,\"span\":1,\"baseline\":\"2026-09\",\"passages\":12,\"passages_used\":9,"
+                   "\"passages_unmatched\":3,\"passages_rejected\":0,\"f1_hz\":8.01,\"d_max_mm\":0.4,"
+                   "\"code_checks\":[],\"damage\":[],\"condition\":\"good\",\"condition_reasons\":\"\"}";
+  CHECK(sw_assessment_from_json(&ctx, v2, "v2", &s) == SW_OK);
+  CHECK(s.schema == 2 && s.span == 1 && s.has_condition && s.condition == SW_CONDITION_GOOD);
+  CHECK_ABS(s.f1_hz, 8.01, 0);
+  sw_stored_assessment_free(&s);
+}
+
 /* A span assessment made by hand, written by the codec and read back. */
 static void test_round_trip(void) {
   sw_span_assessment_t *a = calloc(1, sizeof *a);
@@ -86,7 +101,8 @@ static void test_round_trip(void) {
   if (!a) return;
   a->span = 3;
   a->n_passages = 31;
-  a->n_used = 29;
+  a->n_used = 26;
+  a->n_left_out = 2;
   a->n_base = 30;
   a->have_frequency = true;
   a->freq.f1_hz = 7.25;
@@ -128,6 +144,18 @@ static void test_round_trip(void) {
   CHECK(j != NULL);
   CHECK(json_integer_value(json_object_get(j, "schema")) == SW_ASSESSMENT_SCHEMA);
   CHECK(json_integer_value(json_object_get(j, "passages_rejected")) == 2);
+  /* 31 = 26 used + 3 unmatched + 2 left out (measured trains of no baseline layout) */
+  CHECK(json_integer_value(json_object_get(j, "passages_used")) == 26);
+  CHECK(json_integer_value(json_object_get(j, "passages_unmatched")) == 3);
+  CHECK(json_integer_value(json_object_get(j, "passages_left_out")) == 2);
+  const char *why = json_string_value(json_object_get(j, "passages_left_out_reason"));
+  CHECK(why != NULL);
+  if (why) CHECK_CONTAINS(why, "within 0.30 m");
+  a->n_left_out = 0;
+  json_t *j0 = sw_assessment_to_json(a, "2026-10", NULL, 2);
+  CHECK(j0 && json_is_null(json_object_get(j0, "passages_left_out_reason")));
+  CHECK(j0 && json_integer_value(json_object_get(j0, "passages_left_out")) == 0);
+  json_decref(j0);
   char *text = j ? json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(15)) : NULL;
   json_decref(j);
   sw_ctx_t ctx;
@@ -174,6 +202,7 @@ static void test_refused(void) {
 
 int main(void) {
   test_version_1();
+  test_version_2();
   test_round_trip();
   test_refused();
   return check_summary();

@@ -184,7 +184,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   double *buf = sw_calloc(ctx, 4 * (ns + 1), sizeof *buf);
   const sw_passage_features_t **mc = sw_calloc(ctx, nc ? nc : 1, sizeof *mc);
   const sw_passage_features_t **mb = sw_calloc(ctx, nb ? nb : 1, sizeof *mb);
-  sw_status_t st = a && match && n_match && work && buf && mc && mb ? SW_OK : SW_ENOMEM;
+  const sw_passage_features_t **cu = sw_calloc(ctx, nc ? nc : 1, sizeof *cu);
+  sw_status_t st = a && match && n_match && work && buf && mc && mb && cu ? SW_OK : SW_ENOMEM;
   if (st != SW_OK) goto done;
   a->span = sp->number;
   a->n_passages = nc;
@@ -197,8 +198,16 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   sw_match_options_default(&mo);
   size_t nmb = 0;
   a->n_used = sw_match_passages(base, nb, cur, nc, &mo, match, n_match);
-  for (size_t i = 0, k = 0; i < nc; i++)
+  /* the current passages used: every one of a library train; one of a measured
+   * train only with baseline passages of its layout (the rest is left out) */
+  size_t ncu = 0;
+  for (size_t i = 0, k = 0; i < nc; i++) {
     if (n_match[i]) mc[k++] = cur[i];
+    if (n_match[i] || !sw_match_is_unknown(cur[i]))
+      cu[ncu++] = cur[i];
+    else
+      a->n_left_out++;
+  }
   for (size_t j = 0; j < nb; j++) {
     bool any = false;
     for (size_t i = 0; i < nc && !any; i++)
@@ -209,16 +218,16 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   /* frequency */
   sw_ctx_t fctx;
   sw_ctx_init(&fctx);
-  a->have_frequency = sw_frequency_summary(&fctx, base, nb, cur, nc, F1_Z, &a->freq) == SW_OK;
+  a->have_frequency = sw_frequency_summary(&fctx, base, nb, cu, ncu, F1_Z, &a->freq) == SW_OK;
   double f1 = a->have_frequency ? a->freq.f1_hz : NAN;
 
   /* deflection from strain: the median over the period's passages of their largest */
   double *x = buf, *z = buf + ns + 1, *g = buf + 2 * (ns + 1), *e = buf + 3 * (ns + 1);
   size_t nd = 0;
-  for (size_t i = 0; i < nc; i++) {
-    if (cur[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
+  for (size_t i = 0; i < ncu; i++) {
+    if (cu[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
     /* from the strain history at ingest; archives before schema 2: at the reference positions */
-    double d = isfinite(cur[i]->d_max_m) ? cur[i]->d_max_m : passage_dmax(sp, cur[i], x, z, g, e);
+    double d = isfinite(cu[i]->d_max_m) ? cu[i]->d_max_m : passage_dmax(sp, cu[i], x, z, g, e);
     if (isfinite(d)) work[nd++] = d;
   }
   a->d_max_m = nd ? sw_median_sort(work, nd) : NAN;
@@ -235,7 +244,7 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     if (!a->located) sw_log(ctx, SW_LOG_WARN, "span %u: degradation not located: %s", sp->number, lctx.msg);
   }
   a->beta_from_weak = !a->have_frequency || a->freq.from_weak;
-  if (a->located && a->location.n_flagged) st = index_findings(ctx, sp, cal, base, nb, cur, nc, work, a);
+  if (a->located && a->location.n_flagged) st = index_findings(ctx, sp, cal, base, nb, cu, ncu, work, a);
 
   /* condition: from the degrees where the calibration gave them */
   sw_condition_rules_t def;
@@ -254,6 +263,7 @@ done:
   free(buf);
   free(mc);
   free(mb);
+  free(cu);
   if (st == SW_OK)
     *out = a;
   else

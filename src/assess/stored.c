@@ -36,7 +36,19 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   }
   json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
   json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
-  json_object_set_new(js, "passages_unmatched", json_integer((json_int_t)(a->n_passages - a->n_used)));
+  json_object_set_new(js, "passages_unmatched",
+                      json_integer((json_int_t)(a->n_passages - a->n_used - a->n_left_out)));
+  json_object_set_new(js, "passages_left_out", json_integer((json_int_t)a->n_left_out));
+  char why[256] = "";
+  if (a->n_left_out) {
+    sw_match_options_t mo;
+    sw_match_options_default(&mo);
+    snprintf(why, sizeof why,
+             "train in no library (its layout measured) without %zu baseline passages of the same layout "
+             "(axle count, every spacing within %.2f m) within %.0f %% of its speed",
+             mo.min_base, mo.layout_tol_m, 100 * mo.speed_band);
+  }
+  json_object_set_new(js, "passages_left_out_reason", why[0] ? json_string(why) : json_null());
   json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
   json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
   json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
@@ -177,7 +189,7 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
     return sw_fail(ctx, SW_EDATA, "the stored assessment of %s is not readable", what);
   }
   /* version 1 (strainwatch 0.1) has no "schema" key; the keys read here are the
-   * same in versions 1 and 2 */
+   * same in versions 1 to 3 */
   const json_t *sv = json_object_get(j, "schema");
   json_int_t schema = sv ? (json_is_integer(sv) ? json_integer_value(sv) : -1) : 1;
   if (schema < 1 || schema > SW_ASSESSMENT_SCHEMA) {

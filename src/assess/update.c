@@ -80,7 +80,8 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
   size_t n = 0;
   for (size_t i = 0; st == SW_OK && i < nb; i++) {
     const sw_passage_features_t *p = base[i];
-    if (p->span != span || !p->train[0]) continue;
+    /* a train in no library (measured) has no nominal load to set the model's strain */
+    if (p->span != span || !p->train[0] || sw_match_is_unknown(p)) continue;
     const sw_train_model_t *t = cached_train(&tc, cfg, lib, p->train);
     if (!t) continue;
     for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++)

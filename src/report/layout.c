@@ -512,12 +512,29 @@ static void table_passages(lay_t *L) {
   static const char *const keys[] = {"passages", "passages_used", "passages_unmatched", "passages_rejected"};
   const sw_template_label_t labels[] = {SW_LABEL_ps_total, SW_LABEL_ps_used, SW_LABEL_ps_unmatched,
                                         SW_LABEL_ps_rejected};
-  char *rows[8];
+  char *rows[10];
   for (size_t i = 0; i < 4; i++) {
     rows[2 * i] = lab(L, labels[i]);
     rows[2 * i + 1] = num(L->vars, keys[i], 0);
   }
-  table(L, col, 2, head, rows, 4);
+  /* the passages of measured trains left out, when there are (archives before
+   * schema 3 have none) */
+  const json_t *lo = json_object_get(L->vars, "passages_left_out");
+  size_t nrows = 4;
+  if (json_is_integer(lo) && json_integer_value(lo) > 0) {
+    rows[8] = lab(L, SW_LABEL_ps_left_out);
+    rows[9] = num(L->vars, "passages_left_out", 0);
+    nrows = 5;
+  }
+  table(L, col, 2, head, rows, nrows);
+  const char *low = json_string_value(json_object_get(L->vars, "passages_left_out_reason"));
+  if (nrows == 5 && low) {
+    char *ew = esc(low);
+    char *s = g_strdup_printf("<span foreground=\"#666666\">%s</span>", ew);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(ew);
+    g_free(s);
+  }
   /* each rejected record with its reason (cut to a paragraph's length) */
   size_t k;
   const json_t *r;

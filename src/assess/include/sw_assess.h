@@ -123,20 +123,39 @@ size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, dou
 
 /* ---- matching passages with "similar external excitations" (paper §3.2) ---- */
 
+/* Two measured layouts (trains SW_TRAIN_UNKNOWN) are the same when they have as many
+ * axles and every spacing between neighbouring axles agrees within this (m): about
+ * a tenth of a 2.5-3 m bogie wheelbase and a quarter of the 1.2 m under which two
+ * axles count as one (sw_feature_options_t.axle_min_gap_m), the order of the 0.25 m
+ * RMS mismatch accepted for a library train (train_match_m); wagons of another
+ * wheelbase or length differ by more. */
+#define SW_MATCH_LAYOUT_TOL_M 0.3
+
 typedef struct sw_match_options {
-  double speed_band; /* a baseline passage matches when its speed is within this share (0.05) */
-  double load_band;  /* ... and its gross-load index within this share (0.10) */
-  size_t min_base;   /* a current passage with fewer matching baseline passages is unmatched (3) */
+  double speed_band;   /* a baseline passage matches when its speed is within this share (0.05) */
+  double load_band;    /* ... and its gross-load index within this share (0.10) */
+  size_t min_base;     /* a current passage with fewer matching baseline passages is unmatched (3) */
+  double layout_tol_m; /* unknown trains: spacings within this (SW_MATCH_LAYOUT_TOL_M) */
 } sw_match_options_t;
 
 void sw_match_options_default(sw_match_options_t *o);
 
+/* Whether the passage's train is one measured from the strain (SW_TRAIN_UNKNOWN). */
+bool sw_match_is_unknown(const sw_passage_features_t *p);
+/* Whether two passages have the same axle layout: as many axles (at least 2) and
+ * every spacing of neighbouring axles within tol_m. */
+bool sw_match_same_layout(const sw_passage_features_t *a, const sw_passage_features_t *b, double tol_m);
+
 /* For each current passage, which baseline passages saw a similar excitation: the
  * same identified train (a passage whose train was not recognised matches nothing),
- * speed and load index within the bands. match[i * nb + j] is set when current
+ * speed and load index within the bands. A train in no library (SW_TRAIN_UNKNOWN,
+ * its layout measured) matches baseline passages of measured trains of the same
+ * layout (sw_match_same_layout with layout_tol_m) within the speed band, and within
+ * the load band when both have a load index. match[i * nb + j] is set when current
  * passage i matches baseline passage j; n_match[i] counts them, and is 0 when fewer
- * than min_base match (the passage is unmatched: counted, not used). Returns the
- * number of matched current passages. */
+ * than min_base match (the passage is unmatched: counted, not used; a measured one
+ * is left out of the whole assessment, see sw_span_assessment_t.n_left_out).
+ * Returns the number of matched current passages. */
 size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb,
                          const sw_passage_features_t *const *cur, size_t nc, const sw_match_options_t *o,
                          bool *match, size_t *n_match);
@@ -375,6 +394,9 @@ typedef struct sw_damage_finding {
 typedef struct sw_span_assessment {
   unsigned span;
   size_t n_passages, n_used, n_base; /* current, current matched, baseline */
+  size_t n_left_out; /* current passages of trains in no library (measured layouts) without at least
+                        min_base baseline passages of their layout: left out of every part (frequency,
+                        deflection, location), counted apart from the unmatched */
   bool have_frequency;
   sw_frequency_summary_t freq;
   double d_max_m; /* median over the passages of the largest mid-span deflection; NAN if none */
@@ -402,10 +424,13 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
 /* ---- the stored assessment: its JSON, written and read here only ---- */
 
 /* The version written into every stored assessment as "schema". 1 is the JSON of
- * strainwatch 0.1, which had no "schema" key; 2 added the key. A change of a key's
- * meaning or a removed key is a new version, and sw_assessment_from_json keeps
+ * strainwatch 0.1, which had no "schema" key; 2 added the key; 3 left out the
+ * passages of measured trains without baseline passages of their layout
+ * ("passages_left_out", "passages_left_out_reason"), which "passages_unmatched" no
+ * longer counts and the frequency and deflection no longer include. A change of a
+ * key's meaning or a removed key is a new version, and sw_assessment_from_json keeps
  * reading every older one (docs/architecture.md lists them). */
-#define SW_ASSESSMENT_SCHEMA 2
+#define SW_ASSESSMENT_SCHEMA 3
 
 /* The span's assessment as the JSON object stored in the archive and written as
  * assessment.json (README, "assess"): a against baseline, with the calibration's

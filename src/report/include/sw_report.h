@@ -177,7 +177,8 @@ typedef struct sw_template_item {
   X(ps_total, "in the period")                                                                               \
   X(ps_used, "used")                                                                                         \
   X(ps_unmatched, "unmatched to the baseline")                                                               \
-  X(ps_rejected, "rejected")
+  X(ps_rejected, "rejected")                                                                                 \
+  X(ps_left_out, "left out: train in no library, no baseline passage of its layout")
 // clang-format on
 
 typedef enum sw_template_label {
