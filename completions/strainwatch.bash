@@ -3,7 +3,7 @@
 # bash-completion's _filedir when it is loaded and plain compgen otherwise.
 # The option lists follow 'strainwatch COMMAND --help' (tests/cli/man_help.sh checks).
 
-_strainwatch_commands="demo modes simulate ingest calibrate assess report run index config"
+_strainwatch_commands="demo modes simulate ingest calibrate assess report run index trains config"
 _strainwatch_globals="-q --quiet -v --verbose --progress= -h --help --version"
 
 # the options of command $1
@@ -22,6 +22,7 @@ _strainwatch_options() {
         "--template --lang --page-dpi --no-index" ;;
     run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs" ;;
     index) echo "-l --line -a --archive -o --output" ;;
+    trains) echo "-a --archive --passage --name --span -o --output" ;;
     config) echo "-c --config" ;;
   esac
   echo "-h --help"
@@ -73,6 +74,7 @@ _strainwatch() {
       case $w in
         -l | --line) line=1 ;;
         show) [ "$cmd" = config ] && sub=show ;;
+        learn) [ "$cmd" = trains ] && sub=learn ;;
       esac
     fi
   done
@@ -105,7 +107,7 @@ _strainwatch() {
       esac
       return 0 ;;
     -o | --output)
-      if [ "$cmd" = assess ]; then _strainwatch_files "$cur"; else _strainwatch_dirs "$cur"; fi
+      if [ "$cmd" = assess ] || [ "$cmd" = trains ]; then _strainwatch_files "$cur"; else _strainwatch_dirs "$cur"; fi
       return 0 ;;
     --inbox) _strainwatch_dirs "$cur"; return 0 ;;
     --load) values="empty partial normal full" ;;
@@ -114,7 +116,7 @@ _strainwatch() {
     --lang) values="en zh-CN" ;;
     --train) values="CRH2 CRH380A HSLM-A1 HSLM-A2 HSLM-A3 HSLM-A4 HSLM-A5 HSLM-A6 HSLM-A7 HSLM-A8 HSLM-A9 HSLM-A10" ;;
     --period | --passages | --seed | --speed | --damage | --noise | --drift | --offset | --jobs | \
-      --baseline | --span | --dpi | --render-threads | --page-dpi | --shard)
+      --baseline | --span | --dpi | --render-threads | --page-dpi | --shard | --passage | --name)
       return 0 ;; # a number, a period id or a SPEC: nothing to offer
   esac
   if [ -n "$values" ]; then
@@ -124,6 +126,8 @@ _strainwatch() {
 
   if [ "$cmd" = config ] && [ -z "$sub" ] && [[ $cur != -* ]]; then
     COMPREPLY=($(compgen -W "show" -- "$cur"))
+  elif [ "$cmd" = trains ] && [ -z "$sub" ] && [[ $cur != -* ]]; then
+    COMPREPLY=($(compgen -W "learn" -- "$cur"))
   elif [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$(_strainwatch_options "$cmd")" -- "$cur"))
   elif [ "$cmd" = ingest ]; then

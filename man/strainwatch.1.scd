@@ -389,6 +389,39 @@ with --dependency=afterok on the array). Prints the paths written.
 *-o*, *--output* _DIR_
 	The reports folder. Required.
 
+## trains learn
+
+*strainwatch trains learn* *-a* _ARCHIVE_ *--passage* _ID_ *--name* _NAME_ [*--span* _N_] [*-o* _FILE_]
+
+Writes a custom train for the configuration's *trains:* list (YAML) from a passage
+whose train was in no library (train *unknown*, its axles, vehicles and static axle
+loads measured at ingest): one car per measured vehicle, its axle positions from
+the car front (m, to the millimetre) and measured axle loads (N), and a *source*
+naming the passage, bridge, span, speed and date. Each car ends halfway across the
+gap to the next vehicle's axles; the outer ends of the train lie as far beyond its
+outer axles as the half gap next to them (2.5 m for a single vehicle), so the cars
+give back the measured spacings. Append the output to a configuration without
+*trains:*, or copy its list item under the existing one. Exit 65: no such passage
+(on the span asked), a passage of a known train (named in the message), or a
+passage whose axle loads were not all measured; 64: a bad name.
+
+*-a*, *--archive* _ARCHIVE_
+	The archive. Required.
+
+*--passage* _ID_
+	The passage id (as in the archive's *passages.passage*). Required.
+
+*--name* _NAME_
+	The train's name: letters, digits, underscores, hyphens and dots (a letter or
+	digit first), at most 32 characters, not *unknown*. Required.
+
+*--span* _N_
+	The passage's span, when it was recorded on several.
+
+*-o*, *--output* _FILE_
+	Write the YAML to this file (atomically) and print its path, instead of
+	writing it to standard output.
+
 ## config show
 
 *strainwatch config show* [*-c* _CONFIG_]
@@ -442,7 +475,8 @@ the archive's tables are described in /usr/share/doc/strainwatch/README.md.
 
 *65*
 	Bad input data (a record that cannot be read; *assess*, *calibrate*: no
-	passages of the period, no baseline calibrated).
+	passages of the period, no baseline calibrated; *trains learn*: no such
+	passage, a passage of a known train, axle loads not measured).
 
 *66*
 	Input missing or unreadable (e.g. an archive that does not exist).

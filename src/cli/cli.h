@@ -62,5 +62,6 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_index(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_trains(cli_globals_t *g, int argc, char **argv);
 
 #endif

@@ -38,6 +38,9 @@ static const cli_command_t commands[] = {
      "the nightly job: ingest what is new, calibrate, assess, report", cli_cmd_run, NULL},
     {"index", "--line LINE -a ARCHIVE_DIR -o DIR",
      "the overviews of a line run in shards (every bridge's and the line's)", cli_cmd_index, NULL},
+    {"trains", "learn -a ARCHIVE --passage ID --name NAME [--span N] [-o FILE]",
+     "a custom train (YAML for the configuration) from a passage of a train in no library, as measured",
+     cli_cmd_trains, NULL},
     {"config", "show [-c CONFIG]", "print the effective configuration as YAML", cli_cmd_config, NULL},
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])

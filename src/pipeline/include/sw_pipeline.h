@@ -38,6 +38,45 @@ sw_status_t sw_pipeline_load_config(sw_ctx_t *ctx, const char *path, sw_config_t
  * bytes on a rerun), otherwise now; "2026-11-30 06:00 UTC". SW_EUSAGE if malformed. */
 sw_status_t sw_pipeline_generated_time(sw_ctx_t *ctx, char *buf, size_t n);
 
+/* ---- trains learn: a custom train from a passage measured at ingest ---- */
+
+/* The longest train name of a configuration (config/validate.c's rule). */
+#define SW_TRAINS_LEARN_MAX_NAME 32
+/* A train of one measured vehicle has no gap to a neighbour that would say where its
+ * ends are: they are put this far beyond its outer axles (m), about the distance from
+ * the coupler to the first axle of the library's passenger cars (2.5-3.2 m). */
+#define SW_TRAINS_LEARN_END_M 2.5
+
+typedef struct sw_trains_learn_options {
+  const char *archive; /* required; must exist */
+  const char *passage; /* the passage id, required */
+  unsigned span;       /* the passage's span when it was recorded on several (0: its only one) */
+  const char *name;    /* the new train's name, required (letters, digits, '_', '-', '.') */
+  const char *output;  /* the YAML written there atomically, its path printed on out; NULL: on out */
+  FILE *out;
+} sw_trains_learn_options_t;
+
+void sw_trains_learn_options_init(sw_trains_learn_options_t *o);
+
+/* The YAML of a configuration's trains: list with one train, name, made from the
+ * measured layout of passage f (README, "trains learn"): one car per measured
+ * vehicle, axle positions from the car front rounded to millimetres, its measured
+ * static axle loads (N); each car ends halfway across the gap to the next vehicle's
+ * axles, the outer ends of the train as far beyond the outer axles as the half gap
+ * next to them (SW_TRAINS_LEARN_END_M for one vehicle), so the cars' lengths and
+ * positions give back the measured axle spacings. The source says where the train
+ * was measured. *yaml malloc'd, the caller frees. SW_EUSAGE: a bad name; SW_EDATA:
+ * f is of a known train (named in the message), not identified, without a measured
+ * layout, or with an axle load not measured. */
+sw_status_t sw_trains_learn_yaml(sw_ctx_t *ctx, const sw_passage_features_t *f, const char *name,
+                                 char **yaml);
+
+/* Finds the passage in the archive and writes its train's YAML (sw_trains_learn_yaml).
+ * SW_ENOINPUT: no archive; SW_EDATA: no such passage (on the span asked), and the
+ * errors of sw_trains_learn_yaml; SW_EUSAGE: a bad name, or the passage is on
+ * several spans and no span was given; SW_ECANTCREAT, SW_EIO: the output. */
+sw_status_t sw_pipeline_trains_learn(sw_ctx_t *ctx, const sw_trains_learn_options_t *o);
+
 /* ---- simulate: a period of passages written as record files ---- */
 
 typedef struct sw_simulate_options {
