@@ -72,6 +72,26 @@ sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double
   return SW_OK;
 }
 
+int sw_time_zone_parse(const char *s, int *zone_s) {
+  if (strcmp(s, "UTC") == 0 || strcmp(s, "Z") == 0) {
+    *zone_s = 0;
+    return 0;
+  }
+  if (s[0] != '+' && s[0] != '-') return -1;
+  const char *p = s + 1;
+  int dig[4], n = 0;
+  for (; *p && n < 4; p++) {
+    if (*p == ':' && n == 2 && p[1]) continue;
+    if ((unsigned)(*p - '0') >= 10) return -1;
+    dig[n++] = *p - '0';
+  }
+  if (*p || (n != 2 && n != 4)) return -1;
+  int h = dig[0] * 10 + dig[1], m = n == 4 ? dig[2] * 10 + dig[3] : 0;
+  if (h > 18 || m > 59 || (h == 18 && m > 0)) return -1;
+  *zone_s = (s[0] == '-' ? -1 : 1) * (h * 3600 + m * 60);
+  return 0;
+}
+
 /* Whether id has digits wherever the pattern has '9' and the pattern's other
  * characters elsewhere: sscanf alone would take " 5" and "+5" for numbers, and a
  * period id names a folder of the reports. */

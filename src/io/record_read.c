@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "io-private.h"
 #include "sw_io.h"
 
 void sw_dialect_default(sw_dialect_t *d) {
@@ -213,38 +214,97 @@ static double unit_factor(sw_unit_t u) {
   }
 }
 
-static int unit_parse(const char *s, sw_unit_t *u) {
-  static const struct {
-    const char *name;
-    sw_unit_t u;
-  } t[] = {
-      {"microstrain", SW_UNIT_MICROSTRAIN}, {"ue", SW_UNIT_MICROSTRAIN},   {"µε", SW_UNIT_MICROSTRAIN},
-      {"με", SW_UNIT_MICROSTRAIN},          {"um/m", SW_UNIT_MICROSTRAIN}, {"µm/m", SW_UNIT_MICROSTRAIN},
-      {"strain", SW_UNIT_STRAIN},           {"m/m", SW_UNIT_STRAIN},       {"nanostrain", SW_UNIT_NANOSTRAIN},
-      {"ne", SW_UNIT_NANOSTRAIN},           {"nε", SW_UNIT_NANOSTRAIN},    {"nm/m", SW_UNIT_NANOSTRAIN}};
-  for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
-    if (strcmp(s, t[i].name) == 0) {
-      *u = t[i].u;
+/* Standard acceleration of gravity, m/s² (3rd CGPM, 1901). */
+#define STANDARD_GRAVITY_MPS2 9.80665
+
+/* The units a column name may carry, by the kind of channel they fit, and the
+ * factor to the record's unit of that kind (microstrain, mm, °C, m/s²). µ is
+ * accepted as the micro sign U+00B5 and as the Greek mu U+03BC. */
+static const struct name_unit {
+  const char *name;
+  sw_channel_kind_t kind;
+  double factor;
+} name_units[] = {
+    {"microstrain", SW_KIND_STRAIN, 1}, {"ue", SW_KIND_STRAIN, 1},
+    {"µε", SW_KIND_STRAIN, 1},          {"με", SW_KIND_STRAIN, 1},
+    {"um/m", SW_KIND_STRAIN, 1},        {"µm/m", SW_KIND_STRAIN, 1},
+    {"μm/m", SW_KIND_STRAIN, 1},        {"strain", SW_KIND_STRAIN, 1e6},
+    {"m/m", SW_KIND_STRAIN, 1e6},       {"nanostrain", SW_KIND_STRAIN, 1e-3},
+    {"ne", SW_KIND_STRAIN, 1e-3},       {"nε", SW_KIND_STRAIN, 1e-3},
+    {"nm/m", SW_KIND_STRAIN, 1e-3},     {"mm", SW_KIND_DISPLACEMENT, 1},
+    {"m", SW_KIND_DISPLACEMENT, 1e3},   {"um", SW_KIND_DISPLACEMENT, 1e-3},
+    {"µm", SW_KIND_DISPLACEMENT, 1e-3}, {"μm", SW_KIND_DISPLACEMENT, 1e-3},
+    {"°C", SW_KIND_TEMPERATURE, 1},     {"℃", SW_KIND_TEMPERATURE, 1},
+    {"degC", SW_KIND_TEMPERATURE, 1},   {"C", SW_KIND_TEMPERATURE, 1},
+    {"m/s2", SW_KIND_ACCELERATION, 1},  {"m/s²", SW_KIND_ACCELERATION, 1},
+    {"m/s^2", SW_KIND_ACCELERATION, 1}, {"g", SW_KIND_ACCELERATION, STANDARD_GRAVITY_MPS2},
+};
+
+/* What a message says a channel of kind k may carry. */
+static const char *units_expected(sw_channel_kind_t k) {
+  switch (k) {
+  case SW_KIND_DISPLACEMENT: return "mm, m, µm or um";
+  case SW_KIND_TEMPERATURE: return "°C, degC or C";
+  case SW_KIND_ACCELERATION: return "m/s2, m/s² or g";
+  default: return "m/m, strain, µm/m, um/m, ue, µε, microstrain, nm/m, ne or nanostrain";
+  }
+}
+
+/* The unit s of a column name: its kind and factor; -1 when it is no unit. */
+static int name_unit_find(const char *s, sw_channel_kind_t *kind, double *factor) {
+  for (size_t i = 0; i < sizeof name_units / sizeof name_units[0]; i++)
+    if (strcmp(s, name_units[i].name) == 0) {
+      *kind = name_units[i].kind;
+      *factor = name_units[i].factor;
       return 0;
     }
   return -1;
 }
 
-/* Splits one line [b, e) at the delimiter into at most cap fields. */
+static const char *skip_blanks(const char *p, const char *e) {
+  while (p < e && (*p == ' ' || *p == '\t'))
+    p++;
+  return p;
+}
+
+/* The field that starts at p of a line ending at e: its end, and in *next where the
+ * following field starts; returns whether it is the line's last field. Delimiter
+ * ' ' stands for runs of blanks and tabs (fields start at a non-blank). */
+static inline bool field_at(const char *p, const char *e, char delim, const char **end, const char **next) {
+  if (delim == ' ') {
+    const char *q = p;
+    while (q < e && *q != ' ' && *q != '\t')
+      q++;
+    *end = q;
+    *next = skip_blanks(q, e);
+    return *next == e;
+  }
+  const char *q = memchr(p, delim, (size_t)(e - p));
+  if (!q) q = e;
+  *end = q;
+  *next = q + 1;
+  return q == e;
+}
+
+/* Splits one line [b, e) at the delimiter into at most cap fields; returns their
+ * number. With delimiter ' ', blanks at either end of the line are not fields. */
 static size_t split(const char *b, const char *e, char delim, const char **fb, const char **fe, size_t cap) {
   size_t n = 0;
   const char *p = b;
+  if (delim == ' ') {
+    p = skip_blanks(p, e);
+    if (p == e) return 0;
+  }
   for (;;) {
-    const char *q = p;
-    while (q < e && *q != delim)
-      q++;
+    const char *q, *next;
+    bool last = field_at(p, e, delim, &q, &next);
     if (n < cap) {
       fb[n] = p;
       fe[n] = q;
     }
     n++;
-    if (q >= e) break;
-    p = q + 1;
+    if (last) break;
+    p = next;
   }
   return n;
 }
@@ -352,21 +412,39 @@ typedef struct text_line {
   int nl;
 } text_line_t;
 
-/* The column line resolved: which field is the time (time_idx, role -1), which
- * are channels (role = channel index, scale = factor to microstrain, ids). */
+/* What a field of the data lines is: a channel (role >= 0, its index), the numeric
+ * time column, the j-th part of the time stamp (ROLE_STAMP - j) or skipped. */
+#define ROLE_TIME (-1)
+#define ROLE_IGNORE (-2)
+#define ROLE_STAMP (-3)
+
+/* The column line resolved: which field is the time (time_idx, role ROLE_TIME) or
+ * the stamp's parts (stamp_idx), which are channels (role = channel index, scale =
+ * factor to the record's unit of its kind, ids, kinds) and which are skipped. */
 typedef struct colmap {
   size_t line; /* the column line's number */
   size_t ncol, nch, time_idx;
+  size_t n_stamp, stamp_idx[SW_DIALECT_MAX_TIME_COLUMNS];
   int *role;
   double *scale;
   char (*ids)[SW_ID_MAX];
+  sw_channel_kind_t *kinds;
 } colmap_t;
 
 static void colmap_free(colmap_t *cm) {
   free(cm->ids);
   free(cm->role);
   free(cm->scale);
+  free(cm->kinds);
 }
+
+/* The time stamps of the data lines: seconds after the first stamp's whole second
+ * (rel_s, one a row), that second and the finest resolution seen. */
+typedef struct stamps {
+  double *rel_s;
+  long long first_s;
+  unsigned digits;
+} stamps_t;
 
 static int cursor_next(cursor_t *cur, text_line_t *ln) {
   if (!next_line(&cur->p, cur->end, &ln->b, &ln->e, &cur->nl)) return 0;
@@ -440,60 +518,116 @@ static void read_sidecar(kvs_t *kv, const sw_dialect_t *d, const char *sidecar, 
   }
 }
 
-/* "name [unit]": cuts the unit off name into unit (left empty without one). */
+/* "name [unit]" or "name (unit)": cuts the unit off name into unit (left empty
+ * without one). */
 static void split_name_unit(char *name, char *unit, size_t unit_size) {
-  char *lb = strrchr(name, '[');
-  char *rb = lb ? strchr(lb, ']') : NULL;
-  if (!lb || !rb || rb[1] != '\0') return;
-  *rb = '\0';
+  size_t n = strlen(name);
+  if (n < 2 || (name[n - 1] != ']' && name[n - 1] != ')')) return;
+  char open = name[n - 1] == ']' ? '[' : '(';
+  char *lb = strrchr(name, open);
+  if (!lb) return;
+  name[n - 1] = '\0';
   snprintf(unit, unit_size, "%s", lb + 1);
   *lb = '\0';
   const char *nb = name, *ne = name + strlen(name);
   trim(&nb, &ne);
   memmove(name, nb, (size_t)(ne - nb));
   name[ne - nb] = '\0';
+  const char *ub = unit, *ue = unit + strlen(unit);
+  trim(&ub, &ue);
+  memmove(unit, ub, (size_t)(ue - ub));
+  unit[ue - ub] = '\0';
 }
 
-/* The sensor a column name stands for: the name itself, or through the dialect's
- * column map (NULL when the map does not have it). */
-static const char *column_sensor(const sw_dialect_t *d, const char *name) {
-  if (!d->columns) return name;
-  const char *sensor = NULL;
-  for (size_t k = 0; k < d->n_columns; k++)
-    if (strcmp(d->columns[k].column, name) == 0) sensor = d->columns[k].sensor;
-  return sensor;
+/* The dialect's column-map entry of a column, by its name as written (full) or
+ * with the unit cut off (name); NULL when the map does not have it. */
+static const sw_column_map_t *column_entry(const sw_dialect_t *d, const char *full, const char *name) {
+  const sw_column_map_t *found = NULL;
+  for (size_t k = 0; k < d->n_columns && !found; k++)
+    if (strcmp(d->columns[k].column, full) == 0) found = &d->columns[k];
+  for (size_t k = 0; k < d->n_columns && !found; k++)
+    if (strcmp(d->columns[k].column, name) == 0) found = &d->columns[k];
+  return found;
 }
 
-/* Column c, the field [fb, fe) of the column line col: the time column or the
- * next channel. */
+/* Whether column name (as written: full) is a part of the time stamp: its index
+ * in the dialect's time_columns, else -1. */
+static int stamp_part(const sw_dialect_t *d, const char *full, const char *name) {
+  for (size_t j = 0; j < d->n_time_columns; j++)
+    if (strcmp(d->time_columns[j], full) == 0 || strcmp(d->time_columns[j], name) == 0) return (int)j;
+  return -1;
+}
+
+/* The factor from a column's unit (empty: none in its name) to the record's unit of
+ * its kind. */
+static sw_status_t channel_scale(const parser_t *ps, const text_line_t *col, size_t colpos, const char *full,
+                                 const char *unit, sw_channel_kind_t kind, double *scale) {
+  const sw_dialect_t *d = ps->d;
+  if (!unit[0]) {
+    *scale = kind == SW_KIND_STRAIN ? unit_factor(d->unit) : 1.0;
+    return SW_OK;
+  }
+  sw_channel_kind_t uk;
+  if (name_unit_find(unit, &uk, scale) != 0)
+    return perr(ps, col->no, colpos, "column '%s': unknown unit '%s', expected for a %s channel %s", full,
+                unit, sw_channel_kind_name(kind), units_expected(kind));
+  if (uk != kind)
+    return perr(ps, col->no, colpos, "column '%s': '%s' is a unit of %s, expected for a %s channel %s", full,
+                unit, sw_channel_kind_name(uk), sw_channel_kind_name(kind), units_expected(kind));
+  return SW_OK;
+}
+
+/* Column c, the field [fb, fe) of the column line col: the time column, a part of
+ * the time stamp, a column skipped or the next channel. */
 static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const char *fb, const char *fe,
                               const text_line_t *col) {
   const sw_dialect_t *d = ps->d;
-  char name[256], unit[64] = "";
-  copy_field(name, sizeof name, fb, fe);
+  char full[256], name[256], unit[64] = "";
+  copy_field(full, sizeof full, fb, fe);
+  memcpy(name, full, sizeof name);
   if (d->unit_in_names) split_name_unit(name, unit, sizeof unit);
   size_t colpos = (size_t)(fb - col->b) + 1;
   if (!name[0]) return perr(ps, col->no, colpos, "column %zu has no name, expected a sensor id", c + 1);
   if (d->time_column[0] && strcmp(name, d->time_column) == 0) {
     if (cm->time_idx != (size_t)-1) return perr(ps, col->no, colpos, "time column '%s' appears twice", name);
     cm->time_idx = c;
-    cm->role[c] = -1;
+    cm->role[c] = ROLE_TIME;
     return SW_OK;
   }
-  const char *sensor = column_sensor(d, name);
-  if (!sensor)
-    return perr(ps, col->no, colpos, "unknown column '%s': not in dialect %s's column map", name, d->name);
+  int part = stamp_part(d, full, name);
+  if (part >= 0) {
+    if (cm->stamp_idx[part] != (size_t)-1)
+      return perr(ps, col->no, colpos, "time column '%s' appears twice", full);
+    cm->stamp_idx[part] = c;
+    cm->n_stamp++;
+    cm->role[c] = ROLE_STAMP - part;
+    return SW_OK;
+  }
+  const char *sensor = name;
+  sw_channel_kind_t kind = SW_KIND_STRAIN;
+  if (d->columns) {
+    const sw_column_map_t *m = column_entry(d, full, name);
+    if ((m && m->ignore) || (!m && d->ignore_unknown_columns)) {
+      cm->role[c] = ROLE_IGNORE;
+      return SW_OK;
+    }
+    if (!m)
+      return perr(ps, col->no, colpos,
+                  "unknown column '%s': not in dialect %s's column map, expected one of its columns (or "
+                  "ignore_unknown_columns: true)",
+                  full, d->name);
+    sensor = m->sensor;
+    kind = m->kind;
+  }
   if (strlen(sensor) >= SW_ID_MAX)
     return perr(ps, col->no, colpos, "column name '%.32s...' too long for a sensor id", sensor);
   for (size_t k = 0; k < cm->nch; k++)
     if (strcmp(cm->ids[k], sensor) == 0)
       return perr(ps, col->no, colpos, "sensor '%s' appears twice in the columns", sensor);
-  sw_unit_t u = d->unit;
-  if (unit[0] && unit_parse(unit, &u) != 0)
-    return perr(ps, col->no, colpos,
-                "column '%s': unknown unit [%s], expected microstrain/ue, strain or nanostrain", name, unit);
-  cm->scale[c] = unit_factor(u);
+  sw_status_t st = channel_scale(ps, col, colpos, full, unit, kind, &cm->scale[c]);
+  if (st != SW_OK) return st;
   memcpy(cm->ids[cm->nch], sensor, strlen(sensor) + 1); /* length checked above */
+  cm->kinds[cm->nch] = kind;
   cm->role[c] = (int)cm->nch++;
   return SW_OK;
 }
@@ -504,6 +638,8 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
   const sw_dialect_t *d = ps->d;
   cm->line = col->no;
   cm->time_idx = (size_t)-1;
+  for (size_t j = 0; j < SW_DIALECT_MAX_TIME_COLUMNS; j++)
+    cm->stamp_idx[j] = (size_t)-1;
   size_t ncol = split(col->b, col->e, d->delimiter, NULL, NULL, 0);
   if (ncol > SW_RECORD_MAX_CHANNELS + 1)
     return perr(ps, col->no, 0, "%zu columns, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
@@ -514,31 +650,40 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
   const char **fb = sw_calloc(ps->ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ps->ctx, ncol + 1, sizeof *fe);
   cm->role = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->role);
   cm->scale = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->scale);
-  cm->ids = sw_calloc(ps->ctx, ncol, SW_ID_MAX);
+  cm->ids = sw_calloc(ps->ctx, ncol + 1, SW_ID_MAX);
+  cm->kinds = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->kinds);
   sw_status_t st = SW_OK;
-  if (!fb || !fe || !cm->role || !cm->scale || !cm->ids) st = SW_ENOMEM;
+  if (!fb || !fe || !cm->role || !cm->scale || !cm->ids || !cm->kinds) st = SW_ENOMEM;
   if (st == SW_OK) split(col->b, col->e, d->delimiter, fb, fe, ncol);
   for (size_t c = 0; st == SW_OK && c < ncol; c++)
     st = map_column(ps, cm, c, fb[c], fe[c], col);
   free(fb);
   free(fe);
+  for (size_t j = 0; st == SW_OK && j < d->n_time_columns; j++)
+    if (cm->stamp_idx[j] == (size_t)-1)
+      st = perr(ps, col->no, 0, "no time column '%s', expected the columns %s%s%s%s%s%s%s of dialect %s",
+                d->time_columns[j], d->time_columns[0], d->n_time_columns > 1 ? ", " : "",
+                d->n_time_columns > 1 ? d->time_columns[1] : "", d->n_time_columns > 2 ? ", " : "",
+                d->n_time_columns > 2 ? d->time_columns[2] : "", d->n_time_columns > 3 ? ", " : "",
+                d->n_time_columns > 3 ? d->time_columns[3] : "", d->name);
   if (st == SW_OK && cm->nch == 0)
     st = perr(ps, col->no, 0, "no strain columns, expected at least one sensor column");
   return st;
 }
 
-/* The header fields that bear on the whole file: its unit (unless the column names
- * carry units) and, in the strainwatch dialect, the format version. */
+/* The header fields that bear on the whole file: its unit of strain (unless the
+ * column names carry units) and, in the strainwatch dialect, the format version. */
 static sw_status_t apply_file_header(const parser_t *ps, const kvs_t *kv, colmap_t *cm) {
   const sw_dialect_t *d = ps->d;
   const kv_t *k_unit = kv_find(kv, "unit");
-  sw_unit_t file_unit = d->unit;
   if (k_unit && !d->unit_in_names) {
-    if (unit_parse(k_unit->value, &file_unit) != 0)
+    sw_channel_kind_t uk;
+    double f;
+    if (name_unit_find(k_unit->value, &uk, &f) != 0 || uk != SW_KIND_STRAIN)
       return perr(ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain",
                   k_unit->value);
     for (size_t c = 0; c < cm->ncol; c++)
-      if (cm->role[c] >= 0) cm->scale[c] = unit_factor(file_unit);
+      if (cm->role[c] >= 0 && cm->kinds[cm->role[c]] == SW_KIND_STRAIN) cm->scale[c] = f;
   }
   if (strcmp(d->name, "strainwatch-record 1") != 0) return SW_OK;
   const kv_t *fmt = kv_find(kv, "strainwatch-record");
@@ -556,7 +701,7 @@ static sw_status_t cell_error(const parser_t *ps, const colmap_t *cm, const text
   const sw_dialect_t *d = ps->d;
   char cell[40];
   copy_field(cell, sizeof cell, fb, q);
-  const char *what = cm->role[c] == -1 ? d->time_column : cm->ids[cm->role[c]];
+  const char *what = cm->role[c] == ROLE_TIME ? d->time_column : cm->ids[cm->role[c]];
   size_t colpos = (size_t)(fb - ln->b) + 1;
   if (kind == NUM_NAN || kind == NUM_INF)
     return perr(ps, ln->no, colpos, "%s: %s, expected a finite number", what,
@@ -576,38 +721,92 @@ static sw_status_t field_count_error(const parser_t *ps, const colmap_t *cm, con
   return perr(ps, ln->no, 0, "%zu columns, expected %zu as in the column line %zu", n, cm->ncol, cm->line);
 }
 
-/* One data line: its strains into row (in microstrain), its time into *t. One
- * pass: each field parsed where it stands; a count that does not match is worked
- * out again in full for the message. */
+/* The time stamp of data line ln from its parts (the fields pb[j], pe[j]) joined by
+ * one blank: seconds after the first stamp's whole second into *t (the first
+ * stamp sets that second). */
+static sw_status_t parse_stamp(const parser_t *ps, const colmap_t *cm, const text_line_t *ln,
+                               const char *const *pb, const char *const *pe, stamps_t *sp, size_t row,
+                               double *t) {
+  const sw_dialect_t *d = ps->d;
+  char buf[256];
+  const char *b = pb[0], *e = pe[0];
+  size_t start[SW_DIALECT_MAX_TIME_COLUMNS] = {0};
+  if (cm->n_stamp > 1) {
+    size_t n = 0;
+    for (size_t j = 0; j < cm->n_stamp; j++) {
+      size_t k = (size_t)(pe[j] - pb[j]);
+      if (n + k + 1 >= sizeof buf) k = sizeof buf - 2 - n;
+      if (j) buf[n++] = ' ';
+      start[j] = n;
+      memcpy(buf + n, pb[j], k);
+      n += k;
+    }
+    b = buf;
+    e = buf + n;
+  }
+  io__stamp_t st;
+  size_t at;
+  const char *want;
+  if (io__stamp_parse(b, e, d->time_format, d->decimal, d->time_zone_s, &st, &at, &want) != 0) {
+    size_t j = 0;
+    while (j + 1 < cm->n_stamp && at >= start[j + 1])
+      j++;
+    size_t off = at - start[j];
+    if (off > (size_t)(pe[j] - pb[j])) off = (size_t)(pe[j] - pb[j]);
+    char text[80];
+    copy_field(text, sizeof text, b, e);
+    return perr(ps, ln->no, (size_t)(pb[j] - ln->b) + off + 1,
+                "time stamp '%s': expected %s (time_format \"%s\")", text, want,
+                d->time_format[0] ? d->time_format : "ISO 8601");
+  }
+  if (row == 0) sp->first_s = st.s;
+  if (st.frac_digits > sp->digits) sp->digits = st.frac_digits;
+  *t = (double)(st.s - sp->first_s) + st.frac_s;
+  return SW_OK;
+}
+
+/* One data line: its channels into row (in their record units), its time (numeric
+ * column or stamp) into *t. One pass: each field parsed where it stands; a count
+ * that does not match is worked out again in full for the message. */
 static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const text_line_t *ln, double *row,
-                                   double *t) {
+                                   double *t, stamps_t *sp, size_t nrow) {
+  const char delim = ps->d->delimiter;
   const char *fp = ln->b, *e = ln->e;
+  const char *pb[SW_DIALECT_MAX_TIME_COLUMNS], *pe[SW_DIALECT_MAX_TIME_COLUMNS];
+  if (delim == ' ') fp = skip_blanks(fp, e);
   for (size_t c = 0; c < cm->ncol; c++) {
-    const char *q = memchr(fp, ps->d->delimiter, (size_t)(e - fp));
-    if (!q) q = e;
-    if ((c + 1 < cm->ncol && q == e) || (c + 1 == cm->ncol && q != e)) return field_count_error(ps, cm, ln);
-    double v = 0;
-    num_kind_t kind = parse_number(fp, q, ps->d->decimal, &v);
-    if (kind != NUM_OK) return cell_error(ps, cm, ln, c, fp, q, kind);
-    if (cm->role[c] == -1) {
-      *t = v;
-    } else {
-      row[cm->role[c]] = v * cm->scale[c];
-      if (!isfinite(row[cm->role[c]])) { /* a finite number in strain, beyond any double in microstrain */
+    const char *q, *next;
+    bool last = field_at(fp, e, delim, &q, &next);
+    if (last != (c + 1 == cm->ncol)) return field_count_error(ps, cm, ln);
+    int role = cm->role[c];
+    if (role >= 0) {
+      double v = 0;
+      num_kind_t kind = parse_number(fp, q, ps->d->decimal, &v);
+      if (kind != NUM_OK) return cell_error(ps, cm, ln, c, fp, q, kind);
+      row[role] = v * cm->scale[c];
+      if (!isfinite(row[role])) { /* a finite number in strain, beyond any double in microstrain */
         char cell[40];
         copy_field(cell, sizeof cell, fp, q);
-        return perr(ps, ln->no, (size_t)(fp - ln->b) + 1,
-                    "%s: '%s' is out of range in microstrain, expected a strain", cm->ids[cm->role[c]], cell);
+        return perr(ps, ln->no, (size_t)(fp - ln->b) + 1, "%s: '%s' is out of range in %s, expected a %s",
+                    cm->ids[role], cell, cm->kinds[role] == SW_KIND_STRAIN ? "microstrain" : "its unit",
+                    sw_channel_kind_name(cm->kinds[role]));
       }
+    } else if (role == ROLE_TIME) {
+      num_kind_t kind = parse_number(fp, q, ps->d->decimal, t);
+      if (kind != NUM_OK) return cell_error(ps, cm, ln, c, fp, q, kind);
+    } else if (role <= ROLE_STAMP) {
+      pb[ROLE_STAMP - role] = fp;
+      pe[ROLE_STAMP - role] = q;
     }
-    fp = q + 1;
+    fp = next;
   }
+  if (cm->n_stamp) return parse_stamp(ps, cm, ln, pb, pe, sp, nrow, t);
   return SW_OK;
 }
 
 /* The record sized for the lines left after the column line, with its channels
- * named, and the time column's array when there is one (both freed by the caller,
- * also on failure). */
+ * named and their kinds, and the time array when there is a time column or stamps
+ * (both freed by the caller, also on failure). */
 static sw_status_t create_record(const parser_t *ps, const cursor_t *cur, const colmap_t *cm, sw_record_t **r,
                                  double **tcol, size_t *max_rows) {
   size_t n_lines = 0;
@@ -622,9 +821,11 @@ static sw_status_t create_record(const parser_t *ps, const cursor_t *cur, const 
                 n_lines, cm->nch, SW_RECORD_MAX_VALUES);
   sw_status_t st = sw_record_create(ps->ctx, cm->nch, *max_rows, r);
   if (st != SW_OK) return st;
-  for (size_t c = 0; c < cm->nch; c++)
+  for (size_t c = 0; c < cm->nch; c++) {
     snprintf((*r)->channel[c], SW_ID_MAX, "%s", cm->ids[c]);
-  if (cm->time_idx != (size_t)-1) {
+    (*r)->kind[c] = cm->kinds[c];
+  }
+  if (cm->time_idx != (size_t)-1 || cm->n_stamp) {
     *tcol = sw_calloc(ps->ctx, *max_rows, sizeof **tcol);
     if (!*tcol) return SW_ENOMEM;
   }
@@ -632,10 +833,10 @@ static sw_status_t create_record(const parser_t *ps, const cursor_t *cur, const 
 }
 
 /* The data lines after the column line into a new record *r (samples and n_samples)
- * and *tcol (the time column, NULL without one); both freed by the caller, also on
- * failure. */
+ * and *tcol (the time column or the stamps, NULL without either); both freed by the
+ * caller, also on failure. */
 static sw_status_t read_data_rows(const parser_t *ps, cursor_t *cur, const colmap_t *cm, sw_record_t **r,
-                                  double **tcol) {
+                                  double **tcol, stamps_t *sp) {
   size_t max_rows;
   sw_status_t st = create_record(ps, cur, cm, r, tcol, &max_rows);
   if (st != SW_OK) return st;
@@ -656,7 +857,8 @@ static sw_status_t read_data_rows(const parser_t *ps, cursor_t *cur, const colma
     }
     if (nrow >= SW_RECORD_MAX_SAMPLES)
       return perr(ps, ln.no, 0, "more than %d samples, expected at most that many", SW_RECORD_MAX_SAMPLES);
-    st = parse_data_line(ps, cm, &ln, (*r)->ue + nrow * cm->nch, *tcol ? &(*tcol)[nrow] : &t_unused);
+    st =
+        parse_data_line(ps, cm, &ln, (*r)->ue + nrow * cm->nch, *tcol ? &(*tcol)[nrow] : &t_unused, sp, nrow);
     if (st != SW_OK) return st;
     nrow++;
   }
@@ -700,10 +902,118 @@ static sw_status_t check_time_column(const parser_t *ps, const double *tcol, siz
   return SW_OK;
 }
 
+/* Default tolerance of uneven time stamps: a tenth of the sample interval (on top
+ * of the stamps' resolution). */
+#define STAMP_TOLERANCE_DEFAULT 0.1
+
+/* The stamp at t seconds after sp's first whole second, as "YYYY-MM-DDTHH:MM:SS.fffZ"
+ * with the stamps' digits, for messages. */
+static void stamp_text(const stamps_t *sp, double t, char *buf, size_t n) {
+  double whole = floor(t);
+  char s[32];
+  sw_time_format_utc(sp->first_s + (long long)whole, s, sizeof s);
+  unsigned nd = sp->digits > 9 ? 9 : sp->digits;
+  if (nd == 0) {
+    snprintf(buf, n, "%s", s);
+    return;
+  }
+  s[strlen(s) - 1] = '\0'; /* the Z after the fraction */
+  double f = t - whole;
+  unsigned long long scale = 1;
+  for (unsigned k = 0; k < nd; k++)
+    scale *= 10;
+  unsigned long long ff = (unsigned long long)llround(f * (double)scale);
+  if (ff >= scale) ff = scale - 1;
+  snprintf(buf, n, "%s.%0*lluZ", s, (int)nd, ff);
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The median of the nrow - 1 intervals of t (a work copy is sorted). */
+static sw_status_t median_interval(const parser_t *ps, const double *t, size_t nrow, double *med) {
+  double *w = sw_calloc(ps->ctx, nrow - 1, sizeof *w);
+  if (!w) return SW_ENOMEM;
+  for (size_t k = 1; k < nrow; k++)
+    w[k - 1] = t[k] - t[k - 1];
+  qsort(w, nrow - 1, sizeof *w, cmp_double);
+  *med = w[(nrow - 1) / 2];
+  free(w);
+  return SW_OK;
+}
+
+/* The stamps t of nrow samples (data from line col_line + 1), in order: each later
+ * than the one before; no gap (an interval of 1.5 typical ones or more, plus the
+ * stamps' resolution); the declared *rate if one is (> 0), else *rate from the
+ * first and last stamps; every interval within the dialect's tolerance of 1 / *rate
+ * (plus the resolution). Not resampled: the first problem is refused. */
+static sw_status_t check_stamps(const parser_t *ps, const double *t, size_t nrow, size_t col_line,
+                                const kv_t *kr, const stamps_t *sp, double *rate) {
+  const sw_dialect_t *d = ps->d;
+  char a[48], b[48];
+  const char *cols = d->time_columns[0];
+  for (size_t k = 1; k < nrow; k++) {
+    if (t[k] > t[k - 1]) continue;
+    stamp_text(sp, t[k], a, sizeof a);
+    stamp_text(sp, t[k - 1], b, sizeof b);
+    if (t[k] == t[k - 1])
+      return perr(ps, col_line + 1 + k, 1,
+                  "%s: repeated time stamp %s (as on line %zu), expected a later one", cols, a, col_line + k);
+    return perr(ps, col_line + 1 + k, 1,
+                "%s: time stamp %s is %g s before %s of line %zu, expected stamps increasing", cols, a,
+                t[k - 1] - t[k], b, col_line + k);
+  }
+  if (nrow < 2) {
+    if (*rate > 0) return SW_OK;
+    return perr(ps, col_line + 1, 0, "one sample and no sample rate: expected %s or more samples",
+                d->key_rate);
+  }
+  double res = pow(10.0, -(double)sp->digits), med;
+  sw_status_t st = median_interval(ps, t, nrow, &med);
+  if (st != SW_OK) return st;
+  for (size_t k = 1; k < nrow; k++) {
+    double dt = t[k] - t[k - 1];
+    if (dt < 1.5 * med + res) continue;
+    stamp_text(sp, t[k], a, sizeof a);
+    stamp_text(sp, t[k - 1], b, sizeof b);
+    return perr(ps, col_line + 1 + k, 1,
+                "%s: gap in the time stamps: %s is %g s after %s of line %zu, about %.0f samples missing, "
+                "expected the next sample %g s later",
+                cols, a, dt, b, col_line + k, dt / med - 1, med);
+  }
+  double dt_mean = (t[nrow - 1] - t[0]) / (double)(nrow - 1);
+  if (!(*rate > 0)) {
+    *rate = 1.0 / dt_mean;
+    if (!(*rate <= RATE_MAX_HZ))
+      return perr(ps, col_line + 2, 1,
+                  "%s: advances by %g s a sample (%g Hz), expected a sample rate of at most %g Hz", cols,
+                  dt_mean, *rate, RATE_MAX_HZ);
+  } else if (fabs(dt_mean * *rate - 1) > 1e-3) {
+    return perr(ps, kr ? kr->line : 0, 0,
+                "sample-rate mismatch: %s is %g Hz but the time stamps advance at %.6g Hz", d->key_rate,
+                *rate, 1.0 / dt_mean);
+  }
+  double tol = d->time_tolerance > 0 ? d->time_tolerance : STAMP_TOLERANCE_DEFAULT;
+  for (size_t k = 1; k < nrow; k++) {
+    double dt = t[k] - t[k - 1];
+    if (fabs(dt * *rate - 1) <= tol + res * *rate) continue;
+    stamp_text(sp, t[k], a, sizeof a);
+    stamp_text(sp, t[k - 1], b, sizeof b);
+    return perr(ps, col_line + 1 + k, 1,
+                "%s: uneven time stamps: %s is %g s after %s of line %zu, expected %g s (%g Hz) within %g of "
+                "a sample interval",
+                cols, a, dt, b, col_line + k, 1.0 / *rate, *rate, tol);
+  }
+  return SW_OK;
+}
+
 /* The sample rate: the header field's, else the dialect's, checked against the
- * time column tcol (NULL without one) or worked out from it. */
+ * time column or the stamps tcol (NULL without either; sp->rel_s set: stamps) or
+ * worked out from it. */
 static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const double *tcol, size_t nrow,
-                                size_t col_line, double *rate) {
+                                size_t col_line, const stamps_t *sp, double *rate) {
   const sw_dialect_t *d = ps->d;
   const kv_t *kr = kv_find(kv, d->key_rate);
   *rate = d->rate_hz;
@@ -719,7 +1029,8 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
     *rate = v;
   }
   if (tcol) {
-    sw_status_t st = check_time_column(ps, tcol, nrow, col_line, kr, rate);
+    sw_status_t st = sp->rel_s ? check_stamps(ps, tcol, nrow, col_line, kr, sp, rate)
+                               : check_time_column(ps, tcol, nrow, col_line, kr, rate);
     if (st != SW_OK) return st;
   }
   if (!(*rate > 0))
@@ -728,19 +1039,26 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
   return SW_OK;
 }
 
-/* The passage's start time and id into r. */
-static sw_status_t passage_start_and_id(const parser_t *ps, const kvs_t *kv, sw_record_t *r) {
+/* The passage's start time and id into r: the header field's, else the first
+ * stamp's (sp->rel_s set) whole second (the record's t = 0 is the first sample). */
+static sw_status_t passage_start_and_id(const parser_t *ps, const kvs_t *kv, const stamps_t *sp,
+                                        sw_record_t *r) {
   const sw_dialect_t *d = ps->d;
   const kv_t *ks = kv_find(kv, d->key_start);
-  if (!ks)
-    return perr(ps, 0, 0, "missing header field '%s', expected the passage's start time YYYY-MM-DDTHH:MM:SSZ",
-                d->key_start);
-  long long t0;
-  double frac;
-  if (sw_time_parse_utc(NULL, ks->value, &t0, &frac) != SW_OK)
-    return perr(ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start,
-                ks->value);
-  sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
+  if (!ks && sp->rel_s) {
+    sw_time_format_utc(sp->first_s + (long long)floor(sp->rel_s[0]), r->start_utc, sizeof r->start_utc);
+  } else {
+    if (!ks)
+      return perr(ps, 0, 0,
+                  "missing header field '%s', expected the passage's start time YYYY-MM-DDTHH:MM:SSZ",
+                  d->key_start);
+    long long t0;
+    double frac;
+    if (sw_time_parse_utc(NULL, ks->value, &t0, &frac) != SW_OK)
+      return perr(ps, ks->line, 0, "%s: '%s', expected a UTC time YYYY-MM-DDTHH:MM:SSZ", d->key_start,
+                  ks->value);
+    sw_time_format_utc(t0, r->start_utc, sizeof r->start_utc);
+  }
   const kv_t *kp = kv_find(kv, d->key_passage);
   if (kp) return copy_id(ps, kp, r->passage, sizeof r->passage, true);
   if (strcmp(d->name, "strainwatch-record 1") == 0)
@@ -807,14 +1125,16 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   sw_record_t *r = NULL;
   double *tcol = NULL, rate = 0;
   text_line_t col = {0};
+  stamps_t sp = {0};
   if ((st = read_header_lines(&ps, &cur, kv, &col)) != SW_OK) goto done;
   read_sidecar(kv, d, sidecar, sidecar_len);
   if ((st = map_columns(&ps, &col, &cm)) != SW_OK) goto done;
   if ((st = apply_file_header(&ps, kv, &cm)) != SW_OK) goto done;
-  if ((st = read_data_rows(&ps, &cur, &cm, &r, &tcol)) != SW_OK) goto done;
-  if ((st = resolve_rate(&ps, kv, tcol, r->n_samples, cm.line, &rate)) != SW_OK) goto done;
+  if ((st = read_data_rows(&ps, &cur, &cm, &r, &tcol, &sp)) != SW_OK) goto done;
+  if (cm.n_stamp) sp.rel_s = tcol;
+  if ((st = resolve_rate(&ps, kv, tcol, r->n_samples, cm.line, &sp, &rate)) != SW_OK) goto done;
   r->rate_hz = rate;
-  if ((st = passage_start_and_id(&ps, kv, r)) != SW_OK) goto done;
+  if ((st = passage_start_and_id(&ps, kv, &sp, r)) != SW_OK) goto done;
   if ((st = passage_place_and_train(&ps, kv, r)) != SW_OK) goto done;
   *out = r;
   r = NULL;

@@ -139,6 +139,11 @@ void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n);
 void sw_time_format_utc(long long t, char *buf, size_t n);
 /* Parses "YYYY-MM-DDTHH:MM:SSZ" (fractional seconds allowed and dropped into frac_s). */
 sw_status_t sw_time_parse_utc(sw_ctx_t *ctx, const char *s, long long *t, double *frac_s);
+/* A fixed time-zone offset — "UTC", "Z", "+08:00", "+0800", "+08", "-05:00" — into
+ * *zone_s, seconds east of UTC (at most 18 h). Returns 0, or -1 for anything else:
+ * named zones ("Europe/Berlin") are not read, since their rules would need the
+ * process-wide TZ (setenv/tzset), which a multi-threaded program may not change. */
+int sw_time_zone_parse(const char *s, int *zone_s);
 
 /* SOURCE_DATE_EPOCH (seconds since 1970, the reproducible-builds convention) in *t
  * when set (*set true), else *set false. A malformed value is SW_EUSAGE naming it: it

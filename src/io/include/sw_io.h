@@ -44,23 +44,40 @@ typedef struct sw_record {
 
 typedef enum sw_unit { SW_UNIT_MICROSTRAIN, SW_UNIT_STRAIN, SW_UNIT_NANOSTRAIN } sw_unit_t;
 
-/* A column of a logger's export and the sensor it carries. */
+/* A column of a logger's export and the sensor it carries: its name in the file
+ * (with or without the unit in the name), the sensor id and what the sensor
+ * measures; ignore: the column is skipped (sensor and kind unused). */
 typedef struct sw_column_map {
   char column[SW_ID_MAX];
   char sensor[SW_ID_MAX];
+  sw_channel_kind_t kind;
+  bool ignore;
 } sw_column_map_t;
+
+/* Most columns whose text, joined by one blank, makes a sample's time stamp. */
+#define SW_DIALECT_MAX_TIME_COLUMNS 4
 
 /* How a CSV export is laid out. The built-in "strainwatch-record 1" dialect is
  * sw_dialect_default(); others come from the configuration. */
 typedef struct sw_dialect {
   char name[SW_ID_MAX];
-  char delimiter;              /* ',', ';' or '\t' */
+  char delimiter;              /* ',', ';', '\t', or ' ' for runs of blanks and tabs */
   char decimal;                /* '.' or ',' */
   unsigned header_lines;       /* lines before the column line (besides comment lines) */
   char comment_prefix[8];      /* header lines start with it ("#"); "" for none */
   bool unit_in_names;          /* column names look like "name [unit]" */
   sw_unit_t unit;              /* of the strain columns unless the names say */
-  char time_column[SW_ID_MAX]; /* "" if the file has no time column */
+  char time_column[SW_ID_MAX]; /* numeric time column in seconds; "" if the file has none */
+  /* time-stamp columns (instead of time_column): their text joined by one blank is
+   * read with time_format ("" for ISO 8601) in the zone time_zone_s east of UTC;
+   * stamps fix the sample rate (checked even within time_tolerance of a sample
+   * interval) and, without a header field, the start */
+  char time_columns[SW_DIALECT_MAX_TIME_COLUMNS][SW_ID_MAX];
+  size_t n_time_columns;
+  char time_format[64];
+  int time_zone_s;
+  double time_tolerance;       /* fraction of the sample interval; 0: the default 0.1 */
+  bool ignore_unknown_columns; /* columns not in the map (nor time columns) are skipped, not refused */
   double rate_hz;         /* declared rate when there is no time column or header key (0: from the header) */
   unsigned span;          /* span when the file does not say (0: it must) */
   char bridge[SW_ID_MAX]; /* bridge when the file does not say ("": it must) */
