@@ -20,8 +20,10 @@ typedef struct io__stamp {
  * zone_s (seconds east of UTC) applies unless the stamp carries its own zone. No
  * locale and no libc time calls: it runs once a sample. Returns 0, or -1 with the
  * offset of the first character that does not fit in *bad_at and what was
- * expected there in *want. */
+ * expected there in want (IO__WANT_MAX bytes). */
 int io__stamp_parse(const char *b, const char *e, const char *fmt, char dec, int zone_s, io__stamp_t *out,
-                    size_t *bad_at, const char **want);
+                    size_t *bad_at, char *want);
+/* Size of the want buffer of io__stamp_parse. */
+#define IO__WANT_MAX 96
 
 #endif

@@ -746,8 +746,8 @@ static sw_status_t parse_stamp(const parser_t *ps, const colmap_t *cm, const tex
   }
   io__stamp_t st;
   size_t at;
-  const char *want;
-  if (io__stamp_parse(b, e, d->time_format, d->decimal, d->time_zone_s, &st, &at, &want) != 0) {
+  char want[IO__WANT_MAX];
+  if (io__stamp_parse(b, e, d->time_format, d->decimal, d->time_zone_s, &st, &at, want) != 0) {
     size_t j = 0;
     while (j + 1 < cm->n_stamp && at >= start[j + 1])
       j++;
@@ -979,7 +979,7 @@ static sw_status_t check_stamps(const parser_t *ps, const double *t, size_t nrow
     stamp_text(sp, t[k], a, sizeof a);
     stamp_text(sp, t[k - 1], b, sizeof b);
     return perr(ps, col_line + 1 + k, 1,
-                "%s: gap in the time stamps: %s is %g s after %s of line %zu, about %.0f samples missing, "
+                "%s: gap in the time stamps: %s is %g s after %s of line %zu, about %.0f sample(s) missing, "
                 "expected the next sample %g s later",
                 cols, a, dt, b, col_line + k, dt / med - 1, med);
   }

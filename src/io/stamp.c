@@ -2,6 +2,7 @@
  * use, and ISO 8601. Runs once a sample, so it calls no locale or time function of
  * libc (they take locks, and mktime/timegm depend on the process's TZ). */
 #include <stdbool.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "io-private.h"
@@ -100,11 +101,11 @@ typedef struct fields {
 #define FAIL(at, what)                                                                                       \
   do {                                                                                                       \
     *bad_at = (size_t)((at)-b);                                                                              \
-    *want = (what);                                                                                          \
+    snprintf(want, IO__WANT_MAX, "%s", (what));                                                              \
     return -1;                                                                                               \
   } while (0)
 
-static int read_iso(const char *b, const char *e, char dec, fields_t *f, size_t *bad_at, const char **want) {
+static int read_iso(const char *b, const char *e, char dec, fields_t *f, size_t *bad_at, char *want) {
   const char *p = b;
   if (digits(&p, e, 4, 4, &f->y)) FAIL(p, "a 4-digit year (YYYY-MM-DDTHH:MM:SS)");
   if (p >= e || *p++ != '-') FAIL(p - 1, "'-' after the year");
@@ -127,12 +128,16 @@ static int read_iso(const char *b, const char *e, char dec, fields_t *f, size_t 
 }
 
 static int read_format(const char *b, const char *e, const char *fmt, char dec, fields_t *f, size_t *bad_at,
-                       const char **want) {
+                       char *want) {
   const char *p = b;
   for (const char *c = fmt; *c; c++) {
     if (*c != '%' || c[1] == '%') {
       if (*c == '%') c++;
-      if (p >= e || *p != *c) FAIL(p, "the format's literal character");
+      if (p >= e || *p != *c) {
+        *bad_at = (size_t)(p - b);
+        snprintf(want, IO__WANT_MAX, "'%c'", *c);
+        return -1;
+      }
       p++;
       continue;
     }
@@ -183,21 +188,21 @@ static int read_format(const char *b, const char *e, const char *fmt, char dec, 
 }
 
 int io__stamp_parse(const char *b, const char *e, const char *fmt, char dec, int zone_s, io__stamp_t *out,
-                    size_t *bad_at, const char **want) {
+                    size_t *bad_at, char *want) {
   fields_t f = {1970, 1, 1, 0, 0, 0, 0, 0, zone_s, false};
   int rc = fmt[0] ? read_format(b, e, fmt, dec, &f, bad_at, want) : read_iso(b, e, dec, &f, bad_at, want);
   if (rc) return rc;
   *bad_at = 0;
   if (f.mo < 1 || f.mo > 12) {
-    *want = "a month from 1 to 12";
+    snprintf(want, IO__WANT_MAX, "a month from 1 to 12");
     return -1;
   }
   if (f.d < 1 || (unsigned)f.d > days_in_month(f.y, (unsigned)f.mo)) {
-    *want = "a day that the month has";
+    snprintf(want, IO__WANT_MAX, "a day that the month has");
     return -1;
   }
   if (f.h > 23 || f.mi > 59 || f.se > 60) {
-    *want = "a time of day from 00:00:00 to 23:59:60";
+    snprintf(want, IO__WANT_MAX, "a time of day from 00:00:00 to 23:59:60");
     return -1;
   }
   out->s =
