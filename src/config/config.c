@@ -85,12 +85,21 @@ static const cyaml_schema_field_t bridge_fields[] = {
     CYAML_FIELD_SEQUENCE("spans", CYAML_FLAG_POINTER, sw_cfg_bridge_t, spans, &span_schema, 1, MAX_SPANS),
     CYAML_FIELD_END};
 
+/* Sensors' kinds; a dialect's columns may also be "ignore" (validate.c refuses it
+ * for a sensor). */
+static const cyaml_strval_t config_kind_sv[5] = {{"strain", SW_CFG_KIND_STRAIN},
+                                                 {"displacement", SW_CFG_KIND_DISPLACEMENT},
+                                                 {"temperature", SW_CFG_KIND_TEMPERATURE},
+                                                 {"acceleration", SW_CFG_KIND_ACCELERATION},
+                                                 {"ignore", SW_CFG_KIND_IGNORE}};
+
 static const cyaml_schema_field_t sensor_fields[] = {
     STR("id", REQ, sw_cfg_sensor_t, id),
     CYAML_FIELD_UINT("span", REQ, sw_cfg_sensor_t, span),
     CYAML_FIELD_FLOAT("x_m", REQ, sw_cfg_sensor_t, x_m),
     STR("fibre", OPT, sw_cfg_sensor_t, fibre),
     CYAML_FIELD_FLOAT("gauge_m", OPT, sw_cfg_sensor_t, gauge_m),
+    ENUMF("kind", OPT, sw_cfg_sensor_t, kind, config_kind_sv),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t sensor_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_sensor_t, sensor_fields)};
 
@@ -232,10 +241,13 @@ static const cyaml_strval_t unit_sv[] = {{"microstrain", SW_CFG_UNIT_MICROSTRAIN
                                          {"strain", SW_CFG_UNIT_STRAIN},
                                          {"nanostrain", SW_CFG_UNIT_NANOSTRAIN}};
 
-static const cyaml_schema_field_t column_fields[] = {STR("column", REQ, sw_cfg_column_t, column),
-                                                     STR("sensor", REQ, sw_cfg_column_t, sensor),
-                                                     CYAML_FIELD_END};
+static const cyaml_schema_field_t column_fields[] = {
+    STR("column", REQ, sw_cfg_column_t, column), STR("id", OPT, sw_cfg_column_t, id),
+    STR("sensor", OPT, sw_cfg_column_t, sensor), ENUMF("kind", OPT, sw_cfg_column_t, kind, config_kind_sv),
+    CYAML_FIELD_END};
 static const cyaml_schema_value_t column_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_column_t, column_fields)};
+
+static const cyaml_schema_value_t time_column_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, 256)};
 
 static const cyaml_schema_field_t keys_fields[] = {STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc),
                                                    STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
@@ -256,11 +268,17 @@ static const cyaml_schema_field_t dialect_fields[] = {
     CYAML_FIELD_BOOL("unit_in_names", OPT, sw_cfg_dialect_t, unit_in_names),
     ENUMF("unit", OPT, sw_cfg_dialect_t, unit, unit_sv),
     STR("time_column", OPT, sw_cfg_dialect_t, time_column),
+    CYAML_FIELD_SEQUENCE("time_columns", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_dialect_t, time_columns,
+                         &time_column_schema, 1, SW_CFG_MAX_TIME_COLUMNS),
+    STR("time_format", OPT, sw_cfg_dialect_t, time_format),
+    STR("time_zone", OPT, sw_cfg_dialect_t, time_zone),
+    CYAML_FIELD_FLOAT("time_tolerance", OPT, sw_cfg_dialect_t, time_tolerance),
     CYAML_FIELD_FLOAT("rate_hz", OPT, sw_cfg_dialect_t, rate_hz),
     CYAML_FIELD_UINT("span", OPT, sw_cfg_dialect_t, span),
     STR("bridge", OPT, sw_cfg_dialect_t, bridge),
     STR("sidecar", OPT, sw_cfg_dialect_t, sidecar),
     CYAML_FIELD_MAPPING("keys", OPT, sw_cfg_dialect_t, keys, keys_fields),
+    CYAML_FIELD_BOOL("ignore_unknown_columns", OPT, sw_cfg_dialect_t, ignore_unknown_columns),
     CYAML_FIELD_SEQUENCE("columns", CYAML_FLAG_POINTER | OPT, sw_cfg_dialect_t, columns, &column_schema, 1,
                          MAX_SENSORS),
     CYAML_FIELD_END};
@@ -705,7 +723,7 @@ sw_status_t sw_config_load_preset(sw_ctx_t *ctx, const char *name, sw_config_t *
 
 bool sw_config_span_sensed(const sw_config_t *cfg, unsigned span) {
   for (unsigned k = 0; k < cfg->sensors_count; k++)
-    if (cfg->sensors[k].span == span) return true;
+    if (cfg->sensors[k].span == span && cfg->sensors[k].kind == SW_CFG_KIND_STRAIN) return true;
   return false;
 }
 

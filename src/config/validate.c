@@ -161,6 +161,28 @@ static int cmp_id_ref(const void *a, const void *b) {
   return (x->index > y->index) - (x->index < y->index);
 }
 
+/* A displacement, temperature or acceleration sensor: where it is, and no strain
+ * gauge's fibre or gauge length. */
+static sw_status_t check_other_sensor(const vctx_t *v, const sw_cfg_sensor_t *s, unsigned i, double L) {
+  char p[256];
+  static const char *const kinds[] = {"strain", "displacement", "temperature", "acceleration"};
+  PATH(p, "sensors[%u].fibre", i + 1);
+  if (has(v, p))
+    return bad(v, p, "sensor %s is a %s sensor: a fibre is a strain gauge's, expected none (or kind: strain)",
+               s->id, kinds[s->kind]);
+  PATH(p, "sensors[%u].gauge_m", i + 1);
+  if (has(v, p))
+    return bad(
+        v, p, "sensor %s is a %s sensor: a gauge length is a strain gauge's, expected none (or kind: strain)",
+        s->id, kinds[s->kind]);
+  PATH(p, "sensors[%u].x_m", i + 1);
+  if (!isfinite(s->x_m) || s->x_m < 0 || s->x_m > L)
+    return bad(v, p,
+               "sensor %s at %g m lies outside span %u, expected within [0, %g] m from the fixed bearing",
+               s->id, s->x_m, s->span, L);
+  return SW_OK;
+}
+
 static sw_status_t check_sensors(const vctx_t *v, sw_config_t *cfg, double height_m) {
   char p[256];
   sw_status_t st;
@@ -173,6 +195,15 @@ static sw_status_t check_sensors(const vctx_t *v, sw_config_t *cfg, double heigh
       return bad(v, p, "sensor %s is on span %u, expected a span from 1 to %u", s->id, s->span,
                  cfg->bridge.spans_count);
     double L = cfg->bridge.spans[s->span - 1].span_m;
+    PATH(p, "sensors[%u].kind", i + 1);
+    if (s->kind == SW_CFG_KIND_IGNORE)
+      return bad(v, p,
+                 "'ignore' is for a dialect's columns, expected strain, displacement, temperature or "
+                 "acceleration");
+    if (s->kind != SW_CFG_KIND_STRAIN) {
+      if ((st = check_other_sensor(v, s, i, L))) return st;
+      continue;
+    }
     PATH(p, "sensors[%u].gauge_m", i + 1);
     if (!has(v, p)) s->gauge_m = 0.1;
     if ((st = positive(v, p, s->gauge_m, "m"))) return st;
@@ -460,6 +491,97 @@ static sw_status_t str_default(const vctx_t *v, char **s, const char *def) {
   return *s ? SW_OK : SW_ENOMEM;
 }
 
+/* Entry c of dialect i's column map: a column name, and for a channel exactly one
+ * of id and sensor naming a sensor of the configuration of the column's kind. */
+static sw_status_t check_column(const vctx_t *v, const sw_config_t *cfg, unsigned i, unsigned c) {
+  char p[256];
+  static const char *const kinds[] = {"strain", "displacement", "temperature", "acceleration", "ignore"};
+  sw_cfg_column_t *col = &cfg->dialects[i].columns[c];
+  PATH(p, "dialects[%u].columns[%u].column", i + 1, c + 1);
+  if (!col->column[0] || strlen(col->column) >= 64)
+    return bad(v, p, "expected a column name of 1 to 63 characters");
+  PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1);
+  if (col->id && col->sensor)
+    return bad(v, p, "both id '%s' and sensor '%s', expected one of them (sensor is the older name of id)",
+               col->id, col->sensor);
+  const char *id = col->id ? col->id : col->sensor;
+  if (col->kind == SW_CFG_KIND_IGNORE) return SW_OK; /* an id is allowed but unused */
+  if (!id) return bad(v, p, "no id, expected the sensor id of column '%s' (or kind: ignore)", col->column);
+  PATH(p, "dialects[%u].columns[%u].%s", i + 1, c + 1, col->id ? "id" : "sensor");
+  unsigned k = 0;
+  while (k < cfg->sensors_count && strcmp(cfg->sensors[k].id, id) != 0)
+    k++;
+  if (k == cfg->sensors_count) return bad(v, p, "'%s' is not a sensor of the configuration", id);
+  if (cfg->sensors[k].kind != col->kind) {
+    PATH(p, "dialects[%u].columns[%u].kind", i + 1, c + 1);
+    return bad(v, p, "column '%s' is read as %s, but sensor %s is a %s sensor: expected kind: %s",
+               col->column, kinds[col->kind], id, kinds[cfg->sensors[k].kind], kinds[cfg->sensors[k].kind]);
+  }
+  return SW_OK;
+}
+
+/* Whether fmt uses only the conversions the reader knows (%Y %y %m %d %H %M %S %b
+ * %%); the first other one into *bad. */
+static bool time_format_known(const char *fmt, char *bad_conv) {
+  for (const char *c = fmt; *c; c++) {
+    if (*c != '%') continue;
+    c++;
+    if (!*c || !strchr("YymdHMSb%", *c)) {
+      *bad_conv = *c ? *c : ' ';
+      return false;
+    }
+  }
+  return true;
+}
+
+/* A dialect's time-stamp keys: time_columns (not with time_column), time_format
+ * and time_zone only with them, a fixed zone, a tolerance in (0, 0.5). */
+static sw_status_t check_time_keys(const vctx_t *v, sw_cfg_dialect_t *d, unsigned i) {
+  char p[256];
+  PATH(p, "dialects[%u].time_columns", i + 1);
+  if (d->time_columns_count && d->time_column[0])
+    return bad(v, p,
+               "given with time_column '%s', expected one of them: time_column for seconds, time_columns "
+               "for time stamps",
+               d->time_column);
+  for (unsigned k = 0; k < d->time_columns_count; k++) {
+    PATH(p, "dialects[%u].time_columns[%u]", i + 1, k + 1);
+    if (!d->time_columns[k][0] || strlen(d->time_columns[k]) >= 64)
+      return bad(v, p, "expected a column name of 1 to 63 characters");
+    for (unsigned j = 0; j < k; j++)
+      if (strcmp(d->time_columns[j], d->time_columns[k]) == 0)
+        return bad(v, p, "'%s' twice, expected each time column once", d->time_columns[k]);
+  }
+  static const char *const only_with[] = {"time_format", "time_zone", "time_tolerance"};
+  for (size_t k = 0; k < 3; k++) {
+    PATH(p, "dialects[%u].%s", i + 1, only_with[k]);
+    if (has(v, p) && !d->time_columns_count)
+      return bad(v, p, "without time_columns, expected time_columns naming the time-stamp columns");
+  }
+  PATH(p, "dialects[%u].time_format", i + 1);
+  char conv;
+  if (strlen(d->time_format) >= 64) return bad(v, p, "expected at most 63 characters");
+  if (!time_format_known(d->time_format, &conv))
+    return bad(v, p,
+               "'%s' has %%%c, expected only %%Y %%y %%m %%d %%H %%M %%S %%b %%%% and literal characters",
+               d->time_format, conv);
+  if (d->time_format[0] && !strstr(d->time_format, "%S"))
+    return bad(v, p, "'%s' has no %%S, expected the seconds (with any fraction after them)", d->time_format);
+  PATH(p, "dialects[%u].time_zone", i + 1);
+  int zone_s;
+  if (sw_time_zone_parse(d->time_zone, &zone_s) != 0)
+    return bad(v, p,
+               "'%s', expected UTC, Z or a fixed offset such as +08:00, +0800 or -05:00 (named zones are not "
+               "read: their rules would need the process-wide TZ)",
+               d->time_zone);
+  PATH(p, "dialects[%u].time_tolerance", i + 1);
+  if (!has(v, p)) d->time_tolerance = 0.1;
+  if (!(d->time_tolerance > 0 && d->time_tolerance < 0.5))
+    return bad(v, p, "%g, expected a fraction of the sample interval in (0, 0.5) (a gap is refused apart)",
+               d->time_tolerance);
+  return SW_OK;
+}
+
 static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
   char p[256];
   sw_status_t st;
@@ -477,9 +599,12 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     if ((st = str_default(v, &d->time_column, ""))) return st;
     if ((st = str_default(v, &d->bridge, ""))) return st;
     if ((st = str_default(v, &d->sidecar, ""))) return st;
+    if ((st = str_default(v, &d->time_format, ""))) return st;
+    if ((st = str_default(v, &d->time_zone, "UTC"))) return st;
     PATH(p, "dialects[%u].delimiter", i + 1);
-    if (strcmp(d->delimiter, ",") && strcmp(d->delimiter, ";") && strcmp(d->delimiter, "tab"))
-      return bad(v, p, "'%s', expected \",\", \";\" or tab", d->delimiter);
+    if (strcmp(d->delimiter, ",") && strcmp(d->delimiter, ";") && strcmp(d->delimiter, "tab") &&
+        strcmp(d->delimiter, "whitespace"))
+      return bad(v, p, "'%s', expected \",\", \";\", tab or whitespace", d->delimiter);
     PATH(p, "dialects[%u].decimal", i + 1);
     if (strcmp(d->decimal, ".") && strcmp(d->decimal, ","))
       return bad(v, p, "'%s', expected \".\" or \",\"", d->decimal);
@@ -507,22 +632,19 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     PATH(p, "dialects[%u].keys", i + 1);
     for (size_t k = 0; k < 7; k++)
       if (strlen(*keys[k]) >= 64) return bad(v, p, "key '%.20s...' too long", *keys[k]);
-    for (unsigned c = 0; c < d->columns_count; c++) {
-      PATH(p, "dialects[%u].columns[%u].sensor", i + 1, c + 1);
-      unsigned k = 0;
-      while (k < cfg->sensors_count && strcmp(cfg->sensors[k].id, d->columns[c].sensor) != 0)
-        k++;
-      if (k == cfg->sensors_count)
-        return bad(v, p, "'%s' is not a sensor of the configuration", d->columns[c].sensor);
-      PATH(p, "dialects[%u].columns[%u].column", i + 1, c + 1);
-      if (!d->columns[c].column[0] || strlen(d->columns[c].column) >= 64)
-        return bad(v, p, "expected a column name of 1 to 63 characters");
-    }
-    if (!d->time_column[0] && !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) &&
+    for (unsigned c = 0; c < d->columns_count; c++)
+      if ((st = check_column(v, cfg, i, c))) return st;
+    if ((st = check_time_keys(v, d, i))) return st;
+    PATH(p, "dialects[%u].ignore_unknown_columns", i + 1);
+    if (d->ignore_unknown_columns && !d->columns_count)
+      return bad(v, p, "true without columns, expected a column map (without one every column is a sensor)");
+    if (!d->time_column[0] && !d->time_columns_count &&
+        !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) &&
         !has(v, (PATH(p, "dialects[%u].keys.rate_hz", i + 1), p)))
       return bad(
           v, (PATH(p, "dialects[%u]", i + 1), p),
-          "no time_column and no rate_hz: expected one of them (or keys.rate_hz naming the header field)");
+          "no time_column, time_columns nor rate_hz: expected one of them (or keys.rate_hz naming the header "
+          "field)");
   }
   return SW_OK;
 }

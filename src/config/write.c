@@ -52,6 +52,15 @@ static bool dialect_has_rate(const void *d) {
   return ((const sw_cfg_dialect_t *)d)->rate_hz > 0;
 } /* 0: from the file */
 static bool dialect_has_span(const void *d) { return ((const sw_cfg_dialect_t *)d)->span > 0; }
+static bool dialect_has_stamps(const void *d) {
+  return ((const sw_cfg_dialect_t *)d)->time_columns_count > 0;
+}
+static bool sensor_is_strain(const void *s) {
+  return ((const sw_cfg_sensor_t *)s)->kind == SW_CFG_KIND_STRAIN;
+}
+static bool sensor_not_strain(const void *s) {
+  return ((const sw_cfg_sensor_t *)s)->kind != SW_CFG_KIND_STRAIN;
+}
 static bool car_has_suspension(const void *c) { return ((const sw_cfg_car_t *)c)->suspension != NULL; }
 
 /* By field path: keys joined by '.', "[]" for an entry of a sequence. */
@@ -79,6 +88,13 @@ static const exception_t exceptions[] = {
     {"trains[].cars[].seats", NULL, car_has_suspension, false},
     {"dialects[].rate_hz", NULL, dialect_has_rate, false},
     {"dialects[].span", NULL, dialect_has_span, false},
+    /* the time-stamp keys go with time_columns, and are refused without them */
+    {"dialects[].time_format", NULL, dialect_has_stamps, false},
+    {"dialects[].time_zone", NULL, dialect_has_stamps, false},
+    {"dialects[].time_tolerance", NULL, dialect_has_stamps, false},
+    /* a strain gauge's gauge length is refused on other kinds; strain, the default, is not written */
+    {"sensors[].gauge_m", NULL, sensor_is_strain, false},
+    {"sensors[].kind", NULL, sensor_not_strain, false},
 };
 
 static const exception_t *exception_at(const char *path) {
@@ -199,7 +215,10 @@ static void write_flow_value(writer_t *w, const cyaml_schema_value_t *v, const v
     fputc('[', w->f);
     for (size_t i = 0; i < count; i++) {
       if (i) fputs(", ", w->f);
-      write_flow_value(w, e, (const char *)data + i * e->data_size, 0, col);
+      /* entries held by pointer (strings) are an array of pointers */
+      const void *item = e->flags & CYAML_FLAG_POINTER ? ((const void *const *)data)[i]
+                                                       : (const char *)data + i * e->data_size;
+      write_flow_value(w, e, item, 0, col);
     }
     fputc(']', w->f);
     w->path[old] = '\0';

@@ -419,7 +419,9 @@ sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, c
   m->name = cfg->bridge.name;
   m->n_spans = cfg->bridge.spans_count;
   m->spans = sw_calloc(ctx, m->n_spans, sizeof *m->spans);
-  m->n_sensors = cfg->sensors_count;
+  /* the model's sensors are the strain gauges; the other kinds are no part of it */
+  for (unsigned j = 0; j < cfg->sensors_count; j++)
+    m->n_sensors += cfg->sensors[j].kind == SW_CFG_KIND_STRAIN;
   m->sensors = sw_calloc(ctx, m->n_sensors, sizeof *m->sensors);
   size_t nz_all = cfg->damage_count + n_extra;
   zone_t *zones = sw_calloc(ctx, nz_all, sizeof *zones);
@@ -443,8 +445,9 @@ sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, c
   }
   m->line_length_m = girder_start - cfg->bridge.joint_gap_m;
 
-  for (size_t j = 0; st == SW_OK && j < m->n_sensors; j++) {
-    const sw_cfg_sensor_t *c = &cfg->sensors[j];
+  for (size_t i = 0, j = 0; st == SW_OK && i < cfg->sensors_count; i++) {
+    const sw_cfg_sensor_t *c = &cfg->sensors[i];
+    if (c->kind != SW_CFG_KIND_STRAIN) continue;
     sw_sensor_model_t *sm = &m->sensors[j];
     sm->id = c->id;
     sm->span = c->span;
@@ -452,7 +455,7 @@ sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, c
     sm->x_m = sw_span_local_x(&m->spans[c->span - 1], c->x_m);
     sm->gauge_m = c->gauge_m;
     sm->fibre_z_m = c->fibre_z_m;
-    sm->index = j;
+    sm->index = j++;
     m->spans[c->span - 1].n_sensors++;
   }
   for (size_t i = 0; st == SW_OK && i < m->n_spans; i++) {

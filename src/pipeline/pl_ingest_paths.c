@@ -426,7 +426,9 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
     sw_dialect_t *d = &ds->d[i];
     sw_dialect_default(d);
     copy_key(d->name, sizeof d->name, c->name);
-    d->delimiter = strcmp(c->delimiter, "tab") == 0 ? '\t' : c->delimiter[0];
+    d->delimiter = strcmp(c->delimiter, "tab") == 0          ? '\t'
+                   : strcmp(c->delimiter, "whitespace") == 0 ? ' '
+                                                             : c->delimiter[0];
     d->decimal = c->decimal[0];
     d->header_lines = c->header_lines;
     copy_key(d->comment_prefix, sizeof d->comment_prefix, c->comment_prefix);
@@ -435,6 +437,15 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
               : c->unit == SW_CFG_UNIT_NANOSTRAIN ? SW_UNIT_NANOSTRAIN
                                                   : SW_UNIT_MICROSTRAIN;
     copy_key(d->time_column, sizeof d->time_column, c->time_column);
+    for (unsigned k = 0; k < c->time_columns_count && k < SW_DIALECT_MAX_TIME_COLUMNS; k++)
+      copy_key(d->time_columns[k], sizeof d->time_columns[k], c->time_columns[k]);
+    d->n_time_columns = c->time_columns_count < SW_DIALECT_MAX_TIME_COLUMNS ? c->time_columns_count
+                                                                            : SW_DIALECT_MAX_TIME_COLUMNS;
+    copy_key(d->time_format, sizeof d->time_format, c->time_format);
+    if (!c->time_zone || sw_time_zone_parse(c->time_zone, &d->time_zone_s) != 0)
+      d->time_zone_s = 0; /* validated with the configuration */
+    d->time_tolerance = c->time_tolerance;
+    d->ignore_unknown_columns = c->ignore_unknown_columns;
     d->rate_hz = c->rate_hz;
     d->span = c->span;
     copy_key(d->bridge, sizeof d->bridge, c->bridge[0] ? c->bridge : cfg->bridge.name);
@@ -451,7 +462,13 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
       d->n_columns = c->columns_count;
       for (unsigned k = 0; k < c->columns_count; k++, m++) {
         copy_key(ds->maps[m].column, sizeof ds->maps[m].column, c->columns[k].column);
-        copy_key(ds->maps[m].sensor, sizeof ds->maps[m].sensor, c->columns[k].sensor);
+        const sw_cfg_column_t *cc = &c->columns[k];
+        copy_key(ds->maps[m].sensor, sizeof ds->maps[m].sensor, cc->id ? cc->id : cc->sensor);
+        ds->maps[m].ignore = cc->kind == SW_CFG_KIND_IGNORE;
+        ds->maps[m].kind = cc->kind == SW_CFG_KIND_DISPLACEMENT   ? SW_KIND_DISPLACEMENT
+                           : cc->kind == SW_CFG_KIND_TEMPERATURE  ? SW_KIND_TEMPERATURE
+                           : cc->kind == SW_CFG_KIND_ACCELERATION ? SW_KIND_ACCELERATION
+                                                                  : SW_KIND_STRAIN;
       }
     }
     ds->files[i] = c->files;

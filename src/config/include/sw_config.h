@@ -66,14 +66,28 @@ typedef struct sw_cfg_bridge {
   unsigned spans_count;
 } sw_cfg_bridge_t;
 
-/* A strain sensor. x_m from the fixed bearing of its span; fibre "bottom" (the
- * soffit) or a height above the soffit in metres; gauge_m its gauge length. */
+/* What a sensor measures (the record's channel kinds, sw_io.h), or for a column of
+ * a logger's export: SW_CFG_KIND_IGNORE, skipped. */
+typedef enum sw_cfg_kind {
+  SW_CFG_KIND_STRAIN,
+  SW_CFG_KIND_DISPLACEMENT,
+  SW_CFG_KIND_TEMPERATURE,
+  SW_CFG_KIND_ACCELERATION,
+  SW_CFG_KIND_IGNORE
+} sw_cfg_kind_t;
+
+/* A sensor: a strain gauge (kind strain, the default) or a displacement, temperature
+ * or acceleration sensor. x_m from the fixed bearing of its span; for a strain
+ * gauge fibre "bottom" (the soffit) or a height above the soffit in metres and
+ * gauge_m its gauge length (neither for the other kinds). Only strain gauges make
+ * the model's span sensors. */
 typedef struct sw_cfg_sensor {
   char *id;
   unsigned span; /* 1-based */
   double x_m;
   char *fibre;
   double gauge_m;
+  sw_cfg_kind_t kind;
   double fibre_z_m; /* derived: height above the soffit (0 for "bottom") */
 } sw_cfg_sensor_t;
 
@@ -225,9 +239,14 @@ typedef struct sw_train_library {
 
 /* A logger's CSV export (ingest). */
 typedef struct sw_cfg_column {
-  char *column; /* name in the file (unit stripped when unit_in_names) */
-  char *sensor; /* sensor id of the configuration */
+  char *column;       /* name in the file, with its unit or with the unit cut off (unit_in_names) */
+  char *id;           /* sensor id of the configuration (NULL: given as sensor, or an ignored column) */
+  char *sensor;       /* the same, the older key: exactly one of id and sensor */
+  sw_cfg_kind_t kind; /* strain (default) ... acceleration, or ignore: the column is skipped */
 } sw_cfg_column_t;
+
+/* Most time-stamp columns of a dialect (SW_DIALECT_MAX_TIME_COLUMNS of the reader). */
+#define SW_CFG_MAX_TIME_COLUMNS 4
 
 typedef struct sw_cfg_dialect_keys {
   char *start_utc, *passage, *train, *speed_mps, *span, *rate_hz, *bridge;
@@ -242,16 +261,22 @@ typedef enum sw_cfg_unit {
 typedef struct sw_cfg_dialect {
   char *name;
   char *files;     /* file-name pattern (fnmatch) that selects it */
-  char *delimiter; /* ",", ";" or "tab" */
+  char *delimiter; /* ",", ";", "tab" or "whitespace" */
   char *decimal;   /* "." or "," */
   unsigned header_lines;
   char *comment_prefix; /* "" for none */
   bool unit_in_names;   /* columns named "name [unit]" */
   sw_cfg_unit_t unit;
-  char *time_column; /* "" for none */
-  double rate_hz;    /* 0: from the file */
-  unsigned span;     /* 0: from the file */
-  char *bridge;      /* "": the configuration's bridge */
+  char *time_column;   /* "" for none */
+  char **time_columns; /* time-stamp columns, joined by one blank (instead of time_column) */
+  unsigned time_columns_count;
+  char *time_format;     /* strptime-like; "": ISO 8601 */
+  char *time_zone;       /* "UTC", "Z" or a fixed offset "+08:00" */
+  double time_tolerance; /* uneven stamps: fraction of the sample interval (0.1) */
+  bool ignore_unknown_columns;
+  double rate_hz; /* 0: from the file */
+  unsigned span;  /* 0: from the file */
+  char *bridge;   /* "": the configuration's bridge */
   sw_cfg_dialect_keys_t keys;
   char *sidecar; /* "": none; else the extension of a sidecar file with "key: value" lines */
   sw_cfg_column_t *columns;
@@ -287,7 +312,7 @@ sw_status_t sw_config_load_preset(sw_ctx_t *ctx, const char *name, sw_config_t *
 /* Loads from memory; label names the source in messages. */
 sw_status_t sw_config_load_string(sw_ctx_t *ctx, const char *yaml, size_t len, const char *label,
                                   sw_config_t **out);
-/* Whether span (1-based) has at least one sensor. */
+/* Whether span (1-based) has at least one strain gauge (a sensor of kind strain). */
 bool sw_config_span_sensed(const sw_config_t *cfg, unsigned span);
 /* Frees a configuration; accepts NULL. */
 void sw_config_destroy(sw_config_t *cfg);

@@ -81,7 +81,7 @@ typedef struct sw_bridge_model {
   const char *name; /* borrowed */
   size_t n_spans;
   sw_span_model_t *spans;
-  size_t n_sensors;
+  size_t n_sensors; /* the configuration's strain gauges (its sensors of kind strain), in its order */
   sw_sensor_model_t *sensors;
   double line_length_m;   /* from the first girder's start to the last girder's end */
   const sw_config_t *cfg; /* borrowed: the configuration it was built from */
