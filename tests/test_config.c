@@ -291,7 +291,8 @@ static void compare_configs(const sw_config_t *a, const sw_config_t *b) {
   for (unsigned i = 0; i < a->sensors_count && i < b->sensors_count; i++) {
     const sw_cfg_sensor_t *p = &a->sensors[i], *q = &b->sensors[i];
     CHECK_STR(p->id, q->id);
-    CHECK_STR(p->fibre, q->fibre);
+    if (p->fibre || q->fibre) CHECK_STR(p->fibre, q->fibre); /* none on sensors other than strain gauges */
+    CHECK(p->kind == q->kind);
     CHECK(p->span == q->span && p->x_m == q->x_m && p->gauge_m == q->gauge_m && p->fibre_z_m == q->fibre_z_m);
   }
   CHECK(a->damage_count == b->damage_count);
@@ -664,12 +665,194 @@ static void test_line(void) {
   CHECK(system(cmd) == 0);
 }
 
+/* ---- dialect keys and sensor kinds (issue 16) ---- */
+
+/* A bridge with a strain gauge and a displacement transducer; lines 1 to 15, the
+ * dialect's keys follow from line 16. */
+#define KIND_HEAD                                                                                            \
+  "bridge:\n"                                                                                                \
+  "  name: tiny\n"                                                                                           \
+  "  section:\n"                                                                                             \
+  "    plates:\n"                                                                                            \
+  "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"                   \
+  "    mass_kg_m: 5000\n"                                                                                    \
+  "    damping_ratio: 0.01\n"                                                                                \
+  "  spans:\n"                                                                                               \
+  "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"                               \
+  "sensors:\n"                                                                                               \
+  "  - {id: S07, span: 1, x_m: 9.5}\n"                                                                       \
+  "  - {id: D05, span: 1, x_m: 9.5, kind: displacement}\n"                                                   \
+  "dialects:\n"                                                                                              \
+  "  - name: monitor\n"                                                                                      \
+  "    files: \"*.txt\"\n"
+
+static void test_dialect_keys(void) {
+  static const char yaml[] = KIND_HEAD "    delimiter: tab\n"
+                                       "    header_lines: 1\n"
+                                       "    unit_in_names: true\n"
+                                       "    time_columns: [Date, Time]\n"
+                                       "    time_format: \"%d-%m-%Y %H:%M:%S\"\n"
+                                       "    time_zone: \"+08:00\"\n"
+                                       "    span: 1\n"
+                                       "    ignore_unknown_columns: true\n"
+                                       "    columns:\n"
+                                       "      - {column: \"d5 (mm)\", kind: displacement, id: D05}\n"
+                                       "      - {column: \"G7 (m/m)\", sensor: S07}\n"
+                                       "      - {column: \"Battery (V)\", kind: ignore}\n";
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_status_t st;
+  sw_config_t *cfg = load_str(&ctx, yaml, &st);
+  CHECK(st == SW_OK);
+  if (!cfg) {
+    fprintf(stderr, "  %s\n", ctx.msg);
+    return;
+  }
+  CHECK(cfg->sensors[0].kind == SW_CFG_KIND_STRAIN && cfg->sensors[0].gauge_m == 0.1);
+  CHECK(cfg->sensors[1].kind == SW_CFG_KIND_DISPLACEMENT);
+  CHECK(cfg->sensors[1].fibre == NULL); /* no strain-gauge defaults on a displacement sensor */
+  CHECK(sw_config_span_sensed(cfg, 1));
+  const sw_cfg_dialect_t *d = &cfg->dialects[0];
+  CHECK_STR(d->delimiter, "tab");
+  CHECK(d->time_columns_count == 2);
+  if (d->time_columns_count == 2) {
+    CHECK_STR(d->time_columns[0], "Date");
+    CHECK_STR(d->time_columns[1], "Time");
+  }
+  CHECK_STR(d->time_format, "%d-%m-%Y %H:%M:%S");
+  CHECK_STR(d->time_zone, "+08:00");
+  CHECK(d->time_tolerance == 0.1); /* the default */
+  CHECK(d->ignore_unknown_columns);
+  CHECK(d->columns_count == 3);
+  CHECK(d->columns[0].kind == SW_CFG_KIND_DISPLACEMENT);
+  CHECK_STR(d->columns[0].id, "D05");
+  CHECK(d->columns[0].sensor == NULL);
+  CHECK_STR(d->columns[1].sensor, "S07"); /* the older key */
+  CHECK(d->columns[1].kind == SW_CFG_KIND_STRAIN);
+  CHECK(d->columns[2].kind == SW_CFG_KIND_IGNORE);
+  char *text = write_str(cfg);
+  CHECK_CONTAINS(text, "time_columns: [\"Date\", \"Time\"]\n");
+  CHECK_CONTAINS(text, "time_zone: \"+08:00\"\n");
+  CHECK_CONTAINS(text, "{id: \"D05\", span: 1, x_m: 9.5, kind: displacement}");
+  CHECK_CONTAINS(text, "{column: \"Battery (V)\", kind: ignore}");
+  free(text);
+  round_trip(cfg);
+  sw_config_destroy(cfg);
+
+  /* whitespace, ISO stamps (no time_format), a zone as +0800 */
+  cfg = load_str(
+      &ctx, KIND_HEAD "    delimiter: whitespace\n    time_columns: [Zeit]\n    time_zone: \"-0500\"\n", &st);
+  CHECK(st == SW_OK);
+  if (cfg) {
+    CHECK_STR(cfg->dialects[0].delimiter, "whitespace");
+    CHECK_STR(cfg->dialects[0].time_format, "");
+    round_trip(cfg);
+  }
+  sw_config_destroy(cfg);
+
+  /* every key's errors, at the value's line and column */
+  static const struct {
+    const char *body, *msg;
+  } bad[] = {
+      {"    delimiter: blanks\n",
+       "bad.yaml:16:16: dialects[1].delimiter: 'blanks', expected \",\", \";\", tab or "
+       "whitespace"},
+      {"    time_columns: [Date, Time]\n    time_column: t\n",
+       "bad.yaml:16:19: dialects[1].time_columns: given with time_column 't', expected one of them"},
+      {"    time_columns: [Date, Date]\n",
+       "bad.yaml:16:26: dialects[1].time_columns[2]: 'Date' twice, expected each time column once"},
+      {"    time_columns: [a, b, c, d, e]\n", "bad.yaml:16:"},
+      {"    rate_hz: 100\n    time_format: \"%d\"\n",
+       "bad.yaml:17:18: dialects[1].time_format: without time_columns, expected time_columns naming"},
+      {"    time_columns: [Zeit]\n    time_format: \"%d.%m.%Y %H:%M:%S %p\"\n",
+       "bad.yaml:17:18: dialects[1].time_format: '%d.%m.%Y %H:%M:%S %p' has %p, expected only %Y %y %m %d %H "
+       "%M "
+       "%S %b"},
+      {"    time_columns: [Zeit]\n    time_format: \"%d.%m.%Y %H:%M\"\n",
+       "bad.yaml:17:18: dialects[1].time_format: '%d.%m.%Y %H:%M' has no %S, expected the seconds"},
+      {"    time_columns: [Zeit]\n    time_zone: Europe/Berlin\n",
+       "bad.yaml:17:16: dialects[1].time_zone: 'Europe/Berlin', expected UTC, Z or a fixed offset such as "
+       "+08:00, +0800 or -05:00 (named zones are not read"},
+      {"    time_columns: [Zeit]\n    time_tolerance: 0.7\n",
+       "bad.yaml:17:21: dialects[1].time_tolerance: 0.7, expected a fraction of the sample interval in (0, "
+       "0.5)"},
+      {"    rate_hz: 100\n    ignore_unknown_columns: true\n",
+       "bad.yaml:17:29: dialects[1].ignore_unknown_columns: true without columns, expected a column map"},
+      {"    rate_hz: 100\n    columns:\n      - {column: G7, id: S07, sensor: S07}\n",
+       "bad.yaml:18:9: dialects[1].columns[1]: both id 'S07' and sensor 'S07', expected one of them"},
+      {"    rate_hz: 100\n    columns:\n      - {column: G7}\n",
+       "bad.yaml:18:9: dialects[1].columns[1]: no id, expected the sensor id of column 'G7' (or kind: "
+       "ignore)"},
+      {"    rate_hz: 100\n    columns:\n      - {column: G7, id: X9}\n",
+       "bad.yaml:18:26: dialects[1].columns[1].id: 'X9' is not a sensor of the configuration"},
+      {"    rate_hz: 100\n    columns:\n      - {column: G7, id: D05}\n",
+       "bad.yaml:18:9: dialects[1].columns[1].kind: column 'G7' is read as strain, but sensor D05 is a "
+       "displacement sensor: expected kind: displacement"},
+      {"    time_columns: [Zeit]\n    columns:\n      - {column: d5, kind: temperature, id: D05}\n",
+       "expected kind: displacement"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char y[4096];
+    snprintf(y, sizeof y, "%s%s", KIND_HEAD, bad[i].body);
+    bad_yaml(y, strlen(y), bad[i].msg);
+  }
+
+  /* sensor kinds: ignore is for columns; no strain-gauge keys on the other kinds */
+  static const char sensors_head[] =
+      "bridge:\n"
+      "  name: tiny\n"
+      "  section:\n"
+      "    plates:\n"
+      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
+      "    mass_kg_m: 5000\n"
+      "    damping_ratio: 0.01\n"
+      "  spans:\n"
+      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
+      "sensors:\n";
+  static const struct {
+    const char *line, *msg;
+  } bad_sensor[] = {
+      {"  - {id: A1, span: 1, x_m: 9.5, kind: ignore}\n",
+       "bad.yaml:11:39: sensors[1].kind: 'ignore' is for a dialect's columns, expected strain, displacement"},
+      {"  - {id: D1, span: 1, x_m: 9.5, kind: displacement, gauge_m: 0.1}\n",
+       "bad.yaml:11:62: sensors[1].gauge_m: sensor D1 is a displacement sensor: a gauge length is a strain "
+       "gauge's, expected none"},
+      {"  - {id: T1, span: 1, x_m: 9.5, kind: temperature, fibre: bottom}\n",
+       "sensors[1].fibre: sensor T1 is a temperature sensor: a fibre is a strain gauge's, expected none"},
+      {"  - {id: A1, span: 1, x_m: 19.5, kind: acceleration}\n",
+       "bad.yaml:11:28: sensors[1].x_m: sensor A1 at 19.5 m lies outside span 1, expected within [0, 19] m"},
+  };
+  for (size_t i = 0; i < sizeof bad_sensor / sizeof bad_sensor[0]; i++) {
+    char y[4096];
+    snprintf(y, sizeof y, "%s%s", sensors_head, bad_sensor[i].line);
+    bad_yaml(y, strlen(y), bad_sensor[i].msg);
+  }
+  /* a span with only a displacement sensor has no strain gauge */
+  static const char only_disp[] =
+      "bridge:\n"
+      "  name: tiny\n"
+      "  section:\n"
+      "    plates:\n"
+      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
+      "    mass_kg_m: 5000\n"
+      "    damping_ratio: 0.01\n"
+      "  spans:\n"
+      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
+      "sensors:\n"
+      "  - {id: D1, span: 1, x_m: 0, kind: displacement}\n";
+  cfg = load_str(&ctx, only_disp, &st);
+  CHECK(st == SW_OK);
+  if (cfg) CHECK(!sw_config_span_sensed(cfg, 1));
+  sw_config_destroy(cfg);
+}
+
 int main(void) {
   test_line();
   test_preset();
   test_defaults();
   test_round_trip();
   test_round_trip_escapes();
+  test_dialect_keys();
   test_parse_damage();
   test_errors();
   return check_summary();
