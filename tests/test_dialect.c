@@ -4,6 +4,7 @@
  * them; every expected value is worked out by hand in the comments. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -158,14 +159,16 @@ static void test_stamp_errors(void) {
            "x.txt:5:1:",
            "gap in the time stamps: 2024-03-20T14:03:27.136Z is 0.008 s after 2024-03-20T14:03:27.128Z of "
            "line 4, about 1 sample(s) missing, expected the next sample 0.004 s later");
-  /* uneven: intervals 4, 4, 6, 2, 4 ms; mean 4 ms; 6 ms is 0.5 of an interval off,
-   * beyond 0.1 + the 1 ms resolution (0.25 of an interval) */
+  /* uneven: stamps 0, 4, 10, 14, 16, 20 ms (intervals 4, 6, 4, 2, 4); the
+   * least-squares interval is sum((k - 2.5) t_k) / sum((k - 2.5)^2) = 70 / 17.5 = 4 ms,
+   * so 250 Hz; 6 ms is 0.5 of an interval off, beyond 0.1 + the 1 ms resolution
+   * (0.25 of an interval); no gap: 6 ms < 1.5 x 4 (the median) + 1 ms */
   bad_with(
       &d,
-      EXPORT_HEAD ROW("14:03:27.124") ROW("14:03:27.128") ROW("14:03:27.132") ROW("14:03:27.138")
+      EXPORT_HEAD ROW("14:03:27.124") ROW("14:03:27.128") ROW("14:03:27.134") ROW("14:03:27.138")
           ROW("14:03:27.140") ROW("14:03:27.144"),
-      "x.txt:6:1:",
-      "uneven time stamps: 2024-03-20T14:03:27.138Z is 0.006 s after 2024-03-20T14:03:27.132Z of line 5, "
+      "x.txt:5:1:",
+      "uneven time stamps: 2024-03-20T14:03:27.134Z is 0.006 s after 2024-03-20T14:03:27.128Z of line 4, "
       "expected 0.004 s (250 Hz) within 0.1 of a sample interval");
   /* the stamps' resolution (1 ms, a quarter of the interval) is allowed on top of
    * the tolerance: 5 ms and 3 ms intervals pass, |5/4 - 1| = 0.25 <= 0.1 + 0.25 */
@@ -180,6 +183,40 @@ static void test_stamp_errors(void) {
   bad_with(&d, "x\tx\r\nDate\td5 (mm)\r\n20-03-2024\t1\r\n",
            "x.txt:2:", "no time column 'Time', expected the columns Date, Time of dialect monitor");
 #undef ROW
+}
+
+/* 400 Hz stamped in milliseconds (0, 3, 5, 8, 10 ... ms, rounded half up, as loggers
+ * write them) for 40 s: every interval 2 or 3 ms, within the tolerance plus the
+ * resolution; the rate is 400 Hz to the 1e-6 the feature extraction asks of it,
+ * where the first-to-last interval would give 39.998 s / 15999 = 399.995 Hz. */
+static void test_rounded_stamps(void) {
+  sw_dialect_t d;
+  export_dialect(&d);
+  static const sw_column_map_t map1[] = {{"G7", "S07", SW_KIND_STRAIN, false}};
+  d.columns = map1;
+  d.n_columns = 1;
+  size_t n = 16000, cap = 64 + n * 40;
+  char *text = malloc(cap);
+  if (!text) return;
+  size_t len = (size_t)snprintf(text, cap, "h\nDate\tTime\tG7\n");
+  for (size_t k = 0; k < n; k++) {
+    long ms = (long)((double)k * 2.5 + 0.5);
+    long s = 10 * 3600 + ms / 1000;
+    len += (size_t)snprintf(text + len, cap - len, "01-02-2025\t%02ld:%02ld:%02ld.%03ld\t1\n", s / 3600,
+                            s / 60 % 60, s % 60, ms % 1000);
+  }
+  sw_ctx_t ctx;
+  sw_record_t *r = NULL;
+  CHECK(parse_with(&ctx, &d, text, &r) == SW_OK);
+  if (r) {
+    CHECK(r->n_samples == 16000);
+    CHECK_REL(r->rate_hz, 400.0, 1e-6);
+    CHECK_STR(r->start_utc, "2025-02-01T10:00:00Z");
+  } else {
+    fprintf(stderr, "%s\n", ctx.msg);
+  }
+  sw_record_destroy(r);
+  free(text);
 }
 
 /* Units that do not fit the channel's kind, units nobody knows, columns not in the
@@ -394,6 +431,7 @@ static void test_zones(void) {
 int main(void) {
   test_zones();
   test_export();
+  test_rounded_stamps();
   test_stamp_errors();
   test_units_and_columns();
   test_whitespace();

@@ -944,10 +944,28 @@ static sw_status_t median_interval(const parser_t *ps, const double *t, size_t n
   return SW_OK;
 }
 
+/* The sample interval of nrow >= 2 stamps t: the least-squares slope of t over the
+ * sample number, so that stamps rounded to their resolution (400 Hz in
+ * milliseconds: 0, 3, 5, 8, ... ms) give the rate to a few parts in 10^7 over a
+ * record instead of the first-to-last interval's rounding error. */
+static double stamp_interval(const double *t, size_t nrow) {
+  double kbar = (double)(nrow - 1) / 2, tbar = 0;
+  for (size_t k = 0; k < nrow; k++)
+    tbar += t[k];
+  tbar /= (double)nrow;
+  double skt = 0, skk = 0;
+  for (size_t k = 0; k < nrow; k++) {
+    double dk = (double)k - kbar;
+    skt += dk * (t[k] - tbar);
+    skk += dk * dk;
+  }
+  return skt / skk;
+}
+
 /* The stamps t of nrow samples (data from line col_line + 1), in order: each later
  * than the one before; no gap (an interval of 1.5 typical ones or more, plus the
  * stamps' resolution); the declared *rate if one is (> 0), else *rate from the
- * first and last stamps; every interval within the dialect's tolerance of 1 / *rate
+ * stamps' least-squares interval; every interval within the dialect's tolerance of 1 / *rate
  * (plus the resolution). Not resampled: the first problem is refused. */
 static sw_status_t check_stamps(const parser_t *ps, const double *t, size_t nrow, size_t col_line,
                                 const kv_t *kr, const stamps_t *sp, double *rate) {
@@ -983,7 +1001,7 @@ static sw_status_t check_stamps(const parser_t *ps, const double *t, size_t nrow
                 "expected the next sample %g s later",
                 cols, a, dt, b, col_line + k, dt / med - 1, med);
   }
-  double dt_mean = (t[nrow - 1] - t[0]) / (double)(nrow - 1);
+  double dt_mean = stamp_interval(t, nrow);
   if (!(*rate > 0)) {
     *rate = 1.0 / dt_mean;
     if (!(*rate <= RATE_MAX_HZ))

@@ -137,6 +137,46 @@ rm "$T/logger/ev1.meta"
 "$BIN" ingest -c "$T/dialect.yaml" -a "$T/d2.db" "$T/logger" > "$T/out" 2> "$T/err"
 check 'grep -q "needs its sidecar" "$T/err"' "missing sidecar named: $(cat "$T/err")"
 
+# a monitoring export: tab-separated, CRLF, a date and a time column day first with
+# milliseconds in local time (+08:00), strain in m/m named "G01 (m/m)", columns nobody
+# needs (one named in the map as ignored, one unknown); rate (400 Hz) and start from
+# the stamps
+"$BIN" config show > "$T/export.yaml"
+cat >> "$T/export.yaml" <<'EOF'
+dialects:
+  - name: monitor
+    files: "*.txt"
+    delimiter: tab
+    header_lines: 1
+    unit_in_names: true
+    time_columns: [Date, Time]
+    time_format: "%d-%m-%Y %H:%M:%S"
+    time_zone: "+08:00"
+    span: 2
+    ignore_unknown_columns: true
+    columns:
+      - {column: "Battery (V)", kind: ignore}
+EOF
+for k in $(seq 1 32); do printf '      - {column: "G%02d (m/m)", id: S%02d}\n' "$k" "$k" >> "$T/export.yaml"; done
+mkdir -p "$T/export"
+day=$(date -u -d "$start + 8 hours" +%d-%m-%Y)
+nextday=$(date -u -d "$start + 32 hours" +%d-%m-%Y)
+sod=$(( $(date -u -d "$start + 8 hours" +%s) % 86400 ))
+{
+  printf 'Station Yang Zhuang\tExport\r\n'
+  printf 'Date\tTime\tBattery (V)'; for k in $(seq 1 32); do printf '\tG%02d (m/m)' "$k"; done; printf '\tT_box\r\n'
+  grep -v '^#' "$one" | tail -n +2 | awk -F, -v day="$day" -v nd="$nextday" -v sod="$sod" '{
+    ms = int($1 * 1000 + 0.5); s = sod + int(ms / 1000); d = day
+    if (s >= 86400) { s -= 86400; d = nd }
+    printf "%s\t%02d:%02d:%02d.%03d\t12.5", d, int(s / 3600), int(s / 60) % 60, s % 60, ms % 1000
+    for (i = 2; i <= NF; i++) printf "\t%.6e", $i * 1e-6
+    printf "\t21.5\r\n" }'
+} > "$T/export/ev1.txt"
+"$BIN" ingest -c "$T/export.yaml" -a "$T/x.db" "$T/export" > "$T/out" 2> "$T/err"
+check 'grep -q "ingested=1" "$T/out"' "monitoring export read: $(cat "$T/out" "$T/err")"
+check '[ "$(q "$T/x.db" "select start_utc from passages")" = "$start" ]' "start from the stamps, +08:00 taken off: $(q "$T/x.db" "select start_utc from passages") for $start"
+check '[ "$(q "$T/x.db" "select train from passages")" = CRH2 ]' "the export's passage identified as CRH2"
+
 # a train the archive does not know (a custom one simulated, ingested with the
 # preset's library): the passage is kept, named as not recognised
 "$BIN" config show > "$T/emu.yaml"
