@@ -315,6 +315,19 @@ static void test_whitespace(void) {
     fprintf(stderr, "%s\n", ctx.msg);
   }
   sw_record_destroy(r);
+  /* numbers with exponents read exactly (the nearest double, as the C literal) */
+  CHECK(
+      parse_with(&ctx, &d,
+                 "start: 2026-11-07T15:36:40Z\ntime_s S1 S2\n0 1.2345e2 -7E-3\n2.5e-3 12.5e-1 3.000001e+05\n",
+                 &r) == SW_OK);
+  if (r) {
+    CHECK(r->ue[0] == 123.45);
+    CHECK(r->ue[1] == -0.007);
+    CHECK(r->ue[2] == 1.25);
+    CHECK(r->ue[3] == 300000.1);
+    CHECK_REL(r->rate_hz, 400.0, 1e-12);
+  }
+  sw_record_destroy(r);
   /* a missing field is a count error, not an empty number */
   bad_with(&d, "start: 2026-11-07T15:36:40Z\ntime_s S1 S2\n0 1 2\n0.0025   3\n",
            "x.txt:4:", "2 columns, expected 3 as in the column line 2");

@@ -138,8 +138,9 @@ typedef enum num_kind { NUM_OK, NUM_BAD, NUM_NAN, NUM_INF } num_kind_t;
 
 /* Parses [b, e) as a decimal number with the given decimal separator. Fast path
  * (Clinger 1990): up to 15 significant digits and a power of ten up to 22 are exact
- * doubles, so one multiplication or division rounds correctly; anything longer goes
- * to strtod. */
+ * doubles, so one multiplication or division rounds correctly (also with an
+ * exponent, while the net power of ten stays within 22); anything else goes to
+ * strtod. */
 static num_kind_t parse_number(const char *b, const char *e, char dec, double *out) {
   if (b < e && (*b == ' ' || *b == '\t'))
     trim(&b, &e);
@@ -168,6 +169,24 @@ static num_kind_t parse_number(const char *b, const char *e, char dec, double *o
     double v = frac ? (double)mant / pow10_tab[frac] : (double)mant;
     *out = neg ? -v : v;
     return NUM_OK;
+  }
+  /* an exponent ("1.5e-4", as loggers write strain in m/m): the same while the
+   * power of ten left after the fraction's digits is within 22 */
+  if (p < e && (*p == 'e' || *p == 'E') && nd > 0 && nd <= 15) {
+    const char *x = p + 1;
+    int eneg = x < e && *x == '-';
+    if (x < e && (*x == '-' || *x == '+')) x++;
+    int ex = 0, ned = 0;
+    while (x < e && (unsigned)(*x - '0') < 10 && ned < 4) {
+      ex = ex * 10 + (*x++ - '0');
+      ned++;
+    }
+    int p10 = (eneg ? -ex : ex) - frac;
+    if (x == e && ned > 0 && p10 >= -22 && p10 <= 22) {
+      double v = p10 < 0 ? (double)mant / pow10_tab[-p10] : (double)mant * pow10_tab[p10];
+      *out = neg ? -v : v;
+      return NUM_OK;
+    }
   }
   /* everything else (exponents, long mantissas, words): strtod, after naming NaN
    * and infinities */
