@@ -1,6 +1,10 @@
 /* Ingest benchmark: a 200-passage period (preset, 32 sensors, 40 s at 400 Hz) is
  * simulated into a temporary folder as CSV records and as HDF5 files, then ingested
- * into a fresh archive with features, on one and on two workers. Prints MB/s and
+ * into a fresh archive with features, on one and on two workers. Then the CSV
+ * reader alone (sw_record_parse_csv, files in memory, one core): the records as
+ * written, and the first 20 rewritten as a monitoring export (tab-separated, date
+ * and time columns day first with milliseconds at +08:00, strain in m/m as
+ * "G01 (m/m)" with exponents, an ignored column, CRLF). Prints MB/s and
  * passages/s; asserts nothing. Usage: bench_ingest [PASSAGES] */
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +18,119 @@
 #include "sw_assess.h"
 #include "sw_pipeline.h"
 #include "sw_sim.h"
+
+/* Parses n files of size len[i] at data[i] with dialect d, best of 3 rounds; MB/s. */
+static double parse_mbps(sw_ctx_t *ctx, char **data, const size_t *len, size_t n, const sw_dialect_t *d) {
+  double best = 1e300, bytes = 0;
+  for (size_t i = 0; i < n; i++)
+    bytes += (double)len[i];
+  for (int round = 0; round < 3; round++) {
+    double t = sw_clock_s();
+    for (size_t i = 0; i < n; i++) {
+      sw_record_t *r = NULL;
+      if (sw_record_parse_csv(ctx, data[i], len[i], "bench", d, NULL, 0, &r) != SW_OK) {
+        fprintf(stderr, "bench_ingest: %s\n", ctx->msg);
+        return 0;
+      }
+      sw_record_destroy(r);
+    }
+    double el = sw_clock_s() - t;
+    if (el < best) best = el;
+  }
+  return bytes / 1e6 / best;
+}
+
+#ifdef SW_DIALECT_MAX_TIME_COLUMNS
+/* Record r as a monitoring export would write it (see the top of the file). */
+static char *export_text(const sw_record_t *r, size_t *len) {
+  long long t0 = 0;
+  sw_time_parse_utc(NULL, r->start_utc, &t0, NULL);
+  t0 += 8 * 3600; /* local time at +08:00 */
+  size_t cap = 256 + r->n_channels * 16 + r->n_samples * (40 + 14 * r->n_channels);
+  char *b = malloc(cap);
+  size_t n = (size_t)snprintf(b, cap, "Station Yang Zhuang\tExport 3.1\r\nDate\tTime\tBattery (V)");
+  for (size_t c = 0; c < r->n_channels; c++)
+    n += (size_t)snprintf(b + n, cap - n, "\tG%02zu (m/m)", c + 1);
+  n += (size_t)snprintf(b + n, cap - n, "\r\n");
+  for (size_t k = 0; k < r->n_samples; k++) {
+    long long ms = (long long)((double)k * 1000.0 / r->rate_hz + 0.5);
+    long long sod = (t0 + ms / 1000) % 86400; /* the date is written fixed: a bench needs no calendar */
+    n += (size_t)snprintf(b + n, cap - n, "03-11-2026\t%02lld:%02lld:%02lld.%03lld\t12.5", sod / 3600,
+                          sod / 60 % 60, sod % 60, ms % 1000);
+    for (size_t c = 0; c < r->n_channels; c++)
+      n += (size_t)snprintf(b + n, cap - n, "\t%.6e", r->ue[k * r->n_channels + c] * 1e-6);
+    n += (size_t)snprintf(b + n, cap - n, "\r\n");
+  }
+  *len = n;
+  return b;
+}
+#endif
+
+/* The CSV reader alone, on the records of folder csv, and on a monitoring export. */
+static void parse_only(sw_ctx_t *ctx, const char *csv, size_t n_pass) {
+  char **data = calloc(n_pass, sizeof *data);
+  size_t *len = calloc(n_pass, sizeof *len);
+  for (size_t i = 0; i < n_pass; i++) {
+    char path[512];
+    snprintf(path, sizeof path, "%s/p%04zu.csv", csv, i);
+    if (sw_file_read_all(ctx, path, SW_RECORD_MAX_BYTES, &data[i], &len[i]) != SW_OK) return;
+  }
+  sw_dialect_t d;
+  sw_dialect_default(&d);
+  printf("  CSV reader alone, one core: strainwatch-record 1: %.0f MB/s\n",
+         parse_mbps(ctx, data, len, n_pass, &d));
+#ifdef SW_DIALECT_MAX_TIME_COLUMNS
+  size_t n_x = n_pass < 20 ? n_pass : 20;
+  char **xd = calloc(n_x, sizeof *xd);
+  size_t *xl = calloc(n_x, sizeof *xl);
+  sw_column_map_t map[64];
+  size_t n_map = 0;
+  for (size_t i = 0; i < n_x; i++) {
+    sw_record_t *r = NULL;
+    if (sw_record_parse_csv(ctx, data[i], len[i], "bench", &d, NULL, 0, &r) != SW_OK) return;
+    for (size_t c = 0; i == 0 && c < r->n_channels && c < 64; c++, n_map++) {
+      snprintf(map[c].column, sizeof map[c].column, "G%02zu (m/m)", c + 1);
+      snprintf(map[c].sensor, sizeof map[c].sensor, "%s", r->channel[c]);
+      map[c].kind = SW_KIND_STRAIN;
+      map[c].ignore = false;
+    }
+    xd[i] = export_text(r, &xl[i]);
+    sw_record_destroy(r);
+  }
+  snprintf(map[n_map].column, sizeof map[n_map].column, "Battery (V)");
+  map[n_map].ignore = true;
+  n_map++;
+  sw_dialect_t x;
+  sw_dialect_default(&x);
+  snprintf(x.name, sizeof x.name, "monitor");
+  x.delimiter = '\t';
+  x.header_lines = 1;
+  x.comment_prefix[0] = '\0';
+  x.unit_in_names = true;
+  x.time_column[0] = '\0';
+  snprintf(x.time_columns[0], SW_ID_MAX, "Date");
+  snprintf(x.time_columns[1], SW_ID_MAX, "Time");
+  x.n_time_columns = 2;
+  snprintf(x.time_format, sizeof x.time_format, "%%d-%%m-%%Y %%H:%%M:%%S");
+  x.time_zone_s = 8 * 3600;
+  x.span = 2;
+  snprintf(x.bridge, sizeof x.bridge, "yang-zhuang");
+  x.columns = map;
+  x.n_columns = n_map;
+  printf(
+      "  CSV reader alone, one core: monitoring export (tab, Date + Time stamps, m/m with exponents): %.0f "
+      "MB/s (%zu files, %.1f MB each)\n",
+      parse_mbps(ctx, xd, xl, n_x, &x), n_x, (double)xl[0] / 1e6);
+  for (size_t i = 0; i < n_x; i++)
+    free(xd[i]);
+  free(xd);
+  free(xl);
+#endif
+  for (size_t i = 0; i < n_pass; i++)
+    free(data[i]);
+  free(data);
+  free(len);
+}
 
 int main(int argc, char **argv) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
@@ -120,6 +237,7 @@ int main(int argc, char **argv) {
       sw_archive_close(a);
     }
   }
+  parse_only(&ctx, csv, n_pass);
   char cmd[400];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
