@@ -143,6 +143,9 @@ static void test_stamp_errors(void) {
   /* a date that does not exist */
   bad_with(&d, EXPORT_HEAD "31-02-2024\t14:03:27.124\t1\t1\t1\t0\t0\t1\r\n",
            "x.txt:3:", "expected a day that the month has");
+  /* before 1970 (start_utc could not say it) */
+  bad_with(&d, EXPORT_HEAD "31-12-1969\t23:59:59.996\t1\t1\t1\t0\t0\t1\r\n",
+           "x.txt:3:1:", "expected a time from 1970 to 9999 in UTC");
   /* a month name where %m wants digits */
   bad_with(&d, EXPORT_HEAD "20-Mar-2024\t14:03:27.124\t1\t1\t1\t0\t0\t1\r\n",
            "x.txt:3:4:", "expected a month number (%m)");

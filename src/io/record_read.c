@@ -752,13 +752,18 @@ static sw_status_t parse_stamp(const parser_t *ps, const colmap_t *cm, const tex
   size_t start[SW_DIALECT_MAX_TIME_COLUMNS] = {0};
   if (cm->n_stamp > 1) {
     size_t n = 0;
+    for (size_t j = 0; j < cm->n_stamp; j++)
+      n += (size_t)(pe[j] - pb[j]) + (j > 0);
+    if (n >= sizeof buf)
+      return perr(ps, ln->no, (size_t)(pb[0] - ln->b) + 1,
+                  "time stamp of %zu characters, expected at most %zu (the time columns joined)", n,
+                  sizeof buf - 1);
+    n = 0;
     for (size_t j = 0; j < cm->n_stamp; j++) {
-      size_t k = (size_t)(pe[j] - pb[j]);
-      if (n + k + 1 >= sizeof buf) k = sizeof buf - 2 - n;
       if (j) buf[n++] = ' ';
       start[j] = n;
-      memcpy(buf + n, pb[j], k);
-      n += k;
+      memcpy(buf + n, pb[j], (size_t)(pe[j] - pb[j]));
+      n += (size_t)(pe[j] - pb[j]);
     }
     b = buf;
     e = buf + n;

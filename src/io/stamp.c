@@ -18,6 +18,10 @@ static long long days_from_civil(long long y, unsigned m, unsigned d) {
   return era * 146097 + (long long)doe - 719468;
 }
 
+/* 10000-01-01T00:00:00Z: stamps are refused from there on (and before 1970), as
+ * start_utc is written YYYY-MM-DDTHH:MM:SSZ. */
+#define STAMP_END_S 253402300800LL
+
 static unsigned days_in_month(long long y, unsigned m) {
   static const unsigned n[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
@@ -205,8 +209,13 @@ int io__stamp_parse(const char *b, const char *e, const char *fmt, char dec, int
     snprintf(want, IO__WANT_MAX, "a time of day from 00:00:00 to 23:59:60");
     return -1;
   }
-  out->s =
+  long long t =
       days_from_civil(f.y, (unsigned)f.mo, (unsigned)f.d) * 86400 + f.h * 3600 + f.mi * 60 + f.se - f.zone_s;
+  if (t < 0 || t >= STAMP_END_S) {
+    snprintf(want, IO__WANT_MAX, "a time from 1970 to 9999 in UTC");
+    return -1;
+  }
+  out->s = t;
   out->frac_s = f.frac;
   out->frac_digits = f.nd;
   return 0;

@@ -7,10 +7,13 @@
  * which ignores the rest), 1 unit_in_names, 2 a sidecar, 3 a column map, 4 a time
  * column, 5 a declared rate_hz, 6 a declared span, 7 a declared bridge; [1] bits 0-2
  * the delimiter and decimal separator (the five pairs the configuration allows), bits
- * 3-4 the unit, bit 5 own header keys; [2] header_lines; [3] which rate_hz; [4] which
- * span. Strings: comment_prefix, time_column, bridge, the keys start_utc, train,
- * speed_mps, passage, span, rate_hz, bridge, the column map ("column=sensor|..."),
- * the sidecar's text. Values are cut to what the configuration's validation lets
+ * 3-4 the unit, bit 5 own header keys, bit 6 time stamps (the time_column string
+ * is then "Date|Time|...": the time_columns), bit 7 the whitespace delimiter;
+ * [2] header_lines; [3] bits 0-2 which rate_hz, 3-5 which time_format, 6 column
+ * kinds (the map's entries cycle through strain ... acceleration, ignore), 7
+ * ignore_unknown_columns; [4] bits 0-5 which span, 6-7 which time_zone. Strings: comment_prefix, time_column,
+ * bridge, the keys start_utc, train, speed_mps, passage, span, rate_hz, bridge, the column map
+ * ("column=sensor|..."), the sidecar's text. Values are cut to what the configuration's validation lets
  * through (src/config/validate.c, check_dialects), so every dialect here is one a
  * user can write. */
 #include <math.h>
@@ -56,6 +59,7 @@ static void check_record(const sw_record_t *r) {
   FUZZ_ASSERT(sw_time_parse_utc(NULL, r->start_utc, &t, NULL) == SW_OK, "start_utc '%s'", r->start_utc);
   FUZZ_ASSERT(isnan(r->speed_mps) || (r->speed_mps > 0 && r->speed_mps <= 200), "speed %g", r->speed_mps);
   for (size_t c = 0; c < r->n_channels; c++) {
+    FUZZ_ASSERT((unsigned)r->kind[c] < SW_KIND_COUNT, "channel %zu of kind %d", c, (int)r->kind[c]);
     FUZZ_ASSERT(r->channel[c][0] && memchr(r->channel[c], '\0', SW_ID_MAX), "channel %zu", c);
     for (size_t k = 0; k < c; k++)
       FUZZ_ASSERT(strcmp(r->channel[c], r->channel[k]) != 0, "channel '%s' twice", r->channel[c]);
@@ -91,13 +95,35 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     d.header_lines = ctl[2];
     d.unit_in_names = ctl[0] & 2;
     copy_cut(d.comment_prefix, sizeof d.comment_prefix, str[0], len[0]);
-    if (ctl[0] & 16) {
+    if (ctl[0] & 16 && !(ctl[1] & 64)) {
       if (len[1]) copy_cut(d.time_column, sizeof d.time_column, str[1], len[1]);
     } else {
       d.time_column[0] = '\0';
     }
+    if (ctl[1] & 64) {
+      /* "Date|Time|...": up to 4 time columns, a format of the table, a zone */
+      static const char *const formats[8] = {"",
+                                             "%d-%m-%Y %H:%M:%S",
+                                             "%Y-%m-%d %H:%M:%S",
+                                             "%d %b %y %H:%M:%S",
+                                             "%m/%d/%Y %H%M%S",
+                                             "%Y%m%d%H%M%S",
+                                             "%d.%m.%y %H:%M:%S %%",
+                                             "%H:%M:%S"};
+      static const int zones[4] = {0, 8 * 3600, -5 * 3600, 18 * 3600};
+      const char *m = str[1], *me = str[1] + len[1];
+      while (m < me && d.n_time_columns < SW_DIALECT_MAX_TIME_COLUMNS) {
+        const char *bar = memchr(m, '|', (size_t)(me - m));
+        const char *ee = bar ? bar : me;
+        if (ee > m) copy_cut(d.time_columns[d.n_time_columns++], SW_ID_MAX, m, (size_t)(ee - m));
+        m = bar ? bar + 1 : me;
+      }
+      snprintf(d.time_format, sizeof d.time_format, "%s", formats[(ctl[3] >> 3) & 7]);
+      d.time_zone_s = zones[(ctl[4] >> 6) & 3];
+    }
+    if (ctl[1] & 128) d.delimiter = ' ';
     d.rate_hz = ctl[0] & 32 ? rates[ctl[3] & 7] : 0;
-    d.span = ctl[0] & 64 ? 1u + ctl[4] % 64u : 0;
+    d.span = ctl[0] & 64 ? 1u + (ctl[4] & 63u) : 0;
     if (ctl[0] & 128) copy_cut(d.bridge, sizeof d.bridge, str[2], len[2]);
     if (!d.bridge[0]) snprintf(d.bridge, sizeof d.bridge, "fuzz-bridge"); /* the configuration's */
     if (ctl[1] & 32) {
@@ -116,12 +142,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (eq && eq > m && ee > eq + 1) {
           copy_cut(map[n].column, sizeof map[n].column, m, (size_t)(eq - m));
           copy_cut(map[n].sensor, sizeof map[n].sensor, eq + 1, (size_t)(ee - eq - 1));
+          map[n].kind = ctl[3] & 64 ? (sw_channel_kind_t)(n % 5 % SW_KIND_COUNT) : SW_KIND_STRAIN;
+          map[n].ignore = ctl[3] & 64 && n % 5 == 4;
           n++;
         }
         m = bar ? bar + 1 : me;
       }
       d.columns = map;
       d.n_columns = n;
+      d.ignore_unknown_columns = ctl[3] & 128;
     }
     if (ctl[0] & 4) {
       sidecar = str[11];
