@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sw_assess.h"
+#include <lapacke.h>
 #include <nlopt.h>
 
 #include "sw_signal.h"
@@ -56,6 +57,14 @@
 /* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
+/* The kink bands of a measured train: upper edges KINK_BAND0_HZ·2^i up to
+ * N_SPEED_BANDS of them, the one used the lowest at or above v/KINK_WAVELENGTH_M: a
+ * kink pulse then spans about a third of the shortest axle spacing (1.8 m), so the
+ * axles of a bogie stay apart while the noise (which the second derivative lifts as
+ * f^2.5) stays as low as the speed allows. */
+#define KINK_BAND0_HZ 6.25
+#define N_SPEED_BANDS 6
+#define KINK_WAVELENGTH_M 0.7
 
 void sw_feature_options_default(sw_feature_options_t *o) {
   memset(o, 0, sizeof *o);
@@ -67,9 +76,16 @@ void sw_feature_options_default(sw_feature_options_t *o) {
   o->edge_s = 0.25;
   o->kink_band_lo_hz = 3.0;
   o->kink_band_hi_hz = 25.0;
-  o->speed_min_mps = 20.0;
+  /* 5 m/s: a freight train crawling over a bridge (18 km/h); the lags and the kinks
+   * that measure an unknown train hold down to there, a known train's signature is
+   * fitted from 0.8 of it */
+  o->speed_min_mps = 5.0;
   o->speed_max_mps = 150.0;
   o->axle_min_gap_m = 1.2;
+  /* the longest bogie wheelbase between consecutive axles of ordinary stock is about
+   * 2.8 m (Co'Co' locomotives 1.8-2.1 m, freight bogies 1.8-2.0 m, passenger 2.5-2.8
+   * m), the shortest gap between the bogies of coupled vehicles about 3.5 m */
+  o->bogie_max_m = 3.0;
   o->train_match_m = 0.25;
   o->train_max_resid = 0.05;
   o->lowpass_hz = 20.0;
@@ -119,8 +135,14 @@ struct sw_extractor {
   size_t n_pat;
   tmpl_t *tm; /* n_spans × n_pat */
   sw_filter_t *lp, *band, *act;
+  /* kink bands that follow a measured train's speed: upper edges KINK_BAND0_HZ·2^i
+   * (below 0.4 of the sample rate), n_band of them */
+  sw_filter_t *band_v[N_SPEED_BANDS];
+  double band_v_hz[N_SPEED_BANDS];
+  size_t n_band;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
+  double *lag; /* the curvature second differences of the lag speed, channel-major */
   int *ch_sensor; /* channel -> span sensor index */
   double *u;      /* travel distance of each channel's sensor from the entry bearing */
 };
@@ -140,6 +162,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->pat);
   sw_filter_destroy(x->lp);
   sw_filter_destroy(x->band);
+  for (size_t i = 0; i < x->n_band; i++)
+    sw_filter_destroy(x->band_v[i]);
   sw_filter_destroy(x->act);
   sw_dsfit_destroy(x->fit);
   free(x->y);
@@ -148,6 +172,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->tmp);
   free(x->stack);
   free(x->pred);
+  free(x->lag);
   free(x->ch_sensor);
   free(x->u);
   free(x);
@@ -295,6 +320,13 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
                      max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
+  for (size_t i = 0; st == SW_OK && i < N_SPEED_BANDS; i++) {
+    double hi = KINK_BAND0_HZ * (double)(1u << i);
+    if (hi > 0.4 * x->rate_hz) break;
+    st = make_filter(ctx, SW_FILTER_BANDPASS, fmin(opt->kink_band_lo_hz, hi / 4), hi, x->rate_hz, max_samples,
+                     &x->band_v[i]);
+    if (st == SW_OK) x->band_v_hz[x->n_band++] = hi;
+  }
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
     sw_dsfit_opts_default(&fo);
@@ -309,9 +341,10 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->tmp = sw_calloc(ctx, max_samples, sizeof(double));
     x->stack = sw_calloc(ctx, max_samples, sizeof(double));
     x->pred = sw_calloc(ctx, max_samples, sizeof(double));
+    x->lag = sw_calloc(ctx, nbuf, sizeof(double));
     x->ch_sensor = sw_calloc(ctx, x->max_ch, sizeof(int));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
-    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->u)
+    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->ch_sensor || !x->u)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -395,12 +428,12 @@ static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nc
 
 /* Removes from the kink signals of the healthy channels their projection on the
  * strain mode shapes (at those sensors) of the modes below twice the kink band's
- * upper edge: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
+ * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
 static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n) {
+                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
   enum { MAXM = 8 };
   size_t nm = 0;
-  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * x->opt.kink_band_hi_hz)
+  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
     nm++;
   if (nm == 0 || nh < 2 * nm) return SW_OK;
   double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
@@ -1096,9 +1129,9 @@ static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const s
  * phase at every sensor but for the mode shape, and with evenly spaced sensors it
  * stacks coherently at false speeds (spatial aliasing); the axle kinks are local:
  * the modes within the kink band are projected out of the sensor vector at every
- * instant (remove_modes). */
+ * instant (remove_modes). band: the band-pass (upper edge band_hi_hz). */
 static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n) {
+                                const size_t *chs, size_t nh, size_t n, sw_filter_t *band, double band_hi_hz) {
   sw_status_t st = SW_OK;
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     size_t c = chs[q];
@@ -1106,12 +1139,12 @@ static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
     double *kk = x->kink + c * n;
     memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
-    st = sw_filter_apply(ctx, x->band, x->tmp, n);
+    st = sw_filter_apply(ctx, band, x->tmp, n);
     kk[0] = kk[n - 1] = 0;
     for (size_t k = 1; k + 1 < n; k++)
       kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
   }
-  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n);
+  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n, band_hi_hz);
   return st;
 }
 
@@ -1387,7 +1420,7 @@ static const double *passage_stages(sw_passage_features_t *f, const pattern_t *b
     f->t_leave_s = (double)kb * Ts;
     peak_t[0] = f->t_enter_s;
   }
-  const double *axles = f->train[0] ? bp->axle_m : f->axle_m;
+  const double *axles = bp && strcmp(f->train, bp->name) == 0 ? bp->axle_m : f->axle_m;
   double t0 = peak_t[0];
   f->t_enter_s = t0;
   if (np) f->t_leave_s = t0 + (axles[np - 1] + L) / *v;
@@ -1527,6 +1560,404 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
   f->free_weak = !(snr >= o->free_min_snr) || res.freq_at_bound || res.zeta_at_bound;
 }
 
+/* ---- a train in no library: measured from the strain ---- */
+
+/* The lag speed. Sensors within LAG_SITE_TOL_M along the span are one section, and
+ * sensors nearer the neutral axis than LAG_MIN_LEVER_M are left out (their strain is
+ * weak and its sign uncertain). */
+#define LAG_SITE_TOL_M 0.05
+#define LAG_MIN_LEVER_M 0.2
+/* The half-width of a section's curvature second difference: the one nearest
+ * LAG_H_TARGET_M (a bogie's length: its axles make one hat) between LAG_H_MIN_M
+ * and a quarter of the span. */
+#define LAG_H_TARGET_M 2.5
+#define LAG_H_MIN_M 0.5
+/* The lags are searched at about LAG_COARSE_HZ, then refined at the full rate. */
+#define LAG_COARSE_HZ 50.0
+/* Pairs of sections at least this share of the span apart (and one half-width),
+ * correlated at least LAG_MIN_CORR at their lag, LAG_MAX_PAIRS at most. */
+#define LAG_MIN_DX_SHARE 0.15
+#define LAG_MIN_CORR 0.5
+#define LAG_MAX_PAIRS 256
+/* A pair's speed within 3 robust standard deviations or this share of the median
+ * (whichever is wider) is kept for the mean. */
+#define LAG_INLIER_REL 0.03
+/* Vehicles: bogie gaps split into within-vehicle and between-vehicle ones where the
+ * sorted gaps jump by at least this ratio. */
+#define VEHICLE_GAP_RATIO 1.25
+/* Axle loads: the influence lines sampled every LOAD_STEP_M of travel, the normal
+ * equations ridged towards the common load by LOAD_RIDGE of their mean diagonal. */
+#define LOAD_STEP_M 0.1
+#define LOAD_RIDGE 1e-3
+
+/* What the gauge-pair lags give: ok when at least two pairs agree. */
+typedef struct lag_result {
+  int ok;
+  double v, u; /* speed and its standard uncertainty (m/s) */
+  int dir;     /* +1 up, -1 down */
+  size_t n_pairs;
+} lag_result_t;
+
+/* The sections of the lag speed: the distinct positions of the healthy channels that
+ * are away from the neutral axis, each with its curvature over the samples [w0, w0 +
+ * nw) into C (section-major): κ = Σ z y / Σ z² over its sensors (y the quasi-static
+ * strain, z the lever arm z_na − z_fibre, so compression gauges above the neutral axis
+ * count with their sign). xs gets the positions, ascending (C's rows in that order).
+ * Returns how many. */
+static size_t lag_sections(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, size_t w0, size_t nw, double *xs, double *wsum, double *C) {
+  size_t ns = 0;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
+    double lever = sp->healthy.z_na_m - sm->fibre_z_m;
+    if (fabs(lever) < LAG_MIN_LEVER_M) continue;
+    size_t s = 0;
+    while (s < ns && fabs(xs[s] - sm->x_m) > LAG_SITE_TOL_M)
+      s++;
+    if (s == ns) {
+      /* keep the sections in ascending order: shift the later ones up */
+      while (s > 0 && xs[s - 1] > sm->x_m) {
+        xs[s] = xs[s - 1];
+        wsum[s] = wsum[s - 1];
+        memcpy(C + s * nw, C + (s - 1) * nw, nw * sizeof *C);
+        s--;
+      }
+      xs[s] = sm->x_m;
+      wsum[s] = 0;
+      memset(C + s * nw, 0, nw * sizeof *C);
+      ns++;
+    }
+    const double *yl = x->yl + c * n + w0;
+    for (size_t k = 0; k < nw; k++)
+      C[s * nw + k] += lever * yl[k];
+    wsum[s] += lever * lever;
+  }
+  for (size_t s = 0; s < ns; s++)
+    for (size_t k = 0; k < nw; k++)
+      C[s * nw + k] /= wsum[s];
+  return ns;
+}
+
+/* The curvature second differences: for each section b with sections a and c at
+ * b ∓ h (h nearest LAG_H_TARGET_M), D_b = κ_b − (w_a κ_a + w_c κ_c), the linear
+ * interpolation of its neighbours taken off. The bending moment is R_A·x − Σ P (x −
+ * p)⁺: the reaction's part is linear in x and drops out, so D_b is the sum of one hat
+ * per axle between a and c, peaking as the axle passes b — the same at every section
+ * of the same h, shifted by the travel time. No bearing and no first-mode vibration
+ * (smooth along the span) is left in it. Into D (triplet-major, nw each); th and tx
+ * get each one's h and position. Returns how many. */
+static size_t lag_triplets(const double *xs, size_t ns, const double *C, size_t nw, double L, double *D,
+                           double *th, double *tx) {
+  size_t nt = 0;
+  for (size_t b = 1; b + 1 < ns; b++) {
+    size_t ba = 0, bc = 0;
+    double best = INFINITY;
+    for (size_t a = 0; a < b; a++) {
+      double h = xs[b] - xs[a];
+      if (h < LAG_H_MIN_M || h > 0.25 * L) continue;
+      for (size_t c = b + 1; c < ns; c++) {
+        if (fabs(xs[c] - xs[b] - h) > LAG_SITE_TOL_M) continue;
+        double bad = fabs(log(h / LAG_H_TARGET_M));
+        if (bad < best) best = bad, ba = a, bc = c;
+      }
+    }
+    if (!isfinite(best)) continue;
+    double wa = (xs[bc] - xs[b]) / (xs[bc] - xs[ba]), wc = 1 - wa;
+    for (size_t k = 0; k < nw; k++)
+      D[nt * nw + k] = C[b * nw + k] - wa * C[ba * nw + k] - wc * C[bc * nw + k];
+    th[nt] = 0.5 * (xs[bc] - xs[ba]);
+    tx[nt] = xs[b];
+    nt++;
+  }
+  return nt;
+}
+
+/* Σ_k a[k] b[k + m] over the n samples where both exist. */
+static double xcorr_at(const double *a, const double *b, size_t n, long m) {
+  double s = 0;
+  size_t k0 = m < 0 ? (size_t)(-m) : 0, k1 = m > 0 ? n - (size_t)m : n;
+  for (size_t k = k0; k < k1; k++)
+    s += a[k] * b[(size_t)((long)k + m)];
+  return s;
+}
+
+/* The lag (samples, fractional, signed: > 0 when b follows a) of the pair of
+ * triplets a, b (nw samples at the full rate, nd decimated by dec) whose sections are
+ * dx apart, searched between dx/vmax and dx/vmin both ways on the decimated signals,
+ * refined at the full rate (parabola through the best three); *r its correlation
+ * coefficient. 0 when none is found. */
+static double pair_lag(const double *Da, const double *Db, size_t nw, const double *da, const double *db,
+                       size_t nd, size_t dec, double Ts, double dx, double vmin, double vmax, double *r) {
+  *r = 0;
+  double Tc = (double)dec * Ts;
+  long m_lo = (long)floor(dx / vmax / Tc), m_hi = (long)ceil(dx / vmin / Tc);
+  if (m_hi > (long)nd - 2) m_hi = (long)nd - 2;
+  if (m_hi < m_lo) return 0;
+  double best = -INFINITY;
+  long bm = 0;
+  for (long s = -1; s <= 1; s += 2)
+    for (long m = m_lo; m <= m_hi; m++) {
+      double c = xcorr_at(da, db, nd, s * m);
+      if (c > best) best = c, bm = s * m;
+    }
+  /* the full rate, within a coarse sample of the coarse lag */
+  long f_lo = bm * (long)dec - (long)dec, f_hi = bm * (long)dec + (long)dec;
+  double fb = -INFINITY, fm = 0, fp = 0;
+  long bf = 0;
+  for (long m = f_lo; m <= f_hi; m++) {
+    double c = xcorr_at(Da, Db, nw, m);
+    if (c > fb) fb = c, bf = m;
+  }
+  if (bf == f_lo || bf == f_hi) return 0; /* no peak inside */
+  fm = xcorr_at(Da, Db, nw, bf - 1);
+  fp = xcorr_at(Da, Db, nw, bf + 1);
+  double ea = xcorr_at(Da, Da, nw, 0), eb = xcorr_at(Db, Db, nw, 0);
+  *r = ea > 0 && eb > 0 ? fb / sqrt(ea * eb) : 0;
+  double d2 = fm - 2 * fb + fp;
+  return (double)bf + (d2 < 0 ? 0.5 * (fm - fp) / d2 : 0);
+}
+
+/* The weighted median of v[0..n) (weights w, ord scratch for n indices). */
+static double weighted_median(const double *v, const double *w, size_t n, size_t *ord) {
+  for (size_t i = 0; i < n; i++) {
+    size_t j = i;
+    while (j > 0 && v[ord[j - 1]] > v[i]) {
+      ord[j] = ord[j - 1];
+      j--;
+    }
+    ord[j] = i;
+  }
+  double W = 0, acc = 0;
+  for (size_t i = 0; i < n; i++)
+    W += w[i];
+  for (size_t i = 0; i < n; i++) {
+    acc += w[ord[i]];
+    if (acc >= 0.5 * W) return v[ord[i]];
+  }
+  return n ? v[ord[n - 1]] : NAN;
+}
+
+/* The speeds of the pairs (signed: + up), weights w, combined: the weighted median,
+ * the pairs within max(3σ, LAG_INLIER_REL) of it (σ 1.4826 × the weighted median
+ * absolute deviation) averaged with their weights; the uncertainty their weighted
+ * spread over √n_eff, n_eff Kish's effective number of pairs but at most nt − 1 (the
+ * independent lags among nt sections). */
+static void combine_pair_speeds(const double *v, const double *w, size_t np, size_t nt, double *dev,
+                                size_t *ord, lag_result_t *res) {
+  double med = weighted_median(v, w, np, ord);
+  for (size_t i = 0; i < np; i++)
+    dev[i] = fabs(v[i] - med);
+  double sig = 1.4826 * weighted_median(dev, w, np, ord);
+  double tol = fmax(3 * sig, LAG_INLIER_REL * fabs(med));
+  double sw = 0, sw2 = 0, swv = 0;
+  size_t nin = 0;
+  for (size_t i = 0; i < np; i++)
+    if (fabs(v[i] - med) <= tol && v[i] * med > 0) sw += w[i], sw2 += w[i] * w[i], swv += w[i] * v[i], nin++;
+  if (nin < 2 || !(sw > 0)) return;
+  double mean = swv / sw, var = 0;
+  for (size_t i = 0; i < np; i++)
+    if (fabs(v[i] - med) <= tol && v[i] * med > 0) var += w[i] * (v[i] - mean) * (v[i] - mean);
+  var /= sw;
+  double neff = fmin(sw * sw / sw2, (double)(nt - 1));
+  res->ok = 1;
+  res->v = fabs(mean);
+  res->dir = mean > 0 ? 1 : -1;
+  res->u = sqrt(var / fmax(neff, 1.0));
+  res->n_pairs = nin;
+}
+
+/* Stage 10, no train recognised by its signature: the speed and direction from the
+ * time lags of the passage between sections of the span (lag_sections,
+ * lag_triplets): every pair of triplets of the same half-width at least
+ * LAG_MIN_DX_SHARE of the span apart is cross-correlated (pair_lag), each lag gives
+ * v = Δx/Δt, and the pairs are combined robustly (combine_pair_speeds) with weights
+ * Δx²·r (a lag's error is about the same for every pair, so the speed's variance
+ * falls as 1/Δx²). res->ok stays 0 when fewer than two pairs agree (fewer than four
+ * sections away from the neutral axis, or no correlation): the kinks are left to
+ * find the speed. Samples [w0, w1). */
+static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                             size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res) {
+  memset(res, 0, sizeof *res);
+  res->v = res->u = NAN;
+  const double L = sp->span_m, Ts = 1.0 / x->rate_hz;
+  size_t nw = w1 - w0;
+  double *xs = sw_calloc(ctx, 4 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
+  size_t *ord = sw_calloc(ctx, LAG_MAX_PAIRS, sizeof(size_t));
+  if (!xs || !ord) {
+    free(xs);
+    free(ord);
+    return SW_ENOMEM;
+  }
+  double *wsum = xs + nh, *th = xs + 2 * nh, *tx = xs + 3 * nh;
+  double *pv = xs + 4 * nh, *pw = pv + LAG_MAX_PAIRS, *dev = pw + LAG_MAX_PAIRS;
+  /* curvature into x->kink, its second differences into x->lag, their decimated
+   * copies back into x->kink (free by then) */
+  size_t ns = lag_sections(x, sp, chs, nh, n, w0, nw, xs, wsum, x->kink);
+  size_t nt = ns >= 4 ? lag_triplets(xs, ns, x->kink, nw, L, x->lag, th, tx) : 0;
+  size_t dec = (size_t)fmax(1.0, floor(x->rate_hz / LAG_COARSE_HZ + 0.5)), nd = nw / dec;
+  for (size_t t = 0; t < nt; t++)
+    for (size_t i = 0; i < nd; i++) {
+      double s = 0;
+      for (size_t k = 0; k < dec; k++)
+        s += x->lag[t * nw + i * dec + k];
+      x->kink[t * nd + i] = s / (double)dec;
+    }
+  size_t np = 0;
+  for (size_t a = 0; a < nt && np < LAG_MAX_PAIRS; a++)
+    for (size_t b = a + 1; b < nt && np < LAG_MAX_PAIRS; b++) {
+      double dx = tx[b] - tx[a];
+      if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(LAG_MIN_DX_SHARE * L, th[a])) continue;
+      double r = 0;
+      double lag = pair_lag(x->lag + a * nw, x->lag + b * nw, nw, x->kink + a * nd, x->kink + b * nd, nd, dec,
+                            Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
+      if (lag == 0 || !(r >= LAG_MIN_CORR)) continue;
+      double v = dx / (lag * Ts);
+      if (fabs(v) < x->opt.speed_min_mps || fabs(v) > x->opt.speed_max_mps) continue;
+      pv[np] = v;
+      pw[np] = dx * dx * r;
+      np++;
+    }
+  if (np >= 2) combine_pair_speeds(pv, pw, np, nt, dev, ord, res);
+  free(xs);
+  free(ord);
+  return SW_OK;
+}
+
+/* The kink band for a measured train at speed v: the speed band (x->band_v) whose
+ * upper edge is the lowest at or above v/KINK_WAVELENGTH_M, else the highest; the
+ * configured band when the rate allows none. */
+static void speed_band(sw_extractor_t *x, double v, sw_filter_t **band, double *hi_hz) {
+  *band = x->band;
+  *hi_hz = x->opt.kink_band_hi_hz;
+  if (!x->n_band) return;
+  size_t i = 0;
+  while (i + 1 < x->n_band && x->band_v_hz[i] < v / KINK_WAVELENGTH_M)
+    i++;
+  *band = x->band_v[i];
+  *hi_hz = x->band_v_hz[i];
+}
+
+/* A measured layout's bogies and vehicles (f->axle_bogie, f->axle_vehicle,
+ * f->n_vehicles) from its axle positions f->axle_m. The rule: consecutive axles
+ * closer than bogie_max_m are one bogie (so a Co'Co' locomotive's three axles, or a
+ * two-axle bogie's two, make one; a two-axle wagon's axles, farther apart, are a
+ * bogie each). Between consecutive bogies lies either the gap inside a vehicle (bogie
+ * pitch less wheelbase: 6-15 m) or the gap across a coupling (both overhangs: 3.5-6
+ * m), and within a train the first are longer than the second: the sorted gaps are
+ * split where they jump most, when that jump is at least VEHICLE_GAP_RATIO; a vehicle
+ * is then a run of bogies joined by long gaps (two for a wagon or a railcar's car,
+ * three for a B'B'B' locomotive). When the gaps do not fall apart (all alike: an
+ * articulated set, or a single gap) they are taken to alternate, the first inside a
+ * vehicle. */
+static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
+  size_t na = f->n_axles;
+  if (!na) return;
+  double first[SW_MAX_AXLES], last[SW_MAX_AXLES], gap[SW_MAX_AXLES], sorted[SW_MAX_AXLES];
+  size_t nb = 0;
+  for (size_t a = 0; a < na; a++) {
+    if (a == 0 || f->axle_m[a] - f->axle_m[a - 1] > bogie_max_m) first[nb++] = f->axle_m[a];
+    last[nb - 1] = f->axle_m[a];
+    f->axle_bogie[a] = (unsigned char)(nb - 1);
+  }
+  for (size_t k = 0; k + 1 < nb; k++)
+    gap[k] = sorted[k] = first[k + 1] - last[k];
+  double thr = NAN;
+  if (nb > 2) {
+    sw_sort_doubles(sorted, nb - 1);
+    double jump = 0;
+    for (size_t k = 0; k + 2 < nb; k++)
+      if (sorted[k] > 0 && sorted[k + 1] / sorted[k] > jump) {
+        jump = sorted[k + 1] / sorted[k];
+        thr = sqrt(sorted[k] * sorted[k + 1]);
+      }
+    if (jump < VEHICLE_GAP_RATIO) thr = NAN;
+  }
+  unsigned char veh[SW_MAX_AXLES];
+  veh[0] = 0;
+  for (size_t k = 0; k + 1 < nb; k++) {
+    int inside = isfinite(thr) ? gap[k] > thr : k % 2 == 0;
+    veh[k + 1] = (unsigned char)(veh[k] + (inside ? 0 : 1));
+  }
+  for (size_t a = 0; a < na; a++)
+    f->axle_vehicle[a] = veh[f->axle_bogie[a]];
+  f->n_vehicles = (unsigned)veh[nb - 1] + 1;
+}
+
+/* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
+ * squares of the quasi-static strain of every healthy channel over samples [f0, f1)
+ * against the model's influence lines at the measured axle positions (f->axle_m),
+ * speed v, entry time t0 and direction dir; the normal equations are ridged lightly
+ * (LOAD_RIDGE) towards the one common load that fits best, which keeps two axles
+ * of a bogie, whose influence lines are nearly alike, from trading load. Loads stay
+ * NAN when the equations are singular. */
+static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
+                              int dir, sw_passage_features_t *f) {
+  size_t na = f->n_axles;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double *A = sw_calloc(ctx, na * na + na, sizeof(double));
+  if (!A) return SW_ENOMEM;
+  double *b = A + na * na;
+  double e[SW_MAX_AXLES];
+  size_t idx[SW_MAX_AXLES];
+  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const double *G = in->G + (size_t)x->ch_sensor[c] * in->n_grid;
+    const double *yl = x->yl + c * n;
+    for (size_t k = f0; k < f1 && k < n; k += step) {
+      size_t m = 0;
+      for (size_t a = 0; a < na; a++) {
+        double uu = v * ((double)k * Ts - t0) - f->axle_m[a];
+        double xx = dir > 0 ? uu : L - uu;
+        double g = (xx - in->x0) / INFL_STEP_M;
+        if (g < 0 || g > (double)(in->n_grid - 1)) continue;
+        e[m] = at(G, in->n_grid, g) * 1e6; /* µε per newton */
+        idx[m++] = a;
+      }
+      for (size_t i = 0; i < m; i++) {
+        b[idx[i]] += e[i] * yl[k];
+        for (size_t j = 0; j < m; j++)
+          A[idx[i] * na + idx[j]] += e[i] * e[j];
+      }
+    }
+  }
+  double sa = 0, sb = 0, tr = 0;
+  for (size_t i = 0; i < na; i++) {
+    sb += b[i];
+    tr += A[i * na + i];
+    for (size_t j = 0; j < na; j++)
+      sa += A[i * na + j];
+  }
+  double P0 = sa > 0 ? sb / sa : 0, lam = LOAD_RIDGE * tr / (double)na;
+  for (size_t i = 0; i < na; i++) {
+    A[i * na + i] += lam;
+    b[i] += lam * P0;
+  }
+  lapack_int info = lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1)
+                            : -1;
+  for (size_t a = 0; a < na; a++)
+    f->axle_load_N[a] = info == 0 ? b[a] : NAN;
+  free(A);
+  return SW_OK;
+}
+
+/* Stage 11 for a train in no library (closest_pattern named none): its layout
+ * grouped (group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
+ * it was measured in f. */
+static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, sw_passage_features_t *f) {
+  group_axles(x->opt.bogie_max_m, f);
+  snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
+  f->speed_u_mps = lag->ok ? lag->u : NAN;
+  if (lag->ok)
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles from kinks",
+             lag->n_pairs);
+  else
+    snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
+}
+
 /* The features of a failed extraction and its list of healthy channels freed; st. */
 static sw_status_t discard(sw_passage_features_t *f, size_t *chs, sw_status_t st) {
   free(chs);
@@ -1558,7 +1989,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
 
   /* the train by its signature: every known train's quasi-static strain fitted to
    * the record; a good fit gives the train, its speed and entry time at once; else
-   * the speed and direction from the axle kinks */
+   * the speed and direction from the lags between the gauges (the axle kinks when
+   * those cannot tell), the kinks in a band that follows that speed */
   size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0,
          w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
   tresult_t tr;
@@ -1566,10 +1998,18 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
   double v = tr.v;
   int dir = tr.dir;
+  lag_result_t lag = {0, NAN, NAN, 0, 0};
   if (!have_t) {
-    st = kink_signals(ctx, x, sp, chs, nh, n);
+    sw_filter_t *band = x->band;
+    double band_hi = o->kink_band_hi_hz;
+    st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
+    if (st == SW_OK && lag.ok) speed_band(x, lag.v, &band, &band_hi);
+    if (st == SW_OK) st = kink_signals(ctx, x, sp, chs, nh, n, band, band_hi);
     if (st != SW_OK) return discard(f, chs, st);
-    v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
+    if (lag.ok)
+      v = lag.v, dir = lag.dir;
+    else
+      v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
   }
   travel_distances(x, sp, nch, dir);
   f->speed_mps = v;
@@ -1580,6 +2020,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   const pattern_t *bp = NULL;
   size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
                      : axles_from_kinks(x, sp, chs, nh, n, w0, w1, &v, f, peak_t, &bp);
+  /* a train in no library: its layout measured */
+  int measured = !have_t && np && !f->train[0];
+  if (measured) measured_train(x, &lag, f);
+  if (have_t) snprintf(f->method, sizeof f->method, "signature");
+  if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
   double t0 = peak_t[0];
 
@@ -1592,10 +2037,19 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * were split out of this function) */
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
-  if (have_t)
+  if (have_t) {
     f->load_index = signature_load_index(bp, tr.lambda);
-  else
+  } else if (measured) {
+    /* the mean of the measured axle loads */
+    st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
+    if (st != SW_OK) return discard(f, chs, st);
+    double P = 0;
+    for (size_t a = 0; a < np; a++)
+      P += f->axle_load_N[a] / (double)np;
+    f->load_index = P / 1e3;
+  } else {
     f->load_index = np ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir) : NAN;
+  }
 
   free_vibration(x, sp, chs, nh, n, f);
   free(chs);

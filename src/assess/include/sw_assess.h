@@ -22,9 +22,12 @@ typedef struct sw_feature_options {
   double dropout_s;     /* a run of one repeated value this long is a dropout (0.05 s) */
   double detect_snr;    /* a passage must stand this many noise levels above the quiet record (8) */
   double edge_s;        /* a train within this of the record's start or end: record too short (0.25 s) */
-  double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (8, 45 Hz) */
-  double speed_min_mps, speed_max_mps;     /* speeds searched (20, 150 m/s) */
+  double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (3, 25 Hz); a measured
+                                              (unknown) train's band follows its speed instead */
+  double speed_min_mps, speed_max_mps;     /* speeds searched (5, 150 m/s: from a freight train
+                                              crawling over a bridge to high speed) */
   double axle_min_gap_m;                   /* axles closer than this are one (1.2 m) */
+  double bogie_max_m; /* measured layout: consecutive axles closer than this are one bogie (3.0 m) */
   double train_match_m;                    /* RMS mismatch of axle positions accepted as a train (0.25 m) */
   double
       train_max_resid; /* share of the strain a train's signature may leave unexplained beyond noise (0.05) */

@@ -1,0 +1,266 @@
+/* Trains in no library, measured from the strain (issue 16): a freight train (a
+ * Co'Co' locomotive and four-axle wagons) and a two-car railcar, simulated as axle
+ * forces over a short span with bottom and top-slab gauges, at 10 to 80 m/s, default
+ * noise and track irregularity. The extractor knows the built-in trains only; its
+ * speed, axles, bogies, vehicles, stages and axle loads are checked against the
+ * simulation's input. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "sw_assess.h"
+#include "sw_sim.h"
+
+/* The bridge: one 16 m span (16.6 m girder) of a 1.5 m deep box, seven soffit
+ * gauges every 2 m and three compression gauges on the top slab (1.45 m above the
+ * soffit) at the same sections as three of them. 250 Hz: the speed bands of the
+ * kinks reach 100 Hz, enough for a bogie's axles 1.8 m apart at 80 m/s (22 ms). */
+static const char *bridge_yaml = "bridge:\n"
+                                 "  name: test-short\n"
+                                 "  section:\n"
+                                 "    plates:\n"
+                                 "      - {name: top slab, role: top, width_m: 8.0, thickness_m: 0.3, z_m: 1.35, "
+                                 "E_Pa: 3.45e10}\n"
+                                 "      - {name: webs, role: web, width_m: 1.2, thickness_m: 1.0, z_m: 0.7, "
+                                 "E_Pa: 3.45e10}\n"
+                                 "      - {name: bottom slab, role: bottom, width_m: 4.0, thickness_m: 0.2, "
+                                 "z_m: 0.1, E_Pa: 3.45e10}\n"
+                                 "    mass_kg_m: 14000\n"
+                                 "    damping_ratio: 0.02\n"
+                                 "  spans:\n"
+                                 "    - {length_m: 16.6, span_m: 16.0, bearings: {start: fixed, end: sliding}}\n"
+                                 "sensors:\n"
+                                 "  - {id: B02, span: 1, x_m: 2.0, gauge_m: 0.2}\n"
+                                 "  - {id: B04, span: 1, x_m: 4.0, gauge_m: 0.2}\n"
+                                 "  - {id: B06, span: 1, x_m: 6.0, gauge_m: 0.2}\n"
+                                 "  - {id: B08, span: 1, x_m: 8.0, gauge_m: 0.2}\n"
+                                 "  - {id: B10, span: 1, x_m: 10.0, gauge_m: 0.2}\n"
+                                 "  - {id: B12, span: 1, x_m: 12.0, gauge_m: 0.2}\n"
+                                 "  - {id: B14, span: 1, x_m: 14.0, gauge_m: 0.2}\n"
+                                 "  - {id: T04, span: 1, x_m: 4.0, fibre: \"1.45\", gauge_m: 0.2}\n"
+                                 "  - {id: T08, span: 1, x_m: 8.0, fibre: \"1.45\", gauge_m: 0.2}\n"
+                                 "  - {id: T12, span: 1, x_m: 12.0, fibre: \"1.45\", gauge_m: 0.2}\n"
+                                 "mesh: {max_element_m: 0.4, modes: 6}\n"
+                                 "records: {rate_hz: 250}\n";
+
+#define G 9.80665
+#define MAX_CARS 8
+
+/* A test train: cars of axle forces, the truth of its bogies and vehicles. */
+typedef struct car {
+  double length_m;
+  size_t n;
+  double axle_m[6];    /* from the car front */
+  double load_t[6];    /* static axle load, tonnes */
+  unsigned bogie_of[6]; /* bogie within the car */
+} car_t;
+
+typedef struct train {
+  const char *name;
+  size_t n_cars;
+  car_t car[MAX_CARS];
+} train_t;
+
+/* A six-axle locomotive (Co'Co': bogies of three axles 1.85 m apart, pivots 11.1 m
+ * apart, 22.5 t a axle) and seven four-axle wagons (bogies of 1.8 m, pivots 8.4 m,
+ * 14.0 m over buffers, 20 to 22.5 t a axle). */
+static const train_t freight = {
+    "FRT",
+    8,
+    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.0, 20.0, 20.0, 20.0}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.5, 21.5}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.5, 20.5, 20.0, 20.0}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.0, 22.0, 22.0, 22.0}, {0, 0, 1, 1}},
+     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.0, 21.0}, {0, 0, 1, 1}}}};
+
+/* A two-car diesel railcar: 24 m cars, bogies of 2.6 m, pivots 15.4 m apart, the
+ * powered car 15 t a axle, the trailer 13 t. */
+static const train_t railcar = {"DMU2",
+                                2,
+                                {{24.0, 4, {3.0, 5.6, 18.4, 21.0}, {15.0, 15.0, 15.0, 15.0}, {0, 0, 1, 1}},
+                                 {24.0, 4, {3.0, 5.6, 18.4, 21.0}, {13.0, 13.0, 13.0, 13.0}, {0, 0, 1, 1}}}};
+
+static sw_ctx_t ctx;
+static sw_config_t *cfg_sim; /* the bridge and the test trains: for simulating */
+static sw_config_t *cfg;     /* the bridge alone: the extractor knows no test train */
+static sw_train_library_t *lib;
+static sw_bridge_model_t *model;
+static sw_extractor_t *ex;
+static sw_profile_t *prof;
+
+/* The train's `trains:` entry, appended to buf (room len). */
+static void train_yaml(const train_t *t, char *buf, size_t len) {
+  size_t k = strlen(buf);
+  k += (size_t)snprintf(buf + k, len - k, "  - name: %s\n    cars:\n", t->name);
+  for (size_t c = 0; c < t->n_cars; c++) {
+    const car_t *car = &t->car[c];
+    k += (size_t)snprintf(buf + k, len - k, "      - {length_m: %g, axles_m: [", car->length_m);
+    for (size_t a = 0; a < car->n; a++)
+      k += (size_t)snprintf(buf + k, len - k, "%s%g", a ? ", " : "", car->axle_m[a]);
+    k += (size_t)snprintf(buf + k, len - k, "], axle_loads_N: [");
+    for (size_t a = 0; a < car->n; a++)
+      k += (size_t)snprintf(buf + k, len - k, "%s%.1f", a ? ", " : "", car->load_t[a] * 1e3 * G);
+    k += (size_t)snprintf(buf + k, len - k, "]}\n");
+  }
+}
+
+/* The truth of a train from its definition: axle positions behind the first, loads
+ * (N), bogie and vehicle of each axle. Returns the number of axles. */
+static size_t truth(const train_t *t, double *axle_m, double *load_N, unsigned *bogie, unsigned *vehicle) {
+  size_t n = 0;
+  double front = 0, first = NAN;
+  unsigned b0 = 0;
+  for (size_t c = 0; c < t->n_cars; c++) {
+    const car_t *car = &t->car[c];
+    unsigned nb = 0;
+    for (size_t a = 0; a < car->n; a++) {
+      if (isnan(first)) first = front + car->axle_m[a];
+      axle_m[n] = front + car->axle_m[a] - first;
+      load_N[n] = car->load_t[a] * 1e3 * G;
+      bogie[n] = b0 + car->bogie_of[a];
+      vehicle[n] = (unsigned)c;
+      if (car->bogie_of[a] + 1 > nb) nb = car->bogie_of[a] + 1;
+      n++;
+    }
+    b0 += nb;
+    front += car->length_m;
+  }
+  return n;
+}
+
+/* The record of one passage: the first axle BEFORE_S before the girder when it
+ * starts, AFTER_S of free vibration and quiet record after the last axle leaves
+ * (the trend is fitted on at least 2 s either side, the first mode on 1 s). */
+#define BEFORE_S 3.5
+#define AFTER_S 6.5
+
+static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long long seed, double *t_enter) {
+  sw_train_model_t *t = NULL;
+  if (!CHECK_SETUP(sw_train_create(&ctx, cfg_sim, NULL, tt->name, SW_LOAD_NORMAL, &t), ctx.msg)) return NULL;
+  const sw_span_model_t *sp = &model->spans[0];
+  sw_sim_options_t o;
+  sw_sim_options_default(cfg_sim, &o);
+  o.trigger_distance_m = BEFORE_S * v;
+  o.approach_m = o.trigger_distance_m + 1;
+  o.window_s = BEFORE_S + (sp->length_m + t->length_m) / v + AFTER_S;
+  /* the first axle reaches the entry bearing (past the overhang) */
+  *t_enter = (o.trigger_distance_m + (dir > 0 ? sp->overhang_start_m : sp->overhang_end_m)) / v;
+  sw_sim_t *s = NULL;
+  const sw_sim_output_t *out = NULL;
+  sw_record_t *r = NULL;
+  if (CHECK_SETUP(sw_sim_create(&ctx, model, &o, t->n_axles, &s), ctx.msg) &&
+      CHECK_SETUP(sw_sim_run(s, t, v, dir, prof, &out), ctx.msg) &&
+      CHECK_SETUP(sw_record_create(&ctx, sp->n_sensors, out->n_samples, &r), ctx.msg)) {
+    snprintf(r->bridge, sizeof r->bridge, "%s", model->name);
+    r->span = 1;
+    snprintf(r->passage, sizeof r->passage, "test-%s-%g", tt->name, v);
+    snprintf(r->start_utc, sizeof r->start_utc, "2026-11-03T08:00:00Z");
+    r->rate_hz = out->rate_hz;
+    size_t sel[16];
+    for (size_t j = 0; j < sp->n_sensors; j++) {
+      sel[j] = sp->sensors[j]->index;
+      snprintf(r->channel[j], sizeof r->channel[j], "%s", sp->sensors[j]->id);
+    }
+    sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue, seed};
+    sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
+  }
+  sw_sim_destroy(s);
+  sw_train_destroy(t);
+  return r;
+}
+
+/* One passage measured and checked against the train's definition. */
+static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
+  double ax[SW_MAX_AXLES], P[SW_MAX_AXLES];
+  unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
+  size_t na = truth(tt, ax, P, bog, veh);
+  double t_enter = 0;
+  sw_record_t *r = passage(tt, v, dir, seed, &t_enter);
+  if (!r) return;
+  sw_passage_features_t *f = NULL;
+  if (!CHECK_SETUP(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f), ctx.msg)) {
+    sw_record_destroy(r);
+    return;
+  }
+  const double L = model->spans[0].span_m;
+  double min_gap = INFINITY;
+  for (size_t a = 1; a < na; a++)
+    min_gap = fmin(min_gap, ax[a] - ax[a - 1]);
+  double t_leave = t_enter + (ax[na - 1] + L) / v;
+  /* the worst spacing and load errors over the axles found */
+  double e_sp = 0, e_P = 0, sumP = 0, sumPt = 0;
+  size_t bad_bogie = 0, bad_vehicle = 0;
+  if (f->n_axles == na) {
+    for (size_t a = 0; a < na; a++) {
+      if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
+      e_P = fmax(e_P, fabs(f->axle_load_N[a] - P[a]) / P[a]);
+      sumP += f->axle_load_N[a];
+      sumPt += P[a];
+      bad_bogie += f->axle_bogie[a] != bog[a];
+      bad_vehicle += f->axle_vehicle[a] != veh[a];
+    }
+  }
+  printf("%-4s %4.0f m/s %+d: %-7s %7.3f ± %.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
+         "%.3f m, %u vehicles (%u), enter %+.3f s, leave %+.3f s, loads worst %.1f %%, mean %+.2f %%, "
+         "load index %.1f kN [%s]\n",
+         tt->name, v, dir, f->train, f->speed_mps, f->speed_u_mps, 100 * (f->speed_mps - v) / v, f->direction,
+         f->n_axles, na, e_sp, f->n_vehicles, veh[na - 1] + 1, f->t_enter_s - t_enter, f->t_leave_s - t_leave,
+         100 * e_P, sumPt > 0 ? 100 * (sumP - sumPt) / sumPt : NAN, f->load_index, f->method);
+  CHECK_STR(f->train, SW_TRAIN_UNKNOWN);
+  CHECK_CONTAINS(f->method, "measured");
+  CHECK_REL(f->speed_mps, v, 0.02);
+  CHECK(isfinite(f->speed_u_mps) && f->speed_u_mps >= 0 && f->speed_u_mps < 0.02 * v);
+  CHECK(f->direction == dir);
+  CHECK(f->n_axles == na);
+  if (f->n_axles == na) {
+    CHECK(e_sp <= 0.2);
+    CHECK(bad_bogie == 0);
+    CHECK(bad_vehicle == 0);
+    CHECK(f->n_vehicles == veh[na - 1] + 1);
+    /* loads: each axle within 10 %, the mean within 3 % (see main) */
+    CHECK(e_P <= 0.10);
+    CHECK_REL(sumP, sumPt, 0.03);
+    CHECK_REL(f->load_index, sumPt / (double)na / 1e3, 0.03);
+  }
+  /* stages within the time of the shortest axle spacing */
+  CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
+  CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
+  sw_features_destroy(f);
+  sw_record_destroy(r);
+}
+
+int main(void) {
+  sw_ctx_init(&ctx);
+  static char yaml_sim[16384];
+  snprintf(yaml_sim, sizeof yaml_sim, "%strains:\n", bridge_yaml);
+  train_yaml(&freight, yaml_sim, sizeof yaml_sim);
+  train_yaml(&railcar, yaml_sim, sizeof yaml_sim);
+  if (!CHECK_SETUP(sw_config_load_string(&ctx, yaml_sim, strlen(yaml_sim), "test-sim", &cfg_sim), ctx.msg) ||
+      !CHECK_SETUP(sw_config_load_string(&ctx, bridge_yaml, strlen(bridge_yaml), "test", &cfg), ctx.msg) ||
+      !CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_create(&ctx, cfg, NULL, 0, &model), ctx.msg) ||
+      !CHECK_SETUP(sw_profile_create(&ctx, cfg->irregularity.spectrum, cfg->irregularity.min_wavelength_m,
+                                     cfg->irregularity.max_wavelength_m, -600, 600, 0.1, 1, &prof),
+                   ctx.msg))
+    return check_summary();
+  sw_feature_options_t fo;
+  sw_feature_options_default(&fo);
+  /* the longest record: the freight train at 10 m/s, 23.5 s */
+  if (!CHECK_SETUP(sw_extractor_create(&ctx, model, lib, &fo, 7000, &ex), ctx.msg)) return check_summary();
+  const double speeds[] = {10, 20, 40, 80};
+  for (size_t i = 0; i < 4; i++) {
+    check_passage(&freight, speeds[i], i == 2 ? -1 : 1, 10 + i);
+    check_passage(&railcar, speeds[i], i == 1 ? -1 : 1, 20 + i);
+  }
+  sw_extractor_destroy(ex);
+  sw_profile_destroy(prof);
+  sw_bridge_model_destroy(model);
+  sw_train_library_destroy(lib);
+  sw_config_destroy(cfg);
+  sw_config_destroy(cfg_sim);
+  return check_summary();
+}
