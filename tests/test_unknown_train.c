@@ -197,6 +197,9 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   if (f->n_axles == na) {
     for (size_t a = 0; a < na; a++) {
       if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
+      if (getenv("SW_DEBUG_UNK"))
+        fprintf(stderr, "  axle %zu: %.3f (%.3f) load %.1f (%.1f) kN\n", a, f->axle_m[a], ax[a],
+                f->axle_load_N[a] / 1e3, P[a] / 1e3);
       e_P = fmax(e_P, fabs(f->axle_load_N[a] - P[a]) / P[a]);
       sumP += f->axle_load_N[a];
       sumPt += P[a];

@@ -57,14 +57,6 @@
 /* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
-/* The kink bands of a measured train: upper edges KINK_BAND0_HZ·2^i up to
- * N_SPEED_BANDS of them, the one used the lowest at or above v/KINK_WAVELENGTH_M: a
- * kink pulse then spans about a third of the shortest axle spacing (1.8 m), so the
- * axles of a bogie stay apart while the noise (which the second derivative lifts as
- * f^2.5) stays as low as the speed allows. */
-#define KINK_BAND0_HZ 6.25
-#define N_SPEED_BANDS 6
-#define KINK_WAVELENGTH_M 0.7
 
 void sw_feature_options_default(sw_feature_options_t *o) {
   memset(o, 0, sizeof *o);
@@ -135,11 +127,6 @@ struct sw_extractor {
   size_t n_pat;
   tmpl_t *tm; /* n_spans × n_pat */
   sw_filter_t *lp, *band, *act;
-  /* kink bands that follow a measured train's speed: upper edges KINK_BAND0_HZ·2^i
-   * (below 0.4 of the sample rate), n_band of them */
-  sw_filter_t *band_v[N_SPEED_BANDS];
-  double band_v_hz[N_SPEED_BANDS];
-  size_t n_band;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
   double *lag; /* the curvature second differences of the lag speed, channel-major */
@@ -162,8 +149,6 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->pat);
   sw_filter_destroy(x->lp);
   sw_filter_destroy(x->band);
-  for (size_t i = 0; i < x->n_band; i++)
-    sw_filter_destroy(x->band_v[i]);
   sw_filter_destroy(x->act);
   sw_dsfit_destroy(x->fit);
   free(x->y);
@@ -320,13 +305,7 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
                      max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
-  for (size_t i = 0; st == SW_OK && i < N_SPEED_BANDS; i++) {
-    double hi = KINK_BAND0_HZ * (double)(1u << i);
-    if (hi > 0.4 * x->rate_hz) break;
-    st = make_filter(ctx, SW_FILTER_BANDPASS, fmin(opt->kink_band_lo_hz, hi / 4), hi, x->rate_hz, max_samples,
-                     &x->band_v[i]);
-    if (st == SW_OK) x->band_v_hz[x->n_band++] = hi;
-  }
+
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
     sw_dsfit_opts_default(&fo);
@@ -426,6 +405,12 @@ static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nc
   return E;
 }
 
+/* The sign a kink signal gives a sensor's strain: tension below the neutral axis
+ * counted positive (the fibre's side; as kink_signals signs its signals). */
+static double kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm) {
+  return sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+}
+
 /* Removes from the kink signals of the healthy channels their projection on the
  * strain mode shapes (at those sensors) of the modes below twice the kink band's
  * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
@@ -435,13 +420,17 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   size_t nm = 0;
   while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
     nm++;
+  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "remove_modes nm %zu nh %zu f1 %g f2 %g hi %g\n", nm, nh, sp->freq_hz[0], sp->freq_hz[1], band_hi_hz);
   if (nm == 0 || nh < 2 * nm) return SW_OK;
   double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
   if (!Psi) return SW_ENOMEM;
+  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
+   * layout with gauges on both sides of the neutral axis keeps its vibration */
   for (size_t q = 0; q < nh; q++) {
     size_t j = (size_t)x->ch_sensor[chs[q]];
+    double sg = kink_sign(sp, sp->sensors[j]);
     for (size_t r = 0; r < nm; r++)
-      Psi[q * nm + r] = sp->mode_strain[j * sp->n_modes + r];
+      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
   }
   /* Gram matrix and its Cholesky factor (nm ≤ 8) */
   double Gm[MAXM * MAXM];
@@ -1129,9 +1118,9 @@ static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const s
  * phase at every sensor but for the mode shape, and with evenly spaced sensors it
  * stacks coherently at false speeds (spatial aliasing); the axle kinks are local:
  * the modes within the kink band are projected out of the sensor vector at every
- * instant (remove_modes). band: the band-pass (upper edge band_hi_hz). */
+ * instant (remove_modes). */
 static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, sw_filter_t *band, double band_hi_hz) {
+                                const size_t *chs, size_t nh, size_t n) {
   sw_status_t st = SW_OK;
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     size_t c = chs[q];
@@ -1139,12 +1128,12 @@ static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double sg = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
     double *kk = x->kink + c * n;
     memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
-    st = sw_filter_apply(ctx, band, x->tmp, n);
+    st = sw_filter_apply(ctx, x->band, x->tmp, n);
     kk[0] = kk[n - 1] = 0;
     for (size_t k = 1; k + 1 < n; k++)
       kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
   }
-  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n, band_hi_hz);
+  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n, x->opt.kink_band_hi_hz);
   return st;
 }
 
@@ -1233,12 +1222,42 @@ static size_t drop_weak_peaks(double *peak_t, double *peak_h, size_t np) {
   return k;
 }
 
+/* The healthy channels chs (nh) of a measured train whose sensors lie at least
+ * TIMING_END_MARGIN_M from either bearing (span L) into out: an axle crossing a
+ * bearing puts a kink of the opposite sign into every sensor's signal, and near a
+ * bearing it falls among the kinks of the axles next to it (a bogie's axles are 1.8
+ * m apart) and pulls their times. Returns how many; all of them when fewer than two
+ * are that far in. */
+static size_t inner_channels(const sw_extractor_t *x, double L, const size_t *chs, size_t nh, size_t *out) {
+  size_t m = 0;
+  for (size_t q = 0; q < nh; q++)
+    if (x->u[chs[q]] >= TIMING_END_MARGIN_M && x->u[chs[q]] <= L - TIMING_END_MARGIN_M) out[m++] = chs[q];
+  if (m >= 2) return m;
+  memcpy(out, chs, nh * sizeof *out);
+  return nh;
+}
+
+/* The robust standard deviation (1.4826 × MAD) of the kink stack at speed v over the
+ * samples [k0, k1) (the quiet record before a passage: its noise alone). */
+static double stack_noise(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1,
+                          double v) {
+  if (k1 < k0 + 10) return NAN;
+  for (size_t k = k0; k < k1; k++) {
+    double s = 0;
+    for (size_t q = 0; q < nh; q++)
+      s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
+    x->tmp[k - k0] = fabs(s);
+  }
+  return 1.4826 * select_kth(x->tmp, k1 - k0, (k1 - k0) / 2);
+}
+
 /* The axles as the peaks of the kink stack at the entry bearing (speed v, samples
- * [w0, w1)), the largest within gap samples on either side, comparable in height:
+ * [w0, w1)), the largest within gap samples on either side, comparable in height,
+ * above 4 noise levels (noise: the stack's own spread over the window when NAN):
  * their times into peak_t (room for 2·SW_MAX_AXLES). Returns how many, 0 when none
  * or more than SW_MAX_AXLES (an unknown train on a noisy record). */
 static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
-                         double v, size_t gap, double *peak_t) {
+                         double v, size_t gap, double noise, double *peak_t) {
   double Ts = 1.0 / x->rate_hz;
   double *S = x->stack;
   for (size_t k = 0; k < n; k++) {
@@ -1250,7 +1269,7 @@ static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t
   }
   for (size_t k = w0; k < w1; k++)
     x->tmp[k - w0] = fabs(S[k]);
-  double sS = 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
+  double sS = isfinite(noise) ? noise : 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
   double peak_h[SW_MAX_AXLES * 2];
   size_t np = 0;
   for (size_t k = w0 + 1; k + 1 < w1 && np < SW_MAX_AXLES * 2; k++) {
@@ -1265,7 +1284,20 @@ static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t
     peak_h[np] = b;
     np++;
   }
+  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "kink_peaks: v %.3f gap %zu sS %g np %zu\n", v, gap, sS, np);
+  if (getenv("SW_DEBUG_DUMP") && fabs(v - atof(getenv("SW_DEBUG_DUMP"))) < 0.2) {
+    FILE *df = fopen("/tmp/unk_stack.txt", "w");
+    for (size_t k = w0; k < w1; k++) {
+      fprintf(df, "%zu %g", k, S[k]);
+      for (size_t q = 0; q < nh; q++) fprintf(df, " %g", x->kink[chs[q] * n + k]);
+      fprintf(df, "\n");
+    }
+    fclose(df);
+  }
   if (np) np = drop_weak_peaks(peak_t, peak_h, np);
+  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "  after drop %zu\n", np);
+  if (getenv("SW_DEBUG_UNK"))
+    for (size_t i = 0; i < np; i++) fprintf(stderr, "   %.3f %.1f\n", peak_t[i], peak_h[i]);
   if (np < 1 || np > SW_MAX_AXLES) np = 0;
   return np;
 }
@@ -1384,17 +1416,19 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
 
 /* Stage 11, no train recognised by its signature: the axles from the kinks at speed
  * *v over samples [w0, w1) (kink_peaks), the speed refined by their timing
- * (refine_speed), the train recognised by their pattern (closest_pattern). Fills f's
+ * (refine_speed), the train recognised by their pattern (closest_pattern); noise: the
+ * kink stack's noise (NAN: from the window itself, kink_peaks). Fills f's
  * speed, axles and train; *bp gets the closest pattern (left alone without axles).
  * Returns the number of axles (0: none found), their times at the entry bearing in
  * peak_t. */
 static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                               size_t n, size_t w0, size_t w1, double *v, sw_passage_features_t *f,
+                               size_t n, size_t w0, size_t w1, double *v, double noise, sw_passage_features_t *f,
                                double *peak_t, const pattern_t **bp) {
   size_t gap = (size_t)ceil(x->opt.axle_min_gap_m / *v * x->rate_hz);
-  size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, peak_t);
+  size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, noise, peak_t);
   if (!np) return 0;
-  *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
+  /* a measured speed (noise given: from the lags) is the better one */
+  if (!isfinite(noise)) *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
   f->speed_mps = *v;
   f->n_axles = (unsigned)np;
   for (size_t i = 0; i < np; i++)
@@ -1589,6 +1623,9 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
  * equations ridged towards the common load by LOAD_RIDGE of their mean diagonal. */
 #define LOAD_STEP_M 0.1
 #define LOAD_RIDGE 1e-3
+/* The scale of a measured train's kinks: a third of the shortest axle spacing of
+ * ordinary stock (1.8 m), so the kinks of a bogie's axles stay apart. */
+#define KINK_SCALE_M 0.6
 
 /* What the gauge-pair lags give: ok when at least two pairs agree. */
 typedef struct lag_result {
@@ -1818,24 +1855,52 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
       pw[np] = dx * dx * r;
       np++;
     }
+  if (getenv("SW_DEBUG_UNK")) {
+    fprintf(stderr, "lag: ns %zu nt %zu np %zu:", ns, nt, np);
+    for (size_t i = 0; i < np; i++) fprintf(stderr, " %.2f(%.0f)", pv[i], pw[i]);
+    fprintf(stderr, "\n");
+  }
   if (np >= 2) combine_pair_speeds(pv, pw, np, nt, dev, ord, res);
   free(xs);
   free(ord);
   return SW_OK;
 }
 
-/* The kink band for a measured train at speed v: the speed band (x->band_v) whose
- * upper edge is the lowest at or above v/KINK_WAVELENGTH_M, else the highest; the
- * configured band when the rate allows none. */
-static void speed_band(sw_extractor_t *x, double v, sw_filter_t **band, double *hi_hz) {
-  *band = x->band;
-  *hi_hz = x->opt.kink_band_hi_hz;
-  if (!x->n_band) return;
-  size_t i = 0;
-  while (i + 1 < x->n_band && x->band_v_hz[i] < v / KINK_WAVELENGTH_M)
-    i++;
-  *band = x->band_v[i];
-  *hi_hz = x->band_v_hz[i];
+/* Stage 10, a measured train: the axle-kink signal of the healthy channels into
+ * x->kink at the scale of the speed v: the strain averaged over m samples (the time
+ * KINK_SCALE_M of travel takes) and its second difference at lag m, −(s(t+m) −
+ * 2s(t) + s(t−m)), signed by the fibre as kink_signals does. A kink of slope change
+ * Δ gives Δ·m·Ts against noise σ·√(6/m): the signal-to-noise ratio grows as the
+ * scale^1.5, so the scale is as long as keeps the axles of a bogie (1.8 m at the
+ * least) apart — a fixed band (kink_signals) is too wide at low speed, where a kink
+ * is slow, and too narrow at high speed. The modes below twice 1/(2 m Ts) are
+ * projected out (remove_modes). */
+static sw_status_t scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                      const size_t *chs, size_t nh, size_t n, double v) {
+  double Ts = 1.0 / x->rate_hz;
+  size_t m = (size_t)fmax(1.0, floor(KINK_SCALE_M / v / Ts + 0.5));
+  if (3 * m + 2 > n) return SW_OK;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    double sg = kink_sign(sp, sp->sensors[x->ch_sensor[c]]);
+    const double *y = x->y + c * n;
+    double *kk = x->kink + c * n, *sm_y = x->tmp;
+    /* the moving average over m samples, centred (running sum) */
+    double acc = 0;
+    size_t h0 = m / 2;
+    for (size_t k = 0; k < n; k++) {
+      acc += y[k];
+      if (k >= m) acc -= y[k - m];
+      if (k + 1 >= m) sm_y[k + 1 - m + h0] = acc / (double)m;
+    }
+    for (size_t k = 0; k < h0; k++)
+      sm_y[k] = sm_y[h0];
+    for (size_t k = n - m + h0 + 1; k < n; k++)
+      sm_y[k] = sm_y[n - m + h0];
+    for (size_t k = 0; k < n; k++)
+      kk[k] = k >= m && k + m < n ? -sg * (sm_y[k + m] - 2 * sm_y[k] + sm_y[k - m]) : 0;
+  }
+  return remove_modes(ctx, x, sp, chs, nh, n, 1.0 / (2.0 * (double)m * Ts));
 }
 
 /* A measured layout's bogies and vehicles (f->axle_bogie, f->axle_vehicle,
@@ -2000,11 +2065,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int dir = tr.dir;
   lag_result_t lag = {0, NAN, NAN, 0, 0};
   if (!have_t) {
-    sw_filter_t *band = x->band;
-    double band_hi = o->kink_band_hi_hz;
     st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
-    if (st == SW_OK && lag.ok) speed_band(x, lag.v, &band, &band_hi);
-    if (st == SW_OK) st = kink_signals(ctx, x, sp, chs, nh, n, band, band_hi);
+    if (st == SW_OK)
+      st = lag.ok ? scale_kink_signals(ctx, x, sp, chs, nh, n, lag.v) : kink_signals(ctx, x, sp, chs, nh, n);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok)
       v = lag.v, dir = lag.dir;
@@ -2012,6 +2075,16 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
       v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
   }
   travel_distances(x, sp, nch, dir);
+  /* a measured train's kinks stand out of the noise of the quiet record before it
+   * (a long train keeps the stack busy over most of its window) */
+  double kink_noise = NAN;
+  size_t *kchs = NULL, nk = nh;
+  if (lag.ok) {
+    kchs = sw_calloc(ctx, nh, sizeof *kchs);
+    if (!kchs) return discard(f, chs, SW_ENOMEM);
+    nk = inner_channels(x, L, chs, nh, kchs);
+    kink_noise = stack_noise(x, kchs, nk, n, w0 > (size_t)(2.0 / Ts) ? w0 - (size_t)(2.0 / Ts) : 0, w0, v);
+  }
   f->speed_mps = v;
   f->direction = dir;
 
@@ -2019,7 +2092,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
   size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
-                     : axles_from_kinks(x, sp, chs, nh, n, w0, w1, &v, f, peak_t, &bp);
+                     : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
+  free(kchs);
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
   if (measured) measured_train(x, &lag, f);
