@@ -129,7 +129,7 @@ struct sw_extractor {
   sw_filter_t *lp, *band, *act;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
-  double *lag; /* the curvature second differences of the lag speed, channel-major */
+  double *lag;    /* the curvature second differences of the lag speed, channel-major */
   int *ch_sensor; /* channel -> span sensor index */
   double *u;      /* travel distance of each channel's sensor from the entry bearing */
 };
@@ -420,7 +420,6 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   size_t nm = 0;
   while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
     nm++;
-  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "remove_modes nm %zu nh %zu f1 %g f2 %g hi %g\n", nm, nh, sp->freq_hz[0], sp->freq_hz[1], band_hi_hz);
   if (nm == 0 || nh < 2 * nm) return SW_OK;
   double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
   if (!Psi) return SW_ENOMEM;
@@ -1284,20 +1283,7 @@ static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t
     peak_h[np] = b;
     np++;
   }
-  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "kink_peaks: v %.3f gap %zu sS %g np %zu\n", v, gap, sS, np);
-  if (getenv("SW_DEBUG_DUMP") && fabs(v - atof(getenv("SW_DEBUG_DUMP"))) < 0.2) {
-    FILE *df = fopen("/tmp/unk_stack.txt", "w");
-    for (size_t k = w0; k < w1; k++) {
-      fprintf(df, "%zu %g", k, S[k]);
-      for (size_t q = 0; q < nh; q++) fprintf(df, " %g", x->kink[chs[q] * n + k]);
-      fprintf(df, "\n");
-    }
-    fclose(df);
-  }
   if (np) np = drop_weak_peaks(peak_t, peak_h, np);
-  if (getenv("SW_DEBUG_UNK")) fprintf(stderr, "  after drop %zu\n", np);
-  if (getenv("SW_DEBUG_UNK"))
-    for (size_t i = 0; i < np; i++) fprintf(stderr, "   %.3f %.1f\n", peak_t[i], peak_h[i]);
   if (np < 1 || np > SW_MAX_AXLES) np = 0;
   return np;
 }
@@ -1422,8 +1408,8 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
  * Returns the number of axles (0: none found), their times at the entry bearing in
  * peak_t. */
 static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                               size_t n, size_t w0, size_t w1, double *v, double noise, sw_passage_features_t *f,
-                               double *peak_t, const pattern_t **bp) {
+                               size_t n, size_t w0, size_t w1, double *v, double noise,
+                               sw_passage_features_t *f, double *peak_t, const pattern_t **bp) {
   size_t gap = (size_t)ceil(x->opt.axle_min_gap_m / *v * x->rate_hz);
   size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, noise, peak_t);
   if (!np) return 0;
@@ -1855,11 +1841,6 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
       pw[np] = dx * dx * r;
       np++;
     }
-  if (getenv("SW_DEBUG_UNK")) {
-    fprintf(stderr, "lag: ns %zu nt %zu np %zu:", ns, nt, np);
-    for (size_t i = 0; i < np; i++) fprintf(stderr, " %.2f(%.0f)", pv[i], pw[i]);
-    fprintf(stderr, "\n");
-  }
   if (np >= 2) combine_pair_speeds(pv, pw, np, nt, dev, ord, res);
   free(xs);
   free(ord);
@@ -1957,8 +1938,8 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * of a bogie, whose influence lines are nearly alike, from trading load. Loads stay
  * NAN when the equations are singular. */
 static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
-                              int dir, sw_passage_features_t *f) {
+                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                              double t0, int dir, sw_passage_features_t *f) {
   size_t na = f->n_axles;
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   const span_infl_t *in = &x->infl[sp->number - 1];
@@ -2001,8 +1982,8 @@ static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
     A[i * na + i] += lam;
     b[i] += lam * P0;
   }
-  lapack_int info = lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1)
-                            : -1;
+  lapack_int info =
+      lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1) : -1;
   for (size_t a = 0; a < na; a++)
     f->axle_load_N[a] = info == 0 ? b[a] : NAN;
   free(A);
@@ -2091,8 +2072,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* the axles and the train, the passage's stages */
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
-  size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
-                     : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
+  size_t np = have_t
+                  ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
+                  : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
   free(kchs);
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
@@ -2100,6 +2082,16 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
+  if (!np && lag.ok) {
+    /* the lags measured the speed, but no axle stood out of the kinks: the speed
+     * and direction are kept, the rest stays as for no axles */
+    f->speed_mps = lag.v;
+    f->speed_u_mps = lag.u;
+    f->direction = lag.dir;
+    snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, no axles found",
+             lag.n_pairs);
+  }
   double t0 = peak_t[0];
 
   /* peaks, areas, profiles, the largest deflection and the gross-load index over the

@@ -27,8 +27,8 @@ typedef struct sw_feature_options {
   double speed_min_mps, speed_max_mps;     /* speeds searched (5, 150 m/s: from a freight train
                                               crawling over a bridge to high speed) */
   double axle_min_gap_m;                   /* axles closer than this are one (1.2 m) */
-  double bogie_max_m; /* measured layout: consecutive axles closer than this are one bogie (3.0 m) */
-  double train_match_m;                    /* RMS mismatch of axle positions accepted as a train (0.25 m) */
+  double bogie_max_m;   /* measured layout: consecutive axles closer than this are one bogie (3.0 m) */
+  double train_match_m; /* RMS mismatch of axle positions accepted as a train (0.25 m) */
   double
       train_max_resid; /* share of the strain a train's signature may leave unexplained beyond noise (0.05) */
   double lowpass_hz;   /* quasi-static strain for peaks and profiles (20 Hz) */
