@@ -1,19 +1,130 @@
 /* Timings of the calibration on the built-in bridge: one model build (mesh,
  * assembly, LAPACK modes, sensor operators) and the degradation calibration of
  * span 2 (10 degrees at each of 32 sensors: 320 degraded models) on 1 and 2
- * threads. Prints figures only. */
+ * threads; and the passage features of a known train (CRH2, by its signature) and
+ * of a train in no library (a Co'Co' locomotive and 14 wagons, measured) of about
+ * the same length (201 m, 216 m) on span 2 of the preset at 40 m/s. Prints figures
+ * only. */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "sw_assess.h"
 #include "sw_config.h"
 #include "sw_model.h"
+#include "sw_sim.h"
+
+static int cmp_d(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The median time (s) of sw_extract_features on the passage of train (from cfg and
+ * lib) at v over span 2 of model, default noise; 0 on failure. *found the train
+ * named, *method how. */
+static double features_time(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_library_t *lib,
+                            const sw_bridge_model_t *model, sw_extractor_t *ex, const char *train, double v,
+                            char *found, char *method) {
+  sw_train_model_t *t = NULL;
+  if (sw_train_create(ctx, cfg, lib, train, SW_LOAD_NORMAL, &t) != SW_OK) return 0;
+  sw_sim_options_t o;
+  sw_sim_options_default(cfg, &o);
+  o.trigger_distance_m = 200;
+  o.window_s = (200 + 3 * 32.7 + t->length_m) / v + 8;
+  sw_sim_t *s = NULL;
+  const sw_sim_output_t *out = NULL;
+  sw_record_t *r = NULL;
+  double med = 0;
+  const sw_span_model_t *sp = &model->spans[1];
+  if (sw_sim_create(ctx, model, &o, t->n_axles, &s) == SW_OK && sw_sim_run(s, t, v, 1, NULL, &out) == SW_OK &&
+      sw_record_create(ctx, sp->n_sensors, out->n_samples, &r) == SW_OK) {
+    snprintf(r->bridge, sizeof r->bridge, "%s", model->name);
+    r->span = 2;
+    snprintf(r->passage, sizeof r->passage, "bench");
+    snprintf(r->start_utc, sizeof r->start_utc, "2026-11-03T08:00:00Z");
+    r->rate_hz = out->rate_hz;
+    size_t sel[64];
+    for (size_t j = 0; j < sp->n_sensors; j++) {
+      sel[j] = sp->sensors[j]->index;
+      snprintf(r->channel[j], sizeof r->channel[j], "%s", sp->sensors[j]->id);
+    }
+    sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue, 1};
+    sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
+    double dt[9];
+    for (int i = 0; i < 9; i++) {
+      sw_passage_features_t *f = NULL;
+      double t0 = sw_clock_s();
+      if (sw_extract_features(ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) != SW_OK) break;
+      dt[i] = sw_clock_s() - t0;
+      snprintf(found, SW_ID_MAX, "%s", f->train);
+      snprintf(method, 64, "%s", f->method);
+      sw_features_destroy(f);
+      if (i == 8) {
+        qsort(dt, 9, sizeof dt[0], cmp_d);
+        med = dt[4];
+      }
+    }
+  }
+  sw_record_destroy(r);
+  sw_sim_destroy(s);
+  sw_train_destroy(t);
+  return med;
+}
+
+/* Known and unknown trains' features; returns non-zero on failure. */
+static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
+  /* the preset with a freight train of its own, for simulating only: the extractor
+   * is built from the preset, which does not know it */
+  char *yaml = malloc(1 << 16);
+  if (!yaml) return 1;
+  FILE *mf = fmemopen(yaml, 1 << 16, "w");
+  if (!mf) return 1;
+  sw_config_write(cfg, mf);
+  fprintf(mf, "trains:\n  - name: FRT\n    cars:\n"
+              "      - {length_m: 20.0, axles_m: [2.6, 4.45, 6.3, 13.7, 15.55, 17.4], axle_loads_N: "
+              "[220650, 220650, 220650, 220650, 220650, 220650]}\n");
+  for (int w = 0; w < 14; w++)
+    fprintf(mf, "      - {length_m: 14.0, axles_m: [1.9, 3.7, 10.3, 12.1], axle_loads_N: [%d, %d, %d, %d]}\n",
+            200000 + 1000 * (w % 5), 200000 + 1000 * (w % 5), 210000, 210000);
+  fclose(mf);
+  sw_config_t *cfg_sim = NULL;
+  sw_train_library_t *lib = NULL;
+  sw_bridge_model_t *model = NULL;
+  sw_extractor_t *ex = NULL;
+  sw_feature_options_t fo;
+  sw_feature_options_default(&fo);
+  int rc = 1;
+  if (sw_config_load_string(ctx, yaml, strlen(yaml), "bench", &cfg_sim) == SW_OK &&
+      sw_train_library_load(ctx, &lib) == SW_OK &&
+      sw_bridge_model_create(ctx, cfg, NULL, 0, &model) == SW_OK &&
+      sw_extractor_create(ctx, model, lib, &fo, 20000, &ex) == SW_OK) {
+    char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
+    double tk = features_time(ctx, cfg_sim, lib, model, ex, "CRH2", 40, k_train, k_method);
+    double tu = features_time(ctx, cfg_sim, lib, model, ex, "FRT", 40, u_train, u_method);
+    if (tk > 0 && tu > 0) {
+      printf("features, known train (CRH2, 201 m, 40 m/s: %s by %s): %8.2f ms\n", k_train, k_method,
+             1e3 * tk);
+      printf("features, unknown train (216 m, 40 m/s: %s, %s): %8.2f ms\n", u_train, u_method, 1e3 * tu);
+      printf("unknown / known: %.2f (goal <= 2)\n", tu / tk);
+      rc = 0;
+    }
+  }
+  if (rc) fprintf(stderr, "bench_assess: %s\n", ctx->msg);
+  sw_extractor_destroy(ex);
+  sw_bridge_model_destroy(model);
+  sw_train_library_destroy(lib);
+  sw_config_destroy(cfg_sim);
+  free(yaml);
+  return rc;
+}
 
 int main(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_config_t *cfg = NULL;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK) return 1;
+  if (bench_unknown(&ctx, cfg)) return 1;
   const int reps = 20;
   double t0 = sw_clock_s();
   for (int r = 0; r < reps; r++) {

@@ -1595,10 +1595,13 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
 /* The lags are searched at about LAG_COARSE_HZ, then refined at the full rate. */
 #define LAG_COARSE_HZ 50.0
 /* Pairs of sections at least this share of the span apart (and one half-width),
- * correlated at least LAG_MIN_CORR at their lag, LAG_MAX_PAIRS at most. */
+ * correlated at least LAG_MIN_CORR at their lag; of more than LAG_MAX_PAIRS the
+ * farthest apart (the most precise; and the cost: a pair's lags are searched down
+ * to the lowest speed), so a measured passage costs at most about twice a known
+ * train's on the preset's 32 gauges. */
 #define LAG_MIN_DX_SHARE 0.15
 #define LAG_MIN_CORR 0.5
-#define LAG_MAX_PAIRS 256
+#define LAG_MAX_PAIRS 48
 /* A pair's speed within 3 robust standard deviations or this share of the median
  * (whichever is wider) is kept for the mean. */
 #define LAG_INLIER_REL 0.03
@@ -1826,11 +1829,25 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
         s += x->lag[t * nw + i * dec + k];
       x->kink[t * nd + i] = s / (double)dec;
     }
+  /* the closest distance of the pairs used: LAG_MIN_DX_SHARE of the span, raised
+   * until no more than LAG_MAX_PAIRS are left */
+  double dx_min = LAG_MIN_DX_SHARE * L;
+  size_t ne = 0;
+  double *dxs = nt > 1 ? sw_calloc(ctx, nt * (nt - 1) / 2, sizeof(double)) : NULL;
+  for (size_t a = 0; dxs && a < nt; a++)
+    for (size_t b = a + 1; b < nt; b++)
+      if (fabs(th[a] - th[b]) <= LAG_SITE_TOL_M && tx[b] - tx[a] >= fmax(dx_min, th[a]))
+        dxs[ne++] = tx[b] - tx[a];
+  if (ne > LAG_MAX_PAIRS) {
+    sw_sort_doubles(dxs, ne);
+    dx_min = dxs[ne - LAG_MAX_PAIRS];
+  }
+  free(dxs);
   size_t np = 0;
   for (size_t a = 0; a < nt && np < LAG_MAX_PAIRS; a++)
     for (size_t b = a + 1; b < nt && np < LAG_MAX_PAIRS; b++) {
       double dx = tx[b] - tx[a];
-      if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(LAG_MIN_DX_SHARE * L, th[a])) continue;
+      if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(dx_min, th[a])) continue;
       double r = 0;
       double lag = pair_lag(x->lag + a * nw, x->lag + b * nw, nw, x->kink + a * nd, x->kink + b * nd, nd, dec,
                             Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
