@@ -376,6 +376,21 @@ static void test_aux_channels(void) {
  * with quiet record around it, each then extracted as its own record (train and
  * speed as from the passage's own record). Cut inside the third passage, the third
  * range reaches the file's end and its extraction turns it away. */
+/* The drift of record r's channels as lines: lead[c] + slope[c] k through the means
+ * of its first q samples and of the e - q samples before sample e. */
+static void own_drift(const sw_record_t *r, size_t q, size_t e, double *lead, double *slope) {
+  size_t nc = r->n_channels;
+  for (size_t c = 0; c < nc; c++) {
+    double a = 0, b = 0;
+    for (size_t k = 0; k < q; k++) {
+      a += r->ue[k * nc + c] / (double)q;
+      b += r->ue[(e - q + k) * nc + c] / (double)q;
+    }
+    slope[c] = e > q ? (b - a) / (double)(e - q) : 0.0;
+    lead[c] = a - slope[c] * 0.5 * (double)(q - 1);
+  }
+}
+
 static void test_split(void) {
   sw_record_t *p[3] = {NULL, NULL, NULL}, *r = NULL;
   const double v[3] = {72, 78, 82.5};
@@ -397,26 +412,31 @@ static void test_split(void) {
   memcpy(r->channel, p[0]->channel, nc * sizeof *r->channel);
   /* quiet record: the first 2 s of the first passage's record (before its train
    * arrives), repeated; every block shifted to go on from the level where the one
-   * before ended, as a logger's channel does (the records' zero offsets and drifts
-   * differ by their seeds) */
+   * before ended, as a logger's channel does, and each record's own drift (a line
+   * through the means of its first and last 2 s) taken off, so that the drift added
+   * below is the record's only one */
   size_t at = 0, quiet = (size_t)(2.0 * r->rate_hz);
-  double *last = calloc(nc, sizeof *last);
-  CHECK(last != NULL);
-  if (!last) goto done;
+  double *last = calloc(nc, sizeof *last), *lead = calloc(nc, sizeof *lead), *slope = calloc(nc, sizeof *slope);
+  CHECK(last != NULL && lead != NULL && slope != NULL);
+  if (!last || !lead || !slope) goto done;
   for (int i = 0; i <= 3; i++) {
+    own_drift(p[0], quiet, quiet, lead, slope);
     for (size_t k = 0; k < gap; k++, at++)
       for (size_t c = 0; c < nc; c++)
-        r->ue[at * nc + c] = p[0]->ue[(k % quiet) * nc + c] - p[0]->ue[c] + last[c];
+        r->ue[at * nc + c] = p[0]->ue[(k % quiet) * nc + c] - lead[c] - slope[c] * (double)(k % quiet) + last[c];
     for (size_t c = 0; c < nc; c++)
       last[c] = r->ue[(at - 1) * nc + c];
     if (i == 3) break;
     off[i] = at;
+    own_drift(p[i], quiet, p[i]->n_samples, lead, slope);
     for (size_t k = 0; k < p[i]->n_samples; k++, at++)
       for (size_t c = 0; c < nc; c++)
-        r->ue[at * nc + c] = p[i]->ue[k * nc + c] - p[i]->ue[c] + last[c];
+        r->ue[at * nc + c] = p[i]->ue[k * nc + c] - lead[c] - slope[c] * (double)k + last[c];
     for (size_t c = 0; c < nc; c++)
       last[c] = r->ue[(at - 1) * nc + c];
   }
+  free(lead);
+  free(slope);
   free(last);
   sw_split_options_t so;
   sw_split_options_default(&so);
@@ -446,6 +466,19 @@ static void test_split(void) {
     sw_features_destroy(f0);
     sw_record_destroy(sub);
   }
+  free(seg);
+  /* a thermal drift of 0.05 ue/s (180 ue an hour) and a swing of 3 ue over 10
+   * minutes on every gauge: the quiet level follows them, to the record's ends too,
+   * where no false passage appears */
+  for (size_t k = 0; k < r->n_samples; k++)
+    for (size_t c = 0; c < nc; c++) {
+      double t = (double)k / r->rate_hz;
+      r->ue[k * nc + c] += 0.05 * t + 3.0 * sin(2 * 3.14159265358979 * t / 600.0 + (double)c);
+    }
+  CHECK(sw_record_split(&ctx, r, &so, &seg, &ns) == SW_OK);
+  CHECK(ns == 3);
+  for (size_t i = 0; i < ns; i++)
+    printf("drift: range %.1f-%.1f s\n", (double)seg[i].begin / r->rate_hz, (double)seg[i].end / r->rate_hz);
   free(seg);
   /* cut 3 s after the third train reaches the span */
   r->n_samples = off[2] + (size_t)((tr[2].t_enter_s + 3.0) * r->rate_hz);

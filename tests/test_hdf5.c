@@ -72,10 +72,13 @@ static sw_record_t *copy_record(const sw_record_t *r) {
   if (sw_record_create(NULL, r->n_channels, r->n_samples, &c) != SW_OK) return NULL;
   char(*ch)[SW_ID_MAX] = c->channel;
   double *ue = c->ue;
+  sw_channel_kind_t *kind = c->kind;
   *c = *r;
   c->channel = ch;
   c->ue = ue;
+  c->kind = kind;
   memcpy(c->channel, r->channel, r->n_channels * sizeof *r->channel);
+  memcpy(c->kind, r->kind, r->n_channels * sizeof *r->kind);
   memcpy(c->ue, r->ue, r->n_channels * r->n_samples * sizeof(double));
   return c;
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sw_assess.h"
+#include <lapacke.h>
 #include <nlopt.h>
 
 #include "sw_signal.h"
@@ -67,9 +68,16 @@ void sw_feature_options_default(sw_feature_options_t *o) {
   o->edge_s = 0.25;
   o->kink_band_lo_hz = 3.0;
   o->kink_band_hi_hz = 25.0;
-  o->speed_min_mps = 20.0;
+  /* 5 m/s: a freight train crawling over a bridge (18 km/h); the lags and the kinks
+   * that measure an unknown train hold down to there, a known train's signature is
+   * fitted from 0.8 of it */
+  o->speed_min_mps = 5.0;
   o->speed_max_mps = 150.0;
   o->axle_min_gap_m = 1.2;
+  /* the longest bogie wheelbase between consecutive axles of ordinary stock is about
+   * 2.8 m (Co'Co' locomotives 1.8-2.1 m, freight bogies 1.8-2.0 m, passenger 2.5-2.8
+   * m), the shortest gap between the bogies of coupled vehicles about 3.5 m */
+  o->bogie_max_m = 3.0;
   o->train_match_m = 0.25;
   o->train_max_resid = 0.05;
   o->lowpass_hz = 20.0;
@@ -121,6 +129,7 @@ struct sw_extractor {
   sw_filter_t *lp, *band, *act;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
+  double *lag;    /* the curvature second differences of the lag speed, channel-major */
   int *ch_sensor; /* strain channel -> span sensor index */
   size_t *rec_ch; /* strain channel -> the record's channel */
   size_t n_strain;
@@ -151,6 +160,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->tmp);
   free(x->stack);
   free(x->pred);
+  free(x->lag);
   free(x->ch_sensor);
   free(x->rec_ch);
   free(x->sign);
@@ -300,6 +310,7 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
                      max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
+
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
     sw_dsfit_opts_default(&fo);
@@ -314,12 +325,13 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->tmp = sw_calloc(ctx, max_samples, sizeof(double));
     x->stack = sw_calloc(ctx, max_samples, sizeof(double));
     x->pred = sw_calloc(ctx, max_samples, sizeof(double));
+    x->lag = sw_calloc(ctx, nbuf, sizeof(double));
     x->ch_sensor = sw_calloc(ctx, x->max_ch, sizeof(int));
     x->rec_ch = sw_calloc(ctx, x->max_ch, sizeof(size_t));
     x->sign = sw_calloc(ctx, x->max_ch, sizeof(double));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
-    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->ch_sensor || !x->rec_ch ||
-        !x->sign || !x->u)
+    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->ch_sensor ||
+        !x->rec_ch || !x->sign || !x->u)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -401,22 +413,31 @@ static double stack_energy(const sw_extractor_t *x, const size_t *chs, size_t nc
   return E;
 }
 
+/* The sign a kink signal gives a sensor's strain: tension below the neutral axis
+ * counted positive (the fibre's side; as kink_signals signs its signals). */
+static double kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm) {
+  return sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+}
+
 /* Removes from the kink signals of the healthy channels their projection on the
  * strain mode shapes (at those sensors) of the modes below twice the kink band's
- * upper edge: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
+ * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
 static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n) {
+                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
   enum { MAXM = 8 };
   size_t nm = 0;
-  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * x->opt.kink_band_hi_hz)
+  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
     nm++;
   if (nm == 0 || nh < 2 * nm) return SW_OK;
   double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
   if (!Psi) return SW_ENOMEM;
+  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
+   * layout with gauges on both sides of the neutral axis keeps its vibration */
   for (size_t q = 0; q < nh; q++) {
     size_t j = (size_t)x->ch_sensor[chs[q]];
+    double sg = kink_sign(sp, sp->sensors[j]);
     for (size_t r = 0; r < nm; r++)
-      Psi[q * nm + r] = sp->mode_strain[j * sp->n_modes + r];
+      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
   }
   /* Gram matrix and its Cholesky factor (nm ≤ 8) */
   double Gm[MAXM * MAXM];
@@ -1108,7 +1129,7 @@ static sw_status_t measure_signs(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
     const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
-    double declared = sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
+    double declared = kink_sign(sp, sm);
     x->sign[c] = declared;
     f->sensor[c].sign_disagrees = false;
     if (!nrg) continue;
@@ -1280,7 +1301,7 @@ static sw_status_t kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     for (size_t k = 1; k + 1 < n; k++)
       kk[k] = -sg * (x->tmp[k + 1] - 2 * x->tmp[k] + x->tmp[k - 1]);
   }
-  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n);
+  if (st == SW_OK) st = remove_modes(ctx, x, sp, chs, nh, n, x->opt.kink_band_hi_hz);
   return st;
 }
 
@@ -1369,12 +1390,42 @@ static size_t drop_weak_peaks(double *peak_t, double *peak_h, size_t np) {
   return k;
 }
 
+/* The healthy channels chs (nh) of a measured train whose sensors lie at least
+ * TIMING_END_MARGIN_M from either bearing (span L) into out: an axle crossing a
+ * bearing puts a kink of the opposite sign into every sensor's signal, and near a
+ * bearing it falls among the kinks of the axles next to it (a bogie's axles are 1.8
+ * m apart) and pulls their times. Returns how many; all of them when fewer than two
+ * are that far in. */
+static size_t inner_channels(const sw_extractor_t *x, double L, const size_t *chs, size_t nh, size_t *out) {
+  size_t m = 0;
+  for (size_t q = 0; q < nh; q++)
+    if (x->u[chs[q]] >= TIMING_END_MARGIN_M && x->u[chs[q]] <= L - TIMING_END_MARGIN_M) out[m++] = chs[q];
+  if (m >= 2) return m;
+  memcpy(out, chs, nh * sizeof *out);
+  return nh;
+}
+
+/* The robust standard deviation (1.4826 × MAD) of the kink stack at speed v over the
+ * samples [k0, k1) (the quiet record before a passage: its noise alone). */
+static double stack_noise(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1,
+                          double v) {
+  if (k1 < k0 + 10) return NAN;
+  for (size_t k = k0; k < k1; k++) {
+    double s = 0;
+    for (size_t q = 0; q < nh; q++)
+      s += at(x->kink + chs[q] * n, n, (double)k + x->u[chs[q]] / v * x->rate_hz);
+    x->tmp[k - k0] = fabs(s);
+  }
+  return 1.4826 * select_kth(x->tmp, k1 - k0, (k1 - k0) / 2);
+}
+
 /* The axles as the peaks of the kink stack at the entry bearing (speed v, samples
- * [w0, w1)), the largest within gap samples on either side, comparable in height:
+ * [w0, w1)), the largest within gap samples on either side, comparable in height,
+ * above 4 noise levels (noise: the stack's own spread over the window when NAN):
  * their times into peak_t (room for 2·SW_MAX_AXLES). Returns how many, 0 when none
  * or more than SW_MAX_AXLES (an unknown train on a noisy record). */
 static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
-                         double v, size_t gap, double *peak_t) {
+                         double v, size_t gap, double noise, double *peak_t) {
   double Ts = 1.0 / x->rate_hz;
   double *S = x->stack;
   for (size_t k = 0; k < n; k++) {
@@ -1386,7 +1437,7 @@ static size_t kink_peaks(sw_extractor_t *x, const size_t *chs, size_t nh, size_t
   }
   for (size_t k = w0; k < w1; k++)
     x->tmp[k - w0] = fabs(S[k]);
-  double sS = 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
+  double sS = isfinite(noise) ? noise : 1.4826 * select_kth(x->tmp, w1 - w0, (w1 - w0) / 2);
   double peak_h[SW_MAX_AXLES * 2];
   size_t np = 0;
   for (size_t k = w0 + 1; k + 1 < w1 && np < SW_MAX_AXLES * 2; k++) {
@@ -1520,17 +1571,19 @@ static const pattern_t *closest_pattern(const sw_extractor_t *x, size_t np, doub
 
 /* Stage 11, no train recognised by its signature: the axles from the kinks at speed
  * *v over samples [w0, w1) (kink_peaks), the speed refined by their timing
- * (refine_speed), the train recognised by their pattern (closest_pattern). Fills f's
+ * (refine_speed), the train recognised by their pattern (closest_pattern); noise: the
+ * kink stack's noise (NAN: from the window itself, kink_peaks). Fills f's
  * speed, axles and train; *bp gets the closest pattern (left alone without axles).
  * Returns the number of axles (0: none found), their times at the entry bearing in
  * peak_t. */
 static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                               size_t n, size_t w0, size_t w1, double *v, sw_passage_features_t *f,
-                               double *peak_t, const pattern_t **bp) {
+                               size_t n, size_t w0, size_t w1, double *v, double noise,
+                               sw_passage_features_t *f, double *peak_t, const pattern_t **bp) {
   size_t gap = (size_t)ceil(x->opt.axle_min_gap_m / *v * x->rate_hz);
-  size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, peak_t);
+  size_t np = kink_peaks(x, chs, nh, n, w0, w1, *v, gap, noise, peak_t);
   if (!np) return 0;
-  *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
+  /* a measured speed (noise given: from the lags) is the better one */
+  if (!isfinite(noise)) *v = refine_speed(x, sp, chs, nh, n, gap, np, peak_t, *v);
   f->speed_mps = *v;
   f->n_axles = (unsigned)np;
   for (size_t i = 0; i < np; i++)
@@ -1556,7 +1609,7 @@ static const double *passage_stages(sw_passage_features_t *f, const pattern_t *b
     f->t_leave_s = (double)kb * Ts;
     peak_t[0] = f->t_enter_s;
   }
-  const double *axles = f->train[0] ? bp->axle_m : f->axle_m;
+  const double *axles = bp && strcmp(f->train, bp->name) == 0 ? bp->axle_m : f->axle_m;
   double t0 = peak_t[0];
   f->t_enter_s = t0;
   if (np) f->t_leave_s = t0 + (axles[np - 1] + L) / *v;
@@ -1725,6 +1778,447 @@ static void aux_features(const sw_extractor_t *x, const sw_record_t *r, size_t f
   }
 }
 
+/* ---- a train in no library: measured from the strain ---- */
+
+/* The lag speed. Sensors within LAG_SITE_TOL_M along the span are one section, and
+ * sensors nearer the neutral axis than LAG_MIN_LEVER_M are left out (their strain is
+ * weak and its sign uncertain). */
+#define LAG_SITE_TOL_M 0.05
+#define LAG_MIN_LEVER_M 0.2
+/* The half-width of a section's curvature second difference: the one nearest
+ * LAG_H_TARGET_M (a bogie's length: its axles make one hat) between LAG_H_MIN_M
+ * and a quarter of the span. */
+#define LAG_H_TARGET_M 2.5
+#define LAG_H_MIN_M 0.5
+/* The lags are searched at about LAG_COARSE_HZ, then refined at the full rate. */
+#define LAG_COARSE_HZ 50.0
+/* Pairs of sections at least this share of the span apart (and one half-width),
+ * correlated at least LAG_MIN_CORR at their lag; of more than LAG_MAX_PAIRS the
+ * farthest apart (the most precise; and the cost: a pair's lags are searched down
+ * to the lowest speed), so a measured passage costs at most about twice a known
+ * train's on the preset's 32 gauges. */
+#define LAG_MIN_DX_SHARE 0.15
+#define LAG_MIN_CORR 0.5
+#define LAG_MAX_PAIRS 48
+/* A pair's speed within 3 robust standard deviations or this share of the median
+ * (whichever is wider) is kept for the mean. */
+#define LAG_INLIER_REL 0.03
+/* Vehicles: bogie gaps split into within-vehicle and between-vehicle ones where the
+ * sorted gaps jump by at least this ratio. */
+#define VEHICLE_GAP_RATIO 1.25
+/* Axle loads: the influence lines sampled every LOAD_STEP_M of travel, the normal
+ * equations ridged towards the common load by LOAD_RIDGE of their mean diagonal. */
+#define LOAD_STEP_M 0.1
+#define LOAD_RIDGE 1e-3
+/* The scale of a measured train's kinks: a third of the shortest axle spacing of
+ * ordinary stock (1.8 m), so the kinks of a bogie's axles stay apart. */
+#define KINK_SCALE_M 0.6
+
+/* What the gauge-pair lags give: ok when at least two pairs agree. */
+typedef struct lag_result {
+  int ok;
+  double v, u; /* speed and its standard uncertainty (m/s) */
+  int dir;     /* +1 up, -1 down */
+  size_t n_pairs;
+} lag_result_t;
+
+/* The sections of the lag speed: the distinct positions of the healthy channels that
+ * are away from the neutral axis, each with its curvature over the samples [w0, w0 +
+ * nw) into C (section-major): κ = Σ z y / Σ z² over its sensors (y the quasi-static
+ * strain, z the lever arm z_na − z_fibre, so compression gauges above the neutral axis
+ * count with their sign). xs gets the positions, ascending (C's rows in that order).
+ * Returns how many. */
+static size_t lag_sections(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, size_t w0, size_t nw, double *xs, double *wsum, double *C) {
+  size_t ns = 0;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
+    double lever = sp->healthy.z_na_m - sm->fibre_z_m;
+    if (fabs(lever) < LAG_MIN_LEVER_M) continue;
+    size_t s = 0;
+    while (s < ns && fabs(xs[s] - sm->x_m) > LAG_SITE_TOL_M)
+      s++;
+    if (s == ns) {
+      /* keep the sections in ascending order: shift the later ones up */
+      while (s > 0 && xs[s - 1] > sm->x_m) {
+        xs[s] = xs[s - 1];
+        wsum[s] = wsum[s - 1];
+        memcpy(C + s * nw, C + (s - 1) * nw, nw * sizeof *C);
+        s--;
+      }
+      xs[s] = sm->x_m;
+      wsum[s] = 0;
+      memset(C + s * nw, 0, nw * sizeof *C);
+      ns++;
+    }
+    const double *yl = x->yl + c * n + w0;
+    for (size_t k = 0; k < nw; k++)
+      C[s * nw + k] += lever * yl[k];
+    wsum[s] += lever * lever;
+  }
+  for (size_t s = 0; s < ns; s++)
+    for (size_t k = 0; k < nw; k++)
+      C[s * nw + k] /= wsum[s];
+  return ns;
+}
+
+/* The curvature second differences: for each section b with sections a and c at
+ * b ∓ h (h nearest LAG_H_TARGET_M), D_b = κ_b − (w_a κ_a + w_c κ_c), the linear
+ * interpolation of its neighbours taken off. The bending moment is R_A·x − Σ P (x −
+ * p)⁺: the reaction's part is linear in x and drops out, so D_b is the sum of one hat
+ * per axle between a and c, peaking as the axle passes b — the same at every section
+ * of the same h, shifted by the travel time. No bearing and no first-mode vibration
+ * (smooth along the span) is left in it. Into D (triplet-major, nw each); th and tx
+ * get each one's h and position. Returns how many. */
+static size_t lag_triplets(const double *xs, size_t ns, const double *C, size_t nw, double L, double *D,
+                           double *th, double *tx) {
+  size_t nt = 0;
+  for (size_t b = 1; b + 1 < ns; b++) {
+    size_t ba = 0, bc = 0;
+    double best = INFINITY;
+    for (size_t a = 0; a < b; a++) {
+      double h = xs[b] - xs[a];
+      if (h < LAG_H_MIN_M || h > 0.25 * L) continue;
+      for (size_t c = b + 1; c < ns; c++) {
+        if (fabs(xs[c] - xs[b] - h) > LAG_SITE_TOL_M) continue;
+        double bad = fabs(log(h / LAG_H_TARGET_M));
+        if (bad < best) best = bad, ba = a, bc = c;
+      }
+    }
+    if (!isfinite(best)) continue;
+    double wa = (xs[bc] - xs[b]) / (xs[bc] - xs[ba]), wc = 1 - wa;
+    for (size_t k = 0; k < nw; k++)
+      D[nt * nw + k] = C[b * nw + k] - wa * C[ba * nw + k] - wc * C[bc * nw + k];
+    th[nt] = 0.5 * (xs[bc] - xs[ba]);
+    tx[nt] = xs[b];
+    nt++;
+  }
+  return nt;
+}
+
+/* Σ_k a[k] b[k + m] over the n samples where both exist. */
+static double xcorr_at(const double *a, const double *b, size_t n, long m) {
+  double s = 0;
+  size_t k0 = m < 0 ? (size_t)(-m) : 0, k1 = m > 0 ? n - (size_t)m : n;
+  for (size_t k = k0; k < k1; k++)
+    s += a[k] * b[(size_t)((long)k + m)];
+  return s;
+}
+
+/* The lag (samples, fractional, signed: > 0 when b follows a) of the pair of
+ * triplets a, b (nw samples at the full rate, nd decimated by dec) whose sections are
+ * dx apart, searched between dx/vmax and dx/vmin both ways on the decimated signals,
+ * refined at the full rate (parabola through the best three); *r its correlation
+ * coefficient. 0 when none is found. */
+static double pair_lag(const double *Da, const double *Db, size_t nw, const double *da, const double *db,
+                       size_t nd, size_t dec, double Ts, double dx, double vmin, double vmax, double *r) {
+  *r = 0;
+  double Tc = (double)dec * Ts;
+  long m_lo = (long)floor(dx / vmax / Tc), m_hi = (long)ceil(dx / vmin / Tc);
+  if (m_hi > (long)nd - 2) m_hi = (long)nd - 2;
+  if (m_hi < m_lo) return 0;
+  double best = -INFINITY;
+  long bm = 0;
+  for (long s = -1; s <= 1; s += 2)
+    for (long m = m_lo; m <= m_hi; m++) {
+      double c = xcorr_at(da, db, nd, s * m);
+      if (c > best) best = c, bm = s * m;
+    }
+  /* the full rate, within a coarse sample of the coarse lag */
+  long f_lo = bm * (long)dec - (long)dec, f_hi = bm * (long)dec + (long)dec;
+  double fb = -INFINITY, fm = 0, fp = 0;
+  long bf = 0;
+  for (long m = f_lo; m <= f_hi; m++) {
+    double c = xcorr_at(Da, Db, nw, m);
+    if (c > fb) fb = c, bf = m;
+  }
+  if (bf == f_lo || bf == f_hi) return 0; /* no peak inside */
+  fm = xcorr_at(Da, Db, nw, bf - 1);
+  fp = xcorr_at(Da, Db, nw, bf + 1);
+  double ea = xcorr_at(Da, Da, nw, 0), eb = xcorr_at(Db, Db, nw, 0);
+  *r = ea > 0 && eb > 0 ? fb / sqrt(ea * eb) : 0;
+  double d2 = fm - 2 * fb + fp;
+  return (double)bf + (d2 < 0 ? 0.5 * (fm - fp) / d2 : 0);
+}
+
+/* The weighted median of v[0..n) (weights w, ord scratch for n indices). */
+static double weighted_median(const double *v, const double *w, size_t n, size_t *ord) {
+  for (size_t i = 0; i < n; i++) {
+    size_t j = i;
+    while (j > 0 && v[ord[j - 1]] > v[i]) {
+      ord[j] = ord[j - 1];
+      j--;
+    }
+    ord[j] = i;
+  }
+  double W = 0, acc = 0;
+  for (size_t i = 0; i < n; i++)
+    W += w[i];
+  for (size_t i = 0; i < n; i++) {
+    acc += w[ord[i]];
+    if (acc >= 0.5 * W) return v[ord[i]];
+  }
+  return n ? v[ord[n - 1]] : NAN;
+}
+
+/* The speeds of the pairs (signed: + up), weights w, combined: the weighted median,
+ * the pairs within max(3σ, LAG_INLIER_REL) of it (σ 1.4826 × the weighted median
+ * absolute deviation) averaged with their weights; the uncertainty their weighted
+ * spread over √n_eff, n_eff Kish's effective number of pairs but at most nt − 1 (the
+ * independent lags among nt sections). */
+static void combine_pair_speeds(const double *v, const double *w, size_t np, size_t nt, double *dev,
+                                size_t *ord, lag_result_t *res) {
+  double med = weighted_median(v, w, np, ord);
+  for (size_t i = 0; i < np; i++)
+    dev[i] = fabs(v[i] - med);
+  double sig = 1.4826 * weighted_median(dev, w, np, ord);
+  double tol = fmax(3 * sig, LAG_INLIER_REL * fabs(med));
+  double sw = 0, sw2 = 0, swv = 0;
+  size_t nin = 0;
+  for (size_t i = 0; i < np; i++)
+    if (fabs(v[i] - med) <= tol && v[i] * med > 0) sw += w[i], sw2 += w[i] * w[i], swv += w[i] * v[i], nin++;
+  if (nin < 2 || !(sw > 0)) return;
+  double mean = swv / sw, var = 0;
+  for (size_t i = 0; i < np; i++)
+    if (fabs(v[i] - med) <= tol && v[i] * med > 0) var += w[i] * (v[i] - mean) * (v[i] - mean);
+  var /= sw;
+  double neff = fmin(sw * sw / sw2, (double)(nt - 1));
+  res->ok = 1;
+  res->v = fabs(mean);
+  res->dir = mean > 0 ? 1 : -1;
+  res->u = sqrt(var / fmax(neff, 1.0));
+  res->n_pairs = nin;
+}
+
+/* Stage 10, no train recognised by its signature: the speed and direction from the
+ * time lags of the passage between sections of the span (lag_sections,
+ * lag_triplets): every pair of triplets of the same half-width at least
+ * LAG_MIN_DX_SHARE of the span apart is cross-correlated (pair_lag), each lag gives
+ * v = Δx/Δt, and the pairs are combined robustly (combine_pair_speeds) with weights
+ * Δx²·r (a lag's error is about the same for every pair, so the speed's variance
+ * falls as 1/Δx²). res->ok stays 0 when fewer than two pairs agree (fewer than four
+ * sections away from the neutral axis, or no correlation): the kinks are left to
+ * find the speed. Samples [w0, w1). */
+static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                             size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res) {
+  memset(res, 0, sizeof *res);
+  res->v = res->u = NAN;
+  const double L = sp->span_m, Ts = 1.0 / x->rate_hz;
+  size_t nw = w1 - w0;
+  double *xs = sw_calloc(ctx, 4 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
+  size_t *ord = sw_calloc(ctx, LAG_MAX_PAIRS, sizeof(size_t));
+  if (!xs || !ord) {
+    free(xs);
+    free(ord);
+    return SW_ENOMEM;
+  }
+  double *wsum = xs + nh, *th = xs + 2 * nh, *tx = xs + 3 * nh;
+  double *pv = xs + 4 * nh, *pw = pv + LAG_MAX_PAIRS, *dev = pw + LAG_MAX_PAIRS;
+  /* curvature into x->kink, its second differences into x->lag, their decimated
+   * copies back into x->kink (free by then) */
+  size_t ns = lag_sections(x, sp, chs, nh, n, w0, nw, xs, wsum, x->kink);
+  size_t nt = ns >= 4 ? lag_triplets(xs, ns, x->kink, nw, L, x->lag, th, tx) : 0;
+  size_t dec = (size_t)fmax(1.0, floor(x->rate_hz / LAG_COARSE_HZ + 0.5)), nd = nw / dec;
+  for (size_t t = 0; t < nt; t++)
+    for (size_t i = 0; i < nd; i++) {
+      double s = 0;
+      for (size_t k = 0; k < dec; k++)
+        s += x->lag[t * nw + i * dec + k];
+      x->kink[t * nd + i] = s / (double)dec;
+    }
+  /* the closest distance of the pairs used: LAG_MIN_DX_SHARE of the span, raised
+   * until no more than LAG_MAX_PAIRS are left */
+  double dx_min = LAG_MIN_DX_SHARE * L;
+  size_t ne = 0;
+  double *dxs = nt > 1 ? sw_calloc(ctx, nt * (nt - 1) / 2, sizeof(double)) : NULL;
+  for (size_t a = 0; dxs && a < nt; a++)
+    for (size_t b = a + 1; b < nt; b++)
+      if (fabs(th[a] - th[b]) <= LAG_SITE_TOL_M && tx[b] - tx[a] >= fmax(dx_min, th[a]))
+        dxs[ne++] = tx[b] - tx[a];
+  if (ne > LAG_MAX_PAIRS) {
+    sw_sort_doubles(dxs, ne);
+    dx_min = dxs[ne - LAG_MAX_PAIRS];
+  }
+  free(dxs);
+  size_t np = 0;
+  for (size_t a = 0; a < nt && np < LAG_MAX_PAIRS; a++)
+    for (size_t b = a + 1; b < nt && np < LAG_MAX_PAIRS; b++) {
+      double dx = tx[b] - tx[a];
+      if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(dx_min, th[a])) continue;
+      double r = 0;
+      double lag = pair_lag(x->lag + a * nw, x->lag + b * nw, nw, x->kink + a * nd, x->kink + b * nd, nd, dec,
+                            Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
+      if (lag == 0 || !(r >= LAG_MIN_CORR)) continue;
+      double v = dx / (lag * Ts);
+      if (fabs(v) < x->opt.speed_min_mps || fabs(v) > x->opt.speed_max_mps) continue;
+      pv[np] = v;
+      pw[np] = dx * dx * r;
+      np++;
+    }
+  if (np >= 2) combine_pair_speeds(pv, pw, np, nt, dev, ord, res);
+  free(xs);
+  free(ord);
+  return SW_OK;
+}
+
+/* Stage 10, a measured train: the axle-kink signal of the healthy channels into
+ * x->kink at the scale of the speed v: the strain averaged over m samples (the time
+ * KINK_SCALE_M of travel takes) and its second difference at lag m, −(s(t+m) −
+ * 2s(t) + s(t−m)), signed by the fibre as kink_signals does. A kink of slope change
+ * Δ gives Δ·m·Ts against noise σ·√(6/m): the signal-to-noise ratio grows as the
+ * scale^1.5, so the scale is as long as keeps the axles of a bogie (1.8 m at the
+ * least) apart — a fixed band (kink_signals) is too wide at low speed, where a kink
+ * is slow, and too narrow at high speed. The modes below twice 1/(2 m Ts) are
+ * projected out (remove_modes). */
+static sw_status_t scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                      const size_t *chs, size_t nh, size_t n, double v) {
+  double Ts = 1.0 / x->rate_hz;
+  size_t m = (size_t)fmax(1.0, floor(KINK_SCALE_M / v / Ts + 0.5));
+  if (3 * m + 2 > n) return SW_OK;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    double sg = kink_sign(sp, sp->sensors[x->ch_sensor[c]]);
+    const double *y = x->y + c * n;
+    double *kk = x->kink + c * n, *sm_y = x->tmp;
+    /* the moving average over m samples, centred (running sum) */
+    double acc = 0;
+    size_t h0 = m / 2;
+    for (size_t k = 0; k < n; k++) {
+      acc += y[k];
+      if (k >= m) acc -= y[k - m];
+      if (k + 1 >= m) sm_y[k + 1 - m + h0] = acc / (double)m;
+    }
+    for (size_t k = 0; k < h0; k++)
+      sm_y[k] = sm_y[h0];
+    for (size_t k = n - m + h0 + 1; k < n; k++)
+      sm_y[k] = sm_y[n - m + h0];
+    for (size_t k = 0; k < n; k++)
+      kk[k] = k >= m && k + m < n ? -sg * (sm_y[k + m] - 2 * sm_y[k] + sm_y[k - m]) : 0;
+  }
+  return remove_modes(ctx, x, sp, chs, nh, n, 1.0 / (2.0 * (double)m * Ts));
+}
+
+/* A measured layout's bogies and vehicles (f->axle_bogie, f->axle_vehicle,
+ * f->n_vehicles) from its axle positions f->axle_m. The rule: consecutive axles
+ * closer than bogie_max_m are one bogie (so a Co'Co' locomotive's three axles, or a
+ * two-axle bogie's two, make one; a two-axle wagon's axles, farther apart, are a
+ * bogie each). Between consecutive bogies lies either the gap inside a vehicle (bogie
+ * pitch less wheelbase: 6-15 m) or the gap across a coupling (both overhangs: 3.5-6
+ * m), and within a train the first are longer than the second: the sorted gaps are
+ * split where they jump most, when that jump is at least VEHICLE_GAP_RATIO; a vehicle
+ * is then a run of bogies joined by long gaps (two for a wagon or a railcar's car,
+ * three for a B'B'B' locomotive). When the gaps do not fall apart (all alike: an
+ * articulated set, or a single gap) they are taken to alternate, the first inside a
+ * vehicle. */
+static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
+  size_t na = f->n_axles;
+  if (!na) return;
+  double first[SW_MAX_AXLES], last[SW_MAX_AXLES], gap[SW_MAX_AXLES], sorted[SW_MAX_AXLES];
+  size_t nb = 0;
+  for (size_t a = 0; a < na; a++) {
+    if (a == 0 || f->axle_m[a] - f->axle_m[a - 1] > bogie_max_m) first[nb++] = f->axle_m[a];
+    last[nb - 1] = f->axle_m[a];
+    f->axle_bogie[a] = (unsigned char)(nb - 1);
+  }
+  for (size_t k = 0; k + 1 < nb; k++)
+    gap[k] = sorted[k] = first[k + 1] - last[k];
+  double thr = NAN;
+  if (nb > 2) {
+    sw_sort_doubles(sorted, nb - 1);
+    double jump = 0;
+    for (size_t k = 0; k + 2 < nb; k++)
+      if (sorted[k] > 0 && sorted[k + 1] / sorted[k] > jump) {
+        jump = sorted[k + 1] / sorted[k];
+        thr = sqrt(sorted[k] * sorted[k + 1]);
+      }
+    if (jump < VEHICLE_GAP_RATIO) thr = NAN;
+  }
+  unsigned char veh[SW_MAX_AXLES];
+  veh[0] = 0;
+  for (size_t k = 0; k + 1 < nb; k++) {
+    int inside = isfinite(thr) ? gap[k] > thr : k % 2 == 0;
+    veh[k + 1] = (unsigned char)(veh[k] + (inside ? 0 : 1));
+  }
+  for (size_t a = 0; a < na; a++)
+    f->axle_vehicle[a] = veh[f->axle_bogie[a]];
+  f->n_vehicles = (unsigned)veh[nb - 1] + 1;
+}
+
+/* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
+ * squares of the quasi-static strain of every healthy channel over samples [f0, f1)
+ * against the model's influence lines at the measured axle positions (f->axle_m),
+ * speed v, entry time t0 and direction dir; the normal equations are ridged lightly
+ * (LOAD_RIDGE) towards the one common load that fits best, which keeps two axles
+ * of a bogie, whose influence lines are nearly alike, from trading load. Loads stay
+ * NAN when the equations are singular. */
+static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                              double t0, int dir, sw_passage_features_t *f) {
+  size_t na = f->n_axles;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m;
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double *A = sw_calloc(ctx, na * na + na, sizeof(double));
+  if (!A) return SW_ENOMEM;
+  double *b = A + na * na;
+  double e[SW_MAX_AXLES];
+  size_t idx[SW_MAX_AXLES];
+  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    const double *G = in->G + (size_t)x->ch_sensor[c] * in->n_grid;
+    const double *yl = x->yl + c * n;
+    for (size_t k = f0; k < f1 && k < n; k += step) {
+      size_t m = 0;
+      for (size_t a = 0; a < na; a++) {
+        double uu = v * ((double)k * Ts - t0) - f->axle_m[a];
+        double xx = dir > 0 ? uu : L - uu;
+        double g = (xx - in->x0) / INFL_STEP_M;
+        if (g < 0 || g > (double)(in->n_grid - 1)) continue;
+        e[m] = at(G, in->n_grid, g) * 1e6; /* µε per newton */
+        idx[m++] = a;
+      }
+      for (size_t i = 0; i < m; i++) {
+        b[idx[i]] += e[i] * yl[k];
+        for (size_t j = 0; j < m; j++)
+          A[idx[i] * na + idx[j]] += e[i] * e[j];
+      }
+    }
+  }
+  double sa = 0, sb = 0, tr = 0;
+  for (size_t i = 0; i < na; i++) {
+    sb += b[i];
+    tr += A[i * na + i];
+    for (size_t j = 0; j < na; j++)
+      sa += A[i * na + j];
+  }
+  double P0 = sa > 0 ? sb / sa : 0, lam = LOAD_RIDGE * tr / (double)na;
+  for (size_t i = 0; i < na; i++) {
+    A[i * na + i] += lam;
+    b[i] += lam * P0;
+  }
+  lapack_int info =
+      lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1) : -1;
+  for (size_t a = 0; a < na; a++)
+    f->axle_load_N[a] = info == 0 ? b[a] : NAN;
+  free(A);
+  return SW_OK;
+}
+
+/* Stage 11 for a train in no library (closest_pattern named none): its layout
+ * grouped (group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
+ * it was measured in f. */
+static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, sw_passage_features_t *f) {
+  group_axles(x->opt.bogie_max_m, f);
+  snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
+  f->speed_u_mps = lag->ok ? lag->u : NAN;
+  if (lag->ok)
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles from kinks",
+             lag->n_pairs);
+  else
+    snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
+}
+
 /* The features of a failed extraction and its list of healthy channels freed; st. */
 static sw_status_t discard(sw_passage_features_t *f, size_t *chs, sw_status_t st) {
   free(chs);
@@ -1756,7 +2250,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
 
   /* the train by its signature: every known train's quasi-static strain fitted to
    * the record; a good fit gives the train, its speed and entry time at once; else
-   * the speed and direction from the axle kinks */
+   * the speed and direction from the lags between the gauges (the axle kinks when
+   * those cannot tell), the kinks in a band that follows that speed */
   size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0,
          w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
   tresult_t tr;
@@ -1764,21 +2259,54 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
   double v = tr.v;
   int dir = tr.dir;
+  lag_result_t lag = {0, NAN, NAN, 0, 0};
   if (!have_t) {
-    st = kink_signals(ctx, x, sp, chs, nh, n);
+    st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
+    if (st == SW_OK)
+      st = lag.ok ? scale_kink_signals(ctx, x, sp, chs, nh, n, lag.v) : kink_signals(ctx, x, sp, chs, nh, n);
     if (st != SW_OK) return discard(f, chs, st);
-    v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
+    if (lag.ok)
+      v = lag.v, dir = lag.dir;
+    else
+      v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
   }
   travel_distances(x, sp, nch, dir);
+  /* a measured train's kinks stand out of the noise of the quiet record before it
+   * (a long train keeps the stack busy over most of its window) */
+  double kink_noise = NAN;
+  size_t *kchs = NULL, nk = nh;
+  if (lag.ok) {
+    kchs = sw_calloc(ctx, nh, sizeof *kchs);
+    if (!kchs) return discard(f, chs, SW_ENOMEM);
+    nk = inner_channels(x, L, chs, nh, kchs);
+    kink_noise = stack_noise(x, kchs, nk, n, w0 > (size_t)(2.0 / Ts) ? w0 - (size_t)(2.0 / Ts) : 0, w0, v);
+  }
   f->speed_mps = v;
   f->direction = dir;
 
   /* the axles and the train, the passage's stages */
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
-  size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
-                     : axles_from_kinks(x, sp, chs, nh, n, w0, w1, &v, f, peak_t, &bp);
+  size_t np = have_t
+                  ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
+                  : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
+  free(kchs);
+  /* a train in no library: its layout measured */
+  int measured = !have_t && np && !f->train[0];
+  if (measured) measured_train(x, &lag, f);
+  if (have_t) snprintf(f->method, sizeof f->method, "signature");
+  if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
+  if (!np && lag.ok) {
+    /* the lags measured the speed, but no axle stood out of the kinks: the speed
+     * and direction are kept, the rest stays as for no axles */
+    f->speed_mps = lag.v;
+    f->speed_u_mps = lag.u;
+    f->direction = lag.dir;
+    snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, no axles found",
+             lag.n_pairs);
+  }
   double t0 = peak_t[0];
 
   /* peaks, areas, profiles, the largest deflection and the gross-load index over the
@@ -1790,10 +2318,19 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * were split out of this function) */
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
-  if (have_t)
+  if (have_t) {
     f->load_index = signature_load_index(bp, tr.lambda);
-  else
+  } else if (measured) {
+    /* the mean of the measured axle loads */
+    st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
+    if (st != SW_OK) return discard(f, chs, st);
+    double P = 0;
+    for (size_t a = 0; a < np; a++)
+      P += f->axle_load_N[a] / (double)np;
+    f->load_index = P / 1e3;
+  } else {
     f->load_index = np ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir) : NAN;
+  }
 
   free_vibration(x, sp, chs, nh, n, f);
   size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;

@@ -117,6 +117,10 @@ static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, co
   if (f->train_disagrees)
     sw_log(in->ctx, SW_LOG_WARN, "%s: declared train %s, identified %s", where, f->declared_train,
            f->train[0] ? f->train : "none");
+  if (strcmp(f->train, SW_TRAIN_UNKNOWN) == 0)
+    sw_log(in->ctx, SW_LOG_INFO,
+           "%s: passage %s: a train in no library, measured: %.2f +- %.2f m/s, %u axles in %u vehicles (%s)",
+           where, f->passage, f->speed_mps, f->speed_u_mps, f->n_axles, f->n_vehicles, f->method);
   if (!f->train[0])
     sw_log(in->ctx, SW_LOG_WARN, "%s: passage %s: train not recognised%s", where, f->passage,
            isfinite(f->speed_mps) ? "" : ", speed and axles unknown (kept for its peaks and free vibration)");

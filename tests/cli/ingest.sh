@@ -191,8 +191,9 @@ EOF
 "$BIN" -q simulate -c "$T/emu.yaml" -o "$T/emu" --passages 1 --train EMU3 --speed 70 > /dev/null 2>&1 || bad "simulate EMU3"
 "$BIN" ingest -a "$T/u.db" "$T/emu" > "$T/out" 2> "$T/err"
 check '[ $? -eq 0 ]' "an unknown train is not a rejection: $(cat "$T/err")"
-check 'grep -q "train not recognised" "$T/err"' "the unknown train is named: $(cat "$T/err")"
-check '[ "$(q "$T/u.db" "select count(*) from passages where train = '"''"'")" -eq 1 ]' "kept with no train"
+check 'grep -q "declared train EMU3, identified unknown" "$T/err"' "the train in no library is named: $(cat "$T/err")"
+check 'grep -q "a train in no library, measured: " "$T/err"' "what was measured is said: $(cat "$T/err")"
+check '[ "$(q "$T/u.db" "select count(*) from passages where train = '"'unknown'"' and abs(speed_mps - 70) < 1.4 and speed_u_mps > 0 and method like '"'measured%'"'")" -eq 1 ]' "kept as unknown, its speed measured within 2 %: $(q "$T/u.db" "select train, speed_mps, method from passages")"
 "$BIN" ingest -c "$T/emu.yaml" -a "$T/u2.db" "$T/emu" > "$T/out" 2> "$T/err"
 check '[ "$(q "$T/u2.db" "select train from passages")" = EMU3 ]' "known to a configuration that has it"
 

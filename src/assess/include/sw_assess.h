@@ -23,10 +23,13 @@ typedef struct sw_feature_options {
   double dropout_s;     /* a run of one repeated value this long is a dropout (0.05 s) */
   double detect_snr;    /* a passage must stand this many noise levels above the quiet record (8) */
   double edge_s;        /* a train within this of the record's start or end: record too short (0.25 s) */
-  double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (8, 45 Hz) */
-  double speed_min_mps, speed_max_mps;     /* speeds searched (20, 150 m/s) */
+  double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (3, 25 Hz); a measured
+                                              (unknown) train's band follows its speed instead */
+  double speed_min_mps, speed_max_mps;     /* speeds searched (5, 150 m/s: from a freight train
+                                              crawling over a bridge to high speed) */
   double axle_min_gap_m;                   /* axles closer than this are one (1.2 m) */
-  double train_match_m;                    /* RMS mismatch of axle positions accepted as a train (0.25 m) */
+  double bogie_max_m;   /* measured layout: consecutive axles closer than this are one bogie (3.0 m) */
+  double train_match_m; /* RMS mismatch of axle positions accepted as a train (0.25 m) */
   double
       train_max_resid; /* share of the strain a train's signature may leave unexplained beyond noise (0.05) */
   double lowpass_hz;   /* quasi-static strain for peaks and profiles (20 Hz) */
@@ -65,6 +68,8 @@ typedef struct sw_split_options {
   double min_record_s; /* records up to this long are one passage, as today (120 s) */
   double detect_snr;   /* a second is active above the quiet level by this many spreads (8) */
   double min_share;    /* ... and by this share of the largest activity (0.02) */
+  double min_rise;     /* ... and by this share of the quiet level itself (0.5): a record
+                        * of steady noise has almost no spread */
   double gap_s;        /* quiet gaps up to this long do not separate passages (10 s) */
   double before_s;     /* quiet record kept before a passage (10 s) and after it (12 s), */
   double after_s;      /* at most up to the middle of the gap to the next */
@@ -75,8 +80,10 @@ void sw_split_options_default(sw_split_options_t *o);
 
 /* The passages of record r as sample ranges *out (the caller frees), *n_out of them,
  * in order: where the sign-free activity of the strain channels (the root mean
- * square, per second, of each channel less a running median of its one-second means)
- * stands out, grouped across short quiet gaps and padded with quiet record. A record
+ * square, per second, of each channel less its quiet level: a running median of its
+ * one-second means at first, then the level of the windows away from what stood out,
+ * which follows a drift closely) stands out, grouped across short quiet gaps and
+ * padded with quiet record. A record
  * no longer than min_record_s, or without any activity, is one range, the whole. A
  * passage cut by the record's start or end is a range at that edge: its extraction
  * turns it away as it does a short record. */
