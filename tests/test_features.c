@@ -177,6 +177,7 @@ static void test_faults(void) {
     r->ue[k * nc + 2] = 12.5;                                       /* S03 flat */
     if (r->ue[k * nc + 9] > hi - 2.0) r->ue[k * nc + 9] = hi - 2.0; /* S10 clipped 2 ue below its peak */
     if (k > 8000 && k < 8200) r->ue[k * nc + 20] = 0.0;             /* S21 drops out for 0.5 s */
+    r->ue[k * nc + 5] += 16000.0; /* S06 broken: its reading 16 000 ue off, its noise and train kept */
   }
   sw_passage_features_t *f = NULL;
   CHECK(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) == SW_OK);
@@ -187,10 +188,12 @@ static void test_faults(void) {
     CHECK_CONTAINS(f->sensor[9].fault, "clipped");
     CHECK(f->sensor[20].faulty);
     CHECK_CONTAINS(f->sensor[20].fault, "dropout");
+    CHECK(f->sensor[5].faulty);
+    CHECK_CONTAINS(f->sensor[5].fault, "out of range: reads 160");
     size_t bad = 0;
     for (size_t c = 0; c < nc; c++)
       bad += f->sensor[c].faulty;
-    CHECK(bad == 3);
+    CHECK(bad == 4);
     CHECK(isnan(f->sensor[2].peak_ue));
     CHECK_STR(f->train, "CRH2");
     sw_features_destroy(f);

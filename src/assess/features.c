@@ -63,6 +63,7 @@ void sw_feature_options_default(sw_feature_options_t *o) {
   o->min_sensor_fraction = 0.5;
   o->flat_ue = 1e-3;
   o->clip_fraction = 0.002;
+  o->max_abs_ue = 5000.0;
   o->dropout_s = 0.05;
   o->detect_snr = 8.0;
   o->edge_s = 0.25;
@@ -928,7 +929,7 @@ static sw_status_t new_passage_features(sw_ctx_t *ctx, const sw_feature_options_
 }
 
 /* Whether a channel (its n samples y, lo and hi their extremes) is faulty: flat,
- * clipped or dropping out; if so sf says why. work: scratch for n values. */
+ * clipped, out of range or dropping out; if so sf says why. work: scratch for n values. */
 static bool channel_faulty(const sw_feature_options_t *o, double Ts, const double *y, size_t n, double lo,
                            double hi, double *work, sw_sensor_features_t *sf) {
   size_t at_lo = 0, at_hi = 0, run = 1, longest = 1;
@@ -941,6 +942,8 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
       run = 1;
     }
   }
+  memcpy(work, y, n * sizeof *work);
+  double med = select_kth(work, n, n / 2);
   double sig = noise_sigma(y, n, work);
   if (hi - lo < o->flat_ue) {
     sf->faulty = true;
@@ -951,6 +954,9 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
   } else if ((double)at_lo >= o->clip_fraction * (double)n && at_lo >= 5) {
     sf->faulty = true;
     fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", lo);
+  } else if (fabs(med) > o->max_abs_ue) {
+    sf->faulty = true;
+    fault_reason(sf->fault, sizeof sf->fault, "out of range: reads %.6g ue", med);
   } else if (sig > NOISE_FREE_UE && (double)longest * Ts >= o->dropout_s) {
     /* a noisy channel holding one value exactly: the interrogator lost it (a
      * noise-free simulated channel holds its zero legitimately) */

@@ -21,6 +21,9 @@ typedef struct sw_feature_options {
   double flat_ue;             /* a channel whose sample-to-sample spread is below this is flat (1e-3 µε) */
   double clip_fraction; /* a channel with this share of samples at its extreme value is clipped (0.002) */
   double dropout_s;     /* a run of one repeated value this long is a dropout (0.05 s) */
+  double max_abs_ue;    /* a channel whose median reads beyond ± this is out of range (5000 µε:
+                           more than steel or concrete in a girder carries; a broken or unbalanced
+                           gauge) */
   double detect_snr;    /* a passage must stand this many noise levels above the quiet record (8) */
   double edge_s;        /* a train within this of the record's start or end: record too short (0.25 s) */
   double kink_band_lo_hz, kink_band_hi_hz; /* band of the axle-kink signal (3, 25 Hz); a measured
