@@ -419,14 +419,16 @@ static void test_split(void) {
    * through the means of its first and last 2 s) taken off, so that the drift added
    * below is the record's only one */
   size_t at = 0, quiet = (size_t)(2.0 * r->rate_hz);
-  double *last = calloc(nc, sizeof *last), *lead = calloc(nc, sizeof *lead), *slope = calloc(nc, sizeof *slope);
+  double *last = calloc(nc, sizeof *last), *lead = calloc(nc, sizeof *lead),
+         *slope = calloc(nc, sizeof *slope);
   CHECK(last != NULL && lead != NULL && slope != NULL);
   if (!last || !lead || !slope) goto done;
   for (int i = 0; i <= 3; i++) {
     own_drift(p[0], quiet, quiet, lead, slope);
     for (size_t k = 0; k < gap; k++, at++)
       for (size_t c = 0; c < nc; c++)
-        r->ue[at * nc + c] = p[0]->ue[(k % quiet) * nc + c] - lead[c] - slope[c] * (double)(k % quiet) + last[c];
+        r->ue[at * nc + c] =
+            p[0]->ue[(k % quiet) * nc + c] - lead[c] - slope[c] * (double)(k % quiet) + last[c];
     for (size_t c = 0; c < nc; c++)
       last[c] = r->ue[(at - 1) * nc + c];
     if (i == 3) break;
