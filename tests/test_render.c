@@ -24,6 +24,7 @@
 #include "sw_model.h"
 #include "sw_plot.h"
 #include "sw_render.h"
+#include "sw_report.h"
 
 #define GW 640 /* golden image size: small enough for the repository */
 #define GH 400
@@ -605,6 +606,54 @@ static void test_png(const fixture_t *f, sw_renderer_t *r) {
   remove(path);
 }
 
+/* The girder under a train in no library (sw_fig_render): loaded by its axles as
+ * measured, where a library train's would be looked up; the measured loads deform
+ * it (the same passage with its loads zero does not), and a measured train without
+ * axles is refused with its reason. */
+static void test_measured_train(const fixture_t *f, sw_renderer_t *r) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  const sw_span_model_t *sp = &f->m->spans[1];
+  sw_passage_features_t *pf = NULL;
+  CHECK_SETUP(sw_features_create(&ctx, sp->n_sensors, 1, &pf), ctx.msg);
+  snprintf(pf->passage, sizeof pf->passage, "measured-1");
+  snprintf(pf->train, sizeof pf->train, "%s", SW_TRAIN_UNKNOWN);
+  pf->speed_mps = 20;
+  pf->direction = 1;
+  pf->n_axles = 2;
+  pf->axle_m[0] = 0, pf->axle_m[1] = 2.5;
+  pf->axle_load_N[0] = pf->axle_load_N[1] = 1.0e6;
+  pf->ref_pos[0] = 0.55; /* the first axle 0.55 spans in: both axles near mid-span */
+  for (size_t j = 0; j < sp->n_sensors; j++) {
+    snprintf(pf->sensor[j].id, sizeof pf->sensor[j].id, "%s", sp->sensors[j]->id);
+    pf->profile_ue[j] = 50;
+  }
+  sw_span_assessment_t a;
+  memset(&a, 0, sizeof a);
+  sw_train_library_t *lib = NULL;
+  CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg);
+  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
+  unsigned char *p1 = rgba_of(r);
+  pf->axle_load_N[0] = pf->axle_load_N[1] = 0;
+  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
+  unsigned char *p0 = rgba_of(r);
+  if (p0 && p1) {
+    size_t changed = 0;
+    for (size_t k = 0; k < (size_t)GW * GH * 4; k++)
+      changed += p0[k] != p1[k];
+    printf("measured train: %zu of %d pixel channels change under its measured loads\n", changed,
+           GW * GH * 4);
+    CHECK(changed > 1000);
+  }
+  free(p0);
+  free(p1);
+  pf->n_axles = 0;
+  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "no axle of its train was measured");
+  sw_train_library_destroy(lib);
+  sw_features_destroy(pf);
+}
+
 int main(void) {
   test_determinism(); /* first: forks before this process creates an OSMesa context */
   sw_ctx_t ctx;
@@ -624,6 +673,7 @@ int main(void) {
     test_zone_outline(&f, r);
     test_reuse(&f, r);
     test_png(&f, r);
+    test_measured_train(&f, r);
     printf("renderer: %s\n", sw_renderer_info(r)->gl_renderer);
   }
   sw_renderer_destroy(r);

@@ -445,9 +445,28 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
   if (!f->train[0])
     return sw_fail(ctx, SW_EDATA, "figure: passage %s has no identified train to load the model with",
                    f->passage);
+  /* the axles: the library train's, or a train in no library as measured (its loads
+   * where they were measured, else the mean axle load of its load index) */
   sw_train_model_t *t = NULL;
-  sw_status_t st = sw_train_create(ctx, model->cfg, lib, f->train, SW_LOAD_NORMAL, &t);
-  if (st) return st;
+  bool measured = strcmp(f->train, SW_TRAIN_UNKNOWN) == 0;
+  size_t n_ax = f->n_axles;
+  const double *ax_m = f->axle_m;
+  double ax_load[SW_MAX_AXLES];
+  sw_status_t st = SW_OK;
+  if (measured) {
+    if (!n_ax)
+      return sw_fail(ctx, SW_EDATA, "figure: passage %s: no axle of its train was measured", f->passage);
+    for (size_t ax = 0; ax < n_ax; ax++)
+      ax_load[ax] = isfinite(f->axle_load_N[ax]) ? f->axle_load_N[ax] : 1e3 * f->load_index;
+  } else {
+    st = sw_train_create(ctx, model->cfg, lib, f->train, SW_LOAD_NORMAL, &t);
+    if (st) return st;
+    n_ax = t->n_axles;
+    ax_m = t->axle_m;
+    for (size_t ax = 0; ax < n_ax && ax < SW_MAX_AXLES; ax++)
+      ax_load[ax] = t->axle_load_N[ax];
+    if (n_ax > SW_MAX_AXLES) n_ax = SW_MAX_AXLES;
+  }
   size_t nd = sp->n_dof, ns = f->n_sensors;
   double *u = sw_calloc(ctx, 2 * nd, sizeof *u), *strain = sw_calloc(ctx, sp->n_nodes, sizeof *strain);
   sw_render_span_t *spans = sw_calloc(ctx, model->n_spans, sizeof *spans);
@@ -464,9 +483,9 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
     /* the train there, loads as identified (nominal loads times the load index's ratio
      * is left out: the picture shows the shape, its scale is printed) */
     double *fl = u + nd, L = sp->span_m, lo = sp->x_node[0], hi = sp->x_node[sp->n_nodes - 1];
-    for (size_t ax = 0; ax < t->n_axles; ax++) {
-      double s = f->ref_pos[kb] * L - t->axle_m[ax], x = f->direction >= 0 ? s : L - s;
-      if (x >= lo && x <= hi) sw_span_add_point_load(sp, x, t->axle_load_N[ax], fl);
+    for (size_t ax = 0; ax < n_ax; ax++) {
+      double s = f->ref_pos[kb] * L - ax_m[ax], x = f->direction >= 0 ? s : L - s;
+      if (x >= lo && x <= hi && isfinite(ax_load[ax])) sw_span_add_point_load(sp, x, ax_load[ax], fl);
     }
     sw_span_static(sp, fl, u);
     /* bottom-fibre strain at the nodes from the curvature: ε = −z_na w'' (w downward,
@@ -490,8 +509,9 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
     char span_s[16], note[160];
     snprintf(span_s, sizeof span_s, "%u", sp->number);
     snprintf(note, sizeof note,
-             "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation", f->train,
-             f->speed_mps, f->ref_pos[kb]);
+             "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation",
+             measured ? "a train in no library (its axles as measured)" : f->train, f->speed_mps,
+             f->ref_pos[kb]);
     sw_render_scene_t sc = {.model = model,
                             .spans = spans,
                             .damage = zones,
