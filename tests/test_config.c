@@ -521,6 +521,23 @@ static void test_errors(void) {
       "sensors:\n"
       "  - {id: A1, span: 1, x_m: 9.5, gauge_m: -0.1}\n";
   bad_yaml(gauge, strlen(gauge), "bad.yaml:11:42: sensors[1].gauge_m");
+  /* a custom train may not take the name of trains measured from the strain */
+  static const char unknown[] =
+      "bridge:\n"
+      "  name: tiny\n"
+      "  section:\n"
+      "    plates:\n"
+      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
+      "    mass_kg_m: 5000\n"
+      "    damping_ratio: 0.01\n"
+      "  spans:\n"
+      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
+      "trains:\n"
+      "  - name: unknown\n"
+      "    cars:\n"
+      "      - {length_m: 20, axles_m: [2.5, 17.5], axle_loads_N: [100000, 100000]}\n";
+  bad_yaml(unknown, strlen(unknown),
+           "bad.yaml:11:11: trains[1].name: 'unknown' is the name of trains in no library");
 
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);

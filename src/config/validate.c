@@ -403,6 +403,10 @@ static sw_status_t check_trains(const vctx_t *v, const char *list, sw_cfg_train_
     sw_cfg_train_t *tr = &t[i];
     PATH(p, "%s[%u].name", list, i + 1);
     if ((st = plain_name(v, p, tr->name, 32))) return st;
+    if (strcmp(tr->name, SW_TRAIN_UNKNOWN) == 0)
+      return bad(v, p,
+                 "'%s' is the name of trains in no library, measured from the strain; expected another name",
+                 tr->name);
     for (unsigned k = 0; k < i; k++)
       if (strcmp(t[k].name, tr->name) == 0) return bad(v, p, "duplicate train name '%s'", tr->name);
     PATH(p, "%s[%u].passenger_kg", list, i + 1);

@@ -45,6 +45,10 @@ typedef enum sw_verbosity {
   SW_VERBOSE = 1, /* everything, with details */
 } sw_verbosity_t;
 
+/* The train of a passage measured from the strain alone, matching no known train
+ * (the archive's and the assessment's name for it; no configured train may take it). */
+#define SW_TRAIN_UNKNOWN "unknown"
+
 typedef enum sw_log_level { SW_LOG_ERROR, SW_LOG_WARN, SW_LOG_INFO, SW_LOG_DEBUG } sw_log_level_t;
 
 #define SW_MSG_MAX 4096

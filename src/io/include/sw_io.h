@@ -157,8 +157,7 @@ typedef struct sw_aux_features {
   double quiet_median; /* median of the quiet record before the passage (up to 1 s before it) */
 } sw_aux_features_t;
 
-/* The train of a passage measured from the strain alone, matching no known train. */
-#define SW_TRAIN_UNKNOWN "unknown"
+/* SW_TRAIN_UNKNOWN (sw_core.h): the train of a passage measured from the strain alone. */
 
 /* What a passage record says, reduced to what assessment needs. */
 typedef struct sw_passage_features {
