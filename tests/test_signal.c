@@ -387,6 +387,32 @@ static void test_detrend(void) {
     err = fmax(err, fabs(x[i] - burst[i]));
   CHECK(err > 1.0);
 
+  /* many channels at once (more than fit on the stack): each as it alone would be,
+   * to the bit, and its coefficients the same */
+  enum { NCH = 70 };
+  double *chan[NCH], *one = calloc(n, sizeof *one), (*cf)[SW_DETREND_MAX_ORDER + 1] = calloc(NCH, sizeof *cf);
+  size_t same = 0, coef_same = 0;
+  for (size_t q = 0; q < NCH; q++) {
+    chan[q] = calloc(n, sizeof *chan[q]);
+    for (size_t i = 0; chan[q] && i < n; i++)
+      chan[q][i] = burst[i] * (double)(q % 7) + 3.0 * (double)q - 0.002 * (double)(q * i % 997) +
+                   1e-3 * (double)(i * i % 13);
+  }
+  CHECK(sw_detrend_poly_channels(&ctx, chan, NCH, n, 2, quiet, 2, cf) == SW_OK);
+  for (size_t q = 0; q < NCH; q++) {
+    for (size_t i = 0; i < n; i++)
+      one[i] = burst[i] * (double)(q % 7) + 3.0 * (double)q - 0.002 * (double)(q * i % 997) +
+               1e-3 * (double)(i * i % 13);
+    CHECK(sw_detrend_poly(&ctx, one, n, 2, quiet, 2, coef) == SW_OK);
+    same += memcmp(one, chan[q], n * sizeof *one) == 0;
+    coef_same += memcmp(coef, cf[q], sizeof coef) == 0;
+    free(chan[q]);
+  }
+  CHECK(same == NCH);
+  CHECK(coef_same == NCH);
+  free(one);
+  free(cf);
+
   /* errors */
   sw_ctx_clear(&ctx);
   CHECK(sw_detrend_poly(&ctx, x, 0, 1, NULL, 0, NULL) == SW_EDATA);

@@ -130,7 +130,9 @@ struct sw_extractor {
   sw_filter_t *lp, *band, *act;
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
-  double *lag;    /* the curvature second differences of the lag speed, channel-major */
+  double *lag;    /* the curvature second differences of the lag speed, channel-major; before
+                   * them, scratch of the passage's detection (energy_activity, measure_signs) */
+  double **chp;   /* max_ch channel pointers, for the trend of many channels at once */
   int *ch_sensor; /* strain channel -> span sensor index */
   size_t *rec_ch; /* strain channel -> the record's channel */
   size_t n_strain;
@@ -162,6 +164,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->stack);
   free(x->pred);
   free(x->lag);
+  free(x->chp);
   free(x->ch_sensor);
   free(x->rec_ch);
   free(x->sign);
@@ -327,12 +330,13 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->stack = sw_calloc(ctx, max_samples, sizeof(double));
     x->pred = sw_calloc(ctx, max_samples, sizeof(double));
     x->lag = sw_calloc(ctx, nbuf, sizeof(double));
+    x->chp = sw_calloc(ctx, x->max_ch, sizeof *x->chp);
     x->ch_sensor = sw_calloc(ctx, x->max_ch, sizeof(int));
     x->rec_ch = sw_calloc(ctx, x->max_ch, sizeof(size_t));
     x->sign = sw_calloc(ctx, x->max_ch, sizeof(double));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
-    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->ch_sensor ||
-        !x->rec_ch || !x->sign || !x->u)
+    if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->chp ||
+        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -1014,24 +1018,56 @@ static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o
   return SW_OK;
 }
 
+/* The energy is looked at in blocks of about ENERGY_BLOCK_S: a train's quasi-static
+ * strain and the first mode are far slower, and the trend is then fitted on a
+ * tenth of the samples or fewer. */
+#define ENERGY_BLOCK_S 0.02
+
 /* The activity into x->stack: the root mean square over the healthy channels of
  * their strain less a trend (a polynomial of the given order fitted over the ranges
  * rg), low-passed at 5 Hz. It is sign-free: gauges in compression, on webs or
  * diagonals, or declared on the wrong fibre add to it like the others, where a mean
- * of signed strains would cancel. x->tmp is scratch. */
+ * of signed strains would cancel. The strain is averaged over blocks of
+ * ENERGY_BLOCK_S first (the noise's share then smaller), the activity held over each
+ * block. x->lag and x->tmp are scratch. */
 static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
                                    unsigned order, const sw_index_range_t *rg, size_t nrg) {
-  double *A = x->stack;
-  memset(A, 0, n * sizeof *A);
-  sw_status_t st = SW_OK;
-  for (size_t q = 0; st == SW_OK && q < nh; q++) {
-    memcpy(x->tmp, x->y + chs[q] * n, n * sizeof *x->tmp);
-    double coef[SW_DETREND_MAX_ORDER + 1];
-    st = sw_detrend_poly(ctx, x->tmp, n, order, rg, nrg, coef);
-    for (size_t k = 0; k < n; k++)
-      A[k] += x->tmp[k] * x->tmp[k] / (double)nh;
+  size_t bs = (size_t)fmax(1.0, floor(ENERGY_BLOCK_S * x->rate_hz)), nd = (n + bs - 1) / bs;
+  for (size_t q = 0; q < nh; q++) {
+    const double *y = x->y + chs[q] * n;
+    double *d = x->chp[q] = x->lag + q * nd;
+    for (size_t b = 0; b < nd; b++) {
+      size_t k0 = b * bs, k1 = k0 + bs < n ? k0 + bs : n;
+      double sum = 0;
+      for (size_t k = k0; k < k1; k++)
+        sum += y[k];
+      d[b] = sum / (double)(k1 - k0);
+    }
   }
-  if (st == SW_OK) st = sw_filter_apply(ctx, x->act, A, n);
+  /* the ranges in blocks: those whose samples are all in a range */
+  sw_index_range_t rb[2];
+  size_t nrb = 0;
+  for (size_t g = 0; g < nrg && nrb < 2; g++) {
+    size_t b0 = (rg[g].begin + bs - 1) / bs, b1 = rg[g].end / bs;
+    if (rg[g].end == n) b1 = nd;
+    if (b1 > b0) rb[nrb++] = (sw_index_range_t){b0, b1};
+  }
+  if (!nrb) return sw_fail(ctx, SW_EDATA, "no quiet record around the passage to fit the trend on");
+  sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, nd, order, rb, nrb, NULL);
+  if (st != SW_OK) return st;
+  double *A = x->stack, *E = x->tmp;
+  memset(E, 0, nd * sizeof *E);
+  for (size_t q = 0; q < nh; q++) {
+    const double *d = x->chp[q];
+    for (size_t b = 0; b < nd; b++)
+      E[b] += d[b] * d[b] / (double)nh;
+  }
+  for (size_t b = 0; b < nd; b++) {
+    size_t k1 = (b + 1) * bs < n ? (b + 1) * bs : n;
+    for (size_t k = b * bs; k < k1; k++)
+      A[k] = E[b];
+  }
+  st = sw_filter_apply(ctx, x->act, A, n);
   for (size_t k = 0; k < n; k++)
     A[k] = sqrt(fmax(A[k], 0.0));
   return st;
@@ -1107,7 +1143,10 @@ static sw_status_t passage_by_energy(sw_ctx_t *ctx, sw_extractor_t *x, const siz
     double level = select_kth(x->tmp, nq, nq / 2);
     for (size_t k = 0; k < n; k++)
       R[k] = x->stack[k] - level;
+    size_t a0 = *ka, b0 = *kb;
     *amax = passage_around_peak(R, n, agap, ka, kb);
+    /* the same passage again: the next look would fit the same quiet ranges */
+    if (it > 0 && *ka == a0 && *kb == b0) break;
   }
   if (st != SW_OK) return st;
   /* noise of the activity from the quiet parts (robust) */
@@ -1134,24 +1173,26 @@ static sw_status_t measure_signs(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span
   unsigned order = quiet_ranges(n, ka, kb, margin, rg, &nrg);
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
-    const sw_sensor_model_t *sm = sp->sensors[x->ch_sensor[c]];
-    double declared = kink_sign(sp, sm);
-    x->sign[c] = declared;
+    x->sign[c] = kink_sign(sp, sp->sensors[x->ch_sensor[c]]);
     f->sensor[c].sign_disagrees = false;
-    if (!nrg) continue;
-    memcpy(x->tmp, x->y + c * n, n * sizeof *x->tmp);
-    double coef[SW_DETREND_MAX_ORDER + 1];
-    sw_status_t st = sw_detrend_poly(ctx, x->tmp, n, order, rg, nrg, coef);
-    if (st != SW_OK) return st;
+    x->chp[q] = x->lag + q * n;
+    memcpy(x->chp[q], x->y + c * n, n * sizeof **x->chp);
+  }
+  if (!nrg) return SW_OK;
+  sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, n, order, rg, nrg, NULL);
+  if (st != SW_OK) return st;
+  for (size_t q = 0; q < nh; q++) {
+    size_t c = chs[q];
+    double declared = x->sign[c], *d = x->chp[q];
     /* the excursions of the strain low-passed at lowpass_hz, against the white
      * noise left in that band */
-    double sig = noise_sigma(x->tmp, ka > 16 ? ka : n, x->stack) * sqrt(2 * x->opt.lowpass_hz / x->rate_hz);
-    st = sw_filter_apply(ctx, x->lp, x->tmp, n);
+    double sig = noise_sigma(d, ka > 16 ? ka : n, x->stack) * sqrt(2 * x->opt.lowpass_hz / x->rate_hz);
+    st = sw_filter_apply(ctx, x->lp, d, n);
     if (st != SW_OK) return st;
     double hi = 0, lo = 0;
     for (size_t k = ka; k <= kb && k < n; k++) {
-      hi = fmax(hi, x->tmp[k]);
-      lo = fmin(lo, x->tmp[k]);
+      hi = fmax(hi, d[k]);
+      lo = fmin(lo, d[k]);
     }
     double big = fmax(hi, -lo), small = fmin(hi, -lo);
     if (!(big > SIGN_CLEAR * small) || !(big > SIGN_MIN_SNR * sig)) continue;
@@ -1256,14 +1297,10 @@ static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *
   if (q0 >= 10) ranges[nr++] = (sw_index_range_t){q0 > tfit ? q0 - tfit : 0, q0};
   if (q1 + 10 < n) ranges[nr++] = (sw_index_range_t){q1, q1 + tfit < n ? q1 + tfit : n};
   unsigned order = nr == 2 && (double)q0 * Ts > 2 && (double)(n - q1) * Ts > 2 ? 2 : 0;
-  sw_status_t st = SW_OK;
-  for (size_t q = 0; q < nh && nr; q++) {
-    size_t c = chs[q];
-    double coef[SW_DETREND_MAX_ORDER + 1];
-    st = sw_detrend_poly(ctx, x->y + c * n, n, order, ranges, nr, coef);
-    if (st != SW_OK) break;
-  }
-  return st;
+  if (!nr) return SW_OK;
+  for (size_t q = 0; q < nh; q++)
+    x->chp[q] = x->y + chs[q] * n;
+  return sw_detrend_poly_channels(ctx, x->chp, nh, n, order, ranges, nr, NULL);
 }
 
 /* Stage 7: the quasi-static strain of the healthy channels into x->yl: x->y

@@ -1,6 +1,8 @@
 /* Least-squares removal of a low-order polynomial trend (offset, linear and thermal
  * drift), fitted on chosen quiet ranges of a record or on all of it. */
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "sw_signal.h"
 
@@ -28,6 +30,55 @@ static void legendre(double t, unsigned order, double P[NP]) {
 sw_status_t sw_detrend_poly(sw_ctx_t *ctx, double *x, size_t n, unsigned order,
                             const sw_index_range_t *ranges, size_t n_ranges,
                             double coef[SW_DETREND_MAX_ORDER + 1]) {
+  return sw_detrend_poly_channels(ctx, &x, 1, n, order, ranges, n_ranges,
+                                  (double(*)[SW_DETREND_MAX_ORDER + 1]) coef);
+}
+
+/* rhs[j] += Σ B[i m + j] x[i] over the ranges, in the order of the samples; written
+ * out for each m so that the compiler unrolls the basis. */
+static inline void accumulate_m(const double *B, unsigned m, const sw_index_range_t *rg, size_t nrg,
+                                const double *x, double *rhs) {
+  for (size_t r = 0; r < nrg; r++)
+    for (size_t i = rg[r].begin; i < rg[r].end; i++)
+      for (unsigned j = 0; j < m; j++)
+        rhs[j] += B[i * m + j] * x[i];
+}
+
+static void accumulate(const double *B, unsigned m, const sw_index_range_t *rg, size_t nrg, const double *x,
+                       double *rhs) {
+  switch (m) {
+  case 1: accumulate_m(B, 1, rg, nrg, x, rhs); break;
+  case 2: accumulate_m(B, 2, rg, nrg, x, rhs); break;
+  case 3: accumulate_m(B, 3, rg, nrg, x, rhs); break;
+  default: accumulate_m(B, 4, rg, nrg, x, rhs); break;
+  }
+}
+
+/* x[i] −= Σ c[j] B[i m + j] at every sample. */
+static inline void subtract_m(const double *B, unsigned m, size_t n, const double *c, double *x) {
+  for (size_t i = 0; i < n; i++) {
+    double tr = 0;
+    for (unsigned j = 0; j < m; j++)
+      tr += c[j] * B[i * m + j];
+    x[i] -= tr;
+  }
+}
+
+static void subtract(const double *B, unsigned m, size_t n, const double *c, double *x) {
+  switch (m) {
+  case 1: subtract_m(B, 1, n, c, x); break;
+  case 2: subtract_m(B, 2, n, c, x); break;
+  case 3: subtract_m(B, 3, n, c, x); break;
+  default: subtract_m(B, 4, n, c, x); break;
+  }
+}
+
+/* Channels whose right-hand sides fit on the stack; more are allocated. */
+#define STACK_CHANNELS 64
+
+sw_status_t sw_detrend_poly_channels(sw_ctx_t *ctx, double *const *ch, size_t n_ch, size_t n, unsigned order,
+                                     const sw_index_range_t *ranges, size_t n_ranges,
+                                     double (*coef)[SW_DETREND_MAX_ORDER + 1]) {
   if (n == 0) return sw_fail(ctx, SW_EDATA, "detrend: empty record");
   if (order > SW_DETREND_MAX_ORDER)
     return sw_fail(ctx, SW_EDATA, "detrend: polynomial order %u, expected 0 to %d", order,
@@ -55,25 +106,45 @@ sw_status_t sw_detrend_poly(sw_ctx_t *ctx, double *x, size_t n, unsigned order,
     return sw_fail(ctx, SW_EDATA,
                    "detrend: %zu samples in the ranges cannot determine a polynomial of order %u", count,
                    order);
+  if (n_ch == 0) return SW_OK;
+  double rhs_stack[STACK_CHANNELS][NP], (*rhs)[NP] = rhs_stack;
+  if (n_ch > STACK_CHANNELS) {
+    rhs = sw_calloc(ctx, n_ch, sizeof *rhs);
+    if (!rhs) return SW_ENOMEM;
+  } else {
+    memset(rhs_stack, 0, n_ch * sizeof *rhs_stack);
+  }
 
-  /* normal equations G c = r in the Legendre basis */
-  double G[NP][NP] = {{0}}, rhs[NP] = {0}, P[NP];
+  /* the basis at every sample, once for all channels */
+  double *B = sw_calloc(ctx, n, m * sizeof *B);
+  if (!B) {
+    if (rhs != rhs_stack) free(rhs);
+    return SW_ENOMEM;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double P[NP];
+    legendre(norm_t(i, n), order, P);
+    memcpy(B + i * m, P, m * sizeof *B);
+  }
+  /* normal equations G c = r in the Legendre basis, one G for every channel */
+  double G[NP][NP] = {{0}};
   for (size_t r = 0; r < n_ranges; r++)
-    for (size_t i = ranges[r].begin; i < ranges[r].end; i++) {
-      legendre(norm_t(i, n), order, P);
-      for (unsigned j = 0; j < m; j++) {
-        rhs[j] += P[j] * x[i];
+    for (size_t i = ranges[r].begin; i < ranges[r].end; i++)
+      for (unsigned j = 0; j < m; j++)
         for (unsigned k = 0; k <= j; k++)
-          G[j][k] += P[j] * P[k];
-      }
-    }
+          G[j][k] += B[i * m + j] * B[i * m + k];
+  for (size_t q = 0; q < n_ch; q++)
+    accumulate(B, m, ranges, n_ranges, ch[q], rhs[q]);
   /* Cholesky G = L Lᵀ in the lower triangle */
   for (unsigned j = 0; j < m; j++) {
     double d = G[j][j];
     for (unsigned k = 0; k < j; k++)
       d -= G[j][k] * G[j][k];
-    if (!(d > 0))
+    if (!(d > 0)) {
+      free(B);
+      if (rhs != rhs_stack) free(rhs);
       return sw_fail(ctx, SW_ENUMERIC, "detrend: normal equations of order %u singular (pivot %g)", order, d);
+    }
     G[j][j] = sqrt(d);
     for (unsigned i = j + 1; i < m; i++) {
       double s = G[i][j];
@@ -82,32 +153,36 @@ sw_status_t sw_detrend_poly(sw_ctx_t *ctx, double *x, size_t n, unsigned order,
       G[i][j] = s / G[j][j];
     }
   }
-  double c[NP] = {0};
-  for (unsigned j = 0; j < m; j++) { /* L y = rhs */
-    double s = rhs[j];
-    for (unsigned k = 0; k < j; k++)
-      s -= G[j][k] * c[k];
-    c[j] = s / G[j][j];
-  }
-  for (unsigned j = m; j-- > 0;) { /* Lᵀ c = y */
-    double s = c[j];
-    for (unsigned k = j + 1; k < m; k++)
-      s -= G[k][j] * c[k];
-    c[j] = s / G[j][j];
+  /* each channel's coefficients, in place of its right-hand side */
+  for (size_t q = 0; q < n_ch; q++) {
+    double *c = rhs[q];
+    for (unsigned j = 0; j < m; j++) { /* L y = rhs */
+      double s = c[j];
+      for (unsigned k = 0; k < j; k++)
+        s -= G[j][k] * c[k];
+      c[j] = s / G[j][j];
+    }
+    for (unsigned j = m; j-- > 0;) { /* Lᵀ c = y */
+      double s = c[j];
+      for (unsigned k = j + 1; k < m; k++)
+        s -= G[k][j] * c[k];
+      c[j] = s / G[j][j];
+    }
+    for (unsigned j = m; j < NP; j++)
+      c[j] = 0;
   }
 
-  for (size_t i = 0; i < n; i++) {
-    legendre(norm_t(i, n), order, P);
-    double tr = 0;
-    for (unsigned j = 0; j < m; j++)
-      tr += c[j] * P[j];
-    x[i] -= tr;
+  for (size_t q = 0; q < n_ch; q++)
+    subtract(B, m, n, rhs[q], ch[q]);
+  free(B);
+  for (size_t q = 0; coef && q < n_ch;
+       q++) { /* Legendre → powers of t: P_2 = (3t² − 1)/2, P_3 = (5t³ − 3t)/2 */
+    const double *c = rhs[q];
+    coef[q][0] = c[0] - 0.5 * c[2];
+    coef[q][1] = c[1] - 1.5 * c[3];
+    coef[q][2] = 1.5 * c[2];
+    coef[q][3] = 2.5 * c[3];
   }
-  if (coef) { /* Legendre → powers of t: P_2 = (3t² − 1)/2, P_3 = (5t³ − 3t)/2 */
-    coef[0] = c[0] - 0.5 * c[2];
-    coef[1] = c[1] - 1.5 * c[3];
-    coef[2] = 1.5 * c[2];
-    coef[3] = 2.5 * c[3];
-  }
+  if (rhs != rhs_stack) free(rhs);
   return SW_OK;
 }

@@ -114,6 +114,15 @@ sw_status_t sw_detrend_poly(sw_ctx_t *ctx, double *x, size_t n, unsigned order,
                             const sw_index_range_t *ranges, size_t n_ranges,
                             double coef[SW_DETREND_MAX_ORDER + 1]);
 
+/* The same for n_ch channels at once, each of n samples (ch[c]), the trend of each
+ * fitted over the same ranges: the basis and the normal equations are made once, not
+ * once a channel, and each channel's result is the one sw_detrend_poly gives it (to
+ * the bit). coef, if not NULL, receives n_ch rows. Fails as sw_detrend_poly does, or
+ * with SW_ENOMEM. */
+sw_status_t sw_detrend_poly_channels(sw_ctx_t *ctx, double *const *ch, size_t n_ch, size_t n, unsigned order,
+                                     const sw_index_range_t *ranges, size_t n_ranges,
+                                     double (*coef)[SW_DETREND_MAX_ORDER + 1]);
+
 /* ---------------------------------------------------------------- filter ---- */
 
 /* Highest Butterworth order of each low- or high-pass part. */
