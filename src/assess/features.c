@@ -946,8 +946,6 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
       run = 1;
     }
   }
-  memcpy(work, y, n * sizeof *work);
-  double med = select_kth(work, n, n / 2);
   double sig = noise_sigma(y, n, work);
   if (hi - lo < o->flat_ue) {
     sf->faulty = true;
@@ -958,9 +956,9 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
   } else if ((double)at_lo >= o->clip_fraction * (double)n && at_lo >= 5) {
     sf->faulty = true;
     fault_reason(sf->fault, sizeof sf->fault, "clipped at %.6g ue", lo);
-  } else if (fabs(med) > o->max_abs_ue) {
+  } else if (lo > o->max_abs_ue || hi < -o->max_abs_ue) {
     sf->faulty = true;
-    fault_reason(sf->fault, sizeof sf->fault, "out of range: reads %.6g ue", med);
+    fault_reason(sf->fault, sizeof sf->fault, "out of range: reads %.6g ue", 0.5 * (lo + hi));
   } else if (sig > NOISE_FREE_UE && (double)longest * Ts >= o->dropout_s) {
     /* a noisy channel holding one value exactly: the interrogator lost it (a
      * noise-free simulated channel holds its zero legitimately) */
@@ -1023,16 +1021,15 @@ static sw_status_t healthy_channels(sw_ctx_t *ctx, const sw_feature_options_t *o
  * tenth of the samples or fewer. */
 #define ENERGY_BLOCK_S 0.02
 
-/* The activity into x->stack: the root mean square over the healthy channels of
- * their strain less a trend (a polynomial of the given order fitted over the ranges
- * rg), low-passed at 5 Hz. It is sign-free: gauges in compression, on webs or
- * diagonals, or declared on the wrong fibre add to it like the others, where a mean
- * of signed strains would cancel. The strain is averaged over blocks of
- * ENERGY_BLOCK_S first (the noise's share then smaller), the activity held over each
- * block. x->lag and x->tmp are scratch. */
-static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
-                                   unsigned order, const sw_index_range_t *rg, size_t nrg) {
+/* The strain of the healthy channels averaged over blocks of ENERGY_BLOCK_S (*bs
+ * samples; *nd blocks, the last maybe shorter) less a trend of the given order
+ * fitted over the blocks inside the ranges rg: channel q's in x->chp[q] (in x->lag). */
+static sw_status_t block_trends(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                unsigned order, const sw_index_range_t *rg, size_t nrg, size_t *bs_out,
+                                size_t *nd_out) {
   size_t bs = (size_t)fmax(1.0, floor(ENERGY_BLOCK_S * x->rate_hz)), nd = (n + bs - 1) / bs;
+  *bs_out = bs;
+  *nd_out = nd;
   for (size_t q = 0; q < nh; q++) {
     const double *y = x->y + chs[q] * n;
     double *d = x->chp[q] = x->lag + q * nd;
@@ -1053,7 +1050,20 @@ static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_
     if (b1 > b0) rb[nrb++] = (sw_index_range_t){b0, b1};
   }
   if (!nrb) return sw_fail(ctx, SW_EDATA, "no quiet record around the passage to fit the trend on");
-  sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, nd, order, rb, nrb, NULL);
+  return sw_detrend_poly_channels(ctx, x->chp, nh, nd, order, rb, nrb, NULL);
+}
+
+/* The activity into x->stack: the root mean square over the healthy channels of
+ * their strain less a trend (a polynomial of the given order fitted over the ranges
+ * rg), low-passed at 5 Hz. It is sign-free: gauges in compression, on webs or
+ * diagonals, or declared on the wrong fibre add to it like the others, where a mean
+ * of signed strains would cancel. The strain is averaged over blocks of
+ * ENERGY_BLOCK_S first (the noise's share then smaller), the activity held over each
+ * block. x->lag and x->tmp are scratch. */
+static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                   unsigned order, const sw_index_range_t *rg, size_t nrg) {
+  size_t bs, nd;
+  sw_status_t st = block_trends(ctx, x, chs, nh, n, order, rg, nrg, &bs, &nd);
   if (st != SW_OK) return st;
   double *A = x->stack, *E = x->tmp;
   memset(E, 0, nd * sizeof *E);
@@ -1159,7 +1169,7 @@ static sw_status_t passage_by_energy(sw_ctx_t *ctx, sw_extractor_t *x, const siz
 
 /* Each healthy channel's sign under load (x->sign) is the one its declared fibre
  * implies (tension below the neutral axis, +1). A channel whose larger excursion over
- * the passage [ka, kb] (trend removed on the quiet record around it) clearly has the
+ * the passage [ka, kb] (in blocks, trend removed on the quiet record around it) clearly has the
  * other sign (SIGN_CLEAR times the other excursion and SIGN_MIN_SNR times its noise)
  * is marked in f and turned round in x->y. */
 #define SIGN_CLEAR 2.0
@@ -1175,24 +1185,22 @@ static sw_status_t measure_signs(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span
     size_t c = chs[q];
     x->sign[c] = kink_sign(sp, sp->sensors[x->ch_sensor[c]]);
     f->sensor[c].sign_disagrees = false;
-    x->chp[q] = x->lag + q * n;
-    memcpy(x->chp[q], x->y + c * n, n * sizeof **x->chp);
   }
   if (!nrg) return SW_OK;
-  sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, n, order, rg, nrg, NULL);
+  /* the excursions of the strain in blocks of ENERGY_BLOCK_S (a low-pass), against
+   * the noise left in the blocks before the passage */
+  size_t bs, nd;
+  sw_status_t st = block_trends(ctx, x, chs, nh, n, order, rg, nrg, &bs, &nd);
   if (st != SW_OK) return st;
+  size_t ba = ka / bs, bb = kb / bs;
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
     double declared = x->sign[c], *d = x->chp[q];
-    /* the excursions of the strain low-passed at lowpass_hz, against the white
-     * noise left in that band */
-    double sig = noise_sigma(d, ka > 16 ? ka : n, x->stack) * sqrt(2 * x->opt.lowpass_hz / x->rate_hz);
-    st = sw_filter_apply(ctx, x->lp, d, n);
-    if (st != SW_OK) return st;
+    double sig = noise_sigma(d, ba > 16 ? ba : nd, x->stack);
     double hi = 0, lo = 0;
-    for (size_t k = ka; k <= kb && k < n; k++) {
-      hi = fmax(hi, d[k]);
-      lo = fmin(lo, d[k]);
+    for (size_t b = ba; b <= bb && b < nd; b++) {
+      hi = fmax(hi, d[b]);
+      lo = fmin(lo, d[b]);
     }
     double big = fmax(hi, -lo), small = fmin(hi, -lo);
     if (!(big > SIGN_CLEAR * small) || !(big > SIGN_MIN_SNR * sig)) continue;
