@@ -57,6 +57,20 @@
 /* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
+/* The layout fit of a measured train (measure_layout, which says what each is). */
+#define LAYOUT_MAX_CH 6
+#define LAYOUT_STEP_M 0.1
+#define LAYOUT_MAX_IT 8
+#define LAYOUT_FTOL 1e-3
+#define LAYOUT_MIN_LOAD 0.4
+#define LAYOUT_SPLIT 1.6
+#define LAYOUT_ROUNDS 4
+#define LAYOUT_SCAN_M 0.4
+#define LAYOUT_WINDOW_ROWS 80
+#define LAYOUT_MIN_GAIN 0.01
+#define LAYOUT_RIDGE 1e-3
+/* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
+#define LAYOUT_MAX_E (2 * 24)
 
 void sw_feature_options_default(sw_feature_options_t *o) {
   memset(o, 0, sizeof *o);
@@ -133,8 +147,10 @@ struct sw_extractor {
   int *ch_sensor; /* strain channel -> span sensor index */
   size_t *rec_ch; /* strain channel -> the record's channel */
   size_t n_strain;
-  double *sign; /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
-  double *u;    /* travel distance of each channel's sensor from the entry bearing */
+  double *sign;  /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
+  double *u;     /* travel distance of each channel's sensor from the entry bearing */
+  double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
+  double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -165,6 +181,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->rec_ch);
   free(x->sign);
   free(x->u);
+  free(x->lm);
+  free(x->resid);
   free(x);
 }
 
@@ -330,8 +348,11 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->rec_ch = sw_calloc(ctx, x->max_ch, sizeof(size_t));
     x->sign = sw_calloc(ctx, x->max_ch, sizeof(double));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
+    size_t npar = 2 * SW_MAX_AXLES + 1;
+    x->lm = sw_calloc(ctx, 2 * npar + 2 * npar * npar + 3 * npar, sizeof(double));
+    x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->ch_sensor ||
-        !x->rec_ch || !x->sign || !x->u)
+        !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -2145,6 +2166,390 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
   f->n_vehicles = (unsigned)veh[nb - 1] + 1;
 }
 
+/* The layout fit of a measured train: the quasi-static strain of up to
+ * LAYOUT_MAX_CH healthy channels, sampled every LAYOUT_STEP_M of travel (but no more
+ * than LAYOUT_WINDOW_ROWS samples while an axle crosses the span), against
+ * Σ_j P_j G_s(v (t − τ_j)) (influence lines per newton), for the passage times τ_j
+ * and the loads P_j at once; the speed v is held at the lags' (fitting it too
+ * biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags'
+ * error). Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at
+ * most LAYOUT_MAX_IT steps, stopped when the objective falls by less than
+ * LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards their median, no
+ * two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the
+ * axles under LAYOUT_MIN_LOAD of the median load dropped, those of LAYOUT_SPLIT
+ * median loads or more split in two a bogie's wheelbase (1.5 axle_min_gap_m) apart
+ * (the merged kinks of a bogie's axles; once per place), and an axle added at every
+ * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
+ * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
+ * squared residual or more. */
+
+/* The data of the layout fit: the channels, the samples and the record. */
+typedef struct layout {
+  const sw_extractor_t *x;
+  const span_infl_t *in;
+  double L, Ts;
+  int dir;
+  size_t ch[LAYOUT_MAX_CH], nc;
+  size_t n, k0, k1, step;
+  const double *Y; /* the quasi-static strain, channel-major, n each (µε) */
+  double *r;       /* residual, nc × n (only the fitted samples) */
+  size_t kd;       /* the half-bandwidth of the normal equations of the last pass */
+} layout_t;
+
+/* G and dG/dx (µε per kN, per m) of channel q's sensor at local x; false off the girder. */
+static bool layout_g(const layout_t *lf, size_t q, double xx, double *g, double *gp) {
+  const span_infl_t *in = lf->in;
+  double u = (xx - in->x0) / INFL_STEP_M;
+  if (!(u >= 0) || u >= (double)(in->n_grid - 1)) return false;
+  size_t i = (size_t)u;
+  const double *G = in->G + (size_t)lf->x->ch_sensor[lf->ch[q]] * in->n_grid;
+  double fr = u - (double)i;
+  *g = (G[i] + fr * (G[i + 1] - G[i])) * 1e9;
+  *gp = (G[i + 1] - G[i]) / INFL_STEP_M * 1e9;
+  return true;
+}
+
+/* One pass over the fitted samples at the parameters th (τ[na], P[na] kN, v): the
+ * squared residual (returned), the residuals into lf->r, and when A is given the
+ * normal equations A (np × np, np = 2 na, τ_j and P_j at 2j and 2j + 1), b = Jᵀr
+ * and their half-bandwidth lf->kd. */
+static double layout_pass(layout_t *lf, size_t na, const double *th, double *A, double *b) {
+  size_t npar = 2 * na, nc = lf->nc;
+  const double *tau = th, *P = th + na;
+  double v = th[2 * na], ssr = 0;
+  if (A) {
+    lf->kd = 1;
+    memset(A, 0, npar * npar * sizeof *A);
+    memset(b, 0, npar * sizeof *b);
+  }
+  double xlo = lf->in->x0, xhi = lf->in->x0 + (double)(lf->in->n_grid - 1) * INFL_STEP_M;
+  double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
+  double dxdp = lf->dir > 0 ? 1 : -1;
+  /* per sample: the channels' residuals r0 and Jacobian columns E (nc each, for the
+   * m parameters id) */
+  double r0[LAYOUT_MAX_CH], E[LAYOUT_MAX_E * LAYOUT_MAX_CH];
+  size_t id[LAYOUT_MAX_E];
+  size_t lo = 0;
+  for (size_t k = lf->k0; k < lf->k1; k += lf->step) {
+    double t = (double)k * lf->Ts;
+    /* the axles are in order of τ: those past the girder are skipped for good */
+    while (lo < na && v * (t - tau[lo]) > phi)
+      lo++;
+    size_t hi = lo;
+    while (hi < na && v * (t - tau[hi]) >= plo && 2 * (hi - lo + 1) <= LAYOUT_MAX_E)
+      hi++;
+    size_t m = 0;
+    for (size_t j = lo; j < hi; j++) {
+      id[m] = 2 * j; /* interleaved: the normal equations are banded */
+      id[m + 1] = 2 * j + 1;
+      m += 2;
+    }
+    if (m >= 2 && id[m - 1] - id[0] > lf->kd) lf->kd = id[m - 1] - id[0];
+    for (size_t q = 0; q < nc; q++) {
+      double pred = 0;
+      for (size_t j = lo, e = 0; j < hi; j++, e += 2) {
+        double p = v * (t - tau[j]), g = 0, gp = 0;
+        if (!layout_g(lf, q, lf->dir > 0 ? p : lf->L - p, &g, &gp)) g = gp = 0;
+        pred += P[j] * g;
+        E[e * nc + q] = -P[j] * gp * dxdp * v; /* d/dτ */
+        E[(e + 1) * nc + q] = g;               /* d/dP */
+      }
+      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred;
+    }
+    for (size_t q = 0; q < nc; q++) {
+      lf->r[q * lf->n + k] = r0[q];
+      ssr += r0[q] * r0[q];
+    }
+    if (!A) continue;
+    for (size_t e = 0; e < m; e++) {
+      double acc = 0;
+      for (size_t q = 0; q < nc; q++)
+        acc += E[e * nc + q] * r0[q];
+      b[id[e]] += acc;
+      for (size_t f2 = 0; f2 <= e; f2++) {
+        double a2 = 0;
+        for (size_t q = 0; q < nc; q++)
+          a2 += E[e * nc + q] * E[f2 * nc + q];
+        A[id[e] * npar + id[f2]] += a2;
+        if (f2 != e) A[id[f2] * npar + id[e]] += a2;
+      }
+    }
+  }
+  return ssr;
+}
+
+/* τ and P sorted together by τ (insertion sort: they are nearly in order). */
+static void layout_sort(size_t na, double *th) {
+  for (size_t i = 1; i < na; i++) {
+    double t = th[i], p = th[na + i];
+    size_t j = i;
+    while (j > 0 && th[j - 1] > t) {
+      th[j] = th[j - 1];
+      th[na + j] = th[na + j - 1];
+      j--;
+    }
+    th[j] = t;
+    th[na + j] = p;
+  }
+}
+
+/* Levenberg-Marquardt on th (τ, P, v) from where it is; work: room for 2 np² + 3 np.
+ * Returns the squared residual at the end. */
+/* The median of the na loads th[na..2na) (scratch tmp, na). */
+static double layout_median(size_t na, const double *th, double *tmp) {
+  memcpy(tmp, th + na, na * sizeof *tmp);
+  return na ? select_kth(tmp, na, na / 2) : NAN;
+}
+
+/* The ridge of the layout fit towards the common load Pm (weight lam per axle):
+ * its value at th, and when A is given its terms added to the normal equations. */
+static double layout_ridge(size_t na, const double *th, double Pm, double lam, double *A, double *b) {
+  size_t npar = 2 * na;
+  double pen = 0;
+  for (size_t a = 0; a < na; a++) {
+    double d = th[na + a] - Pm;
+    pen += lam * d * d;
+    if (A) {
+      A[(2 * a + 1) * npar + 2 * a + 1] += lam;
+      b[2 * a + 1] -= lam * d;
+    }
+  }
+  return pen;
+}
+
+/* Whether the axles at th (na, in order of τ) keep at least gap_m apart. */
+static bool layout_apart(size_t na, const double *th, double gap_m) {
+  for (size_t a = 1; a < na; a++)
+    if ((th[a] - th[a - 1]) * th[2 * na] < gap_m) return false;
+  return true;
+}
+
+/* Levenberg-Marquardt on th (τ, P, v) from where it is, the loads ridged by
+ * LAYOUT_RIDGE (of the mean diagonal of their normal equations) towards their
+ * median, the axles kept axle_min_gap_m apart; work: room for 2 np² + 3 np and na.
+ * Returns the squared residual at the end. */
+static double layout_lm(layout_t *lf, size_t na, double *th, double *work) {
+  size_t npar = 2 * na;
+  double *A = work, *M = A + npar * npar, *b = M + npar * npar, *d = b + npar, *tn = d + npar;
+  double gap = lf->x->opt.axle_min_gap_m;
+  double Pm = layout_median(na, th, tn);
+  double ssr = layout_pass(lf, na, th, A, b), mu = 1e-3;
+  double lam = 0;
+  for (size_t a = 0; a < na; a++)
+    lam += A[(2 * a + 1) * npar + 2 * a + 1] / (double)na;
+  lam *= LAYOUT_RIDGE;
+  double obj = ssr + layout_ridge(na, th, Pm, lam, A, b);
+  for (int it = 0; it < LAYOUT_MAX_IT; it++) {
+    bool better = false;
+    for (int tries = 0; tries < 8 && !better; tries++) {
+      /* the damped equations in LAPACK's lower band storage (column-major) */
+      size_t kd = lf->kd < npar ? lf->kd : npar - 1, ld = kd + 1;
+      for (size_t j = 0; j < npar; j++)
+        for (size_t i = j; i < npar && i <= j + kd; i++)
+          M[(i - j) + j * ld] = A[i * npar + j] + (i == j ? mu * A[i * npar + i] + 1e-12 : 0);
+      memcpy(d, b, npar * sizeof *d);
+      lapack_int info = LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)npar, (lapack_int)kd, 1, M,
+                                      (lapack_int)ld, d, (lapack_int)npar);
+      if (info != 0) {
+        mu *= 10;
+        continue;
+      }
+      for (size_t i = 0; i < na; i++) {
+        tn[i] = th[i] + d[2 * i];
+        tn[na + i] = th[na + i] + d[2 * i + 1];
+      }
+      tn[2 * na] = th[2 * na];
+      layout_sort(na, tn);
+      double on = layout_apart(na, tn, gap)
+                      ? layout_pass(lf, na, tn, NULL, NULL) + layout_ridge(na, tn, Pm, lam, NULL, NULL)
+                      : INFINITY;
+      if (on < obj) {
+        better = true;
+        double gain = obj - on;
+        memcpy(th, tn, (npar + 1) * sizeof *th);
+        ssr = layout_pass(lf, na, th, A, b);
+        obj = ssr + layout_ridge(na, th, Pm, lam, A, b);
+        mu = fmax(mu * 0.3, 1e-7);
+        if (gain < LAYOUT_FTOL * obj) return ssr;
+      } else {
+        mu *= 10;
+      }
+    }
+    if (!better) break;
+  }
+  return layout_pass(lf, na, th, NULL, NULL);
+}
+
+/* The axles the residual lf->r (squared sum ssr) wants, at speed v between passage
+ * times tlo and thi every LAYOUT_SCAN_M of travel: at each local best place at least
+ * axle_min_gap_m from the na axles th and from each other, its load Σ r g / Σ g² at
+ * least min_P, its reduction of the squared residual (Σ r g)² / Σ g² at least
+ * LAYOUT_MIN_GAIN ssr. Their times and loads into add_t, add_P (room max). Returns
+ * how many. */
+static size_t layout_scan(const layout_t *lf, size_t na, const double *th, double v, double ssr, double min_P,
+                          double tlo, double thi, double *add_t, double *add_P, size_t max) {
+  double xlo = lf->in->x0, xhi = lf->in->x0 + (double)(lf->in->n_grid - 1) * INFL_STEP_M;
+  double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
+  double dt = LAYOUT_SCAN_M / v, gap_t = lf->x->opt.axle_min_gap_m / v;
+  size_t nadd = 0, near = 0;
+  double prev_gain = 0, prev_t = NAN, prev_P = 0;
+  bool rising = false;
+  for (double tau = tlo; tau <= thi + dt && nadd < max; tau += dt) {
+    double s1 = 0, s2 = 0;
+    /* not within the shortest axle spacing of an axle there is */
+    while (near < na && th[near] < tau - gap_t)
+      near++;
+    if (tau <= thi && !(near < na && th[near] < tau + gap_t)) {
+      double ka = (tau + plo / v) / lf->Ts, kz = (tau + phi / v) / lf->Ts;
+      size_t k = lf->k0;
+      if (ka > (double)lf->k0) k = lf->k0 + (size_t)ceil((ka - (double)lf->k0) / (double)lf->step) * lf->step;
+      for (; k < lf->k1 && (double)k <= kz; k += lf->step) {
+        double p = v * ((double)k * lf->Ts - tau);
+        for (size_t q = 0; q < lf->nc; q++) {
+          double g, gp;
+          if (!layout_g(lf, q, lf->dir > 0 ? p : lf->L - p, &g, &gp)) continue;
+          s1 += lf->r[q * lf->n + k] * g;
+          s2 += g * g;
+        }
+      }
+    }
+    double gain = s2 > 0 && s1 > 0 ? s1 * s1 / s2 : 0;
+    if (gain < prev_gain && rising && prev_gain >= LAYOUT_MIN_GAIN * ssr && prev_P >= min_P &&
+        (nadd == 0 || prev_t - add_t[nadd - 1] >= gap_t)) {
+      add_t[nadd] = prev_t;
+      add_P[nadd++] = prev_P;
+    }
+    rising = gain > prev_gain;
+    prev_gain = gain;
+    prev_t = tau;
+    prev_P = s2 > 0 ? s1 / s2 : 0;
+  }
+  return nadd;
+}
+
+/* Axle a of na removed from th (τ, P, v); returns na − 1. */
+static size_t layout_drop(size_t na, double *th, size_t a) {
+  double tmp[2 * SW_MAX_AXLES + 1];
+  size_t m = 0;
+  for (size_t i = 0; i < 2 * na + 1; i++)
+    if (i != a && i != na + a) tmp[m++] = th[i];
+  memcpy(th, tmp, m * sizeof *th);
+  return na - 1;
+}
+
+/* An axle (τ, P) added to th (τ, P, v) of na, in order; returns na + 1. */
+static size_t layout_add(size_t na, double *th, double tau, double P) {
+  double v = th[2 * na];
+  memmove(th + na + 1, th + na, na * sizeof *th); /* the loads one up */
+  th[na] = tau;
+  th[2 * na + 1] = P;
+  th[2 * na + 2] = v;
+  layout_sort(na + 1, th);
+  return na + 1;
+}
+
+/* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
+ * samples [w0, w1) (the layout fit above, from the *np kink axles at passage times
+ * peak_t, speed v, direction dir; from none when the kinks found none): the number
+ * of axles (*np), their times (peak_t), positions (f->axle_m) and loads
+ * (f->axle_load_N) replaced by the fit's. Returns false (and changes nothing) when
+ * the fit ends without axles. */
+static bool measure_layout(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                           size_t n, size_t w0, size_t w1, int dir, double v, size_t *np, double *peak_t,
+                           sw_passage_features_t *f) {
+  layout_t lf = {.x = x,
+                 .in = &x->infl[sp->number - 1],
+                 .L = sp->span_m,
+                 .Ts = 1.0 / x->rate_hz,
+                 .dir = dir,
+                 .n = n,
+                 .k0 = w0,
+                 .k1 = w1,
+                 .Y = x->yl,
+                 .r = x->resid,
+                 .kd = 1};
+  lf.nc = nh < LAYOUT_MAX_CH ? nh : LAYOUT_MAX_CH;
+  for (size_t q = 0; q < lf.nc; q++)
+    lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
+  /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
+   * an axle crosses the span */
+  lf.step = (size_t)fmax(fmax(1.0, floor(LAYOUT_STEP_M / v * x->rate_hz)),
+                         ceil(sp->span_m / v * x->rate_hz / LAYOUT_WINDOW_ROWS));
+  double *th = x->lm, *work = th + 2 * SW_MAX_AXLES + 1, tmp[SW_MAX_AXLES];
+  size_t na = *np;
+  double v0 = v;
+  /* the loads to start from: the one common load that fits best */
+  for (size_t a = 0; a < na; a++) {
+    th[a] = peak_t[a];
+    th[na + a] = 1;
+  }
+  th[2 * na] = v0;
+  double tlo = (double)w0 * lf.Ts - lf.L / v0, thi = (double)w1 * lf.Ts;
+  if (na) {
+    double s1 = 0, s2 = 0;
+    layout_pass(&lf, na, th, NULL, NULL);
+    /* r = y − pred(P = 1): Σ pred·y / Σ pred² from y and r */
+    for (size_t q = 0; q < lf.nc; q++)
+      for (size_t k = w0; k < w1; k += lf.step) {
+        double y = lf.Y[lf.ch[q] * n + k], pr = y - lf.r[q * n + k];
+        s1 += pr * y;
+        s2 += pr * pr;
+      }
+    for (size_t a = 0; a < na; a++)
+      th[na + a] = s2 > 0 ? s1 / s2 : 1;
+  }
+  double ssr = layout_pass(&lf, na, th, NULL, NULL);
+  double tried[SW_MAX_AXLES], add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES]; /* where a split was made */
+  size_t ntried = 0;
+  const double gap = x->opt.axle_min_gap_m;
+  for (int round = 0; round < LAYOUT_ROUNDS; round++) {
+    if (na) ssr = layout_lm(&lf, na, th, work);
+    double med = layout_median(na, th, tmp);
+    bool changed = false;
+    for (size_t a = na; a-- > 0;)
+      if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
+    for (size_t a = na; a-- > 0 && na < SW_MAX_AXLES;) {
+      if (th[na + a] < LAYOUT_SPLIT * med) continue;
+      bool done = false;
+      for (size_t k = 0; k < ntried; k++)
+        done |= fabs(th[a] - tried[k]) * v0 < gap;
+      if (done || ntried >= SW_MAX_AXLES) continue;
+      /* two axles a bogie's wheelbase apart in place of the one */
+      double tau = th[a], P = th[na + a], dt = 0.75 * gap / v0;
+      tried[ntried++] = tau;
+      th[a] = tau - dt;
+      th[na + a] = 0.5 * P;
+      na = layout_add(na, th, tau + dt, 0.5 * P);
+      changed = true;
+    }
+    if (changed) ssr = layout_pass(&lf, na, th, NULL, NULL);
+    size_t nadd = layout_scan(&lf, na, th, v0, ssr, na ? LAYOUT_MIN_LOAD * med : 0, tlo, thi, add_t, add_P,
+                              SW_MAX_AXLES - na);
+    for (size_t i = 0; i < nadd; i++) {
+      if (!na) {
+        th[0] = add_t[i];
+        th[1] = add_P[i];
+        th[2] = v0;
+        na = 1;
+      } else {
+        na = layout_add(na, th, add_t[i], add_P[i]);
+      }
+    }
+    if (!changed && !nadd) break;
+    if (round + 1 == LAYOUT_ROUNDS) ssr = layout_lm(&lf, na, th, work);
+  }
+  layout_pass(&lf, na, th, NULL, NULL);
+  if (!na) return false;
+  f->n_axles = (unsigned)na;
+  for (size_t a = 0; a < na; a++) {
+    f->axle_load_N[a] = 1e3 * th[na + a];
+    peak_t[a] = th[a];
+    f->axle_m[a] = v0 * (th[a] - th[0]);
+  }
+  *np = na;
+  return true;
+}
+
 /* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
  * squares of the quasi-static strain of every healthy channel over samples [f0, f1)
  * against the model's influence lines at the measured axle positions (f->axle_m),
@@ -2291,6 +2696,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
                   ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
                   : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
   free(kchs);
+  /* a train in no library: its axles refitted to the strain */
+  bool fitted = false;
+  if (!have_t && lag.ok && !f->train[0]) {
+    fitted = measure_layout(x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f);
+  }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
   if (measured) measured_train(x, &lag, f);
@@ -2322,7 +2732,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     f->load_index = signature_load_index(bp, tr.lambda);
   } else if (measured) {
     /* the mean of the measured axle loads */
-    st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
+    /* the layout fit's loads when it ran, else by least squares at the kinks' axles */
+    if (!fitted) st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
     if (st != SW_OK) return discard(f, chs, st);
     double P = 0;
     for (size_t a = 0; a < np; a++)
