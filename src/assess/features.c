@@ -68,7 +68,8 @@
 #define LAYOUT_SCAN_M 0.4
 #define LAYOUT_WINDOW_ROWS 80
 #define LAYOUT_MIN_GAIN 0.01
-#define LAYOUT_RIDGE 1e-3
+#define LAYOUT_RIDGE 1e-2
+#define LAYOUT_PAD_S 0.5
 /* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
 #define LAYOUT_MAX_E (2 * 24)
 
@@ -151,6 +152,7 @@ struct sw_extractor {
   double *u;     /* travel distance of each channel's sensor from the entry bearing */
   double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
   double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
+  double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -183,6 +185,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->u);
   free(x->lm);
   free(x->resid);
+  free(x->gf);
   free(x);
 }
 
@@ -351,8 +354,9 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     size_t npar = 2 * SW_MAX_AXLES + 1;
     x->lm = sw_calloc(ctx, 2 * npar + 2 * npar * npar + 3 * npar, sizeof(double));
     x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
+    x->gf = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->ch_sensor ||
-        !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid)
+        !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -2194,18 +2198,23 @@ typedef struct layout {
   const double *Y; /* the quasi-static strain, channel-major, n each (µε) */
   double *r;       /* residual, nc × n (only the fitted samples) */
   size_t kd;       /* the half-bandwidth of the normal equations of the last pass */
+  /* the channels' influence lines as the strain sees them: sampled every v·Ts of the
+   * girder from gx0 (gn samples, zero-padded), low-passed as the strain was */
+  const double *gf;
+  double gx0, gstep;
+  size_t gn;
 } layout_t;
 
-/* G and dG/dx (µε per kN, per m) of channel q's sensor at local x; false off the girder. */
+/* G and dG/dx (µε per kN, per m) of channel q's sensor at local x (low-passed as the
+ * strain: lf->gf); false off its grid. */
 static bool layout_g(const layout_t *lf, size_t q, double xx, double *g, double *gp) {
-  const span_infl_t *in = lf->in;
-  double u = (xx - in->x0) / INFL_STEP_M;
-  if (!(u >= 0) || u >= (double)(in->n_grid - 1)) return false;
+  double u = (xx - lf->gx0) / lf->gstep;
+  if (!(u >= 0) || u >= (double)(lf->gn - 1)) return false;
   size_t i = (size_t)u;
-  const double *G = in->G + (size_t)lf->x->ch_sensor[lf->ch[q]] * in->n_grid;
+  const double *G = lf->gf + q * lf->gn;
   double fr = u - (double)i;
   *g = (G[i] + fr * (G[i + 1] - G[i])) * 1e9;
-  *gp = (G[i + 1] - G[i]) / INFL_STEP_M * 1e9;
+  *gp = (G[i + 1] - G[i]) / lf->gstep * 1e9;
   return true;
 }
 
@@ -2222,7 +2231,7 @@ static double layout_pass(layout_t *lf, size_t na, const double *th, double *A, 
     memset(A, 0, npar * npar * sizeof *A);
     memset(b, 0, npar * sizeof *b);
   }
-  double xlo = lf->in->x0, xhi = lf->in->x0 + (double)(lf->in->n_grid - 1) * INFL_STEP_M;
+  double xlo = lf->gx0, xhi = lf->gx0 + (double)(lf->gn - 1) * lf->gstep;
   double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
   double dxdp = lf->dir > 0 ? 1 : -1;
   /* per sample: the channels' residuals r0 and Jacobian columns E (nc each, for the
@@ -2388,7 +2397,7 @@ static double layout_lm(layout_t *lf, size_t na, double *th, double *work) {
  * how many. */
 static size_t layout_scan(const layout_t *lf, size_t na, const double *th, double v, double ssr, double min_P,
                           double tlo, double thi, double *add_t, double *add_P, size_t max) {
-  double xlo = lf->in->x0, xhi = lf->in->x0 + (double)(lf->in->n_grid - 1) * INFL_STEP_M;
+  double xlo = lf->gx0, xhi = lf->gx0 + (double)(lf->gn - 1) * lf->gstep;
   double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
   double dt = LAYOUT_SCAN_M / v, gap_t = lf->x->opt.axle_min_gap_m / v;
   size_t nadd = 0, near = 0;
@@ -2448,15 +2457,44 @@ static size_t layout_add(size_t na, double *th, double tau, double P) {
   return na + 1;
 }
 
+/* lf's influence lines as the quasi-static strain sees them (lf->gf, into gf: room
+ * for LAYOUT_MAX_CH × max_samples): the model's sampled every v·Ts of the girder,
+ * padded with LAYOUT_PAD_S of zeros either side, low-passed by the strain's own
+ * filter x->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
+ * filtering G at this sampling). *ok false when the girder does not fit the
+ * workspace at this speed. */
+static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, double *gf,
+                                bool *ok) {
+  const span_infl_t *in = lf->in;
+  double step = v * lf->Ts, len = (double)(in->n_grid - 1) * INFL_STEP_M;
+  size_t pad = (size_t)ceil(LAYOUT_PAD_S / lf->Ts), ng = (size_t)ceil(len / step) + 1 + 2 * pad;
+  *ok = ng <= x->max_samples;
+  if (!*ok) return SW_OK;
+  lf->gf = gf;
+  lf->gx0 = in->x0 - (double)pad * step;
+  lf->gstep = step;
+  lf->gn = ng;
+  for (size_t q = 0; q < lf->nc; q++) {
+    double *G = gf + q * ng;
+    for (size_t i = 0; i < ng; i++)
+      G[i] = infl_at(in, (size_t)x->ch_sensor[lf->ch[q]], lf->gx0 + (double)i * step);
+    sw_status_t st = sw_filter_apply(ctx, x->lp, G, ng);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
 /* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
  * samples [w0, w1) (the layout fit above, from the *np kink axles at passage times
  * peak_t, speed v, direction dir; from none when the kinks found none): the number
  * of axles (*np), their times (peak_t), positions (f->axle_m) and loads
  * (f->axle_load_N) replaced by the fit's. Returns false (and changes nothing) when
  * the fit ends without axles. */
-static bool measure_layout(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                           size_t n, size_t w0, size_t w1, int dir, double v, size_t *np, double *peak_t,
-                           sw_passage_features_t *f) {
+static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                  const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                  double v, size_t *np, double *peak_t, sw_passage_features_t *f,
+                                  bool *fitted) {
+  *fitted = false;
   layout_t lf = {.x = x,
                  .in = &x->infl[sp->number - 1],
                  .L = sp->span_m,
@@ -2473,6 +2511,9 @@ static bool measure_layout(sw_extractor_t *x, const sw_span_model_t *sp, const s
     lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
   /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
    * an axle crosses the span */
+  bool ok;
+  sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
+  if (st != SW_OK || !ok) return st;
   lf.step = (size_t)fmax(fmax(1.0, floor(LAYOUT_STEP_M / v * x->rate_hz)),
                          ceil(sp->span_m / v * x->rate_hz / LAYOUT_WINDOW_ROWS));
   double *th = x->lm, *work = th + 2 * SW_MAX_AXLES + 1, tmp[SW_MAX_AXLES];
@@ -2539,7 +2580,7 @@ static bool measure_layout(sw_extractor_t *x, const sw_span_model_t *sp, const s
     if (round + 1 == LAYOUT_ROUNDS) ssr = layout_lm(&lf, na, th, work);
   }
   layout_pass(&lf, na, th, NULL, NULL);
-  if (!na) return false;
+  if (!na) return SW_OK;
   f->n_axles = (unsigned)na;
   for (size_t a = 0; a < na; a++) {
     f->axle_load_N[a] = 1e3 * th[na + a];
@@ -2547,7 +2588,8 @@ static bool measure_layout(sw_extractor_t *x, const sw_span_model_t *sp, const s
     f->axle_m[a] = v0 * (th[a] - th[0]);
   }
   *np = na;
-  return true;
+  *fitted = true;
+  return SW_OK;
 }
 
 /* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
@@ -2699,7 +2741,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* a train in no library: its axles refitted to the strain */
   bool fitted = false;
   if (!have_t && lag.ok && !f->train[0]) {
-    fitted = measure_layout(x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f);
+    st = measure_layout(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f, &fitted);
+    if (st != SW_OK) return discard(f, chs, st);
   }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
