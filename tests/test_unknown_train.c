@@ -224,19 +224,29 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK_ABS(f->speed_mps, v, 2 * f->speed_u_mps);
   }
   CHECK(f->direction == dir);
-  /* KNOWN GAP (issue 16 left open): the axles are found reliably up to 20 m/s only;
-   * at 40 and 80 m/s the kinks of a bogie's axles (1.8 m, under 45 ms apart) are
-   * missed or merged on this 10-gauge layout. The layout is checked where it holds,
-   * and with the spacings within 0.5 m, not the issue's 0.2 m: the kink peaks of
-   * neighbouring axles pull each other by 0.2-0.45 m (measured). */
-  if (v > 20) {
+  /* stages within the time of the shortest axle spacing. KNOWN GAP (issue 16 left
+   * open): not at 80 m/s, where the freight train's first axle is placed 31 ms late
+   * against the 22.5 ms of its shortest spacing, 1.8 m (measured) */
+  if (v <= 40) {
+    CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
+    CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
+  }
+  /* KNOWN GAP (issue 16 left open): the axles are all found up to 20 m/s, and at
+   * 40 m/s for the railcar; the freight train at 40 m/s gets 33 of its 34 (one of a
+   * Co'Co' bogie's three axles is missed: the three are fitted as two carrying 1.5
+   * axle loads each, below the split at 1.6), and at 80 m/s 12 of 34 and the
+   * railcar 4 of 8 (the kinks of a bogie's axles merge and the fit does not
+   * recover them). The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s the
+   * railcar's are within 0.3 m (0.275 m measured: the strain's 20 Hz low-pass
+   * spans 2 m of travel there). */
+  if (v > 40 || (v > 20 && tt != &railcar)) {
     sw_features_destroy(f);
     sw_record_destroy(r);
     return;
   }
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= 0.5);
+    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.3));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
@@ -247,9 +257,6 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK_REL(sumP, sumPt, 0.03);
     CHECK_REL(f->load_index, sumPt / (double)na / 1e3, 0.03);
   }
-  /* stages within the time of the shortest axle spacing */
-  CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
-  CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   sw_features_destroy(f);
   sw_record_destroy(r);
 }
