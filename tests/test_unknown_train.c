@@ -225,7 +225,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   }
   CHECK(f->direction == dir);
   /* stages within the time of the shortest axle spacing. KNOWN GAP (issue 16 left
-   * open): not at 80 m/s, where the freight train's first axle is placed 31 ms late
+   * open): not at 80 m/s, where the freight train's first axle is placed 30 ms late
    * against the 22.5 ms of its shortest spacing, 1.8 m (measured) */
   if (v <= 40) {
     CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
@@ -237,7 +237,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * axle loads each, below the split at 1.6), and at 80 m/s 12 of 34 and the
    * railcar 4 of 8 (the kinks of a bogie's axles merge and the fit does not
    * recover them). The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s the
-   * railcar's are within 0.3 m (0.275 m measured: the strain's 20 Hz low-pass
+   * railcar's are within 0.3 m (0.25 m measured: the strain's 20 Hz low-pass
    * spans 2 m of travel there). */
   if (v > 40 || (v > 20 && tt != &railcar)) {
     sw_features_destroy(f);

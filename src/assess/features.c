@@ -58,7 +58,7 @@
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
 /* The layout fit of a measured train (measure_layout, which says what each is). */
-#define LAYOUT_MAX_CH 6
+#define LAYOUT_MAX_CH 4
 #define LAYOUT_STEP_M 0.1
 #define LAYOUT_MAX_IT 8
 #define LAYOUT_FTOL 1e-3
