@@ -2180,9 +2180,11 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * most LAYOUT_MAX_IT steps, stopped when the objective falls by less than
  * LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards their median, no
  * two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the
- * axles under LAYOUT_MIN_LOAD of the median load dropped, those of LAYOUT_SPLIT
- * median loads or more split in two a bogie's wheelbase (1.5 axle_min_gap_m) apart
- * (the merged kinks of a bogie's axles; once per place), and an axle added at every
+ * axles under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer
+ * than bogie_max_m) carrying LAYOUT_SPLIT − 1 median loads more than it has axles
+ * given as many axles as it carries loads, a wheelbase (1.5 axle_min_gap_m) apart
+ * (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
+ * per place), and an axle added at every
  * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
  * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
  * squared residual or more. */
@@ -2549,19 +2551,31 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
     bool changed = false;
     for (size_t a = na; a-- > 0;)
       if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
-    for (size_t a = na; a-- > 0 && na < SW_MAX_AXLES;) {
-      if (th[na + a] < LAYOUT_SPLIT * med) continue;
-      bool done = false;
-      for (size_t k = 0; k < ntried; k++)
-        done |= fabs(th[a] - tried[k]) * v0 < gap;
-      if (done || ntried >= SW_MAX_AXLES) continue;
-      /* two axles a bogie's wheelbase apart in place of the one */
-      double tau = th[a], P = th[na + a], dt = 0.75 * gap / v0;
-      tried[ntried++] = tau;
-      th[a] = tau - dt;
-      th[na + a] = 0.5 * P;
-      na = layout_add(na, th, tau + dt, 0.5 * P);
-      changed = true;
+    /* a bogie (axles closer than bogie_max_m) carrying more axle loads than it has
+     * axles (by LAYOUT_SPLIT − 1 or more) gets as many, a wheelbase (1.5
+     * axle_min_gap_m) apart about its middle */
+    for (size_t b1 = na; b1 > 0 && na < SW_MAX_AXLES;) {
+      size_t b0 = b1 - 1;
+      while (b0 > 0 && (th[b0] - th[b0 - 1]) * v0 < x->opt.bogie_max_m)
+        b0--;
+      double sumP = 0, mid = 0.5 * (th[b0] + th[b1 - 1]);
+      for (size_t a = b0; a < b1; a++)
+        sumP += th[na + a];
+      size_t nb = b1 - b0, want = (size_t)floor(sumP / med + 0.5);
+      bool done = ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med || want <= nb ||
+                  na + want - nb > SW_MAX_AXLES;
+      for (size_t k = 0; k < ntried && !done; k++)
+        done = fabs(mid - tried[k]) * v0 < gap;
+      if (!done) {
+        tried[ntried++] = mid;
+        for (size_t a = b1; a-- > b0;)
+          na = layout_drop(na, th, a);
+        double dt = 1.5 * gap / v0;
+        for (size_t i = 0; i < want; i++)
+          na = layout_add(na, th, mid + ((double)i - 0.5 * (double)(want - 1)) * dt, sumP / (double)want);
+        changed = true;
+      }
+      b1 = b0;
     }
     if (changed) ssr = layout_pass(&lf, na, th, NULL, NULL);
     size_t nadd = layout_scan(&lf, na, th, v0, ssr, na ? LAYOUT_MIN_LOAD * med : 0, tlo, thi, add_t, add_P,
