@@ -2668,14 +2668,15 @@ static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
 
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
  * grouped (group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
- * it was measured in f. */
-static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, sw_passage_features_t *f) {
+ * it was measured (fitted: the axles fitted to the strain, measure_layout) in f. */
+static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, bool fitted,
+                           sw_passage_features_t *f) {
   group_axles(x->opt.bogie_max_m, f);
   snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   f->speed_u_mps = lag->ok ? lag->u : NAN;
   if (lag->ok)
-    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles from kinks",
-             lag->n_pairs);
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles %s", lag->n_pairs,
+             fitted ? "fitted" : "from kinks");
   else
     snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
 }
@@ -2760,7 +2761,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
-  if (measured) measured_train(x, &lag, f);
+  if (measured) measured_train(x, &lag, fitted, f);
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
