@@ -2511,11 +2511,11 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
   lf.nc = nh < LAYOUT_MAX_CH ? nh : LAYOUT_MAX_CH;
   for (size_t q = 0; q < lf.nc; q++)
     lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
-  /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
-   * an axle crosses the span */
   bool ok;
   sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
   if (st != SW_OK || !ok) return st;
+  /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
+   * an axle crosses the span */
   lf.step = (size_t)fmax(fmax(1.0, floor(LAYOUT_STEP_M / v * x->rate_hz)),
                          ceil(sp->span_m / v * x->rate_hz / LAYOUT_WINDOW_ROWS));
   double *th = x->lm, *work = th + 2 * SW_MAX_AXLES + 1, tmp[SW_MAX_AXLES];
@@ -2542,7 +2542,8 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       th[na + a] = s2 > 0 ? s1 / s2 : 1;
   }
   double ssr = layout_pass(&lf, na, th, NULL, NULL);
-  double tried[SW_MAX_AXLES], add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES]; /* where a split was made */
+  double tried[SW_MAX_AXLES]; /* the middles of the bogies given more axles */
+  double add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES];
   size_t ntried = 0;
   const double gap = x->opt.axle_min_gap_m;
   for (int round = 0; round < LAYOUT_ROUNDS; round++) {
