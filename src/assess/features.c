@@ -57,6 +57,21 @@
 /* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
+/* The layout fit of a measured train (measure_layout, which says what each is). */
+#define LAYOUT_MAX_CH 4
+#define LAYOUT_STEP_M 0.1
+#define LAYOUT_MAX_IT 8
+#define LAYOUT_FTOL 1e-3
+#define LAYOUT_MIN_LOAD 0.4
+#define LAYOUT_SPLIT 1.6
+#define LAYOUT_ROUNDS 4
+#define LAYOUT_SCAN_M 0.4
+#define LAYOUT_WINDOW_ROWS 60
+#define LAYOUT_MIN_GAIN 0.01
+#define LAYOUT_RIDGE 1e-2
+#define LAYOUT_PAD_S 0.5
+/* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
+#define LAYOUT_MAX_E (2 * 24)
 
 void sw_feature_options_default(sw_feature_options_t *o) {
   memset(o, 0, sizeof *o);
@@ -136,8 +151,11 @@ struct sw_extractor {
   int *ch_sensor; /* strain channel -> span sensor index */
   size_t *rec_ch; /* strain channel -> the record's channel */
   size_t n_strain;
-  double *sign; /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
-  double *u;    /* travel distance of each channel's sensor from the entry bearing */
+  double *sign;  /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
+  double *u;     /* travel distance of each channel's sensor from the entry bearing */
+  double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
+  double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
+  double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -169,6 +187,9 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->rec_ch);
   free(x->sign);
   free(x->u);
+  free(x->lm);
+  free(x->resid);
+  free(x->gf);
   free(x);
 }
 
@@ -335,8 +356,12 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->rec_ch = sw_calloc(ctx, x->max_ch, sizeof(size_t));
     x->sign = sw_calloc(ctx, x->max_ch, sizeof(double));
     x->u = sw_calloc(ctx, x->max_ch, sizeof(double));
+    size_t npar = 2 * SW_MAX_AXLES + 1;
+    x->lm = sw_calloc(ctx, 2 * npar + 2 * npar * npar + 3 * npar, sizeof(double));
+    x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
+    x->gf = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->chp ||
-        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u)
+        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -2196,6 +2221,462 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
   f->n_vehicles = (unsigned)veh[nb - 1] + 1;
 }
 
+/* The layout fit of a measured train: the quasi-static strain of up to
+ * LAYOUT_MAX_CH healthy channels, sampled every LAYOUT_STEP_M of travel (but no more
+ * than LAYOUT_WINDOW_ROWS samples while an axle crosses the span), against
+ * Σ_j P_j G_s(v (t − τ_j)) (influence lines per newton), for the passage times τ_j
+ * and the loads P_j at once; the speed v is held at the lags' (fitting it too
+ * biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags'
+ * error). Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at
+ * most LAYOUT_MAX_IT steps, stopped when the objective falls by less than
+ * LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards their median, no
+ * two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the
+ * axles under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer
+ * than bogie_max_m) carrying LAYOUT_SPLIT − 1 median loads more than it has axles
+ * given as many axles as it carries loads, a wheelbase (1.5 axle_min_gap_m) apart
+ * (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
+ * per place), and an axle added at every
+ * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
+ * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
+ * squared residual or more. */
+
+/* The data of the layout fit: the channels, the samples and the record. */
+typedef struct layout {
+  const sw_extractor_t *x;
+  const span_infl_t *in;
+  double L, Ts;
+  int dir;
+  size_t ch[LAYOUT_MAX_CH], nc;
+  size_t n, k0, k1, step;
+  const double *Y; /* the quasi-static strain, channel-major, n each (µε) */
+  double *r;       /* residual, nc × n (only the fitted samples) */
+  size_t kd;       /* the half-bandwidth of the normal equations of the last pass */
+  /* the channels' influence lines as the strain sees them: sampled every v·Ts of the
+   * girder from gx0 (gn samples, zero-padded), low-passed as the strain was */
+  const double *gf;
+  double gx0, gstep;
+  size_t gn;
+} layout_t;
+
+/* G and dG/dx (µε per kN, per m) of channel q's sensor at local x (low-passed as the
+ * strain: lf->gf); false off its grid. */
+static bool layout_g(const layout_t *lf, size_t q, double xx, double *g, double *gp) {
+  double u = (xx - lf->gx0) / lf->gstep;
+  if (!(u >= 0) || u >= (double)(lf->gn - 1)) return false;
+  size_t i = (size_t)u;
+  const double *G = lf->gf + q * lf->gn;
+  double fr = u - (double)i;
+  *g = (G[i] + fr * (G[i + 1] - G[i])) * 1e9;
+  *gp = (G[i + 1] - G[i]) / lf->gstep * 1e9;
+  return true;
+}
+
+/* One pass over the fitted samples at the parameters th (τ[na], P[na] kN, v): the
+ * squared residual (returned), the residuals into lf->r, and when A is given the
+ * normal equations A (np × np, np = 2 na, τ_j and P_j at 2j and 2j + 1), b = Jᵀr
+ * and their half-bandwidth lf->kd. */
+static double layout_pass(layout_t *lf, size_t na, const double *th, double *A, double *b) {
+  size_t npar = 2 * na, nc = lf->nc;
+  const double *tau = th, *P = th + na;
+  double v = th[2 * na], ssr = 0;
+  if (A) {
+    lf->kd = 1;
+    memset(A, 0, npar * npar * sizeof *A);
+    memset(b, 0, npar * sizeof *b);
+  }
+  double xlo = lf->gx0, xhi = lf->gx0 + (double)(lf->gn - 1) * lf->gstep;
+  double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
+  double dxdp = lf->dir > 0 ? 1 : -1;
+  /* per sample: the channels' residuals r0 and Jacobian columns E (nc each, for the
+   * m parameters id) */
+  double r0[LAYOUT_MAX_CH], E[LAYOUT_MAX_E * LAYOUT_MAX_CH];
+  size_t id[LAYOUT_MAX_E];
+  size_t lo = 0;
+  for (size_t k = lf->k0; k < lf->k1; k += lf->step) {
+    double t = (double)k * lf->Ts;
+    /* the axles are in order of τ: those past the girder are skipped for good */
+    while (lo < na && v * (t - tau[lo]) > phi)
+      lo++;
+    size_t hi = lo;
+    while (hi < na && v * (t - tau[hi]) >= plo && 2 * (hi - lo + 1) <= LAYOUT_MAX_E)
+      hi++;
+    size_t m = 0;
+    for (size_t j = lo; j < hi; j++) {
+      id[m] = 2 * j; /* interleaved: the normal equations are banded */
+      id[m + 1] = 2 * j + 1;
+      m += 2;
+    }
+    if (m >= 2 && id[m - 1] - id[0] > lf->kd) lf->kd = id[m - 1] - id[0];
+    for (size_t q = 0; q < nc; q++) {
+      double pred = 0;
+      for (size_t j = lo, e = 0; j < hi; j++, e += 2) {
+        double p = v * (t - tau[j]), g = 0, gp = 0;
+        if (!layout_g(lf, q, lf->dir > 0 ? p : lf->L - p, &g, &gp)) g = gp = 0;
+        pred += P[j] * g;
+        E[e * nc + q] = -P[j] * gp * dxdp * v; /* d/dτ */
+        E[(e + 1) * nc + q] = g;               /* d/dP */
+      }
+      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred;
+    }
+    for (size_t q = 0; q < nc; q++) {
+      lf->r[q * lf->n + k] = r0[q];
+      ssr += r0[q] * r0[q];
+    }
+    if (!A) continue;
+    for (size_t e = 0; e < m; e++) {
+      double acc = 0;
+      for (size_t q = 0; q < nc; q++)
+        acc += E[e * nc + q] * r0[q];
+      b[id[e]] += acc;
+      for (size_t f2 = 0; f2 <= e; f2++) {
+        double a2 = 0;
+        for (size_t q = 0; q < nc; q++)
+          a2 += E[e * nc + q] * E[f2 * nc + q];
+        A[id[e] * npar + id[f2]] += a2;
+        if (f2 != e) A[id[f2] * npar + id[e]] += a2;
+      }
+    }
+  }
+  return ssr;
+}
+
+/* τ and P sorted together by τ (insertion sort: they are nearly in order). */
+static void layout_sort(size_t na, double *th) {
+  for (size_t i = 1; i < na; i++) {
+    double t = th[i], p = th[na + i];
+    size_t j = i;
+    while (j > 0 && th[j - 1] > t) {
+      th[j] = th[j - 1];
+      th[na + j] = th[na + j - 1];
+      j--;
+    }
+    th[j] = t;
+    th[na + j] = p;
+  }
+}
+
+/* Levenberg-Marquardt on th (τ, P, v) from where it is; work: room for 2 np² + 3 np.
+ * Returns the squared residual at the end. */
+/* The median of the na loads th[na..2na) (scratch tmp, na). */
+static double layout_median(size_t na, const double *th, double *tmp) {
+  memcpy(tmp, th + na, na * sizeof *tmp);
+  return na ? select_kth(tmp, na, na / 2) : NAN;
+}
+
+/* The ridge of the layout fit towards the common load Pm (weight lam per axle):
+ * its value at th, and when A is given its terms added to the normal equations. */
+static double layout_ridge(size_t na, const double *th, double Pm, double lam, double *A, double *b) {
+  size_t npar = 2 * na;
+  double pen = 0;
+  for (size_t a = 0; a < na; a++) {
+    double d = th[na + a] - Pm;
+    pen += lam * d * d;
+    if (A) {
+      A[(2 * a + 1) * npar + 2 * a + 1] += lam;
+      b[2 * a + 1] -= lam * d;
+    }
+  }
+  return pen;
+}
+
+/* Whether the axles at th (na, in order of τ) keep at least gap_m apart. */
+static bool layout_apart(size_t na, const double *th, double gap_m) {
+  for (size_t a = 1; a < na; a++)
+    if ((th[a] - th[a - 1]) * th[2 * na] < gap_m) return false;
+  return true;
+}
+
+/* Levenberg-Marquardt on th (τ, P, v) from where it is, the loads ridged by
+ * LAYOUT_RIDGE (of the mean diagonal of their normal equations) towards their
+ * median, the axles kept axle_min_gap_m apart; work: room for 2 np² + 3 np and na.
+ * Returns the squared residual at the end. */
+static double layout_lm(layout_t *lf, size_t na, double *th, double *work) {
+  size_t npar = 2 * na;
+  double *A = work, *M = A + npar * npar, *b = M + npar * npar, *d = b + npar, *tn = d + npar;
+  double gap = lf->x->opt.axle_min_gap_m;
+  double Pm = layout_median(na, th, tn);
+  double ssr = layout_pass(lf, na, th, A, b), mu = 1e-3;
+  double lam = 0;
+  for (size_t a = 0; a < na; a++)
+    lam += A[(2 * a + 1) * npar + 2 * a + 1] / (double)na;
+  lam *= LAYOUT_RIDGE;
+  double obj = ssr + layout_ridge(na, th, Pm, lam, A, b);
+  for (int it = 0; it < LAYOUT_MAX_IT; it++) {
+    bool better = false;
+    for (int tries = 0; tries < 8 && !better; tries++) {
+      /* the damped equations in LAPACK's lower band storage (column-major) */
+      size_t kd = lf->kd < npar ? lf->kd : npar - 1, ld = kd + 1;
+      for (size_t j = 0; j < npar; j++)
+        for (size_t i = j; i < npar && i <= j + kd; i++)
+          M[(i - j) + j * ld] = A[i * npar + j] + (i == j ? mu * A[i * npar + i] + 1e-12 : 0);
+      memcpy(d, b, npar * sizeof *d);
+      lapack_int info = LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)npar, (lapack_int)kd, 1, M,
+                                      (lapack_int)ld, d, (lapack_int)npar);
+      if (info != 0) {
+        mu *= 10;
+        continue;
+      }
+      for (size_t i = 0; i < na; i++) {
+        tn[i] = th[i] + d[2 * i];
+        tn[na + i] = th[na + i] + d[2 * i + 1];
+      }
+      tn[2 * na] = th[2 * na];
+      layout_sort(na, tn);
+      double on = layout_apart(na, tn, gap)
+                      ? layout_pass(lf, na, tn, NULL, NULL) + layout_ridge(na, tn, Pm, lam, NULL, NULL)
+                      : INFINITY;
+      if (on < obj) {
+        better = true;
+        double gain = obj - on;
+        memcpy(th, tn, (npar + 1) * sizeof *th);
+        ssr = layout_pass(lf, na, th, A, b);
+        obj = ssr + layout_ridge(na, th, Pm, lam, A, b);
+        mu = fmax(mu * 0.3, 1e-7);
+        if (gain < LAYOUT_FTOL * obj) return ssr;
+      } else {
+        mu *= 10;
+      }
+    }
+    if (!better) break;
+  }
+  return layout_pass(lf, na, th, NULL, NULL);
+}
+
+/* The axles the residual lf->r (squared sum ssr) wants, at speed v between passage
+ * times tlo and thi every LAYOUT_SCAN_M of travel: at each local best place at least
+ * axle_min_gap_m from the na axles th and from each other, its load Σ r g / Σ g² at
+ * least min_P, its reduction of the squared residual (Σ r g)² / Σ g² at least
+ * LAYOUT_MIN_GAIN ssr. Their times and loads into add_t, add_P (room max). Returns
+ * how many. */
+static size_t layout_scan(const layout_t *lf, size_t na, const double *th, double v, double ssr, double min_P,
+                          double tlo, double thi, double *add_t, double *add_P, size_t max) {
+  double xlo = lf->gx0, xhi = lf->gx0 + (double)(lf->gn - 1) * lf->gstep;
+  double plo = lf->dir > 0 ? xlo : lf->L - xhi, phi = lf->dir > 0 ? xhi : lf->L - xlo;
+  double dt = LAYOUT_SCAN_M / v, gap_t = lf->x->opt.axle_min_gap_m / v;
+  size_t nadd = 0, near = 0;
+  double prev_gain = 0, prev_t = NAN, prev_P = 0;
+  bool rising = false;
+  for (double tau = tlo; tau <= thi + dt && nadd < max; tau += dt) {
+    double s1 = 0, s2 = 0;
+    /* not within the shortest axle spacing of an axle there is */
+    while (near < na && th[near] < tau - gap_t)
+      near++;
+    if (tau <= thi && !(near < na && th[near] < tau + gap_t)) {
+      double ka = (tau + plo / v) / lf->Ts, kz = (tau + phi / v) / lf->Ts;
+      size_t k = lf->k0;
+      if (ka > (double)lf->k0) k = lf->k0 + (size_t)ceil((ka - (double)lf->k0) / (double)lf->step) * lf->step;
+      for (; k < lf->k1 && (double)k <= kz; k += lf->step) {
+        double p = v * ((double)k * lf->Ts - tau);
+        for (size_t q = 0; q < lf->nc; q++) {
+          double g, gp;
+          if (!layout_g(lf, q, lf->dir > 0 ? p : lf->L - p, &g, &gp)) continue;
+          s1 += lf->r[q * lf->n + k] * g;
+          s2 += g * g;
+        }
+      }
+    }
+    double gain = s2 > 0 && s1 > 0 ? s1 * s1 / s2 : 0;
+    if (gain < prev_gain && rising && prev_gain >= LAYOUT_MIN_GAIN * ssr && prev_P >= min_P &&
+        (nadd == 0 || prev_t - add_t[nadd - 1] >= gap_t)) {
+      add_t[nadd] = prev_t;
+      add_P[nadd++] = prev_P;
+    }
+    rising = gain > prev_gain;
+    prev_gain = gain;
+    prev_t = tau;
+    prev_P = s2 > 0 ? s1 / s2 : 0;
+  }
+  return nadd;
+}
+
+/* Axle a of na removed from th (τ, P, v); returns na − 1. */
+static size_t layout_drop(size_t na, double *th, size_t a) {
+  double tmp[2 * SW_MAX_AXLES + 1];
+  size_t m = 0;
+  for (size_t i = 0; i < 2 * na + 1; i++)
+    if (i != a && i != na + a) tmp[m++] = th[i];
+  memcpy(th, tmp, m * sizeof *th);
+  return na - 1;
+}
+
+/* An axle (τ, P) added to th (τ, P, v) of na, in order; returns na + 1. */
+static size_t layout_add(size_t na, double *th, double tau, double P) {
+  double v = th[2 * na];
+  memmove(th + na + 1, th + na, na * sizeof *th); /* the loads one up */
+  th[na] = tau;
+  th[2 * na + 1] = P;
+  th[2 * na + 2] = v;
+  layout_sort(na + 1, th);
+  return na + 1;
+}
+
+/* lf's influence lines as the quasi-static strain sees them (lf->gf, into gf: room
+ * for LAYOUT_MAX_CH × max_samples): the model's sampled every v·Ts of the girder,
+ * padded with LAYOUT_PAD_S of zeros either side, low-passed by the strain's own
+ * filter x->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
+ * filtering G at this sampling). *ok false when the girder does not fit the
+ * workspace at this speed. */
+static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, double *gf,
+                                bool *ok) {
+  const span_infl_t *in = lf->in;
+  double step = v * lf->Ts, len = (double)(in->n_grid - 1) * INFL_STEP_M;
+  size_t pad = (size_t)ceil(LAYOUT_PAD_S / lf->Ts), ng = (size_t)ceil(len / step) + 1 + 2 * pad;
+  *ok = ng <= x->max_samples;
+  if (!*ok) return SW_OK;
+  lf->gf = gf;
+  lf->gx0 = in->x0 - (double)pad * step;
+  lf->gstep = step;
+  lf->gn = ng;
+  for (size_t q = 0; q < lf->nc; q++) {
+    double *G = gf + q * ng;
+    for (size_t i = 0; i < ng; i++)
+      G[i] = infl_at(in, (size_t)x->ch_sensor[lf->ch[q]], lf->gx0 + (double)i * step);
+    sw_status_t st = sw_filter_apply(ctx, x->lp, G, ng);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
+/* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
+ * samples [w0, w1) (the layout fit above, from the *np kink axles at passage times
+ * peak_t, speed v, direction dir; from none when the kinks found none): the number
+ * of axles (*np), their times (peak_t), positions (f->axle_m) and loads
+ * (f->axle_load_N) replaced by the fit's. Returns false (and changes nothing) when
+ * the fit ends without axles. */
+static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                  const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                  double v, size_t *np, double *peak_t, sw_passage_features_t *f,
+                                  bool *fitted) {
+  *fitted = false;
+  layout_t lf = {.x = x,
+                 .in = &x->infl[sp->number - 1],
+                 .L = sp->span_m,
+                 .Ts = 1.0 / x->rate_hz,
+                 .dir = dir,
+                 .n = n,
+                 .k0 = w0,
+                 .k1 = w1,
+                 .Y = x->yl,
+                 .r = x->resid,
+                 .kd = 1};
+  lf.nc = nh < LAYOUT_MAX_CH ? nh : LAYOUT_MAX_CH;
+  for (size_t q = 0; q < lf.nc; q++)
+    lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
+  bool ok;
+  sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
+  if (st != SW_OK || !ok) return st;
+  /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
+   * an axle crosses the span */
+  lf.step = (size_t)fmax(fmax(1.0, floor(LAYOUT_STEP_M / v * x->rate_hz)),
+                         ceil(sp->span_m / v * x->rate_hz / LAYOUT_WINDOW_ROWS));
+  double *th = x->lm, *work = th + 2 * SW_MAX_AXLES + 1, tmp[SW_MAX_AXLES];
+  size_t na = *np;
+  double v0 = v;
+  /* the loads to start from: the one common load that fits best */
+  for (size_t a = 0; a < na; a++) {
+    th[a] = peak_t[a];
+    th[na + a] = 1;
+  }
+  th[2 * na] = v0;
+  double tlo = (double)w0 * lf.Ts - lf.L / v0, thi = (double)w1 * lf.Ts;
+  if (na) {
+    double s1 = 0, s2 = 0;
+    layout_pass(&lf, na, th, NULL, NULL);
+    /* r = y − pred(P = 1): Σ pred·y / Σ pred² from y and r */
+    for (size_t q = 0; q < lf.nc; q++)
+      for (size_t k = w0; k < w1; k += lf.step) {
+        double y = lf.Y[lf.ch[q] * n + k], pr = y - lf.r[q * n + k];
+        s1 += pr * y;
+        s2 += pr * pr;
+      }
+    for (size_t a = 0; a < na; a++)
+      th[na + a] = s2 > 0 ? s1 / s2 : 1;
+  }
+  double ssr = layout_pass(&lf, na, th, NULL, NULL);
+  double tried[SW_MAX_AXLES]; /* the middles of the bogies given more axles */
+  double add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES];
+  size_t ntried = 0;
+  const double gap = x->opt.axle_min_gap_m;
+  for (int round = 0; round < LAYOUT_ROUNDS; round++) {
+    if (na) ssr = layout_lm(&lf, na, th, work);
+    double med = layout_median(na, th, tmp);
+    bool changed = false;
+    for (size_t a = na; a-- > 0;)
+      if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
+    /* a bogie (axles closer than bogie_max_m) carrying more axle loads than it has
+     * axles (by LAYOUT_SPLIT − 1 or more) gets as many, a wheelbase (1.5
+     * axle_min_gap_m) apart about its middle */
+    for (size_t b1 = na; b1 > 0 && na < SW_MAX_AXLES;) {
+      size_t b0 = b1 - 1;
+      while (b0 > 0 && (th[b0] - th[b0 - 1]) * v0 < x->opt.bogie_max_m)
+        b0--;
+      double sumP = 0, mid = 0.5 * (th[b0] + th[b1 - 1]);
+      for (size_t a = b0; a < b1; a++)
+        sumP += th[na + a];
+      size_t nb = b1 - b0, want = (size_t)floor(sumP / med + 0.5);
+      bool done = ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med || want <= nb ||
+                  na + want - nb > SW_MAX_AXLES;
+      for (size_t k = 0; k < ntried && !done; k++)
+        done = fabs(mid - tried[k]) * v0 < gap;
+      if (!done) {
+        tried[ntried++] = mid;
+        for (size_t a = b1; a-- > b0;)
+          na = layout_drop(na, th, a);
+        double dt = 1.5 * gap / v0;
+        for (size_t i = 0; i < want; i++)
+          na = layout_add(na, th, mid + ((double)i - 0.5 * (double)(want - 1)) * dt, sumP / (double)want);
+        changed = true;
+      }
+      b1 = b0;
+    }
+    if (changed) ssr = layout_pass(&lf, na, th, NULL, NULL);
+    size_t nadd = layout_scan(&lf, na, th, v0, ssr, na ? LAYOUT_MIN_LOAD * med : 0, tlo, thi, add_t, add_P,
+                              SW_MAX_AXLES - na);
+    for (size_t i = 0; i < nadd; i++) {
+      if (!na) {
+        th[0] = add_t[i];
+        th[1] = add_P[i];
+        th[2] = v0;
+        na = 1;
+      } else {
+        na = layout_add(na, th, add_t[i], add_P[i]);
+      }
+    }
+    if (!changed && !nadd) break;
+    if (round + 1 == LAYOUT_ROUNDS) ssr = layout_lm(&lf, na, th, work);
+  }
+  layout_pass(&lf, na, th, NULL, NULL);
+  if (!na) return SW_OK;
+  f->n_axles = (unsigned)na;
+  for (size_t a = 0; a < na; a++) {
+    f->axle_load_N[a] = 1e3 * th[na + a];
+    peak_t[a] = th[a];
+    f->axle_m[a] = v0 * (th[a] - th[0]);
+  }
+  *np = na;
+  *fitted = true;
+  return SW_OK;
+}
+
+/* The travel past the entry bearing over which a load strains the girder (the
+ * influence lines' grid in, span L, direction dir): [*lo, *hi]. */
+static void girder_travel(const span_infl_t *in, double L, int dir, double *lo, double *hi) {
+  double xe = in->x0 + (double)(in->n_grid - 1) * INFL_STEP_M;
+  *lo = dir > 0 ? in->x0 : L - xe;
+  *hi = dir > 0 ? xe : L - in->x0;
+}
+
+/* The axles [*a0, *a1) of na (axle_m ascending, behind the first) on the girder when
+ * the first has travelled su: su − hi <= axle_m <= su − lo. For su that only grows
+ * the window only moves on (start with *a0 = *a1 = 0). */
+static void axles_on_girder(const double *axle_m, size_t na, double su, double lo, double hi, size_t *a0,
+                            size_t *a1) {
+  while (*a1 < na && axle_m[*a1] <= su - lo)
+    (*a1)++;
+  while (*a0 < *a1 && axle_m[*a0] < su - hi)
+    (*a0)++;
+}
+
 /* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
  * squares of the quasi-static strain of every healthy channel over samples [f0, f1)
  * against the model's influence lines at the measured axle positions (f->axle_m),
@@ -2203,10 +2684,9 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * (LOAD_RIDGE) towards the one common load that fits best, which keeps two axles
  * of a bogie, whose influence lines are nearly alike, from trading load. Loads stay
  * NAN when the equations are singular. */
-static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                              double t0, int dir, sw_passage_features_t *f) {
-  size_t na = f->n_axles;
+static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                                   const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                                   double t0, int dir, const double *axle_m, size_t na, double *load_N) {
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   const span_infl_t *in = &x->infl[sp->number - 1];
   double *A = sw_calloc(ctx, na * na + na, sizeof(double));
@@ -2215,14 +2695,19 @@ static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
   double e[SW_MAX_AXLES];
   size_t idx[SW_MAX_AXLES];
   size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  double lo, hi;
+  girder_travel(in, L, dir, &lo, &hi);
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
     const double *G = in->G + (size_t)x->ch_sensor[c] * in->n_grid;
     const double *yl = x->yl + c * n;
+    size_t a0 = 0, a1 = 0;
     for (size_t k = f0; k < f1 && k < n; k += step) {
       size_t m = 0;
-      for (size_t a = 0; a < na; a++) {
-        double uu = v * ((double)k * Ts - t0) - f->axle_m[a];
+      double su = v * ((double)k * Ts - t0);
+      axles_on_girder(axle_m, na, su, lo, hi, &a0, &a1);
+      for (size_t a = a0; a < a1; a++) {
+        double uu = su - axle_m[a];
         double xx = dir > 0 ? uu : L - uu;
         double g = (xx - in->x0) / INFL_STEP_M;
         if (g < 0 || g > (double)(in->n_grid - 1)) continue;
@@ -2251,21 +2736,100 @@ static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
   lapack_int info =
       lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1) : -1;
   for (size_t a = 0; a < na; a++)
-    f->axle_load_N[a] = info == 0 ? b[a] : NAN;
+    load_N[a] = info == 0 ? b[a] : NAN;
   free(A);
+  return SW_OK;
+}
+
+static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                              double t0, int dir, sw_passage_features_t *f) {
+  return loads_of_layout(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f->axle_m, f->n_axles, f->axle_load_N);
+}
+
+/* How well a layout (na axles at axle_m behind the first, entering at t0, speed v,
+ * direction dir) explains the quasi-static strain of every healthy channel over
+ * samples [f0, f1): the sum of squared residuals with its least-squares loads
+ * (loads_of_layout), sampled as those are; INFINITY when the loads are not found. */
+static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                              double t0, int dir, const double *axle_m, size_t na, double *ssr) {
+  double P[SW_MAX_AXLES];
+  *ssr = INFINITY;
+  sw_status_t st = loads_of_layout(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, P);
+  if (st != SW_OK) return st;
+  for (size_t a = 0; a < na; a++)
+    if (!isfinite(P[a])) return SW_OK;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m, sum = 0;
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  /* the girder's vibration in its first modes (smooth along the span) is no axle's:
+   * the residual at each sample less its least-squares part in their strain shapes */
+  enum { NM = 2 };
+  size_t nm = sp->n_modes < NM ? sp->n_modes : NM;
+  if (nh < 2 * NM + 2) nm = 0;
+  double *r = sw_calloc(ctx, nh, sizeof *r);
+  if (!r) return SW_ENOMEM;
+  double Gm[NM][NM] = {{0}};
+  for (size_t i = 0; i < nm; i++)
+    for (size_t j = 0; j < nm; j++)
+      for (size_t q = 0; q < nh; q++) {
+        size_t jq = (size_t)x->ch_sensor[chs[q]];
+        Gm[i][j] += sp->mode_strain[jq * sp->n_modes + i] * sp->mode_strain[jq * sp->n_modes + j];
+      }
+  double det = nm == 2 ? Gm[0][0] * Gm[1][1] - Gm[0][1] * Gm[1][0] : nm == 1 ? Gm[0][0] : 1;
+  if (!(fabs(det) > 0)) nm = 0;
+  double lo, hi;
+  girder_travel(in, L, dir, &lo, &hi);
+  size_t a0 = 0, a1 = 0;
+  for (size_t k = f0; k < f1 && k < n; k += step) {
+    double su = v * ((double)k * Ts - t0);
+    axles_on_girder(axle_m, na, su, lo, hi, &a0, &a1);
+    double bq[NM] = {0};
+    for (size_t q = 0; q < nh; q++) {
+      size_t c = chs[q], jq = (size_t)x->ch_sensor[c];
+      const double *G = in->G + jq * in->n_grid;
+      double pred = 0;
+      for (size_t a = a0; a < a1; a++) {
+        double uu = su - axle_m[a];
+        double xx = dir > 0 ? uu : L - uu;
+        double g = (xx - in->x0) / INFL_STEP_M;
+        if (g >= 0 && g <= (double)(in->n_grid - 1)) pred += P[a] * at(G, in->n_grid, g) * 1e6;
+      }
+      r[q] = x->yl[c * n + k] - pred;
+      for (size_t i = 0; i < nm; i++)
+        bq[i] += sp->mode_strain[jq * sp->n_modes + i] * r[q];
+    }
+    double cm[NM] = {0};
+    if (nm == 1) cm[0] = bq[0] / Gm[0][0];
+    if (nm == 2) {
+      cm[0] = (bq[0] * Gm[1][1] - bq[1] * Gm[0][1]) / det;
+      cm[1] = (bq[1] * Gm[0][0] - bq[0] * Gm[1][0]) / det;
+    }
+    for (size_t q = 0; q < nh; q++) {
+      size_t jq = (size_t)x->ch_sensor[chs[q]];
+      double e = r[q];
+      for (size_t i = 0; i < nm; i++)
+        e -= cm[i] * sp->mode_strain[jq * sp->n_modes + i];
+      sum += e * e;
+    }
+  }
+  free(r);
+  *ssr = sum;
   return SW_OK;
 }
 
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
  * grouped (group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
- * it was measured in f. */
-static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, sw_passage_features_t *f) {
+ * it was measured (fitted: the axles fitted to the strain, measure_layout) in f. */
+static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, bool fitted,
+                           sw_passage_features_t *f) {
   group_axles(x->opt.bogie_max_m, f);
   snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   f->speed_u_mps = lag->ok ? lag->u : NAN;
   if (lag->ok)
-    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles from kinks",
-             lag->n_pairs);
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles %s", lag->n_pairs,
+             fitted ? "fitted" : "from kinks");
   else
     snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
 }
@@ -2342,9 +2906,34 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
                   ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
                   : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
   free(kchs);
+  /* a train in no library: its axles refitted to the strain */
+  bool fitted = false;
+  if (!have_t && lag.ok && !f->train[0]) {
+    /* the kinks' layout kept aside: the fit's replaces it where it explains the
+     * strain of every healthy gauge (the fit sees LAYOUT_MAX_CH) at least as well */
+    size_t np_k = np;
+    double t_k[SW_MAX_AXLES], m_k[SW_MAX_AXLES];
+    memcpy(t_k, peak_t, np_k * sizeof *t_k);
+    memcpy(m_k, f->axle_m, np_k * sizeof *m_k);
+    st = measure_layout(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f, &fitted);
+    if (st != SW_OK) return discard(f, chs, st);
+    if (fitted && np && np_k) {
+      double ssr_fit, ssr_kink;
+      st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, peak_t[0], dir, f->axle_m, np, &ssr_fit);
+      if (st == SW_OK) st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, t_k[0], dir, m_k, np_k, &ssr_kink);
+      if (st != SW_OK) return discard(f, chs, st);
+      if (ssr_kink < ssr_fit) {
+        np = np_k;
+        memcpy(peak_t, t_k, np * sizeof *t_k);
+        memcpy(f->axle_m, m_k, np * sizeof *m_k);
+        f->n_axles = (unsigned)np;
+        fitted = false;
+      }
+    }
+  }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
-  if (measured) measured_train(x, &lag, f);
+  if (measured) measured_train(x, &lag, fitted, f);
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
@@ -2373,7 +2962,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     f->load_index = signature_load_index(bp, tr.lambda);
   } else if (measured) {
     /* the mean of the measured axle loads */
-    st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
+    /* the layout fit's loads when it ran, else by least squares at the kinks' axles */
+    if (!fitted) st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
     if (st != SW_OK) return discard(f, chs, st);
     double P = 0;
     for (size_t a = 0; a < np; a++)
