@@ -2187,13 +2187,25 @@ static sw_status_t scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw
  * three for a B'B'B' locomotive). When the gaps do not fall apart (all alike: an
  * articulated set, or a single gap) they are taken to alternate, the first inside a
  * vehicle. */
+#define BOGIE_GAP_RATIO 1.5
 static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
   size_t na = f->n_axles;
   if (!na) return;
   double first[SW_MAX_AXLES], last[SW_MAX_AXLES], gap[SW_MAX_AXLES], sorted[SW_MAX_AXLES];
+  /* a bogie's wheelbase: at most bogie_max_m, and at most BOGIE_GAP_RATIO times the
+   * median of the gaps under it (most of those are wheelbases), so that a coupling
+   * gap of 2.9 m between two wagons' axles is not taken for a bogie's */
+  size_t nw = 0;
+  for (size_t a = 1; a < na; a++)
+    if (f->axle_m[a] - f->axle_m[a - 1] <= bogie_max_m) sorted[nw++] = f->axle_m[a] - f->axle_m[a - 1];
+  double wb = bogie_max_m;
+  if (nw) {
+    sw_sort_doubles(sorted, nw);
+    wb = fmin(bogie_max_m, BOGIE_GAP_RATIO * sorted[nw / 2]);
+  }
   size_t nb = 0;
   for (size_t a = 0; a < na; a++) {
-    if (a == 0 || f->axle_m[a] - f->axle_m[a - 1] > bogie_max_m) first[nb++] = f->axle_m[a];
+    if (a == 0 || f->axle_m[a] - f->axle_m[a - 1] > wb) first[nb++] = f->axle_m[a];
     last[nb - 1] = f->axle_m[a];
     f->axle_bogie[a] = (unsigned char)(nb - 1);
   }
