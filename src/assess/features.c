@@ -781,6 +781,7 @@ static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t 
   }
 }
 
+#define TEMPLATE_HOPELESS 0.6
 /* Fits every known train's signature to the low-passed strain: a coarse grid in
  * speed (from the passage's duration) and entry time (from its onset) on a few
  * sensors at a low rate, then NLopt (BOBYQA) on the best two with all sensors. */
@@ -817,6 +818,13 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
   for (int b = 0; b < 2; b++) {
     if (best[b].C <= 0) continue;
     const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + best[b].p];
+    /* a candidate whose coarse fit leaves most of the strain unexplained (a train in
+     * no library) is not refined: refining takes a known train from about a third
+     * unexplained to a few per cent, never from over TEMPLATE_HOPELESS */
+    double yy = 0;
+    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0};
+    tfit_eval(&fc, best[b].v, best[b].t0, NULL, &yy);
+    if (yy > 0 && 1 - best[b].C / yy > TEMPLATE_HOPELESS) continue;
     size_t fine = (size_t)(x->rate_hz / FINE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / FINE_RATE_HZ) : 1;
     tfit_t fd = {t, best[b].d, chs, nh, x->ch_sensor, x->yl, uall, n, k0, k1, fine, Ts, 0};
     refine_candidate(x, &fd, &best[b], ka, res);
@@ -1875,7 +1883,7 @@ static void aux_features(const sw_extractor_t *x, const sw_record_t *r, size_t f
  * train's on the preset's 32 gauges. */
 #define LAG_MIN_DX_SHARE 0.15
 #define LAG_MIN_CORR 0.5
-#define LAG_MAX_PAIRS 48
+#define LAG_MAX_PAIRS 32
 /* A pair's speed within 3 robust standard deviations or this share of the median
  * (whichever is wider) is kept for the mean. */
 #define LAG_INLIER_REL 0.03
