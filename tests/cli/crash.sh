@@ -32,8 +32,10 @@ whole() {
 check 'whole "$T/ref.db"' "the reference archive is whole"
 
 # kill points: "MARKER DELAY" = when stderr shows MARKER (- : at once), wait DELAY s
-points="- 0.2|- 0.5|calibrating 0|calibrating 0.4|1/2 0|1/2 1|2/2 0|2/2 1.2|2/2 3"
-[ "${SW_QUICK:-0}" = 1 ] && points="- 0.3|calibrating 0|1/2 0.5|2/2 0"
+# (the ingest of the ten records takes about 0.2 s, the calibration 0.15 s: 0.1 s
+# is inside the ingest, 0.2 s may already be past it)
+points="- 0.1|- 0.2|- 0.5|calibrating 0|calibrating 0.4|1/2 0|1/2 1|2/2 0|2/2 1.2|2/2 3"
+[ "${SW_QUICK:-0}" = 1 ] && points="- 0.1|- 0.3|calibrating 0|1/2 0.5|2/2 0"
 phases=""
 IFS='|'
 for pt in $points; do
