@@ -766,8 +766,10 @@ static void test_dialect_keys(void) {
     round_trip(cfg);
   }
   sw_config_destroy(cfg);
+}
 
-  /* every key's errors, at the value's line and column */
+/* Every dialect key's errors, at the value's line and column. */
+static void test_dialect_key_errors(void) {
   static const struct {
     const char *body, *msg;
   } bad[] = {
@@ -813,8 +815,15 @@ static void test_dialect_keys(void) {
     snprintf(y, sizeof y, "%s%s", KIND_HEAD, bad[i].body);
     bad_yaml(y, strlen(y), bad[i].msg);
   }
+}
 
-  /* sensor kinds: ignore is for columns; no strain-gauge keys on the other kinds */
+/* Sensor kinds: ignore is for columns; no strain-gauge keys on the other kinds; a span
+ * with only a displacement sensor has no strain gauge. */
+static void test_sensor_kinds(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_status_t st;
+  sw_config_t *cfg;
   static const char sensors_head[] =
       "bridge:\n"
       "  name: tiny\n"
@@ -870,6 +879,8 @@ int main(void) {
   test_round_trip();
   test_round_trip_escapes();
   test_dialect_keys();
+  test_dialect_key_errors();
+  test_sensor_kinds();
   test_parse_damage();
   test_errors();
   return check_summary();
