@@ -486,6 +486,18 @@ static void bad_yaml(const char *yaml, size_t len, const char *fragment) {
   if (st == SW_OK) sw_config_destroy(cfg);
 }
 
+/* A one-span bridge of one slab: the head of the small configurations below (9 lines). */
+#define TINY_BRIDGE                                                                                          \
+  "bridge:\n"                                                                                                \
+  "  name: tiny\n"                                                                                           \
+  "  section:\n"                                                                                             \
+  "    plates:\n"                                                                                            \
+  "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"                   \
+  "    mass_kg_m: 5000\n"                                                                                    \
+  "    damping_ratio: 0.01\n"                                                                                \
+  "  spans:\n"                                                                                               \
+  "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
+
 static void test_errors(void) {
   /* no document at all: these crashed once (libcyaml returns success and NULL) */
   bad_yaml("", 0, "bad.yaml:1:1:");
@@ -508,34 +520,15 @@ static void test_errors(void) {
       "      lenght_m: 20\n"
       "      bearings: {start: fixed, end: sliding}\n";
   bad_yaml(typo, strlen(typo), "bad.yaml:11:7: bridge.spans[1]: unknown key 'lenght_m'");
-  static const char gauge[] =
-      "bridge:\n"
-      "  name: tiny\n"
-      "  section:\n"
-      "    plates:\n"
-      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
-      "    mass_kg_m: 5000\n"
-      "    damping_ratio: 0.01\n"
-      "  spans:\n"
-      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
-      "sensors:\n"
-      "  - {id: A1, span: 1, x_m: 9.5, gauge_m: -0.1}\n";
+  static const char gauge[] = TINY_BRIDGE "sensors:\n"
+                                          "  - {id: A1, span: 1, x_m: 9.5, gauge_m: -0.1}\n";
   bad_yaml(gauge, strlen(gauge), "bad.yaml:11:42: sensors[1].gauge_m");
   /* a custom train may not take the name of trains measured from the strain */
   static const char unknown[] =
-      "bridge:\n"
-      "  name: tiny\n"
-      "  section:\n"
-      "    plates:\n"
-      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
-      "    mass_kg_m: 5000\n"
-      "    damping_ratio: 0.01\n"
-      "  spans:\n"
-      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
-      "trains:\n"
-      "  - name: unknown\n"
-      "    cars:\n"
-      "      - {length_m: 20, axles_m: [2.5, 17.5], axle_loads_N: [100000, 100000]}\n";
+      TINY_BRIDGE "trains:\n"
+                  "  - name: unknown\n"
+                  "    cars:\n"
+                  "      - {length_m: 20, axles_m: [2.5, 17.5], axle_loads_N: [100000, 100000]}\n";
   bad_yaml(unknown, strlen(unknown),
            "bad.yaml:11:11: trains[1].name: 'unknown' is the name of trains in no library");
 
@@ -824,17 +817,7 @@ static void test_sensor_kinds(void) {
   sw_ctx_init(&ctx);
   sw_status_t st;
   sw_config_t *cfg;
-  static const char sensors_head[] =
-      "bridge:\n"
-      "  name: tiny\n"
-      "  section:\n"
-      "    plates:\n"
-      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
-      "    mass_kg_m: 5000\n"
-      "    damping_ratio: 0.01\n"
-      "  spans:\n"
-      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
-      "sensors:\n";
+  static const char sensors_head[] = TINY_BRIDGE "sensors:\n";
   static const struct {
     const char *line, *msg;
   } bad_sensor[] = {
@@ -854,18 +837,8 @@ static void test_sensor_kinds(void) {
     bad_yaml(y, strlen(y), bad_sensor[i].msg);
   }
   /* a span with only a displacement sensor has no strain gauge */
-  static const char only_disp[] =
-      "bridge:\n"
-      "  name: tiny\n"
-      "  section:\n"
-      "    plates:\n"
-      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
-      "    mass_kg_m: 5000\n"
-      "    damping_ratio: 0.01\n"
-      "  spans:\n"
-      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n"
-      "sensors:\n"
-      "  - {id: D1, span: 1, x_m: 0, kind: displacement}\n";
+  static const char only_disp[] = TINY_BRIDGE "sensors:\n"
+                                              "  - {id: D1, span: 1, x_m: 0, kind: displacement}\n";
   cfg = load_str(&ctx, only_disp, &st);
   CHECK(st == SW_OK);
   if (cfg) CHECK(!sw_config_span_sensed(cfg, 1));
