@@ -2678,6 +2678,23 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
   return SW_OK;
 }
 
+/* The strain (µε per newton) at the sensor of influence line G of each axle a0 ..
+ * a1 − 1 (at axle_m behind the first, which has travelled su, direction dir) that is
+ * on the girder: m of them into e, their axles into idx; returns m. */
+static size_t unit_strains(const span_infl_t *in, const double *G, const double *axle_m, size_t a0, size_t a1,
+                           double su, int dir, double L, double *e, size_t *idx) {
+  size_t m = 0;
+  for (size_t a = a0; a < a1; a++) {
+    double uu = su - axle_m[a];
+    double xx = dir > 0 ? uu : L - uu;
+    double g = (xx - in->x0) / INFL_STEP_M;
+    if (g < 0 || g > (double)(in->n_grid - 1)) continue;
+    e[m] = at(G, in->n_grid, g) * 1e6;
+    idx[m++] = a;
+  }
+  return m;
+}
+
 /* The travel past the entry bearing over which a load strains the girder (the
  * influence lines' grid in, span L, direction dir): [*lo, *hi]. */
 static void girder_travel(const span_infl_t *in, double L, int dir, double *lo, double *hi) {
@@ -2723,17 +2740,9 @@ static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const
     const double *yl = x->yl + c * n;
     size_t a0 = 0, a1 = 0;
     for (size_t k = f0; k < f1 && k < n; k += step) {
-      size_t m = 0;
       double su = v * ((double)k * Ts - t0);
       axles_on_girder(axle_m, na, su, lo, hi, &a0, &a1);
-      for (size_t a = a0; a < a1; a++) {
-        double uu = su - axle_m[a];
-        double xx = dir > 0 ? uu : L - uu;
-        double g = (xx - in->x0) / INFL_STEP_M;
-        if (g < 0 || g > (double)(in->n_grid - 1)) continue;
-        e[m] = at(G, in->n_grid, g) * 1e6; /* µε per newton */
-        idx[m++] = a;
-      }
+      size_t m = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
       for (size_t i = 0; i < m; i++) {
         b[idx[i]] += e[i] * yl[k];
         for (size_t j = 0; j < m; j++)
@@ -2809,13 +2818,10 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
     for (size_t q = 0; q < nh; q++) {
       size_t c = chs[q], jq = (size_t)x->ch_sensor[c];
       const double *G = in->G + jq * in->n_grid;
-      double pred = 0;
-      for (size_t a = a0; a < a1; a++) {
-        double uu = su - axle_m[a];
-        double xx = dir > 0 ? uu : L - uu;
-        double g = (xx - in->x0) / INFL_STEP_M;
-        if (g >= 0 && g <= (double)(in->n_grid - 1)) pred += P[a] * at(G, in->n_grid, g) * 1e6;
-      }
+      double e[SW_MAX_AXLES], pred = 0;
+      size_t idx[SW_MAX_AXLES], m = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
+      for (size_t i = 0; i < m; i++)
+        pred += P[idx[i]] * e[i];
       r[q] = x->yl[c * n + k] - pred;
       for (size_t i = 0; i < nm; i++)
         bq[i] += sp->mode_strain[jq * sp->n_modes + i] * r[q];
