@@ -38,6 +38,7 @@ static sw_record_t *make_record(size_t nc, size_t ns, unsigned seed, const char 
   if (declared) {
     snprintf(r->train, sizeof r->train, "CRH2");
     r->speed_mps = 80.0 + 1.0 / 3.0;
+    r->temperature_c = -7.0 - 1.0 / 3.0;
   }
   for (size_t i = 0; i < nc; i++)
     snprintf(r->channel[i], sizeof r->channel[i], "S%02zu", i + 1);
@@ -60,6 +61,9 @@ static bool records_equal(const sw_record_t *a, const sw_record_t *b) {
     return false;
   if (isnan(a->speed_mps) != isnan(b->speed_mps) ||
       (!isnan(a->speed_mps) && !same_bits(a->speed_mps, b->speed_mps)))
+    return false;
+  if (isnan(a->temperature_c) != isnan(b->temperature_c) ||
+      (!isnan(a->temperature_c) && !same_bits(a->temperature_c, b->temperature_c)))
     return false;
   if (a->n_channels != b->n_channels || a->n_samples != b->n_samples) return false;
   for (size_t i = 0; i < a->n_channels; i++)
@@ -269,7 +273,8 @@ static void test_round_trip(void) {
   for (size_t i = 1; i < g->n; i++)
     CHECK(strcmp(g->e[i - 1].group, g->e[i].group) < 0);
   const got_entry_t *e = got_find(g, rec[1]->passage);
-  CHECK(e && e->r && isnan(e->r->speed_mps)); /* absent speed reads back as NAN */
+  CHECK(e && e->r && isnan(e->r->speed_mps));     /* absent speed reads back as NAN */
+  CHECK(e && e->r && isnan(e->r->temperature_c)); /* and an absent temperature */
   e = got_find(g, rec[2]->passage);
   CHECK(e && e->r && e->r->train[0] == '\0' && e->r->speed_mps == rec[2]->speed_mps); /* absent train: "" */
   got_free(g);
@@ -346,7 +351,7 @@ static void test_writer_refusals(void) {
   const sw_record_t *two[2] = {ok, bad};
 
   /* each spoiled field of records[1] is refused before any file exists */
-  for (int k = 0; k < 12; k++) {
+  for (int k = 0; k < 13; k++) {
     sw_record_destroy(bad);
     bad = make_record(3, 10, 2, "P-2", true);
     two[1] = bad;
@@ -370,6 +375,10 @@ static void test_writer_refusals(void) {
       memset(bad->train, 'T', sizeof bad->train), want = "train is not terminated within 64 bytes";
       break;
     case 11: bad->n_channels = 0, want = "has no channels"; break;
+    case 12:
+      bad->temperature_c = 300,
+      want = "temperature_c is 300, expected the girder's temperature in degrees Celsius";
+      break;
     }
     sw_ctx_clear(&ctx);
     CHECK(sw_record_write_hdf5(&ctx, two, 2, path) == SW_EDATA);

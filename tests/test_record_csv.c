@@ -48,8 +48,19 @@ int main(void) {
     CHECK_REL(r->rate_hz, 400, 1e-9);
     CHECK_REL(r->ue[0], 1.0, 1e-12);
     CHECK_REL(r->ue[1], -2.0, 1e-12);
+    CHECK(isnan(r->temperature_c)); /* no temperature_c: not measured */
   }
   sw_record_destroy(r);
+
+  /* the girder's temperature from the header (issue 17), written back the same */
+  CHECK(parse(&ctx, HEAD "# bridge: b\n# passage: p1\n# temperature_c: -12.5\ntime_s,S1\n0,1\n0.0025,1\n",
+              &r) == SW_OK);
+  if (r) CHECK(r->temperature_c == -12.5);
+  sw_record_destroy(r);
+  bad(HEAD "# bridge: b\n# passage: p1\n# temperature_c: warm\ntime_s,S1\n0,1\n0.0025,1\n",
+      "r.csv:6:", "temperature_c: 'warm', expected the girder's temperature in degrees Celsius (-80 to 100)");
+  bad(HEAD "# bridge: b\n# passage: p1\n# temperature_c: 120\ntime_s,S1\n0,1\n0.0025,1\n",
+      "r.csv:6:", "temperature_c: '120'");
 
   /* ids that name something may not be empty (they become archive keys and folders) */
   bad(HEAD "# bridge:\n# passage: p1\ntime_s,S1\n0,1\n0.0025,1\n",

@@ -249,14 +249,16 @@ static const cyaml_schema_value_t column_schema = {CYAML_VALUE_MAPPING(FLOW, sw_
 
 static const cyaml_schema_value_t time_column_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, 256)};
 
-static const cyaml_schema_field_t keys_fields[] = {STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc),
-                                                   STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
-                                                   STR("train", OPT, sw_cfg_dialect_keys_t, train),
-                                                   STR("speed_mps", OPT, sw_cfg_dialect_keys_t, speed_mps),
-                                                   STR("span", OPT, sw_cfg_dialect_keys_t, span),
-                                                   STR("rate_hz", OPT, sw_cfg_dialect_keys_t, rate_hz),
-                                                   STR("bridge", OPT, sw_cfg_dialect_keys_t, bridge),
-                                                   CYAML_FIELD_END};
+static const cyaml_schema_field_t keys_fields[] = {
+    STR("start_utc", OPT, sw_cfg_dialect_keys_t, start_utc),
+    STR("passage", OPT, sw_cfg_dialect_keys_t, passage),
+    STR("train", OPT, sw_cfg_dialect_keys_t, train),
+    STR("speed_mps", OPT, sw_cfg_dialect_keys_t, speed_mps),
+    STR("span", OPT, sw_cfg_dialect_keys_t, span),
+    STR("rate_hz", OPT, sw_cfg_dialect_keys_t, rate_hz),
+    STR("bridge", OPT, sw_cfg_dialect_keys_t, bridge),
+    STR("temperature_c", OPT, sw_cfg_dialect_keys_t, temperature_c),
+    CYAML_FIELD_END};
 
 static const cyaml_schema_field_t dialect_fields[] = {
     STR("name", REQ, sw_cfg_dialect_t, name),

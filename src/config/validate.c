@@ -627,14 +627,15 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     PATH(p, "dialects[%u].sidecar", i + 1);
     if (d->sidecar[0] && (d->sidecar[0] != '.' || strlen(d->sidecar) >= 16 || strchr(d->sidecar, '/')))
       return bad(v, p, "'%s', expected a file extension such as \".meta\"", d->sidecar);
-    char **keys[] = {&d->keys.start_utc, &d->keys.passage, &d->keys.train, &d->keys.speed_mps,
-                     &d->keys.span,      &d->keys.rate_hz, &d->keys.bridge};
-    static const char *const defaults[] = {"start_utc", "passage",        "train", "speed_mps",
-                                           "span",      "sample_rate_hz", "bridge"};
-    for (size_t k = 0; k < 7; k++)
+    char **keys[] = {&d->keys.start_utc, &d->keys.passage, &d->keys.train,  &d->keys.speed_mps,
+                     &d->keys.span,      &d->keys.rate_hz, &d->keys.bridge, &d->keys.temperature_c};
+    static const char *const defaults[] = {"start_utc", "passage",        "train",  "speed_mps",
+                                           "span",      "sample_rate_hz", "bridge", "temperature_c"};
+    enum { N_KEYS = sizeof defaults / sizeof defaults[0] };
+    for (size_t k = 0; k < N_KEYS; k++)
       if ((st = str_default(v, keys[k], defaults[k]))) return st;
     PATH(p, "dialects[%u].keys", i + 1);
-    for (size_t k = 0; k < 7; k++)
+    for (size_t k = 0; k < N_KEYS; k++)
       if (strlen(*keys[k]) >= 64) return bad(v, p, "key '%.20s...' too long", *keys[k]);
     for (unsigned c = 0; c < d->columns_count; c++)
       if ((st = check_column(v, cfg, i, c))) return st;

@@ -146,6 +146,10 @@ static sw_status_t check_header(sw_ctx_t *c, const char *what, const sw_record_t
   if (!isnan(r->speed_mps) && !(r->speed_mps > 0 && r->speed_mps <= SW_HDF5_SPEED_MAX_MPS))
     return sw_fail(c, SW_EDATA, "%sspeed_mps is %g, expected more than 0 and at most %g m/s", what,
                    r->speed_mps, SW_HDF5_SPEED_MAX_MPS);
+  if (!isnan(r->temperature_c) && !(r->temperature_c >= -80 && r->temperature_c <= 100))
+    return sw_fail(c, SW_EDATA,
+                   "%stemperature_c is %g, expected the girder's temperature in degrees Celsius (-80 to 100)",
+                   what, r->temperature_c);
   return SW_OK;
 }
 
@@ -295,7 +299,7 @@ static sw_status_t write_group(sw_ctx_t *c, const where_t *w, const wfile_t *f, 
                  h5_why(why, sizeof why));
   /* attributes in a fixed order: the bytes of the file depend on it */
   const uint32_t span = r->span;
-  const double rate = r->rate_hz, speed = r->speed_mps;
+  const double rate = r->rate_hz, speed = r->speed_mps, temp = r->temperature_c;
   sw_status_t st = put_str(c, w, f, g, "format", FORMAT_ID);
   if (!st) st = put_str(c, w, f, g, "bridge", r->bridge);
   if (!st) st = put_attr(c, w, g, "span", H5T_STD_U32LE, H5T_NATIVE_UINT32, f->scalar, &span);
@@ -306,6 +310,8 @@ static sw_status_t write_group(sw_ctx_t *c, const where_t *w, const wfile_t *f, 
   if (!st && r->train[0]) st = put_str(c, w, f, g, "train", r->train);
   if (!st && !isnan(speed))
     st = put_attr(c, w, g, "speed_mps", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f->scalar, &speed);
+  if (!st && !isnan(temp))
+    st = put_attr(c, w, g, "temperature_c", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f->scalar, &temp);
   if (!st) st = write_channels(c, w, f, g, r);
   if (!st) st = write_strain(c, w, f, g, r);
   wclose(&st, c, w, g, SW_EIO);
@@ -793,6 +799,8 @@ static sw_status_t read_header(sw_ctx_t *c, const where_t *w, hid_t g, sw_record
     h->speed_mps = NAN;
   else if (isnan(h->speed_mps))
     return wfail(c, w, SW_EDATA, "attribute speed_mps is NaN, expected a speed in m/s or no attribute");
+  if ((st = attr_double(c, w, g, "temperature_c", &h->temperature_c, &present))) return st;
+  if (!present) h->temperature_c = NAN;
   if ((st = check_header(c, "attribute ", h))) return sw_fail_prefix(c, "%s", w->pre);
   return SW_OK;
 }
@@ -835,6 +843,7 @@ static sw_status_t read_group(sw_ctx_t *c, const where_t *w, hid_t passages, con
     r->rate_hz = h.rate_hz;
     memcpy(r->train, h.train, sizeof r->train);
     r->speed_mps = h.speed_mps;
+    r->temperature_c = h.temperature_c;
     st = read_strings(c, w, "dataset " DS_CHANNELS, dch, false, tch, r->n_channels, (char *)r->channel,
                       sizeof r->channel[0]);
   }

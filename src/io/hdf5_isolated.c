@@ -34,7 +34,7 @@ typedef struct msg_head {
 typedef struct msg_meta {
   char bridge[SW_ID_MAX], passage[SW_ID_MAX], start_utc[32], train[SW_ID_MAX];
   uint32_t span;
-  double rate_hz, speed_mps;
+  double rate_hz, speed_mps, temperature_c;
 } msg_meta_t;
 
 static bool put(int fd, const void *p, size_t n) {
@@ -77,6 +77,7 @@ static sw_status_t child_sink(void *user, const char *source, const char *group,
     m.span = r->span;
     m.rate_hz = r->rate_hz;
     m.speed_mps = r->speed_mps;
+    m.temperature_c = r->temperature_c;
     ok = put(fd, &m, sizeof m) && put(fd, r->channel, r->n_channels * sizeof *r->channel) &&
          put(fd, r->ue, r->n_channels * r->n_samples * sizeof *r->ue);
   }
@@ -247,6 +248,7 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
     r->span = m.span;
     r->rate_hz = m.rate_hz;
     r->speed_mps = m.speed_mps;
+    r->temperature_c = m.temperature_c;
     if (!get(h->resp, r->channel, r->n_channels * sizeof *r->channel) ||
         !get(h->resp, r->ue, r->n_channels * r->n_samples * sizeof *r->ue)) {
       sw_record_destroy(r);

@@ -26,6 +26,7 @@ void sw_dialect_default(sw_dialect_t *d) {
   snprintf(d->key_passage, sizeof d->key_passage, "passage");
   snprintf(d->key_span, sizeof d->key_span, "span");
   snprintf(d->key_rate, sizeof d->key_rate, "sample_rate_hz");
+  snprintf(d->key_temperature, sizeof d->key_temperature, "temperature_c");
   snprintf(d->key_bridge, sizeof d->key_bridge, "bridge");
 }
 
@@ -1143,6 +1144,15 @@ static sw_status_t passage_place_and_train(const parser_t *ps, const kvs_t *kv, 
     if (parse_number(kvs->value, kvs->value + strlen(kvs->value), '.', &v) != NUM_OK || !(v > 0) || v > 200)
       return perr(ps, kvs->line, 0, "%s: '%s', expected a speed in m/s above 0", d->key_speed, kvs->value);
     r->speed_mps = v;
+  }
+  const kv_t *kT = d->key_temperature[0] ? kv_find(kv, d->key_temperature) : NULL;
+  if (kT) {
+    double v;
+    if (parse_number(kT->value, kT->value + strlen(kT->value), '.', &v) != NUM_OK || !(v >= -80 && v <= 100))
+      return perr(ps, kT->line, 0,
+                  "%s: '%s', expected the girder's temperature in degrees Celsius (-80 to 100)",
+                  d->key_temperature, kT->value);
+    r->temperature_c = v;
   }
   return SW_OK;
 }

@@ -24,7 +24,7 @@ sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples,
   }
   r->n_channels = n_channels;
   r->n_samples = n_samples;
-  r->speed_mps = NAN;
+  r->speed_mps = r->temperature_c = NAN;
   *out = r;
   return SW_OK;
 }
@@ -48,6 +48,7 @@ sw_status_t sw_record_slice(sw_ctx_t *ctx, const sw_record_t *r, size_t begin, s
   s->rate_hz = r->rate_hz;
   snprintf(s->train, sizeof s->train, "%s", r->train);
   s->speed_mps = r->speed_mps;
+  s->temperature_c = r->temperature_c;
   memcpy(s->channel, r->channel, r->n_channels * sizeof *r->channel);
   memcpy(s->kind, r->kind, r->n_channels * sizeof *r->kind);
   memcpy(s->ue, r->ue + begin * r->n_channels, (end - begin) * r->n_channels * sizeof *s->ue);
@@ -116,6 +117,11 @@ sw_status_t sw_record_write_csv(sw_ctx_t *ctx, const sw_record_t *r, const char 
     char *e = sw_format_fixed(num, r->speed_mps, 2);
     *e = '\0';
     fprintf(f, "# speed_mps: %s\n", num);
+  }
+  if (isfinite(r->temperature_c)) {
+    char *e = sw_format_fixed(num, r->temperature_c, 2);
+    *e = '\0';
+    fprintf(f, "# temperature_c: %s\n", num);
   }
   fputs("time_s", f);
   for (size_t c = 0; c < r->n_channels; c++)

@@ -547,6 +547,7 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
     copy_key(d->key_span, sizeof d->key_span, c->keys.span);
     copy_key(d->key_rate, sizeof d->key_rate, c->keys.rate_hz);
     copy_key(d->key_bridge, sizeof d->key_bridge, c->keys.bridge);
+    copy_key(d->key_temperature, sizeof d->key_temperature, c->keys.temperature_c);
     copy_key(d->sidecar_ext, sizeof d->sidecar_ext, c->sidecar);
     if (c->columns_count) {
       d->columns = ds->maps + m;

@@ -249,7 +249,7 @@ typedef struct sw_cfg_column {
 #define SW_CFG_MAX_TIME_COLUMNS 4
 
 typedef struct sw_cfg_dialect_keys {
-  char *start_utc, *passage, *train, *speed_mps, *span, *rate_hz, *bridge;
+  char *start_utc, *passage, *train, *speed_mps, *span, *rate_hz, *bridge, *temperature_c;
 } sw_cfg_dialect_keys_t;
 
 typedef enum sw_cfg_unit {

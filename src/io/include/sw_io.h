@@ -33,6 +33,7 @@ typedef struct sw_record {
   double rate_hz;
   char train[SW_ID_MAX]; /* declared train, "" if not given */
   double speed_mps;      /* declared speed, NAN if not given */
+  double temperature_c;  /* the girder's measured temperature (°C, header temperature_c), NAN if not given */
   size_t n_channels;
   char (*channel)[SW_ID_MAX]; /* sensor ids */
   sw_channel_kind_t *kind;    /* n_channels; zeroed (all strain) by sw_record_create */
@@ -83,7 +84,7 @@ typedef struct sw_dialect {
   char bridge[SW_ID_MAX]; /* bridge when the file does not say ("": it must) */
   /* header keys that carry the passage's fields ("key: value" or "key=value") */
   char key_start[SW_ID_MAX], key_train[SW_ID_MAX], key_speed[SW_ID_MAX], key_passage[SW_ID_MAX];
-  char key_span[SW_ID_MAX], key_rate[SW_ID_MAX], key_bridge[SW_ID_MAX];
+  char key_span[SW_ID_MAX], key_rate[SW_ID_MAX], key_bridge[SW_ID_MAX], key_temperature[SW_ID_MAX];
   char sidecar_ext[16]; /* "" or the extension of a sidecar file with more "key: value" lines */
   size_t n_columns;
   const sw_column_map_t *columns; /* borrowed; NULL: column names are sensor ids */
