@@ -135,6 +135,9 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   }
   f->aux[1].quiet_median = NAN;
   f->aux[2].mean = -0.0;
+  /* the girder's temperature, from the header */
+  f->temperature_c = -3.0 + 0.5 * sw_rng_normal(&r);
+  snprintf(f->temperature_source, sizeof f->temperature_source, "header");
   return f;
 }
 
@@ -197,6 +200,8 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
     CHECK(same(g->mean, w->mean));
     CHECK(same(g->quiet_median, w->quiet_median));
   }
+  CHECK(same(got->temperature_c, want->temperature_c));
+  CHECK_STR(got->temperature_source, want->temperature_source);
 }
 
 /* The same comparison as a yes/no, for loops over many passages. */
@@ -342,7 +347,7 @@ static void test_create_reopen(void) {
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "3");
+  CHECK_STR(v, "4");
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
@@ -361,8 +366,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 3);
-  CHECK(count(a, "schema_migrations") == 3);
+  CHECK(sw_archive_schema_version(a) == 4);
+  CHECK(count(a, "schema_migrations") == 4);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -373,7 +378,8 @@ static void test_create_reopen(void) {
                "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
                "DROP TABLE axles; DROP TABLE aux_features; ALTER TABLE passages DROP COLUMN speed_u_mps; "
                "ALTER TABLE passages DROP COLUMN method; ALTER TABLE passages DROP COLUMN n_vehicles; "
-               "ALTER TABLE passages DROP COLUMN n_aux; "
+               "ALTER TABLE passages DROP COLUMN n_aux; ALTER TABLE passages DROP COLUMN temperature_c; "
+               "ALTER TABLE passages DROP COLUMN temperature_source; "
                "DELETE FROM schema_migrations "
                "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -382,8 +388,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 3);
-  CHECK(count(a, "schema_migrations") == 3);
+  CHECK(sw_archive_schema_version(a) == 4);
+  CHECK(count(a, "schema_migrations") == 4);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -601,8 +607,8 @@ static void test_migrate_v2(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 3);
-  CHECK(count(a, "schema_migrations") == 3);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   CHECK(count(a, "axles") == 32);
   CHECK(count(a, "aux_features") == 0);
   sw_passage_features_t **got = NULL;
@@ -627,7 +633,8 @@ static void test_migrate_v2(void) {
     }
     CHECK(layout_zero);
     CHECK(loads_nan);
-    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s)); /* version 2's columns kept */
+    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));   /* version 2's columns kept */
+    CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0'); /* version 4's: not measured */
   }
   sw_archive_free_passages(got, n);
   /* the positions of the rows are those of the BLOB */
@@ -648,6 +655,65 @@ static void test_migrate_v2(void) {
   sw_archive_free_passages(got, n);
   sw_features_destroy(f);
   sw_archive_close(a);
+}
+
+/* An archive of schema 3 (tests/data/archive/schema-v3.sql, the dump of one the
+ * previous version wrote) opened with this one: migrated to 4 in one step, its
+ * passage without a temperature, new passages with one stored beside it. */
+static void test_migrate_v3(void) {
+  const char *data = getenv("SW_TEST_DATA");
+  char sql_path[512], path[512], v[128], sha[65];
+  snprintf(sql_path, sizeof sql_path, "%s/archive/schema-v3.sql", data ? data : "tests/data");
+  char *sql = NULL;
+  size_t len = 0;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  CHECK(sw_file_read_all(&ctx, sql_path, 1 << 20, &sql, &len) == SW_OK);
+  if (!sql) {
+    fprintf(stderr, "%s\n", ctx.msg);
+    return;
+  }
+  path_in(path, sizeof path, "v3.db");
+  CHECK(raw_exec(path, sql) == SQLITE_OK);
+  free(sql);
+  raw_query(path, "PRAGMA user_version", v, sizeof v);
+  CHECK_STR(v, "3");
+  sw_archive_t *a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) {
+    fprintf(stderr, "%s\n", ctx.msg);
+    return;
+  }
+  CHECK(sw_archive_schema_version(a) == 4);
+  CHECK(count(a, "schema_migrations") == 4);
+  sw_passage_features_t **got = NULL;
+  size_t n = 0;
+  CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
+  CHECK(n == 1);
+  if (n == 1) {
+    CHECK_STR(got[0]->train, "CRH2");
+    CHECK(isnan(got[0]->temperature_c));
+    CHECK_STR(got[0]->temperature_source, "");
+    CHECK(isfinite(got[0]->speed_mps) && got[0]->n_axles == 32); /* version 3's columns kept */
+  }
+  sw_archive_free_passages(got, n);
+  sw_passage_features_t *f = make_passage("after-v3", 2, utc("2026-11-22T10:00:00Z"), 32, 8, 12);
+  sha_of("after v3", sha);
+  CHECK(sw_archive_put_passage(&ctx, a, f, "new.csv", sha) == SW_OK);
+  CHECK(sw_archive_find_passages(&ctx, a, "after-v3", &got, &n) == SW_OK);
+  CHECK(n == 1);
+  if (n == 1) check_same_passage(got[0], f);
+  sw_archive_free_passages(got, n);
+  /* a temperature without its source is the program's error, not stored */
+  snprintf(f->passage, sizeof f->passage, "no-source");
+  f->temperature_source[0] = '\0';
+  sha_of("no source", sha);
+  CHECK(sw_archive_put_passage(&ctx, a, f, "bad.csv", sha) == SW_ESOFTWARE);
+  CHECK_CONTAINS(ctx.msg, "temperature source");
+  sw_features_destroy(f);
+  sw_archive_close(a);
+  raw_query(path, "SELECT description FROM schema_migrations WHERE version = 4", v, sizeof v);
+  CHECK_CONTAINS(v, "temperature_c");
 }
 
 static void test_find_hash(void) {
@@ -960,17 +1026,17 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 4;"
+  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 5;"
                        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                        "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 4");
+  CHECK_CONTAINS(ctx.msg, "schema version 5");
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "4");
+  CHECK_STR(v, "5");
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");
@@ -1371,6 +1437,7 @@ int main(void) {
   test_round_trip();
   test_layout_aux();
   test_migrate_v2();
+  test_migrate_v3();
   test_find_hash();
   test_duplicate_passage();
   test_queries();

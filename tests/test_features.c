@@ -367,6 +367,19 @@ static void test_aux_channels(void) {
       CHECK_ABS(f->aux[1].mean, 21.5, 1e-12);
       CHECK_ABS(f->aux[1].quiet_median, 21.5, 1e-12);
     }
+    /* the girder's temperature: the one temperature channel's level; none without it */
+    CHECK_ABS(f->temperature_c, 21.5, 1e-12);
+    CHECK_STR(f->temperature_source, "channels");
+    CHECK(isnan(f0->temperature_c) && f0->temperature_source[0] == '\0');
+  }
+  sw_features_destroy(f);
+  /* a header temperature wins over the channels */
+  r->temperature_c = 19.25;
+  f = NULL;
+  CHECK(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) == SW_OK);
+  if (f) {
+    CHECK(f->temperature_c == 19.25);
+    CHECK_STR(f->temperature_source, "header");
   }
   sw_features_destroy(f);
   sw_features_destroy(f0);

@@ -1862,6 +1862,29 @@ static void aux_features(const sw_extractor_t *x, const sw_record_t *r, size_t f
   }
 }
 
+/* Stage 16: the girder's temperature of the passage: the record header's
+ * temperature_c when it has one, else the median over its temperature channels of
+ * each one's level (the quiet part's median, or the passage mean without a quiet
+ * part); NAN and no source without either. */
+static void passage_temperature(sw_extractor_t *x, const sw_record_t *r, sw_passage_features_t *f) {
+  f->temperature_c = NAN;
+  f->temperature_source[0] = '\0';
+  if (isfinite(r->temperature_c)) {
+    f->temperature_c = r->temperature_c;
+    snprintf(f->temperature_source, sizeof f->temperature_source, "header");
+    return;
+  }
+  size_t m = 0;
+  for (size_t a = 0; a < f->n_aux; a++) {
+    const sw_aux_features_t *ax = &f->aux[a];
+    double level = isfinite(ax->quiet_median) ? ax->quiet_median : ax->mean;
+    if (ax->kind == SW_KIND_TEMPERATURE && isfinite(level)) x->tmp[m++] = level;
+  }
+  if (!m) return;
+  f->temperature_c = sw_median_sort(x->tmp, m);
+  snprintf(f->temperature_source, sizeof f->temperature_source, "channels");
+}
+
 /* ---- a train in no library: measured from the strain ---- */
 
 /* The lag speed. Sensors within LAG_SITE_TOL_M along the span are one section, and
@@ -3002,6 +3025,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   free_vibration(x, sp, chs, nh, n, f);
   size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
   aux_features(x, r, f0, f1, k_quiet, f);
+  passage_temperature(x, r, f);
   free(chs);
   *out = f;
   return SW_OK;

@@ -219,6 +219,17 @@ static const char *const schema_v3[] = {
     NULL};
 /* clang-format on */
 
+/* version 4 (issue 17, seasons): the girder's temperature of each passage and where it
+ * came from ('header': the record's temperature_c; 'channels': the median of its
+ * temperature channels' quiet parts; '': not measured) */
+/* clang-format off */
+static const char *const schema_v4[] = {
+    "ALTER TABLE passages ADD COLUMN " F64("temperature_c") ";\n",
+    "ALTER TABLE passages ADD COLUMN temperature_source TEXT NOT NULL DEFAULT '' "
+    "CHECK (temperature_source IN ('', 'header', 'channels'));\n",
+    NULL};
+/* clang-format on */
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -243,6 +254,7 @@ static const migration_t migrations[] = {
     {"passages.speed_u_mps, method, n_vehicles, n_aux; axles: each axle's position, bogie, vehicle and "
      "measured load; aux_features: displacement, temperature and acceleration channels per passage",
      schema_v3, migrate_axles_v3},
+    {"passages.temperature_c, temperature_source: the girder's measured temperature", schema_v4, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -293,7 +305,7 @@ enum {
   "id, passage, bridge, span, start_utc, start_s, period, declared_train, declared_speed_mps, train, "       \
   "train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, load_index, t_enter_s, t_leave_s, "  \
   "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m, speed_u_mps, method, "           \
-  "n_vehicles, n_aux FROM passages "
+  "n_vehicles, n_aux, temperature_c, temperature_source FROM passages "
 #define PASSAGE_ORDER " ORDER BY start_s, passage, bridge, span"
 
 static const char *const stmt_sql[ST_COUNT] = {
@@ -314,9 +326,9 @@ static const char *const stmt_sql[ST_COUNT] = {
         "INSERT INTO passages(bridge, span, passage, start_utc, start_s, period, declared_train, "
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
-        "source_path, sha256, ingested_s, d_max_m, speed_u_mps, method, n_vehicles, n_aux) VALUES (?1, ?2, "
-        "?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, "
-        "?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32)",
+        "source_path, sha256, ingested_s, d_max_m, speed_u_mps, method, n_vehicles, n_aux, temperature_c, "
+        "temperature_source) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, "
+        "?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
@@ -858,6 +870,14 @@ static sw_status_t check_passage(sw_ctx_t *ctx, const sw_passage_features_t *f, 
     if (f->axle_vehicle[k] >= f->n_vehicles)
       return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: axle %u on vehicle %u of %u", path, f->passage, k,
                      f->axle_vehicle[k], f->n_vehicles);
+  const char *ts = f->temperature_source;
+  if (!terminated(ts, sizeof f->temperature_source) ||
+      (ts[0] && strcmp(ts, "header") != 0 && strcmp(ts, "channels") != 0) ||
+      (!ts[0] && !isnan(f->temperature_c)))
+    return sw_fail(ctx, SW_ESOFTWARE,
+                   "%s: passage %s: temperature source '%.15s' (expected header, channels, "
+                   "or none with no temperature)",
+                   path, f->passage, ts);
   if ((f->n_aux && !f->aux) || f->n_aux > SW_RECORD_MAX_CHANNELS)
     return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: %zu auxiliary channels but no array (at most %d)",
                    path, f->passage, f->n_aux, SW_RECORD_MAX_CHANNELS);
@@ -996,6 +1016,8 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   bind_str(st, 30, f->method);
   sqlite3_bind_int64(st, 31, f->n_vehicles);
   sqlite3_bind_int64(st, 32, (sqlite3_int64)f->n_aux);
+  bind_f64(st, 33, f->temperature_c);
+  bind_str(st, 34, f->temperature_source);
   if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   sqlite3_int64 id = sqlite3_last_insert_rowid(a->db);
 
@@ -1240,6 +1262,8 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   f->d_max_m = column_f64(st, 25);
   f->speed_u_mps = column_f64(st, 26);
   ok = ok && column_str(st, 27, f->method, sizeof f->method);
+  f->temperature_c = column_f64(st, 30);
+  ok = ok && column_str(st, 31, f->temperature_source, sizeof f->temperature_source);
   f->n_vehicles = (unsigned)n_vehicles;
   f->n_aux = (size_t)n_aux;
   if (n_aux > 0 && !(f->aux = sw_calloc(ctx, (size_t)n_aux, sizeof *f->aux))) {

@@ -31,6 +31,7 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
   f->train_match = NAN;
   f->speed_mps = NAN;
   f->speed_u_mps = NAN;
+  f->temperature_c = NAN;
   f->load_index = NAN;
   f->t_enter_s = NAN;
   f->t_leave_s = NAN;

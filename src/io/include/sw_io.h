@@ -196,8 +196,11 @@ typedef struct sw_passage_features {
   double ref_pos[SW_MAX_REF_POSITIONS];
   size_t n_sensors;
   sw_sensor_features_t *sensor; /* n_sensors */
-  double *profile_ue; /* n_ref × n_sensors: strain with the first axle at each reference position */
-  size_t n_aux;       /* channels of other kinds than strain */
+  double *profile_ue;          /* n_ref × n_sensors: strain with the first axle at each reference position */
+  double temperature_c;        /* the girder's measured temperature (°C), NAN when not measured */
+  char temperature_source[16]; /* "header" (the record's temperature_c), "channels" (its temperature
+                                  channels), "" */
+  size_t n_aux;                /* channels of other kinds than strain */
   sw_aux_features_t *aux;
 } sw_passage_features_t;
 
@@ -311,7 +314,7 @@ void sw_hdf5_reader_destroy(sw_hdf5_reader_t *h);
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 3
+#define SW_ARCHIVE_SCHEMA_VERSION 4
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
