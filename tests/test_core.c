@@ -144,6 +144,44 @@ static void test_time(void) {
   CHECK_STR(b, "2026-W53"); /* 2027-01-01 is a Friday of the 53rd week of 2026 */
 }
 
+/* Baselines of several periods: ranges (both ends included) and lists, in time order. */
+static void test_baseline_ids(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_time_range_t r[4];
+  size_t n = 0;
+  long long jan, dec_end, t;
+  CHECK(sw_time_parse_utc(&ctx, "2026-01-01T00:00:00Z", &jan, NULL) == SW_OK);
+  CHECK(sw_time_parse_utc(&ctx, "2027-01-01T00:00:00Z", &dec_end, NULL) == SW_OK);
+  CHECK(sw_baseline_parse(&ctx, "2026-01..2026-12", r, 4, &n) == SW_OK && n == 1);
+  CHECK(r[0].start_s == jan && r[0].end_s == dec_end);
+  CHECK(sw_baseline_parse(&ctx, "2026-11", r, 4, &n) == SW_OK && n == 1 &&
+        r[0].end_s - r[0].start_s == 30 * 86400LL);
+  /* a list out of order comes back in order; a range may mix units */
+  CHECK(sw_baseline_parse(&ctx, "2026-07,2026-01..2026-03,2026-W40..2026-10-31", r, 4, &n) == SW_OK &&
+        n == 3);
+  CHECK(r[0].start_s == jan);
+  CHECK(sw_time_parse_utc(&ctx, "2026-04-01T00:00:00Z", &t, NULL) == SW_OK && r[0].end_s == t);
+  CHECK(sw_time_parse_utc(&ctx, "2026-07-01T00:00:00Z", &t, NULL) == SW_OK && r[1].start_s == t);
+  CHECK(sw_time_parse_utc(&ctx, "2026-09-28T00:00:00Z", &t, NULL) == SW_OK &&
+        r[2].start_s == t); /* W40's Monday */
+  CHECK(sw_time_parse_utc(&ctx, "2026-11-01T00:00:00Z", &t, NULL) == SW_OK && r[2].end_s == t);
+  CHECK(sw_baseline_is_period("2026-11") && !sw_baseline_is_period("2026-01..2026-02") &&
+        !sw_baseline_is_period("2026-01,2026-02"));
+  /* what is refused, and why */
+  CHECK(sw_baseline_parse(&ctx, "2026-12..2026-01", r, 4, &n) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "ends before it starts");
+  CHECK(sw_baseline_parse(&ctx, "2026-01..2026-06,2026-03", r, 4, &n) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "overlap");
+  CHECK(sw_baseline_parse(&ctx, "2026-01..", r, 4, &n) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "'2026-01..' is not a period or a range");
+  CHECK(sw_baseline_parse(&ctx, "2026-01..spring", r, 4, &n) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "baseline '2026-01..spring': period 'spring'");
+  CHECK(sw_baseline_parse(&ctx, "2026-01,2026-02,2026-03,2026-04,2026-05", r, 4, &n) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "more than 4");
+  CHECK(sw_baseline_parse(&ctx, "", r, 4, &n) == SW_EUSAGE);
+}
+
 static void shard_env(const char *id, const char *count, const char *lo, const char *hi) {
   const char *names[4] = {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN",
                           "SLURM_ARRAY_TASK_MAX"};
@@ -475,5 +513,6 @@ int main(void) {
   test_format();
   test_rng();
   test_time();
+  test_baseline_ids();
   return check_summary();
 }

@@ -172,6 +172,33 @@ static void test_pipeline(void) {
   /* a period without passages */
   ao.period = "2026-10";
   CHECK(sw_pipeline_assess(&ctx, &ao, NULL) == SW_EDATA);
+
+  /* a baseline of several periods (issue 17): a range holding both months; the
+   * passages of both are the baseline's, and a period inside it is assessed against it */
+  co.baseline = BASELINE ".." LATER;
+  st = sw_pipeline_calibrate(&ctx, &co, &cr);
+  if (st != SW_OK) fprintf(stderr, "calibrate %s: %s\n", co.baseline, ctx.msg);
+  CHECK(st == SW_OK && cr.n_calibrated == 1);
+  ao.period = LATER;
+  ao.baseline = BASELINE ".." LATER;
+  res = NULL;
+  CHECK(sw_pipeline_assess(&ctx, &ao, &res) == SW_OK);
+  if (res) {
+    CHECK_STR(json_string_value(json_object_get(res, "baseline")), BASELINE ".." LATER);
+    json_t *s2 = NULL, *v;
+    size_t i;
+    json_array_foreach(json_object_get(res, "spans"), i,
+                       v) if (json_integer_value(json_object_get(v, "span")) == 2) s2 = v;
+    CHECK(s2 && json_integer_value(json_object_get(s2, "baseline_passages")) ==
+                    (json_int_t)(count_records(rec_b, "_span2_") + nc2));
+    json_decref(res);
+  }
+  /* a list naming a month without passages still takes the others' */
+  co.baseline = "2026-10," BASELINE;
+  CHECK(sw_pipeline_calibrate(&ctx, &co, &cr) == SW_OK);
+  co.baseline = "2026-09..2026-13";
+  CHECK(sw_pipeline_calibrate(&ctx, &co, NULL) == SW_EUSAGE);
+  CHECK_CONTAINS(ctx.msg, "2026-13");
   sw_config_destroy(cfg);
 }
 

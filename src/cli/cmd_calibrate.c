@@ -49,7 +49,10 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
       printf("usage: strainwatch calibrate [-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]\n"
              "       (-c, -a are also --config, --archive)\n"
              "Marks the monitoring period ID as the healthy baseline of every span with passages in\n"
-             "it (or of span N) and calibrates the span to it: the effective stiffness factor from\n"
+             "it (or of span N) and calibrates the span to it. ID may be a range of periods\n"
+             "(2026-01..2026-12, both ends included) or a list (2026-01..2026-03,2026-07): a\n"
+             "baseline over the seasons lets the assessment tell temperature from damage. The\n"
+             "calibration: the effective stiffness factor from\n"
              "the quasi-static strain of the identified trains (nominal loads), the mass per metre\n"
              "from the baseline's median f1, then degradation zones of degree alpha (assessment.\n"
              "calibration: 5..50 %% by 5, 1.0 m) at every sensor of the updated model, giving the\n"
@@ -62,7 +65,7 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
   }
   if (optind < argc) return cli_extra_argument(g, "calibrate", argv[optind]);
   if (!archive) return cli_usage_error(g, "calibrate", "-a ARCHIVE is required");
-  if (!baseline) return cli_usage_error(g, "calibrate", "--baseline ID is required (a monitoring period)");
+  if (!baseline) return cli_usage_error(g, "calibrate", "--baseline ID is required (a monitoring period, or a range 2026-01..2026-12)");
   int rc = cli_check_request(g, "calibrate", NULL, baseline, archive);
   if (rc) return rc;
 

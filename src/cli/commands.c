@@ -170,8 +170,10 @@ int cli_check_request(cli_globals_t *g, const char *command, const char *period,
                       const char *archive) {
   long long t0, t1;
   sw_period_unit_t u;
+  sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
+  size_t ntr;
   if ((period && sw_period_parse(&g->ctx, period, &t0, &t1, &u) != SW_OK) ||
-      (baseline && sw_period_parse(&g->ctx, baseline, &t0, &t1, &u) != SW_OK))
+      (baseline && sw_baseline_parse(&g->ctx, baseline, tr, SW_BASELINE_MAX_RANGES, &ntr) != SW_OK))
     return cli_usage_error(g, command, "%s", g->ctx.msg);
   FILE *probe = fopen(archive, "rb");
   if (!probe)

@@ -696,11 +696,19 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
     sw_ctx_init(&pctx);
     long long t0, t1;
     sw_period_unit_t unit;
-    if (sw_period_parse(&pctx, a->baseline, &t0, &t1, &unit) != SW_OK)
-      return bad(v, "assessment.baseline",
-                 "'%s' is not a period id, expected e.g. 2026-10, 2026-W41 or 2026-10-05", a->baseline);
+    sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
+    size_t ntr;
     static const sw_period_unit_t want[3] = {SW_PERIOD_UNIT_MONTH, SW_PERIOD_UNIT_WEEK, SW_PERIOD_UNIT_DAY};
-    if (unit != want[a->period])
+    bool one = sw_baseline_is_period(a->baseline);
+    /* ranges and lists of periods may hold periods of any unit */
+    if (!one && sw_baseline_parse(&pctx, a->baseline, tr, SW_BASELINE_MAX_RANGES, &ntr) != SW_OK)
+      return bad(v, "assessment.baseline", "%s", pctx.msg);
+    if (one && sw_period_parse(&pctx, a->baseline, &t0, &t1, &unit) != SW_OK)
+      return bad(v, "assessment.baseline",
+                 "'%s' is not a period id, expected e.g. 2026-10, 2026-W41 or 2026-10-05, or a range "
+                 "2026-01..2026-12",
+                 a->baseline);
+    if (one && unit != want[a->period])
       return bad(v, "assessment.baseline", "'%s' is not a period of assessment.period, expected one like %s",
                  a->baseline,
                  a->period == SW_PERIOD_WEEK  ? "2026-W41"

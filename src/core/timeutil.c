@@ -142,6 +142,64 @@ sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start, lon
                  "period '%s': expected a month (2026-11), an ISO week (2026-W45) or a day (2026-11-03)", id);
 }
 
+bool sw_baseline_is_period(const char *id) { return !strchr(id, ',') && !strstr(id, ".."); }
+
+/* One element of a baseline list, [p, e): a period or a range "A..B". */
+static sw_status_t baseline_part(sw_ctx_t *ctx, const char *id, const char *p, const char *e,
+                                 sw_time_range_t *r) {
+  char a[32], b[32];
+  const char *dots = NULL;
+  for (const char *q = p; q + 1 < e; q++)
+    if (q[0] == '.' && q[1] == '.') {
+      dots = q;
+      break;
+    }
+  const char *ae = dots ? dots : e, *bs = dots ? dots + 2 : p;
+  if (ae - p <= 0 || ae - p >= (long)sizeof a || e - bs <= 0 || e - bs >= (long)sizeof b)
+    return sw_fail(ctx, SW_EUSAGE,
+                   "baseline '%s': '%.*s' is not a period or a range of periods (2026-01..2026-12)", id,
+                   (int)(e - p), p);
+  snprintf(a, sizeof a, "%.*s", (int)(ae - p), p);
+  snprintf(b, sizeof b, "%.*s", (int)(e - bs), bs);
+  long long s0, e0, s1, e1;
+  sw_period_unit_t u;
+  if (sw_period_parse(ctx, a, &s0, &e0, &u) != SW_OK || sw_period_parse(ctx, b, &s1, &e1, &u) != SW_OK)
+    return sw_fail_prefix(ctx, "baseline '%s'", id);
+  if (e1 <= s0)
+    return sw_fail(ctx, SW_EUSAGE, "baseline '%s': the range %s..%s ends before it starts", id, a, b);
+  r->start_s = s0;
+  r->end_s = e1;
+  return SW_OK;
+}
+
+sw_status_t sw_baseline_parse(sw_ctx_t *ctx, const char *id, sw_time_range_t *r, size_t max, size_t *n) {
+  *n = 0;
+  if (!id || !id[0])
+    return sw_fail(ctx, SW_EUSAGE, "baseline: empty, expected a period or a range of periods");
+  if (strlen(id) >= 64) return sw_fail(ctx, SW_EUSAGE, "baseline '%.20s...': longer than 63 characters", id);
+  for (const char *p = id;;) {
+    const char *e = strchr(p, ',');
+    if (!e) e = p + strlen(p);
+    if (*n == max) return sw_fail(ctx, SW_EUSAGE, "baseline '%s': more than %zu periods or ranges", id, max);
+    sw_status_t st = baseline_part(ctx, id, p, e, &r[*n]);
+    if (st != SW_OK) return st;
+    /* in order, and not overlapping: a passage counts once */
+    size_t k = (*n)++;
+    while (k > 0 && r[k - 1].start_s > r[k].start_s) {
+      sw_time_range_t t = r[k - 1];
+      r[k - 1] = r[k];
+      r[k] = t;
+      k--;
+    }
+    if (!*e) break;
+    p = e + 1;
+  }
+  for (size_t k = 1; k < *n; k++)
+    if (r[k].start_s < r[k - 1].end_s)
+      return sw_fail(ctx, SW_EUSAGE, "baseline '%s': its periods overlap, expected each period once", id);
+  return SW_OK;
+}
+
 void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n) {
   long long days = floor_div(t, 86400), y;
   unsigned m, d;

@@ -292,6 +292,7 @@ enum {
   ST_GET_SPAN,
   ST_GET_PERIOD,
   ST_GET_SPAN_PERIOD,
+  ST_GET_SPAN_TIME,
   ST_GET_SENSORS,
   ST_GET_PROFILES,
   ST_GET_AXLES,
@@ -348,6 +349,8 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_GET_SPAN] = "SELECT " PASSAGE_COLUMNS "WHERE span = ?1" PASSAGE_ORDER,
     [ST_GET_PERIOD] = "SELECT " PASSAGE_COLUMNS "WHERE period = ?2" PASSAGE_ORDER,
     [ST_GET_SPAN_PERIOD] = "SELECT " PASSAGE_COLUMNS "WHERE span = ?1 AND period = ?2" PASSAGE_ORDER,
+    [ST_GET_SPAN_TIME] =
+        "SELECT " PASSAGE_COLUMNS "WHERE span = ?1 AND start_s >= ?3 AND start_s < ?4" PASSAGE_ORDER,
     [ST_GET_SENSORS] = "SELECT idx, sensor, faulty, fault, peak_ue, mode_amp, mode_phase_rad, area_ue_s "
                        "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
@@ -1334,9 +1337,11 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
 
 /* The passages of statement which (ST_GET_*), its parameters ?1 span (0: not
  * bound), ?2 period and, for ST_GET_BY_PASSAGE, ?1 the passage id. */
+/* The passages of query which (its parameters: span, period, passage, and for
+ * ST_GET_SPAN_TIME the time ranges tr[0..ntr), one query each, appended in order). */
 static sw_status_t collect_passages(sw_ctx_t *ctx, sw_archive_t *a, int which, unsigned span,
-                                    const char *period, const char *passage, sw_passage_features_t ***out,
-                                    size_t *n) {
+                                    const char *period, const char *passage, const sw_time_range_t *tr,
+                                    size_t ntr, sw_passage_features_t ***out, size_t *n) {
   *out = NULL;
   *n = 0;
   /* one read transaction: a consistent snapshot while an ingest writes */
@@ -1344,13 +1349,18 @@ static sw_status_t collect_passages(sw_ctx_t *ctx, sw_archive_t *a, int which, u
   sw_status_t s = own ? run(ctx, a, ST_BEGIN_READ, "reading passages") : SW_OK;
   if (s) return s;
   sqlite3_stmt *st;
-  s = stmt_get(ctx, a, which, &st);
   sw_passage_features_t **v = NULL;
   size_t nv = 0, cap = 0;
-  if (!s) {
+  for (size_t q = 0; !s && q < (tr ? ntr : 1); q++) {
+    s = stmt_get(ctx, a, which, &st);
+    if (s) break;
     if (span) sqlite3_bind_int64(st, 1, span);
     if (period) bind_str(st, 2, period);
     if (passage) bind_str(st, 1, passage);
+    if (tr) {
+      sqlite3_bind_int64(st, 3, tr[q].start_s);
+      sqlite3_bind_int64(st, 4, tr[q].end_s);
+    }
     int rc;
     while (!s && (rc = sqlite3_step(st)) == SQLITE_ROW) {
       if (nv == cap) {
@@ -1382,7 +1392,20 @@ static sw_status_t collect_passages(sw_ctx_t *ctx, sw_archive_t *a, int which, u
 sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
                                     sw_passage_features_t ***out, size_t *n) {
   int which = span ? (period ? ST_GET_SPAN_PERIOD : ST_GET_SPAN) : (period ? ST_GET_PERIOD : ST_GET_ALL);
-  return collect_passages(ctx, a, which, span, period, NULL, out, n);
+  return collect_passages(ctx, a, which, span, period, NULL, NULL, 0, out, n);
+}
+
+sw_status_t sw_archive_get_baseline_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span,
+                                             const char *baseline, sw_passage_features_t ***out, size_t *n) {
+  *out = NULL;
+  *n = 0;
+  if (baseline && sw_baseline_is_period(baseline))
+    return sw_archive_get_passages(ctx, a, span, baseline, out, n);
+  sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
+  size_t ntr = 0;
+  sw_status_t s = sw_baseline_parse(ctx, baseline, tr, SW_BASELINE_MAX_RANGES, &ntr);
+  if (s) return s;
+  return collect_passages(ctx, a, ST_GET_SPAN_TIME, span, NULL, NULL, tr, ntr, out, n);
 }
 
 sw_status_t sw_archive_find_passages(sw_ctx_t *ctx, sw_archive_t *a, const char *passage,
@@ -1390,7 +1413,7 @@ sw_status_t sw_archive_find_passages(sw_ctx_t *ctx, sw_archive_t *a, const char 
   *out = NULL;
   *n = 0;
   if (!passage) return sw_fail(ctx, SW_ESOFTWARE, "%s: no passage id to look up", a->path);
-  return collect_passages(ctx, a, ST_GET_BY_PASSAGE, 0, NULL, passage, out, n);
+  return collect_passages(ctx, a, ST_GET_BY_PASSAGE, 0, NULL, passage, NULL, 0, out, n);
 }
 
 void sw_archive_free_passages(sw_passage_features_t **p, size_t n) {
@@ -1488,6 +1511,7 @@ typedef struct baseline_row {
   unsigned span;
   long long passages, now;
   double f1, damping;
+  sw_time_range_t range; /* of a baseline of several periods: the one being recorded */
 } baseline_row_t;
 
 static void bind_baseline(sqlite3_stmt *st, const void *u) {
@@ -1509,14 +1533,26 @@ static void bind_baseline_period(sqlite3_stmt *st, const void *u) {
   sqlite3_bind_int64(st, 3, r->span);
 }
 
+static void bind_baseline_range(sqlite3_stmt *st, const void *u) {
+  const baseline_row_t *r = u;
+  bind_baseline_period(st, u);
+  sqlite3_bind_int64(st, 4, r->range.start_s);
+  sqlite3_bind_int64(st, 5, r->range.end_s);
+}
+
 sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *period, const char *bridge,
                                     unsigned span, long long passages, double f1_hz, double damping_ratio,
                                     const char *note) {
   char what[160];
   snprintf(what, sizeof what, "marking period %s as the baseline of span %u", period, span);
-  baseline_row_t r = {period, bridge, note, span, passages, archive_now_s(), f1_hz, damping_ratio};
+  baseline_row_t r = {period, bridge, note, span, passages, archive_now_s(), f1_hz, damping_ratio, {0, 0}};
+  sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
+  size_t ntr = 0;
+  bool one = sw_baseline_is_period(period);
+  sw_status_t s = one ? SW_OK : sw_baseline_parse(ctx, period, tr, SW_BASELINE_MAX_RANGES, &ntr);
+  if (s) return s;
   bool own;
-  sw_status_t s = tx_begin(ctx, a, &own, what);
+  s = tx_begin(ctx, a, &own, what);
   if (s) return s;
   s = exec_bound(ctx, a,
                  "INSERT INTO baselines(id, bridge, span, created_s, passages, f1_hz, damping_ratio, note) "
@@ -1524,11 +1560,20 @@ sw_status_t sw_archive_put_baseline(sw_ctx_t *ctx, sw_archive_t *a, const char *
                  "created_s = excluded.created_s, passages = excluded.passages, f1_hz = excluded.f1_hz, "
                  "damping_ratio = excluded.damping_ratio, note = excluded.note",
                  bind_baseline, &r, what);
-  if (!s)
+  if (!s && one)
     s = exec_bound(
         ctx, a,
         "INSERT OR IGNORE INTO baseline_periods(baseline, bridge, span, period) VALUES (?1, ?2, ?3, ?1)",
         bind_baseline_period, &r, what);
+  /* a baseline of several periods: each period of the span's passages in its ranges */
+  for (size_t k = 0; !s && k < ntr; k++) {
+    r.range = tr[k];
+    s = exec_bound(
+        ctx, a,
+        "INSERT OR IGNORE INTO baseline_periods(baseline, bridge, span, period) SELECT DISTINCT ?1, ?2, "
+        "?3, period FROM passages WHERE span = ?3 AND start_s >= ?4 AND start_s < ?5",
+        bind_baseline_range, &r, what);
+  }
   if (s) {
     tx_abort(a, own);
     return s;

@@ -46,7 +46,7 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
     sw_log(ctx, SW_LOG_WARN, "span %u: not calibrated against %s: degradation degrees not estimated",
            sp->number, baseline);
   }
-  if (st == SW_OK) st = sw_archive_get_passages(ctx, a, sp->number, used_baseline, &base, &nb);
+  if (st == SW_OK) st = sw_archive_get_baseline_passages(ctx, a, sp->number, used_baseline, &base, &nb);
   if (st == SW_OK && !nb)
     sw_log(ctx, SW_LOG_WARN, "span %u: no passages in the baseline %s; nothing compared", sp->number,
            used_baseline);
@@ -121,7 +121,7 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
     json_object_set_new(root, "period", json_string(period));
     json_t *spans = json_array();
     size_t n_any = 0;
-    char first_base[16] = "";
+    char first_base[SW_ID_MAX] = "";
     /* the spans' assessments go into the archive together or not at all */
     st = sw_archive_begin(ctx, a);
     for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {

@@ -37,7 +37,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
   sw_passage_features_t **base = NULL;
   size_t nb = 0;
   *had_passages = false;
-  sw_status_t st = sw_archive_get_passages(ctx, a, sp0->number, baseline, &base, &nb);
+  sw_status_t st = sw_archive_get_baseline_passages(ctx, a, sp0->number, baseline, &base, &nb);
   if (st || nb == 0) return st;
   *had_passages = true;
   const sw_passage_features_t *const *bp = (const sw_passage_features_t *const *)base;

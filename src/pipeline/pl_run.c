@@ -105,19 +105,20 @@ static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_
   if (!base || access(archive, F_OK) != 0) return true;
   sw_archive_t *a = NULL;
   bool have = false, later = false, in_base = false;
-  char cb[16], *params = NULL;
+  char cb[SW_ID_MAX], *params = NULL;
   sw_period_info_t *pi = NULL;
-  size_t np = 0;
-  long long b0, b1;
-  sw_period_unit_t pu;
+  size_t np = 0, ntr = 0;
+  sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
   sw_status_t st = sw_archive_open(ctx, archive, &a);
   if (st == SW_OK) st = sw_archive_get_calibration(ctx, a, bridge, span, base, &have, cb, sizeof cb, &params);
   if (st == SW_OK) st = sw_archive_list_periods(ctx, a, &pi, &np);
-  if (st == SW_OK) st = sw_period_parse(ctx, base, &b0, &b1, &pu);
+  if (st == SW_OK) st = sw_baseline_parse(ctx, base, tr, SW_BASELINE_MAX_RANGES, &ntr);
+  /* due once the span has passages in the baseline and a period after all of it */
   for (size_t i = 0; st == SW_OK && i < np; i++) {
     if (pi[i].span != span) continue;
-    if (strcmp(pi[i].id, base) == 0) in_base = true;
-    if (pi[i].first_start_s >= b1) later = true;
+    for (size_t k = 0; k < ntr; k++)
+      if (pi[i].first_start_s >= tr[k].start_s && pi[i].first_start_s < tr[k].end_s) in_base = true;
+    if (ntr && pi[i].first_start_s >= tr[ntr - 1].end_s) later = true;
   }
   free(pi);
   free(params);

@@ -336,7 +336,7 @@ typedef struct sw_degree_curve {
 
 typedef struct sw_span_calibration {
   unsigned span;
-  char baseline[16];
+  char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
   sw_model_update_t update;
   double zone_length_m;
   unsigned degree;
@@ -494,7 +494,7 @@ typedef struct sw_stored_finding {
 typedef struct sw_stored_assessment {
   int schema; /* the version read, 1 ... SW_ASSESSMENT_SCHEMA */
   unsigned span;
-  char baseline[16];
+  char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
   bool has_condition;
   sw_condition_t condition;
   bool has_reasons;

@@ -136,6 +136,19 @@ typedef enum sw_period_unit {
  * (day) — into [start, end) in seconds since the epoch. SW_EUSAGE if malformed. */
 sw_status_t sw_period_parse(sw_ctx_t *ctx, const char *id, long long *start_s, long long *end_s,
                             sw_period_unit_t *unit);
+/* A baseline: one period ("2026-11"), a range of periods ("2026-01..2026-12", both
+ * ends included, any units) or a list of either separated by commas
+ * ("2026-01..2026-03,2026-07"), at most SW_ID_MAX - 1 bytes. Its time ranges
+ * [start, end) into r (room for max), in order; SW_EUSAGE naming the part that is
+ * not a period, a range that ends before it starts, ranges that overlap or more
+ * than max of them. */
+typedef struct sw_time_range {
+  long long start_s, end_s;
+} sw_time_range_t;
+#define SW_BASELINE_MAX_RANGES 32
+sw_status_t sw_baseline_parse(sw_ctx_t *ctx, const char *id, sw_time_range_t *r, size_t max, size_t *n);
+/* Whether a baseline id is a single period (no range, no list). */
+bool sw_baseline_is_period(const char *id);
 /* The id of the period of the given unit holding time t ("2026-11", "2026-W45",
  * "2026-11-03"). buf needs 16 bytes. */
 void sw_period_id(long long t, sw_period_unit_t unit, char *buf, size_t n);

@@ -359,6 +359,10 @@ sw_status_t sw_archive_count_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned
  * with sw_archive_free_passages. Read in one transaction: a consistent snapshot. */
 sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *period,
                                     sw_passage_features_t ***out, size_t *n);
+/* The passages of a span's baseline: one period, or the ranges and lists of periods
+ * of sw_baseline_parse (SW_EUSAGE for an id that is neither), in time order. */
+sw_status_t sw_archive_get_baseline_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span,
+                                             const char *baseline, sw_passage_features_t ***out, size_t *n);
 void sw_archive_free_passages(sw_passage_features_t **p, size_t n);
 /* The passages whose id is passage, of every bridge and span (a passage recorded on
  * several spans has a row for each), in the order of sw_archive_get_passages; *n 0

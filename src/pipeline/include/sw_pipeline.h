@@ -197,7 +197,7 @@ typedef struct sw_span_result {
   bool keep;
   json_t *json; /* NULL: the span has no passages in the period */
   sw_span_assessment_t *assessment;
-  char baseline[16];
+  char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
   long long rejected;
   sw_span_calibration_t cal;
   bool have_cal;

@@ -81,7 +81,7 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
 typedef struct sw_index_row {
   char bridge[SW_ID_MAX];
   unsigned span;
-  char period[16], baseline[16];
+  char period[16], baseline[SW_ID_MAX];
   char *json;
 } sw_index_row_t;
 
