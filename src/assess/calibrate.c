@@ -190,6 +190,7 @@ void sw_span_calibration_free(sw_span_calibration_t *cal) {
   free(cal->curve);
   cal->curve = NULL;
   cal->n_curves = 0;
+  sw_temperature_model_free(&cal->temperature);
 }
 
 const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *cal, const char *sensor) {
@@ -290,6 +291,8 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
     json_array_append_new(jc, o);
   }
   json_object_set_new(root, "curves", jc);
+  json_object_set_new(root, "temperature",
+                      cal->temperature.n ? sw_temperature_to_json(&cal->temperature) : json_null());
   char *s = json_dumps(root, JSON_COMPACT | JSON_REAL_PRECISION(17));
   json_decref(root);
   return s;
@@ -351,6 +354,9 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
     fit_from_json(json_object_get(o, "strain_change_fit"), &c->change_fit);
   }
   cal->n_curves = n;
+  /* calibrations before issue 17 have no temperature model */
+  sw_status_t st = sw_temperature_from_json(ctx, json_object_get(root, "temperature"), &cal->temperature);
   json_decref(root);
-  return SW_OK;
+  if (st != SW_OK) sw_span_calibration_free(cal);
+  return st;
 }

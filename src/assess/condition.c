@@ -66,7 +66,12 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
   }
   if (r->watch_on_f1_drop && freq && freq->significant && freq->change < 0) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;
-    reason(why, why_len, "first frequency dropped %.2f %% (z %.1f)", -100 * freq->change, freq->z);
+    if (freq->normalised)
+      reason(why, why_len, "first frequency at %.0f degC dropped %.2f %% (z %.1f%s)", freq->reference_c,
+             -100 * freq->change, freq->z,
+             freq->extrapolated ? ", the temperature correction extrapolated beyond the baseline's" : "");
+    else
+      reason(why, why_len, "first frequency dropped %.2f %% (z %.1f)", -100 * freq->change, freq->z);
   }
   if (n_unquantified && c < SW_CONDITION_WATCH) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;

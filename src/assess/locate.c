@@ -13,6 +13,7 @@ void sw_locate_options_default(sw_locate_options_t *o) {
   o->z_threshold = 6.0;
   o->min_change = 0.02;
   o->min_level = 0.2;
+  o->temperature = NULL;
 }
 
 /* The compared quantity of passage p at sensor j: its strain area when the location
@@ -50,14 +51,30 @@ static void deviation(const sw_passage_features_t *p, bool area, size_t k, const
     if (isfinite(D[j])) D[j] = D[j] / g - 1;
 }
 
-sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
-                             const sw_passage_features_t *const *cur, size_t nc, const sw_locate_options_t *o,
-                             sw_location_t *out) {
-  memset(out, 0, sizeof *out);
-  if (nb < 3 || nc < 1)
-    return sw_fail(ctx, SW_EDATA,
-                   "damage location: %zu baseline and %zu current passages, expected at least 3 and 1", nb,
-                   nc);
+/* The baseline's mean B of the compared quantity at reference k over its healthy
+ * passages, and which sensors are judged (use: carrying at least min_level of the
+ * largest mean). */
+static void baseline_means(const sw_passage_features_t *const *base, size_t nb, bool area, size_t k,
+                           const sw_locate_options_t *o, double *B, char *use) {
+  size_t n = base[0]->n_sensors;
+  double peak = 0;
+  for (size_t j = 0; j < n; j++) {
+    double s = 0;
+    size_t c = 0;
+    for (size_t i = 0; i < nb; i++) {
+      double v = value(base[i], area, k, j);
+      if (isfinite(v) && !base[i]->sensor[j].faulty) s += v, c++;
+    }
+    B[j] = c ? s / (double)c : NAN;
+    if (isfinite(B[j])) peak = fmax(peak, fabs(B[j]));
+  }
+  for (size_t j = 0; j < n; j++)
+    use[j] = isfinite(B[j]) && fabs(B[j]) >= o->min_level * peak;
+}
+
+/* The passages' sensor sets are all base[0]'s, in its order, on its span. */
+static sw_status_t same_sensors(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
+                                const sw_passage_features_t *const *cur, size_t nc) {
   size_t n = base[0]->n_sensors, nr = base[0]->n_ref;
   if (n > SW_LOCATE_MAX_SENSORS)
     return sw_fail(ctx, SW_EDATA, "damage location: %zu sensors, at most %d", n, SW_LOCATE_MAX_SENSORS);
@@ -70,6 +87,45 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
         return sw_fail(ctx, SW_EDATA, "damage location: passage %s has its sensors in another order",
                        p->passage);
   }
+  return SW_OK;
+}
+
+sw_status_t sw_locate_deviations(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
+                                 const sw_locate_options_t *o, double *D) {
+  if (n < 1) return sw_fail(ctx, SW_EDATA, "damage location: no passages");
+  sw_status_t st = same_sensors(ctx, p, n, NULL, 0);
+  if (st != SW_OK) return st;
+  if (!all_have_area(p, n)) return sw_fail(ctx, SW_EDATA, "damage location: passages without strain areas");
+  size_t ns = p[0]->n_sensors;
+  double B[SW_LOCATE_MAX_SENSORS], work[SW_LOCATE_MAX_SENSORS];
+  char use[SW_LOCATE_MAX_SENSORS];
+  baseline_means(p, n, true, 0, o, B, use);
+  for (size_t i = 0; i < n; i++)
+    deviation(p[i], true, 0, B, use, D + i * ns, work);
+  return SW_OK;
+}
+
+/* The temperature part of passage p's deviations removed (the model's share lines,
+ * map[j] the model's index of sensor j or -1). */
+static void normalise(const sw_temperature_model_t *tm, const int *map, const sw_passage_features_t *p,
+                      double *D) {
+  if (!tm || !isfinite(p->temperature_c)) return;
+  for (size_t j = 0; j < p->n_sensors; j++)
+    if (map[j] >= 0 && isfinite(D[j]) && tm->share[map[j]].n)
+      D[j] -= sw_temp_correction(tm, &tm->share[map[j]], p->temperature_c);
+}
+
+sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
+                             const sw_passage_features_t *const *cur, size_t nc, const sw_locate_options_t *o,
+                             sw_location_t *out) {
+  memset(out, 0, sizeof *out);
+  if (nb < 3 || nc < 1)
+    return sw_fail(ctx, SW_EDATA,
+                   "damage location: %zu baseline and %zu current passages, expected at least 3 and 1", nb,
+                   nc);
+  size_t n = base[0]->n_sensors, nr = base[0]->n_ref;
+  sw_status_t st = same_sensors(ctx, base, nb, cur, nc);
+  if (st != SW_OK) return st;
   out->n_sensors = n;
   double B[SW_LOCATE_MAX_SENSORS], D[SW_LOCATE_MAX_SENSORS], work[SW_LOCATE_MAX_SENSORS];
   double sum_b[SW_LOCATE_MAX_SENSORS], sum2_b[SW_LOCATE_MAX_SENSORS], sum_c[SW_LOCATE_MAX_SENSORS];
@@ -88,27 +144,23 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
   bool area = all_have_area(base, nb) && all_have_area(cur, nc);
   out->by_area = area;
   size_t nk = area ? 1 : nr;
+  /* the temperature's part of the shares removed, on areas (what the model fitted) */
+  const sw_temperature_model_t *tm = area && o->temperature && o->temperature->n ? o->temperature : NULL;
+  int map[SW_LOCATE_MAX_SENSORS];
+  for (size_t j = 0; j < n; j++)
+    map[j] = tm ? sw_temperature_sensor(tm, base[0]->sensor[j].id) : -1;
+  out->normalised = tm != NULL;
   for (size_t k = 0; k < nk; k++) {
-    double peak = 0;
-    for (size_t j = 0; j < n; j++) {
-      double s = 0;
-      size_t c = 0;
-      for (size_t i = 0; i < nb; i++) {
-        double v = value(base[i], area, k, j);
-        if (isfinite(v) && !base[i]->sensor[j].faulty) s += v, c++;
-      }
-      B[j] = c ? s / (double)c : NAN;
-      if (isfinite(B[j])) peak = fmax(peak, fabs(B[j]));
-    }
-    for (size_t j = 0; j < n; j++)
-      use[j] = isfinite(B[j]) && fabs(B[j]) >= o->min_level * peak;
+    baseline_means(base, nb, area, k, o, B, use);
     for (size_t i = 0; i < nb; i++) {
       deviation(base[i], area, k, B, use, D, work);
+      normalise(tm, map, base[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) sum_b[j] += D[j], sum2_b[j] += D[j] * D[j], cnt_b[j]++;
     }
     for (size_t i = 0; i < nc; i++) {
       deviation(cur[i], area, k, B, use, D, work);
+      normalise(tm, map, cur[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) {
           sum_c[j] += D[j], cnt_c[j]++;

@@ -219,6 +219,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   sw_ctx_t fctx;
   sw_ctx_init(&fctx);
   a->have_frequency = sw_frequency_summary(&fctx, base, nb, cu, ncu, F1_Z, &a->freq) == SW_OK;
+  const sw_temperature_model_t *tm = cal && cal->temperature.n ? &cal->temperature : NULL;
+  if (a->have_frequency) sw_frequency_normalise(tm, base, nb, cu, ncu, F1_Z, work, &a->freq);
   double f1 = a->have_frequency ? a->freq.f1_hz : NAN;
 
   /* deflection from strain: the median over the period's passages of their largest */
@@ -238,6 +240,7 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   if (nmb >= 3 && a->n_used >= 1) {
     sw_locate_options_t lo;
     sw_locate_options_default(&lo);
+    lo.temperature = tm;
     sw_ctx_t lctx;
     sw_ctx_init(&lctx);
     a->located = sw_locate_damage(&lctx, mb, nmb, mc, a->n_used, &lo, &a->location) == SW_OK;

@@ -60,6 +60,27 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "damping_ratio", num_or_null(hf ? fq->damping : NAN));
   json_object_set_new(js, "free_vibration_weak", json_integer((json_int_t)(hf ? fq->n_weak : a->n_passages)));
   json_object_set_new(js, "f1_from_weak", json_boolean(hf && fq->from_weak));
+  bool tn = hf && fq->normalised;
+  json_object_set_new(js, "f1_normalised_hz", num_or_null(tn ? fq->f1_normalised_hz : NAN));
+  json_object_set_new(js, "f1_baseline_normalised_hz", num_or_null(tn ? fq->base_f1_normalised_hz : NAN));
+  json_object_set_new(js, "f1_change_measured_pct",
+                      num_or_null(hf ? 100 * (tn ? fq->raw_change : fq->change) : NAN));
+  json_object_set_new(js, "f1_z_measured", num_or_null(hf ? (tn ? fq->raw_z : fq->z) : NAN));
+  json_object_set_new(js, "temperature_extrapolated", json_boolean(tn && fq->extrapolated));
+  json_t *jt = json_object();
+  json_object_set_new(jt, "normalised", json_boolean(tn));
+  json_object_set_new(jt, "reference_c", num_or_null(tn ? fq->reference_c : NAN));
+  json_object_set_new(jt, "period_c",
+                      json_pack("{s:o,s:o,s:o}", "min", num_or_null(hf ? fq->t_min_c : NAN), "median",
+                                num_or_null(hf ? fq->t_median_c : NAN), "max",
+                                num_or_null(hf ? fq->t_max_c : NAN)));
+  json_object_set_new(jt, "baseline_c",
+                      json_pack("{s:o,s:o}", "min", num_or_null(hf ? fq->base_t_min_c : NAN), "max",
+                                num_or_null(hf ? fq->base_t_max_c : NAN)));
+  json_object_set_new(jt, "passages_without", json_integer((json_int_t)(hf ? fq->n_no_temperature : 0)));
+  json_object_set_new(jt, "extrapolation_u_hz", num_or_null(tn ? fq->extrapolation_u_hz : NAN));
+  json_object_set_new(jt, "location_normalised", json_boolean(a->located && a->location.normalised));
+  json_object_set_new(js, "temperature", jt);
   json_object_set_new(js, "d_max_mm", num_or_null(1e3 * a->d_max_m));
 
   json_t *jc = json_array();
@@ -209,6 +230,10 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   snprintf(out->reasons, sizeof out->reasons, "%s", why ? why : "");
   out->f1_hz = jnum(j, "f1_hz");
   out->d_max_mm = jnum(j, "d_max_mm");
+  /* schema 4: the temperature */
+  out->f1_normalised_hz = jnum(j, "f1_normalised_hz");
+  out->temperature_c = jnum(json_object_get(json_object_get(j, "temperature"), "period_c"), "median");
+  out->temperature_extrapolated = json_is_true(json_object_get(j, "temperature_extrapolated"));
   read_checks(j, out);
   sw_status_t st = read_findings(ctx, j, out);
   json_decref(j);

@@ -28,6 +28,52 @@ static void show_progress(void *user, size_t done, size_t total) {
   if (done == total) fputc('\n', stderr);
 }
 
+/* The baseline's features against the girder's temperature (sw_temperature_fit),
+ * with the configured coefficients for what the baseline cannot show. */
+static sw_status_t calibrate_temperature(sw_ctx_t *ctx, const sw_config_t *cfg,
+                                         const sw_passage_features_t *const *bp, size_t nb,
+                                         sw_temperature_model_t *tm) {
+  (void)cfg;
+  sw_temperature_options_t to;
+  sw_temperature_options_default(&to);
+  return sw_temperature_fit(ctx, bp, nb, &to, tm);
+}
+
+/* One temperature line for the calibration's summary. */
+static void print_line(FILE *out, const char *what, const char *unit, double scale, const sw_temp_line_t *l) {
+  if (!l->n) return;
+  fprintf(out,
+          "    %s: %.5g %s at the reference, %+.4g %s/degC (%s), %+.4g %s/degC below the knee (%s), "
+          "scatter %.3g %s, %zu passages\n",
+          what, scale * l->c0, unit, scale * l->c1, unit, l->slope_fitted ? "fitted" : "configured",
+          scale * l->c2, unit, l->freeze_fitted ? "fitted" : "configured", scale * l->sigma, unit, l->n);
+}
+
+/* What the temperature model says, for the calibration's output. */
+static void print_temperature(FILE *out, const sw_temperature_model_t *tm) {
+  if (!tm->n) {
+    fprintf(out, "  temperature: the baseline's passages carry none: not normalised\n");
+    return;
+  }
+  fprintf(out,
+          "  temperature: %zu passages from %.1f to %.1f degC; reference %.1f degC, freezing knee %.1f degC "
+          "(%s), ramp %.1f degC\n",
+          tm->n, tm->t_min_c, tm->t_max_c, tm->reference_c, tm->knee_c,
+          tm->knee_fitted ? "fitted" : "configured", tm->ramp_c);
+  print_line(out, "f1", "Hz", 1, &tm->f1);
+  print_line(out, "f1 (weak free vibrations too)", "Hz", 1, &tm->f1_weak);
+  print_line(out, "damping", "%", 100, &tm->damping);
+  size_t fitted = 0;
+  double worst = 0;
+  for (size_t j = 0; j < tm->n_sensors; j++) {
+    fitted += tm->share[j].slope_fitted || tm->share[j].freeze_fitted;
+    if (isfinite(tm->share[j].sigma)) worst = fmax(worst, tm->share[j].sigma);
+  }
+  fprintf(out,
+          "    strain shares: %zu sensors, %zu with a fitted temperature term, largest scatter %.2f %%\n",
+          tm->n_sensors, fitted, 100 * worst);
+}
+
 /* Calibrates one span; SW_EDATA (logged, the others go on) when its baseline
  * cannot update the model. */
 static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_library_t *lib,
@@ -52,6 +98,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
   sw_ctx_t fctx;
   sw_ctx_init(&fctx);
   bool have_f = sw_frequency_summary(&fctx, NULL, 0, bp, nb, 3.0, &fq) == SW_OK;
+  if (st == SW_OK) st = calibrate_temperature(ctx, cfg, bp, nb, &cal.temperature);
   char *json = NULL;
   if (st == SW_OK) {
     cal.update = up;
@@ -90,6 +137,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
     else
       fprintf(out, "  mass %.0f kg/m kept; f1 model %.4f Hz\n", up.mass_kg_m, up.f1_model_hz);
     if (up.note[0]) fprintf(out, "  note: %s\n", up.note);
+    print_temperature(out, &cal.temperature);
     if (c)
       fprintf(out,
               "  %zu sensor curves over alpha %g..%g %%, zone %.2f m; at %s (x %.2f m): beta = %.4g + %.4g a "

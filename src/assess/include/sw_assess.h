@@ -196,6 +196,77 @@ size_t sw_match_passages(const sw_passage_features_t *const *base, size_t nb,
                          const sw_passage_features_t *const *cur, size_t nc, const sw_match_options_t *o,
                          bool *match, size_t *n_match);
 
+/* ---- the girder's temperature (issue 17) ----
+ * A healthy span's features move with the girder's temperature: the modulus of the
+ * concrete falls as it warms (every frequency with it), and below freezing the
+ * bearings and the track stiffen into a restraint at the span's ends (f1 jumps up,
+ * the strain shape changes). The calibration fits each feature y of the baseline's
+ * passages against their measured temperature T:
+ *   y(T) = c0 + c1 (T − ref) + c2 h(T),  h(T) = clamp(knee − T, 0, ramp),
+ * a line above the knee, steeper below it while the ends freeze, level again at
+ * full freeze; the assessment compares the residuals y − c1 (T − ref) − c2 h(T),
+ * i.e. the feature at the reference temperature. */
+
+/* One feature's model; the coefficients not fitted come from the configuration or
+ * the updated model (slope_fitted, freeze_fitted false). */
+typedef struct sw_temp_line {
+  double c0, c1, c2;
+  double sigma; /* residual scatter (1.4826 MAD) of the passages fitted */
+  size_t n;     /* passages fitted (0: no model) */
+  bool slope_fitted, freeze_fitted;
+  double cov11, cov12, cov22; /* covariance of c1 and c2 (0 for a coefficient not fitted) */
+  double x1_mean, x2_mean;    /* the fitted passages' mean T − ref and h(T) */
+} sw_temp_line_t;
+
+typedef struct sw_temperature_options {
+  double reference_c; /* the features are normalised to this temperature (environment.reference_c) */
+  double E_per_c;     /* relative change of the modulus per degC: f1's slope when not fitted, f1 E_per_c/2 */
+  double knee_c,
+      ramp_c; /* the configured freezing onset and ramp (environment.frozen_below_c, freeze_ramp_c) */
+  double f1_freeze_gain;      /* f1 at full freeze over f1 unfrozen, less 1, on the updated model (0: none) */
+  const double *share_freeze; /* per sensor of the baseline (its order): the location's deviation at full
+                                 freeze on the updated model, NULL: none */
+  double min_range_c; /* a slope is fitted when the baseline's passages above the knee span this much */
+  size_t min_side;    /* the freezing term is fitted with this many passages below the knee */
+  double margin_c;    /* a period further than this outside the baseline's range is extrapolated */
+} sw_temperature_options_t;
+
+/* reference 15 degC, E_per_c −0.002, knee 0 degC, ramp 3 degC, no model gains, slope
+ * from 8 degC of range, freezing from 8 passages, margin 2 degC. */
+void sw_temperature_options_default(sw_temperature_options_t *o);
+
+typedef struct sw_temperature_model {
+  size_t n; /* baseline passages with a temperature (0: no model) */
+  double reference_c, knee_c, ramp_c, margin_c;
+  bool knee_fitted;        /* the knee found from the data (else the configured one) */
+  double t_min_c, t_max_c; /* the baseline's temperatures */
+  sw_temp_line_t f1;       /* Hz, of the trusted free vibrations */
+  sw_temp_line_t f1_weak;  /* Hz, of every free vibration with a frequency (the weak ones too) */
+  sw_temp_line_t damping;  /* of the trusted free vibrations */
+  size_t n_sensors;
+  char (*sensor)[SW_ID_MAX]; /* n_sensors */
+  sw_temp_line_t *share;     /* per sensor: the location's deviation (its strain area against the
+                                baseline's mean, the passage's global factor removed) */
+} sw_temperature_model_t;
+
+/* Fits the model to the baseline's passages that have a temperature. tm->n 0 (and
+ * SW_OK) when fewer than 3 have one; SW_ENOMEM. Free with sw_temperature_model_free. */
+sw_status_t sw_temperature_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
+                               const sw_temperature_options_t *o, sw_temperature_model_t *tm);
+void sw_temperature_model_free(sw_temperature_model_t *tm);
+/* The temperature part of a feature at T: y(T) − y(reference) (0 without a model or
+ * a temperature). */
+double sw_temp_correction(const sw_temperature_model_t *tm, const sw_temp_line_t *l, double T);
+/* The variance of that correction at T against the fitted passages' mean, from the
+ * coefficients' covariance: how well the baseline knows the difference. */
+double sw_temp_correction_var(const sw_temperature_model_t *tm, const sw_temp_line_t *l, double T);
+/* The index of sensor id in the model, or -1. */
+int sw_temperature_sensor(const sw_temperature_model_t *tm, const char *id);
+/* The model as JSON (a new reference) and back (SW_EDATA naming what is wrong); a
+ * missing object reads as no model. */
+void *sw_temperature_to_json(const sw_temperature_model_t *tm);
+sw_status_t sw_temperature_from_json(sw_ctx_t *ctx, const void *json, sw_temperature_model_t *tm);
+
 /* ---- frequency of a monitoring period against the baseline ---- */
 
 typedef struct sw_frequency_summary {
@@ -209,6 +280,16 @@ typedef struct sw_frequency_summary {
   double change;    /* (f1 − base) / base */
   double z;         /* the change over its standard error from both scatters */
   bool significant; /* |z| ≥ the threshold */
+  /* the girder's temperature (sw_frequency_normalise; before it: normalised false) */
+  bool normalised;   /* change, z and significant are those of f1 at the reference temperature */
+  bool extrapolated; /* the period's temperatures reach beyond the baseline's by more than its margin */
+  double reference_c;
+  double f1_normalised_hz, base_f1_normalised_hz; /* medians at the reference temperature */
+  double t_min_c, t_median_c, t_max_c;            /* the period's passages' temperatures (NAN: none) */
+  double base_t_min_c, base_t_max_c;
+  size_t n_no_temperature;   /* period passages used without a temperature (taken as measured) */
+  double raw_change, raw_z;  /* change and z of the measured f1, before the normalisation */
+  double extrapolation_u_hz; /* the uncertainty added for the temperature correction beyond the baseline */
 } sw_frequency_summary_t;
 
 /* Medians and scatters of f1 and damping over the passages whose free vibration is
@@ -221,6 +302,17 @@ sw_status_t sw_frequency_summary(sw_ctx_t *ctx, const sw_passage_features_t *con
                                  const sw_passage_features_t *const *cur, size_t nc, double z_threshold,
                                  sw_frequency_summary_t *out);
 
+/* The summary s (from sw_frequency_summary over the same passages) normalised to
+ * the reference temperature with the calibration's model tm: each passage's f1 less
+ * the model's temperature part (the trusted line, or the weak one when s used the
+ * weak free vibrations), the medians of both periods, the change and its z from the
+ * model's residual scatter (√(π/2) σ √(1/n_model + 1/n)), with half the correction
+ * beyond the baseline's temperature range added as an uncertainty. Nothing changes
+ * (normalised stays false) without a model, a baseline or temperatures. */
+void sw_frequency_normalise(const sw_temperature_model_t *tm, const sw_passage_features_t *const *base,
+                            size_t nb, const sw_passage_features_t *const *cur, size_t nc, double z_threshold,
+                            double *work, sw_frequency_summary_t *s);
+
 /* ---- degradation location (paper §3.2) ---- */
 
 #define SW_LOCATE_MAX_SENSORS 1024
@@ -229,6 +321,7 @@ typedef struct sw_locate_options {
   double z_threshold; /* a sensor is flagged when its change stands this many scatters out (6) */
   double min_change;  /* ... and its strain grew by at least this share (0.02) */
   double min_level;   /* sensors carrying less than this share of the peak strain are not judged (0.2) */
+  const struct sw_temperature_model *temperature; /* the shares' temperature lines to remove (NULL: none) */
 } sw_locate_options_t;
 
 void sw_locate_options_default(sw_locate_options_t *o);
@@ -244,7 +337,8 @@ typedef struct sw_location_sensor {
 
 typedef struct sw_location {
   size_t n_sensors, n_flagged;
-  bool by_area; /* compared by strain areas (else by the profiles at the reference positions) */
+  bool by_area;    /* compared by strain areas (else by the profiles at the reference positions) */
+  bool normalised; /* the shares' temperature part removed (the calibration's temperature model) */
   sw_location_sensor_t sensor[SW_LOCATE_MAX_SENSORS];
 } sw_location_t;
 
@@ -256,6 +350,12 @@ typedef struct sw_location {
 sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
                              const sw_passage_features_t *const *cur, size_t nc, const sw_locate_options_t *o,
                              sw_location_t *out);
+/* The location's quantity of each of the n passages p against the mean strain area
+ * of those same passages, the passage's global factor removed: D (n × n_sensors,
+ * row-major; NAN where a sensor is faulty or carries too little). SW_EDATA when the
+ * passages differ in their sensors or have no strain areas. */
+sw_status_t sw_locate_deviations(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
+                                 const sw_locate_options_t *o, double *D);
 
 /* ---- degradation degree (paper §3.2, Eq. 10) ---- */
 
@@ -342,7 +442,8 @@ typedef struct sw_span_calibration {
   unsigned degree;
   double model_sigma_pct; /* model uncertainty of the indices, added to every interval (configuration) */
   size_t n_curves;
-  sw_degree_curve_t *curve; /* one per sensor of the span, in the model's order */
+  sw_degree_curve_t *curve;           /* one per sensor of the span, in the model's order */
+  sw_temperature_model_t temperature; /* the baseline's features against its temperatures (n 0: none) */
 } sw_span_calibration_t;
 
 /* Progress of a long computation: done of total units. */
@@ -463,10 +564,14 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
  * strainwatch 0.1, which had no "schema" key; 2 added the key; 3 left out the
  * passages of measured trains without baseline passages of their layout
  * ("passages_left_out", "passages_left_out_reason"), which "passages_unmatched" no
- * longer counts and the frequency and deflection no longer include. A change of a
- * key's meaning or a removed key is a new version, and sw_assessment_from_json keeps
- * reading every older one (docs/architecture.md lists them). */
-#define SW_ASSESSMENT_SCHEMA 3
+ * longer counts and the frequency and deflection no longer include; 4 (issue 17)
+ * made "f1_change_pct", "f1_z" and "f1_significant" those of f1 at the reference
+ * temperature when "temperature.normalised" (the measured ones in
+ * "f1_change_measured_pct", "f1_z_measured") and added "f1_normalised_hz",
+ * "f1_baseline_normalised_hz", "temperature" and "temperature_extrapolated". A change
+ * of a key's meaning or a removed key is a new version, and sw_assessment_from_json
+ * keeps reading every older one (docs/architecture.md lists them). */
+#define SW_ASSESSMENT_SCHEMA 4
 
 /* The span's assessment as the JSON object stored in the archive and written as
  * assessment.json (README, "assess"): a against baseline, with the calibration's
@@ -500,6 +605,9 @@ typedef struct sw_stored_assessment {
   bool has_reasons;
   char reasons[1024];
   double f1_hz, d_max_mm;
+  double f1_normalised_hz; /* at the reference temperature (schema 4, normalised; else NAN) */
+  double temperature_c;    /* the period's median girder temperature (schema 4; else NAN) */
+  bool temperature_extrapolated;
   size_t n_checks;
   sw_stored_check_t check[SW_MAX_CODE_CHECKS];
   size_t n_findings;
