@@ -62,6 +62,27 @@ int main(void) {
   bad(HEAD "# bridge: b\n# passage: p1\n# temperature_c: 120\ntime_s,S1\n0,1\n0.0025,1\n",
       "r.csv:6:", "temperature_c: '120'");
 
+  /* a column named after a configured temperature sensor is a temperature channel
+   * in degC, whatever the strain's unit (the built-in dialect has no column map) */
+  {
+    sw_dialect_t d;
+    sw_dialect_default(&d);
+    static const sw_column_map_t kinds[] = {{"", "T01", SW_KIND_TEMPERATURE, false}};
+    d.sensor_kinds = kinds;
+    d.n_sensor_kinds = 1;
+    const char *text =
+        HEAD "# bridge: b\n# passage: p1\n# unit: strain\ntime_s,S1,T01\n0,1e-6,-3.5\n0.0025,0,-3.4\n";
+    sw_ctx_init(&ctx);
+    CHECK(sw_record_parse_csv(&ctx, text, strlen(text), "r.csv", &d, NULL, 0, &r) == SW_OK);
+    if (r) {
+      CHECK(r->n_channels == 2 && r->kind[0] == SW_KIND_STRAIN && r->kind[1] == SW_KIND_TEMPERATURE);
+      CHECK_REL(r->ue[0], 1.0, 1e-12);             /* strain: 1e-6 in microstrain */
+      CHECK(r->ue[1] == -3.5 && r->ue[3] == -3.4); /* the temperature as written */
+    }
+    sw_record_destroy(r);
+    r = NULL;
+  }
+
   /* ids that name something may not be empty (they become archive keys and folders) */
   bad(HEAD "# bridge:\n# passage: p1\ntime_s,S1\n0,1\n0.0025,1\n",
       "r.csv:4:", "bridge: empty, expected a name");

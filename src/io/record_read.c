@@ -638,6 +638,9 @@ static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const 
                   full, d->name);
     sensor = m->sensor;
     kind = m->kind;
+  } else {
+    for (size_t k = 0; k < d->n_sensor_kinds; k++)
+      if (strcmp(d->sensor_kinds[k].sensor, name) == 0) kind = d->sensor_kinds[k].kind;
   }
   if (strlen(sensor) >= SW_ID_MAX)
     return perr(ps, col->no, colpos, "column name '%.32s...' too long for a sensor id", sensor);

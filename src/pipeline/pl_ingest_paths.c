@@ -32,6 +32,9 @@ typedef struct ingest {
   const sw_dialect_t *dialects;     /* the configuration's, tried in order before the built-in one */
   const char *const *dialect_files; /* their file-name patterns */
   size_t n_dialects;
+  const sw_column_map_t
+      *sensor_kinds; /* the configuration's sensors of other kinds (dialects without a map) */
+  size_t n_sensor_kinds;
   const sw_ingest_filter_t *filter; /* NULL: every record is this archive's */
   sw_hdf5_reader_t *h5;             /* the reader process of HDF5 files (shared; used in commit turn only) */
   /* what the preparation of a file found, for its commit */
@@ -330,6 +333,10 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   sw_dialect_t d;
   sw_dialect_default(&d);
   if (dl) d = *dl;
+  if (!d.columns) {
+    d.sensor_kinds = in->sensor_kinds;
+    d.n_sensor_kinds = in->n_sensor_kinds;
+  }
   char *side = NULL;
   size_t side_len = 0;
   if (dl && dl->sidecar_ext[0]) {
@@ -498,6 +505,8 @@ typedef struct dialect_set {
   const char **files;
   sw_column_map_t *maps;
   size_t n;
+  sw_column_map_t *kinds; /* the sensors of other kinds than strain, by id */
+  size_t n_kinds;
 } dialect_set_t;
 
 static void copy_key(char *dst, size_t n, const char *src) { snprintf(dst, n, "%s", src ? src : ""); }
@@ -510,7 +519,17 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
   ds->d = sw_calloc(ctx, cfg->dialects_count, sizeof *ds->d);
   ds->files = sw_calloc(ctx, cfg->dialects_count, sizeof *ds->files);
   ds->maps = sw_calloc(ctx, nmap, sizeof *ds->maps);
-  if (!ds->d || !ds->files || !ds->maps) return SW_ENOMEM;
+  ds->kinds = sw_calloc(ctx, cfg->sensors_count, sizeof *ds->kinds);
+  if (!ds->d || !ds->files || !ds->maps || !ds->kinds) return SW_ENOMEM;
+  for (unsigned j = 0; j < cfg->sensors_count; j++) {
+    const sw_cfg_sensor_t *sn = &cfg->sensors[j];
+    if (sn->kind == SW_CFG_KIND_STRAIN) continue;
+    sw_column_map_t *k = &ds->kinds[ds->n_kinds++];
+    copy_key(k->sensor, sizeof k->sensor, sn->id);
+    k->kind = sn->kind == SW_CFG_KIND_DISPLACEMENT  ? SW_KIND_DISPLACEMENT
+              : sn->kind == SW_CFG_KIND_TEMPERATURE ? SW_KIND_TEMPERATURE
+                                                    : SW_KIND_ACCELERATION;
+  }
   size_t m = 0;
   for (unsigned i = 0; i < cfg->dialects_count; i++) {
     const sw_cfg_dialect_t *c = &cfg->dialects[i];
@@ -564,6 +583,10 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
       }
     }
     ds->files[i] = c->files;
+    if (!d->columns) {
+      d->sensor_kinds = ds->kinds;
+      d->n_sensor_kinds = ds->n_kinds;
+    }
   }
   ds->n = cfg->dialects_count;
   return SW_OK;
@@ -573,6 +596,7 @@ static void dialects_free(dialect_set_t *ds) {
   free(ds->d);
   free(ds->files);
   free(ds->maps);
+  free(ds->kinds);
 }
 
 /* Depth bound of folder recursion (symbolic links are not followed anyway). */
@@ -679,6 +703,8 @@ static sw_status_t ingest_file(void *arg, sw_pool_worker_t *w, size_t i) {
   in.dialects = p->ds->d;
   in.dialect_files = p->ds->files;
   in.n_dialects = p->ds->n;
+  in.sensor_kinds = p->ds->kinds;
+  in.n_sensor_kinds = p->ds->n_kinds;
   in.filter = p->filter;
   in.h5 = p->h5;
   sw_status_t s = ingest_prepare(&in, p->files->path[i]);

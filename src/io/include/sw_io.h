@@ -88,6 +88,11 @@ typedef struct sw_dialect {
   char sidecar_ext[16]; /* "" or the extension of a sidecar file with more "key: value" lines */
   size_t n_columns;
   const sw_column_map_t *columns; /* borrowed; NULL: column names are sensor ids */
+  /* without a column map: the sensors of other kinds than strain by id (borrowed; the
+   * configuration's), so a column named after a temperature sensor is a temperature
+   * channel in degC (the header's unit is the strain's) */
+  size_t n_sensor_kinds;
+  const sw_column_map_t *sensor_kinds;
 } sw_dialect_t;
 
 /* The "strainwatch-record 1" dialect (README, Record formats). */
