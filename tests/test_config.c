@@ -845,6 +845,57 @@ static void test_sensor_kinds(void) {
   sw_config_destroy(cfg);
 }
 
+/* environment: the documented defaults when absent, the preset's climate (off),
+ * values kept, the range errors located, and the block through "config show". */
+static void test_environment(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  static const char tiny[] = TINY_BRIDGE;
+  if (CHECK_SETUP(sw_config_load_string(&ctx, tiny, strlen(tiny), "tiny.yaml", &cfg), ctx.msg)) {
+    const sw_cfg_environment_t *e = &cfg->environment;
+    /* the README's defaults */
+    CHECK(!e->enabled);
+    CHECK(e->annual_mean_c == 14.0 && e->annual_amplitude_c == 14.0 && e->coldest_day == 20.0);
+    CHECK(e->daily_amplitude_c == 4.5 && e->warmest_hour_utc == 7.0);
+    CHECK(e->weather_sd_c == 3.0 && e->weather_correlation_days == 3.0 && e->girder_lag_h == 6.0);
+    CHECK(e->reference_c == 15.0 && e->E_per_c == -0.002);
+    CHECK(e->frozen_below_c == 0.0 && e->freeze_ramp_c == 3.0 && e->frozen_restraint == 0.31);
+    CHECK(e->temperature_noise_c == 0.3 && e->temperature_channel_noise_c == 0.1);
+  }
+  sw_config_destroy(cfg);
+  cfg = NULL;
+  /* the preset carries the climate, switched off */
+  if (CHECK_SETUP(sw_config_load_preset(&ctx, SW_CONFIG_DEFAULT_PRESET, &cfg), ctx.msg)) {
+    CHECK(!cfg->environment.enabled);
+    CHECK(cfg->environment.annual_mean_c == 14.0 && cfg->environment.E_per_c == -0.002);
+  }
+  sw_config_destroy(cfg);
+  cfg = NULL;
+  static const char on[] = TINY_BRIDGE "environment: {enabled: true, annual_mean_c: 9.5, girder_lag_h: 0}\n";
+  if (CHECK_SETUP(sw_config_load_string(&ctx, on, strlen(on), "on.yaml", &cfg), ctx.msg)) {
+    CHECK(cfg->environment.enabled && cfg->environment.annual_mean_c == 9.5);
+    CHECK(cfg->environment.girder_lag_h == 0.0 && cfg->environment.reference_c == 15.0);
+    char *text = write_str(cfg);
+    CHECK(text && strstr(text, "environment:\n  enabled: true\n  annual_mean_c: 9.5\n"));
+    free(text);
+    round_trip(cfg);
+  }
+  sw_config_destroy(cfg);
+  static const char lag[] = TINY_BRIDGE "environment:\n  girder_lag_h: -1\n";
+  bad_yaml(lag, strlen(lag),
+           "bad.yaml:11:17: environment.girder_lag_h: -1 is out of range, expected a lag in hours");
+  static const char warm[] = TINY_BRIDGE "environment: {E_per_c: 0.01}\n";
+  bad_yaml(warm, strlen(warm), "bad.yaml:10:24: environment.E_per_c: 0.01 is out of range");
+  static const char ramp[] = TINY_BRIDGE "environment: {freeze_ramp_c: 0}\n";
+  bad_yaml(ramp, strlen(ramp), "environment.freeze_ramp_c: 0 is out of range");
+  static const char day[] = TINY_BRIDGE "environment: {coldest_day: 400}\n";
+  bad_yaml(day, strlen(day),
+           "environment.coldest_day: 400 is out of range, expected a day of the year in [1, 365]");
+  static const char typo[] = TINY_BRIDGE "environment: {enabeld: true}\n";
+  bad_yaml(typo, strlen(typo), "unknown key 'enabeld'");
+}
+
 int main(void) {
   test_line();
   test_preset();
@@ -856,5 +907,6 @@ int main(void) {
   test_sensor_kinds();
   test_parse_damage();
   test_errors();
+  test_environment();
   return check_summary();
 }

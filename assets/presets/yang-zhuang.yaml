@@ -72,3 +72,27 @@ damage: []
 mesh:
   max_element_m: 0.5
   modes: 10
+# The simulated world's seasons (README, The temperature model). A climate for the
+# middle of the Beijing–Shanghai line, between Jinan and Xuzhou. Off until the
+# assessment normalises for temperature (issue 17): switch on with enabled: true.
+environment:
+  enabled: false
+  # China Meteorological Administration climate normals (1981–2010), approximate:
+  # Jinan yearly mean about 14.7 °C, January about -0.4 °C, July about 27.5 °C;
+  # Xuzhou about 14.5, 0.4 and 27.0 °C. A cosine cannot hold the mean, January and
+  # July at once; this one gives January about 0 °C and July about 28 °C.
+  annual_mean_c: 14.0             # CMA normals, approximate (above)
+  annual_amplitude_c: 14.0        # CMA normals, approximate: half of July minus January
+  coldest_day: 20                 # CMA normals, approximate: the coldest days fall in late January
+  daily_amplitude_c: 4.5          # CMA normals, approximate: mean daily range about 9 °C
+  warmest_hour_utc: 7             # assumption: daily maximum about 15:00 Beijing time (UTC+8)
+  weather_sd_c: 3.0               # assumption: day-to-day departures of daily means in a continental monsoon climate
+  weather_correlation_days: 3.0   # assumption: synoptic weather systems last a few days
+  girder_lag_h: 6                 # assumption: a 3 m deep concrete box girder's effective temperature lags the air by hours
+  reference_c: 15                 # assumption: about the yearly mean; E factor 1 there
+  E_per_c: -0.002                 # -0.2 %/°C (issue 17: 4 % for 20 °C), within the range reported for concrete
+  frozen_below_c: 0               # Peeters & De Roeck 2001 (Z24): the stiffening sets in near 0 °C
+  freeze_ramp_c: 3                # assumption: bearings, joints and ballast freeze over a few degrees
+  frozen_restraint: 0.31          # chosen so full freeze raises f1 by 6 % (Z24 and others: several % to over 10 %)
+  temperature_noise_c: 0.3        # assumption: a girder temperature sensor's error
+  temperature_channel_noise_c: 0.1  # assumption: per-sample noise of a temperature channel

@@ -152,6 +152,25 @@ static const cyaml_schema_field_t simulation_fields[] = {
     CYAML_FIELD_FLOAT("approach_m", OPT, sw_cfg_simulation_t, approach_m),
     CYAML_FIELD_FLOAT("modes_max_hz", OPT, sw_cfg_simulation_t, modes_max_hz), CYAML_FIELD_END};
 
+static const cyaml_schema_field_t environment_fields[] = {
+    CYAML_FIELD_BOOL("enabled", OPT, sw_cfg_environment_t, enabled),
+    CYAML_FIELD_FLOAT("annual_mean_c", OPT, sw_cfg_environment_t, annual_mean_c),
+    CYAML_FIELD_FLOAT("annual_amplitude_c", OPT, sw_cfg_environment_t, annual_amplitude_c),
+    CYAML_FIELD_FLOAT("coldest_day", OPT, sw_cfg_environment_t, coldest_day),
+    CYAML_FIELD_FLOAT("daily_amplitude_c", OPT, sw_cfg_environment_t, daily_amplitude_c),
+    CYAML_FIELD_FLOAT("warmest_hour_utc", OPT, sw_cfg_environment_t, warmest_hour_utc),
+    CYAML_FIELD_FLOAT("weather_sd_c", OPT, sw_cfg_environment_t, weather_sd_c),
+    CYAML_FIELD_FLOAT("weather_correlation_days", OPT, sw_cfg_environment_t, weather_correlation_days),
+    CYAML_FIELD_FLOAT("girder_lag_h", OPT, sw_cfg_environment_t, girder_lag_h),
+    CYAML_FIELD_FLOAT("reference_c", OPT, sw_cfg_environment_t, reference_c),
+    CYAML_FIELD_FLOAT("E_per_c", OPT, sw_cfg_environment_t, E_per_c),
+    CYAML_FIELD_FLOAT("frozen_below_c", OPT, sw_cfg_environment_t, frozen_below_c),
+    CYAML_FIELD_FLOAT("freeze_ramp_c", OPT, sw_cfg_environment_t, freeze_ramp_c),
+    CYAML_FIELD_FLOAT("frozen_restraint", OPT, sw_cfg_environment_t, frozen_restraint),
+    CYAML_FIELD_FLOAT("temperature_noise_c", OPT, sw_cfg_environment_t, temperature_noise_c),
+    CYAML_FIELD_FLOAT("temperature_channel_noise_c", OPT, sw_cfg_environment_t, temperature_channel_noise_c),
+    CYAML_FIELD_END};
+
 static const cyaml_schema_field_t calibration_fields[] = {
     CYAML_FIELD_FLOAT("alpha_min_pct", OPT, sw_cfg_calibration_t, alpha_min_pct),
     CYAML_FIELD_FLOAT("alpha_max_pct", OPT, sw_cfg_calibration_t, alpha_max_pct),
@@ -300,6 +319,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("irregularity", OPT, sw_config_t, irregularity, irregularity_fields),
     CYAML_FIELD_MAPPING("records", OPT, sw_config_t, records, records_fields),
     CYAML_FIELD_MAPPING("simulation", OPT, sw_config_t, simulation, simulation_fields),
+    CYAML_FIELD_MAPPING("environment", OPT, sw_config_t, environment, environment_fields),
     CYAML_FIELD_SEQUENCE("trains", CYAML_FLAG_POINTER | OPT, sw_config_t, trains, &train_schema, 1,
                          MAX_SHARES),
     CYAML_FIELD_SEQUENCE("dialects", CYAML_FLAG_POINTER | OPT, sw_config_t, dialects, &dialect_schema, 1,

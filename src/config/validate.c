@@ -3,6 +3,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -715,6 +716,61 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   return SW_OK;
 }
 
+/* The environment's keys: default, range and what a value means (README,
+ * Configuration reference: the sources of the defaults are in the preset's
+ * comments). The ranges keep the model meaningful: the annual and daily cosines
+ * within the temperatures a record may carry (-80 to 100 degC), a modulus factor
+ * 1 + E_per_c (T - reference) above zero for all of them. */
+typedef struct env_key {
+  const char *key;
+  size_t offset;
+  double def, lo, hi;
+  const char *what;
+} env_key_t;
+
+/* k L / EI at each end that raises the preset's span-2 f1 by 6 % (computed with the
+ * finite-element model, tests/test_environment.c checks it; the uniform beam's
+ * characteristic equation gives 0.314 for the same jump) */
+#define FROZEN_RESTRAINT_DEFAULT 0.31
+
+#define ENV(k, d, lo, hi, what)                                                                              \
+  { #k, offsetof(sw_cfg_environment_t, k), d, lo, hi, what }
+static const env_key_t env_keys[] = {
+    ENV(annual_mean_c, 14.0, -50.0, 40.0, "a temperature in degC"),
+    ENV(annual_amplitude_c, 14.0, 0.0, 30.0, "a half-range in degC"),
+    ENV(coldest_day, 20.0, 1.0, 365.0, "a day of the year"),
+    ENV(daily_amplitude_c, 4.5, 0.0, 15.0, "a half-range in degC"),
+    ENV(warmest_hour_utc, 7.0, 0.0, 24.0, "an hour of the day (UTC)"),
+    ENV(weather_sd_c, 3.0, 0.0, 10.0, "a standard deviation in degC"),
+    ENV(weather_correlation_days, 3.0, 0.1, 30.0, "a correlation time in days"),
+    ENV(girder_lag_h, 6.0, 0.0, 240.0, "a lag in hours"),
+    ENV(reference_c, 15.0, -50.0, 50.0, "a temperature in degC"),
+    ENV(E_per_c, -0.002, -0.005, 0.0, "a relative modulus change per degC (negative)"),
+    ENV(frozen_below_c, 0.0, -30.0, 10.0, "a temperature in degC"),
+    ENV(freeze_ramp_c, 3.0, 0.1, 30.0, "a temperature span in degC"),
+    /* full freeze raises the preset span's f1 by 6 % (README, The temperature model) */
+    ENV(frozen_restraint, FROZEN_RESTRAINT_DEFAULT, 0.0, 1000.0, "a dimensionless restraint k L / EI"),
+    ENV(temperature_noise_c, 0.3, 0.0, 10.0, "a standard deviation in degC"),
+    ENV(temperature_channel_noise_c, 0.1, 0.0, 10.0, "a standard deviation in degC"),
+};
+#undef ENV
+
+/* environment: the defaults filled in, every value in its range. Off by default
+ * until the assessment normalises for temperature (issue 17). */
+static sw_status_t check_environment(const vctx_t *v, sw_cfg_environment_t *env) {
+  char p[256];
+  sw_status_t st;
+  if (!has(v, "environment.enabled")) env->enabled = false;
+  for (size_t i = 0; i < sizeof env_keys / sizeof env_keys[0]; i++) {
+    const env_key_t *k = &env_keys[i];
+    double *x = (double *)((char *)env + k->offset);
+    PATH(p, "environment.%s", k->key);
+    if (!has(v, p)) *x = k->def;
+    if ((st = in_range(v, p, *x, k->lo, k->hi, k->what))) return st;
+  }
+  return SW_OK;
+}
+
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -729,6 +785,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   if ((st = check_trains(&v, "trains", cfg->trains, cfg->trains_count))) return st;
   if ((st = check_dialects(&v, cfg))) return st;
   if ((st = check_assessment(&v, &cfg->assessment))) return st;
+  if ((st = check_environment(&v, &cfg->environment))) return st;
   return check_rest(&v, cfg);
 }
 

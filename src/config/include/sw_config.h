@@ -283,6 +283,30 @@ typedef struct sw_cfg_dialect {
   unsigned columns_count;
 } sw_cfg_dialect_t;
 
+/* The simulated world's seasons (sw_environment_at, sw_sim.h): air temperature
+ * from the time stamp (yearly and daily cosines, seeded day-to-day weather), the
+ * girder's effective temperature lagging it, the concrete modulus and, below
+ * freezing, rotational restraint at the bearings following the girder. Defaults:
+ * the README's Configuration reference and "The temperature model". */
+typedef struct sw_cfg_environment {
+  bool enabled;                    /* seasons in the simulated world */
+  double annual_mean_c;            /* air, yearly mean */
+  double annual_amplitude_c;       /* half the spread between the warmest and coldest day of the mean year */
+  double coldest_day;              /* day of the year (1-365) of the mean year's coldest point */
+  double daily_amplitude_c;        /* half the mean daily range */
+  double warmest_hour_utc;         /* hour (UTC) of the daily maximum */
+  double weather_sd_c;             /* day-to-day departures from the mean year: standard deviation */
+  double weather_correlation_days; /* their correlation time (AR(1): exp(-1/days) from day to day) */
+  double girder_lag_h;     /* the girder's effective temperature follows the air with this first-order lag */
+  double reference_c;      /* the modulus' reference temperature (E factor 1) */
+  double E_per_c;          /* relative change of the concrete modulus per degC (negative) */
+  double frozen_below_c;   /* below this girder temperature bearings and track start to freeze */
+  double freeze_ramp_c;    /* the restraint ramps in fully over this many degrees below it */
+  double frozen_restraint; /* rotational restraint at each end at full freeze, k_rot L / EI (dimensionless) */
+  double temperature_noise_c;         /* noise of the measured girder temperature (record header) */
+  double temperature_channel_noise_c; /* per-sample noise of temperature channels */
+} sw_cfg_environment_t;
+
 typedef struct sw_config {
   sw_cfg_bridge_t bridge;
   sw_cfg_sensor_t *sensors;
@@ -295,6 +319,7 @@ typedef struct sw_config {
   sw_cfg_irregularity_t irregularity;
   sw_cfg_records_t records;
   sw_cfg_simulation_t simulation;
+  sw_cfg_environment_t environment;
   sw_cfg_assessment_t assessment;
   sw_cfg_train_t *trains; /* custom trains of this configuration */
   unsigned trains_count;
