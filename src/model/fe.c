@@ -269,6 +269,18 @@ static sw_status_t build_mesh(sw_ctx_t *ctx, sw_span_model_t *s, double hmax, co
   return SW_OK;
 }
 
+/* The rotational springs of frozen bearings and track: k on the rotation DOF of
+ * both bearing nodes (their deflection DOF is removed already). */
+static void add_end_restraint(sw_span_model_t *s) {
+  double k = s->end_restraint_Nm_rad;
+  if (!(k > 0)) return;
+  for (size_t i = 0; i < s->n_nodes; i++) {
+    if (s->dof[2 * i] >= 0) continue; /* not a bearing */
+    size_t d = (size_t)s->dof[2 * i + 1];
+    s->K[d * s->n_dof + d] += k;
+  }
+}
+
 /* Assembles K and M, applies the bearings, factors K and solves the eigenproblem. */
 static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const sw_cfg_section_t *sec,
                                       const zone_t *z, size_t nz, unsigned want_modes) {
@@ -285,7 +297,7 @@ static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const s
     }
     sw_section_props_t p;
     sw_section_compute(sec, factor, s->stiffness_factor, &p);
-    s->EI_elem[e] = p.EI_Nm2;
+    s->EI_elem[e] = p.EI_Nm2 * s->E_factor; /* every plate's E alike: z_na stays */
     s->z_na_elem[e] = p.z_na_m;
   }
   size_t n = 0;
@@ -321,6 +333,7 @@ static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const s
       }
     }
   }
+  add_end_restraint(s);
   memcpy(s->K_chol, s->K, n * n * sizeof(double));
   lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, s->K_chol, (lapack_int)n);
   if (info != 0)
@@ -412,7 +425,21 @@ sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const 
 
 sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                         size_t n_extra, unsigned only_span, sw_bridge_model_t **out) {
+  return sw_bridge_model_create_at(ctx, cfg, extra, n_extra, only_span, NULL, out);
+}
+
+sw_status_t sw_bridge_model_create_at(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
+                                      size_t n_extra, unsigned only_span, const sw_model_conditions_t *cond,
+                                      sw_bridge_model_t **out) {
   *out = NULL;
+  const sw_model_conditions_t as_configured = {1.0, 0.0};
+  if (!cond) cond = &as_configured;
+  if (!(cond->E_factor > 0) || !isfinite(cond->E_factor) || !(cond->end_restraint >= 0) ||
+      !isfinite(cond->end_restraint))
+    return sw_fail(ctx, SW_EUSAGE,
+                   "model conditions: E factor %g, end restraint %g; expected a factor > 0 and a "
+                   "restraint >= 0",
+                   cond->E_factor, cond->end_restraint);
   sw_bridge_model_t *m = sw_calloc(ctx, 1, sizeof *m);
   if (!m) return SW_ENOMEM;
   m->cfg = cfg;
@@ -441,6 +468,10 @@ sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, c
     s->damping_ratio = sw_config_span_damping(cfg, (unsigned)i);
     s->stiffness_factor = sw_config_span_stiffness_factor(cfg, (unsigned)i);
     sw_section_compute(&cfg->bridge.section, 1.0, s->stiffness_factor, &s->healthy);
+    s->E_factor = cond->E_factor;
+    s->healthy.EI_Nm2 *= cond->E_factor;
+    s->healthy.EA_N *= cond->E_factor;
+    s->end_restraint_Nm_rad = cond->end_restraint * s->healthy.EI_Nm2 / s->span_m;
     girder_start += cs->length_m + cfg->bridge.joint_gap_m;
   }
   m->line_length_m = girder_start - cfg->bridge.joint_gap_m;

@@ -54,7 +54,9 @@ typedef struct sw_span_model {
   double line_start_m; /* line coordinate of the start bearing */
   bool fixed_at_start; /* the fixed bearing is at x = 0 */
   double mass_kg_m, damping_ratio, stiffness_factor;
-  sw_section_props_t healthy; /* section without damage */
+  double E_factor;             /* conditions it was built at (sw_model_conditions_t) */
+  double end_restraint_Nm_rad; /* rotational spring at each bearing, N·m/rad (0: simply supported) */
+  sw_section_props_t healthy;  /* section without damage, E_factor applied */
 
   size_t n_nodes;
   double *x_node; /* node coordinates, ascending, from -overhang_start_m to span_m + overhang_end_m */
@@ -99,6 +101,21 @@ sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const 
  * degraded models. */
 sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                         size_t n_extra, unsigned only_span, sw_bridge_model_t **out);
+/* The conditions a span's model is built at: the environment of the simulated
+ * world (sw_environment_at, sw_sim.h). */
+typedef struct sw_model_conditions {
+  double E_factor;      /* multiplies every plate's modulus (> 0; 1: as configured) */
+  double end_restraint; /* rotational restraint κ = k L / EI_healthy at each bearing (>= 0; 0: none) */
+} sw_model_conditions_t;
+
+/* sw_bridge_model_create_span at conditions cond (NULL: E_factor 1, no restraint,
+ * the same model bit for bit). E_factor scales every plate's modulus: EI and EA of
+ * every element and of the healthy section, the neutral axis stays. end_restraint
+ * adds k = κ·EI_healthy/span_m (EI_healthy with E_factor) to the rotation DOF at
+ * both bearing nodes. SW_EUSAGE for a factor <= 0 or a negative restraint. */
+sw_status_t sw_bridge_model_create_at(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
+                                      size_t n_extra, unsigned only_span, const sw_model_conditions_t *cond,
+                                      sw_bridge_model_t **out);
 /* Frees a model; accepts NULL and half-built models. */
 void sw_bridge_model_destroy(sw_bridge_model_t *m);
 
