@@ -138,4 +138,33 @@ sw_status_t sw_sim_plan_period(sw_ctx_t *ctx, const sw_config_t *cfg, long long 
                                size_t n, unsigned long long seed, const sw_plan_pins_t *pins,
                                sw_passage_plan_t *plan);
 
+/* ---- the seasons of the simulated world (environment.c) ---- */
+
+/* The environment of the bridge at one moment. */
+typedef struct sw_environment_state {
+  double air_c;         /* air temperature at the bridge */
+  double girder_c;      /* the girder's effective temperature */
+  double E_factor;      /* the concrete modulus relative to reference_c's */
+  double end_restraint; /* rotational restraint κ = k L / EI at each bearing (frozen bearings, track) */
+} sw_environment_state_t;
+
+/* The state at t_s (seconds since the epoch, UTC) with the weather of seed:
+ * air = annual_mean_c - annual_amplitude_c cos(2π (doy - coldest_day) / year) +
+ * daily_amplitude_c cos(2π (hour - warmest_hour_utc) / 24) + w(t), the weather w an
+ * AR(1) sequence of daily values (standard deviation weather_sd_c, correlation
+ * exp(-1/weather_correlation_days) from day to day) linearly interpolated within the
+ * day, each a pure function of (seed, day); the girder the air through a first-order
+ * lag of girder_lag_h (the cosines in closed form, the weather integrated exactly
+ * over the preceding 12 lag times); E_factor = 1 + E_per_c (girder - reference_c);
+ * end_restraint = frozen_restraint · clamp((frozen_below_c - girder) /
+ * freeze_ramp_c, 0, 1). Disabled: air = girder = reference_c, E_factor 1, no
+ * restraint. */
+void sw_environment_at(const sw_cfg_environment_t *env, unsigned long long seed, long long t_s,
+                       sw_environment_state_t *out);
+/* The state of a girder pinned at girder_c (simulate --temperature), whether the
+ * environment is enabled or not: the air at the same temperature, E_factor and
+ * end_restraint from it as above. */
+void sw_environment_from_girder(const sw_cfg_environment_t *env, double girder_c,
+                                sw_environment_state_t *out);
+
 #endif
