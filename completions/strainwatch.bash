@@ -13,7 +13,7 @@ _strainwatch_options() {
     modes) echo "-c --config --json" ;;
     simulate)
       echo "-c --config -o --output --period --passages --seed --train --speed --load --damage" \
-        "--noise --irregularity --drift --offset --truth --format --jobs" ;;
+        "--noise --irregularity --drift --offset --truth --format --temperature --environment --jobs" ;;
     ingest) echo "-c --config -a --archive --jobs" ;;
     calibrate) echo "-c --config -a --archive --baseline --span --jobs" ;;
     assess) echo "-c --config -a --archive --period --baseline -o --output" ;;
@@ -113,9 +113,10 @@ _strainwatch() {
     --load) values="empty partial normal full" ;;
     --format) values="csv hdf5" ;;
     --irregularity) values="tbt3352 german-low german-high none" ;;
+    --environment) values="config none" ;;
     --lang) values="en zh-CN" ;;
     --train) values="CRH2 CRH380A HSLM-A1 HSLM-A2 HSLM-A3 HSLM-A4 HSLM-A5 HSLM-A6 HSLM-A7 HSLM-A8 HSLM-A9 HSLM-A10" ;;
-    --period | --passages | --seed | --speed | --damage | --noise | --drift | --offset | --jobs | \
+    --period | --passages | --seed | --speed | --damage | --noise | --drift | --offset | --jobs | --temperature | \
       --baseline | --span | --dpi | --render-threads | --page-dpi | --shard | --passage | --name)
       return 0 ;; # a number, a period id or a SPEC: nothing to offer
   esac

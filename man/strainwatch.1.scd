@@ -112,7 +112,8 @@ in m).
 *strainwatch simulate* [*-c* _CONFIG_] *-o* _DIR_ [*--period* _ID_] [*--passages* _N_]
 \[*--seed* _S_] [*--train* _NAME_] [*--speed* _MPS_] [*--load* _CLASS_] [*--damage* _SPEC_]...
 \[*--noise* _SIGMA_UE_] [*--irregularity* _SPECTRUM_|*none*] [*--drift* _UE_]
-\[*--offset* _UE_] [*--truth*] [*--format* *csv*|*hdf5*] [*--jobs* _N_]
+\[*--offset* _UE_] [*--truth*] [*--format* *csv*|*hdf5*] [*--temperature* _C_]
+\[*--environment* *config*|*none*] [*--jobs* _N_]
 
 Runs trains over the bridge (a train-track-bridge model with track irregularity)
 and writes what a monitoring system would deliver: one record per passage and
@@ -177,11 +178,27 @@ each disturbance is switched off by 0 (or *none*).
 *--truth*
 	Also write, per passage, a _NAME_.truth.csv file with the clean strain at every
 	sensor (µε), the mid-span deflection (mm) and acceleration (m/s²) of every span
-	and the position of the first axle (m); *ingest* recognises and skips it.
+	and the position of the first axle (m); *ingest* recognises and skips it. With
+	seasons (below) its header also has the true *air_c*, *girder_c*, *E_factor*
+	and *end_restraint* of the passage.
 
 *--format* *csv*|*hdf5*
 	The records in the *strainwatch-record 1* CSV dialect (the default) or as
 	HDF5, one file per record.
+
+*--temperature* _C_
+	Pin the girder's temperature at _C_ °C (-80 to 100) for every passage: the
+	model's modulus and end restraint are those of that temperature (from the
+	configuration's *environment* coefficients) and the records carry it as
+	*temperature_c*, also when the environment is switched off.
+
+*--environment* *config*|*none*
+	Seasons in the simulated world as the configuration's *environment* says
+	(*config*, the default: when *environment.enabled* is true every passage is
+	simulated at the air and girder temperature of its time stamp, the records
+	carry the measured girder temperature and the span's temperature sensors
+	become channels), or *none*: no seasons even if the configuration enables
+	them.
 
 *--jobs* _N_
 	Worker threads, 1 to 256 (default: the machine's cores).

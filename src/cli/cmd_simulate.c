@@ -30,19 +30,23 @@ static void usage_text(void) {
   printf("usage: strainwatch simulate [-c CONFIG] -o DIR [--period ID] [--passages N] [--seed S]\n"
          "         [--train NAME] [--speed MPS] [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE]\n"
          "         [--irregularity SPECTRUM|none] [--drift UE] [--offset UE] [--truth] [--format csv|hdf5]\n"
-         "         [--jobs N]\n"
+         "         [--temperature C] [--environment config|none] [--jobs N]\n"
          "       (-c, -o are also --config, --output)\n"
          "Simulates N passages spread over the monitoring period ID (2026-11, 2026-W45 or\n"
          "2026-11-03) and writes one record per passage and span with sensors into DIR, in the\n"
          "strainwatch-record 1 CSV dialect (or HDF5, one file per record); --truth adds the\n"
-         "clean strain, mid-span deflection\n"
-         "and acceleration and the axle positions. Without --period: the month of\n"
-         "SOURCE_DATE_EPOCH, else the current month. Defaults: 30 passages, seed 1, the\n"
-         "configuration's traffic mix, noise, drift, sensor offsets and irregularity; each\n"
-         "switched off by 0 (or none).\n"
+         "clean strain, mid-span deflection and acceleration, the axle positions and, with\n"
+         "seasons, the air and girder temperatures, modulus factor and end restraint. Without\n"
+         "--period: the month of SOURCE_DATE_EPOCH, else the current month. Defaults: 30\n"
+         "passages, seed 1, the configuration's traffic mix, noise, drift, sensor offsets,\n"
+         "irregularity and environment; each switched off by 0 (or none).\n"
          "  --damage span=S,x=X,length=L,alpha=A   bottom-flange modulus reduced by A over L m\n"
          "                                          centred X m from the fixed bearing of span S\n"
          "  --load empty|partial|normal|full       --irregularity tbt3352|german-low|german-high|none\n"
+         "  --environment config|none  seasons as the configuration's environment says (config, the\n"
+         "                          default) or none: every passage at the reference temperature\n"
+         "  --temperature C          the girder pinned at C degC (-80 to 100): the model at it, the\n"
+         "                          records carry it (also when the environment is off)\n"
          "Prints the paths written on stdout.\n");
 }
 
@@ -61,7 +65,9 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
     O_TRUTH,
     O_FORMAT,
     O_JOBS,
-    O_OFFSET
+    O_OFFSET,
+    O_TEMPERATURE,
+    O_ENVIRONMENT
   };
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
                                        {"output", required_argument, NULL, 'o'},
@@ -79,12 +85,15 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
                                        {"truth", no_argument, NULL, O_TRUTH},
                                        {"format", required_argument, NULL, O_FORMAT},
                                        {"jobs", required_argument, NULL, O_JOBS},
+                                       {"temperature", required_argument, NULL, O_TEMPERATURE},
+                                       {"environment", required_argument, NULL, O_ENVIRONMENT},
                                        {"help", no_argument, NULL, 'h'},
                                        {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *dir = NULL, *period = NULL, *train = NULL, *irr = NULL;
   const char *damage_args[MAX_DAMAGE_ARGS];
   size_t n_damage = 0;
-  double speed = NAN, noise = NAN, drift = NAN, offset = NAN;
+  double speed = NAN, noise = NAN, drift = NAN, offset = NAN, temperature = NAN;
+  sw_environment_mode_t environment = SW_ENVIRONMENT_CONFIG;
   long passages = 30, jobs = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long long seed = 1;
   int load = -1, truth = 0, hdf5 = 0, c;
@@ -137,6 +146,19 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "simulate", "--offset %s: expected an offset spread in microstrain >= 0",
                                optarg);
       break;
+    case O_TEMPERATURE:
+      if (parse_double(optarg, &temperature) || temperature < -80 || temperature > 100)
+        return cli_usage_error(
+            g, "simulate", "--temperature %s: expected the girder's temperature in degC, -80 to 100", optarg);
+      break;
+    case O_ENVIRONMENT:
+      if (strcmp(optarg, "config") == 0)
+        environment = SW_ENVIRONMENT_CONFIG;
+      else if (strcmp(optarg, "none") == 0)
+        environment = SW_ENVIRONMENT_NONE;
+      else
+        return cli_usage_error(g, "simulate", "--environment %s: expected config or none", optarg);
+      break;
     case O_IRR: irr = optarg; break;
     case O_TRUTH: truth = 1; break;
     case O_FORMAT:
@@ -166,6 +188,7 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   o.train = train, o.speed_mps = speed, o.load = load, o.damage = damage_args, o.n_damage = n_damage;
   o.noise_ue = noise, o.drift_ue = drift, o.offset_ue = offset, o.irregularity = irr;
   o.truth = truth, o.hdf5 = hdf5, o.jobs = jobs;
+  o.temperature_c = temperature, o.environment = environment;
   o.progress = cli_progress_mode(g), o.thread_init = cli_thread_setup, o.out = stdout;
   sw_status_t st = sw_pipeline_simulate(&g->ctx, &o);
   if (st == SW_EUSAGE) return cli_usage_error(g, "simulate", "%s", g->ctx.msg);

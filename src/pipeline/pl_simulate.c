@@ -15,6 +15,10 @@
 #include "sw_sim.h"
 
 #define MAX_DAMAGE_ARGS SW_SIMULATE_MAX_DAMAGE
+/* Indices of the seeds derived from --seed and a passage's seed for the seasons: the
+ * weather (once per run, whatever the period) and the temperature sensors' noise. */
+#define WEATHER_STREAM 0x5ea5025ULL
+#define TEMPERATURE_STREAM 0x7e3b5ULL
 
 /* The recorded failure, as an error in the options. */
 static sw_status_t as_usage(sw_ctx_t *ctx) {
@@ -26,7 +30,13 @@ static sw_status_t as_usage(sw_ctx_t *ctx) {
 typedef struct sim_job {
   const sw_config_t *cfg;
   const sw_train_library_t *lib;
-  const sw_bridge_model_t *model;
+  const sw_bridge_model_t *model; /* at the reference state: names, spans, sensors */
+  const sw_cfg_damage_t *damage;  /* the --damage zones, for the models built per passage */
+  size_t n_damage;
+  bool seasons; /* the environment is on (enabled or pinned): a model per passage */
+  bool pinned;  /* the girder at pinned_c */
+  double pinned_c;
+  unsigned long long weather_seed;
   const sw_profile_t *profile;
   const sw_sim_options_t *opt;
   const sw_passage_plan_t *plan;
@@ -45,6 +55,28 @@ typedef struct sim_job {
   sw_thread_init_fn thread_init; /* per-thread library state, or NULL */
 } sim_job_t;
 
+/* What a worker keeps: its simulator of the reference model (none with seasons: a
+ * passage brings its own) and the most axles of the plan's trains. */
+typedef struct sim_worker {
+  sw_sim_t *sim;
+  size_t max_axles;
+} sim_worker_t;
+
+/* The environment of passage p: pinned, from the seasons at its start, or the
+ * reference state when off. */
+static void passage_state(const sim_job_t *job, const sw_passage_plan_t *p, sw_environment_state_t *out) {
+  const sw_cfg_environment_t *env = &job->cfg->environment;
+  if (job->pinned)
+    sw_environment_from_girder(env, job->pinned_c, out);
+  else if (job->seasons)
+    sw_environment_at(env, job->weather_seed, p->start_s, out);
+  else {
+    sw_cfg_environment_t off = *env;
+    off.enabled = false;
+    sw_environment_at(&off, job->weather_seed, p->start_s, out);
+  }
+}
+
 /* "2026-11-03T08:15:02Z-0042" -> "20261103T081502Z-0042" for file names */
 static void compact_id(const char *id, char *out, size_t n) {
   size_t k = 0;
@@ -56,7 +88,8 @@ static void compact_id(const char *id, char *out, size_t n) {
 }
 
 static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
-                               const sw_train_model_t *t, const sw_sim_output_t *o, const char *path) {
+                               const sw_train_model_t *t, const sw_sim_output_t *o,
+                               const sw_environment_state_t *env, const char *path) {
   sw_file_tmp_t af;
   sw_status_t st = sw_file_tmp_open(ctx, path, &af);
   if (st != SW_OK) return st;
@@ -71,6 +104,9 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   fprintf(f, "# sample_rate_hz: %s\n# t_enter_s: %.6f\n# t_leave_s: %.6f\n", num, o->t_enter_s, o->t_leave_s);
   fprintf(f, "# damage: %s\n# irregularity: %s (seed %llu)\n", job->damage_text, job->irregularity_text,
           job->seed);
+  if (job->seasons) /* only then: the files of a world without seasons stay as they were */
+    fprintf(f, "# air_c: %.4f\n# girder_c: %.4f\n# E_factor: %.6f\n# end_restraint: %.6f\n", env->air_c,
+            env->girder_c, env->E_factor, env->end_restraint);
   fprintf(f, "# axles_behind_first_m: ");
   for (size_t a = 0; a < t->n_axles; a++) {
     sw_format_double(num, sizeof num, t->axle_m[a]);
@@ -114,39 +150,116 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   return sw_file_tmp_commit(ctx, &af);
 }
 
+/* The configuration's temperature sensors on span (1-based): their indices into
+ * cfg->sensors, at most max of them; how many. */
+static size_t span_temperature_sensors(const sw_config_t *cfg, unsigned span, size_t *idx, size_t max) {
+  size_t n = 0;
+  for (unsigned i = 0; i < cfg->sensors_count && n < max; i++)
+    if (cfg->sensors[i].span == span && cfg->sensors[i].kind == SW_CFG_KIND_TEMPERATURE) idx[n++] = i;
+  return n;
+}
+
+/* The measured temperatures of span's record r: the header's girder temperature
+ * with its sensor's noise and, after the n_strain strain channels, a channel per
+ * temperature sensor (the girder's with per-sample noise), seeded per passage and
+ * span. */
+static void record_temperatures(const sim_job_t *job, const sw_passage_plan_t *p, const sw_span_model_t *span,
+                                const sw_environment_state_t *env, const size_t *tidx, size_t n_temp,
+                                size_t n_strain, sw_record_t *r) {
+  const sw_cfg_environment_t *e = &job->cfg->environment;
+  sw_rng_t rng;
+  sw_rng_seed(&rng, sw_rng_derive(sw_rng_derive(p->seed, TEMPERATURE_STREAM), span->number));
+  r->temperature_c = env->girder_c + e->temperature_noise_c * sw_rng_normal(&rng);
+  for (size_t c = 0; c < n_temp; c++) {
+    snprintf(r->channel[n_strain + c], sizeof r->channel[0], "%s", job->cfg->sensors[tidx[c]].id);
+    r->kind[n_strain + c] = SW_KIND_TEMPERATURE;
+  }
+  for (size_t k = 0; k < r->n_samples; k++)
+    for (size_t c = 0; c < n_temp; c++)
+      r->ue[k * r->n_channels + n_strain + c] =
+          env->girder_c + e->temperature_channel_noise_c * sw_rng_normal(&rng);
+}
+
+/* The record of span for passage p from the simulator's output: its strain gauges
+ * with the monitoring system's offset, drift and noise and, when the world has
+ * seasons, the measured temperatures. Caller destroys *out. */
+static sw_status_t span_record(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
+                               const sw_span_model_t *span, const sw_sim_output_t *o,
+                               const sw_environment_state_t *env, sw_record_t **out) {
+  size_t sel[SW_ID_MAX * 64], tidx[SW_ID_MAX * 64];
+  size_t ns = span->n_sensors < sizeof sel / sizeof sel[0] ? span->n_sensors : sizeof sel / sizeof sel[0];
+  size_t nt =
+      job->seasons ? span_temperature_sensors(job->cfg, span->number, tidx, sizeof tidx / sizeof tidx[0]) : 0;
+  sw_record_t *r = NULL;
+  sw_status_t st = sw_record_create(ctx, ns + nt, o->n_samples, &r);
+  if (st != SW_OK) return st;
+  snprintf(r->bridge, sizeof r->bridge, "%s", job->model->name);
+  r->span = span->number;
+  snprintf(r->passage, sizeof r->passage, "%s", p->id);
+  snprintf(r->start_utc, sizeof r->start_utc, "%s", p->start_utc);
+  r->rate_hz = o->rate_hz;
+  snprintf(r->train, sizeof r->train, "%s", p->train);
+  r->speed_mps = p->speed_mps;
+  for (size_t j = 0; j < ns; j++) {
+    sel[j] = span->sensors[j]->index;
+    snprintf(r->channel[j], sizeof r->channel[j], "%s", span->sensors[j]->id);
+  }
+  sw_synth_options_t so = job->synth;
+  so.seed = sw_rng_derive(p->seed, span->number);
+  /* the strain channels first: straight into the record when they are all of it */
+  double *strain = nt ? sw_calloc(ctx, o->n_samples * ns, sizeof *strain) : r->ue;
+  if (!strain) {
+    sw_record_destroy(r);
+    return SW_ENOMEM;
+  }
+  sw_sim_synthesize(o, sel, ns, &so, strain);
+  if (nt) {
+    for (size_t k = 0; k < o->n_samples; k++)
+      memcpy(r->ue + k * r->n_channels, strain + k * ns, ns * sizeof *strain);
+    free(strain);
+  }
+  if (job->seasons) record_temperatures(job, p, span, env, tidx, nt, ns, r);
+  *out = r;
+  return SW_OK;
+}
+
+/* The passage's simulator: the worker's when the world has no seasons, else one of
+ * the models at the passage's conditions (*model, *own: the caller destroys both). */
+static sw_status_t passage_simulator(sw_ctx_t *ctx, const sim_job_t *job, sim_worker_t *w,
+                                     const sw_environment_state_t *env, sw_bridge_model_t **model,
+                                     sw_sim_t **own, sw_sim_t **sim) {
+  *model = NULL;
+  *own = NULL;
+  *sim = w->sim;
+  if (!job->seasons) return SW_OK;
+  const sw_model_conditions_t cond = {env->E_factor, env->end_restraint};
+  sw_status_t st = sw_bridge_model_create_at(ctx, job->cfg, job->damage, job->n_damage, 0, &cond, model);
+  if (st == SW_OK) st = sw_sim_create(ctx, *model, job->opt, w->max_axles, own);
+  *sim = *own;
+  return st;
+}
+
 /* Simulates passage i and writes one record per span with sensors (and the truth). */
-static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size_t i) {
+static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sim_worker_t *w, size_t i) {
   const sw_passage_plan_t *p = &job->plan[i];
   const sw_bridge_model_t *m = job->model;
+  sw_environment_state_t env;
+  passage_state(job, p, &env);
   sw_train_model_t *t = NULL;
+  sw_bridge_model_t *pm = NULL;
+  sw_sim_t *own = NULL, *sim = NULL;
   sw_status_t st = sw_train_create(ctx, job->cfg, job->lib, p->train, p->load, &t);
-  if (st != SW_OK) return st;
+  if (st == SW_OK) st = passage_simulator(ctx, job, w, &env, &pm, &own, &sim);
   const sw_sim_output_t *o = NULL;
-  st = sw_sim_run(sim, t, p->speed_mps, p->direction, job->profile, &o);
+  if (st == SW_OK) st = sw_sim_run(sim, t, p->speed_mps, p->direction, job->profile, &o);
   char cid[64];
   compact_id(p->id, cid, sizeof cid);
   for (size_t sp = 0; st == SW_OK && sp < m->n_spans; sp++) {
     const sw_span_model_t *span = &m->spans[sp];
     if (!span->n_sensors) continue;
     sw_record_t *r = NULL;
-    st = sw_record_create(ctx, span->n_sensors, o->n_samples, &r);
+    st = span_record(ctx, job, p, span, o, &env, &r);
     if (st != SW_OK) break;
-    snprintf(r->bridge, sizeof r->bridge, "%s", m->name);
-    r->span = span->number;
-    snprintf(r->passage, sizeof r->passage, "%s", p->id);
-    snprintf(r->start_utc, sizeof r->start_utc, "%s", p->start_utc);
-    r->rate_hz = o->rate_hz;
-    snprintf(r->train, sizeof r->train, "%s", p->train);
-    r->speed_mps = p->speed_mps;
-    size_t sel[SW_ID_MAX * 64];
-    size_t ns = span->n_sensors < sizeof sel / sizeof sel[0] ? span->n_sensors : sizeof sel / sizeof sel[0];
-    for (size_t j = 0; j < ns; j++) {
-      sel[j] = span->sensors[j]->index;
-      snprintf(r->channel[j], sizeof r->channel[j], "%s", span->sensors[j]->id);
-    }
-    sw_synth_options_t so = job->synth;
-    so.seed = sw_rng_derive(p->seed, span->number);
-    sw_sim_synthesize(o, sel, ns, &so, r->ue);
     char *path = job->paths[i * job->paths_per + sp];
     snprintf(path, 4096, "%s/%s_span%u_%s.%s", job->dir, m->name, span->number, cid,
              job->hdf5 ? "h5" : "csv");
@@ -162,9 +275,11 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size
   if (st == SW_OK && job->truth) {
     char *path = job->paths[i * job->paths_per + m->n_spans];
     snprintf(path, 4096, "%s/%s_%s.truth.csv", job->dir, m->name, cid);
-    st = write_truth(ctx, job, p, t, o, path);
+    st = write_truth(ctx, job, p, t, o, &env, path);
     if (st != SW_OK) path[0] = '\0';
   }
+  sw_sim_destroy(own);
+  sw_bridge_model_destroy(pm);
   sw_train_destroy(t);
   return st;
 }
@@ -174,7 +289,9 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sw_sim_t *sim, size
 static sw_status_t worker_init(void *arg, sw_pool_worker_t *w) {
   sim_job_t *job = arg;
   if (job->thread_init) job->thread_init();
-  sw_sim_t *sim = NULL;
+  sim_worker_t *wl = sw_calloc(w->ctx, 1, sizeof *wl);
+  w->local = wl;
+  if (!wl) return SW_ENOMEM;
   size_t max_axles = 0;
   for (size_t i = 0; i < job->n; i++) {
     sw_train_model_t *t = NULL;
@@ -183,9 +300,8 @@ static sw_status_t worker_init(void *arg, sw_pool_worker_t *w) {
       max_axles = t->n_axles;
     sw_train_destroy(t);
   }
-  sw_status_t st = sw_sim_create(w->ctx, job->model, job->opt, max_axles, &sim);
-  w->local = sim;
-  return st;
+  wl->max_axles = max_axles;
+  return job->seasons ? SW_OK : sw_sim_create(w->ctx, job->model, job->opt, max_axles, &wl->sim);
 }
 
 static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
@@ -198,14 +314,17 @@ static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
 
 static void worker_fini(void *arg, sw_pool_worker_t *w) {
   (void)arg;
-  sw_sim_destroy(w->local);
+  sim_worker_t *wl = w->local;
+  if (wl) sw_sim_destroy(wl->sim);
+  free(wl);
 }
 
 void sw_simulate_options_init(sw_simulate_options_t *o) {
   memset(o, 0, sizeof *o);
   o->passages = 30;
   o->seed = 1;
-  o->speed_mps = o->noise_ue = o->drift_ue = o->offset_ue = NAN;
+  o->speed_mps = o->noise_ue = o->drift_ue = o->offset_ue = o->temperature_c = NAN;
+  o->environment = SW_ENVIRONMENT_CONFIG;
   o->load = -1;
   o->jobs = sysconf(_SC_NPROCESSORS_ONLN);
 }
@@ -290,6 +409,11 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   if (n_damage > MAX_DAMAGE_ARGS)
     return sw_fail(ctx, SW_EUSAGE, "more than %d --damage options", MAX_DAMAGE_ARGS);
   if (jobs < 1) jobs = 1;
+  if (isfinite(o->temperature_c) && !(o->temperature_c >= -80 && o->temperature_c <= 100))
+    return sw_fail(ctx, SW_EUSAGE, "--temperature %g: expected the girder's temperature in degC, -80 to 100",
+                   o->temperature_c);
+  if (o->environment != SW_ENVIRONMENT_CONFIG && o->environment != SW_ENVIRONMENT_NONE)
+    return sw_fail(ctx, SW_EUSAGE, "--environment: expected config or none");
 
   /* everything that can be wrong with the arguments is found before anything is written */
   long long t0, t1;
@@ -362,6 +486,12 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   job.synth.drift_ue = isfinite(drift) ? drift : cfg->records.drift_ue;
   job.synth.offset_ue = isfinite(offset) ? offset : cfg->records.offset_ue;
   job.damage_text = damage_text;
+  job.damage = damage;
+  job.n_damage = n_damage;
+  job.pinned = isfinite(o->temperature_c);
+  job.pinned_c = o->temperature_c;
+  job.seasons = job.pinned || (cfg->environment.enabled && o->environment == SW_ENVIRONMENT_CONFIG);
+  job.weather_seed = sw_rng_derive(seed, WEATHER_STREAM);
   job.irregularity_text = spectrum_names[spectrum];
   job.seed = seed;
   job.paths_per = model->n_spans + 1;

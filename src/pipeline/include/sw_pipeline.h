@@ -79,6 +79,10 @@ sw_status_t sw_pipeline_trains_learn(sw_ctx_t *ctx, const sw_trains_learn_option
 
 /* ---- simulate: a period of passages written as record files ---- */
 
+/* Whether the simulated world has seasons: as the configuration's environment
+ * says, or never (simulate --environment none). */
+typedef enum sw_environment_mode { SW_ENVIRONMENT_CONFIG, SW_ENVIRONMENT_NONE } sw_environment_mode_t;
+
 typedef struct sw_simulate_options {
   const char *config_path; /* NULL: the built-in preset */
   const char *out_dir;     /* required */
@@ -92,9 +96,11 @@ typedef struct sw_simulate_options {
   size_t n_damage;
   double noise_ue, drift_ue, offset_ue; /* NAN: the configuration's */
   const char *irregularity;             /* tbt3352|german-low|german-high|none; NULL: the configuration's */
-  bool truth;                           /* also the truth files */
-  bool hdf5;                            /* records as HDF5 instead of CSV */
-  long jobs;                            /* threads (the processors) */
+  double temperature_c; /* NAN: the environment's; else the girder pinned here (-80 to 100 degC) */
+  sw_environment_mode_t environment; /* SW_ENVIRONMENT_CONFIG; a pinned temperature applies either way */
+  bool truth;                        /* also the truth files */
+  bool hdf5;                         /* records as HDF5 instead of CSV */
+  long jobs;                         /* threads (the processors) */
   sw_progress_t progress;
   sw_thread_init_fn thread_init;
   FILE *out; /* the paths written */
