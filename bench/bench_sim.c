@@ -2,7 +2,9 @@
  * all spans, CRH2 normal load, 80 m/s, TB/T 3352 irregularity and noise, 40 s at
  * 400 Hz, 32 sensors). Prints the median milliseconds per passage on one core, with
  * and without writing the CSV record, and passages per second for a 200-passage
- * period on every core. Figures only; nothing is asserted. */
+ * period on every core; and the cost of a passage in a world with seasons (its
+ * environment, the models at its conditions, a simulator for them) against one
+ * without. Figures only; nothing is asserted. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -79,6 +81,56 @@ static void worker_fini(void *user, sw_pool_worker_t *w) {
   w->local = NULL;
 }
 
+static double median(double *v, size_t n) {
+  qsort(v, n, sizeof v[0], cmp_d);
+  return v[n / 2];
+}
+
+/* A passage with seasons: the environment at its time, the bridge model at its
+ * conditions (all three spans: the train crosses them all), a simulator for it, the
+ * simulation and span 2's record; each part timed, median of `runs`, passages a
+ * month apart through the preset's climate (switched on here). */
+static int bench_seasons(sw_ctx_t *ctx, sw_config_t *cfg, const ctx_all_t *base, sw_record_t *r,
+                         double off_ms) {
+  enum { RUNS = 9 };
+  double env_us[RUNS], build_ms[RUNS], create_ms[RUNS], total_ms[RUNS];
+  sw_cfg_environment_t env = cfg->environment;
+  env.enabled = true;
+  for (int k = 0; k < RUNS; k++) {
+    double t0 = sw_clock_s();
+    sw_environment_state_t st;
+    sw_environment_at(&env, 1, 1767225600LL + (long long)k * 30 * 86400 + 36000, &st);
+    double t1 = sw_clock_s();
+    const sw_model_conditions_t cond = {st.E_factor, st.end_restraint};
+    sw_bridge_model_t *m = NULL;
+    sw_sim_t *s = NULL;
+    if (sw_bridge_model_create_at(ctx, cfg, NULL, 0, 0, &cond, &m) != SW_OK) return -1;
+    double t2 = sw_clock_s();
+    if (sw_sim_create(ctx, m, &base->o, base->t->n_axles, &s) != SW_OK) return -1;
+    double t3 = sw_clock_s();
+    ctx_all_t a = *base;
+    a.m = m;
+    int rc = passage(ctx, s, &a, r, (unsigned long long)k, NULL);
+    double t4 = sw_clock_s();
+    sw_sim_destroy(s);
+    sw_bridge_model_destroy(m);
+    if (rc) return -1;
+    env_us[k] = 1e6 * (t1 - t0);
+    build_ms[k] = 1e3 * (t2 - t1);
+    create_ms[k] = 1e3 * (t3 - t2);
+    total_ms[k] = 1e3 * (t4 - t0);
+  }
+  double total = median(total_ms, RUNS);
+  printf("a passage with seasons (the preset's climate on), one core, median of %d:\n", RUNS);
+  printf("  environment at its time:         %.1f us\n", median(env_us, RUNS));
+  printf("  bridge model at its conditions:  %.1f ms (3 spans, modes and sensor operators)\n",
+         median(build_ms, RUNS));
+  printf("  simulator for that model:        %.2f ms\n", median(create_ms, RUNS));
+  printf("  in all, with simulation and synthesis: %.1f ms per passage (%.1f ms without seasons, x%.1f)\n",
+         total, off_ms, total / off_ms);
+  return 0;
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -130,6 +182,10 @@ int main(void) {
   printf("  simulation alone:                %.1f ms per passage\n", mss[RUNS / 2]);
   printf("  simulation and record synthesis: %.1f ms per passage\n", ms[RUNS / 2]);
   printf("  plus writing the CSV record:     %.1f ms per passage\n", msw[RUNS / 2]);
+  if (bench_seasons(&ctx, cfg, &a, r, ms[RUNS / 2]) != 0) {
+    fprintf(stderr, "bench_sim: %s\n", ctx.msg);
+    return 1;
+  }
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   for (int write = 0; write <= 1; write++) {
     a.write = write;
