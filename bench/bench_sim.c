@@ -93,7 +93,7 @@ static double median(double *v, size_t n) {
 static int bench_seasons(sw_ctx_t *ctx, sw_config_t *cfg, const ctx_all_t *base, sw_record_t *r,
                          double off_ms) {
   enum { RUNS = 9 };
-  double env_us[RUNS], build_ms[RUNS], create_ms[RUNS], total_ms[RUNS];
+  double env_us[RUNS], build_ms[RUNS], scaled_ms[RUNS], create_ms[RUNS], total_ms[RUNS];
   sw_cfg_environment_t env = cfg->environment;
   env.enabled = true;
   for (int k = 0; k < RUNS; k++) {
@@ -106,6 +106,11 @@ static int bench_seasons(sw_ctx_t *ctx, sw_config_t *cfg, const ctx_all_t *base,
     sw_sim_t *s = NULL;
     if (sw_bridge_model_create_at(ctx, cfg, NULL, 0, 0, &cond, &m) != SW_OK) return -1;
     double t2 = sw_clock_s();
+    sw_bridge_model_t *copy = NULL;
+    if (sw_bridge_model_scaled(ctx, base->m, st.E_factor, &copy) != SW_OK) return -1;
+    scaled_ms[k] = 1e3 * (sw_clock_s() - t2);
+    sw_bridge_model_destroy(copy);
+    t2 = sw_clock_s();
     if (sw_sim_create(ctx, m, &base->o, base->t->n_axles, &s) != SW_OK) return -1;
     double t3 = sw_clock_s();
     ctx_all_t a = *base;
@@ -125,8 +130,10 @@ static int bench_seasons(sw_ctx_t *ctx, sw_config_t *cfg, const ctx_all_t *base,
   printf("  environment at its time:         %.1f us\n", median(env_us, RUNS));
   printf("  bridge model at its conditions:  %.1f ms (3 spans, modes and sensor operators)\n",
          median(build_ms, RUNS));
+  printf("  or, above freezing, scaled from the reference model: %.2f ms\n", median(scaled_ms, RUNS));
   printf("  simulator for that model:        %.2f ms\n", median(create_ms, RUNS));
-  printf("  in all, with simulation and synthesis: %.1f ms per passage (%.1f ms without seasons, x%.1f)\n",
+  printf("  in all, with a model built, simulation and synthesis: %.1f ms per passage (%.1f ms without "
+         "seasons, x%.1f)\n",
          total, off_ms, total / off_ms);
   return 0;
 }

@@ -11,6 +11,7 @@
 #include "check.h"
 #include "sw_config.h"
 #include "sw_core.h"
+#include "sw_model.h"
 #include "sw_sim.h"
 
 #define DAY 86400LL
@@ -256,6 +257,74 @@ static void test_state(void) {
   CHECK(s.air_c == -5 && s.girder_c == -5 && s.E_factor == 1.0 && s.end_restraint == 0.0);
 }
 
+/* A simulator given a model at other conditions (sw_sim_set_model) runs the bytes
+ * of a simulator made for that model, after a run on the first; one of another
+ * bridge is refused and leaves it as it was. */
+static void test_sim_set_model(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  sw_train_library_t *lib = NULL;
+  sw_train_model_t *t = NULL;
+  sw_bridge_model_t *ref = NULL, *frozen = NULL, *warm = NULL, *other = NULL;
+  sw_sim_t *a = NULL, *b = NULL;
+  const sw_model_conditions_t cold = {1.03, 0.31};
+  static const char tiny[] =
+      "bridge:\n  name: tiny\n  section:\n    plates:\n"
+      "      - {name: slab, role: bottom, width_m: 2, thickness_m: 1, z_m: 0.5, E_Pa: 3e10}\n"
+      "    mass_kg_m: 5000\n    damping_ratio: 0.01\n  spans:\n"
+      "    - {length_m: 20, span_m: 19, bearings: {start: fixed, end: sliding}}\n";
+  sw_config_t *tcfg = NULL;
+  if (!CHECK_SETUP(sw_config_load_preset(&ctx, SW_CONFIG_DEFAULT_PRESET, &cfg), ctx.msg) ||
+      !CHECK_SETUP(sw_config_load_string(&ctx, tiny, strlen(tiny), "tiny", &tcfg), ctx.msg) ||
+      !CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg) ||
+      !CHECK_SETUP(sw_train_create(&ctx, cfg, lib, "CRH380A", SW_LOAD_NORMAL, &t), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_create(&ctx, cfg, NULL, 0, &ref), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_create_at(&ctx, cfg, NULL, 0, 0, &cold, &frozen), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_scaled(&ctx, ref, 0.97, &warm), ctx.msg) ||
+      !CHECK_SETUP(sw_bridge_model_create(&ctx, tcfg, NULL, 0, &other), ctx.msg))
+    goto done;
+  sw_sim_options_t o;
+  sw_sim_options_default(cfg, &o);
+  o.window_s = 8.0; /* the train on the bridge and a little free vibration: enough to compare */
+  o.trigger_distance_m = 50.0;
+  const sw_sim_output_t *oa = NULL, *ob = NULL;
+  if (!CHECK_SETUP(sw_sim_create(&ctx, frozen, &o, t->n_axles, &a), ctx.msg) ||
+      !CHECK_SETUP(sw_sim_create(&ctx, ref, &o, t->n_axles, &b), ctx.msg) ||
+      !CHECK_SETUP(sw_sim_run(a, t, 80.0, 1, NULL, &oa), ctx.msg) ||
+      !CHECK_SETUP(sw_sim_run(b, t, 80.0, -1, NULL, &ob), ctx.msg))
+    goto done;
+  size_t n = oa->n_samples * oa->n_sensors;
+  double *want = malloc(n * sizeof *want);
+  if (!want) goto done;
+  memcpy(want, oa->strain, n * sizeof *want);
+  double peak_ref = 0, peak_frozen = 0;
+  for (size_t k = 0; k < n; k++) {
+    peak_ref = fmax(peak_ref, ob->strain[k]);
+    peak_frozen = fmax(peak_frozen, want[k]);
+  }
+  CHECK(peak_frozen < peak_ref); /* stiffer and restrained: less strain */
+  CHECK(sw_sim_set_model(b, warm) == SW_OK);
+  CHECK(sw_sim_set_model(b, frozen) == SW_OK);
+  if (CHECK_SETUP(sw_sim_run(b, t, 80.0, 1, NULL, &ob), ctx.msg))
+    CHECK(ob->n_samples * ob->n_sensors == n && memcmp(ob->strain, want, n * sizeof *want) == 0);
+  CHECK(sw_sim_set_model(b, other) == SW_EUSAGE);
+  if (CHECK_SETUP(sw_sim_run(b, t, 80.0, 1, NULL, &ob), ctx.msg))
+    CHECK(memcmp(ob->strain, want, n * sizeof *want) == 0);
+  free(want);
+done:
+  sw_sim_destroy(a);
+  sw_sim_destroy(b);
+  sw_bridge_model_destroy(ref);
+  sw_bridge_model_destroy(frozen);
+  sw_bridge_model_destroy(warm);
+  sw_bridge_model_destroy(other);
+  sw_train_destroy(t);
+  sw_train_library_destroy(lib);
+  sw_config_destroy(cfg);
+  sw_config_destroy(tcfg);
+}
+
 int main(void) {
   test_daily();
   test_annual();
@@ -263,5 +332,6 @@ int main(void) {
   test_lag_ode();
   test_determinism();
   test_state();
+  test_sim_set_model();
   return check_summary();
 }

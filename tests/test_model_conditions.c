@@ -229,6 +229,56 @@ static void test_restraint_strain(const sw_config_t *cfg) {
   }
 }
 
+/* sw_bridge_model_scaled against the model built at the same factor: the same
+ * frequencies and static strain but for the eigensolver's and the Cholesky solve's
+ * rounding, the same mesh, modes and sensor operators bit for bit; and what it
+ * refuses. */
+static void test_scaled(const sw_config_t *cfg, double eig_tol, double static_tol) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_bridge_model_t *ref = build_at(cfg, NULL);
+  if (!ref) return;
+  const double factors[] = {0.95, 1.0, 1.03};
+  for (size_t k = 0; k < sizeof factors / sizeof factors[0]; k++) {
+    const sw_model_conditions_t c = {factors[k], 0.0};
+    sw_bridge_model_t *built = build_at(cfg, &c), *scaled = NULL;
+    if (built && CHECK_SETUP(sw_bridge_model_scaled(&ctx, ref, factors[k], &scaled), ctx.msg)) {
+      for (size_t i = 0; i < built->n_spans; i++) {
+        const sw_span_model_t *b = &built->spans[i], *s = &scaled->spans[i];
+        CHECK(b->n_dof == s->n_dof && b->n_modes == s->n_modes && b->n_sensors == s->n_sensors);
+        for (size_t r = 0; r < b->n_modes; r++)
+          CHECK_REL(s->freq_hz[r], b->freq_hz[r], eig_tol);
+        CHECK_REL(s->healthy.EI_Nm2, b->healthy.EI_Nm2, 1e-14);
+        CHECK(s->E_factor == factors[k] && s->end_restraint_Nm_rad == 0.0);
+        CHECK(memcmp(s->strain_op, b->strain_op, b->n_sensors * b->n_dof * sizeof *b->strain_op) == 0);
+        CHECK(s->sensors != ref->spans[i].sensors);
+        for (size_t j = 0; j < s->n_sensors; j++)
+          CHECK(s->sensors[j] >= scaled->sensors && s->sensors[j] < scaled->sensors + scaled->n_sensors &&
+                strcmp(s->sensors[j]->id, b->sensors[j]->id) == 0);
+        double eb[64] = {0}, es[64] = {0};
+        if (b->n_sensors > 64 || !b->n_nodes) continue;
+        static_strain(b, 1.0e5, eb);
+        static_strain(s, 1.0e5, es);
+        for (size_t j = 0; j < b->n_sensors; j++)
+          CHECK_REL(es[j], eb[j], static_tol);
+      }
+    }
+    sw_bridge_model_destroy(scaled);
+    sw_bridge_model_destroy(built);
+  }
+  sw_bridge_model_t *bad = (sw_bridge_model_t *)1;
+  CHECK(sw_bridge_model_scaled(&ctx, ref, 0.0, &bad) == SW_EUSAGE && bad == NULL);
+  const sw_model_conditions_t frozen = {1.0, 0.31};
+  sw_bridge_model_t *fm = build_at(cfg, &frozen);
+  if (fm) {
+    bad = (sw_bridge_model_t *)1;
+    CHECK(sw_bridge_model_scaled(&ctx, fm, 1.0, &bad) == SW_EUSAGE && bad == NULL);
+    CHECK_CONTAINS(ctx.msg, "other conditions");
+  }
+  sw_bridge_model_destroy(fm);
+  sw_bridge_model_destroy(ref);
+}
+
 /* The preset at the default full-freeze restraint: f1 of span 2 rises by about 6 %
  * (the README's figure; the uniform beam's equation gives (λ₁(0.31)/π)² - 1 = 5.9 %,
  * the girder's overhangs change it a little). */
@@ -238,6 +288,11 @@ static void test_preset_freeze(void) {
   sw_config_t *cfg = NULL;
   if (!CHECK_SETUP(sw_config_load_preset(&ctx, SW_CONFIG_DEFAULT_PRESET, &cfg), ctx.msg)) return;
   const sw_model_conditions_t frozen = {1.0, cfg->environment.frozen_restraint};
+  /* three spans, 32 gauges on one: the gauge ends make elements of a tenth of the
+   * longest (MESH_MIN_FRACTION), 10^4 on the stiffness of the shortest and worse
+   * conditioning of K than the uniform span's: the two solutions of the same
+   * problem differ by up to ~1e-5 in a frequency and ~2e-7 in a static strain */
+  test_scaled(cfg, 10 * EIG_ROUNDING, 10 * STATIC_ROUNDING);
   sw_bridge_model_t *m0 = build_at(cfg, NULL), *m1 = build_at(cfg, &frozen);
   if (m0 && m1) {
     double jump = m1->spans[1].freq_hz[0] / m0->spans[1].freq_hz[0] - 1;
@@ -261,6 +316,7 @@ int main(void) {
     test_modulus_factor(cfg);
     test_restraint_frequency(cfg);
     test_restraint_strain(cfg);
+    test_scaled(cfg, EIG_ROUNDING, STATIC_ROUNDING);
   }
   sw_config_destroy(cfg);
   test_preset_freeze();

@@ -519,3 +519,105 @@ sw_status_t sw_bridge_model_create_at(sw_ctx_t *ctx, const sw_config_t *cfg, con
   *out = m;
   return SW_OK;
 }
+
+/* A copy of n elements of size sz of src (NULL for none); *ok cleared when out of
+ * memory. */
+static void *dup_array(sw_ctx_t *ctx, const void *src, size_t n, size_t sz, int *ok) {
+  if (!src || n == 0) return NULL;
+  void *d = sw_calloc(ctx, n, sz);
+  if (!d) {
+    *ok = 0;
+    return NULL;
+  }
+  memcpy(d, src, n * sz);
+  return d;
+}
+
+/* Span r's arrays copied into s (whose scalars are r's already); its sensor list
+ * pointing into sensors, the copy's own. */
+static int span_copy_arrays(sw_ctx_t *ctx, const sw_span_model_t *r, const sw_sensor_model_t *ref_sensors,
+                            const sw_sensor_model_t *sensors, sw_span_model_t *s) {
+  int ok = 1;
+  size_t nd = r->n_dof, nm = r->n_modes, ns = r->n_sensors;
+  s->x_node = dup_array(ctx, r->x_node, r->n_nodes, sizeof(double), &ok);
+  s->EI_elem = dup_array(ctx, r->EI_elem, r->n_elem, sizeof(double), &ok);
+  s->z_na_elem = dup_array(ctx, r->z_na_elem, r->n_elem, sizeof(double), &ok);
+  s->dof = dup_array(ctx, r->dof, 2 * r->n_nodes, sizeof(int), &ok);
+  s->K = dup_array(ctx, r->K, nd * nd, sizeof(double), &ok);
+  s->M = dup_array(ctx, r->M, nd * nd, sizeof(double), &ok);
+  s->K_chol = dup_array(ctx, r->K_chol, nd * nd, sizeof(double), &ok);
+  s->omega_rad_s = dup_array(ctx, r->omega_rad_s, nm, sizeof(double), &ok);
+  s->freq_hz = dup_array(ctx, r->freq_hz, nm, sizeof(double), &ok);
+  s->phi = dup_array(ctx, r->phi, nd * nm, sizeof(double), &ok);
+  s->strain_op = dup_array(ctx, r->strain_op, ns * nd, sizeof(double), &ok);
+  s->mode_strain = dup_array(ctx, r->mode_strain, ns * nm, sizeof(double), &ok);
+  s->mode_disp = dup_array(ctx, r->mode_disp, ns * nm, sizeof(double), &ok);
+  s->sensors = sw_calloc(ctx, ns ? ns : 1, sizeof *s->sensors);
+  if (!s->sensors) return 0;
+  for (size_t j = 0; j < ns; j++)
+    s->sensors[j] = sensors + (r->sensors[j] - ref_sensors);
+  return ok;
+}
+
+/* Span s (a copy at E_factor 1) at modulus factor f: K = f K₀ makes ω = √f ω₀ with
+ * the same M-orthonormal modes and the Cholesky factor √f L₀. */
+static void span_scale(sw_span_model_t *s, double f) {
+  double rf = sqrt(f);
+  size_t nd2 = s->n_dof * s->n_dof;
+  for (size_t e = 0; e < s->n_elem; e++)
+    s->EI_elem[e] *= f;
+  for (size_t i = 0; s->K && i < nd2; i++) {
+    s->K[i] *= f;
+    s->K_chol[i] *= rf;
+  }
+  for (size_t r = 0; r < s->n_modes; r++) {
+    s->omega_rad_s[r] *= rf;
+    s->freq_hz[r] *= rf;
+  }
+  s->E_factor = f;
+  s->healthy.EI_Nm2 *= f;
+  s->healthy.EA_N *= f;
+}
+
+sw_status_t sw_bridge_model_scaled(sw_ctx_t *ctx, const sw_bridge_model_t *ref, double E_factor,
+                                   sw_bridge_model_t **out) {
+  *out = NULL;
+  if (!(E_factor > 0) || !isfinite(E_factor))
+    return sw_fail(ctx, SW_EUSAGE, "model scaling: E factor %g, expected a factor > 0", E_factor);
+  for (size_t i = 0; i < ref->n_spans; i++)
+    if (ref->spans[i].E_factor != 1.0 || ref->spans[i].end_restraint_Nm_rad != 0.0)
+      return sw_fail(ctx, SW_EUSAGE, "model scaling: span %zu was built at other conditions, expected none",
+                     i + 1);
+  sw_bridge_model_t *m = sw_calloc(ctx, 1, sizeof *m);
+  if (!m) return SW_ENOMEM;
+  *m = *ref;
+  m->spans = sw_calloc(ctx, ref->n_spans ? ref->n_spans : 1, sizeof *m->spans);
+  m->sensors = sw_calloc(ctx, ref->n_sensors ? ref->n_sensors : 1, sizeof *m->sensors);
+  if (!m->spans || !m->sensors) {
+    free(m->spans);
+    free(m->sensors);
+    free(m);
+    return SW_ENOMEM;
+  }
+  memcpy(m->sensors, ref->sensors, ref->n_sensors * sizeof *m->sensors);
+  int ok = 1;
+  for (size_t i = 0; i < ref->n_spans; i++) {
+    m->spans[i] = ref->spans[i];
+    /* no array of ref's may be left in the copy should one allocation fail */
+    sw_span_model_t *s = &m->spans[i];
+    s->x_node = s->EI_elem = s->z_na_elem = s->K = s->M = s->K_chol = NULL;
+    s->omega_rad_s = s->freq_hz = s->phi = s->strain_op = s->mode_strain = s->mode_disp = NULL;
+    s->dof = NULL;
+    s->sensors = NULL;
+  }
+  for (size_t i = 0; ok && i < ref->n_spans; i++) {
+    ok = span_copy_arrays(ctx, &ref->spans[i], ref->sensors, m->sensors, &m->spans[i]);
+    if (ok) span_scale(&m->spans[i], E_factor);
+  }
+  if (!ok) {
+    sw_bridge_model_destroy(m);
+    return SW_ENOMEM;
+  }
+  *out = m;
+  return SW_OK;
+}

@@ -55,10 +55,12 @@ typedef struct sim_job {
   sw_thread_init_fn thread_init; /* per-thread library state, or NULL */
 } sim_job_t;
 
-/* What a worker keeps: its simulator of the reference model (none with seasons: a
- * passage brings its own) and the most axles of the plan's trains. */
+/* What a worker keeps: its simulator, the model it simulates (NULL: the job's
+ * reference model; with seasons the last passage's, its own) and the most axles of
+ * the plan's trains. */
 typedef struct sim_worker {
   sw_sim_t *sim;
+  sw_bridge_model_t *model;
   size_t max_axles;
 } sim_worker_t;
 
@@ -223,20 +225,41 @@ static sw_status_t span_record(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   return SW_OK;
 }
 
-/* The passage's simulator: the worker's when the world has no seasons, else one of
- * the models at the passage's conditions (*model, *own: the caller destroys both). */
-static sw_status_t passage_simulator(sw_ctx_t *ctx, const sim_job_t *job, sim_worker_t *w,
-                                     const sw_environment_state_t *env, sw_bridge_model_t **model,
-                                     sw_sim_t **own, sw_sim_t **sim) {
-  *model = NULL;
-  *own = NULL;
-  *sim = w->sim;
-  if (!job->seasons) return SW_OK;
+/* The bridge model at a passage's conditions (the caller's). Above freezing only
+ * the modulus differs from the reference model: scaled from it, a copy instead of
+ * an eigensolution (sw_bridge_model_scaled); a frozen girder's restraint changes
+ * the modes, and its model is built. */
+static sw_status_t passage_model(sw_ctx_t *ctx, const sim_job_t *job, const sw_environment_state_t *env,
+                                 sw_bridge_model_t **out) {
   const sw_model_conditions_t cond = {env->E_factor, env->end_restraint};
-  sw_status_t st = sw_bridge_model_create_at(ctx, job->cfg, job->damage, job->n_damage, 0, &cond, model);
-  if (st == SW_OK) st = sw_sim_create(ctx, *model, job->opt, w->max_axles, own);
-  *sim = *own;
-  return st;
+  if (env->end_restraint > 0)
+    return sw_bridge_model_create_at(ctx, job->cfg, job->damage, job->n_damage, 0, &cond, out);
+  return sw_bridge_model_scaled(ctx, job->model, env->E_factor, out);
+}
+
+/* With seasons, the worker's simulator moved to the model at the passage's
+ * conditions: the simulator keeps its workspaces (sw_sim_set_model) unless the
+ * model integrates another number of modes, then a new one is made. The model
+ * before is freed once nothing points at it. */
+static sw_status_t passage_simulator(sw_ctx_t *ctx, const sim_job_t *job, sim_worker_t *w,
+                                     const sw_environment_state_t *env) {
+  if (!job->seasons) return SW_OK;
+  sw_bridge_model_t *m = NULL;
+  sw_status_t st = passage_model(ctx, job, env, &m);
+  if (st != SW_OK) return st;
+  if (sw_sim_set_model(w->sim, m) != SW_OK) { /* its message is replaced by the next one */
+    sw_sim_t *fresh = NULL;
+    st = sw_sim_create(ctx, m, job->opt, w->max_axles, &fresh);
+    if (st != SW_OK) {
+      sw_bridge_model_destroy(m);
+      return st;
+    }
+    sw_sim_destroy(w->sim);
+    w->sim = fresh;
+  }
+  sw_bridge_model_destroy(w->model);
+  w->model = m;
+  return SW_OK;
 }
 
 /* Simulates passage i and writes one record per span with sensors (and the truth). */
@@ -246,12 +269,10 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sim_worker_t *w, si
   sw_environment_state_t env;
   passage_state(job, p, &env);
   sw_train_model_t *t = NULL;
-  sw_bridge_model_t *pm = NULL;
-  sw_sim_t *own = NULL, *sim = NULL;
   sw_status_t st = sw_train_create(ctx, job->cfg, job->lib, p->train, p->load, &t);
-  if (st == SW_OK) st = passage_simulator(ctx, job, w, &env, &pm, &own, &sim);
+  if (st == SW_OK) st = passage_simulator(ctx, job, w, &env);
   const sw_sim_output_t *o = NULL;
-  if (st == SW_OK) st = sw_sim_run(sim, t, p->speed_mps, p->direction, job->profile, &o);
+  if (st == SW_OK) st = sw_sim_run(w->sim, t, p->speed_mps, p->direction, job->profile, &o);
   char cid[64];
   compact_id(p->id, cid, sizeof cid);
   for (size_t sp = 0; st == SW_OK && sp < m->n_spans; sp++) {
@@ -278,8 +299,6 @@ static sw_status_t do_passage(sw_ctx_t *ctx, sim_job_t *job, sim_worker_t *w, si
     st = write_truth(ctx, job, p, t, o, &env, path);
     if (st != SW_OK) path[0] = '\0';
   }
-  sw_sim_destroy(own);
-  sw_bridge_model_destroy(pm);
   sw_train_destroy(t);
   return st;
 }
@@ -301,7 +320,7 @@ static sw_status_t worker_init(void *arg, sw_pool_worker_t *w) {
     sw_train_destroy(t);
   }
   wl->max_axles = max_axles;
-  return job->seasons ? SW_OK : sw_sim_create(w->ctx, job->model, job->opt, max_axles, &wl->sim);
+  return sw_sim_create(w->ctx, job->model, job->opt, max_axles, &wl->sim);
 }
 
 static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
@@ -315,7 +334,10 @@ static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
 static void worker_fini(void *arg, sw_pool_worker_t *w) {
   (void)arg;
   sim_worker_t *wl = w->local;
-  if (wl) sw_sim_destroy(wl->sim);
+  if (wl) {
+    sw_sim_destroy(wl->sim);
+    sw_bridge_model_destroy(wl->model);
+  }
   free(wl);
 }
 

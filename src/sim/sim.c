@@ -134,6 +134,66 @@ static void residual_vector(const span_sim_t *sp, const double *b, double *h) {
   }
 }
 
+/* Modes of span model m integrated dynamically: those up to dyn_max_hz, at least one. */
+static size_t dyn_modes(const sw_span_model_t *m, double dyn_max_hz) {
+  size_t nd = 0;
+  while (nd < m->n_modes && m->freq_hz[nd] <= dyn_max_hz)
+    nd++;
+  return nd ? nd : 1;
+}
+
+/* What span sp takes from its model sp->m: the residual-flexibility vectors of its
+ * sensors and of the mid-span deflection, and the mode shapes at mid-span (arrays
+ * sized for it already). */
+static sw_status_t span_modal_fill(sw_ctx_t *ctx, span_sim_t *sp) {
+  const sw_span_model_t *m = sp->m;
+  size_t n = m->n_dof;
+  double *b = sw_calloc(ctx, n, sizeof(double));
+  if (!b) return SW_ENOMEM;
+  for (size_t j = 0; j < m->n_sensors; j++)
+    residual_vector(sp, m->strain_op + j * n, sp->h_sens + j * n);
+  sw_span_add_point_load(m, m->span_m / 2, 1.0, b);
+  residual_vector(sp, b, sp->h_mid);
+  for (size_t r = 0; r < sp->n_dyn; r++)
+    sp->phi_mid[r] = sw_span_deflection(m, m->phi + r * n, m->span_m / 2);
+  free(b);
+  return SW_OK;
+}
+
+/* The global modal frequencies and dampings from the spans' models. */
+static void modes_fill(sw_sim_t *s) {
+  for (size_t i = 0; i < s->n_spans; i++) {
+    const span_sim_t *sp = &s->spans[i];
+    for (size_t r = 0; r < sp->n_dyn; r++) {
+      s->omega[sp->q0 + r] = sp->m->omega_rad_s[r];
+      s->zeta[sp->q0 + r] = sp->m->damping_ratio;
+    }
+  }
+}
+
+sw_status_t sw_sim_set_model(sw_sim_t *s, const sw_bridge_model_t *model) {
+  if (model->n_spans != s->n_spans || model->n_sensors != s->out.n_sensors)
+    return sw_fail(s->ctx, SW_EUSAGE, "simulator: a model of %zu spans and %zu sensors, made for %zu and %zu",
+                   model->n_spans, model->n_sensors, s->n_spans, s->out.n_sensors);
+  for (size_t i = 0; i < s->n_spans; i++) {
+    const sw_span_model_t *m = &model->spans[i], *was = s->spans[i].m;
+    if (m->n_dof != was->n_dof || m->n_sensors != was->n_sensors ||
+        dyn_modes(m, s->opt.dyn_max_hz) != s->spans[i].n_dyn || m->length_m != was->length_m)
+      return sw_fail(s->ctx, SW_EUSAGE,
+                     "simulator: span %zu of the model has other DOFs, sensors or integrated modes than the "
+                     "simulator was made for",
+                     i + 1);
+  }
+  s->model = model;
+  for (size_t i = 0; i < s->n_spans; i++) {
+    s->spans[i].m = &model->spans[i];
+    sw_status_t st = span_modal_fill(s->ctx, &s->spans[i]);
+    if (st != SW_OK) return st;
+  }
+  modes_fill(s);
+  return SW_OK;
+}
+
 sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_sim_options_t *opt,
                           size_t max_axles, sw_sim_t **out) {
   *out = NULL;
@@ -153,10 +213,7 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
     span_sim_t *sp = &s->spans[i];
     const sw_span_model_t *m = &model->spans[i];
     sp->m = m;
-    size_t nd = 0;
-    while (nd < m->n_modes && m->freq_hz[nd] <= opt->dyn_max_hz)
-      nd++;
-    if (nd == 0) nd = 1;
+    size_t nd = dyn_modes(m, opt->dyn_max_hz);
     sp->n_dyn = nd;
     sp->q0 = s->nb;
     s->nb += nd;
@@ -167,19 +224,7 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
     sp->h_sens = sw_calloc(ctx, m->n_sensors * n, sizeof(double));
     sp->h_mid = sw_calloc(ctx, n, sizeof(double));
     sp->phi_mid = sw_calloc(ctx, nd, sizeof(double));
-    double *b = sw_calloc(ctx, n, sizeof(double));
-    if (!sp->h_sens || !sp->h_mid || !sp->phi_mid || !b) {
-      free(b);
-      goto oom;
-    }
-    for (size_t j = 0; j < m->n_sensors; j++)
-      residual_vector(sp, m->strain_op + j * n, sp->h_sens + j * n);
-    memset(b, 0, n * sizeof *b);
-    sw_span_add_point_load(m, m->span_m / 2, 1.0, b);
-    residual_vector(sp, b, sp->h_mid);
-    for (size_t r = 0; r < nd; r++)
-      sp->phi_mid[r] = sw_span_deflection(m, m->phi + r * n, m->span_m / 2);
-    free(b);
+    if (!sp->h_sens || !sp->h_mid || !sp->phi_mid || span_modal_fill(ctx, sp) != SW_OK) goto oom;
   }
   size_t nb = s->nb;
   s->omega = sw_calloc(ctx, nb, sizeof(double));
@@ -196,13 +241,7 @@ sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const s
   if (!s->tr_s || !s->tr_dt || !s->omega || !s->zeta || !s->q || !s->qd || !s->qdd || !s->rb || !s->S ||
       !s->Uq || !s->Vq)
     goto oom;
-  for (size_t i = 0; i < s->n_spans; i++) {
-    const span_sim_t *sp = &s->spans[i];
-    for (size_t r = 0; r < sp->n_dyn; r++) {
-      s->omega[sp->q0 + r] = sp->m->omega_rad_s[r];
-      s->zeta[sp->q0 + r] = sp->m->damping_ratio;
-    }
-  }
+  modes_fill(s);
   s->max_axles = max_axles;
   s->max_cars = max_axles;
   s->ax_c = sw_calloc(ctx, 2 * max_axles, sizeof(contact_t));

@@ -19,7 +19,7 @@ sim() { # OUT ARGS...: simulate 6 passages of the seasons' configuration into $T
   "$BIN" -q simulate -o "$T/$out" --passages 6 --seed 5 --truth "$@" > /dev/null 2> "$T/err" ||
     bad "simulate $out $*: $(cat "$T/err")"
 }
-sim jan -c "$T/on.yaml" --period 2026-01
+sim jan -c "$T/on.yaml" --period 2026-01 --jobs 2
 sim jul -c "$T/on.yaml" --period 2026-07
 
 # summary of a folder's span-2 records and truth files, by python: one line a record
@@ -52,6 +52,13 @@ for rec in sorted(glob.glob(d + "/*_span2_*.csv")):
     print(head.get("temperature_c", "nan"), t, *(truth.get(k, "nan") for k in ("girder_c", "air_c", "E_factor", "end_restraint")))
 PY
 }
+# the same bytes on one thread as on two: a worker's simulator moved from model to
+# model gives what a new one would
+sim jan1 -c "$T/on.yaml" --period 2026-01 --jobs 1
+same=1
+for f in "$T"/jan/*.csv; do cmp -s "$f" "$T/jan1/$(basename "$f")" || same=0; done
+check '[ "$same" -eq 1 ] && [ "$(ls "$T"/jan1 | wc -l)" -eq 12 ]' "seasons: the same records on 1 thread as on 2"
+
 summary jan > "$T/jan.txt"
 summary jul > "$T/jul.txt"
 check '[ "$(wc -l < "$T/jan.txt")" -eq 6 ] && [ "$(wc -l < "$T/jul.txt")" -eq 6 ]' "6 records a month"

@@ -116,6 +116,17 @@ typedef struct sw_model_conditions {
 sw_status_t sw_bridge_model_create_at(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                       size_t n_extra, unsigned only_span, const sw_model_conditions_t *cond,
                                       sw_bridge_model_t **out);
+/* A copy of ref at modulus factor E_factor with no end restraint, by scaling rather
+ * than solving again: ref must have been built at no conditions (E_factor 1, no
+ * restraint). K and EI times E_factor, the Cholesky factor times √E_factor, ω and
+ * the frequencies times √E_factor; the mesh, the modes (M-orthonormal: M is
+ * unchanged), the sensor operators and the neutral axes are ref's. The same model as
+ * sw_bridge_model_create_at's at {E_factor, 0} but for rounding (its eigensolution
+ * agrees to ~1e-7 in f1), for a fraction of the cost. ref and its configuration
+ * must outlive the copy; caller destroys it with sw_bridge_model_destroy.
+ * SW_EUSAGE for a factor <= 0 or a ref built at other conditions. */
+sw_status_t sw_bridge_model_scaled(sw_ctx_t *ctx, const sw_bridge_model_t *ref, double E_factor,
+                                   sw_bridge_model_t **out);
 /* Frees a model; accepts NULL and half-built models. */
 void sw_bridge_model_destroy(sw_bridge_model_t *m);
 

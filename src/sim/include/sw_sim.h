@@ -78,6 +78,14 @@ typedef struct sw_sim sw_sim_t;
 sw_status_t sw_sim_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_sim_options_t *opt,
                           size_t max_axles, sw_sim_t **out);
 void sw_sim_destroy(sw_sim_t *s);
+/* Points the simulator at another model of the same bridge (the same configuration
+ * at other conditions: sw_bridge_model_create_at, sw_bridge_model_scaled), keeping
+ * its workspaces: the modal data and the residual flexibilities are taken from the
+ * new model, which is borrowed as at creation. A run then gives the bytes a new
+ * simulator would. SW_EUSAGE, the simulator unchanged, when the model's spans,
+ * sensors, DOFs or number of integrated modes differ from what it was made for
+ * (make a new simulator then). */
+sw_status_t sw_sim_set_model(sw_sim_t *s, const sw_bridge_model_t *model);
 
 /* Simulates one passage: train at speed_mps in direction (+1/-1) over profile
  * (NULL: smooth track). out is filled and owned by the simulator until the next
