@@ -54,7 +54,9 @@ typedef struct sw_span_model {
   double line_start_m; /* line coordinate of the start bearing */
   bool fixed_at_start; /* the fixed bearing is at x = 0 */
   double mass_kg_m, damping_ratio, stiffness_factor;
-  sw_section_props_t healthy; /* section without damage */
+  double E_factor;             /* conditions it was built at (sw_model_conditions_t) */
+  double end_restraint_Nm_rad; /* rotational spring at each bearing, N·m/rad (0: simply supported) */
+  sw_section_props_t healthy;  /* section without damage, E_factor applied */
 
   size_t n_nodes;
   double *x_node; /* node coordinates, ascending, from -overhang_start_m to span_m + overhang_end_m */
@@ -99,6 +101,32 @@ sw_status_t sw_bridge_model_create(sw_ctx_t *ctx, const sw_config_t *cfg, const 
  * degraded models. */
 sw_status_t sw_bridge_model_create_span(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
                                         size_t n_extra, unsigned only_span, sw_bridge_model_t **out);
+/* The conditions a span's model is built at: the environment of the simulated
+ * world (sw_environment_at, sw_sim.h). */
+typedef struct sw_model_conditions {
+  double E_factor;      /* multiplies every plate's modulus (> 0; 1: as configured) */
+  double end_restraint; /* rotational restraint κ = k L / EI_healthy at each bearing (>= 0; 0: none) */
+} sw_model_conditions_t;
+
+/* sw_bridge_model_create_span at conditions cond (NULL: E_factor 1, no restraint,
+ * the same model bit for bit). E_factor scales every plate's modulus: EI and EA of
+ * every element and of the healthy section, the neutral axis stays. end_restraint
+ * adds k = κ·EI_healthy/span_m (EI_healthy with E_factor) to the rotation DOF at
+ * both bearing nodes. SW_EUSAGE for a factor <= 0 or a negative restraint. */
+sw_status_t sw_bridge_model_create_at(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *extra,
+                                      size_t n_extra, unsigned only_span, const sw_model_conditions_t *cond,
+                                      sw_bridge_model_t **out);
+/* A copy of ref at modulus factor E_factor with no end restraint, by scaling rather
+ * than solving again: ref must have been built at no conditions (E_factor 1, no
+ * restraint). K and EI times E_factor, the Cholesky factor times √E_factor, ω and
+ * the frequencies times √E_factor; the mesh, the modes (M-orthonormal: M is
+ * unchanged), the sensor operators and the neutral axes are ref's. The same model as
+ * sw_bridge_model_create_at's at {E_factor, 0} but for rounding (its eigensolution
+ * agrees to ~1e-7 in f1), for a fraction of the cost. ref and its configuration
+ * must outlive the copy; caller destroys it with sw_bridge_model_destroy.
+ * SW_EUSAGE for a factor <= 0 or a ref built at other conditions. */
+sw_status_t sw_bridge_model_scaled(sw_ctx_t *ctx, const sw_bridge_model_t *ref, double E_factor,
+                                   sw_bridge_model_t **out);
 /* Frees a model; accepts NULL and half-built models. */
 void sw_bridge_model_destroy(sw_bridge_model_t *m);
 
