@@ -193,9 +193,27 @@ static sw_status_t hdf5_sink(void *user, const char *source, const char *group, 
   }
   sw_ingest_claim_t cl = claim(in, st == SW_OK ? r->bridge : NULL, st == SW_OK ? r->span : 0);
   if (cl == SW_CLAIM_SKIP) return SW_OK; /* another archive's passage */
+  /* HDF5 records name no channel kinds: a channel of a configured sensor of another
+   * kind takes the sensor's, as in the CSV dialects without a column map */
+  sw_record_t rk;
+  sw_channel_kind_t *kinds = NULL;
+  if (st == SW_OK && cl != SW_CLAIM_REJECT && in->n_sensor_kinds) {
+    if (!(kinds = sw_calloc(in->ctx, r->n_channels ? r->n_channels : 1, sizeof *kinds)))
+      return in->fatal = SW_ENOMEM;
+    rk = *r;
+    for (size_t c = 0; c < r->n_channels; c++) {
+      kinds[c] = r->kind[c];
+      for (size_t k = 0; k < in->n_sensor_kinds; k++)
+        if (r->kind[c] == SW_KIND_STRAIN && strcmp(in->sensor_kinds[k].sensor, r->channel[c]) == 0)
+          kinds[c] = in->sensor_kinds[k].kind;
+    }
+    rk.kind = kinds;
+    r = &rk;
+  }
   s = cl == SW_CLAIM_REJECT ? reject(in, hash, in->reason)
       : st != SW_OK         ? reject(in, hash, reason)
                             : take_record(in, r, hash, where);
+  free(kinds);
   if (s != SW_OK) in->fatal = s;
   return s;
 }
