@@ -236,7 +236,70 @@ static void test_location_normalised(void) {
   sw_temperature_model_free(&tm);
 }
 
+/* The freezing on the model against the closed form: a uniform beam with equal
+ * rotational springs k = κ EI / L at both ends carries a uniform load q with end
+ * moments M_e = q L² κ / (12 (κ + 2)) (slope-deflection: the fixed-end moment
+ * q L²/12 shared between the spring and the beam's end stiffness 2 EI/L of a
+ * symmetric deflection), so the influence line of the moment at x has the area
+ * x (L − x)/2 − M_e for q = 1; a sensor's strain area goes with it. */
+static void test_freeze_effect(void) {
+  static const char *yaml =
+      "bridge:\n"
+      "  name: t\n"
+      "  section:\n"
+      "    plates:\n"
+      "      - {name: top, role: top, width_m: 8.0, thickness_m: 0.3, z_m: 1.35, E_Pa: 3.45e10}\n"
+      "      - {name: webs, role: web, width_m: 1.2, thickness_m: 1.0, z_m: 0.7, E_Pa: 3.45e10}\n"
+      "      - {name: bottom, role: bottom, width_m: 4.0, thickness_m: 0.2, z_m: 0.1, E_Pa: 3.45e10}\n"
+      "    mass_kg_m: 14000\n"
+      "    damping_ratio: 0.02\n"
+      "  spans:\n"
+      "    - {length_m: 20.6, span_m: 20.0, bearings: {start: fixed, end: sliding}}\n"
+      "sensors:\n"
+      "  - {id: A, span: 1, x_m: 2.0, gauge_m: 0.02}\n"
+      "  - {id: B, span: 1, x_m: 5.0, gauge_m: 0.02}\n"
+      "  - {id: C, span: 1, x_m: 10.0, gauge_m: 0.02}\n"
+      "  - {id: D, span: 1, x_m: 14.0, gauge_m: 0.02}\n"
+      "  - {id: E, span: 1, x_m: 17.0, gauge_m: 0.02}\n"
+      "mesh: {max_element_m: 0.25, modes: 4}\n";
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  if (!CHECK_SETUP(sw_config_load_string(&ctx, yaml, strlen(yaml), "t", &cfg), ctx.msg)) return;
+  const double kappa = 0.8, L = 20.0, xs[NS] = {2, 5, 10, 14, 17};
+  double gain = NAN, share[NS];
+  CHECK(sw_temperature_freeze_effect(&ctx, cfg, 1, kappa, &gain, share, NS) == SW_OK);
+  double Me = L * L * kappa / (12 * (kappa + 2)), ratio[NS], sorted[NS];
+  for (size_t j = 0; j < NS; j++) {
+    double M0 = xs[j] * (L - xs[j]) / 2;
+    ratio[j] = (M0 - Me) / M0;
+  }
+  /* every sensor carries a fifth of the largest area (A at 2 m: 18 of 50): the
+   * median of the five ratios */
+  size_t m = 0;
+  for (size_t j = 0; j < NS; j++)
+    sorted[m++] = ratio[j];
+  for (size_t i = 1; i < m; i++)
+    for (size_t k = i; k > 0 && sorted[k - 1] > sorted[k]; k--) {
+      double t = sorted[k];
+      sorted[k] = sorted[k - 1];
+      sorted[k - 1] = t;
+    }
+  double g = sorted[2];
+  for (size_t j = 0; j < NS; j++)
+    CHECK_ABS(share[j], ratio[j] / g - 1, 2e-3);
+  printf("freeze on the model: f1 %+.2f %%, shares %+.3f %+.3f %+.3f %+.3f %+.3f\n", 100 * gain, share[0],
+         share[1], share[2], share[3], share[4]);
+  CHECK(gain > 0.02 && gain < 0.5); /* between pinned (0) and fixed-fixed (+127 %) */
+  CHECK(share[0] < share[1] && share[2] > 0);
+  /* no restraint: nothing */
+  CHECK(sw_temperature_freeze_effect(&ctx, cfg, 1, 0.0, &gain, share, NS) == SW_OK && gain == 0 &&
+        share[2] == 0);
+  sw_config_destroy(cfg);
+}
+
 int main(void) {
+  test_freeze_effect();
   test_fit_recovers_law();
   test_narrow_baseline();
   test_normalised_assessment();

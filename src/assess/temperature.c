@@ -370,6 +370,70 @@ sw_status_t sw_temperature_fit(sw_ctx_t *ctx, const sw_passage_features_t *const
   return st;
 }
 
+/* ---- what the model says of freezing ---- */
+
+/* Travel step of the load for the influence lines' areas (m). */
+#define FREEZE_STEP_M 0.1
+
+/* The strain area of each of the n sensors of span sp under a unit load crossing
+ * it (FREEZE_STEP_M apart, trapezoidal), into A; work: n_dof × 2. */
+static void influence_areas(const sw_span_model_t *sp, double *A, size_t n, double *work) {
+  size_t nd = sp->n_dof, steps = (size_t)ceil(sp->span_m / FREEZE_STEP_M);
+  double *f = work, *u = work + nd;
+  for (size_t j = 0; j < n; j++)
+    A[j] = 0;
+  for (size_t k = 0; k <= steps; k++) {
+    double x = sp->span_m * (double)k / (double)steps, w = (k == 0 || k == steps) ? 0.5 : 1.0;
+    memset(f, 0, nd * sizeof *f);
+    sw_span_add_point_load(sp, x, 1.0, f);
+    sw_span_static(sp, f, u);
+    for (size_t j = 0; j < n; j++)
+      A[j] += w * sp->span_m / (double)steps * sw_span_sensor_strain(sp, j, u);
+  }
+}
+
+sw_status_t sw_temperature_freeze_effect(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned span,
+                                         double restraint, double *f1_gain, double *share, size_t n) {
+  *f1_gain = 0;
+  for (size_t j = 0; j < n; j++)
+    share[j] = 0;
+  if (!(restraint > 0)) return SW_OK;
+  sw_model_conditions_t fz = {1.0, restraint};
+  sw_bridge_model_t *m0 = NULL, *m1 = NULL;
+  sw_status_t st = sw_bridge_model_create_at(ctx, cfg, NULL, 0, span, NULL, &m0);
+  if (st == SW_OK) st = sw_bridge_model_create_at(ctx, cfg, NULL, 0, span, &fz, &m1);
+  const sw_span_model_t *s0 = st == SW_OK ? sw_bridge_span(m0, span) : NULL,
+                        *s1 = s0 ? sw_bridge_span(m1, span) : NULL;
+  if (st == SW_OK && (!s0 || !s1 || s0->n_sensors != n || !s0->n_modes || !s1->n_modes))
+    st = sw_fail(ctx, SW_ESOFTWARE, "span %u: no model of its %zu sensors to freeze", span, n);
+  double *A0 = NULL, *A1 = NULL, *work = NULL, *r = NULL;
+  if (st == SW_OK) {
+    A0 = sw_calloc(ctx, n ? n : 1, sizeof *A0);
+    A1 = sw_calloc(ctx, n ? n : 1, sizeof *A1);
+    r = sw_calloc(ctx, n ? n : 1, sizeof *r);
+    work = sw_calloc(ctx, 2 * s0->n_dof, sizeof *work);
+    if (!A0 || !A1 || !r || !work) st = SW_ENOMEM;
+  }
+  if (st == SW_OK) {
+    *f1_gain = s1->freq_hz[0] / s0->freq_hz[0] - 1;
+    influence_areas(s0, A0, n, work);
+    influence_areas(s1, A1, n, work);
+    double peak = 0;
+    for (size_t j = 0; j < n; j++)
+      peak = fmax(peak, fabs(A0[j]));
+    size_t m = 0;
+    for (size_t j = 0; j < n; j++)
+      if (fabs(A0[j]) >= 0.2 * peak && A0[j] != 0) r[m++] = A1[j] / A0[j];
+    double g = m ? sw_median_sort(r, m) : 1;
+    for (size_t j = 0; j < n; j++)
+      share[j] = A0[j] != 0 && g != 0 ? A1[j] / A0[j] / g - 1 : 0;
+  }
+  free(A0), free(A1), free(r), free(work);
+  sw_bridge_model_destroy(m0);
+  sw_bridge_model_destroy(m1);
+  return st;
+}
+
 /* ---- JSON ---- */
 
 static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }

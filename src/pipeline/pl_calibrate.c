@@ -30,13 +30,33 @@ static void show_progress(void *user, size_t done, size_t total) {
 
 /* The baseline's features against the girder's temperature (sw_temperature_fit),
  * with the configured coefficients for what the baseline cannot show. */
-static sw_status_t calibrate_temperature(sw_ctx_t *ctx, const sw_config_t *cfg,
+static sw_status_t calibrate_temperature(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_model_t *sp,
                                          const sw_passage_features_t *const *bp, size_t nb,
                                          sw_temperature_model_t *tm) {
-  (void)cfg;
+  const sw_cfg_environment_t *env = &cfg->environment;
   sw_temperature_options_t to;
   sw_temperature_options_default(&to);
-  return sw_temperature_fit(ctx, bp, nb, &to, tm);
+  to.reference_c = env->reference_c;
+  to.E_per_c = env->E_per_c;
+  to.knee_c = env->frozen_below_c;
+  to.ramp_c = env->freeze_ramp_c;
+  /* the freezing on the updated model (cfg is updated), in the baseline's sensor order */
+  size_t ns = sp->n_sensors, nbs = nb ? bp[0]->n_sensors : 0;
+  double *model_share = sw_calloc(ctx, ns ? ns : 1, sizeof *model_share);
+  double *share = sw_calloc(ctx, nbs ? nbs : 1, sizeof *share);
+  sw_status_t st = model_share && share ? SW_OK : SW_ENOMEM;
+  if (st == SW_OK)
+    st = sw_temperature_freeze_effect(ctx, cfg, sp->number, env->frozen_restraint, &to.f1_freeze_gain,
+                                      model_share, ns);
+  for (size_t j = 0; st == SW_OK && j < nbs; j++) {
+    int m = sw_span_sensor_index(sp, bp[0]->sensor[j].id);
+    share[j] = m >= 0 ? model_share[m] : 0;
+  }
+  to.share_freeze = share;
+  if (st == SW_OK) st = sw_temperature_fit(ctx, bp, nb, &to, tm);
+  free(model_share);
+  free(share);
+  return st;
 }
 
 /* One temperature line for the calibration's summary. */
@@ -98,7 +118,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
   sw_ctx_t fctx;
   sw_ctx_init(&fctx);
   bool have_f = sw_frequency_summary(&fctx, NULL, 0, bp, nb, 3.0, &fq) == SW_OK;
-  if (st == SW_OK) st = calibrate_temperature(ctx, cfg, bp, nb, &cal.temperature);
+  if (st == SW_OK) st = calibrate_temperature(ctx, cfg, sp0, bp, nb, &cal.temperature);
   char *json = NULL;
   if (st == SW_OK) {
     cal.update = up;

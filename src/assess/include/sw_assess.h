@@ -254,6 +254,15 @@ typedef struct sw_temperature_model {
 sw_status_t sw_temperature_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *base, size_t nb,
                                const sw_temperature_options_t *o, sw_temperature_model_t *tm);
 void sw_temperature_model_free(sw_temperature_model_t *tm);
+/* The model's answer to a full freeze of span `span` (a rotational restraint κ =
+ * restraint at both bearings, sw_model_conditions_t) against the free span, for the
+ * freezing a baseline never saw: f1's relative rise into *f1_gain, and for each of
+ * the span's n sensors (in the model's order) the location's deviation at full freeze
+ * — its strain area under a load crossing the span (the influence line's area),
+ * frozen over free, over the median of that ratio among the sensors carrying at
+ * least a fifth of the largest area, less 1 — into share. */
+sw_status_t sw_temperature_freeze_effect(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned span,
+                                         double restraint, double *f1_gain, double *share, size_t n);
 /* The temperature part of a feature at T: y(T) − y(reference) (0 without a model or
  * a temperature). */
 double sw_temp_correction(const sw_temperature_model_t *tm, const sw_temp_line_t *l, double T);
