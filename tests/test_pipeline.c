@@ -34,28 +34,6 @@ static size_t count_records(const char *dir, const char *infix) {
   return n;
 }
 
-/* Removes a folder tree of files and folders. */
-static void remove_tree(const char *path) {
-  DIR *d = opendir(path);
-  if (!d) {
-    remove(path);
-    return;
-  }
-  struct dirent *e;
-  char p[1024];
-  while ((e = readdir(d))) {
-    if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-    snprintf(p, sizeof p, "%s/%s", path, e->d_name);
-    struct stat st;
-    if (lstat(p, &st) == 0 && S_ISDIR(st.st_mode))
-      remove_tree(p);
-    else
-      remove(p);
-  }
-  closedir(d);
-  rmdir(path);
-}
-
 static sw_status_t simulate(sw_ctx_t *ctx, const char *dir, const char *period, size_t passages,
                             unsigned long long seed) {
   sw_simulate_options_t o;
@@ -209,6 +187,6 @@ int main(void) {
     return 1;
   }
   test_pipeline();
-  remove_tree(root);
+  sw_remove_tree(root);
   return check_summary();
 }

@@ -65,7 +65,9 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
   }
   if (optind < argc) return cli_extra_argument(g, "calibrate", argv[optind]);
   if (!archive) return cli_usage_error(g, "calibrate", "-a ARCHIVE is required");
-  if (!baseline) return cli_usage_error(g, "calibrate", "--baseline ID is required (a monitoring period, or a range 2026-01..2026-12)");
+  if (!baseline)
+    return cli_usage_error(g, "calibrate",
+                           "--baseline ID is required (a monitoring period, or a range 2026-01..2026-12)");
   int rc = cli_check_request(g, "calibrate", NULL, baseline, archive);
   if (rc) return rc;
 

@@ -1,6 +1,8 @@
 /* Files written atomically: a temporary name in the same folder, renamed into place. */
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h>
@@ -146,4 +148,27 @@ sw_status_t sw_lock_take(sw_ctx_t *ctx, const char *path, const char *what, sw_l
 void sw_lock_release(sw_lock_t *l) {
   if (l->fd >= 0) close(l->fd); /* closing releases the flock */
   l->fd = -1;
+}
+
+void sw_remove_tree(const char *path) {
+  struct stat st;
+  if (lstat(path, &st) != 0) return;
+  if (!S_ISDIR(st.st_mode)) {
+    remove(path);
+    return;
+  }
+  DIR *d = opendir(path);
+  if (d) {
+    struct dirent *e;
+    size_t n = strlen(path) + 258;
+    char *p = malloc(n);
+    while (p && (e = readdir(d)))
+      if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+        snprintf(p, n, "%s/%s", path, e->d_name);
+        sw_remove_tree(p);
+      }
+    free(p);
+    closedir(d);
+  }
+  rmdir(path);
 }

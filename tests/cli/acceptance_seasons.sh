@@ -46,12 +46,12 @@ small = re.sub(r"(\n    alpha_max_pct:) [^\n]*", r"\1 30", small)
 small = re.sub(r"(\n    alpha_step_pct:) [^\n]*", r"\1 10", small)
 small = re.sub(r"(\n    fit_degree:) [^\n]*", r"\1 1", small)
 open(f"{T}/small.yaml", "w").write(small)
-# span 2's own stiffness factor, 1 % below the section's
+# span 2's own stiffness factor, 1 % below the section's: its block in bridge.spans
 k = float(re.search(r"^    stiffness_factor: ([0-9.eE+-]+)", on, re.M).group(1))
-spans = re.search(r"^  spans:\n((?:    - .*\n)+)", on, re.M)
-rows = spans.group(1).splitlines(keepends=True)
-rows[1] = rows[1].rstrip("}\n") + ", stiffness_factor: %.6g}\n" % (0.99 * k)
-soft = on[:spans.start(1)] + "".join(rows) + on[spans.end(1):]
+blocks = [m.start() for m in re.finditer(r"^    - length_m:", on, re.M)]
+assert len(blocks) >= 2, "bridge.spans not as expected"
+at = on.index("\n", on.index("span_m:", blocks[1])) + 1
+soft = on[:at] + "      stiffness_factor: %.6g\n" % (0.99 * k) + on[at:]
 open(f"{T}/soft.yaml", "w").write(soft)
 PY
 [ -s "$T/seasons.yaml" ] && [ -s "$T/soft.yaml" ] || bad "the test's configurations"
@@ -62,7 +62,7 @@ M="$T/manifest"
 sim() {
   s=$1 p=$2 truth=$3 cfg=$4
   shift 4
-  "$BIN" -q -c "$cfg" simulate -o "$T/rec$s/$p" --period "$p" --passages "$NP" --seed "$s" "$@" > /dev/null \
+  "$BIN" -q simulate -c "$cfg" -o "$T/rec$s/$p" --period "$p" --passages "$NP" --seed "$s" "$@" > /dev/null \
     2> "$T/sim.err" || bad "simulate seed $s $p: $(cat "$T/sim.err")"
   echo "$s $p $truth" >> "$M"
 }
@@ -81,8 +81,8 @@ fi
 for s in $SEEDS; do
   cfg="$T/small.yaml"
   [ "$s" = 1 ] && cfg="$T/seasons.yaml"
-  "$BIN" -q -c "$cfg" ingest -a "$T/a$s.db" "$T/rec$s" > /dev/null 2> "$T/err" || bad "ingest seed $s: $(cat "$T/err")"
-  "$BIN" -q -c "$cfg" calibrate -a "$T/a$s.db" --baseline "$BASE" > "$T/cal$s.out" 2> "$T/err"
+  "$BIN" -q ingest -c "$cfg" -a "$T/a$s.db" "$T/rec$s" > /dev/null 2> "$T/err" || bad "ingest seed $s: $(cat "$T/err")"
+  "$BIN" -q calibrate -c "$cfg" -a "$T/a$s.db" --baseline "$BASE" > "$T/cal$s.out" 2> "$T/err"
   check '[ $? -eq 0 ]' "calibrate seed $s exits 0 ($(cat "$T/err"))"
 done
 cat "$T/cal1.out" >&2
@@ -90,13 +90,13 @@ while read -r s p truth; do
   [ "$truth" = base ] && continue
   cfg="$T/small.yaml"
   [ "$s" = 1 ] && cfg="$T/seasons.yaml"
-  "$BIN" -q -c "$cfg" assess -a "$T/a$s.db" --period "$p" --baseline "$BASE" -o "$T/$s-$p.json" 2> "$T/err" ||
+  "$BIN" -q assess -c "$cfg" -a "$T/a$s.db" --period "$p" --baseline "$BASE" -o "$T/$s-$p.json" 2> "$T/err" ||
     bad "assess seed $s $p: $(cat "$T/err")"
 done < "$M"
 # one summer month as the only baseline, a winter month assessed against it
-"$BIN" -q -c "$T/small.yaml" calibrate -a "$T/a1.db" --baseline 2026-07 > "$T/cal-summer.out" 2> "$T/err"
+"$BIN" -q calibrate -c "$T/small.yaml" -a "$T/a1.db" --baseline 2026-07 > "$T/cal-summer.out" 2> "$T/err"
 check '[ $? -eq 0 ]' "calibrate on the summer month exits 0 ($(cat "$T/err"))"
-"$BIN" -q -c "$T/small.yaml" assess -a "$T/a1.db" --period 2027-01 --baseline 2026-07 -o "$T/summer-2027-01.json" \
+"$BIN" -q assess -c "$T/small.yaml" -a "$T/a1.db" --period 2027-01 --baseline 2026-07 -o "$T/summer-2027-01.json" \
   2> "$T/err" || bad "assess 2027-01 against 2026-07: $(cat "$T/err")"
 
 python3 - "$T" "$M" > "$T/verdict" << 'PY'

@@ -277,6 +277,9 @@ void sw_lock_release(sw_lock_t *l);
  * the same time is fine). SW_ECANTCREAT naming the folder that could not be made,
  * or path when it exists but is no folder. */
 sw_status_t sw_mkdir_p(sw_ctx_t *ctx, const char *path);
+/* rm -rf for scratch folders: removes path and, when it is a folder, everything in it
+ * (symbolic links removed, not followed); what cannot be removed stays. */
+void sw_remove_tree(const char *path);
 
 /* Version string of the program, e.g. "0.1.0". */
 const char *sw_version(void);
