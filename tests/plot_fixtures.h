@@ -17,8 +17,11 @@
 #define FX_N_S 11 /* sensors */
 #define FX_N_X 65 /* points of a deflection line */
 #define FX_N_CAL 11
-#define FX_N_P 8 /* monitoring periods */
-#define FX_N_FIG 8
+#define FX_N_P 8    /* monitoring periods */
+#define FX_N_TB 120 /* baseline passages with a temperature */
+#define FX_N_TC 30  /* the period's */
+#define FX_N_TM 121 /* points of the temperature model's curve */
+#define FX_N_FIG 9
 
 typedef struct plot_fixture {
   double t[FX_N_T], e[FX_N_T], axles[64];
@@ -41,10 +44,20 @@ typedef struct plot_fixture {
   sw_plot_modes_t modes;
   sw_plot_calibration_t calibration;
   sw_plot_trends_t trends;
+  double tb[FX_N_TB], fb[FX_N_TB], tc[FX_N_TC], fc[FX_N_TC], tm[FX_N_TM], fm[FX_N_TM];
+  sw_plot_temperature_t temperature;
 } plot_fixture_t;
 
-static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
-                                               "degradation", "modes",    "calibration", "trends"};
+static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum",    "deflection",
+                                               "envelope",    "degradation", "modes",
+                                               "calibration", "trends",      "temperature"};
+
+/* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
+ * freeze below a knee at 0 degC ramping over 3 degC */
+static double fx_f1_of_t(double t) {
+  double h = fmin(fmax(0.0 - t, 0), 3.0);
+  return 8.16 * (1 - 0.001 * (t - 15)) + 8.16 * 0.06 / 3.0 * h;
+}
 
 /* deterministic pseudo-noise in [-1, 1] (a hash of i; no library random numbers) */
 static double fx_noise(unsigned i) {
@@ -225,6 +238,39 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                                  .location_labels = f->locs,
                                  .alpha_pct = f->pa,
                                  .alpha_ci_pct = f->pci};
+  /* a spring-to-autumn baseline (-2.5 to 28 degC) and a winter period partly below it */
+  for (size_t i = 0; i < FX_N_TB; i++) {
+    f->tb[i] = -2.5 + 30.5 * (double)i / (FX_N_TB - 1) + 0.8 * fx_noise(1100u + (unsigned)i);
+    f->fb[i] = fx_f1_of_t(f->tb[i]) + 0.02 * fx_noise(1200u + (unsigned)i);
+  }
+  for (size_t i = 0; i < FX_N_TC; i++) {
+    f->tc[i] = -9.0 + 11.0 * (double)i / (FX_N_TC - 1) + 0.5 * fx_noise(1300u + (unsigned)i);
+    f->fc[i] = fx_f1_of_t(f->tc[i]) + 0.02 * fx_noise(1400u + (unsigned)i);
+  }
+  for (size_t i = 0; i < FX_N_TM; i++) {
+    f->tm[i] = -10.0 + 39.0 * (double)i / (FX_N_TM - 1);
+    f->fm[i] = fx_f1_of_t(f->tm[i]);
+  }
+  f->temperature =
+      (sw_plot_temperature_t){.title = "<i>f</i><sub>1</sub> against the girder temperature, span 2",
+                              .base_t_c = f->tb,
+                              .base_f1_hz = f->fb,
+                              .n_base = FX_N_TB,
+                              .cur_t_c = f->tc,
+                              .cur_f1_hz = f->fc,
+                              .n_cur = FX_N_TC,
+                              .model_t_c = f->tm,
+                              .model_f1_hz = f->fm,
+                              .n_model = FX_N_TM,
+                              .sigma_hz = 0.012,
+                              .base_t_min_c = -3.0,
+                              .base_t_max_c = 28.5,
+                              .knee_c = 0,
+                              .knee_fitted = false,
+                              .reference_c = 15,
+                              .extrapolated = true,
+                              .base_label = "baseline 2026-04..2026-10",
+                              .cur_label = "period 2027-01"};
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */
@@ -237,7 +283,8 @@ static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, in
   case 4: return sw_plot_degradation_create(ctx, &f->degradation, out);
   case 5: return sw_plot_modes_create(ctx, &f->modes, out);
   case 6: return sw_plot_calibration_create(ctx, &f->calibration, out);
-  default: return sw_plot_trends_create(ctx, &f->trends, out);
+  case 7: return sw_plot_trends_create(ctx, &f->trends, out);
+  default: return sw_plot_temperature_create(ctx, &f->temperature, out);
   }
 }
 

@@ -423,6 +423,12 @@ static void test_layout_properties(const plot_fixture_t *f) {
           check_covers(sw_chart_axes(c, 1), SW_AXIS_Y, f->dmax, FX_N_P);
           check_covers(sw_chart_axes(c, 2), SW_AXIS_Y, f->pa, 2 * FX_N_P);
         }
+        if (i == 8) { /* the temperatures of both periods and the band are on the axes */
+          check_covers(sw_chart_axes(c, 0), SW_AXIS_X, f->tb, FX_N_TB);
+          check_covers(sw_chart_axes(c, 0), SW_AXIS_X, f->tc, FX_N_TC);
+          check_covers(sw_chart_axes(c, 0), SW_AXIS_Y, f->fb, FX_N_TB);
+          check_covers(sw_chart_axes(c, 0), SW_AXIS_Y, f->fc, FX_N_TC);
+        }
         if (check_failed_ > failed_before) fprintf(stderr, "  (%s at %dx%d, %g dpi)\n", name, w, h, dpi);
         sw_chart_destroy(c);
       }

@@ -29,7 +29,7 @@ typedef struct report_opts {
   FILE *out; /* the paths written */
 } report_opts_t;
 
-/* most figures of one span's report: 8 charts and the girder, and one calibration
+/* most figures of one span's report: 9 charts and the girder, and one calibration
  * chart per finding */
 #define REPORT_FIGS_MAX (16 + SW_LOCATE_MAX_SENSORS)
 
@@ -254,7 +254,12 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     char title[128];
     snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number,
              res->baseline);
-    if (rs == SW_OK) rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, &c);
+    /* the reference temperature of f1 normalised: this assessment's, else the calibration's */
+    double ref_c = sa->freq.normalised                           ? sa->freq.reference_c
+                   : res->have_cal && res->cal.temperature.n > 0 ? res->cal.temperature.reference_c
+                                                                 : NAN;
+    if (rs == SW_OK)
+      rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
     st = figure_done(ctx, rs, &f, sp->number, "8 (trends)");
     sw_archive_free_strings(per, n);
@@ -286,6 +291,16 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
           .name = "girder", .argb = figs->pixels, .w_px = w, .h_px = h, .stride = stride};
     }
     st = figure_done(ctx, rs, &f, sp->number, "9 (3-D girder)");
+  }
+  /* 10: f1 against the girder's temperature with the calibration's model */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    rs = res->have_cal ? sw_fig_temperature(&f, sp->number, &res->cal, sa, base, res->nb, cur, res->nc,
+                                            res->baseline, period, &c)
+                       : sw_fail(&f, SW_EDATA, "the span is not calibrated");
+    if (rs == SW_OK)
+      rs = write_chart(&f, c, dir, final_dir, "fig-10-temperature", o, n_written, figs, "temperature");
+    st = figure_done(ctx, rs, &f, sp->number, "10 (f1 against temperature)");
   }
   return st;
 }

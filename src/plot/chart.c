@@ -353,6 +353,27 @@ sw_status_t sw_axes_yband_add(sw_ctx_t *ctx, sw_axes_t *ax, double y0, double y1
   return region_add(ctx, ax, PLOT_YBAND, y0, y1, rgb, alpha, legend);
 }
 
+sw_status_t sw_axes_fill_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *ylo,
+                             const double *yhi, size_t n, const double rgb[3], double alpha,
+                             const char *legend) {
+  if (n < 2 || !x || !ylo || !yhi)
+    return sw_fail(ctx, SW_EDATA, "shaded area \"%s\": needs 2 points or more", legend ? legend : "");
+  for (size_t k = 1; k < n; k++)
+    if (isfinite(x[k - 1]) && isfinite(x[k]) && !(x[k] > x[k - 1]))
+      return sw_fail(ctx, SW_EDATA, "shaded area \"%s\": x must increase (x[%zu] = %g after %g)",
+                     legend ? legend : "", k, x[k], x[k - 1]);
+  plot_item_t *it = item_new(ctx, ax, PLOT_FILL, legend);
+  if (!it) return ctx ? ctx->status : SW_ENOMEM;
+  it->n = n;
+  memcpy(it->style.rgb, rgb, sizeof it->style.rgb);
+  it->style.alpha = alpha >= 0 && alpha <= 1 ? alpha : 0.2;
+  sw_status_t st;
+  if ((st = copy_arr(ctx, &it->x, x, n)) || (st = copy_arr(ctx, &it->ylo, ylo, n)) ||
+      (st = copy_arr(ctx, &it->yhi, yhi, n)))
+    return item_drop(ax, st);
+  return SW_OK;
+}
+
 sw_status_t sw_axes_refline_add(sw_ctx_t *ctx, sw_axes_t *ax, sw_axis_id_t axis, double v,
                                 const sw_style_t *style, const char *label) {
   if (axis != SW_AXIS_X && axis != SW_AXIS_Y)

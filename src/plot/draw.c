@@ -166,6 +166,15 @@ static void panel_range(const sw_axes_t *ax, int which, sw_scale_t sx, sw_scale_
     case PLOT_YBAND:
       if (which == 1) range_add(r, it->a, sy), range_add(r, it->b, sy);
       break;
+    case PLOT_FILL:
+      for (size_t k = 0; k < it->n; k++) {
+        if (!usable(it->x[k], sx) || !usable(it->ylo[k], sy) || !usable(it->yhi[k], sy)) continue;
+        if (which == 0)
+          range_add(r, it->x[k], sx);
+        else
+          range_add(r, it->ylo[k], sy), range_add(r, it->yhi[k], sy);
+      }
+      break;
     case PLOT_REFLINE:
       if ((which == 0) == (it->axis == SW_AXIS_X)) range_add(r, it->a, which ? sy : sx);
       break;
@@ -730,6 +739,27 @@ static void bars_draw(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
   }
 }
 
+/* The path of a shaded area: each run of usable points out along yhi and back
+ * along ylo, closed. */
+static void fill_path(cairo_t *cr, const sw_axes_t *ax, const plot_item_t *it) {
+  sw_scale_t sx = ax->axis[SW_AXIS_X].scale, sy = ax->axis[SW_AXIS_Y].scale;
+  size_t k = 0;
+  while (k < it->n) {
+    while (k < it->n && !(usable(it->x[k], sx) && usable(it->ylo[k], sy) && usable(it->yhi[k], sy)))
+      k++;
+    size_t k0 = k;
+    while (k < it->n && usable(it->x[k], sx) && usable(it->ylo[k], sy) && usable(it->yhi[k], sy))
+      k++;
+    if (k - k0 < 2) continue;
+    cairo_move_to(cr, map_x(ax, it->x[k0]), map_y(ax, it->yhi[k0]));
+    for (size_t j = k0 + 1; j < k; j++)
+      cairo_line_to(cr, map_x(ax, it->x[j]), map_y(ax, it->yhi[j]));
+    for (size_t j = k; j-- > k0;)
+      cairo_line_to(cr, map_x(ax, it->x[j]), map_y(ax, it->ylo[j]));
+    cairo_close_path(cr);
+  }
+}
+
 /* Semi-opaque white behind text drawn over data, so it stays legible. */
 static void backing(cairo_t *cr, sw_plot_box_t b, double fs) {
   double m = 0.15 * fs;
@@ -877,7 +907,7 @@ static bool boxes_meet(sw_plot_box_t a, sw_plot_box_t b) {
 
 static bool in_legend(const plot_item_t *it) {
   return it->text && (it->kind == PLOT_SERIES || it->kind == PLOT_ERRORBARS || it->kind == PLOT_BARS ||
-                      it->kind == PLOT_RUG || it->kind == PLOT_YBAND);
+                      it->kind == PLOT_RUG || it->kind == PLOT_YBAND || it->kind == PLOT_FILL);
 }
 
 static size_t points_inside(const sw_axes_t *ax, double x, double y, double w, double h) {
@@ -1007,6 +1037,7 @@ static void legend_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax) {
       cairo_stroke(cr);
       break;
     case PLOT_YBAND:
+    case PLOT_FILL:
       cairo_rectangle(cr, sx0, ym - 0.35 * row, sample, 0.7 * row);
       source_style(cr, s);
       cairo_fill(cr);
@@ -1075,6 +1106,8 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
       double y0 = map_y(ax, it->a), y1 = map_y(ax, it->b);
       if (!isfinite(y0) || !isfinite(y1)) continue;
       cairo_rectangle(cr, ax->px, y1, ax->pw, y0 - y1);
+    } else if (it->kind == PLOT_FILL) {
+      fill_path(cr, ax, it);
     } else {
       if (it->kind == PLOT_RUG && it->a != 0) has_rug = true;
       continue;

@@ -475,7 +475,18 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   sw_chart_share_x(c, true);
   sw_axes_t *a0 = sw_chart_axes(c, 0), *a1 = sw_chart_axes(c, 1), *last = sw_chart_axes(c, np - 1);
   sw_style_t s0 = style_of(C_BLUE, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
-  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, NULL));
+  bool normalised = any_finite(d->f1_normalised_hz, n);
+  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, normalised ? "<i>f</i><sub>1</sub> measured" : NULL));
+  if (normalised) {
+    char t[48] = "the reference temperature";
+    if (isfinite(d->reference_c)) {
+      double r = round(10 * d->reference_c) / 10;
+      snprintf(t, sizeof t, "%s%g °C", r < 0 ? "−" : "", fabs(r));
+    }
+    snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> at %s", t);
+    sw_style_t sn = style_of(C_GREEN, 1.4, SW_DASH_DASHED, SW_MARKER_TRIANGLE, 5.5);
+    TRY(sw_axes_series_add(ctx, a0, x, d->f1_normalised_hz, n, &sn, buf));
+  }
   sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
   if (isfinite(d->f1_limit_hz)) {
     char *lab = esc(d->f1_limit_label);
@@ -527,6 +538,105 @@ fail:
   for (size_t i = 0; cats && i < n; i++)
     g_free(cats[i]);
   free(cats), free(x), free(xs), free(lo), free(hi);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* ------------------------------------------------------- 10) temperature ---- */
+
+/* "−3.5": a temperature with one decimal and U+2212 for the minus */
+static void celsius(char *buf, size_t n, double t) {
+  double r = round(10 * t) / 10;
+  snprintf(buf, n, "%s%.1f", r < 0 ? "−" : "", fabs(r));
+}
+
+sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out) {
+  sw_status_t st = figure_begin(ctx, out, "temperature",
+                                (const fig_field_t[]){{"cur_t_c", d->cur_t_c, d->n_cur},
+                                                      {"cur_f1_hz", d->cur_f1_hz, d->n_cur},
+                                                      {"model_t_c", d->model_t_c, d->n_model},
+                                                      {"model_f1_hz", d->model_f1_hz, d->n_model},
+                                                      {0}},
+                                NULL);
+  if (st != SW_OK) return st;
+  if (d->n_model < 2) return sw_fail(ctx, SW_EDATA, "temperature figure: the model curve needs 2 points");
+  size_t n = d->n_model;
+  sw_chart_t *c = NULL;
+  char buf[512], *bl = esc(d->base_label ? d->base_label : "baseline"),
+                 *cl = esc(d->cur_label ? d->cur_label : "period");
+  double *in = NULL, *outside = NULL, *lo = NULL, *hi = NULL;
+  if (!(in = sw_calloc(ctx, 4 * n, sizeof *in))) {
+    st = SW_ENOMEM;
+    goto fail;
+  }
+  outside = in + n, lo = outside + n, hi = lo + n;
+  /* the curve over the baseline's temperatures, and beyond them (each side joined to it) */
+  bool has_range = isfinite(d->base_t_min_c) && isfinite(d->base_t_max_c);
+  bool any_out = false;
+  for (size_t k = 0; k < n; k++) {
+    double t = d->model_t_c[k];
+    bool inside = !has_range || (t >= d->base_t_min_c && t <= d->base_t_max_c);
+    in[k] = inside ? d->model_f1_hz[k] : NAN;
+    outside[k] = inside ? NAN : d->model_f1_hz[k];
+    any_out = any_out || !inside;
+  }
+  for (size_t k = 0; k + 1 < n; k++) /* the dashed part reaches the solid one */
+    if (isnan(outside[k]) != isnan(outside[k + 1]))
+      outside[isnan(outside[k]) ? k : k + 1] = d->model_f1_hz[isnan(outside[k]) ? k : k + 1];
+  bool band = isfinite(d->sigma_hz) && d->sigma_hz > 0;
+  for (size_t k = 0; k < n; k++)
+    lo[k] = d->model_f1_hz[k] - 2 * d->sigma_hz, hi[k] = d->model_f1_hz[k] + 2 * d->sigma_hz;
+  int m = snprintf(buf, sizeof buf, "%s", d->title ? d->title : "");
+  if (d->extrapolated && m >= 0 && (size_t)m < sizeof buf)
+    snprintf(buf + m, sizeof buf - (size_t)m,
+             "%s<span size=\"smaller\" weight=\"normal\"><i>the period lies beyond the baseline's "
+             "temperatures: the correction "
+             "there is the configured one</i></span>",
+             m > 0 ? "\n" : "");
+  TRY(chart_new(ctx, 1, buf[0] ? buf : NULL, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  double sky[3];
+  sw_palette_okabe_ito(C_SKY, sky);
+  if (band) TRY(sw_axes_fill_add(ctx, ax, d->model_t_c, lo, hi, n, sky, 0.3, "model ± 2<i>σ</i>"));
+  if (d->base_t_c && d->base_f1_hz && d->n_base) {
+    sw_style_t b = sw_style_scatter(C_BLACK, SW_MARKER_CIRCLE);
+    b.rgb[0] = b.rgb[1] = b.rgb[2] = 0.55;
+    b.alpha = 0.8;
+    b.marker_size_pt = 3.2;
+    TRY(sw_axes_series_add(ctx, ax, d->base_t_c, d->base_f1_hz, d->n_base, &b, bl));
+  }
+  sw_style_t f = style_of(C_BLUE, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_series_add(ctx, ax, d->model_t_c, in, n, &f, "temperature model"));
+  if (any_out) {
+    sw_style_t e = style_of(C_BLUE, 1.4, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, ax, d->model_t_c, outside, n, &e, "model, extrapolated"));
+  }
+  sw_style_t p = sw_style_scatter(C_VERMILLION, SW_MARKER_DIAMOND);
+  p.marker_size_pt = 5.5;
+  TRY(sw_axes_series_add(ctx, ax, d->cur_t_c, d->cur_f1_hz, d->n_cur, &p, cl));
+  if (isfinite(d->knee_c)) {
+    char t[32];
+    celsius(t, sizeof t, d->knee_c);
+    snprintf(buf, sizeof buf, "freezing knee %s °C (%s)", t, d->knee_fitted ? "fitted" : "configured");
+    sw_style_t k = style_of(C_BLACK, 1.0, SW_DASH_DOTTED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->knee_c, &k, buf));
+  }
+  if (isfinite(d->reference_c)) {
+    char t[32];
+    celsius(t, sizeof t, d->reference_c);
+    snprintf(buf, sizeof buf, "reference %s °C", t);
+    sw_style_t r = style_of(C_GREEN, 1.0, SW_DASH_DASHDOT, SW_MARKER_NONE, 0);
+    TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->reference_c, &r, buf));
+  }
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Girder temperature <i>T</i> (°C)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "<i>f</i><sub>1</sub> (Hz)"));
+  g_free(bl), g_free(cl);
+  free(in);
+  *out = c;
+  return SW_OK;
+fail:
+  g_free(bl), g_free(cl);
+  free(in);
   sw_chart_destroy(c);
   return st;
 }

@@ -16,6 +16,7 @@ typedef enum plot_item_kind {
   PLOT_RUG,
   PLOT_XSPAN,
   PLOT_YBAND,
+  PLOT_FILL, /* the area between ylo and yhi along x */
   PLOT_REFLINE,
   PLOT_TEXT,
   PLOT_ANNOT

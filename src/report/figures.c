@@ -355,13 +355,13 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
 #define TREND_MAX_LOC 16
 
 sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
-                          const char *title, sw_chart_t **out) {
+                          const char *title, double reference_c, sw_chart_t **out) {
   *out = NULL;
   if (n == 0) return sw_fail(ctx, SW_EDATA, "figure: no assessments for the trends");
   sw_stored_assessment_t *js = sw_calloc(ctx, n, sizeof *js);
-  double *buf = sw_calloc(ctx, 2 * n + 2 * TREND_MAX_LOC * n, sizeof *buf);
+  double *buf = sw_calloc(ctx, 3 * n + 2 * TREND_MAX_LOC * n, sizeof *buf);
   sw_status_t st = js && buf ? SW_OK : SW_ENOMEM;
-  double *f1 = buf, *dm = f1 + n, *al = dm + n, *ci = al + TREND_MAX_LOC * n;
+  double *f1 = buf, *dm = f1 + n, *fn = dm + n, *al = fn + n, *ci = al + TREND_MAX_LOC * n;
   char loc[TREND_MAX_LOC][SW_ID_MAX + 32];
   const char *loc_p[TREND_MAX_LOC];
   char sid[TREND_MAX_LOC][SW_ID_MAX];
@@ -377,6 +377,7 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
     }
     f1[i] = js[i].f1_hz;
     dm[i] = js[i].d_max_mm;
+    fn[i] = js[i].f1_normalised_hz; /* NAN before schema 4 or without a temperature model */
     /* the strictest normative limits: the highest frequency bound, the lowest deflection bound */
     for (size_t k = 0; k < js[i].n_checks; k++) {
       const sw_stored_check_t *c = &js[i].check[k];
@@ -426,12 +427,99 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
                d_lab);
       d_lim = NAN;
     }
-    sw_plot_trends_t d = {full, periods, n, f1, dm, f_lim, d_lim, f_lab, d_lab, nl, loc_p, al, ci};
+    sw_plot_trends_t d = {full,  periods, n,     f1, dm, f_lim, d_lim,      f_lab,
+                          d_lab, nl,      loc_p, al, ci, fn,    reference_c};
     st = sw_plot_trends_create(ctx, &d, out);
   }
   for (size_t i = 0; js && i < n; i++)
     sw_stored_assessment_free(&js[i]);
   free(js);
+  free(buf);
+  return st;
+}
+
+/* ---- f1 against the girder's temperature ---- */
+
+/* points of the temperature model's curve */
+#define TEMP_POINTS 161
+
+/* The passages' (T, f1) where both are finite, the weak free vibrations only when
+ * weak; returns how many, their temperature range widened into *lo, *hi. */
+static size_t temperature_points(const sw_passage_features_t *const *p, size_t n, bool weak, double *t,
+                                 double *f1, double *lo, double *hi) {
+  size_t k = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (!isfinite(p[i]->temperature_c) || !isfinite(p[i]->f1_hz) || (p[i]->free_weak && !weak)) continue;
+    t[k] = p[i]->temperature_c, f1[k] = p[i]->f1_hz, k++;
+    *lo = fmin(*lo, p[i]->temperature_c), *hi = fmax(*hi, p[i]->temperature_c);
+  }
+  return k;
+}
+
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calibration_t *cal,
+                               const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
+                               size_t nb, const sw_passage_features_t *const *cur, size_t nc,
+                               const char *base_label, const char *cur_label, sw_chart_t **out) {
+  *out = NULL;
+  const sw_temperature_model_t *tm = cal ? &cal->temperature : NULL;
+  if (!tm || tm->n == 0)
+    return sw_fail(ctx, SW_EDATA,
+                   "span %u: the calibration has no temperature model (fewer than 3 baseline passages with a "
+                   "girder temperature)",
+                   span);
+  bool weak = a->freq.from_weak;
+  const sw_temp_line_t *l = weak ? &tm->f1_weak : &tm->f1;
+  if (l->n == 0 || !isfinite(l->c0))
+    return sw_fail(ctx, SW_EDATA, "span %u: the temperature model has no line of the %s first frequency",
+                   span, weak ? "weak" : "trusted");
+  double *buf = sw_calloc(ctx, 2 * (nb + nc) + 2 * TEMP_POINTS, sizeof *buf);
+  if (!buf) return SW_ENOMEM;
+  double *bt = buf, *bf = bt + nb, *ct = bf + nb, *cf = ct + nc, *mt = cf + nc, *mf = mt + TEMP_POINTS;
+  double lo = INFINITY, hi = -INFINITY;
+  size_t kc = temperature_points(cur, nc, weak, ct, cf, &lo, &hi);
+  sw_status_t st = SW_OK;
+  if (kc == 0)
+    st = sw_fail(ctx, SW_EDATA, "span %u: no passage of the period has a girder temperature and a frequency",
+                 span);
+  if (st == SW_OK) {
+    size_t kb = temperature_points(base, nb, weak, bt, bf, &lo, &hi);
+    /* the curve over every passage's temperature, the baseline's range and the reference */
+    lo = fmin(lo, fmin(tm->t_min_c, tm->reference_c)), hi = fmax(hi, fmax(tm->t_max_c, tm->reference_c));
+    if (!(hi > lo)) lo -= 1, hi += 1;
+    for (size_t i = 0; i < TEMP_POINTS; i++) {
+      mt[i] = lo + (hi - lo) * (double)i / (TEMP_POINTS - 1);
+      mf[i] = l->c0 + sw_temp_correction(tm, l, mt[i]);
+    }
+    /* the knee where it bends the curve plotted: within a ramp of the temperatures */
+    bool knee =
+        isfinite(tm->knee_c) && tm->knee_c >= lo - tm->ramp_c && tm->knee_c <= hi + tm->ramp_c && l->c2 != 0;
+    char title[200];
+    snprintf(title, sizeof title, "<i>f</i><sub>1</sub> against the girder temperature, span %u%s", span,
+             weak ? " (weak free vibrations too)" : "");
+    sw_plot_temperature_t d = {.title = title,
+                               .base_t_c = bt,
+                               .base_f1_hz = bf,
+                               .n_base = kb,
+                               .cur_t_c = ct,
+                               .cur_f1_hz = cf,
+                               .n_cur = kc,
+                               .model_t_c = mt,
+                               .model_f1_hz = mf,
+                               .n_model = TEMP_POINTS,
+                               .sigma_hz = l->sigma,
+                               .base_t_min_c = tm->t_min_c,
+                               .base_t_max_c = tm->t_max_c,
+                               .knee_c = knee ? tm->knee_c : NAN,
+                               .knee_fitted = tm->knee_fitted,
+                               .reference_c = tm->reference_c,
+                               .extrapolated = a->freq.normalised && a->freq.extrapolated,
+                               .base_label = base_label,
+                               .cur_label = cur_label};
+    char bl[SW_ID_MAX + 16], cl[SW_ID_MAX + 16];
+    if (base_label) snprintf(bl, sizeof bl, "baseline %s", base_label), d.base_label = bl;
+    if (cur_label) snprintf(cl, sizeof cl, "period %s", cur_label), d.cur_label = cl;
+    st = sw_plot_temperature_create(ctx, &d, out);
+  }
   free(buf);
   return st;
 }

@@ -59,9 +59,9 @@ static const char *const known_keys[] = {"span",
 /* only in header and footer */
 static const char *const page_keys[] = {"page", "pages"};
 
-static const char *const figure_names[] = {"strain-history",  "spectrum",    "deflection",
-                                           "strain-envelope", "degradation", "strain-modes",
-                                           "calibration",     "trends",      "girder"};
+static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
+                                           "degradation",    "strain-modes", "calibration", "trends",
+                                           "girder",         "temperature"};
 static const char *const table_names[] = {"code_checks", "findings", "passages"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
@@ -289,7 +289,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (fig && !in_list(nw, nn, figure_names, COUNT(figure_names)))
       return sw_fail(ctx, SW_ECONFIG,
                      "%s:%zu: unknown figure '%.*s' (strain-history, spectrum, deflection, strain-envelope, "
-                     "degradation, strain-modes, calibration, trends, girder)",
+                     "degradation, strain-modes, calibration, trends, girder, temperature)",
                      file, line, (int)nn, nw);
     it.op = fig ? SW_TEMPLATE_FIGURE : SW_TEMPLATE_LOGO;
     it.height = fig ? 0.4 : 15;

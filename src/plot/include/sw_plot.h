@@ -236,6 +236,11 @@ sw_status_t sw_axes_xspan_add(sw_ctx_t *ctx, sw_axes_t *ax, double x0, double x1
 /* Shaded y-band [y0, y1] over the whole width. */
 sw_status_t sw_axes_yband_add(sw_ctx_t *ctx, sw_axes_t *ax, double y0, double y1, const double rgb[3],
                               double alpha, const char *legend);
+/* Shaded area between two curves, ylo[i] to yhi[i] at x[i] (x increasing; a NaN point
+ * breaks the area): a model's scatter band. It counts in the automatic limits. */
+sw_status_t sw_axes_fill_add(sw_ctx_t *ctx, sw_axes_t *ax, const double *x, const double *ylo,
+                             const double *yhi, size_t n, const double rgb[3], double alpha,
+                             const char *legend);
 /* Horizontal (axis SW_AXIS_Y, at y = v) or vertical (SW_AXIS_X, x = v) reference line
  * over the whole panel with its label at the end (code limits, thresholds). It counts in
  * the automatic limits, so it is always visible. */
@@ -355,8 +360,8 @@ typedef struct sw_plot_calibration {
 } sw_plot_calibration_t;
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out);
 
-/* 8) Trends across monitoring periods: f1, d_max and α at flagged locations in panels
- * sharing the period axis, code limits as lines. */
+/* 8) Trends across monitoring periods: f1 (and f1 at the reference temperature), d_max
+ * and α at flagged locations in panels sharing the period axis, code limits as lines. */
 typedef struct sw_plot_trends {
   const char *title;
   const char *const *periods; /* labels of the x axis */
@@ -368,7 +373,35 @@ typedef struct sw_plot_trends {
   const char *const *location_labels; /* e.g. "S05 (4.3 m)" */
   const double *alpha_pct;            /* n_locations x n_periods, row-major */
   const double *alpha_ci_pct;         /* same shape, ± ; optional */
+  /* f1 at the reference temperature per period (issue 17), beside the measured f1 when
+   * any is finite (NULL: none); the legend names the temperature reference_c (NaN:
+   * "at the reference temperature") */
+  const double *f1_normalised_hz;
+  double reference_c;
 } sw_plot_trends_t;
 sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out);
+
+/* 10) f1 against the girder's temperature (issue 17): the baseline's passages as small
+ * grey markers, the temperature model's curve (solid over the baseline's temperatures,
+ * dashed where it is extrapolated) with its ±2σ band, the period's passages coloured,
+ * the freezing knee and the reference temperature as vertical lines; when extrapolated
+ * a note under the title. Temperatures in °C, f1 in Hz. */
+typedef struct sw_plot_temperature {
+  const char *title;
+  const double *base_t_c, *base_f1_hz; /* baseline passages (optional: n_base 0) */
+  size_t n_base;
+  const double *cur_t_c, *cur_f1_hz; /* the period's passages */
+  size_t n_cur;
+  const double *model_t_c, *model_f1_hz; /* the model's curve, T increasing */
+  size_t n_model;
+  double sigma_hz;                    /* the model's residual scatter: a ±2σ band; NaN or 0: none */
+  double base_t_min_c, base_t_max_c;  /* the baseline's temperatures: the curve dashed outside */
+  double knee_c;                      /* freezing knee; NaN: none */
+  bool knee_fitted;                   /* found from the data (else configured) */
+  double reference_c;                 /* NaN: none */
+  bool extrapolated;                  /* the period lies beyond the baseline's temperatures */
+  const char *base_label, *cur_label; /* legend texts (plain), e.g. the period ids */
+} sw_plot_temperature_t;
+sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out);
 
 #endif

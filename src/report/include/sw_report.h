@@ -60,11 +60,24 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
                                size_t i, sw_chart_t **out);
 
 /* 8) Trends over the span assessments of periods[i] (the span's assessment JSON of
- * each, oldest first): f1, d_max and α at every location flagged in any of them,
- * with the strictest normative code limits as lines. SW_EDATA if a text is not an
- * assessment. */
+ * each, oldest first): f1 — and beside it f1 at the reference temperature reference_c
+ * (NAN: unknown) where the assessments have it —, d_max and α at every location
+ * flagged in any of them, with the strictest normative code limits as lines. SW_EDATA
+ * if a text is not an assessment. */
 sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
-                          const char *title, sw_chart_t **out);
+                          const char *title, double reference_c, sw_chart_t **out);
+
+/* 10) f1 against the girder's temperature (issue 17): the baseline's and the period's
+ * passages with a temperature (their trusted free vibrations, every one with a
+ * frequency when the assessment used the weak ones: a->freq.from_weak) and the
+ * calibration's model of that f1 over the plotted temperatures with its ±2σ band,
+ * the freezing knee and the reference temperature; the extrapolation noted. SW_EDATA
+ * when the calibration has no temperature model or no passage of the period has a
+ * temperature. */
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calibration_t *cal,
+                               const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
+                               size_t nb, const sw_passage_features_t *const *cur, size_t nc,
+                               const char *base_label, const char *cur_label, sw_chart_t **out);
 
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
@@ -223,7 +236,7 @@ sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t *
 /* Frees a template; NULL and half-built ones are fine. */
 void sw_template_destroy(sw_template_t *t);
 /* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
- * strain-envelope, degradation, strain-modes, calibration, trends, girder). */
+ * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature). */
 bool sw_template_figure_known(const char *name);
 
 /* Expands the placeholders of text (of template line `line`) from vars, a JSON object
