@@ -45,6 +45,88 @@ static const char *good = "# a comment\n"
                           "space 12\n"
                           "heading 2 Braces {{literal}}\n";
 
+/* The text of the PDF template text lays out for the assessment JSON vars (pdftotext
+ * -raw; NULL when the tool is missing). Caller g_free()s. */
+static char *laid_out_text(const char *text, const char *vars) {
+  if (access("/usr/bin/pdftotext", X_OK) != 0) return NULL;
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
+  char *out = NULL;
+  json_error_t je;
+  json_t *v = json_loads(vars, 0, &je);
+  CHECK(v != NULL);
+  CHECK(parse(&ctx, text, &t) == SW_OK);
+  char dir[] = "/tmp/sw-test-template-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  char pdf[256], cmd[400], png[256];
+  snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
+  sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = NULL, .png_dpi = 40};
+  if (t && v) {
+    sw_ctx_init(&ctx);
+    CHECK(sw_report_layout(&ctx, t, v, NULL, 0, &lo, NULL) == SW_OK);
+    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' -", pdf);
+    FILE *p = popen(cmd, "r");
+    GString *g = g_string_new(NULL);
+    char buf[512];
+    size_t n;
+    while (p && (n = fread(buf, 1, sizeof buf, p)) > 0)
+      g_string_append_len(g, buf, (gssize)n);
+    if (p) CHECK(pclose(p) == 0);
+    out = g_string_free(g, FALSE);
+  }
+  remove(pdf);
+  snprintf(png, sizeof png, "%s/page-1.png", dir);
+  remove(png);
+  rmdir(dir);
+  sw_template_destroy(t);
+  json_decref(v);
+  return out;
+}
+
+/* The temperature table (issue 17): normalised and extrapolated, and not normalised. */
+static void test_temperature_table(void) {
+  const char *norm = "{\"f1_hz\": 8.4312, \"f1_baseline_hz\": 8.2101, \"f1_normalised_hz\": 8.1502,"
+                     " \"f1_baseline_normalised_hz\": 8.1624, \"f1_change_pct\": -0.149, \"f1_z\": -1.27,"
+                     " \"f1_change_measured_pct\": 2.693, \"f1_z_measured\": 14.04,"
+                     " \"temperature_extrapolated\": true, \"temperature\": {\"normalised\": true,"
+                     " \"reference_c\": 15, \"period_c\": {\"min\": -8.96, \"median\": -3.04, \"max\": 2.2},"
+                     " \"baseline_c\": {\"min\": -2.5, \"max\": 28.04}}}";
+  char *s = laid_out_text("table temperature\n", norm);
+  if (!s) {
+    printf("pdftotext missing: the temperature table's text not checked\n");
+    return;
+  }
+  CHECK_CONTAINS(s, "Girder temperature, min … max (°C) −9.0 … 2.2 −2.5 … 28.0");
+  CHECK_CONTAINS(s, "Girder temperature, median (°C) −3.0");
+  CHECK_CONTAINS(s, "Reference temperature (°C) 15.0 15.0");
+  CHECK_CONTAINS(s, "as measured, median (Hz) 8.431 8.210");
+  CHECK_CONTAINS(s, "at the reference temperature, median (Hz) 8.150 8.162");
+  CHECK_CONTAINS(s, "2.69 (z 14.0)");
+  CHECK_CONTAINS(s, "−0.15 (z −1.3)");
+  CHECK_CONTAINS(s, "Temperature extrapolated yes");
+  CHECK_CONTAINS(s, "Temperature extrapolated: the period lies beyond the baseline");
+  g_free(s);
+  /* measured temperatures, no model: the measured rows and the note, nothing at the reference */
+  s = laid_out_text(
+      "table temperature\n",
+      "{\"f1_hz\": 8.4312, \"f1_baseline_hz\": 8.2101, \"f1_change_pct\": 2.693, \"f1_z\": 14.04,"
+      " \"f1_normalised_hz\": null, \"temperature_extrapolated\": false, \"temperature\":"
+      " {\"normalised\": false, \"reference_c\": null, \"period_c\": {\"min\": 1, \"median\": 2,"
+      " \"max\": 3}, \"baseline_c\": {\"min\": null, \"max\": null}}}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "Girder temperature, min … max (°C) 1.0 … 3.0 —");
+  CHECK_CONTAINS(s, "2.69 (z 14.0)");
+  CHECK_CONTAINS(s, "f₁ is compared as measured");
+  CHECK(s && strstr(s, "Reference temperature") == NULL && strstr(s, "extrapolated") == NULL);
+  g_free(s);
+  /* an assessment of schema 3 (no temperature at all): only the note */
+  s = laid_out_text("table temperature\n", "{\"f1_hz\": 8.4312, \"f1_change_pct\": 0.5}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "f₁ is compared as measured");
+  CHECK(s && strstr(s, "Girder temperature") == NULL);
+  g_free(s);
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
@@ -185,13 +267,34 @@ int main(void) {
       continue;
     }
     CHECK(t->n_items > 10);
-    size_t figs = 0;
-    for (size_t j = 0; j < t->n_items; j++)
+    size_t figs = 0, temp_fig = 0, temp_table = 0;
+    for (size_t j = 0; j < t->n_items; j++) {
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
-    CHECK(figs == 9);
+      temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
+      temp_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "temperature") == 0;
+    }
+    CHECK(figs == 10);
+    /* both place f1 against temperature and the temperature table (issue 17) */
+    CHECK(temp_fig == 1 && temp_table == 1);
+    /* the Chinese template words the temperature table itself */
+    if (i == 1)
+      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_tp_not_normalised; l++) {
+        CHECK(g_utf8_validate(t->label[l], -1, NULL) && strstr(t->label[l], "Temperature") == NULL &&
+              strstr(t->label[l], "temperature") == NULL && strstr(t->label[l], "Period") == NULL &&
+              strstr(t->label[l], "Baseline") == NULL);
+        bool cjk = false;
+        for (const char *c = t->label[l]; *c; c = g_utf8_next_char(c))
+          cjk = cjk || (g_utf8_get_char(c) >= 0x4E00 && g_utf8_get_char(c) <= 0x9FFF);
+        CHECK(cjk);
+        if (!cjk) fprintf(stderr, "  zh-CN label %d is not Chinese: %s\n", l, t->label[l]);
+      }
     sw_template_destroy(t);
   }
   CHECK(sw_template_builtin(&ctx, "fr", &t) == SW_EUSAGE);
   CHECK(sw_template_figure_known("girder") && !sw_template_figure_known("girders"));
+  CHECK(sw_template_figure_known("temperature"));
+  bad("table temperatures\n", "t.tmpl:1:", "unknown table 'temperatures'");
+  bad("text {temperature.period_c.mean}\n", "t.tmpl:1:", "unknown placeholder {temperature.period_c.mean}");
+  test_temperature_table();
   return check_summary();
 }

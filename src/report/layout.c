@@ -559,6 +559,76 @@ static void table_passages(lay_t *L) {
   }
 }
 
+/* "−2.5 … 6.0": a range of o's min and max with one decimal, "—" without both */
+static char *range_cell(const json_t *o) {
+  if (!json_is_number(json_object_get(o, "min")) || !json_is_number(json_object_get(o, "max")))
+    return g_strdup("—");
+  char *lo = num(o, "min", 1), *hi = num(o, "max", 1);
+  char *s = g_strdup_printf("%s … %s", lo, hi);
+  g_free(lo);
+  g_free(hi);
+  return s;
+}
+
+/* "−0.42 (z −1.3)": a change in % with its z */
+static char *change_cell(const json_t *o, const char *pct, const char *z) {
+  char *c = num(o, pct, 2);
+  if (!json_is_number(json_object_get(o, z))) return c;
+  char *zs = num(o, z, 1);
+  char *s = g_strdup_printf("%s (z %s)", c, zs);
+  g_free(c);
+  g_free(zs);
+  return s;
+}
+
+/* The girder's temperature and f1 normalised to the reference temperature (issue 17):
+ * the period's and the baseline's temperatures, f1 as measured and at the reference
+ * temperature with their changes, and whether the correction was extrapolated; a
+ * note instead when f1 was not normalised and no temperature was measured. */
+static void table_temperature(lay_t *L) {
+  const json_t *v = L->vars, *t = json_object_get(v, "temperature");
+  const json_t *pc = json_object_get(t, "period_c"), *bc = json_object_get(t, "baseline_c");
+  bool norm = json_is_true(json_object_get(t, "normalised"));
+  bool measured = json_is_number(json_object_get(pc, "min"));
+  if (norm || measured) {
+    static const column_t col[] = {{0.52, false}, {0.24, true}, {0.24, true}};
+    char *head[3] = {lab(L, SW_LABEL_tp_item), lab(L, SW_LABEL_tp_period), lab(L, SW_LABEL_tp_baseline)};
+    char *rows[8 * 3];
+    size_t n = 0;
+#define ROW(label, a, b) (rows[3 * n] = lab(L, label), rows[3 * n + 1] = (a), rows[3 * n + 2] = (b), n++)
+    ROW(SW_LABEL_tp_range, range_cell(pc), range_cell(bc));
+    ROW(SW_LABEL_tp_median, num(pc, "median", 1), g_strdup(""));
+    if (norm) ROW(SW_LABEL_tp_reference, num(t, "reference_c", 1), num(t, "reference_c", 1));
+    ROW(SW_LABEL_tp_f1, num(v, "f1_hz", 3), num(v, "f1_baseline_hz", 3));
+    if (norm)
+      ROW(SW_LABEL_tp_f1_reference, num(v, "f1_normalised_hz", 3), num(v, "f1_baseline_normalised_hz", 3));
+    ROW(SW_LABEL_tp_change,
+        norm ? change_cell(v, "f1_change_measured_pct", "f1_z_measured")
+             : change_cell(v, "f1_change_pct", "f1_z"),
+        g_strdup(""));
+    if (norm) ROW(SW_LABEL_tp_change_reference, change_cell(v, "f1_change_pct", "f1_z"), g_strdup(""));
+    if (norm) {
+      bool ex = json_is_true(json_object_get(v, "temperature_extrapolated"));
+      ROW(SW_LABEL_tp_extrapolated,
+          ex ? g_markup_printf_escaped("<b>%s</b>", L->t->label[SW_LABEL_yes]) : lab(L, SW_LABEL_no), g_strdup(""));
+    }
+#undef ROW
+    table(L, col, 3, head, rows, n);
+  }
+  const char *note = NULL, *colour = "#666666";
+  if (norm && json_is_true(json_object_get(v, "temperature_extrapolated")))
+    note = L->t->label[SW_LABEL_tp_extrapolated_note], colour = "#b34700";
+  else if (!norm)
+    note = L->t->label[SW_LABEL_tp_not_normalised];
+  if (note) {
+    char *e = esc(note);
+    char *s = g_strdup_printf("<span foreground=\"%s\">%s</span>", colour, e);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(e);
+    g_free(s);
+  }
+}
+
 /* ---- figures ---- */
 
 static void missing_figure(lay_t *L, const char *name) {
@@ -678,6 +748,8 @@ static void run(lay_t *L) {
         table_code_checks(L);
       else if (strcmp(it->name, "findings") == 0)
         table_findings(L);
+      else if (strcmp(it->name, "temperature") == 0)
+        table_temperature(L);
       else
         table_passages(L);
       break;

@@ -47,6 +47,18 @@ static const char *const known_keys[] = {"span",
                                          "f1_change_pct",
                                          "f1_z",
                                          "f1_significant",
+                                         "f1_normalised_hz",
+                                         "f1_baseline_normalised_hz",
+                                         "f1_change_measured_pct",
+                                         "f1_z_measured",
+                                         "temperature_extrapolated",
+                                         "temperature.normalised",
+                                         "temperature.reference_c",
+                                         "temperature.period_c.min",
+                                         "temperature.period_c.median",
+                                         "temperature.period_c.max",
+                                         "temperature.baseline_c.min",
+                                         "temperature.baseline_c.max",
                                          "damping_ratio",
                                          "d_max_mm",
                                          "located",
@@ -62,7 +74,7 @@ static const char *const page_keys[] = {"page", "pages"};
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
                                            "girder",         "temperature"};
-static const char *const table_names[] = {"code_checks", "findings", "passages"};
+static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -269,11 +281,12 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     const char *nw;
     size_t nn;
     if (!next_word(&p, &nw, &nn))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: expected code_checks, findings or passages", file,
-                     line);
+      return sw_fail(ctx, SW_ECONFIG,
+                     "%s:%zu: table: expected code_checks, findings, passages or temperature", file, line);
     if (!in_list(nw, nn, table_names, COUNT(table_names)))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown table '%.*s' (code_checks, findings or passages)",
-                     file, line, (int)nn, nw);
+      return sw_fail(ctx, SW_ECONFIG,
+                     "%s:%zu: unknown table '%.*s' (code_checks, findings, passages or temperature)", file,
+                     line, (int)nn, nw);
     if (*skip_space(p))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
     it.op = SW_TEMPLATE_TABLE;

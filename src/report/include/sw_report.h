@@ -137,7 +137,7 @@ typedef enum sw_template_op {
   SW_TEMPLATE_HEADING,   /* level, text */
   SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup) */
   SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
-  SW_TEMPLATE_TABLE,     /* name: code_checks, findings or passages */
+  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages or temperature */
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
   SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
   SW_TEMPLATE_PAGEBREAK,
@@ -191,7 +191,23 @@ typedef struct sw_template_item {
   X(ps_used, "used")                                                                                         \
   X(ps_unmatched, "unmatched to the baseline")                                                               \
   X(ps_rejected, "rejected")                                                                                 \
-  X(ps_left_out, "left out: train in no library, no baseline passage of its layout")
+  X(ps_left_out, "left out: train in no library, no baseline passage of its layout")                         \
+  X(tp_item, "Temperature and f₁")                                                                           \
+  X(tp_period, "Period")                                                                                     \
+  X(tp_baseline, "Baseline")                                                                                 \
+  X(tp_range, "Girder temperature, min … max (°C)")                                                          \
+  X(tp_median, "Girder temperature, median (°C)")                                                            \
+  X(tp_reference, "Reference temperature (°C)")                                                              \
+  X(tp_f1, "f₁ as measured, median (Hz)")                                                                    \
+  X(tp_f1_reference, "f₁ at the reference temperature, median (Hz)")                                         \
+  X(tp_change, "Change of f₁ as measured (%), z")                                                            \
+  X(tp_change_reference, "Change of f₁ at the reference temperature (%), z")                                 \
+  X(tp_extrapolated, "Temperature extrapolated")                                                             \
+  X(tp_extrapolated_note,                                                                                    \
+    "Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
+    "the configured one, and half of it is added to the uncertainty of the change.")                         \
+  X(tp_not_normalised, "f₁ is compared as measured: the calibration has no temperature model, or the "     \
+                       "period's passages have no girder temperature.")
 // clang-format on
 
 typedef enum sw_template_label {
