@@ -127,6 +127,75 @@ static void test_temperature_table(void) {
   g_free(s);
 }
 
+/* Reads a whole file into a GLib string (NULL if it cannot be read). */
+static char *file_text(const char *path) {
+  char *s = NULL;
+  return g_file_get_contents(path, &s, NULL, NULL) ? s : NULL;
+}
+
+/* The overview's temperature columns (issue 17): f1 at the reference temperature and
+ * the period's median temperature in index.json and index.pdf, with the note. */
+static void test_index_temperature(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  char dir[] = "/tmp/sw-test-index-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  sw_index_rows_t rows = {0};
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 1) == SW_OK);
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 2) == SW_OK);
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 3) == SW_OK);
+  if (rows.n == 3) {
+    snprintf(rows.row[0].period, sizeof rows.row[0].period, "2027-01");
+    snprintf(rows.row[1].period, sizeof rows.row[1].period, "2026-11");
+    rows.row[0].json = strdup("{\"schema\": 4, \"span\": 1, \"condition\": \"good\", \"f1_hz\": 8.4312,"
+                              " \"f1_normalised_hz\": 8.1502, \"temperature_extrapolated\": true,"
+                              " \"d_max_mm\": 0.41, \"temperature\": {\"normalised\": true,"
+                              " \"period_c\": {\"min\": -8.9, \"median\": -3.04, \"max\": 2.2}}}");
+    /* an assessment of schema 3: no temperature */
+    rows.row[1].json = strdup(
+        "{\"schema\": 3, \"span\": 2, \"condition\": \"watch\", \"f1_hz\": 7.9021, \"d_max_mm\": 0.52}");
+  }
+  CHECK(sw_report_index_write(&ctx, &rows, NULL, "b", dir, "2026-12-01 00:00 UTC") == SW_OK);
+  if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
+  char p[300];
+  snprintf(p, sizeof p, "%s/index.json", dir);
+  char *js = file_text(p);
+  json_error_t je;
+  json_t *j = js ? json_loads(js, 0, &je) : NULL;
+  json_t *sp = json_object_get(j, "spans");
+  CHECK(json_array_size(sp) == 3);
+  CHECK(json_real_value(json_object_get(json_array_get(sp, 0), "f1_normalised_hz")) == 8.1502);
+  CHECK(json_real_value(json_object_get(json_array_get(sp, 0), "temperature_c")) == -3.04);
+  CHECK(json_is_true(json_object_get(json_array_get(sp, 0), "temperature_extrapolated")));
+  CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "f1_normalised_hz")));
+  CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "temperature_c")));
+  json_decref(j);
+  g_free(js);
+  snprintf(p, sizeof p, "%s/index.pdf", dir);
+  if (access("/usr/bin/pdftotext", X_OK) == 0) {
+    char cmd[700], txt[300];
+    snprintf(txt, sizeof txt, "%s/index.txt", dir);
+    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' '%s'", p, txt);
+    CHECK(system(cmd) == 0);
+    char *t = file_text(txt);
+    CHECK(t != NULL);
+    CHECK_CONTAINS(t, "f1 (Hz) f1 ref T (°C) dmax (mm)");
+    CHECK_CONTAINS(t, "8.431 8.150* −3.0 0.410");
+    CHECK_CONTAINS(t, "7.902 — — 0.520");
+    CHECK_CONTAINS(t, "f1 ref: f1 at the reference temperature");
+    CHECK_CONTAINS(t, "*: temperature extrapolated");
+    g_free(t);
+    remove(txt);
+  } else {
+    printf("pdftotext missing: the overview's text not checked\n");
+  }
+  remove(p);
+  snprintf(p, sizeof p, "%s/index.json", dir);
+  remove(p);
+  rmdir(dir);
+  sw_index_rows_free(&rows);
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
@@ -296,5 +365,6 @@ int main(void) {
   bad("table temperatures\n", "t.tmpl:1:", "unknown table 'temperatures'");
   bad("text {temperature.period_c.mean}\n", "t.tmpl:1:", "unknown placeholder {temperature.period_c.mean}");
   test_temperature_table();
+  test_index_temperature();
   return check_summary();
 }

@@ -486,13 +486,14 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
     /* the curve over every passage's temperature, the baseline's range and the reference */
     lo = fmin(lo, fmin(tm->t_min_c, tm->reference_c)), hi = fmax(hi, fmax(tm->t_max_c, tm->reference_c));
     if (!(hi > lo)) lo -= 1, hi += 1;
+    /* the knee where freezing begins, when within a ramp of the temperatures: the curve
+     * reaches it */
+    bool knee = isfinite(tm->knee_c) && tm->knee_c >= lo - tm->ramp_c && tm->knee_c <= hi + tm->ramp_c;
+    if (knee) lo = fmin(lo, tm->knee_c), hi = fmax(hi, tm->knee_c);
     for (size_t i = 0; i < TEMP_POINTS; i++) {
       mt[i] = lo + (hi - lo) * (double)i / (TEMP_POINTS - 1);
       mf[i] = l->c0 + sw_temp_correction(tm, l, mt[i]);
     }
-    /* the knee where it bends the curve plotted: within a ramp of the temperatures */
-    bool knee =
-        isfinite(tm->knee_c) && tm->knee_c >= lo - tm->ramp_c && tm->knee_c <= hi + tm->ramp_c && l->c2 != 0;
     char title[200];
     snprintf(title, sizeof title, "<i>f</i><sub>1</sub> against the girder temperature, span %u%s", span,
              weak ? " (weak free vibrations too)" : "");

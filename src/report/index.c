@@ -107,26 +107,29 @@ void sw_index_rows_free(sw_index_rows_t *rows) {
   memset(rows, 0, sizeof *rows);
 }
 
-/* The table's columns: the bridge's own overview, and the line's with a bridge column. */
+/* The table's columns: the bridge's own overview, and the line's with a bridge column.
+ * "f1 ref" is f1 at the reference temperature, "T" the period's median girder
+ * temperature (issue 17; a note under the table says so). */
+#define IDX_COLS_MAX 10
 typedef struct idx_cols {
   int n;
-  const char *head[8];
-  double x[8], w[8];
-  bool right[8];
+  const char *head[IDX_COLS_MAX];
+  double x[IDX_COLS_MAX], w[IDX_COLS_MAX];
+  bool right[IDX_COLS_MAX];
 } idx_cols_t;
 
 static const idx_cols_t bridge_cols = {
-    7,
-    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
-    {0, 36, 90, 150, 222, 272, 340},
-    {34, 52, 58, 70, 46, 62, 142},
-    {false, false, false, false, true, true, false}};
-static const idx_cols_t line_cols = {
-    8,
-    {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "dmax (mm)", "Findings (α)"},
-    {0, 90, 120, 164, 214, 274, 316, 386},
-    {86, 28, 42, 48, 58, 40, 62, 96},
-    {false, false, false, false, false, true, true, false}};
+    9,
+    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)", "Findings (α)"},
+    {0, 28, 70, 128, 186, 226, 268, 304, 370},
+    {26, 40, 56, 56, 38, 40, 34, 60, 112},
+    {false, false, false, false, true, true, true, true, false}};
+static const idx_cols_t line_cols = {10,
+                                     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)",
+                                      "f1 ref", "T (°C)", "dmax (mm)", "Findings (α)"},
+                                     {0, 66, 92, 134, 180, 236, 276, 318, 352, 416},
+                                     {64, 24, 40, 44, 54, 38, 40, 32, 60, 66},
+                                     {false, false, false, false, false, true, true, true, true, false}};
 
 static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
                               const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
@@ -158,6 +161,9 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     if (sa->has_condition) json_object_set_new(o, "condition", json_string(sw_condition_name(sa->condition)));
     if (sa->has_reasons) json_object_set_new(o, "condition_reasons", json_string(sa->reasons));
     json_object_set_new(o, "f1_hz", num_or_null(sa->f1_hz));
+    json_object_set_new(o, "f1_normalised_hz", num_or_null(sa->f1_normalised_hz));
+    json_object_set_new(o, "temperature_c", num_or_null(sa->temperature_c));
+    json_object_set_new(o, "temperature_extrapolated", json_boolean(sa->temperature_extrapolated));
     json_object_set_new(o, "d_max_mm", num_or_null(sa->d_max_mm));
     for (size_t k = 0; k < sa->n_findings; k++) {
       const sw_stored_finding_t *d = &sa->finding[k];
@@ -188,11 +194,11 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
 static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double x0, double y,
                      const sw_index_row_t *r, const sw_stored_assessment_t *j) {
   const char *cond = j && j->has_condition ? sw_condition_name(j->condition) : NULL;
-  char span[16], f1s[32] = "—", dms[32] = "—", finds[256] = "";
+  char span[16], f1s[32] = "—", fns[32] = "—", ts[32] = "—", dms[32] = "—", finds[256] = "";
   snprintf(span, sizeof span, "%u", r->span);
-  const char *cell[8];
+  const char *cell[IDX_COLS_MAX];
   int c = 0;
-  if (cols->n == 8) cell[c++] = r->bridge;
+  if (cols->n == IDX_COLS_MAX) cell[c++] = r->bridge;
   cell[c++] = span;
   cell[c++] = j ? r->period : "—";
   cell[c++] = j ? r->baseline : "—";
@@ -201,7 +207,16 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   double f1 = j ? j->f1_hz : NAN, dm = j ? j->d_max_mm : NAN;
   if (isfinite(f1)) snprintf(f1s, sizeof f1s, "%.3f", f1);
   if (isfinite(dm)) snprintf(dms, sizeof dms, "%.3f", dm);
+  double fn = j ? j->f1_normalised_hz : NAN, tc = j ? j->temperature_c : NAN;
+  /* an extrapolated correction is marked, as the note under the table explains */
+  if (isfinite(fn)) snprintf(fns, sizeof fns, "%.3f%s", fn, j->temperature_extrapolated ? "*" : "");
+  if (isfinite(tc)) {
+    double t1 = round(10 * tc) / 10;
+    snprintf(ts, sizeof ts, "%s%.1f", t1 < 0 ? "−" : "", fabs(t1));
+  }
   cell[c++] = f1s;
+  cell[c++] = fns;
+  cell[c++] = ts;
   cell[c++] = dms;
   size_t len = 0;
   for (size_t k = 0; j && k < j->n_findings; k++) {
@@ -302,6 +317,27 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     y += IDX_ROW_H;
   }
   if (rows->n == 0) idx_text(cr, l, x0, y, w, "DejaVu Sans 9", "No span has been assessed yet.", false);
+  /* what the temperature columns hold, under the table when any row has them */
+  bool any_t = false, any_x = false;
+  for (size_t i = 0; i < rows->n; i++)
+    if (js[i]) {
+      any_t = any_t || isfinite(js[i]->f1_normalised_hz) || isfinite(js[i]->temperature_c);
+      any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
+    }
+  if (any_t) {
+    y += 4;
+    if (y > IDX_PAGE_H - IDX_MARGIN - 2 * IDX_ROW_H) {
+      cairo_show_page(cr);
+      y = IDX_MARGIN;
+    }
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    static const char *const note[] = {
+        "f1 ref: f1 at the reference temperature (the calibration's temperature model).",
+        "T: the period's median girder temperature.",
+        "*: temperature extrapolated, the period lies beyond the baseline's temperatures."};
+    for (int k = 0; k < (any_x ? 3 : 2); k++)
+      idx_text(cr, l, x0, y + 11 * k, w, "DejaVu Sans 8", note[k], false);
+  }
   g_object_unref(l);
   cairo_destroy(cr);
   cairo_surface_finish(s);
