@@ -196,6 +196,89 @@ static void test_index_temperature(void) {
   sw_index_rows_free(&rows);
 }
 
+/* A passage of span 2 at temperature T (NAN: none) with first frequency f1. */
+static sw_passage_features_t *tpassage(double T, double f1) {
+  sw_passage_features_t *f = NULL;
+  if (sw_features_create(NULL, 1, 0, &f) != SW_OK) abort();
+  f->span = 2;
+  f->temperature_c = T;
+  f->f1_hz = f1;
+  f->free_weak = false;
+  return f;
+}
+
+/* Figure 10 from passages whose f1 follows a known law: drawn with the period's
+ * passages on its axes and one far outlier off the scale, and left out (SW_EDATA with
+ * the reason) without a temperature model or without the period's temperatures. */
+static void test_fig_temperature(void) {
+  enum { NB = 60, NC = 20 };
+  sw_passage_features_t *b[NB], *c[NC], *cn[NC];
+  sw_rng_t g;
+  sw_rng_seed(&g, 5);
+  /* 8.0 Hz at 15 degC, -0.2 %/degC, 0.01 Hz of scatter; a baseline of 5 to 28 degC */
+  for (size_t i = 0; i < NB; i++) {
+    double T = 5 + 23.0 * (double)i / (NB - 1);
+    b[i] = tpassage(T, 8.0 * (1 - 0.002 * (T - 15)) + 0.01 * sw_rng_normal(&g));
+  }
+  for (size_t i = 0; i < NC; i++) {
+    double T = 10.0 * (double)i / (NC - 1);
+    c[i] = tpassage(T, 8.0 * (1 - 0.002 * (T - 15)) + 0.01 * sw_rng_normal(&g));
+    cn[i] = tpassage(NAN, c[i]->f1_hz);
+  }
+  c[7]->f1_hz = 13.0; /* another mode taken for the first */
+  sw_span_calibration_t *cal = calloc(1, sizeof *cal), *none = calloc(1, sizeof *none);
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!cal || !none || !a) abort();
+  sw_temperature_options_t o;
+  sw_temperature_options_default(&o);
+  CHECK(sw_temperature_fit(NULL, (const sw_passage_features_t *const *)b, NB, &o, &cal->temperature) ==
+        SW_OK);
+  CHECK(cal->temperature.n == NB);
+  a->freq.normalised = a->freq.extrapolated = true;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_chart_t *ch = NULL;
+  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01", &ch) == SW_OK);
+  if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
+  if (ch) {
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 500);
+    cairo_t *cr = cairo_create(sf);
+    CHECK(sw_chart_draw(&ctx, ch, cr, 0, 0, 800, 500) == SW_OK);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    double lo, hi;
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_X, &lo, &hi);
+    CHECK(lo <= 0 && hi >= 28); /* both periods' temperatures */
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_Y, &lo, &hi);
+    /* the law's f1 from 0 to 28 degC (8.24 to 7.79 Hz) with its scatter, not the 13 Hz outlier */
+    CHECK(lo < 7.79 && lo > 7.6 && hi > 8.24 && hi < 8.5);
+    if (!(lo < 7.79 && lo > 7.6 && hi > 8.24 && hi < 8.5)) fprintf(stderr, "  f1 axis %g .. %g\n", lo, hi);
+    sw_chart_destroy(ch);
+  }
+  /* no temperature model: left out, and why */
+  sw_ctx_init(&ctx);
+  CHECK(sw_fig_temperature(&ctx, 2, none, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01",
+                           &ch) == SW_EDATA);
+  CHECK(ch == NULL);
+  CHECK_CONTAINS(ctx.msg, "span 2: the calibration has no temperature model");
+  CHECK(sw_fig_temperature(&ctx, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL, NULL,
+                           &ch) == SW_EDATA);
+  /* the period's passages have no temperature */
+  sw_ctx_init(&ctx);
+  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)cn, NC, "2026-09", "2027-01",
+                           &ch) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "no passage of the period has a girder temperature");
+  sw_temperature_model_free(&cal->temperature);
+  free(cal), free(none), free(a);
+  for (size_t i = 0; i < NB; i++)
+    sw_features_destroy(b[i]);
+  for (size_t i = 0; i < NC; i++)
+    sw_features_destroy(c[i]), sw_features_destroy(cn[i]);
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
@@ -366,5 +449,6 @@ int main(void) {
   bad("text {temperature.period_c.mean}\n", "t.tmpl:1:", "unknown placeholder {temperature.period_c.mean}");
   test_temperature_table();
   test_index_temperature();
+  test_fig_temperature();
   return check_summary();
 }

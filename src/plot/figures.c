@@ -588,11 +588,16 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
     lo[k] = d->model_f1_hz[k] - 2 * d->sigma_hz, hi[k] = d->model_f1_hz[k] + 2 * d->sigma_hz;
   int m = snprintf(buf, sizeof buf, "%s", d->title ? d->title : "");
   if (d->extrapolated && m >= 0 && (size_t)m < sizeof buf)
+    m += snprintf(buf + m, sizeof buf - (size_t)m,
+                  "%s<span size=\"smaller\" weight=\"normal\"><i>the period lies beyond the baseline's "
+                  "temperatures: the correction there is the configured one</i></span>",
+                  m > 0 ? "\n" : "");
+  bool fixed = isfinite(d->f1_lo_hz) && isfinite(d->f1_hi_hz) && d->f1_hi_hz > d->f1_lo_hz;
+  if (fixed && d->n_off_scale && m >= 0 && (size_t)m < sizeof buf)
     snprintf(buf + m, sizeof buf - (size_t)m,
-             "%s<span size=\"smaller\" weight=\"normal\"><i>the period lies beyond the baseline's "
-             "temperatures: the correction "
-             "there is the configured one</i></span>",
-             m > 0 ? "\n" : "");
+             "%s<span size=\"smaller\" weight=\"normal\">%zu passage%s off the scale, beyond %.2f–%.2f "
+             "Hz</span>",
+             m > 0 ? "\n" : "", d->n_off_scale, d->n_off_scale == 1 ? "" : "s", d->f1_lo_hz, d->f1_hi_hz);
   TRY(chart_new(ctx, 1, buf[0] ? buf : NULL, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);
   double sky[3];
@@ -628,6 +633,7 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
     sw_style_t r = style_of(C_GREEN, 1.0, SW_DASH_DASHDOT, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->reference_c, &r, buf));
   }
+  if (fixed) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, d->f1_lo_hz, d->f1_hi_hz));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Girder temperature <i>T</i> (°C)"));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "<i>f</i><sub>1</sub> (Hz)"));
   g_free(bl), g_free(cl);

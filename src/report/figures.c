@@ -442,6 +442,10 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
 
 /* points of the temperature model's curve */
 #define TEMP_POINTS 161
+/* a passage further from the model than this many of its σ, and this fraction of f1,
+ * is off the figure's scale */
+#define TEMP_OFF_SIGMA 10.0
+#define TEMP_OFF_REL 0.02
 
 /* The passages' (T, f1) where both are finite, the weak free vibrations only when
  * weak; returns how many, their temperature range widened into *lo, *hi. */
@@ -494,6 +498,26 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
       mt[i] = lo + (hi - lo) * (double)i / (TEMP_POINTS - 1);
       mf[i] = l->c0 + sw_temp_correction(tm, l, mt[i]);
     }
+    /* a passage whose f1 is far from the model (another mode taken for the first)
+     * would flatten the rest: the f1 axis covers the band and the passages within
+     * TEMP_OFF_* of the model, the others are counted */
+    double s2 = isfinite(l->sigma) ? 2 * l->sigma : 0;
+    double off = fmax(TEMP_OFF_SIGMA * s2 / 2, TEMP_OFF_REL * fabs(l->c0));
+    double ylo = INFINITY, yhi = -INFINITY;
+    size_t n_off = 0;
+    for (size_t i = 0; i < TEMP_POINTS; i++)
+      ylo = fmin(ylo, mf[i] - s2), yhi = fmax(yhi, mf[i] + s2);
+    for (int set = 0; set < 2; set++) {
+      const double *t = set ? ct : bt, *y = set ? cf : bf;
+      for (size_t i = 0, k = set ? kc : kb; i < k; i++) {
+        if (fabs(y[i] - (l->c0 + sw_temp_correction(tm, l, t[i]))) > off) {
+          n_off++;
+          continue;
+        }
+        ylo = fmin(ylo, y[i]), yhi = fmax(yhi, y[i]);
+      }
+    }
+    double pad = 0.05 * (yhi - ylo);
     char title[200];
     snprintf(title, sizeof title, "<i>f</i><sub>1</sub> against the girder temperature, span %u%s", span,
              weak ? " (weak free vibrations too)" : "");
@@ -515,7 +539,10 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
                                .reference_c = tm->reference_c,
                                .extrapolated = a->freq.normalised && a->freq.extrapolated,
                                .base_label = base_label,
-                               .cur_label = cur_label};
+                               .cur_label = cur_label,
+                               .f1_lo_hz = n_off ? ylo - pad : NAN,
+                               .f1_hi_hz = n_off ? yhi + pad : NAN,
+                               .n_off_scale = n_off};
     char bl[SW_ID_MAX + 16], cl[SW_ID_MAX + 16];
     if (base_label) snprintf(bl, sizeof bl, "baseline %s", base_label), d.base_label = bl;
     if (cur_label) snprintf(cl, sizeof cl, "period %s", cur_label), d.cur_label = cl;

@@ -58,7 +58,41 @@ check '[ $? -eq 0 ] && grep -q "figure 1, 2 (strain history, spectrum) left out"
   "record gone: figures 1 and 2 left out with a warning ($(grep -c "left out" "$T/err"))"
 check '[ ! -e "$T/out2/yang-zhuang/span-2/2026-11/fig-1-strain-history.png" ] && [ -s "$T/out2/yang-zhuang/span-2/2026-11/fig-9-girder.png" ]' \
   "and the other figures written"
+# no record has a girder temperature: the calibration has no temperature model, figure 10 is left out
+check 'grep -q "figure 10 (f1 against temperature) left out: .*no temperature model" "$T/err" && [ ! -e "$T/out2/yang-zhuang/span-2/2026-11/fig-10-temperature.png" ]' \
+  "no temperature model: figure 10 left out with a warning"
+check 'pdftotext "$T/out2/yang-zhuang/span-2/2026-11/report.pdf" - | grep -q "compared as measured"' \
+  "and the report says f1 is compared as measured"
 mv "$T/dam-moved" "$T/dam"
+# girder temperatures on the archived passages (the simulator has no seasons yet): a
+# baseline from 5 to 27 degC, november from 0 to 8, below it; calibrated again, the
+# report has figure 10, the temperature table, f1 at 15 degC in the trends and the overview
+if command -v sqlite3 > /dev/null; then
+  sqlite3 "$T/a.db" "UPDATE passages SET temperature_c = 5.0 + (id * 37) % 23, temperature_source = 'header' WHERE period = '2026-09';
+    UPDATE passages SET temperature_c = 0.5 + (id * 53) % 8, temperature_source = 'header' WHERE period = '2026-11';"
+  "$BIN" -q calibrate -a "$T/a.db" --baseline 2026-09 > /dev/null 2>&1 || bad "calibrate with temperatures"
+  "$BIN" report -a "$T/a.db" --period 2026-11 -o "$T/out3" > "$T/paths3" 2> "$T/err3"
+  check '[ $? -eq 0 ] && ! grep -q "figure 10" "$T/err3"' "with temperatures: report exits 0, figure 10 not left out"
+  D3="$T/out3/yang-zhuang/span-2/2026-11"
+  check '[ -s "$D3/fig-10-temperature.png" ] && [ -s "$D3/fig-10-temperature.pdf" ] && grep -qx "$D3/fig-10-temperature.pdf" "$T/paths3"' \
+    "fig-10-temperature: PNG and PDF written and printed"
+  check '[ "$(identify -format %k "$D3/fig-10-temperature.png")" -gt 50 ] && ! pdffonts "$D3/fig-10-temperature.pdf" | tail -n +3 | grep -qv " yes "' \
+    "fig-10 is a picture, its PDF embeds its fonts"
+  pdftotext "$D3/fig-10-temperature.pdf" "$T/f10.txt"
+  check 'grep -q "Girder temperature" "$T/f10.txt" && grep -q "freezing knee 0.0 °C (configured)" "$T/f10.txt" && grep -q "reference 15.0 °C" "$T/f10.txt" && grep -q "beyond the baseline" "$T/f10.txt"' \
+    "fig-10: axis, knee, reference and the extrapolation note ($(tr '\n' ' ' < "$T/f10.txt" | head -c 200))"
+  check 'python3 -c "import json,sys; s=json.load(open(sys.argv[1])); t=s[\"temperature\"]; assert t[\"normalised\"] and s[\"temperature_extrapolated\"] and t[\"period_c\"][\"max\"] <= 8 and t[\"baseline_c\"][\"min\"] >= 5" "$D3/assessment.json"' \
+    "assessment.json: normalised, extrapolated, the temperatures given"
+  pdftotext "$D3/report.pdf" "$T/r3.txt"
+  check 'grep -q "Temperature and f₁" "$T/r3.txt" && grep -q "at the reference temperature, median (Hz)" "$T/r3.txt" && grep -q "Temperature extrapolated: the period lies" "$T/r3.txt" && grep -q "Figure 9. f1 against the girder temperature" "$T/r3.txt"' \
+    "report.pdf: the temperature table, the extrapolation note and figure 9 with its caption"
+  check 'pdftotext "$D3/fig-8-trends.pdf" - | grep -q "at 15 °C"' "the trends add f1 at 15 °C"
+  check 'pdftotext "$T/out3/yang-zhuang/index.pdf" - | grep -q "f1 ref" && python3 -c "import json,sys; s=json.load(open(sys.argv[1]))[\"spans\"][0]; assert s[\"f1_normalised_hz\"] > 0 and s[\"temperature_c\"] <= 8" "$T/out3/yang-zhuang/index.json"' \
+    "the overview: f1 at the reference temperature and the period's temperature"
+  "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out4" --lang zh-CN > /dev/null 2> "$T/err4"
+  check '[ $? -eq 0 ] && pdftotext "$T/out4/yang-zhuang/span-2/2026-11/report.pdf" - | grep -q "梁体温度与 f₁"' \
+    "the Chinese report has the temperature table ($(head -c 200 "$T/err4"))"
+fi
 # bad requests
 "$BIN" -q report -a "$T/none.db" --period 2026-11 -o "$T/o2" 2> "$T/err"
 check '[ $? -eq 66 ] && [ ! -e "$T/o2" ]' "missing archive: 66, nothing written"

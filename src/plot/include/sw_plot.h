@@ -401,6 +401,8 @@ typedef struct sw_plot_temperature {
   double reference_c;                 /* NaN: none */
   bool extrapolated;                  /* the period lies beyond the baseline's temperatures */
   const char *base_label, *cur_label; /* legend texts (plain), e.g. the period ids */
+  double f1_lo_hz, f1_hi_hz;          /* the f1 axis when lo < hi (else automatic) */
+  size_t n_off_scale;                 /* passages beyond it (not drawn), counted under the title */
 } sw_plot_temperature_t;
 sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out);
 
