@@ -610,7 +610,8 @@ static void table_temperature(lay_t *L) {
     if (norm) {
       bool ex = json_is_true(json_object_get(v, "temperature_extrapolated"));
       ROW(SW_LABEL_tp_extrapolated,
-          ex ? g_markup_printf_escaped("<b>%s</b>", L->t->label[SW_LABEL_yes]) : lab(L, SW_LABEL_no), g_strdup(""));
+          ex ? g_markup_printf_escaped("<b>%s</b>", L->t->label[SW_LABEL_yes]) : lab(L, SW_LABEL_no),
+          g_strdup(""));
     }
 #undef ROW
     table(L, col, 3, head, rows, n);
