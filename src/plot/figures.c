@@ -595,8 +595,8 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   bool fixed = isfinite(d->f1_lo_hz) && isfinite(d->f1_hi_hz) && d->f1_hi_hz > d->f1_lo_hz;
   if (fixed && d->n_off_scale && m >= 0 && (size_t)m < sizeof buf)
     snprintf(buf + m, sizeof buf - (size_t)m,
-             "%s<span size=\"smaller\" weight=\"normal\">%zu passage%s off the scale, beyond %.2f–%.2f "
-             "Hz</span>",
+             "%s<span size=\"smaller\" weight=\"normal\">%zu passage%s off the scale (f<sub>1</sub> outside "
+             "%.2f–%.2f Hz)</span>",
              m > 0 ? "\n" : "", d->n_off_scale, d->n_off_scale == 1 ? "" : "s", d->f1_lo_hz, d->f1_hi_hz);
   TRY(chart_new(ctx, 1, buf[0] ? buf : NULL, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);

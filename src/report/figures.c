@@ -442,10 +442,11 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
 
 /* points of the temperature model's curve */
 #define TEMP_POINTS 161
-/* a passage further from the model than this many of its σ, and this fraction of f1,
- * is off the figure's scale */
+/* a passage further from the model than this many of its σ, and this fraction of f1
+ * (far more than a degradation or a season moves f1; another mode taken for the
+ * first is 50 % or more off), is off the figure's scale */
 #define TEMP_OFF_SIGMA 10.0
-#define TEMP_OFF_REL 0.02
+#define TEMP_OFF_REL 0.10
 
 /* The passages' (T, f1) where both are finite, the weak free vibrations only when
  * weak; returns how many, their temperature range widened into *lo, *hi. */
