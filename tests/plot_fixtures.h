@@ -1,4 +1,4 @@
-/* Fixed synthetic data for the eight report figures, shared by tests/test_plot.c (golden
+/* Fixed synthetic data for the nine report charts, shared by tests/test_plot.c (golden
  * images, properties) and bench/bench_plot.c. Shapes follow the paper's Yang Zhuang
  * bridge (32 m simply supported span, CRH2 at 80 m/s, f1 = 8.158 Hz, Li et al. 2015). */
 #ifndef SW_PLOT_FIXTURES_H

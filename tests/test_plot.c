@@ -1,5 +1,5 @@
 /* Tests of the plot module: nice ticks on closed cases (1-2-5 steps, negative and tiny
- * ranges, log decades, label texts); golden PNGs of the eight report figures and of one
+ * ranges, log decades, label texts); golden PNGs of the nine report charts and of one
  * PDF rasterised with pdftoppm, compared with a per-pixel tolerance; layout properties at
  * three sizes (tick labels never overlap and stay inside the figure, ticks cover the data,
  * the colour bar spans the data); PDF fonts embedded and text extractable; same input,
@@ -548,6 +548,54 @@ static void test_pdf(const plot_fixture_t *f) {
   }
 }
 
+/* ------------------------------------------ trends at the reference temperature ---- */
+
+/* Pixels of s within 40 counts of the Okabe–Ito bluish green (0, 158, 115) in the
+ * top third of the picture (the f1 panel). */
+static size_t green_pixels(cairo_surface_t *s) {
+  cairo_surface_flush(s);
+  const unsigned char *d = cairo_image_surface_get_data(s);
+  int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s),
+      st = cairo_image_surface_get_stride(s);
+  size_t n = 0;
+  for (int y = 0; y < h / 3; y++)
+    for (int x = 0; x < w; x++) {
+      const unsigned char *p = d + (size_t)y * (size_t)st + 4 * (size_t)x; /* B G R x */
+      if (abs(p[2] - 0) < 40 && abs(p[1] - 158) < 40 && abs(p[0] - 115) < 40) n++;
+    }
+  return n;
+}
+
+/* f1 at the reference temperature is a second series in the f1 panel: none of its
+ * colour without it, a line and markers of it with it, on the axis it needs. */
+static void test_trends_normalised(const plot_fixture_t *f) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  double fn[FX_N_P];
+  for (size_t p = 0; p < FX_N_P; p++)
+    fn[p] = p == 2 ? NAN : f->f1[p] + 0.9; /* warmer periods: higher at the reference; one without */
+  sw_plot_trends_t d = f->trends;
+  sw_chart_t *c = NULL;
+  cairo_surface_t *s = NULL;
+  CHECK(sw_plot_trends_create(&ctx, &d, &c) == SW_OK);
+  CHECK(c && draw_pixels(&ctx, c, 800, 500, 72, &s) == SW_OK);
+  size_t without = s ? green_pixels(s) : 0;
+  if (s) cairo_surface_destroy(s);
+  sw_chart_destroy(c);
+  d.f1_normalised_hz = fn;
+  d.reference_c = 15;
+  s = NULL;
+  CHECK(sw_plot_trends_create(&ctx, &d, &c) == SW_OK);
+  CHECK(c && draw_pixels(&ctx, c, 800, 500, 72, &s) == SW_OK);
+  size_t with = s ? green_pixels(s) : 0;
+  if (s) cairo_surface_destroy(s);
+  CHECK(without == 0);
+  CHECK(with > 150); /* more than the legend's sample alone */
+  printf("trends: %zu pixels of the f1-at-15 °C series (%zu without it)\n", with, without);
+  if (c) check_covers(sw_chart_axes(c, 0), SW_AXIS_Y, fn, FX_N_P);
+  sw_chart_destroy(c);
+}
+
 /* ---------------------------------------------------------- same bytes ---- */
 
 static void test_png_deterministic(const plot_fixture_t *f) {
@@ -777,6 +825,7 @@ int main(void) {
   test_layout_properties(f);
   test_pdf(f);
   test_png_deterministic(f);
+  test_trends_normalised(f);
   test_nan_skipped();
   test_errors(f);
   test_draw_on_page(f);
