@@ -45,6 +45,240 @@ static const char *good = "# a comment\n"
                           "space 12\n"
                           "heading 2 Braces {{literal}}\n";
 
+/* The text of the PDF template text lays out for the assessment JSON vars (pdftotext
+ * -raw; NULL when the tool is missing). Caller g_free()s. */
+static char *laid_out_text(const char *text, const char *vars) {
+  if (access("/usr/bin/pdftotext", X_OK) != 0) return NULL;
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
+  char *out = NULL;
+  json_error_t je;
+  json_t *v = json_loads(vars, 0, &je);
+  CHECK(v != NULL);
+  CHECK(parse(&ctx, text, &t) == SW_OK);
+  char dir[] = "/tmp/sw-test-template-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  char pdf[256], cmd[400], png[256];
+  snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
+  sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = NULL, .png_dpi = 40};
+  if (t && v) {
+    sw_ctx_init(&ctx);
+    CHECK(sw_report_layout(&ctx, t, v, NULL, 0, &lo, NULL) == SW_OK);
+    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' -", pdf);
+    FILE *p = popen(cmd, "r");
+    GString *g = g_string_new(NULL);
+    char buf[512];
+    size_t n;
+    while (p && (n = fread(buf, 1, sizeof buf, p)) > 0)
+      g_string_append_len(g, buf, (gssize)n);
+    if (p) CHECK(pclose(p) == 0);
+    out = g_string_free(g, FALSE);
+  }
+  remove(pdf);
+  snprintf(png, sizeof png, "%s/page-1.png", dir);
+  remove(png);
+  rmdir(dir);
+  sw_template_destroy(t);
+  json_decref(v);
+  return out;
+}
+
+/* The temperature table (issue 17): normalised and extrapolated, and not normalised. */
+static void test_temperature_table(void) {
+  const char *norm = "{\"f1_hz\": 8.4312, \"f1_baseline_hz\": 8.2101, \"f1_normalised_hz\": 8.1502,"
+                     " \"f1_baseline_normalised_hz\": 8.1624, \"f1_change_pct\": -0.149, \"f1_z\": -1.27,"
+                     " \"f1_change_measured_pct\": 2.693, \"f1_z_measured\": 14.04,"
+                     " \"temperature_extrapolated\": true, \"temperature\": {\"normalised\": true,"
+                     " \"reference_c\": 15, \"period_c\": {\"min\": -8.96, \"median\": -3.04, \"max\": 2.2},"
+                     " \"baseline_c\": {\"min\": -2.5, \"max\": 28.04}}}";
+  char *s = laid_out_text("table temperature\n", norm);
+  if (!s) {
+    printf("pdftotext missing: the temperature table's text not checked\n");
+    return;
+  }
+  CHECK_CONTAINS(s, "Girder temperature, min … max (°C) −9.0 … 2.2 −2.5 … 28.0");
+  CHECK_CONTAINS(s, "Girder temperature, median (°C) −3.0");
+  CHECK_CONTAINS(s, "Reference temperature (°C) 15.0 15.0");
+  CHECK_CONTAINS(s, "as measured, median (Hz) 8.431 8.210");
+  CHECK_CONTAINS(s, "at the reference temperature, median (Hz) 8.150 8.162");
+  CHECK_CONTAINS(s, "2.69 (z 14.0)");
+  CHECK_CONTAINS(s, "−0.15 (z −1.3)");
+  CHECK_CONTAINS(s, "Temperature extrapolated yes");
+  CHECK_CONTAINS(s, "Temperature extrapolated: the period lies beyond the baseline");
+  g_free(s);
+  /* measured temperatures, no model: the measured rows and the note, nothing at the reference */
+  s = laid_out_text(
+      "table temperature\n",
+      "{\"f1_hz\": 8.4312, \"f1_baseline_hz\": 8.2101, \"f1_change_pct\": 2.693, \"f1_z\": 14.04,"
+      " \"f1_normalised_hz\": null, \"temperature_extrapolated\": false, \"temperature\":"
+      " {\"normalised\": false, \"reference_c\": null, \"period_c\": {\"min\": 1, \"median\": 2,"
+      " \"max\": 3}, \"baseline_c\": {\"min\": null, \"max\": null}}}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "Girder temperature, min … max (°C) 1.0 … 3.0 —");
+  CHECK_CONTAINS(s, "2.69 (z 14.0)");
+  CHECK_CONTAINS(s, "f₁ is compared as measured");
+  CHECK(s && strstr(s, "Reference temperature") == NULL && strstr(s, "extrapolated") == NULL);
+  g_free(s);
+  /* an assessment of schema 3 (no temperature at all): only the note */
+  s = laid_out_text("table temperature\n", "{\"f1_hz\": 8.4312, \"f1_change_pct\": 0.5}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "f₁ is compared as measured");
+  CHECK(s && strstr(s, "Girder temperature") == NULL);
+  g_free(s);
+}
+
+/* Reads a whole file into a GLib string (NULL if it cannot be read). */
+static char *file_text(const char *path) {
+  char *s = NULL;
+  return g_file_get_contents(path, &s, NULL, NULL) ? s : NULL;
+}
+
+/* The overview's temperature columns (issue 17): f1 at the reference temperature and
+ * the period's median temperature in index.json and index.pdf, with the note. */
+static void test_index_temperature(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  char dir[] = "/tmp/sw-test-index-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  sw_index_rows_t rows = {0};
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 1) == SW_OK);
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 2) == SW_OK);
+  CHECK(sw_index_rows_add_empty(&ctx, &rows, "b", 3) == SW_OK);
+  if (rows.n == 3) {
+    snprintf(rows.row[0].period, sizeof rows.row[0].period, "2027-01");
+    snprintf(rows.row[1].period, sizeof rows.row[1].period, "2026-11");
+    rows.row[0].json = strdup("{\"schema\": 4, \"span\": 1, \"condition\": \"good\", \"f1_hz\": 8.4312,"
+                              " \"f1_normalised_hz\": 8.1502, \"temperature_extrapolated\": true,"
+                              " \"d_max_mm\": 0.41, \"temperature\": {\"normalised\": true,"
+                              " \"period_c\": {\"min\": -8.9, \"median\": -3.04, \"max\": 2.2}}}");
+    /* an assessment of schema 3: no temperature */
+    rows.row[1].json = strdup(
+        "{\"schema\": 3, \"span\": 2, \"condition\": \"watch\", \"f1_hz\": 7.9021, \"d_max_mm\": 0.52}");
+  }
+  CHECK(sw_report_index_write(&ctx, &rows, NULL, "b", dir, "2026-12-01 00:00 UTC") == SW_OK);
+  if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
+  char p[300];
+  snprintf(p, sizeof p, "%s/index.json", dir);
+  char *js = file_text(p);
+  json_error_t je;
+  json_t *j = js ? json_loads(js, 0, &je) : NULL;
+  json_t *sp = json_object_get(j, "spans");
+  CHECK(json_array_size(sp) == 3);
+  CHECK(json_real_value(json_object_get(json_array_get(sp, 0), "f1_normalised_hz")) == 8.1502);
+  CHECK(json_real_value(json_object_get(json_array_get(sp, 0), "temperature_c")) == -3.04);
+  CHECK(json_is_true(json_object_get(json_array_get(sp, 0), "temperature_extrapolated")));
+  CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "f1_normalised_hz")));
+  CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "temperature_c")));
+  json_decref(j);
+  g_free(js);
+  snprintf(p, sizeof p, "%s/index.pdf", dir);
+  if (access("/usr/bin/pdftotext", X_OK) == 0) {
+    char cmd[700], txt[300];
+    snprintf(txt, sizeof txt, "%s/index.txt", dir);
+    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' '%s'", p, txt);
+    CHECK(system(cmd) == 0);
+    char *t = file_text(txt);
+    CHECK(t != NULL);
+    CHECK_CONTAINS(t, "f1 (Hz) f1 ref T (°C) dmax (mm)");
+    CHECK_CONTAINS(t, "8.431 8.150* −3.0 0.410");
+    CHECK_CONTAINS(t, "7.902 — — 0.520");
+    CHECK_CONTAINS(t, "f1 ref: f1 at the reference temperature");
+    CHECK_CONTAINS(t, "*: temperature extrapolated");
+    g_free(t);
+    remove(txt);
+  } else {
+    printf("pdftotext missing: the overview's text not checked\n");
+  }
+  remove(p);
+  snprintf(p, sizeof p, "%s/index.json", dir);
+  remove(p);
+  rmdir(dir);
+  sw_index_rows_free(&rows);
+}
+
+/* A passage of span 2 at temperature T (NAN: none) with first frequency f1. */
+static sw_passage_features_t *tpassage(double T, double f1) {
+  sw_passage_features_t *f = NULL;
+  if (sw_features_create(NULL, 1, 0, &f) != SW_OK) abort();
+  f->span = 2;
+  f->temperature_c = T;
+  f->f1_hz = f1;
+  f->free_weak = false;
+  return f;
+}
+
+/* Figure 10 from passages whose f1 follows a known law: drawn with the period's
+ * passages on its axes and one far outlier off the scale, and left out (SW_EDATA with
+ * the reason) without a temperature model or without the period's temperatures. */
+static void test_fig_temperature(void) {
+  enum { NB = 60, NC = 20 };
+  sw_passage_features_t *b[NB], *c[NC], *cn[NC];
+  sw_rng_t g;
+  sw_rng_seed(&g, 5);
+  /* 8.0 Hz at 15 degC, -0.2 %/degC, 0.01 Hz of scatter; a baseline of 5 to 28 degC */
+  for (size_t i = 0; i < NB; i++) {
+    double T = 5 + 23.0 * (double)i / (NB - 1);
+    b[i] = tpassage(T, 8.0 * (1 - 0.002 * (T - 15)) + 0.01 * sw_rng_normal(&g));
+  }
+  for (size_t i = 0; i < NC; i++) {
+    double T = 10.0 * (double)i / (NC - 1);
+    c[i] = tpassage(T, 8.0 * (1 - 0.002 * (T - 15)) + 0.01 * sw_rng_normal(&g));
+    cn[i] = tpassage(NAN, c[i]->f1_hz);
+  }
+  c[7]->f1_hz = 13.0; /* another mode taken for the first */
+  sw_span_calibration_t *cal = calloc(1, sizeof *cal), *none = calloc(1, sizeof *none);
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!cal || !none || !a) abort();
+  sw_temperature_options_t o;
+  sw_temperature_options_default(&o);
+  CHECK(sw_temperature_fit(NULL, (const sw_passage_features_t *const *)b, NB, &o, &cal->temperature) ==
+        SW_OK);
+  CHECK(cal->temperature.n == NB);
+  a->freq.normalised = a->freq.extrapolated = true;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_chart_t *ch = NULL;
+  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01", &ch) == SW_OK);
+  if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
+  if (ch) {
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 500);
+    cairo_t *cr = cairo_create(sf);
+    CHECK(sw_chart_draw(&ctx, ch, cr, 0, 0, 800, 500) == SW_OK);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    double lo, hi;
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_X, &lo, &hi);
+    CHECK(lo <= 0 && hi >= 28); /* both periods' temperatures */
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_Y, &lo, &hi);
+    /* the law's f1 from 0 to 28 degC (8.24 to 7.79 Hz) with its scatter, not the 13 Hz outlier */
+    CHECK(lo < 7.79 && lo > 7.6 && hi > 8.24 && hi < 8.5);
+    if (!(lo < 7.79 && lo > 7.6 && hi > 8.24 && hi < 8.5)) fprintf(stderr, "  f1 axis %g .. %g\n", lo, hi);
+    sw_chart_destroy(ch);
+  }
+  /* no temperature model: left out, and why */
+  sw_ctx_init(&ctx);
+  CHECK(sw_fig_temperature(&ctx, 2, none, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01",
+                           &ch) == SW_EDATA);
+  CHECK(ch == NULL);
+  CHECK_CONTAINS(ctx.msg, "span 2: the calibration has no temperature model");
+  CHECK(sw_fig_temperature(&ctx, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL, NULL,
+                           &ch) == SW_EDATA);
+  /* the period's passages have no temperature */
+  sw_ctx_init(&ctx);
+  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+                           (const sw_passage_features_t *const *)cn, NC, "2026-09", "2027-01",
+                           &ch) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "no passage of the period has a girder temperature");
+  sw_temperature_model_free(&cal->temperature);
+  free(cal), free(none), free(a);
+  for (size_t i = 0; i < NB; i++)
+    sw_features_destroy(b[i]);
+  for (size_t i = 0; i < NC; i++)
+    sw_features_destroy(c[i]), sw_features_destroy(cn[i]);
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
@@ -185,13 +419,36 @@ int main(void) {
       continue;
     }
     CHECK(t->n_items > 10);
-    size_t figs = 0;
-    for (size_t j = 0; j < t->n_items; j++)
+    size_t figs = 0, temp_fig = 0, temp_table = 0;
+    for (size_t j = 0; j < t->n_items; j++) {
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
-    CHECK(figs == 9);
+      temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
+      temp_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "temperature") == 0;
+    }
+    CHECK(figs == 10);
+    /* both place f1 against temperature and the temperature table (issue 17) */
+    CHECK(temp_fig == 1 && temp_table == 1);
+    /* the Chinese template words the temperature table itself */
+    if (i == 1)
+      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_tp_not_normalised; l++) {
+        CHECK(g_utf8_validate(t->label[l], -1, NULL) && strstr(t->label[l], "Temperature") == NULL &&
+              strstr(t->label[l], "temperature") == NULL && strstr(t->label[l], "Period") == NULL &&
+              strstr(t->label[l], "Baseline") == NULL);
+        bool cjk = false;
+        for (const char *c = t->label[l]; *c; c = g_utf8_next_char(c))
+          cjk = cjk || (g_utf8_get_char(c) >= 0x4E00 && g_utf8_get_char(c) <= 0x9FFF);
+        CHECK(cjk);
+        if (!cjk) fprintf(stderr, "  zh-CN label %d is not Chinese: %s\n", l, t->label[l]);
+      }
     sw_template_destroy(t);
   }
   CHECK(sw_template_builtin(&ctx, "fr", &t) == SW_EUSAGE);
   CHECK(sw_template_figure_known("girder") && !sw_template_figure_known("girders"));
+  CHECK(sw_template_figure_known("temperature"));
+  bad("table temperatures\n", "t.tmpl:1:", "unknown table 'temperatures'");
+  bad("text {temperature.period_c.mean}\n", "t.tmpl:1:", "unknown placeholder {temperature.period_c.mean}");
+  test_temperature_table();
+  test_index_temperature();
+  test_fig_temperature();
   return check_summary();
 }
