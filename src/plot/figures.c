@@ -590,7 +590,7 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   if (d->extrapolated && m >= 0 && (size_t)m < sizeof buf)
     m += snprintf(buf + m, sizeof buf - (size_t)m,
                   "%s<span size=\"smaller\" weight=\"normal\"><i>the period lies beyond the baseline's "
-                  "temperatures: the correction there is the configured one</i></span>",
+                  "temperatures: the model there is extrapolated (dashed)</i></span>",
                   m > 0 ? "\n" : "");
   bool fixed = isfinite(d->f1_lo_hz) && isfinite(d->f1_hi_hz) && d->f1_hi_hz > d->f1_lo_hz;
   if (fixed && d->n_off_scale && m >= 0 && (size_t)m < sizeof buf)
