@@ -69,11 +69,16 @@ static void test_fit_recovers_law(void) {
   sw_rng_seed(&g, 17);
   const sw_passage_features_t *b[360];
   period(b, 360, -10, 30, 0, 0, &g);
+  /* six free vibrations whose f1 is another mode (weak ones pick them): left out,
+   * and they must not move the knee */
+  static const size_t odd[] = {7, 50, 111, 200, 333, 359};
+  for (size_t k = 0; k < 6; k++)
+    ((sw_passage_features_t *)b[odd[k]])->f1_hz *= k % 2 ? 2.4 : 0.55;
   sw_temperature_options_t o;
   sw_temperature_options_default(&o);
   sw_temperature_model_t tm;
   CHECK(sw_temperature_fit(NULL, b, 360, &o, &tm) == SW_OK);
-  CHECK(tm.n == 360);
+  CHECK(tm.n == 360 && tm.f1.n == 354);
   CHECK(tm.knee_fitted);
   CHECK_ABS(tm.knee_c, KNEE, 0.5);
   CHECK(tm.f1.slope_fitted && tm.f1.freeze_fitted);

@@ -120,7 +120,7 @@ static void covariance(const tfit_t *f, const bool fit[3], const double *wt, dou
 }
 
 /* Fits c (the coefficients not free keep their values) by Huber IRLS; the squared
- * residual of the unweighted fit into *ssr, the scatter of the residuals into
+ * residual weighted as the last pass weighs it into *ssr, the scatter of the residuals into
  * *sigma and, when cov is given, the coefficients' covariance. False when the
  * equations are singular. */
 static bool irls_cov(const tfit_t *f, const bool fit[3], double c[3], double *ssr, double *sigma,
@@ -161,9 +161,11 @@ static bool irls_cov(const tfit_t *f, const bool fit[3], double c[3], double *ss
       wt[i] = u > 1 ? 1 / u : 1;
     }
   }
+  /* the Huber-weighted squared residual: an odd frequency (another mode taken for
+   * f1) must not decide between two fits */
   double q = 0;
   for (size_t i = 0; i < f->n; i++)
-    q += r[i] * r[i];
+    q += wt[i] * r[i] * r[i];
   *ssr = q;
   *sigma = s;
   if (cov) covariance(f, fit, wt, s, cov);
@@ -279,6 +281,17 @@ static size_t gather(const sw_passage_features_t *const *p, size_t n, int what, 
   return m;
 }
 
+/* The first frequencies kept: within F1_BAND of f_ref (the seasons and a frozen span
+ * move f1 by several per cent, never by a tenth), n of them in T, y compacted; how
+ * many are kept. */
+#define F1_BAND 0.10
+static size_t f1_within(size_t n, double f_ref, double *T, double *y) {
+  size_t m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (fabs(y[i] - f_ref) <= F1_BAND * f_ref) T[m] = T[i], y[m++] = y[i];
+  return m;
+}
+
 void sw_temperature_model_free(sw_temperature_model_t *tm) {
   if (!tm) return;
   free(tm->sensor);
@@ -348,18 +361,20 @@ sw_status_t sw_temperature_fit(sw_ctx_t *ctx, const sw_passage_features_t *const
     return SW_ENOMEM;
   }
   tfit_t f = {T, y, 0, o->reference_c, o->knee_c, o->ramp_c, w};
+  /* the frequencies within F1_BAND of their median: a free vibration whose f1 is
+   * another mode (twice or half the first) is no season */
   /* f1: the knee from the frequencies that show it best (the trusted ones, else all) */
-  size_t trusted = gather(base, nb, 0, false, NULL, 0, 0, T, y);
+  size_t all = gather(base, nb, 0, true, NULL, 0, 0, T, y);
+  double f_ref = all ? sw_median_sort(memcpy(w, y, all * sizeof *w), all) : NAN;
+  size_t trusted = f1_within(gather(base, nb, 0, false, NULL, 0, 0, T, y), f_ref, T, y);
   bool weak_knee = trusted < MIN_TRUSTED;
-  f.n = gather(base, nb, 0, weak_knee, NULL, 0, 0, T, y);
-  double f_ref = f.n ? sw_median_sort(memcpy(w, y, f.n * sizeof *w), f.n) : NAN;
+  f.n = f1_within(gather(base, nb, 0, weak_knee, NULL, 0, 0, T, y), f_ref, T, y);
   tm->knee_c = f.knee = find_knee(&f, o, &tm->knee_fitted);
   double slope0 = isfinite(f_ref) ? f_ref * o->E_per_c / 2 : 0;
   double freeze0 = isfinite(f_ref) && o->ramp_c > 0 ? f_ref * o->f1_freeze_gain / o->ramp_c : 0;
-  f.n = trusted;
-  gather(base, nb, 0, false, NULL, 0, 0, T, y);
+  f.n = f1_within(gather(base, nb, 0, false, NULL, 0, 0, T, y), f_ref, T, y);
   fit_line(&f, o, slope0, freeze0, &tm->f1);
-  f.n = gather(base, nb, 0, true, NULL, 0, 0, T, y);
+  f.n = f1_within(gather(base, nb, 0, true, NULL, 0, 0, T, y), f_ref, T, y);
   fit_line(&f, o, slope0, freeze0, &tm->f1_weak);
   f.n = gather(base, nb, 1, false, NULL, 0, 0, T, y);
   fit_line(&f, o, 0.0, 0.0, &tm->damping);
