@@ -11,9 +11,9 @@
 # - seed 1 with one summer month (2026-07) as the only baseline, the healthy January
 #   2027: not alert, temperature_extrapolated, nothing located.
 # The healthy seeds calibrate on a small grid of degrees (10, 20, 30 %: nothing is to
-# be quantified there); seed 1 on the default one. SW_QUICK=1 (the sanitizer build)
-# runs seed 1 alone over a shorter year (January to June as the baseline, winter in
-# it) and its first two healthy months.
+# be quantified there); seed 1 on the default one. SW_QUICK=1 (the sanitizer build,
+# some ten times slower) runs seed 1 alone on the small grid, a January and a July
+# as the baseline and the January after: the path, not the statistics.
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
 QUICK=${SW_QUICK:-0}
@@ -23,11 +23,11 @@ BASE_MONTHS="01 02 03 04 05 06 07 08 09 10 11 12"
 HEALTHY="01 02 03 04 05 06"
 if [ "$QUICK" = 1 ]; then
   SEEDS=1
-  BASE_MONTHS="01 02 03 04 05 06 07"
-  HEALTHY="01 02"
+  BASE_MONTHS="01 07"
+  HEALTHY="01"
 fi
 BASE="2026-01..2026-12"
-[ "$QUICK" = 1 ] && BASE="2026-01..2026-07"
+[ "$QUICK" = 1 ] && BASE="2026-01,2026-07"
 
 # the preset with its seasons on; a copy with the small calibration grid; a copy of
 # span 2 with EI 1 % lower (the distributed loss)
@@ -80,7 +80,7 @@ fi
 
 for s in $SEEDS; do
   cfg="$T/small.yaml"
-  [ "$s" = 1 ] && cfg="$T/seasons.yaml"
+  [ "$s" = 1 ] && [ "$QUICK" != 1 ] && cfg="$T/seasons.yaml"
   "$BIN" -q ingest -c "$cfg" -a "$T/a$s.db" "$T/rec$s" > /dev/null 2> "$T/err" || bad "ingest seed $s: $(cat "$T/err")"
   "$BIN" -q calibrate -c "$cfg" -a "$T/a$s.db" --baseline "$BASE" > "$T/cal$s.out" 2> "$T/err"
   check '[ $? -eq 0 ]' "calibrate seed $s exits 0 ($(cat "$T/err"))"
@@ -89,7 +89,7 @@ cat "$T/cal1.out" >&2
 while read -r s p truth; do
   [ "$truth" = base ] && continue
   cfg="$T/small.yaml"
-  [ "$s" = 1 ] && cfg="$T/seasons.yaml"
+  [ "$s" = 1 ] && [ "$QUICK" != 1 ] && cfg="$T/seasons.yaml"
   "$BIN" -q assess -c "$cfg" -a "$T/a$s.db" --period "$p" --baseline "$BASE" -o "$T/$s-$p.json" 2> "$T/err" ||
     bad "assess seed $s $p: $(cat "$T/err")"
 done < "$M"
