@@ -449,32 +449,26 @@ static double kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm) 
   return sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
 }
 
-/* Removes from the kink signals of the healthy channels their projection on the
- * strain mode shapes (at those sensors) of the modes below twice the kink band's
- * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
-static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
-  enum { MAXM = 8 };
-  size_t nm = 0;
-  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
-    nm++;
-  if (nm == 0 || nh < 2 * nm) return SW_OK;
-  double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
-  if (!Psi) return SW_ENOMEM;
-  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
-   * layout with gauges on both sides of the neutral axis keeps its vibration */
-  for (size_t q = 0; q < nh; q++) {
-    size_t j = (size_t)x->ch_sensor[chs[q]];
-    double sg = kink_sign(sp, sp->sensors[j]);
-    for (size_t r = 0; r < nm; r++)
-      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
-  }
-  /* Gram matrix and its Cholesky factor (nm ≤ 8) */
-  double Gm[MAXM * MAXM];
+/* The projection off the strain mode shapes of nm modes at nc sensors: their
+ * shapes Ψ (nc × nm, row-major, the caller's) and the Cholesky factor of ΨᵀΨ. */
+#define PROJ_MAX_M 8
+typedef struct modal_proj {
+  size_t nc, nm;
+  const double *Psi;
+  double Lc[PROJ_MAX_M * PROJ_MAX_M];
+} modal_proj_t;
+
+/* p for the shapes Psi; false (and p->nm 0: nothing to project) when they are not
+ * independent at these sensors. */
+static bool modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm) {
+  p->nc = nc;
+  p->nm = 0;
+  p->Psi = Psi;
+  double *Gm = p->Lc;
   for (size_t a = 0; a < nm; a++)
     for (size_t b = 0; b < nm; b++) {
       double v = 0;
-      for (size_t q = 0; q < nh; q++)
+      for (size_t q = 0; q < nc; q++)
         v += Psi[q * nm + a] * Psi[q * nm + b];
       Gm[a * nm + b] = v;
     }
@@ -482,10 +476,7 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double d = Gm[j * nm + j];
     for (size_t k = 0; k < j; k++)
       d -= Gm[j * nm + k] * Gm[j * nm + k];
-    if (!(d > 0)) {
-      free(Psi);
-      return SW_OK; /* shapes not independent at these sensors: leave the signals */
-    }
+    if (!(d > 0)) return false;
     Gm[j * nm + j] = sqrt(d);
     for (size_t i = j + 1; i < nm; i++) {
       double v = Gm[i * nm + j];
@@ -494,31 +485,71 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       Gm[i * nm + j] = v / Gm[j * nm + j];
     }
   }
-  for (size_t k = 0; k < n; k++) {
-    double c[MAXM];
-    for (size_t r = 0; r < nm; r++) {
-      double v = 0;
-      for (size_t q = 0; q < nh; q++)
-        v += Psi[q * nm + r] * x->kink[chs[q] * n + k];
-      c[r] = v;
-    }
-    for (size_t i = 0; i < nm; i++) { /* solve L Lᵀ c = Ψᵀk */
-      for (size_t j = 0; j < i; j++)
-        c[i] -= Gm[i * nm + j] * c[j];
-      c[i] /= Gm[i * nm + i];
-    }
-    for (size_t i = nm; i-- > 0;) {
-      for (size_t j = i + 1; j < nm; j++)
-        c[i] -= Gm[j * nm + i] * c[j];
-      c[i] /= Gm[i * nm + i];
-    }
-    for (size_t q = 0; q < nh; q++) {
-      double v = 0;
-      for (size_t r = 0; r < nm; r++)
-        v += Psi[q * nm + r] * c[r];
-      x->kink[chs[q] * n + k] -= v;
-    }
+  p->nm = nm;
+  return true;
+}
+
+/* v (p->nc values, stride apart) less its least-squares part in the shapes:
+ * v ← v − Ψ (ΨᵀΨ)⁻¹ Ψᵀ v. */
+static void modal_proj_apply(const modal_proj_t *p, double *v, size_t stride) {
+  size_t nm = p->nm, nc = p->nc;
+  const double *Psi = p->Psi, *Gm = p->Lc;
+  if (!nm) return;
+  double c[PROJ_MAX_M];
+  for (size_t r = 0; r < nm; r++) {
+    double s = 0;
+    for (size_t q = 0; q < nc; q++)
+      s += Psi[q * nm + r] * v[q * stride];
+    c[r] = s;
   }
+  for (size_t i = 0; i < nm; i++) { /* solve L Lᵀ c = Ψᵀv */
+    for (size_t j = 0; j < i; j++)
+      c[i] -= Gm[i * nm + j] * c[j];
+    c[i] /= Gm[i * nm + i];
+  }
+  for (size_t i = nm; i-- > 0;) {
+    for (size_t j = i + 1; j < nm; j++)
+      c[i] -= Gm[j * nm + i] * c[j];
+    c[i] /= Gm[i * nm + i];
+  }
+  for (size_t q = 0; q < nc; q++) {
+    double s = 0;
+    for (size_t r = 0; r < nm; r++)
+      s += Psi[q * nm + r] * c[r];
+    v[q * stride] -= s;
+  }
+}
+
+/* Removes from the kink signals of the healthy channels their projection on the
+ * strain mode shapes (at those sensors) of the modes below twice the kink band's
+ * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample (modal_proj). */
+static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
+  size_t nm = 0;
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < 2 * band_hi_hz)
+    nm++;
+  if (nm == 0 || nh < 2 * nm) return SW_OK;
+  double *Psi = sw_calloc(ctx, nh * nm + nh, sizeof(double));
+  if (!Psi) return SW_ENOMEM;
+  double *vec = Psi + nh * nm;
+  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
+   * layout with gauges on both sides of the neutral axis keeps its vibration */
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = (size_t)x->ch_sensor[chs[q]];
+    double sg = kink_sign(sp, sp->sensors[j]);
+    for (size_t r = 0; r < nm; r++)
+      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
+  }
+  modal_proj_t mp;
+  /* shapes not independent at these sensors: the signals are left */
+  if (modal_proj_init(&mp, Psi, nh, nm))
+    for (size_t k = 0; k < n; k++) {
+      for (size_t q = 0; q < nh; q++)
+        vec[q] = x->kink[chs[q] * n + k];
+      modal_proj_apply(&mp, vec, 1);
+      for (size_t q = 0; q < nh; q++)
+        x->kink[chs[q] * n + k] = vec[q];
+    }
   free(Psi);
   return SW_OK;
 }
