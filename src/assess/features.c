@@ -2656,7 +2656,9 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
     /* a bogie (axles closer than bogie_max_m) carrying more axle loads than it has
      * axles (by LAYOUT_SPLIT − 1 or more) gets as many, a wheelbase (1.5
-     * axle_min_gap_m) apart about its middle */
+     * axle_min_gap_m) apart about its middle; not when the median load is not
+     * positive (a fit gone astray): sumP / med would ask for any number of axles,
+     * past SW_MAX_AXLES */
     for (size_t b1 = na; b1 > 0 && na < SW_MAX_AXLES;) {
       size_t b0 = b1 - 1;
       while (b0 > 0 && (th[b0] - th[b0 - 1]) * v0 < x->opt.bogie_max_m)
@@ -2664,9 +2666,10 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       double sumP = 0, mid = 0.5 * (th[b0] + th[b1 - 1]);
       for (size_t a = b0; a < b1; a++)
         sumP += th[na + a];
-      size_t nb = b1 - b0, want = (size_t)floor(sumP / med + 0.5);
-      bool done = ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med || want <= nb ||
-                  na + want - nb > SW_MAX_AXLES;
+      size_t nb = b1 - b0,
+             want = med > 0 && sumP > 0 ? (size_t)fmin(floor(sumP / med + 0.5), SW_MAX_AXLES) : 0;
+      bool done = !(med > 0) || ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med ||
+                  want <= nb || na + want - nb > SW_MAX_AXLES;
       for (size_t k = 0; k < ntried && !done; k++)
         done = fabs(mid - tried[k]) * v0 < gap;
       if (!done) {
