@@ -70,6 +70,7 @@
 #define LAYOUT_MIN_GAIN 0.01
 #define LAYOUT_RIDGE 1e-2
 #define LAYOUT_PAD_S 0.5
+#define VIB_KNOT_S 0.4
 /* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
 #define LAYOUT_MAX_E (2 * 24)
 
@@ -156,6 +157,7 @@ struct sw_extractor {
   double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
   double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
   double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
+  double *vc;    /* the layout fit's first-mode vibration, per sample (layout_vibration) */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -190,6 +192,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->lm);
   free(x->resid);
   free(x->gf);
+  free(x->vc);
   free(x);
 }
 
@@ -360,8 +363,9 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->lm = sw_calloc(ctx, 2 * npar + 2 * npar * npar + 3 * npar, sizeof(double));
     x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     x->gf = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
+    x->vc = sw_calloc(ctx, max_samples, sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->chp ||
-        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf)
+        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf || !x->vc)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -2276,16 +2280,15 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * LAYOUT_MAX_CH healthy channels, sampled every LAYOUT_STEP_M of travel (but no more
  * than LAYOUT_WINDOW_ROWS samples while an axle crosses the span), against
  * Σ_j P_j G_s(v (t − τ_j)) (influence lines per newton), for the passage times τ_j
- * and the loads P_j at once; the speed v is held at the lags' (fitting it too
- * biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags'
- * error). Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at
- * most LAYOUT_MAX_IT steps, stopped when the objective falls by less than
- * LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards their median, no
- * two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the
- * axles under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer
- * than bogie_max_m) carrying LAYOUT_SPLIT − 1 median loads more than it has axles
- * given as many axles as it carries loads, a wheelbase (1.5 axle_min_gap_m) apart
- * (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
+ * and the loads P_j at once, the girder's first-mode vibration (layout_vibration,
+ * measured from the residual before each fit) taken off the strain; the speed v is held at the lags' (fitting
+ * it too biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags' error).
+ * Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at most LAYOUT_MAX_IT steps, stopped
+ * when the objective falls by less than LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards
+ * their median, no two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the axles
+ * under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer than bogie_max_m) carrying
+ * LAYOUT_SPLIT − 1 median loads more than it has axles given as many axles as it carries loads, a wheelbase
+ * (1.5 axle_min_gap_m) apart (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
  * per place), and an axle added at every
  * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
  * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
@@ -2307,6 +2310,10 @@ typedef struct layout {
   const double *gf;
   double gx0, gstep;
   size_t gn;
+  /* the girder's vibration in its first mode, taken off the strain (layout_vibration):
+   * vc (the modal coordinate, per sample) times the mode's strain shape psi at each
+   * channel; w1 the mode's circular frequency, 0 for none */
+  double *vc, psi[LAYOUT_MAX_CH], w1;
 } layout_t;
 
 /* G and dG/dx (µε per kN, per m) of channel q's sensor at local x (low-passed as the
@@ -2367,7 +2374,7 @@ static double layout_pass(layout_t *lf, size_t na, const double *th, double *A, 
         E[e * nc + q] = -P[j] * gp * dxdp * v; /* d/dτ */
         E[(e + 1) * nc + q] = g;               /* d/dP */
       }
-      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred;
+      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred - lf->psi[q] * lf->vc[k];
     }
     for (size_t q = 0; q < nc; q++) {
       lf->r[q * lf->n + k] = r0[q];
@@ -2588,6 +2595,56 @@ static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, 
   return SW_OK;
 }
 
+/* The layout fit's first-mode vibration lf->vc from the residual lf->r of the last
+ * pass (which has the vibration so far taken off): the residual's modal coordinate
+ * at each fitted sample, ψᵀr / ψᵀψ, fitted by a narrow band about the mode's
+ * frequency, a(t) cos ω₁t + b(t) sin ω₁t with a and b piecewise linear on knots
+ * VIB_KNOT_S apart (a band of about ±1/VIB_KNOT_S Hz). The bridge's own vibration is
+ * not in the quasi-static lines and pulls the axles (at 40 m/s on the test bridge
+ * 3 µε in the first mode against the noise's 0.5 µε); a per-sample projection off
+ * the mode's shape (remove_modes) would also take the mode's static part, most of
+ * what tells the loads, while the axles' strain is broadband and keeps most of
+ * itself out of this narrow band. */
+static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf) {
+  double pp = 0;
+  for (size_t q = 0; q < lf->nc; q++)
+    pp += lf->psi[q] * lf->psi[q];
+  if (!(pp > 0) || !(lf->w1 > 0) || lf->k1 <= lf->k0) return SW_OK;
+  double t0 = (double)lf->k0 * lf->Ts;
+  /* a and b at each knot, interleaved: each sample touches two knots, a band of 3 */
+  size_t nk = (size_t)floor((double)(lf->k1 - lf->k0) * lf->Ts / VIB_KNOT_S) + 2, npar = 2 * nk, kd = 3,
+         ld = kd + 1;
+  double *M = sw_calloc(ctx, ld * npar + npar, sizeof(double));
+  if (!M) return SW_ENOMEM;
+  double *b = M + ld * npar;
+  for (size_t k = lf->k0; k < lf->k1; k += lf->step) {
+    double c = lf->vc[k], t = (double)k * lf->Ts;
+    for (size_t q = 0; q < lf->nc; q++)
+      c += lf->psi[q] * lf->r[q * lf->n + k] / pp;
+    double u = (t - t0) / VIB_KNOT_S, fr = u - floor(u), cw = cos(lf->w1 * t), sw = sin(lf->w1 * t);
+    size_t i = (size_t)u;
+    double e[4] = {(1 - fr) * cw, (1 - fr) * sw, fr * cw, fr * sw};
+    for (size_t a = 0; a < 4; a++) {
+      b[2 * i + a] += e[a] * c;
+      for (size_t a2 = a; a2 < 4; a2++) /* LAPACK's lower band storage, column-major */
+        M[(a2 - a) + (2 * i + a) * ld] += e[a] * e[a2];
+    }
+  }
+  /* a light ridge: a knot no sample reaches is held at 0 */
+  for (size_t j = 0; j < npar; j++)
+    M[j * ld] += 1e-9 + 1e-6 * M[j * ld];
+  lapack_int info = LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)npar, (lapack_int)kd, 1, M,
+                                  (lapack_int)ld, b, (lapack_int)npar);
+  for (size_t k = lf->k0; info == 0 && k < lf->k1; k += lf->step) {
+    double t = (double)k * lf->Ts, u = (t - t0) / VIB_KNOT_S, fr = u - floor(u);
+    size_t i = (size_t)u;
+    double cw = cos(lf->w1 * t), sw = sin(lf->w1 * t);
+    lf->vc[k] = (1 - fr) * (b[2 * i] * cw + b[2 * i + 1] * sw) + fr * (b[2 * i + 2] * cw + b[2 * i + 3] * sw);
+  }
+  free(M);
+  return SW_OK;
+}
+
 /* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
  * samples [w0, w1) (the layout fit above, from the *np kink axles at passage times
  * peak_t, speed v, direction dir; from none when the kinks found none): the number
@@ -2609,10 +2666,15 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
                  .k1 = w1,
                  .Y = x->yl,
                  .r = x->resid,
-                 .kd = 1};
+                 .kd = 1,
+                 .vc = x->vc,
+                 .w1 = sp->n_modes ? sp->omega_rad_s[0] : 0};
   lf.nc = nh < LAYOUT_MAX_CH ? nh : LAYOUT_MAX_CH;
   for (size_t q = 0; q < lf.nc; q++)
     lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
+  for (size_t q = 0; q < lf.nc; q++)
+    lf.psi[q] = sp->n_modes ? sp->mode_strain[(size_t)x->ch_sensor[lf.ch[q]] * sp->n_modes] : 0;
+  memset(x->vc, 0, n * sizeof *x->vc);
   bool ok;
   sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
   if (st != SW_OK || !ok) return st;
@@ -2649,7 +2711,13 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
   size_t ntried = 0;
   const double gap = x->opt.axle_min_gap_m;
   for (int round = 0; round < LAYOUT_ROUNDS; round++) {
-    if (na) ssr = layout_lm(&lf, na, th, work);
+    /* the vibration of the layout as it stands, then the layout with it held */
+    if (na) {
+      layout_pass(&lf, na, th, NULL, NULL);
+      st = layout_vibration(ctx, &lf);
+      if (st != SW_OK) return st;
+      ssr = layout_lm(&lf, na, th, work);
+    }
     double med = layout_median(na, th, tmp);
     bool changed = false;
     for (size_t a = na; a-- > 0;)
