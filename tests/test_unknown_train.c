@@ -232,12 +232,17 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   }
   /* KNOWN GAP (issue 16 left open): the axles are all found up to 40 m/s, but at
-   * 80 m/s 12 of the freight train's 34 and 4 of the railcar's 8 (the kinks of a
-   * bogie's axles merge and the fit does not recover them). The spacings hold the
-   * issue's 0.2 m up to 20 m/s; at 40 m/s they are checked within 0.7 m (measured:
-   * the railcar's 0.25 m, the freight train's 0.60 m, a wagon bogie's axles pulled
-   * together to the 1.2 m minimum: the strain's 20 Hz low-pass spans 2 m of travel
-   * there). */
+   * 80 m/s only 8 of the freight train's 34 (the kinks' layout: the fit's, 11, is
+   * worse and is not taken) and 4 of the railcar's 8: the strain's 20 Hz low-pass
+   * spans 4 m of travel there, a bogie's axles and the bogies either side of a
+   * coupling merge, each fitted axle carries two or three loads, and the rules
+   * that split a bogie or add an axle measure against the median load, as merged.
+   * The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked
+   * within 0.3 m (measured: the freight train's 0.22 m, the railcar's 0.24 m, with
+   * the girder's first-mode vibration fitted out, 0.60 m and 0.25 m before; what is
+   * left is systematic, every bogie's wheelbase 0.1-0.2 m short, and stays so
+   * without noise: a wider fit band, all ten gauges or more fit iterations do not
+   * remove it). */
   if (v > 40) {
     sw_features_destroy(f);
     sw_record_destroy(r);
@@ -245,7 +250,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   }
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.7));
+    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.3));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
