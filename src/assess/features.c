@@ -71,6 +71,13 @@
 #define LAYOUT_RIDGE 1e-2
 #define LAYOUT_PAD_S 0.5
 #define VIB_KNOT_S 0.4
+#define LAYOUT_MAX_AXLE_KN 400.0
+/* The layout fit's own low-passes, for high speeds (layout_band): lowpass_hz ·
+ * LAYOUT_BAND_RATIO^k for k = 2 .. LAYOUT_BANDS + 1, those below LAYOUT_BAND_MAX of
+ * the rate. */
+#define LAYOUT_BANDS 3
+#define LAYOUT_BAND_RATIO 1.5
+#define LAYOUT_BAND_MAX 0.4
 /* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
 #define LAYOUT_MAX_E (2 * 24)
 
@@ -158,6 +165,10 @@ struct sw_extractor {
   double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
   double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
   double *vc;    /* the layout fit's first-mode vibration, per sample (layout_vibration) */
+  sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
+  double fit_hz[LAYOUT_BANDS];
+  size_t n_fit_bands;
+  double *yf; /* the strain low-passed by one of them, channel-major (layout_band) */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -176,6 +187,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   sw_filter_destroy(x->lp);
   sw_filter_destroy(x->band);
   sw_filter_destroy(x->act);
+  for (size_t b = 0; b < x->n_fit_bands; b++)
+    sw_filter_destroy(x->fit_lp[b]);
   sw_dsfit_destroy(x->fit);
   free(x->y);
   free(x->yl);
@@ -193,6 +206,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->resid);
   free(x->gf);
   free(x->vc);
+  free(x->yf);
   free(x);
 }
 
@@ -338,6 +352,12 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
                      max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
+  for (double hz = opt->lowpass_hz * LAYOUT_BAND_RATIO * LAYOUT_BAND_RATIO;
+       st == SW_OK && x->n_fit_bands < LAYOUT_BANDS && hz < LAYOUT_BAND_MAX * x->rate_hz;
+       hz *= LAYOUT_BAND_RATIO) {
+    st = make_filter(ctx, SW_FILTER_LOWPASS, 0, hz, x->rate_hz, max_samples, &x->fit_lp[x->n_fit_bands]);
+    if (st == SW_OK) x->fit_hz[x->n_fit_bands++] = hz;
+  }
 
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
@@ -364,8 +384,9 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     x->gf = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     x->vc = sw_calloc(ctx, max_samples, sizeof(double));
+    x->yf = sw_calloc(ctx, nbuf, sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->chp ||
-        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf || !x->vc)
+        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf || !x->vc || !x->yf)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -2281,18 +2302,22 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * than LAYOUT_WINDOW_ROWS samples while an axle crosses the span), against
  * Σ_j P_j G_s(v (t − τ_j)) (influence lines per newton), for the passage times τ_j
  * and the loads P_j at once, the girder's first-mode vibration (layout_vibration,
- * measured from the residual before each fit) taken off the strain; the speed v is held at the lags' (fitting
- * it too biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags' error).
- * Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at most LAYOUT_MAX_IT steps, stopped
- * when the objective falls by less than LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards
- * their median, no two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the axles
- * under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer than bogie_max_m) carrying
- * LAYOUT_SPLIT − 1 median loads more than it has axles given as many axles as it carries loads, a wheelbase
- * (1.5 axle_min_gap_m) apart (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
- * per place), and an axle added at every
- * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
- * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
- * squared residual or more. */
+ * measured from the residual before each fit) taken off the strain, strain and
+ * lines low-passed wider than lowpass_hz at high speed (layout_band); the speed v
+ * is held at the lags' (fitting it too biased it by up to 0.9 % at 20 m/s on the
+ * test bridge, five times the lags' error). Levenberg-Marquardt (the normal
+ * equations banded, τ and P interleaved; at most LAYOUT_MAX_IT steps, stopped when
+ * the objective falls by less than LAYOUT_FTOL of itself), the loads ridged by
+ * LAYOUT_RIDGE towards their median, no two axles closer than axle_min_gap_m.
+ * Between fits (at most LAYOUT_ROUNDS): with the wider band, the axles heavier than
+ * LAYOUT_MAX_AXLE_KN split (layout_split_heavy); the axles under LAYOUT_MIN_LOAD of
+ * the median load dropped, a bogie (axles closer than bogie_max_m) carrying
+ * LAYOUT_SPLIT − 1 median loads more than it has axles given as many axles as it
+ * carries loads, a wheelbase (1.5 axle_min_gap_m) apart (the merged kinks of a
+ * bogie's axles: a Co'Co' bogie's three fitted as two; once per place), and an axle
+ * added at every local best place of the residual (scanned every LAYOUT_SCAN_M)
+ * whose best load is at least LAYOUT_MIN_LOAD of the median and that takes
+ * LAYOUT_MIN_GAIN of the squared residual or more. */
 
 /* The data of the layout fit: the channels, the samples and the record. */
 typedef struct layout {
@@ -2314,6 +2339,8 @@ typedef struct layout {
    * vc (the modal coordinate, per sample) times the mode's strain shape psi at each
    * channel; w1 the mode's circular frequency, 0 for none */
   double *vc, psi[LAYOUT_MAX_CH], w1;
+  sw_filter_t *lp; /* the low-pass of Y and gf */
+  bool wide;       /* lp is one of the fit's own, wider than lowpass_hz (layout_band) */
 } layout_t;
 
 /* G and dG/dx (µε per kN, per m) of channel q's sensor at local x (low-passed as the
@@ -2571,7 +2598,7 @@ static size_t layout_add(size_t na, double *th, double tau, double P) {
 /* lf's influence lines as the quasi-static strain sees them (lf->gf, into gf: room
  * for LAYOUT_MAX_CH × max_samples): the model's sampled every v·Ts of the girder,
  * padded with LAYOUT_PAD_S of zeros either side, low-passed by the strain's own
- * filter x->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
+ * filter lf->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
  * filtering G at this sampling). *ok false when the girder does not fit the
  * workspace at this speed. */
 static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, double *gf,
@@ -2589,7 +2616,7 @@ static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, 
     double *G = gf + q * ng;
     for (size_t i = 0; i < ng; i++)
       G[i] = infl_at(in, (size_t)x->ch_sensor[lf->ch[q]], lf->gx0 + (double)i * step);
-    sw_status_t st = sw_filter_apply(ctx, x->lp, G, ng);
+    sw_status_t st = sw_filter_apply(ctx, lf->lp, G, ng);
     if (st != SW_OK) return st;
   }
   return SW_OK;
@@ -2645,6 +2672,62 @@ static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf) {
   return SW_OK;
 }
 
+/* The strain lf's fit sees at speed v (lf->Y, lf->lp): the quasi-static strain
+ * x->yl, low-passed at lowpass_hz, while that keeps the kinks of axles
+ * axle_min_gap_m apart, v / axle_min_gap_m, within twice its band (up to 48 m/s
+ * with the defaults); above, the strain of the fitted channels over samples
+ * [w0, w1) and LAYOUT_PAD_S either side low-passed again by the narrowest of the
+ * fit's own low-passes that reaches v / axle_min_gap_m (the widest when none does)
+ * into x->yf. At 80 m/s on the test bridge 20 Hz spans 4 m of travel: a bogie's
+ * axles and the bogies either side of a coupling merge; at 40 m/s a wider band
+ * gained nothing measurable (spacings 0.20 and 0.26 m against 0.22 and 0.24 m). */
+static sw_status_t layout_band(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, size_t w0,
+                               size_t w1) {
+  double want = v / x->opt.axle_min_gap_m;
+  lf->lp = x->lp;
+  lf->Y = x->yl;
+  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return SW_OK;
+  size_t b = 0;
+  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+    b++;
+  lf->lp = x->fit_lp[b];
+  lf->Y = x->yf;
+  lf->wide = true;
+  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
+         e = w1 + pad < lf->n ? w1 + pad : lf->n;
+  for (size_t q = 0; q < lf->nc; q++) {
+    double *yf = x->yf + lf->ch[q] * lf->n;
+    memcpy(yf + a, x->y + lf->ch[q] * lf->n + a, (e - a) * sizeof *yf);
+    sw_status_t st = sw_filter_apply(ctx, lf->lp, yf + a, e - a);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
+/* Axles of the fit th (τ, P kN, v; na of them) heavier than LAYOUT_MAX_AXLE_KN
+ * (40.8 t, above the heaviest axle loads in service) are merged axles: each is
+ * given ceil(P / LAYOUT_MAX_AXLE_KN) axles, a wheelbase (1.5 axle_min_gap_m) apart
+ * about it, sharing its load. The bogie rule measures against the median load,
+ * which does not see them when most axles are merged (at 80 m/s on the test
+ * bridge each fitted axle carried two or three loads). Only with the fit's wider
+ * band (layout_band), where it pays: on the preset's stiff span at 40 m/s (the kinks
+ * under the noise) it took the fitted freight train from 11 to 44 of its 62 axles
+ * but doubled the cost of a measured train (bench_assess's unknown/known 2.5-2.9,
+ * the goal 2). Returns the new na; *changed set when it split one. */
+static size_t layout_split_heavy(size_t na, double *th, double gap_m, bool *changed) {
+  double v = th[2 * na];
+  for (size_t a = na; a-- > 0;) {
+    double P = th[na + a], t = th[a];
+    double m = ceil(P / LAYOUT_MAX_AXLE_KN);
+    if (!(m >= 2) || (double)na + m - 1 > SW_MAX_AXLES) continue;
+    na = layout_drop(na, th, a);
+    for (double i = 0; i < m; i++)
+      na = layout_add(na, th, t + (i - 0.5 * (m - 1)) * 1.5 * gap_m / v, P / m);
+    *changed = true;
+  }
+  return na;
+}
+
 /* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
  * samples [w0, w1) (the layout fit above, from the *np kink axles at passage times
  * peak_t, speed v, direction dir; from none when the kinks found none): the number
@@ -2664,7 +2747,6 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
                  .n = n,
                  .k0 = w0,
                  .k1 = w1,
-                 .Y = x->yl,
                  .r = x->resid,
                  .kd = 1,
                  .vc = x->vc,
@@ -2675,8 +2757,10 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
   for (size_t q = 0; q < lf.nc; q++)
     lf.psi[q] = sp->n_modes ? sp->mode_strain[(size_t)x->ch_sensor[lf.ch[q]] * sp->n_modes] : 0;
   memset(x->vc, 0, n * sizeof *x->vc);
+  sw_status_t st = layout_band(ctx, x, &lf, v, w0, w1);
+  if (st != SW_OK) return st;
   bool ok;
-  sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
+  st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
   if (st != SW_OK || !ok) return st;
   /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
    * an axle crosses the span */
@@ -2718,8 +2802,9 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       if (st != SW_OK) return st;
       ssr = layout_lm(&lf, na, th, work);
     }
-    double med = layout_median(na, th, tmp);
     bool changed = false;
+    if (lf.wide) na = layout_split_heavy(na, th, gap, &changed);
+    double med = layout_median(na, th, tmp);
     for (size_t a = na; a-- > 0;)
       if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
     /* a bogie (axles closer than bogie_max_m) carrying more axle loads than it has
