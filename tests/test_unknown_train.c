@@ -224,33 +224,29 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK_ABS(f->speed_mps, v, 2 * f->speed_u_mps);
   }
   CHECK(f->direction == dir);
-  /* stages within the time of the shortest axle spacing. KNOWN GAP (issue 16 left
-   * open): not at 80 m/s, where the freight train's first axle is placed 30 ms late
-   * against the 22.5 ms of its shortest spacing, 1.8 m (measured) */
-  if (v <= 40) {
-    CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
-    CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
-  }
-  /* KNOWN GAP (issue 16 left open): the axles are all found up to 40 m/s, but at
-   * 80 m/s only 8 of the freight train's 34 (the kinks' layout: the fit's, 11, is
-   * worse and is not taken) and 4 of the railcar's 8: the strain's 20 Hz low-pass
-   * spans 4 m of travel there, a bogie's axles and the bogies either side of a
-   * coupling merge, each fitted axle carries two or three loads, and the rules
-   * that split a bogie or add an axle measure against the median load, as merged.
-   * The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked
-   * within 0.3 m (measured: the freight train's 0.22 m, the railcar's 0.24 m, with
-   * the girder's first-mode vibration fitted out, 0.60 m and 0.25 m before; what is
-   * left is systematic, every bogie's wheelbase 0.1-0.2 m short, and stays so
-   * without noise: a wider fit band, all ten gauges or more fit iterations do not
-   * remove it). */
-  if (v > 40) {
+  /* stages within the time of the shortest axle spacing, at every speed (at 80 m/s
+   * measured: the freight train +5 and -3 ms against 22.5 ms, the railcar +9 and -9
+   * ms against 32.5 ms; the freight train's first axle was 0.52 s late when only
+   * the kinks found its axles) */
+  CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
+  CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
+  /* KNOWN GAP (issue 16 left open): the axles are all found up to 80 m/s but for
+   * the railcar at 80 m/s, 4 of its 8 (the freight train's 34 there with the fit's
+   * wider band and the split of axles heavier than 40.8 t; 8 of 34, from the kinks,
+   * before). The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are
+   * checked within 0.3 m (measured: the freight train's 0.22 m, the railcar's 0.24
+   * m, with the girder's first-mode vibration fitted out, 0.60 m and 0.25 m before;
+   * what is left is systematic, every bogie's wheelbase 0.1-0.2 m short, and stays
+   * so without noise: a wider fit band, all ten gauges or more fit iterations do
+   * not remove it); at 80 m/s within 1 m (measured: the freight train's 0.93 m). */
+  if (v > 40 && tt == &railcar) {
     sw_features_destroy(f);
     sw_record_destroy(r);
     return;
   }
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.3));
+    CHECK(e_sp <= (v <= 20 ? 0.2 : v <= 40 ? 0.3 : 1.0));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
