@@ -2623,7 +2623,8 @@ static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, 
 }
 
 /* The layout fit's first-mode vibration lf->vc from the residual lf->r of the last
- * pass (which has the vibration so far taken off): the residual's modal coordinate
+ * pass (which has the vibration so far taken off; it is updated, and *ssr, its
+ * squared sum, with it): the residual's modal coordinate
  * at each fitted sample, ψᵀr / ψᵀψ, fitted by a narrow band about the mode's
  * frequency, a(t) cos ω₁t + b(t) sin ω₁t with a and b piecewise linear on knots
  * VIB_KNOT_S apart (a band of about ±1/VIB_KNOT_S Hz). The bridge's own vibration is
@@ -2632,7 +2633,7 @@ static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, 
  * the mode's shape (remove_modes) would also take the mode's static part, most of
  * what tells the loads, while the axles' strain is broadband and keeps most of
  * itself out of this narrow band. */
-static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf) {
+static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf, double *ssr) {
   double pp = 0;
   for (size_t q = 0; q < lf->nc; q++)
     pp += lf->psi[q] * lf->psi[q];
@@ -2644,11 +2645,14 @@ static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf) {
   double *M = sw_calloc(ctx, ld * npar + npar, sizeof(double));
   if (!M) return SW_ENOMEM;
   double *b = M + ld * npar;
+  /* cos ω₁t and sin ω₁t turned on by a rotation from sample to fitted sample */
+  double rc = cos(lf->w1 * (double)lf->step * lf->Ts), rs = sin(lf->w1 * (double)lf->step * lf->Ts);
+  double cw = cos(lf->w1 * t0), sw = sin(lf->w1 * t0), cw0 = cw, sw0 = sw;
   for (size_t k = lf->k0; k < lf->k1; k += lf->step) {
     double c = lf->vc[k], t = (double)k * lf->Ts;
     for (size_t q = 0; q < lf->nc; q++)
       c += lf->psi[q] * lf->r[q * lf->n + k] / pp;
-    double u = (t - t0) / VIB_KNOT_S, fr = u - floor(u), cw = cos(lf->w1 * t), sw = sin(lf->w1 * t);
+    double u = (t - t0) / VIB_KNOT_S, fr = u - floor(u);
     size_t i = (size_t)u;
     double e[4] = {(1 - fr) * cw, (1 - fr) * sw, fr * cw, fr * sw};
     for (size_t a = 0; a < 4; a++) {
@@ -2656,18 +2660,34 @@ static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf) {
       for (size_t a2 = a; a2 < 4; a2++) /* LAPACK's lower band storage, column-major */
         M[(a2 - a) + (2 * i + a) * ld] += e[a] * e[a2];
     }
+    double cn = cw * rc - sw * rs;
+    sw = sw * rc + cw * rs;
+    cw = cn;
   }
   /* a light ridge: a knot no sample reaches is held at 0 */
   for (size_t j = 0; j < npar; j++)
     M[j * ld] += 1e-9 + 1e-6 * M[j * ld];
   lapack_int info = LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)npar, (lapack_int)kd, 1, M,
                                   (lapack_int)ld, b, (lapack_int)npar);
+  /* the new vibration, and the residual with it instead of the old */
+  double sum = 0;
+  cw = cw0;
+  sw = sw0;
   for (size_t k = lf->k0; info == 0 && k < lf->k1; k += lf->step) {
     double t = (double)k * lf->Ts, u = (t - t0) / VIB_KNOT_S, fr = u - floor(u);
     size_t i = (size_t)u;
-    double cw = cos(lf->w1 * t), sw = sin(lf->w1 * t);
-    lf->vc[k] = (1 - fr) * (b[2 * i] * cw + b[2 * i + 1] * sw) + fr * (b[2 * i + 2] * cw + b[2 * i + 3] * sw);
+    double vn = (1 - fr) * (b[2 * i] * cw + b[2 * i + 1] * sw) + fr * (b[2 * i + 2] * cw + b[2 * i + 3] * sw);
+    for (size_t q = 0; q < lf->nc; q++) {
+      double *r = &lf->r[q * lf->n + k];
+      *r += lf->psi[q] * (lf->vc[k] - vn);
+      sum += *r * *r;
+    }
+    lf->vc[k] = vn;
+    double cn = cw * rc - sw * rs;
+    sw = sw * rc + cw * rs;
+    cw = cn;
   }
+  if (info == 0) *ssr = sum;
   free(M);
   return SW_OK;
 }
@@ -2790,17 +2810,18 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       th[na + a] = s2 > 0 ? s1 / s2 : 1;
   }
   double ssr = layout_pass(&lf, na, th, NULL, NULL);
+  if (na) st = layout_vibration(ctx, &lf, &ssr);
+  if (st != SW_OK) return st;
   double tried[SW_MAX_AXLES]; /* the middles of the bogies given more axles */
   double add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES];
   size_t ntried = 0;
   const double gap = x->opt.axle_min_gap_m;
   for (int round = 0; round < LAYOUT_ROUNDS; round++) {
-    /* the vibration of the layout as it stands, then the layout with it held */
+    /* the layout with the vibration held, then the vibration of the new layout */
     if (na) {
-      layout_pass(&lf, na, th, NULL, NULL);
-      st = layout_vibration(ctx, &lf);
-      if (st != SW_OK) return st;
       ssr = layout_lm(&lf, na, th, work);
+      st = layout_vibration(ctx, &lf, &ssr);
+      if (st != SW_OK) return st;
     }
     bool changed = false;
     if (lf.wide) na = layout_split_heavy(na, th, gap, &changed);
@@ -2852,7 +2873,6 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
     if (!changed && !nadd) break;
     if (round + 1 == LAYOUT_ROUNDS) ssr = layout_lm(&lf, na, th, work);
   }
-  layout_pass(&lf, na, th, NULL, NULL);
   if (!na) return SW_OK;
   f->n_axles = (unsigned)na;
   for (size_t a = 0; a < na; a++) {
