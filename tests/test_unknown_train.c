@@ -234,7 +234,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * the railcar at 80 m/s, 4 of its 8 (the freight train's 34 there with the fit's
    * wider band and the split of axles heavier than 40.8 t; 8 of 34, from the kinks,
    * before). The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are
-   * checked within 0.3 m (measured: the freight train's 0.22 m, the railcar's 0.24
+   * checked within 0.3 m (measured: the freight train's 0.23 m, the railcar's 0.25
    * m, with the girder's first-mode vibration fitted out, 0.60 m and 0.25 m before;
    * what is left is systematic, every bogie's wheelbase 0.1-0.2 m short, and stays
    * so without noise: a wider fit band, all ten gauges or more fit iterations do
