@@ -70,6 +70,14 @@
 #define LAYOUT_MIN_GAIN 0.01
 #define LAYOUT_RIDGE 1e-2
 #define LAYOUT_PAD_S 0.5
+#define VIB_KNOT_S 0.4
+#define LAYOUT_MAX_AXLE_KN 400.0
+/* The layout fit's own low-passes, for high speeds (layout_band): lowpass_hz ·
+ * LAYOUT_BAND_RATIO^k for k = 2 .. LAYOUT_BANDS + 1, those below LAYOUT_BAND_MAX of
+ * the rate. */
+#define LAYOUT_BANDS 3
+#define LAYOUT_BAND_RATIO 1.5
+#define LAYOUT_BAND_MAX 0.4
 /* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
 #define LAYOUT_MAX_E (2 * 24)
 
@@ -156,6 +164,11 @@ struct sw_extractor {
   double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
   double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
   double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
+  double *vc;    /* the layout fit's first-mode vibration, per sample (layout_vibration) */
+  sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
+  double fit_hz[LAYOUT_BANDS];
+  size_t n_fit_bands;
+  double *yf; /* the strain low-passed by one of them, channel-major (layout_band) */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
@@ -174,6 +187,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   sw_filter_destroy(x->lp);
   sw_filter_destroy(x->band);
   sw_filter_destroy(x->act);
+  for (size_t b = 0; b < x->n_fit_bands; b++)
+    sw_filter_destroy(x->fit_lp[b]);
   sw_dsfit_destroy(x->fit);
   free(x->y);
   free(x->yl);
@@ -190,6 +205,8 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->lm);
   free(x->resid);
   free(x->gf);
+  free(x->vc);
+  free(x->yf);
   free(x);
 }
 
@@ -335,6 +352,12 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     st = make_filter(ctx, SW_FILTER_BANDPASS, opt->kink_band_lo_hz, opt->kink_band_hi_hz, x->rate_hz,
                      max_samples, &x->band);
   if (st == SW_OK) st = make_filter(ctx, SW_FILTER_LOWPASS, 0, 5.0, x->rate_hz, max_samples, &x->act);
+  for (double hz = opt->lowpass_hz * LAYOUT_BAND_RATIO * LAYOUT_BAND_RATIO;
+       st == SW_OK && x->n_fit_bands < LAYOUT_BANDS && hz < LAYOUT_BAND_MAX * x->rate_hz;
+       hz *= LAYOUT_BAND_RATIO) {
+    st = make_filter(ctx, SW_FILTER_LOWPASS, 0, hz, x->rate_hz, max_samples, &x->fit_lp[x->n_fit_bands]);
+    if (st == SW_OK) x->fit_hz[x->n_fit_bands++] = hz;
+  }
 
   if (st == SW_OK) {
     sw_dsfit_opts_t fo;
@@ -360,8 +383,10 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     x->lm = sw_calloc(ctx, 2 * npar + 2 * npar * npar + 3 * npar, sizeof(double));
     x->resid = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
     x->gf = sw_calloc(ctx, max_samples, LAYOUT_MAX_CH * sizeof(double));
+    x->vc = sw_calloc(ctx, max_samples, sizeof(double));
+    x->yf = sw_calloc(ctx, nbuf, sizeof(double));
     if (!x->y || !x->yl || !x->kink || !x->tmp || !x->stack || !x->pred || !x->lag || !x->chp ||
-        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf)
+        !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf || !x->vc || !x->yf)
       st = SW_ENOMEM;
   }
   if (st != SW_OK) {
@@ -449,32 +474,26 @@ static double kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm) 
   return sm->fibre_z_m < sp->healthy.z_na_m ? 1.0 : -1.0;
 }
 
-/* Removes from the kink signals of the healthy channels their projection on the
- * strain mode shapes (at those sensors) of the modes below twice the kink band's
- * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample. */
-static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
-  enum { MAXM = 8 };
-  size_t nm = 0;
-  while (nm < sp->n_modes && nm < MAXM && sp->freq_hz[nm] < 2 * band_hi_hz)
-    nm++;
-  if (nm == 0 || nh < 2 * nm) return SW_OK;
-  double *Psi = sw_calloc(ctx, nh * nm, sizeof(double));
-  if (!Psi) return SW_ENOMEM;
-  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
-   * layout with gauges on both sides of the neutral axis keeps its vibration */
-  for (size_t q = 0; q < nh; q++) {
-    size_t j = (size_t)x->ch_sensor[chs[q]];
-    double sg = kink_sign(sp, sp->sensors[j]);
-    for (size_t r = 0; r < nm; r++)
-      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
-  }
-  /* Gram matrix and its Cholesky factor (nm ≤ 8) */
-  double Gm[MAXM * MAXM];
+/* The projection off the strain mode shapes of nm modes at nc sensors: their
+ * shapes Ψ (nc × nm, row-major, the caller's) and the Cholesky factor of ΨᵀΨ. */
+#define PROJ_MAX_M 8
+typedef struct modal_proj {
+  size_t nc, nm;
+  const double *Psi;
+  double Lc[PROJ_MAX_M * PROJ_MAX_M];
+} modal_proj_t;
+
+/* p for the shapes Psi; false (and p->nm 0: nothing to project) when they are not
+ * independent at these sensors. */
+static bool modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm) {
+  p->nc = nc;
+  p->nm = 0;
+  p->Psi = Psi;
+  double *Gm = p->Lc;
   for (size_t a = 0; a < nm; a++)
     for (size_t b = 0; b < nm; b++) {
       double v = 0;
-      for (size_t q = 0; q < nh; q++)
+      for (size_t q = 0; q < nc; q++)
         v += Psi[q * nm + a] * Psi[q * nm + b];
       Gm[a * nm + b] = v;
     }
@@ -482,10 +501,7 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double d = Gm[j * nm + j];
     for (size_t k = 0; k < j; k++)
       d -= Gm[j * nm + k] * Gm[j * nm + k];
-    if (!(d > 0)) {
-      free(Psi);
-      return SW_OK; /* shapes not independent at these sensors: leave the signals */
-    }
+    if (!(d > 0)) return false;
     Gm[j * nm + j] = sqrt(d);
     for (size_t i = j + 1; i < nm; i++) {
       double v = Gm[i * nm + j];
@@ -494,31 +510,71 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       Gm[i * nm + j] = v / Gm[j * nm + j];
     }
   }
-  for (size_t k = 0; k < n; k++) {
-    double c[MAXM];
-    for (size_t r = 0; r < nm; r++) {
-      double v = 0;
-      for (size_t q = 0; q < nh; q++)
-        v += Psi[q * nm + r] * x->kink[chs[q] * n + k];
-      c[r] = v;
-    }
-    for (size_t i = 0; i < nm; i++) { /* solve L Lᵀ c = Ψᵀk */
-      for (size_t j = 0; j < i; j++)
-        c[i] -= Gm[i * nm + j] * c[j];
-      c[i] /= Gm[i * nm + i];
-    }
-    for (size_t i = nm; i-- > 0;) {
-      for (size_t j = i + 1; j < nm; j++)
-        c[i] -= Gm[j * nm + i] * c[j];
-      c[i] /= Gm[i * nm + i];
-    }
-    for (size_t q = 0; q < nh; q++) {
-      double v = 0;
-      for (size_t r = 0; r < nm; r++)
-        v += Psi[q * nm + r] * c[r];
-      x->kink[chs[q] * n + k] -= v;
-    }
+  p->nm = nm;
+  return true;
+}
+
+/* v (p->nc values, stride apart) less its least-squares part in the shapes:
+ * v ← v − Ψ (ΨᵀΨ)⁻¹ Ψᵀ v. */
+static void modal_proj_apply(const modal_proj_t *p, double *v, size_t stride) {
+  size_t nm = p->nm, nc = p->nc;
+  const double *Psi = p->Psi, *Gm = p->Lc;
+  if (!nm) return;
+  double c[PROJ_MAX_M];
+  for (size_t r = 0; r < nm; r++) {
+    double s = 0;
+    for (size_t q = 0; q < nc; q++)
+      s += Psi[q * nm + r] * v[q * stride];
+    c[r] = s;
   }
+  for (size_t i = 0; i < nm; i++) { /* solve L Lᵀ c = Ψᵀv */
+    for (size_t j = 0; j < i; j++)
+      c[i] -= Gm[i * nm + j] * c[j];
+    c[i] /= Gm[i * nm + i];
+  }
+  for (size_t i = nm; i-- > 0;) {
+    for (size_t j = i + 1; j < nm; j++)
+      c[i] -= Gm[j * nm + i] * c[j];
+    c[i] /= Gm[i * nm + i];
+  }
+  for (size_t q = 0; q < nc; q++) {
+    double s = 0;
+    for (size_t r = 0; r < nm; r++)
+      s += Psi[q * nm + r] * c[r];
+    v[q * stride] -= s;
+  }
+}
+
+/* Removes from the kink signals of the healthy channels their projection on the
+ * strain mode shapes (at those sensors) of the modes below twice the kink band's
+ * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample (modal_proj). */
+static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, double band_hi_hz) {
+  size_t nm = 0;
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < 2 * band_hi_hz)
+    nm++;
+  if (nm == 0 || nh < 2 * nm) return SW_OK;
+  double *Psi = sw_calloc(ctx, nh * nm + nh, sizeof(double));
+  if (!Psi) return SW_ENOMEM;
+  double *vec = Psi + nh * nm;
+  /* the kink signals are signed by the fibre (kink_signals): so are the shapes, or a
+   * layout with gauges on both sides of the neutral axis keeps its vibration */
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = (size_t)x->ch_sensor[chs[q]];
+    double sg = kink_sign(sp, sp->sensors[j]);
+    for (size_t r = 0; r < nm; r++)
+      Psi[q * nm + r] = sg * sp->mode_strain[j * sp->n_modes + r];
+  }
+  modal_proj_t mp;
+  /* shapes not independent at these sensors: the signals are left */
+  if (modal_proj_init(&mp, Psi, nh, nm))
+    for (size_t k = 0; k < n; k++) {
+      for (size_t q = 0; q < nh; q++)
+        vec[q] = x->kink[chs[q] * n + k];
+      modal_proj_apply(&mp, vec, 1);
+      for (size_t q = 0; q < nh; q++)
+        x->kink[chs[q] * n + k] = vec[q];
+    }
   free(Psi);
   return SW_OK;
 }
@@ -2268,20 +2324,23 @@ static void group_axles(double bogie_max_m, sw_passage_features_t *f) {
  * LAYOUT_MAX_CH healthy channels, sampled every LAYOUT_STEP_M of travel (but no more
  * than LAYOUT_WINDOW_ROWS samples while an axle crosses the span), against
  * Σ_j P_j G_s(v (t − τ_j)) (influence lines per newton), for the passage times τ_j
- * and the loads P_j at once; the speed v is held at the lags' (fitting it too
- * biased it by up to 0.9 % at 20 m/s on the test bridge, five times the lags'
- * error). Levenberg-Marquardt (the normal equations banded, τ and P interleaved; at
- * most LAYOUT_MAX_IT steps, stopped when the objective falls by less than
- * LAYOUT_FTOL of itself), the loads ridged by LAYOUT_RIDGE towards their median, no
- * two axles closer than axle_min_gap_m. Between fits (at most LAYOUT_ROUNDS): the
- * axles under LAYOUT_MIN_LOAD of the median load dropped, a bogie (axles closer
- * than bogie_max_m) carrying LAYOUT_SPLIT − 1 median loads more than it has axles
- * given as many axles as it carries loads, a wheelbase (1.5 axle_min_gap_m) apart
- * (the merged kinks of a bogie's axles: a Co'Co' bogie's three fitted as two; once
- * per place), and an axle added at every
- * local best place of the residual (scanned every LAYOUT_SCAN_M) whose best load is
- * at least LAYOUT_MIN_LOAD of the median and that takes LAYOUT_MIN_GAIN of the
- * squared residual or more. */
+ * and the loads P_j at once, the girder's first-mode vibration (layout_vibration,
+ * measured from the residual before each fit) taken off the strain, strain and
+ * lines low-passed wider than lowpass_hz at high speed (layout_band); the speed v
+ * is held at the lags' (fitting it too biased it by up to 0.9 % at 20 m/s on the
+ * test bridge, five times the lags' error). Levenberg-Marquardt (the normal
+ * equations banded, τ and P interleaved; at most LAYOUT_MAX_IT steps, stopped when
+ * the objective falls by less than LAYOUT_FTOL of itself), the loads ridged by
+ * LAYOUT_RIDGE towards their median, no two axles closer than axle_min_gap_m.
+ * Between fits (at most LAYOUT_ROUNDS): with the wider band, the axles heavier than
+ * LAYOUT_MAX_AXLE_KN split (layout_split_heavy); the axles under LAYOUT_MIN_LOAD of
+ * the median load dropped, a bogie (axles closer than bogie_max_m) carrying
+ * LAYOUT_SPLIT − 1 median loads more than it has axles given as many axles as it
+ * carries loads, a wheelbase (1.5 axle_min_gap_m) apart (the merged kinks of a
+ * bogie's axles: a Co'Co' bogie's three fitted as two; once per place), and an axle
+ * added at every local best place of the residual (scanned every LAYOUT_SCAN_M)
+ * whose best load is at least LAYOUT_MIN_LOAD of the median and that takes
+ * LAYOUT_MIN_GAIN of the squared residual or more. */
 
 /* The data of the layout fit: the channels, the samples and the record. */
 typedef struct layout {
@@ -2299,6 +2358,12 @@ typedef struct layout {
   const double *gf;
   double gx0, gstep;
   size_t gn;
+  /* the girder's vibration in its first mode, taken off the strain (layout_vibration):
+   * vc (the modal coordinate, per sample) times the mode's strain shape psi at each
+   * channel; w1 the mode's circular frequency, 0 for none */
+  double *vc, psi[LAYOUT_MAX_CH], w1;
+  sw_filter_t *lp; /* the low-pass of Y and gf */
+  bool wide;       /* lp is one of the fit's own, wider than lowpass_hz (layout_band) */
 } layout_t;
 
 /* G and dG/dx (µε per kN, per m) of channel q's sensor at local x (low-passed as the
@@ -2359,7 +2424,7 @@ static double layout_pass(layout_t *lf, size_t na, const double *th, double *A, 
         E[e * nc + q] = -P[j] * gp * dxdp * v; /* d/dτ */
         E[(e + 1) * nc + q] = g;               /* d/dP */
       }
-      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred;
+      r0[q] = lf->Y[lf->ch[q] * lf->n + k] - pred - lf->psi[q] * lf->vc[k];
     }
     for (size_t q = 0; q < nc; q++) {
       lf->r[q * lf->n + k] = r0[q];
@@ -2556,7 +2621,7 @@ static size_t layout_add(size_t na, double *th, double tau, double P) {
 /* lf's influence lines as the quasi-static strain sees them (lf->gf, into gf: room
  * for LAYOUT_MAX_CH × max_samples): the model's sampled every v·Ts of the girder,
  * padded with LAYOUT_PAD_S of zeros either side, low-passed by the strain's own
- * filter x->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
+ * filter lf->lp (an axle's strain is G(v (t − τ)), so filtering it in time is
  * filtering G at this sampling). *ok false when the girder does not fit the
  * workspace at this speed. */
 static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, double *gf,
@@ -2574,10 +2639,136 @@ static sw_status_t layout_lines(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, 
     double *G = gf + q * ng;
     for (size_t i = 0; i < ng; i++)
       G[i] = infl_at(in, (size_t)x->ch_sensor[lf->ch[q]], lf->gx0 + (double)i * step);
-    sw_status_t st = sw_filter_apply(ctx, x->lp, G, ng);
+    sw_status_t st = sw_filter_apply(ctx, lf->lp, G, ng);
     if (st != SW_OK) return st;
   }
   return SW_OK;
+}
+
+/* The layout fit's first-mode vibration lf->vc from the residual lf->r of the last
+ * pass (which has the vibration so far taken off; it is updated, and *ssr, its
+ * squared sum, with it): the residual's modal coordinate
+ * at each fitted sample, ψᵀr / ψᵀψ, fitted by a narrow band about the mode's
+ * frequency, a(t) cos ω₁t + b(t) sin ω₁t with a and b piecewise linear on knots
+ * VIB_KNOT_S apart (a band of about ±1/VIB_KNOT_S Hz). The bridge's own vibration is
+ * not in the quasi-static lines and pulls the axles (at 40 m/s on the test bridge
+ * 3 µε in the first mode against the noise's 0.5 µε); a per-sample projection off
+ * the mode's shape (remove_modes) would also take the mode's static part, most of
+ * what tells the loads, while the axles' strain is broadband and keeps most of
+ * itself out of this narrow band. */
+static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf, double *ssr) {
+  double pp = 0;
+  for (size_t q = 0; q < lf->nc; q++)
+    pp += lf->psi[q] * lf->psi[q];
+  if (!(pp > 0) || !(lf->w1 > 0) || lf->k1 <= lf->k0) return SW_OK;
+  double t0 = (double)lf->k0 * lf->Ts;
+  /* a and b at each knot, interleaved: each sample touches two knots, a band of 3 */
+  size_t nk = (size_t)floor((double)(lf->k1 - lf->k0) * lf->Ts / VIB_KNOT_S) + 2, npar = 2 * nk, kd = 3,
+         ld = kd + 1;
+  double *M = sw_calloc(ctx, ld * npar + npar, sizeof(double));
+  if (!M) return SW_ENOMEM;
+  double *b = M + ld * npar;
+  /* cos ω₁t and sin ω₁t turned on by a rotation from sample to fitted sample */
+  double rc = cos(lf->w1 * (double)lf->step * lf->Ts), rs = sin(lf->w1 * (double)lf->step * lf->Ts);
+  double cw = cos(lf->w1 * t0), sw = sin(lf->w1 * t0), cw0 = cw, sw0 = sw;
+  for (size_t k = lf->k0; k < lf->k1; k += lf->step) {
+    double c = lf->vc[k], t = (double)k * lf->Ts;
+    for (size_t q = 0; q < lf->nc; q++)
+      c += lf->psi[q] * lf->r[q * lf->n + k] / pp;
+    double u = (t - t0) / VIB_KNOT_S, fr = u - floor(u);
+    size_t i = (size_t)u;
+    double e[4] = {(1 - fr) * cw, (1 - fr) * sw, fr * cw, fr * sw};
+    for (size_t a = 0; a < 4; a++) {
+      b[2 * i + a] += e[a] * c;
+      for (size_t a2 = a; a2 < 4; a2++) /* LAPACK's lower band storage, column-major */
+        M[(a2 - a) + (2 * i + a) * ld] += e[a] * e[a2];
+    }
+    double cn = cw * rc - sw * rs;
+    sw = sw * rc + cw * rs;
+    cw = cn;
+  }
+  /* a light ridge: a knot no sample reaches is held at 0 */
+  for (size_t j = 0; j < npar; j++)
+    M[j * ld] += 1e-9 + 1e-6 * M[j * ld];
+  lapack_int info = LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)npar, (lapack_int)kd, 1, M,
+                                  (lapack_int)ld, b, (lapack_int)npar);
+  /* the new vibration, and the residual with it instead of the old */
+  double sum = 0;
+  cw = cw0;
+  sw = sw0;
+  for (size_t k = lf->k0; info == 0 && k < lf->k1; k += lf->step) {
+    double t = (double)k * lf->Ts, u = (t - t0) / VIB_KNOT_S, fr = u - floor(u);
+    size_t i = (size_t)u;
+    double vn = (1 - fr) * (b[2 * i] * cw + b[2 * i + 1] * sw) + fr * (b[2 * i + 2] * cw + b[2 * i + 3] * sw);
+    for (size_t q = 0; q < lf->nc; q++) {
+      double *r = &lf->r[q * lf->n + k];
+      *r += lf->psi[q] * (lf->vc[k] - vn);
+      sum += *r * *r;
+    }
+    lf->vc[k] = vn;
+    double cn = cw * rc - sw * rs;
+    sw = sw * rc + cw * rs;
+    cw = cn;
+  }
+  if (info == 0) *ssr = sum;
+  free(M);
+  return SW_OK;
+}
+
+/* The strain lf's fit sees at speed v (lf->Y, lf->lp): the quasi-static strain
+ * x->yl, low-passed at lowpass_hz, while that keeps the kinks of axles
+ * axle_min_gap_m apart, v / axle_min_gap_m, within twice its band (up to 48 m/s
+ * with the defaults); above, the strain of the fitted channels over samples
+ * [w0, w1) and LAYOUT_PAD_S either side low-passed again by the narrowest of the
+ * fit's own low-passes that reaches v / axle_min_gap_m (the widest when none does)
+ * into x->yf. At 80 m/s on the test bridge 20 Hz spans 4 m of travel: a bogie's
+ * axles and the bogies either side of a coupling merge; at 40 m/s a wider band
+ * gained nothing measurable (spacings 0.20 and 0.26 m against 0.22 and 0.24 m). */
+static sw_status_t layout_band(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, size_t w0,
+                               size_t w1) {
+  double want = v / x->opt.axle_min_gap_m;
+  lf->lp = x->lp;
+  lf->Y = x->yl;
+  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return SW_OK;
+  size_t b = 0;
+  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+    b++;
+  lf->lp = x->fit_lp[b];
+  lf->Y = x->yf;
+  lf->wide = true;
+  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
+         e = w1 + pad < lf->n ? w1 + pad : lf->n;
+  for (size_t q = 0; q < lf->nc; q++) {
+    double *yf = x->yf + lf->ch[q] * lf->n;
+    memcpy(yf + a, x->y + lf->ch[q] * lf->n + a, (e - a) * sizeof *yf);
+    sw_status_t st = sw_filter_apply(ctx, lf->lp, yf + a, e - a);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
+/* Axles of the fit th (τ, P kN, v; na of them) heavier than LAYOUT_MAX_AXLE_KN
+ * (40.8 t, above the heaviest axle loads in service) are merged axles: each is
+ * given ceil(P / LAYOUT_MAX_AXLE_KN) axles, a wheelbase (1.5 axle_min_gap_m) apart
+ * about it, sharing its load. The bogie rule measures against the median load,
+ * which does not see them when most axles are merged (at 80 m/s on the test
+ * bridge each fitted axle carried two or three loads). Only with the fit's wider
+ * band (layout_band), where it pays: on the preset's stiff span at 40 m/s (the kinks
+ * under the noise) it took the fitted freight train from 11 to 44 of its 62 axles
+ * but doubled the cost of a measured train (bench_assess's unknown/known 2.5-2.9,
+ * the goal 2). Returns the new na; *changed set when it split one. */
+static size_t layout_split_heavy(size_t na, double *th, double gap_m, bool *changed) {
+  double v = th[2 * na];
+  for (size_t a = na; a-- > 0;) {
+    double P = th[na + a], t = th[a];
+    double m = ceil(P / LAYOUT_MAX_AXLE_KN);
+    if (!(m >= 2) || (double)na + m - 1 > SW_MAX_AXLES) continue;
+    na = layout_drop(na, th, a);
+    for (double i = 0; i < m; i++)
+      na = layout_add(na, th, t + (i - 0.5 * (m - 1)) * 1.5 * gap_m / v, P / m);
+    *changed = true;
+  }
+  return na;
 }
 
 /* Stage 11b, a measured train: its axles refitted to the quasi-static strain over
@@ -2599,14 +2790,20 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
                  .n = n,
                  .k0 = w0,
                  .k1 = w1,
-                 .Y = x->yl,
                  .r = x->resid,
-                 .kd = 1};
+                 .kd = 1,
+                 .vc = x->vc,
+                 .w1 = sp->n_modes ? sp->omega_rad_s[0] : 0};
   lf.nc = nh < LAYOUT_MAX_CH ? nh : LAYOUT_MAX_CH;
   for (size_t q = 0; q < lf.nc; q++)
     lf.ch[q] = chs[lf.nc > 1 ? q * (nh - 1) / (lf.nc - 1) : 0];
+  for (size_t q = 0; q < lf.nc; q++)
+    lf.psi[q] = sp->n_modes ? sp->mode_strain[(size_t)x->ch_sensor[lf.ch[q]] * sp->n_modes] : 0;
+  memset(x->vc, 0, n * sizeof *x->vc);
+  sw_status_t st = layout_band(ctx, x, &lf, v, w0, w1);
+  if (st != SW_OK) return st;
   bool ok;
-  sw_status_t st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
+  st = layout_lines(ctx, x, &lf, v, x->gf, &ok);
   if (st != SW_OK || !ok) return st;
   /* every LAYOUT_STEP_M of travel, but no more than LAYOUT_WINDOW_ROWS samples while
    * an axle crosses the span */
@@ -2636,19 +2833,29 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       th[na + a] = s2 > 0 ? s1 / s2 : 1;
   }
   double ssr = layout_pass(&lf, na, th, NULL, NULL);
+  if (na) st = layout_vibration(ctx, &lf, &ssr);
+  if (st != SW_OK) return st;
   double tried[SW_MAX_AXLES]; /* the middles of the bogies given more axles */
   double add_t[SW_MAX_AXLES], add_P[SW_MAX_AXLES];
   size_t ntried = 0;
   const double gap = x->opt.axle_min_gap_m;
   for (int round = 0; round < LAYOUT_ROUNDS; round++) {
-    if (na) ssr = layout_lm(&lf, na, th, work);
-    double med = layout_median(na, th, tmp);
+    /* the layout with the vibration held, then the vibration of the new layout */
+    if (na) {
+      ssr = layout_lm(&lf, na, th, work);
+      st = layout_vibration(ctx, &lf, &ssr);
+      if (st != SW_OK) return st;
+    }
     bool changed = false;
+    if (lf.wide) na = layout_split_heavy(na, th, gap, &changed);
+    double med = layout_median(na, th, tmp);
     for (size_t a = na; a-- > 0;)
       if (th[na + a] < LAYOUT_MIN_LOAD * med) na = layout_drop(na, th, a), changed = true;
     /* a bogie (axles closer than bogie_max_m) carrying more axle loads than it has
      * axles (by LAYOUT_SPLIT − 1 or more) gets as many, a wheelbase (1.5
-     * axle_min_gap_m) apart about its middle */
+     * axle_min_gap_m) apart about its middle; not when the median load is not
+     * positive (a fit gone astray): sumP / med would ask for any number of axles,
+     * past SW_MAX_AXLES */
     for (size_t b1 = na; b1 > 0 && na < SW_MAX_AXLES;) {
       size_t b0 = b1 - 1;
       while (b0 > 0 && (th[b0] - th[b0 - 1]) * v0 < x->opt.bogie_max_m)
@@ -2656,9 +2863,10 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       double sumP = 0, mid = 0.5 * (th[b0] + th[b1 - 1]);
       for (size_t a = b0; a < b1; a++)
         sumP += th[na + a];
-      size_t nb = b1 - b0, want = (size_t)floor(sumP / med + 0.5);
-      bool done = ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med || want <= nb ||
-                  na + want - nb > SW_MAX_AXLES;
+      size_t nb = b1 - b0,
+             want = med > 0 && sumP > 0 ? (size_t)fmin(floor(sumP / med + 0.5), SW_MAX_AXLES) : 0;
+      bool done = !(med > 0) || ntried >= SW_MAX_AXLES || sumP < ((double)nb + LAYOUT_SPLIT - 1) * med ||
+                  want <= nb || na + want - nb > SW_MAX_AXLES;
       for (size_t k = 0; k < ntried && !done; k++)
         done = fabs(mid - tried[k]) * v0 < gap;
       if (!done) {
@@ -2688,7 +2896,6 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
     if (!changed && !nadd) break;
     if (round + 1 == LAYOUT_ROUNDS) ssr = layout_lm(&lf, na, th, work);
   }
-  layout_pass(&lf, na, th, NULL, NULL);
   if (!na) return SW_OK;
   f->n_axles = (unsigned)na;
   for (size_t a = 0; a < na; a++) {
