@@ -57,6 +57,17 @@ int main(void) {
   r.watch_on_f1_drop = true;
   fq.change = 0.012;
   CHECK(sw_condition_decide(&r, &ok, 1, NULL, 0, 0, &fq, why, sizeof why) == SW_CONDITION_GOOD);
+  /* f1 at the reference temperature (issue 17): a drop of 5 %, extrapolated far
+   * beyond the baseline's temperatures, is still a watch and says so */
+  fq.change = -0.05;
+  fq.z = -12;
+  fq.normalised = fq.extrapolated = true;
+  fq.reference_c = 15;
+  CHECK(sw_condition_decide(&r, &ok, 1, NULL, 0, 0, &fq, why, sizeof why) == SW_CONDITION_WATCH);
+  CHECK(strstr(why, "first frequency at 15 degC dropped 5.00 %") != NULL);
+  CHECK(strstr(why, "extrapolated beyond the baseline") != NULL);
+  fq.normalised = fq.extrapolated = false;
+  fq.z = -4.3;
   /* a watch never lowers an alert, and all reasons are kept */
   fq.change = -0.012;
   CHECK(sw_condition_decide(&r, hard, 2, a2, 2, 0, &fq, why, sizeof why) == SW_CONDITION_ALERT);
