@@ -250,7 +250,9 @@ static void test_scaled(const sw_config_t *cfg, double eig_tol, double static_to
           CHECK_REL(s->freq_hz[r], b->freq_hz[r], eig_tol);
         CHECK_REL(s->healthy.EI_Nm2, b->healthy.EI_Nm2, 1e-14);
         CHECK(s->E_factor == factors[k] && s->end_restraint_Nm_rad == 0.0);
-        CHECK(memcmp(s->strain_op, b->strain_op, b->n_sensors * b->n_dof * sizeof *b->strain_op) == 0);
+        /* (a span without sensors has no operator: nothing to compare) */
+        CHECK(!b->n_sensors ||
+              memcmp(s->strain_op, b->strain_op, b->n_sensors * b->n_dof * sizeof *b->strain_op) == 0);
         CHECK(s->sensors != ref->spans[i].sensors);
         for (size_t j = 0; j < s->n_sensors; j++)
           CHECK(s->sensors[j] >= scaled->sensors && s->sensors[j] < scaled->sensors + scaled->n_sensors &&
