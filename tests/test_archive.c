@@ -577,14 +577,12 @@ static void test_layout_aux(void) {
   sw_features_destroy(bad);
 }
 
-/* An archive that the previous version (schema 2) wrote, from its SQL dump
- * (tests/data/archive/schema-v2.sql), opened with this one: migrated to 3 in one
- * step, its passage read back with its axles (no layout, no loads measured), and new
- * passages stored beside it. */
-static void test_migrate_v2(void) {
+/* The SQL dump tests/data/archive/NAME (an archive a previous version wrote) loaded
+ * into a new database at path; false (and said) when it cannot be read. */
+static bool load_dump(const char *name, const char *path) {
   const char *data = getenv("SW_TEST_DATA");
-  char sql_path[512], path[512], v[128], sha[65];
-  snprintf(sql_path, sizeof sql_path, "%s/archive/schema-v2.sql", data ? data : "tests/data");
+  char sql_path[512];
+  snprintf(sql_path, sizeof sql_path, "%s/archive/%s", data ? data : "tests/data", name);
   char *sql = NULL;
   size_t len = 0;
   sw_ctx_t ctx;
@@ -592,11 +590,23 @@ static void test_migrate_v2(void) {
   CHECK(sw_file_read_all(&ctx, sql_path, 1 << 20, &sql, &len) == SW_OK);
   if (!sql) {
     fprintf(stderr, "%s\n", ctx.msg);
-    return;
+    return false;
   }
-  path_in(path, sizeof path, "v2.db");
   CHECK(raw_exec(path, sql) == SQLITE_OK);
   free(sql);
+  return true;
+}
+
+/* An archive that the previous version (schema 2) wrote, from its SQL dump
+ * (tests/data/archive/schema-v2.sql), opened with this one: migrated to 3 in one
+ * step, its passage read back with its axles (no layout, no loads measured), and new
+ * passages stored beside it. */
+static void test_migrate_v2(void) {
+  char path[512], v[128], sha[65];
+  path_in(path, sizeof path, "v2.db");
+  if (!load_dump("schema-v2.sql", path)) return;
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
   raw_query(path, "PRAGMA user_version", v, sizeof v);
   CHECK_STR(v, "2");
   raw_query(path, "SELECT count(*) FROM sqlite_master WHERE name = 'axles'", v, sizeof v);
@@ -661,21 +671,11 @@ static void test_migrate_v2(void) {
  * previous version wrote) opened with this one: migrated to 4 in one step, its
  * passage without a temperature, new passages with one stored beside it. */
 static void test_migrate_v3(void) {
-  const char *data = getenv("SW_TEST_DATA");
-  char sql_path[512], path[512], v[128], sha[65];
-  snprintf(sql_path, sizeof sql_path, "%s/archive/schema-v3.sql", data ? data : "tests/data");
-  char *sql = NULL;
-  size_t len = 0;
+  char path[512], v[128], sha[65];
+  path_in(path, sizeof path, "v3.db");
+  if (!load_dump("schema-v3.sql", path)) return;
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
-  CHECK(sw_file_read_all(&ctx, sql_path, 1 << 20, &sql, &len) == SW_OK);
-  if (!sql) {
-    fprintf(stderr, "%s\n", ctx.msg);
-    return;
-  }
-  path_in(path, sizeof path, "v3.db");
-  CHECK(raw_exec(path, sql) == SQLITE_OK);
-  free(sql);
   raw_query(path, "PRAGMA user_version", v, sizeof v);
   CHECK_STR(v, "3");
   sw_archive_t *a = NULL;

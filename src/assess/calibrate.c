@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include "sw_signal.h"
 
@@ -214,12 +215,6 @@ sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, 
 
 /* ---- JSON ---- */
 
-static json_t *num_json(double v) { return isfinite(v) ? json_real(v) : json_null(); }
-static double json_num(const json_t *o, const char *k) {
-  const json_t *v = json_object_get(o, k);
-  return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
 static const char *jstr(const json_t *o, const char *k) {
   const char *s = json_string_value(json_object_get(o, k));
   return s ? s : "";
@@ -229,8 +224,8 @@ static json_t *fit_json(const sw_beta_fit_t *f) {
   json_t *o = json_object();
   json_object_set_new(o, "degree", json_integer(f->degree));
   json_object_set_new(o, "c", json_pack("[fff]", f->c[0], f->c[1], f->c[2]));
-  json_object_set_new(o, "correlation", num_json(f->correlation));
-  json_object_set_new(o, "rms_pct", num_json(f->rms));
+  json_object_set_new(o, "correlation", assess_json_num(f->correlation));
+  json_object_set_new(o, "rms_pct", assess_json_num(f->rms));
   json_object_set_new(o, "n", json_integer((json_int_t)f->n));
   return o;
 }
@@ -242,8 +237,8 @@ static void fit_from_json(const json_t *o, sw_beta_fit_t *f) {
   f->degree = (unsigned)json_integer_value(json_object_get(o, "degree"));
   for (size_t i = 0; i < 3; i++)
     f->c[i] = json_number_value(json_array_get(c, i));
-  f->correlation = json_num(o, "correlation");
-  f->rms = json_num(o, "rms_pct");
+  f->correlation = assess_num_of(o, "correlation");
+  f->rms = assess_num_of(o, "rms_pct");
   f->n = (size_t)json_integer_value(json_object_get(o, "n"));
 }
 
@@ -254,18 +249,18 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
   json_object_set_new(root, "baseline", json_string(cal->baseline));
   json_t *ju = json_object();
   json_object_set_new(ju, "passages", json_integer((json_int_t)u->n_passages));
-  json_object_set_new(ju, "stiffness_factor_before", num_json(u->stiffness_factor_before));
-  json_object_set_new(ju, "stiffness_factor", num_json(u->stiffness_factor));
+  json_object_set_new(ju, "stiffness_factor_before", assess_json_num(u->stiffness_factor_before));
+  json_object_set_new(ju, "stiffness_factor", assess_json_num(u->stiffness_factor));
   json_object_set_new(ju, "stiffness_updated", json_boolean(u->stiffness_updated));
-  json_object_set_new(ju, "mass_before_kg_m", num_json(u->mass_before_kg_m));
-  json_object_set_new(ju, "mass_kg_m", num_json(u->mass_kg_m));
+  json_object_set_new(ju, "mass_before_kg_m", assess_json_num(u->mass_before_kg_m));
+  json_object_set_new(ju, "mass_kg_m", assess_json_num(u->mass_kg_m));
   json_object_set_new(ju, "mass_updated", json_boolean(u->mass_updated));
-  json_object_set_new(ju, "strain_scale", num_json(u->strain_scale));
-  json_object_set_new(ju, "strain_scale_spread", num_json(u->strain_scale_spread));
-  json_object_set_new(ju, "shape_residual", num_json(u->shape_residual));
-  json_object_set_new(ju, "f1_measured_hz", num_json(u->f1_measured_hz));
-  json_object_set_new(ju, "f1_model_before_hz", num_json(u->f1_model_before_hz));
-  json_object_set_new(ju, "f1_model_hz", num_json(u->f1_model_hz));
+  json_object_set_new(ju, "strain_scale", assess_json_num(u->strain_scale));
+  json_object_set_new(ju, "strain_scale_spread", assess_json_num(u->strain_scale_spread));
+  json_object_set_new(ju, "shape_residual", assess_json_num(u->shape_residual));
+  json_object_set_new(ju, "f1_measured_hz", assess_json_num(u->f1_measured_hz));
+  json_object_set_new(ju, "f1_model_before_hz", assess_json_num(u->f1_model_before_hz));
+  json_object_set_new(ju, "f1_model_hz", assess_json_num(u->f1_model_hz));
   json_object_set_new(ju, "note", json_string(u->note));
   json_object_set_new(root, "model_update", ju);
   json_object_set_new(root, "zone_length_m", json_real(cal->zone_length_m));
@@ -276,12 +271,12 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
     const sw_degree_curve_t *c = &cal->curve[i];
     json_t *o = json_object(), *a = json_array(), *b = json_array(), *q = json_array();
     json_object_set_new(o, "sensor", json_string(c->sensor));
-    json_object_set_new(o, "x_m", num_json(c->x_m));
+    json_object_set_new(o, "x_m", assess_json_num(c->x_m));
     json_object_set_new(o, "reference", json_string(c->reference));
     for (size_t k = 0; k < c->n; k++) {
       json_array_append_new(a, json_real(c->alpha_pct[k]));
-      json_array_append_new(b, num_json(c->beta_pct[k]));
-      json_array_append_new(q, num_json(c->change_pct[k]));
+      json_array_append_new(b, assess_json_num(c->beta_pct[k]));
+      json_array_append_new(q, assess_json_num(c->change_pct[k]));
     }
     json_object_set_new(o, "alpha_pct", a);
     json_object_set_new(o, "beta_pct", b);
@@ -312,22 +307,22 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
   snprintf(cal->baseline, sizeof cal->baseline, "%s", jstr(root, "baseline"));
   sw_model_update_t *u = &cal->update;
   u->n_passages = (size_t)json_integer_value(json_object_get(ju, "passages"));
-  u->stiffness_factor_before = json_num(ju, "stiffness_factor_before");
-  u->stiffness_factor = json_num(ju, "stiffness_factor");
+  u->stiffness_factor_before = assess_num_of(ju, "stiffness_factor_before");
+  u->stiffness_factor = assess_num_of(ju, "stiffness_factor");
   u->stiffness_updated = json_is_true(json_object_get(ju, "stiffness_updated"));
-  u->mass_before_kg_m = json_num(ju, "mass_before_kg_m");
-  u->mass_kg_m = json_num(ju, "mass_kg_m");
+  u->mass_before_kg_m = assess_num_of(ju, "mass_before_kg_m");
+  u->mass_kg_m = assess_num_of(ju, "mass_kg_m");
   u->mass_updated = json_is_true(json_object_get(ju, "mass_updated"));
-  u->strain_scale = json_num(ju, "strain_scale");
-  u->strain_scale_spread = json_num(ju, "strain_scale_spread");
-  u->shape_residual = json_num(ju, "shape_residual");
-  u->f1_measured_hz = json_num(ju, "f1_measured_hz");
-  u->f1_model_before_hz = json_num(ju, "f1_model_before_hz");
-  u->f1_model_hz = json_num(ju, "f1_model_hz");
+  u->strain_scale = assess_num_of(ju, "strain_scale");
+  u->strain_scale_spread = assess_num_of(ju, "strain_scale_spread");
+  u->shape_residual = assess_num_of(ju, "shape_residual");
+  u->f1_measured_hz = assess_num_of(ju, "f1_measured_hz");
+  u->f1_model_before_hz = assess_num_of(ju, "f1_model_before_hz");
+  u->f1_model_hz = assess_num_of(ju, "f1_model_hz");
   snprintf(u->note, sizeof u->note, "%s", jstr(ju, "note"));
-  cal->zone_length_m = json_num(root, "zone_length_m");
+  cal->zone_length_m = assess_num_of(root, "zone_length_m");
   cal->degree = (unsigned)json_integer_value(json_object_get(root, "fit_degree"));
-  cal->model_sigma_pct = json_num(root, "model_sigma_pct");
+  cal->model_sigma_pct = assess_num_of(root, "model_sigma_pct");
   if (!isfinite(cal->model_sigma_pct)) cal->model_sigma_pct = 0;
   size_t n = json_array_size(jc);
   cal->curve = n ? sw_calloc(ctx, n, sizeof *cal->curve) : NULL;
@@ -340,7 +335,7 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
     sw_degree_curve_t *c = &cal->curve[i];
     snprintf(c->sensor, sizeof c->sensor, "%s", jstr(o, "sensor"));
     snprintf(c->reference, sizeof c->reference, "%s", jstr(o, "reference"));
-    c->x_m = json_num(o, "x_m");
+    c->x_m = assess_num_of(o, "x_m");
     const json_t *a = json_object_get(o, "alpha_pct"), *b = json_object_get(o, "beta_pct"),
                  *q = json_object_get(o, "strain_change_pct");
     c->n = json_array_size(a) < SW_CAL_MAX_DEGREES ? json_array_size(a) : SW_CAL_MAX_DEGREES;

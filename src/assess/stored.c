@@ -9,9 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
-
-static json_t *num_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
 static json_t *interval(double lo, double hi) {
   return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
@@ -30,9 +29,10 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     const sw_model_update_t *u = &cal->update;
     json_object_set_new(
         js, "model_update",
-        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", num_or_null(u->stiffness_factor), "mass_kg_m",
-                  num_or_null(u->mass_kg_m), "f1_model_hz", num_or_null(u->f1_model_hz), "strain_scale",
-                  num_or_null(u->strain_scale), "shape_residual", num_or_null(u->shape_residual)));
+        json_pack("{s:o,s:o,s:o,s:o,s:o}", "stiffness_factor", assess_json_num(u->stiffness_factor),
+                  "mass_kg_m", assess_json_num(u->mass_kg_m), "f1_model_hz", assess_json_num(u->f1_model_hz),
+                  "strain_scale", assess_json_num(u->strain_scale), "shape_residual",
+                  assess_json_num(u->shape_residual)));
   }
   json_object_set_new(js, "passages", json_integer((json_int_t)a->n_passages));
   json_object_set_new(js, "passages_used", json_integer((json_int_t)a->n_used));
@@ -51,37 +51,37 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "passages_left_out_reason", why[0] ? json_string(why) : json_null());
   json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
   json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
-  json_object_set_new(js, "f1_hz", num_or_null(hf ? fq->f1_hz : NAN));
-  json_object_set_new(js, "f1_spread_hz", num_or_null(hf ? fq->f1_spread_hz : NAN));
-  json_object_set_new(js, "f1_baseline_hz", num_or_null(hf ? fq->base_f1_hz : NAN));
-  json_object_set_new(js, "f1_change_pct", num_or_null(hf ? 100 * fq->change : NAN));
-  json_object_set_new(js, "f1_z", num_or_null(hf ? fq->z : NAN));
+  json_object_set_new(js, "f1_hz", assess_json_num(hf ? fq->f1_hz : NAN));
+  json_object_set_new(js, "f1_spread_hz", assess_json_num(hf ? fq->f1_spread_hz : NAN));
+  json_object_set_new(js, "f1_baseline_hz", assess_json_num(hf ? fq->base_f1_hz : NAN));
+  json_object_set_new(js, "f1_change_pct", assess_json_num(hf ? 100 * fq->change : NAN));
+  json_object_set_new(js, "f1_z", assess_json_num(hf ? fq->z : NAN));
   json_object_set_new(js, "f1_significant", json_boolean(hf && fq->significant));
-  json_object_set_new(js, "damping_ratio", num_or_null(hf ? fq->damping : NAN));
+  json_object_set_new(js, "damping_ratio", assess_json_num(hf ? fq->damping : NAN));
   json_object_set_new(js, "free_vibration_weak", json_integer((json_int_t)(hf ? fq->n_weak : a->n_passages)));
   json_object_set_new(js, "f1_from_weak", json_boolean(hf && fq->from_weak));
   bool tn = hf && fq->normalised;
-  json_object_set_new(js, "f1_normalised_hz", num_or_null(tn ? fq->f1_normalised_hz : NAN));
-  json_object_set_new(js, "f1_baseline_normalised_hz", num_or_null(tn ? fq->base_f1_normalised_hz : NAN));
+  json_object_set_new(js, "f1_normalised_hz", assess_json_num(tn ? fq->f1_normalised_hz : NAN));
+  json_object_set_new(js, "f1_baseline_normalised_hz", assess_json_num(tn ? fq->base_f1_normalised_hz : NAN));
   json_object_set_new(js, "f1_change_measured_pct",
-                      num_or_null(hf ? 100 * (tn ? fq->raw_change : fq->change) : NAN));
-  json_object_set_new(js, "f1_z_measured", num_or_null(hf ? (tn ? fq->raw_z : fq->z) : NAN));
+                      assess_json_num(hf ? 100 * (tn ? fq->raw_change : fq->change) : NAN));
+  json_object_set_new(js, "f1_z_measured", assess_json_num(hf ? (tn ? fq->raw_z : fq->z) : NAN));
   json_object_set_new(js, "temperature_extrapolated", json_boolean(tn && fq->extrapolated));
   json_t *jt = json_object();
   json_object_set_new(jt, "normalised", json_boolean(tn));
-  json_object_set_new(jt, "reference_c", num_or_null(tn ? fq->reference_c : NAN));
+  json_object_set_new(jt, "reference_c", assess_json_num(tn ? fq->reference_c : NAN));
   json_object_set_new(jt, "period_c",
-                      json_pack("{s:o,s:o,s:o}", "min", num_or_null(hf ? fq->t_min_c : NAN), "median",
-                                num_or_null(hf ? fq->t_median_c : NAN), "max",
-                                num_or_null(hf ? fq->t_max_c : NAN)));
+                      json_pack("{s:o,s:o,s:o}", "min", assess_json_num(hf ? fq->t_min_c : NAN), "median",
+                                assess_json_num(hf ? fq->t_median_c : NAN), "max",
+                                assess_json_num(hf ? fq->t_max_c : NAN)));
   json_object_set_new(jt, "baseline_c",
-                      json_pack("{s:o,s:o}", "min", num_or_null(hf ? fq->base_t_min_c : NAN), "max",
-                                num_or_null(hf ? fq->base_t_max_c : NAN)));
+                      json_pack("{s:o,s:o}", "min", assess_json_num(hf ? fq->base_t_min_c : NAN), "max",
+                                assess_json_num(hf ? fq->base_t_max_c : NAN)));
   json_object_set_new(jt, "passages_without", json_integer((json_int_t)(hf ? fq->n_no_temperature : 0)));
-  json_object_set_new(jt, "extrapolation_u_hz", num_or_null(tn ? fq->extrapolation_u_hz : NAN));
+  json_object_set_new(jt, "extrapolation_u_hz", assess_json_num(tn ? fq->extrapolation_u_hz : NAN));
   json_object_set_new(jt, "location_normalised", json_boolean(a->located && a->location.normalised));
   json_object_set_new(js, "temperature", jt);
-  json_object_set_new(js, "d_max_mm", num_or_null(1e3 * a->d_max_m));
+  json_object_set_new(js, "d_max_mm", assess_json_num(1e3 * a->d_max_m));
 
   json_t *jc = json_array();
   for (size_t i = 0; i < a->n_checks; i++) {
@@ -91,9 +91,9 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_object_set_new(o, "name", json_string(k->name));
     json_object_set_new(o, "quantity",
                         json_string(k->quantity == SW_CHECK_FREQUENCY ? "frequency" : "deflection"));
-    json_object_set_new(o, "limit", num_or_null(k->limit));
-    json_object_set_new(o, "value", num_or_null(k->value));
-    json_object_set_new(o, "margin", num_or_null(k->margin));
+    json_object_set_new(o, "limit", assess_json_num(k->limit));
+    json_object_set_new(o, "value", assess_json_num(k->value));
+    json_object_set_new(o, "margin", assess_json_num(k->margin));
     json_object_set_new(o, "evaluated", json_boolean(k->evaluated));
     json_object_set_new(o, "informative", json_boolean(k->informative));
     json_object_set_new(o, "pass", k->evaluated ? json_boolean(k->pass) : json_null());
@@ -109,23 +109,23 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     const sw_location_sensor_t *ls = &a->location.sensor[d->sensor];
     json_t *o = json_object();
     json_object_set_new(o, "sensor", json_string(ls->id));
-    json_object_set_new(o, "x_m", num_or_null(d->x_m));
-    json_object_set_new(o, "delta_strain_ue", num_or_null(ls->delta_ue));
-    json_object_set_new(o, "change_pct", num_or_null(100 * ls->change));
-    json_object_set_new(o, "z_score", num_or_null(ls->z));
-    json_object_set_new(o, "beta_pct", num_or_null(d->beta_pct));
+    json_object_set_new(o, "x_m", assess_json_num(d->x_m));
+    json_object_set_new(o, "delta_strain_ue", assess_json_num(ls->delta_ue));
+    json_object_set_new(o, "change_pct", assess_json_num(100 * ls->change));
+    json_object_set_new(o, "z_score", assess_json_num(ls->z));
+    json_object_set_new(o, "beta_pct", assess_json_num(d->beta_pct));
     json_object_set_new(o, "beta_reference",
                         d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
     json_object_set_new(o, "beta_basis",
                         json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
                                                       : "trusted free vibrations"));
-    json_object_set_new(o, "beta_sigma_pct", num_or_null(d->beta_sigma_pct));
-    json_object_set_new(o, "alpha_pct", num_or_null(d->alpha_pct));
+    json_object_set_new(o, "beta_sigma_pct", assess_json_num(d->beta_sigma_pct));
+    json_object_set_new(o, "alpha_pct", assess_json_num(d->alpha_pct));
     json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
     json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
-    json_object_set_new(o, "alpha_from_beta_pct", num_or_null(d->alpha_beta.alpha_pct));
+    json_object_set_new(o, "alpha_from_beta_pct", assess_json_num(d->alpha_beta.alpha_pct));
     json_object_set_new(o, "alpha_from_beta_ci_pct", interval(d->alpha_beta.lo_pct, d->alpha_beta.hi_pct));
-    json_object_set_new(o, "alpha_from_strain_pct", num_or_null(d->alpha_strain.alpha_pct));
+    json_object_set_new(o, "alpha_from_strain_pct", assess_json_num(d->alpha_strain.alpha_pct));
     json_object_set_new(o, "alpha_from_strain_ci_pct",
                         interval(d->alpha_strain.lo_pct, d->alpha_strain.hi_pct));
     json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
@@ -140,11 +140,6 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
 }
 
 /* ---- reading ---- */
-
-static double jnum(const json_t *o, const char *k) {
-  const json_t *v = json_object_get(o, k);
-  return json_is_number(v) ? json_number_value(v) : NAN;
-}
 
 static void jstr(char *dst, size_t n, const json_t *o, const char *k) {
   const char *s = json_string_value(json_object_get(o, k));
@@ -170,7 +165,7 @@ static void read_checks(const json_t *j, sw_stored_assessment_t *out) {
     const char *q = json_string_value(json_object_get(c, "quantity"));
     s->has_quantity = q && (strcmp(q, "frequency") == 0 || strcmp(q, "deflection") == 0);
     s->quantity = q && strcmp(q, "deflection") == 0 ? SW_CHECK_DEFLECTION : SW_CHECK_FREQUENCY;
-    s->limit = jnum(c, "limit");
+    s->limit = assess_num_of(c, "limit");
     s->informative = json_is_true(json_object_get(c, "informative"));
   }
 }
@@ -188,8 +183,8 @@ static sw_status_t read_findings(sw_ctx_t *ctx, const json_t *j, sw_stored_asses
     const char *s = json_string_value(json_object_get(d, "sensor"));
     f->has_sensor = s != NULL;
     snprintf(f->sensor, sizeof f->sensor, "%s", s ? s : "");
-    f->x_m = jnum(d, "x_m");
-    f->alpha_pct = jnum(d, "alpha_pct");
+    f->x_m = assess_num_of(d, "x_m");
+    f->alpha_pct = assess_num_of(d, "alpha_pct");
     f->alpha_lo_pct = f->alpha_hi_pct = NAN;
     const json_t *iv = json_object_get(d, "alpha_ci_pct");
     if (json_is_array(iv) && json_array_size(iv) == 2) {
@@ -228,11 +223,12 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   const char *why = json_string_value(json_object_get(j, "condition_reasons"));
   out->has_reasons = why != NULL;
   snprintf(out->reasons, sizeof out->reasons, "%s", why ? why : "");
-  out->f1_hz = jnum(j, "f1_hz");
-  out->d_max_mm = jnum(j, "d_max_mm");
+  out->f1_hz = assess_num_of(j, "f1_hz");
+  out->d_max_mm = assess_num_of(j, "d_max_mm");
   /* schema 4: the temperature */
-  out->f1_normalised_hz = jnum(j, "f1_normalised_hz");
-  out->temperature_c = jnum(json_object_get(json_object_get(j, "temperature"), "period_c"), "median");
+  out->f1_normalised_hz = assess_num_of(j, "f1_normalised_hz");
+  out->temperature_c =
+      assess_num_of(json_object_get(json_object_get(j, "temperature"), "period_c"), "median");
   out->temperature_extrapolated = json_is_true(json_object_get(j, "temperature_extrapolated"));
   read_checks(j, out);
   sw_status_t st = read_findings(ctx, j, out);

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include "sw_signal.h"
 
@@ -451,21 +452,19 @@ sw_status_t sw_temperature_freeze_effect(sw_ctx_t *ctx, const sw_config_t *cfg, 
 
 /* ---- JSON ---- */
 
-static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }
-static double get_num(const json_t *o, const char *k) {
-  const json_t *v = json_object_get(o, k);
-  return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
 static json_t *line_json(const sw_temp_line_t *l) {
   json_t *o = json_object();
-  json_object_set_new(o, "c", json_pack("[ooo]", num(l->c0), num(l->c1), num(l->c2)));
-  json_object_set_new(o, "sigma", num(l->sigma));
+  json_object_set_new(
+      o, "c", json_pack("[ooo]", assess_json_num(l->c0), assess_json_num(l->c1), assess_json_num(l->c2)));
+  json_object_set_new(o, "sigma", assess_json_num(l->sigma));
   json_object_set_new(o, "n", json_integer((json_int_t)l->n));
   json_object_set_new(o, "slope_fitted", json_boolean(l->slope_fitted));
   json_object_set_new(o, "freeze_fitted", json_boolean(l->freeze_fitted));
-  json_object_set_new(o, "cov", json_pack("[ooo]", num(l->cov11), num(l->cov12), num(l->cov22)));
-  json_object_set_new(o, "x_mean", json_pack("[oo]", num(l->x1_mean), num(l->x2_mean)));
+  json_object_set_new(
+      o, "cov",
+      json_pack("[ooo]", assess_json_num(l->cov11), assess_json_num(l->cov12), assess_json_num(l->cov22)));
+  json_object_set_new(o, "x_mean",
+                      json_pack("[oo]", assess_json_num(l->x1_mean), assess_json_num(l->x2_mean)));
   return o;
 }
 
@@ -478,7 +477,7 @@ static bool line_from_json(const json_t *o, sw_temp_line_t *l) {
     const json_t *v = json_array_get(c, k);
     *cc[k] = json_is_number(v) ? json_number_value(v) : NAN;
   }
-  l->sigma = get_num(o, "sigma");
+  l->sigma = assess_num_of(o, "sigma");
   json_int_t n = json_integer_value(json_object_get(o, "n"));
   l->n = n > 0 ? (size_t)n : 0;
   l->slope_fitted = json_is_true(json_object_get(o, "slope_fitted"));
@@ -499,13 +498,13 @@ static bool line_from_json(const json_t *o, sw_temp_line_t *l) {
 void *sw_temperature_to_json(const sw_temperature_model_t *tm) {
   json_t *o = json_object();
   json_object_set_new(o, "passages", json_integer((json_int_t)tm->n));
-  json_object_set_new(o, "reference_c", num(tm->reference_c));
-  json_object_set_new(o, "knee_c", num(tm->knee_c));
+  json_object_set_new(o, "reference_c", assess_json_num(tm->reference_c));
+  json_object_set_new(o, "knee_c", assess_json_num(tm->knee_c));
   json_object_set_new(o, "knee_fitted", json_boolean(tm->knee_fitted));
-  json_object_set_new(o, "ramp_c", num(tm->ramp_c));
-  json_object_set_new(o, "margin_c", num(tm->margin_c));
-  json_object_set_new(o, "t_min_c", num(tm->t_min_c));
-  json_object_set_new(o, "t_max_c", num(tm->t_max_c));
+  json_object_set_new(o, "ramp_c", assess_json_num(tm->ramp_c));
+  json_object_set_new(o, "margin_c", assess_json_num(tm->margin_c));
+  json_object_set_new(o, "t_min_c", assess_json_num(tm->t_min_c));
+  json_object_set_new(o, "t_max_c", assess_json_num(tm->t_max_c));
   json_object_set_new(o, "f1_hz", line_json(&tm->f1));
   json_object_set_new(o, "f1_weak_hz", line_json(&tm->f1_weak));
   json_object_set_new(o, "damping", line_json(&tm->damping));
@@ -528,13 +527,13 @@ sw_status_t sw_temperature_from_json(sw_ctx_t *ctx, const void *json, sw_tempera
   json_int_t n = json_integer_value(json_object_get(o, "passages"));
   if (!json_is_object(o) || !json_is_array(sh) || n < 0)
     return sw_fail(ctx, SW_EDATA, "the calibration's temperature model is not readable (shares missing)");
-  tm->reference_c = get_num(o, "reference_c");
-  tm->knee_c = get_num(o, "knee_c");
+  tm->reference_c = assess_num_of(o, "reference_c");
+  tm->knee_c = assess_num_of(o, "knee_c");
   tm->knee_fitted = json_is_true(json_object_get(o, "knee_fitted"));
-  tm->ramp_c = get_num(o, "ramp_c");
-  tm->margin_c = get_num(o, "margin_c");
-  tm->t_min_c = get_num(o, "t_min_c");
-  tm->t_max_c = get_num(o, "t_max_c");
+  tm->ramp_c = assess_num_of(o, "ramp_c");
+  tm->margin_c = assess_num_of(o, "margin_c");
+  tm->t_min_c = assess_num_of(o, "t_min_c");
+  tm->t_max_c = assess_num_of(o, "t_max_c");
   if (!line_from_json(json_object_get(o, "f1_hz"), &tm->f1) ||
       !line_from_json(json_object_get(o, "f1_weak_hz"), &tm->f1_weak) ||
       !line_from_json(json_object_get(o, "damping"), &tm->damping))
