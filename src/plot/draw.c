@@ -422,15 +422,10 @@ static double title_size(const sw_chart_t *c, double W) {
   return size;
 }
 
-static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
-  double fs = c->base_pt, pad = PAD_FS * fs;
-  size_t np = c->n_panels;
-  double top = pad + 0.6 * fs;
-  if (c->title) top += text_measure(c, c->title, title_size(c, W), true).h + 0.4 * fs;
-
-  /* ranges */
-  range_t xr[SW_PLOT_MAX_PANELS] = {{0}}, yr[SW_PLOT_MAX_PANELS] = {{0}}, shared = {0};
-  for (size_t i = 0; i < np; i++) {
+/* Each panel's data ranges (reference lines given room) into xr, yr, and the x range
+ * over all panels into shared; SW_EDATA naming a panel with nothing to draw. */
+static sw_status_t data_ranges(sw_ctx_t *ctx, sw_chart_t *c, range_t *xr, range_t *yr, range_t *shared) {
+  for (size_t i = 0; i < c->n_panels; i++) {
     sw_axes_t *ax = c->panels[i];
     sw_scale_t sx = xdef(c, i)->scale, sy = ax->axis[SW_AXIS_Y].scale;
     if (!panel_has_data(ax, sx, sy))
@@ -440,8 +435,20 @@ static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
     panel_range(ax, 1, sx, sy, &yr[i]);
     refline_margin(ax, 0, sx, &xr[i]);
     refline_margin(ax, 1, sy, &yr[i]);
-    if (xr[i].any) range_add(&shared, xr[i].lo, sx), range_add(&shared, xr[i].hi, sx);
+    if (xr[i].any) range_add(shared, xr[i].lo, sx), range_add(shared, xr[i].hi, sx);
   }
+  return SW_OK;
+}
+
+static sw_status_t layout(sw_ctx_t *ctx, sw_chart_t *c, double W, double H) {
+  double fs = c->base_pt, pad = PAD_FS * fs;
+  size_t np = c->n_panels;
+  double top = pad + 0.6 * fs;
+  if (c->title) top += text_measure(c, c->title, title_size(c, W), true).h + 0.4 * fs;
+
+  range_t xr[SW_PLOT_MAX_PANELS] = {{0}}, yr[SW_PLOT_MAX_PANELS] = {{0}}, shared = {0};
+  sw_status_t rs = data_ranges(ctx, c, xr, yr, &shared);
+  if (rs != SW_OK) return rs;
 
   /* heights */
   double tick_h = text_measure(c, "0", fs, false).h;
@@ -1087,15 +1094,9 @@ static void colorbar_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax)
 
 /* --------------------------------------------------------------- panel ---- */
 
-static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, double x_label_left) {
-  double fs = c->base_pt;
-  const plot_axis_t *xa = &ax->axis[SW_AXIS_X], *ya = &ax->axis[SW_AXIS_Y];
-  bool has_rug = false;
-
-  cairo_save(cr);
-  cairo_rectangle(cr, ax->px, ax->py, ax->pw, ax->ph);
-  cairo_clip(cr);
-  /* shaded regions under everything */
+/* The panel's shaded regions, under everything else: x spans, y bands and the
+ * areas between two curves; *has_rug set when some rug item asks for room. */
+static void draw_shaded(cairo_t *cr, const sw_axes_t *ax, bool *has_rug) {
   for (size_t i = 0; i < ax->n_items; i++) {
     const plot_item_t *it = &ax->items[i];
     if (it->kind == PLOT_XSPAN) {
@@ -1109,12 +1110,23 @@ static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, do
     } else if (it->kind == PLOT_FILL) {
       fill_path(cr, ax, it);
     } else {
-      if (it->kind == PLOT_RUG && it->a != 0) has_rug = true;
+      if (it->kind == PLOT_RUG && it->a != 0) *has_rug = true;
       continue;
     }
     source_style(cr, &it->style);
     cairo_fill(cr);
   }
+}
+
+static void panel_draw(cairo_t *cr, const sw_chart_t *c, const sw_axes_t *ax, double x_label_left) {
+  double fs = c->base_pt;
+  const plot_axis_t *xa = &ax->axis[SW_AXIS_X], *ya = &ax->axis[SW_AXIS_Y];
+  bool has_rug = false;
+
+  cairo_save(cr);
+  cairo_rectangle(cr, ax->px, ax->py, ax->pw, ax->ph);
+  cairo_clip(cr);
+  draw_shaded(cr, ax, &has_rug);
   /* grid */
   if (ax->grid) {
     cairo_set_source_rgb(cr, GRID_GREY, GRID_GREY, GRID_GREY);

@@ -239,6 +239,19 @@ static sw_status_t add_item(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, sw_tem
   return SW_OK;
 }
 
+/* The next word of *p looked up in names (n of them): its index, or n when there
+ * is no word or it is none of them; the word into *w, *wn ("" when none). */
+static size_t name_index(const char **p, const char *const *names, size_t n, const char **w, size_t *wn) {
+  if (!next_word(p, w, wn)) {
+    *w = "", *wn = 0;
+    return n;
+  }
+  size_t m = 0;
+  while (m < n && !word_is(*w, *wn, names[m]))
+    m++;
+  return m;
+}
+
 /* One logical line (continuations joined) of the template. */
 static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, const char *file, size_t line,
                               const char *s) {
@@ -346,14 +359,8 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     return st;
   } else if (word_is(w, n, "meta")) {
     const char *kw;
-    size_t kn;
-    size_t m = 0;
-    if (next_word(&p, &kw, &kn))
-      while (m < SW_TEMPLATE_META_COUNT && !word_is(kw, kn, meta_names[m]))
-        m++;
-    else
-      kw = "", kn = 0;
-    if (m == SW_TEMPLATE_META_COUNT || !kn)
+    size_t kn, m = name_index(&p, meta_names, SW_TEMPLATE_META_COUNT, &kw, &kn);
+    if (m == SW_TEMPLATE_META_COUNT)
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: meta '%.*s': expected title, subject, keywords or author",
                      file, line, (int)kn, kw);
     rest = skip_space(p);
@@ -363,14 +370,8 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     return st;
   } else if (word_is(w, n, "label")) {
     const char *kw;
-    size_t kn;
-    size_t m = 0;
-    if (next_word(&p, &kw, &kn))
-      while (m < SW_LABEL_COUNT && !word_is(kw, kn, label_names[m]))
-        m++;
-    else
-      kw = "", kn = 0;
-    if (m == SW_LABEL_COUNT || !kn)
+    size_t kn, m = name_index(&p, label_names, SW_LABEL_COUNT, &kw, &kn);
+    if (m == SW_LABEL_COUNT)
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown label '%.*s' (see templates/README.md)", file, line,
                      (int)kn, kw);
     rest = skip_space(p);
