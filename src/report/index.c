@@ -271,10 +271,12 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
   }
   cairo_t *cr = cairo_create(s);
-  PangoLayout *l = pango_cairo_create_layout(cr);
-  /* sizes in points on a points surface */
-  pango_cairo_context_set_resolution(pango_layout_get_context(l), 72);
-  pango_layout_context_changed(l);
+  /* its own font map, freed with the page (the default one is process-wide and keeps
+   * every font face it ever loaded); sizes in points on a points surface */
+  PangoFontMap *fm = pango_cairo_font_map_new();
+  PangoContext *pc = sw_plot_text_context(fm, 72, CAIRO_ANTIALIAS_DEFAULT, true);
+  pango_cairo_update_context(cr, pc);
+  PangoLayout *l = pango_layout_new(pc);
   double x0 = IDX_MARGIN, w = IDX_PAGE_W - 2 * IDX_MARGIN, y = IDX_MARGIN;
   cairo_set_source_rgb(cr, 0, 0.2, 0.45);
   idx_text(cr, l, x0, y, w, "DejaVu Sans Bold 16", title, false);
@@ -339,6 +341,8 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       idx_text(cr, l, x0, y + 11 * k, w, "DejaVu Sans 8", note[k], false);
   }
   g_object_unref(l);
+  g_object_unref(pc);
+  g_object_unref(fm);
   cairo_destroy(cr);
   cairo_surface_finish(s);
   cairo_status_t cs = cairo_surface_status(s);
