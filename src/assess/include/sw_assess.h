@@ -401,6 +401,73 @@ double sw_beta_eval(const sw_beta_fit_t *f, double alpha);
  * there. */
 double sw_beta_invert(const sw_beta_fit_t *f, double beta, double lo, double hi);
 
+/* ---- the period's first strain mode: one shape from all its passages ---- */
+
+/* Every passage's free vibration (stored as each sensor's mode_amp and phase at the
+ * passage's own f1 and damping) is the complex amplitude Z_pc = u_p φ_c + noise: one
+ * real shape φ shared by the passages, each with its own complex amplitude u_p. The
+ * shape is the weighted least-squares rank-1 fit (alternating least squares from the
+ * leading eigenvector of the weighted cross-product), every passage weighted by its
+ * noise: w_p = E_p / σ_p², σ_p the passage's residual RMS (from free_snr_db) and E_p
+ * the energy of a unit decay over the segment. Weak passages count with what they
+ * carry (w_p |u_p|²). The covariance is the Fisher information of φ with the u_p
+ * eliminated, scaled by the fit's χ²/dof. */
+typedef struct sw_modeshape_options {
+  double free_s;         /* the free-vibration segment the features were extracted over (4 s) */
+  double f1_outlier_mad; /* passages whose f1 lies farther than this many robust standard
+                            deviations from the median are left out (another mode; 5) */
+} sw_modeshape_options_t;
+
+void sw_modeshape_options_default(sw_modeshape_options_t *o);
+
+typedef struct sw_modeshape {
+  size_t n_sensors;  /* the passages' sensors, in their order */
+  size_t ref;        /* the sensor of largest |φ|: φ[ref] = 1 */
+  double *phi;       /* n_sensors; NAN where no passage had the sensor */
+  double *cov;       /* n_sensors²: the covariance of φ (row and column ref zero; NAN rows where no data) */
+  size_t n_passages; /* passages in the fit */
+  size_t n_left_out; /* without a free-vibration fit, of another sensor set or another mode */
+  double scale2;     /* χ²/dof of the fit: the noise over what the passages' SNR implied */
+  double information; /* S = Σ_p w_p |u_p|² (per σ², the scale left out; at ref) */
+  unsigned iterations;
+} sw_modeshape_t;
+
+/* The joint shape of the n passages p (their sensors in the same order; the first
+ * passage's sensor ids decide). SW_EDATA naming why with fewer than 2 usable
+ * passages or a shape without amplitude. *out is empty on failure;
+ * sw_modeshape_free releases it. */
+sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
+                             const sw_modeshape_options_t *o, sw_modeshape_t *out);
+void sw_modeshape_free(sw_modeshape_t *m);
+
+/* The shape's ratio φ_j / φ_b and its variance (delta method on the covariance);
+ * false when either is missing or φ_b is zero. */
+bool sw_modeshape_ratio(const sw_modeshape_t *m, size_t j, size_t b, double *r, double *var);
+
+/* β at j against b from a healthy and a current shape (percent) and its standard
+ * uncertainty: σβ² = 100² (r_d/r_h)² (var r_d / r_d² + var r_h / r_h²). false when a
+ * ratio is missing. */
+bool sw_modeshape_beta(const sw_modeshape_t *h, const sw_modeshape_t *d, size_t j, size_t b, double *beta_pct,
+                       double *sigma_pct);
+
+/* The modal assurance criterion of two shapes over the n entries finite in both. */
+double sw_mac(const double *a, const double *b, size_t n);
+
+/* The energy of a unit free decay sampled at rate_hz over T_s (the sum of
+ * e^{−2ζωt} sin²(ω_d t + φ) over the samples, phase-averaged):
+ * rate (1 − e^{−2ζωT}) / (4ζω); the information a quadrature carries per σ². */
+double sw_free_energy(double f_hz, double zeta, double rate_hz, double T_s);
+
+/* The Cramér–Rao bound of the ratio r = φ_j/φ_b of one shape fitted from passages
+ * with information S = Σ_p |A_b,p|² E_p / σ² (A_b,p the decay's amplitude at b at
+ * the segment's start): var r ≥ (1 + r²) / S, all sensors' channels present (the
+ * fit's covariance for a complete mask). */
+double sw_modeshape_ratio_bound(double r, double S);
+
+/* The bound on σβ (percentage points) at healthy ratio r_h and current r_d from the
+ * baseline's and the period's information S_h, S_d. */
+double sw_beta_sigma_bound(double r_h, double r_d, double S_h, double S_d);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
