@@ -10,12 +10,14 @@ void sw_condition_rules_default(sw_condition_rules_t *r) {
   r->alert_alpha_pct = 25;
   r->watch_alpha_pct = 10;
   r->watch_on_f1_drop = true;
+  r->beta_max_halfwidth_pct = 7.5;
 }
 
 void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t *r) {
   r->alert_alpha_pct = cfg->assessment.alert_alpha_pct;
   r->watch_alpha_pct = cfg->assessment.watch_alpha_pct;
   r->watch_on_f1_drop = cfg->assessment.watch_on_f1_drop;
+  r->beta_max_halfwidth_pct = cfg->assessment.beta_max_halfwidth_pct;
 }
 
 const char *sw_condition_name(sw_condition_t c) {

@@ -49,6 +49,20 @@ double sw_beta_sigma_bound(double r_h, double r_d, double S_h, double S_d) {
   return 100 * sqrt(vd / (r_h * r_h) + r_d * r_d * vh / (r_h * r_h * r_h * r_h));
 }
 
+double sw_normal_quantile(double p) {
+  if (!(p > 0 && p < 1)) return NAN;
+  double lo = -40, hi = 40;
+  for (int i = 0; i < 200 && hi - lo > 0; i++) {
+    double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    if (0.5 * erfc(-mid / sqrt(2.0)) < p)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double sw_mac(const double *a, const double *b, size_t n) {
   double ab = 0, aa = 0, bb = 0;
   for (size_t i = 0; i < n; i++) {

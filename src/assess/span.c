@@ -52,22 +52,76 @@ static double passage_dmax(const sw_span_model_t *sp, const sw_passage_features_
   return best;
 }
 
-/* Median over passages of the strain-mode ratio amp_j / amp_b (of the trusted free
- * vibrations, or of all when weak_too) and its standard error (1.2533 σ/√n, the
- * median's efficiency under normal scatter). */
-static double mode_ratio(const sw_passage_features_t *const *p, size_t n, size_t j, size_t b, bool weak_too,
-                         double *work, double *se) {
-  size_t k = 0;
-  for (size_t i = 0; i < n; i++) {
-    if ((!weak_too && p[i]->free_weak) || j >= p[i]->n_sensors || b >= p[i]->n_sensors) continue;
-    double a = p[i]->sensor[j].mode_amp, r = p[i]->sensor[b].mode_amp;
-    if (isfinite(a) && isfinite(r) && r != 0) work[k++] = a / r;
+/* The index of sensor id among passage p's sensors, or SIZE_MAX. */
+static size_t passage_sensor(const sw_passage_features_t *p, const char *id) {
+  for (size_t c = 0; c < p->n_sensors; c++)
+    if (strcmp(p->sensor[c].id, id) == 0) return c;
+  return SIZE_MAX;
+}
+
+/* The first strain mode of the baseline and of the period, each fitted jointly to
+ * all its passages (sw_modeshape_fit), into mh and md; β of every sensor against the
+ * sensor of largest healthy |φ| into m, with the healthy band. m->fitted false and
+ * m->why set when either fit fails (mh and md then empty). */
+static void strain_modes(const sw_span_model_t *sp, const sw_passage_features_t *const *base, size_t nb,
+                         const sw_passage_features_t *const *cur, size_t nc, sw_modeshape_t *mh,
+                         sw_modeshape_t *md, sw_strain_mode_t *m) {
+  memset(mh, 0, sizeof *mh);
+  memset(md, 0, sizeof *md);
+  sw_modeshape_options_t o;
+  sw_modeshape_options_default(&o);
+  sw_ctx_t c;
+  sw_ctx_init(&c);
+  const char *what = "baseline";
+  bool ok = nb && nc && sw_modeshape_fit(&c, base, nb, &o, mh) == SW_OK;
+  if (ok) {
+    what = "period";
+    ok = sw_modeshape_fit(&c, cur, nc, &o, md) == SW_OK;
   }
-  *se = NAN;
-  if (!k) return NAN;
-  double m = sw_median_sort(work, k);
-  *se = k > 1 ? 1.2533 * sw_mad_sigma(work, k, m) / sqrt((double)k) : NAN;
-  return m;
+  size_t ns = ok ? base[0]->n_sensors : 0;
+  for (size_t j = 0; ok && j < ns; j++)
+    ok = cur[0]->n_sensors == ns && strcmp(cur[0]->sensor[j].id, base[0]->sensor[j].id) == 0;
+  if (!ok) {
+    if (!nb || !nc)
+      snprintf(m->why, sizeof m->why, "no %s passages", nb ? "period" : "baseline");
+    else if (c.status)
+      snprintf(m->why, sizeof m->why, "%s: %.180s", what, c.msg);
+    else
+      snprintf(m->why, sizeof m->why, "the period's sensors differ from the baseline's");
+    sw_modeshape_free(mh);
+    sw_modeshape_free(md);
+    return;
+  }
+  m->fitted = true;
+  size_t b = mh->ref;
+  snprintf(m->reference, sizeof m->reference, "%s", base[0]->sensor[b].id);
+  m->n_base = mh->n_passages, m->n_period = md->n_passages;
+  m->n_base_left_out = mh->n_left_out, m->n_period_left_out = md->n_left_out;
+  m->scale2_base = mh->scale2, m->scale2_period = md->scale2;
+  m->mac = sw_mac(mh->phi, md->phi, ns);
+  m->n_sensors = ns < SW_LOCATE_MAX_SENSORS ? ns : SW_LOCATE_MAX_SENSORS;
+  size_t n_beta = 0;
+  for (size_t j = 0; j < m->n_sensors; j++) {
+    sw_strain_mode_sensor_t *e = &m->sensor[j];
+    snprintf(e->id, sizeof e->id, "%s", base[0]->sensor[j].id);
+    int k = sw_span_sensor_index(sp, e->id);
+    e->x_m = k >= 0 ? sp->sensors[k]->x_m : NAN;
+    double v;
+    sw_modeshape_ratio(mh, j, b, &e->phi_base, &v);
+    e->phi_base_sigma = sqrt(v);
+    sw_modeshape_ratio(md, j, b, &e->phi_period, &v);
+    e->phi_period_sigma = sqrt(v);
+    e->beta_pct = e->beta_sigma_pct = e->z = NAN;
+    if (j != b && sw_modeshape_beta(mh, md, j, b, &e->beta_pct, &e->beta_sigma_pct) &&
+        e->beta_sigma_pct > 0) {
+      e->z = e->beta_pct / e->beta_sigma_pct;
+      n_beta++;
+    }
+  }
+  /* every sensor within the band 95 % of the time on a healthy span */
+  m->z_family = n_beta ? sw_normal_quantile(1 - 0.025 / (double)n_beta) : NAN;
+  for (size_t j = 0; j < m->n_sensors; j++)
+    if (fabs(m->sensor[j].z) > m->z_family) m->n_beyond++;
 }
 
 /* The location index of the sensor named id, or SIZE_MAX. */
@@ -80,10 +134,12 @@ static size_t location_index(const sw_location_t *loc, const char *id) {
 /* α at finding d from the calibration: through β(α) when β was computed, and
  * through the strain change in every case; the reported one and whether they
  * disagree. */
-static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_sensor_t *ls,
-                            sw_damage_finding_t *d) {
+static void estimate_degree(const sw_span_calibration_t *cal, double max_halfwidth_pct,
+                            const sw_location_sensor_t *ls, sw_damage_finding_t *d) {
   const sw_degree_estimate_t none = {NAN, NAN, NAN, false};
   d->alpha_beta = d->alpha_strain = none;
+  d->beta_reported = false;
+  d->beta_alpha_halfwidth_pct = NAN;
   d->alpha_pct = d->alpha_lo_pct = d->alpha_hi_pct = NAN;
   d->alpha_basis = "not calibrated";
   const sw_degree_curve_t *c = cal ? sw_span_calibration_curve(cal, ls->id) : NULL;
@@ -94,10 +150,17 @@ static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_
   d->alpha_strain = sw_degree_estimate(&c->change_fit, 100 * ls->change, sqrt(sig * sig + sm * sm), hi);
   if (isfinite(d->beta_pct) && strcmp(d->beta_reference, c->reference) == 0) {
     double sb = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0;
-    d->alpha_beta = sw_degree_estimate(&c->beta_fit, d->beta_pct, sqrt(sb * sb + sm * sm), hi);
+    sw_degree_estimate_t eb = sw_degree_estimate(&c->beta_fit, d->beta_pct, sqrt(sb * sb + sm * sm), hi);
+    /* the rule: α from β only when its interval is narrow enough to tell watch from alert */
+    d->beta_alpha_halfwidth_pct = 0.5 * (eb.hi_pct - eb.lo_pct);
+    d->beta_reported = isfinite(eb.alpha_pct) && d->beta_alpha_halfwidth_pct <= max_halfwidth_pct;
+    if (d->beta_reported) d->alpha_beta = eb;
   }
+  /* the reported α: the narrower interval of the two */
   const sw_degree_estimate_t *e = NULL;
-  if (isfinite(d->alpha_beta.alpha_pct)) {
+  double wb = d->alpha_beta.hi_pct - d->alpha_beta.lo_pct,
+         ws = d->alpha_strain.hi_pct - d->alpha_strain.lo_pct;
+  if (isfinite(d->alpha_beta.alpha_pct) && !(ws < wb)) {
     e = &d->alpha_beta;
     d->alpha_basis = "strain mode";
   } else if (isfinite(d->alpha_strain.alpha_pct)) {
@@ -113,31 +176,28 @@ static void estimate_degree(const sw_span_calibration_t *cal, const sw_location_
       (d->alpha_beta.lo_pct > d->alpha_strain.hi_pct || d->alpha_strain.lo_pct > d->alpha_beta.hi_pct);
 }
 
-/* β at every flagged sensor — against the calibration's reference for that sensor
- * when it is usable (so β(α) applies), else the one of largest healthy mode
- * amplitude away from the flagged ones — and α from the calibration. */
+/* β at every flagged sensor from the joint shapes — against the calibration's
+ * reference for that sensor when it is usable (so β(α) applies), else the one of
+ * largest healthy mode amplitude away from the flagged ones — and α from the
+ * calibration. */
 static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
-                                  const sw_passage_features_t *const *base, size_t nb,
-                                  const sw_passage_features_t *const *cur, size_t nc, double *work,
+                                  double max_halfwidth_pct, const sw_passage_features_t *p0,
+                                  const sw_modeshape_t *mh, const sw_modeshape_t *md,
                                   sw_span_assessment_t *a) {
   const sw_location_t *loc = &a->location;
   size_t n = loc->n_sensors;
-  bool weak_too = a->beta_from_weak;
   bool *flag = sw_calloc(ctx, n, sizeof *flag), *faulty = sw_calloc(ctx, n, sizeof *faulty);
   double *amp = sw_calloc(ctx, n, sizeof *amp), *xs = sw_calloc(ctx, n, sizeof *xs);
-  sw_status_t st = flag && faulty && amp && xs ? SW_OK : SW_ENOMEM;
+  size_t *col = sw_calloc(ctx, n, sizeof *col);
+  sw_status_t st = flag && faulty && amp && xs && col ? SW_OK : SW_ENOMEM;
   for (size_t j = 0; st == SW_OK && j < n; j++) {
     int m = sw_span_sensor_index(sp, loc->sensor[j].id);
     flag[j] = loc->sensor[j].flagged;
     faulty[j] = loc->sensor[j].faulty;
     xs[j] = m >= 0 ? sp->sensors[m]->x_m : NAN;
-    /* the healthy mode's size at j: the median |amp| of the baseline */
-    size_t k = 0;
-    for (size_t i = 0; i < nb; i++)
-      if ((weak_too || !base[i]->free_weak) && j < base[i]->n_sensors &&
-          isfinite(base[i]->sensor[j].mode_amp))
-        work[k++] = fabs(base[i]->sensor[j].mode_amp);
-    amp[j] = k ? sw_median_sort(work, k) : NAN;
+    /* the healthy mode's size at j: the baseline's joint shape */
+    col[j] = p0 ? passage_sensor(p0, loc->sensor[j].id) : SIZE_MAX;
+    amp[j] = mh->phi && col[j] != SIZE_MAX ? fabs(mh->phi[col[j]]) : NAN;
   }
   size_t b0 = st == SW_OK ? sw_beta_reference(amp, xs, flag, faulty, n, REF_GAP_M) : SIZE_MAX;
   a->beta_ref = b0;
@@ -152,22 +212,15 @@ static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
     size_t b = c ? location_index(loc, c->reference) : SIZE_MAX;
     if (b == SIZE_MAX || flag[b] || faulty[b]) b = b0;
     if (b != SIZE_MAX) snprintf(d->beta_reference, sizeof d->beta_reference, "%s", loc->sensor[b].id);
-    /* β from weak free vibrations is noise (a sign flip is common): not given */
-    if (b != SIZE_MAX && !weak_too) {
-      double seh, sed;
-      double ph[2] = {1, mode_ratio(base, nb, j, b, weak_too, work, &seh)},
-             pd[2] = {1, mode_ratio(cur, nc, j, b, weak_too, work, &sed)};
-      d->beta_pct = sw_beta_index(ph, pd, 0, 1);
-      /* β = (pd/ph − 1)·100: the relative errors of the two medians add */
-      double r = pd[1] / ph[1];
-      d->beta_sigma_pct = 100 * fabs(r) * sqrt(pow(sed / pd[1], 2) + pow(seh / ph[1], 2));
-    }
-    estimate_degree(cal, &loc->sensor[j], d);
+    if (b != SIZE_MAX && a->mode.fitted && col[j] != SIZE_MAX && col[b] != SIZE_MAX)
+      sw_modeshape_beta(mh, md, col[j], col[b], &d->beta_pct, &d->beta_sigma_pct);
+    estimate_degree(cal, max_halfwidth_pct, &loc->sensor[j], d);
   }
   free(flag);
   free(faulty);
   free(amp);
   free(xs);
+  free(col);
   return st;
 }
 
@@ -246,19 +299,25 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     a->located = sw_locate_damage(&lctx, mb, nmb, mc, a->n_used, &lo, &a->location) == SW_OK;
     if (!a->located) sw_log(ctx, SW_LOG_WARN, "span %u: degradation not located: %s", sp->number, lctx.msg);
   }
-  a->beta_from_weak = !a->have_frequency || a->freq.from_weak;
-  if (a->located && a->location.n_flagged) st = index_findings(ctx, sp, cal, base, nb, cu, ncu, work, a);
-
-  /* condition: from the degrees where the calibration gave them */
+  /* the first strain modes of the baseline (all its passages) and of the period */
+  sw_modeshape_t mh, md;
+  strain_modes(sp, base, nb, cu, ncu, &mh, &md, &a->mode);
   sw_condition_rules_t def;
   sw_condition_rules_default(&def);
+  if (!rules) rules = &def;
+  a->mode.max_halfwidth_pct = rules->beta_max_halfwidth_pct;
+  if (a->located && a->location.n_flagged)
+    st = index_findings(ctx, sp, cal, rules->beta_max_halfwidth_pct, nb ? base[0] : NULL, &mh, &md, a);
+  sw_modeshape_free(&mh);
+  sw_modeshape_free(&md);
+
+  /* condition: from the degrees where the calibration gave them */
   double alpha[SW_LOCATE_MAX_SENSORS];
   size_t n_alpha = 0;
   for (size_t i = 0; i < a->n_findings; i++)
     if (isfinite(a->finding[i].alpha_pct)) alpha[n_alpha++] = a->finding[i].alpha_pct;
-  a->condition = sw_condition_decide(rules ? rules : &def, a->checks, a->n_checks, alpha, n_alpha,
-                                     a->n_findings - n_alpha, a->have_frequency ? &a->freq : NULL, a->why,
-                                     sizeof a->why);
+  a->condition = sw_condition_decide(rules, a->checks, a->n_checks, alpha, n_alpha, a->n_findings - n_alpha,
+                                     a->have_frequency ? &a->freq : NULL, a->why, sizeof a->why);
 done:
   free(match);
   free(n_match);

@@ -16,6 +16,62 @@ static json_t *interval(double lo, double hi) {
   return isfinite(lo) && isfinite(hi) ? json_pack("[ff]", lo, hi) : json_null();
 }
 
+/* How β of finding d came about, in words. */
+static void beta_basis(const sw_span_assessment_t *a, const sw_damage_finding_t *d, char *buf, size_t n) {
+  const sw_strain_mode_t *m = &a->mode;
+  if (!m->fitted)
+    snprintf(buf, n, "not computed: %s", m->why);
+  else if (!isfinite(d->beta_pct))
+    snprintf(buf, n, "not computed: no reference sensor with a shape");
+  else if (d->beta_reported)
+    snprintf(buf, n, "joint strain modes of %zu period and %zu baseline passages", m->n_period, m->n_base);
+  else if (isfinite(d->beta_alpha_halfwidth_pct))
+    snprintf(
+        buf, n,
+        "too uncertain: alpha from beta within +-%.1f points (the rule: at most %.1f), from %zu period and "
+        "%zu baseline passages",
+        d->beta_alpha_halfwidth_pct, m->max_halfwidth_pct, m->n_period, m->n_base);
+  else
+    snprintf(buf, n, "no alpha from beta: the calibration has no curve against reference %s",
+             d->beta_reference);
+}
+
+/* The joint first strain modes and β at every sensor ("strain_mode"). */
+static json_t *strain_mode_json(const sw_strain_mode_t *m) {
+  json_t *o = json_object();
+  json_object_set_new(o, "fitted", json_boolean(m->fitted));
+  json_object_set_new(o, "why", m->fitted ? json_null() : json_string(m->why));
+  if (!m->fitted) return o;
+  json_object_set_new(o, "reference", json_string(m->reference));
+  json_object_set_new(o, "passages", json_integer((json_int_t)m->n_period));
+  json_object_set_new(o, "baseline_passages", json_integer((json_int_t)m->n_base));
+  json_object_set_new(o, "passages_left_out", json_integer((json_int_t)m->n_period_left_out));
+  json_object_set_new(o, "baseline_passages_left_out", json_integer((json_int_t)m->n_base_left_out));
+  json_object_set_new(o, "chi2_dof", assess_json_num(m->scale2_period));
+  json_object_set_new(o, "baseline_chi2_dof", assess_json_num(m->scale2_base));
+  json_object_set_new(o, "mac", assess_json_num(m->mac));
+  json_object_set_new(o, "z_family", assess_json_num(m->z_family));
+  json_object_set_new(o, "sensors_beyond", json_integer((json_int_t)m->n_beyond));
+  json_object_set_new(o, "beta_max_halfwidth_pct", assess_json_num(m->max_halfwidth_pct));
+  json_t *arr = json_array();
+  for (size_t j = 0; j < m->n_sensors; j++) {
+    const sw_strain_mode_sensor_t *e = &m->sensor[j];
+    json_t *s = json_object();
+    json_object_set_new(s, "sensor", json_string(e->id));
+    json_object_set_new(s, "x_m", assess_json_num(e->x_m));
+    json_object_set_new(s, "phi_baseline", assess_json_num(e->phi_base));
+    json_object_set_new(s, "phi_baseline_sigma", assess_json_num(e->phi_base_sigma));
+    json_object_set_new(s, "phi", assess_json_num(e->phi_period));
+    json_object_set_new(s, "phi_sigma", assess_json_num(e->phi_period_sigma));
+    json_object_set_new(s, "beta_pct", assess_json_num(e->beta_pct));
+    json_object_set_new(s, "beta_sigma_pct", assess_json_num(e->beta_sigma_pct));
+    json_object_set_new(s, "z", assess_json_num(e->z));
+    json_array_append_new(arr, s);
+  }
+  json_object_set_new(o, "sensors", arr);
+  return o;
+}
+
 json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline,
                               const sw_span_calibration_t *cal, long long rejected) {
   const sw_frequency_summary_t *fq = &a->freq;
@@ -116,10 +172,12 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_object_set_new(o, "beta_pct", assess_json_num(d->beta_pct));
     json_object_set_new(o, "beta_reference",
                         d->beta_reference[0] ? json_string(d->beta_reference) : json_null());
-    json_object_set_new(o, "beta_basis",
-                        json_string(a->beta_from_weak ? "too few trusted free vibrations: not computed"
-                                                      : "trusted free vibrations"));
+    char basis[320];
+    beta_basis(a, d, basis, sizeof basis);
+    json_object_set_new(o, "beta_basis", json_string(basis));
     json_object_set_new(o, "beta_sigma_pct", assess_json_num(d->beta_sigma_pct));
+    json_object_set_new(o, "beta_reported", json_boolean(d->beta_reported));
+    json_object_set_new(o, "beta_alpha_halfwidth_pct", assess_json_num(d->beta_alpha_halfwidth_pct));
     json_object_set_new(o, "alpha_pct", assess_json_num(d->alpha_pct));
     json_object_set_new(o, "alpha_ci_pct", interval(d->alpha_lo_pct, d->alpha_hi_pct));
     json_object_set_new(o, "alpha_basis", json_string(d->alpha_basis));
@@ -134,6 +192,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_array_append_new(jd, o);
   }
   json_object_set_new(js, "damage", jd);
+  json_object_set_new(js, "strain_mode", strain_mode_json(&a->mode));
   json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
   json_object_set_new(js, "condition_reasons", json_string(a->why));
   return js;

@@ -185,6 +185,7 @@ static const cyaml_schema_field_t assessment_fields[] = {
     CYAML_FIELD_FLOAT("alert_alpha_pct", OPT, sw_cfg_assessment_t, alert_alpha_pct),
     CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
     CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
+    CYAML_FIELD_FLOAT("beta_max_halfwidth_pct", OPT, sw_cfg_assessment_t, beta_max_halfwidth_pct),
     STR("baseline", OPT, sw_cfg_assessment_t, baseline),
     CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
     CYAML_FIELD_END};

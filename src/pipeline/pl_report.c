@@ -231,7 +231,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   }
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = sw_fig_modes(&f, sp, sa, base, res->nb, cur, res->nc, res->baseline, period, &c);
+    rs = sw_fig_modes(&f, sp, sa, res->baseline, period, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written, figs, "strain-modes");
     st = figure_done(ctx, rs, &f, sp->number, "6 (strain mode shapes)");

@@ -345,6 +345,12 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   sw_style_t k = style_of(C_VERMILLION, 1.4, SW_DASH_DASHED, SW_MARKER_SQUARE, 5);
   TRY(sw_axes_series_add(ctx, ax, d->x_m, d->baseline, d->n, &b, bl));
   TRY(sw_axes_series_add(ctx, ax, d->x_m, d->current, d->n, &k, cl));
+  if (d->baseline_lo && d->baseline_hi)
+    TRY(sw_axes_errorbars_add(ctx, ax, d->x_m, d->baseline, NULL, NULL, d->baseline_lo, d->baseline_hi, d->n,
+                              &b, NULL));
+  if (d->current_lo && d->current_hi)
+    TRY(sw_axes_errorbars_add(ctx, ax, d->x_m, d->current, NULL, NULL, d->current_lo, d->current_hi, d->n, &k,
+                              NULL));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
   sw_axes_t *bx = ax;
   if (beta) {
@@ -353,7 +359,24 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
     TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs, "<i>β</i> per sensor"));
-    TRY(sw_axes_label_set(ctx, bx, SW_AXIS_Y, "<i>β</i> (%)"));
+    if (d->beta_sigma_pct) { /* β ± z σ: a bar whose interval misses zero lies beyond the healthy band */
+      double z = isfinite(d->beta_z) ? d->beta_z : 1;
+      double *lo = sw_calloc(ctx, 2 * d->n, sizeof *lo), *hi = lo ? lo + d->n : NULL;
+      if (!lo) {
+        st = SW_ENOMEM;
+        goto fail;
+      }
+      for (size_t i = 0; i < d->n; i++)
+        lo[i] = d->beta_pct[i] - z * d->beta_sigma_pct[i], hi[i] = d->beta_pct[i] + z * d->beta_sigma_pct[i];
+      sw_style_t e = style_of(C_BLUE, 1.0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+      st = sw_axes_errorbars_add(ctx, bx, d->x_m, d->beta_pct, NULL, NULL, lo, hi, d->n, &e, NULL);
+      free(lo);
+      if (st != SW_OK) goto fail;
+      sw_style_t zero = style_of(C_BLACK, 0.8, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+      TRY(sw_axes_refline_add(ctx, bx, SW_AXIS_Y, 0, &zero, NULL));
+    }
+    TRY(sw_axes_label_set(ctx, bx, SW_AXIS_Y,
+                          d->beta_sigma_pct ? "<i>β</i> ± <i>z</i>σ (%)" : "<i>β</i> (%)"));
     sw_axes_legend_set(bx, SW_LEGEND_NONE);
   }
   TRY(sw_axes_limits_set(ctx, bx, SW_AXIS_X, 0, d->span_m));
@@ -400,6 +423,12 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
   for (int i = 0; i < NFIT; i++) {
     double a = lo + (hi - lo) * i / (NFIT - 1);
     fx[i] = a, fy[i] = d->coef[0] + d->coef[1] * a + d->coef[2] * a * a;
+  }
+  if (d->beta_band_hi_pct > d->beta_band_lo_pct) {
+    double sky[3];
+    sw_palette_okabe_ito(C_SKY, sky);
+    TRY(sw_axes_yband_add(ctx, ax, d->beta_band_lo_pct, d->beta_band_hi_pct, sky, 0.35,
+                          d->beta_band_label ? d->beta_band_label : "measured <i>β</i>"));
   }
   sw_style_t f = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_NONE, 0);
   TRY(sw_axes_series_add(ctx, ax, fx, fy, NFIT, &f, "fitted quadratic"));

@@ -187,7 +187,6 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
  * passage; faulty and non-finite values left out). */
 typedef double (*feature_fn)(const sw_sensor_features_t *s);
 static double peak_of(const sw_sensor_features_t *s) { return s->peak_ue; }
-static double mode_of(const sw_sensor_features_t *s) { return s->mode_amp; }
 
 static double median_feature(const sw_passage_features_t *const *p, size_t n, const char *id, feature_fn fn,
                              bool trusted_only, double *work) {
@@ -266,47 +265,33 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const s
 }
 
 sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                         const sw_passage_features_t *const *base, size_t nb,
-                         const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
-                         const char *cur_label, sw_chart_t **out) {
+                         const char *base_label, const char *cur_label, sw_chart_t **out) {
   *out = NULL;
-  size_t ns = sp->n_sensors;
-  double *buf = sw_calloc(ctx, 4 * ns + nb + nc + 1, sizeof *buf);
+  const sw_strain_mode_t *m = &a->mode;
+  if (!m->fitted)
+    return sw_fail(ctx, SW_EDATA, "figure: span %u: no strain mode shape (%s)", sp->number, m->why);
+  size_t ns = m->n_sensors;
+  double *buf = sw_calloc(ctx, 9 * ns + 1, sizeof *buf);
   if (!buf) return SW_ENOMEM;
-  double *x = buf, *b = x + ns, *c = b + ns, *beta = c + ns, *work = beta + ns;
-  /* trusted free vibrations only, as β; all of them when no passage is trusted */
-  bool trusted = !a->beta_from_weak;
-  size_t ref = SIZE_MAX;
-  const char *ref_id = a->beta_ref != SIZE_MAX ? a->location.sensor[a->beta_ref].id : NULL;
+  double *x = buf, *b = x + ns, *c = b + ns, *bl = c + ns, *bh = bl + ns, *cl = bh + ns, *ch = cl + ns;
+  double *beta = ch + ns, *bs = beta + ns;
+  /* the shapes with their 95 % intervals; β with its σ at every sensor */
   for (size_t j = 0; j < ns; j++) {
-    x[j] = sp->sensors[j]->x_m;
-    b[j] = median_feature(base, nb, sp->sensors[j]->id, mode_of, trusted, work);
-    c[j] = median_feature(cur, nc, sp->sensors[j]->id, mode_of, trusted, work);
-    beta[j] = NAN;
-    if (ref_id && strcmp(sp->sensors[j]->id, ref_id) == 0) ref = j;
+    const sw_strain_mode_sensor_t *e = &m->sensor[j];
+    x[j] = e->x_m;
+    b[j] = e->phi_base, c[j] = e->phi_period;
+    bl[j] = b[j] - 1.96 * e->phi_base_sigma, bh[j] = b[j] + 1.96 * e->phi_base_sigma;
+    cl[j] = c[j] - 1.96 * e->phi_period_sigma, ch[j] = c[j] + 1.96 * e->phi_period_sigma;
+    beta[j] = e->beta_pct, bs[j] = e->beta_sigma_pct;
   }
-  /* normalised at the reference (else at the largest baseline amplitude) */
-  if (ref == SIZE_MAX)
-    for (size_t j = 0; j < ns; j++)
-      if (isfinite(b[j]) && (ref == SIZE_MAX || fabs(b[j]) > fabs(b[ref]))) ref = j;
-  sw_status_t st = SW_OK;
-  if (ref == SIZE_MAX || !(b[ref] != 0) || !isfinite(c[ref]) || c[ref] == 0)
-    st = sw_fail(ctx, SW_EDATA, "figure: span %u: no strain mode shape (no free vibration measured)",
-                 sp->number);
-  if (st == SW_OK) {
-    double nb0 = b[ref], nc0 = c[ref];
-    for (size_t j = 0; j < ns; j++)
-      b[j] /= nb0, c[j] /= nc0;
-    for (size_t i = 0; i < a->n_findings; i++) {
-      int m = sw_span_sensor_index(sp, a->location.sensor[a->finding[i].sensor].id);
-      if (m >= 0) beta[m] = a->finding[i].beta_pct;
-    }
-    char title[160];
-    snprintf(title, sizeof title, "First strain mode shape, span %u (normalised at %s%s)", sp->number,
-             sp->sensors[ref]->id, trusted ? "" : "; weak free vibrations");
-    sw_plot_modes_t d = {title, sp->span_m, x, b, c, ns, beta, base_label, cur_label};
-    st = sw_plot_modes_create(ctx, &d, out);
-  }
+  char title[200];
+  snprintf(
+      title, sizeof title,
+      "First strain mode, span %u: joint fits of %zu baseline and %zu period passages (normalised at %s)",
+      sp->number, m->n_base, m->n_period, m->reference);
+  sw_plot_modes_t d = {title,     sp->span_m, x,  b,  c,  ns, beta,       base_label,
+                       cur_label, bl,         bh, cl, ch, bs, m->z_family};
+  sw_status_t st = sw_plot_modes_create(ctx, &d, out);
   free(buf);
   return st;
 }
@@ -321,20 +306,25 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
   const sw_degree_curve_t *c = sw_span_calibration_curve(cal, id);
   if (!c || c->beta_fit.n == 0) return sw_fail(ctx, SW_EDATA, "figure: no calibration curve at %s", id);
   const sw_beta_fit_t *f = &c->beta_fit;
-  bool from_beta = isfinite(d->alpha_beta.alpha_pct);
+  /* the reported α on the curve with its interval; the measured β as a band */
+  bool from_beta = isfinite(d->alpha_pct) && d->alpha_basis && strcmp(d->alpha_basis, "strain mode") == 0;
   double be = NAN, blo = NAN, bhi = NAN;
-  if (from_beta) {
-    be = d->beta_pct;
-    double s = 1.96 * (isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0);
-    blo = be - s, bhi = be + s;
-  } else if (isfinite(d->alpha_pct)) {
+  if (isfinite(d->alpha_pct)) {
     be = sw_beta_eval(f, d->alpha_pct);
     blo = sw_beta_eval(f, d->alpha_lo_pct);
     bhi = sw_beta_eval(f, d->alpha_hi_pct);
   }
-  char title[200];
-  snprintf(title, sizeof title, "Calibration of β(α) at %s (%.1f m)%s", id, c->x_m,
-           from_beta ? "" : " — α from the strain change, shown on β(α)");
+  double mb = d->beta_pct, ms = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : NAN;
+  double sm = cal->model_sigma_pct, hw = 1.96 * sqrt(ms * ms + sm * sm + f->rms * f->rms);
+  char title[240], band[160] = "";
+  const char *how = from_beta                ? ""
+                    : d->beta_reported       ? " — α from the strain change (the narrower), on β(α)"
+                    : isfinite(d->alpha_pct) ? " — α from the strain change, shown on β(α)"
+                                             : "";
+  snprintf(title, sizeof title, "Calibration of β(α) at %s (%.1f m)%s", id, c->x_m, how);
+  if (isfinite(mb) && isfinite(hw))
+    snprintf(band, sizeof band, "measured <i>β</i> = %.1f ± %.1f %% (95 %%)%s", mb, hw,
+             d->beta_reported ? "" : ", too uncertain for α");
   sw_plot_calibration_t p = {title,
                              c->alpha_pct,
                              c->beta_pct,
@@ -346,7 +336,10 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
                              bhi,
                              d->alpha_pct,
                              d->alpha_lo_pct,
-                             d->alpha_hi_pct};
+                             d->alpha_hi_pct,
+                             isfinite(mb) && isfinite(hw) ? mb - hw : NAN,
+                             isfinite(mb) && isfinite(hw) ? mb + hw : NAN,
+                             band};
   return sw_plot_calibration_create(ctx, &p, out);
 }
 

@@ -457,6 +457,18 @@ static void table_code_checks(lay_t *L) {
   free(rows);
 }
 
+/* "21 (15–27)": the estimate at key with its interval at ci_key, or NULL when the
+ * estimate is missing (g_free). */
+static char *estimate_text(const json_t *d, const char *key, const char *ci_key) {
+  const json_t *v = json_object_get(d, key), *ci = json_object_get(d, ci_key);
+  if (!json_is_number(v)) return NULL;
+  if (json_is_array(ci) && json_array_size(ci) == 2 && json_is_number(json_array_get(ci, 0)) &&
+      json_is_number(json_array_get(ci, 1)))
+    return g_strdup_printf("%.0f (%.0f–%.0f)", json_number_value(v), json_number_value(json_array_get(ci, 0)),
+                           json_number_value(json_array_get(ci, 1)));
+  return g_strdup_printf("%.0f", json_number_value(v));
+}
+
 static void table_findings(lay_t *L) {
   const json_t *a = json_object_get(L->vars, "damage");
   size_t n = json_is_array(a) ? json_array_size(a) : 0;
@@ -487,7 +499,13 @@ static void table_findings(lay_t *L) {
     r[1] = num(d, "x_m", 1);
     r[2] = num(d, "delta_strain_ue", 2);
     r[3] = num(d, "z_score", 1);
-    r[4] = num(d, "beta_pct", 1);
+    /* β with its standard uncertainty */
+    const json_t *bs = json_object_get(d, "beta_sigma_pct");
+    char *bv = num(d, "beta_pct", 1);
+    r[4] = json_is_number(bs) && json_is_number(json_object_get(d, "beta_pct"))
+               ? g_strdup_printf("%s ± %.1f", bv, json_number_value(bs))
+               : g_strdup(bv);
+    g_free(bv);
     char *al = num(d, "alpha_pct", 1);
     const json_t *ci = json_object_get(d, "alpha_ci_pct");
     if (json_is_array(ci) && json_array_size(ci) == 2 && json_is_number(json_array_get(ci, 0)) &&
@@ -499,8 +517,22 @@ static void table_findings(lay_t *L) {
     g_free(al);
     bool disagree = json_is_true(json_object_get(d, "alpha_disagree"));
     char *basis = esc(json_str(d, "alpha_basis") ? json_str(d, "alpha_basis") : "—");
-    r[6] = g_strdup_printf("%s%s", basis, disagree ? " (β and strain disagree)" : "");
+    /* both estimates with their intervals, or why β gave none */
+    char *eb = estimate_text(d, "alpha_from_beta_pct", "alpha_from_beta_ci_pct"),
+         *es = estimate_text(d, "alpha_from_strain_pct", "alpha_from_strain_ci_pct");
+    const json_t *hw = json_object_get(d, "beta_alpha_halfwidth_pct");
+    char *bwhy =
+        !eb && json_is_number(hw) ? g_strdup_printf("±%.0f: too uncertain", json_number_value(hw)) : NULL;
+    r[6] = g_strdup_printf("%s%s\n<span size=\"smaller\">β %s · strain %s</span>", basis,
+                           disagree ? " (β and strain disagree)" : "",
+                           eb     ? eb
+                           : bwhy ? bwhy
+                                  : "—",
+                           es ? es : "—");
     g_free(basis);
+    g_free(eb);
+    g_free(es);
+    g_free(bwhy);
   }
   table(L, col, 7, head, rows, n);
   free(rows);

@@ -57,8 +57,13 @@ check '[ "$(js "$T/dam.json" "[d[\"sensor\"] for d in s[\"damage\"]]")" = "[${Q}
 check '[ "$(js "$T/dam.json" "abs(s[\"damage\"][0][\"x_m\"] - 4.3) <= 1.0")" = True ]' "within one sensor spacing of 4.3 m"
 check '[ "$(js "$T/dam.json" "s[\"condition\"] != \"good\"")" = True ]' "degraded: not good"
 
-check '[ "$(js "$T/dam.json" "s[\"damage\"][0][\"beta_pct\"] is None")" = True ]' \
-  "beta not given from weak free vibrations (f1_from_weak $(js "$T/dam.json" "s['f1_from_weak']"))"
+# beta from the joint strain modes of all passages (weak free vibrations included),
+# with its uncertainty; it estimates the local section's strain ratio as the
+# quasi-static change does (within 3 sigma); without a calibration no alpha from it
+check '[ "$(js "$T/dam.json" "(lambda d: d[\"beta_sigma_pct\"] > 0 and abs(d[\"beta_pct\"] - d[\"change_pct\"]) <= 3 * d[\"beta_sigma_pct\"])(s[\"damage\"][0])")" = True ]' \
+  "beta $(js "$T/dam.json" "(round(s['damage'][0]['beta_pct'], 1), round(s['damage'][0]['beta_sigma_pct'], 1))") against the strain change $(js "$T/dam.json" "round(s['damage'][0]['change_pct'], 1)") % (f1_from_weak $(js "$T/dam.json" "s['f1_from_weak']"))"
+check '[ "$(js "$T/dam.json" "(lambda m: m[\"passages\"] + m[\"passages_left_out\"] == 30 and m[\"passages\"] >= 25 and m[\"baseline_passages\"] + m[\"baseline_passages_left_out\"] == 30 and m[\"baseline_passages\"] >= 25)(s[\"strain_mode\"]) and s[\"damage\"][0][\"alpha_from_beta_pct\"] is None")" = True ]' \
+  "the joint fits of the 30 and 30 passages, those of another mode left out ($(js "$T/dam.json" "(s['strain_mode']['passages'], s['strain_mode']['baseline_passages'])")); no alpha from beta uncalibrated ($(js "$T/dam.json" "s['damage'][0]['beta_basis']"))"
 
 # noise-free: the free vibration is trusted, and the strain-mode index beta at the
 # degraded sensor agrees with the quasi-static change there (both are the local

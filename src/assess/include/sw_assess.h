@@ -561,9 +561,10 @@ sw_degree_estimate_t sw_degree_estimate(const sw_beta_fit_t *fit, double y_pct, 
 typedef enum sw_condition { SW_CONDITION_GOOD, SW_CONDITION_WATCH, SW_CONDITION_ALERT } sw_condition_t;
 
 typedef struct sw_condition_rules {
-  double alert_alpha_pct; /* alert when some degradation degree reaches this (25) */
-  double watch_alpha_pct; /* watch when some degree reaches this (10) */
-  bool watch_on_f1_drop;  /* watch when f1 dropped significantly (true) */
+  double alert_alpha_pct;        /* alert when some degradation degree reaches this (25) */
+  double watch_alpha_pct;        /* watch when some degree reaches this (10) */
+  bool watch_on_f1_drop;         /* watch when f1 dropped significantly (true) */
+  double beta_max_halfwidth_pct; /* α from β is given when its 95 % half-width is at most this (7.5) */
 } sw_condition_rules_t;
 
 void sw_condition_rules_default(sw_condition_rules_t *r);
@@ -591,13 +592,47 @@ size_t sw_profile_gauges(const sw_span_model_t *sp, const sw_passage_features_t 
 
 #define SW_MAX_CODE_CHECKS 64
 
+/* The period's and the baseline's first strain modes (sw_modeshape_fit), normalised
+ * to one reference sensor, and β at every sensor against it: the check of a healthy
+ * span (every |z| within z_family) and the shapes of the report's figure. */
+typedef struct sw_strain_mode_sensor {
+  char id[SW_ID_MAX];
+  double x_m;                          /* NAN if not in the model */
+  double phi_base, phi_base_sigma;     /* baseline's shape at the sensor, φ_ref = 1 */
+  double phi_period, phi_period_sigma; /* the period's */
+  double beta_pct, beta_sigma_pct, z;  /* β against the reference, its σ and β/σ (NAN at the reference) */
+} sw_strain_mode_sensor_t;
+
+typedef struct sw_strain_mode {
+  bool fitted;               /* both shapes fitted */
+  char why[200];             /* why not, when not */
+  char reference[SW_ID_MAX]; /* the sensor of largest healthy |φ| */
+  size_t n_base, n_period;   /* passages in the two fits */
+  size_t n_base_left_out, n_period_left_out;
+  double scale2_base, scale2_period; /* the fits' χ²/dof */
+  double mac;                        /* of the two shapes */
+  double z_family;          /* the healthy band: the two-sided 95 % Bonferroni bound over the sensors */
+  size_t n_beyond;          /* sensors with |z| beyond it */
+  double max_halfwidth_pct; /* the rule α from β was reported by (the rules' beta_max_halfwidth_pct) */
+  size_t n_sensors;
+  sw_strain_mode_sensor_t sensor[SW_LOCATE_MAX_SENSORS];
+} sw_strain_mode_t;
+
+/* The standard normal quantile Φ⁻¹(p), 0 < p < 1 (bisection on erfc to the last
+ * bit); NAN outside. */
+double sw_normal_quantile(double p);
+
 typedef struct sw_damage_finding {
   size_t sensor;                   /* index in the location's sensors */
   double x_m;                      /* local, from the start bearing (NAN if the sensor is not in the model) */
-  double beta_pct;                 /* strain-mode index; NAN when not computed */
-  double beta_sigma_pct;           /* its standard error from the passages' scatter */
+  double beta_pct;                 /* strain-mode index from the period's and the baseline's joint shapes;
+                                      NAN when not computed */
+  double beta_sigma_pct;           /* its standard uncertainty from the two shapes' covariances */
   char beta_reference[SW_ID_MAX];  /* the reference sensor of β ("" if none) */
-  sw_degree_estimate_t alpha_beta; /* α from β through the calibrated β(α) */
+  bool beta_reported;              /* α from β's 95 % half-width within the rule (rules'
+                                      beta_max_halfwidth_pct): alpha_beta given */
+  double beta_alpha_halfwidth_pct; /* that half-width (points of α), NAN when β or its curve is missing */
+  sw_degree_estimate_t alpha_beta; /* α from β through the calibrated β(α); NAN when not reported */
   sw_degree_estimate_t alpha_strain;            /* α from the quasi-static strain change */
   double alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the one reported: β's when computed, else the strain's */
   const char *alpha_basis;                      /* "strain mode", "quasi-static strain" or "not calibrated" */
@@ -617,8 +652,8 @@ typedef struct sw_span_assessment {
   sw_code_check_t checks[SW_MAX_CODE_CHECKS];
   bool located; /* the location ran (enough matched passages) */
   sw_location_t location;
-  bool beta_from_weak; /* too few trusted free vibrations: β not computed */
-  size_t beta_ref;     /* reference sensor of β (index in the location), SIZE_MAX if none */
+  sw_strain_mode_t mode; /* the joint first strain modes and β at every sensor */
+  size_t beta_ref;       /* reference sensor of β (index in the location), SIZE_MAX if none */
   size_t n_findings;
   sw_damage_finding_t finding[SW_LOCATE_MAX_SENSORS];
   sw_condition_t condition;
@@ -644,10 +679,15 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
  * made "f1_change_pct", "f1_z" and "f1_significant" those of f1 at the reference
  * temperature when "temperature.normalised" (the measured ones in
  * "f1_change_measured_pct", "f1_z_measured") and added "f1_normalised_hz",
- * "f1_baseline_normalised_hz", "temperature" and "temperature_extrapolated". A change
- * of a key's meaning or a removed key is a new version, and sw_assessment_from_json
+ * "f1_baseline_normalised_hz", "temperature" and "temperature_extrapolated";
+ * 5 (issue 18) computes "beta_pct" from the period's and the baseline's joint strain
+ * modes (every passage, weighted) instead of per-passage medians of trusted free
+ * vibrations, gives "alpha_from_beta_pct" only under the rule "beta_reported" (with
+ * "beta_alpha_halfwidth_pct"), reports as "alpha_pct" the narrower of the two
+ * estimates, and added "strain_mode" (the shapes and β at every sensor).
+ * A change of a key's meaning or a removed key is a new version, and sw_assessment_from_json
  * keeps reading every older one (docs/architecture.md lists them). */
-#define SW_ASSESSMENT_SCHEMA 4
+#define SW_ASSESSMENT_SCHEMA 5
 
 /* The span's assessment as the JSON object stored in the archive and written as
  * assessment.json (README, "assess"): a against baseline, with the calibration's

@@ -169,10 +169,12 @@ typedef struct sw_cfg_calibration {
 } sw_cfg_calibration_t;
 
 typedef struct sw_cfg_assessment {
-  sw_period_kind_t period; /* how passages are grouped into monitoring periods */
-  double alert_alpha_pct;  /* condition alert when some degradation degree reaches this (25) */
-  double watch_alpha_pct;  /* condition watch when some degree reaches this (10) */
-  bool watch_on_f1_drop;   /* condition watch when f1 dropped significantly (true) */
+  sw_period_kind_t period;       /* how passages are grouped into monitoring periods */
+  double alert_alpha_pct;        /* condition alert when some degradation degree reaches this (25) */
+  double watch_alpha_pct;        /* condition watch when some degree reaches this (10) */
+  bool watch_on_f1_drop;         /* condition watch when f1 dropped significantly (true) */
+  double beta_max_halfwidth_pct; /* α from the strain mode is given when its 95 % interval's half-width is at
+                                    most this (percentage points of α; 7.5, half the gap watch to alert) */
   sw_cfg_calibration_t calibration;
   char *
       baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */

@@ -343,6 +343,9 @@ typedef struct sw_plot_modes {
   size_t n;
   const double *beta_pct; /* per sensor, optional */
   const char *baseline_label, *current_label;
+  const double *baseline_lo, *baseline_hi, *current_lo, *current_hi; /* the shapes' intervals, optional */
+  const double *beta_sigma_pct; /* β's standard uncertainty per sensor, optional */
+  double beta_z;                /* β's healthy band ± beta_z σ drawn as error bars (NaN: ±1 σ) */
 } sw_plot_modes_t;
 sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out);
 
@@ -357,6 +360,8 @@ typedef struct sw_plot_calibration {
   double beta_est_pct; /* observed β; NaN: no estimate */
   double beta_lo_pct, beta_hi_pct;
   double alpha_est_pct, alpha_lo_pct, alpha_hi_pct;
+  double beta_band_lo_pct, beta_band_hi_pct; /* the measured β's interval as a band (none unless hi > lo) */
+  const char *beta_band_label;               /* its legend */
 } sw_plot_calibration_t;
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out);
 

@@ -49,9 +49,7 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const s
 /* 6) Strain mode shapes (median mode amplitude per sensor, normalised at the β
  * reference) of the baseline and the period, with β at the flagged sensors. */
 sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                         const sw_passage_features_t *const *base, size_t nb,
-                         const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
-                         const char *cur_label, sw_chart_t **out);
+                         const char *base_label, const char *cur_label, sw_chart_t **out);
 
 /* 7) The calibration curve β(α) of finding i's sensor with the estimate and its
  * interval (when α came from the strain change, the β(α) equivalent of the estimate
