@@ -27,9 +27,12 @@ static double shape_at(size_t c) { return sin(SW_PI * (0.5 + 2.5 * (double)c) / 
 
 /* A passage whose true decay is u φ at every sensor (u = A e^{iθ}), with quadrature
  * noise of standard deviation sigma_ue / √E (E the energy of a unit decay over the
- * segment at RATE), f1 and damping as given; faulty channels per mask (NULL: none). */
-static sw_passage_features_t *make_passage(sw_rng_t *rng, const double *phi, double A, double theta,
-                                           double sigma_ue, double f1, const bool *faulty) {
+ * segment at RATE), f1 and damping as given; faulty channels per mask (NULL: none);
+ * plus (v_re + i v_im) ψ when psi is given: another shape leaking into the fit, the
+ * same at every sensor of the passage (not white). */
+static sw_passage_features_t *make_passage_leak(sw_rng_t *rng, const double *phi, double A, double theta,
+                                                double sigma_ue, double f1, const bool *faulty,
+                                                const double *psi, double v_re, double v_im) {
   sw_passage_features_t *p = NULL;
   if (sw_features_create(NULL, NS, 0, &p) != SW_OK) abort();
   double E = sw_free_energy(f1, ZETA, RATE, T_S), sq = sigma_ue / sqrt(E);
@@ -39,8 +42,8 @@ static sw_passage_features_t *make_passage(sw_rng_t *rng, const double *phi, dou
   for (size_t c = 0; c < NS; c++) {
     snprintf(p->sensor[c].id, sizeof p->sensor[c].id, "S%02zu", c + 1);
     p->sensor[c].faulty = faulty && faulty[c];
-    re[c] = A * cos(theta) * phi[c] + (rng ? sq * sw_rng_normal(rng) : 0);
-    im[c] = A * sin(theta) * phi[c] + (rng ? sq * sw_rng_normal(rng) : 0);
+    re[c] = A * cos(theta) * phi[c] + (rng ? sq * sw_rng_normal(rng) : 0) + (psi ? v_re * psi[c] : 0);
+    im[c] = A * sin(theta) * phi[c] + (rng ? sq * sw_rng_normal(rng) : 0) + (psi ? v_im * psi[c] : 0);
     if (!p->sensor[c].faulty && hypot(re[c], im[c]) > best) best = hypot(re[c], im[c]), ref = c;
   }
   double a2 = 0;
@@ -59,6 +62,11 @@ static sw_passage_features_t *make_passage(sw_rng_t *rng, const double *phi, dou
   p->free_snr_db = sigma_ue > 0 ? 20 * log10(sqrt(a2) / sigma_ue) : INFINITY;
   p->free_weak = !(sqrt(a2) / sigma_ue >= 10);
   return p;
+}
+
+static sw_passage_features_t *make_passage(sw_rng_t *rng, const double *phi, double A, double theta,
+                                           double sigma_ue, double f1, const bool *faulty) {
+  return make_passage_leak(rng, phi, A, theta, sigma_ue, f1, faulty, NULL, 0, 0);
 }
 
 static void free_all(sw_passage_features_t **p, size_t n) {
@@ -176,10 +184,60 @@ static void test_statistics(void) {
     CHECK_REL(sqrt(var_pred[k] / n), sd, check_reduced() ? 0.25 : 0.10);
     CHECK_REL(var_pred[k] / n, bound[k] / n, 0.10);
     double cov = (double)cover[k] / n;
-    if (!check_reduced()) CHECK(cov >= 0.93 && cov <= 0.97);
+    /* the sandwich over 30 passages: about Student's t with 29 degrees of freedom, whose
+     * ±1.96 covers 94 % */
+    if (!check_reduced()) CHECK(cov >= 0.92 && cov <= 0.97);
     printf("r at sensor %zu: truth %.4f, mean %.4f, sd %.4f, predicted %.4f, bound %.4f, coverage %.3f\n",
            J[k] + 1, truth, sum[k] / n, sd, sqrt(var_pred[k] / n), sqrt(bound[k] / n), cov);
   }
+}
+
+/* another shape leaking into every passage (the second mode's antisymmetric sine at a
+ * random complex amplitude a tenth of the decay's): the covariance must be the
+ * scatter's where the leak is large, which white noise alone would understate */
+static void test_leak(void) {
+  double phi[NS], psi[NS];
+  for (size_t c = 0; c < NS; c++) {
+    phi[c] = shape_at(c);
+    psi[c] = sin(2 * SW_PI * (0.5 + 2.5 * (double)c) / L_M);
+  }
+  size_t big = 0;
+  for (size_t c = 0; c < NS; c++)
+    if (phi[c] > phi[big]) big = c;
+  enum { P = 30 };
+  size_t n_rep = check_reduced() ? 100 : 1000, j = 2; /* where ψ is near its largest */
+  double sum2 = 0, var_pred = 0, var_white = 0, truth = phi[j] / phi[big];
+  sw_rng_t rng;
+  sw_rng_seed(&rng, 81);
+  sw_modeshape_options_t o;
+  sw_modeshape_options_default(&o);
+  for (size_t rep = 0; rep < n_rep; rep++) {
+    sw_passage_features_t *p[P];
+    double S = 0;
+    for (size_t i = 0; i < P; i++) {
+      double A = 0.3, sig = 0.1;
+      p[i] = make_passage_leak(&rng, phi, A, 2 * SW_PI * sw_rng_uniform(&rng), sig, F1, NULL, psi,
+                               0.03 * sw_rng_normal(&rng), 0.03 * sw_rng_normal(&rng));
+      S += A * A * phi[big] * phi[big] * sw_free_energy(F1, ZETA, RATE, T_S) / (sig * sig);
+    }
+    sw_modeshape_t m;
+    if (sw_modeshape_fit(NULL, (const sw_passage_features_t *const *)p, P, &o, &m) == SW_OK) {
+      double r, v;
+      sw_modeshape_ratio(&m, j, big, &r, &v);
+      sum2 += (r - truth) * (r - truth);
+      var_pred += v;
+      var_white += sw_modeshape_ratio_bound(truth, S);
+      sw_modeshape_free(&m);
+    } else {
+      CHECK(0);
+    }
+    free_all(p, P);
+  }
+  double n = (double)n_rep, sd = sqrt(sum2 / n);
+  CHECK_REL(sqrt(var_pred / n), sd, check_reduced() ? 0.25 : 0.10);
+  CHECK(sqrt(var_white / n) < 0.5 * sd); /* the white-noise bound would promise too much */
+  printf("leak: r at sensor %zu sd %.4f, sandwich %.4f, white-noise bound %.4f\n", j + 1, sd,
+         sqrt(var_pred / n), sqrt(var_white / n));
 }
 
 /* β and σβ from two shapes: the formulas written out */
@@ -246,6 +304,7 @@ static void test_helpers(void) {
 int main(void) {
   test_exact();
   test_statistics();
+  test_leak();
   test_beta();
   test_helpers();
   return check_summary();

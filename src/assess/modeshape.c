@@ -21,6 +21,9 @@
 #define QUADRATURE_COS 1e-6
 /* the f1 outlier test's robust standard deviation is at least this share of the median */
 #define F1_SIGMA_FLOOR 0.002
+/* the covariance is the passages' sandwich from this many passages on, the white-noise
+ * model's below */
+#define SANDWICH_MIN_PASSAGES 10
 /* a passage's noise is at least this share of its amplitude (noise-free records) */
 #define NOISE_FLOOR 1e-9
 
@@ -224,6 +227,46 @@ static unsigned als(const ms_data_t *D, double *phi, double *next) {
   return it + 1;
 }
 
+/* The shape's covariance without its reference entry into V (nr², nr = C − 1), from
+ * A = J⁻¹ (the inverse information, full): with at least SANDWICH_MIN_PASSAGES the
+ * robust sandwich A (Σ_p g_p g_pᵀ) A over the passages' scores g_p,c = w_p Re(ū_p e_pc)
+ * (e the residual), scaled by the observations over the degrees of freedom — it holds
+ * whatever the passages carry besides white noise (another mode's leakage, a shape
+ * that differs from passage to passage); with fewer the model's ŝ² A. */
+static void covariance(const ms_data_t *D, const double *phi, size_t ref, const double *A, size_t nr,
+                       double scale2, double dof, size_t nobs, double *V) {
+  size_t C = D->C;
+  if (D->P < SANDWICH_MIN_PASSAGES || !(dof > 0) || nr > SW_LOCATE_MAX_SENSORS) {
+    for (size_t i = 0; i < nr * nr; i++)
+      V[i] = scale2 * A[i];
+    return;
+  }
+  /* A (Σ g gᵀ) A = Σ (A g)(A g)ᵀ, one passage at a time */
+  double corr = 2.0 * (double)nobs / dof, ag[SW_LOCATE_MAX_SENSORS], gc[SW_LOCATE_MAX_SENSORS];
+  for (size_t i = 0; i < nr * nr; i++)
+    V[i] = 0;
+  for (size_t q = 0; q < D->P; q++) {
+    for (size_t k = 0, a = 0; k < C; k++) {
+      if (k == ref) continue;
+      double e = 0;
+      if (D->have[q * C + k]) {
+        double er = D->re[q * C + k] - D->ure[q] * phi[k], ei = D->im[q * C + k] - D->uim[q] * phi[k];
+        e = D->w[q] * (D->ure[q] * er + D->uim[q] * ei);
+      }
+      gc[a++] = e;
+    }
+    for (size_t i = 0; i < nr; i++) {
+      double s = 0;
+      for (size_t j = 0; j < nr; j++)
+        s += A[i * nr + j] * gc[j];
+      ag[i] = s;
+    }
+    for (size_t i = 0; i < nr; i++)
+      for (size_t j = 0; j < nr; j++)
+        V[i * nr + j] += corr * ag[i] * ag[j];
+  }
+}
+
 sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
                              const sw_modeshape_options_t *o, sw_modeshape_t *out) {
   memset(out, 0, sizeof *out);
@@ -361,25 +404,27 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
     out->phi[col[k]] = phi[k];
   lapack_int info = nr ? LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr) : 0;
   if (info == 0 && nr) info = LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr);
-  double s2 = isfinite(out->scale2) ? out->scale2 : NAN;
+  for (size_t i = 0; i < nr; i++) /* dpotri fills the lower triangle */
+    for (size_t j2 = i + 1; j2 < nr; j2++)
+      A[i * nr + j2] = A[j2 * nr + i];
+  double *V = info == 0 ? sw_calloc(ctx, nr > 0 ? nr * nr : 1, sizeof *V) : NULL;
+  if (info == 0 && !V) {
+    free(A);
+    st = SW_ENOMEM;
+    goto done;
+  }
+  if (V) covariance(&D, phi, ref, A, nr, out->scale2, dof, nobs, V);
   for (size_t k = 0, a = 0; k < C; k++) {
     for (size_t l = 0, b = 0; l < C; l++) {
       double v = 0;
-      if (k != ref && l != ref) {
-        size_t i = a, j2 = b;
-        if (j2 > i) { /* dpotri fills the lower triangle */
-          size_t t = i;
-          i = j2;
-          j2 = t;
-        }
-        v = info == 0 ? s2 * A[i * nr + j2] : NAN;
-      }
+      if (k != ref && l != ref) v = V ? V[a * nr + b] : NAN;
       out->cov[col[k] * ns + col[l]] = v;
       if (l != ref) b++;
     }
     if (k != ref) a++;
   }
   free(A);
+  free(V);
   if (info != 0)
     sw_log(ctx, SW_LOG_WARN, "period strain mode: the shape's information is singular: no covariance");
 

@@ -97,7 +97,6 @@ static void strain_modes(const sw_span_model_t *sp, const sw_passage_features_t 
   snprintf(m->reference, sizeof m->reference, "%s", base[0]->sensor[b].id);
   m->n_base = mh->n_passages, m->n_period = md->n_passages;
   m->n_base_left_out = mh->n_left_out, m->n_period_left_out = md->n_left_out;
-  m->scale2_base = mh->scale2, m->scale2_period = md->scale2;
   m->mac = sw_mac(mh->phi, md->phi, ns);
   m->n_sensors = ns < SW_LOCATE_MAX_SENSORS ? ns : SW_LOCATE_MAX_SENSORS;
   size_t n_beta = 0;

@@ -47,8 +47,6 @@ static json_t *strain_mode_json(const sw_strain_mode_t *m) {
   json_object_set_new(o, "baseline_passages", json_integer((json_int_t)m->n_base));
   json_object_set_new(o, "passages_left_out", json_integer((json_int_t)m->n_period_left_out));
   json_object_set_new(o, "baseline_passages_left_out", json_integer((json_int_t)m->n_base_left_out));
-  json_object_set_new(o, "chi2_dof", assess_json_num(m->scale2_period));
-  json_object_set_new(o, "baseline_chi2_dof", assess_json_num(m->scale2_base));
   json_object_set_new(o, "mac", assess_json_num(m->mac));
   json_object_set_new(o, "z_family", assess_json_num(m->z_family));
   json_object_set_new(o, "sensors_beyond", json_integer((json_int_t)m->n_beyond));

@@ -264,6 +264,9 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const s
   return st;
 }
 
+/* fig-6 shows β where its standard uncertainty is below this (percentage points) */
+#define FIG_BETA_MAX_SIGMA 50.0
+
 sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
                          const char *base_label, const char *cur_label, sw_chart_t **out) {
   *out = NULL;
@@ -282,7 +285,9 @@ sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span
     b[j] = e->phi_base, c[j] = e->phi_period;
     bl[j] = b[j] - 1.96 * e->phi_base_sigma, bh[j] = b[j] + 1.96 * e->phi_base_sigma;
     cl[j] = c[j] - 1.96 * e->phi_period_sigma, ch[j] = c[j] + 1.96 * e->phi_period_sigma;
-    beta[j] = e->beta_pct, bs[j] = e->beta_sigma_pct;
+    /* near the bearings the shape is near zero and β says nothing: left out */
+    bool shown = e->beta_sigma_pct < FIG_BETA_MAX_SIGMA;
+    beta[j] = shown ? e->beta_pct : NAN, bs[j] = shown ? e->beta_sigma_pct : NAN;
   }
   char title[200];
   snprintf(

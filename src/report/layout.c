@@ -480,8 +480,8 @@ static void table_findings(lay_t *L) {
     g_free(s);
     return;
   }
-  static const column_t col[] = {{0.10, false}, {0.09, true}, {0.11, true}, {0.09, true},
-                                 {0.09, true},  {0.22, true}, {0.30, false}};
+  static const column_t col[] = {{0.08, false}, {0.08, true}, {0.09, true}, {0.07, true},
+                                 {0.14, true},  {0.20, true}, {0.34, false}};
   char *head[7] = {lab(L, SW_LABEL_fd_sensor), lab(L, SW_LABEL_fd_x),    lab(L, SW_LABEL_fd_delta),
                    lab(L, SW_LABEL_fd_z),      lab(L, SW_LABEL_fd_beta), lab(L, SW_LABEL_fd_alpha),
                    lab(L, SW_LABEL_fd_basis)};
@@ -522,8 +522,8 @@ static void table_findings(lay_t *L) {
          *es = estimate_text(d, "alpha_from_strain_pct", "alpha_from_strain_ci_pct");
     const json_t *hw = json_object_get(d, "beta_alpha_halfwidth_pct");
     char *bwhy =
-        !eb && json_is_number(hw) ? g_strdup_printf("±%.0f: too uncertain", json_number_value(hw)) : NULL;
-    r[6] = g_strdup_printf("%s%s\n<span size=\"smaller\">β %s · strain %s</span>", basis,
+        !eb && json_is_number(hw) ? g_strdup_printf("±%.0f, too uncertain", json_number_value(hw)) : NULL;
+    r[6] = g_strdup_printf("%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>", basis,
                            disagree ? " (β and strain disagree)" : "",
                            eb     ? eb
                            : bwhy ? bwhy

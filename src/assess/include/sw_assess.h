@@ -427,7 +427,8 @@ typedef struct sw_modeshape {
   double *cov;       /* n_sensors²: the covariance of φ (row and column ref zero; NAN rows where no data) */
   size_t n_passages; /* passages in the fit */
   size_t n_left_out; /* without a free-vibration fit, of another sensor set or another mode */
-  double scale2;     /* χ²/dof of the fit: the noise over what the passages' SNR implied */
+  double scale2;     /* χ²/dof of the fit, the weights E_p / σ_p² taken at a unit sample rate: (the
+                        residual over what the passages' SNR implied)² / rate */
   double information; /* S = Σ_p w_p |u_p|² (per σ², the scale left out; at ref) */
   unsigned iterations;
 } sw_modeshape_t;
@@ -609,8 +610,7 @@ typedef struct sw_strain_mode {
   char reference[SW_ID_MAX]; /* the sensor of largest healthy |φ| */
   size_t n_base, n_period;   /* passages in the two fits */
   size_t n_base_left_out, n_period_left_out;
-  double scale2_base, scale2_period; /* the fits' χ²/dof */
-  double mac;                        /* of the two shapes */
+  double mac;               /* of the two shapes */
   double z_family;          /* the healthy band: the two-sided 95 % Bonferroni bound over the sensors */
   size_t n_beyond;          /* sensors with |z| beyond it */
   double max_halfwidth_pct; /* the rule α from β was reported by (the rules' beta_max_halfwidth_pct) */
