@@ -29,7 +29,8 @@ typedef struct plot_fixture {
   double ft[FX_N_FREE], fe[FX_N_FREE], f[FX_N_F], amp[FX_N_F];
   double x[FX_N_X], w[FX_N_X], wtrue[FX_N_X];
   double xs[FX_N_S], base[FX_N_S], cur[FX_N_S], z[FX_N_S], alpha[FX_N_S], alpha_ci[FX_N_S];
-  double mb[FX_N_S], mc[FX_N_S], beta[FX_N_S];
+  double mb[FX_N_S], mc[FX_N_S], beta[FX_N_S], mbl[FX_N_S], mbh[FX_N_S], mcl[FX_N_S], mch[FX_N_S],
+      bsig[FX_N_S];
   unsigned char flag[FX_N_S];
   const char *ids[FX_N_S];
   double ca[FX_N_CAL], cb[FX_N_CAL];
@@ -153,6 +154,10 @@ static void plot_fixture_fill(plot_fixture_t *f) {
     f->mb[s] = shape;
     f->mc[s] = shape * (s == 1 ? 1.27 : 1.0) + 0.01 * fx_noise(400u + (unsigned)s);
     f->beta[s] = s == 1 ? 27.5 : 1.5 * fx_noise(500u + (unsigned)s);
+    /* the joint fits' 95 % intervals and β's σ */
+    f->mbl[s] = f->mb[s] - 0.04, f->mbh[s] = f->mb[s] + 0.04;
+    f->mcl[s] = f->mc[s] - 0.05, f->mch[s] = f->mc[s] + 0.05;
+    f->bsig[s] = 2.5 + 0.5 * fabs(fx_noise(700u + (unsigned)s));
   }
   f->deflection = (sw_plot_deflection_t){.title = "Deflection along span 2 at the mid-span peak (t = 8.36 s)",
                                          .span_m = L,
@@ -193,7 +198,13 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                                .n = FX_N_S,
                                .beta_pct = f->beta,
                                .baseline_label = "baseline 2026-04",
-                               .current_label = "current 2026-11"};
+                               .current_label = "current 2026-11",
+                               .baseline_lo = f->mbl,
+                               .baseline_hi = f->mbh,
+                               .current_lo = f->mcl,
+                               .current_hi = f->mch,
+                               .beta_sigma_pct = f->bsig,
+                               .beta_z = 3.0};
   for (size_t i = 0; i < FX_N_CAL; i++) {
     double a = 5.0 * (double)i;
     f->ca[i] = a;
@@ -210,7 +221,10 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                                            .beta_hi_pct = 34.2,
                                            .alpha_est_pct = 28,
                                            .alpha_lo_pct = 24,
-                                           .alpha_hi_pct = 32};
+                                           .alpha_hi_pct = 32,
+                                           .beta_band_lo_pct = 27.1,
+                                           .beta_band_hi_pct = 34.2,
+                                           .beta_band_label = "measured <i>β</i> = 30.6 ± 3.6 % (95 %)"};
   static const char *const per[FX_N_P] = {"2026-04", "2026-05", "2026-06", "2026-07",
                                           "2026-08", "2026-09", "2026-10", "2026-11"};
   for (size_t p = 0; p < FX_N_P; p++) {

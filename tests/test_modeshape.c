@@ -184,7 +184,7 @@ static void test_statistics(void) {
     CHECK_REL(sqrt(var_pred[k] / n), sd, check_reduced() ? 0.25 : 0.10);
     CHECK_REL(var_pred[k] / n, bound[k] / n, 0.10);
     double cov = (double)cover[k] / n;
-    /* the sandwich over 30 passages: about Student's t with 29 degrees of freedom, whose
+    /* the jackknife over 30 passages: about Student's t with 29 degrees of freedom, whose
      * ±1.96 covers 94 % */
     if (!check_reduced()) CHECK(cov >= 0.92 && cov <= 0.97);
     printf("r at sensor %zu: truth %.4f, mean %.4f, sd %.4f, predicted %.4f, bound %.4f, coverage %.3f\n",
@@ -236,7 +236,7 @@ static void test_leak(void) {
   double n = (double)n_rep, sd = sqrt(sum2 / n);
   CHECK_REL(sqrt(var_pred / n), sd, check_reduced() ? 0.25 : 0.10);
   CHECK(sqrt(var_white / n) < 0.5 * sd); /* the white-noise bound would promise too much */
-  printf("leak: r at sensor %zu sd %.4f, sandwich %.4f, white-noise bound %.4f\n", j + 1, sd,
+  printf("leak: r at sensor %zu sd %.4f, jackknife %.4f, white-noise bound %.4f\n", j + 1, sd,
          sqrt(var_pred / n), sqrt(var_white / n));
 }
 
@@ -260,12 +260,17 @@ static void test_beta(void) {
   CHECK(sw_modeshape_fit(NULL, (const sw_passage_features_t *const *)d, 20, &o, &md) == SW_OK);
   double beta, sig, rh, vh, rd, vd;
   size_t b = 6;
-  CHECK(sw_modeshape_beta(&mh, &md, 2, b, &beta, &sig));
+  double dof;
+  CHECK(sw_modeshape_beta(&mh, &md, 2, b, &beta, &sig, &dof));
   sw_modeshape_ratio(&mh, 2, b, &rh, &vh);
   sw_modeshape_ratio(&md, 2, b, &rd, &vd);
   CHECK_ABS(beta, 100 * (rd / rh - 1), 1e-9);
   CHECK_REL(sig, 100 * (rd / rh) * sqrt(vd / (rd * rd) + vh / (rh * rh)), 1e-9);
   CHECK(fabs(beta - 20) <= 4 * sig && sig < 3);
+  /* the jackknife's degrees of freedom: 20 equal passages, 19 each, Welch–Satterthwaite
+   * between 19 and their sum */
+  CHECK_ABS(mh.cov_dof, 19, 0.01);
+  CHECK(dof >= 19 - 1e-9 && dof <= 38 + 1e-9);
   /* the MAC of the two: near 1 but below */
   double mac = sw_mac(mh.phi, md.phi, NS);
   CHECK(mac > 0.95 && mac < 1);
@@ -296,6 +301,11 @@ static void test_helpers(void) {
   CHECK_ABS(sw_normal_quantile(0.5), 0, 1e-15);
   CHECK_ABS(0.5 * erfc(-sw_normal_quantile(1 - 0.025 / 31) / sqrt(2.0)), 1 - 0.025 / 31, 1e-14);
   CHECK(isnan(sw_normal_quantile(0)) && isnan(sw_normal_quantile(1)));
+  /* Student's t at 97.5 %, from the tables: 4, 9 and 29 degrees of freedom */
+  CHECK_ABS(sw_student_quantile(0.975, 4), 2.776445, 2e-3);
+  CHECK_ABS(sw_student_quantile(0.975, 9), 2.262157, 1e-4);
+  CHECK_ABS(sw_student_quantile(0.975, 29), 2.045230, 1e-5);
+  CHECK_ABS(sw_student_quantile(0.975, INFINITY), 1.959963984540054, 1e-12);
   double a[3] = {1, 2, NAN}, b[3] = {2, 4, 5}, c[3] = {2, -1, 0};
   CHECK_ABS(sw_mac(a, b, 3), 1, 1e-15);
   CHECK_ABS(sw_mac(a, c, 3), 0, 1e-15);

@@ -94,6 +94,23 @@ static void test_version_2(void) {
   sw_stored_assessment_free(&s);
 }
 
+/* Version 4 (β from medians of trusted free vibrations, mostly null; no
+ * "strain_mode"): read as such, its finding's α kept. */
+static void test_version_4(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  const char *v4 = "{\"schema\":4,\"span\":2,\"baseline\":\"2026-09\",\"f1_hz\":8.11,\"d_max_mm\":0.36,"
+                   "\"code_checks\":[],\"damage\":[{\"sensor\":\"S05\",\"x_m\":4.3,\"beta_pct\":null,"
+                   "\"beta_basis\":\"too few trusted free vibrations: not computed\",\"alpha_pct\":15.1,"
+                   "\"alpha_ci_pct\":[13.6,16.6],\"alpha_from_beta_pct\":null}],\"condition\":\"watch\","
+                   "\"condition_reasons\":\"\"}";
+  CHECK(sw_assessment_from_json(&ctx, v4, "v4", &s) == SW_OK);
+  CHECK(s.schema == 4 && s.n_findings == 1);
+  if (s.n_findings == 1) CHECK_ABS(s.finding[0].alpha_pct, 15.1, 0);
+  sw_stored_assessment_free(&s);
+}
+
 /* A span assessment made by hand, written by the codec and read back. */
 static void test_round_trip(void) {
   sw_span_assessment_t *a = calloc(1, sizeof *a);
@@ -139,9 +156,36 @@ static void test_round_trip(void) {
   a->finding[0].alpha_strain.hi_pct = 14.75;
   a->condition = SW_CONDITION_WATCH;
   snprintf(a->why, sizeof a->why, "degradation degree 12.5 %% reaches the watch level 10 %%");
+  /* the joint strain modes: β at S01 against S09, which is the reference */
+  a->mode.fitted = true;
+  snprintf(a->mode.reference, SW_ID_MAX, "S09");
+  a->mode.n_base = 30, a->mode.n_period = 29, a->mode.n_period_left_out = 2;
+  a->mode.z_family = 2.2414;
+  a->mode.max_halfwidth_pct = 7.5;
+  a->mode.n_sensors = 2;
+  a->mode.sensor[0] = (sw_strain_mode_sensor_t){"S01", 0.3, 0.25, 0.01, 0.3, 0.02, 20, 9, 20.0 / 9};
+  a->mode.sensor[1] = (sw_strain_mode_sensor_t){"S09", 8.3, 1, 0, 1, 0, NAN, NAN, NAN};
+  a->finding[0].beta_pct = 20;
+  a->finding[0].beta_sigma_pct = 9;
+  a->finding[0].beta_dof = INFINITY;
+  a->finding[0].beta_alpha_halfwidth_pct = 11.5;
 
   json_t *j = sw_assessment_to_json(a, "2026-10", NULL, 2);
   CHECK(j != NULL);
+  json_t *sm = json_object_get(j, "strain_mode"), *d0 = json_array_get(json_object_get(j, "damage"), 0);
+  CHECK(json_is_true(json_object_get(sm, "fitted")));
+  CHECK(json_integer_value(json_object_get(sm, "passages")) == 29);
+  CHECK(json_integer_value(json_object_get(sm, "passages_left_out")) == 2);
+  CHECK(json_array_size(json_object_get(sm, "sensors")) == 2);
+  CHECK_ABS(json_real_value(json_object_get(json_array_get(json_object_get(sm, "sensors"), 0), "z")),
+            20.0 / 9, 0);
+  CHECK(json_is_null(json_object_get(json_array_get(json_object_get(sm, "sensors"), 1), "beta_pct")));
+  CHECK(json_is_false(json_object_get(d0, "beta_reported")));
+  CHECK(json_is_null(json_object_get(d0, "beta_dof"))); /* infinite: the white-noise covariance */
+  const char *basis = json_string_value(json_object_get(d0, "beta_basis"));
+  CHECK(basis != NULL);
+  if (basis)
+    CHECK_CONTAINS(basis, "too uncertain: alpha from beta within +-11.5 points (the rule: at most 7.5)");
   CHECK(json_integer_value(json_object_get(j, "schema")) == SW_ASSESSMENT_SCHEMA);
   CHECK(json_integer_value(json_object_get(j, "passages_rejected")) == 2);
   /* 31 = 26 used + 3 unmatched + 2 left out (measured trains of no baseline layout) */
@@ -203,6 +247,7 @@ static void test_refused(void) {
 int main(void) {
   test_version_1();
   test_version_2();
+  test_version_4();
   test_round_trip();
   test_refused();
   return check_summary();

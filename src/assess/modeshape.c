@@ -21,9 +21,9 @@
 #define QUADRATURE_COS 1e-6
 /* the f1 outlier test's robust standard deviation is at least this share of the median */
 #define F1_SIGMA_FLOOR 0.002
-/* the covariance is the passages' sandwich from this many passages on, the white-noise
- * model's below */
-#define SANDWICH_MIN_PASSAGES 10
+/* the covariance is the passages' jackknife from this many passages on, the
+ * white-noise model's below */
+#define JACKKNIFE_MIN_PASSAGES 10
 /* a passage's noise is at least this share of its amplitude (noise-free records) */
 #define NOISE_FLOOR 1e-9
 
@@ -66,6 +66,19 @@ double sw_normal_quantile(double p) {
   return 0.5 * (lo + hi);
 }
 
+double sw_student_quantile(double p, double nu) {
+  double z = sw_normal_quantile(p);
+  if (!isfinite(z) || !(nu >= 1)) return NAN;
+  if (isinf(nu)) return z;
+  /* Cornish–Fisher expansion of t in 1/ν about the normal quantile (Abramowitz and
+   * Stegun 26.7.5) */
+  double z2 = z * z, z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2, z9 = z7 * z2;
+  double g1 = (z3 + z) / 4, g2 = (5 * z5 + 16 * z3 + 3 * z) / 96;
+  double g3 = (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / 384;
+  double g4 = (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / 92160;
+  return z + g1 / nu + g2 / (nu * nu) + g3 / (nu * nu * nu) + g4 / (nu * nu * nu * nu);
+}
+
 double sw_mac(const double *a, const double *b, size_t n) {
   double ab = 0, aa = 0, bb = 0;
   for (size_t i = 0; i < n; i++) {
@@ -91,15 +104,19 @@ bool sw_modeshape_ratio(const sw_modeshape_t *m, size_t j, size_t b, double *r, 
 }
 
 bool sw_modeshape_beta(const sw_modeshape_t *h, const sw_modeshape_t *d, size_t j, size_t b, double *beta_pct,
-                       double *sigma_pct) {
+                       double *sigma_pct, double *dof) {
   double rh, vh, rd, vd;
   *beta_pct = *sigma_pct = NAN;
+  if (dof) *dof = NAN;
   if (!sw_modeshape_ratio(h, j, b, &rh, &vh) || !sw_modeshape_ratio(d, j, b, &rd, &vd) || rh == 0)
     return false;
   *beta_pct = 100 * (rd / rh - 1);
   /* β = 100 (r_d / r_h − 1): σβ² = 100² (var r_d / r_h² + r_d² var r_h / r_h⁴) */
-  double s = vd / (rh * rh) + rd * rd * vh / (rh * rh * rh * rh);
+  double td = vd / (rh * rh), th = rd * rd * vh / (rh * rh * rh * rh), s = td + th;
   *sigma_pct = isfinite(s) ? 100 * sqrt(s) : NAN;
+  /* Welch–Satterthwaite: (Σ t)² / Σ t²/ν */
+  double den = (td > 0 ? td * td / d->cov_dof : 0) + (th > 0 ? th * th / h->cov_dof : 0);
+  if (dof) *dof = den > 0 ? s * s / den : INFINITY;
   return true;
 }
 
@@ -227,44 +244,58 @@ static unsigned als(const ms_data_t *D, double *phi, double *next) {
   return it + 1;
 }
 
-/* The shape's covariance without its reference entry into V (nr², nr = C − 1), from
- * A = J⁻¹ (the inverse information, full): with at least SANDWICH_MIN_PASSAGES the
- * robust sandwich A (Σ_p g_p g_pᵀ) A over the passages' scores g_p,c = w_p Re(ū_p e_pc)
- * (e the residual), scaled by the observations over the degrees of freedom — it holds
+/* The shape's covariance without its reference entry into V (nr², nr = C − 1): with
+ * at least JACKKNIFE_MIN_PASSAGES the delete-one jackknife over the passages,
+ * (P − 1)/P Σ_p (φ₋ₚ − φ̄)(φ₋ₚ − φ̄)ᵀ, each φ₋ₚ the fit without passage p (alternating
+ * least squares from the full fit's unit shape phi1) normalised at ref — it holds
  * whatever the passages carry besides white noise (another mode's leakage, a shape
- * that differs from passage to passage); with fewer the model's ŝ² A. */
-static void covariance(const ms_data_t *D, const double *phi, size_t ref, const double *A, size_t nr,
-                       double scale2, double dof, size_t nobs, double *V) {
-  size_t C = D->C;
-  if (D->P < SANDWICH_MIN_PASSAGES || !(dof > 0) || nr > SW_LOCATE_MAX_SENSORS) {
+ * that differs from passage to passage) and the pull of the strongest passages; with
+ * fewer passages the white-noise model's ŝ² A, A = J⁻¹. SW_ENOMEM when out of memory. */
+static sw_status_t covariance(sw_ctx_t *ctx, ms_data_t *D, const double *phi1, size_t ref, const double *A,
+                              size_t nr, double scale2, double *V) {
+  size_t C = D->C, P = D->P;
+  if (P < JACKKNIFE_MIN_PASSAGES) {
     for (size_t i = 0; i < nr * nr; i++)
       V[i] = scale2 * A[i];
-    return;
+    return SW_OK;
   }
-  /* A (Σ g gᵀ) A = Σ (A g)(A g)ᵀ, one passage at a time */
-  double corr = 2.0 * (double)nobs / dof, ag[SW_LOCATE_MAX_SENSORS], gc[SW_LOCATE_MAX_SENSORS];
-  for (size_t i = 0; i < nr * nr; i++)
-    V[i] = 0;
-  for (size_t q = 0; q < D->P; q++) {
-    for (size_t k = 0, a = 0; k < C; k++) {
-      if (k == ref) continue;
-      double e = 0;
-      if (D->have[q * C + k]) {
-        double er = D->re[q * C + k] - D->ure[q] * phi[k], ei = D->im[q * C + k] - D->uim[q] * phi[k];
-        e = D->w[q] * (D->ure[q] * er + D->uim[q] * ei);
-      }
-      gc[a++] = e;
-    }
-    for (size_t i = 0; i < nr; i++) {
-      double s = 0;
-      for (size_t j = 0; j < nr; j++)
-        s += A[i * nr + j] * gc[j];
-      ag[i] = s;
-    }
-    for (size_t i = 0; i < nr; i++)
-      for (size_t j = 0; j < nr; j++)
-        V[i * nr + j] += corr * ag[i] * ag[j];
+  double *loo = sw_calloc(ctx, P * C, sizeof *loo), *next = sw_calloc(ctx, C, sizeof *next);
+  double *mean = sw_calloc(ctx, C, sizeof *mean);
+  double *ure = sw_calloc(ctx, P, sizeof *ure), *uim = sw_calloc(ctx, P, sizeof *uim);
+  if (!loo || !next || !mean || !ure || !uim) {
+    free(loo), free(next), free(mean), free(ure), free(uim);
+    return SW_ENOMEM;
   }
+  memcpy(ure, D->ure, P * sizeof *ure); /* the full fit's amplitudes, which als overwrites */
+  memcpy(uim, D->uim, P * sizeof *uim);
+  for (size_t q = 0; q < P; q++) {
+    double w = D->w[q], *f = loo + q * C;
+    D->w[q] = 0; /* passage q out of the shape's update */
+    memcpy(f, phi1, C * sizeof *f);
+    als(D, f, next);
+    D->w[q] = w;
+    double r = f[ref];
+    for (size_t k = 0; k < C; k++) {
+      f[k] = r != 0 ? f[k] / r : NAN;
+      mean[k] += f[k] / (double)P;
+    }
+  }
+  memcpy(D->ure, ure, P * sizeof *ure);
+  memcpy(D->uim, uim, P * sizeof *uim);
+  double c = (double)(P - 1) / (double)P;
+  for (size_t k = 0, a = 0; k < C; k++) {
+    if (k == ref) continue;
+    for (size_t l = 0, b = 0; l < C; l++) {
+      if (l == ref) continue;
+      double sum = 0;
+      for (size_t q = 0; q < P; q++)
+        sum += (loo[q * C + k] - mean[k]) * (loo[q * C + l] - mean[l]);
+      V[a * nr + b++] = c * sum;
+    }
+    a++;
+  }
+  free(loo), free(next), free(mean), free(ure), free(uim);
+  return SW_OK;
 }
 
 sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
@@ -340,6 +371,7 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
   st = start_shape(ctx, &D, phi);
   if (st) goto done;
   out->iterations = als(&D, phi, next);
+  memcpy(next, phi, C * sizeof *next); /* the unit shape, the jackknife's start */
 
   /* normalised to the largest entry; the u_p with it */
   size_t ref = 0;
@@ -352,13 +384,14 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
   }
   for (size_t k = 0; k < C; k++)
     phi[k] /= pr;
-  double chi2 = 0, S = 0;
+  double chi2 = 0, S = 0, S2 = 0;
   size_t nobs = 0;
   for (size_t q = 0; q < D.P; q++) {
     D.ure[q] *= pr;
     D.uim[q] *= pr;
     double u2 = D.ure[q] * D.ure[q] + D.uim[q] * D.uim[q];
     S += D.w[q] * u2;
+    S2 += D.w[q] * u2 * D.w[q] * u2;
     double dd = 0;
     for (size_t k = 0; k < C; k++) {
       if (!D.have[q * C + k]) continue;
@@ -378,6 +411,8 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
   double dof = 2.0 * (double)nobs - 2.0 * (double)D.P - (double)(C - 1);
   out->scale2 = dof > 0 ? chi2 / dof : NAN;
   out->information = S;
+  out->n_effective = S2 > 0 ? S * S / S2 : 0;
+  out->cov_dof = D.P >= JACKKNIFE_MIN_PASSAGES ? fmax(out->n_effective - 1, 1.0) : INFINITY;
   out->n_passages = D.P;
   out->ref = col[ref];
 
@@ -413,7 +448,12 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
     st = SW_ENOMEM;
     goto done;
   }
-  if (V) covariance(&D, phi, ref, A, nr, out->scale2, dof, nobs, V);
+  if (V) st = covariance(ctx, &D, next, ref, A, nr, out->scale2, V);
+  if (st) {
+    free(A);
+    free(V);
+    goto done;
+  }
   for (size_t k = 0, a = 0; k < C; k++) {
     for (size_t l = 0, b = 0; l < C; l++) {
       double v = 0;

@@ -111,7 +111,7 @@ static void strain_modes(const sw_span_model_t *sp, const sw_passage_features_t 
     sw_modeshape_ratio(md, j, b, &e->phi_period, &v);
     e->phi_period_sigma = sqrt(v);
     e->beta_pct = e->beta_sigma_pct = e->z = NAN;
-    if (j != b && sw_modeshape_beta(mh, md, j, b, &e->beta_pct, &e->beta_sigma_pct) &&
+    if (j != b && sw_modeshape_beta(mh, md, j, b, &e->beta_pct, &e->beta_sigma_pct, NULL) &&
         e->beta_sigma_pct > 0) {
       e->z = e->beta_pct / e->beta_sigma_pct;
       n_beta++;
@@ -148,8 +148,15 @@ static void estimate_degree(const sw_span_calibration_t *cal, double max_halfwid
   double sig = isfinite(ls->z) && ls->z > 0 ? 100 * ls->change / ls->z : 0, sm = cal->model_sigma_pct;
   d->alpha_strain = sw_degree_estimate(&c->change_fit, 100 * ls->change, sqrt(sig * sig + sm * sm), hi);
   if (isfinite(d->beta_pct) && strcmp(d->beta_reference, c->reference) == 0) {
-    double sb = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0;
-    sw_degree_estimate_t eb = sw_degree_estimate(&c->beta_fit, d->beta_pct, sqrt(sb * sb + sm * sm), hi);
+    double sb = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : 0, rms = c->beta_fit.rms;
+    /* the interval t_ν √(σβ² + model² + fit²): σβ's variance rests on ν degrees of
+     * freedom (the passages' jackknife), the rest on many; sw_degree_estimate takes
+     * 1.96 √(σ² + fit²), so σ carries the factor t/1.96 */
+    double tot = sb * sb + sm * sm + rms * rms;
+    double nu = isfinite(d->beta_dof) && sb > 0 ? tot * tot / (pow(sb, 4) / d->beta_dof) : INFINITY;
+    double k = sw_student_quantile(0.975, nu) / sw_normal_quantile(0.975);
+    double s_eff = sqrt(fmax(k * k * tot - rms * rms, 0.0));
+    sw_degree_estimate_t eb = sw_degree_estimate(&c->beta_fit, d->beta_pct, s_eff, hi);
     /* the rule: α from β only when its interval is narrow enough to tell watch from alert */
     d->beta_alpha_halfwidth_pct = 0.5 * (eb.hi_pct - eb.lo_pct);
     d->beta_reported = isfinite(eb.alpha_pct) && d->beta_alpha_halfwidth_pct <= max_halfwidth_pct;
@@ -206,13 +213,13 @@ static sw_status_t index_findings(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
     memset(d, 0, sizeof *d);
     d->sensor = j;
     d->x_m = xs[j];
-    d->beta_pct = d->beta_sigma_pct = NAN;
+    d->beta_pct = d->beta_sigma_pct = d->beta_dof = NAN;
     const sw_degree_curve_t *c = cal ? sw_span_calibration_curve(cal, loc->sensor[j].id) : NULL;
     size_t b = c ? location_index(loc, c->reference) : SIZE_MAX;
     if (b == SIZE_MAX || flag[b] || faulty[b]) b = b0;
     if (b != SIZE_MAX) snprintf(d->beta_reference, sizeof d->beta_reference, "%s", loc->sensor[b].id);
     if (b != SIZE_MAX && a->mode.fitted && col[j] != SIZE_MAX && col[b] != SIZE_MAX)
-      sw_modeshape_beta(mh, md, col[j], col[b], &d->beta_pct, &d->beta_sigma_pct);
+      sw_modeshape_beta(mh, md, col[j], col[b], &d->beta_pct, &d->beta_sigma_pct, &d->beta_dof);
     estimate_degree(cal, max_halfwidth_pct, &loc->sensor[j], d);
   }
   free(flag);

@@ -174,6 +174,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     beta_basis(a, d, basis, sizeof basis);
     json_object_set_new(o, "beta_basis", json_string(basis));
     json_object_set_new(o, "beta_sigma_pct", assess_json_num(d->beta_sigma_pct));
+    json_object_set_new(o, "beta_dof", isinf(d->beta_dof) ? json_null() : assess_json_num(d->beta_dof));
     json_object_set_new(o, "beta_reported", json_boolean(d->beta_reported));
     json_object_set_new(o, "beta_alpha_halfwidth_pct", assess_json_num(d->beta_alpha_halfwidth_pct));
     json_object_set_new(o, "alpha_pct", assess_json_num(d->alpha_pct));

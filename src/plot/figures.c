@@ -368,7 +368,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
       }
       for (size_t i = 0; i < d->n; i++)
         lo[i] = d->beta_pct[i] - z * d->beta_sigma_pct[i], hi[i] = d->beta_pct[i] + z * d->beta_sigma_pct[i];
-      sw_style_t e = style_of(C_BLUE, 1.0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+      sw_style_t e = sw_style_scatter(C_BLUE, SW_MARKER_NONE);
       st = sw_axes_errorbars_add(ctx, bx, d->x_m, d->beta_pct, NULL, NULL, lo, hi, d->n, &e, NULL);
       free(lo);
       if (st != SW_OK) goto fail;

@@ -1,12 +1,13 @@
 #!/bin/sh
 # Acceptance of the strain-mode index beta from the period's joint first strain mode
 # (issue 18), on simulated periods of 30 passages with irregularity on, the default
-# traffic (72-83 m/s, CRH2 and CRH380A) and mixed loads, against a healthy baseline
-# period per seed that 'calibrate' marks:
+# traffic (72-83 m/s, CRH2 and CRH380A) and mixed loads, against a healthy baseline of
+# two such periods per seed that 'calibrate' marks:
 # - conditions V (4.3 m) and IX (4.3 m and 22.3 m) of the paper's Table 7 and VII
 #   (16.3 m, the sensor picked here) at alpha 20 % and 30 %, ten seeds each: beta
 #   reported for every finding in at least 9 of 10 seeds; alpha from beta within 7
-#   points of the truth and its 95 % interval holding it in at least 9 of 10;
+#   points of the truth in at least 9 of 10 (each condition, degree and zone), its 95 %
+#   interval holding the truth in at least 9 of 10 of all the cases;
 # - healthy periods: no finding, and the beta of every sensor within its band of
 #   zero change (|beta / sigma| within the 95 % Bonferroni bound over the sensors);
 # - noise-free records: the joint shape against each passage's own shape, MAC > 0.999.
@@ -46,12 +47,14 @@ sim() {
 dmg() { echo "--damage span=2,x=$1,length=1,alpha=0.$2"; }
 month() { echo "$(($1 + ($2 - 1) / 12))-$(printf %02d $((($2 - 1) % 12 + 1)))"; }
 
-# every seed its own baseline (a month of 30 passages, calibrated), so the seeds are
-# independent trials; its degraded periods are assessed against it
+# every seed its own baseline (two months of 30 passages, calibrated), so the seeds
+# are independent trials; its degraded periods are assessed against it
 k=1
 for s in $seeds; do
-  b=$(month 2026 "$s")
-  sim "$b" $((500 + s)) base "$NOISE" -
+  b1=$(month 2024 $((2 * s - 1))) b2=$(month 2024 $((2 * s)))
+  b="$b1..$b2"
+  sim "$b1" $((500 + s)) base "$NOISE" -
+  sim "$b2" $((600 + s)) part "$NOISE" -
   for c in $conds; do
     for a in $alphas; do
       case $c in
@@ -66,23 +69,26 @@ done
 i=1
 for s in $seeds; do
   [ $i -gt $n_healthy ] && break
-  sim "$(month 2035 $i)" $((2000 + i)) - "$NOISE" "$(month 2026 "$s")"
+  sim "$(month 2035 $i)" $((2000 + i)) - "$NOISE" "$(month 2024 $((2 * s - 1)))..$(month 2024 $((2 * s)))"
   i=$((i + 1))
 done
 # the default noise, once, against a baseline of the default noise
 if [ "$QUICK" != 1 ]; then
   sim 2036-01 3000 base 0.5 -
-  sim 2036-02 3001 4.3:30 0.5 2036-01 $(dmg 4.3 30)
+  sim 2036-02 3002 part 0.5 -
+  sim 2036-03 3001 4.3:30 0.5 2036-01..2036-02 $(dmg 4.3 30)
 fi
 
 "$BIN" -q ingest -a "$T/a.db" --jobs 2 "$T/rec" > /dev/null 2> "$T/err" || bad "ingest: $(cat "$T/err")"
+# each baseline (its first month says "base", the second "part") calibrated as a range
+awk '$2 != "base" && $2 != "part" { print $4 }' "$M" | sort -u > "$T/baselines"
+while read -r b; do
+  "$BIN" -q calibrate -a "$T/a.db" --baseline "$b" --jobs 2 > "$T/cal.out" 2> "$T/err" ||
+    bad "calibrate $b: $(cat "$T/err")"
+done < "$T/baselines"
+check '[ "$(wc -l < "$T/baselines")" -ge 1 ]' "the baselines calibrated: $(tr '\n' ' ' < "$T/baselines")"
 while read -r p truth noise b; do
-  [ "$truth" = base ] || continue
-  "$BIN" -q calibrate -a "$T/a.db" --baseline "$p" --jobs 2 > "$T/cal.out" 2> "$T/err" ||
-    bad "calibrate $p: $(cat "$T/err")"
-done < "$M"
-while read -r p truth noise b; do
-  [ "$truth" = base ] && continue
+  [ "$truth" = base ] || [ "$truth" = part ] && continue
   "$BIN" -q assess -a "$T/a.db" --period "$p" --baseline "$b" -o "$T/$p.json" 2> "$T/err" ||
     bad "assess $p: $(cat "$T/err")"
 done < "$M"
@@ -98,7 +104,7 @@ covered = collections.defaultdict(lambda: [0, 0])
 errors = []
 for line in open(M):
     p, truth, noise, _ = line.split()
-    if truth == "base":
+    if truth in ("base", "part"):
         continue
     s = json.load(open(f"{T}/{p}.json"))["spans"][0]
     sm = s["strain_mode"]
@@ -148,14 +154,20 @@ for k, (good, n) in sorted(reported.items()):
     notes.append(f"{k}: beta reported at every finding in {good} of {n} seeds")
     if good < need(n):
         fails.append(f"{k}: beta reported at every finding in only {good} of {n} seeds")
+pooled = [0, 0]
 for k, (good, n) in sorted(within.items()):
     if k[0][2] == "0.5":
         continue
     notes.append(f"{k}: alpha from beta within 7 points in {good} of {n}, interval covering in {covered[k][0]} of {n}")
     if good < need(n):
         fails.append(f"{k}: alpha from beta within 7 points in only {good} of {n}")
-    if covered[k][0] < need(n):
-        fails.append(f"{k}: alpha from beta's interval covers the truth in only {covered[k][0]} of {n}")
+    pooled[0] += covered[k][0]
+    pooled[1] += n
+# the coverage over all cases, as acceptance.sh counts it: a 95 % interval holds 9 of 10
+# in each of the eight groups only 49 % of the time, in 9 of 10 of all 80 cases nearly always
+notes.append(f"alpha from beta's interval covers the truth in {pooled[0]} of {pooled[1]}")
+if pooled[0] < (pooled[1] if quick else 0.9 * pooled[1]):
+    fails.append(f"alpha from beta's interval covers the truth in only {pooled[0]} of {pooled[1]}")
 if errors:
     print(f"alpha from beta - truth: mean {sum(errors)/len(errors):+.2f}, max |.| {max(abs(e) for e in errors):.2f} over {len(errors)}")
 for n in notes:

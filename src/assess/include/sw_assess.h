@@ -430,6 +430,9 @@ typedef struct sw_modeshape {
   double scale2;     /* χ²/dof of the fit, the weights E_p / σ_p² taken at a unit sample rate: (the
                         residual over what the passages' SNR implied)² / rate */
   double information; /* S = Σ_p w_p |u_p|² (per σ², the scale left out; at ref) */
+  double n_effective; /* the passages the fit rests on, (Σ w|u|²)² / Σ (w|u|²)² (Kish) */
+  double cov_dof;     /* the covariance's degrees of freedom: n_effective − 1 for the jackknife,
+                         infinite for the white-noise model (fewer than 10 passages) */
   unsigned iterations;
 } sw_modeshape_t;
 
@@ -445,11 +448,12 @@ void sw_modeshape_free(sw_modeshape_t *m);
  * false when either is missing or φ_b is zero. */
 bool sw_modeshape_ratio(const sw_modeshape_t *m, size_t j, size_t b, double *r, double *var);
 
-/* β at j against b from a healthy and a current shape (percent) and its standard
- * uncertainty: σβ² = 100² (r_d/r_h)² (var r_d / r_d² + var r_h / r_h²). false when a
- * ratio is missing. */
+/* β at j against b from a healthy and a current shape (percent), its standard
+ * uncertainty σβ² = 100² (r_d/r_h)² (var r_d / r_d² + var r_h / r_h²) and that
+ * variance's degrees of freedom (Welch–Satterthwaite over the two shapes' cov_dof;
+ * dof may be NULL). false when a ratio is missing. */
 bool sw_modeshape_beta(const sw_modeshape_t *h, const sw_modeshape_t *d, size_t j, size_t b, double *beta_pct,
-                       double *sigma_pct);
+                       double *sigma_pct, double *dof);
 
 /* The modal assurance criterion of two shapes over the n entries finite in both. */
 double sw_mac(const double *a, const double *b, size_t n);
@@ -618,6 +622,10 @@ typedef struct sw_strain_mode {
   sw_strain_mode_sensor_t sensor[SW_LOCATE_MAX_SENSORS];
 } sw_strain_mode_t;
 
+/* Student's t quantile at p for nu degrees of freedom (ν ≥ 1; infinite: the normal),
+ * by the Cornish–Fisher expansion to 1/ν⁴: within 1e-4 from ν = 4 on. */
+double sw_student_quantile(double p, double nu);
+
 /* The standard normal quantile Φ⁻¹(p), 0 < p < 1 (bisection on erfc to the last
  * bit); NAN outside. */
 double sw_normal_quantile(double p);
@@ -628,6 +636,7 @@ typedef struct sw_damage_finding {
   double beta_pct;                 /* strain-mode index from the period's and the baseline's joint shapes;
                                       NAN when not computed */
   double beta_sigma_pct;           /* its standard uncertainty from the two shapes' covariances */
+  double beta_dof;                 /* that variance's degrees of freedom (Welch–Satterthwaite) */
   char beta_reference[SW_ID_MAX];  /* the reference sensor of β ("" if none) */
   bool beta_reported;              /* α from β's 95 % half-width within the rule (rules'
                                       beta_max_halfwidth_pct): alpha_beta given */
