@@ -265,9 +265,12 @@ first frequency (Hz) and damping ratio with their change and its significance
 (z-score), the mid-span deflection from strain (mm), the design-code checks with
 limit, value and margin, the degradation located sensor by sensor (matched
 passages, load and speed removed) with its strain change (µε and %), the
-strain-mode index beta and the degree alpha (%) with a 95 % interval, and the
-condition *good*, *watch* or *alert* with its reasons (rules: the configuration's
-*assessment* section). Writes the assessment JSON and stores each span's in the
+strain-mode index beta with its standard uncertainty (from the first strain modes
+of the period and of the baseline, each fitted to all their passages' free
+vibrations), the degree alpha (%) with a 95 % interval from the strain change and,
+when its interval is narrow enough (*assessment.beta_max_halfwidth_pct*), from beta,
+and the condition *good*, *watch* or *alert* with its reasons (rules: the
+configuration's *assessment* section). Writes the assessment JSON and stores each span's in the
 archive.
 
 *-c*, *--config* _CONFIG_
