@@ -12,7 +12,7 @@
 
 #include <jansson.h>
 
-#include "sw_pipeline.h"
+#include "bench_common.h"
 
 int main(void) {
   char root[64] = "/tmp/sw-bench-seasons-XXXXXX", rec[128], arch[128], cfg_path[128];
@@ -51,16 +51,8 @@ int main(void) {
     if (sw_pipeline_simulate(&ctx, &so) != SW_OK) goto done;
   }
   double t1 = sw_clock_s();
-  sw_ingest_options_t io;
-  sw_ingest_options_init(&io);
-  const char *paths[] = {rec};
-  io.config = cfg;
-  io.archive = arch;
-  io.paths = paths;
-  io.n_paths = 1;
-  io.jobs = 2;
   sw_ingest_stats_t stats;
-  if (sw_pipeline_ingest(&ctx, &io, &stats) != SW_OK) goto done;
+  if (bench_ingest_dir(&ctx, cfg, rec, arch, &stats) != SW_OK) goto done;
   double t2 = sw_clock_s();
   printf("a year with seasons: 360 passages simulated in %.1f s, %zu ingested in %.1f s (2 threads)\n",
          t1 - t0, (size_t)stats.ingested, t2 - t1);

@@ -298,6 +298,125 @@ static sw_status_t covariance(sw_ctx_t *ctx, ms_data_t *D, const double *phi1, s
   return SW_OK;
 }
 
+/* Passage p has passage p0's sensors, in its order. */
+static bool same_sensors(const sw_passage_features_t *p, const sw_passage_features_t *p0) {
+  if (p->n_sensors != p0->n_sensors) return false;
+  for (size_t c = 0; c < p0->n_sensors; c++)
+    if (strcmp(p->sensor[c].id, p0->sensor[c].id) != 0) return false;
+  return true;
+}
+
+/* The rows of D (ns columns each) from the passages of p[0]'s sensors with a
+ * free-vibration fit of the first mode (f1 within o->f1_outlier_mad robust standard
+ * deviations of the median; f1 a workspace of n); the others counted in *left_out. */
+static void select_passages(const sw_passage_features_t *const *p, size_t n, const sw_modeshape_options_t *o,
+                            double *f1, ms_data_t *D, size_t *left_out) {
+  size_t ns = D->C, m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (same_sensors(p[i], p[0]) && isfinite(p[i]->f1_hz)) f1[m++] = p[i]->f1_hz;
+  double med = m ? sw_median_sort(f1, m) : NAN;
+  double sig = m ? fmax(sw_mad_sigma(f1, m, med), F1_SIGMA_FLOOR * med) : NAN;
+  for (size_t i = 0; i < n; i++) {
+    size_t q = D->P;
+    if (same_sensors(p[i], p[0]) && fabs(p[i]->f1_hz - med) <= o->f1_outlier_mad * sig &&
+        passage_row(p[i], o, ns, D->re + q * ns, D->im + q * ns, D->have + q * ns, &D->w[q]))
+      D->P++;
+    else
+      (*left_out)++;
+  }
+}
+
+/* D's columns packed to the sensors some passage has, their indices into col; D->C
+ * becomes their number. */
+static void pack_sensors(ms_data_t *D, size_t *col) {
+  size_t ns = D->C, C = 0;
+  for (size_t c = 0; c < ns; c++) {
+    bool any = false;
+    for (size_t q = 0; q < D->P && !any; q++)
+      any = D->have[q * ns + c];
+    if (any) col[C++] = c;
+  }
+  for (size_t q = 0; q < D->P; q++)
+    for (size_t k = 0; k < C; k++) {
+      D->re[q * C + k] = D->re[q * ns + col[k]];
+      D->im[q * C + k] = D->im[q * ns + col[k]];
+      D->have[q * C + k] = D->have[q * ns + col[k]];
+    }
+  D->C = C;
+}
+
+/* With φ normalised at ref (the u_p with it): the fit's χ², its observations, Σ w|u|²
+ * and Σ (w|u|²)², and its information J (C², zeroed) = Σ_p w|u|² (D − D φ φᵀ D / φᵀ D φ)
+ * with the u_p eliminated. */
+typedef struct ms_fit_stats {
+  double chi2, S, S2;
+  size_t nobs;
+} ms_fit_stats_t;
+
+static ms_fit_stats_t fit_statistics(ms_data_t *D, const double *phi, double *J) {
+  size_t C = D->C;
+  ms_fit_stats_t f = {0};
+  for (size_t q = 0; q < D->P; q++) {
+    double u2 = D->ure[q] * D->ure[q] + D->uim[q] * D->uim[q], wu2 = D->w[q] * u2, dd = 0;
+    f.S += wu2;
+    f.S2 += wu2 * wu2;
+    for (size_t k = 0; k < C; k++) {
+      if (!D->have[q * C + k]) continue;
+      double er = D->re[q * C + k] - D->ure[q] * phi[k], ei = D->im[q * C + k] - D->uim[q] * phi[k];
+      f.chi2 += D->w[q] * (er * er + ei * ei);
+      dd += phi[k] * phi[k];
+      f.nobs++;
+    }
+    for (size_t k = 0; k < C; k++) {
+      if (!D->have[q * C + k]) continue;
+      J[k * C + k] += wu2;
+      for (size_t l = 0; l < C; l++)
+        if (D->have[q * C + l] && dd > 0) J[k * C + l] -= wu2 * phi[k] * phi[l] / dd;
+    }
+  }
+  return f;
+}
+
+/* A (nr², nr = C − 1) = J⁻¹ without the reference's row and column (LAPACK Cholesky,
+ * both triangles filled); the LAPACK info, non-zero when J is singular. */
+static lapack_int inverse_information(const double *J, size_t C, size_t ref, double *A) {
+  size_t nr = C - 1;
+  for (size_t k = 0, a = 0; k < C; k++) {
+    if (k == ref) continue;
+    for (size_t l = 0, b = 0; l < C; l++)
+      if (l != ref) A[a * nr + b++] = J[k * C + l];
+    a++;
+  }
+  lapack_int info = nr ? LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr) : 0;
+  if (info == 0 && nr) info = LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr);
+  for (size_t i = 0; i < nr; i++) /* dpotri fills the lower triangle */
+    for (size_t j = i + 1; j < nr; j++)
+      A[i * nr + j] = A[j * nr + i];
+  return info;
+}
+
+/* The packed shape and the covariance V (nr², NULL: none) into out's full sensor
+ * order (NAN where no passage had a sensor, zero at the reference). */
+static void unpack(const double *phi, const double *V, const size_t *col, size_t C, size_t ref,
+                   sw_modeshape_t *out) {
+  size_t ns = out->n_sensors, nr = C - 1;
+  for (size_t i = 0; i < ns * ns; i++)
+    out->cov[i] = NAN;
+  for (size_t c = 0; c < ns; c++)
+    out->phi[c] = NAN;
+  for (size_t k = 0; k < C; k++)
+    out->phi[col[k]] = phi[k];
+  for (size_t k = 0, a = 0; k < C; k++) {
+    for (size_t l = 0, b = 0; l < C; l++) {
+      double v = 0;
+      if (k != ref && l != ref) v = V ? V[a * nr + b] : NAN;
+      out->cov[col[k] * ns + col[l]] = v;
+      if (l != ref) b++;
+    }
+    if (k != ref) a++;
+  }
+}
+
 sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *p, size_t n,
                              const sw_modeshape_options_t *o, sw_modeshape_t *out) {
   memset(out, 0, sizeof *out);
@@ -313,39 +432,19 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
   D.ure = sw_calloc(ctx, n, sizeof *D.ure);
   D.uim = sw_calloc(ctx, n, sizeof *D.uim);
   double *phi = sw_calloc(ctx, ns, sizeof *phi), *next = sw_calloc(ctx, ns, sizeof *next);
-  double *J = sw_calloc(ctx, ns * ns, sizeof *J);
+  double *phi1 = sw_calloc(ctx, ns, sizeof *phi1), *J = sw_calloc(ctx, ns * ns, sizeof *J);
+  double *A = sw_calloc(ctx, ns * ns, sizeof *A), *V = sw_calloc(ctx, ns * ns, sizeof *V);
   size_t *col = sw_calloc(ctx, ns, sizeof *col);
   out->phi = sw_calloc(ctx, ns, sizeof *out->phi);
   out->cov = sw_calloc(ctx, ns * ns, sizeof *out->cov);
-  sw_status_t st =
-      f1 && D.re && D.im && D.have && D.w && D.ure && D.uim && phi && next && J && col && out->phi && out->cov
-          ? SW_OK
-          : SW_ENOMEM;
+  sw_status_t st = f1 && D.re && D.im && D.have && D.w && D.ure && D.uim && phi && next && phi1 && J && A &&
+                           V && col && out->phi && out->cov
+                       ? SW_OK
+                       : SW_ENOMEM;
   if (st) goto done;
   out->n_sensors = ns;
 
-  /* the passages of the first's sensors with a free-vibration fit, not of another mode */
-  size_t m = 0;
-  for (size_t i = 0; i < n; i++) {
-    bool same = p[i]->n_sensors == ns;
-    for (size_t c = 0; same && c < ns; c++)
-      same = strcmp(p[i]->sensor[c].id, p[0]->sensor[c].id) == 0;
-    if (same && isfinite(p[i]->f1_hz)) f1[m++] = p[i]->f1_hz;
-  }
-  double med = m ? sw_median_sort(f1, m) : NAN;
-  double sig = m ? fmax(sw_mad_sigma(f1, m, med), F1_SIGMA_FLOOR * med) : NAN;
-  for (size_t i = 0; i < n; i++) {
-    bool same = p[i]->n_sensors == ns;
-    for (size_t c = 0; same && c < ns; c++)
-      same = strcmp(p[i]->sensor[c].id, p[0]->sensor[c].id) == 0;
-    size_t q = D.P;
-    if (!same || !(fabs(p[i]->f1_hz - med) <= o->f1_outlier_mad * sig) ||
-        !passage_row(p[i], o, ns, D.re + q * ns, D.im + q * ns, D.have + q * ns, &D.w[q])) {
-      out->n_left_out++;
-      continue;
-    }
-    D.P++;
-  }
+  select_passages(p, n, o, f1, &D, &out->n_left_out);
   if (D.P < 2) {
     st =
         sw_fail(ctx, SW_EDATA,
@@ -353,25 +452,12 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
                 D.P, n);
     goto done;
   }
-  /* the sensors some passage has, packed: D.C of them at col[] */
-  size_t C = 0;
-  for (size_t c = 0; c < ns; c++) {
-    bool any = false;
-    for (size_t q = 0; q < D.P && !any; q++)
-      any = D.have[q * ns + c];
-    if (any) col[C++] = c;
-  }
-  for (size_t q = 0; q < D.P; q++)
-    for (size_t k = 0; k < C; k++) {
-      D.re[q * C + k] = D.re[q * ns + col[k]];
-      D.im[q * C + k] = D.im[q * ns + col[k]];
-      D.have[q * C + k] = D.have[q * ns + col[k]];
-    }
-  D.C = C;
+  pack_sensors(&D, col);
+  size_t C = D.C;
   st = start_shape(ctx, &D, phi);
   if (st) goto done;
   out->iterations = als(&D, phi, next);
-  memcpy(next, phi, C * sizeof *next); /* the unit shape, the jackknife's start */
+  memcpy(phi1, phi, C * sizeof *phi1); /* the unit shape, the jackknife's start */
 
   /* normalised to the largest entry; the u_p with it */
   size_t ref = 0;
@@ -384,87 +470,22 @@ sw_status_t sw_modeshape_fit(sw_ctx_t *ctx, const sw_passage_features_t *const *
   }
   for (size_t k = 0; k < C; k++)
     phi[k] /= pr;
-  double chi2 = 0, S = 0, S2 = 0;
-  size_t nobs = 0;
-  for (size_t q = 0; q < D.P; q++) {
-    D.ure[q] *= pr;
-    D.uim[q] *= pr;
-    double u2 = D.ure[q] * D.ure[q] + D.uim[q] * D.uim[q];
-    S += D.w[q] * u2;
-    S2 += D.w[q] * u2 * D.w[q] * u2;
-    double dd = 0;
-    for (size_t k = 0; k < C; k++) {
-      if (!D.have[q * C + k]) continue;
-      double er = D.re[q * C + k] - D.ure[q] * phi[k], ei = D.im[q * C + k] - D.uim[q] * phi[k];
-      chi2 += D.w[q] * (er * er + ei * ei);
-      dd += phi[k] * phi[k];
-      nobs++;
-    }
-    /* J += w |u|² (D − D φ φᵀ D / φᵀ D φ) */
-    for (size_t k = 0; k < C; k++) {
-      if (!D.have[q * C + k]) continue;
-      J[k * C + k] += D.w[q] * u2;
-      for (size_t l = 0; l < C; l++)
-        if (D.have[q * C + l] && dd > 0) J[k * C + l] -= D.w[q] * u2 * phi[k] * phi[l] / dd;
-    }
-  }
-  double dof = 2.0 * (double)nobs - 2.0 * (double)D.P - (double)(C - 1);
-  out->scale2 = dof > 0 ? chi2 / dof : NAN;
-  out->information = S;
-  out->n_effective = S2 > 0 ? S * S / S2 : 0;
+  for (size_t q = 0; q < D.P; q++)
+    D.ure[q] *= pr, D.uim[q] *= pr;
+  ms_fit_stats_t fs = fit_statistics(&D, phi, J);
+  double dof = 2.0 * (double)fs.nobs - 2.0 * (double)D.P - (double)(C - 1);
+  out->scale2 = dof > 0 ? fs.chi2 / dof : NAN;
+  out->information = fs.S;
+  out->n_effective = fs.S2 > 0 ? fs.S * fs.S / fs.S2 : 0;
   out->cov_dof = D.P >= JACKKNIFE_MIN_PASSAGES ? fmax(out->n_effective - 1, 1.0) : INFINITY;
   out->n_passages = D.P;
   out->ref = col[ref];
 
-  /* the covariance of φ without its reference entry: ŝ² J⁻¹ (LAPACK Cholesky) */
-  size_t nr = C - 1;
-  double *A = sw_calloc(ctx, nr > 0 ? nr * nr : 1, sizeof *A);
-  if (!A) {
-    st = SW_ENOMEM;
-    goto done;
-  }
-  for (size_t k = 0, a = 0; k < C; k++) {
-    if (k == ref) continue;
-    for (size_t l = 0, b = 0; l < C; l++) {
-      if (l == ref) continue;
-      A[a * nr + b++] = J[k * C + l];
-    }
-    a++;
-  }
-  for (size_t i = 0; i < ns * ns; i++)
-    out->cov[i] = NAN;
-  for (size_t c = 0; c < ns; c++)
-    out->phi[c] = NAN;
-  for (size_t k = 0; k < C; k++)
-    out->phi[col[k]] = phi[k];
-  lapack_int info = nr ? LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr) : 0;
-  if (info == 0 && nr) info = LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'L', (lapack_int)nr, A, (lapack_int)nr);
-  for (size_t i = 0; i < nr; i++) /* dpotri fills the lower triangle */
-    for (size_t j2 = i + 1; j2 < nr; j2++)
-      A[i * nr + j2] = A[j2 * nr + i];
-  double *V = info == 0 ? sw_calloc(ctx, nr > 0 ? nr * nr : 1, sizeof *V) : NULL;
-  if (info == 0 && !V) {
-    free(A);
-    st = SW_ENOMEM;
-    goto done;
-  }
-  if (V) st = covariance(ctx, &D, next, ref, A, nr, out->scale2, V);
-  if (st) {
-    free(A);
-    free(V);
-    goto done;
-  }
-  for (size_t k = 0, a = 0; k < C; k++) {
-    for (size_t l = 0, b = 0; l < C; l++) {
-      double v = 0;
-      if (k != ref && l != ref) v = V ? V[a * nr + b] : NAN;
-      out->cov[col[k] * ns + col[l]] = v;
-      if (l != ref) b++;
-    }
-    if (k != ref) a++;
-  }
-  free(A);
-  free(V);
+  /* the covariance of φ without its reference entry */
+  lapack_int info = inverse_information(J, C, ref, A);
+  if (info == 0) st = covariance(ctx, &D, phi1, ref, A, C - 1, out->scale2, V);
+  if (st) goto done;
+  unpack(phi, info == 0 ? V : NULL, col, C, ref, out);
   if (info != 0)
     sw_log(ctx, SW_LOG_WARN, "period strain mode: the shape's information is singular: no covariance");
 
@@ -478,7 +499,10 @@ done:
   free(D.uim);
   free(phi);
   free(next);
+  free(phi1);
   free(J);
+  free(A);
+  free(V);
   free(col);
   if (st) sw_modeshape_free(out);
   return st;

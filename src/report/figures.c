@@ -183,19 +183,14 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
   return st;
 }
 
-/* The median over passages of a per-sensor feature (the sensor at index j of each
- * passage; faulty and non-finite values left out). */
-typedef double (*feature_fn)(const sw_sensor_features_t *s);
-static double peak_of(const sw_sensor_features_t *s) { return s->peak_ue; }
-
-static double median_feature(const sw_passage_features_t *const *p, size_t n, const char *id, feature_fn fn,
-                             bool trusted_only, double *work) {
+/* The median over passages of sensor id's peak strain (faulty and non-finite values
+ * left out). */
+static double median_peak(const sw_passage_features_t *const *p, size_t n, const char *id, double *work) {
   size_t k = 0;
   for (size_t i = 0; i < n; i++) {
-    if (trusted_only && p[i]->free_weak) continue;
     for (size_t j = 0; j < p[i]->n_sensors; j++)
       if (strcmp(p[i]->sensor[j].id, id) == 0) {
-        double v = fn(&p[i]->sensor[j]);
+        double v = p[i]->sensor[j].peak_ue;
         if (!p[i]->sensor[j].faulty && isfinite(v)) work[k++] = v;
         break;
       }
@@ -214,8 +209,8 @@ sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
   double *x = buf, *b = x + ns, *c = b + ns, *work = c + ns;
   for (size_t j = 0; j < ns; j++) {
     x[j] = sp->sensors[j]->x_m;
-    b[j] = median_feature(base, nb, sp->sensors[j]->id, peak_of, false, work);
-    c[j] = median_feature(cur, nc, sp->sensors[j]->id, peak_of, false, work);
+    b[j] = median_peak(base, nb, sp->sensors[j]->id, work);
+    c[j] = median_peak(cur, nc, sp->sensors[j]->id, work);
   }
   char title[128];
   snprintf(title, sizeof title, "Peak strain along span %u (median over the passages)", sp->number);
