@@ -314,6 +314,42 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
                                 void *user, size_t *n_passages);
 void sw_hdf5_reader_destroy(sw_hdf5_reader_t *h);
 
+/* ---- MATLAB records (libmatio: MAT v5, compressed or not, and v7.3) ----
+ * One passage a file. The layout names the variables (or struct fields, "rec.data",
+ * at most SW_MAT_MAX_DEPTH names deep) that hold what a record needs; which labels
+ * are which sensors is the dialect's column map (sw_record_map_columns). */
+#define SW_MAT_MAX_DEPTH 4
+typedef struct sw_mat_layout {
+  char labels[SW_ID_MAX]; /* the channel labels: a cell array of strings, or a char matrix of one label a row */
+  char data[SW_ID_MAX];   /* the samples: a real numeric matrix, samples x channels (channels x samples is
+                             taken when only that orientation matches the number of labels) */
+  char rate[SW_ID_MAX];   /* a real numeric scalar, the sample rate in Hz; "" for none */
+  char time[SW_ID_MAX];   /* a real numeric vector of the sample times in s (instead of rate); "" for none */
+  char start[SW_ID_MAX];  /* the first sample's time: an ISO 8601 string or a MATLAB datenum (days, UTC);
+                             "" for none */
+  double rate_hz;         /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
+} sw_mat_layout_t;
+
+/* Whether the file starts with a MAT file's 128-byte header ("MATLAB 5.0 MAT-file"
+ * text, as v5 and v7.3 both write it). False for a file that cannot be read. */
+bool sw_is_mat_file(const char *path);
+
+/* Reads one MAT file into a raw record *out: the channels named by the file's labels
+ * (kind strain, values as stored, no unit conversion), rate_hz from the layout,
+ * start_utc from its start ("" when the layout names none), bridge, passage and train
+ * empty, span 0, speed and temperature NAN. Every limit of a CSV record
+ * (SW_RECORD_MAX_*) is checked from the variables' sizes before their data is read. A
+ * damaged, truncated or mistyped file is SW_EDATA with "FILE: variable rec.data: what
+ * it is, what was expected"; SW_ENOINPUT if it cannot be opened. */
+sw_status_t sw_record_read_mat(sw_ctx_t *ctx, const char *path, const sw_mat_layout_t *layout,
+                               sw_record_t **out);
+
+/* sw_record_read_mat in the reader process of sw_hdf5_reader_t (v7.3 files are read
+ * by libhdf5, which can crash or exhaust memory on a damaged file): the raw record
+ * comes back in *out, a crash or limit of the child is SW_EDATA naming the file. */
+sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *path,
+                                    const sw_mat_layout_t *layout, sw_record_t **out);
+
 /* ---- the archive (SQLite, WAL) ---- */
 
 typedef struct sw_archive sw_archive_t;
