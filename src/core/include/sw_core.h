@@ -288,4 +288,25 @@ const char *sw_version(void);
 #define SW_GRAVITY_MPS2 9.80665 /* standard gravity, CGPM 1901 */
 #define SW_PI 3.14159265358979323846
 
+/* ---- units of measurement that records and configurations name ---- */
+
+/* What a unit measures. The first four are the channel kinds of records (sw_io.h,
+ * sw_channel_kind_t, same order); a bridge output ratio is a strain gauge bridge's
+ * output voltage over its excitation, which becomes strain only with the bridge's
+ * gauge factor and arrangement (sw_bridge_strain, sw_io.h). */
+typedef enum sw_quantity {
+  SW_QUANTITY_STRAIN,       /* microstrain */
+  SW_QUANTITY_DISPLACEMENT, /* millimetres */
+  SW_QUANTITY_TEMPERATURE,  /* degrees Celsius */
+  SW_QUANTITY_ACCELERATION, /* m/s² */
+  SW_QUANTITY_BRIDGE_RATIO  /* V/V */
+} sw_quantity_t;
+
+/* The unit named s ("m/m", "µε", "mm", "degC", "g", "mV/V" ...): what it measures and
+ * the factor to that quantity's unit above; -1 when s is no unit known here. */
+int sw_unit_find(const char *s, sw_quantity_t *q, double *factor);
+
+/* The units of quantity q, for messages ("mm, m, µm or um"). */
+const char *sw_units_expected(sw_quantity_t q);
+
 #endif

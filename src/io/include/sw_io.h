@@ -45,15 +45,63 @@ typedef struct sw_record {
 
 typedef enum sw_unit { SW_UNIT_MICROSTRAIN, SW_UNIT_STRAIN, SW_UNIT_NANOSTRAIN } sw_unit_t;
 
+/* How a strain gauge bridge is wired (README, "Bridge units"): which arms hold
+ * active gauges. Bending: gauges of opposite strain in adjacent arms; Poisson: the
+ * second gauge of an arm pair across the member, strained -ν ε. */
+typedef enum sw_bridge {
+  SW_BRIDGE_NONE,         /* the channel is already strain */
+  SW_BRIDGE_QUARTER,      /* one active gauge */
+  SW_BRIDGE_HALF_BENDING, /* two, +ε and -ε, adjacent arms */
+  SW_BRIDGE_HALF_POISSON, /* two, ε and -νε, adjacent arms */
+  SW_BRIDGE_FULL_BENDING, /* four, ±ε */
+  SW_BRIDGE_FULL_POISSON  /* four, ε in two opposite arms, -νε in the other two */
+} sw_bridge_t;
+#define SW_BRIDGE_COUNT 6
+/* "none", "quarter", "half-bending", "half-poisson", "full-bending", "full-poisson". */
+const char *sw_bridge_name(sw_bridge_t b);
+
+/* Strain in microstrain from a bridge's output ratio r (V/V: output voltage over
+ * excitation, positive when the active gauge of arm 1 is in tension) for gauge
+ * factor gf and, for the Poisson bridges, Poisson's ratio nu. Exact for the
+ * arrangement (quarter: ε = 4r / (GF (1 - 2r)); half-Poisson: 4r / (GF ((1+ν) -
+ * 2r(1-ν))); full-Poisson: 2r / (GF ((1+ν) - r(1-ν))); bending bridges are linear:
+ * 2r/GF and r/GF), or linearised (4r/GF, 4r/(GF(1+ν)), 2r/(GF(1+ν))). */
+double sw_bridge_strain(sw_bridge_t b, double r, double gf, double nu, bool linearised);
+
 /* A column of a logger's export and the sensor it carries: its name in the file
- * (with or without the unit in the name), the sensor id and what the sensor
- * measures; ignore: the column is skipped (sensor and kind unused). */
+ * (with or without the unit in the name) or, in files without a column line, its
+ * position; the sensor id and what the sensor measures; ignore: the column is
+ * skipped (sensor and kind unused). A strain column may name its own unit (unit:
+ * before the name's and the dialect's) and, for a bridge output ratio (V/V, mV/V),
+ * the bridge that turns it into strain. */
 typedef struct sw_column_map {
   char column[SW_ID_MAX];
+  size_t index; /* 1-based position in a file without a column line; 0: by name */
   char sensor[SW_ID_MAX];
   sw_channel_kind_t kind;
   bool ignore;
+  char unit[16];      /* "": the name's or the dialect's */
+  sw_bridge_t bridge; /* SW_BRIDGE_NONE: the column holds strain */
+  double gauge_factor, poisson;
+  bool linearised; /* the bridge's linearised formula instead of the exact one */
+  bool invert;     /* the output ratio's sign turned round (a bridge wired the other way) */
 } sw_column_map_t;
+
+/* ---- MATLAB records (libmatio: MAT v5, compressed or not, and v7.3) ----
+ * One passage a file. The layout names the variables (or struct fields, "rec.data",
+ * at most SW_MAT_MAX_DEPTH names deep) that hold what a record needs; which labels
+ * are which sensors is the dialect's column map (sw_record_map_columns). */
+#define SW_MAT_MAX_DEPTH 4
+typedef struct sw_mat_layout {
+  char labels[SW_ID_MAX]; /* the channel labels: a cell array of strings, or a char matrix of one label a row */
+  char data[SW_ID_MAX];   /* the samples: a real numeric matrix, samples x channels (channels x samples is
+                             taken when only that orientation matches the number of labels) */
+  char rate[SW_ID_MAX];   /* a real numeric scalar, the sample rate in Hz; "" for none */
+  char time[SW_ID_MAX];   /* a real numeric vector of the sample times in s (instead of rate); "" for none */
+  char start[SW_ID_MAX];  /* the first sample's time: an ISO 8601 string or a MATLAB datenum (days, UTC);
+                             "" for none */
+  double rate_hz;         /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
+} sw_mat_layout_t;
 
 /* Most columns whose text, joined by one blank, makes a sample's time stamp. */
 #define SW_DIALECT_MAX_TIME_COLUMNS 4
@@ -93,6 +141,14 @@ typedef struct sw_dialect {
    * channel in degC (the header's unit is the strain's) */
   size_t n_sensor_kinds;
   const sw_column_map_t *sensor_kinds;
+  /* files without a column line (the map's columns by index): the time column in
+   * seconds by its 1-based position (0: none), and the sample rate from the first
+   * header line that matches rate_from ("at %f Hz": the text around %f, blanks
+   * before the rest free; "" for none) */
+  size_t time_index;
+  char rate_from[64];
+  bool matlab;         /* a MATLAB file (mat below), not a CSV one */
+  sw_mat_layout_t mat; /* where a MATLAB file holds the record */
 } sw_dialect_t;
 
 /* The "strainwatch-record 1" dialect (README, Record formats). */
@@ -119,6 +175,15 @@ void sw_dialect_default(sw_dialect_t *d);
 sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, const char *label,
                                 const sw_dialect_t *d, const char *sidecar, size_t sidecar_len,
                                 sw_record_t **out);
+
+/* A raw record (channels named by the file's labels, values as stored: a MATLAB
+ * file's, sw_record_read_mat) in the dialect's terms, into *out: each label mapped to
+ * its sensor by the column map (by name, or by the sensor ids without one), its kind,
+ * its unit and bridge conversion; ignored columns dropped; bridge and span from the
+ * dialect, the passage named by the start time. label names the file in messages:
+ * "LABEL: label 'SG07': not in dialect D's column map ...". raw is left as it was. */
+sw_status_t sw_record_map_columns(sw_ctx_t *ctx, const sw_record_t *raw, const sw_dialect_t *d,
+                                  const char *label, sw_record_t **out);
 
 /* Reads a whole file into memory (NUL-terminated), refusing more than max bytes
  * (SW_EDATA, from the file's size before reading) and anything but a regular file
@@ -314,21 +379,7 @@ sw_status_t sw_hdf5_reader_read(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const char *
                                 void *user, size_t *n_passages);
 void sw_hdf5_reader_destroy(sw_hdf5_reader_t *h);
 
-/* ---- MATLAB records (libmatio: MAT v5, compressed or not, and v7.3) ----
- * One passage a file. The layout names the variables (or struct fields, "rec.data",
- * at most SW_MAT_MAX_DEPTH names deep) that hold what a record needs; which labels
- * are which sensors is the dialect's column map (sw_record_map_columns). */
-#define SW_MAT_MAX_DEPTH 4
-typedef struct sw_mat_layout {
-  char labels[SW_ID_MAX]; /* the channel labels: a cell array of strings, or a char matrix of one label a row */
-  char data[SW_ID_MAX];   /* the samples: a real numeric matrix, samples x channels (channels x samples is
-                             taken when only that orientation matches the number of labels) */
-  char rate[SW_ID_MAX];   /* a real numeric scalar, the sample rate in Hz; "" for none */
-  char time[SW_ID_MAX];   /* a real numeric vector of the sample times in s (instead of rate); "" for none */
-  char start[SW_ID_MAX];  /* the first sample's time: an ISO 8601 string or a MATLAB datenum (days, UTC);
-                             "" for none */
-  double rate_hz;         /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
-} sw_mat_layout_t;
+/* ---- MATLAB records: reading (sw_mat_layout_t is above, with the dialects) ---- */
 
 /* Whether the file starts with a MAT file's 128-byte header ("MATLAB 5.0 MAT-file"
  * text, as v5 and v7.3 both write it). False for a file that cannot be read. */
