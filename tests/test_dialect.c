@@ -12,12 +12,15 @@
 
 /* The column map of the monitoring export below. */
 static const sw_column_map_t export_map[] = {
-    {"d5 (mm)", "D05", SW_KIND_DISPLACEMENT, false},
-    {"d6", "D06", SW_KIND_DISPLACEMENT, false}, /* matched with the unit cut off */
-    {"d7 [m]", "D07", SW_KIND_DISPLACEMENT, false},
-    {"G7", "S07", SW_KIND_STRAIN, false},
-    {"G8 (m/m)", "S08", SW_KIND_STRAIN, false},
-    {"Battery (V)", "", SW_KIND_STRAIN, true},
+    {.column = "d5 (mm)", .sensor = "D05", .kind = SW_KIND_DISPLACEMENT, .ignore = false},
+    {.column = "d6",
+     .sensor = "D06",
+     .kind = SW_KIND_DISPLACEMENT,
+     .ignore = false}, /* matched with the unit cut off */
+    {.column = "d7 [m]", .sensor = "D07", .kind = SW_KIND_DISPLACEMENT, .ignore = false},
+    {.column = "G7", .sensor = "S07", .kind = SW_KIND_STRAIN, .ignore = false},
+    {.column = "G8 (m/m)", .sensor = "S08", .kind = SW_KIND_STRAIN, .ignore = false},
+    {.column = "Battery (V)", .sensor = "", .kind = SW_KIND_STRAIN, .ignore = true},
 };
 
 /* A dialect like the configuration makes of a logger's description. */
@@ -195,7 +198,8 @@ static void test_stamp_errors(void) {
 static void test_rounded_stamps(void) {
   sw_dialect_t d;
   export_dialect(&d);
-  static const sw_column_map_t map1[] = {{"G7", "S07", SW_KIND_STRAIN, false}};
+  static const sw_column_map_t map1[] = {
+      {.column = "G7", .sensor = "S07", .kind = SW_KIND_STRAIN, .ignore = false}};
   d.columns = map1;
   d.n_columns = 1;
   size_t n = 16000, cap = 64 + n * 40;
@@ -262,10 +266,11 @@ static void test_units_and_columns(void) {
   sw_record_destroy(r);
 
   /* temperature and acceleration channels: °C as they are, g to m/s² */
-  static const sw_column_map_t map2[] = {{"T1", "T01", SW_KIND_TEMPERATURE, false},
-                                         {"A1", "A01", SW_KIND_ACCELERATION, false},
-                                         {"A2", "A02", SW_KIND_ACCELERATION, false},
-                                         {"S1", "S01", SW_KIND_STRAIN, false}};
+  static const sw_column_map_t map2[] = {
+      {.column = "T1", .sensor = "T01", .kind = SW_KIND_TEMPERATURE, .ignore = false},
+      {.column = "A1", .sensor = "A01", .kind = SW_KIND_ACCELERATION, .ignore = false},
+      {.column = "A2", .sensor = "A02", .kind = SW_KIND_ACCELERATION, .ignore = false},
+      {.column = "S1", .sensor = "S01", .kind = SW_KIND_STRAIN, .ignore = false}};
   d.columns = map2;
   d.n_columns = 4;
   d.ignore_unknown_columns = false;

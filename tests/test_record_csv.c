@@ -67,7 +67,8 @@ int main(void) {
   {
     sw_dialect_t d;
     sw_dialect_default(&d);
-    static const sw_column_map_t kinds[] = {{"", "T01", SW_KIND_TEMPERATURE, false}};
+    static const sw_column_map_t kinds[] = {
+        {.column = "", .sensor = "T01", .kind = SW_KIND_TEMPERATURE, .ignore = false}};
     d.sensor_kinds = kinds;
     d.n_sensor_kinds = 1;
     const char *text =

@@ -92,6 +92,8 @@ typedef struct kv {
 typedef struct kvs {
   kv_t kv[MAX_KEYS];
   size_t n;
+  double rate_from_hz;   /* the sample rate a header line gave by the dialect's rate_from */
+  size_t rate_from_line; /* that line (0: none matched) */
 } kvs_t;
 
 static void trim(const char **b, const char **e) {
@@ -234,52 +236,14 @@ static double unit_factor(sw_unit_t u) {
   }
 }
 
-/* Standard acceleration of gravity, m/s² (3rd CGPM, 1901). */
-#define STANDARD_GRAVITY_MPS2 9.80665
+/* The channel kinds are the first quantities of sw_unit_find, in the same order. */
+_Static_assert((int)SW_KIND_STRAIN == (int)SW_QUANTITY_STRAIN &&
+                   (int)SW_KIND_DISPLACEMENT == (int)SW_QUANTITY_DISPLACEMENT &&
+                   (int)SW_KIND_TEMPERATURE == (int)SW_QUANTITY_TEMPERATURE &&
+                   (int)SW_KIND_ACCELERATION == (int)SW_QUANTITY_ACCELERATION,
+               "channel kinds and quantities in the same order");
 
-/* The units a column name may carry, by the kind of channel they fit, and the
- * factor to the record's unit of that kind (microstrain, mm, °C, m/s²). µ is
- * accepted as the micro sign U+00B5 and as the Greek mu U+03BC. */
-static const struct name_unit {
-  const char *name;
-  sw_channel_kind_t kind;
-  double factor;
-} name_units[] = {
-    {"microstrain", SW_KIND_STRAIN, 1}, {"ue", SW_KIND_STRAIN, 1},
-    {"µε", SW_KIND_STRAIN, 1},          {"με", SW_KIND_STRAIN, 1},
-    {"um/m", SW_KIND_STRAIN, 1},        {"µm/m", SW_KIND_STRAIN, 1},
-    {"μm/m", SW_KIND_STRAIN, 1},        {"strain", SW_KIND_STRAIN, 1e6},
-    {"m/m", SW_KIND_STRAIN, 1e6},       {"nanostrain", SW_KIND_STRAIN, 1e-3},
-    {"ne", SW_KIND_STRAIN, 1e-3},       {"nε", SW_KIND_STRAIN, 1e-3},
-    {"nm/m", SW_KIND_STRAIN, 1e-3},     {"mm", SW_KIND_DISPLACEMENT, 1},
-    {"m", SW_KIND_DISPLACEMENT, 1e3},   {"um", SW_KIND_DISPLACEMENT, 1e-3},
-    {"µm", SW_KIND_DISPLACEMENT, 1e-3}, {"μm", SW_KIND_DISPLACEMENT, 1e-3},
-    {"°C", SW_KIND_TEMPERATURE, 1},     {"℃", SW_KIND_TEMPERATURE, 1},
-    {"degC", SW_KIND_TEMPERATURE, 1},   {"C", SW_KIND_TEMPERATURE, 1},
-    {"m/s2", SW_KIND_ACCELERATION, 1},  {"m/s²", SW_KIND_ACCELERATION, 1},
-    {"m/s^2", SW_KIND_ACCELERATION, 1}, {"g", SW_KIND_ACCELERATION, STANDARD_GRAVITY_MPS2},
-};
-
-/* What a message says a channel of kind k may carry. */
-static const char *units_expected(sw_channel_kind_t k) {
-  switch (k) {
-  case SW_KIND_DISPLACEMENT: return "mm, m, µm or um";
-  case SW_KIND_TEMPERATURE: return "°C, degC or C";
-  case SW_KIND_ACCELERATION: return "m/s2, m/s² or g";
-  default: return "m/m, strain, µm/m, um/m, ue, µε, microstrain, nm/m, ne or nanostrain";
-  }
-}
-
-/* The unit s of a column name: its kind and factor; -1 when it is no unit. */
-static int name_unit_find(const char *s, sw_channel_kind_t *kind, double *factor) {
-  for (size_t i = 0; i < sizeof name_units / sizeof name_units[0]; i++)
-    if (strcmp(s, name_units[i].name) == 0) {
-      *kind = name_units[i].kind;
-      *factor = name_units[i].factor;
-      return 0;
-    }
-  return -1;
-}
+static const char *units_expected(sw_channel_kind_t k) { return sw_units_expected((sw_quantity_t)k); }
 
 static const char *skip_blanks(const char *p, const char *e) {
   while (p < e && (*p == ' ' || *p == '\t'))
@@ -439,14 +403,31 @@ typedef struct text_line {
 #define ROLE_STAMP (-3)
 
 /* The column line resolved: which field is the time (time_idx, role ROLE_TIME) or
- * the stamp's parts (stamp_idx), which are channels (role = channel index, scale =
- * factor to the record's unit of its kind, ids, kinds) and which are skipped. */
+ * the stamp's parts (stamp_idx), which are channels (role = channel index, conv =
+ * how its numbers become the record's unit of its kind, ids, kinds) and which are
+ * skipped. */
+/* How a column's numbers become its channel's values: times scale, or for a bridge
+ * output ratio times scale (to V/V, negative for an inverted bridge) through the
+ * bridge's formula; own_unit: the column's unit is its own (name or column entry),
+ * not the file's. */
+typedef struct conv {
+  double scale;
+  sw_bridge_t bridge;
+  double gf, nu;
+  bool linearised, own_unit;
+} conv_t;
+
+static inline double conv_apply(const conv_t *c, double v) {
+  if (c->bridge == SW_BRIDGE_NONE) return v * c->scale;
+  return sw_bridge_strain(c->bridge, v * c->scale, c->gf, c->nu, c->linearised);
+}
+
 typedef struct colmap {
   size_t line; /* the column line's number */
   size_t ncol, nch, time_idx;
   size_t n_stamp, stamp_idx[SW_DIALECT_MAX_TIME_COLUMNS];
   int *role;
-  double *scale;
+  conv_t *conv;
   char (*ids)[SW_ID_MAX];
   sw_channel_kind_t *kinds;
 } colmap_t;
@@ -454,8 +435,18 @@ typedef struct colmap {
 static void colmap_free(colmap_t *cm) {
   free(cm->ids);
   free(cm->role);
-  free(cm->scale);
+  free(cm->conv);
   free(cm->kinds);
+}
+
+/* The column map's arrays for ncol fields (freed by the caller, also on failure). */
+static sw_status_t colmap_alloc(const parser_t *ps, colmap_t *cm, size_t ncol) {
+  cm->ncol = ncol;
+  cm->role = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->role);
+  cm->conv = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->conv);
+  cm->ids = sw_calloc(ps->ctx, ncol + 1, SW_ID_MAX);
+  cm->kinds = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->kinds);
+  return cm->role && cm->conv && cm->ids && cm->kinds ? SW_OK : SW_ENOMEM;
 }
 
 /* The time stamps of the data lines: seconds after the first stamp's whole second
@@ -488,6 +479,48 @@ static sw_status_t check_text(const parser_t *ps, const char *data, size_t len) 
   return perr(ps, line, 0, "NUL byte: binary data, expected a text CSV record");
 }
 
+static bool same_letters(const char *a, const char *b, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = (char)(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = (char)(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
+/* The number of line [b, e) where the dialect's rate_from pattern has its %f: the
+ * text before %f found in the line (letters in any case), blanks, a number, blanks,
+ * then the text after %f (its leading blanks free). */
+static bool rate_from_match(const char *pat, char dec, const char *b, const char *e, double *hz) {
+  const char *f = strstr(pat, "%f");
+  if (!f) return false;
+  size_t npre = (size_t)(f - pat);
+  const char *post = f + 2;
+  while (*post == ' ')
+    post++;
+  size_t npost = strlen(post);
+  for (const char *p = b; p + npre <= e; p++) {
+    if (!same_letters(p, pat, npre)) continue;
+    const char *q = skip_blanks(p + npre, e), *r = q;
+    while (r < e && (strchr("+-0123456789eE", *r) || *r == dec))
+      r++;
+    double v;
+    if (r == q || parse_number(q, r, dec, &v) != NUM_OK) continue;
+    const char *t = skip_blanks(r, e);
+    if ((size_t)(e - t) >= npost && same_letters(t, post, npost)) {
+      *hz = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+/* Whether the dialect's files have no column line: its columns are given by position. */
+static bool positional(const sw_dialect_t *d) {
+  return d->n_columns && d->columns && d->columns[0].index > 0;
+}
+
 /* Header lines (comment lines and the dialect's plain header lines) into kv, up to
  * the column line, which it gives in *col. */
 static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *kv, text_line_t *col) {
@@ -503,6 +536,9 @@ static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *k
     if (header_line && (size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
       return perr(ps, ln.no, 0, "header line of %zu bytes%s, expected lines of at most %zu bytes",
                   (size_t)(ln.e - ln.b), ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+    if (header_line && d->rate_from[0] && !kv->rate_from_line &&
+        rate_from_match(d->rate_from, d->decimal, ln.b, ln.e, &kv->rate_from_hz))
+      kv->rate_from_line = ln.no;
     if (comment) {
       kv_parse_line(kv, ln.b + pre, ln.e, ln.no);
       continue;
@@ -516,6 +552,9 @@ static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *k
     *col = ln;
     return SW_OK;
   }
+  if (positional(d))
+    return perr(ps, cur->line, 0, "no data: the file ends after %zu header lines, expected rows of numbers",
+                cur->line);
   return perr(ps, cur->line, 0,
               "no column line: the file ends after %zu header lines, expected \"%s,SENSOR,...\" and "
               "data",
@@ -578,22 +617,60 @@ static int stamp_part(const sw_dialect_t *d, const char *full, const char *name)
   return -1;
 }
 
-/* The factor from a column's unit (empty: none in its name) to the record's unit of
- * its kind. */
-static sw_status_t channel_scale(const parser_t *ps, const text_line_t *col, size_t colpos, const char *full,
-                                 const char *unit, sw_channel_kind_t kind, double *scale) {
+/* How column full (its unit: unit, from its name, or "" without one; its column-map
+ * entry m, or NULL) becomes its channel of kind kind, into *cv; where: the line and
+ * position for messages (0, 0 in a file without lines). A bridge output ratio needs
+ * the entry's bridge and gauge factor; a bridge needs a ratio. */
+static sw_status_t channel_conv(const parser_t *ps, size_t line, size_t colpos, const char *full,
+                                const char *unit, const sw_column_map_t *m, sw_channel_kind_t kind,
+                                conv_t *cv) {
   const sw_dialect_t *d = ps->d;
-  if (!unit[0]) {
-    *scale = kind == SW_KIND_STRAIN ? unit_factor(d->unit) : 1.0;
+  memset(cv, 0, sizeof *cv);
+  const char *u = m && m->unit[0] ? m->unit : unit;
+  bool bridged = m && m->bridge != SW_BRIDGE_NONE;
+  if (!u[0]) {
+    if (bridged)
+      return perr(
+          ps, line, colpos,
+          "column '%s': bridge %s but no unit, expected the bridge's output ratio as unit: V/V or mV/V "
+          "(in its column entry of dialect %s or its name)",
+          full, sw_bridge_name(m->bridge), d->name);
+    cv->scale = kind == SW_KIND_STRAIN ? unit_factor(d->unit) : 1.0;
     return SW_OK;
   }
-  sw_channel_kind_t uk;
-  if (name_unit_find(unit, &uk, scale) != 0)
-    return perr(ps, col->no, colpos, "column '%s': unknown unit '%s', expected for a %s channel %s", full,
-                unit, sw_channel_kind_name(kind), units_expected(kind));
-  if (uk != kind)
-    return perr(ps, col->no, colpos, "column '%s': '%s' is a unit of %s, expected for a %s channel %s", full,
-                unit, sw_channel_kind_name(uk), sw_channel_kind_name(kind), units_expected(kind));
+  cv->own_unit = true;
+  sw_quantity_t q;
+  if (sw_unit_find(u, &q, &cv->scale) != 0)
+    return perr(ps, line, colpos, "column '%s': unknown unit '%s', expected for a %s channel %s%s", full, u,
+                sw_channel_kind_name(kind), units_expected(kind),
+                kind == SW_KIND_STRAIN ? " (or a bridge's V/V or mV/V)" : "");
+  if (q == SW_QUANTITY_BRIDGE_RATIO && kind == SW_KIND_STRAIN) {
+    if (!bridged || !(m->gauge_factor > 0))
+      return perr(ps, line, colpos,
+                  "column '%s': a bridge output ratio in %s, expected gauge_factor and bridge (quarter, "
+                  "half-bending, half-poisson, full-bending, full-poisson) in its column entry of dialect %s",
+                  full, u, d->name);
+    if ((m->bridge == SW_BRIDGE_HALF_POISSON || m->bridge == SW_BRIDGE_FULL_POISSON) && !(m->poisson > 0))
+      return perr(ps, line, colpos,
+                  "column '%s': bridge %s, expected poisson (Poisson's ratio) in its column entry", full,
+                  sw_bridge_name(m->bridge));
+    cv->bridge = m->bridge;
+    cv->gf = m->gauge_factor;
+    cv->nu = m->poisson;
+    cv->linearised = m->linearised;
+    if (m->invert) cv->scale = -cv->scale;
+    return SW_OK;
+  }
+  if ((int)q != (int)kind)
+    return perr(ps, line, colpos, "column '%s': '%s' is a unit of %s, expected for a %s channel %s", full, u,
+                q == SW_QUANTITY_BRIDGE_RATIO ? "a bridge output ratio"
+                                              : sw_channel_kind_name((sw_channel_kind_t)q),
+                sw_channel_kind_name(kind), units_expected(kind));
+  if (bridged)
+    return perr(ps, line, colpos,
+                "column '%s': bridge %s, but its unit '%s' is already strain, expected a bridge output ratio "
+                "(V/V or mV/V)",
+                full, sw_bridge_name(m->bridge), u);
   return SW_OK;
 }
 
@@ -625,8 +702,9 @@ static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const 
   }
   const char *sensor = name;
   sw_channel_kind_t kind = SW_KIND_STRAIN;
+  const sw_column_map_t *m = NULL;
   if (d->columns) {
-    const sw_column_map_t *m = column_entry(d, full, name);
+    m = column_entry(d, full, name);
     if ((m && m->ignore) || (!m && d->ignore_unknown_columns)) {
       cm->role[c] = ROLE_IGNORE;
       return SW_OK;
@@ -647,7 +725,7 @@ static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const 
   for (size_t k = 0; k < cm->nch; k++)
     if (strcmp(cm->ids[k], sensor) == 0)
       return perr(ps, col->no, colpos, "sensor '%s' appears twice in the columns", sensor);
-  sw_status_t st = channel_scale(ps, col, colpos, full, unit, kind, &cm->scale[c]);
+  sw_status_t st = channel_conv(ps, col->no, colpos, full, unit, m, kind, &cm->conv[c]);
   if (st != SW_OK) return st;
   memcpy(cm->ids[cm->nch], sensor, strlen(sensor) + 1); /* length checked above */
   cm->kinds[cm->nch] = kind;
@@ -669,14 +747,8 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
   if ((size_t)(col->e - col->b) > SW_RECORD_MAX_LINE_BYTES)
     return perr(ps, col->no, 0, "column line of %zu bytes%s, expected lines of at most %zu bytes",
                 (size_t)(col->e - col->b), col->nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
-  cm->ncol = ncol;
   const char **fb = sw_calloc(ps->ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ps->ctx, ncol + 1, sizeof *fe);
-  cm->role = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->role);
-  cm->scale = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->scale);
-  cm->ids = sw_calloc(ps->ctx, ncol + 1, SW_ID_MAX);
-  cm->kinds = sw_calloc(ps->ctx, ncol + 1, sizeof *cm->kinds);
-  sw_status_t st = SW_OK;
-  if (!fb || !fe || !cm->role || !cm->scale || !cm->ids || !cm->kinds) st = SW_ENOMEM;
+  sw_status_t st = fb && fe ? colmap_alloc(ps, cm, ncol) : SW_ENOMEM;
   if (st == SW_OK) split(col->b, col->e, d->delimiter, fb, fe, ncol);
   for (size_t c = 0; st == SW_OK && c < ncol; c++)
     st = map_column(ps, cm, c, fb[c], fe[c], col);
@@ -694,19 +766,103 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
   return st;
 }
 
+/* A role not yet given (files without a column line). */
+#define ROLE_UNSET (-100)
+
+/* Entry m of the column map at its position c of a file without a column line
+ * (first: the first data line, fb its field's start for messages). */
+static sw_status_t map_position(const parser_t *ps, colmap_t *cm, const sw_column_map_t *m, size_t c,
+                                const text_line_t *first, const char *fb) {
+  size_t pos = (size_t)(fb - first->b) + 1;
+  if (cm->role[c] != ROLE_UNSET)
+    return perr(ps, first->no, pos, "column %zu is given twice in dialect %s, expected each position once",
+                c + 1, ps->d->name);
+  if (m->ignore) {
+    cm->role[c] = ROLE_IGNORE;
+    return SW_OK;
+  }
+  for (size_t k = 0; k < cm->nch; k++)
+    if (strcmp(cm->ids[k], m->sensor) == 0)
+      return perr(ps, first->no, pos, "sensor '%s' appears twice in the columns", m->sensor);
+  char what[32];
+  snprintf(what, sizeof what, "%zu", c + 1);
+  sw_status_t st = channel_conv(ps, first->no, pos, what, "", m, m->kind, &cm->conv[c]);
+  if (st != SW_OK) return st;
+  snprintf(cm->ids[cm->nch], SW_ID_MAX, "%s", m->sensor);
+  cm->kinds[cm->nch] = m->kind;
+  cm->role[c] = (int)cm->nch++;
+  return SW_OK;
+}
+
+/* A file without a column line: the fields of its first data line first taken by
+ * the dialect's positions (time_index, the column map's indices), the others
+ * skipped with ignore_unknown_columns or refused. cm->line is the line before the
+ * data. */
+static sw_status_t map_positions(const parser_t *ps, const text_line_t *first, colmap_t *cm) {
+  const sw_dialect_t *d = ps->d;
+  cm->line = first->no - 1;
+  cm->time_idx = (size_t)-1;
+  for (size_t j = 0; j < SW_DIALECT_MAX_TIME_COLUMNS; j++)
+    cm->stamp_idx[j] = (size_t)-1;
+  if ((size_t)(first->e - first->b) > SW_RECORD_MAX_LINE_BYTES)
+    return perr(ps, first->no, 0, "data line of %zu bytes, expected lines of at most %zu bytes",
+                (size_t)(first->e - first->b), SW_RECORD_MAX_LINE_BYTES);
+  size_t ncol = split(first->b, first->e, d->delimiter, NULL, NULL, 0);
+  if (ncol > SW_RECORD_MAX_CHANNELS + 1)
+    return perr(ps, first->no, 0, "%zu fields, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
+  const char **fb = sw_calloc(ps->ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ps->ctx, ncol + 1, sizeof *fe);
+  sw_status_t st = fb && fe ? colmap_alloc(ps, cm, ncol) : SW_ENOMEM;
+  if (st == SW_OK) split(first->b, first->e, d->delimiter, fb, fe, ncol);
+  for (size_t c = 0; st == SW_OK && c < ncol; c++)
+    cm->role[c] = ROLE_UNSET;
+  if (st == SW_OK && d->time_index) {
+    if (d->time_index > ncol)
+      st = perr(ps, first->no, 0, "time_index %zu, but the first data line has %zu fields", d->time_index,
+                ncol);
+    else
+      cm->time_idx = d->time_index - 1, cm->role[cm->time_idx] = ROLE_TIME;
+  }
+  for (size_t k = 0; st == SW_OK && k < d->n_columns; k++) {
+    const sw_column_map_t *m = &d->columns[k];
+    if (m->index > ncol)
+      st =
+          perr(ps, first->no, 0,
+               "column %zu (%s) of dialect %s, but the first data line has %zu fields, expected at least %zu",
+               m->index, m->ignore ? "ignored" : m->sensor, d->name, ncol, m->index);
+    else
+      st = map_position(ps, cm, m, m->index - 1, first, fb[m->index - 1]);
+  }
+  for (size_t c = 0; st == SW_OK && c < ncol; c++) {
+    if (cm->role[c] != ROLE_UNSET) continue;
+    if (d->ignore_unknown_columns)
+      cm->role[c] = ROLE_IGNORE;
+    else
+      st = perr(ps, first->no, (size_t)(fb[c] - first->b) + 1,
+                "field %zu is in no column entry of dialect %s, expected an entry {index: %zu, id: ...} (or "
+                "kind: ignore, or ignore_unknown_columns: true)",
+                c + 1, d->name, c + 1);
+  }
+  free(fb);
+  free(fe);
+  if (st == SW_OK && cm->nch == 0)
+    st = perr(ps, first->no, 0, "no strain columns, expected at least one sensor column");
+  return st;
+}
+
 /* The header fields that bear on the whole file: its unit of strain (unless the
  * column names carry units) and, in the strainwatch dialect, the format version. */
 static sw_status_t apply_file_header(const parser_t *ps, const kvs_t *kv, colmap_t *cm) {
   const sw_dialect_t *d = ps->d;
   const kv_t *k_unit = kv_find(kv, "unit");
   if (k_unit && !d->unit_in_names) {
-    sw_channel_kind_t uk;
     double f;
-    if (name_unit_find(k_unit->value, &uk, &f) != 0 || uk != SW_KIND_STRAIN)
+    sw_quantity_t uq;
+    if (sw_unit_find(k_unit->value, &uq, &f) != 0 || uq != SW_QUANTITY_STRAIN)
       return perr(ps, k_unit->line, 0, "unit: '%s', expected microstrain, strain or nanostrain",
                   k_unit->value);
     for (size_t c = 0; c < cm->ncol; c++)
-      if (cm->role[c] >= 0 && cm->kinds[cm->role[c]] == SW_KIND_STRAIN) cm->scale[c] = f;
+      if (cm->role[c] >= 0 && cm->kinds[cm->role[c]] == SW_KIND_STRAIN && !cm->conv[c].own_unit)
+        cm->conv[c].scale = f;
   }
   if (strcmp(d->name, "strainwatch-record 1") != 0) return SW_OK;
   const kv_t *fmt = kv_find(kv, "strainwatch-record");
@@ -811,7 +967,7 @@ static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const
       double v = 0;
       num_kind_t kind = parse_number(fp, q, ps->d->decimal, &v);
       if (kind != NUM_OK) return cell_error(ps, cm, ln, c, fp, q, kind);
-      row[role] = v * cm->scale[c];
+      row[role] = conv_apply(&cm->conv[c], v);
       if (!isfinite(row[role])) { /* a finite number in strain, beyond any double in microstrain */
         char cell[40];
         copy_field(cell, sizeof cell, fp, q);
@@ -1074,6 +1230,21 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
                   d->rate_hz);
     *rate = v;
   }
+  if (d->rate_from[0]) {
+    double v = kv->rate_from_hz;
+    if (!kv->rate_from_line)
+      return perr(ps, 0, 0,
+                  "no header line matches rate_from \"%s\" of dialect %s, expected the sample rate there",
+                  d->rate_from, d->name);
+    if (!(v > 0) || v > RATE_MAX_HZ)
+      return perr(ps, kv->rate_from_line, 0,
+                  "sample rate %g Hz (by rate_from \"%s\"), expected one in (0, %g]", v, d->rate_from,
+                  RATE_MAX_HZ);
+    if (*rate > 0 && fabs(v - *rate) > 1e-9 * v)
+      return perr(ps, kv->rate_from_line, 0, "sample rate %g Hz (by rate_from), but %g Hz %s", v, *rate,
+                  kr ? "by the header field" : "declared by the dialect");
+    *rate = v;
+  }
   if (tcol) {
     sw_status_t st = sp->rel_s ? check_stamps(ps, tcol, nrow, col_line, kr, sp, rate)
                                : check_time_column(ps, tcol, nrow, col_line, kr, rate);
@@ -1183,7 +1354,14 @@ sw_status_t sw_record_parse_csv(sw_ctx_t *ctx, const char *data, size_t len, con
   stamps_t sp = {0};
   if ((st = read_header_lines(&ps, &cur, kv, &col)) != SW_OK) goto done;
   read_sidecar(kv, d, sidecar, sidecar_len);
-  if ((st = map_columns(&ps, &col, &cm)) != SW_OK) goto done;
+  if (positional(d)) {
+    /* no column line: the line found is the first data line, read again as one */
+    if ((st = map_positions(&ps, &col, &cm)) != SW_OK) goto done;
+    cur.p = col.b;
+    cur.line = col.no - 1;
+  } else if ((st = map_columns(&ps, &col, &cm)) != SW_OK) {
+    goto done;
+  }
   if ((st = apply_file_header(&ps, kv, &cm)) != SW_OK) goto done;
   if ((st = read_data_rows(&ps, &cur, &cm, &r, &tcol, &sp)) != SW_OK) goto done;
   if (cm.n_stamp) sp.rel_s = tcol;

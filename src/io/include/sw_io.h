@@ -76,10 +76,10 @@ double sw_bridge_strain(sw_bridge_t b, double r, double gf, double nu, bool line
  * the bridge that turns it into strain. */
 typedef struct sw_column_map {
   char column[SW_ID_MAX];
-  size_t index; /* 1-based position in a file without a column line; 0: by name */
   char sensor[SW_ID_MAX];
   sw_channel_kind_t kind;
   bool ignore;
+  size_t index;       /* 1-based position in a file without a column line; 0: by name */
   char unit[16];      /* "": the name's or the dialect's */
   sw_bridge_t bridge; /* SW_BRIDGE_NONE: the column holds strain */
   double gauge_factor, poisson;
@@ -93,14 +93,15 @@ typedef struct sw_column_map {
  * are which sensors is the dialect's column map (sw_record_map_columns). */
 #define SW_MAT_MAX_DEPTH 4
 typedef struct sw_mat_layout {
-  char labels[SW_ID_MAX]; /* the channel labels: a cell array of strings, or a char matrix of one label a row */
+  char labels[SW_ID_MAX]; /* the channel labels: a cell array of strings, or a char matrix of one label a row
+                           */
   char data[SW_ID_MAX];   /* the samples: a real numeric matrix, samples x channels (channels x samples is
                              taken when only that orientation matches the number of labels) */
   char rate[SW_ID_MAX];   /* a real numeric scalar, the sample rate in Hz; "" for none */
   char time[SW_ID_MAX];   /* a real numeric vector of the sample times in s (instead of rate); "" for none */
   char start[SW_ID_MAX];  /* the first sample's time: an ISO 8601 string or a MATLAB datenum (days, UTC);
                              "" for none */
-  double rate_hz;         /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
+  double rate_hz; /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
 } sw_mat_layout_t;
 
 /* Most columns whose text, joined by one blank, makes a sample's time stamp. */
