@@ -261,9 +261,25 @@ static const cyaml_strval_t unit_sv[] = {{"microstrain", SW_CFG_UNIT_MICROSTRAIN
                                          {"strain", SW_CFG_UNIT_STRAIN},
                                          {"nanostrain", SW_CFG_UNIT_NANOSTRAIN}};
 
+static const cyaml_strval_t gauge_bridge_sv[] = {{"none", SW_CFG_GAUGE_BRIDGE_NONE},
+                                                 {"quarter", SW_CFG_GAUGE_BRIDGE_QUARTER},
+                                                 {"half-bending", SW_CFG_GAUGE_BRIDGE_HALF_BENDING},
+                                                 {"half-poisson", SW_CFG_GAUGE_BRIDGE_HALF_POISSON},
+                                                 {"full-bending", SW_CFG_GAUGE_BRIDGE_FULL_BENDING},
+                                                 {"full-poisson", SW_CFG_GAUGE_BRIDGE_FULL_POISSON}};
+
 static const cyaml_schema_field_t column_fields[] = {
-    STR("column", REQ, sw_cfg_column_t, column), STR("id", OPT, sw_cfg_column_t, id),
-    STR("sensor", OPT, sw_cfg_column_t, sensor), ENUMF("kind", OPT, sw_cfg_column_t, kind, config_kind_sv),
+    STR("column", OPT, sw_cfg_column_t, column),
+    CYAML_FIELD_UINT("index", OPT, sw_cfg_column_t, index),
+    STR("id", OPT, sw_cfg_column_t, id),
+    STR("sensor", OPT, sw_cfg_column_t, sensor),
+    ENUMF("kind", OPT, sw_cfg_column_t, kind, config_kind_sv),
+    STR("unit", OPT, sw_cfg_column_t, unit),
+    ENUMF("bridge", OPT, sw_cfg_column_t, bridge, gauge_bridge_sv),
+    CYAML_FIELD_FLOAT("gauge_factor", OPT, sw_cfg_column_t, gauge_factor),
+    CYAML_FIELD_FLOAT("poisson", OPT, sw_cfg_column_t, poisson),
+    CYAML_FIELD_BOOL("linearised", OPT, sw_cfg_column_t, linearised),
+    CYAML_FIELD_BOOL("invert", OPT, sw_cfg_column_t, invert),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t column_schema = {CYAML_VALUE_MAPPING(FLOW, sw_cfg_column_t, column_fields)};
 
@@ -279,6 +295,13 @@ static const cyaml_schema_field_t keys_fields[] = {
     STR("bridge", OPT, sw_cfg_dialect_keys_t, bridge),
     STR("temperature_c", OPT, sw_cfg_dialect_keys_t, temperature_c),
     CYAML_FIELD_END};
+
+static const cyaml_schema_field_t matlab_fields[] = {
+    STR("labels", OPT, sw_cfg_matlab_t, labels), STR("data", OPT, sw_cfg_matlab_t, data),
+    STR("rate", OPT, sw_cfg_matlab_t, rate),     STR("time", OPT, sw_cfg_matlab_t, time),
+    STR("start", OPT, sw_cfg_matlab_t, start),   CYAML_FIELD_END};
+
+static const cyaml_strval_t format_sv[] = {{"csv", SW_CFG_FORMAT_CSV}, {"matlab", SW_CFG_FORMAT_MATLAB}};
 
 static const cyaml_schema_field_t dialect_fields[] = {
     STR("name", REQ, sw_cfg_dialect_t, name),
@@ -303,6 +326,10 @@ static const cyaml_schema_field_t dialect_fields[] = {
     CYAML_FIELD_BOOL("ignore_unknown_columns", OPT, sw_cfg_dialect_t, ignore_unknown_columns),
     CYAML_FIELD_SEQUENCE("columns", CYAML_FLAG_POINTER | OPT, sw_cfg_dialect_t, columns, &column_schema, 1,
                          MAX_SENSORS),
+    CYAML_FIELD_UINT("time_index", OPT, sw_cfg_dialect_t, time_index),
+    STR("rate_from", OPT, sw_cfg_dialect_t, rate_from),
+    ENUMF("format", OPT, sw_cfg_dialect_t, format, format_sv),
+    CYAML_FIELD_MAPPING_PTR("matlab", OPT, sw_cfg_dialect_t, matlab, matlab_fields),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t dialect_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_dialect_t, dialect_fields)};

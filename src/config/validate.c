@@ -496,15 +496,88 @@ static sw_status_t str_default(const vctx_t *v, char **s, const char *def) {
   return *s ? SW_OK : SW_ENOMEM;
 }
 
-/* Entry c of dialect i's column map: a column name, and for a channel exactly one
- * of id and sensor naming a sensor of the configuration of the column's kind. */
+/* A column entry's unit, bridge and their numbers: the unit one of its kind's (or a
+ * strain gauge bridge's output ratio, which needs bridge and gauge_factor); bridge
+ * only on a strain column, its numbers only with it, Poisson's ratio for the
+ * Poisson bridges. */
+static sw_status_t check_column_unit(const vctx_t *v, const sw_cfg_column_t *col, unsigned i, unsigned c) {
+  char p[256];
+  static const char *const kinds[] = {"strain", "displacement", "temperature", "acceleration", "ignore"};
+  sw_quantity_t q = SW_QUANTITY_STRAIN;
+  double f;
+  PATH(p, "dialects[%u].columns[%u].unit", i + 1, c + 1);
+  if (col->unit && col->kind != SW_CFG_KIND_IGNORE) {
+    if (sw_unit_find(col->unit, &q, &f) != 0 ||
+        ((int)q != (int)col->kind && !(q == SW_QUANTITY_BRIDGE_RATIO && col->kind == SW_CFG_KIND_STRAIN)))
+      return bad(v, p, "'%s', expected for a %s column %s%s", col->unit, kinds[col->kind],
+                 sw_units_expected((sw_quantity_t)col->kind),
+                 col->kind == SW_CFG_KIND_STRAIN ? ", or a bridge's output ratio V/V, mV/V or µV/V" : "");
+  }
+  bool bridged = col->bridge != SW_CFG_GAUGE_BRIDGE_NONE;
+  static const char *const numbers[] = {"gauge_factor", "poisson", "linearised", "invert"};
+  for (size_t k = 0; k < 4 && !bridged; k++) {
+    PATH(p, "dialects[%u].columns[%u].%s", i + 1, c + 1, numbers[k]);
+    if (has(v, p)) return bad(v, p, "without bridge, expected bridge (quarter, half-bending, ...) with it");
+  }
+  PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1);
+  if (q == SW_QUANTITY_BRIDGE_RATIO && !bridged)
+    return bad(v, p,
+               "unit '%s' is a bridge output ratio, expected bridge (quarter, half-bending, half-poisson, "
+               "full-bending or full-poisson) and gauge_factor",
+               col->unit);
+  if (!bridged) return SW_OK;
+  PATH(p, "dialects[%u].columns[%u].bridge", i + 1, c + 1);
+  if (col->kind != SW_CFG_KIND_STRAIN)
+    return bad(v, p, "on a %s column, expected it only on strain columns", kinds[col->kind]);
+  if (col->unit && q != SW_QUANTITY_BRIDGE_RATIO)
+    return bad(v, p, "with unit '%s', which is already strain: expected unit V/V, mV/V or µV/V", col->unit);
+  PATH(p, "dialects[%u].columns[%u].gauge_factor", i + 1, c + 1);
+  if (!has(v, p))
+    return bad(v, (PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1), p),
+               "bridge without gauge_factor, expected the gauges' gauge factor (about 2 for foil gauges)");
+  sw_status_t st = in_range(v, p, col->gauge_factor, 0.1, 500.0, "a gauge factor");
+  if (st) return st;
+  bool poisson =
+      col->bridge == SW_CFG_GAUGE_BRIDGE_HALF_POISSON || col->bridge == SW_CFG_GAUGE_BRIDGE_FULL_POISSON;
+  PATH(p, "dialects[%u].columns[%u].poisson", i + 1, c + 1);
+  if (poisson && !has(v, p))
+    return bad(
+        v, (PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1), p),
+        "a Poisson bridge without poisson, expected the member's Poisson's ratio (0.3 for steel, 0.2 for "
+        "concrete)");
+  if (!poisson && has(v, p))
+    return bad(v, p, "with a %s bridge, expected it only with half-poisson or full-poisson",
+               col->bridge == SW_CFG_GAUGE_BRIDGE_QUARTER ? "quarter" : "bending");
+  if (poisson && (st = in_range(v, p, col->poisson, 0.01, 0.5, "Poisson's ratio"))) return st;
+  return SW_OK;
+}
+
+/* Entry c of dialect i's column map: a column name or a position, and for a channel
+ * exactly one of id and sensor naming a sensor of the configuration of the column's
+ * kind. */
 static sw_status_t check_column(const vctx_t *v, const sw_config_t *cfg, unsigned i, unsigned c) {
   char p[256];
   static const char *const kinds[] = {"strain", "displacement", "temperature", "acceleration", "ignore"};
   sw_cfg_column_t *col = &cfg->dialects[i].columns[c];
+  PATH(p, "dialects[%u].columns[%u].index", i + 1, c + 1);
+  bool by_index = has(v, p);
+  if (by_index && col->column)
+    return bad(v, p,
+               "given with column '%s', expected one of them: column for a file with a column line, index "
+               "for one without",
+               col->column);
+  if (by_index && (col->index < 1 || col->index > 4097))
+    return bad(v, p, "%u, expected a position from 1 (the first field) to 4097", col->index);
+  if (by_index && cfg->dialects[i].format == SW_CFG_FORMAT_MATLAB)
+    return bad(v, p, "in a MATLAB dialect, expected column: the channel's label");
+  PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1);
+  if (!by_index && !col->column)
+    return bad(v, p, "no column, expected column (its name) or index (its position)");
   PATH(p, "dialects[%u].columns[%u].column", i + 1, c + 1);
-  if (!col->column[0] || strlen(col->column) >= 64)
+  if (col->column && (!col->column[0] || strlen(col->column) >= 64))
     return bad(v, p, "expected a column name of 1 to 63 characters");
+  sw_status_t st = check_column_unit(v, col, i, c);
+  if (st) return st;
   PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1);
   if (col->id && col->sensor)
     return bad(v, p, "both id '%s' and sensor '%s', expected one of them (sensor is the older name of id)",
@@ -587,6 +660,119 @@ static sw_status_t check_time_keys(const vctx_t *v, sw_cfg_dialect_t *d, unsigne
   return SW_OK;
 }
 
+/* A file without a column line: every column entry by index (none by name), the
+ * time column by time_index (not by name, no stamps), no position twice; rate_from
+ * with one %f. */
+static sw_status_t check_positions(const vctx_t *v, const sw_cfg_dialect_t *d, unsigned i) {
+  char p[256];
+  bool positional = d->columns_count && !d->columns[0].column;
+  for (unsigned c = 1; c < d->columns_count; c++)
+    if (!d->columns[c].column != positional)
+      return bad(
+          v, (PATH(p, "dialects[%u].columns[%u]", i + 1, c + 1), p),
+          "by %s while columns[1] is by %s, expected all by name (a file with a column line) or all by "
+          "index (one without)",
+          positional ? "name" : "index", positional ? "index" : "name");
+  PATH(p, "dialects[%u].time_index", i + 1);
+  if (has(v, p)) {
+    if (!positional)
+      return bad(v, p,
+                 "without columns by index, expected time_column naming the time column of a file with a "
+                 "column line");
+    if (d->time_index < 1 || d->time_index > 4097)
+      return bad(v, p, "%u, expected a position from 1", d->time_index);
+    for (unsigned c = 0; c < d->columns_count; c++)
+      if (d->columns[c].index == d->time_index)
+        return bad(v, p, "%u is also columns[%u]'s index, expected each position once", d->time_index, c + 1);
+  }
+  for (unsigned c = 0; positional && c < d->columns_count; c++)
+    for (unsigned k = 0; k < c; k++)
+      if (d->columns[k].index == d->columns[c].index)
+        return bad(v, (PATH(p, "dialects[%u].columns[%u].index", i + 1, c + 1), p),
+                   "%u is also columns[%u]'s, expected each position once", d->columns[c].index, k + 1);
+  if (positional && (d->time_column[0] || d->time_columns_count))
+    return bad(v, (PATH(p, "dialects[%u].%s", i + 1, d->time_column[0] ? "time_column" : "time_columns"), p),
+               "with columns by index, expected time_index (a time column in seconds by its position)");
+  PATH(p, "dialects[%u].rate_from", i + 1);
+  if (d->rate_from) {
+    const char *f = strstr(d->rate_from, "%f");
+    if (strlen(d->rate_from) >= 64 || !f || strstr(f + 2, "%f") || f == d->rate_from)
+      return bad(
+          v, p,
+          "'%s', expected the text of a header line around the rate with one %%f for it, such as \"at %%f "
+          "Hz\" (at most 63 characters, some text before %%f)",
+          d->rate_from);
+  }
+  return SW_OK;
+}
+
+/* A variable of a MATLAB file: a name, or struct fields after dots ("rec.data"), at
+ * most SW_MAT_MAX_DEPTH (sw_io.h: 4) names of letters, digits and '_'. */
+static sw_status_t check_mat_variable(const vctx_t *v, const char *p, const char *name) {
+  size_t parts = 1, n = strlen(name);
+  bool ok = n > 0 && n < 64 && isalpha((unsigned char)name[0]);
+  for (size_t k = 0; ok && k < n; k++) {
+    unsigned char ch = (unsigned char)name[k];
+    if (ch == '.') {
+      parts++;
+      ok = k + 1 < n && isalpha((unsigned char)name[k + 1]);
+    } else {
+      ok = isalnum(ch) || ch == '_';
+    }
+  }
+  if (!ok || parts > 4)
+    return bad(v, p,
+               "'%s', expected a MATLAB variable name, or struct fields joined by dots (rec.data), at most 4 "
+               "names, 63 characters",
+               name);
+  return SW_OK;
+}
+
+/* A MATLAB dialect: the layout's variables (labels, data and start needed; rate or
+ * time, or the dialect's rate_hz), the span, and none of the CSV keys. */
+static sw_status_t check_matlab(const vctx_t *v, const sw_cfg_dialect_t *d, unsigned i) {
+  char p[256];
+  PATH(p, "dialects[%u].matlab", i + 1);
+  if (d->format != SW_CFG_FORMAT_MATLAB) {
+    if (d->matlab) return bad(v, p, "without format: matlab, expected format: matlab with it");
+    return SW_OK;
+  }
+  if (!d->matlab)
+    return bad(
+        v, (PATH(p, "dialects[%u].format", i + 1), p),
+        "matlab without a matlab: mapping, expected matlab: {labels: ..., data: ..., rate: ..., start: ...}");
+  static const char *const csv_keys[] = {"delimiter",     "decimal",     "header_lines", "comment_prefix",
+                                         "unit_in_names", "time_column", "time_columns", "time_index",
+                                         "rate_from",     "sidecar",     "keys"};
+  for (size_t k = 0; k < sizeof csv_keys / sizeof csv_keys[0]; k++)
+    if (has(v, (PATH(p, "dialects[%u].%s", i + 1, csv_keys[k]), p)))
+      return bad(v, p, "a key of CSV files, expected none in a MATLAB dialect (its layout is matlab:)");
+  const sw_cfg_matlab_t *m = d->matlab;
+  const char *const names[] = {"labels", "data", "rate", "time", "start"};
+  const char *const vals[] = {m->labels, m->data, m->rate, m->time, m->start};
+  for (size_t k = 0; k < 5; k++) {
+    PATH(p, "dialects[%u].matlab.%s", i + 1, names[k]);
+    sw_status_t st;
+    if (vals[k] && (st = check_mat_variable(v, p, vals[k]))) return st;
+    if (!vals[k] && (k == 0 || k == 1 || k == 4))
+      return bad(v, (PATH(p, "dialects[%u].matlab", i + 1), p), "no %s, expected the variable that holds %s",
+                 names[k],
+                 k == 0   ? "the channel labels"
+                 : k == 1 ? "the samples"
+                          : "the start time (ISO 8601 text or a datenum)");
+  }
+  PATH(p, "dialects[%u].matlab.time", i + 1);
+  if (m->rate && m->time) return bad(v, p, "given with rate, expected one of them");
+  if (!m->rate && !m->time && !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)))
+    return bad(v, (PATH(p, "dialects[%u].matlab", i + 1), p),
+               "no rate nor time, expected the variable of the sample rate (or of the sample times, or the "
+               "dialect's rate_hz)");
+  if (!has(v, (PATH(p, "dialects[%u].span", i + 1), p)))
+    return bad(v, (PATH(p, "dialects[%u]", i + 1), p),
+               "a MATLAB dialect without span, expected the span its files record");
+  return SW_OK;
+}
+
 static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
   char p[256];
   sw_status_t st;
@@ -641,16 +827,18 @@ static sw_status_t check_dialects(const vctx_t *v, sw_config_t *cfg) {
     for (unsigned c = 0; c < d->columns_count; c++)
       if ((st = check_column(v, cfg, i, c))) return st;
     if ((st = check_time_keys(v, d, i))) return st;
+    if ((st = check_positions(v, d, i))) return st;
+    if ((st = check_matlab(v, d, i))) return st;
     PATH(p, "dialects[%u].ignore_unknown_columns", i + 1);
     if (d->ignore_unknown_columns && !d->columns_count)
       return bad(v, p, "true without columns, expected a column map (without one every column is a sensor)");
-    if (!d->time_column[0] && !d->time_columns_count &&
-        !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) &&
+    if (d->format == SW_CFG_FORMAT_CSV && !d->time_column[0] && !d->time_columns_count && !d->time_index &&
+        !d->rate_from && !has(v, (PATH(p, "dialects[%u].rate_hz", i + 1), p)) &&
         !has(v, (PATH(p, "dialects[%u].keys.rate_hz", i + 1), p)))
-      return bad(
-          v, (PATH(p, "dialects[%u]", i + 1), p),
-          "no time_column, time_columns nor rate_hz: expected one of them (or keys.rate_hz naming the header "
-          "field)");
+      return bad(v, (PATH(p, "dialects[%u]", i + 1), p),
+                 "no time_column, time_columns, time_index, rate_from nor rate_hz: expected one of them (or "
+                 "keys.rate_hz "
+                 "naming the header field)");
   }
   return SW_OK;
 }

@@ -61,6 +61,19 @@ static bool sensor_is_strain(const void *s) {
 static bool sensor_not_strain(const void *s) {
   return ((const sw_cfg_sensor_t *)s)->kind != SW_CFG_KIND_STRAIN;
 }
+static bool column_by_index(const void *c) { return ((const sw_cfg_column_t *)c)->index > 0; }
+static bool column_bridged(const void *c) {
+  return ((const sw_cfg_column_t *)c)->bridge != SW_CFG_GAUGE_BRIDGE_NONE;
+}
+static bool column_poisson(const void *c) {
+  sw_cfg_gauge_bridge_t b = ((const sw_cfg_column_t *)c)->bridge;
+  return b == SW_CFG_GAUGE_BRIDGE_HALF_POISSON || b == SW_CFG_GAUGE_BRIDGE_FULL_POISSON;
+}
+static bool dialect_has_time_index(const void *d) { return ((const sw_cfg_dialect_t *)d)->time_index > 0; }
+static bool dialect_is_matlab(const void *d) {
+  return ((const sw_cfg_dialect_t *)d)->format == SW_CFG_FORMAT_MATLAB;
+}
+static bool dialect_is_csv(const void *d) { return !dialect_is_matlab(d); }
 static bool car_has_suspension(const void *c) { return ((const sw_cfg_car_t *)c)->suspension != NULL; }
 
 /* By field path: keys joined by '.', "[]" for an entry of a sequence. */
@@ -92,6 +105,22 @@ static const exception_t exceptions[] = {
     {"dialects[].time_format", NULL, dialect_has_stamps, false},
     {"dialects[].time_zone", NULL, dialect_has_stamps, false},
     {"dialects[].time_tolerance", NULL, dialect_has_stamps, false},
+    /* columns by position, the bridge's numbers with a bridge; a MATLAB dialect has none of the CSV keys */
+    {"dialects[].columns[].index", NULL, column_by_index, false},
+    {"dialects[].columns[].bridge", NULL, column_bridged, false},
+    {"dialects[].columns[].gauge_factor", NULL, column_bridged, false},
+    {"dialects[].columns[].poisson", NULL, column_poisson, false},
+    {"dialects[].columns[].linearised", NULL, column_bridged, false},
+    {"dialects[].columns[].invert", NULL, column_bridged, false},
+    {"dialects[].time_index", NULL, dialect_has_time_index, false},
+    {"dialects[].format", NULL, dialect_is_matlab, false},
+    {"dialects[].delimiter", NULL, dialect_is_csv, false},
+    {"dialects[].decimal", NULL, dialect_is_csv, false},
+    {"dialects[].header_lines", NULL, dialect_is_csv, false},
+    {"dialects[].comment_prefix", NULL, dialect_is_csv, false},
+    {"dialects[].time_column", NULL, dialect_is_csv, false},
+    {"dialects[].sidecar", NULL, dialect_is_csv, false},
+    {"dialects[].keys", NULL, dialect_is_csv, false},
     /* a strain gauge's gauge length is refused on other kinds; strain, the default, is not written */
     {"sensors[].gauge_m", NULL, sensor_is_strain, false},
     {"sensors[].kind", NULL, sensor_not_strain, false},

@@ -299,6 +299,11 @@ typedef struct parser {
   const sw_dialect_t *d;
 } parser_t;
 
+/* Whether the dialect's files have no column line: its columns are given by position. */
+static bool positional(const sw_dialect_t *d) {
+  return d->n_columns && d->columns && d->columns[0].index > 0;
+}
+
 /* Replaces control characters and bytes that are not UTF-8 with '?', in place: a
  * message quotes what the file holds, and it goes to a terminal, the archive and
  * the reports (whose text layout needs valid UTF-8). */
@@ -514,11 +519,6 @@ static bool rate_from_match(const char *pat, char dec, const char *b, const char
     }
   }
   return false;
-}
-
-/* Whether the dialect's files have no column line: its columns are given by position. */
-static bool positional(const sw_dialect_t *d) {
-  return d->n_columns && d->columns && d->columns[0].index > 0;
 }
 
 /* Header lines (comment lines and the dialect's plain header lines) into kv, up to
@@ -897,6 +897,9 @@ static sw_status_t field_count_error(const parser_t *ps, const colmap_t *cm, con
     return perr(ps, ln->no, (size_t)(ln->e - ln->b) + 1,
                 "truncated: the last line has %zu of %zu columns and no line end (file cut short?)", n,
                 cm->ncol);
+  if (positional(ps->d))
+    return perr(ps, ln->no, 0, "%zu fields, expected %zu as on the first data line %zu", n, cm->ncol,
+                cm->line + 1);
   return perr(ps, ln->no, 0, "%zu columns, expected %zu as in the column line %zu", n, cm->ncol, cm->line);
 }
 
@@ -1377,5 +1380,86 @@ done:
   colmap_free(&cm);
   free(kv);
   if (st == SW_OK && !*out) st = SW_ESOFTWARE; /* a failure path that forgot its status */
+  return st;
+}
+
+/* One label c of a raw record: skipped (*role -1), or the next channel (its id, kind
+ * and conversion into cm at *nch). */
+static sw_status_t map_label(const parser_t *ps, const sw_record_t *raw, size_t c, colmap_t *cm, int *role) {
+  const sw_dialect_t *d = ps->d;
+  char full[SW_ID_MAX], name[SW_ID_MAX], unit[64] = "";
+  snprintf(full, sizeof full, "%s", raw->channel[c]);
+  memcpy(name, full, sizeof name);
+  if (d->unit_in_names) split_name_unit(name, unit, sizeof unit);
+  const char *sensor = name;
+  sw_channel_kind_t kind = SW_KIND_STRAIN;
+  const sw_column_map_t *m = NULL;
+  *role = -1;
+  if (d->columns) {
+    m = column_entry(d, full, name);
+    if ((m && m->ignore) || (!m && d->ignore_unknown_columns)) return SW_OK;
+    if (!m)
+      return perr(ps, 0, 0,
+                  "label '%s': not in dialect %s's column map, expected one of its columns (or "
+                  "ignore_unknown_columns: true)",
+                  full, d->name);
+    sensor = m->sensor;
+    kind = m->kind;
+  } else {
+    for (size_t k = 0; k < d->n_sensor_kinds; k++)
+      if (strcmp(d->sensor_kinds[k].sensor, name) == 0) kind = d->sensor_kinds[k].kind;
+  }
+  if (!sensor[0]) return perr(ps, 0, 0, "label %zu is empty, expected a sensor id", c + 1);
+  for (size_t k = 0; k < cm->nch; k++)
+    if (strcmp(cm->ids[k], sensor) == 0)
+      return perr(ps, 0, 0, "sensor '%s' appears twice in the labels", sensor);
+  sw_status_t st = channel_conv(ps, 0, 0, full, unit, m, kind, &cm->conv[c]);
+  if (st != SW_OK) return st;
+  snprintf(cm->ids[cm->nch], SW_ID_MAX, "%s", sensor);
+  cm->kinds[cm->nch] = kind;
+  *role = (int)cm->nch++;
+  return SW_OK;
+}
+
+/* The raw record's labels by the dialect, then its samples converted. */
+sw_status_t sw_record_map_columns(sw_ctx_t *ctx, const sw_record_t *raw, const sw_dialect_t *d,
+                                  const char *label, sw_record_t **out) {
+  *out = NULL;
+  parser_t ps = {ctx, label, d};
+  colmap_t cm = {0};
+  sw_record_t *r = NULL;
+  sw_status_t st = colmap_alloc(&ps, &cm, raw->n_channels);
+  for (size_t c = 0; st == SW_OK && c < raw->n_channels; c++)
+    st = map_label(&ps, raw, c, &cm, &cm.role[c]);
+  if (st == SW_OK && cm.nch == 0) st = perr(&ps, 0, 0, "no strain channels, expected at least one sensor");
+  if (st == SW_OK && !raw->start_utc[0])
+    st = perr(&ps, 0, 0, "no start time, expected the passage's first sample's time");
+  if (st == SW_OK) st = sw_record_create(ctx, cm.nch, raw->n_samples, &r);
+  for (size_t s = 0; st == SW_OK && s < raw->n_samples; s++)
+    for (size_t c = 0; st == SW_OK && c < raw->n_channels; c++) {
+      int role = cm.role[c];
+      if (role < 0) continue;
+      double v = conv_apply(&cm.conv[c], raw->ue[s * raw->n_channels + c]);
+      if (!isfinite(v))
+        st = perr(&ps, 0, 0, "label '%s': sample %zu is %g, out of range in its unit, expected a finite %s",
+                  raw->channel[c], s + 1, raw->ue[s * raw->n_channels + c],
+                  sw_channel_kind_name(cm.kinds[role]));
+      r->ue[s * cm.nch + (size_t)role] = v;
+    }
+  if (st == SW_OK) {
+    for (size_t k = 0; k < cm.nch; k++) {
+      snprintf(r->channel[k], SW_ID_MAX, "%s", cm.ids[k]);
+      r->kind[k] = cm.kinds[k];
+    }
+    r->rate_hz = raw->rate_hz;
+    snprintf(r->start_utc, sizeof r->start_utc, "%s", raw->start_utc);
+    snprintf(r->passage, sizeof r->passage, "%s", raw->start_utc);
+    snprintf(r->bridge, sizeof r->bridge, "%s", d->bridge);
+    r->span = d->span;
+    *out = r;
+    r = NULL;
+  }
+  sw_record_destroy(r);
+  colmap_free(&cm);
   return st;
 }

@@ -17,7 +17,15 @@
 /* A sidecar file is a few header lines. */
 #define SIDECAR_MAX_BYTES (1u << 20)
 
-typedef enum prep_kind { PREP_SKIP, PREP_DUP, PREP_REJECT, PREP_PASSAGE, PREP_HDF5, PREP_SPLIT } prep_kind_t;
+typedef enum prep_kind {
+  PREP_SKIP,
+  PREP_DUP,
+  PREP_REJECT,
+  PREP_PASSAGE,
+  PREP_HDF5,
+  PREP_SPLIT,
+  PREP_MAT
+} prep_kind_t;
 
 typedef struct ingest {
   sw_ctx_t *ctx;
@@ -43,8 +51,9 @@ typedef struct ingest {
   unsigned reject_span; /* span and period of a rejected record whose header was read (0, "") */
   char reject_period[16];
   sw_passage_features_t *f;
-  sw_record_t *rec;       /* PREP_SPLIT: a long record of several passages, */
-  sw_index_range_t *segs; /* the samples of each */
+  const sw_dialect_t *mat; /* PREP_MAT: the MATLAB file's dialect */
+  sw_record_t *rec;        /* PREP_SPLIT: a long record of several passages, */
+  sw_index_range_t *segs;  /* the samples of each */
   size_t n_segs;
 } ingest_t;
 
@@ -304,6 +313,12 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
   const sw_dialect_t *dl = NULL;
   for (size_t i = 0; i < in->n_dialects && !dl; i++)
     if (fnmatch(in->dialect_files[i], base, 0) == 0) dl = &in->dialects[i];
+  if (dl && dl->matlab) {
+    in->st->files++;
+    in->kind = PREP_MAT; /* read in its turn, by the reader process (v7.3 files are HDF5) */
+    in->mat = dl;
+    return SW_OK;
+  }
   int h5 = !dl && sw_is_hdf5_file(path);
   if (!dl && !h5 && !has_ext(path, ".csv") && !has_ext(path, ".CSV")) return SW_OK;
   in->st->files++;
@@ -455,6 +470,44 @@ static sw_status_t commit_split(ingest_t *in) {
   return s;
 }
 
+/* A MATLAB file (in->path, dialect in->mat): hashed, read by the reader process, its
+ * labels mapped by the dialect, then archived like a CSV record. */
+static sw_status_t commit_mat(ingest_t *in) {
+  sw_ctx_t rctx;
+  sw_ctx_init(&rctx);
+  sw_status_t s = sw_sha256_file(&rctx, in->path, in->hash);
+  if (s != SW_OK) {
+    sw_sha256_hex(in->path, strlen(in->path), in->hash);
+    return reject(in, in->hash, rctx.msg);
+  }
+  struct stat sb;
+  if (stat(in->path, &sb) == 0) in->st->bytes += (size_t)sb.st_size;
+  bool known = false;
+  char passage[SW_ID_MAX];
+  if ((s = find_hash(in, in->hash, &known, passage, sizeof passage)) != SW_OK) return s;
+  if (known) {
+    in->st->duplicates++;
+    sw_log(in->ctx, SW_LOG_INFO, "%s: already in the archive, skipped", in->path);
+    return SW_OK;
+  }
+  sw_record_t *raw = NULL, *r = NULL;
+  s = sw_hdf5_reader_read_mat(&rctx, in->h5, in->path, &in->mat->mat, &raw);
+  if (s == SW_OK) s = sw_record_map_columns(&rctx, raw, in->mat, in->path, &r);
+  sw_record_destroy(raw);
+  if (s == SW_EDATA || s == SW_ENOINPUT) {
+    s = claim(in, NULL, 0) == SW_CLAIM_SKIP ? SW_OK : reject(in, in->hash, rctx.msg);
+  } else if (s != SW_OK) {
+    s = sw_fail(in->ctx, s, "%s", rctx.msg);
+  } else {
+    sw_ingest_claim_t cl = claim(in, r->bridge, r->span);
+    s = cl == SW_CLAIM_TAKE     ? take_record(in, r, in->hash, in->path)
+        : cl == SW_CLAIM_REJECT ? reject(in, in->hash, in->reason)
+                                : SW_OK;
+  }
+  sw_record_destroy(r);
+  return s;
+}
+
 /* Writes what ingest_prepare found into the archive, in file order. */
 static sw_status_t ingest_commit(ingest_t *in) {
   sw_status_t s = SW_OK;
@@ -481,6 +534,7 @@ static sw_status_t ingest_commit(ingest_t *in) {
     break;
   }
   case PREP_SPLIT: s = commit_split(in); break;
+  case PREP_MAT: s = commit_mat(in); break;
   case PREP_HDF5: {
     /* HDF5 files can be large: hashed streaming, read by the HDF5 library */
     sw_ctx_t rctx;
@@ -516,6 +570,10 @@ static sw_status_t ingest_commit(ingest_t *in) {
 }
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+
+_Static_assert((int)SW_CFG_GAUGE_BRIDGE_FULL_POISSON == (int)SW_BRIDGE_FULL_POISSON &&
+                   (int)SW_CFG_GAUGE_BRIDGE_QUARTER == (int)SW_BRIDGE_QUARTER,
+               "the configuration's bridges in the reader's order");
 
 /* The configuration's dialects in the reader's terms (maps borrow cfg's strings). */
 typedef struct dialect_set {
@@ -594,11 +652,30 @@ static sw_status_t dialects_build(sw_ctx_t *ctx, const sw_config_t *cfg, dialect
         const sw_cfg_column_t *cc = &c->columns[k];
         copy_key(ds->maps[m].sensor, sizeof ds->maps[m].sensor, cc->id ? cc->id : cc->sensor);
         ds->maps[m].ignore = cc->kind == SW_CFG_KIND_IGNORE;
+        ds->maps[m].index = cc->index;
+        copy_key(ds->maps[m].unit, sizeof ds->maps[m].unit, cc->unit);
+        ds->maps[m].bridge = (sw_bridge_t)cc->bridge; /* the same order */
+        ds->maps[m].gauge_factor = cc->gauge_factor;
+        ds->maps[m].poisson = cc->poisson;
+        ds->maps[m].linearised = cc->linearised;
+        ds->maps[m].invert = cc->invert;
         ds->maps[m].kind = cc->kind == SW_CFG_KIND_DISPLACEMENT   ? SW_KIND_DISPLACEMENT
                            : cc->kind == SW_CFG_KIND_TEMPERATURE  ? SW_KIND_TEMPERATURE
                            : cc->kind == SW_CFG_KIND_ACCELERATION ? SW_KIND_ACCELERATION
                                                                   : SW_KIND_STRAIN;
       }
+    }
+    d->time_index = c->time_index;
+    if (c->time_index) snprintf(d->time_column, sizeof d->time_column, "column %u", c->time_index);
+    copy_key(d->rate_from, sizeof d->rate_from, c->rate_from);
+    if (c->format == SW_CFG_FORMAT_MATLAB && c->matlab) {
+      d->matlab = true;
+      copy_key(d->mat.labels, sizeof d->mat.labels, c->matlab->labels);
+      copy_key(d->mat.data, sizeof d->mat.data, c->matlab->data);
+      copy_key(d->mat.rate, sizeof d->mat.rate, c->matlab->rate);
+      copy_key(d->mat.time, sizeof d->mat.time, c->matlab->time);
+      copy_key(d->mat.start, sizeof d->mat.start, c->matlab->start);
+      d->mat.rate_hz = c->rate_hz;
     }
     ds->files[i] = c->files;
     if (!d->columns) {

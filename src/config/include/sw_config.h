@@ -239,13 +239,35 @@ typedef struct sw_train_library {
   char *hslm_source;
 } sw_train_library_t;
 
+/* How a strain gauge bridge is wired (sw_bridge_t of sw_io.h, same order). */
+typedef enum sw_cfg_gauge_bridge {
+  SW_CFG_GAUGE_BRIDGE_NONE,
+  SW_CFG_GAUGE_BRIDGE_QUARTER,
+  SW_CFG_GAUGE_BRIDGE_HALF_BENDING,
+  SW_CFG_GAUGE_BRIDGE_HALF_POISSON,
+  SW_CFG_GAUGE_BRIDGE_FULL_BENDING,
+  SW_CFG_GAUGE_BRIDGE_FULL_POISSON
+} sw_cfg_gauge_bridge_t;
+
 /* A logger's CSV export (ingest). */
 typedef struct sw_cfg_column {
   char *column;       /* name in the file, with its unit or with the unit cut off (unit_in_names) */
+  unsigned index;     /* instead of column: 1-based position in a file without a column line */
   char *id;           /* sensor id of the configuration (NULL: given as sensor, or an ignored column) */
   char *sensor;       /* the same, the older key: exactly one of id and sensor */
   sw_cfg_kind_t kind; /* strain (default) ... acceleration, or ignore: the column is skipped */
+  char *unit;         /* the column's unit (NULL: its name's or the dialect's) */
+  sw_cfg_gauge_bridge_t bridge; /* a bridge output ratio (unit V/V, mV/V) into strain */
+  double gauge_factor, poisson;
+  bool linearised, invert;
 } sw_cfg_column_t;
+
+/* Where a MATLAB file holds the record (sw_mat_layout_t of sw_io.h). */
+typedef struct sw_cfg_matlab {
+  char *labels, *data, *rate, *time, *start;
+} sw_cfg_matlab_t;
+
+typedef enum sw_cfg_format { SW_CFG_FORMAT_CSV, SW_CFG_FORMAT_MATLAB } sw_cfg_format_t;
 
 /* Most time-stamp columns of a dialect (SW_DIALECT_MAX_TIME_COLUMNS of the reader). */
 #define SW_CFG_MAX_TIME_COLUMNS 4
@@ -283,6 +305,10 @@ typedef struct sw_cfg_dialect {
   char *sidecar; /* "": none; else the extension of a sidecar file with "key: value" lines */
   sw_cfg_column_t *columns;
   unsigned columns_count;
+  unsigned time_index;     /* files without a column line: the time column's position (0: none) */
+  char *rate_from;         /* "at %f Hz": the sample rate from a header line (NULL: none) */
+  sw_cfg_format_t format;  /* csv (default) or matlab */
+  sw_cfg_matlab_t *matlab; /* format matlab: the variables */
 } sw_cfg_dialect_t;
 
 /* The simulated world's seasons (sw_environment_at, sw_sim.h): air temperature
