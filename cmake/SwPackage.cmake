@@ -33,7 +33,7 @@ The package holds the program, the default report templates to copy and edit,
 examples (a bridge configuration, the nightly job for cron or Slurm) and a
 systemd timer for the nightly job, which is not enabled on installation.")
 
-# the linked libraries (cairo, pango, OSMesa, FFTW, NLopt, HDF5, ...) by
+# the linked libraries (cairo, pango, OSMesa, FFTW, NLopt, HDF5, matio, ...) by
 # dpkg-shlibdeps; what is used but not linked: the fonts of the default templates
 # and figures (DejaVu Sans, its oblique faces from fonts-dejavu-extra for the
 # italic α and β of the figures; Noto Sans CJK SC for zh-CN.tmpl). OSMesa's llvmpipe is
