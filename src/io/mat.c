@@ -228,6 +228,10 @@ static sw_status_t walk(const mread_t *m, const char *full, matvar_t *v, char pa
     if (v->class_type != MAT_C_STRUCT || !elements(v, &ne) || ne != 1)
       return vfail(m, full, "%s is %s, expected a 1x1 struct with a field %s", parts[i - 1],
                    v->class_type == MAT_C_STRUCT ? "a struct array" : what_is(v, w, sizeof w), parts[i]);
+    /* libmatio's lookup reads the field table unchecked: a damaged struct may lack it */
+    if (Mat_VarGetNumberOfFields(v) == 0 || !v->data || !Mat_VarGetStructFieldnames(v))
+      return vfail(m, full, "struct %s has no fields (damaged?), expected a field %s", parts[i - 1],
+                   parts[i]);
     matvar_t *f = Mat_VarGetStructFieldByName(v, parts[i], 0);
     if (!f) return vfail(m, full, "struct %s has no field %s", parts[i - 1], parts[i]);
     v = f;
@@ -474,7 +478,7 @@ static sw_status_t read_labels(const mread_t *m, const role_t *r, sw_record_t *r
       st = get_text(m, r->name, which, v, i, v->dims[0], cols, rec->channel[i], SW_ID_MAX);
     } else {
       snprintf(which, sizeof which, "cell {%zu} ", i + 1);
-      matvar_t *c = Mat_VarGetCell((matvar_t *)v, (int)i);
+      matvar_t *c = v->data ? Mat_VarGetCell((matvar_t *)v, (int)i) : NULL; /* unchecked in libmatio */
       size_t rows, cols, ne;
       if (!c || c->class_type != MAT_C_CHAR || !matrix_dims(c, &rows, &cols) || rows > 1 ||
           !elements(c, &ne)) {
@@ -610,8 +614,10 @@ static sw_status_t open_mat(mread_t *m) {
   fclose(f);
   if (!regular) return sw_fail(m->ctx, SW_ENOINPUT, "%s: cannot open: not a regular file", m->path);
   if (!sw_is_mat_file(m->path))
-    return sw_fail(m->ctx, SW_EDATA,
-                   "%s: not a MAT file, expected the header 'MATLAB 5.0 MAT-file' (v5 or v7.3)", m->path);
+    return sw_fail(
+        m->ctx, SW_EDATA,
+        "%s: not a MAT file, expected the header 'MATLAB 5.0 MAT-file' (v5) or 'MATLAB 7.3 MAT-file' (v7.3)",
+        m->path);
   pthread_once(&log_once, quiet_matio);
   m->mat = Mat_Open(m->path, MAT_ACC_RDONLY);
   if (!m->mat)
@@ -675,7 +681,10 @@ bool sw_is_mat_file(const char *path) {
   char h[128];
   size_t n = fread(h, 1, sizeof h, f);
   fclose(f);
-  return n == sizeof h && memcmp(h, "MATLAB 5.0 MAT-file", 19) == 0;
+  /* the text, then (bytes 126, 127) the byte-order mark "IM" or "MI" */
+  return n == sizeof h &&
+         (memcmp(h, "MATLAB 5.0 MAT-file", 19) == 0 || memcmp(h, "MATLAB 7.3 MAT-file", 19) == 0) &&
+         ((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I'));
 }
 
 sw_status_t sw_record_read_mat(sw_ctx_t *ctx, const char *path, const sw_mat_layout_t *layout,

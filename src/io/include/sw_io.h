@@ -330,8 +330,9 @@ typedef struct sw_mat_layout {
   double rate_hz;         /* the dialect's declared rate, used when neither rate nor time is named (0: none) */
 } sw_mat_layout_t;
 
-/* Whether the file starts with a MAT file's 128-byte header ("MATLAB 5.0 MAT-file"
- * text, as v5 and v7.3 both write it). False for a file that cannot be read. */
+/* Whether the file starts with a MAT file's 128-byte header: the text "MATLAB 5.0
+ * MAT-file" (v5) or "MATLAB 7.3 MAT-file" (v7.3, as MATLAB and libmatio write it) and
+ * the byte-order mark "IM" or "MI" at its end. False for a file that cannot be read. */
 bool sw_is_mat_file(const char *path);
 
 /* Reads one MAT file into a raw record *out: the channels named by the file's labels
