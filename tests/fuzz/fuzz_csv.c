@@ -13,9 +13,15 @@
  * kinds (the map's entries cycle through strain ... acceleration, ignore), 7
  * ignore_unknown_columns; [4] bits 0-5 which span, 6-7 which time_zone. Strings: comment_prefix, time_column,
  * bridge, the keys start_utc, train, speed_mps, passage, span, rate_hz, bridge, the column map
- * ("column=sensor|..."), the sidecar's text. Values are cut to what the configuration's validation lets
- * through (src/config/validate.c, check_dialects), so every dialect here is one a
- * user can write. */
+ * ("column=sensor|..."), the sidecar's text. A map entry "#N=sensor" gives the column by
+ * position N (a file without a column line; the map's first entry decides, entries of
+ * the other sort are dropped as validation would refuse them), and then a time_column
+ * string of digits is time_index; a time_column string with "%f" is rate_from. A sensor
+ * followed by ":B" (B one of q h p f F: quarter, half-bending, half-poisson,
+ * full-bending, full-poisson; then optionally l linearised, i inverted) is a bridge
+ * output ratio in mV/V at gauge factor 2.05 (Poisson's ratio 0.3). Values are cut to what the configuration's
+ * validation lets through (src/config/validate.c, check_dialects), so every dialect here is one a user can
+ * write. */
 #include <math.h>
 #include <stdbool.h>
 #include <string.h>
@@ -69,6 +75,59 @@ static void check_record(const sw_record_t *r) {
                 r->channel[i % r->n_channels], r->ue[i]);
 }
 
+/* The bridge of a map entry's ":B..." suffix (as the configuration's enum allows). */
+static void entry_bridge(sw_column_map_t *m, const char *b, size_t n) {
+  static const char letters[] = "qhpfF";
+  const char *at = n ? memchr(letters, b[0], 5) : NULL;
+  if (!at) return;
+  m->bridge = (sw_bridge_t)(1 + (at - letters));
+  snprintf(m->unit, sizeof m->unit, "mV/V");
+  m->gauge_factor = 2.05;
+  m->poisson = m->bridge == SW_BRIDGE_HALF_POISSON || m->bridge == SW_BRIDGE_FULL_POISSON ? 0.3 : 0;
+  m->linearised = memchr(b, 'l', n) != NULL;
+  m->invert = memchr(b, 'i', n) != NULL;
+}
+
+/* The column map of string s (n bytes) into map (at most MAX_MAP entries): entries
+ * "column=sensor[:B]" or "#N=sensor[:B]", all of the first entry's sort (by name or by
+ * position, each position once), kinds cycling when kinds is set. */
+static size_t fill_map(const char *s, size_t len, bool kinds, sw_column_map_t *map) {
+  size_t n = 0;
+  int by_index = -1;
+  const char *m = s, *me = s + len;
+  while (m < me && n < MAX_MAP) {
+    const char *bar = memchr(m, '|', (size_t)(me - m));
+    const char *ee = bar ? bar : me, *eq = memchr(m, '=', (size_t)(ee - m));
+    if (eq && eq > m && ee > eq + 1) {
+      memset(&map[n], 0, sizeof map[n]);
+      bool idx = m[0] == '#';
+      if (by_index < 0) by_index = idx;
+      char num[16];
+      copy_cut(num, sizeof num, m + 1, (size_t)(eq - m - 1));
+      char *x;
+      unsigned long pos = idx ? strtoul(num, &x, 10) : 0;
+      bool ok = idx == (bool)by_index && (!idx || (num[0] && !*x && pos >= 1 && pos <= 4097));
+      for (size_t k = 0; ok && idx && k < n; k++)
+        ok = map[k].index != pos;
+      if (ok) {
+        if (idx)
+          map[n].index = pos;
+        else
+          copy_cut(map[n].column, sizeof map[n].column, m, (size_t)(eq - m));
+        const char *colon = memchr(eq + 1, ':', (size_t)(ee - eq - 1)), *se = colon ? colon : ee;
+        copy_cut(map[n].sensor, sizeof map[n].sensor, eq + 1, (size_t)(se - eq - 1));
+        map[n].kind = kinds ? (sw_channel_kind_t)(n % 5 % SW_KIND_COUNT) : SW_KIND_STRAIN;
+        map[n].ignore = kinds && n % 5 == 4;
+        if (colon && map[n].kind == SW_KIND_STRAIN && !map[n].ignore)
+          entry_bridge(&map[n], colon + 1, (size_t)(ee - colon - 1));
+        if (map[n].sensor[0] || map[n].ignore) n++;
+      }
+    }
+    m = bar ? bar + 1 : me;
+  }
+  return n;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   uint8_t ctl[5] = {0};
   size_t nc = size < sizeof ctl ? size : sizeof ctl;
@@ -97,6 +156,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     copy_cut(d.comment_prefix, sizeof d.comment_prefix, str[0], len[0]);
     if (ctl[0] & 16 && !(ctl[1] & 64)) {
       if (len[1]) copy_cut(d.time_column, sizeof d.time_column, str[1], len[1]);
+      if (strstr(d.time_column, "%f")) {
+        snprintf(d.rate_from, sizeof d.rate_from, "%s", d.time_column);
+        d.time_column[0] = '\0';
+      }
     } else {
       d.time_column[0] = '\0';
     }
@@ -134,23 +197,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     if (ctl[0] & 8) {
       /* "column=sensor|column=sensor|..." */
-      size_t n = 0;
-      const char *m = str[10], *me = str[10] + len[10];
-      while (m < me && n < MAX_MAP) {
-        const char *bar = memchr(m, '|', (size_t)(me - m));
-        const char *ee = bar ? bar : me, *eq = memchr(m, '=', (size_t)(ee - m));
-        if (eq && eq > m && ee > eq + 1) {
-          copy_cut(map[n].column, sizeof map[n].column, m, (size_t)(eq - m));
-          copy_cut(map[n].sensor, sizeof map[n].sensor, eq + 1, (size_t)(ee - eq - 1));
-          map[n].kind = ctl[3] & 64 ? (sw_channel_kind_t)(n % 5 % SW_KIND_COUNT) : SW_KIND_STRAIN;
-          map[n].ignore = ctl[3] & 64 && n % 5 == 4;
-          n++;
-        }
-        m = bar ? bar + 1 : me;
-      }
+      size_t n = fill_map(str[10], len[10], ctl[3] & 64, map);
       d.columns = map;
       d.n_columns = n;
       d.ignore_unknown_columns = ctl[3] & 128;
+      if (n && map[0].index) {
+        /* by position: a time column by its position, not by name */
+        char *x;
+        unsigned long ti = strtoul(d.time_column, &x, 10);
+        bool taken = false;
+        for (size_t k = 0; k < n; k++)
+          taken |= map[k].index == ti;
+        d.time_index = d.time_column[0] && !*x && ti >= 1 && ti <= 4097 && !taken ? ti : 0;
+        if (d.time_index)
+          snprintf(d.time_column, sizeof d.time_column, "column %lu", ti);
+        else
+          d.time_column[0] = '\0';
+        d.n_time_columns = 0;
+      }
     }
     if (ctl[0] & 4) {
       sidecar = str[11];
