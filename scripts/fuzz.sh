@@ -4,17 +4,18 @@
 # committed corpus never grows here). Fails if any harness finds a crash, a hang, a
 # leak or a broken contract; the input is left in build-fuzz/findings/<target>/.
 # One exception, reported but not failed: a fault inside libhdf5 itself on a damaged
-# file (inside_libhdf5 below; README, "Fuzzing"), which strainwatch cannot prevent.
+# file (inside_lib below; README, "Fuzzing"), which strainwatch cannot prevent; for
+# fuzz_mat, inside libmatio or the libhdf5 and zlib it calls.
 #   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes,
 #                     and the first clang build 1.5 more on 2 cores)
-#   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template)
+#   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template mat)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
 #   SW_FUZZ_CC        the clang to build with (default: clang-14, whose libFuzzer
 #                     libclang-rt-14-dev ships)
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${SW_FUZZ_SECONDS:-25}
-targets=${SW_FUZZ_TARGETS:-"csv hdf5 yaml template"}
+targets=${SW_FUZZ_TARGETS:-"csv hdf5 yaml template mat"}
 jobs=${SW_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 echo "== fuzzing: clang, libFuzzer, ASan + UBSan, ${seconds} s per harness ==" >&2
@@ -28,7 +29,7 @@ cmake --build build-fuzz -j "$jobs" --target $build_targets
 # preset, the templates); room to grow, small enough to stay fast
 max_len() {
   case $1 in
-  hdf5) echo 65536 ;;
+  hdf5 | mat) echo 65536 ;;
   *) echo 16384 ;;
   esac
 }
@@ -40,7 +41,7 @@ max_len() {
 # leaves room for two just below it.
 mem_limits() {
   case $1 in
-  hdf5) echo "-rss_limit_mb=4096 -malloc_limit_mb=1024" ;;
+  hdf5 | mat) echo "-rss_limit_mb=4096 -malloc_limit_mb=1024" ;;
   *) echo "-rss_limit_mb=2048 -malloc_limit_mb=2048" ;;
   esac
 }
@@ -51,7 +52,7 @@ mem_limits() {
 # reports any larger allocation that succeeds)
 asan_extra() {
   case $1 in
-  hdf5) echo ":allocator_may_return_null=1" ;;
+  hdf5 | mat) echo ":allocator_may_return_null=1" ;;
   *) echo "" ;;
   esac
 }
@@ -61,31 +62,38 @@ if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; the
   export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
 fi
 
-# Whether the report in log $1 is of a fault inside libhdf5 itself (the system's
-# uninstrumented 1.10.8): every frame of the faulting stack, down to the first of
-# ours, is in libhdf5 (or libc and the sanitizer runtime called from it); the first
-# of ours is the HDF5 reader (src/io/hdf5.c) calling the library; and the memory
-# involved, where the report names its allocation or release, was not allocated or
-# freed by us (a buffer of ours that libhdf5 overran would show our frame there;
-# libhdf5 reading memory it freed and the fuzzer reused shows the fuzzer's). Leaks
-# and contract failures are never libhdf5's.
-inside_libhdf5() {
+# Whether the report in log $1 of harness $2 is of a fault inside the library it
+# reads with -- libhdf5 for hdf5 (the system's uninstrumented 1.10.8); for mat
+# libmatio (1.5.23) and the libhdf5 and zlib it calls: every frame of the faulting
+# stack, down to the first of ours, is in the library (or libc and the sanitizer
+# runtime called from it); the first of ours is the reader (src/io/hdf5.c,
+# src/io/mat.c) calling the library; and the memory involved, where the report names
+# its allocation or release, was not allocated or freed by us (a buffer of ours that
+# the library overran would show our frame there; the library reading memory it freed
+# and the fuzzer reused shows the fuzzer's). Leaks and contract failures are never the
+# library's. Other harnesses: never.
+inside_lib() {
+  case $2 in
+  hdf5) lib='libhdf5' reader='/src/io/hdf5\.c:' ;;
+  mat) lib='libmatio|libhdf5|libz\.so' reader='/src/io/mat\.c:' ;;
+  *) return 1 ;;
+  esac
   grep -q 'LeakSanitizer\|contract broken\|runtime error' "$1" && return 1
-  awk '
+  awk -v lib="$lib" -v reader="$reader" -v self="fuzz_$2\\\\+0x" '
     /ERROR: (AddressSanitizer|libFuzzer)/ { err = 1 }
     !err { next }
     /^ *#[0-9]+ / {
       if (!instack) { nstack++; instack = 1; decided = 0 }
       if (decided) next
-      runtime = ($0 ~ /fuzz_hdf5\+0x|libc\.so|\/sysdeps\/|\/csu\/|fuzzer::|__sanitizer|__asan|__interceptor/) && $0 !~ /\/src\//
+      runtime = ($0 ~ self || $0 ~ /libc\.so|\/sysdeps\/|\/csu\/|fuzzer::|__sanitizer|__asan|__interceptor/) && $0 !~ /\/src\//
       if (runtime) next
-      if ($0 ~ /libhdf5/) { hdf5++; next }
+      if ($0 ~ lib) { inlib++; next }
       decided = 1
-      if (nstack == 1) { ok = hdf5 > 0 && $0 ~ /\/src\/io\/hdf5\.c:/ }
-      else if (hdf5 == 0 && $0 ~ /\/src\//) ok = 0
+      if (nstack == 1) { ok = inlib > 0 && $0 ~ reader }
+      else if (inlib == 0 && $0 ~ /\/src\//) ok = 0
       next
     }
-    { if (instack) { instack = 0; hdf5 = 0 } }
+    { if (instack) { instack = 0; inlib = 0 } }
     END { exit !(err && ok) }
   ' "$1"
 }
@@ -105,7 +113,7 @@ for t in $targets; do
   known=0
   result="no crash"
   n=0
-  # a fault inside libhdf5 (see inside_libhdf5) is kept and the fuzzing goes on for
+  # a fault inside the library (see inside_lib) is kept and the fuzzing goes on for
   # the rest of the time; anything else fails the run
   while [ "$left" -gt 0 ]; do
     n=$((n + 1))
@@ -122,11 +130,12 @@ for t in $targets; do
     runs=$((runs + ${r:-0}))
     [ "$rc" -eq 0 ] && break
     unit=$(sed -n 's/.*Test unit written to //p' "$log" | tail -n 1)
-    if [ "$t" = hdf5 ] && inside_libhdf5 "$log"; then
+    if inside_lib "$log" "$t"; then
       known=$((known + 1))
-      echo "fuzz_$t: a fault inside libhdf5, not in strainwatch (kept: ${unit:-?}, $log):" >&2
+      case $t in hdf5) libname=libhdf5 ;; *) libname="libmatio (or the libhdf5 or zlib it calls)" ;; esac
+      echo "fuzz_$t: a fault inside $libname, not in strainwatch (kept: ${unit:-?}, $log):" >&2
       grep -m 1 'ERROR:' "$log" >&2 || true
-      result="no crash of ours; $known fault(s) inside libhdf5 kept in $work/"
+      result="no crash of ours; $known fault(s) inside $libname kept in $work/"
     else
       status=1
       tail -n 60 "$log" >&2

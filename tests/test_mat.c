@@ -576,29 +576,34 @@ static void test_isolated(void) {
 
 /* ---- the fuzzer's seeds ---- */
 
-static int write_corpus(const char *dir) {
+/* Writes the file of s at DIR/NAME with the control byte c appended (the layout of
+ * tests/fuzz/fuzz_mat.c's layout_for: bit 0 top-level, bits 1-2 the rate, bit 3 a start). */
+static bool write_seed(const char *dir, const char *name, const spec_t *s, unsigned char c) {
   char p[600];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  if (!write_mat(p, s)) return false;
+  FILE *f = fopen(p, "ab");
+  bool ok = f && fputc(c, f) != EOF;
+  return f && fclose(f) == 0 && ok;
+}
+
+static int write_corpus(const char *dir) {
   spec_t s = good_spec(MAT_FT_MAT5, false);
   s.start = START_ISO;
-  snprintf(p, sizeof p, "%s/v5-struct.mat", dir);
-  bool ok = write_mat(p, &s);
+  bool ok = write_seed(dir, "v5-struct.mat", &s, 8);
   s = good_spec(MAT_FT_MAT5, true);
   s.top_level = true, s.labels = LABELS_CHARMAT, s.cls = MAT_C_INT16, s.rate = RATE_TIME;
   s.start = START_DATENUM;
-  snprintf(p, sizeof p, "%s/v5z-top.mat", dir);
-  ok = write_mat(p, &s) && ok;
+  ok = write_seed(dir, "v5z-top.mat", &s, 1 | 2 | 8) && ok;
   s = good_spec(MAT_FT_MAT5, true);
   s.transposed = true, s.cls = MAT_C_SINGLE;
-  snprintf(p, sizeof p, "%s/v5z-struct.mat", dir);
-  ok = write_mat(p, &s) && ok;
+  ok = write_seed(dir, "v5z-struct.mat", &s, 0) && ok;
   s = good_spec(MAT_FT_MAT73, false);
   s.start = START_ISO;
-  snprintf(p, sizeof p, "%s/v73-struct.mat", dir);
-  ok = write_mat(p, &s) && ok;
+  ok = write_seed(dir, "v73-struct.mat", &s, 8) && ok;
   s = good_spec(MAT_FT_MAT73, false);
   s.top_level = true, s.labels = LABELS_CHARMAT, s.rate = RATE_TIME;
-  snprintf(p, sizeof p, "%s/v73-top.mat", dir);
-  ok = write_mat(p, &s) && ok;
+  ok = write_seed(dir, "v73-top.mat", &s, 1 | 2) && ok;
   return ok ? 0 : 1;
 }
 

@@ -4,7 +4,7 @@
 # (crashers/<target>/) through it: regression tests in the release and the sanitizer
 # builds. With SW_FUZZ=ON (clang) the harnesses are also linked with libFuzzer into
 # fuzz_<target>, which scripts/fuzz.sh runs.
-set(SW_FUZZ_TARGETS csv hdf5 yaml template)
+set(SW_FUZZ_TARGETS csv hdf5 yaml template mat)
 foreach(t ${SW_FUZZ_TARGETS})
   add_executable(fuzz_replay_${t} fuzz_${t}.c replay.c)
   target_compile_options(fuzz_replay_${t} PRIVATE ${SW_WARNINGS})
