@@ -194,7 +194,7 @@ static sw_status_t bound_read(const mread_t *m, const char *var, const matvar_t 
       return vfail(m, var,
                    "holds %s, which the reader does not read, expected numbers, text, structs and cells",
                    what_is(v, w, sizeof w));
-    return add_bytes(m, var, total, n, Mat_SizeOfClass(v->class_type) * (v->isComplex ? 2 : 1));
+    return add_bytes(m, var, total, n, Mat_SizeOfClass((int)v->class_type) * (v->isComplex ? 2 : 1));
   }
 }
 
@@ -461,7 +461,7 @@ static double num_at(const matvar_t *v, size_t k) {
 /* The read variable holds its n elements of its class. */
 static sw_status_t numeric_data(const mread_t *m, const role_t *r, size_t n) {
   const matvar_t *v = r->var;
-  size_t es = Mat_SizeOfClass(v->class_type);
+  size_t es = Mat_SizeOfClass((int)v->class_type);
   if (n && (!v->data || (size_t)v->data_size != es || v->nbytes / es < n))
     return vfail(m, r->name, "holds fewer values than its dimensions say (the file is damaged)");
   return SW_OK;
