@@ -130,6 +130,16 @@ for t in $targets; do
     runs=$((runs + ${r:-0}))
     [ "$rc" -eq 0 ] && break
     unit=$(sed -n 's/.*Test unit written to //p' "$log" | tail -n 1)
+    # the library's wild read can land in a block of ours that an earlier input
+    # freed, and the report then names our memory: such a unit is run once alone, and
+    # is the library's fault only if that lone run's report is
+    if ! inside_lib "$log" "$t" && [ -n "$unit" ] && grep -q 'freed by thread\|allocated by thread' "$log"; then
+      ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1$(asan_extra "$t") \
+      LSAN_OPTIONS=suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0 \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ./build-fuzz/tests/fuzz/fuzz_"$t" $(mem_limits "$t") -timeout=10 "$unit" > "$log.alone" 2>&1 || true
+      inside_lib "$log.alone" "$t" && log=$log.alone
+    fi
     if inside_lib "$log" "$t"; then
       known=$((known + 1))
       case $t in hdf5) libname=libhdf5 ;; *) libname="libmatio (or the libhdf5 or zlib it calls)" ;; esac

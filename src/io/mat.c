@@ -185,8 +185,14 @@ static sw_status_t bound_read(const mread_t *m, const char *var, const matvar_t 
     if (n * nf != 0 && !v->data)
       return vfail(m, var, "is %s without its elements", class_word(v->class_type));
     matvar_t *const *e = v->data;
+    /* an element libmatio could not describe is one it would parse anew, unbounded,
+     * when reading (fuzz_mat found a cell read as 1.2 GB): refused */
     for (size_t i = 0; i < n * nf; i++)
-      if (e[i] && (st = bound_read(m, var, e[i], depth + 1, total))) return st;
+      if (!e[i])
+        return vfail(m, var, "has a %s whose description cannot be read (the file is damaged)",
+                     v->class_type == MAT_C_STRUCT ? "field" : "cell");
+      else if ((st = bound_read(m, var, e[i], depth + 1, total)))
+        return st;
     return SW_OK;
   }
   default:
@@ -340,8 +346,12 @@ static uint32_t char_at(const matvar_t *v, size_t k) {
 static sw_status_t get_text(const mread_t *m, const char *var, const char *which, const matvar_t *v,
                             size_t first, size_t stride, size_t n, char *s, size_t cap) {
   size_t len = 0;
-  if (!(v->data_size == 1 || v->data_size == 2 || v->data_size == 4) || (n && !v->data))
+  size_t ne;
+  if (!(v->data_size == 1 || v->data_size == 2 || v->data_size == 4))
     return vfail(m, var, "%shas characters of %d bytes, expected text", which, v->data_size);
+  if (n && (!v->data || !elements(v, &ne) || first + (n - 1) * stride >= ne ||
+            v->nbytes / (size_t)v->data_size < ne))
+    return vfail(m, var, "%sholds fewer characters than its dimensions say (the file is damaged)", which);
   for (size_t i = 0; i < n; i++) {
     uint32_t c = char_at(v, first + i * stride);
     bool ok = v->data_size == 1 ? (c >= 0x20 && c != 0x7f && len + 1 < cap) : put_utf8(s, cap, &len, c);
