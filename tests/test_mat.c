@@ -44,6 +44,7 @@ typedef struct spec {
   enum rate_kind rate;
   enum start_kind start;
   size_t nc, ns;
+  bool utf16;         /* labels (a cell) of 16-bit characters, as MATLAB writes them */
   bool no_data;       /* the data field left out */
   size_t junk_cells;  /* a field junk: a cell of this many blocks of JUNK_BLOCK zeros */
   double nan_at;      /* not 0: the sample 1 of channel 0 gets this */
@@ -73,6 +74,20 @@ static const char *label_of(const spec_t *s, size_t c, char *buf, size_t n) {
   return buf;
 }
 
+/* A label as MATLAB writes text: UTF-16 code units (uint16 characters), here of
+ * Latin-1 text given as UTF-8 (2-byte sequences only). */
+static matvar_t *utf16_var(const char *name, const char *utf8) {
+  uint16_t u[64];
+  size_t n = 0;
+  for (const unsigned char *p = (const unsigned char *)utf8; *p && n < 64; n++)
+    if (*p >= 0xc0 && p[1])
+      u[n] = (uint16_t)(((p[0] & 0x1f) << 6) | (p[1] & 0x3f)), p += 2;
+    else
+      u[n] = *p++;
+  size_t dims[2] = {1, n};
+  return Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT16, 2, dims, u, 0);
+}
+
 static matvar_t *labels_var(const spec_t *s) {
   char b[32];
   if (s->labels == LABELS_NUMERIC) {
@@ -100,7 +115,9 @@ static matvar_t *labels_var(const spec_t *s) {
   size_t dims[2] = {1, s->nc};
   matvar_t *v = Mat_VarCreate("labels", MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
   for (size_t c = 0; c < s->nc; c++)
-    Mat_VarSetCell(v, (int)c, char_var(NULL, label_of(s, c, b, sizeof b)));
+    Mat_VarSetCell(v, (int)c,
+                   s->utf16 ? utf16_var(NULL, label_of(s, c, b, sizeof b))
+                            : char_var(NULL, label_of(s, c, b, sizeof b)));
   return v;
 }
 
@@ -290,9 +307,9 @@ static void good(const char *name, const spec_t *s) {
 }
 
 static void test_good(void) {
-  const enum mat_ft vers[] = {MAT_FT_MAT5, MAT_FT_MAT5, MAT_FT_MAT73};
-  const bool comp[] = {false, true, false};
-  for (size_t k = 0; k < 3; k++) {
+  const enum mat_ft vers[] = {MAT_FT_MAT5, MAT_FT_MAT5, MAT_FT_MAT73, MAT_FT_MAT73};
+  const bool comp[] = {false, true, false, true};
+  for (size_t k = 0; k < 4; k++) {
     char name[64];
     spec_t s = good_spec(vers[k], comp[k]);
     snprintf(name, sizeof name, "struct-%zu.mat", k);
@@ -312,6 +329,10 @@ static void test_good(void) {
     s = good_spec(vers[k], comp[k]);
     s.rate = RATE_NONE, s.nc = 4, s.ns = 4; /* square: samples x channels */
     snprintf(name, sizeof name, "square-%zu.mat", k);
+    good(name, &s);
+    s = good_spec(vers[k], comp[k]);
+    s.utf16 = true, s.names[0] = "Dehnung-\xc3\xa4", s.names[1] = "\xc2\xb5S2", s.names[2] = "S3";
+    snprintf(name, sizeof name, "utf16-%zu.mat", k);
     good(name, &s);
     s = good_spec(vers[k], comp[k]);
     s.nc = 1, s.ns = 6, s.transposed = true; /* a 1 x 6 row of one channel */
