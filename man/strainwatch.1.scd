@@ -208,7 +208,10 @@ each disturbance is switched off by 0 (or *none*).
 *strainwatch ingest* [*-c* _CONFIG_] *-a* _ARCHIVE_ [*--jobs* _N_] _PATH_...
 
 Reads every record at each _PATH_ (a file, or a folder searched recursively: CSV
-records of the configured dialects and HDF5 files), checks it, extracts the
+records of the configured dialects, bare exports with their columns by position,
+HDF5 files, and MATLAB files of a dialect with *format: matlab*, MAT v5 and v7.3;
+strain gauge bridges recorded in mV/V or V/V become strain through the bridge the
+dialect names), checks it, extracts the
 passage's features and stores them in the archive, one transaction per passage. A
 record already in the archive (by its content, even renamed) is skipped. A bad
 record is named on standard error with the reason (file, line and column where
