@@ -571,6 +571,12 @@ static void test_isolated(void) {
   CHECK(sw_record_write_hdf5(NULL, one, 1, h5) == SW_OK);
   sw_record_destroy(rec);
 
+  char crash[1024] = "";
+  const char *data = getenv("SW_TEST_DATA"); /* tests/data */
+  if (data && data[0])
+    snprintf(crash, sizeof crash, "%s/../fuzz/libmatio-faults/v73-heap-object-segv.mat", data);
+  else
+    fprintf(stderr, "test_mat: SW_TEST_DATA not set: the child's crash is not tested\n");
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   ctx.verbosity = SW_QUIET;
@@ -588,9 +594,25 @@ static void test_isolated(void) {
     CHECK(strncmp(ctx.msg, bad_p, strlen(bad_p)) == 0 && strstr(ctx.msg, "is a cell array"));
     size_t n = 0, got = 0;
     CHECK(sw_hdf5_reader_read(&ctx, h, h5, count_sink, &got, &n) == SW_OK && n == 1 && got == 1);
-    /* a file that is not there, a HDF5 file as a MAT file */
+    /* a HDF5 file as a MAT file */
     CHECK(sw_hdf5_reader_read_mat(&ctx, h, h5, &l, &r) == SW_EDATA && r == NULL);
     CHECK(strstr(ctx.msg, "not a MAT file") != NULL);
+    /* a v7.3 file on which libhdf5 crashes inside libmatio: the child's crash is a
+     * rejection naming the file, and the next file gets a new child */
+    if (crash[0]) {
+      l = layout_of(&s);
+      CHECK(sw_hdf5_reader_read_mat(&ctx, h, crash, &l, &r) == SW_EDATA && r == NULL);
+      CHECK(strncmp(ctx.msg, crash, strlen(crash)) == 0);
+      if (getenv("SW_TEST_VERBOSE")) fprintf(stderr, "refused: %s\n", ctx.msg);
+#ifdef __SANITIZE_ADDRESS__ /* AddressSanitizer catches the fault and ends the child with its exit status */
+      CHECK(strstr(ctx.msg, "the MATLAB reader stopped without finishing") != NULL);
+#else
+      CHECK(strstr(ctx.msg, "the MATLAB reader failed on this file (") &&
+            strstr(ctx.msg, "the file is damaged"));
+#endif
+      n = got = 0;
+      CHECK(sw_hdf5_reader_read(&ctx, h, h5, count_sink, &got, &n) == SW_OK && n == 1 && got == 1);
+    }
   }
   sw_hdf5_reader_destroy(h);
 }
