@@ -573,7 +573,11 @@ static void test_isolated(void) {
 
   char crash[1024] = "";
   const char *data = getenv("SW_TEST_DATA"); /* tests/data */
-  if (data && data[0])
+  /* not in the reduced mode: memcheck follows the forked child and would log libhdf5's
+   * invalid read there (the child's, not a failure of the run, but noise in its log) */
+  if (check_reduced())
+    fprintf(stderr, "test_mat: reduced mode: the child's crash is not tested\n");
+  else if (data && data[0])
     snprintf(crash, sizeof crash, "%s/../fuzz/libmatio-faults/v73-heap-object-segv.mat", data);
   else
     fprintf(stderr, "test_mat: SW_TEST_DATA not set: the child's crash is not tested\n");

@@ -4,9 +4,9 @@
  * Bounding what a file makes us read. libmatio reads a variable's description
  * (Mat_VarReadInfo: class, dimensions, a struct's fields, a cell's elements) without
  * its data, and then reads a whole top-level variable (Mat_VarRead): with a struct,
- * all of its fields. It has no dependable way to read the data of one field of a
- * struct alone in both file versions (Mat_VarReadData on a field works on some
- * layouts and not others in 1.5.23), so the reader checks the description first:
+ * all of its fields. Reading the data of one field alone (Mat_VarReadData on a field
+ * of the description) is not documented for struct fields, nor for both file
+ * versions, so the reader does not rely on it; it checks the description first:
  * every field and cell of each top-level variable it will read, recursively and at
  * most MAT_NEST_MAX deep, must be of a class libmatio reads plainly (no sparse
  * matrices, objects, function handles), and what they hold together must fit in
@@ -14,7 +14,11 @@
  * sizes a record needs (SW_RECORD_MAX_*), all before any data is read. A small
  * compressed file whose other field inflates to gigabytes (a zlib bomb) is refused
  * from its description. (Reading the description of a compressed v5 struct inflates
- * the stream to find the fields, through a fixed buffer: time, not memory.) After
+ * the stream to find the fields, through a fixed buffer: time, not memory -- test_mat's
+ * 656 MiB of compressed zeros are refused at 22 MB resident.) Damage libmatio meets
+ * inside Mat_VarReadInfo, before any check of ours can run, is libmatio's to survive
+ * (tests/fuzz/libmatio-faults: allocations of what a damaged header claims, and
+ * libhdf5's faults on v7.3 files); sw_hdf5_reader_read_mat contains them. After
  * reading, each variable is checked again against its description, as a damaged file
  * may describe one thing and hold another.
  *

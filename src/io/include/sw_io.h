@@ -339,9 +339,21 @@ bool sw_is_mat_file(const char *path);
  * (kind strain, values as stored, no unit conversion), rate_hz from the layout,
  * start_utc from its start ("" when the layout names none), bridge, passage and train
  * empty, span 0, speed and temperature NAN. Every limit of a CSV record
- * (SW_RECORD_MAX_*) is checked from the variables' sizes before their data is read. A
- * damaged, truncated or mistyped file is SW_EDATA with "FILE: variable rec.data: what
- * it is, what was expected"; SW_ENOINPUT if it cannot be opened. */
+ * (SW_RECORD_MAX_*) is checked from the variables' sizes before their data is read.
+ * libmatio reads a top-level variable whole, so every field and cell of each one named
+ * (a struct's other fields too) is checked from its description first: numbers, text,
+ * structs and cells only (no sparse matrices, objects, function handles), nested at
+ * most 8 deep, and at most 640 MiB together. Data of any real numeric class is
+ * converted to double; NaN and Inf samples are refused. Labels are non-empty, unique,
+ * printable and shorter than SW_ID_MAX bytes (16-bit characters become UTF-8). A time
+ * vector gives the rate from its mean step, every step within 10 % of it; a start is
+ * an ISO 8601 string (UTC unless it names a zone) or a datenum, to the second.
+ * Messages count from 1, as MATLAB does: "rec.data: (3,2)", "rec.labels: cell {2}".
+ * A damaged, truncated or mistyped file is SW_EDATA with "FILE: variable rec.data: what
+ * it is, what was expected"; SW_ENOINPUT if it cannot be opened; SW_EUSAGE for a
+ * layout that names no labels or data, both a rate and a time, or neither and no
+ * declared rate. libmatio's own messages are dropped (a log function set once per
+ * process); libhdf5's printing of v7.3 errors is the CLI's, as for sw_record_read_hdf5. */
 sw_status_t sw_record_read_mat(sw_ctx_t *ctx, const char *path, const sw_mat_layout_t *layout,
                                sw_record_t **out);
 
