@@ -29,7 +29,7 @@ static void path_in(char *buf, size_t n, const char *name) { snprintf(buf, n, "%
 
 enum labels_kind { LABELS_CELL, LABELS_CHARMAT, LABELS_NUMERIC };
 enum rate_kind { RATE_FS, RATE_TIME, RATE_NONE, RATE_VECTOR };
-enum start_kind { START_NONE, START_ISO, START_DATENUM };
+enum start_kind { START_NONE, START_ISO, START_DATENUM, START_ISO_ZONE };
 
 typedef struct spec {
   enum mat_ft ver;
@@ -197,6 +197,8 @@ static matvar_t *rate_var(const spec_t *s, const char **name) {
 
 static matvar_t *start_var(const spec_t *s) {
   if (s->start == START_ISO) return char_var("start", "2026-11-03T08:15:02Z");
+  if (s->start == START_ISO_ZONE)
+    return char_var("start", "2026-11-03 09:15:02.75+01:00"); /* the same second */
   /* 2026-11-03T08:15:02Z as days from year 0: 719529 + 20760 days + 29702 s */
   if (s->start == START_DATENUM) return scalar_var("start", 719529.0 + 20760.0 + 29702.0 / 86400.0);
   return NULL;
@@ -323,7 +325,7 @@ static void test_good(void) {
     snprintf(name, sizeof name, "charmat-single-%zu.mat", k);
     good(name, &s);
     s = good_spec(vers[k], comp[k]);
-    s.cls = MAT_C_INT16, s.transposed = true, s.rate = RATE_TIME, s.ns = 7;
+    s.cls = MAT_C_INT16, s.transposed = true, s.rate = RATE_TIME, s.ns = 7, s.start = START_ISO_ZONE;
     snprintf(name, sizeof name, "int16-transposed-time-%zu.mat", k);
     good(name, &s);
     s = good_spec(vers[k], comp[k]);
