@@ -45,6 +45,7 @@ typedef struct spec {
   enum start_kind start;
   size_t nc, ns;
   bool utf16;         /* labels (a cell) of 16-bit characters, as MATLAB writes them */
+  bool narrow;        /* v5: the data's values stored as int16, as MATLAB stores whole numbers */
   bool no_data;       /* the data field left out */
   size_t junk_cells;  /* a field junk: a cell of this many blocks of JUNK_BLOCK zeros */
   double nan_at;      /* not 0: the sample 1 of channel 0 gets this */
@@ -169,7 +170,7 @@ static matvar_t *data_var(const spec_t *s) {
     free(im);
   } else {
     enum matio_types t;
-    void *p = typed(s->cls ? s->cls : MAT_C_DOUBLE, x, n, &t);
+    void *p = typed(s->narrow ? MAT_C_INT16 : s->cls ? s->cls : MAT_C_DOUBLE, x, n, &t);
     v = Mat_VarCreate("data", s->cls ? s->cls : MAT_C_DOUBLE, t, 2, dims, p, 0);
     free(p);
   }
@@ -332,6 +333,12 @@ static void test_good(void) {
     s.rate = RATE_NONE, s.nc = 4, s.ns = 4; /* square: samples x channels */
     snprintf(name, sizeof name, "square-%zu.mat", k);
     good(name, &s);
+    if (vers[k] == MAT_FT_MAT5) {
+      s = good_spec(vers[k], comp[k]);
+      s.narrow = true;
+      snprintf(name, sizeof name, "narrow-%zu.mat", k);
+      good(name, &s);
+    }
     s = good_spec(vers[k], comp[k]);
     s.utf16 = true, s.names[0] = "Dehnung-\xc3\xa4", s.names[1] = "\xc2\xb5S2", s.names[2] = "S3";
     snprintf(name, sizeof name, "utf16-%zu.mat", k);
