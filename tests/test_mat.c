@@ -29,7 +29,7 @@ static void path_in(char *buf, size_t n, const char *name) { snprintf(buf, n, "%
 
 enum labels_kind { LABELS_CELL, LABELS_CHARMAT, LABELS_NUMERIC };
 enum rate_kind { RATE_FS, RATE_TIME, RATE_NONE, RATE_VECTOR };
-enum start_kind { START_NONE, START_ISO, START_DATENUM };
+enum start_kind { START_NONE, START_ISO, START_DATENUM, START_ISO_ZONE };
 
 typedef struct spec {
   enum mat_ft ver;
@@ -45,6 +45,7 @@ typedef struct spec {
   enum start_kind start;
   size_t nc, ns;
   bool utf16;         /* labels (a cell) of 16-bit characters, as MATLAB writes them */
+  bool narrow;        /* v5: the data's values stored as int16, as MATLAB stores whole numbers */
   bool no_data;       /* the data field left out */
   size_t junk_cells;  /* a field junk: a cell of this many blocks of JUNK_BLOCK zeros */
   double nan_at;      /* not 0: the sample 1 of channel 0 gets this */
@@ -169,7 +170,7 @@ static matvar_t *data_var(const spec_t *s) {
     free(im);
   } else {
     enum matio_types t;
-    void *p = typed(s->cls ? s->cls : MAT_C_DOUBLE, x, n, &t);
+    void *p = typed(s->narrow ? MAT_C_INT16 : s->cls ? s->cls : MAT_C_DOUBLE, x, n, &t);
     v = Mat_VarCreate("data", s->cls ? s->cls : MAT_C_DOUBLE, t, 2, dims, p, 0);
     free(p);
   }
@@ -197,6 +198,8 @@ static matvar_t *rate_var(const spec_t *s, const char **name) {
 
 static matvar_t *start_var(const spec_t *s) {
   if (s->start == START_ISO) return char_var("start", "2026-11-03T08:15:02Z");
+  if (s->start == START_ISO_ZONE)
+    return char_var("start", "2026-11-03 09:15:02.75+01:00"); /* the same second */
   /* 2026-11-03T08:15:02Z as days from year 0: 719529 + 20760 days + 29702 s */
   if (s->start == START_DATENUM) return scalar_var("start", 719529.0 + 20760.0 + 29702.0 / 86400.0);
   return NULL;
@@ -323,13 +326,19 @@ static void test_good(void) {
     snprintf(name, sizeof name, "charmat-single-%zu.mat", k);
     good(name, &s);
     s = good_spec(vers[k], comp[k]);
-    s.cls = MAT_C_INT16, s.transposed = true, s.rate = RATE_TIME, s.ns = 7;
+    s.cls = MAT_C_INT16, s.transposed = true, s.rate = RATE_TIME, s.ns = 7, s.start = START_ISO_ZONE;
     snprintf(name, sizeof name, "int16-transposed-time-%zu.mat", k);
     good(name, &s);
     s = good_spec(vers[k], comp[k]);
     s.rate = RATE_NONE, s.nc = 4, s.ns = 4; /* square: samples x channels */
     snprintf(name, sizeof name, "square-%zu.mat", k);
     good(name, &s);
+    if (vers[k] == MAT_FT_MAT5) {
+      s = good_spec(vers[k], comp[k]);
+      s.narrow = true;
+      snprintf(name, sizeof name, "narrow-%zu.mat", k);
+      good(name, &s);
+    }
     s = good_spec(vers[k], comp[k]);
     s.utf16 = true, s.names[0] = "Dehnung-\xc3\xa4", s.names[1] = "\xc2\xb5S2", s.names[2] = "S3";
     snprintf(name, sizeof name, "utf16-%zu.mat", k);
@@ -571,6 +580,16 @@ static void test_isolated(void) {
   CHECK(sw_record_write_hdf5(NULL, one, 1, h5) == SW_OK);
   sw_record_destroy(rec);
 
+  char crash[1024] = "";
+  const char *data = getenv("SW_TEST_DATA"); /* tests/data */
+  /* not in the reduced mode: memcheck follows the forked child and would log libhdf5's
+   * invalid read there (the child's, not a failure of the run, but noise in its log) */
+  if (check_reduced())
+    fprintf(stderr, "test_mat: reduced mode: the child's crash is not tested\n");
+  else if (data && data[0])
+    snprintf(crash, sizeof crash, "%s/../fuzz/libmatio-faults/v73-heap-object-segv.mat", data);
+  else
+    fprintf(stderr, "test_mat: SW_TEST_DATA not set: the child's crash is not tested\n");
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   ctx.verbosity = SW_QUIET;
@@ -588,9 +607,25 @@ static void test_isolated(void) {
     CHECK(strncmp(ctx.msg, bad_p, strlen(bad_p)) == 0 && strstr(ctx.msg, "is a cell array"));
     size_t n = 0, got = 0;
     CHECK(sw_hdf5_reader_read(&ctx, h, h5, count_sink, &got, &n) == SW_OK && n == 1 && got == 1);
-    /* a file that is not there, a HDF5 file as a MAT file */
+    /* a HDF5 file as a MAT file */
     CHECK(sw_hdf5_reader_read_mat(&ctx, h, h5, &l, &r) == SW_EDATA && r == NULL);
     CHECK(strstr(ctx.msg, "not a MAT file") != NULL);
+    /* a v7.3 file on which libhdf5 crashes inside libmatio: the child's crash is a
+     * rejection naming the file, and the next file gets a new child */
+    if (crash[0]) {
+      l = layout_of(&s);
+      CHECK(sw_hdf5_reader_read_mat(&ctx, h, crash, &l, &r) == SW_EDATA && r == NULL);
+      CHECK(strncmp(ctx.msg, crash, strlen(crash)) == 0);
+      if (getenv("SW_TEST_VERBOSE")) fprintf(stderr, "refused: %s\n", ctx.msg);
+#ifdef __SANITIZE_ADDRESS__ /* AddressSanitizer catches the fault and ends the child with its exit status */
+      CHECK(strstr(ctx.msg, "the MATLAB reader stopped without finishing") != NULL);
+#else
+      CHECK(strstr(ctx.msg, "the MATLAB reader failed on this file (") &&
+            strstr(ctx.msg, "the file is damaged"));
+#endif
+      n = got = 0;
+      CHECK(sw_hdf5_reader_read(&ctx, h, h5, count_sink, &got, &n) == SW_OK && n == 1 && got == 1);
+    }
   }
   sw_hdf5_reader_destroy(h);
 }
