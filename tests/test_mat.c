@@ -463,6 +463,8 @@ static void test_truncated(enum mat_ft ver, bool compress) {
       check_record(&s, r);
     else
       CHECK(st == SW_EDATA && r == NULL && strncmp(msg, q, strlen(q)) == 0);
+    /* a v5 file cut after its header says so (its elements' tags give their lengths) */
+    if (ver == MAT_FT_MAT5 && n > 128) CHECK_CONTAINS(msg, "truncated");
     if (st != SW_EDATA && !trailer)
       fprintf(stderr, "cut at %zu of %zu: status %d %s\n", n, len, (int)st, msg);
     sw_record_destroy(r);

@@ -618,8 +618,54 @@ static sw_status_t check_layout(sw_ctx_t *ctx, const sw_mat_layout_t *l) {
   return SW_OK;
 }
 
+/* A v5 file cut short (an incomplete copy, the commonest damage): its top-level data
+ * elements walked by their 8-byte tags (type, byte count; miMATRIX padded to 8 bytes,
+ * miCOMPRESSED not), SW_EDATA if one runs past the end. Only the tags are read: what
+ * the elements hold is libmatio's to read. A v7.3 file is HDF5's to check. */
+static sw_status_t v5_cut_short(const mread_t *m) {
+  FILE *f = fopen(m->path, "rb");
+  if (!f) return SW_OK; /* open_mat reports it */
+  unsigned char h[128];
+  bool v5 = fread(h, 1, sizeof h, f) == sizeof h && memcmp(h, "MATLAB 5.0 MAT-file", 19) == 0;
+  bool little = h[126] == 'I'; /* "MI" as a 16-bit number, read back in the file's order */
+  struct stat sb;
+  sw_status_t st = SW_OK;
+  if (!v5 || fstat(fileno(f), &sb) != 0) {
+    fclose(f);
+    return SW_OK;
+  }
+  unsigned long long size = (unsigned long long)sb.st_size, off = 128;
+  for (size_t k = 1; st == SW_OK && off < size; k++) {
+    unsigned char t[8];
+    if (size - off < 8 || fseek(f, (long)off, SEEK_SET) != 0 || fread(t, 1, 8, f) != 8) {
+      st = sw_fail(m->ctx, SW_EDATA,
+                   "%s: truncated: %llu bytes where the tag of element %zu begins, expected 8 (the file ends "
+                   "at byte %llu: an incomplete copy?)",
+                   m->path, size - off, k, size);
+      break;
+    }
+    uint32_t type = little
+                        ? (uint32_t)t[0] | (uint32_t)t[1] << 8 | (uint32_t)t[2] << 16 | (uint32_t)t[3] << 24
+                        : (uint32_t)t[3] | (uint32_t)t[2] << 8 | (uint32_t)t[1] << 16 | (uint32_t)t[0] << 24;
+    uint32_t nb = little ? (uint32_t)t[4] | (uint32_t)t[5] << 8 | (uint32_t)t[6] << 16 | (uint32_t)t[7] << 24
+                         : (uint32_t)t[7] | (uint32_t)t[6] << 8 | (uint32_t)t[5] << 16 | (uint32_t)t[4] << 24;
+    if (type >> 16) break; /* a small data element at the top: not what MATLAB writes; libmatio's to judge */
+    unsigned long long end = off + 8 + nb;
+    if (type == 14) end = (end + 7) / 8 * 8; /* miMATRIX */
+    if (off + 8 + nb > size)
+      st = sw_fail(
+          m->ctx, SW_EDATA,
+          "%s: truncated: element %zu at byte %llu holds %u bytes, but the file ends at byte %llu (an "
+          "incomplete copy?)",
+          m->path, k, off, (unsigned)nb, size);
+    off = end;
+  }
+  fclose(f);
+  return st;
+}
+
 /* Opens the file: SW_ENOINPUT if it cannot be read, SW_EDATA if it is no MAT v5 or
- * v7.3 file. */
+ * v7.3 file, or a v5 file cut short. */
 static sw_status_t open_mat(mread_t *m) {
   struct stat sb;
   FILE *f = fopen(m->path, "rb");
@@ -632,6 +678,8 @@ static sw_status_t open_mat(mread_t *m) {
         m->ctx, SW_EDATA,
         "%s: not a MAT file, expected the header 'MATLAB 5.0 MAT-file' (v5) or 'MATLAB 7.3 MAT-file' (v7.3)",
         m->path);
+  sw_status_t st = v5_cut_short(m);
+  if (st) return st;
   pthread_once(&log_once, quiet_matio);
   m->mat = Mat_Open(m->path, MAT_ACC_RDONLY);
   if (!m->mat)
