@@ -6,7 +6,7 @@
 # One exception, reported but not failed: a fault inside libhdf5 itself on a damaged
 # file (inside_lib below; README, "Fuzzing"), which strainwatch cannot prevent; for
 # fuzz_mat, inside libmatio or the libhdf5 and zlib it calls.
-#   SW_FUZZ_SECONDS   seconds per harness (default 25: the four take about 2 minutes,
+#   SW_FUZZ_SECONDS   seconds per harness (default 20: the five take about 2 minutes,
 #                     and the first clang build 1.5 more on 2 cores)
 #   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template mat)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
@@ -14,7 +14,7 @@
 #                     libclang-rt-14-dev ships)
 set -eu
 cd "$(dirname "$0")/.."
-seconds=${SW_FUZZ_SECONDS:-25}
+seconds=${SW_FUZZ_SECONDS:-20}
 targets=${SW_FUZZ_TARGETS:-"csv hdf5 yaml template mat"}
 jobs=${SW_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
