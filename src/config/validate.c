@@ -741,9 +741,9 @@ static sw_status_t check_matlab(const vctx_t *v, const sw_cfg_dialect_t *d, unsi
     return bad(
         v, (PATH(p, "dialects[%u].format", i + 1), p),
         "matlab without a matlab: mapping, expected matlab: {labels: ..., data: ..., rate: ..., start: ...}");
-  static const char *const csv_keys[] = {"delimiter",     "decimal",     "header_lines", "comment_prefix",
-                                         "unit_in_names", "time_column", "time_columns", "time_index",
-                                         "rate_from",     "sidecar",     "keys"};
+  static const char *const csv_keys[] = {"delimiter",   "decimal",      "header_lines", "comment_prefix",
+                                         "time_column", "time_columns", "time_index",   "rate_from",
+                                         "sidecar",     "keys"};
   for (size_t k = 0; k < sizeof csv_keys / sizeof csv_keys[0]; k++)
     if (has(v, (PATH(p, "dialects[%u].%s", i + 1, csv_keys[k]), p)))
       return bad(v, p, "a key of CSV files, expected none in a MATLAB dialect (its layout is matlab:)");

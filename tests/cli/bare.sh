@@ -77,6 +77,28 @@ tail -n +3 "$T/shown2.yaml" > "$T/body2"
 check 'cmp -s "$T/body1" "$T/body2"' "config show reads back what it wrote (all but its source line): $(diff "$T/body1" "$T/body2" | head -5)"
 check 'grep -q "bridge: quarter" "$T/shown.yaml" && grep -q "rate_from:" "$T/shown.yaml"' "the dialect's keys shown: $(grep -A12 daq9000 "$T/shown.yaml")"
 
+# a MATLAB dialect too: shown without the CSV keys, read back the same
+cp "$T/base.yaml" "$T/m.yaml"
+cat >> "$T/m.yaml" << 'EOF'
+dialects:
+  - name: campaign
+    files: "*.mat"
+    format: matlab
+    span: 2
+    unit_in_names: true
+    matlab: {labels: rec.labels, data: rec.data, rate: rec.fs, start: rec.start}
+    columns:
+      - {column: SG01, id: S01}
+      - {column: SG16, id: S16, unit: V/V, bridge: half-poisson, gauge_factor: 2.0, poisson: 0.3, linearised: true}
+EOF
+"$BIN" config show -c "$T/m.yaml" > "$T/m1.yaml" 2> "$T/err"
+check '[ $? -eq 0 ]' "config show of a MATLAB dialect: $(cat "$T/err")"
+"$BIN" config show -c "$T/m1.yaml" > "$T/m2.yaml" 2> "$T/err"
+tail -n +3 "$T/m1.yaml" > "$T/body1"
+tail -n +3 "$T/m2.yaml" > "$T/body2"
+check 'cmp -s "$T/body1" "$T/body2"' "a MATLAB dialect reads back as shown: $(cat "$T/err"; diff "$T/body1" "$T/body2" | head -5)"
+check '! sed -n "/^dialects:/,/^assessment:/p" "$T/m1.yaml" | grep -q "delimiter\|time_column\|keys:"' "no CSV key shown in a MATLAB dialect: $(sed -n '/^dialects:/,/^assessment:/p' "$T/m1.yaml")"
+
 mkdir -p "$T/p" "$T/in"
 "$BIN" -q simulate -c "$T/p250.yaml" -o "$T/p" --period 2026-03 --passages 1 --train DMU3 --speed 25 --seed 1 > /dev/null 2>&1 || bad "simulate DMU3"
 "$BIN" -q simulate -c "$T/p250.yaml" -o "$T/p" --period 2026-03 --passages 1 --train DMU2 --speed 35 --seed 2 > /dev/null 2>&1 || bad "simulate DMU2"
