@@ -495,11 +495,15 @@ static sw_status_t commit_mat(ingest_t *in) {
   if (s == SW_OK) s = sw_record_map_columns(&rctx, raw, in->mat, in->path, &r);
   sw_record_destroy(raw);
   if (s == SW_EDATA || s == SW_ENOINPUT) {
-    s = claim(in, NULL, 0) == SW_CLAIM_SKIP ? SW_OK : reject(in, in->hash, rctx.msg);
+    /* unreadable: another archive's when the filter says so (not counted), as a CSV file */
+    bool skip = claim(in, NULL, 0) == SW_CLAIM_SKIP;
+    if (skip) in->st->files--;
+    s = skip ? SW_OK : reject(in, in->hash, rctx.msg);
   } else if (s != SW_OK) {
     s = sw_fail(in->ctx, s, "%s", rctx.msg);
   } else {
     sw_ingest_claim_t cl = claim(in, r->bridge, r->span);
+    if (cl == SW_CLAIM_SKIP) in->st->files--;
     s = cl == SW_CLAIM_TAKE     ? take_record(in, r, in->hash, in->path)
         : cl == SW_CLAIM_REJECT ? reject(in, in->hash, in->reason)
                                 : SW_OK;
