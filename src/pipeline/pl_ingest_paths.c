@@ -319,6 +319,19 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     in->mat = dl;
     return SW_OK;
   }
+  if (!dl && sw_is_mat_file(path)) {
+    /* a MATLAB file (a v7.3 one is also HDF5) that no dialect describes: its layout
+     * cannot be guessed */
+    in->st->files++;
+    sw_sha256_hex(path, strlen(path), in->hash);
+    not_a_record(in, "");
+    if (in->kind == PREP_REJECT)
+      snprintf(in->reason, sizeof in->reason,
+               "%s: a MATLAB file, but no dialect with format: matlab reads files of this name, expected one "
+               "naming its variables (README, MATLAB files)",
+               path);
+    return SW_OK;
+  }
   int h5 = !dl && sw_is_hdf5_file(path);
   if (!dl && !h5 && !has_ext(path, ".csv") && !has_ext(path, ".CSV")) return SW_OK;
   in->st->files++;
