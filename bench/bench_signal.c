@@ -9,6 +9,44 @@
 
 #define RATE_HZ 400.0
 
+/* Rainflow counting of a passage's 32 channels (40 s at 400 Hz): each a quasi-static
+ * rise and fall of 40 µε with axle ripples, the girder's vibration at 3.2 Hz, and
+ * noise of 0.5 µε (a seeded uniform, scaled to that standard deviation); counted
+ * without a gate and with one of 1 µε. */
+static void rainflow_bench(size_t n) {
+  const size_t nch = 32, reps = 20;
+  double *x = calloc(nch * n, sizeof *x), *tp = calloc(n, sizeof *tp), *w = calloc(n, sizeof *w);
+  sw_cycle_t *c = calloc(n, sizeof *c);
+  unsigned long long s = 12345;
+  for (size_t ch = 0; ch < nch; ch++)
+    for (size_t i = 0; i < n; i++) {
+      double t = (double)i / RATE_HZ, env = t > 10 && t < 14 ? sin(SW_PI * (t - 10) / 4) : 0;
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      double u = (double)(s >> 11) / 9007199254740992.0 - 0.5;
+      x[ch * n + i] = 40 * env * (1 + 0.05 * sin(2 * SW_PI * 9.6 * t)) + 3 * env * sin(2 * SW_PI * 3.2 * t) +
+                      0.5 * sqrt(12.0) * u;
+    }
+  const double gates[2] = {0, 1.0};
+  for (int g = 0; g < 2; g++) {
+    size_t cycles = 0;
+    double t0 = sw_clock_s();
+    for (size_t r = 0; r < reps; r++)
+      for (size_t ch = 0; ch < nch; ch++) {
+        size_t m = sw_turning_points(x + ch * n, n, gates[g], tp);
+        cycles = sw_rainflow(tp, m, w, c);
+      }
+    double dt = (sw_clock_s() - t0) / (double)reps;
+    printf(
+        "rainflow %zu x %zu samples, gate %.1f ue:   %8.3f ms (%.0f million samples/s; %zu cycle entries on "
+        "the last channel)\n",
+        nch, n, gates[g], 1e3 * dt, (double)(nch * n) / dt / 1e6, cycles);
+  }
+  free(x);
+  free(tp);
+  free(w);
+  free(c);
+}
+
 int main(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -68,6 +106,7 @@ int main(void) {
     sw_dsfit_destroy(fit);
     free(y);
   }
+  rainflow_bench(n_rec);
   sw_filter_destroy(flt);
   sw_fft_destroy(fft);
   free(amp);

@@ -308,4 +308,28 @@ double sw_median_sort(double *v, size_t n);
  * overwritten. 0 for n < 2. */
 double sw_mad_sigma(double *v, size_t n, double m);
 
+/* ---------------------------------------------------------------- rainflow ---- */
+
+/* A counted cycle: its range (peak to valley, > 0), its mean and whether it is a
+ * whole cycle (count 1) or a half (0.5). */
+typedef struct sw_cycle {
+  double range, mean;
+  double count;
+} sw_cycle_t;
+
+/* The turning points of x[0..n) into tp (room for n), their number returned: the
+ * first and the last sample, and every peak and valley between, a plateau as one
+ * point; with gate > 0 a reversal smaller than gate is not one (the hysteresis
+ * filter: the history is followed until it has moved back by gate from its
+ * extreme). tp may not alias x. */
+size_t sw_turning_points(const double *x, size_t n, double gate, double *tp);
+
+/* Rainflow counting of the turning points tp[0..n) after ASTM E1049-85 (2017),
+ * 5.4.4: ranges X (the newest) and Y (the one before) compared as each point is
+ * read; X >= Y closes Y, a whole cycle, unless Y holds the history's starting
+ * point, when it is a half cycle and the starting point moves on; the residue left
+ * at the end is counted in half cycles. work holds n doubles; cycles room for n
+ * (at most n - 1 are written), their number returned, in the order they close. */
+size_t sw_rainflow(const double *tp, size_t n, double *work, sw_cycle_t *cycles);
+
 #endif

@@ -1,0 +1,205 @@
+/* Rainflow counting (sw_turning_points, sw_rainflow): the example of ASTM E1049-85
+ * with its published cycles, sines whose cycles are known, a residue of half cycles,
+ * and random histories against a deliberately simple counting written here (the
+ * same rules applied by scanning the whole list again after every removal). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "sw_core.h"
+#include "sw_signal.h"
+
+/* Counts of the cycles of ranges r (within tol), summed. */
+static double count_of(const sw_cycle_t *c, size_t n, double r, double tol) {
+  double s = 0;
+  for (size_t i = 0; i < n; i++)
+    if (fabs(c[i].range - r) <= tol) s += c[i].count;
+  return s;
+}
+
+static void test_astm_example(void) {
+  /* ASTM E1049-85, Fig. 6: -2, 1, -3, 5, -1, 3, -4, 4, -2; its Table 4 (rainflow):
+   * range 3: 0.5 cycle, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5, none of 5 or 7 */
+  const double x[] = {-2, 1, -3, 5, -1, 3, -4, 4, -2};
+  double tp[9], w[9];
+  sw_cycle_t c[9];
+  size_t m = sw_turning_points(x, 9, 0, tp);
+  CHECK(m == 9);
+  size_t k = sw_rainflow(tp, m, w, c);
+  CHECK(k == 7);
+  CHECK_ABS(count_of(c, k, 3, 0), 0.5, 0);
+  CHECK_ABS(count_of(c, k, 4, 0), 1.5, 0);
+  CHECK_ABS(count_of(c, k, 6, 0), 0.5, 0);
+  CHECK_ABS(count_of(c, k, 8, 0), 1.0, 0);
+  CHECK_ABS(count_of(c, k, 9, 0), 0.5, 0);
+  CHECK_ABS(count_of(c, k, 5, 0) + count_of(c, k, 7, 0), 0, 0);
+  /* the whole cycle is -1 to 3 (mean 1), closed when -4 is read, after the half
+   * cycles -2 to 1 and 1 to -3 */
+  CHECK_ABS(c[0].range, 3, 0);
+  CHECK_ABS(c[0].count, 0.5, 0);
+  CHECK_ABS(c[2].range, 4, 0);
+  CHECK_ABS(c[2].mean, 1, 0);
+  CHECK_ABS(c[2].count, 1, 0);
+}
+
+static void test_turning_points(void) {
+  const double x[] = {0, 1, 1, 2, 1, 0, 0, 3, 3};
+  double tp[9];
+  size_t m = sw_turning_points(x, 9, 0, tp);
+  CHECK(m == 4);
+  CHECK(tp[0] == 0 && tp[1] == 2 && tp[2] == 0 && tp[3] == 3);
+  /* a gate of 1.5: the dip from 2 to 1 is no reversal, nor a rise of 1 */
+  const double y[] = {0, 2, 1, 4, 0.5, 1.5, -1, 0};
+  m = sw_turning_points(y, 8, 1.5, tp);
+  /* 0, 4, -1: the end (0) within the gate of the last extreme, which is the last point */
+  CHECK(m == 3);
+  CHECK(tp[0] == 0 && tp[1] == 4 && tp[2] == -1);
+  /* flat: one point, no cycles */
+  const double z[] = {2, 2, 2};
+  CHECK(sw_turning_points(z, 3, 0, tp) == 1);
+}
+
+/* A sine of amplitude A over N whole periods from phase 0: turning points 0, A, -A,
+ * ..., -A, 0; N - 1/2 cycles of range 2A (2N - 1 halves: the starting point moves
+ * with every peak) and one of range A (the two ends). */
+static void test_sine(void) {
+  const double A = 37.5, fs = 400;
+  const size_t N = 12, n = N * 400 + 1;
+  double *x = malloc(n * sizeof *x), *tp = malloc(n * sizeof *tp), *w = malloc(n * sizeof *w);
+  sw_cycle_t *c = malloc(n * sizeof *c);
+  for (size_t i = 0; i < n; i++)
+    x[i] = A * sin(2 * SW_PI * (double)i / fs);
+  size_t m = sw_turning_points(x, n, 0, tp);
+  CHECK(m == 2 * N + 2);
+  size_t k = sw_rainflow(tp, m, w, c);
+  CHECK_ABS(count_of(c, k, 2 * A, 1e-9), (double)N - 0.5, 0);
+  CHECK_ABS(count_of(c, k, A, 1e-9), 1.0, 0);
+  double total = 0;
+  for (size_t i = 0; i < k; i++)
+    total += c[i].count;
+  CHECK_ABS(total, (double)N + 0.5, 0);
+  free(x);
+  free(tp);
+  free(w);
+  free(c);
+}
+
+/* A history whose every range is larger than the one before: no whole cycle, every
+ * range half a cycle (the residue of the standard's step 6). */
+static void test_residue(void) {
+  double x[40], tp[40], w[40];
+  sw_cycle_t c[40];
+  for (size_t i = 0; i < 40; i++)
+    x[i] = (i % 2 ? -1.0 : 1.0) * (double)(i + 1);
+  size_t m = sw_turning_points(x, 40, 0, tp);
+  CHECK(m == 40);
+  size_t k = sw_rainflow(tp, m, w, c);
+  CHECK(k == 39);
+  for (size_t i = 0; i < k; i++)
+    CHECK(c[i].count == 0.5);
+  /* the ranges 3, 5, ..., 79 */
+  CHECK_ABS(c[0].range, 3, 0);
+  CHECK_ABS(c[38].range, 79, 0);
+}
+
+/* The counting by hand's rules on a plain list: find the first place where a range
+ * is at least the one before it; count the one before (half a cycle if it starts at
+ * the list's first point, which then goes; a whole one otherwise, both its points
+ * go); start over. What is left: half cycles. */
+static size_t brute_rainflow(const double *tp, size_t n, sw_cycle_t *c) {
+  double *l = malloc((n ? n : 1) * sizeof *l);
+  memcpy(l, tp, n * sizeof *l);
+  size_t len = n, k = 0;
+  for (;;) {
+    size_t at = 0;
+    for (size_t j = 2; j < len && !at; j++)
+      if (fabs(l[j] - l[j - 1]) >= fabs(l[j - 1] - l[j - 2])) at = j;
+    if (!at) break;
+    double a = l[at - 2], b = l[at - 1];
+    c[k].range = fabs(a - b), c[k].mean = (a + b) / 2;
+    if (at == 2) {
+      c[k++].count = 0.5;
+      memmove(l, l + 1, (len - 1) * sizeof *l);
+      len -= 1;
+    } else {
+      c[k++].count = 1;
+      memmove(l + at - 2, l + at, (len - at) * sizeof *l);
+      len -= 2;
+    }
+  }
+  for (size_t j = 0; j + 1 < len; j++) {
+    c[k].range = fabs(l[j] - l[j + 1]), c[k].mean = (l[j] + l[j + 1]) / 2;
+    c[k++].count = 0.5;
+  }
+  free(l);
+  return k;
+}
+
+static int cmp_cycle(const void *pa, const void *pb) {
+  const sw_cycle_t *a = pa, *b = pb;
+  if (a->range != b->range) return a->range < b->range ? -1 : 1;
+  if (a->mean != b->mean) return a->mean < b->mean ? -1 : 1;
+  return (a->count > b->count) - (a->count < b->count);
+}
+
+static void test_random_against_brute_force(void) {
+  unsigned long long s = 0x9E3779B97F4A7C15ull;
+  size_t histories = 0, cycles = 0, equal = 0;
+  for (int h = 0; h < 400; h++) {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    size_t n = 2 + (size_t)(s >> 33) % 400;
+    double *x = malloc(n * sizeof *x), *tp = malloc(n * sizeof *tp), *w = malloc(n * sizeof *w);
+    sw_cycle_t *c1 = malloc(n * sizeof *c1), *c2 = malloc(n * sizeof *c2);
+    double walk = 0;
+    for (size_t i = 0; i < n; i++) {
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      /* whole numbers, so that ties (equal ranges, plateaus) happen; a random walk for
+       * half the histories, noise for the others */
+      double r = (double)((s >> 40) % 21) - 10.0;
+      walk = h % 2 ? walk + r : r;
+      x[i] = walk;
+    }
+    double gate = h % 3 == 0 ? 2.5 : 0;
+    size_t m = sw_turning_points(x, n, gate, tp);
+    size_t k1 = sw_rainflow(tp, m, w, c1), k2 = brute_rainflow(tp, m, c2);
+    qsort(c1, k1, sizeof *c1, cmp_cycle);
+    qsort(c2, k2, sizeof *c2, cmp_cycle);
+    bool same = k1 == k2;
+    for (size_t i = 0; same && i < k1; i++)
+      same = c1[i].range == c2[i].range && c1[i].mean == c2[i].mean && c1[i].count == c2[i].count;
+    CHECK(same);
+    /* turning points alternate: every range of them is above the gate */
+    bool alternating = true;
+    for (size_t i = 2; i < m; i++)
+      alternating &= (tp[i] - tp[i - 1]) * (tp[i - 1] - tp[i - 2]) < 0;
+    for (size_t i = 1; i < m; i++)
+      alternating &= fabs(tp[i] - tp[i - 1]) > gate;
+    CHECK(alternating);
+    /* every point of the history but the ends' half ranges is counted: the counts'
+     * ranges sum to half the total variation of the turning points, twice */
+    double var = 0, counted = 0;
+    for (size_t i = 1; i < m; i++)
+      var += fabs(tp[i] - tp[i - 1]);
+    for (size_t i = 0; i < k1; i++)
+      counted += c1[i].range * 2 * c1[i].count;
+    CHECK_ABS(counted, var, 1e-9 * (var + 1));
+    histories++, cycles += k1, equal += same;
+    free(x);
+    free(tp);
+    free(w);
+    free(c1);
+    free(c2);
+  }
+  printf("rainflow: %zu random histories, %zu cycle entries, %zu equal to the simple counting\n", histories,
+         cycles, equal);
+}
+
+int main(void) {
+  test_astm_example();
+  test_turning_points();
+  test_sine();
+  test_residue();
+  test_random_against_brute_force();
+  return check_summary();
+}
