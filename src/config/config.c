@@ -855,45 +855,64 @@ void sw_code_table_destroy(sw_code_table_t *t) {
   cyaml_free(cyaml_cfg(&log, &c), &code_table_schema, t, 0);
 }
 
-sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t **out) {
+/* The text of a data table: the file at path (at most 64 KiB; *buf the caller's to
+ * free), or the built-in asset when path is NULL. what names it in messages. */
+static sw_status_t table_text(sw_ctx_t *ctx, const char *path, const char *asset, const char *what,
+                              char **buf, const char **data, size_t *len) {
+  *buf = NULL;
+  if (!path) {
+    const sw_asset_t *a = sw_asset_find(asset);
+    if (!a) return sw_fail(ctx, SW_ESOFTWARE, "built-in %s missing", what);
+    *data = (const char *)a->data;
+    *len = a->size;
+    return SW_OK;
+  }
+  FILE *f = fopen(path, "rb");
+  if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open %s: %s", path, what, strerror(errno));
+  size_t cap = 1 << 16;
+  *buf = sw_calloc(ctx, cap + 1, 1);
+  if (!*buf) {
+    fclose(f);
+    return SW_ENOMEM;
+  }
+  *len = fread(*buf, 1, cap, f);
+  int more = fgetc(f) != EOF;
+  fclose(f);
+  if (more) {
+    free(*buf);
+    *buf = NULL;
+    return sw_fail(ctx, SW_ECONFIG, "%s: larger than 64 KiB, expected a table of %s", path, what);
+  }
+  *data = *buf;
+  return SW_OK;
+}
+
+/* A data table of the given schema from path or the asset, into *out (NULL: an
+ * empty document, refused). */
+static sw_status_t table_load(sw_ctx_t *ctx, const char *path, const char *asset, const char *what,
+                              const cyaml_schema_value_t *schema, void **out) {
   *out = NULL;
   char *buf = NULL;
   size_t len = 0;
-  const char *label = path ? path : "assets/codes/design-codes.yaml";
-  const char *data;
-  if (path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open design codes: %s", path, strerror(errno));
-    size_t cap = 1 << 16;
-    buf = sw_calloc(ctx, cap + 1, 1);
-    if (!buf) {
-      fclose(f);
-      return SW_ENOMEM;
-    }
-    len = fread(buf, 1, cap, f);
-    int more = fgetc(f) != EOF;
-    fclose(f);
-    if (more) {
-      free(buf);
-      return sw_fail(ctx, SW_ECONFIG, "%s: larger than 64 KiB, expected a table of design codes", path);
-    }
-    data = buf;
-  } else {
-    const sw_asset_t *a = sw_asset_find("codes/design-codes.yaml");
-    if (!a) return sw_fail(ctx, SW_ESOFTWARE, "built-in design codes missing");
-    data = (const char *)a->data;
-    len = a->size;
-  }
+  const char *data = NULL, *label = path ? path : asset;
+  sw_status_t st = table_text(ctx, path, asset, what, &buf, &data, &len);
+  if (st != SW_OK) return st;
   sw_yaml_index_t idx;
-  sw_code_table_t *t = NULL;
-  sw_status_t st = schema_load(ctx, data, len, label, &code_table_schema, (void **)&t, &idx);
+  st = schema_load(ctx, data, len, label, schema, out, &idx);
   free(buf);
   if (st != SW_OK) return st;
-  if (!t) {
-    config_yaml_index_free(&idx);
-    return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a table of design codes", label);
-  }
   config_yaml_index_free(&idx);
+  if (!*out) return sw_fail(ctx, SW_ECONFIG, "%s:1:1: no YAML document, expected a table of %s", label, what);
+  return SW_OK;
+}
+
+sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t **out) {
+  *out = NULL;
+  const char *label = path ? path : "assets/codes/design-codes.yaml";
+  sw_code_table_t *t = NULL;
+  sw_status_t st =
+      table_load(ctx, path, "codes/design-codes.yaml", "design codes", &code_table_schema, (void **)&t);
+  if (st != SW_OK) return st;
   for (unsigned i = 0; i < t->codes_count; i++) {
     const sw_cfg_code_t *k = &t->codes[i];
     const sw_cfg_power_law_t *pl[3] = {k->frequency, k->frequency_short, k->frequency_upper};
@@ -909,6 +928,77 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
           "%s: code %s: expected a frequency rule {a > 0, b} and/or a deflection_ratio of at least 10", label,
           k->id);
       sw_code_table_destroy(t);
+      return st;
+    }
+  }
+  *out = t;
+  return SW_OK;
+}
+
+/* ---- S-N curves ---- */
+
+static const cyaml_schema_field_t sn_curve_fields[] = {
+    STR("id", REQ, sw_cfg_sn_curve_t, id),
+    STR("name", OPT, sw_cfg_sn_curve_t, name),
+    STR("source", OPT, sw_cfg_sn_curve_t, source),
+    CYAML_FIELD_FLOAT("N_ref", REQ, sw_cfg_sn_curve_t, N_ref),
+    CYAML_FIELD_FLOAT("delta_sigma_ref_MPa", REQ, sw_cfg_sn_curve_t, delta_sigma_ref_MPa),
+    CYAML_FIELD_FLOAT("m1", REQ, sw_cfg_sn_curve_t, m1),
+    CYAML_FIELD_FLOAT("N_knee", OPT, sw_cfg_sn_curve_t, N_knee),
+    CYAML_FIELD_FLOAT("m2", OPT, sw_cfg_sn_curve_t, m2),
+    CYAML_FIELD_FLOAT("N_cutoff", OPT, sw_cfg_sn_curve_t, N_cutoff),
+    CYAML_FIELD_FLOAT("gamma_M", OPT, sw_cfg_sn_curve_t, gamma_M),
+    CYAML_FIELD_FLOAT("gamma_F", OPT, sw_cfg_sn_curve_t, gamma_F),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t sn_curve_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_FLOW, sw_cfg_sn_curve_t, sn_curve_fields)};
+
+static const cyaml_schema_field_t sn_table_fields[] = {
+    CYAML_FIELD_SEQUENCE("curves", CYAML_FLAG_POINTER, sw_sn_table_t, curves, &sn_curve_schema, 1, 1000),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t sn_table_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_sn_table_t, sn_table_fields)};
+
+void sw_sn_table_destroy(sw_sn_table_t *t) {
+  if (!t) return;
+  log_buf_t log = {.len = 0};
+  cyaml_config_t c;
+  cyaml_free(cyaml_cfg(&log, &c), &sn_table_schema, t, 0);
+}
+
+const char *sw_sn_curve_check(const sw_cfg_sn_curve_t *c) {
+  if (!(c->N_ref > 0 && isfinite(c->N_ref))) return "N_ref, expected a number of cycles > 0";
+  if (!(c->delta_sigma_ref_MPa > 0 && isfinite(c->delta_sigma_ref_MPa)))
+    return "delta_sigma_ref_MPa, expected a stress range > 0";
+  if (!(c->m1 >= 1 && c->m1 <= 50)) return "m1, expected a slope from 1 to 50";
+  if (c->N_knee != 0 && !(c->N_knee > 0 && isfinite(c->N_knee)))
+    return "N_knee, expected a number of cycles > 0";
+  if (c->N_knee > 0 && !(c->m2 >= 1 && c->m2 <= 50)) return "N_knee without m2 from 1 to 50, expected both";
+  if (c->N_knee == 0 && c->m2 != 0) return "m2 without N_knee, expected both (or neither: one slope)";
+  if (c->N_cutoff != 0 && !(c->N_cutoff > fmax(c->N_ref, c->N_knee) && isfinite(c->N_cutoff)))
+    return "N_cutoff, expected a number of cycles beyond N_ref and N_knee";
+  if (!(c->gamma_M >= 1 && c->gamma_M <= 10) || !(c->gamma_F >= 1 && c->gamma_F <= 10))
+    return "gamma_M and gamma_F, expected partial factors from 1 to 10 (absent: 1)";
+  return NULL;
+}
+
+sw_status_t sw_sn_table_load(sw_ctx_t *ctx, const char *path, sw_sn_table_t **out) {
+  *out = NULL;
+  const char *label = path ? path : "assets/codes/fatigue-sn.yaml";
+  sw_sn_table_t *t = NULL;
+  sw_status_t st =
+      table_load(ctx, path, "codes/fatigue-sn.yaml", "S-N curves", &sn_table_schema, (void **)&t);
+  if (st != SW_OK) return st;
+  for (unsigned i = 0; i < t->curves_count; i++) {
+    sw_cfg_sn_curve_t *c = &t->curves[i];
+    if (c->gamma_M == 0) c->gamma_M = 1;
+    if (c->gamma_F == 0) c->gamma_F = 1;
+    const char *why = sw_sn_curve_check(c);
+    for (unsigned k = 0; !why && k < i; k++)
+      if (strcmp(t->curves[k].id, c->id) == 0) why = "id given twice, expected each curve once";
+    if (why) {
+      st = sw_fail(ctx, SW_ECONFIG, "%s: curve %s: %s", label, c->id, why);
+      sw_sn_table_destroy(t);
       return st;
     }
   }

@@ -473,6 +473,35 @@ double sw_modeshape_ratio_bound(double r, double S);
  * baseline's and the period's information S_h, S_d. */
 double sw_beta_sigma_bound(double r_h, double r_d, double S_h, double S_d);
 
+/* ---- fatigue: S-N curves and Miner's sum (issue 20) ----
+ * A curve of sw_cfg_sn_curve_t (sw_config.h) with its partial factors: a measured
+ * stress range Δσ acts as γF Δσ against the resistance curve divided by γM. Ranges
+ * are in MPa. */
+
+/* Cycles to failure under the measured range (MPa): N_ref (Δσ_R / (γF Δσ))^m1 above the
+ * knee's range, N_knee (Δσ_knee / (γF Δσ))^m2 down to the cut-off's, INFINITY below
+ * the cut-off (and for a range of 0), where Δσ_R = delta_sigma_ref_MPa / γM. */
+double sw_sn_cycles(const sw_cfg_sn_curve_t *c, double range_MPa);
+
+/* The measured range that N cycles take to failure (the inverse of sw_sn_cycles on
+ * the curve; beyond the cut-off the last slope continued, which is what an
+ * equivalent range below the cut-off means). */
+double sw_sn_range(const sw_cfg_sn_curve_t *c, double N);
+
+/* Miner's sum Σ count_i / N(range_i) of n ranges (MPa) and their counts. */
+double sw_miner(const sw_cfg_sn_curve_t *c, const double *range_MPa, const double *count, size_t n);
+
+/* The damage-equivalent range at N_eq cycles (2e6 in the codes): the measured range
+ * N_eq cycles of which do the damage D on this curve; 0 for D = 0. */
+double sw_sn_equivalent_range(const sw_cfg_sn_curve_t *c, double D, double N_eq);
+
+/* Years until Miner's sum reaches 1 from damage_so_far, at damage_per_year now and a
+ * yearly traffic growth g (0.02: 2 % a year; the damage rate grows with it):
+ * ln(1 + (1 - D) ln(1 + g) / d) / ln(1 + g), (1 - D) / d without growth; capped at
+ * cap_years (*capped set), 0 when the damage is already 1. */
+double sw_fatigue_remaining_years(double damage_so_far, double damage_per_year, double g, double cap_years,
+                                  bool *capped);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness

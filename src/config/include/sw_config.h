@@ -447,6 +447,31 @@ typedef struct sw_code_table {
 sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t **out);
 void sw_code_table_destroy(sw_code_table_t *t);
 
+/* A fatigue resistance (S-N) curve of steel (assets/codes/fatigue-sn.yaml, or the
+ * configuration's fatigue.curves): through (N_ref, delta_sigma_ref_MPa) with slope m1
+ * (delta_sigma^m1 N constant) up to N_knee, m2 from there to N_cutoff, no damage below
+ * the cut-off's range; N_knee 0: one slope; N_cutoff 0: no cut-off. gamma_M divides the
+ * resistance, gamma_F multiplies the measured ranges (1 when not given). */
+typedef struct sw_cfg_sn_curve {
+  char *id, *name, *source;
+  double N_ref, delta_sigma_ref_MPa, m1, N_knee, m2, N_cutoff;
+  double gamma_M, gamma_F;
+} sw_cfg_sn_curve_t;
+
+typedef struct sw_sn_table {
+  sw_cfg_sn_curve_t *curves;
+  unsigned curves_count;
+} sw_sn_table_t;
+
+/* Loads a table of S-N curves from path, or the built-in one when path is NULL; every
+ * row checked (sw_sn_curve_check). Caller frees with sw_sn_table_destroy. */
+sw_status_t sw_sn_table_load(sw_ctx_t *ctx, const char *path, sw_sn_table_t **out);
+void sw_sn_table_destroy(sw_sn_table_t *t);
+/* NULL if curve c is a usable S-N curve, else what is wrong with it ("m2 without
+ * N_knee, ..."): positive reference point and slopes, a knee with its slope, a
+ * cut-off beyond the knee and the reference, positive partial factors. */
+const char *sw_sn_curve_check(const sw_cfg_sn_curve_t *c);
+
 /* Loads the built-in train library. Caller frees with sw_train_library_destroy. */
 sw_status_t sw_train_library_load(sw_ctx_t *ctx, sw_train_library_t **out);
 void sw_train_library_destroy(sw_train_library_t *lib);
