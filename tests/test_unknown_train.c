@@ -230,21 +230,20 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * the kinks found its axles) */
   CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
   CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
-  /* KNOWN GAP (issue 16 left open): the axles are all found up to 80 m/s but for
-   * the railcar at 80 m/s, 4 of its 8 (the freight train's 34 there with the fit's
-   * wider band and the split of axles heavier than 40.8 t; 8 of 34, from the kinks,
-   * before). The spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are
-   * checked within 0.3 m (measured: the freight train's 0.23 m, the railcar's 0.25
-   * m, with the girder's first-mode vibration fitted out, 0.60 m and 0.25 m before;
-   * what is left is systematic, every bogie's wheelbase 0.1-0.2 m short, and stays
-   * so without noise: a wider fit band, all ten gauges or more fit iterations do
-   * not remove it); at 80 m/s within 1 m (measured: the freight train's 0.93 m). */
+  /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
+   * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
+   * spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked within
+   * 0.3 m (measured: the freight train's 0.09 m, the railcar's 0.10 m; 0.23 m and
+   * 0.25 m with the layout fit); at 80 m/s within 1 m (measured: the freight train's
+   * 0.36 m, 0.93 m with the layout fit). KNOWN GAP: the railcar's speed at 80 m/s
+   * is 6 % off (above), which scales its spacings: they and its loads go
+   * unchecked there. */
+  CHECK(f->n_axles == na);
   if (v > 40 && tt == &railcar) {
     sw_features_destroy(f);
     sw_record_destroy(r);
     return;
   }
-  CHECK(f->n_axles == na);
   if (f->n_axles == na) {
     CHECK(e_sp <= (v <= 20 ? 0.2 : v <= 40 ? 0.3 : 1.0));
     CHECK(bad_bogie == 0);

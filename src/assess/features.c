@@ -1732,6 +1732,23 @@ static size_t axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, con
   return np;
 }
 
+/* Stage 11, no train recognised by its signature, axles by deconvolution
+ * (deconv_axles): the np axles at passage times t_d with loads P_d (kN) at speed *v
+ * into f and peak_t, the train recognised by their pattern (closest_pattern, which
+ * may correct *v); *bp gets the closest pattern. Returns np. */
+static size_t axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
+                                double *v, sw_passage_features_t *f, double *peak_t, const pattern_t **bp) {
+  f->speed_mps = *v;
+  f->n_axles = (unsigned)np;
+  for (size_t a = 0; a < np; a++) {
+    peak_t[a] = t_d[a];
+    f->axle_m[a] = *v * (t_d[a] - t_d[0]);
+    f->axle_load_N[a] = 1e3 * P_d[a];
+  }
+  *bp = closest_pattern(x, np, v, f);
+  return np;
+}
+
 /* Stage 12: whether the train disagrees with the declared one, and the passage's
  * stages in f: the first axle enters at peak_t[0], the last leaves (axles[np − 1] +
  * L)/v later. Without axles (np = 0: neither a known train's signature nor the axle
@@ -3075,17 +3092,491 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
   return SW_OK;
 }
 
+/* A measured train's axles by deconvolution (bridge weigh-in-motion after Moses,
+ * with the axle positions free): with the speed v known, the quasi-static strain of
+ * the healthy channels is y_s(t) = Σ_j q_j G_s(v (t − τ_j)) for loads q_j ≥ 0 at
+ * passage times τ_j on a grid every DECONV_STEP_M of travel. The loads by
+ * non-negative least squares over every healthy channel at once: the normal
+ * equations are Toeplitz in j (one autocorrelation of the low-passed influence
+ * lines, summed over the channels) and banded (loads farther apart than the girder
+ * do not meet). The girder's first-mode vibration is in the strain but no load's:
+ * the influence lines are taken less their part in the strain shapes of the modes
+ * under the low-pass at every instant (then so is the strain, in their
+ * correlation). The axles are the clusters of the non-zero loads, refined off the
+ * grid. On the preset (32 gauges, 0.5 µε noise, a 32 m span) this found every axle
+ * of two- and three-car railcars at 10-40 m/s where the kinks found 1-5 of 8 or 12:
+ * a kink of a 15 t axle is 0.3 µε/m against the noise, while the least squares
+ * weighs all of each axle's strain at every gauge. */
+#define DECONV_STEP_M 0.2
+/* the influence lines padded by the low-pass's reach either side (s) */
+#define DECONV_PAD_S 0.1
+#define DECONV_MAX_ACTIVE (3 * SW_MAX_AXLES)
+/* grid loads that would take less than DECONV_TOL of the best one's share off the
+ * squared residual do not enter; at most DECONV_ROUNDS growths of the active set */
+#define DECONV_TOL 1e-10
+#define DECONV_ROUNDS 12
+/* the typical axle load: the median of the clusters above DECONV_STRONG of the
+ * largest */
+#define DECONV_STRONG 0.25
+/* the refinement: each axle moved within ±DECONV_MOVE_M, scanned every
+ * DECONV_SCAN_M and then every DECONV_FINE_M about the best, at most DECONV_SWEEPS
+ * sweeps */
+#define DECONV_MOVE_M 0.6
+#define DECONV_SCAN_M 0.1
+#define DECONV_FINE_M 0.02
+#define DECONV_SWEEPS 10
+/* two neighbours within a bogie carrying less than this many typical loads between
+ * them are one axle (deconv_merge_split) */
+#define DECONV_PAIR_LOAD 1.4
+
+typedef struct deconv {
+  size_t s;  /* samples per grid step */
+  double h;  /* the grid step (m of travel) */
+  size_t nd; /* the kernel's length: the girder and a pad either side */
+  double p0; /* the travel past the entry bearing of the kernel's first value */
+  long kb;   /* the sample of grid load 0 at kernel index 0 */
+  size_t J;  /* grid loads */
+  double *R; /* nd: the kernels' autocorrelation, summed over the channels */
+  double *b; /* J: the kernels' correlation with the strain */
+} deconv_t;
+
+/* The kernels (nh × nd, into c) of the channels chs at speed v in the direction dir:
+ * the influence lines (µε per kN) at travel p0 + d·h, low-passed as the strain
+ * (x->lp, sampled every v·Ts into line: room (nd − 1)·s + 1 and nh·PROJ_MAX_M), less
+ * their part in the strain shapes of the modes under the low-pass. */
+static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                  const size_t *chs, size_t nh, int dir, double v, const deconv_t *dc,
+                                  double *c, double *line) {
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double step = v / x->rate_hz, L = sp->span_m;
+  size_t nl = (dc->nd - 1) * dc->s + 1;
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = (size_t)x->ch_sensor[chs[q]];
+    for (size_t i = 0; i < nl; i++) {
+      double p = dc->p0 + (double)i * step;
+      line[i] = infl_at(in, j, dir > 0 ? p : L - p) * 1e9;
+    }
+    sw_status_t st = sw_filter_apply(ctx, x->lp, line, nl);
+    if (st != SW_OK) return st;
+    for (size_t d = 0; d < dc->nd; d++)
+      c[q * dc->nd + d] = line[d * dc->s];
+  }
+  size_t nm = 0;
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < x->opt.lowpass_hz)
+    nm++;
+  if (nm && nh >= 2 * nm + 2) {
+    double *Psi = line;
+    for (size_t q = 0; q < nh; q++)
+      for (size_t r = 0; r < nm; r++)
+        Psi[q * nm + r] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes + r];
+    modal_proj_t mp;
+    if (modal_proj_init(&mp, Psi, nh, nm))
+      for (size_t d = 0; d < dc->nd; d++)
+        modal_proj_apply(&mp, c + d, dc->nd);
+  }
+  return SW_OK;
+}
+
+/* Σ_d a[d] b[d] over d < m, in four running sums (independent, so the processor
+ * overlaps them; the order is fixed, the result the same on every run). */
+static double dot4(const double *a, const double *b, size_t m) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  size_t d = 0;
+  for (; d + 4 <= m; d += 4) {
+    s0 += a[d] * b[d];
+    s1 += a[d + 1] * b[d + 1];
+    s2 += a[d + 2] * b[d + 2];
+    s3 += a[d + 3] * b[d + 3];
+  }
+  for (; d < m; d++)
+    s0 += a[d] * b[d];
+  return (s0 + s1) + (s2 + s3);
+}
+
+/* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
+ * strain of the channels chs over samples [w0, w1) (0 outside), sampled on the grid
+ * into yd (room J + nd). */
+static void deconv_normal(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0,
+                          size_t w1, const double *c, deconv_t *dc, double *yd) {
+  size_t nd = dc->nd, ny = dc->J + nd;
+  memset(dc->R, 0, nd * sizeof *dc->R);
+  memset(dc->b, 0, dc->J * sizeof *dc->b);
+  for (size_t q = 0; q < nh; q++) {
+    const double *cq = c + q * nd, *y = x->yl + chs[q] * n;
+    for (size_t l = 0; l < nd; l++)
+      dc->R[l] += dot4(cq, cq + l, nd - l);
+    /* grid load j meets sample kb + (j + d)·s at kernel value d */
+    for (size_t i = 0; i < ny; i++) {
+      long k = dc->kb + (long)(i * dc->s);
+      yd[i] = k >= (long)w0 && k < (long)w1 ? y[k] : 0;
+    }
+    for (size_t j = 0; j < dc->J; j++)
+      dc->b[j] += dot4(cq, yd + j, nd);
+  }
+}
+
+/* Q_ij of the grid loads i and j. */
+static double deconv_q(const deconv_t *dc, size_t i, size_t j) {
+  size_t l = i > j ? i - j : j - i;
+  return l < dc->nd ? dc->R[l] : 0;
+}
+
+/* Whether the grid load j is a candidate to enter the active set: not in it (in), w_j
+ * positive, a largest within r grid loads either side and worth at least tol
+ * (w_j² / Q_jj: what it alone would take off the squared residual). */
+static bool deconv_candidate(const deconv_t *dc, const double *w, const bool *in, size_t j, size_t r,
+                             double tol) {
+  if (in[j] || !(w[j] > 0) || w[j] * w[j] / dc->R[0] < tol) return false;
+  size_t a = j > r ? j - r : 0, e = j + r < dc->J ? j + r + 1 : dc->J;
+  for (size_t k = a; k < e; k++)
+    if (w[k] > w[j] || (w[k] == w[j] && k < j)) return false;
+  return true;
+}
+
+/* The least-squares loads z of the active grid loads act (na, ascending) from the
+ * normal equations (banded; M room na² + na). False when they are singular. */
+static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, double *z, double *M) {
+  size_t kd = 0;
+  for (size_t a = 0; a < na; a++)
+    for (size_t e = a + 1; e < na && act[e] - act[a] < dc->nd; e++)
+      if (e - a > kd) kd = e - a;
+  size_t ld = kd + 1;
+  for (size_t a = 0; a < na; a++) {
+    z[a] = dc->b[act[a]];
+    for (size_t i = a; i < na && i <= a + kd; i++) /* LAPACK's lower band storage */
+      M[(i - a) + a * ld] = deconv_q(dc, act[i], act[a]);
+  }
+  return LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, M, (lapack_int)ld, z,
+                       (lapack_int)na) == 0;
+}
+
+/* The active set act (na, ascending by grid index, loads qa) with the candidates of w
+ * added at load 0 (deconv_candidate; at most DECONV_MAX_ACTIVE in all), marked in
+ * in. Returns the new na; na when none was added. */
+static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double tol, size_t na, size_t *act,
+                          double *qa, bool *in) {
+  size_t m = na;
+  for (size_t j = 0; j < dc->J && m < DECONV_MAX_ACTIVE; j++)
+    if (deconv_candidate(dc, w, in, j, r, tol)) {
+      act[m] = j;
+      qa[m++] = 0;
+    }
+  for (size_t a = na; a < m; a++)
+    in[act[a]] = true;
+  for (size_t i = 1; i < m; i++) /* insertion sort by grid index */
+    for (size_t k = i; k > 0 && act[k - 1] > act[k]; k--) {
+      size_t t = act[k];
+      act[k] = act[k - 1];
+      act[k - 1] = t;
+      double u = qa[k];
+      qa[k] = qa[k - 1];
+      qa[k - 1] = u;
+    }
+  return m;
+}
+
+/* The non-negative least-squares loads of dc (Lawson and Hanson 1974, ch. 23, on the
+ * normal equations), the active set grown by every candidate at once
+ * (deconv_candidate, r grid loads apart) rather than one at a time: on the preset's
+ * freight train (62 axles) one at a time took 160 solves and 135 ms. The active grid
+ * loads into act (room DECONV_MAX_ACTIVE, ascending), their loads into qa; w (J), in
+ * (J) and work (DECONV_MAX_ACTIVE² + 2 DECONV_MAX_ACTIVE) scratch. Returns how many
+ * are active (0 when the equations are singular). */
+static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act, double *qa, double *w,
+                          bool *in, double *work) {
+  size_t na = 0, J = dc->J;
+  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE;
+  memcpy(w, dc->b, J * sizeof *w);
+  memset(in, 0, J * sizeof *in);
+  for (int it = 0; it < DECONV_ROUNDS; it++) {
+    size_t m = deconv_grow(dc, w, r, tol, na, act, qa, in);
+    if (m == na) break;
+    na = m;
+    /* the least-squares step, cut short where a load would turn negative; those
+     * leave the set (Lawson and Hanson's inner loop) */
+    for (int inner = 0; inner < 4 * DECONV_ROUNDS && na; inner++) {
+      if (!deconv_solve(dc, act, na, z, M)) return 0;
+      double alpha = 1;
+      for (size_t a = 0; a < na; a++)
+        if (z[a] <= 0) alpha = fmin(alpha, qa[a] / (qa[a] - z[a]));
+      for (size_t a = 0; a < na; a++)
+        qa[a] += alpha * (z[a] - qa[a]);
+      if (alpha >= 1) break;
+      size_t k = 0;
+      for (size_t a = 0; a < na; a++) {
+        if (!(z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]))) {
+          act[k] = act[a];
+          qa[k++] = qa[a];
+        } else {
+          in[act[a]] = false;
+        }
+      }
+      na = k;
+    }
+    /* w = b − Q q, each active load reaching a kernel's length either side */
+    memcpy(w, dc->b, J * sizeof *w);
+    for (size_t a = 0; a < na; a++) {
+      size_t j = act[a], lo = j + 1 > dc->nd ? j + 1 - dc->nd : 0, hi = j + dc->nd < J ? j + dc->nd : J;
+      for (size_t k = lo; k < hi; k++)
+        w[k] -= dc->R[k > j ? k - j : j - k] * qa[a];
+    }
+  }
+  return na;
+}
+
+/* The axles of the na active grid loads (act ascending, loads qa): runs closer than
+ * gap (grid units) merged, each at its load-weighted place with its summed load; of
+ * those under LAYOUT_MIN_LOAD of the typical load (DECONV_STRONG) the ones within
+ * bogie (grid units) of a heavier one added to the nearest (a load that changed while
+ * the axle crossed the span spreads it), the rest dropped. Places (grid units) into
+ * pos, loads (kN) into load (room SW_MAX_AXLES); tmp: scratch for na. Returns how
+ * many; 0 when more than SW_MAX_AXLES (a wrong speed, or a noisy record). */
+static size_t deconv_cluster(size_t na, const size_t *act, const double *qa, double gap, double bogie,
+                             double *pos, double *load, double *tmp) {
+  double cpos[DECONV_MAX_ACTIVE], cm[DECONV_MAX_ACTIVE];
+  size_t nc = 0;
+  for (size_t a = 0; a < na; a++) {
+    cpos[nc] = (double)act[a];
+    cm[nc++] = qa[a];
+  }
+  for (;;) { /* the closest two first */
+    size_t best = nc;
+    double dmin = gap;
+    for (size_t i = 0; i + 1 < nc; i++)
+      if (cpos[i + 1] - cpos[i] < dmin) dmin = cpos[i + 1] - cpos[i], best = i;
+    if (best == nc) break;
+    double m = cm[best] + cm[best + 1];
+    cpos[best] = (cpos[best] * cm[best] + cpos[best + 1] * cm[best + 1]) / m;
+    cm[best] = m;
+    for (size_t i = best + 1; i + 1 < nc; i++)
+      cpos[i] = cpos[i + 1], cm[i] = cm[i + 1];
+    nc--;
+  }
+  if (!nc) return 0;
+  double cmax = 0;
+  for (size_t i = 0; i < nc; i++)
+    cmax = fmax(cmax, cm[i]);
+  size_t ns = 0;
+  for (size_t i = 0; i < nc; i++)
+    if (cm[i] >= DECONV_STRONG * cmax) tmp[ns++] = cm[i];
+  double med = select_kth(tmp, ns, ns / 2);
+  double sp[DECONV_MAX_ACTIVE], sm[DECONV_MAX_ACTIVE];
+  for (size_t i = 0; i < nc; i++) {
+    bool strong = cm[i] >= LAYOUT_MIN_LOAD * med;
+    sp[i] = strong ? cpos[i] * cm[i] : 0;
+    sm[i] = strong ? cm[i] : 0;
+  }
+  for (size_t i = 0; i < nc; i++) {
+    if (sm[i] > 0) continue;
+    size_t nb = nc;
+    double dbest = bogie;
+    for (size_t k = 0; k < nc; k++)
+      if (cm[k] >= LAYOUT_MIN_LOAD * med && fabs(cpos[k] - cpos[i]) < dbest)
+        dbest = fabs(cpos[k] - cpos[i]), nb = k;
+    if (nb == nc) continue;
+    sp[nb] += cpos[i] * cm[i];
+    sm[nb] += cm[i];
+  }
+  size_t m = 0;
+  for (size_t i = 0; i < nc; i++)
+    if (cm[i] >= LAYOUT_MIN_LOAD * med) {
+      if (m == SW_MAX_AXLES) return 0; /* more than a train has: no axles */
+      pos[m] = sp[i] / sm[i];
+      load[m++] = sm[i];
+    }
+  return m;
+}
+
+/* b at the fractional grid place pos (a load there shared linearly by the grid loads
+ * either side); 0 off the grid. */
+static double deconv_b_at(const deconv_t *dc, double pos) {
+  if (!(pos >= 0) || pos >= (double)(dc->J - 1)) return 0;
+  size_t j = (size_t)pos;
+  double fr = pos - (double)j;
+  return (1 - fr) * dc->b[j] + fr * dc->b[j + 1];
+}
+
+/* Q between loads at the fractional grid places pa and pb (as deconv_b_at). */
+static double deconv_q_at(const deconv_t *dc, double pa, double pb) {
+  size_t ja = (size_t)fmax(0.0, pa), jb = (size_t)fmax(0.0, pb);
+  double fa = pa - (double)ja, fb = pb - (double)jb;
+  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb}, s = 0;
+  for (size_t i = 0; i < 2; i++)
+    for (size_t k = 0; k < 2; k++)
+      s += wa[i] * wb[k] * deconv_q(dc, ja + i, jb + k);
+  return s;
+}
+
+/* The loads P of the na axles at the grid places pos by least squares (the normal
+ * equations from dc; M: room na² + na); false when singular. */
+static bool deconv_loads(const deconv_t *dc, size_t na, const double *pos, double *P, double *M) {
+  double *z = M + na * na;
+  for (size_t a = 0; a < na; a++) {
+    z[a] = deconv_b_at(dc, pos[a]);
+    for (size_t e = 0; e < na; e++)
+      M[a * na + e] = fabs(pos[a] - pos[e]) < (double)dc->nd ? deconv_q_at(dc, pos[a], pos[e]) : 0;
+  }
+  if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, M, (lapack_int)na, z, 1) != 0) return false;
+  memcpy(P, z, na * sizeof *P);
+  return true;
+}
+
+/* What axle a of na (grid places pos, loads P) at the place p takes off the squared
+ * residual the others leave, (c·r)² / c·c, and its load c·r / c·c (*Pa); -1 when it
+ * takes nothing. Only the axles a kernel's length away meet it. */
+static double deconv_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
+                          double p, double *Pa) {
+  double c = deconv_b_at(dc, p), qq = deconv_q_at(dc, p, p), reach = (double)dc->nd + 1;
+  for (size_t e = a; e-- > 0 && p - pos[e] < reach;)
+    c -= P[e] * deconv_q_at(dc, p, pos[e]);
+  for (size_t e = a + 1; e < na && pos[e] - p < reach; e++)
+    c -= P[e] * deconv_q_at(dc, p, pos[e]);
+  if (!(qq > 0) || !(c > 0)) return -1;
+  *Pa = c / qq;
+  return c * c / qq;
+}
+
+/* The na axles' places pos (grid units, ascending) refined off the grid: each in
+ * turn moved within ±DECONV_MOVE_M to where, the others held, it takes most off the
+ * squared residual (deconv_gain; scanned every DECONV_SCAN_M, then every
+ * DECONV_FINE_M about the best), kept gap (grid units) from its neighbours; then all
+ * loads P (kN) by least squares; DECONV_SWEEPS times at most. M: room na² + na. */
+static void deconv_refine(const deconv_t *dc, size_t na, double *pos, double *P, double gap, double *M) {
+  double move = DECONV_MOVE_M / dc->h, coarse = DECONV_SCAN_M / dc->h, fine = DECONV_FINE_M / dc->h;
+  if (!deconv_loads(dc, na, pos, P, M)) return;
+  for (int sweep = 0; sweep < DECONV_SWEEPS; sweep++) {
+    double moved = 0;
+    for (size_t a = 0; a < na; a++) {
+      double lo = pos[a] - move, hi = pos[a] + move;
+      if (a > 0) lo = fmax(lo, pos[a - 1] + gap);
+      if (a + 1 < na) hi = fmin(hi, pos[a + 1] - gap);
+      double Pa = 0, best = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), bp = pos[a], bP = P[a];
+      if (best > 0) bP = Pa;
+      for (int pass = 0; pass < 2; pass++) {
+        double st = pass ? fine : coarse, c0 = pass ? fmax(lo, bp - coarse) : lo,
+               c1 = pass ? fmin(hi, bp + coarse) : hi;
+        for (double p = c0; p <= c1; p += st) {
+          double g = deconv_gain(dc, na, pos, P, a, p, &Pa);
+          if (g > best) best = g, bp = p, bP = Pa;
+        }
+      }
+      moved = fmax(moved, fabs(bp - pos[a]));
+      pos[a] = bp;
+      P[a] = bP;
+    }
+    if (!deconv_loads(dc, na, pos, P, M)) return;
+    if (moved < 0.5 * fine) break;
+  }
+}
+
+/* Of the na refined axles (grid places pos, loads P) the neighbours closer than
+ * bogie (grid units) that carry less than DECONV_PAIR_LOAD median loads between them
+ * are one axle split (a load that changed while it crossed, or the noise, took a
+ * second place near it; a bogie's two axles carry two loads): merged at their
+ * load-weighted place, the lightest pair first. On the preset at 40 m/s this took
+ * the two railcars from 9 of 8 and 13 of 12 axles to 8 and 12. Returns the new na. */
+static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie, double *tmp) {
+  while (na >= 3) {
+    memcpy(tmp, P, na * sizeof *tmp);
+    double med = select_kth(tmp, na, na / 2), lightest = DECONV_PAIR_LOAD * med;
+    size_t best = na;
+    for (size_t a = 0; a + 1 < na; a++)
+      if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < lightest) lightest = P[a] + P[a + 1], best = a;
+    if (best == na || !(lightest > 0)) break;
+    pos[best] = (pos[best] * P[best] + pos[best + 1] * P[best + 1]) / lightest;
+    P[best] = lightest;
+    for (size_t a = best + 1; a + 1 < na; a++)
+      pos[a] = pos[a + 1], P[a] = P[a + 1];
+    na--;
+  }
+  return na;
+}
+
+/* The grid of dc for speed v in the direction dir over samples [w0, w1) of span sp:
+ * a grid step of about DECONV_STEP_M of travel (whole samples), the kernel over the
+ * girder and DECONV_PAD_S either side. False when its influence lines do not fit
+ * the extractor's workspace (x->max_samples) at this speed. */
+static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int dir, double v, size_t w0,
+                        size_t w1, deconv_t *dc) {
+  double Ts = 1.0 / x->rate_hz, lo, hi;
+  girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
+  memset(dc, 0, sizeof *dc);
+  dc->s = (size_t)fmax(1.0, floor(DECONV_STEP_M / (v * Ts) + 0.5));
+  dc->h = (double)dc->s * v * Ts;
+  double pad = DECONV_PAD_S * v;
+  dc->p0 = lo - pad;
+  dc->nd = (size_t)ceil((hi + pad - dc->p0) / dc->h) + 1;
+  if ((dc->nd - 1) * dc->s + 1 > x->max_samples) return false;
+  dc->kb = (long)w0 - (long)((dc->nd - 1) * dc->s);
+  dc->J = (size_t)(((long)w1 - dc->kb) / (long)dc->s) + 1;
+  return true;
+}
+
+/* Stage 11, a measured speed: the axles by deconvolution of the quasi-static strain
+ * of the healthy channels chs over samples [w0, w1) at speed v, direction dir: their
+ * number (*np; 0 when none, or the girder does not fit the workspace), passage times
+ * at the entry bearing (peak_t) and loads (load, kN). */
+static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                double v, size_t *np, double *peak_t, double *load) {
+  *np = 0;
+  deconv_t dc;
+  if (!deconv_grid(x, sp, dir, v, w0, w1, &dc)) return SW_OK;
+  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * PROJ_MAX_M ? nl : nh * PROJ_MAX_M;
+  nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
+  size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
+  double *c = sw_calloc(ctx, nw, sizeof *c);
+  size_t *act = sw_calloc(ctx, DECONV_MAX_ACTIVE, sizeof *act);
+  bool *in = sw_calloc(ctx, dc.J, sizeof *in);
+  if (!c || !act || !in) {
+    free(c);
+    free(act);
+    free(in);
+    return SW_ENOMEM;
+  }
+  double *line = c + nh * dc.nd, *w = line + nline;
+  dc.R = w + dc.J;
+  dc.b = dc.R + dc.nd;
+  double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
+  sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
+  if (st == SW_OK) {
+    deconv_normal(x, chs, nh, n, w0, w1, c, &dc, line);
+    double bmax = 0;
+    for (size_t j = 0; j < dc.J; j++)
+      bmax = fmax(bmax, dc.b[j]);
+    double gap = x->opt.axle_min_gap_m / dc.h, bogie = x->opt.bogie_max_m / dc.h;
+    size_t r = (size_t)fmax(1.0, floor(0.5 * gap));
+    size_t na = deconv_nnls(&dc, r, DECONV_TOL * bmax * bmax / dc.R[0], act, qa, w, in, work);
+    double pos[SW_MAX_AXLES];
+    *np = deconv_cluster(na, act, qa, gap, bogie, pos, load, line);
+    if (*np) {
+      deconv_refine(&dc, *np, pos, load, gap, work);
+      size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
+      if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
+      *np = nm;
+    }
+    double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
+    for (size_t a = 0; a < *np; a++)
+      peak_t[a] = tau0 + pos[a] * dtau;
+  }
+  free(c);
+  free(act);
+  free(in);
+  return st;
+}
+
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
  * grouped (group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
- * it was measured (fitted: the axles fitted to the strain, measure_layout) in f. */
-static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, bool fitted,
+ * it was measured (how: "deconvolved", deconv_axles; "fitted", measure_layout; "from
+ * kinks") in f. */
+static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how,
                            sw_passage_features_t *f) {
   group_axles(x->opt.bogie_max_m, f);
   snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   f->speed_u_mps = lag->ok ? lag->u : NAN;
   if (lag->ok)
     snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles %s", lag->n_pairs,
-             fitted ? "fitted" : "from kinks");
+             how);
   else
     snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
 }
@@ -3122,7 +3613,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* the train by its signature: every known train's quasi-static strain fitted to
    * the record; a good fit gives the train, its speed and entry time at once; else
    * the speed and direction from the lags between the gauges (the axle kinks when
-   * those cannot tell), the kinks in a band that follows that speed */
+   * those cannot tell); with the lags' speed the axles by deconvolution of the strain,
+   * else from the kinks in a band that follows the speed */
   size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0,
          w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
   tresult_t tr;
@@ -3133,20 +3625,27 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   lag_result_t lag = {0, NAN, NAN, 0, 0};
   if (!have_t) {
     st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
-    if (st == SW_OK)
-      st = lag.ok ? scale_kink_signals(ctx, x, sp, chs, nh, n, lag.v) : kink_signals(ctx, x, sp, chs, nh, n);
     if (st != SW_OK) return discard(f, chs, st);
-    if (lag.ok)
-      v = lag.v, dir = lag.dir;
-    else
-      v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
+    if (lag.ok) v = lag.v, dir = lag.dir;
+  }
+  /* with the lags' speed the axles by deconvolution of the strain (deconv_axles);
+   * else, or when that finds fewer than two, by the kinks */
+  size_t nd_ax = 0;
+  double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
+  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d);
+  if (st != SW_OK) return discard(f, chs, st);
+  bool deconv = nd_ax >= 2;
+  if (!have_t && !deconv) {
+    st = lag.ok ? scale_kink_signals(ctx, x, sp, chs, nh, n, lag.v) : kink_signals(ctx, x, sp, chs, nh, n);
+    if (st != SW_OK) return discard(f, chs, st);
+    if (!lag.ok) v = kink_speed(x, sp, chs, nh, nch, n, w0, w1, &dir);
   }
   travel_distances(x, sp, nch, dir);
   /* a measured train's kinks stand out of the noise of the quiet record before it
    * (a long train keeps the stack busy over most of its window) */
   double kink_noise = NAN;
   size_t *kchs = NULL, nk = nh;
-  if (lag.ok) {
+  if (lag.ok && !deconv) {
     kchs = sw_calloc(ctx, nh, sizeof *kchs);
     if (!kchs) return discard(f, chs, SW_ENOMEM);
     nk = inner_channels(x, L, chs, nh, kchs);
@@ -3158,13 +3657,15 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* the axles and the train, the passage's stages */
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
-  size_t np = have_t
-                  ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
+  size_t np = have_t ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
+              : deconv
+                  ? axles_from_deconv(x, nd_ax, t_d, P_d, &v, f, peak_t, &bp)
                   : axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f, peak_t, &bp);
   free(kchs);
-  /* a train in no library: its axles refitted to the strain */
-  bool fitted = false;
-  if (!have_t && lag.ok && !f->train[0]) {
+  /* the deconvolution's loads are the measured ones */
+  bool fitted = deconv;
+  /* a train in no library, its axles from the kinks: refitted to the strain */
+  if (!deconv && !have_t && lag.ok && !f->train[0]) {
     /* the kinks' layout kept aside: the fit's replaces it where it explains the
      * strain of every healthy gauge (the fit sees LAYOUT_MAX_CH) at least as well */
     size_t np_k = np;
@@ -3189,7 +3690,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
-  if (measured) measured_train(x, &lag, fitted, f);
+  if (measured) measured_train(x, &lag, deconv ? "deconvolved" : fitted ? "fitted" : "from kinks", f);
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);
