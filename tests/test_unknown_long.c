@@ -1,11 +1,13 @@
 /* Trains in no library on a long span: the built-in preset's 32 m box girder (31.5 m
  * span, 32 soffit gauges 1 m apart, 400 Hz, default noise and track irregularity)
- * with a two-car and a three-car railcar (24 m cars, bogies of 2.6 m). The
+ * with a two-car and a three-car railcar (24 m cars, bogies of 2.6 m) and a freight
+ * train (a Co'Co' locomotive and fourteen wagons, bogies of 1.85 and 1.8 m). The
  * extractor knows the built-in trains only; the speed, the axles, their spacings,
  * bogies and vehicles are checked against the simulation's input.
  *
  * Run without arguments it checks the cases below; with arguments
- * "CARS SPEED SEED [DIR [NOISE_UE [IRREGULAR]]]" it measures that one passage (for exploring). */
+ * "TRAIN SPEED SEED [DIR [NOISE_UE [IRREGULAR]]]" (TRAIN 0, 1, 2: RC2, RC3, FRT) it measures that one passage
+ * (for exploring). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,14 +18,58 @@
 #include "sw_sim.h"
 
 #define G 9.80665
-#define MAX_CARS 3
+#define MAX_CARS 15
 #define SENSED_SPAN 2
 
-/* A railcar's car: 24 m, bogies of 2.6 m with pivots 15.4 m apart. */
-static const double car_axle_m[4] = {3.0, 5.6, 18.4, 21.0};
-#define CAR_LENGTH_M 24.0
-/* the axle loads of the cars (tonnes): a powered car, then trailers */
-static const double car_load_t[MAX_CARS] = {15.0, 13.0, 14.0};
+/* A test train: cars of axles (from the car front, static loads in tonnes, the
+ * bogie of each within its car). */
+typedef struct car {
+  double length_m;
+  size_t n;
+  double axle_m[6];
+  double load_t[6];
+  unsigned bogie_of[6];
+} car_t;
+
+typedef struct train {
+  const char *name;
+  size_t n_cars;
+  car_t car[MAX_CARS];
+} train_t;
+
+/* Railcars of two and three 24 m cars, bogies of 2.6 m with pivots 15.4 m apart: a
+ * powered car of 15 t axles, then trailers. */
+#define RC_CAR(t)                                                                                            \
+  {                                                                                                          \
+    24.0, 4, {3.0, 5.6, 18.4, 21.0}, {t, t, t, t}, { 0, 0, 1, 1 }                                            \
+  }
+static const train_t rc2 = {"RC2", 2, {RC_CAR(15.0), RC_CAR(13.0)}};
+static const train_t rc3 = {"RC3", 3, {RC_CAR(15.0), RC_CAR(13.0), RC_CAR(14.0)}};
+/* A freight train: a Co'Co' locomotive (bogies of three axles 1.85 m apart, 22.5 t)
+ * and fourteen four-axle wagons (bogies of 1.8 m, 20.4 to 21.4 t), as bench_assess's. */
+#define WAGON(t)                                                                                             \
+  {                                                                                                          \
+    14.0, 4, {1.9, 3.7, 10.3, 12.1}, {t, t, 21.4, 21.4}, { 0, 0, 1, 1 }                                      \
+  }
+static const train_t frt = {
+    "FRT",
+    15,
+    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
+     WAGON(20.4),
+     WAGON(20.5),
+     WAGON(20.6),
+     WAGON(20.7),
+     WAGON(20.8),
+     WAGON(20.4),
+     WAGON(20.5),
+     WAGON(20.6),
+     WAGON(20.7),
+     WAGON(20.8),
+     WAGON(20.4),
+     WAGON(20.5),
+     WAGON(20.6),
+     WAGON(20.7)}};
+static const train_t *const trains[] = {&rc2, &rc3, &frt};
 
 static sw_ctx_t ctx;
 static sw_config_t *cfg_sim; /* the preset and the test trains: for simulating */
@@ -36,28 +82,53 @@ static sw_extractor_t *ex;
 static double noise_ue = -1;
 static int irregular = 1;
 
-/* The `trains:` entries of railcars of 2 and 3 cars ("RC2", "RC3") into buf. */
+/* The `trains:` entries of the test trains appended to buf (room len). */
 static void trains_yaml(char *buf, size_t len) {
   size_t k = strlen(buf);
   k += (size_t)snprintf(buf + k, len - k, "trains:\n");
-  for (size_t nc = 2; nc <= MAX_CARS; nc++) {
-    k += (size_t)snprintf(buf + k, len - k, "  - name: RC%zu\n    cars:\n", nc);
-    for (size_t c = 0; c < nc; c++) {
-      double P = car_load_t[c] * 1e3 * G;
-      k += (size_t)snprintf(buf + k, len - k,
-                            "      - {length_m: %g, axles_m: [%g, %g, %g, %g], axle_loads_N: [%.1f, %.1f, "
-                            "%.1f, %.1f]}\n",
-                            CAR_LENGTH_M, car_axle_m[0], car_axle_m[1], car_axle_m[2], car_axle_m[3], P, P, P,
-                            P);
+  for (size_t i = 0; i < sizeof trains / sizeof *trains; i++) {
+    const train_t *t = trains[i];
+    k += (size_t)snprintf(buf + k, len - k, "  - name: %s\n    cars:\n", t->name);
+    for (size_t c = 0; c < t->n_cars; c++) {
+      const car_t *car = &t->car[c];
+      k += (size_t)snprintf(buf + k, len - k, "      - {length_m: %g, axles_m: [", car->length_m);
+      for (size_t a = 0; a < car->n; a++)
+        k += (size_t)snprintf(buf + k, len - k, "%s%g", a ? ", " : "", car->axle_m[a]);
+      k += (size_t)snprintf(buf + k, len - k, "], axle_loads_N: [");
+      for (size_t a = 0; a < car->n; a++)
+        k += (size_t)snprintf(buf + k, len - k, "%s%.1f", a ? ", " : "", car->load_t[a] * 1e3 * G);
+      k += (size_t)snprintf(buf + k, len - k, "]}\n");
     }
   }
 }
 
-/* The record of one passage of the railcar of nc cars over the sensed span: the
+/* The truth of a train: axle positions behind the first, the bogie and vehicle of
+ * each axle. Returns the number of axles. */
+static size_t truth(const train_t *t, double *axle_m, unsigned *bogie, unsigned *vehicle) {
+  size_t n = 0;
+  double front = 0, first = NAN;
+  unsigned b0 = 0;
+  for (size_t c = 0; c < t->n_cars; c++) {
+    const car_t *car = &t->car[c];
+    unsigned nb = 0;
+    for (size_t a = 0; a < car->n; a++) {
+      if (isnan(first)) first = front + car->axle_m[a];
+      axle_m[n] = front + car->axle_m[a] - first;
+      bogie[n] = b0 + car->bogie_of[a];
+      vehicle[n] = (unsigned)c;
+      if (car->bogie_of[a] + 1 > nb) nb = car->bogie_of[a] + 1;
+      n++;
+    }
+    b0 += nb;
+    front += car->length_m;
+  }
+  return n;
+}
+
+/* The record of one passage of the train tt over the sensed span: the
  * first axle 3 s before the bridge when it starts, 6 s after the last leaves. */
-static sw_record_t *passage(size_t nc, double v, int dir, unsigned long long seed) {
-  char name[8];
-  snprintf(name, sizeof name, "RC%zu", nc);
+static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long long seed) {
+  const char *name = tt->name;
   sw_train_model_t *t = NULL;
   sw_profile_t *prof = NULL;
   if (!CHECK_SETUP(sw_train_create(&ctx, cfg_sim, NULL, name, SW_LOAD_NORMAL, &t), ctx.msg)) return NULL;
@@ -101,14 +172,12 @@ static sw_record_t *passage(size_t nc, double v, int dir, unsigned long long see
   return r;
 }
 
-/* One passage measured and checked against the railcar's definition. */
-static void check_passage(size_t nc, double v, int dir, unsigned long long seed) {
-  double ax[4 * MAX_CARS];
-  size_t na = 0;
-  for (size_t c = 0; c < nc; c++)
-    for (size_t a = 0; a < 4; a++, na++)
-      ax[na] = (double)c * CAR_LENGTH_M + car_axle_m[a] - car_axle_m[0];
-  sw_record_t *r = passage(nc, v, dir, seed);
+/* One passage measured and checked against the train's definition. */
+static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
+  double ax[SW_MAX_AXLES];
+  unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
+  size_t na = truth(tt, ax, bog, veh);
+  sw_record_t *r = passage(tt, v, dir, seed);
   if (!r) return;
   sw_passage_features_t *f = NULL;
   if (!CHECK_SETUP(sw_extract_features(&ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f), ctx.msg)) {
@@ -121,14 +190,14 @@ static void check_passage(size_t nc, double v, int dir, unsigned long long seed)
     e_sp = 0;
     for (size_t a = 0; a < na; a++) {
       if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
-      bad_bogie += f->axle_bogie[a] != a / 2;
-      bad_vehicle += f->axle_vehicle[a] != a / 4;
+      bad_bogie += f->axle_bogie[a] != bog[a];
+      bad_vehicle += f->axle_vehicle[a] != veh[a];
     }
   }
-  printf("RC%zu %4.0f m/s %+d seed %llu: %-7s %7.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
+  printf("%s %4.0f m/s %+d seed %llu: %-7s %7.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
          "%.3f m, %u vehicles (%zu) [%s]\n",
-         nc, v, dir, seed, f->train, f->speed_mps, 100 * (f->speed_mps - v) / v, f->direction, f->n_axles, na,
-         e_sp, f->n_vehicles, nc, f->method);
+         tt->name, v, dir, seed, f->train, f->speed_mps, 100 * (f->speed_mps - v) / v, f->direction,
+         f->n_axles, na, e_sp, f->n_vehicles, tt->n_cars, f->method);
   CHECK_STR(f->train, SW_TRAIN_UNKNOWN);
   CHECK_REL(f->speed_mps, v, 0.02);
   CHECK(f->direction == dir);
@@ -139,12 +208,15 @@ static void check_passage(size_t nc, double v, int dir, unsigned long long seed)
    * travel, against 0.5 µε of noise a sample; over 30 gauges at 20 m/s that puts the
    * standard deviation of a wheelbase near 0.09 m, and the worst of a train's 7 or 11
    * spacings beyond 0.2 m about every other passage (measured over four seeds at
-   * 10, 20 and 40 m/s: 0.07-0.39 m) */
+   * 10, 20 and 40 m/s: 0.07-0.39 m). The freight train's within 0.5 m: the split of
+   * its bogies' 1.8 m wheelbases shows about half the strain of the railcars' 2.6 m
+   * (it grows as the wheelbase^1.5), and it has 61 spacings, not 7 or 11 (measured
+   * 0.29-0.36 m at 20 m/s, 0.32-0.47 m at 40 m/s over four seeds) */
   if (f->n_axles == na) {
-    CHECK(e_sp <= 0.3);
+    CHECK(e_sp <= (tt == &frt ? 0.5 : 0.3));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
-    CHECK(f->n_vehicles == nc);
+    CHECK(f->n_vehicles == tt->n_cars);
   }
   sw_features_destroy(f);
   sw_record_destroy(r);
@@ -154,7 +226,7 @@ int main(int argc, char **argv) {
   sw_ctx_init(&ctx);
   const sw_asset_t *a = sw_asset_find("presets/yang-zhuang.yaml");
   CHECK(a != NULL);
-  size_t len = a ? a->size + 4096 : 0;
+  size_t len = a ? a->size + 8192 : 0;
   char *yaml_sim = len ? calloc(1, len) : NULL;
   CHECK(yaml_sim != NULL);
   if (!yaml_sim) return check_summary();
@@ -170,16 +242,19 @@ int main(int argc, char **argv) {
   free(yaml_sim);
   sw_feature_options_t fo;
   sw_feature_options_default(&fo);
-  /* the longest record: the three-car railcar at 10 m/s, about 27 s */
-  if (!CHECK_SETUP(sw_extractor_create(&ctx, model, lib, &fo, 12000, &ex), ctx.msg)) return check_summary();
+  /* the longest record: the freight train at 10 m/s, about 35 s */
+  if (!CHECK_SETUP(sw_extractor_create(&ctx, model, lib, &fo, 16000, &ex), ctx.msg)) return check_summary();
   if (argc >= 6) noise_ue = atof(argv[5]);
   if (argc >= 7) irregular = atoi(argv[6]);
   if (argc >= 4) {
-    check_passage((size_t)atoi(argv[1]), atof(argv[2]), argc > 4 ? atoi(argv[4]) : 1,
-                  (unsigned long long)atoll(argv[3]));
+    size_t i = (size_t)atoi(argv[1]);
+    if (i < sizeof trains / sizeof *trains)
+      check_passage(trains[i], atof(argv[2]), argc > 4 ? atoi(argv[4]) : 1,
+                    (unsigned long long)atoll(argv[3]));
   } else {
-    check_passage(2, 20, 1, 1);
-    check_passage(3, 20, -1, 2);
+    check_passage(&rc2, 20, 1, 1);
+    check_passage(&rc3, 20, -1, 2);
+    check_passage(&frt, 40, 1, 3);
   }
   sw_extractor_destroy(ex);
   sw_bridge_model_destroy(model);
