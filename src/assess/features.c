@@ -1,5 +1,6 @@
 /* Passage features from a strain record: faulty channels, trend, the passage's
- * stages, speed and axles from the kinks the axles put into the strain, the train
+ * stages, speed (gauge-pair lags) and axles (deconvolution of the strain, or the
+ * kinks the axles put into it) of a train in no library, the train
  * recognised by its axle pattern, a gross-load index, peak strains, profiles at
  * reference positions, and the first mode from the free vibration. */
 #include <math.h>
