@@ -194,10 +194,10 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
       bad_vehicle += f->axle_vehicle[a] != veh[a];
     }
   }
-  printf("%s %4.0f m/s %+d seed %llu: %-7s %7.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
+  printf("%s %4.0f m/s %+d seed %llu: %-7s %7.3f ± %.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
          "%.3f m, %u vehicles (%zu) [%s]\n",
-         tt->name, v, dir, seed, f->train, f->speed_mps, 100 * (f->speed_mps - v) / v, f->direction,
-         f->n_axles, na, e_sp, f->n_vehicles, tt->n_cars, f->method);
+         tt->name, v, dir, seed, f->train, f->speed_mps, f->speed_u_mps, 100 * (f->speed_mps - v) / v,
+         f->direction, f->n_axles, na, e_sp, f->n_vehicles, tt->n_cars, f->method);
   CHECK_STR(f->train, SW_TRAIN_UNKNOWN);
   CHECK_REL(f->speed_mps, v, 0.02);
   CHECK(f->direction == dir);

@@ -3105,9 +3105,11 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
  * under the low-pass at every instant (then so is the strain, in their
  * correlation). The axles are the clusters of the non-zero loads, refined off the
  * grid. On the preset (32 gauges, 0.5 µε noise, a 32 m span) this found every axle
- * of two- and three-car railcars at 10-40 m/s where the kinks found 1-5 of 8 or 12:
- * a kink of a 15 t axle is 0.3 µε/m against the noise, while the least squares
- * weighs all of each axle's strain at every gauge. */
+ * of two- and three-car railcars at 10-40 m/s (four seeds each) where the kinks and
+ * the layout fit found 1-5 of 8 and 1-8 of 12, and all 62 of a freight train where
+ * they found 12-15: a kink of a 15 t axle is 0.3 µε/m, its stack over the gauges
+ * under the noise, while the least squares weighs all of each axle's strain at
+ * every gauge. */
 #define DECONV_STEP_M 0.2
 /* the influence lines padded by the low-pass's reach either side (s) */
 #define DECONV_PAD_S 0.1
