@@ -12,7 +12,7 @@ export SOURCE_DATE_EPOCH=1765000000
 P=5
 [ "${SW_QUICK:-0}" = 1 ] && P=4
 make_line "$T/l" 1 1
-sed -i 's/alpha_step_pct: 15/alpha_step_pct: 10/' "$T/l/bridge-1.yaml" # 4 degrees: a calibration long enough to hit
+sed -i 's/alpha_step_pct: 15/alpha_step_pct: 5/' "$T/l/bridge-1.yaml" # 7 degrees: a calibration long enough to hit on a loaded machine
 CFG="$T/l/bridge-1.yaml"
 simulate_line "$T/l" "$T/in" 1 $P || bad "simulate"
 run() { "$BIN" run -c "$CFG" -a "$1" --inbox "$T/in" -o "$2"; }
@@ -32,7 +32,7 @@ whole() {
 check 'whole "$T/ref.db"' "the reference archive is whole"
 
 # kill points: "MARKER DELAY" = when stderr shows MARKER (- : at once), wait DELAY s
-# (the ingest of the ten records takes about 0.2 s, the calibration 0.15 s: 0.1 s
+# (the ingest of the ten records takes about 0.2 s, the calibration about 0.3 s: 0.1 s
 # is inside the ingest, 0.2 s may already be past it)
 points="- 0.1|- 0.2|- 0.5|calibrating 0|calibrating 0.4|1/2 0|1/2 1|2/2 0|2/2 1.2|2/2 3"
 [ "${SW_QUICK:-0}" = 1 ] && points="- 0.1|- 0.3|calibrating 0|1/2 0.5|2/2 0"
@@ -49,7 +49,7 @@ for pt in $points; do
   pid=$!
   if [ "$marker" != - ]; then
     i=0
-    while ! grep -q "$marker" "$T/k.err" && kill -0 $pid 2> /dev/null && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done
+    while ! grep -q "$marker" "$T/k.err" && kill -0 $pid 2> /dev/null && [ $i -lt 6000 ]; do sleep 0.01; i=$((i + 1)); done
   fi
   sleep "$delay"
   kill -9 $pid 2> /dev/null
