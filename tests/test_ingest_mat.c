@@ -242,6 +242,9 @@ int main(void) {
   snprintf(cut, sizeof cut, "cd %s/mat && head -c %lld a-v5.mat > cut-v5.mat", dir,
            (long long)sb.st_size / 2);
   CHECK(system(cut) == 0);
+  /* a FIFO with a MATLAB file's name: refused without waiting for a writer */
+  snprintf(cut, sizeof cut, "cd %s/mat && mkfifo pipe-v5.mat", dir);
+  CHECK(system(cut) == 0);
   /* a MATLAB file no dialect's pattern matches */
   snprintf(cut, sizeof cut, "cd %s/mat && cp b-v73.mat other.mat", dir);
   CHECK(system(cut) == 0);
@@ -251,15 +254,17 @@ int main(void) {
   CHECK(ingest("csv", "csv.db", &st_csv) == SW_OK);
   CHECK(ingest("mat", "mat.db", &st_mat) == SW_OK);
   CHECK(st_csv.ingested == 2);
-  CHECK(st_mat.files == 4);
+  CHECK(st_mat.files == 5);
   CHECK(st_mat.ingested == 2);
-  CHECK(st_mat.rejected == 2);
+  CHECK(st_mat.rejected == 3);
   char b[512];
   query("mat.db", "select reason from rejections where reason like '%cut-v5.mat%'", b, sizeof b);
   CHECK_CONTAINS(b, "truncated");
   printf("the cut file: %s\n", b);
   query("mat.db", "select reason from rejections where reason like '%other.mat%'", b, sizeof b);
   CHECK_CONTAINS(b, "a MATLAB file, but no dialect with format: matlab reads files of this name");
+  query("mat.db", "select reason from rejections where reason like '%pipe-v5.mat%'", b, sizeof b);
+  CHECK_CONTAINS(b, "not a regular file");
   for (size_t i = 0; i < 2; i++) {
     char q[512];
     snprintf(q, sizeof q, "select speed_mps from passages where train = '%s'", pass[i].train);

@@ -31,6 +31,7 @@
  * the HDF5 reader.) */
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <matio.h>
 #include <pthread.h>
@@ -38,6 +39,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "io-private.h"
 #include "sw_io.h"
@@ -618,12 +620,31 @@ static sw_status_t check_layout(sw_ctx_t *ctx, const sw_mat_layout_t *l) {
   return SW_OK;
 }
 
+/* The file at path for reading if it is a regular file (NULL otherwise, *irregular
+ * set for something else than a file: a folder, a FIFO, a device), opened without
+ * blocking: a FIFO with no writer in an inbox would otherwise hold ingest forever. */
+static FILE *open_regular(const char *path, bool *irregular) {
+  *irregular = false;
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return NULL;
+  struct stat sb;
+  if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+    *irregular = true;
+    close(fd);
+    return NULL;
+  }
+  FILE *f = fdopen(fd, "rb");
+  if (!f) close(fd);
+  return f;
+}
+
 /* A v5 file cut short (an incomplete copy, the commonest damage): its top-level data
  * elements walked by their 8-byte tags (type, byte count; miMATRIX padded to 8 bytes,
  * miCOMPRESSED not), SW_EDATA if one runs past the end. Only the tags are read: what
  * the elements hold is libmatio's to read. A v7.3 file is HDF5's to check. */
 static sw_status_t v5_cut_short(const mread_t *m) {
-  FILE *f = fopen(m->path, "rb");
+  bool irregular;
+  FILE *f = open_regular(m->path, &irregular);
   if (!f) return SW_OK; /* open_mat reports it */
   unsigned char h[128];
   bool v5 = fread(h, 1, sizeof h, f) == sizeof h && memcmp(h, "MATLAB 5.0 MAT-file", 19) == 0;
@@ -667,12 +688,11 @@ static sw_status_t v5_cut_short(const mread_t *m) {
 /* Opens the file: SW_ENOINPUT if it cannot be read, SW_EDATA if it is no MAT v5 or
  * v7.3 file, or a v5 file cut short. */
 static sw_status_t open_mat(mread_t *m) {
-  struct stat sb;
-  FILE *f = fopen(m->path, "rb");
+  bool irregular;
+  FILE *f = open_regular(m->path, &irregular);
+  if (!f && irregular) return sw_fail(m->ctx, SW_ENOINPUT, "%s: cannot open: not a regular file", m->path);
   if (!f) return sw_fail(m->ctx, SW_ENOINPUT, "%s: cannot open: %s", m->path, strerror(errno));
-  bool regular = fstat(fileno(f), &sb) == 0 && S_ISREG(sb.st_mode);
   fclose(f);
-  if (!regular) return sw_fail(m->ctx, SW_ENOINPUT, "%s: cannot open: not a regular file", m->path);
   if (!sw_is_mat_file(m->path))
     return sw_fail(
         m->ctx, SW_EDATA,
@@ -738,7 +758,8 @@ static sw_status_t fill(mread_t *m, const sw_mat_layout_t *l, role_t *ro, bool t
 }
 
 bool sw_is_mat_file(const char *path) {
-  FILE *f = fopen(path, "rb");
+  bool irregular;
+  FILE *f = open_regular(path, &irregular);
   if (!f) return false;
   char h[128];
   size_t n = fread(h, 1, sizeof h, f);

@@ -315,6 +315,15 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     if (fnmatch(in->dialect_files[i], base, 0) == 0) dl = &in->dialects[i];
   if (dl && dl->matlab) {
     in->st->files++;
+    struct stat sb;
+    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+      /* a folder, a FIFO, a device: never opened (a FIFO would wait for a writer) */
+      char why[SW_MSG_MAX];
+      snprintf(why, sizeof why, "%s: not a regular file, expected a MATLAB record file", path);
+      sw_sha256_hex(path, strlen(path), in->hash);
+      not_a_record(in, why);
+      return SW_OK;
+    }
     in->kind = PREP_MAT; /* read in its turn, by the reader process (v7.3 files are HDF5) */
     in->mat = dl;
     return SW_OK;
