@@ -619,8 +619,11 @@ static void test_isolated(void) {
       CHECK(sw_hdf5_reader_read_mat(&ctx, h, crash, &l, &r) == SW_EDATA && r == NULL);
       CHECK(strncmp(ctx.msg, crash, strlen(crash)) == 0);
       if (getenv("SW_TEST_VERBOSE")) fprintf(stderr, "refused: %s\n", ctx.msg);
-#ifdef __SANITIZE_ADDRESS__ /* AddressSanitizer catches the fault and ends the child with its exit status */
-      CHECK(strstr(ctx.msg, "the MATLAB reader stopped without finishing") != NULL);
+#ifdef __SANITIZE_ADDRESS__
+      /* AddressSanitizer catches the fault and ends the child: with its exit status,
+       * or with SIGABRT under ASAN_OPTIONS=abort_on_error=1 (scripts/test.sh) */
+      CHECK(strstr(ctx.msg, "the MATLAB reader stopped without finishing") != NULL ||
+            strstr(ctx.msg, "the MATLAB reader failed on this file (") != NULL);
 #else
       CHECK(strstr(ctx.msg, "the MATLAB reader failed on this file (") &&
             strstr(ctx.msg, "the file is damaged"));
