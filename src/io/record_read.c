@@ -674,6 +674,52 @@ static sw_status_t channel_conv(const parser_t *ps, size_t line, size_t colpos, 
   return SW_OK;
 }
 
+/* The sensor and kind of the column (or label) full, name its name with the unit cut
+ * off: by the dialect's column map (its entry in *m), or the name itself with the
+ * configuration's kind of that sensor; *skip when the map skips it. what names the
+ * column in the message of one the map does not have ("unknown column", "label"). */
+static sw_status_t column_sensor(const parser_t *ps, size_t line, size_t pos, const char *what,
+                                 const char *full, const char *name, const sw_column_map_t **m,
+                                 const char **sensor, sw_channel_kind_t *kind, bool *skip) {
+  const sw_dialect_t *d = ps->d;
+  *m = NULL, *sensor = name, *kind = SW_KIND_STRAIN, *skip = false;
+  if (!d->columns) {
+    for (size_t k = 0; k < d->n_sensor_kinds; k++)
+      if (strcmp(d->sensor_kinds[k].sensor, name) == 0) *kind = d->sensor_kinds[k].kind;
+    return SW_OK;
+  }
+  *m = column_entry(d, full, name);
+  if ((*m && (*m)->ignore) || (!*m && d->ignore_unknown_columns)) {
+    *skip = true;
+    return SW_OK;
+  }
+  if (!*m)
+    return perr(ps, line, pos,
+                "%s '%s': not in dialect %s's column map, expected one of its columns (or "
+                "ignore_unknown_columns: true)",
+                what, full, d->name);
+  *sensor = (*m)->sensor;
+  *kind = (*m)->kind;
+  return SW_OK;
+}
+
+/* Column c as the next channel: sensor (not yet among the channels, which are the
+ * file's where: "columns", "labels") of kind, its numbers converted by its unit and
+ * its map entry m (channel_conv). */
+static sw_status_t add_channel(const parser_t *ps, colmap_t *cm, size_t c, size_t line, size_t pos,
+                               const char *where, const char *full, const char *unit,
+                               const sw_column_map_t *m, const char *sensor, sw_channel_kind_t kind) {
+  for (size_t k = 0; k < cm->nch; k++)
+    if (strcmp(cm->ids[k], sensor) == 0)
+      return perr(ps, line, pos, "sensor '%s' appears twice in the %s", sensor, where);
+  sw_status_t st = channel_conv(ps, line, pos, full, unit, m, kind, &cm->conv[c]);
+  if (st != SW_OK) return st;
+  snprintf(cm->ids[cm->nch], SW_ID_MAX, "%s", sensor);
+  cm->kinds[cm->nch] = kind;
+  cm->role[c] = (int)cm->nch++;
+  return SW_OK;
+}
+
 /* Column c, the field [fb, fe) of the column line col: the time column, a part of
  * the time stamp, a column skipped or the next channel. */
 static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const char *fb, const char *fe,
@@ -700,37 +746,20 @@ static sw_status_t map_column(const parser_t *ps, colmap_t *cm, size_t c, const 
     cm->role[c] = ROLE_STAMP - part;
     return SW_OK;
   }
-  const char *sensor = name;
-  sw_channel_kind_t kind = SW_KIND_STRAIN;
-  const sw_column_map_t *m = NULL;
-  if (d->columns) {
-    m = column_entry(d, full, name);
-    if ((m && m->ignore) || (!m && d->ignore_unknown_columns)) {
-      cm->role[c] = ROLE_IGNORE;
-      return SW_OK;
-    }
-    if (!m)
-      return perr(ps, col->no, colpos,
-                  "unknown column '%s': not in dialect %s's column map, expected one of its columns (or "
-                  "ignore_unknown_columns: true)",
-                  full, d->name);
-    sensor = m->sensor;
-    kind = m->kind;
-  } else {
-    for (size_t k = 0; k < d->n_sensor_kinds; k++)
-      if (strcmp(d->sensor_kinds[k].sensor, name) == 0) kind = d->sensor_kinds[k].kind;
+  const char *sensor;
+  sw_channel_kind_t kind;
+  const sw_column_map_t *m;
+  bool skip;
+  sw_status_t st =
+      column_sensor(ps, col->no, colpos, "unknown column", full, name, &m, &sensor, &kind, &skip);
+  if (st != SW_OK) return st;
+  if (skip) {
+    cm->role[c] = ROLE_IGNORE;
+    return SW_OK;
   }
   if (strlen(sensor) >= SW_ID_MAX)
     return perr(ps, col->no, colpos, "column name '%.32s...' too long for a sensor id", sensor);
-  for (size_t k = 0; k < cm->nch; k++)
-    if (strcmp(cm->ids[k], sensor) == 0)
-      return perr(ps, col->no, colpos, "sensor '%s' appears twice in the columns", sensor);
-  sw_status_t st = channel_conv(ps, col->no, colpos, full, unit, m, kind, &cm->conv[c]);
-  if (st != SW_OK) return st;
-  memcpy(cm->ids[cm->nch], sensor, strlen(sensor) + 1); /* length checked above */
-  cm->kinds[cm->nch] = kind;
-  cm->role[c] = (int)cm->nch++;
-  return SW_OK;
+  return add_channel(ps, cm, c, col->no, colpos, "columns", full, unit, m, sensor, kind);
 }
 
 /* The column line col into the column map cm (which the caller frees, also on
@@ -781,17 +810,9 @@ static sw_status_t map_position(const parser_t *ps, colmap_t *cm, const sw_colum
     cm->role[c] = ROLE_IGNORE;
     return SW_OK;
   }
-  for (size_t k = 0; k < cm->nch; k++)
-    if (strcmp(cm->ids[k], m->sensor) == 0)
-      return perr(ps, first->no, pos, "sensor '%s' appears twice in the columns", m->sensor);
   char what[32];
   snprintf(what, sizeof what, "%zu", c + 1);
-  sw_status_t st = channel_conv(ps, first->no, pos, what, "", m, m->kind, &cm->conv[c]);
-  if (st != SW_OK) return st;
-  snprintf(cm->ids[cm->nch], SW_ID_MAX, "%s", m->sensor);
-  cm->kinds[cm->nch] = m->kind;
-  cm->role[c] = (int)cm->nch++;
-  return SW_OK;
+  return add_channel(ps, cm, c, first->no, pos, "columns", what, "", m, m->sensor, m->kind);
 }
 
 /* A file without a column line: the fields of its first data line first taken by
@@ -1383,42 +1404,21 @@ done:
   return st;
 }
 
-/* One label c of a raw record: skipped (*role -1), or the next channel (its id, kind
- * and conversion into cm at *nch). */
-static sw_status_t map_label(const parser_t *ps, const sw_record_t *raw, size_t c, colmap_t *cm, int *role) {
-  const sw_dialect_t *d = ps->d;
+/* One label c of a raw record: skipped (its role ROLE_IGNORE), or the next channel. */
+static sw_status_t map_label(const parser_t *ps, const sw_record_t *raw, size_t c, colmap_t *cm) {
   char full[SW_ID_MAX], name[SW_ID_MAX], unit[64] = "";
   snprintf(full, sizeof full, "%s", raw->channel[c]);
   memcpy(name, full, sizeof name);
-  if (d->unit_in_names) split_name_unit(name, unit, sizeof unit);
-  const char *sensor = name;
-  sw_channel_kind_t kind = SW_KIND_STRAIN;
-  const sw_column_map_t *m = NULL;
-  *role = -1;
-  if (d->columns) {
-    m = column_entry(d, full, name);
-    if ((m && m->ignore) || (!m && d->ignore_unknown_columns)) return SW_OK;
-    if (!m)
-      return perr(ps, 0, 0,
-                  "label '%s': not in dialect %s's column map, expected one of its columns (or "
-                  "ignore_unknown_columns: true)",
-                  full, d->name);
-    sensor = m->sensor;
-    kind = m->kind;
-  } else {
-    for (size_t k = 0; k < d->n_sensor_kinds; k++)
-      if (strcmp(d->sensor_kinds[k].sensor, name) == 0) kind = d->sensor_kinds[k].kind;
-  }
+  if (ps->d->unit_in_names) split_name_unit(name, unit, sizeof unit);
+  const char *sensor;
+  sw_channel_kind_t kind;
+  const sw_column_map_t *m;
+  bool skip;
+  cm->role[c] = ROLE_IGNORE;
+  sw_status_t st = column_sensor(ps, 0, 0, "label", full, name, &m, &sensor, &kind, &skip);
+  if (st != SW_OK || skip) return st;
   if (!sensor[0]) return perr(ps, 0, 0, "label %zu is empty, expected a sensor id", c + 1);
-  for (size_t k = 0; k < cm->nch; k++)
-    if (strcmp(cm->ids[k], sensor) == 0)
-      return perr(ps, 0, 0, "sensor '%s' appears twice in the labels", sensor);
-  sw_status_t st = channel_conv(ps, 0, 0, full, unit, m, kind, &cm->conv[c]);
-  if (st != SW_OK) return st;
-  snprintf(cm->ids[cm->nch], SW_ID_MAX, "%s", sensor);
-  cm->kinds[cm->nch] = kind;
-  *role = (int)cm->nch++;
-  return SW_OK;
+  return add_channel(ps, cm, c, 0, 0, "labels", full, unit, m, sensor, kind);
 }
 
 /* The raw record's labels by the dialect, then its samples converted. */
@@ -1430,7 +1430,7 @@ sw_status_t sw_record_map_columns(sw_ctx_t *ctx, const sw_record_t *raw, const s
   sw_record_t *r = NULL;
   sw_status_t st = colmap_alloc(&ps, &cm, raw->n_channels);
   for (size_t c = 0; st == SW_OK && c < raw->n_channels; c++)
-    st = map_label(&ps, raw, c, &cm, &cm.role[c]);
+    st = map_label(&ps, raw, c, &cm);
   if (st == SW_OK && cm.nch == 0) st = perr(&ps, 0, 0, "no strain channels, expected at least one sensor");
   if (st == SW_OK && !raw->start_utc[0])
     st = perr(&ps, 0, 0, "no start time, expected the passage's first sample's time");

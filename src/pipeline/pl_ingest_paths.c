@@ -328,9 +328,11 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     in->mat = dl;
     return SW_OK;
   }
-  if (!dl && sw_is_mat_file(path)) {
+  bool csv_name = has_ext(path, ".csv") || has_ext(path, ".CSV");
+  if (!dl && !csv_name && sw_is_mat_file(path)) {
     /* a MATLAB file (a v7.3 one is also HDF5) that no dialect describes: its layout
-     * cannot be guessed */
+     * cannot be guessed (a file named .csv is read as one, not sniffed: one open less
+     * a record) */
     in->st->files++;
     sw_sha256_hex(path, strlen(path), in->hash);
     not_a_record(in, "");
@@ -342,7 +344,7 @@ static sw_status_t ingest_prepare(ingest_t *in, const char *path) {
     return SW_OK;
   }
   int h5 = !dl && sw_is_hdf5_file(path);
-  if (!dl && !h5 && !has_ext(path, ".csv") && !has_ext(path, ".CSV")) return SW_OK;
+  if (!dl && !h5 && !csv_name) return SW_OK;
   in->st->files++;
   if (h5) {
     in->kind = PREP_HDF5; /* read in its turn: one HDF5 file may hold many passages */
