@@ -12,31 +12,12 @@
 #include "fuzz.h"
 #include "sw_io.h"
 
-static char path[512];
-
-static void remove_dir(void) {
-  unlink(path);
-  char *slash = strrchr(path, '/');
-  if (slash) {
-    *slash = '\0';
-    rmdir(path);
-  }
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
   (void)argc;
   (void)argv;
   /* as the CLI does at start-up: the reader turns HDF5 errors into messages */
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  const char *tmp = getenv("TMPDIR");
-  char dir[400];
-  snprintf(dir, sizeof dir, "%s/sw-fuzz-hdf5-XXXXXX", tmp && tmp[0] ? tmp : "/tmp");
-  if (!mkdtemp(dir)) {
-    perror("fuzz_hdf5: mkdtemp");
-    exit(1);
-  }
-  snprintf(path, sizeof path, "%s/input.h5", dir);
-  atexit(remove_dir);
+  fuzz_input_init("hdf5", "input.h5");
   return 0;
 }
 
@@ -47,6 +28,7 @@ typedef struct seen {
 static sw_status_t sink(void *user, const char *source, const char *group, const sw_record_t *r,
                         sw_status_t st, const char *reason) {
   seen_t *s = user;
+  const char *path = fuzz_input_path();
   s->groups++;
   if (fuzz_verbose()) fprintf(stderr, "fuzz_hdf5: group %s: %s\n", group, st == SW_OK ? "a record" : reason);
   FUZZ_ASSERT(strcmp(source, path) == 0, "source '%s'", source);
@@ -74,11 +56,8 @@ static sw_status_t sink(void *user, const char *source, const char *group, const
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-  FILE *f = fopen(path, "wb");
-  if (!f || fwrite(data, 1, size, f) != size || fclose(f) != 0) {
-    perror("fuzz_hdf5: writing the input file");
-    exit(1);
-  }
+  const char *path = fuzz_input_path();
+  fuzz_input_write("hdf5", data, size);
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   ctx.log = NULL;

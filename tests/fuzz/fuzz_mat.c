@@ -17,31 +17,12 @@
 #include "fuzz.h"
 #include "sw_io.h"
 
-static char path[512];
-
-static void remove_dir(void) {
-  unlink(path);
-  char *slash = strrchr(path, '/');
-  if (slash) {
-    *slash = '\0';
-    rmdir(path);
-  }
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
   (void)argc;
   (void)argv;
   /* as the CLI does at start-up: v7.3 files are read by libhdf5 */
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  const char *tmp = getenv("TMPDIR");
-  char dir[400];
-  snprintf(dir, sizeof dir, "%s/sw-fuzz-mat-XXXXXX", tmp && tmp[0] ? tmp : "/tmp");
-  if (!mkdtemp(dir)) {
-    perror("fuzz_mat: mkdtemp");
-    exit(1);
-  }
-  snprintf(path, sizeof path, "%s/input.mat", dir);
-  atexit(remove_dir);
+  fuzz_input_init("mat", "input.mat");
   return 0;
 }
 
@@ -89,11 +70,8 @@ static void check_record(const sw_record_t *r, const sw_mat_layout_t *l) {
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-  FILE *f = fopen(path, "wb");
-  if (!f || fwrite(data, 1, size, f) != size || fclose(f) != 0) {
-    perror("fuzz_mat: writing the input file");
-    exit(1);
-  }
+  const char *path = fuzz_input_path();
+  fuzz_input_write("mat", data, size);
   sw_mat_layout_t l;
   layout_for(size ? data[size - 1] : 0, &l);
   sw_ctx_t ctx;
