@@ -4,10 +4,12 @@
 #ifndef SW_CHECK_H
 #define SW_CHECK_H
 
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static int check_passed_, check_failed_;
 
@@ -94,6 +96,24 @@ static inline int check_setup_(int ok, const char *what, const char *msg, const 
 static inline int check_reduced(void) {
   const char *v = getenv("SW_VALGRIND");
   return v && v[0] == '1' && v[1] == 0;
+}
+
+/* The flat folder of a test's files removed when every check passed, else kept and
+ * named for a look. */
+static inline void check_remove_dir(const char *dir) {
+  if (check_failed_) {
+    fprintf(stderr, "files kept in %s\n", dir);
+    return;
+  }
+  DIR *d = opendir(dir);
+  char p[4200];
+  for (struct dirent *e; d && (e = readdir(d));)
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+      snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+      remove(p);
+    }
+  if (d) closedir(d);
+  rmdir(dir);
 }
 
 /* Ends a test program: prints the counts and returns its exit status, non-zero when a

@@ -1024,18 +1024,6 @@ int main(int argc, char **argv) {
   CHECK(H5Eget_auto2(H5E_DEFAULT, &func, &data) >= 0 && func == NULL);
   CHECK(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) == 0);
 
-  if (!check_failed_) { /* keep the files of a failed run for a look */
-    DIR *d = opendir(tmpdir);
-    char p[600];
-    for (struct dirent *e; d && (e = readdir(d));)
-      if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-        snprintf(p, sizeof p, "%s/%s", tmpdir, e->d_name);
-        remove(p);
-      }
-    if (d) closedir(d);
-    rmdir(tmpdir);
-  } else {
-    fprintf(stderr, "files kept in %s\n", tmpdir);
-  }
+  check_remove_dir(tmpdir); /* a failed run's files kept for a look */
   return check_summary();
 }

@@ -689,18 +689,6 @@ int main(int argc, char **argv) {
   test_not_mat();
   test_isolated();
 
-  if (!check_failed_) {
-    DIR *d = opendir(tmpdir);
-    char p[600];
-    for (struct dirent *e; d && (e = readdir(d));)
-      if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-        snprintf(p, sizeof p, "%s/%s", tmpdir, e->d_name);
-        remove(p);
-      }
-    if (d) closedir(d);
-    rmdir(tmpdir);
-  } else {
-    fprintf(stderr, "files kept in %s\n", tmpdir);
-  }
+  check_remove_dir(tmpdir); /* a failed run's files kept for a look */
   return check_summary();
 }
