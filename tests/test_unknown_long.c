@@ -12,30 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "axle_trains.h"
 #include "check.h"
 #include "sw_assess.h"
 #include "sw_core.h"
 #include "sw_sim.h"
 
-#define G 9.80665
-#define MAX_CARS 15
 #define SENSED_SPAN 2
-
-/* A test train: cars of axles (from the car front, static loads in tonnes, the
- * bogie of each within its car). */
-typedef struct car {
-  double length_m;
-  size_t n;
-  double axle_m[6];
-  double load_t[6];
-  unsigned bogie_of[6];
-} car_t;
-
-typedef struct train {
-  const char *name;
-  size_t n_cars;
-  car_t car[MAX_CARS];
-} train_t;
 
 /* Railcars of two and three 24 m cars, bogies of 2.6 m with pivots 15.4 m apart: a
  * powered car of 15 t axles, then trailers. */
@@ -85,44 +68,9 @@ static int irregular = 1;
 /* The `trains:` entries of the test trains appended to buf (room len). */
 static void trains_yaml(char *buf, size_t len) {
   size_t k = strlen(buf);
-  k += (size_t)snprintf(buf + k, len - k, "trains:\n");
-  for (size_t i = 0; i < sizeof trains / sizeof *trains; i++) {
-    const train_t *t = trains[i];
-    k += (size_t)snprintf(buf + k, len - k, "  - name: %s\n    cars:\n", t->name);
-    for (size_t c = 0; c < t->n_cars; c++) {
-      const car_t *car = &t->car[c];
-      k += (size_t)snprintf(buf + k, len - k, "      - {length_m: %g, axles_m: [", car->length_m);
-      for (size_t a = 0; a < car->n; a++)
-        k += (size_t)snprintf(buf + k, len - k, "%s%g", a ? ", " : "", car->axle_m[a]);
-      k += (size_t)snprintf(buf + k, len - k, "], axle_loads_N: [");
-      for (size_t a = 0; a < car->n; a++)
-        k += (size_t)snprintf(buf + k, len - k, "%s%.1f", a ? ", " : "", car->load_t[a] * 1e3 * G);
-      k += (size_t)snprintf(buf + k, len - k, "]}\n");
-    }
-  }
-}
-
-/* The truth of a train: axle positions behind the first, the bogie and vehicle of
- * each axle. Returns the number of axles. */
-static size_t truth(const train_t *t, double *axle_m, unsigned *bogie, unsigned *vehicle) {
-  size_t n = 0;
-  double front = 0, first = NAN;
-  unsigned b0 = 0;
-  for (size_t c = 0; c < t->n_cars; c++) {
-    const car_t *car = &t->car[c];
-    unsigned nb = 0;
-    for (size_t a = 0; a < car->n; a++) {
-      if (isnan(first)) first = front + car->axle_m[a];
-      axle_m[n] = front + car->axle_m[a] - first;
-      bogie[n] = b0 + car->bogie_of[a];
-      vehicle[n] = (unsigned)c;
-      if (car->bogie_of[a] + 1 > nb) nb = car->bogie_of[a] + 1;
-      n++;
-    }
-    b0 += nb;
-    front += car->length_m;
-  }
-  return n;
+  snprintf(buf + k, len - k, "trains:\n");
+  for (size_t i = 0; i < sizeof trains / sizeof *trains; i++)
+    train_yaml(trains[i], buf, len);
 }
 
 /* The record of one passage of the train tt over the sensed span: the
@@ -176,7 +124,7 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
 static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
   double ax[SW_MAX_AXLES];
   unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
-  size_t na = truth(tt, ax, bog, veh);
+  size_t na = train_truth(tt, ax, NULL, bog, veh);
   sw_record_t *r = passage(tt, v, dir, seed);
   if (!r) return;
   sw_passage_features_t *f = NULL;

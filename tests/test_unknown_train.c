@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "axle_trains.h"
 #include "check.h"
 #include "sw_assess.h"
 #include "sw_sim.h"
@@ -45,24 +46,6 @@ static const char *bridge_yaml =
     "mesh: {max_element_m: 0.4, modes: 6}\n"
     "records: {rate_hz: 250}\n";
 
-#define G 9.80665
-#define MAX_CARS 8
-
-/* A test train: cars of axle forces, the truth of its bogies and vehicles. */
-typedef struct car {
-  double length_m;
-  size_t n;
-  double axle_m[6];     /* from the car front */
-  double load_t[6];     /* static axle load, tonnes */
-  unsigned bogie_of[6]; /* bogie within the car */
-} car_t;
-
-typedef struct train {
-  const char *name;
-  size_t n_cars;
-  car_t car[MAX_CARS];
-} train_t;
-
 /* A six-axle locomotive (Co'Co': bogies of three axles 1.85 m apart, pivots 11.1 m
  * apart, 22.5 t a axle) and seven four-axle wagons (bogies of 1.8 m, pivots 8.4 m,
  * 14.0 m over buffers, 20 to 22.5 t a axle). */
@@ -92,46 +75,6 @@ static sw_train_library_t *lib;
 static sw_bridge_model_t *model;
 static sw_extractor_t *ex;
 static sw_profile_t *prof;
-
-/* The train's `trains:` entry, appended to buf (room len). */
-static void train_yaml(const train_t *t, char *buf, size_t len) {
-  size_t k = strlen(buf);
-  k += (size_t)snprintf(buf + k, len - k, "  - name: %s\n    cars:\n", t->name);
-  for (size_t c = 0; c < t->n_cars; c++) {
-    const car_t *car = &t->car[c];
-    k += (size_t)snprintf(buf + k, len - k, "      - {length_m: %g, axles_m: [", car->length_m);
-    for (size_t a = 0; a < car->n; a++)
-      k += (size_t)snprintf(buf + k, len - k, "%s%g", a ? ", " : "", car->axle_m[a]);
-    k += (size_t)snprintf(buf + k, len - k, "], axle_loads_N: [");
-    for (size_t a = 0; a < car->n; a++)
-      k += (size_t)snprintf(buf + k, len - k, "%s%.1f", a ? ", " : "", car->load_t[a] * 1e3 * G);
-    k += (size_t)snprintf(buf + k, len - k, "]}\n");
-  }
-}
-
-/* The truth of a train from its definition: axle positions behind the first, loads
- * (N), bogie and vehicle of each axle. Returns the number of axles. */
-static size_t truth(const train_t *t, double *axle_m, double *load_N, unsigned *bogie, unsigned *vehicle) {
-  size_t n = 0;
-  double front = 0, first = NAN;
-  unsigned b0 = 0;
-  for (size_t c = 0; c < t->n_cars; c++) {
-    const car_t *car = &t->car[c];
-    unsigned nb = 0;
-    for (size_t a = 0; a < car->n; a++) {
-      if (isnan(first)) first = front + car->axle_m[a];
-      axle_m[n] = front + car->axle_m[a] - first;
-      load_N[n] = car->load_t[a] * 1e3 * G;
-      bogie[n] = b0 + car->bogie_of[a];
-      vehicle[n] = (unsigned)c;
-      if (car->bogie_of[a] + 1 > nb) nb = car->bogie_of[a] + 1;
-      n++;
-    }
-    b0 += nb;
-    front += car->length_m;
-  }
-  return n;
-}
 
 /* The record of one passage: the first axle BEFORE_S before the girder when it
  * starts, AFTER_S of free vibration and quiet record after the last axle leaves
@@ -178,7 +121,7 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
 static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
   double ax[SW_MAX_AXLES], P[SW_MAX_AXLES];
   unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
-  size_t na = truth(tt, ax, P, bog, veh);
+  size_t na = train_truth(tt, ax, P, bog, veh);
   double t_enter = 0;
   sw_record_t *r = passage(tt, v, dir, seed, &t_enter);
   if (!r) return;
