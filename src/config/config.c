@@ -848,12 +848,15 @@ static const cyaml_schema_field_t code_table_fields[] = {
 static const cyaml_schema_value_t code_table_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_code_table_t, code_table_fields)};
 
-void sw_code_table_destroy(sw_code_table_t *t) {
+/* Frees a data table loaded by table_load with its schema. */
+static void table_free(const cyaml_schema_value_t *schema, void *t) {
   if (!t) return;
   log_buf_t log = {.len = 0};
   cyaml_config_t c;
-  cyaml_free(cyaml_cfg(&log, &c), &code_table_schema, t, 0);
+  cyaml_free(cyaml_cfg(&log, &c), schema, t, 0);
 }
+
+void sw_code_table_destroy(sw_code_table_t *t) { table_free(&code_table_schema, t); }
 
 /* The text of a data table: the file at path (at most 64 KiB; *buf the caller's to
  * free), or the built-in asset when path is NULL. what names it in messages. */
@@ -959,12 +962,7 @@ static const cyaml_schema_field_t sn_table_fields[] = {
 static const cyaml_schema_value_t sn_table_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_sn_table_t, sn_table_fields)};
 
-void sw_sn_table_destroy(sw_sn_table_t *t) {
-  if (!t) return;
-  log_buf_t log = {.len = 0};
-  cyaml_config_t c;
-  cyaml_free(cyaml_cfg(&log, &c), &sn_table_schema, t, 0);
-}
+void sw_sn_table_destroy(sw_sn_table_t *t) { table_free(&sn_table_schema, t); }
 
 const char *sw_sn_curve_check(const sw_cfg_sn_curve_t *c) {
   if (!(c->N_ref > 0 && isfinite(c->N_ref))) return "N_ref, expected a number of cycles > 0";
