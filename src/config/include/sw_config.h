@@ -180,6 +180,50 @@ typedef struct sw_cfg_assessment {
       baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */
 } sw_cfg_assessment_t;
 
+/* A fatigue resistance (S-N) curve of steel (assets/codes/fatigue-sn.yaml, or the
+ * configuration's fatigue.curves): through (N_ref, delta_sigma_ref_MPa) with slope m1
+ * (delta_sigma^m1 N constant) up to N_knee, m2 from there to N_cutoff, no damage below
+ * the cut-off's range; N_knee 0: one slope; N_cutoff 0: no cut-off. gamma_M divides the
+ * resistance, gamma_F multiplies the measured ranges (1 when not given). */
+typedef struct sw_cfg_sn_curve {
+  char *id, *name, *source;
+  double N_ref, delta_sigma_ref_MPa, m1, N_knee, m2, N_cutoff;
+  double gamma_M, gamma_F;
+} sw_cfg_sn_curve_t;
+
+/* A fatigue detail of a span (issue 20): a prestressing tendon, a reinforcing bar, a
+ * steel detail. Its stress is E_Pa times the strain either of a gauge on the detail
+ * itself (gauge) or, without one, at (x_m, z_m) by plane sections through the span's
+ * strain distribution (curvatures of the span's usable gauges, interpolated along the
+ * span to x_m, zero at the bearings, times the distance of z_m from the neutral axis). */
+typedef struct sw_cfg_fatigue_detail {
+  char *name;
+  unsigned span;           /* 1-based */
+  double x_m;              /* from the fixed bearing of its span, as a sensor's x_m; NAN with gauge */
+  double z_m;              /* height above the soffit (m); NAN with gauge */
+  char *gauge;             /* a strain gauge of the span on the detail, or NULL */
+  double E_Pa;             /* the detail's steel modulus */
+  char *curve;             /* an S-N curve: an id of assets/codes/fatigue-sn.yaml or of fatigue.curves */
+  double gamma_M, gamma_F; /* partial factors replacing the curve's (0: the curve's) */
+} sw_cfg_fatigue_detail_t;
+
+/* Fatigue of the configured details (issue 20); no details: nothing counted. */
+typedef struct sw_cfg_fatigue {
+  sw_cfg_sn_curve_t *curves; /* user-defined S-N curves, beside the asset's ids */
+  unsigned curves_count;
+  sw_cfg_fatigue_detail_t *details;
+  unsigned details_count;
+  double traffic_growth;   /* yearly growth of the traffic and so of the damage rate (0; 0.02: 2 % a year) */
+  double trains_per_day;   /* the line's traffic when the archive holds only a sample of it (0: the
+                              archived passages are all the period's traffic) */
+  double damage_before;    /* Miner's sum done before the first archived period (0) */
+  double damage_watch;     /* condition watch when a detail's cumulative damage reaches this (0.5) */
+  double life_watch_years; /* condition watch when a detail's remaining life falls below this (20) */
+  double life_cap_years;   /* remaining lives beyond this are reported as "more than" it (1000) */
+  double gate_noise;       /* reversals smaller than this many noise levels of the detail's stress are not
+                              counted (4: the hysteresis filter that keeps noise out of the cycles) */
+} sw_cfg_fatigue_t;
+
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
 typedef struct sw_cfg_suspension {
   char *name;
@@ -349,6 +393,7 @@ typedef struct sw_config {
   sw_cfg_simulation_t simulation;
   sw_cfg_environment_t environment;
   sw_cfg_assessment_t assessment;
+  sw_cfg_fatigue_t fatigue;
   sw_cfg_train_t *trains; /* custom trains of this configuration */
   unsigned trains_count;
   sw_cfg_dialect_t *dialects; /* CSV exports of loggers, tried before "strainwatch-record 1" */
@@ -446,17 +491,6 @@ typedef struct sw_code_table {
  * Caller frees with sw_code_table_destroy. */
 sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t **out);
 void sw_code_table_destroy(sw_code_table_t *t);
-
-/* A fatigue resistance (S-N) curve of steel (assets/codes/fatigue-sn.yaml, or the
- * configuration's fatigue.curves): through (N_ref, delta_sigma_ref_MPa) with slope m1
- * (delta_sigma^m1 N constant) up to N_knee, m2 from there to N_cutoff, no damage below
- * the cut-off's range; N_knee 0: one slope; N_cutoff 0: no cut-off. gamma_M divides the
- * resistance, gamma_F multiplies the measured ranges (1 when not given). */
-typedef struct sw_cfg_sn_curve {
-  char *id, *name, *source;
-  double N_ref, delta_sigma_ref_MPa, m1, N_knee, m2, N_cutoff;
-  double gamma_M, gamma_F;
-} sw_cfg_sn_curve_t;
 
 typedef struct sw_sn_table {
   sw_cfg_sn_curve_t *curves;
