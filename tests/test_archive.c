@@ -135,10 +135,29 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   }
   f->aux[1].quiet_median = NAN;
   f->aux[2].mean = -0.0;
+  /* two fatigue details: one counted (a few hundred cycles, whole and half), one not */
+  if (sw_features_alloc_fatigue(NULL, f, 2) != SW_OK) abort();
+  snprintf(f->fatigue[0].detail, sizeof f->fatigue[0].detail, "tendon-mid");
+  snprintf(f->fatigue[0].path, sizeof f->fatigue[0].path, "plane sections: S%02llu and S%02llu", seed % 7,
+           seed % 5);
+  f->fatigue[0].counted = true;
+  for (size_t k = 0; k < 200 + 10 * seed; k++)
+    sw_fatigue_counts_add_cycle(&f->fatigue[0], exp(4 * sw_rng_normal(&r)), k % 3 ? 1.0 : 0.5);
+  snprintf(f->fatigue[1].detail, sizeof f->fatigue[1].detail, "flange");
+  snprintf(f->fatigue[1].path, sizeof f->fatigue[1].path, "not counted: gauge S02 clipped");
   /* the girder's temperature, from the header */
   f->temperature_c = -3.0 + 0.5 * sw_rng_normal(&r);
   snprintf(f->temperature_source, sizeof f->temperature_source, "header");
   return f;
+}
+
+/* Two detail's counts are the same to the bit. */
+static int fatigue_equal(const sw_fatigue_counts_t *g, const sw_fatigue_counts_t *w) {
+  int ok = strcmp(g->detail, w->detail) == 0 && strcmp(g->path, w->path) == 0 && g->counted == w->counted &&
+           bits(g->cycles) == bits(w->cycles) && bits(g->max_range_MPa) == bits(w->max_range_MPa);
+  for (size_t b = 0; ok && b < SW_FATIGUE_BINS; b++)
+    ok = bits(g->count[b]) == bits(w->count[b]) && bits(g->range_sum_MPa[b]) == bits(w->range_sum_MPa[b]);
+  return ok;
 }
 
 /* Every field of got equals want: doubles to the bit (NaN as NaN in columns, to the
@@ -202,6 +221,9 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
   }
   CHECK(same(got->temperature_c, want->temperature_c));
   CHECK_STR(got->temperature_source, want->temperature_source);
+  CHECK(got->n_fatigue == want->n_fatigue);
+  for (size_t k = 0; k < want->n_fatigue && k < got->n_fatigue; k++)
+    CHECK(fatigue_equal(&got->fatigue[k], &want->fatigue[k]));
 }
 
 /* The same comparison as a yes/no, for loops over many passages. */
@@ -237,6 +259,9 @@ static int passage_equal(const sw_passage_features_t *g, const sw_passage_featur
     ok = strcmp(g->aux[k].id, w->aux[k].id) == 0 && g->aux[k].kind == w->aux[k].kind &&
          same(g->aux[k].peak, w->aux[k].peak) && same(g->aux[k].mean, w->aux[k].mean) &&
          same(g->aux[k].quiet_median, w->aux[k].quiet_median);
+  ok = ok && g->n_fatigue == w->n_fatigue;
+  for (size_t k = 0; ok && k < w->n_fatigue; k++)
+    ok = fatigue_equal(&g->fatigue[k], &w->fatigue[k]);
   return ok;
 }
 
@@ -347,16 +372,16 @@ static void test_create_reopen(void) {
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "4");
+  CHECK_STR(v, "5");
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
   CHECK_STR(v, sw_version());
   /* every table of the issue is there */
-  static const char *const tables[] = {"files",        "periods",     "passages",       "sensor_features",
-                                       "profiles",     "rejections",  "baselines",      "baseline_periods",
-                                       "calibrations", "assessments", "faulty_sensors", "axles",
-                                       "aux_features"};
+  static const char *const tables[] = {"files",        "periods",        "passages",       "sensor_features",
+                                       "profiles",     "rejections",     "baselines",      "baseline_periods",
+                                       "calibrations", "assessments",    "faulty_sensors", "axles",
+                                       "aux_features", "fatigue_counts", "fatigue_bins"};
   for (size_t k = 0; k < sizeof tables / sizeof *tables; k++) {
     char sql[160];
     snprintf(sql, sizeof sql, "SELECT count(*) FROM sqlite_master WHERE name = '%s'", tables[k]);
@@ -366,8 +391,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 4);
-  CHECK(count(a, "schema_migrations") == 4);
+  CHECK(sw_archive_schema_version(a) == 5);
+  CHECK(count(a, "schema_migrations") == 5);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -379,7 +404,8 @@ static void test_create_reopen(void) {
                "DROP TABLE axles; DROP TABLE aux_features; ALTER TABLE passages DROP COLUMN speed_u_mps; "
                "ALTER TABLE passages DROP COLUMN method; ALTER TABLE passages DROP COLUMN n_vehicles; "
                "ALTER TABLE passages DROP COLUMN n_aux; ALTER TABLE passages DROP COLUMN temperature_c; "
-               "ALTER TABLE passages DROP COLUMN temperature_source; "
+               "ALTER TABLE passages DROP COLUMN temperature_source; DROP TABLE fatigue_bins; "
+               "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
                "DELETE FROM schema_migrations "
                "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -388,8 +414,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 4);
-  CHECK(count(a, "schema_migrations") == 4);
+  CHECK(sw_archive_schema_version(a) == 5);
+  CHECK(count(a, "schema_migrations") == 5);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -684,8 +710,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 4);
-  CHECK(count(a, "schema_migrations") == 4);
+  CHECK(sw_archive_schema_version(a) == 5);
+  CHECK(count(a, "schema_migrations") == 5);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
@@ -883,6 +909,45 @@ static void test_queries(void) {
   }
   free(p);
 
+  /* a detail's counts summed in the archive: over a period's passages, and over every
+   * period that starts no later than it (the week 2026-W49 starts before 2026-12) */
+  static const struct {
+    const char *period;
+    bool cumulative;
+    size_t n, rows[7];
+  } sums[] = {{"2026-11", false, 3, {5, 1, 4}},
+              {"2026-11", true, 3, {5, 1, 4}},
+              {"2026-12", false, 1, {0}},
+              {"2026-12", true, 5, {5, 1, 4, 0, 6}},
+              {"2026-W49", true, 4, {5, 1, 4, 6}}};
+  for (size_t q = 0; q < sizeof sums / sizeof *sums; q++) {
+    sw_fatigue_counts_t exp_c;
+    memset(&exp_c, 0, sizeof exp_c);
+    size_t nw = 0;
+    for (size_t j = 0; j < sums[q].n; j++) {
+      size_t k = sums[q].rows[j];
+      sw_passage_features_t *f = make_passage(rows[k].id, rows[k].span, utc(rows[k].start), 4 + k, 2, k);
+      sw_fatigue_counts_add(&exp_c, &f->fatigue[0]);
+      sw_features_destroy(f);
+      nw++;
+    }
+    sw_fatigue_sum_t sum;
+    CHECK(sw_archive_fatigue_sum(&ctx, a, 2, "tendon-mid", sums[q].period, sums[q].cumulative, &sum) ==
+          SW_OK);
+    CHECK(sum.passages == nw && sum.counted == nw && sum.counts.counted);
+    CHECK_REL(sum.counts.cycles, exp_c.cycles, 1e-12);
+    CHECK(sum.counts.max_range_MPa == exp_c.max_range_MPa);
+    int bins_ok = 1;
+    for (size_t b = 0; b < SW_FATIGUE_BINS; b++)
+      bins_ok =
+          bins_ok && fabs(sum.counts.count[b] - exp_c.count[b]) <= 1e-9 * (1 + exp_c.count[b]) &&
+          fabs(sum.counts.range_sum_MPa[b] - exp_c.range_sum_MPa[b]) <= 1e-9 * (1 + exp_c.range_sum_MPa[b]);
+    CHECK(bins_ok);
+    CHECK(sw_archive_fatigue_sum(&ctx, a, 2, "flange", sums[q].period, sums[q].cumulative, &sum) == SW_OK);
+    CHECK(sum.passages == nw && sum.counted == 0 && !sum.counts.counted && sum.counts.cycles == 0);
+  }
+  CHECK(count(a, "fatigue_counts") == 14);
+
   CHECK(count(a, "passages") == 7);
   CHECK(count(a, "sensor_features") == (long long)nsens);
   CHECK(count(a, "profiles") == 14);
@@ -1026,17 +1091,17 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 5;"
+  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 6;"
                        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                        "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 5");
+  CHECK_CONTAINS(ctx.msg, "schema version 6");
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "5");
+  CHECK_STR(v, "6");
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");

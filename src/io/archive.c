@@ -230,6 +230,37 @@ static const char *const schema_v4[] = {
     NULL};
 /* clang-format on */
 
+/* version 5 (issue 20, fatigue): per passage and configured detail, how its stress was
+ * had and whether it could be counted, and the rainflow histogram of its stress ranges
+ * (sw_fatigue_counts_t: the bins with a count, each with its count and the sum of its
+ * ranges) */
+/* clang-format off */
+static const char *const schema_v5[] = {
+    "ALTER TABLE passages ADD COLUMN n_fatigue INTEGER NOT NULL DEFAULT 0 CHECK (n_fatigue >= 0);\n",
+    "CREATE TABLE fatigue_counts(\n"
+    "  passage_id    INTEGER NOT NULL REFERENCES passages(id) ON DELETE CASCADE,\n"
+    "  idx           INTEGER NOT NULL CHECK (idx >= 0),\n" /* position in the passage's detail list */
+    "  detail        TEXT NOT NULL CHECK (detail <> ''),\n"
+    "  counted       INTEGER NOT NULL CHECK (counted IN (0, 1)),\n"
+    "  path          TEXT NOT NULL,\n"
+    "  cycles        ANY NOT NULL CHECK (typeof(cycles) = 'real' AND cycles >= 0),\n"
+    "  max_range_MPa ANY NOT NULL CHECK (typeof(max_range_MPa) = 'real' AND max_range_MPa >= 0),\n"
+    "  PRIMARY KEY (passage_id, idx),\n"
+    "  UNIQUE (passage_id, detail)\n"
+    ") STRICT, WITHOUT ROWID;\n",
+    "CREATE TABLE fatigue_bins(\n"
+    "  passage_id    INTEGER NOT NULL,\n"
+    "  idx           INTEGER NOT NULL,\n"
+    "  bin           INTEGER NOT NULL CHECK (bin BETWEEN 0 AND 239),\n" /* SW_FATIGUE_BINS - 1 */
+    "  count         ANY NOT NULL CHECK (typeof(count) = 'real' AND count > 0),\n"
+    "  range_sum_MPa ANY NOT NULL CHECK (typeof(range_sum_MPa) = 'real' AND range_sum_MPa >= 0),\n"
+    "  PRIMARY KEY (passage_id, idx, bin),\n"
+    "  FOREIGN KEY (passage_id, idx) REFERENCES fatigue_counts(passage_id, idx) ON DELETE CASCADE\n"
+    ") STRICT, WITHOUT ROWID;\n",
+    NULL};
+/* clang-format on */
+_Static_assert(SW_FATIGUE_BINS == 240, "fatigue_bins.bin's CHECK");
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -255,6 +286,9 @@ static const migration_t migrations[] = {
      "measured load; aux_features: displacement, temperature and acceleration channels per passage",
      schema_v3, migrate_axles_v3},
     {"passages.temperature_c, temperature_source: the girder's measured temperature", schema_v4, NULL},
+    {"passages.n_fatigue; fatigue_counts, fatigue_bins: each configured detail's stress path and rainflow "
+     "histogram per passage",
+     schema_v5, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -262,10 +296,10 @@ _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VER
 
 /* Tables (and views) sw_archive_count may count. */
 static const char *const count_tables[] = {
-    "files",        "periods",           "passages",  "sensor_features",  "faulty_sensors",
-    "profiles",     "rejections",        "baselines", "baseline_periods", "calibrations",
-    "assessments",  "schema_migrations", "meta",      "reports",          "axles",
-    "aux_features",
+    "files",        "periods",           "passages",     "sensor_features",  "faulty_sensors",
+    "profiles",     "rejections",        "baselines",    "baseline_periods", "calibrations",
+    "assessments",  "schema_migrations", "meta",         "reports",          "axles",
+    "aux_features", "fatigue_counts",    "fatigue_bins",
 };
 
 /* ---- cached statements ---- */
@@ -286,6 +320,8 @@ enum {
   ST_INSERT_PROFILE,
   ST_INSERT_AXLE,
   ST_INSERT_AUX,
+  ST_INSERT_FATIGUE,
+  ST_INSERT_FATIGUE_BIN,
   ST_INSERT_REJECTION,
   ST_FIND_HASH,
   ST_GET_ALL,
@@ -297,6 +333,10 @@ enum {
   ST_GET_PROFILES,
   ST_GET_AXLES,
   ST_GET_AUX,
+  ST_GET_FATIGUE,
+  ST_GET_FATIGUE_BINS,
+  ST_SUM_FATIGUE,
+  ST_SUM_FATIGUE_BINS,
   ST_GET_BY_PASSAGE,
   ST_LIST_PERIODS,
   ST_COUNT
@@ -306,7 +346,7 @@ enum {
   "id, passage, bridge, span, start_utc, start_s, period, declared_train, declared_speed_mps, train, "       \
   "train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, load_index, t_enter_s, t_leave_s, "  \
   "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m, speed_u_mps, method, "           \
-  "n_vehicles, n_aux, temperature_c, temperature_source FROM passages "
+  "n_vehicles, n_aux, temperature_c, temperature_source, n_fatigue FROM passages "
 #define PASSAGE_ORDER " ORDER BY start_s, passage, bridge, span"
 
 static const char *const stmt_sql[ST_COUNT] = {
@@ -328,8 +368,9 @@ static const char *const stmt_sql[ST_COUNT] = {
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
         "source_path, sha256, ingested_s, d_max_m, speed_u_mps, method, n_vehicles, n_aux, temperature_c, "
-        "temperature_source) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, "
-        "?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34)",
+        "temperature_source, n_fatigue) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, "
+        "?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, "
+        "?35)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
@@ -340,6 +381,10 @@ static const char *const stmt_sql[ST_COUNT] = {
         "?3, ?4, ?5, ?6)",
     [ST_INSERT_AUX] = "INSERT INTO aux_features(passage_id, idx, channel, kind, peak, mean, quiet_median) "
                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+    [ST_INSERT_FATIGUE] = "INSERT INTO fatigue_counts(passage_id, idx, detail, counted, path, cycles, "
+                          "max_range_MPa) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+    [ST_INSERT_FATIGUE_BIN] = "INSERT INTO fatigue_bins(passage_id, idx, bin, count, range_sum_MPa) "
+                              "VALUES (?1, ?2, ?3, ?4, ?5)",
     [ST_INSERT_REJECTION] = "INSERT INTO rejections(sha256, path, reason, rejected_s, span, period) VALUES "
                             "(?1, ?2, ?3, ?4, ?5, ?6) "
                             "ON CONFLICT (sha256, reason) DO NOTHING",
@@ -358,6 +403,25 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_GET_AXLES] = "SELECT idx, bogie, vehicle, load_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_AUX] = "SELECT idx, channel, kind, peak, mean, quiet_median FROM aux_features "
                    "WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_FATIGUE] = "SELECT idx, detail, counted, path, cycles, max_range_MPa FROM fatigue_counts "
+                       "WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_FATIGUE_BINS] = "SELECT idx, bin, count, range_sum_MPa FROM fatigue_bins WHERE passage_id = ?1 "
+                            "ORDER BY idx, bin",
+    /* a detail's counts over the passages of span ?1 in period ?3 (?4 = 0) or in every
+     * period that starts no later than it (?4 = 1) */
+    [ST_SUM_FATIGUE] =
+        "SELECT count(*), total(c.counted), total(c.cycles), max(c.max_range_MPa) "
+        "FROM fatigue_counts c JOIN passages p ON p.id = c.passage_id "
+        "WHERE p.span = ?1 AND c.detail = ?2 AND (CASE WHEN ?4 THEN p.period IN "
+        "(SELECT id FROM periods WHERE start_s <= (SELECT start_s FROM periods WHERE id = ?3)) "
+        "ELSE p.period = ?3 END)",
+    [ST_SUM_FATIGUE_BINS] =
+        "SELECT b.bin, total(b.count), total(b.range_sum_MPa) FROM fatigue_bins b "
+        "JOIN fatigue_counts c ON c.passage_id = b.passage_id AND c.idx = b.idx "
+        "JOIN passages p ON p.id = b.passage_id "
+        "WHERE p.span = ?1 AND c.detail = ?2 AND (CASE WHEN ?4 THEN p.period IN "
+        "(SELECT id FROM periods WHERE start_s <= (SELECT start_s FROM periods WHERE id = ?3)) "
+        "ELSE p.period = ?3 END) GROUP BY b.bin ORDER BY b.bin",
     [ST_GET_BY_PASSAGE] = "SELECT " PASSAGE_COLUMNS "WHERE passage = ?1" PASSAGE_ORDER,
     [ST_LIST_PERIODS] = "SELECT p.period, p.span, count(*), min(p.start_s), max(p.start_s) "
                         "FROM passages p JOIN periods q ON q.id = p.period "
@@ -901,6 +965,28 @@ static sw_status_t check_passage(sw_ctx_t *ctx, const sw_passage_features_t *f, 
         return sw_fail(ctx, SW_EDATA, "%s: passage %s: auxiliary channel %s appears twice", path, f->passage,
                        x->id);
   }
+  if (f->n_fatigue && !f->fatigue)
+    return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: %zu fatigue details but no array", path, f->passage,
+                   f->n_fatigue);
+  for (size_t k = 0; k < f->n_fatigue; k++) {
+    const sw_fatigue_counts_t *c = &f->fatigue[k];
+    if (!terminated(c->detail, sizeof c->detail) || !terminated(c->path, sizeof c->path) || !c->detail[0])
+      return sw_fail(ctx, SW_ESOFTWARE,
+                     "%s: passage %s: fatigue detail %zu has no name or an unterminated one", path,
+                     f->passage, k);
+    for (size_t j = 0; j < k; j++)
+      if (strcmp(f->fatigue[j].detail, c->detail) == 0)
+        return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: fatigue detail %s appears twice", path, f->passage,
+                       c->detail);
+    bool ok = c->cycles >= 0 && c->max_range_MPa >= 0 && isfinite(c->cycles) && isfinite(c->max_range_MPa);
+    for (size_t b = 0; ok && b < SW_FATIGUE_BINS; b++)
+      ok = c->count[b] >= 0 && c->range_sum_MPa[b] >= 0 && isfinite(c->count[b]) &&
+           isfinite(c->range_sum_MPa[b]);
+    if (!ok)
+      return sw_fail(ctx, SW_ESOFTWARE,
+                     "%s: passage %s: fatigue detail %s has a negative or non-finite count", path, f->passage,
+                     c->detail);
+  }
   for (size_t k = 0; k < f->n_ref; k++)
     if (isnan(f->ref_pos[k]))
       return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: reference position %zu is NaN", path, f->passage, k);
@@ -932,6 +1018,37 @@ static sw_status_t insert_file(sw_ctx_t *ctx, sw_archive_t *a, const char *sha, 
   sqlite3_bind_int64(st, 3, now);
   int rc = step_done(st);
   return rc == SQLITE_OK ? SW_OK : db_fail(ctx, a, rc, "storing the file hash");
+}
+
+/* The fatigue rows of passage id (its details, then their histograms' bins with a
+ * count). */
+static sw_status_t put_fatigue(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id,
+                               const sw_passage_features_t *f, const char *what) {
+  sqlite3_stmt *st, *sb;
+  int rc;
+  sw_status_t s = stmt_get(ctx, a, ST_INSERT_FATIGUE, &st);
+  if (!s) s = stmt_get(ctx, a, ST_INSERT_FATIGUE_BIN, &sb);
+  for (size_t k = 0; !s && k < f->n_fatigue; k++) {
+    const sw_fatigue_counts_t *c = &f->fatigue[k];
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, (sqlite3_int64)k);
+    bind_str(st, 3, c->detail);
+    sqlite3_bind_int(st, 4, c->counted);
+    bind_str(st, 5, c->path);
+    sqlite3_bind_double(st, 6, c->cycles);
+    sqlite3_bind_double(st, 7, c->max_range_MPa);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+    for (size_t b = 0; b < SW_FATIGUE_BINS; b++) {
+      if (!(c->count[b] > 0)) continue;
+      sqlite3_bind_int64(sb, 1, id);
+      sqlite3_bind_int64(sb, 2, (sqlite3_int64)k);
+      sqlite3_bind_int64(sb, 3, (sqlite3_int64)b);
+      sqlite3_bind_double(sb, 4, c->count[b]);
+      sqlite3_bind_double(sb, 5, c->range_sum_MPa[b]);
+      if ((rc = step_done(sb)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+    }
+  }
+  return s;
 }
 
 /* The body of sw_archive_put_passage, inside its transaction. */
@@ -1021,8 +1138,11 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   sqlite3_bind_int64(st, 32, (sqlite3_int64)f->n_aux);
   bind_f64(st, 33, f->temperature_c);
   bind_str(st, 34, f->temperature_source);
+  sqlite3_bind_int64(st, 35, (sqlite3_int64)f->n_fatigue);
   if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   sqlite3_int64 id = sqlite3_last_insert_rowid(a->db);
+  s = put_fatigue(ctx, a, id, f, what);
+  if (s) return s;
 
   s = stmt_get(ctx, a, ST_INSERT_AXLE, &st);
   if (s) return s;
@@ -1220,6 +1340,47 @@ static sw_status_t read_aux(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, co
   return s;
 }
 
+/* The fatigue rows of passage id into f->fatigue (allocated for f->n_fatigue). */
+static sw_status_t read_fatigue(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, const char *pid,
+                                sw_passage_features_t *f) {
+  sqlite3_stmt *q;
+  sw_status_t s = stmt_get(ctx, a, ST_GET_FATIGUE, &q);
+  if (s) return s;
+  sqlite3_bind_int64(q, 1, id);
+  size_t k = 0;
+  int rc;
+  while (!s && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+    sw_fatigue_counts_t *c = k < f->n_fatigue ? &f->fatigue[k] : NULL;
+    if (!c || sqlite3_column_int64(q, 0) != (sqlite3_int64)k ||
+        !column_str(q, 1, c->detail, sizeof c->detail) || !column_str(q, 3, c->path, sizeof c->path)) {
+      s = inconsistent(ctx, a, pid, "fatigue rows do not match its detail count, or a text is too long");
+      break;
+    }
+    c->counted = sqlite3_column_int(q, 2) != 0;
+    c->cycles = sqlite3_column_double(q, 4);
+    c->max_range_MPa = sqlite3_column_double(q, 5);
+    k++;
+  }
+  if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading fatigue counts");
+  if (!s && k != f->n_fatigue) s = inconsistent(ctx, a, pid, "fatigue rows missing");
+  stmt_done(q);
+  if (s || !f->n_fatigue) return s;
+  if ((s = stmt_get(ctx, a, ST_GET_FATIGUE_BINS, &q))) return s;
+  sqlite3_bind_int64(q, 1, id);
+  while (!s && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+    sqlite3_int64 i = sqlite3_column_int64(q, 0), b = sqlite3_column_int64(q, 1);
+    if (i < 0 || (size_t)i >= f->n_fatigue || b < 0 || b >= SW_FATIGUE_BINS) {
+      s = inconsistent(ctx, a, pid, "a fatigue bin out of range");
+      break;
+    }
+    f->fatigue[i].count[b] = sqlite3_column_double(q, 2);
+    f->fatigue[i].range_sum_MPa[b] = sqlite3_column_double(q, 3);
+  }
+  if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading fatigue bins");
+  stmt_done(q);
+  return s;
+}
+
 /* Reads the passage row under st, then its sensors and profiles, into a new *out. */
 static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st,
                                 sw_passage_features_t **out) {
@@ -1232,7 +1393,8 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   if (!column_str(st, 1, pid, sizeof pid)) snprintf(pid, sizeof pid, "(row %lld)", (long long)id);
   if (n_ref < 0 || n_ref > SW_MAX_REF_POSITIONS || n_sensors < 0 || n_sensors > (1 << 20) || n_axles < 0 ||
       n_axles > SW_MAX_AXLES || sqlite3_column_bytes(st, 15) != 8 * n_axles || n_vehicles < 0 ||
-      n_vehicles > SW_MAX_AXLES || n_aux < 0 || n_aux > SW_RECORD_MAX_CHANNELS)
+      n_vehicles > SW_MAX_AXLES || n_aux < 0 || n_aux > SW_RECORD_MAX_CHANNELS ||
+      sqlite3_column_int64(st, 32) < 0 || sqlite3_column_int64(st, 32) > 4096)
     return inconsistent(ctx, a, pid,
                         "sensor, reference, axle, vehicle or auxiliary channel count out of range");
   sw_passage_features_t *f;
@@ -1269,7 +1431,9 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   ok = ok && column_str(st, 31, f->temperature_source, sizeof f->temperature_source);
   f->n_vehicles = (unsigned)n_vehicles;
   f->n_aux = (size_t)n_aux;
-  if (n_aux > 0 && !(f->aux = sw_calloc(ctx, (size_t)n_aux, sizeof *f->aux))) {
+  sqlite3_int64 n_fatigue = sqlite3_column_int64(st, 32);
+  if ((n_aux > 0 && !(f->aux = sw_calloc(ctx, (size_t)n_aux, sizeof *f->aux))) ||
+      (n_fatigue > 0 && sw_features_alloc_fatigue(ctx, f, (size_t)n_fatigue) != SW_OK)) {
     sw_features_destroy(f);
     return SW_ENOMEM;
   }
@@ -1327,6 +1491,7 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   }
   if (!s) s = read_axles(ctx, a, id, pid, f);
   if (!s) s = read_aux(ctx, a, id, pid, f);
+  if (!s) s = read_fatigue(ctx, a, id, pid, f);
   if (s) {
     sw_features_destroy(f);
     return s;
@@ -1966,5 +2131,44 @@ sw_status_t sw_archive_get_rejections(sw_ctx_t *ctx, sw_archive_t *a, unsigned s
   sqlite3_finalize(st);
   *paths = cols[0];
   *reasons = cols[1];
+  return s;
+}
+
+sw_status_t sw_archive_fatigue_sum(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *detail,
+                                   const char *period, bool cumulative, sw_fatigue_sum_t *out) {
+  memset(out, 0, sizeof *out);
+  snprintf(out->counts.detail, sizeof out->counts.detail, "%s", detail);
+  char what[160];
+  snprintf(what, sizeof what, "summing the fatigue counts of detail %s over span %u, period %s", detail, span,
+           period);
+  sqlite3_stmt *q;
+  bool own = sqlite3_get_autocommit(a->db) != 0;
+  sw_status_t s = own ? run(ctx, a, ST_BEGIN_READ, what) : SW_OK;
+  if (s) return s;
+  int rc = SQLITE_DONE;
+  for (int which = ST_SUM_FATIGUE; !s && which <= ST_SUM_FATIGUE_BINS; which++) {
+    if ((s = stmt_get(ctx, a, which, &q))) break;
+    sqlite3_bind_int64(q, 1, span);
+    bind_str(q, 2, detail);
+    bind_str(q, 3, period);
+    sqlite3_bind_int(q, 4, cumulative);
+    while ((rc = sqlite3_step(q)) == SQLITE_ROW) {
+      if (which == ST_SUM_FATIGUE) {
+        out->passages = (size_t)sqlite3_column_int64(q, 0);
+        out->counted = (size_t)sqlite3_column_double(q, 1);
+        out->counts.cycles = sqlite3_column_double(q, 2);
+        out->counts.max_range_MPa = sqlite3_column_double(q, 3);
+      } else {
+        sqlite3_int64 b = sqlite3_column_int64(q, 0);
+        if (b < 0 || b >= SW_FATIGUE_BINS) continue; /* the table's CHECK keeps them in */
+        out->counts.count[b] = sqlite3_column_double(q, 1);
+        out->counts.range_sum_MPa[b] = sqlite3_column_double(q, 2);
+      }
+    }
+    stmt_done(q);
+    if (rc != SQLITE_DONE) s = db_fail(ctx, a, rc, what);
+  }
+  if (own) run(NULL, a, ST_COMMIT, "ending a read");
+  out->counts.counted = out->counted > 0;
   return s;
 }

@@ -59,5 +59,50 @@ void sw_features_destroy(sw_passage_features_t *f) {
   free(f->sensor);
   free(f->profile_ue);
   free(f->aux);
+  free(f->fatigue);
   free(f);
+}
+
+sw_status_t sw_features_alloc_fatigue(sw_ctx_t *ctx, sw_passage_features_t *f, size_t n) {
+  free(f->fatigue);
+  f->fatigue = NULL;
+  f->n_fatigue = 0;
+  if (!n) return SW_OK;
+  if (!(f->fatigue = sw_calloc(ctx, n, sizeof *f->fatigue))) return SW_ENOMEM;
+  f->n_fatigue = n;
+  return SW_OK;
+}
+
+size_t sw_fatigue_bin(double range_MPa) {
+  if (!(range_MPa >= SW_FATIGUE_RANGE_MIN_MPA)) return SIZE_MAX;
+  double k = floor(SW_FATIGUE_BINS_PER_DECADE * log10(range_MPa / SW_FATIGUE_RANGE_MIN_MPA));
+  /* a range on an edge may land one bin low through rounding: the edges decide */
+  size_t b = k < SW_FATIGUE_BINS - 1 ? (size_t)k : SW_FATIGUE_BINS - 1;
+  if (b + 1 < SW_FATIGUE_BINS && range_MPa >= sw_fatigue_bin_low(b + 1))
+    b++;
+  else if (b > 0 && range_MPa < sw_fatigue_bin_low(b))
+    b--;
+  return b;
+}
+
+double sw_fatigue_bin_low(size_t k) {
+  return SW_FATIGUE_RANGE_MIN_MPA * pow(10.0, (double)k / SW_FATIGUE_BINS_PER_DECADE);
+}
+
+void sw_fatigue_counts_add_cycle(sw_fatigue_counts_t *c, double range_MPa, double count) {
+  size_t b = sw_fatigue_bin(range_MPa);
+  if (b == SIZE_MAX || !(count > 0)) return;
+  c->count[b] += count;
+  c->range_sum_MPa[b] += count * range_MPa;
+  c->cycles += count;
+  if (range_MPa > c->max_range_MPa) c->max_range_MPa = range_MPa;
+}
+
+void sw_fatigue_counts_add(sw_fatigue_counts_t *dst, const sw_fatigue_counts_t *src) {
+  for (size_t b = 0; b < SW_FATIGUE_BINS; b++) {
+    dst->count[b] += src->count[b];
+    dst->range_sum_MPa[b] += src->range_sum_MPa[b];
+  }
+  dst->cycles += src->cycles;
+  if (src->max_range_MPa > dst->max_range_MPa) dst->max_range_MPa = src->max_range_MPa;
 }

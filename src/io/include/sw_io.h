@@ -229,6 +229,41 @@ typedef struct sw_aux_features {
   double quiet_median; /* median of the quiet record before the passage (up to 1 s before it) */
 } sw_aux_features_t;
 
+/* The fatigue counts of one detail in one passage (issue 20): the rainflow cycles of
+ * its stress history as a histogram of the stress range on a logarithmic scale. Bin k
+ * holds the ranges in [SW_FATIGUE_RANGE_MIN_MPA 10^(k/B), SW_FATIGUE_RANGE_MIN_MPA
+ * 10^((k+1)/B)), B = SW_FATIGUE_BINS_PER_DECADE; the last bin also every range above
+ * it; ranges below the first are not kept (on every curve of the codes they do no
+ * damage worth a digit). Per bin the count (a half cycle counts 0.5) and the sum of
+ * count × range, so a bin's mean range is exact and the counts of passages, periods
+ * and years add up bin by bin. Ranges only: the S-N curves of the codes have no mean
+ * stress term. */
+#define SW_FATIGUE_BINS_PER_DECADE 40
+#define SW_FATIGUE_RANGE_MIN_MPA 0.01
+#define SW_FATIGUE_BINS 240 /* 0.01 MPa to 10 000 MPa */
+
+typedef struct sw_fatigue_counts {
+  char detail[SW_ID_MAX];
+  bool counted;         /* false: nothing could be counted (path says why) */
+  char path[192];       /* the strain-to-stress path ("gauge S16, E 210 GPa", "plane sections: ..."), or why
+                           nothing was counted ("not counted: gauge S16 clipped at 1999.9 ue") */
+  double cycles;        /* counted cycles, half cycles as 0.5 */
+  double max_range_MPa; /* the largest range counted (0 when none) */
+  double count[SW_FATIGUE_BINS];
+  double range_sum_MPa[SW_FATIGUE_BINS];
+} sw_fatigue_counts_t;
+
+/* The bin of a stress range (MPa); SIZE_MAX below SW_FATIGUE_RANGE_MIN_MPA (and for
+ * NaN); the last bin for every range above the scale. */
+size_t sw_fatigue_bin(double range_MPa);
+/* The lower edge of bin k (MPa). */
+double sw_fatigue_bin_low(size_t k);
+/* Adds count whole cycles (0.5: a half) of range_MPa to c. */
+void sw_fatigue_counts_add_cycle(sw_fatigue_counts_t *c, double range_MPa, double count);
+/* Adds the counts of src to dst (bin by bin; the largest range of both); dst's detail
+ * and path stay. */
+void sw_fatigue_counts_add(sw_fatigue_counts_t *dst, const sw_fatigue_counts_t *src);
+
 /* SW_TRAIN_UNKNOWN (sw_core.h): the train of a passage measured from the strain alone. */
 
 /* What a passage record says, reduced to what assessment needs. */
@@ -273,11 +308,15 @@ typedef struct sw_passage_features {
                                   channels), "" */
   size_t n_aux;                /* channels of other kinds than strain */
   sw_aux_features_t *aux;
+  size_t n_fatigue; /* the configured fatigue details of the span, counted (issue 20) */
+  sw_fatigue_counts_t *fatigue;
 } sw_passage_features_t;
 
 /* Allocates features for n_sensors sensors and n_ref reference positions. */
 sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw_passage_features_t **out);
 void sw_features_destroy(sw_passage_features_t *f);
+/* Gives f room for n fatigue details (zeroed; any before freed). */
+sw_status_t sw_features_alloc_fatigue(sw_ctx_t *ctx, sw_passage_features_t *f, size_t n);
 
 /* Allocates a record with room for the channels and samples (zeroed). */
 sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples, sw_record_t **out);
@@ -420,7 +459,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 4
+#define SW_ARCHIVE_SCHEMA_VERSION 5
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
@@ -475,6 +514,19 @@ void sw_archive_free_passages(sw_passage_features_t **p, size_t n);
  * when there is none. Freed with sw_archive_free_passages. */
 sw_status_t sw_archive_find_passages(sw_ctx_t *ctx, sw_archive_t *a, const char *passage,
                                      sw_passage_features_t ***out, size_t *n);
+
+/* A detail's fatigue counts summed over passages (sw_archive_fatigue_sum). */
+typedef struct sw_fatigue_sum {
+  size_t passages;            /* passages of the span that list the detail */
+  size_t counted;             /* ... and whose stress could be counted */
+  sw_fatigue_counts_t counts; /* their histograms added (path empty) */
+} sw_fatigue_sum_t;
+
+/* The fatigue counts of detail over the passages of span in period, or with
+ * cumulative over every period that starts no later than period: a sum in the
+ * archive, never a re-read of records. One read transaction. */
+sw_status_t sw_archive_fatigue_sum(sw_ctx_t *ctx, sw_archive_t *a, unsigned span, const char *detail,
+                                   const char *period, bool cumulative, sw_fatigue_sum_t *out);
 
 /* A monitoring period present in the archive. */
 typedef struct sw_period_info {
