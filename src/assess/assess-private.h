@@ -1,10 +1,14 @@
 /* What the assess module's files share and nothing else sees: the JSON number
- * conventions of its stored texts (calibration, temperature model, assessment). */
+ * conventions of its stored texts (calibration, temperature model, assessment), and
+ * what the feature extraction (features.c) hands the fatigue counting
+ * (fatigue_count.c). */
 #ifndef SW_ASSESS_PRIVATE_H
 #define SW_ASSESS_PRIVATE_H
 
 #include <jansson.h>
 #include <math.h>
+
+#include "sw_assess.h"
 
 /* A number, or null when it is not finite (JSON has no NaN). */
 static inline json_t *assess_json_num(double v) { return isfinite(v) ? json_real(v) : json_null(); }
@@ -14,5 +18,40 @@ static inline double assess_num_of(const json_t *o, const char *k) {
   const json_t *v = json_object_get(o, k);
   return json_is_number(v) ? json_number_value(v) : NAN;
 }
+
+/* Robust standard deviation of white noise in y[0..n) from its second differences
+ * (work: n / 8 + 1 doubles; features.c). */
+double assess_noise_sigma(const double *y, size_t n, double *work);
+
+/* What the counting reads of a passage's extraction: the strain of the record's strain
+ * channels (channel-major, µε, trend removed, n samples each), the usable ones chs[0..nh)
+ * and each channel's sensor on the span (sp->sensors[ch_sensor[c]]). */
+typedef struct fatigue_input {
+  const double *y;
+  size_t n;
+  const size_t *chs;
+  size_t nh;
+  const int *ch_sensor;
+} fatigue_input_t;
+
+/* The counting's workspace, allocated once with the extractor. */
+typedef struct fatigue_ws {
+  double *coef; /* per channel */
+  double *sig, *tp, *work;
+  sw_cycle_t *cyc;
+  size_t cap;
+} fatigue_ws_t;
+
+sw_status_t fatigue_ws_init(sw_ctx_t *ctx, fatigue_ws_t *ws, size_t max_samples, size_t max_ch);
+void fatigue_ws_free(fatigue_ws_t *ws);
+
+/* The configured fatigue details of span sp counted into f->fatigue (allocated here):
+ * each detail's stress history (a gauge on it times E, or plane sections at its
+ * position), its turning points with the gate of fatigue.gate_noise times the
+ * history's noise, rainflow, the cycles binned. A detail that cannot be counted
+ * (its gauge faulty or missing; no usable gauge away from the neutral axis) says
+ * why in its path and counts nothing. */
+sw_status_t fatigue_count(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_model_t *sp,
+                          const fatigue_input_t *in, fatigue_ws_t *ws, sw_passage_features_t *f);
 
 #endif

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include <lapacke.h>
 #include <nlopt.h>
@@ -169,11 +170,13 @@ struct sw_extractor {
   sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
   double fit_hz[LAYOUT_BANDS];
   size_t n_fit_bands;
-  double *yf; /* the strain low-passed by one of them, channel-major (layout_band) */
+  double *yf;       /* the strain low-passed by one of them, channel-major (layout_band) */
+  fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
 };
 
 void sw_extractor_destroy(sw_extractor_t *x) {
   if (!x) return;
+  fatigue_ws_free(&x->fat);
   if (x->infl)
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->infl[i].G);
@@ -390,6 +393,8 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
         !x->ch_sensor || !x->rec_ch || !x->sign || !x->u || !x->lm || !x->resid || !x->gf || !x->vc || !x->yf)
       st = SW_ENOMEM;
   }
+  if (st == SW_OK && model->cfg && model->cfg->fatigue.details_count)
+    st = fatigue_ws_init(ctx, &x->fat, max_samples, x->max_ch);
   if (st != SW_OK) {
     sw_extractor_destroy(x);
     return st;
@@ -435,7 +440,7 @@ static double select_kth(double *v, size_t n, size_t k) {
 
 /* Robust standard deviation of white noise from second differences (which a
  * smooth strain signal barely moves): 1.4826·MAD/√6. */
-static double noise_sigma(const double *y, size_t n, double *work) {
+double assess_noise_sigma(const double *y, size_t n, double *work) {
   if (n < 4) return 0;
   /* every NOISE_STRIDE-th difference: thousands are plenty for a median */
   size_t m = 0;
@@ -1036,7 +1041,7 @@ static bool channel_faulty(const sw_feature_options_t *o, double Ts, const doubl
       run = 1;
     }
   }
-  double sig = noise_sigma(y, n, work);
+  double sig = assess_noise_sigma(y, n, work);
   if (hi - lo < o->flat_ue) {
     sf->faulty = true;
     fault_reason(sf->fault, sizeof sf->fault, "flat (spread %.3g ue)", hi - lo);
@@ -1286,7 +1291,7 @@ static sw_status_t measure_signs(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span
   for (size_t q = 0; q < nh; q++) {
     size_t c = chs[q];
     double declared = x->sign[c], *d = x->chp[q];
-    double sig = noise_sigma(d, ba > 16 ? ba : nd, x->stack);
+    double sig = assess_noise_sigma(d, ba > 16 ? ba : nd, x->stack);
     double hi = 0, lo = 0;
     for (size_t b = ba; b <= bb && b < nd; b++) {
       hi = fmax(hi, d[b]);
@@ -3737,6 +3742,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
   aux_features(x, r, f0, f1, k_quiet, f);
   passage_temperature(x, r, f);
+  if (x->fat.cap) {
+    fatigue_input_t fin = {x->y, n, chs, nh, x->ch_sensor};
+    st = fatigue_count(ctx, x->model->cfg, sp, &fin, &x->fat, f);
+    if (st != SW_OK) return discard(f, chs, st);
+  }
   free(chs);
   *out = f;
   return SW_OK;
