@@ -44,6 +44,8 @@ const char *config_enum_name(const cyaml_strval_t *sv, size_t n, int value) {
 #define MAX_SHARES 64
 #define MAX_CARS 64
 #define MAX_AXLES 256
+#define MAX_CURVES 1000 /* the built-in table's limit too */
+#define MAX_DETAILS 1000
 _Static_assert(MAX_SENSORS <= SW_YAML_MAX_ENTRIES, "the index must let the longest list through");
 
 static const cyaml_schema_field_t plate_fields[] = {
@@ -334,6 +336,54 @@ static const cyaml_schema_field_t dialect_fields[] = {
 static const cyaml_schema_value_t dialect_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, sw_cfg_dialect_t, dialect_fields)};
 
+/* ---- fatigue (issue 20) ---- */
+
+/* An S-N curve: a row of assets/codes/fatigue-sn.yaml (sw_sn_table_load) and an entry
+ * of the configuration's fatigue.curves. */
+static const cyaml_schema_field_t sn_curve_fields[] = {
+    STR("id", REQ, sw_cfg_sn_curve_t, id),
+    STR("name", OPT, sw_cfg_sn_curve_t, name),
+    STR("source", OPT, sw_cfg_sn_curve_t, source),
+    CYAML_FIELD_FLOAT("N_ref", REQ, sw_cfg_sn_curve_t, N_ref),
+    CYAML_FIELD_FLOAT("delta_sigma_ref_MPa", REQ, sw_cfg_sn_curve_t, delta_sigma_ref_MPa),
+    CYAML_FIELD_FLOAT("m1", REQ, sw_cfg_sn_curve_t, m1),
+    CYAML_FIELD_FLOAT("N_knee", OPT, sw_cfg_sn_curve_t, N_knee),
+    CYAML_FIELD_FLOAT("m2", OPT, sw_cfg_sn_curve_t, m2),
+    CYAML_FIELD_FLOAT("N_cutoff", OPT, sw_cfg_sn_curve_t, N_cutoff),
+    CYAML_FIELD_FLOAT("gamma_M", OPT, sw_cfg_sn_curve_t, gamma_M),
+    CYAML_FIELD_FLOAT("gamma_F", OPT, sw_cfg_sn_curve_t, gamma_F),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t sn_curve_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_FLOW, sw_cfg_sn_curve_t, sn_curve_fields)};
+
+static const cyaml_schema_field_t fatigue_detail_fields[] = {
+    STR("name", REQ, sw_cfg_fatigue_detail_t, name),
+    CYAML_FIELD_UINT("span", REQ, sw_cfg_fatigue_detail_t, span),
+    CYAML_FIELD_FLOAT("x_m", OPT, sw_cfg_fatigue_detail_t, x_m),
+    CYAML_FIELD_FLOAT("z_m", OPT, sw_cfg_fatigue_detail_t, z_m),
+    STR("gauge", OPT, sw_cfg_fatigue_detail_t, gauge),
+    CYAML_FIELD_FLOAT("E_Pa", REQ, sw_cfg_fatigue_detail_t, E_Pa),
+    STR("curve", REQ, sw_cfg_fatigue_detail_t, curve),
+    CYAML_FIELD_FLOAT("gamma_M", OPT, sw_cfg_fatigue_detail_t, gamma_M),
+    CYAML_FIELD_FLOAT("gamma_F", OPT, sw_cfg_fatigue_detail_t, gamma_F),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t fatigue_detail_schema = {
+    CYAML_VALUE_MAPPING(FLOW, sw_cfg_fatigue_detail_t, fatigue_detail_fields)};
+
+static const cyaml_schema_field_t fatigue_fields[] = {
+    CYAML_FIELD_SEQUENCE("curves", CYAML_FLAG_POINTER | OPT, sw_cfg_fatigue_t, curves, &sn_curve_schema, 0,
+                         MAX_CURVES),
+    CYAML_FIELD_SEQUENCE("details", CYAML_FLAG_POINTER | OPT, sw_cfg_fatigue_t, details,
+                         &fatigue_detail_schema, 0, MAX_DETAILS),
+    CYAML_FIELD_FLOAT("traffic_growth", OPT, sw_cfg_fatigue_t, traffic_growth),
+    CYAML_FIELD_FLOAT("trains_per_day", OPT, sw_cfg_fatigue_t, trains_per_day),
+    CYAML_FIELD_FLOAT("damage_before", OPT, sw_cfg_fatigue_t, damage_before),
+    CYAML_FIELD_FLOAT("damage_watch", OPT, sw_cfg_fatigue_t, damage_watch),
+    CYAML_FIELD_FLOAT("life_watch_years", OPT, sw_cfg_fatigue_t, life_watch_years),
+    CYAML_FIELD_FLOAT("life_cap_years", OPT, sw_cfg_fatigue_t, life_cap_years),
+    CYAML_FIELD_FLOAT("gate_noise", OPT, sw_cfg_fatigue_t, gate_noise),
+    CYAML_FIELD_END};
+
 /* Every table's order is also the order "config show" writes the keys in. */
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
@@ -353,6 +403,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_SEQUENCE("dialects", CYAML_FLAG_POINTER | OPT, sw_config_t, dialects, &dialect_schema, 1,
                          MAX_SHARES),
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
+    CYAML_FIELD_MAPPING("fatigue", OPT, sw_config_t, fatigue, fatigue_fields),
     CYAML_FIELD_END};
 const cyaml_schema_field_t *const config_top_fields = top_fields;
 
@@ -394,6 +445,21 @@ static const char *expectation(const char *field) {
       {"gauge_m", "a gauge length in metres, > 0"},
       {"modes", "a whole number of modes, >= 1"},
       {"share", "a share >= 0"},
+      {"N_ref", "a number of cycles, > 0"},
+      {"delta_sigma_ref_MPa", "a stress range in MPa, > 0"},
+      {"m1", "a slope from 1 to 50"},
+      {"m2", "a slope from 1 to 50"},
+      {"N_knee", "a number of cycles, > 0"},
+      {"N_cutoff", "a number of cycles beyond N_ref and N_knee"},
+      {"gamma_M", "a partial factor"},
+      {"gamma_F", "a partial factor"},
+      {"traffic_growth", "a yearly growth in (-0.5, 1), 0.02 for 2 %"},
+      {"trains_per_day", "a number of trains a day, >= 0"},
+      {"damage_before", "a Miner's sum in [0, 1)"},
+      {"damage_watch", "a Miner's sum in (0, 1]"},
+      {"life_watch_years", "a remaining life in years, > 0"},
+      {"life_cap_years", "a life in years, at least life_watch_years"},
+      {"gate_noise", "a number of noise levels, >= 0"},
   };
   for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
     if (strcmp(t[i].key, field) == 0) return t[i].what;
@@ -940,25 +1006,10 @@ sw_status_t sw_code_table_load(sw_ctx_t *ctx, const char *path, sw_code_table_t 
 
 /* ---- S-N curves ---- */
 
-static const cyaml_schema_field_t sn_curve_fields[] = {
-    STR("id", REQ, sw_cfg_sn_curve_t, id),
-    STR("name", OPT, sw_cfg_sn_curve_t, name),
-    STR("source", OPT, sw_cfg_sn_curve_t, source),
-    CYAML_FIELD_FLOAT("N_ref", REQ, sw_cfg_sn_curve_t, N_ref),
-    CYAML_FIELD_FLOAT("delta_sigma_ref_MPa", REQ, sw_cfg_sn_curve_t, delta_sigma_ref_MPa),
-    CYAML_FIELD_FLOAT("m1", REQ, sw_cfg_sn_curve_t, m1),
-    CYAML_FIELD_FLOAT("N_knee", OPT, sw_cfg_sn_curve_t, N_knee),
-    CYAML_FIELD_FLOAT("m2", OPT, sw_cfg_sn_curve_t, m2),
-    CYAML_FIELD_FLOAT("N_cutoff", OPT, sw_cfg_sn_curve_t, N_cutoff),
-    CYAML_FIELD_FLOAT("gamma_M", OPT, sw_cfg_sn_curve_t, gamma_M),
-    CYAML_FIELD_FLOAT("gamma_F", OPT, sw_cfg_sn_curve_t, gamma_F),
-    CYAML_FIELD_END};
-static const cyaml_schema_value_t sn_curve_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_FLOW, sw_cfg_sn_curve_t, sn_curve_fields)};
-
-static const cyaml_schema_field_t sn_table_fields[] = {
-    CYAML_FIELD_SEQUENCE("curves", CYAML_FLAG_POINTER, sw_sn_table_t, curves, &sn_curve_schema, 1, 1000),
-    CYAML_FIELD_END};
+static const cyaml_schema_field_t sn_table_fields[] = {CYAML_FIELD_SEQUENCE("curves", CYAML_FLAG_POINTER,
+                                                                            sw_sn_table_t, curves,
+                                                                            &sn_curve_schema, 1, MAX_CURVES),
+                                                       CYAML_FIELD_END};
 static const cyaml_schema_value_t sn_table_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, sw_sn_table_t, sn_table_fields)};
 

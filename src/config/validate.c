@@ -971,6 +971,210 @@ static sw_status_t check_environment(const vctx_t *v, sw_cfg_environment_t *env)
   return SW_OK;
 }
 
+/* ---- fatigue (issue 20) ---- */
+
+/* The section's numbers: the defaults filled in (README, Configuration reference,
+ * fatigue), each in its range. */
+static sw_status_t check_fatigue_limits(const vctx_t *v, sw_cfg_fatigue_t *f) {
+  if (!has(v, "fatigue.traffic_growth")) f->traffic_growth = 0;
+  if (!has(v, "fatigue.trains_per_day")) f->trains_per_day = 0;
+  if (!has(v, "fatigue.damage_before")) f->damage_before = 0;
+  if (!has(v, "fatigue.damage_watch")) f->damage_watch = 0.5;
+  if (!has(v, "fatigue.life_watch_years")) f->life_watch_years = 20;
+  if (!has(v, "fatigue.life_cap_years")) f->life_cap_years = 1000;
+  if (!has(v, "fatigue.gate_noise")) f->gate_noise = 4;
+  if (!isfinite(f->traffic_growth) || f->traffic_growth <= -0.5 || f->traffic_growth >= 1)
+    return bad(v, "fatigue.traffic_growth",
+               "%g is out of range, expected a yearly growth in (-0.5, 1) (0.02: 2 %% a year)",
+               f->traffic_growth);
+  if (!isfinite(f->trains_per_day) || f->trains_per_day < 0)
+    return bad(v, "fatigue.trains_per_day",
+               "%g is not allowed, expected a number of trains a day >= 0 (0: the archived passages are all "
+               "the traffic)",
+               f->trains_per_day);
+  if (!isfinite(f->damage_before) || f->damage_before < 0 || f->damage_before >= 1)
+    return bad(v, "fatigue.damage_before",
+               "%g is out of range, expected a Miner's sum done before the archive in [0, 1)",
+               f->damage_before);
+  if (!isfinite(f->damage_watch) || f->damage_watch <= 0 || f->damage_watch > 1)
+    return bad(v, "fatigue.damage_watch", "%g is out of range, expected a Miner's sum in (0, 1]",
+               f->damage_watch);
+  if (!isfinite(f->life_watch_years) || f->life_watch_years <= 0)
+    return bad(v, "fatigue.life_watch_years", "%g is not allowed, expected a remaining life in years > 0",
+               f->life_watch_years);
+  if (!isfinite(f->life_cap_years) || f->life_cap_years < f->life_watch_years)
+    return bad(v, "fatigue.life_cap_years",
+               "%g is out of range, expected years at least life_watch_years (%g)", f->life_cap_years,
+               f->life_watch_years);
+  if (!isfinite(f->gate_noise) || f->gate_noise < 0)
+    return bad(v, "fatigue.gate_noise", "%g is not allowed, expected a number of noise levels >= 0",
+               f->gate_noise);
+  return SW_OK;
+}
+
+/* The built-in table's curve of this id, or NULL. */
+static const sw_cfg_sn_curve_t *table_curve(const sw_sn_table_t *t, const char *id) {
+  for (unsigned k = 0; k < t->curves_count; k++)
+    if (strcmp(t->curves[k].id, id) == 0) return &t->curves[k];
+  return NULL;
+}
+
+/* fatigue.curves: each curve by sw_sn_curve_check (absent partial factors 1), at the
+ * field its message names; ids neither repeated nor the built-in table's. */
+static sw_status_t check_fatigue_curves(const vctx_t *v, sw_cfg_fatigue_t *f, const sw_sn_table_t *t) {
+  char p[256];
+  for (unsigned i = 0; i < f->curves_count; i++) {
+    sw_cfg_sn_curve_t *c = &f->curves[i];
+    PATH(p, "fatigue.curves[%u].id", i + 1);
+    if (!c->id[0]) return bad(v, p, "empty, expected the curve's id (the details name it in curve)");
+    for (unsigned k = 0; k < i; k++)
+      if (strcmp(f->curves[k].id, c->id) == 0)
+        return bad(v, p, "'%s' is also fatigue.curves[%u]'s id, expected each curve id once", c->id, k + 1);
+    if (table_curve(t, c->id))
+      return bad(v, p,
+                 "'%s' is a curve of the built-in table (assets/codes/fatigue-sn.yaml), expected an id of "
+                 "its own",
+                 c->id);
+    PATH(p, "fatigue.curves[%u].gamma_M", i + 1);
+    if (!has(v, p)) c->gamma_M = 1;
+    PATH(p, "fatigue.curves[%u].gamma_F", i + 1);
+    if (!has(v, p)) c->gamma_F = 1;
+    const char *why = sw_sn_curve_check(c);
+    if (why) {
+      /* the message begins with the field it is about */
+      PATH(p, "fatigue.curves[%u].%.*s", i + 1, (int)strcspn(why, " ,"), why);
+      return bad(v, p, "curve '%s': %s", c->id, why);
+    }
+  }
+  return SW_OK;
+}
+
+/* Where detail i's stress comes from: exactly one of gauge (a strain gauge of its
+ * span) and the position x_m, z_m (both, within the span and the section). */
+static sw_status_t check_detail_place(const vctx_t *v, const sw_config_t *cfg, unsigned i, double height_m) {
+  char p[256], px[256], pz[256];
+  sw_cfg_fatigue_detail_t *d = &cfg->fatigue.details[i];
+  PATH(px, "fatigue.details[%u].x_m", i + 1);
+  PATH(pz, "fatigue.details[%u].z_m", i + 1);
+  bool hx = has(v, px), hz = has(v, pz);
+  if (d->gauge) {
+    if (hx || hz)
+      return bad(v, hx ? px : pz, "given with gauge '%s', expected either gauge or x_m and z_m", d->gauge);
+    d->x_m = d->z_m = NAN;
+    PATH(p, "fatigue.details[%u].gauge", i + 1);
+    const sw_cfg_sensor_t *s = NULL;
+    for (unsigned k = 0; k < cfg->sensors_count && !s; k++)
+      if (strcmp(cfg->sensors[k].id, d->gauge) == 0) s = &cfg->sensors[k];
+    if (!s)
+      return bad(v, p, "'%s' is not a sensor of the configuration, expected a strain gauge of span %u",
+                 d->gauge, d->span);
+    if (s->kind != SW_CFG_KIND_STRAIN)
+      return bad(v, p, "sensor %s is not a strain gauge, expected a sensor of kind strain on span %u",
+                 d->gauge, d->span);
+    if (s->span != d->span)
+      return bad(v, p, "sensor %s is on span %u, expected a strain gauge of the detail's span %u", d->gauge,
+                 s->span, d->span);
+    return SW_OK;
+  }
+  PATH(p, "fatigue.details[%u]", i + 1);
+  if (!hx && !hz)
+    return bad(v, p,
+               "detail '%s' has neither gauge nor x_m and z_m, expected gauge (a strain gauge on the detail) "
+               "or both x_m and z_m",
+               d->name);
+  if (!hx || !hz)
+    return bad(v, hx ? px : pz, "%s without %s, expected both x_m and z_m (or gauge instead)",
+               hx ? "x_m" : "z_m", hx ? "z_m" : "x_m");
+  double L = cfg->bridge.spans[d->span - 1].span_m;
+  if (!isfinite(d->x_m) || d->x_m < 0 || d->x_m > L)
+    return bad(v, px,
+               "detail '%s' at %g m lies outside span %u, expected within [0, %g] m from the fixed bearing",
+               d->name, d->x_m, d->span, L);
+  if (!isfinite(d->z_m) || d->z_m < 0 || d->z_m > height_m)
+    return bad(v, pz, "%g m is outside the section, expected a height above the soffit within [0, %g] m",
+               d->z_m, height_m);
+  return SW_OK;
+}
+
+/* The message's list of known curve ids: the user's, then the table's first few. */
+static void curve_ids(const sw_cfg_fatigue_t *f, const sw_sn_table_t *t, char *out, size_t n) {
+  size_t len = 0;
+  out[0] = '\0';
+  for (unsigned k = 0; k < f->curves_count + t->curves_count && k < f->curves_count + 3; k++) {
+    const char *id = k < f->curves_count ? f->curves[k].id : t->curves[k - f->curves_count].id;
+    int w = snprintf(out + len, n - len, "%s%s", len ? ", " : "", id);
+    if (w < 0 || (size_t)w >= n - len) return;
+    len += (size_t)w;
+  }
+}
+
+static sw_status_t check_fatigue_detail(const vctx_t *v, const sw_config_t *cfg, unsigned i,
+                                        const sw_sn_table_t *t, double height_m) {
+  char p[256];
+  sw_status_t st;
+  const sw_cfg_fatigue_t *f = &cfg->fatigue;
+  sw_cfg_fatigue_detail_t *d = &f->details[i];
+  PATH(p, "fatigue.details[%u].name", i + 1);
+  if ((st = plain_name(v, p, d->name, 64))) return st;
+  for (unsigned k = 0; k < i; k++)
+    if (strcmp(f->details[k].name, d->name) == 0)
+      return bad(v, p, "'%s' is also fatigue.details[%u]'s name, expected each detail name once", d->name,
+                 k + 1);
+  PATH(p, "fatigue.details[%u].span", i + 1);
+  if (d->span < 1 || d->span > cfg->bridge.spans_count)
+    return bad(v, p, "detail '%s' is on span %u, expected a span from 1 to %u", d->name, d->span,
+               cfg->bridge.spans_count);
+  if (!sw_config_span_sensed(cfg, d->span))
+    return bad(
+        v, p,
+        "span %u has no strain gauges, expected a span with sensors of kind strain (the detail's stress "
+        "comes from their strain)",
+        d->span);
+  if ((st = check_detail_place(v, cfg, i, height_m))) return st;
+  PATH(p, "fatigue.details[%u].E_Pa", i + 1);
+  if (!isfinite(d->E_Pa) || d->E_Pa < 1e10 || d->E_Pa > 1e12)
+    return bad(v, p,
+               "%g is out of range, expected the detail's modulus in Pa within [1e10, 1e12], e.g. 2.1e11 for "
+               "steel",
+               d->E_Pa);
+  PATH(p, "fatigue.details[%u].curve", i + 1);
+  bool known = table_curve(t, d->curve) != NULL;
+  for (unsigned k = 0; k < f->curves_count && !known; k++)
+    known = strcmp(f->curves[k].id, d->curve) == 0;
+  if (!known) {
+    char ids[512];
+    curve_ids(f, t, ids, sizeof ids);
+    return bad(v, p,
+               "unknown curve '%s', expected an id of fatigue.curves or of assets/codes/fatigue-sn.yaml (%s, "
+               "...)",
+               d->curve, ids);
+  }
+  static const char *const factors[] = {"gamma_M", "gamma_F"};
+  const double values[] = {d->gamma_M, d->gamma_F};
+  for (int k = 0; k < 2; k++) {
+    PATH(p, "fatigue.details[%u].%s", i + 1, factors[k]);
+    if (!isfinite(values[k]) || values[k] < 0)
+      return bad(v, p, "%g is not allowed, expected a partial factor >= 0 (0 or absent: the curve's)",
+                 values[k]);
+  }
+  return SW_OK;
+}
+
+/* fatigue: the limits, the user's curves, the details; the built-in S-N table
+ * loaded only when there are curves or details to check against it. */
+static sw_status_t check_fatigue(const vctx_t *v, sw_config_t *cfg, double height_m) {
+  sw_cfg_fatigue_t *f = &cfg->fatigue;
+  sw_status_t st = check_fatigue_limits(v, f);
+  if (st || (!f->curves_count && !f->details_count)) return st;
+  sw_sn_table_t *t = NULL;
+  if ((st = sw_sn_table_load(v->ctx, NULL, &t))) return st;
+  st = check_fatigue_curves(v, f, t);
+  for (unsigned i = 0; st == SW_OK && i < f->details_count; i++)
+    st = check_fatigue_detail(v, cfg, i, t, height_m);
+  sw_sn_table_destroy(t);
+  return st;
+}
+
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -986,6 +1190,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   if ((st = check_dialects(&v, cfg))) return st;
   if ((st = check_assessment(&v, &cfg->assessment))) return st;
   if ((st = check_environment(&v, &cfg->environment))) return st;
+  if ((st = check_fatigue(&v, cfg, height_m))) return st;
   return check_rest(&v, cfg);
 }
 

@@ -75,6 +75,8 @@ static bool dialect_is_matlab(const void *d) {
 }
 static bool dialect_is_csv(const void *d) { return !dialect_is_matlab(d); }
 static bool car_has_suspension(const void *c) { return ((const sw_cfg_car_t *)c)->suspension != NULL; }
+/* a fatigue detail has either a gauge or a position (x_m, z_m: NAN with a gauge) */
+static bool detail_by_position(const void *d) { return ((const sw_cfg_fatigue_detail_t *)d)->gauge == NULL; }
 
 /* By field path: keys joined by '.', "[]" for an entry of a sequence. */
 typedef struct exception {
@@ -124,6 +126,11 @@ static const exception_t exceptions[] = {
     /* a strain gauge's gauge length is refused on other kinds; strain, the default, is not written */
     {"sensors[].gauge_m", NULL, sensor_is_strain, false},
     {"sensors[].kind", NULL, sensor_not_strain, false},
+    {"fatigue.curves", "S-N curves beside assets/codes/fatigue-sn.yaml's", NULL, false},
+    {"fatigue.details", "gauge on the detail, or x_m from the fixed bearing and z_m above soffit, m", NULL,
+     false},
+    {"fatigue.details[].x_m", NULL, detail_by_position, false},
+    {"fatigue.details[].z_m", NULL, detail_by_position, false},
 };
 
 static const exception_t *exception_at(const char *path) {
