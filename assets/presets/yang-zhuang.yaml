@@ -96,3 +96,19 @@ environment:
   frozen_restraint: 0.31          # chosen so full freeze raises f1 by 6 % (Z24 and others: several % to over 10 %)
   temperature_noise_c: 0.3        # assumption: a girder temperature sensor's error
   temperature_channel_noise_c: 0.1  # assumption: per-sample noise of a temperature channel
+# Fatigue of the steel in span 2's concrete (issue 20; README, Configuration reference,
+# fatigue): the stress of a detail is its modulus times the strain at its place, from
+# the soffit gauges by plane sections. Both details are at mid-span, 31.5 m / 2 =
+# 15.75 m from the fixed bearing (x_m counts as the sensors' x_m do).
+fatigue:
+  details:
+    # Prestressing tendon. z_m 0.20: the tendons' centroid near the soffit, a
+    # representative value for this girder type, not taken from a drawing of it.
+    # E_Pa 1.95e11: EN 1992-1-1:2004, 3.3.6(3), strands. Curve: EN 1992-1-1:2004,
+    # Table 6.4N, row 2c: post-tensioning, curved tendons in steel ducts.
+    - {name: tendon-mid, span: 2, x_m: 15.75, z_m: 0.20, E_Pa: 1.95e11, curve: "EN1992-1-1:6.4N:curved-steel-ducts"}
+    # Reinforcing bar of the bottom flange. z_m 0.05: a bar of the flange's bottom
+    # layer (cover and half a bar), likewise representative, not from a drawing.
+    # E_Pa 2.0e11: EN 1992-1-1:2004, 3.2.7(4). Curve: EN 1992-1-1:2004, Table 6.3N, row 1:
+    # straight and bent bars.
+    - {name: rebar-mid, span: 2, x_m: 15.75, z_m: 0.05, E_Pa: 2.0e11, curve: "EN1992-1-1:6.3N:straight-bent-bars"}
