@@ -248,7 +248,58 @@ static const char full_yaml[] =
     "irregularity: {spectrum: german-low, min_wavelength_m: 3, max_wavelength_m: 120}\n"
     "records: {rate_hz: 500, window_s: 30, trigger_distance_m: 400, noise_ue: 0.75, drift_ue: 0,\n"
     "          dialect: \"strainwatch-record 1\"}\n"
-    "assessment: {period: week}\n";
+    "assessment: {period: week}\n"
+    "fatigue:\n"
+    "  curves:\n"
+    "    - {id: my-curve, N_ref: 2.0e6, delta_sigma_ref_MPa: 71, m1: 3, N_knee: 5.0e6, m2: 5, N_cutoff: "
+    "1.0e8}\n"
+    "    - {id: \"bar:bent\", name: \"bent bar, D/phi 10\", source: \"EN 1992-1-1:2004, Table 6.3N\", "
+    "N_ref: 1e6,\n"
+    "       delta_sigma_ref_MPa: 99.125, m1: 5, gamma_M: 1.15, gamma_F: 1.1}\n"
+    "  details:\n"
+    "    - {name: tendon-mid, span: 2, x_m: 15.75, z_m: 0.2, E_Pa: 1.95e11, curve: "
+    "\"EN1992-1-1:6.4N:curved-steel-ducts\"}\n"
+    "    - {name: flange-T, span: 2, gauge: T-2.b, E_Pa: 2.1e11, curve: my-curve, gamma_M: 1.25, gamma_F: "
+    "0}\n"
+    "    - {name: bar.3, span: 3, x_m: 0, z_m: 3.25, E_Pa: 2e11, curve: \"bar:bent\"}\n"
+    "  traffic_growth: -0.015\n"
+    "  trains_per_day: 96.5\n"
+    "  damage_before: 0.125\n"
+    "  damage_watch: 1\n"
+    "  life_watch_years: 30\n"
+    "  life_cap_years: 30\n"
+    "  gate_noise: 0\n";
+
+/* NAN equal to NAN: a detail's x_m and z_m with a gauge */
+static int same(double a, double b) { return a == b || (isnan(a) && isnan(b)); }
+
+static void compare_fatigue(const sw_cfg_fatigue_t *a, const sw_cfg_fatigue_t *b) {
+  CHECK(a->curves_count == b->curves_count);
+  for (unsigned i = 0; i < a->curves_count && i < b->curves_count; i++) {
+    const sw_cfg_sn_curve_t *p = &a->curves[i], *q = &b->curves[i];
+    CHECK_STR(p->id, q->id);
+    CHECK((p->name == NULL) == (q->name == NULL) && (p->source == NULL) == (q->source == NULL));
+    if (p->name && q->name) CHECK_STR(p->name, q->name);
+    if (p->source && q->source) CHECK_STR(p->source, q->source);
+    CHECK(p->N_ref == q->N_ref && p->delta_sigma_ref_MPa == q->delta_sigma_ref_MPa && p->m1 == q->m1);
+    CHECK(p->N_knee == q->N_knee && p->m2 == q->m2 && p->N_cutoff == q->N_cutoff);
+    CHECK(p->gamma_M == q->gamma_M && p->gamma_F == q->gamma_F);
+  }
+  CHECK(a->details_count == b->details_count);
+  for (unsigned i = 0; i < a->details_count && i < b->details_count; i++) {
+    const sw_cfg_fatigue_detail_t *p = &a->details[i], *q = &b->details[i];
+    CHECK_STR(p->name, q->name);
+    CHECK_STR(p->curve, q->curve);
+    CHECK((p->gauge == NULL) == (q->gauge == NULL));
+    if (p->gauge && q->gauge) CHECK_STR(p->gauge, q->gauge);
+    CHECK(p->span == q->span && same(p->x_m, q->x_m) && same(p->z_m, q->z_m) && p->E_Pa == q->E_Pa);
+    CHECK(p->gamma_M == q->gamma_M && p->gamma_F == q->gamma_F);
+  }
+  CHECK(a->traffic_growth == b->traffic_growth && a->trains_per_day == b->trains_per_day);
+  CHECK(a->damage_before == b->damage_before && a->damage_watch == b->damage_watch);
+  CHECK(a->life_watch_years == b->life_watch_years && a->life_cap_years == b->life_cap_years);
+  CHECK(a->gate_noise == b->gate_noise);
+}
 
 static void compare_shares(const sw_cfg_train_share_t *a, unsigned na, const sw_cfg_train_share_t *b,
                            unsigned nb) {
@@ -315,6 +366,7 @@ static void compare_configs(const sw_config_t *a, const sw_config_t *b) {
   CHECK(r->noise_ue == s->noise_ue && r->drift_ue == s->drift_ue);
   CHECK_STR(r->dialect, s->dialect);
   CHECK(a->assessment.period == b->assessment.period);
+  compare_fatigue(&a->fatigue, &b->fatigue);
 }
 
 static void round_trip(const sw_config_t *cfg) {
@@ -366,6 +418,8 @@ static void test_round_trip(void) {
   CHECK(cfg->traffic.trains_count == 2 && cfg->traffic.loads_count == 2);
   CHECK(cfg->track.contact == SW_CONTACT_RIGID && cfg->irregularity.spectrum == SW_SPECTRUM_GERMAN_LOW);
   CHECK(cfg->records.rate_hz == 500 && cfg->assessment.period == SW_PERIOD_WEEK);
+  CHECK(cfg->fatigue.curves_count == 2 && cfg->fatigue.details_count == 3);
+  CHECK(cfg->fatigue.traffic_growth == -0.015 && cfg->fatigue.gate_noise == 0);
 
   /* numbers in the shortest form that reads back: all 17 digits only where needed */
   char *text = write_str(cfg);
@@ -373,6 +427,10 @@ static void test_round_trip(void) {
   CHECK_CONTAINS(text, "span_m: 9.999999999999998\n");
   CHECK_CONTAINS(text, "length_m: 10\n");
   CHECK_CONTAINS(text, "mass_kg_m: 34567.25\n");
+  /* a detail on a gauge has no position written (x_m, z_m are NAN) */
+  CHECK_CONTAINS(text, "{name: \"flange-T\", span: 2, gauge: \"T-2.b\", E_Pa: 210000000000, curve: "
+                       "\"my-curve\", gamma_M: 1.25, gamma_F: 0}");
+  CHECK_CONTAINS(text, "\n  life_cap_years: 30\n");
   free(text);
   round_trip(cfg);
   sw_config_destroy(cfg);
@@ -896,6 +954,86 @@ static void test_environment(void) {
   bad_yaml(typo, strlen(typo), "unknown key 'enabeld'");
 }
 
+/* fatigue (issue 20): the README's defaults without the section, the user's curves'
+ * partial factors, a detail on a gauge without a position, the preset's two details. */
+static void test_fatigue(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  static const char tiny[] = TINY_BRIDGE;
+  if (CHECK_SETUP(sw_config_load_string(&ctx, tiny, strlen(tiny), "tiny.yaml", &cfg), ctx.msg)) {
+    const sw_cfg_fatigue_t *f = &cfg->fatigue;
+    CHECK(f->curves_count == 0 && f->details_count == 0);
+    CHECK(f->traffic_growth == 0 && f->trains_per_day == 0 && f->damage_before == 0);
+    CHECK(f->damage_watch == 0.5 && f->life_watch_years == 20 && f->life_cap_years == 1000);
+    CHECK(f->gate_noise == 4);
+  }
+  sw_config_destroy(cfg);
+  cfg = NULL;
+  static const char some[] =
+      TINY_BRIDGE "sensors:\n"
+                  "  - {id: A1, span: 1, x_m: 9.5}\n"
+                  "fatigue:\n"
+                  "  curves:\n"
+                  "    - {id: c1, N_ref: 2e6, delta_sigma_ref_MPa: 80, m1: 3}\n"
+                  "  details:\n"
+                  "    - {name: on-gauge, span: 1, gauge: A1, E_Pa: 2.1e11, curve: c1}\n"
+                  "    - {name: at, span: 1, x_m: 9.5, z_m: 0.1, E_Pa: 2.1e11,\n"
+                  "       curve: \"EN1993-1-9:71\", gamma_M: 1.5}\n"
+                  "  damage_watch: 0.8\n";
+  if (CHECK_SETUP(sw_config_load_string(&ctx, some, strlen(some), "some.yaml", &cfg), ctx.msg)) {
+    const sw_cfg_fatigue_t *f = &cfg->fatigue;
+    CHECK(f->curves_count == 1 && f->details_count == 2);
+    if (f->curves_count == 1) {
+      const sw_cfg_sn_curve_t *c = &f->curves[0];
+      CHECK(c->gamma_M == 1 && c->gamma_F == 1); /* absent: 1, as in the built-in table */
+      CHECK(c->N_knee == 0 && c->m2 == 0 && c->N_cutoff == 0 && c->name == NULL && c->source == NULL);
+    }
+    if (f->details_count == 2) {
+      CHECK_STR(f->details[0].gauge, "A1");
+      CHECK(isnan(f->details[0].x_m) && isnan(f->details[0].z_m));
+      CHECK(f->details[0].gamma_M == 0 && f->details[0].gamma_F == 0); /* the curve's */
+      CHECK(f->details[1].gauge == NULL && f->details[1].x_m == 9.5 && f->details[1].z_m == 0.1);
+      CHECK(f->details[1].gamma_M == 1.5 && f->details[1].gamma_F == 0);
+    }
+    CHECK(f->damage_watch == 0.8 && f->life_watch_years == 20 && f->gate_noise == 4);
+    char *text = write_str(cfg);
+    CHECK_CONTAINS(text, "{name: \"on-gauge\", span: 1, gauge: \"A1\", E_Pa: 210000000000, curve: \"c1\", "
+                         "gamma_M: 0, gamma_F: 0}");
+    free(text);
+    round_trip(cfg);
+  }
+  sw_config_destroy(cfg);
+  cfg = NULL;
+  /* the preset: a tendon and a bar of the bottom flange at the middle of span 2 */
+  if (CHECK_SETUP(sw_config_load_preset(&ctx, SW_CONFIG_DEFAULT_PRESET, &cfg), ctx.msg)) {
+    const sw_cfg_fatigue_t *f = &cfg->fatigue;
+    CHECK(f->curves_count == 0 && f->details_count == 2);
+    if (f->details_count == 2) {
+      const sw_cfg_fatigue_detail_t *t = &f->details[0], *b = &f->details[1];
+      double mid = cfg->bridge.spans[1].span_m / 2;
+      CHECK_STR(t->name, "tendon-mid");
+      CHECK(t->span == 2 && t->x_m == mid && t->x_m == 15.75 && t->z_m == 0.20 && t->E_Pa == 1.95e11);
+      CHECK_STR(t->curve, "EN1992-1-1:6.4N:curved-steel-ducts");
+      CHECK_STR(b->name, "rebar-mid");
+      CHECK(b->span == 2 && b->x_m == mid && b->z_m == 0.05 && b->E_Pa == 2.0e11);
+      CHECK_STR(b->curve, "EN1992-1-1:6.3N:straight-bent-bars");
+      CHECK(t->gauge == NULL && b->gauge == NULL);
+    }
+  }
+  sw_config_destroy(cfg);
+  /* a user curve's own error, at the field sw_sn_curve_check names */
+  static const char knee[] =
+      TINY_BRIDGE "fatigue:\n"
+                  "  curves:\n"
+                  "    - {id: c1, N_ref: 2e6, delta_sigma_ref_MPa: 80, m1: 3, N_knee: 5e6}\n";
+  bad_yaml(knee, strlen(knee), "bad.yaml:12:68: fatigue.curves[1].N_knee: curve 'c1': N_knee without m2");
+  static const char typo[] = TINY_BRIDGE "fatigue: {damage_wach: 0.5}\n";
+  bad_yaml(typo, strlen(typo), "unknown key 'damage_wach', expected one of: curves, details, traffic_growth");
+  static const char word[] = TINY_BRIDGE "fatigue: {gate_noise: four}\n";
+  bad_yaml(word, strlen(word), "expected a number of noise levels, >= 0");
+}
+
 int main(void) {
   test_line();
   test_preset();
@@ -908,5 +1046,6 @@ int main(void) {
   test_parse_damage();
   test_errors();
   test_environment();
+  test_fatigue();
   return check_summary();
 }
