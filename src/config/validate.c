@@ -1043,6 +1043,8 @@ static sw_status_t check_fatigue_curves(const vctx_t *v, sw_cfg_fatigue_t *f, co
     if (why) {
       /* the message begins with the field it is about */
       PATH(p, "fatigue.curves[%u].%.*s", i + 1, (int)strcspn(why, " ,"), why);
+      const sw_yaml_entry_t *e = config_yaml_index_find(v->idx, p);
+      if (e && e->text) return bad(v, p, "curve '%s': %s (given: %s)", c->id, why, e->text);
       return bad(v, p, "curve '%s': %s", c->id, why);
     }
   }
