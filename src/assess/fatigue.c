@@ -2,6 +2,9 @@
  * Miner's linear damage sum, the damage-equivalent range and the remaining life at
  * the measured traffic (issue 20; the curves: assets/codes/fatigue-sn.yaml). */
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "sw_assess.h"
 
@@ -71,4 +74,107 @@ double sw_fatigue_remaining_years(double damage_so_far, double damage_per_year, 
     return cap_years;
   }
   return years;
+}
+
+double sw_fatigue_damage(const sw_cfg_sn_curve_t *c, const sw_fatigue_counts_t *h) {
+  double D = 0;
+  for (size_t b = 0; b < SW_FATIGUE_BINS; b++) {
+    if (!(h->count[b] > 0)) continue;
+    double N = sw_sn_cycles(c, h->range_sum_MPa[b] / h->count[b]);
+    if (isfinite(N)) D += h->count[b] / N;
+  }
+  return D;
+}
+
+const sw_cfg_sn_curve_t *sw_sn_curve_find(const sw_sn_table_t *table, const sw_cfg_fatigue_t *fc,
+                                          const char *id) {
+  for (unsigned k = 0; fc && k < fc->curves_count; k++)
+    if (strcmp(fc->curves[k].id, id) == 0) return &fc->curves[k];
+  for (unsigned k = 0; table && k < table->curves_count; k++)
+    if (strcmp(table->curves[k].id, id) == 0) return &table->curves[k];
+  return NULL;
+}
+
+/* The damage of a year at the period's traffic: the period's scaled to a year, or
+ * with a configured daily traffic the mean damage of a counted passage times it. */
+static double damage_per_year(const sw_cfg_fatigue_t *fc, const sw_fatigue_detail_result_t *r,
+                              double period_s) {
+  if (fc->trains_per_day > 0)
+    return r->counted ? r->damage_period / (double)r->counted * fc->trains_per_day * 365.25 : NAN;
+  return period_s > 0 && r->counted ? r->damage_period * 365.25 * 86400 / period_s : NAN;
+}
+
+void sw_fatigue_assess_detail(const sw_cfg_fatigue_t *fc, const sw_cfg_fatigue_detail_t *d,
+                              const sw_cfg_sn_curve_t *curve, const sw_fatigue_sum_t *period,
+                              const sw_fatigue_sum_t *total, double period_s, sw_fatigue_detail_result_t *r) {
+  memset(r, 0, sizeof *r);
+  snprintf(r->name, sizeof r->name, "%s", d->name);
+  snprintf(r->curve, sizeof r->curve, "%s", curve->id);
+  snprintf(r->curve_name, sizeof r->curve_name, "%s", curve->name ? curve->name : "");
+  snprintf(r->curve_source, sizeof r->curve_source, "%s",
+           curve->source ? curve->source : "the configuration");
+  r->sn = *curve;
+  r->sn.id = r->sn.name = r->sn.source = NULL;
+  if (d->gamma_M > 0) r->sn.gamma_M = d->gamma_M;
+  if (d->gamma_F > 0) r->sn.gamma_F = d->gamma_F;
+  if (!(r->sn.gamma_M > 0)) r->sn.gamma_M = 1;
+  if (!(r->sn.gamma_F > 0)) r->sn.gamma_F = 1;
+  r->E_Pa = d->E_Pa;
+  r->passages = period->passages;
+  r->counted = period->counted;
+  r->passages_total = total->counted;
+  r->cycles = period->counts.cycles;
+  r->max_range_MPa = period->counts.max_range_MPa;
+  r->histogram = period->counts;
+  r->damage_period = sw_fatigue_damage(&r->sn, &period->counts);
+  r->damage_total = fc->damage_before + sw_fatigue_damage(&r->sn, &total->counts);
+  r->damage_per_year = damage_per_year(fc, r, period_s);
+  r->equivalent_range_MPa = sw_sn_equivalent_range(&r->sn, r->damage_period, SW_FATIGUE_N_EQ);
+  r->remaining_life_years =
+      isnan(r->damage_per_year)
+          ? NAN
+          : sw_fatigue_remaining_years(r->damage_total, r->damage_per_year, fc->traffic_growth,
+                                       fc->life_cap_years, &r->life_capped);
+}
+
+void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, double period_s) {
+  fa->governing = SIZE_MAX;
+  fa->traffic_growth = fc->traffic_growth;
+  fa->life_cap_years = fc->life_cap_years;
+  if (fc->trains_per_day > 0)
+    snprintf(fa->basis, sizeof fa->basis,
+             "%g trains a day (fatigue.trains_per_day), the mean damage of a counted passage",
+             fc->trains_per_day);
+  else
+    snprintf(fa->basis, sizeof fa->basis, "the period's counted passages as all of its traffic (%.4g days)",
+             period_s / 86400);
+  size_t len = 0;
+  fa->why[0] = '\0';
+  for (size_t k = 0; k < fa->n; k++) {
+    const sw_fatigue_detail_result_t *r = &fa->detail[k];
+    if (!r->counted) continue;
+    if (fa->governing == SIZE_MAX) {
+      fa->governing = k;
+    } else {
+      const sw_fatigue_detail_result_t *g = &fa->detail[fa->governing];
+      double lr = isnan(r->remaining_life_years) ? INFINITY : r->remaining_life_years,
+             lg = isnan(g->remaining_life_years) ? INFINITY : g->remaining_life_years;
+      if (lr < lg || (lr == lg && r->damage_total > g->damage_total)) fa->governing = k;
+    }
+    bool dmg = r->damage_total >= fc->damage_watch, life = r->remaining_life_years < fc->life_watch_years;
+    if (!dmg && !life) continue;
+    fa->watch = true;
+    if (len + 160 < sizeof fa->why)
+      len += (size_t)snprintf(fa->why + len, sizeof fa->why - len, "%sfatigue of %s: %s", len ? "; " : "",
+                              r->name, dmg ? "cumulative damage " : "remaining life ");
+    if (len + 120 < sizeof fa->why) {
+      if (dmg)
+        len += (size_t)snprintf(fa->why + len, sizeof fa->why - len, "%.3g reaches the watch level %.3g",
+                                r->damage_total, fc->damage_watch);
+      else
+        len += (size_t)snprintf(fa->why + len, sizeof fa->why - len,
+                                "%.3g years is below the watch level %.3g years", r->remaining_life_years,
+                                fc->life_watch_years);
+    }
+  }
 }

@@ -5,6 +5,7 @@
  * "The assessment's versions"). */
 #include <jansson.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,6 +68,59 @@ static json_t *strain_mode_json(const sw_strain_mode_t *m) {
     json_array_append_new(arr, s);
   }
   json_object_set_new(o, "sensors", arr);
+  return o;
+}
+
+/* The period's histogram of a detail: the bins with cycles, each as its mean range
+ * and count. */
+static json_t *spectrum_json(const sw_fatigue_counts_t *h) {
+  json_t *range = json_array(), *count = json_array();
+  for (size_t b = 0; b < SW_FATIGUE_BINS; b++) {
+    if (!(h->count[b] > 0)) continue;
+    json_array_append_new(range, json_real(h->range_sum_MPa[b] / h->count[b]));
+    json_array_append_new(count, json_real(h->count[b]));
+  }
+  return json_pack("{s:o,s:o}", "range_MPa", range, "count", count);
+}
+
+/* The span's fatigue block: every detail's counting, damage and life. */
+static json_t *fatigue_json(const sw_fatigue_assessment_t *fa) {
+  json_t *jd = json_array();
+  for (size_t k = 0; k < fa->n; k++) {
+    const sw_fatigue_detail_result_t *r = &fa->detail[k];
+    json_t *o = json_object();
+    json_object_set_new(o, "name", json_string(r->name));
+    json_object_set_new(o, "curve", json_string(r->curve));
+    json_object_set_new(o, "curve_name", json_string(r->curve_name));
+    json_object_set_new(o, "curve_source", json_string(r->curve_source));
+    json_object_set_new(o, "gamma_M", json_real(r->sn.gamma_M));
+    json_object_set_new(o, "gamma_F", json_real(r->sn.gamma_F));
+    json_object_set_new(o, "E_Pa", assess_json_num(r->E_Pa));
+    json_object_set_new(o, "path", json_string(r->path));
+    json_object_set_new(o, "passages", json_integer((json_int_t)r->passages));
+    json_object_set_new(o, "passages_counted", json_integer((json_int_t)r->counted));
+    json_object_set_new(o, "passages_counted_total", json_integer((json_int_t)r->passages_total));
+    json_object_set_new(o, "cycles", json_real(r->cycles));
+    json_object_set_new(o, "max_range_MPa", json_real(r->max_range_MPa));
+    json_object_set_new(o, "damage_period", assess_json_num(r->damage_period));
+    json_object_set_new(o, "damage_total", assess_json_num(r->damage_total));
+    json_object_set_new(o, "damage_per_year", assess_json_num(r->damage_per_year));
+    json_object_set_new(o, "equivalent_range_MPa", assess_json_num(r->equivalent_range_MPa));
+    json_object_set_new(o, "remaining_life_years", assess_json_num(r->remaining_life_years));
+    json_object_set_new(o, "remaining_life_capped", json_boolean(r->life_capped));
+    json_object_set_new(o, "spectrum", spectrum_json(&r->histogram));
+    json_array_append_new(jd, o);
+  }
+  json_t *o = json_object();
+  bool g = fa->governing < fa->n;
+  json_object_set_new(o, "governing", g ? json_string(fa->detail[fa->governing].name) : json_null());
+  json_object_set_new(o, "equivalent_cycles", json_real(SW_FATIGUE_N_EQ));
+  json_object_set_new(o, "traffic_basis", json_string(fa->basis));
+  json_object_set_new(o, "traffic_growth", json_real(fa->traffic_growth));
+  json_object_set_new(o, "life_cap_years", json_real(fa->life_cap_years));
+  json_object_set_new(o, "watch", json_boolean(fa->watch));
+  json_object_set_new(o, "reasons", json_string(fa->why));
+  json_object_set_new(o, "details", jd);
   return o;
 }
 
@@ -192,6 +246,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   }
   json_object_set_new(js, "damage", jd);
   json_object_set_new(js, "strain_mode", strain_mode_json(&a->mode));
+  json_object_set_new(js, "fatigue", fatigue_json(&a->fatigue));
   json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
   json_object_set_new(js, "condition_reasons", json_string(a->why));
   return js;
@@ -253,6 +308,27 @@ static sw_status_t read_findings(sw_ctx_t *ctx, const json_t *j, sw_stored_asses
   return SW_OK;
 }
 
+/* The fatigue block's details (added in schema 5's time, absent before). */
+static void read_fatigue(const json_t *j, sw_stored_assessment_t *out) {
+  const json_t *fo = json_object_get(j, "fatigue"), *jd = json_object_get(fo, "details");
+  const char *gov = json_string_value(json_object_get(fo, "governing"));
+  out->fatigue_governing = SIZE_MAX;
+  size_t k;
+  const json_t *o;
+  json_array_foreach(jd, k, o) {
+    if (out->n_fatigue == SW_MAX_FATIGUE_DETAILS) break;
+    sw_stored_fatigue_t *f = &out->fatigue[out->n_fatigue];
+    jstr(f->name, sizeof f->name, o, "name");
+    f->damage_total = assess_num_of(o, "damage_total");
+    f->damage_period = assess_num_of(o, "damage_period");
+    f->equivalent_range_MPa = assess_num_of(o, "equivalent_range_MPa");
+    f->remaining_life_years = assess_num_of(o, "remaining_life_years");
+    f->life_capped = json_is_true(json_object_get(o, "remaining_life_capped"));
+    if (gov && strcmp(gov, f->name) == 0) out->fatigue_governing = out->n_fatigue;
+    out->n_fatigue++;
+  }
+}
+
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
                                     sw_stored_assessment_t *out) {
   memset(out, 0, sizeof *out);
@@ -289,6 +365,7 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
       assess_num_of(json_object_get(json_object_get(j, "temperature"), "period_c"), "median");
   out->temperature_extrapolated = json_is_true(json_object_get(j, "temperature_extrapolated"));
   read_checks(j, out);
+  read_fatigue(j, out);
   sw_status_t st = read_findings(ctx, j, out);
   json_decref(j);
   if (st) sw_stored_assessment_free(out);

@@ -13,6 +13,7 @@ typedef struct pl_setup {
   sw_train_library_t *lib;
   sw_bridge_model_t *model;
   sw_code_table_t *codes;
+  sw_sn_table_t *sn; /* the S-N curves of assets/codes/fatigue-sn.yaml, with the codes */
 } pl_setup_t;
 
 enum { PL_TRAINS = 1u, PL_MODEL = 2u, PL_CODES = 4u };

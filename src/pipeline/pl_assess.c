@@ -10,13 +10,65 @@
 
 #include "pipeline-private.h"
 
+/* The fatigue of span sp's configured details over period (and since the first
+ * period) from the archive's sums into sa->fatigue; the condition raised to watch by
+ * it. cur: the period's passages, for the stress paths. */
+static sw_status_t assess_fatigue(sw_ctx_t *ctx, sw_archive_t *a, const sw_config_t *cfg,
+                                  const sw_sn_table_t *sn, const sw_span_model_t *sp, const char *period,
+                                  const sw_passage_features_t *const *cur, size_t nc,
+                                  sw_span_assessment_t *sa) {
+  const sw_cfg_fatigue_t *fc = &cfg->fatigue;
+  sw_fatigue_assessment_t *fa = &sa->fatigue;
+  fa->n = 0;
+  long long p0, p1;
+  sw_period_unit_t unit;
+  sw_status_t st = sw_period_parse(ctx, period, &p0, &p1, &unit);
+  double period_s = (double)(p1 - p0);
+  for (unsigned k = 0; st == SW_OK && k < fc->details_count && fa->n < SW_MAX_FATIGUE_DETAILS; k++) {
+    const sw_cfg_fatigue_detail_t *d = &fc->details[k];
+    if (d->span != sp->number) continue;
+    const sw_cfg_sn_curve_t *curve = sw_sn_curve_find(sn, fc, d->curve);
+    if (!curve) /* validation refuses it: a table changed under a configuration */
+      return sw_fail(ctx, SW_ECONFIG, "fatigue detail %s: no S-N curve %s", d->name, d->curve);
+    sw_fatigue_sum_t *ps = malloc(2 * sizeof *ps);
+    if (!ps) return sw_fail(ctx, SW_ENOMEM, "out of memory summing fatigue counts");
+    st = sw_archive_fatigue_sum(ctx, a, sp->number, d->name, period, false, &ps[0]);
+    if (st == SW_OK) st = sw_archive_fatigue_sum(ctx, a, sp->number, d->name, period, true, &ps[1]);
+    if (st == SW_OK) {
+      sw_fatigue_detail_result_t *r = &fa->detail[fa->n++];
+      sw_fatigue_assess_detail(fc, d, curve, &ps[0], &ps[1], period_s, r);
+      /* the path of the latest passage that lists the detail, counted ones first */
+      snprintf(r->path, sizeof r->path, "no passage of the period was counted for it");
+      for (int want = 1; want >= 0 && !strncmp(r->path, "no passage", 10); want--)
+        for (size_t i = nc; i-- > 0;) {
+          const sw_passage_features_t *f = cur[i];
+          size_t j = 0;
+          while (j < f->n_fatigue && strcmp(f->fatigue[j].detail, d->name) != 0)
+            j++;
+          if (j == f->n_fatigue || f->fatigue[j].counted != (want == 1)) continue;
+          snprintf(r->path, sizeof r->path, "%s", f->fatigue[j].path);
+          break;
+        }
+    }
+    free(ps);
+  }
+  if (st != SW_OK || !fa->n) return st;
+  sw_fatigue_govern(fc, fa, period_s);
+  if (fa->watch) {
+    if (sa->condition == SW_CONDITION_GOOD) sa->condition = SW_CONDITION_WATCH;
+    size_t len = strlen(sa->why);
+    snprintf(sa->why + len, sizeof sa->why - len, "%s%s", len ? "; " : "", fa->why);
+  }
+  return SW_OK;
+}
+
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
  * span has no passages in the period. */
 sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_config_t *cfg,
                                     const sw_bridge_model_t *model, const sw_code_table_t *codes,
-                                    const sw_span_model_t *sp, const char *period, const char *baseline,
-                                    sw_span_result_t *res) {
+                                    const sw_sn_table_t *sn, const sw_span_model_t *sp, const char *period,
+                                    const char *baseline, sw_span_result_t *res) {
   bool keep = res->keep;
   memset(res, 0, sizeof *res);
   res->keep = keep;
@@ -56,6 +108,8 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
     st = sw_assess_span(ctx, sp, codes, have_cal ? &cal : NULL, &rules,
                         (const sw_passage_features_t *const *)base, nb,
                         (const sw_passage_features_t *const *)cur, nc, sa);
+  if (st == SW_OK)
+    st = assess_fatigue(ctx, a, cfg, sn, sp, period, (const sw_passage_features_t *const *)cur, nc, *sa);
   char **rp = NULL, **rr = NULL;
   size_t nr = 0;
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);
@@ -128,7 +182,7 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
       const sw_span_model_t *sp = &model->spans[i];
       if (!sp->n_sensors) continue;
       sw_span_result_t res = {0};
-      st = sw_pipeline_assess_span(ctx, a, cfg, model, s.codes, sp, period, baseline, &res);
+      st = sw_pipeline_assess_span(ctx, a, cfg, model, s.codes, s.sn, sp, period, baseline, &res);
       if (st == SW_OK && res.json) {
         st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);
         if (!first_base[0]) snprintf(first_base, sizeof first_base, "%s", res.baseline);

@@ -37,11 +37,13 @@ sw_status_t pl_setup_open(sw_ctx_t *ctx, pl_setup_t *s, const sw_config_t *cfg, 
   if (st == SW_OK && (what & PL_TRAINS)) st = sw_train_library_load(ctx, &s->lib);
   if (st == SW_OK && (what & PL_MODEL)) st = sw_bridge_model_create(ctx, s->cfg, NULL, 0, &s->model);
   if (st == SW_OK && (what & PL_CODES)) st = sw_code_table_load(ctx, NULL, &s->codes);
+  if (st == SW_OK && (what & PL_CODES)) st = sw_sn_table_load(ctx, NULL, &s->sn);
   return st;
 }
 
 void pl_setup_close(pl_setup_t *s) {
   sw_code_table_destroy(s->codes);
+  sw_sn_table_destroy(s->sn);
   sw_bridge_model_destroy(s->model);
   sw_train_library_destroy(s->lib);
   sw_config_destroy(s->own);

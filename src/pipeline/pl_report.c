@@ -373,7 +373,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
     const sw_span_model_t *sp = &model->spans[i];
     if (!sp->n_sensors || (only_span && sp->number != only_span)) continue;
     sw_span_result_t res = {.keep = true};
-    st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, sp, period, baseline, &res);
+    st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, s.sn, sp, period, baseline, &res);
     if (st == SW_OK && res.json)
       st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);
     char final_dir[REPORT_PATH_MAX], tmp[REPORT_PATH_MAX + 32], old[REPORT_PATH_MAX + 32];

@@ -502,6 +502,61 @@ double sw_sn_equivalent_range(const sw_cfg_sn_curve_t *c, double D, double N_eq)
 double sw_fatigue_remaining_years(double damage_so_far, double damage_per_year, double g, double cap_years,
                                   bool *capped);
 
+/* Miner's sum of a detail's range histogram (sw_io.h) on curve c, each bin's cycles at
+ * its mean range. */
+double sw_fatigue_damage(const sw_cfg_sn_curve_t *c, const sw_fatigue_counts_t *h);
+
+/* The cycles the equivalent range is given at (EN 1993-1-9's and EN 1992-1-1's 2e6). */
+#define SW_FATIGUE_N_EQ 2e6
+#define SW_MAX_FATIGUE_DETAILS 16
+
+/* A detail's fatigue over a monitoring period and since the first archived one. */
+typedef struct sw_fatigue_detail_result {
+  char name[SW_ID_MAX];
+  char curve[64], curve_name[128], curve_source[128];
+  sw_cfg_sn_curve_t sn; /* the curve's numbers with the detail's partial factors (no strings) */
+  double E_Pa;
+  char path[192];                /* the strain-to-stress path of the period's latest counted passage, or why
+                                    none was counted */
+  size_t passages, counted;      /* the period's passages, and those whose stress was counted */
+  size_t passages_total;         /* counted since the first archived period */
+  double cycles, max_range_MPa;  /* the period's */
+  double damage_period;          /* Miner's sum of the period */
+  double damage_total;           /* since the first archived period, with fatigue.damage_before */
+  double damage_per_year;        /* at the period's traffic */
+  double equivalent_range_MPa;   /* the period's damage-equivalent range at SW_FATIGUE_N_EQ cycles */
+  double remaining_life_years;   /* at the period's traffic, growing by fatigue.traffic_growth */
+  bool life_capped;              /* beyond fatigue.life_cap_years: "more than" */
+  sw_fatigue_counts_t histogram; /* the period's */
+} sw_fatigue_detail_result_t;
+
+typedef struct sw_fatigue_assessment {
+  size_t n;
+  sw_fatigue_detail_result_t detail[SW_MAX_FATIGUE_DETAILS];
+  size_t governing; /* the detail of the shortest remaining life (SIZE_MAX: none) */
+  char basis[160];  /* the traffic the damage rate is taken at, in words */
+  double traffic_growth, life_cap_years;
+  bool watch; /* a detail's damage or remaining life crossed the configured limits */
+  char why[512];
+} sw_fatigue_assessment_t;
+
+/* Detail d's result from its sums over the period and since the first period (the
+ * archive's, sw_archive_fatigue_sum), on curve (its partial factors replaced by the
+ * detail's where given); period_s the period's length in seconds. */
+void sw_fatigue_assess_detail(const sw_cfg_fatigue_t *fc, const sw_cfg_fatigue_detail_t *d,
+                              const sw_cfg_sn_curve_t *curve, const sw_fatigue_sum_t *period,
+                              const sw_fatigue_sum_t *total, double period_s, sw_fatigue_detail_result_t *r);
+
+/* The governing detail, the basis in words and the fatigue level (watch when a
+ * detail's cumulative damage reaches fc->damage_watch or its life falls below
+ * fc->life_watch_years) of fa's details. */
+void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, double period_s);
+
+/* The curve of id: the configuration's fatigue.curves first, then table's; NULL if
+ * neither has it. */
+const sw_cfg_sn_curve_t *sw_sn_curve_find(const sw_sn_table_t *table, const sw_cfg_fatigue_t *fc,
+                                          const char *id);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
@@ -696,6 +751,8 @@ typedef struct sw_span_assessment {
   sw_damage_finding_t finding[SW_LOCATE_MAX_SENSORS];
   sw_condition_t condition;
   char why[1024];
+  sw_fatigue_assessment_t
+      fatigue; /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
 } sw_span_assessment_t;
 
 /* Assesses span sp from its current and baseline passages: matching, frequency,
@@ -750,6 +807,13 @@ typedef struct sw_stored_finding {
   double x_m, alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the interval NAN when the JSON has none */
 } sw_stored_finding_t;
 
+/* A fatigue detail of a stored assessment. */
+typedef struct sw_stored_fatigue {
+  char name[SW_ID_MAX];
+  double damage_period, damage_total, equivalent_range_MPa, remaining_life_years;
+  bool life_capped;
+} sw_stored_fatigue_t;
+
 typedef struct sw_stored_assessment {
   int schema; /* the version read, 1 ... SW_ASSESSMENT_SCHEMA */
   unsigned span;
@@ -766,6 +830,9 @@ typedef struct sw_stored_assessment {
   sw_stored_check_t check[SW_MAX_CODE_CHECKS];
   size_t n_findings;
   sw_stored_finding_t *finding; /* n_findings, owned: sw_stored_assessment_free */
+  size_t n_fatigue;             /* the fatigue block's details (none before issue 20) */
+  sw_stored_fatigue_t fatigue[SW_MAX_FATIGUE_DETAILS];
+  size_t fatigue_governing; /* index in fatigue, SIZE_MAX: none */
 } sw_stored_assessment_t;
 
 /* Reads the JSON text of a stored assessment of any version; what names it in the

@@ -215,8 +215,8 @@ typedef struct sw_span_result {
  * calibration). */
 sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_config_t *cfg,
                                     const sw_bridge_model_t *model, const sw_code_table_t *codes,
-                                    const sw_span_model_t *sp, const char *period, const char *baseline,
-                                    sw_span_result_t *res);
+                                    const sw_sn_table_t *sn, const sw_span_model_t *sp, const char *period,
+                                    const char *baseline, sw_span_result_t *res);
 /* Stores it in the archive's assessments. */
 sw_status_t sw_pipeline_store_assessment(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
                                          const char *period, const sw_span_result_t *res);
