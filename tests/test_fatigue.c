@@ -4,6 +4,7 @@
  * with a knee beyond it and a cut-off), the partial factors, the equivalent range and
  * the remaining life against a year-by-year sum. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -165,11 +166,66 @@ static void test_remaining_life(void) {
   CHECK(sw_fatigue_remaining_years(0.5, 0, 0, 1000, &capped) == 1000 && capped);
 }
 
+/* The histogram's bins: their edges 40 a decade from 0.01 MPa, a range on an edge in
+ * the bin above it, nothing below the scale, everything beyond it in the last bin. */
+static void test_bins(void) {
+  CHECK(sw_fatigue_bin(0.00999) == SIZE_MAX);
+  CHECK(sw_fatigue_bin(NAN) == SIZE_MAX);
+  CHECK(sw_fatigue_bin(0.01) == 0);
+  CHECK(sw_fatigue_bin(0.1) == 40);
+  CHECK(sw_fatigue_bin(100) == 160);
+  CHECK(sw_fatigue_bin(99.99) == 159);
+  CHECK(sw_fatigue_bin(1e4) == SW_FATIGUE_BINS - 1);
+  CHECK(sw_fatigue_bin(1e9) == SW_FATIGUE_BINS - 1);
+  int edges = 1;
+  for (size_t k = 0; k < SW_FATIGUE_BINS; k++) {
+    double lo = sw_fatigue_bin_low(k);
+    edges = edges && sw_fatigue_bin(lo) == k && (k == 0 || sw_fatigue_bin(nextafter(lo, 0)) == k - 1);
+  }
+  CHECK(edges);
+  CHECK_REL(sw_fatigue_bin_low(1), 0.01 * pow(10, 1.0 / 40), 1e-14);
+}
+
+/* The Miner's sum of a histogram against the exact one of its cycles, on category 71
+ * (m 3 and 5) and a tendon's curve (k1 5, k2 7): the secant of the damage over a bin
+ * of width h (in log) is above the curve by at most m (m - 1) h^2 / 8 (m the steepest
+ * slope; 0.8 % for 5, 1.7 % for 7), reached by cycles all in the middle of a bin (to
+ * its higher-order terms); a spectrum spread over many bins within it; sums of
+ * histograms, sums of damages to rounding. */
+static void test_histogram_damage(void) {
+  sw_cfg_sn_curve_t cat = cat71(1.35);
+  sw_cfg_sn_curve_t tendon = {NULL, NULL, NULL, 1e6, 120, 5, 1e6, 7, 0, 1.15, 1};
+  const sw_cfg_sn_curve_t *curves[] = {&cat, &tendon};
+  for (int k = 0; k < 2; k++) {
+    const sw_cfg_sn_curve_t *c = curves[k];
+    sw_fatigue_counts_t h = {0}, h1 = {0}, h2 = {0};
+    double D = 0;
+    for (int i = 0; i < 4000; i++) {
+      double r = 20 * exp(1.2 * sin(0.37 * i) + 0.3 * cos(1.3 * i)), n = i % 2 ? 1 : 0.5;
+      sw_fatigue_counts_add_cycle(&h, r, n);
+      sw_fatigue_counts_add_cycle(i < 1500 ? &h1 : &h2, r, n);
+      D += sw_miner(c, &r, &n, 1);
+    }
+    double m = fmax(c->m1, c->m2), hw = log(10) / 40, bound = m * (m - 1) * hw * hw / 8;
+    CHECK(sw_fatigue_damage(c, &h) >= D && sw_fatigue_damage(c, &h) <= D * (1 + bound));
+    CHECK_REL(sw_fatigue_damage(c, &h1) + sw_fatigue_damage(c, &h2), sw_fatigue_damage(c, &h), 1e-12);
+    /* one range in the middle of a bin, well above the cut-off */
+    sw_fatigue_counts_t one = {0};
+    double r = sqrt(sw_fatigue_bin_low(190) * sw_fatigue_bin_low(191)), n = 1000;
+    sw_fatigue_counts_add_cycle(&one, r, n);
+    double m1 = r < sw_sn_range(c, c->N_knee) ? c->m2 : c->m1;
+    CHECK_REL(sw_fatigue_damage(c, &one), sw_miner(c, &r, &n, 1), 1.05 * m1 * (m1 - 1) * hw * hw / 8);
+    CHECK(sw_fatigue_damage(c, &one) >= sw_miner(c, &r, &n, 1)); /* a secant over a convex curve */
+  }
+}
+
 int main(void) {
   test_table();
   test_steel_curve();
   test_tendon_curve();
   test_equivalent_range();
   test_remaining_life();
+  test_bins();
+  test_histogram_damage();
   return check_summary();
 }

@@ -76,12 +76,27 @@ double sw_fatigue_remaining_years(double damage_so_far, double damage_per_year, 
   return years;
 }
 
+/* The damage of one cycle of range r (0 below the cut-off). */
+static double cycle_damage(const sw_cfg_sn_curve_t *c, double r) {
+  double N = sw_sn_cycles(c, r);
+  return isfinite(N) ? 1 / N : 0;
+}
+
 double sw_fatigue_damage(const sw_cfg_sn_curve_t *c, const sw_fatigue_counts_t *h) {
   double D = 0;
   for (size_t b = 0; b < SW_FATIGUE_BINS; b++) {
-    if (!(h->count[b] > 0)) continue;
-    double N = sw_sn_cycles(c, h->range_sum_MPa[b] / h->count[b]);
-    if (isfinite(N)) D += h->count[b] / N;
+    double n = h->count[b], s = h->range_sum_MPa[b];
+    if (!(n > 0)) continue;
+    if (b + 1 == SW_FATIGUE_BINS) { /* open above: at its mean range */
+      D += n * cycle_damage(c, s / n);
+      continue;
+    }
+    /* linear in the bin between its edges' damages: Σ over its cycles of
+     * g(lo) + (r - lo) (g(hi) - g(lo)) / (hi - lo), which needs only the count and the
+     * sum of the ranges, so sums of histograms give sums of damages exactly */
+    double lo = sw_fatigue_bin_low(b), hi = sw_fatigue_bin_low(b + 1);
+    double glo = cycle_damage(c, lo), ghi = cycle_damage(c, hi);
+    D += n * glo + (s - n * lo) * (ghi - glo) / (hi - lo);
   }
   return D;
 }

@@ -502,8 +502,12 @@ double sw_sn_equivalent_range(const sw_cfg_sn_curve_t *c, double D, double N_eq)
 double sw_fatigue_remaining_years(double damage_so_far, double damage_per_year, double g, double cap_years,
                                   bool *capped);
 
-/* Miner's sum of a detail's range histogram (sw_io.h) on curve c, each bin's cycles at
- * its mean range. */
+/* Miner's sum of a detail's range histogram (sw_io.h) on curve c: within a bin the
+ * damage of a cycle taken linear in its range between the bin's edges (the curve's
+ * secant over the bin's 6 % of range: above the exact damage by at most m (m - 1) h^2
+ * / 8, h = ln 10 / 40, m the slope: 0.25 % for 3, 0.8 % for 5, 1.7 % for 7, 3 % for 9;
+ * a cut-off inside a bin spread over it), so that the sum needs only each bin's count
+ * and range sum and is exactly additive over passages and periods. */
 double sw_fatigue_damage(const sw_cfg_sn_curve_t *c, const sw_fatigue_counts_t *h);
 
 /* The cycles the equivalent range is given at (EN 1993-1-9's and EN 1992-1-1's 2e6). */
