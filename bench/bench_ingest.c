@@ -5,7 +5,9 @@
  * written, and the first 20 rewritten as a monitoring export (tab-separated, date
  * and time columns day first with milliseconds at +08:00, strain in m/m as
  * "G01 (m/m)" with exponents, an ignored column, CRLF). Prints MB/s and
- * passages/s; asserts nothing. Usage: bench_ingest [PASSAGES] */
+ * passages/s; asserts nothing. The preset counts two fatigue details at ingest; the
+ * CSV ingest on one core is run once more without them, for their cost. Usage:
+ * bench_ingest [PASSAGES] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -237,6 +239,28 @@ int main(int argc, char **argv) {
       sw_archive_close(a);
     }
   }
+  /* the cost of the fatigue counting (issue 20): the same CSV ingest on one core with
+   * the preset's fatigue details left out of the configuration */
+  unsigned n_details = cfg->fatigue.details_count;
+  cfg->fatigue.details_count = 0;
+  sw_extractor_t *x0 = NULL;
+  char db0[300];
+  snprintf(db0, sizeof db0, "%s/archive-nofatigue.db", dir);
+  sw_archive_t *a0 = NULL;
+  if (sw_extractor_create(&ctx, m, lib, &fo, 20000, &x0) == SW_OK &&
+      sw_archive_open(&ctx, db0, &a0) == SW_OK) {
+    sw_ingest_stats_t st;
+    const char *paths[1] = {csv};
+    double t = sw_clock_s();
+    sw_ingest_paths(&ctx, a0, &x0, 1, cfg, NULL, paths, 1, &st);
+    double el = sw_clock_s() - t;
+    printf("  CSV  on 1 core, without the %u fatigue details: %.1f MB/s, %.1f passages/s (%.1f ms each)\n",
+           n_details, (double)bytes_csv / 1e6 / el, (double)st.ingested / el,
+           1e3 * el / (double)(st.ingested ? st.ingested : 1));
+  }
+  sw_archive_close(a0);
+  sw_extractor_destroy(x0);
+  cfg->fatigue.details_count = n_details;
   parse_only(&ctx, csv, n_pass);
   char cmd[400];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
