@@ -27,8 +27,12 @@ static void rainflow_bench(size_t n) {
                       0.5 * sqrt(12.0) * u;
     }
   const double gates[2] = {0, 1.0};
+  /* the two stages apart as well: the turning points of every channel kept, then
+   * counted */
+  double *tps = calloc(nch * n, sizeof *tps);
+  size_t *ms = calloc(nch, sizeof *ms);
   for (int g = 0; g < 2; g++) {
-    size_t cycles = 0;
+    size_t cycles = 0, points = 0;
     double t0 = sw_clock_s();
     for (size_t r = 0; r < reps; r++)
       for (size_t ch = 0; ch < nch; ch++) {
@@ -36,11 +40,28 @@ static void rainflow_bench(size_t n) {
         cycles = sw_rainflow(tp, m, w, c);
       }
     double dt = (sw_clock_s() - t0) / (double)reps;
+    t0 = sw_clock_s();
+    for (size_t r = 0; r < reps; r++)
+      for (size_t ch = 0; ch < nch; ch++)
+        ms[ch] = sw_turning_points(x + ch * n, n, gates[g], tps + ch * n);
+    double dt_tp = (sw_clock_s() - t0) / (double)reps;
+    t0 = sw_clock_s();
+    for (size_t r = 0; r < reps; r++)
+      for (size_t ch = 0; ch < nch; ch++)
+        sw_rainflow(tps + ch * n, ms[ch], w, c);
+    double dt_rf = (sw_clock_s() - t0) / (double)reps;
+    for (size_t ch = 0; ch < nch; ch++)
+      points += ms[ch];
     printf(
         "rainflow %zu x %zu samples, gate %.1f ue:   %8.3f ms (%.0f million samples/s; %zu cycle entries on "
         "the last channel)\n",
         nch, n, gates[g], 1e3 * dt, (double)(nch * n) / dt / 1e6, cycles);
+    printf("  turning points: %8.3f ms (%.0f million samples/s); counting %zu points: %8.3f ms (%.0f million "
+           "points/s)\n",
+           1e3 * dt_tp, (double)(nch * n) / dt_tp / 1e6, points, 1e3 * dt_rf, (double)points / dt_rf / 1e6);
   }
+  free(tps);
+  free(ms);
   free(x);
   free(tp);
   free(w);
