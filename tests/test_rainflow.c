@@ -195,11 +195,61 @@ static void test_random_against_brute_force(void) {
          cycles, equal);
 }
 
+/* The edges: no sample, one, two; equal neighbours (plateaus at the ends, equal
+ * ranges, which close: X >= Y). */
+static void test_edges(void) {
+  double tp[16], w[16];
+  sw_cycle_t c[16];
+  const double one[] = {3}, two[] = {1, 3}, flat2[] = {3, 3};
+  CHECK(sw_turning_points(one, 0, 0, tp) == 0);
+  CHECK(sw_turning_points(one, 0, 1, tp) == 0);
+  CHECK(sw_rainflow(tp, 0, w, c) == 0);
+  CHECK(sw_turning_points(one, 1, 0, tp) == 1 && tp[0] == 3);
+  CHECK(sw_turning_points(one, 1, 1, tp) == 1 && tp[0] == 3);
+  CHECK(sw_rainflow(tp, 1, w, c) == 0);
+  /* two samples: both kept, one half cycle; equal ones are one point */
+  CHECK(sw_turning_points(two, 2, 0, tp) == 2 && tp[0] == 1 && tp[1] == 3);
+  CHECK(sw_rainflow(tp, 2, w, c) == 1);
+  CHECK(c[0].range == 2 && c[0].mean == 2 && c[0].count == 0.5);
+  CHECK(sw_turning_points(two, 2, 1, tp) == 2 && tp[1] == 3);
+  CHECK(sw_turning_points(two, 2, 2.5, tp) == 1 && tp[0] == 1);
+  CHECK(sw_turning_points(flat2, 2, 0, tp) == 1 && tp[0] == 3);
+  /* plateaus at both ends and on top */
+  const double p[] = {1, 1, 2, 2, 2, 1, 1};
+  CHECK(sw_turning_points(p, 7, 0, tp) == 3);
+  CHECK(tp[0] == 1 && tp[1] == 2 && tp[2] == 1);
+  /* equal ranges: 0 2 0 2 closes each as it is read, the start moving on */
+  const double e[] = {0, 2, 0, 2};
+  CHECK(sw_turning_points(e, 4, 0, tp) == 4);
+  CHECK(sw_rainflow(tp, 4, w, c) == 3);
+  CHECK(count_of(c, 3, 2, 0) == 1.5);
+  /* a stack deeper than three, an equal range closed (2-8 by 8-2), then a cascade
+   * read at -1: 2-8, 1-9, and 0-10 as a half cycle, the start moving to 10 */
+  const double d[] = {0, 10, 1, 9, 2, 8, 2, 8, -1};
+  size_t m = sw_turning_points(d, 9, 0, tp);
+  CHECK(m == 9);
+  size_t k = sw_rainflow(tp, m, w, c);
+  CHECK(k == 5);
+  CHECK(c[0].range == 6 && c[0].mean == 5 && c[0].count == 1);
+  CHECK(c[1].range == 6 && c[1].mean == 5 && c[1].count == 1);
+  CHECK(c[2].range == 8 && c[2].mean == 5 && c[2].count == 1);
+  CHECK(c[3].range == 10 && c[3].mean == 5 && c[3].count == 0.5);
+  CHECK(c[4].range == 11 && c[4].mean == 4.5 && c[4].count == 0.5);
+  double total = 0;
+  for (size_t i = 0; i < k; i++)
+    total += c[i].range * 2 * c[i].count;
+  double var = 0;
+  for (size_t i = 1; i < m; i++)
+    var += fabs(tp[i] - tp[i - 1]);
+  CHECK_ABS(total, var, 0);
+}
+
 int main(void) {
   test_astm_example();
   test_turning_points();
   test_sine();
   test_residue();
+  test_edges();
   test_random_against_brute_force();
   return check_summary();
 }
