@@ -12,7 +12,8 @@
 /* Rainflow counting of a passage's 32 channels (40 s at 400 Hz): each a quasi-static
  * rise and fall of 40 µε with axle ripples, the girder's vibration at 3.2 Hz, and
  * noise of 0.5 µε (a seeded uniform, scaled to that standard deviation); counted
- * without a gate and with one of 1 µε. */
+ * without a gate, with one of 1 µε and with ingest's own, 4 noise levels (2 µε;
+ * fatigue.gate_noise). */
 static void rainflow_bench(size_t n) {
   const size_t nch = 32, reps = 20;
   double *x = calloc(nch * n, sizeof *x), *tp = calloc(n, sizeof *tp), *w = calloc(n, sizeof *w);
@@ -26,12 +27,12 @@ static void rainflow_bench(size_t n) {
       x[ch * n + i] = 40 * env * (1 + 0.05 * sin(2 * SW_PI * 9.6 * t)) + 3 * env * sin(2 * SW_PI * 3.2 * t) +
                       0.5 * sqrt(12.0) * u;
     }
-  const double gates[2] = {0, 1.0};
+  const double gates[3] = {0, 1.0, 2.0};
   /* the two stages apart as well: the turning points of every channel kept, then
    * counted */
   double *tps = calloc(nch * n, sizeof *tps);
   size_t *ms = calloc(nch, sizeof *ms);
-  for (int g = 0; g < 2; g++) {
+  for (int g = 0; g < 3; g++) {
     size_t cycles = 0, points = 0;
     double t0 = sw_clock_s();
     for (size_t r = 0; r < reps; r++)
