@@ -108,6 +108,7 @@ static void test_version_4(void) {
   CHECK(sw_assessment_from_json(&ctx, v4, "v4", &s) == SW_OK);
   CHECK(s.schema == 4 && s.n_findings == 1);
   if (s.n_findings == 1) CHECK_ABS(s.finding[0].alpha_pct, 15.1, 0);
+  CHECK(s.n_fatigue == 0 && s.fatigue_governing == SIZE_MAX); /* before issue 20: none */
   sw_stored_assessment_free(&s);
 }
 
@@ -170,8 +171,30 @@ static void test_round_trip(void) {
   a->finding[0].beta_dof = INFINITY;
   a->finding[0].beta_alpha_halfwidth_pct = 11.5;
 
+  /* two fatigue details: the second governs, its life capped */
+  a->fatigue.n = 2;
+  a->fatigue.governing = 1;
+  for (int k = 0; k < 2; k++) {
+    sw_fatigue_detail_result_t *r = &a->fatigue.detail[k];
+    snprintf(r->name, sizeof r->name, k ? "tendon" : "bar");
+    r->damage_period = k ? 1.5e-9 : 2.5e-12;
+    r->damage_total = 4 * r->damage_period;
+    r->equivalent_range_MPa = k ? 3.25 : 0.5;
+    r->remaining_life_years = k ? 812.5 : 1000;
+    r->life_capped = k == 0;
+    r->counted = 3;
+    sw_fatigue_counts_add_cycle(&r->histogram, 3.5, 2);
+    sw_fatigue_counts_add_cycle(&r->histogram, 3.52, 0.5);
+    sw_fatigue_counts_add_cycle(&r->histogram, 40, 1);
+  }
   json_t *j = sw_assessment_to_json(a, "2026-10", NULL, 2);
   CHECK(j != NULL);
+  json_t *fj = json_object_get(j, "fatigue"), *f1 = json_array_get(json_object_get(fj, "details"), 1);
+  CHECK_STR(json_string_value(json_object_get(fj, "governing")), "tendon");
+  CHECK(json_array_size(json_object_get(json_object_get(f1, "spectrum"), "count")) ==
+        2); /* 3.5, 3.52: one bin */
+  CHECK_REL(json_real_value(json_array_get(json_object_get(json_object_get(f1, "spectrum"), "range_MPa"), 0)),
+            (2 * 3.5 + 0.5 * 3.52) / 2.5, 1e-15);
   json_t *sm = json_object_get(j, "strain_mode"), *d0 = json_array_get(json_object_get(j, "damage"), 0);
   CHECK(json_is_true(json_object_get(sm, "fitted")));
   CHECK(json_integer_value(json_object_get(sm, "passages")) == 29);
@@ -224,6 +247,12 @@ static void test_round_trip(void) {
     CHECK_ABS(s.finding[0].alpha_lo_pct, 10.25, 0);
     CHECK_ABS(s.finding[0].alpha_hi_pct, 14.75, 0);
   }
+  CHECK(s.n_fatigue == 2 && s.fatigue_governing == 1);
+  CHECK_STR(s.fatigue[1].name, "tendon");
+  CHECK_ABS(s.fatigue[1].damage_total, 6e-9, 1e-24);
+  CHECK_ABS(s.fatigue[1].remaining_life_years, 812.5, 0);
+  CHECK(!s.fatigue[1].life_capped && s.fatigue[0].life_capped);
+  CHECK_ABS(s.fatigue[0].equivalent_range_MPa, 0.5, 0);
   sw_stored_assessment_free(&s);
   free(a);
 }

@@ -11,7 +11,8 @@
 #     equivalent range and the remaining life against their closed forms;
 #   - a faulty gauge counts nothing (and says why), the plane sections go on without it;
 #   - on the preset (prestressed concrete), the tendon's damage is negligible and its
-#     life capped, said so in the JSON.
+#     life capped, said so in the JSON; a damage watch level below it raises the
+#     condition to watch with the reason.
 # Usage: sh fatigue.sh BIN DATADIR
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
@@ -201,4 +202,20 @@ ok = (d["passages_counted"] == 4 and 0 < d["damage_total"] < 1e-6 and d["remaini
 print("ok" if ok else json.dumps(d)[:600])
 PY
 check 'grep -qx ok "$T/pc.out"' "preset tendon: $(cat "$T/pc.out")"
+# the fatigue watch level: a damage limit below what the tendon took raises the
+# preset's good condition to watch, with the reason
+"$BIN" config show | sed 's/^  damage_watch: 0.5$/  damage_watch: 1e-30/' > "$T/pc-watch.yaml"
+"$BIN" assess -c "$T/pc-watch.yaml" -a "$T/pc.db" --period 2026-11 --baseline 2026-11 -o "$T/pcw.json" > /dev/null 2>&1 ||
+  bad "assessing the preset with a fatigue watch level"
+python3 - "$T" > "$T/pcw.out" 2>&1 << 'PY'
+import json, sys
+t = sys.argv[1]
+good = json.load(open(t + "/pc.json"))["spans"][0]
+s = json.load(open(t + "/pcw.json"))["spans"][0]
+ok = (good["condition"] == "good" and s["condition"] == "watch" and s["fatigue"]["watch"]
+      and "fatigue of tendon-mid: cumulative damage" in s["condition_reasons"]
+      and "reaches the watch level 1e-30" in s["fatigue"]["reasons"])
+print("ok" if ok else "%s / %s: %s" % (good["condition"], s["condition"], s["condition_reasons"]))
+PY
+check 'grep -qx ok "$T/pcw.out"' "fatigue watch: $(cat "$T/pcw.out")"
 finish
