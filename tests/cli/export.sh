@@ -18,7 +18,7 @@ q() { sqlite3 "$1" "$2" 2>&1; }
 # settings at 250 Hz, the recording starting when the train is 100 m away; the
 # logger's gauges G01-G10 on the bottom flanges, G11-G20 on the top flanges, three
 # transducers
-"$BIN" config show 2> /dev/null | awk '/^[a-z]/ { top = $1 } top != "bridge:" && top != "sensors:"' \
+"$BIN" config show 2> /dev/null | awk '/^[a-z]/ { top = $1 } top != "bridge:" && top != "sensors:" && top != "fatigue:"' \
   | sed 's/^  rate_hz: 400$/  rate_hz: 250/; s/^  trigger_distance_m: .*/  trigger_distance_m: 100/' > "$T/base.yaml"
 cat > "$T/bridge.yaml" << 'EOF'
 bridge:
