@@ -1,4 +1,4 @@
-/* Fixed synthetic data for the nine report charts, shared by tests/test_plot.c (golden
+/* Fixed synthetic data for the report charts, shared by tests/test_plot.c (golden
  * images, properties) and bench/bench_plot.c. Shapes follow the paper's Yang Zhuang
  * bridge (32 m simply supported span, CRH2 at 80 m/s, f1 = 8.158 Hz, Li et al. 2015). */
 #ifndef SW_PLOT_FIXTURES_H
@@ -21,7 +21,9 @@
 #define FX_N_TB 120 /* baseline passages with a temperature */
 #define FX_N_TC 30  /* the period's */
 #define FX_N_TM 121 /* points of the temperature model's curve */
-#define FX_N_FIG 9
+#define FX_N_SN 41   /* points of the S-N curve */
+#define FX_N_SP 30   /* of the exceedance spectrum */
+#define FX_N_FIG 10
 
 typedef struct plot_fixture {
   double t[FX_N_T], e[FX_N_T], axles[64];
@@ -47,11 +49,15 @@ typedef struct plot_fixture {
   sw_plot_trends_t trends;
   double tb[FX_N_TB], fb[FX_N_TB], tc[FX_N_TC], fc[FX_N_TC], tm[FX_N_TM], fm[FX_N_TM];
   sw_plot_temperature_t temperature;
+  double snN[FX_N_SN], snR[FX_N_SN], spN[FX_N_SP], spR[FX_N_SP], dmg[2 * FX_N_P];
+  const char *details[2];
+  sw_plot_fatigue_t fatigue;
 } plot_fixture_t;
 
 static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum",    "deflection",
                                                "envelope",    "degradation", "modes",
-                                               "calibration", "trends",      "temperature"};
+                                               "calibration", "trends",      "temperature",
+                                               "fatigue"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */
@@ -285,6 +291,45 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                               .extrapolated = true,
                               .base_label = "baseline 2026-04..2026-10",
                               .cur_label = "period 2027-01"};
+  /* EN 1993-1-9 category 71 over gamma_Mf 1.35: m 3 to the knee at 5e6, m 5 to the
+   * cut-off at 1e8; a spectrum reaching 60 MPa, 6e5 cycles in the period */
+  const double rC = 71 / 1.35, rK = rC * pow(2e6 / 5e6, 1.0 / 3), rL = rK * pow(5e6 / 1e8, 1.0 / 5);
+  for (size_t i = 0; i < FX_N_SN; i++) {
+    double N = pow(10, 4 + 4.0 * (double)i / (FX_N_SN - 1));
+    f->snN[i] = N;
+    f->snR[i] = N <= 5e6 ? rC * pow(2e6 / N, 1.0 / 3) : rK * pow(5e6 / N, 1.0 / 5);
+  }
+  for (size_t i = 0; i < FX_N_SP; i++) {
+    f->spR[i] = 60.0 - 58.0 * (double)i / (FX_N_SP - 1);
+    f->spN[i] = pow(10, 5.8 * (1 - f->spR[i] / 60.0)) + 0.5;
+  }
+  for (size_t p = 0; p < FX_N_P; p++) {
+    f->dmg[p] = 1.2e-3 * (double)(p + 1) * (1 + 0.05 * fx_noise(1500u + (unsigned)p));
+    f->dmg[FX_N_P + p] = p == 2 ? NAN : 4e-6 * pow((double)(p + 1), 1.1);
+  }
+  f->details[0] = "girder-weld-mid";
+  f->details[1] = "stiffener-end";
+  f->fatigue = (sw_plot_fatigue_t){.title = "Fatigue of girder-weld-mid, span 2",
+                                   .detail = "girder-weld-mid",
+                                   .curve_label = "EN1993-1-9:71",
+                                   .sn_N = f->snN,
+                                   .sn_range_MPa = f->snR,
+                                   .n_sn = FX_N_SN,
+                                   .knee_N = 5e6,
+                                   .knee_range_MPa = rK,
+                                   .cutoff_N = 1e8,
+                                   .cutoff_range_MPa = rL,
+                                   .spec_cycles = f->spN,
+                                   .spec_range_MPa = f->spR,
+                                   .n_spec = FX_N_SP,
+                                   .eq_N = 2e6,
+                                   .eq_range_MPa = 18.5,
+                                   .periods = f->periods,
+                                   .n_periods = FX_N_P,
+                                   .detail_names = f->details,
+                                   .n_details = 2,
+                                   .damage_total = f->dmg,
+                                   .governing = 0};
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */
@@ -298,7 +343,8 @@ static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, in
   case 5: return sw_plot_modes_create(ctx, &f->modes, out);
   case 6: return sw_plot_calibration_create(ctx, &f->calibration, out);
   case 7: return sw_plot_trends_create(ctx, &f->trends, out);
-  default: return sw_plot_temperature_create(ctx, &f->temperature, out);
+  case 8: return sw_plot_temperature_create(ctx, &f->temperature, out);
+  default: return sw_plot_fatigue_create(ctx, &f->fatigue, out);
   }
 }
 

@@ -354,7 +354,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
   sw_axes_t *bx = ax;
   if (beta) {
-    sw_chart_panel_weight_set(c, 0, 1.6);
+    sw_chart_panel_weight_set(c, 0, 1.5);
     bx = sw_chart_axes(c, 1);
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
@@ -672,6 +672,149 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
 fail:
   g_free(bl), g_free(cl);
   free(in);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* ----------------------------------------------------------- 11) fatigue ---- */
+
+/* "2·10<sup>6</sup>": a power of ten's multiple in markup (a plain number below 10^4) */
+static void cycles_text(char *buf, size_t n, double N) {
+  if (!(N >= 1e4)) {
+    snprintf(buf, n, "%.0f", N);
+    return;
+  }
+  int e = (int)floor(log10(N) + 1e-9);
+  double m = N / pow(10, e);
+  if (fabs(m - 1) < 1e-6)
+    snprintf(buf, n, "10<sup>%d</sup>", e);
+  else
+    snprintf(buf, n, "%.3g·10<sup>%d</sup>", m, e);
+}
+
+/* The S-N diagram: the curve with its knee and cut-off, the exceedance spectrum, the
+ * equivalent range. */
+static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_fatigue_t *d) {
+  sw_status_t st = SW_OK;
+  char buf[320], nb[64];
+  bool cut = isfinite(d->cutoff_N) && isfinite(d->cutoff_range_MPa) && d->cutoff_range_MPa > 0;
+  char *cl = esc(d->curve_label ? d->curve_label : "S-N curve");
+  snprintf(buf, sizeof buf, "S-N curve %s%s", cl, cut ? "" : " (no cut-off)");
+  g_free(cl);
+  sw_style_t sc = style_of(C_BLACK, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+  TRY(sw_axes_series_add(ctx, ax, d->sn_N, d->sn_range_MPa, d->n_sn, &sc, buf));
+  /* the cut-off's range, below which cycles do no damage, to the right edge */
+  double x_end = d->sn_N[d->n_sn - 1];
+  for (size_t i = 0; i < d->n_spec; i++)
+    if (isfinite(d->spec_cycles[i])) x_end = fmax(x_end, d->spec_cycles[i]);
+  if (cut) {
+    x_end = fmax(x_end, 100 * d->cutoff_N);
+    const double cx[2] = {d->cutoff_N, x_end}, cy[2] = {d->cutoff_range_MPa, d->cutoff_range_MPa};
+    sw_style_t sd = style_of(C_BLACK, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, ax, cx, cy, 2, &sd, NULL));
+    sw_style_t m = style_of(C_BLACK, 0, SW_DASH_SOLID, SW_MARKER_SQUARE, 5.5);
+    cycles_text(nb, sizeof nb, d->cutoff_N);
+    snprintf(buf, sizeof buf, "cut-off %.3g MPa at %s", d->cutoff_range_MPa, nb);
+    TRY(sw_axes_series_add(ctx, ax, &d->cutoff_N, &d->cutoff_range_MPa, 1, &m, buf));
+  }
+  if (isfinite(d->knee_N) && isfinite(d->knee_range_MPa) && d->knee_range_MPa > 0) {
+    sw_style_t m = style_of(C_BLACK, 0, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5.5);
+    m.marker_open = true;
+    cycles_text(nb, sizeof nb, d->knee_N);
+    snprintf(buf, sizeof buf, "knee %.3g MPa at %s", d->knee_range_MPa, nb);
+    TRY(sw_axes_series_add(ctx, ax, &d->knee_N, &d->knee_range_MPa, 1, &m, buf));
+  }
+  if (d->n_spec) {
+    sw_style_t ss = style_of(C_BLUE, 1.2, SW_DASH_SOLID, SW_MARKER_CIRCLE, 3.5);
+    char *dn = esc(d->detail ? d->detail : "detail");
+    snprintf(buf, sizeof buf, "%s, period: cycles ≥ Δ<i>σ</i>", dn);
+    g_free(dn);
+    TRY(sw_axes_series_add(ctx, ax, d->spec_cycles, d->spec_range_MPa, d->n_spec, &ss, buf));
+  }
+  if (isfinite(d->eq_N) && isfinite(d->eq_range_MPa) && d->eq_range_MPa > 0) {
+    sw_style_t se = style_of(C_VERMILLION, 0, SW_DASH_SOLID, SW_MARKER_DIAMOND, 7);
+    cycles_text(nb, sizeof nb, d->eq_N);
+    snprintf(buf, sizeof buf, "equivalent range Δ<i>σ</i><sub>E</sub> %.3g MPa at %s", d->eq_range_MPa, nb);
+    TRY(sw_axes_series_add(ctx, ax, &d->eq_N, &d->eq_range_MPa, 1, &se, buf));
+  }
+  sw_axes_scale_set(ax, SW_AXIS_X, SW_SCALE_LOG);
+  sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
+  /* a decade above the curve for the legend in the upper right, where neither the
+   * curve (falling to the right) nor the spectrum (at low ranges) is */
+  double lo = INFINITY, hi = -INFINITY, l2, h2;
+  finite_range(d->sn_range_MPa, d->n_sn, &lo, &hi);
+  if (d->n_spec) {
+    finite_range(d->spec_range_MPa, d->n_spec, &l2, &h2);
+    lo = fmin(lo, l2), hi = fmax(hi, h2);
+  }
+  if (isfinite(d->eq_range_MPa) && d->eq_range_MPa > 0) lo = fmin(lo, d->eq_range_MPa);
+  if (lo > 0 && isfinite(hi))
+    TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, pow(10, floor(log10(lo) + 1e-9)),
+                           pow(10, ceil(log10(hi) - 1e-9) + 1)));
+  sw_axes_legend_set(ax, SW_LEGEND_UPPER_LEFT);
+    TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Cycles <i>N</i>"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Range Δ<i>σ</i> (MPa)"));
+fail:
+  return st;
+}
+
+/* The cumulative Miner's sum of every detail over the periods. */
+static sw_status_t fatigue_damage_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_fatigue_t *d) {
+  static const size_t colours[] = {C_BLUE, C_ORANGE, C_GREEN, C_PURPLE, C_SKY, C_VERMILLION};
+  static const sw_marker_t marks[] = {SW_MARKER_CIRCLE, SW_MARKER_SQUARE, SW_MARKER_TRIANGLE,
+                                      SW_MARKER_DIAMOND};
+  size_t n = d->n_periods;
+  sw_status_t st = SW_OK;
+  char **cats = sw_calloc(ctx, n, sizeof *cats);
+  double *x = sw_calloc(ctx, n, sizeof *x);
+  if (!cats || !x) {
+    st = SW_ENOMEM;
+    goto fail;
+  }
+  for (size_t i = 0; i < n; i++)
+    cats[i] = esc(d->periods[i]), x[i] = (double)i;
+  for (size_t k = 0; k < d->n_details; k++) {
+    const double *y = d->damage_total + k * n;
+    sw_style_t s = style_of(colours[k % 6], 1.4, SW_DASH_SOLID, marks[k % 4], 5.5);
+    char *dn = esc(d->detail_names[k]), lab[512];
+    snprintf(lab, sizeof lab, "%s%s", dn, k == d->governing ? " (governing)" : "");
+    g_free(dn);
+    TRY(sw_axes_series_add(ctx, ax, x, y, n, &s, lab));
+  }
+  sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
+  TRY(sw_axes_categories_set(ctx, ax, (const char *const *)cats, n));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Monitoring period"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Damage <i>D</i>"));
+fail:
+  for (size_t i = 0; cats && i < n; i++)
+    g_free(cats[i]);
+  free(cats), free(x);
+  return st;
+}
+
+sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out) {
+  sw_status_t st = figure_begin(
+      ctx, out, "fatigue",
+      (const fig_field_t[]){{"sn_N", d->sn_N, d->n_sn}, {"sn_range_MPa", d->sn_range_MPa, d->n_sn}, {0}},
+      NULL);
+  if (st != SW_OK) return st;
+  if (d->n_spec && (!d->spec_cycles || !d->spec_range_MPa))
+    return sw_fail(ctx, SW_EDATA, "fatigue figure: %zu spectrum points but no arrays", d->n_spec);
+  /* the damage panel when a detail has damage to show on its log axis */
+  bool damage = false;
+  if (d->n_periods && d->periods && d->detail_names && d->damage_total)
+    for (size_t i = 0; i < d->n_details * d->n_periods; i++)
+      damage = damage || (isfinite(d->damage_total[i]) && d->damage_total[i] > 0);
+  sw_chart_t *c = NULL;
+  TRY(chart_new(ctx, damage ? 2 : 1, d->title, &c));
+  TRY(fatigue_sn_panel(ctx, sw_chart_axes(c, 0), d));
+  if (damage) {
+    sw_chart_panel_weight_set(c, 0, 1.5);
+    TRY(fatigue_damage_panel(ctx, sw_chart_axes(c, 1), d));
+  }
+  *out = c;
+  return SW_OK;
+fail:
   sw_chart_destroy(c);
   return st;
 }

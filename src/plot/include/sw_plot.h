@@ -411,4 +411,31 @@ typedef struct sw_plot_temperature {
 } sw_plot_temperature_t;
 sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out);
 
+/* 11) Fatigue (issue 20). Top, the S-N diagram of a detail, log-log (x: cycles N, y:
+ * stress range in MPa): the design curve (measured ranges against the resistance over
+ * the partial factors) with its knee and cut-off marked (the cut-off's range continued
+ * to the right, dashed), the period's stress ranges as the cumulative exceedance
+ * spectrum (the cycles at or above each range, at the bins' mean ranges) and the
+ * damage-equivalent range at eq_N. Below, when any is above zero, the cumulative
+ * Miner's sum of every detail over the periods (log y). */
+typedef struct sw_plot_fatigue {
+  const char *title;
+  const char *detail;                      /* the S-N diagram's detail (plain text) */
+  const char *curve_label;                 /* the curve in the legend, e.g. its id (plain) */
+  const double *sn_N, *sn_range_MPa;       /* the curve, N increasing, down to the cut-off */
+  size_t n_sn;
+  double knee_N, knee_range_MPa;           /* NaN: no knee */
+  double cutoff_N, cutoff_range_MPa;       /* NaN: no cut-off */
+  const double *spec_cycles, *spec_range_MPa; /* the exceedance spectrum (may be n_spec 0) */
+  size_t n_spec;
+  double eq_N, eq_range_MPa;               /* NaN or 0: not marked */
+  const char *const *periods;              /* the damage panel's x axis (n_periods 0: no panel) */
+  size_t n_periods;
+  const char *const *detail_names; /* plain text */
+  size_t n_details;
+  const double *damage_total; /* n_details x n_periods, row-major; NaN: not assessed then */
+  size_t governing;           /* index of the S-N diagram's detail in detail_names (SIZE_MAX: none) */
+} sw_plot_fatigue_t;
+sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out);
+
 #endif
