@@ -163,6 +163,45 @@ static double deflection_limit(const sw_span_assessment_t *a, char *lab, size_t 
   return lim;
 }
 
+/* A figure over the stored assessments of the span up to this period: 8, the trends,
+ * or (fatigue) 11, the governing detail's S-N diagram over every detail's damage. */
+static sw_status_t history_figure(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge,
+                                  const sw_span_model_t *sp, const char *period, const sw_span_result_t *res,
+                                  bool fatigue, const char *dir, const char *final_dir,
+                                  const report_opts_t *o, size_t *n_written, fig_table_t *figs) {
+  const sw_span_assessment_t *sa = res->assessment;
+  char **per = NULL, **txt = NULL;
+  size_t n = 0;
+  sw_chart_t *c = NULL;
+  sw_ctx_t f;
+  sw_ctx_init(&f);
+  sw_status_t rs =
+      sw_archive_get_assessments(&f, a, bridge, sp->number, res->baseline, period, &per, &txt, &n);
+  char title[128];
+  if (fatigue) {
+    bool g = sa->fatigue.governing < sa->fatigue.n;
+    snprintf(title, sizeof title, "Span %u: fatigue of %s", sp->number,
+             g ? sa->fatigue.detail[sa->fatigue.governing].name : "its details");
+    if (rs == SW_OK)
+      rs = sw_fig_fatigue(&f, sa, (const char *const *)per, (const char *const *)txt, n, title, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-11-fatigue", o, n_written, figs, "fatigue");
+  } else {
+    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number,
+             res->baseline);
+    /* the reference temperature of f1 normalised: this assessment's, else the calibration's */
+    double ref_c = sa->freq.normalised                           ? sa->freq.reference_c
+                   : res->have_cal && res->cal.temperature.n > 0 ? res->cal.temperature.reference_c
+                                                                 : NAN;
+    if (rs == SW_OK)
+      rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
+  }
+  sw_status_t st = figure_done(ctx, rs, &f, sp->number, fatigue ? "11 (fatigue)" : "8 (trends)");
+  sw_archive_free_strings(per, n);
+  sw_archive_free_strings(txt, n);
+  return st;
+}
+
 static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_model_t *model,
                                 const sw_train_library_t *lib, const sw_span_model_t *sp, const char *period,
                                 sw_span_result_t *res, sw_renderer_t **rdr, const char *dir,
@@ -246,25 +285,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     st = figure_done(ctx, rs, &f, sp->number, "7 (calibration)");
   }
   /* 8: trends over the stored assessments up to this period */
-  if (st == SW_OK) {
-    char **per = NULL, **txt = NULL;
-    size_t n = 0;
-    sw_ctx_init(&f);
-    rs = sw_archive_get_assessments(&f, a, model->name, sp->number, res->baseline, period, &per, &txt, &n);
-    char title[128];
-    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number,
-             res->baseline);
-    /* the reference temperature of f1 normalised: this assessment's, else the calibration's */
-    double ref_c = sa->freq.normalised                           ? sa->freq.reference_c
-                   : res->have_cal && res->cal.temperature.n > 0 ? res->cal.temperature.reference_c
-                                                                 : NAN;
-    if (rs == SW_OK)
-      rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
-    st = figure_done(ctx, rs, &f, sp->number, "8 (trends)");
-    sw_archive_free_strings(per, n);
-    sw_archive_free_strings(txt, n);
-  }
+  if (st == SW_OK)
+    st = history_figure(ctx, a, model->name, sp, period, res, false, dir, final_dir, o, n_written, figs);
   /* 9: the girder */
   if (st == SW_OK) {
     sw_ctx_init(&f);
@@ -302,6 +324,9 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
       rs = write_chart(&f, c, dir, final_dir, "fig-10-temperature", o, n_written, figs, "temperature");
     st = figure_done(ctx, rs, &f, sp->number, "10 (f1 against temperature)");
   }
+  /* 11: fatigue of the governing detail, and every detail's damage so far */
+  if (st == SW_OK)
+    st = history_figure(ctx, a, model->name, sp, period, res, true, dir, final_dir, o, n_written, figs);
   return st;
 }
 

@@ -752,7 +752,7 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
     TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, pow(10, floor(log10(lo) + 1e-9)),
                            pow(10, ceil(log10(hi) - 1e-9) + 1)));
   sw_axes_legend_set(ax, SW_LEGEND_UPPER_LEFT);
-    TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Cycles <i>N</i>"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Cycles <i>N</i>"));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Range Δ<i>σ</i> (MPa)"));
 fail:
   return st;

@@ -431,6 +431,113 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
   return st;
 }
 
+/* ---- fatigue (issue 20) ---- */
+
+/* points of the S-N curve, from FATIGUE_N_FIRST cycles to the cut-off (or FATIGUE_N_LAST) */
+#define FATIGUE_SN_POINTS 61
+#define FATIGUE_N_FIRST 1e4
+#define FATIGUE_N_LAST 1e10
+
+/* The exceedance spectrum of histogram h: from the largest range down, the cycles at or
+ * above each bin's mean range. Returns the number of points (at most SW_FATIGUE_BINS). */
+static size_t exceedance(const sw_fatigue_counts_t *h, double *cycles, double *range) {
+  size_t n = 0;
+  double cum = 0;
+  for (size_t b = SW_FATIGUE_BINS; b-- > 0;) {
+    if (!(h->count[b] > 0)) continue;
+    cum += h->count[b];
+    cycles[n] = cum;
+    range[n] = h->range_sum_MPa[b] / h->count[b];
+    n++;
+  }
+  return n;
+}
+
+/* The cumulative damage of every detail named in the stored assessments (oldest
+ * first), names[] and dmg[k * n + i] (NAN where period i has no such detail). */
+static sw_status_t damage_history(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json,
+                                  size_t n, char (*names)[SW_ID_MAX], size_t *n_names, double *dmg) {
+  *n_names = 0;
+  for (size_t i = 0; i < n * SW_MAX_FATIGUE_DETAILS; i++)
+    dmg[i] = NAN;
+  for (size_t i = 0; i < n; i++) {
+    sw_ctx_t e;
+    sw_ctx_init(&e);
+    sw_stored_assessment_t sa;
+    if (sw_assessment_from_json(&e, span_json[i], periods[i], &sa) != SW_OK)
+      return sw_fail(ctx, SW_EDATA, "figure: the assessment of %s is not readable", periods[i]);
+    for (size_t k = 0; k < sa.n_fatigue; k++) {
+      size_t l = 0;
+      while (l < *n_names && strcmp(names[l], sa.fatigue[k].name) != 0)
+        l++;
+      if (l == *n_names && *n_names < SW_MAX_FATIGUE_DETAILS)
+        snprintf(names[(*n_names)++], SW_ID_MAX, "%s", sa.fatigue[k].name);
+      if (l < *n_names) dmg[l * n + i] = sa.fatigue[k].damage_total;
+    }
+    sw_stored_assessment_free(&sa);
+  }
+  return SW_OK;
+}
+
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
+                           const char *const *span_json, size_t n, const char *title, sw_chart_t **out) {
+  *out = NULL;
+  const sw_fatigue_assessment_t *fa = &a->fatigue;
+  if (fa->n == 0) return sw_fail(ctx, SW_EDATA, "the span has no fatigue details");
+  if (fa->governing >= fa->n) return sw_fail(ctx, SW_EDATA, "no fatigue detail governs");
+  const sw_fatigue_detail_result_t *r = &fa->detail[fa->governing];
+  const sw_cfg_sn_curve_t *sn = &r->sn;
+  double *buf =
+      sw_calloc(ctx, 2 * FATIGUE_SN_POINTS + 2 * SW_FATIGUE_BINS + n * SW_MAX_FATIGUE_DETAILS, sizeof *buf);
+  char(*names)[SW_ID_MAX] = sw_calloc(ctx, SW_MAX_FATIGUE_DETAILS, sizeof *names);
+  sw_status_t st = buf && names ? SW_OK : SW_ENOMEM;
+  double *cN = buf, *cR = cN + FATIGUE_SN_POINTS, *sC = cR + FATIGUE_SN_POINTS, *sR = sC + SW_FATIGUE_BINS,
+         *dmg = sR + SW_FATIGUE_BINS;
+  size_t nn = 0;
+  if (st == SW_OK && n) st = damage_history(ctx, periods, span_json, n, names, &nn, dmg);
+  if (st == SW_OK) {
+    double n_end = sn->N_cutoff > 0 ? sn->N_cutoff : FATIGUE_N_LAST;
+    for (size_t i = 0; i < FATIGUE_SN_POINTS; i++) {
+      cN[i] = FATIGUE_N_FIRST * pow(n_end / FATIGUE_N_FIRST, (double)i / (FATIGUE_SN_POINTS - 1));
+      cR[i] = sw_sn_range(sn, cN[i]);
+    }
+    size_t ns = exceedance(&r->histogram, sC, sR);
+    const char *np[SW_MAX_FATIGUE_DETAILS];
+    size_t gov = SIZE_MAX;
+    for (size_t k = 0; k < nn; k++) {
+      np[k] = names[k];
+      if (strcmp(names[k], r->name) == 0) gov = k;
+    }
+    char lab[160];
+    snprintf(lab, sizeof lab, "%s", r->curve);
+    sw_plot_fatigue_t d = {.title = title,
+                           .detail = r->name,
+                           .curve_label = lab,
+                           .sn_N = cN,
+                           .sn_range_MPa = cR,
+                           .n_sn = FATIGUE_SN_POINTS,
+                           .knee_N = sn->N_knee > 0 ? sn->N_knee : NAN,
+                           .knee_range_MPa = sn->N_knee > 0 ? sw_sn_range(sn, sn->N_knee) : NAN,
+                           .cutoff_N = sn->N_cutoff > 0 ? sn->N_cutoff : NAN,
+                           .cutoff_range_MPa = sn->N_cutoff > 0 ? sw_sn_range(sn, sn->N_cutoff) : NAN,
+                           .spec_cycles = sC,
+                           .spec_range_MPa = sR,
+                           .n_spec = ns,
+                           .eq_N = SW_FATIGUE_N_EQ,
+                           .eq_range_MPa = r->equivalent_range_MPa,
+                           .periods = periods,
+                           .n_periods = nn ? n : 0,
+                           .detail_names = np,
+                           .n_details = nn,
+                           .damage_total = dmg,
+                           .governing = gov};
+    st = sw_plot_fatigue_create(ctx, &d, out);
+  }
+  free(buf);
+  free(names);
+  return st;
+}
+
 /* ---- f1 against the girder's temperature ---- */
 
 /* points of the temperature model's curve */

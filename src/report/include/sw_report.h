@@ -77,6 +77,16 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
                                size_t nb, const sw_passage_features_t *const *cur, size_t nc,
                                const char *base_label, const char *cur_label, sw_chart_t **out);
 
+/* 11) Fatigue (issue 20): the S-N diagram of the span's governing detail in
+ * assessment a — its design curve (sw_sn_range: the measured ranges it takes, partial
+ * factors in) from 10^4 cycles to the cut-off with knee and cut-off marked, the
+ * period's ranges as the cumulative exceedance spectrum, the equivalent range at
+ * SW_FATIGUE_N_EQ — and, below, the cumulative damage of every detail over the span
+ * assessments of periods[i] (span_json, oldest first). SW_EDATA when the span has no
+ * fatigue details or an assessment text is not one. */
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
+                           const char *const *span_json, size_t n, const char *title, sw_chart_t **out);
+
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
  * coloured by bottom-fibre strain, the located degradation (a zone of zone_m at each
@@ -250,7 +260,8 @@ sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t *
 /* Frees a template; NULL and half-built ones are fine. */
 void sw_template_destroy(sw_template_t *t);
 /* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
- * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature). */
+ * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature,
+ * fatigue). */
 bool sw_template_figure_known(const char *name);
 
 /* Expands the placeholders of text (of template line `line`) from vars, a JSON object
