@@ -739,8 +739,8 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
   }
   sw_axes_scale_set(ax, SW_AXIS_X, SW_SCALE_LOG);
   sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
-  /* a decade above the curve for the legend in the upper right, where neither the
-   * curve (falling to the right) nor the spectrum (at low ranges) is */
+  /* a decade above the data for the legend in the upper left, left of the curve's
+   * start (10^4 cycles in the report) and above the spectrum's ranges */
   double lo = INFINITY, hi = -INFINITY, l2, h2;
   finite_range(d->sn_range_MPa, d->n_sn, &lo, &hi);
   if (d->n_spec) {

@@ -67,6 +67,12 @@ static const char *const known_keys[] = {"span",
                                          "strain_mode.reference",
                                          "strain_mode.z_family",
                                          "strain_mode.beta_max_halfwidth_pct",
+                                         "fatigue_governing",
+                                         "fatigue_life",
+                                         "fatigue_damage_total",
+                                         "fatigue_damage_period",
+                                         "fatigue_equivalent_range_MPa",
+                                         "fatigue_basis",
                                          "condition",
                                          "condition_reasons",
                                          "bridge",
@@ -78,8 +84,8 @@ static const char *const page_keys[] = {"page", "pages"};
 
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
-                                           "girder",         "temperature"};
-static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature"};
+                                           "girder",         "temperature",  "fatigue"};
+static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature", "fatigue"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -300,11 +306,12 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     size_t nn;
     if (!next_word(&p, &nw, &nn))
       return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: table: expected code_checks, findings, passages or temperature", file, line);
+                     "%s:%zu: table: expected code_checks, findings, passages, temperature or fatigue", file,
+                     line);
     if (!in_list(nw, nn, table_names, COUNT(table_names)))
       return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: unknown table '%.*s' (code_checks, findings, passages or temperature)", file,
-                     line, (int)nn, nw);
+                     "%s:%zu: unknown table '%.*s' (code_checks, findings, passages, temperature or fatigue)",
+                     file, line, (int)nn, nw);
     if (*skip_space(p))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
     it.op = SW_TEMPLATE_TABLE;
@@ -320,7 +327,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (fig && !in_list(nw, nn, figure_names, COUNT(figure_names)))
       return sw_fail(ctx, SW_ECONFIG,
                      "%s:%zu: unknown figure '%.*s' (strain-history, spectrum, deflection, strain-envelope, "
-                     "degradation, strain-modes, calibration, trends, girder, temperature)",
+                     "degradation, strain-modes, calibration, trends, girder, temperature, fatigue)",
                      file, line, (int)nn, nw);
     it.op = fig ? SW_TEMPLATE_FIGURE : SW_TEMPLATE_LOGO;
     it.height = fig ? 0.4 : 15;
