@@ -662,6 +662,150 @@ static void table_temperature(lay_t *L) {
   }
 }
 
+/* ---- fatigue (issue 20) ---- */
+
+/* A number in plain text (no markup, so placeholders can carry it too): 3 significant
+ * digits from 0.001 to 1000, "1.2 × 10⁻¹⁷" beyond (Unicode superscripts), "0", and
+ * "—" when not finite. */
+static char *sci_text(double v) {
+  if (!isfinite(v)) return g_strdup("—");
+  double a = fabs(v);
+  if (a == 0) return g_strdup("0");
+  if (a >= 1e-3 && a < 1e3) return g_strdup_printf("%.3g", v);
+  int e = (int)floor(log10(a));
+  double m = v / pow(10, e);
+  if (fabs(m) >= 9.95) m /= 10, e++; /* 9.96e-18 prints as 1.0 × 10⁻¹⁷ */
+  static const char *const sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  GString *g = g_string_new(NULL);
+  g_string_append_printf(g, "%.1f × 10", m);
+  if (e < 0) g_string_append(g, "⁻");
+  char digits[16];
+  snprintf(digits, sizeof digits, "%d", abs(e));
+  for (const char *c = digits; *c; c++)
+    g_string_append(g, sup[*c - '0']);
+  return g_string_free(g, FALSE);
+}
+
+/* A detail's remaining life in years: "> 1000" when capped, "—" when unknown. */
+static char *life_text(const json_t *d) {
+  const json_t *v = json_object_get(d, "remaining_life_years");
+  if (!json_is_number(v)) return g_strdup("—");
+  double y = json_number_value(v);
+  if (json_is_true(json_object_get(d, "remaining_life_capped"))) return g_strdup_printf("> %.0f", y);
+  return g_strdup_printf(y < 10 ? "%.1f" : "%.0f", y);
+}
+
+/* The governing detail of the fatigue block (NULL: none). */
+static const json_t *fatigue_governing(const json_t *vars) {
+  const json_t *fo = json_object_get(vars, "fatigue");
+  const char *gov = json_str(fo, "governing");
+  size_t k;
+  const json_t *d;
+  json_array_foreach(json_object_get(fo, "details"), k, d) {
+    const char *name = json_str(d, "name");
+    if (gov && name && strcmp(gov, name) == 0) return d;
+  }
+  return NULL;
+}
+
+/* The fatigue placeholders (templates/README.md) from the assessment's fatigue block:
+ * absent (so "—") without a governing detail. The level is negligible when even the
+ * governing detail's life is beyond the cap, to be watched when the assessment says
+ * so, else accumulating. */
+static void fatigue_vars(json_t *vars, const sw_template_t *t) {
+  const json_t *g = fatigue_governing(vars);
+  if (!g) return;
+  const json_t *fo = json_object_get(vars, "fatigue");
+  sw_template_label_t level = json_is_true(json_object_get(fo, "watch")) ? SW_LABEL_ft_watch
+                              : json_is_true(json_object_get(g, "remaining_life_capped"))
+                                  ? SW_LABEL_ft_negligible
+                                  : SW_LABEL_ft_accumulating;
+  json_object_set_new(vars, "fatigue_level", json_string(t->label[level]));
+  json_object_set_new(vars, "fatigue_governing", json_string(json_str(g, "name")));
+  char *s = life_text(g);
+  json_object_set_new(vars, "fatigue_life", json_string(s));
+  g_free(s);
+  static const char *const keys[][2] = {{"fatigue_damage_total", "damage_total"},
+                                        {"fatigue_damage_period", "damage_period"}};
+  for (size_t i = 0; i < 2; i++) {
+    const json_t *v = json_object_get(g, keys[i][1]);
+    s = sci_text(json_is_number(v) ? json_number_value(v) : NAN);
+    json_object_set_new(vars, keys[i][0], json_string(s));
+    g_free(s);
+  }
+  const json_t *eq = json_object_get(g, "equivalent_range_MPa");
+  if (json_is_number(eq))
+    json_object_set_new(vars, "fatigue_equivalent_range_MPa", json_real(json_number_value(eq)));
+  const char *basis = json_str(fo, "traffic_basis");
+  if (basis) json_object_set_new(vars, "fatigue_basis", json_string(basis));
+}
+
+/* A grey italic note under a table. */
+static void note(lay_t *L, const char *label, const char *text) {
+  char *el = esc(label), *et = esc(text);
+  char *s = g_strdup_printf("<span foreground=\"#666666\">%s: %s</span>", el, et);
+  paragraph(L, s, BODY_PT, true, 0);
+  g_free(el);
+  g_free(et);
+  g_free(s);
+}
+
+/* Every fatigue detail: name, curve and its source, equivalent range, damage in the
+ * period and so far, remaining life; the governing detail's stress path and the
+ * traffic the damage rate is taken at as notes; one line when there are none. */
+static void table_fatigue(lay_t *L) {
+  const json_t *fo = json_object_get(L->vars, "fatigue"), *jd = json_object_get(fo, "details");
+  size_t n = json_array_size(jd);
+  if (n == 0) {
+    char *e = esc(L->t->label[SW_LABEL_ft_none]);
+    char *s = g_strdup_printf("<span foreground=\"#666666\">%s</span>", e);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(e);
+    g_free(s);
+    return;
+  }
+  static const column_t col[] = {{0.16, false}, {0.33, false}, {0.13, true},
+                                 {0.12, true},  {0.12, true},  {0.14, true}};
+  char *head[6] = {lab(L, SW_LABEL_ft_detail),       lab(L, SW_LABEL_ft_curve),
+                   lab(L, SW_LABEL_ft_equivalent),   lab(L, SW_LABEL_ft_damage_period),
+                   lab(L, SW_LABEL_ft_damage_total), lab(L, SW_LABEL_ft_life)};
+  char **rows = calloc(6 * n, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < 6; j++)
+      g_free(head[j]);
+    return;
+  }
+  const json_t *g = fatigue_governing(L->vars);
+  size_t k;
+  const json_t *d;
+  json_array_foreach(jd, k, d) {
+    char **r = rows + 6 * k;
+    const char *src = json_str(d, "curve_source");
+    r[0] = g_markup_printf_escaped(d == g ? "<b>%s</b>\n<span size=\"smaller\">%s</span>" : "%s%s",
+                                   json_str(d, "name") ? json_str(d, "name") : "—",
+                                   d == g ? L->t->label[SW_LABEL_ft_governing] : "");
+    r[1] = g_markup_printf_escaped("%s\n<span size=\"smaller\" foreground=\"#555555\">%s</span>",
+                                   json_str(d, "curve") ? json_str(d, "curve") : "—", src ? src : "—");
+    const json_t *eq = json_object_get(d, "equivalent_range_MPa"), *dp = json_object_get(d, "damage_period"),
+                 *dt = json_object_get(d, "damage_total");
+    char *t[3] = {sci_text(json_is_number(eq) ? json_number_value(eq) : NAN),
+                  sci_text(json_is_number(dp) ? json_number_value(dp) : NAN),
+                  sci_text(json_is_number(dt) ? json_number_value(dt) : NAN)};
+    for (size_t j = 0; j < 3; j++) {
+      r[2 + j] = esc(t[j]);
+      g_free(t[j]);
+    }
+    char *life = life_text(d);
+    r[5] = esc(life);
+    g_free(life);
+  }
+  table(L, col, 6, head, rows, n);
+  free(rows);
+  if (g && json_str(g, "path")) note(L, L->t->label[SW_LABEL_ft_path], json_str(g, "path"));
+  if (json_str(fo, "traffic_basis")) note(L, L->t->label[SW_LABEL_ft_basis], json_str(fo, "traffic_basis"));
+}
+
 /* ---- figures ---- */
 
 static void missing_figure(lay_t *L, const char *name) {
@@ -783,6 +927,8 @@ static void run(lay_t *L) {
         table_findings(L);
       else if (strcmp(it->name, "temperature") == 0)
         table_temperature(L);
+      else if (strcmp(it->name, "fatigue") == 0)
+        table_fatigue(L);
       else
         table_passages(L);
       break;
@@ -854,6 +1000,7 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   lay_t L = {.ctx = ctx, .t = t, .figs = figs, .n_figs = n_figs, .dpi = o->png_dpi, .png_dir = o->png_dir};
   L.vars = json_copy((json_t *)vars);
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
+  fatigue_vars(L.vars, t);
   /* one font map and context for every pass: the same metrics, so the same page breaks */
   L.fm = pango_cairo_font_map_new();
   L.pc = sw_plot_text_context(L.fm, 72, CAIRO_ANTIALIAS_DEFAULT, false);

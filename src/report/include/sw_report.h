@@ -145,7 +145,7 @@ typedef enum sw_template_op {
   SW_TEMPLATE_HEADING,   /* level, text */
   SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup) */
   SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
-  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages or temperature */
+  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages, temperature or fatigue */
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
   SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
   SW_TEMPLATE_PAGEBREAK,
@@ -215,7 +215,20 @@ typedef struct sw_template_item {
     "Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
     "the configured one, and half of it is added to the uncertainty of the change.")                         \
   X(tp_not_normalised, "f₁ is compared as measured: the calibration has no temperature model, or the "     \
-                       "period's passages have no girder temperature.")
+                       "period's passages have no girder temperature.")                                       \
+  X(ft_detail, "Detail")                                                                                     \
+  X(ft_curve, "S-N curve (source)")                                                                          \
+  X(ft_equivalent, "Δσ at 2·10⁶ (MPa)")                                                                       \
+  X(ft_damage_period, "D in the period")                                                                     \
+  X(ft_damage_total, "D so far")                                                                             \
+  X(ft_life, "Remaining life (years)")                                                                       \
+  X(ft_governing, "governing")                                                                               \
+  X(ft_path, "Stress of the governing detail")                                                               \
+  X(ft_basis, "Damage rate")                                                                                 \
+  X(ft_none, "No fatigue details configured.")                                                              \
+  X(ft_negligible, "negligible")                                                                             \
+  X(ft_accumulating, "accumulating within the configured limits")                                            \
+  X(ft_watch, "to be watched: a configured limit is reached")
 // clang-format on
 
 typedef enum sw_template_label {
