@@ -109,27 +109,48 @@ void sw_index_rows_free(sw_index_rows_t *rows) {
 
 /* The table's columns: the bridge's own overview, and the line's with a bridge column.
  * "f1 ref" is f1 at the reference temperature, "T" the period's median girder
- * temperature (issue 17; a note under the table says so). */
-#define IDX_COLS_MAX 10
+ * temperature (issue 17), "Life" the governing fatigue detail's remaining life (issue
+ * 20; notes under the table say so). */
+#define IDX_COLS_MAX 11
 typedef struct idx_cols {
   int n;
+  bool bridge; /* a bridge column first */
   const char *head[IDX_COLS_MAX];
   double x[IDX_COLS_MAX], w[IDX_COLS_MAX];
   bool right[IDX_COLS_MAX];
 } idx_cols_t;
 
-static const idx_cols_t bridge_cols = {
-    9,
-    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)", "Findings (α)"},
-    {0, 28, 70, 128, 186, 226, 268, 304, 370},
-    {26, 40, 56, 56, 38, 40, 34, 60, 112},
-    {false, false, false, false, true, true, true, true, false}};
-static const idx_cols_t line_cols = {10,
-                                     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)",
-                                      "f1 ref", "T (°C)", "dmax (mm)", "Findings (α)"},
-                                     {0, 66, 92, 134, 180, 236, 276, 318, 352, 416},
-                                     {64, 24, 40, 44, 54, 38, 40, 32, 60, 66},
-                                     {false, false, false, false, false, true, true, true, true, false}};
+static const idx_cols_t bridge_cols = {10,
+                                       false,
+                                       {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref",
+                                        "T (°C)", "dmax (mm)", "Life (a)", "Findings (α)"},
+                                       {0, 26, 68, 114, 166, 204, 240, 272, 336, 382},
+                                       {24, 40, 44, 50, 36, 34, 30, 60, 38, 100},
+                                       {false, false, false, false, true, true, true, true, true, false}};
+static const idx_cols_t line_cols = {
+    11,
+    true,
+    {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)",
+     "Life (a)", "Findings (α)"},
+    {0, 56, 80, 122, 168, 222, 258, 292, 322, 384, 430},
+    {54, 22, 40, 44, 52, 34, 34, 28, 60, 42, 52},
+    {false, false, false, false, false, true, true, true, true, true, false}};
+
+/* The governing fatigue detail's remaining life in years: "> 1000" when capped, "—"
+ * without fatigue details. */
+static void life_cell(const sw_stored_assessment_t *j, char *buf, size_t n) {
+  if (!j || j->fatigue_governing >= j->n_fatigue ||
+      !isfinite(j->fatigue[j->fatigue_governing].remaining_life_years)) {
+    snprintf(buf, n, "—");
+    return;
+  }
+  const sw_stored_fatigue_t *f = &j->fatigue[j->fatigue_governing];
+  double y = f->remaining_life_years;
+  if (f->life_capped)
+    snprintf(buf, n, "> %.0f", y);
+  else
+    snprintf(buf, n, y < 10 ? "%.1f" : "%.0f", y);
+}
 
 static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
                               const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
@@ -165,6 +186,11 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     json_object_set_new(o, "temperature_c", num_or_null(sa->temperature_c));
     json_object_set_new(o, "temperature_extrapolated", json_boolean(sa->temperature_extrapolated));
     json_object_set_new(o, "d_max_mm", num_or_null(sa->d_max_mm));
+    bool g = sa->fatigue_governing < sa->n_fatigue;
+    const sw_stored_fatigue_t *fg = g ? &sa->fatigue[sa->fatigue_governing] : NULL;
+    json_object_set_new(o, "fatigue_governing", g ? json_string(fg->name) : json_null());
+    json_object_set_new(o, "fatigue_life_years", g ? num_or_null(fg->remaining_life_years) : json_null());
+    json_object_set_new(o, "fatigue_life_capped", g ? json_boolean(fg->life_capped) : json_null());
     for (size_t k = 0; k < sa->n_findings; k++) {
       const sw_stored_finding_t *d = &sa->finding[k];
       bool ci = isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct);
@@ -194,11 +220,11 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
 static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double x0, double y,
                      const sw_index_row_t *r, const sw_stored_assessment_t *j) {
   const char *cond = j && j->has_condition ? sw_condition_name(j->condition) : NULL;
-  char span[16], f1s[32] = "—", fns[32] = "—", ts[32] = "—", dms[32] = "—", finds[256] = "";
+  char span[16], f1s[32] = "—", fns[32] = "—", ts[32] = "—", dms[32] = "—", life[32], finds[256] = "";
   snprintf(span, sizeof span, "%u", r->span);
   const char *cell[IDX_COLS_MAX];
   int c = 0;
-  if (cols->n == IDX_COLS_MAX) cell[c++] = r->bridge;
+  if (cols->bridge) cell[c++] = r->bridge;
   cell[c++] = span;
   cell[c++] = j ? r->period : "—";
   cell[c++] = j ? r->baseline : "—";
@@ -218,6 +244,8 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   cell[c++] = fns;
   cell[c++] = ts;
   cell[c++] = dms;
+  life_cell(j, life, sizeof life);
+  cell[c++] = life;
   size_t len = 0;
   for (size_t k = 0; j && k < j->n_findings; k++) {
     const char *sn = j->finding[k].has_sensor ? j->finding[k].sensor : NULL;
@@ -319,26 +347,30 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     y += IDX_ROW_H;
   }
   if (rows->n == 0) idx_text(cr, l, x0, y, w, "DejaVu Sans 9", "No span has been assessed yet.", false);
-  /* what the temperature columns hold, under the table when any row has them */
-  bool any_t = false, any_x = false;
+  /* what the temperature and life columns hold, under the table when any row has them */
+  bool any_t = false, any_x = false, any_f = false;
   for (size_t i = 0; i < rows->n; i++)
     if (js[i]) {
       any_t = any_t || isfinite(js[i]->f1_normalised_hz) || isfinite(js[i]->temperature_c);
       any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
+      any_f = any_f || js[i]->n_fatigue > 0;
     }
-  if (any_t) {
+  const char *notes[4];
+  int nn = 0;
+  if (any_t) notes[nn++] = "f1 ref: f1 at the reference temperature (the calibration's temperature model).";
+  if (any_t) notes[nn++] = "T: the period's median girder temperature.";
+  if (any_x) notes[nn++] = "*: temperature extrapolated, the period lies beyond the baseline's temperatures.";
+  if (any_f)
+    notes[nn++] = "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.";
+  if (nn) {
     y += 4;
-    if (y > IDX_PAGE_H - IDX_MARGIN - 2 * IDX_ROW_H) {
+    if (y > IDX_PAGE_H - IDX_MARGIN - 11 * nn - IDX_ROW_H) {
       cairo_show_page(cr);
       y = IDX_MARGIN;
     }
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    static const char *const note[] = {
-        "f1 ref: f1 at the reference temperature (the calibration's temperature model).",
-        "T: the period's median girder temperature.",
-        "*: temperature extrapolated, the period lies beyond the baseline's temperatures."};
-    for (int k = 0; k < (any_x ? 3 : 2); k++)
-      idx_text(cr, l, x0, y + 11 * k, w, "DejaVu Sans 8", note[k], false);
+    for (int k = 0; k < nn; k++)
+      idx_text(cr, l, x0, y + 11 * k, w, "DejaVu Sans 8", notes[k], false);
   }
   g_object_unref(l);
   g_object_unref(pc);

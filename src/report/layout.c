@@ -691,7 +691,8 @@ static char *life_text(const json_t *d) {
   const json_t *v = json_object_get(d, "remaining_life_years");
   if (!json_is_number(v)) return g_strdup("—");
   double y = json_number_value(v);
-  if (json_is_true(json_object_get(d, "remaining_life_capped"))) return g_strdup_printf("> %.0f", y);
+  if (json_is_true(json_object_get(d, "remaining_life_capped")))
+    return g_strdup_printf(">\u00a0%.0f", y); /* no break after the sign */
   return g_strdup_printf(y < 10 ? "%.1f" : "%.0f", y);
 }
 
