@@ -150,7 +150,10 @@ static void test_index_temperature(void) {
     rows.row[0].json = strdup("{\"schema\": 4, \"span\": 1, \"condition\": \"good\", \"f1_hz\": 8.4312,"
                               " \"f1_normalised_hz\": 8.1502, \"temperature_extrapolated\": true,"
                               " \"d_max_mm\": 0.41, \"temperature\": {\"normalised\": true,"
-                              " \"period_c\": {\"min\": -8.9, \"median\": -3.04, \"max\": 2.2}}}");
+                              " \"period_c\": {\"min\": -8.9, \"median\": -3.04, \"max\": 2.2}},"
+                              " \"fatigue\": {\"governing\": \"tendon-mid\", \"details\": [{\"name\":"
+                              " \"rebar-mid\", \"remaining_life_years\": 40}, {\"name\": \"tendon-mid\","
+                              " \"remaining_life_years\": 1000, \"remaining_life_capped\": true}]}}");
     /* an assessment of schema 3: no temperature */
     rows.row[1].json = strdup(
         "{\"schema\": 3, \"span\": 2, \"condition\": \"watch\", \"f1_hz\": 7.9021, \"d_max_mm\": 0.52}");
@@ -169,6 +172,10 @@ static void test_index_temperature(void) {
   CHECK(json_is_true(json_object_get(json_array_get(sp, 0), "temperature_extrapolated")));
   CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "f1_normalised_hz")));
   CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "temperature_c")));
+  CHECK_STR(json_string_value(json_object_get(json_array_get(sp, 0), "fatigue_governing")), "tendon-mid");
+  CHECK(json_number_value(json_object_get(json_array_get(sp, 0), "fatigue_life_years")) == 1000);
+  CHECK(json_is_true(json_object_get(json_array_get(sp, 0), "fatigue_life_capped")));
+  CHECK(json_is_null(json_object_get(json_array_get(sp, 1), "fatigue_governing")));
   json_decref(j);
   g_free(js);
   snprintf(p, sizeof p, "%s/index.pdf", dir);
@@ -179,9 +186,10 @@ static void test_index_temperature(void) {
     CHECK(system(cmd) == 0);
     char *t = file_text(txt);
     CHECK(t != NULL);
-    CHECK_CONTAINS(t, "f1 (Hz) f1 ref T (°C) dmax (mm)");
-    CHECK_CONTAINS(t, "8.431 8.150* −3.0 0.410");
-    CHECK_CONTAINS(t, "7.902 — — 0.520");
+    CHECK_CONTAINS(t, "f1 (Hz) f1 ref T (°C) dmax (mm) Life (a)");
+    CHECK_CONTAINS(t, "8.431 8.150* −3.0 0.410 > 1000");
+    CHECK_CONTAINS(t, "7.902 — — 0.520 —");
+    CHECK_CONTAINS(t, "Life (a): the governing fatigue detail's remaining life in years");
     CHECK_CONTAINS(t, "f1 ref: f1 at the reference temperature");
     CHECK_CONTAINS(t, "*: temperature extrapolated");
     g_free(t);
@@ -277,6 +285,120 @@ static void test_fig_temperature(void) {
     sw_features_destroy(b[i]);
   for (size_t i = 0; i < NC; i++)
     sw_features_destroy(c[i]), sw_features_destroy(cn[i]);
+}
+
+/* A fatigue block of two details (issue 20), tendon-mid governing with its life capped. */
+static const char *fatigue_json =
+    "\"fatigue\": {\"governing\": \"tendon-mid\", \"traffic_basis\": \"the period's counted passages as all"
+    " of its traffic (30 days)\", \"watch\": false, \"details\": ["
+    "{\"name\": \"tendon-mid\", \"curve\": \"EN1992-1-1:6.4N:curved-steel-ducts\", \"curve_source\":"
+    " \"EN 1992-1-1:2004, Table 6.4N, row 2c\", \"path\": \"plane sections: S16, S17\","
+    " \"equivalent_range_MPa\": 0.338, \"damage_period\": 7.535e-18, \"damage_total\": 1.2049e-17,"
+    " \"remaining_life_years\": 1000, \"remaining_life_capped\": true},"
+    "{\"name\": \"rebar-mid\", \"curve\": \"EN1992-1-1:6.3N:straight-bent-bars\", \"curve_source\":"
+    " \"EN 1992-1-1:2004, Table 6.3N, row 1\", \"equivalent_range_MPa\": 0.5378, \"damage_period\": 0.0021,"
+    " \"damage_total\": 0.25, \"remaining_life_years\": 47.3, \"remaining_life_capped\": false}]}";
+
+/* The fatigue table and placeholders: every detail with its curve, source, damage and
+ * life (capped: "> 1000"), the governing detail's path and the basis as notes; without
+ * details one line, the placeholders "—" and the figure not available. */
+static void test_fatigue_table(void) {
+  const char *tmpl = "heading 1 Fatigue\n"
+                     "text Damage {fatigue_level}: {fatigue_governing} D {fatigue_damage_total} so far, "
+                     "{fatigue_damage_period} in the period, {fatigue_equivalent_range_MPa:2} MPa, "
+                     "life {fatigue_life} years ({fatigue_basis}).\n"
+                     "table fatigue\n"
+                     "figure fatigue\n";
+  char vars[2048];
+  snprintf(vars, sizeof vars, "{%s}", fatigue_json);
+  char *s = laid_out_text(tmpl, vars);
+  if (!s) {
+    printf("pdftotext missing: the fatigue table's text not checked\n");
+    return;
+  }
+  CHECK_CONTAINS(s,
+                 "Damage negligible: tendon-mid D 1.2 × 10⁻¹⁷ so far, 7.5 × 10⁻¹⁸ in the period, 0.34 MPa");
+  CHECK_CONTAINS(s, "life > 1000"); /* (pdftotext prints the no-break space as a space) */
+  CHECK_CONTAINS(s, "years (the period's counted passages");
+  CHECK_CONTAINS(s, "Detail S-N curve (source)");
+  CHECK_CONTAINS(s, "Remaining");
+  CHECK_CONTAINS(s, "tendon-mid\ngoverning\nEN1992-1-1:6.4N:curved-steel-");
+  CHECK_CONTAINS(s, "0.338 7.5 × 10⁻¹⁸ 1.2 × 10⁻¹⁷ > 1000");
+  CHECK_CONTAINS(s, "EN 1992-1-1:2004, Table 6.4N, row 2c");
+  CHECK_CONTAINS(s, "rebar-mid EN1992-1-1:6.3N:straight-bent-bars");
+  CHECK_CONTAINS(s, "0.538 0.0021 0.25 47");
+  CHECK_CONTAINS(s, "Stress of the governing detail: plane sections: S16, S17");
+  CHECK_CONTAINS(s, "Damage rate: the period's counted passages as all of its traffic (30 days)");
+  CHECK_CONTAINS(s, "Figure not available for this period: fatigue");
+  g_free(s);
+  /* no details: one line, the placeholders unknown */
+  s = laid_out_text(tmpl, "{\"fatigue\": {\"governing\": null, \"details\": []}}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "No fatigue details configured.");
+  CHECK_CONTAINS(s, "Damage —: — D — so far");
+  CHECK(s && strstr(s, "S-N curve") == NULL);
+  g_free(s);
+  /* an assessment stored before issue 20 has no fatigue block */
+  s = laid_out_text(tmpl, "{\"f1_hz\": 8.1}");
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "No fatigue details configured.");
+  g_free(s);
+}
+
+/* Figure 11 from an assessment with one detail: both panels (the damage of two stored
+ * periods), the S-N curve and the spectrum on log axes; SW_EDATA without details. */
+static void test_fig_fatigue(void) {
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!a) abort();
+  sw_fatigue_assessment_t *fa = &a->fatigue;
+  sw_fatigue_detail_result_t *r = &fa->detail[0];
+  snprintf(r->name, sizeof r->name, "tendon-mid");
+  snprintf(r->curve, sizeof r->curve, "EN1992-1-1:6.4N:curved-steel-ducts");
+  r->sn = (sw_cfg_sn_curve_t){.N_ref = 1e6,
+                              .delta_sigma_ref_MPa = 120,
+                              .m1 = 5,
+                              .N_knee = 1e6,
+                              .m2 = 9,
+                              .gamma_M = 1.15,
+                              .gamma_F = 1};
+  r->equivalent_range_MPa = 0.34;
+  for (int k = 0; k < 30; k++)
+    sw_fatigue_counts_add_cycle(&r->histogram, 0.25 + 0.06 * k, 300.0 / (1 + k));
+  const char *per[2] = {"2026-09", "2026-11"};
+  char j0[1024], j1[1024];
+  snprintf(j0, sizeof j0,
+           "{\"schema\": 5, \"span\": 2, \"fatigue\": {\"governing\": \"tendon-mid\", \"details\":"
+           " [{\"name\": \"tendon-mid\", \"damage_total\": 4.5e-18}]}}");
+  snprintf(j1, sizeof j1, "{\"schema\": 5, \"span\": 2, %s}", fatigue_json);
+  const char *txt[2] = {j0, j1};
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_chart_t *ch = NULL;
+  CHECK(sw_fig_fatigue(&ctx, a, per, txt, 2, "fatigue", &ch) == SW_EDATA); /* no details */
+  CHECK(ch == NULL);
+  CHECK_CONTAINS(ctx.msg, "no fatigue details");
+  fa->n = 1;
+  fa->governing = 0;
+  sw_ctx_init(&ctx);
+  CHECK(sw_fig_fatigue(&ctx, a, per, txt, 2, "fatigue", &ch) == SW_OK);
+  if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
+  if (ch) {
+    CHECK(sw_chart_panels(ch) == 2);
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 600);
+    cairo_t *cr = cairo_create(sf);
+    CHECK(sw_chart_draw(&ctx, ch, cr, 0, 0, 800, 600) == SW_OK);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    double lo, hi;
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_X, &lo, &hi);
+    CHECK(lo <= 10 && hi >= 1e10); /* the spectrum's 10 largest cycles to the curve's end */
+    sw_axes_limits_get(sw_chart_axes(ch, 0), SW_AXIS_Y, &lo, &hi);
+    CHECK(lo <= 0.25 && hi >= 200); /* the spectrum and the curve at 10^4 cycles */
+    sw_axes_limits_get(sw_chart_axes(ch, 1), SW_AXIS_Y, &lo, &hi);
+    CHECK(lo <= 4.5e-18 && hi >= 0.25); /* both details' damage */
+    sw_chart_destroy(ch);
+  }
+  free(a);
 }
 
 int main(void) {
@@ -419,18 +541,22 @@ int main(void) {
       continue;
     }
     CHECK(t->n_items > 10);
-    size_t figs = 0, temp_fig = 0, temp_table = 0;
+    size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0;
     for (size_t j = 0; j < t->n_items; j++) {
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
       temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
       temp_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "temperature") == 0;
+      fat_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "fatigue") == 0;
+      fat_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "fatigue") == 0;
     }
-    CHECK(figs == 10);
+    CHECK(figs == 11);
+    /* both place the fatigue figure and table (issue 20) */
+    CHECK(fat_fig == 1 && fat_table == 1);
     /* both place f1 against temperature and the temperature table (issue 17) */
     CHECK(temp_fig == 1 && temp_table == 1);
     /* the Chinese template words the temperature table itself */
     if (i == 1)
-      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_tp_not_normalised; l++) {
+      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_ft_watch; l++) {
         CHECK(g_utf8_validate(t->label[l], -1, NULL) && strstr(t->label[l], "Temperature") == NULL &&
               strstr(t->label[l], "temperature") == NULL && strstr(t->label[l], "Period") == NULL &&
               strstr(t->label[l], "Baseline") == NULL);
@@ -450,5 +576,7 @@ int main(void) {
   test_temperature_table();
   test_index_temperature();
   test_fig_temperature();
+  test_fatigue_table();
+  test_fig_fatigue();
   return check_summary();
 }
