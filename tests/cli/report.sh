@@ -21,7 +21,7 @@ export SOURCE_DATE_EPOCH=1765000000
 check '[ $? -eq 0 ]' "report exits 0 ($(head -c 300 "$T/err"))"
 D="$T/out/yang-zhuang/span-2/2026-11"
 for f in fig-1-strain-history fig-2-spectrum fig-3-deflection fig-4-strain-envelope fig-5-degradation \
-  fig-6-strain-modes fig-7-calibration-S05 fig-8-trends; do
+  fig-6-strain-modes fig-7-calibration-S05 fig-8-trends fig-11-fatigue; do
   check '[ -s "$D/$f.png" ] && [ -s "$D/$f.pdf" ]' "$f: PNG and PDF written"
   check '[ "$(identify -format "%w %h %k" "$D/$f.png")" != "" ] && [ "$(identify -format %k "$D/$f.png")" -gt 50 ]' \
     "$f.png is a picture ($(identify -format "%wx%h, %k colours" "$D/$f.png" 2> /dev/null))"
@@ -45,6 +45,10 @@ check 'python3 -c "import json,sys,os; d=json.load(open(sys.argv[1])); s=d[\"spa
 check 'pdftotext "$I/index.pdf" - | grep -q "S05" && pdftotext "$I/index.pdf" - | grep -qE "alert|watch"' \
   "index.pdf names the condition and the finding"
 check 'grep -qx "$I/index.pdf" "$T/paths"' "index paths printed"
+check 'pdftotext "$I/index.pdf" - | grep -q "Life (a)" && pdftotext "$I/index.pdf" - | grep -q "> 1000"' \
+  "index.pdf has the governing fatigue detail's life, capped"
+check 'python3 -c "import json,sys; s=json.load(open(sys.argv[1]))[\"spans\"][0]; assert s[\"fatigue_governing\"] and s[\"fatigue_life_capped\"] is True" "$I/index.json"' \
+  "index.json: the governing fatigue detail and its capped life"
 cp "$I/index.pdf" "$T/index1.pdf"
 # the same bytes again (PDF dates from SOURCE_DATE_EPOCH)
 cp -r "$D" "$T/first"

@@ -43,6 +43,24 @@ check 'grep -q "Condition: alert" "$T/text.txt"' "the condition light says alert
 check 'grep -q "page 1 of $pages" "$T/text.txt"' "footer: page 1 of $pages"
 check 'grep -q "Strain at S" "$T/text.txt"' "charts are vector text, not pictures"
 check 'grep -aq "/Title (Design code checks)" "$P" && grep -aq "/Title (Evidence)" "$P"' "a bookmark per heading"
+# the fatigue section (issue 20): every detail in the table, the numbers of the governing
+# one in the text, figure 11 placed
+python3 - "$D/assessment.json" > "$T/want" << 'EOF'
+import json, sys
+f = json.load(open(sys.argv[1]))["fatigue"]
+for d in f["details"]: print(d["name"])
+print(f["governing"])
+EOF
+check '[ "$(wc -l < "$T/want")" -ge 3 ]' "the preset's span has fatigue details ($(tr '\n' ' ' < "$T/want"))"
+while read -r w; do
+  check 'grep -qF "$w" "$T/text.txt"' "the PDF text names fatigue detail '$w'"
+done < "$T/want"
+check 'grep -q "^Fatigue$" "$T/text.txt" && grep -aq "/Title (Fatigue)" "$P"' "a Fatigue section with its bookmark"
+check 'grep -q "damage is negligible" "$T/text.txt" && grep -q "× 10⁻" "$T/text.txt" && grep -q "life of > 1000 years" "$T/text.txt"' \
+  "the fatigue text: negligible, with the damage and the capped life"
+check 'grep -q "^Figure 11. Top: the S-N diagram" "$T/text.txt" && ! grep -q "not available for this period: fatigue" "$T/text.txt"' \
+  "figure 11 placed"
+check 'grep -q "Cycles N" "$T/text.txt" && grep -q "S-N curve EN1992" "$T/text.txt"' "figure 11 is vector text with its curve in the legend"
 # a PNG of every page, a picture each
 n=0
 for i in $(seq 1 "${pages:-0}"); do
@@ -108,4 +126,5 @@ check 'pdffonts "$Z" | grep -q "NotoSansCJK"' "zh-CN: a Noto Sans CJK font ($(pd
 check '! pdffonts "$Z" | tail -n +3 | grep -qv " yes "' "zh-CN: every font embedded"
 check 'pdftotext "$Z" - | grep -q "状态: 警报"' "zh-CN: the condition in Chinese"
 check 'pdfinfo "$Z" | grep -q "^Title:.*状态评估报告"' "zh-CN: the Chinese title"
+check 'pdftotext "$Z" - | grep -q "^疲劳$" && pdftotext "$Z" - | grep -q "剩余寿命"' "zh-CN: the fatigue section and table in Chinese"
 finish
