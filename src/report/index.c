@@ -110,7 +110,7 @@ void sw_index_rows_free(sw_index_rows_t *rows) {
 /* The table's columns: the bridge's own overview, and the line's with a bridge column.
  * "f1 ref" is f1 at the reference temperature, "T" the period's median girder
  * temperature (issue 17), "Life" the governing fatigue detail's remaining life (issue
- * 20; notes under the table say so). */
+ * 20; notes under the table say so); the line's findings header without its (α), for room. */
 #define IDX_COLS_MAX 11
 typedef struct idx_cols {
   int n;
@@ -131,9 +131,9 @@ static const idx_cols_t line_cols = {
     11,
     true,
     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)",
-     "Life (a)", "Findings (α)"},
-    {0, 56, 80, 122, 168, 222, 258, 292, 322, 384, 430},
-    {54, 22, 40, 44, 52, 34, 34, 28, 60, 42, 52},
+     "Life (a)", "Findings"},
+    {0, 46, 74, 116, 160, 214, 252, 292, 326, 386, 428},
+    {44, 26, 40, 42, 52, 36, 38, 32, 58, 36, 54},
     {false, false, false, false, false, true, true, true, true, true, false}};
 
 /* The governing fatigue detail's remaining life in years: "> 1000" when capped, "—"
