@@ -21,8 +21,8 @@
 #define FX_N_TB 120 /* baseline passages with a temperature */
 #define FX_N_TC 30  /* the period's */
 #define FX_N_TM 121 /* points of the temperature model's curve */
-#define FX_N_SN 41   /* points of the S-N curve */
-#define FX_N_SP 30   /* of the exceedance spectrum */
+#define FX_N_SN 41  /* points of the S-N curve */
+#define FX_N_SP 30  /* of the exceedance spectrum */
 #define FX_N_FIG 10
 
 typedef struct plot_fixture {
@@ -54,10 +54,9 @@ typedef struct plot_fixture {
   sw_plot_fatigue_t fatigue;
 } plot_fixture_t;
 
-static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum",    "deflection",
-                                               "envelope",    "degradation", "modes",
-                                               "calibration", "trends",      "temperature",
-                                               "fatigue"};
+static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
+                                               "degradation", "modes",    "calibration", "trends",
+                                               "temperature", "fatigue"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */

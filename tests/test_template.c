@@ -202,7 +202,8 @@ static void test_index_temperature(void) {
   CHECK(sw_report_index_write(&ctx, &rows, "line-7", "b", dir, "2026-12-01 00:00 UTC") == SW_OK);
   if (access("/usr/bin/pdftotext", X_OK) == 0) {
     char cmd[700];
-    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' - | grep -q '^b 1 2027-01 .* 0.410 > 1000'", p);
+    snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' - | grep -q '^b 1 2027-01 .* 0.410 > 1000'",
+             p);
     CHECK(system(cmd) == 0);
   }
   const char *keep = getenv("SW_KEEP_INDEX"); /* a copy to look at */

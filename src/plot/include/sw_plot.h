@@ -420,16 +420,16 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
  * Miner's sum of every detail over the periods (log y). */
 typedef struct sw_plot_fatigue {
   const char *title;
-  const char *detail;                      /* the S-N diagram's detail (plain text) */
-  const char *curve_label;                 /* the curve in the legend, e.g. its id (plain) */
-  const double *sn_N, *sn_range_MPa;       /* the curve, N increasing, down to the cut-off */
+  const char *detail;                /* the S-N diagram's detail (plain text) */
+  const char *curve_label;           /* the curve in the legend, e.g. its id (plain) */
+  const double *sn_N, *sn_range_MPa; /* the curve, N increasing, down to the cut-off */
   size_t n_sn;
-  double knee_N, knee_range_MPa;           /* NaN: no knee */
-  double cutoff_N, cutoff_range_MPa;       /* NaN: no cut-off */
+  double knee_N, knee_range_MPa;              /* NaN: no knee */
+  double cutoff_N, cutoff_range_MPa;          /* NaN: no cut-off */
   const double *spec_cycles, *spec_range_MPa; /* the exceedance spectrum (may be n_spec 0) */
   size_t n_spec;
-  double eq_N, eq_range_MPa;               /* NaN or 0: not marked */
-  const char *const *periods;              /* the damage panel's x axis (n_periods 0: no panel) */
+  double eq_N, eq_range_MPa;  /* NaN or 0: not marked */
+  const char *const *periods; /* the damage panel's x axis (n_periods 0: no panel) */
   size_t n_periods;
   const char *const *detail_names; /* plain text */
   size_t n_details;

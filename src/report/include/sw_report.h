@@ -215,17 +215,17 @@ typedef struct sw_template_item {
     "Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
     "the configured one, and half of it is added to the uncertainty of the change.")                         \
   X(tp_not_normalised, "f₁ is compared as measured: the calibration has no temperature model, or the "     \
-                       "period's passages have no girder temperature.")                                       \
+                       "period's passages have no girder temperature.")                                      \
   X(ft_detail, "Detail")                                                                                     \
   X(ft_curve, "S-N curve (source)")                                                                          \
-  X(ft_equivalent, "Δσ at 2·10⁶ (MPa)")                                                                       \
+  X(ft_equivalent, "Δσ at 2·10⁶ (MPa)")                                                                      \
   X(ft_damage_period, "D in the period")                                                                     \
   X(ft_damage_total, "D so far")                                                                             \
   X(ft_life, "Remaining life (years)")                                                                       \
   X(ft_governing, "governing")                                                                               \
   X(ft_path, "Stress of the governing detail")                                                               \
   X(ft_basis, "Damage rate")                                                                                 \
-  X(ft_none, "No fatigue details configured.")                                                              \
+  X(ft_none, "No fatigue details configured.")                                                               \
   X(ft_negligible, "negligible")                                                                             \
   X(ft_accumulating, "accumulating within the configured limits")                                            \
   X(ft_watch, "to be watched: a configured limit is reached")
