@@ -170,6 +170,12 @@ static sw_status_t history_figure(sw_ctx_t *ctx, sw_archive_t *a, const char *br
                                   bool fatigue, const char *dir, const char *final_dir,
                                   const report_opts_t *o, size_t *n_written, fig_table_t *figs) {
   const sw_span_assessment_t *sa = res->assessment;
+  /* a span without fatigue details has no figure 11 and needs no warning: its report
+   * says "No fatigue details configured." */
+  if (fatigue && sa->fatigue.n == 0) {
+    sw_log(ctx, SW_LOG_DEBUG, "span %u: no fatigue details, no figure 11", sp->number);
+    return SW_OK;
+  }
   char **per = NULL, **txt = NULL;
   size_t n = 0;
   sw_chart_t *c = NULL;
