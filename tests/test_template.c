@@ -322,6 +322,7 @@ static void test_fatigue_table(void) {
                      "text Damage {fatigue_level}: {fatigue_governing} D {fatigue_damage_total} so far, "
                      "{fatigue_damage_period} in the period, {fatigue_equivalent_range_MPa:2} MPa, "
                      "life {fatigue_life} years ({fatigue_basis}).\n"
+                     "text if=fatigue_governing Governed by {fatigue_governing}.\n"
                      "table fatigue\n"
                      "figure fatigue\n";
   char vars[2048];
@@ -345,13 +346,14 @@ static void test_fatigue_table(void) {
   CHECK_CONTAINS(s, "Stress of the governing detail: plane sections: S16, S17");
   CHECK_CONTAINS(s, "Damage rate: the period's counted passages as all of its traffic (30 days)");
   CHECK_CONTAINS(s, "Figure not available for this period: fatigue");
+  CHECK_CONTAINS(s, "Governed by tendon-mid.");
   g_free(s);
   /* no details: one line, the placeholders unknown */
   s = laid_out_text(tmpl, "{\"fatigue\": {\"governing\": null, \"details\": []}}");
   CHECK(s != NULL);
   CHECK_CONTAINS(s, "No fatigue details configured.");
   CHECK_CONTAINS(s, "Damage —: — D — so far");
-  CHECK(s && strstr(s, "S-N curve") == NULL);
+  CHECK(s && strstr(s, "S-N curve") == NULL && strstr(s, "Governed by") == NULL); /* text if= left out */
   g_free(s);
   /* an assessment stored before issue 20 has no fatigue block */
   s = laid_out_text(tmpl, "{\"f1_hz\": 8.1}");
@@ -419,6 +421,10 @@ static void test_fig_fatigue(void) {
 int main(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
+
+  /* text if=KEY: a known key, and text after it */
+  bad("text if=fatigue_lief Life {fatigue_life}.\n", "t.tmpl:1", "unknown placeholder fatigue_lief");
+  bad("heading 1 A\ntext if=fatigue_life\n", "t.tmpl:2", "no text");
 
   /* ---- a good template ---- */
   CHECK(parse(&ctx, good, &t) == SW_OK);

@@ -253,6 +253,7 @@ static void paragraph(lay_t *L, const char *markup, double size_pt, bool italic,
 }
 
 static void do_text(lay_t *L, const sw_template_item_t *it) {
+  if (it->name && !sw_template_has_value(L->vars, it->name)) return; /* text if=KEY */
   char *s = expand(L, it->text, it->line, true);
   if (!s) return;
   paragraph(L, s, BODY_PT, false, 0);

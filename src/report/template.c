@@ -285,6 +285,24 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (!*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: heading: no text", file, line);
   } else if (word_is(w, n, "text")) {
     it.op = SW_TEMPLATE_TEXT;
+    /* "text if=KEY ...": laid out only when the assessment has a value for KEY */
+    const char *save = p, *cw;
+    size_t cn;
+    if (next_word(&p, &cw, &cn) && cn > 3 && strncmp(cw, "if=", 3) == 0) {
+      if (!in_list(cw + 3, cn - 3, known_keys, COUNT(known_keys)))
+        return sw_fail(ctx, SW_ECONFIG,
+                       "%s:%zu: text %.*s: unknown placeholder %.*s (see templates/README.md)", file, line,
+                       (int)cn, cw, (int)(cn - 3), cw + 3);
+      it.name = from_glib(g_strndup(cw + 3, cn - 3));
+      if (!it.name) return sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
+      rest = skip_space(p);
+      if (!*rest) {
+        free(it.name);
+        return sw_fail(ctx, SW_ECONFIG, "%s:%zu: text %.*s: no text", file, line, (int)cn, cw);
+      }
+    } else {
+      p = save;
+    }
   } else if (word_is(w, n, "condition")) {
     it.op = SW_TEMPLATE_CONDITION;
     if (*rest)
@@ -527,6 +545,11 @@ static void format_number(double v, int decimals, char *buf, size_t n) {
   }
   /* "-0.00" is zero */
   if (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1)) memmove(buf, buf + 1, strlen(buf));
+}
+
+bool sw_template_has_value(const json_t *vars, const char *key) {
+  const json_t *v = lookup(vars, key, strlen(key));
+  return v && !json_is_null(v);
 }
 
 char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line,

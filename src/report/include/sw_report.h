@@ -143,7 +143,7 @@ const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_
 
 typedef enum sw_template_op {
   SW_TEMPLATE_HEADING,   /* level, text */
-  SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup) */
+  SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup); name: only when that key has a value */
   SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
   SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages, temperature or fatigue */
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
@@ -276,6 +276,9 @@ void sw_template_destroy(sw_template_t *t);
  * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature,
  * fatigue). */
 bool sw_template_figure_known(const char *name);
+
+/* Whether vars (see sw_template_expand) has a value for key: present and not null. */
+bool sw_template_has_value(const json_t *vars, const char *key);
 
 /* Expands the placeholders of text (of template line `line`) from vars, a JSON object
  * holding the span assessment and bridge, period, program_version, generated (and page,
