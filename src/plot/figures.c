@@ -739,8 +739,8 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
   }
   sw_axes_scale_set(ax, SW_AXIS_X, SW_SCALE_LOG);
   sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
-  /* a decade above the data for the legend in the upper left, left of the curve's
-   * start (10^4 cycles in the report) and above the spectrum's ranges */
+  /* two decades above the data for the legend in the upper left, above the curve's
+   * start (10^4 cycles in the report, which a wide legend reaches) and the spectrum */
   double lo = INFINITY, hi = -INFINITY, l2, h2;
   finite_range(d->sn_range_MPa, d->n_sn, &lo, &hi);
   if (d->n_spec) {
@@ -750,7 +750,7 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
   if (isfinite(d->eq_range_MPa) && d->eq_range_MPa > 0) lo = fmin(lo, d->eq_range_MPa);
   if (lo > 0 && isfinite(hi))
     TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, pow(10, floor(log10(lo) + 1e-9)),
-                           pow(10, ceil(log10(hi) - 1e-9) + 1)));
+                           pow(10, ceil(log10(hi) - 1e-9) + 2)));
   sw_axes_legend_set(ax, SW_LEGEND_UPPER_LEFT);
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Cycles <i>N</i>"));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Range Δ<i>σ</i> (MPa)"));
