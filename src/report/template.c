@@ -264,6 +264,42 @@ static size_t name_index(const char **p, const char *const *names, size_t n, con
   return m;
 }
 
+/* The "if=KEY" of "text if=KEY TEXT" (a paragraph laid out only when the assessment
+ * has a value for KEY) at *p: *key a copy of KEY and *p past it, or *key NULL and *p
+ * unchanged when the text has none. SW_ECONFIG for an unknown KEY. */
+static sw_status_t text_condition(sw_ctx_t *ctx, const char *file, size_t line, const char **p, char **key) {
+  *key = NULL;
+  const char *q = *p, *w;
+  size_t n;
+  if (!next_word(&q, &w, &n) || n <= 3 || strncmp(w, "if=", 3) != 0) return SW_OK;
+  if (!in_list(w + 3, n - 3, known_keys, COUNT(known_keys)))
+    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: text %.*s: unknown placeholder %.*s (see templates/README.md)",
+                   file, line, (int)n, w, (int)(n - 3), w + 3);
+  *key = from_glib(g_strndup(w + 3, n - 3));
+  if (!*key) return sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
+  *p = q;
+  return SW_OK;
+}
+
+/* The NAME of "table NAME" at p, which nothing may follow: a copy into *name. */
+static sw_status_t table_name(sw_ctx_t *ctx, const char *file, size_t line, const char *p, char **name) {
+  const char *nw;
+  size_t nn;
+  *name = NULL;
+  if (!next_word(&p, &nw, &nn))
+    return sw_fail(ctx, SW_ECONFIG,
+                   "%s:%zu: table: expected code_checks, findings, passages, temperature or fatigue", file,
+                   line);
+  if (!in_list(nw, nn, table_names, COUNT(table_names)))
+    return sw_fail(ctx, SW_ECONFIG,
+                   "%s:%zu: unknown table '%.*s' (code_checks, findings, passages, temperature or fatigue)",
+                   file, line, (int)nn, nw);
+  if (*skip_space(p))
+    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
+  *name = from_glib(g_strndup(nw, nn));
+  return *name ? SW_OK : sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
+}
+
 /* One logical line (continuations joined) of the template. */
 static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, const char *file, size_t line,
                               const char *s) {
@@ -285,23 +321,13 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (!*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: heading: no text", file, line);
   } else if (word_is(w, n, "text")) {
     it.op = SW_TEMPLATE_TEXT;
-    /* "text if=KEY ...": laid out only when the assessment has a value for KEY */
-    const char *save = p, *cw;
-    size_t cn;
-    if (next_word(&p, &cw, &cn) && cn > 3 && strncmp(cw, "if=", 3) == 0) {
-      if (!in_list(cw + 3, cn - 3, known_keys, COUNT(known_keys)))
-        return sw_fail(ctx, SW_ECONFIG,
-                       "%s:%zu: text %.*s: unknown placeholder %.*s (see templates/README.md)", file, line,
-                       (int)cn, cw, (int)(cn - 3), cw + 3);
-      it.name = from_glib(g_strndup(cw + 3, cn - 3));
-      if (!it.name) return sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
-      rest = skip_space(p);
-      if (!*rest) {
-        free(it.name);
-        return sw_fail(ctx, SW_ECONFIG, "%s:%zu: text %.*s: no text", file, line, (int)cn, cw);
-      }
-    } else {
-      p = save;
+    st = text_condition(ctx, file, line, &p, &it.name);
+    if (st) return st;
+    rest = skip_space(p);
+    if (it.name && !*rest) {
+      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu: text if=%s: no text", file, line, it.name);
+      free(it.name);
+      return st;
     }
   } else if (word_is(w, n, "condition")) {
     it.op = SW_TEMPLATE_CONDITION;
@@ -321,20 +347,9 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
                      line, rest);
     rest = "";
   } else if (word_is(w, n, "table")) {
-    const char *nw;
-    size_t nn;
-    if (!next_word(&p, &nw, &nn))
-      return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: table: expected code_checks, findings, passages, temperature or fatigue", file,
-                     line);
-    if (!in_list(nw, nn, table_names, COUNT(table_names)))
-      return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: unknown table '%.*s' (code_checks, findings, passages, temperature or fatigue)",
-                     file, line, (int)nn, nw);
-    if (*skip_space(p))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
+    st = table_name(ctx, file, line, p, &it.name);
+    if (st) return st;
     it.op = SW_TEMPLATE_TABLE;
-    it.name = from_glib(g_strndup(nw, nn));
     rest = "";
   } else if (word_is(w, n, "figure") || word_is(w, n, "logo")) {
     bool fig = word_is(w, n, "figure");
