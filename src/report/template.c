@@ -67,6 +67,13 @@ static const char *const known_keys[] = {"span",
                                          "strain_mode.reference",
                                          "strain_mode.z_family",
                                          "strain_mode.beta_max_halfwidth_pct",
+                                         "fatigue_governing",
+                                         "fatigue_life",
+                                         "fatigue_damage_total",
+                                         "fatigue_damage_period",
+                                         "fatigue_equivalent_range_MPa",
+                                         "fatigue_basis",
+                                         "fatigue_level",
                                          "condition",
                                          "condition_reasons",
                                          "bridge",
@@ -78,8 +85,8 @@ static const char *const page_keys[] = {"page", "pages"};
 
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
-                                           "girder",         "temperature"};
-static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature"};
+                                           "girder",         "temperature",  "fatigue"};
+static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature", "fatigue"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -257,6 +264,42 @@ static size_t name_index(const char **p, const char *const *names, size_t n, con
   return m;
 }
 
+/* The "if=KEY" of "text if=KEY TEXT" (a paragraph laid out only when the assessment
+ * has a value for KEY) at *p: *key a copy of KEY and *p past it, or *key NULL and *p
+ * unchanged when the text has none. SW_ECONFIG for an unknown KEY. */
+static sw_status_t text_condition(sw_ctx_t *ctx, const char *file, size_t line, const char **p, char **key) {
+  *key = NULL;
+  const char *q = *p, *w;
+  size_t n;
+  if (!next_word(&q, &w, &n) || n <= 3 || strncmp(w, "if=", 3) != 0) return SW_OK;
+  if (!in_list(w + 3, n - 3, known_keys, COUNT(known_keys)))
+    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: text %.*s: unknown placeholder %.*s (see templates/README.md)",
+                   file, line, (int)n, w, (int)(n - 3), w + 3);
+  *key = from_glib(g_strndup(w + 3, n - 3));
+  if (!*key) return sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
+  *p = q;
+  return SW_OK;
+}
+
+/* The NAME of "table NAME" at p, which nothing may follow: a copy into *name. */
+static sw_status_t table_name(sw_ctx_t *ctx, const char *file, size_t line, const char *p, char **name) {
+  const char *nw;
+  size_t nn;
+  *name = NULL;
+  if (!next_word(&p, &nw, &nn))
+    return sw_fail(ctx, SW_ECONFIG,
+                   "%s:%zu: table: expected code_checks, findings, passages, temperature or fatigue", file,
+                   line);
+  if (!in_list(nw, nn, table_names, COUNT(table_names)))
+    return sw_fail(ctx, SW_ECONFIG,
+                   "%s:%zu: unknown table '%.*s' (code_checks, findings, passages, temperature or fatigue)",
+                   file, line, (int)nn, nw);
+  if (*skip_space(p))
+    return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
+  *name = from_glib(g_strndup(nw, nn));
+  return *name ? SW_OK : sw_fail(ctx, SW_ENOMEM, "%s:%zu: out of memory", file, line);
+}
+
 /* One logical line (continuations joined) of the template. */
 static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, const char *file, size_t line,
                               const char *s) {
@@ -278,6 +321,14 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (!*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: heading: no text", file, line);
   } else if (word_is(w, n, "text")) {
     it.op = SW_TEMPLATE_TEXT;
+    st = text_condition(ctx, file, line, &p, &it.name);
+    if (st) return st;
+    rest = skip_space(p);
+    if (it.name && !*rest) {
+      st = sw_fail(ctx, SW_ECONFIG, "%s:%zu: text if=%s: no text", file, line, it.name);
+      free(it.name);
+      return st;
+    }
   } else if (word_is(w, n, "condition")) {
     it.op = SW_TEMPLATE_CONDITION;
     if (*rest)
@@ -296,19 +347,9 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
                      line, rest);
     rest = "";
   } else if (word_is(w, n, "table")) {
-    const char *nw;
-    size_t nn;
-    if (!next_word(&p, &nw, &nn))
-      return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: table: expected code_checks, findings, passages or temperature", file, line);
-    if (!in_list(nw, nn, table_names, COUNT(table_names)))
-      return sw_fail(ctx, SW_ECONFIG,
-                     "%s:%zu: unknown table '%.*s' (code_checks, findings, passages or temperature)", file,
-                     line, (int)nn, nw);
-    if (*skip_space(p))
-      return sw_fail(ctx, SW_ECONFIG, "%s:%zu: table: unexpected '%s'", file, line, skip_space(p));
+    st = table_name(ctx, file, line, p, &it.name);
+    if (st) return st;
     it.op = SW_TEMPLATE_TABLE;
-    it.name = from_glib(g_strndup(nw, nn));
     rest = "";
   } else if (word_is(w, n, "figure") || word_is(w, n, "logo")) {
     bool fig = word_is(w, n, "figure");
@@ -320,7 +361,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     if (fig && !in_list(nw, nn, figure_names, COUNT(figure_names)))
       return sw_fail(ctx, SW_ECONFIG,
                      "%s:%zu: unknown figure '%.*s' (strain-history, spectrum, deflection, strain-envelope, "
-                     "degradation, strain-modes, calibration, trends, girder, temperature)",
+                     "degradation, strain-modes, calibration, trends, girder, temperature, fatigue)",
                      file, line, (int)nn, nw);
     it.op = fig ? SW_TEMPLATE_FIGURE : SW_TEMPLATE_LOGO;
     it.height = fig ? 0.4 : 15;
@@ -519,6 +560,11 @@ static void format_number(double v, int decimals, char *buf, size_t n) {
   }
   /* "-0.00" is zero */
   if (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1)) memmove(buf, buf + 1, strlen(buf));
+}
+
+bool sw_template_has_value(const json_t *vars, const char *key) {
+  const json_t *v = lookup(vars, key, strlen(key));
+  return v && !json_is_null(v);
 }
 
 char *sw_template_expand(sw_ctx_t *ctx, const sw_template_t *t, const char *text, size_t line,

@@ -77,6 +77,16 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
                                size_t nb, const sw_passage_features_t *const *cur, size_t nc,
                                const char *base_label, const char *cur_label, sw_chart_t **out);
 
+/* 11) Fatigue (issue 20): the S-N diagram of the span's governing detail in
+ * assessment a — its design curve (sw_sn_range: the measured ranges it takes, partial
+ * factors in) from 10^4 cycles to the cut-off with knee and cut-off marked, the
+ * period's ranges as the cumulative exceedance spectrum, the equivalent range at
+ * SW_FATIGUE_N_EQ — and, below, the cumulative damage of every detail over the span
+ * assessments of periods[i] (span_json, oldest first). SW_EDATA when the span has no
+ * fatigue details or an assessment text is not one. */
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
+                           const char *const *span_json, size_t n, const char *title, sw_chart_t **out);
+
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
  * coloured by bottom-fibre strain, the located degradation (a zone of zone_m at each
@@ -133,9 +143,9 @@ const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_
 
 typedef enum sw_template_op {
   SW_TEMPLATE_HEADING,   /* level, text */
-  SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup) */
+  SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup); name: only when that key has a value */
   SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
-  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages or temperature */
+  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages, temperature or fatigue */
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
   SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
   SW_TEMPLATE_PAGEBREAK,
@@ -205,7 +215,20 @@ typedef struct sw_template_item {
     "Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
     "the configured one, and half of it is added to the uncertainty of the change.")                         \
   X(tp_not_normalised, "f₁ is compared as measured: the calibration has no temperature model, or the "     \
-                       "period's passages have no girder temperature.")
+                       "period's passages have no girder temperature.")                                      \
+  X(ft_detail, "Detail")                                                                                     \
+  X(ft_curve, "S-N curve (source)")                                                                          \
+  X(ft_equivalent, "Δσ at 2·10⁶ (MPa)")                                                                      \
+  X(ft_damage_period, "D in the period")                                                                     \
+  X(ft_damage_total, "D so far")                                                                             \
+  X(ft_life, "Remaining life (years)")                                                                       \
+  X(ft_governing, "governing")                                                                               \
+  X(ft_path, "Stress of the governing detail")                                                               \
+  X(ft_basis, "Damage rate")                                                                                 \
+  X(ft_none, "No fatigue details configured.")                                                               \
+  X(ft_negligible, "negligible")                                                                             \
+  X(ft_accumulating, "accumulating within the configured limits")                                            \
+  X(ft_watch, "to be watched: a configured limit is reached")
 // clang-format on
 
 typedef enum sw_template_label {
@@ -250,8 +273,12 @@ sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t *
 /* Frees a template; NULL and half-built ones are fine. */
 void sw_template_destroy(sw_template_t *t);
 /* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
- * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature). */
+ * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature,
+ * fatigue). */
 bool sw_template_figure_known(const char *name);
+
+/* Whether vars (see sw_template_expand) has a value for key: present and not null. */
+bool sw_template_has_value(const json_t *vars, const char *key);
 
 /* Expands the placeholders of text (of template line `line`) from vars, a JSON object
  * holding the span assessment and bridge, period, program_version, generated (and page,
