@@ -146,7 +146,7 @@ static void plane_path(const sw_span_model_t *sp, const fatigue_input_t *in, con
     for (size_t i = 0; i < in->n; i++)
       sig[i] += a * y[i];
   }
-  snprintf(c->path, sizeof c->path, "plane sections: %s; neutral axis %.3f m, detail %.3f m, E %.4g GPa",
+  snprintf(c->path, sizeof c->path, "plane sections: %.96s; neutral axis %.4g m, detail %.4g m, E %.4g GPa",
            names, na, d->z_m, d->E_Pa * 1e-9);
   c->counted = true;
 }
