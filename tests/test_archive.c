@@ -120,6 +120,11 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   }
   f->axle_load_N[5] = NAN;
   f->axle_load_N[6] = -0.0;
+  for (unsigned k = 0; k < f->n_axles; k++)
+    f->axle_load_u_N[k] = k == 5 ? NAN : 2e3 + 10.0 * k;
+  f->train_mass_kg = 450e3 + 1e3 * sw_rng_normal(&r);
+  f->train_mass_u_kg = 1.5e3;
+  f->weigh_bogies_joined = 15;
   /* one auxiliary channel of each kind other than strain */
   static const sw_channel_kind_t kinds[] = {SW_KIND_DISPLACEMENT, SW_KIND_TEMPERATURE, SW_KIND_ACCELERATION};
   f->n_aux = 3;
@@ -209,7 +214,11 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
     CHECK(got->axle_bogie[k] == want->axle_bogie[k]);
     CHECK(got->axle_vehicle[k] == want->axle_vehicle[k]);
     CHECK(same(got->axle_load_N[k], want->axle_load_N[k]));
+    CHECK(same(got->axle_load_u_N[k], want->axle_load_u_N[k]));
   }
+  CHECK(same(got->train_mass_kg, want->train_mass_kg));
+  CHECK(same(got->train_mass_u_kg, want->train_mass_u_kg));
+  CHECK(got->weigh_bogies_joined == want->weigh_bogies_joined);
   CHECK(got->n_aux == want->n_aux);
   for (size_t k = 0; k < want->n_aux && k < got->n_aux; k++) {
     const sw_aux_features_t *g = &got->aux[k], *w = &want->aux[k];
@@ -254,7 +263,9 @@ static int passage_equal(const sw_passage_features_t *g, const sw_passage_featur
        g->n_vehicles == w->n_vehicles && g->n_aux == w->n_aux;
   for (unsigned k = 0; ok && k < w->n_axles; k++)
     ok = g->axle_bogie[k] == w->axle_bogie[k] && g->axle_vehicle[k] == w->axle_vehicle[k] &&
-         same(g->axle_load_N[k], w->axle_load_N[k]);
+         same(g->axle_load_N[k], w->axle_load_N[k]) && same(g->axle_load_u_N[k], w->axle_load_u_N[k]);
+  ok = ok && same(g->train_mass_kg, w->train_mass_kg) && same(g->train_mass_u_kg, w->train_mass_u_kg) &&
+       g->weigh_bogies_joined == w->weigh_bogies_joined;
   for (size_t k = 0; ok && k < w->n_aux; k++)
     ok = strcmp(g->aux[k].id, w->aux[k].id) == 0 && g->aux[k].kind == w->aux[k].kind &&
          same(g->aux[k].peak, w->aux[k].peak) && same(g->aux[k].mean, w->aux[k].mean) &&
@@ -372,7 +383,7 @@ static void test_create_reopen(void) {
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "5");
+  CHECK_STR(v, "6");
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
@@ -391,31 +402,34 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 5);
-  CHECK(count(a, "schema_migrations") == 5);
+  CHECK(sw_archive_schema_version(a) == 6);
+  CHECK(count(a, "schema_migrations") == 6);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
   CHECK(
-      raw_exec(path,
-               "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
-               "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
-               "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
-               "DROP TABLE axles; DROP TABLE aux_features; ALTER TABLE passages DROP COLUMN speed_u_mps; "
-               "ALTER TABLE passages DROP COLUMN method; ALTER TABLE passages DROP COLUMN n_vehicles; "
-               "ALTER TABLE passages DROP COLUMN n_aux; ALTER TABLE passages DROP COLUMN temperature_c; "
-               "ALTER TABLE passages DROP COLUMN temperature_source; DROP TABLE fatigue_bins; "
-               "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
-               "DELETE FROM schema_migrations "
-               "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
+      raw_exec(
+          path,
+          "ALTER TABLE sensor_features DROP COLUMN area_ue_s; ALTER TABLE passages DROP COLUMN d_max_m; "
+          "DROP INDEX rejections_by_span_period; ALTER TABLE rejections DROP COLUMN span; "
+          "ALTER TABLE rejections DROP COLUMN period; DROP TABLE reports; "
+          "DROP TABLE axles; DROP TABLE aux_features; ALTER TABLE passages DROP COLUMN speed_u_mps; "
+          "ALTER TABLE passages DROP COLUMN method; ALTER TABLE passages DROP COLUMN n_vehicles; "
+          "ALTER TABLE passages DROP COLUMN n_aux; ALTER TABLE passages DROP COLUMN temperature_c; "
+          "ALTER TABLE passages DROP COLUMN temperature_source; DROP TABLE fatigue_bins; "
+          "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
+          "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
+          "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; "
+          "DELETE FROM schema_migrations "
+          "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
   CHECK_STR(v, "0");
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 5);
-  CHECK(count(a, "schema_migrations") == 5);
+  CHECK(sw_archive_schema_version(a) == 6);
+  CHECK(count(a, "schema_migrations") == 6);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -710,8 +724,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 5);
-  CHECK(count(a, "schema_migrations") == 5);
+  CHECK(sw_archive_schema_version(a) == 6);
+  CHECK(count(a, "schema_migrations") == 6);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
@@ -1091,17 +1105,17 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 6;"
+  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 7;"
                        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                        "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 6");
+  CHECK_CONTAINS(ctx.msg, "schema version 7");
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "6");
+  CHECK_STR(v, "7");
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");

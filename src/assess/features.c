@@ -122,7 +122,9 @@ typedef struct pattern {
   char name[SW_ID_MAX];
   size_t n;
   double axle_m[SW_MAX_AXLES];
-  double load_N[SW_MAX_AXLES]; /* nominal static axle loads at normal load */
+  double load_N[SW_MAX_AXLES];                              /* nominal static axle loads at normal load */
+  unsigned char bogie[SW_MAX_AXLES], vehicle[SW_MAX_AXLES]; /* each axle's, 0-based over the train */
+  unsigned n_vehicles;
 } pattern_t;
 
 /* A train's quasi-static strain signature at every sensor of a span as a function
@@ -214,6 +216,23 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x);
 }
 
+/* A known train's vehicles (its cars) and bogies (consecutive axles of a car closer
+ * than bogie_max_m) into p. */
+static void pattern_layout(const sw_train_model_t *t, double bogie_max_m, pattern_t *p) {
+  unsigned nb = 0;
+  for (size_t c = 0; c < t->n_cars; c++) {
+    const sw_car_model_t *car = &t->cars[c];
+    for (size_t k = 0; k < car->n_axles; k++) {
+      size_t a = car->first_axle + k;
+      if (a >= SW_MAX_AXLES) continue;
+      if (k == 0 || t->axle_m[a] - t->axle_m[a - 1] > bogie_max_m) nb++;
+      p->bogie[a] = (unsigned char)(nb - 1);
+      p->vehicle[a] = (unsigned char)c;
+    }
+  }
+  p->n_vehicles = (unsigned)t->n_cars;
+}
+
 static sw_status_t add_patterns(sw_ctx_t *ctx, sw_extractor_t *x, const sw_config_t *cfg,
                                 const sw_train_library_t *lib) {
   size_t cap = (cfg ? cfg->trains_count : 0) + (lib ? lib->trains_count + lib->hslm_count : 0);
@@ -236,6 +255,7 @@ static sw_status_t add_patterns(sw_ctx_t *ctx, sw_extractor_t *x, const sw_confi
         p->n = t->n_axles;
         memcpy(p->axle_m, t->axle_m, t->n_axles * sizeof(double));
         memcpy(p->load_N, t->axle_load_N, t->n_axles * sizeof(double));
+        pattern_layout(t, x->opt.bogie_max_m, p);
       }
       sw_train_destroy(t);
     }
@@ -1511,8 +1531,11 @@ static size_t axles_from_signature(const sw_extractor_t *x, const tresult_t *tr,
   for (size_t a = 0; a < np; a++) {
     peak_t[a] = tr->t0 + p->axle_m[a] / v;
     f->axle_m[a] = p->axle_m[a];
+    f->axle_bogie[a] = p->bogie[a];
+    f->axle_vehicle[a] = p->vehicle[a];
   }
   f->n_axles = (unsigned)np;
+  f->n_vehicles = p->n_vehicles;
   snprintf(f->train, sizeof f->train, "%s", p->name);
   f->train_match = tr->resid;
   *bp = p;
@@ -2967,24 +2990,30 @@ static void axles_on_girder(const double *axle_m, size_t na, double su, double l
     (*a0)++;
 }
 
-/* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
- * squares of the quasi-static strain of every healthy channel over samples [f0, f1)
- * against the model's influence lines at the measured axle positions (f->axle_m),
- * speed v, entry time t0 and direction dir; the normal equations are ridged lightly
- * (LOAD_RIDGE) towards the one common load that fits best, which keeps two axles
- * of a bogie, whose influence lines are nearly alike, from trading load. Loads stay
- * NAN when the equations are singular. */
-static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                                   const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                                   double t0, int dir, const double *axle_m, size_t na, double *load_N) {
+/* The normal equations of the axle loads (weigh_normal_t): the quasi-static strain of
+ * every healthy channel over samples [f0, f1) against the model's influence lines at
+ * the axle positions axle_m (na of them), speed v, entry time t0 and direction dir,
+ * sampled every LOAD_STEP_M of travel. ne->A is the caller's to free. */
+static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                               const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                               double t0, int dir, const double *axle_m, size_t na, weigh_normal_t *ne) {
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
   const span_infl_t *in = &x->infl[sp->number - 1];
-  double *A = sw_calloc(ctx, na * na + na, sizeof(double));
-  if (!A) return SW_ENOMEM;
-  double *b = A + na * na;
+  memset(ne, 0, sizeof *ne);
+  ne->A = sw_calloc(ctx, na * na + na, sizeof(double));
+  if (!ne->A) return SW_ENOMEM;
+  ne->b = ne->A + na * na;
+  ne->na = na;
+  double *A = ne->A, *b = ne->b;
   double e[SW_MAX_AXLES];
   size_t idx[SW_MAX_AXLES];
   size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  /* what the observations are worth: the strain is low-passed at lowpass_hz, about
+   * 2 lowpass_hz independent values a second, and what the influence lines leave out
+   * (the girder's vibration, the wheels' dynamic loads) is alike at every sensor:
+   * the independent observations are about as many as one sensor's independent
+   * values over the passage */
+  double m_eff = fmax(1.0, (double)(f1 > f0 ? f1 - f0 : 0) * Ts * 2 * x->opt.lowpass_hz);
   double lo, hi;
   girder_travel(in, L, dir, &lo, &hi);
   for (size_t q = 0; q < nh; q++) {
@@ -2996,6 +3025,8 @@ static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const
       double su = v * ((double)k * Ts - t0);
       axles_on_girder(axle_m, na, su, lo, hi, &a0, &a1);
       size_t m = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
+      ne->yy += yl[k] * yl[k];
+      ne->m += 1;
       for (size_t i = 0; i < m; i++) {
         b[idx[i]] += e[i] * yl[k];
         for (size_t j = 0; j < m; j++)
@@ -3003,6 +3034,24 @@ static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const
       }
     }
   }
+  ne->m_eff = fmin(m_eff, ne->m);
+  return SW_OK;
+}
+
+/* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
+ * squares of the quasi-static strain (load_normal) at the measured axle positions
+ * (f->axle_m); the normal equations are ridged lightly (LOAD_RIDGE) towards the one
+ * common load that fits best, which keeps two axles of a bogie, whose influence lines
+ * are nearly alike, from trading load. Loads stay NAN when the equations are
+ * singular. For comparing layouts (layout_ssr); a passage's loads are weighed by
+ * weigh_axles. */
+static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                                   const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                                   double t0, int dir, const double *axle_m, size_t na, double *load_N) {
+  weigh_normal_t ne;
+  sw_status_t st = load_normal(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
+  if (st != SW_OK) return st;
+  double *A = ne.A, *b = ne.b;
   double sa = 0, sb = 0, tr = 0;
   for (size_t i = 0; i < na; i++) {
     sb += b[i];
@@ -3019,14 +3068,38 @@ static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const
       lam > 0 ? LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, A, (lapack_int)na, b, 1) : -1;
   for (size_t a = 0; a < na; a++)
     load_N[a] = info == 0 ? b[a] : NAN;
-  free(A);
+  free(ne.A);
   return SW_OK;
 }
 
-static sw_status_t axle_loads(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                              double t0, int dir, sw_passage_features_t *f) {
-  return loads_of_layout(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f->axle_m, f->n_axles, f->axle_load_N);
+/* Stage 13: the passage weighed (issue 21): every axle's static load and its
+ * uncertainty, each vehicle's and the train's mass, from the quasi-static strain at
+ * the passage's axles (axle_m: known or measured) by weigh_solve (weigh.c). Without
+ * a solution the loads stay NAN. */
+static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                               const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                               double t0, int dir, const double *axle_m, sw_passage_features_t *f) {
+  weigh_normal_t ne;
+  size_t na = f->n_axles;
+  sw_status_t st = load_normal(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
+  if (st != SW_OK) return st;
+  weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
+  if (!w) st = SW_ENOMEM;
+  const char *mu_env = getenv("SW_WEIGH_MU");
+  if (st == SW_OK)
+    st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, f->n_vehicles, mu_env ? atof(mu_env) : NAN, w);
+  if (st == SW_OK && w->ok) {
+    for (size_t a = 0; a < na; a++) {
+      f->axle_load_N[a] = w->P_N[a];
+      f->axle_load_u_N[a] = w->u_N[a];
+    }
+    f->train_mass_kg = w->total_N / SW_GRAVITY_MPS2;
+    f->train_mass_u_kg = w->total_u_N / SW_GRAVITY_MPS2;
+    f->weigh_bogies_joined = (unsigned)w->n_bogies_joined;
+  }
+  free(w);
+  free(ne.A);
+  return st;
 }
 
 /* How well a layout (na axles at axle_m behind the first, entering at t0, speed v,
@@ -3723,13 +3796,21 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * were split out of this function) */
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
+  /* every axle weighed, the train known or measured: a known train's bogies and
+   * vehicles are its cars' */
+  if (np && bp && strcmp(f->train, bp->name) == 0 && bp->n == np) {
+    memcpy(f->axle_bogie, bp->bogie, np);
+    memcpy(f->axle_vehicle, bp->vehicle, np);
+    f->n_vehicles = bp->n_vehicles;
+  } else if (np && !measured) {
+    group_axles(o->bogie_max_m, f);
+  }
+  if (np) st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, f);
+  if (st != SW_OK) return discard(f, chs, st);
   if (have_t) {
     f->load_index = signature_load_index(bp, tr.lambda);
   } else if (measured) {
     /* the mean of the measured axle loads */
-    /* the layout fit's loads when it ran, else by least squares at the kinks' axles */
-    if (!fitted) st = axle_loads(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, f);
-    if (st != SW_OK) return discard(f, chs, st);
     double P = 0;
     for (size_t a = 0; a < np; a++)
       P += f->axle_load_N[a] / (double)np;

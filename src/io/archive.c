@@ -261,6 +261,19 @@ static const char *const schema_v5[] = {
 /* clang-format on */
 _Static_assert(SW_FATIGUE_BINS == 240, "fatigue_bins.bin's CHECK");
 
+/* version 6 (issue 21, weighing): each passage's weighed train mass and its standard
+ * uncertainty, how many of its bogies' axle pairs the data could not tell apart;
+ * each axle's load uncertainty */
+/* clang-format off */
+static const char *const schema_v6[] = {
+    "ALTER TABLE passages ADD COLUMN " F64("train_mass_kg") ";\n",
+    "ALTER TABLE passages ADD COLUMN " F64("train_mass_u_kg") ";\n",
+    "ALTER TABLE passages ADD COLUMN weigh_bogies_joined INTEGER NOT NULL DEFAULT 0 "
+    "CHECK (weigh_bogies_joined >= 0);\n",
+    "ALTER TABLE axles ADD COLUMN " F64("load_u_N") ";\n",
+    NULL};
+/* clang-format on */
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -289,6 +302,8 @@ static const migration_t migrations[] = {
     {"passages.n_fatigue; fatigue_counts, fatigue_bins: each configured detail's stress path and rainflow "
      "histogram per passage",
      schema_v5, NULL},
+    {"passages.train_mass_kg, train_mass_u_kg, weigh_bogies_joined; axles.load_u_N: every passage weighed",
+     schema_v6, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -346,7 +361,8 @@ enum {
   "id, passage, bridge, span, start_utc, start_s, period, declared_train, declared_speed_mps, train, "       \
   "train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, load_index, t_enter_s, t_leave_s, "  \
   "f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, d_max_m, speed_u_mps, method, "           \
-  "n_vehicles, n_aux, temperature_c, temperature_source, n_fatigue FROM passages "
+  "n_vehicles, n_aux, temperature_c, temperature_source, n_fatigue, train_mass_kg, train_mass_u_kg, "        \
+  "weigh_bogies_joined FROM passages "
 #define PASSAGE_ORDER " ORDER BY start_s, passage, bridge, span"
 
 static const char *const stmt_sql[ST_COUNT] = {
@@ -368,17 +384,18 @@ static const char *const stmt_sql[ST_COUNT] = {
         "declared_speed_mps, train, train_match, train_disagrees, speed_mps, direction, n_axles, axle_m, "
         "load_index, t_enter_s, t_leave_s, f1_hz, damping_ratio, free_snr_db, free_weak, n_ref, n_sensors, "
         "source_path, sha256, ingested_s, d_max_m, speed_u_mps, method, n_vehicles, n_aux, temperature_c, "
-        "temperature_source, n_fatigue) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, "
-        "?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, "
-        "?35)",
+        "temperature_source, n_fatigue, train_mass_kg, train_mass_u_kg, weigh_bogies_joined) VALUES (?1, ?2, "
+        "?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, "
+        "?24, "
+        "?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35, ?36, ?37, ?38)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
         "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_AXLE] =
-        "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N) VALUES (?1, ?2, "
-        "?3, ?4, ?5, ?6)",
+        "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N, load_u_N) VALUES (?1, ?2, "
+        "?3, ?4, ?5, ?6, ?7)",
     [ST_INSERT_AUX] = "INSERT INTO aux_features(passage_id, idx, channel, kind, peak, mean, quiet_median) "
                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
     [ST_INSERT_FATIGUE] = "INSERT INTO fatigue_counts(passage_id, idx, detail, counted, path, cycles, "
@@ -400,7 +417,8 @@ static const char *const stmt_sql[ST_COUNT] = {
                        "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
         "SELECT ref_index, ref_pos, strain_ue FROM profiles WHERE passage_id = ?1 ORDER BY ref_index",
-    [ST_GET_AXLES] = "SELECT idx, bogie, vehicle, load_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_AXLES] =
+        "SELECT idx, bogie, vehicle, load_N, load_u_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_AUX] = "SELECT idx, channel, kind, peak, mean, quiet_median FROM aux_features "
                    "WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_FATIGUE] = "SELECT idx, detail, counted, path, cycles, max_range_MPa FROM fatigue_counts "
@@ -1139,6 +1157,9 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   bind_f64(st, 33, f->temperature_c);
   bind_str(st, 34, f->temperature_source);
   sqlite3_bind_int64(st, 35, (sqlite3_int64)f->n_fatigue);
+  bind_f64(st, 36, f->train_mass_kg);
+  bind_f64(st, 37, f->train_mass_u_kg);
+  sqlite3_bind_int64(st, 38, f->weigh_bogies_joined);
   if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   sqlite3_int64 id = sqlite3_last_insert_rowid(a->db);
   s = put_fatigue(ctx, a, id, f, what);
@@ -1153,6 +1174,7 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
     sqlite3_bind_int(st, 4, f->axle_bogie[k]);
     sqlite3_bind_int(st, 5, f->axle_vehicle[k]);
     bind_f64(st, 6, f->axle_load_N[k]);
+    bind_f64(st, 7, f->axle_load_u_N[k]);
     if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   }
 
@@ -1297,6 +1319,7 @@ static sw_status_t read_axles(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, 
     f->axle_bogie[k] = (unsigned char)bogie;
     f->axle_vehicle[k] = (unsigned char)vehicle;
     f->axle_load_N[k] = column_f64(q, 3);
+    f->axle_load_u_N[k] = column_f64(q, 4);
     k++;
   }
   if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading axles");
@@ -1432,6 +1455,9 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
   f->n_vehicles = (unsigned)n_vehicles;
   f->n_aux = (size_t)n_aux;
   sqlite3_int64 n_fatigue = sqlite3_column_int64(st, 32);
+  f->train_mass_kg = column_f64(st, 33);
+  f->train_mass_u_kg = column_f64(st, 34);
+  f->weigh_bogies_joined = (unsigned)sqlite3_column_int64(st, 35);
   if ((n_aux > 0 && !(f->aux = sw_calloc(ctx, (size_t)n_aux, sizeof *f->aux))) ||
       (n_fatigue > 0 && sw_features_alloc_fatigue(ctx, f, (size_t)n_fatigue) != SW_OK)) {
     sw_features_destroy(f);

@@ -286,11 +286,17 @@ typedef struct sw_passage_features {
   int direction;                  /* +1 up (towards the last span), -1 down */
   unsigned n_axles;
   double axle_m[SW_MAX_AXLES];              /* identified axle positions behind the first (m) */
-  unsigned n_vehicles;                      /* of a measured layout (train SW_TRAIN_UNKNOWN); 0 otherwise */
-  unsigned char axle_bogie[SW_MAX_AXLES];   /* measured layout: each axle's bogie, 0-based over the train */
-  unsigned char axle_vehicle[SW_MAX_AXLES]; /* measured layout: each axle's vehicle, 0-based */
-  double axle_load_N[SW_MAX_AXLES]; /* measured layout: each axle's static load from the influence lines
-                                       (N; NAN when not measured) */
+  unsigned n_vehicles;                      /* vehicles of the train (its cars, or of a measured layout); 0:
+                                               no layout */
+  unsigned char axle_bogie[SW_MAX_AXLES];   /* each axle's bogie, 0-based over the train */
+  unsigned char axle_vehicle[SW_MAX_AXLES]; /* each axle's vehicle, 0-based */
+  double axle_load_N[SW_MAX_AXLES];      /* each axle's static load weighed from the influence lines (N; NAN
+                                            when not weighed) */
+  double axle_load_u_N[SW_MAX_AXLES];    /* its standard uncertainty (N) */
+  double train_mass_kg, train_mass_u_kg; /* the train's weighed mass and its standard uncertainty (NAN: not
+                                            weighed) */
+  unsigned weigh_bogies_joined; /* axle pairs of one bogie whose loads the data could not tell apart (their
+                                   difference regularised away) */
   double load_index; /* gross-load index: quasi-static strain area relative to the train's nominal */
   double t_enter_s, t_leave_s; /* first axle enters, last axle leaves the span */
   double f1_hz, damping_ratio; /* from the free vibration */
@@ -459,7 +465,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 5
+#define SW_ARCHIVE_SCHEMA_VERSION 6
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
