@@ -63,6 +63,7 @@ sw_status_t fatigue_count(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_m
 typedef struct weigh_normal {
   double *A, *b;
   double yy, m, m_eff;
+  double correlation; /* for the uncertainty: how many observations one independent one is worth */
   size_t na;
 } weigh_normal_t;
 
@@ -82,7 +83,7 @@ typedef struct weigh_result {
  * axle's bogie) regularised by μ·mean(diag A), μ by generalised cross-validation on
  * the independent observations, RSS / (1 − tr H / m_eff)² (mu_fixed when finite);
  * their covariance σ² M⁻¹AM⁻¹ (σ² the residual's variance per observation times
- * m / m_eff) gives each load's, each vehicle's (vehicle[a] of n_vehicles) and the
+ * ne->correlation) gives each load's, each vehicle's (vehicle[a] of n_vehicles) and the
  * total's uncertainty. out->ok false when the equations are
  * singular or too few; only SW_ENOMEM fails. */
 sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,

@@ -3012,8 +3012,12 @@ static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
    * 2 lowpass_hz independent values a second, and what the influence lines leave out
    * (the girder's vibration, the wheels' dynamic loads) is alike at every sensor:
    * the independent observations are about as many as one sensor's independent
-   * values over the passage */
+   * values over the passage (for choosing the regularisation); for the loads'
+   * uncertainty the sensors' errors are taken as independent, the samples'
+   * correlated over 1 / (2 lowpass_hz) (on simulated passages the errors so found
+   * are the measured ones, tests/cli/weigh.sh) */
   double m_eff = fmax(1.0, (double)(f1 > f0 ? f1 - f0 : 0) * Ts * 2 * x->opt.lowpass_hz);
+  ne->correlation = fmax(1.0, x->rate_hz / (double)step / (2 * x->opt.lowpass_hz));
   double lo, hi;
   girder_travel(in, L, dir, &lo, &hi);
   for (size_t q = 0; q < nh; q++) {

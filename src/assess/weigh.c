@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "assess-private.h"
+#include "sw_assess.h"
 
 /* The regularisation parameters tried, as multiples of the mean diagonal of A:
  * WEIGH_MU_N values from WEIGH_MU_LO to WEIGH_MU_HI, evenly in log. Beyond the largest
@@ -112,7 +113,7 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
   /* at the chosen λ again, for M⁻¹; the loads' covariance σ² M⁻¹ A M⁻¹ */
   double rss, trH;
   solve_at(ne->A, ne->b, ne->yy, na, bogie, best_mu * diag, ridge, Minv, P, &rss, &trH);
-  double s2 = best_rss / (ne->m - best_tr) * (ne->m / ne->m_eff);
+  double s2 = best_rss / (ne->m - best_tr) * ne->correlation;
   /* T = A M⁻¹, C = σ² M⁻¹ T */
   for (size_t j = 0; j < na; j++)
     for (size_t i = 0; i < na; i++) {
@@ -169,4 +170,42 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
   out->ok = true;
   free(Minv);
   return SW_OK;
+}
+
+size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap) {
+  size_t na = f->n_axles, n = 0;
+  if (!na || na > SW_MAX_AXLES || !isfinite(f->train_mass_kg)) return 0;
+  /* the bogies: their first axle, axle count, load and variance (the axles' loads
+   * within a bogie are correlated; the sum of their variances is an upper bound
+   * when they trade load, which is what the regularisation prevents) */
+  double load[SW_MAX_AXLES], var[SW_MAX_AXLES];
+  unsigned first[SW_MAX_AXLES], count[SW_MAX_AXLES], veh[SW_MAX_AXLES];
+  size_t nb = 0;
+  for (size_t a = 0; a < na; a++) {
+    if (a == 0 || f->axle_bogie[a] != f->axle_bogie[a - 1]) {
+      first[nb] = (unsigned)a, count[nb] = 0, load[nb] = var[nb] = 0, veh[nb] = f->axle_vehicle[a];
+      nb++;
+    }
+    size_t b = nb - 1;
+    count[b]++;
+    load[b] += f->axle_load_N[a];
+    var[b] += f->axle_load_u_N[a] * f->axle_load_u_N[a];
+  }
+  for (size_t b = 0; b < nb; b++) {
+    double others = 0, others_var = 0;
+    size_t k = 0;
+    for (size_t c = 0; c < nb; c++)
+      if (c != b && veh[c] == veh[b] && count[c] == count[b]) {
+        others += load[c];
+        others_var += var[c];
+        k++;
+      }
+    if (!k || !(others > 0) || !isfinite(load[b])) continue;
+    double mean = others / (double)k, excess = load[b] / mean - 1;
+    double u = sqrt(var[b] + others_var / (double)(k * k)) / mean, z = u > 0 ? excess / u : INFINITY;
+    if (!(excess > limit) || !(z > 3)) continue;
+    if (n < cap) out[n] = (sw_weigh_flag_t){veh[b], f->axle_bogie[first[b]], first[b], count[b], excess, z};
+    n++;
+  }
+  return n;
 }

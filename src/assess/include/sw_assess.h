@@ -561,6 +561,23 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
 const sw_cfg_sn_curve_t *sw_sn_curve_find(const sw_sn_table_t *table, const sw_cfg_fatigue_t *fc,
                                           const char *id);
 
+/* ---- weighing (issue 21): what a passage's axle loads say ---- */
+
+/* A bogie carrying more than the others of its vehicle: an overloaded or shifted
+ * load, or a wheel flat's dynamic blows averaged in. */
+typedef struct sw_weigh_flag {
+  unsigned vehicle, bogie; /* 0-based over the train */
+  unsigned first_axle, n_axles;
+  double excess; /* its load over the mean of its vehicle's other bogies, less 1 */
+  double z;      /* that excess over its standard uncertainty */
+} sw_weigh_flag_t;
+
+/* The bogies of passage f whose load exceeds the mean of its vehicle's other bogies
+ * by more than limit (0.07: 7 %) and by more than three standard uncertainties,
+ * into out (room for cap); returns how many there are (maybe more than cap). A
+ * passage not weighed, or of vehicles of one bogie, has none. */
+size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
