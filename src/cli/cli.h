@@ -63,5 +63,6 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_assess(cli_globals_t *g, int argc, char **argv);
 int cli_cmd_trains(cli_globals_t *g, int argc, char **argv);
+int cli_cmd_passages(cli_globals_t *g, int argc, char **argv);
 
 #endif

@@ -1,9 +1,10 @@
 /* The pipeline: every stage of strainwatch as a C function — simulate, ingest,
  * calibrate, assess, report, the nightly run (one archive, a line, a shard), the
- * line's overviews and the demo. Each takes an options struct (set up by its
- * _init function) and returns a status with the message on the context, as the
- * rest of the library does; the command line (src/cli) only parses options into
- * these structs, calls one of them and maps the status to an exit code.
+ * line's overviews, the demo and the list of archived passages. Each takes an
+ * options struct (set up by its _init function) and returns a status with the
+ * message on the context, as the rest of the library does; the command line
+ * (src/cli) only parses options into these structs, calls one of them and maps the
+ * status to an exit code.
  *
  * The stages that write files print the paths written, one a line, on the stream
  * `out` of their options (NULL: not printed); log and progress lines go to the
@@ -76,6 +77,24 @@ sw_status_t sw_trains_learn_yaml(sw_ctx_t *ctx, const sw_passage_features_t *f, 
  * errors of sw_trains_learn_yaml; SW_EUSAGE: a bad name, or the passage is on
  * several spans and no span was given; SW_ECANTCREAT, SW_EIO: the output. */
 sw_status_t sw_pipeline_trains_learn(sw_ctx_t *ctx, const sw_trains_learn_options_t *o);
+
+/* ---- passages: the archived passages of a period, listed ---- */
+
+typedef struct sw_passages_options {
+  const char *archive; /* required; must exist */
+  const char *period;  /* NULL: every period */
+  unsigned span;       /* 0: every span */
+  bool json;           /* a JSON array instead of the table */
+  FILE *out;           /* where the list goes (NULL: nowhere) */
+} sw_passages_options_t;
+
+void sw_passages_options_init(sw_passages_options_t *o);
+/* Lists the archived passages of the period and span, ordered by start time (README,
+ * "passages"): a table, one line a passage, and a summary line, or a JSON array of
+ * objects with their axles and vehicles. No passages is no error: an empty list, and
+ * a note on the context's log naming the periods the archive has. SW_EUSAGE: a
+ * malformed period; SW_ENOINPUT: no archive; SW_EIO: the output. */
+sw_status_t sw_pipeline_passages(sw_ctx_t *ctx, const sw_passages_options_t *o);
 
 /* ---- simulate: a period of passages written as record files ---- */
 
