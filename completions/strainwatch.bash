@@ -3,7 +3,7 @@
 # bash-completion's _filedir when it is loaded and plain compgen otherwise.
 # The option lists follow 'strainwatch COMMAND --help' (tests/cli/man_help.sh checks).
 
-_strainwatch_commands="demo modes simulate ingest calibrate assess report run index trains config"
+_strainwatch_commands="demo modes simulate ingest calibrate assess report run index passages trains config"
 _strainwatch_globals="-q --quiet -v --verbose --progress= -h --help --version"
 
 # the options of command $1
@@ -22,6 +22,7 @@ _strainwatch_options() {
         "--template --lang --page-dpi --no-index" ;;
     run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs" ;;
     index) echo "-l --line -a --archive -o --output" ;;
+    passages) echo "-a --archive --period --span --json" ;;
     trains) echo "-a --archive --passage --name --span -o --output" ;;
     config) echo "-c --config" ;;
   esac

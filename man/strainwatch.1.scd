@@ -413,6 +413,37 @@ with --dependency=afterok on the array). Prints the paths written.
 *-o*, *--output* _DIR_
 	The reports folder. Required.
 
+## passages
+
+*strainwatch passages* *-a* _ARCHIVE_ [*--period* _ID_] [*--span* _N_] [*--json*]
+
+Lists the archived passages, ordered by start time: a table with a header line and
+one line a passage (start UTC, passage id, span, the identified train with the
+declared one in brackets when they disagree, speed in m/s with its standard
+uncertainty, direction *up* or *down*, axles, vehicles, the weighed train mass in t
+with its standard uncertainty, an em dash when not weighed, and flags), then a summary line
+(passages, the trains with their counts, the mean weighed mass of each train). The
+flags, comma-separated: *train-disagrees* (the declared train is another),
+*faulty:*_ID_ (a gauge left out of the passage), *weak-free-vibration* (f1 and damping
+not trusted), *bogies-joined* (the loads of a bogie's axles could not be told apart).
+A period without passages is an empty list with a note on standard error naming the
+archive's periods (exit 0).
+
+*-a*, *--archive* _ARCHIVE_
+	The archive. Required.
+
+*--period* _ID_
+	Only the passages of this monitoring period (default: every period).
+
+*--span* _N_
+	Only the passages of this span (default: every span).
+
+*--json*
+	A JSON array instead: one object a passage with the table's fields (numbers as
+	they are stored, null when not measured), its faulty sensors, flags, axles
+	(*position_m*, *bogie*, *vehicle*, *load_kN*, *load_u_kN*) and vehicles (*index*,
+	*axles*, *mass_t*; no uncertainty per vehicle, the train's is *train_mass_u_kg*).
+
 ## trains learn
 
 *strainwatch trains learn* *-a* _ARCHIVE_ *--passage* _ID_ *--name* _NAME_ [*--span* _N_] [*-o* _FILE_]
@@ -591,6 +622,7 @@ strainwatch simulate -o healthy/ --period 2026-10 --passages 30 --seed 2
 strainwatch simulate -o damaged/ --period 2026-12 \\
     --damage span=2,x=15.75,length=1.0,alpha=0.30
 strainwatch ingest -a archive.db healthy/ damaged/
+strainwatch passages -a archive.db --period 2026-12
 strainwatch calibrate -a archive.db --baseline 2026-10
 strainwatch assess -a archive.db --period 2026-12 -o 2026-12.json
 strainwatch report -a archive.db --period 2026-12 -o reports/ --lang zh-CN
