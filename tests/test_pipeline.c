@@ -3,7 +3,8 @@
  * archive (a second ingest finds them all archived), span 2 calibrated on the
  * healthy month with few degradation degrees (the run stays short), and the later month assessed: the
  * result names span 2 with a condition of good/watch/alert, the baseline and the
- * calibration, and as many passages as record files of span 2 were written. */
+ * calibration, and as many passages as record files of span 2 were written. The
+ * passages stage lists the later month's passages as a table and as JSON. */
 #include <dirent.h>
 #include <jansson.h>
 #include <stdio.h>
@@ -44,6 +45,63 @@ static sw_status_t simulate(sw_ctx_t *ctx, const char *dir, const char *period, 
   o.seed = seed;
   o.jobs = 2;
   return sw_pipeline_simulate(ctx, &o);
+}
+
+/* The passages stage on the archive: the table's lines (header, one a passage,
+ * summary) and the JSON array, one object a passage of the period with its axles;
+ * a period without passages an empty list; no archive SW_ENOINPUT. */
+static void check_passages(sw_ctx_t *ctx, const char *arch, size_t n_later) {
+  sw_passages_options_t o;
+  sw_passages_options_init(&o);
+  o.archive = arch;
+  o.period = LATER;
+  char *buf = NULL;
+  size_t len = 0;
+  o.out = open_memstream(&buf, &len);
+  CHECK(o.out != NULL);
+  if (!o.out) return;
+  CHECK(sw_pipeline_passages(ctx, &o) == SW_OK);
+  fclose(o.out);
+  size_t lines = 0;
+  for (size_t i = 0; i < len; i++)
+    lines += buf[i] == '\n';
+  CHECK(lines == n_later + 2);
+  CHECK(strncmp(buf, "start (UTC)", 11) == 0);
+  char want[64];
+  snprintf(want, sizeof want, "\n%zu passages; trains: ", n_later);
+  CHECK_CONTAINS(buf, want);
+  free(buf);
+
+  o.json = true;
+  o.out = open_memstream(&buf, &len);
+  CHECK(sw_pipeline_passages(ctx, &o) == SW_OK);
+  fclose(o.out);
+  json_error_t err;
+  json_t *a = json_loads(buf, 0, &err);
+  CHECK(json_is_array(a) && json_array_size(a) == n_later);
+  size_t i;
+  json_t *v;
+  json_array_foreach(a, i, v) {
+    CHECK_STR(json_string_value(json_object_get(v, "period")), LATER);
+    CHECK(json_array_size(json_object_get(v, "axles")) ==
+          (size_t)json_integer_value(json_object_get(v, "n_axles")));
+    CHECK(json_integer_value(json_object_get(v, "n_axles")) > 0);
+  }
+  json_decref(a);
+  free(buf);
+
+  o.period = "2026-10";
+  o.out = open_memstream(&buf, &len);
+  CHECK(sw_pipeline_passages(ctx, &o) == SW_OK);
+  fclose(o.out);
+  CHECK(len > 0 && buf[0] == '[' && strchr(buf, '{') == NULL);
+  free(buf);
+  o.period = "2026-13";
+  o.out = NULL;
+  CHECK(sw_pipeline_passages(ctx, &o) == SW_EUSAGE);
+  o.period = NULL;
+  o.archive = "/nonexistent/archive.db";
+  CHECK(sw_pipeline_passages(ctx, &o) == SW_ENOINPUT);
 }
 
 static void test_pipeline(void) {
@@ -89,6 +147,7 @@ static void test_pipeline(void) {
   CHECK(sw_pipeline_ingest(&ctx, &io, &stats) == SW_OK);
   CHECK(stats.ingested == 0);
   CHECK(stats.duplicates == nb + nc);
+  check_passages(&ctx, arch, nc);
 
   /* the calibration of span 2 with three degrees (10, 20, 30 %) instead of ten, a
    * straight-line fit (a degree-2 fit needs four) */
