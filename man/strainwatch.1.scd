@@ -425,7 +425,7 @@ with its standard uncertainty, an em dash when not weighed, and flags), then a s
 (passages, the trains with their counts, the mean weighed mass of each train). The
 flags, comma-separated: *train-disagrees* (the declared train is another),
 *faulty:*_ID_ (a gauge left out of the passage), *weak-free-vibration* (f1 and damping
-not trusted), *bogies-joined* (the loads of a bogie's axles could not be told apart).
+not trusted), *heavy-bogie:V.B+X%* (bogie B of vehicle V carries X % more than its vehicle's other bogies).
 A period without passages is an empty list with a note on standard error naming the
 archive's periods (exit 0).
 

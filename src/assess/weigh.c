@@ -204,7 +204,11 @@ size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_fla
     double mean = others / (double)k, excess = load[b] / mean - 1;
     double u = sqrt(var[b] + others_var / (double)(k * k)) / mean, z = u > 0 ? excess / u : INFINITY;
     if (!(excess > limit) || !(z > 3)) continue;
-    if (n < cap) out[n] = (sw_weigh_flag_t){veh[b], f->axle_bogie[first[b]], first[b], count[b], excess, z};
+    unsigned in_vehicle = 0;
+    for (size_t c = 0; c < b; c++)
+      in_vehicle += veh[c] == veh[b];
+    if (n < cap)
+      out[n] = (sw_weigh_flag_t){veh[b], f->axle_bogie[first[b]], in_vehicle, first[b], count[b], excess, z};
     n++;
   }
   return n;

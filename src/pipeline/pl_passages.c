@@ -58,8 +58,13 @@ static void append_flag(char *buf, size_t n, const char *flag) {
   if (k + 1 < n) snprintf(buf + k, n - k, "%s%s", k ? "," : "", flag);
 }
 
+/* A bogie carrying this much more than the others of its vehicle is flagged. */
+#define PASSAGES_HEAVY_BOGIE 0.07
+
 /* The passage's flags (README, "passages"): train-disagrees, faulty:ID for every
- * faulty gauge, weak-free-vibration, bogies-joined; "" when none. */
+ * faulty gauge, weak-free-vibration, heavy-bogie:V.B+X% for every bogie B of vehicle V
+ * (1-based) carrying X % more than the others of its vehicle (sw_weigh_flags); ""
+ * when none. */
 static void passage_flags(const sw_passage_features_t *f, char *buf, size_t n) {
   buf[0] = '\0';
   if (f->train_disagrees) append_flag(buf, n, "train-disagrees");
@@ -70,7 +75,14 @@ static void passage_flags(const sw_passage_features_t *f, char *buf, size_t n) {
     append_flag(buf, n, w);
   }
   if (f->free_weak) append_flag(buf, n, "weak-free-vibration");
-  if (f->weigh_bogies_joined > 0) append_flag(buf, n, "bogies-joined");
+  sw_weigh_flag_t wf[8];
+  size_t nw = sw_weigh_flags(f, PASSAGES_HEAVY_BOGIE, wf, 8);
+  for (size_t k = 0; k < nw && k < 8; k++) {
+    char w[48];
+    snprintf(w, sizeof w, "heavy-bogie:%u.%u+%.0f%%", wf[k].vehicle + 1, wf[k].bogie_in_vehicle + 1,
+             100 * wf[k].excess);
+    append_flag(buf, n, w);
+  }
 }
 
 static void value_u(char *buf, size_t n, double v, double u, int digits) {

@@ -566,7 +566,8 @@ const sw_cfg_sn_curve_t *sw_sn_curve_find(const sw_sn_table_t *table, const sw_c
 /* A bogie carrying more than the others of its vehicle: an overloaded or shifted
  * load, or a wheel flat's dynamic blows averaged in. */
 typedef struct sw_weigh_flag {
-  unsigned vehicle, bogie; /* 0-based over the train */
+  unsigned vehicle, bogie;   /* 0-based over the train */
+  unsigned bogie_in_vehicle; /* 0-based within its vehicle */
   unsigned first_axle, n_axles;
   double excess; /* its load over the mean of its vehicle's other bogies, less 1 */
   double z;      /* that excess over its standard uncertainty */

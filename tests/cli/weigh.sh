@@ -1,0 +1,103 @@
+#!/bin/sh
+# Weighing every passage (issue 21) on simulated records, judged the way weigh-in-motion
+# is (COST 323: the 95 % interval of the relative error per quantity):
+#   - 100 passages of the preset's mixed traffic (CRH2 and CRH380A, empty to full) at
+#     60-90 m/s, default noise and irregularity: the train's mass within +-1 %, each
+#     vehicle's within +-2 %, each axle's within +-5 % of the truth files'
+#     axle_loads_kN; the train mass's stated uncertainty of the size of its error;
+#   - a train of plain axle forces in no library with one axle 20 % over the rest,
+#     measured from the strain: its bogie flagged, no other;
+# and prints the figures for the README.
+# Usage: sh weigh.sh BIN DATADIR
+BIN=$1
+. "$(dirname "$0")/lib/harness.sh"
+
+"$BIN" config show | sed 's/^  speed_min_mps: 72$/  speed_min_mps: 60/; s/^  speed_max_mps: 83$/  speed_max_mps: 90/' \
+  > "$T/mixed.yaml"
+check 'grep -q "speed_min_mps: 60" "$T/mixed.yaml"' "the speed band widened to 60-90 m/s"
+"$BIN" simulate -c "$T/mixed.yaml" -o "$T/rec" --period 2026-11 --passages 100 --seed 21 --truth > /dev/null 2>&1 ||
+  bad "simulating 100 passages"
+"$BIN" ingest -c "$T/mixed.yaml" -a "$T/a.db" "$T/rec" > "$T/ingest.out" 2>&1 || bad "ingesting: $(tail -2 "$T/ingest.out")"
+
+# the errors against the truth, per train, vehicle (its cars: 4 axles) and axle
+python3 - "$T" > "$T/acc.out" 2>&1 << 'PY'
+import glob, sqlite3, statistics as st, sys
+t = sys.argv[1]
+db = sqlite3.connect(t + "/a.db")
+err = {"train": [], "vehicle": [], "axle": []}
+z = []
+speeds = []
+for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
+    h = {}
+    for line in open(p):
+        if not line.startswith("#"):
+            break
+        k, _, v = line[2:].partition(":")
+        h[k.strip()] = v.strip()
+    truth = [float(x) * 1e3 for x in h["axle_loads_kN"].split(",")]
+    row = db.execute("SELECT id, train_mass_kg, train_mass_u_kg, speed_mps FROM passages WHERE passage = ?",
+                     (h["passage"],)).fetchone()
+    if row is None or row[1] is None:
+        print("not weighed:", h["passage"])
+        continue
+    ax = db.execute("SELECT load_N, vehicle FROM axles WHERE passage_id = ? ORDER BY idx", (row[0],)).fetchall()
+    if len(ax) != len(truth):
+        print("axle count", h["passage"], len(ax), len(truth))
+        continue
+    speeds.append(row[3])
+    mass = sum(truth) / 9.80665
+    err["train"].append(row[1] / mass - 1)
+    z.append((row[1] - mass) / row[2])
+    err["axle"] += [l / w - 1 for (l, _), w in zip(ax, truth)]
+    for v in sorted(set(x[1] for x in ax)):
+        got = sum(l for l, vv in ax if vv == v)
+        want = sum(w for (l, vv), w in zip(ax, truth) if vv == v)
+        err["vehicle"].append(got / want - 1)
+limits = {"train": 0.01, "vehicle": 0.02, "axle": 0.05}
+ok = len(err["train"]) == 100
+for k in ("train", "vehicle", "axle"):
+    e = sorted(err[k])
+    n = len(e)
+    lo, hi = e[int(0.025 * n)], e[min(n - 1, int(0.975 * n))]
+    print("%-7s %4d: 95 %% of the errors in [%+.2f, %+.2f] %% (mean %+.2f %%, sd %.2f %%), limit +-%.0f %%"
+          % (k, n, 100 * lo, 100 * hi, 100 * st.mean(e), 100 * st.pstdev(e), 100 * limits[k]))
+    ok = ok and -limits[k] <= lo and hi <= limits[k]
+print("speeds %.1f-%.1f m/s; train mass error / its uncertainty: mean %.2f, sd %.2f" % (min(speeds), max(speeds), st.mean(z), st.pstdev(z)))
+ok = ok and min(speeds) < 65 and max(speeds) > 85 and 0.5 < st.pstdev(z) < 2
+print("ok" if ok else "FAILED")
+PY
+cat "$T/acc.out"
+check 'tail -1 "$T/acc.out" | grep -qx ok' "weighing accuracy: $(cat "$T/acc.out")"
+
+# ---- one axle 20 % over the rest, a train in no library ----
+cat > "$T/heavy.yaml" << 'EOF'
+trains:
+  - name: HEAVY
+    cars:
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 180000, 150000, 150000]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+EOF
+cat "$T/mixed.yaml" "$T/heavy.yaml" > "$T/sim.yaml"
+# at 65 and 70 m/s: near 81.6 m/s the second harmonic of its 20 m cars meets the
+# girder's first frequency (8.16 Hz) and the vibration moves load between bogies by up
+# to 7 % (README, "Weighing")
+for v in 65 70; do
+  "$BIN" simulate -c "$T/sim.yaml" -o "$T/heavy" --period 2026-12 --passages 3 --train HEAVY --speed $v --seed $v \
+    > /dev/null 2>&1 || bad "simulating the heavy train at $v m/s"
+done
+# the train in the configuration: identified by its signature
+"$BIN" ingest -c "$T/sim.yaml" -a "$T/a.db" "$T/heavy" > /dev/null 2>&1 || bad "ingesting the heavy train"
+"$BIN" passages -a "$T/a.db" --period 2026-12 > "$T/heavy.out" 2>&1
+python3 - "$T/heavy.out" > "$T/heavy.chk" << 'PY'
+import sys
+rows = [l for l in open(sys.argv[1]) if l.startswith("2026-12")]
+ok = len(rows) == 6
+for r in rows:
+    flags = [f for f in r.split()[-1].split(",") if f.startswith("heavy-bogie:")]
+    ok = ok and len(flags) == 1 and flags[0].startswith("heavy-bogie:2.1+")
+print("ok" if ok else "".join(rows))
+PY
+check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's bogie flagged, no other: $(cat "$T/heavy.chk")"
+finish
