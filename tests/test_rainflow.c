@@ -195,6 +195,116 @@ static void test_random_against_brute_force(void) {
          cycles, equal);
 }
 
+/* The turning points without a gate by their definition, one sample at a time: a
+ * sample is kept when its slope's sign is the opposite of the last slope that was
+ * not flat (a NaN slope counts as flat); the last sample when it differs from the
+ * last point kept. */
+static size_t simple_turning(const double *x, size_t n, double *tp) {
+  if (n == 0) return 0;
+  size_t m = 0;
+  tp[m++] = x[0];
+  int sp = 0;
+  for (size_t i = 0; i + 1 < n; i++) {
+    double d = x[i + 1] - x[i];
+    int sd = d > 0 ? 1 : d < 0 ? -1 : 0;
+    if (i > 0 && sd != 0 && sp != 0 && sd != sp) tp[m++] = x[i];
+    if (sd != 0) sp = sd;
+  }
+  if (n > 1 && x[n - 1] != tp[m - 1]) tp[m++] = x[n - 1];
+  return m;
+}
+
+/* The stack counting of ASTM E1049-85 5.4.4 written plainly: read a point, then
+ * while there are three points compare X (the newest range) with Y (the one
+ * before); X >= Y counts Y (half a cycle, and the starting point goes, if Y holds
+ * it; else a whole cycle, its two points go). */
+static size_t simple_rainflow(const double *tp, size_t n, sw_cycle_t *c) {
+  double *s = malloc((n ? n : 1) * sizeof *s);
+  size_t top = 0, k = 0;
+  for (size_t i = 0; i < n; i++) {
+    s[top++] = tp[i];
+    while (top >= 3) {
+      double X = fabs(s[top - 1] - s[top - 2]), Y = fabs(s[top - 2] - s[top - 3]);
+      if (X < Y) break;
+      double a = s[top - 3], b = s[top - 2];
+      c[k].range = fabs(a - b), c[k].mean = 0.5 * (a + b);
+      if (top == 3) {
+        c[k++].count = 0.5;
+        s[0] = s[1], s[1] = s[2], top = 2;
+      } else {
+        c[k++].count = 1;
+        s[top - 3] = s[top - 1], top -= 2;
+      }
+    }
+  }
+  for (size_t j = 0; j + 1 < top; j++) {
+    c[k].range = fabs(s[j] - s[j + 1]), c[k].mean = 0.5 * (s[j] + s[j + 1]);
+    c[k++].count = 0.5;
+  }
+  free(s);
+  return k;
+}
+
+/* Many random histories of random lengths (0 to 5000): noise, random walks and
+ * plateaus, in whole numbers of a few values (ties of ranges, equal neighbours) or
+ * in doubles of every bit; turning points against the definition, bit for bit, and
+ * the counting against the plain one: the same cycles in the same order, and the
+ * same multiset (sorted) as well. */
+static void test_random_against_simple(void) {
+  unsigned long long s = 0xD1B54A32D192ED03ull;
+  size_t histories = 0, same_tp = 0, same_order = 0, same_set = 0;
+  const size_t nmax = 5000;
+  double *x = malloc(nmax * sizeof *x), *tp1 = malloc(nmax * sizeof *tp1), *tp2 = malloc(nmax * sizeof *tp2),
+         *w = malloc(nmax * sizeof *w);
+  sw_cycle_t *c1 = malloc(nmax * sizeof *c1), *c2 = malloc(nmax * sizeof *c2);
+#define NEXT() (s = s * 6364136223846793005ull + 1442695040888963407ull, s >> 11)
+  for (int h = 0; h < 3000; h++) {
+    size_t n = (size_t)(NEXT() % (nmax + 1));
+    if (h % 7 == 0) n %= 40; /* many short ones */
+    int kind = (int)(NEXT() % 4);
+    unsigned vals = 2 + (unsigned)(NEXT() % 12);
+    unsigned flat = (unsigned)(NEXT() % 4); /* a plateau sample one in 2..4, or none */
+    double walk = 0;
+    for (size_t i = 0; i < n; i++) {
+      double r = kind == 3 ? ((double)NEXT() / 9007199254740992.0 - 0.5) * 1e3 : (double)(NEXT() % vals);
+      if (kind == 1) r = walk += r - (double)(vals / 2);
+      if (kind == 2) r = 50 * sin(0.01 * (double)i) + r;
+      if (flat && i > 0 && NEXT() % (flat + 1) == 0) r = x[i - 1];
+      x[i] = r;
+    }
+    size_t m1 = sw_turning_points(x, n, 0, tp1), m2 = simple_turning(x, n, tp2);
+    bool st = m1 == m2 && (m1 == 0 || memcmp(tp1, tp2, m1 * sizeof *tp1) == 0);
+    CHECK(st);
+    size_t k1 = sw_rainflow(tp1, m1, w, c1), k2 = simple_rainflow(tp1, m1, c2);
+    bool so = k1 == k2 && (k1 == 0 || memcmp(c1, c2, k1 * sizeof *c1) == 0);
+    CHECK(so);
+    qsort(c1, k1, sizeof *c1, cmp_cycle);
+    qsort(c2, k2, sizeof *c2, cmp_cycle);
+    bool ss = k1 == k2 && (k1 == 0 || memcmp(c1, c2, k1 * sizeof *c1) == 0);
+    CHECK(ss);
+    histories++, same_tp += st, same_order += so, same_set += ss;
+  }
+#undef NEXT
+  /* NaN samples: passed over as flat, as the definition has it */
+  const double nan = NAN;
+  const double y[] = {0, 2, nan, 1, 3, nan, nan, 0, 4, 1, 5, 2, 6, 3, 7, 4, 8, 5, nan};
+  size_t m1 = sw_turning_points(y, 19, 0, tp1), m2 = simple_turning(y, 19, tp2);
+  CHECK(m1 == m2);
+  bool nan_same = m1 == m2;
+  for (size_t i = 0; nan_same && i < m1; i++)
+    nan_same = tp1[i] == tp2[i] || (isnan(tp1[i]) && isnan(tp2[i]));
+  CHECK(nan_same);
+  printf("rainflow: %zu random histories (0 to %zu samples): turning points equal %zu, cycles in the same "
+         "order %zu, same multiset %zu\n",
+         histories, nmax, same_tp, same_order, same_set);
+  free(x);
+  free(tp1);
+  free(tp2);
+  free(w);
+  free(c1);
+  free(c2);
+}
+
 /* The edges: no sample, one, two; equal neighbours (plateaus at the ends, equal
  * ranges, which close: X >= Y). */
 static void test_edges(void) {
@@ -251,5 +361,6 @@ int main(void) {
   test_residue();
   test_edges();
   test_random_against_brute_force();
+  test_random_against_simple();
   return check_summary();
 }

@@ -11,14 +11,53 @@
 
 /* Without a gate: every sample where the slope changes sign, a plateau's value once.
  * Branch-free (the sign of a noisy history's slope is a coin toss, which a branch
- * would mispredict half the time): each sample is written, and kept by the count. */
+ * would mispredict half the time): each sample is written, and kept by the count.
+ * Eight samples at a time, their slopes' signs as bits: when none of the eight
+ * slopes is flat (or NaN) and the last slope before them was not flat, a sample is
+ * a turning point when its slope's sign differs from the one before; otherwise the
+ * eight are scanned one by one, the sign of the last slope that was not flat kept. */
 static size_t turning_ungated(const double *x, size_t n, double *tp) {
   size_t m = 1;
   tp[0] = x[0];
   if (n < 2) return m;
   double e = x[1] - x[0];
   int sp = (e > 0) - (e < 0); /* the sign of the last slope that was not flat */
-  for (size_t i = 1; i + 1 < n; i++) {
+  size_t i = 1;
+  for (; i + 8 < n; i += 8) {
+    unsigned up = 0, moves = 0;
+#if defined(__SSE2__)
+    const __m128d zero = _mm_setzero_pd();
+    for (unsigned j = 0; j < 8; j += 2) {
+      __m128d d = _mm_sub_pd(_mm_loadu_pd(x + i + j + 1), _mm_loadu_pd(x + i + j));
+      __m128d gt = _mm_cmpgt_pd(d, zero);
+      up |= (unsigned)_mm_movemask_pd(gt) << j;
+      moves |= (unsigned)_mm_movemask_pd(_mm_or_pd(gt, _mm_cmplt_pd(d, zero))) << j;
+    }
+#else
+    for (unsigned j = 0; j < 8; j++) {
+      double d = x[i + j + 1] - x[i + j];
+      up |= (unsigned)(d > 0) << j;
+      moves |= (unsigned)(d > 0 || d < 0) << j;
+    }
+#endif
+    if (moves == 0xffu && sp) {
+      unsigned turn = up ^ ((up << 1) | (unsigned)(sp > 0));
+      for (unsigned j = 0; j < 8; j++) {
+        tp[m] = x[i + j];
+        m += (turn >> j) & 1u;
+      }
+      sp = (up >> 7) ? 1 : -1;
+      continue;
+    }
+    for (unsigned j = 0; j < 8; j++) {
+      double d = x[i + j + 1] - x[i + j];
+      int sd = (d > 0) - (d < 0);
+      tp[m] = x[i + j];
+      m += (size_t)(sd * sp < 0);
+      sp = sd ? sd : sp;
+    }
+  }
+  for (; i + 1 < n; i++) {
     double d = x[i + 1] - x[i];
     int sd = (d > 0) - (d < 0);
     tp[m] = x[i];
