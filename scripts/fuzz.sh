@@ -52,7 +52,10 @@ mem_limits() {
 # reports any larger allocation that succeeds)
 asan_extra() {
   case $1 in
-  hdf5 | mat) echo ":allocator_may_return_null=1" ;;
+  hdf5) echo ":allocator_may_return_null=1" ;;
+  # libmatio has no frame pointers: the slow unwinder takes a leak's stack through it
+  # down to our reader (leak_inside_lib)
+  mat) echo ":allocator_may_return_null=1:fast_unwind_on_malloc=0" ;;
   *) echo "" ;;
   esac
 }
@@ -62,6 +65,29 @@ if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; the
   export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
 fi
 
+# Whether the leak report in log $1 is the library's own (libmatio 1.5.23 loses a byte
+# or so of its bookkeeping inside Mat_VarReadInfo on some damaged v7.3 files, under its
+# H5Literate callback): only direct leaks, each smaller than 64 bytes (a description
+# libmatio returned and we forgot to free would be a matvar_t of some 200 bytes with
+# indirect leaks of its name and dimensions), each stack in library frames ($2) down
+# to the first of ours, which is the reader ($3).
+leak_inside_lib() {
+  grep -q 'Indirect leak' "$1" && return 1
+  awk -v lib="$2" -v reader="$3" '
+    /^Direct leak of [0-9]+ byte/ { n++; if ($4 + 0 >= 64) big = 1; instack = 1; decided = 0; inlib = 0; next }
+    instack && /^ *#[0-9]+ / {
+      if (decided) next
+      if ($0 ~ /in (calloc|malloc|realloc|strdup)|__interceptor/) next
+      if ($0 ~ lib) { inlib++; next }
+      decided = 1
+      if (!(inlib > 0 && $0 ~ reader)) bad = 1
+      next
+    }
+    instack && !/^ *#[0-9]+ / { if (!decided) bad = 1; instack = 0 }
+    END { exit !(n > 0 && !big && !bad) }
+  ' "$1"
+}
+
 # Whether the report in log $1 of harness $2 is of a fault inside the library it
 # reads with -- libhdf5 for hdf5 (the system's uninstrumented 1.10.8); for mat
 # libmatio (1.5.23) and the libhdf5 and zlib it calls: every frame of the faulting
@@ -70,15 +96,19 @@ fi
 # src/io/mat.c) calling the library; and the memory involved, where the report names
 # its allocation or release, was not allocated or freed by us (a buffer of ours that
 # the library overran would show our frame there; the library reading memory it freed
-# and the fuzzer reused shows the fuzzer's). Leaks and contract failures are never the
-# library's. Other harnesses: never.
+# and the fuzzer reused shows the fuzzer's). Contract failures are never the library's,
+# leaks only as leak_inside_lib says. Other harnesses: never.
 inside_lib() {
   case $2 in
   hdf5) lib='libhdf5' reader='/src/io/hdf5\.c:' ;;
   mat) lib='libmatio|libhdf5|libz\.so' reader='/src/io/mat\.c:' ;;
   *) return 1 ;;
   esac
-  grep -q 'LeakSanitizer\|contract broken\|runtime error' "$1" && return 1
+  grep -q 'contract broken\|runtime error' "$1" && return 1
+  if grep -q 'LeakSanitizer' "$1"; then
+    leak_inside_lib "$1" "$lib" "$reader"
+    return
+  fi
   awk -v lib="$lib" -v reader="$reader" -v self="fuzz_$2\\\\+0x" '
     /ERROR: (AddressSanitizer|libFuzzer)/ { err = 1 }
     !err { next }

@@ -23,6 +23,10 @@ enum { PL_TRAINS = 1u, PL_MODEL = 2u, PL_CODES = 4u };
  * codes. On failure the parts made so far stay in s for pl_setup_close. */
 sw_status_t pl_setup_open(sw_ctx_t *ctx, pl_setup_t *s, const sw_config_t *cfg, const char *config_path,
                           unsigned what);
+/* Opens the archive at path for reading what is in it: SW_ENOINPUT "PATH: no such
+ * archive (ingest creates it)" when there is no file, and none is created. */
+sw_status_t pl_archive_open_existing(sw_ctx_t *ctx, const char *path, sw_archive_t **a);
+
 /* Destroys what pl_setup_open made (not the caller's configuration). */
 void pl_setup_close(pl_setup_t *s);
 

@@ -49,3 +49,11 @@ void pl_setup_close(pl_setup_t *s) {
   sw_config_destroy(s->own);
   memset(s, 0, sizeof *s);
 }
+
+sw_status_t pl_archive_open_existing(sw_ctx_t *ctx, const char *path, sw_archive_t **a) {
+  *a = NULL;
+  FILE *probe = fopen(path, "rb");
+  if (!probe) return sw_fail(ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", path);
+  fclose(probe);
+  return sw_archive_open(ctx, path, a);
+}

@@ -310,13 +310,10 @@ sw_status_t sw_pipeline_passages(sw_ctx_t *ctx, const sw_passages_options_t *o) 
     sw_status_t st = sw_period_parse(ctx, o->period, &t0, &t1, &u);
     if (st) return st;
   }
-  FILE *probe = fopen(o->archive, "rb");
-  if (!probe) return sw_fail(ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", o->archive);
-  fclose(probe);
   sw_archive_t *a = NULL;
   sw_passage_features_t **p = NULL;
   size_t n = 0;
-  sw_status_t st = sw_archive_open(ctx, o->archive, &a);
+  sw_status_t st = pl_archive_open_existing(ctx, o->archive, &a);
   if (st == SW_OK) st = sw_archive_get_passages(ctx, a, o->span, o->period, &p, &n);
   if (st == SW_OK && n == 0) note_empty(ctx, a, o);
   if (st == SW_OK && o->out) st = o->json ? print_json(ctx, o->out, p, n) : print_table(ctx, o->out, p, n);

@@ -199,14 +199,11 @@ sw_status_t sw_pipeline_trains_learn(sw_ctx_t *ctx, const sw_trains_learn_option
     return sw_fail(ctx, SW_EUSAGE, "trains learn: the archive, the passage and the name are required");
   sw_status_t st = check_name(ctx, o->name);
   if (st) return st;
-  FILE *probe = fopen(o->archive, "rb");
-  if (!probe) return sw_fail(ctx, SW_ENOINPUT, "%s: no such archive (ingest creates it)", o->archive);
-  fclose(probe);
   sw_archive_t *a = NULL;
   sw_passage_features_t **p = NULL;
   size_t n = 0;
   char *yaml = NULL;
-  st = sw_archive_open(ctx, o->archive, &a);
+  st = pl_archive_open_existing(ctx, o->archive, &a);
   if (st == SW_OK) st = sw_archive_find_passages(ctx, a, o->passage, &p, &n);
   const sw_passage_features_t *f = NULL;
   if (st == SW_OK) st = pick_passage(ctx, o, p, n, &f);
