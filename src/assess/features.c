@@ -3076,15 +3076,33 @@ static sw_status_t loads_of_layout(sw_ctx_t *ctx, const sw_extractor_t *x, const
   return SW_OK;
 }
 
+/* A measured train's load index: the mean of its weighed axle loads in kN. */
+static double mean_axle_load_kN(const sw_passage_features_t *f) {
+  double P = 0;
+  for (size_t a = 0; a < f->n_axles; a++)
+    P += f->axle_load_N[a] / (double)f->n_axles;
+  return f->n_axles ? P / 1e3 : NAN;
+}
+
 /* Stage 13: the passage weighed (issue 21): every axle's static load and its
  * uncertainty, each vehicle's and the train's mass, from the quasi-static strain at
- * the passage's axles (axle_m: known or measured) by weigh_solve (weigh.c). Without
- * a solution the loads stay NAN. */
+ * the passage's axles (axle_m: known or measured; bp the recognised train's pattern,
+ * measured for a measured layout, which has its bogies and vehicles already) by
+ * weigh_solve (weigh.c). Without a solution the loads stay NAN. */
 static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
                                const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                               double t0, int dir, const double *axle_m, sw_passage_features_t *f) {
+                               double t0, int dir, const double *axle_m, const pattern_t *bp, bool measured,
+                               sw_passage_features_t *f) {
   weigh_normal_t ne;
   size_t na = f->n_axles;
+  /* a known train's bogies and vehicles are its cars'; a measured layout has its own */
+  if (bp && strcmp(f->train, bp->name) == 0 && bp->n == na) {
+    memcpy(f->axle_bogie, bp->bogie, na);
+    memcpy(f->axle_vehicle, bp->vehicle, na);
+    f->n_vehicles = bp->n_vehicles;
+  } else if (!measured) {
+    group_axles(x->opt.bogie_max_m, f);
+  }
   sw_status_t st = load_normal(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
   if (st != SW_OK) return st;
   weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
@@ -3800,28 +3818,13 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * were split out of this function) */
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
-  /* every axle weighed, the train known or measured: a known train's bogies and
-   * vehicles are its cars' */
-  if (np && bp && strcmp(f->train, bp->name) == 0 && bp->n == np) {
-    memcpy(f->axle_bogie, bp->bogie, np);
-    memcpy(f->axle_vehicle, bp->vehicle, np);
-    f->n_vehicles = bp->n_vehicles;
-  } else if (np && !measured) {
-    group_axles(o->bogie_max_m, f);
-  }
-  if (np) st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, f);
+  /* every axle weighed, the train known or measured; the load index */
+  if (np) st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
   if (st != SW_OK) return discard(f, chs, st);
-  if (have_t) {
-    f->load_index = signature_load_index(bp, tr.lambda);
-  } else if (measured) {
-    /* the mean of the measured axle loads */
-    double P = 0;
-    for (size_t a = 0; a < np; a++)
-      P += f->axle_load_N[a] / (double)np;
-    f->load_index = P / 1e3;
-  } else {
-    f->load_index = np ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir) : NAN;
-  }
+  f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
+                  : measured ? mean_axle_load_kN(f)
+                  : np       ? kink_load_index(x, sp, chs, nh, n, f0, f1, axles, np, v, t0, dir)
+                             : NAN;
 
   free_vibration(x, sp, chs, nh, n, f);
   size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
