@@ -12,7 +12,11 @@ export SOURCE_DATE_EPOCH=1765000000
 P=5
 [ "${SW_QUICK:-0}" = 1 ] && P=4
 make_line "$T/l" 1 1
-sed -i 's/alpha_step_pct: 15/alpha_step_pct: 5/' "$T/l/bridge-1.yaml" # 7 degrees: a calibration long enough to hit on a loaded machine
+# 7 degrees and 0.2 m elements: a calibration of some 0.7 s, long enough to hit on a
+# loaded machine (with the default mesh it took 0.09 s, and a kill 'calibrating 0'
+# could land after it)
+sed -i 's/alpha_step_pct: 15/alpha_step_pct: 5/' "$T/l/bridge-1.yaml"
+printf 'mesh:\n  max_element_m: 0.2\n  modes: 10\n' >> "$T/l/bridge-1.yaml"
 CFG="$T/l/bridge-1.yaml"
 simulate_line "$T/l" "$T/in" 1 $P || bad "simulate"
 run() { "$BIN" run -c "$CFG" -a "$1" --inbox "$T/in" -o "$2"; }
@@ -32,8 +36,8 @@ whole() {
 check 'whole "$T/ref.db"' "the reference archive is whole"
 
 # kill points: "MARKER DELAY" = when stderr shows MARKER (- : at once), wait DELAY s
-# (the ingest of the ten records takes about 0.2 s, the calibration about 0.3 s: 0.1 s
-# is inside the ingest, 0.2 s may already be past it)
+# (the ingest of the ten records takes 0.02-0.2 s, the calibration about 0.7 s: 0.1 s
+# is inside the ingest or the calibration's start)
 points="- 0.1|- 0.2|- 0.5|calibrating 0|calibrating 0.4|1/2 0|1/2 1|2/2 0|2/2 1.2|2/2 3"
 [ "${SW_QUICK:-0}" = 1 ] && points="- 0.1|- 0.3|calibrating 0|1/2 0.5|2/2 0"
 phases=""
