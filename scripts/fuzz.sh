@@ -52,10 +52,7 @@ mem_limits() {
 # reports any larger allocation that succeeds)
 asan_extra() {
   case $1 in
-  hdf5) echo ":allocator_may_return_null=1" ;;
-  # libmatio has no frame pointers: the slow unwinder takes a leak's stack through it
-  # down to our reader (leak_inside_lib)
-  mat) echo ":allocator_may_return_null=1:fast_unwind_on_malloc=0" ;;
+  hdf5 | mat) echo ":allocator_may_return_null=1" ;;
   *) echo "" ;;
   esac
 }
@@ -70,7 +67,9 @@ fi
 # H5Literate callback): only direct leaks, each smaller than 64 bytes (a description
 # libmatio returned and we forgot to free would be a matvar_t of some 200 bytes with
 # indirect leaks of its name and dimensions), each stack in library frames ($2) down
-# to the first of ours, which is the reader ($3).
+# to the first of ours, which is the reader ($3), or to its end: libmatio has no frame
+# pointers, and the fast unwinder (the slow one made fuzz_mat's mallocs time out)
+# stops inside it, where our own allocations show our frames.
 leak_inside_lib() {
   grep -q 'Indirect leak' "$1" && return 1
   awk -v lib="$2" -v reader="$3" '
@@ -83,7 +82,7 @@ leak_inside_lib() {
       if (!(inlib > 0 && $0 ~ reader)) bad = 1
       next
     }
-    instack && !/^ *#[0-9]+ / { if (!decided) bad = 1; instack = 0 }
+    instack && !/^ *#[0-9]+ / { if (!decided && inlib == 0) bad = 1; instack = 0 }
     END { exit !(n > 0 && !big && !bad) }
   ' "$1"
 }
