@@ -74,6 +74,139 @@ static double fx_noise(unsigned i) {
   return (double)(z >> 11) / 4503599627370496.0 - 1.0;
 }
 
+/* The temperature figure's data: a spring-to-autumn baseline (-2.5 to 28 degC) and a
+ * winter period partly below it. */
+static void fx_fill_temperature(plot_fixture_t *f) {
+  for (size_t i = 0; i < FX_N_TB; i++) {
+    f->tb[i] = -2.5 + 30.5 * (double)i / (FX_N_TB - 1) + 0.8 * fx_noise(1100u + (unsigned)i);
+    f->fb[i] = fx_f1_of_t(f->tb[i]) + 0.02 * fx_noise(1200u + (unsigned)i);
+  }
+  for (size_t i = 0; i < FX_N_TC; i++) {
+    f->tc[i] = -9.0 + 11.0 * (double)i / (FX_N_TC - 1) + 0.5 * fx_noise(1300u + (unsigned)i);
+    f->fc[i] = fx_f1_of_t(f->tc[i]) + 0.02 * fx_noise(1400u + (unsigned)i);
+  }
+  for (size_t i = 0; i < FX_N_TM; i++) {
+    f->tm[i] = -10.0 + 39.0 * (double)i / (FX_N_TM - 1);
+    f->fm[i] = fx_f1_of_t(f->tm[i]);
+  }
+  f->temperature =
+      (sw_plot_temperature_t){.title = "<i>f</i><sub>1</sub> against the girder temperature, span 2",
+                              .base_t_c = f->tb,
+                              .base_f1_hz = f->fb,
+                              .n_base = FX_N_TB,
+                              .cur_t_c = f->tc,
+                              .cur_f1_hz = f->fc,
+                              .n_cur = FX_N_TC,
+                              .model_t_c = f->tm,
+                              .model_f1_hz = f->fm,
+                              .n_model = FX_N_TM,
+                              .sigma_hz = 0.012,
+                              .base_t_min_c = -3.0,
+                              .base_t_max_c = 28.5,
+                              .knee_c = 0,
+                              .knee_fitted = false,
+                              .reference_c = 15,
+                              .extrapolated = true,
+                              .base_label = "baseline 2026-04..2026-10",
+                              .cur_label = "period 2027-01"};
+}
+
+/* The fatigue figure's data (f->periods filled before). */
+static void fx_fill_fatigue(plot_fixture_t *f) {
+  /* EN 1993-1-9 category 71 over gamma_Mf 1.35: m 3 to the knee at 5e6, m 5 to the
+   * cut-off at 1e8; a spectrum reaching 60 MPa, 6e5 cycles in the period */
+  const double rC = 71 / 1.35, rK = rC * pow(2e6 / 5e6, 1.0 / 3), rL = rK * pow(5e6 / 1e8, 1.0 / 5);
+  for (size_t i = 0; i < FX_N_SN; i++) {
+    double N = pow(10, 4 + 4.0 * (double)i / (FX_N_SN - 1));
+    f->snN[i] = N;
+    f->snR[i] = N <= 5e6 ? rC * pow(2e6 / N, 1.0 / 3) : rK * pow(5e6 / N, 1.0 / 5);
+  }
+  for (size_t i = 0; i < FX_N_SP; i++) {
+    f->spR[i] = 60.0 - 58.0 * (double)i / (FX_N_SP - 1);
+    f->spN[i] = pow(10, 5.8 * (1 - f->spR[i] / 60.0)) + 0.5;
+  }
+  for (size_t p = 0; p < FX_N_P; p++) {
+    f->dmg[p] = 1.2e-3 * (double)(p + 1) * (1 + 0.05 * fx_noise(1500u + (unsigned)p));
+    f->dmg[FX_N_P + p] = p == 2 ? NAN : 4e-6 * pow((double)(p + 1), 1.1);
+  }
+  f->details[0] = "girder-weld-mid";
+  f->details[1] = "stiffener-end";
+  f->fatigue = (sw_plot_fatigue_t){.title = "Fatigue of girder-weld-mid, span 2",
+                                   .detail = "girder-weld-mid",
+                                   .curve_label = "EN1993-1-9:71",
+                                   .sn_N = f->snN,
+                                   .sn_range_MPa = f->snR,
+                                   .n_sn = FX_N_SN,
+                                   .knee_N = 5e6,
+                                   .knee_range_MPa = rK,
+                                   .cutoff_N = 1e8,
+                                   .cutoff_range_MPa = rL,
+                                   .spec_cycles = f->spN,
+                                   .spec_range_MPa = f->spR,
+                                   .n_spec = FX_N_SP,
+                                   .eq_N = 2e6,
+                                   .eq_range_MPa = 18.5,
+                                   .periods = f->periods,
+                                   .n_periods = FX_N_P,
+                                   .detail_names = f->details,
+                                   .n_details = 2,
+                                   .damage_total = f->dmg,
+                                   .governing = 0};
+}
+
+/* The calibration figure's data, and the trends over the monitoring periods (which
+ * the fatigue figure's periods are). */
+static void fx_fill_calibration_trends(plot_fixture_t *f) {
+  const double L = FX_SPAN_M;
+  for (size_t i = 0; i < FX_N_CAL; i++) {
+    double a = 5.0 * (double)i;
+    f->ca[i] = a;
+    f->cb[i] = 0.01 + 0.98 * a + 0.004 * a * a + 0.6 * fx_noise(600u + (unsigned)i);
+  }
+  f->calibration = (sw_plot_calibration_t){.title = "Calibration of <i>β</i>(<i>α</i>) at S02 (4.3 m)",
+                                           .alpha_pct = f->ca,
+                                           .beta_pct = f->cb,
+                                           .n = FX_N_CAL,
+                                           .coef = {0.01, 0.98, 0.004},
+                                           .correlation = 0.9994,
+                                           .beta_est_pct = 30.6,
+                                           .beta_lo_pct = 27.1,
+                                           .beta_hi_pct = 34.2,
+                                           .alpha_est_pct = 28,
+                                           .alpha_lo_pct = 24,
+                                           .alpha_hi_pct = 32,
+                                           .beta_band_lo_pct = 27.1,
+                                           .beta_band_hi_pct = 34.2,
+                                           .beta_band_label = "measured <i>β</i> = 30.6 ± 3.6 % (95 %)"};
+  static const char *const per[FX_N_P] = {"2026-04", "2026-05", "2026-06", "2026-07",
+                                          "2026-08", "2026-09", "2026-10", "2026-11"};
+  for (size_t p = 0; p < FX_N_P; p++) {
+    f->periods[p] = per[p];
+    f->f1[p] = 8.16 - (p >= 5 ? 0.05 * (double)(p - 4) : 0) + 0.01 * fx_noise(700u + (unsigned)p);
+    f->dmax[p] = 1.60 + (p >= 5 ? 0.06 * (double)(p - 4) : 0) + 0.02 * fx_noise(800u + (unsigned)p);
+    f->pa[p] = p >= 5 ? 9.0 * (double)(p - 4) + 1 : 1.0 + fabs(fx_noise(900u + (unsigned)p));
+    f->pci[p] = 4;
+    f->pa[FX_N_P + p] = 2.0 + 1.5 * fabs(fx_noise(1000u + (unsigned)p));
+    f->pci[FX_N_P + p] = 3;
+  }
+  f->pa[FX_N_P + 3] = NAN; /* a period without an estimate */
+  f->locs[0] = "S02 (4.3 m)";
+  f->locs[1] = "S08 (21.7 m)";
+  f->trends = (sw_plot_trends_t){.title = "Span 2 across monitoring periods",
+                                 .periods = f->periods,
+                                 .n_periods = FX_N_P,
+                                 .f1_hz = f->f1,
+                                 .d_max_mm = f->dmax,
+                                 .f1_limit_hz = 23.58 * pow(L, -0.592),
+                                 .d_limit_mm = L / 1600 * 1000,
+                                 .f1_limit_label = "EN 1991-2 lower bound",
+                                 .d_limit_label = "L/1600",
+                                 .n_locations = 2,
+                                 .location_labels = f->locs,
+                                 .alpha_pct = f->pa,
+                                 .alpha_ci_pct = f->pci};
+}
+
 static void plot_fixture_fill(plot_fixture_t *f) {
   const double L = FX_SPAN_M, v = 80.0, f1 = 8.158, zeta = 0.02, t_enter = 6.5;
   /* CRH2: 8 cars of 25 m, bogies 17.5 m apart, axles 2.5 m apart in a bogie */
@@ -210,125 +343,9 @@ static void plot_fixture_fill(plot_fixture_t *f) {
                                .current_hi = f->mch,
                                .beta_sigma_pct = f->bsig,
                                .beta_z = 3.0};
-  for (size_t i = 0; i < FX_N_CAL; i++) {
-    double a = 5.0 * (double)i;
-    f->ca[i] = a;
-    f->cb[i] = 0.01 + 0.98 * a + 0.004 * a * a + 0.6 * fx_noise(600u + (unsigned)i);
-  }
-  f->calibration = (sw_plot_calibration_t){.title = "Calibration of <i>β</i>(<i>α</i>) at S02 (4.3 m)",
-                                           .alpha_pct = f->ca,
-                                           .beta_pct = f->cb,
-                                           .n = FX_N_CAL,
-                                           .coef = {0.01, 0.98, 0.004},
-                                           .correlation = 0.9994,
-                                           .beta_est_pct = 30.6,
-                                           .beta_lo_pct = 27.1,
-                                           .beta_hi_pct = 34.2,
-                                           .alpha_est_pct = 28,
-                                           .alpha_lo_pct = 24,
-                                           .alpha_hi_pct = 32,
-                                           .beta_band_lo_pct = 27.1,
-                                           .beta_band_hi_pct = 34.2,
-                                           .beta_band_label = "measured <i>β</i> = 30.6 ± 3.6 % (95 %)"};
-  static const char *const per[FX_N_P] = {"2026-04", "2026-05", "2026-06", "2026-07",
-                                          "2026-08", "2026-09", "2026-10", "2026-11"};
-  for (size_t p = 0; p < FX_N_P; p++) {
-    f->periods[p] = per[p];
-    f->f1[p] = 8.16 - (p >= 5 ? 0.05 * (double)(p - 4) : 0) + 0.01 * fx_noise(700u + (unsigned)p);
-    f->dmax[p] = 1.60 + (p >= 5 ? 0.06 * (double)(p - 4) : 0) + 0.02 * fx_noise(800u + (unsigned)p);
-    f->pa[p] = p >= 5 ? 9.0 * (double)(p - 4) + 1 : 1.0 + fabs(fx_noise(900u + (unsigned)p));
-    f->pci[p] = 4;
-    f->pa[FX_N_P + p] = 2.0 + 1.5 * fabs(fx_noise(1000u + (unsigned)p));
-    f->pci[FX_N_P + p] = 3;
-  }
-  f->pa[FX_N_P + 3] = NAN; /* a period without an estimate */
-  f->locs[0] = "S02 (4.3 m)";
-  f->locs[1] = "S08 (21.7 m)";
-  f->trends = (sw_plot_trends_t){.title = "Span 2 across monitoring periods",
-                                 .periods = f->periods,
-                                 .n_periods = FX_N_P,
-                                 .f1_hz = f->f1,
-                                 .d_max_mm = f->dmax,
-                                 .f1_limit_hz = 23.58 * pow(L, -0.592),
-                                 .d_limit_mm = L / 1600 * 1000,
-                                 .f1_limit_label = "EN 1991-2 lower bound",
-                                 .d_limit_label = "L/1600",
-                                 .n_locations = 2,
-                                 .location_labels = f->locs,
-                                 .alpha_pct = f->pa,
-                                 .alpha_ci_pct = f->pci};
-  /* a spring-to-autumn baseline (-2.5 to 28 degC) and a winter period partly below it */
-  for (size_t i = 0; i < FX_N_TB; i++) {
-    f->tb[i] = -2.5 + 30.5 * (double)i / (FX_N_TB - 1) + 0.8 * fx_noise(1100u + (unsigned)i);
-    f->fb[i] = fx_f1_of_t(f->tb[i]) + 0.02 * fx_noise(1200u + (unsigned)i);
-  }
-  for (size_t i = 0; i < FX_N_TC; i++) {
-    f->tc[i] = -9.0 + 11.0 * (double)i / (FX_N_TC - 1) + 0.5 * fx_noise(1300u + (unsigned)i);
-    f->fc[i] = fx_f1_of_t(f->tc[i]) + 0.02 * fx_noise(1400u + (unsigned)i);
-  }
-  for (size_t i = 0; i < FX_N_TM; i++) {
-    f->tm[i] = -10.0 + 39.0 * (double)i / (FX_N_TM - 1);
-    f->fm[i] = fx_f1_of_t(f->tm[i]);
-  }
-  f->temperature =
-      (sw_plot_temperature_t){.title = "<i>f</i><sub>1</sub> against the girder temperature, span 2",
-                              .base_t_c = f->tb,
-                              .base_f1_hz = f->fb,
-                              .n_base = FX_N_TB,
-                              .cur_t_c = f->tc,
-                              .cur_f1_hz = f->fc,
-                              .n_cur = FX_N_TC,
-                              .model_t_c = f->tm,
-                              .model_f1_hz = f->fm,
-                              .n_model = FX_N_TM,
-                              .sigma_hz = 0.012,
-                              .base_t_min_c = -3.0,
-                              .base_t_max_c = 28.5,
-                              .knee_c = 0,
-                              .knee_fitted = false,
-                              .reference_c = 15,
-                              .extrapolated = true,
-                              .base_label = "baseline 2026-04..2026-10",
-                              .cur_label = "period 2027-01"};
-  /* EN 1993-1-9 category 71 over gamma_Mf 1.35: m 3 to the knee at 5e6, m 5 to the
-   * cut-off at 1e8; a spectrum reaching 60 MPa, 6e5 cycles in the period */
-  const double rC = 71 / 1.35, rK = rC * pow(2e6 / 5e6, 1.0 / 3), rL = rK * pow(5e6 / 1e8, 1.0 / 5);
-  for (size_t i = 0; i < FX_N_SN; i++) {
-    double N = pow(10, 4 + 4.0 * (double)i / (FX_N_SN - 1));
-    f->snN[i] = N;
-    f->snR[i] = N <= 5e6 ? rC * pow(2e6 / N, 1.0 / 3) : rK * pow(5e6 / N, 1.0 / 5);
-  }
-  for (size_t i = 0; i < FX_N_SP; i++) {
-    f->spR[i] = 60.0 - 58.0 * (double)i / (FX_N_SP - 1);
-    f->spN[i] = pow(10, 5.8 * (1 - f->spR[i] / 60.0)) + 0.5;
-  }
-  for (size_t p = 0; p < FX_N_P; p++) {
-    f->dmg[p] = 1.2e-3 * (double)(p + 1) * (1 + 0.05 * fx_noise(1500u + (unsigned)p));
-    f->dmg[FX_N_P + p] = p == 2 ? NAN : 4e-6 * pow((double)(p + 1), 1.1);
-  }
-  f->details[0] = "girder-weld-mid";
-  f->details[1] = "stiffener-end";
-  f->fatigue = (sw_plot_fatigue_t){.title = "Fatigue of girder-weld-mid, span 2",
-                                   .detail = "girder-weld-mid",
-                                   .curve_label = "EN1993-1-9:71",
-                                   .sn_N = f->snN,
-                                   .sn_range_MPa = f->snR,
-                                   .n_sn = FX_N_SN,
-                                   .knee_N = 5e6,
-                                   .knee_range_MPa = rK,
-                                   .cutoff_N = 1e8,
-                                   .cutoff_range_MPa = rL,
-                                   .spec_cycles = f->spN,
-                                   .spec_range_MPa = f->spR,
-                                   .n_spec = FX_N_SP,
-                                   .eq_N = 2e6,
-                                   .eq_range_MPa = 18.5,
-                                   .periods = f->periods,
-                                   .n_periods = FX_N_P,
-                                   .detail_names = f->details,
-                                   .n_details = 2,
-                                   .damage_total = f->dmg,
-                                   .governing = 0};
+  fx_fill_calibration_trends(f);
+  fx_fill_temperature(f);
+  fx_fill_fatigue(f);
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */

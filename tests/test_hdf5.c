@@ -542,6 +542,84 @@ typedef struct bad_case {
 } bad_case_t;
 
 /* Spoils group name of an open file (opened read-write) in the way the name says. */
+/* The spoilers of spoil() for the channel list's and the strain's storage (many,
+ * empty, wrongly typed or long channel ids; external, virtual, huge-chunked or deflated
+ * strain) on group g; false when name is none of them. */
+static bool spoil_storage(hid_t g, const char *name) {
+  hsize_t d3[2] = {3, 100};
+  if (!strcmp(name, "channels-many")) {
+    static char idbuf[2000][8];
+    static const char *ids[2000];
+    for (int i = 0; i < 2000; i++)
+      snprintf(idbuf[i], sizeof idbuf[i], "C%04d", i), ids[i] = idbuf[i];
+    fx_channels(g, ids, 2000);
+  } else if (!strcmp(name, "channels-empty"))
+    fx_channels(g, NULL, 0);
+  else if (!strcmp(name, "channels-float")) {
+    hsize_t n = 3;
+    fx_dataset(g, "channels", H5T_IEEE_F64LE, 1, &n, H5T_NATIVE_DOUBLE, (double[]){1, 2, 3}, false);
+  } else if (!strcmp(name, "channels-scalar")) {
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5OK(H5Tset_size(t, H5T_VARIABLE));
+    const char *one = "S01";
+    fx_dataset(g, "channels", t, 0, NULL, t, &one, false);
+    H5OK(H5Tclose(t));
+  } else if (!strcmp(name, "channels-dup"))
+    fx_channels(g, (const char *[]){"S01", "S02", "S01"}, 3);
+  else if (!strcmp(name, "channels-long"))
+    fx_channels(
+        g,
+        (const char *[]){
+            "S01", "S0123456789S0123456789S0123456789S0123456789S0123456789S0123456789S0123456789", "S03"},
+        3);
+  else if (!strcmp(name, "channels-emptyid"))
+    fx_channels(g, (const char *[]){"S01", "", "S03"}, 3);
+  else if (!strcmp(name, "channels-unset"))
+    fx_channels(g, (const char *[]){"S01", NULL, "S03"}, 3);
+  else if (!strcmp(name, "channels-fixedlong")) {
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5OK(H5Tset_size(t, 100000));
+    hsize_t n = 3;
+    fx_dataset(g, "channels", t, 1, &n, t, NULL, false);
+    H5OK(H5Tclose(t));
+  } else if (!strcmp(name, "strain-external")) {
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5OK(H5Pset_external(dcpl, "/etc/hostname", 0, 3 * 100 * sizeof(double)));
+    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, 0, NULL);
+    H5OK(H5Pclose(dcpl));
+  } else if (!strcmp(name, "strain-virtual")) {
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    hid_t vs = H5Screate_simple(2, d3, NULL), src = H5Screate_simple(2, d3, NULL);
+    H5OK(H5Pset_virtual(dcpl, vs, "elsewhere.h5", "/strain", src));
+    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, 0, NULL);
+    H5OK(H5Sclose(src));
+    H5OK(H5Sclose(vs));
+    H5OK(H5Pclose(dcpl));
+  } else if (!strcmp(name, "strain-bigchunk")) {
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    hsize_t chunk[2] = {1, 1u << 24}, maxd[2] = {3, H5S_UNLIMITED};
+    H5OK(H5Pset_chunk(dcpl, 2, chunk));
+    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, maxd, dcpl, 0, NULL);
+    H5OK(H5Pclose(dcpl));
+  } else if (!strcmp(name, "ok-deflate")) { /* the same samples, shuffled and deflated in chunks */
+    sw_record_t *r = make_record(3, 100, 1, name, true);
+    double t[3][100];
+    for (int i = 0; i < 3; i++)
+      for (int k = 0; k < 100; k++)
+        t[i][k] = r->ue[k * 3 + i];
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    hsize_t chunk[2] = {2, 30};
+    H5OK(H5Pset_chunk(dcpl, 2, chunk));
+    H5OK(H5Pset_shuffle(dcpl));
+    H5OK(H5Pset_deflate(dcpl, 6));
+    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, H5T_NATIVE_DOUBLE, t);
+    H5OK(H5Pclose(dcpl));
+    sw_record_destroy(r);
+  } else
+    return false;
+  return true;
+}
+
 static void spoil(hid_t passages, const char *name) {
   hid_t g = H5Gopen2(passages, name, H5P_DEFAULT);
   H5OK(g);
@@ -645,75 +723,7 @@ static void spoil(hid_t passages, const char *name) {
     fx_poke(g, 1, 42, NAN);
   else if (!strcmp(name, "strain-inf"))
     fx_poke(g, 2, 99, -INFINITY);
-  else if (!strcmp(name, "channels-many")) {
-    static char idbuf[2000][8];
-    static const char *ids[2000];
-    for (int i = 0; i < 2000; i++)
-      snprintf(idbuf[i], sizeof idbuf[i], "C%04d", i), ids[i] = idbuf[i];
-    fx_channels(g, ids, 2000);
-  } else if (!strcmp(name, "channels-empty"))
-    fx_channels(g, NULL, 0);
-  else if (!strcmp(name, "channels-float")) {
-    hsize_t n = 3;
-    fx_dataset(g, "channels", H5T_IEEE_F64LE, 1, &n, H5T_NATIVE_DOUBLE, (double[]){1, 2, 3}, false);
-  } else if (!strcmp(name, "channels-scalar")) {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5OK(H5Tset_size(t, H5T_VARIABLE));
-    const char *one = "S01";
-    fx_dataset(g, "channels", t, 0, NULL, t, &one, false);
-    H5OK(H5Tclose(t));
-  } else if (!strcmp(name, "channels-dup"))
-    fx_channels(g, (const char *[]){"S01", "S02", "S01"}, 3);
-  else if (!strcmp(name, "channels-long"))
-    fx_channels(
-        g,
-        (const char *[]){
-            "S01", "S0123456789S0123456789S0123456789S0123456789S0123456789S0123456789S0123456789", "S03"},
-        3);
-  else if (!strcmp(name, "channels-emptyid"))
-    fx_channels(g, (const char *[]){"S01", "", "S03"}, 3);
-  else if (!strcmp(name, "channels-unset"))
-    fx_channels(g, (const char *[]){"S01", NULL, "S03"}, 3);
-  else if (!strcmp(name, "channels-fixedlong")) {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5OK(H5Tset_size(t, 100000));
-    hsize_t n = 3;
-    fx_dataset(g, "channels", t, 1, &n, t, NULL, false);
-    H5OK(H5Tclose(t));
-  } else if (!strcmp(name, "strain-external")) {
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    H5OK(H5Pset_external(dcpl, "/etc/hostname", 0, 3 * 100 * sizeof(double)));
-    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, 0, NULL);
-    H5OK(H5Pclose(dcpl));
-  } else if (!strcmp(name, "strain-virtual")) {
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    hid_t vs = H5Screate_simple(2, d3, NULL), src = H5Screate_simple(2, d3, NULL);
-    H5OK(H5Pset_virtual(dcpl, vs, "elsewhere.h5", "/strain", src));
-    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, 0, NULL);
-    H5OK(H5Sclose(src));
-    H5OK(H5Sclose(vs));
-    H5OK(H5Pclose(dcpl));
-  } else if (!strcmp(name, "strain-bigchunk")) {
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    hsize_t chunk[2] = {1, 1u << 24}, maxd[2] = {3, H5S_UNLIMITED};
-    H5OK(H5Pset_chunk(dcpl, 2, chunk));
-    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, maxd, dcpl, 0, NULL);
-    H5OK(H5Pclose(dcpl));
-  } else if (!strcmp(name, "ok-deflate")) { /* the same samples, shuffled and deflated in chunks */
-    sw_record_t *r = make_record(3, 100, 1, name, true);
-    double t[3][100];
-    for (int i = 0; i < 3; i++)
-      for (int k = 0; k < 100; k++)
-        t[i][k] = r->ue[k * 3 + i];
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    hsize_t chunk[2] = {2, 30};
-    H5OK(H5Pset_chunk(dcpl, 2, chunk));
-    H5OK(H5Pset_shuffle(dcpl));
-    H5OK(H5Pset_deflate(dcpl, 6));
-    fx_dataset_p(g, "strain_ue", H5T_IEEE_F64LE, 2, d3, NULL, dcpl, H5T_NATIVE_DOUBLE, t);
-    H5OK(H5Pclose(dcpl));
-    sw_record_destroy(r);
-  } else
+  else if (!spoil_storage(g, name))
     fprintf(stderr, "test_hdf5.c: no spoiler for %s\n", name);
   H5OK(H5Gclose(g));
 }

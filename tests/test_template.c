@@ -418,13 +418,10 @@ static void test_fig_fatigue(void) {
   free(a);
 }
 
-int main(void) {
+/* A good template parsed into its items; joined lines. */
+static void test_good(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
-
-  /* text if=KEY: a known key, and text after it */
-  bad("text if=fatigue_lief Life {fatigue_life}.\n", "t.tmpl:1", "unknown placeholder fatigue_lief");
-  bad("heading 1 A\ntext if=fatigue_life\n", "t.tmpl:2", "no text");
 
   /* ---- a good template ---- */
   CHECK(parse(&ctx, good, &t) == SW_OK);
@@ -520,6 +517,12 @@ int main(void) {
   CHECK(parse(&ctx, "text 中文\\\n   继续 \\\n  next\n", &t) == SW_OK);
   if (t) CHECK_STR(t->item[0].text, "中文继续 next");
   sw_template_destroy(t);
+}
+
+/* Every error names file:line and the offending word. */
+static void test_errors(void) {
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
 
   /* ---- every error names file:line and the offending word ---- */
   bad("text ok\nparagraph hello\n", "t.tmpl:2:", "unknown directive 'paragraph'");
@@ -548,6 +551,12 @@ int main(void) {
   bad("header {nope}\n", "t.tmpl:1:", "unknown placeholder {nope}");
   bad("# only comments\n\n", "t.tmpl", "lays out nothing");
   bad("text \xff\n", "t.tmpl", "not UTF-8");
+}
+
+/* A file that is not there; the built-in templates. */
+static void test_builtin(void) {
+  sw_ctx_t ctx;
+  sw_template_t *t = NULL;
 
   /* ---- a file that is not there; the built-in templates ---- */
   sw_ctx_init(&ctx);
@@ -594,6 +603,17 @@ int main(void) {
   CHECK(sw_template_figure_known("temperature"));
   bad("table temperatures\n", "t.tmpl:1:", "unknown table 'temperatures'");
   bad("text {temperature.period_c.mean}\n", "t.tmpl:1:", "unknown placeholder {temperature.period_c.mean}");
+}
+
+int main(void) {
+
+  /* text if=KEY: a known key, and text after it */
+  bad("text if=fatigue_lief Life {fatigue_life}.\n", "t.tmpl:1", "unknown placeholder fatigue_lief");
+  bad("heading 1 A\ntext if=fatigue_life\n", "t.tmpl:2", "no text");
+
+  test_good();
+  test_errors();
+  test_builtin();
   test_temperature_table();
   test_index_temperature();
   test_fig_temperature();
