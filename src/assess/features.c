@@ -3107,9 +3107,7 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   if (st != SW_OK) return st;
   weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
   if (!w) st = SW_ENOMEM;
-  const char *mu_env = getenv("SW_WEIGH_MU");
-  if (st == SW_OK)
-    st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, f->n_vehicles, mu_env ? atof(mu_env) : NAN, w);
+  if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, NAN, w);
   if (st == SW_OK && w->ok) {
     for (size_t a = 0; a < na; a++) {
       f->axle_load_N[a] = w->P_N[a];

@@ -73,8 +73,7 @@ static bool solve_at(const double *A, const double *b, double yy, size_t na, con
   return true;
 }
 
-sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
-                        const unsigned char *vehicle, size_t n_vehicles, double mu_fixed,
+sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie, double mu_fixed,
                         weigh_result_t *out) {
   size_t na = ne->na;
   memset(out, 0, sizeof *out);
@@ -139,21 +138,7 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
   }
   out->total_N = tot;
   out->total_u_N = sqrt(fmax(0.0, tot_var));
-  out->n_vehicles = n_vehicles <= SW_MAX_AXLES ? n_vehicles : 0;
-  for (size_t v = 0; v < out->n_vehicles; v++) {
-    double sv = 0, var = 0;
-    for (size_t i = 0; i < na; i++) {
-      if (vehicle[i] != v) continue;
-      sv += Pb[i];
-      for (size_t k = 0; k < na; k++)
-        if (vehicle[k] == v) var += C[i * na + k];
-    }
-    out->vehicle_N[v] = sv;
-    out->vehicle_u_N[v] = sqrt(fmax(0.0, var));
-  }
   out->mu = best_mu;
-  out->dof = best_tr;
-  out->sigma = sqrt(best_rss / (ne->m - best_tr));
   /* the bogies the data separate: the regularisation keeps at least WEIGH_SEPARATED
    * of the difference of a unit load on one axle of the bogie against the other */
   out->n_bogies_joined = 0;
