@@ -125,6 +125,8 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   f->train_mass_kg = 450e3 + 1e3 * sw_rng_normal(&r);
   f->train_mass_u_kg = 1.5e3;
   f->weigh_bogies_joined = 15;
+  for (unsigned k = 0; k < f->n_vehicles; k++)
+    f->vehicle_mass_u_kg[k] = k == 3 ? NAN : 800.0 + 25.0 * k;
   /* one auxiliary channel of each kind other than strain */
   static const sw_channel_kind_t kinds[] = {SW_KIND_DISPLACEMENT, SW_KIND_TEMPERATURE, SW_KIND_ACCELERATION};
   f->n_aux = 3;
@@ -219,6 +221,8 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
   CHECK(same(got->train_mass_kg, want->train_mass_kg));
   CHECK(same(got->train_mass_u_kg, want->train_mass_u_kg));
   CHECK(got->weigh_bogies_joined == want->weigh_bogies_joined);
+  for (unsigned k = 0; k < want->n_vehicles; k++)
+    CHECK(same(got->vehicle_mass_u_kg[k], want->vehicle_mass_u_kg[k]));
   CHECK(got->n_aux == want->n_aux);
   for (size_t k = 0; k < want->n_aux && k < got->n_aux; k++) {
     const sw_aux_features_t *g = &got->aux[k], *w = &want->aux[k];
@@ -266,6 +270,8 @@ static int passage_equal(const sw_passage_features_t *g, const sw_passage_featur
          same(g->axle_load_N[k], w->axle_load_N[k]) && same(g->axle_load_u_N[k], w->axle_load_u_N[k]);
   ok = ok && same(g->train_mass_kg, w->train_mass_kg) && same(g->train_mass_u_kg, w->train_mass_u_kg) &&
        g->weigh_bogies_joined == w->weigh_bogies_joined;
+  for (unsigned k = 0; ok && k < w->n_vehicles; k++)
+    ok = same(g->vehicle_mass_u_kg[k], w->vehicle_mass_u_kg[k]);
   for (size_t k = 0; ok && k < w->n_aux; k++)
     ok = strcmp(g->aux[k].id, w->aux[k].id) == 0 && g->aux[k].kind == w->aux[k].kind &&
          same(g->aux[k].peak, w->aux[k].peak) && same(g->aux[k].mean, w->aux[k].mean) &&
@@ -383,7 +389,7 @@ static void test_create_reopen(void) {
   raw_query(path, "PRAGMA journal_mode", v, sizeof v);
   CHECK_STR(v, "wal");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "6");
+  CHECK(atoi(v) == SW_ARCHIVE_SCHEMA_VERSION);
   raw_query(path, "PRAGMA application_id", v, sizeof v);
   CHECK_STR(v, "1398227282"); /* "SWAR" */
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
@@ -392,7 +398,7 @@ static void test_create_reopen(void) {
   static const char *const tables[] = {"files",        "periods",        "passages",       "sensor_features",
                                        "profiles",     "rejections",     "baselines",      "baseline_periods",
                                        "calibrations", "assessments",    "faulty_sensors", "axles",
-                                       "aux_features", "fatigue_counts", "fatigue_bins"};
+                                       "aux_features", "fatigue_counts", "fatigue_bins",   "vehicles"};
   for (size_t k = 0; k < sizeof tables / sizeof *tables; k++) {
     char sql[160];
     snprintf(sql, sizeof sql, "SELECT count(*) FROM sqlite_master WHERE name = '%s'", tables[k]);
@@ -402,8 +408,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 6);
-  CHECK(count(a, "schema_migrations") == 6);
+  CHECK(sw_archive_schema_version(a) == 7);
+  CHECK(count(a, "schema_migrations") == 7);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -419,7 +425,7 @@ static void test_create_reopen(void) {
           "ALTER TABLE passages DROP COLUMN temperature_source; DROP TABLE fatigue_bins; "
           "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
           "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
-          "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; "
+          "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; "
           "DELETE FROM schema_migrations "
           "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -428,8 +434,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 6);
-  CHECK(count(a, "schema_migrations") == 6);
+  CHECK(sw_archive_schema_version(a) == 7);
+  CHECK(count(a, "schema_migrations") == 7);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -724,8 +730,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 6);
-  CHECK(count(a, "schema_migrations") == 6);
+  CHECK(sw_archive_schema_version(a) == 7);
+  CHECK(count(a, "schema_migrations") == 7);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
@@ -1105,17 +1111,22 @@ static void test_refusals(void) {
 
   /* made by a newer strainwatch */
   path_in(path, sizeof path, "newer.db");
-  CHECK(raw_exec(path, "PRAGMA application_id = 1398227282; PRAGMA user_version = 7;"
-                       "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
-                       "INSERT INTO meta VALUES ('written_by', '9.9.9');") == SQLITE_OK);
+  char sql[256], newer[32];
+  snprintf(sql, sizeof sql,
+           "PRAGMA application_id = 1398227282; PRAGMA user_version = %d;"
+           "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+           "INSERT INTO meta VALUES ('written_by', '9.9.9');",
+           SW_ARCHIVE_SCHEMA_VERSION + 1);
+  snprintf(newer, sizeof newer, "schema version %d", SW_ARCHIVE_SCHEMA_VERSION + 1);
+  CHECK(raw_exec(path, sql) == SQLITE_OK);
   CHECK(sw_archive_open(&ctx, path, &a) == SW_EDATA);
   CHECK(a == NULL);
   CHECK_CONTAINS(ctx.msg, path);
-  CHECK_CONTAINS(ctx.msg, "schema version 7");
+  CHECK_CONTAINS(ctx.msg, newer);
   CHECK_CONTAINS(ctx.msg, "9.9.9");
   CHECK_CONTAINS(ctx.msg, "newer");
   raw_query(path, "PRAGMA user_version", v, sizeof v);
-  CHECK_STR(v, "7");
+  CHECK(atoi(v) == SW_ARCHIVE_SCHEMA_VERSION + 1);
 
   /* not SQLite at all: left as it was */
   path_in(path, sizeof path, "record.csv");

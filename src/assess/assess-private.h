@@ -71,6 +71,7 @@ typedef struct weigh_result {
   bool ok;
   double P_N[SW_MAX_AXLES], u_N[SW_MAX_AXLES]; /* loads and their standard uncertainties */
   double total_N, total_u_N;                   /* their sum */
+  double vehicle_u_N[SW_MAX_VEHICLES];         /* each vehicle's sum's standard uncertainty */
   double mu;                                   /* the chosen regularisation, in mean diagonals of A */
   size_t n_bogies_joined;                      /* axle pairs of a bogie the data did not separate */
 } weigh_result_t;
@@ -79,10 +80,10 @@ typedef struct weigh_result {
  * axle's bogie) regularised by μ·mean(diag A), μ by generalised cross-validation on
  * the independent observations, RSS / (1 − tr H / m_eff)² (mu_fixed when finite);
  * their covariance σ² M⁻¹AM⁻¹ (σ² the residual's variance per observation times
- * ne->correlation) gives each load's and the
- * total's uncertainty. out->ok false when the equations are
+ * ne->correlation) gives each load's, each vehicle's (vehicle[a] the axle's vehicle)
+ * and the total's uncertainty. out->ok false when the equations are
  * singular or too few; only SW_ENOMEM fails. */
-sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie, double mu_fixed,
-                        weigh_result_t *out);
+sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
+                        const unsigned char *vehicle, double mu_fixed, weigh_result_t *out);
 
 #endif

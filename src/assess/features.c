@@ -3107,7 +3107,7 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   if (st != SW_OK) return st;
   weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
   if (!w) st = SW_ENOMEM;
-  if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, NAN, w);
+  if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, NAN, w);
   if (st == SW_OK && w->ok) {
     for (size_t a = 0; a < na; a++) {
       f->axle_load_N[a] = w->P_N[a];
@@ -3115,6 +3115,8 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
     }
     f->train_mass_kg = w->total_N / SW_GRAVITY_MPS2;
     f->train_mass_u_kg = w->total_u_N / SW_GRAVITY_MPS2;
+    for (size_t k = 0; k < f->n_vehicles && k < SW_MAX_VEHICLES; k++)
+      f->vehicle_mass_u_kg[k] = w->vehicle_u_N[k] / SW_GRAVITY_MPS2;
     f->weigh_bogies_joined = (unsigned)w->n_bogies_joined;
   }
   free(w);

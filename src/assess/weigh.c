@@ -73,13 +73,15 @@ static bool solve_at(const double *A, const double *b, double yy, size_t na, con
   return true;
 }
 
-sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie, double mu_fixed,
-                        weigh_result_t *out) {
+sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
+                        const unsigned char *vehicle, double mu_fixed, weigh_result_t *out) {
   size_t na = ne->na;
   memset(out, 0, sizeof *out);
   out->mu = NAN;
   for (size_t a = 0; a < na && a < SW_MAX_AXLES; a++)
     out->P_N[a] = out->u_N[a] = NAN;
+  for (size_t k = 0; k < SW_MAX_VEHICLES; k++)
+    out->vehicle_u_N[k] = NAN;
   if (!na || na > SW_MAX_AXLES || !(ne->m > (double)na) || !(ne->m_eff > 0)) return SW_OK;
   double diag = 0;
   for (size_t i = 0; i < na; i++)
@@ -138,6 +140,16 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
   }
   out->total_N = tot;
   out->total_u_N = sqrt(fmax(0.0, tot_var));
+  /* a vehicle's: the covariances of its axles' loads summed */
+  for (size_t i = 0; i < na; i++) {
+    if (vehicle[i] >= SW_MAX_VEHICLES) continue;
+    double *vu = &out->vehicle_u_N[vehicle[i]];
+    if (isnan(*vu)) *vu = 0;
+    for (size_t k = 0; k < na; k++)
+      if (vehicle[k] == vehicle[i]) *vu += C[i * na + k];
+  }
+  for (size_t k = 0; k < SW_MAX_VEHICLES; k++)
+    if (!isnan(out->vehicle_u_N[k])) out->vehicle_u_N[k] = sqrt(fmax(0.0, out->vehicle_u_N[k]));
   out->mu = best_mu;
   /* the bogies the data separate: the regularisation keeps at least WEIGH_SEPARATED
    * of the difference of a unit load on one axle of the bogie against the other */

@@ -385,6 +385,20 @@ static const cyaml_schema_field_t fatigue_fields[] = {
     CYAML_FIELD_END};
 
 /* Every table's order is also the order "config show" writes the keys in. */
+/* ---- weighing (issue 21) ---- */
+
+const cyaml_strval_t config_load_norm_sv[2] = {{"weighed", SW_LOAD_NORM_WEIGHED},
+                                               {"median_ratio", SW_LOAD_NORM_MEDIAN_RATIO}};
+
+static const cyaml_schema_field_t weighing_fields[] = {
+    CYAML_FIELD_FLOAT("heavy_bogie_pct", OPT, sw_cfg_weighing_t, heavy_bogie_pct),
+    CYAML_FIELD_FLOAT("imbalance_pct", OPT, sw_cfg_weighing_t, imbalance_pct),
+    CYAML_FIELD_FLOAT("axle_limit_kN", OPT, sw_cfg_weighing_t, axle_limit_kN),
+    CYAML_FIELD_FLOAT("vehicle_limit_t", OPT, sw_cfg_weighing_t, vehicle_limit_t),
+    CYAML_FIELD_FLOAT("trusted_u_pct", OPT, sw_cfg_weighing_t, trusted_u_pct),
+    ENUMF("normalise", OPT, sw_cfg_weighing_t, normalise, config_load_norm_sv),
+    CYAML_FIELD_END};
+
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
     CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema, 0,
@@ -404,6 +418,7 @@ static const cyaml_schema_field_t top_fields[] = {
                          MAX_SHARES),
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_MAPPING("fatigue", OPT, sw_config_t, fatigue, fatigue_fields),
+    CYAML_FIELD_MAPPING("weighing", OPT, sw_config_t, weighing, weighing_fields),
     CYAML_FIELD_END};
 const cyaml_schema_field_t *const config_top_fields = top_fields;
 

@@ -1177,6 +1177,27 @@ static sw_status_t check_fatigue(const vctx_t *v, sw_config_t *cfg, double heigh
   return st;
 }
 
+/* ---- weighing (issue 21) ---- */
+
+/* The section's numbers: the defaults filled in (README, Configuration reference,
+ * weighing), each in its range. */
+static sw_status_t check_weighing(const vctx_t *v, sw_cfg_weighing_t *w) {
+  if (!has(v, "weighing.heavy_bogie_pct")) w->heavy_bogie_pct = 7;
+  if (!has(v, "weighing.imbalance_pct")) w->imbalance_pct = 15;
+  if (!has(v, "weighing.axle_limit_kN")) w->axle_limit_kN = 0;
+  if (!has(v, "weighing.vehicle_limit_t")) w->vehicle_limit_t = 0;
+  if (!has(v, "weighing.trusted_u_pct")) w->trusted_u_pct = 1;
+  sw_status_t st;
+  if ((st = in_range(v, "weighing.heavy_bogie_pct", w->heavy_bogie_pct, 0.5, 100, "a share in %"))) return st;
+  if ((st = in_range(v, "weighing.imbalance_pct", w->imbalance_pct, 0.5, 100, "a share in %"))) return st;
+  if ((st = in_range(v, "weighing.axle_limit_kN", w->axle_limit_kN, 0, 1000, "an axle load in kN (0: none)")))
+    return st;
+  if ((st = in_range(v, "weighing.vehicle_limit_t", w->vehicle_limit_t, 0, 1000,
+                     "a vehicle's mass in t (0: none)")))
+    return st;
+  return in_range(v, "weighing.trusted_u_pct", w->trusted_u_pct, 0.01, 100, "a share in %");
+}
+
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -1193,6 +1214,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   if ((st = check_assessment(&v, &cfg->assessment))) return st;
   if ((st = check_environment(&v, &cfg->environment))) return st;
   if ((st = check_fatigue(&v, cfg, height_m))) return st;
+  if ((st = check_weighing(&v, &cfg->weighing))) return st;
   return check_rest(&v, cfg);
 }
 

@@ -274,6 +274,21 @@ static const char *const schema_v6[] = {
     NULL};
 /* clang-format on */
 
+/* version 7 (issue 21): each weighed vehicle's mass uncertainty (its mass is the sum
+ * of its axles' loads; the loads of a vehicle are correlated, so its uncertainty is
+ * not theirs summed) */
+/* clang-format off */
+static const char *const schema_v7[] = {
+    "CREATE TABLE vehicles(\n"
+    "  passage_id INTEGER NOT NULL REFERENCES passages(id) ON DELETE CASCADE,\n"
+    "  idx        INTEGER NOT NULL CHECK (idx BETWEEN 0 AND 63),\n" /* 0-based over the train */
+    "  " F64("mass_u_kg") ",\n" /* NULL: not weighed */
+    "  PRIMARY KEY (passage_id, idx)\n"
+    ") STRICT, WITHOUT ROWID;\n",
+    NULL};
+/* clang-format on */
+_Static_assert(SW_MAX_VEHICLES == 64, "vehicles.idx's CHECK");
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -304,6 +319,7 @@ static const migration_t migrations[] = {
      schema_v5, NULL},
     {"passages.train_mass_kg, train_mass_u_kg, weigh_bogies_joined; axles.load_u_N: every passage weighed",
      schema_v6, NULL},
+    {"vehicles: each weighed vehicle's mass uncertainty", schema_v7, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -314,7 +330,7 @@ static const char *const count_tables[] = {
     "files",        "periods",           "passages",     "sensor_features",  "faulty_sensors",
     "profiles",     "rejections",        "baselines",    "baseline_periods", "calibrations",
     "assessments",  "schema_migrations", "meta",         "reports",          "axles",
-    "aux_features", "fatigue_counts",    "fatigue_bins",
+    "aux_features", "fatigue_counts",    "fatigue_bins", "vehicles",
 };
 
 /* ---- cached statements ---- */
@@ -334,6 +350,7 @@ enum {
   ST_INSERT_SENSOR,
   ST_INSERT_PROFILE,
   ST_INSERT_AXLE,
+  ST_INSERT_VEHICLE,
   ST_INSERT_AUX,
   ST_INSERT_FATIGUE,
   ST_INSERT_FATIGUE_BIN,
@@ -347,6 +364,7 @@ enum {
   ST_GET_SENSORS,
   ST_GET_PROFILES,
   ST_GET_AXLES,
+  ST_GET_VEHICLES,
   ST_GET_AUX,
   ST_GET_FATIGUE,
   ST_GET_FATIGUE_BINS,
@@ -417,6 +435,8 @@ static const char *const stmt_sql[ST_COUNT] = {
                        "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
         "SELECT ref_index, ref_pos, strain_ue FROM profiles WHERE passage_id = ?1 ORDER BY ref_index",
+    [ST_INSERT_VEHICLE] = "INSERT INTO vehicles(passage_id, idx, mass_u_kg) VALUES (?1, ?2, ?3)",
+    [ST_GET_VEHICLES] = "SELECT idx, mass_u_kg FROM vehicles WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_AXLES] =
         "SELECT idx, bogie, vehicle, load_N, load_u_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_AUX] = "SELECT idx, channel, kind, peak, mean, quiet_median FROM aux_features "
@@ -948,9 +968,9 @@ static sw_status_t check_passage(sw_ctx_t *ctx, const sw_passage_features_t *f, 
       if (strcmp(f->sensor[j].id, s->id) == 0)
         return sw_fail(ctx, SW_EDATA, "%s: passage %s: sensor %s appears twice", path, f->passage, s->id);
   }
-  if (f->n_vehicles > SW_MAX_AXLES)
+  if (f->n_vehicles > SW_MAX_VEHICLES)
     return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: %u vehicles (at most %d)", path, f->passage,
-                   f->n_vehicles, SW_MAX_AXLES);
+                   f->n_vehicles, SW_MAX_VEHICLES);
   for (unsigned k = 0; f->n_vehicles && k < f->n_axles; k++)
     if (f->axle_vehicle[k] >= f->n_vehicles)
       return sw_fail(ctx, SW_ESOFTWARE, "%s: passage %s: axle %u on vehicle %u of %u", path, f->passage, k,
@@ -1178,6 +1198,15 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
     if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   }
 
+  s = stmt_get(ctx, a, ST_INSERT_VEHICLE, &st);
+  if (s) return s;
+  for (unsigned k = 0; k < f->n_vehicles; k++) {
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, k);
+    bind_f64(st, 3, f->vehicle_mass_u_kg[k]);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  }
+
   s = stmt_get(ctx, a, ST_INSERT_AUX, &st);
   if (s) return s;
   for (size_t k = 0; k < f->n_aux; k++) {
@@ -1324,6 +1353,29 @@ static sw_status_t read_axles(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, 
   }
   if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading axles");
   if (!s && k != f->n_axles) s = inconsistent(ctx, a, pid, "axle rows missing");
+  stmt_done(q);
+  return s;
+}
+
+/* The vehicle rows of passage id: none (archived before schema version 7) or one per
+ * vehicle, in order. */
+static sw_status_t read_vehicles(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, const char *pid,
+                                 sw_passage_features_t *f) {
+  sqlite3_stmt *q;
+  sw_status_t s = stmt_get(ctx, a, ST_GET_VEHICLES, &q);
+  if (s) return s;
+  sqlite3_bind_int64(q, 1, id);
+  unsigned k = 0;
+  int rc;
+  while (!s && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+    if (k >= f->n_vehicles || sqlite3_column_int64(q, 0) != (sqlite3_int64)k) {
+      s = inconsistent(ctx, a, pid, "vehicle rows do not match its vehicle count");
+      break;
+    }
+    f->vehicle_mass_u_kg[k++] = column_f64(q, 1);
+  }
+  if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading vehicles");
+  if (!s && k && k != f->n_vehicles) s = inconsistent(ctx, a, pid, "vehicle rows missing");
   stmt_done(q);
   return s;
 }
@@ -1516,6 +1568,7 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
     stmt_done(q);
   }
   if (!s) s = read_axles(ctx, a, id, pid, f);
+  if (!s) s = read_vehicles(ctx, a, id, pid, f);
   if (!s) s = read_aux(ctx, a, id, pid, f);
   if (!s) s = read_fatigue(ctx, a, id, pid, f);
   if (s) {

@@ -41,6 +41,8 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
   for (size_t k = 0; k < SW_MAX_AXLES; k++)
     f->axle_m[k] = f->axle_load_N[k] = f->axle_load_u_N[k] = NAN;
   f->train_mass_kg = f->train_mass_u_kg = NAN;
+  for (size_t k = 0; k < SW_MAX_VEHICLES; k++)
+    f->vehicle_mass_u_kg[k] = NAN;
   for (size_t k = 0; k < SW_MAX_REF_POSITIONS; k++)
     f->ref_pos[k] = NAN;
   for (size_t s = 0; s < n_sensors; s++) {
@@ -106,4 +108,15 @@ void sw_fatigue_counts_add(sw_fatigue_counts_t *dst, const sw_fatigue_counts_t *
   }
   dst->cycles += src->cycles;
   if (src->max_range_MPa > dst->max_range_MPa) dst->max_range_MPa = src->max_range_MPa;
+}
+
+double sw_features_vehicle_mass_kg(const sw_passage_features_t *f, unsigned v) {
+  double sum = 0;
+  unsigned axles = 0;
+  for (unsigned k = 0; k < f->n_axles && k < SW_MAX_AXLES; k++) {
+    if (f->axle_vehicle[k] != v) continue;
+    sum += f->axle_load_N[k];
+    axles++;
+  }
+  return axles ? sum / SW_GRAVITY_MPS2 : NAN;
 }

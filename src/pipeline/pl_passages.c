@@ -7,9 +7,6 @@
 
 #include "pipeline-private.h"
 
-/* standard gravity (m/s²): a weighed load in N to a mass in kg */
-#define PL_G_N 9.80665
-
 enum {
   COL_START,
   COL_PASSAGE,
@@ -205,23 +202,19 @@ static json_t *axles_json(const sw_passage_features_t *f) {
   return a;
 }
 
-/* Per vehicle its mass, the sum of its axles' loads / g (null when one is not
- * weighed). No uncertainty: the loads of a bogie are correlated and the archive keeps
- * no covariance, so the root of the sum of their squared uncertainties would be wrong;
- * the train's is train_mass_u_kg. */
+/* Per vehicle its mass (the sum of its axles' loads / g; null when one is not
+ * weighed) and the mass's standard uncertainty (the weighing's, with the correlations
+ * of its axles' loads; null in archives before schema version 7). */
 static json_t *vehicles_json(const sw_passage_features_t *f) {
   json_t *a = json_array();
   for (unsigned v = 0; v < f->n_vehicles; v++) {
-    double sum = 0;
     unsigned axles = 0;
-    for (unsigned k = 0; k < f->n_axles && k < SW_MAX_AXLES; k++) {
-      if (f->axle_vehicle[k] != v) continue;
-      sum += f->axle_load_N[k];
-      axles++;
-    }
-    double t = axles ? sum / PL_G_N / 1000.0 : NAN;
-    json_array_append_new(a, json_pack("{s:i, s:i, s:o}", "index", (json_int_t)v, "axles", (json_int_t)axles,
-                                       "mass_t", jnum(t)));
+    for (unsigned k = 0; k < f->n_axles && k < SW_MAX_AXLES; k++)
+      axles += f->axle_vehicle[k] == v;
+    double u = v < SW_MAX_VEHICLES ? f->vehicle_mass_u_kg[v] : NAN;
+    json_array_append_new(
+        a, json_pack("{s:i, s:i, s:o, s:o}", "index", (json_int_t)v, "axles", (json_int_t)axles, "mass_t",
+                     jnum(sw_features_vehicle_mass_kg(f, v) / 1000.0), "mass_u_t", jnum(u / 1000.0)));
   }
   return a;
 }

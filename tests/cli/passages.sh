@@ -81,7 +81,8 @@ for pid, o in by_id.items():
     vm = [v["mass_t"] for v in o["vehicles"]]
     out(len(vm) == o["n_vehicles"] > 0 and None not in vm and abs(sum(vm) - m / 1000) < 1e-6 * m,
         "%s: the vehicles' masses add up to the train's" % pid)
-    out(all(set(v) == {"index", "axles", "mass_t"} for v in o["vehicles"]), "%s: vehicle keys" % pid)
+    out(all(set(v) == {"index", "axles", "mass_t", "mass_u_t"} and v["mass_u_t"] > 0 for v in o["vehicles"]),
+        "%s: vehicle keys, a positive mass uncertainty" % pid)
     out(all(set(a) == {"position_m", "bogie", "vehicle", "load_kN", "load_u_kN"} for a in o["axles"]), "%s: axle keys" % pid)
     pos = [float(x) for x in axles_truth]
     out(all(abs(a["position_m"] - p) < 0.5 for a, p in zip(o["axles"], pos)), "%s: axle positions" % pid)

@@ -25,7 +25,7 @@ import glob, sqlite3, statistics as st, sys
 t = sys.argv[1]
 db = sqlite3.connect(t + "/a.db")
 err = {"train": [], "vehicle": [], "axle": []}
-z = []
+z, zv = [], []
 speeds = []
 for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
     h = {}
@@ -53,6 +53,8 @@ for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
         got = sum(l for l, vv in ax if vv == v)
         want = sum(w for (l, vv), w in zip(ax, truth) if vv == v)
         err["vehicle"].append(got / want - 1)
+        u = db.execute("SELECT mass_u_kg FROM vehicles WHERE passage_id = ? AND idx = ?", (row[0], v)).fetchone()
+        zv.append((got - want) / 9.80665 / u[0] if u and u[0] else float("inf"))
 limits = {"train": 0.01, "vehicle": 0.02, "axle": 0.05}
 ok = len(err["train"]) == 100
 for k in ("train", "vehicle", "axle"):
@@ -63,7 +65,8 @@ for k in ("train", "vehicle", "axle"):
           % (k, n, 100 * lo, 100 * hi, 100 * st.mean(e), 100 * st.pstdev(e), 100 * limits[k]))
     ok = ok and -limits[k] <= lo and hi <= limits[k]
 print("speeds %.1f-%.1f m/s; train mass error / its uncertainty: mean %.2f, sd %.2f" % (min(speeds), max(speeds), st.mean(z), st.pstdev(z)))
-ok = ok and min(speeds) < 65 and max(speeds) > 85 and 0.5 < st.pstdev(z) < 2
+print("vehicle mass error / its uncertainty: mean %.2f, sd %.2f" % (st.mean(zv), st.pstdev(zv)))
+ok = ok and min(speeds) < 65 and max(speeds) > 85 and 0.5 < st.pstdev(z) < 2 and 0.5 < st.pstdev(zv) < 2
 print("ok" if ok else "FAILED")
 PY
 cat "$T/acc.out"

@@ -224,6 +224,25 @@ typedef struct sw_cfg_fatigue {
                               counted (4: the hysteresis filter that keeps noise out of the cycles) */
 } sw_cfg_fatigue_t;
 
+/* How the assessment scales a passage's strain to its load (issue 21). */
+typedef enum sw_load_norm {
+  SW_LOAD_NORM_WEIGHED,      /* by the weighed train mass over the speed, where the weighing is trusted */
+  SW_LOAD_NORM_MEDIAN_RATIO, /* by the median ratio of the passage's strain to the baseline's */
+} sw_load_norm_t;
+
+/* Weighing every passage (issue 21): the flags and limits on the weighed loads, and
+ * the load normalisation of the assessment. */
+typedef struct sw_cfg_weighing {
+  double heavy_bogie_pct;   /* a bogie carrying this much more than its vehicle's others is flagged (7) */
+  double imbalance_pct;     /* an axle carrying this much more than the other axles of its bogie is
+                               flagged, where the data separate them (15) */
+  double axle_limit_kN;     /* axles weighed above this are listed (0: no limit) */
+  double vehicle_limit_t;   /* vehicles weighed above this mass are listed (0: no limit) */
+  double trusted_u_pct;     /* a weighing is trusted when the train mass's standard uncertainty is at most
+                               this share of it (1) */
+  sw_load_norm_t normalise; /* weighed (default) or median_ratio */
+} sw_cfg_weighing_t;
+
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
 typedef struct sw_cfg_suspension {
   char *name;
@@ -394,6 +413,7 @@ typedef struct sw_config {
   sw_cfg_environment_t environment;
   sw_cfg_assessment_t assessment;
   sw_cfg_fatigue_t fatigue;
+  sw_cfg_weighing_t weighing;
   sw_cfg_train_t *trains; /* custom trains of this configuration */
   unsigned trains_count;
   sw_cfg_dialect_t *dialects; /* CSV exports of loggers, tried before "strainwatch-record 1" */

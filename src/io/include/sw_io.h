@@ -201,6 +201,7 @@ sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char *
  * it and fills the features (src/assess/features.c). */
 
 #define SW_MAX_AXLES 128
+#define SW_MAX_VEHICLES 64 /* vehicles of a train */
 #define SW_MAX_REF_POSITIONS 8
 
 /* Per sensor of a passage. */
@@ -295,6 +296,9 @@ typedef struct sw_passage_features {
   double axle_load_u_N[SW_MAX_AXLES];    /* its standard uncertainty (N) */
   double train_mass_kg, train_mass_u_kg; /* the train's weighed mass and its standard uncertainty (NAN: not
                                             weighed) */
+  double
+      vehicle_mass_u_kg[SW_MAX_VEHICLES]; /* each vehicle's weighed mass's standard uncertainty (kg; its
+                                             mass is the sum of its axles' loads over g; NAN: not weighed) */
   unsigned weigh_bogies_joined; /* axle pairs of one bogie whose loads the data could not tell apart (their
                                    difference regularised away) */
   double load_index; /* gross-load index: quasi-static strain area relative to the train's nominal */
@@ -323,6 +327,9 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
 void sw_features_destroy(sw_passage_features_t *f);
 /* Gives f room for n fatigue details (zeroed; any before freed). */
 sw_status_t sw_features_alloc_fatigue(sw_ctx_t *ctx, sw_passage_features_t *f, size_t n);
+/* Vehicle v's weighed mass (kg): the sum of its axles' loads over g; NAN when it has no
+ * axle or one is not weighed. */
+double sw_features_vehicle_mass_kg(const sw_passage_features_t *f, unsigned v);
 
 /* Allocates a record with room for the channels and samples (zeroed). */
 sw_status_t sw_record_create(sw_ctx_t *ctx, size_t n_channels, size_t n_samples, sw_record_t **out);
@@ -465,7 +472,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 6
+#define SW_ARCHIVE_SCHEMA_VERSION 7
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
