@@ -11,6 +11,8 @@ void sw_condition_rules_default(sw_condition_rules_t *r) {
   r->watch_alpha_pct = 10;
   r->watch_on_f1_drop = true;
   r->beta_max_halfwidth_pct = 7.5;
+  r->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
+  r->trusted_u = SW_TRUSTED_U;
 }
 
 void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t *r) {
@@ -18,6 +20,8 @@ void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t
   r->watch_alpha_pct = cfg->assessment.watch_alpha_pct;
   r->watch_on_f1_drop = cfg->assessment.watch_on_f1_drop;
   r->beta_max_halfwidth_pct = cfg->assessment.beta_max_halfwidth_pct;
+  r->load_norm = cfg->weighing.normalise;
+  r->trusted_u = cfg->weighing.trusted_u_pct / 100;
 }
 
 const char *sw_condition_name(sw_condition_t c) {

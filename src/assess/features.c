@@ -275,12 +275,21 @@ static double infl_at(const span_infl_t *in, size_t j, double xx) {
 }
 
 /* The signature H (t->n_grid values) of the pattern pt at sensor j of span s (its
- * influence lines in) for the direction d (0 up, 1 down), in microstrain. */
+ * influence lines in) for the direction d (0 up, 1 down), in microstrain. The axles
+ * on the girder at u, [lo, hi), slide along with it when the axles are in order. */
 static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt,
                           const tmpl_t *t, size_t j, int d, double *H) {
+  bool ordered = true;
+  for (size_t a = 1; a < pt->n; a++)
+    ordered = ordered && pt->axle_m[a] >= pt->axle_m[a - 1];
+  size_t lo = 0, hi = ordered ? 0 : pt->n;
   for (size_t g = 0; g < t->n_grid; g++) {
     double u = t->u0 + (double)g * TMPL_STEP_M, acc = 0;
-    for (size_t a = 0; a < pt->n; a++) {
+    while (ordered && hi < pt->n && u - pt->axle_m[hi] >= t->u0)
+      hi++;
+    while (ordered && lo < hi && u - pt->axle_m[lo] > s->span_m - t->u0)
+      lo++;
+    for (size_t a = lo; a < hi; a++) {
       double ua = u - pt->axle_m[a];
       if (ua < t->u0 || ua > s->span_m - t->u0) continue;
       acc += pt->load_N[a] * infl_at(in, j, d == 0 ? ua : s->span_m - ua);

@@ -14,6 +14,13 @@ void sw_locate_options_default(sw_locate_options_t *o) {
   o->min_change = 0.02;
   o->min_level = 0.2;
   o->temperature = NULL;
+  o->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
+  o->trusted_u = SW_TRUSTED_U;
+}
+
+bool sw_weighing_trusted(const sw_passage_features_t *p, double trusted_u) {
+  return isfinite(p->train_mass_kg) && p->train_mass_kg > 0 && isfinite(p->speed_mps) && p->speed_mps != 0 &&
+         isfinite(p->train_mass_u_kg) && p->train_mass_u_kg <= trusted_u * p->train_mass_kg;
 }
 
 /* The compared quantity of passage p at sensor j: its strain area when the location
@@ -34,11 +41,42 @@ static bool all_have_area(const sw_passage_features_t *const *p, size_t n) {
   return true;
 }
 
+/* A passage's load over its speed (kg s/m): what its strain area is proportional to
+ * for a quasi-static response, whatever the train. */
+static double load_rate(const sw_passage_features_t *p) { return p->train_mass_kg / fabs(p->speed_mps); }
+
+/* The load normalisation of a comparison on areas (o->load_norm): by weighed mass
+ * when every passage's weighing is trusted, the reference R the baseline passages'
+ * mean load rate (their areas' mean B is that of their loads); else 0 (each passage
+ * by its median ratio), with why in note (NULL: not wanted). */
+static double weighed_reference(const sw_passage_features_t *const *base, size_t nb,
+                                const sw_passage_features_t *const *cur, size_t nc, bool area,
+                                const sw_locate_options_t *o, char *note, size_t cap) {
+  if (note) note[0] = '\0';
+  if (o->load_norm != SW_LOAD_NORM_WEIGHED) return 0;
+  size_t untrusted = 0;
+  for (size_t i = 0; i < nb + nc; i++)
+    untrusted += !sw_weighing_trusted(i < nb ? base[i] : cur[i - nb], o->trusted_u);
+  if (!area || untrusted) {
+    if (note)
+      snprintf(note, cap,
+               !area ? "by the median ratio: the passages have no strain areas"
+                     : "by the median ratio: %zu of %zu passages not weighed within %.3g %%",
+               untrusted, nb + nc, 100 * o->trusted_u);
+    return 0;
+  }
+  double R = 0;
+  for (size_t i = 0; i < nb; i++)
+    R += load_rate(base[i]) / (double)nb;
+  return R;
+}
+
 /* Normalised deviation of a passage from the baseline mean B at reference k:
- * D(j) = (s(j)/B(j)) / g − 1 with g the median ratio over the sensors that carry
+ * D(j) = (s(j)/B(j)) / g − 1 with g its load rate over the baseline's, R (R > 0: the
+ * weighed load normalisation), else the median ratio over the sensors that carry
  * enough strain; NAN where a sensor is faulty or carries too little. */
 static void deviation(const sw_passage_features_t *p, bool area, size_t k, const double *B, const char *use,
-                      double *D, double *work) {
+                      double R, double *D, double *work) {
   size_t n = p->n_sensors, m = 0;
   for (size_t j = 0; j < n; j++) {
     double s = value(p, area, k, j);
@@ -46,7 +84,7 @@ static void deviation(const sw_passage_features_t *p, bool area, size_t k, const
     if (isfinite(D[j])) work[m++] = D[j];
   }
   if (m == 0) return;
-  double g = sw_median_sort(work, m);
+  double g = R > 0 ? load_rate(p) / R : sw_median_sort(work, m);
   for (size_t j = 0; j < n; j++)
     if (isfinite(D[j])) D[j] = D[j] / g - 1;
 }
@@ -100,8 +138,9 @@ sw_status_t sw_locate_deviations(sw_ctx_t *ctx, const sw_passage_features_t *con
   double B[SW_LOCATE_MAX_SENSORS], work[SW_LOCATE_MAX_SENSORS];
   char use[SW_LOCATE_MAX_SENSORS];
   baseline_means(p, n, true, 0, o, B, use);
+  double R = weighed_reference(p, n, NULL, 0, true, o, NULL, 0);
   for (size_t i = 0; i < n; i++)
-    deviation(p[i], true, 0, B, use, D + i * ns, work);
+    deviation(p[i], true, 0, B, use, R, D + i * ns, work);
   return SW_OK;
 }
 
@@ -150,16 +189,18 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
   for (size_t j = 0; j < n; j++)
     map[j] = tm ? sw_temperature_sensor(tm, base[0]->sensor[j].id) : -1;
   out->normalised = tm != NULL;
+  double R = weighed_reference(base, nb, cur, nc, area, o, out->load_note, sizeof out->load_note);
+  out->by_weighed_load = R > 0;
   for (size_t k = 0; k < nk; k++) {
     baseline_means(base, nb, area, k, o, B, use);
     for (size_t i = 0; i < nb; i++) {
-      deviation(base[i], area, k, B, use, D, work);
+      deviation(base[i], area, k, B, use, R, D, work);
       normalise(tm, map, base[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) sum_b[j] += D[j], sum2_b[j] += D[j] * D[j], cnt_b[j]++;
     }
     for (size_t i = 0; i < nc; i++) {
-      deviation(cur[i], area, k, B, use, D, work);
+      deviation(cur[i], area, k, B, use, R, D, work);
       normalise(tm, map, cur[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) {

@@ -13,6 +13,8 @@ void sw_match_options_default(sw_match_options_t *o) {
   o->load_band = 0.10;
   o->min_base = 3;
   o->layout_tol_m = SW_MATCH_LAYOUT_TOL_M;
+  o->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
+  o->trusted_u = SW_TRUSTED_U;
 }
 
 /* |a − b| within share of b (both finite, b > 0) */
@@ -42,6 +44,11 @@ static bool similar(const sw_passage_features_t *c, const sw_passage_features_t 
   if (c->train[0] == '\0' || strcmp(c->train, b->train) != 0 || b->span != c->span ||
       !within(c->speed_mps, b->speed_mps, o->speed_band))
     return false;
+  /* weighed: the train masses compared (for a measured train, its layout too) */
+  if (o->load_norm == SW_LOAD_NORM_WEIGHED && sw_weighing_trusted(c, o->trusted_u) &&
+      sw_weighing_trusted(b, o->trusted_u))
+    return within(c->train_mass_kg, b->train_mass_kg, o->load_band) &&
+           (!sw_match_is_unknown(c) || sw_match_same_layout(c, b, o->layout_tol_m));
   if (!sw_match_is_unknown(c)) return within(c->load_index, b->load_index, o->load_band);
   if (!sw_match_same_layout(c, b, o->layout_tol_m)) return false;
   return !(isfinite(c->load_index) && isfinite(b->load_index)) ||

@@ -253,8 +253,13 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
 
   /* matching: the current passages with similar baseline excitations, and the
    * baseline passages some current passage matched */
+  sw_condition_rules_t def;
+  sw_condition_rules_default(&def);
+  if (!rules) rules = &def;
   sw_match_options_t mo;
   sw_match_options_default(&mo);
+  mo.load_norm = rules->load_norm;
+  mo.trusted_u = rules->trusted_u;
   size_t nmb = 0;
   a->n_used = sw_match_passages(base, nb, cur, nc, &mo, match, n_match);
   /* the current passages used: every one of a library train; one of a measured
@@ -300,6 +305,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     sw_locate_options_t lo;
     sw_locate_options_default(&lo);
     lo.temperature = tm;
+    lo.load_norm = rules->load_norm;
+    lo.trusted_u = rules->trusted_u;
     sw_ctx_t lctx;
     sw_ctx_init(&lctx);
     a->located = sw_locate_damage(&lctx, mb, nmb, mc, a->n_used, &lo, &a->location) == SW_OK;
@@ -308,9 +315,6 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   /* the first strain modes of the baseline (all its passages) and of the period */
   sw_modeshape_t mh, md;
   strain_modes(sp, base, nb, cu, ncu, &mh, &md, &a->mode);
-  sw_condition_rules_t def;
-  sw_condition_rules_default(&def);
-  if (!rules) rules = &def;
   a->mode.max_halfwidth_pct = rules->beta_max_halfwidth_pct;
   if (a->located && a->location.n_flagged)
     st = index_findings(ctx, sp, cal, rules->beta_max_halfwidth_pct, nb ? base[0] : NULL, &mh, &md, a);

@@ -211,6 +211,14 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "code_checks", jc);
 
   json_object_set_new(js, "located", json_boolean(a->located));
+  /* how the location scaled each passage to its load (README, Weighing) */
+  const sw_location_t *lc = &a->location;
+  json_object_set_new(js, "load_normalisation",
+                      !a->located           ? json_null()
+                      : lc->by_weighed_load ? json_string("weighed")
+                                            : json_string("median_ratio"));
+  json_object_set_new(js, "load_normalisation_note",
+                      a->located && lc->load_note[0] ? json_string(lc->load_note) : json_null());
   json_t *jd = json_array();
   for (size_t i = 0; i < a->n_findings; i++) {
     const sw_damage_finding_t *d = &a->finding[i];

@@ -34,6 +34,8 @@ void sw_temperature_options_default(sw_temperature_options_t *o) {
   o->min_range_c = 8.0;
   o->min_side = 8;
   o->margin_c = 2.0;
+  o->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
+  o->trusted_u = SW_TRUSTED_U;
 }
 
 static double hinge(double knee, double ramp, double T) { return fmin(fmax(knee - T, 0.0), ramp); }
@@ -325,6 +327,8 @@ static sw_status_t fit_shares(sw_ctx_t *ctx, const sw_passage_features_t *const 
   tm->n_sensors = ns;
   sw_locate_options_t lo;
   sw_locate_options_default(&lo);
+  lo.load_norm = o->load_norm;
+  lo.trusted_u = o->trusted_u;
   sw_ctx_t lctx;
   sw_ctx_init(&lctx);
   bool have = sw_locate_deviations(&lctx, base, nb, &lo, D) == SW_OK;

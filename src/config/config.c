@@ -387,8 +387,8 @@ static const cyaml_schema_field_t fatigue_fields[] = {
 /* Every table's order is also the order "config show" writes the keys in. */
 /* ---- weighing (issue 21) ---- */
 
-const cyaml_strval_t config_load_norm_sv[2] = {{"weighed", SW_LOAD_NORM_WEIGHED},
-                                               {"median_ratio", SW_LOAD_NORM_MEDIAN_RATIO}};
+const cyaml_strval_t config_load_norm_sv[2] = {{"median_ratio", SW_LOAD_NORM_MEDIAN_RATIO},
+                                               {"weighed", SW_LOAD_NORM_WEIGHED}};
 
 static const cyaml_schema_field_t weighing_fields[] = {
     CYAML_FIELD_FLOAT("heavy_bogie_pct", OPT, sw_cfg_weighing_t, heavy_bogie_pct),

@@ -40,6 +40,8 @@ static sw_status_t calibrate_temperature(sw_ctx_t *ctx, const sw_config_t *cfg, 
   to.E_per_c = env->E_per_c;
   to.knee_c = env->frozen_below_c;
   to.ramp_c = env->freeze_ramp_c;
+  to.load_norm = cfg->weighing.normalise;
+  to.trusted_u = cfg->weighing.trusted_u_pct / 100;
   /* the freezing on the updated model (cfg is updated), in the baseline's sensor order */
   size_t ns = sp->n_sensors, nbs = nb ? bp[0]->n_sensors : 0;
   double *model_share = sw_calloc(ctx, ns ? ns : 1, sizeof *model_share);

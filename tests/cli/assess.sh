@@ -57,6 +57,25 @@ check '[ "$(js "$T/dam.json" "[d[\"sensor\"] for d in s[\"damage\"]]")" = "[${Q}
 check '[ "$(js "$T/dam.json" "abs(s[\"damage\"][0][\"x_m\"] - 4.3) <= 1.0")" = True ]' "within one sensor spacing of 4.3 m"
 check '[ "$(js "$T/dam.json" "s[\"condition\"] != \"good\"")" = True ]' "degraded: not good"
 
+# the load normalisation (weighing.normalise): by default each passage by its median
+# ratio; by the weighed train mass over the speed when asked and every weighing is
+# trusted. The damaged gauge's own strain weighs in the weighing, so the weighed
+# normalisation finds the same sensor with a change a little smaller (under 15 % of
+# it); with a trusted share no weighing meets, the median ratio again, said why.
+check '[ "$(js "$T/dam.json" "s[\"load_normalisation\"]")" = median_ratio ]' "the default load normalisation: median_ratio"
+"$BIN" config show | sed 's/^  normalise: median_ratio$/  normalise: weighed/' > "$T/weighed.yaml"
+sed 's/^  trusted_u_pct: 1$/  trusted_u_pct: 0.01/' "$T/weighed.yaml" > "$T/strict.yaml"
+"$BIN" -q assess -c "$T/weighed.yaml" -a "$T/a.db" --period 2026-11 --baseline 2026-09 -o "$T/dw.json" 2> "$T/err" ||
+  bad "assess with the weighed normalisation: $(cat "$T/err")"
+check '[ "$(js "$T/dw.json" "(s[\"load_normalisation\"], [d[\"sensor\"] for d in s[\"damage\"]])")" = "('"'weighed'"', ['"'S05'"'])" ]' \
+  "weighed: S05 found by the weighed normalisation ($(js "$T/dw.json" "(s['load_normalisation'], s['load_normalisation_note'])"))"
+check '[ "$(python3 -c "import json; m, w = (json.load(open(f))['"'spans'"'][0]['"'damage'"'][0]['"'change_pct'"'] for f in ('"'$T/dam.json'"', '"'$T/dw.json'"')); print(0 < m - w < 0.15 * m)")" = True ]' \
+  "weighed: the change at S05 a little below the median ratio's ($(js "$T/dw.json" "s['damage'][0]['change_pct']") against $(js "$T/dam.json" "s['damage'][0]['change_pct']") %)"
+"$BIN" -q assess -c "$T/strict.yaml" -a "$T/a.db" --period 2026-11 --baseline 2026-09 -o "$T/ds.json" 2> "$T/err" ||
+  bad "assess with a strict trusted share: $(cat "$T/err")"
+check '[ "$(js "$T/ds.json" "s[\"load_normalisation\"] == \"median_ratio\" and \"not weighed within 0.01 %\" in s[\"load_normalisation_note\"]")" = True ]' \
+  "no weighing trusted: the median ratio, said why ($(js "$T/ds.json" "s['load_normalisation_note']"))"
+
 # beta from the joint strain modes of all passages (weak free vibrations included),
 # with its uncertainty; it estimates the local section's strain ratio as the
 # quasi-static change does (within 3 sigma); without a calibration no alpha from it
@@ -95,7 +114,7 @@ check '[ $? -eq 65 ] && grep -q "no passages of period 2025-01" "$T/err" && [ ! 
   "empty period: 65, no output"
 "$BIN" -q assess -a "$T/a.db" --period 2026-11 --baseline 2026-09 -o "$T/no/dir/x.json" 2> "$T/err"
 check '[ $? -eq 73 ]' "unwritable output: 73"
-check '[ -z "$(ls "$T" | grep -v "^\(base\|ok\|dam\|a.db.*\|q.db.*\|qb\|qd\|q.json\|ok.json\|dam.json\|dam2.json\|err\)$")" ]' \
+check '[ -z "$(ls "$T" | grep -v "^\(base\|ok\|dam\|a.db.*\|q.db.*\|qb\|qd\|q.json\|ok.json\|dam.json\|dam2.json\|err\|dw.json\|ds.json\|weighed.yaml\|strict.yaml\)$")" ]' \
   "no stray files: $(ls "$T" | tr '\n' ' ')"
 
 # a record of the degraded period whose header reads but whose channels are all flat:

@@ -168,8 +168,12 @@ size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, dou
 #define SW_MATCH_LAYOUT_TOL_M 0.3
 
 typedef struct sw_match_options {
-  double speed_band;   /* a baseline passage matches when its speed is within this share (0.05) */
-  double load_band;    /* ... and its gross-load index within this share (0.10) */
+  double speed_band; /* a baseline passage matches when its speed is within this share (0.05) */
+  double load_band;  /* ... and its load within this share (0.10): the weighed train mass where both
+                        weighings are trusted and load_norm is SW_LOAD_NORM_WEIGHED, else the gross-load
+                        index */
+  sw_load_norm_t load_norm;
+  double trusted_u;    /* as sw_locate_options_t's */
   size_t min_base;     /* a current passage with fewer matching baseline passages is unmatched (3) */
   double layout_tol_m; /* unknown trains: spacings within this (SW_MATCH_LAYOUT_TOL_M) */
 } sw_match_options_t;
@@ -226,9 +230,11 @@ typedef struct sw_temperature_options {
   double f1_freeze_gain;      /* f1 at full freeze over f1 unfrozen, less 1, on the updated model (0: none) */
   const double *share_freeze; /* per sensor of the baseline (its order): the location's deviation at full
                                  freeze on the updated model, NULL: none */
-  double min_range_c; /* a slope is fitted when the baseline's passages above the knee span this much */
-  size_t min_side;    /* the freezing term is fitted with this many passages below the knee */
-  double margin_c;    /* a period further than this outside the baseline's range is extrapolated */
+  double min_range_c;       /* a slope is fitted when the baseline's passages above the knee span this much */
+  size_t min_side;          /* the freezing term is fitted with this many passages below the knee */
+  double margin_c;          /* a period further than this outside the baseline's range is extrapolated */
+  sw_load_norm_t load_norm; /* how the shares scale a passage to its load (as the location does) */
+  double trusted_u; /* a weighing is trusted when the train mass's uncertainty is at most this share */
 } sw_temperature_options_t;
 
 /* reference 15 degC, E_per_c −0.002, knee 0 degC, ramp 3 degC, no model gains, slope
@@ -325,15 +331,26 @@ void sw_frequency_normalise(const sw_temperature_model_t *tm, const sw_passage_f
 /* ---- degradation location (paper §3.2) ---- */
 
 #define SW_LOCATE_MAX_SENSORS 1024
+/* A weighing is trusted, by default, when the train mass's standard uncertainty is at
+ * most this share of it (weighing.trusted_u_pct). */
+#define SW_TRUSTED_U 0.01
 
 typedef struct sw_locate_options {
   double z_threshold; /* a sensor is flagged when its change stands this many scatters out (6) */
   double min_change;  /* ... and its strain grew by at least this share (0.02) */
   double min_level;   /* sensors carrying less than this share of the peak strain are not judged (0.2) */
   const struct sw_temperature_model *temperature; /* the shares' temperature lines to remove (NULL: none) */
+  sw_load_norm_t load_norm; /* SW_LOAD_NORM_WEIGHED: each passage's strain scaled by its weighed train
+                               mass over its speed where every weighing is trusted; else (and by default)
+                               by its median ratio to the baseline */
+  double trusted_u;         /* a weighing is trusted when the train mass's standard uncertainty is at most
+                               this share of it (0.01) */
 } sw_locate_options_t;
 
 void sw_locate_options_default(sw_locate_options_t *o);
+/* Whether passage p's weighing is trusted: its train mass and speed known, the mass's
+ * standard uncertainty at most trusted_u of it. */
+bool sw_weighing_trusted(const sw_passage_features_t *p, double trusted_u);
 
 typedef struct sw_location_sensor {
   char id[SW_ID_MAX];
@@ -346,8 +363,11 @@ typedef struct sw_location_sensor {
 
 typedef struct sw_location {
   size_t n_sensors, n_flagged;
-  bool by_area;    /* compared by strain areas (else by the profiles at the reference positions) */
-  bool normalised; /* the shares' temperature part removed (the calibration's temperature model) */
+  bool by_area;         /* compared by strain areas (else by the profiles at the reference positions) */
+  bool normalised;      /* the shares' temperature part removed (the calibration's temperature model) */
+  bool by_weighed_load; /* every passage scaled by its weighed mass over its speed (else: by its median
+                           ratio to the baseline) */
+  char load_note[160];  /* why the weighed mass was not used, when it was asked for ("" otherwise) */
   sw_location_sensor_t sensor[SW_LOCATE_MAX_SENSORS];
 } sw_location_t;
 
@@ -676,6 +696,8 @@ typedef struct sw_condition_rules {
   double watch_alpha_pct;        /* watch when some degree reaches this (10) */
   bool watch_on_f1_drop;         /* watch when f1 dropped significantly (true) */
   double beta_max_halfwidth_pct; /* α from β is given when its 95 % half-width is at most this (7.5) */
+  sw_load_norm_t load_norm;      /* how matching and location scale a passage to its load (median ratio) */
+  double trusted_u;              /* a weighing is trusted up to this train-mass uncertainty share (0.01) */
 } sw_condition_rules_t;
 
 void sw_condition_rules_default(sw_condition_rules_t *r);

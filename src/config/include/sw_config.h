@@ -226,8 +226,8 @@ typedef struct sw_cfg_fatigue {
 
 /* How the assessment scales a passage's strain to its load (issue 21). */
 typedef enum sw_load_norm {
-  SW_LOAD_NORM_WEIGHED,      /* by the weighed train mass over the speed, where the weighing is trusted */
-  SW_LOAD_NORM_MEDIAN_RATIO, /* by the median ratio of the passage's strain to the baseline's */
+  SW_LOAD_NORM_MEDIAN_RATIO, /* by the median ratio of the passage's strain to the baseline's (default) */
+  SW_LOAD_NORM_WEIGHED,      /* by the weighed train mass over the speed, where every weighing is trusted */
 } sw_load_norm_t;
 
 /* Weighing every passage (issue 21): the flags and limits on the weighed loads, and
@@ -240,7 +240,7 @@ typedef struct sw_cfg_weighing {
   double vehicle_limit_t;   /* vehicles weighed above this mass are listed (0: no limit) */
   double trusted_u_pct;     /* a weighing is trusted when the train mass's standard uncertainty is at most
                                this share of it (1) */
-  sw_load_norm_t normalise; /* weighed (default) or median_ratio */
+  sw_load_norm_t normalise; /* median_ratio (default) or weighed */
 } sw_cfg_weighing_t;
 
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
