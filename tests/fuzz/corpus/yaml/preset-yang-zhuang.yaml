@@ -130,3 +130,10 @@ fatigue:
   life_watch_years: 20
   life_cap_years: 1000
   gate_noise: 4
+weighing:
+  heavy_bogie_pct: 7
+  imbalance_pct: 15
+  axle_limit_kN: 0
+  vehicle_limit_t: 0
+  trusted_u_pct: 1
+  normalise: median_ratio
