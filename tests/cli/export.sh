@@ -152,6 +152,25 @@ for v in 11.1 19.4; do
     }"' "$v m/s: the axles at 0, 1.8, 3.6, 12.4 ... 114.5 m (within 0.2 m) with 230 and 200 kN (within 15 %): $got"
   check 'echo "$row" | grep -q "|measured: speed from [0-9]* gauge-pair lags"' "$v m/s: the method noted: $row"
 done
+# weighed (issue 21) at its measured axles: the train's mass within 1 %, each
+# vehicle's within 2 %, each axle's within 5 % of what was simulated (230 kN on the
+# locomotive's six axles, 200 kN on the wagons')
+python3 - "$T/x.db" > "$T/weigh.out" << 'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+P = [230000] * 6 + [200000] * 28
+veh = [0] * 6 + [1 + i // 4 for i in range(28)]
+for pid, v, m in db.execute("select id, speed_mps, train_mass_kg from passages order by speed_mps"):
+    ax = [r[0] for r in db.execute("select load_N from axles where passage_id = ? order by idx", (pid,))]
+    want = sum(P) / 9.80665
+    et = m / want - 1 if m else float("inf")
+    ev = [sum(a for a, w in zip(ax, veh) if w == k) / sum(p for p, w in zip(P, veh) if w == k) - 1 for k in range(8)]
+    ea = [a / p - 1 for a, p in zip(ax, P)]
+    ok = len(ax) == 34 and abs(et) <= 0.01 and max(map(abs, ev)) <= 0.02 and max(map(abs, ea)) <= 0.05
+    print("%.1f m/s: train %+.2f %%, vehicles within %.2f %%, axles within %.2f %%: %s"
+          % (v, 100 * et, 100 * max(map(abs, ev)), 100 * max(map(abs, ea)), "ok" if ok else "FAILED"))
+PY
+check '[ "$(grep -c "ok$" "$T/weigh.out")" -eq 2 ]' "the freight train weighed: $(cat "$T/weigh.out")"
 # the broken gauge left out with its reason, the others in; the gauges under the top
 # slab read compression, none said to disagree with its fibre
 check '[ "$(q "$T/x.db" "select count(*) from sensor_features where sensor = '"'G07'"' and faulty = 1")" -eq 2 ]' \
