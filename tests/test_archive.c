@@ -148,7 +148,8 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   snprintf(f->fatigue[0].path, sizeof f->fatigue[0].path, "plane sections: S%02llu and S%02llu", seed % 7,
            seed % 5);
   f->fatigue[0].counted = true;
-  for (size_t k = 0; k < 200 + 10 * seed; k++)
+  /* a few hundred cycles whatever the seed (the crash test's seeds run to 3000) */
+  for (size_t k = 0; k < 200 + 10 * (seed % 32); k++)
     sw_fatigue_counts_add_cycle(&f->fatigue[0], exp(4 * sw_rng_normal(&r)), k % 3 ? 1.0 : 0.5);
   snprintf(f->fatigue[1].detail, sizeof f->fatigue[1].detail, "flange");
   snprintf(f->fatigue[1].path, sizeof f->fatigue[1].path, "not counted: gauge S02 clipped");
