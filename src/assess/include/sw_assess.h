@@ -579,6 +579,89 @@ typedef struct sw_weigh_flag {
  * passage not weighed, or of vehicles of one bogie, has none. */
 size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap);
 
+/* ---- a period's load statistics (issue 21): what the weighed passages say ---- */
+
+#define SW_LOADS_MAX_TYPES 16 /* train types of a period kept apart (the rest: types_left_out) */
+#define SW_LOADS_MAX_BINS 20  /* of the train-mass histogram */
+#define SW_LOADS_TOP 10       /* heaviest axles and vehicles listed */
+#define SW_LOADS_MAX_LISTED 32 /* heavy-bogie flags and imbalanced axles listed (all counted) */
+#define SW_LOADS_UNIDENTIFIED "unidentified" /* the group of passages whose train was not found */
+
+/* One train type's passages: the train id (SW_TRAIN_UNKNOWN for trains in no library,
+ * SW_LOADS_UNIDENTIFIED for none found), how many passed, were weighed and trusted, and
+ * the weighed ones' train masses (t): mean, sample standard deviation (NAN below two),
+ * min, max (NAN when none weighed), and their count in each bin of the shared histogram. */
+typedef struct sw_load_type {
+  char train[SW_ID_MAX];
+  size_t passages, weighed, trusted;
+  double mean_t, sd_t, min_t, max_t;
+  size_t hist[SW_LOADS_MAX_BINS];
+} sw_load_type_t;
+
+/* An axle of the period (numbers 1-based over its train). */
+typedef struct sw_load_axle {
+  char passage[SW_ID_MAX], start_utc[32], train[SW_ID_MAX];
+  unsigned axle, vehicle;
+  double load_kN, load_u_kN;
+  bool over_limit; /* above axle_limit_kN (never without a limit) */
+} sw_load_axle_t;
+
+/* A vehicle of the period (its number 1-based over its train). */
+typedef struct sw_load_vehicle {
+  char passage[SW_ID_MAX], start_utc[32], train[SW_ID_MAX];
+  unsigned vehicle;
+  double mass_t, mass_u_t;
+  bool over_limit; /* above vehicle_limit_t (never without a limit) */
+} sw_load_vehicle_t;
+
+/* A heavy bogie (sw_weigh_flags) or an axle heavier than its bogie's others: where
+ * (vehicle, bogie within it, axle over the train: 1-based; axle 0 for a bogie), by how
+ * much (%) and that excess over its standard uncertainty. */
+typedef struct sw_load_flag {
+  char passage[SW_ID_MAX], start_utc[32], train[SW_ID_MAX];
+  unsigned vehicle, bogie, axle;
+  double excess_pct, z;
+} sw_load_flag_t;
+
+/* The load statistics of a period's passages (sw_load_stats). Masses in t, loads in
+ * kN; the configuration's levels they were made with are kept beside them. */
+typedef struct sw_load_stats {
+  double heavy_bogie_pct, imbalance_pct, axle_limit_kN, vehicle_limit_t, trusted_u_pct; /* 0: no limit */
+  size_t passages, weighed, trusted; /* of the period; weighed: a train mass; trusted: its u within
+                                        trusted_u_pct of it */
+  size_t n_types, types_left_out;    /* types_left_out: passages of types beyond SW_LOADS_MAX_TYPES */
+  sw_load_type_t type[SW_LOADS_MAX_TYPES]; /* by train id */
+  size_t n_bins;                           /* 0: nothing weighed */
+  double bin_lo_t, bin_width_t;            /* bin k is [lo + k w, lo + (k + 1) w), the last closed */
+  size_t axles, vehicles;                  /* weighed ones */
+  size_t axles_over_limit, vehicles_over_limit;
+  size_t n_heaviest_axles, n_heaviest_vehicles;
+  sw_load_axle_t heaviest_axle[SW_LOADS_TOP];       /* heaviest first */
+  sw_load_vehicle_t heaviest_vehicle[SW_LOADS_TOP]; /* heaviest first */
+  size_t heavy_bogies, passages_flagged;            /* heavy-bogie flags and the passages with one */
+  sw_load_flag_t heavy_bogie[SW_LOADS_MAX_LISTED];  /* the first ones, in passage order */
+  /* within a bogie: the axle pairs of bogies of weighed passages and those the data
+   * could not separate (sw_passage_features_t.weigh_bogies_joined) */
+  size_t axle_pairs, axle_pairs_joined;
+  bool imbalance_observable;                      /* some pair was separated */
+  size_t imbalanced;                              /* axles over imbalance_pct of their bogie's others */
+  sw_load_flag_t imbalance[SW_LOADS_MAX_LISTED];  /* the first ones, in passage order */
+  char imbalance_statement[200];                  /* what can be said, in words */
+} sw_load_stats_t;
+
+/* The load statistics of passages p[0..n) (a period's, in start order) with the
+ * configuration's levels w into *out: per train type the passages, weighed, trusted and
+ * the train masses (mean, standard deviation, min, max) of the weighed ones; their
+ * histogram on bins shared by all types (a width of 1, 2 or 5 times a power of ten t,
+ * the narrowest giving at most SW_LOADS_MAX_BINS bins over the range); the ten heaviest
+ * axles and vehicles with the counts over the limits; the heavy-bogie flags at
+ * heavy_bogie_pct; and the axles of separated bogies carrying more than imbalance_pct
+ * over the mean of their bogie's other axles and by more than three standard
+ * uncertainties — or, when the data separated no bogie's axles, that this is not
+ * observable. A passage without a train mass is counted, not weighed. */
+void sw_load_stats(const sw_passage_features_t *const *p, size_t n, const sw_cfg_weighing_t *w,
+                   sw_load_stats_t *out);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
@@ -775,6 +858,8 @@ typedef struct sw_span_assessment {
   char why[1024];
   sw_fatigue_assessment_t
       fatigue; /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
+  bool have_loads;       /* loads filled (sw_pipeline_assess_span) */
+  sw_load_stats_t loads; /* the period's load statistics (issue 21) */
 } sw_span_assessment_t;
 
 /* Assesses span sp from its current and baseline passages: matching, frequency,
