@@ -124,6 +124,104 @@ static json_t *fatigue_json(const sw_fatigue_assessment_t *fa) {
   return o;
 }
 
+/* A limit (0: none) as a number or null. */
+static json_t *limit_json(double v) { return v > 0 ? json_real(v) : json_null(); }
+
+/* The flags of a loads list: where (1-based numbers; an axle 0 is a bogie's flag) and by
+ * how much. */
+static json_t *load_flags_json(const sw_load_flag_t *f, size_t n, bool axle) {
+  json_t *arr = json_array();
+  for (size_t i = 0; i < n && i < SW_LOADS_MAX_LISTED; i++) {
+    json_t *o =
+        json_pack("{s:s,s:s,s:s,s:i,s:i}", "passage", f[i].passage, "start_utc", f[i].start_utc, "train",
+                  f[i].train, "vehicle", (json_int_t)f[i].vehicle, "bogie", (json_int_t)f[i].bogie);
+    if (axle) json_object_set_new(o, "axle", json_integer((json_int_t)f[i].axle));
+    json_object_set_new(o, "excess_pct", assess_json_num(f[i].excess_pct));
+    json_object_set_new(o, "z", isinf(f[i].z) ? json_null() : assess_json_num(f[i].z));
+    json_array_append_new(arr, o);
+  }
+  return arr;
+}
+
+/* Per train type its counts, train masses and histogram counts. */
+static json_t *load_types_json(const sw_load_stats_t *l) {
+  json_t *arr = json_array();
+  for (size_t k = 0; k < l->n_types; k++) {
+    const sw_load_type_t *t = &l->type[k];
+    json_t *h = json_array();
+    for (size_t b = 0; b < l->n_bins; b++)
+      json_array_append_new(h, json_integer((json_int_t)t->hist[b]));
+    json_t *o = json_pack("{s:s,s:i,s:i,s:i}", "train", t->train, "passages", (json_int_t)t->passages,
+                          "weighed", (json_int_t)t->weighed, "trusted", (json_int_t)t->trusted);
+    json_object_set_new(o, "mean_mass_t", assess_json_num(t->mean_t));
+    json_object_set_new(o, "sd_mass_t", assess_json_num(t->sd_t));
+    json_object_set_new(o, "min_mass_t", assess_json_num(t->min_t));
+    json_object_set_new(o, "max_mass_t", assess_json_num(t->max_t));
+    json_object_set_new(o, "histogram", h);
+    json_array_append_new(arr, o);
+  }
+  return arr;
+}
+
+/* The heaviest axles and vehicles. */
+static json_t *heaviest_json(const sw_load_stats_t *l, bool axles) {
+  json_t *arr = json_array();
+  size_t n = axles ? l->n_heaviest_axles : l->n_heaviest_vehicles;
+  for (size_t i = 0; i < n; i++) {
+    json_t *o;
+    if (axles) {
+      const sw_load_axle_t *e = &l->heaviest_axle[i];
+      o = json_pack("{s:s,s:s,s:s,s:i,s:i}", "passage", e->passage, "start_utc", e->start_utc, "train",
+                    e->train, "axle", (json_int_t)e->axle, "vehicle", (json_int_t)e->vehicle);
+      json_object_set_new(o, "load_kN", assess_json_num(e->load_kN));
+      json_object_set_new(o, "load_u_kN", assess_json_num(e->load_u_kN));
+      json_object_set_new(o, "over_limit", json_boolean(e->over_limit));
+    } else {
+      const sw_load_vehicle_t *e = &l->heaviest_vehicle[i];
+      o = json_pack("{s:s,s:s,s:s,s:i}", "passage", e->passage, "start_utc", e->start_utc, "train", e->train,
+                    "vehicle", (json_int_t)e->vehicle);
+      json_object_set_new(o, "mass_t", assess_json_num(e->mass_t));
+      json_object_set_new(o, "mass_u_t", assess_json_num(e->mass_u_t));
+      json_object_set_new(o, "over_limit", json_boolean(e->over_limit));
+    }
+    json_array_append_new(arr, o);
+  }
+  return arr;
+}
+
+/* The span's loads block (issue 21): the period's load statistics. */
+static json_t *loads_json(const sw_load_stats_t *l) {
+  json_t *o =
+      json_pack("{s:i,s:i,s:i,s:i}", "passages", (json_int_t)l->passages, "weighed", (json_int_t)l->weighed,
+                "trusted", (json_int_t)l->trusted, "types_left_out", (json_int_t)l->types_left_out);
+  json_object_set_new(o, "trusted_u_pct", json_real(l->trusted_u_pct));
+  json_object_set_new(o, "heavy_bogie_pct", json_real(l->heavy_bogie_pct));
+  json_object_set_new(o, "imbalance_pct", json_real(l->imbalance_pct));
+  json_object_set_new(o, "axle_limit_kN", limit_json(l->axle_limit_kN));
+  json_object_set_new(o, "vehicle_limit_t", limit_json(l->vehicle_limit_t));
+  json_object_set_new(o, "types", load_types_json(l));
+  json_object_set_new(o, "histogram",
+                      json_pack("{s:o,s:o,s:i}", "bin_lo_t", l->n_bins ? json_real(l->bin_lo_t) : json_null(),
+                                "bin_width_t", l->n_bins ? json_real(l->bin_width_t) : json_null(), "bins",
+                                (json_int_t)l->n_bins));
+  json_object_set_new(o, "axles_weighed", json_integer((json_int_t)l->axles));
+  json_object_set_new(o, "vehicles_weighed", json_integer((json_int_t)l->vehicles));
+  json_object_set_new(o, "axles_over_limit", json_integer((json_int_t)l->axles_over_limit));
+  json_object_set_new(o, "vehicles_over_limit", json_integer((json_int_t)l->vehicles_over_limit));
+  json_object_set_new(o, "heaviest_axles", heaviest_json(l, true));
+  json_object_set_new(o, "heaviest_vehicles", heaviest_json(l, false));
+  json_object_set_new(o, "heavy_bogies",
+                      json_pack("{s:i,s:i,s:o}", "count", (json_int_t)l->heavy_bogies, "passages",
+                                (json_int_t)l->passages_flagged, "flags",
+                                load_flags_json(l->heavy_bogie, l->heavy_bogies, false)));
+  json_t *im = json_pack("{s:b,s:s,s:i,s:i,s:i}", "observable", l->imbalance_observable, "statement",
+                         l->imbalance_statement, "axle_pairs", (json_int_t)l->axle_pairs, "axle_pairs_joined",
+                         (json_int_t)l->axle_pairs_joined, "count", (json_int_t)l->imbalanced);
+  json_object_set_new(im, "axles", load_flags_json(l->imbalance, l->imbalanced, true));
+  json_object_set_new(o, "imbalance", im);
+  return o;
+}
+
 json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline,
                               const sw_span_calibration_t *cal, long long rejected) {
   const sw_frequency_summary_t *fq = &a->freq;
@@ -247,6 +345,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "damage", jd);
   json_object_set_new(js, "strain_mode", strain_mode_json(&a->mode));
   json_object_set_new(js, "fatigue", fatigue_json(&a->fatigue));
+  if (a->have_loads) json_object_set_new(js, "loads", loads_json(&a->loads));
   json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
   json_object_set_new(js, "condition_reasons", json_string(a->why));
   return js;
@@ -329,6 +428,30 @@ static void read_fatigue(const json_t *j, sw_stored_assessment_t *out) {
   }
 }
 
+/* The loads block's summary (added in schema 5's time, absent before: has_loads false). */
+static void read_loads(const json_t *j, sw_stored_assessment_t *out) {
+  const json_t *lo = json_object_get(j, "loads");
+  sw_stored_loads_t *s = &out->loads;
+  s->max_axle_kN = s->max_vehicle_t = NAN;
+  out->has_loads = json_is_object(lo);
+  if (!out->has_loads) return;
+  s->weighed = (size_t)json_integer_value(json_object_get(lo, "weighed"));
+  s->axles_over_limit = (size_t)json_integer_value(json_object_get(lo, "axles_over_limit"));
+  s->vehicles_over_limit = (size_t)json_integer_value(json_object_get(lo, "vehicles_over_limit"));
+  s->heavy_bogies = (size_t)json_integer_value(json_object_get(json_object_get(lo, "heavy_bogies"), "count"));
+  s->max_axle_kN = assess_num_of(json_array_get(json_object_get(lo, "heaviest_axles"), 0), "load_kN");
+  s->max_vehicle_t = assess_num_of(json_array_get(json_object_get(lo, "heaviest_vehicles"), 0), "mass_t");
+  double sum = 0;
+  size_t k, n = 0;
+  const json_t *t;
+  json_array_foreach(json_object_get(lo, "types"), k, t) {
+    double m = assess_num_of(t, "mean_mass_t");
+    size_t w = (size_t)json_integer_value(json_object_get(t, "weighed"));
+    if (isfinite(m) && w) sum += m * (double)w, n += w;
+  }
+  s->mean_mass_t = n ? sum / (double)n : NAN;
+}
+
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
                                     sw_stored_assessment_t *out) {
   memset(out, 0, sizeof *out);
@@ -366,6 +489,7 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   out->temperature_extrapolated = json_is_true(json_object_get(j, "temperature_extrapolated"));
   read_checks(j, out);
   read_fatigue(j, out);
+  read_loads(j, out);
   sw_status_t st = read_findings(ctx, j, out);
   json_decref(j);
   if (st) sw_stored_assessment_free(out);

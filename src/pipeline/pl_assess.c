@@ -110,6 +110,10 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
                         (const sw_passage_features_t *const *)cur, nc, sa);
   if (st == SW_OK)
     st = assess_fatigue(ctx, a, cfg, sn, sp, period, (const sw_passage_features_t *const *)cur, nc, *sa);
+  if (st == SW_OK) { /* the period's weighed loads (issue 21) */
+    sw_load_stats((const sw_passage_features_t *const *)cur, nc, &cfg->weighing, &(*sa)->loads);
+    (*sa)->have_loads = true;
+  }
   char **rp = NULL, **rr = NULL;
   size_t nr = 0;
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);

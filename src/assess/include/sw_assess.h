@@ -581,9 +581,9 @@ size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_fla
 
 /* ---- a period's load statistics (issue 21): what the weighed passages say ---- */
 
-#define SW_LOADS_MAX_TYPES 16 /* train types of a period kept apart (the rest: types_left_out) */
-#define SW_LOADS_MAX_BINS 20  /* of the train-mass histogram */
-#define SW_LOADS_TOP 10       /* heaviest axles and vehicles listed */
+#define SW_LOADS_MAX_TYPES 16  /* train types of a period kept apart (the rest: types_left_out) */
+#define SW_LOADS_MAX_BINS 20   /* of the train-mass histogram */
+#define SW_LOADS_TOP 10        /* heaviest axles and vehicles listed */
 #define SW_LOADS_MAX_LISTED 32 /* heavy-bogie flags and imbalanced axles listed (all counted) */
 #define SW_LOADS_UNIDENTIFIED "unidentified" /* the group of passages whose train was not found */
 
@@ -627,9 +627,9 @@ typedef struct sw_load_flag {
  * kN; the configuration's levels they were made with are kept beside them. */
 typedef struct sw_load_stats {
   double heavy_bogie_pct, imbalance_pct, axle_limit_kN, vehicle_limit_t, trusted_u_pct; /* 0: no limit */
-  size_t passages, weighed, trusted; /* of the period; weighed: a train mass; trusted: its u within
-                                        trusted_u_pct of it */
-  size_t n_types, types_left_out;    /* types_left_out: passages of types beyond SW_LOADS_MAX_TYPES */
+  size_t passages, weighed, trusted;       /* of the period; weighed: a train mass; trusted: its u within
+                                              trusted_u_pct of it */
+  size_t n_types, types_left_out;          /* types_left_out: passages of types beyond SW_LOADS_MAX_TYPES */
   sw_load_type_t type[SW_LOADS_MAX_TYPES]; /* by train id */
   size_t n_bins;                           /* 0: nothing weighed */
   double bin_lo_t, bin_width_t;            /* bin k is [lo + k w, lo + (k + 1) w), the last closed */
@@ -643,10 +643,10 @@ typedef struct sw_load_stats {
   /* within a bogie: the axle pairs of bogies of weighed passages and those the data
    * could not separate (sw_passage_features_t.weigh_bogies_joined) */
   size_t axle_pairs, axle_pairs_joined;
-  bool imbalance_observable;                      /* some pair was separated */
-  size_t imbalanced;                              /* axles over imbalance_pct of their bogie's others */
-  sw_load_flag_t imbalance[SW_LOADS_MAX_LISTED];  /* the first ones, in passage order */
-  char imbalance_statement[200];                  /* what can be said, in words */
+  bool imbalance_observable;                     /* some pair was separated */
+  size_t imbalanced;                             /* axles over imbalance_pct of their bogie's others */
+  sw_load_flag_t imbalance[SW_LOADS_MAX_LISTED]; /* the first ones, in passage order */
+  char imbalance_statement[200];                 /* what can be said, in words */
 } sw_load_stats_t;
 
 /* The load statistics of passages p[0..n) (a period's, in start order) with the
@@ -857,7 +857,7 @@ typedef struct sw_span_assessment {
   sw_condition_t condition;
   char why[1024];
   sw_fatigue_assessment_t
-      fatigue; /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
+      fatigue;           /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
   bool have_loads;       /* loads filled (sw_pipeline_assess_span) */
   sw_load_stats_t loads; /* the period's load statistics (issue 21) */
 } sw_span_assessment_t;
@@ -921,6 +921,14 @@ typedef struct sw_stored_fatigue {
   bool life_capped;
 } sw_stored_fatigue_t;
 
+/* The loads block of a stored assessment, summarised (issue 21). */
+typedef struct sw_stored_loads {
+  size_t weighed;                    /* passages */
+  double mean_mass_t;                /* over every weighed passage (NAN: none) */
+  double max_axle_kN, max_vehicle_t; /* the heaviest (NAN: none) */
+  size_t axles_over_limit, vehicles_over_limit, heavy_bogies;
+} sw_stored_loads_t;
+
 typedef struct sw_stored_assessment {
   int schema; /* the version read, 1 ... SW_ASSESSMENT_SCHEMA */
   unsigned span;
@@ -940,6 +948,8 @@ typedef struct sw_stored_assessment {
   size_t n_fatigue;             /* the fatigue block's details (none before issue 20) */
   sw_stored_fatigue_t fatigue[SW_MAX_FATIGUE_DETAILS];
   size_t fatigue_governing; /* index in fatigue, SIZE_MAX: none */
+  bool has_loads;           /* the loads block (none before issue 21) */
+  sw_stored_loads_t loads;
 } sw_stored_assessment_t;
 
 /* Reads the JSON text of a stored assessment of any version; what names it in the
