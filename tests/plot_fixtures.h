@@ -23,7 +23,8 @@
 #define FX_N_TM 121 /* points of the temperature model's curve */
 #define FX_N_SN 41  /* points of the S-N curve */
 #define FX_N_SP 30  /* of the exceedance spectrum */
-#define FX_N_FIG 10
+#define FX_N_LB 14  /* bins of the train-mass histogram */
+#define FX_N_FIG 11
 
 typedef struct plot_fixture {
   double t[FX_N_T], e[FX_N_T], axles[64];
@@ -52,11 +53,14 @@ typedef struct plot_fixture {
   double snN[FX_N_SN], snR[FX_N_SN], spN[FX_N_SP], spR[FX_N_SP], dmg[2 * FX_N_P];
   const char *details[2];
   sw_plot_fatigue_t fatigue;
+  double lcount[3 * FX_N_LB];
+  const char *ltypes[3];
+  sw_plot_loads_t loads;
 } plot_fixture_t;
 
 static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
                                                "degradation", "modes",    "calibration", "trends",
-                                               "temperature", "fatigue"};
+                                               "temperature", "fatigue",  "loads"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */
@@ -109,6 +113,24 @@ static void fx_fill_temperature(plot_fixture_t *f) {
                               .extrapolated = true,
                               .base_label = "baseline 2026-04..2026-10",
                               .cur_label = "period 2027-01"};
+}
+
+/* A period's train masses: 60 CRH2 around 405 t (empty to full), 35 CRH380A around
+ * 440 t, 5 trains in no library at 420-445 t, on 5 t bins from 380 t. */
+static void fx_fill_loads(plot_fixture_t *f) {
+  static const double crh2[FX_N_LB] = {2, 5, 9, 12, 11, 9, 6, 4, 2, 0, 0, 0, 0, 0};
+  static const double crh380[FX_N_LB] = {0, 0, 0, 0, 0, 1, 3, 5, 8, 7, 5, 3, 2, 1};
+  static const double unknown[FX_N_LB] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 2, 1, 1, 0, 0};
+  for (size_t b = 0; b < FX_N_LB; b++)
+    f->lcount[b] = crh2[b], f->lcount[FX_N_LB + b] = crh380[b], f->lcount[2 * FX_N_LB + b] = unknown[b];
+  f->ltypes[0] = "CRH2", f->ltypes[1] = "CRH380A", f->ltypes[2] = "unknown";
+  f->loads = (sw_plot_loads_t){.title = "Train masses, span 2, 2026-11",
+                               .bin_lo_t = 380,
+                               .bin_width_t = 5,
+                               .n_bins = FX_N_LB,
+                               .types = f->ltypes,
+                               .n_types = 3,
+                               .counts = f->lcount};
 }
 
 /* The fatigue figure's data (f->periods filled before). */
@@ -346,6 +368,7 @@ static void plot_fixture_fill(plot_fixture_t *f) {
   fx_fill_calibration_trends(f);
   fx_fill_temperature(f);
   fx_fill_fatigue(f);
+  fx_fill_loads(f);
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */
@@ -360,7 +383,8 @@ static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, in
   case 6: return sw_plot_calibration_create(ctx, &f->calibration, out);
   case 7: return sw_plot_trends_create(ctx, &f->trends, out);
   case 8: return sw_plot_temperature_create(ctx, &f->temperature, out);
-  default: return sw_plot_fatigue_create(ctx, &f->fatigue, out);
+  case 9: return sw_plot_fatigue_create(ctx, &f->fatigue, out);
+  default: return sw_plot_loads_create(ctx, &f->loads, out);
   }
 }
 

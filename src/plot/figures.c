@@ -818,3 +818,49 @@ fail:
   sw_chart_destroy(c);
   return st;
 }
+
+/* ------------------------------------------------------------- 12) loads ---- */
+
+/* The train-mass histogram: each bin's passages of every type as bars side by side
+ * within it, one colour a type. */
+sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out) {
+  *out = NULL;
+  size_t nb = d->n_bins, nt = d->n_types;
+  if (!nb || !nt || !d->counts || !d->types)
+    return sw_fail(ctx, SW_EDATA, "loads figure: no weighed passages (%zu bins, %zu types)", nb, nt);
+  if (!(d->bin_width_t > 0) || !isfinite(d->bin_lo_t))
+    return sw_fail(ctx, SW_EDATA, "loads figure: bin width %g t from %g t", d->bin_width_t, d->bin_lo_t);
+  static const size_t colours[] = {C_BLUE, C_ORANGE, C_GREEN, C_SKY, C_PURPLE, C_VERMILLION};
+  sw_status_t st = SW_OK;
+  sw_chart_t *c = NULL;
+  double *x = sw_calloc(ctx, nb, sizeof *x), ymax = 0;
+  if (!x) return SW_ENOMEM;
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  /* a type's bars fill its share of 90 % of the bin, the types in order from the left */
+  double w = 0.9 * d->bin_width_t / (double)nt;
+  for (size_t k = 0; k < nt; k++) {
+    for (size_t b = 0; b < nb; b++) {
+      x[b] = d->bin_lo_t + ((double)b + 0.05) * d->bin_width_t + ((double)k + 0.5) * w;
+      ymax = fmax(ymax, d->counts[k * nb + b]);
+    }
+    sw_style_t s = style_of(colours[k % 6], 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    char *tn = esc(d->types[k]);
+    st = sw_axes_bars_add(ctx, ax, x, d->counts + k * nb, nb, w, NULL, NULL, &s, tn);
+    g_free(tn);
+    if (st != SW_OK) goto fail;
+  }
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->bin_lo_t, d->bin_lo_t + (double)nb * d->bin_width_t));
+  /* whole passages on the y axis, a fifth above the tallest bar for the legend */
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, 0, fmax(4, ceil(1.25 * ymax))));
+  sw_axes_legend_set(ax, SW_LEGEND_BEST);
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Train mass (t)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Passages"));
+  free(x);
+  *out = c;
+  return SW_OK;
+fail:
+  free(x);
+  sw_chart_destroy(c);
+  return st;
+}
