@@ -72,6 +72,81 @@ PY
 cat "$T/acc.out"
 check 'tail -1 "$T/acc.out" | grep -qx ok' "weighing accuracy: $(cat "$T/acc.out")"
 
+# ---- the period's load statistics in the assessment (its "loads" block) ----
+# limits inside the traffic's range, so some vehicles and axles are over them
+sed 's/^  axle_limit_kN: 0$/  axle_limit_kN: 140/; s/^  vehicle_limit_t: 0$/  vehicle_limit_t: 55/' "$T/mixed.yaml" \
+  > "$T/limits.yaml"
+check 'grep -q "vehicle_limit_t: 55" "$T/limits.yaml"' "the limits configured"
+"$BIN" assess -c "$T/limits.yaml" -a "$T/a.db" --period 2026-11 --baseline 2026-11 -o "$T/assess.json" \
+  > /dev/null 2> "$T/assess.err" || bad "assessing 2026-11: $(tail -2 "$T/assess.err")"
+"$BIN" passages -a "$T/a.db" --period 2026-11 --json > "$T/passages.json" 2>&1 || bad "passages --json"
+python3 - "$T" > "$T/loads.chk" 2>&1 << 'PY'
+import glob, json, sqlite3, statistics as st, sys
+t = sys.argv[1]
+g = 9.80665
+db = sqlite3.connect(t + "/a.db")
+span = [s for s in json.load(open(t + "/assess.json"))["spans"] if s["span"] == 2][0]
+lo = span["loads"]
+bad = []
+def near(what, got, want, rel):
+    if got is None or abs(got - want) > rel * abs(want):
+        bad.append("%s: got %s, want %.6g" % (what, got, want))
+# per train type: the truth files' masses (axle_loads_kN summed over g) and the archive's
+truth, weighed = {}, {}
+for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
+    h = dict((l[2:].partition(":")[0].strip(), l[2:].partition(":")[2].strip())
+             for l in open(p) if l.startswith("# "))
+    row = db.execute("SELECT train, train_mass_kg FROM passages WHERE passage = ? AND span = 2",
+                     (h["passage"],)).fetchone()
+    truth.setdefault(row[0], []).append(sum(float(x) for x in h["axle_loads_kN"].split(",")) / g)
+    weighed.setdefault(row[0], []).append(row[1] / 1000)
+types = {x["train"]: x for x in lo["types"]}
+if sorted(types) != sorted(truth):
+    bad.append("types %s, want %s" % (sorted(types), sorted(truth)))
+for k in sorted(truth):
+    x = types.get(k, {})
+    if x.get("weighed") != len(truth[k]) or x.get("passages") != len(truth[k]):
+        bad.append("%s: %s weighed of %s, want %d" % (k, x.get("weighed"), x.get("passages"), len(truth[k])))
+    # the weighed mean within 0.5 % of the true one (the weighing's bias is +0.1 %, its
+    # scatter 0.16 % a passage: README, "Weighing"); and exactly the archive's mean
+    near(k + " mean vs truth", x.get("mean_mass_t"), st.mean(truth[k]), 0.005)
+    near(k + " mean vs archive", x.get("mean_mass_t"), st.mean(weighed[k]), 1e-9)
+    near(k + " sd vs archive", x.get("sd_mass_t"), st.stdev(weighed[k]), 1e-6)
+    near(k + " sd vs truth", x.get("sd_mass_t"), st.stdev(truth[k]), 0.1)
+    near(k + " max", x.get("max_mass_t"), max(weighed[k]), 1e-9)
+    if sum(x.get("histogram", [])) != len(truth[k]):
+        bad.append(k + ": histogram holds %s" % x.get("histogram"))
+hb = lo["histogram"]
+if not (8 <= hb["bins"] <= 20):
+    bad.append("histogram bins %d" % hb["bins"])
+# the heaviest vehicles and the counts over the limits from the archive's axle loads
+veh = db.execute("SELECT p.passage, a.vehicle, SUM(a.load_N) FROM axles a JOIN passages p ON p.id = a.passage_id "
+                 "WHERE p.period = '2026-11' AND p.span = 2 GROUP BY a.passage_id, a.vehicle").fetchall()
+vm = sorted((m / g / 1000 for _, _, m in veh), reverse=True)
+near("heaviest vehicle", lo["heaviest_vehicles"][0]["mass_t"], vm[0], 1e-9)
+near("tenth vehicle", lo["heaviest_vehicles"][9]["mass_t"], vm[9], 1e-9)
+if lo["vehicles_over_limit"] != sum(m > 55 for m in vm):
+    bad.append("vehicles over 55 t: %s, want %d" % (lo["vehicles_over_limit"], sum(m > 55 for m in vm)))
+ax = [l / 1000 for (l,) in db.execute("SELECT a.load_N FROM axles a JOIN passages p ON p.id = a.passage_id "
+                                      "WHERE p.period = '2026-11' AND p.span = 2")]
+if lo["axles_over_limit"] != sum(l > 140 for l in ax):
+    bad.append("axles over 140 kN: %s, want %d" % (lo["axles_over_limit"], sum(l > 140 for l in ax)))
+near("heaviest axle", lo["heaviest_axles"][0]["load_kN"], max(ax), 1e-9)
+# the heavy-bogie flags as 'passages' lists them; every bogie joined on the preset
+flags = sum(1 for p in json.load(open(t + "/passages.json")) if p["span"] == 2
+            for f in p["flags"] if f.startswith("heavy-bogie:"))
+if lo["heavy_bogies"]["count"] != flags:
+    bad.append("heavy bogies %s, want %d" % (lo["heavy_bogies"]["count"], flags))
+im = lo["imbalance"]
+if im["observable"] or im["statement"] != "not observable: the data separated no bogie's axles":
+    bad.append("imbalance: %s" % im)
+print("types %s; vehicles over 55 t: %d, axles over 140 kN: %d" % (
+    ", ".join("%s %d (%.1f t)" % (k, len(truth[k]), st.mean(truth[k])) for k in sorted(truth)),
+    lo["vehicles_over_limit"], lo["axles_over_limit"]))
+print("\n".join(bad) if bad else "ok")
+PY
+check 'tail -1 "$T/loads.chk" | grep -qx ok' "the loads block: $(cat "$T/loads.chk")"
+
 # ---- one axle 20 % over the rest, a train in no library ----
 cat > "$T/heavy.yaml" << 'EOF'
 trains:
