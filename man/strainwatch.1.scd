@@ -303,7 +303,8 @@ and writes into _DIR_/_bridge_/span-_n_/_ID_/: assessment.json, the figures (str
 history and spectrum of the period's median passage, deflection from strain,
 peak-strain envelope, degradation map, strain mode shapes, calibration curves,
 trends over the periods, f1 against temperature, the fatigue S-N diagram and damage
-of the span's fatigue details) as PNG and vector PDF, the 3-D girder fig-9-girder.png,
+of the span's fatigue details, the period's train-mass histogram per train type) as
+PNG and vector PDF, the 3-D girder fig-9-girder.png,
 and the paged condition report report.pdf (A4) with page-1.png ... of its pages. The
 folder appears complete or not at all. Then the bridge's overview
 _DIR_/_bridge_/index.json and index.pdf, the latest condition of every span in the

@@ -571,22 +571,26 @@ static void test_builtin(void) {
       continue;
     }
     CHECK(t->n_items > 10);
-    size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0;
+    size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0, load_fig = 0, load_table = 0;
     for (size_t j = 0; j < t->n_items; j++) {
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
       temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
       temp_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "temperature") == 0;
       fat_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "fatigue") == 0;
       fat_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "fatigue") == 0;
+      load_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "loads") == 0;
+      load_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "loads") == 0;
     }
-    CHECK(figs == 11);
+    CHECK(figs == 12);
     /* both place the fatigue figure and table (issue 20) */
     CHECK(fat_fig == 1 && fat_table == 1);
+    /* and the loads figure and table (issue 21) */
+    CHECK(load_fig == 1 && load_table == 1);
     /* both place f1 against temperature and the temperature table (issue 17) */
     CHECK(temp_fig == 1 && temp_table == 1);
     /* the Chinese template words the temperature table itself */
     if (i == 1)
-      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_ft_watch; l++) {
+      for (int l = SW_LABEL_tp_item; l <= SW_LABEL_ld_none; l++) {
         CHECK(g_utf8_validate(t->label[l], -1, NULL) && strstr(t->label[l], "Temperature") == NULL &&
               strstr(t->label[l], "temperature") == NULL && strstr(t->label[l], "Period") == NULL &&
               strstr(t->label[l], "Baseline") == NULL);

@@ -333,6 +333,14 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 11: fatigue of the governing detail, and every detail's damage so far */
   if (st == SW_OK)
     st = history_figure(ctx, a, model->name, sp, period, res, true, dir, final_dir, o, n_written, figs);
+  /* 12: the period's train masses per train type */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    snprintf(name, sizeof name, "Span %u: train masses, %s", sp->number, period);
+    rs = sw_fig_loads(&f, sa, name, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-12-loads", o, n_written, figs, "loads");
+    st = figure_done(ctx, rs, &f, sp->number, "12 (loads)");
+  }
   return st;
 }
 

@@ -821,8 +821,8 @@ fail:
 
 /* ------------------------------------------------------------- 12) loads ---- */
 
-/* The train-mass histogram: each bin's passages of every type as bars side by side
- * within it, one colour a type. */
+/* The train-mass histogram: each bin's passages stacked by type, one colour a type
+ * (the stack's top type drawn first, each lower one over it: the bars start at 0). */
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out) {
   *out = NULL;
   size_t nb = d->n_bins, nt = d->n_types;
@@ -833,20 +833,23 @@ sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_cha
   static const size_t colours[] = {C_BLUE, C_ORANGE, C_GREEN, C_SKY, C_PURPLE, C_VERMILLION};
   sw_status_t st = SW_OK;
   sw_chart_t *c = NULL;
-  double *x = sw_calloc(ctx, nb, sizeof *x), ymax = 0;
+  double *x = sw_calloc(ctx, nb * (nt + 1), sizeof *x), *cum = x + nb, ymax = 0;
   if (!x) return SW_ENOMEM;
   TRY(chart_new(ctx, 1, d->title, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);
-  /* a type's bars fill its share of 90 % of the bin, the types in order from the left */
-  double w = 0.9 * d->bin_width_t / (double)nt;
-  for (size_t k = 0; k < nt; k++) {
-    for (size_t b = 0; b < nb; b++) {
-      x[b] = d->bin_lo_t + ((double)b + 0.05) * d->bin_width_t + ((double)k + 0.5) * w;
-      ymax = fmax(ymax, d->counts[k * nb + b]);
+  for (size_t b = 0; b < nb; b++) {
+    x[b] = d->bin_lo_t + ((double)b + 0.5) * d->bin_width_t;
+    for (size_t k = 0; k < nt; k++) {
+      double v = d->counts[k * nb + b];
+      cum[k * nb + b] = (k ? cum[(k - 1) * nb + b] : 0) + (isfinite(v) && v > 0 ? v : 0);
     }
+    ymax = fmax(ymax, cum[(nt - 1) * nb + b]);
+  }
+  /* the legend lists the types as the stacks hold them, the top one first */
+  for (size_t k = nt; k-- > 0;) {
     sw_style_t s = style_of(colours[k % 6], 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
     char *tn = esc(d->types[k]);
-    st = sw_axes_bars_add(ctx, ax, x, d->counts + k * nb, nb, w, NULL, NULL, &s, tn);
+    st = sw_axes_bars_add(ctx, ax, x, cum + k * nb, nb, 0.96 * d->bin_width_t, NULL, NULL, &s, tn);
     g_free(tn);
     if (st != SW_OK) goto fail;
   }

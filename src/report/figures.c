@@ -748,6 +748,31 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
   return st;
 }
 
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out) {
+  *out = NULL;
+  const sw_load_stats_t *l = &a->loads;
+  if (!a->have_loads || !l->n_bins || !l->weighed)
+    return sw_fail(ctx, SW_EDATA, "no passage of the period was weighed");
+  /* the types with a weighed passage, in the statistics' order */
+  const char *types[SW_LOADS_MAX_TYPES];
+  double counts[SW_LOADS_MAX_TYPES * SW_LOADS_MAX_BINS];
+  size_t nt = 0;
+  for (size_t k = 0; k < l->n_types; k++) {
+    if (!l->type[k].weighed) continue;
+    for (size_t b = 0; b < l->n_bins; b++)
+      counts[nt * l->n_bins + b] = (double)l->type[k].hist[b];
+    types[nt++] = l->type[k].train;
+  }
+  sw_plot_loads_t d = {.title = title,
+                       .bin_lo_t = l->bin_lo_t,
+                       .bin_width_t = l->bin_width_t,
+                       .n_bins = l->n_bins,
+                       .types = types,
+                       .n_types = nt,
+                       .counts = counts};
+  return sw_plot_loads_create(ctx, &d, out);
+}
+
 const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n) {
   const sw_passage_features_t *best = NULL;
   size_t n_ok = 0;

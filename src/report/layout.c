@@ -808,6 +808,217 @@ static void table_fatigue(lay_t *L) {
   if (json_str(fo, "traffic_basis")) note(L, L->t->label[SW_LABEL_ft_basis], json_str(fo, "traffic_basis"));
 }
 
+/* ---- loads (issue 21) ---- */
+
+static double jnum_or(const json_t *o, const char *key, double dflt) {
+  const json_t *v = json_object_get(o, key);
+  return json_is_number(v) ? json_number_value(v) : dflt;
+}
+
+/* "61.3 ± 0.4" of o[key] and o[ukey] with the decimals, "—" when not a number. */
+static char *value_u(const json_t *o, const char *key, const char *ukey, int decimals) {
+  double v = jnum_or(o, key, NAN), u = jnum_or(o, ukey, NAN);
+  if (!isfinite(v)) return g_strdup("—");
+  if (!isfinite(u)) return g_strdup_printf("%.*f", decimals, v);
+  return g_strdup_printf("%.*f ± %.*f", decimals, v, decimals, u);
+}
+
+/* Where a flag is: "PASSAGE (vehicle 2, bogie 1, axle 3)", the axle only for an axle's. */
+static char *place_text(const sw_template_t *t, const json_t *f) {
+  long long axle = json_integer_value(json_object_get(f, "axle"));
+  char ax[96] = "";
+  if (axle > 0) snprintf(ax, sizeof ax, ", %s %lld", t->label[SW_LABEL_ld_at_axle], axle);
+  return g_strdup_printf(
+      "%s (%s %lld, %s %lld%s)", json_str(f, "passage") ? json_str(f, "passage") : "—",
+      t->label[SW_LABEL_ld_at_vehicle], (long long)json_integer_value(json_object_get(f, "vehicle")),
+      t->label[SW_LABEL_ld_at_bogie], (long long)json_integer_value(json_object_get(f, "bogie")), ax);
+}
+
+/* The imbalance within the bogies in the template's words: not observable, none over
+ * the level, or the axles over it. */
+static char *imbalance_text(const sw_template_t *t, const json_t *lo) {
+  const json_t *im = json_object_get(lo, "imbalance");
+  if (!json_is_true(json_object_get(im, "observable"))) return g_strdup(t->label[SW_LABEL_ld_not_observable]);
+  const json_t *axles = json_object_get(im, "axles");
+  if (!json_array_size(axles)) return g_strdup(t->label[SW_LABEL_ld_no_imbalance]);
+  GString *g = g_string_new(NULL);
+  g_string_append_printf(g, "%lld", (long long)json_integer_value(json_object_get(im, "count")));
+  size_t k;
+  const json_t *a;
+  json_array_foreach(axles, k, a) {
+    char *where = place_text(t, a);
+    g_string_append_printf(g, "%s%s +%.0f %%", k ? "; " : ": ", where, jnum_or(a, "excess_pct", NAN));
+    g_free(where);
+  }
+  return g_string_free(g, FALSE);
+}
+
+/* The loads placeholders (templates/README.md): absent without a weighed passage. */
+static void loads_vars(json_t *vars, const sw_template_t *t) {
+  const json_t *lo = json_object_get(vars, "loads");
+  if (!json_is_object(lo) || json_integer_value(json_object_get(lo, "weighed")) == 0) return;
+  GString *g = g_string_new(NULL);
+  size_t k;
+  const json_t *ty;
+  json_array_foreach(json_object_get(lo, "types"), k, ty) {
+    if (!json_integer_value(json_object_get(ty, "weighed"))) continue;
+    g_string_append_printf(g, "%s%s %.1f t (%lld)", g->len ? ", " : "", json_str(ty, "train"),
+                           jnum_or(ty, "mean_mass_t", NAN),
+                           (long long)json_integer_value(json_object_get(ty, "weighed")));
+  }
+  json_object_set_new(vars, "loads_types", json_string(g->str));
+  g_string_free(g, TRUE);
+  const json_t *v0 = json_array_get(json_object_get(lo, "heaviest_vehicles"), 0);
+  const json_t *a0 = json_array_get(json_object_get(lo, "heaviest_axles"), 0);
+  if (isfinite(jnum_or(v0, "mass_t", NAN)))
+    json_object_set_new(vars, "loads_heaviest_vehicle_t", json_real(jnum_or(v0, "mass_t", NAN)));
+  if (isfinite(jnum_or(a0, "load_kN", NAN)))
+    json_object_set_new(vars, "loads_heaviest_axle_kN", json_real(jnum_or(a0, "load_kN", NAN)));
+  char *im = imbalance_text(t, lo);
+  json_object_set_new(vars, "loads_imbalance", json_string(im));
+  g_free(im);
+}
+
+/* A bold line that stays with the table under it. */
+static void sub_caption(lay_t *L, sw_template_label_t l) {
+  ensure(L, 4 * TABLE_PT + 4 * CELL_PAD + 2 * BODY_PT + 8);
+  char *e = lab(L, l), *s = g_strdup_printf("<b>%s</b>", e);
+  paragraph(L, s, BODY_PT, false, 0);
+  g_free(e);
+  g_free(s);
+}
+
+/* Per train type: passages, weighed (trusted), mean ± sd and range of the train mass. */
+static void loads_types_table(lay_t *L, const json_t *lo) {
+  static const column_t col[] = {{0.22, false}, {0.13, true}, {0.2, true}, {0.25, true}, {0.2, true}};
+  char *head[5] = {lab(L, SW_LABEL_ld_train), lab(L, SW_LABEL_ld_passages), lab(L, SW_LABEL_ld_weighed),
+                   lab(L, SW_LABEL_ld_mean), lab(L, SW_LABEL_ld_range)};
+  const json_t *types = json_object_get(lo, "types");
+  size_t n = json_array_size(types);
+  char **rows = calloc(5 * (n ? n : 1), sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < 5; j++)
+      g_free(head[j]);
+    return;
+  }
+  size_t k;
+  const json_t *t;
+  json_array_foreach(types, k, t) {
+    char **r = rows + 5 * k;
+    r[0] = esc(json_str(t, "train"));
+    r[1] = g_strdup_printf("%lld", (long long)json_integer_value(json_object_get(t, "passages")));
+    r[2] = g_strdup_printf("%lld (%lld)", (long long)json_integer_value(json_object_get(t, "weighed")),
+                           (long long)json_integer_value(json_object_get(t, "trusted")));
+    r[3] = value_u(t, "mean_mass_t", "sd_mass_t", 1);
+    double lo_t = jnum_or(t, "min_mass_t", NAN), hi_t = jnum_or(t, "max_mass_t", NAN);
+    r[4] = isfinite(lo_t) ? g_strdup_printf("%.1f … %.1f", lo_t, hi_t) : g_strdup("—");
+  }
+  table(L, col, 5, head, rows, n);
+  free(rows);
+}
+
+/* The heaviest vehicles (axles false) or axles: train, passage, where, mass or load
+ * ± u, the over-the-limit mark ("—" without a limit). */
+static void loads_heaviest_table(lay_t *L, const json_t *lo, bool axles) {
+  static const column_t cv[] = {{0.14, false}, {0.40, false}, {0.1, true}, {0.18, true}, {0.18, false}};
+  static const column_t ca[] = {{0.14, false}, {0.32, false}, {0.1, true},
+                                {0.08, true},  {0.18, true},  {0.18, false}};
+  size_t nc = axles ? 6 : 5;
+  const json_t *list = json_object_get(lo, axles ? "heaviest_axles" : "heaviest_vehicles");
+  size_t n = json_array_size(list);
+  if (!n) return;
+  bool limit = json_is_number(json_object_get(lo, axles ? "axle_limit_kN" : "vehicle_limit_t"));
+  sub_caption(L, axles ? SW_LABEL_ld_heaviest_axles : SW_LABEL_ld_heaviest_vehicles);
+  char *head[6] = {lab(L, SW_LABEL_ld_train),
+                   lab(L, SW_LABEL_ld_passage),
+                   lab(L, SW_LABEL_ld_vehicle),
+                   lab(L, axles ? SW_LABEL_ld_axle : SW_LABEL_ld_mass),
+                   lab(L, axles ? SW_LABEL_ld_load : SW_LABEL_ld_over),
+                   axles ? lab(L, SW_LABEL_ld_over) : NULL};
+  char **rows = calloc(nc * n, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < nc; j++)
+      g_free(head[j]);
+    return;
+  }
+  char *mark = lab(L, SW_LABEL_ld_over_mark);
+  size_t k;
+  const json_t *e;
+  json_array_foreach(list, k, e) {
+    char **r = rows + nc * k;
+    r[0] = esc(json_str(e, "train"));
+    r[1] = esc(json_str(e, "passage"));
+    r[2] = g_strdup_printf("%lld", (long long)json_integer_value(json_object_get(e, "vehicle")));
+    size_t j = 3;
+    if (axles) r[j++] = g_strdup_printf("%lld", (long long)json_integer_value(json_object_get(e, "axle")));
+    r[j++] = axles ? value_u(e, "load_kN", "load_u_kN", 1) : value_u(e, "mass_t", "mass_u_t", 2);
+    r[j] = !limit ? g_strdup("—")
+           : json_is_true(json_object_get(e, "over_limit"))
+               ? g_strdup_printf("<b><span foreground=\"#b34700\">%s</span></b>", mark)
+               : g_strdup("");
+  }
+  g_free(mark);
+  table(L, axles ? ca : cv, nc, head, rows, n);
+  free(rows);
+}
+
+/* The counts over the limits, the heavy bogies and the imbalance within a bogie. */
+static void loads_notes(lay_t *L, const json_t *lo) {
+  const sw_template_t *t = L->t;
+  static const char *const keys[2][3] = {{"vehicle_limit_t", "vehicles_over_limit", "vehicles_weighed"},
+                                         {"axle_limit_kN", "axles_over_limit", "axles_weighed"}};
+  for (int i = 0; i < 2; i++) {
+    double lim = jnum_or(lo, keys[i][0], NAN);
+    char *s = isfinite(lim) ? g_strdup_printf("%lld / %lld (> %g %s)",
+                                              (long long)json_integer_value(json_object_get(lo, keys[i][1])),
+                                              (long long)json_integer_value(json_object_get(lo, keys[i][2])),
+                                              lim, i ? "kN" : "t")
+                            : g_strdup(t->label[SW_LABEL_ld_no_limit]);
+    note(L, t->label[i ? SW_LABEL_ld_axles_over : SW_LABEL_ld_vehicles_over], s);
+    g_free(s);
+  }
+  const json_t *hb = json_object_get(lo, "heavy_bogies");
+  long long nh = json_integer_value(json_object_get(hb, "count"));
+  GString *g = g_string_new(NULL);
+  if (!nh)
+    g_string_append(g, t->label[SW_LABEL_ld_none_flagged]);
+  else
+    g_string_append_printf(g, "%lld (> %g %%)", nh, jnum_or(lo, "heavy_bogie_pct", NAN));
+  size_t k;
+  const json_t *f;
+  json_array_foreach(json_object_get(hb, "flags"), k, f) {
+    char *where = place_text(t, f);
+    g_string_append_printf(g, "%s%s +%.0f %%", k ? "; " : ": ", where, jnum_or(f, "excess_pct", NAN));
+    g_free(where);
+  }
+  if ((size_t)nh > json_array_size(json_object_get(hb, "flags"))) g_string_append(g, "; …");
+  note(L, t->label[SW_LABEL_ld_heavy_bogies], g->str);
+  g_string_free(g, TRUE);
+  char *im = imbalance_text(t, lo);
+  note(L, t->label[SW_LABEL_ld_imbalance], im);
+  g_free(im);
+}
+
+/* The period's loads: per train type, the heaviest vehicles and axles, the notes; one
+ * line when nothing was weighed. */
+static void table_loads(lay_t *L) {
+  const json_t *lo = json_object_get(L->vars, "loads");
+  if (!json_is_object(lo) || json_integer_value(json_object_get(lo, "weighed")) == 0) {
+    char *e = esc(L->t->label[SW_LABEL_ld_none]);
+    char *s = g_strdup_printf("<span foreground=\"#666666\">%s</span>", e);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(e);
+    g_free(s);
+    return;
+  }
+  loads_types_table(L, lo);
+  if (L->st == SW_OK) loads_heaviest_table(L, lo, false);
+  if (L->st == SW_OK) loads_heaviest_table(L, lo, true);
+  if (L->st == SW_OK) loads_notes(L, lo);
+}
+
 /* ---- figures ---- */
 
 static void missing_figure(lay_t *L, const char *name) {
@@ -931,6 +1142,8 @@ static void run(lay_t *L) {
         table_temperature(L);
       else if (strcmp(it->name, "fatigue") == 0)
         table_fatigue(L);
+      else if (strcmp(it->name, "loads") == 0)
+        table_loads(L);
       else
         table_passages(L);
       break;
@@ -1003,6 +1216,7 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   L.vars = json_copy((json_t *)vars);
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   fatigue_vars(L.vars, t);
+  loads_vars(L.vars, t);
   /* one font map and context for every pass: the same metrics, so the same page breaks */
   L.fm = pango_cairo_font_map_new();
   L.pc = sw_plot_text_context(L.fm, 72, CAIRO_ANTIALIAS_DEFAULT, false);

@@ -74,6 +74,22 @@ static const char *const known_keys[] = {"span",
                                          "fatigue_equivalent_range_MPa",
                                          "fatigue_basis",
                                          "fatigue_level",
+                                         "loads.passages",
+                                         "loads.weighed",
+                                         "loads.trusted",
+                                         "loads.trusted_u_pct",
+                                         "loads.heavy_bogie_pct",
+                                         "loads.imbalance_pct",
+                                         "loads.axle_limit_kN",
+                                         "loads.vehicle_limit_t",
+                                         "loads.axles_over_limit",
+                                         "loads.vehicles_over_limit",
+                                         "loads.heavy_bogies.count",
+                                         "loads.heavy_bogies.passages",
+                                         "loads_types",
+                                         "loads_heaviest_vehicle_t",
+                                         "loads_heaviest_axle_kN",
+                                         "loads_imbalance",
                                          "condition",
                                          "condition_reasons",
                                          "bridge",
@@ -85,8 +101,9 @@ static const char *const page_keys[] = {"page", "pages"};
 
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
-                                           "girder",         "temperature",  "fatigue"};
-static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature", "fatigue"};
+                                           "girder",         "temperature",  "fatigue",     "loads"};
+static const char *const table_names[] = {"code_checks", "findings", "passages",
+                                          "temperature", "fatigue",  "loads"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 

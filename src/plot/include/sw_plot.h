@@ -439,9 +439,9 @@ typedef struct sw_plot_fatigue {
 sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out);
 
 /* 12) Loads (issue 21): the period's train-mass histogram per train type — on bins
- * shared by the types, each bin's passages of every type as bars side by side, one
- * colour a type, with a legend (x: train mass in t, y: passages). SW_EDATA without
- * bins or types. */
+ * shared by the types, each bin's passages stacked by type (the first type at the
+ * bottom), one colour a type, with a legend (x: train mass in t, y: passages).
+ * SW_EDATA without bins or types. */
 typedef struct sw_plot_loads {
   const char *title;
   double bin_lo_t, bin_width_t; /* bin b is [lo + b w, lo + (b + 1) w) */

@@ -87,6 +87,11 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
 sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
                            const char *const *span_json, size_t n, const char *title, sw_chart_t **out);
 
+/* 12) Loads (issue 21): the period's train-mass histogram per train type from
+ * assessment a's load statistics (a->loads, filled by sw_pipeline_assess_span).
+ * SW_EDATA when no passage of the period was weighed. */
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
+
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
  * coloured by bottom-fibre strain, the located degradation (a zone of zone_m at each
@@ -145,7 +150,7 @@ typedef enum sw_template_op {
   SW_TEMPLATE_HEADING,   /* level, text */
   SW_TEMPLATE_TEXT,      /* text: a wrapped paragraph (Pango markup); name: only when that key has a value */
   SW_TEMPLATE_CONDITION, /* the traffic light with the condition word and its reasons */
-  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages, temperature or fatigue */
+  SW_TEMPLATE_TABLE,     /* name: code_checks, findings, passages, temperature, fatigue or loads */
   SW_TEMPLATE_FIGURE,    /* name, height (fraction of the text height), text: caption */
   SW_TEMPLATE_LOGO,      /* name: PNG path (resolved against the template's folder), height in mm */
   SW_TEMPLATE_PAGEBREAK,
@@ -228,7 +233,33 @@ typedef struct sw_template_item {
   X(ft_none, "No fatigue details configured.")                                                               \
   X(ft_negligible, "negligible")                                                                             \
   X(ft_accumulating, "accumulating within the configured limits")                                            \
-  X(ft_watch, "to be watched: a configured limit is reached")
+  X(ft_watch, "to be watched: a configured limit is reached")                                                \
+  X(ld_train, "Train")                                                                                       \
+  X(ld_passages, "Passages")                                                                                 \
+  X(ld_weighed, "Weighed (trusted)")                                                                         \
+  X(ld_mean, "Mass, mean ± sd (t)")                                                                          \
+  X(ld_range, "Min … max (t)")                                                                               \
+  X(ld_heaviest_vehicles, "The heaviest vehicles")                                                           \
+  X(ld_heaviest_axles, "The heaviest axles")                                                                 \
+  X(ld_passage, "Passage")                                                                                   \
+  X(ld_vehicle, "Vehicle")                                                                                   \
+  X(ld_axle, "Axle")                                                                                         \
+  X(ld_mass, "Mass ± u (t)")                                                                                 \
+  X(ld_load, "Load ± u (kN)")                                                                                \
+  X(ld_over, "Over the limit")                                                                               \
+  X(ld_over_mark, "over")                                                                                    \
+  X(ld_vehicles_over, "Vehicles over the limit")                                                             \
+  X(ld_axles_over, "Axles over the limit")                                                                   \
+  X(ld_no_limit, "no limit configured")                                                                      \
+  X(ld_heavy_bogies, "Heavy bogies")                                                                         \
+  X(ld_at_vehicle, "vehicle")                                                                                \
+  X(ld_at_bogie, "bogie")                                                                                    \
+  X(ld_at_axle, "axle")                                                                                      \
+  X(ld_none_flagged, "none")                                                                                 \
+  X(ld_imbalance, "Imbalance within a bogie")                                                                \
+  X(ld_not_observable, "not observable: the data separated no bogie's axles")                                \
+  X(ld_no_imbalance, "no axle over the level of its bogie's others")                                         \
+  X(ld_none, "No passage of the period was weighed.")
 // clang-format on
 
 typedef enum sw_template_label {
@@ -274,7 +305,7 @@ sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t *
 void sw_template_destroy(sw_template_t *t);
 /* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
  * strain-envelope, degradation, strain-modes, calibration, trends, girder, temperature,
- * fatigue). */
+ * fatigue, loads). */
 bool sw_template_figure_known(const char *name);
 
 /* Whether vars (see sw_template_expand) has a value for key: present and not null. */
