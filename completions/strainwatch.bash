@@ -22,7 +22,7 @@ _strainwatch_options() {
         "--template --lang --page-dpi --no-index" ;;
     run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs" ;;
     index) echo "-l --line -a --archive -o --output" ;;
-    passages) echo "-a --archive --period --span --json" ;;
+    passages) echo "-c --config -a --archive --period --span --json" ;;
     trains) echo "-a --archive --passage --name --span -o --output" ;;
     config) echo "-c --config" ;;
   esac

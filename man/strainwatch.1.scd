@@ -416,7 +416,7 @@ with --dependency=afterok on the array). Prints the paths written.
 
 ## passages
 
-*strainwatch passages* *-a* _ARCHIVE_ [*--period* _ID_] [*--span* _N_] [*--json*]
+*strainwatch passages* [*-c* _CONFIG_] *-a* _ARCHIVE_ [*--period* _ID_] [*--span* _N_] [*--json*]
 
 Lists the archived passages, ordered by start time: a table with a header line and
 one line a passage (start UTC, passage id, span, the identified train with the
@@ -426,9 +426,14 @@ with its standard uncertainty, an em dash when not weighed, and flags), then a s
 (passages, the trains with their counts, the mean weighed mass of each train). The
 flags, comma-separated: *train-disagrees* (the declared train is another),
 *faulty:*_ID_ (a gauge left out of the passage), *weak-free-vibration* (f1 and damping
-not trusted), *heavy-bogie:V.B+X%* (bogie B of vehicle V carries X % more than its vehicle's other bogies).
+not trusted), *heavy-bogie:V.B+X%* (bogie B of vehicle V carries X % more than its vehicle's other bogies,
+above the configuration's *weighing.heavy_bogie_pct*, 7 % without *-c*).
 A period without passages is an empty list with a note on standard error naming the
 archive's periods (exit 0).
+
+*-c*, *--config* _CONFIG_
+	The configuration whose *weighing* section sets the heavy-bogie flag's level
+	(default: none, the level 7 %).
 
 *-a*, *--archive* _ARCHIVE_
 	The archive. Required.

@@ -362,6 +362,88 @@ static void test_fatigue_table(void) {
   g_free(s);
 }
 
+/* A loads block (issue 21): two types, a vehicle limit of 60 t that one vehicle is
+ * over, no axle limit, a heavy bogie and an imbalanced axle of a separated bogie. */
+static const char *loads_json =
+    "\"loads\": {\"passages\": 12, \"weighed\": 11, \"trusted\": 10, \"trusted_u_pct\": 1.0,"
+    " \"heavy_bogie_pct\": 7.0, \"imbalance_pct\": 15.0, \"axle_limit_kN\": null, \"vehicle_limit_t\": 60.0,"
+    " \"types\": [{\"train\": \"CRH2\", \"passages\": 8, \"weighed\": 7, \"trusted\": 6, \"mean_mass_t\": "
+    "402.25,"
+    " \"sd_mass_t\": 8.5, \"min_mass_t\": 390.0, \"max_mass_t\": 415.5, \"histogram\": [3, 4]},"
+    " {\"train\": \"unknown\", \"passages\": 4, \"weighed\": 4, \"trusted\": 4, \"mean_mass_t\": 1210.0,"
+    " \"sd_mass_t\": null, \"min_mass_t\": 1210.0, \"max_mass_t\": 1210.0, \"histogram\": [0, 4]}],"
+    " \"vehicles_weighed\": 88, \"axles_weighed\": 352, \"vehicles_over_limit\": 1, \"axles_over_limit\": 0,"
+    " \"heaviest_vehicles\": [{\"passage\": \"P-0007\", \"train\": \"CRH2\", \"vehicle\": 3, \"mass_t\": "
+    "61.234,"
+    " \"mass_u_t\": 0.385, \"over_limit\": true}, {\"passage\": \"P-0002\", \"train\": \"CRH2\", "
+    "\"vehicle\": 6,"
+    " \"mass_t\": 59.5, \"mass_u_t\": 0.4, \"over_limit\": false}],"
+    " \"heaviest_axles\": [{\"passage\": \"P-0007\", \"train\": \"CRH2\", \"axle\": 11, \"vehicle\": 3,"
+    " \"load_kN\": 152.25, \"load_u_kN\": 1.75, \"over_limit\": false}],"
+    " \"heavy_bogies\": {\"count\": 1, \"passages\": 1, \"flags\": [{\"passage\": \"P-0007\", \"vehicle\": 3,"
+    " \"bogie\": 2, \"excess_pct\": 9.4}]},"
+    " \"imbalance\": {\"observable\": true, \"count\": 1, \"axles\": [{\"passage\": \"P-0009\", \"vehicle\": "
+    "1,"
+    " \"bogie\": 1, \"axle\": 2, \"excess_pct\": 21.2}]}}";
+
+/* The loads table and placeholders: the types, the heaviest vehicles (the one over the
+ * limit marked) and axles (no limit: "—"), the counts, flags and imbalance as notes;
+ * nothing weighed: one line, the weighed-only text left out; every bogie joined: "not
+ * observable". */
+static void test_loads_table(void) {
+  const char *tmpl =
+      "heading 1 Loads\n"
+      "text if=loads_types {loads.weighed} of {loads.passages} weighed: {loads_types}; "
+      "heaviest {loads_heaviest_vehicle_t:1} t, {loads_heaviest_axle_kN:1} kN. Within: "
+      "{loads_imbalance}.\n"
+      "text if=loads.vehicle_limit_t Over {loads.vehicle_limit_t} t: {loads.vehicles_over_limit}.\n"
+      "text if=loads.axle_limit_kN Over {loads.axle_limit_kN} kN: {loads.axles_over_limit}.\n"
+      "table loads\n"
+      "figure loads\n";
+  char vars[4096];
+  snprintf(vars, sizeof vars, "{%s}", loads_json);
+  char *s = laid_out_text(tmpl, vars);
+  if (!s) {
+    printf("pdftotext missing: the loads table's text not checked\n");
+    return;
+  }
+  CHECK_CONTAINS(s, "11 of 12 weighed: CRH2 402.2 t (7), unknown 1210.0 t (4); heaviest 61.2 t, 152.2 kN.");
+  CHECK_CONTAINS(s, "P-0009 (vehicle 1, bogie 1, axle 2) +21 %.");
+  CHECK_CONTAINS(s, "Over 60 t: 1.");
+  CHECK(strstr(s, "kN: ") == NULL); /* no axle limit: its sentence left out */
+  CHECK_CONTAINS(s, "CRH2 8 7 (6) 402.2 ± 8.5 390.0 … 415.5");
+  CHECK_CONTAINS(s, "unknown 4 4 (4) 1210.0 1210.0 … 1210.0");
+  CHECK_CONTAINS(s, "The heaviest vehicles");
+  CHECK_CONTAINS(s, "CRH2 P-0007 3 61.23 ± 0.39 over");
+  CHECK_CONTAINS(s, "CRH2 P-0002 6 59.50 ± 0.40\n");
+  CHECK_CONTAINS(s, "CRH2 P-0007 3 11 152.2 ± 1.8 —");
+  CHECK_CONTAINS(s, "Vehicles over the limit: 1 / 88 (> 60 t)");
+  CHECK_CONTAINS(s, "Axles over the limit: no limit configured");
+  CHECK_CONTAINS(s, "Heavy bogies: 1 (> 7 %): P-0007 (vehicle 3, bogie 2) +9 %");
+  CHECK_CONTAINS(s, "Imbalance within a bogie: 1: P-0009 (vehicle 1, bogie 1, axle 2) +21 %");
+  CHECK_CONTAINS(s, "Figure not available for this period: loads");
+  g_free(s);
+  /* every bogie joined: not observable, said so */
+  char *j = g_strdup(vars);
+  char *o = strstr(j, "\"observable\": true");
+  memcpy(o, "\"observable\":false", strlen("\"observable\":false"));
+  s = laid_out_text(tmpl, j);
+  CHECK(s != NULL);
+  CHECK_CONTAINS(s, "observable: the data separated no bogie's axles.");
+  CHECK_CONTAINS(s, "Imbalance within a bogie: not observable: the data separated no bogie's axles");
+  g_free(s);
+  g_free(j);
+  /* nothing weighed, and an assessment stored before issue 21 (no loads block) */
+  static const char *const none[] = {"{\"loads\": {\"passages\": 3, \"weighed\": 0}}", "{\"f1_hz\": 8.1}"};
+  for (int i = 0; i < 2; i++) {
+    s = laid_out_text(tmpl, none[i]);
+    CHECK(s != NULL);
+    CHECK_CONTAINS(s, "No passage of the period was weighed.");
+    CHECK(s && strstr(s, "weighed:") == NULL && strstr(s, "Over ") == NULL);
+    g_free(s);
+  }
+}
+
 /* Figure 11 from an assessment with one detail: both panels (the damage of two stored
  * periods), the S-N curve and the spectrum on log axes; SW_EDATA without details. */
 static void test_fig_fatigue(void) {
@@ -622,6 +704,7 @@ int main(void) {
   test_index_temperature();
   test_fig_temperature();
   test_fatigue_table();
+  test_loads_table();
   test_fig_fatigue();
   return check_summary();
 }

@@ -8,8 +8,8 @@
 #include "sw_pipeline.h"
 
 static void usage(void) {
-  printf("usage: strainwatch passages -a ARCHIVE [--period ID] [--span N] [--json]\n"
-         "       (-a is also --archive)\n"
+  printf("usage: strainwatch passages [-c CONFIG] -a ARCHIVE [--period ID] [--span N] [--json]\n"
+         "       (-c, -a are also --config, --archive)\n"
          "Lists the archived passages of the period ID (every period without --period), of\n"
          "span N (every span without --span), ordered by start time: a table, one line a\n"
          "passage (start UTC, passage id, span, train with the declared one in brackets when\n"
@@ -17,21 +17,26 @@ static void usage(void) {
          "weighed train mass in t with its uncertainty, flags), then a summary line (passages,\n"
          "trains and their counts, mean train mass per train). --json: a JSON array, one\n"
          "object a passage, with its axles (position, bogie, vehicle, load) and vehicles\n"
-         "(mass). A period without passages is an empty list and a note on stderr (exit 0).\n");
+         "(mass). A period without passages is an empty list and a note on stderr (exit 0).\n"
+         "The heavy-bogie flag's level is CONFIG's weighing.heavy_bogie_pct (7 %% without -c).\n");
 }
 
 int cli_cmd_passages(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {
-      {"archive", required_argument, NULL, 'a'}, {"period", required_argument, NULL, 'p'},
-      {"span", required_argument, NULL, 's'},    {"json", no_argument, NULL, 'j'},
-      {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0}};
-  const char *archive = NULL, *period = NULL;
+  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
+                                       {"archive", required_argument, NULL, 'a'},
+                                       {"period", required_argument, NULL, 'p'},
+                                       {"span", required_argument, NULL, 's'},
+                                       {"json", no_argument, NULL, 'j'},
+                                       {"help", no_argument, NULL, 'h'},
+                                       {NULL, 0, NULL, 0}};
+  const char *archive = NULL, *period = NULL, *cfg_path = NULL;
   unsigned span = 0;
   bool json = false;
   int c;
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":a:h", opts, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, ":c:a:h", opts, NULL)) != -1) {
     switch (c) {
+    case 'c': cfg_path = optarg; break;
     case 'a': archive = optarg; break;
     case 'p': period = optarg; break;
     case 'j': json = true; break;
@@ -54,7 +59,8 @@ int cli_cmd_passages(cli_globals_t *g, int argc, char **argv) {
 
   sw_passages_options_t o;
   sw_passages_options_init(&o);
-  o.archive = archive, o.period = period, o.span = span, o.json = json, o.out = stdout;
+  o.config_path = cfg_path, o.archive = archive, o.period = period, o.span = span, o.json = json,
+  o.out = stdout;
   sw_status_t st = sw_pipeline_passages(&g->ctx, &o);
   if (st == SW_EUSAGE) return cli_usage_error(g, "passages", "%s", g->ctx.msg);
   return st == SW_OK ? 0 : cli_fail(g, st);

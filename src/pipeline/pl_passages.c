@@ -55,14 +55,15 @@ static void append_flag(char *buf, size_t n, const char *flag) {
   if (k + 1 < n) snprintf(buf + k, n - k, "%s%s", k ? "," : "", flag);
 }
 
-/* A bogie carrying this much more than the others of its vehicle is flagged. */
+/* A bogie carrying this much more than the others of its vehicle is flagged, without a
+ * configuration (its weighing.heavy_bogie_pct's default). */
 #define PASSAGES_HEAVY_BOGIE 0.07
 
 /* The passage's flags (README, "passages"): train-disagrees, faulty:ID for every
  * faulty gauge, weak-free-vibration, heavy-bogie:V.B+X% for every bogie B of vehicle V
  * (1-based) carrying X % more than the others of its vehicle (sw_weigh_flags); ""
  * when none. */
-static void passage_flags(const sw_passage_features_t *f, char *buf, size_t n) {
+static void passage_flags(const sw_passage_features_t *f, double heavy, char *buf, size_t n) {
   buf[0] = '\0';
   if (f->train_disagrees) append_flag(buf, n, "train-disagrees");
   for (size_t i = 0; i < f->n_sensors; i++) {
@@ -73,7 +74,7 @@ static void passage_flags(const sw_passage_features_t *f, char *buf, size_t n) {
   }
   if (f->free_weak) append_flag(buf, n, "weak-free-vibration");
   sw_weigh_flag_t wf[8];
-  size_t nw = sw_weigh_flags(f, PASSAGES_HEAVY_BOGIE, wf, 8);
+  size_t nw = sw_weigh_flags(f, heavy, wf, 8);
   for (size_t k = 0; k < nw && k < 8; k++) {
     char w[48];
     snprintf(w, sizeof w, "heavy-bogie:%u.%u+%.0f%%", wf[k].vehicle + 1, wf[k].bogie_in_vehicle + 1,
@@ -91,7 +92,7 @@ static void value_u(char *buf, size_t n, double v, double u, int digits) {
     snprintf(buf, n, "%.*f", digits, v);
 }
 
-static void fill_row(const sw_passage_features_t *f, row_t *r) {
+static void fill_row(const sw_passage_features_t *f, double heavy, row_t *r) {
   snprintf(r->cell[COL_START], CELL_MAX, "%s", f->start_utc);
   snprintf(r->cell[COL_PASSAGE], CELL_MAX, "%s", f->passage);
   snprintf(r->cell[COL_SPAN], CELL_MAX, "%u", f->span);
@@ -107,7 +108,7 @@ static void fill_row(const sw_passage_features_t *f, row_t *r) {
   snprintf(r->cell[COL_AXLES], CELL_MAX, "%u", f->n_axles);
   snprintf(r->cell[COL_VEH], CELL_MAX, "%u", f->n_vehicles);
   value_u(r->cell[COL_MASS], CELL_MAX, f->train_mass_kg / 1000.0, f->train_mass_u_kg / 1000.0, 1);
-  passage_flags(f, r->flags, sizeof r->flags);
+  passage_flags(f, heavy, r->flags, sizeof r->flags);
 }
 
 static const char *cell_of(const row_t *r, int c) { return c == COL_FLAGS ? r->flags : r->cell[c]; }
@@ -177,11 +178,12 @@ static sw_status_t print_summary(sw_ctx_t *ctx, FILE *out, sw_passage_features_t
   return SW_OK;
 }
 
-static sw_status_t print_table(sw_ctx_t *ctx, FILE *out, sw_passage_features_t *const *p, size_t n) {
+static sw_status_t print_table(sw_ctx_t *ctx, FILE *out, sw_passage_features_t *const *p, size_t n,
+                               double heavy) {
   row_t *rows = n ? sw_calloc(ctx, n, sizeof *rows) : NULL;
   if (n && !rows) return SW_ENOMEM;
   for (size_t i = 0; i < n; i++)
-    fill_row(p[i], &rows[i]);
+    fill_row(p[i], heavy, &rows[i]);
   print_rows(out, rows, n);
   free(rows);
   return print_summary(ctx, out, p, n);
@@ -219,7 +221,7 @@ static json_t *vehicles_json(const sw_passage_features_t *f) {
   return a;
 }
 
-static json_t *passage_json(const sw_passage_features_t *f) {
+static json_t *passage_json(const sw_passage_features_t *f, double heavy) {
   json_t *o = json_pack("{s:s, s:s, s:s, s:s, s:i}", "passage", f->passage, "start_utc", f->start_utc,
                         "period", f->period, "bridge", f->bridge, "span", (json_int_t)f->span);
   json_object_set_new(o, "train", jstr(f->train));
@@ -247,7 +249,7 @@ static json_t *passage_json(const sw_passage_features_t *f) {
   json_object_set_new(o, "faulty_sensors", faulty);
   json_object_set_new(o, "n_fatigue", json_integer((json_int_t)f->n_fatigue));
   char flags[FLAGS_MAX];
-  passage_flags(f, flags, sizeof flags);
+  passage_flags(f, heavy, flags, sizeof flags);
   json_t *fl = json_array();
   for (char *save = NULL, *w = strtok_r(flags, ",", &save); w; w = strtok_r(NULL, ",", &save))
     json_array_append_new(fl, json_string(w));
@@ -257,11 +259,12 @@ static json_t *passage_json(const sw_passage_features_t *f) {
   return o;
 }
 
-static sw_status_t print_json(sw_ctx_t *ctx, FILE *out, sw_passage_features_t *const *p, size_t n) {
+static sw_status_t print_json(sw_ctx_t *ctx, FILE *out, sw_passage_features_t *const *p, size_t n,
+                              double heavy) {
   json_t *a = json_array();
   if (!a) return sw_fail(ctx, SW_ENOMEM, "passages: out of memory");
   for (size_t i = 0; i < n; i++) {
-    json_t *o = passage_json(p[i]);
+    json_t *o = passage_json(p[i], heavy);
     if (!o || json_array_append_new(a, o) != 0) {
       json_decref(a);
       return sw_fail(ctx, SW_ENOMEM, "passages: out of memory");
@@ -306,13 +309,23 @@ sw_status_t sw_pipeline_passages(sw_ctx_t *ctx, const sw_passages_options_t *o) 
   sw_archive_t *a = NULL;
   sw_passage_features_t **p = NULL;
   size_t n = 0;
-  sw_status_t st = pl_archive_open_existing(ctx, o->archive, &a);
+  /* the heavy-bogie flag's level: the configuration's when the command has one */
+  double heavy = PASSAGES_HEAVY_BOGIE;
+  pl_setup_t s = {0};
+  sw_status_t st = SW_OK;
+  if (o->config || o->config_path) {
+    st = pl_setup_open(ctx, &s, o->config, o->config_path, 0);
+    if (st == SW_OK) heavy = s.cfg->weighing.heavy_bogie_pct / 100;
+  }
+  if (st == SW_OK) st = pl_archive_open_existing(ctx, o->archive, &a);
   if (st == SW_OK) st = sw_archive_get_passages(ctx, a, o->span, o->period, &p, &n);
   if (st == SW_OK && n == 0) note_empty(ctx, a, o);
-  if (st == SW_OK && o->out) st = o->json ? print_json(ctx, o->out, p, n) : print_table(ctx, o->out, p, n);
+  if (st == SW_OK && o->out)
+    st = o->json ? print_json(ctx, o->out, p, n, heavy) : print_table(ctx, o->out, p, n, heavy);
   if (st == SW_OK && o->out && fflush(o->out) != 0)
     st = sw_fail(ctx, SW_EIO, "passages: cannot write the list");
   sw_archive_free_passages(p, n);
   sw_archive_close(a);
+  pl_setup_close(&s);
   return st;
 }

@@ -21,7 +21,7 @@ export SOURCE_DATE_EPOCH=1765000000
 check '[ $? -eq 0 ]' "report exits 0 ($(head -c 300 "$T/err"))"
 D="$T/out/yang-zhuang/span-2/2026-11"
 for f in fig-1-strain-history fig-2-spectrum fig-3-deflection fig-4-strain-envelope fig-5-degradation \
-  fig-6-strain-modes fig-7-calibration-S05 fig-8-trends fig-11-fatigue; do
+  fig-6-strain-modes fig-7-calibration-S05 fig-8-trends fig-11-fatigue fig-12-loads; do
   check '[ -s "$D/$f.png" ] && [ -s "$D/$f.pdf" ]' "$f: PNG and PDF written"
   check '[ "$(identify -format "%w %h %k" "$D/$f.png")" != "" ] && [ "$(identify -format %k "$D/$f.png")" -gt 50 ]' \
     "$f.png is a picture ($(identify -format "%wx%h, %k colours" "$D/$f.png" 2> /dev/null))"

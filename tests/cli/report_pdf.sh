@@ -61,6 +61,30 @@ check 'grep -q "damage is negligible" "$T/text.txt" && grep -q "× 10⁻" "$T/te
 check 'grep -q "^Figure 11. Top: the S-N diagram" "$T/text.txt" && ! grep -q "not available for this period: fatigue" "$T/text.txt"' \
   "figure 11 placed"
 check 'grep -q "Cycles N" "$T/text.txt" && grep -q "S-N curve EN1992" "$T/text.txt"' "figure 11 is vector text with its curve in the legend"
+# the loads section (issue 21): the weighed passages' numbers from assessment.json in the
+# text and the table, figure 12 placed, the imbalance said to be not observable
+python3 - "$D/assessment.json" > "$T/want" << 'EOF'
+import json, sys
+lo = json.load(open(sys.argv[1]))["loads"]
+v = lo["heaviest_vehicles"][0]
+a = lo["heaviest_axles"][0]
+print("Of the period's %d passages %d were weighed" % (lo["passages"], lo["weighed"]))
+print("%.2f ± %.2f" % (v["mass_t"], v["mass_u_t"]))
+print("%.1f ± %.1f" % (a["load_kN"], a["load_u_kN"]))
+for t in lo["types"]:
+    if t["weighed"] > 1: print("%.1f ± %.1f" % (t["mean_mass_t"], t["sd_mass_t"]))
+EOF
+check '[ "$(wc -l < "$T/want")" -ge 4 ]' "the loads block has the weighed passages ($(tr '\n' ' ' < "$T/want"))"
+while read -r w; do
+  check 'grep -qF "$w" "$T/text.txt"' "the PDF text has '$w' from the loads block"
+done < "$T/want"
+check 'grep -q "^Loads$" "$T/text.txt" && grep -aq "/Title (Loads)" "$P"' "a Loads section with its bookmark"
+check 'grep -q "^Figure 12. The period" "$T/text.txt" && ! grep -q "not available for this period: loads" "$T/text.txt"' \
+  "figure 12 placed"
+check 'grep -q "Train mass (t)" "$T/text.txt" && grep -q "The heaviest vehicles" "$T/text.txt"' \
+  "figure 12 is vector text; the table lists the heaviest vehicles"
+check 'grep -q "not observable: the data separated no bogie" "$T/text.txt"' \
+  "the imbalance within a bogie is said to be not observable (every bogie joined on the preset)"
 # a PNG of every page, a picture each
 n=0
 for i in $(seq 1 "${pages:-0}"); do
@@ -127,4 +151,6 @@ check '! pdffonts "$Z" | tail -n +3 | grep -qv " yes "' "zh-CN: every font embed
 check 'pdftotext "$Z" - | grep -q "状态: 警报"' "zh-CN: the condition in Chinese"
 check 'pdfinfo "$Z" | grep -q "^Title:.*状态评估报告"' "zh-CN: the Chinese title"
 check 'pdftotext "$Z" - | grep -q "^疲劳$" && pdftotext "$Z" - | grep -q "剩余寿命"' "zh-CN: the fatigue section and table in Chinese"
+check 'pdftotext "$Z" - | grep -q "^荷载$" && pdftotext "$Z" - | grep -q "最重的车辆" && pdftotext "$Z" - | grep -q "无法识别"' \
+  "zh-CN: the loads section, its table and the imbalance statement in Chinese"
 finish

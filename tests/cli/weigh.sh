@@ -178,4 +178,10 @@ for r in rows:
 print("ok" if ok else "".join(rows))
 PY
 check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's bogie flagged, no other: $(cat "$T/heavy.chk")"
+# the flag's level from the configuration: at 20 % the heavy axle's bogie (+9 to +12 %) is not flagged
+sed 's/^  heavy_bogie_pct: 7$/  heavy_bogie_pct: 20/' "$T/sim.yaml" > "$T/level.yaml"
+check 'grep -q "heavy_bogie_pct: 20" "$T/level.yaml"' "the flag's level set to 20 %"
+"$BIN" passages -c "$T/level.yaml" -a "$T/a.db" --period 2026-12 > "$T/level.out" 2>&1 || bad "passages -c"
+check '[ "$(grep -c "^2026-12" "$T/level.out")" = 6 ] && ! grep -q "heavy-bogie:" "$T/level.out"' \
+  "passages -c with heavy_bogie_pct 20: no bogie flagged ($(grep -o "heavy-bogie:[^ ,]*" "$T/level.out" | head -3))"
 finish

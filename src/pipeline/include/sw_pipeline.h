@@ -81,11 +81,13 @@ sw_status_t sw_pipeline_trains_learn(sw_ctx_t *ctx, const sw_trains_learn_option
 /* ---- passages: the archived passages of a period, listed ---- */
 
 typedef struct sw_passages_options {
-  const char *archive; /* required; must exist */
-  const char *period;  /* NULL: every period */
-  unsigned span;       /* 0: every span */
-  bool json;           /* a JSON array instead of the table */
-  FILE *out;           /* where the list goes (NULL: nowhere) */
+  const sw_config_t *config; /* borrowed; or NULL: config_path's, when given */
+  const char *config_path;   /* NULL with config NULL: no configuration, the flags' default levels */
+  const char *archive;       /* required; must exist */
+  const char *period;        /* NULL: every period */
+  unsigned span;             /* 0: every span */
+  bool json;                 /* a JSON array instead of the table */
+  FILE *out;                 /* where the list goes (NULL: nowhere) */
 } sw_passages_options_t;
 
 void sw_passages_options_init(sw_passages_options_t *o);
