@@ -188,34 +188,8 @@ static void test_round_trip(void) {
     sw_fatigue_counts_add_cycle(&r->histogram, 3.52, 0.5);
     sw_fatigue_counts_add_cycle(&r->histogram, 40, 1);
   }
-  /* the period's loads: two types, 30 and 10 weighed; the heaviest axle 171.5 kN, vehicle
-   * 64.25 t; every bogie joined */
-  a->have_loads = true;
-  sw_load_stats_t *l = &a->loads;
-  l->passages = 41, l->weighed = 40, l->trusted = 39, l->n_types = 2, l->n_bins = 3;
-  l->bin_lo_t = 380, l->bin_width_t = 5, l->axle_limit_kN = 170, l->heavy_bogie_pct = 7;
-  l->type[0] = (sw_load_type_t){"CRH2", 31, 30, 29, 420.5, 6.25, 400, 436, {10, 15, 5}};
-  l->type[1] = (sw_load_type_t){"CRH380A", 10, 10, 10, 460.25, 4, 450, 470, {0, 4, 6}};
-  l->n_heaviest_axles = l->n_heaviest_vehicles = 1, l->axles_over_limit = 1, l->heavy_bogies = 2;
-  l->heaviest_axle[0] = (sw_load_axle_t){"P7", "2026-11-03T08:15:02Z", "CRH2", 3, 1, 171.5, 2.5, true};
-  l->heaviest_vehicle[0] = (sw_load_vehicle_t){"P7", "2026-11-03T08:15:02Z", "CRH2", 1, 64.25, 0.5, false};
-  l->axle_pairs = l->axle_pairs_joined = 640;
-  snprintf(l->imbalance_statement, sizeof l->imbalance_statement,
-           "not observable: the data separated no bogie's axles");
   json_t *j = sw_assessment_to_json(a, "2026-10", NULL, 2);
   CHECK(j != NULL);
-  json_t *lj = json_object_get(j, "loads"), *t1 = json_array_get(json_object_get(lj, "types"), 1);
-  CHECK(json_integer_value(json_object_get(lj, "weighed")) == 40);
-  CHECK(json_is_null(json_object_get(lj, "vehicle_limit_t"))); /* 0: no limit */
-  CHECK_ABS(json_real_value(json_object_get(lj, "axle_limit_kN")), 170, 0);
-  CHECK_STR(json_string_value(json_object_get(t1, "train")), "CRH380A");
-  CHECK_ABS(json_real_value(json_object_get(t1, "mean_mass_t")), 460.25, 0);
-  CHECK(json_array_size(json_object_get(t1, "histogram")) == 3);
-  CHECK(json_integer_value(json_array_get(json_object_get(t1, "histogram"), 2)) == 6);
-  CHECK_ABS(json_real_value(json_object_get(json_object_get(lj, "histogram"), "bin_lo_t")), 380, 0);
-  CHECK(
-      json_is_true(json_object_get(json_array_get(json_object_get(lj, "heaviest_axles"), 0), "over_limit")));
-  CHECK(json_is_false(json_object_get(json_object_get(lj, "imbalance"), "observable")));
   json_t *fj = json_object_get(j, "fatigue"), *f1 = json_array_get(json_object_get(fj, "details"), 1);
   CHECK_STR(json_string_value(json_object_get(fj, "governing")), "tendon");
   CHECK(json_array_size(json_object_get(json_object_get(f1, "spectrum"), "count")) ==
@@ -280,6 +254,49 @@ static void test_round_trip(void) {
   CHECK_ABS(s.fatigue[1].remaining_life_years, 812.5, 0);
   CHECK(!s.fatigue[1].life_capped && s.fatigue[0].life_capped);
   CHECK_ABS(s.fatigue[0].equivalent_range_MPa, 0.5, 0);
+  sw_stored_assessment_free(&s);
+  free(a);
+}
+
+/* The period's loads (issue 21) written and read back: two types, 30 and 10 weighed; the
+ * heaviest axle 171.5 kN over a 170 kN limit, vehicle 64.25 t without one; every bogie
+ * joined. */
+static void test_loads_round_trip(void) {
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!a) abort();
+  a->have_loads = true;
+  sw_load_stats_t *l = &a->loads;
+  l->passages = 41, l->weighed = 40, l->trusted = 39, l->n_types = 2, l->n_bins = 3;
+  l->bin_lo_t = 380, l->bin_width_t = 5, l->axle_limit_kN = 170, l->heavy_bogie_pct = 7;
+  l->type[0] = (sw_load_type_t){"CRH2", 31, 30, 29, 420.5, 6.25, 400, 436, {10, 15, 5}};
+  l->type[1] = (sw_load_type_t){"CRH380A", 10, 10, 10, 460.25, 4, 450, 470, {0, 4, 6}};
+  l->n_heaviest_axles = l->n_heaviest_vehicles = 1, l->axles_over_limit = 1, l->heavy_bogies = 2;
+  l->heaviest_axle[0] = (sw_load_axle_t){"P7", "2026-11-03T08:15:02Z", "CRH2", 3, 1, 171.5, 2.5, true};
+  l->heaviest_vehicle[0] = (sw_load_vehicle_t){"P7", "2026-11-03T08:15:02Z", "CRH2", 1, 64.25, 0.5, false};
+  l->axle_pairs = l->axle_pairs_joined = 640;
+  snprintf(l->imbalance_statement, sizeof l->imbalance_statement,
+           "not observable: the data separated no bogie's axles");
+  json_t *j = sw_assessment_to_json(a, "2026-10", NULL, 0);
+  CHECK(j != NULL);
+  json_t *lj = json_object_get(j, "loads"), *t1 = json_array_get(json_object_get(lj, "types"), 1);
+  CHECK(json_integer_value(json_object_get(lj, "weighed")) == 40);
+  CHECK(json_is_null(json_object_get(lj, "vehicle_limit_t"))); /* 0: no limit */
+  CHECK_ABS(json_real_value(json_object_get(lj, "axle_limit_kN")), 170, 0);
+  CHECK_STR(json_string_value(json_object_get(t1, "train")), "CRH380A");
+  CHECK_ABS(json_real_value(json_object_get(t1, "mean_mass_t")), 460.25, 0);
+  CHECK(json_array_size(json_object_get(t1, "histogram")) == 3);
+  CHECK(json_integer_value(json_array_get(json_object_get(t1, "histogram"), 2)) == 6);
+  CHECK_ABS(json_real_value(json_object_get(json_object_get(lj, "histogram"), "bin_lo_t")), 380, 0);
+  CHECK(
+      json_is_true(json_object_get(json_array_get(json_object_get(lj, "heaviest_axles"), 0), "over_limit")));
+  CHECK(json_is_false(json_object_get(json_object_get(lj, "imbalance"), "observable")));
+  char *text = j ? json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(15)) : NULL;
+  json_decref(j);
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  CHECK(text && sw_assessment_from_json(&ctx, text, "loads round trip", &s) == SW_OK);
+  free(text);
   CHECK(s.has_loads && s.loads.weighed == 40);
   CHECK_REL(s.loads.mean_mass_t, (30 * 420.5 + 10 * 460.25) / 40, 1e-14);
   CHECK_ABS(s.loads.max_axle_kN, 171.5, 0);
@@ -310,6 +327,7 @@ int main(void) {
   test_version_2();
   test_version_4();
   test_round_trip();
+  test_loads_round_trip();
   test_refused();
   return check_summary();
 }
