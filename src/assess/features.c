@@ -3042,6 +3042,172 @@ static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   return SW_OK;
 }
 
+/* The girder's first mode in the weighing (issue 21). Near 81.6 m/s a harmonic of a
+ * 20 m car meets the first frequency (8.16 Hz on the preset) and the vibration, which
+ * the 20 Hz low-pass keeps, was read as load: up to 15 % moved between neighbouring
+ * bogies at 80-85 m/s. Two terms take it out of the loads: each load's own dynamic
+ * response in its column (the moving-force solution of the first mode, with the
+ * model's frequency and damping: linear in the loads, so the least squares stays
+ * linear), and what that misses of the vibration (the vehicles' suspensions, the
+ * track's irregularity, a damping off the model's) fitted as a nuisance in the
+ * first mode's strain shape, a(t) sin ω₁t + b(t) cos ω₁t with a and b linear between
+ * knots every WEIGH_VIB_KNOT_S: a band of about ±1 / (2 WEIGH_VIB_KNOT_S) about f1,
+ * eliminated from the normal equations (Schur complement). Measured on the 20 m-car
+ * trains of tests/cli/weigh.sh at 60-90 m/s (README, "Weighing"). */
+#define WEIGH_VIB_KNOT_S 0.25
+/* a ridge of this share of the nuisance's mean diagonal keeps its block positive
+ * definite where the first mode's shape is all but absent (a knot past the samples) */
+#define WEIGH_VIB_RIDGE 1e-12
+
+/* The first mode's deflection (per unit modal coordinate, M-orthonormal) at x on
+ * span sp. */
+static double mode1_at(const sw_span_model_t *sp, double xx) {
+  double N[4];
+  size_t e = sw_span_shape(sp, xx, N, NULL, NULL);
+  const int *d = sp->dof + 2 * e;
+  double w = 0;
+  for (int k = 0; k < 4; k++)
+    if (d[k] >= 0) w += N[k] * sp->phi[d[k]]; /* mode 0: the first n_dof values */
+  return w;
+}
+
+/* The dynamic part of the first mode's response to a unit load (1 N) moving at v over
+ * span sp in direction dir, from its entry at travel lo to hi and on (free
+ * vibration): the modal coordinate less its static part F/ω₁², every Ts from the
+ * entry, nu values into u. The modal equation q̈ + 2ζω₁q̇ + ω₁²q = φ₁(x(t)) by Newmark's
+ * average acceleration (at 400 Hz and 8 Hz the period lengthens by (ω₁Ts)²/12,
+ * 0.14 %, well inside the resonance's half-power width 2ζ). */
+static void mode1_unit_response(const sw_span_model_t *sp, double v, int dir, double lo, double hi, double Ts,
+                                size_t nu, double *u) {
+  double w = sp->omega_rad_s[0], z = sp->damping_ratio, L = sp->span_m;
+  double c = 2 * z * w, k = w * w, h = Ts;
+  double keff = k + 2 * c / h + 4 / (h * h);
+  double q = 0, qd = 0, qdd = 0;
+  for (size_t i = 0; i < nu; i++) {
+    double p = lo + v * h * (double)i;
+    double F = p <= hi ? mode1_at(sp, dir > 0 ? p : L - p) : 0;
+    if (i == 0) {
+      qdd = F;
+    } else {
+      double pe = F + (4 / (h * h) * q + 4 / h * qd + qdd) + c * (2 / h * q + qd);
+      double q1 = pe / keff;
+      double qd1 = 2 / h * (q1 - q) - qd;
+      qdd = 4 / (h * h) * (q1 - q) - 4 / h * qd - qdd;
+      q = q1, qd = qd1;
+    }
+    u[i] = q - F / k;
+  }
+}
+
+static double dot4(const double *a, const double *b, size_t m);
+
+/* The vibration's nuisance (nc unknowns) eliminated from ne: with B (na × nc,
+ * row-major) its columns' products with the loads', C (nc × nc) with its own and dc
+ * with the strain, A − B C⁻¹ Bᵀ, b − B C⁻¹ dc, yy − dcᵀ C⁻¹ dc; its unknowns taken off
+ * the observations. B, C and dc are overwritten. Nothing is eliminated when C is
+ * singular. */
+static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double *dc, size_t nc) {
+  size_t na = ne->na;
+  double tr = 0;
+  for (size_t i = 0; i < nc; i++)
+    tr += C[i * nc + i];
+  for (size_t i = 0; i < nc; i++)
+    C[i * nc + i] += WEIGH_VIB_RIDGE * tr / (double)nc;
+  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) != 0) return;
+  /* X = L⁻¹ Bᵀ in place: B row-major na × nc is Bᵀ column-major, and the row-major
+   * lower factor L is column-major upper Lᵀ, solved transposed */
+  LAPACKE_dtrtrs(LAPACK_ROW_MAJOR, 'L', 'N', 'N', (lapack_int)nc, 1, C, (lapack_int)nc, dc, 1);
+  LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)na, C, (lapack_int)nc, B,
+                 (lapack_int)nc);
+  for (size_t i = 0; i < na; i++) {
+    for (size_t j = 0; j < na; j++)
+      ne->A[i * na + j] -= dot4(B + i * nc, B + j * nc, nc);
+    ne->b[i] -= dot4(B + i * nc, dc, nc);
+  }
+  ne->yy -= dot4(dc, dc, nc);
+  ne->m = fmax(1.0, ne->m - (double)nc);
+  ne->m_eff = fmax(1.0, ne->m_eff - (double)nc);
+}
+
+/* The nuisance's four functions at time t (s) from the window's start: the two
+ * knots about t, each with sin and cos of ω t (cv), from unknown 2 j0 on (*ci). */
+static void nuisance_at(double t, double omega, size_t nk, double cv[4], size_t *ci) {
+  double gk = t / WEIGH_VIB_KNOT_S;
+  size_t j0 = (size_t)gk;
+  if (j0 + 1 >= nk) j0 = nk - 2;
+  double fr = gk - (double)j0, sn = sin(omega * t), cs = cos(omega * t);
+  cv[0] = (1 - fr) * sn, cv[1] = (1 - fr) * cs, cv[2] = fr * sn, cv[3] = fr * cs;
+  *ci = 2 * j0;
+}
+
+/* The girder's first mode added to the weighing's normal equations ne, built by
+ * load_normal over the same samples (see WEIGH_VIB_KNOT_S): each axle's column gains
+ * ψ d_a(t), ψ the first mode's strain at the channels and d_a the axle's unit dynamic
+ * response (mode1_unit_response, shifted by its place in the train); with
+ * w_a = Σ_c ψ_c G_c(x_a) and z = Σ_c ψ_c y_c every sample adds w dᵀ + d wᵀ + |ψ|² d dᵀ
+ * to A and d z to b. Then the nuisance, eliminated. Nothing changes without a first
+ * mode under the low-pass. */
+static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                                  const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                                  double t0, int dir, const double *axle_m, size_t na, weigh_normal_t *ne) {
+  if (!sp->n_modes || !(sp->freq_hz[0] < x->opt.lowpass_hz) || f1 <= f0 || !nh || !na) return SW_OK;
+  double Ts = 1.0 / x->rate_hz, L = sp->span_m, omega = sp->omega_rad_s[0];
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double lo, hi;
+  girder_travel(in, L, dir, &lo, &hi);
+  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  double su_end = v * ((double)f1 * Ts - t0);
+  size_t nu = su_end > lo ? (size_t)ceil((su_end - lo) / (v * Ts)) + 2 : 2;
+  size_t nk = (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1, nc = 2 * nk;
+  double *buf = sw_calloc(ctx, nu + nh + 3 * na + nc * na + nc * nc + nc, sizeof(double));
+  if (!buf) return SW_ENOMEM;
+  double *u = buf, *psi = u + nu, *w = psi + nh, *d = w + na, *r = d + na, *B = r + na, *C = B + nc * na;
+  double *dc = C + nc * nc, *A = ne->A, *b = ne->b, psi2 = 0, e[SW_MAX_AXLES];
+  size_t idx[SW_MAX_AXLES], a0 = 0, a1 = 0;
+  mode1_unit_response(sp, v, dir, lo, hi, Ts, nu, u);
+  for (size_t q = 0; q < nh; q++) {
+    psi[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes] * 1e6;
+    psi2 += psi[q] * psi[q];
+  }
+  for (size_t k = f0; k < f1 && k < n; k += step) {
+    double su = v * ((double)k * Ts - t0), zk = 0;
+    axles_on_girder(axle_m, na, su, lo, hi, &a0, &a1);
+    memset(w, 0, na * sizeof *w);
+    for (size_t q = 0; q < nh; q++) {
+      const double *G = in->G + (size_t)x->ch_sensor[chs[q]] * in->n_grid;
+      size_t m = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
+      for (size_t i = 0; i < m; i++)
+        w[idx[i]] += psi[q] * e[i];
+      zk += psi[q] * x->yl[chs[q] * n + k];
+    }
+    /* every axle that has entered vibrates the girder, on the girder or past it */
+    for (size_t a = 0; a < a1; a++) {
+      double g = fmax(0.0, (su - axle_m[a] - lo) / (v * Ts));
+      size_t i0 = (size_t)g;
+      d[a] = i0 + 1 < nu ? (1 - (g - (double)i0)) * u[i0] + (g - (double)i0) * u[i0 + 1] : 0;
+      r[a] = w[a] + psi2 * d[a];
+    }
+    for (size_t i = 0; i < a1; i++) {
+      b[i] += d[i] * zk;
+      for (size_t j = 0; j < a1; j++)
+        A[i * na + j] += w[i] * d[j] + d[i] * w[j] + psi2 * d[i] * d[j];
+    }
+    double cv[4];
+    size_t ci;
+    nuisance_at((double)(k - f0) * Ts, omega, nk, cv, &ci);
+    for (size_t mi = 0; mi < 4; mi++) {
+      dc[ci + mi] += zk * cv[mi];
+      for (size_t mj = 0; mj < 4; mj++)
+        C[(ci + mi) * nc + ci + mj] += psi2 * cv[mi] * cv[mj];
+      for (size_t a = 0; a < a1; a++)
+        B[a * nc + ci + mi] += r[a] * cv[mi];
+    }
+  }
+  nuisance_eliminate(ne, B, C, dc, nc);
+  free(buf);
+  return SW_OK;
+}
+
 /* Stage 13, a measured layout: each axle's static load (f->axle_load_N, N) by least
  * squares of the quasi-static strain (load_normal) at the measured axle positions
  * (f->axle_m); the normal equations are ridged lightly (LOAD_RIDGE) towards the one
@@ -3105,6 +3271,11 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   }
   sw_status_t st = load_normal(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
   if (st != SW_OK) return st;
+  st = load_vibration(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
+  if (st != SW_OK) {
+    free(ne.A);
+    return st;
+  }
   weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
   if (!w) st = SW_ENOMEM;
   if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, NAN, w);
