@@ -3103,8 +3103,8 @@ static double dot4(const double *a, const double *b, size_t m);
 
 /* The vibration's nuisance (nc unknowns) eliminated from ne: with B (na × nc,
  * row-major) its columns' products with the loads', C (nc × nc) with its own and dc
- * with the strain, A − B C⁻¹ Bᵀ and b − B C⁻¹ dc; its unknowns taken off the
- * observations. B, C and dc are overwritten. Nothing is eliminated when C is
+ * with the strain, A − B C⁻¹ Bᵀ, b − B C⁻¹ dc, yy − dcᵀ C⁻¹ dc; its unknowns taken off
+ * the observations. B, C and dc are overwritten. Nothing is eliminated when C is
  * singular. */
 static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double *dc, size_t nc) {
   size_t na = ne->na;
@@ -3124,11 +3124,7 @@ static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double 
       ne->A[i * na + j] -= dot4(B + i * nc, B + j * nc, nc);
     ne->b[i] -= dot4(B + i * nc, dc, nc);
   }
-  /* yy keeps what the nuisance fitted: that is vibration the model's moving-force
-   * response did not predict, and the loads' errors come from the same miss (what of
-   * it the load columns take up, which no residual shows); counted in the residual it
-   * makes the train mass's stated uncertainty the size of its error (tests/cli/weigh.sh:
-   * error over uncertainty sd 1.4, 2.0 without it) */
+  ne->yy -= dot4(dc, dc, nc);
   ne->m = fmax(1.0, ne->m - (double)nc);
   ne->m_eff = fmax(1.0, ne->m_eff - (double)nc);
 }
