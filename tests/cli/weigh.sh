@@ -5,8 +5,12 @@
 #     60-90 m/s, default noise and irregularity: the train's mass within +-1 %, each
 #     vehicle's within +-2 %, each axle's within +-5 % of the truth files'
 #     axle_loads_kN; the train mass's stated uncertainty of the size of its error;
-#   - a train of plain axle forces in no library with one axle 20 % over the rest,
-#     measured from the strain: its bogie flagged, no other;
+#   - no heavy bogie flagged on those 100 ordinary trains;
+#   - two trains of plain axle forces in no library, 20 m cars (whose second harmonic
+#     meets the girder's first frequency, 8.16 Hz, at 81.6 m/s), at ten speeds from 60
+#     to 90 m/s, two passages each: one with an axle 20 % over the rest (its bogie
+#     flagged, no other), one with a shifted load (a car's front bogie 15 % over its
+#     rear, +7.5 % / -7.5 %: that bogie flagged, no other);
 # and prints the figures for the README.
 # Usage: sh weigh.sh BIN DATADIR
 BIN=$1
@@ -72,7 +76,10 @@ PY
 cat "$T/acc.out"
 check 'tail -1 "$T/acc.out" | grep -qx ok' "weighing accuracy: $(cat "$T/acc.out")"
 
-# ---- one axle 20 % over the rest, a train in no library ----
+"$BIN" passages -a "$T/a.db" --period 2026-11 > "$T/mixed.out" 2>&1
+check '! grep -q "heavy-bogie:" "$T/mixed.out"' "a heavy bogie flagged on an ordinary train: $(grep heavy-bogie "$T/mixed.out")"
+
+# ---- one axle 20 % over the rest; a shifted load: trains in no library ----
 cat > "$T/heavy.yaml" << 'EOF'
 trains:
   - name: HEAVY
@@ -81,26 +88,37 @@ trains:
       - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 180000, 150000, 150000]}
       - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
       - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+  - name: SHIFT
+    cars:
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [161250, 161250, 138750, 138750]}
+      - {length_m: 20.0, axles_m: [2.5, 4.9, 15.1, 17.5], axle_loads_N: [150000, 150000, 150000, 150000]}
 EOF
 cat "$T/mixed.yaml" "$T/heavy.yaml" > "$T/sim.yaml"
-# at 65 and 70 m/s: near 81.6 m/s the second harmonic of its 20 m cars meets the
-# girder's first frequency (8.16 Hz) and the vibration moves load between bogies by up
-# to 7 % (README, "Weighing")
-for v in 65 70; do
-  "$BIN" simulate -c "$T/sim.yaml" -o "$T/heavy" --period 2026-12 --passages 3 --train HEAVY --speed $v --seed $v \
-    > /dev/null 2>&1 || bad "simulating the heavy train at $v m/s"
+# the speeds about the resonance of the 20 m cars' second harmonic (81.6 m/s) and
+# either side; the seeds are not those the README's figures were measured with
+seed=100
+for v in 60 65 70 75 78 80 81.6 83 85 90; do
+  for tr in HEAVY SHIFT; do
+    seed=$((seed + 1))
+    "$BIN" simulate -c "$T/sim.yaml" -o "$T/heavy" --period 2026-12 --passages 2 --train $tr --speed $v \
+      --seed $seed > /dev/null 2>&1 || bad "simulating $tr at $v m/s"
+  done
 done
-# the train in the configuration: identified by its signature
-"$BIN" ingest -c "$T/sim.yaml" -a "$T/a.db" "$T/heavy" > /dev/null 2>&1 || bad "ingesting the heavy train"
+# the trains in the configuration: identified by their signatures
+"$BIN" ingest -c "$T/sim.yaml" -a "$T/a.db" "$T/heavy" > /dev/null 2>&1 || bad "ingesting the heavy trains"
 "$BIN" passages -a "$T/a.db" --period 2026-12 > "$T/heavy.out" 2>&1
 python3 - "$T/heavy.out" > "$T/heavy.chk" << 'PY'
 import sys
-rows = [l for l in open(sys.argv[1]) if l.startswith("2026-12")]
-ok = len(rows) == 6
+rows = [l.split() for l in open(sys.argv[1]) if l.startswith("2026-12")]
+want = {"HEAVY": "heavy-bogie:2.1+", "SHIFT": "heavy-bogie:3.1+"}
+bad = []
 for r in rows:
-    flags = [f for f in r.split()[-1].split(",") if f.startswith("heavy-bogie:")]
-    ok = ok and len(flags) == 1 and flags[0].startswith("heavy-bogie:2.1+")
-print("ok" if ok else "".join(rows))
+    flags = [f for f in r[-1].split(",") if f.startswith("heavy-bogie:")]
+    if r[3] not in want or len(flags) != 1 or not flags[0].startswith(want[r[3]]):
+        bad.append(" ".join(r[3:5] + r[-1:]))
+print("ok" if len(rows) == 40 and not bad else "%d passages; wrong: %s" % (len(rows), "; ".join(bad)))
 PY
-check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's bogie flagged, no other: $(cat "$T/heavy.chk")"
+check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's and the shifted load's bogie flagged, no other: $(cat "$T/heavy.chk")"
 finish
