@@ -155,6 +155,7 @@ struct sw_extractor {
   size_t n_pat;
   tmpl_t *tm; /* n_spans × n_pat */
   sw_filter_t *lp, *band, *act;
+  double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
   double *lag;    /* the curvature second differences of the lag speed, channel-major; before
@@ -3295,6 +3296,8 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   return st;
 }
 
+double sw_extractor_weigh_seconds(const sw_extractor_t *x) { return x->weigh_s; }
+
 /* How well a layout (na axles at axle_m behind the first, entering at t0, speed v,
  * direction dir) explains the quasi-static strain of every healthy channel over
  * samples [f0, f1): the sum of squared residuals with its least-squares loads
@@ -3990,7 +3993,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
   /* every axle weighed, the train known or measured; the load index */
+  double weigh_t0 = sw_clock_s();
   if (np) st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
+  x->weigh_s += sw_clock_s() - weigh_t0;
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)

@@ -579,6 +579,12 @@ typedef struct sw_weigh_flag {
  * passage not weighed, or of vehicles of one bogie, has none. */
 size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap);
 
+/* The time (s, sw_clock_s) extractor x has spent weighing passages since it was
+ * created: the weighing stage of sw_extract_features (its normal equations, the
+ * girder's first mode, the solve), for the benchmarks to set against the whole
+ * extraction's time. */
+double sw_extractor_weigh_seconds(const sw_extractor_t *x);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
