@@ -3160,10 +3160,10 @@ static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const 
   double su_end = v * ((double)f1 * Ts - t0);
   size_t nu = su_end > lo ? (size_t)ceil((su_end - lo) / (v * Ts)) + 2 : 2;
   size_t nk = (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1, nc = 2 * nk;
-  double *buf = sw_calloc(ctx, nu + nh + 3 * na + nc * na + nc * nc + nc, sizeof(double));
+  double *buf = sw_calloc(ctx, nu + nh + 3 * na + na * na + nc * na + nc * nc + nc, sizeof(double));
   if (!buf) return SW_ENOMEM;
-  double *u = buf, *psi = u + nu, *w = psi + nh, *d = w + na, *r = d + na, *B = r + na, *C = B + nc * na;
-  double *dc = C + nc * nc, *A = ne->A, *b = ne->b, psi2 = 0, e[SW_MAX_AXLES];
+  double *u = buf, *psi = u + nu, *w = psi + nh, *d = w + na, *r = d + na, *Dl = r + na, *B = Dl + na * na;
+  double *C = B + nc * na, *dc = C + nc * nc, *A = ne->A, *b = ne->b, psi2 = 0, e[SW_MAX_AXLES];
   size_t idx[SW_MAX_AXLES], a0 = 0, a1 = 0;
   mode1_unit_response(sp, v, dir, lo, hi, Ts, nu, u);
   for (size_t q = 0; q < nh; q++) {
@@ -3188,10 +3188,11 @@ static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const 
       d[a] = i0 + 1 < nu ? (1 - (g - (double)i0)) * u[i0] + (g - (double)i0) * u[i0 + 1] : 0;
       r[a] = w[a] + psi2 * d[a];
     }
+    /* w dᵀ + d wᵀ + |ψ|² d dᵀ = r dᵀ + d wᵀ, its lower half */
     for (size_t i = 0; i < a1; i++) {
       b[i] += d[i] * zk;
-      for (size_t j = 0; j < a1; j++)
-        A[i * na + j] += w[i] * d[j] + d[i] * w[j] + psi2 * d[i] * d[j];
+      for (size_t j = 0; j <= i; j++)
+        Dl[i * na + j] += r[i] * d[j] + d[i] * w[j];
     }
     double cv[4];
     size_t ci;
@@ -3202,6 +3203,13 @@ static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const 
         C[(ci + mi) * nc + ci + mj] += psi2 * cv[mi] * cv[mj];
       for (size_t a = 0; a < a1; a++)
         B[a * nc + ci + mi] += r[a] * cv[mi];
+    }
+  }
+  for (size_t i = 0; i < na; i++) {
+    A[i * na + i] += Dl[i * na + i];
+    for (size_t j = 0; j < i; j++) {
+      A[i * na + j] += Dl[i * na + j];
+      A[j * na + i] += Dl[i * na + j];
     }
   }
   nuisance_eliminate(ne, B, C, dc, nc);
