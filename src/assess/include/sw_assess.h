@@ -682,6 +682,12 @@ typedef struct sw_load_stats {
 void sw_load_stats(const sw_passage_features_t *const *p, size_t n, const sw_cfg_weighing_t *w,
                    sw_load_stats_t *out);
 
+/* The time (s, sw_clock_s) extractor x has spent weighing passages since it was
+ * created: the weighing stage of sw_extract_features (its normal equations, the
+ * girder's first mode, the solve), for the benchmarks to set against the whole
+ * extraction's time. */
+double sw_extractor_weigh_seconds(const sw_extractor_t *x);
+
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
 /* Model updating of one span to its healthy baseline: the effective stiffness
