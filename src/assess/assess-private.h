@@ -84,6 +84,6 @@ typedef struct weigh_result {
  * and the total's uncertainty. out->ok false when the equations are
  * singular or too few; only SW_ENOMEM fails. */
 sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
-                        const unsigned char *vehicle, double mu_fixed, weigh_result_t *out);
+                        const unsigned char *vehicle, double mu_fixed, double model_u, weigh_result_t *out);
 
 #endif

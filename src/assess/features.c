@@ -3296,7 +3296,9 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   }
   weigh_result_t *w = sw_calloc(ctx, 1, sizeof *w);
   if (!w) st = SW_ENOMEM;
-  if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, NAN, w);
+  const sw_config_t *cfg = x->model->cfg;
+  double model_u = (cfg ? cfg->weighing.model_u_pct : SW_WEIGH_MODEL_U_PCT) / 100;
+  if (st == SW_OK) st = weigh_solve(ctx, &ne, f->axle_bogie, f->axle_vehicle, NAN, model_u, w);
   if (st == SW_OK && w->ok) {
     for (size_t a = 0; a < na; a++) {
       f->axle_load_N[a] = w->P_N[a];

@@ -74,7 +74,7 @@ static bool solve_at(const double *A, const double *b, double yy, size_t na, con
 }
 
 sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
-                        const unsigned char *vehicle, double mu_fixed, weigh_result_t *out) {
+                        const unsigned char *vehicle, double mu_fixed, double model_u, weigh_result_t *out) {
   size_t na = ne->na;
   memset(out, 0, sizeof *out);
   out->mu = NAN;
@@ -128,7 +128,9 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
       double v = 0;
       for (size_t j = 0; j < na; j++)
         v += Minv[i * na + j] * T[j * na + k];
-      C[i * na + k] = s2 * v;
+      /* what the moving-force model leaves out, a share model_u of every load, fully
+       * correlated (a scale error of the whole weighing) */
+      C[i * na + k] = s2 * v + model_u * model_u * Pb[i] * Pb[k];
     }
   double tot = 0, tot_var = 0;
   for (size_t i = 0; i < na; i++) {

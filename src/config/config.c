@@ -396,6 +396,7 @@ static const cyaml_schema_field_t weighing_fields[] = {
     CYAML_FIELD_FLOAT("axle_limit_kN", OPT, sw_cfg_weighing_t, axle_limit_kN),
     CYAML_FIELD_FLOAT("vehicle_limit_t", OPT, sw_cfg_weighing_t, vehicle_limit_t),
     CYAML_FIELD_FLOAT("trusted_u_pct", OPT, sw_cfg_weighing_t, trusted_u_pct),
+    CYAML_FIELD_FLOAT("model_u_pct", OPT, sw_cfg_weighing_t, model_u_pct),
     ENUMF("normalise", OPT, sw_cfg_weighing_t, normalise, config_load_norm_sv),
     CYAML_FIELD_END};
 

@@ -230,6 +230,12 @@ typedef enum sw_load_norm {
   SW_LOAD_NORM_WEIGHED,      /* by the weighed train mass over the speed, where every weighing is trusted */
 } sw_load_norm_t;
 
+/* The weighing's model uncertainty by default (weighing.model_u_pct, %): the wheels'
+ * dynamic forces on the default track irregularity (0.10 % of the train mass: its
+ * scatter on simulated passages with irregularity against without) and the bias
+ * nothing explains (0.10 %), in quadrature (README, Weighing). */
+#define SW_WEIGH_MODEL_U_PCT 0.15
+
 /* Weighing every passage (issue 21): the flags and limits on the weighed loads, and
  * the load normalisation of the assessment. */
 typedef struct sw_cfg_weighing {
@@ -240,6 +246,8 @@ typedef struct sw_cfg_weighing {
   double vehicle_limit_t;   /* vehicles weighed above this mass are listed (0: no limit) */
   double trusted_u_pct;     /* a weighing is trusted when the train mass's standard uncertainty is at most
                                this share of it (1) */
+  double model_u_pct;       /* what the moving-force model leaves out, as a standard uncertainty of every
+                               load, fully correlated, beside the fit's (SW_WEIGH_MODEL_U_PCT) */
   sw_load_norm_t normalise; /* median_ratio (default) or weighed */
 } sw_cfg_weighing_t;
 

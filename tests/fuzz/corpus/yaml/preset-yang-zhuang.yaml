@@ -136,4 +136,5 @@ weighing:
   axle_limit_kN: 0
   vehicle_limit_t: 0
   trusted_u_pct: 1
+  model_u_pct: 0.15
   normalise: median_ratio
