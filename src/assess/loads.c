@@ -3,6 +3,7 @@
  * limits, the heavy-bogie flags, and the axle-load imbalance within the bogies the data
  * separated — or that it cannot be seen. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,12 +133,19 @@ static void where(const sw_passage_features_t *f, char *passage, char *start, ch
   snprintf(train, SW_ID_MAX, "%s", group_of(f));
 }
 
-/* Where value v goes in a list of n kept heaviest first (keys: the list's values; ties:
- * the earlier stays first); SW_LOADS_TOP or more: not in the ten. */
-static size_t top_slot(size_t n, double v, const double *keys) {
-  size_t i = n;
+/* Makes room for value v in a list of *n entries of size bytes kept heaviest first
+ * (keys: the list's values; ties: the earlier stays first), at most SW_LOADS_TOP:
+ * the entry's slot, its successors moved down and the last dropped when full;
+ * SIZE_MAX when v is not among the ten. */
+static size_t top_make_room(void *list, size_t *n, size_t size, const double *keys, double v) {
+  size_t i = *n;
   while (i > 0 && keys[i - 1] < v)
     i--;
+  if (i >= SW_LOADS_TOP) return SIZE_MAX;
+  size_t keep = *n < SW_LOADS_TOP ? *n : SW_LOADS_TOP - 1;
+  char *base = list;
+  memmove(base + (i + 1) * size, base + i * size, (keep - i) * size);
+  if (*n < SW_LOADS_TOP) (*n)++;
   return i;
 }
 
@@ -151,11 +159,8 @@ static void heaviest_axles(const sw_passage_features_t *f, const sw_cfg_weighing
     double keys[SW_LOADS_TOP];
     for (size_t i = 0; i < s->n_heaviest_axles; i++)
       keys[i] = s->heaviest_axle[i].load_kN;
-    size_t i = top_slot(s->n_heaviest_axles, kN, keys);
-    if (i >= SW_LOADS_TOP) continue;
-    size_t keep = s->n_heaviest_axles < SW_LOADS_TOP ? s->n_heaviest_axles : SW_LOADS_TOP - 1;
-    memmove(&s->heaviest_axle[i + 1], &s->heaviest_axle[i], (keep - i) * sizeof s->heaviest_axle[0]);
-    if (s->n_heaviest_axles < SW_LOADS_TOP) s->n_heaviest_axles++;
+    size_t i = top_make_room(s->heaviest_axle, &s->n_heaviest_axles, sizeof s->heaviest_axle[0], keys, kN);
+    if (i == SIZE_MAX) continue;
     sw_load_axle_t *e = &s->heaviest_axle[i];
     where(f, e->passage, e->start_utc, e->train);
     e->axle = a + 1, e->vehicle = (unsigned)f->axle_vehicle[a] + 1;
@@ -174,11 +179,9 @@ static void heaviest_vehicles(const sw_passage_features_t *f, const sw_cfg_weigh
     double keys[SW_LOADS_TOP];
     for (size_t i = 0; i < s->n_heaviest_vehicles; i++)
       keys[i] = s->heaviest_vehicle[i].mass_t;
-    size_t i = top_slot(s->n_heaviest_vehicles, t, keys);
-    if (i >= SW_LOADS_TOP) continue;
-    size_t keep = s->n_heaviest_vehicles < SW_LOADS_TOP ? s->n_heaviest_vehicles : SW_LOADS_TOP - 1;
-    memmove(&s->heaviest_vehicle[i + 1], &s->heaviest_vehicle[i], (keep - i) * sizeof s->heaviest_vehicle[0]);
-    if (s->n_heaviest_vehicles < SW_LOADS_TOP) s->n_heaviest_vehicles++;
+    size_t i =
+        top_make_room(s->heaviest_vehicle, &s->n_heaviest_vehicles, sizeof s->heaviest_vehicle[0], keys, t);
+    if (i == SIZE_MAX) continue;
     sw_load_vehicle_t *e = &s->heaviest_vehicle[i];
     where(f, e->passage, e->start_utc, e->train);
     e->vehicle = v + 1, e->mass_t = t, e->mass_u_t = f->vehicle_mass_u_kg[v] / 1000.0, e->over_limit = over;
