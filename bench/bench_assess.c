@@ -4,7 +4,7 @@
  * threads; and the passage features of a known train (CRH2, by its signature) and
  * of a train in no library (a Co'Co' locomotive and 14 wagons, measured) of about
  * the same length (201 m, 216 m) on span 2 of the preset at 40 m/s. Prints figures
- * only. */
+ * only; `bench_assess features` times the passage features alone. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,12 +119,16 @@ static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
   return rc;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_config_t *cfg = NULL;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK) return 1;
   if (bench_unknown(&ctx, cfg)) return 1;
+  if (argc > 1 && strcmp(argv[1], "features") == 0) { /* the passage features only */
+    sw_config_destroy(cfg);
+    return 0;
+  }
   const int reps = 20;
   double t0 = sw_clock_s();
   for (int r = 0; r < reps; r++) {
