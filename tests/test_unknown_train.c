@@ -156,42 +156,44 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
          100 * e_P, sumPt > 0 ? 100 * (sumP - sumPt) / sumPt : NAN, f->load_index, f->method);
   CHECK_STR(f->train, SW_TRAIN_UNKNOWN);
   CHECK_CONTAINS(f->method, "measured");
-  /* KNOWN GAP: at 80 m/s the lags on this short span are 12-25 samples and scatter
-   * (the railcar's: 61-118 m/s over six pairs); there the speed is held to its own
-   * uncertainty (k = 2), which must cover the error, instead of the issue's 2 % */
+  /* the issue's 2 % at every speed. At 80 m/s the lags on this short span are 12-25
+   * samples and the girder's first mode is in them (the railcar's pairs 63-114 m/s
+   * without noise, 6 % low combined); where they leave the speed uncertain by more
+   * than 0.5 % the deconvolution's own fit of the speed replaces them (measured over
+   * eight seeds at 80 m/s: the railcar +0.3 to +1.1 %, the freight train -0.9 to
+   * +0.1 %). There the uncertainty (k = 2) must also cover the error. */
   CHECK(isfinite(f->speed_u_mps) && f->speed_u_mps >= 0);
-  if (v <= 40) {
-    CHECK_REL(f->speed_mps, v, 0.02);
+  CHECK_REL(f->speed_mps, v, 0.02);
+  if (v <= 40)
     CHECK(f->speed_u_mps < 0.02 * v);
-  } else {
+  else
     CHECK_ABS(f->speed_mps, v, 2 * f->speed_u_mps);
-  }
   CHECK(f->direction == dir);
   /* stages within the time of the shortest axle spacing, at every speed (at 80 m/s
-   * measured: the freight train +5 and -3 ms against 22.5 ms, the railcar +9 and -9
-   * ms against 32.5 ms; the freight train's first axle was 0.52 s late when only
-   * the kinks found its axles) */
+   * measured: the freight train 0 and -2 ms against 22.5 ms, the railcar 0 and -1
+   * ms against 32.5 ms, +-6 ms with the lags' speed; the freight train's first axle
+   * was 0.52 s late when only the kinks found its axles) */
   CHECK_ABS(f->t_enter_s, t_enter, min_gap / v);
   CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
    * spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked within
-   * 0.3 m (measured: the freight train's 0.09 m, the railcar's 0.10 m; 0.23 m and
-   * 0.25 m with the layout fit); at 80 m/s within 1 m (measured: the freight train's
-   * 0.36 m, 0.93 m with the layout fit). KNOWN GAP: the railcar's speed at 80 m/s
-   * is 6 % off (above), which scales its spacings: they and its loads go
-   * unchecked there. */
+   * 0.3 m (measured: the freight train's 0.09 m, the railcar's 0.12 m; 0.23 m and
+   * 0.25 m with the layout fit); at 80 m/s the railcar's within 0.3 m (measured
+   * 0.11 m; 0.10-0.25 m over eight seeds, 0.88-1.13 m with the lags' speed) and the
+   * freight train's within 1 m. KNOWN GAP: the freight train's at 80 m/s are 0.46 m
+   * (0.31-0.58 m over eight seeds, 0.23-0.27 m without noise: every bogie's
+   * wheelbase about 0.1 m short), not the issue's 0.2 m. */
   CHECK(f->n_axles == na);
-  if (v > 40 && tt == &railcar) {
-    sw_features_destroy(f);
-    sw_record_destroy(r);
-    return;
-  }
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 20 ? 0.2 : v <= 40 ? 0.3 : 1.0));
+    CHECK(e_sp <= (v <= 20 ? 0.2 : v <= 40 || tt == &railcar ? 0.3 : 1.0));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
+  }
+  /* KNOWN GAP: the railcar's loads at 80 m/s come out 3.2-4.4 % heavy on the mean
+   * (eight seeds; the weighing's, with the speed right): left unchecked there */
+  if (f->n_axles == na && !(v > 40 && tt == &railcar)) {
     /* loads: the mean within 3 % (the quasi-static fit of the whole passage; the
      * bridge's vibration at 20 m/s is a few per cent of the strain), each axle
      * within 25 % (the spacing errors above trade load between a bogie's axles) */

@@ -2038,6 +2038,7 @@ typedef struct lag_result {
   double v, u; /* speed and its standard uncertainty (m/s) */
   int dir;     /* +1 up, -1 down */
   size_t n_pairs;
+  bool fit; /* v and u the deconvolution's (deconv_speed) */
 } lag_result_t;
 
 /* The sections of the lag speed: the distinct positions of the healthy channels that
@@ -3252,6 +3253,22 @@ typedef struct deconv {
   double *b; /* J: the kernels' correlation with the strain */
 } deconv_t;
 
+/* The projection off the strain shapes (at the channels chs; Psi: room nh ·
+ * PROJ_MAX_M) of the modes under the low-pass, which the deconvolution takes out of
+ * its kernels and of the strain (the girder's vibration is no axle's). False when
+ * there are none, or too few channels to tell them from the axles. */
+static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                         double *Psi, modal_proj_t *mp) {
+  size_t nm = 0;
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < x->opt.lowpass_hz)
+    nm++;
+  if (!nm || nh < 2 * nm + 2) return false;
+  for (size_t q = 0; q < nh; q++)
+    for (size_t r = 0; r < nm; r++)
+      Psi[q * nm + r] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes + r];
+  return modal_proj_init(mp, Psi, nh, nm);
+}
+
 /* The kernels (nh × nd, into c) of the channels chs at speed v in the direction dir:
  * the influence lines (µε per kN) at travel p0 + d·h, low-passed as the strain
  * (x->lp, sampled every v·Ts into line: room (nd − 1)·s + 1 and nh·PROJ_MAX_M), less
@@ -3273,19 +3290,10 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
     for (size_t d = 0; d < dc->nd; d++)
       c[q * dc->nd + d] = line[d * dc->s];
   }
-  size_t nm = 0;
-  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < x->opt.lowpass_hz)
-    nm++;
-  if (nm && nh >= 2 * nm + 2) {
-    double *Psi = line;
-    for (size_t q = 0; q < nh; q++)
-      for (size_t r = 0; r < nm; r++)
-        Psi[q * nm + r] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes + r];
-    modal_proj_t mp;
-    if (modal_proj_init(&mp, Psi, nh, nm))
-      for (size_t d = 0; d < dc->nd; d++)
-        modal_proj_apply(&mp, c + d, dc->nd);
-  }
+  modal_proj_t mp;
+  if (deconv_modes(x, sp, chs, nh, line, &mp))
+    for (size_t d = 0; d < dc->nd; d++)
+      modal_proj_apply(&mp, c + d, dc->nd);
   return SW_OK;
 }
 
@@ -3604,6 +3612,32 @@ static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie
   return na;
 }
 
+/* The share of the quasi-static strain of the channels chs on dc's grid samples in
+ * [w0, w1), less its part in the modes under the low-pass (as the kernels:
+ * deconv_modes), that the na axles at the grid places pos with their least-squares
+ * loads P (deconv_loads) leave unexplained: (y⊥ᵀy⊥ − Pᵀz) / y⊥ᵀy⊥, z the kernels'
+ * correlation with the strain at pos. NAN without strain. work: room nh ·
+ * (PROJ_MAX_M + 1). */
+static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, const deconv_t *dc, size_t na,
+                              const double *pos, const double *P, double *work) {
+  double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
+  modal_proj_t mp;
+  bool proj = deconv_modes(x, sp, chs, nh, work, &mp);
+  for (size_t i = 0; i < dc->J + dc->nd; i++) {
+    long k = dc->kb + (long)(i * dc->s);
+    if (k < (long)w0 || k >= (long)w1) continue;
+    for (size_t q = 0; q < nh; q++)
+      vec[q] = x->yl[chs[q] * n + (size_t)k];
+    if (proj) modal_proj_apply(&mp, vec, 1);
+    for (size_t q = 0; q < nh; q++)
+      yy += vec[q] * vec[q];
+  }
+  for (size_t a = 0; a < na; a++)
+    pz += P[a] * deconv_b_at(dc, pos[a]);
+  return yy > 0 ? (yy - pz) / yy : NAN;
+}
+
 /* The grid of dc for speed v in the direction dir over samples [w0, w1) of span sp:
  * a grid step of about DECONV_STEP_M of travel (whole samples), the kernel over the
  * girder and DECONV_PAD_S either side. False when its influence lines do not fit
@@ -3627,14 +3661,16 @@ static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int 
 /* Stage 11, a measured speed: the axles by deconvolution of the quasi-static strain
  * of the healthy channels chs over samples [w0, w1) at speed v, direction dir: their
  * number (*np; 0 when none, or the girder does not fit the workspace), passage times
- * at the entry bearing (peak_t) and loads (load, kN). */
+ * at the entry bearing (peak_t), loads (load, kN) and the share of the strain they
+ * leave unexplained (*ssr, deconv_residual; NAN without axles). */
 static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
-                                double v, size_t *np, double *peak_t, double *load) {
+                                double v, size_t *np, double *peak_t, double *load, double *ssr) {
   *np = 0;
+  *ssr = NAN;
   deconv_t dc;
   if (!deconv_grid(x, sp, dir, v, w0, w1, &dc)) return SW_OK;
-  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * PROJ_MAX_M ? nl : nh * PROJ_MAX_M;
+  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
   nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
   size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
   double *c = sw_calloc(ctx, nw, sizeof *c);
@@ -3666,6 +3702,7 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
       if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
       *np = nm;
+      *ssr = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line);
     }
     double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
     for (size_t a = 0; a < *np; a++)
@@ -3675,6 +3712,112 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   free(act);
   free(in);
   return st;
+}
+
+/* The deconvolution's own speed, for a train in no library whose lags leave the
+ * speed uncertain by more than DECONV_SPEED_REL (the lags' u): on a short span at
+ * high speed the lags are few samples and the girder's first mode, near resonance,
+ * is in them (the railcar of tests/test_unknown_train.c at 80 m/s: pairs from 63 to
+ * 114 m/s without noise, combined 6 % low), while the deconvolution takes that mode
+ * out of the strain and its kernels. Its residual share (deconv_axles) is scanned at
+ * 2 DECONV_SPEED_N + 1 speeds over ±3u (within DECONV_SPEED_MIN and DECONV_SPEED_MAX
+ * of the lags' speed), then at DECONV_SPEED_N + 1 speeds over a step of that scan
+ * either side of the parabola through the best and its neighbours; the speed is the
+ * vertex of the least-squares parabola through the points within a step of the
+ * first vertex. Its uncertainty: the residual's rise, u² = r_min / (m_eff c) for
+ * r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
+ * period of the low-pass, every channel), and in quadrature the fit's own bias
+ * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
+ * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (the
+ * residual's rise alone gave 0.07 m/s at 80 m/s where the error was 0.43). The
+ * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
+ * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
+ * at 40 m/s: 0.08 %, not searched). */
+#define DECONV_SPEED_REL 0.005
+#define DECONV_SPEED_BIAS 0.006
+#define DECONV_SPEED_MIN 0.02
+#define DECONV_SPEED_MAX 0.10
+#define DECONV_SPEED_N 4
+#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2)
+
+/* The vertex of the least-squares parabola through the n points (vs[i], rs[i]) with
+ * |vs[i] − vc| ≤ hw (NAN residuals left out); *c its curvature, *rmin its least
+ * value. NAN when fewer than three points or no minimum inside ±hw. */
+static double parabola_vertex(const double *vs, const double *rs, size_t n, double vc, double hw, double *c,
+                              double *rmin) {
+  double S[5] = {0}, T[3] = {0};
+  size_t m = 0;
+  for (size_t i = 0; i < n; i++) {
+    double d = (vs[i] - vc) / hw;
+    if (!isfinite(rs[i]) || fabs(d) > 1 + 1e-9) continue;
+    double p = 1;
+    for (size_t k = 0; k < 5; k++) {
+      S[k] += p;
+      if (k < 3) T[k] += p * rs[i];
+      p *= d;
+    }
+    m++;
+  }
+  if (m < 3) return NAN;
+  /* the normal equations of r = a + b d + e d², by Cramer's rule */
+  double A[9] = {S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4]};
+  double det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) +
+               A[2] * (A[3] * A[7] - A[4] * A[6]);
+  if (!(fabs(det) > 0)) return NAN;
+  double co[3];
+  for (size_t j = 0; j < 3; j++) {
+    double B[9];
+    memcpy(B, A, sizeof B);
+    for (size_t i = 0; i < 3; i++)
+      B[3 * i + j] = T[i];
+    co[j] = (B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
+             B[2] * (B[3] * B[7] - B[4] * B[6])) /
+            det;
+  }
+  if (!(co[2] > 0)) return NAN;
+  double dv = -co[1] / (2 * co[2]);
+  if (fabs(dv) > 1) return NAN;
+  *c = co[2] / (hw * hw);
+  *rmin = co[0] + co[1] * dv + co[2] * dv * dv;
+  return vc + dv * hw;
+}
+
+/* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
+ * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
+ * when the lags are precise enough or the residual shows no minimum. */
+static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
+                                lag_result_t *lag) {
+  if (!lag->ok || !(lag->u > DECONV_SPEED_REL * lag->v)) return SW_OK;
+  double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
+  size_t m = 0, na;
+  double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
+  double step = hw / DECONV_SPEED_N;
+  size_t best = 0;
+  for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
+    vs[m] = lag->v + (double)k * step;
+    sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+    if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
+  }
+  if (!isfinite(rs[best])) return SW_OK;
+  double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
+  if (!isfinite(v1)) v1 = vs[best];
+  for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
+    vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
+    sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+  }
+  double v2 = parabola_vertex(vs, rs, m, v1, step, &c, &rmin);
+  if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
+  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
+  lag->v = v2;
+  double bias = DECONV_SPEED_BIAS * v2 / sqrt(3.0);
+  lag->u = sqrt(rmin / (m_eff * c) + bias * bias);
+  lag->fit = true;
+  return SW_OK;
 }
 
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
@@ -3687,8 +3830,8 @@ static void measured_train(const sw_extractor_t *x, const lag_result_t *lag, con
   snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   f->speed_u_mps = lag->ok ? lag->u : NAN;
   if (lag->ok)
-    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags, axles %s", lag->n_pairs,
-             how);
+    snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags%s, axles %s",
+             lag->n_pairs, lag->fit ? "+fit" : "", how);
   else
     snprintf(f->method, sizeof f->method, "measured: speed and axles from kinks");
 }
@@ -3734,9 +3877,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
   double v = tr.v;
   int dir = tr.dir;
-  lag_result_t lag = {0, NAN, NAN, 0, 0};
+  lag_result_t lag = {0, NAN, NAN, 0, 0, false};
   if (!have_t) {
     st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
+    if (st != SW_OK) return discard(f, chs, st);
+    st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
@@ -3744,7 +3889,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * else, or when that finds fewer than two, by the kinks */
   size_t nd_ax = 0;
   double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
-  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d);
+  double d_ssr = NAN;
+  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d, &d_ssr);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;
   if (!have_t && !deconv) {
