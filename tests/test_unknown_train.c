@@ -180,7 +180,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked within
    * 0.3 m (measured: the freight train's 0.09 m, the railcar's 0.12 m; 0.23 m and
    * 0.25 m with the layout fit); at 80 m/s the railcar's within 0.3 m (measured
-   * 0.11 m; 0.10-0.25 m over eight seeds, 0.88-1.13 m with the lags' speed) and the
+   * 0.11 m; 0.10-0.25 m over eight seeds, 0.35-1.13 m with the lags' speed) and the
    * freight train's within 1 m. KNOWN GAP: the freight train's at 80 m/s are 0.46 m
    * (0.31-0.58 m over eight seeds, 0.23-0.27 m without noise: every bogie's
    * wheelbase about 0.1 m short), not the issue's 0.2 m. */
