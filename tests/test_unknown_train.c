@@ -160,8 +160,8 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * samples and the girder's first mode is in them (the railcar's pairs 63-114 m/s
    * without noise, 6 % low combined); where they leave the speed uncertain by more
    * than 0.5 % the deconvolution's own fit of the speed replaces them (measured over
-   * eight seeds at 80 m/s: the railcar +0.3 to +1.1 %, the freight train -0.9 to
-   * +0.1 %). There the uncertainty (k = 2) must also cover the error. */
+   * eight seeds at 80 m/s: the railcar -0.1 to +0.9 %, the freight train -0.9 to
+   * +0.4 %). There the uncertainty (k = 2) must also cover the error. */
   CHECK(isfinite(f->speed_u_mps) && f->speed_u_mps >= 0);
   CHECK_REL(f->speed_mps, v, 0.02);
   if (v <= 40)
@@ -177,21 +177,20 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
-   * spacings hold the issue's 0.2 m up to 20 m/s; at 40 m/s they are checked within
-   * 0.3 m (measured: the freight train's 0.09 m, the railcar's 0.12 m; 0.23 m and
-   * 0.25 m with the layout fit); at 80 m/s the railcar's within 0.3 m (measured
-   * 0.11 m; 0.10-0.25 m over eight seeds, 0.35-1.13 m with the lags' speed) and the
-   * freight train's within 1 m. KNOWN GAP: the freight train's at 80 m/s are 0.46 m
-   * (0.31-0.58 m over eight seeds, 0.23-0.27 m without noise: every bogie's
-   * wheelbase about 0.1 m short), not the issue's 0.2 m. */
+   * spacings hold the issue's 0.2 m up to 20 m/s; at 40 and 80 m/s they are checked
+   * within 0.3 m (measured at 40 m/s: the freight train's 0.09 m, the railcar's 0.12
+   * m; 0.23 m and 0.25 m with the layout fit; at 80 m/s, the deconvolution
+   * low-passed at 67.5 Hz there: 0.19 m and 0.13 m, over eight seeds 0.12-0.29 m and
+   * 0.07-0.20 m; at 20 Hz 0.31-0.58 m and 0.10-0.25 m, every bogie's wheelbase 0.1 m
+   * short also without noise; with the lags' speed the railcar's 0.35-1.13 m). */
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 20 ? 0.2 : v <= 40 || tt == &railcar ? 0.3 : 1.0));
+    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.3));
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
   }
-  /* KNOWN GAP: the railcar's loads at 80 m/s come out 3.2-4.4 % heavy on the mean
+  /* KNOWN GAP: the railcar's loads at 80 m/s come out 3.2-4.1 % heavy on the mean
    * (eight seeds; the weighing's, with the speed right): left unchecked there */
   if (f->n_axles == na && !(v > 40 && tt == &railcar)) {
     /* loads: the mean within 3 % (the quasi-static fit of the whole passage; the

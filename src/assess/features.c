@@ -3243,14 +3243,17 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
 #define DECONV_PAIR_LOAD 1.4
 
 typedef struct deconv {
-  size_t s;  /* samples per grid step */
-  double h;  /* the grid step (m of travel) */
-  size_t nd; /* the kernel's length: the girder and a pad either side */
-  double p0; /* the travel past the entry bearing of the kernel's first value */
-  long kb;   /* the sample of grid load 0 at kernel index 0 */
-  size_t J;  /* grid loads */
-  double *R; /* nd: the kernels' autocorrelation, summed over the channels */
-  double *b; /* J: the kernels' correlation with the strain */
+  size_t s;        /* samples per grid step */
+  double h;        /* the grid step (m of travel) */
+  size_t nd;       /* the kernel's length: the girder and a pad either side */
+  double p0;       /* the travel past the entry bearing of the kernel's first value */
+  long kb;         /* the sample of grid load 0 at kernel index 0 */
+  size_t J;        /* grid loads */
+  double *R;       /* nd: the kernels' autocorrelation, summed over the channels */
+  double *b;       /* J: the kernels' correlation with the strain */
+  sw_filter_t *lp; /* the low-pass of the strain and the kernels (deconv_band) */
+  const double *Y; /* the strain so low-passed, channel-major */
+  double lp_hz;    /* its corner */
 } deconv_t;
 
 /* The projection off the strain shapes (at the channels chs; Psi: room nh ·
@@ -3258,9 +3261,9 @@ typedef struct deconv {
  * its kernels and of the strain (the girder's vibration is no axle's). False when
  * there are none, or too few channels to tell them from the axles. */
 static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                         double *Psi, modal_proj_t *mp) {
+                         double lp_hz, double *Psi, modal_proj_t *mp) {
   size_t nm = 0;
-  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < x->opt.lowpass_hz)
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < lp_hz)
     nm++;
   if (!nm || nh < 2 * nm + 2) return false;
   for (size_t q = 0; q < nh; q++)
@@ -3271,7 +3274,7 @@ static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, con
 
 /* The kernels (nh × nd, into c) of the channels chs at speed v in the direction dir:
  * the influence lines (µε per kN) at travel p0 + d·h, low-passed as the strain
- * (x->lp, sampled every v·Ts into line: room (nd − 1)·s + 1 and nh·PROJ_MAX_M), less
+ * (dc->lp, sampled every v·Ts into line: room (nd − 1)·s + 1 and nh·PROJ_MAX_M), less
  * their part in the strain shapes of the modes under the low-pass. */
 static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                   const size_t *chs, size_t nh, int dir, double v, const deconv_t *dc,
@@ -3285,13 +3288,13 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       double p = dc->p0 + (double)i * step;
       line[i] = infl_at(in, j, dir > 0 ? p : L - p) * 1e9;
     }
-    sw_status_t st = sw_filter_apply(ctx, x->lp, line, nl);
+    sw_status_t st = sw_filter_apply(ctx, dc->lp, line, nl);
     if (st != SW_OK) return st;
     for (size_t d = 0; d < dc->nd; d++)
       c[q * dc->nd + d] = line[d * dc->s];
   }
   modal_proj_t mp;
-  if (deconv_modes(x, sp, chs, nh, line, &mp))
+  if (deconv_modes(x, sp, chs, nh, dc->lp_hz, line, &mp))
     for (size_t d = 0; d < dc->nd; d++)
       modal_proj_apply(&mp, c + d, dc->nd);
   return SW_OK;
@@ -3314,15 +3317,15 @@ static double dot4(const double *a, const double *b, size_t m) {
 }
 
 /* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
- * strain of the channels chs over samples [w0, w1) (0 outside), sampled on the grid
- * into yd (room J + nd). */
-static void deconv_normal(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t w0,
-                          size_t w1, const double *c, deconv_t *dc, double *yd) {
+ * strain dc->Y of the channels chs over samples [w0, w1) (0 outside), sampled on the
+ * grid into yd (room J + nd). */
+static void deconv_normal(const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, const double *c,
+                          deconv_t *dc, double *yd) {
   size_t nd = dc->nd, ny = dc->J + nd;
   memset(dc->R, 0, nd * sizeof *dc->R);
   memset(dc->b, 0, dc->J * sizeof *dc->b);
   for (size_t q = 0; q < nh; q++) {
-    const double *cq = c + q * nd, *y = x->yl + chs[q] * n;
+    const double *cq = c + q * nd, *y = dc->Y + chs[q] * n;
     for (size_t l = 0; l < nd; l++)
       dc->R[l] += dot4(cq, cq + l, nd - l);
     /* grid load j meets sample kb + (j + d)·s at kernel value d */
@@ -3623,12 +3626,12 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
                               const double *pos, const double *P, double *work) {
   double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
   modal_proj_t mp;
-  bool proj = deconv_modes(x, sp, chs, nh, work, &mp);
+  bool proj = deconv_modes(x, sp, chs, nh, dc->lp_hz, work, &mp);
   for (size_t i = 0; i < dc->J + dc->nd; i++) {
     long k = dc->kb + (long)(i * dc->s);
     if (k < (long)w0 || k >= (long)w1) continue;
     for (size_t q = 0; q < nh; q++)
-      vec[q] = x->yl[chs[q] * n + (size_t)k];
+      vec[q] = dc->Y[chs[q] * n + (size_t)k];
     if (proj) modal_proj_apply(&mp, vec, 1);
     for (size_t q = 0; q < nh; q++)
       yy += vec[q] * vec[q];
@@ -3658,18 +3661,54 @@ static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int 
   return true;
 }
 
+/* The low-pass of dc: x->lp and x->yl while that keeps axles axle_min_gap_m apart
+ * within twice its band, as the layout fit's (layout_band); above (48 m/s with the
+ * defaults), the strain of the channels chs over [w0, w1) and LAYOUT_PAD_S either
+ * side low-passed by the narrowest of the fit's low-passes that reaches v /
+ * axle_min_gap_m into x->yf, and the modes under it out (deconv_modes). At 80 m/s
+ * on the 16 m span of tests/test_unknown_train.c 20 Hz spans 4 m of travel and a
+ * bogie's two axles 1.8 m apart blur into one: the freight train's spacings were
+ * 0.31-0.58 m over eight seeds (0.23-0.27 m without noise, every wheelbase 0.1 m
+ * short), at 67.5 Hz 0.12-0.29 m (0.07 m); the railcar's 0.10-0.25 m, 0.07-0.20 m. */
+static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                               size_t w0, size_t w1, double v, deconv_t *dc) {
+  double want = v / x->opt.axle_min_gap_m;
+  dc->lp = x->lp;
+  dc->Y = x->yl;
+  dc->lp_hz = x->opt.lowpass_hz;
+  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return SW_OK;
+  size_t b = 0;
+  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+    b++;
+  dc->lp = x->fit_lp[b];
+  dc->Y = x->yf;
+  dc->lp_hz = x->fit_hz[b];
+  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
+         e = w1 + pad < n ? w1 + pad : n;
+  for (size_t q = 0; q < nh; q++) {
+    double *yf = x->yf + chs[q] * n;
+    memcpy(yf + a, x->y + chs[q] * n + a, (e - a) * sizeof *yf);
+    sw_status_t st = sw_filter_apply(ctx, dc->lp, yf + a, e - a);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
 /* Stage 11, a measured speed: the axles by deconvolution of the quasi-static strain
  * of the healthy channels chs over samples [w0, w1) at speed v, direction dir: their
  * number (*np; 0 when none, or the girder does not fit the workspace), passage times
- * at the entry bearing (peak_t), loads (load, kN) and the share of the strain they
- * leave unexplained (*ssr, deconv_residual; NAN without axles). */
+ * at the entry bearing (peak_t), loads (load, kN) and, when ssr is not NULL, the
+ * share of the strain they leave unexplained (*ssr, deconv_residual; NAN without
+ * axles). */
 static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
                                 double v, size_t *np, double *peak_t, double *load, double *ssr) {
   *np = 0;
-  *ssr = NAN;
+  if (ssr) *ssr = NAN;
   deconv_t dc;
   if (!deconv_grid(x, sp, dir, v, w0, w1, &dc)) return SW_OK;
+  sw_status_t sb = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
+  if (sb != SW_OK) return sb;
   size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
   nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
   size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
@@ -3688,7 +3727,7 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
   sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
   if (st == SW_OK) {
-    deconv_normal(x, chs, nh, n, w0, w1, c, &dc, line);
+    deconv_normal(chs, nh, n, w0, w1, c, &dc, line);
     double bmax = 0;
     for (size_t j = 0; j < dc.J; j++)
       bmax = fmax(bmax, dc.b[j]);
@@ -3702,7 +3741,7 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
       if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
       *np = nm;
-      *ssr = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line);
+      if (ssr) *ssr = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line);
     }
     double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
     for (size_t a = 0; a < *np; a++)
@@ -3728,8 +3767,9 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
  * period of the low-pass, every channel), and in quadrature the fit's own bias
  * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
- * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (the
- * residual's rise alone gave 0.07 m/s at 80 m/s where the error was 0.43). The
+ * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (+0.3 to
+ * +0.4 % with the wider low-pass there, deconv_band; the residual's rise alone gave
+ * 0.07 m/s at 80 m/s where the error was 0.43). The
  * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
  * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
  * at 40 m/s: 0.08 %, not searched). */
@@ -3880,17 +3920,15 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   lag_result_t lag = {0, NAN, NAN, 0, 0, false};
   if (!have_t) {
     st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
-    if (st != SW_OK) return discard(f, chs, st);
-    st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
+    if (st == SW_OK) st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
-  /* with the lags' speed the axles by deconvolution of the strain (deconv_axles);
-   * else, or when that finds fewer than two, by the kinks */
+  /* with the lags' speed (or the deconvolution's: deconv_speed) the axles by
+   * deconvolution (deconv_axles); else, or when that finds fewer than two, kinks */
   size_t nd_ax = 0;
   double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
-  double d_ssr = NAN;
-  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d, &d_ssr);
+  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d, NULL);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;
   if (!have_t && !deconv) {
