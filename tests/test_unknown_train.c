@@ -190,9 +190,9 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
   }
-  /* KNOWN GAP: the railcar's loads at 80 m/s come out 3.2-4.1 % heavy on the mean
-   * (eight seeds; the weighing's, with the speed right): left unchecked there */
-  if (f->n_axles == na && !(v > 40 && tt == &railcar)) {
+  /* (the railcar's loads at 80 m/s were 3.2-4.1 % heavy on the mean over eight seeds
+   * before the weighing took the girder's first mode out; now within 0.73 %) */
+  if (f->n_axles == na) {
     /* loads: the mean within 3 % (the quasi-static fit of the whole passage; the
      * bridge's vibration at 20 m/s is a few per cent of the strain), each axle
      * within 25 % (the spacing errors above trade load between a bogie's axles) */
