@@ -286,29 +286,21 @@ static void test_joined(const sw_cfg_weighing_t *w) {
   free(s);
 }
 
-/* A measured layout gone wrong: P01's cars run together into two "vehicles" of eight
- * bogies each. Its heavy bogie (10 %, flagged in its own car) is not flagged there:
- * no vehicle has more than four bogies. */
-static void test_runaway_vehicle(void) {
+/* A train in no library is weighed but its bogies are not flagged: P01's heavy bogie
+ * (10 %, flagged) is not when the same loads are a measured layout's. */
+static void test_unknown_not_flagged(void) {
   sw_weigh_flag_t wf[8];
   CHECK(sw_weigh_flags(all[1], 0.07, wf, 8) == 1);
   sw_passage_features_t *f = malloc(sizeof *f);
   *f = *all[1];
-  f->n_vehicles = 2;
-  for (unsigned a = 0; a < f->n_axles; a++)
-    f->axle_vehicle[a] = (unsigned char)(a / 16);
+  snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   CHECK(sw_weigh_flags(f, 0.07, wf, 8) == 0);
-  /* four bogies a vehicle are still compared */
-  f->n_vehicles = 4;
-  for (unsigned a = 0; a < f->n_axles; a++)
-    f->axle_vehicle[a] = (unsigned char)(a / 8);
-  CHECK(sw_weigh_flags(f, 0.07, wf, 8) == 1);
   free(f);
 }
 
 int main(void) {
   build();
-  test_runaway_vehicle();
+  test_unknown_not_flagged();
   /* limits inside the data: the heaviest axles (~180 kN) over 170 kN, vehicles over 70 t */
   sw_cfg_weighing_t w = {.heavy_bogie_pct = 7,
                          .imbalance_pct = 15,

@@ -24,9 +24,6 @@
 /* A ridge of this share of the mean diagonal keeps M positive definite when a bogie's
  * difference is all the data do not see. */
 #define WEIGH_RIDGE 1e-10
-/* The most bogies a vehicle has (a Bo'Bo'Bo' locomotive three, an articulated end car
- * sharing one beside its own two); a vehicle of more is not flagged. */
-#define WEIGH_MAX_BOGIES 4
 
 /* M = A + lam DᵀD + ridge I, D the differences of consecutive axles of one bogie. */
 static void regularised(const double *A, size_t na, const unsigned char *bogie, double lam, double ridge,
@@ -176,7 +173,11 @@ sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned 
 
 size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap) {
   size_t na = f->n_axles, n = 0;
-  if (!na || na > SW_MAX_AXLES || !isfinite(f->train_mass_kg)) return 0;
+  /* a train in no library: its axles measured from the strain, up to 0.2-0.4 m off on
+   * a stiff girder, which moves load between its bogies (the demo's one such passage:
+   * four bogies at +9 to +23 %, none of them heavy): weighed, not flagged */
+  if (!na || na > SW_MAX_AXLES || !isfinite(f->train_mass_kg) || strcmp(f->train, SW_TRAIN_UNKNOWN) == 0)
+    return 0;
   /* the bogies: their first axle, axle count, load and variance (the axles' loads
    * within a bogie are correlated; the sum of their variances is an upper bound
    * when they trade load, which is what the regularisation prevents) */
@@ -193,13 +194,7 @@ size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_fla
     load[b] += f->axle_load_N[a];
     var[b] += f->axle_load_u_N[a] * f->axle_load_u_N[a];
   }
-  /* a vehicle of more bogies than any vehicle has is a measured layout's grouping
-   * gone wrong (axles missed, vehicles run together): its bogies are not compared */
-  unsigned per_vehicle[SW_MAX_AXLES] = {0};
-  for (size_t b = 0; b < nb; b++)
-    per_vehicle[veh[b]]++;
   for (size_t b = 0; b < nb; b++) {
-    if (per_vehicle[veh[b]] > WEIGH_MAX_BOGIES) continue;
     double others = 0, others_var = 0;
     size_t k = 0;
     for (size_t c = 0; c < nb; c++)

@@ -596,9 +596,8 @@ typedef struct sw_weigh_flag {
 /* The bogies of passage f whose load exceeds the mean of its vehicle's other bogies
  * by more than limit (0.07: 7 %) and by more than three standard uncertainties,
  * into out (room for cap); returns how many there are (maybe more than cap). A
- * passage not weighed, or of vehicles of one bogie, has none; nor has a vehicle of
- * more than four bogies (a measured layout whose axles were missed or whose vehicles
- * ran together). */
+ * passage not weighed, or of vehicles of one bogie, has none; nor has a train in no
+ * library (SW_TRAIN_UNKNOWN: its axles measured, its bogie loads too uncertain). */
 size_t sw_weigh_flags(const sw_passage_features_t *f, double limit, sw_weigh_flag_t *out, size_t cap);
 
 /* ---- a period's load statistics (issue 21): what the weighed passages say ---- */
