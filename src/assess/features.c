@@ -2029,6 +2029,10 @@ static void passage_temperature(sw_extractor_t *x, const sw_record_t *r, sw_pass
  * equations ridged towards the common load by LOAD_RIDGE of their mean diagonal. */
 #define LOAD_STEP_M 0.1
 #define LOAD_RIDGE 1e-3
+/* ... and no closer in time than a fifth of the low-pass period: the strain holds
+ * nothing faster, so closer samples add cost and no information (the loads'
+ * uncertainty counts the samples' correlation either way) */
+#define LOAD_SAMPLES_PER_LOWPASS 5
 /* The scale of a measured train's kinks: a third of the shortest axle spacing of
  * ordinary stock (1.8 m), so the kinks of a bogie's axles stay apart. */
 #define KINK_SCALE_M 0.6
@@ -3001,6 +3005,14 @@ static void axles_on_girder(const double *axle_m, size_t na, double su, double l
     (*a0)++;
 }
 
+/* The sample step of the weighing's observations at speed v (LOAD_STEP_M of travel,
+ * at least LOAD_SAMPLES_PER_LOWPASS to the low-pass period). */
+static size_t load_step(const sw_extractor_t *x, double v) {
+  double by_travel = floor(LOAD_STEP_M / v * x->rate_hz);
+  double by_time = floor(x->rate_hz / (LOAD_SAMPLES_PER_LOWPASS * x->opt.lowpass_hz));
+  return (size_t)fmax(1.0, fmax(by_travel, by_time));
+}
+
 /* The normal equations of the axle loads (weigh_normal_t): the quasi-static strain of
  * every healthy channel over samples [f0, f1) against the model's influence lines at
  * the axle positions axle_m (na of them), speed v, entry time t0 and direction dir,
@@ -3018,7 +3030,7 @@ static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   double *A = ne->A, *b = ne->b;
   double e[SW_MAX_AXLES];
   size_t idx[SW_MAX_AXLES];
-  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  size_t step = load_step(x, v);
   /* what the observations are worth: the strain is low-passed at lowpass_hz, about
    * 2 lowpass_hz independent values a second, and what the influence lines leave out
    * (the girder's vibration, the wheels' dynamic loads) is alike at every sensor:
@@ -3166,7 +3178,7 @@ static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const 
   const span_infl_t *in = &x->infl[sp->number - 1];
   double lo, hi;
   girder_travel(in, L, dir, &lo, &hi);
-  size_t step = (size_t)fmax(1.0, floor(LOAD_STEP_M / v * x->rate_hz));
+  size_t step = load_step(x, v);
   double su_end = v * ((double)f1 * Ts - t0);
   size_t nu = su_end > lo ? (size_t)ceil((su_end - lo) / (v * Ts)) + 2 : 2;
   size_t nk = (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1, nc = 2 * nk;
