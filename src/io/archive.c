@@ -1089,6 +1089,37 @@ static sw_status_t put_fatigue(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id,
   return s;
 }
 
+/* The axle and vehicle rows of passage id: each axle's position, bogie, vehicle and
+ * weighed load, each vehicle's mass uncertainty. */
+static sw_status_t put_layout(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id,
+                              const sw_passage_features_t *f, const char *what) {
+  sqlite3_stmt *st;
+  int rc;
+  sw_status_t s;
+  s = stmt_get(ctx, a, ST_INSERT_AXLE, &st);
+  if (s) return s;
+  for (unsigned k = 0; k < f->n_axles; k++) {
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, k);
+    bind_f64(st, 3, f->axle_m[k]);
+    sqlite3_bind_int(st, 4, f->axle_bogie[k]);
+    sqlite3_bind_int(st, 5, f->axle_vehicle[k]);
+    bind_f64(st, 6, f->axle_load_N[k]);
+    bind_f64(st, 7, f->axle_load_u_N[k]);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  }
+
+  s = stmt_get(ctx, a, ST_INSERT_VEHICLE, &st);
+  if (s) return s;
+  for (unsigned k = 0; k < f->n_vehicles; k++) {
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, k);
+    bind_f64(st, 3, f->vehicle_mass_u_kg[k]);
+    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  }
+  return SW_OK;
+}
+
 /* The body of sw_archive_put_passage, inside its transaction. */
 static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passage_features_t *f,
                                   const char *path, const char *sha, sw_period_unit_t unit, long long p0,
@@ -1185,27 +1216,8 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   s = put_fatigue(ctx, a, id, f, what);
   if (s) return s;
 
-  s = stmt_get(ctx, a, ST_INSERT_AXLE, &st);
+  s = put_layout(ctx, a, id, f, what);
   if (s) return s;
-  for (unsigned k = 0; k < f->n_axles; k++) {
-    sqlite3_bind_int64(st, 1, id);
-    sqlite3_bind_int64(st, 2, k);
-    bind_f64(st, 3, f->axle_m[k]);
-    sqlite3_bind_int(st, 4, f->axle_bogie[k]);
-    sqlite3_bind_int(st, 5, f->axle_vehicle[k]);
-    bind_f64(st, 6, f->axle_load_N[k]);
-    bind_f64(st, 7, f->axle_load_u_N[k]);
-    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
-  }
-
-  s = stmt_get(ctx, a, ST_INSERT_VEHICLE, &st);
-  if (s) return s;
-  for (unsigned k = 0; k < f->n_vehicles; k++) {
-    sqlite3_bind_int64(st, 1, id);
-    sqlite3_bind_int64(st, 2, k);
-    bind_f64(st, 3, f->vehicle_mass_u_kg[k]);
-    if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
-  }
 
   s = stmt_get(ctx, a, ST_INSERT_AUX, &st);
   if (s) return s;
