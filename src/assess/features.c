@@ -3328,6 +3328,17 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   return st;
 }
 
+/* weigh_axles on the extractor's clock of its weighing (sw_extractor_weigh_seconds). */
+static sw_status_t weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                               size_t nh, size_t n, size_t f0, size_t f1, double v, double t0, int dir,
+                               const double *axle_m, const pattern_t *bp, bool measured,
+                               sw_passage_features_t *f) {
+  double start = sw_clock_s();
+  sw_status_t st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, measured, f);
+  x->weigh_s += sw_clock_s() - start;
+  return st;
+}
+
 double sw_extractor_weigh_seconds(const sw_extractor_t *x) { return x->weigh_s; }
 
 /* How well a layout (na axles at axle_m behind the first, entering at t0, speed v,
@@ -4208,9 +4219,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
   /* every axle weighed, the train known or measured; the load index */
-  double weigh_t0 = sw_clock_s();
-  if (np) st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
-  x->weigh_s += sw_clock_s() - weigh_t0;
+  if (np) st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)
