@@ -1186,7 +1186,7 @@ static sw_status_t check_weighing(const vctx_t *v, sw_cfg_weighing_t *w) {
   if (!has(v, "weighing.imbalance_pct")) w->imbalance_pct = 15;
   if (!has(v, "weighing.axle_limit_kN")) w->axle_limit_kN = 0;
   if (!has(v, "weighing.vehicle_limit_t")) w->vehicle_limit_t = 0;
-  if (!has(v, "weighing.trusted_u_pct")) w->trusted_u_pct = 1;
+  if (!has(v, "weighing.trusted_u_pct")) w->trusted_u_pct = SW_WEIGH_TRUSTED_U_PCT;
   if (!has(v, "weighing.model_u_pct")) w->model_u_pct = SW_WEIGH_MODEL_U_PCT;
   sw_status_t st;
   if ((st = in_range(v, "weighing.heavy_bogie_pct", w->heavy_bogie_pct, 0.5, 100, "a share in %"))) return st;

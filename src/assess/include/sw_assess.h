@@ -331,9 +331,8 @@ void sw_frequency_normalise(const sw_temperature_model_t *tm, const sw_passage_f
 /* ---- degradation location (paper §3.2) ---- */
 
 #define SW_LOCATE_MAX_SENSORS 1024
-/* A weighing is trusted, by default, when the train mass's standard uncertainty is at
- * most this share of it (weighing.trusted_u_pct). */
-#define SW_TRUSTED_U 0.01
+/* The configuration's default share (SW_WEIGH_TRUSTED_U_PCT) as a fraction. */
+#define SW_TRUSTED_U (SW_WEIGH_TRUSTED_U_PCT / 100)
 
 typedef struct sw_locate_options {
   double z_threshold; /* a sensor is flagged when its change stands this many scatters out (6) */

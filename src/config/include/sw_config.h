@@ -235,6 +235,9 @@ typedef enum sw_load_norm {
  * scatter on simulated passages with irregularity against without) and the bias
  * nothing explains (0.10 %), in quadrature (README, Weighing). */
 #define SW_WEIGH_MODEL_U_PCT 0.15
+/* A weighing is trusted, by default, when the train mass's standard uncertainty is at
+ * most this share of it (weighing.trusted_u_pct, %). */
+#define SW_WEIGH_TRUSTED_U_PCT 1.0
 
 /* Weighing every passage (issue 21): the flags and limits on the weighed loads, and
  * the load normalisation of the assessment. */
