@@ -236,7 +236,7 @@ static sw_status_t simulate_passages(sw_ctx_t *ctx, const char *rec, double nois
   for (size_t t = 0; t < N_TRAINS; t++)
     for (size_t i = 0; i < N_V; i++) {
       size_t k = t * N_V + i;
-      char period[16], dir[192];
+      char period[48], dir[192];
       snprintf(period, sizeof period, "2026-%02zu-%02zu", 1 + k / 28, 1 + k % 28);
       snprintf(dir, sizeof dir, "%s/%s", rec, period);
       sw_simulate_options_t so;

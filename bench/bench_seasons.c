@@ -37,7 +37,7 @@ int main(void) {
   fclose(cf);
   double t0 = sw_clock_s();
   for (int m = 1; m <= 12; m++) {
-    char period[16], dir[160];
+    char period[24], dir[192];
     snprintf(period, sizeof period, "2026-%02d", m);
     snprintf(dir, sizeof dir, "%s/%s", rec, period);
     sw_simulate_options_t so;

@@ -548,7 +548,7 @@ typedef struct bad_case {
 static bool spoil_storage(hid_t g, const char *name) {
   hsize_t d3[2] = {3, 100};
   if (!strcmp(name, "channels-many")) {
-    static char idbuf[2000][8];
+    static char idbuf[2000][16];
     static const char *ids[2000];
     for (int i = 0; i < 2000; i++)
       snprintf(idbuf[i], sizeof idbuf[i], "C%04d", i), ids[i] = idbuf[i];
@@ -697,7 +697,7 @@ static void spoil(hid_t passages, const char *name) {
   else if (!strcmp(name, "strain-huge"))
     fx_dataset(g, "strain_ue", H5T_IEEE_F64LE, 2, dhuge, 0, NULL, true);
   else if (!strcmp(name, "strain-values")) {
-    static char idbuf[1000][8];
+    static char idbuf[1000][16];
     static const char *ids[1000];
     for (int i = 0; i < 1000; i++)
       snprintf(idbuf[i], sizeof idbuf[i], "C%03d", i), ids[i] = idbuf[i];

@@ -333,7 +333,7 @@ static sw_status_t stress_chart(sw_ctx_t *ctx, int which, sw_chart_t **out) {
     sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
     st = sw_axes_series_add(ctx, ax, x, y, 40, NULL, "wide numbers");
   } else {
-    char names[40][16];
+    char names[40][24];
     const char *lab[40];
     for (int i = 0; i < 40; i++) {
       snprintf(names[i], sizeof names[i], "2026-W%02d", i + 1);

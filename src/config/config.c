@@ -614,7 +614,7 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
     /* the backtrace ends at the mapping holding the unknown key; point at the key
      * itself, which the position index has, not at the start of that mapping */
     const char *key = problem + strlen(unknown_prefix);
-    char kpath[1300];
+    char kpath[sizeof path + 512]; /* the path and the key (at most 495 bytes of cyaml's message) */
     snprintf(kpath, sizeof kpath, "%s%s%s", path, path[0] ? "." : "", key);
     const sw_yaml_entry_t *ke = config_yaml_index_find(idx, kpath);
     if (ke)

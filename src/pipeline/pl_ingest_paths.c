@@ -257,7 +257,7 @@ static bool peek_header(const char *data, size_t len, char *bridge, size_t nb, u
       unsigned u;
       char tail;
       if (sscanf(buf, "# bridge: %127s %c", val, &tail) == 1 && strlen(val) < nb)
-        snprintf(bridge, nb, "%s", val);
+        memcpy(bridge, val, strlen(val) + 1);
       else if (sscanf(buf, "# span: %u %c", &u, &tail) == 1)
         *span = u;
     }
