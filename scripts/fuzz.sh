@@ -6,7 +6,7 @@
 # One exception, reported but not failed: a fault inside libhdf5 itself on a damaged
 # file (inside_lib below; README, "Fuzzing"), which strainwatch cannot prevent; for
 # fuzz_mat, inside libmatio or the libhdf5 and zlib it calls.
-#   SW_FUZZ_SECONDS   seconds per harness (default 20: the five take about 2 minutes,
+#   SW_FUZZ_SECONDS   seconds per harness (default 20: the five, two at a time, take about a minute,
 #                     and the first clang build 1.5 more on 2 cores)
 #   SW_FUZZ_TARGETS   which harnesses (default: csv hdf5 yaml template mat)
 #   SW_FUZZ_JOBS      build jobs (default: nproc)
@@ -17,13 +17,6 @@ cd "$(dirname "$0")/.."
 seconds=${SW_FUZZ_SECONDS:-20}
 targets=${SW_FUZZ_TARGETS:-"csv hdf5 yaml template mat"}
 jobs=${SW_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
-
-echo "== fuzzing: clang, libFuzzer, ASan + UBSan, ${seconds} s per harness ==" >&2
-CC=${SW_FUZZ_CC:-clang-14} cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSW_FUZZ=ON -DSW_WERROR=ON >/dev/null
-build_targets=""
-for t in $targets; do build_targets="$build_targets fuzz_$t"; done
-# shellcheck disable=SC2086
-cmake --build build-fuzz -j "$jobs" --target $build_targets
 
 # longest input: the seeds are 1-18 kB (records cut to a few dozen samples, the
 # preset, the templates); room to grow, small enough to stay fast
@@ -127,9 +120,11 @@ inside_lib() {
   ' "$1"
 }
 
-status=0
-summary=""
-for t in $targets; do
+# --one TARGET: one harness for $seconds, its summary line into
+# build-fuzz/findings/TARGET.summary (for the xargs below, which runs two at a time)
+if [ "${1:-}" = --one ]; then
+  t=$2
+  status=0
   work=build-fuzz/findings/$t
   corpus=build-fuzz/corpus-run/$t
   rm -rf "$work" "$corpus"
@@ -184,11 +179,31 @@ for t in $targets; do
     fi
     left=$((seconds - ($(date +%s) - start)))
   done
-  summary="$summary
-fuzz_$t: $runs executions in $(($(date +%s) - start)) s, $result"
+
+  echo "fuzz_$t: $runs executions in $(($(date +%s) - start)) s, $result" > "build-fuzz/findings/$t.summary"
+  exit 0
+fi
+
+echo "== fuzzing: clang, libFuzzer, ASan + UBSan, ${seconds} s per harness ==" >&2
+CC=${SW_FUZZ_CC:-clang-14} cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSW_FUZZ=ON -DSW_WERROR=ON >/dev/null
+build_targets=""
+for t in $targets; do build_targets="$build_targets fuzz_$t"; done
+# shellcheck disable=SC2086
+cmake --build build-fuzz -j "$jobs" --target $build_targets
+
+# the harnesses two at a time (each is one process; SW_FUZZ_PARALLEL): the stage takes
+# about half the sum of their times
+# shellcheck disable=SC2086 # one target a line
+for t in $targets; do rm -f "build-fuzz/findings/$t.summary"; done
+mkdir -p build-fuzz/findings
+printf '%s\n' $targets | SW_FUZZ_SECONDS=$seconds xargs -P "${SW_FUZZ_PARALLEL:-$jobs}" -n 1 sh "$0" --one
+status=0
+n_failed=0
+for t in $targets; do
+  line=$(cat "build-fuzz/findings/$t.summary" 2> /dev/null || echo "fuzz_$t: FAILED: not run")
+  echo "$line"
+  case $line in *FAILED*) status=1 n_failed=$((n_failed + 1)) ;; esac
 done
-echo "$summary" | sed '/^$/d'
 n_all=$(echo "$targets" | wc -w)
-n_failed=$(echo "$summary" | grep -c 'FAILED' || true)
 echo "fuzz: $((n_all - n_failed)) passed, $n_failed failed"
 exit $status
