@@ -11,22 +11,30 @@
 #     to 90 m/s, two passages each: one with an axle 20 % over the rest (its bogie
 #     flagged, no other), one with a shifted load (a car's front bogie 15 % over its
 #     rear, +7.5 % / -7.5 %: that bogie flagged, no other);
-# and prints the figures for the README.
+# and prints the figures for the README. SW_QUICK=1 (the sanitizer build): 20 mixed
+# passages and the flags at three speeds (60, 81.6 and 90 m/s): the path, with the same
+# checks.
 # Usage: sh weigh.sh BIN DATADIR
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
+NP=100
+SPEEDS="60 65 70 75 78 80 81.6 83 85 90"
+if [ "${SW_QUICK:-0}" = 1 ]; then
+  NP=20
+  SPEEDS="60 81.6 90"
+fi
 
 "$BIN" config show | sed 's/^  speed_min_mps: 72$/  speed_min_mps: 60/; s/^  speed_max_mps: 83$/  speed_max_mps: 90/' \
   > "$T/mixed.yaml"
 check 'grep -q "speed_min_mps: 60" "$T/mixed.yaml"' "the speed band widened to 60-90 m/s"
-"$BIN" simulate -c "$T/mixed.yaml" -o "$T/rec" --period 2026-11 --passages 100 --seed 21 --truth > /dev/null 2>&1 ||
-  bad "simulating 100 passages"
+"$BIN" simulate -c "$T/mixed.yaml" -o "$T/rec" --period 2026-11 --passages $NP --seed 21 --truth > /dev/null 2>&1 ||
+  bad "simulating $NP passages"
 "$BIN" ingest -c "$T/mixed.yaml" -a "$T/a.db" "$T/rec" > "$T/ingest.out" 2>&1 || bad "ingesting: $(tail -2 "$T/ingest.out")"
 
 # the errors against the truth, per train, vehicle (its cars: 4 axles) and axle
-python3 - "$T" > "$T/acc.out" 2>&1 << 'PY'
+python3 - "$T" "$NP" > "$T/acc.out" 2>&1 << 'PY'
 import glob, sqlite3, statistics as st, sys
-t = sys.argv[1]
+t, npass = sys.argv[1], int(sys.argv[2])
 db = sqlite3.connect(t + "/a.db")
 err = {"train": [], "vehicle": [], "axle": []}
 z, zv = [], []
@@ -60,7 +68,7 @@ for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
         u = db.execute("SELECT mass_u_kg FROM vehicles WHERE passage_id = ? AND idx = ?", (row[0], v)).fetchone()
         zv.append((got - want) / 9.80665 / u[0] if u and u[0] else float("inf"))
 limits = {"train": 0.01, "vehicle": 0.02, "axle": 0.05}
-ok = len(err["train"]) == 100
+ok = len(err["train"]) == npass
 for k in ("train", "vehicle", "axle"):
     e = sorted(err[k])
     n = len(e)
@@ -116,7 +124,8 @@ for k in sorted(truth):
     near(k + " mean vs truth", x.get("mean_mass_t"), st.mean(truth[k]), 0.005)
     near(k + " mean vs archive", x.get("mean_mass_t"), st.mean(weighed[k]), 1e-9)
     near(k + " sd vs archive", x.get("sd_mass_t"), st.stdev(weighed[k]), 1e-6)
-    near(k + " sd vs truth", x.get("sd_mass_t"), st.stdev(truth[k]), 0.1)
+    if len(truth[k]) >= 5:  # (SW_QUICK's 20 passages may hold two of a type, alike)
+        near(k + " sd vs truth", x.get("sd_mass_t"), st.stdev(truth[k]), 0.1)
     near(k + " max", x.get("max_mass_t"), max(weighed[k]), 1e-9)
     if sum(x.get("histogram", [])) != len(truth[k]):
         bad.append(k + ": histogram holds %s" % x.get("histogram"))
@@ -174,7 +183,7 @@ cat "$T/mixed.yaml" "$T/heavy.yaml" > "$T/sim.yaml"
 # the speeds about the resonance of the 20 m cars' second harmonic (81.6 m/s) and
 # either side; the seeds are not those the README's figures were measured with
 seed=100
-for v in 60 65 70 75 78 80 81.6 83 85 90; do
+for v in $SPEEDS; do
   for tr in HEAVY SHIFT; do
     seed=$((seed + 1))
     "$BIN" simulate -c "$T/sim.yaml" -o "$T/heavy" --period 2026-12 --passages 2 --train $tr --speed $v \
@@ -184,7 +193,7 @@ done
 # the trains in the configuration: identified by their signatures
 "$BIN" ingest -c "$T/sim.yaml" -a "$T/a.db" "$T/heavy" > /dev/null 2>&1 || bad "ingesting the heavy trains"
 "$BIN" passages -a "$T/a.db" --period 2026-12 > "$T/heavy.out" 2>&1
-python3 - "$T/heavy.out" > "$T/heavy.chk" << 'PY'
+python3 - "$T/heavy.out" "$(($(echo $SPEEDS | wc -w) * 4))" > "$T/heavy.chk" << 'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l.startswith("2026-12")]
 want = {"HEAVY": "heavy-bogie:2.1+", "SHIFT": "heavy-bogie:3.1+"}
@@ -193,7 +202,7 @@ for r in rows:
     flags = [f for f in r[-1].split(",") if f.startswith("heavy-bogie:")]
     if r[3] not in want or len(flags) != 1 or not flags[0].startswith(want[r[3]]):
         bad.append(" ".join(r[3:5] + r[-1:]))
-print("ok" if len(rows) == 40 and not bad else "%d passages; wrong: %s" % (len(rows), "; ".join(bad)))
+print("ok" if len(rows) == int(sys.argv[2]) and not bad else "%d passages; wrong: %s" % (len(rows), "; ".join(bad)))
 PY
 check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's and the shifted load's bogie flagged, no other: $(cat "$T/heavy.chk")"
 # the flag's level from the configuration: at 20 % neither the heavy axle's bogie (+7 to +11 %) nor the
@@ -201,6 +210,6 @@ check 'grep -qx ok "$T/heavy.chk"' "the heavy axle's and the shifted load's bogi
 sed 's/^  heavy_bogie_pct: 7$/  heavy_bogie_pct: 20/' "$T/sim.yaml" > "$T/level.yaml"
 check 'grep -q "heavy_bogie_pct: 20" "$T/level.yaml"' "the flag's level set to 20 %"
 "$BIN" passages -c "$T/level.yaml" -a "$T/a.db" --period 2026-12 > "$T/level.out" 2>&1 || bad "passages -c"
-check '[ "$(grep -c "^2026-12" "$T/level.out")" = 40 ] && ! grep -q "heavy-bogie:" "$T/level.out"' \
+check '[ "$(grep -c "^2026-12" "$T/level.out")" = "$(($(echo $SPEEDS | wc -w) * 4))" ] && ! grep -q "heavy-bogie:" "$T/level.out"' \
   "passages -c with heavy_bogie_pct 20: no bogie flagged ($(grep -o "heavy-bogie:[^ ,]*" "$T/level.out" | head -3))"
 finish
