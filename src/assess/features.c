@@ -3461,6 +3461,7 @@ typedef struct deconv {
   sw_filter_t *lp; /* the low-pass of the strain and the kernels (deconv_band) */
   const double *Y; /* the strain so low-passed, channel-major */
   double lp_hz;    /* its corner */
+  bool cubic;      /* loads between grid places: cubic, else linear (deconv_weights) */
 } deconv_t;
 
 /* The projection off the strain shapes (at the channels chs; Psi: room nh ·
@@ -3563,6 +3564,48 @@ static bool deconv_candidate(const deconv_t *dc, const double *w, const bool *in
   return true;
 }
 
+/* LAPACK's dpbsv for one right-hand side, lower band storage (M[(i − a) + a·ld] =
+ * A_ia for a ≤ i ≤ a + kd): the same operations in the same order as its path for
+ * one right-hand side (dpbtrf goes unblocked for every band, ilaenv's block size
+ * being 1 there: dpbtf2; then dpbtrs's two dtbsv), so the same results, without
+ * LAPACKE's checks and a BLAS call for every column. The NNLS solves such a system
+ * some 70 times a passage; through LAPACKE that was 6.7 % of bench_assess's unknown
+ * train. False when A is not positive definite. */
+static bool band_solve(double *M, size_t n, size_t kd, size_t ld, double *z) {
+  for (size_t j = 0; j < n; j++) { /* dpbtf2: A = L Lᵀ, L over A */
+    double *col = M + j * ld;
+    if (!(col[0] > 0)) return false;
+    double ajj = sqrt(col[0]);
+    col[0] = ajj;
+    size_t kn = kd < n - 1 - j ? kd : n - 1 - j;
+    double r = 1.0 / ajj;
+    for (size_t i = 1; i <= kn; i++)
+      col[i] *= r;
+    for (size_t k = 1; k <= kn; k++) { /* dsyr, lower, alpha −1 */
+      if (col[k] == 0) continue;
+      double t = -1.0 * col[k], *ck = M + (j + k) * ld;
+      for (size_t i = k; i <= kn; i++)
+        ck[i - k] += col[i] * t;
+    }
+  }
+  for (size_t j = 0; j < n; j++) { /* dtbsv, L z = b */
+    if (z[j] == 0) continue;
+    const double *col = M + j * ld;
+    z[j] /= col[0];
+    double t = z[j];
+    for (size_t i = 1; i <= kd && j + i < n; i++)
+      z[j + i] -= t * col[i];
+  }
+  for (size_t j = n; j-- > 0;) { /* dtbsv, Lᵀ z = y */
+    const double *col = M + j * ld;
+    double t = z[j];
+    for (size_t i = (kd < n - 1 - j ? kd : n - 1 - j); i >= 1; i--)
+      t -= col[i] * z[j + i];
+    z[j] = t / col[0];
+  }
+  return true;
+}
+
 /* The least-squares loads z of the active grid loads act (na, ascending) from the
  * normal equations (banded; M room na² + na). False when they are singular. */
 static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, double *z, double *M) {
@@ -3576,8 +3619,7 @@ static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, doubl
     for (size_t i = a; i < na && i <= a + kd; i++) /* LAPACK's lower band storage */
       M[(i - a) + a * ld] = deconv_q(dc, act[i], act[a]);
   }
-  return LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, M, (lapack_int)ld, z,
-                       (lapack_int)na) == 0;
+  return band_solve(M, na, kd, ld, z);
 }
 
 /* The active set act (na, ascending by grid index, loads qa) with the candidates of w
@@ -3717,9 +3759,30 @@ static size_t deconv_cluster(size_t na, const size_t *act, const double *qa, dou
   return m;
 }
 
-/* b at the fractional grid place pos (a load there shared linearly by the grid loads
- * either side); 0 off the grid. */
+/* The weights w (4) of the grid loads j − 1 … j + 2 that stand for a load at the
+ * fractional grid place pos, j = ⌊pos⌋: the cubic Lagrange interpolation of the
+ * kernels between the grid places. Returns j − 1. */
+static long deconv_weights(double pos, double *w) {
+  double j = floor(pos), t = pos - j;
+  w[0] = -t * (t - 1) * (t - 2) / 6;
+  w[1] = (t + 1) * (t - 1) * (t - 2) / 2;
+  w[2] = -(t + 1) * t * (t - 2) / 2;
+  w[3] = (t + 1) * t * (t - 1) / 6;
+  return (long)j - 1;
+}
+
+/* b at the fractional grid place pos (a load there shared by the grid loads about
+ * it: linearly by the two either side, or dc->cubic, deconv_weights); 0 off the
+ * grid. */
 static double deconv_b_at(const deconv_t *dc, double pos) {
+  if (dc->cubic) {
+    if (!(pos >= 1) || pos >= (double)(dc->J - 2)) return 0;
+    double w[4], s = 0;
+    long j = deconv_weights(pos, w);
+    for (size_t i = 0; i < 4; i++)
+      s += w[i] * dc->b[(size_t)j + i];
+    return s;
+  }
   if (!(pos >= 0) || pos >= (double)(dc->J - 1)) return 0;
   size_t j = (size_t)pos;
   double fr = pos - (double)j;
@@ -3728,9 +3791,20 @@ static double deconv_b_at(const deconv_t *dc, double pos) {
 
 /* Q between loads at the fractional grid places pa and pb (as deconv_b_at). */
 static double deconv_q_at(const deconv_t *dc, double pa, double pb) {
+  double s = 0;
+  if (dc->cubic) {
+    double wa[4], wb[4];
+    long ja = deconv_weights(pa, wa), jb = deconv_weights(pb, wb);
+    for (size_t i = 0; i < 4; i++)
+      for (size_t k = 0; k < 4; k++) {
+        long l = labs((ja + (long)i) - (jb + (long)k));
+        if (l < (long)dc->nd) s += wa[i] * wb[k] * dc->R[l];
+      }
+    return s;
+  }
   size_t ja = (size_t)fmax(0.0, pa), jb = (size_t)fmax(0.0, pb);
   double fa = pa - (double)ja, fb = pb - (double)jb;
-  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb}, s = 0;
+  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb};
   for (size_t i = 0; i < 2; i++)
     for (size_t k = 0; k < 2; k++)
       s += wa[i] * wb[k] * deconv_q(dc, ja + i, jb + k);
@@ -3890,6 +3964,7 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   dc->lp = x->fit_lp[b];
   dc->Y = x->yf;
   dc->lp_hz = x->fit_hz[b];
+  dc->cubic = true;
   size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
          e = w1 + pad < n ? w1 + pad : n;
   for (size_t q = 0; q < nh; q++) {
