@@ -3564,62 +3564,89 @@ static bool deconv_candidate(const deconv_t *dc, const double *w, const bool *in
   return true;
 }
 
-/* LAPACK's dpbsv for one right-hand side, lower band storage (M[(i − a) + a·ld] =
- * A_ia for a ≤ i ≤ a + kd): the same operations in the same order as its path for
- * one right-hand side (dpbtrf goes unblocked for every band, ilaenv's block size
- * being 1 there: dpbtf2; then dpbtrs's two dtbsv), so the same results, without
- * LAPACKE's checks and a BLAS call for every column. The NNLS solves such a system
- * some 70 times a passage; through LAPACKE that was 6.7 % of bench_assess's unknown
- * train. False when A is not positive definite. */
-static bool band_solve(double *M, size_t n, size_t kd, size_t ld, double *z) {
-  for (size_t j = 0; j < n; j++) { /* dpbtf2: A = L Lᵀ, L over A */
-    double *col = M + j * ld;
-    if (!(col[0] > 0)) return false;
-    double ajj = sqrt(col[0]);
-    col[0] = ajj;
-    size_t kn = kd < n - 1 - j ? kd : n - 1 - j;
-    double r = 1.0 / ajj;
-    for (size_t i = 1; i <= kn; i++)
-      col[i] *= r;
-    for (size_t k = 1; k <= kn; k++) { /* dsyr, lower, alpha −1 */
-      if (col[k] == 0) continue;
-      double t = -1.0 * col[k], *ck = M + (j + k) * ld;
-      for (size_t i = k; i <= kn; i++)
-        ck[i - k] += col[i] * t;
-    }
-  }
-  for (size_t j = 0; j < n; j++) { /* dtbsv, L z = b */
-    if (z[j] == 0) continue;
-    const double *col = M + j * ld;
-    z[j] /= col[0];
-    double t = z[j];
-    for (size_t i = 1; i <= kd && j + i < n; i++)
-      z[j + i] -= t * col[i];
-  }
-  for (size_t j = n; j-- > 0;) { /* dtbsv, Lᵀ z = y */
-    const double *col = M + j * ld;
-    double t = z[j];
-    for (size_t i = (kd < n - 1 - j ? kd : n - 1 - j); i >= 1; i--)
-      t -= col[i] * z[j + i];
-    z[j] = t / col[0];
-  }
-  return true;
-}
-
-/* The least-squares loads z of the active grid loads act (na, ascending) from the
- * normal equations (banded; M room na² + na). False when they are singular. */
-static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, double *z, double *M) {
+/* The band of the normal equations at the active grid loads act (na, ascending): the
+ * most loads apart (in act) that a kernel's length still joins. */
+static size_t deconv_band_width(const deconv_t *dc, const size_t *act, size_t na) {
   size_t kd = 0;
   for (size_t a = 0; a < na; a++)
     for (size_t e = a + 1; e < na && act[e] - act[a] < dc->nd; e++)
       if (e - a > kd) kd = e - a;
+  return kd;
+}
+
+/* The least-squares loads z of the active grid loads act (na) from the normal
+ * equations Q z = b, Q banded (kd, at least deconv_band_width), by its Cholesky
+ * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1) and the
+ * forward solution y of L y = b: columns i0 on of L and y computed (the ones before
+ * kept from the last solve: deconv_drop), then Lᵀ z = y. Column by column from the
+ * columns before it (left-looking), every entry with the same operations in the same
+ * order as LAPACK's dpbsv (dpbtf2 then dpbtrs; ilaenv gives dpbtrf no blocks here),
+ * so the same loads. The NNLS's inner loop drops a load at a time and solves again
+ * (some 150 solves of 100-180 loads a passage on bench_assess's freight train): the
+ * columns before the first dropped load stay, about half the work. False when Q is
+ * not positive definite. */
+static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_t kd, size_t i0, double *L,
+                         double *y, double *z) {
   size_t ld = kd + 1;
-  for (size_t a = 0; a < na; a++) {
-    z[a] = dc->b[act[a]];
-    for (size_t i = a; i < na && i <= a + kd; i++) /* LAPACK's lower band storage */
-      M[(i - a) + a * ld] = deconv_q(dc, act[i], act[a]);
+  for (size_t j = i0; j < na; j++) {
+    double r = 0;
+    for (size_t p = j; p < na && p <= j + kd; p++) {
+      double sum = deconv_q(dc, act[p], act[j]);
+      for (size_t k = p > kd ? p - kd : 0; k < j; k++) {
+        double ljk = L[(j - k) + k * ld];
+        if (ljk == 0) continue;
+        sum += L[(p - k) + k * ld] * (-1.0 * ljk);
+      }
+      if (p == j) {
+        if (!(sum > 0)) return false;
+        L[j * ld] = sqrt(sum);
+        r = 1.0 / L[j * ld];
+      } else {
+        L[(p - j) + j * ld] = sum * r;
+      }
+    }
+    double sum = dc->b[act[j]];
+    for (size_t k = j > kd ? j - kd : 0; k < j; k++)
+      if (y[k] != 0) sum -= y[k] * L[(j - k) + k * ld];
+    y[j] = sum == 0 ? sum : sum / L[j * ld];
   }
-  return band_solve(M, na, kd, ld, z);
+  for (size_t j = na; j-- > 0;) {
+    double t = y[j];
+    for (size_t i = (kd < na - 1 - j ? kd : na - 1 - j); i >= 1; i--)
+      t -= L[i + j * ld] * z[j + i];
+    z[j] = t / L[j * ld];
+  }
+  return true;
+}
+
+/* The factor L of deconv_solve (band kd) with the loads marked in drop (na) taken
+ * out of act (na) and qa: the columns before the first dropped one kept, their rows
+ * of the dropped loads removed. Returns the new count; *i0 the first dropped one (the
+ * column deconv_solve starts again from). */
+static size_t deconv_drop(size_t na, const bool *drop, size_t kd, size_t *act, double *qa, double *L,
+                          size_t *i0) {
+  size_t ld = kd + 1, first = na;
+  for (size_t a = 0; a < na && first == na; a++)
+    if (drop[a]) first = a;
+  *i0 = first;
+  if (first == na) return na;
+  for (size_t j = first > kd ? first - kd : 0; j < first; j++) {
+    double *col = L + j * ld;
+    size_t o = first - j; /* the offsets below it shift up past the dropped rows */
+    for (size_t src = o; src <= kd; src++) {
+      if (j + src >= na || drop[j + src]) continue;
+      col[o++] = col[src];
+    }
+    for (; o <= kd; o++)
+      col[o] = 0;
+  }
+  size_t k = first;
+  for (size_t a = first; a < na; a++)
+    if (!drop[a]) {
+      act[k] = act[a];
+      qa[k++] = qa[a];
+    }
+  return k;
 }
 
 /* The active set act (na, ascending by grid index, loads qa) with the candidates of w
@@ -3657,7 +3684,8 @@ static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double 
 static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act, double *qa, double *w,
                           bool *in, double *work) {
   size_t na = 0, J = dc->J;
-  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE;
+  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE, *y = z + DECONV_MAX_ACTIVE;
+  bool drop[DECONV_MAX_ACTIVE];
   memcpy(w, dc->b, J * sizeof *w);
   memset(in, 0, J * sizeof *in);
   for (int it = 0; it < DECONV_ROUNDS; it++) {
@@ -3666,24 +3694,20 @@ static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act,
     na = m;
     /* the least-squares step, cut short where a load would turn negative; those
      * leave the set (Lawson and Hanson's inner loop) */
+    size_t kd = deconv_band_width(dc, act, na), i0 = 0;
     for (int inner = 0; inner < 4 * DECONV_ROUNDS && na; inner++) {
-      if (!deconv_solve(dc, act, na, z, M)) return 0;
+      if (!deconv_solve(dc, act, na, kd, i0, M, y, z)) return 0;
       double alpha = 1;
       for (size_t a = 0; a < na; a++)
         if (z[a] <= 0) alpha = fmin(alpha, qa[a] / (qa[a] - z[a]));
       for (size_t a = 0; a < na; a++)
         qa[a] += alpha * (z[a] - qa[a]);
       if (alpha >= 1) break;
-      size_t k = 0;
       for (size_t a = 0; a < na; a++) {
-        if (!(z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]))) {
-          act[k] = act[a];
-          qa[k++] = qa[a];
-        } else {
-          in[act[a]] = false;
-        }
+        drop[a] = z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]);
+        if (drop[a]) in[act[a]] = false;
       }
-      na = k;
+      na = deconv_drop(na, drop, kd, act, qa, M, &i0);
     }
     /* w = b − Q q, each active load reaching a kernel's length either side */
     memcpy(w, dc->b, J * sizeof *w);
