@@ -2131,13 +2131,16 @@ static double xcorr_at(const double *a, const double *b, size_t n, long m) {
 }
 
 /* The lag (samples, fractional, signed: > 0 when b follows a) of the pair of
- * triplets a, b (nw samples at the full rate, nd decimated by dec) whose sections are
- * dx apart, searched between dx/vmax and dx/vmin both ways on the decimated signals,
- * refined at the full rate (parabola through the best three); *r its correlation
- * coefficient. 0 when none is found. */
-static double pair_lag(const double *Da, const double *Db, size_t nw, const double *da, const double *db,
-                       size_t nd, size_t dec, double Ts, double dx, double vmin, double vmax, double *r) {
+ * triplets a, b (nw samples at the full rate, their energies ea and eb; nd decimated
+ * by dec, at most LAG_MAX_DEC) whose sections are dx apart, searched between dx/vmax
+ * and dx/vmin both ways on the decimated signals, refined at the full rate (parabola
+ * through the best three); *r its correlation coefficient. 0 when none is found. */
+#define LAG_MAX_DEC 64
+static double pair_lag(const double *Da, const double *Db, size_t nw, double ea, double eb, const double *da,
+                       const double *db, size_t nd, size_t dec, double Ts, double dx, double vmin,
+                       double vmax, double *r) {
   *r = 0;
+  if (dec > LAG_MAX_DEC) return 0;
   double Tc = (double)dec * Ts;
   long m_lo = (long)floor(dx / vmax / Tc), m_hi = (long)ceil(dx / vmin / Tc);
   if (m_hi > (long)nd - 2) m_hi = (long)nd - 2;
@@ -2151,16 +2154,14 @@ static double pair_lag(const double *Da, const double *Db, size_t nw, const doub
     }
   /* the full rate, within a coarse sample of the coarse lag */
   long f_lo = bm * (long)dec - (long)dec, f_hi = bm * (long)dec + (long)dec;
-  double fb = -INFINITY, fm = 0, fp = 0;
+  double fb = -INFINITY, cf[2 * LAG_MAX_DEC + 1];
   long bf = 0;
   for (long m = f_lo; m <= f_hi; m++) {
-    double c = xcorr_at(Da, Db, nw, m);
+    double c = cf[m - f_lo] = xcorr_at(Da, Db, nw, m);
     if (c > fb) fb = c, bf = m;
   }
   if (bf == f_lo || bf == f_hi) return 0; /* no peak inside */
-  fm = xcorr_at(Da, Db, nw, bf - 1);
-  fp = xcorr_at(Da, Db, nw, bf + 1);
-  double ea = xcorr_at(Da, Da, nw, 0), eb = xcorr_at(Db, Db, nw, 0);
+  double fm = cf[bf - 1 - f_lo], fp = cf[bf + 1 - f_lo];
   *r = ea > 0 && eb > 0 ? fb / sqrt(ea * eb) : 0;
   double d2 = fm - 2 * fb + fp;
   return (double)bf + (d2 < 0 ? 0.5 * (fm - fp) / d2 : 0);
@@ -2230,7 +2231,7 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
   res->v = res->u = NAN;
   const double L = sp->span_m, Ts = 1.0 / x->rate_hz;
   size_t nw = w1 - w0;
-  double *xs = sw_calloc(ctx, 4 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
+  double *xs = sw_calloc(ctx, 5 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
   size_t *ord = sw_calloc(ctx, LAG_MAX_PAIRS, sizeof(size_t));
   if (!xs || !ord) {
     free(xs);
@@ -2244,6 +2245,9 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
   size_t ns = lag_sections(x, sp, chs, nh, n, w0, nw, xs, wsum, x->kink);
   size_t nt = ns >= 4 ? lag_triplets(xs, ns, x->kink, nw, L, x->lag, th, tx) : 0;
   size_t dec = (size_t)fmax(1.0, floor(x->rate_hz / LAG_COARSE_HZ + 0.5)), nd = nw / dec;
+  double *te = dev + LAG_MAX_PAIRS; /* each triplet's energy, once for all its pairs */
+  for (size_t t = 0; t < nt; t++)
+    te[t] = xcorr_at(x->lag + t * nw, x->lag + t * nw, nw, 0);
   for (size_t t = 0; t < nt; t++)
     for (size_t i = 0; i < nd; i++) {
       double s = 0;
@@ -2271,8 +2275,9 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
       double dx = tx[b] - tx[a];
       if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(dx_min, th[a])) continue;
       double r = 0;
-      double lag = pair_lag(x->lag + a * nw, x->lag + b * nw, nw, x->kink + a * nd, x->kink + b * nd, nd, dec,
-                            Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
+      double lag =
+          pair_lag(x->lag + a * nw, x->lag + b * nw, nw, te[a], te[b], x->kink + a * nd, x->kink + b * nd, nd,
+                   dec, Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
       if (lag == 0 || !(r >= LAG_MIN_CORR)) continue;
       double v = dx / (lag * Ts);
       if (fabs(v) < x->opt.speed_min_mps || fabs(v) > x->opt.speed_max_mps) continue;
