@@ -3583,43 +3583,62 @@ static size_t deconv_band_width(const deconv_t *dc, const size_t *act, size_t na
  * equations Q z = b, Q banded (kd, at least deconv_band_width), by its Cholesky
  * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1) and the
  * forward solution y of L y = b: columns i0 on of L and y computed (the ones before
- * kept from the last solve: deconv_drop), then Lᵀ z = y. Column by column from the
- * columns before it (left-looking), every entry with the same operations in the same
- * order as LAPACK's dpbsv (dpbtf2 then dpbtrs; ilaenv gives dpbtrf no blocks here),
- * so the same loads. The NNLS's inner loop drops a load at a time and solves again
- * (some 150 solves of 100-180 loads a passage on bench_assess's freight train): the
- * columns before the first dropped load stay, about half the work. False when Q is
- * not positive definite. */
+ * kept from the last solve: deconv_drop), then Lᵀ z = y. Every entry gets the same
+ * operations in the same order as in LAPACK's dpbsv (dpbtf2 then dpbtrs; ilaenv
+ * gives dpbtrf no blocks here), so the same loads. The NNLS's inner loop drops a load at a time and solves
+ * again (some 150 solves of 100-180 loads a passage on bench_assess's freight train): the columns before the
+ * first dropped load stay, about half the work. False when Q is not positive definite. */
 static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_t kd, size_t i0, double *L,
                          double *y, double *z) {
   size_t ld = kd + 1;
-  for (size_t j = i0; j < na; j++) {
-    double r = 0;
-    for (size_t p = j; p < na && p <= j + kd; p++) {
-      double sum = deconv_q(dc, act[p], act[j]);
-      for (size_t k = p > kd ? p - kd : 0; k < j; k++) {
-        double ljk = L[(j - k) + k * ld];
-        if (ljk == 0) continue;
-        sum += L[(p - k) + k * ld] * (-1.0 * ljk);
-      }
-      if (p == j) {
-        if (!(sum > 0)) return false;
-        L[j * ld] = sqrt(sum);
-        r = 1.0 / L[j * ld];
-      } else {
-        L[(p - j) + j * ld] = sum * r;
-      }
+  /* columns i0 on: Q, less the updates of the columns before them in their order */
+  for (size_t j = i0; j < na; j++)
+    for (size_t p = j; p < na && p <= j + kd; p++)
+      L[(p - j) + j * ld] = deconv_q(dc, act[p], act[j]);
+  for (size_t p = i0; p < na; p++)
+    y[p] = dc->b[act[p]];
+  for (size_t k = i0 > kd ? i0 - kd : 0; k < i0; k++) {
+    const double *col = L + k * ld;
+    size_t kn = kd < na - 1 - k ? kd : na - 1 - k;
+    for (size_t jo = i0 - k; jo <= kn; jo++) { /* dsyr, lower, alpha −1 */
+      if (col[jo] == 0) continue;
+      double t = -1.0 * col[jo], *cj = L + (k + jo) * ld;
+      for (size_t io = jo; io <= kn; io++)
+        cj[io - jo] += col[io] * t;
     }
-    double sum = dc->b[act[j]];
-    for (size_t k = j > kd ? j - kd : 0; k < j; k++)
-      if (y[k] != 0) sum -= y[k] * L[(j - k) + k * ld];
-    y[j] = sum == 0 ? sum : sum / L[j * ld];
+    if (y[k] != 0) /* dtbsv's updates of the rows below */
+      for (size_t io = i0 - k; io <= kn; io++)
+        y[k + io] -= y[k] * col[io];
   }
-  for (size_t j = na; j-- > 0;) {
+  for (size_t j = i0; j < na; j++) { /* dpbtf2 and dtbsv on: L Lᵀ = Q, L y = b */
+    double *col = L + j * ld;
+    if (!(col[0] > 0)) return false;
+    col[0] = sqrt(col[0]);
+    size_t kn = kd < na - 1 - j ? kd : na - 1 - j;
+    double r = 1.0 / col[0];
+    for (size_t i = 1; i <= kn; i++)
+      col[i] *= r;
+    for (size_t k = 1; k <= kn; k++) {
+      if (col[k] == 0) continue;
+      double t = -1.0 * col[k], *ck = L + (j + k) * ld;
+      for (size_t i = k; i <= kn; i++)
+        ck[i - k] += col[i] * t;
+    }
+  }
+  for (size_t j = i0; j < na; j++) {
+    if (y[j] == 0) continue;
+    const double *col = L + j * ld;
+    y[j] /= col[0];
+    double t = y[j];
+    for (size_t i = 1; i <= kd && j + i < na; i++)
+      y[j + i] -= t * col[i];
+  }
+  for (size_t j = na; j-- > 0;) { /* dtbsv, Lᵀ z = y */
+    const double *col = L + j * ld;
     double t = y[j];
     for (size_t i = (kd < na - 1 - j ? kd : na - 1 - j); i >= 1; i--)
-      t -= L[i + j * ld] * z[j + i];
-    z[j] = t / L[j * ld];
+      t -= col[i] * z[j + i];
+    z[j] = t / col[0];
   }
   return true;
 }
