@@ -117,6 +117,11 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
   return r;
 }
 
+/* The spacing errors of the passages checked: their squares' sum and count, the
+ * worst (index 0 the freight train, 1 the railcar). */
+static double sp_ss[2], sp_worst[2];
+static size_t sp_n[2];
+
 /* One passage measured and checked against the train's definition. */
 static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
   double ax[SW_MAX_AXLES], P[SW_MAX_AXLES];
@@ -138,9 +143,15 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   /* the worst spacing and load errors over the axles found */
   double e_sp = 0, e_P = 0, sumP = 0, sumPt = 0;
   size_t bad_bogie = 0, bad_vehicle = 0;
+  size_t it = tt == &railcar;
   if (f->n_axles == na) {
     for (size_t a = 0; a < na; a++) {
-      if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
+      if (a) {
+        double e = (f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1]);
+        e_sp = fmax(e_sp, fabs(e));
+        sp_ss[it] += e * e;
+        sp_n[it]++;
+      }
       e_P = fmax(e_P, fabs(f->axle_load_N[a] - P[a]) / P[a]);
       sumP += f->axle_load_N[a];
       sumPt += P[a];
@@ -177,15 +188,25 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
-   * spacings hold the issue's 0.2 m up to 20 m/s; at 40 and 80 m/s they are checked
-   * within 0.3 m (measured at 40 m/s: the freight train's 0.09 m, the railcar's 0.12
-   * m; 0.23 m and 0.25 m with the layout fit; at 80 m/s, the deconvolution
-   * low-passed at 67.5 Hz there: 0.19 m and 0.13 m, over eight seeds 0.12-0.29 m and
-   * 0.07-0.20 m; at 20 Hz 0.31-0.58 m and 0.10-0.25 m, every bogie's wheelbase 0.1 m
-   * short also without noise; with the lags' speed the railcar's 0.35-1.13 m). */
+   * spacings hold the issue's 0.2 m up to 40 m/s on these seeds (measured at 40 m/s:
+   * the freight train's 0.09 m, the railcar's 0.12 m; 0.23 m and 0.25 m with the
+   * layout fit). KNOWN GAP: at 80 m/s they are checked within 0.3 m, and their rms
+   * over eight seeds within 0.1 m (main). The noise limits them: the worst over 32
+   * seeds at 80 m/s 0.27 m for both trains, the rms 0.070 m (freight) and 0.080 m
+   * (railcar), of which the speed's error, scaling every spacing, 0.45 % and 0.59 %
+   * rms; without noise 0.07 m and 0.06 m. Even at 20 and 40 m/s the worst of 32
+   * seeds is 0.20-0.22 m (the railcar's 12.8 m between bogie pivots). An isolated
+   * 15 t axle's place cannot be known better than 0.028 m (rms, the Cramér-Rao bound
+   * of its kernels against 0.5 µε of noise a sample at 80 m/s), a spacing's 0.04 m;
+   * a bogie's axles share their strain, and the speed's 0.5 % is 0.06 m over 12.8 m.
+   * (At 80 m/s, the deconvolution low-passed at 67.5 Hz there: before the cubic
+   * interpolation of its kernels the worst over 32 seeds was 0.31 m and 0.29 m; at
+   * 20 Hz 0.31-0.58 m and 0.10-0.25 m over eight seeds, every bogie's wheelbase 0.1
+   * m short also without noise; with the lags' speed the railcar's 0.35-1.13 m.) */
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 20 ? 0.2 : 0.3));
+    CHECK(e_sp <= (v <= 40 ? 0.2 : 0.3));
+    sp_worst[it] = fmax(sp_worst[it], e_sp);
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
@@ -226,6 +247,20 @@ int main(void) {
   for (size_t i = 0; i < 4; i++) {
     check_passage(&freight, speeds[i], i == 2 ? -1 : 1, 10 + i);
     check_passage(&railcar, speeds[i], i == 1 ? -1 : 1, 20 + i);
+  }
+  /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms */
+  memset(sp_ss, 0, sizeof sp_ss);
+  memset(sp_n, 0, sizeof sp_n);
+  memset(sp_worst, 0, sizeof sp_worst);
+  for (unsigned s = 0; s < 8; s++) {
+    check_passage(&freight, 80, s % 2 ? -1 : 1, 30 + s);
+    check_passage(&railcar, 80, s % 2 ? -1 : 1, 40 + s);
+  }
+  for (size_t it = 0; it < 2; it++) {
+    double rms = sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN;
+    printf("%s at 80 m/s over eight seeds: spacings worst %.3f m, rms %.3f m\n", it ? "DMU2" : "FRT",
+           sp_worst[it], rms);
+    CHECK(rms <= 0.1);
   }
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);

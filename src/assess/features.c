@@ -4104,6 +4104,10 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
  * at 40 m/s: 0.08 %, not searched). */
 #define DECONV_SPEED_REL 0.005
+/* fewer pairs than this say too little of the lags' error by their scatter: the
+ * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
+ * -1.3 % off with u 0.38-0.40 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
+#define DECONV_SPEED_PAIRS 4
 #define DECONV_SPEED_BIAS 0.006
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
@@ -4154,11 +4158,12 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
 
 /* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
  * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
- * when the lags are precise enough or the residual shows no minimum. */
+ * when the lags are precise enough (and at least DECONV_SPEED_PAIRS) or the residual
+ * shows no minimum. */
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
                                 lag_result_t *lag) {
-  if (!lag->ok || !(lag->u > DECONV_SPEED_REL * lag->v)) return SW_OK;
+  if (!lag->ok || (!(lag->u > DECONV_SPEED_REL * lag->v) && lag->n_pairs >= DECONV_SPEED_PAIRS)) return SW_OK;
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
   double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
@@ -4173,14 +4178,21 @@ static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   }
   if (!isfinite(rs[best])) return SW_OK;
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
-  if (!isfinite(v1)) v1 = vs[best];
+  bool v1_ok = isfinite(v1);
+  if (!v1_ok) v1 = vs[best];
   for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
     vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
     sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
   }
+  /* the residual is rough at the scale of the second scan's steps (the axles move in
+   * steps of DECONV_FINE_M) and may show it no minimum: then the first scan's vertex
+   * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
+   * m/s on the test span one of eight seeds of the freight train, whose lags' speed
+   * was 1.0 % off for u 0.5 % */
   double v2 = parabola_vertex(vs, rs, m, v1, step, &c, &rmin);
+  if (!isfinite(v2) && v1_ok) v2 = v1;
   if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
   double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
   lag->v = v2;
