@@ -4106,7 +4106,7 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
 #define DECONV_SPEED_REL 0.005
 /* fewer pairs than this say too little of the lags' error by their scatter: the
  * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
- * -1.3 % off with u 0.38-0.40 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
+ * -1.3 % off with u 0.4-0.5 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
 #define DECONV_SPEED_PAIRS 4
 #define DECONV_SPEED_BIAS 0.006
 #define DECONV_SPEED_MIN 0.02
