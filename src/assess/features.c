@@ -2131,13 +2131,16 @@ static double xcorr_at(const double *a, const double *b, size_t n, long m) {
 }
 
 /* The lag (samples, fractional, signed: > 0 when b follows a) of the pair of
- * triplets a, b (nw samples at the full rate, nd decimated by dec) whose sections are
- * dx apart, searched between dx/vmax and dx/vmin both ways on the decimated signals,
- * refined at the full rate (parabola through the best three); *r its correlation
- * coefficient. 0 when none is found. */
-static double pair_lag(const double *Da, const double *Db, size_t nw, const double *da, const double *db,
-                       size_t nd, size_t dec, double Ts, double dx, double vmin, double vmax, double *r) {
+ * triplets a, b (nw samples at the full rate, their energies ea and eb; nd decimated
+ * by dec, at most LAG_MAX_DEC) whose sections are dx apart, searched between dx/vmax
+ * and dx/vmin both ways on the decimated signals, refined at the full rate (parabola
+ * through the best three); *r its correlation coefficient. 0 when none is found. */
+#define LAG_MAX_DEC 64
+static double pair_lag(const double *Da, const double *Db, size_t nw, double ea, double eb, const double *da,
+                       const double *db, size_t nd, size_t dec, double Ts, double dx, double vmin,
+                       double vmax, double *r) {
   *r = 0;
+  if (dec > LAG_MAX_DEC) return 0;
   double Tc = (double)dec * Ts;
   long m_lo = (long)floor(dx / vmax / Tc), m_hi = (long)ceil(dx / vmin / Tc);
   if (m_hi > (long)nd - 2) m_hi = (long)nd - 2;
@@ -2151,16 +2154,14 @@ static double pair_lag(const double *Da, const double *Db, size_t nw, const doub
     }
   /* the full rate, within a coarse sample of the coarse lag */
   long f_lo = bm * (long)dec - (long)dec, f_hi = bm * (long)dec + (long)dec;
-  double fb = -INFINITY, fm = 0, fp = 0;
+  double fb = -INFINITY, cf[2 * LAG_MAX_DEC + 1];
   long bf = 0;
   for (long m = f_lo; m <= f_hi; m++) {
-    double c = xcorr_at(Da, Db, nw, m);
+    double c = cf[m - f_lo] = xcorr_at(Da, Db, nw, m);
     if (c > fb) fb = c, bf = m;
   }
   if (bf == f_lo || bf == f_hi) return 0; /* no peak inside */
-  fm = xcorr_at(Da, Db, nw, bf - 1);
-  fp = xcorr_at(Da, Db, nw, bf + 1);
-  double ea = xcorr_at(Da, Da, nw, 0), eb = xcorr_at(Db, Db, nw, 0);
+  double fm = cf[bf - 1 - f_lo], fp = cf[bf + 1 - f_lo];
   *r = ea > 0 && eb > 0 ? fb / sqrt(ea * eb) : 0;
   double d2 = fm - 2 * fb + fp;
   return (double)bf + (d2 < 0 ? 0.5 * (fm - fp) / d2 : 0);
@@ -2230,7 +2231,7 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
   res->v = res->u = NAN;
   const double L = sp->span_m, Ts = 1.0 / x->rate_hz;
   size_t nw = w1 - w0;
-  double *xs = sw_calloc(ctx, 4 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
+  double *xs = sw_calloc(ctx, 5 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
   size_t *ord = sw_calloc(ctx, LAG_MAX_PAIRS, sizeof(size_t));
   if (!xs || !ord) {
     free(xs);
@@ -2244,6 +2245,9 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
   size_t ns = lag_sections(x, sp, chs, nh, n, w0, nw, xs, wsum, x->kink);
   size_t nt = ns >= 4 ? lag_triplets(xs, ns, x->kink, nw, L, x->lag, th, tx) : 0;
   size_t dec = (size_t)fmax(1.0, floor(x->rate_hz / LAG_COARSE_HZ + 0.5)), nd = nw / dec;
+  double *te = dev + LAG_MAX_PAIRS; /* each triplet's energy, once for all its pairs */
+  for (size_t t = 0; t < nt; t++)
+    te[t] = xcorr_at(x->lag + t * nw, x->lag + t * nw, nw, 0);
   for (size_t t = 0; t < nt; t++)
     for (size_t i = 0; i < nd; i++) {
       double s = 0;
@@ -2271,8 +2275,9 @@ static sw_status_t lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
       double dx = tx[b] - tx[a];
       if (fabs(th[a] - th[b]) > LAG_SITE_TOL_M || dx < fmax(dx_min, th[a])) continue;
       double r = 0;
-      double lag = pair_lag(x->lag + a * nw, x->lag + b * nw, nw, x->kink + a * nd, x->kink + b * nd, nd, dec,
-                            Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
+      double lag =
+          pair_lag(x->lag + a * nw, x->lag + b * nw, nw, te[a], te[b], x->kink + a * nd, x->kink + b * nd, nd,
+                   dec, Ts, dx, x->opt.speed_min_mps, x->opt.speed_max_mps, &r);
       if (lag == 0 || !(r >= LAG_MIN_CORR)) continue;
       double v = dx / (lag * Ts);
       if (fabs(v) < x->opt.speed_min_mps || fabs(v) > x->opt.speed_max_mps) continue;
@@ -3461,6 +3466,7 @@ typedef struct deconv {
   sw_filter_t *lp; /* the low-pass of the strain and the kernels (deconv_band) */
   const double *Y; /* the strain so low-passed, channel-major */
   double lp_hz;    /* its corner */
+  bool cubic;      /* loads between grid places: cubic, else linear (deconv_weights) */
 } deconv_t;
 
 /* The projection off the strain shapes (at the channels chs; Psi: room nh ·
@@ -3563,21 +3569,108 @@ static bool deconv_candidate(const deconv_t *dc, const double *w, const bool *in
   return true;
 }
 
-/* The least-squares loads z of the active grid loads act (na, ascending) from the
- * normal equations (banded; M room na² + na). False when they are singular. */
-static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, double *z, double *M) {
+/* The band of the normal equations at the active grid loads act (na, ascending): the
+ * most loads apart (in act) that a kernel's length still joins. */
+static size_t deconv_band_width(const deconv_t *dc, const size_t *act, size_t na) {
   size_t kd = 0;
   for (size_t a = 0; a < na; a++)
     for (size_t e = a + 1; e < na && act[e] - act[a] < dc->nd; e++)
       if (e - a > kd) kd = e - a;
+  return kd;
+}
+
+/* The least-squares loads z of the active grid loads act (na) from the normal
+ * equations Q z = b, Q banded (kd, at least deconv_band_width), by its Cholesky
+ * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1) and the
+ * forward solution y of L y = b: columns i0 on of L and y computed (the ones before
+ * kept from the last solve: deconv_drop), then Lᵀ z = y. Every entry gets the same
+ * operations in the same order as in LAPACK's dpbsv (dpbtf2 then dpbtrs; ilaenv
+ * gives dpbtrf no blocks here), so the same loads. The NNLS's inner loop drops a load at a time and solves
+ * again (some 150 solves of 100-180 loads a passage on bench_assess's freight train): the columns before the
+ * first dropped load stay, about half the work. False when Q is not positive definite. */
+static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_t kd, size_t i0, double *L,
+                         double *y, double *z) {
   size_t ld = kd + 1;
-  for (size_t a = 0; a < na; a++) {
-    z[a] = dc->b[act[a]];
-    for (size_t i = a; i < na && i <= a + kd; i++) /* LAPACK's lower band storage */
-      M[(i - a) + a * ld] = deconv_q(dc, act[i], act[a]);
+  /* columns i0 on: Q, less the updates of the columns before them in their order */
+  for (size_t j = i0; j < na; j++)
+    for (size_t p = j; p < na && p <= j + kd; p++)
+      L[(p - j) + j * ld] = deconv_q(dc, act[p], act[j]);
+  for (size_t p = i0; p < na; p++)
+    y[p] = dc->b[act[p]];
+  for (size_t k = i0 > kd ? i0 - kd : 0; k < i0; k++) {
+    const double *col = L + k * ld;
+    size_t kn = kd < na - 1 - k ? kd : na - 1 - k;
+    for (size_t jo = i0 - k; jo <= kn; jo++) { /* dsyr, lower, alpha −1 */
+      if (col[jo] == 0) continue;
+      double t = -1.0 * col[jo], *cj = L + (k + jo) * ld;
+      for (size_t io = jo; io <= kn; io++)
+        cj[io - jo] += col[io] * t;
+    }
+    if (y[k] != 0) /* dtbsv's updates of the rows below */
+      for (size_t io = i0 - k; io <= kn; io++)
+        y[k + io] -= y[k] * col[io];
   }
-  return LAPACKE_dpbsv(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, M, (lapack_int)ld, z,
-                       (lapack_int)na) == 0;
+  for (size_t j = i0; j < na; j++) { /* dpbtf2 and dtbsv on: L Lᵀ = Q, L y = b */
+    double *col = L + j * ld;
+    if (!(col[0] > 0)) return false;
+    col[0] = sqrt(col[0]);
+    size_t kn = kd < na - 1 - j ? kd : na - 1 - j;
+    double r = 1.0 / col[0];
+    for (size_t i = 1; i <= kn; i++)
+      col[i] *= r;
+    for (size_t k = 1; k <= kn; k++) {
+      if (col[k] == 0) continue;
+      double t = -1.0 * col[k], *ck = L + (j + k) * ld;
+      for (size_t i = k; i <= kn; i++)
+        ck[i - k] += col[i] * t;
+    }
+  }
+  for (size_t j = i0; j < na; j++) {
+    if (y[j] == 0) continue;
+    const double *col = L + j * ld;
+    y[j] /= col[0];
+    double t = y[j];
+    for (size_t i = 1; i <= kd && j + i < na; i++)
+      y[j + i] -= t * col[i];
+  }
+  for (size_t j = na; j-- > 0;) { /* dtbsv, Lᵀ z = y */
+    const double *col = L + j * ld;
+    double t = y[j];
+    for (size_t i = (kd < na - 1 - j ? kd : na - 1 - j); i >= 1; i--)
+      t -= col[i] * z[j + i];
+    z[j] = t / col[0];
+  }
+  return true;
+}
+
+/* The factor L of deconv_solve (band kd) with the loads marked in drop (na) taken
+ * out of act (na) and qa: the columns before the first dropped one kept, their rows
+ * of the dropped loads removed. Returns the new count; *i0 the first dropped one (the
+ * column deconv_solve starts again from). */
+static size_t deconv_drop(size_t na, const bool *drop, size_t kd, size_t *act, double *qa, double *L,
+                          size_t *i0) {
+  size_t ld = kd + 1, first = na;
+  for (size_t a = 0; a < na && first == na; a++)
+    if (drop[a]) first = a;
+  *i0 = first;
+  if (first == na) return na;
+  for (size_t j = first > kd ? first - kd : 0; j < first; j++) {
+    double *col = L + j * ld;
+    size_t o = first - j; /* the offsets below it shift up past the dropped rows */
+    for (size_t src = o; src <= kd; src++) {
+      if (j + src >= na || drop[j + src]) continue;
+      col[o++] = col[src];
+    }
+    for (; o <= kd; o++)
+      col[o] = 0;
+  }
+  size_t k = first;
+  for (size_t a = first; a < na; a++)
+    if (!drop[a]) {
+      act[k] = act[a];
+      qa[k++] = qa[a];
+    }
+  return k;
 }
 
 /* The active set act (na, ascending by grid index, loads qa) with the candidates of w
@@ -3615,7 +3708,8 @@ static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double 
 static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act, double *qa, double *w,
                           bool *in, double *work) {
   size_t na = 0, J = dc->J;
-  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE;
+  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE, *y = z + DECONV_MAX_ACTIVE;
+  bool drop[DECONV_MAX_ACTIVE];
   memcpy(w, dc->b, J * sizeof *w);
   memset(in, 0, J * sizeof *in);
   for (int it = 0; it < DECONV_ROUNDS; it++) {
@@ -3624,24 +3718,20 @@ static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act,
     na = m;
     /* the least-squares step, cut short where a load would turn negative; those
      * leave the set (Lawson and Hanson's inner loop) */
+    size_t kd = deconv_band_width(dc, act, na), i0 = 0;
     for (int inner = 0; inner < 4 * DECONV_ROUNDS && na; inner++) {
-      if (!deconv_solve(dc, act, na, z, M)) return 0;
+      if (!deconv_solve(dc, act, na, kd, i0, M, y, z)) return 0;
       double alpha = 1;
       for (size_t a = 0; a < na; a++)
         if (z[a] <= 0) alpha = fmin(alpha, qa[a] / (qa[a] - z[a]));
       for (size_t a = 0; a < na; a++)
         qa[a] += alpha * (z[a] - qa[a]);
       if (alpha >= 1) break;
-      size_t k = 0;
       for (size_t a = 0; a < na; a++) {
-        if (!(z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]))) {
-          act[k] = act[a];
-          qa[k++] = qa[a];
-        } else {
-          in[act[a]] = false;
-        }
+        drop[a] = z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]);
+        if (drop[a]) in[act[a]] = false;
       }
-      na = k;
+      na = deconv_drop(na, drop, kd, act, qa, M, &i0);
     }
     /* w = b − Q q, each active load reaching a kernel's length either side */
     memcpy(w, dc->b, J * sizeof *w);
@@ -3717,9 +3807,30 @@ static size_t deconv_cluster(size_t na, const size_t *act, const double *qa, dou
   return m;
 }
 
-/* b at the fractional grid place pos (a load there shared linearly by the grid loads
- * either side); 0 off the grid. */
+/* The weights w (4) of the grid loads j − 1 … j + 2 that stand for a load at the
+ * fractional grid place pos, j = ⌊pos⌋: the cubic Lagrange interpolation of the
+ * kernels between the grid places. Returns j − 1. */
+static long deconv_weights(double pos, double *w) {
+  double j = floor(pos), t = pos - j;
+  w[0] = -t * (t - 1) * (t - 2) / 6;
+  w[1] = (t + 1) * (t - 1) * (t - 2) / 2;
+  w[2] = -(t + 1) * t * (t - 2) / 2;
+  w[3] = (t + 1) * t * (t - 1) / 6;
+  return (long)j - 1;
+}
+
+/* b at the fractional grid place pos (a load there shared by the grid loads about
+ * it: linearly by the two either side, or dc->cubic, deconv_weights); 0 off the
+ * grid. */
 static double deconv_b_at(const deconv_t *dc, double pos) {
+  if (dc->cubic) {
+    if (!(pos >= 1) || pos >= (double)(dc->J - 2)) return 0;
+    double w[4], s = 0;
+    long j = deconv_weights(pos, w);
+    for (size_t i = 0; i < 4; i++)
+      s += w[i] * dc->b[(size_t)j + i];
+    return s;
+  }
   if (!(pos >= 0) || pos >= (double)(dc->J - 1)) return 0;
   size_t j = (size_t)pos;
   double fr = pos - (double)j;
@@ -3728,9 +3839,20 @@ static double deconv_b_at(const deconv_t *dc, double pos) {
 
 /* Q between loads at the fractional grid places pa and pb (as deconv_b_at). */
 static double deconv_q_at(const deconv_t *dc, double pa, double pb) {
+  double s = 0;
+  if (dc->cubic) {
+    double wa[4], wb[4];
+    long ja = deconv_weights(pa, wa), jb = deconv_weights(pb, wb);
+    for (size_t i = 0; i < 4; i++)
+      for (size_t k = 0; k < 4; k++) {
+        long l = labs((ja + (long)i) - (jb + (long)k));
+        if (l < (long)dc->nd) s += wa[i] * wb[k] * dc->R[l];
+      }
+    return s;
+  }
   size_t ja = (size_t)fmax(0.0, pa), jb = (size_t)fmax(0.0, pb);
   double fa = pa - (double)ja, fb = pb - (double)jb;
-  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb}, s = 0;
+  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb};
   for (size_t i = 0; i < 2; i++)
     for (size_t k = 0; k < 2; k++)
       s += wa[i] * wb[k] * deconv_q(dc, ja + i, jb + k);
@@ -3890,6 +4012,7 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   dc->lp = x->fit_lp[b];
   dc->Y = x->yf;
   dc->lp_hz = x->fit_hz[b];
+  dc->cubic = true;
   size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
          e = w1 + pad < n ? w1 + pad : n;
   for (size_t q = 0; q < nh; q++) {
@@ -3981,6 +4104,10 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
  * at 40 m/s: 0.08 %, not searched). */
 #define DECONV_SPEED_REL 0.005
+/* fewer pairs than this say too little of the lags' error by their scatter: the
+ * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
+ * -1.3 % off with u 0.4-0.5 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
+#define DECONV_SPEED_PAIRS 4
 #define DECONV_SPEED_BIAS 0.006
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
@@ -4031,11 +4158,12 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
 
 /* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
  * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
- * when the lags are precise enough or the residual shows no minimum. */
+ * when the lags are precise enough (and at least DECONV_SPEED_PAIRS) or the residual
+ * shows no minimum. */
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
                                 lag_result_t *lag) {
-  if (!lag->ok || !(lag->u > DECONV_SPEED_REL * lag->v)) return SW_OK;
+  if (!lag->ok || (!(lag->u > DECONV_SPEED_REL * lag->v) && lag->n_pairs >= DECONV_SPEED_PAIRS)) return SW_OK;
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
   double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
@@ -4050,14 +4178,21 @@ static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   }
   if (!isfinite(rs[best])) return SW_OK;
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
-  if (!isfinite(v1)) v1 = vs[best];
+  bool v1_ok = isfinite(v1);
+  if (!v1_ok) v1 = vs[best];
   for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
     vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
     sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
   }
+  /* the residual is rough at the scale of the second scan's steps (the axles move in
+   * steps of DECONV_FINE_M) and may show it no minimum: then the first scan's vertex
+   * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
+   * m/s on the test span one of eight seeds of the freight train, whose lags' speed
+   * was 1.0 % off for u 0.5 % */
   double v2 = parabola_vertex(vs, rs, m, v1, step, &c, &rmin);
+  if (!isfinite(v2) && v1_ok) v2 = v1;
   if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
   double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
   lag->v = v2;
