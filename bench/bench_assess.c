@@ -15,17 +15,19 @@
 #include "sw_model.h"
 #include "sw_sim.h"
 
+#include "bench_common.h"
+
 static int cmp_d(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
 /* The median time (s) of sw_extract_features on the passage of train (from cfg and
- * lib) at v over span 2 of model, default noise; 0 on failure. *found the train
- * named, *method how. */
+ * lib) at v over span 2 of model, default noise; 0 on failure. *cpu the median of the
+ * thread's CPU time, *found the train named, *method how. */
 static double features_time(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_library_t *lib,
                             const sw_bridge_model_t *model, sw_extractor_t *ex, const char *train, double v,
-                            char *found, char *method) {
+                            double *cpu, char *found, char *method) {
   sw_train_model_t *t = NULL;
   if (sw_train_create(ctx, cfg, lib, train, SW_LOAD_NORMAL, &t) != SW_OK) return 0;
   sw_sim_options_t o;
@@ -51,18 +53,21 @@ static double features_time(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_trai
     }
     sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue, 1};
     sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
-    double dt[9];
+    double dt[9], dc[9];
     for (int i = 0; i < 9; i++) {
       sw_passage_features_t *f = NULL;
-      double t0 = sw_clock_s();
+      double t0 = sw_clock_s(), c0 = bench_cpu_s();
       if (sw_extract_features(ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) != SW_OK) break;
       dt[i] = sw_clock_s() - t0;
+      dc[i] = bench_cpu_s() - c0;
       snprintf(found, SW_ID_MAX, "%s", f->train);
       snprintf(method, 64, "%s", f->method);
       sw_features_destroy(f);
       if (i == 8) {
         qsort(dt, 9, sizeof dt[0], cmp_d);
+        qsort(dc, 9, sizeof dc[0], cmp_d);
         med = dt[4];
+        *cpu = dc[4];
       }
     }
   }
@@ -100,13 +105,15 @@ static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
       sw_bridge_model_create(ctx, cfg, NULL, 0, &model) == SW_OK &&
       sw_extractor_create(ctx, model, lib, &fo, 20000, &ex) == SW_OK) {
     char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
-    double tk = features_time(ctx, cfg_sim, lib, model, ex, "CRH2", 40, k_train, k_method);
-    double tu = features_time(ctx, cfg_sim, lib, model, ex, "FRT", 40, u_train, u_method);
+    double ck = 0, cu = 0;
+    double tk = features_time(ctx, cfg_sim, lib, model, ex, "CRH2", 40, &ck, k_train, k_method);
+    double tu = features_time(ctx, cfg_sim, lib, model, ex, "FRT", 40, &cu, u_train, u_method);
     if (tk > 0 && tu > 0) {
-      printf("features, known train (CRH2, 201 m, 40 m/s: %s by %s): %8.2f ms\n", k_train, k_method,
-             1e3 * tk);
-      printf("features, unknown train (216 m, 40 m/s: %s, %s): %8.2f ms\n", u_train, u_method, 1e3 * tu);
-      printf("unknown / known: %.2f (goal <= 2)\n", tu / tk);
+      printf("features, known train (CRH2, 201 m, 40 m/s: %s by %s): %8.2f ms (CPU %.2f ms)\n", k_train,
+             k_method, 1e3 * tk, 1e3 * ck);
+      printf("features, unknown train (216 m, 40 m/s: %s, %s): %8.2f ms (CPU %.2f ms)\n", u_train, u_method,
+             1e3 * tu, 1e3 * cu);
+      printf("unknown / known: %.2f, by CPU time %.2f (goal <= 2)\n", tu / tk, cu / ck);
       rc = 0;
     }
   }

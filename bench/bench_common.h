@@ -3,7 +3,17 @@
 #ifndef SW_BENCH_COMMON_H
 #define SW_BENCH_COMMON_H
 
+#include <time.h>
+
 #include "sw_pipeline.h"
+
+/* The calling thread's CPU time (s): what a comparison of two computations should use
+ * on a machine that other work keeps busy (the wall clock then measures the others). */
+static inline double bench_cpu_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* Ingests every record under dir into the archive at arch with cfg, on two threads. */
 static inline sw_status_t bench_ingest_dir(sw_ctx_t *ctx, const sw_config_t *cfg, const char *dir,
