@@ -3581,66 +3581,37 @@ static size_t deconv_band_width(const deconv_t *dc, const size_t *act, size_t na
 
 /* The least-squares loads z of the active grid loads act (na) from the normal
  * equations Q z = b, Q banded (kd, at least deconv_band_width), by its Cholesky
- * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1) and the
- * forward solution y of L y = b: columns i0 on of L and y computed (the ones before
- * kept from the last solve: deconv_drop), then Lᵀ z = y. Every entry gets the same
- * operations in the same order as in LAPACK's dpbsv (dpbtf2 then dpbtrs; ilaenv
- * gives dpbtrf no blocks here), so the same loads. The NNLS's inner loop drops a load at a time and solves
- * again (some 150 solves of 100-180 loads a passage on bench_assess's freight train): the columns before the
- * first dropped load stay, about half the work. False when Q is not positive definite. */
+ * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1): the
+ * columns before i0 are kept from the last solve (deconv_drop), the trailing block
+ * from i0 on is Q's less their part (the updates they would have made, in their
+ * order), factored by LAPACK's dpbtrf, and the whole factor solved by dpbtrs. The
+ * NNLS's inner loop drops a load at a time and solves again (some 150 solves of
+ * 100-180 loads a passage on bench_assess's freight train): the columns before the
+ * first dropped load stay, about half the work. False when Q is not positive
+ * definite. */
 static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_t kd, size_t i0, double *L,
-                         double *y, double *z) {
+                         double *z) {
   size_t ld = kd + 1;
-  /* columns i0 on: Q, less the updates of the columns before them in their order */
   for (size_t j = i0; j < na; j++)
     for (size_t p = j; p < na && p <= j + kd; p++)
       L[(p - j) + j * ld] = deconv_q(dc, act[p], act[j]);
-  for (size_t p = i0; p < na; p++)
-    y[p] = dc->b[act[p]];
   for (size_t k = i0 > kd ? i0 - kd : 0; k < i0; k++) {
     const double *col = L + k * ld;
     size_t kn = kd < na - 1 - k ? kd : na - 1 - k;
-    for (size_t jo = i0 - k; jo <= kn; jo++) { /* dsyr, lower, alpha −1 */
+    for (size_t jo = i0 - k; jo <= kn; jo++) { /* the rank-one update of column k */
       if (col[jo] == 0) continue;
-      double t = -1.0 * col[jo], *cj = L + (k + jo) * ld;
+      double t = -col[jo], *cj = L + (k + jo) * ld;
       for (size_t io = jo; io <= kn; io++)
         cj[io - jo] += col[io] * t;
     }
-    if (y[k] != 0) /* dtbsv's updates of the rows below */
-      for (size_t io = i0 - k; io <= kn; io++)
-        y[k + io] -= y[k] * col[io];
   }
-  for (size_t j = i0; j < na; j++) { /* dpbtf2 and dtbsv on: L Lᵀ = Q, L y = b */
-    double *col = L + j * ld;
-    if (!(col[0] > 0)) return false;
-    col[0] = sqrt(col[0]);
-    size_t kn = kd < na - 1 - j ? kd : na - 1 - j;
-    double r = 1.0 / col[0];
-    for (size_t i = 1; i <= kn; i++)
-      col[i] *= r;
-    for (size_t k = 1; k <= kn; k++) {
-      if (col[k] == 0) continue;
-      double t = -1.0 * col[k], *ck = L + (j + k) * ld;
-      for (size_t i = k; i <= kn; i++)
-        ck[i - k] += col[i] * t;
-    }
-  }
-  for (size_t j = i0; j < na; j++) {
-    if (y[j] == 0) continue;
-    const double *col = L + j * ld;
-    y[j] /= col[0];
-    double t = y[j];
-    for (size_t i = 1; i <= kd && j + i < na; i++)
-      y[j + i] -= t * col[i];
-  }
-  for (size_t j = na; j-- > 0;) { /* dtbsv, Lᵀ z = y */
-    const double *col = L + j * ld;
-    double t = y[j];
-    for (size_t i = (kd < na - 1 - j ? kd : na - 1 - j); i >= 1; i--)
-      t -= col[i] * z[j + i];
-    z[j] = t / col[0];
-  }
-  return true;
+  if (i0 < na && LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', (lapack_int)(na - i0), (lapack_int)kd, L + i0 * ld,
+                                (lapack_int)ld) != 0)
+    return false;
+  for (size_t a = 0; a < na; a++)
+    z[a] = dc->b[act[a]];
+  return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, L, (lapack_int)ld, z,
+                        (lapack_int)na) == 0;
 }
 
 /* The factor L of deconv_solve (band kd) with the loads marked in drop (na) taken
@@ -3708,7 +3679,7 @@ static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double 
 static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act, double *qa, double *w,
                           bool *in, double *work) {
   size_t na = 0, J = dc->J;
-  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE, *y = z + DECONV_MAX_ACTIVE;
+  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE;
   bool drop[DECONV_MAX_ACTIVE];
   memcpy(w, dc->b, J * sizeof *w);
   memset(in, 0, J * sizeof *in);
@@ -3720,7 +3691,7 @@ static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act,
      * leave the set (Lawson and Hanson's inner loop) */
     size_t kd = deconv_band_width(dc, act, na), i0 = 0;
     for (int inner = 0; inner < 4 * DECONV_ROUNDS && na; inner++) {
-      if (!deconv_solve(dc, act, na, kd, i0, M, y, z)) return 0;
+      if (!deconv_solve(dc, act, na, kd, i0, M, z)) return 0;
       double alpha = 1;
       for (size_t a = 0; a < na; a++)
         if (z[a] <= 0) alpha = fmin(alpha, qa[a] / (qa[a] - z[a]));
