@@ -396,10 +396,10 @@ static void test_create_reopen(void) {
   raw_query(path, "SELECT value FROM meta WHERE key = 'written_by'", v, sizeof v);
   CHECK_STR(v, sw_version());
   /* every table of the issue is there */
-  static const char *const tables[] = {"files",        "periods",        "passages",       "sensor_features",
-                                       "profiles",     "rejections",     "baselines",      "baseline_periods",
-                                       "calibrations", "assessments",    "faulty_sensors", "axles",
-                                       "aux_features", "fatigue_counts", "fatigue_bins",   "vehicles"};
+  static const char *const tables[] = {
+      "files",        "periods",          "passages",     "sensor_features", "profiles",       "rejections",
+      "baselines",    "baseline_periods", "calibrations", "assessments",     "faulty_sensors", "axles",
+      "aux_features", "fatigue_counts",   "fatigue_bins", "vehicles",        "influence_sums"};
   for (size_t k = 0; k < sizeof tables / sizeof *tables; k++) {
     char sql[160];
     snprintf(sql, sizeof sql, "SELECT count(*) FROM sqlite_master WHERE name = '%s'", tables[k]);
@@ -409,8 +409,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 7);
-  CHECK(count(a, "schema_migrations") == 7);
+  CHECK(sw_archive_schema_version(a) == 8);
+  CHECK(count(a, "schema_migrations") == 8);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -426,7 +426,8 @@ static void test_create_reopen(void) {
           "ALTER TABLE passages DROP COLUMN temperature_source; DROP TABLE fatigue_bins; "
           "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
           "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
-          "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; "
+          "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; DROP TABLE "
+          "influence_sums; "
           "DELETE FROM schema_migrations "
           "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -435,8 +436,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 7);
-  CHECK(count(a, "schema_migrations") == 7);
+  CHECK(sw_archive_schema_version(a) == 8);
+  CHECK(count(a, "schema_migrations") == 8);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -731,8 +732,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 7);
-  CHECK(count(a, "schema_migrations") == 7);
+  CHECK(sw_archive_schema_version(a) == 8);
+  CHECK(count(a, "schema_migrations") == 8);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);

@@ -60,6 +60,20 @@ sw_status_t fatigue_count(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_m
  * influence lines): A = GᵀG (na × na, row-major), b = Gᵀy, yy = yᵀy over m
  * observations (µε² per N² and so on); m_eff: how many of them are independent (the
  * strain is low-passed and sampled finer, and the errors are alike at the sensors). */
+/* The influence-line calibration's node spacing (m, at most; README, "Weighing"). */
+#define SW_INFL_NODE_M 1.0
+/* The static strain at span s's sensor whose reciprocal displacements are h (K⁻¹ of
+ * its strain row) for a unit load at local x. */
+double assess_influence_at(const sw_span_model_t *s, const double *h, double xx);
+/* The nodes of span sp's influence-line calibration: the girder's ends, every sensor,
+ * gaps filled to at most SW_INFL_NODE_M; *out (malloc'd) of *n, ascending. */
+sw_status_t assess_infl_nodes(sw_ctx_t *ctx, const sw_span_model_t *sp, double **out, size_t *n);
+
+/* The calibration's "influence_lines" (null without lines) and back (null or absent:
+ * none). */
+json_t *assess_infl_to_json(const sw_infl_calibration_t *ic);
+sw_status_t assess_infl_from_json(sw_ctx_t *ctx, const json_t *o, sw_infl_calibration_t *ic);
+
 typedef struct weigh_normal {
   double *A, *b;
   double yy, m, m_eff;

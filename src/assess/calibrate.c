@@ -192,6 +192,7 @@ void sw_span_calibration_free(sw_span_calibration_t *cal) {
   cal->curve = NULL;
   cal->n_curves = 0;
   sw_temperature_model_free(&cal->temperature);
+  sw_infl_calibration_free(&cal->infl);
 }
 
 const sw_degree_curve_t *sw_span_calibration_curve(const sw_span_calibration_t *cal, const char *sensor) {
@@ -288,6 +289,7 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
   json_object_set_new(root, "curves", jc);
   json_object_set_new(root, "temperature",
                       cal->temperature.n ? sw_temperature_to_json(&cal->temperature) : json_null());
+  json_object_set_new(root, "influence_lines", assess_infl_to_json(&cal->infl));
   char *s = json_dumps(root, JSON_COMPACT | JSON_REAL_PRECISION(17));
   json_decref(root);
   return s;
@@ -351,6 +353,8 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
   cal->n_curves = n;
   /* calibrations before issue 17 have no temperature model */
   sw_status_t st = sw_temperature_from_json(ctx, json_object_get(root, "temperature"), &cal->temperature);
+  /* calibrations before the influence-line calibration have none */
+  if (st == SW_OK) st = assess_infl_from_json(ctx, json_object_get(root, "influence_lines"), &cal->infl);
   json_decref(root);
   if (st != SW_OK) sw_span_calibration_free(cal);
   return st;

@@ -145,12 +145,20 @@ typedef struct span_infl {
   double *G; /* n_sensors × n_grid */
 } span_infl_t;
 
+/* The nodes of a span's influence-line calibration (infl_sums). */
+typedef struct il_grid {
+  size_t n;
+  double *x; /* local, ascending */
+} il_grid_t;
+
 struct sw_extractor {
   const sw_bridge_model_t *model;
   sw_feature_options_t opt;
   double rate_hz;
   size_t max_samples, max_ch;
   span_infl_t *infl;
+  span_infl_t *wl; /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
+  il_grid_t *ilg;  /* per span */
   pattern_t *pat;
   size_t n_pat;
   tmpl_t *tm; /* n_spans × n_pat */
@@ -184,6 +192,14 @@ void sw_extractor_destroy(sw_extractor_t *x) {
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->infl[i].G);
   free(x->infl);
+  if (x->wl)
+    for (size_t i = 0; i < x->model->n_spans; i++)
+      free(x->wl[i].G);
+  free(x->wl);
+  if (x->ilg)
+    for (size_t i = 0; i < x->model->n_spans; i++)
+      free(x->ilg[i].x);
+  free(x->ilg);
   if (x->tm)
     for (size_t i = 0; i < x->model->n_spans * x->n_pat; i++) {
       free(x->tm[i].H[0]);
@@ -366,19 +382,16 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     }
     for (size_t j = 0; j < s->n_sensors; j++) {
       sw_span_static(s, s->strain_op + j * s->n_dof, h);
-      for (size_t g = 0; g < in->n_grid; g++) {
-        double N[4];
-        double xx = in->x0 + (double)g * INFL_STEP_M;
-        size_t e = sw_span_shape(s, xx, N, NULL, NULL);
-        const int *d = s->dof + 2 * e;
-        double v = 0;
-        for (int k = 0; k < 4; k++)
-          if (d[k] >= 0) v += N[k] * h[d[k]];
-        in->G[j * in->n_grid + g] = v;
-      }
+      for (size_t g = 0; g < in->n_grid; g++)
+        in->G[j * in->n_grid + g] = assess_influence_at(s, h, in->x0 + (double)g * INFL_STEP_M);
     }
     free(h);
   }
+  x->wl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->wl) : NULL;
+  x->ilg = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->ilg) : NULL;
+  if (st == SW_OK && (!x->wl || !x->ilg)) st = SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++)
+    st = assess_infl_nodes(ctx, &model->spans[i], &x->ilg[i].x, &x->ilg[i].n);
   if (st == SW_OK) st = build_templates(ctx, x);
   if (st == SW_OK)
     st = make_filter(ctx, SW_FILTER_LOWPASS, 0, opt->lowpass_hz, x->rate_hz, max_samples, &x->lp);
@@ -430,6 +443,54 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
     return st;
   }
   *out = x;
+  return SW_OK;
+}
+
+double assess_influence_at(const sw_span_model_t *s, const double *h, double xx) {
+  double N[4];
+  size_t e = sw_span_shape(s, xx, N, NULL, NULL);
+  const int *d = s->dof + 2 * e;
+  double v = 0;
+  for (int k = 0; k < 4; k++)
+    if (d[k] >= 0) v += N[k] * h[d[k]];
+  return v;
+}
+
+/* Appends x to v (n of cap) unless one already there is within tol. */
+static void node_add(double *v, size_t *n, size_t cap, double x, double tol) {
+  for (size_t i = 0; i < *n; i++)
+    if (fabs(v[i] - x) < tol) return;
+  if (*n < cap) v[(*n)++] = x;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+sw_status_t assess_infl_nodes(sw_ctx_t *ctx, const sw_span_model_t *sp, double **out, size_t *n) {
+  double x0 = -sp->overhang_start_m, x1 = sp->span_m + sp->overhang_end_m, h = SW_INFL_NODE_M;
+  size_t cap = sp->n_sensors + 2 * (size_t)ceil((x1 - x0) / h) + 4, m = 0;
+  double *v = sw_calloc(ctx, cap, sizeof *v);
+  *out = NULL;
+  *n = 0;
+  if (!v) return SW_ENOMEM;
+  /* the girder's ends and every sensor (its line's kink), then gaps filled */
+  node_add(v, &m, cap, x0, 0);
+  node_add(v, &m, cap, x1, 0.1 * h);
+  for (size_t j = 0; j < sp->n_sensors; j++) {
+    double xs = sp->sensors[j]->x_m;
+    if (xs > x0 && xs < x1) node_add(v, &m, cap, xs, 0.1 * h);
+  }
+  qsort(v, m, sizeof *v, cmp_double);
+  for (size_t i = 0, m0 = m; i + 1 < m0; i++) {
+    size_t k = (size_t)ceil((v[i + 1] - v[i]) / h - 1e-9);
+    for (size_t q = 1; q < k; q++)
+      node_add(v, &m, cap, v[i] + (v[i + 1] - v[i]) * (double)q / (double)k, 0);
+  }
+  qsort(v, m, sizeof *v, cmp_double);
+  *out = v;
+  *n = m;
   return SW_OK;
 }
 
@@ -3017,11 +3078,11 @@ static size_t load_step(const sw_extractor_t *x, double v) {
  * every healthy channel over samples [f0, f1) against the model's influence lines at
  * the axle positions axle_m (na of them), speed v, entry time t0 and direction dir,
  * sampled every LOAD_STEP_M of travel. ne->A is the caller's to free. */
-static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                               const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                               double t0, int dir, const double *axle_m, size_t na, weigh_normal_t *ne) {
+static sw_status_t load_normal_in(sw_ctx_t *ctx, const sw_extractor_t *x, const span_infl_t *in,
+                                  const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
+                                  size_t f0, size_t f1, double v, double t0, int dir, const double *axle_m,
+                                  size_t na, weigh_normal_t *ne) {
   double Ts = 1.0 / x->rate_hz, L = sp->span_m;
-  const span_infl_t *in = &x->infl[sp->number - 1];
   memset(ne, 0, sizeof *ne);
   ne->A = sw_calloc(ctx, na * na + na, sizeof(double));
   if (!ne->A) return SW_ENOMEM;
@@ -3063,6 +3124,19 @@ static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   }
   ne->m_eff = fmin(m_eff, ne->m);
   return SW_OK;
+}
+
+/* load_normal_in through the model's influence lines. */
+static sw_status_t load_normal(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                               const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                               double t0, int dir, const double *axle_m, size_t na, weigh_normal_t *ne) {
+  return load_normal_in(ctx, x, &x->infl[sp->number - 1], sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, ne);
+}
+
+/* The lines the weighing uses on span sp: the calibration's when set, else the model's. */
+static const span_infl_t *weigh_lines(const sw_extractor_t *x, const sw_span_model_t *sp) {
+  const span_infl_t *w = &x->wl[sp->number - 1];
+  return w->G ? w : &x->infl[sp->number - 1];
 }
 
 /* The girder's first mode in the weighing (issue 21). Near 81.6 m/s a harmonic of a
@@ -3170,12 +3244,12 @@ static void nuisance_at(double t, double omega, size_t nk, double cv[4], size_t 
  * w_a = Σ_c ψ_c G_c(x_a) and z = Σ_c ψ_c y_c every sample adds w dᵀ + d wᵀ + |ψ|² d dᵀ
  * to A and d z to b. Then the nuisance, eliminated. Nothing changes without a first
  * mode under the low-pass. */
-static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                                  const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                                  double t0, int dir, const double *axle_m, size_t na, weigh_normal_t *ne) {
+static sw_status_t load_vibration(sw_ctx_t *ctx, const sw_extractor_t *x, const span_infl_t *in,
+                                  const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n,
+                                  size_t f0, size_t f1, double v, double t0, int dir, const double *axle_m,
+                                  size_t na, weigh_normal_t *ne) {
   if (!sp->n_modes || !(sp->freq_hz[0] < x->opt.lowpass_hz) || f1 <= f0 || !nh || !na) return SW_OK;
   double Ts = 1.0 / x->rate_hz, L = sp->span_m, omega = sp->omega_rad_s[0];
-  const span_infl_t *in = &x->infl[sp->number - 1];
   double lo, hi;
   girder_travel(in, L, dir, &lo, &hi);
   size_t step = load_step(x, v);
@@ -3300,9 +3374,10 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   } else if (!measured) {
     group_axles(x->opt.bogie_max_m, f);
   }
-  sw_status_t st = load_normal(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
+  const span_infl_t *in = weigh_lines(x, sp);
+  sw_status_t st = load_normal_in(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
   if (st != SW_OK) return st;
-  st = load_vibration(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
+  st = load_vibration(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
   if (st != SW_OK) {
     free(ne.A);
     return st;
@@ -3340,6 +3415,261 @@ static sw_status_t weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_m
 }
 
 double sw_extractor_weigh_seconds(const sw_extractor_t *x) { return x->weigh_s; }
+
+/* ---- the influence-line sums of a known train's passage (issue 21) ---- */
+
+/* Whether the sums carry the girder's first-mode vibration as a nuisance per sensor
+ * (a(t) sin ω₁t + b(t) cos ω₁t, knots every WEIGH_VIB_KNOT_S), eliminated per passage:
+ * measured with and without (README, "Weighing"). */
+#define IL_NUISANCE 1
+
+/* The interval i of nodes v (n ascending) holding xx: v[i] <= xx <= v[i + 1]. */
+static size_t node_interval(const double *v, size_t n, double xx) {
+  size_t lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (v[mid] <= xx)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+/* The nuisance eliminated from the sums m (Schur complement, see nuisance_eliminate):
+ * E (K × nc) the nodes' products with the nuisance, C (nc × nc) its own, d and dm
+ * (nh × nc) the strain's and the model line's of channel q (its sensor jq[q]).
+ * Overwritten. Nothing is eliminated when C is singular. */
+static void il_eliminate(sw_infl_sums_t *m, const size_t *jq, size_t nh, double *E, double *C, double *d,
+                         double *dm, size_t nc) {
+  size_t K = m->n_nodes;
+  double tr = 0;
+  for (size_t i = 0; i < nc; i++)
+    tr += C[i * nc + i];
+  for (size_t i = 0; i < nc; i++)
+    C[i * nc + i] += WEIGH_VIB_RIDGE * tr / (double)nc;
+  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) != 0) return;
+  LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)K, C, (lapack_int)nc, E,
+                 (lapack_int)nc);
+  LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)nh, C, (lapack_int)nc, d,
+                 (lapack_int)nc);
+  LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)nh, C, (lapack_int)nc, dm,
+                 (lapack_int)nc);
+  for (size_t i = 0; i < K; i++)
+    for (size_t j = 0; j < K; j++)
+      m->A[i * K + j] -= dot4(E + i * nc, E + j * nc, nc);
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = jq[q];
+    const double *dq = d + q * nc, *mq = dm + q * nc;
+    for (size_t i = 0; i < K; i++)
+      m->b[j * K + i] -= dot4(E + i * nc, dq, nc);
+    m->yy[j] -= dot4(dq, dq, nc);
+    m->mb[j] -= dot4(mq, dq, nc);
+    m->mm[j] -= dot4(mq, mq, nc);
+  }
+}
+
+/* The workspace of infl_sums: the row r at the nodes (K) and the nodes it touches, the
+ * model line per channel, the nuisance's products. */
+typedef struct il_ws {
+  double *r, *mv, *E, *C, *d, *dm, *psi, *u;
+  size_t nu;
+  size_t *touched, *jq;
+  double *buf;
+} il_ws_t;
+
+static sw_status_t il_ws_alloc(sw_ctx_t *ctx, il_ws_t *w, size_t K, size_t nh, size_t nc, size_t nu) {
+  w->buf = sw_calloc(ctx, K + 2 * nh + K * nc + nc * nc + 2 * nh * nc + nu + 1, sizeof(double));
+  w->touched = sw_calloc(ctx, 2 * K + nh, sizeof(size_t));
+  if (!w->buf || !w->touched) {
+    free(w->buf);
+    free(w->touched);
+    return SW_ENOMEM;
+  }
+  w->r = w->buf, w->mv = w->r + K, w->E = w->mv + nh, w->C = w->E + K * nc, w->d = w->C + nc * nc;
+  w->dm = w->d + nh * nc, w->psi = w->dm + nh * nc, w->u = w->psi + nh;
+  w->nu = nu;
+  w->jq = w->touched + 2 * K;
+  return SW_OK;
+}
+
+/* One observation (sample k, the first axle having travelled su) added to the sums m:
+ * the row at the nodes, the model line at every channel, their products with the strain
+ * and, with nc > 0, with the nuisance cv at unknowns ci.. ci + 3. */
+static void il_observe(const sw_extractor_t *x, const sw_span_model_t *sp, const il_grid_t *gr,
+                       const size_t *chs, size_t nh, size_t n, size_t k, double su, int dir,
+                       const double *axle_m, const pattern_t *bp, size_t a0, size_t a1, double dyn,
+                       const double *cv, size_t ci, size_t nc, sw_infl_sums_t *m, il_ws_t *w) {
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  size_t K = gr->n, nt = 0;
+  double L = sp->span_m, e[SW_MAX_AXLES];
+  size_t idx[SW_MAX_AXLES];
+  for (size_t a = a0; a < a1; a++) {
+    double uu = su - axle_m[a], xx = dir > 0 ? uu : L - uu;
+    if (xx < gr->x[0] || xx > gr->x[K - 1]) continue;
+    size_t i = node_interval(gr->x, K, xx);
+    double fr = (xx - gr->x[i]) / (gr->x[i + 1] - gr->x[i]), P = bp->load_N[a] / 1e3;
+    for (size_t q = 0; q < 2; q++) {
+      size_t g = i + q;
+      if (w->r[g] == 0) w->touched[nt++] = g;
+      w->r[g] += q ? P * fr : P * (1 - fr);
+    }
+  }
+  for (size_t q = 0; q < nh; q++) {
+    const double *G = in->G + (size_t)x->ch_sensor[chs[q]] * in->n_grid;
+    size_t ma = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
+    double mq = 0;
+    for (size_t i = 0; i < ma; i++)
+      mq += e[i] * bp->load_N[idx[i]];
+    w->mv[q] = mq;
+  }
+  for (size_t p = 0; p < nt; p++)
+    for (size_t t = 0; t < nt; t++)
+      m->A[w->touched[p] * K + w->touched[t]] += w->r[w->touched[p]] * w->r[w->touched[t]];
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = w->jq[q];
+    double y = x->yl[chs[q] * n + k] - w->psi[q] * dyn, mq = w->mv[q];
+    for (size_t p = 0; p < nt; p++)
+      m->b[j * K + w->touched[p]] += w->r[w->touched[p]] * y;
+    m->yy[j] += y * y, m->mb[j] += mq * y, m->mm[j] += mq * mq;
+    for (size_t c = 0; nc && c < 4; c++) {
+      w->d[q * nc + ci + c] += y * cv[c];
+      w->dm[q * nc + ci + c] += mq * cv[c];
+    }
+  }
+  for (size_t c = 0; nc && c < 4; c++) {
+    for (size_t c2 = 0; c2 < 4; c2++)
+      w->C[(ci + c) * nc + ci + c2] += cv[c] * cv[c2];
+    for (size_t p = 0; p < nt; p++)
+      w->E[w->touched[p] * nc + ci + c] += w->r[w->touched[p]] * cv[c];
+  }
+  for (size_t p = 0; p < nt; p++)
+    w->r[w->touched[p]] = 0;
+}
+
+/* Stage 13b: the influence-line sums (sw_infl_sums_t, into f->infl) of a passage of the
+ * identified train bp (its nominal loads at normal load, SW_LOAD_NORMAL: sw_model_update's
+ * basis) at the axles axle_m, speed v, entry time t0, direction dir, over the samples
+ * [f0, f1) as the weighing takes them (load_step). */
+static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                             const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                             double t0, int dir, const double *axle_m, const pattern_t *bp,
+                             sw_passage_features_t *f) {
+  const il_grid_t *gr = &x->ilg[sp->number - 1];
+  size_t K = gr->n, ns = sp->n_sensors;
+  if (f1 <= f0 || !nh || K < 2 || !ns) return SW_OK;
+  double Ts = 1.0 / x->rate_hz;
+  bool modal = sp->n_modes && sp->freq_hz[0] < x->opt.lowpass_hz, vib = IL_NUISANCE && modal;
+  size_t nk = vib ? (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1 : 0, nc = 2 * nk;
+  double lo, hi, v_Ts = v * Ts;
+  girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
+  double su_end = v * ((double)f1 * Ts - t0);
+  size_t nu = modal && su_end > lo ? (size_t)ceil((su_end - lo) / v_Ts) + 2 : 0;
+  sw_infl_sums_t *m = NULL;
+  il_ws_t w;
+  sw_status_t st = sw_infl_sums_create(ctx, K, ns, &m);
+  if (st == SW_OK) st = il_ws_alloc(ctx, &w, K, nh, nc, nu);
+  if (st != SW_OK) {
+    sw_infl_sums_destroy(m);
+    return st;
+  }
+  memcpy(m->node_m, gr->x, K * sizeof *gr->x);
+  m->nominal_kN = 0;
+  for (size_t a = 0; a < bp->n; a++)
+    m->nominal_kN += bp->load_N[a] / 1e3;
+  for (size_t j = 0; j < ns; j++)
+    snprintf(m->sensor[j], SW_ID_MAX, "%s", sp->sensors[j]->id);
+  bool *used = sw_calloc(ctx, ns, sizeof *used);
+  if (!used) st = SW_ENOMEM;
+  for (size_t q = 0; st == SW_OK && q < nh; q++) {
+    w.jq[q] = (size_t)x->ch_sensor[chs[q]];
+    used[w.jq[q]] = true;
+  }
+  /* the first mode's own response to the nominal loads (the moving-force solution,
+   * as the weighing's load_vibration takes it) is taken off the strain */
+  if (st == SW_OK && nu) {
+    mode1_unit_response(sp, v, dir, lo, hi, Ts, nu, w.u);
+    for (size_t q = 0; q < nh; q++)
+      w.psi[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes] * 1e6;
+  }
+  size_t step = load_step(x, v), a0 = 0, a1 = 0;
+  for (size_t k = f0; st == SW_OK && k < f1 && k < n; k += step) {
+    double su = v * ((double)k * Ts - t0), cv[4] = {0}, dyn = 0;
+    size_t ci = 0;
+    axles_on_girder(axle_m, bp->n, su, lo, hi, &a0, &a1);
+    for (size_t a = 0; nu && a < a1; a++) {
+      double g = fmax(0.0, (su - axle_m[a] - lo) / v_Ts);
+      size_t i0 = (size_t)g;
+      if (i0 + 1 < nu)
+        dyn += bp->load_N[a] * ((1 - (g - (double)i0)) * w.u[i0] + (g - (double)i0) * w.u[i0 + 1]);
+    }
+    if (vib) nuisance_at((double)(k - f0) * Ts, sp->omega_rad_s[0], nk, cv, &ci);
+    il_observe(x, sp, gr, chs, nh, n, k, su, dir, axle_m, bp, a0, a1, dyn, cv, ci, nc, m, &w);
+    m->n_obs += 1;
+  }
+  m->n_obs = fmax(1.0, m->n_obs - (double)nc);
+  if (st == SW_OK && vib) il_eliminate(m, w.jq, nh, w.E, w.C, w.d, w.dm, nc);
+  m->n_eff = fmax(1.0, (double)(f1 - f0) * Ts * 2 * x->opt.lowpass_hz - (double)nc);
+  for (size_t j = 0; st == SW_OK && j < ns; j++) {
+    if (used[j]) continue;
+    m->yy[j] = m->mb[j] = m->mm[j] = NAN;
+    for (size_t i = 0; i < K; i++)
+      m->b[j * K + i] = NAN;
+  }
+  free(used);
+  free(w.buf);
+  free(w.touched);
+  if (st == SW_OK) {
+    sw_infl_sums_destroy(f->infl);
+    f->infl = m;
+  } else {
+    sw_infl_sums_destroy(m);
+  }
+  return st;
+}
+
+sw_status_t sw_extractor_set_weighing_lines(sw_ctx_t *ctx, sw_extractor_t *x, unsigned span,
+                                            const sw_infl_calibration_t *ic) {
+  if (span < 1 || span > x->model->n_spans)
+    return sw_fail(ctx, SW_EUSAGE, "weighing lines for span %u: the bridge has %zu spans", span,
+                   x->model->n_spans);
+  const sw_span_model_t *sp = &x->model->spans[span - 1];
+  span_infl_t *w = &x->wl[span - 1];
+  const span_infl_t *in = &x->infl[span - 1];
+  free(w->G);
+  w->G = NULL;
+  if (!ic || !ic->n_lines) return SW_OK;
+  if (ic->n_lines != sp->n_sensors || ic->n_nodes < 2)
+    return sw_fail(ctx, SW_EDATA,
+                   "the influence-line calibration of span %u has %zu lines, the span %zu sensors", span,
+                   ic->n_lines, sp->n_sensors);
+  for (size_t j = 0; j < sp->n_sensors; j++)
+    if (strcmp(ic->line[j].sensor, sp->sensors[j]->id) != 0)
+      return sw_fail(ctx, SW_EDATA,
+                     "the influence-line calibration of span %u: line %zu is of sensor %s, not %s", span,
+                     j + 1, ic->line[j].sensor, sp->sensors[j]->id);
+  w->G = sw_calloc(ctx, sp->n_sensors * in->n_grid, sizeof(double));
+  if (!w->G) return SW_ENOMEM;
+  w->x0 = in->x0;
+  w->n_grid = in->n_grid;
+  size_t K = ic->n_nodes;
+  for (size_t j = 0; j < sp->n_sensors; j++) {
+    const sw_infl_line_t *l = &ic->line[j];
+    double *G = w->G + j * in->n_grid;
+    const double *G0 = in->G + j * in->n_grid;
+    for (size_t g = 0; g < in->n_grid; g++) {
+      double xx = in->x0 + (double)g * INFL_STEP_M;
+      if (!l->calibrated || xx < ic->node_m[0] || xx > ic->node_m[K - 1]) {
+        G[g] = G0[g] * ic->model_ratio;
+        continue;
+      }
+      size_t i = node_interval(ic->node_m, K, xx);
+      double fr = (xx - ic->node_m[i]) / (ic->node_m[i + 1] - ic->node_m[i]);
+      G[g] = 1e-9 * ((1 - fr) * l->g_ue_kN[i] + fr * l->g_ue_kN[i + 1]); /* µε/kN -> strain/N */
+    }
+  }
+  return SW_OK;
+}
 
 /* How well a layout (na axles at axle_m behind the first, entering at t0, speed v,
  * direction dir) explains the quasi-static strain of every healthy channel over
@@ -4220,6 +4550,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   blank_faulty_channels(f);
   /* every axle weighed, the train known or measured; the load index */
   if (np) st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
+  /* an identified train's passage: its influence-line sums for the calibration */
+  if (st == SW_OK && np && bp && !measured && strcmp(f->train, bp->name) == 0 && bp->n == np)
+    st = infl_sums(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, f);
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)

@@ -289,6 +289,32 @@ static const char *const schema_v7[] = {
 /* clang-format on */
 _Static_assert(SW_MAX_VEHICLES == 64, "vehicles.idx's CHECK");
 
+/* version 8 (issue 21): each identified train's passage's influence-line sums
+ * (sw_infl_sums_t), for the calibration of the weighing's influence lines from the
+ * baseline. BLOBs of little-endian IEEE 754 float64: nodes_m K values, A its upper
+ * triangle row by row (K(K+1)/2), b n_sensors × K, yy, mb and mm n_sensors each (NaN:
+ * the sensor unusable in the passage); sensors the ids, comma-separated, in that
+ * order */
+/* clang-format off */
+static const char *const schema_v8[] = {
+    "CREATE TABLE influence_sums(\n"
+    "  passage_id INTEGER PRIMARY KEY REFERENCES passages(id) ON DELETE CASCADE,\n"
+    "  " F64("nominal_kN") ",\n"
+    "  " F64("n_eff") ",\n"
+    "  " F64("n_obs") ",\n"
+    "  n_nodes    INTEGER NOT NULL CHECK (n_nodes > 0),\n"
+    "  n_sensors  INTEGER NOT NULL CHECK (n_sensors >= 0),\n"
+    "  sensors    TEXT NOT NULL,\n"
+    "  nodes_m    BLOB NOT NULL,\n"
+    "  A          BLOB NOT NULL,\n"
+    "  b          BLOB NOT NULL,\n"
+    "  yy         BLOB NOT NULL,\n"
+    "  mb         BLOB NOT NULL,\n"
+    "  mm         BLOB NOT NULL\n"
+    ") STRICT;\n",
+    NULL};
+/* clang-format on */
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -320,6 +346,7 @@ static const migration_t migrations[] = {
     {"passages.train_mass_kg, train_mass_u_kg, weigh_bogies_joined; axles.load_u_N: every passage weighed",
      schema_v6, NULL},
     {"vehicles: each weighed vehicle's mass uncertainty", schema_v7, NULL},
+    {"influence_sums: each identified train's passage's influence-line normal equations", schema_v8, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -330,7 +357,7 @@ static const char *const count_tables[] = {
     "files",        "periods",           "passages",     "sensor_features",  "faulty_sensors",
     "profiles",     "rejections",        "baselines",    "baseline_periods", "calibrations",
     "assessments",  "schema_migrations", "meta",         "reports",          "axles",
-    "aux_features", "fatigue_counts",    "fatigue_bins", "vehicles",
+    "aux_features", "fatigue_counts",    "fatigue_bins", "vehicles",         "influence_sums",
 };
 
 /* ---- cached statements ---- */
@@ -372,6 +399,9 @@ enum {
   ST_SUM_FATIGUE_BINS,
   ST_GET_BY_PASSAGE,
   ST_LIST_PERIODS,
+  ST_INSERT_INFL,
+  ST_GET_INFL_PERIOD,
+  ST_GET_INFL_TIME,
   ST_COUNT
 };
 
@@ -464,6 +494,17 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_LIST_PERIODS] = "SELECT p.period, p.span, count(*), min(p.start_s), max(p.start_s) "
                         "FROM passages p JOIN periods q ON q.id = p.period "
                         "GROUP BY p.span, p.period ORDER BY p.span, min(q.start_s), min(q.end_s), p.period",
+    [ST_INSERT_INFL] =
+        "INSERT INTO influence_sums(passage_id, nominal_kN, n_eff, n_nodes, n_sensors, sensors, "
+        "nodes_m, A, b, yy, mb, mm, n_obs) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+        "?12, ?13)",
+#define INFL_COLUMNS                                                                                         \
+  "p.passage, p.train_mass_kg, s.nominal_kN, s.n_eff, s.n_nodes, s.n_sensors, s.sensors, s.nodes_m, s.A, "   \
+  "s.b, s.yy, s.mb, s.mm, s.n_obs FROM influence_sums s JOIN passages p ON p.id = s.passage_id "
+#define INFL_ORDER " ORDER BY p.start_s, p.passage, p.bridge"
+    [ST_GET_INFL_PERIOD] = "SELECT " INFL_COLUMNS "WHERE p.span = ?1 AND p.period = ?2" INFL_ORDER,
+    [ST_GET_INFL_TIME] =
+        "SELECT " INFL_COLUMNS "WHERE p.span = ?1 AND p.start_s >= ?3 AND p.start_s < ?4" INFL_ORDER,
 };
 
 struct sw_archive {
@@ -1120,6 +1161,71 @@ static sw_status_t put_layout(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id,
   return SW_OK;
 }
 
+/* n doubles as a BLOB of little-endian float64 into a->buf (grown); false when out of
+ * memory. */
+static bool blob_f64(sw_ctx_t *ctx, sw_archive_t *a, const double *v, size_t n) {
+  size_t need = 8 * (n ? n : 1);
+  if (need > a->buf_cap) {
+    unsigned char *b = sw_realloc(ctx, a->buf, need, 1);
+    if (!b) return false;
+    a->buf = b;
+    a->buf_cap = need;
+  }
+  for (size_t k = 0; k < n; k++)
+    put_le64(a->buf + 8 * k, v[k]);
+  return true;
+}
+
+/* Binds n doubles as a BLOB (SQLITE_TRANSIENT: a->buf is reused). */
+static sw_status_t bind_blob_f64(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st, int i, const double *v,
+                                 size_t n) {
+  if (!blob_f64(ctx, a, v, n)) return SW_ENOMEM;
+  sqlite3_bind_blob(st, i, a->buf, (int)(8 * n), SQLITE_TRANSIENT);
+  return SW_OK;
+}
+
+/* The influence-line sums of passage id, when it has them. */
+static sw_status_t put_infl(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, const sw_infl_sums_t *m,
+                            const char *what) {
+  if (!m) return SW_OK;
+  sqlite3_stmt *st;
+  sw_status_t s = stmt_get(ctx, a, ST_INSERT_INFL, &st);
+  if (s) return s;
+  size_t K = m->n_nodes, ns = m->n_sensors;
+  GString *ids = g_string_new(NULL);
+  for (size_t j = 0; j < ns; j++)
+    g_string_append_printf(ids, "%s%s", j ? "," : "", m->sensor[j]);
+  double *up = sw_calloc(ctx, K * (K + 1) / 2, sizeof *up);
+  if (!up) {
+    g_string_free(ids, TRUE);
+    stmt_done(st);
+    return SW_ENOMEM;
+  }
+  size_t q = 0;
+  for (size_t i = 0; i < K; i++)
+    for (size_t j = i; j < K; j++)
+      up[q++] = m->A[i * K + j];
+  sqlite3_bind_int64(st, 1, id);
+  bind_f64(st, 2, m->nominal_kN);
+  bind_f64(st, 3, m->n_eff);
+  sqlite3_bind_int64(st, 4, (sqlite3_int64)K);
+  sqlite3_bind_int64(st, 5, (sqlite3_int64)ns);
+  sqlite3_bind_text(st, 6, ids->str, -1, SQLITE_TRANSIENT);
+  s = bind_blob_f64(ctx, a, st, 7, m->node_m, K);
+  if (!s) s = bind_blob_f64(ctx, a, st, 8, up, q);
+  if (!s) s = bind_blob_f64(ctx, a, st, 9, m->b, ns * K);
+  if (!s) s = bind_blob_f64(ctx, a, st, 10, m->yy, ns);
+  if (!s) s = bind_blob_f64(ctx, a, st, 11, m->mb, ns);
+  if (!s) s = bind_blob_f64(ctx, a, st, 12, m->mm, ns);
+  bind_f64(st, 13, m->n_obs);
+  free(up);
+  g_string_free(ids, TRUE);
+  int rc;
+  if (!s && (rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
+  if (s) stmt_done(st);
+  return s;
+}
+
 /* The body of sw_archive_put_passage, inside its transaction. */
 static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passage_features_t *f,
                                   const char *path, const char *sha, sw_period_unit_t unit, long long p0,
@@ -1217,6 +1323,8 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
   if (s) return s;
 
   s = put_layout(ctx, a, id, f, what);
+  if (s) return s;
+  s = put_infl(ctx, a, id, f->infl, what);
   if (s) return s;
 
   s = stmt_get(ctx, a, ST_INSERT_AUX, &st);
@@ -1677,6 +1785,119 @@ void sw_archive_free_passages(sw_passage_features_t **p, size_t n) {
   for (size_t k = 0; k < n; k++)
     sw_features_destroy(p[k]);
   free(p);
+}
+
+void sw_archive_free_infl_sums(sw_infl_sums_t **s, size_t n) {
+  if (!s) return;
+  for (size_t k = 0; k < n; k++)
+    sw_infl_sums_destroy(s[k]);
+  free(s);
+}
+
+/* Column i, a BLOB of n float64, into v; false when its size differs. */
+static bool column_blob_f64(sqlite3_stmt *q, int i, double *v, size_t n) {
+  const unsigned char *p = sqlite3_column_blob(q, i);
+  if ((size_t)sqlite3_column_bytes(q, i) != 8 * n || (n && !p)) return false;
+  for (size_t k = 0; k < n; k++)
+    v[k] = get_le64(p + 8 * k);
+  return true;
+}
+
+/* One influence_sums row of q (INFL_COLUMNS) into *out. */
+static sw_status_t read_infl(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *q, sw_infl_sums_t **out) {
+  char pid[SW_ID_MAX] = "?";
+  column_str(q, 0, pid, sizeof pid);
+  sqlite3_int64 K = sqlite3_column_int64(q, 4), ns = sqlite3_column_int64(q, 5);
+  if (K < 1 || K > 4096 || ns < 0 || ns > 4096) return inconsistent(ctx, a, pid, "influence sums' sizes");
+  sw_infl_sums_t *m;
+  sw_status_t s = sw_infl_sums_create(ctx, (size_t)K, (size_t)ns, &m);
+  if (s) return s;
+  size_t k = (size_t)K, n = (size_t)ns;
+  double mass = column_f64(q, 1);
+  m->weighed_kN = mass * SW_GRAVITY_MPS2 / 1e3;
+  m->nominal_kN = column_f64(q, 2);
+  m->n_eff = column_f64(q, 3);
+  m->n_obs = column_f64(q, 13);
+  const char *ids = (const char *)sqlite3_column_text(q, 6);
+  size_t j = 0;
+  for (const char *c = ids; c && *c && j < n; j++) {
+    size_t len = strcspn(c, ",");
+    if (len >= SW_ID_MAX) break;
+    memcpy(m->sensor[j], c, len);
+    m->sensor[j][len] = '\0';
+    c += len + (c[len] == ',');
+  }
+  double *up = sw_calloc(ctx, k * (k + 1) / 2, sizeof *up);
+  if (!up) {
+    sw_infl_sums_destroy(m);
+    return SW_ENOMEM;
+  }
+  bool ok = j == n && column_blob_f64(q, 7, m->node_m, k) && column_blob_f64(q, 8, up, k * (k + 1) / 2) &&
+            column_blob_f64(q, 9, m->b, n * k) && column_blob_f64(q, 10, m->yy, n) &&
+            column_blob_f64(q, 11, m->mb, n) && column_blob_f64(q, 12, m->mm, n);
+  size_t r = 0;
+  for (size_t i = 0; ok && i < k; i++)
+    for (size_t c = i; c < k; c++, r++)
+      m->A[i * k + c] = m->A[c * k + i] = up[r];
+  free(up);
+  if (!ok) {
+    sw_infl_sums_destroy(m);
+    return inconsistent(ctx, a, pid, "influence sums' arrays do not match their sizes");
+  }
+  *out = m;
+  return SW_OK;
+}
+
+sw_status_t sw_archive_get_baseline_infl_sums(sw_ctx_t *ctx, sw_archive_t *a, unsigned span,
+                                              const char *baseline, sw_infl_sums_t ***out, size_t *n) {
+  *out = NULL;
+  *n = 0;
+  sw_time_range_t tr[SW_BASELINE_MAX_RANGES];
+  size_t ntr = 0;
+  bool period = baseline && sw_baseline_is_period(baseline);
+  sw_status_t s = period ? SW_OK : sw_baseline_parse(ctx, baseline, tr, SW_BASELINE_MAX_RANGES, &ntr);
+  if (s) return s;
+  bool own = sqlite3_get_autocommit(a->db) != 0;
+  s = own ? run(ctx, a, ST_BEGIN_READ, "reading influence sums") : SW_OK;
+  if (s) return s;
+  sw_infl_sums_t **v = NULL;
+  size_t nv = 0, cap = 0;
+  for (size_t r = 0; !s && r < (period ? 1 : ntr); r++) {
+    sqlite3_stmt *st;
+    s = stmt_get(ctx, a, period ? ST_GET_INFL_PERIOD : ST_GET_INFL_TIME, &st);
+    if (s) break;
+    sqlite3_bind_int64(st, 1, span);
+    if (period) bind_str(st, 2, baseline);
+    if (!period) {
+      sqlite3_bind_int64(st, 3, tr[r].start_s);
+      sqlite3_bind_int64(st, 4, tr[r].end_s);
+    }
+    int rc;
+    while (!s && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+      if (nv == cap) {
+        size_t nc = cap ? 2 * cap : 64;
+        sw_infl_sums_t **w = sw_realloc(ctx, v, nc, sizeof *v);
+        if (!w) {
+          s = SW_ENOMEM;
+          break;
+        }
+        v = w;
+        cap = nc;
+      }
+      s = read_infl(ctx, a, st, &v[nv]);
+      if (!s) nv++;
+    }
+    if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading influence sums");
+    stmt_done(st);
+  }
+  if (own) run(NULL, a, ST_COMMIT, "ending a read");
+  if (s) {
+    sw_archive_free_infl_sums(v, nv);
+    return s;
+  }
+  *out = v;
+  *n = nv;
+  return SW_OK;
 }
 
 sw_status_t sw_archive_list_periods(sw_ctx_t *ctx, sw_archive_t *a, sw_period_info_t **out, size_t *n) {

@@ -63,7 +63,43 @@ void sw_features_destroy(sw_passage_features_t *f) {
   free(f->profile_ue);
   free(f->aux);
   free(f->fatigue);
+  sw_infl_sums_destroy(f->infl);
   free(f);
+}
+
+sw_status_t sw_infl_sums_create(sw_ctx_t *ctx, size_t n_nodes, size_t n_sensors, sw_infl_sums_t **out) {
+  *out = NULL;
+  if (!n_nodes || n_nodes > 4096 || n_sensors > 4096)
+    return sw_fail(ctx, SW_ESOFTWARE, "influence-line sums: %zu nodes and %zu sensors", n_nodes, n_sensors);
+  sw_infl_sums_t *s = sw_calloc(ctx, 1, sizeof *s);
+  if (!s) return SW_ENOMEM;
+  size_t ns = n_sensors ? n_sensors : 1;
+  s->node_m = sw_calloc(ctx, n_nodes, sizeof(double));
+  s->sensor = sw_calloc(ctx, ns, sizeof *s->sensor);
+  s->A = sw_calloc(ctx, n_nodes * n_nodes, sizeof(double));
+  s->b = sw_calloc(ctx, ns * n_nodes, sizeof(double));
+  s->yy = sw_calloc(ctx, 3 * ns, sizeof(double));
+  if (!s->node_m || !s->sensor || !s->A || !s->b || !s->yy) {
+    sw_infl_sums_destroy(s);
+    return SW_ENOMEM;
+  }
+  s->mb = s->yy + ns;
+  s->mm = s->mb + ns;
+  s->n_nodes = n_nodes;
+  s->n_sensors = n_sensors;
+  s->nominal_kN = s->weighed_kN = NAN;
+  *out = s;
+  return SW_OK;
+}
+
+void sw_infl_sums_destroy(sw_infl_sums_t *s) {
+  if (!s) return;
+  free(s->node_m);
+  free(s->sensor);
+  free(s->A);
+  free(s->b);
+  free(s->yy);
+  free(s);
 }
 
 sw_status_t sw_features_alloc_fatigue(sw_ctx_t *ctx, sw_passage_features_t *f, size_t n) {

@@ -96,12 +96,62 @@ static void print_temperature(FILE *out, const sw_temperature_model_t *tm) {
           tm->n_sensors, fitted, 100 * worst);
 }
 
+/* The weighing's influence lines of span sp0 of the configured model from the
+ * baseline's influence sums, against the updated model's (up). */
+static sw_status_t calibrate_infl(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_model_t *model,
+                                  const sw_span_model_t *sp0, const char *baseline,
+                                  const sw_model_update_t *up, sw_infl_calibration_t *ic) {
+  sw_infl_sums_t **sums = NULL;
+  size_t ns = 0;
+  sw_status_t st = sw_archive_get_baseline_infl_sums(ctx, a, sp0->number, baseline, &sums, &ns);
+  double ratio = up->stiffness_updated && up->stiffness_factor > 0
+                     ? up->stiffness_factor_before / up->stiffness_factor
+                     : 1.0;
+  if (st == SW_OK)
+    st = sw_infl_calibrate(ctx, model, sp0->number, ratio, (const sw_infl_sums_t *const *)sums, ns, ic);
+  sw_archive_free_infl_sums(sums, ns);
+  return st;
+}
+
+/* The line of the calibration's summary on the influence lines: which were chosen
+ * and why (their held-out residuals). */
+static void print_infl(FILE *out, const sw_infl_calibration_t *ic) {
+  if (!ic->n_lines) return;
+  if (ic->note[0]) {
+    fprintf(out, "  influence lines (weighing): %s\n", ic->note);
+    return;
+  }
+  size_t nc = 0, nm = 0;
+  double cc = 0, cm = 0, mc = 0, mm = 0, sc = 0;
+  char ids[256] = "";
+  for (size_t j = 0; j < ic->n_lines; j++) {
+    const sw_infl_line_t *l = &ic->line[j];
+    if (l->calibrated) {
+      nc++, cc += l->cv_cal_ue, cm += l->cv_model_ue, sc += l->scale_ratio;
+      size_t len = strlen(ids);
+      if (len + SW_ID_MAX + 2 < sizeof ids)
+        snprintf(ids + len, sizeof ids - len, "%s%s", len ? " " : "", l->sensor);
+    } else if (isfinite(l->cv_model_ue)) {
+      nm++, mm += l->cv_model_ue, mc += isfinite(l->cv_cal_ue) ? l->cv_cal_ue : l->cv_model_ue;
+    }
+  }
+  fprintf(out, "  influence lines (weighing): %zu passages; calibrated at %zu of %zu sensors", ic->n_passages,
+          nc, ic->n_lines);
+  if (nc)
+    fprintf(out, " (%s: held-out rms %.3f vs the model's %.3f ue, scale %.3f)", ids, cc / (double)nc,
+            cm / (double)nc, sc / (double)nc);
+  fprintf(out, ", the updated model's at %zu", nm);
+  if (nm) fprintf(out, " (held-out rms %.3f vs calibrated %.3f ue)", mm / (double)nm, mc / (double)nm);
+  fprintf(out, "\n");
+}
+
 /* Calibrates one span; SW_EDATA (logged, the others go on) when its baseline
  * cannot update the model. */
 static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_library_t *lib,
-                                  sw_archive_t *a, const char *bridge, const sw_span_model_t *sp0,
+                                  sw_archive_t *a, const sw_bridge_model_t *model, const sw_span_model_t *sp0,
                                   const char *baseline, size_t jobs, bool progress, FILE *out,
                                   bool *had_passages) {
+  const char *bridge = model->name;
   sw_passage_features_t **base = NULL;
   size_t nb = 0;
   *had_passages = false;
@@ -121,6 +171,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
   sw_ctx_init(&fctx);
   bool have_f = sw_frequency_summary(&fctx, NULL, 0, bp, nb, 3.0, &fq) == SW_OK;
   if (st == SW_OK) st = calibrate_temperature(ctx, cfg, sp0, bp, nb, &cal.temperature);
+  if (st == SW_OK) st = calibrate_infl(ctx, a, model, sp0, baseline, &up, &cal.infl);
   char *json = NULL;
   if (st == SW_OK) {
     cal.update = up;
@@ -160,6 +211,7 @@ static sw_status_t calibrate_span(sw_ctx_t *ctx, sw_config_t *cfg, const sw_trai
       fprintf(out, "  mass %.0f kg/m kept; f1 model %.4f Hz\n", up.mass_kg_m, up.f1_model_hz);
     if (up.note[0]) fprintf(out, "  note: %s\n", up.note);
     print_temperature(out, &cal.temperature);
+    print_infl(out, &cal.infl);
     if (c)
       fprintf(out,
               "  %zu sensor curves over alpha %g..%g %%, zone %.2f m; at %s (x %.2f m): beta = %.4g + %.4g a "
@@ -204,7 +256,7 @@ sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o
     if (!sp->n_sensors || (o->span && sp->number != o->span)) continue;
     bool had = false;
     sw_status_t s =
-        calibrate_span(ctx, cfg, lib, a, model->name, sp, o->baseline, (size_t)jobs, progress, o->out, &had);
+        calibrate_span(ctx, cfg, lib, a, model, sp, o->baseline, (size_t)jobs, progress, o->out, &had);
     if (s == SW_EDATA) {
       sw_log(ctx, SW_LOG_ERROR, "span %u: not calibrated: %s", sp->number, ctx->msg);
       n_failed++;

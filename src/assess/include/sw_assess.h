@@ -47,6 +47,7 @@ typedef struct sw_feature_options {
 void sw_feature_options_default(sw_feature_options_t *o);
 
 typedef struct sw_extractor sw_extractor_t;
+typedef struct sw_infl_calibration sw_infl_calibration_t; /* below, with the calibration */
 
 /* A feature extractor for the bridge model (its spans, sensors and influence
  * lines) and the train library (the axle patterns it recognises; cfg's custom
@@ -55,6 +56,13 @@ typedef struct sw_extractor sw_extractor_t;
 sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_train_library_t *lib,
                                 const sw_feature_options_t *opt, size_t max_samples, sw_extractor_t **out);
 void sw_extractor_destroy(sw_extractor_t *x);
+/* The weighing's influence lines of span `span` (1-based) from a calibration (issue 21):
+ * per sensor the calibrated line where ic chose it, else the extractor's model line
+ * times ic->model_ratio (the updated model's). Only the weighing uses them; the
+ * recognition and the layout fit keep the model's. ic NULL or without lines: the
+ * model's again. SW_EDATA when ic's lines are not the span's sensors. */
+sw_status_t sw_extractor_set_weighing_lines(sw_ctx_t *ctx, sw_extractor_t *x, unsigned span,
+                                            const sw_infl_calibration_t *ic);
 
 /* Checks a record against the configuration and extracts its features. A record
  * that cannot be used is SW_EDATA with the reason in ctx (file-less: the caller
@@ -730,6 +738,47 @@ typedef struct sw_degree_curve {
   sw_beta_fit_t beta_fit, change_fit;
 } sw_degree_curve_t;
 
+/* The weighing's influence lines calibrated from a baseline's passages of identified
+ * trains (issue 21; README, "Weighing"): per sensor, the line that best explains the
+ * baseline's quasi-static strain (hat functions on node_m, a second-difference
+ * regulariser chosen by generalised cross-validation), compared with the updated
+ * model's by leave-one-passage-out cross-validation; the weighing uses the one with
+ * the smaller held-out residual. */
+typedef struct sw_infl_line {
+  char sensor[SW_ID_MAX];
+  bool calibrated;     /* the calibrated line was chosen (else the updated model's) */
+  double cv_model_ue;  /* held-out rms residual of the updated model's line (µε) */
+  double cv_cal_ue;    /* ... of the calibrated line (µε); NAN: not calibrated */
+  double scale_ratio;  /* least-squares scale of the calibrated line on the model's */
+  double shape_pct;    /* rms of calibrated − scale·model over the model's peak (%) */
+  double lambda;       /* the regularisation (GCV), in mean diagonals of A over R's */
+  size_t n_passages;   /* passages in which the sensor was usable */
+  double *g_ue_kN;     /* n_nodes: the calibrated line (µε per kN) at the nodes; NAN: none */
+  double *model_ue_kN; /* n_nodes: the updated model's line at the nodes */
+} sw_infl_line_t;
+
+struct sw_infl_calibration {
+  size_t n_passages;   /* baseline passages with influence sums */
+  char load_basis[64]; /* what the axle loads were taken as */
+  double model_ratio;  /* the updated model's line over the configured's (stiffness before/after) */
+  size_t n_nodes;
+  double *node_m; /* local x from the start bearing */
+  size_t n_lines; /* the span's sensors, in the model's order */
+  sw_infl_line_t *line;
+  char note[160]; /* why nothing was calibrated ("" when calibrated) */
+};
+
+/* Calibrates the influence lines of span `span` of the configured model cfg (before its
+ * updating; model_ratio: the updated model's strain over the configured's) from the
+ * sums of the baseline's passages (sw_archive_get_baseline_infl_sums). *out is
+ * allocated (sw_infl_calibration_free); with fewer than SW_INFL_MIN_PASSAGES passages
+ * it holds no lines and a note. */
+#define SW_INFL_MIN_PASSAGES 5
+sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, unsigned span,
+                              double model_ratio, const sw_infl_sums_t *const *sums, size_t n,
+                              sw_infl_calibration_t *out);
+void sw_infl_calibration_free(sw_infl_calibration_t *ic);
+
 typedef struct sw_span_calibration {
   unsigned span;
   char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
@@ -740,6 +789,7 @@ typedef struct sw_span_calibration {
   size_t n_curves;
   sw_degree_curve_t *curve;           /* one per sensor of the span, in the model's order */
   sw_temperature_model_t temperature; /* the baseline's features against its temperatures (n 0: none) */
+  sw_infl_calibration_t infl;         /* the weighing's influence lines (n_lines 0: none) */
 } sw_span_calibration_t;
 
 /* Progress of a long computation: done of total units. */

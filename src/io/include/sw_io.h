@@ -267,6 +267,34 @@ void sw_fatigue_counts_add(sw_fatigue_counts_t *dst, const sw_fatigue_counts_t *
 
 /* SW_TRAIN_UNKNOWN (sw_core.h): the train of a passage measured from the strain alone. */
 
+/* The influence-line sums of one passage of an identified train (issue 21; README,
+ * "Weighing"): the normal equations of the span's influence lines as hat functions on
+ * the nodes node_m (local x from the start bearing, ascending), from the quasi-static
+ * strain of every usable sensor with the train's nominal axle loads at its fitted speed,
+ * entry time and direction. Row k of the design holds r_g = Σ_a P_a φ_g(x_a(t_k)) (P in
+ * kN), the same at every sensor, so A = Σ r rᵀ is shared; per sensor b = Σ r y, yy = Σ y²
+ * (y in µε), and the configured model's line m(t) = Σ_a P_a G(x_a(t)) (µε) as mb = Σ m
+ * y, mm = Σ m²; the girder's first-mode vibration, a nuisance per sensor, eliminated
+ * from all of them. A sensor unusable in the passage has yy, mb, mm and its b row NAN. */
+typedef struct sw_infl_sums {
+  double nominal_kN; /* the nominal axle loads' sum (kN) */
+  double weighed_kN; /* the passage's weighed train mass times g (kN; NAN: not weighed) — the row's
+                        passage's, filled when read back */
+  double n_eff;      /* independent observations per sensor (after the nuisance) */
+  double n_obs;      /* observations per sensor (after the nuisance) */
+  size_t n_nodes;    /* K */
+  double *node_m;    /* K */
+  size_t n_sensors;  /* in the span model's order, ids in sensor */
+  char (*sensor)[SW_ID_MAX];
+  double *A;            /* K × K, symmetric, row-major */
+  double *b;            /* n_sensors × K */
+  double *yy, *mb, *mm; /* n_sensors */
+} sw_infl_sums_t;
+
+/* Allocates sums for K nodes and n_sensors sensors (zeroed); destroy takes NULL. */
+sw_status_t sw_infl_sums_create(sw_ctx_t *ctx, size_t n_nodes, size_t n_sensors, sw_infl_sums_t **out);
+void sw_infl_sums_destroy(sw_infl_sums_t *s);
+
 /* What a passage record says, reduced to what assessment needs. */
 typedef struct sw_passage_features {
   char passage[SW_ID_MAX];
@@ -320,6 +348,9 @@ typedef struct sw_passage_features {
   sw_aux_features_t *aux;
   size_t n_fatigue; /* the configured fatigue details of the span, counted (issue 20) */
   sw_fatigue_counts_t *fatigue;
+  sw_infl_sums_t *infl; /* the influence-line sums of an identified train's passage (NULL: none); the
+                           features own them. Not read back with the passage:
+                           sw_archive_get_baseline_infl_sums */
 } sw_passage_features_t;
 
 /* Allocates features for n_sensors sensors and n_ref reference positions. */
@@ -472,7 +503,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 7
+#define SW_ARCHIVE_SCHEMA_VERSION 8
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
@@ -522,6 +553,12 @@ sw_status_t sw_archive_get_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned spa
 sw_status_t sw_archive_get_baseline_passages(sw_ctx_t *ctx, sw_archive_t *a, unsigned span,
                                              const char *baseline, sw_passage_features_t ***out, size_t *n);
 void sw_archive_free_passages(sw_passage_features_t **p, size_t n);
+/* The influence-line sums of the passages of a span's baseline (as
+ * sw_archive_get_baseline_passages; passages without sums left out), in time order,
+ * each with its passage's weighed mass: *out of *n, freed with sw_archive_free_infl_sums. */
+sw_status_t sw_archive_get_baseline_infl_sums(sw_ctx_t *ctx, sw_archive_t *a, unsigned span,
+                                              const char *baseline, sw_infl_sums_t ***out, size_t *n);
+void sw_archive_free_infl_sums(sw_infl_sums_t **s, size_t n);
 /* The passages whose id is passage, of every bridge and span (a passage recorded on
  * several spans has a row for each), in the order of sw_archive_get_passages; *n 0
  * when there is none. Freed with sw_archive_free_passages. */
