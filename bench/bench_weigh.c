@@ -2,7 +2,8 @@
  * trains (CRH2, CRH380A, normal load) over span 2 at 60, 70, 81.6 and 90 m/s, default
  * noise and irregularity; each record's features extracted 9 times, and of each
  * extraction the time its weighing took (sw_extractor_weigh_seconds: the normal
- * equations, the girder's first mode, the solve). Prints the medians; asserts
+ * equations, the girder's first mode, the solve) and its influence-line sums took
+ * (sw_extractor_infl_seconds). Prints the medians; asserts
  * nothing. */
 #include <math.h>
 #include <stdio.h>
@@ -63,11 +64,11 @@ static int bench_one(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_libra
     sw_train_destroy(t);
     return 1;
   }
-  double all[BENCH_REPS], weigh[BENCH_REPS], mass_t = NAN;
+  double all[BENCH_REPS], weigh[BENCH_REPS], infl[BENCH_REPS], mass_t = NAN;
   char found[SW_ID_MAX] = "";
   for (int i = 0; i < BENCH_REPS; i++) {
     sw_passage_features_t *f = NULL;
-    double w0 = sw_extractor_weigh_seconds(ex), t0 = sw_clock_s();
+    double w0 = sw_extractor_weigh_seconds(ex), i0 = sw_extractor_infl_seconds(ex), t0 = sw_clock_s();
     if (sw_extract_features(ctx, ex, r, SW_PERIOD_UNIT_MONTH, &f) != SW_OK) {
       fprintf(stderr, "bench_weigh: %s\n", ctx->msg);
       sw_record_destroy(r);
@@ -76,14 +77,18 @@ static int bench_one(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_libra
     }
     all[i] = sw_clock_s() - t0;
     weigh[i] = sw_extractor_weigh_seconds(ex) - w0;
+    infl[i] = sw_extractor_infl_seconds(ex) - i0;
     snprintf(found, sizeof found, "%s", f->train);
     mass_t = f->train_mass_kg / 1e3;
     sw_features_destroy(f);
   }
   qsort(all, BENCH_REPS, sizeof all[0], cmp_d);
   qsort(weigh, BENCH_REPS, sizeof weigh[0], cmp_d);
-  printf("%-8s %5.1f m/s  %-8s %3zu axles  %6.1f t   weighing %6.2f ms   features %6.2f ms\n", train, v,
-         found, t->n_axles, mass_t, 1e3 * weigh[BENCH_REPS / 2], 1e3 * all[BENCH_REPS / 2]);
+  qsort(infl, BENCH_REPS, sizeof infl[0], cmp_d);
+  printf("%-8s %5.1f m/s  %-8s %3zu axles  %6.1f t   weighing %6.2f ms   influence sums %5.2f ms   features "
+         "%6.2f ms\n",
+         train, v, found, t->n_axles, mass_t, 1e3 * weigh[BENCH_REPS / 2], 1e3 * infl[BENCH_REPS / 2],
+         1e3 * all[BENCH_REPS / 2]);
   sw_record_destroy(r);
   sw_train_destroy(t);
   return 0;

@@ -164,6 +164,7 @@ struct sw_extractor {
   tmpl_t *tm; /* n_spans × n_pat */
   sw_filter_t *lp, *band, *act;
   double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
+  double infl_s;  /* ... making influence-line sums (sw_extractor_infl_seconds) */
   sw_dsfit_t *fit;
   double *y, *yl, *kink, *tmp, *stack, *pred;
   double *lag;    /* the curvature second differences of the lag speed, channel-major; before
@@ -3628,6 +3629,8 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
   return st;
 }
 
+double sw_extractor_infl_seconds(const sw_extractor_t *x) { return x->infl_s; }
+
 sw_status_t sw_extractor_set_weighing_lines(sw_ctx_t *ctx, sw_extractor_t *x, unsigned span,
                                             const sw_infl_calibration_t *ic) {
   if (span < 1 || span > x->model->n_spans)
@@ -4551,8 +4554,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* every axle weighed, the train known or measured; the load index */
   if (np) st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
   /* an identified train's passage: its influence-line sums for the calibration */
-  if (st == SW_OK && np && bp && !measured && strcmp(f->train, bp->name) == 0 && bp->n == np)
+  if (st == SW_OK && np && bp && !measured && strcmp(f->train, bp->name) == 0 && bp->n == np) {
+    double start = sw_clock_s();
     st = infl_sums(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, f);
+    x->infl_s += sw_clock_s() - start;
+  }
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)

@@ -695,6 +695,8 @@ void sw_load_stats(const sw_passage_features_t *const *p, size_t n, const sw_cfg
  * girder's first mode, the solve), for the benchmarks to set against the whole
  * extraction's time. */
 double sw_extractor_weigh_seconds(const sw_extractor_t *x);
+/* ... and making the influence-line sums of identified trains' passages (sw_infl_sums_t). */
+double sw_extractor_infl_seconds(const sw_extractor_t *x);
 
 /* ---- calibration (strainwatch calibrate): model updating, then β(α) ---- */
 
