@@ -341,6 +341,19 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-12-loads", o, n_written, figs, "loads");
     st = figure_done(ctx, rs, &f, sp->number, "12 (loads)");
   }
+  /* 13: the weighing's influence lines of the calibration */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    char title[160];
+    snprintf(title, sizeof title, "Span %u: the weighing's influence lines, baseline %s", sp->number,
+             res->baseline);
+    rs = res->have_cal ? sw_fig_infl(&f, sp, &res->cal, title, &c)
+                       : sw_fail(&f, SW_EDATA, "the span is not calibrated");
+    if (rs == SW_OK)
+      rs =
+          write_chart(&f, c, dir, final_dir, "fig-13-influence-lines", o, n_written, figs, "influence-lines");
+    st = figure_done(ctx, rs, &f, sp->number, "13 (influence lines)");
+  }
   return st;
 }
 

@@ -354,7 +354,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
   sw_axes_t *bx = ax;
   if (beta) {
-    sw_chart_panel_weight_set(c, 0, 1.6);
+    sw_chart_panel_weight_set(c, 0, 1.25);
     bx = sw_chart_axes(c, 1);
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
@@ -864,6 +864,73 @@ sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_cha
   return SW_OK;
 fail:
   free(x);
+  sw_chart_destroy(c);
+  return st;
+}
+
+/* --------------------------------------------------- 13) influence lines ---- */
+
+/* the lower panel: each sensor's calibrated scale on the model's, filled where chosen */
+static sw_status_t infl_scales(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_infl_t *d, double *tmp) {
+  sw_status_t st = SW_OK;
+  size_t n = d->n_lines;
+  double *y = tmp + n;
+  for (int k = 0; k < 2 && st == SW_OK; k++) {
+    for (size_t j = 0; j < n; j++) {
+      tmp[j] = d->sensor_x_m[j];
+      y[j] = (d->chosen[j] != 0) == (k == 0) ? d->scale_pct[j] : NAN;
+    }
+    sw_style_t s = sw_style_scatter(C_BLUE, SW_MARKER_CIRCLE);
+    s.marker_size_pt = 5;
+    s.marker_open = k == 1;
+    st =
+        sw_axes_series_add(ctx, ax, tmp, y, n, &s, k == 0 ? "calibrated line chosen" : "model's line chosen");
+  }
+  if (st == SW_OK) st = sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 0, NULL, NULL);
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, "Sensor position (m)");
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Scale − 1 (%)");
+  sw_axes_legend_set(ax, SW_LEGEND_BEST);
+  return st;
+}
+
+sw_status_t sw_plot_infl_create(sw_ctx_t *ctx, const sw_plot_infl_t *d, sw_chart_t **out) {
+  *out = NULL;
+  if (!d->n_lines || d->n_nodes < 2 || !d->node_m || !d->cal || !d->model || !d->sensor || !d->n_shown ||
+      d->n_shown > 6)
+    return sw_fail(ctx, SW_EDATA, "influence-line figure: %zu lines of %zu nodes, %zu shown", d->n_lines,
+                   d->n_nodes, d->n_shown);
+  static const size_t colours[] = {C_BLUE, C_VERMILLION, C_GREEN, C_PURPLE, C_ORANGE, C_SKY};
+  sw_status_t st = SW_OK;
+  sw_chart_t *c = NULL;
+  double *tmp = sw_calloc(ctx, 2 * (d->n_lines + d->n_nodes), sizeof *tmp);
+  if (!tmp) return SW_ENOMEM;
+  TRY(chart_new(ctx, 2, d->title, &c));
+  sw_chart_panel_weight_set(c, 0, 1.25);
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  for (size_t k = 0; k < d->n_shown; k++) {
+    size_t j = d->shown[k];
+    if (j >= d->n_lines) continue;
+    char *id = esc(d->sensor[j]), leg[160];
+    snprintf(leg, sizeof leg, "%s%s", id, d->chosen[j] ? " (calibrated chosen)" : "");
+    g_free(id);
+    sw_style_t s = style_of(colours[k % 6], 1.4, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, ax, d->node_m, d->cal + j * d->n_nodes, d->n_nodes, &s, leg));
+    s = style_of(colours[k % 6], 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+    TRY(sw_axes_series_add(ctx, ax, d->node_m, d->model + j * d->n_nodes, d->n_nodes, &s,
+                           k == 0 ? "dashed: the updated model's" : NULL));
+  }
+  sw_axes_legend_set(ax, SW_LEGEND_BEST);
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Load position (m)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain per load (µε/kN)"));
+  ax = sw_chart_axes(c, 1);
+  TRY(infl_scales(ctx, ax, d, tmp));
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));
+  free(tmp);
+  *out = c;
+  return SW_OK;
+fail:
+  free(tmp);
   sw_chart_destroy(c);
   return st;
 }

@@ -773,6 +773,82 @@ sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const cha
   return sw_plot_loads_create(ctx, &d, out);
 }
 
+/* j added to shown (of *n, at most cap) unless there */
+static void shown_add(size_t *shown, size_t *n, size_t cap, size_t j) {
+  for (size_t k = 0; k < *n; k++)
+    if (shown[k] == j) return;
+  if (*n < cap) shown[(*n)++] = j;
+}
+
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+                        const char *title, sw_chart_t **out) {
+  *out = NULL;
+  const sw_infl_calibration_t *ic = &cal->infl;
+  size_t n = ic->n_lines, K = ic->n_nodes;
+  if (!n || K < 2 || n != sp->n_sensors)
+    return sw_fail(ctx, SW_EDATA, "the calibration has no influence lines of the span's sensors");
+  const char **ids = sw_calloc(ctx, n, sizeof *ids);
+  double *buf = sw_calloc(ctx, 2 * n * K + 2 * n, sizeof *buf);
+  bool *chosen = sw_calloc(ctx, n, sizeof *chosen);
+  if (!ids || !buf || !chosen) {
+    free(ids), free(buf), free(chosen);
+    return SW_ENOMEM;
+  }
+  double *cl = buf, *ml = cl + n * K, *xs = ml + n * K, *sc = xs + n;
+  for (size_t j = 0; j < n; j++) {
+    ids[j] = ic->line[j].sensor;
+    xs[j] = sp->sensors[j]->x_m;
+    chosen[j] = ic->line[j].calibrated;
+    sc[j] = 100 * (ic->line[j].scale_ratio - 1);
+    memcpy(cl + j * K, ic->line[j].g_ue_kN, K * sizeof *cl);
+    memcpy(ml + j * K, ic->line[j].model_ue_kN, K * sizeof *ml);
+  }
+  /* mid-span, a quarter, then the chosen calibrated lines farthest from the model's in
+   * strain (the scale difference times the line's peak: an end gauge's line is small) */
+  double *peak = sw_calloc(ctx, n, sizeof *peak);
+  if (!peak) {
+    free(ids), free(buf), free(chosen);
+    return SW_ENOMEM;
+  }
+  for (size_t j = 0; j < n; j++)
+    for (size_t i = 0; i < K; i++)
+      peak[j] = fmax(peak[j], fabs(ml[j * K + i]));
+  size_t shown[4], ns = 0, jm = 0, jq = 0;
+  for (size_t j = 0; j < n; j++) {
+    if (fabs(xs[j] - sp->span_m / 2) < fabs(xs[jm] - sp->span_m / 2)) jm = j;
+    if (fabs(xs[j] - sp->span_m / 4) < fabs(xs[jq] - sp->span_m / 4)) jq = j;
+  }
+  shown_add(shown, &ns, 4, jm);
+  shown_add(shown, &ns, 4, jq);
+  for (int r = 0; r < 2; r++) {
+    size_t best = n;
+    for (size_t j = 0; j < n; j++) {
+      bool taken = false;
+      for (size_t k = 0; k < ns; k++)
+        taken = taken || shown[k] == j;
+      if (!taken && chosen[j] && isfinite(sc[j]) &&
+          (best == n || fabs(sc[j]) * peak[j] > fabs(sc[best]) * peak[best]))
+        best = j;
+    }
+    if (best < n) shown_add(shown, &ns, 4, best);
+  }
+  sw_plot_infl_t d = {.title = title,
+                      .node_m = ic->node_m,
+                      .n_nodes = K,
+                      .n_lines = n,
+                      .sensor = ids,
+                      .sensor_x_m = xs,
+                      .cal = cl,
+                      .model = ml,
+                      .chosen = chosen,
+                      .scale_pct = sc,
+                      .shown = shown,
+                      .n_shown = ns};
+  sw_status_t st = sw_plot_infl_create(ctx, &d, out);
+  free(ids), free(buf), free(chosen), free(peak);
+  return st;
+}
+
 const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_t *const *p, size_t n) {
   const sw_passage_features_t *best = NULL;
   size_t n_ok = 0;

@@ -101,7 +101,8 @@ static const char *const page_keys[] = {"page", "pages"};
 
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
-                                           "girder",         "temperature",  "fatigue",     "loads"};
+                                           "girder",         "temperature",  "fatigue",     "loads",
+                                           "influence-lines"};
 static const char *const table_names[] = {"code_checks", "findings", "passages",
                                           "temperature", "fatigue",  "loads"};
 

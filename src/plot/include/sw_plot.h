@@ -452,4 +452,25 @@ typedef struct sw_plot_loads {
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 
+/* 13) The weighing's influence lines (issue 21): above, the calibrated line (solid)
+ * and the updated model's (dashed) of a few sensors, one colour a sensor, against the
+ * load's position (m; y: µε per kN), each sensor's position marked; below, at every
+ * sensor's position the calibrated line's scale on the model's (%), filled where the
+ * calibrated line was chosen, open where the model's. SW_EDATA without lines. */
+typedef struct sw_plot_infl {
+  const char *title;
+  const double *node_m; /* n_nodes */
+  size_t n_nodes;
+  size_t n_lines;
+  const char *const *sensor; /* n_lines ids (plain text) */
+  const double *sensor_x_m;  /* n_lines */
+  const double *cal;         /* n_lines × n_nodes (NAN: not calibrated) */
+  const double *model;       /* n_lines × n_nodes */
+  const bool *chosen;        /* n_lines: the calibrated line chosen */
+  const double *scale_pct;   /* n_lines: (calibrated / model − 1) in % (NAN: none) */
+  const size_t *shown;       /* the lines drawn above, at most 6 */
+  size_t n_shown;
+} sw_plot_infl_t;
+sw_status_t sw_plot_infl_create(sw_ctx_t *ctx, const sw_plot_infl_t *d, sw_chart_t **out);
+
 #endif

@@ -91,6 +91,12 @@ sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const c
  * assessment a's load statistics (a->loads, filled by sw_pipeline_assess_span).
  * SW_EDATA when no passage of the period was weighed. */
 sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
+/* Figure 13: the calibration's influence lines of span sp (issue 21): the calibrated
+ * and the updated model's lines of the sensor nearest mid-span, the one nearest a
+ * quarter and the calibrated two of largest scale difference, and every sensor's scale
+ * and choice. SW_EDATA when the calibration has no influence lines. */
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+                        const char *title, sw_chart_t **out);
 
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
