@@ -24,7 +24,9 @@
 #define FX_N_SN 41  /* points of the S-N curve */
 #define FX_N_SP 30  /* of the exceedance spectrum */
 #define FX_N_LB 14  /* bins of the train-mass histogram */
-#define FX_N_FIG 11
+#define FX_N_FIG 12
+#define FX_N_IN 34 /* nodes of the influence lines */
+#define FX_N_IS 8  /* their sensors */
 
 typedef struct plot_fixture {
   double t[FX_N_T], e[FX_N_T], axles[64];
@@ -56,11 +58,17 @@ typedef struct plot_fixture {
   double lcount[3 * FX_N_LB];
   const char *ltypes[3];
   sw_plot_loads_t loads;
+  double in_x[FX_N_IN], in_cal[FX_N_IS * FX_N_IN], in_model[FX_N_IS * FX_N_IN], in_sx[FX_N_IS],
+      in_sc[FX_N_IS];
+  bool in_chosen[FX_N_IS];
+  const char *in_ids[FX_N_IS];
+  size_t in_shown[4];
+  sw_plot_infl_t infl;
 } plot_fixture_t;
 
 static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
                                                "degradation", "modes",    "calibration", "trends",
-                                               "temperature", "fatigue",  "loads"};
+                                               "temperature", "fatigue",  "loads",       "influence-lines"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */
@@ -131,6 +139,42 @@ static void fx_fill_loads(plot_fixture_t *f) {
                                .types = f->ltypes,
                                .n_types = 3,
                                .counts = f->lcount};
+}
+
+/* The influence lines of 8 soffit gauges of a 31.5 m span (girder -0.55 to 32.05 m):
+ * the model's triangles (peak x_s (L - x_s) / L times 0.002 µε/kN per m), the calibrated
+ * ones 14 % higher at the two gauges of a softened zone and a little rippled elsewhere. */
+static void fx_fill_infl(plot_fixture_t *f) {
+  static const char *const ids[FX_N_IS] = {"S01", "S05", "S09", "S13", "S16", "S20", "S24", "S28"};
+  const double L = 31.5;
+  for (size_t i = 0; i < FX_N_IN; i++)
+    f->in_x[i] = i == 0 ? -0.55 : i == FX_N_IN - 1 ? 32.05 : 0.3 + (double)(i - 1);
+  for (size_t j = 0; j < FX_N_IS; j++) {
+    double xs = 0.3 + (double)(ids[j][1] - '0') * 10 + (double)(ids[j][2] - '0') - 1;
+    f->in_ids[j] = ids[j];
+    f->in_sx[j] = xs;
+    double gain = j == 1 || j == 2 ? 1.14 : 1.0;
+    for (size_t i = 0; i < FX_N_IN; i++) {
+      double x = f->in_x[i], m = 0.002 * (x <= xs ? x * (L - xs) / L : xs * (L - x) / L);
+      f->in_model[j * FX_N_IN + i] = m;
+      f->in_cal[j * FX_N_IN + i] = gain * m + 0.0002 * fx_noise(1500u + (unsigned)(j * FX_N_IN + i));
+    }
+    f->in_chosen[j] = j != 0 && j != 5;
+    f->in_sc[j] = 100 * (gain - 1) + 0.8 * fx_noise(1800u + (unsigned)j);
+  }
+  f->in_shown[0] = 4, f->in_shown[1] = 2, f->in_shown[2] = 1;
+  f->infl = (sw_plot_infl_t){.title = "Span 2: the weighing's influence lines, baseline 2026-04",
+                             .node_m = f->in_x,
+                             .n_nodes = FX_N_IN,
+                             .n_lines = FX_N_IS,
+                             .sensor = f->in_ids,
+                             .sensor_x_m = f->in_sx,
+                             .cal = f->in_cal,
+                             .model = f->in_model,
+                             .chosen = f->in_chosen,
+                             .scale_pct = f->in_sc,
+                             .shown = f->in_shown,
+                             .n_shown = 3};
 }
 
 /* The fatigue figure's data (f->periods filled before). */
@@ -369,6 +413,7 @@ static void plot_fixture_fill(plot_fixture_t *f) {
   fx_fill_temperature(f);
   fx_fill_fatigue(f);
   fx_fill_loads(f);
+  fx_fill_infl(f);
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */
@@ -384,7 +429,8 @@ static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, in
   case 7: return sw_plot_trends_create(ctx, &f->trends, out);
   case 8: return sw_plot_temperature_create(ctx, &f->temperature, out);
   case 9: return sw_plot_fatigue_create(ctx, &f->fatigue, out);
-  default: return sw_plot_loads_create(ctx, &f->loads, out);
+  case 10: return sw_plot_loads_create(ctx, &f->loads, out);
+  default: return sw_plot_infl_create(ctx, &f->infl, out);
   }
 }
 

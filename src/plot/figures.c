@@ -888,7 +888,7 @@ static sw_status_t infl_scales(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_infl_
   }
   if (st == SW_OK) st = sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 0, NULL, NULL);
   if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, "Sensor position (m)");
-  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Scale − 1 (%)");
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Δ scale (%)");
   sw_axes_legend_set(ax, SW_LEGEND_BEST);
   return st;
 }
@@ -922,7 +922,7 @@ sw_status_t sw_plot_infl_create(sw_ctx_t *ctx, const sw_plot_infl_t *d, sw_chart
   sw_axes_legend_set(ax, SW_LEGEND_BEST);
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Load position (m)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain per load (µε/kN)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Line (µε/kN)"));
   ax = sw_chart_axes(c, 1);
   TRY(infl_scales(ctx, ax, d, tmp));
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));
