@@ -20,8 +20,6 @@
 /* a ridge of this share of A's mean diagonal keeps the system positive definite at
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10
-/* λ by leave-one-passage-out cross-validation from GCV's up (1), or GCV's (0) */
-#define IL_LAMBDA_BY_LOPO 1
 
 void sw_infl_calibration_free(sw_infl_calibration_t *ic) {
   if (!ic) return;
@@ -156,19 +154,9 @@ static bool calibrate_line(il_work_t *w, const double *x, size_t j, size_t skip,
     double gcv = keep > 0 ? rss / (keep * keep) : INFINITY;
     if (gcv < best) best = gcv, best_mu = mu;
   }
-  if (!isfinite(best)) return false;
-#if IL_LAMBDA_BY_LOPO
-  /* the passages' errors (the dynamics the lines leave out) are correlated along a
-   * passage and alike in passages of similar speed, which GCV takes as independent: λ
-   * from the held-out passages instead, GCV's λ the smallest tried */
-  double best_cv = INFINITY, mu_gcv = best_mu;
-  for (size_t k = 0; k < IL_MU_N; k += 2) {
-    double mu = mu_gcv * pow(IL_MU_HI / IL_MU_LO, (double)k / (IL_MU_N - 1) / 2);
-    double ss = lopo_ss(w, j, mu, ridge);
-    if (ss < best_cv) best_cv = ss, best_mu = mu;
-  }
-#endif
-  if (!il_solve(w->SA, w->R, w->Sb, K, best_mu, ridge, w->M, w->G)) return false;
+  /* (λ chosen instead by the held-out passages, from GCV's up, came out at GCV's on the
+   * preset's passages: README, "Weighing") */
+  if (!isfinite(best) || !il_solve(w->SA, w->R, w->Sb, K, best_mu, ridge, w->M, w->G)) return false;
   memcpy(line->g_ue_kN, w->G, K * sizeof *w->G);
   line->lambda = best_mu * trR / trA;
   *cv_ss = lopo_ss(w, j, best_mu, ridge);
