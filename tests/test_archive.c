@@ -1516,6 +1516,72 @@ static void timings(void) {
   sw_archive_close(a);
 }
 
+/* Influence-line sums (schema 8): stored with a passage and read back for a baseline
+ * (a period, and a range of periods) bit for bit, NaN of an unusable sensor included;
+ * a passage without sums has no row; the weighed mass comes with them. */
+static void test_infl_sums(void) {
+  char path[512], sha[2][65];
+  path_in(path, sizeof path, "infl.db");
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_archive_t *a = NULL;
+  CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
+  if (!a) return;
+  sw_passage_features_t *f = make_passage("I-1", 2, utc("2026-11-05T01:00:00Z"), 3, 2, 11);
+  sw_passage_features_t *g = make_passage("I-2", 2, utc("2026-11-05T02:00:00Z"), 3, 2, 12);
+  f->train_mass_kg = 408123.5;
+  CHECK(sw_infl_sums_create(&ctx, 4, 3, &f->infl) == SW_OK);
+  sw_infl_sums_t *m = f->infl;
+  if (m) {
+    m->nominal_kN = 4001.25, m->n_eff = 130.5, m->n_obs = 321;
+    for (size_t i = 0; i < 4; i++) {
+      m->node_m[i] = -0.55 + 10.2 * (double)i;
+      for (size_t j = 0; j < 4; j++)
+        m->A[i * 4 + j] = m->A[j * 4 + i] = 1.0 / (1.0 + (double)(i + j)) + (i == j);
+    }
+    for (size_t j = 0; j < 3; j++) {
+      snprintf(m->sensor[j], SW_ID_MAX, "S%02zu", j + 1);
+      for (size_t i = 0; i < 4; i++)
+        m->b[j * 4 + i] = j == 1 ? NAN : 0.1 * (double)(j * 4 + i) - 0.3;
+      m->yy[j] = j == 1 ? NAN : 2.0 + (double)j;
+      m->mb[j] = j == 1 ? NAN : -0.0;
+      m->mm[j] = j == 1 ? NAN : 5e-324;
+    }
+  }
+  sha_of("infl 1", sha[0]);
+  sha_of("infl 2", sha[1]);
+  CHECK(sw_archive_put_passage(&ctx, a, f, "i1.csv", sha[0]) == SW_OK);
+  CHECK(sw_archive_put_passage(&ctx, a, g, "i2.csv", sha[1]) == SW_OK);
+  for (int q = 0; q < 2; q++) {
+    sw_infl_sums_t **got = NULL;
+    size_t n = 0;
+    CHECK(sw_archive_get_baseline_infl_sums(&ctx, a, 2, q ? "2026-10..2026-12" : "2026-11", &got, &n) ==
+          SW_OK);
+    CHECK(n == 1);
+    if (n == 1 && m) {
+      const sw_infl_sums_t *r = got[0];
+      CHECK(r->n_nodes == 4 && r->n_sensors == 3);
+      CHECK(r->nominal_kN == m->nominal_kN && r->n_eff == m->n_eff && r->n_obs == m->n_obs);
+      CHECK_REL(r->weighed_kN, 408123.5 * SW_GRAVITY_MPS2 / 1e3, 1e-15);
+      CHECK(memcmp(r->node_m, m->node_m, 4 * sizeof(double)) == 0);
+      CHECK(memcmp(r->A, m->A, 16 * sizeof(double)) == 0);
+      CHECK(memcmp(r->b, m->b, 12 * sizeof(double)) == 0);
+      CHECK(memcmp(r->yy, m->yy, 3 * sizeof(double)) == 0);
+      CHECK(memcmp(r->mb, m->mb, 3 * sizeof(double)) == 0 && signbit(r->mb[0]));
+      CHECK(memcmp(r->mm, m->mm, 3 * sizeof(double)) == 0);
+      CHECK_STR(r->sensor[2], "S03");
+    }
+    sw_archive_free_infl_sums(got, n);
+  }
+  sw_infl_sums_t **none = NULL;
+  size_t nn = 9;
+  CHECK(sw_archive_get_baseline_infl_sums(&ctx, a, 1, "2026-11", &none, &nn) == SW_OK && nn == 0);
+  sw_archive_free_infl_sums(none, nn);
+  sw_features_destroy(f);
+  sw_features_destroy(g);
+  sw_archive_close(a);
+}
+
 int main(void) {
   snprintf(tmpdir, sizeof tmpdir, "/tmp/sw-test-archive-XXXXXX");
   if (!mkdtemp(tmpdir)) {
@@ -1528,6 +1594,7 @@ int main(void) {
   test_create_reopen();
   test_round_trip();
   test_layout_aux();
+  test_infl_sums();
   test_migrate_v2();
   test_migrate_v3();
   test_find_hash();
@@ -1544,7 +1611,7 @@ int main(void) {
   static const char *const dbs[] = {"create.db",    "empty.db",   "roundtrip.db", "hash.db",    "dup.db",
                                     "queries.db",   "bad.db",     "tx.db",        "newer.db",   "other.db",
                                     "other-app.db", "corrupt.db", "crash.db",     "writers.db", "timing.db",
-                                    "timing2.db",   "layout.db",  "v2.db"};
+                                    "timing2.db",   "layout.db",  "v2.db",        "infl.db"};
   char p[512];
   for (size_t k = 0; k < sizeof dbs / sizeof *dbs; k++) {
     path_in(p, sizeof p, dbs[k]);

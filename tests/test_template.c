@@ -653,7 +653,8 @@ static void test_builtin(void) {
       continue;
     }
     CHECK(t->n_items > 10);
-    size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0, load_fig = 0, load_table = 0;
+    size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0, load_fig = 0, load_table = 0,
+           il_fig = 0;
     for (size_t j = 0; j < t->n_items; j++) {
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
       temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
@@ -662,8 +663,11 @@ static void test_builtin(void) {
       fat_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "fatigue") == 0;
       load_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "loads") == 0;
       load_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "loads") == 0;
+      il_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "influence-lines") == 0;
     }
-    CHECK(figs == 12);
+    CHECK(figs == 13);
+    /* and the weighing's influence lines (issue 21) */
+    CHECK(il_fig == 1);
     /* both place the fatigue figure and table (issue 20) */
     CHECK(fat_fig == 1 && fat_table == 1);
     /* and the loads figure and table (issue 21) */
