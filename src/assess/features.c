@@ -3404,7 +3404,14 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   return st;
 }
 
-/* weigh_axles on the extractor's clock of its weighing (sw_extractor_weigh_seconds). */
+static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                             const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
+                             double t0, int dir, const double *axle_m, const pattern_t *bp,
+                             sw_passage_features_t *f);
+
+/* weigh_axles on the extractor's clock of its weighing (sw_extractor_weigh_seconds);
+ * then an identified train's influence-line sums for the calibration (infl_sums) on
+ * theirs (sw_extractor_infl_seconds). */
 static sw_status_t weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                                size_t nh, size_t n, size_t f0, size_t f1, double v, double t0, int dir,
                                const double *axle_m, const pattern_t *bp, bool measured,
@@ -3412,6 +3419,10 @@ static sw_status_t weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_m
   double start = sw_clock_s();
   sw_status_t st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, measured, f);
   x->weigh_s += sw_clock_s() - start;
+  if (st != SW_OK || !bp || measured || strcmp(f->train, bp->name) != 0 || bp->n != f->n_axles) return st;
+  start = sw_clock_s();
+  st = infl_sums(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, f);
+  x->infl_s += sw_clock_s() - start;
   return st;
 }
 
@@ -4553,12 +4564,6 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   blank_faulty_channels(f);
   /* every axle weighed, the train known or measured; the load index */
   if (np) st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
-  /* an identified train's passage: its influence-line sums for the calibration */
-  if (st == SW_OK && np && bp && !measured && strcmp(f->train, bp->name) == 0 && bp->n == np) {
-    double start = sw_clock_s();
-    st = infl_sums(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, f);
-    x->infl_s += sw_clock_s() - start;
-  }
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)
