@@ -244,9 +244,108 @@ static void test_estimate(void) {
   CHECK(isnan(e.alpha_pct));
 }
 
+/* The influence-line calibration on synthetic sums (sw_infl_calibrate): 12 passages of
+ * 300 observations, each a row of four 100 kN loads at random places on the girder's
+ * hat functions, the strain the row times a planted line plus 0.01 µε of noise. The
+ * planted lines are the model's, but 15 % higher at S16: there the calibrated line is
+ * chosen, its scale on the model's 1.15; elsewhere its scale 1 and its shape the
+ * model's (the data are exactly of the hat-function form, so only the noise is left).
+ * Also the JSON round trip and the choice with too few passages. */
+static void test_infl_lines(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_config_t *cfg = NULL;
+  sw_bridge_model_t *m = NULL;
+  CHECK(sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK);
+  if (!cfg) return;
+  reduce_sensors(cfg);
+  CHECK(sw_bridge_model_create(&ctx, cfg, NULL, 0, &m) == SW_OK);
+  if (!m) return;
+  sw_infl_calibration_t ic0;
+  /* without sums: the model's lines at the nodes, and a note */
+  CHECK(sw_infl_calibrate(&ctx, m, 2, 1.0, NULL, 0, &ic0) == SW_OK);
+  CHECK(ic0.n_lines == sw_bridge_span(m, 2)->n_sensors && ic0.n_nodes >= 34 && ic0.note[0]);
+  size_t K = ic0.n_nodes, ns = ic0.n_lines;
+  enum { NP = 12, NOBS = 300 };
+  sw_infl_sums_t *sums[NP];
+  sw_rng_t r;
+  sw_rng_seed(&r, 21);
+  double *row = calloc(K, sizeof *row);
+  for (int p = 0; p < NP; p++) {
+    CHECK(sw_infl_sums_create(&ctx, K, ns, &sums[p]) == SW_OK);
+    sw_infl_sums_t *q = sums[p];
+    memcpy(q->node_m, ic0.node_m, K * sizeof *q->node_m);
+    for (size_t j = 0; j < ns; j++)
+      snprintf(q->sensor[j], SW_ID_MAX, "%s", ic0.line[j].sensor);
+    q->nominal_kN = q->weighed_kN = 400;
+    q->n_eff = q->n_obs = NOBS;
+    for (int k = 0; k < NOBS; k++) {
+      memset(row, 0, K * sizeof *row);
+      for (int a = 0; a < 4; a++) {
+        double x = ic0.node_m[0] + (ic0.node_m[K - 1] - ic0.node_m[0]) * sw_rng_uniform(&r);
+        size_t i = 0;
+        while (i + 2 < K && ic0.node_m[i + 1] <= x)
+          i++;
+        double fr = (x - ic0.node_m[i]) / (ic0.node_m[i + 1] - ic0.node_m[i]);
+        row[i] += 100 * (1 - fr), row[i + 1] += 100 * fr;
+      }
+      for (size_t i = 0; i < K; i++)
+        for (size_t c = 0; c < K; c++)
+          q->A[i * K + c] += row[i] * row[c];
+      for (size_t j = 0; j < ns; j++) {
+        const double *gm = ic0.line[j].model_ue_kN;
+        double mv = 0;
+        for (size_t i = 0; i < K; i++)
+          mv += row[i] * gm[i];
+        double y = (strcmp(ic0.line[j].sensor, "S16") == 0 ? 1.15 : 1.0) * mv + 0.01 * sw_rng_normal(&r);
+        for (size_t i = 0; i < K; i++)
+          q->b[j * K + i] += row[i] * y;
+        q->yy[j] += y * y, q->mb[j] += mv * y, q->mm[j] += mv * mv;
+      }
+    }
+  }
+  sw_infl_calibration_t ic;
+  CHECK(sw_infl_calibrate(&ctx, m, 2, 1.0, (const sw_infl_sums_t *const *)sums, NP, &ic) == SW_OK);
+  CHECK(ic.n_passages == NP && ic.n_lines == ns && !ic.note[0]);
+  for (size_t j = 0; j < ic.n_lines; j++) {
+    const sw_infl_line_t *l = &ic.line[j];
+    bool wrong = strcmp(l->sensor, "S16") == 0;
+    CHECK(l->n_passages == NP);
+    /* the scale to 0.5 %: a peak of some 0.016 µε/kN under 0.01 µε of noise */
+    CHECK_REL(l->scale_ratio, wrong ? 1.15 : 1.0, 0.005);
+    CHECK(l->shape_pct < 1.0);
+    if (wrong) CHECK(l->calibrated && l->cv_cal_ue < 0.5 * l->cv_model_ue);
+    /* where the model is right its held-out residual is the noise's, 0.01 µε */
+    if (!wrong) CHECK_REL(l->cv_model_ue, 0.01, 0.1);
+  }
+  char *text = NULL;
+  sw_span_calibration_t c1 = {0}, c2 = {0};
+  c1.span = 2;
+  c1.infl = ic;
+  text = sw_span_calibration_to_json(&c1);
+  CHECK(text && sw_span_calibration_from_json(&ctx, text, &c2) == SW_OK);
+  CHECK(c2.infl.n_lines == ns && c2.infl.n_nodes == K && c2.infl.n_passages == NP);
+  for (size_t j = 0; j < c2.infl.n_lines && j < ns; j++) {
+    CHECK(c2.infl.line[j].calibrated == ic.line[j].calibrated);
+    CHECK(memcmp(c2.infl.line[j].g_ue_kN, ic.line[j].g_ue_kN, K * sizeof(double)) == 0);
+    CHECK(c2.infl.line[j].cv_model_ue == ic.line[j].cv_model_ue);
+  }
+  free(text);
+  sw_span_calibration_free(&c1); /* frees ic */
+  sw_span_calibration_free(&c2);
+  sw_infl_calibration_free(&ic0);
+  for (int p = 0; p < NP; p++)
+    sw_infl_sums_destroy(sums[p]);
+  free(row);
+  restore_sensors(cfg);
+  sw_bridge_model_destroy(m);
+  sw_config_destroy(cfg);
+}
+
 int main(void) {
   test_model_update();
   test_degree_curves();
   test_estimate();
+  test_infl_lines();
   return check_summary();
 }
