@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 
 #include "plot-private.h"
 
@@ -92,4 +93,87 @@ sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, d
   }
   if (cs != CAIRO_STATUS_SUCCESS) return sw_cairo_write_failed(ctx, &t, "PDF", cs);
   return sw_file_tmp_commit(ctx, &t);
+}
+
+/* An SVG document growing in memory. */
+typedef struct svg_buf {
+  char *p;
+  size_t n, cap;
+  bool failed;
+} svg_buf_t;
+
+static cairo_status_t svg_write(void *closure, const unsigned char *data, unsigned int n) {
+  svg_buf_t *b = closure;
+  if (b->n + n + 1 > b->cap) {
+    size_t cap = b->cap ? b->cap : 65536;
+    while (cap < b->n + n + 1)
+      cap *= 2;
+    char *np = realloc(b->p, cap);
+    if (!np) {
+      b->failed = true;
+      return CAIRO_STATUS_NO_MEMORY;
+    }
+    b->p = np, b->cap = cap;
+  }
+  memcpy(b->p + b->n, data, n);
+  b->n += n;
+  b->p[b->n] = '\0';
+  return CAIRO_STATUS_SUCCESS;
+}
+
+/* Rewrites every "surfaceN" (ids and references) of the document in b to the order
+ * of first appearance, 1, 2, ... (in place: the new numbers are never longer). */
+static void svg_renumber_surfaces(svg_buf_t *b) {
+  enum { MAP_MAX = 256 };
+  unsigned long from[MAP_MAX];
+  size_t nmap = 0, w = 0;
+  static const char key[] = "surface";
+  const size_t kn = sizeof key - 1;
+  for (size_t r = 0; r < b->n;) {
+    if (b->n - r > kn && memcmp(b->p + r, key, kn) == 0 && b->p[r + kn] >= '0' && b->p[r + kn] <= '9') {
+      char *end;
+      unsigned long id = strtoul(b->p + r + kn, &end, 10);
+      size_t k = 0;
+      while (k < nmap && from[k] != id)
+        k++;
+      if (k == nmap && nmap < MAP_MAX) from[nmap++] = id;
+      memmove(b->p + w, key, kn);
+      w += kn;
+      char num[24];
+      int m = snprintf(num, sizeof num, "%lu", k < MAP_MAX ? (unsigned long)k + 1 : id);
+      memcpy(b->p + w, num, (size_t)m);
+      w += (size_t)m;
+      r = (size_t)(end - b->p);
+      continue;
+    }
+    b->p[w++] = b->p[r++];
+  }
+  b->n = w;
+  b->p[w] = '\0';
+}
+
+sw_status_t sw_chart_svg(sw_ctx_t *ctx, sw_chart_t *c, double w_pt, double h_pt, char **svg, size_t *len) {
+  *svg = NULL, *len = 0;
+  if (!(w_pt >= 36 && h_pt >= 36 && w_pt <= 14400 && h_pt <= 14400))
+    return sw_fail(ctx, SW_EDATA, "SVG of %g x %g pt: each side must be 36 to 14400", w_pt, h_pt);
+  svg_buf_t b = {0};
+  cairo_surface_t *s = cairo_svg_surface_create_for_stream(svg_write, &b, w_pt, h_pt);
+  cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
+  cairo_t *cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  sw_status_t st = sw_chart_draw(ctx, c, cr, 0, 0, w_pt, h_pt);
+  cairo_destroy(cr);
+  cairo_surface_finish(s);
+  cairo_status_t cs = cairo_surface_status(s);
+  cairo_surface_destroy(s);
+  if (st == SW_OK && (cs != CAIRO_STATUS_SUCCESS || b.failed || !b.p))
+    st = sw_fail(ctx, SW_ENOMEM, "cannot make an SVG: %s", cairo_status_to_string(cs));
+  if (st != SW_OK) {
+    free(b.p);
+    return st;
+  }
+  svg_renumber_surfaces(&b);
+  *svg = b.p, *len = b.n;
+  return SW_OK;
 }

@@ -181,6 +181,11 @@ sw_status_t sw_chart_write_png(sw_ctx_t *ctx, sw_chart_t *c, const char *path, i
  * creation and modification dates are SOURCE_DATE_EPOCH when it is set (reproducible
  * builds convention), so the same chart gives the same bytes. */
 sw_status_t sw_chart_write_pdf(sw_ctx_t *ctx, sw_chart_t *c, const char *path, double w_pt, double h_pt);
+/* Draws the chart as an SVG 1.1 document of w_pt x h_pt points into memory (*svg,
+ * *len; caller frees), for web pages. Cairo numbers its surfaces process-wide; the
+ * document's surface ids are renumbered from 1, so the same chart gives the same bytes
+ * whatever was drawn before. */
+sw_status_t sw_chart_svg(sw_ctx_t *ctx, sw_chart_t *c, double w_pt, double h_pt, char **svg, size_t *len);
 
 /* ---- axes of a panel ---- */
 

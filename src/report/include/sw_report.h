@@ -7,6 +7,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include <jansson.h>
 
@@ -346,5 +347,31 @@ typedef struct sw_report_layout_opts {
 sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t *vars,
                              const sw_report_figure_t *figs, size_t n_figs, const sw_report_layout_opts_t *o,
                              size_t *n_pages);
+
+/* ===================================================================== site ==== */
+/* ---- the static site (issue 22): HTML pages beside the PDFs ---- */
+
+typedef struct sw_site_stats {
+  size_t pages;         /* files of the site: pages, the stylesheet, the spans' trends SVGs */
+  size_t written;       /* of them written this time (new, or their content changed) */
+  size_t largest_bytes; /* the largest page (without its images) */
+  size_t periods;       /* span-periods found */
+} sw_site_stats_t;
+
+/* Writes the static site of output folder dir from what the reports left there
+ * (DIR/<bridge>/span-<n>/<period>/assessment.json and the files beside it): the line's
+ * DIR/index.html (a row per span, its latest condition; a small script of its own
+ * sorts and filters, the table reads without it), a page per bridge
+ * (<bridge>/index.html: spans x periods, a traffic light each), per span
+ * (span-<n>/index.html, every period, the trends over them as trends.svg drawn by
+ * sw_fig_trends) and per span-period (<period>/index.html: the numbers, the tables,
+ * the figures' PNGs, report.pdf one click away), and DIR/site.css. title names the
+ * line (NULL: the bridges found). The words and the pages' lang are template t's
+ * (its labels, its lang: en or zh-CN for the site's own words). Links are relative;
+ * no page holds a time of writing; every file is written atomically and only when its
+ * content changed (compared first), so an unchanged site keeps its files. The paths
+ * written are printed to out (may be NULL); stats may be NULL. */
+sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *title, const sw_template_t *t,
+                                 FILE *out, sw_site_stats_t *stats);
 
 #endif

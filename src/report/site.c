@@ -1,0 +1,866 @@
+/* The static site of an output folder (issue 22): the line's index.html, a page per
+ * bridge, span and span-period (site_pages.c), read from the folders the reports
+ * wrote. Pages carry no time of writing, so a page whose data did not change has the
+ * same bytes, and it is then left alone (compared before it is replaced). */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "report-private.h"
+
+#define SITE_PATH_MAX 4096
+/* an assessment.json larger than this is not one */
+#define SITE_JSON_MAX ((size_t)64 << 20)
+
+/* ------------------------------------------------------------------ text buffer -- */
+
+void rp_put(rp_buf_t *b, const char *s, size_t n) {
+  if (b->oom) return;
+  if (b->n + n + 1 > b->cap) {
+    size_t cap = b->cap ? b->cap : 16384;
+    while (cap < b->n + n + 1)
+      cap *= 2;
+    char *np = realloc(b->p, cap);
+    if (!np) {
+      b->oom = true;
+      return;
+    }
+    b->p = np, b->cap = cap;
+  }
+  memcpy(b->p + b->n, s, n);
+  b->n += n;
+  b->p[b->n] = '\0';
+}
+
+void rp_puts(rp_buf_t *b, const char *s) { rp_put(b, s, strlen(s)); }
+
+void rp_printf(rp_buf_t *b, const char *fmt, ...) {
+  char small[512];
+  va_list ap;
+  va_start(ap, fmt);
+  int m = vsnprintf(small, sizeof small, fmt, ap);
+  va_end(ap);
+  if (m < 0) return;
+  if ((size_t)m < sizeof small) {
+    rp_put(b, small, (size_t)m);
+    return;
+  }
+  char *big = malloc((size_t)m + 1);
+  if (!big) {
+    b->oom = true;
+    return;
+  }
+  va_start(ap, fmt);
+  vsnprintf(big, (size_t)m + 1, fmt, ap);
+  va_end(ap);
+  rp_put(b, big, (size_t)m);
+  free(big);
+}
+
+void rp_esc(rp_buf_t *b, const char *s) {
+  const char *run = s;
+  for (; *s; s++) {
+    const char *e = *s == '&'    ? "&amp;"
+                    : *s == '<'  ? "&lt;"
+                    : *s == '>'  ? "&gt;"
+                    : *s == '"'  ? "&quot;"
+                    : *s == '\'' ? "&#39;"
+                                 : NULL;
+    if (!e) continue;
+    rp_put(b, run, (size_t)(s - run));
+    rp_puts(b, e);
+    run = s + 1;
+  }
+  rp_put(b, run, (size_t)(s - run));
+}
+
+void rp_url(rp_buf_t *b, const char *s) {
+  static const char hex[] = "0123456789ABCDEF";
+  for (const unsigned char *u = (const unsigned char *)s; *u; u++) {
+    bool plain = (*u >= 'A' && *u <= 'Z') || (*u >= 'a' && *u <= 'z') || (*u >= '0' && *u <= '9') ||
+                 *u == '-' || *u == '.' || *u == '_' || *u == '~';
+    if (plain) {
+      rp_put(b, (const char *)u, 1);
+    } else {
+      char e[3] = {'%', hex[*u >> 4], hex[*u & 15]};
+      rp_put(b, e, 3);
+    }
+  }
+}
+
+void rp_buf_free(rp_buf_t *b) {
+  free(b->p);
+  memset(b, 0, sizeof *b);
+}
+
+void rp_pathf(char *buf, size_t n, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, n, fmt, ap);
+  va_end(ap);
+}
+
+/* ------------------------------------------------------------------------ words -- */
+
+static const rp_words_t words_en = {
+    .line = "Line",
+    .overview = "Overview of the bridges",
+    .bridge = "Bridge",
+    .span = "Span",
+    .period = "Period",
+    .periods = "Periods",
+    .latest = "Latest period",
+    .condition = "Condition",
+    .reason = "Reason",
+    .f1 = "f₁ (Hz)",
+    .f1_ref = "f₁ at the reference temperature (Hz)",
+    .d_max = "d_max (mm)",
+    .findings = "Findings (α, %)",
+    .life = "Fatigue life (years)",
+    .none = "none",
+    .filter = "Filter",
+    .filter_hint = "bridge, span, condition, sensor …",
+    .report_pdf = "report.pdf",
+    .assessment_json = "assessment.json",
+    .figures = "Figures",
+    .trends = "Trends over the periods",
+    .overview_pdf = "The overview as PDF",
+    .numbers = "Numbers",
+    .code_checks = "Code checks",
+    .located = "Located degradation",
+    .fatigue = "Fatigue",
+    .loads = "Loads",
+    .not_assessed = "not assessed yet",
+    .summary_fmt = "%zu span(s): %zu on watch or alert.",
+    .span_fmt = "span %u",
+    .trends_alt_fmt = "Trends of span %u over %zu period(s): f₁, d_max and the degree α at the located "
+                      "sensors against the code limits",
+    .figure_fmt = "Figure %u: %s",
+    .sort_hint = "Select a column's head to sort by it.",
+    .baseline = "Baseline",
+    .f1_baseline = "f₁ of the baseline (Hz)",
+    .f1_change = "Change of f₁ (%), z",
+    .damping = "Damping ratio",
+    .passages = "Passages in the period",
+    .passages_used = "Passages used",
+    .value_col = "Value",
+    .shown_fmt = "%u of %u rows shown",
+    .no_trends = "No trends figure: fewer than two periods, or none drawable.",
+    .fig = {"", "strain history", "amplitude spectrum", "deflection along the span", "strain envelope",
+            "degradation map", "strain mode shapes", "calibration curve", "trends", "3-D girder",
+            "f₁ against temperature", "fatigue", "train masses"},
+};
+
+static const rp_words_t words_zh = {
+    .line = "线路",
+    .overview = "桥梁概览",
+    .bridge = "桥梁",
+    .span = "跨",
+    .period = "监测期",
+    .periods = "各监测期",
+    .latest = "最新监测期",
+    .condition = "状态",
+    .reason = "原因",
+    .f1 = "f₁ (Hz)",
+    .f1_ref = "参考温度下的 f₁ (Hz)",
+    .d_max = "d_max (mm)",
+    .findings = "损伤定位 (α, %)",
+    .life = "疲劳剩余寿命（年）",
+    .none = "无",
+    .filter = "筛选",
+    .filter_hint = "桥梁、跨、状态、传感器……",
+    .report_pdf = "report.pdf",
+    .assessment_json = "assessment.json",
+    .figures = "图",
+    .trends = "各监测期趋势",
+    .overview_pdf = "概览 (PDF)",
+    .numbers = "数值",
+    .code_checks = "规范检查",
+    .located = "损伤定位",
+    .fatigue = "疲劳",
+    .loads = "荷载",
+    .not_assessed = "尚未评估",
+    .summary_fmt = "共 %zu 跨：%zu 跨为关注或警报。",
+    .span_fmt = "第 %u 跨",
+    .trends_alt_fmt = "第 %u 跨 %zu 个监测期的趋势：f₁、d_max 及定位传感器处的损伤程度 α 与规范限值",
+    .figure_fmt = "图 %u：%s",
+    .sort_hint = "点击列标题可排序。",
+    .baseline = "基准期",
+    .f1_baseline = "基准期 f₁ (Hz)",
+    .f1_change = "f₁ 变化 (%)，z",
+    .damping = "阻尼比",
+    .passages = "监测期内过车次数",
+    .passages_used = "采用的过车次数",
+    .value_col = "数值",
+    .shown_fmt = "显示 %u / %u 行",
+    .no_trends = "无趋势图：监测期少于两个，或无法绘制。",
+    .fig = {"", "应变时程", "幅值谱", "沿跨挠度", "应变包络", "损伤分布图", "应变模态", "标定曲线", "趋势",
+            "三维梁体", "f₁ 与温度", "疲劳", "列车质量"},
+};
+
+const rp_words_t *rp_words(const char *lang) {
+  return lang && strncmp(lang, "zh", 2) == 0 ? &words_zh : &words_en;
+}
+
+const char *rp_condition_class(bool has, sw_condition_t c) {
+  if (!has) return "c-none";
+  return c == SW_CONDITION_ALERT ? "c-alert" : c == SW_CONDITION_WATCH ? "c-watch" : "c-good";
+}
+
+int rp_condition_rank(bool has, sw_condition_t c) {
+  if (!has) return -1;
+  return c == SW_CONDITION_ALERT ? 2 : c == SW_CONDITION_WATCH ? 1 : 0;
+}
+
+const char *rp_condition_word(const sw_template_t *t, bool has, sw_condition_t c) {
+  if (!has) return "—";
+  return t->label[c == SW_CONDITION_ALERT   ? SW_LABEL_alert
+                  : c == SW_CONDITION_WATCH ? SW_LABEL_watch
+                                            : SW_LABEL_good];
+}
+
+/* ------------------------------------------------------------------ page frame -- */
+
+void rp_page_begin(rp_buf_t *b, const char *lang, const char *title, const char *root,
+                   const char *const *crumbs, size_t n_crumbs) {
+  rp_puts(b, "<!DOCTYPE html>\n<html lang=\"");
+  rp_esc(b, lang);
+  rp_puts(b, "\">\n<head>\n<meta charset=\"utf-8\">\n"
+             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+             "<meta name=\"generator\" content=\"strainwatch\">\n<title>");
+  rp_esc(b, title);
+  rp_printf(b, "</title>\n<link rel=\"stylesheet\" href=\"%ssite.css\">\n</head>\n<body>\n", root);
+  if (n_crumbs) {
+    rp_puts(b, "<nav aria-label=\"breadcrumb\"><ol class=\"crumbs\">");
+    for (size_t i = 0; i + 1 < 2 * n_crumbs; i += 2) {
+      if (crumbs[i]) {
+        rp_puts(b, "<li><a href=\"");
+        rp_puts(b, crumbs[i]); /* built from encoded segments */
+        rp_puts(b, "\">");
+        rp_esc(b, crumbs[i + 1]);
+        rp_puts(b, "</a></li>");
+      } else {
+        rp_puts(b, "<li>");
+        rp_esc(b, crumbs[i + 1]);
+        rp_puts(b, "</li>");
+      }
+    }
+    rp_puts(b, "</ol></nav>\n");
+  }
+  rp_puts(b, "<main>\n<h1>");
+  rp_esc(b, title);
+  rp_puts(b, "</h1>\n");
+}
+
+void rp_page_end(rp_buf_t *b, const char *script) {
+  rp_puts(b, "</main>\n<footer><p>strainwatch</p></footer>\n");
+  if (script) {
+    rp_puts(b, "<script>\n");
+    rp_puts(b, script);
+    rp_puts(b, "</script>\n");
+  }
+  rp_puts(b, "</body>\n</html>\n");
+}
+
+void rp_num(rp_buf_t *b, double v, int decimals) {
+  if (!isfinite(v)) {
+    rp_puts(b, "—");
+    return;
+  }
+  if (v < 0 && round(v * pow(10, decimals)) != 0) {
+    rp_printf(b, "−%.*f", decimals, -v); /* the minus sign, as the PDFs print it */
+    return;
+  }
+  rp_printf(b, "%.*f", decimals, fabs(v) < 0.5 * pow(10, -decimals) ? 0.0 : v);
+}
+
+void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w) {
+  if (!s->n_findings) {
+    rp_esc(b, w->none);
+    return;
+  }
+  for (size_t k = 0; k < s->n_findings; k++) {
+    const sw_stored_finding_t *d = &s->finding[k];
+    if (k) rp_puts(b, ", ");
+    rp_esc(b, d->has_sensor ? d->sensor : "?");
+    if (isfinite(d->alpha_pct)) rp_printf(b, " %.0f", d->alpha_pct);
+    if (isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct))
+      rp_printf(b, " (%.0f–%.0f)", d->alpha_lo_pct, d->alpha_hi_pct);
+  }
+}
+
+void rp_life(rp_buf_t *b, const sw_stored_assessment_t *s) {
+  if (s->fatigue_governing >= s->n_fatigue ||
+      !isfinite(s->fatigue[s->fatigue_governing].remaining_life_years)) {
+    rp_puts(b, "—");
+    return;
+  }
+  const sw_stored_fatigue_t *f = &s->fatigue[s->fatigue_governing];
+  double y = f->remaining_life_years;
+  if (f->life_capped)
+    rp_printf(b, "&gt; %.0f", y);
+  else
+    rp_printf(b, y < 10 ? "%.1f" : "%.0f", y);
+}
+
+/* ------------------------------------------------------------------------ site -- */
+
+/* A span's summary for the bridge's grid and the line's table. */
+typedef struct site_span {
+  unsigned span;
+  char latest[64];
+  sw_stored_assessment_t sa; /* the latest period's */
+  size_t n_periods;
+  char (*period)[64];
+  int *rank; /* condition rank per period */
+} site_span_t;
+
+typedef struct site_bridge {
+  char name[256];
+  site_span_t *span;
+  size_t n;
+} site_bridge_t;
+
+struct rp_site {
+  const char *dir, *title;
+  const sw_template_t *t;
+  const rp_words_t *w;
+  FILE *out;
+  sw_site_stats_t st;
+};
+
+const sw_template_t *rp_site_template(const rp_site_t *s) { return s->t; }
+const rp_words_t *rp_site_words(const rp_site_t *s) { return s->w; }
+const char *rp_site_dir(const rp_site_t *s) { return s->dir; }
+const char *rp_site_title(const rp_site_t *s) { return s->title; }
+void rp_site_kept(rp_site_t *s) { s->st.pages++; }
+
+sw_status_t rp_site_put(sw_ctx_t *ctx, rp_site_t *s, const char *path, const rp_buf_t *b) {
+  if (b->oom) return sw_fail(ctx, SW_ENOMEM, "%s: out of memory", path);
+  s->st.pages++;
+  if (b->n > s->st.largest_bytes && strcmp(path + strlen(path) - 4, ".svg") != 0) s->st.largest_bytes = b->n;
+  /* the same bytes there already: nothing to do */
+  FILE *f = fopen(path, "rb");
+  if (f) {
+    bool same = true;
+    char chunk[65536];
+    size_t off = 0, got;
+    while (same && (got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+      same = off + got <= b->n && memcmp(chunk, b->p + off, got) == 0;
+      off += got;
+    }
+    same = same && !ferror(f) && off == b->n;
+    fclose(f);
+    if (same) return SW_OK;
+  }
+  sw_file_tmp_t t;
+  sw_status_t st = sw_file_tmp_open(ctx, path, &t);
+  if (st) return st;
+  if (!sw_file_tmp_write(&t, b->p ? b->p : "", b->n)) {
+    sw_status_t rs = sw_fail(ctx, SW_EIO, "%s: cannot write: %s", path, strerror(t.err));
+    sw_file_tmp_abort(&t);
+    return rs;
+  }
+  st = sw_file_tmp_commit(ctx, &t);
+  sw_file_tmp_abort(&t);
+  if (st == SW_OK) {
+    s->st.written++;
+    if (s->out) fprintf(s->out, "%s\n", path);
+  }
+  return st;
+}
+
+/* buf = a/b (cut at n; the folder's length was checked on entry). */
+static void pjoin(char *buf, size_t n, const char *a, const char *b) { rp_pathf(buf, n, "%s/%s", a, b); }
+
+static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+
+/* The entries of folder path (no dot files, none of a report's ".tmp-"/".old-"
+ * folders), sorted; folders only or files only. */
+static sw_status_t list_dir(sw_ctx_t *ctx, const char *path, bool dirs, char ***names, size_t *n) {
+  *names = NULL, *n = 0;
+  DIR *d = opendir(path);
+  if (!d) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot read the folder: %s", path, strerror(errno));
+  size_t cap = 0;
+  sw_status_t st = SW_OK;
+  struct dirent *e;
+  char p[SITE_PATH_MAX + 300];
+  while (st == SW_OK && (e = readdir(d))) {
+    if (e->d_name[0] == '.' || strstr(e->d_name, ".tmp-") || strstr(e->d_name, ".old-")) continue;
+    pjoin(p, sizeof p, path, e->d_name);
+    struct stat sb;
+    if (stat(p, &sb) != 0 || (dirs ? !S_ISDIR(sb.st_mode) : !S_ISREG(sb.st_mode))) continue;
+    if (*n == cap) {
+      cap = cap ? 2 * cap : 32;
+      char **nn = sw_realloc(ctx, *names, cap, sizeof *nn);
+      if (!nn) {
+        st = SW_ENOMEM;
+        break;
+      }
+      *names = nn;
+    }
+    if (!((*names)[*n] = strdup(e->d_name)))
+      st = sw_fail(ctx, SW_ENOMEM, "out of memory");
+    else
+      (*n)++;
+  }
+  closedir(d);
+  if (*n) qsort(*names, *n, sizeof **names, cmp_str);
+  return st;
+}
+
+static void free_names(char **names, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    free(names[i]);
+  free(names);
+}
+
+static void period_free(rp_period_t *p) {
+  free(p->text);
+  json_decref(p->json);
+  sw_stored_assessment_free(&p->sa);
+  free_names(p->files, p->n_files);
+  memset(p, 0, sizeof *p);
+}
+
+/* Reads period folder DIR/<bridge>/span-N/<name>: its assessment and its files. */
+static sw_status_t period_read(sw_ctx_t *ctx, const char *pdir, const char *bridge, unsigned span,
+                               const char *name, rp_period_t *p) {
+  memset(p, 0, sizeof *p);
+  snprintf(p->name, sizeof p->name, "%s", name);
+  char path[SITE_PATH_MAX + 300], what[600];
+  pjoin(path, sizeof path, pdir, "assessment.json");
+  size_t len = 0;
+  sw_status_t st = sw_file_read_all(ctx, path, SITE_JSON_MAX, &p->text, &len);
+  snprintf(what, sizeof what, "bridge %s, span %u, %s", bridge, span, name);
+  if (st == SW_OK) st = sw_assessment_from_json(ctx, p->text, what, &p->sa);
+  if (st == SW_OK && !(p->json = json_loads(p->text, 0, NULL)))
+    st = sw_fail(ctx, SW_EDATA, "%s: not readable", path);
+  if (st == SW_OK) st = list_dir(ctx, pdir, false, &p->files, &p->n_files);
+  /* the page itself is not one of the folder's files */
+  for (size_t i = 0; st == SW_OK && i < p->n_files; i++)
+    if (strcmp(p->files[i], "index.html") == 0) {
+      free(p->files[i]);
+      memmove(&p->files[i], &p->files[i + 1], (p->n_files - i - 1) * sizeof *p->files);
+      p->n_files--;
+      break;
+    }
+  return st;
+}
+
+static void span_free(site_span_t *s) {
+  sw_stored_assessment_free(&s->sa);
+  free(s->period);
+  free(s->rank);
+}
+
+static void bridge_free(site_bridge_t *b) {
+  for (size_t i = 0; i < b->n; i++)
+    span_free(&b->span[i]);
+  free(b->span);
+}
+
+/* Keeps what the bridge's grid and the line's table need of a span's periods p[0..n)
+ * (the latest's assessment moved out of p). */
+static sw_status_t span_summary(sw_ctx_t *ctx, site_span_t *s, unsigned span, rp_period_t *p, size_t n) {
+  memset(s, 0, sizeof *s);
+  s->span = span;
+  s->period = sw_calloc(ctx, n, sizeof *s->period);
+  s->rank = sw_calloc(ctx, n, sizeof *s->rank);
+  if (!s->period || !s->rank) return SW_ENOMEM;
+  s->n_periods = n;
+  for (size_t i = 0; i < n; i++) {
+    memcpy(s->period[i], p[i].name, sizeof s->period[i]);
+    s->rank[i] = rp_condition_rank(p[i].sa.has_condition, p[i].sa.condition);
+  }
+  snprintf(s->latest, sizeof s->latest, "%s", p[n - 1].name);
+  s->sa = p[n - 1].sa;
+  memset(&p[n - 1].sa, 0, sizeof p[n - 1].sa);
+  return SW_OK;
+}
+
+/* One span folder: its periods read one at a time into pages, then its page. */
+static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, unsigned span, const char *sdir,
+                             site_span_t *sum, bool *found) {
+  *found = false;
+  char **names = NULL;
+  size_t n = 0;
+  sw_status_t st = list_dir(ctx, sdir, true, &names, &n);
+  rp_period_t *p = st == SW_OK && n ? sw_calloc(ctx, n, sizeof *p) : NULL;
+  if (st == SW_OK && n && !p) st = SW_ENOMEM;
+  size_t np = 0;
+  char pdir[SITE_PATH_MAX + 300], probe[SITE_PATH_MAX + 320];
+  for (size_t i = 0; st == SW_OK && i < n; i++) {
+    pjoin(pdir, sizeof pdir, sdir, names[i]);
+    pjoin(probe, sizeof probe, pdir, "assessment.json");
+    if (strlen(names[i]) >= sizeof p->name || access(probe, R_OK) != 0) continue;
+    st = period_read(ctx, pdir, bridge, span, names[i], &p[np]);
+    if (st == SW_OK) st = rp_period_page(ctx, s, bridge, span, &p[np]);
+    np++;
+    s->st.periods++;
+  }
+  if (st == SW_OK && np) st = rp_span_page(ctx, s, bridge, span, p, np);
+  if (st == SW_OK && np) st = span_summary(ctx, sum, span, p, np), *found = true;
+  for (size_t i = 0; p && i < np; i++)
+    period_free(&p[i]);
+  free(p);
+  free_names(names, n);
+  return st;
+}
+
+static int cmp_span(const void *a, const void *b) {
+  const site_span_t *x = a, *y = b;
+  return x->span < y->span ? -1 : x->span > y->span;
+}
+
+/* A bridge folder: its spans (span-N folders with reports), in span order. */
+static sw_status_t site_bridge(sw_ctx_t *ctx, rp_site_t *s, const char *name, site_bridge_t *b) {
+  memset(b, 0, sizeof *b);
+  snprintf(b->name, sizeof b->name, "%s", name);
+  char bdir[SITE_PATH_MAX + 300], sdir[SITE_PATH_MAX + 600];
+  pjoin(bdir, sizeof bdir, s->dir, name);
+  char **names = NULL;
+  size_t n = 0;
+  sw_status_t st = list_dir(ctx, bdir, true, &names, &n);
+  if (st == SW_OK && n && !(b->span = sw_calloc(ctx, n, sizeof *b->span))) st = SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < n; i++) {
+    char *end;
+    if (strncmp(names[i], "span-", 5) != 0) continue;
+    unsigned long k = strtoul(names[i] + 5, &end, 10);
+    if (*end || k == 0 || k > 100000 || names[i][5] == '0') continue;
+    pjoin(sdir, sizeof sdir, bdir, names[i]);
+    bool found;
+    st = site_span(ctx, s, name, (unsigned)k, sdir, &b->span[b->n], &found);
+    if (st == SW_OK && found) b->n++;
+  }
+  free_names(names, n);
+  if (b->n) qsort(b->span, b->n, sizeof *b->span, cmp_span);
+  return st;
+}
+
+/* The periods of every span of bridge b, merged in order (the grid's columns). */
+static sw_status_t bridge_periods(sw_ctx_t *ctx, const site_bridge_t *b, char ***cols, size_t *n) {
+  size_t total = 0;
+  for (size_t i = 0; i < b->n; i++)
+    total += b->span[i].n_periods;
+  *n = 0;
+  *cols = sw_calloc(ctx, total ? total : 1, sizeof **cols);
+  if (!*cols) return SW_ENOMEM;
+  for (size_t i = 0; i < b->n; i++)
+    for (size_t k = 0; k < b->span[i].n_periods; k++)
+      (*cols)[(*n)++] = b->span[i].period[k];
+  qsort(*cols, *n, sizeof **cols, cmp_str);
+  size_t u = 0;
+  for (size_t i = 0; i < *n; i++)
+    if (!u || strcmp((*cols)[u - 1], (*cols)[i]) != 0) (*cols)[u++] = (*cols)[i];
+  *n = u;
+  return SW_OK;
+}
+
+static const char *rank_class(int r) {
+  return r == 2 ? "c-alert" : r == 1 ? "c-watch" : r == 0 ? "c-good" : "c-none";
+}
+
+static const char *rank_word(const sw_template_t *t, int r) {
+  return r < 0 ? "—"
+               : rp_condition_word(t, true,
+                                   r == 2   ? SW_CONDITION_ALERT
+                                   : r == 1 ? SW_CONDITION_WATCH
+                                            : SW_CONDITION_GOOD);
+}
+
+/* A traffic light linked to href (encoded already): the dot, the word for readers. */
+static void light_link(rp_buf_t *b, const char *href, int rank, const sw_template_t *t, const char *what,
+                       bool word_shown) {
+  rp_printf(b, "<a class=\"light %s\" href=\"%s\" title=\"", rank_class(rank), href);
+  rp_esc(b, what);
+  rp_puts(b, ": ");
+  rp_esc(b, rank_word(t, rank));
+  rp_printf(b, "\"><span class=\"dot\" aria-hidden=\"true\">●</span><span class=\"%s\">",
+            word_shown ? "w" : "vh");
+  rp_esc(b, rank_word(t, rank));
+  rp_puts(b, "</span></a>");
+}
+
+/* OUT/<bridge>/index.html: its spans across the periods, a traffic light each. */
+static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, const char *line_title) {
+  char **cols = NULL;
+  size_t nc = 0;
+  sw_status_t st = bridge_periods(ctx, br, &cols, &nc);
+  if (st) return st;
+  const rp_words_t *w = s->w;
+  rp_buf_t b = {0}, href = {0};
+  const char *crumbs[] = {"../index.html", line_title, NULL, br->name};
+  rp_page_begin(&b, s->t->lang, br->name, "../", crumbs, 2);
+  char path[SITE_PATH_MAX + 600];
+  rp_pathf(path, sizeof path, "%s/%s/index.pdf", s->dir, br->name);
+  if (access(path, R_OK) == 0) {
+    rp_puts(&b, "<p><a href=\"index.pdf\">");
+    rp_esc(&b, w->overview_pdf);
+    rp_puts(&b, "</a></p>\n");
+  }
+  rp_puts(&b, "<div class=\"scroll\"><table class=\"grid\">\n<thead><tr><th scope=\"col\">");
+  rp_esc(&b, w->span);
+  rp_puts(&b, "</th>");
+  for (size_t k = 0; k < nc; k++) {
+    rp_puts(&b, "<th scope=\"col\">");
+    rp_esc(&b, cols[k]);
+    rp_puts(&b, "</th>");
+  }
+  rp_puts(&b, "</tr></thead>\n<tbody>\n");
+  for (size_t i = 0; i < br->n; i++) {
+    const site_span_t *sp = &br->span[i];
+    rp_printf(&b, "<tr><th scope=\"row\"><a href=\"span-%u/index.html\">%u</a></th>", sp->span, sp->span);
+    size_t j = 0;
+    for (size_t k = 0; k < nc; k++) {
+      while (j < sp->n_periods && strcmp(sp->period[j], cols[k]) < 0)
+        j++;
+      if (j == sp->n_periods || strcmp(sp->period[j], cols[k]) != 0) {
+        rp_puts(&b, "<td></td>");
+        continue;
+      }
+      href.n = 0;
+      rp_printf(&href, "span-%u/", sp->span);
+      rp_url(&href, sp->period[j]);
+      rp_puts(&href, "/index.html");
+      char what[200];
+      snprintf(what, sizeof what, "%s %u, %s", w->span, sp->span, sp->period[j]);
+      rp_puts(&b, "<td>");
+      light_link(&b, href.p ? href.p : "", sp->rank[j], s->t, what, false);
+      rp_puts(&b, "</td>");
+    }
+    rp_puts(&b, "</tr>\n");
+  }
+  rp_puts(&b, "</tbody>\n</table></div>\n");
+  rp_page_end(&b, NULL);
+  rp_pathf(path, sizeof path, "%s/%s/index.html", s->dir, br->name);
+  st = rp_site_put(ctx, s, path, &b);
+  rp_buf_free(&b);
+  rp_buf_free(&href);
+  free(cols);
+  return st;
+}
+
+/* The line index's script: sort by a column's head, filter the rows by a text. The
+ * table is whole without it. */
+static const char line_script[] =
+    "(function () {\n"
+    "  var t = document.getElementById('spans');\n"
+    "  if (!t || !t.tBodies.length) return;\n"
+    "  var body = t.tBodies[0], rows = Array.prototype.slice.call(body.rows);\n"
+    "  var out = document.getElementById('shown'), fmt = out.getAttribute('data-fmt');\n"
+    "  function shown() {\n"
+    "    var k = 0;\n"
+    "    rows.forEach(function (r) { if (!r.hidden) k++; });\n"
+    "    out.textContent = fmt.replace('%u', k).replace('%u', rows.length);\n"
+    "  }\n"
+    "  function key(r, c) {\n"
+    "    var td = r.cells[c], v = td.getAttribute('data-v');\n"
+    "    if (v !== null && v !== '') return parseFloat(v);\n"
+    "    return td.textContent.trim().toLowerCase();\n"
+    "  }\n"
+    "  var heads = t.tHead.rows[0].cells, dir = {};\n"
+    "  Array.prototype.forEach.call(heads, function (th, c) {\n"
+    "    var b = document.createElement('button');\n"
+    "    b.type = 'button';\n"
+    "    b.textContent = th.textContent;\n"
+    "    th.textContent = '';\n"
+    "    th.appendChild(b);\n"
+    "    b.addEventListener('click', function () {\n"
+    "      var d = dir[c] = -(dir[c] || -1);\n"
+    "      rows.sort(function (x, y) {\n"
+    "        var a = key(x, c), e = key(y, c);\n"
+    "        if (typeof a !== typeof e) return typeof a === 'number' ? -d : d;\n"
+    "        return (a < e ? -1 : a > e ? 1 : 0) * d;\n"
+    "      });\n"
+    "      rows.forEach(function (r) { body.appendChild(r); });\n"
+    "      Array.prototype.forEach.call(heads, function (h) { h.removeAttribute('aria-sort'); });\n"
+    "      th.setAttribute('aria-sort', d > 0 ? 'ascending' : 'descending');\n"
+    "    });\n"
+    "  });\n"
+    "  var f = document.getElementById('filter');\n"
+    "  f.hidden = false;\n"
+    "  var q = f.querySelector('input');\n"
+    "  q.addEventListener('input', function () {\n"
+    "    var words = q.value.toLowerCase().split(/\\s+/).filter(Boolean);\n"
+    "    rows.forEach(function (r) {\n"
+    "      var s = r.textContent.toLowerCase();\n"
+    "      r.hidden = !words.every(function (w) { return s.indexOf(w) >= 0; });\n"
+    "    });\n"
+    "    shown();\n"
+    "  });\n"
+    "  shown();\n"
+    "})();\n";
+
+/* One row of the line's table. */
+static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, const site_span_t *sp,
+                     rp_buf_t *href) {
+  const sw_stored_assessment_t *a = &sp->sa;
+  const rp_words_t *w = s->w;
+  href->n = 0;
+  rp_url(href, br->name);
+  rp_puts(href, "/");
+  size_t nb = href->n;
+  rp_printf(b, "<tr><td><a href=\"%sindex.html\">", href->p);
+  rp_esc(b, br->name);
+  rp_printf(b, "</a></td><td data-v=\"%u\"><a href=\"%sspan-%u/index.html\">%u</a></td>", sp->span, href->p,
+            sp->span, sp->span);
+  int r = rp_condition_rank(a->has_condition, a->condition);
+  rp_printf(b, "<td data-v=\"%d\">", r);
+  rp_printf(href, "span-%u/", sp->span);
+  rp_url(href, sp->latest);
+  rp_puts(href, "/index.html");
+  char what[200];
+  snprintf(what, sizeof what, "%s, %s %u, %s", br->name, w->span, sp->span, sp->latest);
+  light_link(b, href->p, r, s->t, what, true);
+  rp_puts(b, "</td><td class=\"why\">");
+  rp_esc(b, a->has_reasons ? a->reasons : "");
+  double v[3] = {a->f1_hz, a->f1_normalised_hz, a->d_max_mm};
+  for (int k = 0; k < 3; k++) {
+    rp_puts(b, "</td><td class=\"n\" data-v=\"");
+    if (isfinite(v[k])) rp_printf(b, "%.6g", v[k]);
+    rp_puts(b, "\">");
+    rp_num(b, v[k], 3);
+  }
+  rp_puts(b, "</td><td>");
+  rp_findings(b, a, w);
+  bool g =
+      a->fatigue_governing < a->n_fatigue && isfinite(a->fatigue[a->fatigue_governing].remaining_life_years);
+  rp_puts(b, "</td><td class=\"n\" data-v=\"");
+  if (g) rp_printf(b, "%.6g", a->fatigue[a->fatigue_governing].remaining_life_years);
+  rp_puts(b, "\">");
+  rp_life(b, a);
+  rp_printf(b, "</td><td><a href=\"%s\">", href->p);
+  rp_esc(b, sp->latest);
+  rp_puts(b, "</a></td></tr>\n");
+  href->n = nb;
+}
+
+/* OUT/index.html: a row per span of every bridge, its latest condition. */
+static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, size_t n,
+                             const char *title) {
+  const rp_words_t *w = s->w;
+  rp_buf_t b = {0}, href = {0};
+  rp_page_begin(&b, s->t->lang, title, "", NULL, 0);
+  size_t spans = 0, bad = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = 0; k < br[i].n; k++) {
+      spans++;
+      if (rp_condition_rank(br[i].span[k].sa.has_condition, br[i].span[k].sa.condition) != 0) bad++;
+    }
+  rp_puts(&b, "<p>");
+  rp_printf(&b, w->summary_fmt, spans, bad);
+  char path[SITE_PATH_MAX + 300];
+  rp_pathf(path, sizeof path, "%s/index.pdf", s->dir);
+  if (access(path, R_OK) == 0) {
+    rp_puts(&b, " <a href=\"index.pdf\">");
+    rp_esc(&b, w->overview_pdf);
+    rp_puts(&b, "</a>");
+  }
+  rp_puts(&b, "</p>\n<p class=\"hint\" id=\"filter\" hidden><label>");
+  rp_esc(&b, w->filter);
+  rp_puts(&b, " <input type=\"search\" placeholder=\"");
+  rp_esc(&b, w->filter_hint);
+  rp_printf(&b, "\"></label> <output id=\"shown\" data-fmt=\"");
+  rp_esc(&b, w->shown_fmt);
+  rp_puts(&b, "\"></output> ");
+  rp_esc(&b, w->sort_hint);
+  rp_puts(&b, "</p>\n<div class=\"scroll\"><table id=\"spans\">\n<thead><tr>");
+  const char *heads[] = {w->bridge, w->span,  w->condition, w->reason, w->f1,
+                         w->f1_ref, w->d_max, w->findings,  w->life,   w->latest};
+  for (size_t k = 0; k < sizeof heads / sizeof *heads; k++) {
+    rp_puts(&b, "<th scope=\"col\">");
+    rp_esc(&b, heads[k]);
+    rp_puts(&b, "</th>");
+  }
+  rp_puts(&b, "</tr></thead>\n<tbody>\n");
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = 0; k < br[i].n; k++)
+      line_row(&b, s, &br[i], &br[i].span[k], &href);
+  rp_puts(&b, "</tbody>\n</table></div>\n");
+  rp_page_end(&b, line_script);
+  rp_pathf(path, sizeof path, "%s/index.html", s->dir);
+  sw_status_t st = rp_site_put(ctx, s, path, &b);
+  rp_buf_free(&b);
+  rp_buf_free(&href);
+  return st;
+}
+
+static const char site_css[] =
+    "body{font-family:\"DejaVu Sans\",\"Noto Sans CJK SC\",sans-serif;margin:0 auto;max-width:72rem;"
+    "padding:0 1rem;color:#111;line-height:1.4}\n"
+    "h1{font-size:1.5rem;color:#003373}h2{font-size:1.2rem;color:#003373;margin-top:1.6rem}\n"
+    ".crumbs{list-style:none;padding:0;margin:1rem 0 0;display:flex;flex-wrap:wrap;gap:.4rem}\n"
+    ".crumbs li+li::before{content:\"›\";margin-right:.4rem;color:#666}\n"
+    ".scroll{overflow-x:auto}\n"
+    "table{border-collapse:collapse;margin:.5rem 0;font-size:.9rem}\n"
+    "th,td{border-bottom:1px solid #ccc;padding:.25rem .5rem;text-align:left;vertical-align:top}\n"
+    "thead th{background:#e0e8f2;position:sticky;top:0}\n"
+    "td.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
+    "td.why{max-width:28rem;font-size:.85rem}\n"
+    "th button{font:inherit;font-weight:bold;background:none;border:0;padding:0;cursor:pointer;"
+    "text-align:left}\n"
+    "th[aria-sort=ascending] button::after{content:\" ▲\"}th[aria-sort=descending] button::after{content:\" "
+    "▼\"}\n"
+    ".light{text-decoration:none;white-space:nowrap;color:#111}\n"
+    ".light .dot{font-size:1.3em;line-height:1}.light .w{margin-left:.3em;font-weight:bold}\n"
+    ".c-good .dot{color:#009e73}.c-watch .dot{color:#e69f00}.c-alert .dot{color:#d55e00}"
+    ".c-none .dot{color:#999}\n"
+    ".grid td,.grid th{text-align:center}\n"
+    ".vh{position:absolute;width:1px;height:1px;overflow:hidden;clip:rect(0 0 0 0);white-space:nowrap}\n"
+    "figure{margin:1rem 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}\n"
+    "figcaption{font-size:.9rem;color:#333}\n"
+    ".hint{font-size:.9rem;color:#333}input{font:inherit}\n"
+    "footer{margin:2rem 0 1rem;font-size:.8rem;color:#666}\n"
+    "@media (max-width:40rem){body{padding:0 .5rem}td.why{min-width:12rem}}\n";
+
+static int cmp_bridge(const void *a, const void *b) {
+  return strcmp(((const site_bridge_t *)a)->name, ((const site_bridge_t *)b)->name);
+}
+
+sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *title, const sw_template_t *t,
+                                 FILE *out, sw_site_stats_t *stats) {
+  rp_site_t s = {.dir = dir, .t = t, .w = rp_words(t->lang), .out = out};
+  if (strlen(dir) > SITE_PATH_MAX - 600) return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", dir);
+  char **names = NULL;
+  size_t n = 0, nb = 0;
+  sw_status_t st = list_dir(ctx, dir, true, &names, &n);
+  /* the pages' name of the line: the caller's, else the word for an overview */
+  s.title = title ? title : s.w->overview;
+  site_bridge_t *br = st == SW_OK ? sw_calloc(ctx, n ? n : 1, sizeof *br) : NULL;
+  if (st == SW_OK && !br) st = SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < n; i++) {
+    if (strlen(names[i]) >= sizeof br->name) continue;
+    st = site_bridge(ctx, &s, names[i], &br[nb]);
+    if (st == SW_OK && br[nb].n == 0)
+      bridge_free(&br[nb]);
+    else if (st == SW_OK)
+      nb++;
+  }
+  if (st == SW_OK && nb) qsort(br, nb, sizeof *br, cmp_bridge);
+  const char *name = s.title;
+  for (size_t i = 0; st == SW_OK && i < nb; i++)
+    st = bridge_page(ctx, &s, &br[i], name);
+  if (st == SW_OK) st = line_page(ctx, &s, br, nb, name);
+  if (st == SW_OK) {
+    char path[SITE_PATH_MAX + 300];
+    rp_pathf(path, sizeof path, "%s/site.css", dir);
+    rp_buf_t css = {0};
+    rp_puts(&css, site_css);
+    st = rp_site_put(ctx, &s, path, &css);
+    rp_buf_free(&css);
+  }
+  for (size_t i = 0; br && i < nb; i++)
+    bridge_free(&br[i]);
+  free(br);
+  free_names(names, n);
+  if (stats) *stats = s.st;
+  return st;
+}
