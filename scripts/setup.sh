@@ -4,7 +4,8 @@
 # runtimes, and llvm-14 for llvm-symbolizer: scripts/fuzz.sh; clang-format-14 for
 # the format check of scripts/test.sh; systemd for
 # systemd-analyze, which tests/cli/systemd_units.sh runs on examples/systemd; file,
-# which cpack -G DEB needs to find the programs whose libraries dpkg-shlibdeps lists).
+# which cpack -G DEB needs to find the programs whose libraries dpkg-shlibdeps lists;
+# tidy and chromium (headless), which check the static site's pages: tests/cli/lib/).
 # Safe to rerun: apt-get skips what is already installed. Needs root (or sudo).
 set -eu
 
@@ -13,7 +14,7 @@ PKGS="build-essential cmake pkg-config ninja-build
   libfftw3-dev libnlopt-dev libcyaml-dev libyaml-dev libsqlite3-dev libjansson-dev
   libhdf5-dev libmatio-dev liblapacke-dev liblapack-dev libblas-dev
   fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk
-  poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd file
+  poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd file tidy chromium
   slurm-wlm munge
   clang-14 libclang-rt-14-dev llvm-14 clang-format-14"
 

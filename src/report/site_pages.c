@@ -403,22 +403,21 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
       per[m] = p[i].name, txt[m++] = p[i].text;
       h = fnv(fnv(h, p[i].name, strlen(p[i].name) + 1), p[i].text, strlen(p[i].text) + 1);
     }
-  char path[PAGE_PATH_MAX], key[64], head[256] = "";
+  char path[PAGE_PATH_MAX], key[64];
   rp_pathf(path, sizeof path, "%s/trends.svg", sdir);
-  snprintf(key, sizeof key, "<!-- strainwatch %016llx -->", (unsigned long long)h);
-  FILE *f = fopen(path, "rb");
-  if (f) {
-    size_t got = fread(head, 1, sizeof head - 1, f);
-    head[got] = '\0';
-    fclose(f);
-  }
+  snprintf(key, sizeof key, "<!-- strainwatch %016llx -->\n", (unsigned long long)h);
+  char *old = NULL;
+  size_t old_len = 0;
+  sw_ctx_t fc;
+  sw_ctx_init(&fc);
+  if (sw_file_read_all(&fc, path, (size_t)64 << 20, &old, &old_len) != SW_OK) old = NULL, old_len = 0;
+  const char *old_key = old ? strstr(old, "\n<!-- strainwatch ") : NULL;
+  size_t kn = strlen(key), old_at = old_key ? (size_t)(old_key - old) + 1 : 0;
   sw_status_t st = SW_OK;
-  if (strstr(head, key)) {
+  if (old_key && old_len >= old_at + kn && memcmp(old + old_at, key, kn) == 0) {
     rp_site_kept(s);
     *drawn = true;
   } else {
-    sw_ctx_t fc;
-    sw_ctx_init(&fc);
     sw_chart_t *c = NULL;
     char *svg = NULL;
     size_t len = 0;
@@ -426,15 +425,20 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
     if (rs == SW_OK) rs = sw_chart_svg(&fc, c, TRENDS_W_PT, TRENDS_H_PT, &svg, &len);
     sw_chart_destroy(c);
     if (rs == SW_OK) {
-      /* the key after the XML declaration */
+      /* the key after the XML declaration; a drawing equal to the file's but for the
+       * key leaves the file as it is (the inputs changed, the figure did not) */
       char *nl = memchr(svg, '\n', len);
       size_t at = nl ? (size_t)(nl - svg) + 1 : 0;
+      bool same = old_key && old_at == at && memcmp(old, svg, at) == 0 && old_len >= kn &&
+                  old_len - kn == len && memcmp(old + old_at + kn, svg + at, len - at) == 0;
       rp_buf_t b = {0};
       rp_put(&b, svg, at);
       rp_puts(&b, key);
-      rp_puts(&b, "\n");
       rp_put(&b, svg + at, len - at);
-      st = rp_site_put(ctx, s, path, &b);
+      if (same)
+        rp_site_kept(s);
+      else
+        st = rp_site_put(ctx, s, path, &b);
       rp_buf_free(&b);
       *drawn = st == SW_OK;
     } else if (rs == SW_EDATA) {
@@ -445,6 +449,7 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
     }
     free(svg);
   }
+  free(old);
   free(per);
   free(txt);
   return st;

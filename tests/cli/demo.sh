@@ -25,6 +25,15 @@ check '[ -s "$R/2026-11/fig-9-girder.png" ] && [ -s "$R/2026-11/fig-7-calibratio
 check 'pdftotext "$R/2026-11/report.pdf" - | grep -q "S05" && pdftotext "$R/2026-11/report.pdf" - | grep -q "S17"' \
   "the degraded month's report.pdf names S05 and S17"
 check 'pdftotext "$R/2026-11/report.pdf" - | grep -q "Methods"' "and has its methods section"
+# the static site of the reports (issue 22): valid, links inside, both months within three clicks
+python3 "$(dirname "$0")/lib/site_check.py" "$T/d/reports" en > "$T/site" 2>&1
+check '[ $? -eq 0 ] && grep -q "2 span-period(s), 0 problem" "$T/site"' "the site of the demo: $(tail -3 "$T/site")"
+check 'grep -q "S05 [0-9]" "$T/d/reports/index.html" && grep -q "S17 [0-9]" "$T/d/reports/index.html" && [ -s "$R/trends.svg" ] && grep -q "<svg" "$R/trends.svg"' \
+  "the line index names the degraded month's findings; the span's trends as SVG"
+# and in a real browser: no console message, the sort and filter work; screenshots
+# kept in the build folder's test-output/site/ for a person to look at
+. "$(dirname "$0")/lib/browser_check.sh"
+browser_check "$T/d/reports" "$(cd "$(dirname "$BIN")" && pwd)/test-output/site"
 "$BIN" -q demo -o "$T/d" 2> "$T/err"
 check '[ $? -eq 73 ] && grep -q "earlier demo" "$T/err"' "a folder with an earlier demo: 73"
 finish

@@ -47,9 +47,45 @@ check '[ -f "$T/o1/index.pdf" ] && [ -f "$T/o1/viaduct-1/index.json" ] &&
        [ "$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d[\"line\"], len(d[\"spans\"]), *sorted(set(s[\"condition\"] for s in d[\"spans\"])))" "$T/o1/index.json")" = "test-line 4 good" ]' \
   "the line overview lists 4 good spans: $(head -c 300 "$T/o1/index.json")"
 check 'pdftotext "$T/o1/index.pdf" - | grep -q "Line overview: test-line"' "the line overview PDF"
+# the static site of the line (issue 22): every page valid, its links inside the
+# folder, every span-period within three clicks of index.html
+SITE_CHECK="$ROOT/tests/cli/lib/site_check.py"
+site_files() { find "$1" \( -name '*.html' -o -name '*.svg' -o -name site.css \) -exec stat -c '%n %y' {} + | sort; }
+python3 "$SITE_CHECK" "$T/o1" en > "$T/site1" 2>&1
+check '[ $? -eq 0 ] && grep -q "^site_check: 8 span-period(s), 0 problem" "$T/site1"' "the line's site: $(tail -4 "$T/site1")"
+check '[ "$(grep -c "^<tr><td><a href=\"viaduct-" "$T/o1/index.html")" -eq 4 ] && grep -q "<title>test-line</title>" "$T/o1/index.html"' \
+  "the line's index.html: a row for each of the 4 spans"
+site_files "$T/o1" > "$T/m1"
 # a second run: nothing new, nothing written
 "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a1" --inbox "$T/in" -o "$T/o1" > "$T/p1b" 2> "$T/e1b"
 check 'grep -q "0 span period(s) due" "$T/e1b" && ! grep -q span- "$T/p1b"' "a second run reports nothing again"
+site_files "$T/o1" > "$T/m1b"
+check 'diff "$T/m1" "$T/m1b" > /dev/null && ! grep -q "\.html$" "$T/p1b"' "and leaves every page of the site as it was (mtimes kept)"
+# one span-period's reasons changed (markup in them): only its page, its span's and the
+# line's are rewritten, the text escaped; then a bridge folder named with <&" and '
+cp -a "$T/o1" "$T/o6"
+python3 - "$T/o6/viaduct-1/span-1/2026-11/assessment.json" << 'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["condition_reasons"] = "a <b>&\"c' d"
+json.dump(d, open(sys.argv[1], "w"))
+PY
+site_files "$T/o6" > "$T/m6"
+"$BIN" index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o6" > "$T/p6" 2> "$T/e6"
+site_files "$T/o6" > "$T/m6b"
+changed=$(diff "$T/m6" "$T/m6b" | grep '^>' | sed "s|^> $T/o6/||; s| .*||" | sort | tr '\n' ' ')
+check '[ "$changed" = "index.html viaduct-1/span-1/2026-11/index.html viaduct-1/span-1/index.html " ]' \
+  "one span-period changed: its page, its span's and the line's rewritten, no other ($changed)"
+check 'grep -q "a &lt;b&gt;&amp;&quot;c&#39; d" "$T/o6/index.html" && ! grep -q "<b>&" "$T/o6/index.html" &&
+       grep -q "a &lt;b&gt;&amp;&quot;c&#39; d" "$T/o6/viaduct-1/span-1/2026-11/index.html"' "the reasons escaped"
+mv "$T/o6/viaduct-2" "$T/o6/via<&\"'duct"
+"$BIN" index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o6" > /dev/null 2> "$T/e6"
+python3 "$SITE_CHECK" "$T/o6" en > "$T/site6" 2>&1
+check '[ $? -eq 0 ] && grep -q "^site_check: 8 span-period(s), 0 problem" "$T/site6"' \
+  "a bridge folder named with <&\"': its pages valid and reached ($(tail -4 "$T/site6"))"
+check 'grep -q "href=\"via%3C%26%22%27duct/index.html\">via&lt;&amp;&quot;&#39;duct</a>" "$T/o6/index.html"' \
+  "its name escaped in the text, percent-encoded in the links"
+rm -rf "$T/o6"
 
 # the same line in three shards, one after the other, then the overview (the
 # release build; the sanitizer build runs two shards from the environment below)

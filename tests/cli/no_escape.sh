@@ -94,16 +94,18 @@ check '[ "$(sqlite3 "$BOX/a.db" "select count(*) from passages where passage lik
 run 0 "" calibrate -c "$T/small.yaml" -a "$BOX/a.db" --baseline 2026-09
 run 0 "" report -c "$T/small.yaml" -a "$BOX/a.db" --period 2026-11 -o "$BOX/out"
 check '[ -s "$BOX/out/yang-zhuang/span-2/2026-11/report.pdf" ]' "the report is written where it belongs"
-check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*")" ]' \
+# (the static site's line index and stylesheet beside the bridge's folder)
+check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css")" ]' \
   "nothing else in the output folder: $(find "$BOX/out" -maxdepth 2)"
 check '[ -z "$(find "$BOX/out/yang-zhuang" -mindepth 1 -maxdepth 1 ! -name span-2 ! -name "index.*")" ]' \
   "under the bridge: span-2 and the index only: $(ls "$BOX/out/yang-zhuang")"
-check '[ "$(ls "$BOX/out/yang-zhuang/span-2")" = 2026-11 ]' "one period folder: $(ls "$BOX/out/yang-zhuang/span-2")"
+check '[ "$(ls "$BOX/out/yang-zhuang/span-2" | grep -v -e "^index.html$" -e "^trends.svg$")" = 2026-11 ]' \
+  "one period folder (and the span's page of the site): $(ls "$BOX/out/yang-zhuang/span-2")"
 rm -rf "$BOX/out"
 # the nightly job takes the periods from the archive (the sanitizer build leaves it to
 # tests/cli/run.sh: it reports both periods again)
 [ "${SW_QUICK:-0}" = 1 ] || run 0 "" run -c "$T/small.yaml" -a "$BOX/a.db" --inbox "$T/inbox" -o "$BOX/out"
-[ "${SW_QUICK:-0}" = 1 ] || check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*")" ]' \
+[ "${SW_QUICK:-0}" = 1 ] || check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css")" ]' \
   "run: nothing else in the output folder"
 
 # ---- no shell: no user string can reach one ----

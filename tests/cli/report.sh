@@ -37,7 +37,7 @@ check 'pdftotext "$D/fig-7-calibration-S05.pdf" - | grep -q "α = "' "the calibr
 check '[ "$(ls "$D" | grep -c "^fig-7-")" = 2 ]' "one calibration figure per finding (S05 only)"
 check 'python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s[\"span\"] == 2 and s[\"damage\"][0][\"sensor\"] == \"S05\"" "$D/assessment.json"' \
   "assessment.json is the span's assessment"
-check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v "^2026-11$")" ]' "no temporary folder left"
+check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v -e "^2026-11$" -e "^index.html$" -e "^trends.svg$")" ]' "no temporary folder left"
 # the line overview: every span's latest condition, with the path of its report
 I="$T/out/yang-zhuang"
 check 'python3 -c "import json,sys,os; d=json.load(open(sys.argv[1])); s=d[\"spans\"]; assert d[\"bridge\"] == \"yang-zhuang\" and [x[\"span\"] for x in s] == [2] and s[0][\"period\"] == \"2026-11\" and s[0][\"condition\"] in (\"watch\", \"alert\") and os.path.exists(os.path.join(os.path.dirname(sys.argv[1]), s[0][\"report\"]))" "$I/index.json"' \
@@ -54,7 +54,7 @@ cp "$I/index.pdf" "$T/index1.pdf"
 cp -r "$D" "$T/first"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > /dev/null 2>&1
 check 'diff -r "$T/first" "$D" > /dev/null && cmp -s "$T/index1.pdf" "$I/index.pdf"' "a rerun writes the same bytes (index too)"
-check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v "^2026-11$")" ]' "the rerun replaced the folder, nothing left over"
+check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v -e "^2026-11$" -e "^index.html$" -e "^trends.svg$")" ]' "the rerun replaced the folder, nothing left over"
 # the records moved away: the history and spectrum are left out with a warning, the rest is written
 mv "$T/dam" "$T/dam-moved"
 "$BIN" report -a "$T/a.db" --period 2026-11 -o "$T/out2" > /dev/null 2> "$T/err"

@@ -153,4 +153,9 @@ check 'pdfinfo "$Z" | grep -q "^Title:.*状态评估报告"' "zh-CN: the Chinese
 check 'pdftotext "$Z" - | grep -q "^疲劳$" && pdftotext "$Z" - | grep -q "剩余寿命"' "zh-CN: the fatigue section and table in Chinese"
 check 'pdftotext "$Z" - | grep -q "^荷载$" && pdftotext "$Z" - | grep -q "最重的车辆" && pdftotext "$Z" - | grep -q "无法识别"' \
   "zh-CN: the loads section, its table and the imbalance statement in Chinese"
+# the static site beside it in Chinese (issue 22)
+python3 "$(dirname "$0")/lib/site_check.py" "$T/zh" zh-CN > "$T/site" 2>&1
+check '[ $? -eq 0 ]' "zh-CN: the site's pages valid, lang zh-CN, links inside ($(tail -3 "$T/site"))"
+check 'grep -q "警报" "$T/zh/index.html" && grep -q "规范检查" "$T/zh/yang-zhuang/span-2/2026-11/index.html"' \
+  "zh-CN: the site's words in Chinese"
 finish
