@@ -71,7 +71,7 @@ static int make_tree(sw_ctx_t *ctx, json_t *model, const char *root, unsigned sp
 static int timed(sw_ctx_t *ctx, const char *root, const sw_template_t *t, const char *what) {
   sw_site_stats_t st;
   double t0 = sw_clock_s(), c0 = (double)clock() / CLOCKS_PER_SEC;
-  if (sw_report_site_write(ctx, root, "bench-line", t, NULL, &st) != SW_OK) {
+  if (sw_report_site_write(ctx, root, "bench-line", t, NULL, NULL, &st) != SW_OK) {
     fprintf(stderr, "bench_site: %s\n", ctx->msg);
     return -1;
   }

@@ -50,12 +50,12 @@ sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const c
   if (st == SW_OK) st = sw_mkdir_p(ctx, out_dir);
   if (st == SW_OK) st = sw_report_index_write(ctx, &all, line->file->name, NULL, out_dir, gen);
   if (st == SW_OK && out) fprintf(out, "%s/index.json\n%s/index.pdf\n", out_dir, out_dir);
-  sw_index_rows_free(&all);
   /* the static site of the line's output folder */
   sw_template_t *t = NULL;
   if (st == SW_OK) st = sw_template_builtin(ctx, "en", &t);
-  if (st == SW_OK) st = sw_report_site_write(ctx, out_dir, line->file->name, t, out, NULL);
+  if (st == SW_OK) st = sw_report_site_write(ctx, out_dir, line->file->name, t, &all, out, NULL);
   sw_template_destroy(t);
+  sw_index_rows_free(&all);
   return st;
 }
 

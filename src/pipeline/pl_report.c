@@ -474,7 +474,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
     if (st == SW_OK) n_written += 2;
     /* the static site of the output folder, in the report's language */
     sw_site_stats_t ss;
-    if (st == SW_OK) st = sw_report_site_write(ctx, out, NULL, tmpl, paths, &ss);
+    if (st == SW_OK) st = sw_report_site_write(ctx, out, NULL, tmpl, NULL, paths, &ss);
     if (st == SW_OK) n_written += ss.written;
   }
   if (st == SW_OK) sw_log(ctx, SW_LOG_INFO, "%zu span(s) reported, %zu files", n_spans, n_written);

@@ -744,8 +744,39 @@ static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, c
 }
 
 /* OUT/index.html: a row per span of every bridge, its latest condition. */
+/* Whether the site found span `span` of bridge `name`. */
+static bool site_has(const site_bridge_t *br, size_t n, const char *name, unsigned span, bool *bridge) {
+  *bridge = false;
+  for (size_t i = 0; i < n; i++) {
+    if (strcmp(br[i].name, name) != 0) continue;
+    *bridge = true;
+    for (size_t k = 0; k < br[i].n; k++)
+      if (br[i].span[k].span == span) return true;
+  }
+  return false;
+}
+
+/* A row of a span the line has that no report folder holds yet. */
+static void line_row_empty(rp_buf_t *b, const rp_site_t *s, const char *bridge, bool linked, unsigned span) {
+  rp_puts(b, "<tr><td>");
+  if (linked) {
+    rp_puts(b, "<a href=\"");
+    rp_url(b, bridge);
+    rp_puts(b, "/index.html\">");
+  }
+  rp_esc(b, bridge);
+  rp_printf(b,
+            "%s</td><td data-v=\"%u\">%u</td><td data-v=\"-1\"><span class=\"light c-none\"><span "
+            "class=\"dot\" aria-hidden=\"true\">●</span><span class=\"w\">",
+            linked ? "</a>" : "", span, span);
+  rp_esc(b, s->w->not_assessed);
+  rp_puts(b, "</span></span></td><td></td><td class=\"n\" data-v=\"\">—</td><td class=\"n\" "
+             "data-v=\"\">—</td><td class=\"n\" data-v=\"\">—</td><td>—</td><td class=\"n\" "
+             "data-v=\"\">—</td><td>—</td></tr>\n");
+}
+
 static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, size_t n,
-                             const char *title) {
+                             const sw_index_rows_t *expected, const char *title) {
   const rp_words_t *w = s->w;
   rp_buf_t b = {0}, href = {0};
   rp_page_begin(&b, s->t->lang, title, "", NULL, 0);
@@ -784,6 +815,12 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   for (size_t i = 0; i < n; i++)
     for (size_t k = 0; k < br[i].n; k++)
       line_row(&b, s, &br[i], &br[i].span[k], &href);
+  /* the line's spans without a report yet, in the line's order */
+  for (size_t i = 0; expected && i < expected->n; i++) {
+    const sw_index_row_t *r = &expected->row[i];
+    bool bridge;
+    if (!site_has(br, n, r->bridge, r->span, &bridge)) line_row_empty(&b, s, r->bridge, bridge, r->span);
+  }
   rp_puts(&b, "</tbody>\n</table></div>\n");
   rp_page_end(&b, line_script);
   rp_pathf(path, sizeof path, "%s/index.html", s->dir);
@@ -826,7 +863,7 @@ static int cmp_bridge(const void *a, const void *b) {
 }
 
 sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *title, const sw_template_t *t,
-                                 FILE *out, sw_site_stats_t *stats) {
+                                 const sw_index_rows_t *expected, FILE *out, sw_site_stats_t *stats) {
   rp_site_t s = {.dir = dir, .t = t, .w = rp_words(t->lang), .out = out};
   if (strlen(dir) > SITE_PATH_MAX - 600) return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", dir);
   char **names = NULL;
@@ -848,7 +885,7 @@ sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *tit
   const char *name = s.title;
   for (size_t i = 0; st == SW_OK && i < nb; i++)
     st = bridge_page(ctx, &s, &br[i], name);
-  if (st == SW_OK) st = line_page(ctx, &s, br, nb, name);
+  if (st == SW_OK) st = line_page(ctx, &s, br, nb, expected, name);
   if (st == SW_OK) {
     char path[SITE_PATH_MAX + 300];
     rp_pathf(path, sizeof path, "%s/site.css", dir);

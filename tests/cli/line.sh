@@ -137,6 +137,8 @@ mkdir -p "$T/empty"
 "$BIN" index --line "$ROOT/examples/slurm/line.yaml" -a "$T/empty" -o "$T/o4" > /dev/null 2> "$T/e6"
 check '[ $? -eq 0 ] && [ "$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(len(d[\"spans\"]), set(s[\"condition\"] for s in d[\"spans\"]))" "$T/o4/index.json")" = "8 {None}" ]' \
   "examples/slurm/line.yaml: 8 spans, none assessed yet ($(cat "$T/e6"))"
+check '[ "$(grep -c "^<tr><td>.*not assessed yet" "$T/o4/index.html")" -eq 8 ] && python3 "$SITE_CHECK" "$T/o4" en > /dev/null' \
+  "and its site's index.html lists the 8 as not assessed yet"
 
 # bad requests
 "$BIN" run --line "$T/l/line.yaml" -a "$T/a2" --inbox "$T/in" -o "$T/o2" --shard 4/3 2> "$T/e"

@@ -366,12 +366,14 @@ typedef struct sw_site_stats {
  * (span-<n>/index.html, every period, the trends over them as trends.svg drawn by
  * sw_fig_trends) and per span-period (<period>/index.html: the numbers, the tables,
  * the figures' PNGs, report.pdf one click away), and DIR/site.css. title names the
- * line (NULL: the bridges found). The words and the pages' lang are template t's
+ * line (NULL: the word for an overview); the spans of expected (may be NULL: a line's
+ * rows, sw_pipeline_line_index) that no report folder holds are listed on the line's
+ * page as not assessed yet. The words and the pages' lang are template t's
  * (its labels, its lang: en or zh-CN for the site's own words). Links are relative;
  * no page holds a time of writing; every file is written atomically and only when its
  * content changed (compared first), so an unchanged site keeps its files. The paths
  * written are printed to out (may be NULL); stats may be NULL. */
 sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *title, const sw_template_t *t,
-                                 FILE *out, sw_site_stats_t *stats);
+                                 const sw_index_rows_t *expected, FILE *out, sw_site_stats_t *stats);
 
 #endif
