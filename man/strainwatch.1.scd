@@ -308,7 +308,10 @@ PNG and vector PDF, the 3-D girder fig-9-girder.png,
 and the paged condition report report.pdf (A4) with page-1.png ... of its pages. The
 folder appears complete or not at all. Then the bridge's overview
 _DIR_/_bridge_/index.json and index.pdf, the latest condition of every span in the
-archive.
+archive, and the static site of _DIR_ in the report's language: _DIR_/index.html (a
+row per span found in _DIR_), _DIR_/_bridge_/index.html, span-_n_/index.html (with
+trends.svg) and span-_n_/_ID_/index.html, HTML pages with relative links only,
+rewritten only where their content changed.
 
 *-c*, *--config* _CONFIG_
 	The bridge configuration.
@@ -402,8 +405,10 @@ any point is completed by the next. Only one *run* works on an archive at a time
 Builds the overviews of a line: _DIR_/_bridge_/index.json and index.pdf for every
 bridge and _DIR_/index.json and index.pdf for the whole line, from the latest
 assessment of every span in its archive (a span with none yet is listed as not
-assessed). The final step of a line run split into shards (a Slurm array: submit it
-with --dependency=afterok on the array). Prints the paths written.
+assessed), and the static site of _DIR_ (as *report* writes it, in English, the
+line's spans without a report listed as not assessed). The final step of a line run
+split into shards (a Slurm array: submit it with --dependency=afterok on the array).
+Prints the paths written.
 
 *-l*, *--line* _LINE_
 	The line file. Required.

@@ -576,17 +576,22 @@ static const char *rank_word(const sw_template_t *t, int r) {
                                             : SW_CONDITION_GOOD);
 }
 
-/* A traffic light linked to href (encoded already): the dot, the word for readers. */
-static void light_link(rp_buf_t *b, const char *href, int rank, const sw_template_t *t, const char *what,
-                       bool word_shown) {
-  rp_printf(b, "<a class=\"light %s\" href=\"%s\" title=\"", rank_class(rank), href);
-  rp_esc(b, what);
-  rp_puts(b, ": ");
-  rp_esc(b, rank_word(t, rank));
-  rp_printf(b, "\"><span class=\"dot\" aria-hidden=\"true\">●</span><span class=\"%s\">",
-            word_shown ? "w" : "vh");
+/* A traffic light linked to href (encoded already): the dot and the word. */
+static void light_link(rp_buf_t *b, const char *href, int rank, const sw_template_t *t) {
+  rp_printf(b,
+            "<a class=\"light %s\" href=\"%s\"><span class=\"dot\" aria-hidden=\"true\">●</span><span "
+            "class=\"w\">",
+            rank_class(rank), href);
   rp_esc(b, rank_word(t, rank));
   rp_puts(b, "</span></a>");
+}
+
+/* A cell of a bridge's grid, lean for large bridges: the link's text is the word,
+ * the stylesheet shows a dot in its place. */
+static void grid_cell(rp_buf_t *b, const char *href, int rank, const sw_template_t *t) {
+  rp_printf(b, "<td class=\"%s\"><a href=\"%s\">", rank_class(rank), href);
+  rp_esc(b, rank_word(t, rank));
+  rp_puts(b, "</a></td>");
 }
 
 /* OUT/<bridge>/index.html: its spans across the periods, a traffic light each. */
@@ -630,11 +635,7 @@ static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t 
       rp_printf(&href, "span-%u/", sp->span);
       rp_url(&href, sp->period[j]);
       rp_puts(&href, "/index.html");
-      char what[200];
-      snprintf(what, sizeof what, "%s %u, %s", w->span, sp->span, sp->period[j]);
-      rp_puts(&b, "<td>");
-      light_link(&b, href.p ? href.p : "", sp->rank[j], s->t, what, false);
-      rp_puts(&b, "</td>");
+      grid_cell(&b, href.p ? href.p : "", sp->rank[j], s->t);
     }
     rp_puts(&b, "</tr>\n");
   }
@@ -717,9 +718,7 @@ static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, c
   rp_printf(href, "span-%u/", sp->span);
   rp_url(href, sp->latest);
   rp_puts(href, "/index.html");
-  char what[200];
-  snprintf(what, sizeof what, "%s, %s %u, %s", br->name, w->span, sp->span, sp->latest);
-  light_link(b, href->p, r, s->t, what, true);
+  light_link(b, href->p, r, s->t);
   rp_puts(b, "</td><td class=\"why\">");
   rp_esc(b, a->has_reasons ? a->reasons : "");
   double v[3] = {a->f1_hz, a->f1_normalised_hz, a->d_max_mm};
@@ -851,6 +850,11 @@ static const char site_css[] =
     ".c-good .dot{color:#009e73}.c-watch .dot{color:#e69f00}.c-alert .dot{color:#d55e00}"
     ".c-none .dot{color:#999}\n"
     ".grid td,.grid th{text-align:center}\n"
+    ".grid td a{display:inline-block;width:1.3em;overflow:hidden;white-space:nowrap;text-decoration:none;"
+    "color:transparent;font-size:1.3em;line-height:1}\n"
+    ".grid td a::before{content:\"●\";display:inline-block;width:1.3em}\n"
+    ".grid td.c-good a::before{color:#009e73}.grid td.c-watch a::before{color:#e69f00}"
+    ".grid td.c-alert a::before{color:#d55e00}.grid td.c-none a::before{color:#999}\n"
     ".vh{position:absolute;width:1px;height:1px;overflow:hidden;clip:rect(0 0 0 0);white-space:nowrap}\n"
     "figure{margin:1rem 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}\n"
     "figcaption{font-size:.9rem;color:#333}\n"
