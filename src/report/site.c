@@ -502,6 +502,16 @@ static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, un
     pjoin(probe, sizeof probe, pdir, "assessment.json");
     if (strlen(names[i]) >= sizeof p->name || access(probe, R_OK) != 0) continue;
     st = period_read(ctx, pdir, bridge, span, names[i], &p[np]);
+    if (st == SW_EDATA || st == SW_ENOINPUT) {
+      /* an assessment the site cannot read (damaged, a newer strainwatch's) leaves its
+       * period out of the site, not the report that called */
+      sw_log(ctx, SW_LOG_WARN, "site: %s left out: %s", pdir, ctx->msg);
+      pjoin(probe, sizeof probe, pdir, "index.html");
+      remove(probe); /* an earlier page of it would show what is no longer there */
+      period_free(&p[np]);
+      st = SW_OK;
+      continue;
+    }
     if (st == SW_OK) st = rp_period_page(ctx, s, bridge, span, &p[np]);
     np++;
     s->st.periods++;
