@@ -3209,14 +3209,21 @@ static double dot4(const double *a, const double *b, size_t m);
  * with the strain, A − B C⁻¹ Bᵀ, b − B C⁻¹ dc, yy − dcᵀ C⁻¹ dc; its unknowns taken off
  * the observations. B, C and dc are overwritten. Nothing is eliminated when C is
  * singular. */
-static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double *dc, size_t nc) {
-  size_t na = ne->na;
+/* The nuisance's own block C (nc × nc, row-major) ridged by WEIGH_VIB_RIDGE of its
+ * mean diagonal and factored in place (its lower Cholesky factor); false when it is
+ * singular. */
+static bool nuisance_factor(double *C, size_t nc) {
   double tr = 0;
   for (size_t i = 0; i < nc; i++)
     tr += C[i * nc + i];
   for (size_t i = 0; i < nc; i++)
     C[i * nc + i] += WEIGH_VIB_RIDGE * tr / (double)nc;
-  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) != 0) return;
+  return LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) == 0;
+}
+
+static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double *dc, size_t nc) {
+  size_t na = ne->na;
+  if (!nuisance_factor(C, nc)) return;
   /* X = L⁻¹ Bᵀ in place: B row-major na × nc is Bᵀ column-major, and the row-major
    * lower factor L is column-major upper Lᵀ, solved transposed */
   LAPACKE_dtrtrs(LAPACK_ROW_MAJOR, 'L', 'N', 'N', (lapack_int)nc, 1, C, (lapack_int)nc, dc, 1);
@@ -3460,12 +3467,7 @@ static size_t node_interval(const double *v, size_t n, double xx) {
 static void il_eliminate(sw_infl_sums_t *m, const size_t *jq, size_t nh, double *E, double *C, double *d,
                          double *dm, size_t nc) {
   size_t K = m->n_nodes;
-  double tr = 0;
-  for (size_t i = 0; i < nc; i++)
-    tr += C[i * nc + i];
-  for (size_t i = 0; i < nc; i++)
-    C[i * nc + i] += WEIGH_VIB_RIDGE * tr / (double)nc;
-  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) != 0) return;
+  if (!nuisance_factor(C, nc)) return;
   LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)K, C, (lapack_int)nc, E,
                  (lapack_int)nc);
   LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)nc, (lapack_int)nh, C, (lapack_int)nc, d,

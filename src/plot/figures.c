@@ -354,7 +354,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
   sw_axes_t *bx = ax;
   if (beta) {
-    sw_chart_panel_weight_set(c, 0, 1.25);
+    sw_chart_panel_weight_set(c, 0, 1.6);
     bx = sw_chart_axes(c, 1);
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
