@@ -13,7 +13,8 @@ _strainwatch_options() {
     modes) echo "-c --config --json" ;;
     simulate)
       echo "-c --config -o --output --period --passages --seed --train --speed --load --damage" \
-        "--noise --irregularity --drift --offset --truth --format --temperature --environment --jobs" ;;
+        "--noise --irregularity --drift --offset --truth --format --temperature --environment" \
+        "--sensor-fault --jobs" ;;
     ingest) echo "-c --config -a --archive --jobs" ;;
     calibrate) echo "-c --config -a --archive --baseline --span --jobs" ;;
     assess) echo "-c --config -a --archive --period --baseline -o --output" ;;

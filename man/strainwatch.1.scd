@@ -113,7 +113,7 @@ in m).
 \[*--seed* _S_] [*--train* _NAME_] [*--speed* _MPS_] [*--load* _CLASS_] [*--damage* _SPEC_]...
 \[*--noise* _SIGMA_UE_] [*--irregularity* _SPECTRUM_|*none*] [*--drift* _UE_]
 \[*--offset* _UE_] [*--truth*] [*--format* *csv*|*hdf5*] [*--temperature* _C_]
-\[*--environment* *config*|*none*] [*--jobs* _N_]
+\[*--environment* *config*|*none*] [*--sensor-fault* _SPEC_]... [*--jobs* _N_]
 
 Runs trains over the bridge (a train-track-bridge model with track irregularity)
 and writes what a monitoring system would deliver: one record per passage and
@@ -199,6 +199,23 @@ each disturbance is switched off by 0 (or *none*).
 	carry the measured girder temperature and the span's temperature sensors
 	become channels), or *none*: no seasons even if the configuration enables
 	them.
+
+*--sensor-fault* _SENSOR_:_KEY_=_VALUE_[,_KEY_=_VALUE_...], *--sensor-fault* _SENSOR_:*dead*[,from=_PERIOD_]
+	A fault of strain gauge _SENSOR_ in its records, as a logger would deliver
+	it; the truth's clean strain stays the true strain. Keys: *gain*=_F_ (the
+	strain the gauge reports times _F_ > 0: 1.25 is 25 % more; not its zero
+	offset, the thermal drift or the noise), *offset*=_UE_ (µε added to every
+	sample), *drift*=_UE_ (µε a month: the offset walks that much per mean
+	Gregorian month, 30.44 days, from the start of *from*'s period, else of
+	*--period*'s; constant within a passage), *noise*=_F_ (the noise's standard
+	deviation times _F_ >= 0), and *from*=_PERIOD_ (only passages that start at
+	or after that period's start; default: all). *dead*: the channel reads one
+	value, its zero offset, throughout (flat, which *ingest* screens out as
+	faulty; the passage is still ingested). Values at most 1e6 in size. May be
+	given up to 64 times; several faults of one gauge compose (gains and noise
+	factors multiply, offsets add). With *--truth* each fault that applies to a
+	passage is a header line *# sensor_fault:* of its truth file. The other
+	gauges' records are the same bytes as without the option.
 
 *--jobs* _N_
 	Worker threads, 1 to 256 (default: the machine's cores).

@@ -15,6 +15,7 @@
 /* Sane bound on speed: 150 m/s (540 km/h) is above every operating train. */
 #define MAX_SPEED_MPS 150.0
 #define MAX_DAMAGE_ARGS SW_SIMULATE_MAX_DAMAGE
+#define MAX_FAULT_ARGS SW_SIMULATE_MAX_FAULTS
 #define MAX_PASSAGES 100000
 
 static int parse_double(const char *s, double *out) {
@@ -30,7 +31,7 @@ static void usage_text(void) {
   printf("usage: strainwatch simulate [-c CONFIG] -o DIR [--period ID] [--passages N] [--seed S]\n"
          "         [--train NAME] [--speed MPS] [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE]\n"
          "         [--irregularity SPECTRUM|none] [--drift UE] [--offset UE] [--truth] [--format csv|hdf5]\n"
-         "         [--temperature C] [--environment config|none] [--jobs N]\n"
+         "         [--temperature C] [--environment config|none] [--sensor-fault SPEC]... [--jobs N]\n"
          "       (-c, -o are also --config, --output)\n"
          "Simulates N passages spread over the monitoring period ID (2026-11, 2026-W45 or\n"
          "2026-11-03) and writes one record per passage and span with sensors into DIR, in the\n"
@@ -47,6 +48,10 @@ static void usage_text(void) {
          "                          default) or none: every passage at the reference temperature\n"
          "  --temperature C          the girder pinned at C degC (-80 to 100): the model at it, the\n"
          "                          records carry it (also when the environment is off)\n"
+         "  --sensor-fault SENSOR:KEY=VALUE[,...]   a gauge's fault in its records: gain=F (its strain\n"
+         "                          times F > 0), offset=UE, drift=UE (per month, walking), noise=F (its\n"
+         "                          noise times F), or SENSOR:dead (reads a constant); from=PERIOD: only\n"
+         "                          passages from that period's start on (default: all)\n"
          "Prints the paths written on stdout.\n");
 }
 
@@ -67,7 +72,8 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
     O_JOBS,
     O_OFFSET,
     O_TEMPERATURE,
-    O_ENVIRONMENT
+    O_ENVIRONMENT,
+    O_SENSOR_FAULT
   };
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
                                        {"output", required_argument, NULL, 'o'},
@@ -87,11 +93,14 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
                                        {"jobs", required_argument, NULL, O_JOBS},
                                        {"temperature", required_argument, NULL, O_TEMPERATURE},
                                        {"environment", required_argument, NULL, O_ENVIRONMENT},
+                                       {"sensor-fault", required_argument, NULL, O_SENSOR_FAULT},
                                        {"help", no_argument, NULL, 'h'},
                                        {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *dir = NULL, *period = NULL, *train = NULL, *irr = NULL;
   const char *damage_args[MAX_DAMAGE_ARGS];
   size_t n_damage = 0;
+  const char *fault_args[MAX_FAULT_ARGS];
+  size_t n_fault = 0;
   double speed = NAN, noise = NAN, drift = NAN, offset = NAN, temperature = NAN;
   sw_environment_mode_t environment = SW_ENVIRONMENT_CONFIG;
   long passages = 30, jobs = sysconf(_SC_NPROCESSORS_ONLN);
@@ -131,6 +140,11 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
       if (n_damage == MAX_DAMAGE_ARGS)
         return cli_usage_error(g, "simulate", "more than %d --damage options", MAX_DAMAGE_ARGS);
       damage_args[n_damage++] = optarg;
+      break;
+    case O_SENSOR_FAULT:
+      if (n_fault == MAX_FAULT_ARGS)
+        return cli_usage_error(g, "simulate", "more than %d --sensor-fault options", MAX_FAULT_ARGS);
+      fault_args[n_fault++] = optarg;
       break;
     case O_NOISE:
       if (parse_double(optarg, &noise) || noise < 0 || noise > 1e4)
@@ -187,6 +201,7 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   o.config_path = cfg_path, o.out_dir = dir, o.period = period, o.passages = (size_t)passages, o.seed = seed;
   o.train = train, o.speed_mps = speed, o.load = load, o.damage = damage_args, o.n_damage = n_damage;
   o.noise_ue = noise, o.drift_ue = drift, o.offset_ue = offset, o.irregularity = irr;
+  o.sensor_fault = fault_args, o.n_sensor_fault = n_fault;
   o.truth = truth, o.hdf5 = hdf5, o.jobs = jobs;
   o.temperature_c = temperature, o.environment = environment;
   o.progress = cli_progress_mode(g), o.thread_init = cli_thread_setup, o.out = stdout;

@@ -43,8 +43,11 @@ typedef struct sim_job {
   size_t n;
   const char *dir;
   int truth;
-  int hdf5;                 /* records as HDF5 files (one passage each) instead of CSV */
-  sw_synth_options_t synth; /* seed replaced per passage */
+  int hdf5;                        /* records as HDF5 files (one passage each) instead of CSV */
+  sw_synth_options_t synth;        /* seed replaced per passage */
+  const sw_sensor_fault_t *faults; /* the --sensor-fault SPECs */
+  size_t n_faults;
+  long long period_start_s; /* where a drift without from= starts walking */
   const char *damage_text;
   const char *irregularity_text;
   unsigned long long seed;
@@ -89,6 +92,21 @@ static void compact_id(const char *id, char *out, size_t n) {
   out[k] = '\0';
 }
 
+/* A header line per gauge fault that applies to passage p: the gauge, what the
+ * fault does there (its offset walked to the passage's start) and the spec. */
+static void write_truth_faults(FILE *f, const sim_job_t *job, const sw_passage_plan_t *p) {
+  for (size_t i = 0; i < job->n_faults; i++) {
+    const sw_sensor_fault_t *sf = &job->faults[i];
+    if (!sw_sensor_fault_active(sf, p->start_s)) continue;
+    char gain[32], noise[32];
+    sw_format_double(gain, sizeof gain, sf->gain);
+    sw_format_double(noise, sizeof noise, sf->noise_factor);
+    fprintf(f, "# sensor_fault: %s gain=%s offset_ue=%.4f noise_factor=%s dead=%s spec=%s\n", sf->sensor_id,
+            gain, sw_sensor_fault_offset_ue(sf, p->start_s, job->period_start_s), noise,
+            sf->dead ? "yes" : "no", sf->spec);
+  }
+}
+
 static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
                                const sw_train_model_t *t, const sw_sim_output_t *o,
                                const sw_environment_state_t *env, const char *path) {
@@ -106,6 +124,7 @@ static sw_status_t write_truth(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
   fprintf(f, "# sample_rate_hz: %s\n# t_enter_s: %.6f\n# t_leave_s: %.6f\n", num, o->t_enter_s, o->t_leave_s);
   fprintf(f, "# damage: %s\n# irregularity: %s (seed %llu)\n", job->damage_text, job->irregularity_text,
           job->seed);
+  write_truth_faults(f, job, p);
   if (job->seasons) /* only then: the files of a world without seasons stay as they were */
     fprintf(f, "# air_c: %.4f\n# girder_c: %.4f\n# E_factor: %.6f\n# end_restraint: %.6f\n", env->air_c,
             env->girder_c, env->E_factor, env->end_restraint);
@@ -182,8 +201,25 @@ static void record_temperatures(const sim_job_t *job, const sw_passage_plan_t *p
           env->girder_c + e->temperature_channel_noise_c * sw_rng_normal(&rng);
 }
 
+/* The faults of the gauges sel[] (n of them) at passage p, composed into fault[];
+ * whether any applies. */
+static bool span_faults(const sim_job_t *job, const sw_passage_plan_t *p, const size_t *sel, size_t n,
+                        sw_channel_fault_t *fault) {
+  bool any = false;
+  for (size_t j = 0; j < n; j++) {
+    sw_channel_fault_clear(&fault[j]);
+    for (size_t i = 0; i < job->n_faults; i++) {
+      const sw_sensor_fault_t *sf = &job->faults[i];
+      if (sf->sensor != sel[j] || !sw_sensor_fault_active(sf, p->start_s)) continue;
+      sw_sensor_fault_apply(sf, p->start_s, job->period_start_s, &fault[j]);
+      any = true;
+    }
+  }
+  return any;
+}
+
 /* The record of span for passage p from the simulator's output: its strain gauges
- * with the monitoring system's offset, drift and noise and, when the world has
+ * with the monitoring system's offset, drift and noise, the gauges' faults and, when the world has
  * seasons, the measured temperatures. Caller destroys *out. */
 static sw_status_t span_record(sw_ctx_t *ctx, const sim_job_t *job, const sw_passage_plan_t *p,
                                const sw_span_model_t *span, const sw_sim_output_t *o,
@@ -214,7 +250,17 @@ static sw_status_t span_record(sw_ctx_t *ctx, const sim_job_t *job, const sw_pas
     sw_record_destroy(r);
     return SW_ENOMEM;
   }
-  sw_sim_synthesize(o, sel, ns, &so, strain);
+  sw_channel_fault_t *fault = job->n_faults ? sw_calloc(ctx, ns, sizeof *fault) : NULL;
+  if (job->n_faults && !fault) {
+    if (nt) free(strain);
+    sw_record_destroy(r);
+    return SW_ENOMEM;
+  }
+  if (fault && span_faults(job, p, sel, ns, fault))
+    sw_sim_synthesize_faulty(o, sel, ns, &so, fault, strain);
+  else
+    sw_sim_synthesize(o, sel, ns, &so, strain);
+  free(fault);
   if (nt) {
     for (size_t k = 0; k < o->n_samples; k++)
       memcpy(r->ue + k * r->n_channels, strain + k * ns, ns * sizeof *strain);
@@ -430,6 +476,8 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   if (!dir) return sw_fail(ctx, SW_EUSAGE, "-o DIR is required");
   if (n_damage > MAX_DAMAGE_ARGS)
     return sw_fail(ctx, SW_EUSAGE, "more than %d --damage options", MAX_DAMAGE_ARGS);
+  if (o->n_sensor_fault > SW_SIMULATE_MAX_FAULTS)
+    return sw_fail(ctx, SW_EUSAGE, "more than %d --sensor-fault options", SW_SIMULATE_MAX_FAULTS);
   if (jobs < 1) jobs = 1;
   if (isfinite(o->temperature_c) && !(o->temperature_c >= -80 && o->temperature_c <= 100))
     return sw_fail(ctx, SW_EUSAGE, "--temperature %g: expected the girder's temperature in degC, -80 to 100",
@@ -463,6 +511,9 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   sw_status_t rc = SW_OK;
   st = sw_train_library_load(ctx, &lib);
   if (st == SW_OK) st = sw_bridge_model_create(ctx, cfg, damage, n_damage, &model);
+  sw_sensor_fault_t faults[SW_SIMULATE_MAX_FAULTS];
+  for (size_t k = 0; st == SW_OK && k < o->n_sensor_fault; k++)
+    st = sw_sensor_fault_parse(ctx, model, o->sensor_fault[k], &faults[k]);
   if (st == SW_OK) {
     plan = sw_calloc(ctx, (size_t)passages, sizeof *plan);
     st = plan ? SW_OK : SW_ENOMEM;
@@ -507,6 +558,9 @@ sw_status_t sw_pipeline_simulate(sw_ctx_t *ctx, const sw_simulate_options_t *o) 
   job.synth.noise_ue = isfinite(noise) ? noise : cfg->records.noise_ue;
   job.synth.drift_ue = isfinite(drift) ? drift : cfg->records.drift_ue;
   job.synth.offset_ue = isfinite(offset) ? offset : cfg->records.offset_ue;
+  job.faults = faults;
+  job.n_faults = o->n_sensor_fault;
+  job.period_start_s = t0;
   job.damage_text = damage_text;
   job.damage = damage;
   job.n_damage = n_damage;

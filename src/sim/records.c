@@ -1,4 +1,4 @@
-/* Record synthesis (offset, drift, noise) and the traffic of a simulated period. */
+/* Record synthesis (offset, drift, noise, the gauges' faults) and the traffic of a simulated period. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,6 +7,11 @@
 
 void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
                        const sw_synth_options_t *so, double *ue) {
+  sw_sim_synthesize_faulty(o, sel, n_sel, so, NULL, ue);
+}
+
+void sw_sim_synthesize_faulty(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
+                              const sw_synth_options_t *so, const sw_channel_fault_t *fault, double *ue) {
   sw_rng_t rng;
   sw_rng_seed(&rng, so->seed);
   /* common temperature trend: a·τ + b·τ² over τ = t/T, a and b ~ N(0, drift);
@@ -24,9 +29,20 @@ void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel
     const double *row = o->strain + k * o->n_sensors;
     double *out = ue + k * n_sel;
     for (size_t c = 0; c < n_sel; c++) {
-      double v = row[sel[c]] * 1e6 + off[c] + gain[c] * drift;
-      if (so->noise_ue > 0) v += so->noise_ue * sw_rng_normal(&rng);
-      out[c] = v;
+      /* every draw is made for every channel, faulty or not, so the other
+       * channels' values do not depend on the faults */
+      double e = so->noise_ue > 0 ? so->noise_ue * sw_rng_normal(&rng) : 0.0;
+      if (!fault) { /* the arithmetic of the records before faults existed, to the bit */
+        double v = row[sel[c]] * 1e6 + off[c] + gain[c] * drift;
+        if (so->noise_ue > 0) v += e;
+        out[c] = v;
+        continue;
+      }
+      const sw_channel_fault_t *f = &fault[c];
+      if (f->dead)
+        out[c] = off[c] + f->offset_ue;
+      else
+        out[c] = f->gain * row[sel[c]] * 1e6 + off[c] + f->offset_ue + gain[c] * drift + f->noise_factor * e;
     }
   }
 }

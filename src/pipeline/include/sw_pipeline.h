@@ -116,6 +116,8 @@ typedef struct sw_simulate_options {
   const char *const *damage; /* n_damage damage specs "span=S,x=X,length=L,alpha=A" */
   size_t n_damage;
   double noise_ue, drift_ue, offset_ue; /* NAN: the configuration's */
+  const char *const *sensor_fault;      /* n_sensor_fault gauge faults "S16:gain=1.25[,from=2026-11]" */
+  size_t n_sensor_fault;                /* (sw_sensor_fault_parse; README, simulate) */
   const char *irregularity;             /* tbt3352|german-low|german-high|none; NULL: the configuration's */
   double temperature_c; /* NAN: the environment's; else the girder pinned here (-80 to 100 degC) */
   sw_environment_mode_t environment; /* SW_ENVIRONMENT_CONFIG; a pinned temperature applies either way */
@@ -128,6 +130,7 @@ typedef struct sw_simulate_options {
 } sw_simulate_options_t;
 
 #define SW_SIMULATE_MAX_DAMAGE 64
+#define SW_SIMULATE_MAX_FAULTS 64
 
 void sw_simulate_options_init(sw_simulate_options_t *o);
 /* Simulates and writes the passages. SW_EUSAGE: the options are wrong (nothing

@@ -100,7 +100,64 @@ sw_status_t sw_sim_run(sw_sim_t *s, const sw_train_model_t *train, double speed_
 sw_status_t sw_sim_energy_check(sw_sim_t *s, const sw_train_model_t *train, double s_first_m, size_t n_steps,
                                 unsigned long long seed, double *e0_J, double *e1_J);
 
-/* ---- what a monitoring system adds, and a period of traffic ---- */
+/* ---- what a monitoring system adds, its gauges' faults, and a period of traffic ---- */
+
+/* What a gauge's faults do to its channel in one passage (all of its faults that
+ * apply there, composed): the clean strain the gauge senses is scaled by gain,
+ * offset_ue added, the noise's standard deviation scaled by noise_factor;
+ * a dead channel reads a constant, its zero offset plus offset_ue (flat, as the
+ * ingest's screening calls it). {1, 0, 1, false}: healthy. */
+typedef struct sw_channel_fault {
+  double gain;         /* factor on the clean strain the gauge reports, > 0 */
+  double offset_ue;    /* added to every sample (µε) */
+  double noise_factor; /* factor on the noise's standard deviation, >= 0 */
+  bool dead;           /* reads a constant */
+} sw_channel_fault_t;
+
+/* The healthy channel: gain 1, no offset, noise factor 1, alive. */
+void sw_channel_fault_clear(sw_channel_fault_t *f);
+
+/* A fault of one gauge in the simulated world (fault.c), one --sensor-fault SPEC:
+ * "SENSOR:KEY=VALUE[,KEY=VALUE...]" or "SENSOR:dead[,from=P]",
+ * keys gain (> 0), offset (µε), drift (µε per month, the offset walking from the
+ * origin), noise (a factor >= 0), from (a period: the fault applies to passages
+ * starting at or after its start). */
+typedef struct sw_sensor_fault {
+  char spec[128];        /* as given */
+  size_t sensor;         /* index into the model's sensors */
+  char sensor_id[64];    /* its id */
+  double gain;           /* 1 when not given */
+  double offset_ue;      /* 0 */
+  double drift_ue_month; /* 0: the offset does not walk */
+  double noise_factor;   /* 1 */
+  bool dead;
+  bool has_from;    /* from=PERIOD given */
+  long long from_s; /* its start (seconds since the epoch) */
+} sw_sensor_fault_t;
+
+/* The mean Gregorian month (365.2425 days / 12) in seconds: the unit of a drift. */
+#define SW_FAULT_MONTH_S 2629746.0
+
+/* Parses spec for the strain gauges of model m into *out. SW_EUSAGE naming the spec
+ * and what is wrong: no "SENSOR:", a sensor that is not a strain gauge of the bridge,
+ * an unknown key, a number that is not one (or gain <= 0, noise < 0, a value beyond
+ * ±1e6), a malformed period, dead with gain, offset, drift or noise, a key given twice,
+ * a spec of 128 bytes or more. */
+sw_status_t sw_sensor_fault_parse(sw_ctx_t *ctx, const sw_bridge_model_t *m, const char *spec,
+                                  sw_sensor_fault_t *out);
+
+/* Whether fault f applies to a passage starting at start_s. */
+bool sw_sensor_fault_active(const sw_sensor_fault_t *f, long long start_s);
+
+/* The offset fault f adds at a passage starting at start_s (µε): its offset plus
+ * its drift times the months since origin_s (from=PERIOD's start when given, else
+ * the caller's: simulate's period's start). */
+double sw_sensor_fault_offset_ue(const sw_sensor_fault_t *f, long long start_s, long long origin_s);
+
+/* Composes fault f at a passage (active there, see sw_sensor_fault_active) into ch:
+ * gains and noise factors multiply, offsets add, dead stays dead. */
+void sw_sensor_fault_apply(const sw_sensor_fault_t *f, long long start_s, long long origin_s,
+                           sw_channel_fault_t *ch);
 
 /* Measurement effects added to the clean strain of a record. */
 typedef struct sw_synth_options {
@@ -119,6 +176,13 @@ typedef struct sw_synth_options {
  * window (temperature) with ±30 % per sensor. */
 void sw_sim_synthesize(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
                        const sw_synth_options_t *so, double *ue);
+/* As sw_sim_synthesize with the gauges' faults: fault[c] for channel c (n_sel of
+ * them; NULL: all healthy), see sw_channel_fault_t. The random draws are the same
+ * whatever the faults, so a healthy channel's values are the same bytes as without
+ * them; the gain applies to the clean strain alone (not to the zero offset, the
+ * thermal drift or the noise). */
+void sw_sim_synthesize_faulty(const sw_sim_output_t *o, const size_t *sel, size_t n_sel,
+                              const sw_synth_options_t *so, const sw_channel_fault_t *fault, double *ue);
 
 /* One planned passage of a simulated period. */
 typedef struct sw_passage_plan {
