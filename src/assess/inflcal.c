@@ -250,7 +250,7 @@ static void calibrate_sensor(il_work_t *w, const sw_span_model_t *sp, sw_infl_ca
   sw_infl_line_t *l = &ic->line[j];
   size_t K = ic->n_nodes, skip = 0;
   for (size_t p = 0; p < w->np; p++)
-    l->n_passages += isfinite(w->sums[p]->yy[j]);
+    if (isfinite(w->sums[p]->yy[j])) l->n_passages++;
   for (size_t i = 0; i < K; i++) {
     l->g_ue_kN[i] = NAN;
     if (fabs(ic->node_m[i] - sp->sensors[j]->x_m) < 1e-6) skip = i;
