@@ -9,7 +9,7 @@
 # - healthy against healthy over many seeds, and conditions III/IV (one speed, one
 #   load class), report nothing;
 # - Table 6: f1 falls and d_max rises with alpha at mid-span.
-# SW_QUICK=1 (the sanitizer build, some ten times slower) runs a subset with 16
+# SW_QUICK=1 (the sanitizer build, some five times slower) runs a subset with 16
 # passages a period: conditions V and XI, III healthy, one healthy seed, one
 # repetition, two degrees of the trend.
 BIN=$1

@@ -12,7 +12,7 @@
 #   2027: not alert, temperature_extrapolated, nothing located.
 # The healthy seeds calibrate on a small grid of degrees (10, 20, 30 %: nothing is to
 # be quantified there); seed 1 on the default one. SW_QUICK=1 (the sanitizer build,
-# some ten times slower) runs seed 1 alone on the small grid, a January and a July
+# some five times slower) runs seed 1 alone on the small grid, a January and a July
 # as the baseline and the January after: the path, not the statistics.
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
