@@ -55,26 +55,63 @@ static void usage_text(void) {
          "Prints the paths written on stdout.\n");
 }
 
+enum {
+  O_PERIOD = 256,
+  O_PASSAGES,
+  O_SEED,
+  O_TRAIN,
+  O_SPEED,
+  O_LOAD,
+  O_DAMAGE,
+  O_NOISE,
+  O_IRR,
+  O_DRIFT,
+  O_TRUTH,
+  O_FORMAT,
+  O_JOBS,
+  O_OFFSET,
+  O_TEMPERATURE,
+  O_ENVIRONMENT,
+  O_SENSOR_FAULT
+};
+
+/* The options of what the monitoring system adds (--noise, --drift, --offset) and of
+ * the environment (--temperature, --environment) into o; the usage error's exit
+ * code, or 0. */
+static int measurement_option(cli_globals_t *g, int c, const char *optarg, sw_simulate_options_t *o) {
+  switch (c) {
+  case O_NOISE:
+    if (parse_double(optarg, &o->noise_ue) || o->noise_ue < 0 || o->noise_ue > 1e4)
+      return cli_usage_error(g, "simulate", "--noise %s: expected a standard deviation in microstrain >= 0",
+                             optarg);
+    return 0;
+  case O_DRIFT:
+    if (parse_double(optarg, &o->drift_ue) || o->drift_ue < 0 || o->drift_ue > 1e4)
+      return cli_usage_error(g, "simulate", "--drift %s: expected a drift in microstrain >= 0", optarg);
+    return 0;
+  case O_OFFSET:
+    if (parse_double(optarg, &o->offset_ue) || o->offset_ue < 0 || o->offset_ue > 1e4)
+      return cli_usage_error(g, "simulate", "--offset %s: expected an offset spread in microstrain >= 0",
+                             optarg);
+    return 0;
+  case O_TEMPERATURE:
+    if (parse_double(optarg, &o->temperature_c) || o->temperature_c < -80 || o->temperature_c > 100)
+      return cli_usage_error(
+          g, "simulate", "--temperature %s: expected the girder's temperature in degC, -80 to 100", optarg);
+    return 0;
+  case O_ENVIRONMENT:
+    if (strcmp(optarg, "config") == 0)
+      o->environment = SW_ENVIRONMENT_CONFIG;
+    else if (strcmp(optarg, "none") == 0)
+      o->environment = SW_ENVIRONMENT_NONE;
+    else
+      return cli_usage_error(g, "simulate", "--environment %s: expected config or none", optarg);
+    return 0;
+  default: return 0;
+  }
+}
+
 int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
-  enum {
-    O_PERIOD = 256,
-    O_PASSAGES,
-    O_SEED,
-    O_TRAIN,
-    O_SPEED,
-    O_LOAD,
-    O_DAMAGE,
-    O_NOISE,
-    O_IRR,
-    O_DRIFT,
-    O_TRUTH,
-    O_FORMAT,
-    O_JOBS,
-    O_OFFSET,
-    O_TEMPERATURE,
-    O_ENVIRONMENT,
-    O_SENSOR_FAULT
-  };
   static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
                                        {"output", required_argument, NULL, 'o'},
                                        {"period", required_argument, NULL, O_PERIOD},
@@ -101,11 +138,12 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   size_t n_damage = 0;
   const char *fault_args[MAX_FAULT_ARGS];
   size_t n_fault = 0;
-  double speed = NAN, noise = NAN, drift = NAN, offset = NAN, temperature = NAN;
-  sw_environment_mode_t environment = SW_ENVIRONMENT_CONFIG;
+  double speed = NAN;
+  sw_simulate_options_t o;
+  sw_simulate_options_init(&o);
   long passages = 30, jobs = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long long seed = 1;
-  int load = -1, truth = 0, hdf5 = 0, c;
+  int load = -1, truth = 0, hdf5 = 0, c, rc;
   opterr = 0;
   while ((c = getopt_long(argc, argv, ":c:o:h", opts, NULL)) != -1) {
     char *end = NULL;
@@ -147,31 +185,11 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
       fault_args[n_fault++] = optarg;
       break;
     case O_NOISE:
-      if (parse_double(optarg, &noise) || noise < 0 || noise > 1e4)
-        return cli_usage_error(g, "simulate", "--noise %s: expected a standard deviation in microstrain >= 0",
-                               optarg);
-      break;
     case O_DRIFT:
-      if (parse_double(optarg, &drift) || drift < 0 || drift > 1e4)
-        return cli_usage_error(g, "simulate", "--drift %s: expected a drift in microstrain >= 0", optarg);
-      break;
     case O_OFFSET:
-      if (parse_double(optarg, &offset) || offset < 0 || offset > 1e4)
-        return cli_usage_error(g, "simulate", "--offset %s: expected an offset spread in microstrain >= 0",
-                               optarg);
-      break;
     case O_TEMPERATURE:
-      if (parse_double(optarg, &temperature) || temperature < -80 || temperature > 100)
-        return cli_usage_error(
-            g, "simulate", "--temperature %s: expected the girder's temperature in degC, -80 to 100", optarg);
-      break;
     case O_ENVIRONMENT:
-      if (strcmp(optarg, "config") == 0)
-        environment = SW_ENVIRONMENT_CONFIG;
-      else if (strcmp(optarg, "none") == 0)
-        environment = SW_ENVIRONMENT_NONE;
-      else
-        return cli_usage_error(g, "simulate", "--environment %s: expected config or none", optarg);
+      if ((rc = measurement_option(g, c, optarg, &o)) != 0) return rc;
       break;
     case O_IRR: irr = optarg; break;
     case O_TRUTH: truth = 1; break;
@@ -196,14 +214,11 @@ int cli_cmd_simulate(cli_globals_t *g, int argc, char **argv) {
   if (!dir) return cli_usage_error(g, "simulate", "-o DIR is required");
   if (jobs < 1) jobs = 1;
 
-  sw_simulate_options_t o;
-  sw_simulate_options_init(&o);
   o.config_path = cfg_path, o.out_dir = dir, o.period = period, o.passages = (size_t)passages, o.seed = seed;
   o.train = train, o.speed_mps = speed, o.load = load, o.damage = damage_args, o.n_damage = n_damage;
-  o.noise_ue = noise, o.drift_ue = drift, o.offset_ue = offset, o.irregularity = irr;
+  o.irregularity = irr;
   o.sensor_fault = fault_args, o.n_sensor_fault = n_fault;
   o.truth = truth, o.hdf5 = hdf5, o.jobs = jobs;
-  o.temperature_c = temperature, o.environment = environment;
   o.progress = cli_progress_mode(g), o.thread_init = cli_thread_setup, o.out = stdout;
   sw_status_t st = sw_pipeline_simulate(&g->ctx, &o);
   if (st == SW_EUSAGE) return cli_usage_error(g, "simulate", "%s", g->ctx.msg);
