@@ -462,25 +462,27 @@ static void read_loads(const json_t *j, sw_stored_assessment_t *out) {
 
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
                                     sw_stored_assessment_t *out) {
-  memset(out, 0, sizeof *out);
   json_error_t err;
   json_t *j = json_loads(text ? text : "", 0, &err);
-  if (!json_is_object(j)) {
-    json_decref(j);
-    return sw_fail(ctx, SW_EDATA, "the stored assessment of %s is not readable", what);
-  }
+  sw_status_t st = sw_assessment_from_json_value(ctx, j, what, out);
+  json_decref(j);
+  return st;
+}
+
+sw_status_t sw_assessment_from_json_value(sw_ctx_t *ctx, const json_t *j, const char *what,
+                                          sw_stored_assessment_t *out) {
+  memset(out, 0, sizeof *out);
+  if (!json_is_object(j)) return sw_fail(ctx, SW_EDATA, "the stored assessment of %s is not readable", what);
   /* version 1 (strainwatch 0.1) has no "schema" key; the keys read here are the
    * same in versions 1 to 3 */
   const json_t *sv = json_object_get(j, "schema");
   json_int_t schema = sv ? (json_is_integer(sv) ? json_integer_value(sv) : -1) : 1;
-  if (schema < 1 || schema > SW_ASSESSMENT_SCHEMA) {
-    json_decref(j);
+  if (schema < 1 || schema > SW_ASSESSMENT_SCHEMA)
     return sw_fail(
         ctx, SW_EDATA,
         "the stored assessment of %s has schema %lld; this strainwatch reads schemas 1 to %d (a newer "
         "strainwatch wrote it)",
         what, (long long)schema, SW_ASSESSMENT_SCHEMA);
-  }
   out->schema = (int)schema;
   out->span = (unsigned)json_integer_value(json_object_get(j, "span"));
   jstr(out->baseline, sizeof out->baseline, j, "baseline");
@@ -499,7 +501,6 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   read_fatigue(j, out);
   read_loads(j, out);
   sw_status_t st = read_findings(ctx, j, out);
-  json_decref(j);
   if (st) sw_stored_assessment_free(out);
   return st;
 }

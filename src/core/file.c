@@ -59,7 +59,7 @@ sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
     if (statvfs(dir, &v) == 0 && (unsigned long long)v.f_bavail * v.f_frsize < (1ull << 20)) e = ENOSPC;
   }
   if (fflush(t->f) != 0) bad = 1, e = errno;
-  if (!bad && !t->direct && fsync(fileno(t->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
+  if (!bad && !t->direct && !t->no_sync && fsync(fileno(t->f)) != 0 && errno != EINVAL) bad = 1, e = errno;
   if (fclose(t->f) != 0 && !bad) bad = 1, e = errno;
   t->f = NULL;
   if (t->direct) {

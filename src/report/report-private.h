@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include <jansson.h>
 
@@ -92,5 +93,33 @@ const char *rp_site_dir(const rp_site_t *s);
 const char *rp_site_title(const rp_site_t *s);
 /* Counts a file of the site left as it was without comparing (its key matched). */
 void rp_site_kept(rp_site_t *s);
+
+/* FNV-1a, 64 bits, over n bytes continuing from h (start: RP_FNV_START). */
+#define RP_FNV_START 14695981039346656037ull
+uint64_t rp_fnv(uint64_t h, const void *data, size_t n);
+
+/* What the bridge's grid and the line's table need of a span. */
+typedef struct rp_span {
+  unsigned span;
+  size_t n_periods;
+  char (*period)[64]; /* oldest first; the last is the latest */
+  int *rank;          /* condition rank per period (rp_condition_rank) */
+  char *row;          /* the span's row of the line's table (HTML) */
+} rp_span_t;
+void rp_span_free(rp_span_t *sp);
+
+/* ---- the span cache (site_cache.c) ---- */
+/* The signature of span folder sdir's period folders names[0..n) (those holding an
+ * assessment.json): each folder's and its assessment's inode, size and times, whether
+ * its page is there, and whether the span's page is. False if a name cannot be kept
+ * in the cache (a line break in it). */
+bool rp_span_sig(rp_buf_t *sig, const char *sdir, char *const *names, size_t n);
+/* Fills sp from sdir's cache when the cache was written under key with signature sig;
+ * *pages: the span's files of the site. False when there is none or it differs. */
+bool rp_span_cache_load(sw_ctx_t *ctx, const char *sdir, uint64_t key, const rp_buf_t *sig, rp_span_t *sp,
+                        size_t *pages);
+/* Writes sdir's cache: sp's periods, ranks and row under key and sig. */
+sw_status_t rp_span_cache_store(sw_ctx_t *ctx, const char *sdir, uint64_t key, const rp_buf_t *sig,
+                                const rp_span_t *sp, size_t pages);
 
 #endif

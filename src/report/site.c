@@ -2,7 +2,9 @@
  * bridge, span and span-period (site_pages.c), read from the folders the reports
  * wrote. Pages carry no time of writing, so a page whose data did not change has the
  * same bytes, and it is then left alone (compared before it is replaced). */
+#define _GNU_SOURCE /* syncfs */
 #include <dirent.h>
+#include <fcntl.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -312,19 +314,9 @@ void rp_life(rp_buf_t *b, const sw_stored_assessment_t *s) {
 
 /* ------------------------------------------------------------------------ site -- */
 
-/* A span's summary for the bridge's grid and the line's table. */
-typedef struct site_span {
-  unsigned span;
-  char latest[64];
-  sw_stored_assessment_t sa; /* the latest period's */
-  size_t n_periods;
-  char (*period)[64];
-  int *rank; /* condition rank per period */
-} site_span_t;
-
 typedef struct site_bridge {
   char name[256];
-  site_span_t *span;
+  rp_span_t *span;
   size_t n;
 } site_bridge_t;
 
@@ -333,6 +325,7 @@ struct rp_site {
   const sw_template_t *t;
   const rp_words_t *w;
   FILE *out;
+  uint64_t key; /* of the words, the line's name and the program: the span caches' */
   sw_site_stats_t st;
 };
 
@@ -363,6 +356,7 @@ sw_status_t rp_site_put(sw_ctx_t *ctx, rp_site_t *s, const char *path, const rp_
   sw_file_tmp_t t;
   sw_status_t st = sw_file_tmp_open(ctx, path, &t);
   if (st) return st;
+  t.no_sync = true; /* sw_report_site_write syncs the file system once at its end */
   if (!sw_file_tmp_write(&t, b->p ? b->p : "", b->n)) {
     sw_status_t rs = sw_fail(ctx, SW_EIO, "%s: cannot write: %s", path, strerror(t.err));
     sw_file_tmp_abort(&t);
@@ -440,9 +434,9 @@ static sw_status_t period_read(sw_ctx_t *ctx, const char *pdir, const char *brid
   size_t len = 0;
   sw_status_t st = sw_file_read_all(ctx, path, SITE_JSON_MAX, &p->text, &len);
   snprintf(what, sizeof what, "bridge %s, span %u, %s", bridge, span, name);
-  if (st == SW_OK) st = sw_assessment_from_json(ctx, p->text, what, &p->sa);
   if (st == SW_OK && !(p->json = json_loads(p->text, 0, NULL)))
     st = sw_fail(ctx, SW_EDATA, "%s: not readable", path);
+  if (st == SW_OK) st = sw_assessment_from_json_value(ctx, p->json, what, &p->sa);
   if (st == SW_OK) st = list_dir(ctx, pdir, false, &p->files, &p->n_files);
   /* the page itself is not one of the folder's files */
   for (size_t i = 0; st == SW_OK && i < p->n_files; i++)
@@ -455,44 +449,67 @@ static sw_status_t period_read(sw_ctx_t *ctx, const char *pdir, const char *brid
   return st;
 }
 
-static void span_free(site_span_t *s) {
-  sw_stored_assessment_free(&s->sa);
-  free(s->period);
-  free(s->rank);
-}
-
 static void bridge_free(site_bridge_t *b) {
   for (size_t i = 0; i < b->n; i++)
-    span_free(&b->span[i]);
+    rp_span_free(&b->span[i]);
   free(b->span);
 }
 
-/* Keeps what the bridge's grid and the line's table need of a span's periods p[0..n)
- * (the latest's assessment moved out of p). */
-static sw_status_t span_summary(sw_ctx_t *ctx, site_span_t *s, unsigned span, rp_period_t *p, size_t n) {
-  memset(s, 0, sizeof *s);
-  s->span = span;
-  s->period = sw_calloc(ctx, n, sizeof *s->period);
-  s->rank = sw_calloc(ctx, n, sizeof *s->rank);
-  if (!s->period || !s->rank) return SW_ENOMEM;
-  s->n_periods = n;
+static void line_row(rp_buf_t *b, const rp_site_t *s, const char *bridge, unsigned span, const char *latest,
+                     const sw_stored_assessment_t *a);
+
+/* Keeps what the bridge's grid and the line's table need of a span's periods p[0..n):
+ * their names and conditions, the line's row of the latest. */
+static sw_status_t span_summary(sw_ctx_t *ctx, const rp_site_t *s, const char *bridge, rp_span_t *sp,
+                                unsigned span, const rp_period_t *p, size_t n) {
+  memset(sp, 0, sizeof *sp);
+  sp->span = span;
+  sp->period = sw_calloc(ctx, n, sizeof *sp->period);
+  sp->rank = sw_calloc(ctx, n, sizeof *sp->rank);
+  if (!sp->period || !sp->rank) return SW_ENOMEM;
+  sp->n_periods = n;
   for (size_t i = 0; i < n; i++) {
-    memcpy(s->period[i], p[i].name, sizeof s->period[i]);
-    s->rank[i] = rp_condition_rank(p[i].sa.has_condition, p[i].sa.condition);
+    memcpy(sp->period[i], p[i].name, sizeof sp->period[i]);
+    sp->rank[i] = rp_condition_rank(p[i].sa.has_condition, p[i].sa.condition);
   }
-  snprintf(s->latest, sizeof s->latest, "%s", p[n - 1].name);
-  s->sa = p[n - 1].sa;
-  memset(&p[n - 1].sa, 0, sizeof p[n - 1].sa);
+  rp_buf_t row = {0};
+  line_row(&row, s, bridge, span, p[n - 1].name, &p[n - 1].sa);
+  if (row.oom) {
+    rp_buf_free(&row);
+    return sw_fail(ctx, SW_ENOMEM, "out of memory");
+  }
+  sp->row = row.p; /* owned now */
   return SW_OK;
 }
 
-/* One span folder: its periods read one at a time into pages, then its page. */
+/* The key of span `span` of bridge's cache: the site's with the span named. */
+static uint64_t span_key(const rp_site_t *s, const char *bridge, unsigned span) {
+  return rp_fnv(rp_fnv(s->key, bridge, strlen(bridge) + 1), &span, sizeof span);
+}
+
+/* One span folder: from its cache when its period folders are as the cache has them,
+ * else its periods read one at a time into pages, then its page and a new cache. */
 static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, unsigned span, const char *sdir,
-                             site_span_t *sum, bool *found) {
+                             rp_span_t *sum, bool *found) {
   *found = false;
   char **names = NULL;
-  size_t n = 0;
+  size_t n = 0, pages = 0;
   sw_status_t st = list_dir(ctx, sdir, true, &names, &n);
+  rp_buf_t sig = {0};
+  uint64_t key = span_key(s, bridge, span);
+  bool cacheable = st == SW_OK && rp_span_sig(&sig, sdir, names, n);
+  memset(sum, 0, sizeof *sum);
+  sum->span = span;
+  if (cacheable && rp_span_cache_load(ctx, sdir, key, &sig, sum, &pages)) {
+    s->st.pages += pages;
+    s->st.periods += sum->n_periods;
+    *found = true;
+    rp_buf_free(&sig);
+    free_names(names, n);
+    return SW_OK;
+  }
+  size_t pages0 = s->st.pages;
+  bool left_out = false;
   rp_period_t *p = st == SW_OK && n ? sw_calloc(ctx, n, sizeof *p) : NULL;
   if (st == SW_OK && n && !p) st = SW_ENOMEM;
   size_t np = 0;
@@ -506,6 +523,7 @@ static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, un
       /* an assessment the site cannot read (damaged, a newer strainwatch's) leaves its
        * period out of the site, not the report that called */
       sw_log(ctx, SW_LOG_WARN, "site: %s left out: %s", pdir, ctx->msg);
+      left_out = true; /* no cache: the warning again next time */
       pjoin(probe, sizeof probe, pdir, "index.html");
       remove(probe); /* an earlier page of it would show what is no longer there */
       period_free(&p[np]);
@@ -517,16 +535,20 @@ static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, un
     s->st.periods++;
   }
   if (st == SW_OK && np) st = rp_span_page(ctx, s, bridge, span, p, np);
-  if (st == SW_OK && np) st = span_summary(ctx, sum, span, p, np), *found = true;
+  if (st == SW_OK && np) st = span_summary(ctx, s, bridge, sum, span, p, np), *found = true;
+  /* the signature after the pages are written: they change their folders' times */
+  if (st == SW_OK && np && cacheable && !left_out && rp_span_sig(&sig, sdir, names, n))
+    st = rp_span_cache_store(ctx, sdir, key, &sig, sum, s->st.pages - pages0);
   for (size_t i = 0; p && i < np; i++)
     period_free(&p[i]);
   free(p);
+  rp_buf_free(&sig);
   free_names(names, n);
   return st;
 }
 
 static int cmp_span(const void *a, const void *b) {
-  const site_span_t *x = a, *y = b;
+  const rp_span_t *x = a, *y = b;
   return x->span < y->span ? -1 : x->span > y->span;
 }
 
@@ -631,7 +653,7 @@ static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t 
   }
   rp_puts(&b, "</tr></thead>\n<tbody>\n");
   for (size_t i = 0; i < br->n; i++) {
-    const site_span_t *sp = &br->span[i];
+    const rp_span_t *sp = &br->span[i];
     rp_printf(&b, "<tr><th scope=\"row\"><a href=\"span-%u/index.html\">%u</a></th>", sp->span, sp->span);
     size_t j = 0;
     for (size_t k = 0; k < nc; k++) {
@@ -710,25 +732,23 @@ static const char line_script[] =
     "  shown();\n"
     "})();\n";
 
-/* One row of the line's table. */
-static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, const site_span_t *sp,
-                     rp_buf_t *href) {
-  const sw_stored_assessment_t *a = &sp->sa;
+/* One row of the line's table: span `span` of bridge, its latest period's assessment a. */
+static void line_row(rp_buf_t *b, const rp_site_t *s, const char *bridge, unsigned span, const char *latest,
+                     const sw_stored_assessment_t *a) {
   const rp_words_t *w = s->w;
-  href->n = 0;
-  rp_url(href, br->name);
-  rp_puts(href, "/");
-  size_t nb = href->n;
-  rp_printf(b, "<tr><td><a href=\"%sindex.html\">", href->p);
-  rp_esc(b, br->name);
-  rp_printf(b, "</a></td><td data-v=\"%u\"><a href=\"%sspan-%u/index.html\">%u</a></td>", sp->span, href->p,
-            sp->span, sp->span);
+  rp_buf_t href = {0};
+  rp_url(&href, bridge);
+  rp_puts(&href, "/");
+  rp_printf(b, "<tr><td><a href=\"%sindex.html\">", href.p);
+  rp_esc(b, bridge);
+  rp_printf(b, "</a></td><td data-v=\"%u\"><a href=\"%sspan-%u/index.html\">%u</a></td>", span, href.p, span,
+            span);
   int r = rp_condition_rank(a->has_condition, a->condition);
   rp_printf(b, "<td data-v=\"%d\">", r);
-  rp_printf(href, "span-%u/", sp->span);
-  rp_url(href, sp->latest);
-  rp_puts(href, "/index.html");
-  light_link(b, href->p, r, s->t);
+  rp_printf(&href, "span-%u/", span);
+  rp_url(&href, latest);
+  rp_puts(&href, "/index.html");
+  light_link(b, href.p, r, s->t);
   rp_puts(b, "</td><td class=\"why\">");
   rp_esc(b, a->has_reasons ? a->reasons : "");
   double v[3] = {a->f1_hz, a->f1_normalised_hz, a->d_max_mm};
@@ -746,10 +766,11 @@ static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, c
   if (g) rp_printf(b, "%.6g", a->fatigue[a->fatigue_governing].remaining_life_years);
   rp_puts(b, "\">");
   rp_life(b, a);
-  rp_printf(b, "</td><td><a href=\"%s\">", href->p);
-  rp_esc(b, sp->latest);
+  rp_printf(b, "</td><td><a href=\"%s\">", href.p);
+  rp_esc(b, latest);
   rp_puts(b, "</a></td></tr>\n");
-  href->n = nb;
+  if (href.oom) b->oom = true;
+  rp_buf_free(&href);
 }
 
 /* OUT/index.html: a row per span of every bridge, its latest condition. */
@@ -787,13 +808,13 @@ static void line_row_empty(rp_buf_t *b, const rp_site_t *s, const char *bridge, 
 static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, size_t n,
                              const sw_index_rows_t *expected, const char *title) {
   const rp_words_t *w = s->w;
-  rp_buf_t b = {0}, href = {0};
+  rp_buf_t b = {0};
   rp_page_begin(&b, s->t->lang, title, "", NULL, 0);
   size_t spans = 0, bad = 0;
   for (size_t i = 0; i < n; i++)
     for (size_t k = 0; k < br[i].n; k++) {
       spans++;
-      if (rp_condition_rank(br[i].span[k].sa.has_condition, br[i].span[k].sa.condition) != 0) bad++;
+      if (br[i].span[k].rank[br[i].span[k].n_periods - 1] != 0) bad++;
     }
   rp_puts(&b, "<p>");
   rp_printf(&b, w->summary_fmt, spans, bad);
@@ -823,7 +844,7 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   rp_puts(&b, "</tr></thead>\n<tbody>\n");
   for (size_t i = 0; i < n; i++)
     for (size_t k = 0; k < br[i].n; k++)
-      line_row(&b, s, &br[i], &br[i].span[k], &href);
+      rp_puts(&b, br[i].span[k].row);
   /* the line's spans without a report yet, in the line's order */
   for (size_t i = 0; expected && i < expected->n; i++) {
     const sw_index_row_t *r = &expected->row[i];
@@ -835,7 +856,6 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   rp_pathf(path, sizeof path, "%s/index.html", s->dir);
   sw_status_t st = rp_site_put(ctx, s, path, &b);
   rp_buf_free(&b);
-  rp_buf_free(&href);
   return st;
 }
 
@@ -872,6 +892,36 @@ static const char site_css[] =
     "footer{margin:2rem 0 1rem;font-size:.8rem;color:#666}\n"
     "@media (max-width:40rem){body{padding:0 .5rem}td.why{min-width:12rem}}\n";
 
+/* The pages are renamed into place without an fsync each (rp_site_put): one syncfs of
+ * their file system when they are all there. A page lost in a crash before it is
+ * rewritten by the next run, as any page that differs from what it should show. */
+static sw_status_t sync_site(sw_ctx_t *ctx, const char *dir) {
+  int fd = open(dir, O_RDONLY | O_DIRECTORY);
+  if (fd < 0 || syncfs(fd) != 0) {
+    int e = errno;
+    if (fd >= 0) close(fd);
+    return sw_fail(ctx, SW_EIO, "%s: cannot sync the site's pages to disk: %s", dir, strerror(e));
+  }
+  close(fd);
+  return SW_OK;
+}
+
+/* The key of the spans' caches: what every page depends on beyond the span's folders
+ * (the program, the words, the line's name). */
+static uint64_t site_key(const rp_site_t *s) {
+  static const char magic[] = "strainwatch site 1";
+  uint64_t h = rp_fnv(RP_FNV_START, magic, sizeof magic);
+  h = rp_fnv(h, sw_version(), strlen(sw_version()) + 1);
+  const char *lang = s->t->lang ? s->t->lang : "";
+  h = rp_fnv(h, lang, strlen(lang) + 1);
+  h = rp_fnv(h, s->title, strlen(s->title) + 1);
+  for (size_t i = 0; i < SW_LABEL_COUNT; i++) {
+    const char *l = s->t->label[i] ? s->t->label[i] : "";
+    h = rp_fnv(h, l, strlen(l) + 1);
+  }
+  return h;
+}
+
 static int cmp_bridge(const void *a, const void *b) {
   return strcmp(((const site_bridge_t *)a)->name, ((const site_bridge_t *)b)->name);
 }
@@ -885,6 +935,7 @@ sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *tit
   sw_status_t st = list_dir(ctx, dir, true, &names, &n);
   /* the pages' name of the line: the caller's, else the word for an overview */
   s.title = title ? title : s.w->overview;
+  s.key = site_key(&s);
   site_bridge_t *br = st == SW_OK ? sw_calloc(ctx, n ? n : 1, sizeof *br) : NULL;
   if (st == SW_OK && !br) st = SW_ENOMEM;
   for (size_t i = 0; st == SW_OK && i < n; i++) {
@@ -908,6 +959,7 @@ sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *tit
     st = rp_site_put(ctx, &s, path, &css);
     rp_buf_free(&css);
   }
+  if (st == SW_OK && s.st.written) st = sync_site(ctx, dir);
   for (size_t i = 0; br && i < nb; i++)
     bridge_free(&br[i]);
   free(br);

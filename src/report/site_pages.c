@@ -370,14 +370,6 @@ sw_status_t rp_period_page(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, unsi
   return st;
 }
 
-/* FNV-1a, 64 bits, over n bytes continuing from h. */
-static uint64_t fnv(uint64_t h, const void *data, size_t n) {
-  const unsigned char *c = data;
-  for (size_t i = 0; i < n; i++)
-    h = (h ^ c[i]) * 1099511628211ull;
-  return h;
-}
-
 /* span-N/trends.svg: sw_fig_trends over the periods of the latest's baseline, as the
  * reports draw figure 8. Its inputs' hash is kept in the file, and an SVG with the
  * same hash is not drawn again. *drawn: the file is there. */
@@ -395,13 +387,13 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
   snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", span, last->sa.baseline);
   const json_t *tj = json_object_get(last->json, "temperature");
   double ref_c = json_is_true(json_object_get(tj, "normalised")) ? jnum(tj, "reference_c") : NAN;
-  uint64_t h = fnv(14695981039346656037ull, sw_version(), strlen(sw_version()));
-  h = fnv(h, title, strlen(title));
-  h = fnv(h, &ref_c, sizeof ref_c);
+  uint64_t h = rp_fnv(RP_FNV_START, sw_version(), strlen(sw_version()));
+  h = rp_fnv(h, title, strlen(title));
+  h = rp_fnv(h, &ref_c, sizeof ref_c);
   for (size_t i = 0; i < n; i++)
     if (strcmp(p[i].sa.baseline, last->sa.baseline) == 0) {
       per[m] = p[i].name, txt[m++] = p[i].text;
-      h = fnv(fnv(h, p[i].name, strlen(p[i].name) + 1), p[i].text, strlen(p[i].text) + 1);
+      h = rp_fnv(rp_fnv(h, p[i].name, strlen(p[i].name) + 1), p[i].text, strlen(p[i].text) + 1);
     }
   char path[PAGE_PATH_MAX], key[64];
   rp_pathf(path, sizeof path, "%s/trends.svg", sdir);

@@ -61,6 +61,17 @@ site_files "$T/o1" > "$T/m1"
 check 'grep -q "0 span period(s) due" "$T/e1b" && ! grep -q span- "$T/p1b"' "a second run reports nothing again"
 site_files "$T/o1" > "$T/m1b"
 check 'diff "$T/m1" "$T/m1b" > /dev/null && ! grep -q "\.html$" "$T/p1b"' "and leaves every page of the site as it was (mtimes kept)"
+# the spans' caches: one a span; a page deleted or a cache damaged makes the span be
+# read again, the page back as it was, nothing else written
+check '[ "$(find "$T/o1" -name .site-cache | wc -l)" -eq 4 ]' "a cache in each of the 4 span folders"
+cp "$T/o1/viaduct-1/span-2/2026-11/index.html" "$T/page-before"
+rm "$T/o1/viaduct-1/span-2/2026-11/index.html"
+printf 'strainwatch-site-cache 1 0000\ngarbage\n' > "$T/o1/viaduct-2/span-1/.site-cache"
+"$BIN" index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o1" > "$T/p1c" 2> "$T/e1c"
+check '[ $? -eq 0 ] && cmp -s "$T/page-before" "$T/o1/viaduct-1/span-2/2026-11/index.html" &&
+       [ "$(grep -c "\.html$" "$T/p1c")" -eq 1 ]' "a deleted page is written again, alone ($(cat "$T/p1c" "$T/e1c" | head -5))"
+check 'head -1 "$T/o1/viaduct-2/span-1/.site-cache" | grep -q "^strainwatch-site-cache 1 [0-9a-f]\{16\}$"' \
+  "a damaged cache is replaced"
 # one span-period's reasons changed (markup in them): only its page, its span's and the
 # line's are rewritten, the text escaped; then a bridge folder named with <&" and '
 cp -a "$T/o1" "$T/o6"
@@ -97,7 +108,7 @@ done
 check '[ ! -e "$T/o2/index.json" ]' "shards leave the overviews to 'index'"
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a2" -o "$T/o2" > "$T/pi" 2> "$T/ei"
 check '[ $? -eq 0 ] && grep -q "/index.pdf$" "$T/pi"' "index: exit 0 ($(cat "$T/ei"))"
-check 'diff -r "$T/o1" "$T/o2" > "$T/d12"' "three shards give the same bytes as one process: $(head -5 "$T/d12" 2> /dev/null)"
+check 'diff -r -x .site-cache "$T/o1" "$T/o2" > "$T/d12"' "three shards give the same bytes as one process: $(head -5 "$T/d12" 2> /dev/null)"
 check 'grep -q "shard 2/3: 1 of 4 span(s)" "$T/e2-2" && grep -q "shard 1/3: 2 of 4 span(s)" "$T/e2-1"' \
   "round robin: shard 1 gets two spans, shard 2 one"
 fi
@@ -128,7 +139,7 @@ rm "$T/o3/viaduct-2/span-1"
 "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a3" --inbox "$T/in" -o "$T/o3" --shard 3/3 > /dev/null 2> "$T/e5"
 check '[ $? -le 1 ] && grep -q "2 span period(s) due, 2 reported" "$T/e5"' "rerunning shard 3 alone: $(grep "span period(s) due" "$T/e5")"
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a3" -o "$T/o3" > /dev/null 2>&1
-check 'diff -r "$T/o1" "$T/o3" > "$T/d13"' "after the repair the line's reports equal the one-process run: $(head -5 "$T/d13" 2> /dev/null)"
+check 'diff -r -x .site-cache "$T/o1" "$T/o3" > "$T/d13"' "after the repair the line's reports equal the one-process run: $(head -5 "$T/d13" 2> /dev/null)"
 
 fi
 

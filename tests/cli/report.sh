@@ -53,7 +53,7 @@ cp "$I/index.pdf" "$T/index1.pdf"
 # the same bytes again (PDF dates from SOURCE_DATE_EPOCH)
 cp -r "$D" "$T/first"
 "$BIN" -q report -a "$T/a.db" --period 2026-11 -o "$T/out" > /dev/null 2>&1
-check 'diff -r "$T/first" "$D" > /dev/null && cmp -s "$T/index1.pdf" "$I/index.pdf"' "a rerun writes the same bytes (index too)"
+check 'diff -r -x .site-cache "$T/first" "$D" > /dev/null && cmp -s "$T/index1.pdf" "$I/index.pdf"' "a rerun writes the same bytes (index too)"
 check '[ -z "$(ls "$T/out/yang-zhuang/span-2" | grep -v -e "^2026-11$" -e "^index.html$" -e "^trends.svg$")" ]' "the rerun replaced the folder, nothing left over"
 # the records moved away: the history and spectrum are left out with a warning, the rest is written
 mv "$T/dam" "$T/dam-moved"

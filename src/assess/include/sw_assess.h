@@ -1037,6 +1037,9 @@ typedef struct sw_stored_assessment {
  * of a newer schema than this program writes. */
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
                                     sw_stored_assessment_t *out);
+/* The same from the parsed JSON (j not kept). */
+sw_status_t sw_assessment_from_json_value(sw_ctx_t *ctx, const json_t *j, const char *what,
+                                          sw_stored_assessment_t *out);
 void sw_stored_assessment_free(sw_stored_assessment_t *s);
 
 #endif

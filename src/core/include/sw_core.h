@@ -247,13 +247,17 @@ typedef struct sw_file_tmp {
   char tmp[4096];
   int err;     /* errno of the first failed sw_file_tmp_write (0: none) */
   bool direct; /* path is a device or pipe (/dev/null, /dev/stdout): written in place */
+  /* set after sw_file_tmp_open: no fsync before the rename, for the many small files of
+   * one job that syncs their file system once at its end (the site's pages) */
+  bool no_sync;
 } sw_file_tmp_t;
 
 /* Opens path for writing through a temporary file (a device or pipe such as
  * /dev/null or /dev/stdout is written in place, never replaced). SW_ECANTCREAT,
  * naming path and the reason, on failure (a folder included). */
 sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t);
-/* Flushes, syncs and renames into place; SW_EIO naming the path on a write error. */
+/* Flushes, syncs (unless no_sync) and renames into place; SW_EIO naming the path on a
+ * write error. */
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t);
 /* Closes and removes the temporary file. Safe after a failed open or a commit. */
 void sw_file_tmp_abort(sw_file_tmp_t *t);
