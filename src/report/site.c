@@ -4,8 +4,8 @@
  * same bytes, and it is then left alone (compared before it is replaced). */
 #define _GNU_SOURCE /* syncfs */
 #include <dirent.h>
-#include <fcntl.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>

@@ -71,7 +71,8 @@ static const char *next_line(const char *text, size_t len, size_t *at, size_t *n
 }
 
 /* A block "WORD BYTES\n" then BYTES bytes and a line break; its start in *p. */
-static bool next_block(const char *text, size_t len, size_t *at, const char *word, const char **p, size_t *n) {
+static bool next_block(const char *text, size_t len, size_t *at, const char *word, const char **p,
+                       size_t *n) {
   size_t ln;
   const char *l = next_line(text, len, at, &ln);
   size_t w = strlen(word);
