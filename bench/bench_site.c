@@ -1,6 +1,7 @@
 /* The static site of a large line (issue 22): a synthetic output folder of SPANS spans
  * (10 bridges) x PERIODS periods, each period folder holding a copy of a real
- * assessment.json (its condition and f1 varied) and the names of a report's files
+ * assessment.json (its condition and f1 varied; a tenth of them watch or alert with
+ * the copy's reasons and findings, the others good without) and the names of a report's files
  * (empty: images are not part of the figure), then sw_report_site_write timed three
  * times: the first writing (every page new), a rewrite with nothing changed, and a
  * nightly rewrite after one span's latest period changed. Prints the times, the pages
@@ -32,16 +33,27 @@ static const char *const files[] = {"report.pdf",
                                     "fig-11-fatigue.png",
                                     "fig-12-loads.png"};
 
-/* One period's assessment: the model's with span, baseline, condition and f1 set. */
+/* One period's assessment: the model's with span, baseline, condition and f1 set. A
+ * line in service is mostly good: 1 span-period in 15 is watch and 1 in 30 alert, as
+ * the model has it (its reasons and located zones); a good one has neither. */
 static int write_period(json_t *model, const char *dir, unsigned span, unsigned k, unsigned periods) {
-  static const char *const cond[] = {"good", "good", "good", "watch", "alert"};
-  json_object_set_new(model, "span", json_integer(span));
-  json_object_set_new(model, "baseline", json_string("2024-01"));
-  json_object_set_new(model, "condition", json_string(cond[(span * 7 + k) % 5]));
-  json_object_set_new(model, "f1_hz", json_real(8.0 - 0.01 * k + 0.001 * (span % 13)));
+  unsigned r = (span * 7 + k * 3) % 30;
+  const char *cond = r == 0 ? "alert" : r < 3 ? "watch" : "good";
+  json_t *a = json_deep_copy(model);
+  if (!a) return -1;
+  json_object_set_new(a, "span", json_integer(span));
+  json_object_set_new(a, "baseline", json_string("2024-01"));
+  json_object_set_new(a, "condition", json_string(cond));
+  json_object_set_new(a, "f1_hz", json_real(8.0 - 0.01 * k + 0.001 * (span % 13)));
+  if (r >= 3) {
+    json_object_set_new(a, "condition_reasons", json_string(""));
+    json_object_set_new(a, "damage", json_array());
+  }
   char p[4200];
   snprintf(p, sizeof p, "%s/assessment.json", dir);
-  if (json_dump_file(model, p, JSON_INDENT(2) | JSON_REAL_PRECISION(15))) return -1;
+  int bad = json_dump_file(a, p, JSON_INDENT(2) | JSON_REAL_PRECISION(15));
+  json_decref(a);
+  if (bad) return -1;
   for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
     snprintf(p, sizeof p, "%s/%s", dir, files[i]);
     FILE *f = fopen(p, "w");

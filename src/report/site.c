@@ -20,6 +20,11 @@
 #define SITE_PATH_MAX 4096
 /* an assessment.json larger than this is not one */
 #define SITE_JSON_MAX ((size_t)64 << 20)
+/* A line of more spans: its index lists the bridges, and of the spans those not in
+ * good condition; every span is a row of its bridge's grid (pages under 100 kB). */
+#define SITE_FLAT_SPANS 200
+/* A bridge's grid of more cells links each span's latest period only. */
+#define SITE_LINKED_CELLS 1200
 
 /* ------------------------------------------------------------------ text buffer -- */
 
@@ -155,6 +160,10 @@ static const rp_words_t words_en = {
     .value_col = "Value",
     .shown_fmt = "%u of %u rows shown",
     .no_trends = "No trends figure: fewer than two periods, or none drawable.",
+    .bridges = "Bridges",
+    .spans_col = "Spans",
+    .watch_alert = "Spans on watch or alert, or not assessed",
+    .good_listed_fmt = "The %zu span(s) in good condition are on their bridges' pages.",
     .fig = {"", "strain history", "amplitude spectrum", "deflection along the span", "strain envelope",
             "degradation map", "strain mode shapes", "calibration curve", "trends", "3-D girder",
             "f₁ against temperature", "fatigue", "train masses"},
@@ -203,6 +212,10 @@ static const rp_words_t words_zh = {
     .value_col = "数值",
     .shown_fmt = "显示 %u / %u 行",
     .no_trends = "无趋势图：监测期少于两个，或无法绘制。",
+    .bridges = "桥梁",
+    .spans_col = "跨数",
+    .watch_alert = "关注、警报或尚未评估的跨",
+    .good_listed_fmt = "状态良好的 %zu 跨列于各桥页面。",
     .fig = {"", "应变时程", "幅值谱", "沿跨挠度", "应变包络", "损伤分布图", "应变模态", "标定曲线", "趋势",
             "三维梁体", "f₁ 与温度", "疲劳", "列车质量"},
 };
@@ -626,7 +639,17 @@ static void grid_cell(rp_buf_t *b, const char *href, int rank, const sw_template
   rp_puts(b, "</a></td>");
 }
 
-/* OUT/<bridge>/index.html: its spans across the periods, a traffic light each. */
+/* A grid cell that is not a link (a large bridge's): the word, drawn as a dot (class
+ * t-good ...). */
+static void grid_text(rp_buf_t *b, int rank, const sw_template_t *t) {
+  rp_printf(b, "<td class=\"t%s\">", rank_class(rank) + 1);
+  rp_esc(b, rank_word(t, rank));
+  rp_puts(b, "</td>");
+}
+
+/* OUT/<bridge>/index.html: its spans across the periods, a traffic light each (each a
+ * link to its period's page; on a grid of more than SITE_LINKED_CELLS the latest of
+ * each span only, the others reached through the span's page, to keep the page small). */
 static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, const char *line_title) {
   char **cols = NULL;
   size_t nc = 0;
@@ -643,6 +666,7 @@ static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t 
     rp_esc(&b, w->overview_pdf);
     rp_puts(&b, "</a></p>\n");
   }
+  bool linked = br->n * nc <= SITE_LINKED_CELLS;
   rp_puts(&b, "<div class=\"scroll\"><table class=\"grid\">\n<thead><tr><th scope=\"col\">");
   rp_esc(&b, w->span);
   rp_puts(&b, "</th>");
@@ -661,6 +685,10 @@ static sw_status_t bridge_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t 
         j++;
       if (j == sp->n_periods || strcmp(sp->period[j], cols[k]) != 0) {
         rp_puts(&b, "<td></td>");
+        continue;
+      }
+      if (!linked && j + 1 < sp->n_periods) {
+        grid_text(&b, sp->rank[j], s->t);
         continue;
       }
       href.n = 0;
@@ -805,6 +833,45 @@ static void line_row_empty(rp_buf_t *b, const rp_site_t *s, const char *bridge, 
              "data-v=\"\">—</td><td>—</td></tr>\n");
 }
 
+/* A long line's table of its bridges: spans, how many in each condition, the latest
+ * period. */
+static void bridges_table(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, size_t n) {
+  const rp_words_t *w = s->w;
+  const sw_template_t *t = s->t;
+  rp_puts(b, "<h2>");
+  rp_esc(b, w->bridges);
+  rp_puts(b, "</h2>\n<div class=\"scroll\"><table>\n<thead><tr>");
+  const char *heads[] = {w->bridge,       w->spans_col,    rank_word(t, 0),
+                         rank_word(t, 1), rank_word(t, 2), w->latest};
+  for (size_t k = 0; k < sizeof heads / sizeof *heads; k++) {
+    rp_puts(b, "<th scope=\"col\">");
+    rp_esc(b, heads[k]);
+    rp_puts(b, "</th>");
+  }
+  rp_puts(b, "</tr></thead>\n<tbody>\n");
+  for (size_t i = 0; i < n; i++) {
+    size_t count[3] = {0, 0, 0};
+    const char *latest = "";
+    for (size_t k = 0; k < br[i].n; k++) {
+      const rp_span_t *sp = &br[i].span[k];
+      int r = sp->rank[sp->n_periods - 1];
+      if (r >= 0) count[r]++;
+      if (strcmp(sp->period[sp->n_periods - 1], latest) > 0) latest = sp->period[sp->n_periods - 1];
+    }
+    rp_puts(b, "<tr><td><a href=\"");
+    rp_url(b, br[i].name);
+    rp_puts(b, "/index.html\">");
+    rp_esc(b, br[i].name);
+    rp_printf(b,
+              "</a></td><td class=\"n\">%zu</td><td class=\"n\">%zu</td><td class=\"n\">%zu</td><td "
+              "class=\"n\">%zu</td><td>",
+              br[i].n, count[0], count[1], count[2]);
+    rp_esc(b, latest);
+    rp_puts(b, "</td></tr>\n");
+  }
+  rp_puts(b, "</tbody>\n</table></div>\n");
+}
+
 static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, size_t n,
                              const sw_index_rows_t *expected, const char *title) {
   const rp_words_t *w = s->w;
@@ -825,7 +892,15 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
     rp_esc(&b, w->overview_pdf);
     rp_puts(&b, "</a>");
   }
-  rp_puts(&b, "</p>\n<p class=\"hint\" id=\"filter\" hidden><label>");
+  rp_puts(&b, "</p>\n");
+  bool flat = spans <= SITE_FLAT_SPANS;
+  if (!flat) bridges_table(&b, s, br, n);
+  if (!flat) {
+    rp_puts(&b, "<h2>");
+    rp_esc(&b, w->watch_alert);
+    rp_puts(&b, "</h2>\n");
+  }
+  rp_puts(&b, "<p class=\"hint\" id=\"filter\" hidden><label>");
   rp_esc(&b, w->filter);
   rp_puts(&b, " <input type=\"search\" placeholder=\"");
   rp_esc(&b, w->filter_hint);
@@ -844,7 +919,7 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   rp_puts(&b, "</tr></thead>\n<tbody>\n");
   for (size_t i = 0; i < n; i++)
     for (size_t k = 0; k < br[i].n; k++)
-      rp_puts(&b, br[i].span[k].row);
+      if (flat || br[i].span[k].rank[br[i].span[k].n_periods - 1] != 0) rp_puts(&b, br[i].span[k].row);
   /* the line's spans without a report yet, in the line's order */
   for (size_t i = 0; expected && i < expected->n; i++) {
     const sw_index_row_t *r = &expected->row[i];
@@ -852,6 +927,11 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
     if (!site_has(br, n, r->bridge, r->span, &bridge)) line_row_empty(&b, s, r->bridge, bridge, r->span);
   }
   rp_puts(&b, "</tbody>\n</table></div>\n");
+  if (!flat) {
+    rp_puts(&b, "<p>");
+    rp_printf(&b, w->good_listed_fmt, spans - bad);
+    rp_puts(&b, "</p>\n");
+  }
   rp_page_end(&b, line_script);
   rp_pathf(path, sizeof path, "%s/index.html", s->dir);
   sw_status_t st = rp_site_put(ctx, s, path, &b);
@@ -885,6 +965,11 @@ static const char site_css[] =
     ".grid td a::before{content:\"●\";display:inline-block;width:1.3em}\n"
     ".grid td.c-good a::before{color:#009e73}.grid td.c-watch a::before{color:#e69f00}"
     ".grid td.c-alert a::before{color:#d55e00}.grid td.c-none a::before{color:#999}\n"
+    ".grid td[class^=t-]{color:transparent;font-size:1.3em;line-height:1;overflow:hidden;white-space:nowrap;"
+    "max-width:1.3em}\n"
+    ".grid td[class^=t-]::before{content:\"●\";display:inline-block;width:1.3em}\n"
+    ".grid td.t-good::before{color:#009e73}.grid td.t-watch::before{color:#e69f00}"
+    ".grid td.t-alert::before{color:#d55e00}.grid td.t-none::before{color:#999}\n"
     ".vh{position:absolute;width:1px;height:1px;overflow:hidden;clip:rect(0 0 0 0);white-space:nowrap}\n"
     "figure{margin:1rem 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}\n"
     "figcaption{font-size:.9rem;color:#333}\n"

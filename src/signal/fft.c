@@ -124,7 +124,8 @@ sw_status_t sw_fft_amplitude(sw_ctx_t *ctx, sw_fft_t *f, const double *x, size_t
   for (size_t k = 0; k < nb; k++) {
     /* one-sided: the negative-frequency half folds onto k, except at DC and Nyquist */
     double c = (k == 0 || (f->n % 2 == 0 && k == nb - 1)) ? 1.0 : 2.0;
-    amp[k] = c * hypot(f->out[k][0], f->out[k][1]) / wsum;
+    double re = f->out[k][0], im = f->out[k][1]; /* finite and far from overflow: no hypot */
+    amp[k] = c * sqrt(re * re + im * im) / wsum;
   }
   return SW_OK;
 }
