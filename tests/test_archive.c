@@ -397,9 +397,10 @@ static void test_create_reopen(void) {
   CHECK_STR(v, sw_version());
   /* every table of the issue is there */
   static const char *const tables[] = {
-      "files",        "periods",          "passages",     "sensor_features", "profiles",       "rejections",
-      "baselines",    "baseline_periods", "calibrations", "assessments",     "faulty_sensors", "axles",
-      "aux_features", "fatigue_counts",   "fatigue_bins", "vehicles",        "influence_sums"};
+      "files",          "periods",        "passages",         "sensor_features", "profiles",
+      "rejections",     "baselines",      "baseline_periods", "calibrations",    "assessments",
+      "faulty_sensors", "axles",          "aux_features",     "fatigue_counts",  "fatigue_bins",
+      "vehicles",       "influence_sums", "notifications"};
   for (size_t k = 0; k < sizeof tables / sizeof *tables; k++) {
     char sql[160];
     snprintf(sql, sizeof sql, "SELECT count(*) FROM sqlite_master WHERE name = '%s'", tables[k]);
@@ -409,8 +410,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -427,7 +428,7 @@ static void test_create_reopen(void) {
           "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
           "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
           "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; DROP TABLE "
-          "influence_sums; "
+          "influence_sums; DROP TABLE notifications; "
           "DELETE FROM schema_migrations "
           "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -436,8 +437,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -732,8 +733,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);

@@ -71,6 +71,7 @@ extern const cyaml_strval_t config_contact_sv[2];
 extern const cyaml_strval_t config_spectrum_sv[4];
 extern const cyaml_strval_t config_period_sv[3];
 extern const cyaml_strval_t config_load_norm_sv[2];
+extern const cyaml_strval_t config_notify_on_sv[2];
 #define SW_NSV(a) (sizeof(a) / sizeof((a)[0]))
 /* The name of an enum value in its table. */
 const char *config_enum_name(const cyaml_strval_t *sv, size_t n, int value);

@@ -400,6 +400,34 @@ static const cyaml_schema_field_t weighing_fields[] = {
     ENUMF("normalise", OPT, sw_cfg_weighing_t, normalise, config_load_norm_sv),
     CYAML_FIELD_END};
 
+/* ---- notify (issue 24) ---- */
+
+const cyaml_strval_t config_notify_on_sv[2] = {{"condition", SW_NOTIFY_ON_CONDITION},
+                                               {"gauge", SW_NOTIFY_ON_GAUGE}};
+static const cyaml_schema_value_t notify_arg_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, 4096)};
+static const cyaml_schema_value_t notify_on_schema = {
+    CYAML_VALUE_ENUM(CYAML_FLAG_STRICT, sw_notify_on_t, config_notify_on_sv, NSV(config_notify_on_sv))};
+static const cyaml_schema_value_t mail_to_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, 256)};
+
+static const cyaml_schema_field_t mail_fields[] = {
+    CYAML_FIELD_SEQUENCE("to", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_mail_t, to, &mail_to_schema, 0,
+                         SW_CFG_NOTIFY_MAX_RECIPIENTS),
+    STR("from", OPT, sw_cfg_mail_t, from), STR("sendmail", OPT, sw_cfg_mail_t, sendmail), CYAML_FIELD_END};
+
+static const cyaml_schema_field_t notify_fields[] = {
+    CYAML_FIELD_SEQUENCE("command", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_notify_t, command,
+                         &notify_arg_schema, 0, SW_CFG_NOTIFY_MAX_ARGS),
+    CYAML_FIELD_SEQUENCE("events", CYAML_FLAG_POINTER | OPT | FLOW, sw_cfg_notify_t, events,
+                         &notify_on_schema, 1, NSV(config_notify_on_sv)),
+    CYAML_FIELD_FLOAT("timeout_s", OPT, sw_cfg_notify_t, timeout_s),
+    CYAML_FIELD_MAPPING("mail", OPT, sw_cfg_notify_t, mail, mail_fields), CYAML_FIELD_END};
+
+bool sw_config_notify_on(const sw_cfg_notify_t *n, sw_notify_on_t on) {
+  for (unsigned i = 0; i < n->events_count; i++)
+    if (n->events[i] == on) return true;
+  return false;
+}
+
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
     CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema, 0,
@@ -420,6 +448,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_MAPPING("fatigue", OPT, sw_config_t, fatigue, fatigue_fields),
     CYAML_FIELD_MAPPING("weighing", OPT, sw_config_t, weighing, weighing_fields),
+    CYAML_FIELD_MAPPING("notify", OPT, sw_config_t, notify, notify_fields),
     CYAML_FIELD_END};
 const cyaml_schema_field_t *const config_top_fields = top_fields;
 
@@ -461,6 +490,7 @@ static const char *expectation(const char *field) {
       {"gauge_m", "a gauge length in metres, > 0"},
       {"modes", "a whole number of modes, >= 1"},
       {"share", "a share >= 0"},
+      {"timeout_s", "a time in seconds, > 0"},
       {"N_ref", "a number of cycles, > 0"},
       {"delta_sigma_ref_MPa", "a stress range in MPa, > 0"},
       {"m1", "a slope from 1 to 50"},

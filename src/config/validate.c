@@ -1200,6 +1200,65 @@ static sw_status_t check_weighing(const vctx_t *v, sw_cfg_weighing_t *w) {
   return in_range(v, "weighing.model_u_pct", w->model_u_pct, 0, 10, "a share in %");
 }
 
+/* ---- notify (issue 24) ---- */
+
+/* An e-mail address as it goes into a header: local@domain, printable ASCII
+ * without blanks, quotes, commas or angle brackets (so nothing can add a header). */
+static sw_status_t mail_address(const vctx_t *v, const char *path, const char *s) {
+  size_t n = strlen(s);
+  const char *at = strchr(s, '@');
+  if (n == 0 || n > 254 || !at || at == s || !at[1] || strchr(at + 1, '@'))
+    return bad(v, path, "'%.60s' is not an e-mail address, expected name@host", s);
+  for (const char *c = s; *c; c++) {
+    unsigned char u = (unsigned char)*c;
+    if (u <= ' ' || u >= 0x7F || strchr("\"(),:;<>[]\\", u))
+      return bad(v, path,
+                 "'%.60s' has the character '%c', expected an address name@host without blanks, "
+                 "quotes, commas or brackets",
+                 s, isprint(u) ? u : '?');
+  }
+  return SW_OK;
+}
+
+/* The command's arguments not empty, each event once, a timeout, the mail's
+ * addresses and an absolute sendmail path (default SW_CFG_SENDMAIL). */
+static sw_status_t check_notify(const vctx_t *v, sw_cfg_notify_t *n) {
+  char p[128];
+  sw_status_t st;
+  for (unsigned i = 0; i < n->command_count; i++) {
+    PATH(p, "notify.command[%u]", i + 1);
+    if (!n->command[i][0]) return bad(v, p, "empty, expected a program (then its arguments)");
+  }
+  if (!n->events) {
+    n->events = sw_calloc(v->ctx, 2, sizeof *n->events);
+    if (!n->events) return SW_ENOMEM;
+    n->events[0] = SW_NOTIFY_ON_CONDITION, n->events[1] = SW_NOTIFY_ON_GAUGE;
+    n->events_count = 2;
+  }
+  for (unsigned i = 0; i < n->events_count; i++)
+    for (unsigned j = 0; j < i; j++)
+      if (n->events[i] == n->events[j]) {
+        PATH(p, "notify.events[%u]", i + 1);
+        return bad(v, p, "'%s' twice, expected each of condition, gauge once",
+                   config_enum_name(config_notify_on_sv, SW_NSV(config_notify_on_sv), (int)n->events[i]));
+      }
+  if (!has(v, "notify.timeout_s")) n->timeout_s = 60;
+  if ((st = in_range(v, "notify.timeout_s", n->timeout_s, 0.1, 3600, "a time in s"))) return st;
+  sw_cfg_mail_t *m = &n->mail;
+  for (unsigned i = 0; i < m->to_count; i++) {
+    PATH(p, "notify.mail.to[%u]", i + 1);
+    if ((st = mail_address(v, p, m->to[i]))) return st;
+  }
+  if (m->from && (st = mail_address(v, "notify.mail.from", m->from))) return st;
+  if (m->from && !m->to_count)
+    return bad(v, "notify.mail.from", "given without notify.mail.to, expected the recipients in to: [...]");
+  if (!m->sendmail && !(m->sendmail = sw_strdup(v->ctx, SW_CFG_SENDMAIL))) return SW_ENOMEM;
+  if (m->sendmail[0] != '/')
+    return bad(v, "notify.mail.sendmail", "'%.60s' is not an absolute path, expected e.g. %s", m->sendmail,
+               SW_CFG_SENDMAIL);
+  return SW_OK;
+}
+
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -1217,6 +1276,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   if ((st = check_environment(&v, &cfg->environment))) return st;
   if ((st = check_fatigue(&v, cfg, height_m))) return st;
   if ((st = check_weighing(&v, &cfg->weighing))) return st;
+  if ((st = check_notify(&v, &cfg->notify))) return st;
   return check_rest(&v, cfg);
 }
 

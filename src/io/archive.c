@@ -315,6 +315,29 @@ static const char *const schema_v8[] = {
     NULL};
 /* clang-format on */
 
+/* version 9 (issue 24, telling someone): what run told about — one row per event
+ * notified (a span's condition changed, a gauge needs attention), with what the
+ * command and the mail came to, so a rerun tells nobody twice */
+/* clang-format off */
+static const char *const schema_v9[] = {
+    "CREATE TABLE notifications(\n"
+    "  id            INTEGER PRIMARY KEY,\n"
+    "  kind          TEXT NOT NULL CHECK (kind IN ('condition', 'gauge')),\n"
+    "  bridge        TEXT NOT NULL,\n"
+    "  span          INTEGER NOT NULL,\n"
+    "  period        TEXT NOT NULL,\n"
+    "  sensor        TEXT NOT NULL DEFAULT '',\n"
+    "  old_condition TEXT NOT NULL DEFAULT '',\n"
+    "  new_condition TEXT NOT NULL DEFAULT '',\n"
+    "  reasons       TEXT NOT NULL DEFAULT '',\n"
+    "  command       TEXT NOT NULL DEFAULT '',\n"
+    "  mail          TEXT NOT NULL DEFAULT '',\n"
+    "  notified_s    INTEGER NOT NULL\n"
+    ") STRICT;\n",
+    "CREATE INDEX notifications_event ON notifications(bridge, span, period, kind, sensor);\n",
+    NULL};
+/* clang-format on */
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -347,6 +370,7 @@ static const migration_t migrations[] = {
      schema_v6, NULL},
     {"vehicles: each weighed vehicle's mass uncertainty", schema_v7, NULL},
     {"influence_sums: each identified train's passage's influence-line normal equations", schema_v8, NULL},
+    {"notifications: what run told about (condition changes, gauges needing attention)", schema_v9, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -354,10 +378,11 @@ _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VER
 
 /* Tables (and views) sw_archive_count may count. */
 static const char *const count_tables[] = {
-    "files",        "periods",           "passages",     "sensor_features",  "faulty_sensors",
-    "profiles",     "rejections",        "baselines",    "baseline_periods", "calibrations",
-    "assessments",  "schema_migrations", "meta",         "reports",          "axles",
-    "aux_features", "fatigue_counts",    "fatigue_bins", "vehicles",         "influence_sums",
+    "files",         "periods",           "passages",     "sensor_features",  "faulty_sensors",
+    "profiles",      "rejections",        "baselines",    "baseline_periods", "calibrations",
+    "assessments",   "schema_migrations", "meta",         "reports",          "axles",
+    "aux_features",  "fatigue_counts",    "fatigue_bins", "vehicles",         "influence_sums",
+    "notifications",
 };
 
 /* ---- cached statements ---- */
@@ -2482,5 +2507,119 @@ sw_status_t sw_archive_fatigue_sum(sw_ctx_t *ctx, sw_archive_t *a, unsigned span
   }
   if (own) run(NULL, a, ST_COMMIT, "ending a read");
   out->counts.counted = out->counted > 0;
+  return s;
+}
+
+/* ---- notifications (issue 24) ---- */
+
+sw_status_t sw_archive_previous_condition(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                          const char *period, bool *found, char *period_out,
+                                          size_t period_len, char *condition, size_t condition_len) {
+  *found = false;
+  const char *what = "reading the previous period's condition";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT s.period, s.condition FROM assessments s JOIN periods p ON p.id = s.period "
+                          "WHERE s.bridge = ?1 AND s.span = ?2 AND p.start_s < (SELECT start_s FROM periods "
+                          "WHERE id = ?3) ORDER BY p.start_s DESC, s.created_s DESC, s.id DESC LIMIT 1",
+                          &st, what);
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  sqlite3_bind_int64(st, 2, span);
+  bind_str(st, 3, period);
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    *found = column_str(st, 0, period_out, period_len) && column_str(st, 1, condition, condition_len);
+    if (!*found) s = sw_fail(ctx, SW_EDATA, "%s: %s: a stored value too long", a->path, what);
+  } else if (rc != SQLITE_DONE) {
+    s = db_fail(ctx, a, rc, what);
+  }
+  sqlite3_finalize(st);
+  return s;
+}
+
+sw_status_t sw_archive_notified(sw_ctx_t *ctx, sw_archive_t *a, const char *kind, const char *bridge,
+                                unsigned span, const char *period, const char *sensor, bool *found,
+                                char *new_condition, size_t n) {
+  *found = false;
+  const char *what = "reading what was notified";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a,
+                          "SELECT new_condition FROM notifications WHERE bridge = ?1 AND span = ?2 AND "
+                          "period = ?3 AND kind = ?4 AND sensor = ?5 ORDER BY id DESC LIMIT 1",
+                          &st, what);
+  if (s) return s;
+  bind_str(st, 1, bridge);
+  sqlite3_bind_int64(st, 2, span);
+  bind_str(st, 3, period);
+  bind_str(st, 4, kind);
+  bind_str(st, 5, sensor ? sensor : "");
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    *found = true;
+    if (!column_str(st, 0, new_condition, n))
+      s = sw_fail(ctx, SW_EDATA, "%s: %s: a stored value too long", a->path, what);
+  } else if (rc != SQLITE_DONE) {
+    s = db_fail(ctx, a, rc, what);
+  }
+  sqlite3_finalize(st);
+  return s;
+}
+
+static void bind_notification(sqlite3_stmt *st, const void *u) {
+  const sw_notification_t *r = u;
+  bind_str(st, 1, r->kind);
+  bind_str(st, 2, r->bridge);
+  sqlite3_bind_int64(st, 3, r->span);
+  bind_str(st, 4, r->period);
+  bind_str(st, 5, r->sensor ? r->sensor : "");
+  bind_str(st, 6, r->old_condition ? r->old_condition : "");
+  bind_str(st, 7, r->new_condition ? r->new_condition : "");
+  bind_str(st, 8, r->reasons ? r->reasons : "");
+  bind_str(st, 9, r->command ? r->command : "");
+  bind_str(st, 10, r->mail ? r->mail : "");
+  sqlite3_bind_int64(st, 11, archive_now_s());
+}
+
+sw_status_t sw_archive_put_notification(sw_ctx_t *ctx, sw_archive_t *a, const sw_notification_t *r) {
+  const char *what = "recording a notification";
+  bool own;
+  sw_status_t s = tx_begin(ctx, a, &own, what);
+  if (s) return s;
+  s = exec_bound(
+      ctx, a,
+      "INSERT INTO notifications(kind, bridge, span, period, sensor, old_condition, new_condition, "
+      "reasons, command, mail, notified_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+      bind_notification, r, what);
+  if (s) {
+    tx_abort(a, own);
+    return s;
+  }
+  return tx_end(ctx, a, own, what);
+}
+
+sw_status_t sw_archive_rejections_after(sw_ctx_t *ctx, sw_archive_t *a, long long after_id,
+                                        long long *last_id, char ***paths, char ***reasons, size_t *n) {
+  *paths = *reasons = NULL;
+  *n = 0;
+  const char *what = "reading the new rejections";
+  sqlite3_stmt *st = NULL;
+  sw_status_t s = prepare(ctx, a, "SELECT coalesce(max(id), 0) FROM rejections", &st, what);
+  if (s) return s;
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) *last_id = sqlite3_column_int64(st, 0);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_ROW) return db_fail(ctx, a, rc, what);
+  if (after_id < 0) return SW_OK;
+  s = prepare(ctx, a, "SELECT path, reason FROM rejections WHERE id > ?1 AND id <= ?2 ORDER BY id", &st,
+              what);
+  if (s) return s;
+  sqlite3_bind_int64(st, 1, after_id);
+  sqlite3_bind_int64(st, 2, *last_id);
+  char **cols[2];
+  s = collect_text_rows(ctx, a, st, 2, cols, n, what);
+  sqlite3_finalize(st);
+  *paths = cols[0];
+  *reasons = cols[1];
   return s;
 }

@@ -409,6 +409,40 @@ typedef struct sw_cfg_environment {
   double temperature_channel_noise_c; /* per-sample noise of temperature channels */
 } sw_cfg_environment_t;
 
+/* What the nightly run tells someone about (notify.events, issue 24). */
+typedef enum sw_notify_on {
+  SW_NOTIFY_ON_CONDITION, /* a span's condition changed */
+  SW_NOTIFY_ON_GAUGE,     /* a gauge needs attention */
+} sw_notify_on_t;
+
+/* The longest notify.command and the most notify.mail.to entries. */
+#define SW_CFG_NOTIFY_MAX_ARGS 64
+#define SW_CFG_NOTIFY_MAX_RECIPIENTS 100
+/* The default of notify.mail.sendmail. */
+#define SW_CFG_SENDMAIL "/usr/sbin/sendmail"
+
+/* E-mail through the system's sendmail (notify.mail): none without recipients. */
+typedef struct sw_cfg_mail {
+  char **to; /* addresses */
+  unsigned to_count;
+  char *from;     /* the From: address; NULL: sendmail's default (the user running strainwatch) */
+  char *sendmail; /* its path, run as "sendmail -t -oi" with the message on stdin */
+} sw_cfg_mail_t;
+
+/* Telling someone (README, "Telling someone"): a command run and mail sent by run
+ * when a span's condition changes or a gauge needs attention. */
+typedef struct sw_cfg_notify {
+  char **command; /* argv, run without a shell; none: no command */
+  unsigned command_count;
+  sw_notify_on_t *events; /* which; default both */
+  unsigned events_count;
+  double timeout_s; /* the command (and sendmail) is killed after this (s) */
+  sw_cfg_mail_t mail;
+} sw_cfg_notify_t;
+
+/* Whether notify tells about events of kind on (notify.events lists it). */
+bool sw_config_notify_on(const sw_cfg_notify_t *n, sw_notify_on_t on);
+
 typedef struct sw_config {
   sw_cfg_bridge_t bridge;
   sw_cfg_sensor_t *sensors;
@@ -425,6 +459,7 @@ typedef struct sw_config {
   sw_cfg_assessment_t assessment;
   sw_cfg_fatigue_t fatigue;
   sw_cfg_weighing_t weighing;
+  sw_cfg_notify_t notify;
   sw_cfg_train_t *trains; /* custom trains of this configuration */
   unsigned trains_count;
   sw_cfg_dialect_t *dialects; /* CSV exports of loggers, tried before "strainwatch-record 1" */

@@ -503,7 +503,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 8
+#define SW_ARCHIVE_SCHEMA_VERSION 9
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
@@ -685,5 +685,37 @@ typedef struct sw_report_due {
 sw_status_t sw_archive_stale_reports(sw_ctx_t *ctx, sw_archive_t *a, sw_report_due_t **out, size_t *n);
 /* Records that the report of d is written (up to its last_passage_id). */
 sw_status_t sw_archive_put_report(sw_ctx_t *ctx, sw_archive_t *a, const sw_report_due_t *d);
+
+/* ---- notifications: what run told about (issue 24) ---- */
+
+/* The condition of the span's latest stored assessment of a period before period
+ * (by the periods' start; of several, the latest written): *found false when there
+ * is none, else its period and condition ("good", "watch", "alert"). */
+sw_status_t sw_archive_previous_condition(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                          const char *period, bool *found, char *period_out,
+                                          size_t period_len, char *condition, size_t condition_len);
+
+/* One event told about: kind "condition" or "gauge"; sensor, conditions, reasons
+ * NULL or ""; command and mail what they came to ("exit 0", "not found", "timed
+ * out after 60 s", "" when not configured). */
+typedef struct sw_notification {
+  const char *kind, *bridge;
+  unsigned span;
+  const char *period, *sensor, *old_condition, *new_condition, *reasons, *command, *mail;
+} sw_notification_t;
+
+/* Whether an event of kind about (bridge, span, period, sensor; sensor NULL: "") was
+ * told about; *found, and the new condition of the latest such in new_condition. */
+sw_status_t sw_archive_notified(sw_ctx_t *ctx, sw_archive_t *a, const char *kind, const char *bridge,
+                                unsigned span, const char *period, const char *sensor, bool *found,
+                                char *new_condition, size_t n);
+/* Records a notification (the time: SOURCE_DATE_EPOCH, else now). */
+sw_status_t sw_archive_put_notification(sw_ctx_t *ctx, sw_archive_t *a, const sw_notification_t *r);
+
+/* The largest rejection id in *last_id; with after_id >= 0 also the rejections
+ * after it up to that one, in the order stored: *paths and *reasons of *n, freed
+ * with sw_archive_free_strings (what an ingest just rejected). */
+sw_status_t sw_archive_rejections_after(sw_ctx_t *ctx, sw_archive_t *a, long long after_id,
+                                        long long *last_id, char ***paths, char ***reasons, size_t *n);
 
 #endif

@@ -307,6 +307,60 @@ typedef struct sw_index_options {
 void sw_index_options_init(sw_index_options_t *o);
 sw_status_t sw_pipeline_index(sw_ctx_t *ctx, const sw_index_options_t *o);
 
+/* ---- telling someone: the notify command and mail (issue 24, pl_notify.c) ---- */
+
+/* One event: a span's condition changed (old "" when the span had no assessment
+ * before), or a gauge needs attention (sensor; the conditions ""). reasons is one
+ * line, '; '-separated. The paths NULL: those of the report in the notifier's
+ * out_dir (OUT/<bridge>/span-<n>/<period>/report.pdf, assessment.json). */
+typedef struct sw_notify_event {
+  sw_notify_on_t kind;
+  const char *bridge;
+  unsigned span;
+  const char *period;
+  const char *old_condition, *new_condition;
+  const char *sensor;
+  const char *reasons;
+  const char *report_pdf, *assessment_json;
+} sw_notify_event_t;
+
+/* Where a run's notifications go: a bridge's notify section, the archive that keeps
+ * what was told (NULL: nothing kept, nothing looked up), the output folder of the
+ * reports, and the summary's arrays each notification and failure is appended to
+ * (borrowed; NULL: none). sent and failed count. */
+typedef struct sw_notifier {
+  const sw_cfg_notify_t *cfg;
+  sw_archive_t *archive;
+  const char *out_dir;
+  json_t *notified, *errors;
+  size_t sent, failed;
+} sw_notifier_t;
+
+/* Tells about ev, as configured: the command run with the event in its environment
+ * (SW_EVENT, SW_BRIDGE, SW_SPAN, SW_PERIOD, SW_OLD_CONDITION, SW_NEW_CONDITION,
+ * SW_SENSOR, SW_REASONS, SW_REASON_COUNT, SW_REPORT, SW_ASSESSMENT; README, "Telling
+ * someone"), killed after notify.timeout_s, and the mail through sendmail -t -oi;
+ * then the notification recorded in the archive. Nothing when the configuration
+ * tells nobody or not about events of this kind. The command's or the mail's failure
+ * (not found, an exit status other than 0, a timeout) is logged and counted, not
+ * returned; only the archive's failures and SW_ENOMEM are. No check of what was told
+ * before: sw_notify_condition and sw_notify_gauge decide that. */
+sw_status_t sw_notify_event(sw_ctx_t *ctx, sw_notifier_t *n, const sw_notify_event_t *ev);
+
+/* The span's assessment of period has come to new_condition: compared with what was
+ * last told about this period, else with the latest stored assessment of an earlier
+ * period (a first assessment is a change unless good); when it differs (*changed)
+ * sw_notify_event tells about it. old_condition gets the condition compared with
+ * ("" none). Call it after the assessment is stored. */
+sw_status_t sw_notify_condition(sw_ctx_t *ctx, sw_notifier_t *n, const char *bridge, unsigned span,
+                                const char *period, const char *new_condition, const char *reasons,
+                                bool *changed, char *old_condition, size_t old_len);
+
+/* A gauge of the span needs attention in period, for reasons ('; '-separated): told
+ * once per gauge and period (the archive's notifications say whether it was). */
+sw_status_t sw_notify_gauge(sw_ctx_t *ctx, sw_notifier_t *n, const char *bridge, unsigned span,
+                            const char *period, const char *sensor, const char *reasons);
+
 /* ---- the nightly run ---- */
 
 typedef struct sw_run_options {
