@@ -21,7 +21,7 @@ _strainwatch_options() {
     report)
       echo "-c --config -a --archive --period --baseline -o --output --span --dpi --render-threads" \
         "--template --lang --page-dpi --no-index" ;;
-    run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs" ;;
+    run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs --summary" ;;
     index) echo "-l --line -a --archive -o --output" ;;
     passages) echo "-c --config -a --archive --period --span --json" ;;
     trains) echo "-a --archive --passage --name --span -o --output" ;;

@@ -371,9 +371,9 @@ rewritten only where their content changed.
 
 ## run
 
-*strainwatch run* [*-c* _CONFIG_] *-a* _ARCHIVE_ *--inbox* _DIR_ *-o* _DIR_ [*--jobs* _N_]
+*strainwatch run* [*-c* _CONFIG_] *-a* _ARCHIVE_ *--inbox* _DIR_ *-o* _DIR_ [*--jobs* _N_] [*--summary* _FILE_]
 
-*strainwatch run* *--line* _LINE_ *-a* _ARCHIVE_DIR_ *--inbox* _DIR_ *-o* _DIR_ [*--shard* _I_/_N_] [*--jobs* _N_]
+*strainwatch run* *--line* _LINE_ *-a* _ARCHIVE_DIR_ *--inbox* _DIR_ *-o* _DIR_ [*--shard* _I_/_N_] [*--jobs* _N_] [*--summary* _FILE_]
 
 The nightly job: ingests the records in the inbox that the archive does not have
 yet (by content), calibrates spans whose configured *assessment.baseline* period
@@ -383,6 +383,13 @@ named and left due. Prints the paths written on standard output and a summary li
 on standard error; a second run with nothing new writes nothing, and a run killed at
 any point is completed by the next. Only one *run* works on an archive at a time
 (exit 75 for the other).
+
+The configuration's *notify* section runs a command (without a shell, the event in
+*SW_\** environment variables) and sends mail through sendmail when a span's
+condition changes or a gauge needs attention, once per change (the archive keeps
+what was told); a failure of either is logged and does not change the exit code. The
+night's summary (JSON: what was ingested, rejected, assessed, changed and notified,
+and the errors) is written to _DIR_/run-summary.json.
 
 *-c*, *--config* _CONFIG_
 	The bridge configuration (not with *--line*).
@@ -414,6 +421,10 @@ any point is completed by the next. Only one *run* works on an archive at a time
 *--jobs* _N_
 	Threads for ingest, calibration and rendering, 1 to 64 (default:
 	*SLURM_CPUS_PER_TASK* in a Slurm job, 1 in a shard, else the machine's cores).
+
+*--summary* _FILE_
+	The night's summary goes to _FILE_ instead of _DIR_/run-summary.json (a
+	shard's: _DIR_/run-summary-_I_-of-_N_.json).
 
 ## index
 

@@ -20,17 +20,14 @@
 #include "sw_render.h"
 
 int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
-                                       {"archive", required_argument, NULL, 'a'},
-                                       {"inbox", required_argument, NULL, 'i'},
-                                       {"output", required_argument, NULL, 'o'},
-                                       {"line", required_argument, NULL, 'l'},
-                                       {"shard", required_argument, NULL, 's'},
-                                       {"jobs", required_argument, NULL, 'j'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
+  static const struct option opts[] = {
+      {"config", required_argument, NULL, 'c'}, {"archive", required_argument, NULL, 'a'},
+      {"inbox", required_argument, NULL, 'i'},  {"output", required_argument, NULL, 'o'},
+      {"line", required_argument, NULL, 'l'},   {"shard", required_argument, NULL, 's'},
+      {"jobs", required_argument, NULL, 'j'},   {"summary", required_argument, NULL, 'S'},
+      {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
   const char *cfg_path = NULL, *archive = NULL, *inbox = NULL, *out = NULL, *line_path = NULL;
-  const char *shard_s = NULL;
+  const char *shard_s = NULL, *summary = NULL;
   long jobs = 0;
   char *end;
   int c;
@@ -43,14 +40,16 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
     case 'o': out = optarg; break;
     case 'l': line_path = optarg; break;
     case 's': shard_s = optarg; break;
+    case 'S': summary = optarg; break;
     case 'j':
       jobs = strtol(optarg, &end, 10);
       if (end == optarg || *end || jobs < 1 || jobs > 64)
         return cli_usage_error(g, "run", "--jobs %s: expected 1 to 64 threads", optarg);
       break;
     case 'h':
-      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
+      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N] [--summary FILE]\n"
              "       strainwatch run --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]\n"
+             "                       [--summary FILE]\n"
              "       (-c, -a, -o, -l are also --config, --archive, --output, --line)\n"
              "The nightly job: ingests the records in the inbox that the archive does not have\n"
              "yet (by content), then assesses and reports every span period that received\n"
@@ -67,6 +66,12 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
              "the share comes from SLURM_ARRAY_TASK_ID/_COUNT/_MIN/_MAX when --shard is not given.\n"
              "--jobs: threads for ingest, calibration and rendering (default: SLURM_CPUS_PER_TASK\n"
              "in a Slurm job, 1 in a shard, else the machine's cores).\n"
+             "--summary: the night's summary (JSON: ingested, rejected, assessed, changed,\n"
+             "notified, errors) goes there instead of DIR/run-summary.json (a shard's:\n"
+             "DIR/run-summary-I-of-N.json).\n"
+             "The configuration's notify section runs a command and sends mail when a span's\n"
+             "condition changes or a gauge needs attention, once per change; their failures\n"
+             "are logged and do not change the exit code.\n"
              "Exit 0: all reported; 1: records were rejected or spans wait for a calibration;\n"
              "another code: a span failed (named on stderr with the shard to rerun).\n");
       return 0;
@@ -89,7 +94,7 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   sw_run_options_t o;
   sw_run_options_init(&o);
   o.config_path = cfg_path, o.archive = archive, o.inbox = inbox, o.out_dir = out, o.line_path = line_path;
-  o.progress = cli_progress_mode(g), o.out = stdout;
+  o.progress = cli_progress_mode(g), o.out = stdout, o.summary_path = summary;
   if (line_path) {
     sw_status_t st = SW_OK;
     if (shard_s) {

@@ -259,8 +259,8 @@ static bool told(const sw_cfg_notify_t *cfg) { return cfg && (cfg->command_count
 static void failed(sw_ctx_t *ctx, sw_notifier_t *n, const sw_notify_event_t *ev, const char *what,
                    const char *how) {
   char msg[512];
-  snprintf(msg, sizeof msg, "bridge %s, span %u, period %s: notify %s %s: %s", ev->bridge, ev->span,
-           ev->period, what, kind_name(ev->kind), how);
+  snprintf(msg, sizeof msg, "bridge %s, span %u, period %s: the notify %s failed (%s event): %s", ev->bridge,
+           ev->span, ev->period, what, kind_name(ev->kind), how);
   sw_log(ctx, SW_LOG_ERROR, "%s", msg);
   if (n->errors) json_array_append_new(n->errors, json_string(msg));
   n->failed++;
@@ -286,7 +286,15 @@ sw_status_t sw_notify_event(sw_ctx_t *ctx, sw_notifier_t *n, const sw_notify_eve
   }
   child_result_t cr = {-1, ""}, mr = {-1, ""};
   if (cfg->command_count) {
-    run_child(cfg->command, env.v, -1, cfg->timeout_s, &cr);
+    /* argv as exec wants it: NULL-terminated */
+    char **argv = calloc(cfg->command_count + 1, sizeof *argv);
+    if (!argv) {
+      env_free(&env);
+      return sw_fail(ctx, SW_ENOMEM, "out of memory");
+    }
+    memcpy(argv, cfg->command, cfg->command_count * sizeof *argv);
+    run_child(argv, env.v, -1, cfg->timeout_s, &cr);
+    free(argv);
     if (cr.exit_status != 0) failed(ctx, n, &e, "command", cr.text);
   }
   if (cfg->mail.to_count) {

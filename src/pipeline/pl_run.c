@@ -9,15 +9,29 @@
  * it is over, reports of the periods that changed. A shard I/N does a deterministic
  * share of the units, so tasks on many nodes never write the same file;
  * sw_pipeline_index then builds the overviews. */
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "sw_pipeline.h"
+#include "pipeline-private.h"
 
 /* How the reports of one archive went. */
 typedef sw_run_result_t run_tally_t;
+
+/* An error of the run: logged, and in the summary's errors. */
+static void run_error(sw_ctx_t *ctx, pl_summary_t *sum, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void run_error(sw_ctx_t *ctx, pl_summary_t *sum, const char *fmt, ...) {
+  char msg[SW_MSG_MAX + 256];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  sw_log(ctx, SW_LOG_ERROR, "%s", msg);
+  pl_summary_error(sum, msg);
+}
 
 /* The exit code a failure is named with (a failed step's code; 1 is not a failure's). */
 static int exit_of(sw_status_t st) {
@@ -26,8 +40,67 @@ static int exit_of(sw_status_t st) {
 }
 
 /* A failed step reports its failure as the command would. */
-static void report_failure(sw_ctx_t *ctx, sw_status_t st) {
-  sw_log(ctx, SW_LOG_ERROR, "%s", ctx->msg[0] ? ctx->msg : sw_status_text(st));
+static void report_failure(sw_ctx_t *ctx, sw_status_t st, pl_summary_t *sum) {
+  run_error(ctx, sum, "%s", ctx->msg[0] ? ctx->msg : sw_status_text(st));
+}
+
+/* The reasons of a gauge's attention in the assessment's sensors[]: a string, or a
+ * list of them joined by "; ". */
+static void gauge_reasons(const json_t *r, char *buf, size_t n) {
+  buf[0] = '\0';
+  if (json_is_string(r)) {
+    snprintf(buf, n, "%s", json_string_value(r));
+    return;
+  }
+  size_t i, used = 0;
+  const json_t *e;
+  json_array_foreach(r, i, e) {
+    if (!json_is_string(e) || used >= n) continue;
+    int k = snprintf(buf + used, n - used, "%s%s", used ? "; " : "", json_string_value(e));
+    used += k > 0 ? (size_t)k : 0;
+  }
+}
+
+/* The span period d was reported: in the summary's assessed, its condition compared
+ * with the one before and told about when it changed, each gauge the assessment's
+ * sensors[] says needs attention told about. Before the report is recorded, so a
+ * run killed in between tells on its rerun (what was told is in the archive). */
+static sw_status_t after_report(sw_ctx_t *ctx, const sw_run_options_t *o, sw_notifier_t *nt,
+                                const sw_report_due_t *d, pl_summary_t *sum) {
+  char path[4600], pdf[4600];
+  snprintf(path, sizeof path, "%s/%s/span-%u/%s/assessment.json", o->out_dir, d->bridge, d->span, d->period);
+  snprintf(pdf, sizeof pdf, "%s/%s/span-%u/%s/report.pdf", o->out_dir, d->bridge, d->span, d->period);
+  json_error_t je;
+  json_t *j = json_load_file(path, 0, &je);
+  if (!j) return sw_fail(ctx, SW_EIO, "%s: cannot be read back: %s", path, je.text);
+  const char *cond = json_string_value(json_object_get(j, "condition"));
+  const char *why = json_string_value(json_object_get(j, "condition_reasons"));
+  if (!cond) cond = "good";
+  if (!why) why = "";
+  json_array_append_new(sum->assessed, json_pack("{s:s, s:I, s:s, s:s, s:s, s:s}", "bridge", d->bridge,
+                                                 "span", (json_int_t)d->span, "period", d->period,
+                                                 "condition", cond, "reasons", why, "report", pdf));
+  bool changed = false;
+  char old[16];
+  sw_status_t st =
+      sw_notify_condition(ctx, nt, d->bridge, d->span, d->period, cond, why, &changed, old, sizeof old);
+  if (st == SW_OK && changed)
+    json_array_append_new(sum->changed, json_pack("{s:s, s:I, s:s, s:o, s:s, s:s}", "bridge", d->bridge,
+                                                  "span", (json_int_t)d->span, "period", d->period,
+                                                  "old_condition", old[0] ? json_string(old) : json_null(),
+                                                  "new_condition", cond, "reasons", why));
+  /* the gauge health's sensors[] (issue 24): a gauge with "attention" true */
+  size_t i;
+  const json_t *g;
+  json_array_foreach(json_object_get(j, "sensors"), i, g) {
+    const char *id = json_string_value(json_object_get(g, "id"));
+    if (st != SW_OK || !id || !json_is_true(json_object_get(g, "attention"))) continue;
+    char reasons[1024];
+    gauge_reasons(json_object_get(g, "reasons"), reasons, sizeof reasons);
+    st = sw_notify_gauge(ctx, nt, d->bridge, d->span, d->period, id, reasons);
+  }
+  json_decref(j);
+  return st;
 }
 
 static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge, unsigned span,
@@ -42,15 +115,17 @@ static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge,
 
 /* Reports the span periods of archive that are due (only span only_span when not
  * 0), recording each written one; with_index: also the bridge's overview. */
-static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const char *cfg_path,
-                              const char *bridge, const char *archive, unsigned only_span, bool with_index,
-                              run_tally_t *t) {
+static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_config_t *cfg,
+                              const char *cfg_path, const char *archive, unsigned only_span, bool with_index,
+                              run_tally_t *t, pl_summary_t *sum) {
+  const char *bridge = cfg->bridge.name;
   sw_archive_t *a = NULL;
   sw_report_due_t *due = NULL;
   size_t n_due = 0;
   /* the connection stays open (holding no transaction between statements) to
    * record each report as it is written */
   sw_status_t st = sw_archive_open(ctx, archive, &a);
+  sw_notifier_t nt = {&cfg->notify, a, o->out_dir, sum->notified, sum->errors, 0, 0};
   if (st == SW_OK) st = sw_archive_stale_reports(ctx, a, &due, &n_due);
   for (size_t i = 0; st == SW_OK && i < n_due; i++) {
     const sw_report_due_t *d = &due[i];
@@ -69,8 +144,10 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
     if (st) break;
     if (!calibrated) {
       t->uncalibrated++;
-      sw_log(
-          ctx, SW_LOG_ERROR,
+      json_array_append_new(sum->waiting, json_pack("{s:s, s:I, s:s}", "bridge", bridge, "span",
+                                                    (json_int_t)d->span, "period", d->period));
+      run_error(
+          ctx, sum,
           "bridge %s, span %u, period %s: not reported: no calibrated baseline yet ('strainwatch calibrate', "
           "or assessment.baseline in the configuration); it stays due",
           bridge, d->span, d->period);
@@ -80,16 +157,18 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
     sw_status_t rs = sw_pipeline_report(ctx, &ro, NULL);
     if (o->out) fflush(o->out);
     if (rs != SW_OK) {
-      report_failure(ctx, rs);
+      report_failure(ctx, rs, sum);
       t->failed++;
       if (!t->worst) t->worst = rs;
-      sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u, period %s: not reported (exit %d); it stays due", bridge,
-             d->span, d->period, exit_of(rs));
+      run_error(ctx, sum, "bridge %s, span %u, period %s: not reported (exit %d); it stays due", bridge,
+                d->span, d->period, exit_of(rs));
       continue;
     }
-    st = sw_archive_put_report(ctx, a, d);
+    st = after_report(ctx, o, &nt, d, sum);
+    if (st == SW_OK) st = sw_archive_put_report(ctx, a, d);
     if (st == SW_OK) t->written++;
   }
+  t->notified += nt.sent, t->notify_failed += nt.failed;
   sw_archive_close(a);
   free(due);
   return st;
@@ -100,7 +179,7 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
  * False when the calibration failed (counted in t and logged, naming the span). */
 static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_config_t *cfg,
                              const char *cfg_path, const char *archive, unsigned span, long jobs,
-                             run_tally_t *t) {
+                             run_tally_t *t, pl_summary_t *sum) {
   const char *base = cfg->assessment.baseline, *bridge = cfg->bridge.name;
   if (!base || access(archive, F_OK) != 0) return true;
   sw_archive_t *a = NULL;
@@ -132,14 +211,14 @@ static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_
     if (ctx->verbosity >= SW_NORMAL)
       fprintf(stderr, "strainwatch run: %s span %u: calibrating against baseline %s\n", bridge, span, base);
     rs = sw_pipeline_calibrate(ctx, &co, NULL);
-    if (rs != SW_OK) report_failure(ctx, rs);
+    if (rs != SW_OK) report_failure(ctx, rs, sum);
   }
   if (rs == SW_OK) return true;
   int rc = exit_of(rs);
   t->failed++;
   if (!t->worst) t->worst = rs;
-  sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span,
-         base, rc, st ? ": " : "", st ? ctx->msg : "");
+  run_error(ctx, sum, "bridge %s, span %u: calibration against %s failed (exit %d)%s%s", bridge, span, base,
+            rc, st ? ": " : "", st ? ctx->msg : "");
   sw_ctx_clear(ctx);
   return false;
 }
@@ -187,7 +266,7 @@ static sw_ingest_claim_t unit_claim(void *user, const char *path, const char *br
 /* One unit: ingest, calibration once the baseline is over, reports. Failures are
  * counted in t and logged naming the span; the other units go on. */
 static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *line, char **roots, size_t u,
-                     const char *adir, long jobs, bool *rejected, run_tally_t *t) {
+                     const char *adir, long jobs, bool *rejected, run_tally_t *t, pl_summary_t *sum) {
   const sw_line_unit_t *un = &line->units[u];
   const sw_config_t *cfg = line->cfg[un->bridge];
   const char *bridge = cfg->bridge.name, *cfg_path = line->config_path[un->bridge];
@@ -210,7 +289,11 @@ static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *
     sw_ingest_options_t io;
     sw_ingest_options_init(&io);
     io.config = cfg, io.archive = archive, io.paths = paths, io.n_paths = 1, io.jobs = jobs, io.filter = &f;
-    st = sw_pipeline_ingest(ctx, &io, &stats);
+    pl_ingest_mark_t mark;
+    st = pl_ingest_mark(ctx, archive, &mark);
+    if (st == SW_OK) st = sw_pipeline_ingest(ctx, &io, &stats);
+    if (st == SW_OK) st = pl_ingest_since(ctx, archive, bridge, &mark, &stats, sum);
+    pl_ingest_mark_free(&mark);
     if (st == SW_OK && stats.rejected) *rejected = true;
     if (st == SW_OK && ctx->verbosity >= SW_NORMAL)
       fprintf(stderr, "strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n", bridge,
@@ -219,23 +302,24 @@ static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *
     sw_log(ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
   }
   /* 2. the baseline's calibration, once a later period has passages */
-  if (st == SW_OK && !calibrate_if_due(ctx, o, cfg, cfg_path, archive, un->span, jobs, t)) {
+  if (st == SW_OK && !calibrate_if_due(ctx, o, cfg, cfg_path, archive, un->span, jobs, t, sum)) {
     sw_lock_release(&lock);
     return;
   }
   /* 3. the reports of the periods that changed; the overviews come from 'index' */
   if (st == SW_OK && access(archive, F_OK) == 0)
-    st = report_due(ctx, o, cfg_path, bridge, archive, un->span, false, t);
+    st = report_due(ctx, o, cfg, cfg_path, archive, un->span, false, t, sum);
   if (st != SW_OK) {
     t->failed++;
     if (!t->worst) t->worst = st;
-    sw_log(ctx, SW_LOG_ERROR, "bridge %s, span %u: %s", bridge, un->span, ctx->msg);
+    run_error(ctx, sum, "bridge %s, span %u: %s", bridge, un->span, ctx->msg);
     sw_ctx_clear(ctx);
   }
   sw_lock_release(&lock);
 }
 
-static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result) {
+static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result,
+                            pl_summary_t *sum) {
   const char *adir = o->archive, *inbox = o->inbox, *out = o->out_dir;
   const sw_shard_t *sh = &o->shard;
   bool sharded = o->sharded;
@@ -243,6 +327,7 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   sw_line_t *line = NULL;
   sw_status_t st = sw_line_load_file(ctx, o->line_path, &line);
   if (st) return st;
+  snprintf(sum->name, sizeof sum->name, "%s", line->file->name);
   unsigned nb = line->file->bridges_count;
   char **roots = sw_calloc(ctx, nb, sizeof *roots);
   for (unsigned b = 0; roots && b < nb; b++) {
@@ -268,7 +353,7 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   for (size_t u = 0; ok && st == SW_OK && u < line->n_units; u++) {
     if (!sw_shard_has(sh, u)) continue;
     run_tally_t tu = {0};
-    run_unit(ctx, o, line, roots, u, adir, jobs, &rejected, &tu);
+    run_unit(ctx, o, line, roots, u, adir, jobs, &rejected, &tu, sum);
     if (tu.failed) {
       const sw_line_unit_t *un = &line->units[u];
       fprintf(stderr, "strainwatch run: FAILED bridge %s span %u (exit %d): rerun with --shard %u/%u%s\n",
@@ -276,6 +361,7 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
               sharded ? "" : " or without --shard");
     }
     t.due += tu.due, t.written += tu.written, t.failed += tu.failed, t.uncalibrated += tu.uncalibrated;
+    t.notified += tu.notified, t.notify_failed += tu.notify_failed;
     if (!t.worst) t.worst = tu.worst;
   }
   if (!ok) st = SW_ENOMEM;
@@ -297,28 +383,38 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   return SW_OK;
 }
 
-static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result) {
+static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_t *result,
+                              pl_summary_t *sum) {
   const char *cfg_path = o->config_path, *archive = o->archive;
   long jobs = o->jobs;
   sw_ingest_options_t io;
   sw_ingest_options_init(&io);
-  io.config_path = cfg_path, io.archive = archive, io.paths = &o->inbox, io.n_paths = 1;
+  io.archive = archive, io.paths = &o->inbox, io.n_paths = 1;
   if (jobs) io.jobs = jobs;
   sw_ingest_stats_t stats;
-  sw_status_t st = sw_pipeline_ingest(ctx, &io, &stats);
-  if (st != SW_OK) return st;
+  sw_config_t *cfg = NULL;
+  pl_ingest_mark_t mark;
+  sw_status_t st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
+  if (st == SW_OK) snprintf(sum->name, sizeof sum->name, "%s", cfg->bridge.name);
+  io.config = cfg;
+  if (st == SW_OK) st = pl_ingest_mark(ctx, archive, &mark);
+  if (st == SW_OK) st = sw_pipeline_ingest(ctx, &io, &stats);
+  if (st == SW_OK) st = pl_ingest_since(ctx, archive, cfg->bridge.name, &mark, &stats, sum);
+  pl_ingest_mark_free(&mark);
+  if (st != SW_OK) {
+    sw_config_destroy(cfg);
+    return st;
+  }
   /* run's stdout carries the paths of the reports only: ingest's line goes to stderr */
   fprintf(stderr, "ingested=%zu duplicates=%zu rejected=%zu skipped=%zu\n", stats.ingested, stats.duplicates,
           stats.rejected, stats.skipped);
   bool rejected = stats.rejected != 0;
   run_tally_t t = {0};
-  sw_config_t *cfg = NULL;
-  st = sw_pipeline_load_config(ctx, cfg_path, &cfg);
   long cal_jobs = jobs ? jobs : sysconf(_SC_NPROCESSORS_ONLN);
   for (unsigned s = 1; st == SW_OK && s <= cfg->bridge.spans_count; s++)
     if (sw_config_span_sensed(cfg, s))
-      calibrate_if_due(ctx, o, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t);
-  if (st == SW_OK) st = report_due(ctx, o, cfg_path, cfg->bridge.name, archive, 0, true, &t);
+      calibrate_if_due(ctx, o, cfg, cfg_path, archive, s, cal_jobs < 1 ? 1 : cal_jobs, &t, sum);
+  if (st == SW_OK) st = report_due(ctx, o, cfg, cfg_path, archive, 0, true, &t, sum);
   sw_config_destroy(cfg);
   if (o->progress == SW_PROGRESS_TTY && t.due) fputc('\n', stderr);
   t.rejected = rejected;
@@ -328,6 +424,22 @@ static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tall
     fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu not%s\n", t.due, t.written,
             t.failed + t.uncalibrated, rejected ? "; some records were rejected (see above)" : "");
   return SW_OK;
+}
+
+/* The night's summary written, with the failure that stopped the run among its
+ * errors; that failure stays the run's status (a summary that cannot be written is
+ * one when the run went well). */
+static sw_status_t summary_done(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_run_result_t *r,
+                                pl_summary_t *sum, sw_status_t st) {
+  if (st != SW_OK) pl_summary_error(sum, ctx->msg[0] ? ctx->msg : sw_status_text(st));
+  sw_ctx_t c;
+  sw_ctx_init(&c);
+  c.verbosity = ctx->verbosity, c.log = ctx->log;
+  sw_status_t ws = pl_summary_write(&c, o, r, sum);
+  pl_summary_free(sum);
+  if (ws != SW_OK && st == SW_OK) return sw_fail(ctx, ws, "%s", c.msg);
+  if (ws != SW_OK) sw_log(ctx, SW_LOG_ERROR, "%s", c.msg);
+  return st;
 }
 
 void sw_run_options_init(sw_run_options_t *o) {
@@ -340,15 +452,27 @@ sw_status_t sw_pipeline_run(sw_ctx_t *ctx, const sw_run_options_t *o, sw_run_res
   if (!result) result = &dummy;
   memset(result, 0, sizeof *result);
   if (access(o->inbox, R_OK) != 0) return sw_fail(ctx, SW_ENOINPUT, "%s: the inbox cannot be read", o->inbox);
-  if (o->line_path) return run_line(ctx, o, result);
+  pl_summary_t sum;
+  sw_status_t st = pl_summary_init(ctx, &sum);
+  if (st) return st;
+  if (o->line_path) {
+    st = run_line(ctx, o, result, &sum);
+    return summary_done(ctx, o, result, &sum, st);
+  }
   /* one bridge, one archive, one run at a time on it */
   sw_lock_t lock = {-1};
   char lock_path[4200];
-  if (snprintf(lock_path, sizeof lock_path, "%s.run-lock", o->archive) >= (int)sizeof lock_path)
+  if (snprintf(lock_path, sizeof lock_path, "%s.run-lock", o->archive) >= (int)sizeof lock_path) {
+    pl_summary_free(&sum);
     return sw_fail(ctx, SW_EUSAGE, "-a %.80s...: path too long", o->archive);
-  sw_status_t st = sw_lock_take(ctx, lock_path, o->archive, &lock);
-  if (st != SW_OK) return st;
-  st = run_bridge(ctx, o, result);
+  }
+  st = sw_lock_take(ctx, lock_path, o->archive, &lock);
+  if (st != SW_OK) {
+    pl_summary_free(&sum);
+    return st;
+  }
+  st = run_bridge(ctx, o, result, &sum);
+  st = summary_done(ctx, o, result, &sum, st);
   sw_lock_release(&lock);
   return st;
 }

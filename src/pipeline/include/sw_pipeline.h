@@ -373,18 +373,23 @@ typedef struct sw_run_options {
   bool sharded;          /* no overviews (they come from sw_pipeline_index) */
   long jobs;             /* threads; 0 (one archive only): the processors */
   sw_progress_t progress;
-  FILE *out; /* the paths of the reports (and overviews) */
+  FILE *out;                /* the paths of the reports (and overviews) */
+  const char *summary_path; /* the night's summary; NULL: OUT/run-summary.json (a shard's:
+                               OUT/run-summary-I-of-N.json) */
 } sw_run_options_t;
 
 /* How the reports went. */
 typedef struct sw_run_result {
   size_t due, written, failed, uncalibrated;
-  sw_status_t worst; /* the status of the first failure, else SW_OK */
-  bool rejected;     /* records were rejected */
+  sw_status_t worst;              /* the status of the first failure, else SW_OK */
+  bool rejected;                  /* records were rejected */
+  size_t notified, notify_failed; /* events told about; of them, with a failed command or mail */
 } sw_run_result_t;
 
 void sw_run_options_init(sw_run_options_t *o);
-/* Ingests what is new, calibrates what is due, reports what changed. A failure of
+/* Ingests what is new, calibrates what is due, reports what changed, tells about
+ * the changes (the configuration's notify section: sw_notify_condition) and writes
+ * the night's summary (summary_path). A failure of
  * one span (logged and counted in result) does not stop the others; a failure
  * returned stops the run. The caller has set up the renderer's environment. */
 sw_status_t sw_pipeline_run(sw_ctx_t *ctx, const sw_run_options_t *o, sw_run_result_t *result);
