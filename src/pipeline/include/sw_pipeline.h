@@ -383,7 +383,7 @@ typedef struct sw_run_result {
   size_t due, written, failed, uncalibrated;
   sw_status_t worst;              /* the status of the first failure, else SW_OK */
   bool rejected;                  /* records were rejected */
-  size_t notified, notify_failed; /* events told about; of them, with a failed command or mail */
+  size_t notified, notify_failed; /* events told about; failed commands and mails among them */
 } sw_run_result_t;
 
 void sw_run_options_init(sw_run_options_t *o);
