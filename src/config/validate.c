@@ -1205,18 +1205,19 @@ static sw_status_t check_weighing(const vctx_t *v, sw_cfg_weighing_t *w) {
 /* An e-mail address as it goes into a header: local@domain, printable ASCII
  * without blanks, quotes, commas or angle brackets (so nothing can add a header). */
 static sw_status_t mail_address(const vctx_t *v, const char *path, const char *s) {
-  size_t n = strlen(s);
-  const char *at = strchr(s, '@');
-  if (n == 0 || n > 254 || !at || at == s || !at[1] || strchr(at + 1, '@'))
-    return bad(v, path, "'%.60s' is not an e-mail address, expected name@host", s);
+  /* the characters first: the value is quoted in the message only when it is printable */
   for (const char *c = s; *c; c++) {
     unsigned char u = (unsigned char)*c;
     if (u <= ' ' || u >= 0x7F || strchr("\"(),:;<>[]\\", u))
       return bad(v, path,
-                 "'%.60s' has the character '%c', expected an address name@host without blanks, "
-                 "quotes, commas or brackets",
-                 s, isprint(u) ? u : '?');
+                 "has the character '%c' at position %zu, expected an address name@host without blanks, "
+                 "control characters, quotes, commas or brackets",
+                 isprint(u) && u != ' ' ? u : '?', (size_t)(c - s) + 1);
   }
+  size_t n = strlen(s);
+  const char *at = strchr(s, '@');
+  if (n == 0 || n > 254 || !at || at == s || !at[1] || strchr(at + 1, '@'))
+    return bad(v, path, "'%.60s' is not an e-mail address, expected name@host", s);
   return SW_OK;
 }
 

@@ -74,6 +74,7 @@ check '[ "$(ls "$T/calls" | grep -c "^mail-.*txt$")" = 1 ] && [ "$(cat "$T/calls
 check 'head -1 "$M" | grep -qx "To: duty@example.org, bridges@example.org" && grep -qx "From: strainwatch@example.org" "$M"' \
   "To: and From: ($(head -3 "$M"))"
 check 'grep -qx "Subject: strainwatch: yang-zhuang span 2 2026-11: $new" "$M"' "the subject names bridge, span, period and $new"
+# shellcheck disable=SC2034 # used in the check below
 first=$(python3 -c "import sys; print(sys.argv[1].split('; ')[0])" "$why")
 check 'sed "1,/^$/d" "$M" | grep -qxF -- "- $first" && sed "1,/^$/d" "$M" | grep -qx "Report: $T/out/yang-zhuang/span-2/2026-11/report.pdf"' \
   "the body lists the reasons and the report"
