@@ -131,4 +131,14 @@ check 'python3 -c "import json,sys; s = json.load(open(sys.argv[1])); n = s[\"no
   "the summary's notified and errors: $(python3 -c "import json,sys; s = json.load(open(sys.argv[1])); print(s['notified'], s['errors'])" "$S")"
 check '[ "$(sqlite3 "$T/a.db" "select command, mail from notifications")" = "exit 3|not found: No such file or directory" ]' \
   "the archive records what they came to"
+
+# the README's example command on a recorded call's variables: one line in its log
+(
+  while IFS= read -r kv; do
+    case $kv in SW_*) export "${kv?}" ;; esac
+  done < "$T/calls/call-1.env"
+  SW_NEW_CONDITION=watch NOTIFY_LOG="$T/notify.log" sh "$(dirname "$0")/../../examples/nightly/notify-duty.sh"
+)
+check '[ $? -eq 0 ] && grep -q "yang-zhuang span 2 2026-11: good -> watch" "$T/notify.log"' \
+  "examples/nightly/notify-duty.sh logs the event: $(cat "$T/notify.log" 2> /dev/null)"
 finish
