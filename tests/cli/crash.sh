@@ -68,7 +68,7 @@ for pt in $points; do
   run "$T/k.db" "$T/k" > /dev/null 2> "$T/k2.err"
   check '[ $? -eq 0 ]' "rerun after SIGKILL in $phase ($marker +$delay s) exits 0 ($(tail -c 200 "$T/k2.err"))"
   check 'whole "$T/k.db"' "archive whole after SIGKILL in $phase ($marker +$delay s): $(sqlite3 "$T/k.db" "pragma integrity_check; select count(*) from passages; select count(*) from calibrations" | tr "\n" " ")"
-  check 'diff -r "$T/ref" "$T/k" > "$T/d"' "reports equal the uninterrupted run after SIGKILL in $phase ($marker +$delay s): $(head -3 "$T/d" 2> /dev/null)"
+  check 'diff -r -x "run-summary*.json" "$T/ref" "$T/k" > "$T/d"' "reports equal the uninterrupted run after SIGKILL in $phase ($marker +$delay s): $(head -3 "$T/d" 2> /dev/null)"
   check '[ -z "$(find "$T/k" -name "*.tmp-*" -o -name "*.old-*" -o -name ".*.tmp*")" ]' "no temporary left ($phase)"
   IFS='|'
 done
@@ -90,7 +90,7 @@ r2=$?
 check '{ [ $r1 -eq 0 ] && [ $r2 -eq 75 ]; } || { [ $r1 -eq 75 ] && [ $r2 -eq 0 ]; }' "two runs at once: one works (0), one refuses (75): $r1 $r2"
 check 'cat "$T/c1.err" "$T/c2.err" | grep -q "another strainwatch process (pid [0-9]*) is at work on it; this one stops"' \
   "the refusal names the other process: $(cat "$T/c1.err" "$T/c2.err" | grep -m1 "another")"
-check 'whole "$T/c.db" && diff -r "$T/ref" "$T/c" > /dev/null' "nothing corrupted: the archive whole, the reports as uninterrupted"
+check 'whole "$T/c.db" && diff -r -x "run-summary*.json" "$T/ref" "$T/c" > /dev/null' "nothing corrupted: the archive whole, the reports as uninterrupted"
 
 # a file size limit while writing the reports (the archive keeps them due); sh's
 # ulimit -f counts 512-byte blocks: 250 KB, more than the archive, less than a report
@@ -103,7 +103,7 @@ check '[ "$(sqlite3 "$T/f.db" "pragma integrity_check")" = ok ] && [ "$(sqlite3 
   "the archive intact, the reports still due"
 check '[ -z "$(find "$T/f" -name "*.tmp-*" -o -name ".*.tmp*")" ] && [ -z "$(find "$T/f" -name report.pdf)" ]' "no half-written report"
 run "$T/f.db" "$T/f" > /dev/null 2>&1
-check '[ $? -eq 0 ] && whole "$T/f.db" && diff -r "$T/ref" "$T/f" > /dev/null' "without the limit the rerun completes them, as uninterrupted"
+check '[ $? -eq 0 ] && whole "$T/f.db" && diff -r -x "run-summary*.json" "$T/ref" "$T/f" > /dev/null' "without the limit the rerun completes them, as uninterrupted"
 
 # a full disk: the archive, then the reports, on a small tmpfs (needs root to mount)
 if [ "$(id -u)" -eq 0 ] && mkdir -p "$T/tfs" && mount -t tmpfs -o size=160k tmpfs "$T/tfs" 2> /dev/null; then

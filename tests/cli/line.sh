@@ -97,7 +97,8 @@ done
 check '[ ! -e "$T/o2/index.json" ]' "shards leave the overviews to 'index'"
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a2" -o "$T/o2" > "$T/pi" 2> "$T/ei"
 check '[ $? -eq 0 ] && grep -q "/index.pdf$" "$T/pi"' "index: exit 0 ($(cat "$T/ei"))"
-check 'diff -r "$T/o1" "$T/o2" > "$T/d12"' "three shards give the same bytes as one process: $(head -5 "$T/d12" 2> /dev/null)"
+# (the night's summaries say what each process did: not compared)
+check 'diff -r -x "run-summary*.json" "$T/o1" "$T/o2" > "$T/d12"' "three shards give the same bytes as one process: $(head -5 "$T/d12" 2> /dev/null)"
 check 'grep -q "shard 2/3: 1 of 4 span(s)" "$T/e2-2" && grep -q "shard 1/3: 2 of 4 span(s)" "$T/e2-1"' \
   "round robin: shard 1 gets two spans, shard 2 one"
 fi
@@ -128,7 +129,7 @@ rm "$T/o3/viaduct-2/span-1"
 "$BIN" --progress=never run --line "$T/l/line.yaml" -a "$T/a3" --inbox "$T/in" -o "$T/o3" --shard 3/3 > /dev/null 2> "$T/e5"
 check '[ $? -le 1 ] && grep -q "2 span period(s) due, 2 reported" "$T/e5"' "rerunning shard 3 alone: $(grep "span period(s) due" "$T/e5")"
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a3" -o "$T/o3" > /dev/null 2>&1
-check 'diff -r "$T/o1" "$T/o3" > "$T/d13"' "after the repair the line's reports equal the one-process run: $(head -5 "$T/d13" 2> /dev/null)"
+check 'diff -r -x "run-summary*.json" "$T/o1" "$T/o3" > "$T/d13"' "after the repair the line's reports equal the one-process run: $(head -5 "$T/d13" 2> /dev/null)"
 
 fi
 

@@ -132,7 +132,7 @@ check '[ -f "$T/o-slurm/index.pdf" ] && ls "$T/o-slurm/logs/index-$index.log" > 
 check '[ $? -eq 0 ]' "single-process run exit 0 ($(tail -c 300 "$T/one.err"))"
 check '[ "$(find "$T/o-one" -name report.pdf | wc -l)" -eq 18 ]' "18 span reports (9 spans, 2 periods)"
 rm -rf "$T/o-slurm/logs"
-check 'diff -r "$T/o-one" "$T/o-slurm" > "$T/diff"' "Slurm and one process: the same bytes ($(head -5 "$T/diff" 2> /dev/null))"
+check 'diff -r -x "run-summary*.json" "$T/o-one" "$T/o-slurm" > "$T/diff"' "Slurm and one process: the same bytes ($(head -5 "$T/diff" 2> /dev/null))"
 
 stop_daemons
 gone=1
