@@ -43,6 +43,8 @@ typedef struct pl_summary {
 
 sw_status_t pl_summary_init(sw_ctx_t *ctx, pl_summary_t *s);
 void pl_summary_free(pl_summary_t *s);
+/* A JSON string of s, any byte outside ASCII as '?' when s is not UTF-8. */
+json_t *pl_json_text(const char *s);
 /* Appends an error's message (s may be NULL). */
 void pl_summary_error(pl_summary_t *s, const char *msg);
 /* Where the summary goes: the option's path, else OUT/run-summary.json (a shard

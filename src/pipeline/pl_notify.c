@@ -262,7 +262,7 @@ static void failed(sw_ctx_t *ctx, sw_notifier_t *n, const sw_notify_event_t *ev,
   snprintf(msg, sizeof msg, "bridge %s, span %u, period %s: the notify %s failed (%s event): %s", ev->bridge,
            ev->span, ev->period, what, kind_name(ev->kind), how);
   sw_log(ctx, SW_LOG_ERROR, "%s", msg);
-  if (n->errors) json_array_append_new(n->errors, json_string(msg));
+  if (n->errors) json_array_append_new(n->errors, pl_json_text(msg));
   n->failed++;
 }
 

@@ -77,18 +77,19 @@ static sw_status_t after_report(sw_ctx_t *ctx, const sw_run_options_t *o, sw_not
   const char *why = json_string_value(json_object_get(j, "condition_reasons"));
   if (!cond) cond = "good";
   if (!why) why = "";
-  json_array_append_new(sum->assessed, json_pack("{s:s, s:I, s:s, s:s, s:s, s:s}", "bridge", d->bridge,
-                                                 "span", (json_int_t)d->span, "period", d->period,
-                                                 "condition", cond, "reasons", why, "report", pdf));
+  json_array_append_new(sum->assessed,
+                        json_pack("{s:s, s:I, s:s, s:s, s:o, s:o}", "bridge", d->bridge, "span",
+                                  (json_int_t)d->span, "period", d->period, "condition", cond, "reasons",
+                                  pl_json_text(why), "report", pl_json_text(pdf)));
   bool changed = false;
   char old[16];
   sw_status_t st =
       sw_notify_condition(ctx, nt, d->bridge, d->span, d->period, cond, why, &changed, old, sizeof old);
   if (st == SW_OK && changed)
-    json_array_append_new(sum->changed, json_pack("{s:s, s:I, s:s, s:o, s:s, s:s}", "bridge", d->bridge,
+    json_array_append_new(sum->changed, json_pack("{s:s, s:I, s:s, s:o, s:s, s:o}", "bridge", d->bridge,
                                                   "span", (json_int_t)d->span, "period", d->period,
                                                   "old_condition", old[0] ? json_string(old) : json_null(),
-                                                  "new_condition", cond, "reasons", why));
+                                                  "new_condition", cond, "reasons", pl_json_text(why)));
   /* the gauge health's sensors[] (issue 24): a gauge with "attention" true */
   size_t i;
   const json_t *g;

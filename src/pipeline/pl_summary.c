@@ -32,8 +32,21 @@ void pl_summary_free(pl_summary_t *s) {
   memset(s, 0, sizeof *s);
 }
 
+json_t *pl_json_text(const char *s) {
+  json_t *j = json_string(s ? s : "");
+  if (j) return j;
+  /* not UTF-8 (a file name in another encoding): each byte outside ASCII as '?' */
+  char *c = strdup(s);
+  if (!c) return NULL;
+  for (unsigned char *p = (unsigned char *)c; *p; p++)
+    if (*p >= 0x80) *p = '?';
+  j = json_string(c);
+  free(c);
+  return j;
+}
+
 void pl_summary_error(pl_summary_t *s, const char *msg) {
-  if (s && s->errors) json_array_append_new(s->errors, json_string(msg));
+  if (s && s->errors) json_array_append_new(s->errors, pl_json_text(msg));
 }
 
 /* ---- what an ingest added: the archive before and after ---- */
@@ -84,8 +97,8 @@ sw_status_t pl_ingest_since(sw_ctx_t *ctx, const char *archive, const char *brid
                                                 (json_int_t)added));
   }
   for (size_t i = 0; st == SW_OK && i < nr; i++)
-    json_array_append_new(
-        s->rejected, json_pack("{s:s, s:s, s:s}", "bridge", bridge, "path", paths[i], "reason", reasons[i]));
+    json_array_append_new(s->rejected, json_pack("{s:s, s:o, s:o}", "bridge", bridge, "path",
+                                                 pl_json_text(paths[i]), "reason", pl_json_text(reasons[i])));
   free(pi);
   sw_archive_free_strings(paths, nr);
   sw_archive_free_strings(reasons, nr);
@@ -110,9 +123,9 @@ static json_t *summary_json(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_r
     snprintf(sh, sizeof sh, "%u/%u", o->shard.index + 1, o->shard.count);
     json_object_set_new(j, "shard", json_string(sh));
   }
-  json_object_set_new(j, "archive", json_string(o->archive));
-  json_object_set_new(j, "inbox", json_string(o->inbox));
-  json_object_set_new(j, "output", json_string(o->out_dir));
+  json_object_set_new(j, "archive", pl_json_text(o->archive));
+  json_object_set_new(j, "inbox", pl_json_text(o->inbox));
+  json_object_set_new(j, "output", pl_json_text(o->out_dir));
   json_t *ing = json_pack("{s:I, s:I, s:I, s:I, s:I}", "files", (json_int_t)s->files, "passages",
                           (json_int_t)s->passages, "duplicates", (json_int_t)s->duplicates, "rejected",
                           (json_int_t)s->n_rejected, "skipped", (json_int_t)s->skipped);
