@@ -5,7 +5,8 @@
 # working folder box/work); after each, `find` lists everything created since a stamp
 # anywhere in TOP, which must lie in box/out or be the archive, and an absolute target
 # outside the tree must not exist. And no user string reaches a shell: the sources
-# call no system(), popen() or exec*(). Usage: sh no_escape.sh BIN DATADIR
+# call no system() or popen(), and exec*() only where the configuration's notify
+# command (its own argument list) is started, pl_notify.c. Usage: sh no_escape.sh BIN DATADIR
 BIN=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") # the commands run in another folder
 SRC=$(cd "$(dirname "$0")/../../src" && pwd)
 . "$(dirname "$0")/lib/harness.sh"
@@ -95,7 +96,7 @@ run 0 "" calibrate -c "$T/small.yaml" -a "$BOX/a.db" --baseline 2026-09
 run 0 "" report -c "$T/small.yaml" -a "$BOX/a.db" --period 2026-11 -o "$BOX/out"
 check '[ -s "$BOX/out/yang-zhuang/span-2/2026-11/report.pdf" ]' "the report is written where it belongs"
 # (the static site's line index and stylesheet beside the bridge's folder)
-check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css")" ]' \
+check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css" ! -path "$BOX/out/run-summary.json")" ]' \
   "nothing else in the output folder: $(find "$BOX/out" -maxdepth 2)"
 check '[ -z "$(find "$BOX/out/yang-zhuang" -mindepth 1 -maxdepth 1 ! -name span-2 ! -name "index.*")" ]' \
   "under the bridge: span-2 and the index only: $(ls "$BOX/out/yang-zhuang")"
@@ -105,10 +106,14 @@ rm -rf "$BOX/out"
 # the nightly job takes the periods from the archive (the sanitizer build leaves it to
 # tests/cli/run.sh: it reports both periods again)
 [ "${SW_QUICK:-0}" = 1 ] || run 0 "" run -c "$T/small.yaml" -a "$BOX/a.db" --inbox "$T/inbox" -o "$BOX/out"
-[ "${SW_QUICK:-0}" = 1 ] || check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css")" ]' \
+[ "${SW_QUICK:-0}" = 1 ] || check '[ -z "$(find "$BOX/out" -mindepth 1 ! -path "$BOX/out/yang-zhuang" ! -path "$BOX/out/yang-zhuang/*" ! -path "$BOX/out/index.html" ! -path "$BOX/out/site.css" ! -path "$BOX/out/run-summary.json")" ]' \
   "run: nothing else in the output folder"
 
 # ---- no shell: no user string can reach one ----
-calls=$(grep -rnE '\b(system|popen|execl|execlp|execle|execv|execvp|execvpe|posix_spawnp?)[[:space:]]*\(' "$SRC" --include='*.c' --include='*.h')
+calls=$(grep -rnE '\b(system|popen|execl|execlp|execle|execv|execvp|execvpe|posix_spawnp?)[[:space:]]*\(' "$SRC" --include='*.c' --include='*.h' |
+  grep -v '^[^:]*/pipeline/pl_notify\.c:[0-9]*: *execvpe(argv\[0\], argv, envp);$')
 if [ -z "$calls" ]; then ok; else bad "the sources start programs: $calls"; fi
+# the one that does: the notify command's argv, exactly once
+n=$(grep -cE '\b(system|popen|exec[lv]p?e?|posix_spawnp?)[[:space:]]*\(' "$SRC/pipeline/pl_notify.c")
+if [ "$n" = 1 ]; then ok; else bad "pl_notify.c starts programs $n times, expected the notify command's execvpe once"; fi
 finish
