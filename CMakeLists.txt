@@ -131,10 +131,14 @@ foreach(m ${SW_MODULES})
   target_link_libraries(swcore INTERFACE sw_${m})
 endforeach()
 
+# ---- translations: po/strainwatch.pot, the compiled catalogues (cmake/SwI18n.cmake) ----
+include(cmake/SwI18n.cmake)
+
 file(GLOB SW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
 add_executable(strainwatch ${SW_CLI_SOURCES})
 target_compile_options(strainwatch PRIVATE ${SW_WARNINGS})
 target_link_libraries(strainwatch PRIVATE sw_pipeline)
+add_dependencies(strainwatch translations)
 
 add_subdirectory(man)
 add_subdirectory(completions)

@@ -632,10 +632,10 @@ static void test_measured_train(const fixture_t *f, sw_renderer_t *r) {
   memset(&a, 0, sizeof a);
   sw_train_library_t *lib = NULL;
   CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg);
-  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
+  CHECK(sw_fig_render(&ctx, NULL, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
   unsigned char *p1 = rgba_of(r);
   pf->axle_load_N[0] = pf->axle_load_N[1] = 0;
-  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
+  CHECK(sw_fig_render(&ctx, NULL, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_OK);
   unsigned char *p0 = rgba_of(r);
   if (p0 && p1) {
     size_t changed = 0;
@@ -648,7 +648,7 @@ static void test_measured_train(const fixture_t *f, sw_renderer_t *r) {
   free(p0);
   free(p1);
   pf->n_axles = 0;
-  CHECK(sw_fig_render(&ctx, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_EDATA);
+  CHECK(sw_fig_render(&ctx, NULL, r, f->m, lib, sp, pf, &a, 2.0, "2026-11") == SW_EDATA);
   CHECK_CONTAINS(ctx.msg, "no axle of its train was measured");
   sw_train_library_destroy(lib);
   sw_features_destroy(pf);

@@ -261,7 +261,7 @@ static void test_fig_temperature(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_chart_t *ch = NULL;
-  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+  CHECK(sw_fig_temperature(&ctx, NULL, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
                            (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01", &ch) == SW_OK);
   if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
   if (ch) {
@@ -281,16 +281,16 @@ static void test_fig_temperature(void) {
   }
   /* no temperature model: left out, and why */
   sw_ctx_init(&ctx);
-  CHECK(sw_fig_temperature(&ctx, 2, none, a, (const sw_passage_features_t *const *)b, NB,
+  CHECK(sw_fig_temperature(&ctx, NULL, 2, none, a, (const sw_passage_features_t *const *)b, NB,
                            (const sw_passage_features_t *const *)c, NC, "2026-09", "2027-01",
                            &ch) == SW_EDATA);
   CHECK(ch == NULL);
   CHECK_CONTAINS(ctx.msg, "span 2: the calibration has no temperature model");
-  CHECK(sw_fig_temperature(&ctx, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL, NULL,
+  CHECK(sw_fig_temperature(&ctx, NULL, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL, NULL,
                            &ch) == SW_EDATA);
   /* the period's passages have no temperature */
   sw_ctx_init(&ctx);
-  CHECK(sw_fig_temperature(&ctx, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
+  CHECK(sw_fig_temperature(&ctx, NULL, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
                            (const sw_passage_features_t *const *)cn, NC, "2026-09", "2027-01",
                            &ch) == SW_EDATA);
   CHECK_CONTAINS(ctx.msg, "no passage of the period has a girder temperature");
@@ -473,13 +473,13 @@ static void test_fig_fatigue(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_chart_t *ch = NULL;
-  CHECK(sw_fig_fatigue(&ctx, a, per, txt, 2, "fatigue", &ch) == SW_EDATA); /* no details */
+  CHECK(sw_fig_fatigue(&ctx, NULL, a, per, txt, 2, "fatigue", &ch) == SW_EDATA); /* no details */
   CHECK(ch == NULL);
   CHECK_CONTAINS(ctx.msg, "no fatigue details");
   fa->n = 1;
   fa->governing = 0;
   sw_ctx_init(&ctx);
-  CHECK(sw_fig_fatigue(&ctx, a, per, txt, 2, "fatigue", &ch) == SW_OK);
+  CHECK(sw_fig_fatigue(&ctx, NULL, a, per, txt, 2, "fatigue", &ch) == SW_OK);
   if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
   if (ch) {
     CHECK(sw_chart_panels(ch) == 2);

@@ -163,8 +163,6 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
   else
     snprintf(fa->basis, sizeof fa->basis, "the period's counted passages as all of its traffic (%.4g days)",
              period_s / 86400);
-  size_t len = 0;
-  fa->why[0] = '\0';
   for (size_t k = 0; k < fa->n; k++) {
     const sw_fatigue_detail_result_t *r = &fa->detail[k];
     if (!r->counted) continue;
@@ -179,17 +177,29 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
     bool dmg = r->damage_total >= fc->damage_watch, life = r->remaining_life_years < fc->life_watch_years;
     if (!dmg && !life) continue;
     fa->watch = true;
-    if (len + 160 < sizeof fa->why)
-      len += (size_t)snprintf(fa->why + len, sizeof fa->why - len, "%sfatigue of %s: %s", len ? "; " : "",
-                              r->name, dmg ? "cumulative damage " : "remaining life ");
-    if (len + 120 < sizeof fa->why) {
-      if (dmg)
-        len += (size_t)snprintf(fa->why + len, sizeof fa->why - len, "%.3g reaches the watch level %.3g",
-                                r->damage_total, fc->damage_watch);
-      else
-        len += (size_t)snprintf(fa->why + len, sizeof fa->why - len,
-                                "%.3g years is below the watch level %.3g years", r->remaining_life_years,
-                                fc->life_watch_years);
-    }
+  }
+  fa->damage_watch = fc->damage_watch, fa->life_watch_years = fc->life_watch_years;
+  sw_fatigue_reasons(fa, NULL, fa->why, sizeof fa->why);
+}
+
+void sw_fatigue_reasons(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *why, size_t n) {
+  size_t len = 0;
+  if (n) why[0] = '\0';
+  for (size_t k = 0; k < fa->n; k++) {
+    const sw_fatigue_detail_result_t *r = &fa->detail[k];
+    if (!r->counted) continue;
+    bool dmg = r->damage_total >= fa->damage_watch, life = r->remaining_life_years < fa->life_watch_years;
+    if (!dmg && !life) continue;
+    if (len + 240 >= n) break;
+    if (len) len += (size_t)snprintf(why + len, n - len, "; ");
+    if (dmg)
+      len += (size_t)snprintf(why + len, n - len,
+                              sw_tr(tr, "fatigue of %s: cumulative damage %.3g reaches the watch level %.3g"),
+                              r->name, r->damage_total, fa->damage_watch);
+    else
+      len += (size_t)snprintf(
+          why + len, n - len,
+          sw_tr(tr, "fatigue of %s: remaining life %.3g years is below the watch level %.3g years"), r->name,
+          r->remaining_life_years, fa->life_watch_years);
   }
 }

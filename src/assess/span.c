@@ -327,7 +327,7 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   for (size_t i = 0; i < a->n_findings; i++)
     if (isfinite(a->finding[i].alpha_pct)) alpha[n_alpha++] = a->finding[i].alpha_pct;
   a->condition = sw_condition_decide(rules, a->checks, a->n_checks, alpha, n_alpha, a->n_findings - n_alpha,
-                                     a->have_frequency ? &a->freq : NULL, a->why, sizeof a->why);
+                                     a->have_frequency ? &a->freq : NULL, NULL, a->why, sizeof a->why);
 done:
   free(match);
   free(n_match);
@@ -341,4 +341,21 @@ done:
   else
     free(a);
   return st;
+}
+
+void sw_span_condition_reasons(const sw_condition_rules_t *rules, const sw_span_assessment_t *a,
+                               const sw_tr_t *tr, char *why, size_t n) {
+  double alpha[SW_LOCATE_MAX_SENSORS];
+  size_t n_alpha = 0;
+  for (size_t i = 0; i < a->n_findings; i++)
+    if (isfinite(a->finding[i].alpha_pct)) alpha[n_alpha++] = a->finding[i].alpha_pct;
+  sw_condition_decide(rules, a->checks, a->n_checks, alpha, n_alpha, a->n_findings - n_alpha,
+                      a->have_frequency ? &a->freq : NULL, tr, why, n);
+  if (a->fatigue.n && a->fatigue.watch) {
+    size_t len = strlen(why);
+    if (len + 3 < n) {
+      if (len) len += (size_t)snprintf(why + len, n - len, "; ");
+      sw_fatigue_reasons(&a->fatigue, tr, why + len, n - len);
+    }
+  }
 }

@@ -56,9 +56,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     case 'T': tmpl_path = optarg; break;
     case 'N': with_index = false; break;
     case 'L':
-      lang = optarg;
-      if (strcmp(lang, "en") != 0 && strcmp(lang, "zh-CN") != 0)
-        return cli_usage_error(g, "report", "--lang %s: expected en or zh-CN", optarg);
+      lang = optarg; /* a language with a catalogue (po/<lang>.po): checked when it is opened */
       break;
     case 'P':
       page_dpi = strtol(optarg, &end, 10);
@@ -68,7 +66,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
     case 'h':
       printf(
           "usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
-          "                          [--dpi D] [--render-threads N] [--template FILE | --lang en|zh-CN]\n"
+          "                          [--dpi D] [--render-threads N] [--template FILE | --lang LANG]\n"
           "                          [--page-dpi D] [--no-index]\n"
           "       (-c, -a, -o are also --config, --archive, --output)\n"
           "Assesses every span with passages in period ID (as 'assess', stored in the archive)\n"
@@ -83,8 +81,10 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
           "(fig-9-girder.png, OSMesa, --render-threads llvmpipe threads, default 1), and the\n"
           "paged condition report laid out from a template with those figures: report.pdf\n"
           "(A4, vector charts) and page-1.png ... (--page-dpi, default 100). The template\n"
-          "is the built-in one of --lang (default en; zh-CN: Chinese) or --template FILE\n"
-          "(format: templates/README.md). The folder appears complete or not at all.\n"
+          "is the built-in one of --lang (default en; zh-CN: Chinese; any language with a\n"
+          "catalogue po/LANG.po: the figures', tables' and reasons' words in it) or\n"
+          "--template FILE (format: templates/README.md). The folder appears complete or not\n"
+          "at all.\n"
           "Then the bridge's overview DIR/<bridge>/index.json and index.pdf, the latest\n"
           "condition of every span in the archive; --no-index leaves it out (a line run with\n"
           "an archive per span builds the overviews with 'strainwatch index').\n");

@@ -1,4 +1,6 @@
 /* Global options, the command table and dispatch. */
+#include <libintl.h>
+#include <locale.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -29,7 +31,7 @@ static const cli_command_t commands[] = {
      "assess each span for a monitoring period", cli_cmd_assess, NULL},
     {"report",
      "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N] [--dpi D]\n"
-     "             [--render-threads N] [--template FILE | --lang en|zh-CN] [--page-dpi D] [--no-index]",
+     "             [--render-threads N] [--template FILE | --lang LANG] [--page-dpi D] [--no-index]",
      "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON",
      cli_cmd_report, NULL},
     {"run",
@@ -118,6 +120,15 @@ int sw_cli_main(int argc, char **argv) {
   /* a file size limit (ulimit -f) then fails the write with EFBIG, reported like a
    * full disk, instead of killing the process halfway through */
   signal(SIGXFSZ, SIG_IGN);
+  /* the messages on stderr in the user's language (LANGUAGE, LC_MESSAGES), as UTF-8
+   * whatever LC_CTYPE; only that category: numbers keep the C locale's decimal point
+   * everywhere. The report's language is --lang's, by its own catalogue (sw_tr_open). */
+  setlocale(LC_MESSAGES, "");
+  char localedir[4096];
+  sw_locale_dir(localedir, sizeof localedir);
+  bindtextdomain(SW_TEXTDOMAIN, localedir);
+  bind_textdomain_codeset(SW_TEXTDOMAIN, "UTF-8");
+  textdomain(SW_TEXTDOMAIN);
   cli_thread_setup();
   cli_globals_t g;
   sw_ctx_init(&g.ctx);

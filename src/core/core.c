@@ -46,7 +46,7 @@ void sw_ctx_clear(sw_ctx_t *ctx) {
 sw_status_t sw_vfail(sw_ctx_t *ctx, sw_status_t code, const char *fmt, va_list ap) {
   if (ctx) {
     ctx->status = code;
-    vsnprintf(ctx->msg, sizeof ctx->msg, fmt, ap);
+    vsnprintf(ctx->msg, sizeof ctx->msg, sw_msg(fmt), ap);
   }
   return code;
 }
@@ -64,7 +64,7 @@ sw_status_t sw_fail_prefix(sw_ctx_t *ctx, const char *fmt, ...) {
   char prefix[SW_MSG_MAX];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(prefix, sizeof prefix, fmt, ap);
+  vsnprintf(prefix, sizeof prefix, sw_msg(fmt), ap);
   va_end(ap);
   size_t np = strlen(prefix), no = strlen(ctx->msg);
   if (np + 2 + no >= sizeof ctx->msg) no = sizeof ctx->msg - 1 - (np + 2 < sizeof ctx->msg ? np + 2 : 0);
@@ -91,7 +91,7 @@ void sw_log(const sw_ctx_t *ctx, sw_log_level_t level, const char *fmt, ...) {
   fprintf(ctx->log, "strainwatch: %s", tag[level]);
   va_list ap;
   va_start(ap, fmt);
-  vfprintf(ctx->log, fmt, ap);
+  vfprintf(ctx->log, sw_msg(fmt), ap);
   va_end(ap);
   fputc('\n', ctx->log);
 }

@@ -26,7 +26,8 @@
 typedef struct report_opts {
   int w_px, h_px, dpi;
   double pdf_w_pt, pdf_h_pt;
-  FILE *out; /* the paths written */
+  FILE *out;        /* the paths written */
+  const sw_tr_t *tr; /* the report's language (NULL: English) */
 } report_opts_t;
 
 /* most figures of one span's report: 9 charts and the girder, and one calibration
@@ -152,13 +153,13 @@ static sw_status_t read_record(sw_ctx_t *ctx, sw_archive_t *a, const char *bridg
 }
 
 /* The strictest normative deflection limit of the checks (m), its label in lab. */
-static double deflection_limit(const sw_span_assessment_t *a, char *lab, size_t n) {
+static double deflection_limit(const sw_span_assessment_t *a, const sw_tr_t *tr, char *lab, size_t n) {
   double lim = NAN;
   for (size_t i = 0; i < a->n_checks; i++) {
     const sw_code_check_t *c = &a->checks[i];
     if (c->quantity != SW_CHECK_DEFLECTION || c->informative || !(c->limit < lim || isnan(lim))) continue;
     lim = c->limit;
-    snprintf(lab, n, "%s %s", c->code, c->name);
+    snprintf(lab, n, "%s %s", c->code, sw_tr(tr, c->name));
   }
   return lim;
 }
@@ -183,23 +184,23 @@ static sw_status_t history_figure(sw_ctx_t *ctx, sw_archive_t *a, const char *br
   sw_ctx_init(&f);
   sw_status_t rs =
       sw_archive_get_assessments(&f, a, bridge, sp->number, res->baseline, period, &per, &txt, &n);
-  char title[128];
+  char title[320];
   if (fatigue) {
     bool g = sa->fatigue.governing < sa->fatigue.n;
-    snprintf(title, sizeof title, "Span %u: fatigue of %s", sp->number,
-             g ? sa->fatigue.detail[sa->fatigue.governing].name : "its details");
+    snprintf(title, sizeof title, sw_tr(o->tr, "Span %u: fatigue of %s"), sp->number,
+             g ? sa->fatigue.detail[sa->fatigue.governing].name : sw_tr(o->tr, "its details"));
     if (rs == SW_OK)
-      rs = sw_fig_fatigue(&f, sa, (const char *const *)per, (const char *const *)txt, n, title, &c);
+      rs = sw_fig_fatigue(&f, o->tr, sa, (const char *const *)per, (const char *const *)txt, n, title, &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-11-fatigue", o, n_written, figs, "fatigue");
   } else {
-    snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", sp->number,
+    snprintf(title, sizeof title, sw_tr(o->tr, "Span %u across monitoring periods (baseline %s)"), sp->number,
              res->baseline);
     /* the reference temperature of f1 normalised: this assessment's, else the calibration's */
     double ref_c = sa->freq.normalised                           ? sa->freq.reference_c
                    : res->have_cal && res->cal.temperature.n > 0 ? res->cal.temperature.reference_c
                                                                  : NAN;
     if (rs == SW_OK)
-      rs = sw_fig_trends(&f, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
+      rs = sw_fig_trends_tr(&f, o->tr, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
   }
   sw_status_t st = figure_done(ctx, rs, &f, sp->number, fatigue ? "11 (fatigue)" : "8 (trends)");
@@ -219,7 +220,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   sw_status_t st = SW_OK;
   sw_chart_t *c = NULL;
   sw_ctx_t f;
-  char name[SW_ID_MAX + 32];
+  char name[SW_ID_MAX + 160];
   const sw_passage_features_t *rep = sw_report_median_passage(cur, res->nc);
   /* 1, 2: a representative passage's record, at the sensor nearest mid-span */
   sw_record_t *r = NULL;
@@ -231,14 +232,14 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
           : sw_fail(&f, SW_EDATA, "no passage of the period has an identified train and a deflection");
   if (rs == SW_OK) {
     sw_ctx_init(&f);
-    rs = sw_fig_history(&f, sp, r, rep, mid, &c);
+    rs = sw_fig_history(&f, o->tr, sp, r, rep, mid, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-1-strain-history", o, n_written, figs, "strain-history");
     st = figure_done(ctx, rs, &f, sp->number, "1 (strain history)");
     sw_feature_options_t fo;
     sw_feature_options_default(&fo);
     sw_ctx_init(&f);
-    rs = st ? st : sw_fig_spectrum(&f, r, rep, &fo, mid, &c);
+    rs = st ? st : sw_fig_spectrum(&f, o->tr, r, rep, &fo, mid, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-2-spectrum", o, n_written, figs, "spectrum");
     if (st == SW_OK) st = figure_done(ctx, rs, &f, sp->number, "2 (spectrum)");
@@ -248,10 +249,10 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   sw_record_destroy(r);
   /* 3: deflection from strain */
   char lab[160] = "";
-  double lim = deflection_limit(sa, lab, sizeof lab);
+  double lim = deflection_limit(sa, o->tr, lab, sizeof lab);
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = rep ? sw_fig_deflection(&f, sp, rep, lim, lab, &c)
+    rs = rep ? sw_fig_deflection(&f, o->tr, sp, rep, lim, lab, &c)
              : sw_fail(&f, SW_EDATA, "no representative passage");
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-3-deflection", o, n_written, figs, "deflection");
@@ -260,7 +261,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 4, 5, 6 */
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = sw_fig_envelope(&f, sp, base, res->nb, cur, res->nc, res->baseline, period, &c);
+    rs = sw_fig_envelope(&f, o->tr, sp, base, res->nb, cur, res->nc, res->baseline, period, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-4-strain-envelope", o, n_written, figs, "strain-envelope");
     st = figure_done(ctx, rs, &f, sp->number, "4 (strain envelope)");
@@ -269,14 +270,14 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
     sw_locate_options_t lo;
     sw_locate_options_default(&lo);
     sw_ctx_init(&f);
-    rs = sw_fig_degradation(&f, sp, sa, lo.z_threshold, &c);
+    rs = sw_fig_degradation(&f, o->tr, sp, sa, lo.z_threshold, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-5-degradation", o, n_written, figs, "degradation");
     st = figure_done(ctx, rs, &f, sp->number, "5 (degradation map)");
   }
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = sw_fig_modes(&f, sp, sa, res->baseline, period, &c);
+    rs = sw_fig_modes(&f, o->tr, sp, sa, res->baseline, period, &c);
     if (rs == SW_OK)
       rs = write_chart(&f, c, dir, final_dir, "fig-6-strain-modes", o, n_written, figs, "strain-modes");
     st = figure_done(ctx, rs, &f, sp->number, "6 (strain mode shapes)");
@@ -284,7 +285,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 7: one calibration figure per finding */
   for (size_t i = 0; st == SW_OK && i < sa->n_findings; i++) {
     sw_ctx_init(&f);
-    rs = res->have_cal ? sw_fig_calibration(&f, &res->cal, sa, i, &c)
+    rs = res->have_cal ? sw_fig_calibration(&f, o->tr, &res->cal, sa, i, &c)
                        : sw_fail(&f, SW_EDATA, "the span is not calibrated");
     snprintf(name, sizeof name, "fig-7-calibration-%s", sa->location.sensor[sa->finding[i].sensor].id);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, name, o, n_written, figs, "calibration");
@@ -303,7 +304,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
       rs = sw_renderer_create(&f, (size_t)o->w_px, (size_t)o->h_px, &ro, rdr);
     }
     if (rs == SW_OK)
-      rs = rep ? sw_fig_render(&f, *rdr, model, lib, sp, rep, sa,
+      rs = rep ? sw_fig_render(&f, o->tr, *rdr, model, lib, sp, rep, sa,
                                model->cfg->assessment.calibration.zone_length_m, period)
                : sw_fail(&f, SW_EDATA, "no representative passage");
     char p[REPORT_FILE_MAX];
@@ -323,7 +324,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 10: f1 against the girder's temperature with the calibration's model */
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    rs = res->have_cal ? sw_fig_temperature(&f, sp->number, &res->cal, sa, base, res->nb, cur, res->nc,
+    rs = res->have_cal ? sw_fig_temperature(&f, o->tr, sp->number, &res->cal, sa, base, res->nb, cur, res->nc,
                                             res->baseline, period, &c)
                        : sw_fail(&f, SW_EDATA, "the span is not calibrated");
     if (rs == SW_OK)
@@ -336,18 +337,18 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 12: the period's train masses per train type */
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    snprintf(name, sizeof name, "Span %u: train masses, %s", sp->number, period);
-    rs = sw_fig_loads(&f, sa, name, &c);
+    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: train masses, %s"), sp->number, period);
+    rs = sw_fig_loads(&f, o->tr, sa, name, &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-12-loads", o, n_written, figs, "loads");
     st = figure_done(ctx, rs, &f, sp->number, "12 (loads)");
   }
   /* 13: the weighing's influence lines of the calibration */
   if (st == SW_OK) {
     sw_ctx_init(&f);
-    char title[160];
-    snprintf(title, sizeof title, "Span %u: the weighing's influence lines, baseline %s", sp->number,
-             res->baseline);
-    rs = res->have_cal ? sw_fig_infl(&f, sp, &res->cal, title, &c)
+    char title[320];
+    snprintf(title, sizeof title, sw_tr(o->tr, "Span %u: the weighing's influence lines, baseline %s"),
+             sp->number, res->baseline);
+    rs = res->have_cal ? sw_fig_infl(&f, o->tr, sp, &res->cal, title, &c)
                        : sw_fail(&f, SW_EDATA, "the span is not calibrated");
     if (rs == SW_OK)
       rs =
@@ -361,8 +362,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
  * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
 static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json,
                                 const char *bridge, const char *period, const fig_table_t *figs,
-                                const char *dir, const char *final_dir, double page_dpi, FILE *out,
-                                size_t *n_written) {
+                                const char *dir, const char *final_dir, double page_dpi,
+                                const char *reasons, const sw_tr_t *tr, FILE *out, size_t *n_written) {
   char gen[64];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   if (st) return st;
@@ -372,9 +373,11 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
   json_object_set_new(vars, "period", json_string(period));
   json_object_set_new(vars, "program_version", json_string(sw_version()));
   json_object_set_new(vars, "generated", json_string(gen));
+  /* the reasons in the report's language (the stored assessment keeps them in English) */
+  if (reasons) json_object_set_new(vars, "condition_reasons", json_string(reasons));
   char pdf[REPORT_FILE_MAX];
   snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
-  sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi};
+  sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi, .tr = tr};
   size_t pages = 0;
   st = sw_report_layout(ctx, tmpl, vars, figs->f, figs->n, &lo, &pages);
   json_decref(vars);
@@ -407,9 +410,24 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
   sw_template_t *tmpl = NULL;
   sw_status_t ts = tmpl_path ? sw_template_load(ctx, tmpl_path, &tmpl)
                              : sw_template_builtin(ctx, lang ? lang : "en", &tmpl);
-  if (ts != SW_OK) return ts;
+  /* the words of the figures, tables and reasons: --lang's catalogue (an error when
+   * there is none), or that of a given template's `lang` when there is one */
+  sw_tr_t *tr = NULL;
+  if (ts == SW_OK && !tmpl_path) ts = sw_tr_open(ctx, NULL, lang ? lang : "en", &tr);
+  if (ts == SW_OK && tmpl_path) {
+    sw_ctx_t tc;
+    sw_ctx_init(&tc);
+    if (sw_tr_open(&tc, NULL, tmpl->lang, &tr) != SW_OK)
+      sw_log(ctx, SW_LOG_DEBUG, "template %s: its words in English (%s)", tmpl_path, tc.msg);
+  }
+  if (ts == SW_OK) ts = sw_template_translate(ctx, tmpl, tr);
+  if (ts != SW_OK) {
+    sw_template_destroy(tmpl);
+    sw_tr_close(tr);
+    return ts;
+  }
 
-  report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625, paths};
+  report_opts_t o = {1600, 1000, (int)dpi, 595.0 * 0.9, 595.0 * 0.9 * 0.625, paths, tr};
   o.w_px = (int)(1600 * dpi / 150), o.h_px = (int)(1000 * dpi / 150);
   pl_setup_t s;
   sw_archive_t *a = NULL;
@@ -454,9 +472,15 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
       fig_table_t figs = {0};
       if (st == SW_OK)
         st = span_figures(ctx, a, model, lib, sp, period, &res, &rdr, tmp, final_dir, &o, &n_written, &figs);
+      char why[2048];
+      if (st == SW_OK && tr) {
+        sw_condition_rules_t rules;
+        sw_condition_rules_from_config(cfg, &rules);
+        sw_span_condition_reasons(&rules, res.assessment, tr, why, sizeof why);
+      }
       if (st == SW_OK)
         st = paged_report(ctx, tmpl, res.json, model->name, period, &figs, tmp, final_dir, (double)page_dpi,
-                          paths, &n_written);
+                          tr ? why : NULL, tr, paths, &n_written);
       fig_table_clear(&figs);
       /* the complete folder takes the final name; an earlier one is removed after */
       if (st == SW_OK) {
@@ -493,6 +517,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
   if (st == SW_OK) sw_log(ctx, SW_LOG_INFO, "%zu span(s) reported, %zu files", n_spans, n_written);
   sw_renderer_destroy(rdr);
   sw_template_destroy(tmpl);
+  sw_tr_close(tr);
   sw_archive_close(a);
   pl_setup_close(&s);
   if (result) result->n_spans = n_spans, result->n_written = n_written;

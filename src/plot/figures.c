@@ -11,7 +11,7 @@ enum { C_BLACK = 0, C_ORANGE = 1, C_SKY = 2, C_GREEN = 3, C_BLUE = 5, C_VERMILLI
 
 #define FIG_FONT_PT 9.0 /* tick labels; a figure at 160 mm wide keeps them at print size */
 
-static const char *const X_SPAN = "Position along the span <i>x</i> (m)";
+static const char *const X_SPAN = SW_N_("Position along the span <i>x</i> (m)");
 
 /* Plain text made safe for markup; caller g_free()s. */
 static char *esc(const char *s) { return g_markup_escape_text(s ? s : "", -1); }
@@ -107,21 +107,21 @@ sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw
   sw_palette_okabe_ito(C_SKY, pale_sky);
   sw_palette_okabe_ito(C_GREEN, pale_green);
   if (isfinite(d->forced_t0_s) && isfinite(d->forced_t1_s) && d->forced_t1_s > d->forced_t0_s)
-    TRY(sw_axes_xspan_add(ctx, ax, d->forced_t0_s, d->forced_t1_s, pale_sky, 0.18, "forced vibration"));
+    TRY(sw_axes_xspan_add(ctx, ax, d->forced_t0_s, d->forced_t1_s, pale_sky, 0.18, sw_tr(d->tr, "forced vibration")));
   if (isfinite(d->free_t0_s) && isfinite(d->free_t1_s) && d->free_t1_s > d->free_t0_s)
-    TRY(sw_axes_xspan_add(ctx, ax, d->free_t0_s, d->free_t1_s, pale_green, 0.16, "free vibration"));
+    TRY(sw_axes_xspan_add(ctx, ax, d->free_t0_s, d->free_t1_s, pale_green, 0.16, sw_tr(d->tr, "free vibration")));
   sw_style_t s = style_of(C_BLUE, 0.8, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  snprintf(buf, sizeof buf, "strain at %s", sensor);
+  snprintf(buf, sizeof buf, sw_tr(d->tr, "strain at %s"), sensor);
   TRY(sw_axes_series_add(ctx, ax, d->t_s, d->strain_ue, d->n, &s, d->sensor ? buf : NULL));
   if (d->axle_t_s && d->n_axles) {
     sw_style_t r = style_of(C_VERMILLION, 0.9, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-    TRY(sw_axes_rug_add(ctx, ax, d->axle_t_s, d->n_axles, true, &r, "axle passages"));
+    TRY(sw_axes_rug_add(ctx, ax, d->axle_t_s, d->n_axles, true, &r, sw_tr(d->tr, "axle passages")));
   }
   double lo, hi;
   finite_range(d->t_s, d->n, &lo, &hi);
   if (hi > lo) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, lo, hi));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Time <i>t</i> (s)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain <i>ε</i> (µε)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Time <i>t</i> (s)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Strain <i>ε</i> (µε)")));
   g_free(sensor);
   *out = c;
   return SW_OK;
@@ -162,7 +162,7 @@ sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, 
     double lo, hi;
     finite_range(d->t_s, d->n_t, &lo, &hi);
     if (hi > lo) TRY(sw_axes_limits_set(ctx, tx, SW_AXIS_X, lo, hi));
-    TRY(sw_axes_label_set(ctx, tx, SW_AXIS_X, "Time <i>t</i> (s), free vibration"));
+    TRY(sw_axes_label_set(ctx, tx, SW_AXIS_X, sw_tr(d->tr, "Time <i>t</i> (s), free vibration")));
     TRY(sw_axes_label_set(ctx, tx, SW_AXIS_Y, "<i>ε</i> (µε)"));
     sw_chart_panel_weight_set(c, 1, 1.4);
   }
@@ -173,13 +173,13 @@ sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, 
   bool has_band = isfinite(d->band_lo_hz) && isfinite(d->band_hi_hz) && d->band_hi_hz > d->band_lo_hz;
   if (has_band) TRY(sw_axes_xspan_add(ctx, ax, d->band_lo_hz, d->band_hi_hz, band, 0.25, NULL));
   sw_style_t s = style_of(C_BLUE, 1.2, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  TRY(sw_axes_series_add(ctx, ax, d->f_hz, d->amplitude_ue, d->n_f, &s, "amplitude spectrum"));
+  TRY(sw_axes_series_add(ctx, ax, d->f_hz, d->amplitude_ue, d->n_f, &s, sw_tr(d->tr, "amplitude spectrum")));
   if (isfinite(d->f1_hz)) {
     double peak = interp(d->f_hz, d->amplitude_ue, d->n_f, d->f1_hz);
     if (has_band && isfinite(peak)) {
       double hx[2] = {d->band_lo_hz, d->band_hi_hz}, hy[2] = {peak / sqrt(2), peak / sqrt(2)};
       sw_style_t h = style_of(C_ORANGE, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-      TRY(sw_axes_series_add(ctx, ax, hx, hy, 2, &h, "half-power band (<i>A</i><sub>max</sub>/√2)"));
+      TRY(sw_axes_series_add(ctx, ax, hx, hy, 2, &h, sw_tr(d->tr, "half-power band (<i>A</i><sub>max</sub>/√2)")));
     }
     sw_style_t r = style_of(C_VERMILLION, 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     if (isfinite(d->damping_ratio))
@@ -192,8 +192,8 @@ sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, 
   double lo, hi;
   finite_range(d->f_hz, d->n_f, &lo, &hi);
   if (hi > lo) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, lo, hi));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Frequency <i>f</i> (Hz)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Amplitude (µε)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Frequency <i>f</i> (Hz)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Amplitude (µε)")));
   *out = c;
   return SW_OK;
 fail:
@@ -214,24 +214,24 @@ sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t 
   sw_axes_t *ax = sw_chart_axes(c, 0);
   if (d->true_x_m && d->true_mm && d->n_true) {
     sw_style_t t = style_of(C_BLACK, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
-    TRY(sw_axes_series_add(ctx, ax, d->true_x_m, d->true_mm, d->n_true, &t, "true (simulation)"));
+    TRY(sw_axes_series_add(ctx, ax, d->true_x_m, d->true_mm, d->n_true, &t, sw_tr(d->tr, "true (simulation)")));
   }
   sw_style_t s = style_of(C_BLUE, 2.0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->derived_mm, d->n, &s, "derived from strain"));
+  TRY(sw_axes_series_add(ctx, ax, d->x_m, d->derived_mm, d->n, &s, sw_tr(d->tr, "derived from strain")));
   if (d->sensor_x_m && d->n_sensors) {
     sw_style_t r = style_of(C_GREEN, 1.2, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-    TRY(sw_axes_rug_add(ctx, ax, d->sensor_x_m, d->n_sensors, false, &r, "strain sensors"));
+    TRY(sw_axes_rug_add(ctx, ax, d->sensor_x_m, d->n_sensors, false, &r, sw_tr(d->tr, "strain sensors")));
   }
   if (isfinite(d->limit_mm)) {
     char *lab = esc(d->limit_label);
-    snprintf(buf, sizeof buf, "limit %.2f mm%s%s", d->limit_mm, d->limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->limit_mm, d->limit_label ? " — " : "", lab);
     g_free(lab);
     sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, d->limit_mm, &r, buf));
   }
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Deflection <i>w</i>, downward (mm)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, X_SPAN)));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Deflection <i>w</i>, downward (mm)")));
   *out = c;
   return SW_OK;
 fail:
@@ -250,8 +250,8 @@ sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, 
                                 &d->span_m);
   if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
-  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
-       *cl = esc(d->current_label ? d->current_label : "current");
+  char *bl = esc(d->baseline_label ? d->baseline_label : sw_tr(d->tr, "baseline")),
+       *cl = esc(d->current_label ? d->current_label : sw_tr(d->tr, "current"));
   TRY(chart_new(ctx, 1, d->title, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);
   sw_style_t b = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
@@ -259,8 +259,8 @@ sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, 
   TRY(sw_axes_series_add(ctx, ax, d->x_m, d->baseline_ue, d->n, &b, bl));
   TRY(sw_axes_series_add(ctx, ax, d->x_m, d->current_ue, d->n, &k, cl));
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Peak strain <i>ε</i><sub>max</sub> (µε)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, X_SPAN)));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Peak strain <i>ε</i><sub>max</sub> (µε)")));
   g_free(bl), g_free(cl);
   *out = c;
   return SW_OK;
@@ -275,7 +275,7 @@ fail:
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out) {
   sw_status_t st =
       figure_begin(ctx, out, "degradation",
-                   (const fig_field_t[]){{"x_m", d->x_m, d->n}, {"score", d->score, d->n}, {0}}, &d->span_m);
+                   (const fig_field_t[]){{"x_m", d->x_m, d->n}, {sw_tr(d->tr, "score"), d->score, d->n}, {0}}, &d->span_m);
   if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char buf[256];
@@ -284,14 +284,14 @@ sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_
   double lo, hi;
   finite_range(d->score, d->n, &lo, &hi);
   if (!(hi > lo)) lo -= 0.5, hi += 0.5; /* one value: a unit-wide bar of colour */
-  const char *label = d->score_label ? d->score_label : "Score";
+  const char *label = d->score_label ? d->score_label : sw_tr(d->tr, "Score");
   TRY(sw_axes_colorbar_set(ctx, ax, SW_COLORMAP_CIVIDIS, lo, hi, label));
   double w = 0.6 * min_spacing(d->x_m, d->n, d->span_m / 10);
   if (w > d->span_m / 15) w = d->span_m / 15;
   sw_style_t bs = style_of(C_VERMILLION, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
   TRY(sw_axes_bars_add(ctx, ax, d->x_m, d->score, d->n, w, d->score, d->flagged, &bs, NULL));
   if (isfinite(d->threshold)) {
-    snprintf(buf, sizeof buf, "threshold %.3g", d->threshold);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "threshold %.3g"), d->threshold);
     sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, d->threshold, &r, buf));
   }
@@ -307,7 +307,7 @@ sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_
       alpha_text(deg, sizeof deg, d->alpha_pct[i], d->alpha_ci_pct ? d->alpha_ci_pct[i] : NAN);
       snprintf(buf, sizeof buf, "%s%s%s", id, *id ? "\n" : "", deg);
     } else {
-      snprintf(buf, sizeof buf, "%s%sflagged", id, *id ? "\n" : "");
+      snprintf(buf, sizeof buf, "%s%s%s", id, *id ? "\n" : "", sw_tr(d->tr, "flagged"));
     }
     g_free(id);
     /* to the side with more room along the span */
@@ -316,7 +316,7 @@ sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_
   }
   sw_axes_legend_set(ax, SW_LEGEND_NONE);
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, 0, d->span_m));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, X_SPAN));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, X_SPAN)));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, label));
   *out = c;
   return SW_OK;
@@ -331,13 +331,13 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   sw_status_t st = figure_begin(
       ctx, out, "mode shape",
       (const fig_field_t[]){
-          {"x_m", d->x_m, d->n}, {"baseline", d->baseline, d->n}, {"current", d->current, d->n}, {0}},
+          {"x_m", d->x_m, d->n}, {sw_tr(d->tr, "baseline"), d->baseline, d->n}, {sw_tr(d->tr, "current"), d->current, d->n}, {0}},
       &d->span_m);
   if (st != SW_OK) return st;
   bool beta = d->beta_pct && any_finite(d->beta_pct, d->n);
   sw_chart_t *c = NULL;
-  char *bl = esc(d->baseline_label ? d->baseline_label : "baseline"),
-       *cl = esc(d->current_label ? d->current_label : "current");
+  char *bl = esc(d->baseline_label ? d->baseline_label : sw_tr(d->tr, "baseline")),
+       *cl = esc(d->current_label ? d->current_label : sw_tr(d->tr, "current"));
   TRY(chart_new(ctx, beta ? 2 : 1, d->title, &c));
   sw_chart_share_x(c, true);
   sw_axes_t *ax = sw_chart_axes(c, 0);
@@ -351,14 +351,14 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   if (d->current_lo && d->current_hi)
     TRY(sw_axes_errorbars_add(ctx, ax, d->x_m, d->current, NULL, NULL, d->current_lo, d->current_hi, d->n, &k,
                               NULL));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Strain mode shape"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Strain mode shape")));
   sw_axes_t *bx = ax;
   if (beta) {
     sw_chart_panel_weight_set(c, 0, 1.6);
     bx = sw_chart_axes(c, 1);
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-    TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs, "<i>β</i> per sensor"));
+    TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs, sw_tr(d->tr, "<i>β</i> per sensor")));
     if (d->beta_sigma_pct) { /* β ± z σ: a bar whose interval misses zero lies beyond the healthy band */
       double z = isfinite(d->beta_z) ? d->beta_z : 1;
       double *lo = sw_calloc(ctx, 2 * d->n, sizeof *lo), *hi = lo ? lo + d->n : NULL;
@@ -380,7 +380,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
     sw_axes_legend_set(bx, SW_LEGEND_NONE);
   }
   TRY(sw_axes_limits_set(ctx, bx, SW_AXIS_X, 0, d->span_m));
-  TRY(sw_axes_label_set(ctx, bx, SW_AXIS_X, X_SPAN));
+  TRY(sw_axes_label_set(ctx, bx, SW_AXIS_X, sw_tr(d->tr, X_SPAN)));
   g_free(bl), g_free(cl);
   *out = c;
   return SW_OK;
@@ -428,14 +428,14 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
     double sky[3];
     sw_palette_okabe_ito(C_SKY, sky);
     TRY(sw_axes_yband_add(ctx, ax, d->beta_band_lo_pct, d->beta_band_hi_pct, sky, 0.35,
-                          d->beta_band_label ? d->beta_band_label : "measured <i>β</i>"));
+                          d->beta_band_label ? d->beta_band_label : sw_tr(d->tr, "measured <i>β</i>")));
   }
   sw_style_t f = style_of(C_BLACK, 1.4, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  TRY(sw_axes_series_add(ctx, ax, fx, fy, NFIT, &f, "fitted quadratic"));
+  TRY(sw_axes_series_add(ctx, ax, fx, fy, NFIT, &f, sw_tr(d->tr, "fitted quadratic")));
   sw_style_t p = sw_style_scatter(C_BLUE, SW_MARKER_CIRCLE);
   p.marker_size_pt = 6;
   p.marker_open = true;
-  TRY(sw_axes_series_add(ctx, ax, d->alpha_pct, d->beta_pct, d->n, &p, "simulated degradation"));
+  TRY(sw_axes_series_add(ctx, ax, d->alpha_pct, d->beta_pct, d->n, &p, sw_tr(d->tr, "simulated degradation")));
   char t0[64], t1[64], t2[64];
   term(t0, sizeof t0, d->coef[0], "", true);
   term(t1, sizeof t1, d->coef[1], "<i>α</i>", false);
@@ -453,7 +453,7 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
     e.marker_size_pt = 8;
     TRY(sw_axes_errorbars_add(ctx, ax, &x, &y, isfinite(xl) ? &xl : NULL, isfinite(xh) ? &xh : NULL,
                               isfinite(yl) ? &yl : NULL, isfinite(yh) ? &yh : NULL, 1, &e,
-                              "estimate with interval"));
+                              sw_tr(d->tr, "estimate with interval")));
     if (isfinite(xl) && isfinite(xh) && fabs((xh - x) - (x - xl)) < 0.5)
       alpha_text(buf, sizeof buf, x, (xh - xl) / 2);
     else if (isfinite(xl) && isfinite(xh))
@@ -465,8 +465,8 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
     TRY(sw_axes_annotate(ctx, ax, x, y, 45, -30, buf, ink));
   }
   sw_axes_legend_set(ax, SW_LEGEND_LOWER_RIGHT);
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Degradation degree <i>α</i> (%)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Degradation index <i>β</i> (%)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Degradation degree <i>α</i> (%)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Degradation index <i>β</i> (%)")));
   *out = c;
   return SW_OK;
 fail:
@@ -505,21 +505,22 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   sw_axes_t *a0 = sw_chart_axes(c, 0), *a1 = sw_chart_axes(c, 1), *last = sw_chart_axes(c, np - 1);
   sw_style_t s0 = style_of(C_BLUE, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
   bool normalised = any_finite(d->f1_normalised_hz, n);
-  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, normalised ? "<i>f</i><sub>1</sub> measured" : NULL));
+  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, normalised ? sw_tr(d->tr, "<i>f</i><sub>1</sub> measured") : NULL));
   if (normalised) {
-    char t[48] = "the reference temperature";
+    char t[96];
+    snprintf(t, sizeof t, "%s", sw_tr(d->tr, "the reference temperature"));
     if (isfinite(d->reference_c)) {
       double r = round(10 * d->reference_c) / 10;
       snprintf(t, sizeof t, "%s%g °C", r < 0 ? "−" : "", fabs(r));
     }
-    snprintf(buf, sizeof buf, "<i>f</i><sub>1</sub> at %s", t);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "<i>f</i><sub>1</sub> at %s"), t);
     sw_style_t sn = style_of(C_GREEN, 1.4, SW_DASH_DASHED, SW_MARKER_TRIANGLE, 5.5);
     TRY(sw_axes_series_add(ctx, a0, x, d->f1_normalised_hz, n, &sn, buf));
   }
   sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
   if (isfinite(d->f1_limit_hz)) {
     char *lab = esc(d->f1_limit_label);
-    snprintf(buf, sizeof buf, "limit %.2f Hz%s%s", d->f1_limit_hz, d->f1_limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f Hz%s%s"), d->f1_limit_hz, d->f1_limit_label ? " — " : "", lab);
     g_free(lab);
     TRY(sw_axes_refline_add(ctx, a0, SW_AXIS_Y, d->f1_limit_hz, &r, buf));
   }
@@ -528,11 +529,11 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   TRY(sw_axes_series_add(ctx, a1, x, d->d_max_mm, n, &s1, NULL));
   if (isfinite(d->d_limit_mm)) {
     char *lab = esc(d->d_limit_label);
-    snprintf(buf, sizeof buf, "limit %.2f mm%s%s", d->d_limit_mm, d->d_limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->d_limit_mm, d->d_limit_label ? " — " : "", lab);
     g_free(lab);
     TRY(sw_axes_refline_add(ctx, a1, SW_AXIS_Y, d->d_limit_mm, &r, buf));
   }
-  TRY(sw_axes_label_set(ctx, a1, SW_AXIS_Y, "<i>d</i><sub>max</sub> (mm)"));
+  TRY(sw_axes_label_set(ctx, a1, SW_AXIS_Y, sw_tr(d->tr, "<i>d</i><sub>max</sub> (mm)")));
   if (alpha) {
     static const size_t colours[] = {C_VERMILLION, C_BLUE, C_GREEN, C_PURPLE, C_ORANGE, C_SKY};
     static const sw_marker_t marks[] = {SW_MARKER_DIAMOND, SW_MARKER_CIRCLE, SW_MARKER_SQUARE,
@@ -557,7 +558,7 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
     TRY(sw_axes_label_set(ctx, a2, SW_AXIS_Y, "<i>α</i> (%)"));
   }
   TRY(sw_axes_categories_set(ctx, last, (const char *const *)cats, n));
-  TRY(sw_axes_label_set(ctx, last, SW_AXIS_X, "Monitoring period"));
+  TRY(sw_axes_label_set(ctx, last, SW_AXIS_X, sw_tr(d->tr, "Monitoring period")));
   for (size_t i = 0; i < n; i++)
     g_free(cats[i]);
   free(cats), free(x), free(xs), free(lo), free(hi);
@@ -591,8 +592,8 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   if (d->n_model < 2) return sw_fail(ctx, SW_EDATA, "temperature figure: the model curve needs 2 points");
   size_t n = d->n_model;
   sw_chart_t *c = NULL;
-  char buf[512], *bl = esc(d->base_label ? d->base_label : "baseline"),
-                 *cl = esc(d->cur_label ? d->cur_label : "period");
+  char buf[512], *bl = esc(d->base_label ? d->base_label : sw_tr(d->tr, "baseline")),
+                 *cl = esc(d->cur_label ? d->cur_label : sw_tr(d->tr, "period"));
   double *in = NULL, *outside = NULL, *lo = NULL, *hi = NULL;
   if (!(in = sw_calloc(ctx, 4 * n, sizeof *in))) {
     st = SW_ENOMEM;
@@ -617,21 +618,25 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
     lo[k] = d->model_f1_hz[k] - 2 * d->sigma_hz, hi[k] = d->model_f1_hz[k] + 2 * d->sigma_hz;
   int m = snprintf(buf, sizeof buf, "%s", d->title ? d->title : "");
   if (d->extrapolated && m >= 0 && (size_t)m < sizeof buf)
-    m += snprintf(buf + m, sizeof buf - (size_t)m,
-                  "%s<span size=\"smaller\" weight=\"normal\"><i>the period lies beyond the baseline's "
-                  "temperatures: the model there is extrapolated (dashed)</i></span>",
-                  m > 0 ? "\n" : "");
+    m += snprintf(buf + m, sizeof buf - (size_t)m, "%s<span size=\"smaller\" weight=\"normal\"><i>%s</i></span>",
+                  m > 0 ? "\n" : "",
+                  sw_tr(d->tr, "the period lies beyond the baseline's temperatures: the model there is "
+                               "extrapolated (dashed)"));
   bool fixed = isfinite(d->f1_lo_hz) && isfinite(d->f1_hi_hz) && d->f1_hi_hz > d->f1_lo_hz;
-  if (fixed && d->n_off_scale && m >= 0 && (size_t)m < sizeof buf)
-    snprintf(buf + m, sizeof buf - (size_t)m,
-             "%s<span size=\"smaller\" weight=\"normal\">%zu passage%s off the scale (f<sub>1</sub> outside "
-             "%.2f–%.2f Hz)</span>",
-             m > 0 ? "\n" : "", d->n_off_scale, d->n_off_scale == 1 ? "" : "s", d->f1_lo_hz, d->f1_hi_hz);
+  if (fixed && d->n_off_scale && m >= 0 && (size_t)m < sizeof buf) {
+    char off[256];
+    snprintf(off, sizeof off,
+             sw_trn(d->tr, "%zu passage off the scale (f<sub>1</sub> outside %.2f–%.2f Hz)",
+                    "%zu passages off the scale (f<sub>1</sub> outside %.2f–%.2f Hz)", d->n_off_scale),
+             d->n_off_scale, d->f1_lo_hz, d->f1_hi_hz);
+    snprintf(buf + m, sizeof buf - (size_t)m, "%s<span size=\"smaller\" weight=\"normal\">%s</span>",
+             m > 0 ? "\n" : "", off);
+  }
   TRY(chart_new(ctx, 1, buf[0] ? buf : NULL, &c));
   sw_axes_t *ax = sw_chart_axes(c, 0);
   double sky[3];
   sw_palette_okabe_ito(C_SKY, sky);
-  if (band) TRY(sw_axes_fill_add(ctx, ax, d->model_t_c, lo, hi, n, sky, 0.3, "model ± 2<i>σ</i>"));
+  if (band) TRY(sw_axes_fill_add(ctx, ax, d->model_t_c, lo, hi, n, sky, 0.3, sw_tr(d->tr, "model ± 2<i>σ</i>")));
   if (d->base_t_c && d->base_f1_hz && d->n_base) {
     sw_style_t b = sw_style_scatter(C_BLACK, SW_MARKER_CIRCLE);
     b.rgb[0] = b.rgb[1] = b.rgb[2] = 0.55;
@@ -640,10 +645,10 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
     TRY(sw_axes_series_add(ctx, ax, d->base_t_c, d->base_f1_hz, d->n_base, &b, bl));
   }
   sw_style_t f = style_of(C_BLUE, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  TRY(sw_axes_series_add(ctx, ax, d->model_t_c, in, n, &f, "temperature model"));
+  TRY(sw_axes_series_add(ctx, ax, d->model_t_c, in, n, &f, sw_tr(d->tr, "temperature model")));
   if (any_out) {
     sw_style_t e = style_of(C_BLUE, 1.4, SW_DASH_DASHED, SW_MARKER_NONE, 0);
-    TRY(sw_axes_series_add(ctx, ax, d->model_t_c, outside, n, &e, "model, extrapolated"));
+    TRY(sw_axes_series_add(ctx, ax, d->model_t_c, outside, n, &e, sw_tr(d->tr, "model, extrapolated")));
   }
   sw_style_t p = sw_style_scatter(C_VERMILLION, SW_MARKER_DIAMOND);
   p.marker_size_pt = 5.5;
@@ -651,19 +656,19 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   if (isfinite(d->knee_c)) {
     char t[32];
     celsius(t, sizeof t, d->knee_c);
-    snprintf(buf, sizeof buf, "freezing knee %s °C (%s)", t, d->knee_fitted ? "fitted" : "configured");
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "freezing knee %s °C (%s)"), t, d->knee_fitted ? sw_tr(d->tr, "fitted") : sw_tr(d->tr, "configured"));
     sw_style_t k = style_of(C_BLACK, 1.0, SW_DASH_DOTTED, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->knee_c, &k, buf));
   }
   if (isfinite(d->reference_c)) {
     char t[32];
     celsius(t, sizeof t, d->reference_c);
-    snprintf(buf, sizeof buf, "reference %s °C", t);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "reference %s °C"), t);
     sw_style_t r = style_of(C_GREEN, 1.0, SW_DASH_DASHDOT, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->reference_c, &r, buf));
   }
   if (fixed) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, d->f1_lo_hz, d->f1_hi_hz));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Girder temperature <i>T</i> (°C)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Girder temperature <i>T</i> (°C)")));
   TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "<i>f</i><sub>1</sub> (Hz)"));
   g_free(bl), g_free(cl);
   free(in);
@@ -698,8 +703,8 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
   sw_status_t st = SW_OK;
   char buf[320], nb[64];
   bool cut = isfinite(d->cutoff_N) && isfinite(d->cutoff_range_MPa) && d->cutoff_range_MPa > 0;
-  char *cl = esc(d->curve_label ? d->curve_label : "S-N curve");
-  snprintf(buf, sizeof buf, "S-N curve %s%s", cl, cut ? "" : " (no cut-off)");
+  char *cl = esc(d->curve_label ? d->curve_label : sw_tr(d->tr, "S-N curve"));
+  snprintf(buf, sizeof buf, sw_tr(d->tr, "S-N curve %s%s"), cl, cut ? "" : sw_tr(d->tr, " (no cut-off)"));
   g_free(cl);
   sw_style_t sc = style_of(C_BLACK, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
   TRY(sw_axes_series_add(ctx, ax, d->sn_N, d->sn_range_MPa, d->n_sn, &sc, buf));
@@ -714,27 +719,27 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
     TRY(sw_axes_series_add(ctx, ax, cx, cy, 2, &sd, NULL));
     sw_style_t m = style_of(C_BLACK, 0, SW_DASH_SOLID, SW_MARKER_SQUARE, 5.5);
     cycles_text(nb, sizeof nb, d->cutoff_N);
-    snprintf(buf, sizeof buf, "cut-off %.3g MPa at %s", d->cutoff_range_MPa, nb);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "cut-off %.3g MPa at %s"), d->cutoff_range_MPa, nb);
     TRY(sw_axes_series_add(ctx, ax, &d->cutoff_N, &d->cutoff_range_MPa, 1, &m, buf));
   }
   if (isfinite(d->knee_N) && isfinite(d->knee_range_MPa) && d->knee_range_MPa > 0) {
     sw_style_t m = style_of(C_BLACK, 0, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5.5);
     m.marker_open = true;
     cycles_text(nb, sizeof nb, d->knee_N);
-    snprintf(buf, sizeof buf, "knee %.3g MPa at %s", d->knee_range_MPa, nb);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "knee %.3g MPa at %s"), d->knee_range_MPa, nb);
     TRY(sw_axes_series_add(ctx, ax, &d->knee_N, &d->knee_range_MPa, 1, &m, buf));
   }
   if (d->n_spec) {
     sw_style_t ss = style_of(C_BLUE, 1.2, SW_DASH_SOLID, SW_MARKER_CIRCLE, 3.5);
-    char *dn = esc(d->detail ? d->detail : "detail");
-    snprintf(buf, sizeof buf, "%s, period: cycles ≥ Δ<i>σ</i>", dn);
+    char *dn = esc(d->detail ? d->detail : sw_tr(d->tr, "detail"));
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "%s, period: cycles ≥ Δ<i>σ</i>"), dn);
     g_free(dn);
     TRY(sw_axes_series_add(ctx, ax, d->spec_cycles, d->spec_range_MPa, d->n_spec, &ss, buf));
   }
   if (isfinite(d->eq_N) && isfinite(d->eq_range_MPa) && d->eq_range_MPa > 0) {
     sw_style_t se = style_of(C_VERMILLION, 0, SW_DASH_SOLID, SW_MARKER_DIAMOND, 7);
     cycles_text(nb, sizeof nb, d->eq_N);
-    snprintf(buf, sizeof buf, "equivalent range Δ<i>σ</i><sub>E</sub> %.3g MPa at %s", d->eq_range_MPa, nb);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "equivalent range Δ<i>σ</i><sub>E</sub> %.3g MPa at %s"), d->eq_range_MPa, nb);
     TRY(sw_axes_series_add(ctx, ax, &d->eq_N, &d->eq_range_MPa, 1, &se, buf));
   }
   sw_axes_scale_set(ax, SW_AXIS_X, SW_SCALE_LOG);
@@ -752,8 +757,8 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
     TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, pow(10, floor(log10(lo) + 1e-9)),
                            pow(10, ceil(log10(hi) - 1e-9) + 2)));
   sw_axes_legend_set(ax, SW_LEGEND_UPPER_LEFT);
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Cycles <i>N</i>"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Range Δ<i>σ</i> (MPa)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Cycles <i>N</i>")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Range Δ<i>σ</i> (MPa)")));
 fail:
   return st;
 }
@@ -777,14 +782,14 @@ static sw_status_t fatigue_damage_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_p
     const double *y = d->damage_total + k * n;
     sw_style_t s = style_of(colours[k % 6], 1.4, SW_DASH_SOLID, marks[k % 4], 5.5);
     char *dn = esc(d->detail_names[k]), lab[512];
-    snprintf(lab, sizeof lab, "%s%s", dn, k == d->governing ? " (governing)" : "");
+    snprintf(lab, sizeof lab, "%s%s", dn, k == d->governing ? sw_tr(d->tr, " (governing)") : "");
     g_free(dn);
     TRY(sw_axes_series_add(ctx, ax, x, y, n, &s, lab));
   }
   sw_axes_scale_set(ax, SW_AXIS_Y, SW_SCALE_LOG);
   TRY(sw_axes_categories_set(ctx, ax, (const char *const *)cats, n));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Monitoring period"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Damage <i>D</i>"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Monitoring period")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Damage <i>D</i>")));
 fail:
   for (size_t i = 0; cats && i < n; i++)
     g_free(cats[i]);
@@ -795,7 +800,7 @@ fail:
 sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out) {
   sw_status_t st = figure_begin(
       ctx, out, "fatigue",
-      (const fig_field_t[]){{"sn_N", d->sn_N, d->n_sn}, {"sn_range_MPa", d->sn_range_MPa, d->n_sn}, {0}},
+      (const fig_field_t[]){{sw_tr(d->tr, "sn_N"), d->sn_N, d->n_sn}, {sw_tr(d->tr, "sn_range_MPa"), d->sn_range_MPa, d->n_sn}, {0}},
       NULL);
   if (st != SW_OK) return st;
   if (d->n_spec && (!d->spec_cycles || !d->spec_range_MPa))
@@ -857,8 +862,8 @@ sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_cha
   /* whole passages on the y axis, a fifth above the tallest bar for the legend */
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, 0, fmax(4, ceil(1.25 * ymax))));
   sw_axes_legend_set(ax, SW_LEGEND_BEST);
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Train mass (t)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Passages"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Train mass (t)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Passages")));
   free(x);
   *out = c;
   return SW_OK;
@@ -884,11 +889,11 @@ static sw_status_t infl_scales(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_infl_
     s.marker_size_pt = 5;
     s.marker_open = k == 1;
     st =
-        sw_axes_series_add(ctx, ax, tmp, y, n, &s, k == 0 ? "calibrated line chosen" : "model's line chosen");
+        sw_axes_series_add(ctx, ax, tmp, y, n, &s, k == 0 ? sw_tr(d->tr, "calibrated line chosen") : sw_tr(d->tr, "model's line chosen"));
   }
   if (st == SW_OK) st = sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 0, NULL, NULL);
-  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, "Sensor position (m)");
-  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Δ scale (%)");
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Sensor position (m)"));
+  if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Δ scale (%)"));
   sw_axes_legend_set(ax, SW_LEGEND_BEST);
   return st;
 }
@@ -911,18 +916,18 @@ sw_status_t sw_plot_infl_create(sw_ctx_t *ctx, const sw_plot_infl_t *d, sw_chart
     size_t j = d->shown[k];
     if (j >= d->n_lines) continue;
     char *id = esc(d->sensor[j]), leg[160];
-    snprintf(leg, sizeof leg, "%s%s", id, d->chosen[j] ? " (calibrated chosen)" : "");
+    snprintf(leg, sizeof leg, "%s%s", id, d->chosen[j] ? sw_tr(d->tr, " (calibrated chosen)") : "");
     g_free(id);
     sw_style_t s = style_of(colours[k % 6], 1.4, SW_DASH_SOLID, SW_MARKER_NONE, 0);
     TRY(sw_axes_series_add(ctx, ax, d->node_m, d->cal + j * d->n_nodes, d->n_nodes, &s, leg));
     s = style_of(colours[k % 6], 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     TRY(sw_axes_series_add(ctx, ax, d->node_m, d->model + j * d->n_nodes, d->n_nodes, &s,
-                           k == 0 ? "dashed: the updated model's" : NULL));
+                           k == 0 ? sw_tr(d->tr, "dashed: the updated model's") : NULL));
   }
   sw_axes_legend_set(ax, SW_LEGEND_BEST);
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Load position (m)"));
-  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Line (µε/kN)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Load position (m)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Line (µε/kN)")));
   ax = sw_chart_axes(c, 1);
   TRY(infl_scales(ctx, ax, d, tmp));
   TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, d->node_m[0], d->node_m[d->n_nodes - 1]));

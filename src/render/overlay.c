@@ -46,6 +46,7 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
   const sw_render_layout_t *L = &r->lay;
   const sw_render_info_t *in = &r->info;
   const sw_bridge_model_t *m = sc->model;
+  const sw_tr_t *tr = sc->tr;
   memset(r->info.colorbar_px, 0, sizeof r->info.colorbar_px);
   double fp = r->font_px;
   cairo_t *cr = cairo_create(r->surf);
@@ -56,12 +57,12 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
   text(r, cr, in->title, 0.8 * fp, 0.6 * fp, 1.3 * fp, true, 0, 0, INK);
   char line[768];
   if (in->peak_deflection_m > 0)
-    snprintf(line, sizeof line, "Deformed shape, %s%s%s%s", in->magnification_label,
-             in->has_colorbar ? "; colour: bottom-fibre strain" : "", sc->note ? "; " : "",
+    snprintf(line, sizeof line, sw_tr(tr, "Deformed shape, %s%s%s%s"), in->magnification_label,
+             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "", sc->note ? "; " : "",
              sc->note ? sc->note : "");
   else
-    snprintf(line, sizeof line, "Undeformed shape%s%s%s",
-             in->has_colorbar ? "; colour: bottom-fibre strain" : "", sc->note ? "; " : "",
+    snprintf(line, sizeof line, sw_tr(tr, "Undeformed shape%s%s%s"),
+             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "", sc->note ? "; " : "",
              sc->note ? sc->note : "");
   text(r, cr, line, 0.8 * fp, 2.25 * fp, fp, false, 0, 0, INK_SOFT);
 
@@ -82,15 +83,15 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
     if (!isfinite(py) || px < L->view_x || px > L->view_x + L->view_w || py < L->view_y ||
         py > L->view_y + L->view_h)
       continue;
-    char b[32];
-    snprintf(b, sizeof b, "span %u", s->number);
+    char b[96];
+    snprintf(b, sizeof b, sw_tr(tr, "span %u"), s->number);
     text(r, cr, b, px, py - 0.5 * fp, fp, true, 0.5, 1, INK);
   }
 
   if (in->has_colorbar) {
     /* caption, then the bar one pixel row at a time in the map's own colours */
     /* caption over the bar, moved left as far as it must to stay inside the image */
-    const char *cap[2] = {"bottom-fibre", "strain (\u00b5\u03b5)"};
+    const char *cap[2] = {sw_tr(tr, "bottom-fibre"), sw_tr(tr, "strain (µε)")};
     for (int k = 0; k < 2; k++) {
       double cw = measure(r, cap[k], 0.9 * fp, false), cx = fmin(L->bar_x, (double)r->w - 0.4 * fp - cw);
       text(r, cr, cap[k], cx, L->bar_y - (k ? 0.8 : 2.4) * fp, 0.9 * fp, false, 0, 1, INK);
@@ -131,7 +132,7 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
     cairo_rectangle(cr, x + 1, y - 0.4 * fp, 1.6 * fp, 0.8 * fp);
     cairo_stroke(cr);
     x += 2.1 * fp;
-    x += text(r, cr, "degradation zone", x, y, 0.9 * fp, false, 0, 0.5, INK) + 1.5 * fp;
+    x += text(r, cr, sw_tr(tr, "degradation zone"), x, y, 0.9 * fp, false, 0, 0.5, INK) + 1.5 * fp;
   }
   if (any_sensor) {
     double rgb[3];
@@ -140,8 +141,8 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
     cairo_rectangle(cr, x + 0.4 * fp, y - 0.3 * fp, 0.6 * fp, 0.6 * fp);
     cairo_fill(cr);
     x += 1.4 * fp;
-    x += text(r, cr, "strain sensor", x, y, 0.9 * fp, false, 0, 0.5, INK) + 1.5 * fp;
+    x += text(r, cr, sw_tr(tr, "strain sensor"), x, y, 0.9 * fp, false, 0, 0.5, INK) + 1.5 * fp;
   }
-  text(r, cr, "substructure schematic", x, y, 0.9 * fp, false, 0, 0.5, INK_SOFT);
+  text(r, cr, sw_tr(tr, "substructure schematic"), x, y, 0.9 * fp, false, 0, 0.5, INK_SOFT);
   cairo_destroy(cr);
 }

@@ -277,7 +277,7 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
   in->magnification = mag;
   char fb[32];
   format_factor(fb, sizeof fb, mag);
-  snprintf(in->magnification_label, sizeof in->magnification_label, "deflection \u00d7 %s", fb);
+  snprintf(in->magnification_label, sizeof in->magnification_label, sw_tr(sc->tr, "deflection × %s"), fb);
 
   in->has_colorbar = any_strain;
   in->n_ticks = 0;
@@ -303,11 +303,11 @@ sw_status_t sw_renderer_draw(sw_ctx_t *ctx, sw_renderer_t *r, const sw_render_sc
 
   /* title: "Bridge X · span N · period P" */
   const char *bridge = sc->bridge ? sc->bridge : (m->name ? m->name : "");
-  int n = snprintf(in->title, sizeof in->title, "Bridge %s", bridge);
+  int n = snprintf(in->title, sizeof in->title, sw_tr(sc->tr, "Bridge %s"), bridge);
   if (sc->span && n >= 0 && (size_t)n < sizeof in->title)
-    n += snprintf(in->title + n, sizeof in->title - (size_t)n, " \u00b7 span %s", sc->span);
+    n += snprintf(in->title + n, sizeof in->title - (size_t)n, sw_tr(sc->tr, " · span %s"), sc->span);
   if (sc->period && n >= 0 && (size_t)n < sizeof in->title)
-    snprintf(in->title + n, sizeof in->title - (size_t)n, " \u00b7 period %s", sc->period);
+    snprintf(in->title + n, sizeof in->title - (size_t)n, sw_tr(sc->tr, " · period %s"), sc->period);
 
   st = render_scene_gl(ctx, r, sc, w, t, off);
   if (st) return st;

@@ -35,7 +35,7 @@ static void channel_zeroed(const sw_record_t *r, size_t c, double *y, double *wo
     y[k] = r->ue[k * r->n_channels + c] - off;
 }
 
-sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_record_t *r,
+sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_record_t *r,
                            const sw_passage_features_t *f, const char *sensor, sw_chart_t **out) {
   *out = NULL;
   int c = channel_of(r, sensor), j = sw_span_sensor_index(sp, sensor);
@@ -56,19 +56,19 @@ sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_re
   if (isfinite(f->speed_mps) && f->speed_mps > 0)
     for (unsigned a = 0; a < f->n_axles && na < SW_MAX_AXLES; a++)
       axle_t[na++] = f->t_enter_s + (u + f->axle_m[a]) / f->speed_mps;
-  char title[256];
-  snprintf(title, sizeof title, "Strain at %s, span %u — %s at %.1f m/s", sensor, sp->number,
-           f->train[0] ? f->train : "unidentified train", f->speed_mps);
+  char title[384];
+  snprintf(title, sizeof title, sw_tr(tr, "Strain at %s, span %u — %s at %.1f m/s"), sensor, sp->number,
+           f->train[0] ? f->train : sw_tr(tr, "unidentified train"), f->speed_mps);
   char label[128];
   snprintf(label, sizeof label, "%s (x = %.2f m)", sensor, x);
   double free0 = f->t_leave_s, free1 = fmin((double)(n - 1) / r->rate_hz, f->t_leave_s + 4.0);
-  sw_plot_history_t d = {title, label, t, y, n, f->t_enter_s, f->t_leave_s, free0, free1, axle_t, na};
+  sw_plot_history_t d = {title, label, t, y, n, f->t_enter_s, f->t_leave_s, free0, free1, axle_t, na, tr};
   sw_status_t st = sw_plot_history_create(ctx, &d, out);
   free(t);
   return st;
 }
 
-sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passage_features_t *f,
+sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r, const sw_passage_features_t *f,
                             const sw_feature_options_t *o, const char *sensor, sw_chart_t **out) {
   *out = NULL;
   int c = channel_of(r, sensor);
@@ -105,9 +105,9 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
       fr[b] = (double)b * df;
     for (size_t k = 0; k < m; k++)
       ts[k] = (double)(k0 + k) / r->rate_hz;
-    char title[256];
-    snprintf(title, sizeof title, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s", sensor, f->f1_hz,
-             f->free_weak ? " (weak)" : "");
+    char title[384];
+    snprintf(title, sizeof title, sw_tr(tr, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s"), sensor, f->f1_hz,
+             f->free_weak ? sw_tr(tr, " (weak)") : "");
     double z = f->damping_ratio;
     sw_plot_spectrum_t d = {title,
                             ts,
@@ -120,7 +120,8 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
                             isfinite(z) ? f->f1_hz * (1 - z) : NAN,
                             isfinite(z) ? f->f1_hz * (1 + z) : NAN,
                             z,
-                            false};
+                            false,
+                            tr};
     if (st == SW_OK) st = sw_plot_spectrum_create(ctx, &d, out);
   }
   sw_fft_destroy(fft);
@@ -131,7 +132,7 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passag
   return st;
 }
 
-sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *f,
+sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_passage_features_t *f,
                               double limit_m, const char *limit_label, sw_chart_t **out) {
   *out = NULL;
   size_t ns = f->n_sensors;
@@ -163,20 +164,21 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw
     }
     for (size_t j = 0; j < sp->n_sensors; j++)
       sx[j] = sp->sensors[j]->x_m;
-    char title[320];
+    char title[480];
     int len = snprintf(title, sizeof title,
-                       "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu sensors)",
+                       sw_tr(tr, "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu "
+                                 "sensors)"),
                        sp->number, f->ref_pos[best_k], n_used);
     /* a limit far above the curve would flatten it: named in the title instead */
     double lim_mm = isfinite(limit_m) ? 1e3 * limit_m : NAN;
     if (isfinite(lim_mm) && lim_mm > LIMIT_OFF_SCALE * 1e3 * best_mid && len > 0 &&
         (size_t)len < sizeof title) {
-      snprintf(title + len, sizeof title - (size_t)len, "\nlimit %.1f mm (%s): %.1f %% of it used", lim_mm,
+      snprintf(title + len, sizeof title - (size_t)len, sw_tr(tr, "\nlimit %.1f mm (%s): %.1f %% of it used"), lim_mm,
                limit_label ? limit_label : "", 100 * 1e3 * best_mid / lim_mm);
       lim_mm = NAN;
     }
     sw_plot_deflection_t d = {title, sp->span_m,    px,     py,         DEFL_POINTS, NULL, NULL, 0,
-                              sx,    sp->n_sensors, lim_mm, limit_label};
+                              sx,    sp->n_sensors, lim_mm, limit_label, tr};
     st = sw_plot_deflection_create(ctx, &d, out);
   }
   free(buf);
@@ -198,7 +200,7 @@ static double median_peak(const sw_passage_features_t *const *p, size_t n, const
   return k ? sw_median_sort(work, k) : NAN;
 }
 
-sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
+sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
                             const sw_passage_features_t *const *base, size_t nb,
                             const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
                             const char *cur_label, sw_chart_t **out) {
@@ -212,15 +214,15 @@ sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
     b[j] = median_peak(base, nb, sp->sensors[j]->id, work);
     c[j] = median_peak(cur, nc, sp->sensors[j]->id, work);
   }
-  char title[128];
-  snprintf(title, sizeof title, "Peak strain along span %u (median over the passages)", sp->number);
-  sw_plot_envelope_t d = {title, sp->span_m, x, b, c, ns, base_label, cur_label};
+  char title[256];
+  snprintf(title, sizeof title, sw_tr(tr, "Peak strain along span %u (median over the passages)"), sp->number);
+  sw_plot_envelope_t d = {title, sp->span_m, x, b, c, ns, base_label, cur_label, tr};
   sw_status_t st = sw_plot_envelope_create(ctx, &d, out);
   free(buf);
   return st;
 }
 
-sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
                                double threshold, sw_chart_t **out) {
   *out = NULL;
   const sw_location_t *loc = &a->location;
@@ -247,10 +249,11 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const s
       al[d->sensor] = d->alpha_pct;
       ci[d->sensor] = 0.5 * (d->alpha_hi_pct - d->alpha_lo_pct);
     }
-    char title[128];
-    snprintf(title, sizeof title, "Degradation location, span %u%s", sp->number,
-             loc->by_area ? " (strain areas)" : "");
-    sw_plot_degradation_t d = {title, sp->span_m, x, score, n, ids, "z-score of Δε", threshold, flag, al, ci};
+    char title[256];
+    snprintf(title, sizeof title, sw_tr(tr, "Degradation location, span %u%s"), sp->number,
+             loc->by_area ? sw_tr(tr, " (strain areas)") : "");
+    sw_plot_degradation_t d = {title, sp->span_m, x,  score, n, ids, sw_tr(tr, "z-score of Δε"), threshold,
+                               flag,  al,         ci, tr};
     st = sw_plot_degradation_create(ctx, &d, out);
   }
   free(buf);
@@ -262,7 +265,7 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const s
 /* fig-6 shows β where its standard uncertainty is below this (percentage points) */
 #define FIG_BETA_MAX_SIGMA 50.0
 
-sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
                          const char *base_label, const char *cur_label, sw_chart_t **out) {
   *out = NULL;
   const sw_strain_mode_t *m = &a->mode;
@@ -284,19 +287,19 @@ sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span
     bool shown = e->beta_sigma_pct < FIG_BETA_MAX_SIGMA;
     beta[j] = shown ? e->beta_pct : NAN, bs[j] = shown ? e->beta_sigma_pct : NAN;
   }
-  char title[200];
-  snprintf(
-      title, sizeof title,
-      "First strain mode, span %u: joint fits of %zu baseline and %zu period passages (normalised at %s)",
-      sp->number, m->n_base, m->n_period, m->reference);
-  sw_plot_modes_t d = {title,     sp->span_m, x,  b,  c,  ns, beta,       base_label,
-                       cur_label, bl,         bh, cl, ch, bs, m->z_family};
+  char title[400];
+  snprintf(title, sizeof title,
+           sw_tr(tr, "First strain mode, span %u: joint fits of %zu baseline and %zu period passages "
+                     "(normalised at %s)"),
+           sp->number, m->n_base, m->n_period, m->reference);
+  sw_plot_modes_t d = {title,     sp->span_m, x,  b,  c,  ns, beta,        base_label,
+                       cur_label, bl,         bh, cl, ch, bs, m->z_family, tr};
   sw_status_t st = sw_plot_modes_create(ctx, &d, out);
   free(buf);
   return st;
 }
 
-sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
+sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
                                size_t i, sw_chart_t **out) {
   *out = NULL;
   if (!cal || i >= a->n_findings)
@@ -316,15 +319,15 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
   }
   double mb = d->beta_pct, ms = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : NAN;
   double sm = cal->model_sigma_pct, hw = 1.96 * sqrt(ms * ms + sm * sm + f->rms * f->rms);
-  char title[240], band[160] = "";
+  char title[400], band[256] = "";
   const char *how = from_beta                ? ""
-                    : d->beta_reported       ? " — α from the strain change (the narrower), on β(α)"
-                    : isfinite(d->alpha_pct) ? " — α from the strain change, shown on β(α)"
+                    : d->beta_reported       ? sw_tr(tr, " — α from the strain change (the narrower), on β(α)")
+                    : isfinite(d->alpha_pct) ? sw_tr(tr, " — α from the strain change, shown on β(α)")
                                              : "";
-  snprintf(title, sizeof title, "Calibration of β(α) at %s (%.1f m)%s", id, c->x_m, how);
+  snprintf(title, sizeof title, sw_tr(tr, "Calibration of β(α) at %s (%.1f m)%s"), id, c->x_m, how);
   if (isfinite(mb) && isfinite(hw))
-    snprintf(band, sizeof band, "measured <i>β</i> = %.1f ± %.1f %% (95 %%)%s", mb, hw,
-             d->beta_reported ? "" : ", too uncertain for α");
+    snprintf(band, sizeof band, sw_tr(tr, "measured <i>β</i> = %.1f ± %.1f %% (95 %%)%s"), mb, hw,
+             d->beta_reported ? "" : sw_tr(tr, ", too uncertain for α"));
   sw_plot_calibration_t p = {title,
                              c->alpha_pct,
                              c->beta_pct,
@@ -339,7 +342,8 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
                              d->alpha_hi_pct,
                              isfinite(mb) && isfinite(hw) ? mb - hw : NAN,
                              isfinite(mb) && isfinite(hw) ? mb + hw : NAN,
-                             band};
+                             band,
+                             tr};
   return sw_plot_calibration_create(ctx, &p, out);
 }
 
@@ -347,7 +351,7 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
 
 #define TREND_MAX_LOC 16
 
-sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
+sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods, const char *const *span_json, size_t n,
                           const char *title, double reference_c, sw_chart_t **out) {
   *out = NULL;
   if (n == 0) return sw_fail(ctx, SW_EDATA, "figure: no assessments for the trends");
@@ -416,12 +420,12 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
     snprintf(full, sizeof full, "%s", title ? title : "");
     if (isfinite(d_lim) && d_lim > LIMIT_OFF_SCALE * dmax) {
       size_t len = strlen(full);
-      snprintf(full + len, sizeof full - len, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale", d_lim,
+      snprintf(full + len, sizeof full - len, sw_tr(tr, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale"), d_lim,
                d_lab);
       d_lim = NAN;
     }
     sw_plot_trends_t d = {full,  periods, n,     f1, dm, f_lim, d_lim,      f_lab,
-                          d_lab, nl,      loc_p, al, ci, fn,    reference_c};
+                          d_lab, nl,      loc_p, al, ci, fn,    reference_c, tr};
     st = sw_plot_trends_create(ctx, &d, out);
   }
   for (size_t i = 0; js && i < n; i++)
@@ -429,6 +433,11 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
   free(js);
   free(buf);
   return st;
+}
+
+sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
+                          const char *title, double reference_c, sw_chart_t **out) {
+  return sw_fig_trends_tr(ctx, NULL, periods, span_json, n, title, reference_c, out);
 }
 
 /* ---- fatigue (issue 20) ---- */
@@ -479,7 +488,7 @@ static sw_status_t damage_history(sw_ctx_t *ctx, const char *const *periods, con
   return SW_OK;
 }
 
-sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *const *periods,
                            const char *const *span_json, size_t n, const char *title, sw_chart_t **out) {
   *out = NULL;
   const sw_fatigue_assessment_t *fa = &a->fatigue;
@@ -510,7 +519,8 @@ sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const c
     }
     char lab[160];
     snprintf(lab, sizeof lab, "%s", r->curve);
-    sw_plot_fatigue_t d = {.title = title,
+    sw_plot_fatigue_t d = {.tr = tr,
+                           .title = title,
                            .detail = r->name,
                            .curve_label = lab,
                            .sn_N = cN,
@@ -561,7 +571,7 @@ static size_t temperature_points(const sw_passage_features_t *const *p, size_t n
   return k;
 }
 
-sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calibration_t *cal,
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span, const sw_span_calibration_t *cal,
                                const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
                                size_t nb, const sw_passage_features_t *const *cur, size_t nc,
                                const char *base_label, const char *cur_label, sw_chart_t **out) {
@@ -619,10 +629,11 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
       }
     }
     double pad = 0.05 * (yhi - ylo);
-    char title[200];
-    snprintf(title, sizeof title, "<i>f</i><sub>1</sub> against the girder temperature, span %u%s", span,
-             weak ? " (weak free vibrations too)" : "");
-    sw_plot_temperature_t d = {.title = title,
+    char title[400];
+    snprintf(title, sizeof title, sw_tr(tr, "<i>f</i><sub>1</sub> against the girder temperature, span %u%s"),
+             span, weak ? sw_tr(tr, " (weak free vibrations too)") : "");
+    sw_plot_temperature_t d = {.tr = tr,
+                               .title = title,
                                .base_t_c = bt,
                                .base_f1_hz = bf,
                                .n_base = kb,
@@ -644,9 +655,9 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
                                .f1_lo_hz = n_off ? ylo - pad : NAN,
                                .f1_hi_hz = n_off ? yhi + pad : NAN,
                                .n_off_scale = n_off};
-    char bl[SW_ID_MAX + 16], cl[SW_ID_MAX + 16];
-    if (base_label) snprintf(bl, sizeof bl, "baseline %s", base_label), d.base_label = bl;
-    if (cur_label) snprintf(cl, sizeof cl, "period %s", cur_label), d.cur_label = cl;
+    char bl[SW_ID_MAX + 64], cl[SW_ID_MAX + 64];
+    if (base_label) snprintf(bl, sizeof bl, sw_tr(tr, "baseline %s"), base_label), d.base_label = bl;
+    if (cur_label) snprintf(cl, sizeof cl, sw_tr(tr, "period %s"), cur_label), d.cur_label = cl;
     st = sw_plot_temperature_create(ctx, &d, out);
   }
   free(buf);
@@ -655,7 +666,7 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
 
 /* ---- the 3-D girder ---- */
 
-sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model_t *model,
+sw_status_t sw_fig_render(sw_ctx_t *ctx, const sw_tr_t *tr, sw_renderer_t *r, const sw_bridge_model_t *model,
                           const sw_train_library_t *lib, const sw_span_model_t *sp,
                           const sw_passage_features_t *f, const sw_span_assessment_t *a, double zone_m,
                           const char *period) {
@@ -723,11 +734,11 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
       int m = sw_span_sensor_index(sp, a->location.sensor[a->finding[i].sensor].id);
       if (m >= 0) zones[nz++] = (sw_cfg_damage_t){sp->number, sp->sensors[m]->x_fixed_m, zone_m, 0};
     }
-    char span_s[16], note[160];
+    char span_s[16], note[320];
     snprintf(span_s, sizeof span_s, "%u", sp->number);
     snprintf(note, sizeof note,
-             "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation",
-             measured ? "a train in no library (its axles as measured)" : f->train, f->speed_mps,
+             sw_tr(tr, "%s at %.1f m/s, first axle %.1f spans past the entry; outlined: located degradation"),
+             measured ? sw_tr(tr, "a train in no library (its axles as measured)") : f->train, f->speed_mps,
              f->ref_pos[kb]);
     sw_render_scene_t sc = {.model = model,
                             .spans = spans,
@@ -737,7 +748,8 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
                             .bridge = model->name,
                             .span = span_s,
                             .period = period,
-                            .note = note};
+                            .note = note,
+                            .tr = tr};
     st = sw_renderer_draw(ctx, r, &sc);
   }
   sw_train_destroy(t);
@@ -748,7 +760,7 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model
   return st;
 }
 
-sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out) {
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title, sw_chart_t **out) {
   *out = NULL;
   const sw_load_stats_t *l = &a->loads;
   if (!a->have_loads || !l->n_bins || !l->weighed)
@@ -763,7 +775,8 @@ sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const cha
       counts[nt * l->n_bins + b] = (double)l->type[k].hist[b];
     types[nt++] = l->type[k].train;
   }
-  sw_plot_loads_t d = {.title = title,
+  sw_plot_loads_t d = {.tr = tr,
+                       .title = title,
                        .bin_lo_t = l->bin_lo_t,
                        .bin_width_t = l->bin_width_t,
                        .n_bins = l->n_bins,
@@ -780,7 +793,7 @@ static void shown_add(size_t *shown, size_t *n, size_t cap, size_t j) {
   if (*n < cap) shown[(*n)++] = j;
 }
 
-sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
                         const char *title, sw_chart_t **out) {
   *out = NULL;
   const sw_infl_calibration_t *ic = &cal->infl;
@@ -832,7 +845,8 @@ sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_
     }
     if (best < n) shown_add(shown, &ns, 4, best);
   }
-  sw_plot_infl_t d = {.title = title,
+  sw_plot_infl_t d = {.tr = tr,
+                      .title = title,
                       .node_m = ic->node_m,
                       .n_nodes = K,
                       .n_lines = n,

@@ -48,7 +48,8 @@ typedef enum sink { SINK_MEASURE, SINK_PDF, SINK_PNG } sink_t;
 typedef struct lay {
   sw_ctx_t *ctx;
   const sw_template_t *t;
-  json_t *vars; /* the caller's, copied, with page and pages */
+  const sw_tr_t *tr; /* the words that are not the template's labels (NULL: English) */
+  json_t *vars;      /* the caller's, copied, with page and pages */
   const sw_report_figure_t *figs;
   size_t n_figs;
   PangoFontMap *fm;
@@ -433,7 +434,8 @@ static void table_code_checks(lay_t *L) {
     const json_t *v = json_object_get(c, "value"), *lim = json_object_get(c, "limit");
     char **r = rows + i * NC;
     r[0] = esc(json_str(c, "code"));
-    r[1] = esc(json_str(c, "name"));
+    /* the code's name from the design-code catalogue, in the report's language */
+    r[1] = esc(json_str(c, "name") ? sw_tr(L->tr, json_str(c, "name")) : NULL);
     r[2] = esc(defl ? L->t->label[SW_LABEL_deflection] : freq ? L->t->label[SW_LABEL_frequency] : q);
     r[3] = json_is_number(v) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(v), unit)
                              : g_strdup("—");
@@ -517,15 +519,20 @@ static void table_findings(lay_t *L) {
       r[5] = g_strdup_printf("<b>%s</b>", al);
     g_free(al);
     bool disagree = json_is_true(json_object_get(d, "alpha_disagree"));
-    char *basis = esc(json_str(d, "alpha_basis") ? json_str(d, "alpha_basis") : "—");
+    /* the basis is an enumeration of the assessment (English in the JSON), its words here */
+    static const char *const bases[] = {SW_N_("not calibrated"), SW_N_("strain mode"),
+                                        SW_N_("quasi-static strain")};
+    (void)bases;
+    char *basis = esc(json_str(d, "alpha_basis") ? sw_tr(L->tr, json_str(d, "alpha_basis")) : "—");
     /* both estimates with their intervals, or why β gave none */
     char *eb = estimate_text(d, "alpha_from_beta_pct", "alpha_from_beta_ci_pct"),
          *es = estimate_text(d, "alpha_from_strain_pct", "alpha_from_strain_ci_pct");
     const json_t *hw = json_object_get(d, "beta_alpha_halfwidth_pct");
     char *bwhy =
-        !eb && json_is_number(hw) ? g_strdup_printf("±%.0f, too uncertain", json_number_value(hw)) : NULL;
-    r[6] = g_strdup_printf("%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>", basis,
-                           disagree ? " (β and strain disagree)" : "",
+        !eb && json_is_number(hw) ? g_strdup_printf(sw_tr(L->tr, "±%.0f, too uncertain"), json_number_value(hw))
+                                  : NULL;
+    r[6] = g_strdup_printf(sw_tr(L->tr, "%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>"), basis,
+                           disagree ? sw_tr(L->tr, " (β and strain disagree)") : "",
                            eb     ? eb
                            : bwhy ? bwhy
                                   : "—",
@@ -1212,7 +1219,13 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
     if (!figs[i].chart &&
         (!figs[i].argb || figs[i].w_px < 1 || figs[i].h_px < 1 || figs[i].stride < 4 * figs[i].w_px))
       return sw_fail(ctx, SW_ESOFTWARE, "figure %s: neither a chart nor an image", figs[i].name);
-  lay_t L = {.ctx = ctx, .t = t, .figs = figs, .n_figs = n_figs, .dpi = o->png_dpi, .png_dir = o->png_dir};
+  lay_t L = {.ctx = ctx,
+             .t = t,
+             .tr = o->tr,
+             .figs = figs,
+             .n_figs = n_figs,
+             .dpi = o->png_dpi,
+             .png_dir = o->png_dir};
   L.vars = json_copy((json_t *)vars);
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   fatigue_vars(L.vars, t);

@@ -440,6 +440,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
                      (int)kn, kw);
     rest = skip_space(p);
     if (!*rest) return sw_fail(ctx, SW_ECONFIG, "%s:%zu: label %s: no text", file, line, label_names[m]);
+    t->label_given[m] = true;
     return set_string(ctx, &t->label[m], rest);
   } else {
     return sw_fail(
@@ -539,15 +540,28 @@ sw_status_t sw_template_load(sw_ctx_t *ctx, const char *path, sw_template_t **ou
   return st;
 }
 
+sw_status_t sw_template_translate(sw_ctx_t *ctx, sw_template_t *t, const sw_tr_t *tr) {
+  sw_status_t st = SW_OK;
+  for (size_t i = 0; st == SW_OK && tr && i < SW_LABEL_COUNT; i++)
+    if (!t->label_given[i]) st = set_string(ctx, &t->label[i], sw_tr(tr, label_defaults[i]));
+  return st;
+}
+
 sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t **out) {
   *out = NULL;
-  const char *name = strcmp(lang, "en") == 0      ? "templates/default-en.tmpl"
-                     : strcmp(lang, "zh-CN") == 0 ? "templates/zh-CN.tmpl"
-                                                  : NULL;
-  if (!name) return sw_fail(ctx, SW_EUSAGE, "--lang %s: expected en or zh-CN", lang);
+  /* a language without a template of its own: the English one, its words (labels,
+   * figures) from the language's catalogue, its text's language lang */
+  bool own = strcmp(lang, "zh-CN") == 0;
+  const char *name = own ? "templates/zh-CN.tmpl" : "templates/default-en.tmpl";
   const sw_asset_t *a = sw_asset_find(name);
   if (!a) return sw_fail(ctx, SW_ESOFTWARE, "%s: not compiled into the program", name);
-  return sw_template_parse(ctx, (const char *)a->data, a->size, name, out);
+  sw_status_t st = sw_template_parse(ctx, (const char *)a->data, a->size, name, out);
+  if (st == SW_OK && !own && strcmp(lang, "en") != 0) st = set_string(ctx, &(*out)->lang, lang);
+  if (st != SW_OK) {
+    sw_template_destroy(*out);
+    *out = NULL;
+  }
+  return st;
 }
 
 /* vars[key] with dots descending into objects; NULL if absent. */

@@ -569,6 +569,7 @@ typedef struct sw_fatigue_assessment {
   double traffic_growth, life_cap_years;
   bool watch; /* a detail's damage or remaining life crossed the configured limits */
   char why[512];
+  double damage_watch, life_watch_years; /* the watch levels why was decided by */
 } sw_fatigue_assessment_t;
 
 /* Detail d's result from its sums over the period and since the first period (the
@@ -582,6 +583,8 @@ void sw_fatigue_assess_detail(const sw_cfg_fatigue_t *fc, const sw_cfg_fatigue_d
  * detail's cumulative damage reaches fc->damage_watch or its life falls below
  * fc->life_watch_years) of fa's details. */
 void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, double period_s);
+/* The reasons of fa's watch level (fa->why, in English) in tr's language into why. */
+void sw_fatigue_reasons(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *why, size_t n);
 
 /* The curve of id: the configuration's fatigue.curves first, then table's; NULL if
  * neither has it. */
@@ -853,8 +856,8 @@ const char *sw_condition_name(sw_condition_t c);
  * least) and the frequency; why gets the deciding reasons in words. */
 sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_check_t *checks,
                                    size_t n_checks, const double *alpha_pct, size_t n_alpha,
-                                   size_t n_unquantified, const sw_frequency_summary_t *freq, char *why,
-                                   size_t why_len);
+                                   size_t n_unquantified, const sw_frequency_summary_t *freq,
+                                   const sw_tr_t *tr, char *why, size_t why_len);
 
 /* ---- the assessment of one span for a monitoring period ---- */
 
@@ -941,6 +944,12 @@ typedef struct sw_span_assessment {
   bool have_loads;       /* loads filled (sw_pipeline_assess_span) */
   sw_load_stats_t loads; /* the period's load statistics (issue 21) */
 } sw_span_assessment_t;
+
+/* The reasons of assessment a's condition (a->why with the fatigue's, as
+ * sw_pipeline_assess_span puts them together, in English) formatted again in tr's
+ * language into why: the report shows these, the stored assessment keeps English. */
+void sw_span_condition_reasons(const sw_condition_rules_t *rules, const sw_span_assessment_t *a,
+                               const sw_tr_t *tr, char *why, size_t n);
 
 /* Assesses span sp from its current and baseline passages: matching, frequency,
  * deflection from strain, code checks, degradation located with its β, condition.

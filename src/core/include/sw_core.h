@@ -81,6 +81,46 @@ sw_status_t sw_fail_prefix(sw_ctx_t *ctx, const char *fmt, ...) __attribute__((f
 void sw_log(const sw_ctx_t *ctx, sw_log_level_t level, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* ---- translations (issue 23; docs/architecture.md, "Languages") ---- */
+
+/* The gettext domain: po/strainwatch.pot, <localedir>/<lang>/LC_MESSAGES/strainwatch.mo. */
+#define SW_TEXTDOMAIN "strainwatch"
+/* Marks a string for xgettext without translating it here (a table's entries, looked
+ * up later with sw_tr). */
+#define SW_N_(s) (s)
+
+/* msgid in the language of the user's LANGUAGE / LC_MESSAGES (libintl's dgettext of
+ * SW_TEXTDOMAIN; English until cli/ has called setlocale and bindtextdomain): for the
+ * messages on stderr and the command line's help. */
+const char *sw_msg(const char *msgid) __attribute__((format_arg(1)));
+
+/* Where the compiled catalogues are: $STRAINWATCH_LOCALEDIR when set, else the folder
+ * "locale" beside the running executable when it exists (the build tree), else the
+ * installed one (SW_LOCALEDIR, e.g. /usr/share/locale). */
+void sw_locale_dir(char *buf, size_t n);
+
+/* One language's catalogue, read whole into memory: the report's and its figures'
+ * language (--lang), whatever the process's locale. Read-only once open, so threads
+ * share it; nothing process-wide is changed. NULL is English (every msgid itself). */
+typedef struct sw_tr sw_tr_t;
+/* Opens lang's catalogue ("zh-CN" or "zh_CN": localedir/zh_CN/LC_MESSAGES/strainwatch.mo,
+ * else localedir/zh/...; localedir NULL: sw_locale_dir). "en" and NULL need none:
+ * *out = NULL. SW_EUSAGE when there is no catalogue for lang, SW_EDATA for a file
+ * that is not one. Caller closes with sw_tr_close. */
+sw_status_t sw_tr_open(sw_ctx_t *ctx, const char *localedir, const char *lang, sw_tr_t **out);
+void sw_tr_close(sw_tr_t *tr);
+/* The language tag tr was opened for ("en" for NULL). */
+const char *sw_tr_lang(const sw_tr_t *tr);
+/* msgid's translation in tr (msgid itself when tr is NULL or has none); valid while
+ * tr is open. A format keeps its conversions: the .po's c-format check sees to it. */
+const char *sw_tr(const sw_tr_t *tr, const char *msgid) __attribute__((format_arg(2)));
+/* The same for a msgid in a context (msgctxt), for a word that translates differently. */
+const char *sw_trc(const sw_tr_t *tr, const char *context, const char *msgid) __attribute__((format_arg(3)));
+/* Singular or plural by n (a language with one form, nplurals=1, always takes it;
+ * every other language the English rule n == 1). */
+const char *sw_trn(const sw_tr_t *tr, const char *singular, const char *plural, unsigned long n)
+    __attribute__((format_arg(2))) __attribute__((format_arg(3)));
+
 /* Overflow-checked allocation of n elements of size bytes, zero-filled; NULL on
  * overflow or exhaustion (and a failure recorded on ctx, which may be NULL). */
 void *sw_calloc(sw_ctx_t *ctx, size_t n, size_t size);

@@ -280,6 +280,7 @@ typedef struct sw_plot_history {
   double free_t0_s, free_t1_s;     /* free-vibration stage; NaN: none */
   const double *axle_t_s;          /* times the axles pass the sensor */
   size_t n_axles;
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_history_t;
 sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw_chart_t **out);
 
@@ -295,6 +296,7 @@ typedef struct sw_plot_spectrum {
   double band_lo_hz, band_hi_hz; /* half-power band; NaN: none */
   double damping_ratio;          /* from the band; NaN: not shown */
   bool log_amplitude;            /* log amplitude axis */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_spectrum_t;
 sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out);
 
@@ -311,6 +313,7 @@ typedef struct sw_plot_deflection {
   size_t n_sensors;
   double limit_mm;         /* NaN: none */
   const char *limit_label; /* e.g. "EN 1990 A2: L/1600" */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_deflection_t;
 sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out);
 
@@ -321,6 +324,7 @@ typedef struct sw_plot_envelope {
   const double *x_m, *baseline_ue, *current_ue; /* per sensor */
   size_t n;
   const char *baseline_label, *current_label; /* e.g. period ids */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_envelope_t;
 sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, sw_chart_t **out);
 
@@ -337,6 +341,7 @@ typedef struct sw_plot_degradation {
   double threshold;
   const unsigned char *flagged;           /* per sensor, optional */
   const double *alpha_pct, *alpha_ci_pct; /* per sensor degree and its ± (NaN: unknown), optional */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_degradation_t;
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out);
 
@@ -351,6 +356,7 @@ typedef struct sw_plot_modes {
   const double *baseline_lo, *baseline_hi, *current_lo, *current_hi; /* the shapes' intervals, optional */
   const double *beta_sigma_pct; /* β's standard uncertainty per sensor, optional */
   double beta_z;                /* β's healthy band ± beta_z σ drawn as error bars (NaN: ±1 σ) */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_modes_t;
 sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out);
 
@@ -367,6 +373,7 @@ typedef struct sw_plot_calibration {
   double alpha_est_pct, alpha_lo_pct, alpha_hi_pct;
   double beta_band_lo_pct, beta_band_hi_pct; /* the measured β's interval as a band (none unless hi > lo) */
   const char *beta_band_label;               /* its legend */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_calibration_t;
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out);
 
@@ -388,6 +395,7 @@ typedef struct sw_plot_trends {
    * "at the reference temperature") */
   const double *f1_normalised_hz;
   double reference_c;
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_trends_t;
 sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_chart_t **out);
 
@@ -413,6 +421,7 @@ typedef struct sw_plot_temperature {
   const char *base_label, *cur_label; /* legend texts (plain), e.g. the period ids */
   double f1_lo_hz, f1_hi_hz;          /* the f1 axis when lo < hi (else automatic) */
   size_t n_off_scale;                 /* passages beyond it (not drawn), counted under the title */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_temperature_t;
 sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out);
 
@@ -440,6 +449,7 @@ typedef struct sw_plot_fatigue {
   size_t n_details;
   const double *damage_total; /* n_details x n_periods, row-major; NaN: not assessed then */
   size_t governing;           /* index of the S-N diagram's detail in detail_names (SIZE_MAX: none) */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_fatigue_t;
 sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out);
 
@@ -454,6 +464,7 @@ typedef struct sw_plot_loads {
   const char *const *types; /* the legend's names (plain text) */
   size_t n_types;
   const double *counts; /* n_types × n_bins, row-major: passages of type k in bin b */
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 
@@ -475,6 +486,7 @@ typedef struct sw_plot_infl {
   const double *scale_pct;   /* n_lines: (calibrated / model − 1) in % (NAN: none) */
   const size_t *shown;       /* the lines drawn above, at most 6 */
   size_t n_shown;
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_infl_t;
 sw_status_t sw_plot_infl_create(sw_ctx_t *ctx, const sw_plot_infl_t *d, sw_chart_t **out);
 

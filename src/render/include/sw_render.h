@@ -101,6 +101,7 @@ typedef struct sw_render_scene {
   const char *span;    /* title: "span …" part, e.g. "2" [omitted] */
   const char *period;  /* title: "period …" part, e.g. "2026-11" [omitted] */
   const char *note;    /* appended to the second line [nothing] */
+  const sw_tr_t *tr;   /* the language of the words drawn [NULL: English] */
 } sw_render_scene_t;
 
 /* Draws a figure into the renderer's image (replacing the previous one). SW_EUSAGE

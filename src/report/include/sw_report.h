@@ -21,41 +21,41 @@
  * removed (median of the record's first second), forced and free stages shaded, the
  * times the axles pass the sensor marked. SW_EDATA when the record has no such
  * channel. Caller destroys the chart. */
-sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_record_t *r,
+sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_record_t *r,
                            const sw_passage_features_t *f, const char *sensor, sw_chart_t **out);
 
 /* 2) Amplitude spectrum (Hann window, FFTW) of the free vibration at the sensor —
  * free_skip_s after the last axle left, free_s long — with the identified f1 and the
  * half-power band f1 (1 ± ζ). */
-sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_record_t *r, const sw_passage_features_t *f,
+sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r, const sw_passage_features_t *f,
                             const sw_feature_options_t *o, const char *sensor, sw_chart_t **out);
 
 /* 3) Deflection along the span from the strain of passage f (paper Eqs. 8-9, NLopt
  * refined) at the reference position of its largest mid-span deflection; limit_m
  * (NAN: none) drawn with its label. */
-sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_passage_features_t *f,
+sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_passage_features_t *f,
                               double limit_m, const char *limit_label, sw_chart_t **out);
 
 /* 4) Median peak strain per sensor of the baseline and of the period. */
-sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_span_model_t *sp,
+sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
                             const sw_passage_features_t *const *base, size_t nb,
                             const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
                             const char *cur_label, sw_chart_t **out);
 
 /* 5) Degradation map: the z-score of every sensor's change, the threshold, the
  * flagged sensors with α ± its interval. */
-sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
                                double threshold, sw_chart_t **out);
 
 /* 6) Strain mode shapes (median mode amplitude per sensor, normalised at the β
  * reference) of the baseline and the period, with β at the flagged sensors. */
-sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_assessment_t *a,
+sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
                          const char *base_label, const char *cur_label, sw_chart_t **out);
 
 /* 7) The calibration curve β(α) of finding i's sensor with the estimate and its
  * interval (when α came from the strain change, the β(α) equivalent of the estimate
  * is shown). SW_EDATA without a curve for that sensor. */
-sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
+sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
                                size_t i, sw_chart_t **out);
 
 /* 8) Trends over the span assessments of periods[i] (the span's assessment JSON of
@@ -63,6 +63,9 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_span_calibration_t *cal, 
  * (NAN: unknown) where the assessments have it —, d_max and α at every location
  * flagged in any of them, with the strictest normative code limits as lines. SW_EDATA
  * if a text is not an assessment. */
+sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods, const char *const *span_json, size_t n,
+                          const char *title, double reference_c, sw_chart_t **out);
+/* The same in English (sw_fig_trends_tr with no catalogue). */
 sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
                           const char *title, double reference_c, sw_chart_t **out);
 
@@ -73,7 +76,7 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
  * the freezing knee and the reference temperature; the extrapolation noted. SW_EDATA
  * when the calibration has no temperature model or no passage of the period has a
  * temperature. */
-sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calibration_t *cal,
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span, const sw_span_calibration_t *cal,
                                const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
                                size_t nb, const sw_passage_features_t *const *cur, size_t nc,
                                const char *base_label, const char *cur_label, sw_chart_t **out);
@@ -85,25 +88,25 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, unsigned span, const sw_span_calib
  * SW_FATIGUE_N_EQ — and, below, the cumulative damage of every detail over the span
  * assessments of periods[i] (span_json, oldest first). SW_EDATA when the span has no
  * fatigue details or an assessment text is not one. */
-sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *const *periods,
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *const *periods,
                            const char *const *span_json, size_t n, const char *title, sw_chart_t **out);
 
 /* 12) Loads (issue 21): the period's train-mass histogram per train type from
  * assessment a's load statistics (a->loads, filled by sw_pipeline_assess_span).
  * SW_EDATA when no passage of the period was weighed. */
-sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
 /* Figure 13: the calibration's influence lines of span sp (issue 21): the calibrated
  * and the updated model's lines of the sensor nearest mid-span, the one nearest a
  * quarter and the calibrated two of largest scale difference, and every sensor's scale
  * and choice. SW_EDATA when the calibration has no influence lines. */
-sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
                         const char *title, sw_chart_t **out);
 
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
  * coloured by bottom-fibre strain, the located degradation (a zone of zone_m at each
  * finding) outlined; drawn with renderer r focused on the span. */
-sw_status_t sw_fig_render(sw_ctx_t *ctx, sw_renderer_t *r, const sw_bridge_model_t *model,
+sw_status_t sw_fig_render(sw_ctx_t *ctx, const sw_tr_t *tr, sw_renderer_t *r, const sw_bridge_model_t *model,
                           const sw_train_library_t *lib, const sw_span_model_t *sp,
                           const sw_passage_features_t *f, const sw_span_assessment_t *a, double zone_m,
                           const char *period);
@@ -176,97 +179,97 @@ typedef struct sw_template_item {
 /* Labels a template may set (`label NAME TEXT`): the fixed words of the layout. */
 // clang-format off: one label a line (clang-format folds this X-macro list differently on every run)
 #define SW_TEMPLATE_LABELS(X)                                                                                \
-  X(good, "good")                                                                                            \
-  X(watch, "watch")                                                                                          \
-  X(alert, "alert")                                                                                          \
-  X(pass, "pass")                                                                                            \
-  X(fail, "fail")                                                                                            \
-  X(informative, "informative")                                                                              \
-  X(not_evaluated, "not evaluated")                                                                          \
-  X(yes, "yes")                                                                                              \
-  X(no, "no")                                                                                                \
-  X(figure_missing, "Figure not available for this period: ")                                                \
-  X(no_findings, "No degradation located.")                                                                  \
-  X(not_located, "Degradation was not located: too few passages matched the baseline.")                      \
-  X(condition, "Condition")                                                                                  \
-  X(cc_code, "Code")                                                                                         \
-  X(cc_check, "Check")                                                                                       \
-  X(cc_quantity, "Quantity")                                                                                 \
-  X(frequency, "frequency")                                                                                  \
-  X(deflection, "deflection")                                                                                \
-  X(cc_value, "Value")                                                                                       \
-  X(cc_limit, "Limit")                                                                                       \
-  X(cc_margin, "Margin")                                                                                     \
-  X(cc_result, "Result")                                                                                     \
-  X(fd_sensor, "Sensor")                                                                                     \
-  X(fd_x, "x (m)")                                                                                           \
-  X(fd_delta, "Δε (µε)")                                                                                     \
-  X(fd_z, "z")                                                                                               \
-  X(fd_beta, "β (%)")                                                                                        \
-  X(fd_alpha, "α ± interval (%)")                                                                            \
-  X(fd_basis, "Basis")                                                                                       \
-  X(ps_item, "Passages")                                                                                     \
-  X(ps_count, "Count")                                                                                       \
-  X(ps_total, "in the period")                                                                               \
-  X(ps_used, "used")                                                                                         \
-  X(ps_unmatched, "unmatched to the baseline")                                                               \
-  X(ps_rejected, "rejected")                                                                                 \
-  X(ps_left_out, "left out: train in no library, no baseline passage of its layout")                         \
-  X(tp_item, "Temperature and f₁")                                                                           \
-  X(tp_period, "Period")                                                                                     \
-  X(tp_baseline, "Baseline")                                                                                 \
-  X(tp_range, "Girder temperature, min … max (°C)")                                                          \
-  X(tp_median, "Girder temperature, median (°C)")                                                            \
-  X(tp_reference, "Reference temperature (°C)")                                                              \
-  X(tp_f1, "f₁ as measured, median (Hz)")                                                                    \
-  X(tp_f1_reference, "f₁ at the reference temperature, median (Hz)")                                         \
-  X(tp_change, "Change of f₁ as measured (%), z")                                                            \
-  X(tp_change_reference, "Change of f₁ at the reference temperature (%), z")                                 \
-  X(tp_extrapolated, "Temperature extrapolated")                                                             \
+  X(good, SW_N_("good"))                                                                                            \
+  X(watch, SW_N_("watch"))                                                                                          \
+  X(alert, SW_N_("alert"))                                                                                          \
+  X(pass, SW_N_("pass"))                                                                                            \
+  X(fail, SW_N_("fail"))                                                                                            \
+  X(informative, SW_N_("informative"))                                                                              \
+  X(not_evaluated, SW_N_("not evaluated"))                                                                          \
+  X(yes, SW_N_("yes"))                                                                                              \
+  X(no, SW_N_("no"))                                                                                                \
+  X(figure_missing, SW_N_("Figure not available for this period: "))                                                \
+  X(no_findings, SW_N_("No degradation located."))                                                                  \
+  X(not_located, SW_N_("Degradation was not located: too few passages matched the baseline."))                      \
+  X(condition, SW_N_("Condition"))                                                                                  \
+  X(cc_code, SW_N_("Code"))                                                                                         \
+  X(cc_check, SW_N_("Check"))                                                                                       \
+  X(cc_quantity, SW_N_("Quantity"))                                                                                 \
+  X(frequency, SW_N_("frequency"))                                                                                  \
+  X(deflection, SW_N_("deflection"))                                                                                \
+  X(cc_value, SW_N_("Value"))                                                                                       \
+  X(cc_limit, SW_N_("Limit"))                                                                                       \
+  X(cc_margin, SW_N_("Margin"))                                                                                     \
+  X(cc_result, SW_N_("Result"))                                                                                     \
+  X(fd_sensor, SW_N_("Sensor"))                                                                                     \
+  X(fd_x, SW_N_("x (m)"))                                                                                           \
+  X(fd_delta, SW_N_("Δε (µε)"))                                                                                     \
+  X(fd_z, SW_N_("z"))                                                                                               \
+  X(fd_beta, SW_N_("β (%)"))                                                                                        \
+  X(fd_alpha, SW_N_("α ± interval (%)"))                                                                            \
+  X(fd_basis, SW_N_("Basis"))                                                                                       \
+  X(ps_item, SW_N_("Passages"))                                                                                     \
+  X(ps_count, SW_N_("Count"))                                                                                       \
+  X(ps_total, SW_N_("in the period"))                                                                               \
+  X(ps_used, SW_N_("used"))                                                                                         \
+  X(ps_unmatched, SW_N_("unmatched to the baseline"))                                                               \
+  X(ps_rejected, SW_N_("rejected"))                                                                                 \
+  X(ps_left_out, SW_N_("left out: train in no library, no baseline passage of its layout"))                         \
+  X(tp_item, SW_N_("Temperature and f₁"))                                                                           \
+  X(tp_period, SW_N_("Period"))                                                                                     \
+  X(tp_baseline, SW_N_("Baseline"))                                                                                 \
+  X(tp_range, SW_N_("Girder temperature, min … max (°C)"))                                                          \
+  X(tp_median, SW_N_("Girder temperature, median (°C)"))                                                            \
+  X(tp_reference, SW_N_("Reference temperature (°C)"))                                                              \
+  X(tp_f1, SW_N_("f₁ as measured, median (Hz)"))                                                                    \
+  X(tp_f1_reference, SW_N_("f₁ at the reference temperature, median (Hz)"))                                         \
+  X(tp_change, SW_N_("Change of f₁ as measured (%), z"))                                                            \
+  X(tp_change_reference, SW_N_("Change of f₁ at the reference temperature (%), z"))                                 \
+  X(tp_extrapolated, SW_N_("Temperature extrapolated"))                                                             \
   X(tp_extrapolated_note,                                                                                    \
-    "Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
-    "the configured one, and half of it is added to the uncertainty of the change.")                         \
-  X(tp_not_normalised, "f₁ is compared as measured: the calibration has no temperature model, or the "     \
-                       "period's passages have no girder temperature.")                                      \
-  X(ft_detail, "Detail")                                                                                     \
-  X(ft_curve, "S-N curve (source)")                                                                          \
-  X(ft_equivalent, "Δσ at 2·10⁶ (MPa)")                                                                      \
-  X(ft_damage_period, "D in the period")                                                                     \
-  X(ft_damage_total, "D so far")                                                                             \
-  X(ft_life, "Remaining life (years)")                                                                       \
-  X(ft_governing, "governing")                                                                               \
-  X(ft_path, "Stress of the governing detail")                                                               \
-  X(ft_basis, "Damage rate")                                                                                 \
-  X(ft_none, "No fatigue details configured.")                                                               \
-  X(ft_negligible, "negligible")                                                                             \
-  X(ft_accumulating, "accumulating within the configured limits")                                            \
-  X(ft_watch, "to be watched: a configured limit is reached")                                                \
-  X(ld_train, "Train")                                                                                       \
-  X(ld_passages, "Passages")                                                                                 \
-  X(ld_weighed, "Weighed (trusted)")                                                                         \
-  X(ld_mean, "Mass, mean ± sd (t)")                                                                          \
-  X(ld_range, "Min … max (t)")                                                                               \
-  X(ld_heaviest_vehicles, "The heaviest vehicles")                                                           \
-  X(ld_heaviest_axles, "The heaviest axles")                                                                 \
-  X(ld_passage, "Passage")                                                                                   \
-  X(ld_vehicle, "Vehicle")                                                                                   \
-  X(ld_axle, "Axle")                                                                                         \
-  X(ld_mass, "Mass ± u (t)")                                                                                 \
-  X(ld_load, "Load ± u (kN)")                                                                                \
-  X(ld_over, "Over the limit")                                                                               \
-  X(ld_over_mark, "over")                                                                                    \
-  X(ld_vehicles_over, "Vehicles over the limit")                                                             \
-  X(ld_axles_over, "Axles over the limit")                                                                   \
-  X(ld_no_limit, "no limit configured")                                                                      \
-  X(ld_heavy_bogies, "Heavy bogies")                                                                         \
-  X(ld_at_vehicle, "vehicle")                                                                                \
-  X(ld_at_bogie, "bogie")                                                                                    \
-  X(ld_at_axle, "axle")                                                                                      \
-  X(ld_none_flagged, "none")                                                                                 \
-  X(ld_imbalance, "Imbalance within a bogie")                                                                \
-  X(ld_not_observable, "not observable: the data separated no bogie's axles")                                \
-  X(ld_no_imbalance, "no axle over the level of its bogie's others")                                         \
-  X(ld_none, "No passage of the period was weighed.")
+    SW_N_("Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
+    "the configured one, and half of it is added to the uncertainty of the change."))                       \
+  X(tp_not_normalised, SW_N_("f₁ is compared as measured: the calibration has no temperature model, or the "     \
+                       "period's passages have no girder temperature."))                                      \
+  X(ft_detail, SW_N_("Detail"))                                                                                     \
+  X(ft_curve, SW_N_("S-N curve (source)"))                                                                          \
+  X(ft_equivalent, SW_N_("Δσ at 2·10⁶ (MPa)"))                                                                      \
+  X(ft_damage_period, SW_N_("D in the period"))                                                                     \
+  X(ft_damage_total, SW_N_("D so far"))                                                                             \
+  X(ft_life, SW_N_("Remaining life (years)"))                                                                       \
+  X(ft_governing, SW_N_("governing"))                                                                               \
+  X(ft_path, SW_N_("Stress of the governing detail"))                                                               \
+  X(ft_basis, SW_N_("Damage rate"))                                                                                 \
+  X(ft_none, SW_N_("No fatigue details configured."))                                                               \
+  X(ft_negligible, SW_N_("negligible"))                                                                             \
+  X(ft_accumulating, SW_N_("accumulating within the configured limits"))                                            \
+  X(ft_watch, SW_N_("to be watched: a configured limit is reached"))                                                \
+  X(ld_train, SW_N_("Train"))                                                                                       \
+  X(ld_passages, SW_N_("Passages"))                                                                                 \
+  X(ld_weighed, SW_N_("Weighed (trusted)"))                                                                         \
+  X(ld_mean, SW_N_("Mass, mean ± sd (t)"))                                                                          \
+  X(ld_range, SW_N_("Min … max (t)"))                                                                               \
+  X(ld_heaviest_vehicles, SW_N_("The heaviest vehicles"))                                                           \
+  X(ld_heaviest_axles, SW_N_("The heaviest axles"))                                                                 \
+  X(ld_passage, SW_N_("Passage"))                                                                                   \
+  X(ld_vehicle, SW_N_("Vehicle"))                                                                                   \
+  X(ld_axle, SW_N_("Axle"))                                                                                         \
+  X(ld_mass, SW_N_("Mass ± u (t)"))                                                                                 \
+  X(ld_load, SW_N_("Load ± u (kN)"))                                                                                \
+  X(ld_over, SW_N_("Over the limit"))                                                                               \
+  X(ld_over_mark, SW_N_("over"))                                                                                    \
+  X(ld_vehicles_over, SW_N_("Vehicles over the limit"))                                                             \
+  X(ld_axles_over, SW_N_("Axles over the limit"))                                                                   \
+  X(ld_no_limit, SW_N_("no limit configured"))                                                                      \
+  X(ld_heavy_bogies, SW_N_("Heavy bogies"))                                                                         \
+  X(ld_at_vehicle, SW_N_("vehicle"))                                                                                \
+  X(ld_at_bogie, SW_N_("bogie"))                                                                                    \
+  X(ld_at_axle, SW_N_("axle"))                                                                                      \
+  X(ld_none_flagged, SW_N_("none"))                                                                                 \
+  X(ld_imbalance, SW_N_("Imbalance within a bogie"))                                                                \
+  X(ld_not_observable, SW_N_("not observable: the data separated no bogie's axles"))                                \
+  X(ld_no_imbalance, SW_N_("no axle over the level of its bogie's others"))                                         \
+  X(ld_none, SW_N_("No passage of the period was weighed."))
 // clang-format on
 
 typedef enum sw_template_label {
@@ -294,6 +297,7 @@ typedef struct sw_template {
   char *meta[SW_TEMPLATE_META_COUNT];
   size_t meta_line[SW_TEMPLATE_META_COUNT];
   char *label[SW_LABEL_COUNT];
+  bool label_given[SW_LABEL_COUNT]; /* set by the template's `label` (else the catalogue's) */
   sw_template_item_t *item;
   size_t n_items;
 } sw_template_t;
@@ -305,9 +309,14 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
                               sw_template_t **out);
 /* Reads and parses the template file at path (SW_ENOINPUT when it cannot be read). */
 sw_status_t sw_template_load(sw_ctx_t *ctx, const char *path, sw_template_t **out);
-/* The template compiled into the program for language lang ("en" or "zh-CN");
- * SW_EUSAGE for another language. */
+/* The template compiled into the program for language lang: "zh-CN" has its own,
+ * every other language the English one ("en"; for another tag with its `lang` set to
+ * it, its fixed words then from the catalogue: sw_template_translate). */
 sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t **out);
+/* The labels template t does not set itself (`label NAME TEXT`) taken from catalogue
+ * tr (their English defaults translated; tr NULL: kept): a template's own label wins
+ * over the catalogue (templates/README.md). */
+sw_status_t sw_template_translate(sw_ctx_t *ctx, sw_template_t *t, const sw_tr_t *tr);
 /* Frees a template; NULL and half-built ones are fine. */
 void sw_template_destroy(sw_template_t *t);
 /* Whether NAME is a figure a template may place (strain-history, spectrum, deflection,
@@ -343,6 +352,7 @@ typedef struct sw_report_layout_opts {
   const char *pdf_path; /* report.pdf, written atomically; NULL: none */
   const char *png_dir;  /* page-1.png ... written here; NULL: none */
   double png_dpi;       /* resolution of the page PNGs, 30 to 600 */
+  const sw_tr_t *tr;    /* the language of the tables' own words and the code names (NULL: English) */
 } sw_report_layout_opts_t;
 
 /* Lays template t out on A4 portrait pages for the span assessment in vars (see

@@ -1,0 +1,25 @@
+# A .pot fragment of the words of the design-code catalogue (FILES, '|'-separated,
+# below ROOT) for po/strainwatch.pot: each code's `name:` (the report's code-check
+# table and the condition's reasons show it translated by sw_tr; the id, the source
+# and the numbers are not words to translate). xgettext cannot read YAML.
+string(REPLACE "|" ";" FILES "${FILES}")
+set(out "")
+set(seen "")
+foreach(f ${FILES})
+  file(RELATIVE_PATH rel ${ROOT} ${f})
+  file(STRINGS ${f} lines ENCODING UTF-8)
+  set(n 0)
+  foreach(line IN LISTS lines)
+    math(EXPR n "${n} + 1")
+    if(line MATCHES "^[ -]*name: *\"([^\"]*)\"")
+      set(word "${CMAKE_MATCH_1}")
+      list(FIND seen "${word}" at)
+      if(at EQUAL -1)
+        list(APPEND seen "${word}")
+        string(APPEND out "#. TRANSLATORS: a design code's name (assets/codes)\n#: ${rel}:${n}\nmsgid \"${word}\"\nmsgstr \"\"\n\n")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+file(WRITE ${OUT}.tmp "${out}")
+file(RENAME ${OUT}.tmp ${OUT})
