@@ -46,7 +46,7 @@ set(SW_POT_ASSETS ${CMAKE_BINARY_DIR}/po/assets.pot)
 add_custom_command(
   OUTPUT ${SW_POT_CODE}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/po
-  COMMAND ${SW_XGETTEXT} ${SW_XGETTEXT_ARGS} --omit-header -o ${SW_POT_CODE} ${SW_POT_SOURCES}
+  COMMAND ${SW_XGETTEXT} ${SW_XGETTEXT_ARGS} -o ${SW_POT_CODE} ${SW_POT_SOURCES}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   DEPENDS ${SW_POT_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/SwI18n.cmake
   COMMENT "Extracting the marked messages (xgettext)" VERBATIM)

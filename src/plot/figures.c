@@ -275,7 +275,7 @@ fail:
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out) {
   sw_status_t st =
       figure_begin(ctx, out, "degradation",
-                   (const fig_field_t[]){{"x_m", d->x_m, d->n}, {sw_tr(d->tr, "score"), d->score, d->n}, {0}}, &d->span_m);
+                   (const fig_field_t[]){{"x_m", d->x_m, d->n}, {"score", d->score, d->n}, {0}}, &d->span_m);
   if (st != SW_OK) return st;
   sw_chart_t *c = NULL;
   char buf[256];
@@ -331,7 +331,7 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
   sw_status_t st = figure_begin(
       ctx, out, "mode shape",
       (const fig_field_t[]){
-          {"x_m", d->x_m, d->n}, {sw_tr(d->tr, "baseline"), d->baseline, d->n}, {sw_tr(d->tr, "current"), d->current, d->n}, {0}},
+          {"x_m", d->x_m, d->n}, {"baseline", d->baseline, d->n}, {"current", d->current, d->n}, {0}},
       &d->span_m);
   if (st != SW_OK) return st;
   bool beta = d->beta_pct && any_finite(d->beta_pct, d->n);
@@ -800,7 +800,7 @@ fail:
 sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out) {
   sw_status_t st = figure_begin(
       ctx, out, "fatigue",
-      (const fig_field_t[]){{sw_tr(d->tr, "sn_N"), d->sn_N, d->n_sn}, {sw_tr(d->tr, "sn_range_MPa"), d->sn_range_MPa, d->n_sn}, {0}},
+      (const fig_field_t[]){{"sn_N", d->sn_N, d->n_sn}, {"sn_range_MPa", d->sn_range_MPa, d->n_sn}, {0}},
       NULL);
   if (st != SW_OK) return st;
   if (d->n_spec && (!d->spec_cycles || !d->spec_range_MPa))

@@ -106,7 +106,11 @@ def main():
             if line_text.lstrip().startswith("#"):
                 continue
             # identifiers: field names, JSON keys (snake_case)
-            if re.fullmatch(r"[a-z][a-z0-9]*(_[a-z0-9]+)+", lit):
+            if re.fullmatch(r"[a-z][a-z0-9]*(_[A-Za-z0-9]+)+", lit):
+                continue
+            # file names and paths ("%s/report.pdf", "fig-7-calibration-%s"), environment
+            # variables
+            if re.search(r"(^|/|%s)[\w%.-]*\.(png|pdf|json|svg|csv)\b|^%s/|^fig-\d", lit) or re.fullmatch(r"[A-Z][A-Z0-9_]+", lit):
                 continue
             if not words(lit) or (rel, lit) in allow:
                 continue
