@@ -33,7 +33,7 @@ set(SW_XGETTEXT_ARGS
   --keyword=sw_trc:2c,3 --flag=sw_trc:3:pass-c-format
   --keyword=sw_trn:2,3 --flag=sw_trn:2:pass-c-format --flag=sw_trn:3:pass-c-format
   --keyword=sw_msg --flag=sw_msg:1:pass-c-format
-  --keyword=SW_N_
+  --keyword=SW_N_ --keyword=SW_NC_:1c,2
   --flag=snprintf:3:c-format --flag=reason:3:c-format)
 file(GLOB_RECURSE SW_POT_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}
      ${CMAKE_SOURCE_DIR}/src/*.c ${CMAKE_SOURCE_DIR}/src/*.h)

@@ -127,7 +127,7 @@ void sw_fatigue_assess_detail(const sw_cfg_fatigue_t *fc, const sw_cfg_fatigue_d
   snprintf(r->curve, sizeof r->curve, "%s", curve->id);
   snprintf(r->curve_name, sizeof r->curve_name, "%s", curve->name ? curve->name : "");
   snprintf(r->curve_source, sizeof r->curve_source, "%s",
-           curve->source ? curve->source : "the configuration");
+           curve->source ? curve->source : SW_N_("the configuration"));
   r->sn = *curve;
   r->sn.id = r->sn.name = r->sn.source = NULL;
   if (d->gamma_M > 0) r->sn.gamma_M = d->gamma_M;
@@ -156,13 +156,9 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
   fa->governing = SIZE_MAX;
   fa->traffic_growth = fc->traffic_growth;
   fa->life_cap_years = fc->life_cap_years;
-  if (fc->trains_per_day > 0)
-    snprintf(fa->basis, sizeof fa->basis,
-             "%g trains a day (fatigue.trains_per_day), the mean damage of a counted passage",
-             fc->trains_per_day);
-  else
-    snprintf(fa->basis, sizeof fa->basis, "the period's counted passages as all of its traffic (%.4g days)",
-             period_s / 86400);
+  fa->basis_trains_per_day = fc->trains_per_day;
+  fa->basis_days = period_s / 86400;
+  sw_fatigue_basis(fa, NULL, fa->basis, sizeof fa->basis);
   for (size_t k = 0; k < fa->n; k++) {
     const sw_fatigue_detail_result_t *r = &fa->detail[k];
     if (!r->counted) continue;
@@ -180,6 +176,15 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
   }
   fa->damage_watch = fc->damage_watch, fa->life_watch_years = fc->life_watch_years;
   sw_fatigue_reasons(fa, NULL, fa->why, sizeof fa->why);
+}
+
+void sw_fatigue_basis(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *buf, size_t n) {
+  if (fa->basis_trains_per_day > 0)
+    snprintf(buf, n, sw_tr(tr, "%g trains a day (fatigue.trains_per_day), the mean damage of a counted passage"),
+             fa->basis_trains_per_day);
+  else
+    snprintf(buf, n, sw_tr(tr, "the period's counted passages as all of its traffic (%.4g days)"),
+             fa->basis_days);
 }
 
 void sw_fatigue_reasons(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *why, size_t n) {

@@ -11,6 +11,15 @@
 #include "assess-private.h"
 #include "sw_assess.h"
 
+/* The strain-to-stress paths in words, stored in the archive in English; the report
+ * reads them back in its language by sw_fatigue_path_translate. */
+#define PATH_GAUGE SW_N_("gauge %s, E %.4g GPa")
+#define PATH_BEARING SW_N_("plane sections: x %.2f m is at or beyond a bearing, no bending moment")
+#define PATH_NO_GAUGE SW_N_("not counted: no usable gauge of the span away from the neutral axis")
+#define PATH_PLANE SW_N_("plane sections: %.96s; neutral axis %.4g m, detail %.4g m, E %.4g GPa")
+#define PATH_PLANE_HEAD "plane sections: "
+#define PATH_PLANE_TAIL "; neutral axis %lf m, detail %lf m, E %lf GPa%n"
+
 /* Gauges whose height is within this share of the section's height from the neutral
  * axis carry too little bending to give the curvature. */
 #define LEVER_MIN_SHARE 0.1
@@ -64,7 +73,7 @@ static void gauge_path(const sw_span_model_t *sp, const fatigue_input_t *in, con
   const double *y = in->y + ch * in->n;
   for (size_t i = 0; i < in->n; i++)
     sig[i] = k * y[i];
-  snprintf(c->path, sizeof c->path, "gauge %s, E %.4g GPa", d->gauge, d->E_Pa * 1e-9);
+  snprintf(c->path, sizeof c->path, PATH_GAUGE, d->gauge, d->E_Pa * 1e-9);
   c->counted = true;
 }
 
@@ -127,14 +136,13 @@ static void plane_path(const sw_span_model_t *sp, const fatigue_input_t *in, con
   double x = sw_span_local_x(sp, d->x_m), na = sp->healthy.z_na_m;
   memset(sig, 0, in->n * sizeof *sig);
   if (x <= 0 || x >= sp->span_m) {
-    snprintf(c->path, sizeof c->path, "plane sections: x %.2f m is at or beyond a bearing, no bending moment",
-             d->x_m);
+    snprintf(c->path, sizeof c->path, PATH_BEARING, d->x_m);
     c->counted = true;
     return;
   }
   char names[128] = "";
   if (!plane_coefs(sp, in, x, coef, names, sizeof names)) {
-    snprintf(c->path, sizeof c->path, "not counted: no usable gauge of the span away from the neutral axis");
+    snprintf(c->path, sizeof c->path, "%s", PATH_NO_GAUGE);
     return;
   }
   double k = d->E_Pa * 1e-12 * (na - d->z_m); /* curvature (µε/m) to MPa at z_m */
@@ -146,8 +154,7 @@ static void plane_path(const sw_span_model_t *sp, const fatigue_input_t *in, con
     for (size_t i = 0; i < in->n; i++)
       sig[i] += a * y[i];
   }
-  snprintf(c->path, sizeof c->path, "plane sections: %.96s; neutral axis %.4g m, detail %.4g m, E %.4g GPa",
-           names, na, d->z_m, d->E_Pa * 1e-9);
+  snprintf(c->path, sizeof c->path, PATH_PLANE, names, na, d->z_m, d->E_Pa * 1e-9);
   c->counted = true;
 }
 
@@ -180,4 +187,29 @@ sw_status_t fatigue_count(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_m
       sw_fatigue_counts_add_cycle(c, ws->cyc[i].range, ws->cyc[i].count);
   }
   return SW_OK;
+}
+
+void sw_fatigue_path_translate(const char *path, const sw_tr_t *tr, char *buf, size_t n) {
+  double a, b, c;
+  int end = 0;
+  char id[SW_ID_MAX];
+  size_t nh = strlen(PATH_PLANE_HEAD);
+  const char *semi = strstr(path, "; neutral axis ");
+  if (!tr) {
+    snprintf(buf, n, "%s", path);
+  } else if (strcmp(path, PATH_NO_GAUGE) == 0) {
+    snprintf(buf, n, "%s", sw_tr(tr, PATH_NO_GAUGE));
+  } else if (sscanf(path, "plane sections: x %lf m is at or beyond a bearing, no bending moment%n", &a, &end) == 1 &&
+             path[end] == '\0') {
+    snprintf(buf, n, sw_tr(tr, PATH_BEARING), a);
+  } else if (strncmp(path, PATH_PLANE_HEAD, nh) == 0 && semi &&
+             sscanf(semi, PATH_PLANE_TAIL, &a, &b, &c, &end) == 3 && semi[end] == '\0') {
+    char names[128];
+    snprintf(names, sizeof names, "%.*s", (int)(semi - path - (ptrdiff_t)nh), path + nh);
+    snprintf(buf, n, sw_tr(tr, PATH_PLANE), names, a, b, c);
+  } else if (sscanf(path, "gauge %63[^,], E %lf GPa%n", id, &a, &end) == 2 && path[end] == '\0') {
+    snprintf(buf, n, sw_tr(tr, PATH_GAUGE), id, a);
+  } else {
+    snprintf(buf, n, "%s", path); /* a path of an older version, or not counted: as stored */
+  }
 }

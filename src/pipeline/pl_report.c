@@ -363,7 +363,8 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
 static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json,
                                 const char *bridge, const char *period, const fig_table_t *figs,
                                 const char *dir, const char *final_dir, double page_dpi,
-                                const char *reasons, const sw_tr_t *tr, FILE *out, size_t *n_written) {
+                                const char *reasons, const sw_span_assessment_t *sa, const sw_tr_t *tr,
+                                FILE *out, size_t *n_written) {
   char gen[64];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   if (st) return st;
@@ -373,8 +374,15 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
   json_object_set_new(vars, "period", json_string(period));
   json_object_set_new(vars, "program_version", json_string(sw_version()));
   json_object_set_new(vars, "generated", json_string(gen));
-  /* the reasons in the report's language (the stored assessment keeps them in English) */
+  /* the reasons and the fatigue's basis in the report's language (the stored
+   * assessment keeps them in English) */
   if (reasons) json_object_set_new(vars, "condition_reasons", json_string(reasons));
+  json_t *fj = json_object_get(vars, "fatigue");
+  if (tr && sa && sa->fatigue.n && json_is_object(fj) && json_is_string(json_object_get(fj, "traffic_basis"))) {
+    char basis[sizeof sa->fatigue.basis * 2];
+    sw_fatigue_basis(&sa->fatigue, tr, basis, sizeof basis);
+    json_object_set_new(fj, "traffic_basis", json_string(basis));
+  }
   char pdf[REPORT_FILE_MAX];
   snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
   sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi, .tr = tr};
@@ -480,7 +488,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
       }
       if (st == SW_OK)
         st = paged_report(ctx, tmpl, res.json, model->name, period, &figs, tmp, final_dir, (double)page_dpi,
-                          tr ? why : NULL, tr, paths, &n_written);
+                          tr ? why : NULL, res.assessment, tr, paths, &n_written);
       fig_table_clear(&figs);
       /* the complete folder takes the final name; an earlier one is removed after */
       if (st == SW_OK) {

@@ -795,7 +795,7 @@ static void table_fatigue(lay_t *L) {
                                    json_str(d, "name") ? json_str(d, "name") : "—",
                                    d == g ? L->t->label[SW_LABEL_ft_governing] : "");
     r[1] = g_markup_printf_escaped("%s\n<span size=\"smaller\" foreground=\"#555555\">%s</span>",
-                                   json_str(d, "curve") ? json_str(d, "curve") : "—", src ? src : "—");
+                                   json_str(d, "curve") ? json_str(d, "curve") : "—", src ? sw_tr(L->tr, src) : "—");
     const json_t *eq = json_object_get(d, "equivalent_range_MPa"), *dp = json_object_get(d, "damage_period"),
                  *dt = json_object_get(d, "damage_total");
     char *t[3] = {sci_text(json_is_number(eq) ? json_number_value(eq) : NAN),
@@ -811,7 +811,11 @@ static void table_fatigue(lay_t *L) {
   }
   table(L, col, 6, head, rows, n);
   free(rows);
-  if (g && json_str(g, "path")) note(L, L->t->label[SW_LABEL_ft_path], json_str(g, "path"));
+  if (g && json_str(g, "path")) {
+    char path[512];
+    sw_fatigue_path_translate(json_str(g, "path"), L->tr, path, sizeof path);
+    note(L, L->t->label[SW_LABEL_ft_path], path);
+  }
   if (json_str(fo, "traffic_basis")) note(L, L->t->label[SW_LABEL_ft_basis], json_str(fo, "traffic_basis"));
 }
 
@@ -1028,8 +1032,18 @@ static void table_loads(lay_t *L) {
 
 /* ---- figures ---- */
 
+/* the figures' names in words, for the note of a missing one (the template names them
+ * by these identifiers; README's list) */
+static const char *const figure_words[] = {
+    SW_NC_("figure", "strain-history"),  SW_NC_("figure", "spectrum"),    SW_NC_("figure", "deflection"),
+    SW_NC_("figure", "strain-envelope"), SW_NC_("figure", "degradation"), SW_NC_("figure", "strain-modes"),
+    SW_NC_("figure", "calibration"),     SW_NC_("figure", "trends"),      SW_NC_("figure", "girder"),
+    SW_NC_("figure", "temperature"),     SW_NC_("figure", "fatigue"),     SW_NC_("figure", "loads"),
+    SW_NC_("figure", "influence-lines")};
+
 static void missing_figure(lay_t *L, const char *name) {
-  char *m = esc(L->t->label[SW_LABEL_figure_missing]), *n = esc(name);
+  (void)figure_words;
+  char *m = esc(L->t->label[SW_LABEL_figure_missing]), *n = esc(sw_trc(L->tr, "figure", name));
   char *s = g_strdup_printf("<span foreground=\"#666666\">%s%s</span>", m, n);
   paragraph(L, s, BODY_PT, true, 0);
   g_free(m);

@@ -19,7 +19,7 @@ CALLS_SKIPPED = ("sw_fail", "sw_log", "sw_fail_prefix", "json_object_get", "json
                  "value_u", "estimate_text", "change_cell", "json_string", "word_is", "json_array_get",
                  "sw_assessment_get", "write_chart", "history_figure", "sw_ctx_init", "fopen",
                  "fig_field", "sw_asset_find", "pango_language_from_string", "cairo_pdf_surface_set_metadata")
-MARKERS = ("sw_tr", "sw_trc", "sw_trn", "SW_N_")
+MARKERS = ("sw_tr", "sw_trc", "sw_trn", "SW_N_", "SW_NC_")
 LIT = re.compile(r'"(?:[^"\\\n]|\\.)*"')
 
 

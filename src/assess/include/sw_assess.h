@@ -566,6 +566,7 @@ typedef struct sw_fatigue_assessment {
   sw_fatigue_detail_result_t detail[SW_MAX_FATIGUE_DETAILS];
   size_t governing; /* the detail of the shortest remaining life (SIZE_MAX: none) */
   char basis[160];  /* the traffic the damage rate is taken at, in words */
+  double basis_trains_per_day, basis_days; /* basis's numbers (sw_fatigue_basis) */
   double traffic_growth, life_cap_years;
   bool watch; /* a detail's damage or remaining life crossed the configured limits */
   char why[512];
@@ -583,6 +584,11 @@ void sw_fatigue_assess_detail(const sw_cfg_fatigue_t *fc, const sw_cfg_fatigue_d
  * detail's cumulative damage reaches fc->damage_watch or its life falls below
  * fc->life_watch_years) of fa's details. */
 void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, double period_s);
+/* A detail's strain-to-stress path as stored (English, sw_fatigue_counts_t's path)
+ * in tr's language into buf (a path it does not know: as it is). */
+void sw_fatigue_path_translate(const char *path, const sw_tr_t *tr, char *buf, size_t n);
+/* fa's basis (fa->basis, in English) in tr's language into buf. */
+void sw_fatigue_basis(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *buf, size_t n);
 /* The reasons of fa's watch level (fa->why, in English) in tr's language into why. */
 void sw_fatigue_reasons(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *why, size_t n);
 

@@ -88,6 +88,8 @@ void sw_log(const sw_ctx_t *ctx, sw_log_level_t level, const char *fmt, ...)
 /* Marks a string for xgettext without translating it here (a table's entries, looked
  * up later with sw_tr). */
 #define SW_N_(s) (s)
+/* The same for a string to be looked up in a context with sw_trc. */
+#define SW_NC_(context, s) (s)
 
 /* msgid in the language of the user's LANGUAGE / LC_MESSAGES (libintl's dgettext of
  * SW_TEXTDOMAIN; English until cli/ has called setlocale and bindtextdomain): for the
