@@ -286,8 +286,8 @@ static void test_fig_temperature(void) {
                            &ch) == SW_EDATA);
   CHECK(ch == NULL);
   CHECK_CONTAINS(ctx.msg, "span 2: the calibration has no temperature model");
-  CHECK(sw_fig_temperature(&ctx, NULL, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL, NULL,
-                           &ch) == SW_EDATA);
+  CHECK(sw_fig_temperature(&ctx, NULL, 2, NULL, a, NULL, 0, (const sw_passage_features_t *const *)c, NC, NULL,
+                           NULL, &ch) == SW_EDATA);
   /* the period's passages have no temperature */
   sw_ctx_init(&ctx);
   CHECK(sw_fig_temperature(&ctx, NULL, 2, cal, a, (const sw_passage_features_t *const *)b, NB,
@@ -636,6 +636,45 @@ static void test_errors(void) {
 }
 
 /* A file that is not there; the built-in templates. */
+/* The labels a template leaves to the catalogue are translated, its own stay (issue 23):
+ * the zh_CN catalogue of the build tree, beside the program (SW_BIN). */
+static void test_translate(void) {
+  const char *bin = getenv("SW_BIN");
+  if (!bin) return;
+  char dir[4096];
+  snprintf(dir, sizeof dir, "%s", bin);
+  char *slash = strrchr(dir, '/');
+  if (!slash) return;
+  snprintf(slash, sizeof dir - (size_t)(slash - dir), "/locale");
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_tr_t *tr = NULL;
+  CHECK(sw_tr_open(&ctx, dir, "zh-CN", &tr) == SW_OK && tr);
+  CHECK_STR(sw_tr(tr, "Condition"), "状态");
+  CHECK_STR(sw_tr(tr, "a message no catalogue has"), "a message no catalogue has");
+  CHECK_STR(sw_trn(tr, "degradation located at %zu sensor, degree not calibrated",
+                   "degradation located at %zu sensors, degree not calibrated", 3),
+            "%zu 个测点处识别到损伤，损伤程度未标定");
+  CHECK_STR(sw_trc(tr, "figure", "girder"), "三维梁体");
+  CHECK_STR(sw_trn(NULL, "one", "many", 1), "one");
+  CHECK_STR(sw_trn(NULL, "one", "many", 2), "many");
+  const char *text = "label good fine\nheading 1 Span\n";
+  sw_template_t *t = NULL;
+  CHECK(sw_template_parse(&ctx, text, strlen(text), "t.tmpl", &t) == SW_OK);
+  CHECK(t && sw_template_translate(&ctx, t, tr) == SW_OK);
+  if (t) {
+    CHECK_STR(t->label[SW_LABEL_good], "fine");  /* the template's own wins */
+    CHECK_STR(t->label[SW_LABEL_alert], "警报"); /* the catalogue's */
+    CHECK_STR(t->label[SW_LABEL_cc_code], "规范");
+  }
+  sw_template_destroy(t);
+  sw_tr_close(tr);
+  /* a language with no catalogue: SW_EUSAGE naming it; en needs none */
+  CHECK(sw_tr_open(&ctx, dir, "tlh", &tr) == SW_EUSAGE && !tr && strstr(ctx.msg, "--lang tlh"));
+  CHECK(sw_tr_open(&ctx, dir, "en", &tr) == SW_OK && !tr);
+  CHECK(sw_tr_open(&ctx, dir, "../x", &tr) == SW_EUSAGE);
+}
+
 static void test_builtin(void) {
   sw_ctx_t ctx;
   sw_template_t *t = NULL;
@@ -688,7 +727,13 @@ static void test_builtin(void) {
       }
     sw_template_destroy(t);
   }
-  CHECK(sw_template_builtin(&ctx, "fr", &t) == SW_EUSAGE);
+  /* a language without a template of its own: the English one in that language (its
+   * words from the catalogue, sw_template_translate) */
+  CHECK(sw_template_builtin(&ctx, "fr", &t) == SW_OK);
+  if (t) CHECK(strcmp(t->lang, "fr") == 0 && strcmp(t->label[SW_LABEL_condition], "Condition") == 0);
+  sw_template_destroy(t);
+  t = NULL;
+  test_translate();
   CHECK(sw_template_figure_known("girder") && !sw_template_figure_known("girders"));
   CHECK(sw_template_figure_known("temperature"));
   bad("table temperatures\n", "t.tmpl:1:", "unknown table 'temperatures'");

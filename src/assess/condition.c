@@ -58,7 +58,8 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
     const sw_code_check_t *k = &checks[i];
     if (!k->evaluated || k->informative || k->pass) continue;
     c = SW_CONDITION_ALERT;
-    reason(why, why_len, sw_tr(tr, "%s fails: %g against the limit %g"), sw_tr(tr, k->name), k->value, k->limit);
+    reason(why, why_len, sw_tr(tr, "%s fails: %g against the limit %g"), sw_tr(tr, k->name), k->value,
+           k->limit);
   }
   double amax = NAN;
   for (size_t i = 0; i < n_alpha; i++)
@@ -75,12 +76,13 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
   if (r->watch_on_f1_drop && freq && freq->significant && freq->change < 0) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;
     if (freq->normalised)
-      reason(why, why_len, sw_tr(tr, "first frequency at %.0f degC dropped %.2f %% (z %.1f%s)"), freq->reference_c,
-             -100 * freq->change, freq->z,
+      reason(why, why_len, sw_tr(tr, "first frequency at %.0f degC dropped %.2f %% (z %.1f%s)"),
+             freq->reference_c, -100 * freq->change, freq->z,
              freq->extrapolated ? sw_tr(tr, ", the temperature correction extrapolated beyond the baseline's")
                                 : "");
     else
-      reason(why, why_len, sw_tr(tr, "first frequency dropped %.2f %% (z %.1f)"), -100 * freq->change, freq->z);
+      reason(why, why_len, sw_tr(tr, "first frequency dropped %.2f %% (z %.1f)"), -100 * freq->change,
+             freq->z);
   }
   if (n_unquantified && c < SW_CONDITION_WATCH) {
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;

@@ -180,7 +180,8 @@ void sw_fatigue_govern(const sw_cfg_fatigue_t *fc, sw_fatigue_assessment_t *fa, 
 
 void sw_fatigue_basis(const sw_fatigue_assessment_t *fa, const sw_tr_t *tr, char *buf, size_t n) {
   if (fa->basis_trains_per_day > 0)
-    snprintf(buf, n, sw_tr(tr, "%g trains a day (fatigue.trains_per_day), the mean damage of a counted passage"),
+    snprintf(buf, n,
+             sw_tr(tr, "%g trains a day (fatigue.trains_per_day), the mean damage of a counted passage"),
              fa->basis_trains_per_day);
   else
     snprintf(buf, n, sw_tr(tr, "the period's counted passages as all of its traffic (%.4g days)"),

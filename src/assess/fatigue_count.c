@@ -199,7 +199,8 @@ void sw_fatigue_path_translate(const char *path, const sw_tr_t *tr, char *buf, s
     snprintf(buf, n, "%s", path);
   } else if (strcmp(path, PATH_NO_GAUGE) == 0) {
     snprintf(buf, n, "%s", sw_tr(tr, PATH_NO_GAUGE));
-  } else if (sscanf(path, "plane sections: x %lf m is at or beyond a bearing, no bending moment%n", &a, &end) == 1 &&
+  } else if (sscanf(path, "plane sections: x %lf m is at or beyond a bearing, no bending moment%n", &a,
+                    &end) == 1 &&
              path[end] == '\0') {
     snprintf(buf, n, sw_tr(tr, PATH_BEARING), a);
   } else if (strncmp(path, PATH_PLANE_HEAD, nh) == 0 && semi &&

@@ -26,7 +26,7 @@
 typedef struct report_opts {
   int w_px, h_px, dpi;
   double pdf_w_pt, pdf_h_pt;
-  FILE *out;        /* the paths written */
+  FILE *out;         /* the paths written */
   const sw_tr_t *tr; /* the report's language (NULL: English) */
 } report_opts_t;
 
@@ -200,7 +200,8 @@ static sw_status_t history_figure(sw_ctx_t *ctx, sw_archive_t *a, const char *br
                    : res->have_cal && res->cal.temperature.n > 0 ? res->cal.temperature.reference_c
                                                                  : NAN;
     if (rs == SW_OK)
-      rs = sw_fig_trends_tr(&f, o->tr, (const char *const *)per, (const char *const *)txt, n, title, ref_c, &c);
+      rs = sw_fig_trends_tr(&f, o->tr, (const char *const *)per, (const char *const *)txt, n, title, ref_c,
+                            &c);
     if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-8-trends", o, n_written, figs, "trends");
   }
   sw_status_t st = figure_done(ctx, rs, &f, sp->number, fatigue ? "11 (fatigue)" : "8 (trends)");
@@ -362,9 +363,9 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
  * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
 static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json,
                                 const char *bridge, const char *period, const fig_table_t *figs,
-                                const char *dir, const char *final_dir, double page_dpi,
-                                const char *reasons, const sw_span_assessment_t *sa, const sw_tr_t *tr,
-                                FILE *out, size_t *n_written) {
+                                const char *dir, const char *final_dir, double page_dpi, const char *reasons,
+                                const sw_span_assessment_t *sa, const sw_tr_t *tr, FILE *out,
+                                size_t *n_written) {
   char gen[64];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   if (st) return st;
@@ -378,7 +379,8 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
    * assessment keeps them in English) */
   if (reasons) json_object_set_new(vars, "condition_reasons", json_string(reasons));
   json_t *fj = json_object_get(vars, "fatigue");
-  if (tr && sa && sa->fatigue.n && json_is_object(fj) && json_is_string(json_object_get(fj, "traffic_basis"))) {
+  if (tr && sa && sa->fatigue.n && json_is_object(fj) &&
+      json_is_string(json_object_get(fj, "traffic_basis"))) {
     char basis[sizeof sa->fatigue.basis * 2];
     sw_fatigue_basis(&sa->fatigue, tr, basis, sizeof basis);
     json_object_set_new(fj, "traffic_basis", json_string(basis));

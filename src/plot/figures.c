@@ -107,9 +107,11 @@ sw_status_t sw_plot_history_create(sw_ctx_t *ctx, const sw_plot_history_t *d, sw
   sw_palette_okabe_ito(C_SKY, pale_sky);
   sw_palette_okabe_ito(C_GREEN, pale_green);
   if (isfinite(d->forced_t0_s) && isfinite(d->forced_t1_s) && d->forced_t1_s > d->forced_t0_s)
-    TRY(sw_axes_xspan_add(ctx, ax, d->forced_t0_s, d->forced_t1_s, pale_sky, 0.18, sw_tr(d->tr, "forced vibration")));
+    TRY(sw_axes_xspan_add(ctx, ax, d->forced_t0_s, d->forced_t1_s, pale_sky, 0.18,
+                          sw_tr(d->tr, "forced vibration")));
   if (isfinite(d->free_t0_s) && isfinite(d->free_t1_s) && d->free_t1_s > d->free_t0_s)
-    TRY(sw_axes_xspan_add(ctx, ax, d->free_t0_s, d->free_t1_s, pale_green, 0.16, sw_tr(d->tr, "free vibration")));
+    TRY(sw_axes_xspan_add(ctx, ax, d->free_t0_s, d->free_t1_s, pale_green, 0.16,
+                          sw_tr(d->tr, "free vibration")));
   sw_style_t s = style_of(C_BLUE, 0.8, SW_DASH_SOLID, SW_MARKER_NONE, 0);
   snprintf(buf, sizeof buf, sw_tr(d->tr, "strain at %s"), sensor);
   TRY(sw_axes_series_add(ctx, ax, d->t_s, d->strain_ue, d->n, &s, d->sensor ? buf : NULL));
@@ -179,7 +181,8 @@ sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, 
     if (has_band && isfinite(peak)) {
       double hx[2] = {d->band_lo_hz, d->band_hi_hz}, hy[2] = {peak / sqrt(2), peak / sqrt(2)};
       sw_style_t h = style_of(C_ORANGE, 1.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-      TRY(sw_axes_series_add(ctx, ax, hx, hy, 2, &h, sw_tr(d->tr, "half-power band (<i>A</i><sub>max</sub>/√2)")));
+      TRY(sw_axes_series_add(ctx, ax, hx, hy, 2, &h,
+                             sw_tr(d->tr, "half-power band (<i>A</i><sub>max</sub>/√2)")));
     }
     sw_style_t r = style_of(C_VERMILLION, 1.0, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     if (isfinite(d->damping_ratio))
@@ -214,7 +217,8 @@ sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t 
   sw_axes_t *ax = sw_chart_axes(c, 0);
   if (d->true_x_m && d->true_mm && d->n_true) {
     sw_style_t t = style_of(C_BLACK, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
-    TRY(sw_axes_series_add(ctx, ax, d->true_x_m, d->true_mm, d->n_true, &t, sw_tr(d->tr, "true (simulation)")));
+    TRY(sw_axes_series_add(ctx, ax, d->true_x_m, d->true_mm, d->n_true, &t,
+                           sw_tr(d->tr, "true (simulation)")));
   }
   sw_style_t s = style_of(C_BLUE, 2.0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
   TRY(sw_axes_series_add(ctx, ax, d->x_m, d->derived_mm, d->n, &s, sw_tr(d->tr, "derived from strain")));
@@ -224,7 +228,8 @@ sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t 
   }
   if (isfinite(d->limit_mm)) {
     char *lab = esc(d->limit_label);
-    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->limit_mm, d->limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->limit_mm, d->limit_label ? " — " : "",
+             lab);
     g_free(lab);
     sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, d->limit_mm, &r, buf));
@@ -358,7 +363,8 @@ sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_cha
     bx = sw_chart_axes(c, 1);
     double w = 0.5 * min_spacing(d->x_m, d->n, d->span_m / 10);
     sw_style_t bs = style_of(C_SKY, 0, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-    TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs, sw_tr(d->tr, "<i>β</i> per sensor")));
+    TRY(sw_axes_bars_add(ctx, bx, d->x_m, d->beta_pct, d->n, w, NULL, NULL, &bs,
+                         sw_tr(d->tr, "<i>β</i> per sensor")));
     if (d->beta_sigma_pct) { /* β ± z σ: a bar whose interval misses zero lies beyond the healthy band */
       double z = isfinite(d->beta_z) ? d->beta_z : 1;
       double *lo = sw_calloc(ctx, 2 * d->n, sizeof *lo), *hi = lo ? lo + d->n : NULL;
@@ -435,7 +441,8 @@ sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_
   sw_style_t p = sw_style_scatter(C_BLUE, SW_MARKER_CIRCLE);
   p.marker_size_pt = 6;
   p.marker_open = true;
-  TRY(sw_axes_series_add(ctx, ax, d->alpha_pct, d->beta_pct, d->n, &p, sw_tr(d->tr, "simulated degradation")));
+  TRY(sw_axes_series_add(ctx, ax, d->alpha_pct, d->beta_pct, d->n, &p,
+                         sw_tr(d->tr, "simulated degradation")));
   char t0[64], t1[64], t2[64];
   term(t0, sizeof t0, d->coef[0], "", true);
   term(t1, sizeof t1, d->coef[1], "<i>α</i>", false);
@@ -505,7 +512,8 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   sw_axes_t *a0 = sw_chart_axes(c, 0), *a1 = sw_chart_axes(c, 1), *last = sw_chart_axes(c, np - 1);
   sw_style_t s0 = style_of(C_BLUE, 1.4, SW_DASH_SOLID, SW_MARKER_CIRCLE, 5);
   bool normalised = any_finite(d->f1_normalised_hz, n);
-  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0, normalised ? sw_tr(d->tr, "<i>f</i><sub>1</sub> measured") : NULL));
+  TRY(sw_axes_series_add(ctx, a0, x, d->f1_hz, n, &s0,
+                         normalised ? sw_tr(d->tr, "<i>f</i><sub>1</sub> measured") : NULL));
   if (normalised) {
     char t[96];
     snprintf(t, sizeof t, "%s", sw_tr(d->tr, "the reference temperature"));
@@ -520,7 +528,8 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   sw_style_t r = style_of(C_VERMILLION, 1.2, SW_DASH_DASHED, SW_MARKER_NONE, 0);
   if (isfinite(d->f1_limit_hz)) {
     char *lab = esc(d->f1_limit_label);
-    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f Hz%s%s"), d->f1_limit_hz, d->f1_limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f Hz%s%s"), d->f1_limit_hz,
+             d->f1_limit_label ? " — " : "", lab);
     g_free(lab);
     TRY(sw_axes_refline_add(ctx, a0, SW_AXIS_Y, d->f1_limit_hz, &r, buf));
   }
@@ -529,7 +538,8 @@ sw_status_t sw_plot_trends_create(sw_ctx_t *ctx, const sw_plot_trends_t *d, sw_c
   TRY(sw_axes_series_add(ctx, a1, x, d->d_max_mm, n, &s1, NULL));
   if (isfinite(d->d_limit_mm)) {
     char *lab = esc(d->d_limit_label);
-    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->d_limit_mm, d->d_limit_label ? " — " : "", lab);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "limit %.2f mm%s%s"), d->d_limit_mm, d->d_limit_label ? " — " : "",
+             lab);
     g_free(lab);
     TRY(sw_axes_refline_add(ctx, a1, SW_AXIS_Y, d->d_limit_mm, &r, buf));
   }
@@ -618,8 +628,8 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
     lo[k] = d->model_f1_hz[k] - 2 * d->sigma_hz, hi[k] = d->model_f1_hz[k] + 2 * d->sigma_hz;
   int m = snprintf(buf, sizeof buf, "%s", d->title ? d->title : "");
   if (d->extrapolated && m >= 0 && (size_t)m < sizeof buf)
-    m += snprintf(buf + m, sizeof buf - (size_t)m, "%s<span size=\"smaller\" weight=\"normal\"><i>%s</i></span>",
-                  m > 0 ? "\n" : "",
+    m += snprintf(buf + m, sizeof buf - (size_t)m,
+                  "%s<span size=\"smaller\" weight=\"normal\"><i>%s</i></span>", m > 0 ? "\n" : "",
                   sw_tr(d->tr, "the period lies beyond the baseline's temperatures: the model there is "
                                "extrapolated (dashed)"));
   bool fixed = isfinite(d->f1_lo_hz) && isfinite(d->f1_hi_hz) && d->f1_hi_hz > d->f1_lo_hz;
@@ -636,7 +646,8 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   sw_axes_t *ax = sw_chart_axes(c, 0);
   double sky[3];
   sw_palette_okabe_ito(C_SKY, sky);
-  if (band) TRY(sw_axes_fill_add(ctx, ax, d->model_t_c, lo, hi, n, sky, 0.3, sw_tr(d->tr, "model ± 2<i>σ</i>")));
+  if (band)
+    TRY(sw_axes_fill_add(ctx, ax, d->model_t_c, lo, hi, n, sky, 0.3, sw_tr(d->tr, "model ± 2<i>σ</i>")));
   if (d->base_t_c && d->base_f1_hz && d->n_base) {
     sw_style_t b = sw_style_scatter(C_BLACK, SW_MARKER_CIRCLE);
     b.rgb[0] = b.rgb[1] = b.rgb[2] = 0.55;
@@ -656,7 +667,8 @@ sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_
   if (isfinite(d->knee_c)) {
     char t[32];
     celsius(t, sizeof t, d->knee_c);
-    snprintf(buf, sizeof buf, sw_tr(d->tr, "freezing knee %s °C (%s)"), t, d->knee_fitted ? sw_tr(d->tr, "fitted") : sw_tr(d->tr, "configured"));
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "freezing knee %s °C (%s)"), t,
+             d->knee_fitted ? sw_tr(d->tr, "fitted") : sw_tr(d->tr, "configured"));
     sw_style_t k = style_of(C_BLACK, 1.0, SW_DASH_DOTTED, SW_MARKER_NONE, 0);
     TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_X, d->knee_c, &k, buf));
   }
@@ -739,7 +751,8 @@ static sw_status_t fatigue_sn_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_
   if (isfinite(d->eq_N) && isfinite(d->eq_range_MPa) && d->eq_range_MPa > 0) {
     sw_style_t se = style_of(C_VERMILLION, 0, SW_DASH_SOLID, SW_MARKER_DIAMOND, 7);
     cycles_text(nb, sizeof nb, d->eq_N);
-    snprintf(buf, sizeof buf, sw_tr(d->tr, "equivalent range Δ<i>σ</i><sub>E</sub> %.3g MPa at %s"), d->eq_range_MPa, nb);
+    snprintf(buf, sizeof buf, sw_tr(d->tr, "equivalent range Δ<i>σ</i><sub>E</sub> %.3g MPa at %s"),
+             d->eq_range_MPa, nb);
     TRY(sw_axes_series_add(ctx, ax, &d->eq_N, &d->eq_range_MPa, 1, &se, buf));
   }
   sw_axes_scale_set(ax, SW_AXIS_X, SW_SCALE_LOG);
@@ -888,8 +901,9 @@ static sw_status_t infl_scales(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_infl_
     sw_style_t s = sw_style_scatter(C_BLUE, SW_MARKER_CIRCLE);
     s.marker_size_pt = 5;
     s.marker_open = k == 1;
-    st =
-        sw_axes_series_add(ctx, ax, tmp, y, n, &s, k == 0 ? sw_tr(d->tr, "calibrated line chosen") : sw_tr(d->tr, "model's line chosen"));
+    st = sw_axes_series_add(ctx, ax, tmp, y, n, &s,
+                            k == 0 ? sw_tr(d->tr, "calibrated line chosen")
+                                   : sw_tr(d->tr, "model's line chosen"));
   }
   if (st == SW_OK) st = sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 0, NULL, NULL);
   if (st == SW_OK) st = sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Sensor position (m)"));

@@ -68,8 +68,9 @@ sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model
   return st;
 }
 
-sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r, const sw_passage_features_t *f,
-                            const sw_feature_options_t *o, const char *sensor, sw_chart_t **out) {
+sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r,
+                            const sw_passage_features_t *f, const sw_feature_options_t *o, const char *sensor,
+                            sw_chart_t **out) {
   *out = NULL;
   int c = channel_of(r, sensor);
   if (c < 0) return sw_fail(ctx, SW_EDATA, "figure: record %s has no sensor %s", r->passage, sensor);
@@ -106,8 +107,8 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t 
     for (size_t k = 0; k < m; k++)
       ts[k] = (double)(k0 + k) / r->rate_hz;
     char title[384];
-    snprintf(title, sizeof title, sw_tr(tr, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s"), sensor, f->f1_hz,
-             f->free_weak ? sw_tr(tr, " (weak)") : "");
+    snprintf(title, sizeof title, sw_tr(tr, "Free vibration at %s — f<sub>1</sub> = %.3f Hz%s"), sensor,
+             f->f1_hz, f->free_weak ? sw_tr(tr, " (weak)") : "");
     double z = f->damping_ratio;
     sw_plot_spectrum_t d = {title,
                             ts,
@@ -132,8 +133,9 @@ sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t 
   return st;
 }
 
-sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_passage_features_t *f,
-                              double limit_m, const char *limit_label, sw_chart_t **out) {
+sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                              const sw_passage_features_t *f, double limit_m, const char *limit_label,
+                              sw_chart_t **out) {
   *out = NULL;
   size_t ns = f->n_sensors;
   double *buf = sw_calloc(ctx, 5 * (ns + 1) + 2 * DEFL_POINTS, sizeof *buf);
@@ -165,19 +167,20 @@ sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_mo
     for (size_t j = 0; j < sp->n_sensors; j++)
       sx[j] = sp->sensors[j]->x_m;
     char title[480];
-    int len = snprintf(title, sizeof title,
-                       sw_tr(tr, "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu "
-                                 "sensors)"),
-                       sp->number, f->ref_pos[best_k], n_used);
+    int len =
+        snprintf(title, sizeof title,
+                 sw_tr(tr, "Deflection from strain, span %u — first axle %.1f spans past the entry (%zu "
+                           "sensors)"),
+                 sp->number, f->ref_pos[best_k], n_used);
     /* a limit far above the curve would flatten it: named in the title instead */
     double lim_mm = isfinite(limit_m) ? 1e3 * limit_m : NAN;
     if (isfinite(lim_mm) && lim_mm > LIMIT_OFF_SCALE * 1e3 * best_mid && len > 0 &&
         (size_t)len < sizeof title) {
-      snprintf(title + len, sizeof title - (size_t)len, sw_tr(tr, "\nlimit %.1f mm (%s): %.1f %% of it used"), lim_mm,
-               limit_label ? limit_label : "", 100 * 1e3 * best_mid / lim_mm);
+      snprintf(title + len, sizeof title - (size_t)len, sw_tr(tr, "\nlimit %.1f mm (%s): %.1f %% of it used"),
+               lim_mm, limit_label ? limit_label : "", 100 * 1e3 * best_mid / lim_mm);
       lim_mm = NAN;
     }
-    sw_plot_deflection_t d = {title, sp->span_m,    px,     py,         DEFL_POINTS, NULL, NULL, 0,
+    sw_plot_deflection_t d = {title, sp->span_m,    px,     py,          DEFL_POINTS, NULL, NULL, 0,
                               sx,    sp->n_sensors, lim_mm, limit_label, tr};
     st = sw_plot_deflection_create(ctx, &d, out);
   }
@@ -215,15 +218,16 @@ sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_mode
     c[j] = median_peak(cur, nc, sp->sensors[j]->id, work);
   }
   char title[256];
-  snprintf(title, sizeof title, sw_tr(tr, "Peak strain along span %u (median over the passages)"), sp->number);
+  snprintf(title, sizeof title, sw_tr(tr, "Peak strain along span %u (median over the passages)"),
+           sp->number);
   sw_plot_envelope_t d = {title, sp->span_m, x, b, c, ns, base_label, cur_label, tr};
   sw_status_t st = sw_plot_envelope_create(ctx, &d, out);
   free(buf);
   return st;
 }
 
-sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                               double threshold, sw_chart_t **out) {
+sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                               const sw_span_assessment_t *a, double threshold, sw_chart_t **out) {
   *out = NULL;
   const sw_location_t *loc = &a->location;
   size_t n = loc->n_sensors;
@@ -252,8 +256,8 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_m
     char title[256];
     snprintf(title, sizeof title, sw_tr(tr, "Degradation location, span %u%s"), sp->number,
              loc->by_area ? sw_tr(tr, " (strain areas)") : "");
-    sw_plot_degradation_t d = {title, sp->span_m, x,  score, n, ids, sw_tr(tr, "z-score of Δε"), threshold,
-                               flag,  al,         ci, tr};
+    sw_plot_degradation_t d = {title,     sp->span_m, x,  score, n, ids, sw_tr(tr, "z-score of Δε"),
+                               threshold, flag,       al, ci,    tr};
     st = sw_plot_degradation_create(ctx, &d, out);
   }
   free(buf);
@@ -265,8 +269,9 @@ sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_m
 /* fig-6 shows β where its standard uncertainty is below this (percentage points) */
 #define FIG_BETA_MAX_SIGMA 50.0
 
-sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                         const char *base_label, const char *cur_label, sw_chart_t **out) {
+sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                         const sw_span_assessment_t *a, const char *base_label, const char *cur_label,
+                         sw_chart_t **out) {
   *out = NULL;
   const sw_strain_mode_t *m = &a->mode;
   if (!m->fitted)
@@ -299,8 +304,8 @@ sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t
   return st;
 }
 
-sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
-                               size_t i, sw_chart_t **out) {
+sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal,
+                               const sw_span_assessment_t *a, size_t i, sw_chart_t **out) {
   *out = NULL;
   if (!cal || i >= a->n_findings)
     return sw_fail(ctx, SW_EDATA, "figure: no calibration or no finding %zu", i);
@@ -320,8 +325,8 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_c
   double mb = d->beta_pct, ms = isfinite(d->beta_sigma_pct) ? d->beta_sigma_pct : NAN;
   double sm = cal->model_sigma_pct, hw = 1.96 * sqrt(ms * ms + sm * sm + f->rms * f->rms);
   char title[400], band[256] = "";
-  const char *how = from_beta                ? ""
-                    : d->beta_reported       ? sw_tr(tr, " — α from the strain change (the narrower), on β(α)")
+  const char *how = from_beta          ? ""
+                    : d->beta_reported ? sw_tr(tr, " — α from the strain change (the narrower), on β(α)")
                     : isfinite(d->alpha_pct) ? sw_tr(tr, " — α from the strain change, shown on β(α)")
                                              : "";
   snprintf(title, sizeof title, sw_tr(tr, "Calibration of β(α) at %s (%.1f m)%s"), id, c->x_m, how);
@@ -351,8 +356,9 @@ sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_c
 
 #define TREND_MAX_LOC 16
 
-sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods, const char *const *span_json, size_t n,
-                          const char *title, double reference_c, sw_chart_t **out) {
+sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods,
+                             const char *const *span_json, size_t n, const char *title, double reference_c,
+                             sw_chart_t **out) {
   *out = NULL;
   if (n == 0) return sw_fail(ctx, SW_EDATA, "figure: no assessments for the trends");
   sw_stored_assessment_t *js = sw_calloc(ctx, n, sizeof *js);
@@ -420,11 +426,11 @@ sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const
     snprintf(full, sizeof full, "%s", title ? title : "");
     if (isfinite(d_lim) && d_lim > LIMIT_OFF_SCALE * dmax) {
       size_t len = strlen(full);
-      snprintf(full + len, sizeof full - len, sw_tr(tr, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale"), d_lim,
-               d_lab);
+      snprintf(full + len, sizeof full - len,
+               sw_tr(tr, "\nd<sub>max</sub> limit %.1f mm (%s), off the scale"), d_lim, d_lab);
       d_lim = NAN;
     }
-    sw_plot_trends_t d = {full,  periods, n,     f1, dm, f_lim, d_lim,      f_lab,
+    sw_plot_trends_t d = {full,  periods, n,     f1, dm, f_lim, d_lim,       f_lab,
                           d_lab, nl,      loc_p, al, ci, fn,    reference_c, tr};
     st = sw_plot_trends_create(ctx, &d, out);
   }
@@ -488,8 +494,9 @@ static sw_status_t damage_history(sw_ctx_t *ctx, const char *const *periods, con
   return SW_OK;
 }
 
-sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *const *periods,
-                           const char *const *span_json, size_t n, const char *title, sw_chart_t **out) {
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a,
+                           const char *const *periods, const char *const *span_json, size_t n,
+                           const char *title, sw_chart_t **out) {
   *out = NULL;
   const sw_fatigue_assessment_t *fa = &a->fatigue;
   if (fa->n == 0) return sw_fail(ctx, SW_EDATA, "the span has no fatigue details");
@@ -571,10 +578,11 @@ static size_t temperature_points(const sw_passage_features_t *const *p, size_t n
   return k;
 }
 
-sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span, const sw_span_calibration_t *cal,
-                               const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
-                               size_t nb, const sw_passage_features_t *const *cur, size_t nc,
-                               const char *base_label, const char *cur_label, sw_chart_t **out) {
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span,
+                               const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
+                               const sw_passage_features_t *const *base, size_t nb,
+                               const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+                               const char *cur_label, sw_chart_t **out) {
   *out = NULL;
   const sw_temperature_model_t *tm = cal ? &cal->temperature : NULL;
   if (!tm || tm->n == 0)
@@ -760,7 +768,8 @@ sw_status_t sw_fig_render(sw_ctx_t *ctx, const sw_tr_t *tr, sw_renderer_t *r, co
   return st;
 }
 
-sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title, sw_chart_t **out) {
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title,
+                         sw_chart_t **out) {
   *out = NULL;
   const sw_load_stats_t *l = &a->loads;
   if (!a->have_loads || !l->n_bins || !l->weighed)
@@ -793,8 +802,8 @@ static void shown_add(size_t *shown, size_t *n, size_t cap, size_t j) {
   if (*n < cap) shown[(*n)++] = j;
 }
 
-sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
-                        const char *title, sw_chart_t **out) {
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                        const sw_span_calibration_t *cal, const char *title, sw_chart_t **out) {
   *out = NULL;
   const sw_infl_calibration_t *ic = &cal->infl;
   size_t n = ic->n_lines, K = ic->n_nodes;

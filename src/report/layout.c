@@ -528,9 +528,9 @@ static void table_findings(lay_t *L) {
     char *eb = estimate_text(d, "alpha_from_beta_pct", "alpha_from_beta_ci_pct"),
          *es = estimate_text(d, "alpha_from_strain_pct", "alpha_from_strain_ci_pct");
     const json_t *hw = json_object_get(d, "beta_alpha_halfwidth_pct");
-    char *bwhy =
-        !eb && json_is_number(hw) ? g_strdup_printf(sw_tr(L->tr, "±%.0f, too uncertain"), json_number_value(hw))
-                                  : NULL;
+    char *bwhy = !eb && json_is_number(hw)
+                     ? g_strdup_printf(sw_tr(L->tr, "±%.0f, too uncertain"), json_number_value(hw))
+                     : NULL;
     r[6] = g_strdup_printf(sw_tr(L->tr, "%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>"), basis,
                            disagree ? sw_tr(L->tr, " (β and strain disagree)") : "",
                            eb     ? eb
@@ -795,7 +795,8 @@ static void table_fatigue(lay_t *L) {
                                    json_str(d, "name") ? json_str(d, "name") : "—",
                                    d == g ? L->t->label[SW_LABEL_ft_governing] : "");
     r[1] = g_markup_printf_escaped("%s\n<span size=\"smaller\" foreground=\"#555555\">%s</span>",
-                                   json_str(d, "curve") ? json_str(d, "curve") : "—", src ? sw_tr(L->tr, src) : "—");
+                                   json_str(d, "curve") ? json_str(d, "curve") : "—",
+                                   src ? sw_tr(L->tr, src) : "—");
     const json_t *eq = json_object_get(d, "equivalent_range_MPa"), *dp = json_object_get(d, "damage_period"),
                  *dt = json_object_get(d, "damage_total");
     char *t[3] = {sci_text(json_is_number(eq) ? json_number_value(eq) : NAN),

@@ -153,6 +153,31 @@ check 'pdfinfo "$Z" | grep -q "^Title:.*状态评估报告"' "zh-CN: the Chinese
 check 'pdftotext "$Z" - | grep -q "^疲劳$" && pdftotext "$Z" - | grep -q "剩余寿命"' "zh-CN: the fatigue section and table in Chinese"
 check 'pdftotext "$Z" - | grep -q "^荷载$" && pdftotext "$Z" - | grep -q "最重的车辆" && pdftotext "$Z" - | grep -q "无法识别"' \
   "zh-CN: the loads section, its table and the imbalance statement in Chinese"
+# every word of the Chinese report Chinese (issue 23): its pages' text, the charts'
+# words with it (vector text), has no English word outside names, identifiers and
+# units (tests/i18n/english_words.py)
+SRC=$(cd "$2/../.." && pwd)
+pdftotext "$Z" - | python3 "$SRC/tests/i18n/english_words.py" > "$T/english" 2>&1
+check '[ $? -eq 0 ]' "zh-CN: no English word in the report ($(head -5 "$T/english" | tr '\n' ' '))"
+check 'pdftotext "$Z" - | grep -q "沿跨位置" && pdftotext "$Z" - | grep -q "损伤程度 [0-9.]* % 达到警报值 25 %"' \
+  "zh-CN: the figures' axes and the condition's reasons in Chinese"
+check 'grep -q "degradation degree [0-9.]* % reaches the alert level 25 %" "$T/zh/yang-zhuang/span-2/2026-11/assessment.json"' \
+  "zh-CN: the stored assessment keeps the English reasons"
+# a third language with no change of code (issue 23): a catalogue made here from the
+# .pot, the English with a marker, compiled and found through STRAINWATCH_LOCALEDIR
+mkdir -p "$T/locale/xx/LC_MESSAGES"
+sed 's/nplurals=INTEGER; plural=EXPRESSION;/nplurals=2; plural=(n != 1);/' "$SRC/po/strainwatch.pot" |
+  msgen - 2> /dev/null | msgfilter --keep-header -o "$T/xx.po" sed -e '1s/^\(.\)/‹xx›\1/' 2> "$T/err" &&
+  msgfmt --check-format -o "$T/locale/xx/LC_MESSAGES/strainwatch.mo" "$T/xx.po" 2>> "$T/err"
+check '[ $? -eq 0 ]' "the pseudo-language compiles ($(head -3 "$T/err"))"
+STRAINWATCH_LOCALEDIR="$T/locale" env $zh_env "$BIN" -q report -a "$T/a.db" --period 2026-11 --span 2 -o "$T/xx" \
+  --lang xx --no-index > /dev/null 2> "$T/err"
+check '[ $? -eq 0 ]' "--lang xx: exit 0 ($(head -c 200 "$T/err"))"
+X="$T/xx/yang-zhuang/span-2/2026-11/report.pdf"
+check 'pdftotext "$X" - | grep -q "‹xx›Condition: ‹xx›alert" && pdftotext "$X" - | grep -q "‹xx›Time"' \
+  "--lang xx: the labels and the figures' words from its catalogue"
+check 'pdftotext "$X" - | grep -q "‹xx›degradation degree [0-9.]* % reaches the alert level 25 %"' \
+  "--lang xx: the condition's reasons from its catalogue"
 # the static site beside it in Chinese (issue 22)
 python3 "$(dirname "$0")/lib/site_check.py" "$T/zh" zh-CN > "$T/site" 2>&1
 check '[ $? -eq 0 ]' "zh-CN: the site's pages valid, lang zh-CN, links inside ($(tail -3 "$T/site"))"

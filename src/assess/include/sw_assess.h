@@ -564,8 +564,8 @@ typedef struct sw_fatigue_detail_result {
 typedef struct sw_fatigue_assessment {
   size_t n;
   sw_fatigue_detail_result_t detail[SW_MAX_FATIGUE_DETAILS];
-  size_t governing; /* the detail of the shortest remaining life (SIZE_MAX: none) */
-  char basis[160];  /* the traffic the damage rate is taken at, in words */
+  size_t governing;                        /* the detail of the shortest remaining life (SIZE_MAX: none) */
+  char basis[160];                         /* the traffic the damage rate is taken at, in words */
   double basis_trains_per_day, basis_days; /* basis's numbers (sw_fatigue_basis) */
   double traffic_growth, life_cap_years;
   bool watch; /* a detail's damage or remaining life crossed the configured limits */

@@ -296,7 +296,7 @@ typedef struct sw_plot_spectrum {
   double band_lo_hz, band_hi_hz; /* half-power band; NaN: none */
   double damping_ratio;          /* from the band; NaN: not shown */
   bool log_amplitude;            /* log amplitude axis */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;             /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_spectrum_t;
 sw_status_t sw_plot_spectrum_create(sw_ctx_t *ctx, const sw_plot_spectrum_t *d, sw_chart_t **out);
 
@@ -313,7 +313,7 @@ typedef struct sw_plot_deflection {
   size_t n_sensors;
   double limit_mm;         /* NaN: none */
   const char *limit_label; /* e.g. "EN 1990 A2: L/1600" */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;       /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_deflection_t;
 sw_status_t sw_plot_deflection_create(sw_ctx_t *ctx, const sw_plot_deflection_t *d, sw_chart_t **out);
 
@@ -324,7 +324,7 @@ typedef struct sw_plot_envelope {
   const double *x_m, *baseline_ue, *current_ue; /* per sensor */
   size_t n;
   const char *baseline_label, *current_label; /* e.g. period ids */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;                          /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_envelope_t;
 sw_status_t sw_plot_envelope_create(sw_ctx_t *ctx, const sw_plot_envelope_t *d, sw_chart_t **out);
 
@@ -341,7 +341,7 @@ typedef struct sw_plot_degradation {
   double threshold;
   const unsigned char *flagged;           /* per sensor, optional */
   const double *alpha_pct, *alpha_ci_pct; /* per sensor degree and its ± (NaN: unknown), optional */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;                      /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_degradation_t;
 sw_status_t sw_plot_degradation_create(sw_ctx_t *ctx, const sw_plot_degradation_t *d, sw_chart_t **out);
 
@@ -356,7 +356,7 @@ typedef struct sw_plot_modes {
   const double *baseline_lo, *baseline_hi, *current_lo, *current_hi; /* the shapes' intervals, optional */
   const double *beta_sigma_pct; /* β's standard uncertainty per sensor, optional */
   double beta_z;                /* β's healthy band ± beta_z σ drawn as error bars (NaN: ±1 σ) */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;            /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_modes_t;
 sw_status_t sw_plot_modes_create(sw_ctx_t *ctx, const sw_plot_modes_t *d, sw_chart_t **out);
 
@@ -373,7 +373,7 @@ typedef struct sw_plot_calibration {
   double alpha_est_pct, alpha_lo_pct, alpha_hi_pct;
   double beta_band_lo_pct, beta_band_hi_pct; /* the measured β's interval as a band (none unless hi > lo) */
   const char *beta_band_label;               /* its legend */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;                         /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_calibration_t;
 sw_status_t sw_plot_calibration_create(sw_ctx_t *ctx, const sw_plot_calibration_t *d, sw_chart_t **out);
 
@@ -421,7 +421,7 @@ typedef struct sw_plot_temperature {
   const char *base_label, *cur_label; /* legend texts (plain), e.g. the period ids */
   double f1_lo_hz, f1_hi_hz;          /* the f1 axis when lo < hi (else automatic) */
   size_t n_off_scale;                 /* passages beyond it (not drawn), counted under the title */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;                  /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_temperature_t;
 sw_status_t sw_plot_temperature_create(sw_ctx_t *ctx, const sw_plot_temperature_t *d, sw_chart_t **out);
 
@@ -449,7 +449,7 @@ typedef struct sw_plot_fatigue {
   size_t n_details;
   const double *damage_total; /* n_details x n_periods, row-major; NaN: not assessed then */
   size_t governing;           /* index of the S-N diagram's detail in detail_names (SIZE_MAX: none) */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;          /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_fatigue_t;
 sw_status_t sw_plot_fatigue_create(sw_ctx_t *ctx, const sw_plot_fatigue_t *d, sw_chart_t **out);
 
@@ -464,7 +464,7 @@ typedef struct sw_plot_loads {
   const char *const *types; /* the legend's names (plain text) */
   size_t n_types;
   const double *counts; /* n_types × n_bins, row-major: passages of type k in bin b */
-  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+  const sw_tr_t *tr;    /* the language of the figure's words (NULL: English; sw_tr) */
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 

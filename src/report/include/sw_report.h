@@ -27,14 +27,16 @@ sw_status_t sw_fig_history(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model
 /* 2) Amplitude spectrum (Hann window, FFTW) of the free vibration at the sensor —
  * free_skip_s after the last axle left, free_s long — with the identified f1 and the
  * half-power band f1 (1 ± ζ). */
-sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r, const sw_passage_features_t *f,
-                            const sw_feature_options_t *o, const char *sensor, sw_chart_t **out);
+sw_status_t sw_fig_spectrum(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_record_t *r,
+                            const sw_passage_features_t *f, const sw_feature_options_t *o, const char *sensor,
+                            sw_chart_t **out);
 
 /* 3) Deflection along the span from the strain of passage f (paper Eqs. 8-9, NLopt
  * refined) at the reference position of its largest mid-span deflection; limit_m
  * (NAN: none) drawn with its label. */
-sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_passage_features_t *f,
-                              double limit_m, const char *limit_label, sw_chart_t **out);
+sw_status_t sw_fig_deflection(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                              const sw_passage_features_t *f, double limit_m, const char *limit_label,
+                              sw_chart_t **out);
 
 /* 4) Median peak strain per sensor of the baseline and of the period. */
 sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
@@ -44,27 +46,29 @@ sw_status_t sw_fig_envelope(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_mode
 
 /* 5) Degradation map: the z-score of every sensor's change, the threshold, the
  * flagged sensors with α ± its interval. */
-sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                               double threshold, sw_chart_t **out);
+sw_status_t sw_fig_degradation(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                               const sw_span_assessment_t *a, double threshold, sw_chart_t **out);
 
 /* 6) Strain mode shapes (median mode amplitude per sensor, normalised at the β
  * reference) of the baseline and the period, with β at the flagged sensors. */
-sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_assessment_t *a,
-                         const char *base_label, const char *cur_label, sw_chart_t **out);
+sw_status_t sw_fig_modes(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                         const sw_span_assessment_t *a, const char *base_label, const char *cur_label,
+                         sw_chart_t **out);
 
 /* 7) The calibration curve β(α) of finding i's sensor with the estimate and its
  * interval (when α came from the strain change, the β(α) equivalent of the estimate
  * is shown). SW_EDATA without a curve for that sensor. */
-sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
-                               size_t i, sw_chart_t **out);
+sw_status_t sw_fig_calibration(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_calibration_t *cal,
+                               const sw_span_assessment_t *a, size_t i, sw_chart_t **out);
 
 /* 8) Trends over the span assessments of periods[i] (the span's assessment JSON of
  * each, oldest first): f1 — and beside it f1 at the reference temperature reference_c
  * (NAN: unknown) where the assessments have it —, d_max and α at every location
  * flagged in any of them, with the strictest normative code limits as lines. SW_EDATA
  * if a text is not an assessment. */
-sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods, const char *const *span_json, size_t n,
-                          const char *title, double reference_c, sw_chart_t **out);
+sw_status_t sw_fig_trends_tr(sw_ctx_t *ctx, const sw_tr_t *tr, const char *const *periods,
+                             const char *const *span_json, size_t n, const char *title, double reference_c,
+                             sw_chart_t **out);
 /* The same in English (sw_fig_trends_tr with no catalogue). */
 sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char *const *span_json, size_t n,
                           const char *title, double reference_c, sw_chart_t **out);
@@ -76,10 +80,11 @@ sw_status_t sw_fig_trends(sw_ctx_t *ctx, const char *const *periods, const char 
  * the freezing knee and the reference temperature; the extrapolation noted. SW_EDATA
  * when the calibration has no temperature model or no passage of the period has a
  * temperature. */
-sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span, const sw_span_calibration_t *cal,
-                               const sw_span_assessment_t *a, const sw_passage_features_t *const *base,
-                               size_t nb, const sw_passage_features_t *const *cur, size_t nc,
-                               const char *base_label, const char *cur_label, sw_chart_t **out);
+sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span,
+                               const sw_span_calibration_t *cal, const sw_span_assessment_t *a,
+                               const sw_passage_features_t *const *base, size_t nb,
+                               const sw_passage_features_t *const *cur, size_t nc, const char *base_label,
+                               const char *cur_label, sw_chart_t **out);
 
 /* 11) Fatigue (issue 20): the S-N diagram of the span's governing detail in
  * assessment a — its design curve (sw_sn_range: the measured ranges it takes, partial
@@ -88,19 +93,21 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span, 
  * SW_FATIGUE_N_EQ — and, below, the cumulative damage of every detail over the span
  * assessments of periods[i] (span_json, oldest first). SW_EDATA when the span has no
  * fatigue details or an assessment text is not one. */
-sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *const *periods,
-                           const char *const *span_json, size_t n, const char *title, sw_chart_t **out);
+sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a,
+                           const char *const *periods, const char *const *span_json, size_t n,
+                           const char *title, sw_chart_t **out);
 
 /* 12) Loads (issue 21): the period's train-mass histogram per train type from
  * assessment a's load statistics (a->loads, filled by sw_pipeline_assess_span).
  * SW_EDATA when no passage of the period was weighed. */
-sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
+sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title,
+                         sw_chart_t **out);
 /* Figure 13: the calibration's influence lines of span sp (issue 21): the calibrated
  * and the updated model's lines of the sensor nearest mid-span, the one nearest a
  * quarter and the calibrated two of largest scale difference, and every sensor's scale
  * and choice. SW_EDATA when the calibration has no influence lines. */
-sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp, const sw_span_calibration_t *cal,
-                        const char *title, sw_chart_t **out);
+sw_status_t sw_fig_infl(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_model_t *sp,
+                        const sw_span_calibration_t *cal, const char *title, sw_chart_t **out);
 
 /* 9) The 3-D girder deformed under the identified train of passage f at the
  * reference position of its largest mid-span strain (static solution on the model),
@@ -178,97 +185,98 @@ typedef struct sw_template_item {
 
 /* Labels a template may set (`label NAME TEXT`): the fixed words of the layout. */
 // clang-format off: one label a line (clang-format folds this X-macro list differently on every run)
-#define SW_TEMPLATE_LABELS(X)                                                                                \
-  X(good, SW_N_("good"))                                                                                            \
-  X(watch, SW_N_("watch"))                                                                                          \
-  X(alert, SW_N_("alert"))                                                                                          \
-  X(pass, SW_N_("pass"))                                                                                            \
-  X(fail, SW_N_("fail"))                                                                                            \
-  X(informative, SW_N_("informative"))                                                                              \
-  X(not_evaluated, SW_N_("not evaluated"))                                                                          \
-  X(yes, SW_N_("yes"))                                                                                              \
-  X(no, SW_N_("no"))                                                                                                \
-  X(figure_missing, SW_N_("Figure not available for this period: "))                                                \
-  X(no_findings, SW_N_("No degradation located."))                                                                  \
-  X(not_located, SW_N_("Degradation was not located: too few passages matched the baseline."))                      \
-  X(condition, SW_N_("Condition"))                                                                                  \
-  X(cc_code, SW_N_("Code"))                                                                                         \
-  X(cc_check, SW_N_("Check"))                                                                                       \
-  X(cc_quantity, SW_N_("Quantity"))                                                                                 \
-  X(frequency, SW_N_("frequency"))                                                                                  \
-  X(deflection, SW_N_("deflection"))                                                                                \
-  X(cc_value, SW_N_("Value"))                                                                                       \
-  X(cc_limit, SW_N_("Limit"))                                                                                       \
-  X(cc_margin, SW_N_("Margin"))                                                                                     \
-  X(cc_result, SW_N_("Result"))                                                                                     \
-  X(fd_sensor, SW_N_("Sensor"))                                                                                     \
-  X(fd_x, SW_N_("x (m)"))                                                                                           \
-  X(fd_delta, SW_N_("Δε (µε)"))                                                                                     \
-  X(fd_z, SW_N_("z"))                                                                                               \
-  X(fd_beta, SW_N_("β (%)"))                                                                                        \
-  X(fd_alpha, SW_N_("α ± interval (%)"))                                                                            \
-  X(fd_basis, SW_N_("Basis"))                                                                                       \
-  X(ps_item, SW_N_("Passages"))                                                                                     \
-  X(ps_count, SW_N_("Count"))                                                                                       \
-  X(ps_total, SW_N_("in the period"))                                                                               \
-  X(ps_used, SW_N_("used"))                                                                                         \
-  X(ps_unmatched, SW_N_("unmatched to the baseline"))                                                               \
-  X(ps_rejected, SW_N_("rejected"))                                                                                 \
-  X(ps_left_out, SW_N_("left out: train in no library, no baseline passage of its layout"))                         \
-  X(tp_item, SW_N_("Temperature and f₁"))                                                                           \
-  X(tp_period, SW_N_("Period"))                                                                                     \
-  X(tp_baseline, SW_N_("Baseline"))                                                                                 \
-  X(tp_range, SW_N_("Girder temperature, min … max (°C)"))                                                          \
-  X(tp_median, SW_N_("Girder temperature, median (°C)"))                                                            \
-  X(tp_reference, SW_N_("Reference temperature (°C)"))                                                              \
-  X(tp_f1, SW_N_("f₁ as measured, median (Hz)"))                                                                    \
-  X(tp_f1_reference, SW_N_("f₁ at the reference temperature, median (Hz)"))                                         \
-  X(tp_change, SW_N_("Change of f₁ as measured (%), z"))                                                            \
-  X(tp_change_reference, SW_N_("Change of f₁ at the reference temperature (%), z"))                                 \
-  X(tp_extrapolated, SW_N_("Temperature extrapolated"))                                                             \
-  X(tp_extrapolated_note,                                                                                    \
-    SW_N_("Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction there is " \
-    "the configured one, and half of it is added to the uncertainty of the change."))                       \
-  X(tp_not_normalised, SW_N_("f₁ is compared as measured: the calibration has no temperature model, or the "     \
-                       "period's passages have no girder temperature."))                                      \
-  X(ft_detail, SW_N_("Detail"))                                                                                     \
-  X(ft_curve, SW_N_("S-N curve (source)"))                                                                          \
-  X(ft_equivalent, SW_N_("Δσ at 2·10⁶ (MPa)"))                                                                      \
-  X(ft_damage_period, SW_N_("D in the period"))                                                                     \
-  X(ft_damage_total, SW_N_("D so far"))                                                                             \
-  X(ft_life, SW_N_("Remaining life (years)"))                                                                       \
-  X(ft_governing, SW_N_("governing"))                                                                               \
-  X(ft_path, SW_N_("Stress of the governing detail"))                                                               \
-  X(ft_basis, SW_N_("Damage rate"))                                                                                 \
-  X(ft_none, SW_N_("No fatigue details configured."))                                                               \
-  X(ft_negligible, SW_N_("negligible"))                                                                             \
-  X(ft_accumulating, SW_N_("accumulating within the configured limits"))                                            \
-  X(ft_watch, SW_N_("to be watched: a configured limit is reached"))                                                \
-  X(ld_train, SW_N_("Train"))                                                                                       \
-  X(ld_passages, SW_N_("Passages"))                                                                                 \
-  X(ld_weighed, SW_N_("Weighed (trusted)"))                                                                         \
-  X(ld_mean, SW_N_("Mass, mean ± sd (t)"))                                                                          \
-  X(ld_range, SW_N_("Min … max (t)"))                                                                               \
-  X(ld_heaviest_vehicles, SW_N_("The heaviest vehicles"))                                                           \
-  X(ld_heaviest_axles, SW_N_("The heaviest axles"))                                                                 \
-  X(ld_passage, SW_N_("Passage"))                                                                                   \
-  X(ld_vehicle, SW_N_("Vehicle"))                                                                                   \
-  X(ld_axle, SW_N_("Axle"))                                                                                         \
-  X(ld_mass, SW_N_("Mass ± u (t)"))                                                                                 \
-  X(ld_load, SW_N_("Load ± u (kN)"))                                                                                \
-  X(ld_over, SW_N_("Over the limit"))                                                                               \
-  X(ld_over_mark, SW_N_("over"))                                                                                    \
-  X(ld_vehicles_over, SW_N_("Vehicles over the limit"))                                                             \
-  X(ld_axles_over, SW_N_("Axles over the limit"))                                                                   \
-  X(ld_no_limit, SW_N_("no limit configured"))                                                                      \
-  X(ld_heavy_bogies, SW_N_("Heavy bogies"))                                                                         \
-  X(ld_at_vehicle, SW_N_("vehicle"))                                                                                \
-  X(ld_at_bogie, SW_N_("bogie"))                                                                                    \
-  X(ld_at_axle, SW_N_("axle"))                                                                                      \
-  X(ld_none_flagged, SW_N_("none"))                                                                                 \
-  X(ld_imbalance, SW_N_("Imbalance within a bogie"))                                                                \
-  X(ld_not_observable, SW_N_("not observable: the data separated no bogie's axles"))                                \
-  X(ld_no_imbalance, SW_N_("no axle over the level of its bogie's others"))                                         \
+#define SW_TEMPLATE_LABELS(X)                                                                                  \
+  X(good, SW_N_("good"))                                                                                       \
+  X(watch, SW_N_("watch"))                                                                                     \
+  X(alert, SW_N_("alert"))                                                                                     \
+  X(pass, SW_N_("pass"))                                                                                       \
+  X(fail, SW_N_("fail"))                                                                                       \
+  X(informative, SW_N_("informative"))                                                                         \
+  X(not_evaluated, SW_N_("not evaluated"))                                                                     \
+  X(yes, SW_N_("yes"))                                                                                         \
+  X(no, SW_N_("no"))                                                                                           \
+  X(figure_missing, SW_N_("Figure not available for this period: "))                                           \
+  X(no_findings, SW_N_("No degradation located."))                                                             \
+  X(not_located, SW_N_("Degradation was not located: too few passages matched the baseline."))                 \
+  X(condition, SW_N_("Condition"))                                                                             \
+  X(cc_code, SW_N_("Code"))                                                                                    \
+  X(cc_check, SW_N_("Check"))                                                                                  \
+  X(cc_quantity, SW_N_("Quantity"))                                                                            \
+  X(frequency, SW_N_("frequency"))                                                                             \
+  X(deflection, SW_N_("deflection"))                                                                           \
+  X(cc_value, SW_N_("Value"))                                                                                  \
+  X(cc_limit, SW_N_("Limit"))                                                                                  \
+  X(cc_margin, SW_N_("Margin"))                                                                                \
+  X(cc_result, SW_N_("Result"))                                                                                \
+  X(fd_sensor, SW_N_("Sensor"))                                                                                \
+  X(fd_x, SW_N_("x (m)"))                                                                                      \
+  X(fd_delta, SW_N_("Δε (µε)"))                                                                                \
+  X(fd_z, SW_N_("z"))                                                                                          \
+  X(fd_beta, SW_N_("β (%)"))                                                                                   \
+  X(fd_alpha, SW_N_("α ± interval (%)"))                                                                       \
+  X(fd_basis, SW_N_("Basis"))                                                                                  \
+  X(ps_item, SW_N_("Passages"))                                                                                \
+  X(ps_count, SW_N_("Count"))                                                                                  \
+  X(ps_total, SW_N_("in the period"))                                                                          \
+  X(ps_used, SW_N_("used"))                                                                                    \
+  X(ps_unmatched, SW_N_("unmatched to the baseline"))                                                          \
+  X(ps_rejected, SW_N_("rejected"))                                                                            \
+  X(ps_left_out, SW_N_("left out: train in no library, no baseline passage of its layout"))                    \
+  X(tp_item, SW_N_("Temperature and f₁"))                                                                      \
+  X(tp_period, SW_N_("Period"))                                                                                \
+  X(tp_baseline, SW_N_("Baseline"))                                                                            \
+  X(tp_range, SW_N_("Girder temperature, min … max (°C)"))                                                     \
+  X(tp_median, SW_N_("Girder temperature, median (°C)"))                                                       \
+  X(tp_reference, SW_N_("Reference temperature (°C)"))                                                         \
+  X(tp_f1, SW_N_("f₁ as measured, median (Hz)"))                                                               \
+  X(tp_f1_reference, SW_N_("f₁ at the reference temperature, median (Hz)"))                                    \
+  X(tp_change, SW_N_("Change of f₁ as measured (%), z"))                                                       \
+  X(tp_change_reference, SW_N_("Change of f₁ at the reference temperature (%), z"))                            \
+  X(tp_extrapolated, SW_N_("Temperature extrapolated"))                                                        \
+  X(tp_extrapolated_note,                                                                                      \
+    SW_N_("Temperature extrapolated: the period lies beyond the baseline's temperatures; the correction "      \
+          "there is "                                                                                          \
+          "the configured one, and half of it is added to the uncertainty of the change."))                    \
+  X(tp_not_normalised, SW_N_("f₁ is compared as measured: the calibration has no temperature model, or the " \
+                             "period's passages have no girder temperature."))                                 \
+  X(ft_detail, SW_N_("Detail"))                                                                                \
+  X(ft_curve, SW_N_("S-N curve (source)"))                                                                     \
+  X(ft_equivalent, SW_N_("Δσ at 2·10⁶ (MPa)"))                                                                 \
+  X(ft_damage_period, SW_N_("D in the period"))                                                                \
+  X(ft_damage_total, SW_N_("D so far"))                                                                        \
+  X(ft_life, SW_N_("Remaining life (years)"))                                                                  \
+  X(ft_governing, SW_N_("governing"))                                                                          \
+  X(ft_path, SW_N_("Stress of the governing detail"))                                                          \
+  X(ft_basis, SW_N_("Damage rate"))                                                                            \
+  X(ft_none, SW_N_("No fatigue details configured."))                                                          \
+  X(ft_negligible, SW_N_("negligible"))                                                                        \
+  X(ft_accumulating, SW_N_("accumulating within the configured limits"))                                       \
+  X(ft_watch, SW_N_("to be watched: a configured limit is reached"))                                           \
+  X(ld_train, SW_N_("Train"))                                                                                  \
+  X(ld_passages, SW_N_("Passages"))                                                                            \
+  X(ld_weighed, SW_N_("Weighed (trusted)"))                                                                    \
+  X(ld_mean, SW_N_("Mass, mean ± sd (t)"))                                                                     \
+  X(ld_range, SW_N_("Min … max (t)"))                                                                          \
+  X(ld_heaviest_vehicles, SW_N_("The heaviest vehicles"))                                                      \
+  X(ld_heaviest_axles, SW_N_("The heaviest axles"))                                                            \
+  X(ld_passage, SW_N_("Passage"))                                                                              \
+  X(ld_vehicle, SW_N_("Vehicle"))                                                                              \
+  X(ld_axle, SW_N_("Axle"))                                                                                    \
+  X(ld_mass, SW_N_("Mass ± u (t)"))                                                                            \
+  X(ld_load, SW_N_("Load ± u (kN)"))                                                                           \
+  X(ld_over, SW_N_("Over the limit"))                                                                          \
+  X(ld_over_mark, SW_N_("over"))                                                                               \
+  X(ld_vehicles_over, SW_N_("Vehicles over the limit"))                                                        \
+  X(ld_axles_over, SW_N_("Axles over the limit"))                                                              \
+  X(ld_no_limit, SW_N_("no limit configured"))                                                                 \
+  X(ld_heavy_bogies, SW_N_("Heavy bogies"))                                                                    \
+  X(ld_at_vehicle, SW_N_("vehicle"))                                                                           \
+  X(ld_at_bogie, SW_N_("bogie"))                                                                               \
+  X(ld_at_axle, SW_N_("axle"))                                                                                 \
+  X(ld_none_flagged, SW_N_("none"))                                                                            \
+  X(ld_imbalance, SW_N_("Imbalance within a bogie"))                                                           \
+  X(ld_not_observable, SW_N_("not observable: the data separated no bogie's axles"))                           \
+  X(ld_no_imbalance, SW_N_("no axle over the level of its bogie's others"))                                    \
   X(ld_none, SW_N_("No passage of the period was weighed."))
 // clang-format on
 
