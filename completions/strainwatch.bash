@@ -21,8 +21,8 @@ _strainwatch_options() {
     report)
       echo "-c --config -a --archive --period --baseline -o --output --span --dpi --render-threads" \
         "--template --lang --page-dpi --no-index" ;;
-    run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs" ;;
-    index) echo "-l --line -a --archive -o --output" ;;
+    run) echo "-c --config -a --archive --inbox -o --output -l --line --shard --jobs --lang" ;;
+    index) echo "-l --line -a --archive -o --output --lang" ;;
     passages) echo "-c --config -a --archive --period --span --json" ;;
     trains) echo "-a --archive --passage --name --span -o --output" ;;
     config) echo "-c --config" ;;

@@ -312,7 +312,7 @@ archive.
 ## report
 
 *strainwatch report* [*-c* _CONFIG_] *-a* _ARCHIVE_ *--period* _ID_ *-o* _DIR_ [*--baseline* _ID_]
-\[*--span* _N_] [*--dpi* _D_] [*--render-threads* _N_] [*--template* _FILE_ | *--lang* *en*|*zh-CN*]
+\[*--span* _N_] [*--dpi* _D_] [*--render-threads* _N_] [*--template* _FILE_ | *--lang* _LANG_]
 \[*--page-dpi* _D_] [*--no-index*]
 
 Assesses every span with passages in the period (as *assess* does, and stores it)
@@ -359,8 +359,13 @@ rewritten only where their content changed.
 	Lay the condition report out from this template file instead of a built-in
 	one (format: templates/README.md in the source). Not with *--lang*.
 
-*--lang* *en*|*zh-CN*
-	The built-in template: English (the default) or Chinese.
+*--lang* _LANG_
+	The report's language, whatever the locale: *en* (the default), *zh-CN*
+	(Chinese, with its own template), or any language with a catalogue
+	(po/_LANG_.po in the source, installed as
+	/usr/share/locale/_LANG_/LC_MESSAGES/strainwatch.mo): the figures', tables',
+	code names' and reasons' words from it, on the English template. A language
+	without a catalogue exits 64.
 
 *--page-dpi* _D_
 	Resolution of the page PNGs in dots per inch, 30 to 600 (default 100).
@@ -371,9 +376,9 @@ rewritten only where their content changed.
 
 ## run
 
-*strainwatch run* [*-c* _CONFIG_] *-a* _ARCHIVE_ *--inbox* _DIR_ *-o* _DIR_ [*--jobs* _N_]
+*strainwatch run* [*-c* _CONFIG_] *-a* _ARCHIVE_ *--inbox* _DIR_ *-o* _DIR_ [*--jobs* _N_] [*--lang* _LANG_]
 
-*strainwatch run* *--line* _LINE_ *-a* _ARCHIVE_DIR_ *--inbox* _DIR_ *-o* _DIR_ [*--shard* _I_/_N_] [*--jobs* _N_]
+*strainwatch run* *--line* _LINE_ *-a* _ARCHIVE_DIR_ *--inbox* _DIR_ *-o* _DIR_ [*--shard* _I_/_N_] [*--jobs* _N_] [*--lang* _LANG_]
 
 The nightly job: ingests the records in the inbox that the archive does not have
 yet (by content), calibrates spans whose configured *assessment.baseline* period
@@ -415,14 +420,17 @@ any point is completed by the next. Only one *run* works on an archive at a time
 	Threads for ingest, calibration and rendering, 1 to 64 (default:
 	*SLURM_CPUS_PER_TASK* in a Slurm job, 1 in a shard, else the machine's cores).
 
+*--lang* _LANG_
+	The reports' and the overviews' site's language, as *report --lang*.
+
 ## index
 
-*strainwatch index* *-l* _LINE_ *-a* _ARCHIVE_DIR_ *-o* _DIR_
+*strainwatch index* *-l* _LINE_ *-a* _ARCHIVE_DIR_ *-o* _DIR_ [*--lang* _LANG_]
 
 Builds the overviews of a line: _DIR_/_bridge_/index.json and index.pdf for every
 bridge and _DIR_/index.json and index.pdf for the whole line, from the latest
 assessment of every span in its archive (a span with none yet is listed as not
-assessed), and the static site of _DIR_ (as *report* writes it, in English, the
+assessed), and the static site of _DIR_ (as *report* writes it, in *--lang*'s language, the
 line's spans without a report listed as not assessed). The final step of a line run
 split into shards (a Slurm array: submit it with --dependency=afterok on the array).
 Prints the paths written.
@@ -435,6 +443,9 @@ Prints the paths written.
 
 *-o*, *--output* _DIR_
 	The reports folder. Required.
+
+*--lang* _LANG_
+	The site's language (default *en*), as *report --lang*.
 
 ## passages
 
@@ -588,6 +599,14 @@ the archive's tables are described in /usr/share/doc/strainwatch/README.md.
 spans, and names the bridge, span and shard on standard error.
 
 # ENVIRONMENT
+
+*LANGUAGE*, *LC_MESSAGES*, *LC_ALL*, *LANG*
+	The language of the messages on the terminal (gettext's rules); the reports'
+	language is *--lang*'s.
+
+*STRAINWATCH_LOCALEDIR*
+	The folder of the translation catalogues (_LANG_/LC_MESSAGES/strainwatch.mo)
+	instead of the installed one.
 
 *SOURCE_DATE_EPOCH*
 	Seconds since 1970-01-01 UTC. When set, it is the time written in reports and

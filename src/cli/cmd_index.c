@@ -11,12 +11,11 @@
 #include "sw_pipeline.h"
 
 int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"line", required_argument, NULL, 'l'},
-                                       {"archive", required_argument, NULL, 'a'},
-                                       {"output", required_argument, NULL, 'o'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
-  const char *line_path = NULL, *adir = NULL, *out = NULL;
+  static const struct option opts[] = {
+      {"line", required_argument, NULL, 'l'},   {"archive", required_argument, NULL, 'a'},
+      {"output", required_argument, NULL, 'o'}, {"lang", required_argument, NULL, 'L'},
+      {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
+  const char *line_path = NULL, *adir = NULL, *out = NULL, *lang = NULL;
   int c;
   opterr = 0;
   while ((c = getopt_long(argc, argv, ":l:a:o:h", opts, NULL)) != -1) {
@@ -24,8 +23,9 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
     case 'l': line_path = optarg; break;
     case 'a': adir = optarg; break;
     case 'o': out = optarg; break;
+    case 'L': lang = optarg; break;
     case 'h':
-      printf("usage: strainwatch index -l LINE -a ARCHIVE_DIR -o DIR\n"
+      printf("usage: strainwatch index -l LINE -a ARCHIVE_DIR -o DIR [--lang LANG]\n"
              "       (-l, -a, -o are also --line, --archive, --output)\n"
              "Builds the overviews of the line: DIR/<bridge>/index.json and index.pdf for every\n"
              "bridge and DIR/index.json and index.pdf for the whole line, the latest assessment\n"
@@ -44,7 +44,7 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
   if (!out) return cli_usage_error(g, "index", "-o DIR is required");
   sw_index_options_t o;
   sw_index_options_init(&o);
-  o.line_path = line_path, o.archive_dir = adir, o.out_dir = out, o.out = stdout;
+  o.line_path = line_path, o.archive_dir = adir, o.out_dir = out, o.out = stdout, o.lang = lang;
   sw_status_t st = sw_pipeline_index(&g->ctx, &o);
   if (st == SW_OK && fflush(stdout) != 0) st = sw_fail(&g->ctx, SW_EIO, "cannot write to stdout");
   return st == SW_OK ? 0 : cli_fail(g, st);

@@ -20,16 +20,13 @@
 #include "sw_render.h"
 
 int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
-  static const struct option opts[] = {{"config", required_argument, NULL, 'c'},
-                                       {"archive", required_argument, NULL, 'a'},
-                                       {"inbox", required_argument, NULL, 'i'},
-                                       {"output", required_argument, NULL, 'o'},
-                                       {"line", required_argument, NULL, 'l'},
-                                       {"shard", required_argument, NULL, 's'},
-                                       {"jobs", required_argument, NULL, 'j'},
-                                       {"help", no_argument, NULL, 'h'},
-                                       {NULL, 0, NULL, 0}};
-  const char *cfg_path = NULL, *archive = NULL, *inbox = NULL, *out = NULL, *line_path = NULL;
+  static const struct option opts[] = {
+      {"config", required_argument, NULL, 'c'}, {"archive", required_argument, NULL, 'a'},
+      {"inbox", required_argument, NULL, 'i'},  {"output", required_argument, NULL, 'o'},
+      {"line", required_argument, NULL, 'l'},   {"shard", required_argument, NULL, 's'},
+      {"jobs", required_argument, NULL, 'j'},   {"lang", required_argument, NULL, 'L'},
+      {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
+  const char *cfg_path = NULL, *archive = NULL, *inbox = NULL, *out = NULL, *line_path = NULL, *lang = NULL;
   const char *shard_s = NULL;
   long jobs = 0;
   char *end;
@@ -42,6 +39,7 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
     case 'i': inbox = optarg; break;
     case 'o': out = optarg; break;
     case 'l': line_path = optarg; break;
+    case 'L': lang = optarg; break;
     case 's': shard_s = optarg; break;
     case 'j':
       jobs = strtol(optarg, &end, 10);
@@ -49,8 +47,9 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "run", "--jobs %s: expected 1 to 64 threads", optarg);
       break;
     case 'h':
-      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
+      printf("usage: strainwatch run [-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N] [--lang LANG]\n"
              "       strainwatch run --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]\n"
+             "                       [--lang LANG]\n"
              "       (-c, -a, -o, -l are also --config, --archive, --output, --line)\n"
              "The nightly job: ingests the records in the inbox that the archive does not have\n"
              "yet (by content), then assesses and reports every span period that received\n"
@@ -89,6 +88,7 @@ int cli_cmd_run(cli_globals_t *g, int argc, char **argv) {
   sw_run_options_t o;
   sw_run_options_init(&o);
   o.config_path = cfg_path, o.archive = archive, o.inbox = inbox, o.out_dir = out, o.line_path = line_path;
+  o.lang = lang;
   o.progress = cli_progress_mode(g), o.out = stdout;
   if (line_path) {
     sw_status_t st = SW_OK;

@@ -17,7 +17,7 @@ sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const c
 }
 
 sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir,
-                                   const char *out_dir, FILE *out) {
+                                   const char *out_dir, const char *lang, FILE *out) {
   char gen[64], path[4200], dir[4200];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   sw_index_rows_t all = {0};
@@ -52,9 +52,13 @@ sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const c
   if (st == SW_OK && out) fprintf(out, "%s/index.json\n%s/index.pdf\n", out_dir, out_dir);
   /* the static site of the line's output folder */
   sw_template_t *t = NULL;
-  if (st == SW_OK) st = sw_template_builtin(ctx, "en", &t);
+  sw_tr_t *tr = NULL;
+  if (st == SW_OK) st = sw_template_builtin(ctx, lang ? lang : "en", &t);
+  if (st == SW_OK) st = sw_tr_open(ctx, NULL, lang ? lang : "en", &tr);
+  if (st == SW_OK) st = sw_template_translate(ctx, t, tr);
   if (st == SW_OK) st = sw_report_site_write(ctx, out_dir, line->file->name, t, &all, out, NULL);
   sw_template_destroy(t);
+  sw_tr_close(tr);
   sw_index_rows_free(&all);
   return st;
 }
@@ -66,7 +70,7 @@ sw_status_t sw_pipeline_index(sw_ctx_t *ctx, const sw_index_options_t *o) {
     return sw_fail(ctx, SW_ENOINPUT, "%s: no such archive folder", o->archive_dir);
   sw_line_t *line = NULL;
   sw_status_t st = sw_line_load_file(ctx, o->line_path, &line);
-  if (st == SW_OK) st = sw_pipeline_line_index(ctx, line, o->archive_dir, o->out_dir, o->out);
+  if (st == SW_OK) st = sw_pipeline_line_index(ctx, line, o->archive_dir, o->out_dir, o->lang, o->out);
   sw_line_destroy(line);
   return st;
 }

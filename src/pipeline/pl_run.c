@@ -60,7 +60,7 @@ static sw_status_t report_due(sw_ctx_t *ctx, const sw_run_options_t *o, const ch
     sw_report_options_t ro;
     sw_report_options_init(&ro);
     ro.config_path = cfg_path, ro.archive = archive, ro.period = d->period, ro.out_dir = o->out_dir;
-    ro.span = d->span, ro.index = with_index, ro.out = o->out;
+    ro.span = d->span, ro.index = with_index, ro.out = o->out, ro.lang = o->lang;
     /* no calibration yet: the span waits for one (not a failure) */
     bool calibrated = false;
     char cb[16], *params = NULL;
@@ -280,7 +280,7 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   }
   if (!ok) st = SW_ENOMEM;
   /* one process doing the whole line builds the overviews itself */
-  if (st == SW_OK && !sharded) st = sw_pipeline_line_index(ctx, line, adir, out, o->out);
+  if (st == SW_OK && !sharded) st = sw_pipeline_line_index(ctx, line, adir, out, o->lang, o->out);
   for (unsigned b = 0; roots && b < nb; b++)
     free(roots[b]);
   free(roots);

@@ -293,14 +293,17 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *o, sw_r
 sw_status_t sw_pipeline_unit_archive(sw_ctx_t *ctx, char *buf, size_t n, const char *adir, const char *bridge,
                                      unsigned span);
 /* OUT/<bridge>/index.json and index.pdf for every bridge, OUT/index.json and
- * index.pdf, from the span archives under adir; the paths printed on out. */
+ * index.pdf, from the span archives under adir, and the static site in language lang
+ * (NULL: en; the built-in template of lang with its catalogue's labels); the paths
+ * printed on out. */
 sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const char *adir,
-                                   const char *out_dir, FILE *out);
+                                   const char *out_dir, const char *lang, FILE *out);
 
 typedef struct sw_index_options {
   const char *line_path;
   const char *archive_dir;
   const char *out_dir;
+  const char *lang; /* the site's language (NULL: en) */
   FILE *out;
 } sw_index_options_t;
 
@@ -318,6 +321,7 @@ typedef struct sw_run_options {
   sw_shard_t shard;      /* with line_path: the share of the spans ({0, 1}: all) */
   bool sharded;          /* no overviews (they come from sw_pipeline_index) */
   long jobs;             /* threads; 0 (one archive only): the processors */
+  const char *lang;      /* the reports' and the site's language (NULL: en) */
   sw_progress_t progress;
   FILE *out; /* the paths of the reports (and overviews) */
 } sw_run_options_t;
