@@ -58,12 +58,12 @@ void render_overlay(sw_renderer_t *r, const sw_render_scene_t *sc, bool any_zone
   char line[768];
   if (in->peak_deflection_m > 0)
     snprintf(line, sizeof line, sw_tr(tr, "Deformed shape, %s%s%s%s"), in->magnification_label,
-             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "", sc->note ? "; " : "",
-             sc->note ? sc->note : "");
+             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "",
+             sc->note ? sw_trc(tr, "list separator", "; ") : "", sc->note ? sc->note : "");
   else
     snprintf(line, sizeof line, sw_tr(tr, "Undeformed shape%s%s%s"),
-             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "", sc->note ? "; " : "",
-             sc->note ? sc->note : "");
+             in->has_colorbar ? sw_tr(tr, "; colour: bottom-fibre strain") : "",
+             sc->note ? sw_trc(tr, "list separator", "; ") : "", sc->note ? sc->note : "");
   text(r, cr, line, 0.8 * fp, 2.25 * fp, fp, false, 0, 0, INK_SOFT);
 
   /* span numbers above the middle of each deck */

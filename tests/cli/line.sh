@@ -85,6 +85,12 @@ check '[ $? -eq 0 ] && grep -q "^site_check: 8 span-period(s), 0 problem" "$T/si
   "a bridge folder named with <&\"': its pages valid and reached ($(tail -4 "$T/site6"))"
 check 'grep -q "href=\"via%3C%26%22%27duct/index.html\">via&lt;&amp;&quot;&#39;duct</a>" "$T/o6/index.html"' \
   "its name escaped in the text, percent-encoded in the links"
+# the line's site in Chinese (issue 23: index --lang, the site's words and the
+# template's labels in the report's language)
+"$BIN" -q index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o6" --lang zh-CN > /dev/null 2> "$T/e6"
+check '[ $? -eq 0 ] && grep -q "lang=\"zh-CN\"" "$T/o6/index.html"' "index --lang zh-CN: the site in Chinese ($(head -c 200 "$T/e6"))"
+"$BIN" -q index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o6" --lang tlh > /dev/null 2> "$T/e6"
+check '[ $? -eq 64 ] && grep -q -- "--lang tlh" "$T/e6"' "index --lang with no catalogue: 64"
 rm -rf "$T/o6"
 
 # the same line in three shards, one after the other, then the overview (the
