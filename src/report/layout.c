@@ -48,7 +48,8 @@ typedef enum sink { SINK_MEASURE, SINK_PDF, SINK_PNG } sink_t;
 typedef struct lay {
   sw_ctx_t *ctx;
   const sw_template_t *t;
-  json_t *vars; /* the caller's, copied, with page and pages */
+  const sw_tr_t *tr; /* the words that are not the template's labels (NULL: English) */
+  json_t *vars;      /* the caller's, copied, with page and pages */
   const sw_report_figure_t *figs;
   size_t n_figs;
   PangoFontMap *fm;
@@ -433,7 +434,8 @@ static void table_code_checks(lay_t *L) {
     const json_t *v = json_object_get(c, "value"), *lim = json_object_get(c, "limit");
     char **r = rows + i * NC;
     r[0] = esc(json_str(c, "code"));
-    r[1] = esc(json_str(c, "name"));
+    /* the code's name from the design-code catalogue, in the report's language */
+    r[1] = esc(json_str(c, "name") ? sw_tr(L->tr, json_str(c, "name")) : NULL);
     r[2] = esc(defl ? L->t->label[SW_LABEL_deflection] : freq ? L->t->label[SW_LABEL_frequency] : q);
     r[3] = json_is_number(v) ? g_strdup_printf("%.*f%s", defl ? 3 : 2, k * json_number_value(v), unit)
                              : g_strdup("—");
@@ -517,15 +519,20 @@ static void table_findings(lay_t *L) {
       r[5] = g_strdup_printf("<b>%s</b>", al);
     g_free(al);
     bool disagree = json_is_true(json_object_get(d, "alpha_disagree"));
-    char *basis = esc(json_str(d, "alpha_basis") ? json_str(d, "alpha_basis") : "—");
+    /* the basis is an enumeration of the assessment (English in the JSON), its words here */
+    static const char *const bases[] = {SW_N_("not calibrated"), SW_N_("strain mode"),
+                                        SW_N_("quasi-static strain")};
+    (void)bases;
+    char *basis = esc(json_str(d, "alpha_basis") ? sw_tr(L->tr, json_str(d, "alpha_basis")) : "—");
     /* both estimates with their intervals, or why β gave none */
     char *eb = estimate_text(d, "alpha_from_beta_pct", "alpha_from_beta_ci_pct"),
          *es = estimate_text(d, "alpha_from_strain_pct", "alpha_from_strain_ci_pct");
     const json_t *hw = json_object_get(d, "beta_alpha_halfwidth_pct");
-    char *bwhy =
-        !eb && json_is_number(hw) ? g_strdup_printf("±%.0f, too uncertain", json_number_value(hw)) : NULL;
-    r[6] = g_strdup_printf("%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>", basis,
-                           disagree ? " (β and strain disagree)" : "",
+    char *bwhy = !eb && json_is_number(hw)
+                     ? g_strdup_printf(sw_tr(L->tr, "±%.0f, too uncertain"), json_number_value(hw))
+                     : NULL;
+    r[6] = g_strdup_printf(sw_tr(L->tr, "%s%s\n<span size=\"smaller\">β: %s; strain: %s</span>"), basis,
+                           disagree ? sw_tr(L->tr, " (β and strain disagree)") : "",
                            eb     ? eb
                            : bwhy ? bwhy
                                   : "—",
@@ -788,7 +795,8 @@ static void table_fatigue(lay_t *L) {
                                    json_str(d, "name") ? json_str(d, "name") : "—",
                                    d == g ? L->t->label[SW_LABEL_ft_governing] : "");
     r[1] = g_markup_printf_escaped("%s\n<span size=\"smaller\" foreground=\"#555555\">%s</span>",
-                                   json_str(d, "curve") ? json_str(d, "curve") : "—", src ? src : "—");
+                                   json_str(d, "curve") ? json_str(d, "curve") : "—",
+                                   src ? sw_tr(L->tr, src) : "—");
     const json_t *eq = json_object_get(d, "equivalent_range_MPa"), *dp = json_object_get(d, "damage_period"),
                  *dt = json_object_get(d, "damage_total");
     char *t[3] = {sci_text(json_is_number(eq) ? json_number_value(eq) : NAN),
@@ -804,7 +812,11 @@ static void table_fatigue(lay_t *L) {
   }
   table(L, col, 6, head, rows, n);
   free(rows);
-  if (g && json_str(g, "path")) note(L, L->t->label[SW_LABEL_ft_path], json_str(g, "path"));
+  if (g && json_str(g, "path")) {
+    char path[512];
+    sw_fatigue_path_translate(json_str(g, "path"), L->tr, path, sizeof path);
+    note(L, L->t->label[SW_LABEL_ft_path], path);
+  }
   if (json_str(fo, "traffic_basis")) note(L, L->t->label[SW_LABEL_ft_basis], json_str(fo, "traffic_basis"));
 }
 
@@ -1021,8 +1033,18 @@ static void table_loads(lay_t *L) {
 
 /* ---- figures ---- */
 
+/* the figures' names in words, for the note of a missing one (the template names them
+ * by these identifiers; README's list) */
+static const char *const figure_words[] = {
+    SW_NC_("figure", "strain-history"),  SW_NC_("figure", "spectrum"),    SW_NC_("figure", "deflection"),
+    SW_NC_("figure", "strain-envelope"), SW_NC_("figure", "degradation"), SW_NC_("figure", "strain-modes"),
+    SW_NC_("figure", "calibration"),     SW_NC_("figure", "trends"),      SW_NC_("figure", "girder"),
+    SW_NC_("figure", "temperature"),     SW_NC_("figure", "fatigue"),     SW_NC_("figure", "loads"),
+    SW_NC_("figure", "influence-lines")};
+
 static void missing_figure(lay_t *L, const char *name) {
-  char *m = esc(L->t->label[SW_LABEL_figure_missing]), *n = esc(name);
+  (void)figure_words;
+  char *m = esc(L->t->label[SW_LABEL_figure_missing]), *n = esc(sw_trc(L->tr, "figure", name));
   char *s = g_strdup_printf("<span foreground=\"#666666\">%s%s</span>", m, n);
   paragraph(L, s, BODY_PT, true, 0);
   g_free(m);
@@ -1212,7 +1234,13 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
     if (!figs[i].chart &&
         (!figs[i].argb || figs[i].w_px < 1 || figs[i].h_px < 1 || figs[i].stride < 4 * figs[i].w_px))
       return sw_fail(ctx, SW_ESOFTWARE, "figure %s: neither a chart nor an image", figs[i].name);
-  lay_t L = {.ctx = ctx, .t = t, .figs = figs, .n_figs = n_figs, .dpi = o->png_dpi, .png_dir = o->png_dir};
+  lay_t L = {.ctx = ctx,
+             .t = t,
+             .tr = o->tr,
+             .figs = figs,
+             .n_figs = n_figs,
+             .dpi = o->png_dpi,
+             .png_dir = o->png_dir};
   L.vars = json_copy((json_t *)vars);
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   fatigue_vars(L.vars, t);
