@@ -1477,25 +1477,55 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   return SW_OK;
 }
 
-/* Stage 6: the trend (offset and thermal drift) of the healthy channels in x->y, a
- * quadratic fitted on the quiet parts before the passage [ka, kb] and after its free
- * vibration has died out, subtracted everywhere. */
-static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
-                                size_t ka, size_t kb) {
+/* The quiet ranges the trend is fitted on (remove_trend): up to TREND_FIT_S before
+ * the passage [ka, kb] (ending 1 s before it) and after its free vibration has died
+ * out (from 4 s after it); *nr of them into rg (the one before first when there is
+ * one), the order of the trend they support returned. */
+static unsigned trend_ranges(const sw_extractor_t *x, size_t n, size_t ka, size_t kb, sw_index_range_t rg[2],
+                             size_t *nr) {
   double Ts = 1.0 / x->rate_hz;
   size_t q0 = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : ka / 2;
   size_t q1 = kb + (size_t)(4.0 / Ts);
-  sw_index_range_t ranges[2];
-  size_t nr = 0;
+  *nr = 0;
   /* a quadratic needs no more than TREND_FIT_S of quiet record on either side */
   size_t tfit = (size_t)(TREND_FIT_S / Ts);
-  if (q0 >= 10) ranges[nr++] = (sw_index_range_t){q0 > tfit ? q0 - tfit : 0, q0};
-  if (q1 + 10 < n) ranges[nr++] = (sw_index_range_t){q1, q1 + tfit < n ? q1 + tfit : n};
-  unsigned order = nr == 2 && (double)q0 * Ts > 2 && (double)(n - q1) * Ts > 2 ? 2 : 0;
+  if (q0 >= 10) rg[(*nr)++] = (sw_index_range_t){q0 > tfit ? q0 - tfit : 0, q0};
+  if (q1 + 10 < n) rg[(*nr)++] = (sw_index_range_t){q1, q1 + tfit < n ? q1 + tfit : n};
+  return *nr == 2 && (double)q0 * Ts > 2 && (double)(n - q1) * Ts > 2 ? 2 : 0;
+}
+
+/* Stage 6: the trend (offset and thermal drift) of the healthy channels in x->y, a
+ * quadratic fitted on the quiet parts before the passage [ka, kb] and after its free
+ * vibration has died out, subtracted everywhere. Each healthy gauge's zero level
+ * (offset_ue: the mean of the quiet part before the passage, else after it, as read)
+ * and its noise (noise_ue: the rms of that part less the trend) go into f on the way:
+ * two passes over at most TREND_FIT_S of record a gauge, the gauges' health (issue
+ * 24, assess/health.c) from them. */
+static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                size_t ka, size_t kb, sw_passage_features_t *f) {
+  sw_index_range_t ranges[2];
+  size_t nr = 0;
+  unsigned order = trend_ranges(x, n, ka, kb, ranges, &nr);
   if (!nr) return SW_OK;
-  for (size_t q = 0; q < nh; q++)
+  /* the quiet part the levels are read from: the one before the train when there is
+   * one (the free vibration after it may not have died out entirely) */
+  sw_index_range_t qr = ranges[0];
+  double inv_m = 1.0 / (double)(qr.end - qr.begin);
+  for (size_t q = 0; q < nh; q++) {
     x->chp[q] = x->y + chs[q] * n;
-  return sw_detrend_poly_channels(ctx, x->chp, nh, n, order, ranges, nr, NULL);
+    double sum = 0;
+    for (size_t k = qr.begin; k < qr.end; k++)
+      sum += x->chp[q][k];
+    f->sensor[chs[q]].offset_ue = sum * inv_m;
+  }
+  sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, n, order, ranges, nr, NULL);
+  for (size_t q = 0; st == SW_OK && q < nh; q++) {
+    double ss = 0;
+    for (size_t k = qr.begin; k < qr.end; k++)
+      ss += x->chp[q][k] * x->chp[q][k];
+    f->sensor[chs[q]].noise_ue = sqrt(ss * inv_m);
+  }
+  return st;
 }
 
 /* Stage 7: the quasi-static strain of the healthy channels into x->yl: x->y
@@ -4560,7 +4590,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   size_t *chs = NULL, nh = 0, ka = 0, kb = 0;
   st = healthy_channels(ctx, o, f, screen_channels(x, r, f), &chs, &nh);
   if (st == SW_OK) st = find_passage(ctx, x, sp, chs, nh, n, f, &ka, &kb);
-  if (st == SW_OK) st = remove_trend(ctx, x, chs, nh, n, ka, kb);
+  if (st == SW_OK) st = remove_trend(ctx, x, chs, nh, n, ka, kb, f);
   if (st == SW_OK) st = quasi_static_strain(ctx, x, chs, nh, n, ka, kb);
   if (st != SW_OK) return discard(f, chs, st);
 

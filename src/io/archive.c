@@ -315,6 +315,12 @@ static const char *const schema_v8[] = {
     NULL};
 /* clang-format on */
 
+/* version 9 (issue 24, the gauges' health): each gauge's zero level and noise in the
+ * quiet record of a passage; older rows NULL (not measured) */
+static const char *const schema_v9[] = {
+    "ALTER TABLE sensor_features ADD COLUMN " F64("offset_ue") " DEFAULT NULL;\n",
+    "ALTER TABLE sensor_features ADD COLUMN " F64("noise_ue") " DEFAULT NULL;\n", NULL};
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -347,6 +353,7 @@ static const migration_t migrations[] = {
      schema_v6, NULL},
     {"vehicles: each weighed vehicle's mass uncertainty", schema_v7, NULL},
     {"influence_sums: each identified train's passage's influence-line normal equations", schema_v8, NULL},
+    {"sensor_features.offset_ue, noise_ue: each gauge's zero level and quiet-record noise", schema_v9, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -438,7 +445,7 @@ static const char *const stmt_sql[ST_COUNT] = {
         "?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35, ?36, ?37, ?38)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
-        "mode_phase_rad, area_ue_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+        "mode_phase_rad, area_ue_s, offset_ue, noise_ue) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_AXLE] =
@@ -461,8 +468,8 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_GET_SPAN_PERIOD] = "SELECT " PASSAGE_COLUMNS "WHERE span = ?1 AND period = ?2" PASSAGE_ORDER,
     [ST_GET_SPAN_TIME] =
         "SELECT " PASSAGE_COLUMNS "WHERE span = ?1 AND start_s >= ?3 AND start_s < ?4" PASSAGE_ORDER,
-    [ST_GET_SENSORS] = "SELECT idx, sensor, faulty, fault, peak_ue, mode_amp, mode_phase_rad, area_ue_s "
-                       "FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
+    [ST_GET_SENSORS] = "SELECT idx, sensor, faulty, fault, peak_ue, mode_amp, mode_phase_rad, area_ue_s, "
+                       "offset_ue, noise_ue FROM sensor_features WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_PROFILES] =
         "SELECT ref_index, ref_pos, strain_ue FROM profiles WHERE passage_id = ?1 ORDER BY ref_index",
     [ST_INSERT_VEHICLE] = "INSERT INTO vehicles(passage_id, idx, mass_u_kg) VALUES (?1, ?2, ?3)",
@@ -1354,6 +1361,8 @@ static sw_status_t put_passage_tx(sw_ctx_t *ctx, sw_archive_t *a, const sw_passa
     bind_f64(st, 7, x->mode_amp);
     bind_f64(st, 8, x->mode_phase_rad);
     bind_f64(st, 9, x->area_ue_s);
+    bind_f64(st, 10, x->offset_ue);
+    bind_f64(st, 11, x->noise_ue);
     if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   }
 
@@ -1661,6 +1670,8 @@ static sw_status_t read_passage(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *st
       x->mode_amp = column_f64(q, 5);
       x->mode_phase_rad = column_f64(q, 6);
       x->area_ue_s = column_f64(q, 7);
+      x->offset_ue = column_f64(q, 8);
+      x->noise_ue = column_f64(q, 9);
       k++;
     }
     if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading sensor features");

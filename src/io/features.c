@@ -50,6 +50,8 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
     f->sensor[s].area_ue_s = NAN;
     f->sensor[s].mode_amp = NAN;
     f->sensor[s].mode_phase_rad = NAN;
+    f->sensor[s].offset_ue = NAN;
+    f->sensor[s].noise_ue = NAN;
   }
   for (size_t k = 0; k < n_ref * n_sensors; k++)
     f->profile_ue[k] = NAN;

@@ -217,6 +217,10 @@ typedef struct sw_sensor_features {
   double mode_amp;       /* signed strain mode-shape amplitude at f1 (free vibration) */
   double mode_phase_rad; /* its phase */
   bool sign_disagrees;   /* its quasi-static strain has the other sign than its declared fibre implies */
+  double offset_ue;      /* the gauge's zero level: the mean of the quiet record before the passage, as
+                            read (µε; NAN: not measured, or stored before schema 9) */
+  double noise_ue;       /* the rms of the quiet record around the passage less its trend (µε; NAN
+                            likewise) */
 } sw_sensor_features_t;
 
 /* Per channel of another kind than strain (displacement, temperature, acceleration),
@@ -503,7 +507,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 8
+#define SW_ARCHIVE_SCHEMA_VERSION 9
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
