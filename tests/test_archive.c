@@ -95,6 +95,9 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
     x->peak_ue = 40 * sw_rng_normal(&r);
     x->mode_amp = sw_rng_normal(&r);
     x->mode_phase_rad = SW_PI * sw_rng_uniform(&r);
+    /* schema 9's zero level and noise (not drawn: the other draws stay those before) */
+    x->offset_ue = x->faulty ? NAN : 3.0 - (double)s;
+    x->noise_ue = x->faulty ? NAN : 0.5 + 0.01 * (double)s;
   }
   if (n_sensors > 3) {
     f->sensor[1].mode_amp = -0.0;
@@ -207,6 +210,8 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
     CHECK(same(g->peak_ue, w->peak_ue));
     CHECK(same(g->mode_amp, w->mode_amp));
     CHECK(same(g->mode_phase_rad, w->mode_phase_rad));
+    CHECK(same(g->offset_ue, w->offset_ue));
+    CHECK(same(g->noise_ue, w->noise_ue));
   }
   for (size_t k = 0; k < want->n_ref * want->n_sensors; k++)
     CHECK(bits(got->profile_ue[k]) == bits(want->profile_ue[k]));
@@ -409,8 +414,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK); /* reopening migrates nothing */
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
   /* an archive of version 1 (as the first release wrote it: no strain areas) is
    * migrated to 2 on opening, in its own transaction */
@@ -427,7 +432,8 @@ static void test_create_reopen(void) {
           "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
           "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
           "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; DROP TABLE "
-          "influence_sums; "
+          "influence_sums; ALTER TABLE sensor_features DROP COLUMN offset_ue; "
+          "ALTER TABLE sensor_features DROP COLUMN noise_ue; "
           "DELETE FROM schema_migrations "
           "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -436,8 +442,8 @@ static void test_create_reopen(void) {
   a = NULL;
   CHECK(sw_archive_open(&ctx, path, &a) == SW_OK);
   if (!a) return;
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_archive_close(a);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
             sizeof v);
@@ -693,6 +699,8 @@ static void test_migrate_v2(void) {
     CHECK(loads_nan);
     CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));   /* version 2's columns kept */
     CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0'); /* version 4's: not measured */
+    CHECK(isnan(f->sensor[15].offset_ue) && isnan(f->sensor[15].noise_ue)); /* version 9's: likewise */
+    CHECK(isnan(f->sensor[15].offset_ue) && isnan(f->sensor[15].noise_ue)); /* version 9's: likewise */
   }
   sw_archive_free_passages(got, n);
   /* the positions of the rows are those of the BLOB */
@@ -732,8 +740,8 @@ static void test_migrate_v3(void) {
     fprintf(stderr, "%s\n", ctx.msg);
     return;
   }
-  CHECK(sw_archive_schema_version(a) == 8);
-  CHECK(count(a, "schema_migrations") == 8);
+  CHECK(sw_archive_schema_version(a) == SW_ARCHIVE_SCHEMA_VERSION);
+  CHECK(count(a, "schema_migrations") == SW_ARCHIVE_SCHEMA_VERSION);
   sw_passage_features_t **got = NULL;
   size_t n = 0;
   CHECK(sw_archive_get_passages(&ctx, a, 0, NULL, &got, &n) == SW_OK);
