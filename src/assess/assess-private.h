@@ -19,6 +19,12 @@ static inline double assess_num_of(const json_t *o, const char *k) {
   return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
+/* Static strain (µε) at the span's sensors with the train's first axle ref·L past the
+ * entry bearing, travelling in direction dir: E[n_sensors]. f and u of n_dof
+ * (update.c; the gauges' health, health.c, too). */
+void assess_static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir,
+                           double *f, double *u, double *E);
+
 /* Robust standard deviation of white noise in y[0..n) from its second differences
  * (work: n / 8 + 1 doubles; features.c). */
 double assess_noise_sigma(const double *y, size_t n, double *work);

@@ -222,6 +222,65 @@ static json_t *loads_json(const sw_load_stats_t *l) {
   return o;
 }
 
+/* A gauge's unusable passages by kind ({"flat": 3, ...}; the kinds with none left out). */
+static json_t *unusable_json(const sw_gauge_health_t *g) {
+  json_t *o = json_object();
+  for (size_t k = 0; k < SW_HEALTH_FAULT_KINDS; k++)
+    if (g->faults[k]) json_object_set_new(o, sw_health_fault_kind(k), json_integer((json_int_t)g->faults[k]));
+  return o;
+}
+
+/* One gauge of the sensors[] array (issue 24). */
+static json_t *gauge_json(const sw_gauge_health_t *g) {
+  json_t *o = json_object(), *r = json_array();
+  for (unsigned b = 1; b < 1u << SW_HEALTH_N_REASONS; b <<= 1)
+    if (g->reasons & b) json_array_append_new(r, json_string(sw_health_reason_name((sw_health_reason_t)b)));
+  json_object_set_new(o, "id", json_string(g->id));
+  json_object_set_new(o, "x_m", assess_json_num(g->x_m));
+  json_object_set_new(o, "passages", json_integer((json_int_t)g->n_passages));
+  json_object_set_new(o, "usable", json_integer((json_int_t)g->n_usable));
+  json_object_set_new(o, "usable_share", assess_json_num(g->usable_share));
+  json_object_set_new(o, "unusable", unusable_json(g));
+  json_object_set_new(o, "offset_ue", assess_json_num(g->offset_ue));
+  json_object_set_new(o, "offset_baseline_ue", assess_json_num(g->offset_baseline_ue));
+  json_object_set_new(o, "offset_drift_ue_per_month", assess_json_num(g->offset_drift_ue_per_month));
+  json_object_set_new(o, "offset_drift_rel_ue_per_month", assess_json_num(g->offset_drift_rel_ue_per_month));
+  json_object_set_new(o, "noise_ue", assess_json_num(g->noise_ue));
+  json_object_set_new(o, "noise_baseline_ue", assess_json_num(g->noise_baseline_ue));
+  json_object_set_new(o, "sensitivity_model", assess_json_num(g->sensitivity_model));
+  json_object_set_new(o, "sensitivity_model_baseline", assess_json_num(g->sensitivity_model_baseline));
+  json_object_set_new(o, "sensitivity_neighbours", assess_json_num(g->sensitivity_neighbours));
+  json_object_set_new(o, "sensitivity_neighbours_baseline", assess_json_num(g->sensitivity_neighbours_baseline));
+  json_t *t = json_object();
+  json_object_set_new(t, "periods", json_integer((json_int_t)g->n_periods));
+  json_object_set_new(t, "usable_share_per_month", assess_json_num(g->usable_trend_per_month));
+  json_object_set_new(t, "offset_ue_per_month", assess_json_num(g->offset_trend_ue_per_month));
+  json_object_set_new(t, "noise_ue_per_month", assess_json_num(g->noise_trend_ue_per_month));
+  json_object_set_new(t, "sensitivity_model_per_month", assess_json_num(g->sensitivity_model_trend_per_month));
+  json_object_set_new(t, "sensitivity_neighbours_per_month",
+                      assess_json_num(g->sensitivity_neighbours_trend_per_month));
+  json_object_set_new(o, "trend", t);
+  json_object_set_new(o, "attention", json_boolean(g->attention));
+  json_object_set_new(o, "attention_reasons", r);
+  json_object_set_new(o, "attention_why", json_string(g->why));
+  return o;
+}
+
+/* The health block: the rules, the period's time, the model's scale and load basis. */
+static json_t *health_json(const sw_span_health_t *h) {
+  const sw_health_rules_t *r = &h->rules;
+  json_t *ids = json_array();
+  for (size_t m = 0; m < h->n; m++)
+    if (h->gauge[m].attention) json_array_append_new(ids, json_string(h->gauge[m].id));
+  return json_pack("{s:I,s:o,s:s,s:o,s:I,s:o,s:{s:f,s:f,s:f,s:f,s:f,s:I}}", "time_s", (json_int_t)h->time_s,
+                   "model_ratio", assess_json_num(h->model_ratio), "load_basis", h->load_basis,
+                   "span_drift_ue_per_month", assess_json_num(h->span_drift_ue_per_month), "n_attention",
+                   (json_int_t)h->n_attention, "attention", ids, "rules", "min_usable_pct",
+                   100 * r->min_usable_share, "noise_factor", r->noise_factor, "noise_floor_ue", r->noise_floor_ue,
+                   "offset_drift_ue_month", r->offset_drift_ue_month, "sensitivity_pct",
+                   100 * r->sensitivity_share, "min_passages", (json_int_t)r->min_passages);
+}
+
 json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baseline,
                               const sw_span_calibration_t *cal, long long rejected) {
   const sw_frequency_summary_t *fq = &a->freq;
@@ -354,6 +413,13 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
   json_object_set_new(js, "strain_mode", strain_mode_json(&a->mode));
   json_object_set_new(js, "fatigue", fatigue_json(&a->fatigue));
   if (a->have_loads) json_object_set_new(js, "loads", loads_json(&a->loads));
+  if (a->health.assessed) { /* issue 24 */
+    json_t *jg = json_array();
+    for (size_t m = 0; m < a->health.n; m++)
+      json_array_append_new(jg, gauge_json(&a->health.gauge[m]));
+    json_object_set_new(js, "sensors", jg);
+    json_object_set_new(js, "health", health_json(&a->health));
+  }
   json_object_set_new(js, "condition", json_string(sw_condition_name(a->condition)));
   json_object_set_new(js, "condition_reasons", json_string(a->why));
   return js;
@@ -460,6 +526,34 @@ static void read_loads(const json_t *j, sw_stored_assessment_t *out) {
   s->mean_mass_t = n ? sum / (double)n : NAN;
 }
 
+/* The gauges' health (issue 24: "sensors" and "health", absent before: has_health false). */
+static sw_status_t read_sensors(sw_ctx_t *ctx, const json_t *j, sw_stored_assessment_t *out) {
+  const json_t *arr = json_object_get(j, "sensors"), *h = json_object_get(j, "health");
+  out->has_health = json_is_array(arr) && json_is_object(h);
+  if (!out->has_health) return SW_OK;
+  out->health_time_s = (long long)json_integer_value(json_object_get(h, "time_s"));
+  size_t n = json_array_size(arr);
+  if (n == 0) return SW_OK;
+  out->sensor = sw_calloc(ctx, n, sizeof *out->sensor);
+  if (!out->sensor) return SW_ENOMEM;
+  size_t k;
+  json_t *d;
+  json_array_foreach(arr, k, d) {
+    sw_stored_sensor_t *g = &out->sensor[out->n_sensors++];
+    jstr(g->id, sizeof g->id, d, "id");
+    g->usable_share = assess_num_of(d, "usable_share");
+    g->offset_ue = assess_num_of(d, "offset_ue");
+    g->offset_drift_ue_per_month = assess_num_of(d, "offset_drift_ue_per_month");
+    g->noise_ue = assess_num_of(d, "noise_ue");
+    g->sensitivity_model = assess_num_of(d, "sensitivity_model");
+    g->sensitivity_neighbours = assess_num_of(d, "sensitivity_neighbours");
+    g->attention = json_is_true(json_object_get(d, "attention"));
+    jstr(g->why, sizeof g->why, d, "attention_why");
+    out->n_attention += g->attention;
+  }
+  return SW_OK;
+}
+
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,
                                     sw_stored_assessment_t *out) {
   memset(out, 0, sizeof *out);
@@ -499,6 +593,7 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
   read_fatigue(j, out);
   read_loads(j, out);
   sw_status_t st = read_findings(ctx, j, out);
+  if (st == SW_OK) st = read_sensors(ctx, j, out);
   json_decref(j);
   if (st) sw_stored_assessment_free(out);
   return st;
@@ -509,4 +604,7 @@ void sw_stored_assessment_free(sw_stored_assessment_t *s) {
   free(s->finding);
   s->finding = NULL;
   s->n_findings = 0;
+  free(s->sensor);
+  s->sensor = NULL;
+  s->n_sensors = 0;
 }

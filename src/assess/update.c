@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include "sw_signal.h"
 
@@ -36,9 +37,8 @@ static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t 
   return t;
 }
 
-/* Static strain (µε) at the span's sensors with the train's first axle ref·L past the
- * entry bearing, travelling in direction dir: E[n_sensors]. f and u of n_dof. */
-static void static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir,
+/* assess-private.h */
+void assess_static_profile(const sw_span_model_t *sp, const sw_train_model_t *t, double ref, int dir,
                            double *f, double *u, double *E) {
   memset(f, 0, sp->n_dof * sizeof *f);
   double lo = sp->x_node[0], hi = sp->x_node[sp->n_nodes - 1], L = sp->span_m;
@@ -88,7 +88,7 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
       idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
     double sye = 0, see = 0, syy = 0;
     for (size_t k = 0; k < p->n_ref && k < SW_MAX_REF_POSITIONS; k++) {
-      static_profile(sp, t, p->ref_pos[k], p->direction, f, u, E);
+      assess_static_profile(sp, t, p->ref_pos[k], p->direction, f, u, E);
       for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++) {
         double y = p->profile_ue[k * p->n_sensors + j];
         if (idx[j] < 0 || p->sensor[j].faulty || !isfinite(y)) continue;

@@ -400,6 +400,17 @@ static const cyaml_schema_field_t weighing_fields[] = {
     ENUMF("normalise", OPT, sw_cfg_weighing_t, normalise, config_load_norm_sv),
     CYAML_FIELD_END};
 
+/* ---- the gauges' health (issue 24) ---- */
+
+static const cyaml_schema_field_t health_fields[] = {
+    CYAML_FIELD_FLOAT("min_usable_pct", OPT, sw_cfg_health_t, min_usable_pct),
+    CYAML_FIELD_FLOAT("noise_factor", OPT, sw_cfg_health_t, noise_factor),
+    CYAML_FIELD_FLOAT("noise_floor_ue", OPT, sw_cfg_health_t, noise_floor_ue),
+    CYAML_FIELD_FLOAT("offset_drift_ue_month", OPT, sw_cfg_health_t, offset_drift_ue_month),
+    CYAML_FIELD_FLOAT("sensitivity_pct", OPT, sw_cfg_health_t, sensitivity_pct),
+    CYAML_FIELD_UINT("min_passages", OPT, sw_cfg_health_t, min_passages),
+    CYAML_FIELD_END};
+
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("bridge", REQ, sw_config_t, bridge, bridge_fields),
     CYAML_FIELD_SEQUENCE("sensors", CYAML_FLAG_POINTER | OPT, sw_config_t, sensors, &sensor_schema, 0,
@@ -420,6 +431,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING("assessment", OPT, sw_config_t, assessment, assessment_fields),
     CYAML_FIELD_MAPPING("fatigue", OPT, sw_config_t, fatigue, fatigue_fields),
     CYAML_FIELD_MAPPING("weighing", OPT, sw_config_t, weighing, weighing_fields),
+    CYAML_FIELD_MAPPING("health", OPT, sw_config_t, health, health_fields),
     CYAML_FIELD_END};
 const cyaml_schema_field_t *const config_top_fields = top_fields;
 

@@ -1200,6 +1200,30 @@ static sw_status_t check_weighing(const vctx_t *v, sw_cfg_weighing_t *w) {
   return in_range(v, "weighing.model_u_pct", w->model_u_pct, 0, 10, "a share in %");
 }
 
+/* ---- the gauges' health (issue 24) ---- */
+
+/* The health section's defaults (README, "The gauges' health", says why each), each
+ * in its range. */
+static sw_status_t check_health(const vctx_t *v, sw_cfg_health_t *h) {
+  if (!has(v, "health.min_usable_pct")) h->min_usable_pct = 80;
+  if (!has(v, "health.noise_factor")) h->noise_factor = 2;
+  if (!has(v, "health.noise_floor_ue")) h->noise_floor_ue = 0.1;
+  if (!has(v, "health.offset_drift_ue_month")) h->offset_drift_ue_month = 15;
+  if (!has(v, "health.sensitivity_pct")) h->sensitivity_pct = 10;
+  if (!has(v, "health.min_passages")) h->min_passages = 5;
+  sw_status_t st;
+  if ((st = in_range(v, "health.min_usable_pct", h->min_usable_pct, 0, 100, "a share in %"))) return st;
+  if ((st = in_range(v, "health.noise_factor", h->noise_factor, 1, 1000, "a factor on the baseline's noise")))
+    return st;
+  if ((st = in_range(v, "health.noise_floor_ue", h->noise_floor_ue, 0, 1000, "a noise level in microstrain")))
+    return st;
+  if ((st = in_range(v, "health.offset_drift_ue_month", h->offset_drift_ue_month, 0.01, 1e5,
+                     "a drift in microstrain per month")))
+    return st;
+  if ((st = in_range(v, "health.sensitivity_pct", h->sensitivity_pct, 0.1, 1000, "a change in %"))) return st;
+  return in_range(v, "health.min_passages", h->min_passages, 1, 100000, "a number of passages");
+}
+
 sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index_t *idx) {
   vctx_t v = {ctx, idx, cfg->source};
   sw_status_t st;
@@ -1217,6 +1241,7 @@ sw_status_t config_validate(sw_ctx_t *ctx, sw_config_t *cfg, const sw_yaml_index
   if ((st = check_environment(&v, &cfg->environment))) return st;
   if ((st = check_fatigue(&v, cfg, height_m))) return st;
   if ((st = check_weighing(&v, &cfg->weighing))) return st;
+  if ((st = check_health(&v, &cfg->health))) return st;
   return check_rest(&v, cfg);
 }
 

@@ -62,6 +62,69 @@ static sw_status_t assess_fatigue(sw_ctx_t *ctx, sw_archive_t *a, const sw_confi
   return SW_OK;
 }
 
+/* The earlier periods' gauge values of span sp against baseline from their stored
+ * assessments (before period; those without the gauges' health left out) into *out
+ * (malloc'd, caller frees) of *n. */
+static sw_status_t gauge_history(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, unsigned span,
+                                 const char *baseline, const char *period, sw_gauge_history_t **out,
+                                 size_t *n) {
+  *out = NULL;
+  *n = 0;
+  char **periods = NULL, **results = NULL;
+  size_t np = 0, cap = 0;
+  sw_status_t st = sw_archive_get_assessments(ctx, a, bridge, span, baseline, period, &periods, &results, &np);
+  for (size_t i = 0; st == SW_OK && i < np; i++) {
+    if (strcmp(periods[i], period) == 0) continue;
+    sw_stored_assessment_t sa;
+    sw_ctx_t rctx;
+    sw_ctx_init(&rctx);
+    if (sw_assessment_from_json(&rctx, results[i], periods[i], &sa) != SW_OK) continue;
+    if (sa.has_health && *n + sa.n_sensors > cap) {
+      cap = 2 * (*n + sa.n_sensors);
+      sw_gauge_history_t *g = realloc(*out, cap * sizeof *g);
+      if (!g) st = sw_fail(ctx, SW_ENOMEM, "out of memory reading the gauges' history");
+      if (g) *out = g;
+    }
+    for (size_t k = 0; st == SW_OK && sa.has_health && k < sa.n_sensors; k++) {
+      const sw_stored_sensor_t *s = &sa.sensor[k];
+      sw_gauge_history_t *h = &(*out)[(*n)++];
+      snprintf(h->id, sizeof h->id, "%s", s->id);
+      h->time_s = sa.health_time_s;
+      h->usable_share = s->usable_share;
+      h->offset_ue = s->offset_ue;
+      h->noise_ue = s->noise_ue;
+      h->sensitivity_model = s->sensitivity_model;
+      h->sensitivity_neighbours = s->sensitivity_neighbours;
+    }
+    sw_stored_assessment_free(&sa);
+  }
+  sw_archive_free_strings(periods, np);
+  sw_archive_free_strings(results, np);
+  return st;
+}
+
+/* The gauges' health of span sp in the period (issue 24) into sa->health, with the
+ * train library lib (NULL: loaded here) and the earlier periods' stored values. */
+static sw_status_t assess_health(sw_ctx_t *ctx, sw_archive_t *a, const sw_config_t *cfg,
+                                 const sw_train_library_t *lib, const sw_span_model_t *sp, const char *bridge,
+                                 const char *period, const char *baseline, const sw_span_calibration_t *cal,
+                                 const sw_passage_features_t *const *base, size_t nb,
+                                 const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t *sa) {
+  sw_train_library_t *own = NULL;
+  sw_status_t st = lib ? SW_OK : sw_train_library_load(ctx, &own);
+  sw_gauge_history_t *hist = NULL;
+  size_t nh = 0;
+  if (st == SW_OK) st = gauge_history(ctx, a, bridge, sp->number, baseline, period, &hist, &nh);
+  sw_health_rules_t rules;
+  sw_health_rules_from_config(cfg, &rules);
+  if (st == SW_OK)
+    st = sw_span_health_assess(ctx, sp, cfg, lib ? lib : own, cal, &rules, base, nb, cur, nc, hist, nh,
+                               &sa->health);
+  free(hist);
+  sw_train_library_destroy(own);
+  return st;
+}
+
 /* Assesses one span: its baseline (given, or that of its latest calibration), the
  * calibration against it if any, the passages of both periods. *js NULL when the
  * span has no passages in the period. */
@@ -70,8 +133,10 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
                                     const sw_sn_table_t *sn, const sw_span_model_t *sp, const char *period,
                                     const char *baseline, sw_span_result_t *res) {
   bool keep = res->keep;
+  const sw_train_library_t *lib = res->lib;
   memset(res, 0, sizeof *res);
   res->keep = keep;
+  res->lib = lib;
   json_t **js = &res->json;
   sw_span_assessment_t **sa = &res->assessment;
   char *used_baseline = res->baseline;
@@ -114,6 +179,10 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
     sw_load_stats((const sw_passage_features_t *const *)cur, nc, &cfg->weighing, &(*sa)->loads);
     (*sa)->have_loads = true;
   }
+  if (st == SW_OK)
+    st = assess_health(ctx, a, cfg, res->lib, sp, model->name, period, used_baseline, have_cal ? &cal : NULL,
+                       (const sw_passage_features_t *const *)base, nb, (const sw_passage_features_t *const *)cur,
+                       nc, *sa);
   char **rp = NULL, **rr = NULL;
   size_t nr = 0;
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);
@@ -169,7 +238,7 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
   pl_setup_t s;
   sw_archive_t *a = NULL;
   json_t *root = NULL;
-  sw_status_t st = pl_setup_open(ctx, &s, o->config, o->config_path, PL_MODEL | PL_CODES);
+  sw_status_t st = pl_setup_open(ctx, &s, o->config, o->config_path, PL_TRAINS | PL_MODEL | PL_CODES);
   const sw_config_t *cfg = s.cfg;
   const sw_bridge_model_t *model = s.model;
   if (st == SW_OK) st = sw_archive_open(ctx, archive, &a);
@@ -185,7 +254,7 @@ sw_status_t sw_pipeline_assess(sw_ctx_t *ctx, const sw_assess_options_t *o, json
     for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
       const sw_span_model_t *sp = &model->spans[i];
       if (!sp->n_sensors) continue;
-      sw_span_result_t res = {0};
+      sw_span_result_t res = {.lib = s.lib};
       st = sw_pipeline_assess_span(ctx, a, cfg, model, s.codes, s.sn, sp, period, baseline, &res);
       if (st == SW_OK && res.json) {
         st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);

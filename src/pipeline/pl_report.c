@@ -424,7 +424,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
   for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
     const sw_span_model_t *sp = &model->spans[i];
     if (!sp->n_sensors || (only_span && sp->number != only_span)) continue;
-    sw_span_result_t res = {.keep = true};
+    sw_span_result_t res = {.keep = true, .lib = lib};
     st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, s.sn, sp, period, baseline, &res);
     if (st == SW_OK && res.json)
       st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);

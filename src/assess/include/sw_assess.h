@@ -917,6 +917,121 @@ typedef struct sw_damage_finding {
   bool disagree;                                /* both estimated and their intervals do not overlap */
 } sw_damage_finding_t;
 
+/* ---- the gauges' health over time (issue 24; README "The gauges' health") ---- */
+
+/* When a gauge needs attention: the configuration's health section in the units the
+ * statistics use (sw_health_rules_from_config; defaults those of the README). */
+typedef struct sw_health_rules {
+  double min_usable_share;      /* usable in fewer than this share of the passages (0.8) */
+  double noise_factor;          /* noise above this times the baseline's ... (2) */
+  double noise_floor_ue;        /* ... and above this (0.1 µε) */
+  double offset_drift_ue_month; /* |zero level's drift apart from the span's other gauges| above this (15) */
+  double sensitivity_share;     /* |sensitivity against the model or the neighbours over the baseline's − 1|
+                                   above this (0.10) */
+  size_t min_passages;          /* a statistic of fewer passages is not judged (5) */
+} sw_health_rules_t;
+
+void sw_health_rules_default(sw_health_rules_t *r);
+void sw_health_rules_from_config(const sw_config_t *cfg, sw_health_rules_t *r);
+
+/* Why a gauge needs attention (bits of sw_gauge_health_t.reasons). */
+typedef enum sw_health_reason {
+  SW_HEALTH_USABLE = 1,                 /* usable in too few passages */
+  SW_HEALTH_NOISE = 2,                  /* noisier than the baseline */
+  SW_HEALTH_OFFSET_DRIFT = 4,           /* zero level walking */
+  SW_HEALTH_SENSITIVITY_MODEL = 8,      /* strain against the updated model changed */
+  SW_HEALTH_SENSITIVITY_NEIGHBOURS = 16 /* strain against the other gauges' changed */
+} sw_health_reason_t;
+#define SW_HEALTH_N_REASONS 5
+/* The reason's key in the JSON's attention_reasons[] ("usable_share", "noise", "offset_drift",
+ * "sensitivity_model", "sensitivity_neighbours"); NULL for a bit that is none. */
+const char *sw_health_reason_name(sw_health_reason_t r);
+
+/* The kinds of a gauge's fault in a passage (sw_sensor_features_t.fault's first word:
+ * flat, clipped, out of range, dropout, other). */
+#define SW_HEALTH_FAULT_KINDS 5
+const char *sw_health_fault_kind(size_t k);
+/* The kind index of a fault text. */
+size_t sw_health_fault_kind_of(const char *fault);
+
+/* One gauge of a span over one period. A number that the period's passages cannot
+ * give (too few, the gauge never usable, no train of the library) is NAN. */
+typedef struct sw_gauge_health {
+  char id[SW_ID_MAX];
+  double x_m;
+  size_t n_passages, n_usable;        /* the period's passages; those it was usable in */
+  double usable_share;                /* n_usable / n_passages */
+  size_t faults[SW_HEALTH_FAULT_KINDS]; /* passages it was unusable in, by kind */
+  double offset_ue;                   /* median zero level over the period (µε, as read) */
+  double offset_baseline_ue;          /* ... over the baseline */
+  double offset_drift_ue_per_month;   /* the median's walk from the previous stored period (the baseline
+                                         when none) to this one, over the months between them */
+  double offset_drift_rel_ue_per_month; /* the same less the span's median walk (what the rule judges:
+                                           the girder's temperature moves every gauge's zero alike) */
+  double noise_ue, noise_baseline_ue; /* median quiet-record rms, the period's and the baseline's (µε) */
+  double sensitivity_model;           /* median over the period's passages of library trains of the
+                                         gauge's quasi-static strain over the updated model's with the
+                                         train's loads (weighed, or nominal: sw_span_health_t.load_basis) */
+  double sensitivity_model_baseline;
+  double sensitivity_neighbours;      /* median of its strain over what the model's strain distribution
+                                         scaled to the OTHER gauges implies there (leave-one-out) */
+  double sensitivity_neighbours_baseline;
+  /* the trends over the stored periods and this one: least-squares slopes per month of the
+   * periods' medians (NAN with fewer than two periods); n_periods counts them */
+  size_t n_periods;
+  double usable_trend_per_month, offset_trend_ue_per_month, noise_trend_ue_per_month,
+      sensitivity_model_trend_per_month, sensitivity_neighbours_trend_per_month;
+  bool attention;
+  unsigned reasons; /* sw_health_reason_t bits */
+  char why[256];    /* the reasons in words ("noise 1.51 ue, 3.0 x the baseline's 0.50") */
+} sw_gauge_health_t;
+
+/* A gauge's values of an earlier period (from its stored assessment). */
+typedef struct sw_gauge_history {
+  char id[SW_ID_MAX];
+  long long time_s; /* the period's median passage time */
+  double usable_share, offset_ue, noise_ue, sensitivity_model, sensitivity_neighbours;
+} sw_gauge_history_t;
+
+#define SW_HEALTH_MAX_GAUGES SW_LOCATE_MAX_SENSORS
+
+typedef struct sw_span_health {
+  bool assessed;
+  sw_health_rules_t rules;
+  long long time_s;    /* the period's median passage time */
+  double model_ratio;  /* the updated model's strain over the configured model's (1: not calibrated) */
+  char load_basis[64]; /* what the model's strain was computed with ("weighed loads", "nominal loads") */
+  double span_drift_ue_per_month; /* the median walk of every gauge's zero level */
+  size_t n_attention;
+  size_t n;
+  sw_gauge_health_t gauge[SW_HEALTH_MAX_GAUGES]; /* the span model's gauges, in its order */
+} sw_span_health_t;
+
+/* Per passage: each gauge's sensitivity against the model (sens_model: its strain at the
+ * reference positions over the model's, least squares, E the model's strain at them,
+ * n_ref × n_sensors in the passage's order, already in the updated model's scale and with
+ * the train's loads) and against the neighbours (sens_loo: its strain over the model's
+ * distribution scaled, at each position, to the passage's other usable gauges). use[j]:
+ * the gauge is judged (usable, carries strain). NAN where it cannot be computed. */
+void sw_health_passage_sensitivity(const sw_passage_features_t *p, const double *E, const bool *use,
+                                   double *sens_model, double *sens_loo);
+
+/* The least-squares slope of v against t (seconds) per month (the mean Gregorian month);
+ * NAN with fewer than two distinct times. Points with a NAN value are left out. */
+double sw_health_slope_per_month(const double *t_s, const double *v, size_t n);
+
+/* The health of span sp's gauges in the period (cur, nc) against its baseline (base,
+ * nb): usable share and its faults, zero level and its walk (from hist, the earlier
+ * periods' values, nh of them, any order; the baseline's when none), noise, the two
+ * sensitivities, the trends, and whether each needs attention by the rules. cfg and lib
+ * build the library trains of the passages (nominal loads); cal (NULL: none) gives the
+ * updated model's scale. Only SW_ENOMEM fails. */
+sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_config_t *cfg,
+                                  const sw_train_library_t *lib, const sw_span_calibration_t *cal,
+                                  const sw_health_rules_t *rules, const sw_passage_features_t *const *base,
+                                  size_t nb, const sw_passage_features_t *const *cur, size_t nc,
+                                  const sw_gauge_history_t *hist, size_t nh, sw_span_health_t *out);
+
 typedef struct sw_span_assessment {
   unsigned span;
   size_t n_passages, n_used, n_base; /* current, current matched, baseline */
@@ -940,6 +1055,7 @@ typedef struct sw_span_assessment {
       fatigue;           /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
   bool have_loads;       /* loads filled (sw_pipeline_assess_span) */
   sw_load_stats_t loads; /* the period's load statistics (issue 21) */
+  sw_span_health_t health; /* the gauges' health (issue 24; sw_pipeline_assess_span fills it: assessed) */
 } sw_span_assessment_t;
 
 /* Assesses span sp from its current and baseline passages: matching, frequency,
@@ -1009,6 +1125,15 @@ typedef struct sw_stored_loads {
   size_t axles_over_limit, vehicles_over_limit, heavy_bogies;
 } sw_stored_loads_t;
 
+/* A gauge of a stored assessment's sensors[] (issue 24). */
+typedef struct sw_stored_sensor {
+  char id[SW_ID_MAX];
+  double usable_share, offset_ue, offset_drift_ue_per_month, noise_ue, sensitivity_model,
+      sensitivity_neighbours;
+  bool attention;
+  char why[256];
+} sw_stored_sensor_t;
+
 typedef struct sw_stored_assessment {
   int schema; /* the version read, 1 ... SW_ASSESSMENT_SCHEMA */
   unsigned span;
@@ -1030,6 +1155,10 @@ typedef struct sw_stored_assessment {
   size_t fatigue_governing; /* index in fatigue, SIZE_MAX: none */
   bool has_loads;           /* the loads block (none before issue 21) */
   sw_stored_loads_t loads;
+  bool has_health;            /* the gauges' health (none before issue 24) */
+  long long health_time_s;    /* the period's median passage time */
+  size_t n_sensors, n_attention;
+  sw_stored_sensor_t *sensor; /* n_sensors, owned: sw_stored_assessment_free */
 } sw_stored_assessment_t;
 
 /* Reads the JSON text of a stored assessment of any version; what names it in the

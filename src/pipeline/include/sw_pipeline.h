@@ -225,6 +225,8 @@ sw_status_t sw_pipeline_calibrate(sw_ctx_t *ctx, const sw_calibrate_options_t *o
  * calibration it was made from (for the report's figures). */
 typedef struct sw_span_result {
   bool keep;
+  const sw_train_library_t *lib; /* given: the train library for the gauges' sensitivities (NULL: loaded
+                                    for the call) */
   json_t *json; /* NULL: the span has no passages in the period */
   sw_span_assessment_t *assessment;
   char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
