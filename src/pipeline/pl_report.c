@@ -354,6 +354,14 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
           write_chart(&f, c, dir, final_dir, "fig-13-influence-lines", o, n_written, figs, "influence-lines");
     st = figure_done(ctx, rs, &f, sp->number, "13 (influence lines)");
   }
+  /* 14: the gauges' health (issue 24) */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    snprintf(name, sizeof name, "Span %u: the gauges' health, %s", sp->number, period);
+    rs = sw_fig_health(&f, sa, name, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-14-health", o, n_written, figs, "health");
+    st = figure_done(ctx, rs, &f, sp->number, "14 (gauge health)");
+  }
   return st;
 }
 

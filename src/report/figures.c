@@ -867,3 +867,45 @@ const sw_passage_features_t *sw_report_median_passage(const sw_passage_features_
   }
   return best;
 }
+
+sw_status_t sw_fig_health(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out) {
+  *out = NULL;
+  const sw_span_health_t *h = &a->health;
+  if (!h->assessed || !h->n) return sw_fail(ctx, SW_EDATA, "the gauges' health was not assessed");
+  size_t n = h->n;
+  double *v = sw_calloc(ctx, 6 * n, sizeof *v);
+  const char **ids = sw_calloc(ctx, n, sizeof *ids);
+  unsigned *reasons = sw_calloc(ctx, n, sizeof *reasons);
+  sw_status_t st = v && ids && reasons ? SW_OK : SW_ENOMEM;
+  for (size_t j = 0; st == SW_OK && j < n; j++) {
+    const sw_gauge_health_t *g = &h->gauge[j];
+    v[j] = g->x_m;
+    v[n + j] = 100 * g->usable_share;
+    v[2 * n + j] = g->noise_ue / g->noise_baseline_ue;
+    v[3 * n + j] = g->offset_drift_rel_ue_per_month;
+    v[4 * n + j] = 100 * (g->sensitivity_model / g->sensitivity_model_baseline - 1);
+    v[5 * n + j] = 100 * (g->sensitivity_neighbours / g->sensitivity_neighbours_baseline - 1);
+    ids[j] = g->id;
+    reasons[j] = g->reasons;
+  }
+  const sw_health_rules_t *r = &h->rules;
+  sw_plot_health_t d = {.title = title,
+                        .n = n,
+                        .x_m = v,
+                        .ids = ids,
+                        .usable_pct = v + n,
+                        .noise_ratio = v + 2 * n,
+                        .drift_ue_month = v + 3 * n,
+                        .sens_model_pct = v + 4 * n,
+                        .sens_neighbours_pct = v + 5 * n,
+                        .reasons = reasons,
+                        .min_usable_pct = 100 * r->min_usable_share,
+                        .noise_factor = r->noise_factor,
+                        .drift_limit_ue_month = r->offset_drift_ue_month,
+                        .sensitivity_limit_pct = 100 * r->sensitivity_share};
+  if (st == SW_OK) st = sw_plot_health_create(ctx, &d, out);
+  free(v);
+  free(ids);
+  free(reasons);
+  return st;
+}

@@ -1019,6 +1019,109 @@ static void table_loads(lay_t *L) {
   if (L->st == SW_OK) loads_notes(L, lo);
 }
 
+/* ---- the gauges' health (issue 24) ---- */
+
+/* The health placeholders: {health_attention}, the ids of the gauges needing attention
+ * ("S05, S09"), or the hl_none_needed label. */
+static void health_vars(json_t *vars, const sw_template_t *t) {
+  const json_t *h = json_object_get(vars, "health");
+  if (!json_is_object(h)) return;
+  GString *g = g_string_new(NULL);
+  size_t k;
+  const json_t *id;
+  json_array_foreach(json_object_get(h, "attention"), k, id)
+    g_string_append_printf(g, "%s%s", k ? ", " : "", json_string_value(id) ? json_string_value(id) : "");
+  json_object_set_new(vars, "health_attention", json_string(g->len ? g->str : t->label[SW_LABEL_hl_none_needed]));
+  g_string_free(g, TRUE);
+}
+
+/* "12.3" of o[key] with the decimals, "—" when not a number. */
+static char *num_text(const json_t *o, const char *key, int decimals) {
+  double v = jnum_or(o, key, NAN);
+  return isfinite(v) ? g_strdup_printf("%.*f", decimals, v) : g_strdup("—");
+}
+
+/* The change of o[key] from o[base] in percent, signed, "—" when either is missing. */
+static char *change_text(const json_t *o, const char *key, const char *base) {
+  double v = jnum_or(o, key, NAN), b = jnum_or(o, base, NAN);
+  if (!isfinite(v) || !isfinite(b) || b == 0) return g_strdup("—");
+  return g_strdup_printf("%+.1f", 100 * (v / b - 1));
+}
+
+/* A gauge's unusable passages by kind ("flat 3, dropout 1"), "" when none. */
+static char *unusable_text(const json_t *g) {
+  GString *s = g_string_new(NULL);
+  const char *k;
+  const json_t *v;
+  json_object_foreach((json_t *)json_object_get(g, "unusable"), k, v)
+    g_string_append_printf(s, "%s%s %lld", s->len ? ", " : "", k, (long long)json_integer_value(v));
+  char *e = esc(s->str);
+  g_string_free(s, TRUE);
+  return e;
+}
+
+/* One row of the health table; a gauge needing attention in bold vermillion. */
+static void health_row(lay_t *L, const json_t *g, char **r) {
+  bool att = json_is_true(json_object_get(g, "attention"));
+  double share = jnum_or(g, "usable_share", NAN);
+  double nz = jnum_or(g, "noise_ue", NAN), nb = jnum_or(g, "noise_baseline_ue", NAN);
+  char *id = esc(json_str(g, "id"));
+  r[0] = att ? g_strdup_printf("<b><span foreground=\"#b34700\">%s</span></b>", id) : g_strdup(id);
+  g_free(id);
+  r[1] = isfinite(share) ? g_strdup_printf("%.0f", 100 * share) : g_strdup("—");
+  r[2] = unusable_text(g);
+  r[3] = num_text(g, "offset_ue", 1);
+  r[4] = num_text(g, "offset_drift_rel_ue_per_month", 1);
+  r[5] = isfinite(nz) && isfinite(nb) && nb > 0 ? g_strdup_printf("%.2f  × %.1f", nz, nz / nb)
+                                                : num_text(g, "noise_ue", 2);
+  r[6] = change_text(g, "sensitivity_model", "sensitivity_model_baseline");
+  r[7] = change_text(g, "sensitivity_neighbours", "sensitivity_neighbours_baseline");
+  char *mark = lab(L, SW_LABEL_hl_attention_mark);
+  r[8] = att ? g_strdup_printf("<b><span foreground=\"#b34700\">%s</span></b>", mark) : g_strdup("");
+  g_free(mark);
+}
+
+/* Every gauge of the span: usable share and why not, zero level and its walk apart from
+ * the others, noise and its ratio to the baseline's, the sensitivities' changes, the
+ * attention mark; under it each gauge needing attention with its reasons. */
+static void table_health(lay_t *L) {
+  const json_t *gs = json_object_get(L->vars, "sensors");
+  size_t n = json_array_size(gs);
+  if (!json_is_array(gs) || !n) {
+    char *e = esc(L->t->label[SW_LABEL_hl_not_assessed]);
+    char *s = g_strdup_printf("<span foreground=\"#666666\">%s</span>", e);
+    paragraph(L, s, BODY_PT, true, 0);
+    g_free(e);
+    g_free(s);
+    return;
+  }
+  static const column_t col[] = {{0.08, false}, {0.08, true}, {0.15, false}, {0.08, true}, {0.11, true},
+                                 {0.14, true},  {0.12, true}, {0.14, true},  {0.10, false}};
+  char *head[9] = {lab(L, SW_LABEL_hl_gauge),       lab(L, SW_LABEL_hl_usable),     lab(L, SW_LABEL_hl_unusable),
+                   lab(L, SW_LABEL_hl_offset),      lab(L, SW_LABEL_hl_drift),      lab(L, SW_LABEL_hl_noise),
+                   lab(L, SW_LABEL_hl_sens_model), lab(L, SW_LABEL_hl_sens_neighbours),
+                   lab(L, SW_LABEL_hl_attention)};
+  char **rows = calloc(9 * n, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < 9; j++)
+      g_free(head[j]);
+    return;
+  }
+  size_t k;
+  const json_t *g;
+  json_array_foreach(gs, k, g) health_row(L, g, rows + 9 * k);
+  table(L, col, 9, head, rows, n);
+  free(rows);
+  json_array_foreach(gs, k, g) {
+    if (L->st != SW_OK) break;
+    if (!json_is_true(json_object_get(g, "attention"))) continue;
+    char *what = g_strdup_printf("%s %s", L->t->label[SW_LABEL_hl_reasons], json_str(g, "id"));
+    note(L, what, json_str(g, "attention_why") ? json_str(g, "attention_why") : "");
+    g_free(what);
+  }
+}
+
 /* ---- figures ---- */
 
 static void missing_figure(lay_t *L, const char *name) {
@@ -1144,6 +1247,8 @@ static void run(lay_t *L) {
         table_fatigue(L);
       else if (strcmp(it->name, "loads") == 0)
         table_loads(L);
+      else if (strcmp(it->name, "health") == 0)
+        table_health(L);
       else
         table_passages(L);
       break;
@@ -1217,6 +1322,7 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   fatigue_vars(L.vars, t);
   loads_vars(L.vars, t);
+  health_vars(L.vars, t);
   /* one font map and context for every pass: the same metrics, so the same page breaks */
   L.fm = pango_cairo_font_map_new();
   L.pc = sw_plot_text_context(L.fm, 72, CAIRO_ANTIALIAS_DEFAULT, false);

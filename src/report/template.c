@@ -90,6 +90,15 @@ static const char *const known_keys[] = {"span",
                                          "loads_heaviest_vehicle_t",
                                          "loads_heaviest_axle_kN",
                                          "loads_imbalance",
+                                         "health.n_attention",
+                                         "health_attention",
+                                         "health.load_basis",
+                                         "health.rules.min_usable_pct",
+                                         "health.rules.noise_factor",
+                                         "health.rules.noise_floor_ue",
+                                         "health.rules.offset_drift_ue_month",
+                                         "health.rules.sensitivity_pct",
+                                         "health.rules.min_passages",
                                          "condition",
                                          "condition_reasons",
                                          "bridge",
@@ -102,9 +111,9 @@ static const char *const page_keys[] = {"page", "pages"};
 static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
                                            "degradation",    "strain-modes", "calibration", "trends",
                                            "girder",         "temperature",  "fatigue",     "loads",
-                                           "influence-lines"};
-static const char *const table_names[] = {"code_checks", "findings", "passages",
-                                          "temperature", "fatigue",  "loads"};
+                                           "influence-lines", "health"};
+static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature",
+                                          "fatigue",     "loads",    "health"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 

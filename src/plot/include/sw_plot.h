@@ -457,6 +457,25 @@ typedef struct sw_plot_loads {
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 
+/* 14) The gauges' health (issue 24): four panels over the gauges' positions (m,
+ * shared): the share of the period's passages each gauge was usable in (%), its noise
+ * over the baseline's, its zero level's walk apart from the span's other gauges (µε a
+ * month), and its sensitivity's change from the baseline's (%) against the model
+ * (circles) and against its neighbours (squares); each panel with its rule's limits as
+ * dashed lines. A gauge needing attention is drawn in vermillion everywhere and named in
+ * the panels of its reasons (reasons: bit 1 usable, 2 noise, 4 zero level, 8 or 16
+ * sensitivity — sw_health_reason_t's). NaN values are not drawn. SW_EDATA without gauges. */
+typedef struct sw_plot_health {
+  const char *title;
+  size_t n;
+  const double *x_m;
+  const char *const *ids; /* plain text */
+  const double *usable_pct, *noise_ratio, *drift_ue_month, *sens_model_pct, *sens_neighbours_pct;
+  const unsigned *reasons;
+  double min_usable_pct, noise_factor, drift_limit_ue_month, sensitivity_limit_pct;
+} sw_plot_health_t;
+sw_status_t sw_plot_health_create(sw_ctx_t *ctx, const sw_plot_health_t *d, sw_chart_t **out);
+
 /* 13) The weighing's influence lines (issue 21): above, the calibrated line (solid)
  * and the updated model's (dashed) of a few sensors, one colour a sensor, against the
  * load's position (m; y: µε per kN), each sensor's position marked; below, at every

@@ -92,6 +92,11 @@ sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_span_assessment_t *a, const c
  * assessment a's load statistics (a->loads, filled by sw_pipeline_assess_span).
  * SW_EDATA when no passage of the period was weighed. */
 sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
+/* Figure 14: the gauges' health (issue 24) from assessment a's a->health (filled by
+ * sw_pipeline_assess_span): per gauge its usable share, noise over the baseline's, zero
+ * level's walk apart from the others and sensitivity changes against the rules' limits.
+ * SW_EDATA when the health was not assessed. */
+sw_status_t sw_fig_health(sw_ctx_t *ctx, const sw_span_assessment_t *a, const char *title, sw_chart_t **out);
 /* Figure 13: the calibration's influence lines of span sp (issue 21): the calibrated
  * and the updated model's lines of the sensor nearest mid-span, the one nearest a
  * quarter and the calibrated two of largest scale difference, and every sensor's scale
@@ -266,7 +271,20 @@ typedef struct sw_template_item {
   X(ld_imbalance, "Imbalance within a bogie")                                                                \
   X(ld_not_observable, "not observable: the data separated no bogie's axles")                                \
   X(ld_no_imbalance, "no axle over the level of its bogie's others")                                         \
-  X(ld_none, "No passage of the period was weighed.")
+  X(ld_none, "No passage of the period was weighed.")                                                        \
+  X(hl_gauge, "Gauge")                                                                                       \
+  X(hl_usable, "Usable (%)")                                                                                 \
+  X(hl_unusable, "Unusable: why")                                                                            \
+  X(hl_offset, "Zero (µε)")                                                                                  \
+  X(hl_drift, "Zero walk (µε/month)")                                                                        \
+  X(hl_noise, "Noise (µε), × baseline")                                                                      \
+  X(hl_sens_model, "Δ sens. model (%)")                                                                      \
+  X(hl_sens_neighbours, "Δ sens. neighbours (%)")                                                            \
+  X(hl_attention, "Attention")                                                                               \
+  X(hl_attention_mark, "check")                                                                              \
+  X(hl_none_needed, "none")                                                                                  \
+  X(hl_reasons, "Why")                                                                                       \
+  X(hl_not_assessed, "The gauges' health is not in this assessment (stored before it was assessed).")
 // clang-format on
 
 typedef enum sw_template_label {
