@@ -5,6 +5,7 @@
 #define SW_PLOT_FIXTURES_H
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "sw_plot.h"
@@ -24,9 +25,10 @@
 #define FX_N_SN 41  /* points of the S-N curve */
 #define FX_N_SP 30  /* of the exceedance spectrum */
 #define FX_N_LB 14  /* bins of the train-mass histogram */
-#define FX_N_FIG 12
+#define FX_N_FIG 13
 #define FX_N_IN 34 /* nodes of the influence lines */
 #define FX_N_IS 8  /* their sensors */
+#define FX_N_HG 32 /* gauges of the health figure */
 
 typedef struct plot_fixture {
   double t[FX_N_T], e[FX_N_T], axles[64];
@@ -64,11 +66,17 @@ typedef struct plot_fixture {
   const char *in_ids[FX_N_IS];
   size_t in_shown[4];
   sw_plot_infl_t infl;
+  double hg_x[FX_N_HG], hg_v[5 * FX_N_HG];
+  unsigned hg_reasons[FX_N_HG];
+  char hg_id[FX_N_HG][8];
+  const char *hg_ids[FX_N_HG];
+  sw_plot_health_t health;
 } plot_fixture_t;
 
 static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
                                                "degradation", "modes",    "calibration", "trends",
-                                               "temperature", "fatigue",  "loads",       "influence-lines"};
+                                               "temperature", "fatigue",  "loads",       "influence-lines",
+                                               "health"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */
@@ -273,6 +281,42 @@ static void fx_fill_calibration_trends(plot_fixture_t *f) {
                                  .alpha_ci_pct = f->pci};
 }
 
+/* The health of 32 gauges 1 m apart: S05 noisy (3 x), S09's zero walking 47 µε a
+ * month, S17 dead in a third of the passages, S24 reading 14 % more than its
+ * neighbours; the rest within their scatter; the gauges next to the bearings carry too
+ * little strain for a sensitivity. */
+static void fx_fill_health(plot_fixture_t *f) {
+  const size_t n = FX_N_HG;
+  double *use = f->hg_v, *noise = use + n, *drift = noise + n, *sm = drift + n, *sn = sm + n;
+  for (size_t j = 0; j < n; j++) {
+    snprintf(f->hg_id[j], sizeof f->hg_id[j], "S%02zu", j + 1);
+    f->hg_ids[j] = f->hg_id[j];
+    f->hg_x[j] = 0.3 + (double)j;
+    use[j] = 100, noise[j] = 1 + 0.02 * fx_noise(900 + (unsigned)j), drift[j] = 2.5 * fx_noise(950 + (unsigned)j);
+    sm[j] = 1.2 * fx_noise(1000 + (unsigned)j), sn[j] = 0.8 * fx_noise(1050 + (unsigned)j);
+    if (j < 2 || j >= n - 2) sm[j] = sn[j] = NAN;
+    f->hg_reasons[j] = 0;
+  }
+  noise[4] = 3.0, f->hg_reasons[4] = 2;
+  drift[8] = 46.8, f->hg_reasons[8] = 4;
+  use[16] = 66.7, f->hg_reasons[16] = 1;
+  sm[23] = 13.2, sn[23] = 14.1, f->hg_reasons[23] = 8 | 16;
+  f->health = (sw_plot_health_t){.title = "Span 2: the gauges' health, 2026-11",
+                                 .n = n,
+                                 .x_m = f->hg_x,
+                                 .ids = f->hg_ids,
+                                 .usable_pct = use,
+                                 .noise_ratio = noise,
+                                 .drift_ue_month = drift,
+                                 .sens_model_pct = sm,
+                                 .sens_neighbours_pct = sn,
+                                 .reasons = f->hg_reasons,
+                                 .min_usable_pct = 80,
+                                 .noise_factor = 2,
+                                 .drift_limit_ue_month = 15,
+                                 .sensitivity_limit_pct = 10};
+}
+
 static void plot_fixture_fill(plot_fixture_t *f) {
   const double L = FX_SPAN_M, v = 80.0, f1 = 8.158, zeta = 0.02, t_enter = 6.5;
   /* CRH2: 8 cars of 25 m, bogies 17.5 m apart, axles 2.5 m apart in a bogie */
@@ -414,6 +458,7 @@ static void plot_fixture_fill(plot_fixture_t *f) {
   fx_fill_fatigue(f);
   fx_fill_loads(f);
   fx_fill_infl(f);
+  fx_fill_health(f);
 }
 
 /* Builds figure `which` (index into fx_names) of the fixture. */
@@ -430,7 +475,8 @@ static sw_status_t plot_fixture_chart(sw_ctx_t *ctx, const plot_fixture_t *f, in
   case 8: return sw_plot_temperature_create(ctx, &f->temperature, out);
   case 9: return sw_plot_fatigue_create(ctx, &f->fatigue, out);
   case 10: return sw_plot_loads_create(ctx, &f->loads, out);
-  default: return sw_plot_infl_create(ctx, &f->infl, out);
+  case 11: return sw_plot_infl_create(ctx, &f->infl, out);
+  default: return sw_plot_health_create(ctx, &f->health, out);
   }
 }
 

@@ -870,104 +870,83 @@ fail:
 
 /* ------------------------------------------------- 14) the gauges' health ---- */
 
-/* One panel of the health figure: v at the gauges, the healthy ones blue and those
- * needing attention vermillion (named where their reason is this panel's, bits), the
- * limits lo and hi (NaN: none) dashed. marker: the healthy series' (a second series of
- * the same panel, label NULL, adds to it). tmp: 2n doubles. */
-static sw_status_t health_panel(sw_ctx_t *ctx, sw_axes_t *ax, const sw_plot_health_t *d, const double *v,
-                                unsigned bits, sw_marker_t marker, bool open, const char *legend, double *tmp) {
-  sw_status_t st = SW_OK;
-  size_t n = d->n;
-  double *y = tmp + n;
-  for (int k = 0; k < 2 && st == SW_OK; k++) {
-    for (size_t j = 0; j < n; j++) {
-      tmp[j] = d->x_m[j];
-      y[j] = (d->reasons[j] != 0) == (k == 1) ? v[j] : NAN;
-    }
-    sw_style_t s = sw_style_scatter(k ? C_VERMILLION : C_BLUE, marker);
-    s.marker_size_pt = 5;
-    s.marker_open = open;
-    st = sw_axes_series_add(ctx, ax, tmp, y, n, &s, k == 0 ? legend : NULL);
-  }
-  for (size_t j = 0; j < n && st == SW_OK; j++) {
-    if (!(d->reasons[j] & bits) || !isfinite(v[j])) continue;
-    char *id = esc(d->ids[j]);
-    char *m = g_strdup_printf("<span foreground=\"#b34700\">%s</span>", id);
-    st = sw_axes_text_add(ctx, ax, d->x_m[j], v[j], -0.25, 0.5, m); /* right of the point */
-    g_free(id);
-    g_free(m);
-  }
-  return st;
-}
-
-/* A panel's limit as a dashed vermillion line (NaN: none). */
-static sw_status_t health_limit(sw_ctx_t *ctx, sw_axes_t *ax, double v, const char *label) {
-  if (!isfinite(v)) return SW_OK;
-  sw_style_t s = style_of(C_VERMILLION, 0.8, SW_DASH_DASHED, SW_MARKER_NONE, 0);
-  return sw_axes_refline_add(ctx, ax, SW_AXIS_Y, v, &s, label);
-}
-
-/* The y limits of a panel: from lo_min (or the values' least) to above the largest
- * value and the limit, room left over the points for their names; symmetric: ±. */
-static sw_status_t health_ylim(sw_ctx_t *ctx, sw_axes_t *ax, const double *v, size_t n, double limit,
-                               bool symmetric, double lo_min) {
-  double top = 0;
-  for (size_t j = 0; j < n; j++)
-    if (isfinite(v[j])) top = fmax(top, symmetric ? fabs(v[j]) : v[j]);
-  top = fmax(1.3 * top, 2.0 * limit);
-  return sw_axes_limits_set(ctx, ax, SW_AXIS_Y, symmetric ? -top : lo_min, top);
+/* The four rules' measures of gauge j as shares of their limits (1: at the limit):
+ * the missing usable share over the allowed, the noise ratio's excess over the allowed
+ * excess, |zero walk| over its limit, the larger |sensitivity change| over its limit. */
+static void health_shares(const sw_plot_health_t *d, size_t j, double q[4]) {
+  double su = 100 - d->min_usable_pct, sn = d->noise_factor - 1;
+  q[0] = isfinite(d->usable_pct[j]) && su > 0 ? (100 - d->usable_pct[j]) / su : NAN;
+  q[1] = isfinite(d->noise_ratio[j]) && sn > 0 ? fmax(0.0, d->noise_ratio[j] - 1) / sn : NAN;
+  q[2] = d->drift_limit_ue_month > 0 ? fabs(d->drift_ue_month[j]) / d->drift_limit_ue_month : NAN;
+  double m = fmax(fabs(d->sens_model_pct[j]), fabs(d->sens_neighbours_pct[j])); /* NaN only when both are */
+  q[3] = d->sensitivity_limit_pct > 0 ? m / d->sensitivity_limit_pct : NAN;
 }
 
 sw_status_t sw_plot_health_create(sw_ctx_t *ctx, const sw_plot_health_t *d, sw_chart_t **out) {
   *out = NULL;
-  if (!d->n || !d->x_m || !d->ids || !d->reasons || !d->usable_pct || !d->noise_ratio || !d->drift_ue_month ||
+  size_t n = d->n;
+  if (!n || !d->x_m || !d->ids || !d->reasons || !d->usable_pct || !d->noise_ratio || !d->drift_ue_month ||
       !d->sens_model_pct || !d->sens_neighbours_pct)
-    return sw_fail(ctx, SW_EDATA, "gauge health figure: %zu gauges, or a quantity missing", d->n);
+    return sw_fail(ctx, SW_EDATA, "gauge health figure: %zu gauges, or a quantity missing", n);
+  static const size_t colours[4] = {C_SKY, C_ORANGE, C_GREEN, C_PURPLE};
+  static const char *const names[4] = {"unusable passages", "noise", "zero walk", "sensitivity"};
   sw_status_t st = SW_OK;
   sw_chart_t *c = NULL;
-  double *tmp = sw_calloc(ctx, 2 * d->n, sizeof *tmp);
-  if (!tmp) return SW_ENOMEM;
-  TRY(chart_new(ctx, 4, d->title, &c));
-  sw_chart_share_x(c, true);
-  sw_axes_t *au = sw_chart_axes(c, 0), *an = sw_chart_axes(c, 1), *ad = sw_chart_axes(c, 2),
-            *as = sw_chart_axes(c, 3);
-  char lim[64];
-  TRY(health_panel(ctx, au, d, d->usable_pct, 1, SW_MARKER_CIRCLE, false, NULL, tmp));
-  snprintf(lim, sizeof lim, "%g %%", d->min_usable_pct);
-  TRY(health_limit(ctx, au, d->min_usable_pct, lim));
-  TRY(sw_axes_limits_set(ctx, au, SW_AXIS_Y, fmin(0.0, d->min_usable_pct - 10), 105));
-  TRY(sw_axes_label_set(ctx, au, SW_AXIS_Y, "Usable (%)"));
-  TRY(health_panel(ctx, an, d, d->noise_ratio, 2, SW_MARKER_CIRCLE, false, NULL, tmp));
-  snprintf(lim, sizeof lim, "× %g", d->noise_factor);
-  TRY(health_limit(ctx, an, d->noise_factor, lim));
-  sw_style_t one = style_of(C_BLACK, 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-  one.alpha = 0.4;
-  TRY(sw_axes_refline_add(ctx, an, SW_AXIS_Y, 1.0, &one, NULL));
-  TRY(health_ylim(ctx, an, d->noise_ratio, d->n, 0.75 * d->noise_factor, false, 0));
-  TRY(sw_axes_label_set(ctx, an, SW_AXIS_Y, "Noise / baseline"));
-  TRY(health_panel(ctx, ad, d, d->drift_ue_month, 4, SW_MARKER_CIRCLE, false, NULL, tmp));
-  snprintf(lim, sizeof lim, "±%g", d->drift_limit_ue_month);
-  TRY(health_limit(ctx, ad, d->drift_limit_ue_month, lim));
-  TRY(health_limit(ctx, ad, -d->drift_limit_ue_month, NULL));
-  TRY(health_ylim(ctx, ad, d->drift_ue_month, d->n, d->drift_limit_ue_month, true, 0));
-  TRY(sw_axes_label_set(ctx, ad, SW_AXIS_Y, "Zero walk (µε/month)"));
-  TRY(health_panel(ctx, as, d, d->sens_model_pct, 8, SW_MARKER_CIRCLE, false, "against the model", tmp));
-  TRY(health_panel(ctx, as, d, d->sens_neighbours_pct, 16, SW_MARKER_SQUARE, true, "against the neighbours",
-                   tmp));
-  snprintf(lim, sizeof lim, "±%g %%", d->sensitivity_limit_pct);
-  TRY(health_limit(ctx, as, d->sensitivity_limit_pct, lim));
-  TRY(health_limit(ctx, as, -d->sensitivity_limit_pct, NULL));
-  for (size_t j = 0; j < d->n; j++) /* both series count for the limits */
-    tmp[j] = fmax(fabs(d->sens_model_pct[j]), fabs(d->sens_neighbours_pct[j]));
-  TRY(health_ylim(ctx, as, tmp, d->n, 1.25 * d->sensitivity_limit_pct, true, 0));
-  sw_axes_legend_set(as, SW_LEGEND_LOWER_LEFT);
-  TRY(sw_axes_label_set(ctx, as, SW_AXIS_Y, "Δ sensitivity (%)"));
-  TRY(sw_axes_label_set(ctx, as, SW_AXIS_X, "Gauge position (m)"));
-  free(tmp);
+  double *x = sw_calloc(ctx, 9 * n, sizeof *x), *q = x + n, top = 1;
+  unsigned char *over = sw_calloc(ctx, 4 * n, sizeof *over);
+  if (!x || !over) {
+    free(x);
+    free(over);
+    return SW_ENOMEM;
+  }
+  /* the bars of a gauge side by side, a fifth of the narrowest spacing each */
+  double wbar = 0.2 * min_spacing(d->x_m, n, 1.0);
+  for (size_t j = 0; j < n; j++) {
+    double v[4];
+    health_shares(d, j, v);
+    for (size_t k = 0; k < 4; k++) {
+      q[k * n + j] = v[k];
+      over[k * n + j] = v[k] > 1;
+      if (isfinite(v[k])) top = fmax(top, v[k]);
+    }
+  }
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  for (size_t k = 0; k < 4; k++) {
+    for (size_t j = 0; j < n; j++)
+      x[j] = d->x_m[j] + ((double)k - 1.5) * wbar;
+    sw_style_t s = style_of(colours[k], 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_bars_add(ctx, ax, x, q + k * n, n, 0.95 * wbar, NULL, over + k * n, &s, names[k]));
+  }
+  sw_style_t lim = style_of(C_VERMILLION, 0.9, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+  TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 1.0, &lim, "limit"));
+  /* a gauge needing attention named over its tallest bar */
+  for (size_t j = 0; j < n; j++) {
+    if (!d->reasons[j]) continue;
+    double h = 0;
+    for (size_t k = 0; k < 4; k++)
+      if (isfinite(q[k * n + j])) h = fmax(h, q[k * n + j]);
+    char *id = esc(d->ids[j]);
+    char *m = g_strdup_printf("<span foreground=\"#b34700\"><b>%s</b></span>", id);
+    st = sw_axes_text_add(ctx, ax, d->x_m[j], h, 0.5, 1.0, m);
+    g_free(id);
+    g_free(m);
+    if (st != SW_OK) goto fail;
+  }
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, 0, 1.25 * fmax(1.2, top)));
+  double x0, x1;
+  finite_range(d->x_m, n, &x0, &x1);
+  if (isfinite(x0)) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, x0 - 5 * wbar, x1 + 5 * wbar));
+  sw_axes_legend_set(ax, SW_LEGEND_BEST);
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, "Gauge position (m)"));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, "Share of the rule's limit"));
+  free(x);
+  free(over);
   *out = c;
   return SW_OK;
 fail:
-  free(tmp);
+  free(x);
+  free(over);
   sw_chart_destroy(c);
   return st;
 }

@@ -15,6 +15,8 @@
 #define IDX_PAGE_H 841.89
 #define IDX_MARGIN 56.7 /* 20 mm */
 #define IDX_ROW_H 22.0
+/* gauges needing attention listed with their reasons under the table (issue 24), at most */
+#define IDX_MAX_GAUGE_NOTES 24
 
 static void idx_text(cairo_t *cr, PangoLayout *l, double x, double y, double w, const char *font,
                      const char *s, bool right) {
@@ -111,7 +113,7 @@ void sw_index_rows_free(sw_index_rows_t *rows) {
  * "f1 ref" is f1 at the reference temperature, "T" the period's median girder
  * temperature (issue 17), "Life" the governing fatigue detail's remaining life (issue
  * 20; notes under the table say so); the line's findings header without its (α), for room. */
-#define IDX_COLS_MAX 11
+#define IDX_COLS_MAX 12
 typedef struct idx_cols {
   int n;
   bool bridge; /* a bridge column first */
@@ -120,21 +122,33 @@ typedef struct idx_cols {
   bool right[IDX_COLS_MAX];
 } idx_cols_t;
 
-static const idx_cols_t bridge_cols = {10,
+static const idx_cols_t bridge_cols = {11,
                                        false,
                                        {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref",
-                                        "T (°C)", "dmax (mm)", "Life (a)", "Findings (α)"},
-                                       {0, 26, 68, 114, 166, 204, 240, 272, 336, 382},
-                                       {24, 40, 44, 50, 36, 34, 30, 60, 38, 100},
-                                       {false, false, false, false, true, true, true, true, true, false}};
+                                        "T (°C)", "dmax (mm)", "Life (a)", "Findings (α)", "Gauges"},
+                                       {0, 26, 68, 114, 166, 204, 240, 272, 324, 364, 424},
+                                       {24, 40, 44, 50, 36, 34, 30, 50, 38, 58, 58},
+                                       {false, false, false, false, true, true, true, true, true, false, false}};
 static const idx_cols_t line_cols = {
-    11,
+    12,
     true,
     {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)",
-     "Life (a)", "Findings"},
-    {0, 46, 74, 116, 160, 214, 252, 292, 326, 386, 428},
-    {44, 26, 40, 42, 52, 36, 38, 32, 58, 36, 54},
-    {false, false, false, false, false, true, true, true, true, true, false}};
+     "Life (a)", "Findings", "Gauges"},
+    {0, 46, 74, 116, 160, 214, 252, 292, 326, 368, 402, 444},
+    {44, 26, 40, 42, 52, 36, 38, 32, 40, 32, 40, 38},
+    {false, false, false, false, false, true, true, true, true, true, false, false}};
+
+/* The gauges needing attention of a stored assessment ("S05, S09"), "none", or "—" in
+ * one stored before the gauges' health (issue 24). */
+static void gauges_cell(const sw_stored_assessment_t *j, char *buf, size_t n) {
+  snprintf(buf, n, "%s", !j || !j->has_health ? "—" : j->n_attention ? "" : "none");
+  size_t len = strlen(buf);
+  for (size_t k = 0; j && k < j->n_sensors && len + 2 < n; k++) {
+    if (!j->sensor[k].attention) continue;
+    snprintf(buf + len, n - len, "%s%s", len ? ", " : "", j->sensor[k].id);
+    len = strlen(buf);
+  }
+}
 
 /* The governing fatigue detail's remaining life in years: "> 1000" when capped, "—"
  * without fatigue details. */
@@ -200,6 +214,12 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
                         ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null()));
     }
     json_object_set_new(o, "findings", fd);
+    json_t *ga = json_array(); /* the gauges needing attention (issue 24; null: not assessed then) */
+    for (size_t k = 0; k < sa->n_sensors; k++)
+      if (sa->sensor[k].attention)
+        json_array_append_new(ga, json_pack("{s:s,s:s}", "id", sa->sensor[k].id, "why", sa->sensor[k].why));
+    json_object_set_new(o, "gauges_attention", sa->has_health ? ga : json_null());
+    if (!sa->has_health) json_decref(ga);
     json_object_set_new(o, "report", json_string(rep));
     json_array_append_new(arr, o);
   }
@@ -257,6 +277,9 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   }
   if (!len) snprintf(finds, sizeof finds, j ? "none" : "");
   cell[c++] = finds;
+  char gauges[256];
+  gauges_cell(j, gauges, sizeof gauges);
+  cell[c++] = gauges;
   if (j) {
     double rgb[3];
     condition_rgb(cond ? cond : "?", rgb);
@@ -311,15 +334,17 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
   y += 28;
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   char sub[240];
-  size_t n_bad = 0, n_none = 0;
+  size_t n_bad = 0, n_none = 0, n_gauges = 0;
   for (size_t i = 0; i < rows->n; i++) {
+    n_gauges += js[i] ? js[i]->n_attention : 0;
     if (!js[i])
       n_none++;
     else if (!js[i]->has_condition || js[i]->condition != SW_CONDITION_GOOD)
       n_bad++;
   }
-  snprintf(sub, sizeof sub, "%zu span(s): %zu on watch or alert, %zu not assessed · generated %s", rows->n,
-           n_bad, n_none, generated);
+  snprintf(sub, sizeof sub,
+           "%zu span(s): %zu on watch or alert, %zu not assessed; %zu gauge(s) need attention · generated %s",
+           rows->n, n_bad, n_none, n_gauges, generated);
   idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sub, false);
   y += 26;
   for (size_t i = 0; i <= rows->n; i++) {
@@ -355,14 +380,28 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
       any_f = any_f || js[i]->n_fatigue > 0;
     }
-  const char *notes[4];
+  /* the notes, then every gauge needing attention with its reasons (the column may be cut short) */
+  const char *notes[4 + IDX_MAX_GAUGE_NOTES];
+  char gnote[IDX_MAX_GAUGE_NOTES][512];
   int nn = 0;
   if (any_t) notes[nn++] = "f1 ref: f1 at the reference temperature (the calibration's temperature model).";
   if (any_t) notes[nn++] = "T: the period's median girder temperature.";
   if (any_x) notes[nn++] = "*: temperature extrapolated, the period lies beyond the baseline's temperatures.";
   if (any_f)
     notes[nn++] = "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.";
-  if (nn) {
+  int ng = 0;
+  for (size_t i = 0; i < rows->n; i++)
+    for (size_t k = 0; js[i] && k < js[i]->n_sensors; k++) {
+      const sw_stored_sensor_t *g = &js[i]->sensor[k];
+      if (!g->attention || ng == IDX_MAX_GAUGE_NOTES) continue;
+      char who[96];
+      if (line)
+        snprintf(who, sizeof who, "%s span %u", rows->row[i].bridge, rows->row[i].span);
+      else
+        snprintf(who, sizeof who, "span %u", rows->row[i].span);
+      snprintf(gnote[ng], sizeof gnote[ng], "Gauge %s of %s needs attention: %s.", g->id, who, g->why);
+      notes[nn++] = gnote[ng++];
+    }  if (nn) {
     y += 4;
     if (y > IDX_PAGE_H - IDX_MARGIN - 11 * nn - IDX_ROW_H) {
       cairo_show_page(cr);

@@ -1035,17 +1035,23 @@ static void health_vars(json_t *vars, const sw_template_t *t) {
   g_string_free(g, TRUE);
 }
 
+/* v with the decimals, a value that rounds to zero without a sign ("0.0", not "-0.0"). */
+static char *fixed_text(double v, int decimals, bool plus) {
+  if (fabs(v) < 0.5 * pow(10, -decimals)) v = 0;
+  return g_strdup_printf(plus && v != 0 ? "%+.*f" : "%.*f", decimals, v);
+}
+
 /* "12.3" of o[key] with the decimals, "—" when not a number. */
 static char *num_text(const json_t *o, const char *key, int decimals) {
   double v = jnum_or(o, key, NAN);
-  return isfinite(v) ? g_strdup_printf("%.*f", decimals, v) : g_strdup("—");
+  return isfinite(v) ? fixed_text(v, decimals, false) : g_strdup("—");
 }
 
 /* The change of o[key] from o[base] in percent, signed, "—" when either is missing. */
 static char *change_text(const json_t *o, const char *key, const char *base) {
   double v = jnum_or(o, key, NAN), b = jnum_or(o, base, NAN);
   if (!isfinite(v) || !isfinite(b) || b == 0) return g_strdup("—");
-  return g_strdup_printf("%+.1f", 100 * (v / b - 1));
+  return fixed_text(100 * (v / b - 1), 1, true);
 }
 
 /* A gauge's unusable passages by kind ("flat 3, dropout 1"), "" when none. */
@@ -1095,8 +1101,8 @@ static void table_health(lay_t *L) {
     g_free(s);
     return;
   }
-  static const column_t col[] = {{0.08, false}, {0.08, true}, {0.15, false}, {0.08, true}, {0.11, true},
-                                 {0.14, true},  {0.12, true}, {0.14, true},  {0.10, false}};
+  static const column_t col[] = {{0.08, false}, {0.08, true}, {0.13, false}, {0.08, true}, {0.11, true},
+                                 {0.14, true},  {0.12, true}, {0.14, true},  {0.12, false}};
   char *head[9] = {lab(L, SW_LABEL_hl_gauge),       lab(L, SW_LABEL_hl_usable),     lab(L, SW_LABEL_hl_unusable),
                    lab(L, SW_LABEL_hl_offset),      lab(L, SW_LABEL_hl_drift),      lab(L, SW_LABEL_hl_noise),
                    lab(L, SW_LABEL_hl_sens_model), lab(L, SW_LABEL_hl_sens_neighbours),

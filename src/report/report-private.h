@@ -35,7 +35,7 @@ typedef struct rp_words {
       *d_max, *findings, *life, *none, *filter, *filter_hint, *report_pdf, *assessment_json, *figures,
       *trends, *overview_pdf, *numbers, *code_checks, *located, *fatigue, *loads, *not_assessed, *summary_fmt,
       *span_fmt, *trends_alt_fmt, *figure_fmt, *sort_hint, *baseline, *f1_baseline, *f1_change, *damping,
-      *passages, *passages_used, *value_col, *shown_fmt, *no_trends;
+      *passages, *passages_used, *value_col, *shown_fmt, *no_trends, *gauges, *gauges_fmt;
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
 
@@ -60,6 +60,9 @@ void rp_num(rp_buf_t *b, double v, int decimals);
 void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w);
 /* The governing fatigue detail's remaining life ("> 1000", "—"). */
 void rp_life(rp_buf_t *b, const sw_stored_assessment_t *s);
+/* The gauges needing attention of a stored assessment as "S05, S09" (none: the word;
+ * "—" in one stored before the gauges' health, issue 24). */
+void rp_gauges(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w);
 
 /* One period of a span, read from its folder. */
 typedef struct rp_period {

@@ -153,6 +153,8 @@ static const rp_words_t words_en = {
     .value_col = "Value",
     .shown_fmt = "%u of %u rows shown",
     .no_trends = "No trends figure: fewer than two periods, or none drawable.",
+    .gauges = "Gauges needing attention",
+    .gauges_fmt = " %zu gauge(s) need attention.",
     .fig = {"", "strain history", "amplitude spectrum", "deflection along the span", "strain envelope",
             "degradation map", "strain mode shapes", "calibration curve", "trends", "3-D girder",
             "f₁ against temperature", "fatigue", "train masses"},
@@ -188,6 +190,8 @@ static const rp_words_t words_zh = {
     .loads = "荷载",
     .not_assessed = "尚未评估",
     .summary_fmt = "共 %zu 跨：%zu 跨为关注或警报。",
+    .gauges = "需关注的应变计",
+    .gauges_fmt = "%zu 个应变计需关注。",
     .span_fmt = "第 %u 跨",
     .trends_alt_fmt = "第 %u 跨 %zu 个监测期的趋势：f₁、d_max 及定位传感器处的损伤程度 α 与规范限值",
     .figure_fmt = "图 %u：%s",
@@ -293,6 +297,23 @@ void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t 
     if (isfinite(d->alpha_pct)) rp_printf(b, " %.0f", d->alpha_pct);
     if (isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct))
       rp_printf(b, " (%.0f–%.0f)", d->alpha_lo_pct, d->alpha_hi_pct);
+  }
+}
+
+void rp_gauges(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w) {
+  if (!s->has_health) {
+    rp_puts(b, "—");
+    return;
+  }
+  if (!s->n_attention) {
+    rp_esc(b, w->none);
+    return;
+  }
+  size_t m = 0;
+  for (size_t k = 0; k < s->n_sensors; k++) {
+    if (!s->sensor[k].attention) continue;
+    if (m++) rp_puts(b, ", ");
+    rp_esc(b, s->sensor[k].id);
   }
 }
 
@@ -740,6 +761,8 @@ static void line_row(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, c
   }
   rp_puts(b, "</td><td>");
   rp_findings(b, a, w);
+  rp_printf(b, "</td><td data-v=\"%zu\">", a->n_attention);
+  rp_gauges(b, a, w);
   bool g =
       a->fatigue_governing < a->n_fatigue && isfinite(a->fatigue[a->fatigue_governing].remaining_life_years);
   rp_puts(b, "</td><td class=\"n\" data-v=\"");
@@ -780,7 +803,7 @@ static void line_row_empty(rp_buf_t *b, const rp_site_t *s, const char *bridge, 
             linked ? "</a>" : "", span, span);
   rp_esc(b, s->w->not_assessed);
   rp_puts(b, "</span></span></td><td></td><td class=\"n\" data-v=\"\">—</td><td class=\"n\" "
-             "data-v=\"\">—</td><td class=\"n\" data-v=\"\">—</td><td>—</td><td class=\"n\" "
+             "data-v=\"\">—</td><td class=\"n\" data-v=\"\">—</td><td>—</td><td>—</td><td class=\"n\" "
              "data-v=\"\">—</td><td>—</td></tr>\n");
 }
 
@@ -789,14 +812,16 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   const rp_words_t *w = s->w;
   rp_buf_t b = {0}, href = {0};
   rp_page_begin(&b, s->t->lang, title, "", NULL, 0);
-  size_t spans = 0, bad = 0;
+  size_t spans = 0, bad = 0, gauges = 0;
   for (size_t i = 0; i < n; i++)
     for (size_t k = 0; k < br[i].n; k++) {
       spans++;
+      gauges += br[i].span[k].sa.n_attention;
       if (rp_condition_rank(br[i].span[k].sa.has_condition, br[i].span[k].sa.condition) != 0) bad++;
     }
   rp_puts(&b, "<p>");
   rp_printf(&b, w->summary_fmt, spans, bad);
+  rp_printf(&b, w->gauges_fmt, gauges);
   char path[SITE_PATH_MAX + 300];
   rp_pathf(path, sizeof path, "%s/index.pdf", s->dir);
   if (access(path, R_OK) == 0) {
@@ -814,7 +839,7 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   rp_esc(&b, w->sort_hint);
   rp_puts(&b, "</p>\n<div class=\"scroll\"><table id=\"spans\">\n<thead><tr>");
   const char *heads[] = {w->bridge, w->span,  w->condition, w->reason, w->f1,
-                         w->f1_ref, w->d_max, w->findings,  w->life,   w->latest};
+                         w->f1_ref, w->d_max, w->findings,  w->gauges, w->life, w->latest};
   for (size_t k = 0; k < sizeof heads / sizeof *heads; k++) {
     rp_puts(&b, "<th scope=\"col\">");
     rp_esc(&b, heads[k]);

@@ -457,14 +457,14 @@ typedef struct sw_plot_loads {
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 
-/* 14) The gauges' health (issue 24): four panels over the gauges' positions (m,
- * shared): the share of the period's passages each gauge was usable in (%), its noise
- * over the baseline's, its zero level's walk apart from the span's other gauges (µε a
- * month), and its sensitivity's change from the baseline's (%) against the model
- * (circles) and against its neighbours (squares); each panel with its rule's limits as
- * dashed lines. A gauge needing attention is drawn in vermillion everywhere and named in
- * the panels of its reasons (reasons: bit 1 usable, 2 noise, 4 zero level, 8 or 16
- * sensitivity — sw_health_reason_t's). NaN values are not drawn. SW_EDATA without gauges. */
+/* 14) The gauges' health (issue 24): at every gauge (x: its position, m) four bars, each
+ * rule's measure as a share of its limit (y; 1: at the limit, the dashed line): the
+ * passages it was unusable in over the share allowed (100 − min_usable_pct), its noise
+ * ratio's excess over the baseline over the allowed excess (noise_factor − 1), |its zero
+ * walk| over drift_limit_ue_month, and the larger |sensitivity change| (model or
+ * neighbours) over sensitivity_limit_pct; a bar beyond its limit outlined, a gauge
+ * needing attention (reasons ≠ 0) named in vermillion. NaN values draw no bar. SW_EDATA
+ * without gauges. */
 typedef struct sw_plot_health {
   const char *title;
   size_t n;
