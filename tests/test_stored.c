@@ -306,6 +306,64 @@ static void test_loads_round_trip(void) {
   free(a);
 }
 
+/* The gauges' health (issue 24): sensors[] and health written, read back; an
+ * assessment without them (every one stored before) has no health. */
+static void test_health_round_trip(void) {
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!a) abort();
+  sw_span_health_t *h = &a->health;
+  h->assessed = true;
+  h->time_s = 1790000000;
+  h->n = 2;
+  h->n_attention = 1;
+  sw_health_rules_default(&h->rules);
+  snprintf(h->load_basis, sizeof h->load_basis, "nominal loads");
+  h->gauge[0] = (sw_gauge_health_t){.id = "S04", .usable_share = 1, .offset_ue = 1.5, .noise_ue = 0.5,
+                                    .sensitivity_model = 0.99, .sensitivity_neighbours = NAN};
+  h->gauge[1] = (sw_gauge_health_t){.id = "S05",
+                                    .n_passages = 30,
+                                    .n_usable = 27,
+                                    .usable_share = 0.9,
+                                    .offset_ue = -2,
+                                    .noise_ue = 1.5,
+                                    .noise_baseline_ue = 0.5,
+                                    .sensitivity_model = 1.01,
+                                    .sensitivity_neighbours = 1.02,
+                                    .attention = true,
+                                    .reasons = SW_HEALTH_NOISE,
+                                    .why = "noise 1.50 ue, 3.0 x the baseline's 0.50 ue"};
+  h->gauge[1].faults[sw_health_fault_kind_of("dropout: one value")] = 3;
+  json_t *j = sw_assessment_to_json(a, "2026-09", NULL, 0);
+  json_t *g1 = json_array_get(json_object_get(j, "sensors"), 1);
+  CHECK(json_array_size(json_object_get(j, "sensors")) == 2);
+  CHECK_STR(json_string_value(json_object_get(g1, "id")), "S05");
+  CHECK(json_integer_value(json_object_get(json_object_get(g1, "unusable"), "dropout")) == 3);
+  CHECK_STR(json_string_value(json_array_get(json_object_get(g1, "attention_reasons"), 0)), "noise");
+  CHECK(json_is_null(json_object_get(json_array_get(json_object_get(j, "sensors"), 0), "sensitivity_neighbours")));
+  CHECK(json_integer_value(json_object_get(json_object_get(j, "health"), "n_attention")) == 1);
+  char *text = j ? json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(15)) : NULL;
+  json_decref(j);
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_stored_assessment_t s;
+  CHECK(text && sw_assessment_from_json(&ctx, text, "health round trip", &s) == SW_OK);
+  free(text);
+  CHECK(s.has_health && s.health_time_s == 1790000000 && s.n_sensors == 2 && s.n_attention == 1);
+  if (s.n_sensors == 2) {
+    CHECK_STR(s.sensor[1].id, "S05");
+    CHECK(s.sensor[1].attention && !s.sensor[0].attention);
+    CHECK_ABS(s.sensor[1].noise_ue, 1.5, 0);
+    CHECK_ABS(s.sensor[1].usable_share, 0.9, 0);
+    CHECK(isnan(s.sensor[0].sensitivity_neighbours));
+    CHECK_STR(s.sensor[1].why, "noise 1.50 ue, 3.0 x the baseline's 0.50 ue");
+  }
+  sw_stored_assessment_free(&s);
+  CHECK(sw_assessment_from_json(&ctx, "{\"schema\":5,\"span\":2}", "no health", &s) == SW_OK);
+  CHECK(!s.has_health && s.n_sensors == 0);
+  sw_stored_assessment_free(&s);
+  free(a);
+}
+
 static void test_refused(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -328,6 +386,7 @@ int main(void) {
   test_version_4();
   test_round_trip();
   test_loads_round_trip();
+  test_health_round_trip();
   test_refused();
   return check_summary();
 }

@@ -654,8 +654,10 @@ static void test_builtin(void) {
     }
     CHECK(t->n_items > 10);
     size_t figs = 0, temp_fig = 0, temp_table = 0, fat_fig = 0, fat_table = 0, load_fig = 0, load_table = 0,
-           il_fig = 0;
+           il_fig = 0, hl_fig = 0, hl_table = 0;
     for (size_t j = 0; j < t->n_items; j++) {
+      hl_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "health") == 0;
+      hl_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "health") == 0;
       figs += t->item[j].op == SW_TEMPLATE_FIGURE;
       temp_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "temperature") == 0;
       temp_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "temperature") == 0;
@@ -665,7 +667,9 @@ static void test_builtin(void) {
       load_table += t->item[j].op == SW_TEMPLATE_TABLE && strcmp(t->item[j].name, "loads") == 0;
       il_fig += t->item[j].op == SW_TEMPLATE_FIGURE && strcmp(t->item[j].name, "influence-lines") == 0;
     }
-    CHECK(figs == 13);
+    CHECK(figs == 14);
+    /* and the gauges' health, figure and table (issue 24) */
+    CHECK(hl_fig == 1 && hl_table == 1);
     /* and the weighing's influence lines (issue 21) */
     CHECK(il_fig == 1);
     /* both place the fatigue figure and table (issue 20) */
