@@ -1499,8 +1499,8 @@ static unsigned trend_ranges(const sw_extractor_t *x, size_t n, size_t ka, size_
  * vibration has died out, subtracted everywhere. Each healthy gauge's zero level
  * (offset_ue: the mean of the quiet part before the passage, else after it, as read)
  * and its noise (noise_ue: the rms of that part less the trend) go into f on the way:
- * two passes over at most TREND_FIT_S of record a gauge, the gauges' health (issue
- * 24, assess/health.c) from them. */
+ * two passes over every NOISE_STRIDE-th sample of at most TREND_FIT_S of record a
+ * gauge, for the gauges' health (issue 24, assess/health.c). */
 static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
                                 size_t ka, size_t kb, sw_passage_features_t *f) {
   sw_index_range_t ranges[2];
@@ -1510,18 +1510,21 @@ static sw_status_t remove_trend(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *
   /* the quiet part the levels are read from: the one before the train when there is
    * one (the free vibration after it may not have died out entirely) */
   sw_index_range_t qr = ranges[0];
-  double inv_m = 1.0 / (double)(qr.end - qr.begin);
+  /* every NOISE_STRIDE-th sample: hundreds give the level and the rms within a few per
+   * cent, and the median over a period's passages within one */
+  size_t m = (qr.end - qr.begin + NOISE_STRIDE - 1) / NOISE_STRIDE;
+  double inv_m = 1.0 / (double)m;
   for (size_t q = 0; q < nh; q++) {
     x->chp[q] = x->y + chs[q] * n;
     double sum = 0;
-    for (size_t k = qr.begin; k < qr.end; k++)
+    for (size_t k = qr.begin; k < qr.end; k += NOISE_STRIDE)
       sum += x->chp[q][k];
     f->sensor[chs[q]].offset_ue = sum * inv_m;
   }
   sw_status_t st = sw_detrend_poly_channels(ctx, x->chp, nh, n, order, ranges, nr, NULL);
   for (size_t q = 0; st == SW_OK && q < nh; q++) {
     double ss = 0;
-    for (size_t k = qr.begin; k < qr.end; k++)
+    for (size_t k = qr.begin; k < qr.end; k += NOISE_STRIDE)
       ss += x->chp[q][k] * x->chp[q][k];
     f->sensor[chs[q]].noise_ue = sqrt(ss * inv_m);
   }
