@@ -290,7 +290,10 @@ of the period and of the baseline, each fitted to all their passages' free
 vibrations), the degree alpha (%) with a 95 % interval from the strain change and,
 when its interval is narrow enough (*assessment.beta_max_halfwidth_pct*), from beta,
 and the condition *good*, *watch* or *alert* with its reasons (rules: the
-configuration's *assessment* section). Writes the assessment JSON and stores each span's in the
+configuration's *assessment* section), and the gauges' health: per strain gauge the
+share of passages it was usable in, its zero level and that level's walk, its noise,
+its sensitivity against the model and its neighbours, and whether it needs attention
+(rules: the *health* section; *sensors[]* in the JSON). Writes the assessment JSON and stores each span's in the
 archive.
 
 *-c*, *--config* _CONFIG_
@@ -320,8 +323,8 @@ and writes into _DIR_/_bridge_/span-_n_/_ID_/: assessment.json, the figures (str
 history and spectrum of the period's median passage, deflection from strain,
 peak-strain envelope, degradation map, strain mode shapes, calibration curves,
 trends over the periods, f1 against temperature, the fatigue S-N diagram and damage
-of the span's fatigue details, the period's train-mass histogram per train type) as
-PNG and vector PDF, the 3-D girder fig-9-girder.png,
+of the span's fatigue details, the period's train-mass histogram per train type, the
+gauges' health) as PNG and vector PDF, the 3-D girder fig-9-girder.png,
 and the paged condition report report.pdf (A4) with page-1.png ... of its pages. The
 folder appears complete or not at all. Then the bridge's overview
 _DIR_/_bridge_/index.json and index.pdf, the latest condition of every span in the
