@@ -73,10 +73,9 @@ typedef struct plot_fixture {
   sw_plot_health_t health;
 } plot_fixture_t;
 
-static const char *const fx_names[FX_N_FIG] = {"history",     "spectrum", "deflection",  "envelope",
-                                               "degradation", "modes",    "calibration", "trends",
-                                               "temperature", "fatigue",  "loads",       "influence-lines",
-                                               "health"};
+static const char *const fx_names[FX_N_FIG] = {
+    "history", "spectrum",    "deflection", "envelope", "degradation",     "modes", "calibration",
+    "trends",  "temperature", "fatigue",    "loads",    "influence-lines", "health"};
 
 /* f1 of the temperature fixture: 8.16 Hz at 15 degC, -0.1 %/degC, 6 % stiffer at full
  * freeze below a knee at 0 degC ramping over 3 degC */
@@ -292,7 +291,8 @@ static void fx_fill_health(plot_fixture_t *f) {
     snprintf(f->hg_id[j], sizeof f->hg_id[j], "S%02zu", j + 1);
     f->hg_ids[j] = f->hg_id[j];
     f->hg_x[j] = 0.3 + (double)j;
-    use[j] = 100, noise[j] = 1 + 0.02 * fx_noise(900 + (unsigned)j), drift[j] = 2.5 * fx_noise(950 + (unsigned)j);
+    use[j] = 100, noise[j] = 1 + 0.02 * fx_noise(900 + (unsigned)j),
+    drift[j] = 2.5 * fx_noise(950 + (unsigned)j);
     sm[j] = 1.2 * fx_noise(1000 + (unsigned)j), sn[j] = 0.8 * fx_noise(1050 + (unsigned)j);
     if (j < 2 || j >= n - 2) sm[j] = sn[j] = NAN;
     f->hg_reasons[j] = 0;

@@ -697,8 +697,8 @@ static void test_migrate_v2(void) {
     }
     CHECK(layout_zero);
     CHECK(loads_nan);
-    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));   /* version 2's columns kept */
-    CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0'); /* version 4's: not measured */
+    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));       /* version 2's columns kept */
+    CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0');     /* version 4's: not measured */
     CHECK(isnan(f->sensor[15].offset_ue) && isnan(f->sensor[15].noise_ue)); /* version 9's: likewise */
   }
   sw_archive_free_passages(got, n);

@@ -187,8 +187,7 @@ static void test_span_health(void) {
   /* S24: 1.2 against the model (its baseline's 1 within the finite elements' 0.3 %) and
    * against the neighbours */
   g = gauge(h, "S24");
-  CHECK(g && g->attention &&
-        g->reasons == (SW_HEALTH_SENSITIVITY_MODEL | SW_HEALTH_SENSITIVITY_NEIGHBOURS));
+  CHECK(g && g->attention && g->reasons == (SW_HEALTH_SENSITIVITY_MODEL | SW_HEALTH_SENSITIVITY_NEIGHBOURS));
   if (g) {
     CHECK_REL(g->sensitivity_model / g->sensitivity_model_baseline, 1.2, 1e-9);
     CHECK_REL(g->sensitivity_model_baseline, 1.0, 5e-3);
@@ -242,7 +241,8 @@ static void test_rules(void) {
   sw_health_rules_from_config(cfg, &r);
   CHECK_ABS(r.min_usable_share, 0.9, 1e-12);
   CHECK_STR(sw_health_reason_name(SW_HEALTH_OFFSET_DRIFT), "offset_drift");
-  CHECK(sw_health_fault_kind_of("flat (spread 0 ue)") == 0 && sw_health_fault_kind_of("clipped at 2 ue") == 1);
+  CHECK(sw_health_fault_kind_of("flat (spread 0 ue)") == 0 &&
+        sw_health_fault_kind_of("clipped at 2 ue") == 1);
   CHECK(sw_health_fault_kind_of("something else") == SW_HEALTH_FAULT_KINDS - 1);
   sw_config_destroy(cfg);
 }

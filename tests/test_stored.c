@@ -318,8 +318,12 @@ static void test_health_round_trip(void) {
   h->n_attention = 1;
   sw_health_rules_default(&h->rules);
   snprintf(h->load_basis, sizeof h->load_basis, "nominal loads");
-  h->gauge[0] = (sw_gauge_health_t){.id = "S04", .usable_share = 1, .offset_ue = 1.5, .noise_ue = 0.5,
-                                    .sensitivity_model = 0.99, .sensitivity_neighbours = NAN};
+  h->gauge[0] = (sw_gauge_health_t){.id = "S04",
+                                    .usable_share = 1,
+                                    .offset_ue = 1.5,
+                                    .noise_ue = 0.5,
+                                    .sensitivity_model = 0.99,
+                                    .sensitivity_neighbours = NAN};
   h->gauge[1] = (sw_gauge_health_t){.id = "S05",
                                     .n_passages = 30,
                                     .n_usable = 27,
@@ -339,7 +343,8 @@ static void test_health_round_trip(void) {
   CHECK_STR(json_string_value(json_object_get(g1, "id")), "S05");
   CHECK(json_integer_value(json_object_get(json_object_get(g1, "unusable"), "dropout")) == 3);
   CHECK_STR(json_string_value(json_array_get(json_object_get(g1, "attention_reasons"), 0)), "noise");
-  CHECK(json_is_null(json_object_get(json_array_get(json_object_get(j, "sensors"), 0), "sensitivity_neighbours")));
+  CHECK(json_is_null(
+      json_object_get(json_array_get(json_object_get(j, "sensors"), 0), "sensitivity_neighbours")));
   CHECK(json_integer_value(json_object_get(json_object_get(j, "health"), "n_attention")) == 1);
   char *text = j ? json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(15)) : NULL;
   json_decref(j);

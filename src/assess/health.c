@@ -117,8 +117,8 @@ typedef struct train_cache {
   sw_train_model_t *t[HEALTH_MAX_TRAINS];
 } train_cache_t;
 
-static const sw_train_model_t *train_of(train_cache_t *c, const sw_config_t *cfg, const sw_train_library_t *lib,
-                                        const sw_passage_features_t *p) {
+static const sw_train_model_t *train_of(train_cache_t *c, const sw_config_t *cfg,
+                                        const sw_train_library_t *lib, const sw_passage_features_t *p) {
   if (!cfg || !p->train[0] || sw_match_is_unknown(p)) return NULL;
   for (size_t i = 0; i < c->n; i++)
     if (strcmp(c->name[i], p->train) == 0) return c->t[i];
@@ -182,8 +182,8 @@ static sw_status_t ws_alloc(sw_ctx_t *ctx, health_ws_t *w, const sw_span_model_t
   w->u = sw_calloc(ctx, sp->n_dof + 1, sizeof *w->u);
   w->use = sw_calloc(ctx, SW_HEALTH_MAX_GAUGES, sizeof *w->use);
   w->col = sw_calloc(ctx, ns + 1, sizeof *w->col);
-  if (w->offset && w->noise && w->model && w->loo && w->E && w->Em && w->sm && w->sl && w->f && w->u && w->use &&
-      w->col)
+  if (w->offset && w->noise && w->model && w->loo && w->E && w->Em && w->sm && w->sl && w->f && w->u &&
+      w->use && w->col)
     return SW_OK;
   ws_free(w);
   return SW_ENOMEM;
@@ -206,8 +206,8 @@ static bool all_weighed(train_cache_t *tc, const sw_config_t *cfg, const sw_trai
  * sensor order; NAN for a sensor the model lacks), in the updated model's scale and
  * with the train's loads (scale: model ratio × weighed over nominal mass), and which of
  * its gauges are judged (w->use). false when the passage gives no sensitivity. */
-static bool passage_model(const sw_span_model_t *sp, const sw_train_model_t *t, const sw_passage_features_t *p,
-                          double scale, health_ws_t *w) {
+static bool passage_model(const sw_span_model_t *sp, const sw_train_model_t *t,
+                          const sw_passage_features_t *p, double scale, health_ws_t *w) {
   size_t ns = p->n_sensors;
   if (!t || ns > SW_HEALTH_MAX_GAUGES || !p->profile_ue || !(scale > 0)) return false;
   double level[SW_HEALTH_MAX_GAUGES], peak = 0;
@@ -346,8 +346,8 @@ static void add_reason(sw_gauge_health_t *g, sw_health_reason_t r, const char *w
 static void judge(const sw_health_rules_t *r, sw_gauge_health_t *g) {
   char w[128];
   if (g->n_passages >= r->min_passages && g->usable_share < r->min_usable_share) {
-    snprintf(w, sizeof w, "usable in %.0f %% of the passages (at least %.0f %% wanted)", 100 * g->usable_share,
-             100 * r->min_usable_share);
+    snprintf(w, sizeof w, "usable in %.0f %% of the passages (at least %.0f %% wanted)",
+             100 * g->usable_share, 100 * r->min_usable_share);
     add_reason(g, SW_HEALTH_USABLE, w);
   }
   if (g->noise_ue > r->noise_factor * g->noise_baseline_ue && g->noise_ue > r->noise_floor_ue) {

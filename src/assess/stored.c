@@ -250,13 +250,15 @@ static json_t *gauge_json(const sw_gauge_health_t *g) {
   json_object_set_new(o, "sensitivity_model", assess_json_num(g->sensitivity_model));
   json_object_set_new(o, "sensitivity_model_baseline", assess_json_num(g->sensitivity_model_baseline));
   json_object_set_new(o, "sensitivity_neighbours", assess_json_num(g->sensitivity_neighbours));
-  json_object_set_new(o, "sensitivity_neighbours_baseline", assess_json_num(g->sensitivity_neighbours_baseline));
+  json_object_set_new(o, "sensitivity_neighbours_baseline",
+                      assess_json_num(g->sensitivity_neighbours_baseline));
   json_t *t = json_object();
   json_object_set_new(t, "periods", json_integer((json_int_t)g->n_periods));
   json_object_set_new(t, "usable_share_per_month", assess_json_num(g->usable_trend_per_month));
   json_object_set_new(t, "offset_ue_per_month", assess_json_num(g->offset_trend_ue_per_month));
   json_object_set_new(t, "noise_ue_per_month", assess_json_num(g->noise_trend_ue_per_month));
-  json_object_set_new(t, "sensitivity_model_per_month", assess_json_num(g->sensitivity_model_trend_per_month));
+  json_object_set_new(t, "sensitivity_model_per_month",
+                      assess_json_num(g->sensitivity_model_trend_per_month));
   json_object_set_new(t, "sensitivity_neighbours_per_month",
                       assess_json_num(g->sensitivity_neighbours_trend_per_month));
   json_object_set_new(o, "trend", t);
@@ -276,8 +278,8 @@ static json_t *health_json(const sw_span_health_t *h) {
                    "model_ratio", assess_json_num(h->model_ratio), "load_basis", h->load_basis,
                    "span_drift_ue_per_month", assess_json_num(h->span_drift_ue_per_month), "n_attention",
                    (json_int_t)h->n_attention, "attention", ids, "rules", "min_usable_pct",
-                   100 * r->min_usable_share, "noise_factor", r->noise_factor, "noise_floor_ue", r->noise_floor_ue,
-                   "offset_drift_ue_month", r->offset_drift_ue_month, "sensitivity_pct",
+                   100 * r->min_usable_share, "noise_factor", r->noise_factor, "noise_floor_ue",
+                   r->noise_floor_ue, "offset_drift_ue_month", r->offset_drift_ue_month, "sensitivity_pct",
                    100 * r->sensitivity_share, "min_passages", (json_int_t)r->min_passages);
 }
 

@@ -445,7 +445,8 @@ static const char *const stmt_sql[ST_COUNT] = {
         "?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35, ?36, ?37, ?38)",
     [ST_INSERT_SENSOR] =
         "INSERT INTO sensor_features(passage_id, idx, sensor, faulty, fault, peak_ue, mode_amp, "
-        "mode_phase_rad, area_ue_s, offset_ue, noise_ue) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+        "mode_phase_rad, area_ue_s, offset_ue, noise_ue) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+        "?11)",
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_AXLE] =

@@ -72,7 +72,8 @@ static sw_status_t gauge_history(sw_ctx_t *ctx, sw_archive_t *a, const char *bri
   *n = 0;
   char **periods = NULL, **results = NULL;
   size_t np = 0, cap = 0;
-  sw_status_t st = sw_archive_get_assessments(ctx, a, bridge, span, baseline, period, &periods, &results, &np);
+  sw_status_t st =
+      sw_archive_get_assessments(ctx, a, bridge, span, baseline, period, &periods, &results, &np);
   for (size_t i = 0; st == SW_OK && i < np; i++) {
     if (strcmp(periods[i], period) == 0) continue;
     sw_stored_assessment_t sa;
@@ -109,7 +110,8 @@ static sw_status_t assess_health(sw_ctx_t *ctx, sw_archive_t *a, const sw_config
                                  const sw_train_library_t *lib, const sw_span_model_t *sp, const char *bridge,
                                  const char *period, const char *baseline, const sw_span_calibration_t *cal,
                                  const sw_passage_features_t *const *base, size_t nb,
-                                 const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t *sa) {
+                                 const sw_passage_features_t *const *cur, size_t nc,
+                                 sw_span_assessment_t *sa) {
   sw_train_library_t *own = NULL;
   sw_status_t st = lib ? SW_OK : sw_train_library_load(ctx, &own);
   sw_gauge_history_t *hist = NULL;
@@ -181,8 +183,8 @@ sw_status_t sw_pipeline_assess_span(sw_ctx_t *ctx, sw_archive_t *a, const sw_con
   }
   if (st == SW_OK)
     st = assess_health(ctx, a, cfg, res->lib, sp, model->name, period, used_baseline, have_cal ? &cal : NULL,
-                       (const sw_passage_features_t *const *)base, nb, (const sw_passage_features_t *const *)cur,
-                       nc, *sa);
+                       (const sw_passage_features_t *const *)base, nb,
+                       (const sw_passage_features_t *const *)cur, nc, *sa);
   char **rp = NULL, **rr = NULL;
   size_t nr = 0;
   if (st == SW_OK) st = sw_archive_get_rejections(ctx, a, sp->number, period, &rp, &rr, &nr);

@@ -122,13 +122,14 @@ typedef struct idx_cols {
   bool right[IDX_COLS_MAX];
 } idx_cols_t;
 
-static const idx_cols_t bridge_cols = {11,
-                                       false,
-                                       {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref",
-                                        "T (°C)", "dmax (mm)", "Life (a)", "Findings (α)", "Gauges"},
-                                       {0, 26, 68, 114, 166, 204, 240, 272, 324, 364, 424},
-                                       {24, 40, 44, 50, 36, 34, 30, 50, 38, 58, 58},
-                                       {false, false, false, false, true, true, true, true, true, false, false}};
+static const idx_cols_t bridge_cols = {
+    11,
+    false,
+    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)", "Life (a)",
+     "Findings (α)", "Gauges"},
+    {0, 26, 68, 114, 166, 204, 240, 272, 324, 364, 424},
+    {24, 40, 44, 50, 36, 34, 30, 50, 38, 58, 58},
+    {false, false, false, false, true, true, true, true, true, false, false}};
 static const idx_cols_t line_cols = {
     12,
     true,
@@ -401,7 +402,8 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
         snprintf(who, sizeof who, "span %u", rows->row[i].span);
       snprintf(gnote[ng], sizeof gnote[ng], "Gauge %s of %s needs attention: %s.", g->id, who, g->why);
       notes[nn++] = gnote[ng++];
-    }  if (nn) {
+    }
+  if (nn) {
     y += 4;
     if (y > IDX_PAGE_H - IDX_MARGIN - 11 * nn - IDX_ROW_H) {
       cairo_show_page(cr);

@@ -1030,8 +1030,9 @@ static void health_vars(json_t *vars, const sw_template_t *t) {
   size_t k;
   const json_t *id;
   json_array_foreach(json_object_get(h, "attention"), k, id)
-    g_string_append_printf(g, "%s%s", k ? ", " : "", json_string_value(id) ? json_string_value(id) : "");
-  json_object_set_new(vars, "health_attention", json_string(g->len ? g->str : t->label[SW_LABEL_hl_none_needed]));
+      g_string_append_printf(g, "%s%s", k ? ", " : "", json_string_value(id) ? json_string_value(id) : "");
+  json_object_set_new(vars, "health_attention",
+                      json_string(g->len ? g->str : t->label[SW_LABEL_hl_none_needed]));
   g_string_free(g, TRUE);
 }
 
@@ -1060,7 +1061,7 @@ static char *unusable_text(const json_t *g) {
   const char *k;
   const json_t *v;
   json_object_foreach((json_t *)json_object_get(g, "unusable"), k, v)
-    g_string_append_printf(s, "%s%s %lld", s->len ? ", " : "", k, (long long)json_integer_value(v));
+      g_string_append_printf(s, "%s%s %lld", s->len ? ", " : "", k, (long long)json_integer_value(v));
   char *e = esc(s->str);
   g_string_free(s, TRUE);
   return e;
@@ -1103,10 +1104,10 @@ static void table_health(lay_t *L) {
   }
   static const column_t col[] = {{0.08, false}, {0.08, true}, {0.13, false}, {0.08, true}, {0.11, true},
                                  {0.14, true},  {0.12, true}, {0.14, true},  {0.12, false}};
-  char *head[9] = {lab(L, SW_LABEL_hl_gauge),       lab(L, SW_LABEL_hl_usable),     lab(L, SW_LABEL_hl_unusable),
-                   lab(L, SW_LABEL_hl_offset),      lab(L, SW_LABEL_hl_drift),      lab(L, SW_LABEL_hl_noise),
-                   lab(L, SW_LABEL_hl_sens_model), lab(L, SW_LABEL_hl_sens_neighbours),
-                   lab(L, SW_LABEL_hl_attention)};
+  char *head[9] = {
+      lab(L, SW_LABEL_hl_gauge),      lab(L, SW_LABEL_hl_usable),          lab(L, SW_LABEL_hl_unusable),
+      lab(L, SW_LABEL_hl_offset),     lab(L, SW_LABEL_hl_drift),           lab(L, SW_LABEL_hl_noise),
+      lab(L, SW_LABEL_hl_sens_model), lab(L, SW_LABEL_hl_sens_neighbours), lab(L, SW_LABEL_hl_attention)};
   char **rows = calloc(9 * n, sizeof *rows);
   if (!rows) {
     L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");

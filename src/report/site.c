@@ -838,8 +838,8 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   rp_puts(&b, "\"></output> ");
   rp_esc(&b, w->sort_hint);
   rp_puts(&b, "</p>\n<div class=\"scroll\"><table id=\"spans\">\n<thead><tr>");
-  const char *heads[] = {w->bridge, w->span,  w->condition, w->reason, w->f1,
-                         w->f1_ref, w->d_max, w->findings,  w->gauges, w->life, w->latest};
+  const char *heads[] = {w->bridge, w->span,     w->condition, w->reason, w->f1,    w->f1_ref,
+                         w->d_max,  w->findings, w->gauges,    w->life,   w->latest};
   for (size_t k = 0; k < sizeof heads / sizeof *heads; k++) {
     rp_puts(&b, "<th scope=\"col\">");
     rp_esc(&b, heads[k]);

@@ -108,10 +108,10 @@ static const char *const known_keys[] = {"span",
 /* only in header and footer */
 static const char *const page_keys[] = {"page", "pages"};
 
-static const char *const figure_names[] = {"strain-history", "spectrum",     "deflection",  "strain-envelope",
-                                           "degradation",    "strain-modes", "calibration", "trends",
-                                           "girder",         "temperature",  "fatigue",     "loads",
-                                           "influence-lines", "health"};
+static const char *const figure_names[] = {
+    "strain-history", "spectrum",    "deflection",      "strain-envelope", "degradation",
+    "strain-modes",   "calibration", "trends",          "girder",          "temperature",
+    "fatigue",        "loads",       "influence-lines", "health"};
 static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature",
                                           "fatigue",     "loads",    "health"};
 

@@ -959,22 +959,22 @@ size_t sw_health_fault_kind_of(const char *fault);
 typedef struct sw_gauge_health {
   char id[SW_ID_MAX];
   double x_m;
-  size_t n_passages, n_usable;        /* the period's passages; those it was usable in */
-  double usable_share;                /* n_usable / n_passages */
+  size_t n_passages, n_usable;          /* the period's passages; those it was usable in */
+  double usable_share;                  /* n_usable / n_passages */
   size_t faults[SW_HEALTH_FAULT_KINDS]; /* passages it was unusable in, by kind */
-  double offset_ue;                   /* median zero level over the period (µε, as read) */
-  double offset_baseline_ue;          /* ... over the baseline */
-  double offset_drift_ue_per_month;   /* the median's walk from the previous stored period (the baseline
-                                         when none) to this one, over the months between them */
+  double offset_ue;                     /* median zero level over the period (µε, as read) */
+  double offset_baseline_ue;            /* ... over the baseline */
+  double offset_drift_ue_per_month;     /* the median's walk from the previous stored period (the baseline
+                                           when none) to this one, over the months between them */
   double offset_drift_rel_ue_per_month; /* the same less the span's median walk (what the rule judges:
                                            the girder's temperature moves every gauge's zero alike) */
-  double noise_ue, noise_baseline_ue; /* median quiet-record rms, the period's and the baseline's (µε) */
-  double sensitivity_model;           /* median over the period's passages of library trains of the
-                                         gauge's quasi-static strain over the updated model's with the
-                                         train's loads (weighed, or nominal: sw_span_health_t.load_basis) */
+  double noise_ue, noise_baseline_ue;   /* median quiet-record rms, the period's and the baseline's (µε) */
+  double sensitivity_model;             /* median over the period's passages of library trains of the
+                                           gauge's quasi-static strain over the updated model's with the
+                                           train's loads (weighed, or nominal: sw_span_health_t.load_basis) */
   double sensitivity_model_baseline;
-  double sensitivity_neighbours;      /* median of its strain over what the model's strain distribution
-                                         scaled to the OTHER gauges implies there (leave-one-out) */
+  double sensitivity_neighbours; /* median of its strain over what the model's strain distribution
+                                    scaled to the OTHER gauges implies there (leave-one-out) */
   double sensitivity_neighbours_baseline;
   /* the trends over the stored periods and this one: least-squares slopes per month of the
    * periods' medians (NAN with fewer than two periods); n_periods counts them */
@@ -1052,9 +1052,9 @@ typedef struct sw_span_assessment {
   sw_condition_t condition;
   char why[1024];
   sw_fatigue_assessment_t
-      fatigue;           /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
-  bool have_loads;       /* loads filled (sw_pipeline_assess_span) */
-  sw_load_stats_t loads; /* the period's load statistics (issue 21) */
+      fatigue;             /* n 0: no fatigue details on the span (sw_pipeline_assess_span fills it) */
+  bool have_loads;         /* loads filled (sw_pipeline_assess_span) */
+  sw_load_stats_t loads;   /* the period's load statistics (issue 21) */
   sw_span_health_t health; /* the gauges' health (issue 24; sw_pipeline_assess_span fills it: assessed) */
 } sw_span_assessment_t;
 
@@ -1155,8 +1155,8 @@ typedef struct sw_stored_assessment {
   size_t fatigue_governing; /* index in fatigue, SIZE_MAX: none */
   bool has_loads;           /* the loads block (none before issue 21) */
   sw_stored_loads_t loads;
-  bool has_health;            /* the gauges' health (none before issue 24) */
-  long long health_time_s;    /* the period's median passage time */
+  bool has_health;         /* the gauges' health (none before issue 24) */
+  long long health_time_s; /* the period's median passage time */
   size_t n_sensors, n_attention;
   sw_stored_sensor_t *sensor; /* n_sensors, owned: sw_stored_assessment_free */
 } sw_stored_assessment_t;

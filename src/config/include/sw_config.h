@@ -257,14 +257,14 @@ typedef struct sw_cfg_weighing {
 /* The gauges' health (issue 24, README "The gauges' health"): when a gauge needs
  * attention. */
 typedef struct sw_cfg_health {
-  double min_usable_pct;               /* usable in fewer than this share of the period's passages (80 %) */
-  double noise_factor;                 /* quiet-record noise above this times the baseline's (2) ... */
-  double noise_floor_ue;               /* ... and above this (0.1 µε: below it no noise matters) */
-  double offset_drift_ue_month;        /* zero level walking faster than this apart from the span's other
-                                          gauges (15 µε a month) */
-  double sensitivity_pct;              /* sensitivity against the model or the neighbours changed by more than
-                                          this from the baseline's (10 %) */
-  unsigned min_passages;               /* a statistic from fewer passages is not judged (5) */
+  double min_usable_pct;        /* usable in fewer than this share of the period's passages (80 %) */
+  double noise_factor;          /* quiet-record noise above this times the baseline's (2) ... */
+  double noise_floor_ue;        /* ... and above this (0.1 µε: below it no noise matters) */
+  double offset_drift_ue_month; /* zero level walking faster than this apart from the span's other
+                                   gauges (15 µε a month) */
+  double sensitivity_pct;       /* sensitivity against the model or the neighbours changed by more than
+                                   this from the baseline's (10 %) */
+  unsigned min_passages;        /* a statistic from fewer passages is not judged (5) */
 } sw_cfg_health_t;
 
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */

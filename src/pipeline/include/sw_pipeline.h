@@ -227,7 +227,7 @@ typedef struct sw_span_result {
   bool keep;
   const sw_train_library_t *lib; /* given: the train library for the gauges' sensitivities (NULL: loaded
                                     for the call) */
-  json_t *json; /* NULL: the span has no passages in the period */
+  json_t *json;                  /* NULL: the span has no passages in the period */
   sw_span_assessment_t *assessment;
   char baseline[SW_ID_MAX]; /* a period, or ranges and lists of them (sw_baseline_parse) */
   long long rejected;
