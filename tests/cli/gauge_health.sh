@@ -8,8 +8,9 @@
 # sanitizer build: 10, the path and not the statistics).
 BIN=$1
 . "$(dirname "$0")/lib/harness.sh"
-N=30
-[ "${SW_QUICK:-0}" = 1 ] && N=10
+# the statistics' tolerances (below) at 30 passages; SW_QUICK's 10 get wider ones
+N=30 TN=0.03 TW=6 TS=0.03
+[ "${SW_QUICK:-0}" = 1 ] && N=10 TN=0.08 TW=15 TS=0.06
 js() { python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['spans'][0]; print($2)" "$1"; }
 
 # the preset's noise: the healthy gauges' level, tripled at S05
@@ -52,7 +53,7 @@ for p in 2026-10 2026-11; do
   check '[ "$(js "$j" "s[\"condition\"]")" = good ]' "$p: the span good ($(js "$j" "s['condition_reasons']"))"
   # the noise against the simulated truth: the preset's level, S05 three times it (the
   # median of 30 rms of ~2000 samples: well within 3 %)
-  check '[ "$(js "$j" "all(abs(g[\"noise_ue\"] / ((3 if g[\"id\"] == \"S05\" else 1) * $noise) - 1) < 0.03 for g in s[\"sensors\"])")" = True ]' \
+  check '[ "$(js "$j" "all(abs(g[\"noise_ue\"] / ((3 if g[\"id\"] == \"S05\" else 1) * $noise) - 1) < $TN for g in s[\"sensors\"])")" = True ]' \
     "$p: every gauge's noise the preset's $noise ue, S05's three times: $(js "$j" "[round(g['noise_ue'], 3) for g in s['sensors'] if g['id'] in ('S04', 'S05')]")"
   for k in usable_share unusable offset_ue offset_drift_ue_per_month noise_ue sensitivity_model sensitivity_neighbours attention attention_reasons; do
     check '[ "$(js "$j" "all(\"$k\" in g for g in s[\"sensors\"])")" = True ]' "$p: sensors[] has $k"
@@ -84,13 +85,13 @@ t2, o2 = period("p2")
 print((o2 - o1) / ((t2 - t1) / MONTH))
 PY
 )
-check '[ "$(js "$T/2026-11.json" "abs([g for g in s[\"sensors\"] if g[\"id\"] == \"S09\"][0][\"offset_drift_rel_ue_per_month\"] - $truth) < 6")" = True ]' \
+check '[ "$(js "$T/2026-11.json" "abs([g for g in s[\"sensors\"] if g[\"id\"] == \"S09\"][0][\"offset_drift_rel_ue_per_month\"] - $truth) < $TW")" = True ]' \
   "2026-11: S09's walk $(js "$T/2026-11.json" "round([g for g in s['sensors'] if g['id'] == 'S09'][0]['offset_drift_rel_ue_per_month'], 1)") ue a month, the truth's $truth"
-check '[ "$(js "$T/2026-11.json" "all(abs(g[\"offset_drift_rel_ue_per_month\"]) < 6 for g in s[\"sensors\"] if g[\"id\"] != \"S09\")")" = True ]' \
-  "2026-11: every other gauge's zero still (within 6 ue a month)"
+check '[ "$(js "$T/2026-11.json" "all(abs(g[\"offset_drift_rel_ue_per_month\"]) < $TW for g in s[\"sensors\"] if g[\"id\"] != \"S09\")")" = True ]' \
+  "2026-11: every other gauge's zero still (within $TW ue a month)"
 # the healthy sensitivities: within 3 % of the baseline's where judged
-check '[ "$(js "$T/2026-11.json" "all(abs(g[k] / g[k + \"_baseline\"] - 1) < 0.03 for g in s[\"sensors\"] for k in (\"sensitivity_model\", \"sensitivity_neighbours\") if g[k] is not None)")" = True ]' \
-  "2026-11: every sensitivity within 3 % of the baseline's"
+check '[ "$(js "$T/2026-11.json" "all(abs(g[k] / g[k + \"_baseline\"] - 1) < $TS for g in s[\"sensors\"] for k in (\"sensitivity_model\", \"sensitivity_neighbours\") if g[k] is not None)")" = True ]' \
+  "2026-11: every sensitivity within $TS of the baseline's"
 
 # the report: the gauges' page and figure 14, the overview naming them
 "$BIN" -q report -a "$T/a.db" --period 2026-11 --baseline 2026-09 -o "$T/rep" > /dev/null 2> "$T/err" ||
