@@ -95,6 +95,9 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
     x->peak_ue = 40 * sw_rng_normal(&r);
     x->mode_amp = sw_rng_normal(&r);
     x->mode_phase_rad = SW_PI * sw_rng_uniform(&r);
+    /* schema 9's zero level and noise (not drawn: the other draws stay those before) */
+    x->offset_ue = x->faulty ? NAN : 3.0 - (double)s;
+    x->noise_ue = x->faulty ? NAN : 0.5 + 0.01 * (double)s;
   }
   if (n_sensors > 3) {
     f->sensor[1].mode_amp = -0.0;
@@ -207,6 +210,8 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
     CHECK(same(g->peak_ue, w->peak_ue));
     CHECK(same(g->mode_amp, w->mode_amp));
     CHECK(same(g->mode_phase_rad, w->mode_phase_rad));
+    CHECK(same(g->offset_ue, w->offset_ue));
+    CHECK(same(g->noise_ue, w->noise_ue));
   }
   for (size_t k = 0; k < want->n_ref * want->n_sensors; k++)
     CHECK(bits(got->profile_ue[k]) == bits(want->profile_ue[k]));
@@ -428,7 +433,8 @@ static void test_create_reopen(void) {
           "DROP TABLE fatigue_counts; ALTER TABLE passages DROP COLUMN n_fatigue; "
           "ALTER TABLE passages DROP COLUMN train_mass_kg; ALTER TABLE passages DROP COLUMN train_mass_u_kg; "
           "ALTER TABLE passages DROP COLUMN weigh_bogies_joined; DROP TABLE vehicles; DROP TABLE "
-          "influence_sums; DROP TABLE notifications; "
+          "influence_sums; DROP TABLE notifications; ALTER TABLE sensor_features DROP COLUMN offset_ue; "
+          "ALTER TABLE sensor_features DROP COLUMN noise_ue; "
           "DELETE FROM schema_migrations "
           "WHERE version >= 2; PRAGMA user_version = 1;") == SQLITE_OK);
   raw_query(path, "SELECT count(*) FROM pragma_table_info('sensor_features') WHERE name = 'area_ue_s'", v,
@@ -692,8 +698,9 @@ static void test_migrate_v2(void) {
     }
     CHECK(layout_zero);
     CHECK(loads_nan);
-    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));   /* version 2's columns kept */
-    CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0'); /* version 4's: not measured */
+    CHECK(isfinite(f->d_max_m) && isfinite(f->sensor[15].area_ue_s));       /* version 2's columns kept */
+    CHECK(isnan(f->temperature_c) && f->temperature_source[0] == '\0');     /* version 4's: not measured */
+    CHECK(isnan(f->sensor[15].offset_ue) && isnan(f->sensor[15].noise_ue)); /* version 9's: likewise */
   }
   sw_archive_free_passages(got, n);
   /* the positions of the rows are those of the BLOB */

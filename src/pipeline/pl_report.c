@@ -356,6 +356,14 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
           write_chart(&f, c, dir, final_dir, "fig-13-influence-lines", o, n_written, figs, "influence-lines");
     st = figure_done(ctx, rs, &f, sp->number, "13 (influence lines)");
   }
+  /* 14: the gauges' health (issue 24) */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: the gauges' health, %s"), sp->number, period);
+    rs = sw_fig_health(&f, o->tr, sa, name, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-14-health", o, n_written, figs, "health");
+    st = figure_done(ctx, rs, &f, sp->number, "14 (gauge health)");
+  }
   return st;
 }
 
@@ -452,7 +460,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
   for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
     const sw_span_model_t *sp = &model->spans[i];
     if (!sp->n_sensors || (only_span && sp->number != only_span)) continue;
-    sw_span_result_t res = {.keep = true};
+    sw_span_result_t res = {.keep = true, .lib = lib};
     st = sw_pipeline_assess_span(ctx, a, cfg, model, codes, s.sn, sp, period, baseline, &res);
     if (st == SW_OK && res.json)
       st = sw_pipeline_store_assessment(ctx, a, model->name, sp->number, period, &res);

@@ -886,6 +886,90 @@ fail:
   return st;
 }
 
+/* ------------------------------------------------- 14) the gauges' health ---- */
+
+/* The four rules' measures of gauge j as shares of their limits (1: at the limit):
+ * the missing usable share over the allowed, the noise ratio's excess over the allowed
+ * excess, |zero walk| over its limit, the larger |sensitivity change| over its limit. */
+static void health_shares(const sw_plot_health_t *d, size_t j, double q[4]) {
+  double su = 100 - d->min_usable_pct, sn = d->noise_factor - 1;
+  q[0] = isfinite(d->usable_pct[j]) && su > 0 ? (100 - d->usable_pct[j]) / su : NAN;
+  q[1] = isfinite(d->noise_ratio[j]) && sn > 0 ? fmax(0.0, d->noise_ratio[j] - 1) / sn : NAN;
+  q[2] = d->drift_limit_ue_month > 0 ? fabs(d->drift_ue_month[j]) / d->drift_limit_ue_month : NAN;
+  double m = fmax(fabs(d->sens_model_pct[j]), fabs(d->sens_neighbours_pct[j])); /* NaN only when both are */
+  q[3] = d->sensitivity_limit_pct > 0 ? m / d->sensitivity_limit_pct : NAN;
+}
+
+sw_status_t sw_plot_health_create(sw_ctx_t *ctx, const sw_plot_health_t *d, sw_chart_t **out) {
+  *out = NULL;
+  size_t n = d->n;
+  if (!n || !d->x_m || !d->ids || !d->reasons || !d->usable_pct || !d->noise_ratio || !d->drift_ue_month ||
+      !d->sens_model_pct || !d->sens_neighbours_pct)
+    return sw_fail(ctx, SW_EDATA, "gauge health figure: %zu gauges, or a quantity missing", n);
+  static const size_t colours[4] = {C_SKY, C_ORANGE, C_GREEN, C_PURPLE};
+  static const char *const names[4] = {SW_N_("unusable passages"), SW_N_("noise"), SW_N_("zero walk"),
+                                       SW_N_("sensitivity")};
+  sw_status_t st = SW_OK;
+  sw_chart_t *c = NULL;
+  double *x = sw_calloc(ctx, 9 * n, sizeof *x), *q = x + n, top = 1;
+  unsigned char *over = sw_calloc(ctx, 4 * n, sizeof *over);
+  if (!x || !over) {
+    free(x);
+    free(over);
+    return SW_ENOMEM;
+  }
+  /* the bars of a gauge side by side, a fifth of the narrowest spacing each */
+  double wbar = 0.2 * min_spacing(d->x_m, n, 1.0);
+  for (size_t j = 0; j < n; j++) {
+    double v[4];
+    health_shares(d, j, v);
+    for (size_t k = 0; k < 4; k++) {
+      q[k * n + j] = v[k];
+      over[k * n + j] = v[k] > 1;
+      if (isfinite(v[k])) top = fmax(top, v[k]);
+    }
+  }
+  TRY(chart_new(ctx, 1, d->title, &c));
+  sw_axes_t *ax = sw_chart_axes(c, 0);
+  for (size_t k = 0; k < 4; k++) {
+    for (size_t j = 0; j < n; j++)
+      x[j] = d->x_m[j] + ((double)k - 1.5) * wbar;
+    sw_style_t s = style_of(colours[k], 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
+    TRY(sw_axes_bars_add(ctx, ax, x, q + k * n, n, 0.95 * wbar, NULL, over + k * n, &s, names[k]));
+  }
+  sw_style_t lim = style_of(C_VERMILLION, 0.9, SW_DASH_DASHED, SW_MARKER_NONE, 0);
+  TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 1.0, &lim, sw_tr(d->tr, "limit")));
+  /* a gauge needing attention named over its tallest bar */
+  for (size_t j = 0; j < n; j++) {
+    if (!d->reasons[j]) continue;
+    double h = 0;
+    for (size_t k = 0; k < 4; k++)
+      if (isfinite(q[k * n + j])) h = fmax(h, q[k * n + j]);
+    char *id = esc(d->ids[j]);
+    char *m = g_strdup_printf("<span foreground=\"#b34700\"><b>%s</b></span>", id);
+    st = sw_axes_text_add(ctx, ax, d->x_m[j], h, 0.5, 1.0, m);
+    g_free(id);
+    g_free(m);
+    if (st != SW_OK) goto fail;
+  }
+  TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_Y, 0, 1.25 * fmax(1.2, top)));
+  double x0, x1;
+  finite_range(d->x_m, n, &x0, &x1);
+  if (isfinite(x0)) TRY(sw_axes_limits_set(ctx, ax, SW_AXIS_X, x0 - 5 * wbar, x1 + 5 * wbar));
+  sw_axes_legend_set(ax, SW_LEGEND_BEST);
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_X, sw_tr(d->tr, "Gauge position (m)")));
+  TRY(sw_axes_label_set(ctx, ax, SW_AXIS_Y, sw_tr(d->tr, "Share of the rule's limit")));
+  free(x);
+  free(over);
+  *out = c;
+  return SW_OK;
+fail:
+  free(x);
+  free(over);
+  sw_chart_destroy(c);
+  return st;
+}
+
 /* --------------------------------------------------- 13) influence lines ---- */
 
 /* the lower panel: each sensor's calibrated scale on the model's, filled where chosen */

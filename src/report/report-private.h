@@ -37,7 +37,7 @@ typedef struct rp_words {
       *trends, *overview_pdf, *numbers, *code_checks, *located, *fatigue, *loads, *not_assessed, *summary_fmt,
       *span_fmt, *trends_alt_fmt, *figure_fmt, *sort_hint, *baseline, *f1_baseline, *f1_change, *damping,
       *passages, *passages_used, *value_col, *shown_fmt, *no_trends, *bridges, *spans_col, *watch_alert,
-      *good_listed_fmt;
+      *good_listed_fmt, *gauges, *gauges_fmt;
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
 
@@ -62,6 +62,9 @@ void rp_num(rp_buf_t *b, double v, int decimals);
 void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w);
 /* The governing fatigue detail's remaining life ("> 1000", "—"). */
 void rp_life(rp_buf_t *b, const sw_stored_assessment_t *s);
+/* The gauges needing attention of a stored assessment as "S05, S09" (none: the word;
+ * "—" in one stored before the gauges' health, issue 24). */
+void rp_gauges(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w);
 
 /* One period of a span, read from its folder. */
 typedef struct rp_period {
@@ -106,6 +109,7 @@ typedef struct rp_span {
   char (*period)[64]; /* oldest first; the last is the latest */
   int *rank;          /* condition rank per period (rp_condition_rank) */
   char *row;          /* the span's row of the line's table (HTML) */
+  size_t n_attention; /* gauges needing attention in the latest period */
 } rp_span_t;
 void rp_span_free(rp_span_t *sp);
 

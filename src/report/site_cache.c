@@ -15,7 +15,7 @@
 #include "report-private.h"
 
 #define CACHE_NAME ".site-cache"
-#define CACHE_MAGIC "strainwatch-site-cache 1"
+#define CACHE_MAGIC "strainwatch-site-cache 2"
 #define CACHE_MAX ((size_t)16 << 20)
 
 uint64_t rp_fnv(uint64_t h, const void *data, size_t n) {
@@ -96,10 +96,11 @@ static bool parse(const char *text, size_t len, uint64_t key, const rp_buf_t *si
   size_t sn, rn;
   if (!next_block(text, len, &at, "sig", &sg, &sn) || sn != sig->n || memcmp(sg, sig->p, sn) != 0)
     return false;
-  unsigned long long np, nf;
+  unsigned long long np, nf, ng;
   char tail;
-  if (!(l = next_line(text, len, &at, &ln)) || sscanf(l, "pages %llu periods %llu%c", &nf, &np, &tail) != 3 ||
-      tail != '\n' || np == 0 || np > 100000)
+  if (!(l = next_line(text, len, &at, &ln)) ||
+      sscanf(l, "pages %llu periods %llu gauges %llu%c", &nf, &np, &ng, &tail) != 4 || tail != '\n' ||
+      np == 0 || np > 100000 || ng > 100000)
     return false;
   sp->period = calloc(np, sizeof *sp->period);
   sp->rank = calloc(np, sizeof *sp->rank);
@@ -117,6 +118,7 @@ static bool parse(const char *text, size_t len, uint64_t key, const rp_buf_t *si
   memcpy(sp->row, row, rn);
   sp->row[rn] = '\0';
   sp->n_periods = np;
+  sp->n_attention = (size_t)ng;
   *pages = (size_t)nf;
   return true;
 }
@@ -143,7 +145,7 @@ sw_status_t rp_span_cache_store(sw_ctx_t *ctx, const char *sdir, uint64_t key, c
   rp_buf_t b = {0};
   rp_printf(&b, "%s %016" PRIx64 "\nsig %zu\n", CACHE_MAGIC, key, sig->n);
   rp_put(&b, sig->p, sig->n);
-  rp_printf(&b, "\npages %zu periods %zu\n", pages, sp->n_periods);
+  rp_printf(&b, "\npages %zu periods %zu gauges %zu\n", pages, sp->n_periods, sp->n_attention);
   for (size_t i = 0; i < sp->n_periods; i++)
     rp_printf(&b, "%d %s\n", sp->rank[i], sp->period[i]);
   size_t rn = sp->row ? strlen(sp->row) : 0;

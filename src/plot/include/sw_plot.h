@@ -468,6 +468,26 @@ typedef struct sw_plot_loads {
 } sw_plot_loads_t;
 sw_status_t sw_plot_loads_create(sw_ctx_t *ctx, const sw_plot_loads_t *d, sw_chart_t **out);
 
+/* 14) The gauges' health (issue 24): at every gauge (x: its position, m) four bars, each
+ * rule's measure as a share of its limit (y; 1: at the limit, the dashed line): the
+ * passages it was unusable in over the share allowed (100 − min_usable_pct), its noise
+ * ratio's excess over the baseline over the allowed excess (noise_factor − 1), |its zero
+ * walk| over drift_limit_ue_month, and the larger |sensitivity change| (model or
+ * neighbours) over sensitivity_limit_pct; a bar beyond its limit outlined, a gauge
+ * needing attention (reasons ≠ 0) named in vermillion. NaN values draw no bar. SW_EDATA
+ * without gauges. */
+typedef struct sw_plot_health {
+  const char *title;
+  size_t n;
+  const double *x_m;
+  const char *const *ids; /* plain text */
+  const double *usable_pct, *noise_ratio, *drift_ue_month, *sens_model_pct, *sens_neighbours_pct;
+  const unsigned *reasons;
+  double min_usable_pct, noise_factor, drift_limit_ue_month, sensitivity_limit_pct;
+  const sw_tr_t *tr; /* the language of the figure's words (NULL: English; sw_tr) */
+} sw_plot_health_t;
+sw_status_t sw_plot_health_create(sw_ctx_t *ctx, const sw_plot_health_t *d, sw_chart_t **out);
+
 /* 13) The weighing's influence lines (issue 21): above, the calibrated line (solid)
  * and the updated model's (dashed) of a few sensors, one colour a sensor, against the
  * load's position (m; y: µε per kN), each sensor's position marked; below, at every

@@ -102,6 +102,12 @@ sw_status_t sw_fig_fatigue(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_asses
  * SW_EDATA when no passage of the period was weighed. */
 sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title,
                          sw_chart_t **out);
+/* Figure 14: the gauges' health (issue 24) from assessment a's a->health (filled by
+ * sw_pipeline_assess_span): per gauge its usable share, noise over the baseline's, zero
+ * level's walk apart from the others and sensitivity changes against the rules' limits.
+ * SW_EDATA when the health was not assessed. */
+sw_status_t sw_fig_health(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessment_t *a, const char *title,
+                          sw_chart_t **out);
 /* Figure 13: the calibration's influence lines of span sp (issue 21): the calibrated
  * and the updated model's lines of the sensor nearest mid-span, the one nearest a
  * quarter and the calibrated two of largest scale difference, and every sensor's scale
@@ -277,7 +283,20 @@ typedef struct sw_template_item {
   X(ld_imbalance, SW_N_("Imbalance within a bogie"))                                                           \
   X(ld_not_observable, SW_N_("not observable: the data separated no bogie's axles"))                           \
   X(ld_no_imbalance, SW_N_("no axle over the level of its bogie's others"))                                    \
-  X(ld_none, SW_N_("No passage of the period was weighed."))
+  X(ld_none, SW_N_("No passage of the period was weighed."))                                                   \
+  X(hl_gauge, SW_N_("Gauge"))                                                                                  \
+  X(hl_usable, SW_N_("Usable (%)"))                                                                            \
+  X(hl_unusable, SW_N_("Unusable: why"))                                                                       \
+  X(hl_offset, SW_N_("Zero (µε)"))                                                                             \
+  X(hl_drift, SW_N_("Zero walk (µε/month)"))                                                                   \
+  X(hl_noise, SW_N_("Noise (µε), × baseline"))                                                                 \
+  X(hl_sens_model, SW_N_("Δ sens. model (%)"))                                                                 \
+  X(hl_sens_neighbours, SW_N_("Δ sens. neighbours (%)"))                                                       \
+  X(hl_attention, SW_N_("Attention"))                                                                          \
+  X(hl_attention_mark, SW_N_("check"))                                                                         \
+  X(hl_none_needed, SW_N_("none"))                                                                             \
+  X(hl_reasons, SW_N_("Why"))                                                                                  \
+  X(hl_not_assessed, SW_N_("The gauges' health is not in this assessment (stored before it was assessed)."))
 // clang-format on
 
 typedef enum sw_template_label {
