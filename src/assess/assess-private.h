@@ -100,4 +100,11 @@ typedef struct weigh_result {
 sw_status_t weigh_solve(sw_ctx_t *ctx, const weigh_normal_t *ne, const unsigned char *bogie,
                         const unsigned char *vehicle, double mu_fixed, double model_u, weigh_result_t *out);
 
+/* The evidence of finding d (its α and zone against the frequency, the deflection,
+ * the strain mode and a redundant gauge) and its class, into d->evidence
+ * (faultclass.c). cal may be NULL (nothing predicted: undecided). */
+void assess_fault_evidence(const sw_span_model_t *sp, const sw_span_calibration_t *cal,
+                           const sw_condition_rules_t *rules, const sw_span_assessment_t *a,
+                           sw_damage_finding_t *d);
+
 #endif

@@ -22,9 +22,11 @@
 
 /* What one model of a span gives: its first strain mode and its static strain under
  * a uniform load at every sensor (the span is statically determinate, so the strain
- * ratio at a degraded section does not depend on where the load is). */
+ * ratio at a degraded section does not depend on where the load is), and, for the
+ * evidence of issue 24, its first frequency (the eigen solve of the model) and its
+ * mid-span deflection under that load: glob[0], glob[1]. */
 static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_cfg_damage_t *zone,
-                                 unsigned span, double *mode, double *qs) {
+                                 unsigned span, double *mode, double *qs, double *glob) {
   sw_bridge_model_t *m = NULL;
   sw_status_t st = sw_bridge_model_create_span(ctx, cfg, zone, zone ? 1 : 0, span, &m);
   if (st) return st;
@@ -40,6 +42,8 @@ static sw_status_t span_response(sw_ctx_t *ctx, const sw_config_t *cfg, const sw
     mode[j] = sp->mode_strain[j * sp->n_modes];
     qs[j] = 1e6 * sw_span_sensor_strain(sp, j, u);
   }
+  glob[0] = sp->n_modes ? sp->freq_hz[0] : NAN;
+  glob[1] = sw_span_deflection(sp, u, 0.5 * sp->span_m);
   free(u);
   sw_bridge_model_destroy(m);
   return SW_OK;
@@ -53,6 +57,7 @@ typedef struct cal_job {
   double zone_m;
   const sw_sensor_model_t *const *sensors;
   double *mode, *qs;    /* (ns · na) × ns: the responses, job-major */
+  double *glob;         /* (ns · na) × 2: f1 and the mid-span deflection */
   pthread_mutex_t lock; /* the progress count and callback */
   size_t done;
   sw_progress_fn_t progress;
@@ -70,7 +75,8 @@ static sw_status_t cal_worker(void *arg, sw_pool_worker_t *w, size_t k) {
   cal_job_t *J = arg;
   const sw_sensor_model_t *s = J->sensors[k / J->na];
   sw_cfg_damage_t z = {J->span, s->x_fixed_m, J->zone_m, J->alpha_pct[k % J->na] / 100.0};
-  sw_status_t st = span_response(w->ctx, J->cfg, &z, J->span, J->mode + k * J->ns, J->qs + k * J->ns);
+  sw_status_t st =
+      span_response(w->ctx, J->cfg, &z, J->span, J->mode + k * J->ns, J->qs + k * J->ns, J->glob + 2 * k);
   pthread_mutex_lock(&J->lock);
   size_t done = ++J->done;
   if (J->progress && st == SW_OK) J->progress(J->user, done, J->ns * J->na);
@@ -136,9 +142,11 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
   bool *flag = sw_calloc(ctx, ns, sizeof *flag);
   J.mode = sw_calloc(ctx, ns * na * ns, sizeof *J.mode);
   J.qs = sw_calloc(ctx, ns * na * ns, sizeof *J.qs);
+  J.glob = sw_calloc(ctx, 2 * ns * na, sizeof *J.glob);
   cal->curve = sw_calloc(ctx, ns, sizeof *cal->curve);
-  st = mode_h && qs_h && work && xs && flag && J.mode && J.qs && cal->curve ? SW_OK : SW_ENOMEM;
-  if (st == SW_OK) st = span_response(ctx, cfg, NULL, span, mode_h, qs_h);
+  st = mode_h && qs_h && work && xs && flag && J.mode && J.qs && J.glob && cal->curve ? SW_OK : SW_ENOMEM;
+  double glob_h[2];
+  if (st == SW_OK) st = span_response(ctx, cfg, NULL, span, mode_h, qs_h, glob_h);
   if (st == SW_OK) {
     sw_pool_task_t task = {ns * na, cal_worker, cal_worker_init, NULL, &J};
     pthread_mutex_init(&J.lock, NULL);
@@ -164,7 +172,11 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
       c->alpha_pct[k] = alpha[k];
       c->beta_pct[k] = b != SIZE_MAX ? sw_beta_index(mode_h, md, b, j) : NAN;
       c->change_pct[k] = strain_change_pct(qs_h, qd, ns, j, lo.min_level, work);
+      const double *gd = J.glob + 2 * (j * na + k);
+      c->f1_change_pct[k] = 100 * (gd[0] / glob_h[0] - 1);
+      c->dmax_change_pct[k] = 100 * (gd[1] / glob_h[1] - 1);
     }
+    c->n_global = na;
     sw_ctx_t fctx;
     sw_ctx_init(&fctx);
     if (b == SIZE_MAX ||
@@ -181,6 +193,7 @@ sw_status_t sw_calibrate_degrees(sw_ctx_t *ctx, const sw_config_t *cfg, unsigned
   free(flag);
   free(J.mode);
   free(J.qs);
+  free(J.glob);
   sw_bridge_model_destroy(m);
   if (st) sw_span_calibration_free(cal);
   return st;
@@ -271,6 +284,7 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
   for (size_t i = 0; i < cal->n_curves; i++) {
     const sw_degree_curve_t *c = &cal->curve[i];
     json_t *o = json_object(), *a = json_array(), *b = json_array(), *q = json_array();
+    json_t *f = json_array(), *d = json_array();
     json_object_set_new(o, "sensor", json_string(c->sensor));
     json_object_set_new(o, "x_m", assess_json_num(c->x_m));
     json_object_set_new(o, "reference", json_string(c->reference));
@@ -279,9 +293,15 @@ char *sw_span_calibration_to_json(const sw_span_calibration_t *cal) {
       json_array_append_new(b, assess_json_num(c->beta_pct[k]));
       json_array_append_new(q, assess_json_num(c->change_pct[k]));
     }
+    for (size_t k = 0; k < c->n_global; k++) {
+      json_array_append_new(f, assess_json_num(c->f1_change_pct[k]));
+      json_array_append_new(d, assess_json_num(c->dmax_change_pct[k]));
+    }
     json_object_set_new(o, "alpha_pct", a);
     json_object_set_new(o, "beta_pct", b);
     json_object_set_new(o, "strain_change_pct", q);
+    json_object_set_new(o, "f1_change_pct", f);
+    json_object_set_new(o, "dmax_change_pct", d);
     json_object_set_new(o, "beta_fit", fit_json(&c->beta_fit));
     json_object_set_new(o, "strain_change_fit", fit_json(&c->change_fit));
     json_array_append_new(jc, o);
@@ -346,6 +366,14 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
       c->alpha_pct[k] = json_number_value(json_array_get(a, k));
       c->beta_pct[k] = json_is_number(vb) ? json_number_value(vb) : NAN;
       c->change_pct[k] = json_is_number(vq) ? json_number_value(vq) : NAN;
+    }
+    /* calibrations before issue 24 have no frequency and deflection predictions */
+    const json_t *f = json_object_get(o, "f1_change_pct"), *d = json_object_get(o, "dmax_change_pct");
+    c->n_global = json_array_size(f) == c->n && json_array_size(d) == c->n ? c->n : 0;
+    for (size_t k = 0; k < c->n_global; k++) {
+      const json_t *vf = json_array_get(f, k), *vd = json_array_get(d, k);
+      c->f1_change_pct[k] = json_is_number(vf) ? json_number_value(vf) : NAN;
+      c->dmax_change_pct[k] = json_is_number(vd) ? json_number_value(vd) : NAN;
     }
     fit_from_json(json_object_get(o, "beta_fit"), &c->beta_fit);
     fit_from_json(json_object_get(o, "strain_change_fit"), &c->change_fit);

@@ -11,6 +11,8 @@ void sw_condition_rules_default(sw_condition_rules_t *r) {
   r->watch_alpha_pct = 10;
   r->watch_on_f1_drop = true;
   r->beta_max_halfwidth_pct = 7.5;
+  r->fault_separation_z = 2 * 1.96;
+  r->redundant_within_m = 0.1;
   r->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
   r->trusted_u = SW_TRUSTED_U;
 }
@@ -20,6 +22,8 @@ void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t
   r->watch_alpha_pct = cfg->assessment.watch_alpha_pct;
   r->watch_on_f1_drop = cfg->assessment.watch_on_f1_drop;
   r->beta_max_halfwidth_pct = cfg->assessment.beta_max_halfwidth_pct;
+  r->fault_separation_z = cfg->assessment.fault_separation_z;
+  r->redundant_within_m = cfg->assessment.redundant_within_m;
   r->load_norm = cfg->weighing.normalise;
   r->trusted_u = cfg->weighing.trusted_u_pct / 100;
 }
@@ -83,6 +87,63 @@ sw_condition_t sw_condition_decide(const sw_condition_rules_t *r, const sw_code_
     if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;
     reason(why, why_len, "degradation located at %zu sensor%s, degree not calibrated", n_unquantified,
            n_unquantified == 1 ? "" : "s");
+  }
+  return c;
+}
+
+/* The reason of a possible gauge fault: the gauge to check and the line that spoke
+ * most against the degradation. */
+static void fault_reason(const sw_damage_finding_t *d, const char *id, char *why, size_t n) {
+  const sw_fault_evidence_t *e = &d->evidence;
+  const sw_evidence_line_t *f = &e->frequency, *r = &e->redundant;
+  if (r->weighed && (!f->weighed || fabs(r->z_predicted) > fabs(f->z_predicted)))
+    reason(why, n,
+           "check gauge %s: possible gauge fault (its strain change points to a degree of %.1f %%, but %s at "
+           "the same section changed %+.1f %% where that degree gives %+.1f %%)",
+           id, d->alpha_pct, e->redundant_id, r->observed, r->predicted);
+  else if (f->weighed)
+    reason(why, n,
+           "check gauge %s: possible gauge fault (its strain change points to a degree of %.1f %%, which "
+           "lowers the first frequency by %.2f %%; it changed %+.2f %%, z %.1f against that)",
+           id, d->alpha_pct, -f->predicted, f->observed, f->z_predicted);
+  else
+    reason(why, n, "check gauge %s: possible gauge fault", id);
+}
+
+sw_condition_t sw_condition_of_span(const sw_condition_rules_t *r, const sw_span_assessment_t *a, char *why,
+                                    size_t why_len) {
+  double alpha[SW_LOCATE_MAX_SENSORS];
+  size_t n_alpha = 0, n_unq = 0;
+  for (size_t i = 0; i < a->n_findings; i++) {
+    const sw_damage_finding_t *d = &a->finding[i];
+    if (d->evidence.cls == SW_FINDING_GAUGE_FAULT) continue;
+    if (isfinite(d->alpha_pct))
+      alpha[n_alpha++] = d->alpha_pct;
+    else
+      n_unq++;
+  }
+  sw_condition_t c = sw_condition_decide(r, a->checks, a->n_checks, alpha, n_alpha, n_unq,
+                                         a->have_frequency ? &a->freq : NULL, why, why_len);
+  for (size_t i = 0; i < a->n_findings; i++) {
+    const sw_damage_finding_t *d = &a->finding[i];
+    const char *id = a->location.sensor[d->sensor].id;
+    if (d->evidence.cls == SW_FINDING_GAUGE_FAULT) {
+      if (c < SW_CONDITION_WATCH) c = SW_CONDITION_WATCH;
+      fault_reason(d, id, why, why_len);
+    } else if (d->evidence.cls == SW_FINDING_UNDECIDED && isfinite(d->alpha_pct) &&
+               d->alpha_pct >= r->watch_alpha_pct) {
+      /* kept at its degree's grade: nothing the period measured rules the degradation out */
+      if (isfinite(d->evidence.alpha_resolvable_pct))
+        reason(why, why_len,
+               "%s undecided between degradation and a gauge fault: the period's first frequency tells them "
+               "apart there from a degree of %.0f %% on; check gauge %s",
+               id, d->evidence.alpha_resolvable_pct, id);
+      else
+        reason(why, why_len,
+               "%s undecided between degradation and a gauge fault: the period's first frequency cannot tell "
+               "them apart there; check gauge %s",
+               id, id);
+    }
   }
   return c;
 }

@@ -51,7 +51,7 @@ sw_status_t sw_frequency_summary(sw_ctx_t *ctx, const sw_passage_features_t *con
   out->base_f1_hz = out->base_spread_hz = out->change = out->z = NAN;
   out->reference_c = out->f1_normalised_hz = out->base_f1_normalised_hz = NAN;
   out->t_min_c = out->t_median_c = out->t_max_c = out->base_t_min_c = out->base_t_max_c = NAN;
-  out->raw_change = out->raw_z = out->extrapolation_u_hz = NAN;
+  out->raw_change = out->raw_z = out->extrapolation_u_hz = out->change_se = NAN;
   size_t nmax = nb > nc ? nb : nc;
   double *v = sw_calloc(ctx, nmax ? nmax : 1, sizeof *v);
   if (!v) return SW_ENOMEM;
@@ -75,6 +75,7 @@ sw_status_t sw_frequency_summary(sw_ctx_t *ctx, const sw_passage_features_t *con
     double se = sqrt(SW_PI / 2 * (sb * sb / (double)out->base_n + sc * sc / (double)out->n_used));
     double d = out->f1_hz - out->base_f1_hz;
     out->z = se > 0 ? d / se : (d == 0 ? 0 : copysign(INFINITY, d));
+    out->change_se = se / out->base_f1_hz;
     out->significant = out->base_n >= 3 && fabs(out->z) >= z_threshold;
   }
   return SW_OK;
@@ -148,6 +149,7 @@ void sw_frequency_normalise(const sw_temperature_model_t *tm, const sw_passage_f
                sw_temp_correction_var(tm, l, t[1]) + s->extrapolation_u_hz * s->extrapolation_u_hz;
   double d = fc - fb, se = sqrt(se2);
   s->change = d / fb;
+  s->change_se = se / fb;
   s->z = se > 0 ? d / se : (d == 0 ? 0 : copysign(INFINITY, d));
   s->significant = s->base_n >= 3 && fabs(s->z) >= z_threshold;
 }

@@ -216,7 +216,7 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
     for (size_t i = 0; i < nc; i++)
       r->faulty |= cur[i]->sensor[j].faulty;
     if (cnt_b[j] < 3 || cnt_c[j] < 1) {
-      r->change = r->z = r->delta_ue = NAN;
+      r->change = r->z = r->delta_ue = r->se = NAN;
       continue;
     }
     double mb = sum_b[j] / (double)cnt_b[j];
@@ -235,6 +235,7 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
     }
     /* the scatter of a mean of current passages against the baseline's mean */
     double se = sb * sqrt(1.0 / (double)cnt_c[j] + 1.0 / (double)cnt_b[j]);
+    r->se = se;
     r->z = se > 0 ? r->change / se : (r->change > 0 ? INFINITY : 0);
     r->flagged = !r->faulty && r->change >= o->min_change && r->z >= o->z_threshold;
     if (r->flagged) out->n_flagged++;

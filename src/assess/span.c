@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include "sw_signal.h"
 
@@ -50,6 +51,29 @@ static double passage_dmax(const sw_span_model_t *sp, const sw_passage_features_
     if (isfinite(w) && !(w <= best)) best = w;
   }
   return best;
+}
+
+/* The median over passages p of their largest mid-span deflection (NAN: none), its
+ * scatter (1.4826 MAD) into *spread and how many into *n. buf: 4 (n_sensors + 1),
+ * work: n. */
+static double median_dmax(const sw_span_model_t *sp, const sw_passage_features_t *const *p, size_t np,
+                          double *buf, double *work, double *spread, size_t *n) {
+  size_t ns = sp->n_sensors, nd = 0;
+  double *x = buf, *z = buf + ns + 1, *g = buf + 2 * (ns + 1), *e = buf + 3 * (ns + 1);
+  for (size_t i = 0; i < np; i++) {
+    if (p[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
+    /* from the strain history at ingest; archives before schema 2: at the reference positions */
+    double d = isfinite(p[i]->d_max_m) ? p[i]->d_max_m : passage_dmax(sp, p[i], x, z, g, e);
+    if (isfinite(d)) work[nd++] = d;
+  }
+  *n = nd;
+  *spread = NAN;
+  if (!nd) return NAN;
+  double m = sw_median_sort(work, nd);
+  for (size_t i = 0; i < nd; i++)
+    work[i] = fabs(work[i] - m);
+  *spread = 1.4826 * sw_median_sort(work, nd);
+  return m;
 }
 
 /* The index of sensor id among passage p's sensors, or SIZE_MAX. */
@@ -288,15 +312,14 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   double f1 = a->have_frequency ? a->freq.f1_hz : NAN;
 
   /* deflection from strain: the median over the period's passages of their largest */
-  double *x = buf, *z = buf + ns + 1, *g = buf + 2 * (ns + 1), *e = buf + 3 * (ns + 1);
-  size_t nd = 0;
-  for (size_t i = 0; i < ncu; i++) {
-    if (cu[i]->n_sensors > ns) continue; /* more sensors than the span has: not this span's */
-    /* from the strain history at ingest; archives before schema 2: at the reference positions */
-    double d = isfinite(cu[i]->d_max_m) ? cu[i]->d_max_m : passage_dmax(sp, cu[i], x, z, g, e);
-    if (isfinite(d)) work[nd++] = d;
-  }
-  a->d_max_m = nd ? sw_median_sort(work, nd) : NAN;
+  double sd_c, sd_b;
+  size_t nd_c, nd_b;
+  a->d_max_m = median_dmax(sp, cu, ncu, buf, work, &sd_c, &nd_c);
+  /* and the baseline's, for the evidence of a finding (issue 24): the standard error
+   * of the difference of the two medians, √(π/2) σ/√n each */
+  a->d_max_base_m = median_dmax(sp, base, nb, buf, work, &sd_b, &nd_b);
+  a->d_max_se = nd_c > 1 && nd_b > 1 ? sqrt(SW_PI / 2 * (sd_c * sd_c / (double)nd_c + sd_b * sd_b / (double)nd_b))
+                                     : NAN;
 
   a->n_checks = sw_code_checks(codes, sp->span_m, f1, a->d_max_m, a->checks, SW_MAX_CODE_CHECKS);
 
@@ -320,14 +343,12 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     st = index_findings(ctx, sp, cal, rules->beta_max_halfwidth_pct, nb ? base[0] : NULL, &mh, &md, a);
   sw_modeshape_free(&mh);
   sw_modeshape_free(&md);
+  /* gauge fault or degradation: what each finding's α and zone must also do */
+  for (size_t i = 0; st == SW_OK && i < a->n_findings; i++)
+    assess_fault_evidence(sp, cal, rules, a, &a->finding[i]);
 
-  /* condition: from the degrees where the calibration gave them */
-  double alpha[SW_LOCATE_MAX_SENSORS];
-  size_t n_alpha = 0;
-  for (size_t i = 0; i < a->n_findings; i++)
-    if (isfinite(a->finding[i].alpha_pct)) alpha[n_alpha++] = a->finding[i].alpha_pct;
-  a->condition = sw_condition_decide(rules, a->checks, a->n_checks, alpha, n_alpha, a->n_findings - n_alpha,
-                                     a->have_frequency ? &a->freq : NULL, a->why, sizeof a->why);
+  /* condition: from the degrees where the calibration gave them and the findings' classes */
+  a->condition = sw_condition_of_span(rules, a, a->why, sizeof a->why);
 done:
   free(match);
   free(n_match);

@@ -83,6 +83,37 @@ static json_t *spectrum_json(const sw_fatigue_counts_t *h) {
   return json_pack("{s:o,s:o}", "range_MPa", range, "count", count);
 }
 
+/* One line of a finding's evidence (issue 24), null when it was not computed. */
+static json_t *evidence_line_json(const sw_evidence_line_t *l, const char *alternative) {
+  if (!l->available) return json_null();
+  json_t *o = json_object();
+  json_object_set_new(o, "predicted_pct", assess_json_num(l->predicted));
+  json_object_set_new(o, "observed_pct", assess_json_num(l->observed));
+  json_object_set_new(o, "sigma_pct", assess_json_num(l->sigma_obs));
+  json_object_set_new(o, "sigma_with_prediction_pct", assess_json_num(l->sigma));
+  json_object_set_new(o, "z_as_predicted", assess_json_num(l->z_predicted));
+  json_object_set_new(o, "alternative", json_string(alternative));
+  json_object_set_new(o, "alternative_pct", assess_json_num(l->alt));
+  json_object_set_new(o, "z_alternative", assess_json_num(l->z_alt));
+  json_object_set_new(o, "independent", json_boolean(l->independent));
+  json_object_set_new(o, "resolvable", json_boolean(l->resolvable));
+  json_object_set_new(o, "weighed", json_boolean(l->weighed));
+  return o;
+}
+
+/* A finding's evidence of gauge fault or degradation (README, "Gauge fault or degradation"). */
+static json_t *evidence_json(const sw_fault_evidence_t *e) {
+  json_t *o = json_object();
+  json_object_set_new(o, "frequency", evidence_line_json(&e->frequency, "no change"));
+  json_object_set_new(o, "deflection", evidence_line_json(&e->deflection, "no change"));
+  json_object_set_new(o, "strain_mode", evidence_line_json(&e->strain_mode, "beta equal to the strain change"));
+  json_object_set_new(o, "redundant_gauge", e->redundant_id[0] ? json_string(e->redundant_id) : json_null());
+  json_object_set_new(o, "redundant", evidence_line_json(&e->redundant, "no change"));
+  json_object_set_new(o, "alpha_resolvable_pct", assess_json_num(e->alpha_resolvable_pct));
+  json_object_set_new(o, "log_likelihood_ratio", assess_json_num(e->log_ratio));
+  return o;
+}
+
 /* The span's fatigue block: every detail's counting, damage and life. */
 static json_t *fatigue_json(const sw_fatigue_assessment_t *fa) {
   json_t *jd = json_array();
@@ -348,6 +379,8 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_object_set_new(o, "alpha_disagree", json_boolean(d->disagree));
     json_object_set_new(o, "beyond_calibration",
                         json_boolean(d->alpha_beta.beyond || d->alpha_strain.beyond));
+    json_object_set_new(o, "class", json_string(sw_finding_class_name(d->evidence.cls)));
+    json_object_set_new(o, "evidence", evidence_json(&d->evidence));
     json_array_append_new(jd, o);
   }
   json_object_set_new(js, "damage", jd);

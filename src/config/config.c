@@ -188,6 +188,8 @@ static const cyaml_schema_field_t assessment_fields[] = {
     CYAML_FIELD_FLOAT("watch_alpha_pct", OPT, sw_cfg_assessment_t, watch_alpha_pct),
     CYAML_FIELD_BOOL("watch_on_f1_drop", OPT, sw_cfg_assessment_t, watch_on_f1_drop),
     CYAML_FIELD_FLOAT("beta_max_halfwidth_pct", OPT, sw_cfg_assessment_t, beta_max_halfwidth_pct),
+    CYAML_FIELD_FLOAT("fault_separation_z", OPT, sw_cfg_assessment_t, fault_separation_z),
+    CYAML_FIELD_FLOAT("redundant_within_m", OPT, sw_cfg_assessment_t, redundant_within_m),
     STR("baseline", OPT, sw_cfg_assessment_t, baseline),
     CYAML_FIELD_MAPPING("calibration", OPT, sw_cfg_assessment_t, calibration, calibration_fields),
     CYAML_FIELD_END};

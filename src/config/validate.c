@@ -852,6 +852,8 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
   if (!has(v, "assessment.watch_alpha_pct")) a->watch_alpha_pct = 10.0;
   if (!has(v, "assessment.watch_on_f1_drop")) a->watch_on_f1_drop = true;
   if (!has(v, "assessment.beta_max_halfwidth_pct")) a->beta_max_halfwidth_pct = 7.5;
+  if (!has(v, "assessment.fault_separation_z")) a->fault_separation_z = 2 * 1.96;
+  if (!has(v, "assessment.redundant_within_m")) a->redundant_within_m = 0.1;
   if (!has(v, "assessment.calibration.alpha_min_pct")) c->alpha_min_pct = 5.0;
   if (!has(v, "assessment.calibration.alpha_max_pct")) c->alpha_max_pct = 50.0;
   if (!has(v, "assessment.calibration.alpha_step_pct")) c->alpha_step_pct = 5.0;
@@ -868,6 +870,12 @@ static sw_status_t check_assessment(const vctx_t *v, sw_cfg_assessment_t *a) {
     return st;
   if ((st = in_range(v, "assessment.beta_max_halfwidth_pct", a->beta_max_halfwidth_pct, 0.0, 100.0,
                      "a half-width in percentage points of the degree")))
+    return st;
+  if ((st = in_range(v, "assessment.fault_separation_z", a->fault_separation_z, 0.5, 20.0,
+                     "a number of standard errors")))
+    return st;
+  if ((st = in_range(v, "assessment.redundant_within_m", a->redundant_within_m, 0.0, 5.0,
+                     "a distance along the span in metres")))
     return st;
   if ((st = in_range(v, "assessment.calibration.alpha_min_pct", c->alpha_min_pct, 0.1, 90.0,
                      "a degree in percent")))

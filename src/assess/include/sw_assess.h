@@ -311,6 +311,7 @@ typedef struct sw_frequency_summary {
   double t_min_c, t_median_c, t_max_c;            /* the period's passages' temperatures (NAN: none) */
   double base_t_min_c, base_t_max_c;
   size_t n_no_temperature;   /* period passages used without a temperature (taken as measured) */
+  double change_se;          /* the standard error of change (a share of the baseline's f1; NAN: none) */
   double raw_change, raw_z;  /* change and z of the measured f1, before the normalisation */
   double extrapolation_u_hz; /* the uncertainty added for the temperature correction beyond the baseline */
 } sw_frequency_summary_t;
@@ -365,6 +366,7 @@ typedef struct sw_location_sensor {
   double delta_ue; /* the same in microstrain (of the profiles: mean over the reference positions; of areas:
                       µε·s) */
   double z;        /* the change over its standard error from the baseline's scatter */
+  double se;       /* that standard error (a share, as change; NAN when not judged) */
   bool flagged, faulty;
 } sw_location_sensor_t;
 
@@ -737,6 +739,10 @@ typedef struct sw_degree_curve {
   char reference[SW_ID_MAX]; /* β reference sensor */
   size_t n;
   double alpha_pct[SW_CAL_MAX_DEGREES], beta_pct[SW_CAL_MAX_DEGREES], change_pct[SW_CAL_MAX_DEGREES];
+  /* what the zone also does (issue 24): the change of the model's first frequency and of its mid-span
+     deflection under a uniform load, percent (n_global 0: a calibration from before, without them) */
+  size_t n_global;
+  double f1_change_pct[SW_CAL_MAX_DEGREES], dmax_change_pct[SW_CAL_MAX_DEGREES];
   sw_beta_fit_t beta_fit, change_fit;
 } sw_degree_curve_t;
 
@@ -837,6 +843,9 @@ typedef struct sw_condition_rules {
   double watch_alpha_pct;        /* watch when some degree reaches this (10) */
   bool watch_on_f1_drop;         /* watch when f1 dropped significantly (true) */
   double beta_max_halfwidth_pct; /* α from β is given when its 95 % half-width is at most this (7.5) */
+  double fault_separation_z;     /* a line of evidence tells degradation from a gauge fault when the two
+                                    predictions lie this many standard errors apart (3.92 = 2 × 1.96) */
+  double redundant_within_m;     /* two gauges this close along the span watch the same section (0.1) */
   sw_load_norm_t load_norm;      /* how matching and location scale a passage to its load (median ratio) */
   double trusted_u;              /* a weighing is trusted up to this train-mass uncertainty share (0.01) */
 } sw_condition_rules_t;
@@ -899,6 +908,59 @@ double sw_student_quantile(double p, double nu);
  * bit); NAN outside. */
 double sw_normal_quantile(double p);
 
+/* ---- gauge fault or degradation (issue 24; README, "Gauge fault or degradation") ---- */
+
+typedef enum sw_finding_class {
+  SW_FINDING_UNDECIDED,   /* no independent line of evidence resolves the two */
+  SW_FINDING_DEGRADATION, /* the rest of the span changed as a stiffness loss of that α and zone must */
+  SW_FINDING_GAUGE_FAULT  /* ... it did not: the gauge's own reading is the likelier cause */
+} sw_finding_class_t;
+
+/* "undecided", "degradation", "possible gauge fault" */
+const char *sw_finding_class_name(sw_finding_class_t c);
+
+/* One line of evidence on a finding, all in percent: what the degradation of the
+ * finding's α and zone predicts, what a fault of the gauge alone predicts (alt), the
+ * observation and its standard error; z_predicted = (observed − predicted)/σ with the
+ * prediction's own uncertainty in σ, z_alt = (observed − alt)/sigma_obs. */
+typedef struct sw_evidence_line {
+  bool available;                  /* computed (the data and the calibration had what it needs) */
+  bool independent;                /* not made of the finding gauge's own strain */
+  bool resolvable;                 /* |predicted − alt| ≥ fault_separation_z · sigma_obs */
+  bool weighed;                    /* available, independent and resolvable: it enters the class */
+  double predicted, alt, observed; /* percent */
+  double sigma_obs, sigma;         /* the observation's standard error; with the prediction's added */
+  double z_predicted, z_alt;
+} sw_evidence_line_t;
+
+typedef struct sw_fault_evidence {
+  sw_finding_class_t cls;
+  sw_evidence_line_t frequency;   /* the first frequency's change (temperature-normalised when it is) */
+  sw_evidence_line_t deflection;  /* the mid-span deflection's change (from the strain: not independent) */
+  sw_evidence_line_t strain_mode; /* β against the strain change: a gain scales both alike */
+  sw_evidence_line_t redundant;   /* the strain change of a second gauge at the same section */
+  char redundant_id[SW_ID_MAX];   /* that gauge ("" when the layout has none) */
+  double alpha_resolvable_pct;    /* the smallest α at this place whose f1 drop the period resolves
+                                     (NAN: none within the calibrated degrees, or no f1) */
+  double log_ratio;               /* Σ over the weighed lines of ½ (z_alt² − z_predicted²) */
+} sw_fault_evidence_t;
+
+/* The class from the lines' predictions, observations and standard errors (the
+ * other fields of each line are set here): undecided when no line is weighed, else
+ * degradation when the summed log-likelihood ratio favours the predicted change,
+ * possible gauge fault when it favours the alternative. */
+sw_finding_class_t sw_fault_classify(sw_fault_evidence_t *e, double separation_z);
+
+/* The predicted first-frequency change (percent, negative for a loss) of curve c's
+ * zone at degree alpha_pct: linear between the calibrated degrees and 0 at α 0; NAN
+ * without frequency predictions or beyond the calibrated range. */
+double sw_degree_curve_f1_change(const sw_degree_curve_t *c, double alpha_pct);
+/* The same for the mid-span deflection's change (percent, positive for a loss). */
+double sw_degree_curve_dmax_change(const sw_degree_curve_t *c, double alpha_pct);
+/* The smallest α (percent) of curve c whose predicted f1 change reaches separation_z
+ * standard errors sigma_pct; NAN when none up to the calibrated range. */
+double sw_degree_curve_alpha_resolvable(const sw_degree_curve_t *c, double sigma_pct, double separation_z);
+
 typedef struct sw_damage_finding {
   size_t sensor;                   /* index in the location's sensors */
   double x_m;                      /* local, from the start bearing (NAN if the sensor is not in the model) */
@@ -915,6 +977,7 @@ typedef struct sw_damage_finding {
   double alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the one reported: β's when computed, else the strain's */
   const char *alpha_basis;                      /* "strain mode", "quasi-static strain" or "not calibrated" */
   bool disagree;                                /* both estimated and their intervals do not overlap */
+  sw_fault_evidence_t evidence;                 /* gauge fault or degradation (issue 24) */
 } sw_damage_finding_t;
 
 typedef struct sw_span_assessment {
@@ -926,6 +989,7 @@ typedef struct sw_span_assessment {
   bool have_frequency;
   sw_frequency_summary_t freq;
   double d_max_m; /* median over the passages of the largest mid-span deflection; NAN if none */
+  double d_max_base_m, d_max_se; /* the baseline's median, and the standard error of d_max − d_max_base */
   size_t n_checks;
   sw_code_check_t checks[SW_MAX_CODE_CHECKS];
   bool located; /* the location ran (enough matched passages) */
@@ -950,6 +1014,14 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
                            const sw_span_calibration_t *cal, const sw_condition_rules_t *rules,
                            const sw_passage_features_t *const *base, size_t nb,
                            const sw_passage_features_t *const *cur, size_t nc, sw_span_assessment_t **out);
+
+/* The span's condition from a's code checks, frequency and findings with their
+ * classes (sw_condition_decide on the degrees of the findings not classed a possible
+ * gauge fault; each of those raises the span to watch with the reason "check gauge
+ * ID", never to alert; an undecided finding keeps its degree's grade with the caveat
+ * in the reasons: README, "Gauge fault or degradation"). why as sw_condition_decide's. */
+sw_condition_t sw_condition_of_span(const sw_condition_rules_t *r, const sw_span_assessment_t *a, char *why,
+                                    size_t why_len);
 
 /* ---- the stored assessment: its JSON, written and read here only ---- */
 

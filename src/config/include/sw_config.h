@@ -175,6 +175,9 @@ typedef struct sw_cfg_assessment {
   bool watch_on_f1_drop;         /* condition watch when f1 dropped significantly (true) */
   double beta_max_halfwidth_pct; /* α from the strain mode is given when its 95 % interval's half-width is at
                                     most this (percentage points of α; 7.5, half the gap watch to alert) */
+  double fault_separation_z;     /* a line of evidence tells degradation from a gauge fault when their
+                                    predictions lie this many standard errors apart (3.92 = 2 × 1.96) */
+  double redundant_within_m;     /* two gauges this close along the span watch the same section (0.1) */
   sw_cfg_calibration_t calibration;
   char *
       baseline; /* the healthy baseline period ("2026-10"), calibrated by 'run' once it is over; NULL: none */
