@@ -25,5 +25,7 @@ foreach(script ${SW_SHELL_TESTS})
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${SW_TEST_FONTS}")
   endif()
 endforeach()
+# runs two seeds at a time: it takes both processors of a ctest -j2, so it runs alone
+set_tests_properties(cli_acceptance_gauge_fault PROPERTIES PROCESSORS 2)
 
 add_subdirectory(fuzz)

@@ -34,7 +34,8 @@ static double plates_EI(const sw_cfg_section_t *s, double bottom_factor) {
 
 /* ∫ sin²(πx/L) dx from a to b */
 static double sin2_integral(double L, double a, double b) {
-  double F_b = b / 2 - L / (4 * SW_PI) * sin(2 * SW_PI * b / L), F_a = a / 2 - L / (4 * SW_PI) * sin(2 * SW_PI * a / L);
+  double F_b = b / 2 - L / (4 * SW_PI) * sin(2 * SW_PI * b / L),
+         F_a = a / 2 - L / (4 * SW_PI) * sin(2 * SW_PI * a / L);
   return F_b - F_a;
 }
 

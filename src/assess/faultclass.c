@@ -147,7 +147,8 @@ static void deflection_line(const sw_span_assessment_t *a, const sw_degree_curve
  * the gauge scales its free vibration as its quasi-static strain, so the
  * alternative is β equal to the strain change. */
 static void strain_mode_line(const sw_span_calibration_t *cal, const sw_location_sensor_t *ls,
-                             const sw_degree_curve_t *c, const sw_damage_finding_t *d, sw_evidence_line_t *l) {
+                             const sw_degree_curve_t *c, const sw_damage_finding_t *d,
+                             sw_evidence_line_t *l) {
   if (!c || !isfinite(d->beta_pct) || !(d->beta_sigma_pct > 0) || !isfinite(ls->se) ||
       strcmp(d->beta_reference, c->reference) != 0)
     return;

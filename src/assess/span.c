@@ -318,8 +318,9 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   /* and the baseline's, for the evidence of a finding (issue 24): the standard error
    * of the difference of the two medians, √(π/2) σ/√n each */
   a->d_max_base_m = median_dmax(sp, base, nb, buf, work, &sd_b, &nd_b);
-  a->d_max_se = nd_c > 1 && nd_b > 1 ? sqrt(SW_PI / 2 * (sd_c * sd_c / (double)nd_c + sd_b * sd_b / (double)nd_b))
-                                     : NAN;
+  a->d_max_se = nd_c > 1 && nd_b > 1
+                    ? sqrt(SW_PI / 2 * (sd_c * sd_c / (double)nd_c + sd_b * sd_b / (double)nd_b))
+                    : NAN;
 
   a->n_checks = sw_code_checks(codes, sp->span_m, f1, a->d_max_m, a->checks, SW_MAX_CODE_CHECKS);
 
@@ -339,6 +340,7 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
   sw_modeshape_t mh, md;
   strain_modes(sp, base, nb, cu, ncu, &mh, &md, &a->mode);
   a->mode.max_halfwidth_pct = rules->beta_max_halfwidth_pct;
+  a->fault_separation_z = rules->fault_separation_z;
   if (a->located && a->location.n_flagged)
     st = index_findings(ctx, sp, cal, rules->beta_max_halfwidth_pct, nb ? base[0] : NULL, &mh, &md, a);
   sw_modeshape_free(&mh);

@@ -106,7 +106,8 @@ static json_t *evidence_json(const sw_fault_evidence_t *e) {
   json_t *o = json_object();
   json_object_set_new(o, "frequency", evidence_line_json(&e->frequency, "no change"));
   json_object_set_new(o, "deflection", evidence_line_json(&e->deflection, "no change"));
-  json_object_set_new(o, "strain_mode", evidence_line_json(&e->strain_mode, "beta equal to the strain change"));
+  json_object_set_new(o, "strain_mode",
+                      evidence_line_json(&e->strain_mode, "beta equal to the strain change"));
   json_object_set_new(o, "redundant_gauge", e->redundant_id[0] ? json_string(e->redundant_id) : json_null());
   json_object_set_new(o, "redundant", evidence_line_json(&e->redundant, "no change"));
   json_object_set_new(o, "alpha_resolvable_pct", assess_json_num(e->alpha_resolvable_pct));
@@ -384,6 +385,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
     json_array_append_new(jd, o);
   }
   json_object_set_new(js, "damage", jd);
+  json_object_set_new(js, "fault_separation_z", assess_json_num(a->fault_separation_z));
   json_object_set_new(js, "strain_mode", strain_mode_json(&a->mode));
   json_object_set_new(js, "fatigue", fatigue_json(&a->fatigue));
   if (a->have_loads) json_object_set_new(js, "loads", loads_json(&a->loads));

@@ -470,6 +470,14 @@ static char *estimate_text(const json_t *d, const char *key, const char *ci_key)
   return g_strdup_printf("%.0f", json_number_value(v));
 }
 
+/* The label of a finding's class as the JSON names it (NULL: none given). */
+static const char *class_label(lay_t *L, const char *cls) {
+  if (!cls) return NULL;
+  if (strcmp(cls, "degradation") == 0) return L->t->label[SW_LABEL_cls_degradation];
+  if (strcmp(cls, "possible gauge fault") == 0) return L->t->label[SW_LABEL_cls_gauge_fault];
+  return L->t->label[SW_LABEL_cls_undecided];
+}
+
 static void table_findings(lay_t *L) {
   const json_t *a = json_object_get(L->vars, "damage");
   size_t n = json_is_array(a) ? json_array_size(a) : 0;
@@ -481,8 +489,8 @@ static void table_findings(lay_t *L) {
     g_free(s);
     return;
   }
-  static const column_t col[] = {{0.08, false}, {0.08, true}, {0.09, true}, {0.07, true},
-                                 {0.14, true},  {0.20, true}, {0.34, false}};
+  static const column_t col[] = {{0.12, false}, {0.07, true}, {0.08, true}, {0.07, true},
+                                 {0.14, true},  {0.20, true}, {0.32, false}};
   char *head[7] = {lab(L, SW_LABEL_fd_sensor), lab(L, SW_LABEL_fd_x),    lab(L, SW_LABEL_fd_delta),
                    lab(L, SW_LABEL_fd_z),      lab(L, SW_LABEL_fd_beta), lab(L, SW_LABEL_fd_alpha),
                    lab(L, SW_LABEL_fd_basis)};
@@ -496,7 +504,10 @@ static void table_findings(lay_t *L) {
   for (size_t i = 0; i < n; i++) {
     const json_t *d = json_array_get(a, i);
     char **r = rows + i * 7;
-    r[0] = g_markup_printf_escaped("<b>%s</b>", json_str(d, "sensor") ? json_str(d, "sensor") : "?");
+    const char *cls = class_label(L, json_str(d, "class"));
+    r[0] = cls ? g_markup_printf_escaped("<b>%s</b>\n<span size=\"smaller\">%s</span>",
+                                         json_str(d, "sensor") ? json_str(d, "sensor") : "?", cls)
+               : g_markup_printf_escaped("<b>%s</b>", json_str(d, "sensor") ? json_str(d, "sensor") : "?");
     r[1] = num(d, "x_m", 1);
     r[2] = num(d, "delta_strain_ue", 2);
     r[3] = num(d, "z_score", 1);
@@ -536,6 +547,96 @@ static void table_findings(lay_t *L) {
     g_free(bwhy);
   }
   table(L, col, 7, head, rows, n);
+  free(rows);
+}
+
+/* "−0.68": a percentage with 2 decimals (or 1 above 10), "—" when missing (g_free) */
+static char *pct(const json_t *o, const char *key) {
+  const json_t *v = json_object_get(o, key);
+  return num(o, key, json_is_number(v) && fabs(json_number_value(v)) >= 10 ? 1 : 2);
+}
+
+/* One row of the evidence table: the line's name (NULL: the line is missing), its
+ * predictions, observation, z-scores and whether it entered the class. */
+static void evidence_row(lay_t *L, char **r, const char *first, const char *name, const json_t *l) {
+  r[0] = g_strdup(first);
+  r[1] = esc(name);
+  r[2] = pct(l, "predicted_pct");
+  r[3] = pct(l, "alternative_pct");
+  char *o = pct(l, "observed_pct"), *s = pct(l, "sigma_pct");
+  r[4] = g_strdup_printf("%s ± %s", o, s);
+  g_free(o);
+  g_free(s);
+  char *zp = num(l, "z_as_predicted", 1), *za = num(l, "z_alternative", 1);
+  r[5] = g_strdup_printf("%s / %s", zp, za);
+  g_free(zp);
+  g_free(za);
+  bool w = json_is_true(json_object_get(l, "weighed"));
+  const char *why = w                                                  ? L->t->label[SW_LABEL_yes]
+                    : json_is_false(json_object_get(l, "independent")) ? L->t->label[SW_LABEL_fe_shared]
+                                                                       : L->t->label[SW_LABEL_fe_unresolved];
+  r[6] = w ? g_markup_printf_escaped("<b>%s</b>", why) : g_markup_printf_escaped("%s", why);
+}
+
+/* Gauge fault or degradation (issue 24): per finding its class and each line of
+ * evidence that was computed; the first frequency's row names the smallest α it
+ * resolves there. */
+static void table_fault_evidence(lay_t *L) {
+  const json_t *a = json_object_get(L->vars, "damage");
+  size_t n = json_is_array(a) ? json_array_size(a) : 0;
+  if (n == 0) return; /* the findings table has said there is none */
+  enum { NC = 7, NL = 4 };
+  static const column_t col[] = {{0.17, false}, {0.23, false}, {0.10, true}, {0.10, true},
+                                 {0.14, true},  {0.13, true},  {0.13, false}};
+  char *head[NC] = {lab(L, SW_LABEL_fd_sensor),    lab(L, SW_LABEL_fe_line),
+                    lab(L, SW_LABEL_fe_predicted), lab(L, SW_LABEL_fe_alternative),
+                    lab(L, SW_LABEL_fe_observed),  lab(L, SW_LABEL_fe_z),
+                    lab(L, SW_LABEL_fe_weighed)};
+  char **rows = calloc(n * NL * NC + 1, sizeof *rows);
+  if (!rows) {
+    L->st = sw_fail(L->ctx, SW_ENOMEM, "out of memory");
+    for (size_t j = 0; j < NC; j++)
+      g_free(head[j]);
+    return;
+  }
+  static const char *const key[NL] = {"frequency", "strain_mode", "redundant", "deflection"};
+  const sw_template_label_t name[NL] = {SW_LABEL_fe_frequency, SW_LABEL_fe_strain_mode, SW_LABEL_fe_redundant,
+                                        SW_LABEL_fe_deflection};
+  size_t nr = 0;
+  for (size_t i = 0; i < n; i++) {
+    const json_t *d = json_array_get(a, i), *e = json_object_get(d, "evidence");
+    const char *cls = class_label(L, json_str(d, "class"));
+    char *first = g_markup_printf_escaped(
+        "<b>%s</b>\n%s", json_str(d, "sensor") ? json_str(d, "sensor") : "?", cls ? cls : "—");
+    size_t shown = 0;
+    for (size_t k = 0; k < NL && json_is_object(e); k++) {
+      const json_t *l = json_object_get(e, key[k]);
+      if (!json_is_object(l)) continue;
+      char *label = NULL;
+      const json_t *ar = json_object_get(e, "alpha_resolvable_pct"),
+                   *rg = json_object_get(e, "redundant_gauge");
+      if (k == 0 && json_is_number(ar))
+        label = g_strdup_printf("%s (%s %.0f %%)", L->t->label[name[k]], L->t->label[SW_LABEL_fe_resolves],
+                                json_number_value(ar));
+      else if (k == 2 && json_is_string(rg))
+        label = g_strdup_printf("%s (%s)", L->t->label[name[k]], json_string_value(rg));
+      else
+        label = g_strdup(L->t->label[name[k]]);
+      evidence_row(L, rows + nr * NC, shown ? "" : first, label, l);
+      g_free(label);
+      nr++, shown++;
+    }
+    if (!shown) {
+      char **r = rows + nr * NC;
+      r[0] = g_strdup(first);
+      r[1] = lab(L, SW_LABEL_fe_none);
+      for (size_t j = 2; j < NC; j++)
+        r[j] = g_strdup("");
+      nr++;
+    }
+    g_free(first);
+  }
+  table(L, col, NC, head, rows, nr);
   free(rows);
 }
 
@@ -1144,6 +1245,8 @@ static void run(lay_t *L) {
         table_fatigue(L);
       else if (strcmp(it->name, "loads") == 0)
         table_loads(L);
+      else if (strcmp(it->name, "fault_evidence") == 0)
+        table_fault_evidence(L);
       else
         table_passages(L);
       break;

@@ -67,6 +67,7 @@ static const char *const known_keys[] = {"span",
                                          "strain_mode.reference",
                                          "strain_mode.z_family",
                                          "strain_mode.beta_max_halfwidth_pct",
+                                         "fault_separation_z",
                                          "fatigue_governing",
                                          "fatigue_life",
                                          "fatigue_damage_total",
@@ -103,8 +104,8 @@ static const char *const figure_names[] = {"strain-history", "spectrum",     "de
                                            "degradation",    "strain-modes", "calibration", "trends",
                                            "girder",         "temperature",  "fatigue",     "loads",
                                            "influence-lines"};
-static const char *const table_names[] = {"code_checks", "findings", "passages",
-                                          "temperature", "fatigue",  "loads"};
+static const char *const table_names[] = {"code_checks", "findings", "passages",      "temperature",
+                                          "fatigue",     "loads",    "fault_evidence"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 

@@ -998,6 +998,7 @@ typedef struct sw_span_assessment {
   size_t beta_ref;       /* reference sensor of β (index in the location), SIZE_MAX if none */
   size_t n_findings;
   sw_damage_finding_t finding[SW_LOCATE_MAX_SENSORS];
+  double fault_separation_z; /* the rule the findings were classed by (rules' fault_separation_z) */
   sw_condition_t condition;
   char why[1024];
   sw_fatigue_assessment_t

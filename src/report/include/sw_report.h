@@ -205,6 +205,23 @@ typedef struct sw_template_item {
   X(fd_beta, "β (%)")                                                                                        \
   X(fd_alpha, "α ± interval (%)")                                                                            \
   X(fd_basis, "Basis")                                                                                       \
+  X(cls_degradation, "degradation")                                                                          \
+  X(cls_gauge_fault, "possible gauge fault")                                                                 \
+  X(cls_undecided, "undecided")                                                                              \
+  X(fe_line, "Evidence")                                                                                     \
+  X(fe_predicted, "Predicted (%)")                                                                           \
+  X(fe_alternative, "Gauge fault (%)")                                                                       \
+  X(fe_observed, "Observed ± σ (%)")                                                                         \
+  X(fe_z, "z: predicted / fault")                                                                            \
+  X(fe_weighed, "Weighed")                                                                                   \
+  X(fe_frequency, "first frequency")                                                                         \
+  X(fe_deflection, "deflection (from strain)")                                                               \
+  X(fe_strain_mode, "strain mode β")                                                                         \
+  X(fe_redundant, "gauge at the same section")                                                               \
+  X(fe_resolves, "resolves α from")                                                                          \
+  X(fe_none, "No evidence: the calibration predates it or gives no degree here.")                            \
+  X(fe_unresolved, "too close to tell")                                                                      \
+  X(fe_shared, "shares the gauge")                                                                           \
   X(ps_item, "Passages")                                                                                     \
   X(ps_count, "Count")                                                                                       \
   X(ps_total, "in the period")                                                                               \
