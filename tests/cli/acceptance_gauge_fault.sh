@@ -84,8 +84,8 @@ cases = [
      "not alert"),
     ("S07 zone 30 %, redundant S33", "2026-05", "", "S07", "degradation", lambda c: c == "alert", "alert"),
 ]
-def z(line, key):
-    return "-" if not line or line.get(key) is None else "%.1f" % line[key]
+def z(line, key, digits=1):
+    return "-" if not line or line.get(key) is None else "%.*f" % (digits, line[key])
 fails = []
 for name, period, suffix, gauge, want, cond, cond_words in cases:
     good = 0
@@ -108,10 +108,13 @@ for name, period, suffix, gauge, want, cond, cond_words in cases:
         good += ok
         ares = e["alpha_resolvable_pct"]
         print(f"  seed {s}: {d['class']}, {sp['condition']}; alpha {d['alpha_pct']:.1f} %"
-              f"; f1 predicted {z(fq, 'predicted_pct')} observed {z(fq, 'observed_pct')} %"
+              f"; f1 predicted {z(fq, 'predicted_pct', 2)} observed {z(fq, 'observed_pct', 2)}"
+              f" +- {z(fq, 'sigma_pct', 2)} %"
               f" (z as predicted {z(fq, 'z_as_predicted')}, no change {z(fq, 'z_alternative')})"
               f"; strain mode z {z(sm, 'z_as_predicted')} / {z(sm, 'z_alternative')}"
-              + (f"; {e['redundant_gauge']} z {z(rd, 'z_as_predicted')} / {z(rd, 'z_alternative')}"
+              + (f"; {e['redundant_gauge']} predicted {z(rd, 'predicted_pct')} observed"
+                 f" {z(rd, 'observed_pct')} +- {z(rd, 'sigma_pct')} %,"
+                 f" z {z(rd, 'z_as_predicted')} / {z(rd, 'z_alternative')}"
                  if rd else "")
               + (f"; smallest resolvable alpha {ares:.0f} %" if ares is not None else "; no alpha resolvable")
               + (f"; also {others}" if others else ""))
