@@ -289,6 +289,10 @@ strain-mode index beta with its standard uncertainty (from the first strain mode
 of the period and of the baseline, each fitted to all their passages' free
 vibrations), the degree alpha (%) with a 95 % interval from the strain change and,
 when its interval is narrow enough (*assessment.beta_max_halfwidth_pct*), from beta,
+each finding's class (*degradation*, *possible gauge fault* or *undecided*: what a
+loss of that degree there must do to the first frequency, the strain mode and a gauge
+at the same section, *assessment.fault_separation_z*, *assessment.redundant_within_m*;
+a possible gauge fault grades watch, never alert),
 and the condition *good*, *watch* or *alert* with its reasons (rules: the
 configuration's *assessment* section). Writes the assessment JSON and stores each span's in the
 archive.
