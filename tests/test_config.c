@@ -182,6 +182,8 @@ static void test_defaults(void) {
   CHECK(r->noise_ue == 0.5 && r->drift_ue == 2.0);
   CHECK_STR(r->dialect, "strainwatch-record 1");
   CHECK(cfg->assessment.period == SW_PERIOD_MONTH);
+  /* gauge fault or degradation (issue 24) */
+  CHECK(cfg->assessment.fault_separation_z == 2 * 1.96 && cfg->assessment.redundant_within_m == 0.1);
   sw_config_destroy(cfg);
 
   /* an explicit value equal to zero is kept, not replaced by the default */
@@ -727,6 +729,18 @@ static void test_line(void) {
   bad_yaml(y, strlen(y), "not a period of assessment.period");
   snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {baseline: \"October\"}\n", minimal_yaml);
   bad_yaml(y, strlen(y), "assessment.baseline: 'October' is not a period id");
+  /* the rules of gauge fault or degradation: kept when given, out of range located */
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {fault_separation_z: 3, redundant_within_m: 0.3}\n",
+           minimal_yaml);
+  sw_ctx_init(&ctx);
+  CHECK(sw_config_load_string(&ctx, y, strlen(y), "b.yaml", &cfg) == SW_OK);
+  if (cfg) CHECK(cfg->assessment.fault_separation_z == 3 && cfg->assessment.redundant_within_m == 0.3);
+  sw_config_destroy(cfg);
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {fault_separation_z: 0.1}\n", minimal_yaml);
+  bad_yaml(y, strlen(y), "assessment.fault_separation_z");
+  bad_yaml(y, strlen(y), "a number of standard errors");
+  snprintf(y, sizeof minimal_yaml + 64, "%sassessment: {redundant_within_m: -1}\n", minimal_yaml);
+  bad_yaml(y, strlen(y), "assessment.redundant_within_m");
   free(y);
   char cmd[700];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
