@@ -226,7 +226,8 @@ void assess_fault_evidence(const sw_span_model_t *sp, const sw_span_calibration_
     size_t r = redundant_gauge(sp, &a->location, d->sensor, d->x_m, rules->redundant_within_m);
     if (r != SIZE_MAX) snprintf(e->redundant_id, sizeof e->redundant_id, "%s", a->location.sensor[r].id);
   }
-  if (c && a->have_frequency && isfinite(a->freq.change_se))
+  /* the frequency's resolution where its line can be had (a baseline of 3 passages at least) */
+  if (c && a->have_frequency && a->freq.base_n >= 3 && isfinite(a->freq.change_se))
     e->alpha_resolvable_pct =
         sw_degree_curve_alpha_resolvable(c, 100 * a->freq.change_se, rules->fault_separation_z);
   sw_fault_classify(e, rules->fault_separation_z);
