@@ -296,7 +296,24 @@ typedef struct sw_template_item {
   X(hl_attention_mark, SW_N_("check"))                                                                         \
   X(hl_none_needed, SW_N_("none"))                                                                             \
   X(hl_reasons, SW_N_("Why"))                                                                                  \
-  X(hl_not_assessed, SW_N_("The gauges' health is not in this assessment (stored before it was assessed)."))
+  X(hl_not_assessed, SW_N_("The gauges' health is not in this assessment (stored before it was assessed)."))   \
+  X(cls_degradation, SW_N_("degradation"))                                                                     \
+  X(cls_gauge_fault, SW_N_("possible gauge fault"))                                                            \
+  X(cls_undecided, SW_N_("undecided"))                                                                         \
+  X(fe_line, SW_N_("Evidence"))                                                                                \
+  X(fe_predicted, SW_N_("Predicted (%)"))                                                                      \
+  X(fe_alternative, SW_N_("Gauge fault (%)"))                                                                  \
+  X(fe_observed, SW_N_("Observed ± σ (%)"))                                                                    \
+  X(fe_z, SW_N_("z: predicted / fault"))                                                                       \
+  X(fe_weighed, SW_N_("Weighed"))                                                                              \
+  X(fe_frequency, SW_N_("first frequency"))                                                                    \
+  X(fe_deflection, SW_N_("deflection (from strain)"))                                                          \
+  X(fe_strain_mode, SW_N_("strain mode β"))                                                                    \
+  X(fe_redundant, SW_N_("gauge at the same section"))                                                          \
+  X(fe_resolves, SW_N_("resolves α from"))                                                                     \
+  X(fe_none, SW_N_("No evidence: the calibration predates it or gives no degree here."))                       \
+  X(fe_unresolved, SW_N_("too close to tell"))                                                                 \
+  X(fe_shared, SW_N_("shares the gauge"))
 // clang-format on
 
 typedef enum sw_template_label {
