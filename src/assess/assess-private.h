@@ -19,6 +19,20 @@ static inline double assess_num_of(const json_t *o, const char *k) {
   return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
+/* The library trains met so far by a stage, built once each with the configuration's
+ * nominal loads (at most ASSESS_MAX_TRAINS; more are not built). */
+#define ASSESS_MAX_TRAINS 16
+typedef struct assess_train_cache {
+  size_t n;
+  char name[ASSESS_MAX_TRAINS][SW_ID_MAX];
+  sw_train_model_t *t[ASSESS_MAX_TRAINS];
+} assess_train_cache_t;
+/* Train `name` of the cache, built on first use; NULL when it cannot be (not in the
+ * library, the cache full). */
+const sw_train_model_t *assess_cached_train(assess_train_cache_t *c, const sw_config_t *cfg,
+                                            const sw_train_library_t *lib, const char *name);
+void assess_train_cache_free(assess_train_cache_t *c);
+
 /* Static strain (µε) at the span's sensors with the train's first axle ref·L past the
  * entry bearing, travelling in direction dir: E[n_sensors]. f and u of n_dof
  * (update.c; the gauges' health, health.c, too). */

@@ -20,8 +20,6 @@
  * positions (mean |E|) is at least this share of the span's largest: near a bearing
  * the strain is too small for a ratio (the location's min_level, 0.2). */
 #define HEALTH_MIN_LEVEL 0.2
-/* library trains kept built while the passages are looked at */
-#define HEALTH_MAX_TRAINS 16
 
 void sw_health_rules_default(sw_health_rules_t *r) {
   r->min_usable_share = 0.8;
@@ -110,26 +108,11 @@ double sw_health_slope_per_month(const double *t_s, const double *v, size_t n) {
   return stt > 0 ? stv / stt : NAN;
 }
 
-/* The library trains met so far, built with the configuration's nominal loads. */
-typedef struct train_cache {
-  size_t n;
-  char name[HEALTH_MAX_TRAINS][SW_ID_MAX];
-  sw_train_model_t *t[HEALTH_MAX_TRAINS];
-} train_cache_t;
-
-static const sw_train_model_t *train_of(train_cache_t *c, const sw_config_t *cfg,
+/* Passage p's library train (NULL: an unknown train, none in the library). */
+static const sw_train_model_t *train_of(assess_train_cache_t *c, const sw_config_t *cfg,
                                         const sw_train_library_t *lib, const sw_passage_features_t *p) {
   if (!cfg || !p->train[0] || sw_match_is_unknown(p)) return NULL;
-  for (size_t i = 0; i < c->n; i++)
-    if (strcmp(c->name[i], p->train) == 0) return c->t[i];
-  if (c->n == HEALTH_MAX_TRAINS) return NULL;
-  sw_ctx_t tctx;
-  sw_ctx_init(&tctx);
-  sw_train_model_t *t = NULL;
-  if (sw_train_create(&tctx, cfg, lib, p->train, SW_LOAD_NORMAL, &t) != SW_OK) return NULL;
-  snprintf(c->name[c->n], SW_ID_MAX, "%s", p->train);
-  c->t[c->n++] = t;
-  return t;
+  return assess_cached_train(c, cfg, lib, p->train);
 }
 
 /* What one set of passages (the baseline's or the period's) says of each gauge, in
@@ -191,7 +174,7 @@ static sw_status_t ws_alloc(sw_ctx_t *ctx, health_ws_t *w, const sw_span_model_t
 
 /* Whether every passage of a library train among p[0..n) was weighed within trusted_u
  * (then the model's strain is computed with the weighed loads). */
-static bool all_weighed(train_cache_t *tc, const sw_config_t *cfg, const sw_train_library_t *lib,
+static bool all_weighed(assess_train_cache_t *tc, const sw_config_t *cfg, const sw_train_library_t *lib,
                         const sw_passage_features_t *const *p, size_t n) {
   size_t m = 0;
   for (size_t i = 0; i < n; i++) {
@@ -241,8 +224,9 @@ static size_t median_of(double *v, size_t np, double *med) {
 /* Gathers what passages p[0..n) say of each gauge of sp into st[ns] and their median
  * passage time into *time_s. */
 static void gather(const sw_span_model_t *sp, const sw_config_t *cfg, const sw_train_library_t *lib,
-                   train_cache_t *tc, double ratio, bool weighed, const sw_passage_features_t *const *p,
-                   size_t n, health_ws_t *w, gauge_stats_t *st, long long *time_s) {
+                   assess_train_cache_t *tc, double ratio, bool weighed,
+                   const sw_passage_features_t *const *p, size_t n, health_ws_t *w, gauge_stats_t *st,
+                   long long *time_s) {
   size_t ns = sp->n_sensors;
   memset(st, 0, ns * sizeof *st);
   for (size_t v = 0; v < ns * w->np; v++)
@@ -406,7 +390,7 @@ sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
   out->model_ratio = up && up->stiffness_updated && up->stiffness_factor > 0
                          ? up->stiffness_factor_before / up->stiffness_factor
                          : 1.0;
-  train_cache_t tc = {0};
+  assess_train_cache_t tc = {0};
   bool weighed = all_weighed(&tc, cfg, lib, base, nb) && all_weighed(&tc, cfg, lib, cur, nc);
   snprintf(out->load_basis, sizeof out->load_basis, "%s", weighed ? "weighed loads" : "nominal loads");
   health_ws_t w;
@@ -436,8 +420,7 @@ sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
     out->assessed = true;
     ws_free(&w);
   }
-  for (size_t i = 0; i < tc.n; i++)
-    sw_train_destroy(tc.t[i]);
+  assess_train_cache_free(&tc);
   free(sc);
   free(sb);
   return st;

@@ -12,22 +12,15 @@
 #include "sw_assess.h"
 #include "sw_signal.h"
 
-/* trains cached while comparing a baseline's strain with the model */
-#define CAL_MAX_TRAINS 16
 /* at least this many frequencies before the mass is updated */
 #define CAL_MIN_F1 3
 
-typedef struct train_cache {
-  size_t n;
-  char name[CAL_MAX_TRAINS][SW_ID_MAX];
-  sw_train_model_t *t[CAL_MAX_TRAINS];
-} train_cache_t;
-
-static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t *cfg,
+/* assess-private.h */
+const sw_train_model_t *assess_cached_train(assess_train_cache_t *c, const sw_config_t *cfg,
                                             const sw_train_library_t *lib, const char *name) {
   for (size_t i = 0; i < c->n; i++)
     if (strcmp(c->name[i], name) == 0) return c->t[i];
-  if (c->n == CAL_MAX_TRAINS) return NULL;
+  if (c->n == ASSESS_MAX_TRAINS) return NULL;
   sw_ctx_t tctx;
   sw_ctx_init(&tctx);
   sw_train_model_t *t = NULL;
@@ -35,6 +28,12 @@ static const sw_train_model_t *cached_train(train_cache_t *c, const sw_config_t 
   snprintf(c->name[c->n], SW_ID_MAX, "%s", name);
   c->t[c->n++] = t;
   return t;
+}
+
+void assess_train_cache_free(assess_train_cache_t *c) {
+  for (size_t i = 0; i < c->n; i++)
+    sw_train_destroy(c->t[i]);
+  c->n = 0;
 }
 
 /* assess-private.h */
@@ -65,7 +64,7 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
   if (st) return st;
   const sw_span_model_t *sp = &m->spans[span - 1];
   size_t ns = sp->n_sensors, nd = sp->n_dof;
-  train_cache_t tc = {0};
+  assess_train_cache_t tc = {0};
   double *f = sw_calloc(ctx, nd, sizeof *f), *u = sw_calloc(ctx, nd, sizeof *u);
   double *E = sw_calloc(ctx, (ns + 1) * SW_MAX_REF_POSITIONS, sizeof *E);
   double *scale = sw_calloc(ctx, nb + 1, sizeof *scale), *resid = sw_calloc(ctx, nb + 1, sizeof *resid);
@@ -82,7 +81,7 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
     const sw_passage_features_t *p = base[i];
     /* a train in no library (measured) has no nominal load to set the model's strain */
     if (p->span != span || !p->train[0] || sw_match_is_unknown(p)) continue;
-    const sw_train_model_t *t = cached_train(&tc, cfg, lib, p->train);
+    const sw_train_model_t *t = assess_cached_train(&tc, cfg, lib, p->train);
     if (!t) continue;
     for (size_t j = 0; j < p->n_sensors && j < ns + 1; j++)
       idx[j] = sw_span_sensor_index(sp, p->sensor[j].id);
@@ -146,8 +145,7 @@ sw_status_t sw_model_update(sw_ctx_t *ctx, sw_config_t *cfg, const sw_train_libr
     cs->mass_kg_m = out->mass_kg_m;
     cs->has_mass = true;
   }
-  for (size_t i = 0; i < tc.n; i++)
-    sw_train_destroy(tc.t[i]);
+  assess_train_cache_free(&tc);
   free(f);
   free(u);
   free(E);
