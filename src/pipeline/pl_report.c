@@ -210,6 +210,48 @@ static sw_status_t history_figure(sw_ctx_t *ctx, sw_archive_t *a, const char *br
   return st;
 }
 
+/* Figures 12 to 14 of span sp: the period's train masses, the weighing's influence
+ * lines and the gauges' health. */
+static sw_status_t load_and_gauge_figures(sw_ctx_t *ctx, const sw_span_model_t *sp, const char *period,
+                                          const sw_span_result_t *res, const char *dir, const char *final_dir,
+                                          const report_opts_t *o, size_t *n_written, fig_table_t *figs) {
+  const sw_span_assessment_t *sa = res->assessment;
+  sw_status_t st = SW_OK, rs;
+  sw_chart_t *c = NULL;
+  sw_ctx_t f;
+  char name[SW_ID_MAX + 160];
+  /* 12: the period's train masses per train type */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: train masses, %s"), sp->number, period);
+    rs = sw_fig_loads(&f, o->tr, sa, name, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-12-loads", o, n_written, figs, "loads");
+    st = figure_done(ctx, rs, &f, sp->number, "12 (loads)");
+  }
+  /* 13: the weighing's influence lines of the calibration */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    char title[320];
+    snprintf(title, sizeof title, sw_tr(o->tr, "Span %u: the weighing's influence lines, baseline %s"),
+             sp->number, res->baseline);
+    rs = res->have_cal ? sw_fig_infl(&f, o->tr, sp, &res->cal, title, &c)
+                       : sw_fail(&f, SW_EDATA, "the span is not calibrated");
+    if (rs == SW_OK)
+      rs =
+          write_chart(&f, c, dir, final_dir, "fig-13-influence-lines", o, n_written, figs, "influence-lines");
+    st = figure_done(ctx, rs, &f, sp->number, "13 (influence lines)");
+  }
+  /* 14: the gauges' health (issue 24) */
+  if (st == SW_OK) {
+    sw_ctx_init(&f);
+    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: the gauges' health, %s"), sp->number, period);
+    rs = sw_fig_health(&f, o->tr, sa, name, &c);
+    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-14-health", o, n_written, figs, "health");
+    st = figure_done(ctx, rs, &f, sp->number, "14 (gauge health)");
+  }
+  return st;
+}
+
 static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_model_t *model,
                                 const sw_train_library_t *lib, const sw_span_model_t *sp, const char *period,
                                 sw_span_result_t *res, sw_renderer_t **rdr, const char *dir,
@@ -335,35 +377,7 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   /* 11: fatigue of the governing detail, and every detail's damage so far */
   if (st == SW_OK)
     st = history_figure(ctx, a, model->name, sp, period, res, true, dir, final_dir, o, n_written, figs);
-  /* 12: the period's train masses per train type */
-  if (st == SW_OK) {
-    sw_ctx_init(&f);
-    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: train masses, %s"), sp->number, period);
-    rs = sw_fig_loads(&f, o->tr, sa, name, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-12-loads", o, n_written, figs, "loads");
-    st = figure_done(ctx, rs, &f, sp->number, "12 (loads)");
-  }
-  /* 13: the weighing's influence lines of the calibration */
-  if (st == SW_OK) {
-    sw_ctx_init(&f);
-    char title[320];
-    snprintf(title, sizeof title, sw_tr(o->tr, "Span %u: the weighing's influence lines, baseline %s"),
-             sp->number, res->baseline);
-    rs = res->have_cal ? sw_fig_infl(&f, o->tr, sp, &res->cal, title, &c)
-                       : sw_fail(&f, SW_EDATA, "the span is not calibrated");
-    if (rs == SW_OK)
-      rs =
-          write_chart(&f, c, dir, final_dir, "fig-13-influence-lines", o, n_written, figs, "influence-lines");
-    st = figure_done(ctx, rs, &f, sp->number, "13 (influence lines)");
-  }
-  /* 14: the gauges' health (issue 24) */
-  if (st == SW_OK) {
-    sw_ctx_init(&f);
-    snprintf(name, sizeof name, sw_tr(o->tr, "Span %u: the gauges' health, %s"), sp->number, period);
-    rs = sw_fig_health(&f, o->tr, sa, name, &c);
-    if (rs == SW_OK) rs = write_chart(&f, c, dir, final_dir, "fig-14-health", o, n_written, figs, "health");
-    st = figure_done(ctx, rs, &f, sp->number, "14 (gauge health)");
-  }
+  if (st == SW_OK) st = load_and_gauge_figures(ctx, sp, period, res, dir, final_dir, o, n_written, figs);
   return st;
 }
 
