@@ -41,7 +41,8 @@ typedef struct rp_words {
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
 
-const rp_words_t *rp_words(const char *lang);
+/* The site's words in tr's language (NULL: English). */
+void rp_words_init(rp_words_t *w, const sw_tr_t *tr);
 
 /* The condition as a CSS class and sort key (alert 2, watch 1, good 0, unknown -1). */
 const char *rp_condition_class(bool has, sw_condition_t c);
@@ -92,6 +93,8 @@ sw_status_t rp_site_put(sw_ctx_t *ctx, rp_site_t *s, const char *path, const rp_
 /* The site's template and words. */
 const sw_template_t *rp_site_template(const rp_site_t *s);
 const rp_words_t *rp_site_words(const rp_site_t *s);
+/* The site's catalogue (NULL: English). */
+const sw_tr_t *rp_site_tr(const rp_site_t *s);
 const char *rp_site_dir(const rp_site_t *s);
 /* The line's name, the first crumb of every page. */
 const char *rp_site_title(const rp_site_t *s);

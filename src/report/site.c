@@ -116,116 +116,117 @@ void rp_pathf(char *buf, size_t n, const char *fmt, ...) {
 
 /* ------------------------------------------------------------------------ words -- */
 
+/* The site's own words in English, each marked for the catalogue in the context "site"
+ * (rp_words_init looks them up in the site's language). */
 static const rp_words_t words_en = {
-    .line = "Line",
-    .overview = "Overview of the bridges",
-    .bridge = "Bridge",
-    .span = "Span",
-    .period = "Period",
-    .periods = "Periods",
-    .latest = "Latest period",
-    .condition = "Condition",
-    .reason = "Reason",
+    .line = SW_NC_("site", "Line"),
+    .overview = SW_NC_("site", "Overview of the bridges"),
+    .bridge = SW_NC_("site", "Bridge"),
+    .span = SW_NC_("site", "Span"),
+    .period = SW_NC_("site", "Period"),
+    .periods = SW_NC_("site", "Periods"),
+    .latest = SW_NC_("site", "Latest period"),
+    .condition = SW_NC_("site", "Condition"),
+    .reason = SW_NC_("site", "Reason"),
     .f1 = "f₁ (Hz)",
-    .f1_ref = "f₁ at the reference temperature (Hz)",
+    .f1_ref = SW_NC_("site", "f₁ at the reference temperature (Hz)"),
     .d_max = "d_max (mm)",
-    .findings = "Findings (α, %)",
-    .life = "Fatigue life (years)",
-    .none = "none",
-    .filter = "Filter",
-    .filter_hint = "bridge, span, condition, sensor …",
+    .findings = SW_NC_("site", "Findings (α, %)"),
+    .life = SW_NC_("site", "Fatigue life (years)"),
+    .none = SW_NC_("site", "none"),
+    .filter = SW_NC_("site", "Filter"),
+    .filter_hint = SW_NC_("site", "bridge, span, condition, sensor …"),
     .report_pdf = "report.pdf",
     .assessment_json = "assessment.json",
-    .figures = "Figures",
-    .trends = "Trends over the periods",
-    .overview_pdf = "The overview as PDF",
-    .numbers = "Numbers",
-    .code_checks = "Code checks",
-    .located = "Located degradation",
-    .fatigue = "Fatigue",
-    .loads = "Loads",
-    .not_assessed = "not assessed yet",
-    .summary_fmt = "%zu span(s): %zu on watch or alert.",
-    .span_fmt = "span %u",
-    .trends_alt_fmt = "Trends of span %u over %zu period(s): f₁, d_max and the degree α at the located "
-                      "sensors against the code limits",
-    .figure_fmt = "Figure %u: %s",
-    .sort_hint = "Select a column's head to sort by it.",
-    .baseline = "Baseline",
-    .f1_baseline = "f₁ of the baseline (Hz)",
-    .f1_change = "Change of f₁ (%), z",
-    .damping = "Damping ratio",
-    .passages = "Passages in the period",
-    .passages_used = "Passages used",
-    .value_col = "Value",
-    .shown_fmt = "%u of %u rows shown",
-    .no_trends = "No trends figure: fewer than two periods, or none drawable.",
-    .bridges = "Bridges",
-    .spans_col = "Spans",
-    .watch_alert = "Spans on watch or alert, or not assessed",
-    .good_listed_fmt = "The %zu span(s) in good condition are on their bridges' pages.",
-    .gauges = "Gauges needing attention",
-    .gauges_fmt = " %zu gauge(s) need attention.",
-    .fig = {"", "strain history", "amplitude spectrum", "deflection along the span", "strain envelope",
-            "degradation map", "strain mode shapes", "calibration curve", "trends", "3-D girder",
-            "f₁ against temperature", "fatigue", "train masses"},
+    .figures = SW_NC_("site", "Figures"),
+    .trends = SW_NC_("site", "Trends over the periods"),
+    .overview_pdf = SW_NC_("site", "The overview as PDF"),
+    .numbers = SW_NC_("site", "Numbers"),
+    .code_checks = SW_NC_("site", "Code checks"),
+    .located = SW_NC_("site", "Located degradation"),
+    .fatigue = SW_NC_("site", "Fatigue"),
+    .loads = SW_NC_("site", "Loads"),
+    .not_assessed = SW_NC_("site", "not assessed yet"),
+    .summary_fmt = SW_NC_("site", "%zu span(s): %zu on watch or alert."),
+    .span_fmt = SW_NC_("site", "span %u"),
+    .trends_alt_fmt = SW_NC_("site", "Trends of span %u over %zu period(s): f₁, d_max and the degree α at "
+                                     "the located sensors against the code limits"),
+    .figure_fmt = SW_NC_("site", "Figure %u: %s"),
+    .sort_hint = SW_NC_("site", "Select a column's head to sort by it."),
+    .baseline = SW_NC_("site", "Baseline"),
+    .f1_baseline = SW_NC_("site", "f₁ of the baseline (Hz)"),
+    .f1_change = SW_NC_("site", "Change of f₁ (%), z"),
+    .damping = SW_NC_("site", "Damping ratio"),
+    .passages = SW_NC_("site", "Passages in the period"),
+    .passages_used = SW_NC_("site", "Passages used"),
+    .value_col = SW_NC_("site", "Value"),
+    .shown_fmt = SW_NC_("site", "%u of %u rows shown"),
+    .no_trends = SW_NC_("site", "No trends figure: fewer than two periods, or none drawable."),
+    .bridges = SW_NC_("site", "Bridges"),
+    .spans_col = SW_NC_("site", "Spans"),
+    .watch_alert = SW_NC_("site", "Spans on watch or alert, or not assessed"),
+    .good_listed_fmt = SW_NC_("site", "The %zu span(s) in good condition are on their bridges' pages."),
+    .gauges = SW_NC_("site", "Gauges needing attention"),
+    .gauges_fmt = SW_NC_("site", " %zu gauge(s) need attention."),
+    .fig = {"", SW_NC_("site", "strain history"), SW_NC_("site", "amplitude spectrum"),
+            SW_NC_("site", "deflection along the span"), SW_NC_("site", "strain envelope"),
+            SW_NC_("site", "degradation map"), SW_NC_("site", "strain mode shapes"),
+            SW_NC_("site", "calibration curve"), SW_NC_("site", "trends"), SW_NC_("site", "3-D girder"),
+            SW_NC_("site", "f₁ against temperature"), SW_NC_("site", "fatigue"),
+            SW_NC_("site", "train masses")},
 };
 
-static const rp_words_t words_zh = {
-    .line = "线路",
-    .overview = "桥梁概览",
-    .bridge = "桥梁",
-    .span = "跨",
-    .period = "监测期",
-    .periods = "各监测期",
-    .latest = "最新监测期",
-    .condition = "状态",
-    .reason = "原因",
-    .f1 = "f₁ (Hz)",
-    .f1_ref = "参考温度下的 f₁ (Hz)",
-    .d_max = "d_max (mm)",
-    .findings = "损伤定位 (α, %)",
-    .life = "疲劳剩余寿命（年）",
-    .none = "无",
-    .filter = "筛选",
-    .filter_hint = "桥梁、跨、状态、传感器……",
-    .report_pdf = "report.pdf",
-    .assessment_json = "assessment.json",
-    .figures = "图",
-    .trends = "各监测期趋势",
-    .overview_pdf = "概览 (PDF)",
-    .numbers = "数值",
-    .code_checks = "规范检查",
-    .located = "损伤定位",
-    .fatigue = "疲劳",
-    .loads = "荷载",
-    .not_assessed = "尚未评估",
-    .summary_fmt = "共 %zu 跨：%zu 跨为关注或警报。",
-    .gauges = "需关注的应变计",
-    .gauges_fmt = "%zu 个应变计需关注。",
-    .span_fmt = "第 %u 跨",
-    .trends_alt_fmt = "第 %u 跨 %zu 个监测期的趋势：f₁、d_max 及定位传感器处的损伤程度 α 与规范限值",
-    .figure_fmt = "图 %u：%s",
-    .sort_hint = "点击列标题可排序。",
-    .baseline = "基准期",
-    .f1_baseline = "基准期 f₁ (Hz)",
-    .f1_change = "f₁ 变化 (%)，z",
-    .damping = "阻尼比",
-    .passages = "监测期内过车次数",
-    .passages_used = "采用的过车次数",
-    .value_col = "数值",
-    .shown_fmt = "显示 %u / %u 行",
-    .no_trends = "无趋势图：监测期少于两个，或无法绘制。",
-    .bridges = "桥梁",
-    .spans_col = "跨数",
-    .watch_alert = "关注、警报或尚未评估的跨",
-    .good_listed_fmt = "状态良好的 %zu 跨列于各桥页面。",
-    .fig = {"", "应变时程", "幅值谱", "沿跨挠度", "应变包络", "损伤分布图", "应变模态", "标定曲线", "趋势",
-            "三维梁体", "f₁ 与温度", "疲劳", "列车质量"},
-};
-
-const rp_words_t *rp_words(const char *lang) {
-  return lang && strncmp(lang, "zh", 2) == 0 ? &words_zh : &words_en;
+/* The site's words in tr's language (English without a catalogue). */
+void rp_words_init(rp_words_t *w, const sw_tr_t *tr) {
+  *w = words_en;
+#define RP_TR(f) w->f = sw_trc(tr, "site", words_en.f)
+  RP_TR(line);
+  RP_TR(overview);
+  RP_TR(bridge);
+  RP_TR(span);
+  RP_TR(period);
+  RP_TR(periods);
+  RP_TR(latest);
+  RP_TR(condition);
+  RP_TR(reason);
+  RP_TR(f1_ref);
+  RP_TR(findings);
+  RP_TR(life);
+  RP_TR(none);
+  RP_TR(filter);
+  RP_TR(filter_hint);
+  RP_TR(figures);
+  RP_TR(trends);
+  RP_TR(overview_pdf);
+  RP_TR(numbers);
+  RP_TR(code_checks);
+  RP_TR(located);
+  RP_TR(fatigue);
+  RP_TR(loads);
+  RP_TR(not_assessed);
+  RP_TR(summary_fmt);
+  RP_TR(span_fmt);
+  RP_TR(trends_alt_fmt);
+  RP_TR(figure_fmt);
+  RP_TR(sort_hint);
+  RP_TR(baseline);
+  RP_TR(f1_baseline);
+  RP_TR(f1_change);
+  RP_TR(damping);
+  RP_TR(passages);
+  RP_TR(passages_used);
+  RP_TR(value_col);
+  RP_TR(shown_fmt);
+  RP_TR(no_trends);
+  RP_TR(bridges);
+  RP_TR(spans_col);
+  RP_TR(watch_alert);
+  RP_TR(good_listed_fmt);
+  RP_TR(gauges);
+  RP_TR(gauges_fmt);
+#undef RP_TR
+  for (size_t k = 1; k < sizeof w->fig / sizeof *w->fig; k++)
+    w->fig[k] = sw_trc(tr, "site", words_en.fig[k]);
 }
 
 const char *rp_condition_class(bool has, sw_condition_t c) {
@@ -358,6 +359,8 @@ struct rp_site {
   const char *dir, *title;
   const sw_template_t *t;
   const rp_words_t *w;
+  rp_words_t words; /* w points here */
+  const sw_tr_t *tr;
   FILE *out;
   uint64_t key; /* of the words, the line's name and the program: the span caches' */
   sw_site_stats_t st;
@@ -365,6 +368,7 @@ struct rp_site {
 
 const sw_template_t *rp_site_template(const rp_site_t *s) { return s->t; }
 const rp_words_t *rp_site_words(const rp_site_t *s) { return s->w; }
+const sw_tr_t *rp_site_tr(const rp_site_t *s) { return s->tr; }
 const char *rp_site_dir(const rp_site_t *s) { return s->dir; }
 const char *rp_site_title(const rp_site_t *s) { return s->title; }
 void rp_site_kept(rp_site_t *s) { s->st.pages++; }
@@ -1030,6 +1034,10 @@ static uint64_t site_key(const rp_site_t *s) {
     const char *l = s->t->label[i] ? s->t->label[i] : "";
     h = rp_fnv(h, l, strlen(l) + 1);
   }
+  /* the site's own words as translated (rp_words_t holds strings only) */
+  const char *const *word = (const char *const *)(const void *)s->w;
+  for (size_t i = 0; i < sizeof *s->w / sizeof *word; i++)
+    h = rp_fnv(h, word[i] ? word[i] : "", strlen(word[i] ? word[i] : "") + 1);
   return h;
 }
 
@@ -1039,8 +1047,16 @@ static int cmp_bridge(const void *a, const void *b) {
 
 sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *title, const sw_template_t *t,
                                  const sw_index_rows_t *expected, FILE *out, sw_site_stats_t *stats) {
-  rp_site_t s = {.dir = dir, .t = t, .w = rp_words(t->lang), .out = out};
+  rp_site_t s = {.dir = dir, .t = t, .out = out};
   if (strlen(dir) > SITE_PATH_MAX - 600) return sw_fail(ctx, SW_ECANTCREAT, "%.80s...: path too long", dir);
+  /* the words in the template's language: its catalogue, English without one */
+  sw_tr_t *tr = NULL;
+  sw_ctx_t tc;
+  sw_ctx_init(&tc);
+  if (t->lang && sw_tr_open(&tc, NULL, t->lang, &tr) != SW_OK) tr = NULL;
+  s.tr = tr;
+  rp_words_init(&s.words, tr);
+  s.w = &s.words;
   char **names = NULL;
   size_t n = 0, nb = 0;
   sw_status_t st = list_dir(ctx, dir, true, &names, &n);
@@ -1075,6 +1091,7 @@ sw_status_t sw_report_site_write(sw_ctx_t *ctx, const char *dir, const char *tit
     bridge_free(&br[i]);
   free(br);
   free_names(names, n);
+  sw_tr_close(tr);
   if (stats) *stats = s.st;
   return st;
 }

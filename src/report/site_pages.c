@@ -384,7 +384,9 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
   }
   size_t m = 0;
   char title[256];
-  snprintf(title, sizeof title, "Span %u across monitoring periods (baseline %s)", span, last->sa.baseline);
+  const sw_tr_t *tr = rp_site_tr(s);
+  snprintf(title, sizeof title, sw_tr(tr, "Span %u across monitoring periods (baseline %s)"), span,
+           last->sa.baseline);
   const json_t *tj = json_object_get(last->json, "temperature");
   double ref_c = json_is_true(json_object_get(tj, "normalised")) ? jnum(tj, "reference_c") : NAN;
   uint64_t h = rp_fnv(RP_FNV_START, sw_version(), strlen(sw_version()));
@@ -413,7 +415,7 @@ static sw_status_t trends_svg(sw_ctx_t *ctx, rp_site_t *s, const char *sdir, uns
     sw_chart_t *c = NULL;
     char *svg = NULL;
     size_t len = 0;
-    sw_status_t rs = sw_fig_trends(&fc, per, txt, m, title, ref_c, &c);
+    sw_status_t rs = sw_fig_trends_tr(&fc, tr, per, txt, m, title, ref_c, &c);
     if (rs == SW_OK) rs = sw_chart_svg(&fc, c, TRENDS_W_PT, TRENDS_H_PT, &svg, &len);
     sw_chart_destroy(c);
     if (rs == SW_OK) {

@@ -183,4 +183,6 @@ python3 "$(dirname "$0")/lib/site_check.py" "$T/zh" zh-CN > "$T/site" 2>&1
 check '[ $? -eq 0 ]' "zh-CN: the site's pages valid, lang zh-CN, links inside ($(tail -3 "$T/site"))"
 check 'grep -q "警报" "$T/zh/index.html" && grep -q "规范检查" "$T/zh/yang-zhuang/span-2/2026-11/index.html"' \
   "zh-CN: the site's words in Chinese"
+check 'grep -q "‹xx›Code checks" "$T/xx/yang-zhuang/span-2/2026-11/index.html" &&
+       grep -q "lang=\"xx\"" "$T/xx/index.html"' "--lang xx: the site's own words from its catalogue too"
 finish
