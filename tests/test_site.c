@@ -1,7 +1,8 @@
 /* The static site's shape on a long line and its caches (issue 22): a synthetic output
  * folder of assessments (no reports run), the site written, changed and written again.
- * - a line of more than 200 spans: the index lists its bridges and only the spans not
- *   in good condition, with the count of the others; every page under 100 kB;
+ * - a line of more than 200 spans: the index shows its schematic (line.svg, a square a
+ *   span coloured by condition), lists its bridges and only the spans not in good
+ *   condition, with the count of the others; every page under 100 kB;
  * - a bridge grid of more than 1200 cells: each span's latest period a link, the
  *   others text (reached through the span's page);
  * - a second writing with nothing changed writes nothing; one period changed writes
@@ -86,8 +87,18 @@ int main(void) {
   CHECK(count(index, "<tr><td><a href=\"viaduct/index.html\">viaduct</a></td><td data-v=") == 4);
   CHECK(count(index, "<tr><td><a href=\"big/index.html\">") == 1); /* its row in the bridges' table */
   CHECK_CONTAINS(index ? index : "", "The 247 span(s) in good condition are on their bridges' pages.");
+  CHECK_CONTAINS(index ? index : "",
+                 "<img src=\"line.svg\" alt=\"Schematic of the line: 2 bridge(s), 251 span(s)");
   free(index);
   CHECK(file_size(path) < 100 * 1024);
+  /* the schematic: a square a span, the 4 on watch in the orange path, none on alert */
+  snprintf(path, sizeof path, "%s/line.svg", root);
+  char *svg = slurp(path);
+  CHECK(count(svg, "h6v6h-6z") == 251);
+  const char *watch = svg ? strstr(svg, "<path fill=\"#e69f00\"") : NULL;
+  CHECK(watch && count(watch, "h6v6h-6z") == 4); /* the last path: no alert */
+  CHECK(svg && !strstr(svg, "#d55e00"));
+  free(svg);
 
   /* big's grid: 1250 cells, each span's latest period linked, the other 24 text */
   snprintf(path, sizeof path, "%s/big/index.html", root);
@@ -111,10 +122,15 @@ int main(void) {
   CHECK(st2.pages == st.pages && st2.periods == st.periods);
 
   /* span 7 of viaduct on alert tonight: its period page, its span's, the bridge's grid
-   * and the line's index written, nothing else; the line lists it */
+   * and the line's index and schematic written, nothing else; the line lists it */
   CHECK_SETUP(write_assessment(&ctx, root, "viaduct", 7, 0, "alert", "tonight's reason"), ctx.msg);
   CHECK(sw_report_site_write(&ctx, root, "long line", t, NULL, NULL, &st2) == SW_OK);
-  CHECK(st2.written == 4);
+  CHECK(st2.written == 5);
+  snprintf(path, sizeof path, "%s/line.svg", root);
+  svg = slurp(path);
+  const char *alert = svg ? strstr(svg, "<path fill=\"#d55e00\" d=\"") : NULL;
+  CHECK(alert && count(alert, "h6v6h-6z") == 1);
+  free(svg);
   snprintf(path, sizeof path, "%s/index.html", root);
   index = slurp(path);
   CHECK(count(index, "<tr><td><a href=\"viaduct/index.html\">viaduct</a></td><td data-v=") == 5);

@@ -37,7 +37,7 @@ typedef struct rp_words {
       *trends, *overview_pdf, *numbers, *code_checks, *located, *fatigue, *loads, *not_assessed, *summary_fmt,
       *span_fmt, *trends_alt_fmt, *figure_fmt, *sort_hint, *baseline, *f1_baseline, *f1_change, *damping,
       *passages, *passages_used, *value_col, *shown_fmt, *no_trends, *bridges, *spans_col, *watch_alert,
-      *good_listed_fmt, *gauges, *gauges_fmt;
+      *good_listed_fmt, *gauges, *gauges_fmt, *schematic, *schematic_alt_fmt;
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
 

@@ -166,6 +166,10 @@ static const rp_words_t words_en = {
     .spans_col = SW_NC_("site", "Spans"),
     .watch_alert = SW_NC_("site", "Spans on watch or alert, or not assessed"),
     .good_listed_fmt = SW_NC_("site", "The %zu span(s) in good condition are on their bridges' pages."),
+    .schematic = SW_NC_("site", "The line: a row a bridge, a square a span in span order, coloured by its "
+                                "latest condition (green good, orange watch, red alert, grey not assessed)."),
+    .schematic_alt_fmt = SW_NC_("site", "Schematic of the line: %zu bridge(s), %zu span(s), %zu in good "
+                                        "condition, %zu on watch or alert or not assessed"),
     .gauges = SW_NC_("site", "Gauges needing attention"),
     .gauges_fmt = SW_NC_("site", " %zu gauge(s) need attention."),
     .fig = {"", SW_NC_("site", "strain history"), SW_NC_("site", "amplitude spectrum"),
@@ -222,6 +226,8 @@ void rp_words_init(rp_words_t *w, const sw_tr_t *tr) {
   RP_TR(spans_col);
   RP_TR(watch_alert);
   RP_TR(good_listed_fmt);
+  RP_TR(schematic);
+  RP_TR(schematic_alt_fmt);
   RP_TR(gauges);
   RP_TR(gauges_fmt);
 #undef RP_TR
@@ -861,6 +867,48 @@ static void line_row_empty(rp_buf_t *b, const rp_site_t *s, const char *bridge, 
              "data-v=\"\">—</td><td>—</td></tr>\n");
 }
 
+/* A long line's schematic, OUT/line.svg: a row of squares a bridge, a square a span
+ * in span order, coloured by its latest condition (one path a condition, so the file
+ * grows by some 15 bytes a span), the bridges named on the left. */
+static sw_status_t line_svg(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *br, size_t n) {
+  static const char *const fill[4] = {"#999999", "#009e73", "#e69f00", "#d55e00"}; /* none, good ... */
+  enum { LABEL = 150, STEP = 8, SQ = 6, ROW = 14 };
+  size_t widest = 1;
+  for (size_t i = 0; i < n; i++)
+    if (br[i].n > widest) widest = br[i].n;
+  size_t w = LABEL + widest * STEP + 4, h = n * ROW + 4;
+  rp_buf_t b = {0};
+  rp_printf(&b,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+            "width=\"%zu\" height=\"%zu\" viewBox=\"0 0 %zu %zu\">\n<title>",
+            w, h, w, h);
+  rp_esc(&b, s->title);
+  rp_puts(&b, "</title>\n<g font-family=\"DejaVu Sans, Noto Sans CJK SC, sans-serif\" font-size=\"11\">\n");
+  for (size_t i = 0; i < n; i++) {
+    rp_printf(&b, "<text x=\"0\" y=\"%zu\">", i * ROW + 10);
+    rp_esc(&b, br[i].name);
+    rp_puts(&b, "</text>\n");
+  }
+  rp_puts(&b, "</g>\n");
+  for (int r = -1; r <= 2; r++) {
+    bool any = false;
+    for (size_t i = 0; i < n; i++)
+      for (size_t k = 0; k < br[i].n; k++) {
+        const rp_span_t *sp = &br[i].span[k];
+        if (sp->rank[sp->n_periods - 1] != r) continue;
+        if (!any) rp_printf(&b, "<path fill=\"%s\" d=\"", fill[r + 1]), any = true;
+        rp_printf(&b, "M%zu %zuh%dv%dh-%dz", LABEL + k * STEP, i * ROW + 3, SQ, SQ, SQ);
+      }
+    if (any) rp_puts(&b, "\"/>\n");
+  }
+  rp_puts(&b, "</svg>\n");
+  char path[SITE_PATH_MAX + 300];
+  rp_pathf(path, sizeof path, "%s/line.svg", s->dir);
+  sw_status_t st = rp_site_put(ctx, s, path, &b);
+  rp_buf_free(&b);
+  return st;
+}
+
 /* A long line's table of its bridges: spans, how many in each condition, the latest
  * period. */
 static void bridges_table(rp_buf_t *b, const rp_site_t *s, const site_bridge_t *br, size_t n) {
@@ -924,7 +972,14 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
   }
   rp_puts(&b, "</p>\n");
   bool flat = spans <= SITE_FLAT_SPANS;
-  if (!flat) bridges_table(&b, s, br, n);
+  if (!flat) {
+    rp_puts(&b, "<figure><img src=\"line.svg\" alt=\"");
+    rp_printf(&b, w->schematic_alt_fmt, n, spans, spans - bad, bad);
+    rp_puts(&b, "\"><figcaption>");
+    rp_esc(&b, w->schematic);
+    rp_puts(&b, "</figcaption></figure>\n");
+    bridges_table(&b, s, br, n);
+  }
   if (!flat) {
     rp_puts(&b, "<h2>");
     rp_esc(&b, w->watch_alert);
@@ -963,8 +1018,15 @@ static sw_status_t line_page(sw_ctx_t *ctx, rp_site_t *s, const site_bridge_t *b
     rp_puts(&b, "</p>\n");
   }
   rp_page_end(&b, line_script);
+  sw_status_t st = SW_OK;
+  if (!flat) {
+    st = line_svg(ctx, s, br, n);
+  } else {
+    rp_pathf(path, sizeof path, "%s/line.svg", s->dir);
+    remove(path); /* a line shortened to a table of every span */
+  }
   rp_pathf(path, sizeof path, "%s/index.html", s->dir);
-  sw_status_t st = rp_site_put(ctx, s, path, &b);
+  if (st == SW_OK) st = rp_site_put(ctx, s, path, &b);
   rp_buf_free(&b);
   return st;
 }
