@@ -247,10 +247,50 @@ static void test_rules(void) {
   sw_config_destroy(cfg);
 }
 
+/* A gauge flagged for its sensitivity alone is not, where the finding at it is classed
+ * degradation; one classed a possible gauge fault, or flagged for its noise too, is. */
+static void test_explain(void) {
+  sw_span_health_t *h = calloc(1, sizeof *h);
+  sw_span_assessment_t *a = calloc(1, sizeof *a);
+  if (!h || !a) {
+    CHECK(h && a);
+    free(h), free(a);
+    return;
+  }
+  h->assessed = true;
+  h->n = 3;
+  const char *ids[3] = {"S01", "S02", "S03"};
+  unsigned reasons[3] = {SW_HEALTH_SENSITIVITY_MODEL, SW_HEALTH_SENSITIVITY_NEIGHBOURS,
+                         SW_HEALTH_SENSITIVITY_MODEL | SW_HEALTH_NOISE};
+  for (size_t m = 0; m < 3; m++) {
+    snprintf(h->gauge[m].id, sizeof h->gauge[m].id, "%s", ids[m]);
+    h->gauge[m].attention = true;
+    h->gauge[m].reasons = reasons[m];
+  }
+  h->n_attention = 3;
+  a->location.n_sensors = 3;
+  for (size_t m = 0; m < 3; m++)
+    snprintf(a->location.sensor[m].id, sizeof a->location.sensor[m].id, "%s", ids[2 - m]); /* S03 S02 S01 */
+  sw_damage_finding_t *f = a->finding;
+  f[0].sensor = 2, f[0].alpha_pct = 20, f[0].evidence.cls = SW_FINDING_DEGRADATION; /* at S01 */
+  f[1].sensor = 1, f[1].alpha_pct = 30, f[1].evidence.cls = SW_FINDING_GAUGE_FAULT; /* at S02 */
+  f[2].sensor = 0, f[2].alpha_pct = 25, f[2].evidence.cls = SW_FINDING_DEGRADATION; /* at S03 */
+  a->n_findings = 3;
+  sw_span_health_explain(h, a);
+  CHECK(!h->gauge[0].attention && h->gauge[0].reasons == 0);
+  CHECK_CONTAINS(h->gauge[0].why, "degradation located here (degree 20.0 %");
+  CHECK(h->gauge[1].attention && h->gauge[1].reasons == SW_HEALTH_SENSITIVITY_NEIGHBOURS);
+  CHECK(h->gauge[2].attention && (h->gauge[2].reasons & SW_HEALTH_NOISE));
+  CHECK(h->n_attention == 2);
+  free(h);
+  free(a);
+}
+
 int main(void) {
   test_slope();
   test_passage_sensitivity();
   test_span_health();
   test_rules();
+  test_explain();
   return check_summary();
 }

@@ -425,3 +425,24 @@ sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
   free(sb);
   return st;
 }
+
+void sw_span_health_explain(sw_span_health_t *h, const sw_span_assessment_t *a) {
+  const unsigned sens = SW_HEALTH_SENSITIVITY_MODEL | SW_HEALTH_SENSITIVITY_NEIGHBOURS;
+  for (size_t m = 0; h->assessed && m < h->n; m++) {
+    sw_gauge_health_t *g = &h->gauge[m];
+    if (!g->attention || (g->reasons & ~sens)) continue;
+    for (size_t i = 0; i < a->n_findings; i++) {
+      const sw_damage_finding_t *d = &a->finding[i];
+      if (d->evidence.cls != SW_FINDING_DEGRADATION || d->sensor >= a->location.n_sensors ||
+          strcmp(a->location.sensor[d->sensor].id, g->id) != 0)
+        continue;
+      g->reasons &= ~sens;
+      g->attention = false;
+      h->n_attention--;
+      snprintf(g->why, sizeof g->why,
+               "its sensitivity change is the degradation located here (degree %.1f %%, classed degradation)",
+               d->alpha_pct);
+      break;
+    }
+  }
+}

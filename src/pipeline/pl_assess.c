@@ -122,6 +122,7 @@ static sw_status_t assess_health(sw_ctx_t *ctx, sw_archive_t *a, const sw_config
   if (st == SW_OK)
     st = sw_span_health_assess(ctx, sp, cfg, lib ? lib : own, cal, &rules, base, nb, cur, nc, hist, nh,
                                &sa->health);
+  if (st == SW_OK) sw_span_health_explain(&sa->health, sa);
   free(hist);
   sw_train_library_destroy(own);
   return st;

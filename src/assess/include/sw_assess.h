@@ -1132,6 +1132,11 @@ typedef struct sw_span_assessment {
   sw_span_health_t health; /* the gauges' health (issue 24; sw_pipeline_assess_span fills it: assessed) */
 } sw_span_assessment_t;
 
+/* A gauge that needs attention only for its sensitivity, where a finding of assessment
+ * a at that gauge is classed degradation, does not: the girder changed under it (the
+ * fault-or-degradation evidence said so), and its why says it. */
+void sw_span_health_explain(sw_span_health_t *h, const sw_span_assessment_t *a);
+
 /* The reasons of assessment a's condition (a->why with the fatigue's, as
  * sw_pipeline_assess_span puts them together, in English) formatted again in tr's
  * language into why: the report shows these, the stored assessment keeps English. */
