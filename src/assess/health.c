@@ -319,41 +319,59 @@ static void gauge_history(const sw_gauge_history_t *hist, size_t nh, long long t
 }
 
 /* Appends a reason to g: its bit and its words. */
-static void add_reason(sw_gauge_health_t *g, sw_health_reason_t r, const char *words) {
-  g->attention = true;
-  g->reasons |= (unsigned)r;
-  size_t len = strlen(g->why);
-  snprintf(g->why + len, sizeof g->why - len, "%s%s", len ? "; " : "", words);
+/* appends "; words" (or words when first) to why */
+static void add_words(char *why, size_t n, const char *words) {
+  size_t len = strlen(why);
+  if (len + 1 < n) snprintf(why + len, n - len, "%s%s", len ? "; " : "", words);
 }
 
-/* The rules on gauge g (a NAN compares false: not judged). */
-static void judge(const sw_health_rules_t *r, sw_gauge_health_t *g) {
-  char w[128];
-  if (g->n_passages >= r->min_passages && g->usable_share < r->min_usable_share) {
-    snprintf(w, sizeof w, "usable in %.0f %% of the passages (at least %.0f %% wanted)",
+void sw_gauge_health_why(const sw_gauge_health_t *g, const sw_health_rules_t *r, const sw_tr_t *tr, char *why,
+                         size_t n) {
+  if (!n) return;
+  why[0] = '\0';
+  char w[256];
+  if (g->reasons & SW_HEALTH_USABLE) {
+    snprintf(w, sizeof w, sw_tr(tr, "usable in %.0f %% of the passages (at least %.0f %% wanted)"),
              100 * g->usable_share, 100 * r->min_usable_share);
-    add_reason(g, SW_HEALTH_USABLE, w);
+    add_words(why, n, w);
   }
-  if (g->noise_ue > r->noise_factor * g->noise_baseline_ue && g->noise_ue > r->noise_floor_ue) {
-    snprintf(w, sizeof w, "noise %.2f ue, %.1f x the baseline's %.2f ue", g->noise_ue,
+  if (g->reasons & SW_HEALTH_NOISE) {
+    snprintf(w, sizeof w, sw_tr(tr, "noise %.2f ue, %.1f x the baseline's %.2f ue"), g->noise_ue,
              g->noise_ue / g->noise_baseline_ue, g->noise_baseline_ue);
-    add_reason(g, SW_HEALTH_NOISE, w);
+    add_words(why, n, w);
   }
-  if (fabs(g->offset_drift_rel_ue_per_month) > r->offset_drift_ue_month) {
-    snprintf(w, sizeof w, "zero level walking %+.1f ue a month apart from the others (%.1f ue now)",
+  if (g->reasons & SW_HEALTH_OFFSET_DRIFT) {
+    snprintf(w, sizeof w,
+             sw_tr(tr, "zero level walking %+.1f ue a month apart from the others (%.1f ue now)"),
              g->offset_drift_rel_ue_per_month, g->offset_ue);
-    add_reason(g, SW_HEALTH_OFFSET_DRIFT, w);
+    add_words(why, n, w);
   }
-  double cm = g->sensitivity_model / g->sensitivity_model_baseline - 1;
-  if (fabs(cm) > r->sensitivity_share) {
-    snprintf(w, sizeof w, "sensitivity against the model %+.1f %% from the baseline's", 100 * cm);
-    add_reason(g, SW_HEALTH_SENSITIVITY_MODEL, w);
+  if (g->reasons & SW_HEALTH_SENSITIVITY_MODEL) {
+    snprintf(w, sizeof w, sw_tr(tr, "sensitivity against the model %+.1f %% from the baseline's"),
+             100 * (g->sensitivity_model / g->sensitivity_model_baseline - 1));
+    add_words(why, n, w);
   }
-  double cn = g->sensitivity_neighbours / g->sensitivity_neighbours_baseline - 1;
-  if (fabs(cn) > r->sensitivity_share) {
-    snprintf(w, sizeof w, "sensitivity against the neighbours %+.1f %% from the baseline's", 100 * cn);
-    add_reason(g, SW_HEALTH_SENSITIVITY_NEIGHBOURS, w);
+  if (g->reasons & SW_HEALTH_SENSITIVITY_NEIGHBOURS) {
+    snprintf(w, sizeof w, sw_tr(tr, "sensitivity against the neighbours %+.1f %% from the baseline's"),
+             100 * (g->sensitivity_neighbours / g->sensitivity_neighbours_baseline - 1));
+    add_words(why, n, w);
   }
+}
+
+/* The rules on gauge g (a NAN compares false: not judged); its why in English (the
+ * stored assessment's; the report's language: sw_gauge_health_why). */
+static void judge(const sw_health_rules_t *r, sw_gauge_health_t *g) {
+  if (g->n_passages >= r->min_passages && g->usable_share < r->min_usable_share)
+    g->reasons |= SW_HEALTH_USABLE;
+  if (g->noise_ue > r->noise_factor * g->noise_baseline_ue && g->noise_ue > r->noise_floor_ue)
+    g->reasons |= SW_HEALTH_NOISE;
+  if (fabs(g->offset_drift_rel_ue_per_month) > r->offset_drift_ue_month) g->reasons |= SW_HEALTH_OFFSET_DRIFT;
+  if (fabs(g->sensitivity_model / g->sensitivity_model_baseline - 1) > r->sensitivity_share)
+    g->reasons |= SW_HEALTH_SENSITIVITY_MODEL;
+  if (fabs(g->sensitivity_neighbours / g->sensitivity_neighbours_baseline - 1) > r->sensitivity_share)
+    g->reasons |= SW_HEALTH_SENSITIVITY_NEIGHBOURS;
+  g->attention = g->reasons != 0;
+  sw_gauge_health_why(g, r, NULL, g->why, sizeof g->why);
 }
 
 /* The gauge's record of the period from the two sets' statistics. */
@@ -392,7 +410,8 @@ sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
                          : 1.0;
   assess_train_cache_t tc = {0};
   bool weighed = all_weighed(&tc, cfg, lib, base, nb) && all_weighed(&tc, cfg, lib, cur, nc);
-  snprintf(out->load_basis, sizeof out->load_basis, "%s", weighed ? "weighed loads" : "nominal loads");
+  snprintf(out->load_basis, sizeof out->load_basis, "%s",
+           weighed ? SW_N_("weighed loads") : SW_N_("nominal loads"));
   health_ws_t w;
   gauge_stats_t *sc = sw_calloc(ctx, ns + 1, sizeof *sc), *sb = sw_calloc(ctx, ns + 1, sizeof *sb);
   sw_status_t st = sc && sb ? ws_alloc(ctx, &w, sp, nc > nb ? nc : nb) : SW_ENOMEM;

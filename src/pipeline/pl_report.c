@@ -381,6 +381,26 @@ static sw_status_t span_figures(sw_ctx_t *ctx, sw_archive_t *a, const sw_bridge_
   return st;
 }
 
+/* The gauges' health in vars (the report's copy of the assessment) in tr's language:
+ * the load basis and each gauge's reasons, re-worded from h. */
+static void health_words(json_t *vars, const sw_span_health_t *h, const sw_tr_t *tr) {
+  if (!h->assessed) return;
+  json_t *hj = json_object_get(vars, "health");
+  if (json_is_object(hj)) json_object_set_new(hj, "load_basis", json_string(sw_tr(tr, h->load_basis)));
+  size_t k;
+  json_t *g;
+  json_array_foreach(json_object_get(vars, "sensors"), k, g) {
+    const char *id = json_string_value(json_object_get(g, "id"));
+    for (size_t m = 0; id && m < h->n; m++)
+      if (h->gauge[m].attention && strcmp(h->gauge[m].id, id) == 0) {
+        char why[512];
+        sw_gauge_health_why(&h->gauge[m], &h->rules, tr, why, sizeof why);
+        json_object_set_new(g, "attention_why", json_string(why));
+        break;
+      }
+  }
+}
+
 /* The paged report of a span: template tmpl laid out over the span's assessment json
  * and its figures into DIR/report.pdf and DIR/page-N.png; prints the paths. */
 static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const json_t *json,
@@ -391,7 +411,7 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
   char gen[64];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
   if (st) return st;
-  json_t *vars = json_copy((json_t *)json);
+  json_t *vars = json_deep_copy(json); /* changed below: the stored assessment's own stays English */
   if (!vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   json_object_set_new(vars, "bridge", json_string(bridge));
   json_object_set_new(vars, "period", json_string(period));
@@ -407,6 +427,7 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
     sw_fatigue_basis(&sa->fatigue, tr, basis, sizeof basis);
     json_object_set_new(fj, "traffic_basis", json_string(basis));
   }
+  if (tr && sa) health_words(vars, &sa->health, tr);
   char pdf[REPORT_FILE_MAX];
   snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
   sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi, .tr = tr};

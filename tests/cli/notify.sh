@@ -37,9 +37,11 @@ export REC_DIR="$T/calls"
 "$BIN" config show | sed 's/^  period: month$/  period: month\n  baseline: "2026-09"/; s/^    alpha_min_pct: 5$/    alpha_min_pct: 10/;
   s/^    alpha_max_pct: 50$/    alpha_max_pct: 40/; s/^    alpha_step_pct: 5$/    alpha_step_pct: 15/; s/^    fit_degree: 2$/    fit_degree: 1/' |
   sed '/^notify:$/,$d' > "$T/base.yaml"
+# the condition's events only: a gauge the month's degradation leaves undecided would be
+# told of too (its path: tests/test_notify.c)
 notify_cfg() { # notify_cfg COMMAND-LIST SENDMAIL > FILE
   cat "$T/base.yaml"
-  printf 'notify:\n  command: %s\n  timeout_s: 20\n  mail:\n    to: [duty@example.org, bridges@example.org]\n    from: strainwatch@example.org\n    sendmail: "%s"\n' "$1" "$2"
+  printf 'notify:\n  command: %s\n  events: [condition]\n  timeout_s: 20\n  mail:\n    to: [duty@example.org, bridges@example.org]\n    from: strainwatch@example.org\n    sendmail: "%s"\n' "$1" "$2"
 }
 notify_cfg "[\"$T/rec.sh\", \"first arg\", \"--x\"]" "$T/sendmail" > "$T/cfg.yaml"
 "$BIN" -q simulate -o "$T/in/sep" --period 2026-09 --passages $NP --seed 1 > /dev/null 2>&1 || bad "simulate baseline"

@@ -1136,6 +1136,10 @@ typedef struct sw_span_assessment {
  * a at that gauge is classed degradation, does not: the girder changed under it (the
  * fault-or-degradation evidence said so), and its why says it. */
 void sw_span_health_explain(sw_span_health_t *h, const sw_span_assessment_t *a);
+/* Gauge g's reasons (its reasons bits, by rules r) in words in tr's language (NULL:
+ * English, the stored assessment's why) into why[n]. */
+void sw_gauge_health_why(const sw_gauge_health_t *g, const sw_health_rules_t *r, const sw_tr_t *tr, char *why,
+                         size_t n);
 
 /* The reasons of assessment a's condition (a->why with the fatigue's, as
  * sw_pipeline_assess_span puts them together, in English) formatted again in tr's
