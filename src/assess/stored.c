@@ -339,14 +339,7 @@ json_t *sw_assessment_to_json(const sw_span_assessment_t *a, const char *baselin
                       json_integer((json_int_t)(a->n_passages - a->n_used - a->n_left_out)));
   json_object_set_new(js, "passages_left_out", json_integer((json_int_t)a->n_left_out));
   char why[256] = "";
-  if (a->n_left_out) {
-    sw_match_options_t mo;
-    sw_match_options_default(&mo);
-    snprintf(why, sizeof why,
-             "train in no library (its layout measured) without %zu baseline passages of the same layout "
-             "(axle count, every spacing within %.2f m) within %.0f %% of its speed",
-             mo.min_base, mo.layout_tol_m, 100 * mo.speed_band);
-  }
+  if (a->n_left_out) sw_left_out_reason(NULL, why, sizeof why);
   json_object_set_new(js, "passages_left_out_reason", why[0] ? json_string(why) : json_null());
   json_object_set_new(js, "passages_rejected", json_integer((json_int_t)rejected));
   json_object_set_new(js, "baseline_passages", json_integer((json_int_t)a->n_base));
@@ -645,4 +638,14 @@ void sw_stored_assessment_free(sw_stored_assessment_t *s) {
   free(s->sensor);
   s->sensor = NULL;
   s->n_sensors = 0;
+}
+
+void sw_left_out_reason(const sw_tr_t *tr, char *why, size_t n) {
+  sw_match_options_t mo;
+  sw_match_options_default(&mo);
+  snprintf(why, n,
+           sw_tr(tr,
+                 "train in no library (its layout measured) without %zu baseline passages of the same layout "
+                 "(axle count, every spacing within %.2f m) within %.0f %% of its speed"),
+           mo.min_base, mo.layout_tol_m, 100 * mo.speed_band);
 }

@@ -428,6 +428,11 @@ static sw_status_t paged_report(sw_ctx_t *ctx, const sw_template_t *tmpl, const 
     json_object_set_new(fj, "traffic_basis", json_string(basis));
   }
   if (tr && sa) health_words(vars, &sa->health, tr);
+  if (tr && json_is_string(json_object_get(vars, "passages_left_out_reason"))) {
+    char why[512];
+    sw_left_out_reason(tr, why, sizeof why);
+    json_object_set_new(vars, "passages_left_out_reason", json_string(why));
+  }
   char pdf[REPORT_FILE_MAX];
   snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
   sw_report_layout_opts_t lo = {.pdf_path = pdf, .png_dir = dir, .png_dpi = page_dpi, .tr = tr};

@@ -935,7 +935,8 @@ sw_status_t sw_plot_health_create(sw_ctx_t *ctx, const sw_plot_health_t *d, sw_c
     for (size_t j = 0; j < n; j++)
       x[j] = d->x_m[j] + ((double)k - 1.5) * wbar;
     sw_style_t s = style_of(colours[k], 0.6, SW_DASH_SOLID, SW_MARKER_NONE, 0);
-    TRY(sw_axes_bars_add(ctx, ax, x, q + k * n, n, 0.95 * wbar, NULL, over + k * n, &s, names[k]));
+    TRY(sw_axes_bars_add(ctx, ax, x, q + k * n, n, 0.95 * wbar, NULL, over + k * n, &s,
+                         sw_tr(d->tr, names[k])));
   }
   sw_style_t lim = style_of(C_VERMILLION, 0.9, SW_DASH_DASHED, SW_MARKER_NONE, 0);
   TRY(sw_axes_refline_add(ctx, ax, SW_AXIS_Y, 1.0, &lim, sw_tr(d->tr, "limit")));

@@ -782,7 +782,9 @@ sw_status_t sw_fig_loads(sw_ctx_t *ctx, const sw_tr_t *tr, const sw_span_assessm
     if (!l->type[k].weighed) continue;
     for (size_t b = 0; b < l->n_bins; b++)
       counts[nt * l->n_bins + b] = (double)l->type[k].hist[b];
-    types[nt++] = l->type[k].train;
+    /* the unknown trains' id in words, as the report's tables have it */
+    types[nt++] =
+        strcmp(l->type[k].train, SW_TRAIN_UNKNOWN) == 0 ? sw_trc(tr, "train", "unknown") : l->type[k].train;
   }
   sw_plot_loads_t d = {.tr = tr,
                        .title = title,

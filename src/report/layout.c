@@ -966,8 +966,13 @@ static char *imbalance_text(const sw_template_t *t, const json_t *lo) {
   return g_string_free(g, FALSE);
 }
 
+/* A train's name for the reader: the unknown trains' id in words. */
+static const char *train_word(const sw_tr_t *tr, const char *train) {
+  return strcmp(train, SW_TRAIN_UNKNOWN) == 0 ? sw_trc(tr, "train", "unknown") : train;
+}
+
 /* The loads placeholders (templates/README.md): absent without a weighed passage. */
-static void loads_vars(json_t *vars, const sw_template_t *t) {
+static void loads_vars(json_t *vars, const sw_template_t *t, const sw_tr_t *tr) {
   const json_t *lo = json_object_get(vars, "loads");
   if (!json_is_object(lo) || json_integer_value(json_object_get(lo, "weighed")) == 0) return;
   GString *g = g_string_new(NULL);
@@ -975,7 +980,9 @@ static void loads_vars(json_t *vars, const sw_template_t *t) {
   const json_t *ty;
   json_array_foreach(json_object_get(lo, "types"), k, ty) {
     if (!json_integer_value(json_object_get(ty, "weighed"))) continue;
-    g_string_append_printf(g, "%s%s %.1f t (%lld)", g->len ? ", " : "", json_str(ty, "train"),
+    const char *train = json_str(ty, "train") ? json_str(ty, "train") : "";
+    train = train_word(tr, train);
+    g_string_append_printf(g, "%s%s %.1f t (%lld)", g->len ? ", " : "", train,
                            jnum_or(ty, "mean_mass_t", NAN),
                            (long long)json_integer_value(json_object_get(ty, "weighed")));
   }
@@ -1019,7 +1026,7 @@ static void loads_types_table(lay_t *L, const json_t *lo) {
   const json_t *t;
   json_array_foreach(types, k, t) {
     char **r = rows + 5 * k;
-    r[0] = esc(json_str(t, "train"));
+    r[0] = esc(train_word(L->tr, json_str(t, "train") ? json_str(t, "train") : ""));
     r[1] = g_strdup_printf("%lld", (long long)json_integer_value(json_object_get(t, "passages")));
     r[2] = g_strdup_printf("%lld (%lld)", (long long)json_integer_value(json_object_get(t, "weighed")),
                            (long long)json_integer_value(json_object_get(t, "trusted")));
@@ -1459,7 +1466,7 @@ sw_status_t sw_report_layout(sw_ctx_t *ctx, const sw_template_t *t, const json_t
   L.vars = json_copy((json_t *)vars);
   if (!L.vars) return sw_fail(ctx, SW_ENOMEM, "out of memory");
   fatigue_vars(L.vars, t);
-  loads_vars(L.vars, t);
+  loads_vars(L.vars, t, o->tr);
   health_vars(L.vars, t);
   /* one font map and context for every pass: the same metrics, so the same page breaks */
   L.fm = pango_cairo_font_map_new();

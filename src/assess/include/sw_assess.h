@@ -1268,5 +1268,9 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
 sw_status_t sw_assessment_from_json_value(sw_ctx_t *ctx, const json_t *j, const char *what,
                                           sw_stored_assessment_t *out);
 void sw_stored_assessment_free(sw_stored_assessment_t *s);
+/* Why a period's passages were left out of the comparison (passages_left_out_reason:
+ * trains in no library without enough baseline passages of their layout), in tr's
+ * language (NULL: English, the stored assessment's). */
+void sw_left_out_reason(const sw_tr_t *tr, char *why, size_t n);
 
 #endif
