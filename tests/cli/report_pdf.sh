@@ -171,7 +171,7 @@ sed 's/nplurals=INTEGER; plural=EXPRESSION;/nplurals=2; plural=(n != 1);/' "$SRC
   msgfmt --check-format -o "$T/locale/xx/LC_MESSAGES/strainwatch.mo" "$T/xx.po" 2>> "$T/err"
 check '[ $? -eq 0 ]' "the pseudo-language compiles ($(head -3 "$T/err"))"
 STRAINWATCH_LOCALEDIR="$T/locale" env $zh_env "$BIN" -q report -a "$T/a.db" --period 2026-11 --span 2 -o "$T/xx" \
-  --lang xx --no-index > /dev/null 2> "$T/err"
+  --lang xx > /dev/null 2> "$T/err"
 check '[ $? -eq 0 ]' "--lang xx: exit 0 ($(head -c 200 "$T/err"))"
 X="$T/xx/yang-zhuang/span-2/2026-11/report.pdf"
 check 'pdftotext "$X" - | grep -q "‹xx›Condition: ‹xx›alert" && pdftotext "$X" - | grep -q "‹xx›Time"' \
