@@ -113,8 +113,8 @@ static const char *const figure_names[] = {
     "strain-history", "spectrum",    "deflection",      "strain-envelope", "degradation",
     "strain-modes",   "calibration", "trends",          "girder",          "temperature",
     "fatigue",        "loads",       "influence-lines", "health"};
-static const char *const table_names[] = {"code_checks", "findings", "passages",      "temperature",
-                                          "fatigue",     "loads",    "health",        "fault_evidence"};
+static const char *const table_names[] = {"code_checks", "findings", "passages", "temperature",
+                                          "fatigue",     "loads",    "health",   "fault_evidence"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
