@@ -36,7 +36,8 @@ command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (
 # Longest first: xargs starts them in this order, two at a time.
 TESTS=${SW_VALGRIND_TESTS:-"test_plot test_model test_model_conditions test_environment test_locate test_sim test_features test_calibrate test_deflection
   test_archive test_signal test_hdf5 test_mat test_template test_core test_config test_degree test_codes test_frequency
-  test_match test_condition test_stored test_dialect test_unknown_train test_trains test_temperature test_modeshape test_bare_export test_rainflow test_fatigue"}
+  test_match test_condition test_stored test_dialect test_unknown_train test_trains test_temperature test_modeshape test_bare_export test_rainflow test_fatigue
+  test_health test_faultclass test_notify"}
 
 export SW_VALGRIND=1 # the reduced mode of the slow test programs
 export SW_TEST_DATA="$(pwd)/tests/data"
