@@ -24,9 +24,14 @@ SEEDS="1 2 3 4 5 6 7 8 9 10"
 [ "$QUICK" = 1 ] && NP=16 && SEEDS=1
 
 "$BIN" config show > "$T/preset.yaml" 2> "$T/err" || bad "config show: $(cat "$T/err")"
-sed -e 's/^sensors:.*$/&\n  - {id: S33, span: 2, x_m: 6.35, fibre: bottom, gauge_m: 0.1}/' "$T/preset.yaml" > "$T/red.yaml"
+# a second gauge S33 beside S07; the calibration's degrees every 10 % (10 ... 50: half the
+# default grid's zone models, the test's largest cost)
+sed -e 's/^sensors:.*$/&\n  - {id: S33, span: 2, x_m: 6.35, fibre: bottom, gauge_m: 0.1}/' \
+  -e 's/^    alpha_min_pct: 5$/    alpha_min_pct: 10/' -e 's/^    alpha_step_pct: 5$/    alpha_step_pct: 10/' \
+  "$T/preset.yaml" > "$T/red.yaml"
 sed -e 's/^  redundant_within_m: .*$/  redundant_within_m: 0.01/' "$T/red.yaml" > "$T/nored.yaml"
-check 'grep -q "id: S33" "$T/red.yaml" && grep -q "redundant_within_m: 0.01" "$T/nored.yaml"' \
+check 'grep -q "id: S33" "$T/red.yaml" && grep -q "alpha_step_pct: 10" "$T/red.yaml" &&
+       grep -q "redundant_within_m: 0.01" "$T/nored.yaml"' \
   "the test's configurations"
 
 # seed S: its archive, baseline and four periods, assessed into $T/S/PERIOD[-nored].json;
