@@ -40,6 +40,13 @@ typedef struct rp_words {
       *good_listed_fmt, *gauges, *gauges_fmt, *schematic, *schematic_alt_fmt;
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
+/* The words as one array of strings (translated, hashed in a loop). */
+#define RP_WORDS_N (sizeof(rp_words_t) / sizeof(const char *))
+_Static_assert(sizeof(rp_words_t) % sizeof(const char *) == 0, "rp_words_t holds strings only");
+typedef union rp_words_view {
+  rp_words_t w;
+  const char *s[RP_WORDS_N];
+} rp_words_view_t;
 
 /* The site's words in tr's language (NULL: English). */
 void rp_words_init(rp_words_t *w, const sw_tr_t *tr);

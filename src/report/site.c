@@ -182,57 +182,10 @@ static const rp_words_t words_en = {
 
 /* The site's words in tr's language (English without a catalogue). */
 void rp_words_init(rp_words_t *w, const sw_tr_t *tr) {
-  *w = words_en;
-#define RP_TR(f) w->f = sw_trc(tr, "site", words_en.f)
-  RP_TR(line);
-  RP_TR(overview);
-  RP_TR(bridge);
-  RP_TR(span);
-  RP_TR(period);
-  RP_TR(periods);
-  RP_TR(latest);
-  RP_TR(condition);
-  RP_TR(reason);
-  RP_TR(f1_ref);
-  RP_TR(findings);
-  RP_TR(life);
-  RP_TR(none);
-  RP_TR(filter);
-  RP_TR(filter_hint);
-  RP_TR(figures);
-  RP_TR(trends);
-  RP_TR(overview_pdf);
-  RP_TR(numbers);
-  RP_TR(code_checks);
-  RP_TR(located);
-  RP_TR(fatigue);
-  RP_TR(loads);
-  RP_TR(not_assessed);
-  RP_TR(summary_fmt);
-  RP_TR(span_fmt);
-  RP_TR(trends_alt_fmt);
-  RP_TR(figure_fmt);
-  RP_TR(sort_hint);
-  RP_TR(baseline);
-  RP_TR(f1_baseline);
-  RP_TR(f1_change);
-  RP_TR(damping);
-  RP_TR(passages);
-  RP_TR(passages_used);
-  RP_TR(value_col);
-  RP_TR(shown_fmt);
-  RP_TR(no_trends);
-  RP_TR(bridges);
-  RP_TR(spans_col);
-  RP_TR(watch_alert);
-  RP_TR(good_listed_fmt);
-  RP_TR(schematic);
-  RP_TR(schematic_alt_fmt);
-  RP_TR(gauges);
-  RP_TR(gauges_fmt);
-#undef RP_TR
-  for (size_t k = 1; k < sizeof w->fig / sizeof *w->fig; k++)
-    w->fig[k] = sw_trc(tr, "site", words_en.fig[k]);
+  rp_words_view_t v = {.w = words_en};
+  for (size_t i = 0; i < RP_WORDS_N; i++)
+    if (v.s[i] && v.s[i][0]) v.s[i] = sw_trc(tr, "site", v.s[i]); /* one not in the catalogue stays */
+  *w = v.w;
 }
 
 const char *rp_condition_class(bool has, sw_condition_t c) {
@@ -1096,10 +1049,10 @@ static uint64_t site_key(const rp_site_t *s) {
     const char *l = s->t->label[i] ? s->t->label[i] : "";
     h = rp_fnv(h, l, strlen(l) + 1);
   }
-  /* the site's own words as translated (rp_words_t holds strings only) */
-  const char *const *word = (const char *const *)(const void *)s->w;
-  for (size_t i = 0; i < sizeof *s->w / sizeof *word; i++)
-    h = rp_fnv(h, word[i] ? word[i] : "", strlen(word[i] ? word[i] : "") + 1);
+  /* the site's own words as translated */
+  rp_words_view_t v = {.w = *s->w};
+  for (size_t i = 0; i < RP_WORDS_N; i++)
+    h = rp_fnv(h, v.s[i] ? v.s[i] : "", v.s[i] ? strlen(v.s[i]) + 1 : 1);
   return h;
 }
 
