@@ -131,8 +131,7 @@ void rp_span_free(rp_span_t *sp);
 bool rp_span_sig(rp_buf_t *sig, const char *sdir, char *const *names, size_t n);
 /* Fills sp from sdir's cache when the cache was written under key with signature sig;
  * *pages: the span's files of the site. False when there is none or it differs. */
-bool rp_span_cache_load(sw_ctx_t *ctx, const char *sdir, uint64_t key, const rp_buf_t *sig, rp_span_t *sp,
-                        size_t *pages);
+bool rp_span_cache_load(const char *sdir, uint64_t key, const rp_buf_t *sig, rp_span_t *sp, size_t *pages);
 /* Writes sdir's cache: sp's periods, ranks and row under key and sig. */
 sw_status_t rp_span_cache_store(sw_ctx_t *ctx, const char *sdir, uint64_t key, const rp_buf_t *sig,
                                 const rp_span_t *sp, size_t pages);

@@ -498,7 +498,7 @@ static sw_status_t site_span(sw_ctx_t *ctx, rp_site_t *s, const char *bridge, un
   bool cacheable = st == SW_OK && rp_span_sig(&sig, sdir, names, n);
   memset(sum, 0, sizeof *sum);
   sum->span = span;
-  if (cacheable && rp_span_cache_load(ctx, sdir, key, &sig, sum, &pages)) {
+  if (cacheable && rp_span_cache_load(sdir, key, &sig, sum, &pages)) {
     s->st.pages += pages;
     s->st.periods += sum->n_periods;
     *found = true;

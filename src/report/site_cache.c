@@ -123,9 +123,7 @@ static bool parse(const char *text, size_t len, uint64_t key, const rp_buf_t *si
   return true;
 }
 
-bool rp_span_cache_load(sw_ctx_t *ctx, const char *sdir, uint64_t key, const rp_buf_t *sig, rp_span_t *sp,
-                        size_t *pages) {
-  (void)ctx;
+bool rp_span_cache_load(const char *sdir, uint64_t key, const rp_buf_t *sig, rp_span_t *sp, size_t *pages) {
   char p[4500];
   rp_pathf(p, sizeof p, "%s/" CACHE_NAME, sdir);
   char *text = NULL;
