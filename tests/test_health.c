@@ -237,6 +237,13 @@ static void test_rules(void) {
   CHECK_ABS(r.min_usable_share, d.min_usable_share, 1e-12);
   CHECK_ABS(r.sensitivity_share, 0.10, 1e-12);
   CHECK(r.min_passages == 5);
+  /* the defaults as the README gives them, from validation and without a configuration */
+  CHECK_ABS(d.min_usable_share, 0.80, 1e-12);
+  CHECK_ABS(d.noise_factor, 2.0, 1e-12);
+  CHECK_ABS(d.noise_floor_ue, 0.1, 1e-12);
+  CHECK_ABS(d.offset_drift_ue_month, 15.0, 1e-12);
+  CHECK_ABS(r.noise_floor_ue, 0.1, 1e-12);
+  CHECK_ABS(r.offset_drift_ue_month, 15.0, 1e-12);
   cfg->health.min_usable_pct = 90;
   sw_health_rules_from_config(cfg, &r);
   CHECK_ABS(r.min_usable_share, 0.9, 1e-12);

@@ -21,28 +21,28 @@
  * the strain is too small for a ratio (the location's min_level, 0.2). */
 #define HEALTH_MIN_LEVEL 0.2
 
+/* The configuration's health section in the units the statistics use. */
+static void rules_of(const sw_cfg_health_t *h, sw_health_rules_t *r) {
+  r->min_usable_share = h->min_usable_pct / 100;
+  r->noise_factor = h->noise_factor;
+  r->noise_floor_ue = h->noise_floor_ue;
+  r->offset_drift_ue_month = h->offset_drift_ue_month;
+  r->sensitivity_share = h->sensitivity_pct / 100;
+  r->min_passages = h->min_passages ? h->min_passages : 1;
+}
+
 void sw_health_rules_default(sw_health_rules_t *r) {
-  r->min_usable_share = 0.8;
-  r->noise_factor = 2.0;
-  r->noise_floor_ue = 0.1;
-  r->offset_drift_ue_month = 15.0;
-  r->sensitivity_share = 0.10;
-  r->min_passages = 5;
+  sw_cfg_health_t d;
+  sw_cfg_health_default(&d);
+  rules_of(&d, r);
 }
 
 void sw_health_rules_from_config(const sw_config_t *cfg, sw_health_rules_t *r) {
-  sw_health_rules_default(r);
-  if (!cfg) return;
-  const sw_cfg_health_t *h = &cfg->health;
   /* a configuration built without validation (zeros) keeps the defaults */
-  if (h->noise_factor >= 1) {
-    r->min_usable_share = h->min_usable_pct / 100;
-    r->noise_factor = h->noise_factor;
-    r->noise_floor_ue = h->noise_floor_ue;
-    r->offset_drift_ue_month = h->offset_drift_ue_month;
-    r->sensitivity_share = h->sensitivity_pct / 100;
-    r->min_passages = h->min_passages ? h->min_passages : 1;
-  }
+  if (cfg && cfg->health.noise_factor >= 1)
+    rules_of(&cfg->health, r);
+  else
+    sw_health_rules_default(r);
 }
 
 const char *sw_health_reason_name(sw_health_reason_t r) {

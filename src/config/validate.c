@@ -1270,15 +1270,26 @@ static sw_status_t check_notify(const vctx_t *v, sw_cfg_notify_t *n) {
 
 /* ---- the gauges' health (issue 24) ---- */
 
-/* The health section's defaults (README, "The gauges' health", says why each), each
- * in its range. */
+void sw_cfg_health_default(sw_cfg_health_t *h) {
+  h->min_usable_pct = 80;
+  h->noise_factor = 2;
+  h->noise_floor_ue = 0.1;
+  h->offset_drift_ue_month = 15;
+  h->sensitivity_pct = 10;
+  h->min_passages = 5;
+}
+
+/* The health section's keys not given take their defaults (sw_cfg_health_default;
+ * README, "The gauges' health", says why each); each is checked in its range. */
 static sw_status_t check_health(const vctx_t *v, sw_cfg_health_t *h) {
-  if (!has(v, "health.min_usable_pct")) h->min_usable_pct = 80;
-  if (!has(v, "health.noise_factor")) h->noise_factor = 2;
-  if (!has(v, "health.noise_floor_ue")) h->noise_floor_ue = 0.1;
-  if (!has(v, "health.offset_drift_ue_month")) h->offset_drift_ue_month = 15;
-  if (!has(v, "health.sensitivity_pct")) h->sensitivity_pct = 10;
-  if (!has(v, "health.min_passages")) h->min_passages = 5;
+  sw_cfg_health_t d;
+  sw_cfg_health_default(&d);
+  if (!has(v, "health.min_usable_pct")) h->min_usable_pct = d.min_usable_pct;
+  if (!has(v, "health.noise_factor")) h->noise_factor = d.noise_factor;
+  if (!has(v, "health.noise_floor_ue")) h->noise_floor_ue = d.noise_floor_ue;
+  if (!has(v, "health.offset_drift_ue_month")) h->offset_drift_ue_month = d.offset_drift_ue_month;
+  if (!has(v, "health.sensitivity_pct")) h->sensitivity_pct = d.sensitivity_pct;
+  if (!has(v, "health.min_passages")) h->min_passages = d.min_passages;
   sw_status_t st;
   if ((st = in_range(v, "health.min_usable_pct", h->min_usable_pct, 0, 100, "a share in %"))) return st;
   if ((st = in_range(v, "health.noise_factor", h->noise_factor, 1, 1000, "a factor on the baseline's noise")))

@@ -270,6 +270,10 @@ typedef struct sw_cfg_health {
   unsigned min_passages;        /* a statistic from fewer passages is not judged (5) */
 } sw_cfg_health_t;
 
+/* The health section's defaults, the values in brackets above: what validation fills
+ * in for a key not given, and what the assessment uses without a configuration. */
+void sw_cfg_health_default(sw_cfg_health_t *h);
+
 /* Vertical suspension of a 10-DOF car (both rails summed), shared by cars of a kind. */
 typedef struct sw_cfg_suspension {
   char *name;
