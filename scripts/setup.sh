@@ -12,7 +12,7 @@ set -eu
 PKGS="build-essential cmake pkg-config ninja-build
   libcairo2-dev libpango1.0-dev libglib2.0-dev libosmesa6-dev libpng-dev
   libfftw3-dev libnlopt-dev libcyaml-dev libyaml-dev libsqlite3-dev libjansson-dev
-  libhdf5-dev libmatio-dev liblapacke-dev liblapack-dev libblas-dev
+  libhdf5-dev libmatio-dev liblapacke-dev liblapack-dev libblas-dev libssl-dev
   fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk gettext
   poppler-utils imagemagick sqlite3 python3 valgrind scdoc systemd file tidy chromium
   slurm-wlm munge

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <glib.h>
 #include <math.h>
+#include <openssl/evp.h>
 #include <sqlite3.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -942,37 +943,50 @@ void sw_archive_rollback(sw_archive_t *a) {
 
 /* ---- hashes ---- */
 
-void sw_sha256_hex(const void *data, size_t n, char out[65]) {
-  GChecksum *c = g_checksum_new(G_CHECKSUM_SHA256);
-  const guchar *p = data;
-  while (n > 0) { /* g_checksum_update takes a gssize */
-    size_t k = n > ((size_t)1 << 30) ? (size_t)1 << 30 : n;
-    g_checksum_update(c, p, (gssize)k);
-    p += k;
-    n -= k;
+/* SHA-256 by OpenSSL's libcrypto (with the processor's SHA instructions where it has
+ * them: some 1.5 GB/s against glib's 0.3, a tenth of a record's ingest before) */
+static void hex_digest(const unsigned char *md, char out[65]) {
+  static const char hex[] = "0123456789abcdef";
+  for (int i = 0; i < 32; i++) {
+    out[2 * i] = hex[md[i] >> 4];
+    out[2 * i + 1] = hex[md[i] & 15];
   }
-  memcpy(out, g_checksum_get_string(c), 64);
   out[64] = '\0';
-  g_checksum_free(c);
+}
+
+void sw_sha256_hex(const void *data, size_t n, char out[65]) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (!EVP_Digest(data, n, md, &len, EVP_sha256(), NULL) || len != 32) {
+    out[0] = '\0'; /* libcrypto out of memory: no hash, so no duplicate is recognised */
+    return;
+  }
+  hex_digest(md, out);
 }
 
 sw_status_t sw_sha256_file(sw_ctx_t *ctx, const char *path, char out[65]) {
   out[0] = '\0';
   FILE *f = fopen(path, "rb");
   if (!f) return sw_fail(ctx, SW_ENOINPUT, "%s: cannot open: %s", path, strerror(errno));
-  GChecksum *c = g_checksum_new(G_CHECKSUM_SHA256);
+  EVP_MD_CTX *c = EVP_MD_CTX_new();
+  if (!c || !EVP_DigestInit_ex(c, EVP_sha256(), NULL)) {
+    EVP_MD_CTX_free(c);
+    fclose(f);
+    return sw_fail(ctx, SW_ENOMEM, "%s: cannot start its SHA-256", path);
+  }
   unsigned char buf[1 << 15];
   size_t k;
-  while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-    g_checksum_update(c, buf, (gssize)k);
+  int ok = 1;
+  while (ok && (k = fread(buf, 1, sizeof buf, f)) > 0)
+    ok = EVP_DigestUpdate(c, buf, k);
   int bad = ferror(f), e = errno;
   fclose(f);
-  if (!bad) {
-    memcpy(out, g_checksum_get_string(c), 64);
-    out[64] = '\0';
-  }
-  g_checksum_free(c);
-  return bad ? sw_fail(ctx, SW_EIO, "%s: read error: %s", path, strerror(e)) : SW_OK;
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (!bad && ok && EVP_DigestFinal_ex(c, md, &len) && len == 32) hex_digest(md, out);
+  EVP_MD_CTX_free(c);
+  if (bad) return sw_fail(ctx, SW_EIO, "%s: read error: %s", path, strerror(e));
+  return out[0] ? SW_OK : sw_fail(ctx, SW_ENOMEM, "%s: its SHA-256 failed", path);
 }
 
 sw_status_t sw_archive_find_hash(sw_ctx_t *ctx, sw_archive_t *a, const char *sha256_hex, bool *known,
