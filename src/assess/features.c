@@ -156,6 +156,7 @@ struct sw_extractor {
   sw_feature_options_t opt;
   double rate_hz;
   size_t max_samples, max_ch;
+  double spread_m; /* the rail's load spreading at the girder ends, ±d (deconv_line_at) */
   span_infl_t *infl;
   span_infl_t *wl; /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
   il_grid_t *ilg;  /* per span */
@@ -361,6 +362,9 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
   x->opt = *opt;
   x->rate_hz = model->cfg->records.rate_hz;
   x->max_samples = max_samples;
+  sw_track_element_t track;
+  sw_track_crts3(1.0, false, &track);
+  x->spread_m = track.spread_half_m;
   for (size_t i = 0; i < model->n_spans; i++)
     if (model->spans[i].n_sensors > x->max_ch) x->max_ch = model->spans[i].n_sensors;
   if (x->max_ch == 0) x->max_ch = 1;
@@ -3846,14 +3850,18 @@ typedef struct deconv {
   const double *Y; /* the strain so low-passed, channel-major */
   double lp_hz;    /* its corner */
   bool cubic;      /* loads between grid places: cubic, else linear (deconv_weights) */
+  bool dyn;        /* the modes under the low-pass in the kernels, not projected out */
 } deconv_t;
 
 /* The projection off the strain shapes (at the channels chs; Psi: room nh ·
- * PROJ_MAX_M) of the modes under the low-pass, which the deconvolution takes out of
+ * PROJ_MAX_M) of the modes under dc's low-pass, which the deconvolution takes out of
  * its kernels and of the strain (the girder's vibration is no axle's). False when
- * there are none, or too few channels to tell them from the axles. */
+ * there are none, or too few channels to tell them from the axles, or the kernels
+ * hold the modes' response (dc->dyn). */
 static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                         double lp_hz, double *Psi, modal_proj_t *mp) {
+                         const deconv_t *dc, double *Psi, modal_proj_t *mp) {
+  double lp_hz = dc->lp_hz;
+  if (dc->dyn) return false;
   size_t nm = 0;
   while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < lp_hz)
     nm++;
@@ -3864,21 +3872,83 @@ static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, con
   return modal_proj_init(mp, Psi, nh, nm);
 }
 
+/* G_j at local x of a wheel on the rail: the rail spreads a wheel's load over ±d at
+ * the girder's ends [g0, g1], which take the share min(1, (x − g0 + d) / 2d) ·
+ * min(1, (g1 + d − x) / 2d) of it at their nearest point (as the simulator's
+ * locate_axles does, d = π / 2β of the rail on its fasteners: 1.3 m). On the 16 m span
+ * of tests/test_unknown_train.c without noise the lines without it put the speed
+ * +0.25 to +0.34 % off at 80 m/s and the freight train's wheelbases 0.02 m short. */
+static double deconv_line_at(const span_infl_t *in, size_t j, double xx, double d) {
+  double g0 = in->x0, g1 = in->x0 + (double)(in->n_grid - 1) * INFL_STEP_M;
+  if (!(d > 0)) return infl_at(in, j, xx);
+  double f = fmin(1.0, (xx - g0 + d) / (2 * d)) * fmin(1.0, (g1 + d - xx) / (2 * d));
+  return f > 0 ? f * infl_at(in, j, fmin(fmax(xx, g0), g1)) : 0;
+}
+
+/* Mode m's deflection (per unit modal coordinate, M-orthonormal) at x on span sp. */
+static double mode_at(const sw_span_model_t *sp, size_t m, double xx) {
+  double N[4];
+  size_t e = sw_span_shape(sp, xx, N, NULL, NULL);
+  const int *d = sp->dof + 2 * e;
+  double w = 0;
+  for (int k = 0; k < 4; k++)
+    if (d[k] >= 0) w += N[k] * sp->phi[m * sp->n_dof + (size_t)d[k]];
+  return w;
+}
+
+/* The dynamic part of mode m's response to a wheel of 1 N on the rail (its share on
+ * the girder as deconv_line_at's) moving at v in the direction dir from travel p0
+ * (before the girder, at rest): the modal coordinate less its static part, every
+ * Ts, nu values into u. Newmark's average acceleration in DECONV_DYN_SUB steps a
+ * sample (at 250 Hz a 10 Hz mode's period would lengthen by 0.5 % in one: 20° over
+ * the second of free vibration the kernels hold). */
+#define DECONV_DYN_SUB 8
+static void mode_unit_dynamic(const span_infl_t *in, double d_sp, const sw_span_model_t *sp, size_t m,
+                              double v, int dir, double p0, double Ts, size_t nu, double *u) {
+  double w = sp->omega_rad_s[m], c = 2 * sp->damping_ratio * w, k = w * w, L = sp->span_m;
+  double h = Ts / DECONV_DYN_SUB, keff = k + 2 * c / h + 4 / (h * h);
+  double g0 = in->x0, g1 = in->x0 + (double)(in->n_grid - 1) * INFL_STEP_M;
+  double q = 0, qd = 0, qdd = 0;
+  for (size_t i = 0; i < nu * DECONV_DYN_SUB; i++) {
+    double p = p0 + v * h * (double)i, xx = dir > 0 ? p : L - p;
+    double f = d_sp > 0 ? fmin(1.0, (xx - g0 + d_sp) / (2 * d_sp)) * fmin(1.0, (g1 + d_sp - xx) / (2 * d_sp))
+                        : (xx >= g0 && xx <= g1);
+    double F = f > 0 ? f * mode_at(sp, m, fmin(fmax(xx, g0), g1)) : 0;
+    double pe = F + (4 / (h * h) * q + 4 / h * qd + qdd) + c * (2 / h * q + qd);
+    double q1 = pe / keff, qd1 = 2 / h * (q1 - q) - qd;
+    qdd = 4 / (h * h) * (q1 - q) - 4 / h * qd - qdd;
+    q = q1, qd = qd1;
+    if (i % DECONV_DYN_SUB == 0) u[i / DECONV_DYN_SUB] = q - F / k;
+  }
+}
+
 /* The kernels (nh × nd, into c) of the channels chs at speed v in the direction dir:
- * the influence lines (µε per kN) at travel p0 + d·h, low-passed as the strain
- * (dc->lp, sampled every v·Ts into line: room (nd − 1)·s + 1 and nh·PROJ_MAX_M), less
- * their part in the strain shapes of the modes under the low-pass. */
+ * the influence lines of a wheel on the rail (µε per kN, deconv_line_at) at travel
+ * p0 + d·h, low-passed as the strain (dc->lp, sampled every v·Ts into line: room
+ * (nd − 1)·s + 1 and nh·PROJ_MAX_M, (PROJ_MAX_M + 1) times that with dc->dyn), less
+ * their part in the strain shapes of the modes under the low-pass; with dc->dyn
+ * instead those modes' own response to the moving wheel added (ψ_m times
+ * mode_unit_dynamic, ψ_m the mode's strain at the channel), the girder's vibration
+ * explained rather than taken out. */
 static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                   const size_t *chs, size_t nh, int dir, double v, const deconv_t *dc,
                                   double *c, double *line) {
   const span_infl_t *in = &x->infl[sp->number - 1];
   double step = v / x->rate_hz, L = sp->span_m;
-  size_t nl = (dc->nd - 1) * dc->s + 1;
+  size_t nl = (dc->nd - 1) * dc->s + 1, nm = 0;
+  double *dyn = line + nl; /* the modes' dynamic parts, nm × nl */
+  while (dc->dyn && nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < dc->lp_hz)
+    nm++;
+  for (size_t m = 0; m < nm; m++)
+    mode_unit_dynamic(in, x->spread_m, sp, m, v, dir, dc->p0, 1.0 / x->rate_hz, nl, dyn + m * nl);
   for (size_t q = 0; q < nh; q++) {
     size_t j = (size_t)x->ch_sensor[chs[q]];
+    const double *psi = sp->mode_strain + j * sp->n_modes;
     for (size_t i = 0; i < nl; i++) {
-      double p = dc->p0 + (double)i * step;
-      line[i] = infl_at(in, j, dir > 0 ? p : L - p) * 1e9;
+      double p = dc->p0 + (double)i * step, e = deconv_line_at(in, j, dir > 0 ? p : L - p, x->spread_m);
+      for (size_t m = 0; m < nm; m++)
+        e += psi[m] * dyn[m * nl + i];
+      line[i] = e * 1e9;
     }
     sw_status_t st = sw_filter_apply(ctx, dc->lp, line, nl);
     if (st != SW_OK) return st;
@@ -3886,7 +3956,7 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
       c[q * dc->nd + d] = line[d * dc->s];
   }
   modal_proj_t mp;
-  if (deconv_modes(x, sp, chs, nh, dc->lp_hz, line, &mp))
+  if (deconv_modes(x, sp, chs, nh, dc, line, &mp))
     for (size_t d = 0; d < dc->nd; d++)
       modal_proj_apply(&mp, c + d, dc->nd);
   return SW_OK;
@@ -4305,7 +4375,7 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
                               const double *pos, const double *P, double *work) {
   double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
   modal_proj_t mp;
-  bool proj = deconv_modes(x, sp, chs, nh, dc->lp_hz, work, &mp);
+  bool proj = deconv_modes(x, sp, chs, nh, dc, work, &mp);
   for (size_t i = 0; i < dc->J + dc->nd; i++) {
     long k = dc->kb + (long)(i * dc->s);
     if (k < (long)w0 || k >= (long)w1) continue;
@@ -4325,15 +4395,17 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
  * girder and DECONV_PAD_S either side. False when its influence lines do not fit
  * the extractor's workspace (x->max_samples) at this speed. */
 static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int dir, double v, size_t w0,
-                        size_t w1, deconv_t *dc) {
+                        size_t w1, double ext_s, deconv_t *dc) {
   double Ts = 1.0 / x->rate_hz, lo, hi;
   girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
+  lo -= x->spread_m, hi += x->spread_m; /* the rail's load spreading (deconv_line_at) */
   memset(dc, 0, sizeof *dc);
   dc->s = (size_t)fmax(1.0, floor(DECONV_STEP_M / (v * Ts) + 0.5));
   dc->h = (double)dc->s * v * Ts;
   double pad = DECONV_PAD_S * v;
   dc->p0 = lo - pad;
-  dc->nd = (size_t)ceil((hi + pad - dc->p0) / dc->h) + 1;
+  dc->nd = (size_t)ceil((hi + pad + ext_s * v - dc->p0) / dc->h) + 1;
+  dc->dyn = ext_s > 0;
   if ((dc->nd - 1) * dc->s + 1 > x->max_samples) return false;
   dc->kb = (long)w0 - (long)((dc->nd - 1) * dc->s);
   dc->J = (size_t)(((long)w1 - dc->kb) / (long)dc->s) + 1;
@@ -4355,14 +4427,19 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   dc->lp = x->lp;
   dc->Y = x->yl;
   dc->lp_hz = x->opt.lowpass_hz;
-  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return SW_OK;
+  bool wide = x->n_fit_bands && want > 2 * x->opt.lowpass_hz;
+  /* x->yl ends LP_AFTER_S after the passage: the kernels with the modes reach further
+   * (deconv_axles), their strain is low-passed here */
+  if (!wide && !dc->dyn) return SW_OK;
   size_t b = 0;
-  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+  while (wide && b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
     b++;
-  dc->lp = x->fit_lp[b];
+  if (wide) {
+    dc->lp = x->fit_lp[b];
+    dc->lp_hz = x->fit_hz[b];
+    dc->cubic = true;
+  }
   dc->Y = x->yf;
-  dc->lp_hz = x->fit_hz[b];
-  dc->cubic = true;
   size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
          e = w1 + pad < n ? w1 + pad : n;
   for (size_t q = 0; q < nh; q++) {
@@ -4374,22 +4451,53 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   return SW_OK;
 }
 
+/* How far past the window [.., w1) of a record of n samples the kernels with the
+ * modes in them reach (s): the free vibration a wheel leaves, until it has decayed
+ * to DECONV_DYN_DECAY (ζω₁t = −ln of it: 2.3 s for a 10 Hz girder damped 2 %), at
+ * most DECONV_DYN_MAX_S; what the record holds after the window (less LAYOUT_PAD_S
+ * for the low-pass); 0 (the modes projected out) under DECONV_DYN_MIN_S. */
+#define DECONV_DYN_DECAY 0.05
+#define DECONV_DYN_MAX_S 5.0
+#define DECONV_DYN_MIN_S 1.0
+static double deconv_dyn_seconds(const sw_extractor_t *x, const sw_span_model_t *sp, size_t n, size_t w1) {
+  if (!sp->n_modes || !(sp->damping_ratio > 0)) return 0;
+  double t = fmin(-log(DECONV_DYN_DECAY) / (sp->damping_ratio * sp->omega_rad_s[0]), DECONV_DYN_MAX_S);
+  double room = ((double)n - (double)w1) / x->rate_hz - LAYOUT_PAD_S;
+  t = fmin(t, room);
+  return t >= DECONV_DYN_MIN_S ? t : 0;
+}
+
 /* Stage 11, a measured speed: the axles by deconvolution of the quasi-static strain
  * of the healthy channels chs over samples [w0, w1) at speed v, direction dir: their
  * number (*np; 0 when none, or the girder does not fit the workspace), passage times
  * at the entry bearing (peak_t), loads (load, kN) and, when ssr is not NULL, the
  * share of the strain they leave unexplained (*ssr, deconv_residual; NAN without
- * axles). */
+ * axles). With dyn the kernels hold the response of the modes under the low-pass
+ * instead of having them projected out (deconv_kernels) and reach
+ * deconv_dyn_seconds past w1: taking the modes out at every instant also takes out
+ * most of the quasi-static strain (a wheel's bending of the girder is mostly its
+ * first mode's shape) and with it the best part of what places the axles. On the
+ * 16 m span of tests/test_unknown_train.c at 80 m/s, where the girder's dynamic
+ * strain is half the strain (1.7 of 3.5 µε rms for the railcar), over 32 seeds: the
+ * worst spacing 0.22 -> 0.18 m (freight) and 0.25 -> 0.16 m (railcar), their rms
+ * 0.062 -> 0.044 m and 0.069 -> 0.042 m, the speed's rms 0.12 -> 0.03 % and 0.32 ->
+ * 0.10 %. It costs: the kernels are seconds long, the bands of the normal equations
+ * wider (on bench_assess's freight train it made the passage 3.5 times a known
+ * train's, not under twice); so only where the lags leave the speed uncertain
+ * (lags_uncertain: short spans, high speeds), where the records are short. */
 static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
-                                double v, size_t *np, double *peak_t, double *load, double *ssr) {
+                                double v, bool dyn, size_t *np, double *peak_t, double *load, double *ssr) {
   *np = 0;
   if (ssr) *ssr = NAN;
+  double ext = dyn ? deconv_dyn_seconds(x, sp, n, w1) : 0;
+  w1 += (size_t)(ext * x->rate_hz);
   deconv_t dc;
-  if (!deconv_grid(x, sp, dir, v, w0, w1, &dc)) return SW_OK;
+  if (!deconv_grid(x, sp, dir, v, w0, w1, ext, &dc)) return SW_OK;
   sw_status_t sb = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
   if (sb != SW_OK) return sb;
   size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
+  if (dc.dyn) nline = nl * (PROJ_MAX_M + 1);           /* the modes' dynamic parts (deconv_kernels) */
   nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
   size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
   double *c = sw_calloc(ctx, nw, sizeof *c);
@@ -4449,7 +4557,11 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
  * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (+0.3 to
  * +0.4 % with the wider low-pass there, deconv_band; the residual's rise alone gave
- * 0.07 m/s at 80 m/s where the error was 0.43). The
+ * 0.07 m/s at 80 m/s where the error was 0.43). Those biases were the rail's load
+ * spreading at the girder's ends, which the kernels lacked (deconv_line_at): with it
+ * and the modes in the kernels (deconv_axles) the fit is within ±0.03 % there
+ * without noise, and ±0.2 % is kept (over 32 seeds at 80 m/s the errors were within
+ * 0.39 u for the freight train and 0.63 u for the railcar). The
  * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
  * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
  * at 40 m/s: 0.08 %, not searched). */
@@ -4458,11 +4570,17 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
  * -1.3 % off with u 0.4-0.5 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
 #define DECONV_SPEED_PAIRS 4
-#define DECONV_SPEED_BIAS 0.006
+#define DECONV_SPEED_BIAS 0.002
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
 #define DECONV_SPEED_N 4
 #define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2)
+
+/* Whether the lags leave the speed uncertain (see above): the deconvolution's own
+ * speed is searched, and its kernels hold the modes (deconv_axles). */
+static bool lags_uncertain(const lag_result_t *lag) {
+  return lag->ok && (lag->u > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
+}
 
 /* The vertex of the least-squares parabola through the n points (vs[i], rs[i]) with
  * |vs[i] − vc| ≤ hw (NAN residuals left out); *c its curvature, *rmin its least
@@ -4511,9 +4629,9 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
  * when the lags are precise enough (and at least DECONV_SPEED_PAIRS) or the residual
  * shows no minimum. */
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
                                 lag_result_t *lag) {
-  if (!lag->ok || (!(lag->u > DECONV_SPEED_REL * lag->v) && lag->n_pairs >= DECONV_SPEED_PAIRS)) return SW_OK;
+  if (!lags_uncertain(lag)) return SW_OK;
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
   double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
@@ -4521,7 +4639,8 @@ static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   size_t best = 0;
   for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
     vs[m] = lag->v + (double)k * step;
-    sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
+    sw_status_t st =
+        deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
     if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
@@ -4532,7 +4651,8 @@ static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
   if (!v1_ok) v1 = vs[best];
   for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
     vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
-    sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], &na, t_d, P_d, &rs[m]);
+    sw_status_t st =
+        deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
   }
@@ -4610,9 +4730,11 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   double v = tr.v;
   int dir = tr.dir;
   lag_result_t lag = {0, NAN, NAN, 0, 0, false};
+  bool deconv_dyn = false;
   if (!have_t) {
     st = lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
-    if (st == SW_OK) st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
+    deconv_dyn = lags_uncertain(&lag);
+    if (st == SW_OK) st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, deconv_dyn, &lag);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
@@ -4620,7 +4742,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * deconvolution (deconv_axles); else, or when that finds fewer than two, kinks */
   size_t nd_ax = 0;
   double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
-  if (!have_t && lag.ok) st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &nd_ax, t_d, P_d, NULL);
+  if (!have_t && lag.ok)
+    st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d, NULL);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;
   if (!have_t && !deconv) {
