@@ -6,8 +6,8 @@
  * bogies and vehicles are checked against the simulation's input.
  *
  * Run without arguments it checks the cases below; with arguments
- * "TRAIN SPEED SEED [DIR [NOISE_UE [IRREGULAR]]]" (TRAIN 0, 1, 2: RC2, RC3, FRT) it measures that one passage
- * (for exploring). */
+ * "TRAIN SPEED SEED [DIR [NOISE_UE [IRREGULAR [VERBOSE]]]]" (TRAIN 0, 1, 2: RC2, RC3, FRT) it measures that
+ * one passage (for exploring). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -64,6 +64,8 @@ static sw_extractor_t *ex;
  * given on the command line */
 static double noise_ue = -1;
 static int irregular = 1;
+/* whether each spacing's error is printed (exploring) */
+static int verbose = 0;
 
 /* The `trains:` entries of the test trains appended to buf (room len). */
 static void trains_yaml(char *buf, size_t len) {
@@ -138,6 +140,10 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     e_sp = 0;
     for (size_t a = 0; a < na; a++) {
       if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
+      if (a && verbose)
+        printf("  spacing %2zu: true %6.2f m, err %+.3f m, at the true speed %+.3f m\n", a, ax[a] - ax[a - 1],
+               (f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1]),
+               (f->axle_m[a] - f->axle_m[a - 1]) * v / f->speed_mps - (ax[a] - ax[a - 1]));
       bad_bogie += f->axle_bogie[a] != bog[a];
       bad_vehicle += f->axle_vehicle[a] != veh[a];
     }
@@ -159,7 +165,19 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * 10, 20 and 40 m/s: 0.07-0.39 m). The freight train's within 0.5 m: the split of
    * its bogies' 1.8 m wheelbases shows about half the strain of the railcars' 2.6 m
    * (it grows as the wheelbase^1.5), and it has 61 spacings, not 7 or 11 (measured
-   * 0.29-0.36 m at 20 m/s, 0.32-0.47 m at 40 m/s over four seeds) */
+   * 0.29-0.36 m at 20 m/s, 0.32-0.47 m at 40 m/s over four seeds). These three
+   * passages pass; other seeds do not always (measured over 16 seeds each, 100-115
+   * both ways, with this file's arguments, the kernels with the rail's load
+   * spreading at the girder's ends): the worst spacing at 20 m/s 0.09-0.29 m (RC2),
+   * 0.16-0.30 m (RC3), 0.17-0.44 m (FRT); at 40 m/s 0.20-0.45, 0.18-0.41 and 0.31-0.54
+   * m, and there the axle count wrong on 1, 1 and 2 of 16 passages (9 of 8, 13 of 12,
+   * 61 of 62); the spacings' rms 0.10-0.12 m at 20 m/s, 0.15-0.18 m at 40 m/s (0.10-0.35,
+   * 0.18-0.36, 0.23-0.53 m and 0.20-0.44, 0.24-0.46, 0.31-0.62 m, rms 0.11-0.13 and
+   * 0.16-0.19 m without the spreading). The speed's error is not what limits them:
+   * at the true speed they are the same; without noise within 0.02-0.05 m. The
+   * modes' response in the kernels (what the short span's 80 m/s gets, the lags
+   * uncertain there) took the RC3's rms at 20 m/s from 0.122 to 0.092 m over eight
+   * seeds, but costs 3.5 times a known train's passage on this girder. */
   if (f->n_axles == na) {
     CHECK(e_sp <= (tt == &frt ? 0.5 : 0.3));
     CHECK(bad_bogie == 0);
@@ -194,6 +212,7 @@ int main(int argc, char **argv) {
   if (!CHECK_SETUP(sw_extractor_create(&ctx, model, lib, &fo, 16000, &ex), ctx.msg)) return check_summary();
   if (argc >= 6) noise_ue = atof(argv[5]);
   if (argc >= 7) irregular = atoi(argv[6]);
+  if (argc >= 8) verbose = atoi(argv[7]);
   if (argc >= 4) {
     size_t i = (size_t)atoi(argv[1]);
     if (i < sizeof trains / sizeof *trains)

@@ -3,7 +3,13 @@
  * forces over a short span with bottom and top-slab gauges, at 10 to 80 m/s, default
  * noise and track irregularity. The extractor knows the built-in trains only; its
  * speed, axles, bogies, vehicles, stages and axle loads are checked against the
- * simulation's input. */
+ * simulation's input.
+ *
+ * Run without arguments it checks the cases below; with arguments "TRAIN SPEED SEED0
+ * NSEEDS [NOISE_UE [VERBOSE [IRREGULAR]]]" (TRAIN 0 the freight train, 1 the railcar)
+ * it checks NSEEDS passages from seed SEED0, both ways in turn, and prints the
+ * spacings' worst and rms (VERBOSE 1: every spacing's error, also at the true
+ * speed), for exploring. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -75,6 +81,11 @@ static sw_train_library_t *lib;
 static sw_bridge_model_t *model;
 static sw_extractor_t *ex;
 static sw_profile_t *prof;
+/* the record's noise (µε; the configuration's unless given on the command line) and
+ * whether each spacing's error is printed (exploring) */
+static double noise_ue = -1;
+static int verbose = 0;
+static int irregular = 1;
 
 /* The record of one passage: the first axle BEFORE_S before the girder when it
  * starts, AFTER_S of free vibration and quiet record after the last axle leaves
@@ -97,7 +108,7 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
   const sw_sim_output_t *out = NULL;
   sw_record_t *r = NULL;
   if (CHECK_SETUP(sw_sim_create(&ctx, model, &o, t->n_axles, &s), ctx.msg) &&
-      CHECK_SETUP(sw_sim_run(s, t, v, dir, prof, &out), ctx.msg) &&
+      CHECK_SETUP(sw_sim_run(s, t, v, dir, irregular ? prof : NULL, &out), ctx.msg) &&
       CHECK_SETUP(sw_record_create(&ctx, sp->n_sensors, out->n_samples, &r), ctx.msg)) {
     snprintf(r->bridge, sizeof r->bridge, "%s", model->name);
     r->span = 1;
@@ -109,7 +120,8 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
       sel[j] = sp->sensors[j]->index;
       snprintf(r->channel[j], sizeof r->channel[j], "%s", sp->sensors[j]->id);
     }
-    sw_synth_options_t so = {cfg->records.noise_ue, cfg->records.drift_ue, cfg->records.offset_ue, seed};
+    sw_synth_options_t so = {noise_ue >= 0 ? noise_ue : cfg->records.noise_ue, cfg->records.drift_ue,
+                             cfg->records.offset_ue, seed};
     sw_sim_synthesize(out, sel, sp->n_sensors, &so, r->ue);
   }
   sw_sim_destroy(s);
@@ -151,6 +163,10 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
         e_sp = fmax(e_sp, fabs(e));
         sp_ss[it] += e * e;
         sp_n[it]++;
+        if (verbose)
+          printf("  spacing %2zu: true %6.2f m, err %+.3f m, at the true speed %+.3f m\n", a,
+                 ax[a] - ax[a - 1], e,
+                 (f->axle_m[a] - f->axle_m[a - 1]) * v / f->speed_mps - (ax[a] - ax[a - 1]));
       }
       e_P = fmax(e_P, fabs(f->axle_load_N[a] - P[a]) / P[a]);
       sumP += f->axle_load_N[a];
@@ -171,8 +187,10 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * samples and the girder's first mode is in them (the railcar's pairs 63-114 m/s
    * without noise, 6 % low combined); where they leave the speed uncertain by more
    * than 0.5 % the deconvolution's own fit of the speed replaces them (measured over
-   * eight seeds at 80 m/s: the railcar -0.1 to +0.9 %, the freight train -0.9 to
-   * +0.4 %). There the uncertainty (k = 2) must also cover the error. */
+   * the nine seeds at 80 m/s here: the railcar -0.13 to +0.12 %, the freight train
+   * -0.03 to +0.04 %; -0.1 to +0.9 % and -0.9 to +0.4 % before the kernels had the
+   * rail's load spreading at the girder's ends and the modes' response in them).
+   * There the uncertainty (k = 2) must also cover the error. */
   CHECK(isfinite(f->speed_u_mps) && f->speed_u_mps >= 0);
   CHECK_REL(f->speed_mps, v, 0.02);
   if (v <= 40)
@@ -188,31 +206,33 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   CHECK_ABS(f->t_leave_s, t_leave, min_gap / v);
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
-   * spacings hold the issue's 0.2 m up to 40 m/s on these seeds (measured at 40 m/s:
-   * the freight train's 0.09 m, the railcar's 0.12 m; 0.23 m and 0.25 m with the
-   * layout fit). KNOWN GAP: at 80 m/s they are checked within 0.3 m, and their rms
-   * over eight seeds within 0.1 m (main). The noise limits them: the worst over 32
-   * seeds at 80 m/s 0.27 m for both trains, the rms 0.070 m (freight) and 0.080 m
-   * (railcar), of which the speed's error, scaling every spacing, 0.45 % and 0.59 %
-   * rms; without noise 0.07 m and 0.06 m. Even at 20 and 40 m/s the worst of 32
-   * seeds is 0.20-0.22 m (the railcar's 12.8 m between bogie pivots). An isolated
-   * 15 t axle's place cannot be known better than 0.028 m (rms, the Cramér-Rao bound
-   * of its kernels against 0.5 µε of noise a sample at 80 m/s), a spacing's 0.04 m;
-   * a bogie's axles share their strain, and the speed's 0.5 % is 0.06 m over 12.8 m.
-   * (At 80 m/s, the deconvolution low-passed at 67.5 Hz there: before the cubic
-   * interpolation of its kernels the worst over 32 seeds was 0.31 m and 0.29 m; at
-   * 20 Hz 0.31-0.58 m and 0.10-0.25 m over eight seeds, every bogie's wheelbase 0.1
-   * m short also without noise; with the lags' speed the railcar's 0.35-1.13 m.) */
+   * spacings within the issue's 0.2 m at every speed (measured on these seeds: at 10,
+   * 20 and 40 m/s the freight train's 0.073, 0.086 and 0.079 m, the railcar's 0.022,
+   * 0.036 and 0.030 m; at 80 m/s 0.085-0.161 m and 0.038-0.169 m, their rms over
+   * eight seeds 0.045 and 0.041 m, checked within 0.06 m). Measured with this file's
+   * arguments over 32 other seeds each (100-131 and 200-231, both ways): at 80 m/s
+   * the worst 0.180 and 0.156 m (freight), 0.157 and 0.186 m (railcar), rms
+   * 0.044-0.045 m and 0.042-0.044 m; at 10-40 m/s the freight train's within 0.19 m,
+   * the railcar's within 0.20 m but for one passage of 32 at 40 m/s in each set
+   * (0.202 and 0.214 m). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
+   * rms 0.071 and 0.076 m; checked within 0.3 m before): the kernels' rail load
+   * spreading at the girder's ends (the speed had been fitted +0.25 to +0.34 % fast
+   * without noise, the freight train's wheelbases 0.02 m short; worst 0.22 and 0.25
+   * m with it alone) and, where the lags leave the speed uncertain, the modes under
+   * the low-pass in the kernels instead of projected out (the projection took most of
+   * the quasi-static strain with it). An isolated 15 t axle's place cannot be known
+   * better than 0.028 m (rms, the Cramér-Rao bound of its kernels against 0.5 µε of
+   * noise a sample at 80 m/s), a spacing's 0.04 m. */
   CHECK(f->n_axles == na);
   if (f->n_axles == na) {
-    CHECK(e_sp <= (v <= 40 ? 0.2 : 0.3));
+    CHECK(e_sp <= 0.2);
     sp_worst[it] = fmax(sp_worst[it], e_sp);
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == veh[na - 1] + 1);
   }
   /* (the railcar's loads at 80 m/s were 3.2-4.1 % heavy on the mean over eight seeds
-   * before the weighing took the girder's first mode out; now within 0.73 %) */
+   * before the weighing took the girder's first mode out; then within 0.73 %, now 0.64 %) */
   if (f->n_axles == na) {
     /* loads: the mean within 3 % (the quasi-static fit of the whole passage; the
      * bridge's vibration at 20 m/s is a few per cent of the strain), each axle
@@ -225,7 +245,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   sw_record_destroy(r);
 }
 
-int main(void) {
+int main(int argc, char **argv) {
   sw_ctx_init(&ctx);
   static char yaml_sim[16384];
   snprintf(yaml_sim, sizeof yaml_sim, "%strains:\n", bridge_yaml);
@@ -243,12 +263,30 @@ int main(void) {
   sw_feature_options_default(&fo);
   /* the longest record: the freight train at 10 m/s, 23.5 s */
   if (!CHECK_SETUP(sw_extractor_create(&ctx, model, lib, &fo, 7000, &ex), ctx.msg)) return check_summary();
+  if (argc >= 5) {
+    /* exploring: "TRAIN SPEED SEED0 NSEEDS [NOISE_UE [VERBOSE\n     * [IRREGULAR]]]" (TRAIN 0 the freight
+     * train, 1 the railcar), seeds SEED0... both ways in turn */
+    const train_t *tt = atoi(argv[1]) ? &railcar : &freight;
+    if (argc >= 6) noise_ue = atof(argv[5]);
+    if (argc >= 7) verbose = atoi(argv[6]);
+    if (argc >= 8) irregular = atoi(argv[7]);
+    unsigned long long s0 = (unsigned long long)atoll(argv[3]);
+    int ns = atoi(argv[4]);
+    for (int s = 0; s < ns; s++)
+      check_passage(tt, atof(argv[2]), s % 2 ? -1 : 1, s0 + (unsigned long long)s);
+    size_t it = tt == &railcar;
+    printf("%s at %s m/s over %d seeds from %llu: spacings worst %.3f m, rms %.3f m\n", tt->name, argv[2], ns,
+           s0, sp_worst[it], sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN);
+    return check_summary();
+  }
   const double speeds[] = {10, 20, 40, 80};
   for (size_t i = 0; i < 4; i++) {
     check_passage(&freight, speeds[i], i == 2 ? -1 : 1, 10 + i);
     check_passage(&railcar, speeds[i], i == 1 ? -1 : 1, 20 + i);
   }
-  /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms */
+  /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms
+   * (measured 0.045 and 0.041 m; 0.075 and 0.077 m before the kernels had the rail's
+   * load spreading and the modes) */
   memset(sp_ss, 0, sizeof sp_ss);
   memset(sp_n, 0, sizeof sp_n);
   memset(sp_worst, 0, sizeof sp_worst);
@@ -260,7 +298,7 @@ int main(void) {
     double rms = sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN;
     printf("%s at 80 m/s over eight seeds: spacings worst %.3f m, rms %.3f m\n", it ? "DMU2" : "FRT",
            sp_worst[it], rms);
-    CHECK(rms <= 0.1);
+    CHECK(rms <= 0.06);
   }
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
