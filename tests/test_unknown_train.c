@@ -213,8 +213,8 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * arguments over 32 other seeds each (100-131 and 200-231, both ways): at 80 m/s
    * the worst 0.180 and 0.156 m (freight), 0.157 and 0.186 m (railcar), rms
    * 0.044-0.045 m and 0.042-0.044 m; at 10-40 m/s the freight train's within 0.19 m,
-   * the railcar's within 0.20 m but for one passage of 32 at 40 m/s in each set
-   * (0.202 and 0.214 m). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
+   * the railcar's within 0.20 m but for three passages of 160 (0.202 and 0.214 m at
+   * 40 m/s, 0.201 m at 20 m/s). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
    * rms 0.071 and 0.076 m; checked within 0.3 m before): the kernels' rail load
    * spreading at the girder's ends (the speed had been fitted +0.25 to +0.34 % fast
    * without noise, the freight train's wheelbases 0.02 m short; worst 0.22 and 0.25
