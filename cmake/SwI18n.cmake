@@ -24,7 +24,10 @@ file(RELATIVE_PATH _sw_bin_to_locale "/p/${CMAKE_INSTALL_BINDIR}" "/p/${CMAKE_IN
 target_compile_definitions(sw_core PRIVATE SW_LOCALEDIR_FROM_BIN="${_sw_bin_to_locale}")
 
 # The keywords: the report's translations (sw_tr:2 and friends), the messages on
-# stderr (sw_msg), strings marked for a later lookup (SW_N_).
+# stderr (sw_msg; the formats of sw_fail, sw_fail_prefix, sw_log, the cli's
+# cli_usage_error and the modules' own wrappers of sw_fail: validate.c's bad,
+# record_read.c's perr, mat.c's vfail, hdf5.c's wfail, pl_run.c's run_error, which
+# pass their format through sw_msg), strings marked for a later lookup (SW_N_).
 set(SW_XGETTEXT_ARGS
   --language=C --from-code=UTF-8 --add-comments=TRANSLATORS: --sort-by-file
   --package-name=strainwatch --package-version=${PROJECT_VERSION}
@@ -34,6 +37,13 @@ set(SW_XGETTEXT_ARGS
   --keyword=sw_trn:2,3 --flag=sw_trn:2:pass-c-format --flag=sw_trn:3:pass-c-format
   --keyword=sw_msg --flag=sw_msg:1:pass-c-format
   --keyword=SW_N_ --keyword=SW_NC_:1c,2
+  --keyword=sw_fail:3 --flag=sw_fail:3:c-format
+  --keyword=sw_fail_prefix:2 --flag=sw_fail_prefix:2:c-format
+  --keyword=sw_log:3 --flag=sw_log:3:c-format
+  --keyword=cli_usage_error:3 --flag=cli_usage_error:3:c-format
+  --keyword=bad:3 --flag=bad:3:c-format --keyword=perr:4 --flag=perr:4:c-format
+  --keyword=vfail:3 --flag=vfail:3:c-format --keyword=wfail:4 --flag=wfail:4:c-format
+  --keyword=run_error:3 --flag=run_error:3:c-format
   --flag=snprintf:3:c-format --flag=reason:3:c-format)
 file(GLOB_RECURSE SW_POT_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}
      ${CMAKE_SOURCE_DIR}/src/*.c ${CMAKE_SOURCE_DIR}/src/*.h)
@@ -51,6 +61,7 @@ add_custom_command(
   DEPENDS ${SW_POT_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/SwI18n.cmake
   COMMENT "Extracting the marked messages (xgettext)" VERBATIM)
 file(GLOB SW_POT_ASSET_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/codes/design-codes.yaml
+     ${CMAKE_SOURCE_DIR}/templates/default-en.tmpl
 )
 list(SORT SW_POT_ASSET_FILES)
 string(REPLACE ";" "|" _sw_pot_asset_list "${SW_POT_ASSET_FILES}")

@@ -1441,9 +1441,13 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
         "the gauges, noise %.3g ue)",
         amax, sA);
   if ((double)ka * Ts < o->edge_s || (double)(n - 1 - kb) * Ts < o->edge_s)
-    return sw_fail(ctx, SW_EDATA,
-                   "record shorter than one passage: the train is on the span at the %s of the record",
-                   (double)ka * Ts < o->edge_s ? "start" : "end");
+    return (double)ka * Ts < o->edge_s
+               ? sw_fail(ctx, SW_EDATA,
+                         "record shorter than one passage: the train is on the span at the start of "
+                         "the record")
+               : sw_fail(
+                     ctx, SW_EDATA,
+                     "record shorter than one passage: the train is on the span at the end of the record");
   st = measure_signs(ctx, x, sp, chs, nh, n, ka, kb, f);
   if (st == SW_OK) st = signed_activity(ctx, x, chs, nh, n);
   const double *A = x->stack;

@@ -27,17 +27,18 @@ int cli_cmd_assess(cli_globals_t *g, int argc, char **argv) {
     case 'b': baseline = optarg; break;
     case 'o': output = optarg; break;
     case 'h':
-      printf("usage: strainwatch assess [-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]\n"
-             "       (-c, -a, -o are also --config, --archive, --output)\n"
-             "Assesses every span for the monitoring period ID against its healthy baseline (the\n"
-             "one of its latest 'calibrate', or --baseline): first frequency and damping with the\n"
-             "change and its significance, mid-span deflection from strain, design-code checks,\n"
-             "degradation located sensor by sensor (matched passages, load and speed removed),\n"
-             "its strain-mode index beta and degree alpha with a 95 %% interval from the\n"
-             "calibration (alpha also from the quasi-static strain change, and whether the two\n"
-             "disagree), and the condition good/watch/alert with its reasons (rules: the\n"
-             "configuration's assessment section). Writes the assessment JSON to FILE.json\n"
-             "(atomically) or stdout and stores each span's in the archive.\n");
+      printf(sw_msg(
+          "usage: strainwatch assess [-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]\n"
+          "       (-c, -a, -o are also --config, --archive, --output)\n"
+          "Assesses every span for the monitoring period ID against its healthy baseline (the\n"
+          "one of its latest 'calibrate', or --baseline): first frequency and damping with the\n"
+          "change and its significance, mid-span deflection from strain, design-code checks,\n"
+          "degradation located sensor by sensor (matched passages, load and speed removed),\n"
+          "its strain-mode index beta and degree alpha with a 95 %% interval from the\n"
+          "calibration (alpha also from the quasi-static strain change, and whether the two\n"
+          "disagree), and the condition good/watch/alert with its reasons (rules: the\n"
+          "configuration's assessment section). Writes the assessment JSON to FILE.json\n"
+          "(atomically) or stdout and stores each span's in the archive.\n"));
       return 0;
     default: return cli_option_error(g, "assess", c, argv);
     }

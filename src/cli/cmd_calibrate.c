@@ -46,19 +46,20 @@ int cli_cmd_calibrate(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "calibrate", "--jobs %s: expected 1 to %d", optarg, CAL_MAX_JOBS);
       break;
     case 'h':
-      printf("usage: strainwatch calibrate [-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]\n"
-             "       (-c, -a are also --config, --archive)\n"
-             "Marks the monitoring period ID as the healthy baseline of every span with passages in\n"
-             "it (or of span N) and calibrates the span to it. ID may be a range of periods\n"
-             "(2026-01..2026-12, both ends included) or a list (2026-01..2026-03,2026-07): a\n"
-             "baseline over the seasons lets the assessment tell temperature from damage. The\n"
-             "calibration: the effective stiffness factor from\n"
-             "the quasi-static strain of the identified trains (nominal loads), the mass per metre\n"
-             "from the baseline's median f1, then degradation zones of degree alpha (assessment.\n"
-             "calibration: 5..50 %% by 5, 1.0 m) at every sensor of the updated model, giving the\n"
-             "strain-mode index beta(alpha) (paper Eq. 10) and the strain change(alpha), each\n"
-             "fitted by least squares. Stored in the archive; assess then uses the latest\n"
-             "calibration of each span. --jobs: threads (default: the processors).\n");
+      printf(
+          sw_msg("usage: strainwatch calibrate [-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]\n"
+                 "       (-c, -a are also --config, --archive)\n"
+                 "Marks the monitoring period ID as the healthy baseline of every span with passages in\n"
+                 "it (or of span N) and calibrates the span to it. ID may be a range of periods\n"
+                 "(2026-01..2026-12, both ends included) or a list (2026-01..2026-03,2026-07): a\n"
+                 "baseline over the seasons lets the assessment tell temperature from damage. The\n"
+                 "calibration: the effective stiffness factor from\n"
+                 "the quasi-static strain of the identified trains (nominal loads), the mass per metre\n"
+                 "from the baseline's median f1, then degradation zones of degree alpha (assessment.\n"
+                 "calibration: 5..50 %% by 5, 1.0 m) at every sensor of the updated model, giving the\n"
+                 "strain-mode index beta(alpha) (paper Eq. 10) and the strain change(alpha), each\n"
+                 "fitted by least squares. Stored in the archive; assess then uses the latest\n"
+                 "calibration of each span. --jobs: threads (default: the processors).\n"));
       return 0;
     default: return cli_option_error(g, "calibrate", c, argv);
     }

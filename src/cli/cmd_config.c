@@ -15,10 +15,10 @@ int cli_cmd_config(cli_globals_t *g, int argc, char **argv) {
     switch (c) {
     case 'c': cfg_path = optarg; break;
     case 'h':
-      printf("usage: strainwatch config show [-c CONFIG]\n"
-             "       (-c is also --config)\n"
-             "Prints the effective configuration (the file or the built-in preset, with every\n"
-             "default filled in) as YAML, to start a configuration of your own from.\n");
+      printf(sw_msg("usage: strainwatch config show [-c CONFIG]\n"
+                    "       (-c is also --config)\n"
+                    "Prints the effective configuration (the file or the built-in preset, with every\n"
+                    "default filled in) as YAML, to start a configuration of your own from.\n"));
       return 0;
     default: return cli_option_error(g, "config", c, argv);
     }

@@ -23,15 +23,15 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
     switch (c) {
     case 'o': out = optarg; break;
     case 'h':
-      printf("usage: strainwatch demo [-o DIR]\n"
-             "       (-o is also --output)\n"
-             "The whole pipeline on the built-in bridge (yang-zhuang), nothing else needed:\n"
-             "simulates a healthy month (%s) and a later one (%s) with degradation on span 2 —\n"
-             "30 %% over 1 m at 16.3 m (mid-span sensor S17) and 15 %% at 4.3 m — %d passages\n"
-             "each, then ingests, calibrates on the healthy month, and assesses and reports both\n"
-             "months. Writes DIR/records/, DIR/archive.db and DIR/reports/ (default DIR:\n"
-             "./strainwatch-demo; a folder holding an earlier demo's archive is refused) and\n"
-             "prints where the reports are.\n",
+      printf(sw_msg("usage: strainwatch demo [-o DIR]\n"
+                    "       (-o is also --output)\n"
+                    "The whole pipeline on the built-in bridge (yang-zhuang), nothing else needed:\n"
+                    "simulates a healthy month (%s) and a later one (%s) with degradation on span 2 —\n"
+                    "30 %% over 1 m at 16.3 m (mid-span sensor S17) and 15 %% at 4.3 m — %d passages\n"
+                    "each, then ingests, calibrates on the healthy month, and assesses and reports both\n"
+                    "months. Writes DIR/records/, DIR/archive.db and DIR/reports/ (default DIR:\n"
+                    "./strainwatch-demo; a folder holding an earlier demo's archive is refused) and\n"
+                    "prints where the reports are.\n"),
              SW_DEMO_BASELINE, SW_DEMO_PERIOD, SW_DEMO_PASSAGES);
       return 0;
     default: return cli_option_error(g, "demo", c, argv);
@@ -49,6 +49,6 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
   if (!r.failed_step) return st == SW_OK ? 0 : cli_fail(g, st);
   /* a step failed: its failure as the command of the step reports it, then which step */
   int rc = r.rejected ? 1 : cli_fail(g, st);
-  fprintf(stderr, "strainwatch demo: step '%s' failed (exit %d)\n", r.failed_step, rc);
+  fprintf(stderr, sw_msg("strainwatch demo: step '%s' failed (exit %d)\n"), r.failed_step, rc);
   return rc;
 }

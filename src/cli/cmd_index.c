@@ -25,14 +25,14 @@ int cli_cmd_index(cli_globals_t *g, int argc, char **argv) {
     case 'o': out = optarg; break;
     case 'L': lang = optarg; break;
     case 'h':
-      printf("usage: strainwatch index -l LINE -a ARCHIVE_DIR -o DIR [--lang LANG]\n"
-             "       (-l, -a, -o are also --line, --archive, --output)\n"
-             "Builds the overviews of the line: DIR/<bridge>/index.json and index.pdf for every\n"
-             "bridge and DIR/index.json and index.pdf for the whole line, the latest assessment\n"
-             "of every span from its archive ARCHIVE_DIR/<bridge>/span-<n>.sqlite (a span with\n"
-             "none yet is listed as not assessed). The final step of a line run split into\n"
-             "shards ('run --line ... --shard I/N', a Slurm array): submit it with\n"
-             "--dependency=afterok on the array. Prints the paths written.\n");
+      printf(sw_msg("usage: strainwatch index -l LINE -a ARCHIVE_DIR -o DIR [--lang LANG]\n"
+                    "       (-l, -a, -o are also --line, --archive, --output)\n"
+                    "Builds the overviews of the line: DIR/<bridge>/index.json and index.pdf for every\n"
+                    "bridge and DIR/index.json and index.pdf for the whole line, the latest assessment\n"
+                    "of every span from its archive ARCHIVE_DIR/<bridge>/span-<n>.sqlite (a span with\n"
+                    "none yet is listed as not assessed). The final step of a line run split into\n"
+                    "shards ('run --line ... --shard I/N', a Slurm array): submit it with\n"
+                    "--dependency=afterok on the array. Prints the paths written.\n"));
       return 0;
     default: return cli_option_error(g, "index", c, argv);
     }

@@ -29,17 +29,17 @@ int cli_cmd_ingest(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "ingest", "--jobs %s: expected 1 to %d", optarg, SW_INGEST_MAX_WORKERS);
       break;
     case 'h':
-      printf("usage: strainwatch ingest [-c CONFIG] -a ARCHIVE [--jobs N] PATH...\n"
-             "       (-c, -a are also --config, --archive)\n"
-             "Reads every record at PATH (a file, or a folder searched recursively: CSV records\n"
-             "of the configured dialects and HDF5 files), checks it, extracts the passage's\n"
-             "features and stores them in the SQLite archive ARCHIVE (created if missing), one\n"
-             "transaction per passage. A record already in the archive (by content, even renamed)\n"
-             "is skipped; a bad one is named on stderr with the reason, kept in the archive's\n"
-             "rejections, and the others still go in. Truth files of 'simulate --truth' are\n"
-             "recognised and skipped. Exit 1 if any record was rejected. --jobs: worker threads\n"
-             "(default: the machine's cores); the archive is the same for any number.\n"
-             "stdout: ingested=N duplicates=N rejected=N skipped=N\n");
+      printf(sw_msg("usage: strainwatch ingest [-c CONFIG] -a ARCHIVE [--jobs N] PATH...\n"
+                    "       (-c, -a are also --config, --archive)\n"
+                    "Reads every record at PATH (a file, or a folder searched recursively: CSV records\n"
+                    "of the configured dialects and HDF5 files), checks it, extracts the passage's\n"
+                    "features and stores them in the SQLite archive ARCHIVE (created if missing), one\n"
+                    "transaction per passage. A record already in the archive (by content, even renamed)\n"
+                    "is skipped; a bad one is named on stderr with the reason, kept in the archive's\n"
+                    "rejections, and the others still go in. Truth files of 'simulate --truth' are\n"
+                    "recognised and skipped. Exit 1 if any record was rejected. --jobs: worker threads\n"
+                    "(default: the machine's cores); the archive is the same for any number.\n"
+                    "stdout: ingested=N duplicates=N rejected=N skipped=N\n"));
       return 0;
     default: return cli_option_error(g, "ingest", c, argv);
     }

@@ -118,10 +118,10 @@ int cli_cmd_modes(cli_globals_t *g, int argc, char **argv) {
     case 'c': cfg_path = optarg; break;
     case 'j': json = 1; break;
     case 'h':
-      printf("usage: strainwatch modes [-c CONFIG] [--json]\n"
-             "       (-c is also --config)\n"
-             "Natural frequencies (Hz), mode shapes and strain mode shapes at the sensors, and the\n"
-             "section properties of every span. --json writes them as JSON on stdout.\n");
+      printf(sw_msg("usage: strainwatch modes [-c CONFIG] [--json]\n"
+                    "       (-c is also --config)\n"
+                    "Natural frequencies (Hz), mode shapes and strain mode shapes at the sensors, and the\n"
+                    "section properties of every span. --json writes them as JSON on stdout.\n"));
       return 0;
     default: return cli_option_error(g, "modes", c, argv);
     }

@@ -8,17 +8,17 @@
 #include "sw_pipeline.h"
 
 static void usage(void) {
-  printf("usage: strainwatch passages [-c CONFIG] -a ARCHIVE [--period ID] [--span N] [--json]\n"
-         "       (-c, -a are also --config, --archive)\n"
-         "Lists the archived passages of the period ID (every period without --period), of\n"
-         "span N (every span without --span), ordered by start time: a table, one line a\n"
-         "passage (start UTC, passage id, span, train with the declared one in brackets when\n"
-         "they disagree, speed m/s with its uncertainty, direction, axles, vehicles, the\n"
-         "weighed train mass in t with its uncertainty, flags), then a summary line (passages,\n"
-         "trains and their counts, mean train mass per train). --json: a JSON array, one\n"
-         "object a passage, with its axles (position, bogie, vehicle, load) and vehicles\n"
-         "(mass). A period without passages is an empty list and a note on stderr (exit 0).\n"
-         "The heavy-bogie flag's level is CONFIG's weighing.heavy_bogie_pct (7 %% without -c).\n");
+  printf(sw_msg("usage: strainwatch passages [-c CONFIG] -a ARCHIVE [--period ID] [--span N] [--json]\n"
+                "       (-c, -a are also --config, --archive)\n"
+                "Lists the archived passages of the period ID (every period without --period), of\n"
+                "span N (every span without --span), ordered by start time: a table, one line a\n"
+                "passage (start UTC, passage id, span, train with the declared one in brackets when\n"
+                "they disagree, speed m/s with its uncertainty, direction, axles, vehicles, the\n"
+                "weighed train mass in t with its uncertainty, flags), then a summary line (passages,\n"
+                "trains and their counts, mean train mass per train). --json: a JSON array, one\n"
+                "object a passage, with its axles (position, bogie, vehicle, load) and vehicles\n"
+                "(mass). A period without passages is an empty list and a note on stderr (exit 0).\n"
+                "The heavy-bogie flag's level is CONFIG's weighing.heavy_bogie_pct (7 %% without -c).\n"));
 }
 
 int cli_cmd_passages(cli_globals_t *g, int argc, char **argv) {

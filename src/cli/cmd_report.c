@@ -64,7 +64,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
         return cli_usage_error(g, "report", "--page-dpi %s: expected 30 to 600", optarg);
       break;
     case 'h':
-      printf(
+      printf(sw_msg(
           "usage: strainwatch report [-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N]\n"
           "                          [--dpi D] [--render-threads N] [--template FILE | --lang LANG]\n"
           "                          [--page-dpi D] [--no-index]\n"
@@ -88,7 +88,7 @@ int cli_cmd_report(cli_globals_t *g, int argc, char **argv) {
           "at all.\n"
           "Then the bridge's overview DIR/<bridge>/index.json and index.pdf, the latest\n"
           "condition of every span in the archive; --no-index leaves it out (a line run with\n"
-          "an archive per span builds the overviews with 'strainwatch index').\n");
+          "an archive per span builds the overviews with 'strainwatch index').\n"));
       return 0;
     default: return cli_option_error(g, "report", c, argv);
     }

@@ -9,15 +9,15 @@
 #include "sw_pipeline.h"
 
 static void usage(void) {
-  printf("usage: strainwatch trains learn -a ARCHIVE --passage ID --name NAME [--span N] [-o FILE]\n"
-         "       (-a, -o are also --archive, --output)\n"
-         "Writes a custom train for the configuration's trains: list from a passage whose train\n"
-         "was in no library (train 'unknown'), as measured at ingest: one car per measured\n"
-         "vehicle with its axle positions from the car front and its measured static axle\n"
-         "loads; car ends halfway between neighbouring vehicles' axles. --span chooses the\n"
-         "passage's span when it was recorded on several. Writes the YAML to FILE (atomically;\n"
-         "its path is printed) or stdout. Exit 65: no such passage, a passage of a known train,\n"
-         "or axle loads not measured.\n");
+  printf(sw_msg("usage: strainwatch trains learn -a ARCHIVE --passage ID --name NAME [--span N] [-o FILE]\n"
+                "       (-a, -o are also --archive, --output)\n"
+                "Writes a custom train for the configuration's trains: list from a passage whose train\n"
+                "was in no library (train 'unknown'), as measured at ingest: one car per measured\n"
+                "vehicle with its axle positions from the car front and its measured static axle\n"
+                "loads; car ends halfway between neighbouring vehicles' axles. --span chooses the\n"
+                "passage's span when it was recorded on several. Writes the YAML to FILE (atomically;\n"
+                "its path is printed) or stdout. Exit 65: no such passage, a passage of a known train,\n"
+                "or axle loads not measured.\n"));
 }
 
 int cli_cmd_trains(cli_globals_t *g, int argc, char **argv) {

@@ -14,69 +14,74 @@
 
 static const cli_command_t commands[] = {
     {"demo", "[-o DIR]",
-     "whole pipeline on the built-in bridge: healthy and degraded periods simulated, assessed, reported",
+     SW_N_(
+         "whole pipeline on the built-in bridge: healthy and degraded periods simulated, assessed, reported"),
      cli_cmd_demo, NULL},
-    {"modes", "[-c CONFIG] [--json]", "natural frequencies, mode shapes and section properties per span",
-     cli_cmd_modes, NULL},
+    {"modes", "[-c CONFIG] [--json]",
+     SW_N_("natural frequencies, mode shapes and section properties per span"), cli_cmd_modes, NULL},
     {"simulate",
      "[-c CONFIG] -o DIR [--period ID] [--passages N] [--seed S] [--train NAME] [--speed MPS]\n"
      "             [--load CLASS] [--damage SPEC]... [--noise SIGMA_UE] [--irregularity SPECTRUM|none]\n"
      "             [--drift UE] [--offset UE] [--truth] [--format csv|hdf5] [--jobs N]",
-     "simulate train passages and write strain records as a monitoring system would", cli_cmd_simulate, NULL},
-    {"ingest", "[-c CONFIG] -a ARCHIVE [--jobs N] PATH...", "validate records, extract features, store them",
-     cli_cmd_ingest, NULL},
+     SW_N_("simulate train passages and write strain records as a monitoring system would"), cli_cmd_simulate,
+     NULL},
+    {"ingest", "[-c CONFIG] -a ARCHIVE [--jobs N] PATH...",
+     SW_N_("validate records, extract features, store them"), cli_cmd_ingest, NULL},
     {"calibrate", "[-c CONFIG] -a ARCHIVE --baseline ID [--span N] [--jobs N]",
-     "model updating to the healthy baseline and the degradation curve beta(alpha)", cli_cmd_calibrate, NULL},
+     SW_N_("model updating to the healthy baseline and the degradation curve beta(alpha)"), cli_cmd_calibrate,
+     NULL},
     {"assess", "[-c CONFIG] -a ARCHIVE --period ID [--baseline ID] [-o FILE.json]",
-     "assess each span for a monitoring period", cli_cmd_assess, NULL},
+     SW_N_("assess each span for a monitoring period"), cli_cmd_assess, NULL},
     {"report",
      "[-c CONFIG] -a ARCHIVE --period ID -o DIR [--baseline ID] [--span N] [--dpi D]\n"
      "             [--render-threads N] [--template FILE | --lang LANG] [--page-dpi D] [--no-index]",
-     "assess a period and write each span's condition report (PDF, page PNGs), figures and JSON",
+     SW_N_("assess a period and write each span's condition report (PDF, page PNGs), figures and JSON"),
      cli_cmd_report, NULL},
     {"run",
      "[-c CONFIG] -a ARCHIVE --inbox DIR -o DIR [--jobs N]\n"
      "             | --line LINE -a ARCHIVE_DIR --inbox DIR -o DIR [--shard I/N] [--jobs N]",
-     "the nightly job: ingest what is new, calibrate, assess, report", cli_cmd_run, NULL},
+     SW_N_("the nightly job: ingest what is new, calibrate, assess, report"), cli_cmd_run, NULL},
     {"index", "--line LINE -a ARCHIVE_DIR -o DIR",
-     "the overviews of a line run in shards (every bridge's and the line's)", cli_cmd_index, NULL},
+     SW_N_("the overviews of a line run in shards (every bridge's and the line's)"), cli_cmd_index, NULL},
     {"passages", "-a ARCHIVE [--period ID] [--span N] [--json]",
-     "the archived passages of a period: train, speed, axles, weighed mass, flags (a table or JSON)",
+     SW_N_("the archived passages of a period: train, speed, axles, weighed mass, flags (a table or JSON)"),
      cli_cmd_passages, NULL},
     {"trains", "learn -a ARCHIVE --passage ID --name NAME [--span N] [-o FILE]",
-     "a custom train (YAML for the configuration) from a passage of a train in no library, as measured",
+     SW_N_(
+         "a custom train (YAML for the configuration) from a passage of a train in no library, as measured"),
      cli_cmd_trains, NULL},
-    {"config", "show [-c CONFIG]", "print the effective configuration as YAML", cli_cmd_config, NULL},
+    {"config", "show [-c CONFIG]", SW_N_("print the effective configuration as YAML"), cli_cmd_config, NULL},
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
 static void print_help(FILE *f) {
-  fprintf(f,
-          "strainwatch %s: condition assessment of high-speed railway bridges from train-induced strain\n"
-          "\n"
-          "usage: strainwatch [-q|-v] [--progress=auto|always|never] COMMAND [options]\n"
-          "       strainwatch --help | --version\n"
-          "\n"
-          "commands:\n",
-          sw_version());
+  fprintf(
+      f,
+      sw_msg("strainwatch %s: condition assessment of high-speed railway bridges from train-induced strain\n"
+             "\n"
+             "usage: strainwatch [-q|-v] [--progress=auto|always|never] COMMAND [options]\n"
+             "       strainwatch --help | --version\n"
+             "\n"
+             "commands:\n"),
+      sw_version());
   for (size_t i = 0; i < N_COMMANDS; i++) {
-    fprintf(f, "  %-10s %s\n  %-10s   %s%s\n", commands[i].name, commands[i].args, "", commands[i].summary,
-            commands[i].run ? "" : " (not in this version yet)");
+    fprintf(f, "  %-10s %s\n  %-10s   %s%s\n", commands[i].name, commands[i].args, "",
+            sw_msg(commands[i].summary), commands[i].run ? "" : sw_msg(" (not in this version yet)"));
   }
   fprintf(f,
-          "\n"
-          "Without -c the built-in preset '%s' (the paper's Yang Zhuang bridge) is used.\n"
-          "Options of a command: strainwatch COMMAND --help.\n"
-          "\n"
-          "exit codes: 0 success, 1 finished but some inputs were rejected, 64 usage error,\n"
-          "65 bad data, 66 missing input, 69 command not in this version, 70 internal error,\n"
-          "73 cannot create output, 74 I/O error (disk full), 75 archive busy (another run),\n"
-          "78 bad configuration\n",
+          sw_msg("\n"
+                 "Without -c the built-in preset '%s' (the paper's Yang Zhuang bridge) is used.\n"
+                 "Options of a command: strainwatch COMMAND --help.\n"
+                 "\n"
+                 "exit codes: 0 success, 1 finished but some inputs were rejected, 64 usage error,\n"
+                 "65 bad data, 66 missing input, 69 command not in this version, 70 internal error,\n"
+                 "73 cannot create output, 74 I/O error (disk full), 75 archive busy (another run),\n"
+                 "78 bad configuration\n"),
           SW_CONFIG_DEFAULT_PRESET);
 }
 
 int cli_fail(cli_globals_t *g, sw_status_t st) {
-  fprintf(stderr, "strainwatch: error: %s\n", g->ctx.msg[0] ? g->ctx.msg : sw_status_text(st));
+  fprintf(stderr, sw_msg("strainwatch: error: %s\n"), g->ctx.msg[0] ? g->ctx.msg : sw_status_text(st));
   return sw_status_exit_code(st);
 }
 
@@ -85,9 +90,10 @@ int cli_usage_error(cli_globals_t *g, const char *command, const char *fmt, ...)
   va_list ap;
   va_start(ap, fmt);
   fprintf(stderr, "strainwatch%s%s: ", command ? " " : "", command ? command : "");
-  vfprintf(stderr, fmt, ap);
+  vfprintf(stderr, sw_msg(fmt), ap);
   va_end(ap);
-  fprintf(stderr, "\n(see 'strainwatch %s--help')\n", command ? "COMMAND " : "");
+  /* TRANSLATORS: %s is "COMMAND " (a command's own help) or nothing (the program's) */
+  fprintf(stderr, sw_msg("\n(see 'strainwatch %s--help')\n"), command ? "COMMAND " : "");
   return sw_status_exit_code(SW_EUSAGE);
 }
 
@@ -171,7 +177,7 @@ int sw_cli_main(int argc, char **argv) {
   for (size_t k = 0; k < N_COMMANDS; k++) {
     if (strcmp(commands[k].name, name) != 0) continue;
     if (!commands[k].run) {
-      fprintf(stderr, "strainwatch: '%s' is not in this version yet (it arrives with %s)\n", name,
+      fprintf(stderr, sw_msg("strainwatch: '%s' is not in this version yet (it arrives with %s)\n"), name,
               commands[k].arrives);
       return sw_status_exit_code(SW_EUNAVAILABLE);
     }

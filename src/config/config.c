@@ -484,42 +484,43 @@ static void capture_log(cyaml_log_t level, void *data, const char *fmt, va_list 
   if (n > 0) b->len += (size_t)n < sizeof b->text - b->len ? (size_t)n : sizeof b->text - b->len - 1;
 }
 
-/* What a field expects, for messages; keyed by the field's own name. */
+/* What a field expects, for messages (English: translated by sw_msg where it is
+ * used); keyed by the field's own name. */
 static const char *expectation(const char *field) {
   static const struct {
     const char *key, *what;
   } t[] = {
-      {"length_m", "a length in metres, > 0"},
-      {"span_m", "a calculation span in metres, > 0"},
-      {"x_m", "a position in metres from the fixed bearing"},
-      {"width_m", "a width in metres, > 0"},
-      {"thickness_m", "a thickness in metres, > 0"},
-      {"z_m", "a height in metres above the soffit"},
-      {"E_Pa", "a Young's modulus in Pa, > 0"},
-      {"mass_kg_m", "a mass per metre in kg/m, > 0"},
-      {"damping_ratio", "a damping ratio in [0, 1)"},
-      {"stiffness_factor", "a factor on EI, > 0"},
-      {"alpha", "a modulus reduction in [0, 0.95]"},
-      {"span", "a span number (1, 2, ...)"},
-      {"gauge_m", "a gauge length in metres, > 0"},
-      {"modes", "a whole number of modes, >= 1"},
-      {"share", "a share >= 0"},
-      {"timeout_s", "a time in seconds, > 0"},
-      {"N_ref", "a number of cycles, > 0"},
-      {"delta_sigma_ref_MPa", "a stress range in MPa, > 0"},
-      {"m1", "a slope from 1 to 50"},
-      {"m2", "a slope from 1 to 50"},
-      {"N_knee", "a number of cycles, > 0"},
-      {"N_cutoff", "a number of cycles beyond N_ref and N_knee"},
-      {"gamma_M", "a partial factor"},
-      {"gamma_F", "a partial factor"},
-      {"traffic_growth", "a yearly growth in (-0.5, 1), 0.02 for 2 %"},
-      {"trains_per_day", "a number of trains a day, >= 0"},
-      {"damage_before", "a Miner's sum in [0, 1)"},
-      {"damage_watch", "a Miner's sum in (0, 1]"},
-      {"life_watch_years", "a remaining life in years, > 0"},
-      {"life_cap_years", "a life in years, at least life_watch_years"},
-      {"gate_noise", "a number of noise levels, >= 0"},
+      {"length_m", SW_N_("a length in metres, > 0")},
+      {"span_m", SW_N_("a calculation span in metres, > 0")},
+      {"x_m", SW_N_("a position in metres from the fixed bearing")},
+      {"width_m", SW_N_("a width in metres, > 0")},
+      {"thickness_m", SW_N_("a thickness in metres, > 0")},
+      {"z_m", SW_N_("a height in metres above the soffit")},
+      {"E_Pa", SW_N_("a Young's modulus in Pa, > 0")},
+      {"mass_kg_m", SW_N_("a mass per metre in kg/m, > 0")},
+      {"damping_ratio", SW_N_("a damping ratio in [0, 1)")},
+      {"stiffness_factor", SW_N_("a factor on EI, > 0")},
+      {"alpha", SW_N_("a modulus reduction in [0, 0.95]")},
+      {"span", SW_N_("a span number (1, 2, ...)")},
+      {"gauge_m", SW_N_("a gauge length in metres, > 0")},
+      {"modes", SW_N_("a whole number of modes, >= 1")},
+      {"share", SW_N_("a share >= 0")},
+      {"timeout_s", SW_N_("a time in seconds, > 0")},
+      {"N_ref", SW_N_("a number of cycles, > 0")},
+      {"delta_sigma_ref_MPa", SW_N_("a stress range in MPa, > 0")},
+      {"m1", SW_N_("a slope from 1 to 50")},
+      {"m2", SW_N_("a slope from 1 to 50")},
+      {"N_knee", SW_N_("a number of cycles, > 0")},
+      {"N_cutoff", SW_N_("a number of cycles beyond N_ref and N_knee")},
+      {"gamma_M", SW_N_("a partial factor")},
+      {"gamma_F", SW_N_("a partial factor")},
+      {"traffic_growth", SW_N_("a yearly growth in (-0.5, 1), 0.02 for 2 %")},
+      {"trains_per_day", SW_N_("a number of trains a day, >= 0")},
+      {"damage_before", SW_N_("a Miner's sum in [0, 1)")},
+      {"damage_watch", SW_N_("a Miner's sum in (0, 1]")},
+      {"life_watch_years", SW_N_("a remaining life in years, > 0")},
+      {"life_cap_years", SW_N_("a life in years, at least life_watch_years")},
+      {"gate_noise", SW_N_("a number of noise levels, >= 0")},
   };
   for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
     if (strcmp(t[i].key, field) == 0) return t[i].what;
@@ -643,16 +644,17 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
   }
   char where[1200];
   if (line)
-    snprintf(where, sizeof where, "%s:%zu:%zu: %s", label, line, col, path[0] ? path : "(top)");
+    snprintf(where, sizeof where, "%s:%zu:%zu: %s", label, line, col, path[0] ? path : sw_msg("(top)"));
   else
-    snprintf(where, sizeof where, "%s: %s", label, path[0] ? path : "(top level)");
+    snprintf(where, sizeof where, "%s: %s", label, path[0] ? path : sw_msg("(top level)"));
 
   char list[1024];
   if (missing) {
     const char *field = problem + strlen(missing_prefix);
     const char *exp = expectation(field);
-    return sw_fail(ctx, SW_ECONFIG, "%s: missing required field '%s'%s%s", where, field,
-                   exp ? ", expected " : "", exp ? exp : "");
+    return exp ? sw_fail(ctx, SW_ECONFIG, "%s: missing required field '%s', expected %s", where, field,
+                         sw_msg(exp))
+               : sw_fail(ctx, SW_ECONFIG, "%s: missing required field '%s'", where, field);
   }
   if (unknown) {
     /* the backtrace ends at the mapping holding the unknown key; point at the key
@@ -663,10 +665,10 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
     const sw_yaml_entry_t *ke = config_yaml_index_find(idx, kpath);
     if (ke)
       snprintf(where, sizeof where, "%s:%zu:%zu: %s", label, ke->key.line, ke->key.column,
-               path[0] ? path : "(top)");
+               path[0] ? path : sw_msg("(top)"));
     list_keys(schema_at(root, path), list, sizeof list);
     return sw_fail(ctx, SW_ECONFIG, "%s: unknown key '%s', expected one of: %s", where, key,
-                   list[0] ? list : "(none)");
+                   list[0] ? list : sw_msg("(none)"));
   }
   static const char dup_prefix[] = "Mapping field already seen: ";
   if (starts_with(problem, dup_prefix)) {
@@ -696,10 +698,11 @@ static sw_status_t cyaml_diagnose(sw_ctx_t *ctx, const cyaml_schema_value_t *roo
   const char *exp = expectation(field);
   if (starts_with(problem, "Invalid ")) {
     return sw_fail(ctx, SW_ECONFIG, "%s: wrong type (%s), expected %s", where, problem,
-                   exp ? exp : "a value of the documented type");
+                   sw_msg(exp ? exp : "a value of the documented type"));
   }
-  return sw_fail(ctx, SW_ECONFIG, "%s: %s%s%s", where, problem[0] ? problem : cyaml_strerror(err),
-                 exp ? ", expected " : "", exp ? exp : "");
+  const char *what = problem[0] ? problem : cyaml_strerror(err);
+  return exp ? sw_fail(ctx, SW_ECONFIG, "%s: %s, expected %s", where, what, sw_msg(exp))
+             : sw_fail(ctx, SW_ECONFIG, "%s: %s", where, what);
 }
 
 sw_status_t config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root, const char *label,
@@ -723,8 +726,11 @@ sw_status_t config_check_numbers(sw_ctx_t *ctx, const cyaml_schema_value_t *root
     }
     if (!good)
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: wrong type ('%s' is not %s), expected %s", label,
-                     e->value.line, e->value.column, e->path, t, whole ? "a whole number" : "a number",
-                     exp ? exp : (whole ? "a whole number" : "a number"));
+                     e->value.line, e->value.column, e->path, t,
+                     whole ? sw_msg("a whole number") : sw_msg("a number"),
+                     exp     ? sw_msg(exp)
+                     : whole ? sw_msg("a whole number")
+                             : sw_msg("a number"));
   }
   return SW_OK;
 }

@@ -22,7 +22,7 @@ static sw_status_t bad(const vctx_t *v, const char *path, const char *fmt, ...) 
   char what[1024];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(what, sizeof what, fmt, ap);
+  vsnprintf(what, sizeof what, sw_msg(fmt), ap);
   va_end(ap);
   char p[512];
   snprintf(p, sizeof p, "%s", path);

@@ -17,8 +17,8 @@ static const struct {
 };
 
 const char *sw_status_text(sw_status_t s) {
-  if ((unsigned)s >= SW_STATUS_COUNT) return "unknown status";
-  return status_table[s].msg;
+  if ((unsigned)s >= SW_STATUS_COUNT) return sw_msg("unknown status");
+  return sw_msg(status_table[s].msg);
 }
 
 const char *sw_status_name(sw_status_t s) {
@@ -87,8 +87,10 @@ void sw_log(const sw_ctx_t *ctx, sw_log_level_t level, const char *fmt, ...) {
   default: need = SW_VERBOSE; break;
   }
   if ((int)ctx->verbosity < need) return;
-  static const char *const tag[] = {"error: ", "warning: ", "", ""};
-  fprintf(ctx->log, "strainwatch: %s", tag[level]);
+  const char *tag = level == SW_LOG_ERROR  ? sw_msg("error: ")
+                    : level == SW_LOG_WARN ? sw_msg("warning: ")
+                                           : "";
+  fprintf(ctx->log, "strainwatch: %s", tag);
   va_list ap;
   va_start(ap, fmt);
   vfprintf(ctx->log, sw_msg(fmt), ap);

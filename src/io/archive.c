@@ -834,8 +834,9 @@ sw_status_t sw_archive_open(sw_ctx_t *ctx, const char *path, sw_archive_t **out)
   if (probe) fclose(probe);
   int rc = sqlite3_open_v2(path, &a->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL);
   if (rc != SQLITE_OK) {
-    sw_status_t s = sw_fail(ctx, existed ? SW_EIO : SW_ECANTCREAT, "%s: cannot %s the archive: %s", path,
-                            existed ? "open" : "create", a->db ? sqlite3_errmsg(a->db) : sqlite3_errstr(rc));
+    const char *why = a->db ? sqlite3_errmsg(a->db) : sqlite3_errstr(rc);
+    sw_status_t s = existed ? sw_fail(ctx, SW_EIO, "%s: cannot open the archive: %s", path, why)
+                            : sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the archive: %s", path, why);
     sw_archive_close(a);
     return s;
   }

@@ -47,7 +47,7 @@ static sw_status_t wfail(sw_ctx_t *c, const where_t *w, sw_status_t code, const 
   char m[SW_MSG_MAX];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(m, sizeof m, fmt, ap);
+  vsnprintf(m, sizeof m, sw_msg(fmt), ap);
   va_end(ap);
   return sw_fail(c, code, "%s: %s", w->pre, m);
 }
@@ -235,8 +235,10 @@ static sw_status_t strain_block(sw_ctx_t *c, const where_t *w, hid_t d, hid_t fs
   if (st == SW_OK && (H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
                       (writing ? H5Dwrite(d, H5T_NATIVE_DOUBLE, *ms, fs, H5P_DEFAULT, buf)
                                : H5Dread(d, H5T_NATIVE_DOUBLE, *ms, fs, H5P_DEFAULT, buf)) < 0))
-    st = wfail(c, w, code, "cannot %s dataset %s rows %zu to %zu (HDF5: %s)", writing ? "write" : "read",
-               DS_STRAIN, c0, c0 + rows - 1, h5_why(why, sizeof why));
+    st = writing ? wfail(c, w, code, "cannot write dataset %s rows %zu to %zu (HDF5: %s)", DS_STRAIN, c0,
+                         c0 + rows - 1, h5_why(why, sizeof why))
+                 : wfail(c, w, code, "cannot read dataset %s rows %zu to %zu (HDF5: %s)", DS_STRAIN, c0,
+                         c0 + rows - 1, h5_why(why, sizeof why));
   return st;
 }
 

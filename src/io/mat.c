@@ -91,7 +91,7 @@ static sw_status_t vfail(const mread_t *m, const char *var, const char *fmt, ...
   char t[SW_MSG_MAX];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(t, sizeof t, fmt, ap);
+  vsnprintf(t, sizeof t, sw_msg(fmt), ap);
   va_end(ap);
   return sw_fail(m->ctx, SW_EDATA, "%s: variable %s: %s", m->path, var, t);
 }

@@ -333,7 +333,7 @@ static sw_status_t perr(const parser_t *ps, size_t line, size_t col, const char 
   char what[1024];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(what, sizeof what, fmt, ap);
+  vsnprintf(what, sizeof what, sw_msg(fmt), ap);
   va_end(ap);
   printable_utf8(what);
   if (line && col) return sw_fail(ps->ctx, SW_EDATA, "%s:%zu:%zu: %s", ps->label, line, col, what);

@@ -27,7 +27,7 @@ static void run_error(sw_ctx_t *ctx, pl_summary_t *sum, const char *fmt, ...) {
   char msg[SW_MSG_MAX + 256];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  vsnprintf(msg, sizeof msg, sw_msg(fmt), ap);
   va_end(ap);
   sw_log(ctx, SW_LOG_ERROR, "%s", msg);
   pl_summary_error(sum, msg);

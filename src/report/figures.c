@@ -593,8 +593,10 @@ sw_status_t sw_fig_temperature(sw_ctx_t *ctx, const sw_tr_t *tr, unsigned span,
   bool weak = a->freq.from_weak;
   const sw_temp_line_t *l = weak ? &tm->f1_weak : &tm->f1;
   if (l->n == 0 || !isfinite(l->c0))
-    return sw_fail(ctx, SW_EDATA, "span %u: the temperature model has no line of the %s first frequency",
-                   span, weak ? "weak" : "trusted");
+    return weak ? sw_fail(ctx, SW_EDATA,
+                          "span %u: the temperature model has no line of the weak first frequency", span)
+                : sw_fail(ctx, SW_EDATA,
+                          "span %u: the temperature model has no line of the trusted first frequency", span);
   double *buf = sw_calloc(ctx, 2 * (nb + nc) + 2 * TEMP_POINTS, sizeof *buf);
   if (!buf) return SW_ENOMEM;
   double *bt = buf, *bf = bt + nb, *ct = bf + nb, *cf = ct + nc, *mt = cf + nc, *mf = mt + TEMP_POINTS;

@@ -189,8 +189,8 @@ static sw_status_t check_placeholders(sw_ctx_t *ctx, const char *file, size_t li
         !(paged && in_list(p + 1, kn, page_keys, COUNT(page_keys))))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: unknown placeholder {%.*s}%s", file, line, (int)kn, p + 1,
                      in_list(p + 1, kn, page_keys, COUNT(page_keys))
-                         ? " (page and pages: in header and footer only)"
-                         : " (see templates/README.md)");
+                         ? sw_msg(" (page and pages: in header and footer only)")
+                         : sw_msg(" (see templates/README.md)"));
     p = end;
   }
   return SW_OK;
@@ -550,23 +550,54 @@ sw_status_t sw_template_load(sw_ctx_t *ctx, const char *path, sw_template_t **ou
   return st;
 }
 
+/* *text replaced by its translation in tr when the catalogue has one, checked as the
+ * template's own text is (header and footer: {page} allowed, markup on each side of
+ * " | "; meta: placeholders only) */
+static sw_status_t translate_text(sw_ctx_t *ctx, const sw_template_t *t, const sw_tr_t *tr, size_t line,
+                                  char **text, int kind) {
+  if (!*text || !**text) return SW_OK;
+  const char *s = sw_tr(tr, *text);
+  if (s == *text) return SW_OK;
+  sw_status_t st = check_placeholders(ctx, t->path, line, s, kind == 1);
+  const char *bar = kind == 1 ? strstr(s, " | ") : NULL;
+  if (st == SW_OK && kind != 2) {
+    char *left = g_strndup(s, bar ? (gsize)(bar - s) : strlen(s));
+    st = check_markup(ctx, t->path, line, left);
+    g_free(left);
+  }
+  if (st == SW_OK && bar) st = check_markup(ctx, t->path, line, bar + 3);
+  if (st != SW_OK) return sw_fail_prefix(ctx, "the %s catalogue's translation", sw_tr_lang(tr));
+  return set_string(ctx, text, s);
+}
+
 sw_status_t sw_template_translate(sw_ctx_t *ctx, sw_template_t *t, const sw_tr_t *tr) {
   sw_status_t st = SW_OK;
   for (size_t i = 0; st == SW_OK && tr && i < SW_LABEL_COUNT; i++)
     if (!t->label_given[i]) st = set_string(ctx, &t->label[i], sw_tr(tr, label_defaults[i]));
+  if (!tr || !t->text_from_catalogue) return st;
+  for (size_t i = 0; st == SW_OK && i < t->n_items; i++)
+    st = translate_text(ctx, t, tr, t->item[i].line, &t->item[i].text, 0);
+  if (st == SW_OK) st = translate_text(ctx, t, tr, t->header_line, &t->header, 1);
+  if (st == SW_OK) st = translate_text(ctx, t, tr, t->footer_line, &t->footer, 1);
+  for (size_t m = 0; st == SW_OK && m < SW_TEMPLATE_META_COUNT; m++)
+    st = translate_text(ctx, t, tr, t->meta_line[m], &t->meta[m], 2);
   return st;
 }
 
 sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t **out) {
   *out = NULL;
   /* a language without a template of its own: the English one, its words (labels,
-   * figures) from the language's catalogue, its text's language lang */
+   * figures) and its text (headings, paragraphs, captions: sw_template_translate)
+   * from the language's catalogue, its text's language lang */
   bool own = strcmp(lang, "zh-CN") == 0;
   const char *name = own ? "templates/zh-CN.tmpl" : "templates/default-en.tmpl";
   const sw_asset_t *a = sw_asset_find(name);
   if (!a) return sw_fail(ctx, SW_ESOFTWARE, "%s: not compiled into the program", name);
   sw_status_t st = sw_template_parse(ctx, (const char *)a->data, a->size, name, out);
-  if (st == SW_OK && !own && strcmp(lang, "en") != 0) st = set_string(ctx, &(*out)->lang, lang);
+  if (st == SW_OK && !own && strcmp(lang, "en") != 0) {
+    st = set_string(ctx, &(*out)->lang, lang);
+    (*out)->text_from_catalogue = true;
+  }
   if (st != SW_OK) {
     sw_template_destroy(*out);
     *out = NULL;

@@ -11,18 +11,18 @@
 /* One status type for the whole program. Each entry: name, exit code of the CLI
  * (<sysexits.h> numbers; README, Exit codes), message. SW_OK must stay first. */
 #define SW_STATUS_MAP(X)                                                                                     \
-  X(SW_OK, 0, "success")                                                                                     \
-  X(SW_EUSAGE, 64, "command line usage error")                                                               \
-  X(SW_EDATA, 65, "bad input data")                                                                          \
-  X(SW_ENOINPUT, 66, "input missing or unreadable")                                                          \
-  X(SW_EUNAVAILABLE, 69, "not available in this version")                                                    \
-  X(SW_ESOFTWARE, 70, "internal error")                                                                      \
-  X(SW_ECANTCREAT, 73, "cannot create output")                                                               \
-  X(SW_EIO, 74, "input/output error")                                                                        \
-  X(SW_ECONFIG, 78, "bad configuration")                                                                     \
-  X(SW_ENOMEM, 71, "out of memory")                                                                          \
-  X(SW_ENUMERIC, 70, "numerical failure")                                                                    \
-  X(SW_EBUSY, 75, "busy: another process is at work on it, try again later")
+  X(SW_OK, 0, SW_N_("success"))                                                                              \
+  X(SW_EUSAGE, 64, SW_N_("command line usage error"))                                                        \
+  X(SW_EDATA, 65, SW_N_("bad input data"))                                                                   \
+  X(SW_ENOINPUT, 66, SW_N_("input missing or unreadable"))                                                   \
+  X(SW_EUNAVAILABLE, 69, SW_N_("not available in this version"))                                             \
+  X(SW_ESOFTWARE, 70, SW_N_("internal error"))                                                               \
+  X(SW_ECANTCREAT, 73, SW_N_("cannot create output"))                                                        \
+  X(SW_EIO, 74, SW_N_("input/output error"))                                                                 \
+  X(SW_ECONFIG, 78, SW_N_("bad configuration"))                                                              \
+  X(SW_ENOMEM, 71, SW_N_("out of memory"))                                                                   \
+  X(SW_ENUMERIC, 70, SW_N_("numerical failure"))                                                             \
+  X(SW_EBUSY, 75, SW_N_("busy: another process is at work on it, try again later"))
 
 typedef enum sw_status {
 #define SW_X_ENUM(name, code, msg) name,
@@ -31,7 +31,8 @@ typedef enum sw_status {
       SW_STATUS_COUNT
 } sw_status_t;
 
-/* Text of a status code ("bad configuration"); never NULL. */
+/* Text of a status code ("bad configuration") in the language of the messages
+ * (sw_msg); never NULL. */
 const char *sw_status_text(sw_status_t s);
 /* Name of a status code ("SW_ECONFIG"); never NULL. */
 const char *sw_status_name(sw_status_t s);

@@ -342,6 +342,9 @@ typedef struct sw_template {
   size_t meta_line[SW_TEMPLATE_META_COUNT];
   char *label[SW_LABEL_COUNT];
   bool label_given[SW_LABEL_COUNT]; /* set by the template's `label` (else the catalogue's) */
+  /* the text (headings, paragraphs, captions, header, footer, meta) is English to be
+   * looked up in the catalogue: the built-in default-en.tmpl for another language */
+  bool text_from_catalogue;
   sw_template_item_t *item;
   size_t n_items;
 } sw_template_t;
@@ -355,11 +358,15 @@ sw_status_t sw_template_parse(sw_ctx_t *ctx, const char *text, size_t len, const
 sw_status_t sw_template_load(sw_ctx_t *ctx, const char *path, sw_template_t **out);
 /* The template compiled into the program for language lang: "zh-CN" has its own,
  * every other language the English one ("en"; for another tag with its `lang` set to
- * it, its fixed words then from the catalogue: sw_template_translate). */
+ * it, its fixed words and its text then from the catalogue: sw_template_translate). */
 sw_status_t sw_template_builtin(sw_ctx_t *ctx, const char *lang, sw_template_t **out);
 /* The labels template t does not set itself (`label NAME TEXT`) taken from catalogue
  * tr (their English defaults translated; tr NULL: kept): a template's own label wins
- * over the catalogue (templates/README.md). */
+ * over the catalogue (templates/README.md). For the built-in English template of a
+ * language without its own (text_from_catalogue) also its headings, paragraphs,
+ * captions, header, footer and meta text, each the catalogue's translation of the
+ * whole line when it has one (else the English); a translation is checked as the
+ * template's text is (placeholders, markup): SW_ECONFIG naming the line. */
 sw_status_t sw_template_translate(sw_ctx_t *ctx, sw_template_t *t, const sw_tr_t *tr);
 /* Frees a template; NULL and half-built ones are fine. */
 void sw_template_destroy(sw_template_t *t);
