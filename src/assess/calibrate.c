@@ -323,7 +323,7 @@ sw_status_t sw_span_calibration_from_json(sw_ctx_t *ctx, const char *text, sw_sp
   if (!json_is_object(root) || !json_is_object(ju) || !json_is_array(jc)) {
     json_decref(root);
     return sw_fail(ctx, SW_EDATA, "calibration in the archive is not readable (%s)",
-                   root ? "model_update or curves missing" : err.text);
+                   root ? sw_msg("model_update or curves missing") : err.text);
   }
   cal->span = (unsigned)json_integer_value(json_object_get(root, "span"));
   snprintf(cal->baseline, sizeof cal->baseline, "%s", jstr(root, "baseline"));

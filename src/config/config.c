@@ -1168,7 +1168,7 @@ sw_status_t sw_line_load_file(sw_ctx_t *ctx, const char *path, sw_line_t **out) 
   if (len == 0 || memchr(buf, '\0', len)) {
     free(buf);
     return sw_fail(ctx, SW_ECONFIG, "%s:1:1: %s, expected a line file with a 'line' section", path,
-                   len ? "contains a NUL byte" : "empty file");
+                   len ? sw_msg("contains a NUL byte") : sw_msg("empty file"));
   }
   sw_yaml_index_t idx;
   line_top_t *top = NULL;

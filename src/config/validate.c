@@ -511,7 +511,8 @@ static sw_status_t check_column_unit(const vctx_t *v, const sw_cfg_column_t *col
         ((int)q != (int)col->kind && !(q == SW_QUANTITY_BRIDGE_RATIO && col->kind == SW_CFG_KIND_STRAIN)))
       return bad(v, p, "'%s', expected for a %s column %s%s", col->unit, kinds[col->kind],
                  sw_units_expected((sw_quantity_t)col->kind),
-                 col->kind == SW_CFG_KIND_STRAIN ? ", or a bridge's output ratio V/V, mV/V or µV/V" : "");
+                 col->kind == SW_CFG_KIND_STRAIN ? sw_msg(", or a bridge's output ratio V/V, mV/V or µV/V")
+                                                 : "");
   }
   bool bridged = col->bridge != SW_CFG_GAUGE_BRIDGE_NONE;
   static const char *const numbers[] = {"gauge_factor", "poisson", "linearised", "invert"};
@@ -757,9 +758,9 @@ static sw_status_t check_matlab(const vctx_t *v, const sw_cfg_dialect_t *d, unsi
     if (!vals[k] && (k == 0 || k == 1 || k == 4))
       return bad(v, (PATH(p, "dialects[%u].matlab", i + 1), p), "no %s, expected the variable that holds %s",
                  names[k],
-                 k == 0   ? "the channel labels"
-                 : k == 1 ? "the samples"
-                          : "the start time (ISO 8601 text or a datenum)");
+                 k == 0   ? sw_msg("the channel labels")
+                 : k == 1 ? sw_msg("the samples")
+                          : sw_msg("the start time (ISO 8601 text or a datenum)"));
   }
   PATH(p, "dialects[%u].matlab.time", i + 1);
   if (m->rate && m->time) return bad(v, p, "given with rate, expected one of them");

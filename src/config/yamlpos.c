@@ -76,7 +76,7 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
     if (!yaml_parser_parse(&parser, &ev)) {
       st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: YAML syntax error: %s%s%s", label,
                    parser.problem_mark.line + 1, parser.problem_mark.column + 1,
-                   parser.problem ? parser.problem : "unreadable", parser.context ? " " : "",
+                   parser.problem ? parser.problem : sw_msg("unreadable"), parser.context ? " " : "",
                    parser.context ? parser.context : "");
       break;
     }
@@ -97,20 +97,20 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
       st = sw_fail(ctx, SW_ECONFIG,
                    "%s:%zu:%zu: %s: YAML alias '*%s': anchors and aliases are not supported, "
                    "write the values out",
-                   label, m.line, m.column, path[0] ? path : "(top level)",
+                   label, m.line, m.column, path[0] ? path : sw_msg("(top level)"),
                    (const char *)ev.data.alias.anchor);
     } else if (ev.type == YAML_SCALAR_EVENT && memchr(ev.data.scalar.value, '\0', ev.data.scalar.length)) {
       /* a "\0" escape: every C string after it would end early, silently */
       st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: NUL character (\"\\0\") in a value, expected text",
-                   label, m.line, m.column, path[0] ? path : "(top level)");
+                   label, m.line, m.column, path[0] ? path : sw_msg("(top level)"));
     } else if (is_node && ++nodes > SW_YAML_MAX_NODES) {
       st = sw_fail(ctx, SW_ECONFIG,
                    "%s:%zu:%zu: %s: more than %u YAML nodes, expected a configuration of fewer", label,
-                   m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_NODES);
+                   m.line, m.column, path[0] ? path : sw_msg("(top level)"), SW_YAML_MAX_NODES);
     } else if (is_node && top && top->is_map && top->expect_key) {
       if (ev.type != YAML_SCALAR_EVENT) {
         st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: %s: a mapping key must be a plain name", label, m.line,
-                     m.column, path[0] ? path : "(top level)");
+                     m.column, path[0] ? path : sw_msg("(top level)"));
       } else {
         const char *key = (const char *)ev.data.scalar.value;
         plen = top->path_len;
@@ -128,7 +128,8 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
         if (top->seq_next > SW_YAML_MAX_ENTRIES)
           st = sw_fail(ctx, SW_ECONFIG,
                        "%s:%zu:%zu: %s: more than %u entries in one list, expected at most %u", label, m.line,
-                       m.column, path[0] ? path : "(top level)", SW_YAML_MAX_ENTRIES, SW_YAML_MAX_ENTRIES);
+                       m.column, path[0] ? path : sw_msg("(top level)"), SW_YAML_MAX_ENTRIES,
+                       SW_YAML_MAX_ENTRIES);
         else if (path_push(path, PATH_CAP, &plen, NULL, top->seq_next++) != 0)
           st = sw_fail(ctx, SW_ECONFIG, "%s:%zu:%zu: key path too long", label, m.line, m.column);
         key_mark = m;
@@ -144,7 +145,7 @@ sw_status_t config_yaml_index_build(sw_ctx_t *ctx, const char *yaml, size_t len,
           st = sw_fail(ctx, SW_ECONFIG,
                        "%s:%zu:%zu: %s: nesting deeper than %d levels, expected the "
                        "structure of a strainwatch configuration",
-                       label, m.line, m.column, path[0] ? path : "(top level)", SW_YAML_MAX_DEPTH);
+                       label, m.line, m.column, path[0] ? path : sw_msg("(top level)"), SW_YAML_MAX_DEPTH);
         } else {
           stack[depth++] = (frame_t){ev.type == YAML_MAPPING_START_EVENT, 1, 1, plen};
         }

@@ -776,7 +776,7 @@ static sw_status_t refuse_newer(sw_ctx_t *ctx, sw_archive_t *a, long long versio
   return sw_fail(ctx, SW_EDATA,
                  "%s: archive has schema version %lld%s%s%s, newer than version %d of this strainwatch %s; "
                  "use a newer strainwatch",
-                 a->path, version, by[0] ? " (written by strainwatch " : "", by, by[0] ? ")" : "",
+                 a->path, version, by[0] ? sw_msg(" (written by strainwatch ") : "", by, by[0] ? ")" : "",
                  SW_ARCHIVE_SCHEMA_VERSION, sw_version());
 }
 

@@ -196,7 +196,7 @@ static sw_status_t bound_read(const mread_t *m, const char *var, const matvar_t 
     for (size_t i = 0; i < n * nf; i++)
       if (!e[i])
         return vfail(m, var, "has a %s whose description cannot be read (the file is damaged)",
-                     v->class_type == MAT_C_STRUCT ? "field" : "cell");
+                     v->class_type == MAT_C_STRUCT ? sw_msg("field") : sw_msg("cell"));
       else if ((st = bound_read(m, var, e[i], depth + 1, total)))
         return st;
     return SW_OK;
@@ -224,7 +224,7 @@ static sw_status_t top_info(mread_t *m, const char *name, const char *full, topv
   t->info = Mat_VarReadInfo(m->mat, name);
   if (!t->info)
     return vfail(m, full, "not in the file (or its description cannot be read: damaged?), expected %s",
-                 strcmp(name, full) ? "a struct holding it" : "a variable of that name");
+                 strcmp(name, full) ? sw_msg("a struct holding it") : sw_msg("a variable of that name"));
   t->var = NULL;
   m->n_top++;
   *out = t;
@@ -239,7 +239,8 @@ static sw_status_t walk(const mread_t *m, const char *full, matvar_t *v, char pa
     size_t ne;
     if (v->class_type != MAT_C_STRUCT || !elements(v, &ne) || ne != 1)
       return vfail(m, full, "%s is %s, expected a 1x1 struct with a field %s", parts[i - 1],
-                   v->class_type == MAT_C_STRUCT ? "a struct array" : what_is(v, w, sizeof w), parts[i]);
+                   v->class_type == MAT_C_STRUCT ? sw_msg("a struct array") : what_is(v, w, sizeof w),
+                   parts[i]);
     /* libmatio's lookup reads the field table unchecked: a damaged struct may lack it */
     if (Mat_VarGetNumberOfFields(v) == 0 || !v->data || !Mat_VarGetStructFieldnames(v))
       return vfail(m, full, "struct %s has no fields (damaged?), expected a field %s", parts[i - 1],
@@ -364,7 +365,7 @@ static sw_status_t get_text(const mread_t *m, const char *var, const char *which
     if (ok && v->data_size == 1) s[len++] = (char)c;
     if (!ok)
       return vfail(m, var, "%s%s, expected printable text of at most %zu bytes", which,
-                   len + 4 >= cap ? "is too long" : "has a control character", cap - 1);
+                   len + 4 >= cap ? sw_msg("is too long") : sw_msg("has a control character"), cap - 1);
   }
   while (len && s[len - 1] == ' ')
     len--;
@@ -500,7 +501,7 @@ static sw_status_t read_labels(const mread_t *m, const role_t *r, sw_record_t *r
           !elements(c, &ne)) {
         char w[96];
         return vfail(m, r->name, "%sis %s, expected a char string (a label)", which,
-                     c ? what_is(c, w, sizeof w) : "missing");
+                     c ? what_is(c, w, sizeof w) : sw_msg("missing"));
       }
       if (ne >= SW_ID_MAX)
         return vfail(m, r->name, "%shas %zu characters, expected at most %d", which, ne, SW_ID_MAX - 1);

@@ -45,9 +45,9 @@ sw_status_t sw_file_read_all(sw_ctx_t *ctx, const char *path, size_t max, char *
   if (!S_ISREG(sb.st_mode)) {
     close(fd);
     return sw_fail(ctx, SW_ENOINPUT, "%s: not a regular file (%s), expected a record file", path,
-                   S_ISDIR(sb.st_mode)    ? "a folder"
-                   : S_ISFIFO(sb.st_mode) ? "a FIFO"
-                                          : "a device or socket");
+                   S_ISDIR(sb.st_mode)    ? sw_msg("a folder")
+                   : S_ISFIFO(sb.st_mode) ? sw_msg("a FIFO")
+                                          : sw_msg("a device or socket"));
   }
   FILE *f = fdopen(fd, "rb");
   if (!f) {
@@ -535,7 +535,7 @@ static sw_status_t read_header_lines(const parser_t *ps, cursor_t *cur, kvs_t *k
     bool header_line = comment || plain_headers < d->header_lines;
     if (header_line && (size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
       return perr(ps, ln.no, 0, "header line of %zu bytes%s, expected lines of at most %zu bytes",
-                  (size_t)(ln.e - ln.b), ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+                  (size_t)(ln.e - ln.b), ln.nl ? "" : sw_msg(" and no line end"), SW_RECORD_MAX_LINE_BYTES);
     if (header_line && d->rate_from[0] && !kv->rate_from_line &&
         rate_from_match(d->rate_from, d->decimal, ln.b, ln.e, &kv->rate_from_hz))
       kv->rate_from_line = ln.no;
@@ -643,7 +643,7 @@ static sw_status_t channel_conv(const parser_t *ps, size_t line, size_t colpos, 
   if (sw_unit_find(u, &q, &cv->scale) != 0)
     return perr(ps, line, colpos, "column '%s': unknown unit '%s', expected for a %s channel %s%s", full, u,
                 sw_channel_kind_name(kind), units_expected(kind),
-                kind == SW_KIND_STRAIN ? " (or a bridge's V/V or mV/V)" : "");
+                kind == SW_KIND_STRAIN ? sw_msg(" (or a bridge's V/V or mV/V)") : "");
   if (q == SW_QUANTITY_BRIDGE_RATIO && kind == SW_KIND_STRAIN) {
     if (!bridged || !(m->gauge_factor > 0))
       return perr(ps, line, colpos,
@@ -663,7 +663,7 @@ static sw_status_t channel_conv(const parser_t *ps, size_t line, size_t colpos, 
   }
   if ((int)q != (int)kind)
     return perr(ps, line, colpos, "column '%s': '%s' is a unit of %s, expected for a %s channel %s", full, u,
-                q == SW_QUANTITY_BRIDGE_RATIO ? "a bridge output ratio"
+                q == SW_QUANTITY_BRIDGE_RATIO ? sw_msg("a bridge output ratio")
                                               : sw_channel_kind_name((sw_channel_kind_t)q),
                 sw_channel_kind_name(kind), units_expected(kind));
   if (bridged)
@@ -775,7 +775,8 @@ static sw_status_t map_columns(const parser_t *ps, const text_line_t *col, colma
     return perr(ps, col->no, 0, "%zu columns, expected at most %d", ncol, SW_RECORD_MAX_CHANNELS + 1);
   if ((size_t)(col->e - col->b) > SW_RECORD_MAX_LINE_BYTES)
     return perr(ps, col->no, 0, "column line of %zu bytes%s, expected lines of at most %zu bytes",
-                (size_t)(col->e - col->b), col->nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+                (size_t)(col->e - col->b), col->nl ? "" : sw_msg(" and no line end"),
+                SW_RECORD_MAX_LINE_BYTES);
   const char **fb = sw_calloc(ps->ctx, ncol + 1, sizeof *fb), **fe = sw_calloc(ps->ctx, ncol + 1, sizeof *fe);
   sw_status_t st = fb && fe ? colmap_alloc(ps, cm, ncol) : SW_ENOMEM;
   if (st == SW_OK) split(col->b, col->e, d->delimiter, fb, fe, ncol);
@@ -849,7 +850,7 @@ static sw_status_t map_positions(const parser_t *ps, const text_line_t *first, c
       st =
           perr(ps, first->no, 0,
                "column %zu (%s) of dialect %s, but the first data line has %zu fields, expected at least %zu",
-               m->index, m->ignore ? "ignored" : m->sensor, d->name, ncol, m->index);
+               m->index, m->ignore ? sw_msg("ignored") : m->sensor, d->name, ncol, m->index);
     else
       st = map_position(ps, cm, m, m->index - 1, first, fb[m->index - 1]);
   }
@@ -905,7 +906,7 @@ static sw_status_t cell_error(const parser_t *ps, const colmap_t *cm, const text
   size_t colpos = (size_t)(fb - ln->b) + 1;
   if (kind == NUM_NAN || kind == NUM_INF)
     return perr(ps, ln->no, colpos, "%s: %s, expected a finite number", what,
-                kind == NUM_NAN ? "NaN" : "infinite value");
+                kind == NUM_NAN ? "NaN" : sw_msg("infinite value"));
   return perr(ps, ln->no, colpos,
               "%s: '%s' is not a number, expected a number with '%c' as decimal separator", what, cell,
               d->decimal);
@@ -996,7 +997,8 @@ static sw_status_t parse_data_line(const parser_t *ps, const colmap_t *cm, const
         char cell[40];
         copy_field(cell, sizeof cell, fp, q);
         return perr(ps, ln->no, (size_t)(fp - ln->b) + 1, "%s: '%s' is out of range in %s, expected a %s",
-                    cm->ids[role], cell, cm->kinds[role] == SW_KIND_STRAIN ? "microstrain" : "its unit",
+                    cm->ids[role], cell,
+                    cm->kinds[role] == SW_KIND_STRAIN ? "microstrain" : sw_msg("its unit"),
                     sw_channel_kind_name(cm->kinds[role]));
       }
     } else if (role == ROLE_TIME) {
@@ -1054,7 +1056,7 @@ static sw_status_t read_data_rows(const parser_t *ps, cursor_t *cur, const colma
   while (cursor_next(cur, &ln)) {
     if ((size_t)(ln.e - ln.b) > SW_RECORD_MAX_LINE_BYTES)
       return perr(ps, ln.no, 0, "data line of %zu bytes%s, expected lines of at most %zu bytes",
-                  (size_t)(ln.e - ln.b), ln.nl ? "" : " and no line end", SW_RECORD_MAX_LINE_BYTES);
+                  (size_t)(ln.e - ln.b), ln.nl ? "" : sw_msg(" and no line end"), SW_RECORD_MAX_LINE_BYTES);
     if (ln.b == ln.e) {
       /* blank lines are allowed only at the end */
       const char *q = cur->p;
@@ -1266,7 +1268,7 @@ static sw_status_t resolve_rate(const parser_t *ps, const kvs_t *kv, const doubl
                   RATE_MAX_HZ);
     if (*rate > 0 && fabs(v - *rate) > 1e-9 * v)
       return perr(ps, kv->rate_from_line, 0, "sample rate %g Hz (by rate_from), but %g Hz %s", v, *rate,
-                  kr ? "by the header field" : "declared by the dialect");
+                  kr ? sw_msg("by the header field") : sw_msg("declared by the dialect"));
     *rate = v;
   }
   if (tcol) {

@@ -23,8 +23,9 @@ static void show_progress(void *user, size_t done, size_t total) {
   int pct = (int)(100 * done / (total ? total : 1));
   if (pct == p->last_pct) return;
   p->last_pct = pct;
-  fprintf(stderr, "\rstrainwatch: calibrating span %u: %zu/%zu degraded models (%d %%)", p->span, done, total,
-          pct);
+  fputc('\r', stderr);
+  fprintf(stderr, sw_msg("strainwatch: calibrating span %u: %zu/%zu degraded models (%d %%)"), p->span, done,
+          total, pct);
   if (done == total) fputc('\n', stderr);
 }
 

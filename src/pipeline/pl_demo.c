@@ -34,7 +34,7 @@ void sw_demo_options_init(sw_demo_options_t *o) {
 
 /* Announces a step on stderr. */
 static void step(const sw_ctx_t *ctx, const char *what) {
-  if (ctx->verbosity >= SW_NORMAL) fprintf(stderr, "strainwatch demo: %s\n", what);
+  if (ctx->verbosity >= SW_NORMAL) fprintf(stderr, sw_msg("strainwatch demo: %s\n"), what);
 }
 
 sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_result_t *result) {
@@ -120,9 +120,11 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
     fprintf(o->out, "%s/yang-zhuang/span-2/%s/\n%s/yang-zhuang/span-2/%s/\n", rep, SW_DEMO_BASELINE, rep,
             SW_DEMO_PERIOD);
   if (ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr,
+    fprintf(
+        stderr,
+        sw_msg(
             "strainwatch demo: done. The reports are in %s/yang-zhuang/span-2/ (%s healthy, %s degraded);\n"
-            "  start with report.pdf of %s.\n",
-            rep, SW_DEMO_BASELINE, SW_DEMO_PERIOD, SW_DEMO_PERIOD);
+            "  start with report.pdf of %s.\n"),
+        rep, SW_DEMO_BASELINE, SW_DEMO_PERIOD, SW_DEMO_PERIOD);
   return SW_OK;
 }

@@ -122,20 +122,22 @@ static sw_status_t put_features(ingest_t *in, const sw_passage_features_t *f, co
           in->ctx, SW_LOG_WARN,
           "%s: sensor %s: declared on fibre %s (%s under load) but reads %+.1f ue at its extreme in passage "
           "%s: wired the other way round, or the fibre declared wrong? Used turned round",
-          where, sf->id, cs && cs->fibre ? cs->fibre : "?", sf->peak_ue >= 0 ? "tension" : "compression",
-          -sf->peak_ue, f->passage);
+          where, sf->id, cs && cs->fibre ? cs->fibre : "?",
+          sf->peak_ue >= 0 ? sw_msg("tension") : sw_msg("compression"), -sf->peak_ue, f->passage);
     }
   }
   if (f->train_disagrees)
     sw_log(in->ctx, SW_LOG_WARN, "%s: declared train %s, identified %s", where, f->declared_train,
-           f->train[0] ? f->train : "none");
+           f->train[0] ? f->train : sw_msg("none"));
   if (strcmp(f->train, SW_TRAIN_UNKNOWN) == 0)
     sw_log(in->ctx, SW_LOG_INFO,
            "%s: passage %s: a train in no library, measured: %.2f +- %.2f m/s, %u axles in %u vehicles (%s)",
            where, f->passage, f->speed_mps, f->speed_u_mps, f->n_axles, f->n_vehicles, f->method);
   if (!f->train[0])
     sw_log(in->ctx, SW_LOG_WARN, "%s: passage %s: train not recognised%s", where, f->passage,
-           isfinite(f->speed_mps) ? "" : ", speed and axles unknown (kept for its peaks and free vibration)");
+           isfinite(f->speed_mps)
+               ? ""
+               : sw_msg(", speed and axles unknown (kept for its peaks and free vibration)"));
   sw_ctx_t actx;
   sw_ctx_init(&actx);
   sw_status_t s = sw_archive_put_passage(&actx, in->a, f, in->path, hash);

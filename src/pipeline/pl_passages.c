@@ -292,7 +292,7 @@ static void note_empty(sw_ctx_t *ctx, sw_archive_t *a, const sw_passages_options
   if (o->span) snprintf(span, sizeof span, " of span %u", o->span);
   if (o->period)
     sw_log(ctx, SW_LOG_INFO, "%s: no passages%s in period %s (archived: %s)", o->archive, span, o->period,
-           k ? have : "none");
+           k ? have : sw_msg("none"));
   else
     sw_log(ctx, SW_LOG_INFO, "%s: no passages%s archived", o->archive, span);
   sw_ctx_clear(ctx);

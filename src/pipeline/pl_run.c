@@ -107,10 +107,11 @@ static sw_status_t after_report(sw_ctx_t *ctx, const sw_run_options_t *o, sw_not
 static void progress(sw_progress_t mode, size_t i, size_t n, const char *bridge, unsigned span,
                      const char *period) {
   if (mode == SW_PROGRESS_NONE) return;
-  if (mode == SW_PROGRESS_TTY)
-    fprintf(stderr, "\rstrainwatch run: [%zu/%zu] span %u, %s, %s ", i + 1, n, span, period, bridge);
-  else
-    fprintf(stderr, "strainwatch run: %zu/%zu span %u period %s, bridge %s\n", i + 1, n, span, period,
+  if (mode == SW_PROGRESS_TTY) {
+    fputc('\r', stderr);
+    fprintf(stderr, sw_msg("strainwatch run: [%zu/%zu] span %u, %s, %s "), i + 1, n, span, period, bridge);
+  } else
+    fprintf(stderr, sw_msg("strainwatch run: %zu/%zu span %u period %s, bridge %s\n"), i + 1, n, span, period,
             bridge);
 }
 
@@ -210,7 +211,8 @@ static bool calibrate_if_due(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_
     co.config_path = cfg_path, co.archive = archive, co.baseline = base, co.span = span, co.jobs = jobs;
     co.progress = o->progress, co.out = ctx->verbosity >= SW_NORMAL ? stderr : NULL;
     if (ctx->verbosity >= SW_NORMAL)
-      fprintf(stderr, "strainwatch run: %s span %u: calibrating against baseline %s\n", bridge, span, base);
+      fprintf(stderr, sw_msg("strainwatch run: %s span %u: calibrating against baseline %s\n"), bridge, span,
+              base);
     rs = sw_pipeline_calibrate(ctx, &co, NULL);
     if (rs != SW_OK) report_failure(ctx, rs, sum);
   }
@@ -297,8 +299,8 @@ static void run_unit(sw_ctx_t *ctx, const sw_run_options_t *o, const sw_line_t *
     pl_ingest_mark_free(&mark);
     if (st == SW_OK && stats.rejected) *rejected = true;
     if (st == SW_OK && ctx->verbosity >= SW_NORMAL)
-      fprintf(stderr, "strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n", bridge,
-              un->span, stats.ingested, stats.duplicates, stats.rejected);
+      fprintf(stderr, sw_msg("strainwatch run: %s span %u: ingested=%zu duplicates=%zu rejected=%zu\n"),
+              bridge, un->span, stats.ingested, stats.duplicates, stats.rejected);
   } else if (st == SW_OK) {
     sw_log(ctx, SW_LOG_INFO, "bridge %s: no inbox folder %s yet", bridge, roots[un->bridge]);
   }
@@ -347,7 +349,7 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   for (size_t u = 0; u < line->n_units; u++)
     mine += sw_shard_has(sh, u);
   if (ok && st == SW_OK && ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr, "strainwatch run: line %s, shard %u/%u: %zu of %zu span(s), %ld thread(s)\n",
+    fprintf(stderr, sw_msg("strainwatch run: line %s, shard %u/%u: %zu of %zu span(s), %ld thread(s)\n"),
             line->file->name, sh->index + 1, sh->count, mine, line->n_units, jobs);
   run_tally_t t = {0};
   bool rejected = false;
@@ -357,9 +359,12 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
     run_unit(ctx, o, line, roots, u, adir, jobs, &rejected, &tu, sum);
     if (tu.failed) {
       const sw_line_unit_t *un = &line->units[u];
-      fprintf(stderr, "strainwatch run: FAILED bridge %s span %u (exit %d): rerun with --shard %u/%u%s\n",
-              line->cfg[un->bridge]->bridge.name, un->span, exit_of(tu.worst), sh->index + 1, sh->count,
-              sharded ? "" : " or without --shard");
+      fprintf(stderr,
+              sharded
+                  ? sw_msg("strainwatch run: FAILED bridge %s span %u (exit %d): rerun with --shard %u/%u\n")
+                  : sw_msg("strainwatch run: FAILED bridge %s span %u (exit %d): rerun with --shard %u/%u or "
+                           "without --shard\n"),
+              line->cfg[un->bridge]->bridge.name, un->span, exit_of(tu.worst), sh->index + 1, sh->count);
     }
     t.due += tu.due, t.written += tu.written, t.failed += tu.failed, t.uncalibrated += tu.uncalibrated;
     t.notified += tu.notified, t.notify_failed += tu.notify_failed;
@@ -376,11 +381,12 @@ static sw_status_t run_line(sw_ctx_t *ctx, const sw_run_options_t *o, run_tally_
   *result = t;
   if (st != SW_OK) return st;
   if (ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr,
-            "strainwatch run: %zu span period(s) due, %zu reported, %zu waiting for a calibration, %zu "
-            "failed%s\n",
-            t.due, t.written, t.uncalibrated, t.failed,
-            rejected ? "; some records were rejected (see above)" : "");
+    fprintf(
+        stderr,
+        sw_msg("strainwatch run: %zu span period(s) due, %zu reported, %zu waiting for a calibration, %zu "
+               "failed%s\n"),
+        t.due, t.written, t.uncalibrated, t.failed,
+        rejected ? sw_msg("; some records were rejected (see above)") : "");
   return SW_OK;
 }
 
@@ -422,8 +428,9 @@ static sw_status_t run_bridge(sw_ctx_t *ctx, const sw_run_options_t *o, run_tall
   *result = t;
   if (st) return st;
   if (ctx->verbosity >= SW_NORMAL)
-    fprintf(stderr, "strainwatch run: %zu span period(s) due, %zu reported, %zu not%s\n", t.due, t.written,
-            t.failed + t.uncalibrated, rejected ? "; some records were rejected (see above)" : "");
+    fprintf(stderr, sw_msg("strainwatch run: %zu span period(s) due, %zu reported, %zu not%s\n"), t.due,
+            t.written, t.failed + t.uncalibrated,
+            rejected ? sw_msg("; some records were rejected (see above)") : "");
   return SW_OK;
 }
 

@@ -373,7 +373,10 @@ static sw_status_t worker(void *arg, sw_pool_worker_t *w, size_t i) {
   sim_job_t *job = arg;
   sw_status_t st = do_passage(w->ctx, job, w->local, i);
   size_t d = atomic_fetch_add(&job->done, 1) + 1;
-  if (st == SW_OK && job->progress) fprintf(stderr, "\rstrainwatch: simulated %zu/%zu passages", d, job->n);
+  if (st == SW_OK && job->progress) {
+    fputc('\r', stderr);
+    fprintf(stderr, sw_msg("strainwatch: simulated %zu/%zu passages"), d, job->n);
+  }
   return st;
 }
 

@@ -10,7 +10,7 @@ sw_status_t plot_markup_check(sw_ctx_t *ctx, const char *markup) {
   GError *err = NULL;
   if (!pango_parse_markup(markup, -1, 0, NULL, NULL, NULL, &err)) {
     sw_status_t st = sw_fail(ctx, SW_EDATA, "text \"%s\": bad Pango markup: %s", markup,
-                             err ? err->message : "parse error");
+                             err ? err->message : sw_msg("parse error"));
     if (err) g_error_free(err);
     return st;
   }
@@ -333,7 +333,7 @@ static sw_status_t region_add(sw_ctx_t *ctx, sw_axes_t *ax, plot_item_kind_t kin
                               const double rgb[3], double alpha, const char *label) {
   if (!isfinite(v0) || !isfinite(v1) || !(v0 < v1))
     return sw_fail(ctx, SW_EDATA, "shaded %s [%g, %g]: need finite lo < hi",
-                   kind == PLOT_XSPAN ? "interval" : "band", v0, v1);
+                   kind == PLOT_XSPAN ? sw_msg("interval") : sw_msg("band"), v0, v1);
   plot_item_t *it = item_new(ctx, ax, kind, label);
   if (!it) return ctx ? ctx->status : SW_ENOMEM;
   it->a = v0;

@@ -430,7 +430,8 @@ static sw_status_t data_ranges(sw_ctx_t *ctx, sw_chart_t *c, range_t *xr, range_
     sw_scale_t sx = xdef(c, i)->scale, sy = ax->axis[SW_AXIS_Y].scale;
     if (!panel_has_data(ax, sx, sy))
       return sw_fail(ctx, SW_EDATA, "chart panel %zu: no finite data to draw%s", i + 1,
-                     sy == SW_SCALE_LOG || sx == SW_SCALE_LOG ? " (a log axis skips values <= 0)" : "");
+                     sy == SW_SCALE_LOG || sx == SW_SCALE_LOG ? sw_msg(" (a log axis skips values <= 0)")
+                                                              : "");
     panel_range(ax, 0, sx, sy, &xr[i]);
     panel_range(ax, 1, sx, sy, &yr[i]);
     refline_margin(ax, 0, sx, &xr[i]);

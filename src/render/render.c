@@ -125,7 +125,7 @@ sw_status_t sw_renderer_create(sw_ctx_t *ctx, size_t w_px, size_t h_px, const sw
     return sw_fail(ctx, SW_EUNAVAILABLE,
                    "render: OSMesa cannot create an RGBA context with a 24-bit depth buffer "
                    "(is Mesa's llvmpipe installed? GALLIUM_DRIVER=%s)",
-                   drv ? drv : "(unset)");
+                   drv ? drv : sw_msg("(unset)"));
   }
   if (!OSMesaMakeCurrent(r->gl, r->glbuf, GL_UNSIGNED_BYTE, (GLsizei)r->W, (GLsizei)r->H)) {
     sw_renderer_destroy(r);

@@ -430,7 +430,7 @@ static sw_status_t period_read(sw_ctx_t *ctx, const char *pdir, const char *brid
   pjoin(path, sizeof path, pdir, "assessment.json");
   size_t len = 0;
   sw_status_t st = sw_file_read_all(ctx, path, SITE_JSON_MAX, &p->text, &len);
-  snprintf(what, sizeof what, "bridge %s, span %u, %s", bridge, span, name);
+  snprintf(what, sizeof what, sw_msg("bridge %s, span %u, %s"), bridge, span, name);
   if (st == SW_OK && !(p->json = json_loads(p->text, 0, NULL)))
     st = sw_fail(ctx, SW_EDATA, "%s: not readable", path);
   if (st == SW_OK) st = sw_assessment_from_json_value(ctx, p->json, what, &p->sa);

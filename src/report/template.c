@@ -385,7 +385,7 @@ static sw_status_t parse_line(sw_ctx_t *ctx, sw_template_t *t, size_t *cap, cons
     size_t nn;
     if (!next_word(&p, &nw, &nn))
       return sw_fail(ctx, SW_ECONFIG, "%s:%zu: %s: expected a %s", file, line, fig ? "figure" : "logo",
-                     fig ? "figure name" : "PNG file");
+                     fig ? sw_msg("figure name") : sw_msg("PNG file"));
     if (fig && !in_list(nw, nn, figure_names, COUNT(figure_names)))
       return sw_fail(ctx, SW_ECONFIG,
                      "%s:%zu: unknown figure '%.*s' (strain-history, spectrum, deflection, strain-envelope, "

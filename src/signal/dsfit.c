@@ -353,7 +353,7 @@ static sw_status_t run(sw_ctx_t *ctx, sw_dsfit_t *fit, double fmin_hz, double fm
   default:
     return sw_fail(ctx, SW_ENUMERIC, "damped-sine fit: NLopt failed (%s, code %d): %s",
                    nlopt_result_to_string(r), (int)r,
-                   nlopt_get_errmsg(fit->opt) ? nlopt_get_errmsg(fit->opt) : "no message");
+                   nlopt_get_errmsg(fit->opt) ? nlopt_get_errmsg(fit->opt) : sw_msg("no message"));
   }
 
   /* the linear parameters at the optimum itself, not at the last point evaluated */

@@ -6,6 +6,11 @@ if [ -z "${1:-}" ] || [ -z "${2:-}" ]; then
   echo "usage: sh $0 BIN DATADIR" >&2
   exit 2
 fi
+# the program's messages in English whatever the caller's locale (they follow
+# LANGUAGE and LC_MESSAGES, issue 23; LANGUAGE wins over LC_ALL): the tests read them.
+# A test of the translated messages sets LANGUAGE itself.
+LANGUAGE=en
+export LANGUAGE
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0
