@@ -668,7 +668,63 @@ static void test_translate(void) {
     CHECK_STR(t->label[SW_LABEL_cc_code], "规范");
   }
   sw_template_destroy(t);
+  /* a template given with --template keeps its text; the built-in English one for a
+   * language without its own (text_from_catalogue, as sw_template_builtin sets it)
+   * takes its headings, paragraphs, captions, header and title from the catalogue */
+  text = "heading 2 Dynamic characteristics\n";
+  t = NULL;
+  CHECK(sw_template_parse(&ctx, text, strlen(text), "own.tmpl", &t) == SW_OK && t);
+  CHECK(t && !t->text_from_catalogue && sw_template_translate(&ctx, t, tr) == SW_OK);
+  if (t) CHECK_STR(t->item[0].text, "Dynamic characteristics");
+  sw_template_destroy(t);
+  t = NULL;
+  CHECK(sw_template_builtin(&ctx, "en", &t) == SW_OK && t && !t->text_from_catalogue);
+  if (t) {
+    t->text_from_catalogue = true;
+    CHECK(sw_template_translate(&ctx, t, tr) == SW_OK);
+    size_t dyn = 0, english = 0;
+    for (size_t j = 0; j < t->n_items; j++) {
+      const sw_template_item_t *it = &t->item[j];
+      if (it->op == SW_TEMPLATE_HEADING) dyn += strcmp(it->text, "动力特性") == 0;
+      if (it->op == SW_TEMPLATE_HEADING) english += strcmp(it->text, "Dynamic characteristics") == 0;
+    }
+    CHECK(dyn == 1 && english == 0);
+    CHECK_STR(t->header, "状态评估报告 · {bridge} · 第 {span} 跨 | 监测期 {period}");
+    CHECK_STR(t->meta[SW_TEMPLATE_META_TITLE], "{bridge} 第 {span} 跨 {period} 状态评估报告");
+  }
+  sw_template_destroy(t);
   sw_tr_close(tr);
+  tr = NULL;
+  /* a catalogue whose translation of a line has an unknown placeholder: refused at
+   * the line, naming the catalogue (msgfmt makes it in a scratch folder) */
+  char tmp[] = "/tmp/sw-test-template-XXXXXX";
+  if (mkdtemp(tmp)) {
+    char po[4200], cmd[8192];
+    snprintf(po, sizeof po, "%s/xq.po", tmp);
+    FILE *f = fopen(po, "w");
+    CHECK(f != NULL);
+    if (f) {
+      fputs("msgid \"\"\nmsgstr \"Content-Type: text/plain; charset=UTF-8\\n\"\n\n"
+            "msgid \"Dynamic characteristics\"\nmsgstr \"{nope} x\"\n",
+            f);
+      fclose(f);
+    }
+    snprintf(cmd, sizeof cmd, "mkdir -p %s/xq/LC_MESSAGES && msgfmt -o %s/xq/LC_MESSAGES/strainwatch.mo %s",
+             tmp, tmp, po);
+    CHECK(system(cmd) == 0);
+    CHECK(sw_tr_open(&ctx, tmp, "xq", &tr) == SW_OK && tr);
+    t = NULL;
+    CHECK(sw_template_builtin(&ctx, "xq", &t) == SW_OK && t && t->text_from_catalogue);
+    CHECK(t && sw_template_translate(&ctx, t, tr) == SW_ECONFIG);
+    CHECK(strstr(ctx.msg, "the xq catalogue's translation: templates/default-en.tmpl:") &&
+          strstr(ctx.msg, "unknown placeholder {nope}"));
+    if (!strstr(ctx.msg, "unknown placeholder {nope}")) fprintf(stderr, "  %s\n", ctx.msg);
+    sw_template_destroy(t);
+    sw_tr_close(tr);
+    tr = NULL;
+    snprintf(cmd, sizeof cmd, "rm -rf %s", tmp);
+    CHECK(system(cmd) == 0);
+  }
   /* a language with no catalogue: SW_EUSAGE naming it; en needs none */
   CHECK(sw_tr_open(&ctx, dir, "tlh", &tr) == SW_EUSAGE && !tr && strstr(ctx.msg, "--lang tlh"));
   CHECK(sw_tr_open(&ctx, dir, "en", &tr) == SW_OK && !tr);

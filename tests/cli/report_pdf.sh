@@ -178,6 +178,22 @@ check 'pdftotext "$X" - | grep -q "‹xx›Condition: ‹xx›alert" && pdftotex
   "--lang xx: the labels and the figures' words from its catalogue"
 check 'pdftotext "$X" - | grep -q "‹xx›degradation degree [0-9.]* % reaches the alert level 25 %"' \
   "--lang xx: the condition's reasons from its catalogue"
+# ... and the default template's text (xx has no template of its own): every heading
+# of default-en.tmpl, a paragraph, a caption, the header, the footer and the PDF's
+# title, each with the marker (its placeholders filled: any text there)
+pdftotext "$X" "$T/xx.txt"
+grep '^heading [123] ' "$SRC/templates/default-en.tmpl" | sed 's/^heading [123] //' > "$T/xx.headings"
+while IFS= read -r h; do
+  pat=$(printf '%s\n' "$h" | sed 's/[].[*^$?+()|\\]/\\&/g; s/{[^}]*}/.*/g')
+  grep -qE "‹xx›$pat" "$T/xx.txt" || echo "$h"
+done < "$T/xx.headings" > "$T/xx.untranslated"
+check '[ "$(wc -l < "$T/xx.headings")" -ge 10 ] && [ ! -s "$T/xx.untranslated" ]' \
+  "--lang xx: every heading of the default template from its catalogue (untranslated: $(head -3 "$T/xx.untranslated" | tr '\n' ' '))"
+check 'grep -q "‹xx›Assessed against the healthy baseline period" "$T/xx.txt" &&
+       grep -q "‹xx›Figure 1. Degradation map" "$T/xx.txt" &&
+       grep -q "‹xx›Condition report · yang-zhuang · span 2" "$T/xx.txt" && grep -q "‹xx›strainwatch .* · generated" "$T/xx.txt" &&
+       pdfinfo "$X" | grep -q "^Title: *‹xx›Condition report yang-zhuang span 2, period 2026-11"' \
+  "--lang xx: the template's paragraphs, captions, header, footer and title from its catalogue"
 # the static site beside it in Chinese (issue 22)
 python3 "$(dirname "$0")/lib/site_check.py" "$T/zh" zh-CN > "$T/site" 2>&1
 check '[ $? -eq 0 ]' "zh-CN: the site's pages valid, lang zh-CN, links inside ($(tail -3 "$T/site"))"
