@@ -619,7 +619,9 @@ spans, and names the bridge, span and shard on standard error.
 # ENVIRONMENT
 
 *LANGUAGE*, *LC_MESSAGES*, *LC_ALL*, *LANG*
-	The language of the messages on the terminal (gettext's rules); the reports'
+	The language of the messages on the terminal and of *--help* (gettext's
+	rules; e.g. LANGUAGE=zh_CN LC_ALL=C.UTF-8 for Chinese where no zh_CN locale
+	is generated); the exit codes are the same in every language. The reports'
 	language is *--lang*'s.
 
 *STRAINWATCH_LOCALEDIR*
