@@ -777,7 +777,7 @@ static sw_status_t refuse_newer(sw_ctx_t *ctx, sw_archive_t *a, long long versio
   return sw_fail(ctx, SW_EDATA,
                  "%s: archive has schema version %lld%s%s%s, newer than version %d of this strainwatch %s; "
                  "use a newer strainwatch",
-                 a->path, version, by[0] ? " (written by strainwatch " : "", by, by[0] ? ")" : "",
+                 a->path, version, by[0] ? sw_msg(" (written by strainwatch ") : "", by, by[0] ? ")" : "",
                  SW_ARCHIVE_SCHEMA_VERSION, sw_version());
 }
 
@@ -835,8 +835,9 @@ sw_status_t sw_archive_open(sw_ctx_t *ctx, const char *path, sw_archive_t **out)
   if (probe) fclose(probe);
   int rc = sqlite3_open_v2(path, &a->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL);
   if (rc != SQLITE_OK) {
-    sw_status_t s = sw_fail(ctx, existed ? SW_EIO : SW_ECANTCREAT, "%s: cannot %s the archive: %s", path,
-                            existed ? "open" : "create", a->db ? sqlite3_errmsg(a->db) : sqlite3_errstr(rc));
+    const char *why = a->db ? sqlite3_errmsg(a->db) : sqlite3_errstr(rc);
+    sw_status_t s = existed ? sw_fail(ctx, SW_EIO, "%s: cannot open the archive: %s", path, why)
+                            : sw_fail(ctx, SW_ECANTCREAT, "%s: cannot create the archive: %s", path, why);
     sw_archive_close(a);
     return s;
   }
