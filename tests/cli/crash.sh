@@ -39,7 +39,9 @@ check 'whole "$T/ref.db"' "the reference archive is whole"
 # (the ingest of the ten records takes 0.02-0.2 s, the calibration about 0.7 s: 0.1 s
 # is inside the ingest or the calibration's start)
 points="- 0.1|- 0.2|- 0.5|calibrating 0|calibrating 0.4|1/2 0|1/2 1|2/2 0|2/2 1.2|2/2 3"
-[ "${SW_QUICK:-0}" = 1 ] && points="- 0.1|- 0.3|calibrating 0|1/2 0.5|2/2 0"
+# the sanitizer build (SW_QUICK): one point in each phase (ingest, calibration, each
+# report), the recovery's path under the sanitizers; the release build runs them all
+[ "${SW_QUICK:-0}" = 1 ] && points="- 0.1|calibrating 0|1/2 0.5|2/2 0"
 phases=""
 IFS='|'
 for pt in $points; do
