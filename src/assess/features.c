@@ -3719,7 +3719,9 @@ sw_status_t sw_extractor_set_weighing_lines(sw_ctx_t *ctx, sw_extractor_t *x, un
       }
       size_t i = node_interval(ic->node_m, K, xx);
       double fr = (xx - ic->node_m[i]) / (ic->node_m[i + 1] - ic->node_m[i]);
-      G[g] = 1e-9 * ((1 - fr) * l->g_ue_kN[i] + fr * l->g_ue_kN[i + 1]); /* µε/kN -> strain/N */
+      /* the girder's line times the wheels' load pattern along it; µε/kN -> strain/N */
+      double s0 = ic->wheel_share ? ic->wheel_share[i] : 1, s1 = ic->wheel_share ? ic->wheel_share[i + 1] : 1;
+      G[g] = 1e-9 * ((1 - fr) * l->g_ue_kN[i] * s0 + fr * l->g_ue_kN[i + 1] * s1);
     }
   }
   return SW_OK;

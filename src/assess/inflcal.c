@@ -20,6 +20,12 @@
 /* a ridge of this share of A's mean diagonal keeps the system positive definite at
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10
+/* The load pattern common to the lines (share_update): from at least IL_SHARE_MIN_LINES
+ * calibrated lines, at nodes where one is above IL_SHARE_FLOOR of the largest peak,
+ * IL_SHARE_ITER times estimated and the lines calibrated again. */
+#define IL_SHARE_MIN_LINES 4
+#define IL_SHARE_FLOOR 0.05
+#define IL_SHARE_ITER 2
 
 void sw_infl_calibration_free(sw_infl_calibration_t *ic) {
   if (!ic) return;
@@ -29,6 +35,7 @@ void sw_infl_calibration_free(sw_infl_calibration_t *ic) {
   }
   free(ic->line);
   free(ic->node_m);
+  free(ic->wheel_share);
   memset(ic, 0, sizeof *ic);
 }
 
@@ -89,16 +96,30 @@ typedef struct il_work {
   const sw_infl_sums_t *const *sums;
   const double *kappa; /* each passage's load level against the basis */
   double *SA, *Sb, *R, *M, *W, *G, *Ap, *bp, *bo;
+  const double *u; /* K or NULL: the strain of the load pattern at the sensor (µε/kN at the
+                    * nodes, wheel_share's part), taken off every passage's */
+  double yyp;      /* passage_sums' yy, less u's part */
 } il_work_t;
 
-/* passage p's A and b for sensor j, scaled by κ (A κ², b κ), into w->Ap, w->bp */
+/* passage p's A and b for sensor j, scaled by κ (A κ², b κ), into w->Ap, w->bp, its yy
+ * into w->yyp; with w->u, of the strain less κ H u (b − A u, yy − 2 uᵀb + uᵀA u). */
 static void passage_sums(il_work_t *w, size_t p, size_t j) {
   const sw_infl_sums_t *s = w->sums[p];
+  size_t K = w->K;
   double k = w->kappa[p];
-  for (size_t i = 0; i < w->K * w->K; i++)
+  for (size_t i = 0; i < K * K; i++)
     w->Ap[i] = k * k * s->A[i];
-  for (size_t i = 0; i < w->K; i++)
-    w->bp[i] = k * s->b[j * w->K + i];
+  for (size_t i = 0; i < K; i++)
+    w->bp[i] = k * s->b[j * K + i];
+  w->yyp = s->yy[j];
+  if (!w->u) return;
+  for (size_t i = 0; i < K; i++) {
+    double t = 0;
+    for (size_t q = 0; q < K; q++)
+      t += w->Ap[i * K + q] * w->u[q];
+    w->yyp += w->u[i] * (t - 2 * w->bp[i]);
+    w->bp[i] -= t;
+  }
 }
 
 /* The held-out residual of sensor j's calibrated line at μ over the baseline's
@@ -116,7 +137,7 @@ static double lopo_ss(il_work_t *w, size_t j, double mu, double ridge) {
     for (size_t i = 0; i < K; i++)
       w->bo[i] = w->Sb[i] - w->bp[i];
     if (!il_solve(w->W, w->R, w->bo, K, mu, ridge, w->M, w->G)) return INFINITY;
-    ss += fmax(0.0, il_rss(w->Ap, w->bp, s->yy[j], w->G, K));
+    ss += fmax(0.0, il_rss(w->Ap, w->bp, w->yyp, w->G, K));
   }
   return ss;
 }
@@ -138,7 +159,7 @@ static bool calibrate_line(il_work_t *w, const double *x, size_t j, size_t skip,
       w->SA[i] += w->Ap[i];
     for (size_t i = 0; i < K; i++)
       w->Sb[i] += w->bp[i];
-    Syy += s->yy[j], Sn += s->n_eff, Sobs += s->n_obs;
+    Syy += w->yyp, Sn += s->n_eff, Sobs += s->n_obs;
   }
   second_differences(x, K, skip, w->R);
   double trA = 0, trR = 0;
@@ -249,6 +270,7 @@ static size_t matching_sums(const sw_infl_sums_t *const *sums, size_t n, const s
 static void calibrate_sensor(il_work_t *w, const sw_span_model_t *sp, sw_infl_calibration_t *ic, size_t j) {
   sw_infl_line_t *l = &ic->line[j];
   size_t K = ic->n_nodes, skip = 0;
+  l->n_passages = 0;
   for (size_t p = 0; p < w->np; p++)
     if (isfinite(w->sums[p]->yy[j])) l->n_passages++;
   for (size_t i = 0; i < K; i++) {
@@ -267,6 +289,53 @@ static void calibrate_sensor(il_work_t *w, const sw_span_model_t *sp, sw_infl_ca
   l->cv_cal_ue = sqrt(ss_c / nobs);
   l->calibrated = l->cv_cal_ue < l->cv_model_ue;
   compare_lines(ic->node_m, l->g_ue_kN, l->model_ue_kN, K, &l->scale_ratio, &l->shape_pct);
+}
+
+/* The load pattern common to every gauge's calibrated line, in proportion to the
+ * line: at each node i the least-squares δ_i of Σ_j (g_ji − c_j m_ji − δ_i c_j m_ji)²
+ * over the calibrated lines g_j, m_j the model's and c_j g_j's scale on it, added to
+ * delta; how many lines there were. */
+static size_t share_update(const sw_infl_calibration_t *ic, double *delta) {
+  size_t K = ic->n_nodes, nl = 0;
+  double top = 0;
+  for (size_t j = 0; j < ic->n_lines; j++)
+    for (size_t i = 0; i < K; i++)
+      if (isfinite(ic->line[j].scale_ratio)) top = fmax(top, fabs(ic->line[j].model_ue_kN[i]));
+  for (size_t j = 0; j < ic->n_lines; j++)
+    nl += isfinite(ic->line[j].scale_ratio);
+  for (size_t i = 0; i < K; i++) {
+    double num = 0, den = 0;
+    for (size_t j = 0; j < ic->n_lines; j++) {
+      const sw_infl_line_t *l = &ic->line[j];
+      if (!isfinite(l->scale_ratio)) continue;
+      double cm = l->scale_ratio * l->model_ue_kN[i];
+      num += (l->g_ue_kN[i] - cm) * cm, den += cm * cm;
+    }
+    /* where no gauge's line is more than IL_SHARE_FLOOR of the largest peak, none */
+    double floor = IL_SHARE_FLOOR * top;
+    if (den > floor * floor) delta[i] += num / den;
+  }
+  return nl;
+}
+
+/* The lines calibrated again with the common load pattern (ic->wheel_share − 1, delta)
+ * taken off the strain, each gauge's in proportion to its model line at its scale
+ * (u = c_j m_j δ, in w->u's buffer u). */
+static void calibrate_shared(il_work_t *w, const sw_span_model_t *sp, sw_infl_calibration_t *ic,
+                             const double *delta, double *u) {
+  size_t K = ic->n_nodes;
+  double *c = u + K;
+  for (size_t j = 0; j < ic->n_lines; j++)
+    c[j] = ic->line[j].scale_ratio;
+  for (size_t j = 0; j < ic->n_lines; j++) {
+    if (!isfinite(c[j])) continue;
+    for (size_t i = 0; i < K; i++)
+      u[i] = c[j] * ic->line[j].model_ue_kN[i] * delta[i];
+    w->u = u;
+    calibrate_sensor(w, sp, ic, j);
+    /* the scale on the model's that the pattern was taken with stays the line's */
+    w->u = NULL;
+  }
 }
 
 /* ic's line arrays for the span's sensors. */
@@ -297,8 +366,11 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
   if (st == SW_OK) st = model_lines(ctx, sp, ic->model_ratio, ic);
   size_t K = ic->n_nodes;
   const sw_infl_sums_t **keep = st == SW_OK ? sw_calloc(ctx, n ? n : 1, sizeof *keep) : NULL;
-  double *buf = st == SW_OK && K <= 4096 ? sw_calloc(ctx, 5 * K * K + 4 * K + 2 * n + 2, sizeof *buf) : NULL;
-  if (st == SW_OK && (!keep || !buf)) st = SW_ENOMEM;
+  size_t nl = ic->n_lines;
+  double *buf =
+      st == SW_OK && K <= 4096 ? sw_calloc(ctx, 5 * K * K + 6 * K + nl + 2 * n + 2, sizeof *buf) : NULL;
+  if (st == SW_OK) ic->wheel_share = sw_calloc(ctx, K, sizeof *ic->wheel_share);
+  if (st == SW_OK && (!keep || !buf || !ic->wheel_share)) st = SW_ENOMEM;
   if (st != SW_OK) {
     free(keep);
     free(buf);
@@ -318,6 +390,18 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
         SW_INFL_MIN_PASSAGES);
   for (size_t j = 0; j < ic->n_lines; j++)
     calibrate_sensor(&w, sp, ic, j);
+  /* the wheels' load pattern along the span, common to every gauge, taken out of the
+   * lines (README, "Weighing"): what a line of the girder cannot be */
+  double *delta = w.bo + K, *u = delta + K;
+  for (int it = 0; it < IL_SHARE_ITER && m >= SW_INFL_MIN_PASSAGES; it++) {
+    if (share_update(ic, delta) < IL_SHARE_MIN_LINES) {
+      memset(delta, 0, K * sizeof *delta);
+      break;
+    }
+    calibrate_shared(&w, sp, ic, delta, u);
+  }
+  for (size_t i = 0; i < K; i++)
+    ic->wheel_share[i] = 1 + delta[i];
   free(keep);
   free(buf);
   return SW_OK;
@@ -339,6 +423,7 @@ json_t *assess_infl_to_json(const sw_infl_calibration_t *ic) {
   json_object_set_new(o, "load_basis", json_string(ic->load_basis));
   json_object_set_new(o, "model_ratio", assess_json_num(ic->model_ratio));
   json_object_set_new(o, "node_m", num_array(ic->node_m, ic->n_nodes));
+  if (ic->wheel_share) json_object_set_new(o, "wheel_share", num_array(ic->wheel_share, ic->n_nodes));
   json_object_set_new(o, "note", json_string(ic->note));
   for (size_t j = 0; j < ic->n_lines; j++) {
     const sw_infl_line_t *l = &ic->line[j];
@@ -387,14 +472,19 @@ sw_status_t assess_infl_from_json(sw_ctx_t *ctx, const json_t *o, sw_infl_calibr
                                                          : "");
   ic->model_ratio = jnum(json_object_get(o, "model_ratio"));
   ic->node_m = sw_calloc(ctx, K, sizeof *ic->node_m);
+  ic->wheel_share = sw_calloc(ctx, K, sizeof *ic->wheel_share);
   ic->line = sw_calloc(ctx, nl ? nl : 1, sizeof *ic->line);
-  if (!ic->node_m || !ic->line) {
+  if (!ic->node_m || !ic->wheel_share || !ic->line) {
     sw_infl_calibration_free(ic);
     return SW_ENOMEM;
   }
   ic->n_nodes = K;
   ic->n_lines = nl;
   read_array(jn, ic->node_m, K);
+  /* calibrations before the wheels' load pattern have none: 1 */
+  if (!read_array(json_object_get(o, "wheel_share"), ic->wheel_share, K))
+    for (size_t i = 0; i < K; i++)
+      ic->wheel_share[i] = 1;
   for (size_t j = 0; j < nl; j++) {
     const json_t *x = json_array_get(jl, j);
     sw_infl_line_t *l = &ic->line[j];

@@ -782,6 +782,10 @@ struct sw_infl_calibration {
   double *node_m; /* local x from the start bearing */
   size_t n_lines; /* the span's sensors, in the model's order */
   sw_infl_line_t *line;
+  /* n_nodes: the girder's share of the nominal wheel load at each node, common to every
+   * gauge (the rail's hand-over near the ends, the wheels' mean dynamic load over the
+   * track's profile); the weighing's calibrated line is g_ue_kN times it. 1: none */
+  double *wheel_share;
   char note[160]; /* why nothing was calibrated ("" when calibrated) */
 };
 
