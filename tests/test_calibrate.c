@@ -250,6 +250,9 @@ static void test_estimate(void) {
  * planted lines are the model's, but 15 % higher at S16: there the calibrated line is
  * chosen, its scale on the model's 1.15; elsewhere its scale 1 and its shape the
  * model's (the data are exactly of the hat-function form, so only the noise is left).
+ * Every load is carried times a pattern along the span, 1 + 0.04 sin(2π x / 8 m) (the
+ * wheels' dynamic load over a track's profile), the same at every gauge: it is found
+ * as the wheel share (to 0.01 between 3 and 28 m) and is not in the lines.
  * Also the JSON round trip and the choice with too few passages. */
 static void test_infl_lines(void) {
   sw_ctx_t ctx;
@@ -270,7 +273,7 @@ static void test_infl_lines(void) {
   sw_infl_sums_t *sums[NP];
   sw_rng_t r;
   sw_rng_seed(&r, 21);
-  double *row = calloc(K, sizeof *row);
+  double *row = calloc(2 * K, sizeof *row), *rowy = row + K;
   for (int p = 0; p < NP; p++) {
     CHECK(sw_infl_sums_create(&ctx, K, ns, &sums[p]) == SW_OK);
     sw_infl_sums_t *q = sums[p];
@@ -280,24 +283,26 @@ static void test_infl_lines(void) {
     q->nominal_kN = q->weighed_kN = 400;
     q->n_eff = q->n_obs = NOBS;
     for (int k = 0; k < NOBS; k++) {
-      memset(row, 0, K * sizeof *row);
+      memset(row, 0, 2 * K * sizeof *row);
       for (int a = 0; a < 4; a++) {
         double x = ic0.node_m[0] + (ic0.node_m[K - 1] - ic0.node_m[0]) * sw_rng_uniform(&r);
         size_t i = 0;
         while (i + 2 < K && ic0.node_m[i + 1] <= x)
           i++;
         double fr = (x - ic0.node_m[i]) / (ic0.node_m[i + 1] - ic0.node_m[i]);
+        double share = 1 + 0.04 * sin(2 * SW_PI * x / 8);
         row[i] += 100 * (1 - fr), row[i + 1] += 100 * fr;
+        rowy[i] += 100 * share * (1 - fr), rowy[i + 1] += 100 * share * fr;
       }
       for (size_t i = 0; i < K; i++)
         for (size_t c = 0; c < K; c++)
           q->A[i * K + c] += row[i] * row[c];
       for (size_t j = 0; j < ns; j++) {
         const double *gm = ic0.line[j].model_ue_kN;
-        double mv = 0;
+        double mv = 0, my = 0;
         for (size_t i = 0; i < K; i++)
-          mv += row[i] * gm[i];
-        double y = (strcmp(ic0.line[j].sensor, "S16") == 0 ? 1.15 : 1.0) * mv + 0.01 * sw_rng_normal(&r);
+          mv += row[i] * gm[i], my += rowy[i] * gm[i];
+        double y = (strcmp(ic0.line[j].sensor, "S16") == 0 ? 1.15 : 1.0) * my + 0.01 * sw_rng_normal(&r);
         for (size_t i = 0; i < K; i++)
           q->b[j * K + i] += row[i] * y;
         q->yy[j] += y * y, q->mb[j] += mv * y, q->mm[j] += mv * mv;
@@ -307,6 +312,9 @@ static void test_infl_lines(void) {
   sw_infl_calibration_t ic;
   CHECK(sw_infl_calibrate(&ctx, m, 2, 1.0, (const sw_infl_sums_t *const *)sums, NP, &ic) == SW_OK);
   CHECK(ic.n_passages == NP && ic.n_lines == ns && !ic.note[0]);
+  for (size_t i = 0; i < K; i++)
+    if (ic.node_m[i] >= 3 && ic.node_m[i] <= 28)
+      CHECK_ABS(ic.wheel_share[i], 1 + 0.04 * sin(2 * SW_PI * ic.node_m[i] / 8), 0.01);
   for (size_t j = 0; j < ic.n_lines; j++) {
     const sw_infl_line_t *l = &ic.line[j];
     bool wrong = strcmp(l->sensor, "S16") == 0;
@@ -315,8 +323,10 @@ static void test_infl_lines(void) {
     CHECK_REL(l->scale_ratio, wrong ? 1.15 : 1.0, 0.005);
     CHECK(l->shape_pct < 1.0);
     if (wrong) CHECK(l->calibrated && l->cv_cal_ue < 0.5 * l->cv_model_ue);
-    /* where the model is right its held-out residual is the noise's, 0.01 µε */
-    if (!wrong) CHECK_REL(l->cv_model_ue, 0.01, 0.1);
+    /* where the model is right the calibrated line times the wheel share leaves the
+     * noise, 0.01 µε, held out; the model's line, without the pattern, more */
+    if (!wrong) CHECK(l->calibrated && l->cv_model_ue > l->cv_cal_ue);
+    if (!wrong) CHECK_REL(l->cv_cal_ue, 0.01, 0.15);
   }
   char *text = NULL;
   sw_span_calibration_t c1 = {0}, c2 = {0};
@@ -328,6 +338,7 @@ static void test_infl_lines(void) {
   for (size_t j = 0; j < c2.infl.n_lines && j < ns; j++) {
     CHECK(c2.infl.line[j].calibrated == ic.line[j].calibrated);
     CHECK(memcmp(c2.infl.line[j].g_ue_kN, ic.line[j].g_ue_kN, K * sizeof(double)) == 0);
+    CHECK(j || memcmp(c2.infl.wheel_share, ic.wheel_share, K * sizeof(double)) == 0);
     CHECK(c2.infl.line[j].cv_model_ue == ic.line[j].cv_model_ue);
   }
   free(text);

@@ -6,11 +6,16 @@
 # so a soffit gauge's line is M(x_s; x) z_na / (E I sf) averaged over its 0.1 m gauge,
 # times the share of a wheel's load the girder takes near its ends, where the rail
 # hands it over over +-1.2 m (README, "The model") — at the nodes of the calibration:
-#   (a) the model right (the preset's own girder): at every sensor at least 2.5 m
-#       from a bearing (the rail's hand-over, which the model's line lacks, is what
-#       the calibrated line is mostly different in nearer the ends) the calibrated
-#       line's least-squares scale on the true one within 2 %, its shape (rms of what
-#       the scaled line leaves over the true line's peak) within 3.5 %;
+#   (a) the model right (the preset's own girder): the calibration's line of the
+#       girder (the wheels' load pattern common to every gauge, its wheel_share, taken
+#       out: the rail's hand-over near the ends and the wheels' mean dynamic load over
+#       the track's profile, which every passage of the baseline runs over) against
+#       the beam's line (the true one without the hand-over): at every sensor at least
+#       2.5 m from a bearing its least-squares scale on the true one within 2 %, its
+#       shape (rms of what the scaled line leaves over the true line's peak) within
+#       2.5 % (measured 2.0-2.2 %), their median within 1.2 %; at every sensor,
+#       the bearings' too, the line's rms error within 1.5 % of the span's largest
+#       true peak (near a bearing a gauge's own peak is 4-30 % of that);
 #   (b) the model wrong by 10 % where it matters: the truth simulated with the bottom
 #       slab's modulus 20 % down over x = 4..8 m (EI there 9.4 % down, a soffit strain
 #       14 % up: written here from the plates), ingest and calibrate given the healthy
@@ -68,11 +73,11 @@ def section(alpha):  # the bottom slab's modulus reduced by alpha
     return zna, E * ei * sf
 def moment(xs, xl):  # per newton at xl, section xs; an overhang continues the line
     return xl * (L - xs) / L if xl <= xs else xs * (L - xl) / L
-def truth(xs, xl):  # ue per kN
+def truth(xs, xl, hand=True):  # ue per kN; hand: with the rail's hand-over
     a = zone[2] if zone and zone[0] <= xs <= zone[1] else 0.0
     zna, ei = section(a)
     m = sum(moment(xs - gauge / 2 + gauge * i / 20, xl) for i in range(21)) / 21
-    share = min(1.0, (xl - x0 + d) / (2 * d)) * min(1.0, (x1 + d - xl) / (2 * d))
+    share = min(1.0, (xl - x0 + d) / (2 * d)) * min(1.0, (x1 + d - xl) / (2 * d)) if hand else 1.0
     return share * m * zna / ei * 1e9
 w = [0.5 * (x[min(i + 1, len(x) - 1)] - x[max(i - 1, 0)]) for i in range(len(x))]
 def fit(g, t):  # scale of g on t, rms of g - scale t over t's peak, rms of g - t over it
@@ -83,29 +88,50 @@ def fit(g, t):  # scale of g on t, rms of g - scale t over t's peak, rms of g - 
     return s, r, e
 ok = len(il["lines"]) == 32 and il["passages"] == n and n >= (8 if quick else 30)
 print("%d passages with sums, %d in the calibration; model ratio %.4f" % (n, il["passages"], il["model_ratio"]))
-worst = {"scale": 0, "shape": 0}
+worst = {"scale": 0, "shape": 0, "abs": 0}
+shapes = []
+ws = il.get("wheel_share")
+ok = ok and ws is not None and len(ws) == len(x)
+ws = ws or [1.0] * len(x)
+# the largest peak of the span's true lines (the gauge nearest mid-span's)
+top = max(abs(truth(0.3 + k, xi, False)) for k in range(32) for xi in x)
 for k, l in enumerate(il["lines"]):
     xs = 0.3 + k
     t = [truth(xs, xi) for xi in x]
-    sc, rc, ec = fit(l["calibrated_ue_per_kN"], t)
-    sm, rm, em = fit(l["model_ue_per_kN"], t)
+    tb = [truth(xs, xi, False) for xi in x]  # the girder's own line: the beam's
+    g = l["calibrated_ue_per_kN"]
+    sc, rc, ec = fit(g, tb)
+    sm, rm, em = fit(l["model_ue_per_kN"], tb)
+    # the weighing's line (the girder's times the wheels' share) against the truth
+    sp_, rp_, ep_ = fit([a * b for a, b in zip(g, ws)], t)
+    # the girder line's rms error over the span's largest peak
+    ea = math.sqrt(sum(a * (b - c) ** 2 for a, b, c in zip(w, g, tb)) / sum(w)) / top
     wrong = bool(zone) and zone[0] <= xs <= zone[1]
     inner = 2.5 <= xs <= L - 2.5
     print("%s x %5.2f %-10s held-out %.3f/%.3f ue (model/calibrated); calibrated: scale %.4f shape %.2f %% "
-          "error %.2f %%; model: scale %.4f error %.2f %%%s" % (l["sensor"], xs, l["chosen"], l["cv_model_ue"],
-          l["cv_calibrated_ue"], sc, 100 * rc, 100 * ec, sm, 100 * em, " (model wrong)" if wrong else ""))
+          "error %.2f %% (%.2f %% of the largest peak); times the share: error %.2f %%; model: scale %.4f "
+          "error %.2f %%%s" % (l["sensor"], xs, l["chosen"], l["cv_model_ue"], l["cv_calibrated_ue"], sc,
+          100 * rc, 100 * ec, 100 * ea, 100 * ep_, sm, 100 * em, " (model wrong)" if wrong else ""))
     if quick:
         ok = ok and l["chosen"] in ("model", "calibrated") and l["passages"] >= 5
         continue
+    worst["abs"] = max(worst["abs"], ea)
+    ok = ok and ea <= 0.015
     if inner:
         worst["scale"] = max(worst["scale"], abs(sc - 1))
         worst["shape"] = max(worst["shape"], rc)
-        ok = ok and abs(sc - 1) <= 0.02 and rc <= 0.035
+        shapes.append(rc)
+        ok = ok and abs(sc - 1) <= 0.02 and rc <= 0.025
     if wrong:
         ok = ok and ec < em and l["chosen"] == "calibrated"
 if not quick:
-    print("sensors 2.5 m or more from a bearing: calibrated scale within %.2f %%, shape within %.2f %% of the "
-          "true line" % (100 * worst["scale"], 100 * worst["shape"]))
+    shapes.sort()
+    med = shapes[len(shapes) // 2] if shapes else 1
+    ok = ok and med <= 0.012
+    print("sensors 2.5 m or more from a bearing: calibrated scale within %.2f %%, shape within %.2f %% (median "
+          "%.2f %%) of the true line; every line within %.2f %% of the largest peak" % (100 * worst["scale"],
+          100 * worst["shape"], 100 * med, 100 * worst["abs"]))
+    print("wheel share: " + " ".join("%.2f:%.3f" % (a, b) for a, b in zip(x, ws)))
 print("ok" if ok else "FAILED")
 PY
 }
