@@ -318,9 +318,11 @@ static size_t share_update(const sw_infl_calibration_t *ic, double *delta) {
   return nl;
 }
 
-/* The lines calibrated again with the common load pattern (ic->wheel_share − 1, delta)
- * taken off the strain, each gauge's in proportion to its model line at its scale
- * (u = c_j m_j δ, in w->u's buffer u). */
+/* The lines calibrated again with the common load pattern (delta, ic->wheel_share − 1)
+ * taken off the strain, each gauge's in proportion to its model line at the scale its
+ * line had (u = c_j m_j δ; u: K + n_lines of scratch). The held-out residuals are of
+ * line and pattern; the pattern is of all passages, none held out (K numbers from
+ * every gauge's strain: little optimism). */
 static void calibrate_shared(il_work_t *w, const sw_span_model_t *sp, sw_infl_calibration_t *ic,
                              const double *delta, double *u) {
   size_t K = ic->n_nodes;
@@ -333,7 +335,6 @@ static void calibrate_shared(il_work_t *w, const sw_span_model_t *sp, sw_infl_ca
       u[i] = c[j] * ic->line[j].model_ue_kN[i] * delta[i];
     w->u = u;
     calibrate_sensor(w, sp, ic, j);
-    /* the scale on the model's that the pattern was taken with stays the line's */
     w->u = NULL;
   }
 }
