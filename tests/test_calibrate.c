@@ -251,8 +251,10 @@ static void test_estimate(void) {
  * chosen, its scale on the model's 1.15; elsewhere its scale 1 and its shape the
  * model's (the data are exactly of the hat-function form, so only the noise is left).
  * Every load is carried times a pattern along the span, 1 + 0.04 sin(2π x / 8 m) (the
- * wheels' dynamic load over a track's profile), the same at every gauge: it is found
- * as the wheel share (to 0.01 between 3 and 28 m) and is not in the lines.
+ * wheels' dynamic load over a track's profile), the same at every gauge, and near the
+ * girder's ends times the rail's hand-over (the share (x − x0 + d) / 2d, d = 1.2 m for
+ * the preset's track, README "The model"): it is found as the wheel share (to 0.01
+ * between 3 and 28 m) and is not in the lines.
  * Also the JSON round trip and the choice with too few passages. */
 static void test_infl_lines(void) {
   sw_ctx_t ctx;
@@ -290,7 +292,9 @@ static void test_infl_lines(void) {
         while (i + 2 < K && ic0.node_m[i + 1] <= x)
           i++;
         double fr = (x - ic0.node_m[i]) / (ic0.node_m[i + 1] - ic0.node_m[i]);
-        double share = 1 + 0.04 * sin(2 * SW_PI * x / 8);
+        double x0 = ic0.node_m[0], x1 = ic0.node_m[K - 1], d = 1.2;
+        double share = (1 + 0.04 * sin(2 * SW_PI * x / 8)) * fmin(1.0, (x - x0 + d) / (2 * d)) *
+                       fmin(1.0, (x1 + d - x) / (2 * d));
         row[i] += 100 * (1 - fr), row[i + 1] += 100 * fr;
         rowy[i] += 100 * share * (1 - fr), rowy[i + 1] += 100 * share * fr;
       }
@@ -319,8 +323,12 @@ static void test_infl_lines(void) {
     const sw_infl_line_t *l = &ic.line[j];
     bool wrong = strcmp(l->sensor, "S16") == 0;
     CHECK(l->n_passages == NP);
-    /* the scale to 0.5 %: a peak of some 0.016 µε/kN under 0.01 µε of noise */
-    CHECK_REL(l->scale_ratio, wrong ? 1.15 : 1.0, 0.005);
+    /* the scale to 0.5 %: a peak of some 0.016 µε/kN under 0.01 µε of noise; to 2 %
+     * at a gauge 0.3 m from a bearing, whose line's peak is in the hand-over, where every
+     * line is small and the line and the share are told apart less well (measured
+     * 1.3 %) */
+    bool end = strcmp(l->sensor, "S01") == 0 || strcmp(l->sensor, "S32") == 0;
+    CHECK_REL(l->scale_ratio, wrong ? 1.15 : 1.0, end ? 0.02 : 0.005);
     CHECK(l->shape_pct < 1.0);
     if (wrong) CHECK(l->calibrated && l->cv_cal_ue < 0.5 * l->cv_model_ue);
     /* where the model is right the calibrated line times the wheel share leaves the

@@ -21,10 +21,11 @@
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10
 /* The load pattern common to the lines (share_update): from at least IL_SHARE_MIN_LINES
- * calibrated lines, at nodes where one is above IL_SHARE_FLOOR of the largest peak,
- * IL_SHARE_ITER times estimated and the lines calibrated again. */
+ * calibrated lines, towards the rail's hand-over with the weight of a line of
+ * IL_SHARE_PRIOR of the largest peak, IL_SHARE_ITER times estimated and the lines
+ * calibrated again. */
 #define IL_SHARE_MIN_LINES 4
-#define IL_SHARE_FLOOR 0.05
+#define IL_SHARE_PRIOR 0.2
 #define IL_SHARE_ITER 2
 
 void sw_infl_calibration_free(sw_infl_calibration_t *ic) {
@@ -292,10 +293,12 @@ static void calibrate_sensor(il_work_t *w, const sw_span_model_t *sp, sw_infl_ca
 }
 
 /* The load pattern common to every gauge's calibrated line, in proportion to the
- * line: at each node i the least-squares δ_i of Σ_j (g_ji − c_j m_ji − δ_i c_j m_ji)²
- * over the calibrated lines g_j, m_j the model's and c_j g_j's scale on it, added to
- * delta; how many lines there were. */
-static size_t share_update(const sw_infl_calibration_t *ic, double *delta) {
+ * line: at each node i the least-squares increment Δ_i of
+ * Σ_j (g_ji − c_j m_ji − Δ_i c_j m_ji)² + τ (delta_i + Δ_i − prior_i)² over the
+ * calibrated lines g_j (m_j the model's, c_j g_j's scale on it; τ the prior's weight,
+ * that of a line IL_SHARE_PRIOR of the largest peak), added to delta; how many lines
+ * there were. */
+static size_t share_update(const sw_infl_calibration_t *ic, const double *prior, double *delta) {
   size_t K = ic->n_nodes, nl = 0;
   double top = 0;
   for (size_t j = 0; j < ic->n_lines; j++)
@@ -311,11 +314,24 @@ static size_t share_update(const sw_infl_calibration_t *ic, double *delta) {
       double cm = l->scale_ratio * l->model_ue_kN[i];
       num += (l->g_ue_kN[i] - cm) * cm, den += cm * cm;
     }
-    /* where no gauge's line is more than IL_SHARE_FLOOR of the largest peak, none */
-    double floor = IL_SHARE_FLOOR * top;
-    if (den > floor * floor) delta[i] += num / den;
+    double tau = IL_SHARE_PRIOR * top * IL_SHARE_PRIOR * top;
+    delta[i] += (num + tau * (prior[i] - delta[i])) / (den + tau);
   }
   return nl;
+}
+
+/* The rail's hand-over at the nodes, less 1 (prior): the girder's share of a wheel
+ * load clamp((x − x0 + d) / 2d) · clamp((x1 + d − x) / 2d) with x0, x1 the girder's
+ * ends and d the track's spread, π / (2β) (as the simulation's model, sw_track_crts3). */
+static void hand_over(const sw_infl_calibration_t *ic, double *prior) {
+  sw_track_element_t te;
+  sw_track_crts3(1.0, false, &te);
+  size_t K = ic->n_nodes;
+  double x0 = ic->node_m[0], x1 = ic->node_m[K - 1], d = te.spread_half_m;
+  for (size_t i = 0; i < K; i++) {
+    double x = ic->node_m[i];
+    prior[i] = d > 0 ? fmin(1.0, (x - x0 + d) / (2 * d)) * fmin(1.0, (x1 + d - x) / (2 * d)) - 1 : 0;
+  }
 }
 
 /* The lines calibrated again with the common load pattern (delta, ic->wheel_share − 1)
@@ -369,7 +385,7 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
   const sw_infl_sums_t **keep = st == SW_OK ? sw_calloc(ctx, n ? n : 1, sizeof *keep) : NULL;
   size_t nl = ic->n_lines;
   double *buf =
-      st == SW_OK && K <= 4096 ? sw_calloc(ctx, 5 * K * K + 6 * K + nl + 2 * n + 2, sizeof *buf) : NULL;
+      st == SW_OK && K <= 4096 ? sw_calloc(ctx, 5 * K * K + 7 * K + nl + 2 * n + 2, sizeof *buf) : NULL;
   if (st == SW_OK) ic->wheel_share = sw_calloc(ctx, K, sizeof *ic->wheel_share);
   if (st == SW_OK && (!keep || !buf || !ic->wheel_share)) st = SW_ENOMEM;
   if (st != SW_OK) {
@@ -393,9 +409,10 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
     calibrate_sensor(&w, sp, ic, j);
   /* the wheels' load pattern along the span, common to every gauge, taken out of the
    * lines (README, "Weighing"): what a line of the girder cannot be */
-  double *delta = w.bo + K, *u = delta + K;
+  double *delta = w.bo + K, *u = delta + K, *prior = u + K + nl;
+  hand_over(ic, prior);
   for (int it = 0; it < IL_SHARE_ITER && m >= SW_INFL_MIN_PASSAGES; it++) {
-    if (share_update(ic, delta) < IL_SHARE_MIN_LINES) {
+    if (share_update(ic, prior, delta) < IL_SHARE_MIN_LINES) {
       memset(delta, 0, K * sizeof *delta);
       break;
     }
