@@ -13,9 +13,12 @@
 #       the beam's line (the true one without the hand-over): at every sensor at least
 #       2.5 m from a bearing its least-squares scale on the true one within 2 %, its
 #       shape (rms of what the scaled line leaves over the true line's peak) within
-#       2.5 % (measured 2.0-2.2 %), their median within 1.2 %; at every sensor,
-#       the bearings' too, the line's rms error within 1.5 % of the span's largest
-#       true peak (near a bearing a gauge's own peak is 4-30 % of that);
+#       2.5 % (measured 2.08 and 2.16 % on two seeds), their median within 1.2 %; at
+#       every sensor, the bearings' too, the line's rms error within 1.5 % of the
+#       span's largest true peak (near a bearing a gauge's own peak is 4-30 % of
+#       that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
+#       share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
+#       +-5 % on the preset's track);
 #   (b) the model wrong by 10 % where it matters: the truth simulated with the bottom
 #       slab's modulus 20 % down over x = 4..8 m (EI there 9.4 % down, a soffit strain
 #       14 % up: written here from the plates), ingest and calibrate given the healthy
@@ -128,6 +131,8 @@ if not quick:
     shapes.sort()
     med = shapes[len(shapes) // 2] if shapes else 1
     ok = ok and med <= 0.012
+    ok = ok and all(0.4 <= ws[i] <= 0.7 for i in (0, len(x) - 1))
+    ok = ok and all(0.9 <= v <= 1.1 for xi, v in zip(x, ws) if 3 <= xi <= 28.5)
     print("sensors 2.5 m or more from a bearing: calibrated scale within %.2f %%, shape within %.2f %% (median "
           "%.2f %%) of the true line; every line within %.2f %% of the largest peak" % (100 * worst["scale"],
           100 * worst["shape"], 100 * med, 100 * worst["abs"]))
