@@ -119,9 +119,10 @@ def enclosing_calls(src, pos):
     return [name for name, _, _ in enclosing(src, pos)]
 
 
-def first_arg(src, open_paren):
-    """the text of the first argument of the call opened at open_paren"""
-    depth, i = 0, open_paren + 1
+def nth_arg(src, open_paren, n=1):
+    """the text of argument n (from 1) of the call opened at open_paren, or None when
+    the call has fewer"""
+    depth, arg, i, start = 0, 1, open_paren + 1, open_paren + 1
     while i < len(src):
         c = src[i]
         if c in "([":
@@ -131,9 +132,11 @@ def first_arg(src, open_paren):
                 break
             depth -= 1
         elif c == "," and depth == 0:
-            break
+            if arg == n:
+                break
+            arg, start = arg + 1, i + 1
         i += 1
-    return src[open_paren + 1:i].strip()
+    return src[start:i].strip() if arg == n else None
 
 
 def read_allow(root):
@@ -236,22 +239,8 @@ def messages(root, files, allow):
             for m in re.finditer(r"\b" + name + r"\s*\(", bare):
                 if re.search(r"(sw_status_t|void|int|bool|static)\s+$", bare[max(0, m.start() - 40):m.start()]):
                     continue  # the declaration or definition
-                depth, arg, i, start = 0, 1, m.end(), m.end()
-                while i < len(bare) and arg <= at:
-                    c = bare[i]
-                    if c in "([":
-                        depth += 1
-                    elif c in ")]":
-                        if depth == 0:
-                            break
-                        depth -= 1
-                    elif c == "," and depth == 0:
-                        if arg == at:
-                            break
-                        arg, start = arg + 1, i + 1
-                    i += 1
-                fmt = bare[start:i].strip()
-                if arg == at and fmt and '"' not in fmt and fmt != "fmt" and not fmt.startswith("sw_msg("):
+                fmt = nth_arg(bare, m.end() - 1, at)
+                if fmt and '"' not in fmt and fmt != "fmt" and not fmt.startswith("sw_msg("):
                     say(rel, src, m.start(), f"{name}: the format '{fmt[:40]}' is not a literal: xgettext "
                         f"cannot extract it (write the message out, or pass it through sw_msg)")
         for m in LIT.finditer(src):
@@ -271,7 +260,7 @@ def messages(root, files, allow):
                     say(rel, src, m.start(), f'"{lit}" is a piece of a message ({n}, argument {a}): '
                         f'wrap it in sw_msg("...") or write the message out whole')
                     break
-                if PRINTERS.get(n) == a or (n == "fprintf" and a == 2 and first_arg(bare, op) == "stderr"):
+                if PRINTERS.get(n) == a or (n == "fprintf" and a == 2 and nth_arg(bare, op) == "stderr"):
                     say(rel, src, m.start(), f'"{lit}" is printed by {n} untranslated: wrap it in sw_msg')
                     break
     if bad:
