@@ -41,6 +41,7 @@ set(SW_XGETTEXT_ARGS
   --keyword=sw_fail_prefix:2 --flag=sw_fail_prefix:2:c-format
   --keyword=sw_log:3 --flag=sw_log:3:c-format
   --keyword=cli_usage_error:3 --flag=cli_usage_error:3:c-format
+  --keyword=demo_step:3 --flag=demo_step:3:c-format
   --keyword=bad:3 --flag=bad:3:c-format --keyword=perr:4 --flag=perr:4:c-format
   --keyword=vfail:3 --flag=vfail:3:c-format --keyword=wfail:4 --flag=wfail:4:c-format
   --keyword=run_error:3 --flag=run_error:3:c-format

@@ -46,7 +46,7 @@ int cli_cmd_demo(cli_globals_t *g, int argc, char **argv) {
   o.out_dir = out, o.progress = cli_progress_mode(g), o.thread_init = cli_thread_setup, o.out = stdout;
   sw_demo_result_t r;
   sw_status_t st = sw_pipeline_demo(&g->ctx, &o, &r);
-  if (!r.failed_step) return st == SW_OK ? 0 : cli_fail(g, st);
+  if (!r.failed_step[0]) return st == SW_OK ? 0 : cli_fail(g, st);
   /* a step failed: its failure as the command of the step reports it, then which step */
   int rc = r.rejected ? 1 : cli_fail(g, st);
   fprintf(stderr, sw_msg("strainwatch demo: step '%s' failed (exit %d)\n"), r.failed_step, rc);

@@ -71,22 +71,26 @@ static double max_abs(const double *v, size_t n, size_t stride) {
 }
 
 static void modes_text(const sw_bridge_model_t *m, FILE *f) {
-  fprintf(f, "%s: %zu span%s (%s)\n", m->name, m->n_spans, m->n_spans == 1 ? "" : "s", m->cfg->source);
+  fprintf(f, m->n_spans == 1 ? sw_msg("%s: %zu span (%s)\n") : sw_msg("%s: %zu spans (%s)\n"), m->name,
+          m->n_spans, m->cfg->source);
   for (size_t i = 0; i < m->n_spans; i++) {
     const sw_span_model_t *s = &m->spans[i];
-    fprintf(f, "\nspan %u: calculation span %.3f m, girder %.3f m, fixed bearing at the %s\n", s->number,
-            s->span_m, s->length_m, s->fixed_at_start ? "start" : "end");
-    fprintf(f, "  EI %.4e N m^2 (stiffness factor %.4g), mass %.6g kg/m, damping %.3g %%\n",
+    fprintf(f,
+            s->fixed_at_start
+                ? sw_msg("\nspan %u: calculation span %.3f m, girder %.3f m, fixed bearing at the start\n")
+                : sw_msg("\nspan %u: calculation span %.3f m, girder %.3f m, fixed bearing at the end\n"),
+            s->number, s->span_m, s->length_m);
+    fprintf(f, sw_msg("  EI %.4e N m^2 (stiffness factor %.4g), mass %.6g kg/m, damping %.3g %%\n"),
             s->healthy.EI_Nm2, s->stiffness_factor, s->mass_kg_m, 100 * s->damping_ratio);
-    fprintf(f, "  neutral axis %.4f m above the soffit (bottom fibre %.4f m), %zu elements\n",
+    fprintf(f, sw_msg("  neutral axis %.4f m above the soffit (bottom fibre %.4f m), %zu elements\n"),
             s->healthy.z_na_m, s->healthy.bottom_fibre_m, s->n_elem);
-    fprintf(f, "  mode  frequency (Hz)\n");
+    fputs(sw_msg("  mode  frequency (Hz)\n"), f);
     for (size_t r = 0; r < s->n_modes; r++)
       fprintf(f, "  %4zu  %12.4f\n", r + 1, s->freq_hz[r]);
     if (!s->n_sensors) continue;
     size_t nm = s->n_modes < TEXT_SHAPE_MODES ? s->n_modes : TEXT_SHAPE_MODES;
-    fprintf(f, "  mode shapes at the sensors, each scaled to a largest value of 1:\n  %-8s %8s", "sensor",
-            "x (m)");
+    fprintf(f, "%s\n  %-8s %8s", sw_msg("  mode shapes at the sensors, each scaled to a largest value of 1:"),
+            sw_msg("sensor"), sw_msg("x (m)"));
     for (size_t r = 0; r < nm; r++)
       fprintf(f, "   phi%zu  ", r + 1);
     for (size_t r = 0; r < nm; r++)

@@ -3,6 +3,7 @@
  * calibrated, assessed and reported — by running the stages themselves in order, so
  * the demo shows exactly what they do. */
 #include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,15 +33,22 @@ void sw_demo_options_init(sw_demo_options_t *o) {
   o->out_dir = "strainwatch-demo";
 }
 
-/* Announces a step on stderr. */
-static void step(const sw_ctx_t *ctx, const char *what) {
+/* Announces a step on stderr (an xgettext keyword: its format is translated here): its name, in the messages'
+ * language, into what (the failed step's when it fails), shown unless quiet. */
+static void demo_step(const sw_ctx_t *ctx, char what[SW_DEMO_STEP_MAX], const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void demo_step(const sw_ctx_t *ctx, char what[SW_DEMO_STEP_MAX], const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, SW_DEMO_STEP_MAX, sw_msg(fmt), ap);
+  va_end(ap);
   if (ctx->verbosity >= SW_NORMAL) fprintf(stderr, sw_msg("strainwatch demo: %s\n"), what);
 }
 
 sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_result_t *result) {
   sw_demo_result_t dummy;
   if (!result) result = &dummy;
-  result->failed_step = NULL;
+  result->failed_step[0] = '\0';
   result->rejected = false;
   const char *out = o->out_dir;
   if (strlen(out) > DEMO_PATH_MAX - 64) return sw_fail(ctx, SW_EUSAGE, "-o: path too long");
@@ -63,14 +71,13 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
   sw_simulate_options_init(&sim);
   sim.out_dir = rec_b, sim.period = SW_DEMO_BASELINE, sim.passages = SW_DEMO_PASSAGES, sim.seed = 1;
   sim.progress = o->progress, sim.thread_init = o->thread_init;
-  const char *what = "simulating the healthy month " SW_DEMO_BASELINE;
-  step(ctx, what);
+  char what[SW_DEMO_STEP_MAX];
+  demo_step(ctx, what, "simulating the healthy month %s", SW_DEMO_BASELINE);
   sw_status_t st = sw_pipeline_simulate(ctx, &sim);
   if (st == SW_OK) {
     sim.out_dir = rec_c, sim.period = SW_DEMO_PERIOD, sim.seed = 2;
     sim.damage = demo_damage, sim.n_damage = sizeof demo_damage / sizeof demo_damage[0];
-    what = "simulating " SW_DEMO_PERIOD ", degraded: 30 % at 16.3 m, 15 % at 4.3 m";
-    step(ctx, what);
+    demo_step(ctx, what, "simulating %s, degraded: 30 %% at 16.3 m, 15 %% at 4.3 m", SW_DEMO_PERIOD);
     st = sw_pipeline_simulate(ctx, &sim);
   }
   if (st == SW_OK) {
@@ -79,12 +86,11 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
     sw_ingest_options_init(&io);
     io.archive = arch, io.paths = paths, io.n_paths = 1;
     sw_ingest_stats_t stats;
-    what = "ingesting the records";
-    step(ctx, what);
+    demo_step(ctx, what, "ingesting the records");
     st = sw_pipeline_ingest(ctx, &io, &stats);
     /* a record rejected stops the demo (the records are its own) */
     if (st == SW_OK && stats.rejected) {
-      result->failed_step = what;
+      memcpy(result->failed_step, what, sizeof what);
       result->rejected = true;
       return SW_OK;
     }
@@ -93,8 +99,7 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
     sw_calibrate_options_t co;
     sw_calibrate_options_init(&co);
     co.archive = arch, co.baseline = SW_DEMO_BASELINE, co.progress = o->progress;
-    what = "calibrating span 2 on " SW_DEMO_BASELINE;
-    step(ctx, what);
+    demo_step(ctx, what, "calibrating span 2 on %s", SW_DEMO_BASELINE);
     st = sw_pipeline_calibrate(ctx, &co, NULL);
   }
   sw_report_options_t ro;
@@ -102,18 +107,16 @@ sw_status_t sw_pipeline_demo(sw_ctx_t *ctx, const sw_demo_options_t *o, sw_demo_
   ro.archive = arch, ro.out_dir = rep;
   if (st == SW_OK) {
     ro.period = SW_DEMO_BASELINE;
-    what = "assessing and reporting " SW_DEMO_BASELINE;
-    step(ctx, what);
+    demo_step(ctx, what, "assessing and reporting %s", SW_DEMO_BASELINE);
     st = sw_pipeline_report(ctx, &ro, NULL);
   }
   if (st == SW_OK) {
     ro.period = SW_DEMO_PERIOD;
-    what = "assessing and reporting " SW_DEMO_PERIOD;
-    step(ctx, what);
+    demo_step(ctx, what, "assessing and reporting %s", SW_DEMO_PERIOD);
     st = sw_pipeline_report(ctx, &ro, NULL);
   }
   if (st != SW_OK) {
-    result->failed_step = what;
+    memcpy(result->failed_step, what, sizeof what);
     return st;
   }
   if (o->out)

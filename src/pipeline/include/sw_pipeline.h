@@ -409,9 +409,11 @@ typedef struct sw_demo_options {
   FILE *out; /* where the reports are */
 } sw_demo_options_t;
 
+#define SW_DEMO_STEP_MAX 160 /* a step's name, as shown */
 typedef struct sw_demo_result {
-  const char *failed_step; /* NULL, or the step that failed (the status and message are its own) */
-  bool rejected;           /* the step failed as records were rejected (the status is SW_OK) */
+  char failed_step[SW_DEMO_STEP_MAX]; /* "", or the step that failed, in the messages' language (the
+                                          status and message are its own) */
+  bool rejected;                      /* the step failed as records were rejected (the status is SW_OK) */
 } sw_demo_result_t;
 
 void sw_demo_options_init(sw_demo_options_t *o);
