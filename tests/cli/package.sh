@@ -32,7 +32,7 @@ check '[ "$(f Section)" = science ]' "control: Section science (got '$(f Section
 # Depends: every library the program links, as dpkg-shlibdeps names them, and the fonts
 dep=$(f Depends)
 for lib in libc6 libcairo2 libpango-1.0-0 libpangocairo-1.0-0 libosmesa6 libpng16-16 libfftw3-double3 \
-  libnlopt0 libcyaml1 libyaml-0-2 libsqlite3-0 libjansson4 libhdf5-103-1 liblapacke libglib2.0-0; do
+  libnlopt0 libcyaml1 libyaml-0-2 libsqlite3-0 libjansson4 libhdf5-103-1 liblapacke libglib2.0-0 libssl3; do
   check 'echo "$dep" | tr "," "\n" | grep -q "^ *$lib\( \|$\)"' "Depends names $lib (dpkg-shlibdeps): $dep"
 done
 for font in fonts-dejavu-core fonts-dejavu-extra fonts-noto-cjk; do
@@ -57,7 +57,8 @@ for p in ./usr/bin/strainwatch ./usr/share/man/man1/strainwatch.1 \
   ./usr/lib/sysusers.d/strainwatch.conf \
   ./usr/share/strainwatch/templates/default-en.tmpl ./usr/share/strainwatch/templates/zh-CN.tmpl \
   ./usr/share/doc/strainwatch/README.md ./usr/share/doc/strainwatch/examples/README.md \
-  ./usr/share/doc/strainwatch/examples/two-span-bridge.yaml ./usr/share/doc/strainwatch/examples/nightly/crontab; do
+  ./usr/share/doc/strainwatch/examples/two-span-bridge.yaml ./usr/share/doc/strainwatch/examples/nightly/crontab \
+  ./usr/share/locale/zh_CN/LC_MESSAGES/strainwatch.mo; do
   check 'echo "$list" | grep -qx "$p"' "the package holds $p"
 done
 check '! echo "$list" | grep -v "^\./usr/" | grep -q "[^/]$"' \
@@ -83,4 +84,13 @@ check '[ "$out" = "strainwatch $ver" ]' "the packaged program: --version says 's
 check '(cd / && "$T/x/usr/bin/strainwatch" config show > "$T/cfg.yaml") && grep -q "yang-zhuang" "$T/cfg.yaml"' \
   "the packaged program prints the built-in preset from any folder"
 check '! objdump -h "$T/x/usr/bin/strainwatch" | grep -q "\.debug_info"' "the packaged program is stripped"
+# its messages in Chinese from the packaged catalogue (share/locale beside bin/), as
+# the build tree's program from the build's: the same words, the same exit code
+"$T/x/usr/bin/strainwatch" --no-such-option > /dev/null 2> "$T/en.err"
+en=$?
+LANGUAGE=zh_CN LC_ALL=C.UTF-8 "$T/x/usr/bin/strainwatch" --no-such-option > /dev/null 2> "$T/zh.err"
+zh=$?
+LANGUAGE=zh_CN LC_ALL=C.UTF-8 "$BIN" --no-such-option > /dev/null 2> "$T/zh-build.err"
+check '[ $en -eq 64 ] && [ $zh -eq 64 ] && ! cmp -s "$T/en.err" "$T/zh.err" && cmp -s "$T/zh.err" "$T/zh-build.err"' \
+  "the packaged program's messages follow LANGUAGE from its packaged catalogue (exit $en and $zh: $(head -c 200 "$T/zh.err"))"
 finish
