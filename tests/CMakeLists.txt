@@ -15,8 +15,17 @@ foreach(src ${SW_TEST_SOURCES})
 endforeach()
 
 file(GLOB SW_SHELL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+# Two statistical acceptance tests run in the release build only: their paths run
+# under the sanitizers elsewhere (simulate, ingest, calibrate and assess with a zone
+# found and the strain-mode index with and without a calibration in assess.sh; several
+# zones in test_locate and test_calibrate), and their statistics need the release
+# build's speed (under SW_QUICK they took a ninth of the sanitizer stage)
+set(SW_RELEASE_ONLY_TESTS acceptance acceptance_beta)
 foreach(script ${SW_SHELL_TESTS})
   get_filename_component(name ${script} NAME_WE)
+  if(SW_SANITIZE AND name IN_LIST SW_RELEASE_ONLY_TESTS)
+    continue()
+  endif()
   add_test(NAME cli_${name} COMMAND sh ${script} $<TARGET_FILE:strainwatch> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   # the sanitizer build runs the long end-to-end tests on a subset (SW_QUICK)
   if(SW_SANITIZE)
