@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "../src/core/core-private.h"
@@ -272,6 +273,43 @@ static void test_file_tmp_special(void) {
   rmdir(dir);
 }
 
+/* A file written again removes what a killed writer of it left (".NAME.tmpPID" of a
+ * process that is gone), and nothing else: a live process's temporary, another
+ * file's. */
+static void test_file_tmp_stale(void) {
+  char dir[] = "/tmp/sw-test-core-XXXXXX";
+  CHECK(mkdtemp(dir) != NULL);
+  pid_t child = fork(); /* a pid that no longer runs once waited for */
+  if (child == 0) _exit(0);
+  CHECK(child > 0 && waitpid(child, NULL, 0) == child);
+  char dead[700], live[700], other[700], path[700];
+  snprintf(dead, sizeof dead, "%s/.out.txt.tmp%ld", dir, (long)child);
+  snprintf(live, sizeof live, "%s/.out.txt.tmp1", dir); /* init's: running */
+  snprintf(other, sizeof other, "%s/.other.txt.tmp%ld", dir, (long)child);
+  snprintf(path, sizeof path, "%s/out.txt", dir);
+  const char *made[] = {dead, live, other};
+  for (size_t i = 0; i < 3; i++) {
+    FILE *f = fopen(made[i], "w");
+    CHECK(f != NULL);
+    if (f) fclose(f);
+  }
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_file_tmp_t t;
+  CHECK(sw_file_tmp_open(&ctx, path, &t) == SW_OK);
+  CHECK(sw_file_tmp_write(&t, "x", 1));
+  CHECK(sw_file_tmp_commit(&ctx, &t) == SW_OK);
+  struct stat sb;
+  CHECK(stat(path, &sb) == 0 && sb.st_size == 1);
+  CHECK(stat(dead, &sb) != 0 && errno == ENOENT);
+  CHECK(stat(live, &sb) == 0);
+  CHECK(stat(other, &sb) == 0);
+  remove(path);
+  remove(live);
+  remove(other);
+  rmdir(dir);
+}
+
 /* ---- the thread pool ---- */
 
 #define POOL_ITEMS_MAX 2000
@@ -508,6 +546,7 @@ static void test_pool(void) {
 int main(void) {
   test_pool();
   test_file_tmp_special();
+  test_file_tmp_stale();
   test_shard();
   test_status();
   test_format();

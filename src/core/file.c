@@ -2,6 +2,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,37 @@ sw_status_t sw_file_tmp_open(sw_ctx_t *ctx, const char *path, sw_file_tmp_t *t) 
   return SW_OK;
 }
 
+/* Removes what a writer of the same file killed before its rename left: ".NAME.tmpPID"
+ * beside path, of a process that no longer runs (not this one's; a live one's is its
+ * own to commit). A run killed at any point leaves nothing behind once the file is
+ * written again. */
+static void remove_stale_tmps(const char *path) {
+  const char *slash = strrchr(path, '/');
+  size_t dl = slash ? (size_t)(slash - path) : 0;
+  const char *name = slash ? slash + 1 : path;
+  char dir[4096], prefix[512], stale[4600];
+  if (dl >= sizeof dir || snprintf(prefix, sizeof prefix, ".%s.tmp", name) >= (int)sizeof prefix) return;
+  if (!slash)
+    snprintf(dir, sizeof dir, ".");
+  else if (dl == 0)
+    snprintf(dir, sizeof dir, "/");
+  else
+    snprintf(dir, sizeof dir, "%.*s", (int)dl, path);
+  DIR *d = opendir(dir);
+  if (!d) return;
+  size_t pl = strlen(prefix);
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    if (strncmp(e->d_name, prefix, pl) != 0 || !e->d_name[pl]) continue;
+    char *end;
+    long pid = strtol(e->d_name + pl, &end, 10);
+    if (*end || pid <= 0 || pid == (long)getpid()) continue;
+    if (kill((pid_t)pid, 0) == 0 || errno != ESRCH) continue;
+    if (snprintf(stale, sizeof stale, "%s/%s", dir, e->d_name) < (int)sizeof stale) unlink(stale);
+  }
+  closedir(d);
+}
+
 sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
   if (!t->f) return sw_fail(ctx, SW_EIO, "%s: not open", t->path);
   int bad = ferror(t->f) || t->err;
@@ -78,6 +110,7 @@ sw_status_t sw_file_tmp_commit(sw_ctx_t *ctx, sw_file_tmp_t *t) {
     return sw_fail(ctx, SW_EIO, "%s: cannot rename into place: %s", t->path, strerror(e));
   }
   t->tmp[0] = '\0';
+  remove_stale_tmps(t->path);
   return SW_OK;
 }
 

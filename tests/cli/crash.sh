@@ -78,6 +78,16 @@ IFS=' '
 for want in ingest calibration report-1 report-2; do
   check 'echo "$phases" | grep -q "$want"' "killed at least once during $want (phases hit:$phases)"
 done
+# a kill between a file's writing and its rename (seen on a slow disk: in the fsync of
+# run-summary.json, the run's last file) leaves ".NAME.tmpPID": the file's next
+# writing removes it, as it does any killed writer's temporary of that file
+sh -c 'exit 0' &
+gone=$!
+wait $gone
+: > "$T/ref/.run-summary.json.tmp$gone"
+run "$T/ref.db" "$T/ref" > /dev/null 2> "$T/ref2.err"
+check '[ $? -eq 0 ] && [ ! -e "$T/ref/.run-summary.json.tmp$gone" ] && [ -s "$T/ref/run-summary.json" ]' \
+  "a killed writer's temporary of run-summary.json removed by the next run ($(tail -c 200 "$T/ref2.err"))"
 
 # two runs started at once on one archive
 rm -rf "$T/c" "$T/c.db"*
