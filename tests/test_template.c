@@ -158,7 +158,7 @@ static void test_index_temperature(void) {
     rows.row[1].json = strdup(
         "{\"schema\": 3, \"span\": 2, \"condition\": \"watch\", \"f1_hz\": 7.9021, \"d_max_mm\": 0.52}");
   }
-  CHECK(sw_report_index_write(&ctx, &rows, NULL, "b", dir, "2026-12-01 00:00 UTC") == SW_OK);
+  CHECK(sw_report_index_write(&ctx, &rows, NULL, "b", dir, "2026-12-01 00:00 UTC", NULL) == SW_OK);
   if (ctx.status) fprintf(stderr, "%s\n", ctx.msg);
   char p[300];
   snprintf(p, sizeof p, "%s/index.json", dir);
@@ -199,7 +199,7 @@ static void test_index_temperature(void) {
   }
   remove(p);
   /* the line's overview: a bridge column before them all, the life column too */
-  CHECK(sw_report_index_write(&ctx, &rows, "line-7", "b", dir, "2026-12-01 00:00 UTC") == SW_OK);
+  CHECK(sw_report_index_write(&ctx, &rows, "line-7", "b", dir, "2026-12-01 00:00 UTC", NULL) == SW_OK);
   if (access("/usr/bin/pdftotext", X_OK) == 0) {
     char cmd[700];
     snprintf(cmd, sizeof cmd, "/usr/bin/pdftotext -q -raw '%s' - | grep -q '^b 1 2027-01 .* 0.410 > 1000'",

@@ -502,6 +502,12 @@ static sw_status_t read_findings(sw_ctx_t *ctx, const json_t *j, sw_stored_asses
     f->x_m = assess_num_of(d, "x_m");
     f->alpha_pct = assess_num_of(d, "alpha_pct");
     f->alpha_lo_pct = f->alpha_hi_pct = NAN;
+    const char *cls = json_string_value(json_object_get(d, "class"));
+    for (int c = SW_FINDING_UNDECIDED; cls && c <= SW_FINDING_GAUGE_FAULT; c++)
+      if (strcmp(cls, sw_finding_class_name((sw_finding_class_t)c)) == 0) {
+        f->has_class = true;
+        f->cls = (sw_finding_class_t)c;
+      }
     const json_t *iv = json_object_get(d, "alpha_ci_pct");
     if (json_is_array(iv) && json_array_size(iv) == 2) {
       f->alpha_lo_pct = json_number_value(json_array_get(iv, 0));
@@ -562,6 +568,7 @@ static sw_status_t read_sensors(sw_ctx_t *ctx, const json_t *j, sw_stored_assess
   out->has_health = json_is_array(arr) && json_is_object(h);
   if (!out->has_health) return SW_OK;
   out->health_time_s = (long long)json_integer_value(json_object_get(h, "time_s"));
+  out->min_usable_share = assess_num_of(json_object_get(h, "rules"), "min_usable_pct") / 100;
   size_t n = json_array_size(arr);
   if (n == 0) return SW_OK;
   out->sensor = sw_calloc(ctx, n, sizeof *out->sensor);
@@ -577,11 +584,44 @@ static sw_status_t read_sensors(sw_ctx_t *ctx, const json_t *j, sw_stored_assess
     g->noise_ue = assess_num_of(d, "noise_ue");
     g->sensitivity_model = assess_num_of(d, "sensitivity_model");
     g->sensitivity_neighbours = assess_num_of(d, "sensitivity_neighbours");
+    g->offset_drift_rel_ue_per_month = assess_num_of(d, "offset_drift_rel_ue_per_month");
+    g->noise_baseline_ue = assess_num_of(d, "noise_baseline_ue");
+    g->sensitivity_model_baseline = assess_num_of(d, "sensitivity_model_baseline");
+    g->sensitivity_neighbours_baseline = assess_num_of(d, "sensitivity_neighbours_baseline");
+    size_t r;
+    const json_t *rn;
+    json_array_foreach(json_object_get(d, "attention_reasons"), r, rn) {
+      for (unsigned b = 1; b < 1u << SW_HEALTH_N_REASONS; b <<= 1)
+        if (json_string_value(rn) &&
+            strcmp(json_string_value(rn), sw_health_reason_name((sw_health_reason_t)b)) == 0)
+          g->reasons |= b;
+    }
     g->attention = json_is_true(json_object_get(d, "attention"));
     jstr(g->why, sizeof g->why, d, "attention_why");
     out->n_attention += g->attention;
   }
   return SW_OK;
+}
+
+void sw_stored_sensor_why(const sw_stored_assessment_t *s, const sw_stored_sensor_t *g, const sw_tr_t *tr,
+                          char *why, size_t n) {
+  if (!g->reasons) {
+    snprintf(why, n, "%s", g->why);
+    return;
+  }
+  sw_gauge_health_t h;
+  memset(&h, 0, sizeof h);
+  h.reasons = g->reasons;
+  h.usable_share = g->usable_share;
+  h.noise_ue = g->noise_ue, h.noise_baseline_ue = g->noise_baseline_ue;
+  h.offset_ue = g->offset_ue, h.offset_drift_rel_ue_per_month = g->offset_drift_rel_ue_per_month;
+  h.sensitivity_model = g->sensitivity_model, h.sensitivity_model_baseline = g->sensitivity_model_baseline;
+  h.sensitivity_neighbours = g->sensitivity_neighbours;
+  h.sensitivity_neighbours_baseline = g->sensitivity_neighbours_baseline;
+  sw_health_rules_t r;
+  sw_health_rules_default(&r);
+  if (isfinite(s->min_usable_share)) r.min_usable_share = s->min_usable_share;
+  sw_gauge_health_why(&h, &r, tr, why, n);
 }
 
 sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char *what,

@@ -20,6 +20,9 @@ sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const c
                                    const char *out_dir, const char *lang, FILE *out) {
   char gen[64], path[4200], dir[4200];
   sw_status_t st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
+  /* the overviews' and the site's language */
+  sw_tr_t *tr = NULL;
+  if (st == SW_OK) st = sw_tr_open(ctx, NULL, lang ? lang : "en", &tr);
   sw_index_rows_t all = {0};
   for (unsigned b = 0; st == SW_OK && b < line->file->bridges_count; b++) {
     const char *name = line->cfg[b]->bridge.name;
@@ -42,19 +45,17 @@ sw_status_t sw_pipeline_line_index(sw_ctx_t *ctx, const sw_line_t *line, const c
     if (st == SW_OK && snprintf(dir, sizeof dir, "%s/%s", out_dir, name) >= (int)sizeof dir)
       st = sw_fail(ctx, SW_ECANTCREAT, "%.80s...: output path too long", out_dir);
     if (st == SW_OK) st = sw_mkdir_p(ctx, dir);
-    if (st == SW_OK) st = sw_report_index_write(ctx, &rows, NULL, name, dir, gen);
+    if (st == SW_OK) st = sw_report_index_write(ctx, &rows, NULL, name, dir, gen, tr);
     if (st == SW_OK && out) fprintf(out, "%s/index.json\n%s/index.pdf\n", dir, dir);
     if (st == SW_OK) st = sw_index_rows_take(ctx, &all, &rows);
     sw_index_rows_free(&rows);
   }
   if (st == SW_OK) st = sw_mkdir_p(ctx, out_dir);
-  if (st == SW_OK) st = sw_report_index_write(ctx, &all, line->file->name, NULL, out_dir, gen);
+  if (st == SW_OK) st = sw_report_index_write(ctx, &all, line->file->name, NULL, out_dir, gen, tr);
   if (st == SW_OK && out) fprintf(out, "%s/index.json\n%s/index.pdf\n", out_dir, out_dir);
   /* the static site of the line's output folder */
   sw_template_t *t = NULL;
-  sw_tr_t *tr = NULL;
   if (st == SW_OK) st = sw_template_builtin(ctx, lang ? lang : "en", &t);
-  if (st == SW_OK) st = sw_tr_open(ctx, NULL, lang ? lang : "en", &tr);
   if (st == SW_OK) st = sw_template_translate(ctx, t, tr);
   if (st == SW_OK) st = sw_report_site_write(ctx, out_dir, line->file->name, t, &all, out, NULL);
   sw_template_destroy(t);

@@ -564,7 +564,7 @@ sw_status_t sw_pipeline_report(sw_ctx_t *ctx, const sw_report_options_t *opt, sw
     char bdir[REPORT_PATH_MAX], gen[64];
     snprintf(bdir, sizeof bdir, "%s/%s", out, model->name);
     st = sw_pipeline_generated_time(ctx, gen, sizeof gen);
-    if (st == SW_OK) st = sw_report_line_index(ctx, a, model->name, bdir, gen);
+    if (st == SW_OK) st = sw_report_line_index(ctx, a, model->name, bdir, gen, tr);
     if (st == SW_OK && paths) fprintf(paths, "%s/index.json\n%s/index.pdf\n", bdir, bdir);
     if (st == SW_OK) n_written += 2;
     /* the static site of the output folder, in the report's language */

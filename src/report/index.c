@@ -15,8 +15,9 @@
 #define IDX_PAGE_H 841.89
 #define IDX_MARGIN 56.7 /* 20 mm */
 #define IDX_ROW_H 22.0
-/* gauges needing attention listed with their reasons under the table (issue 24), at most */
-#define IDX_MAX_GAUGE_NOTES 24
+/* findings not classed a degradation and gauges needing attention listed under the
+ * table (issue 24), at most */
+#define IDX_MAX_ITEM_NOTES 24
 
 static void idx_text(cairo_t *cr, PangoLayout *l, double x, double y, double w, const char *font,
                      const char *s, bool right) {
@@ -125,24 +126,27 @@ typedef struct idx_cols {
 static const idx_cols_t bridge_cols = {
     11,
     false,
-    {"Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)", "Life (a)",
-     "Findings (α)", "Gauges"},
+    {SW_NC_("overview", "Span"), SW_NC_("overview", "Period"), SW_NC_("overview", "Baseline"),
+     SW_NC_("overview", "Condition"), "f1 (Hz)", SW_NC_("overview", "f1 ref"), "T (°C)", "dmax (mm)",
+     SW_NC_("overview", "Life (a)"), SW_NC_("overview", "Findings (α)"), SW_NC_("overview", "Gauges")},
     {0, 26, 68, 114, 166, 204, 240, 272, 324, 364, 424},
     {24, 40, 44, 50, 36, 34, 30, 50, 38, 58, 58},
     {false, false, false, false, true, true, true, true, true, false, false}};
 static const idx_cols_t line_cols = {
     12,
     true,
-    {"Bridge", "Span", "Period", "Baseline", "Condition", "f1 (Hz)", "f1 ref", "T (°C)", "dmax (mm)",
-     "Life (a)", "Findings", "Gauges"},
+    {SW_NC_("overview", "Bridge"), SW_NC_("overview", "Span"), SW_NC_("overview", "Period"),
+     SW_NC_("overview", "Baseline"), SW_NC_("overview", "Condition"), "f1 (Hz)", SW_NC_("overview", "f1 ref"),
+     "T (°C)", "dmax (mm)", SW_NC_("overview", "Life (a)"), SW_NC_("overview", "Findings"),
+     SW_NC_("overview", "Gauges")},
     {0, 46, 74, 116, 160, 214, 252, 292, 326, 368, 402, 444},
     {44, 26, 40, 42, 52, 36, 38, 32, 40, 32, 40, 38},
     {false, false, false, false, false, true, true, true, true, true, false, false}};
 
 /* The gauges needing attention of a stored assessment ("S05, S09"), "none", or "—" in
  * one stored before the gauges' health (issue 24). */
-static void gauges_cell(const sw_stored_assessment_t *j, char *buf, size_t n) {
-  snprintf(buf, n, "%s", !j || !j->has_health ? "—" : j->n_attention ? "" : "none");
+static void gauges_cell(const sw_stored_assessment_t *j, const sw_tr_t *tr, char *buf, size_t n) {
+  snprintf(buf, n, "%s", !j || !j->has_health ? "—" : j->n_attention ? "" : sw_trc(tr, "overview", "none"));
   size_t len = strlen(buf);
   for (size_t k = 0; j && k < j->n_sensors && len + 2 < n; k++) {
     if (!j->sensor[k].attention) continue;
@@ -210,9 +214,11 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       const sw_stored_finding_t *d = &sa->finding[k];
       bool ci = isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct);
       json_array_append_new(
-          fd, json_pack("{s:o,s:o,s:o,s:o}", "sensor", d->has_sensor ? json_string(d->sensor) : json_null(),
-                        "x_m", num_or_null(d->x_m), "alpha_pct", num_or_null(d->alpha_pct), "alpha_ci_pct",
-                        ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null()));
+          fd,
+          json_pack("{s:o,s:o,s:o,s:o,s:o}", "sensor", d->has_sensor ? json_string(d->sensor) : json_null(),
+                    "x_m", num_or_null(d->x_m), "alpha_pct", num_or_null(d->alpha_pct), "alpha_ci_pct",
+                    ci ? json_pack("[ff]", d->alpha_lo_pct, d->alpha_hi_pct) : json_null(), "class",
+                    d->has_class ? json_string(sw_finding_class_name(d->cls)) : json_null()));
     }
     json_object_set_new(o, "findings", fd);
     json_t *ga = json_array(); /* the gauges needing attention (issue 24; null: not assessed then) */
@@ -238,8 +244,31 @@ static sw_status_t write_json(sw_ctx_t *ctx, const sw_index_rows_t *rows,
   return st;
 }
 
+/* Whether a finding is classed other than a degradation (issue 24: a possible gauge
+ * fault or undecided; its cell marked "?", a note under the table says which). */
+static bool questioned(const sw_stored_finding_t *d) {
+  return d->has_class && d->cls != SW_FINDING_DEGRADATION;
+}
+
+/* The condition's word in tr's language. */
+static const char *condition_word(sw_condition_t c, const sw_tr_t *tr) {
+  switch (c) {
+  case SW_CONDITION_GOOD: return sw_trc(tr, "overview", "good");
+  case SW_CONDITION_WATCH: return sw_trc(tr, "overview", "watch");
+  default: return sw_trc(tr, "overview", "alert");
+  }
+}
+
+/* The row's span for a note: "span 2", on a line's overview "viaduct-1 span 2". */
+static void span_who(const sw_index_row_t *r, bool line, const sw_tr_t *tr, char *who, size_t n) {
+  if (line)
+    snprintf(who, n, sw_trc(tr, "overview", "%s span %u"), r->bridge, r->span);
+  else
+    snprintf(who, n, sw_trc(tr, "overview", "span %u"), r->span);
+}
+
 static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double x0, double y,
-                     const sw_index_row_t *r, const sw_stored_assessment_t *j) {
+                     const sw_index_row_t *r, const sw_stored_assessment_t *j, const sw_tr_t *tr) {
   const char *cond = j && j->has_condition ? sw_condition_name(j->condition) : NULL;
   char span[16], f1s[32] = "—", fns[32] = "—", ts[32] = "—", dms[32] = "—", life[32], finds[256] = "";
   snprintf(span, sizeof span, "%u", r->span);
@@ -250,7 +279,8 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   cell[c++] = j ? r->period : "—";
   cell[c++] = j ? r->baseline : "—";
   int cond_col = c;
-  cell[c++] = j ? (cond ? cond : "?") : "not assessed yet";
+  cell[c++] =
+      j ? (cond ? condition_word(j->condition, tr) : "?") : sw_trc(tr, "overview", "not assessed yet");
   double f1 = j ? j->f1_hz : NAN, dm = j ? j->d_max_mm : NAN;
   if (isfinite(f1)) snprintf(f1s, sizeof f1s, "%.3f", f1);
   if (isfinite(dm)) snprintf(dms, sizeof dms, "%.3f", dm);
@@ -271,15 +301,17 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   for (size_t k = 0; j && k < j->n_findings; k++) {
     const char *sn = j->finding[k].has_sensor ? j->finding[k].sensor : NULL;
     double al = j->finding[k].alpha_pct;
-    int m = isfinite(al) ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%", len ? ", " : "",
-                                    sn ? sn : "?", al)
-                         : snprintf(finds + len, sizeof finds - len, "%s%s", len ? ", " : "", sn ? sn : "?");
+    const char *cm = questioned(&j->finding[k]) ? "?" : "";
+    int m = isfinite(al)
+                ? snprintf(finds + len, sizeof finds - len, "%s%s %.0f %%%s", len ? ", " : "", sn ? sn : "?",
+                           al, cm)
+                : snprintf(finds + len, sizeof finds - len, "%s%s%s", len ? ", " : "", sn ? sn : "?", cm);
     if (m > 0 && (size_t)m < sizeof finds - len) len += (size_t)m;
   }
-  if (!len) snprintf(finds, sizeof finds, j ? "none" : "");
+  if (!len) snprintf(finds, sizeof finds, "%s", j ? sw_trc(tr, "overview", "none") : "");
   cell[c++] = finds;
   char gauges[256];
-  gauges_cell(j, gauges, sizeof gauges);
+  gauges_cell(j, tr, gauges, sizeof gauges);
   cell[c++] = gauges;
   if (j) {
     double rgb[3];
@@ -303,7 +335,7 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
 
 static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
                              const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
-                             const char *dir, const char *generated) {
+                             const char *dir, const char *generated, const sw_tr_t *tr) {
   char date[32];
   bool dated;
   sw_status_t st = sw_source_date_utc(ctx, date, sizeof date, &dated);
@@ -315,7 +347,7 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
   const idx_cols_t *cols = line ? &line_cols : &bridge_cols;
   cairo_surface_t *s = cairo_pdf_surface_create_for_stream(sw_cairo_write_tmp, &f, IDX_PAGE_W, IDX_PAGE_H);
   char title[160];
-  snprintf(title, sizeof title, "Line overview: %s", line ? line : bridge);
+  snprintf(title, sizeof title, sw_trc(tr, "overview", "Line overview: %s"), line ? line : bridge);
   cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
   cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "strainwatch " SW_VERSION);
   if (dated) {
@@ -344,7 +376,9 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       n_bad++;
   }
   snprintf(sub, sizeof sub,
-           "%zu span(s): %zu on watch or alert, %zu not assessed; %zu gauge(s) need attention · generated %s",
+           sw_trc(tr, "overview",
+                  "%zu span(s): %zu on watch or alert, %zu not assessed; %zu gauge(s) need attention · "
+                  "generated %s"),
            rows->n, n_bad, n_none, n_gauges, generated);
   idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sub, false);
   y += 26;
@@ -360,11 +394,12 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       cairo_fill(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
       for (int c = 0; c < cols->n; c++)
-        idx_text(cr, l, x0 + cols->x[c], y, cols->w[c], "DejaVu Sans Bold 9", cols->head[c], cols->right[c]);
+        idx_text(cr, l, x0 + cols->x[c], y, cols->w[c], "DejaVu Sans Bold 9",
+                 sw_trc(tr, "overview", cols->head[c]), cols->right[c]);
       y += IDX_ROW_H;
     }
     if (i == rows->n) break;
-    draw_row(cr, l, cols, x0, y, &rows->row[i], js[i]);
+    draw_row(cr, l, cols, x0, y, &rows->row[i], js[i], tr);
     cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
     cairo_set_line_width(cr, 0.5);
     cairo_move_to(cr, x0, y + IDX_ROW_H - 4);
@@ -372,7 +407,9 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
     cairo_stroke(cr);
     y += IDX_ROW_H;
   }
-  if (rows->n == 0) idx_text(cr, l, x0, y, w, "DejaVu Sans 9", "No span has been assessed yet.", false);
+  if (rows->n == 0)
+    idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sw_trc(tr, "overview", "No span has been assessed yet."),
+             false);
   /* what the temperature and life columns hold, under the table when any row has them */
   bool any_t = false, any_x = false, any_f = false;
   for (size_t i = 0; i < rows->n; i++)
@@ -381,26 +418,52 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
       any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
       any_f = any_f || js[i]->n_fatigue > 0;
     }
-  /* the notes, then every gauge needing attention with its reasons (the column may be cut short) */
-  const char *notes[4 + IDX_MAX_GAUGE_NOTES];
-  char gnote[IDX_MAX_GAUGE_NOTES][512];
+  /* the notes, then every finding not classed a degradation and every gauge needing
+   * attention with its reasons (the columns may be cut short) */
+  const char *notes[4 + IDX_MAX_ITEM_NOTES];
+  char gnote[IDX_MAX_ITEM_NOTES][512];
   int nn = 0;
-  if (any_t) notes[nn++] = "f1 ref: f1 at the reference temperature (the calibration's temperature model).";
-  if (any_t) notes[nn++] = "T: the period's median girder temperature.";
-  if (any_x) notes[nn++] = "*: temperature extrapolated, the period lies beyond the baseline's temperatures.";
+  if (any_t)
+    notes[nn++] = sw_trc(tr, "overview",
+                         "f1 ref: f1 at the reference temperature (the calibration's temperature model).");
+  if (any_t) notes[nn++] = sw_trc(tr, "overview", "T: the period's median girder temperature.");
+  if (any_x)
+    notes[nn++] = sw_trc(tr, "overview",
+                         "*: temperature extrapolated, the period lies beyond the baseline's temperatures.");
   if (any_f)
-    notes[nn++] = "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.";
+    notes[nn++] =
+        sw_trc(tr, "overview",
+               "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.");
   int ng = 0;
+  for (size_t i = 0; i < rows->n; i++)
+    for (size_t k = 0; js[i] && k < js[i]->n_findings && ng < IDX_MAX_ITEM_NOTES; k++) {
+      const sw_stored_finding_t *d = &js[i]->finding[k];
+      if (!questioned(d)) continue;
+      char who[96], alpha[32] = "";
+      span_who(&rows->row[i], line != NULL, tr, who, sizeof who);
+      if (isfinite(d->alpha_pct)) snprintf(alpha, sizeof alpha, " (α %.0f %%)", d->alpha_pct);
+      snprintf(
+          gnote[ng], sizeof gnote[ng],
+          d->cls == SW_FINDING_GAUGE_FAULT
+              ? sw_trc(
+                    tr, "overview",
+                    "?: %s, %s%s: possibly a fault of the gauge rather than a degradation; check the gauge.")
+              : sw_trc(
+                    tr, "overview",
+                    "?: %s, %s%s: a degradation or a fault of the gauge, not told apart; check the gauge."),
+          who, d->has_sensor ? d->sensor : "?", alpha);
+      notes[nn++] = gnote[ng++];
+    }
   for (size_t i = 0; i < rows->n; i++)
     for (size_t k = 0; js[i] && k < js[i]->n_sensors; k++) {
       const sw_stored_sensor_t *g = &js[i]->sensor[k];
-      if (!g->attention || ng == IDX_MAX_GAUGE_NOTES) continue;
+      if (!g->attention || ng == IDX_MAX_ITEM_NOTES) continue;
       char who[96];
-      if (line)
-        snprintf(who, sizeof who, "%s span %u", rows->row[i].bridge, rows->row[i].span);
-      else
-        snprintf(who, sizeof who, "span %u", rows->row[i].span);
-      snprintf(gnote[ng], sizeof gnote[ng], "Gauge %s of %s needs attention: %s.", g->id, who, g->why);
+      span_who(&rows->row[i], line != NULL, tr, who, sizeof who);
+      char why[400];
+      sw_stored_sensor_why(js[i], g, tr, why, sizeof why);
+      snprintf(gnote[ng], sizeof gnote[ng], sw_trc(tr, "overview", "Gauge %s of %s needs attention: %s."),
+               g->id, who, why);
       notes[nn++] = gnote[ng++];
     }
   if (nn) {
@@ -427,7 +490,8 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
 }
 
 sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line,
-                                  const char *bridge, const char *dir, const char *generated) {
+                                  const char *bridge, const char *dir, const char *generated,
+                                  const sw_tr_t *tr) {
   /* every row's stored assessment, read through its codec (any version) */
   size_t n = rows->n ? rows->n : 1;
   sw_stored_assessment_t *sa = sw_calloc(ctx, n, sizeof *sa);
@@ -437,12 +501,12 @@ sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, co
     const sw_index_row_t *r = &rows->row[i];
     if (!r->json) continue;
     char what[SW_ID_MAX + 48];
-    snprintf(what, sizeof what, "bridge %s, span %u, %s", r->bridge, r->span, r->period);
+    snprintf(what, sizeof what, sw_msg("bridge %s, span %u, %s"), r->bridge, r->span, r->period);
     st = sw_assessment_from_json(ctx, r->json, what, &sa[i]);
     if (st == SW_OK) js[i] = &sa[i];
   }
   if (st == SW_OK) st = write_json(ctx, rows, js, line, bridge, dir, generated);
-  if (st == SW_OK) st = write_pdf(ctx, rows, js, line, bridge, dir, generated);
+  if (st == SW_OK) st = write_pdf(ctx, rows, js, line, bridge, dir, generated, tr);
   for (size_t i = 0; sa && i < rows->n; i++)
     sw_stored_assessment_free(&sa[i]);
   free(sa);
@@ -451,10 +515,10 @@ sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, co
 }
 
 sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
-                                 const char *generated) {
+                                 const char *generated, const sw_tr_t *tr) {
   sw_index_rows_t rows = {0};
   sw_status_t st = sw_index_rows_add_archive(ctx, &rows, a, bridge);
-  if (st == SW_OK) st = sw_report_index_write(ctx, &rows, NULL, bridge, dir, generated);
+  if (st == SW_OK) st = sw_report_index_write(ctx, &rows, NULL, bridge, dir, generated, tr);
   sw_index_rows_free(&rows);
   return st;
 }

@@ -37,7 +37,8 @@ typedef struct rp_words {
       *trends, *overview_pdf, *numbers, *code_checks, *located, *fatigue, *loads, *not_assessed, *summary_fmt,
       *span_fmt, *trends_alt_fmt, *figure_fmt, *sort_hint, *baseline, *f1_baseline, *f1_change, *damping,
       *passages, *passages_used, *value_col, *shown_fmt, *no_trends, *bridges, *spans_col, *watch_alert,
-      *good_listed_fmt, *gauges, *gauges_fmt, *schematic, *schematic_alt_fmt;
+      *good_listed_fmt, *gauges, *gauges_fmt, *schematic, *schematic_alt_fmt, *cls_gauge_fault,
+      *cls_undecided;
   const char *fig[13]; /* the titles of figures 1 to 12 (index 0 unused) */
 } rp_words_t;
 /* The words as one array of strings (translated, hashed in a loop). */
@@ -66,7 +67,8 @@ void rp_page_end(rp_buf_t *b, const char *script);
 
 /* A number with decimals, or "—" when not finite. */
 void rp_num(rp_buf_t *b, double v, int decimals);
-/* The findings of a stored assessment as "S05 15 % (14–17), S17 30 %" (none: the word). */
+/* The findings of a stored assessment as "S05 15 (14–17) possible gauge fault, S17 30"
+ * (the class where it is not a degradation; none: the word). */
 void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t *w);
 /* The governing fatigue detail's remaining life ("> 1000", "—"). */
 void rp_life(rp_buf_t *b, const sw_stored_assessment_t *s);

@@ -172,6 +172,8 @@ static const rp_words_t words_en = {
                                         "condition, %zu on watch or alert or not assessed"),
     .gauges = SW_NC_("site", "Gauges needing attention"),
     .gauges_fmt = SW_NC_("site", " %zu gauge(s) need attention."),
+    .cls_gauge_fault = SW_NC_("site", "possible gauge fault"),
+    .cls_undecided = SW_NC_("site", "undecided"),
     .fig = {"", SW_NC_("site", "strain history"), SW_NC_("site", "amplitude spectrum"),
             SW_NC_("site", "deflection along the span"), SW_NC_("site", "strain envelope"),
             SW_NC_("site", "degradation map"), SW_NC_("site", "strain mode shapes"),
@@ -272,6 +274,11 @@ void rp_findings(rp_buf_t *b, const sw_stored_assessment_t *s, const rp_words_t 
     if (isfinite(d->alpha_pct)) rp_printf(b, " %.0f", d->alpha_pct);
     if (isfinite(d->alpha_lo_pct) && isfinite(d->alpha_hi_pct))
       rp_printf(b, " (%.0f–%.0f)", d->alpha_lo_pct, d->alpha_hi_pct);
+    if (d->has_class && d->cls != SW_FINDING_DEGRADATION) {
+      rp_puts(b, " <em>");
+      rp_esc(b, d->cls == SW_FINDING_GAUGE_FAULT ? w->cls_gauge_fault : w->cls_undecided);
+      rp_puts(b, "</em>");
+    }
   }
 }
 

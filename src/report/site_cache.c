@@ -15,7 +15,7 @@
 #include "report-private.h"
 
 #define CACHE_NAME ".site-cache"
-#define CACHE_MAGIC "strainwatch-site-cache 2"
+#define CACHE_MAGIC "strainwatch-site-cache 3"
 #define CACHE_MAX ((size_t)16 << 20)
 
 uint64_t rp_fnv(uint64_t h, const void *data, size_t n) {

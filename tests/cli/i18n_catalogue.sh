@@ -14,10 +14,10 @@ BIN=$1
 SRC=$(cd "$2/../.." && pwd)
 BUILD=$(dirname "$BIN")
 # the report's sources: the charts, the figures' data and titles, the 3-D girder's
-# words, the condition's reasons, the pages' tables; the site's pages
+# words, the condition's reasons, the pages' tables; the site's pages; the overviews
 FILES="src/plot/figures.c src/report/figures.c src/render/overlay.c src/render/render.c
   src/assess/condition.c src/assess/fatigue.c src/report/layout.c src/pipeline/pl_report.c
-  src/report/site.c src/report/site_pages.c src/report/site_cache.c"
+  src/report/site.c src/report/site_pages.c src/report/site_cache.c src/report/index.c"
 python3 "$SRC/tests/i18n/unmarked.py" "$SRC" $FILES > "$T/unmarked" 2>&1
 check '[ $? -eq 0 ]' "every user-facing string of the report and the site marked ($(head -5 "$T/unmarked"))"
 # the program's messages and --help texts, in every source

@@ -70,7 +70,7 @@ printf 'strainwatch-site-cache 1 0000\ngarbage\n' > "$T/o1/viaduct-2/span-1/.sit
 "$BIN" index --line "$T/l/line.yaml" -a "$T/a1" -o "$T/o1" > "$T/p1c" 2> "$T/e1c"
 check '[ $? -eq 0 ] && cmp -s "$T/page-before" "$T/o1/viaduct-1/span-2/2026-11/index.html" &&
        [ "$(grep -c "\.html$" "$T/p1c")" -eq 1 ]' "a deleted page is written again, alone ($(cat "$T/p1c" "$T/e1c" | head -5))"
-check 'head -1 "$T/o1/viaduct-2/span-1/.site-cache" | grep -q "^strainwatch-site-cache 2 [0-9a-f]\{16\}$"' \
+check 'head -1 "$T/o1/viaduct-2/span-1/.site-cache" | grep -q "^strainwatch-site-cache 3 [0-9a-f]\{16\}$"' \
   "a damaged cache is replaced"
 # one span-period's reasons changed (markup in them): only its page, its span's and the
 # line's are rewritten, the text escaped; then a bridge folder named with <&" and '

@@ -163,6 +163,19 @@ check 'pdftotext "$Z" - | grep -q "沿跨位置" && pdftotext "$Z" - | grep -q "
   "zh-CN: the figures' axes and the condition's reasons in Chinese"
 check 'grep -q "degradation degree [0-9.]* % reaches the alert level 25 %" "$T/zh/yang-zhuang/span-2/2026-11/assessment.json"' \
   "zh-CN: the stored assessment keeps the English reasons"
+# the bridge's overview in the report's language too; its JSON keeps the English
+# enumerations, each finding with its class (issue 24)
+ZI="$T/zh/yang-zhuang/index.pdf"
+pdftotext "$ZI" - | python3 "$SRC/tests/i18n/english_words.py" > "$T/english-index" 2>&1
+check '[ $? -eq 0 ] && pdftotext "$ZI" - | grep -q "线路总览：yang-zhuang" && pdftotext "$ZI" - | grep -q "警报"' \
+  "zh-CN: the overview index.pdf in Chinese, no English word ($(head -5 "$T/english-index" | tr '\n' ' '))"
+check 'python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))[\"spans\"]
+f = [d for r in s for d in r.get(\"findings\", [])]
+assert f and all(d[\"class\"] in (\"degradation\", \"possible gauge fault\", \"undecided\") for d in f), f
+assert all(r[\"condition\"] in (\"good\", \"watch\", \"alert\", None) for r in s)
+" "$T/zh/yang-zhuang/index.json"' "zh-CN: index.json's conditions in English, every finding with its class"
 # a third language with no change of code (issue 23): a catalogue made here from the
 # .pot, the English with a marker, compiled and found through STRAINWATCH_LOCALEDIR
 mkdir -p "$T/locale/xx/LC_MESSAGES"

@@ -1210,6 +1210,8 @@ typedef struct sw_stored_finding {
   bool has_sensor;
   char sensor[SW_ID_MAX];
   double x_m, alpha_pct, alpha_lo_pct, alpha_hi_pct; /* the interval NAN when the JSON has none */
+  bool has_class;                                    /* classed (issue 24; none stored before) */
+  sw_finding_class_t cls;                            /* degradation, possible gauge fault or undecided */
 } sw_stored_finding_t;
 
 /* A fatigue detail of a stored assessment. */
@@ -1232,8 +1234,12 @@ typedef struct sw_stored_sensor {
   char id[SW_ID_MAX];
   double usable_share, offset_ue, offset_drift_ue_per_month, noise_ue, sensitivity_model,
       sensitivity_neighbours;
+  /* what its reasons say, against the baseline (sw_stored_sensor_why) */
+  double offset_drift_rel_ue_per_month, noise_baseline_ue, sensitivity_model_baseline,
+      sensitivity_neighbours_baseline;
+  unsigned reasons; /* sw_health_reason_t bits */
   bool attention;
-  char why[256];
+  char why[256]; /* as stored: English */
 } sw_stored_sensor_t;
 
 typedef struct sw_stored_assessment {
@@ -1259,6 +1265,7 @@ typedef struct sw_stored_assessment {
   sw_stored_loads_t loads;
   bool has_health;         /* the gauges' health (none before issue 24) */
   long long health_time_s; /* the period's median passage time */
+  double min_usable_share; /* its rule (health.rules.min_usable_pct) */
   size_t n_sensors, n_attention;
   sw_stored_sensor_t *sensor; /* n_sensors, owned: sw_stored_assessment_free */
 } sw_stored_assessment_t;
@@ -1272,6 +1279,11 @@ sw_status_t sw_assessment_from_json(sw_ctx_t *ctx, const char *text, const char 
 sw_status_t sw_assessment_from_json_value(sw_ctx_t *ctx, const json_t *j, const char *what,
                                           sw_stored_assessment_t *out);
 void sw_stored_assessment_free(sw_stored_assessment_t *s);
+/* Why gauge g of stored assessment s needs attention, in tr's language from its stored
+ * reasons and values (as sw_gauge_health_why); the stored English text when it has
+ * no reasons (one stored before they were). */
+void sw_stored_sensor_why(const sw_stored_assessment_t *s, const sw_stored_sensor_t *g, const sw_tr_t *tr,
+                          char *why, size_t n);
 /* Why a period's passages were left out of the comparison (passages_left_out_reason:
  * trains in no library without enough baseline passages of their layout), in tr's
  * language (NULL: English, the stored assessment's). */

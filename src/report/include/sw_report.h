@@ -152,14 +152,16 @@ void sw_index_rows_free(sw_index_rows_t *rows);
  * baseline, condition, f1, d_max, findings with α and the relative path of its
  * report. For one bridge (line NULL; dir is OUT/<bridge>/) or for a whole line (line
  * its name; dir is OUT/, rows of several bridges, a bridge column). generated is the
- * time printed. Both written atomically; PDF dates from SOURCE_DATE_EPOCH. */
+ * time printed. index.pdf in tr's language (NULL: English); index.json's keys and
+ * enumerations English. Both written atomically; PDF dates from SOURCE_DATE_EPOCH. */
 sw_status_t sw_report_index_write(sw_ctx_t *ctx, const sw_index_rows_t *rows, const char *line,
-                                  const char *bridge, const char *dir, const char *generated);
+                                  const char *bridge, const char *dir, const char *generated,
+                                  const sw_tr_t *tr);
 
 /* The overview of bridge in dir (OUT/<bridge>/) from the latest stored assessment of
  * every span in archive a. */
 sw_status_t sw_report_line_index(sw_ctx_t *ctx, sw_archive_t *a, const char *bridge, const char *dir,
-                                 const char *generated);
+                                 const char *generated, const sw_tr_t *tr);
 
 /* The passage of a period whose d_max is the period's median (the representative
  * passage of the report's single-passage figures); NULL if none has one. */
