@@ -333,6 +333,67 @@ static void draw_row(cairo_t *cr, PangoLayout *l, const idx_cols_t *cols, double
   }
 }
 
+typedef char idx_note_t[512];
+/* The notes under the overview's table into notes (their texts in gnote): what the
+ * temperature and life columns hold when any row has them, then every finding not
+ * classed a degradation and every gauge needing attention with its reasons (the
+ * columns may be cut short); how many. */
+static int table_notes(const sw_index_rows_t *rows, const sw_stored_assessment_t *const *js, bool line,
+                       const sw_tr_t *tr, const char **notes, idx_note_t *gnote) {
+  bool any_t = false, any_x = false, any_f = false;
+  for (size_t i = 0; i < rows->n; i++)
+    if (js[i]) {
+      any_t = any_t || isfinite(js[i]->f1_normalised_hz) || isfinite(js[i]->temperature_c);
+      any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
+      any_f = any_f || js[i]->n_fatigue > 0;
+    }
+  int nn = 0;
+  if (any_t)
+    notes[nn++] = sw_trc(tr, "overview",
+                         "f1 ref: f1 at the reference temperature (the calibration's temperature model).");
+  if (any_t) notes[nn++] = sw_trc(tr, "overview", "T: the period's median girder temperature.");
+  if (any_x)
+    notes[nn++] = sw_trc(tr, "overview",
+                         "*: temperature extrapolated, the period lies beyond the baseline's temperatures.");
+  if (any_f)
+    notes[nn++] =
+        sw_trc(tr, "overview",
+               "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.");
+  int ng = 0;
+  for (size_t i = 0; i < rows->n; i++)
+    for (size_t k = 0; js[i] && k < js[i]->n_findings && ng < IDX_MAX_ITEM_NOTES; k++) {
+      const sw_stored_finding_t *d = &js[i]->finding[k];
+      if (!questioned(d)) continue;
+      char who[96], alpha[32] = "";
+      span_who(&rows->row[i], line, tr, who, sizeof who);
+      if (isfinite(d->alpha_pct)) snprintf(alpha, sizeof alpha, " (α %.0f %%)", d->alpha_pct);
+      snprintf(
+          gnote[ng], sizeof gnote[ng],
+          d->cls == SW_FINDING_GAUGE_FAULT
+              ? sw_trc(
+                    tr, "overview",
+                    "?: %s, %s%s: possibly a fault of the gauge rather than a degradation; check the gauge.")
+              : sw_trc(
+                    tr, "overview",
+                    "?: %s, %s%s: a degradation or a fault of the gauge, not told apart; check the gauge."),
+          who, d->has_sensor ? d->sensor : "?", alpha);
+      notes[nn++] = gnote[ng++];
+    }
+  for (size_t i = 0; i < rows->n; i++)
+    for (size_t k = 0; js[i] && k < js[i]->n_sensors; k++) {
+      const sw_stored_sensor_t *g = &js[i]->sensor[k];
+      if (!g->attention || ng == IDX_MAX_ITEM_NOTES) continue;
+      char who[96];
+      span_who(&rows->row[i], line, tr, who, sizeof who);
+      char why[400];
+      sw_stored_sensor_why(js[i], g, tr, why, sizeof why);
+      snprintf(gnote[ng], sizeof gnote[ng], sw_trc(tr, "overview", "Gauge %s of %s needs attention: %s."),
+               g->id, who, why);
+      notes[nn++] = gnote[ng++];
+    }
+  return nn;
+}
+
 static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
                              const sw_stored_assessment_t *const *js, const char *line, const char *bridge,
                              const char *dir, const char *generated, const sw_tr_t *tr) {
@@ -410,62 +471,9 @@ static sw_status_t write_pdf(sw_ctx_t *ctx, const sw_index_rows_t *rows,
   if (rows->n == 0)
     idx_text(cr, l, x0, y, w, "DejaVu Sans 9", sw_trc(tr, "overview", "No span has been assessed yet."),
              false);
-  /* what the temperature and life columns hold, under the table when any row has them */
-  bool any_t = false, any_x = false, any_f = false;
-  for (size_t i = 0; i < rows->n; i++)
-    if (js[i]) {
-      any_t = any_t || isfinite(js[i]->f1_normalised_hz) || isfinite(js[i]->temperature_c);
-      any_x = any_x || (isfinite(js[i]->f1_normalised_hz) && js[i]->temperature_extrapolated);
-      any_f = any_f || js[i]->n_fatigue > 0;
-    }
-  /* the notes, then every finding not classed a degradation and every gauge needing
-   * attention with its reasons (the columns may be cut short) */
   const char *notes[4 + IDX_MAX_ITEM_NOTES];
-  char gnote[IDX_MAX_ITEM_NOTES][512];
-  int nn = 0;
-  if (any_t)
-    notes[nn++] = sw_trc(tr, "overview",
-                         "f1 ref: f1 at the reference temperature (the calibration's temperature model).");
-  if (any_t) notes[nn++] = sw_trc(tr, "overview", "T: the period's median girder temperature.");
-  if (any_x)
-    notes[nn++] = sw_trc(tr, "overview",
-                         "*: temperature extrapolated, the period lies beyond the baseline's temperatures.");
-  if (any_f)
-    notes[nn++] =
-        sw_trc(tr, "overview",
-               "Life (a): the governing fatigue detail's remaining life in years; —: no fatigue details.");
-  int ng = 0;
-  for (size_t i = 0; i < rows->n; i++)
-    for (size_t k = 0; js[i] && k < js[i]->n_findings && ng < IDX_MAX_ITEM_NOTES; k++) {
-      const sw_stored_finding_t *d = &js[i]->finding[k];
-      if (!questioned(d)) continue;
-      char who[96], alpha[32] = "";
-      span_who(&rows->row[i], line != NULL, tr, who, sizeof who);
-      if (isfinite(d->alpha_pct)) snprintf(alpha, sizeof alpha, " (α %.0f %%)", d->alpha_pct);
-      snprintf(
-          gnote[ng], sizeof gnote[ng],
-          d->cls == SW_FINDING_GAUGE_FAULT
-              ? sw_trc(
-                    tr, "overview",
-                    "?: %s, %s%s: possibly a fault of the gauge rather than a degradation; check the gauge.")
-              : sw_trc(
-                    tr, "overview",
-                    "?: %s, %s%s: a degradation or a fault of the gauge, not told apart; check the gauge."),
-          who, d->has_sensor ? d->sensor : "?", alpha);
-      notes[nn++] = gnote[ng++];
-    }
-  for (size_t i = 0; i < rows->n; i++)
-    for (size_t k = 0; js[i] && k < js[i]->n_sensors; k++) {
-      const sw_stored_sensor_t *g = &js[i]->sensor[k];
-      if (!g->attention || ng == IDX_MAX_ITEM_NOTES) continue;
-      char who[96];
-      span_who(&rows->row[i], line != NULL, tr, who, sizeof who);
-      char why[400];
-      sw_stored_sensor_why(js[i], g, tr, why, sizeof why);
-      snprintf(gnote[ng], sizeof gnote[ng], sw_trc(tr, "overview", "Gauge %s of %s needs attention: %s."),
-               g->id, who, why);
-      notes[nn++] = gnote[ng++];
-    }
+  idx_note_t gnote[IDX_MAX_ITEM_NOTES];
+  int nn = table_notes(rows, js, line != NULL, tr, notes, gnote);
   if (nn) {
     y += 4;
     if (y > IDX_PAGE_H - IDX_MARGIN - 11 * nn - IDX_ROW_H) {
