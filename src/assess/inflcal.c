@@ -305,7 +305,7 @@ static size_t share_update(const sw_infl_calibration_t *ic, const double *prior,
     for (size_t i = 0; i < K; i++)
       if (isfinite(ic->line[j].scale_ratio)) top = fmax(top, fabs(ic->line[j].model_ue_kN[i]));
   for (size_t j = 0; j < ic->n_lines; j++)
-    nl += isfinite(ic->line[j].scale_ratio);
+    if (isfinite(ic->line[j].scale_ratio)) nl++;
   for (size_t i = 0; i < K; i++) {
     double num = 0, den = 0;
     for (size_t j = 0; j < ic->n_lines; j++) {
