@@ -26,11 +26,12 @@ command -v valgrind > /dev/null || { echo "valgrind.sh: valgrind not installed (
 
 # Left out: test_render (OSMesa: llvmpipe's JIT and its threads, the module the stage
 # excludes) and test_pipeline (simulation, ingest and calibration end to end: minutes
-# under memcheck; it runs under the sanitizers like the command-line tests). The seven slowest programs run in their reduced mode (SW_VALGRIND=1, see
+# under memcheck; it runs under the sanitizers like the command-line tests). The eight slowest programs run in their reduced mode (SW_VALGRIND=1, see
 # tests/check.h: the same code paths and checks on a smaller problem; each says what
 # it reduces): test_calibrate (4 of 32 sensors), test_locate (6-passage periods, two
 # of the four cases), test_archive (1500 passages through the crash writers),
-# test_sim, test_model, test_features and test_deflection. Their full problems run
+# test_sim, test_model, test_features, test_deflection and test_unknown_train (the 80 m/s
+# statistics over eight more seeds left out). Their full problems run
 # under AddressSanitizer and UndefinedBehaviorSanitizer in scripts/test.sh.
 # test_plot (Cairo and Pango, no OSMesa) is in: about two minutes, beside the others.
 # Longest first: xargs starts them in this order, two at a time.

@@ -329,7 +329,8 @@ static void test_infl_lines(void) {
      * 1.3 %) */
     bool end = strcmp(l->sensor, "S01") == 0 || strcmp(l->sensor, "S32") == 0;
     CHECK_REL(l->scale_ratio, wrong ? 1.15 : 1.0, end ? 0.02 : 0.005);
-    CHECK(l->shape_pct < 1.0);
+    /* the shape needs the wheel share from every gauge's line (the reduced mode has 4) */
+    if (!check_reduced()) CHECK(l->shape_pct < 1.0);
     if (wrong) CHECK(l->calibrated && l->cv_cal_ue < 0.5 * l->cv_model_ue);
     /* where the model is right the calibrated line times the wheel share leaves the
      * noise, 0.01 µε, held out; the model's line, without the pattern, more */

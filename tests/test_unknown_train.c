@@ -245,6 +245,23 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   sw_record_destroy(r);
 }
 
+/* Eight more seeds at 80 m/s, both ways, and the spacings' rms over them. */
+static void eight_more_seeds(void) {
+  memset(sp_ss, 0, sizeof sp_ss);
+  memset(sp_n, 0, sizeof sp_n);
+  memset(sp_worst, 0, sizeof sp_worst);
+  for (unsigned s = 0; s < 8; s++) {
+    check_passage(&freight, 80, s % 2 ? -1 : 1, 30 + s);
+    check_passage(&railcar, 80, s % 2 ? -1 : 1, 40 + s);
+  }
+  for (size_t it = 0; it < 2; it++) {
+    double rms = sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN;
+    printf("%s at 80 m/s over eight seeds: spacings worst %.3f m, rms %.3f m\n", it ? "DMU2" : "FRT",
+           sp_worst[it], rms);
+    CHECK(rms <= 0.06);
+  }
+}
+
 int main(int argc, char **argv) {
   sw_ctx_init(&ctx);
   static char yaml_sim[16384];
@@ -286,20 +303,9 @@ int main(int argc, char **argv) {
   }
   /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms
    * (measured 0.045 and 0.041 m; 0.075 and 0.077 m before the kernels had the rail's
-   * load spreading and the modes) */
-  memset(sp_ss, 0, sizeof sp_ss);
-  memset(sp_n, 0, sizeof sp_n);
-  memset(sp_worst, 0, sizeof sp_worst);
-  for (unsigned s = 0; s < 8; s++) {
-    check_passage(&freight, 80, s % 2 ? -1 : 1, 30 + s);
-    check_passage(&railcar, 80, s % 2 ? -1 : 1, 40 + s);
-  }
-  for (size_t it = 0; it < 2; it++) {
-    double rms = sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN;
-    printf("%s at 80 m/s over eight seeds: spacings worst %.3f m, rms %.3f m\n", it ? "DMU2" : "FRT",
-           sp_worst[it], rms);
-    CHECK(rms <= 0.06);
-  }
+   * load spreading and the modes). The reduced mode (SW_VALGRIND=1) leaves them out:
+   * the same code paths as the four speeds above, statistics only. */
+  if (!check_reduced()) eight_more_seeds();
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(model);
