@@ -200,10 +200,13 @@ static void test_restraint_frequency(const sw_config_t *cfg) {
  * consistent loads are nodally exact and the gauge ends are nodes, so the mean
  * curvature over a gauge is exact but for the Cholesky solve's rounding; at κ = 1e4
  * the mid-span strain is a third of the simple span's (cancellation), so the
- * rounding is checked to STATIC_ROUNDING. */
+ * rounding is checked to STATIC_ROUNDING. The same restraint put on the
+ * unrestrained model's static solution by sw_span_static_restrained gives the same
+ * closed form. */
 static void test_restraint_strain(const sw_config_t *cfg) {
   const double q = 1.0e5, kappas[] = {0.0, 0.31, 1.0, 1e4};
   double prev_mid = INFINITY;
+  sw_bridge_model_t *m0 = build_at(cfg, NULL);
   for (size_t k = 0; k < sizeof kappas / sizeof kappas[0]; k++) {
     const sw_model_conditions_t c = {1.0, kappas[k]};
     sw_bridge_model_t *m = build_at(cfg, &c);
@@ -223,10 +226,28 @@ static void test_restraint_strain(const sw_config_t *cfg) {
     CHECK_REL(e[je], want_end, STATIC_ROUNDING);
     CHECK(e[jm] < prev_mid);
     prev_mid = e[jm];
+    /* the same restraint added to the unrestrained model by sw_span_static_restrained
+     * (the Woodbury identity; the model above assembled it into K) */
+    if (m0) {
+      const sw_span_model_t *s0 = &m0->spans[0];
+      double *u = calloc(s0->n_dof, sizeof *u);
+      if (u) {
+        sw_ctx_t ctx;
+        sw_ctx_init(&ctx);
+        sw_span_add_uniform_load(s0, q, u);
+        CHECK(sw_span_static_restrained(&ctx, s0, kappas[k], u, u) == SW_OK);
+        CHECK_REL(sw_span_sensor_strain(s0, (size_t)jm, u), want_mid, STATIC_ROUNDING);
+        CHECK_REL(sw_span_sensor_strain(s0, (size_t)je, u), want_end, STATIC_ROUNDING);
+        CHECK(sw_span_static_restrained(&ctx, s0, -0.1, u, u) == SW_EUSAGE);
+        CHECK_CONTAINS(ctx.msg, "-0.1");
+        free(u);
+      }
+    }
     if (kappas[k] == 0.0) CHECK(e[je] > 0);
     if (kappas[k] == 1e4) CHECK(e[je] < 0);
     sw_bridge_model_destroy(m);
   }
+  sw_bridge_model_destroy(m0);
 }
 
 /* sw_bridge_model_scaled against the model built at the same factor: the same

@@ -142,6 +142,52 @@ void sw_span_static(const sw_span_model_t *s, const double *f, double *u) {
                  (lapack_int)s->n_dof);
 }
 
+/* The rotation DOFs of the two bearing nodes (their deflection DOF removed); how
+ * many (2 on a span with both bearings meshed). */
+static size_t bearing_rotation_dofs(const sw_span_model_t *s, size_t d[2]) {
+  size_t nb = 0;
+  for (size_t i = 0; i < s->n_nodes && nb < 2; i++)
+    if (s->dof[2 * i] < 0 && s->dof[2 * i + 1] >= 0) d[nb++] = (size_t)s->dof[2 * i + 1];
+  return nb;
+}
+
+/* By the Woodbury identity: with U the two bearing rotations' unit vectors and k
+ * the spring, (K + k U Uᵀ)⁻¹ f = u₀ − Z (I/k + Uᵀ Z)⁻¹ Uᵀ u₀, u₀ = K⁻¹ f, Z = K⁻¹ U. */
+sw_status_t sw_span_static_restrained(sw_ctx_t *ctx, const sw_span_model_t *s, double kappa, const double *f,
+                                      double *u) {
+  if (!(kappa >= 0) || !isfinite(kappa))
+    return sw_fail(ctx, SW_EUSAGE, "end restraint %g: expected a restraint >= 0", kappa);
+  sw_span_static(s, f, u);
+  size_t d[2], nb = bearing_rotation_dofs(s, d);
+  double k = kappa * s->healthy.EI_Nm2 / s->span_m;
+  if (!(k > 0) || nb == 0) return SW_OK;
+  double *Z = sw_calloc(ctx, nb * s->n_dof, sizeof *Z);
+  if (!Z) return SW_ENOMEM;
+  for (size_t b = 0; b < nb; b++) {
+    Z[b * s->n_dof + d[b]] = 1.0;
+    sw_span_static(s, Z + b * s->n_dof, Z + b * s->n_dof);
+  }
+  /* the capacitance C = I/k + Uᵀ Z (nb × nb, symmetric) and y = C⁻¹ Uᵀ u₀ */
+  double C[4] = {0}, y[2];
+  for (size_t a = 0; a < nb; a++) {
+    for (size_t b = 0; b < nb; b++)
+      C[a * nb + b] = Z[b * s->n_dof + d[a]] + (a == b ? 1.0 / k : 0.0);
+    y[a] = u[d[a]];
+  }
+  if (nb == 1) {
+    y[0] /= C[0];
+  } else {
+    double det = C[0] * C[3] - C[1] * C[2], y0 = y[0];
+    y[0] = (C[3] * y0 - C[1] * y[1]) / det;
+    y[1] = (C[0] * y[1] - C[2] * y0) / det;
+  }
+  for (size_t b = 0; b < nb; b++)
+    for (size_t i = 0; i < s->n_dof; i++)
+      u[i] -= Z[b * s->n_dof + i] * y[b];
+  free(Z);
+  return SW_OK;
+}
+
 int sw_span_sensor_index(const sw_span_model_t *s, const char *id) {
   for (size_t j = 0; j < s->n_sensors; j++)
     if (strcmp(s->sensors[j]->id, id) == 0) return (int)j;

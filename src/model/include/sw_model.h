@@ -147,6 +147,13 @@ void sw_span_add_point_load(const sw_span_model_t *s, double x, double P_N, doub
 void sw_span_add_uniform_load(const sw_span_model_t *s, double q_N_m, double *f);
 /* Solves K u = f (static response); u and f may alias. */
 void sw_span_static(const sw_span_model_t *s, const double *f, double *u);
+/* The static response of s with the rotational restraint κ = k L / EI_healthy
+ * added at both bearings (as sw_bridge_model_create_at's end_restraint, on top of
+ * s's own), without building that model: K's factor and two more solves (the
+ * Woodbury identity). u and f may alias; κ 0 is sw_span_static. SW_EUSAGE for a
+ * negative restraint, SW_ENOMEM. */
+sw_status_t sw_span_static_restrained(sw_ctx_t *ctx, const sw_span_model_t *s, double kappa, const double *f,
+                                      double *u);
 
 /* Mean strain over the gauge of span sensor j (0 ≤ j < n_sensors) for u. */
 double sw_span_sensor_strain(const sw_span_model_t *s, size_t j, const double *u);
