@@ -59,6 +59,9 @@
 /* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
  * metres at line speed. */
 #define TMPL_STEP_M 0.1
+/* the share of the frozen girder's signature (tfit_solve) above which a passage's
+ * influence-line sums are left out of the calibration */
+#define FROZEN_SUMS_MAX 0.2
 /* The layout fit of a measured train (measure_layout, which says what each is). */
 #define LAYOUT_MAX_CH 4
 #define LAYOUT_STEP_M 0.1
@@ -134,7 +137,8 @@ typedef struct pattern {
 typedef struct tmpl {
   double u0;
   size_t n_grid;
-  double *H[2]; /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
+  double *H[2];  /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
+  double *Hf[2]; /* the same on the frozen girder (infl_f); NULL without a restraint */
 } tmpl_t;
 
 /* Influence lines of one span: static strain per newton at each sensor for a
@@ -158,8 +162,11 @@ struct sw_extractor {
   size_t max_samples, max_ch;
   double spread_m; /* the rail's load spreading at the girder ends, ±d (deconv_line_at) */
   span_infl_t *infl;
-  span_infl_t *wl; /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
-  il_grid_t *ilg;  /* per span */
+  span_infl_t *infl_f; /* the same with frozen bearings' restraint frozen_kappa (G NULL: none) */
+  double frozen_kappa;
+  span_infl_t wmix; /* the weighing's lines of a frozen passage (weigh_lines_frozen): room for any span's */
+  span_infl_t *wl;  /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
+  il_grid_t *ilg;   /* per span */
   pattern_t *pat;
   size_t n_pat;
   tmpl_t *tm; /* n_spans × n_pat */
@@ -194,6 +201,11 @@ void sw_extractor_destroy(sw_extractor_t *x) {
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->infl[i].G);
   free(x->infl);
+  if (x->infl_f)
+    for (size_t i = 0; i < x->model->n_spans; i++)
+      free(x->infl_f[i].G);
+  free(x->infl_f);
+  free(x->wmix.G);
   if (x->wl)
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->wl[i].G);
@@ -204,8 +216,10 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   free(x->ilg);
   if (x->tm)
     for (size_t i = 0; i < x->model->n_spans * x->n_pat; i++) {
-      free(x->tm[i].H[0]);
-      free(x->tm[i].H[1]);
+      for (int d = 0; d < 2; d++) {
+        free(x->tm[i].H[d]);
+        free(x->tm[i].Hf[d]);
+      }
     }
   free(x->tm);
   free(x->pat);
@@ -324,7 +338,7 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
   for (size_t i = 0; i < m->n_spans; i++) {
     const sw_span_model_t *s = &m->spans[i];
     if (!s->n_sensors) continue;
-    const span_infl_t *in = &x->infl[i];
+    const span_infl_t *in = &x->infl[i], *inf = &x->infl_f[i];
     for (size_t p = 0; p < x->n_pat; p++) {
       const pattern_t *pt = &x->pat[p];
       tmpl_t *t = &x->tm[i * x->n_pat + p];
@@ -336,10 +350,35 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
         if (!t->H[d]) return SW_ENOMEM;
         for (size_t j = 0; j < s->n_sensors; j++)
           signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
+        if (!inf->G) continue;
+        t->Hf[d] = sw_calloc(ctx, s->n_sensors * t->n_grid, sizeof(double));
+        if (!t->Hf[d]) return SW_ENOMEM;
+        for (size_t j = 0; j < s->n_sensors; j++)
+          signature_row(s, inf, pt, t, j, d, t->Hf[d] + j * t->n_grid);
       }
     }
   }
   return SW_OK;
+}
+
+/* The influence lines of span s into in, by reciprocity: the static strain at a
+ * sensor for a unit load at x is N(x)·h with h = K⁻¹ (the sensor's strain row)ᵀ;
+ * with the bearings' rotational restraint kappa (> 0: frozen bearings and track,
+ * sw_span_static_restrained) where kappa > 0. */
+static sw_status_t span_influence_lines(sw_ctx_t *ctx, const sw_span_model_t *s, double kappa,
+                                        span_infl_t *in) {
+  in->x0 = -s->overhang_start_m;
+  in->n_grid = (size_t)floor((s->length_m) / INFL_STEP_M) + 1;
+  in->G = sw_calloc(ctx, (s->n_sensors ? s->n_sensors : 1) * in->n_grid, sizeof(double));
+  double *h = sw_calloc(ctx, s->n_dof ? s->n_dof : 1, sizeof(double));
+  sw_status_t st = in->G && h ? SW_OK : SW_ENOMEM;
+  for (size_t j = 0; st == SW_OK && j < s->n_sensors; j++) {
+    st = sw_span_static_restrained(ctx, s, kappa, s->strain_op + j * s->n_dof, h);
+    for (size_t g = 0; st == SW_OK && g < in->n_grid; g++)
+      in->G[j * in->n_grid + g] = assess_influence_at(s, h, in->x0 + (double)g * INFL_STEP_M);
+  }
+  free(h);
+  return st;
 }
 
 static sw_status_t make_filter(sw_ctx_t *ctx, sw_filter_kind_t kind, double lo, double hi, double rate,
@@ -371,26 +410,20 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
   sw_status_t st = add_patterns(ctx, x, model->cfg, lib);
   x->infl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl) : NULL;
   if (st == SW_OK && !x->infl) st = SW_ENOMEM;
-  /* influence lines by reciprocity: the static strain at a sensor for a unit load
-   * at x is N(x)·h with h = K⁻¹ (the sensor's strain row)ᵀ */
+  x->infl_f = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl_f) : NULL;
+  if (st == SW_OK && !x->infl_f) st = SW_ENOMEM;
+  x->frozen_kappa = model->cfg->environment.frozen_restraint;
+  size_t n_mix = 0;
   for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
-    const sw_span_model_t *s = &model->spans[i];
-    span_infl_t *in = &x->infl[i];
-    in->x0 = -s->overhang_start_m;
-    in->n_grid = (size_t)floor((s->length_m) / INFL_STEP_M) + 1;
-    in->G = sw_calloc(ctx, (s->n_sensors ? s->n_sensors : 1) * in->n_grid, sizeof(double));
-    double *h = sw_calloc(ctx, s->n_dof, sizeof(double));
-    if (!in->G || !h) {
-      free(h);
-      st = SW_ENOMEM;
-      break;
-    }
-    for (size_t j = 0; j < s->n_sensors; j++) {
-      sw_span_static(s, s->strain_op + j * s->n_dof, h);
-      for (size_t g = 0; g < in->n_grid; g++)
-        in->G[j * in->n_grid + g] = assess_influence_at(s, h, in->x0 + (double)g * INFL_STEP_M);
-    }
-    free(h);
+    st = span_influence_lines(ctx, &model->spans[i], 0, &x->infl[i]);
+    if (st == SW_OK && x->frozen_kappa > 0)
+      st = span_influence_lines(ctx, &model->spans[i], x->frozen_kappa, &x->infl_f[i]);
+    size_t nm = model->spans[i].n_sensors * x->infl[i].n_grid;
+    if (nm > n_mix) n_mix = nm;
+  }
+  if (st == SW_OK && x->frozen_kappa > 0 && n_mix) {
+    x->wmix.G = sw_calloc(ctx, n_mix, sizeof *x->wmix.G);
+    if (!x->wmix.G) st = SW_ENOMEM;
   }
   x->wl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->wl) : NULL;
   x->ilg = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->ilg) : NULL;
@@ -694,29 +727,62 @@ typedef struct tfit {
   size_t n, k0, k1, step;
   double Ts;
   unsigned evals;
+  bool frozen; /* fit the frozen girder's signature too (t->Hf): a mix of the two */
 } tfit_t;
 
-/* <Py, Pp>² / <Pp, Pp> and λ = <Py, Pp>/<Pp, Pp> for the signature p at speed v
+/* The signature's loads a (of the free girder's p) and b (of the frozen girder's q)
+ * that best explain the projected strain from the normal equations G = [<Pp,Pp>
+ * <Pp,Pq>; · <Pq,Pq>], r = [<Py,Pp>, <Py,Pq>], with a and b of one sign (the restraint
+ * is a share within [0, 1] of the frozen one's): the unconstrained solution when it
+ * has, else the better of the two alone. Returns what they explain, a r₀ + b r₁. */
+static double tfit_solve(const double G[3], const double r[2], double coef[2]) {
+  double det = G[0] * G[2] - G[1] * G[1];
+  if (det > 1e-9 * G[0] * G[2]) {
+    double a = (G[2] * r[0] - G[1] * r[1]) / det, b = (G[0] * r[1] - G[1] * r[0]) / det;
+    if (a * b >= 0) {
+      coef[0] = a, coef[1] = b;
+      return a * r[0] + b * r[1];
+    }
+  }
+  double c0 = G[0] > 0 ? r[0] * r[0] / G[0] : 0, c1 = G[2] > 0 ? r[1] * r[1] / G[2] : 0;
+  if (c1 > c0) {
+    coef[0] = 0, coef[1] = r[1] / G[2];
+    return c1;
+  }
+  coef[0] = G[0] > 0 ? r[0] / G[0] : 0, coef[1] = 0;
+  return c0;
+}
+
+/* What the signature explains of the strain, <Py, Pp>² / <Pp, Pp>, and its loads'
+ * factor λ = <Py, Pp>/<Pp, Pp> in coef[0] (coef[1] 0), for the signature p at speed v
  * entering at t0, where P removes the first mode's shape from the sensor vector at
- * each instant: the bridge's vibration in its first mode (strong near resonance)
- * is not in a quasi-static signature and would pull the fit. *yy gets <Py, Py>. */
-static double tfit_eval(tfit_t *f, double v, double t0, double *lambda, double *yy) {
-  double yp = 0, pp = 0, y2 = 0;
+ * each instant: the bridge's vibration in its first mode (strong near resonance) is
+ * not in a quasi-static signature and would pull the fit. With f->frozen the
+ * signature is a mix a p + b q of the free girder's and the frozen girder's
+ * (tfit_solve): frozen bearings and track restrain the ends and change the strain's
+ * shape (less at mid-span and near the bearings), and a known train must still be
+ * recognised in winter. *yy gets <Py, Py>; coef may be NULL. */
+static double tfit_eval(tfit_t *f, double v, double t0, double coef[2], double *yy) {
+  double G[3] = {0}, r[2] = {0}, y2 = 0;
   const tmpl_t *t = f->t;
   double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d];
+  const double *H0 = t->H[f->d], *F0 = f->frozen ? t->Hf[f->d] : NULL;
   for (size_t k = f->k0; k < f->k1; k += f->step) {
     double g = (v * ((double)k * f->Ts - t0) - t->u0) * inv;
     int inside = g >= 0 && g < (double)(t->n_grid - 1);
     size_t i = inside ? (size_t)g : 0;
     double fr = inside ? g - (double)i : 0;
-    double syp = 0, sy = 0, sp = 0, spp = 0, syy = 0;
+    double syp = 0, sy = 0, sp = 0, spp = 0, syy = 0, syq = 0, sq = 0, spq = 0, sqq = 0;
     for (size_t q = 0; q < f->nch; q++) {
       size_t c = f->chs[q];
-      double pv = 0;
+      double pv = 0, qv = 0;
       if (inside) {
         const double *H = H0 + (size_t)f->sensor[c] * t->n_grid;
         pv = H[i] + fr * (H[i + 1] - H[i]);
+        if (F0) {
+          const double *F = F0 + (size_t)f->sensor[c] * t->n_grid;
+          qv = F[i] + fr * (F[i + 1] - F[i]);
+        }
       }
       double y = f->yl[c * f->n + k], u = f->unit[q];
       syp += y * pv;
@@ -724,15 +790,28 @@ static double tfit_eval(tfit_t *f, double v, double t0, double *lambda, double *
       syy += y * y;
       sy += u * y;
       sp += u * pv;
+      if (F0) {
+        syq += y * qv;
+        spq += pv * qv;
+        sqq += qv * qv;
+        sq += u * qv;
+      }
     }
-    yp += syp - sy * sp;
-    pp += spp - sp * sp;
+    r[0] += syp - sy * sp;
+    G[0] += spp - sp * sp;
     y2 += syy - sy * sy;
+    if (F0) {
+      r[1] += syq - sy * sq;
+      G[1] += spq - sp * sq;
+      G[2] += sqq - sq * sq;
+    }
   }
   f->evals++;
-  if (lambda) *lambda = pp > 0 ? yp / pp : 0;
   if (yy) *yy = y2;
-  return pp > 0 ? yp * yp / pp : 0;
+  double c[2] = {G[0] > 0 ? r[0] / G[0] : 0, 0};
+  double C = F0 ? tfit_solve(G, r, c) : G[0] > 0 ? r[0] * r[0] / G[0] : 0;
+  if (coef) coef[0] = c[0], coef[1] = c[1];
+  return C;
 }
 
 /* The first strain mode shape over the given channels, scaled to unit length. */
@@ -758,11 +837,11 @@ static double tfit_nlopt(unsigned nx, const double *xx, double *grad, void *data
  * the sensors of the largest residual (TRIM_SHARE of them) left out: a local
  * degradation changes the strain at a sensor or two, and must not make a train
  * unrecognisable. */
-static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, double lambda, double *rs,
+static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, const double coef[2], double *rs,
                                  double *ys) {
   const tmpl_t *t = f->t;
   double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d];
+  const double *H0 = t->H[f->d], *F0 = f->frozen ? t->Hf[f->d] : NULL;
   memset(rs, 0, f->nch * sizeof *rs);
   memset(ys, 0, f->nch * sizeof *ys);
   double pv[SW_LOCATE_MAX_SENSORS];
@@ -772,14 +851,18 @@ static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, double la
     size_t i = inside ? (size_t)g : 0;
     double fr = inside ? g - (double)i : 0, sy = 0, sp = 0;
     for (size_t q = 0; q < f->nch; q++) {
-      const double *H = H0 + (size_t)f->sensor[f->chs[q]] * t->n_grid;
-      pv[q] = inside ? H[i] + fr * (H[i + 1] - H[i]) : 0;
+      size_t j = (size_t)f->sensor[f->chs[q]];
+      const double *H = H0 + j * t->n_grid, *F = F0 ? F0 + j * t->n_grid : NULL;
+      /* the fitted signature: λ p, or a p + b q */
+      pv[q] = !inside ? 0
+                      : coef[0] * (H[i] + fr * (H[i + 1] - H[i])) +
+                            (F ? coef[1] * (F[i] + fr * (F[i + 1] - F[i])) : 0);
       sy += f->unit[q] * f->yl[f->chs[q] * f->n + k];
       sp += f->unit[q] * pv[q];
     }
     for (size_t q = 0; q < f->nch; q++) {
       double py = f->yl[f->chs[q] * f->n + k] - f->unit[q] * sy, pp = pv[q] - f->unit[q] * sp;
-      double r = py - lambda * pp;
+      double r = py - pp;
       rs[q] += r * r;
       ys[q] += py * py;
     }
@@ -804,6 +887,7 @@ typedef struct tresult {
   size_t pattern;
   int dir;
   double v, t0, lambda, resid; /* resid: |y − λp|² / |y|², trimmed (tfit_trimmed_resid) */
+  double frozen_share;         /* b / (a + b) of a mixed fit (tfit_solve); 0 without one */
   double full;                 /* the same over all sensors: the trains are told apart by it */
   double floor;                /* the share noise alone would leave */
 } tresult_t;
@@ -916,16 +1000,16 @@ static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t 
     if (nlopt_optimize(opt, xx, &val) < 0) xx[0] = b->v, xx[1] = b->t0;
     nlopt_destroy(opt);
   }
-  double lam, yy;
+  double coef[2], yy;
   fd->step = 1;
-  double C = tfit_eval(fd, xx[0], xx[1], &lam, &yy);
+  double C = tfit_eval(fd, xx[0], xx[1], coef, &yy);
   /* noise floor: the quiet record's variance (low-passed, first mode removed,
    * nh − 1 degrees of freedom per instant) over the samples fitted */
   double var = quiet_variance(x, fd->chs, nh, fd->n, ka);
   double floor_share = yy > 0 ? var * (double)(nh > 1 ? nh - 1 : 1) * (double)(fd->k1 - fd->k0) / yy : 0;
   double full = yy > 0 ? 1 - C / yy : INFINITY;
   double rs[SW_LOCATE_MAX_SENSORS], ys[SW_LOCATE_MAX_SENSORS];
-  double resid = nh <= SW_LOCATE_MAX_SENSORS ? tfit_trimmed_resid(fd, xx[0], xx[1], lam, rs, ys) : full;
+  double resid = nh <= SW_LOCATE_MAX_SENSORS ? tfit_trimmed_resid(fd, xx[0], xx[1], coef, rs, ys) : full;
   if (full < res->full) {
     res->full = full;
     res->found = 1;
@@ -933,7 +1017,9 @@ static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t 
     res->dir = b->d == 0 ? 1 : -1;
     res->v = xx[0];
     res->t0 = xx[1];
-    res->lambda = lam;
+    /* the loads' factor: the frozen signature is the same train's, of the same loads */
+    res->lambda = coef[0] + coef[1];
+    res->frozen_share = coef[0] + coef[1] != 0 ? coef[1] / (coef[0] + coef[1]) : 0;
     res->resid = resid;
     res->floor = floor_share;
   }
@@ -969,7 +1055,7 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
     if (v0 < 0.8 * x->opt.speed_min_mps || v0 > 1.25 * x->opt.speed_max_mps) continue;
     for (int d = 0; d < 2; d++) {
       if (dir_only >= 0 && d != dir_only) continue;
-      tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0};
+      tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, false};
       coarse_pattern_scan(&fd, p, d, v0, ta, best);
     }
   }
@@ -980,11 +1066,13 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
      * no library) is not refined: refining takes a known train from about a third
      * unexplained to a few per cent, never from over TEMPLATE_HOPELESS */
     double yy = 0;
-    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0};
+    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, false};
     tfit_eval(&fc, best[b].v, best[b].t0, NULL, &yy);
     if (yy > 0 && 1 - best[b].C / yy > TEMPLATE_HOPELESS) continue;
     size_t fine = (size_t)(x->rate_hz / FINE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / FINE_RATE_HZ) : 1;
-    tfit_t fd = {t, best[b].d, chs, nh, x->ch_sensor, x->yl, uall, n, k0, k1, fine, Ts, 0};
+    /* refined as a mix of the free and the frozen girder's signatures: the coarse
+     * search finds a frozen girder's train by its timing */
+    tfit_t fd = {t, best[b].d, chs, nh, x->ch_sensor, x->yl, uall, n, k0, k1, fine, Ts, 0, t->Hf[0] != NULL};
     refine_candidate(x, &fd, &best[b], ka, res);
   }
 }
@@ -3186,6 +3274,20 @@ static const span_infl_t *weigh_lines(const sw_extractor_t *x, const sw_span_mod
   return w->G ? w : &x->infl[sp->number - 1];
 }
 
+/* weigh_lines of a passage whose signature fitted as a share phi of the frozen
+ * girder's (tresult_t.frozen_share): those lines plus phi times what the restraint
+ * changes in the model's (infl_f less infl), in x->wmix; weigh_lines' own when phi is
+ * 0 or the span has no frozen lines. */
+static const span_infl_t *weigh_lines_frozen(sw_extractor_t *x, const sw_span_model_t *sp, double phi) {
+  const span_infl_t *w = weigh_lines(x, sp), *m = &x->infl[sp->number - 1], *fz = &x->infl_f[sp->number - 1];
+  if (!(phi > 0) || !fz->G || !x->wmix.G || w->n_grid != m->n_grid || fz->n_grid != m->n_grid) return w;
+  x->wmix.x0 = w->x0;
+  x->wmix.n_grid = w->n_grid;
+  for (size_t i = 0; i < sp->n_sensors * w->n_grid; i++)
+    x->wmix.G[i] = w->G[i] + phi * (fz->G[i] - m->G[i]);
+  return &x->wmix;
+}
+
 /* The girder's first mode in the weighing (issue 21). Near 81.6 m/s a harmonic of a
  * 20 m car meets the first frequency (8.16 Hz on the preset) and the vibration, which
  * the 20 Hz low-pass keeps, was read as load: up to 15 % moved between neighbouring
@@ -3414,10 +3516,10 @@ static double mean_axle_load_kN(const sw_passage_features_t *f) {
  * the passage's axles (axle_m: known or measured; bp the recognised train's pattern,
  * measured for a measured layout, which has its bogies and vehicles already) by
  * weigh_solve (weigh.c). Without a solution the loads stay NAN. */
-static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                               const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
-                               double t0, int dir, const double *axle_m, const pattern_t *bp, bool measured,
-                               sw_passage_features_t *f) {
+static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const span_infl_t *in,
+                               const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t n, size_t f0,
+                               size_t f1, double v, double t0, int dir, const double *axle_m,
+                               const pattern_t *bp, bool measured, sw_passage_features_t *f) {
   weigh_normal_t ne;
   size_t na = f->n_axles;
   /* a known train's bogies and vehicles are its cars'; a measured layout has its own */
@@ -3428,7 +3530,6 @@ static sw_status_t weigh_axles(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_
   } else if (!measured) {
     group_axles(x->opt.bogie_max_m, f);
   }
-  const span_infl_t *in = weigh_lines(x, sp);
   sw_status_t st = load_normal_in(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
   if (st != SW_OK) return st;
   st = load_vibration(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, na, &ne);
@@ -3462,17 +3563,23 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
                              double t0, int dir, const double *axle_m, const pattern_t *bp,
                              sw_passage_features_t *f);
 
-/* weigh_axles on the extractor's clock of its weighing (sw_extractor_weigh_seconds);
- * then an identified train's influence-line sums for the calibration (infl_sums) on
- * theirs (sw_extractor_infl_seconds). */
+/* weigh_axles on the extractor's clock of its weighing (sw_extractor_weigh_seconds),
+ * through the lines of a girder frozen by the share phi of its signature
+ * (weigh_lines_frozen); then an identified train's influence-line sums for the
+ * calibration (infl_sums) on theirs (sw_extractor_infl_seconds), unless its girder
+ * was frozen by more than FROZEN_SUMS_MAX: the calibration is of the free girder's
+ * lines. */
 static sw_status_t weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                                size_t nh, size_t n, size_t f0, size_t f1, double v, double t0, int dir,
-                               const double *axle_m, const pattern_t *bp, bool measured,
+                               const double *axle_m, const pattern_t *bp, bool measured, double phi,
                                sw_passage_features_t *f) {
   double start = sw_clock_s();
-  sw_status_t st = weigh_axles(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, measured, f);
+  const span_infl_t *in = weigh_lines_frozen(x, sp, phi);
+  sw_status_t st = weigh_axles(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, measured, f);
   x->weigh_s += sw_clock_s() - start;
-  if (st != SW_OK || !bp || measured || strcmp(f->train, bp->name) != 0 || bp->n != f->n_axles) return st;
+  if (st != SW_OK || !bp || measured || strcmp(f->train, bp->name) != 0 || bp->n != f->n_axles ||
+      phi > FROZEN_SUMS_MAX)
+    return st;
   start = sw_clock_s();
   st = infl_sums(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, f);
   x->infl_s += sw_clock_s() - start;
@@ -4833,7 +4940,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
   /* every axle weighed, the train known or measured; the load index */
-  if (np) st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured, f);
+  if (np)
+    st = weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured,
+                     have_t ? tr.frozen_share : 0, f);
   if (st != SW_OK) return discard(f, chs, st);
   f->load_index = have_t     ? signature_load_index(bp, tr.lambda)
                   : measured ? mean_axle_load_kN(f)
