@@ -138,8 +138,8 @@ void sw_span_add_uniform_load(const sw_span_model_t *s, double q, double *f) {
 
 void sw_span_static(const sw_span_model_t *s, const double *f, double *u) {
   if (u != f) memcpy(u, f, s->n_dof * sizeof *u);
-  LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', (lapack_int)s->n_dof, 1, s->K_chol, (lapack_int)s->n_dof, u,
-                 (lapack_int)s->n_dof);
+  LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', (lapack_int)s->n_dof, (lapack_int)s->kd, 1, s->K_chol,
+                 (lapack_int)(s->kd + 1), u, (lapack_int)s->n_dof);
 }
 
 /* The rotation DOFs of the two bearing nodes (their deflection DOF removed); how
@@ -327,6 +327,8 @@ static void add_end_restraint(sw_span_model_t *s) {
   }
 }
 
+static sw_status_t factor_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, unsigned want_modes);
+
 /* Assembles K and M, applies the bearings, factors K and solves the eigenproblem. */
 static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const sw_cfg_section_t *sec,
                                       const zone_t *z, size_t nz, unsigned want_modes) {
@@ -355,8 +357,7 @@ static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const s
   s->n_dof = n;
   s->K = sw_calloc(ctx, n * n, sizeof(double));
   s->M = sw_calloc(ctx, n * n, sizeof(double));
-  s->K_chol = sw_calloc(ctx, n * n, sizeof(double));
-  if (!s->K || !s->M || !s->K_chol) return SW_ENOMEM;
+  if (!s->K || !s->M) return SW_ENOMEM;
   for (size_t e = 0; e < s->n_elem; e++) {
     double h = s->x_node[e + 1] - s->x_node[e], EI = s->EI_elem[e], mu = s->mass_kg_m;
     double c = EI / (h * h * h), m = mu * h / 420.0;
@@ -380,52 +381,94 @@ static sw_status_t assemble_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, const s
     }
   }
   add_end_restraint(s);
-  memcpy(s->K_chol, s->K, n * n * sizeof(double));
-  lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, s->K_chol, (lapack_int)n);
-  if (info != 0)
-    return sw_fail(ctx, SW_ENUMERIC, "span %u: stiffness matrix not positive definite (dpotrf info %d)",
-                   s->number, (int)info);
+  return factor_and_solve(ctx, s, want_modes);
+}
 
-  double *A = sw_calloc(ctx, n * n, sizeof(double));
-  double *B = sw_calloc(ctx, n * n, sizeof(double));
-  double *w = sw_calloc(ctx, n, sizeof(double));
-  if (!A || !B || !w) {
-    free(A);
-    free(B);
-    free(w);
-    return SW_ENOMEM;
+/* The band of K and M: the most DOFs apart that either couples (3 for Hermite beam
+ * elements with the DOFs numbered node by node). */
+static size_t band_width(const sw_span_model_t *s) {
+  size_t n = s->n_dof, kd = 0;
+  for (size_t j = 0; j < n; j++)
+    for (size_t i = j + kd + 1; i < n; i++)
+      if (s->K[j * n + i] != 0 || s->M[j * n + i] != 0) kd = i - j;
+  return kd;
+}
+
+/* A's lower band (kd) in LAPACK's band storage: ab[(i − j) + j (kd + 1)] = A_ij. */
+static void to_band(const double *A, size_t n, size_t kd, double *ab) {
+  for (size_t j = 0; j < n; j++)
+    for (size_t i = j; i < n && i <= j + kd; i++)
+      ab[(i - j) + j * (kd + 1)] = A[j * n + i];
+}
+
+/* K's Cholesky factor in band storage (K_chol, for the static solutions: LAPACK's
+ * dpbtrf) and the lowest want_modes modes of K φ = ω² M φ, M-orthonormal, by
+ * LAPACK's banded generalised solver for selected eigenpairs (dsbgvx): K and M are
+ * banded, and the few lowest modes of a band are found in a small fraction of the
+ * dense solver's time (which computed all n; the calibration builds hundreds of
+ * models). Solved as M z = μ K z for the largest μ = 1/ω²: the solver's error is
+ * relative to the largest eigenvalue, which in K φ = ω² M φ is the mesh's highest
+ * mode (some 10¹¹ times the first on a gauge-refined mesh: the first frequency was
+ * 6e-6 off) and here is the first mode itself. zᵀ K z = 1, so φ = z ω. */
+static sw_status_t factor_and_solve(sw_ctx_t *ctx, sw_span_model_t *s, unsigned want_modes) {
+  size_t n = s->n_dof, kd = band_width(s), ld = kd + 1;
+  s->kd = kd;
+  s->K_chol = sw_calloc(ctx, ld * n, sizeof(double));
+  double *ab = sw_calloc(ctx, ld * n, sizeof(double)), *bb = sw_calloc(ctx, ld * n, sizeof(double));
+  double *w = sw_calloc(ctx, n, sizeof(double)), *q = sw_calloc(ctx, n * n, sizeof(double));
+  size_t nm = want_modes < n ? want_modes : n;
+  double *z = sw_calloc(ctx, n * (nm ? nm : 1), sizeof(double));
+  lapack_int *ifail = sw_calloc(ctx, n, sizeof *ifail);
+  sw_status_t st = s->K_chol && ab && bb && w && q && z && ifail ? SW_OK : SW_ENOMEM;
+  if (st == SW_OK) {
+    to_band(s->K, n, kd, s->K_chol);
+    lapack_int info =
+        LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, (lapack_int)kd, s->K_chol, (lapack_int)ld);
+    if (info != 0)
+      st = sw_fail(ctx, SW_ENUMERIC, "span %u: stiffness matrix not positive definite (dpbtrf info %d)",
+                   s->number, (int)info);
   }
-  memcpy(A, s->K, n * n * sizeof(double));
-  memcpy(B, s->M, n * n * sizeof(double));
-  info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, A, (lapack_int)n, B, (lapack_int)n, w);
-  sw_status_t st = SW_OK;
-  if (info != 0) {
-    st = sw_fail(ctx, SW_ENUMERIC, "span %u: eigensolution failed (dsygvd info %d)", s->number, (int)info);
-  } else {
-    size_t nm = want_modes < n ? want_modes : n;
+  lapack_int m = 0;
+  if (st == SW_OK && nm > 0) {
+    to_band(s->M, n, kd, ab);
+    to_band(s->K, n, kd, bb);
+    lapack_int info = LAPACKE_dsbgvx(LAPACK_COL_MAJOR, 'V', 'I', 'L', (lapack_int)n, (lapack_int)kd,
+                                     (lapack_int)kd, ab, (lapack_int)ld, bb, (lapack_int)ld, q, (lapack_int)n,
+                                     0.0, 0.0, (lapack_int)(n - nm + 1), (lapack_int)n,
+                                     2 * LAPACKE_dlamch('S'), &m, w, z, (lapack_int)n, ifail);
+    for (size_t r = 0; info == 0 && (size_t)m == nm && r < nm; r++)
+      if (!(w[r] > 0)) info = -100; /* K and M positive definite: every μ > 0 */
+    if (info != 0 || (size_t)m != nm)
+      st = sw_fail(ctx, SW_ENUMERIC, "span %u: eigensolution failed (dsbgvx info %d)", s->number, (int)info);
+  }
+  if (st == SW_OK) {
     s->n_modes = nm;
-    s->omega_rad_s = sw_calloc(ctx, nm, sizeof(double));
-    s->freq_hz = sw_calloc(ctx, nm, sizeof(double));
-    s->phi = sw_calloc(ctx, n * nm, sizeof(double));
+    s->omega_rad_s = sw_calloc(ctx, nm ? nm : 1, sizeof(double));
+    s->freq_hz = sw_calloc(ctx, nm ? nm : 1, sizeof(double));
+    s->phi = sw_calloc(ctx, n * (nm ? nm : 1), sizeof(double));
     if (!s->omega_rad_s || !s->freq_hz || !s->phi) st = SW_ENOMEM;
-    for (size_t r = 0; st == SW_OK && r < nm; r++) {
-      s->omega_rad_s[r] = sqrt(fmax(w[r], 0.0));
-      s->freq_hz[r] = s->omega_rad_s[r] / (2 * SW_PI);
-      double *col = A + r * n;
-      /* deterministic sign: the largest deflection DOF points down (positive) */
-      double big = 0;
-      for (size_t i = 0; i < s->n_nodes; i++) {
-        int d = s->dof[2 * i];
-        if (d >= 0 && fabs(col[d]) > fabs(big)) big = col[d];
-      }
-      double sg = big < 0 ? -1.0 : 1.0;
-      for (size_t i = 0; i < n; i++)
-        s->phi[r * n + i] = sg * col[i];
-    }
   }
-  free(A);
-  free(B);
+  for (size_t r = 0; st == SW_OK && r < nm; r++) {
+    /* ascending μ: the first mode last */
+    s->omega_rad_s[r] = 1.0 / sqrt(w[nm - 1 - r]);
+    s->freq_hz[r] = s->omega_rad_s[r] / (2 * SW_PI);
+    double *col = z + (nm - 1 - r) * n;
+    /* deterministic sign: the largest deflection DOF points down (positive) */
+    double big = 0;
+    for (size_t i = 0; i < s->n_nodes; i++) {
+      int d = s->dof[2 * i];
+      if (d >= 0 && fabs(col[d]) > fabs(big)) big = col[d];
+    }
+    double sg = (big < 0 ? -1.0 : 1.0) * s->omega_rad_s[r];
+    for (size_t i = 0; i < n; i++)
+      s->phi[r * n + i] = sg * col[i];
+  }
+  free(ab);
+  free(bb);
   free(w);
+  free(q);
+  free(z);
+  free(ifail);
   return st;
 }
 
@@ -591,7 +634,7 @@ static int span_copy_arrays(sw_ctx_t *ctx, const sw_span_model_t *r, const sw_se
   s->dof = dup_array(ctx, r->dof, 2 * r->n_nodes, sizeof(int), &ok);
   s->K = dup_array(ctx, r->K, nd * nd, sizeof(double), &ok);
   s->M = dup_array(ctx, r->M, nd * nd, sizeof(double), &ok);
-  s->K_chol = dup_array(ctx, r->K_chol, nd * nd, sizeof(double), &ok);
+  s->K_chol = dup_array(ctx, r->K_chol, (r->kd + 1) * nd, sizeof(double), &ok);
   s->omega_rad_s = dup_array(ctx, r->omega_rad_s, nm, sizeof(double), &ok);
   s->freq_hz = dup_array(ctx, r->freq_hz, nm, sizeof(double), &ok);
   s->phi = dup_array(ctx, r->phi, nd * nm, sizeof(double), &ok);
@@ -609,13 +652,13 @@ static int span_copy_arrays(sw_ctx_t *ctx, const sw_span_model_t *r, const sw_se
  * the same M-orthonormal modes and the Cholesky factor √f L₀. */
 static void span_scale(sw_span_model_t *s, double f) {
   double rf = sqrt(f);
-  size_t nd2 = s->n_dof * s->n_dof;
+  size_t nd2 = s->n_dof * s->n_dof, nb = (s->kd + 1) * s->n_dof;
   for (size_t e = 0; e < s->n_elem; e++)
     s->EI_elem[e] *= f;
-  for (size_t i = 0; s->K && i < nd2; i++) {
+  for (size_t i = 0; s->K && i < nd2; i++)
     s->K[i] *= f;
+  for (size_t i = 0; s->K_chol && i < nb; i++)
     s->K_chol[i] *= rf;
-  }
   for (size_t r = 0; r < s->n_modes; r++) {
     s->omega_rad_s[r] *= rf;
     s->freq_hz[r] *= rf;

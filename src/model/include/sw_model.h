@@ -64,8 +64,10 @@ typedef struct sw_span_model {
   double *EI_elem, *z_na_elem; /* per element, with damage */
   int *dof;                    /* 2 per node: free-DOF index, or -1 where a bearing fixes it */
   size_t n_dof;
-  double *K, *M;  /* reduced stiffness and consistent mass */
-  double *K_chol; /* Cholesky factor of K (lower), for static solutions */
+  double *K, *M; /* reduced stiffness and consistent mass */
+  size_t kd;     /* their band: the most DOFs apart that they couple */
+  double
+      *K_chol; /* Cholesky factor of K (lower) in LAPACK's band storage, kd + 1 rows, for static solutions */
 
   size_t n_modes;
   double *omega_rad_s; /* ascending */
