@@ -137,8 +137,7 @@ typedef struct pattern {
 typedef struct tmpl {
   double u0;
   size_t n_grid;
-  double *H[2];  /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
-  double *Hf[2]; /* the same on the frozen girder (infl_f); NULL without a restraint */
+  double *H[2]; /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
 } tmpl_t;
 
 /* Influence lines of one span: static strain per newton at each sensor for a
@@ -169,7 +168,11 @@ struct sw_extractor {
   il_grid_t *ilg;   /* per span */
   pattern_t *pat;
   size_t n_pat;
-  tmpl_t *tm; /* n_spans × n_pat */
+  tmpl_t *tm;    /* n_spans × n_pat */
+  double **tmf;  /* n_spans × n_pat × 2: tm's H on the frozen girder (infl_f), built when first
+                  * needed (frozen_template); the extractor's own */
+  bool borrowed; /* model tables (patterns, lines, nodes, templates) another extractor's
+                  * (sw_extractor_create_like) */
   sw_filter_t *lp, *band, *act;
   double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
   double infl_s;  /* ... making influence-line sums (sw_extractor_infl_seconds) */
@@ -194,9 +197,9 @@ struct sw_extractor {
   fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
 };
 
-void sw_extractor_destroy(sw_extractor_t *x) {
-  if (!x) return;
-  fatigue_ws_free(&x->fat);
+/* The model's tables of x: influence lines, the calibration's nodes, the known trains'
+ * patterns and templates (shared by sw_extractor_create_like). */
+static void free_tables(sw_extractor_t *x) {
   if (x->infl)
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->infl[i].G);
@@ -205,24 +208,31 @@ void sw_extractor_destroy(sw_extractor_t *x) {
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->infl_f[i].G);
   free(x->infl_f);
-  free(x->wmix.G);
-  if (x->wl)
-    for (size_t i = 0; i < x->model->n_spans; i++)
-      free(x->wl[i].G);
-  free(x->wl);
   if (x->ilg)
     for (size_t i = 0; i < x->model->n_spans; i++)
       free(x->ilg[i].x);
   free(x->ilg);
   if (x->tm)
-    for (size_t i = 0; i < x->model->n_spans * x->n_pat; i++) {
-      for (int d = 0; d < 2; d++) {
+    for (size_t i = 0; i < x->model->n_spans * x->n_pat; i++)
+      for (int d = 0; d < 2; d++)
         free(x->tm[i].H[d]);
-        free(x->tm[i].Hf[d]);
-      }
-    }
   free(x->tm);
   free(x->pat);
+}
+
+void sw_extractor_destroy(sw_extractor_t *x) {
+  if (!x) return;
+  fatigue_ws_free(&x->fat);
+  if (!x->borrowed) free_tables(x);
+  if (x->tmf)
+    for (size_t i = 0; i < x->model->n_spans * x->n_pat * 2; i++)
+      free(x->tmf[i]);
+  free(x->tmf);
+  free(x->wmix.G);
+  if (x->wl)
+    for (size_t i = 0; i < x->model->n_spans; i++)
+      free(x->wl[i].G);
+  free(x->wl);
   sw_filter_destroy(x->lp);
   sw_filter_destroy(x->band);
   sw_filter_destroy(x->act);
@@ -308,27 +318,36 @@ static double infl_at(const span_infl_t *in, size_t j, double xx) {
 }
 
 /* The signature H (t->n_grid values) of the pattern pt at sensor j of span s (its
- * influence lines in) for the direction d (0 up, 1 down), in microstrain. The axles
- * on the girder at u, [lo, hi), slide along with it when the axles are in order. */
+ * influence lines in) for the direction d (0 up, 1 down), in microstrain: axle by
+ * axle, over the grid points where it is on the girder. The grid's step is two of
+ * the lines' (TMPL_STEP_M = 2 INFL_STEP_M), so along an axle's run the position in
+ * the line moves by two steps a point (back for d 1) and no division is needed: the
+ * templates of every known train at every sensor, both directions, free and frozen
+ * girder, were half the CPU of ingesting one record. */
 static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt,
                           const tmpl_t *t, size_t j, int d, double *H) {
-  bool ordered = true;
-  for (size_t a = 1; a < pt->n; a++)
-    ordered = ordered && pt->axle_m[a] >= pt->axle_m[a - 1];
-  size_t lo = 0, hi = ordered ? 0 : pt->n;
-  for (size_t g = 0; g < t->n_grid; g++) {
-    double u = t->u0 + (double)g * TMPL_STEP_M, acc = 0;
-    while (ordered && hi < pt->n && u - pt->axle_m[hi] >= t->u0)
-      hi++;
-    while (ordered && lo < hi && u - pt->axle_m[lo] > s->span_m - t->u0)
-      lo++;
-    for (size_t a = lo; a < hi; a++) {
-      double ua = u - pt->axle_m[a];
-      if (ua < t->u0 || ua > s->span_m - t->u0) continue;
-      acc += pt->load_N[a] * infl_at(in, j, d == 0 ? ua : s->span_m - ua);
+  const double *G = in->G + j * in->n_grid, top = (double)(in->n_grid - 1);
+  const double stride = (d == 0 ? 1.0 : -1.0) * (TMPL_STEP_M / INFL_STEP_M);
+  for (size_t a = 0; a < pt->n; a++) { /* H zeroed by the caller (calloc) */
+    /* the first grid point with the axle on the girder, ua >= u0 */
+    double first = floor(pt->axle_m[a] / TMPL_STEP_M);
+    size_t g = first > 1 ? (size_t)first - 1 : 0;
+    while (g < t->n_grid && t->u0 + (double)g * TMPL_STEP_M - pt->axle_m[a] < t->u0)
+      g++;
+    if (g >= t->n_grid) continue;
+    double ua = t->u0 + (double)g * TMPL_STEP_M - pt->axle_m[a];
+    double p0 = ((d == 0 ? ua : s->span_m - ua) - in->x0) / INFL_STEP_M;
+    for (size_t k = 0; g + k < t->n_grid; k++) {
+      if (t->u0 + (double)(g + k) * TMPL_STEP_M - pt->axle_m[a] > s->span_m - t->u0) break;
+      double q = p0 + stride * (double)k;
+      if (q < 0 || q > top) continue; /* off the girder: no strain */
+      size_t i = (size_t)q;
+      double v = i >= in->n_grid - 1 ? G[in->n_grid - 1] : G[i] + (q - (double)i) * (G[i + 1] - G[i]);
+      H[g + k] += pt->load_N[a] * v;
     }
-    H[g] = acc * 1e6; /* microstrain */
   }
+  for (size_t g = 0; g < t->n_grid; g++)
+    H[g] *= 1e6; /* microstrain */
 }
 
 static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
@@ -338,7 +357,7 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
   for (size_t i = 0; i < m->n_spans; i++) {
     const sw_span_model_t *s = &m->spans[i];
     if (!s->n_sensors) continue;
-    const span_infl_t *in = &x->infl[i], *inf = &x->infl_f[i];
+    const span_infl_t *in = &x->infl[i];
     for (size_t p = 0; p < x->n_pat; p++) {
       const pattern_t *pt = &x->pat[p];
       tmpl_t *t = &x->tm[i * x->n_pat + p];
@@ -350,15 +369,27 @@ static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
         if (!t->H[d]) return SW_ENOMEM;
         for (size_t j = 0; j < s->n_sensors; j++)
           signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
-        if (!inf->G) continue;
-        t->Hf[d] = sw_calloc(ctx, s->n_sensors * t->n_grid, sizeof(double));
-        if (!t->Hf[d]) return SW_ENOMEM;
-        for (size_t j = 0; j < s->n_sensors; j++)
-          signature_row(s, inf, pt, t, j, d, t->Hf[d] + j * t->n_grid);
       }
     }
   }
   return SW_OK;
+}
+
+/* The template of pattern p on span sp in direction d (0 up, 1 down) on the frozen
+ * girder (infl_f), built on first use: only the trains a passage's coarse search
+ * picks are refined with it. NULL without a restraint (or memory: the fit is then the
+ * free girder's alone). */
+static const double *frozen_template(sw_extractor_t *x, const sw_span_model_t *sp, size_t p, int d) {
+  const span_infl_t *inf = &x->infl_f[sp->number - 1];
+  if (!inf->G || !x->tmf) return NULL;
+  double **slot = &x->tmf[((sp->number - 1) * x->n_pat + p) * 2 + (size_t)d];
+  if (*slot) return *slot;
+  const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + p];
+  double *F = calloc(sp->n_sensors * t->n_grid, sizeof *F);
+  if (!F) return NULL;
+  for (size_t j = 0; j < sp->n_sensors; j++)
+    signature_row(sp, inf, &x->pat[p], t, j, d, F + j * t->n_grid);
+  return *slot = F;
 }
 
 /* The influence lines of span s into in, by reciprocity: the static strain at a
@@ -392,8 +423,48 @@ static sw_status_t make_filter(sw_ctx_t *ctx, sw_filter_kind_t kind, double lo, 
   return sw_filter_create(ctx, &o, n, f);
 }
 
+/* The model's tables of x (free_tables): the known trains' patterns, the influence
+ * lines of the free and the frozen girder, the calibration's nodes, the templates. */
+static sw_status_t make_tables(sw_ctx_t *ctx, sw_extractor_t *x, const sw_train_library_t *lib) {
+  const sw_bridge_model_t *model = x->model;
+  sw_status_t st = add_patterns(ctx, x, model->cfg, lib);
+  x->infl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl) : NULL;
+  if (st == SW_OK && !x->infl) st = SW_ENOMEM;
+  x->infl_f = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl_f) : NULL;
+  if (st == SW_OK && !x->infl_f) st = SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
+    st = span_influence_lines(ctx, &model->spans[i], 0, &x->infl[i]);
+    if (st == SW_OK && x->frozen_kappa > 0)
+      st = span_influence_lines(ctx, &model->spans[i], x->frozen_kappa, &x->infl_f[i]);
+  }
+  x->ilg = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->ilg) : NULL;
+  if (st == SW_OK && !x->ilg) st = SW_ENOMEM;
+  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++)
+    st = assess_infl_nodes(ctx, &model->spans[i], &x->ilg[i].x, &x->ilg[i].n);
+  if (st == SW_OK) st = build_templates(ctx, x);
+  return st;
+}
+
+/* A new extractor's scalars; its tables made (make_tables) or, with like, borrowed
+ * from like; then its own workspaces (extractor_buffers). */
+static sw_status_t extractor_new(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_train_library_t *lib,
+                                 const sw_feature_options_t *opt, size_t max_samples,
+                                 const sw_extractor_t *like, sw_extractor_t **out);
+
 sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_train_library_t *lib,
                                 const sw_feature_options_t *opt, size_t max_samples, sw_extractor_t **out) {
+  return extractor_new(ctx, model, lib, opt, max_samples, NULL, out);
+}
+
+sw_status_t sw_extractor_create_like(sw_ctx_t *ctx, const sw_extractor_t *like, sw_extractor_t **out) {
+  return extractor_new(ctx, like->model, NULL, &like->opt, like->max_samples, like, out);
+}
+
+static sw_status_t extractor_buffers(sw_ctx_t *ctx, sw_extractor_t *x);
+
+static sw_status_t extractor_new(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_train_library_t *lib,
+                                 const sw_feature_options_t *opt, size_t max_samples,
+                                 const sw_extractor_t *like, sw_extractor_t **out) {
   *out = NULL;
   sw_extractor_t *x = sw_calloc(ctx, 1, sizeof *x);
   if (!x) return SW_ENOMEM;
@@ -407,30 +478,46 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
   for (size_t i = 0; i < model->n_spans; i++)
     if (model->spans[i].n_sensors > x->max_ch) x->max_ch = model->spans[i].n_sensors;
   if (x->max_ch == 0) x->max_ch = 1;
-  sw_status_t st = add_patterns(ctx, x, model->cfg, lib);
-  x->infl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl) : NULL;
-  if (st == SW_OK && !x->infl) st = SW_ENOMEM;
-  x->infl_f = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->infl_f) : NULL;
-  if (st == SW_OK && !x->infl_f) st = SW_ENOMEM;
   x->frozen_kappa = model->cfg->environment.frozen_restraint;
-  size_t n_mix = 0;
-  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++) {
-    st = span_influence_lines(ctx, &model->spans[i], 0, &x->infl[i]);
-    if (st == SW_OK && x->frozen_kappa > 0)
-      st = span_influence_lines(ctx, &model->spans[i], x->frozen_kappa, &x->infl_f[i]);
+  sw_status_t st = SW_OK;
+  if (like) {
+    x->borrowed = true;
+    x->pat = like->pat;
+    x->n_pat = like->n_pat;
+    x->infl = like->infl;
+    x->infl_f = like->infl_f;
+    x->ilg = like->ilg;
+    x->tm = like->tm;
+  } else {
+    st = make_tables(ctx, x, lib);
+  }
+  if (st == SW_OK) st = extractor_buffers(ctx, x);
+  if (st != SW_OK) {
+    sw_extractor_destroy(x);
+    return st;
+  }
+  *out = x;
+  return SW_OK;
+}
+
+/* x's own workspaces: the weighing's lines, the frozen templates' slots, the filters,
+ * the free-vibration fit and the sample buffers. */
+static sw_status_t extractor_buffers(sw_ctx_t *ctx, sw_extractor_t *x) {
+  const sw_bridge_model_t *model = x->model;
+  const sw_feature_options_t *opt = &x->opt;
+  size_t max_samples = x->max_samples, n_mix = 0;
+  for (size_t i = 0; i < model->n_spans; i++) {
     size_t nm = model->spans[i].n_sensors * x->infl[i].n_grid;
     if (nm > n_mix) n_mix = nm;
   }
-  if (st == SW_OK && x->frozen_kappa > 0 && n_mix) {
+  sw_status_t st = SW_OK;
+  if (x->frozen_kappa > 0 && n_mix) {
     x->wmix.G = sw_calloc(ctx, n_mix, sizeof *x->wmix.G);
-    if (!x->wmix.G) st = SW_ENOMEM;
+    x->tmf = sw_calloc(ctx, model->n_spans * (x->n_pat ? x->n_pat : 1) * 2, sizeof *x->tmf);
+    if (!x->wmix.G || !x->tmf) st = SW_ENOMEM;
   }
   x->wl = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->wl) : NULL;
-  x->ilg = st == SW_OK ? sw_calloc(ctx, model->n_spans, sizeof *x->ilg) : NULL;
-  if (st == SW_OK && (!x->wl || !x->ilg)) st = SW_ENOMEM;
-  for (size_t i = 0; st == SW_OK && i < model->n_spans; i++)
-    st = assess_infl_nodes(ctx, &model->spans[i], &x->ilg[i].x, &x->ilg[i].n);
-  if (st == SW_OK) st = build_templates(ctx, x);
+  if (st == SW_OK && !x->wl) st = SW_ENOMEM;
   if (st == SW_OK)
     st = make_filter(ctx, SW_FILTER_LOWPASS, 0, opt->lowpass_hz, x->rate_hz, max_samples, &x->lp);
   if (st == SW_OK)
@@ -476,12 +563,7 @@ sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, c
   }
   if (st == SW_OK && model->cfg && model->cfg->fatigue.details_count)
     st = fatigue_ws_init(ctx, &x->fat, max_samples, x->max_ch);
-  if (st != SW_OK) {
-    sw_extractor_destroy(x);
-    return st;
-  }
-  *out = x;
-  return SW_OK;
+  return st;
 }
 
 double assess_influence_at(const sw_span_model_t *s, const double *h, double xx) {
@@ -727,7 +809,7 @@ typedef struct tfit {
   size_t n, k0, k1, step;
   double Ts;
   unsigned evals;
-  bool frozen; /* fit the frozen girder's signature too (t->Hf): a mix of the two */
+  const double *F; /* the frozen girder's signature (frozen_template), NULL: the free girder's alone */
 } tfit_t;
 
 /* The signature's loads a (of the free girder's p) and b (of the frozen girder's q)
@@ -766,7 +848,7 @@ static double tfit_eval(tfit_t *f, double v, double t0, double coef[2], double *
   double G[3] = {0}, r[2] = {0}, y2 = 0;
   const tmpl_t *t = f->t;
   double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d], *F0 = f->frozen ? t->Hf[f->d] : NULL;
+  const double *H0 = t->H[f->d], *F0 = f->F;
   for (size_t k = f->k0; k < f->k1; k += f->step) {
     double g = (v * ((double)k * f->Ts - t0) - t->u0) * inv;
     int inside = g >= 0 && g < (double)(t->n_grid - 1);
@@ -841,7 +923,7 @@ static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, const dou
                                  double *ys) {
   const tmpl_t *t = f->t;
   double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d], *F0 = f->frozen ? t->Hf[f->d] : NULL;
+  const double *H0 = t->H[f->d], *F0 = f->F;
   memset(rs, 0, f->nch * sizeof *rs);
   memset(ys, 0, f->nch * sizeof *ys);
   double pv[SW_LOCATE_MAX_SENSORS];
@@ -1055,7 +1137,7 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
     if (v0 < 0.8 * x->opt.speed_min_mps || v0 > 1.25 * x->opt.speed_max_mps) continue;
     for (int d = 0; d < 2; d++) {
       if (dir_only >= 0 && d != dir_only) continue;
-      tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, false};
+      tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, NULL};
       coarse_pattern_scan(&fd, p, d, v0, ta, best);
     }
   }
@@ -1066,13 +1148,14 @@ static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const 
      * no library) is not refined: refining takes a known train from about a third
      * unexplained to a few per cent, never from over TEMPLATE_HOPELESS */
     double yy = 0;
-    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, false};
+    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, NULL};
     tfit_eval(&fc, best[b].v, best[b].t0, NULL, &yy);
     if (yy > 0 && 1 - best[b].C / yy > TEMPLATE_HOPELESS) continue;
     size_t fine = (size_t)(x->rate_hz / FINE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / FINE_RATE_HZ) : 1;
     /* refined as a mix of the free and the frozen girder's signatures: the coarse
      * search finds a frozen girder's train by its timing */
-    tfit_t fd = {t, best[b].d, chs, nh, x->ch_sensor, x->yl, uall, n, k0, k1, fine, Ts, 0, t->Hf[0] != NULL};
+    tfit_t fd = {t, best[b].d, chs, nh,   x->ch_sensor, x->yl, uall,
+                 n, k0,        k1,  fine, Ts,           0,     frozen_template(x, sp, best[b].p, best[b].d)};
     refine_candidate(x, &fd, &best[b], ka, res);
   }
 }

@@ -53,8 +53,9 @@ sw_status_t sw_pipeline_ingest(sw_ctx_t *ctx, const sw_ingest_options_t *o, sw_i
     /* records of up to ten minutes at the configured rate */
     size_t max_samples = (size_t)(cfg->records.rate_hz * 600.0);
     /* one extractor per worker, made here: their FFTW plans must not be made in threads */
-    for (long k = 0; st == SW_OK && k < jobs; k++)
-      st = sw_extractor_create(ctx, s.model, s.lib, &fo, max_samples, &x[k]);
+    st = sw_extractor_create(ctx, s.model, s.lib, &fo, max_samples, &x[0]);
+    for (long k = 1; st == SW_OK && k < jobs; k++)
+      st = sw_extractor_create_like(ctx, x[0], &x[k]);
   }
   if (st == SW_OK) st = sw_archive_open(ctx, o->archive, &a);
   for (size_t i = 0; st == SW_OK && i < s.model->n_spans; i++)
@@ -65,7 +66,7 @@ sw_status_t sw_pipeline_ingest(sw_ctx_t *ctx, const sw_ingest_options_t *o, sw_i
            "%zu record files (%.1f MB): %zu passages ingested, %zu already archived, %zu rejected",
            stats->files, (double)stats->bytes / 1e6, stats->ingested, stats->duplicates, stats->rejected);
   sw_archive_close(a);
-  for (long k = 0; k < jobs; k++)
+  for (long k = jobs - 1; k >= 0; k--) /* x[0] last: the others share its tables */
     sw_extractor_destroy(x[k]);
   pl_setup_close(&s);
   return st;

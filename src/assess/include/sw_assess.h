@@ -55,6 +55,12 @@ typedef struct sw_infl_calibration sw_infl_calibration_t; /* below, with the cal
  * borrowed arguments must outlive the extractor. */
 sw_status_t sw_extractor_create(sw_ctx_t *ctx, const sw_bridge_model_t *model, const sw_train_library_t *lib,
                                 const sw_feature_options_t *opt, size_t max_samples, sw_extractor_t **out);
+/* Another extractor like `like` (its model, options and record size) with its own
+ * workspaces, sharing like's tables (the trains' patterns and templates, the influence
+ * lines), which are read only: one per worker thread for a fraction of the set-up's
+ * time and memory. like must outlive it; the weighing's lines are each extractor's
+ * own (sw_extractor_set_weighing_lines). */
+sw_status_t sw_extractor_create_like(sw_ctx_t *ctx, const sw_extractor_t *like, sw_extractor_t **out);
 void sw_extractor_destroy(sw_extractor_t *x);
 /* The weighing's influence lines of span `span` (1-based) from a calibration (issue 21):
  * per sensor the calibrated line where ic chose it, else the extractor's model line
