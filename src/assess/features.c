@@ -3529,68 +3529,100 @@ static void il_eliminate(sw_infl_sums_t *m, const size_t *jq, size_t nh, double 
   }
 }
 
-/* The workspace of infl_sums: the row r at the nodes (K) and the nodes it touches, the
- * model line per channel, the nuisance's products. */
+/* The margin of the sums' design either side of the samples it is needed at or
+ * non-zero over (s): the low-pass's response has died out in it (the strain's
+ * second-order Butterworth at 20 Hz, run forward and back, decays as e^(−89 t)). */
+#define IL_LP_MARGIN_S 0.5
+
+/* The workspace of infl_sums: the design D at every sample c0 .. c0 + nd − 1 (column
+ * g < K the row at node g, K + q the configured model's line at channel q, K + nh the
+ * first mode's moving-force response, each nd long, low-passed), one row r of it at
+ * the nodes, the nuisance's products. */
 typedef struct il_ws {
-  double *r, *mv, *E, *C, *d, *dm, *psi, *u;
-  size_t nu;
-  size_t *touched, *jq;
+  double *D, *r, *E, *C, *d, *dm, *psi, *u;
+  size_t nu, c0, nd;
+  size_t *jq;
   double *buf;
 } il_ws_t;
 
-static sw_status_t il_ws_alloc(sw_ctx_t *ctx, il_ws_t *w, size_t K, size_t nh, size_t nc, size_t nu) {
-  w->buf = sw_calloc(ctx, K + 2 * nh + K * nc + nc * nc + 2 * nh * nc + nu + 1, sizeof(double));
-  w->touched = sw_calloc(ctx, 2 * K + nh, sizeof(size_t));
-  if (!w->buf || !w->touched) {
+static sw_status_t il_ws_alloc(sw_ctx_t *ctx, il_ws_t *w, size_t K, size_t nh, size_t nc, size_t nu,
+                               size_t nd) {
+  w->buf =
+      sw_calloc(ctx, (K + nh + 1) * nd + K + K * nc + nc * nc + 2 * nh * nc + nh + nu + 1, sizeof(double));
+  w->jq = sw_calloc(ctx, nh ? nh : 1, sizeof(size_t));
+  if (!w->buf || !w->jq) {
     free(w->buf);
-    free(w->touched);
+    free(w->jq);
     return SW_ENOMEM;
   }
-  w->r = w->buf, w->mv = w->r + K, w->E = w->mv + nh, w->C = w->E + K * nc, w->d = w->C + nc * nc;
-  w->dm = w->d + nh * nc, w->psi = w->dm + nh * nc, w->u = w->psi + nh;
-  w->nu = nu;
-  w->jq = w->touched + 2 * K;
+  w->D = w->buf, w->r = w->D + (K + nh + 1) * nd, w->E = w->r + K, w->C = w->E + K * nc;
+  w->d = w->C + nc * nc, w->dm = w->d + nh * nc, w->psi = w->dm + nh * nc, w->u = w->psi + nh;
+  w->nu = nu, w->nd = nd;
   return SW_OK;
 }
 
-/* One observation (sample k, the first axle having travelled su) added to the sums m:
- * the row at the nodes, the model line at every channel, their products with the strain
- * and, with nc > 0, with the nuisance cv at unknowns ci.. ci + 3. */
-static void il_observe(const sw_extractor_t *x, const sw_span_model_t *sp, const il_grid_t *gr,
-                       const size_t *chs, size_t nh, size_t n, size_t k, double su, int dir,
-                       const double *axle_m, const pattern_t *bp, size_t a0, size_t a1, double dyn,
-                       const double *cv, size_t ci, size_t nc, sw_infl_sums_t *m, il_ws_t *w) {
+/* The girder's share of a wheel at x on the rail, which spreads a wheel's load over
+ * ±d at the girder's ends [g0, g1] (as the simulator's locate_axles and
+ * deconv_line_at). */
+static double hand_share(double g0, double g1, double d, double xx) {
+  if (!(d > 0)) return 1.0;
+  return fmax(0.0, fmin(1.0, (xx - g0 + d) / (2 * d)) * fmin(1.0, (g1 + d - xx) / (2 * d)));
+}
+
+/* The design's sample i (the first axle having travelled su; axles a0 .. a1 − 1 within
+ * ±d of the girder): at the nodes r_g = Σ_a P_a φ_g(x_a), a wheel beyond a girder end
+ * (within ±d = x->spread_m: the rail hands its load over) at the end's node in
+ * proportion to the girder's share there, hand_share(x_a) / hand_share(end) — the
+ * girder takes it at its end, as the simulator puts it; and the configured model's
+ * line at every channel. */
+static void il_design_at(const sw_extractor_t *x, const sw_span_model_t *sp, const il_grid_t *gr,
+                         const size_t *chs, size_t nh, size_t i, double su, int dir, const double *axle_m,
+                         const pattern_t *bp, size_t a0, size_t a1, il_ws_t *w) {
   const span_infl_t *in = &x->infl[sp->number - 1];
-  size_t K = gr->n, nt = 0;
-  double L = sp->span_m, e[SW_MAX_AXLES];
+  size_t K = gr->n, nd = w->nd;
+  double L = sp->span_m, g0 = gr->x[0], g1 = gr->x[K - 1], dsp = x->spread_m, e[SW_MAX_AXLES];
   size_t idx[SW_MAX_AXLES];
   for (size_t a = a0; a < a1; a++) {
-    double uu = su - axle_m[a], xx = dir > 0 ? uu : L - uu;
-    if (xx < gr->x[0] || xx > gr->x[K - 1]) continue;
-    size_t i = node_interval(gr->x, K, xx);
-    double fr = (xx - gr->x[i]) / (gr->x[i + 1] - gr->x[i]), P = bp->load_N[a] / 1e3;
-    for (size_t q = 0; q < 2; q++) {
-      size_t g = i + q;
-      if (w->r[g] == 0) w->touched[nt++] = g;
-      w->r[g] += q ? P * fr : P * (1 - fr);
+    double uu = su - axle_m[a], xx = dir > 0 ? uu : L - uu, P = bp->load_N[a] / 1e3;
+    if (xx < g0 - dsp || xx > g1 + dsp) continue;
+    if (xx < g0 || xx > g1) {
+      w->D[(xx < g0 ? 0 : K - 1) * nd + i] +=
+          P * hand_share(g0, g1, dsp, xx) / hand_share(g0, g1, dsp, xx < g0 ? g0 : g1);
+      continue;
     }
+    size_t g = node_interval(gr->x, K, xx);
+    double fr = (xx - gr->x[g]) / (gr->x[g + 1] - gr->x[g]);
+    w->D[g * nd + i] += P * (1 - fr);
+    w->D[(g + 1) * nd + i] += P * fr;
   }
   for (size_t q = 0; q < nh; q++) {
     const double *G = in->G + (size_t)x->ch_sensor[chs[q]] * in->n_grid;
     size_t ma = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
     double mq = 0;
-    for (size_t i = 0; i < ma; i++)
-      mq += e[i] * bp->load_N[idx[i]];
-    w->mv[q] = mq;
+    for (size_t c = 0; c < ma; c++)
+      mq += e[c] * bp->load_N[idx[c]];
+    w->D[(K + q) * nd + i] = mq;
   }
-  for (size_t p = 0; p < nt; p++)
-    for (size_t t = 0; t < nt; t++)
-      m->A[w->touched[p] * K + w->touched[t]] += w->r[w->touched[p]] * w->r[w->touched[t]];
+}
+
+/* One observation (sample k, its design's low-passed row) added to the sums m: the
+ * products of the row at the nodes, of it and of the model line with the strain (less
+ * the first mode's moving-force response ψ dyn) and, with nc > 0, with the nuisance cv
+ * at unknowns ci .. ci + 3. A's lower triangle only. */
+static void il_observe(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t k,
+                       const double *cv, size_t ci, size_t nc, sw_infl_sums_t *m, il_ws_t *w) {
+  size_t K = m->n_nodes, nd = w->nd, i = k - w->c0;
+  double *r = w->r, dyn = w->D[(K + nh) * nd + i];
+  for (size_t g = 0; g < K; g++)
+    r[g] = w->D[g * nd + i];
+  for (size_t p = 0; p < K; p++)
+    for (size_t t = 0; t <= p; t++)
+      m->A[p * K + t] += r[p] * r[t];
   for (size_t q = 0; q < nh; q++) {
     size_t j = w->jq[q];
-    double y = x->yl[chs[q] * n + k] - w->psi[q] * dyn, mq = w->mv[q];
-    for (size_t p = 0; p < nt; p++)
-      m->b[j * K + w->touched[p]] += w->r[w->touched[p]] * y;
+    double y = x->yl[chs[q] * n + k] - w->psi[q] * dyn, mq = w->D[(K + q) * nd + i];
+    for (size_t g = 0; g < K; g++)
+      m->b[j * K + g] += r[g] * y;
     m->yy[j] += y * y, m->mb[j] += mq * y, m->mm[j] += mq * mq;
     for (size_t c = 0; nc && c < 4; c++) {
       w->d[q * nc + ci + c] += y * cv[c];
@@ -3600,39 +3632,83 @@ static void il_observe(const sw_extractor_t *x, const sw_span_model_t *sp, const
   for (size_t c = 0; nc && c < 4; c++) {
     for (size_t c2 = 0; c2 < 4; c2++)
       w->C[(ci + c) * nc + ci + c2] += cv[c] * cv[c2];
-    for (size_t p = 0; p < nt; p++)
-      w->E[w->touched[p] * nc + ci + c] += w->r[w->touched[p]] * cv[c];
+    for (size_t g = 0; g < K; g++)
+      w->E[g * nc + ci + c] += r[g] * cv[c];
   }
-  for (size_t p = 0; p < nt; p++)
-    w->r[w->touched[p]] = 0;
+}
+
+/* The design of infl_sums (w->D) at every sample c0 .. c0 + nd − 1 and low-passed by
+ * the strain's own filter: the strain is x->yl, the record low-passed, and a row of
+ * the design taken as it is would be the unfiltered strain's — near a bearing, where a
+ * gauge's line changes within a metre (a few milliseconds of travel, far above the
+ * low-pass), the calibration would find the line the filter smears, not the girder's.
+ * The first mode's moving-force response (w->u, from travel lo) of the axles that
+ * entered is its column K + nh. */
+static sw_status_t il_design(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                             const il_grid_t *gr, const size_t *chs, size_t nh, double v, double t0, int dir,
+                             const double *axle_m, const pattern_t *bp, double lo, double hi, il_ws_t *w) {
+  double Ts = 1.0 / x->rate_hz, v_Ts = v * Ts, dsp = x->spread_m;
+  size_t K = gr->n, nd = w->nd, a0 = 0, a1 = 0, r0 = 0, r1 = 0;
+  for (size_t i = 0; i < nd; i++) {
+    double su = v * ((double)(w->c0 + i) * Ts - t0), dyn = 0;
+    axles_on_girder(axle_m, bp->n, su, lo, hi, &a0, &a1);
+    axles_on_girder(axle_m, bp->n, su, lo - dsp, hi + dsp, &r0, &r1);
+    for (size_t a = 0; w->nu && a < a1; a++) {
+      double g = fmax(0.0, (su - axle_m[a] - lo) / v_Ts);
+      size_t i0 = (size_t)g;
+      if (i0 + 1 < w->nu)
+        dyn += bp->load_N[a] * ((1 - (g - (double)i0)) * w->u[i0] + (g - (double)i0) * w->u[i0 + 1]);
+    }
+    w->D[(K + nh) * nd + i] = dyn;
+    il_design_at(x, sp, gr, chs, nh, i, su, dir, axle_m, bp, r0, r1, w);
+  }
+  for (size_t c = 0; c < K + nh + 1; c++) {
+    double *col = w->D + c * nd;
+    bool any = false;
+    for (size_t i = 0; i < nd && !any; i++)
+      any = col[i] != 0;
+    sw_status_t st = any ? sw_filter_apply(ctx, x->lp, col, nd) : SW_OK;
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
 }
 
 /* Stage 13b: the influence-line sums (sw_infl_sums_t, into f->infl) of a passage of the
  * identified train bp (its nominal loads at normal load, SW_LOAD_NORMAL: sw_model_update's
  * basis) at the axles axle_m, speed v, entry time t0, direction dir, over the samples
- * [f0, f1) as the weighing takes them (load_step). */
+ * [f0, f1) as the weighing takes them (load_step), with the design low-passed as the
+ * strain is (il_design). */
 static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
                              double t0, int dir, const double *axle_m, const pattern_t *bp,
                              sw_passage_features_t *f) {
   const il_grid_t *gr = &x->ilg[sp->number - 1];
   size_t K = gr->n, ns = sp->n_sensors;
-  if (f1 <= f0 || !nh || K < 2 || !ns) return SW_OK;
+  if (f1 <= f0 || !nh || K < 2 || !ns || !bp->n) return SW_OK;
   double Ts = 1.0 / x->rate_hz;
   bool modal = sp->n_modes && sp->freq_hz[0] < x->opt.lowpass_hz, vib = IL_NUISANCE && modal;
   size_t nk = vib ? (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1 : 0, nc = 2 * nk;
   double lo, hi, v_Ts = v * Ts;
   girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
-  double su_end = v * ((double)f1 * Ts - t0);
+  /* the design's samples: [f0, f1) and wherever a wheel is within ±d of the girder,
+   * with the filter's margin either side */
+  double k_in = (t0 + (lo - x->spread_m) / v) * x->rate_hz,
+         k_out = (t0 + (hi + x->spread_m + axle_m[bp->n - 1]) / v) * x->rate_hz,
+         mg = IL_LP_MARGIN_S * x->rate_hz;
+  size_t c0 = (size_t)fmax(0.0, floor(fmin((double)f0, k_in) - mg)),
+         c1 = (size_t)fmin((double)n, ceil(fmax((double)f1, k_out) + mg));
+  if (c1 <= c0 + sw_filter_pad(x->lp)) return SW_OK; /* too short a record to filter */
+  double su_end = v * ((double)c1 * Ts - t0);
   size_t nu = modal && su_end > lo ? (size_t)ceil((su_end - lo) / v_Ts) + 2 : 0;
   sw_infl_sums_t *m = NULL;
   il_ws_t w;
   sw_status_t st = sw_infl_sums_create(ctx, K, ns, &m);
-  if (st == SW_OK) st = il_ws_alloc(ctx, &w, K, nh, nc, nu);
+  if (st == SW_OK) st = il_ws_alloc(ctx, &w, K, nh, nc, nu, c1 - c0);
   if (st != SW_OK) {
     sw_infl_sums_destroy(m);
     return st;
   }
+  w.c0 = c0;
   memcpy(m->node_m, gr->x, K * sizeof *gr->x);
   m->nominal_kN = 0;
   for (size_t a = 0; a < bp->n; a++)
@@ -3652,21 +3728,18 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
     for (size_t q = 0; q < nh; q++)
       w.psi[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes] * 1e6;
   }
-  size_t step = load_step(x, v), a0 = 0, a1 = 0;
+  if (st == SW_OK) st = il_design(ctx, x, sp, gr, chs, nh, v, t0, dir, axle_m, bp, lo, hi, &w);
+  size_t step = load_step(x, v);
   for (size_t k = f0; st == SW_OK && k < f1 && k < n; k += step) {
-    double su = v * ((double)k * Ts - t0), cv[4] = {0}, dyn = 0;
+    double cv[4] = {0};
     size_t ci = 0;
-    axles_on_girder(axle_m, bp->n, su, lo, hi, &a0, &a1);
-    for (size_t a = 0; nu && a < a1; a++) {
-      double g = fmax(0.0, (su - axle_m[a] - lo) / v_Ts);
-      size_t i0 = (size_t)g;
-      if (i0 + 1 < nu)
-        dyn += bp->load_N[a] * ((1 - (g - (double)i0)) * w.u[i0] + (g - (double)i0) * w.u[i0 + 1]);
-    }
     if (vib) nuisance_at((double)(k - f0) * Ts, sp->omega_rad_s[0], nk, cv, &ci);
-    il_observe(x, sp, gr, chs, nh, n, k, su, dir, axle_m, bp, a0, a1, dyn, cv, ci, nc, m, &w);
+    il_observe(x, chs, nh, n, k, cv, ci, nc, m, &w);
     m->n_obs += 1;
   }
+  for (size_t p = 0; p < K; p++)
+    for (size_t t = 0; t < p; t++)
+      m->A[t * K + p] = m->A[p * K + t];
   m->n_obs = fmax(1.0, m->n_obs - (double)nc);
   if (st == SW_OK && vib) il_eliminate(m, w.jq, nh, w.E, w.C, w.d, w.dm, nc);
   m->n_eff = fmax(1.0, (double)(f1 - f0) * Ts * 2 * x->opt.lowpass_hz - (double)nc);
@@ -3678,7 +3751,7 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
   }
   free(used);
   free(w.buf);
-  free(w.touched);
+  free(w.jq);
   if (st == SW_OK) {
     sw_infl_sums_destroy(f->infl);
     f->infl = m;

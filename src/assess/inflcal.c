@@ -13,10 +13,16 @@
 #include "sw_assess.h"
 
 /* The regularisation parameters tried, as multiples of tr(A) / tr(R): IL_MU_N values
- * from IL_MU_LO to IL_MU_HI, evenly in log. */
-#define IL_MU_LO 1e-9
-#define IL_MU_HI 1e1
-#define IL_MU_N 31
+ * from IL_MU_LO to IL_MU_HI, evenly in log. Not below 1 (the second differences
+ * weighed as much as the strain on average over the nodes): the strain is low-passed
+ * (20 Hz, some 4 m of travel at the traffic's speeds) and the sums' design with it,
+ * so a line's wiggles at the 1 m nodes are the noise's and the wheels' pattern's, not
+ * the girder's — GCV chose 0.02-0.05 at a third of the preset's gauges, and their
+ * lines took a node-to-node ripple of some 5 % of their peak (shape 2-3 %), from a
+ * grid reaching 1e-9. */
+#define IL_MU_LO 1e0
+#define IL_MU_HI 1e3
+#define IL_MU_N 13
 /* a ridge of this share of A's mean diagonal keeps the system positive definite at
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10
