@@ -3529,35 +3529,37 @@ static void il_eliminate(sw_infl_sums_t *m, const size_t *jq, size_t nh, double 
   }
 }
 
-/* The margin of the sums' design either side of the samples it is needed at or
- * non-zero over (s): the low-pass's response has died out in it (the strain's
- * second-order Butterworth at 20 Hz, run forward and back, decays as e^(−89 t)). */
+/* The margin of the sums' design either side of where it is non-zero (s of travel):
+ * the low-pass's response has died out in it (the strain's second-order Butterworth
+ * at 20 Hz, run forward and back, decays as e^(−89 t)). */
 #define IL_LP_MARGIN_S 0.5
 
-/* The workspace of infl_sums: the design D at every sample c0 .. c0 + nd − 1 (column
- * g < K the row at node g, K + q the configured model's line at channel q, K + nh the
- * first mode's moving-force response, each nd long, low-passed), one row r of it at
- * the nodes, the nuisance's products. */
+/* The workspace of infl_sums: the design's lines Lg (column c < K node c's, K + q the
+ * configured model's line at channel q; each ng long, sampled every gstep of travel
+ * from gx0 and low-passed), the first mode's moving-force response dyn at the samples
+ * c0 .. c0 + nd − 1 (low-passed), one row r of the design at the nodes and the model's
+ * line mv at the channels, the nuisance's products. */
 typedef struct il_ws {
-  double *D, *r, *E, *C, *d, *dm, *psi, *u;
-  size_t nu, c0, nd;
+  double *Lg, *dyn, *r, *mv, *E, *C, *d, *dm, *psi, *u;
+  double gx0, gstep;
+  size_t ng, nu, c0, nd;
   size_t *jq;
   double *buf;
 } il_ws_t;
 
-static sw_status_t il_ws_alloc(sw_ctx_t *ctx, il_ws_t *w, size_t K, size_t nh, size_t nc, size_t nu,
-                               size_t nd) {
-  w->buf =
-      sw_calloc(ctx, (K + nh + 1) * nd + K + K * nc + nc * nc + 2 * nh * nc + nh + nu + 1, sizeof(double));
+static sw_status_t il_ws_alloc(sw_ctx_t *ctx, il_ws_t *w, size_t K, size_t nh, size_t nc, size_t nu) {
+  w->buf = sw_calloc(ctx, (K + nh) * w->ng + w->nd + K + nh + K * nc + nc * nc + 2 * nh * nc + nh + nu + 1,
+                     sizeof(double));
   w->jq = sw_calloc(ctx, nh ? nh : 1, sizeof(size_t));
   if (!w->buf || !w->jq) {
     free(w->buf);
     free(w->jq);
     return SW_ENOMEM;
   }
-  w->D = w->buf, w->r = w->D + (K + nh + 1) * nd, w->E = w->r + K, w->C = w->E + K * nc;
-  w->d = w->C + nc * nc, w->dm = w->d + nh * nc, w->psi = w->dm + nh * nc, w->u = w->psi + nh;
-  w->nu = nu, w->nd = nd;
+  w->Lg = w->buf, w->dyn = w->Lg + (K + nh) * w->ng, w->r = w->dyn + w->nd, w->mv = w->r + K;
+  w->E = w->mv + nh, w->C = w->E + K * nc, w->d = w->C + nc * nc, w->dm = w->d + nh * nc;
+  w->psi = w->dm + nh * nc, w->u = w->psi + nh;
+  w->nu = nu;
   return SW_OK;
 }
 
@@ -3569,58 +3571,102 @@ static double hand_share(double g0, double g1, double d, double xx) {
   return fmax(0.0, fmin(1.0, (xx - g0 + d) / (2 * d)) * fmin(1.0, (g1 + d - xx) / (2 * d)));
 }
 
-/* The design's sample i (the first axle having travelled su; axles a0 .. a1 − 1 within
- * ±d of the girder): at the nodes r_g = Σ_a P_a φ_g(x_a), a wheel beyond a girder end
- * (within ±d = x->spread_m: the rail hands its load over) at the end's node in
- * proportion to the girder's share there, hand_share(x_a) / hand_share(end) — the
- * girder takes it at its end, as the simulator puts it; and the configured model's
- * line at every channel. */
-static void il_design_at(const sw_extractor_t *x, const sw_span_model_t *sp, const il_grid_t *gr,
-                         const size_t *chs, size_t nh, size_t i, double su, int dir, const double *axle_m,
-                         const pattern_t *bp, size_t a0, size_t a1, il_ws_t *w) {
+/* The design's lines (w->Lg) as the low-passed strain sees them at speed v: node g's
+ * hat function φ_g — a wheel beyond a girder end within ±d (x->spread_m: the rail
+ * hands its load over) counts at the end's node in proportion to the girder's share,
+ * hand_share(x) / hand_share(end), the girder taking it at its end as the simulator
+ * puts it — and the configured model's line at every channel (µε per N), sampled
+ * every v·Ts of travel and low-passed by the strain's own filter (an axle's strain is
+ * G(v (t − τ)), so filtering it in time is filtering G at this sampling: as
+ * layout_lines). The strain is x->yl, the record low-passed at 20 Hz; a design taken
+ * unfiltered would be the unfiltered strain's, and near a bearing, where a gauge's
+ * line changes within a metre, the calibration found the line the filter smears. */
+static sw_status_t il_lines(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                            const il_grid_t *gr, const size_t *chs, size_t nh, il_ws_t *w) {
   const span_infl_t *in = &x->infl[sp->number - 1];
-  size_t K = gr->n, nd = w->nd;
-  double L = sp->span_m, g0 = gr->x[0], g1 = gr->x[K - 1], dsp = x->spread_m, e[SW_MAX_AXLES];
-  size_t idx[SW_MAX_AXLES];
-  for (size_t a = a0; a < a1; a++) {
-    double uu = su - axle_m[a], xx = dir > 0 ? uu : L - uu, P = bp->load_N[a] / 1e3;
-    if (xx < g0 - dsp || xx > g1 + dsp) continue;
-    if (xx < g0 || xx > g1) {
-      w->D[(xx < g0 ? 0 : K - 1) * nd + i] +=
-          P * hand_share(g0, g1, dsp, xx) / hand_share(g0, g1, dsp, xx < g0 ? g0 : g1);
-      continue;
+  size_t K = gr->n, ng = w->ng;
+  double g0 = gr->x[0], g1 = gr->x[K - 1], dsp = x->spread_m;
+  for (size_t i = 0; i < ng; i++) {
+    double xx = w->gx0 + (double)i * w->gstep;
+    if (xx >= g0 - dsp && xx < g0) {
+      w->Lg[i] = hand_share(g0, g1, dsp, xx) / hand_share(g0, g1, dsp, g0);
+    } else if (xx > g1 && xx <= g1 + dsp) {
+      w->Lg[(K - 1) * ng + i] = hand_share(g0, g1, dsp, xx) / hand_share(g0, g1, dsp, g1);
+    } else if (xx >= g0 && xx <= g1) {
+      size_t g = node_interval(gr->x, K, xx);
+      double fr = (xx - gr->x[g]) / (gr->x[g + 1] - gr->x[g]);
+      w->Lg[g * ng + i] += 1 - fr;
+      w->Lg[(g + 1) * ng + i] += fr;
     }
-    size_t g = node_interval(gr->x, K, xx);
-    double fr = (xx - gr->x[g]) / (gr->x[g + 1] - gr->x[g]);
-    w->D[g * nd + i] += P * (1 - fr);
-    w->D[(g + 1) * nd + i] += P * fr;
+    for (size_t q = 0; q < nh; q++)
+      w->Lg[(K + q) * ng + i] = 1e6 * infl_at(in, (size_t)x->ch_sensor[chs[q]], xx);
   }
-  for (size_t q = 0; q < nh; q++) {
-    const double *G = in->G + (size_t)x->ch_sensor[chs[q]] * in->n_grid;
-    size_t ma = unit_strains(in, G, axle_m, a0, a1, su, dir, L, e, idx);
-    double mq = 0;
-    for (size_t c = 0; c < ma; c++)
-      mq += e[c] * bp->load_N[idx[c]];
-    w->D[(K + q) * nd + i] = mq;
+  for (size_t c = 0; c < K + nh; c++) {
+    sw_status_t st = sw_filter_apply(ctx, x->lp, w->Lg + c * ng, ng);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
+/* The first mode's moving-force response (w->u, from travel lo, of the axles that
+ * entered) at the samples c0 .. c0 + nd − 1 into w->dyn, low-passed as the strain. */
+static sw_status_t il_dyn(sw_ctx_t *ctx, const sw_extractor_t *x, double v, double t0, const double *axle_m,
+                          const pattern_t *bp, double lo, double hi, il_ws_t *w) {
+  double Ts = 1.0 / x->rate_hz, v_Ts = v * Ts;
+  size_t a0 = 0, a1 = 0;
+  for (size_t i = 0; w->nu && i < w->nd; i++) {
+    double su = v * ((double)(w->c0 + i) * Ts - t0), dyn = 0;
+    axles_on_girder(axle_m, bp->n, su, lo, hi, &a0, &a1);
+    for (size_t a = 0; a < a1; a++) {
+      double g = fmax(0.0, (su - axle_m[a] - lo) / v_Ts);
+      size_t i0 = (size_t)g;
+      if (i0 + 1 < w->nu)
+        dyn += bp->load_N[a] * ((1 - (g - (double)i0)) * w->u[i0] + (g - (double)i0) * w->u[i0 + 1]);
+    }
+    w->dyn[i] = dyn;
+  }
+  return w->nu ? sw_filter_apply(ctx, x->lp, w->dyn, w->nd) : SW_OK;
+}
+
+/* The design's row at the nodes (w->r, kN) and the model's line at the channels (w->mv,
+ * µε) with the first axle having travelled su, axles a0 .. a1 − 1 within the lines'
+ * reach: Σ_a P_a of the low-passed lines at each axle. */
+static void il_row(const sw_span_model_t *sp, size_t K, size_t nh, double su, int dir, const double *axle_m,
+                   const pattern_t *bp, size_t a0, size_t a1, il_ws_t *w) {
+  size_t ng = w->ng;
+  memset(w->r, 0, K * sizeof *w->r);
+  memset(w->mv, 0, nh * sizeof *w->mv);
+  for (size_t a = a0; a < a1; a++) {
+    double uu = su - axle_m[a], xx = dir > 0 ? uu : sp->span_m - uu, gi = (xx - w->gx0) / w->gstep;
+    if (!(gi >= 0) || gi >= (double)(ng - 1)) continue;
+    size_t i = (size_t)gi;
+    double fr = gi - (double)i, P = bp->load_N[a];
+    for (size_t g = 0; g < K; g++) {
+      const double *l = w->Lg + g * ng + i;
+      w->r[g] += 1e-3 * P * (l[0] + fr * (l[1] - l[0]));
+    }
+    for (size_t q = 0; q < nh; q++) {
+      const double *l = w->Lg + (K + q) * ng + i;
+      w->mv[q] += P * (l[0] + fr * (l[1] - l[0]));
+    }
   }
 }
 
-/* One observation (sample k, its design's low-passed row) added to the sums m: the
- * products of the row at the nodes, of it and of the model line with the strain (less
- * the first mode's moving-force response ψ dyn) and, with nc > 0, with the nuisance cv
- * at unknowns ci .. ci + 3. A's lower triangle only. */
+/* One observation (sample k, the design's row in w->r and w->mv) added to the sums m:
+ * the products of the row, of it and of the model line with the strain (less the first
+ * mode's moving-force response ψ dyn) and, with nc > 0, with the nuisance cv at
+ * unknowns ci .. ci + 3. A's lower triangle only. */
 static void il_observe(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t k,
                        const double *cv, size_t ci, size_t nc, sw_infl_sums_t *m, il_ws_t *w) {
-  size_t K = m->n_nodes, nd = w->nd, i = k - w->c0;
-  double *r = w->r, dyn = w->D[(K + nh) * nd + i];
-  for (size_t g = 0; g < K; g++)
-    r[g] = w->D[g * nd + i];
+  size_t K = m->n_nodes;
+  const double *r = w->r;
+  double dyn = w->nu ? w->dyn[k - w->c0] : 0;
   for (size_t p = 0; p < K; p++)
     for (size_t t = 0; t <= p; t++)
       m->A[p * K + t] += r[p] * r[t];
   for (size_t q = 0; q < nh; q++) {
     size_t j = w->jq[q];
-    double y = x->yl[chs[q] * n + k] - w->psi[q] * dyn, mq = w->D[(K + q) * nd + i];
+    double y = x->yl[chs[q] * n + k] - w->psi[q] * dyn, mq = w->mv[q];
     for (size_t g = 0; g < K; g++)
       m->b[j * K + g] += r[g] * y;
     m->yy[j] += y * y, m->mb[j] += mq * y, m->mm[j] += mq * mq;
@@ -3637,47 +3683,25 @@ static void il_observe(const sw_extractor_t *x, const size_t *chs, size_t nh, si
   }
 }
 
-/* The design of infl_sums (w->D) at every sample c0 .. c0 + nd − 1 and low-passed by
- * the strain's own filter: the strain is x->yl, the record low-passed, and a row of
- * the design taken as it is would be the unfiltered strain's — near a bearing, where a
- * gauge's line changes within a metre (a few milliseconds of travel, far above the
- * low-pass), the calibration would find the line the filter smears, not the girder's.
- * The first mode's moving-force response (w->u, from travel lo) of the axles that
- * entered is its column K + nh. */
-static sw_status_t il_design(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                             const il_grid_t *gr, const size_t *chs, size_t nh, double v, double t0, int dir,
-                             const double *axle_m, const pattern_t *bp, double lo, double hi, il_ws_t *w) {
-  double Ts = 1.0 / x->rate_hz, v_Ts = v * Ts, dsp = x->spread_m;
-  size_t K = gr->n, nd = w->nd, a0 = 0, a1 = 0, r0 = 0, r1 = 0;
-  for (size_t i = 0; i < nd; i++) {
-    double su = v * ((double)(w->c0 + i) * Ts - t0), dyn = 0;
-    axles_on_girder(axle_m, bp->n, su, lo, hi, &a0, &a1);
-    axles_on_girder(axle_m, bp->n, su, lo - dsp, hi + dsp, &r0, &r1);
-    for (size_t a = 0; w->nu && a < a1; a++) {
-      double g = fmax(0.0, (su - axle_m[a] - lo) / v_Ts);
-      size_t i0 = (size_t)g;
-      if (i0 + 1 < w->nu)
-        dyn += bp->load_N[a] * ((1 - (g - (double)i0)) * w->u[i0] + (g - (double)i0) * w->u[i0 + 1]);
-    }
-    w->D[(K + nh) * nd + i] = dyn;
-    il_design_at(x, sp, gr, chs, nh, i, su, dir, axle_m, bp, r0, r1, w);
-  }
-  for (size_t c = 0; c < K + nh + 1; c++) {
-    double *col = w->D + c * nd;
-    bool any = false;
-    for (size_t i = 0; i < nd && !any; i++)
-      any = col[i] != 0;
-    sw_status_t st = any ? sw_filter_apply(ctx, x->lp, col, nd) : SW_OK;
-    if (st != SW_OK) return st;
-  }
-  return SW_OK;
+/* The extent of infl_sums' design (w): its lines over the girder, ±d beyond it and the
+ * filter's margin, every v·Ts; the first mode's response over [f0, f1). */
+static void il_extent(const sw_extractor_t *x, const il_grid_t *gr, double v, size_t f0, size_t f1,
+                      il_ws_t *w) {
+  double e = x->spread_m + IL_LP_MARGIN_S * v;
+  w->gstep = v / x->rate_hz;
+  w->gx0 = gr->x[0] - e;
+  w->ng = (size_t)ceil((gr->x[gr->n - 1] + e - w->gx0) / w->gstep) + 2;
+  /* the strain's filter spans a few tens of ms: the response from that before f0 */
+  size_t mg = (size_t)(IL_LP_MARGIN_S * x->rate_hz);
+  w->c0 = f0 > mg ? f0 - mg : 0;
+  w->nd = f1 + mg - w->c0;
 }
 
 /* Stage 13b: the influence-line sums (sw_infl_sums_t, into f->infl) of a passage of the
  * identified train bp (its nominal loads at normal load, SW_LOAD_NORMAL: sw_model_update's
  * basis) at the axles axle_m, speed v, entry time t0, direction dir, over the samples
- * [f0, f1) as the weighing takes them (load_step), with the design low-passed as the
- * strain is (il_design). */
+ * [f0, f1) as the weighing takes them (load_step), the design low-passed as the strain
+ * is (il_lines). */
 static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
                              const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v,
                              double t0, int dir, const double *axle_m, const pattern_t *bp,
@@ -3690,25 +3714,19 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
   size_t nk = vib ? (size_t)ceil((double)(f1 - f0) * Ts / WEIGH_VIB_KNOT_S) + 1 : 0, nc = 2 * nk;
   double lo, hi, v_Ts = v * Ts;
   girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
-  /* the design's samples: [f0, f1) and wherever a wheel is within ±d of the girder,
-   * with the filter's margin either side */
-  double k_in = (t0 + (lo - x->spread_m) / v) * x->rate_hz,
-         k_out = (t0 + (hi + x->spread_m + axle_m[bp->n - 1]) / v) * x->rate_hz,
-         mg = IL_LP_MARGIN_S * x->rate_hz;
-  size_t c0 = (size_t)fmax(0.0, floor(fmin((double)f0, k_in) - mg)),
-         c1 = (size_t)fmin((double)n, ceil(fmax((double)f1, k_out) + mg));
-  if (c1 <= c0 + sw_filter_pad(x->lp)) return SW_OK; /* too short a record to filter */
-  double su_end = v * ((double)c1 * Ts - t0);
+  il_ws_t w = {0};
+  il_extent(x, gr, v, f0, f1, &w);
+  size_t pad = sw_filter_pad(x->lp);
+  if (w.ng <= pad || w.ng > x->max_samples || w.nd <= pad || w.nd > x->max_samples) return SW_OK;
+  double su_end = v * ((double)(w.c0 + w.nd) * Ts - t0);
   size_t nu = modal && su_end > lo ? (size_t)ceil((su_end - lo) / v_Ts) + 2 : 0;
   sw_infl_sums_t *m = NULL;
-  il_ws_t w;
   sw_status_t st = sw_infl_sums_create(ctx, K, ns, &m);
-  if (st == SW_OK) st = il_ws_alloc(ctx, &w, K, nh, nc, nu, c1 - c0);
+  if (st == SW_OK) st = il_ws_alloc(ctx, &w, K, nh, nc, nu);
   if (st != SW_OK) {
     sw_infl_sums_destroy(m);
     return st;
   }
-  w.c0 = c0;
   memcpy(m->node_m, gr->x, K * sizeof *gr->x);
   m->nominal_kN = 0;
   for (size_t a = 0; a < bp->n; a++)
@@ -3728,11 +3746,15 @@ static sw_status_t infl_sums(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_sp
     for (size_t q = 0; q < nh; q++)
       w.psi[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes] * 1e6;
   }
-  if (st == SW_OK) st = il_design(ctx, x, sp, gr, chs, nh, v, t0, dir, axle_m, bp, lo, hi, &w);
-  size_t step = load_step(x, v);
+  if (st == SW_OK) st = il_lines(ctx, x, sp, gr, chs, nh, &w);
+  if (st == SW_OK) st = il_dyn(ctx, x, v, t0, axle_m, bp, lo, hi, &w);
+  double e = w.gx0 < gr->x[0] ? gr->x[0] - w.gx0 : 0;
+  size_t step = load_step(x, v), a0 = 0, a1 = 0;
   for (size_t k = f0; st == SW_OK && k < f1 && k < n; k += step) {
-    double cv[4] = {0};
+    double su = v * ((double)k * Ts - t0), cv[4] = {0};
     size_t ci = 0;
+    axles_on_girder(axle_m, bp->n, su, lo - e, hi + e, &a0, &a1);
+    il_row(sp, K, nh, su, dir, axle_m, bp, a0, a1, &w);
     if (vib) nuisance_at((double)(k - f0) * Ts, sp->omega_rad_s[0], nk, cv, &ci);
     il_observe(x, chs, nh, n, k, cv, ci, nc, m, &w);
     m->n_obs += 1;

@@ -11,14 +11,19 @@
 #       out: the rail's hand-over near the ends and the wheels' mean dynamic load over
 #       the track's profile, which every passage of the baseline runs over) against
 #       the beam's line (the true one without the hand-over): at every sensor at least
-#       2.5 m from a bearing its least-squares scale on the true one within 2 %, its
-#       shape (rms of what the scaled line leaves over the true line's peak) within
-#       2.5 % (measured 2.08 and 2.16 % on two seeds), their median within 1.2 %; at
-#       every sensor, the bearings' too, the line's rms error within 1.5 % of the
-#       span's largest true peak (near a bearing a gauge's own peak is 4-30 % of
+#       2.5 m from a bearing its least-squares scale on the true one within 1.5 %
+#       (measured 0.40-0.92 % on five seeds), its shape (rms of what the scaled line
+#       leaves over the true line's peak) within 2 % (1.07-1.80 %), their median within
+#       1 % (0.33-0.91 %); nearer a bearing the line's rms error over its own peak
+#       within 6 % at the gauges 0.3 m from it (3.1-5.3 %) and 4 % at the others
+#       (0.3-3.7 %); at every sensor the line's rms error within 1.4 % of the span's
+#       largest true peak (0.64-1.20 %; near a bearing a gauge's own peak is 4-30 % of
 #       that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
 #       share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
-#       +-5 % on the preset's track);
+#       +-5 % on the preset's track). (Before the sums' design was low-passed as the
+#       strain is, and took the wheels beyond the girder's ends, the lines near a
+#       bearing were 4.8-8.8 % off their own peak, S01 10 % with noise and
+#       irregularity off; the shape elsewhere within 2.1-2.2 %, median 0.8-1.1 %.)
 #   (b) the model wrong by 10 % where it matters: the truth simulated with the bottom
 #       slab's modulus 20 % down over x = 4..8 m (EI there 9.4 % down, a soffit strain
 #       14 % up: written here from the plates), ingest and calibrate given the healthy
@@ -119,23 +124,28 @@ for k, l in enumerate(il["lines"]):
         ok = ok and l["chosen"] in ("model", "calibrated") and l["passages"] >= 5
         continue
     worst["abs"] = max(worst["abs"], ea)
-    ok = ok and ea <= 0.015
+    ok = ok and ea <= 0.014
     if inner:
         worst["scale"] = max(worst["scale"], abs(sc - 1))
         worst["shape"] = max(worst["shape"], rc)
         shapes.append(rc)
-        ok = ok and abs(sc - 1) <= 0.02 and rc <= 0.025
+        ok = ok and abs(sc - 1) <= 0.015 and rc <= 0.02
+    else:  # near a bearing: the line's error over its own peak
+        edge = min(xs, L - xs) < 0.5
+        worst["edge" if edge else "near"] = max(worst.get("edge" if edge else "near", 0), ec)
+        ok = ok and ec <= (0.06 if edge else 0.04)
     if wrong:
         ok = ok and ec < em and l["chosen"] == "calibrated"
 if not quick:
     shapes.sort()
     med = shapes[len(shapes) // 2] if shapes else 1
-    ok = ok and med <= 0.012
+    ok = ok and med <= 0.01
     ok = ok and all(0.4 <= ws[i] <= 0.7 for i in (0, len(x) - 1))
     ok = ok and all(0.9 <= v <= 1.1 for xi, v in zip(x, ws) if 3 <= xi <= 28.5)
     print("sensors 2.5 m or more from a bearing: calibrated scale within %.2f %%, shape within %.2f %% (median "
-          "%.2f %%) of the true line; every line within %.2f %% of the largest peak" % (100 * worst["scale"],
-          100 * worst["shape"], 100 * med, 100 * worst["abs"]))
+          "%.2f %%) of the true line; nearer: error within %.2f %% (0.3 m from it) and %.2f %% of their own peak; "
+          "every line within %.2f %% of the largest peak" % (100 * worst["scale"], 100 * worst["shape"], 100 * med,
+          100 * worst.get("edge", 0), 100 * worst.get("near", 0), 100 * worst["abs"]))
     print("wheel share: " + " ".join("%.2f:%.3f" % (a, b) for a, b in zip(x, ws)))
 print("ok" if ok else "FAILED")
 PY
