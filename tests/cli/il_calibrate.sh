@@ -12,12 +12,12 @@
 #       the track's profile, which every passage of the baseline runs over) against
 #       the beam's line (the true one without the hand-over): at every sensor at least
 #       2.5 m from a bearing its least-squares scale on the true one within 1.5 %
-#       (measured 0.40-0.92 % on five seeds), its shape (rms of what the scaled line
+#       (measured 0.40-0.93 % on five seeds), its shape (rms of what the scaled line
 #       leaves over the true line's peak) within 2 % (1.07-1.80 %), their median within
-#       1 % (0.33-0.91 %); nearer a bearing the line's rms error over its own peak
+#       1 % (0.33-0.92 %); nearer a bearing the line's rms error over its own peak
 #       within 6 % at the gauges 0.3 m from it (3.1-5.3 %) and 4 % at the others
-#       (0.3-3.7 %); at every sensor the line's rms error within 1.4 % of the span's
-#       largest true peak (0.64-1.20 %; near a bearing a gauge's own peak is 4-30 % of
+#       (0.3-3.8 %); at every sensor the line's rms error within 1.4 % of the span's
+#       largest true peak (0.64-1.21 %; near a bearing a gauge's own peak is 4-30 % of
 #       that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
 #       share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
 #       +-5 % on the preset's track). (Before the sums' design was low-passed as the
