@@ -122,8 +122,9 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
   return r;
 }
 
-/* One passage measured and checked against the train's definition. */
-static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
+/* One passage measured and checked against the train's definition, its spacings
+ * within max_sp (m). */
+static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed, double max_sp) {
   double ax[SW_MAX_AXLES];
   unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
   size_t na = train_truth(tt, ax, NULL, bog, veh);
@@ -148,6 +149,14 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
       bad_vehicle += f->axle_vehicle[a] != veh[a];
     }
   }
+  if (verbose && f->n_axles != na)
+    for (size_t a = 0, e = 0; a < f->n_axles; a++) {
+      /* each measured axle against the nearest true one (the first axles aligned) */
+      while (e + 1 < na && fabs(ax[e + 1] - f->axle_m[a]) < fabs(ax[e] - f->axle_m[a]))
+        e++;
+      printf("  axle %2zu at %7.2f m (load %5.1f kN): true %2zu at %7.2f m, off %+.3f m\n", a, f->axle_m[a],
+             f->axle_load_N[a] / 1e3, e, ax[e], f->axle_m[a] - ax[e]);
+    }
   printf("%s %4.0f m/s %+d seed %llu: %-7s %7.3f ± %.3f m/s (%+.2f %%), dir %+d, %u axles (%zu), spacing err "
          "%.3f m, %u vehicles (%zu) [%s]\n",
          tt->name, v, dir, seed, f->train, f->speed_mps, f->speed_u_mps, 100 * (f->speed_mps - v) / v,
@@ -171,7 +180,8 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * spreading at the girder's ends): the worst spacing at 20 m/s 0.09-0.29 m (RC2),
    * 0.16-0.30 m (RC3), 0.17-0.44 m (FRT); at 40 m/s 0.20-0.45, 0.18-0.41 and 0.31-0.54
    * m, and there the axle count wrong on 1, 1 and 2 of 16 passages (9 of 8, 13 of 12,
-   * 61 of 62); the spacings' rms 0.10-0.12 m at 20 m/s, 0.15-0.18 m at 40 m/s (0.10-0.35,
+   * 61 of 62; measured again before deconv_split_heavy, the railcars' right and the
+   * freight train's 2 of 16); the spacings' rms 0.10-0.12 m at 20 m/s, 0.15-0.18 m at 40 m/s (0.10-0.35,
    * 0.18-0.36, 0.23-0.53 m and 0.20-0.44, 0.24-0.46, 0.31-0.62 m, rms 0.11-0.13 and
    * 0.16-0.19 m without the spreading). The speed's error is not what limits them:
    * at the true speed they are the same; without noise within 0.02-0.05 m. The
@@ -179,7 +189,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
    * uncertain there) took the RC3's rms at 20 m/s from 0.122 to 0.092 m over eight
    * seeds, but costs 3.5 times a known train's passage on this girder. */
   if (f->n_axles == na) {
-    CHECK(e_sp <= (tt == &frt ? 0.5 : 0.3));
+    CHECK(e_sp <= max_sp);
     CHECK(bad_bogie == 0);
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == tt->n_cars);
@@ -217,11 +227,27 @@ int main(int argc, char **argv) {
     size_t i = (size_t)atoi(argv[1]);
     if (i < sizeof trains / sizeof *trains)
       check_passage(trains[i], atof(argv[2]), argc > 4 ? atoi(argv[4]) : 1,
-                    (unsigned long long)atoll(argv[3]));
+                    (unsigned long long)atoll(argv[3]), trains[i] == &frt ? 0.5 : 0.3);
   } else {
-    check_passage(&rc2, 20, 1, 1);
-    check_passage(&rc3, 20, -1, 2);
-    check_passage(&frt, 40, 1, 3);
+    check_passage(&rc2, 20, 1, 1, 0.3);
+    check_passage(&rc3, 20, -1, 2, 0.3);
+    check_passage(&frt, 40, 1, 3, 0.5);
+    /* The freight train at 40 m/s where the deconvolution took a wagon's bogie for one
+     * axle of twice the load (61 of 62 axles: seeds 101, 106, 220 and 246 before
+     * deconv_split_heavy), and four seeds looked at for nothing else: the axle count,
+     * bogies and vehicles exact (over 160 passages at 40 m/s, seeds 100-115,
+     * 200-263, 300-315 and 500-563: 5 wrong before, none now). Their spacings within
+     * 0.75 m (measured 0.34-0.57 m; over 144 of those passages the median 0.38 m, 14
+     * over 0.5 m, the worst 0.72 and 0.83 m: see KNOWN GAP above). The reduced mode
+     * leaves them out: the same code paths as the passage above. */
+    if (!check_reduced()) {
+      static const struct {
+        unsigned long long seed;
+        int dir;
+      } more[] = {{101, -1}, {106, 1}, {220, 1}, {246, 1}, {600, 1}, {601, -1}, {602, 1}, {603, -1}};
+      for (size_t k = 0; k < sizeof more / sizeof *more; k++)
+        check_passage(&frt, 40, more[k].dir, more[k].seed, 0.75);
+    }
   }
   sw_extractor_destroy(ex);
   sw_bridge_model_destroy(model);

@@ -3842,6 +3842,11 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
 /* two neighbours within a bogie carrying less than this many typical loads between
  * them are one axle (deconv_merge_split) */
 #define DECONV_PAIR_LOAD 1.4
+/* an axle carrying this many typical loads or more is tried as two, and split when
+ * the two take DECONV_SPLIT_Z times the noise more off the residual
+ * (deconv_split_heavy) */
+#define DECONV_SPLIT_LOAD 1.4
+#define DECONV_SPLIT_Z 10.0
 
 typedef struct deconv {
   size_t s;        /* samples per grid step */
@@ -4370,16 +4375,81 @@ static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie
   return na;
 }
 
+/* What two axles at the grid places p1 < p2 in place of axle a of na (places pos,
+ * loads P; the others held) take off the squared residual the others leave, their
+ * least-squares loads into L2; -1 when either load is not positive. */
+static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
+                               double p1, double p2, double L2[2]) {
+  double c[2] = {deconv_b_at(dc, p1), deconv_b_at(dc, p2)}, pp[2] = {p1, p2}, reach = (double)dc->nd + 1;
+  for (size_t k = 0; k < 2; k++) {
+    for (size_t e = a; e-- > 0 && pp[k] - pos[e] < reach;)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+    for (size_t e = a + 1; e < na && pos[e] - pp[k] < reach; e++)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+  }
+  double q11 = deconv_q_at(dc, p1, p1), q22 = deconv_q_at(dc, p2, p2), q12 = deconv_q_at(dc, p1, p2);
+  double det = q11 * q22 - q12 * q12;
+  if (!(det > 0)) return -1;
+  L2[0] = (q22 * c[0] - q12 * c[1]) / det;
+  L2[1] = (q11 * c[1] - q12 * c[0]) / det;
+  if (!(L2[0] > 0) || !(L2[1] > 0)) return -1;
+  return c[0] * L2[0] + c[1] * L2[1];
+}
+
+/* Of the na refined axles (grid places pos, loads P, room SW_MAX_AXLES) each that
+ * carries DECONV_SPLIT_LOAD median loads or more is tried as two axles gap to bogie
+ * (grid units) apart, kept gap from its neighbours, in DECONV_SCAN_M steps of either
+ * place, each of the two loads at least LAYOUT_MIN_LOAD of the median: split where
+ * the best pair takes more than DECONV_SPLIT_Z times noise (the noise's share of
+ * what one axle takes off the squared residual) off it than the axle alone
+ * (deconv_gain, deconv_pair_gain; the others held, refined after). The inverse of
+ * deconv_merge_split: on the preset's 32 m girder at 40 m/s the noise smears the
+ * non-negative loads of a bogie's two axles 1.8 m apart into one run now and then,
+ * which deconv_cluster's merging of neighbours closer than axle_min_gap_m takes for
+ * one axle of twice the load (61 of the freight train's 62 axles on 2 of 16 seeds,
+ * 1.84-1.95 median loads; such a pair took 24-50 times the noise more than the one
+ * axle, the heavy axles that were one at most -18 times). Returns the new na. */
+static size_t deconv_split_heavy(const deconv_t *dc, size_t na, double *pos, double *P, double gap,
+                                 double bogie, double noise, double *tmp) {
+  if (na < 3) return na;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2), step = DECONV_SCAN_M / dc->h;
+  for (size_t a = 0; a < na && na < SW_MAX_AXLES; a++) {
+    if (!(P[a] >= DECONV_SPLIT_LOAD * med)) continue;
+    double Pa = 0, g1 = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), best = -1, b1 = 0, b2 = 0, L2[2];
+    double lo = a > 0 ? pos[a - 1] + gap : -INFINITY, hi = a + 1 < na ? pos[a + 1] - gap : INFINITY;
+    for (double d = gap; d <= bogie + 1e-9; d += step)
+      for (double p1 = pos[a] - d; p1 <= pos[a] + 1e-9; p1 += step) {
+        double p2 = p1 + d;
+        if (p1 < lo || p2 > hi || p2 < pos[a] - 1e-9) continue;
+        double g = deconv_pair_gain(dc, na, pos, P, a, p1, p2, L2);
+        if (g > best && L2[0] >= LAYOUT_MIN_LOAD * med && L2[1] >= LAYOUT_MIN_LOAD * med)
+          best = g, b1 = p1, b2 = p2;
+      }
+    if (!(best - fmax(g1, 0) > DECONV_SPLIT_Z * noise)) continue;
+    for (size_t e = na; e > a + 1; e--)
+      pos[e] = pos[e - 1], P[e] = P[e - 1];
+    deconv_pair_gain(dc, na, pos, P, a, b1, b2, L2);
+    pos[a] = b1, P[a] = L2[0];
+    pos[a + 1] = b2, P[a + 1] = L2[1];
+    na++;
+    a++;
+  }
+  return na;
+}
+
 /* The share of the quasi-static strain of the channels chs on dc's grid samples in
  * [w0, w1), less its part in the modes under the low-pass (as the kernels:
  * deconv_modes), that the na axles at the grid places pos with their least-squares
  * loads P (deconv_loads) leave unexplained: (y⊥ᵀy⊥ − Pᵀz) / y⊥ᵀy⊥, z the kernels'
  * correlation with the strain at pos. NAN without strain. work: room nh ·
- * (PROJ_MAX_M + 1). */
+ * (PROJ_MAX_M + 1). The unexplained part itself (y⊥ᵀy⊥ − Pᵀz) into *ssr and how
+ * many values it sums (grid samples times channels) into *m, each when not NULL. */
 static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, const deconv_t *dc, size_t na,
-                              const double *pos, const double *P, double *work) {
+                              const double *pos, const double *P, double *work, double *ssr, size_t *m) {
   double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
+  size_t cnt = 0;
   modal_proj_t mp;
   bool proj = deconv_modes(x, sp, chs, nh, dc, work, &mp);
   for (size_t i = 0; i < dc->J + dc->nd; i++) {
@@ -4390,9 +4460,12 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
     if (proj) modal_proj_apply(&mp, vec, 1);
     for (size_t q = 0; q < nh; q++)
       yy += vec[q] * vec[q];
+    cnt += nh;
   }
   for (size_t a = 0; a < na; a++)
     pz += P[a] * deconv_b_at(dc, pos[a]);
+  if (ssr) *ssr = yy - pz;
+  if (m) *m = cnt;
   return yy > 0 ? (yy - pz) / yy : NAN;
 }
 
@@ -4535,7 +4608,21 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
       if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
       *np = nm;
-      if (ssr) *ssr = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line);
+      /* the residual a grid sample and channel, times the grid samples the low-pass
+       * correlates: the noise scale of what an axle takes off the residual */
+      double res = 0;
+      size_t mres = 0;
+      double share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line, &res, &mres);
+      double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
+      size_t ns = mres && res > 0
+                      ? deconv_split_heavy(&dc, *np, pos, load, gap, bogie, res / (double)mres * ell, line)
+                      : *np;
+      if (ns > *np) {
+        deconv_refine(&dc, ns, pos, load, gap, work);
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
+      }
+      *np = ns;
+      if (ssr) *ssr = share;
     }
     double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
     for (size_t a = 0; a < *np; a++)
