@@ -4396,6 +4396,17 @@ static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos,
   return c[0] * L2[0] + c[1] * L2[1];
 }
 
+/* Whether any of the na loads P carries DECONV_SPLIT_LOAD median loads or more
+ * (deconv_split_heavy has work; tmp: room na). */
+static bool deconv_any_heavy(size_t na, const double *P, double *tmp) {
+  if (na < 3) return false;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2);
+  for (size_t a = 0; a < na; a++)
+    if (P[a] >= DECONV_SPLIT_LOAD * med) return true;
+  return false;
+}
+
 /* Of the na refined axles (grid places pos, loads P, room SW_MAX_AXLES) each that
  * carries DECONV_SPLIT_LOAD median loads or more is tried as two axles gap to bogie
  * (grid units) apart, kept gap from its neighbours, in DECONV_SCAN_M steps of either
@@ -4610,17 +4621,17 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       *np = nm;
       /* the residual a grid sample and channel, times the grid samples the low-pass
        * correlates: the noise scale of what an axle takes off the residual */
-      double res = 0;
-      size_t mres = 0;
-      double share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line, &res, &mres);
-      double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
-      size_t ns = mres && res > 0
-                      ? deconv_split_heavy(&dc, *np, pos, load, gap, bogie, res / (double)mres * ell, line)
-                      : *np;
-      if (ns > *np) {
-        deconv_refine(&dc, ns, pos, load, gap, work);
-        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
+      double res = 0, share = NAN;
+      size_t mres = 0, ns = *np;
+      if (deconv_any_heavy(*np, load, line)) {
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line, &res, &mres);
+        double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
+        if (mres && res > 0)
+          ns = deconv_split_heavy(&dc, *np, pos, load, gap, bogie, res / (double)mres * ell, line);
       }
+      if (ns > *np) deconv_refine(&dc, ns, pos, load, gap, work);
+      if (ssr && (ns > *np || isnan(share)))
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
       *np = ns;
       if (ssr) *ssr = share;
     }
