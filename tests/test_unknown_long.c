@@ -247,6 +247,11 @@ int main(int argc, char **argv) {
       } more[] = {{101, -1}, {106, 1}, {220, 1}, {246, 1}, {600, 1}, {601, -1}, {602, 1}, {603, -1}};
       for (size_t k = 0; k < sizeof more / sizeof *more; k++)
         check_passage(&frt, 40, more[k].dir, more[k].seed, 0.75);
+      /* the two-car railcar at 20 m/s where a bogie's two axles 2.6 m apart came out
+       * as three 1.45 m apart (9 of 8 before deconv_merge_light; one of 32 seeds,
+       * 500-531); its spacings within 0.4 m (measured 0.33 m; the worst of those 32
+       * seeds 0.39 m) */
+      check_passage(&rc2, 20, -1, 525, 0.4);
     }
   }
   sw_extractor_destroy(ex);

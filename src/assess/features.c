@@ -3847,6 +3847,9 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
  * (deconv_split_heavy) */
 #define DECONV_SPLIT_LOAD 1.4
 #define DECONV_SPLIT_Z 10.0
+/* two neighbours within a bogie carrying less than this many typical loads between
+ * them (DECONV_PAIR_LOAD or more) are tried as one (deconv_merge_light) */
+#define DECONV_TRY_LOAD 1.6
 
 typedef struct deconv {
   size_t s;        /* samples per grid step */
@@ -4480,6 +4483,73 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
   return yy > 0 ? (yy - pz) / yy : NAN;
 }
 
+/* Whether two neighbours of the na axles (grid places pos, loads P) closer than
+ * bogie (grid units) carry under DECONV_TRY_LOAD median loads (tmp: room na). */
+static bool deconv_any_light(size_t na, const double *pos, const double *P, double bogie, double *tmp) {
+  if (na < 3) return false;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2);
+  for (size_t a = 0; a + 1 < na; a++)
+    if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < DECONV_TRY_LOAD * med) return true;
+  return false;
+}
+
+/* What deconv_merge_light needs of the deconvolution: the channels, the window, the
+ * grid, the axles' least gap and a bogie's length (grid units), the noise scale. */
+typedef struct deconv_trial {
+  const sw_extractor_t *x;
+  const sw_span_model_t *sp;
+  const size_t *chs;
+  size_t nh, n, w0, w1;
+  const deconv_t *dc;
+  double gap, bogie, noise;
+} deconv_trial_t;
+
+/* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
+ * leave) two neighbours closer than a bogie that carry under DECONV_TRY_LOAD median
+ * loads between them are tried as one (at their load-weighted place, all axles
+ * refined again): merged where that leaves less than DECONV_SPLIT_Z times the noise
+ * more residual, the least first (the inverse of deconv_split_heavy; deconv_merge_split
+ * by the loads alone misses what the noise gives a little more: on the preset's 32 m
+ * girder a two-car railcar's bogie of 2.6 m at 20 m/s was found as three axles 1.45 m
+ * apart, 1.40 and 1.44 median loads a pair, 5.3 and 6.1 times the noise merged; over
+ * 96 passages the true pairs with an axle under 0.8 median loads carried 1.71 or
+ * more, 19.7 times the noise or more merged). *ssr updated; line (room nh ·
+ * (PROJ_MAX_M + 1) and na) and work (deconv_refine's) scratch. Returns the new na. */
+static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos, double *P, double *ssr,
+                                 double *line, double *work) {
+  double qp[SW_MAX_AXLES], qP[SW_MAX_AXLES], bp[SW_MAX_AXLES], bP[SW_MAX_AXLES];
+  while (na >= 3) {
+    memcpy(line, P, na * sizeof *line);
+    double med = select_kth(line, na, na / 2), least = DECONV_SPLIT_Z * t->noise, r_best = 0;
+    size_t best = na;
+    for (size_t a = 0; a + 1 < na; a++) {
+      if (!(pos[a + 1] - pos[a] < t->bogie) || !(P[a] + P[a + 1] < DECONV_TRY_LOAD * med)) continue;
+      size_t k = 0;
+      for (size_t e = 0; e < na; e++) {
+        if (e == a + 1) continue;
+        qp[k] = e == a ? (pos[a] * P[a] + pos[a + 1] * P[a + 1]) / (P[a] + P[a + 1]) : pos[e];
+        qP[k++] = e == a ? P[a] + P[a + 1] : P[e];
+      }
+      deconv_refine(t->dc, k, qp, qP, t->gap, work);
+      double r1 = 0;
+      (void)deconv_residual(t->x, t->sp, t->chs, t->nh, t->n, t->w0, t->w1, t->dc, k, qp, qP, line, &r1,
+                            NULL);
+      if (r1 - *ssr < least) {
+        least = r1 - *ssr, best = a, r_best = r1;
+        memcpy(bp, qp, k * sizeof *bp);
+        memcpy(bP, qP, k * sizeof *bP);
+      }
+    }
+    if (best == na) break;
+    na--;
+    memcpy(pos, bp, na * sizeof *pos);
+    memcpy(P, bP, na * sizeof *P);
+    *ssr = r_best;
+  }
+  return na;
+}
+
 /* The grid of dc for speed v in the direction dir over samples [w0, w1) of span sp:
  * a grid step of about DECONV_STEP_M of travel (whole samples), the kernel over the
  * girder and DECONV_PAD_S either side. False when its influence lines do not fit
@@ -4621,16 +4691,27 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       *np = nm;
       /* the residual a grid sample and channel, times the grid samples the low-pass
        * correlates: the noise scale of what an axle takes off the residual */
-      double res = 0, share = NAN;
+      double res = 0, share = NAN, noise = 0;
       size_t mres = 0, ns = *np;
-      if (deconv_any_heavy(*np, load, line)) {
-        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line, &res, &mres);
+      bool heavy = deconv_any_heavy(ns, load, line), light = deconv_any_light(ns, pos, load, bogie, line);
+      if (heavy || light) {
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, &mres);
         double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
-        if (mres && res > 0)
-          ns = deconv_split_heavy(&dc, *np, pos, load, gap, bogie, res / (double)mres * ell, line);
+        noise = mres && res > 0 ? res / (double)mres * ell : 0;
       }
-      if (ns > *np) deconv_refine(&dc, ns, pos, load, gap, work);
-      if (ssr && (ns > *np || isnan(share)))
+      size_t s2 = heavy && noise > 0 ? deconv_split_heavy(&dc, ns, pos, load, gap, bogie, noise, line) : ns;
+      if (s2 > ns) {
+        deconv_refine(&dc, s2, pos, load, gap, work);
+        ns = s2;
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, NULL);
+      }
+      if (noise > 0 && deconv_any_light(ns, pos, load, bogie, line)) {
+        deconv_trial_t tr = {x, sp, chs, nh, n, w0, w1, &dc, gap, bogie, noise};
+        size_t s3 = deconv_merge_light(&tr, ns, pos, load, &res, line, work);
+        if (s3 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s3, pos, load, line, NULL, NULL);
+        ns = s3;
+      }
+      if (ssr && isnan(share))
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
       *np = ns;
       if (ssr) *ssr = share;
