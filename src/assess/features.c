@@ -4127,6 +4127,14 @@ static sw_status_t layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_s
 /* two neighbours within a bogie carrying less than this many typical loads between
  * them are one axle (deconv_merge_split) */
 #define DECONV_PAIR_LOAD 1.4
+/* an axle carrying this many typical loads or more is tried as two, and split when
+ * the two take DECONV_SPLIT_Z times the noise more off the residual
+ * (deconv_split_heavy) */
+#define DECONV_SPLIT_LOAD 1.4
+#define DECONV_SPLIT_Z 10.0
+/* two neighbours within a bogie carrying less than this many typical loads between
+ * them (DECONV_PAIR_LOAD or more) are tried as one (deconv_merge_light) */
+#define DECONV_TRY_LOAD 1.6
 
 typedef struct deconv {
   size_t s;        /* samples per grid step */
@@ -4655,16 +4663,92 @@ static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie
   return na;
 }
 
+/* What two axles at the grid places p1 < p2 in place of axle a of na (places pos,
+ * loads P; the others held) take off the squared residual the others leave, their
+ * least-squares loads into L2; -1 when either load is not positive. */
+static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
+                               double p1, double p2, double L2[2]) {
+  double c[2] = {deconv_b_at(dc, p1), deconv_b_at(dc, p2)}, pp[2] = {p1, p2}, reach = (double)dc->nd + 1;
+  for (size_t k = 0; k < 2; k++) {
+    for (size_t e = a; e-- > 0 && pp[k] - pos[e] < reach;)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+    for (size_t e = a + 1; e < na && pos[e] - pp[k] < reach; e++)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+  }
+  double q11 = deconv_q_at(dc, p1, p1), q22 = deconv_q_at(dc, p2, p2), q12 = deconv_q_at(dc, p1, p2);
+  double det = q11 * q22 - q12 * q12;
+  if (!(det > 0)) return -1;
+  L2[0] = (q22 * c[0] - q12 * c[1]) / det;
+  L2[1] = (q11 * c[1] - q12 * c[0]) / det;
+  if (!(L2[0] > 0) || !(L2[1] > 0)) return -1;
+  return c[0] * L2[0] + c[1] * L2[1];
+}
+
+/* Whether any of the na loads P carries DECONV_SPLIT_LOAD median loads or more
+ * (deconv_split_heavy has work; tmp: room na). */
+static bool deconv_any_heavy(size_t na, const double *P, double *tmp) {
+  if (na < 3) return false;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2);
+  for (size_t a = 0; a < na; a++)
+    if (P[a] >= DECONV_SPLIT_LOAD * med) return true;
+  return false;
+}
+
+/* Of the na refined axles (grid places pos, loads P, room SW_MAX_AXLES) each that
+ * carries DECONV_SPLIT_LOAD median loads or more is tried as two axles gap to bogie
+ * (grid units) apart, kept gap from its neighbours, in DECONV_SCAN_M steps of either
+ * place, each of the two loads at least LAYOUT_MIN_LOAD of the median: split where
+ * the best pair takes more than DECONV_SPLIT_Z times noise (the noise's share of
+ * what one axle takes off the squared residual) off it than the axle alone
+ * (deconv_gain, deconv_pair_gain; the others held, refined after). The inverse of
+ * deconv_merge_split: on the preset's 32 m girder at 40 m/s the noise smears the
+ * non-negative loads of a bogie's two axles 1.8 m apart into one run now and then,
+ * which deconv_cluster's merging of neighbours closer than axle_min_gap_m takes for
+ * one axle of twice the load (61 of the freight train's 62 axles on 2 of 16 seeds,
+ * 1.84-1.95 median loads; such a pair took 24-50 times the noise more than the one
+ * axle, the heavy axles that were one at most -18 times). Returns the new na. */
+static size_t deconv_split_heavy(const deconv_t *dc, size_t na, double *pos, double *P, double gap,
+                                 double bogie, double noise, double *tmp) {
+  if (na < 3) return na;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2), step = DECONV_SCAN_M / dc->h;
+  for (size_t a = 0; a < na && na < SW_MAX_AXLES; a++) {
+    if (!(P[a] >= DECONV_SPLIT_LOAD * med)) continue;
+    double Pa = 0, g1 = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), best = -1, b1 = 0, b2 = 0, L2[2];
+    double lo = a > 0 ? pos[a - 1] + gap : -INFINITY, hi = a + 1 < na ? pos[a + 1] - gap : INFINITY;
+    for (double d = gap; d <= bogie + 1e-9; d += step)
+      for (double p1 = pos[a] - d; p1 <= pos[a] + 1e-9; p1 += step) {
+        double p2 = p1 + d;
+        if (p1 < lo || p2 > hi || p2 < pos[a] - 1e-9) continue;
+        double g = deconv_pair_gain(dc, na, pos, P, a, p1, p2, L2);
+        if (g > best && L2[0] >= LAYOUT_MIN_LOAD * med && L2[1] >= LAYOUT_MIN_LOAD * med)
+          best = g, b1 = p1, b2 = p2;
+      }
+    if (!(best - fmax(g1, 0) > DECONV_SPLIT_Z * noise)) continue;
+    for (size_t e = na; e > a + 1; e--)
+      pos[e] = pos[e - 1], P[e] = P[e - 1];
+    deconv_pair_gain(dc, na, pos, P, a, b1, b2, L2);
+    pos[a] = b1, P[a] = L2[0];
+    pos[a + 1] = b2, P[a + 1] = L2[1];
+    na++;
+    a++;
+  }
+  return na;
+}
+
 /* The share of the quasi-static strain of the channels chs on dc's grid samples in
  * [w0, w1), less its part in the modes under the low-pass (as the kernels:
  * deconv_modes), that the na axles at the grid places pos with their least-squares
  * loads P (deconv_loads) leave unexplained: (y⊥ᵀy⊥ − Pᵀz) / y⊥ᵀy⊥, z the kernels'
  * correlation with the strain at pos. NAN without strain. work: room nh ·
- * (PROJ_MAX_M + 1). */
+ * (PROJ_MAX_M + 1). The unexplained part itself (y⊥ᵀy⊥ − Pᵀz) into *ssr and how
+ * many values it sums (grid samples times channels) into *m, each when not NULL. */
 static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, const deconv_t *dc, size_t na,
-                              const double *pos, const double *P, double *work) {
+                              const double *pos, const double *P, double *work, double *ssr, size_t *m) {
   double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
+  size_t cnt = 0;
   modal_proj_t mp;
   bool proj = deconv_modes(x, sp, chs, nh, dc, work, &mp);
   for (size_t i = 0; i < dc->J + dc->nd; i++) {
@@ -4675,10 +4759,80 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
     if (proj) modal_proj_apply(&mp, vec, 1);
     for (size_t q = 0; q < nh; q++)
       yy += vec[q] * vec[q];
+    cnt += nh;
   }
   for (size_t a = 0; a < na; a++)
     pz += P[a] * deconv_b_at(dc, pos[a]);
+  if (ssr) *ssr = yy - pz;
+  if (m) *m = cnt;
   return yy > 0 ? (yy - pz) / yy : NAN;
+}
+
+/* Whether two neighbours of the na axles (grid places pos, loads P) closer than
+ * bogie (grid units) carry under DECONV_TRY_LOAD median loads (tmp: room na). */
+static bool deconv_any_light(size_t na, const double *pos, const double *P, double bogie, double *tmp) {
+  if (na < 3) return false;
+  memcpy(tmp, P, na * sizeof *tmp);
+  double med = select_kth(tmp, na, na / 2);
+  for (size_t a = 0; a + 1 < na; a++)
+    if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < DECONV_TRY_LOAD * med) return true;
+  return false;
+}
+
+/* What deconv_merge_light needs of the deconvolution: the channels, the window, the
+ * grid, the axles' least gap and a bogie's length (grid units), the noise scale. */
+typedef struct deconv_trial {
+  const sw_extractor_t *x;
+  const sw_span_model_t *sp;
+  const size_t *chs;
+  size_t nh, n, w0, w1;
+  const deconv_t *dc;
+  double gap, bogie, noise;
+} deconv_trial_t;
+
+/* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
+ * leave) two neighbours closer than a bogie that carry under DECONV_TRY_LOAD median
+ * loads between them are tried as one (at their load-weighted place, all axles
+ * refined again): merged where that leaves less than DECONV_SPLIT_Z times the noise
+ * more residual, the least first (the inverse of deconv_split_heavy; deconv_merge_split
+ * by the loads alone misses what the noise gives a little more: on the preset's 32 m
+ * girder a two-car railcar's bogie of 2.6 m at 20 m/s was found as three axles 1.45 m
+ * apart, 1.40 and 1.44 median loads a pair, 5.3 and 6.1 times the noise merged; over
+ * 96 passages the true pairs with an axle under 0.8 median loads carried 1.71 or
+ * more, 19.7 times the noise or more merged). *ssr updated; line (room nh ·
+ * (PROJ_MAX_M + 1) and na) and work (deconv_refine's) scratch. Returns the new na. */
+static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos, double *P, double *ssr,
+                                 double *line, double *work) {
+  double qp[SW_MAX_AXLES], qP[SW_MAX_AXLES], bp[SW_MAX_AXLES], bP[SW_MAX_AXLES];
+  while (na >= 3) {
+    memcpy(line, P, na * sizeof *line);
+    double med = select_kth(line, na, na / 2), least = DECONV_SPLIT_Z * t->noise, r_best = 0;
+    size_t best = na;
+    for (size_t a = 0; a + 1 < na; a++) {
+      if (!(pos[a + 1] - pos[a] < t->bogie) || !(P[a] + P[a + 1] < DECONV_TRY_LOAD * med)) continue;
+      size_t k = 0;
+      for (size_t e = 0; e < na; e++) {
+        if (e == a + 1) continue;
+        qp[k] = e == a ? (pos[a] * P[a] + pos[a + 1] * P[a + 1]) / (P[a] + P[a + 1]) : pos[e];
+        qP[k++] = e == a ? P[a] + P[a + 1] : P[e];
+      }
+      deconv_refine(t->dc, k, qp, qP, t->gap, work);
+      double r1 = 0;
+      (void)deconv_residual(t->x, t->sp, t->chs, t->nh, t->n, t->w0, t->w1, t->dc, k, qp, qP, line, &r1,
+                            NULL);
+      if (r1 - *ssr < least) {
+        least = r1 - *ssr, best = a, r_best = r1;
+        memcpy(bp, qp, k * sizeof *bp);
+        memcpy(bP, qP, k * sizeof *bP);
+      }
+    }
+    if (best == na) break;
+    na--;
+    memcpy(pos, bp, na * sizeof *pos);
+    memcpy(P, bP, na * sizeof *P);
+    *ssr = r_best;
+  }
+  return na;
 }
 
 /* The grid of dc for speed v in the direction dir over samples [w0, w1) of span sp:
@@ -4820,7 +4974,32 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
       size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
       if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
       *np = nm;
-      if (ssr) *ssr = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, *np, pos, load, line);
+      /* the residual a grid sample and channel, times the grid samples the low-pass
+       * correlates: the noise scale of what an axle takes off the residual */
+      double res = 0, share = NAN, noise = 0;
+      size_t mres = 0, ns = *np;
+      bool heavy = deconv_any_heavy(ns, load, line), light = deconv_any_light(ns, pos, load, bogie, line);
+      if (heavy || light) {
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, &mres);
+        double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
+        noise = mres && res > 0 ? res / (double)mres * ell : 0;
+      }
+      size_t s2 = heavy && noise > 0 ? deconv_split_heavy(&dc, ns, pos, load, gap, bogie, noise, line) : ns;
+      if (s2 > ns) {
+        deconv_refine(&dc, s2, pos, load, gap, work);
+        ns = s2;
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, NULL);
+      }
+      if (noise > 0 && deconv_any_light(ns, pos, load, bogie, line)) {
+        deconv_trial_t tr = {x, sp, chs, nh, n, w0, w1, &dc, gap, bogie, noise};
+        size_t s3 = deconv_merge_light(&tr, ns, pos, load, &res, line, work);
+        if (s3 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s3, pos, load, line, NULL, NULL);
+        ns = s3;
+      }
+      if (ssr && isnan(share))
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
+      *np = ns;
+      if (ssr) *ssr = share;
     }
     double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
     for (size_t a = 0; a < *np; a++)
