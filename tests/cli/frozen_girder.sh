@@ -36,18 +36,14 @@ done
 
 python3 - "$T" "$NP" > "$T/verdict" << 'PY'
 import glob, sqlite3, sys
+from records import header
 T, NP = sys.argv[1], int(sys.argv[2])
 fails = []
 for c, frozen in (("-6", True), ("15", False)):
     db = sqlite3.connect(f"{T}/a{c}.db")
     errs = []
     for p in sorted(glob.glob(f"{T}/rec{c}/*.truth.csv")):
-        h = {}
-        for line in open(p):
-            if not line.startswith("#"):
-                break
-            k, _, v = line[2:].partition(":")
-            h[k.strip()] = v.strip()
+        h = header(p)
         restraint = float(h["end_restraint"])
         if frozen != (restraint > 0.3):
             fails.append(f"{c} degC {h['passage']}: the truth's end restraint {restraint}")

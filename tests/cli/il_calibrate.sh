@@ -181,13 +181,13 @@ check 'grep -q "span 2: weighing with the influence lines of the calibration aga
   "ingest says it weighs with the calibration's lines: $(cat "$T/c.after.out")"
 python3 - "$T/c" "$T/before.db" "$T/b/a.db" "$QUICK" > "$T/c.out" 2>&1 << 'PY'
 import glob, sqlite3, sys
+from records import header
 rec, quick = sys.argv[1], sys.argv[4] == "1"
 def rms(db):
     db = sqlite3.connect(db)
     e = []
     for p in sorted(glob.glob(rec + "/*.truth.csv")):
-        h = dict((l[2:].partition(":")[0].strip(), l[2:].partition(":")[2].strip())
-                 for l in open(p) if l.startswith("# "))
+        h = header(p)
         mass = sum(float(v) for v in h["axle_loads_kN"].split(",")) * 1e3 / 9.80665
         row = db.execute("SELECT train_mass_kg FROM passages WHERE passage = ? AND span = 2",
                          (h["passage"],)).fetchone()

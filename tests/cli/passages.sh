@@ -25,16 +25,10 @@ check '[ $? -eq 0 ]' "every period, --span 2, --json: exit 0"
 # the table and the JSON against the records and the truth files; one line a check
 python3 - "$T" > "$T/results" << 'PY'
 import glob, json, math, os, re, sys
+from records import header
 T = sys.argv[1]
 G = 9.80665
 def out(ok, what): print("ok" if ok else "bad " + what)
-def header(path):
-    h = {}
-    for line in open(path):
-        if not line.startswith("#"): break
-        k, _, v = line[1:].partition(":")
-        h[k.strip()] = v.strip()
-    return h
 records = {}
 for p in sorted(glob.glob(T + "/rec/*_span*.csv")):
     h = header(p)

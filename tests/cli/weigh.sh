@@ -34,18 +34,14 @@ check 'grep -q "speed_min_mps: 60" "$T/mixed.yaml"' "the speed band widened to 6
 # the errors against the truth, per train, vehicle (its cars: 4 axles) and axle
 python3 - "$T" "$NP" > "$T/acc.out" 2>&1 << 'PY'
 import glob, sqlite3, statistics as st, sys
+from records import header
 t, npass = sys.argv[1], int(sys.argv[2])
 db = sqlite3.connect(t + "/a.db")
 err = {"train": [], "vehicle": [], "axle": []}
 z, zv = [], []
 speeds = []
 for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
-    h = {}
-    for line in open(p):
-        if not line.startswith("#"):
-            break
-        k, _, v = line[2:].partition(":")
-        h[k.strip()] = v.strip()
+    h = header(p)
     truth = [float(x) * 1e3 for x in h["axle_loads_kN"].split(",")]
     row = db.execute("SELECT id, train_mass_kg, train_mass_u_kg, speed_mps FROM passages WHERE passage = ?",
                      (h["passage"],)).fetchone()
@@ -94,6 +90,7 @@ check 'grep -q "vehicle_limit_t: 55" "$T/limits.yaml"' "the limits configured"
 "$BIN" passages -a "$T/a.db" --period 2026-11 --json > "$T/passages.json" 2>&1 || bad "passages --json"
 python3 - "$T" > "$T/loads.chk" 2>&1 << 'PY'
 import glob, json, sqlite3, statistics as st, sys
+from records import header
 t = sys.argv[1]
 g = 9.80665
 db = sqlite3.connect(t + "/a.db")
@@ -106,8 +103,7 @@ def near(what, got, want, rel):
 # per train type: the truth files' masses (axle_loads_kN summed over g) and the archive's
 truth, weighed = {}, {}
 for p in sorted(glob.glob(t + "/rec/*.truth.csv")):
-    h = dict((l[2:].partition(":")[0].strip(), l[2:].partition(":")[2].strip())
-             for l in open(p) if l.startswith("# "))
+    h = header(p)
     row = db.execute("SELECT train, train_mass_kg FROM passages WHERE passage = ? AND span = 2",
                      (h["passage"],)).fetchone()
     truth.setdefault(row[0], []).append(sum(float(x) for x in h["axle_loads_kN"].split(",")) / g)

@@ -11,6 +11,9 @@ fi
 # A test of the translated messages sets LANGUAGE itself.
 LANGUAGE=en
 export LANGUAGE
+# the tests' Python finds lib/records.py (the records' and truth files' headers)
+PYTHONPATH="$(cd "$(dirname "$0")" && pwd)/lib${PYTHONPATH:+:$PYTHONPATH}"
+export PYTHONPATH
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 pass=0
