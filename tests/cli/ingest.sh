@@ -199,7 +199,16 @@ check '[ "$(q "$T/u2.db" "select train from passages")" = EMU3 ]' "known to a co
 
 # kill -9 in the middle, then a rerun: the same archive as an uninterrupted run
 "$BIN" -q simulate -o "$T/many" --period 2026-12 --passages 12 --seed 5 > /dev/null 2>&1 || bad "simulate 12"
-"$BIN" -q ingest -a "$T/ref.db" "$T/many" > /dev/null 2>&1
+"$BIN" -q ingest -a "$T/ref.db" --jobs 2 "$T/many" > /dev/null 2>&1
+# two workers share one extractor's tables (the trains' templates, the influence
+# lines: sw_extractor_create_like): the same features as one worker's own
+"$BIN" -q ingest -a "$T/j1.db" --jobs 1 "$T/many" > /dev/null 2>&1
+all="select passage, train, speed_mps, t_enter_s, f1_hz, load_index, d_max_m, train_mass_kg, train_mass_u_kg,
+     hex(axle_m) from passages order by passage"
+sf="select p.passage, s.* from sensor_features s join passages p on p.id = s.passage_id order by p.passage, s.sensor"
+check '[ -n "$(q "$T/j1.db" "$all")" ] && [ "$(q "$T/j1.db" "$all")" = "$(q "$T/ref.db" "$all")" ] &&
+       [ "$(q "$T/j1.db" "$sf" | cut -d"|" -f1,3-)" = "$(q "$T/ref.db" "$sf" | cut -d"|" -f1,3-)" ]' \
+  "one worker and two give the same passages and sensor features"
 for delay in 0.3 0.6 1.0; do
   rm -f "$T/k.db" "$T/k.db-wal" "$T/k.db-shm"
   "$BIN" -q ingest -a "$T/k.db" --jobs 2 "$T/many" > /dev/null 2>&1 &
