@@ -2803,12 +2803,16 @@ static void layout_sort(size_t na, double *th) {
   }
 }
 
-/* Levenberg-Marquardt on th (τ, P, v) from where it is; work: room for 2 np² + 3 np.
- * Returns the squared residual at the end. */
+/* The median of the na > 0 loads P (tmp: room na): what the layout fit and the
+ * deconvolution's split and merge of axles measure a load against. */
+static double load_median(size_t na, const double *P, double *tmp) {
+  memcpy(tmp, P, na * sizeof *tmp);
+  return select_kth(tmp, na, na / 2);
+}
+
 /* The median of the na loads th[na..2na) (scratch tmp, na). */
 static double layout_median(size_t na, const double *th, double *tmp) {
-  memcpy(tmp, th + na, na * sizeof *tmp);
-  return na ? select_kth(tmp, na, na / 2) : NAN;
+  return na ? load_median(na, th + na, tmp) : NAN;
 }
 
 /* The ridge of the layout fit towards the common load Pm (weight lam per axle):
@@ -4648,8 +4652,7 @@ static void deconv_refine(const deconv_t *dc, size_t na, double *pos, double *P,
  * the two railcars from 9 of 8 and 13 of 12 axles to 8 and 12. Returns the new na. */
 static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie, double *tmp) {
   while (na >= 3) {
-    memcpy(tmp, P, na * sizeof *tmp);
-    double med = select_kth(tmp, na, na / 2), lightest = DECONV_PAIR_LOAD * med;
+    double med = load_median(na, P, tmp), lightest = DECONV_PAIR_LOAD * med;
     size_t best = na;
     for (size_t a = 0; a + 1 < na; a++)
       if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < lightest) lightest = P[a] + P[a + 1], best = a;
@@ -4688,8 +4691,7 @@ static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos,
  * (deconv_split_heavy has work; tmp: room na). */
 static bool deconv_any_heavy(size_t na, const double *P, double *tmp) {
   if (na < 3) return false;
-  memcpy(tmp, P, na * sizeof *tmp);
-  double med = select_kth(tmp, na, na / 2);
+  double med = load_median(na, P, tmp);
   for (size_t a = 0; a < na; a++)
     if (P[a] >= DECONV_SPLIT_LOAD * med) return true;
   return false;
@@ -4711,8 +4713,7 @@ static bool deconv_any_heavy(size_t na, const double *P, double *tmp) {
 static size_t deconv_split_heavy(const deconv_t *dc, size_t na, double *pos, double *P, double gap,
                                  double bogie, double noise, double *tmp) {
   if (na < 3) return na;
-  memcpy(tmp, P, na * sizeof *tmp);
-  double med = select_kth(tmp, na, na / 2), step = DECONV_SCAN_M / dc->h;
+  double med = load_median(na, P, tmp), step = DECONV_SCAN_M / dc->h;
   for (size_t a = 0; a < na && na < SW_MAX_AXLES; a++) {
     if (!(P[a] >= DECONV_SPLIT_LOAD * med)) continue;
     double Pa = 0, g1 = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), best = -1, b1 = 0, b2 = 0, L2[2];
@@ -4772,8 +4773,7 @@ static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp
  * bogie (grid units) carry under DECONV_TRY_LOAD median loads (tmp: room na). */
 static bool deconv_any_light(size_t na, const double *pos, const double *P, double bogie, double *tmp) {
   if (na < 3) return false;
-  memcpy(tmp, P, na * sizeof *tmp);
-  double med = select_kth(tmp, na, na / 2);
+  double med = load_median(na, P, tmp);
   for (size_t a = 0; a + 1 < na; a++)
     if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < DECONV_TRY_LOAD * med) return true;
   return false;
@@ -4805,8 +4805,7 @@ static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos
                                  double *line, double *work) {
   double qp[SW_MAX_AXLES], qP[SW_MAX_AXLES], bp[SW_MAX_AXLES], bP[SW_MAX_AXLES];
   while (na >= 3) {
-    memcpy(line, P, na * sizeof *line);
-    double med = select_kth(line, na, na / 2), least = DECONV_SPLIT_Z * t->noise, r_best = 0;
+    double med = load_median(na, P, line), least = DECONV_SPLIT_Z * t->noise, r_best = 0;
     size_t best = na;
     for (size_t a = 0; a + 1 < na; a++) {
       if (!(pos[a + 1] - pos[a] < t->bogie) || !(P[a] + P[a + 1] < DECONV_TRY_LOAD * med)) continue;
@@ -5165,6 +5164,32 @@ static sw_status_t discard(sw_passage_features_t *f, size_t *chs, sw_status_t st
   return st;
 }
 
+/* A train in no library whose axles came from the kinks (np of them, times peak_t,
+ * positions f->axle_m): refitted to the strain (measure_layout); the kinks' layout is
+ * kept where it explains the strain of every healthy gauge (the fit sees
+ * LAYOUT_MAX_CH) better than the fit's. *fitted says whose layout f holds. */
+static sw_status_t refit_kink_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                     const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                     double v, size_t *np, double *peak_t, sw_passage_features_t *f,
+                                     bool *fitted) {
+  size_t np_k = *np;
+  double t_k[SW_MAX_AXLES], m_k[SW_MAX_AXLES];
+  memcpy(t_k, peak_t, np_k * sizeof *t_k);
+  memcpy(m_k, f->axle_m, np_k * sizeof *m_k);
+  sw_status_t st = measure_layout(ctx, x, sp, chs, nh, n, w0, w1, dir, v, np, peak_t, f, fitted);
+  if (st != SW_OK || !*fitted || !*np || !np_k) return st;
+  double ssr_fit, ssr_kink;
+  st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, peak_t[0], dir, f->axle_m, *np, &ssr_fit);
+  if (st == SW_OK) st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, t_k[0], dir, m_k, np_k, &ssr_kink);
+  if (st != SW_OK || !(ssr_kink < ssr_fit)) return st;
+  *np = np_k;
+  memcpy(peak_t, t_k, np_k * sizeof *t_k);
+  memcpy(f->axle_m, m_k, np_k * sizeof *m_k);
+  f->n_axles = (unsigned)np_k;
+  *fitted = false;
+  return SW_OK;
+}
+
 sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_record_t *r,
                                 sw_period_unit_t period_unit, sw_passage_features_t **out) {
   *out = NULL;
@@ -5247,27 +5272,8 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   bool fitted = deconv;
   /* a train in no library, its axles from the kinks: refitted to the strain */
   if (!deconv && !have_t && lag.ok && !f->train[0]) {
-    /* the kinks' layout kept aside: the fit's replaces it where it explains the
-     * strain of every healthy gauge (the fit sees LAYOUT_MAX_CH) at least as well */
-    size_t np_k = np;
-    double t_k[SW_MAX_AXLES], m_k[SW_MAX_AXLES];
-    memcpy(t_k, peak_t, np_k * sizeof *t_k);
-    memcpy(m_k, f->axle_m, np_k * sizeof *m_k);
-    st = measure_layout(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f, &fitted);
+    st = refit_kink_layout(ctx, x, sp, chs, nh, n, w0, w1, dir, v, &np, peak_t, f, &fitted);
     if (st != SW_OK) return discard(f, chs, st);
-    if (fitted && np && np_k) {
-      double ssr_fit, ssr_kink;
-      st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, peak_t[0], dir, f->axle_m, np, &ssr_fit);
-      if (st == SW_OK) st = layout_ssr(ctx, x, sp, chs, nh, n, w0, w1, v, t_k[0], dir, m_k, np_k, &ssr_kink);
-      if (st != SW_OK) return discard(f, chs, st);
-      if (ssr_kink < ssr_fit) {
-        np = np_k;
-        memcpy(peak_t, t_k, np * sizeof *t_k);
-        memcpy(f->axle_m, m_k, np * sizeof *m_k);
-        f->n_axles = (unsigned)np;
-        fitted = false;
-      }
-    }
   }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
