@@ -336,6 +336,19 @@ static void test_infl_lines(void) {
      * noise, 0.01 µε, held out; the model's line, without the pattern, more */
     if (!wrong) CHECK(l->calibrated && l->cv_model_ue > l->cv_cal_ue);
     if (!wrong) CHECK_REL(l->cv_cal_ue, 0.01, 0.15);
+    /* a load over a bearing bends nothing: each line's value there (the hat functions'
+     * interpolation) held at zero, to 1e-5 of its peak (the noise alone leaves some 1e-3) */
+    const sw_span_model_t *sp = sw_bridge_span(m, 2);
+    double peak = 0, xb[2] = {0.0, sp->span_m};
+    for (size_t i = 0; i < K; i++)
+      peak = fmax(peak, fabs(l->g_ue_kN[i]));
+    for (int b = 0; b < 2; b++) {
+      size_t i = 0;
+      while (i + 2 < K && ic.node_m[i + 1] <= xb[b])
+        i++;
+      double t = (xb[b] - ic.node_m[i]) / (ic.node_m[i + 1] - ic.node_m[i]);
+      CHECK(fabs((1 - t) * l->g_ue_kN[i] + t * l->g_ue_kN[i + 1]) < 1e-5 * peak);
+    }
   }
   char *text = NULL;
   sw_span_calibration_t c1 = {0}, c2 = {0};

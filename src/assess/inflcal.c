@@ -19,13 +19,20 @@
  * so a line's wiggles at the 1 m nodes are the noise's and the wheels' pattern's, not
  * the girder's — GCV chose 0.02-0.05 at a third of the preset's gauges, and their
  * lines took a node-to-node ripple of some 5 % of their peak (shape 2-3 %), from a
- * grid reaching 1e-9. */
+ * grid reaching 1e-9. Up to 1e8, where a line is the model's straight lines with one
+ * kink at its own sensor, held at zero over the bearings (pin_bearings): the line of a
+ * statically determinate girder, which GCV chooses at most gauges within 2.5 m of a
+ * bearing, whose lines are small against the noise (with the grid ending at 1e3 their
+ * lines were 3-5 % off their own peak on the preset, now 0.6-2.2 %). */
 #define IL_MU_LO 1e0
-#define IL_MU_HI 1e3
-#define IL_MU_N 13
+#define IL_MU_HI 1e8
+#define IL_MU_N 33
 /* a ridge of this share of A's mean diagonal keeps the system positive definite at
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10
+/* The line's value at each bearing held at zero (pin_bearings) by a penalty of this
+ * multiple of A's mean diagonal: a load over a bearing goes into it and bends nothing */
+#define IL_PIN 1e6
 /* The load pattern common to the lines (share_update): from at least IL_SHARE_MIN_LINES
  * calibrated lines, towards the rail's hand-over with the weight of a line of
  * IL_SHARE_PRIOR of the largest peak, IL_SHARE_ITER times estimated and the lines
@@ -61,12 +68,34 @@ static void second_differences(const double *x, size_t K, size_t skip, double *R
   }
 }
 
-/* G = (A + mu R + ridge I)⁻¹ b, with M the Cholesky factor (lower, row-major); false when
- * not positive definite. */
-static bool il_solve(const double *A, const double *R, const double *b, size_t K, double mu, double ridge,
-                     double *M, double *G) {
+/* P = Σ_b c_b c_bᵀ over the span's two bearings (x = 0 and span_m), c_b the hat
+ * functions' weights at bearing b: (c_bᵀ g)² is the square of the line g's value there,
+ * which on a girder whose bearings do not settle is zero — a load over a bearing goes
+ * into it — whatever the girder's stiffness, so no baseline can say otherwise. Near a
+ * bearing a gauge's line is small and the noise large (README, "Weighing"): there the
+ * pin is most of what is known. */
+static void pin_bearings(const double *x, size_t K, double span_m, double *P) {
+  memset(P, 0, K * K * sizeof *P);
+  const double xb[2] = {0.0, span_m};
+  for (size_t b = 0; b < 2; b++) {
+    size_t i = 0;
+    while (i + 2 < K && x[i + 1] <= xb[b])
+      i++;
+    if (xb[b] < x[i] || xb[b] > x[i + 1]) continue;
+    double t = (xb[b] - x[i]) / (x[i + 1] - x[i]), c[2] = {1 - t, t};
+    for (size_t p = 0; p < 2; p++)
+      for (size_t q = 0; q < 2; q++)
+        P[(i + p) * K + i + q] += c[p] * c[q];
+  }
+}
+
+/* G = (A + mu R + pin P + ridge I)⁻¹ b, with M the Cholesky factor (lower, row-major); false
+ * when not positive definite. */
+static bool il_solve(const double *A, const double *R, const double *P, const double *b, size_t K, double mu,
+                     double ridge, double *M, double *G) {
+  double pin = IL_PIN * ridge / IL_RIDGE;
   for (size_t i = 0; i < K * K; i++)
-    M[i] = A[i] + mu * R[i];
+    M[i] = A[i] + mu * R[i] + pin * P[i];
   for (size_t i = 0; i < K; i++)
     M[i * K + i] += ridge;
   if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)K, M, (lapack_int)K) != 0) return false;
@@ -100,9 +129,10 @@ static double il_trace(const double *A, const double *M, size_t K, double *W) {
  * passages where it was usable, and scratch. */
 typedef struct il_work {
   size_t K, np;
+  double span_m;
   const sw_infl_sums_t *const *sums;
   const double *kappa; /* each passage's load level against the basis */
-  double *SA, *Sb, *R, *M, *W, *G, *Ap, *bp, *bo;
+  double *SA, *Sb, *R, *P, *M, *W, *G, *Ap, *bp, *bo;
   const double *u; /* K or NULL: the strain of the load pattern at the sensor (µε/kN at the
                     * nodes, wheel_share's part), taken off every passage's */
   double yyp;      /* passage_sums' yy, less u's part */
@@ -143,7 +173,7 @@ static double lopo_ss(il_work_t *w, size_t j, double mu, double ridge) {
       w->W[i] = w->SA[i] - w->Ap[i];
     for (size_t i = 0; i < K; i++)
       w->bo[i] = w->Sb[i] - w->bp[i];
-    if (!il_solve(w->W, w->R, w->bo, K, mu, ridge, w->M, w->G)) return INFINITY;
+    if (!il_solve(w->W, w->R, w->P, w->bo, K, mu, ridge, w->M, w->G)) return INFINITY;
     ss += fmax(0.0, il_rss(w->Ap, w->bp, w->yyp, w->G, K));
   }
   return ss;
@@ -169,6 +199,7 @@ static bool calibrate_line(il_work_t *w, const double *x, size_t j, size_t skip,
     Syy += w->yyp, Sn += s->n_eff, Sobs += s->n_obs;
   }
   second_differences(x, K, skip, w->R);
+  pin_bearings(x, K, w->span_m, w->P);
   double trA = 0, trR = 0;
   for (size_t i = 0; i < K; i++)
     trA += w->SA[i * K + i], trR += w->R[i * K + i];
@@ -176,7 +207,7 @@ static bool calibrate_line(il_work_t *w, const double *x, size_t j, size_t skip,
   double ridge = IL_RIDGE * trA / (double)K, best = INFINITY, best_mu = NAN;
   for (size_t k = 0; k < IL_MU_N; k++) {
     double mu = IL_MU_LO * pow(IL_MU_HI / IL_MU_LO, (double)k / (IL_MU_N - 1)) * trA / trR;
-    if (!il_solve(w->SA, w->R, w->Sb, K, mu, ridge, w->M, w->G)) continue;
+    if (!il_solve(w->SA, w->R, w->P, w->Sb, K, mu, ridge, w->M, w->G)) continue;
     double rss = fmax(0.0, il_rss(w->SA, w->Sb, Syy, w->G, K)),
            keep = 1 - il_trace(w->SA, w->M, K, w->W) / Sn;
     double gcv = keep > 0 ? rss / (keep * keep) : INFINITY;
@@ -184,7 +215,7 @@ static bool calibrate_line(il_work_t *w, const double *x, size_t j, size_t skip,
   }
   /* (λ chosen instead by the held-out passages, from GCV's up, came out at GCV's on the
    * preset's passages: README, "Weighing") */
-  if (!isfinite(best) || !il_solve(w->SA, w->R, w->Sb, K, best_mu, ridge, w->M, w->G)) return false;
+  if (!isfinite(best) || !il_solve(w->SA, w->R, w->P, w->Sb, K, best_mu, ridge, w->M, w->G)) return false;
   memcpy(line->g_ue_kN, w->G, K * sizeof *w->G);
   line->lambda = best_mu * trR / trA;
   *cv_ss = lopo_ss(w, j, best_mu, ridge);
@@ -391,7 +422,7 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
   const sw_infl_sums_t **keep = st == SW_OK ? sw_calloc(ctx, n ? n : 1, sizeof *keep) : NULL;
   size_t nl = ic->n_lines;
   double *buf =
-      st == SW_OK && K <= 4096 ? sw_calloc(ctx, 5 * K * K + 7 * K + nl + 2 * n + 2, sizeof *buf) : NULL;
+      st == SW_OK && K <= 4096 ? sw_calloc(ctx, 6 * K * K + 7 * K + nl + 2 * n + 2, sizeof *buf) : NULL;
   if (st == SW_OK) ic->wheel_share = sw_calloc(ctx, K, sizeof *ic->wheel_share);
   if (st == SW_OK && (!keep || !buf || !ic->wheel_share)) st = SW_ENOMEM;
   if (st != SW_OK) {
@@ -402,8 +433,8 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
   }
   size_t m = matching_sums(sums, n, ic, keep);
   ic->n_passages = m;
-  il_work_t w = {.K = K, .np = m, .sums = keep, .kappa = buf, .SA = buf + 2 * n + 2};
-  w.R = w.SA + K * K, w.M = w.R + K * K, w.W = w.M + K * K, w.Ap = w.W + K * K;
+  il_work_t w = {.K = K, .np = m, .span_m = sp->span_m, .sums = keep, .kappa = buf, .SA = buf + 2 * n + 2};
+  w.R = w.SA + K * K, w.P = w.R + K * K, w.M = w.P + K * K, w.W = w.M + K * K, w.Ap = w.W + K * K;
   w.Sb = w.Ap + K * K, w.G = w.Sb + K, w.bp = w.G + K, w.bo = w.bp + K;
   load_levels(keep, m, buf, buf + n + 1, ic->load_basis, sizeof ic->load_basis);
   if (m < SW_INFL_MIN_PASSAGES)

@@ -12,13 +12,14 @@
 #       the track's profile, which every passage of the baseline runs over) against
 #       the beam's line (the true one without the hand-over): at every sensor at least
 #       2.5 m from a bearing its least-squares scale on the true one within 1.5 %
-#       (measured 0.40-0.93 % on five seeds), its shape (rms of what the scaled line
-#       leaves over the true line's peak) within 2 % (1.07-1.80 %), their median within
-#       1 % (0.33-0.92 %); nearer a bearing the line's rms error over its own peak
-#       within 6 % at the gauges 0.3 m from it (3.1-5.3 %) and 4 % at the others
-#       (0.3-3.8 %); at every sensor the line's rms error within 1.4 % of the span's
-#       largest true peak (0.64-1.21 %; near a bearing a gauge's own peak is 4-30 % of
-#       that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
+#       (measured 0.36-0.72 % on five seeds), its shape (rms of what the scaled line
+#       leaves over the true line's peak) within 2 % (0.83-1.97 %), their median within
+#       1 % (0.08-0.64 %); nearer a bearing the line's rms error over its own peak
+#       within 2.5 % (0.79-2.05 % at the gauges 0.3 m from it, 0.55-2.22 % at the
+#       others; 3.1-5.3 % and up to 3.8 % before each line was held at zero over the
+#       bearings and its regularisation could reach the model's straight lines); at
+#       every sensor the line's rms error within 1.4 % of the span's largest true peak
+#       (0.53-0.86 %; near a bearing a gauge's own peak is 4-30 % of that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
 #       share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
 #       +-5 % on the preset's track). (Before the sums' design was low-passed as the
 #       strain is, and took the wheels beyond the girder's ends, the lines near a
@@ -133,7 +134,7 @@ for k, l in enumerate(il["lines"]):
     else:  # near a bearing: the line's error over its own peak
         edge = min(xs, L - xs) < 0.5
         worst["edge" if edge else "near"] = max(worst.get("edge" if edge else "near", 0), ec)
-        ok = ok and ec <= (0.06 if edge else 0.04)
+        ok = ok and ec <= 0.025
     if wrong:
         ok = ok and ec < em and l["chosen"] == "calibrated"
 if not quick:
