@@ -6,12 +6,12 @@
  * the span, every sample of the record's rate while an axle acts on the girder, with
  * white Gaussian noise of the configuration's records.noise_ue (0.5 µε) a sample. The
  * mean: the quasi-static strain Σ_i P_i G_j(x_i(t)), G_j the model's influence line of
- * gauge j (by reciprocity, K⁻¹ of the gauge's strain row; the extractor's, see
- * span_influence_lines in features.c) with the rail's load spreading over ±d at the
- * girder's ends (deconv_line_at: d = π/2β of the track, 1.3 m). Its derivatives by
- * central differences along the travel; F = Jᵀ J / σ², inverted by LAPACK (dpotrf,
- * dpotri, after scaling to a unit diagonal); σ of a spacing from the covariance of the
- * two places (var a + var b − 2 cov).
+ * gauge j (by reciprocity, K⁻¹ of the gauge's strain row, as span_influence_lines in
+ * features.c makes it) with the rail's load spreading over ±d at the girder's ends
+ * (deconv_line_at: d = π/2β of the track). Its derivatives by central differences
+ * along the travel; F = Jᵀ J / σ², inverted by LAPACK (dpotrf, dpotri, after scaling
+ * to a unit diagonal); σ of a spacing from the covariance of its two places
+ * (var a + var b − 2 cov).
  *
  * Two bounds: (W) white noise alone; (M) besides, the strain shapes of the girder's
  * modes under the feature options' low-pass (20 Hz) free at every sample, which is what
@@ -20,21 +20,25 @@
  *
  * The bound is optimistic: white noise only. The girder's vibration (in W), the wheels'
  * dynamic loads from the track's irregularity and the cars' suspension, the gauges'
- * drift and offset, a model whose influence lines are not the girder's: none of these
- * is in it; any of them can only widen what an estimator achieves. And it is a bound
- * of unbiased estimators at the true axle count: an axle missed or split is not in it.
+ * drift and offset, influence lines that are not the girder's: none of these is in it,
+ * and each can only widen what an estimator achieves. And it bounds unbiased
+ * estimators at the true axle count: an axle missed or split is not in it.
  *
  * The girders: the preset's 32 m box girder (span 2, 31.5 m, 32 soffit gauges, 400 Hz)
  * with the two- and three-car railcars and the 62-axle freight train of
  * tests/test_unknown_long.c, and as the control the 16 m span of
  * tests/test_unknown_train.c (seven soffit and three top-slab gauges, 250 Hz) with its
  * 34-axle freight train and two-car railcar; the layouts are those files', copied.
- * Speeds 10, 20, 40 and 80 m/s, the "up" direction. For each: σ of the speed (%) and
- * the chance it is more than 2 % off; the median and largest σ of the spacings; the
- * worst spacing's error of an efficient estimator, by Monte Carlo from the spacings'
- * covariance (N_DRAWS draws of N(0, C), fixed seed): its median and 90th percentile,
- * and the share of draws with every spacing within GOAL_M. Figures only; the run time
- * goes to stderr. */
+ * Speeds 10, 20, 40 and 80 m/s, the "up" direction (an argument "down": the other).
+ * For each: σ of the speed (%) and the issue's 2 % in those σ; the median and largest
+ * σ of the spacings; the worst spacing's error of an efficient estimator, by Monte
+ * Carlo from the spacings' covariance (N_DRAWS draws of N(0, S), fixed seed): its
+ * median and 90th percentile, the share of draws with every spacing within GOAL_M, and
+ * the noise at which 9 of 10 would be (the errors scale with σ). Last, a check of the
+ * bound on the two-car railcar at 40 m/s: F again from derivatives of the strain
+ * itself by differences, and the maximum-likelihood estimate (Gauss–Newton) on
+ * ML_TRIALS passages of white noise, whose spread should meet the bound. Figures only;
+ * the run time goes to stderr. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -50,6 +54,7 @@
 #define GOAL_V_PCT 2.0 /* ... and the speed within 2 % */
 #define DIFF_M 1e-3    /* the central differences' step along the travel */
 #define MAX_CH 64
+#define ML_TRIALS 200 /* noisy passages of the maximum-likelihood check */
 #define MAX_P (2 * SW_MAX_AXLES + 1)
 
 static const double speeds[] = {10, 20, 40, 80};
@@ -149,7 +154,8 @@ static sw_status_t girder_init(sw_ctx_t *ctx, const char *name, const sw_span_mo
                                double sigma_ue, double lowpass_hz, girder_t *g) {
   memset(g, 0, sizeof *g);
   g->name = name, g->sp = sp, g->ns = sp->n_sensors, g->rate_hz = rate_hz, g->sigma_ue = sigma_ue;
-  if (g->ns > MAX_CH) return sw_fail(ctx, SW_EUSAGE, "bench_axle_bound: %zu gauges, at most %d", g->ns, MAX_CH);
+  if (g->ns > MAX_CH)
+    return sw_fail(ctx, SW_EUSAGE, "bench_axle_bound: %zu gauges, at most %d", g->ns, MAX_CH);
   g->g0 = -sp->overhang_start_m, g->g1 = g->g0 + sp->length_m;
   sw_track_element_t track;
   sw_track_crts3(1.0, false, &track);
@@ -228,7 +234,7 @@ static double girder_check(sw_ctx_t *ctx, const girder_t *g) {
 /* ---- the Fisher matrix of one passage ---- */
 
 typedef struct passage {
-  size_t n, np;                        /* axles; parameters 2n + 1: v, t0, a_1..a_{n−1}, P_0..P_{n−1} */
+  size_t n, np; /* axles; parameters 2n + 1: v, t0, a_1..a_{n−1}, P_0..P_{n−1} */
   double a_m[SW_MAX_AXLES], P_kN[SW_MAX_AXLES];
   double v, t0;
 } passage_t;
@@ -243,7 +249,8 @@ static void fisher(const girder_t *g, const passage_t *p, int dir, bool modes, d
   const size_t ns = g->ns, np = p->np;
   memset(F, 0, np * np * sizeof(double));
   /* travel p (from the start bearing, the train's way) where a wheel acts on the girder */
-  double lo = dir > 0 ? g->g0 - g->d_m : L - g->g1 - g->d_m, hi = dir > 0 ? g->g1 + g->d_m : L - g->g0 + g->d_m;
+  double lo = dir > 0 ? g->g0 - g->d_m : L - g->g1 - g->d_m,
+         hi = dir > 0 ? g->g1 + g->d_m : L - g->g0 + g->d_m;
   double t_lo = p->t0 + lo / p->v, t_hi = p->t0 + (hi + p->a_m[p->n - 1]) / p->v;
   static double B[MAX_CH * (3 * SW_MAX_AXLES + 2)];
   double G[MAX_CH], Gp[MAX_CH], Gm[MAX_CH];
@@ -331,9 +338,9 @@ static bool invert(const double *F, size_t np, double *C, double *resid) {
 /* ---- what the covariance says of the spacings ---- */
 
 typedef struct bound {
-  double sv_pct, p_v_off;          /* σ of the speed (%), P(|error| > GOAL_V_PCT) */
-  double s_med, s_max;             /* the spacings' σ: median and largest (m) */
-  double w_med, w_p90, p_all;      /* the worst spacing's |error|: median, 90th percentile; P(all <= GOAL_M) */
+  double sv_pct;              /* σ of the speed (%) */
+  double s_med, s_max;        /* the spacings' σ: median and largest (m) */
+  double w_med, w_p90, p_all; /* the worst spacing's |error|: median, 90th percentile; P(all <= GOAL_M) */
   double s_wheelbase, s_spacing_lk; /* mean σ of the bogies' wheelbases; median σ with the loads known */
   double resid;
 } bound_t;
@@ -408,23 +415,29 @@ static double known_loads_median(const passage_t *p, const double *F, double *C,
   return median_of(sd, m);
 }
 
+/* The passage of train tt at v over g (the first axle at the start bearing at t0, off
+ * the sampling grid); each axle's bogie into bog. */
+static void passage_make(const girder_t *g, const train_t *tt, double v, passage_t *p, unsigned *bog) {
+  double loadN[SW_MAX_AXLES];
+  unsigned veh[SW_MAX_AXLES];
+  memset(p, 0, sizeof *p);
+  p->n = train_truth(tt, p->a_m, loadN, bog, veh);
+  p->np = 2 * p->n + 1;
+  for (size_t i = 0; i < p->n; i++)
+    p->P_kN[i] = loadN[i] / 1e3;
+  p->v = v;
+  p->t0 = 1.0 + 0.37 / g->rate_hz;
+}
+
 static bool train_bound(const girder_t *g, const train_t *tt, double v, int dir, bool modes, bound_t *b) {
   static passage_t p;
   static double F[MAX_P * MAX_P], C[MAX_P * MAX_P], S[SW_MAX_AXLES * SW_MAX_AXLES];
-  double loadN[SW_MAX_AXLES];
-  unsigned bog[SW_MAX_AXLES], veh[SW_MAX_AXLES];
-  memset(&p, 0, sizeof p);
-  p.n = train_truth(tt, p.a_m, loadN, bog, veh);
-  p.np = 2 * p.n + 1;
-  for (size_t i = 0; i < p.n; i++)
-    p.P_kN[i] = loadN[i] / 1e3;
-  p.v = v;
-  p.t0 = 1.0 + 0.37 / g->rate_hz; /* off the sampling grid */
+  unsigned bog[SW_MAX_AXLES];
+  passage_make(g, tt, v, &p, bog);
   fisher(g, &p, dir, modes, F);
   if (!invert(F, p.np, C, &b->resid)) return false;
   size_t m = p.n - 1;
   b->sv_pct = 100 * sqrt(C[0]) / v;
-  b->p_v_off = erfc(GOAL_V_PCT / b->sv_pct / sqrt(2.0));
   spacing_cov(&p, C, S);
   double sd[SW_MAX_AXLES], wb = 0;
   size_t nwb = 0;
@@ -442,20 +455,189 @@ static bool train_bound(const girder_t *g, const train_t *tt, double v, int dir,
   return true;
 }
 
+/* ---- the bound checked: maximum likelihood on noisy passages ---- */
+
+/* The parameters of p in fisher's order into th. */
+static void passage_theta(const passage_t *p, double *th) {
+  th[0] = p->v, th[1] = p->t0;
+  for (size_t i = 1; i < p->n; i++)
+    th[col_a(i)] = p->a_m[i];
+  for (size_t i = 0; i < p->n; i++)
+    th[col_P(p, i)] = p->P_kN[i];
+}
+
+/* The mean strain (µε) of the n axles th (fisher's order) over g in the direction
+ * dir at the samples k0 .. k0 + nk − 1, into y[(k − k0) ns + j]. Written apart from
+ * fisher's derivatives, to check them. */
+static void passage_signal(const girder_t *g, size_t n, const double *th, int dir, long k0, size_t nk,
+                           double *y) {
+  const double L = g->sp->span_m, Ts = 1.0 / g->rate_hz;
+  double G[MAX_CH];
+  memset(y, 0, nk * g->ns * sizeof *y);
+  for (size_t k = 0; k < nk; k++) {
+    double t = (double)(k0 + (long)k) * Ts;
+    for (size_t i = 0; i < n; i++) {
+      double pp = th[0] * (t - th[1]) - (i ? th[1 + i] : 0);
+      if (!girder_lines(g, dir > 0 ? pp : L - pp, G)) continue;
+      for (size_t j = 0; j < g->ns; j++)
+        y[k * g->ns + j] += th[n + 1 + i] * G[j];
+    }
+  }
+}
+
+/* The normal equations A = JᵀJ, b = Jᵀr (r = y − s(th); y NULL: b not made) with J by
+ * central differences of passage_signal (work: 3 nr values, J: nr np). */
+typedef struct ml_work {
+  long k0;
+  size_t nk, nr;
+  double *J, *s, *s2, *y;
+} ml_work_t;
+
+static const double ml_step[2] = {1e-4, 1e-5}; /* v (m/s), t0 (s); places 1 mm, loads 1 kN */
+
+static void normal_eq(const girder_t *g, const passage_t *p, const double *th, int dir, ml_work_t *w,
+                      double *A, double *b) {
+  size_t np = p->np, nr = w->nr;
+  double tp[MAX_P];
+  for (size_t c = 0; c < np; c++) {
+    double h = c < 2 ? ml_step[c] : c <= p->n ? 1e-3 : 1.0;
+    memcpy(tp, th, np * sizeof *tp);
+    tp[c] = th[c] + h;
+    passage_signal(g, p->n, tp, dir, w->k0, w->nk, w->s);
+    tp[c] = th[c] - h;
+    passage_signal(g, p->n, tp, dir, w->k0, w->nk, w->s2);
+    for (size_t r = 0; r < nr; r++)
+      w->J[c * nr + r] = (w->s[r] - w->s2[r]) / (2 * h);
+  }
+  for (size_t c = 0; c < np; c++)
+    for (size_t e = 0; e <= c; e++) {
+      double sum = 0;
+      for (size_t r = 0; r < nr; r++)
+        sum += w->J[c * nr + r] * w->J[e * nr + r];
+      A[c * np + e] = A[e * np + c] = sum;
+    }
+  if (!b) return;
+  passage_signal(g, p->n, th, dir, w->k0, w->nk, w->s);
+  for (size_t c = 0; c < np; c++) {
+    double sum = 0;
+    for (size_t r = 0; r < nr; r++)
+      sum += w->J[c * nr + r] * (w->y[r] - w->s[r]);
+    b[c] = sum;
+  }
+}
+
+/* The spacings' σ (into sd, m − 1 of them) and the speed's σ (%) of the covariance C. */
+static double spacing_sigmas(const passage_t *p, const double *C, double *S, double *sd) {
+  size_t m = p->n - 1;
+  spacing_cov(p, C, S);
+  for (size_t i = 0; i < m; i++)
+    sd[i] = sqrt(S[i * m + i]);
+  return 100 * sqrt(C[0]) / p->v;
+}
+
+/* tt at v over g: the bound (W) against (1) the same made from derivatives by central
+ * differences of the strain itself and (2) the maximum-likelihood estimate (Gauss–
+ * Newton from the truth, ML_ITER steps) on trials passages of independent white
+ * noise: the spread of its spacings and speed, its worst spacing. */
+#define ML_ITER 4
+static bool ml_check(sw_ctx_t *ctx, const girder_t *g, const train_t *tt, double v, int dir, size_t trials) {
+  static passage_t p;
+  static double F[MAX_P * MAX_P], C[MAX_P * MAX_P], S[SW_MAX_AXLES * SW_MAX_AXLES], A[MAX_P * MAX_P];
+  unsigned bog[SW_MAX_AXLES];
+  double sd_b[SW_MAX_AXLES], sd_n[SW_MAX_AXLES], resid, th0[MAX_P], th[MAX_P], b[MAX_P];
+  passage_make(g, tt, v, &p, bog);
+  size_t m = p.n - 1, np = p.np;
+  fisher(g, &p, dir, false, F);
+  if (!invert(F, np, C, &resid)) return false;
+  double sv_b = spacing_sigmas(&p, C, S, sd_b);
+  bound_t bw;
+  if (!train_bound(g, tt, v, dir, false, &bw)) return false;
+  /* the window: every sample a wheel may act on the girder, 0.2 s more either side */
+  const double L = g->sp->span_m, Ts = 1.0 / g->rate_hz;
+  double lo = dir > 0 ? g->g0 - g->d_m : L - g->g1 - g->d_m,
+         hi = dir > 0 ? g->g1 + g->d_m : L - g->g0 + g->d_m;
+  ml_work_t w = {0};
+  w.k0 = (long)floor((p.t0 + lo / v - 0.2) / Ts);
+  w.nk = (size_t)ceil((hi - lo + p.a_m[p.n - 1]) / v / Ts + 0.4 / Ts);
+  w.nr = w.nk * g->ns;
+  w.J = sw_calloc(ctx, w.nr * np, sizeof(double));
+  w.s = sw_calloc(ctx, 3 * w.nr, sizeof(double));
+  if (!w.J || !w.s) {
+    free(w.J), free(w.s);
+    return false;
+  }
+  w.s2 = w.s + w.nr, w.y = w.s2 + w.nr;
+  passage_theta(&p, th0);
+  normal_eq(g, &p, th0, dir, &w, A, NULL);
+  for (size_t i = 0; i < np * np; i++)
+    A[i] /= g->sigma_ue * g->sigma_ue;
+  bool ok = invert(A, np, C, &resid);
+  double sv_n = ok ? spacing_sigmas(&p, C, S, sd_n) : NAN, dev = fabs(sv_n / sv_b - 1);
+  for (size_t i = 0; ok && i < m; i++)
+    dev = fmax(dev, fabs(sd_n[i] / sd_b[i] - 1));
+  /* maximum likelihood on noisy passages */
+  double ss[SW_MAX_AXLES] = {0}, ssv = 0, *worst = sw_calloc(ctx, trials ? trials : 1, sizeof(double));
+  size_t within = 0;
+  sw_rng_t rng;
+  sw_rng_seed(&rng, DRAW_SEED + 1);
+  passage_signal(g, p.n, th0, dir, w.k0, w.nk, w.s2);
+  for (size_t q = 0; ok && worst && q < trials; q++) {
+    passage_signal(g, p.n, th0, dir, w.k0, w.nk, w.y);
+    for (size_t r = 0; r < w.nr; r++)
+      w.y[r] += g->sigma_ue * sw_rng_normal(&rng);
+    memcpy(th, th0, np * sizeof *th);
+    for (int it = 0; ok && it < ML_ITER; it++) {
+      normal_eq(g, &p, th, dir, &w, A, b);
+      ok = invert(A, np, C, &resid);
+      for (size_t c = 0; ok && c < np; c++) {
+        double d = 0;
+        for (size_t e = 0; e < np; e++)
+          d += C[c * np + e] * b[e];
+        th[c] += d;
+      }
+    }
+    double wq = 0;
+    for (size_t i = 0; i < m; i++) {
+      double e = (th[col_a(i + 1)] - (i ? th[col_a(i)] : 0)) - (p.a_m[i + 1] - p.a_m[i]);
+      ss[i] += e * e, wq = fmax(wq, fabs(e));
+    }
+    ssv += (th[0] - v) * (th[0] - v);
+    worst[q] = wq, within += wq <= GOAL_M;
+  }
+  if (ok && worst && trials) {
+    double rms[SW_MAX_AXLES];
+    for (size_t i = 0; i < m; i++)
+      rms[i] = sqrt(ss[i] / (double)trials);
+    double rms_med = median_of(rms, m), w_med = median_of(worst, trials);
+    printf("check, %s at %.0f m/s: the bound from derivatives of the strain by differences within %.1e; "
+           "maximum likelihood (Gauss–Newton, %d steps) on %zu passages of white noise: spacings' rms "
+           "median %.3f m (bound %.3f), worst median %.3f m (%.3f), all within %.1f m %.2f (%.2f), speed "
+           "rms %.3f %% (%.3f %%)\n",
+           tt->name, v, dev, ML_ITER, trials, rms_med, median_of(sd_b, m), w_med, bw.w_med, GOAL_M,
+           (double)within / (double)trials, bw.p_all, 100 * sqrt(ssv / (double)trials) / v, sv_b);
+  }
+  free(worst);
+  free(w.J);
+  free(w.s);
+  return ok;
+}
+
 /* ---- the tables ---- */
 
 static bool print_girder(const girder_t *g, const train_t *const *trains, size_t nt, int dir) {
-  printf("\n%s: span %.2f m (girder %.2f m), %zu gauges, %.0f Hz, σ = %.2f µε a sample, rail spreading ±%.2f m, "
-         "%zu mode(s) under the low-pass (%.2f",
-         g->name, g->sp->span_m, g->sp->length_m, g->ns, g->rate_hz, g->sigma_ue, g->d_m, g->nm,
-         g->sp->freq_hz[0]);
+  printf(
+      "\n%s: span %.2f m (girder %.2f m), %zu gauges, %.0f Hz, σ = %.2f µε a sample, rail spreading ±%.2f m, "
+      "%zu mode(s) under the low-pass (%.2f",
+      g->name, g->sp->span_m, g->sp->length_m, g->ns, g->rate_hz, g->sigma_ue, g->d_m, g->nm,
+      g->sp->freq_hz[0]);
   for (size_t m = 1; m < g->nm; m++)
     printf(", %.2f", g->sp->freq_hz[m]);
   printf(" Hz), direction %s\n", dir > 0 ? "up" : "down");
-  printf("                        -------- W: white noise only ---------------------------------------  --- M: "
-         "modes free ------------------\n");
-  printf("train           v (m/s)  σv %%  P(>2%%)  σs med  σs max  σ wb  worst med  p90  P(all<=0.2)  loads "
-         "known  σv %%  σs med  worst med  P(all<=0.2)\n");
+  printf("                 ------------------------- W: white noise only -----------------------------   "
+         "----------------- M: modes free -------------\n");
+  printf(
+      "train           v (m/s)  σv %%  2%%/σv  σs med  σs max  σ wb   worst med  p90  P(all)  σ 9/10   loads "
+      "known  σv %%  σs med  worst med  p90  P(all)  σ 9/10\n");
   double resid = 0;
   for (size_t t = 0; t < nt; t++)
     for (size_t k = 0; k < N_SPEEDS; k++) {
@@ -467,19 +649,27 @@ static bool print_girder(const girder_t *g, const train_t *const *trains, size_t
         return false;
       }
       resid = fmax(resid, fmax(w.resid, m.resid));
-      printf("%-15s %5.0f   %6.3f %7.4f  %6.3f  %6.3f %6.3f   %6.3f %6.3f   %6.3f       %6.3f     %6.3f  %6.3f "
-             "   %6.3f    %6.3f\n",
-             trains[t]->name, speeds[k], w.sv_pct, w.p_v_off, w.s_med, w.s_max, w.s_wheelbase, w.w_med, w.w_p90,
-             w.p_all, w.s_spacing_lk, m.sv_pct, m.s_med, m.w_med, m.p_all);
+      /* the worst error scales with σ: the noise at which 9 of 10 passages have every
+       * spacing within GOAL_M */
+      printf(
+          "%-15s %5.0f   %6.3f %5.1f   %6.3f  %6.3f %6.3f   %6.3f %6.3f  %5.3f  %5.2f      %6.3f     %6.3f  "
+          "%6.3f   %6.3f %6.3f  %5.3f  %5.2f\n",
+          trains[t]->name, speeds[k], w.sv_pct, GOAL_V_PCT / w.sv_pct, w.s_med, w.s_max, w.s_wheelbase,
+          w.w_med, w.w_p90, w.p_all, g->sigma_ue * GOAL_M / w.w_p90, w.s_spacing_lk, m.sv_pct, m.s_med,
+          m.w_med, m.w_p90, m.p_all, g->sigma_ue * GOAL_M / m.w_p90);
     }
-  printf("(σs: σ of the spacings, median and largest; σ wb: mean over the bogies' wheelbases; worst: the "
-         "largest |error| over the train's spacings of an efficient estimator, median and 90th percentile of "
-         "%d draws; loads known: σs median; largest |F C − I| %.1e)\n",
-         N_DRAWS, resid);
+  printf(
+      "(2%%/σv: the issue's 2 %% in σ of the speed; σs: σ of the spacings (m), median and largest; σ wb: "
+      "mean over the bogies' wheelbases; worst: the largest |error| (m) over the train's spacings of an "
+      "efficient estimator, median and 90th percentile of %d draws; P(all): the share with every spacing "
+      "within %.1f m; σ 9/10: the noise (µε) at which 9 of 10 are; loads known: σs median; largest |F C − I| "
+      "%.1e)\n",
+      N_DRAWS, GOAL_M, resid);
   return true;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
+  int dir = argc > 1 && !strcmp(argv[1], "down") ? -1 : 1;
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   ctx.verbosity = SW_QUIET;
@@ -507,7 +697,9 @@ int main(void) {
          girder_check(&ctx, &g_long), girder_check(&ctx, &g_short));
   static const train_t *const long_trains[] = {&rc2, &rc3, &frt62};
   static const train_t *const short_trains[] = {&frt34, &dmu2};
-  if (!print_girder(&g_long, long_trains, 3, 1) || !print_girder(&g_short, short_trains, 2, 1)) goto done;
+  if (!print_girder(&g_long, long_trains, 3, dir) || !print_girder(&g_short, short_trains, 2, dir)) goto done;
+  printf("\n");
+  if (!ml_check(&ctx, &g_long, &rc2, 40, dir, ML_TRIALS)) goto done;
   rc = 0;
 done:
   if (rc)
