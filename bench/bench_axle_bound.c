@@ -339,7 +339,7 @@ static bool invert(const double *F, size_t np, double *C, double *resid) {
 
 typedef struct bound {
   double sv_pct;              /* σ of the speed (%) */
-  double s_med, s_max;        /* the spacings' σ: median and largest (m) */
+  double s_med, s_max, s_rms; /* the spacings' σ: median, largest, rms over the train (m) */
   double w_med, w_p90, p_all; /* the worst spacing's |error|: median, 90th percentile; P(all <= GOAL_M) */
   double s_wheelbase, s_spacing_lk; /* mean σ of the bogies' wheelbases; median σ with the loads known */
   double resid;
@@ -446,9 +446,10 @@ static bool train_bound(const girder_t *g, const train_t *tt, double v, int dir,
     if (bog[i + 1] == bog[i]) wb += sd[i], nwb++;
   }
   b->s_wheelbase = nwb ? wb / (double)nwb : NAN;
-  b->s_max = 0;
+  b->s_max = b->s_rms = 0;
   for (size_t i = 0; i < m; i++)
-    b->s_max = fmax(b->s_max, sd[i]);
+    b->s_max = fmax(b->s_max, sd[i]), b->s_rms += sd[i] * sd[i] / (double)m;
+  b->s_rms = sqrt(b->s_rms);
   b->s_med = median_of(sd, m);
   if (!worst_draws(S, m, b)) return false;
   b->s_spacing_lk = known_loads_median(&p, F, C, S);
@@ -635,9 +636,9 @@ static bool print_girder(const girder_t *g, const train_t *const *trains, size_t
   printf(" Hz), direction %s\n", dir > 0 ? "up" : "down");
   printf("                 ------------------------- W: white noise only -----------------------------   "
          "----------------- M: modes free -------------\n");
-  printf(
-      "train           v (m/s)  σv %%  2%%/σv  σs med  σs max  σ wb   worst med  p90  P(all)  σ 9/10   loads "
-      "known  σv %%  σs med  worst med  p90  P(all)  σ 9/10\n");
+  printf("train           v (m/s)  σv %%  2%%/σv  σs med  σs max  σs rms σ wb   worst med  p90  P(all)  σ "
+         "9/10   "
+         "loads known  σv %%  σs med  σs rms  worst med  p90  P(all)  σ 9/10\n");
   double resid = 0;
   for (size_t t = 0; t < nt; t++)
     for (size_t k = 0; k < N_SPEEDS; k++) {
@@ -652,14 +653,15 @@ static bool print_girder(const girder_t *g, const train_t *const *trains, size_t
       /* the worst error scales with σ: the noise at which 9 of 10 passages have every
        * spacing within GOAL_M */
       printf(
-          "%-15s %5.0f   %6.3f %5.1f   %6.3f  %6.3f %6.3f   %6.3f %6.3f  %5.3f  %5.2f      %6.3f     %6.3f  "
-          "%6.3f   %6.3f %6.3f  %5.3f  %5.2f\n",
-          trains[t]->name, speeds[k], w.sv_pct, GOAL_V_PCT / w.sv_pct, w.s_med, w.s_max, w.s_wheelbase,
-          w.w_med, w.w_p90, w.p_all, g->sigma_ue * GOAL_M / w.w_p90, w.s_spacing_lk, m.sv_pct, m.s_med,
-          m.w_med, m.w_p90, m.p_all, g->sigma_ue * GOAL_M / m.w_p90);
+          "%-15s %5.0f   %6.3f %5.1f   %6.3f  %6.3f  %6.3f %6.3f   %6.3f %6.3f  %5.3f  %5.2f      %6.3f     "
+          "%6.3f  %6.3f  %6.3f   %6.3f %6.3f  %5.3f  %5.2f\n",
+          trains[t]->name, speeds[k], w.sv_pct, GOAL_V_PCT / w.sv_pct, w.s_med, w.s_max, w.s_rms,
+          w.s_wheelbase, w.w_med, w.w_p90, w.p_all, g->sigma_ue * GOAL_M / w.w_p90, w.s_spacing_lk, m.sv_pct,
+          m.s_med, m.s_rms, m.w_med, m.w_p90, m.p_all, g->sigma_ue * GOAL_M / m.w_p90);
     }
   printf(
-      "(2%%/σv: the issue's 2 %% in σ of the speed; σs: σ of the spacings (m), median and largest; σ wb: "
+      "(2%%/σv: the issue's 2 %% in σ of the speed; σs: σ of the spacings (m), median, largest and rms over "
+      "the train; σ wb: "
       "mean over the bogies' wheelbases; worst: the largest |error| (m) over the train's spacings of an "
       "efficient estimator, median and 90th percentile of %d draws; P(all): the share with every spacing "
       "within %.1f m; σ 9/10: the noise (µε) at which 9 of 10 are; loads known: σs median; largest |F C − I| "
