@@ -2,22 +2,17 @@
  * stages, speed (gauge-pair lags) and axles (deconvolution of the strain, or the
  * kinks the axles put into it) of a train in no library, the train
  * recognised by its axle pattern, a gross-load index, peak strains, profiles at
- * reference positions, and the first mode from the free vibration. */
+ * reference positions, and the first mode from the free vibration. This file holds
+ * the extractor's life cycle and tables, sw_extract_features and its stages;
+ * the train signature fit is features_signature.c (what they share:
+ * features-private.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "assess-private.h"
-#include "sw_assess.h"
+#include "features-private.h"
 #include <lapacke.h>
-#include <nlopt.h>
 
-#include "sw_signal.h"
-
-/* Grid of the tabulated influence lines (m). */
-#define INFL_STEP_M 0.05
-/* Sensors used in the coarse speed scan, spread over the span. */
-#define COARSE_SENSORS 8
 /* Relative step of the coarse and fine speed grids. */
 #define COARSE_STEP 0.015
 #define FINE_STEP 0.0005
@@ -30,24 +25,6 @@
 #define TIMING_END_MARGIN_M 2.5
 /* Largest speed correction a recognised axle pattern may make (±3 %). */
 #define PATTERN_SCALE 0.03
-/* The coarse signature search samples the low-passed strain at this rate (Hz),
- * and judges the direction from the first ONSET_S of the passage. */
-#define COARSE_RATE_HZ 25.0
-/* The refinement samples it at FINE_RATE_HZ, stopping at FIT_XTOL (relative) or
- * FIT_MAXEVAL evaluations. */
-#define FINE_RATE_HZ 50.0
-#define FIT_XTOL 1e-6
-#define FIT_MAXEVAL 120
-/* A train whose quick look reaches less than this share of the second-best fit so
- * far is not searched in full. */
-#define QUICK_REJECT 0.5
-/* Share of the sensors left out of the recognition residual (at least one). */
-#define TRIM_SHARE 0.1
-#define ONSET_S 0.15
-/* The quasi-static (low-passed) strain is made over the passage and this much
- * before (the noise floor is read there) and after it. */
-#define LP_BEFORE_S 3.0
-#define LP_AFTER_S 1.0
 /* Quiet record used on either side to fit the trend (s). */
 #define TREND_FIT_S 8.0
 /* The passage is where the activity (mean strain) exceeds ACTIVITY_EDGE of its
@@ -56,9 +33,6 @@
 #define ACTIVITY_EDGE 0.05
 #define ACTIVITY_GAP_S 0.5
 #define ACTIVITY_MARGIN_S 1.0
-/* Grid of the train signatures (m): the strain is low-passed at 20 Hz, a few
- * metres at line speed. */
-#define TMPL_STEP_M 0.1
 /* the share of the frozen girder's signature (tfit_solve) above which a passage's
  * influence-line sums are left out of the calibration */
 #define FROZEN_SUMS_MAX 0.2
@@ -77,12 +51,6 @@
 #define LAYOUT_PAD_S 0.5
 #define VIB_KNOT_S 0.4
 #define LAYOUT_MAX_AXLE_KN 400.0
-/* The layout fit's own low-passes, for high speeds (layout_band): lowpass_hz ·
- * LAYOUT_BAND_RATIO^k for k = 2 .. LAYOUT_BANDS + 1, those below LAYOUT_BAND_MAX of
- * the rate. */
-#define LAYOUT_BANDS 3
-#define LAYOUT_BAND_RATIO 1.5
-#define LAYOUT_BAND_MAX 0.4
 /* the Jacobian columns of one sample: τ and P of at most 24 axles on a girder */
 #define LAYOUT_MAX_E (2 * 24)
 
@@ -119,83 +87,6 @@ void sw_feature_options_default(sw_feature_options_t *o) {
   for (size_t k = 0; k < 8; k++)
     o->ref_pos[k] = 0.5 * (double)(k + 1);
 }
-
-/* A known axle pattern. */
-typedef struct pattern {
-  char name[SW_ID_MAX];
-  size_t n;
-  double axle_m[SW_MAX_AXLES];
-  double load_N[SW_MAX_AXLES];                              /* nominal static axle loads at normal load */
-  unsigned char bogie[SW_MAX_AXLES], vehicle[SW_MAX_AXLES]; /* each axle's, 0-based over the train */
-  unsigned n_vehicles;
-} pattern_t;
-
-/* A train's quasi-static strain signature at every sensor of a span as a function
- * of the distance u its first axle has travelled past the entry bearing:
- * H_s(u) = Σ_j P_j G_s(x_j(u)), for both directions. With it, the predicted strain
- * of a passage at speed v entering at t0 is H_s(v (t − t0)): one look-up. */
-typedef struct tmpl {
-  double u0;
-  size_t n_grid;
-  double *H[2]; /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
-} tmpl_t;
-
-/* Influence lines of one span: static strain per newton at each sensor for a
- * load at grid point g (x = x0 + g·INFL_STEP_M). */
-typedef struct span_infl {
-  double x0;
-  size_t n_grid;
-  double *G; /* n_sensors × n_grid */
-} span_infl_t;
-
-/* The nodes of a span's influence-line calibration (infl_sums). */
-typedef struct il_grid {
-  size_t n;
-  double *x; /* local, ascending */
-} il_grid_t;
-
-struct sw_extractor {
-  const sw_bridge_model_t *model;
-  sw_feature_options_t opt;
-  double rate_hz;
-  size_t max_samples, max_ch;
-  double spread_m; /* the rail's load spreading at the girder ends, ±d (deconv_line_at) */
-  span_infl_t *infl;
-  span_infl_t *infl_f; /* the same with frozen bearings' restraint frozen_kappa (G NULL: none) */
-  double frozen_kappa;
-  span_infl_t wmix; /* the weighing's lines of a frozen passage (weigh_lines_frozen): room for any span's */
-  span_infl_t *wl;  /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
-  il_grid_t *ilg;   /* per span */
-  pattern_t *pat;
-  size_t n_pat;
-  tmpl_t *tm;    /* n_spans × n_pat */
-  double **tmf;  /* n_spans × n_pat × 2: tm's H on the frozen girder (infl_f), built when first
-                  * needed (frozen_template); the extractor's own */
-  bool borrowed; /* model tables (patterns, lines, nodes, templates) another extractor's
-                  * (sw_extractor_create_like) */
-  sw_filter_t *lp, *band, *act;
-  double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
-  double infl_s;  /* ... making influence-line sums (sw_extractor_infl_seconds) */
-  sw_dsfit_t *fit;
-  double *y, *yl, *kink, *tmp, *stack, *pred;
-  double *lag;    /* the curvature second differences of the lag speed, channel-major; before
-                   * them, scratch of the passage's detection (energy_activity, measure_signs) */
-  double **chp;   /* max_ch channel pointers, for the trend of many channels at once */
-  int *ch_sensor; /* strain channel -> span sensor index */
-  size_t *rec_ch; /* strain channel -> the record's channel */
-  size_t n_strain;
-  double *sign;  /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
-  double *u;     /* travel distance of each channel's sensor from the entry bearing */
-  double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
-  double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
-  double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
-  double *vc;    /* the layout fit's first-mode vibration, per sample (layout_vibration) */
-  sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
-  double fit_hz[LAYOUT_BANDS];
-  size_t n_fit_bands;
-  double *yf;       /* the strain low-passed by one of them, channel-major (layout_band) */
-  fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
-};
 
 /* The model's tables of x: influence lines, the calibration's nodes, the known trains'
  * patterns and templates (shared by sw_extractor_create_like). */
@@ -317,81 +208,6 @@ static double infl_at(const span_infl_t *in, size_t j, double xx) {
   return G[i] + fr * (G[i + 1] - G[i]);
 }
 
-/* The signature H (t->n_grid values) of the pattern pt at sensor j of span s (its
- * influence lines in) for the direction d (0 up, 1 down), in microstrain: axle by
- * axle, over the grid points where it is on the girder. The grid's step is two of
- * the lines' (TMPL_STEP_M = 2 INFL_STEP_M), so along an axle's run the position in
- * the line moves by two steps a point (back for d 1) and no division is needed: the
- * templates of every known train at every sensor, both directions, free and frozen
- * girder, were half the CPU of ingesting one record. */
-static void signature_row(const sw_span_model_t *s, const span_infl_t *in, const pattern_t *pt,
-                          const tmpl_t *t, size_t j, int d, double *H) {
-  const double *G = in->G + j * in->n_grid, top = (double)(in->n_grid - 1);
-  const double stride = (d == 0 ? 1.0 : -1.0) * (TMPL_STEP_M / INFL_STEP_M);
-  for (size_t a = 0; a < pt->n; a++) { /* H zeroed by the caller (calloc) */
-    /* the first grid point with the axle on the girder, ua >= u0 */
-    double first = floor(pt->axle_m[a] / TMPL_STEP_M);
-    size_t g = first > 1 ? (size_t)first - 1 : 0;
-    while (g < t->n_grid && t->u0 + (double)g * TMPL_STEP_M - pt->axle_m[a] < t->u0)
-      g++;
-    if (g >= t->n_grid) continue;
-    double ua = t->u0 + (double)g * TMPL_STEP_M - pt->axle_m[a];
-    double p0 = ((d == 0 ? ua : s->span_m - ua) - in->x0) / INFL_STEP_M;
-    for (size_t k = 0; g + k < t->n_grid; k++) {
-      if (t->u0 + (double)(g + k) * TMPL_STEP_M - pt->axle_m[a] > s->span_m - t->u0) break;
-      double q = p0 + stride * (double)k;
-      if (q < 0 || q > top) continue; /* off the girder: no strain */
-      size_t i = (size_t)q;
-      double v = i >= in->n_grid - 1 ? G[in->n_grid - 1] : G[i] + (q - (double)i) * (G[i + 1] - G[i]);
-      H[g + k] += pt->load_N[a] * v;
-    }
-  }
-  for (size_t g = 0; g < t->n_grid; g++)
-    H[g] *= 1e6; /* microstrain */
-}
-
-static sw_status_t build_templates(sw_ctx_t *ctx, sw_extractor_t *x) {
-  const sw_bridge_model_t *m = x->model;
-  x->tm = sw_calloc(ctx, m->n_spans * (x->n_pat ? x->n_pat : 1), sizeof *x->tm);
-  if (!x->tm) return SW_ENOMEM;
-  for (size_t i = 0; i < m->n_spans; i++) {
-    const sw_span_model_t *s = &m->spans[i];
-    if (!s->n_sensors) continue;
-    const span_infl_t *in = &x->infl[i];
-    for (size_t p = 0; p < x->n_pat; p++) {
-      const pattern_t *pt = &x->pat[p];
-      tmpl_t *t = &x->tm[i * x->n_pat + p];
-      t->u0 = -s->overhang_start_m - s->overhang_end_m;
-      double u1 = s->span_m + s->overhang_start_m + s->overhang_end_m + pt->axle_m[pt->n - 1];
-      t->n_grid = (size_t)ceil((u1 - t->u0) / TMPL_STEP_M) + 1;
-      for (int d = 0; d < 2; d++) {
-        t->H[d] = sw_calloc(ctx, s->n_sensors * t->n_grid, sizeof(double));
-        if (!t->H[d]) return SW_ENOMEM;
-        for (size_t j = 0; j < s->n_sensors; j++)
-          signature_row(s, in, pt, t, j, d, t->H[d] + j * t->n_grid);
-      }
-    }
-  }
-  return SW_OK;
-}
-
-/* The template of pattern p on span sp in direction d (0 up, 1 down) on the frozen
- * girder (infl_f), built on first use: only the trains a passage's coarse search
- * picks are refined with it. NULL without a restraint (or memory: the fit is then the
- * free girder's alone). */
-static const double *frozen_template(sw_extractor_t *x, const sw_span_model_t *sp, size_t p, int d) {
-  const span_infl_t *inf = &x->infl_f[sp->number - 1];
-  if (!inf->G || !x->tmf) return NULL;
-  double **slot = &x->tmf[((sp->number - 1) * x->n_pat + p) * 2 + (size_t)d];
-  if (*slot) return *slot;
-  const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + p];
-  double *F = calloc(sp->n_sensors * t->n_grid, sizeof *F);
-  if (!F) return NULL;
-  for (size_t j = 0; j < sp->n_sensors; j++)
-    signature_row(sp, inf, &x->pat[p], t, j, d, F + j * t->n_grid);
-  return *slot = F;
-}
-
 /* The influence lines of span s into in, by reciprocity: the static strain at a
  * sensor for a unit load at x is N(x)·h with h = K⁻¹ (the sensor's strain row)ᵀ;
  * with the bearings' rotational restraint kappa (> 0: frozen bearings and track,
@@ -441,7 +257,7 @@ static sw_status_t make_tables(sw_ctx_t *ctx, sw_extractor_t *x, const sw_train_
   if (st == SW_OK && !x->ilg) st = SW_ENOMEM;
   for (size_t i = 0; st == SW_OK && i < model->n_spans; i++)
     st = assess_infl_nodes(ctx, &model->spans[i], &x->ilg[i].x, &x->ilg[i].n);
-  if (st == SW_OK) st = build_templates(ctx, x);
+  if (st == SW_OK) st = feat_build_templates(ctx, x);
   return st;
 }
 
@@ -762,6 +578,29 @@ static void modal_proj_apply(const modal_proj_t *p, double *v, size_t stride) {
   }
 }
 
+/* Σ_d a[d] b[d] over d < m, in four running sums (independent, so the processor
+ * overlaps them; the order is fixed, the result the same on every run). */
+static double dot4(const double *a, const double *b, size_t m) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  size_t d = 0;
+  for (; d + 4 <= m; d += 4) {
+    s0 += a[d] * b[d];
+    s1 += a[d + 1] * b[d + 1];
+    s2 += a[d + 2] * b[d + 2];
+    s3 += a[d + 3] * b[d + 3];
+  }
+  for (; d < m; d++)
+    s0 += a[d] * b[d];
+  return (s0 + s1) + (s2 + s3);
+}
+
+/* The median of the na > 0 loads P (tmp: room na): what the layout fit and the
+ * deconvolution's split and merge of axles measure a load against. */
+static double load_median(size_t na, const double *P, double *tmp) {
+  memcpy(tmp, P, na * sizeof *tmp);
+  return select_kth(tmp, na, na / 2);
+}
+
 /* Removes from the kink signals of the healthy channels their projection on the
  * strain mode shapes (at those sensors) of the modes below twice the kink band's
  * upper edge band_hi_hz: k ← k − Ψ (ΨᵀΨ)⁻¹ Ψᵀ k at every sample (modal_proj). */
@@ -794,370 +633,6 @@ static sw_status_t remove_modes(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     }
   free(Psi);
   return SW_OK;
-}
-
-/* ---- train signature fit ---- */
-
-typedef struct tfit {
-  const tmpl_t *t;
-  int d;             /* 0 up, 1 down */
-  const size_t *chs; /* channels used */
-  size_t nch;
-  const int *sensor;  /* channel -> span sensor */
-  const double *yl;   /* low-passed strain, channel-major */
-  const double *unit; /* per used channel: the first strain mode shape, unit length */
-  size_t n, k0, k1, step;
-  double Ts;
-  unsigned evals;
-  const double *F; /* the frozen girder's signature (frozen_template), NULL: the free girder's alone */
-} tfit_t;
-
-/* The signature's loads a (of the free girder's p) and b (of the frozen girder's q)
- * that best explain the projected strain from the normal equations G = [<Pp,Pp>
- * <Pp,Pq>; · <Pq,Pq>], r = [<Py,Pp>, <Py,Pq>], with a and b of one sign (the restraint
- * is a share within [0, 1] of the frozen one's): the unconstrained solution when it
- * has, else the better of the two alone. Returns what they explain, a r₀ + b r₁. */
-static double tfit_solve(const double G[3], const double r[2], double coef[2]) {
-  double det = G[0] * G[2] - G[1] * G[1];
-  if (det > 1e-9 * G[0] * G[2]) {
-    double a = (G[2] * r[0] - G[1] * r[1]) / det, b = (G[0] * r[1] - G[1] * r[0]) / det;
-    if (a * b >= 0) {
-      coef[0] = a, coef[1] = b;
-      return a * r[0] + b * r[1];
-    }
-  }
-  double c0 = G[0] > 0 ? r[0] * r[0] / G[0] : 0, c1 = G[2] > 0 ? r[1] * r[1] / G[2] : 0;
-  if (c1 > c0) {
-    coef[0] = 0, coef[1] = r[1] / G[2];
-    return c1;
-  }
-  coef[0] = G[0] > 0 ? r[0] / G[0] : 0, coef[1] = 0;
-  return c0;
-}
-
-/* What the signature explains of the strain, <Py, Pp>² / <Pp, Pp>, and its loads'
- * factor λ = <Py, Pp>/<Pp, Pp> in coef[0] (coef[1] 0), for the signature p at speed v
- * entering at t0, where P removes the first mode's shape from the sensor vector at
- * each instant: the bridge's vibration in its first mode (strong near resonance) is
- * not in a quasi-static signature and would pull the fit. With f->frozen the
- * signature is a mix a p + b q of the free girder's and the frozen girder's
- * (tfit_solve): frozen bearings and track restrain the ends and change the strain's
- * shape (less at mid-span and near the bearings), and a known train must still be
- * recognised in winter. *yy gets <Py, Py>; coef may be NULL. */
-static double tfit_eval(tfit_t *f, double v, double t0, double coef[2], double *yy) {
-  double G[3] = {0}, r[2] = {0}, y2 = 0;
-  const tmpl_t *t = f->t;
-  double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d], *F0 = f->F;
-  for (size_t k = f->k0; k < f->k1; k += f->step) {
-    double g = (v * ((double)k * f->Ts - t0) - t->u0) * inv;
-    int inside = g >= 0 && g < (double)(t->n_grid - 1);
-    size_t i = inside ? (size_t)g : 0;
-    double fr = inside ? g - (double)i : 0;
-    double syp = 0, sy = 0, sp = 0, spp = 0, syy = 0, syq = 0, sq = 0, spq = 0, sqq = 0;
-    for (size_t q = 0; q < f->nch; q++) {
-      size_t c = f->chs[q];
-      double pv = 0, qv = 0;
-      if (inside) {
-        const double *H = H0 + (size_t)f->sensor[c] * t->n_grid;
-        pv = H[i] + fr * (H[i + 1] - H[i]);
-        if (F0) {
-          const double *F = F0 + (size_t)f->sensor[c] * t->n_grid;
-          qv = F[i] + fr * (F[i + 1] - F[i]);
-        }
-      }
-      double y = f->yl[c * f->n + k], u = f->unit[q];
-      syp += y * pv;
-      spp += pv * pv;
-      syy += y * y;
-      sy += u * y;
-      sp += u * pv;
-      if (F0) {
-        syq += y * qv;
-        spq += pv * qv;
-        sqq += qv * qv;
-        sq += u * qv;
-      }
-    }
-    r[0] += syp - sy * sp;
-    G[0] += spp - sp * sp;
-    y2 += syy - sy * sy;
-    if (F0) {
-      r[1] += syq - sy * sq;
-      G[1] += spq - sp * sq;
-      G[2] += sqq - sq * sq;
-    }
-  }
-  f->evals++;
-  if (yy) *yy = y2;
-  double c[2] = {G[0] > 0 ? r[0] / G[0] : 0, 0};
-  double C = F0 ? tfit_solve(G, r, c) : G[0] > 0 ? r[0] * r[0] / G[0] : 0;
-  if (coef) coef[0] = c[0], coef[1] = c[1];
-  return C;
-}
-
-/* The first strain mode shape over the given channels, scaled to unit length. */
-static void mode_unit(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nch,
-                      double *u) {
-  double n2 = 0;
-  for (size_t q = 0; q < nch; q++) {
-    u[q] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes];
-    n2 += u[q] * u[q];
-  }
-  double nn = n2 > 0 ? sqrt(n2) : 1;
-  for (size_t q = 0; q < nch; q++)
-    u[q] /= nn;
-}
-
-static double tfit_nlopt(unsigned nx, const double *xx, double *grad, void *data) {
-  (void)nx;
-  (void)grad;
-  return tfit_eval(data, xx[0], xx[1], NULL, NULL);
-}
-
-/* The share of the projected strain the fitted signature leaves unexplained, with
- * the sensors of the largest residual (TRIM_SHARE of them) left out: a local
- * degradation changes the strain at a sensor or two, and must not make a train
- * unrecognisable. */
-static double tfit_trimmed_resid(const tfit_t *f, double v, double t0, const double coef[2], double *rs,
-                                 double *ys) {
-  const tmpl_t *t = f->t;
-  double inv = 1.0 / TMPL_STEP_M;
-  const double *H0 = t->H[f->d], *F0 = f->F;
-  memset(rs, 0, f->nch * sizeof *rs);
-  memset(ys, 0, f->nch * sizeof *ys);
-  double pv[SW_LOCATE_MAX_SENSORS];
-  for (size_t k = f->k0; k < f->k1; k += f->step) {
-    double g = (v * ((double)k * f->Ts - t0) - t->u0) * inv;
-    int inside = g >= 0 && g < (double)(t->n_grid - 1);
-    size_t i = inside ? (size_t)g : 0;
-    double fr = inside ? g - (double)i : 0, sy = 0, sp = 0;
-    for (size_t q = 0; q < f->nch; q++) {
-      size_t j = (size_t)f->sensor[f->chs[q]];
-      const double *H = H0 + j * t->n_grid, *F = F0 ? F0 + j * t->n_grid : NULL;
-      /* the fitted signature: λ p, or a p + b q */
-      pv[q] = !inside ? 0
-                      : coef[0] * (H[i] + fr * (H[i + 1] - H[i])) +
-                            (F ? coef[1] * (F[i] + fr * (F[i + 1] - F[i])) : 0);
-      sy += f->unit[q] * f->yl[f->chs[q] * f->n + k];
-      sp += f->unit[q] * pv[q];
-    }
-    for (size_t q = 0; q < f->nch; q++) {
-      double py = f->yl[f->chs[q] * f->n + k] - f->unit[q] * sy, pp = pv[q] - f->unit[q] * sp;
-      double r = py - pp;
-      rs[q] += r * r;
-      ys[q] += py * py;
-    }
-  }
-  /* leave out the worst sensors by their residual */
-  size_t drop = (size_t)ceil(TRIM_SHARE * (double)f->nch);
-  if (drop >= f->nch) drop = 0;
-  for (size_t d = 0; d < drop; d++) {
-    size_t w = 0;
-    for (size_t q = 1; q < f->nch; q++)
-      if (rs[q] > rs[w]) w = q;
-    rs[w] = -1; /* marked */
-  }
-  double R = 0, Y = 0;
-  for (size_t q = 0; q < f->nch; q++)
-    if (rs[q] >= 0) R += rs[q], Y += ys[q];
-  return Y > 0 ? R / Y : INFINITY;
-}
-
-typedef struct tresult {
-  int found;
-  size_t pattern;
-  int dir;
-  double v, t0, lambda, resid; /* resid: |y − λp|² / |y|², trimmed (tfit_trimmed_resid) */
-  double frozen_share;         /* b / (a + b) of a mixed fit (tfit_solve); 0 without one */
-  double full;                 /* the same over all sensors: the trains are told apart by it */
-  double floor;                /* the share noise alone would leave */
-} tresult_t;
-
-/* The direction from the onset of the passage at sample ka: while the first axle is
- * near its entry bearing the strain at a section grows with its distance from the
- * far bearing, so the sensors on the entry side rise first. 0 up, 1 down; -1 when it
- * cannot be told (sensors only mid-span: both directions are tried). */
-static int onset_direction(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                           size_t n, size_t ka) {
-  const double Ts = 1.0 / x->rate_hz, L = sp->span_m;
-  int dir_only = -1;
-  size_t kend = ka + (size_t)(ONSET_S / Ts) < n ? ka + (size_t)(ONSET_S / Ts) : n;
-  double e1 = 0, e3 = 0;
-  size_t n1 = 0, n3 = 0;
-  for (size_t q = 0; q < nh; q++) {
-    double xs = sp->sensors[x->ch_sensor[chs[q]]]->x_m, acc = 0;
-    for (size_t k = ka; k < kend; k++)
-      acc += x->yl[chs[q] * n + k];
-    if (xs < L / 3) e1 += acc, n1++;
-    if (xs > 2 * L / 3) e3 += acc, n3++;
-  }
-  if (n1 >= 2 && n3 >= 2) {
-    e1 /= (double)n1;
-    e3 /= (double)n3;
-    if (e1 > 1.5 * e3 && e1 > 0) dir_only = 0;
-    if (e3 > 1.5 * e1 && e3 > 0) dir_only = 1;
-  }
-  return dir_only;
-}
-
-/* A candidate of the coarse signature search: pattern, direction (0 up, 1 down),
- * speed, entry time and the fit's objective. */
-typedef struct tcand {
-  size_t p;
-  int d;
-  double v, t0, C;
-} tcand_t;
-
-/* The coarse grid of one pattern p and direction d (the fit fd) around the speed v0
- * from the passage's duration and the onset time ta, kept in best[0] (the best) and
- * best[1] (the best of another pattern or direction). A quick look first (the speed
- * from the duration, five entry times): a pattern far below the second best so far
- * is not searched further. */
-static void coarse_pattern_scan(tfit_t *fd, size_t p, int d, double v0, double ta, tcand_t best[2]) {
-  double quick = 0;
-  for (int it = -4; it <= 8; it += 3)
-    quick = fmax(quick, tfit_eval(fd, v0, ta + 0.02 * it, NULL, NULL));
-  if (best[1].C > 0 && quick < QUICK_REJECT * best[1].C) return;
-  for (int iv = -5; iv <= 5; iv++) { /* v0 from the duration is within a few % */
-    double v = v0 * (1 + 0.02 * iv);
-    for (int it = -5; it <= 10; it++) {
-      double t0 = ta + 0.02 * it;
-      double C = tfit_eval(fd, v, t0, NULL, NULL);
-      tcand_t c = {p, d, v, t0, C};
-      if (C > best[0].C) {
-        if (best[0].p != p || best[0].d != d) best[1] = best[0];
-        best[0] = c;
-      } else if (C > best[1].C && (best[0].p != p || best[0].d != d)) {
-        best[1] = c;
-      }
-    }
-  }
-}
-
-/* The variance of the quiet record before the passage at sample ka (low-passed, per
- * channel about its mean, averaged over the nh channels); 0 if too short. */
-static double quiet_variance(const sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t ka) {
-  const double Ts = 1.0 / x->rate_hz;
-  size_t qe = ka > (size_t)(1.0 / Ts) ? ka - (size_t)(1.0 / Ts) : 0;
-  size_t qb = ka > (size_t)(LP_BEFORE_S / Ts) ? ka - (size_t)(LP_BEFORE_S / Ts) : 0;
-  /* the low-passed window starts LP_BEFORE_S before the passage; skip the
-   * filter's start-up there */
-  qb += (qe - qb) / 4;
-  double var = 0;
-  if (qe > qb + 10) {
-    for (size_t q = 0; q < nh; q++) {
-      const double *y = x->yl + chs[q] * n;
-      double m1 = 0, m2 = 0;
-      for (size_t k = qb; k < qe; k++)
-        m1 += y[k];
-      m1 /= (double)(qe - qb);
-      for (size_t k = qb; k < qe; k++)
-        m2 += (y[k] - m1) * (y[k] - m1);
-      var += m2 / (double)(qe - qb) / (double)nh;
-    }
-  }
-  return var;
-}
-
-/* The candidate b refined by NLopt (BOBYQA, speed within ±4 %, entry time within
- * ±0.05 s) with all sensors (the fit fd), judged over every sample, and kept in res
- * if it leaves less of the strain unexplained than what res holds; ka: the
- * passage's start (for the noise floor). */
-static void refine_candidate(const sw_extractor_t *x, tfit_t *fd, const tcand_t *b, size_t ka,
-                             tresult_t *res) {
-  size_t nh = fd->nch;
-  double xx[2] = {b->v, b->t0};
-  double lb[2] = {b->v * 0.96, b->t0 - 0.05}, ub[2] = {b->v * 1.04, b->t0 + 0.05};
-  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 2);
-  double val = 0;
-  if (opt) {
-    nlopt_set_max_objective(opt, tfit_nlopt, fd);
-    nlopt_set_lower_bounds(opt, lb);
-    nlopt_set_upper_bounds(opt, ub);
-    nlopt_set_xtol_rel(opt, FIT_XTOL);
-    nlopt_set_maxeval(opt, FIT_MAXEVAL);
-    double dx[2] = {b->v * 0.005, 0.005};
-    nlopt_set_initial_step(opt, dx);
-    if (nlopt_optimize(opt, xx, &val) < 0) xx[0] = b->v, xx[1] = b->t0;
-    nlopt_destroy(opt);
-  }
-  double coef[2], yy;
-  fd->step = 1;
-  double C = tfit_eval(fd, xx[0], xx[1], coef, &yy);
-  /* noise floor: the quiet record's variance (low-passed, first mode removed,
-   * nh − 1 degrees of freedom per instant) over the samples fitted */
-  double var = quiet_variance(x, fd->chs, nh, fd->n, ka);
-  double floor_share = yy > 0 ? var * (double)(nh > 1 ? nh - 1 : 1) * (double)(fd->k1 - fd->k0) / yy : 0;
-  double full = yy > 0 ? 1 - C / yy : INFINITY;
-  double rs[SW_LOCATE_MAX_SENSORS], ys[SW_LOCATE_MAX_SENSORS];
-  double resid = nh <= SW_LOCATE_MAX_SENSORS ? tfit_trimmed_resid(fd, xx[0], xx[1], coef, rs, ys) : full;
-  if (full < res->full) {
-    res->full = full;
-    res->found = 1;
-    res->pattern = b->p;
-    res->dir = b->d == 0 ? 1 : -1;
-    res->v = xx[0];
-    res->t0 = xx[1];
-    /* the loads' factor: the frozen signature is the same train's, of the same loads */
-    res->lambda = coef[0] + coef[1];
-    res->frozen_share = coef[0] + coef[1] != 0 ? coef[1] / (coef[0] + coef[1]) : 0;
-    res->resid = resid;
-    res->floor = floor_share;
-  }
-}
-
-#define TEMPLATE_HOPELESS 0.6
-/* Fits every known train's signature to the low-passed strain: a coarse grid in
- * speed (from the passage's duration) and entry time (from its onset) on a few
- * sensors at a low rate, then NLopt (BOBYQA) on the best two with all sensors. */
-static void template_search(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
-                            size_t n, size_t ka, size_t kb, tresult_t *res) {
-  const double Ts = 1.0 / x->rate_hz, L = sp->span_m;
-  memset(res, 0, sizeof *res);
-  res->resid = INFINITY;
-  res->full = INFINITY;
-  size_t k0 = ka > (size_t)(0.3 / Ts) ? ka - (size_t)(0.3 / Ts) : 0;
-  size_t k1 = kb + (size_t)(0.3 / Ts) < n ? kb + (size_t)(0.3 / Ts) : n;
-  size_t sub[COARSE_SENSORS], nsub = nh < COARSE_SENSORS ? nh : COARSE_SENSORS;
-  for (size_t q = 0; q < nsub; q++)
-    sub[q] = chs[nsub > 1 ? q * (nh - 1) / (nsub - 1) : 0];
-  double Tf = (double)(kb - ka) * Ts, ta = (double)ka * Ts;
-  double usub[COARSE_SENSORS], *uall = x->tmp; /* tmp is free here */
-  mode_unit(x, sp, sub, nsub, usub);
-  mode_unit(x, sp, chs, nh, uall);
-  double a0 = sp->overhang_start_m + sp->overhang_end_m;
-  size_t coarse_step = (size_t)(x->rate_hz / COARSE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / COARSE_RATE_HZ) : 1;
-  int dir_only = onset_direction(x, sp, chs, nh, n, ka);
-  tcand_t best[2] = {{0, 0, 0, 0, -1}, {0, 0, 0, 0, -1}};
-  for (size_t p = 0; p < x->n_pat; p++) {
-    const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + p];
-    if (!t->H[0]) continue;
-    double v0 = (L + a0 + x->pat[p].axle_m[x->pat[p].n - 1]) / Tf;
-    if (v0 < 0.8 * x->opt.speed_min_mps || v0 > 1.25 * x->opt.speed_max_mps) continue;
-    for (int d = 0; d < 2; d++) {
-      if (dir_only >= 0 && d != dir_only) continue;
-      tfit_t fd = {t, d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, NULL};
-      coarse_pattern_scan(&fd, p, d, v0, ta, best);
-    }
-  }
-  for (int b = 0; b < 2; b++) {
-    if (best[b].C <= 0) continue;
-    const tmpl_t *t = &x->tm[(sp->number - 1) * x->n_pat + best[b].p];
-    /* a candidate whose coarse fit leaves most of the strain unexplained (a train in
-     * no library) is not refined: refining takes a known train from about a third
-     * unexplained to a few per cent, never from over TEMPLATE_HOPELESS */
-    double yy = 0;
-    tfit_t fc = {t, best[b].d, sub, nsub, x->ch_sensor, x->yl, usub, n, k0, k1, coarse_step, Ts, 0, NULL};
-    tfit_eval(&fc, best[b].v, best[b].t0, NULL, &yy);
-    if (yy > 0 && 1 - best[b].C / yy > TEMPLATE_HOPELESS) continue;
-    size_t fine = (size_t)(x->rate_hz / FINE_RATE_HZ) > 0 ? (size_t)(x->rate_hz / FINE_RATE_HZ) : 1;
-    /* refined as a mix of the free and the frozen girder's signatures: the coarse
-     * search finds a frozen girder's train by its timing */
-    tfit_t fd = {t, best[b].d, chs, nh,   x->ch_sensor, x->yl, uall,
-                 n, k0,        k1,  fine, Ts,           0,     frozen_template(x, sp, best[b].p, best[b].d)};
-    refine_candidate(x, &fd, &best[b], ka, res);
-  }
 }
 
 static void fault_reason(char *dst, size_t n, const char *fmt, double v) { snprintf(dst, n, fmt, v); }
@@ -1728,7 +1203,7 @@ static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const s
   return st;
 }
 
-/* (Stage 8, the train by its signature, is template_search.) */
+/* (Stage 8, the train by its signature, is feat_template_search.) */
 
 /* Stage 9, no train recognised by its signature: the axle-kink signal of the healthy
  * channels into x->kink, −d²ε/dt² of the band-passed strain; every axle passing a
@@ -2271,8 +1746,6 @@ static void passage_temperature(sw_extractor_t *x, const sw_record_t *r, sw_pass
   snprintf(f->temperature_source, sizeof f->temperature_source, "channels");
 }
 
-/* ---- a train in no library: measured from the strain ---- */
-
 /* The lag speed. Sensors within LAG_SITE_TOL_M along the span are one section, and
  * sensors nearer the neutral axis than LAG_MIN_LEVER_M are left out (their strain is
  * weak and its sign uncertain). */
@@ -2801,13 +2274,6 @@ static void layout_sort(size_t na, double *th) {
     th[j] = t;
     th[na + j] = p;
   }
-}
-
-/* The median of the na > 0 loads P (tmp: room na): what the layout fit and the
- * deconvolution's split and merge of axles measure a load against. */
-static double load_median(size_t na, const double *P, double *tmp) {
-  memcpy(tmp, P, na * sizeof *tmp);
-  return select_kth(tmp, na, na / 2);
 }
 
 /* The median of the na loads th[na..2na) (scratch tmp, na). */
@@ -3431,8 +2897,6 @@ static void mode1_unit_response(const sw_span_model_t *sp, double v, int dir, do
     u[i] = q - F / k;
   }
 }
-
-static double dot4(const double *a, const double *b, size_t m);
 
 /* The vibration's nuisance (nc unknowns) eliminated from ne: with B (na × nc,
  * row-major) its columns' products with the loads', C (nc × nc) with its own and dc
@@ -4263,22 +3727,6 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
     for (size_t d = 0; d < dc->nd; d++)
       modal_proj_apply(&mp, c + d, dc->nd);
   return SW_OK;
-}
-
-/* Σ_d a[d] b[d] over d < m, in four running sums (independent, so the processor
- * overlaps them; the order is fixed, the result the same on every run). */
-static double dot4(const double *a, const double *b, size_t m) {
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  size_t d = 0;
-  for (; d + 4 <= m; d += 4) {
-    s0 += a[d] * b[d];
-    s1 += a[d + 1] * b[d + 1];
-    s2 += a[d + 2] * b[d + 2];
-    s3 += a[d + 3] * b[d + 3];
-  }
-  for (; d < m; d++)
-    s0 += a[d] * b[d];
-  return (s0 + s1) + (s2 + s3);
 }
 
 /* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
@@ -5220,7 +4668,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   size_t w0 = ka > (size_t)(0.5 / Ts) ? ka - (size_t)(0.5 / Ts) : 0,
          w1 = kb + (size_t)(0.5 / Ts) < n ? kb + (size_t)(0.5 / Ts) : n;
   tresult_t tr;
-  template_search(x, sp, chs, nh, n, ka, kb, &tr);
+  feat_template_search(x, sp, chs, nh, n, ka, kb, &tr);
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
   double v = tr.v;
   int dir = tr.dir;

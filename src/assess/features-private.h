@@ -1,0 +1,124 @@
+/* What the files of the feature extraction (features*.c) share and nothing else
+ * sees: the extractor's struct and its tables' types, the constants more than one of
+ * them uses, and the functions one of them defines for the others (prefixed feat_;
+ * each one's comment is at its definition). features.c: the extractor's life cycle
+ * and tables, sw_extract_features and its stages; the train signature fit is
+ * features_signature.c. */
+#ifndef SW_FEATURES_PRIVATE_H
+#define SW_FEATURES_PRIVATE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "assess-private.h"
+#include "sw_assess.h"
+#include "sw_signal.h"
+
+/* Grid of the tabulated influence lines (m). */
+#define INFL_STEP_M 0.05
+/* Sensors used in the coarse speed scan, spread over the span. */
+#define COARSE_SENSORS 8
+/* The quasi-static (low-passed) strain is made over the passage and this much
+ * before (the noise floor is read there) and after it. */
+#define LP_BEFORE_S 3.0
+#define LP_AFTER_S 1.0
+/* The layout fit's own low-passes, for high speeds (layout_band): lowpass_hz ·
+ * LAYOUT_BAND_RATIO^k for k = 2 .. LAYOUT_BANDS + 1, those below LAYOUT_BAND_MAX of
+ * the rate. */
+#define LAYOUT_BANDS 3
+#define LAYOUT_BAND_RATIO 1.5
+#define LAYOUT_BAND_MAX 0.4
+
+/* A known axle pattern. */
+typedef struct pattern {
+  char name[SW_ID_MAX];
+  size_t n;
+  double axle_m[SW_MAX_AXLES];
+  double load_N[SW_MAX_AXLES];                              /* nominal static axle loads at normal load */
+  unsigned char bogie[SW_MAX_AXLES], vehicle[SW_MAX_AXLES]; /* each axle's, 0-based over the train */
+  unsigned n_vehicles;
+} pattern_t;
+
+/* A train's quasi-static strain signature at every sensor of a span as a function
+ * of the distance u its first axle has travelled past the entry bearing:
+ * H_s(u) = Σ_j P_j G_s(x_j(u)), for both directions. With it, the predicted strain
+ * of a passage at speed v entering at t0 is H_s(v (t − t0)): one look-up. */
+typedef struct tmpl {
+  double u0;
+  size_t n_grid;
+  double *H[2]; /* [0] up (+1), [1] down (-1); n_sensors × n_grid */
+} tmpl_t;
+
+/* Influence lines of one span: static strain per newton at each sensor for a
+ * load at grid point g (x = x0 + g·INFL_STEP_M). */
+typedef struct span_infl {
+  double x0;
+  size_t n_grid;
+  double *G; /* n_sensors × n_grid */
+} span_infl_t;
+
+/* The nodes of a span's influence-line calibration (infl_sums). */
+typedef struct il_grid {
+  size_t n;
+  double *x; /* local, ascending */
+} il_grid_t;
+
+struct sw_extractor {
+  const sw_bridge_model_t *model;
+  sw_feature_options_t opt;
+  double rate_hz;
+  size_t max_samples, max_ch;
+  double spread_m; /* the rail's load spreading at the girder ends, ±d (deconv_line_at) */
+  span_infl_t *infl;
+  span_infl_t *infl_f; /* the same with frozen bearings' restraint frozen_kappa (G NULL: none) */
+  double frozen_kappa;
+  span_infl_t wmix; /* the weighing's lines of a frozen passage (weigh_lines_frozen): room for any span's */
+  span_infl_t *wl;  /* the weighing's lines (sw_extractor_set_weighing_lines); G NULL: infl's */
+  il_grid_t *ilg;   /* per span */
+  pattern_t *pat;
+  size_t n_pat;
+  tmpl_t *tm;    /* n_spans × n_pat */
+  double **tmf;  /* n_spans × n_pat × 2: tm's H on the frozen girder (infl_f), built when first
+                  * needed (frozen_template); the extractor's own */
+  bool borrowed; /* model tables (patterns, lines, nodes, templates) another extractor's
+                  * (sw_extractor_create_like) */
+  sw_filter_t *lp, *band, *act;
+  double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
+  double infl_s;  /* ... making influence-line sums (sw_extractor_infl_seconds) */
+  sw_dsfit_t *fit;
+  double *y, *yl, *kink, *tmp, *stack, *pred;
+  double *lag;    /* the curvature second differences of the lag speed, channel-major; before
+                   * them, scratch of the passage's detection (energy_activity, measure_signs) */
+  double **chp;   /* max_ch channel pointers, for the trend of many channels at once */
+  int *ch_sensor; /* strain channel -> span sensor index */
+  size_t *rec_ch; /* strain channel -> the record's channel */
+  size_t n_strain;
+  double *sign;  /* strain channel: +1 when its load strain is tension, -1 compression (measured) */
+  double *u;     /* travel distance of each channel's sensor from the entry bearing */
+  double *lm;    /* the layout fit's parameters and normal equations (measure_layout) */
+  double *resid; /* the layout fit's residuals: LAYOUT_MAX_CH × max_samples */
+  double *gf;    /* the layout fit's low-passed influence lines: LAYOUT_MAX_CH × max_samples */
+  double *vc;    /* the layout fit's first-mode vibration, per sample (layout_vibration) */
+  sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
+  double fit_hz[LAYOUT_BANDS];
+  size_t n_fit_bands;
+  double *yf;       /* the strain low-passed by one of them, channel-major (layout_band) */
+  fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
+};
+
+typedef struct tresult {
+  int found;
+  size_t pattern;
+  int dir;
+  double v, t0, lambda, resid; /* resid: |y − λp|² / |y|², trimmed (tfit_trimmed_resid) */
+  double frozen_share;         /* b / (a + b) of a mixed fit (tfit_solve); 0 without one */
+  double full;                 /* the same over all sensors: the trains are told apart by it */
+  double floor;                /* the share noise alone would leave */
+} tresult_t;
+
+/* ---- features_signature.c ---- */
+sw_status_t feat_build_templates(sw_ctx_t *ctx, sw_extractor_t *x);
+void feat_template_search(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                          size_t n, size_t ka, size_t kb, tresult_t *res);
+
+#endif
