@@ -3,7 +3,8 @@
  * them uses, and the functions one of them defines for the others (prefixed feat_;
  * each one's comment is at its definition). features.c: the extractor's life cycle
  * and tables, sw_extract_features and its stages; the train signature fit is
- * features_signature.c. */
+ * features_signature.c; a train in no library (lags, kinks, layout fit)
+ * features_measured.c. */
 #ifndef SW_FEATURES_PRIVATE_H
 #define SW_FEATURES_PRIVATE_H
 
@@ -22,6 +23,11 @@
  * before (the noise floor is read there) and after it. */
 #define LP_BEFORE_S 3.0
 #define LP_AFTER_S 1.0
+/* The layout fit of a measured train (measure_layout, which says what each is): the
+ * constants of it that the extractor and the deconvolution use too. */
+#define LAYOUT_MAX_CH 4
+#define LAYOUT_MIN_LOAD 0.4
+#define LAYOUT_PAD_S 0.5
 /* The layout fit's own low-passes, for high speeds (layout_band): lowpass_hz ·
  * LAYOUT_BAND_RATIO^k for k = 2 .. LAYOUT_BANDS + 1, those below LAYOUT_BAND_MAX of
  * the rate. */
@@ -106,6 +112,15 @@ struct sw_extractor {
   fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
 };
 
+/* The projection off the strain mode shapes of nm modes at nc sensors: their
+ * shapes Ψ (nc × nm, row-major, the caller's) and the Cholesky factor of ΨᵀΨ. */
+#define PROJ_MAX_M 8
+typedef struct modal_proj {
+  size_t nc, nm;
+  const double *Psi;
+  double Lc[PROJ_MAX_M * PROJ_MAX_M];
+} modal_proj_t;
+
 typedef struct tresult {
   int found;
   size_t pattern;
@@ -116,9 +131,56 @@ typedef struct tresult {
   double floor;                /* the share noise alone would leave */
 } tresult_t;
 
+/* What the gauge-pair lags give: ok when at least two pairs agree. */
+typedef struct lag_result {
+  int ok;
+  double v, u; /* speed and its standard uncertainty (m/s) */
+  int dir;     /* +1 up, -1 down */
+  size_t n_pairs;
+  bool fit; /* v and u the deconvolution's (deconv_speed) */
+} lag_result_t;
+
+/* ---- features.c ---- */
+double feat_infl_at(const span_infl_t *in, size_t j, double xx);
+double feat_select_kth(double *v, size_t n, size_t k);
+double feat_at(const double *y, size_t n, double t);
+double feat_kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm);
+bool feat_modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm);
+void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride);
+double feat_load_median(size_t na, const double *P, double *tmp);
+void feat_travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_t nch, int dir);
+sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                            const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
+                            int dir, const double *axle_m, size_t na, double *ssr);
+
 /* ---- features_signature.c ---- */
 sw_status_t feat_build_templates(sw_ctx_t *ctx, sw_extractor_t *x);
 void feat_template_search(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
                           size_t n, size_t ka, size_t kb, tresult_t *res);
+
+/* ---- features_measured.c ---- */
+sw_status_t feat_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n);
+double feat_kink_speed(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh, size_t nch,
+                       size_t n, size_t w0, size_t w1, int *dir);
+size_t feat_inner_channels(const sw_extractor_t *x, double L, const size_t *chs, size_t nh, size_t *out);
+double feat_stack_noise(sw_extractor_t *x, const size_t *chs, size_t nh, size_t n, size_t k0, size_t k1,
+                        double v);
+size_t feat_axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                             size_t n, size_t w0, size_t w1, double *v, double noise,
+                             sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
+size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
+                              double *v, sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
+sw_status_t feat_lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                           size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res);
+sw_status_t feat_scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                    const size_t *chs, size_t nh, size_t n, double v);
+void feat_group_axles(double bogie_max_m, sw_passage_features_t *f);
+void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how,
+                         sw_passage_features_t *f);
+sw_status_t feat_refit_kink_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                   const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                   double v, size_t *np, double *peak_t, sw_passage_features_t *f,
+                                   bool *fitted);
 
 #endif
