@@ -4,7 +4,7 @@
  * each one's comment is at its definition). features.c: the extractor's life cycle
  * and tables, sw_extract_features and its stages; the train signature fit is
  * features_signature.c; a train in no library (lags, kinks, layout fit)
- * features_measured.c. */
+ * features_measured.c; the weighing and the influence-line sums features_weigh.c. */
 #ifndef SW_FEATURES_PRIVATE_H
 #define SW_FEATURES_PRIVATE_H
 
@@ -147,11 +147,9 @@ double feat_at(const double *y, size_t n, double t);
 double feat_kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm);
 bool feat_modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm);
 void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride);
+double feat_dot4(const double *a, const double *b, size_t m);
 double feat_load_median(size_t na, const double *P, double *tmp);
 void feat_travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_t nch, int dir);
-sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
-                            const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
-                            int dir, const double *axle_m, size_t na, double *ssr);
 
 /* ---- features_signature.c ---- */
 sw_status_t feat_build_templates(sw_ctx_t *ctx, sw_extractor_t *x);
@@ -182,5 +180,15 @@ sw_status_t feat_refit_kink_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_sp
                                    const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
                                    double v, size_t *np, double *peak_t, sw_passage_features_t *f,
                                    bool *fitted);
+
+/* ---- features_weigh.c ---- */
+void feat_girder_travel(const span_infl_t *in, double L, int dir, double *lo, double *hi);
+sw_status_t feat_weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                             size_t nh, size_t n, size_t f0, size_t f1, double v, double t0, int dir,
+                             const double *axle_m, const pattern_t *bp, bool measured, double phi,
+                             sw_passage_features_t *f);
+sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
+                            const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
+                            int dir, const double *axle_m, size_t na, double *ssr);
 
 #endif
