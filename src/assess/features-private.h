@@ -4,7 +4,8 @@
  * each one's comment is at its definition). features.c: the extractor's life cycle
  * and tables, sw_extract_features and its stages; the train signature fit is
  * features_signature.c; a train in no library (lags, kinks, layout fit)
- * features_measured.c; the weighing and the influence-line sums features_weigh.c. */
+ * features_measured.c; its axles by deconvolution features_deconv.c; the weighing
+ * and the influence-line sums features_weigh.c. */
 #ifndef SW_FEATURES_PRIVATE_H
 #define SW_FEATURES_PRIVATE_H
 
@@ -137,7 +138,7 @@ typedef struct lag_result {
   double v, u; /* speed and its standard uncertainty (m/s) */
   int dir;     /* +1 up, -1 down */
   size_t n_pairs;
-  bool fit; /* v and u the deconvolution's (deconv_speed) */
+  bool fit; /* v and u the deconvolution's (feat_deconv_speed) */
 } lag_result_t;
 
 /* ---- features.c ---- */
@@ -190,5 +191,13 @@ sw_status_t feat_weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
 sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_span_model_t *sp,
                             const size_t *chs, size_t nh, size_t n, size_t f0, size_t f1, double v, double t0,
                             int dir, const double *axle_m, size_t na, double *ssr);
+
+/* ---- features_deconv.c ---- */
+sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
+                              size_t *np, double *peak_t, double *load, double *ssr);
+bool feat_lags_uncertain(const lag_result_t *lag);
+sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag);
 
 #endif

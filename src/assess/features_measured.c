@@ -368,7 +368,7 @@ size_t feat_axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const
 }
 
 /* Stage 11, no train recognised by its signature, axles by deconvolution
- * (deconv_axles): the np axles at passage times t_d with loads P_d (kN) at speed *v
+ * (feat_deconv_axles): the np axles at passage times t_d with loads P_d (kN) at speed *v
  * into f and peak_t, the train recognised by their pattern (closest_pattern, which
  * may correct *v); *bp gets the closest pattern. Returns np. */
 size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
@@ -1341,7 +1341,7 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
 
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
  * grouped (feat_group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
- * it was measured (how: "deconvolved", deconv_axles; "fitted", measure_layout; "from
+ * it was measured (how: "deconvolved", feat_deconv_axles; "fitted", measure_layout; "from
  * kinks") in f. */
 void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how,
                          sw_passage_features_t *f) {

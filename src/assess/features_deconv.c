@@ -1,0 +1,1041 @@
+/* A train in no library (stage 11 of sw_extract_features, features.c): its axles by
+ * deconvolution of the quasi-static strain (deconv_axles) and, when the lags leave
+ * the speed uncertain, the speed refined by the deconvolution's residual
+ * (deconv_speed). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "features-private.h"
+#include <lapacke.h>
+
+/* A measured train's axles by deconvolution (bridge weigh-in-motion after Moses,
+ * with the axle positions free): with the speed v known, the quasi-static strain of
+ * the healthy channels is y_s(t) = Σ_j q_j G_s(v (t − τ_j)) for loads q_j ≥ 0 at
+ * passage times τ_j on a grid every DECONV_STEP_M of travel. The loads by
+ * non-negative least squares over every healthy channel at once: the normal
+ * equations are Toeplitz in j (one autocorrelation of the low-passed influence
+ * lines, summed over the channels) and banded (loads farther apart than the girder
+ * do not meet). The girder's first-mode vibration is in the strain but no load's:
+ * the influence lines are taken less their part in the strain shapes of the modes
+ * under the low-pass at every instant (then so is the strain, in their
+ * correlation). The axles are the clusters of the non-zero loads, refined off the
+ * grid. On the preset (32 gauges, 0.5 µε noise, a 32 m span) this found every axle
+ * of two- and three-car railcars at 10-40 m/s (four seeds each) where the kinks and
+ * the layout fit found 1-5 of 8 and 1-8 of 12, and all 62 of a freight train where
+ * they found 12-15: a kink of a 15 t axle is 0.3 µε/m, its stack over the gauges
+ * under the noise, while the least squares weighs all of each axle's strain at
+ * every gauge. */
+#define DECONV_STEP_M 0.2
+/* the influence lines padded by the low-pass's reach either side (s) */
+#define DECONV_PAD_S 0.1
+#define DECONV_MAX_ACTIVE (3 * SW_MAX_AXLES)
+/* grid loads that would take less than DECONV_TOL of the best one's share off the
+ * squared residual do not enter; at most DECONV_ROUNDS growths of the active set */
+#define DECONV_TOL 1e-10
+#define DECONV_ROUNDS 12
+/* the typical axle load: the median of the clusters above DECONV_STRONG of the
+ * largest */
+#define DECONV_STRONG 0.25
+/* the refinement: each axle moved within ±DECONV_MOVE_M, scanned every
+ * DECONV_SCAN_M and then every DECONV_FINE_M about the best, at most DECONV_SWEEPS
+ * sweeps */
+#define DECONV_MOVE_M 0.6
+#define DECONV_SCAN_M 0.1
+#define DECONV_FINE_M 0.02
+#define DECONV_SWEEPS 10
+/* two neighbours within a bogie carrying less than this many typical loads between
+ * them are one axle (deconv_merge_split) */
+#define DECONV_PAIR_LOAD 1.4
+/* an axle carrying this many typical loads or more is tried as two, and split when
+ * the two take DECONV_SPLIT_Z times the noise more off the residual
+ * (deconv_split_heavy) */
+#define DECONV_SPLIT_LOAD 1.4
+#define DECONV_SPLIT_Z 10.0
+/* two neighbours within a bogie carrying less than this many typical loads between
+ * them (DECONV_PAIR_LOAD or more) are tried as one (deconv_merge_light) */
+#define DECONV_TRY_LOAD 1.6
+
+typedef struct deconv {
+  size_t s;        /* samples per grid step */
+  double h;        /* the grid step (m of travel) */
+  size_t nd;       /* the kernel's length: the girder and a pad either side */
+  double p0;       /* the travel past the entry bearing of the kernel's first value */
+  long kb;         /* the sample of grid load 0 at kernel index 0 */
+  size_t J;        /* grid loads */
+  double *R;       /* nd: the kernels' autocorrelation, summed over the channels */
+  double *b;       /* J: the kernels' correlation with the strain */
+  sw_filter_t *lp; /* the low-pass of the strain and the kernels (deconv_band) */
+  const double *Y; /* the strain so low-passed, channel-major */
+  double lp_hz;    /* its corner */
+  bool cubic;      /* loads between grid places: cubic, else linear (deconv_weights) */
+  bool dyn;        /* the modes under the low-pass in the kernels, not projected out */
+} deconv_t;
+
+/* The projection off the strain shapes (at the channels chs; Psi: room nh ·
+ * PROJ_MAX_M) of the modes under dc's low-pass, which the deconvolution takes out of
+ * its kernels and of the strain (the girder's vibration is no axle's). False when
+ * there are none, or too few channels to tell them from the axles, or the kernels
+ * hold the modes' response (dc->dyn). */
+static bool deconv_modes(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs, size_t nh,
+                         const deconv_t *dc, double *Psi, modal_proj_t *mp) {
+  double lp_hz = dc->lp_hz;
+  if (dc->dyn) return false;
+  size_t nm = 0;
+  while (nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < lp_hz)
+    nm++;
+  if (!nm || nh < 2 * nm + 2) return false;
+  for (size_t q = 0; q < nh; q++)
+    for (size_t r = 0; r < nm; r++)
+      Psi[q * nm + r] = sp->mode_strain[(size_t)x->ch_sensor[chs[q]] * sp->n_modes + r];
+  return feat_modal_proj_init(mp, Psi, nh, nm);
+}
+
+/* G_j at local x of a wheel on the rail: the rail spreads a wheel's load over ±d at
+ * the girder's ends [g0, g1], which take the share min(1, (x − g0 + d) / 2d) ·
+ * min(1, (g1 + d − x) / 2d) of it at their nearest point (as the simulator's
+ * locate_axles does, d = π / 2β of the rail on its fasteners: 1.3 m). On the 16 m span
+ * of tests/test_unknown_train.c without noise the lines without it put the speed
+ * +0.25 to +0.34 % off at 80 m/s and the freight train's wheelbases 0.02 m short. */
+static double deconv_line_at(const span_infl_t *in, size_t j, double xx, double d) {
+  double g0 = in->x0, g1 = in->x0 + (double)(in->n_grid - 1) * INFL_STEP_M;
+  if (!(d > 0)) return feat_infl_at(in, j, xx);
+  double f = fmin(1.0, (xx - g0 + d) / (2 * d)) * fmin(1.0, (g1 + d - xx) / (2 * d));
+  return f > 0 ? f * feat_infl_at(in, j, fmin(fmax(xx, g0), g1)) : 0;
+}
+
+/* Mode m's deflection (per unit modal coordinate, M-orthonormal) at x on span sp. */
+static double mode_at(const sw_span_model_t *sp, size_t m, double xx) {
+  double N[4];
+  size_t e = sw_span_shape(sp, xx, N, NULL, NULL);
+  const int *d = sp->dof + 2 * e;
+  double w = 0;
+  for (int k = 0; k < 4; k++)
+    if (d[k] >= 0) w += N[k] * sp->phi[m * sp->n_dof + (size_t)d[k]];
+  return w;
+}
+
+/* The dynamic part of mode m's response to a wheel of 1 N on the rail (its share on
+ * the girder as deconv_line_at's) moving at v in the direction dir from travel p0
+ * (before the girder, at rest): the modal coordinate less its static part, every
+ * Ts, nu values into u. Newmark's average acceleration in DECONV_DYN_SUB steps a
+ * sample (at 250 Hz a 10 Hz mode's period would lengthen by 0.5 % in one: 20° over
+ * the second of free vibration the kernels hold). */
+#define DECONV_DYN_SUB 8
+static void mode_unit_dynamic(const span_infl_t *in, double d_sp, const sw_span_model_t *sp, size_t m,
+                              double v, int dir, double p0, double Ts, size_t nu, double *u) {
+  double w = sp->omega_rad_s[m], c = 2 * sp->damping_ratio * w, k = w * w, L = sp->span_m;
+  double h = Ts / DECONV_DYN_SUB, keff = k + 2 * c / h + 4 / (h * h);
+  double g0 = in->x0, g1 = in->x0 + (double)(in->n_grid - 1) * INFL_STEP_M;
+  double q = 0, qd = 0, qdd = 0;
+  for (size_t i = 0; i < nu * DECONV_DYN_SUB; i++) {
+    double p = p0 + v * h * (double)i, xx = dir > 0 ? p : L - p;
+    double f = d_sp > 0 ? fmin(1.0, (xx - g0 + d_sp) / (2 * d_sp)) * fmin(1.0, (g1 + d_sp - xx) / (2 * d_sp))
+                        : (xx >= g0 && xx <= g1);
+    double F = f > 0 ? f * mode_at(sp, m, fmin(fmax(xx, g0), g1)) : 0;
+    double pe = F + (4 / (h * h) * q + 4 / h * qd + qdd) + c * (2 / h * q + qd);
+    double q1 = pe / keff, qd1 = 2 / h * (q1 - q) - qd;
+    qdd = 4 / (h * h) * (q1 - q) - 4 / h * qd - qdd;
+    q = q1, qd = qd1;
+    if (i % DECONV_DYN_SUB == 0) u[i / DECONV_DYN_SUB] = q - F / k;
+  }
+}
+
+/* The kernels (nh × nd, into c) of the channels chs at speed v in the direction dir:
+ * the influence lines of a wheel on the rail (µε per kN, deconv_line_at) at travel
+ * p0 + d·h, low-passed as the strain (dc->lp, sampled every v·Ts into line: room
+ * (nd − 1)·s + 1 and nh·PROJ_MAX_M, (PROJ_MAX_M + 1) times that with dc->dyn), less
+ * their part in the strain shapes of the modes under the low-pass; with dc->dyn
+ * instead those modes' own response to the moving wheel added (ψ_m times
+ * mode_unit_dynamic, ψ_m the mode's strain at the channel), the girder's vibration
+ * explained rather than taken out. */
+static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                  const size_t *chs, size_t nh, int dir, double v, const deconv_t *dc,
+                                  double *c, double *line) {
+  const span_infl_t *in = &x->infl[sp->number - 1];
+  double step = v / x->rate_hz, L = sp->span_m;
+  size_t nl = (dc->nd - 1) * dc->s + 1, nm = 0;
+  double *dyn = line + nl; /* the modes' dynamic parts, nm × nl */
+  while (dc->dyn && nm < sp->n_modes && nm < PROJ_MAX_M && sp->freq_hz[nm] < dc->lp_hz)
+    nm++;
+  for (size_t m = 0; m < nm; m++)
+    mode_unit_dynamic(in, x->spread_m, sp, m, v, dir, dc->p0, 1.0 / x->rate_hz, nl, dyn + m * nl);
+  for (size_t q = 0; q < nh; q++) {
+    size_t j = (size_t)x->ch_sensor[chs[q]];
+    const double *psi = sp->mode_strain + j * sp->n_modes;
+    for (size_t i = 0; i < nl; i++) {
+      double p = dc->p0 + (double)i * step, e = deconv_line_at(in, j, dir > 0 ? p : L - p, x->spread_m);
+      for (size_t m = 0; m < nm; m++)
+        e += psi[m] * dyn[m * nl + i];
+      line[i] = e * 1e9;
+    }
+    sw_status_t st = sw_filter_apply(ctx, dc->lp, line, nl);
+    if (st != SW_OK) return st;
+    for (size_t d = 0; d < dc->nd; d++)
+      c[q * dc->nd + d] = line[d * dc->s];
+  }
+  modal_proj_t mp;
+  if (deconv_modes(x, sp, chs, nh, dc, line, &mp))
+    for (size_t d = 0; d < dc->nd; d++)
+      feat_modal_proj_apply(&mp, c + d, dc->nd);
+  return SW_OK;
+}
+
+/* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
+ * strain dc->Y of the channels chs over samples [w0, w1) (0 outside), sampled on the
+ * grid into yd (room J + nd). */
+static void deconv_normal(const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, const double *c,
+                          deconv_t *dc, double *yd) {
+  size_t nd = dc->nd, ny = dc->J + nd;
+  memset(dc->R, 0, nd * sizeof *dc->R);
+  memset(dc->b, 0, dc->J * sizeof *dc->b);
+  for (size_t q = 0; q < nh; q++) {
+    const double *cq = c + q * nd, *y = dc->Y + chs[q] * n;
+    for (size_t l = 0; l < nd; l++)
+      dc->R[l] += feat_dot4(cq, cq + l, nd - l);
+    /* grid load j meets sample kb + (j + d)·s at kernel value d */
+    for (size_t i = 0; i < ny; i++) {
+      long k = dc->kb + (long)(i * dc->s);
+      yd[i] = k >= (long)w0 && k < (long)w1 ? y[k] : 0;
+    }
+    for (size_t j = 0; j < dc->J; j++)
+      dc->b[j] += feat_dot4(cq, yd + j, nd);
+  }
+}
+
+/* Q_ij of the grid loads i and j. */
+static double deconv_q(const deconv_t *dc, size_t i, size_t j) {
+  size_t l = i > j ? i - j : j - i;
+  return l < dc->nd ? dc->R[l] : 0;
+}
+
+/* Whether the grid load j is a candidate to enter the active set: not in it (in), w_j
+ * positive, a largest within r grid loads either side and worth at least tol
+ * (w_j² / Q_jj: what it alone would take off the squared residual). */
+static bool deconv_candidate(const deconv_t *dc, const double *w, const bool *in, size_t j, size_t r,
+                             double tol) {
+  if (in[j] || !(w[j] > 0) || w[j] * w[j] / dc->R[0] < tol) return false;
+  size_t a = j > r ? j - r : 0, e = j + r < dc->J ? j + r + 1 : dc->J;
+  for (size_t k = a; k < e; k++)
+    if (w[k] > w[j] || (w[k] == w[j] && k < j)) return false;
+  return true;
+}
+
+/* The band of the normal equations at the active grid loads act (na, ascending): the
+ * most loads apart (in act) that a kernel's length still joins. */
+static size_t deconv_band_width(const deconv_t *dc, const size_t *act, size_t na) {
+  size_t kd = 0;
+  for (size_t a = 0; a < na; a++)
+    for (size_t e = a + 1; e < na && act[e] - act[a] < dc->nd; e++)
+      if (e - a > kd) kd = e - a;
+  return kd;
+}
+
+/* The least-squares loads z of the active grid loads act (na) from the normal
+ * equations Q z = b, Q banded (kd, at least deconv_band_width), by its Cholesky
+ * factor L in LAPACK's lower band storage (L[(p − j) + j·ld], ld = kd + 1): the
+ * columns before i0 are kept from the last solve (deconv_drop), the trailing block
+ * from i0 on is Q's less their part (the updates they would have made, in their
+ * order), factored by LAPACK's dpbtrf, and the whole factor solved by dpbtrs. The
+ * NNLS's inner loop drops a load at a time and solves again (some 150 solves of
+ * 100-180 loads a passage on bench_assess's freight train): the columns before the
+ * first dropped load stay, about half the work. False when Q is not positive
+ * definite. */
+static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_t kd, size_t i0, double *L,
+                         double *z) {
+  size_t ld = kd + 1;
+  for (size_t j = i0; j < na; j++)
+    for (size_t p = j; p < na && p <= j + kd; p++)
+      L[(p - j) + j * ld] = deconv_q(dc, act[p], act[j]);
+  for (size_t k = i0 > kd ? i0 - kd : 0; k < i0; k++) {
+    const double *col = L + k * ld;
+    size_t kn = kd < na - 1 - k ? kd : na - 1 - k;
+    for (size_t jo = i0 - k; jo <= kn; jo++) { /* the rank-one update of column k */
+      if (col[jo] == 0) continue;
+      double t = -col[jo], *cj = L + (k + jo) * ld;
+      for (size_t io = jo; io <= kn; io++)
+        cj[io - jo] += col[io] * t;
+    }
+  }
+  if (i0 < na && LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', (lapack_int)(na - i0), (lapack_int)kd, L + i0 * ld,
+                                (lapack_int)ld) != 0)
+    return false;
+  for (size_t a = 0; a < na; a++)
+    z[a] = dc->b[act[a]];
+  return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, L, (lapack_int)ld, z,
+                        (lapack_int)na) == 0;
+}
+
+/* The factor L of deconv_solve (band kd) with the loads marked in drop (na) taken
+ * out of act (na) and qa: the columns before the first dropped one kept, their rows
+ * of the dropped loads removed. Returns the new count; *i0 the first dropped one (the
+ * column deconv_solve starts again from). */
+static size_t deconv_drop(size_t na, const bool *drop, size_t kd, size_t *act, double *qa, double *L,
+                          size_t *i0) {
+  size_t ld = kd + 1, first = na;
+  for (size_t a = 0; a < na && first == na; a++)
+    if (drop[a]) first = a;
+  *i0 = first;
+  if (first == na) return na;
+  for (size_t j = first > kd ? first - kd : 0; j < first; j++) {
+    double *col = L + j * ld;
+    size_t o = first - j; /* the offsets below it shift up past the dropped rows */
+    for (size_t src = o; src <= kd; src++) {
+      if (j + src >= na || drop[j + src]) continue;
+      col[o++] = col[src];
+    }
+    for (; o <= kd; o++)
+      col[o] = 0;
+  }
+  size_t k = first;
+  for (size_t a = first; a < na; a++)
+    if (!drop[a]) {
+      act[k] = act[a];
+      qa[k++] = qa[a];
+    }
+  return k;
+}
+
+/* The active set act (na, ascending by grid index, loads qa) with the candidates of w
+ * added at load 0 (deconv_candidate; at most DECONV_MAX_ACTIVE in all), marked in
+ * in. Returns the new na; na when none was added. */
+static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double tol, size_t na, size_t *act,
+                          double *qa, bool *in) {
+  size_t m = na;
+  for (size_t j = 0; j < dc->J && m < DECONV_MAX_ACTIVE; j++)
+    if (deconv_candidate(dc, w, in, j, r, tol)) {
+      act[m] = j;
+      qa[m++] = 0;
+    }
+  for (size_t a = na; a < m; a++)
+    in[act[a]] = true;
+  for (size_t i = 1; i < m; i++) /* insertion sort by grid index */
+    for (size_t k = i; k > 0 && act[k - 1] > act[k]; k--) {
+      size_t t = act[k];
+      act[k] = act[k - 1];
+      act[k - 1] = t;
+      double u = qa[k];
+      qa[k] = qa[k - 1];
+      qa[k - 1] = u;
+    }
+  return m;
+}
+
+/* The non-negative least-squares loads of dc (Lawson and Hanson 1974, ch. 23, on the
+ * normal equations), the active set grown by every candidate at once
+ * (deconv_candidate, r grid loads apart) rather than one at a time: on the preset's
+ * freight train (62 axles) one at a time took 160 solves and 135 ms. The active grid
+ * loads into act (room DECONV_MAX_ACTIVE, ascending), their loads into qa; w (J), in
+ * (J) and work (DECONV_MAX_ACTIVE² + 2 DECONV_MAX_ACTIVE) scratch. Returns how many
+ * are active (0 when the equations are singular). */
+static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act, double *qa, double *w,
+                          bool *in, double *work) {
+  size_t na = 0, J = dc->J;
+  double *M = work, *z = work + DECONV_MAX_ACTIVE * DECONV_MAX_ACTIVE;
+  bool drop[DECONV_MAX_ACTIVE];
+  memcpy(w, dc->b, J * sizeof *w);
+  memset(in, 0, J * sizeof *in);
+  for (int it = 0; it < DECONV_ROUNDS; it++) {
+    size_t m = deconv_grow(dc, w, r, tol, na, act, qa, in);
+    if (m == na) break;
+    na = m;
+    /* the least-squares step, cut short where a load would turn negative; those
+     * leave the set (Lawson and Hanson's inner loop) */
+    size_t kd = deconv_band_width(dc, act, na), i0 = 0;
+    for (int inner = 0; inner < 4 * DECONV_ROUNDS && na; inner++) {
+      if (!deconv_solve(dc, act, na, kd, i0, M, z)) return 0;
+      double alpha = 1;
+      for (size_t a = 0; a < na; a++)
+        if (z[a] <= 0) alpha = fmin(alpha, qa[a] / (qa[a] - z[a]));
+      for (size_t a = 0; a < na; a++)
+        qa[a] += alpha * (z[a] - qa[a]);
+      if (alpha >= 1) break;
+      for (size_t a = 0; a < na; a++) {
+        drop[a] = z[a] <= 0 && qa[a] <= 1e-12 * (qa[a] - z[a]);
+        if (drop[a]) in[act[a]] = false;
+      }
+      na = deconv_drop(na, drop, kd, act, qa, M, &i0);
+    }
+    /* w = b − Q q, each active load reaching a kernel's length either side */
+    memcpy(w, dc->b, J * sizeof *w);
+    for (size_t a = 0; a < na; a++) {
+      size_t j = act[a], lo = j + 1 > dc->nd ? j + 1 - dc->nd : 0, hi = j + dc->nd < J ? j + dc->nd : J;
+      for (size_t k = lo; k < hi; k++)
+        w[k] -= dc->R[k > j ? k - j : j - k] * qa[a];
+    }
+  }
+  return na;
+}
+
+/* The axles of the na active grid loads (act ascending, loads qa): runs closer than
+ * gap (grid units) merged, each at its load-weighted place with its summed load; of
+ * those under LAYOUT_MIN_LOAD of the typical load (DECONV_STRONG) the ones within
+ * bogie (grid units) of a heavier one added to the nearest (a load that changed while
+ * the axle crossed the span spreads it), the rest dropped. Places (grid units) into
+ * pos, loads (kN) into load (room SW_MAX_AXLES); tmp: scratch for na. Returns how
+ * many; 0 when more than SW_MAX_AXLES (a wrong speed, or a noisy record). */
+static size_t deconv_cluster(size_t na, const size_t *act, const double *qa, double gap, double bogie,
+                             double *pos, double *load, double *tmp) {
+  double cpos[DECONV_MAX_ACTIVE], cm[DECONV_MAX_ACTIVE];
+  size_t nc = 0;
+  for (size_t a = 0; a < na; a++) {
+    cpos[nc] = (double)act[a];
+    cm[nc++] = qa[a];
+  }
+  for (;;) { /* the closest two first */
+    size_t best = nc;
+    double dmin = gap;
+    for (size_t i = 0; i + 1 < nc; i++)
+      if (cpos[i + 1] - cpos[i] < dmin) dmin = cpos[i + 1] - cpos[i], best = i;
+    if (best == nc) break;
+    double m = cm[best] + cm[best + 1];
+    cpos[best] = (cpos[best] * cm[best] + cpos[best + 1] * cm[best + 1]) / m;
+    cm[best] = m;
+    for (size_t i = best + 1; i + 1 < nc; i++)
+      cpos[i] = cpos[i + 1], cm[i] = cm[i + 1];
+    nc--;
+  }
+  if (!nc) return 0;
+  double cmax = 0;
+  for (size_t i = 0; i < nc; i++)
+    cmax = fmax(cmax, cm[i]);
+  size_t ns = 0;
+  for (size_t i = 0; i < nc; i++)
+    if (cm[i] >= DECONV_STRONG * cmax) tmp[ns++] = cm[i];
+  double med = feat_select_kth(tmp, ns, ns / 2);
+  double sp[DECONV_MAX_ACTIVE], sm[DECONV_MAX_ACTIVE];
+  for (size_t i = 0; i < nc; i++) {
+    bool strong = cm[i] >= LAYOUT_MIN_LOAD * med;
+    sp[i] = strong ? cpos[i] * cm[i] : 0;
+    sm[i] = strong ? cm[i] : 0;
+  }
+  for (size_t i = 0; i < nc; i++) {
+    if (sm[i] > 0) continue;
+    size_t nb = nc;
+    double dbest = bogie;
+    for (size_t k = 0; k < nc; k++)
+      if (cm[k] >= LAYOUT_MIN_LOAD * med && fabs(cpos[k] - cpos[i]) < dbest)
+        dbest = fabs(cpos[k] - cpos[i]), nb = k;
+    if (nb == nc) continue;
+    sp[nb] += cpos[i] * cm[i];
+    sm[nb] += cm[i];
+  }
+  size_t m = 0;
+  for (size_t i = 0; i < nc; i++)
+    if (cm[i] >= LAYOUT_MIN_LOAD * med) {
+      if (m == SW_MAX_AXLES) return 0; /* more than a train has: no axles */
+      pos[m] = sp[i] / sm[i];
+      load[m++] = sm[i];
+    }
+  return m;
+}
+
+/* The weights w (4) of the grid loads j − 1 … j + 2 that stand for a load at the
+ * fractional grid place pos, j = ⌊pos⌋: the cubic Lagrange interpolation of the
+ * kernels between the grid places. Returns j − 1. */
+static long deconv_weights(double pos, double *w) {
+  double j = floor(pos), t = pos - j;
+  w[0] = -t * (t - 1) * (t - 2) / 6;
+  w[1] = (t + 1) * (t - 1) * (t - 2) / 2;
+  w[2] = -(t + 1) * t * (t - 2) / 2;
+  w[3] = (t + 1) * t * (t - 1) / 6;
+  return (long)j - 1;
+}
+
+/* b at the fractional grid place pos (a load there shared by the grid loads about
+ * it: linearly by the two either side, or dc->cubic, deconv_weights); 0 off the
+ * grid. */
+static double deconv_b_at(const deconv_t *dc, double pos) {
+  if (dc->cubic) {
+    if (!(pos >= 1) || pos >= (double)(dc->J - 2)) return 0;
+    double w[4], s = 0;
+    long j = deconv_weights(pos, w);
+    for (size_t i = 0; i < 4; i++)
+      s += w[i] * dc->b[(size_t)j + i];
+    return s;
+  }
+  if (!(pos >= 0) || pos >= (double)(dc->J - 1)) return 0;
+  size_t j = (size_t)pos;
+  double fr = pos - (double)j;
+  return (1 - fr) * dc->b[j] + fr * dc->b[j + 1];
+}
+
+/* Q between loads at the fractional grid places pa and pb (as deconv_b_at). */
+static double deconv_q_at(const deconv_t *dc, double pa, double pb) {
+  double s = 0;
+  if (dc->cubic) {
+    double wa[4], wb[4];
+    long ja = deconv_weights(pa, wa), jb = deconv_weights(pb, wb);
+    for (size_t i = 0; i < 4; i++)
+      for (size_t k = 0; k < 4; k++) {
+        long l = labs((ja + (long)i) - (jb + (long)k));
+        if (l < (long)dc->nd) s += wa[i] * wb[k] * dc->R[l];
+      }
+    return s;
+  }
+  size_t ja = (size_t)fmax(0.0, pa), jb = (size_t)fmax(0.0, pb);
+  double fa = pa - (double)ja, fb = pb - (double)jb;
+  double wa[2] = {1 - fa, fa}, wb[2] = {1 - fb, fb};
+  for (size_t i = 0; i < 2; i++)
+    for (size_t k = 0; k < 2; k++)
+      s += wa[i] * wb[k] * deconv_q(dc, ja + i, jb + k);
+  return s;
+}
+
+/* The loads P of the na axles at the grid places pos by least squares (the normal
+ * equations from dc; M: room na² + na); false when singular. */
+static bool deconv_loads(const deconv_t *dc, size_t na, const double *pos, double *P, double *M) {
+  double *z = M + na * na;
+  for (size_t a = 0; a < na; a++) {
+    z[a] = deconv_b_at(dc, pos[a]);
+    for (size_t e = 0; e < na; e++)
+      M[a * na + e] = fabs(pos[a] - pos[e]) < (double)dc->nd ? deconv_q_at(dc, pos[a], pos[e]) : 0;
+  }
+  if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)na, 1, M, (lapack_int)na, z, 1) != 0) return false;
+  memcpy(P, z, na * sizeof *P);
+  return true;
+}
+
+/* What axle a of na (grid places pos, loads P) at the place p takes off the squared
+ * residual the others leave, (c·r)² / c·c, and its load c·r / c·c (*Pa); -1 when it
+ * takes nothing. Only the axles a kernel's length away meet it. */
+static double deconv_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
+                          double p, double *Pa) {
+  double c = deconv_b_at(dc, p), qq = deconv_q_at(dc, p, p), reach = (double)dc->nd + 1;
+  for (size_t e = a; e-- > 0 && p - pos[e] < reach;)
+    c -= P[e] * deconv_q_at(dc, p, pos[e]);
+  for (size_t e = a + 1; e < na && pos[e] - p < reach; e++)
+    c -= P[e] * deconv_q_at(dc, p, pos[e]);
+  if (!(qq > 0) || !(c > 0)) return -1;
+  *Pa = c / qq;
+  return c * c / qq;
+}
+
+/* The na axles' places pos (grid units, ascending) refined off the grid: each in
+ * turn moved within ±DECONV_MOVE_M to where, the others held, it takes most off the
+ * squared residual (deconv_gain; scanned every DECONV_SCAN_M, then every
+ * DECONV_FINE_M about the best), kept gap (grid units) from its neighbours; then all
+ * loads P (kN) by least squares; DECONV_SWEEPS times at most. M: room na² + na. */
+static void deconv_refine(const deconv_t *dc, size_t na, double *pos, double *P, double gap, double *M) {
+  double move = DECONV_MOVE_M / dc->h, coarse = DECONV_SCAN_M / dc->h, fine = DECONV_FINE_M / dc->h;
+  if (!deconv_loads(dc, na, pos, P, M)) return;
+  for (int sweep = 0; sweep < DECONV_SWEEPS; sweep++) {
+    double moved = 0;
+    for (size_t a = 0; a < na; a++) {
+      double lo = pos[a] - move, hi = pos[a] + move;
+      if (a > 0) lo = fmax(lo, pos[a - 1] + gap);
+      if (a + 1 < na) hi = fmin(hi, pos[a + 1] - gap);
+      double Pa = 0, best = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), bp = pos[a], bP = P[a];
+      if (best > 0) bP = Pa;
+      for (int pass = 0; pass < 2; pass++) {
+        double st = pass ? fine : coarse, c0 = pass ? fmax(lo, bp - coarse) : lo,
+               c1 = pass ? fmin(hi, bp + coarse) : hi;
+        for (double p = c0; p <= c1; p += st) {
+          double g = deconv_gain(dc, na, pos, P, a, p, &Pa);
+          if (g > best) best = g, bp = p, bP = Pa;
+        }
+      }
+      moved = fmax(moved, fabs(bp - pos[a]));
+      pos[a] = bp;
+      P[a] = bP;
+    }
+    if (!deconv_loads(dc, na, pos, P, M)) return;
+    if (moved < 0.5 * fine) break;
+  }
+}
+
+/* Of the na refined axles (grid places pos, loads P) the neighbours closer than
+ * bogie (grid units) that carry less than DECONV_PAIR_LOAD median loads between them
+ * are one axle split (a load that changed while it crossed, or the noise, took a
+ * second place near it; a bogie's two axles carry two loads): merged at their
+ * load-weighted place, the lightest pair first. On the preset at 40 m/s this took
+ * the two railcars from 9 of 8 and 13 of 12 axles to 8 and 12. Returns the new na. */
+static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie, double *tmp) {
+  while (na >= 3) {
+    double med = feat_load_median(na, P, tmp), lightest = DECONV_PAIR_LOAD * med;
+    size_t best = na;
+    for (size_t a = 0; a + 1 < na; a++)
+      if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < lightest) lightest = P[a] + P[a + 1], best = a;
+    if (best == na || !(lightest > 0)) break;
+    pos[best] = (pos[best] * P[best] + pos[best + 1] * P[best + 1]) / lightest;
+    P[best] = lightest;
+    for (size_t a = best + 1; a + 1 < na; a++)
+      pos[a] = pos[a + 1], P[a] = P[a + 1];
+    na--;
+  }
+  return na;
+}
+
+/* What two axles at the grid places p1 < p2 in place of axle a of na (places pos,
+ * loads P; the others held) take off the squared residual the others leave, their
+ * least-squares loads into L2; -1 when either load is not positive. */
+static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
+                               double p1, double p2, double L2[2]) {
+  double c[2] = {deconv_b_at(dc, p1), deconv_b_at(dc, p2)}, pp[2] = {p1, p2}, reach = (double)dc->nd + 1;
+  for (size_t k = 0; k < 2; k++) {
+    for (size_t e = a; e-- > 0 && pp[k] - pos[e] < reach;)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+    for (size_t e = a + 1; e < na && pos[e] - pp[k] < reach; e++)
+      c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
+  }
+  double q11 = deconv_q_at(dc, p1, p1), q22 = deconv_q_at(dc, p2, p2), q12 = deconv_q_at(dc, p1, p2);
+  double det = q11 * q22 - q12 * q12;
+  if (!(det > 0)) return -1;
+  L2[0] = (q22 * c[0] - q12 * c[1]) / det;
+  L2[1] = (q11 * c[1] - q12 * c[0]) / det;
+  if (!(L2[0] > 0) || !(L2[1] > 0)) return -1;
+  return c[0] * L2[0] + c[1] * L2[1];
+}
+
+/* Whether any of the na loads P carries DECONV_SPLIT_LOAD median loads or more
+ * (deconv_split_heavy has work; tmp: room na). */
+static bool deconv_any_heavy(size_t na, const double *P, double *tmp) {
+  if (na < 3) return false;
+  double med = feat_load_median(na, P, tmp);
+  for (size_t a = 0; a < na; a++)
+    if (P[a] >= DECONV_SPLIT_LOAD * med) return true;
+  return false;
+}
+
+/* Of the na refined axles (grid places pos, loads P, room SW_MAX_AXLES) each that
+ * carries DECONV_SPLIT_LOAD median loads or more is tried as two axles gap to bogie
+ * (grid units) apart, kept gap from its neighbours, in DECONV_SCAN_M steps of either
+ * place, each of the two loads at least LAYOUT_MIN_LOAD of the median: split where
+ * the best pair takes more than DECONV_SPLIT_Z times noise (the noise's share of
+ * what one axle takes off the squared residual) off it than the axle alone
+ * (deconv_gain, deconv_pair_gain; the others held, refined after). The inverse of
+ * deconv_merge_split: on the preset's 32 m girder at 40 m/s the noise smears the
+ * non-negative loads of a bogie's two axles 1.8 m apart into one run now and then,
+ * which deconv_cluster's merging of neighbours closer than axle_min_gap_m takes for
+ * one axle of twice the load (61 of the freight train's 62 axles on 2 of 16 seeds,
+ * 1.84-1.95 median loads; such a pair took 24-50 times the noise more than the one
+ * axle, the heavy axles that were one at most -18 times). Returns the new na. */
+static size_t deconv_split_heavy(const deconv_t *dc, size_t na, double *pos, double *P, double gap,
+                                 double bogie, double noise, double *tmp) {
+  if (na < 3) return na;
+  double med = feat_load_median(na, P, tmp), step = DECONV_SCAN_M / dc->h;
+  for (size_t a = 0; a < na && na < SW_MAX_AXLES; a++) {
+    if (!(P[a] >= DECONV_SPLIT_LOAD * med)) continue;
+    double Pa = 0, g1 = deconv_gain(dc, na, pos, P, a, pos[a], &Pa), best = -1, b1 = 0, b2 = 0, L2[2];
+    double lo = a > 0 ? pos[a - 1] + gap : -INFINITY, hi = a + 1 < na ? pos[a + 1] - gap : INFINITY;
+    for (double d = gap; d <= bogie + 1e-9; d += step)
+      for (double p1 = pos[a] - d; p1 <= pos[a] + 1e-9; p1 += step) {
+        double p2 = p1 + d;
+        if (p1 < lo || p2 > hi || p2 < pos[a] - 1e-9) continue;
+        double g = deconv_pair_gain(dc, na, pos, P, a, p1, p2, L2);
+        if (g > best && L2[0] >= LAYOUT_MIN_LOAD * med && L2[1] >= LAYOUT_MIN_LOAD * med)
+          best = g, b1 = p1, b2 = p2;
+      }
+    if (!(best - fmax(g1, 0) > DECONV_SPLIT_Z * noise)) continue;
+    for (size_t e = na; e > a + 1; e--)
+      pos[e] = pos[e - 1], P[e] = P[e - 1];
+    deconv_pair_gain(dc, na, pos, P, a, b1, b2, L2);
+    pos[a] = b1, P[a] = L2[0];
+    pos[a + 1] = b2, P[a + 1] = L2[1];
+    na++;
+    a++;
+  }
+  return na;
+}
+
+/* The share of the quasi-static strain of the channels chs on dc's grid samples in
+ * [w0, w1), less its part in the modes under the low-pass (as the kernels:
+ * deconv_modes), that the na axles at the grid places pos with their least-squares
+ * loads P (deconv_loads) leave unexplained: (y⊥ᵀy⊥ − Pᵀz) / y⊥ᵀy⊥, z the kernels'
+ * correlation with the strain at pos. NAN without strain. work: room nh ·
+ * (PROJ_MAX_M + 1). The unexplained part itself (y⊥ᵀy⊥ − Pᵀz) into *ssr and how
+ * many values it sums (grid samples times channels) into *m, each when not NULL. */
+static double deconv_residual(const sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, const deconv_t *dc, size_t na,
+                              const double *pos, const double *P, double *work, double *ssr, size_t *m) {
+  double *vec = work + nh * PROJ_MAX_M, yy = 0, pz = 0;
+  size_t cnt = 0;
+  modal_proj_t mp;
+  bool proj = deconv_modes(x, sp, chs, nh, dc, work, &mp);
+  for (size_t i = 0; i < dc->J + dc->nd; i++) {
+    long k = dc->kb + (long)(i * dc->s);
+    if (k < (long)w0 || k >= (long)w1) continue;
+    for (size_t q = 0; q < nh; q++)
+      vec[q] = dc->Y[chs[q] * n + (size_t)k];
+    if (proj) feat_modal_proj_apply(&mp, vec, 1);
+    for (size_t q = 0; q < nh; q++)
+      yy += vec[q] * vec[q];
+    cnt += nh;
+  }
+  for (size_t a = 0; a < na; a++)
+    pz += P[a] * deconv_b_at(dc, pos[a]);
+  if (ssr) *ssr = yy - pz;
+  if (m) *m = cnt;
+  return yy > 0 ? (yy - pz) / yy : NAN;
+}
+
+/* Whether two neighbours of the na axles (grid places pos, loads P) closer than
+ * bogie (grid units) carry under DECONV_TRY_LOAD median loads (tmp: room na). */
+static bool deconv_any_light(size_t na, const double *pos, const double *P, double bogie, double *tmp) {
+  if (na < 3) return false;
+  double med = feat_load_median(na, P, tmp);
+  for (size_t a = 0; a + 1 < na; a++)
+    if (pos[a + 1] - pos[a] < bogie && P[a] + P[a + 1] < DECONV_TRY_LOAD * med) return true;
+  return false;
+}
+
+/* What deconv_merge_light needs of the deconvolution: the channels, the window, the
+ * grid, the axles' least gap and a bogie's length (grid units), the noise scale. */
+typedef struct deconv_trial {
+  const sw_extractor_t *x;
+  const sw_span_model_t *sp;
+  const size_t *chs;
+  size_t nh, n, w0, w1;
+  const deconv_t *dc;
+  double gap, bogie, noise;
+} deconv_trial_t;
+
+/* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
+ * leave) two neighbours closer than a bogie that carry under DECONV_TRY_LOAD median
+ * loads between them are tried as one (at their load-weighted place, all axles
+ * refined again): merged where that leaves less than DECONV_SPLIT_Z times the noise
+ * more residual, the least first (the inverse of deconv_split_heavy; deconv_merge_split
+ * by the loads alone misses what the noise gives a little more: on the preset's 32 m
+ * girder a two-car railcar's bogie of 2.6 m at 20 m/s was found as three axles 1.45 m
+ * apart, 1.40 and 1.44 median loads a pair, 5.3 and 6.1 times the noise merged; over
+ * 96 passages the true pairs with an axle under 0.8 median loads carried 1.71 or
+ * more, 19.7 times the noise or more merged). *ssr updated; line (room nh ·
+ * (PROJ_MAX_M + 1) and na) and work (deconv_refine's) scratch. Returns the new na. */
+static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos, double *P, double *ssr,
+                                 double *line, double *work) {
+  double qp[SW_MAX_AXLES], qP[SW_MAX_AXLES], bp[SW_MAX_AXLES], bP[SW_MAX_AXLES];
+  while (na >= 3) {
+    double med = feat_load_median(na, P, line), least = DECONV_SPLIT_Z * t->noise, r_best = 0;
+    size_t best = na;
+    for (size_t a = 0; a + 1 < na; a++) {
+      if (!(pos[a + 1] - pos[a] < t->bogie) || !(P[a] + P[a + 1] < DECONV_TRY_LOAD * med)) continue;
+      size_t k = 0;
+      for (size_t e = 0; e < na; e++) {
+        if (e == a + 1) continue;
+        qp[k] = e == a ? (pos[a] * P[a] + pos[a + 1] * P[a + 1]) / (P[a] + P[a + 1]) : pos[e];
+        qP[k++] = e == a ? P[a] + P[a + 1] : P[e];
+      }
+      deconv_refine(t->dc, k, qp, qP, t->gap, work);
+      double r1 = 0;
+      (void)deconv_residual(t->x, t->sp, t->chs, t->nh, t->n, t->w0, t->w1, t->dc, k, qp, qP, line, &r1,
+                            NULL);
+      if (r1 - *ssr < least) {
+        least = r1 - *ssr, best = a, r_best = r1;
+        memcpy(bp, qp, k * sizeof *bp);
+        memcpy(bP, qP, k * sizeof *bP);
+      }
+    }
+    if (best == na) break;
+    na--;
+    memcpy(pos, bp, na * sizeof *pos);
+    memcpy(P, bP, na * sizeof *P);
+    *ssr = r_best;
+  }
+  return na;
+}
+
+/* The grid of dc for speed v in the direction dir over samples [w0, w1) of span sp:
+ * a grid step of about DECONV_STEP_M of travel (whole samples), the kernel over the
+ * girder and DECONV_PAD_S either side. False when its influence lines do not fit
+ * the extractor's workspace (x->max_samples) at this speed. */
+static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int dir, double v, size_t w0,
+                        size_t w1, double ext_s, deconv_t *dc) {
+  double Ts = 1.0 / x->rate_hz, lo, hi;
+  feat_girder_travel(&x->infl[sp->number - 1], sp->span_m, dir, &lo, &hi);
+  lo -= x->spread_m, hi += x->spread_m; /* the rail's load spreading (deconv_line_at) */
+  memset(dc, 0, sizeof *dc);
+  dc->s = (size_t)fmax(1.0, floor(DECONV_STEP_M / (v * Ts) + 0.5));
+  dc->h = (double)dc->s * v * Ts;
+  double pad = DECONV_PAD_S * v;
+  dc->p0 = lo - pad;
+  dc->nd = (size_t)ceil((hi + pad + ext_s * v - dc->p0) / dc->h) + 1;
+  dc->dyn = ext_s > 0;
+  if ((dc->nd - 1) * dc->s + 1 > x->max_samples) return false;
+  dc->kb = (long)w0 - (long)((dc->nd - 1) * dc->s);
+  dc->J = (size_t)(((long)w1 - dc->kb) / (long)dc->s) + 1;
+  return true;
+}
+
+/* The low-pass of dc: x->lp and x->yl while that keeps axles axle_min_gap_m apart
+ * within twice its band, as the layout fit's (layout_band); above (48 m/s with the
+ * defaults), the strain of the channels chs over [w0, w1) and LAYOUT_PAD_S either
+ * side low-passed by the narrowest of the fit's low-passes that reaches v /
+ * axle_min_gap_m into x->yf, and the modes under it out (deconv_modes). At 80 m/s
+ * on the 16 m span of tests/test_unknown_train.c 20 Hz spans 4 m of travel and a
+ * bogie's two axles 1.8 m apart blur into one: the freight train's spacings were
+ * 0.31-0.58 m over eight seeds (0.23-0.27 m without noise, every wheelbase 0.1 m
+ * short), at 67.5 Hz 0.12-0.29 m (0.07 m); the railcar's 0.10-0.25 m, 0.07-0.20 m. */
+static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                               size_t w0, size_t w1, double v, deconv_t *dc) {
+  double want = v / x->opt.axle_min_gap_m;
+  dc->lp = x->lp;
+  dc->Y = x->yl;
+  dc->lp_hz = x->opt.lowpass_hz;
+  bool wide = x->n_fit_bands && want > 2 * x->opt.lowpass_hz;
+  /* x->yl ends LP_AFTER_S after the passage: the kernels with the modes reach further
+   * (feat_deconv_axles), their strain is low-passed here */
+  if (!wide && !dc->dyn) return SW_OK;
+  size_t b = 0;
+  while (wide && b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+    b++;
+  if (wide) {
+    dc->lp = x->fit_lp[b];
+    dc->lp_hz = x->fit_hz[b];
+    dc->cubic = true;
+  }
+  dc->Y = x->yf;
+  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
+         e = w1 + pad < n ? w1 + pad : n;
+  for (size_t q = 0; q < nh; q++) {
+    double *yf = x->yf + chs[q] * n;
+    memcpy(yf + a, x->y + chs[q] * n + a, (e - a) * sizeof *yf);
+    sw_status_t st = sw_filter_apply(ctx, dc->lp, yf + a, e - a);
+    if (st != SW_OK) return st;
+  }
+  return SW_OK;
+}
+
+/* How far past the window [.., w1) of a record of n samples the kernels with the
+ * modes in them reach (s): the free vibration a wheel leaves, until it has decayed
+ * to DECONV_DYN_DECAY (ζω₁t = −ln of it: 2.3 s for a 10 Hz girder damped 2 %), at
+ * most DECONV_DYN_MAX_S; what the record holds after the window (less LAYOUT_PAD_S
+ * for the low-pass); 0 (the modes projected out) under DECONV_DYN_MIN_S. */
+#define DECONV_DYN_DECAY 0.05
+#define DECONV_DYN_MAX_S 5.0
+#define DECONV_DYN_MIN_S 1.0
+static double deconv_dyn_seconds(const sw_extractor_t *x, const sw_span_model_t *sp, size_t n, size_t w1) {
+  if (!sp->n_modes || !(sp->damping_ratio > 0)) return 0;
+  double t = fmin(-log(DECONV_DYN_DECAY) / (sp->damping_ratio * sp->omega_rad_s[0]), DECONV_DYN_MAX_S);
+  double room = ((double)n - (double)w1) / x->rate_hz - LAYOUT_PAD_S;
+  t = fmin(t, room);
+  return t >= DECONV_DYN_MIN_S ? t : 0;
+}
+
+/* Stage 11, a measured speed: the axles by deconvolution of the quasi-static strain
+ * of the healthy channels chs over samples [w0, w1) at speed v, direction dir: their
+ * number (*np; 0 when none, or the girder does not fit the workspace), passage times
+ * at the entry bearing (peak_t), loads (load, kN) and, when ssr is not NULL, the
+ * share of the strain they leave unexplained (*ssr, deconv_residual; NAN without
+ * axles). With dyn the kernels hold the response of the modes under the low-pass
+ * instead of having them projected out (deconv_kernels) and reach
+ * deconv_dyn_seconds past w1: taking the modes out at every instant also takes out
+ * most of the quasi-static strain (a wheel's bending of the girder is mostly its
+ * first mode's shape) and with it the best part of what places the axles. On the
+ * 16 m span of tests/test_unknown_train.c at 80 m/s, where the girder's dynamic
+ * strain is half the strain (1.7 of 3.5 µε rms for the railcar), over 32 seeds: the
+ * worst spacing 0.22 -> 0.18 m (freight) and 0.25 -> 0.16 m (railcar), their rms
+ * 0.062 -> 0.044 m and 0.069 -> 0.042 m, the speed's rms 0.12 -> 0.03 % and 0.32 ->
+ * 0.10 %. It costs: the kernels are seconds long, the bands of the normal equations
+ * wider (on bench_assess's freight train it made the passage 3.5 times a known
+ * train's, not under twice); so only where the lags leave the speed uncertain
+ * (feat_lags_uncertain: short spans, high speeds), where the records are short. */
+sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
+                              size_t *np, double *peak_t, double *load, double *ssr) {
+  *np = 0;
+  if (ssr) *ssr = NAN;
+  double ext = dyn ? deconv_dyn_seconds(x, sp, n, w1) : 0;
+  w1 += (size_t)(ext * x->rate_hz);
+  deconv_t dc;
+  if (!deconv_grid(x, sp, dir, v, w0, w1, ext, &dc)) return SW_OK;
+  sw_status_t sb = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
+  if (sb != SW_OK) return sb;
+  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
+  if (dc.dyn) nline = nl * (PROJ_MAX_M + 1);           /* the modes' dynamic parts (deconv_kernels) */
+  nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
+  size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
+  double *c = sw_calloc(ctx, nw, sizeof *c);
+  size_t *act = sw_calloc(ctx, DECONV_MAX_ACTIVE, sizeof *act);
+  bool *in = sw_calloc(ctx, dc.J, sizeof *in);
+  if (!c || !act || !in) {
+    free(c);
+    free(act);
+    free(in);
+    return SW_ENOMEM;
+  }
+  double *line = c + nh * dc.nd, *w = line + nline;
+  dc.R = w + dc.J;
+  dc.b = dc.R + dc.nd;
+  double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
+  sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
+  if (st == SW_OK) {
+    deconv_normal(chs, nh, n, w0, w1, c, &dc, line);
+    double bmax = 0;
+    for (size_t j = 0; j < dc.J; j++)
+      bmax = fmax(bmax, dc.b[j]);
+    double gap = x->opt.axle_min_gap_m / dc.h, bogie = x->opt.bogie_max_m / dc.h;
+    size_t r = (size_t)fmax(1.0, floor(0.5 * gap));
+    size_t na = deconv_nnls(&dc, r, DECONV_TOL * bmax * bmax / dc.R[0], act, qa, w, in, work);
+    double pos[SW_MAX_AXLES];
+    *np = deconv_cluster(na, act, qa, gap, bogie, pos, load, line);
+    if (*np) {
+      deconv_refine(&dc, *np, pos, load, gap, work);
+      size_t nm = deconv_merge_split(*np, pos, load, bogie, line);
+      if (nm < *np) deconv_refine(&dc, nm, pos, load, gap, work);
+      *np = nm;
+      /* the residual a grid sample and channel, times the grid samples the low-pass
+       * correlates: the noise scale of what an axle takes off the residual */
+      double res = 0, share = NAN, noise = 0;
+      size_t mres = 0, ns = *np;
+      bool heavy = deconv_any_heavy(ns, load, line), light = deconv_any_light(ns, pos, load, bogie, line);
+      if (heavy || light) {
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, &mres);
+        double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
+        noise = mres && res > 0 ? res / (double)mres * ell : 0;
+      }
+      size_t s2 = heavy && noise > 0 ? deconv_split_heavy(&dc, ns, pos, load, gap, bogie, noise, line) : ns;
+      if (s2 > ns) {
+        deconv_refine(&dc, s2, pos, load, gap, work);
+        ns = s2;
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, NULL);
+      }
+      if (noise > 0 && deconv_any_light(ns, pos, load, bogie, line)) {
+        deconv_trial_t tr = {x, sp, chs, nh, n, w0, w1, &dc, gap, bogie, noise};
+        size_t s3 = deconv_merge_light(&tr, ns, pos, load, &res, line, work);
+        if (s3 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s3, pos, load, line, NULL, NULL);
+        ns = s3;
+      }
+      if (ssr && isnan(share))
+        share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
+      *np = ns;
+      if (ssr) *ssr = share;
+    }
+    double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
+    for (size_t a = 0; a < *np; a++)
+      peak_t[a] = tau0 + pos[a] * dtau;
+  }
+  free(c);
+  free(act);
+  free(in);
+  return st;
+}
+
+/* The deconvolution's own speed, for a train in no library whose lags leave the
+ * speed uncertain by more than DECONV_SPEED_REL (the lags' u): on a short span at
+ * high speed the lags are few samples and the girder's first mode, near resonance,
+ * is in them (the railcar of tests/test_unknown_train.c at 80 m/s: pairs from 63 to
+ * 114 m/s without noise, combined 6 % low), while the deconvolution takes that mode
+ * out of the strain and its kernels. Its residual share (feat_deconv_axles) is scanned at
+ * 2 DECONV_SPEED_N + 1 speeds over ±3u (within DECONV_SPEED_MIN and DECONV_SPEED_MAX
+ * of the lags' speed), then at DECONV_SPEED_N + 1 speeds over a step of that scan
+ * either side of the parabola through the best and its neighbours; the speed is the
+ * vertex of the least-squares parabola through the points within a step of the
+ * first vertex. Its uncertainty: the residual's rise, u² = r_min / (m_eff c) for
+ * r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
+ * period of the low-pass, every channel), and in quadrature the fit's own bias
+ * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
+ * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (+0.3 to
+ * +0.4 % with the wider low-pass there, deconv_band; the residual's rise alone gave
+ * 0.07 m/s at 80 m/s where the error was 0.43). Those biases were the rail's load
+ * spreading at the girder's ends, which the kernels lacked (deconv_line_at): with it
+ * and the modes in the kernels (feat_deconv_axles) the fit is within ±0.03 % there
+ * without noise, and ±0.2 % is kept (over 32 seeds at 80 m/s the errors were within
+ * 0.39 u for the freight train and 0.63 u for the railcar). The
+ * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
+ * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
+ * at 40 m/s: 0.08 %, not searched). */
+#define DECONV_SPEED_REL 0.005
+/* fewer pairs than this say too little of the lags' error by their scatter: the
+ * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
+ * -1.3 % off with u 0.4-0.5 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
+#define DECONV_SPEED_PAIRS 4
+#define DECONV_SPEED_BIAS 0.002
+#define DECONV_SPEED_MIN 0.02
+#define DECONV_SPEED_MAX 0.10
+#define DECONV_SPEED_N 4
+#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2)
+
+/* Whether the lags leave the speed uncertain (see above): the deconvolution's own
+ * speed is searched, and its kernels hold the modes (feat_deconv_axles). */
+bool feat_lags_uncertain(const lag_result_t *lag) {
+  return lag->ok && (lag->u > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
+}
+
+/* The vertex of the least-squares parabola through the n points (vs[i], rs[i]) with
+ * |vs[i] − vc| ≤ hw (NAN residuals left out); *c its curvature, *rmin its least
+ * value. NAN when fewer than three points or no minimum inside ±hw. */
+static double parabola_vertex(const double *vs, const double *rs, size_t n, double vc, double hw, double *c,
+                              double *rmin) {
+  double S[5] = {0}, T[3] = {0};
+  size_t m = 0;
+  for (size_t i = 0; i < n; i++) {
+    double d = (vs[i] - vc) / hw;
+    if (!isfinite(rs[i]) || fabs(d) > 1 + 1e-9) continue;
+    double p = 1;
+    for (size_t k = 0; k < 5; k++) {
+      S[k] += p;
+      if (k < 3) T[k] += p * rs[i];
+      p *= d;
+    }
+    m++;
+  }
+  if (m < 3) return NAN;
+  /* the normal equations of r = a + b d + e d², by Cramer's rule */
+  double A[9] = {S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4]};
+  double det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) +
+               A[2] * (A[3] * A[7] - A[4] * A[6]);
+  if (!(fabs(det) > 0)) return NAN;
+  double co[3];
+  for (size_t j = 0; j < 3; j++) {
+    double B[9];
+    memcpy(B, A, sizeof B);
+    for (size_t i = 0; i < 3; i++)
+      B[3 * i + j] = T[i];
+    co[j] = (B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
+             B[2] * (B[3] * B[7] - B[4] * B[6])) /
+            det;
+  }
+  if (!(co[2] > 0)) return NAN;
+  double dv = -co[1] / (2 * co[2]);
+  if (fabs(dv) > 1) return NAN;
+  *c = co[2] / (hw * hw);
+  *rmin = co[0] + co[1] * dv + co[2] * dv * dv;
+  return vc + dv * hw;
+}
+
+/* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
+ * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
+ * when the lags are precise enough (and at least DECONV_SPEED_PAIRS) or the residual
+ * shows no minimum. */
+sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag) {
+  if (!feat_lags_uncertain(lag)) return SW_OK;
+  double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
+  size_t m = 0, na;
+  double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
+  double step = hw / DECONV_SPEED_N;
+  size_t best = 0;
+  for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
+    vs[m] = lag->v + (double)k * step;
+    sw_status_t st =
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+    if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
+  }
+  if (!isfinite(rs[best])) return SW_OK;
+  double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
+  bool v1_ok = isfinite(v1);
+  if (!v1_ok) v1 = vs[best];
+  for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
+    vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
+    sw_status_t st =
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+  }
+  /* the residual is rough at the scale of the second scan's steps (the axles move in
+   * steps of DECONV_FINE_M) and may show it no minimum: then the first scan's vertex
+   * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
+   * m/s on the test span one of eight seeds of the freight train, whose lags' speed
+   * was 1.0 % off for u 0.5 % */
+  double v2 = parabola_vertex(vs, rs, m, v1, step, &c, &rmin);
+  if (!isfinite(v2) && v1_ok) v2 = v1;
+  if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
+  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
+  lag->v = v2;
+  double bias = DECONV_SPEED_BIAS * v2 / sqrt(3.0);
+  lag->u = sqrt(rmin / (m_eff * c) + bias * bias);
+  lag->fit = true;
+  return SW_OK;
+}
