@@ -76,8 +76,8 @@ sw_status_t fatigue_count(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_span_m
 
 /* ---- weighing (weigh.c, issue 21) ---- */
 
-/* The normal equations of a passage's axle loads (features.c builds them from the
- * influence lines): A = GᵀG (na × na, row-major), b = Gᵀy, yy = yᵀy over m
+/* The normal equations of a passage's axle loads (features_weigh.c builds them from
+ * the influence lines): A = GᵀG (na × na, row-major), b = Gᵀy, yy = yᵀy over m
  * observations (µε² per N² and so on); m_eff: how many of them are independent (the
  * strain is low-passed and sampled finer, and the errors are alike at the sensors). */
 /* The influence-line calibration's node spacing (m, at most; README, "Weighing"). */

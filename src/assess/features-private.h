@@ -24,8 +24,8 @@
  * before (the noise floor is read there) and after it. */
 #define LP_BEFORE_S 3.0
 #define LP_AFTER_S 1.0
-/* The layout fit of a measured train (measure_layout, which says what each is): the
- * constants of it that the extractor and the deconvolution use too. */
+/* The layout fit of a measured train (measure_layout, features_measured.c, which says
+ * what each is): the constants of it that the extractor and the deconvolution use too. */
 #define LAYOUT_MAX_CH 4
 #define LAYOUT_MIN_LOAD 0.4
 #define LAYOUT_PAD_S 0.5
@@ -122,6 +122,7 @@ typedef struct modal_proj {
   double Lc[PROJ_MAX_M * PROJ_MAX_M];
 } modal_proj_t;
 
+/* The best fit of the known trains' signatures (feat_template_search). */
 typedef struct tresult {
   int found;
   size_t pattern;

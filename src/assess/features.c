@@ -1117,7 +1117,9 @@ static sw_status_t quasi_static_strain(sw_ctx_t *ctx, sw_extractor_t *x, const s
   return st;
 }
 
-/* (Stage 8, the train by its signature, is feat_template_search.) */
+/* (Stage 8, the train by its signature, is feat_template_search, features_signature.c;
+ * stages 9 to 11 of a train in no library are in features_measured.c, its axles by
+ * deconvolution in features_deconv.c.) */
 
 /* x->u: the travel distance of each of the nch channels' sensors from the entry
  * bearing for the direction dir (+1 up, -1 down). */

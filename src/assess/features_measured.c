@@ -384,6 +384,8 @@ size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *
   return np;
 }
 
+/* ---- the speed from the gauge-pair lags; the layout of a measured train ---- */
+
 /* The lag speed. Sensors within LAG_SITE_TOL_M along the span are one section, and
  * sensors nearer the neutral axis than LAG_MIN_LEVER_M are left out (their strain is
  * weak and its sign uncertain). */

@@ -202,11 +202,6 @@ static void mode1_unit_response(const sw_span_model_t *sp, double v, int dir, do
   }
 }
 
-/* The vibration's nuisance (nc unknowns) eliminated from ne: with B (na × nc,
- * row-major) its columns' products with the loads', C (nc × nc) with its own and dc
- * with the strain, A − B C⁻¹ Bᵀ, b − B C⁻¹ dc, yy − dcᵀ C⁻¹ dc; its unknowns taken off
- * the observations. B, C and dc are overwritten. Nothing is eliminated when C is
- * singular. */
 /* The nuisance's own block C (nc × nc, row-major) ridged by WEIGH_VIB_RIDGE of its
  * mean diagonal and factored in place (its lower Cholesky factor); false when it is
  * singular. */
@@ -219,6 +214,11 @@ static bool nuisance_factor(double *C, size_t nc) {
   return LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)nc, C, (lapack_int)nc) == 0;
 }
 
+/* The vibration's nuisance (nc unknowns) eliminated from ne: with B (na × nc,
+ * row-major) its columns' products with the loads', C (nc × nc) with its own and dc
+ * with the strain, A − B C⁻¹ Bᵀ, b − B C⁻¹ dc, yy − dcᵀ C⁻¹ dc; its unknowns taken off
+ * the observations. B, C and dc are overwritten. Nothing is eliminated when C is
+ * singular. */
 static void nuisance_eliminate(weigh_normal_t *ne, double *B, double *C, double *dc, size_t nc) {
   size_t na = ne->na;
   if (!nuisance_factor(C, nc)) return;
