@@ -256,6 +256,37 @@ static void test_estimate(void) {
  * the preset's track, README "The model"): it is found as the wheel share (to 0.01
  * between 3 and 28 m) and is not in the lines.
  * Also the JSON round trip and the choice with too few passages. */
+/* The same sums as of passages over a girder at 0 degC (7) and 30 degC (5), each
+ * carrying its nominal load: the strain times 1 / (1 + E_per_c (T − reference_c)), the
+ * preset's modulus ratio (1.03 and 0.97). Each passage's level is its load as the
+ * strain sees it, so the lines hold at the baseline's median temperature, 0 degC: every
+ * line's scale on the model's 1 / 1.03 (1.15 / 1.03 at S16), with the temperatures left
+ * out of the levels (κ 1 for all) the mean of the passages' ratios, 0.996. */
+static void infl_lines_temperature(sw_ctx_t *ctx, const sw_bridge_model_t *m, const sw_config_t *cfg,
+                                   sw_infl_sums_t **sums, int np, size_t K) {
+  size_t ns = sums[0]->n_sensors;
+  for (int p = 0; p < np; p++) {
+    sw_infl_sums_t *q = sums[p];
+    q->temperature_c = p < 7 ? 0.0 : 30.0;
+    double f = 1 + cfg->environment.E_per_c * (q->temperature_c - cfg->environment.reference_c);
+    for (size_t j = 0; j < ns; j++) {
+      for (size_t i = 0; i < K; i++)
+        q->b[j * K + i] /= f;
+      q->yy[j] /= f * f, q->mb[j] /= f;
+    }
+  }
+  sw_infl_calibration_t ic;
+  CHECK(sw_infl_calibrate(ctx, m, 2, 1.0, (const sw_infl_sums_t *const *)sums, (size_t)np, &ic) == SW_OK);
+  CHECK_ABS(ic.lines_temperature_c, 0.0, 1e-12);
+  for (size_t j = 0; j < ic.n_lines; j++) {
+    const sw_infl_line_t *l = &ic.line[j];
+    bool wrong = strcmp(l->sensor, "S16") == 0;
+    bool end = strcmp(l->sensor, "S01") == 0 || strcmp(l->sensor, "S32") == 0;
+    CHECK_REL(l->scale_ratio, (wrong ? 1.15 : 1.0) / 1.03, end ? 0.02 : 0.005);
+  }
+  sw_infl_calibration_free(&ic);
+}
+
 static void test_infl_lines(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
@@ -363,9 +394,11 @@ static void test_infl_lines(void) {
     CHECK(j || memcmp(c2.infl.wheel_share, ic.wheel_share, K * sizeof(double)) == 0);
     CHECK(c2.infl.line[j].cv_model_ue == ic.line[j].cv_model_ue);
   }
+  CHECK(isnan(ic.lines_temperature_c) && isnan(c2.infl.lines_temperature_c)); /* no temperatures */
   free(text);
   sw_span_calibration_free(&c1); /* frees ic */
   sw_span_calibration_free(&c2);
+  infl_lines_temperature(&ctx, m, cfg, sums, NP, K);
   sw_infl_calibration_free(&ic0);
   for (int p = 0; p < NP; p++)
     sw_infl_sums_destroy(sums[p]);

@@ -19,6 +19,13 @@ static inline double assess_num_of(const json_t *o, const char *k) {
   return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
+/* The girder's modulus at T (°C) over its modulus at the configuration's
+ * environment.reference_c, 1 + E_per_c (T − reference_c) (the simulation's modulus,
+ * sw_environment_from_girder, which this module cannot call: sim is not below it); 1
+ * when T is not finite or there is no configuration.
+ * Strain under a load goes as its inverse. */
+double assess_modulus_factor(const sw_config_t *cfg, double T);
+
 /* The library trains met so far by a stage, built once each with the configuration's
  * nominal loads (at most ASSESS_MAX_TRAINS; more are not built). */
 #define ASSESS_MAX_TRAINS 16

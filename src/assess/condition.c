@@ -15,6 +15,8 @@ void sw_condition_rules_default(sw_condition_rules_t *r) {
   r->redundant_within_m = 0.1;
   r->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
   r->trusted_u = SW_TRUSTED_U;
+  r->E_per_c = 0;
+  r->reference_c = 15;
 }
 
 void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t *r) {
@@ -26,6 +28,8 @@ void sw_condition_rules_from_config(const sw_config_t *cfg, sw_condition_rules_t
   r->redundant_within_m = cfg->assessment.redundant_within_m;
   r->load_norm = cfg->weighing.normalise;
   r->trusted_u = cfg->weighing.trusted_u_pct / 100;
+  r->E_per_c = cfg->environment.E_per_c;
+  r->reference_c = cfg->environment.reference_c;
 }
 
 const char *sw_condition_name(sw_condition_t c) {

@@ -61,7 +61,9 @@ typedef struct tmpl {
 typedef struct span_infl {
   double x0;
   size_t n_grid;
-  double *G; /* n_sensors × n_grid */
+  double *G;     /* n_sensors × n_grid */
+  double temp_c; /* a calibration's weighing lines (wl): the girder temperature they hold at (NAN: not
+                    known) */
 } span_infl_t;
 
 /* The nodes of a span's influence-line calibration (infl_sums). */

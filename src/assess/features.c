@@ -1312,7 +1312,7 @@ static void free_vibration(sw_extractor_t *x, const sw_span_model_t *sp, const s
   f->free_weak = !(snr >= o->free_min_snr) || res.freq_at_bound || res.zeta_at_bound;
 }
 
-/* Stage 15: the channels of other kinds than strain (displacement, temperature,
+/* Stage 12b: the channels of other kinds than strain (displacement, temperature,
  * acceleration) over the passage [f0, f1) of the record r: the median of the quiet
  * record before it (up to k_quiet), the mean over the passage and the largest
  * departure from that median. Trend not removed: a temperature is a level. */
@@ -1338,7 +1338,7 @@ static void aux_features(const sw_extractor_t *x, const sw_record_t *r, size_t f
   }
 }
 
-/* Stage 16: the girder's temperature of the passage: the record header's
+/* Stage 12c (the weighing, stage 13, needs it): the girder's temperature of the passage: the record header's
  * temperature_c when it has one, else the median over its temperature channels of
  * each one's level (the quiet part's median, or the passage mean without a quiet
  * part); NAN and no source without either. */
@@ -1490,7 +1490,12 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * were split out of this function) */
   if (np) (void)deflection_history(ctx, sp, x, chs, nh, n, f0, f1, &f->d_max_m);
   blank_faulty_channels(f);
-  /* every axle weighed, the train known or measured; the load index */
+  /* the other channels and the girder's temperature, which the weighing needs */
+  size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
+  aux_features(x, r, f0, f1, k_quiet, f);
+  passage_temperature(x, r, f);
+  /* every axle weighed, the train known or measured, at the girder's temperature; the
+   * load index */
   if (np)
     st = feat_weigh_timed(ctx, x, sp, chs, nh, n, f0, f1, v, t0, dir, axles, bp, measured,
                           have_t ? tr.frozen_share : 0, f);
@@ -1501,9 +1506,6 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
                              : NAN;
 
   free_vibration(x, sp, chs, nh, n, f);
-  size_t k_quiet = ka > (size_t)(ACTIVITY_MARGIN_S / Ts) ? ka - (size_t)(ACTIVITY_MARGIN_S / Ts) : 0;
-  aux_features(x, r, f0, f1, k_quiet, f);
-  passage_temperature(x, r, f);
   if (x->fat.cap) {
     fatigue_input_t fin = {x->y, n, chs, nh, x->ch_sensor};
     st = fatigue_count(ctx, x->model->cfg, sp, &fin, &x->fat, f);

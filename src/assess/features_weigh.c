@@ -131,6 +131,33 @@ static const span_infl_t *weigh_lines(const sw_extractor_t *x, const sw_span_mod
   return w->G ? w : &x->infl[sp->number - 1];
 }
 
+/* The girder temperature the weighing's lines of span sp hold at (°C): a calibration's
+ * (its baseline's median), else the configured model's, environment.reference_c; NAN
+ * when not known (a calibration stored before it was kept). */
+static double weigh_lines_temperature(const sw_extractor_t *x, const sw_span_model_t *sp) {
+  const span_infl_t *w = &x->wl[sp->number - 1];
+  const sw_config_t *cfg = x->model->cfg;
+  return w->G ? w->temp_c : cfg ? cfg->environment.reference_c : NAN;
+}
+
+/* The weighed loads of f corrected from the lines' girder temperature to the
+ * passage's (f->temperature_c): by the modulus's ratio, the loads, their and the
+ * masses' uncertainties (the strain of a load goes as the modulus's inverse); left as
+ * they are when either temperature is not known. */
+static void weigh_at_temperature(const sw_extractor_t *x, const sw_span_model_t *sp,
+                                 sw_passage_features_t *f) {
+  double tl = weigh_lines_temperature(x, sp), tp = f->temperature_c;
+  if (!isfinite(tl) || !isfinite(tp) || !isfinite(f->train_mass_kg)) return;
+  const sw_config_t *cfg = x->model->cfg;
+  double k = assess_modulus_factor(cfg, tp) / assess_modulus_factor(cfg, tl);
+  for (size_t a = 0; a < f->n_axles; a++)
+    f->axle_load_N[a] *= k, f->axle_load_u_N[a] *= k;
+  f->train_mass_kg *= k;
+  f->train_mass_u_kg *= k;
+  for (size_t v = 0; v < f->n_vehicles && v < SW_MAX_VEHICLES; v++)
+    f->vehicle_mass_u_kg[v] *= k;
+}
+
 /* weigh_lines of a passage whose signature fitted as a share phi of the frozen
  * girder's (tresult_t.frozen_share): those lines plus phi times what the restraint
  * changes in the model's (infl_f less infl), in x->wmix; weigh_lines' own when phi is
@@ -423,6 +450,7 @@ sw_status_t feat_weigh_timed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mod
   double start = sw_clock_s();
   const span_infl_t *in = weigh_lines_frozen(x, sp, phi);
   sw_status_t st = weigh_axles(ctx, x, in, sp, chs, nh, n, f0, f1, v, t0, dir, axle_m, bp, measured, f);
+  if (st == SW_OK) weigh_at_temperature(x, sp, f);
   x->weigh_s += sw_clock_s() - start;
   if (st != SW_OK || !bp || measured || strcmp(f->train, bp->name) != 0 || bp->n != f->n_axles ||
       phi > FROZEN_SUMS_MAX)
@@ -750,6 +778,7 @@ sw_status_t sw_extractor_set_weighing_lines(sw_ctx_t *ctx, sw_extractor_t *x, un
   free(w->G);
   w->G = NULL;
   if (!ic || !ic->n_lines) return SW_OK;
+  w->temp_c = ic->lines_temperature_c;
   if (ic->n_lines != sp->n_sensors || ic->n_nodes < 2)
     return sw_fail(ctx, SW_EDATA,
                    "the influence-line calibration of span %u has %zu lines, the span %zu sensors", span,

@@ -224,7 +224,7 @@ static size_t median_of(double *v, size_t np, double *med) {
 /* Gathers what passages p[0..n) say of each gauge of sp into st[ns] and their median
  * passage time into *time_s. */
 static void gather(const sw_span_model_t *sp, const sw_config_t *cfg, const sw_train_library_t *lib,
-                   assess_train_cache_t *tc, double ratio, bool weighed,
+                   assess_train_cache_t *tc, double ratio, double lines_c, bool weighed,
                    const sw_passage_features_t *const *p, size_t n, health_ws_t *w, gauge_stats_t *st,
                    long long *time_s) {
   size_t ns = sp->n_sensors;
@@ -240,7 +240,12 @@ static void gather(const sw_span_model_t *sp, const sw_config_t *cfg, const sw_t
       if (m >= 0) w->col[m] = (int)j;
     }
     const sw_train_model_t *t = train_of(tc, cfg, lib, q);
-    double load = weighed && t && t->mass_kg > 0 ? q->train_mass_kg / t->mass_kg : 1.0;
+    /* the weighed mass as the updated model's strain sees it: at the passage's modulus
+     * against the model's, that of the baseline's median temperature lines_c */
+    double load = weighed && t && t->mass_kg > 0
+                      ? q->train_mass_kg / t->mass_kg * assess_modulus_factor(cfg, lines_c) /
+                            assess_modulus_factor(cfg, q->temperature_c)
+                      : 1.0;
     bool sens = passage_model(sp, t, q, ratio * load, w);
     if (sens) sw_health_passage_sensitivity(q, w->E, w->use, w->sm, w->sl);
     for (size_t m = 0; m < ns; m++) {
@@ -417,8 +422,9 @@ sw_status_t sw_span_health_assess(sw_ctx_t *ctx, const sw_span_model_t *sp, cons
   sw_status_t st = sc && sb ? ws_alloc(ctx, &w, sp, nc > nb ? nc : nb) : SW_ENOMEM;
   if (st == SW_OK) {
     long long t_base = 0;
-    gather(sp, cfg, lib, &tc, out->model_ratio, weighed, base, nb, &w, sb, &t_base);
-    gather(sp, cfg, lib, &tc, out->model_ratio, weighed, cur, nc, &w, sc, &out->time_s);
+    double lines_c = cal && cal->infl.n_lines ? cal->infl.lines_temperature_c : NAN;
+    gather(sp, cfg, lib, &tc, out->model_ratio, lines_c, weighed, base, nb, &w, sb, &t_base);
+    gather(sp, cfg, lib, &tc, out->model_ratio, lines_c, weighed, cur, nc, &w, sc, &out->time_s);
     out->n = ns;
     double *drift = w.offset; /* reused: ns ≤ ns × np */
     size_t nd = 0;

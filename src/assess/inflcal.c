@@ -51,6 +51,7 @@ void sw_infl_calibration_free(sw_infl_calibration_t *ic) {
   free(ic->node_m);
   free(ic->wheel_share);
   memset(ic, 0, sizeof *ic);
+  ic->lines_temperature_c = NAN;
 }
 
 /* R = Σ_i w_i d_i d_iᵀ over the interior nodes i but skip (a sensor's own node: its
@@ -255,17 +256,30 @@ static void compare_lines(const double *x, const double *g, const double *gm, si
   *shape_pct = peak > 0 && sw > 0 ? 100 * sqrt(r / sw) / peak : NAN;
 }
 
-/* The passages' load levels against the basis: each one's weighed over nominal load,
+/* Passage p's strain level against its nominal load: its weighed over nominal load
+ * over the girder's modulus at its temperature (the strain of a load goes as the
+ * modulus's inverse: a passage of a cold girder carries its load with less strain). */
+static double load_level(const sw_config_t *cfg, const sw_infl_sums_t *s) {
+  return s->nominal_kN > 0 ? s->weighed_kN / s->nominal_kN / assess_modulus_factor(cfg, s->temperature_c)
+                           : NAN;
+}
+
+/* The passages' load levels against the basis: each one's strain level (load_level)
  * over their median (the baseline's median train carries its nominal load, as
- * sw_model_update takes it); 1 for all when fewer than half were weighed. */
-static void load_levels(const sw_infl_sums_t *const *s, size_t n, double *kappa, double *tmp, char *basis,
-                        size_t blen) {
+ * sw_model_update takes it: the lines hold at the baseline's median temperature, into
+ * *lines_c); 1 for all when fewer than half were weighed. */
+static void load_levels(const sw_config_t *cfg, const sw_infl_sums_t *const *s, size_t n, double *kappa,
+                        double *tmp, char *basis, size_t blen, double *lines_c) {
   size_t m = 0;
   for (size_t p = 0; p < n; p++)
-    if (isfinite(s[p]->weighed_kN) && s[p]->nominal_kN > 0) tmp[m++] = s[p]->weighed_kN / s[p]->nominal_kN;
+    if (isfinite(s[p]->temperature_c)) tmp[m++] = s[p]->temperature_c;
+  *lines_c = m ? sw_median_sort(tmp, m) : NAN;
+  m = 0;
+  for (size_t p = 0; p < n; p++)
+    if (isfinite(load_level(cfg, s[p]))) tmp[m++] = load_level(cfg, s[p]);
   double med = 2 * m >= n && m ? sw_median_sort(tmp, m) : NAN;
   for (size_t p = 0; p < n; p++) {
-    double r = s[p]->nominal_kN > 0 ? s[p]->weighed_kN / s[p]->nominal_kN : NAN;
+    double r = load_level(cfg, s[p]);
     kappa[p] = isfinite(med) && isfinite(r) && med > 0 ? r / med : 1.0;
   }
   snprintf(basis, blen, "%s",
@@ -436,7 +450,8 @@ sw_status_t sw_infl_calibrate(sw_ctx_t *ctx, const sw_bridge_model_t *model, uns
   il_work_t w = {.K = K, .np = m, .span_m = sp->span_m, .sums = keep, .kappa = buf, .SA = buf + 2 * n + 2};
   w.R = w.SA + K * K, w.P = w.R + K * K, w.M = w.P + K * K, w.W = w.M + K * K, w.Ap = w.W + K * K;
   w.Sb = w.Ap + K * K, w.G = w.Sb + K, w.bp = w.G + K, w.bo = w.bp + K;
-  load_levels(keep, m, buf, buf + n + 1, ic->load_basis, sizeof ic->load_basis);
+  load_levels(model->cfg, keep, m, buf, buf + n + 1, ic->load_basis, sizeof ic->load_basis,
+              &ic->lines_temperature_c);
   if (m < SW_INFL_MIN_PASSAGES)
     snprintf(
         ic->note, sizeof ic->note,
@@ -477,6 +492,7 @@ json_t *assess_infl_to_json(const sw_infl_calibration_t *ic) {
   json_object_set_new(o, "passages", json_integer((json_int_t)ic->n_passages));
   json_object_set_new(o, "load_basis", json_string(ic->load_basis));
   json_object_set_new(o, "model_ratio", assess_json_num(ic->model_ratio));
+  json_object_set_new(o, "lines_temperature_c", assess_json_num(ic->lines_temperature_c));
   json_object_set_new(o, "node_m", num_array(ic->node_m, ic->n_nodes));
   if (ic->wheel_share) json_object_set_new(o, "wheel_share", num_array(ic->wheel_share, ic->n_nodes));
   json_object_set_new(o, "note", json_string(ic->note));
@@ -511,6 +527,7 @@ static bool read_array(const json_t *a, double *v, size_t n) {
 
 sw_status_t assess_infl_from_json(sw_ctx_t *ctx, const json_t *o, sw_infl_calibration_t *ic) {
   memset(ic, 0, sizeof *ic);
+  ic->lines_temperature_c = NAN;
   if (!o || json_is_null(o)) return SW_OK; /* a calibration stored before: none */
   const json_t *jn = json_object_get(o, "node_m"), *jl = json_object_get(o, "lines");
   if (!json_is_object(o) || !json_is_array(jn) || !json_is_array(jl) || json_array_size(jn) < 2 ||
@@ -526,6 +543,8 @@ sw_status_t assess_infl_from_json(sw_ctx_t *ctx, const json_t *o, sw_infl_calibr
            json_string_value(json_object_get(o, "note")) ? json_string_value(json_object_get(o, "note"))
                                                          : "");
   ic->model_ratio = jnum(json_object_get(o, "model_ratio"));
+  /* calibrations before the weighing's temperature have none: NAN, not corrected */
+  ic->lines_temperature_c = jnum(json_object_get(o, "lines_temperature_c"));
   ic->node_m = sw_calloc(ctx, K, sizeof *ic->node_m);
   ic->wheel_share = sw_calloc(ctx, K, sizeof *ic->wheel_share);
   ic->line = sw_calloc(ctx, nl ? nl : 1, sizeof *ic->line);

@@ -16,6 +16,8 @@ void sw_locate_options_default(sw_locate_options_t *o) {
   o->temperature = NULL;
   o->load_norm = SW_LOAD_NORM_MEDIAN_RATIO;
   o->trusted_u = SW_TRUSTED_U;
+  o->E_per_c = 0;
+  o->reference_c = 15;
 }
 
 bool sw_weighing_trusted(const sw_passage_features_t *p, double trusted_u) {
@@ -42,8 +44,13 @@ static bool all_have_area(const sw_passage_features_t *const *p, size_t n) {
 }
 
 /* A passage's load over its speed (kg s/m): what its strain area is proportional to
- * for a quasi-static response, whatever the train. */
-static double load_rate(const sw_passage_features_t *p) { return p->train_mass_kg / fabs(p->speed_mps); }
+ * for a quasi-static response, whatever the train — the load as the strain sees it, over
+ * the girder's modulus at the passage's temperature against the reference's (o's
+ * E_per_c, reference_c): the weighing gives the mass itself. */
+static double load_rate(const sw_passage_features_t *p, const sw_locate_options_t *o) {
+  double E = isfinite(p->temperature_c) ? 1 + o->E_per_c * (p->temperature_c - o->reference_c) : 1.0;
+  return p->train_mass_kg / E / fabs(p->speed_mps);
+}
 
 /* The load normalisation of a comparison on areas (o->load_norm): by weighed mass
  * when every passage's weighing is trusted, the reference R the baseline passages'
@@ -67,7 +74,7 @@ static double weighed_reference(const sw_passage_features_t *const *base, size_t
   }
   double R = 0;
   for (size_t i = 0; i < nb; i++)
-    R += load_rate(base[i]) / (double)nb;
+    R += load_rate(base[i], o) / (double)nb;
   return R;
 }
 
@@ -76,7 +83,7 @@ static double weighed_reference(const sw_passage_features_t *const *base, size_t
  * weighed load normalisation), else the median ratio over the sensors that carry
  * enough strain; NAN where a sensor is faulty or carries too little. */
 static void deviation(const sw_passage_features_t *p, bool area, size_t k, const double *B, const char *use,
-                      double R, double *D, double *work) {
+                      double R, const sw_locate_options_t *o, double *D, double *work) {
   size_t n = p->n_sensors, m = 0;
   for (size_t j = 0; j < n; j++) {
     double s = value(p, area, k, j);
@@ -84,7 +91,7 @@ static void deviation(const sw_passage_features_t *p, bool area, size_t k, const
     if (isfinite(D[j])) work[m++] = D[j];
   }
   if (m == 0) return;
-  double g = R > 0 ? load_rate(p) / R : sw_median_sort(work, m);
+  double g = R > 0 ? load_rate(p, o) / R : sw_median_sort(work, m);
   for (size_t j = 0; j < n; j++)
     if (isfinite(D[j])) D[j] = D[j] / g - 1;
 }
@@ -140,7 +147,7 @@ sw_status_t sw_locate_deviations(sw_ctx_t *ctx, const sw_passage_features_t *con
   baseline_means(p, n, true, 0, o, B, use);
   double R = weighed_reference(p, n, NULL, 0, true, o, NULL, 0);
   for (size_t i = 0; i < n; i++)
-    deviation(p[i], true, 0, B, use, R, D + i * ns, work);
+    deviation(p[i], true, 0, B, use, R, o, D + i * ns, work);
   return SW_OK;
 }
 
@@ -194,13 +201,13 @@ sw_status_t sw_locate_damage(sw_ctx_t *ctx, const sw_passage_features_t *const *
   for (size_t k = 0; k < nk; k++) {
     baseline_means(base, nb, area, k, o, B, use);
     for (size_t i = 0; i < nb; i++) {
-      deviation(base[i], area, k, B, use, R, D, work);
+      deviation(base[i], area, k, B, use, R, o, D, work);
       normalise(tm, map, base[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) sum_b[j] += D[j], sum2_b[j] += D[j] * D[j], cnt_b[j]++;
     }
     for (size_t i = 0; i < nc; i++) {
-      deviation(cur[i], area, k, B, use, R, D, work);
+      deviation(cur[i], area, k, B, use, R, o, D, work);
       normalise(tm, map, cur[i], D);
       for (size_t j = 0; j < n; j++)
         if (isfinite(D[j])) {

@@ -331,6 +331,8 @@ sw_status_t sw_assess_span(sw_ctx_t *ctx, const sw_span_model_t *sp, const sw_co
     lo.temperature = tm;
     lo.load_norm = rules->load_norm;
     lo.trusted_u = rules->trusted_u;
+    lo.E_per_c = rules->E_per_c;
+    lo.reference_c = rules->reference_c;
     sw_ctx_t lctx;
     sw_ctx_init(&lctx);
     a->located = sw_locate_damage(&lctx, mb, nmb, mc, a->n_used, &lo, &a->location) == SW_OK;

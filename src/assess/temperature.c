@@ -40,6 +40,12 @@ void sw_temperature_options_default(sw_temperature_options_t *o) {
 
 static double hinge(double knee, double ramp, double T) { return fmin(fmax(knee - T, 0.0), ramp); }
 
+/* assess-private.h */
+double assess_modulus_factor(const sw_config_t *cfg, double T) {
+  if (!cfg || !isfinite(T)) return 1.0;
+  return 1.0 + cfg->environment.E_per_c * (T - cfg->environment.reference_c);
+}
+
 double sw_temp_correction(const sw_temperature_model_t *tm, const sw_temp_line_t *l, double T) {
   if (!tm || !tm->n || !l || !isfinite(T)) return 0;
   return l->c1 * (T - tm->reference_c) + l->c2 * hinge(tm->knee_c, tm->ramp_c, T);
@@ -329,6 +335,8 @@ static sw_status_t fit_shares(sw_ctx_t *ctx, const sw_passage_features_t *const 
   sw_locate_options_default(&lo);
   lo.load_norm = o->load_norm;
   lo.trusted_u = o->trusted_u;
+  lo.E_per_c = o->E_per_c;
+  lo.reference_c = o->reference_c;
   sw_ctx_t lctx;
   sw_ctx_init(&lctx);
   bool have = sw_locate_deviations(&lctx, base, nb, &lo, D) == SW_OK;

@@ -534,7 +534,8 @@ static const char *const stmt_sql[ST_COUNT] = {
         "?12, ?13)",
 #define INFL_COLUMNS                                                                                         \
   "p.passage, p.train_mass_kg, s.nominal_kN, s.n_eff, s.n_nodes, s.n_sensors, s.sensors, s.nodes_m, s.A, "   \
-  "s.b, s.yy, s.mb, s.mm, s.n_obs FROM influence_sums s JOIN passages p ON p.id = s.passage_id "
+  "s.b, s.yy, s.mb, s.mm, s.n_obs, p.temperature_c FROM influence_sums s JOIN passages p ON p.id = "         \
+  "s.passage_id "
 #define INFL_ORDER " ORDER BY p.start_s, p.passage, p.bridge"
     [ST_GET_INFL_PERIOD] = "SELECT " INFL_COLUMNS "WHERE p.span = ?1 AND p.period = ?2" INFL_ORDER,
     [ST_GET_INFL_TIME] =
@@ -1870,6 +1871,7 @@ static sw_status_t read_infl(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_stmt *q, sw
   m->nominal_kN = column_f64(q, 2);
   m->n_eff = column_f64(q, 3);
   m->n_obs = column_f64(q, 13);
+  m->temperature_c = column_f64(q, 14);
   const char *ids = (const char *)sqlite3_column_text(q, 6);
   size_t j = 0;
   for (const char *c = ids; c && *c && j < n; j++) {

@@ -89,7 +89,7 @@ sw_status_t sw_infl_sums_create(sw_ctx_t *ctx, size_t n_nodes, size_t n_sensors,
   s->mm = s->mb + ns;
   s->n_nodes = n_nodes;
   s->n_sensors = n_sensors;
-  s->nominal_kN = s->weighed_kN = NAN;
+  s->nominal_kN = s->weighed_kN = s->temperature_c = NAN;
   *out = s;
   return SW_OK;
 }

@@ -10,12 +10,13 @@
 #   - passages at a girder pinned at -6 degC (fully frozen: the truth's end_restraint
 #     0.31) and at 15 degC (free): each recognised as its declared train by its
 #     signature, its speed within 0.5 % of the truth's;
-#   - the frozen passages weighed through the frozen girder's lines: their train
-#     masses times the truth's E_factor (the modulus at -6 degC is 4.2 % up, and the
-#     weighing does not correct the lines for it: README, "Weighing") within +-4 % of
-#     the truth's, and within 1.5 % on average; the free girder's lines weighed them
-#     11 % light (the restraint 0.31 takes a uniform load's mid-span moment down by
-#     8 kappa / (12 (2 + kappa)) = 9 %, a central point load's by 13 %);
+#   - the frozen passages weighed through the frozen girder's lines and corrected to
+#     the girder's temperature (the modulus at -6 degC is 4.2 % up: README, "Weighing"):
+#     their train masses within +-4 % of the truth's, and within 1.5 % on average
+#     (without the temperature's correction some 4 % light more; the free girder's
+#     lines weighed them 11 % light: the restraint 0.31 takes a uniform load's
+#     mid-span moment down by 8 kappa / (12 (2 + kappa)) = 9 %, a central point
+#     load's by 13 %);
 #   - the frozen passages' influence-line sums kept out of the calibration (the free
 #     girder's lines are calibrated), the free passages' stored.
 # SW_QUICK=1 (the sanitizer build): 3 passages of each.
@@ -55,7 +56,7 @@ for c, frozen in (("-6", True), ("15", False)):
         pid, train, declared, method, v, mass = row
         truth_v = float(h["speed_mps"])
         truth_m = sum(float(x) for x in h["axle_loads_kN"].split(",")) * 1e3 / 9.80665
-        e = (mass * float(h["E_factor"]) / truth_m - 1) if mass else float("nan")
+        e = (mass / truth_m - 1) if mass else float("nan")
         errs.append(e)
         sums = db.execute("SELECT count(*) FROM influence_sums WHERE passage_id = ?", (pid,)).fetchone()[0]
         print(f"{c:>3} degC {h['passage']}: {train} ({declared}) by {method}, v {v:.2f} (truth {truth_v:.2f}), "

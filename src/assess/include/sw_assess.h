@@ -359,6 +359,10 @@ typedef struct sw_locate_options {
                                by its median ratio to the baseline */
   double trusted_u;         /* a weighing is trusted when the train mass's standard uncertainty is at most
                                this share of it (0.01) */
+  double E_per_c, reference_c; /* the girder's modulus against its temperature (the configuration's
+                                  environment; 0 and 15 °C: none): the weighed normalisation
+                                  scales by the load as the strain sees it, mass / (1 + E_per_c (T −
+                                  reference_c)) */
 } sw_locate_options_t;
 
 void sw_locate_options_default(sw_locate_options_t *o);
@@ -784,6 +788,10 @@ struct sw_infl_calibration {
   size_t n_passages;   /* baseline passages with influence sums */
   char load_basis[64]; /* what the axle loads were taken as */
   double model_ratio;  /* the updated model's line over the configured's (stiffness before/after) */
+  /* the girder temperature its lines hold at (°C): the median of the baseline passages'
+   * (the updated model's and the lines' scale are theirs); NAN: none measured, or a
+   * calibration stored before it was kept (its weighing not corrected for temperature) */
+  double lines_temperature_c;
   size_t n_nodes;
   double *node_m; /* local x from the start bearing */
   size_t n_lines; /* the span's sensors, in the model's order */
@@ -867,6 +875,7 @@ typedef struct sw_condition_rules {
   double redundant_within_m;     /* two gauges this close along the span watch the same section (0.1) */
   sw_load_norm_t load_norm;      /* how matching and location scale a passage to its load (median ratio) */
   double trusted_u;              /* a weighing is trusted up to this train-mass uncertainty share (0.01) */
+  double E_per_c, reference_c;   /* the girder's modulus against temperature (environment; 0, 15: none) */
 } sw_condition_rules_t;
 
 void sw_condition_rules_default(sw_condition_rules_t *r);

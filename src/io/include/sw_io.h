@@ -281,14 +281,16 @@ void sw_fatigue_counts_add(sw_fatigue_counts_t *dst, const sw_fatigue_counts_t *
  * y, mm = Σ m²; the girder's first-mode vibration, a nuisance per sensor, eliminated
  * from all of them. A sensor unusable in the passage has yy, mb, mm and its b row NAN. */
 typedef struct sw_infl_sums {
-  double nominal_kN; /* the nominal axle loads' sum (kN) */
-  double weighed_kN; /* the passage's weighed train mass times g (kN; NAN: not weighed) — the row's
-                        passage's, filled when read back */
-  double n_eff;      /* independent observations per sensor (after the nuisance) */
-  double n_obs;      /* observations per sensor (after the nuisance) */
-  size_t n_nodes;    /* K */
-  double *node_m;    /* K */
-  size_t n_sensors;  /* in the span model's order, ids in sensor */
+  double nominal_kN;    /* the nominal axle loads' sum (kN) */
+  double weighed_kN;    /* the passage's weighed train mass times g (kN; NAN: not weighed) — the row's
+                           passage's, filled when read back */
+  double temperature_c; /* the passage's girder temperature (°C; NAN: not measured), filled when read
+                           back */
+  double n_eff;         /* independent observations per sensor (after the nuisance) */
+  double n_obs;         /* observations per sensor (after the nuisance) */
+  size_t n_nodes;       /* K */
+  double *node_m;       /* K */
+  size_t n_sensors;     /* in the span model's order, ids in sensor */
   char (*sensor)[SW_ID_MAX];
   double *A;            /* K × K, symmetric, row-major */
   double *b;            /* n_sensors × K */
