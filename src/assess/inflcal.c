@@ -13,20 +13,23 @@
 #include "sw_assess.h"
 
 /* The regularisation parameters tried, as multiples of tr(A) / tr(R): IL_MU_N values
- * from IL_MU_LO to IL_MU_HI, evenly in log. Not below 1 (the second differences
- * weighed as much as the strain on average over the nodes): the strain is low-passed
- * (20 Hz, some 4 m of travel at the traffic's speeds) and the sums' design with it,
- * so a line's wiggles at the 1 m nodes are the noise's and the wheels' pattern's, not
- * the girder's — GCV chose 0.02-0.05 at a third of the preset's gauges, and their
- * lines took a node-to-node ripple of some 5 % of their peak (shape 2-3 %), from a
- * grid reaching 1e-9. Up to 1e8, where a line is the model's straight lines with one
- * kink at its own sensor, held at zero over the bearings (pin_bearings): the line of a
- * statically determinate girder, which GCV chooses at most gauges within 2.5 m of a
- * bearing, whose lines are small against the noise (with the grid ending at 1e3 their
- * lines were 3-5 % off their own peak on the preset, now 0.6-2.2 %). */
-#define IL_MU_LO 1e0
+ * from IL_MU_LO to IL_MU_HI, evenly in log (4 a decade). Not below 10 (the second
+ * differences weighed ten times the strain on average over the nodes): the strain is
+ * low-passed (20 Hz, some 4 m of travel at the traffic's speeds) and the sums' design
+ * with it, so a line's wiggles at the 1 m nodes are the noise's and the wheels'
+ * pattern's, not the girder's — GCV chose 0.02-0.05 at a third of the preset's gauges,
+ * and their lines took a node-to-node ripple of some 5 % of their peak (shape 2-3 %),
+ * from a grid reaching 1e-9; from 1, GCV chose 1-6 at a third of them, and their lines
+ * took waves of 10-15 m and 2-4 % of their own peak (the shape within 1.2-2.0 % at
+ * mid-span on five seeds, 0.6-1.1 % from 10). Up to 1e8, where a line is the model's
+ * straight lines with one kink at its own sensor, held at zero over the bearings
+ * (pin_bearings): the line of a statically determinate girder, which GCV chooses at
+ * most gauges within 2.5 m of a bearing, whose lines are small against the noise
+ * (with the grid ending at 1e3 their lines were 3-5 % off their own peak on the
+ * preset, now 0.5-2.1 %). */
+#define IL_MU_LO 1e1
 #define IL_MU_HI 1e8
-#define IL_MU_N 33
+#define IL_MU_N 29
 /* a ridge of this share of A's mean diagonal keeps the system positive definite at
  * nodes that no axle of the baseline reached */
 #define IL_RIDGE 1e-10

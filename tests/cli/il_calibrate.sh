@@ -12,15 +12,16 @@
 #       the track's profile, which every passage of the baseline runs over) against
 #       the beam's line (the true one without the hand-over): at every sensor at least
 #       2.5 m from a bearing its least-squares scale on the true one within 1.5 %
-#       (measured 0.36-0.72 % on five seeds), its shape (rms of what the scaled line
-#       leaves over the true line's peak) within 2 % (0.83-1.97 %), their median within
-#       1 % (0.08-0.64 %); nearer a bearing the line's rms error over its own peak
-#       within 2.5 % (0.79-2.05 % at the gauges 0.3 m from it, 0.55-2.22 % at the
-#       others; 3.1-5.3 % and up to 3.8 % before each line was held at zero over the
-#       bearings and its regularisation could reach the model's straight lines); at
-#       every sensor the line's rms error within 1.4 % of the span's largest true peak
-#       (0.53-0.86 %; near a bearing a gauge's own peak is 4-30 % of that); the wheel share 0.4-0.7 at the girder's two ends (the hand-over's true
-#       share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
+#       (measured 0.34-0.73 % on five seeds), its shape (rms of what the scaled line
+#       leaves over the true line's peak) within 2 % (0.62-1.09 %), their median within
+#       1 % (0.09-0.43 %); nearer a bearing the line's rms error over its own peak
+#       within 2.5 % (0.79-1.98 % at the gauges 0.3 m from it, 0.49-1.66 % at the
+#       others, 2.07 % at S02 on the girder of (b); 3.1-5.3 % and up to 3.8 % before
+#       each line was held at zero over the bearings and its regularisation could
+#       reach the model's straight lines); at every sensor the line's rms error within
+#       1.4 % of the span's largest true peak (0.44-0.54 %; near a bearing a gauge's own
+#       peak is 4-30 % of that); the wheel share 0.4-0.7 at the girder's two ends (the
+#       hand-over's true share there 0.5) and 0.9-1.1 from 3 m to 28.5 m (the wheels' dynamic pattern,
 #       +-5 % on the preset's track). (Before the sums' design was low-passed as the
 #       strain is, and took the wheels beyond the girder's ends, the lines near a
 #       bearing were 4.8-8.8 % off their own peak, S01 10 % with noise and
