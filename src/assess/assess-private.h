@@ -25,6 +25,9 @@ static inline double assess_num_of(const json_t *o, const char *k) {
  * when T is not finite or there is no configuration.
  * Strain under a load goes as its inverse. */
 double assess_modulus_factor(const sw_config_t *cfg, double T);
+/* The same from E_per_c and reference_c given: 1 + E_per_c (T − reference_c), 1 when T
+ * is not finite. */
+double assess_modulus_at(double E_per_c, double reference_c, double T);
 
 /* The library trains met so far by a stage, built once each with the configuration's
  * nominal loads (at most ASSESS_MAX_TRAINS; more are not built). */

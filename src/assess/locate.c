@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess-private.h"
 #include "sw_assess.h"
 #include "sw_signal.h"
 
@@ -48,8 +49,8 @@ static bool all_have_area(const sw_passage_features_t *const *p, size_t n) {
  * the girder's modulus at the passage's temperature against the reference's (o's
  * E_per_c, reference_c): the weighing gives the mass itself. */
 static double load_rate(const sw_passage_features_t *p, const sw_locate_options_t *o) {
-  double E = isfinite(p->temperature_c) ? 1 + o->E_per_c * (p->temperature_c - o->reference_c) : 1.0;
-  return p->train_mass_kg / E / fabs(p->speed_mps);
+  return p->train_mass_kg / assess_modulus_at(o->E_per_c, o->reference_c, p->temperature_c) /
+         fabs(p->speed_mps);
 }
 
 /* The load normalisation of a comparison on areas (o->load_norm): by weighed mass

@@ -41,9 +41,13 @@ void sw_temperature_options_default(sw_temperature_options_t *o) {
 static double hinge(double knee, double ramp, double T) { return fmin(fmax(knee - T, 0.0), ramp); }
 
 /* assess-private.h */
+double assess_modulus_at(double E_per_c, double reference_c, double T) {
+  return isfinite(T) ? 1.0 + E_per_c * (T - reference_c) : 1.0;
+}
+
+/* assess-private.h */
 double assess_modulus_factor(const sw_config_t *cfg, double T) {
-  if (!cfg || !isfinite(T)) return 1.0;
-  return 1.0 + cfg->environment.E_per_c * (T - cfg->environment.reference_c);
+  return cfg ? assess_modulus_at(cfg->environment.E_per_c, cfg->environment.reference_c, T) : 1.0;
 }
 
 double sw_temp_correction(const sw_temperature_model_t *tm, const sw_temp_line_t *l, double T) {
