@@ -354,11 +354,11 @@ typedef struct sw_locate_options {
   double min_change;  /* ... and its strain grew by at least this share (0.02) */
   double min_level;   /* sensors carrying less than this share of the peak strain are not judged (0.2) */
   const struct sw_temperature_model *temperature; /* the shares' temperature lines to remove (NULL: none) */
-  sw_load_norm_t load_norm; /* SW_LOAD_NORM_WEIGHED: each passage's strain scaled by its weighed train
-                               mass over its speed where every weighing is trusted; else (and by default)
-                               by its median ratio to the baseline */
-  double trusted_u;         /* a weighing is trusted when the train mass's standard uncertainty is at most
-                               this share of it (0.01) */
+  sw_load_norm_t load_norm;    /* SW_LOAD_NORM_WEIGHED: each passage's strain scaled by its weighed train
+                                  mass over its speed where every weighing is trusted; else (and by default)
+                                  by its median ratio to the baseline */
+  double trusted_u;            /* a weighing is trusted when the train mass's standard uncertainty is at most
+                                  this share of it (0.01) */
   double E_per_c, reference_c; /* the girder's modulus against its temperature (the configuration's
                                   environment; 0 and 15 °C: none): the weighed normalisation
                                   scales by the load as the strain sees it, mass / (1 + E_per_c (T −
