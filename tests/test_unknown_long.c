@@ -252,6 +252,23 @@ int main(int argc, char **argv) {
        * 500-531); its spacings within 0.4 m (measured 0.33 m; the worst of those 32
        * seeds 0.39 m) */
       check_passage(&rc2, 20, -1, 525, 0.4);
+      /* The railcars where the speed was beyond the issue's 2 % (11 of 1280 passages
+       * at 20 and 40 m/s, seeds 100-115, 200-263, 300-315 and 500-563 both ways: the
+       * gauge-pair lags 2.1-3.15 % off, their stated u 0.35-0.73 %, taken from the
+       * pairs' spread as if the pairs were independent; now the lags' u counts the
+       * triplets the pairs share (combine_pair_speeds), is 0.5-1.5 % there, and the
+       * deconvolution's residual searches the speed (feat_deconv_speed): measured
+       * within 0.4 %). Their spacings are not what these check (within 0.65 m;
+       * measured 0.08-0.59 m, the noise's: KNOWN GAP above). */
+      static const struct {
+        const train_t *tt;
+        double v;
+        int dir;
+        unsigned long long seed;
+      } fast[] = {{&rc2, 20, 1, 502},  {&rc2, 40, 1, 206},  {&rc2, 40, -1, 210}, {&rc2, 40, 1, 246},
+                  {&rc2, 40, -1, 500}, {&rc3, 40, -1, 203}, {&rc3, 40, -1, 522}};
+      for (size_t k = 0; k < sizeof fast / sizeof *fast; k++)
+        check_passage(fast[k].tt, fast[k].v, fast[k].dir, fast[k].seed, 0.65);
     }
   }
   sw_extractor_destroy(ex);

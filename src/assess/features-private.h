@@ -141,7 +141,10 @@ typedef struct lag_result {
   double v, u; /* speed and its standard uncertainty (m/s) */
   int dir;     /* +1 up, -1 down */
   size_t n_pairs;
-  bool fit; /* v and u the deconvolution's (feat_deconv_speed) */
+  bool fit;       /* v and u the deconvolution's (feat_deconv_speed) */
+  double u_pairs; /* the pairs' spread over √(their effective number): u as it was taken before the
+                   * pairs' shared triplets were (combine_pair_speeds); it decides whether the
+                   * modes go into the deconvolution's kernels (feat_lags_uncertain) */
 } lag_result_t;
 
 /* ---- features.c ---- */

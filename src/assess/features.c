@@ -1410,7 +1410,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int have_t = tr.found && tr.resid <= tr.floor + o->train_max_resid;
   double v = tr.v;
   int dir = tr.dir;
-  lag_result_t lag = {0, NAN, NAN, 0, 0, false};
+  lag_result_t lag = {0, NAN, NAN, 0, 0, false, NAN};
   bool deconv_dyn = false;
   if (!have_t) {
     st = feat_lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);

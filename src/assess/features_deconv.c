@@ -943,12 +943,16 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
 #define DECONV_SPEED_N 4
-#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2)
+/* a first scan whose least residual is at one of its ends goes on that way, a step at
+ * a time, up to this many more steps (the railcar of tests/test_unknown_long.c at 40
+ * m/s, seed 500 down: the lags 3.15 % off, u 0.75 %, the scan ±2.25 %) */
+#define DECONV_SPEED_MORE 4
+#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2 + DECONV_SPEED_MORE)
 
 /* Whether the lags leave the speed uncertain (see above): the deconvolution's own
  * speed is searched, and its kernels hold the modes (feat_deconv_axles). */
 bool feat_lags_uncertain(const lag_result_t *lag) {
-  return lag->ok && (lag->u > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
+  return lag->ok && (lag->u_pairs > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
 }
 
 /* The vertex of the least-squares parabola through the n points (vs[i], rs[i]) with
@@ -999,10 +1003,13 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
  * shows no minimum. */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag) {
-  if (!feat_lags_uncertain(lag)) return SW_OK;
+  if (!lag->ok || (!feat_lags_uncertain(lag) && !(lag->u > DECONV_SPEED_REL * lag->v))) return SW_OK;
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
-  double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
+  /* the scan's width from the pairs' spread where that asked for the search (as it was
+   * tuned on the short span), else from the lags' u */
+  double u_scan = feat_lags_uncertain(lag) ? lag->u_pairs : lag->u;
+  double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
   double step = hw / DECONV_SPEED_N;
   size_t best = 0;
   for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
@@ -1012,6 +1019,19 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
     if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
+  }
+  double lo = vs[0], hi = vs[m - 1];
+  for (size_t e = 0; e < DECONV_SPEED_MORE && isfinite(rs[best]) && (vs[best] == lo || vs[best] == hi); e++) {
+    /* the least at an end of what was scanned: one step further that way */
+    vs[m] = vs[best] == lo ? (lo -= step) : (hi += step);
+    sw_status_t st =
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+    bool lower = isfinite(rs[m]) && rs[m] < rs[best];
+    if (lower) best = m;
+    m++;
+    if (!lower) break;
   }
   if (!isfinite(rs[best])) return SW_OK;
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);

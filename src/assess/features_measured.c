@@ -557,32 +557,62 @@ static double weighted_median(const double *v, const double *w, size_t n, size_t
   return n ? v[ord[n - 1]] : NAN;
 }
 
-/* The speeds of the pairs (signed: + up), weights w, combined: the weighted median,
- * the pairs within max(3σ, LAG_INLIER_REL) of it (σ 1.4826 × the weighted median
- * absolute deviation) averaged with their weights; the uncertainty their weighted
- * spread over √n_eff, n_eff Kish's effective number of pairs but at most nt − 1 (the
- * independent lags among nt sections). */
-static void combine_pair_speeds(const double *v, const double *w, size_t np, size_t nt, double *dev,
-                                size_t *ord, lag_result_t *res) {
-  double med = weighted_median(v, w, np, ord);
+/* The pairs of the lag speed: each one's speed (signed: + up), weight, its sections'
+ * distance and its two triplets. */
+typedef struct lag_pairs {
+  double v[LAG_MAX_PAIRS], w[LAG_MAX_PAIRS], dx[LAG_MAX_PAIRS];
+  size_t a[LAG_MAX_PAIRS], b[LAG_MAX_PAIRS];
+  size_t n;
+} lag_pairs_t;
+
+/* Whether pair i of p is kept for the mean: within tol of the median med, and the same
+ * way. */
+static bool lag_inlier(const lag_pairs_t *p, size_t i, double med, double tol) {
+  return fabs(p->v[i] - med) <= tol && p->v[i] * med > 0;
+}
+
+/* The speeds of the pairs p combined: the weighted median, the pairs within
+ * max(3σ, LAG_INLIER_REL) of it (σ 1.4826 × the weighted median absolute deviation)
+ * averaged with their weights. The uncertainty: a pair's speed error is v² (e_b −
+ * e_a) / Δx for the timing errors e of its two triplets, and the pairs share
+ * triplets (the farthest pairs are a few triplets at either end of the span, each in
+ * many pairs), so their spread over √n is too small. The timing errors' variance
+ * σ_e² is taken from the pairs' spread (Σ r_i² Δx_i² / (2 v⁴ (n − 1)) over the n
+ * kept), the mean's variance as σ_e² v⁴ Σ_t g_t² / W², g_t = Σ_i ±w_i / Δx_i over
+ * the pairs i with triplet t (+ as b, − as a), W = Σ w_i. dev and ord (a pair each)
+ * and g (nt) are scratch. */
+static void combine_pair_speeds(const lag_pairs_t *p, size_t nt, double *dev, size_t *ord, double *g,
+                                lag_result_t *res) {
+  size_t np = p->n;
+  double med = weighted_median(p->v, p->w, np, ord);
   for (size_t i = 0; i < np; i++)
-    dev[i] = fabs(v[i] - med);
-  double sig = 1.4826 * weighted_median(dev, w, np, ord);
+    dev[i] = fabs(p->v[i] - med);
+  double sig = 1.4826 * weighted_median(dev, p->w, np, ord);
   double tol = fmax(3 * sig, LAG_INLIER_REL * fabs(med));
   double sw = 0, sw2 = 0, swv = 0;
   size_t nin = 0;
   for (size_t i = 0; i < np; i++)
-    if (fabs(v[i] - med) <= tol && v[i] * med > 0) sw += w[i], sw2 += w[i] * w[i], swv += w[i] * v[i], nin++;
+    if (lag_inlier(p, i, med, tol)) sw += p->w[i], sw2 += p->w[i] * p->w[i], swv += p->w[i] * p->v[i], nin++;
   if (nin < 2 || !(sw > 0)) return;
-  double mean = swv / sw, var = 0;
+  double mean = swv / sw, v4 = mean * mean * mean * mean, e2 = 0, var = 0;
+  memset(g, 0, nt * sizeof *g);
   for (size_t i = 0; i < np; i++)
-    if (fabs(v[i] - med) <= tol && v[i] * med > 0) var += w[i] * (v[i] - mean) * (v[i] - mean);
-  var /= sw;
-  double neff = fmin(sw * sw / sw2, (double)(nt - 1));
+    if (lag_inlier(p, i, med, tol)) {
+      double r = p->v[i] - mean;
+      var += p->w[i] * r * r;
+      e2 += r * r * p->dx[i] * p->dx[i];
+      g[p->b[i]] += p->w[i] / p->dx[i];
+      g[p->a[i]] -= p->w[i] / p->dx[i];
+    }
+  e2 /= 2 * v4 * (double)(nin - 1);
+  double gg = 0;
+  for (size_t t = 0; t < nt; t++)
+    gg += g[t] * g[t];
   res->ok = 1;
   res->v = fabs(mean);
   res->dir = mean > 0 ? 1 : -1;
-  res->u = sqrt(var / fmax(neff, 1.0));
+  res->u = sqrt(e2 * v4 * gg) / sw;
+  res->u_pairs = sqrt(var / sw / fmax(fmin(sw * sw / sw2, (double)(nt - 1)), 1.0));
   res->n_pairs = nin;
 }
 
@@ -598,24 +628,26 @@ static void combine_pair_speeds(const double *v, const double *w, size_t np, siz
 sw_status_t feat_lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                            size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res) {
   memset(res, 0, sizeof *res);
-  res->v = res->u = NAN;
+  res->v = res->u = res->u_pairs = NAN;
   const double L = sp->span_m, Ts = 1.0 / x->rate_hz;
   size_t nw = w1 - w0;
-  double *xs = sw_calloc(ctx, 5 * nh + 3 * LAG_MAX_PAIRS, sizeof(double));
+  double *xs = sw_calloc(ctx, 5 * nh + LAG_MAX_PAIRS, sizeof(double));
   size_t *ord = sw_calloc(ctx, LAG_MAX_PAIRS, sizeof(size_t));
-  if (!xs || !ord) {
+  lag_pairs_t *pp = sw_calloc(ctx, 1, sizeof *pp);
+  if (!xs || !ord || !pp) {
     free(xs);
     free(ord);
+    free(pp);
     return SW_ENOMEM;
   }
-  double *wsum = xs + nh, *th = xs + 2 * nh, *tx = xs + 3 * nh;
-  double *pv = xs + 4 * nh, *pw = pv + LAG_MAX_PAIRS, *dev = pw + LAG_MAX_PAIRS;
+  double *wsum = xs + nh, *th = xs + 2 * nh, *tx = xs + 3 * nh, *g = xs + 4 * nh;
+  double *dev = xs + 5 * nh;
   /* curvature into x->kink, its second differences into x->lag, their decimated
    * copies back into x->kink (free by then) */
   size_t ns = lag_sections(x, sp, chs, nh, n, w0, nw, xs, wsum, x->kink);
   size_t nt = ns >= 4 ? lag_triplets(xs, ns, x->kink, nw, L, x->lag, th, tx) : 0;
   size_t dec = (size_t)fmax(1.0, floor(x->rate_hz / LAG_COARSE_HZ + 0.5)), nd = nw / dec;
-  double *te = dev + LAG_MAX_PAIRS; /* each triplet's energy, once for all its pairs */
+  double *te = g; /* each triplet's energy, once for all its pairs (g's room: free by then) */
   for (size_t t = 0; t < nt; t++)
     te[t] = xcorr_at(x->lag + t * nw, x->lag + t * nw, nw, 0);
   for (size_t t = 0; t < nt; t++)
@@ -651,13 +683,18 @@ sw_status_t feat_lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model
       if (lag == 0 || !(r >= LAG_MIN_CORR)) continue;
       double v = dx / (lag * Ts);
       if (fabs(v) < x->opt.speed_min_mps || fabs(v) > x->opt.speed_max_mps) continue;
-      pv[np] = v;
-      pw[np] = dx * dx * r;
+      pp->v[np] = v;
+      pp->w[np] = dx * dx * r;
+      pp->dx[np] = dx;
+      pp->a[np] = a;
+      pp->b[np] = b;
       np++;
     }
-  if (np >= 2) combine_pair_speeds(pv, pw, np, nt, dev, ord, res);
+  pp->n = np;
+  if (np >= 2) combine_pair_speeds(pp, nt, dev, ord, g, res);
   free(xs);
   free(ord);
+  free(pp);
   return SW_OK;
 }
 
