@@ -931,9 +931,14 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * and the modes in the kernels (feat_deconv_axles) the fit is within ±0.03 % there
  * without noise, and ±0.2 % is kept (over 32 seeds at 80 m/s the errors were within
  * 0.39 u for the freight train and 0.63 u for the railcar). The
- * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
- * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
- * at 40 m/s: 0.08 %, not searched). */
+ * threshold: lags less certain than that bias, by their u (combine_pair_speeds) or by
+ * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
+ * search costs 15 deconvolutions (5 where the lags' u alone asks for it:
+ * DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
+ * on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
+ * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
+ * the search's speed 0.2 % rms (bench_assess's freight train at 40 m/s: not
+ * searched). */
 #define DECONV_SPEED_REL 0.005
 /* fewer pairs than this say too little of the lags' error by their scatter: the
  * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
@@ -943,14 +948,23 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
 #define DECONV_SPEED_N 4
+/* ... and where the lags' u alone asks for it (the pairs' spread within
+ * DECONV_SPEED_REL: the modes stay out of the kernels): the first scan at three speeds,
+ * the lags' and ±3 u, the second at the first's vertex alone, 4 deconvolutions instead
+ * of 14. On 256 railcar passages of the 32 m girder (seeds 500-531 both ways, 20 and
+ * 40 m/s) the speeds' rms and worst were the same within 0.01 % as with the 14, the
+ * extra cost of a passage a third as much. */
+#define DECONV_SPEED_N_U 1
 /* a first scan whose least residual is at one of its ends goes on that way, a step at
  * a time, up to this many more steps (the railcar of tests/test_unknown_long.c at 40
  * m/s, seed 500 down: the lags 3.15 % off, u 0.75 %, the scan ±2.25 %) */
 #define DECONV_SPEED_MORE 4
 #define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2 + DECONV_SPEED_MORE)
 
-/* Whether the lags leave the speed uncertain (see above): the deconvolution's own
- * speed is searched, and its kernels hold the modes (feat_deconv_axles). */
+/* Whether the pairs' spread leaves the speed uncertain (see above): the
+ * deconvolution's own speed is searched, and its kernels hold the modes
+ * (feat_deconv_axles). A lags' u over DECONV_SPEED_REL alone has the speed searched
+ * without the modes (feat_deconv_speed). */
 bool feat_lags_uncertain(const lag_result_t *lag) {
   return lag->ok && (lag->u_pairs > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
 }
@@ -1010,9 +1024,10 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
    * tuned on the short span), else from the lags' u */
   double u_scan = feat_lags_uncertain(lag) ? lag->u_pairs : lag->u;
   double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
-  double step = hw / DECONV_SPEED_N;
+  int nn = feat_lags_uncertain(lag) ? DECONV_SPEED_N : DECONV_SPEED_N_U;
+  double step = hw / nn;
   size_t best = 0;
-  for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
+  for (int k = -nn; k <= nn; k++, m++) {
     vs[m] = lag->v + (double)k * step;
     sw_status_t st =
         feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
@@ -1037,8 +1052,8 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
   bool v1_ok = isfinite(v1);
   if (!v1_ok) v1 = vs[best];
-  for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
-    vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
+  for (int k = -nn / 2; k <= nn / 2; k++, m++) {
+    vs[m] = v1 + (double)k * (2 * step / nn);
     sw_status_t st =
         feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
