@@ -256,10 +256,11 @@ int main(int argc, char **argv) {
        * at 20 and 40 m/s, seeds 100-115, 200-263, 300-315 and 500-563 both ways: the
        * gauge-pair lags 2.1-3.15 % off, their stated u 0.35-0.73 %, taken from the
        * pairs' spread as if the pairs were independent; now the lags' u counts the
-       * triplets the pairs share (combine_pair_speeds), is 0.5-1.5 % there, and the
-       * deconvolution's residual searches the speed (feat_deconv_speed): measured
-       * within 0.4 %). Their spacings are not what these check (within 0.65 m;
-       * measured 0.08-0.59 m, the noise's: KNOWN GAP above). */
+       * triplets the pairs share (combine_pair_speeds), is over 0.5 % there, and
+       * the deconvolution's residual searches the speed (feat_deconv_speed):
+       * measured within 0.46 %; over the 1280 within 0.73 %). Their spacings are not
+       * what these check (within 0.65 m; measured 0.13-0.59 m, the noise's: KNOWN
+       * GAP above). */
       static const struct {
         const train_t *tt;
         double v;

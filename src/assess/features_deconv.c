@@ -933,7 +933,7 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * 0.39 u for the freight train and 0.63 u for the railcar). The
  * threshold: lags less certain than that bias, by their u (combine_pair_speeds) or by
  * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
- * search costs 15 deconvolutions (5 where the lags' u alone asks for it:
+ * search costs 15 deconvolutions (9 where the lags' u alone asks for it:
  * DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
  * on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
  * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
@@ -949,12 +949,14 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
 #define DECONV_SPEED_MAX 0.10
 #define DECONV_SPEED_N 4
 /* ... and where the lags' u alone asks for it (the pairs' spread within
- * DECONV_SPEED_REL: the modes stay out of the kernels): the first scan at three speeds,
- * the lags' and ±3 u, the second at the first's vertex alone, 4 deconvolutions instead
- * of 14. On 256 railcar passages of the 32 m girder (seeds 500-531 both ways, 20 and
- * 40 m/s) the speeds' rms and worst were the same within 0.01 % as with the 14, the
- * extra cost of a passage a third as much. */
-#define DECONV_SPEED_N_U 1
+ * DECONV_SPEED_REL: the modes stay out of the kernels): the first scan at five speeds
+ * over ±3 u, the second at three, 8 deconvolutions instead of 14. On 256 railcar
+ * passages of the 32 m girder (seeds 500-531 both ways, 20 and 40 m/s) the speeds'
+ * rms and worst were the same within 0.01 % as with the 14, the extra cost of a
+ * passage 0.6 as much. Three speeds and the vertex (4) cost 0.36 as much, the same on
+ * those 256, but over 1280 one passage of the RC3 at 20 m/s went from the lags' +0.06
+ * % to -1.03 % (the residual is no parabola over ±3 u). */
+#define DECONV_SPEED_N_U 2
 /* a first scan whose least residual is at one of its ends goes on that way, a step at
  * a time, up to this many more steps (the railcar of tests/test_unknown_long.c at 40
  * m/s, seed 500 down: the lags 3.15 % off, u 0.75 %, the scan ±2.25 %) */
