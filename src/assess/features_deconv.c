@@ -931,9 +931,14 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * and the modes in the kernels (feat_deconv_axles) the fit is within ±0.03 % there
  * without noise, and ±0.2 % is kept (over 32 seeds at 80 m/s the errors were within
  * 0.39 u for the freight train and 0.63 u for the railcar). The
- * threshold: lags less certain than that bias. The search costs 15 deconvolutions;
- * on the preset's 32 gauges the lags' u is 0.1-0.6 % (bench_assess's freight train
- * at 40 m/s: 0.08 %, not searched). */
+ * threshold: lags less certain than that bias, by their u (combine_pair_speeds) or by
+ * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
+ * search costs 15 deconvolutions (9 where the lags' u alone asks for it:
+ * DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
+ * on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
+ * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
+ * the search's speed 0.2 % rms (bench_assess's freight train at 40 m/s: not
+ * searched). */
 #define DECONV_SPEED_REL 0.005
 /* fewer pairs than this say too little of the lags' error by their scatter: the
  * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
@@ -943,12 +948,27 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
 #define DECONV_SPEED_N 4
-#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2)
+/* ... and where the lags' u alone asks for it (the pairs' spread within
+ * DECONV_SPEED_REL: the modes stay out of the kernels): the first scan at five speeds
+ * over ±3 u, the second at three, 8 deconvolutions instead of 14. On 256 railcar
+ * passages of the 32 m girder (seeds 500-531 both ways, 20 and 40 m/s) the speeds'
+ * rms and worst were the same within 0.01 % as with the 14, the extra cost of a
+ * passage 0.6 as much. Three speeds and the vertex (4) cost 0.36 as much, the same on
+ * those 256, but over 1280 one passage of the RC3 at 20 m/s went from the lags' +0.06
+ * % to -1.03 % (the residual is no parabola over ±3 u). */
+#define DECONV_SPEED_N_U 2
+/* a first scan whose least residual is at one of its ends goes on that way, a step at
+ * a time, up to this many more steps (the railcar of tests/test_unknown_long.c at 40
+ * m/s, seed 500 down: the lags 3.15 % off, u 0.75 %, the scan ±2.25 %) */
+#define DECONV_SPEED_MORE 4
+#define DECONV_SPEED_PTS (3 * DECONV_SPEED_N + 2 + DECONV_SPEED_MORE)
 
-/* Whether the lags leave the speed uncertain (see above): the deconvolution's own
- * speed is searched, and its kernels hold the modes (feat_deconv_axles). */
+/* Whether the pairs' spread leaves the speed uncertain (see above): the
+ * deconvolution's own speed is searched, and its kernels hold the modes
+ * (feat_deconv_axles). A lags' u over DECONV_SPEED_REL alone has the speed searched
+ * without the modes (feat_deconv_speed). */
 bool feat_lags_uncertain(const lag_result_t *lag) {
-  return lag->ok && (lag->u > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
+  return lag->ok && (lag->u_pairs > DECONV_SPEED_REL * lag->v || lag->n_pairs < DECONV_SPEED_PAIRS);
 }
 
 /* The vertex of the least-squares parabola through the n points (vs[i], rs[i]) with
@@ -999,13 +1019,17 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
  * shows no minimum. */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag) {
-  if (!feat_lags_uncertain(lag)) return SW_OK;
+  if (!lag->ok || (!feat_lags_uncertain(lag) && !(lag->u > DECONV_SPEED_REL * lag->v))) return SW_OK;
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
-  double hw = fmin(fmax(3 * lag->u / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
-  double step = hw / DECONV_SPEED_N;
+  /* the scan's width from the pairs' spread where that asked for the search (as it was
+   * tuned on the short span), else from the lags' u */
+  double u_scan = feat_lags_uncertain(lag) ? lag->u_pairs : lag->u;
+  double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
+  int nn = feat_lags_uncertain(lag) ? DECONV_SPEED_N : DECONV_SPEED_N_U;
+  double step = hw / nn;
   size_t best = 0;
-  for (int k = -DECONV_SPEED_N; k <= DECONV_SPEED_N; k++, m++) {
+  for (int k = -nn; k <= nn; k++, m++) {
     vs[m] = lag->v + (double)k * step;
     sw_status_t st =
         feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
@@ -1013,12 +1037,25 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
     if (na < 2) rs[m] = NAN;
     if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
   }
+  double lo = vs[0], hi = vs[m - 1];
+  for (size_t e = 0; e < DECONV_SPEED_MORE && isfinite(rs[best]) && (vs[best] == lo || vs[best] == hi); e++) {
+    /* the least at an end of what was scanned: one step further that way */
+    vs[m] = vs[best] == lo ? (lo -= step) : (hi += step);
+    sw_status_t st =
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+    if (st != SW_OK) return st;
+    if (na < 2) rs[m] = NAN;
+    bool lower = isfinite(rs[m]) && rs[m] < rs[best];
+    if (lower) best = m;
+    m++;
+    if (!lower) break;
+  }
   if (!isfinite(rs[best])) return SW_OK;
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
   bool v1_ok = isfinite(v1);
   if (!v1_ok) v1 = vs[best];
-  for (int k = -DECONV_SPEED_N / 2; k <= DECONV_SPEED_N / 2; k++, m++) {
-    vs[m] = v1 + (double)k * (2 * step / DECONV_SPEED_N);
+  for (int k = -nn / 2; k <= nn / 2; k++, m++) {
+    vs[m] = v1 + (double)k * (2 * step / nn);
     sw_status_t st =
         feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
