@@ -88,12 +88,16 @@ leak_inside_lib() {
 # src/io/mat.c) calling the library; and the memory involved, where the report names
 # its allocation or release, was not allocated or freed by us (a buffer of ours that
 # the library overran would show our frame there; the library reading memory it freed
-# and the fuzzer reused shows the fuzzer's). Contract failures are never the library's,
+# and the fuzzer reused shows the fuzzer's; a block the library allocated and freed,
+# whose release shows our call of Mat_VarFree or Mat_Close as the freeing frame, as
+# libmatio has no frame pointers, is the library's: libFuzzer reruns an input to look
+# for leaks, and libhdf5 kept a damaged file's state from the first run, reading the
+# block again). Contract failures are never the library's,
 # leaks only as leak_inside_lib says. Other harnesses: never.
 inside_lib() {
   case $2 in
-  hdf5) lib='libhdf5' reader='/src/io/hdf5\.c:' ;;
-  mat) lib='libmatio|libhdf5|libz\.so' reader='/src/io/mat\.c:' ;;
+  hdf5) lib='libhdf5' reader='/src/io/hdf5\.c:' release='' ;;
+  mat) lib='libmatio|libhdf5|libz\.so' reader='/src/io/mat\.c:' release='Mat_VarFree|Mat_Close' ;;
   *) return 1 ;;
   esac
   grep -q 'contract broken\|runtime error' "$1" && return 1
@@ -101,7 +105,7 @@ inside_lib() {
     leak_inside_lib "$1" "$lib" "$reader"
     return
   fi
-  awk -v lib="$lib" -v reader="$reader" -v self="fuzz_$2\\\\+0x" '
+  awk -v lib="$lib" -v reader="$reader" -v release="$release" -v self="fuzz_$2\\\\+0x" '
     /ERROR: (AddressSanitizer|libFuzzer)/ { err = 1 }
     !err { next }
     /^ *#[0-9]+ / {
@@ -112,8 +116,22 @@ inside_lib() {
       if ($0 ~ lib) { inlib++; next }
       decided = 1
       if (nstack == 1) { ok = inlib > 0 && $0 ~ reader }
-      else if (inlib == 0 && $0 ~ /\/src\//) ok = 0
+      else if (inlib == 0 && $0 ~ /\/src\// && !(release != "" && $0 ~ reader && calls_release($0))) ok = 0
       next
+    }
+    # whether the source line of frame f (".../src/io/mat.c:791:5") calls the
+    # library'"'"'s release: the library has no frame pointers, so a block it frees shows
+    # our call of its free as the freeing frame
+    function calls_release(f,    m, path, n, i, l) {
+      if (!match(f, /\/[^ ]*\/src\/[^ :]*:[0-9]+/)) return 0
+      m = substr(f, RSTART, RLENGTH)
+      path = m; sub(/:[0-9]+$/, "", path)
+      n = m; sub(/^.*:/, "", n)
+      i = 0
+      while ((getline l < path) > 0)
+        if (++i == n + 0) { close(path); return l ~ release }
+      close(path)
+      return 0
     }
     { if (instack) { instack = 0; inlib = 0 } }
     END { exit !(err && ok) }
