@@ -204,6 +204,7 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
                               size_t *np, double *peak_t, double *load, double *ssr);
 bool feat_lags_uncertain(const lag_result_t *lag);
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag);
+                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
+                              size_t *np_v, double *t_v, double *P_v);
 
 #endif

@@ -1412,18 +1412,20 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   int dir = tr.dir;
   lag_result_t lag = {0, NAN, NAN, 0, 0, false, NAN};
   bool deconv_dyn = false;
+  /* with the lags' speed (or the deconvolution's: feat_deconv_speed, which may have
+   * deconvolved at it already) the axles by deconvolution (feat_deconv_axles); else,
+   * or when that finds fewer than two, kinks */
+  size_t nd_ax = 0;
+  double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   if (!have_t) {
     st = feat_lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
     deconv_dyn = feat_lags_uncertain(&lag);
-    if (st == SW_OK) st = feat_deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, deconv_dyn, &lag);
+    if (st == SW_OK)
+      st = feat_deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, deconv_dyn, &lag, &nd_ax, t_d, P_d);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
-  /* with the lags' speed (or the deconvolution's: feat_deconv_speed) the axles by
-   * deconvolution (feat_deconv_axles); else, or when that finds fewer than two, kinks */
-  size_t nd_ax = 0;
-  double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
-  if (!have_t && lag.ok)
+  if (!have_t && lag.ok && !nd_ax)
     st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d, NULL);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;

@@ -55,6 +55,18 @@
 /* two neighbours within a bogie carrying less than this many typical loads between
  * them (DECONV_PAIR_LOAD or more) are tried as one (deconv_merge_light) */
 #define DECONV_TRY_LOAD 1.6
+/* three neighbours, each within a bogie of the next, carrying less than this many
+ * typical loads between them are tried as two, and merged when that leaves less
+ * than DECONV_TRIPLE_Z times the noise more residual (deconv_merge_triple). On the
+ * preset's 32 m girder, 1280 railcar passages (two and three cars, 20 and 40 m/s,
+ * 80 seeds, both ways) left 11 bogies of two axles as three before the merges,
+ * carrying 2.33-2.54 typical loads, that cost 1.2-13.3 times the noise as two; the
+ * two that deconv_merge_light did not merge (10.7 and 13.3 here) were a two-car
+ * railcar's 9 of 8 axles. The freight train's Co'Co' locomotive (16 seeds, 20 and
+ * 40 m/s, both ways): its bogies of three carried 3.09 typical loads or more, and
+ * cost 17 to 137 times the noise as two. */
+#define DECONV_TRIPLE_LOAD 2.75
+#define DECONV_TRIPLE_Z 20.0
 
 typedef struct deconv {
   size_t s;        /* samples per grid step */
@@ -183,9 +195,10 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
 
 /* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
  * strain dc->Y of the channels chs over samples [w0, w1) (0 outside), sampled on the
- * grid into yd (room J + nd). */
+ * grid into yd (room J + nd); b only where need is true (all when need is NULL; 0
+ * elsewhere). */
 static void deconv_normal(const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, const double *c,
-                          deconv_t *dc, double *yd) {
+                          deconv_t *dc, double *yd, const bool *need) {
   size_t nd = dc->nd, ny = dc->J + nd;
   memset(dc->R, 0, nd * sizeof *dc->R);
   memset(dc->b, 0, dc->J * sizeof *dc->b);
@@ -199,7 +212,7 @@ static void deconv_normal(const size_t *chs, size_t nh, size_t n, size_t w0, siz
       yd[i] = k >= (long)w0 && k < (long)w1 ? y[k] : 0;
     }
     for (size_t j = 0; j < dc->J; j++)
-      dc->b[j] += feat_dot4(cq, yd + j, nd);
+      if (!need || need[j]) dc->b[j] += feat_dot4(cq, yd + j, nd);
   }
 }
 
@@ -257,13 +270,16 @@ static bool deconv_solve(const deconv_t *dc, const size_t *act, size_t na, size_
         cj[io - jo] += col[io] * t;
     }
   }
-  if (i0 < na && LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', (lapack_int)(na - i0), (lapack_int)kd, L + i0 * ld,
-                                (lapack_int)ld) != 0)
+  /* LAPACKE's _work calls: its checked ones scan the whole band for NaN on every
+   * call (5 % of a measured train's passage on the short span of
+   * tests/test_unknown_train.c); the loads are finite where they are formed */
+  if (i0 < na && LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)(na - i0), (lapack_int)kd,
+                                     L + i0 * ld, (lapack_int)ld) != 0)
     return false;
   for (size_t a = 0; a < na; a++)
     z[a] = dc->b[act[a]];
-  return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, L, (lapack_int)ld, z,
-                        (lapack_int)na) == 0;
+  return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, L, (lapack_int)ld, z,
+                             (lapack_int)na) == 0;
 }
 
 /* The factor L of deconv_solve (band kd) with the loads marked in drop (na) taken
@@ -570,12 +586,12 @@ static size_t deconv_merge_split(size_t na, double *pos, double *P, double bogie
  * loads P; the others held) take off the squared residual the others leave, their
  * least-squares loads into L2; -1 when either load is not positive. */
 static double deconv_pair_gain(const deconv_t *dc, size_t na, const double *pos, const double *P, size_t a,
-                               double p1, double p2, double L2[2]) {
+                               size_t nr, double p1, double p2, double L2[2]) {
   double c[2] = {deconv_b_at(dc, p1), deconv_b_at(dc, p2)}, pp[2] = {p1, p2}, reach = (double)dc->nd + 1;
   for (size_t k = 0; k < 2; k++) {
     for (size_t e = a; e-- > 0 && pp[k] - pos[e] < reach;)
       c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
-    for (size_t e = a + 1; e < na && pos[e] - pp[k] < reach; e++)
+    for (size_t e = a + nr; e < na && pos[e] - pp[k] < reach; e++)
       c[k] -= P[e] * deconv_q_at(dc, pp[k], pos[e]);
   }
   double q11 = deconv_q_at(dc, p1, p1), q22 = deconv_q_at(dc, p2, p2), q12 = deconv_q_at(dc, p1, p2);
@@ -622,14 +638,14 @@ static size_t deconv_split_heavy(const deconv_t *dc, size_t na, double *pos, dou
       for (double p1 = pos[a] - d; p1 <= pos[a] + 1e-9; p1 += step) {
         double p2 = p1 + d;
         if (p1 < lo || p2 > hi || p2 < pos[a] - 1e-9) continue;
-        double g = deconv_pair_gain(dc, na, pos, P, a, p1, p2, L2);
+        double g = deconv_pair_gain(dc, na, pos, P, a, 1, p1, p2, L2);
         if (g > best && L2[0] >= LAYOUT_MIN_LOAD * med && L2[1] >= LAYOUT_MIN_LOAD * med)
           best = g, b1 = p1, b2 = p2;
       }
     if (!(best - fmax(g1, 0) > DECONV_SPLIT_Z * noise)) continue;
     for (size_t e = na; e > a + 1; e--)
       pos[e] = pos[e - 1], P[e] = P[e - 1];
-    deconv_pair_gain(dc, na, pos, P, a, b1, b2, L2);
+    deconv_pair_gain(dc, na, pos, P, a, 1, b1, b2, L2);
     pos[a] = b1, P[a] = L2[0];
     pos[a + 1] = b2, P[a + 1] = L2[1];
     na++;
@@ -690,6 +706,23 @@ typedef struct deconv_trial {
   double gap, bogie, noise;
 } deconv_trial_t;
 
+/* The k axles of a trial with one axle fewer (grid places qp, loads qP) refined
+ * (deconv_refine) and the squared residual they leave: kept in bp, bP, that residual
+ * in *r_best and its rise over ssr in *least, where it rises less than *least.
+ * Returns whether kept. line, work: as deconv_merge_light's. */
+static bool deconv_try_fewer(const deconv_trial_t *t, size_t k, double *qp, double *qP, double ssr,
+                             double *least, double *r_best, double *bp, double *bP, double *line,
+                             double *work) {
+  deconv_refine(t->dc, k, qp, qP, t->gap, work);
+  double r1 = 0;
+  (void)deconv_residual(t->x, t->sp, t->chs, t->nh, t->n, t->w0, t->w1, t->dc, k, qp, qP, line, &r1, NULL);
+  if (!(r1 - ssr < *least)) return false;
+  *least = r1 - ssr, *r_best = r1;
+  memcpy(bp, qp, k * sizeof *bp);
+  memcpy(bP, qP, k * sizeof *bP);
+  return true;
+}
+
 /* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
  * leave) two neighbours closer than a bogie that carry under DECONV_TRY_LOAD median
  * loads between them are tried as one (at their load-weighted place, all axles
@@ -715,15 +748,71 @@ static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos
         qp[k] = e == a ? (pos[a] * P[a] + pos[a + 1] * P[a + 1]) / (P[a] + P[a + 1]) : pos[e];
         qP[k++] = e == a ? P[a] + P[a + 1] : P[e];
       }
-      deconv_refine(t->dc, k, qp, qP, t->gap, work);
-      double r1 = 0;
-      (void)deconv_residual(t->x, t->sp, t->chs, t->nh, t->n, t->w0, t->w1, t->dc, k, qp, qP, line, &r1,
-                            NULL);
-      if (r1 - *ssr < least) {
-        least = r1 - *ssr, best = a, r_best = r1;
-        memcpy(bp, qp, k * sizeof *bp);
-        memcpy(bP, qP, k * sizeof *bP);
+      if (deconv_try_fewer(t, k, qp, qP, *ssr, &least, &r_best, bp, bP, line, work)) best = a;
+    }
+    if (best == na) break;
+    na--;
+    memcpy(pos, bp, na * sizeof *pos);
+    memcpy(P, bP, na * sizeof *P);
+    *ssr = r_best;
+  }
+  return na;
+}
+
+/* Whether three neighbours of the na axles (grid places pos, loads P), each within
+ * bogie (grid units) of the next, carry under DECONV_TRIPLE_LOAD median loads between
+ * them (tmp: room na). */
+static bool deconv_any_light_triple(size_t na, const double *pos, const double *P, double bogie,
+                                    double *tmp) {
+  if (na < 4) return false;
+  double med = feat_load_median(na, P, tmp);
+  for (size_t a = 0; a + 2 < na; a++)
+    if (pos[a + 1] - pos[a] < bogie && pos[a + 2] - pos[a + 1] < bogie &&
+        P[a] + P[a + 1] + P[a + 2] < DECONV_TRIPLE_LOAD * med)
+      return true;
+  return false;
+}
+
+/* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
+ * leave) three neighbours, each within a bogie of the next, that carry under
+ * DECONV_TRIPLE_LOAD median loads between them are tried as two: the best pair
+ * (deconv_pair_gain, the three out and the others held) scanned every DECONV_SCAN_M
+ * from DECONV_MOVE_M before the first to DECONV_MOVE_M after the last, gap to bogie
+ * apart, then all axles refined again; merged where that leaves less than
+ * DECONV_TRIPLE_Z times the noise more residual, the least first. A bogie's two
+ * axles that the noise splits into three (deconv_merge_light tries the three's
+ * neighbours as one, which leaves the pair's places to the refinement): see
+ * DECONV_TRIPLE_LOAD. *ssr updated; line (room nh · (PROJ_MAX_M + 1) and na) and
+ * work (deconv_refine's) scratch. Returns the new na. */
+static size_t deconv_merge_triple(const deconv_trial_t *t, size_t na, double *pos, double *P, double *ssr,
+                                  double *line, double *work) {
+  double qp[SW_MAX_AXLES], qP[SW_MAX_AXLES], bp[SW_MAX_AXLES], bP[SW_MAX_AXLES];
+  const deconv_t *dc = t->dc;
+  double step = DECONV_SCAN_M / dc->h, move = DECONV_MOVE_M / dc->h;
+  while (na >= 4) {
+    double med = feat_load_median(na, P, line), least = DECONV_TRIPLE_Z * t->noise, r_best = 0;
+    size_t best = na;
+    for (size_t a = 0; a + 2 < na; a++) {
+      if (!(pos[a + 1] - pos[a] < t->bogie) || !(pos[a + 2] - pos[a + 1] < t->bogie) ||
+          !(P[a] + P[a + 1] + P[a + 2] < DECONV_TRIPLE_LOAD * med))
+        continue;
+      double lo = fmax(a > 0 ? pos[a - 1] + t->gap : -INFINITY, pos[a] - move);
+      double hi = fmin(a + 3 < na ? pos[a + 3] - t->gap : INFINITY, pos[a + 2] + move);
+      double g = -1, b1 = 0, b2 = 0, L2[2];
+      for (double p1 = lo; p1 <= hi; p1 += step)
+        for (double p2 = p1 + t->gap; p2 <= hi && p2 - p1 <= t->bogie; p2 += step) {
+          double gg = deconv_pair_gain(dc, na, pos, P, a, 3, p1, p2, L2);
+          if (gg > g) g = gg, b1 = p1, b2 = p2;
+        }
+      if (!(g > 0)) continue;
+      size_t k = 0;
+      for (size_t e = 0; e < na; e++) {
+        if (e == a + 1 || e == a + 2) continue;
+        qp[k] = e == a ? b1 : pos[e];
+        qP[k++] = P[e];
+        if (e == a) qp[k] = b2, qP[k++] = P[e];
       }
+      if (deconv_try_fewer(t, k, qp, qP, *ssr, &least, &r_best, bp, bP, line, work)) best = a;
     }
     if (best == na) break;
     na--;
@@ -859,7 +948,7 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
   sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
   if (st == SW_OK) {
-    deconv_normal(chs, nh, n, w0, w1, c, &dc, line);
+    deconv_normal(chs, nh, n, w0, w1, c, &dc, line, NULL);
     double bmax = 0;
     for (size_t j = 0; j < dc.J; j++)
       bmax = fmax(bmax, dc.b[j]);
@@ -877,8 +966,9 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
        * correlates: the noise scale of what an axle takes off the residual */
       double res = 0, share = NAN, noise = 0;
       size_t mres = 0, ns = *np;
-      bool heavy = deconv_any_heavy(ns, load, line), light = deconv_any_light(ns, pos, load, bogie, line);
-      if (heavy || light) {
+      bool heavy = deconv_any_heavy(ns, load, line), light = deconv_any_light(ns, pos, load, bogie, line),
+           triple = deconv_any_light_triple(ns, pos, load, bogie, line);
+      if (heavy || light || triple) {
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, &mres);
         double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
         noise = mres && res > 0 ? res / (double)mres * ell : 0;
@@ -889,8 +979,13 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
         ns = s2;
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, NULL);
       }
+      deconv_trial_t tr = {x, sp, chs, nh, n, w0, w1, &dc, gap, bogie, noise};
+      if (noise > 0 && deconv_any_light_triple(ns, pos, load, bogie, line)) {
+        size_t s4 = deconv_merge_triple(&tr, ns, pos, load, &res, line, work);
+        if (s4 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s4, pos, load, line, NULL, NULL);
+        ns = s4;
+      }
       if (noise > 0 && deconv_any_light(ns, pos, load, bogie, line)) {
-        deconv_trial_t tr = {x, sp, chs, nh, n, w0, w1, &dc, gap, bogie, noise};
         size_t s3 = deconv_merge_light(&tr, ns, pos, load, &res, line, work);
         if (s3 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s3, pos, load, line, NULL, NULL);
         ns = s3;
@@ -944,6 +1039,18 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * freight train of tests/test_unknown_train.c at 80 m/s, three pairs, was -0.8 to
  * -1.3 % off with u 0.4-0.5 % on three of eight seeds (the fit: -0.2 to +0.6 %) */
 #define DECONV_SPEED_PAIRS 4
+/* ... and lags of fewer pairs than this that neither asks to be searched are probed
+ * (deconv_probe_speed; searched as where their u asks for it when the probe finds no
+ * speed within its step): a spread of so few pairs, which share their sections, says
+ * little of their error. On the test span (seven sections, 5 or 6 pairs) the
+ * railcar's lags were 0.6 % off for u 0.50 % at 40 m/s and 0.98 % off for u 0.22 %
+ * at 20 m/s, one passage each of 64 (seeds 200-231 both ways), the spacings 0.214
+ * and 0.201 m; probed, over 64 seeds at 10, 20 and 40 m/s both trains' worst spacing
+ * 0.153 m (at 80 m/s, searched before, 0.186 m), the railcar's rms at 10-20 m/s
+ * 0.024-0.036 m from 0.030-0.047 m. */
+#define DECONV_SPEED_FEW 8
+/* the probe's step either way of the lags' speed (deconv_probe_speed) */
+#define DECONV_PROBE_REL 0.01
 #define DECONV_SPEED_BIAS 0.002
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
@@ -1013,13 +1120,120 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
   return vc + dv * hw;
 }
 
+/* The residual share (deconv_residual) at speed v of the na axles held at the times
+ * tc (s) at which they pass the travel p_c past the entry bearing, their loads by
+ * least squares (deconv_loads): the kernels at v, b only about the axles. NAN into
+ * *share when the grid does not fit or the loads are singular. */
+static sw_status_t deconv_held_share(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                     const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                     double v, size_t na, const double *tc, double p_c, double *share) {
+  *share = NAN;
+  deconv_t dc;
+  if (!deconv_grid(x, sp, dir, v, w0, w1, 0, &dc)) return SW_OK;
+  sw_status_t st = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
+  if (st != SW_OK) return st;
+  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
+  nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd;
+  double *c = sw_calloc(ctx, nh * dc.nd + nline + dc.nd + dc.J + na * na + na, sizeof *c);
+  bool *need = sw_calloc(ctx, dc.J, sizeof *need);
+  if (!c || !need) {
+    free(c);
+    free(need);
+    return SW_ENOMEM;
+  }
+  double *line = c + nh * dc.nd, *M;
+  dc.R = line + nline;
+  dc.b = dc.R + dc.nd;
+  M = dc.b + dc.J;
+  st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
+  if (st == SW_OK) {
+    double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
+    double pos[SW_MAX_AXLES], P[SW_MAX_AXLES];
+    for (size_t a = 0; a < na; a++) {
+      pos[a] = (tc[a] - p_c / v - tau0) / dtau;
+      for (long j = (long)floor(pos[a]) - 1; j <= (long)floor(pos[a]) + 2; j++)
+        if (j >= 0 && j < (long)dc.J) need[j] = true;
+    }
+    deconv_normal(chs, nh, n, w0, w1, c, &dc, line, need);
+    if (deconv_loads(&dc, na, pos, P, M))
+      *share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, na, pos, P, line, NULL, NULL);
+  }
+  free(c);
+  free(need);
+  return st;
+}
+
+/* The probe of the lags' speed lag->v of few pairs (DECONV_SPEED_FEW): the axles
+ * deconvolved at it (feat_deconv_axles; their entry times t_v and loads P_v, *np_v of
+ * them), then held at the times they pass the gauges' mean place while the speed is
+ * DECONV_PROBE_REL off either way, their loads solved again (deconv_held_share):
+ * the vertex of the parabola through the three residual shares is the speed. The
+ * held axles' residual has the slope in the speed that the residual with the axles
+ * refined has (they are at its least at lag->v), and a little more curvature. On the
+ * test span (seven sections, 5 or 6 pairs; 318 passages of both trains at 10-40 m/s,
+ * seeds 100-131 and 200-231 both ways) the lags were 0.25-0.99 % off on 84, and the
+ * vertex was 0.09 % rms off their true error (-0.28 to +0.37 %). The axles' entry
+ * times are moved to the speed (their times at the gauges' mean place held), their
+ * loads and spacings in time kept: the spacings' worst and rms over those passages
+ * were as with the full search and a deconvolution at its speed (rms 0.024-0.040 m
+ * both), at the cost of one deconvolution and two held residuals, not nine. The
+ * uncertainty: as the search's (feat_deconv_speed), from the parabola's curvature and
+ * DECONV_SPEED_BIAS. Where the vertex is not within DECONV_PROBE_REL (or there is no
+ * minimum), *np_v is 0 and the speed is searched. */
+static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                      const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
+                                      lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
+  size_t na = 0;
+  sw_status_t st =
+      feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, lag->v, false, &na, t_v, P_v, NULL);
+  if (st != SW_OK || na < 2) {
+    *np_v = na;
+    return st;
+  }
+  double p_c = 0, tc[SW_MAX_AXLES], r[3], v0 = lag->v, h = DECONV_PROBE_REL * v0;
+  for (size_t q = 0; q < nh; q++) {
+    double xg = sp->sensors[x->ch_sensor[chs[q]]]->x_m;
+    p_c += (lag->dir > 0 ? xg : sp->span_m - xg) / (double)nh;
+  }
+  for (size_t a = 0; a < na; a++)
+    tc[a] = t_v[a] + p_c / v0;
+  for (int k = -1; k <= 1; k++) {
+    st = deconv_held_share(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, v0 + k * h, na, tc, p_c, &r[k + 1]);
+    if (st != SW_OK) return st;
+  }
+  /* r(v0 + k h) = r0 + b k + c2 k² */
+  double b = 0.5 * (r[2] - r[0]), c2 = 0.5 * (r[0] + r[2]) - r[1], k_min = c2 > 0 ? -b / (2 * c2) : NAN;
+  double rmin = r[1] - b * b / (4 * c2);
+  if (!isfinite(k_min) || fabs(k_min) > 1 || !(rmin > 0)) {
+    *np_v = 0;
+    return SW_OK;
+  }
+  double v1 = v0 + k_min * h;
+  for (size_t a = 0; a < na; a++)
+    t_v[a] = tc[a] - p_c / v1;
+  *np_v = na;
+  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
+  double bias = DECONV_SPEED_BIAS * v1 / sqrt(3.0);
+  lag->v = v1;
+  lag->u = sqrt(rmin / (m_eff * c2 / (h * h)) + bias * bias);
+  lag->fit = true;
+  return SW_OK;
+}
+
 /* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
  * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
- * when the lags are precise enough (and at least DECONV_SPEED_PAIRS) or the residual
- * shows no minimum. */
+ * when the lags are precise enough (and at least DECONV_SPEED_FEW pairs) or the
+ * residual shows no minimum. */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag) {
-  if (!lag->ok || (!feat_lags_uncertain(lag) && !(lag->u > DECONV_SPEED_REL * lag->v))) return SW_OK;
+                              size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
+                              size_t *np_v, double *t_v, double *P_v) {
+  *np_v = 0;
+  if (!lag->ok) return SW_OK;
+  if (!feat_lags_uncertain(lag) && !(lag->u > DECONV_SPEED_REL * lag->v)) {
+    if (!(lag->n_pairs < DECONV_SPEED_FEW)) return SW_OK;
+    sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v);
+    if (st != SW_OK || *np_v) return st;
+  }
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
   size_t m = 0, na;
   /* the scan's width from the pairs' spread where that asked for the search (as it was
