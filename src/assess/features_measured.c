@@ -410,7 +410,7 @@ size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *
  * (whichever is wider) is kept for the mean. */
 #define LAG_INLIER_REL 0.03
 /* Vehicles: bogie gaps split into within-vehicle and between-vehicle ones where the
- * sorted gaps jump by at least this ratio. */
+ * two groups' geometric means are at least this ratio apart (feat_group_axles). */
 #define VEHICLE_GAP_RATIO 1.25
 /* The scale of a measured train's kinks: a third of the shortest axle spacing of
  * ordinary stock (1.8 m), so the kinks of a bogie's axles stay apart. */
@@ -742,26 +742,34 @@ sw_status_t feat_scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_s
  * bogie each). Between consecutive bogies lies either the gap inside a vehicle (bogie
  * pitch less wheelbase: 6-15 m) or the gap across a coupling (both overhangs: 3.5-6
  * m), and within a train the first are longer than the second: the sorted gaps are
- * split where they jump most, when that jump is at least VEHICLE_GAP_RATIO; a vehicle
+ * split in two groups (Otsu's split of their logarithms), when the groups' geometric
+ * means are at least VEHICLE_GAP_RATIO apart; a vehicle
  * is then a run of bogies joined by long gaps (two for a wagon or a railcar's car,
  * three for a B'B'B' locomotive). When the gaps do not fall apart (all alike: an
  * articulated set, or a single gap) they are taken to alternate, the first inside a
  * vehicle. */
 #define BOGIE_GAP_RATIO 1.5
+/* A measured wheelbase may be this share longer than bogie_max_m: the spacings'
+ * error (on the preset's 32 m girder at 40 m/s up to 0.5 m, what its Cramér-Rao
+ * bound allows: bench_axle_bound) took a three-car railcar's 2.6 m wheelbases past
+ * 3.0 m on 7 of 640 passages, its bogies then split and its 3 cars 4 or 5. */
+#define BOGIE_MEASURED_TOL 0.2
 void feat_group_axles(double bogie_max_m, sw_passage_features_t *f) {
   size_t na = f->n_axles;
   if (!na) return;
   double first[SW_MAX_AXLES], last[SW_MAX_AXLES], gap[SW_MAX_AXLES], sorted[SW_MAX_AXLES];
-  /* a bogie's wheelbase: at most bogie_max_m, and at most BOGIE_GAP_RATIO times the
-   * median of the gaps under it (most of those are wheelbases), so that a coupling
-   * gap of 2.9 m between two wagons' axles is not taken for a bogie's */
+  /* a bogie's wheelbase: at most bogie_max_m (and the measurement's tolerance), and
+   * at most BOGIE_GAP_RATIO times the median of the gaps under it (most of those are
+   * wheelbases), so that a coupling gap of 2.9 m between two wagons' axles is not
+   * taken for a bogie's */
+  double wb_max = bogie_max_m * (1 + BOGIE_MEASURED_TOL);
   size_t nw = 0;
   for (size_t a = 1; a < na; a++)
-    if (f->axle_m[a] - f->axle_m[a - 1] <= bogie_max_m) sorted[nw++] = f->axle_m[a] - f->axle_m[a - 1];
-  double wb = bogie_max_m;
+    if (f->axle_m[a] - f->axle_m[a - 1] <= wb_max) sorted[nw++] = f->axle_m[a] - f->axle_m[a - 1];
+  double wb = wb_max;
   if (nw) {
     sw_sort_doubles(sorted, nw);
-    wb = fmin(bogie_max_m, BOGIE_GAP_RATIO * sorted[nw / 2]);
+    wb = fmin(wb_max, BOGIE_GAP_RATIO * sorted[nw / 2]);
   }
   size_t nb = 0;
   for (size_t a = 0; a < na; a++) {
@@ -772,15 +780,23 @@ void feat_group_axles(double bogie_max_m, sw_passage_features_t *f) {
   for (size_t k = 0; k + 1 < nb; k++)
     gap[k] = sorted[k] = first[k + 1] - last[k];
   double thr = NAN;
-  if (nb > 2) {
-    sw_sort_doubles(sorted, nb - 1);
-    double jump = 0;
-    for (size_t k = 0; k + 2 < nb; k++)
-      if (sorted[k] > 0 && sorted[k + 1] / sorted[k] > jump) {
-        jump = sorted[k + 1] / sorted[k];
-        thr = sqrt(sorted[k] * sorted[k + 1]);
-      }
-    if (jump < VEHICLE_GAP_RATIO) thr = NAN;
+  if (nb > 2) sw_sort_doubles(sorted, nb - 1);
+  if (nb > 2 && sorted[0] > 0) {
+    /* the split of the sorted gaps' logarithms with the largest variance between the
+     * two groups (Otsu's; the largest jump alone took a Co'Co' locomotive's coupling
+     * gap of 4.5 m, measured 4.9 m, for a gap inside a vehicle where the wagons'
+     * couplings were 3.8 m and their gaps inside 6.2-6.7 m) */
+    size_t ng = nb - 1;
+    double tot = 0, lo = 0, best = 0, ratio = 0;
+    for (size_t k = 0; k < ng; k++)
+      tot += log(sorted[k]);
+    for (size_t k = 0; k + 1 < ng; k++) {
+      lo += log(sorted[k]);
+      double n0 = (double)(k + 1), n1 = (double)(ng - k - 1), m0 = lo / n0, m1 = (tot - lo) / n1;
+      double between = n0 * n1 * (m1 - m0) * (m1 - m0);
+      if (between > best) best = between, ratio = exp(m1 - m0), thr = sqrt(sorted[k] * sorted[k + 1]);
+    }
+    if (ratio < VEHICLE_GAP_RATIO) thr = NAN;
   }
   unsigned char veh[SW_MAX_AXLES];
   veh[0] = 0;
