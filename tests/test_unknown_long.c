@@ -12,47 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "axle_trains.h"
 #include "check.h"
 #include "sw_assess.h"
 #include "sw_core.h"
 #include "sw_sim.h"
+#include "unknown_trains.h"
 
 #define SENSED_SPAN 2
 
-/* Railcars of two and three 24 m cars, bogies of 2.6 m with pivots 15.4 m apart: a
- * powered car of 15 t axles, then trailers. */
-#define RC_CAR(t)                                                                                            \
-  {                                                                                                          \
-    24.0, 4, {3.0, 5.6, 18.4, 21.0}, {t, t, t, t}, { 0, 0, 1, 1 }                                            \
-  }
-static const train_t rc2 = {"RC2", 2, {RC_CAR(15.0), RC_CAR(13.0)}};
-static const train_t rc3 = {"RC3", 3, {RC_CAR(15.0), RC_CAR(13.0), RC_CAR(14.0)}};
-/* A freight train: a Co'Co' locomotive (bogies of three axles 1.85 m apart, 22.5 t)
- * and fourteen four-axle wagons (bogies of 1.8 m, 20.4 to 21.4 t), as bench_assess's. */
-#define WAGON(t)                                                                                             \
-  {                                                                                                          \
-    14.0, 4, {1.9, 3.7, 10.3, 12.1}, {t, t, 21.4, 21.4}, { 0, 0, 1, 1 }                                      \
-  }
-static const train_t frt = {
-    "FRT",
-    15,
-    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7),
-     WAGON(20.8),
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7),
-     WAGON(20.8),
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7)}};
-static const train_t *const trains[] = {&rc2, &rc3, &frt};
+/* the test trains (unknown_trains.h): 0 RC2, 1 RC3, 2 FRT */
+#define N_TRAINS 3
+static const train_t *test_train(size_t i) {
+  return i == 0 ? unknown_rc2() : i == 1 ? unknown_rc3() : unknown_freight_long();
+}
 
 static sw_ctx_t ctx;
 static sw_config_t *cfg_sim; /* the preset and the test trains: for simulating */
@@ -71,8 +43,8 @@ static int verbose = 0;
 static void trains_yaml(char *buf, size_t len) {
   size_t k = strlen(buf);
   snprintf(buf + k, len - k, "trains:\n");
-  for (size_t i = 0; i < sizeof trains / sizeof *trains; i++)
-    train_yaml(trains[i], buf, len);
+  for (size_t i = 0; i < N_TRAINS; i++)
+    train_yaml(test_train(i), buf, len);
 }
 
 /* The record of one passage of the train tt over the sensed span: the
@@ -225,13 +197,13 @@ int main(int argc, char **argv) {
   if (argc >= 8) verbose = atoi(argv[7]);
   if (argc >= 4) {
     size_t i = (size_t)atoi(argv[1]);
-    if (i < sizeof trains / sizeof *trains)
-      check_passage(trains[i], atof(argv[2]), argc > 4 ? atoi(argv[4]) : 1,
-                    (unsigned long long)atoll(argv[3]), trains[i] == &frt ? 0.5 : 0.3);
+    if (i < N_TRAINS)
+      check_passage(test_train(i), atof(argv[2]), argc > 4 ? atoi(argv[4]) : 1,
+                    (unsigned long long)atoll(argv[3]), i == 2 ? 0.5 : 0.3);
   } else {
-    check_passage(&rc2, 20, 1, 1, 0.3);
-    check_passage(&rc3, 20, -1, 2, 0.3);
-    check_passage(&frt, 40, 1, 3, 0.5);
+    check_passage(unknown_rc2(), 20, 1, 1, 0.3);
+    check_passage(unknown_rc3(), 20, -1, 2, 0.3);
+    check_passage(unknown_freight_long(), 40, 1, 3, 0.5);
     /* The freight train at 40 m/s where the deconvolution took a wagon's bogie for one
      * axle of twice the load (61 of 62 axles: seeds 101, 106, 220 and 246 before
      * deconv_split_heavy), and four seeds looked at for nothing else: the axle count,
@@ -246,12 +218,17 @@ int main(int argc, char **argv) {
         int dir;
       } more[] = {{101, -1}, {106, 1}, {220, 1}, {246, 1}, {600, 1}, {601, -1}, {602, 1}, {603, -1}};
       for (size_t k = 0; k < sizeof more / sizeof *more; k++)
-        check_passage(&frt, 40, more[k].dir, more[k].seed, 0.75);
+        check_passage(unknown_freight_long(), 40, more[k].dir, more[k].seed, 0.75);
       /* the two-car railcar at 20 m/s where a bogie's two axles 2.6 m apart came out
        * as three 1.45 m apart (9 of 8 before deconv_merge_light; one of 32 seeds,
        * 500-531); its spacings within 0.4 m (measured 0.33 m; the worst of those 32
        * seeds 0.39 m) */
-      check_passage(&rc2, 20, -1, 525, 0.4);
+      check_passage(unknown_rc2(), 20, -1, 525, 0.4);
+      /* ... and where such three, 1.5-1.7 m apart, were left after it (9 of 8 on 2 of
+       * 1280 passages before deconv_merge_triple: seeds 526 at 20 m/s and 202 at 40
+       * m/s, both down); within 0.4 m (measured 0.12 and 0.23 m) */
+      check_passage(unknown_rc2(), 20, -1, 526, 0.4);
+      check_passage(unknown_rc2(), 40, -1, 202, 0.4);
       /* The railcars where the speed was beyond the issue's 2 % (11 of 1280 passages
        * at 20 and 40 m/s, seeds 100-115, 200-263, 300-315 and 500-563 both ways: the
        * gauge-pair lags 2.1-3.15 % off, their stated u 0.35-0.73 %, taken from the
@@ -261,15 +238,26 @@ int main(int argc, char **argv) {
        * measured within 0.46 %; over the 1280 within 0.73 %). Their spacings are not
        * what these check (within 0.65 m; measured 0.13-0.59 m, the noise's: KNOWN
        * GAP above). */
-      static const struct {
+      const struct {
         const train_t *tt;
         double v;
         int dir;
         unsigned long long seed;
-      } fast[] = {{&rc2, 20, 1, 502},  {&rc2, 40, 1, 206},  {&rc2, 40, -1, 210}, {&rc2, 40, 1, 246},
-                  {&rc2, 40, -1, 500}, {&rc3, 40, -1, 203}, {&rc3, 40, -1, 522}};
+      } fast[] = {{unknown_rc2(), 20, 1, 502}, {unknown_rc2(), 40, 1, 206},  {unknown_rc2(), 40, -1, 210},
+                  {unknown_rc2(), 40, 1, 246}, {unknown_rc2(), 40, -1, 500}, {unknown_rc3(), 40, -1, 203},
+                  {unknown_rc3(), 40, -1, 522}};
       for (size_t k = 0; k < sizeof fast / sizeof *fast; k++)
         check_passage(fast[k].tt, fast[k].v, fast[k].dir, fast[k].seed, 0.65);
+      /* Where the vehicles were wrong (8 of 1408 passages, the seeds above): the
+       * three-car railcar at 40 m/s in 4 or 5 cars, a 2.6 m wheelbase measured past
+       * bogie_max_m's 3.0 m and its bogie split (7 of 640; now a measured wheelbase
+       * may be 20 % longer); the freight train in 14 vehicles of 15, its locomotive's
+       * coupling gap of 4.5 m, measured 4.9 m, taken for a gap inside a vehicle by the
+       * largest jump of the sorted gaps (1 of 128; now Otsu's split). Their spacings
+       * within 0.65 and 0.75 m (measured 0.45, 0.46 and 0.45 m: the KNOWN GAP above). */
+      check_passage(unknown_rc3(), 40, 1, 210, 0.65);
+      check_passage(unknown_rc3(), 40, -1, 300, 0.65);
+      check_passage(unknown_freight_long(), 40, -1, 114, 0.75);
     }
   }
   sw_extractor_destroy(ex);

@@ -14,65 +14,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "axle_trains.h"
 #include "check.h"
 #include "sw_assess.h"
 #include "sw_sim.h"
+#include "unknown_trains.h"
 
-/* The bridge: one 16 m span (16.6 m girder) of a 1.5 m deep box, seven soffit
- * gauges every 2 m and three compression gauges on the top slab (1.45 m above the
- * soffit) at the same sections as three of them. 250 Hz: the speed bands of the
- * kinks reach 100 Hz, enough for a bogie's axles 1.8 m apart at 80 m/s (22 ms). */
-static const char *bridge_yaml =
-    "bridge:\n"
-    "  name: test-short\n"
-    "  section:\n"
-    "    plates:\n"
-    "      - {name: top slab, role: top, width_m: 8.0, thickness_m: 0.3, z_m: 1.35, "
-    "E_Pa: 3.45e10}\n"
-    "      - {name: webs, role: web, width_m: 1.2, thickness_m: 1.0, z_m: 0.7, "
-    "E_Pa: 3.45e10}\n"
-    "      - {name: bottom slab, role: bottom, width_m: 4.0, thickness_m: 0.2, "
-    "z_m: 0.1, E_Pa: 3.45e10}\n"
-    "    mass_kg_m: 14000\n"
-    "    damping_ratio: 0.02\n"
-    "  spans:\n"
-    "    - {length_m: 16.6, span_m: 16.0, bearings: {start: fixed, end: sliding}}\n"
-    "sensors:\n"
-    "  - {id: B02, span: 1, x_m: 2.0, gauge_m: 0.2}\n"
-    "  - {id: B04, span: 1, x_m: 4.0, gauge_m: 0.2}\n"
-    "  - {id: B06, span: 1, x_m: 6.0, gauge_m: 0.2}\n"
-    "  - {id: B08, span: 1, x_m: 8.0, gauge_m: 0.2}\n"
-    "  - {id: B10, span: 1, x_m: 10.0, gauge_m: 0.2}\n"
-    "  - {id: B12, span: 1, x_m: 12.0, gauge_m: 0.2}\n"
-    "  - {id: B14, span: 1, x_m: 14.0, gauge_m: 0.2}\n"
-    "  - {id: T04, span: 1, x_m: 4.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "  - {id: T08, span: 1, x_m: 8.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "  - {id: T12, span: 1, x_m: 12.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "mesh: {max_element_m: 0.4, modes: 6}\n"
-    "records: {rate_hz: 250}\n";
-
-/* A six-axle locomotive (Co'Co': bogies of three axles 1.85 m apart, pivots 11.1 m
- * apart, 22.5 t a axle) and seven four-axle wagons (bogies of 1.8 m, pivots 8.4 m,
- * 14.0 m over buffers, 20 to 22.5 t a axle). */
-static const train_t freight = {
-    "FRT",
-    8,
-    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.0, 20.0, 20.0, 20.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.5, 21.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.5, 20.5, 20.0, 20.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.0, 22.0, 22.0, 22.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.0, 21.0}, {0, 0, 1, 1}}}};
-
-/* A two-car diesel railcar: 24 m cars, bogies of 2.6 m, pivots 15.4 m apart, the
- * powered car 15 t a axle, the trailer 13 t. */
-static const train_t railcar = {"DMU2",
-                                2,
-                                {{24.0, 4, {3.0, 5.6, 18.4, 21.0}, {15.0, 15.0, 15.0, 15.0}, {0, 0, 1, 1}},
-                                 {24.0, 4, {3.0, 5.6, 18.4, 21.0}, {13.0, 13.0, 13.0, 13.0}, {0, 0, 1, 1}}}};
+/* the bridge (the short span) and the trains: unknown_trains.h */
+static const char *bridge_yaml = UNKNOWN_SHORT_SPAN_YAML;
 
 static sw_ctx_t ctx;
 static sw_config_t *cfg_sim; /* the bridge and the test trains: for simulating */
@@ -155,7 +103,7 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   /* the worst spacing and load errors over the axles found */
   double e_sp = 0, e_P = 0, sumP = 0, sumPt = 0;
   size_t bad_bogie = 0, bad_vehicle = 0;
-  size_t it = tt == &railcar;
+  size_t it = tt == unknown_dmu2();
   if (f->n_axles == na) {
     for (size_t a = 0; a < na; a++) {
       if (a) {
@@ -207,14 +155,15 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
    * spacings within the issue's 0.2 m at every speed (measured on these seeds: at 10,
-   * 20 and 40 m/s the freight train's 0.073, 0.086 and 0.079 m, the railcar's 0.022,
-   * 0.036 and 0.030 m; at 80 m/s 0.085-0.161 m and 0.038-0.169 m, their rms over
+   * 20 and 40 m/s the freight train's 0.070, 0.094 and 0.066 m, the railcar's 0.030,
+   * 0.033 and 0.030 m; at 80 m/s 0.085-0.161 m and 0.038-0.169 m, their rms over
    * eight seeds 0.045 and 0.041 m, checked within 0.06 m). Measured with this file's
    * arguments over 32 other seeds each (100-131 and 200-231, both ways): at 80 m/s
    * the worst 0.180 and 0.156 m (freight), 0.157 and 0.186 m (railcar), rms
-   * 0.044-0.045 m and 0.042-0.044 m; at 10-40 m/s the freight train's within 0.19 m,
-   * the railcar's within 0.20 m but for three passages of 160 (0.202 and 0.214 m at
-   * 40 m/s, 0.201 m at 20 m/s). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
+   * 0.044-0.045 m and 0.042-0.044 m; at 10-40 m/s the freight train's within 0.16 m,
+   * the railcar's within 0.13 m (rms 0.024-0.036 m), where two passages of 192 were
+   * at 0.214 and 0.201 m before the speed of lags of few pairs was probed (below,
+   * main). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
    * rms 0.071 and 0.076 m; checked within 0.3 m before): the kernels' rail load
    * spreading at the girder's ends (the speed had been fitted +0.25 to +0.34 % fast
    * without noise, the freight train's wheelbases 0.02 m short; worst 0.22 and 0.25
@@ -251,8 +200,8 @@ static void eight_more_seeds(void) {
   memset(sp_n, 0, sizeof sp_n);
   memset(sp_worst, 0, sizeof sp_worst);
   for (unsigned s = 0; s < 8; s++) {
-    check_passage(&freight, 80, s % 2 ? -1 : 1, 30 + s);
-    check_passage(&railcar, 80, s % 2 ? -1 : 1, 40 + s);
+    check_passage(unknown_freight_short(), 80, s % 2 ? -1 : 1, 30 + s);
+    check_passage(unknown_dmu2(), 80, s % 2 ? -1 : 1, 40 + s);
   }
   for (size_t it = 0; it < 2; it++) {
     double rms = sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN;
@@ -266,8 +215,8 @@ int main(int argc, char **argv) {
   sw_ctx_init(&ctx);
   static char yaml_sim[16384];
   snprintf(yaml_sim, sizeof yaml_sim, "%strains:\n", bridge_yaml);
-  train_yaml(&freight, yaml_sim, sizeof yaml_sim);
-  train_yaml(&railcar, yaml_sim, sizeof yaml_sim);
+  train_yaml(unknown_freight_short(), yaml_sim, sizeof yaml_sim);
+  train_yaml(unknown_dmu2(), yaml_sim, sizeof yaml_sim);
   if (!CHECK_SETUP(sw_config_load_string(&ctx, yaml_sim, strlen(yaml_sim), "test-sim", &cfg_sim), ctx.msg) ||
       !CHECK_SETUP(sw_config_load_string(&ctx, bridge_yaml, strlen(bridge_yaml), "test", &cfg), ctx.msg) ||
       !CHECK_SETUP(sw_train_library_load(&ctx, &lib), ctx.msg) ||
@@ -283,7 +232,7 @@ int main(int argc, char **argv) {
   if (argc >= 5) {
     /* exploring: "TRAIN SPEED SEED0 NSEEDS [NOISE_UE [VERBOSE\n     * [IRREGULAR]]]" (TRAIN 0 the freight
      * train, 1 the railcar), seeds SEED0... both ways in turn */
-    const train_t *tt = atoi(argv[1]) ? &railcar : &freight;
+    const train_t *tt = atoi(argv[1]) ? unknown_dmu2() : unknown_freight_short();
     if (argc >= 6) noise_ue = atof(argv[5]);
     if (argc >= 7) verbose = atoi(argv[6]);
     if (argc >= 8) irregular = atoi(argv[7]);
@@ -291,21 +240,28 @@ int main(int argc, char **argv) {
     int ns = atoi(argv[4]);
     for (int s = 0; s < ns; s++)
       check_passage(tt, atof(argv[2]), s % 2 ? -1 : 1, s0 + (unsigned long long)s);
-    size_t it = tt == &railcar;
+    size_t it = tt == unknown_dmu2();
     printf("%s at %s m/s over %d seeds from %llu: spacings worst %.3f m, rms %.3f m\n", tt->name, argv[2], ns,
            s0, sp_worst[it], sp_n[it] ? sqrt(sp_ss[it] / (double)sp_n[it]) : NAN);
     return check_summary();
   }
   const double speeds[] = {10, 20, 40, 80};
   for (size_t i = 0; i < 4; i++) {
-    check_passage(&freight, speeds[i], i == 2 ? -1 : 1, 10 + i);
-    check_passage(&railcar, speeds[i], i == 1 ? -1 : 1, 20 + i);
+    check_passage(unknown_freight_short(), speeds[i], i == 2 ? -1 : 1, 10 + i);
+    check_passage(unknown_dmu2(), speeds[i], i == 1 ? -1 : 1, 20 + i);
   }
   /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms
    * (measured 0.045 and 0.041 m; 0.075 and 0.077 m before the kernels had the rail's
    * load spreading and the modes). The reduced mode (SW_VALGRIND=1) leaves them out:
    * the same code paths as the four speeds above, statistics only. */
   if (!check_reduced()) eight_more_seeds();
+  /* two passages whose lags' speed was off by 0.60 and 0.98 % (u 0.50 and 0.22 %),
+   * their spacings 0.214 and 0.201 m before the deconvolution probed the speed of
+   * lags of so few pairs (DECONV_SPEED_FEW) */
+  if (!check_reduced()) {
+    check_passage(unknown_dmu2(), 40, 1, 220);
+    check_passage(unknown_dmu2(), 20, 1, 212);
+  }
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(model);
