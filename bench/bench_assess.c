@@ -3,8 +3,10 @@
  * span 2 (10 degrees at each of 32 sensors: 320 degraded models) on 1 and 2
  * threads; and the passage features of a known train (CRH2, by its signature) and
  * of a train in no library (a Co'Co' locomotive and 14 wagons, measured) of about
- * the same length (201 m, 216 m) on span 2 of the preset at 40 m/s. Prints figures
- * only; `bench_assess features` times the passage features alone. */
+ * the same length (201 m, 216 m) on span 2 of the preset at 40 m/s, and on the short
+ * span of the tests of measured trains at 20 and 40 m/s (with a railcar in no library
+ * too). Prints figures only; `bench_assess features` times the passage features
+ * alone. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +17,7 @@
 #include "sw_model.h"
 #include "sw_sim.h"
 
+#include "../tests/unknown_trains.h"
 #include "bench_common.h"
 
 static int cmp_d(const void *a, const void *b) {
@@ -23,26 +26,29 @@ static int cmp_d(const void *a, const void *b) {
 }
 
 /* The median time (s) of sw_extract_features on the passage of train (from cfg and
- * lib) at v over span 2 of model, default noise; 0 on failure. *cpu the median of the
- * thread's CPU time, *found the train named, *method how. */
+ * lib) at v over span `span` (1-based) of model, default noise; 0 on failure. *cpu
+ * the median of the thread's CPU time, *found the train named, *method how. */
 static double features_time(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_library_t *lib,
-                            const sw_bridge_model_t *model, sw_extractor_t *ex, const char *train, double v,
-                            double *cpu, char *found, char *method) {
+                            const sw_bridge_model_t *model, size_t span, sw_extractor_t *ex,
+                            const char *train, double v, double *cpu, char *found, char *method) {
   sw_train_model_t *t = NULL;
   if (sw_train_create(ctx, cfg, lib, train, SW_LOAD_NORMAL, &t) != SW_OK) return 0;
+  double bridge_m = 0;
+  for (size_t i = 0; i < model->n_spans; i++)
+    bridge_m += model->spans[i].length_m;
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
   o.trigger_distance_m = 200;
-  o.window_s = (200 + 3 * 32.7 + t->length_m) / v + 8;
+  o.window_s = (200 + bridge_m + t->length_m) / v + 8;
   sw_sim_t *s = NULL;
   const sw_sim_output_t *out = NULL;
   sw_record_t *r = NULL;
   double med = 0;
-  const sw_span_model_t *sp = &model->spans[1];
+  const sw_span_model_t *sp = &model->spans[span - 1];
   if (sw_sim_create(ctx, model, &o, t->n_axles, &s) == SW_OK && sw_sim_run(s, t, v, 1, NULL, &out) == SW_OK &&
       sw_record_create(ctx, sp->n_sensors, out->n_samples, &r) == SW_OK) {
     snprintf(r->bridge, sizeof r->bridge, "%s", model->name);
-    r->span = 2;
+    r->span = (unsigned)span;
     snprintf(r->passage, sizeof r->passage, "bench");
     snprintf(r->start_utc, sizeof r->start_utc, "2026-11-03T08:00:00Z");
     r->rate_hz = out->rate_hz;
@@ -94,20 +100,17 @@ static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
             200000 + 1000 * (w % 5), 200000 + 1000 * (w % 5), 210000, 210000);
   fclose(mf);
   sw_config_t *cfg_sim = NULL;
-  sw_train_library_t *lib = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_extractor_t *ex = NULL;
-  sw_feature_options_t fo;
-  sw_feature_options_default(&fo);
+  bench_extractor_t b = {NULL, NULL, NULL};
   int rc = 1;
   if (sw_config_load_string(ctx, yaml, strlen(yaml), "bench", &cfg_sim) == SW_OK &&
-      sw_train_library_load(ctx, &lib) == SW_OK &&
-      sw_bridge_model_create(ctx, cfg, NULL, 0, &model) == SW_OK &&
-      sw_extractor_create(ctx, model, lib, &fo, 20000, &ex) == SW_OK) {
+      bench_extractor_open(ctx, cfg, 20000, &b) == SW_OK) {
+    const sw_train_library_t *lib = b.lib;
+    const sw_bridge_model_t *model = b.model;
+    sw_extractor_t *ex = b.ex;
     char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
     double ck = 0, cu = 0;
-    double tk = features_time(ctx, cfg_sim, lib, model, ex, "CRH2", 40, &ck, k_train, k_method);
-    double tu = features_time(ctx, cfg_sim, lib, model, ex, "FRT", 40, &cu, u_train, u_method);
+    double tk = features_time(ctx, cfg_sim, lib, model, 2, ex, "CRH2", 40, &ck, k_train, k_method);
+    double tu = features_time(ctx, cfg_sim, lib, model, 2, ex, "FRT", 40, &cu, u_train, u_method);
     if (tk > 0 && tu > 0) {
       printf("features, known train (CRH2, 201 m, 40 m/s: %s by %s): %8.2f ms (CPU %.2f ms)\n", k_train,
              k_method, 1e3 * tk, 1e3 * ck);
@@ -118,11 +121,51 @@ static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
     }
   }
   if (rc) fprintf(stderr, "bench_assess: %s\n", ctx->msg);
-  sw_extractor_destroy(ex);
-  sw_bridge_model_destroy(model);
-  sw_train_library_destroy(lib);
+  bench_extractor_close(&b);
   sw_config_destroy(cfg_sim);
   free(yaml);
+  return rc;
+}
+
+/* Known and unknown trains' features on the short span of the tests of measured
+ * trains (ten gauges over 16 m: the gauge-pair lags are few, so the deconvolution
+ * searches the speed of every measured train); returns non-zero on failure. */
+static int bench_unknown_short(sw_ctx_t *ctx) {
+  static char yaml[16384] = UNKNOWN_SHORT_SPAN_YAML "trains:\n";
+  train_yaml(unknown_freight_long(), yaml, sizeof yaml);
+  train_yaml(unknown_dmu2(), yaml, sizeof yaml);
+  sw_config_t *cfg = NULL, *cfg_sim = NULL;
+  bench_extractor_t b = {NULL, NULL, NULL};
+  int rc = 1;
+  if (sw_config_load_string(ctx, yaml, strlen(yaml), "bench-short-sim", &cfg_sim) == SW_OK &&
+      sw_config_load_string(ctx, UNKNOWN_SHORT_SPAN_YAML, strlen(UNKNOWN_SHORT_SPAN_YAML), "bench-short",
+                            &cfg) == SW_OK &&
+      bench_extractor_open(ctx, cfg, 20000, &b) == SW_OK) {
+    const sw_train_library_t *lib = b.lib;
+    const sw_bridge_model_t *model = b.model;
+    sw_extractor_t *ex = b.ex;
+    rc = 0;
+    static const double speeds[] = {20, 40};
+    for (size_t k = 0; k < 2 && !rc; k++) {
+      char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
+      char d_train[SW_ID_MAX] = "", d_method[64] = "";
+      double ck = 0, cu = 0, cd = 0, v = speeds[k];
+      double tk = features_time(ctx, cfg_sim, lib, model, 1, ex, "CRH2", v, &ck, k_train, k_method);
+      double tu = features_time(ctx, cfg_sim, lib, model, 1, ex, "FRT", v, &cu, u_train, u_method);
+      double td = features_time(ctx, cfg_sim, lib, model, 1, ex, "DMU2", v, &cd, d_train, d_method);
+      if (!(tk > 0 && tu > 0 && td > 0)) {
+        rc = 1;
+        break;
+      }
+      printf("short span (16 m, 10 gauges) at %.0f m/s: known CRH2 (201 m: %s by %s) CPU %.2f ms; unknown "
+             "FRT (216 m: %s, %s) CPU %.2f ms, %.2f times; unknown DMU2 (48 m: %s) CPU %.2f ms\n",
+             v, k_train, k_method, 1e3 * ck, u_train, u_method, 1e3 * cu, cu / ck, d_train, 1e3 * cd);
+    }
+  }
+  if (rc) fprintf(stderr, "bench_assess: %s\n", ctx->msg);
+  bench_extractor_close(&b);
+  sw_config_destroy(cfg);
+  sw_config_destroy(cfg_sim);
   return rc;
 }
 
@@ -131,7 +174,7 @@ int main(int argc, char **argv) {
   sw_ctx_init(&ctx);
   sw_config_t *cfg = NULL;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) != SW_OK) return 1;
-  if (bench_unknown(&ctx, cfg)) return 1;
+  if (bench_unknown(&ctx, cfg) || bench_unknown_short(&ctx)) return 1;
   if (argc > 1 && strcmp(argv[1], "features") == 0) { /* the passage features only */
     sw_config_destroy(cfg);
     return 0;

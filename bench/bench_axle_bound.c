@@ -45,7 +45,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../tests/axle_trains.h"
+#include "../tests/unknown_trains.h"
 #include "bench_common.h"
 
 #define N_DRAWS 2000
@@ -60,81 +60,8 @@
 static const double speeds[] = {10, 20, 40, 80};
 #define N_SPEEDS (sizeof speeds / sizeof *speeds)
 
-/* ---- the trains, as tests/test_unknown_long.c and tests/test_unknown_train.c define them ---- */
-
-#define RC_CAR(t)                                                                                            \
-  {                                                                                                          \
-    24.0, 4, {3.0, 5.6, 18.4, 21.0}, {t, t, t, t}, { 0, 0, 1, 1 }                                            \
-  }
-static const train_t rc2 = {"RC2", 2, {RC_CAR(15.0), RC_CAR(13.0)}};
-static const train_t rc3 = {"RC3", 3, {RC_CAR(15.0), RC_CAR(13.0), RC_CAR(14.0)}};
-#define WAGON(t)                                                                                             \
-  {                                                                                                          \
-    14.0, 4, {1.9, 3.7, 10.3, 12.1}, {t, t, 21.4, 21.4}, { 0, 0, 1, 1 }                                      \
-  }
-static const train_t frt62 = {
-    "FRT (62 axles)",
-    15,
-    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7),
-     WAGON(20.8),
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7),
-     WAGON(20.8),
-     WAGON(20.4),
-     WAGON(20.5),
-     WAGON(20.6),
-     WAGON(20.7)}};
-static const train_t frt34 = {
-    "FRT (34 axles)",
-    8,
-    {{20.0, 6, {2.6, 4.45, 6.3, 13.7, 15.55, 17.4}, {22.5, 22.5, 22.5, 22.5, 22.5, 22.5}, {0, 0, 0, 1, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.0, 20.0, 20.0, 20.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.5, 21.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.5, 22.5, 22.5, 22.5}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {20.5, 20.5, 20.0, 20.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {22.0, 22.0, 22.0, 22.0}, {0, 0, 1, 1}},
-     {14.0, 4, {1.9, 3.7, 10.3, 12.1}, {21.0, 21.0, 21.0, 21.0}, {0, 0, 1, 1}}}};
-static const train_t dmu2 = {"DMU2",
-                             2,
-                             {{24.0, 4, {3.0, 5.6, 18.4, 21.0}, {15.0, 15.0, 15.0, 15.0}, {0, 0, 1, 1}},
-                              {24.0, 4, {3.0, 5.6, 18.4, 21.0}, {13.0, 13.0, 13.0, 13.0}, {0, 0, 1, 1}}}};
-
-/* The 16 m span of tests/test_unknown_train.c. */
-static const char *short_yaml =
-    "bridge:\n"
-    "  name: test-short\n"
-    "  section:\n"
-    "    plates:\n"
-    "      - {name: top slab, role: top, width_m: 8.0, thickness_m: 0.3, z_m: 1.35, "
-    "E_Pa: 3.45e10}\n"
-    "      - {name: webs, role: web, width_m: 1.2, thickness_m: 1.0, z_m: 0.7, "
-    "E_Pa: 3.45e10}\n"
-    "      - {name: bottom slab, role: bottom, width_m: 4.0, thickness_m: 0.2, "
-    "z_m: 0.1, E_Pa: 3.45e10}\n"
-    "    mass_kg_m: 14000\n"
-    "    damping_ratio: 0.02\n"
-    "  spans:\n"
-    "    - {length_m: 16.6, span_m: 16.0, bearings: {start: fixed, end: sliding}}\n"
-    "sensors:\n"
-    "  - {id: B02, span: 1, x_m: 2.0, gauge_m: 0.2}\n"
-    "  - {id: B04, span: 1, x_m: 4.0, gauge_m: 0.2}\n"
-    "  - {id: B06, span: 1, x_m: 6.0, gauge_m: 0.2}\n"
-    "  - {id: B08, span: 1, x_m: 8.0, gauge_m: 0.2}\n"
-    "  - {id: B10, span: 1, x_m: 10.0, gauge_m: 0.2}\n"
-    "  - {id: B12, span: 1, x_m: 12.0, gauge_m: 0.2}\n"
-    "  - {id: B14, span: 1, x_m: 14.0, gauge_m: 0.2}\n"
-    "  - {id: T04, span: 1, x_m: 4.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "  - {id: T08, span: 1, x_m: 8.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "  - {id: T12, span: 1, x_m: 12.0, fibre: \"1.45\", gauge_m: 0.2}\n"
-    "mesh: {max_element_m: 0.4, modes: 6}\n"
-    "records: {rate_hz: 250}\n";
+/* the trains and the 16 m span of tests/test_unknown_long.c and tests/test_unknown_train.c:
+ * ../tests/unknown_trains.h */
 
 /* ---- the girder's strain ---- */
 
@@ -652,12 +579,17 @@ static bool print_girder(const girder_t *g, const train_t *const *trains, size_t
       resid = fmax(resid, fmax(w.resid, m.resid));
       /* the worst error scales with σ: the noise at which 9 of 10 passages have every
        * spacing within GOAL_M */
+      size_t n_axles = 0;
+      for (size_t c = 0; c < trains[t]->n_cars; c++)
+        n_axles += trains[t]->car[c].n;
+      char label[32];
+      snprintf(label, sizeof label, "%s (%zu axles)", trains[t]->name, n_axles);
       printf(
           "%-15s %5.0f   %6.3f %5.1f   %6.3f  %6.3f  %6.3f %6.3f   %6.3f %6.3f  %5.3f  %5.2f      %6.3f     "
           "%6.3f  %6.3f  %6.3f   %6.3f %6.3f  %5.3f  %5.2f\n",
-          trains[t]->name, speeds[k], w.sv_pct, GOAL_V_PCT / w.sv_pct, w.s_med, w.s_max, w.s_rms,
-          w.s_wheelbase, w.w_med, w.w_p90, w.p_all, g->sigma_ue * GOAL_M / w.w_p90, w.s_spacing_lk, m.sv_pct,
-          m.s_med, m.s_rms, m.w_med, m.w_p90, m.p_all, g->sigma_ue * GOAL_M / m.w_p90);
+          label, speeds[k], w.sv_pct, GOAL_V_PCT / w.sv_pct, w.s_med, w.s_max, w.s_rms, w.s_wheelbase,
+          w.w_med, w.w_p90, w.p_all, g->sigma_ue * GOAL_M / w.w_p90, w.s_spacing_lk, m.sv_pct, m.s_med,
+          m.s_rms, m.w_med, m.w_p90, m.p_all, g->sigma_ue * GOAL_M / m.w_p90);
     }
   printf(
       "(2%%/σv: the issue's 2 %% in σ of the speed; σs: σ of the spacings (m), median, largest and rms over "
@@ -683,7 +615,8 @@ int main(int argc, char **argv) {
   sw_feature_options_t fo;
   sw_feature_options_default(&fo);
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg_long) != SW_OK ||
-      sw_config_load_string(&ctx, short_yaml, strlen(short_yaml), "bench-short", &cfg_short) != SW_OK ||
+      sw_config_load_string(&ctx, UNKNOWN_SHORT_SPAN_YAML, strlen(UNKNOWN_SHORT_SPAN_YAML), "bench-short",
+                            &cfg_short) != SW_OK ||
       sw_bridge_model_create(&ctx, cfg_long, NULL, 0, &m_long) != SW_OK ||
       sw_bridge_model_create(&ctx, cfg_short, NULL, 0, &m_short) != SW_OK ||
       girder_init(&ctx, "the preset's 32 m box girder (span 2)", sw_bridge_span(m_long, 2),
@@ -697,11 +630,11 @@ int main(int argc, char **argv) {
   printf("influence lines against static solutions of 1 kN at L/8 ... 7L/8: largest difference %.1e (32 m), "
          "%.1e (16 m) of the largest strain\n",
          girder_check(&ctx, &g_long), girder_check(&ctx, &g_short));
-  static const train_t *const long_trains[] = {&rc2, &rc3, &frt62};
-  static const train_t *const short_trains[] = {&frt34, &dmu2};
+  const train_t *const long_trains[] = {unknown_rc2(), unknown_rc3(), unknown_freight_long()};
+  const train_t *const short_trains[] = {unknown_freight_short(), unknown_dmu2()};
   if (!print_girder(&g_long, long_trains, 3, dir) || !print_girder(&g_short, short_trains, 2, dir)) goto done;
   printf("\n");
-  if (!ml_check(&ctx, &g_long, &rc2, 40, dir, ML_TRIALS)) goto done;
+  if (!ml_check(&ctx, &g_long, unknown_rc2(), 40, dir, ML_TRIALS)) goto done;
   rc = 0;
 done:
   if (rc)

@@ -15,6 +15,8 @@
 #include "sw_model.h"
 #include "sw_sim.h"
 
+#include "bench_common.h"
+
 #define BENCH_REPS 9
 
 static int cmp_d(const void *a, const void *b) {
@@ -98,16 +100,13 @@ int main(void) {
   sw_ctx_t ctx;
   sw_ctx_init(&ctx);
   sw_config_t *cfg = NULL;
-  sw_train_library_t *lib = NULL;
-  sw_bridge_model_t *model = NULL;
-  sw_extractor_t *ex = NULL;
-  sw_feature_options_t fo;
-  sw_feature_options_default(&fo);
+  bench_extractor_t b = {NULL, NULL, NULL};
   int rc = 1;
   if (sw_config_load_preset(&ctx, "yang-zhuang", &cfg) == SW_OK &&
-      sw_train_library_load(&ctx, &lib) == SW_OK &&
-      sw_bridge_model_create(&ctx, cfg, NULL, 0, &model) == SW_OK &&
-      sw_extractor_create(&ctx, model, lib, &fo, 40000, &ex) == SW_OK) {
+      bench_extractor_open(&ctx, cfg, 40000, &b) == SW_OK) {
+    const sw_train_library_t *lib = b.lib;
+    const sw_bridge_model_t *model = b.model;
+    sw_extractor_t *ex = b.ex;
     printf("median of %d extractions of one passage over span 2, one core (goal: weighing <= 5 ms)\n",
            BENCH_REPS);
     const char *trains[] = {"CRH2", "CRH380A"};
@@ -119,9 +118,7 @@ int main(void) {
   } else {
     fprintf(stderr, "bench_weigh: %s\n", ctx.msg);
   }
-  sw_extractor_destroy(ex);
-  sw_bridge_model_destroy(model);
-  sw_train_library_destroy(lib);
+  bench_extractor_close(&b);
   sw_config_destroy(cfg);
   return rc;
 }
