@@ -723,6 +723,16 @@ static bool deconv_try_fewer(const deconv_trial_t *t, size_t k, double *qp, doub
   return true;
 }
 
+/* The na − 1 axles kept by deconv_try_fewer (bp, bP; their residual r_best) in place
+ * of the na (pos, P; *ssr). Returns na − 1. */
+static size_t deconv_take_fewer(size_t na, double *pos, double *P, const double *bp, const double *bP,
+                                double *ssr, double r_best) {
+  memcpy(pos, bp, (na - 1) * sizeof *pos);
+  memcpy(P, bP, (na - 1) * sizeof *P);
+  *ssr = r_best;
+  return na - 1;
+}
+
 /* Of the na refined axles (grid places pos, loads P; *ssr the squared residual they
  * leave) two neighbours closer than a bogie that carry under DECONV_TRY_LOAD median
  * loads between them are tried as one (at their load-weighted place, all axles
@@ -751,10 +761,7 @@ static size_t deconv_merge_light(const deconv_trial_t *t, size_t na, double *pos
       if (deconv_try_fewer(t, k, qp, qP, *ssr, &least, &r_best, bp, bP, line, work)) best = a;
     }
     if (best == na) break;
-    na--;
-    memcpy(pos, bp, na * sizeof *pos);
-    memcpy(P, bP, na * sizeof *P);
-    *ssr = r_best;
+    na = deconv_take_fewer(na, pos, P, bp, bP, ssr, r_best);
   }
   return na;
 }
@@ -815,10 +822,7 @@ static size_t deconv_merge_triple(const deconv_trial_t *t, size_t na, double *po
       if (deconv_try_fewer(t, k, qp, qP, *ssr, &least, &r_best, bp, bP, line, work)) best = a;
     }
     if (best == na) break;
-    na--;
-    memcpy(pos, bp, na * sizeof *pos);
-    memcpy(P, bP, na * sizeof *P);
-    *ssr = r_best;
+    na = deconv_take_fewer(na, pos, P, bp, bP, ssr, r_best);
   }
   return na;
 }
