@@ -26,16 +26,16 @@ static int cmp_d(const void *a, const void *b) {
 }
 
 /* The median time (s) of sw_extract_features on the passage of train (from cfg and
- * lib) at v over span `span` (1-based) of model, default noise; 0 on failure. *cpu
- * the median of the thread's CPU time, *found the train named, *method how. */
+ * lib) at v over span `span` (1-based) of model, a bridge of bridge_m (m; the record
+ * long enough for the train to cross it), default noise; 0 on failure. *cpu the
+ * median of the thread's CPU time, *found the train named, *method how. A record a
+ * sample longer or shorter moves the known train's time by some 5 % (the signature
+ * fit's iterations), so the preset's length is as it always was. */
 static double features_time(sw_ctx_t *ctx, const sw_config_t *cfg, const sw_train_library_t *lib,
-                            const sw_bridge_model_t *model, size_t span, sw_extractor_t *ex,
+                            const sw_bridge_model_t *model, size_t span, double bridge_m, sw_extractor_t *ex,
                             const char *train, double v, double *cpu, char *found, char *method) {
   sw_train_model_t *t = NULL;
   if (sw_train_create(ctx, cfg, lib, train, SW_LOAD_NORMAL, &t) != SW_OK) return 0;
-  double bridge_m = 0;
-  for (size_t i = 0; i < model->n_spans; i++)
-    bridge_m += model->spans[i].length_m;
   sw_sim_options_t o;
   sw_sim_options_default(cfg, &o);
   o.trigger_distance_m = 200;
@@ -109,8 +109,8 @@ static int bench_unknown(sw_ctx_t *ctx, const sw_config_t *cfg) {
     sw_extractor_t *ex = b.ex;
     char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
     double ck = 0, cu = 0;
-    double tk = features_time(ctx, cfg_sim, lib, model, 2, ex, "CRH2", 40, &ck, k_train, k_method);
-    double tu = features_time(ctx, cfg_sim, lib, model, 2, ex, "FRT", 40, &cu, u_train, u_method);
+    double tk = features_time(ctx, cfg_sim, lib, model, 2, 3 * 32.7, ex, "CRH2", 40, &ck, k_train, k_method);
+    double tu = features_time(ctx, cfg_sim, lib, model, 2, 3 * 32.7, ex, "FRT", 40, &cu, u_train, u_method);
     if (tk > 0 && tu > 0) {
       printf("features, known train (CRH2, 201 m, 40 m/s: %s by %s): %8.2f ms (CPU %.2f ms)\n", k_train,
              k_method, 1e3 * tk, 1e3 * ck);
@@ -150,9 +150,9 @@ static int bench_unknown_short(sw_ctx_t *ctx) {
       char k_train[SW_ID_MAX] = "", k_method[64] = "", u_train[SW_ID_MAX] = "", u_method[64] = "";
       char d_train[SW_ID_MAX] = "", d_method[64] = "";
       double ck = 0, cu = 0, cd = 0, v = speeds[k];
-      double tk = features_time(ctx, cfg_sim, lib, model, 1, ex, "CRH2", v, &ck, k_train, k_method);
-      double tu = features_time(ctx, cfg_sim, lib, model, 1, ex, "FRT", v, &cu, u_train, u_method);
-      double td = features_time(ctx, cfg_sim, lib, model, 1, ex, "DMU2", v, &cd, d_train, d_method);
+      double tk = features_time(ctx, cfg_sim, lib, model, 1, 16.7, ex, "CRH2", v, &ck, k_train, k_method);
+      double tu = features_time(ctx, cfg_sim, lib, model, 1, 16.7, ex, "FRT", v, &cu, u_train, u_method);
+      double td = features_time(ctx, cfg_sim, lib, model, 1, 16.7, ex, "DMU2", v, &cd, d_train, d_method);
       if (!(tk > 0 && tu > 0 && td > 0)) {
         rc = 1;
         break;
