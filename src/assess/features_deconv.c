@@ -1207,7 +1207,7 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
   }
   /* r(v0 + k h) = r0 + b k + c2 k² */
   double b = 0.5 * (r[2] - r[0]), c2 = 0.5 * (r[0] + r[2]) - r[1], k_min = c2 > 0 ? -b / (2 * c2) : NAN;
-  double rmin = r[1] - b * b / (4 * c2);
+  double rmin = c2 > 0 ? r[1] - b * b / (4 * c2) : NAN;
   if (!isfinite(k_min) || fabs(k_min) > 1 || !(rmin > 0)) {
     *np_v = 0;
     return SW_OK;
