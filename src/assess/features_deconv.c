@@ -849,6 +849,16 @@ static bool deconv_grid(const sw_extractor_t *x, const sw_span_model_t *sp, int 
   return true;
 }
 
+/* The room of the scratch line of a deconvolution of grid dc over nh channels: a
+ * kernel at every sample, or the modes' strain shapes (deconv_modes, deconv_residual),
+ * or with dc->dyn the modes' dynamic parts (deconv_kernels); and the strain on the
+ * grid (deconv_normal). */
+static size_t deconv_line_room(const deconv_t *dc, size_t nh) {
+  size_t nl = (dc->nd - 1) * dc->s + 1, room = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
+  if (dc->dyn) room = nl * (PROJ_MAX_M + 1);
+  return room > dc->J + dc->nd ? room : dc->J + dc->nd;
+}
+
 /* The low-pass of dc: x->lp and x->yl while that keeps axles axle_min_gap_m apart
  * within twice its band, as the layout fit's (layout_band); above (48 m/s with the
  * defaults), the strain of the channels chs over [w0, w1) and LAYOUT_PAD_S either
@@ -933,9 +943,7 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   if (!deconv_grid(x, sp, dir, v, w0, w1, ext, &dc)) return SW_OK;
   sw_status_t sb = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
   if (sb != SW_OK) return sb;
-  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
-  if (dc.dyn) nline = nl * (PROJ_MAX_M + 1);           /* the modes' dynamic parts (deconv_kernels) */
-  nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd; /* also the strain on the grid */
+  size_t nline = deconv_line_room(&dc, nh);
   size_t nw = nh * dc.nd + nline + dc.nd + 2 * dc.J + DECONV_MAX_ACTIVE * (DECONV_MAX_ACTIVE + 3);
   double *c = sw_calloc(ctx, nw, sizeof *c);
   size_t *act = sw_calloc(ctx, DECONV_MAX_ACTIVE, sizeof *act);
@@ -1136,8 +1144,7 @@ static sw_status_t deconv_held_share(sw_ctx_t *ctx, sw_extractor_t *x, const sw_
   if (!deconv_grid(x, sp, dir, v, w0, w1, 0, &dc)) return SW_OK;
   sw_status_t st = deconv_band(ctx, x, chs, nh, n, w0, w1, v, &dc);
   if (st != SW_OK) return st;
-  size_t nl = (dc.nd - 1) * dc.s + 1, nline = nl > nh * (PROJ_MAX_M + 1) ? nl : nh * (PROJ_MAX_M + 1);
-  nline = nline > dc.J + dc.nd ? nline : dc.J + dc.nd;
+  size_t nline = deconv_line_room(&dc, nh);
   double *c = sw_calloc(ctx, nh * dc.nd + nline + dc.nd + dc.J + na * na + na, sizeof *c);
   bool *need = sw_calloc(ctx, dc.J, sizeof *need);
   if (!c || !need) {
@@ -1233,7 +1240,8 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
                               size_t *np_v, double *t_v, double *P_v) {
   *np_v = 0;
   if (!lag->ok) return SW_OK;
-  if (!feat_lags_uncertain(lag) && !(lag->u > DECONV_SPEED_REL * lag->v)) {
+  bool uncertain = feat_lags_uncertain(lag);
+  if (!uncertain && !(lag->u > DECONV_SPEED_REL * lag->v)) {
     if (!(lag->n_pairs < DECONV_SPEED_FEW)) return SW_OK;
     sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v);
     if (st != SW_OK || *np_v) return st;
@@ -1242,9 +1250,9 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   size_t m = 0, na;
   /* the scan's width from the pairs' spread where that asked for the search (as it was
    * tuned on the short span), else from the lags' u */
-  double u_scan = feat_lags_uncertain(lag) ? lag->u_pairs : lag->u;
+  double u_scan = uncertain ? lag->u_pairs : lag->u;
   double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
-  int nn = feat_lags_uncertain(lag) ? DECONV_SPEED_N : DECONV_SPEED_N_U;
+  int nn = uncertain ? DECONV_SPEED_N : DECONV_SPEED_N_U;
   double step = hw / nn;
   size_t best = 0;
   for (int k = -nn; k <= nn; k++, m++) {
