@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 static int check_passed_, check_failed_;
@@ -116,10 +117,33 @@ static inline void check_remove_dir(const char *dir) {
   rmdir(dir);
 }
 
+/* In the reduced mode (memcheck, above): waits up to a minute until the program's own
+ * thread is the only one left. Pango 1.50 sorts each font pattern's fallbacks in a
+ * detached thread that holds a reference to the font map, and memcheck runs one thread
+ * at a time, not fairly: a sorting thread can starve behind the main thread and still
+ * be running when the program ends, and memcheck then finds that font map's caches
+ * unreachable (test_template failed so in CI once, and here once in some 56 runs).
+ * Sleeping lets it finish. The programs memcheck runs start no thread of their own
+ * that outlives its work, and the reference BLAS starts none. */
+static inline void check_threads_end(void) {
+  if (!check_reduced()) return;
+  for (int tries = 0; tries < 600; tries++) {
+    DIR *d = opendir("/proc/self/task");
+    if (!d) return;
+    int n = 0;
+    for (struct dirent *e; (e = readdir(d));)
+      if (e->d_name[0] != '.') n++;
+    closedir(d);
+    if (n <= 1) return;
+    nanosleep(&(struct timespec){0, 100000000}, NULL);
+  }
+}
+
 /* Ends a test program: prints the counts and returns its exit status, non-zero when a
  * check failed or when no check ran at all (a program that tested nothing has not
- * passed). */
+ * passed). Under memcheck, threads of the libraries still running are waited for first. */
 static inline int check_summary(void) {
+  check_threads_end();
   printf("%d passed, %d failed\n", check_passed_, check_failed_);
   if (check_passed_ + check_failed_ == 0) {
     fprintf(stderr, "no check ran\n");
