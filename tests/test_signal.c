@@ -1,6 +1,6 @@
 /* Tests of the signal module against closed forms and properties: DFT definition,
- * linearity and Parseval; amplitude scaling; log-parabolic peak interpolation against
- * its prediction from the analytic Hann kernel; half-power damping of a free decay;
+ * linearity and Parseval; correlations by FFT against direct sums; amplitude scaling; log-parabolic peak
+ * interpolation against its prediction from the analytic Hann kernel; half-power damping of a free decay;
  * exact removal of polynomial trends; Butterworth gains and zero phase; the damped-sine
  * fit on synthetic free vibration, clean and noisy; determinism; error paths. */
 #include <stdint.h>
@@ -149,6 +149,75 @@ static void test_fft_good_size_and_window(void) {
   CHECK_ABS(w[32], 1, 1e-15);
   sw_window_fill(SW_WINDOW_RECT, 64, w);
   CHECK_ABS(w[17], 1, 0);
+}
+
+/* The FFT sums of correlations (sw_corr) against the direct sums written here, over
+ * several channels and sizes (a kernel as long as the signal, a one-sample kernel,
+ * sizes just past a power of two, autocorrelations alone), the same bits on a second run, a transform within
+ * the workspace exactly, and the errors. */
+static void test_corr(void) {
+  sw_ctx_t ctx;
+  sw_ctx_init(&ctx);
+  sw_corr_t *w = NULL;
+  CHECK(sw_corr_create(&ctx, 4000, &w) == SW_OK);
+  static const size_t sizes[][3] = {{745, 1924, 745}, {1, 300, 1},     {65, 65, 65}, {216, 1606, 200},
+                                    {3, 1, 2},        {2048, 1, 2048}, {100, 0, 100}};
+  rng_t r = {42};
+  double worst = 0;
+  for (size_t k = 0; k < sizeof sizes / sizeof *sizes; k++) {
+    size_t nc = sizes[k][0], nb = sizes[k][1], nr = sizes[k][2], nh = 3, ny = nb + nc - 1;
+    double *c = malloc(nh * nc * sizeof *c), *y = malloc(nh * ny * sizeof *y);
+    double *b = malloc((nb + 1) * sizeof *b), *rr = malloc(nr * sizeof *rr),
+           *b2 = malloc((nb + 1) * sizeof *b2), *r2 = malloc(nr * sizeof *r2);
+    for (size_t i = 0; i < nh * nc; i++)
+      c[i] = rng_gauss(&r) + 2; /* not zero-mean: the sums' rounding at their largest */
+    for (size_t i = 0; i < nh * ny; i++)
+      y[i] = rng_gauss(&r);
+    for (int rep = 0; rep < 2; rep++) {
+      CHECK(sw_corr_begin(&ctx, w, nc, nb, nr) == SW_OK);
+      for (size_t q = 0; q < nh; q++)
+        sw_corr_add(w, c + q * nc, nb ? y + q * ny : NULL); /* no signal for no lags */
+      sw_corr_end(w, nb ? (rep ? b2 : b) : NULL, rep ? r2 : rr);
+    }
+    CHECK(memcmp(b, b2, nb * sizeof *b) == 0 && memcmp(rr, r2, nr * sizeof *rr) == 0);
+    double eb = 0, er = 0, sb = 1e-300, sr = 0;
+    for (size_t j = 0; j < nb; j++) {
+      double d = 0, a = 0;
+      for (size_t q = 0; q < nh; q++)
+        for (size_t i = 0; i < nc; i++) {
+          d += c[q * nc + i] * y[q * ny + j + i];
+          a += fabs(c[q * nc + i] * y[q * ny + j + i]);
+        }
+      eb = fmax(eb, fabs(b[j] - d));
+      sb = fmax(sb, a);
+    }
+    for (size_t l = 0; l < nr; l++) {
+      double d = 0;
+      for (size_t q = 0; q < nh; q++)
+        for (size_t i = 0; i + l < nc; i++)
+          d += c[q * nc + i] * c[q * nc + i + l];
+      er = fmax(er, fabs(rr[l] - d));
+      sr = fmax(sr, fabs(d));
+    }
+    /* within a few hundred ulps of the largest sum of magnitudes */
+    CHECK(eb <= 1e-13 * sb);
+    CHECK(er <= 1e-13 * sr);
+    worst = fmax(worst, fmax(eb / sb, er / sr));
+    free(c), free(y), free(b), free(rr), free(b2), free(r2);
+  }
+  printf("correlations by FFT: worst error %.2g of the largest sum\n", worst);
+  /* 4096, the workspace's length, is a transform it holds: 2048 lags of a kernel of 2049 */
+  CHECK(sw_corr_begin(&ctx, w, 2049, 2048, 1) == SW_OK);
+  CHECK(sw_corr_begin(&ctx, w, 2049, 2049, 1) == SW_EDATA);
+  CHECK_CONTAINS(ctx.msg, "within 4096");
+  sw_ctx_init(&ctx);
+  CHECK(sw_corr_begin(&ctx, w, 0, 10, 0) == SW_EDATA);
+  sw_ctx_init(&ctx);
+  CHECK(sw_corr_begin(&ctx, w, 10, 10, 11) == SW_EDATA);
+  sw_corr_destroy(w);
+  sw_corr_destroy(NULL);
+  sw_ctx_init(&ctx);
+  CHECK(sw_corr_create(&ctx, 1, &w) == SW_EDATA && w == NULL);
 }
 
 static void test_amplitude_scaling(void) {
@@ -820,6 +889,7 @@ static void test_dsfit_errors(void) {
 int main(void) {
   test_fft_definition_linearity_parseval();
   test_fft_good_size_and_window();
+  test_corr();
   test_amplitude_scaling();
   test_peak_interpolation();
   test_half_power_damping();

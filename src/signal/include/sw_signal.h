@@ -66,6 +66,38 @@ sw_status_t sw_fft_forward(sw_ctx_t *ctx, sw_fft_t *fft, const double *x, size_t
 sw_status_t sw_fft_amplitude(sw_ctx_t *ctx, sw_fft_t *fft, const double *x, size_t n_x, sw_window_t w,
                              double *amp);
 
+/* ----------------------------------------------------------- correlations ---- */
+
+/* Sums over channels of the correlations of kernels with signals and of the kernels'
+ * autocorrelations, by real FFTs: FFTW r2c and c2r plans of every power of two from
+ * 64 up to the length given at creation, made there with FFTW_ESTIMATE (so results are
+ * the same bits on every run, and no plan is made afterwards: the workspace may be
+ * used in a thread once created). Each sum costs O(N log N) a channel for transforms
+ * of N ≥ the signal's length, where the direct sums cost the kernel's length times the
+ * signal's. Opaque. */
+typedef struct sw_corr sw_corr_t;
+
+/* Creates a workspace for transforms of up to the least power of two ≥ n_max (n_max ≥
+ * 2, ≤ INT_MAX). Caller destroys with sw_corr_destroy. */
+sw_status_t sw_corr_create(sw_ctx_t *ctx, size_t n_max, sw_corr_t **out);
+/* Frees a workspace; accepts NULL. */
+void sw_corr_destroy(sw_corr_t *w);
+
+/* Starts the sums for kernels of nc ≥ 1 samples, correlations of nb lags and
+ * autocorrelations of nr ≤ nc lags: the transform is the least power of two ≥ nb + nc −
+ * 1 and ≥ nc + nr − 1 (no lag wraps around). SW_EDATA when that exceeds the
+ * workspace's length, or nc is 0. */
+sw_status_t sw_corr_begin(sw_ctx_t *ctx, sw_corr_t *w, size_t nc, size_t nb, size_t nr);
+/* Adds a channel to the sums begun: kernel c (nc samples) and signal y (nb + nc − 1
+ * samples; y[j + d] meets c[d]; not read, and may be NULL, when nb is 0). */
+void sw_corr_add(sw_corr_t *w, const double *c, const double *y);
+/* Ends the sums: b[j] = Σ_channels Σ_d c[d] y[j + d] for j < nb and r[l] = Σ_channels
+ * Σ_d c[d] c[d + l] for l < nr (c taken as 0 past nc; b not written, and may be
+ * NULL, when nb is 0), to rounding of the order of
+ * the machine epsilon times log2 N times the sums of |c| |y| and c² (the direct sums'
+ * own rounding is of that order too). */
+void sw_corr_end(sw_corr_t *w, double *b, double *r);
+
 /* ---------------------------------------------------------- spectral peak ---- */
 
 typedef struct sw_peak {
