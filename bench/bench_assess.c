@@ -158,8 +158,10 @@ static int bench_unknown_short(sw_ctx_t *ctx) {
         break;
       }
       printf("short span (16 m, 10 gauges) at %.0f m/s: known CRH2 (201 m: %s by %s) CPU %.2f ms; unknown "
-             "FRT (216 m: %s, %s) CPU %.2f ms, %.2f times; unknown DMU2 (48 m: %s) CPU %.2f ms\n",
-             v, k_train, k_method, 1e3 * ck, u_train, u_method, 1e3 * cu, cu / ck, d_train, 1e3 * cd);
+             "FRT (216 m: %s, %s) CPU %.2f ms, %.2f times; unknown DMU2 (48 m: %s, %s) CPU %.2f ms, %.2f "
+             "times\n",
+             v, k_train, k_method, 1e3 * ck, u_train, u_method, 1e3 * cu, cu / ck, d_train, d_method,
+             1e3 * cd, cd / ck);
     }
   }
   if (rc) fprintf(stderr, "bench_assess: %s\n", ctx->msg);

@@ -95,6 +95,7 @@ struct sw_extractor {
   double weigh_s; /* the time spent weighing (sw_extractor_weigh_seconds) */
   double infl_s;  /* ... making influence-line sums (sw_extractor_infl_seconds) */
   sw_dsfit_t *fit;
+  sw_corr_t *corr; /* the deconvolution's normal equations (deconv_normal) */
   double *y, *yl, *kink, *tmp, *stack, *pred;
   double *lag;    /* the curvature second differences of the lag speed, channel-major; before
                    * them, scratch of the passage's detection (energy_activity, measure_signs) */
@@ -111,7 +112,13 @@ struct sw_extractor {
   sw_filter_t *fit_lp[LAYOUT_BANDS]; /* the layout fit's wider low-passes, at fit_hz */
   double fit_hz[LAYOUT_BANDS];
   size_t n_fit_bands;
-  double *yf;       /* the strain low-passed by one of them, channel-major (layout_band) */
+  double *yf; /* the strain low-passed by one of them, channel-major (feat_lowpass_yf) */
+  struct {    /* what x->yf holds while a speed search keeps it (feat_lowpass_yf) */
+    const sw_filter_t *lp;
+    const size_t *ch;
+    size_t nc, n, a, e;
+    bool keep, valid;
+  } yf_is;
   fatigue_ws_t fat; /* the fatigue counting's (fatigue_count.c), with fatigue details only */
 };
 
@@ -155,6 +162,12 @@ double feat_kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm);
 bool feat_modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm);
 void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride);
 double feat_dot4(const double *a, const double *b, size_t m);
+/* The strain x->y of the channels ch (nc) of a record of n samples over [a, e)
+ * low-passed by lp into x->yf. While x->yf_is.keep (a speed search, whose
+ * deconvolutions low-pass the same strain at every speed) a call like the last is
+ * not filtered again. */
+sw_status_t feat_lowpass_yf(sw_ctx_t *ctx, sw_extractor_t *x, sw_filter_t *lp, const size_t *ch, size_t nc,
+                            size_t n, size_t a, size_t e);
 double feat_load_median(size_t na, const double *P, double *tmp);
 void feat_travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_t nch, int dir);
 

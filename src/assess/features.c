@@ -103,6 +103,7 @@ void sw_extractor_destroy(sw_extractor_t *x) {
   for (size_t b = 0; b < x->n_fit_bands; b++)
     sw_filter_destroy(x->fit_lp[b]);
   sw_dsfit_destroy(x->fit);
+  sw_corr_destroy(x->corr);
   free(x->y);
   free(x->yl);
   free(x->kink);
@@ -326,6 +327,9 @@ static sw_status_t extractor_buffers(sw_ctx_t *ctx, sw_extractor_t *x) {
     size_t nfree = (size_t)ceil(opt->free_s * x->rate_hz) + 1;
     st = sw_dsfit_create(ctx, &fo, nfree, x->max_ch, &x->fit);
   }
+  /* a deconvolution's kernel and grid are each within the record (deconv_grid): its
+   * correlations reach three records' length at most */
+  if (st == SW_OK) st = sw_corr_create(ctx, 3 * max_samples, &x->corr);
   size_t nbuf = max_samples * x->max_ch;
   if (st == SW_OK) {
     x->y = sw_calloc(ctx, nbuf, sizeof(double));
@@ -524,6 +528,23 @@ void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride) {
       s += Psi[q * nm + r] * c[r];
     v[q * stride] -= s;
   }
+}
+
+sw_status_t feat_lowpass_yf(sw_ctx_t *ctx, sw_extractor_t *x, sw_filter_t *lp, const size_t *ch, size_t nc,
+                            size_t n, size_t a, size_t e) {
+  if (x->yf_is.keep && x->yf_is.valid && x->yf_is.lp == lp && x->yf_is.ch == ch && x->yf_is.nc == nc &&
+      x->yf_is.n == n && x->yf_is.a == a && x->yf_is.e == e)
+    return SW_OK;
+  x->yf_is.valid = false;
+  for (size_t q = 0; q < nc; q++) {
+    double *yf = x->yf + ch[q] * n;
+    memcpy(yf + a, x->y + ch[q] * n + a, (e - a) * sizeof *yf);
+    sw_status_t st = sw_filter_apply(ctx, lp, yf + a, e - a);
+    if (st != SW_OK) return st;
+  }
+  x->yf_is.lp = lp, x->yf_is.ch = ch, x->yf_is.nc = nc, x->yf_is.n = n, x->yf_is.a = a, x->yf_is.e = e;
+  x->yf_is.valid = x->yf_is.keep;
+  return SW_OK;
 }
 
 /* Σ_d a[d] b[d] over d < m, in four running sums (independent, so the processor

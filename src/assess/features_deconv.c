@@ -196,24 +196,30 @@ static sw_status_t deconv_kernels(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
 /* dc's autocorrelation R and correlation b of the kernels c with the quasi-static
  * strain dc->Y of the channels chs over samples [w0, w1) (0 outside), sampled on the
  * grid into yd (room J + nd); b only where need is true (all when need is NULL; 0
- * elsewhere). */
-static void deconv_normal(const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, const double *c,
-                          deconv_t *dc, double *yd, const bool *need) {
+ * elsewhere). R, and b where all of it is wanted, by FFT (sw_corr): the direct sums
+ * cost nd (J + nd / 2) a channel, and with the modes in the kernels nd is seconds of
+ * travel (745 grid samples and J 1924 for the railcar of bench_assess at 40 m/s on
+ * the short span, where they were two thirds of the passage's time). */
+static sw_status_t deconv_normal(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
+                                 size_t w0, size_t w1, const double *c, deconv_t *dc, double *yd,
+                                 const bool *need) {
   size_t nd = dc->nd, ny = dc->J + nd;
-  memset(dc->R, 0, nd * sizeof *dc->R);
-  memset(dc->b, 0, dc->J * sizeof *dc->b);
+  sw_status_t st = sw_corr_begin(ctx, x->corr, nd, need ? 0 : dc->J, nd);
+  if (st != SW_OK) return st;
+  if (need) memset(dc->b, 0, dc->J * sizeof *dc->b);
   for (size_t q = 0; q < nh; q++) {
     const double *cq = c + q * nd, *y = dc->Y + chs[q] * n;
-    for (size_t l = 0; l < nd; l++)
-      dc->R[l] += feat_dot4(cq, cq + l, nd - l);
     /* grid load j meets sample kb + (j + d)·s at kernel value d */
     for (size_t i = 0; i < ny; i++) {
       long k = dc->kb + (long)(i * dc->s);
       yd[i] = k >= (long)w0 && k < (long)w1 ? y[k] : 0;
     }
-    for (size_t j = 0; j < dc->J; j++)
-      if (!need || need[j]) dc->b[j] += feat_dot4(cq, yd + j, nd);
+    sw_corr_add(x->corr, cq, need ? NULL : yd);
+    for (size_t j = 0; need && j < dc->J; j++)
+      if (need[j]) dc->b[j] += feat_dot4(cq, yd + j, nd);
   }
+  sw_corr_end(x->corr, need ? NULL : dc->b, dc->R);
+  return SW_OK;
 }
 
 /* Q_ij of the grid loads i and j. */
@@ -337,6 +343,33 @@ static size_t deconv_grow(const deconv_t *dc, const double *w, size_t r, double 
   return m;
 }
 
+/* w[k] −= q r[k] for k < m, or with back q r[m − 1 − k] (r read backwards from its
+ * m-th value), four at a time on arrays that do not overlap (so the compiler may
+ * vectorise; each w[k] gets the same one product and difference either way). */
+static void deconv_sub_scaled(double *restrict w, const double *restrict r, size_t m, bool back, double q) {
+  size_t k = 0;
+  if (back) {
+    const double *e = r + m - 1;
+    for (; k + 4 <= m; k += 4) {
+      w[k] -= *(e - k) * q;
+      w[k + 1] -= *(e - k - 1) * q;
+      w[k + 2] -= *(e - k - 2) * q;
+      w[k + 3] -= *(e - k - 3) * q;
+    }
+    for (; k < m; k++)
+      w[k] -= *(e - k) * q;
+    return;
+  }
+  for (; k + 4 <= m; k += 4) {
+    w[k] -= r[k] * q;
+    w[k + 1] -= r[k + 1] * q;
+    w[k + 2] -= r[k + 2] * q;
+    w[k + 3] -= r[k + 3] * q;
+  }
+  for (; k < m; k++)
+    w[k] -= r[k] * q;
+}
+
 /* The non-negative least-squares loads of dc (Lawson and Hanson 1974, ch. 23, on the
  * normal equations), the active set grown by every candidate at once
  * (deconv_candidate, r grid loads apart) rather than one at a time: on the preset's
@@ -376,8 +409,8 @@ static size_t deconv_nnls(const deconv_t *dc, size_t r, double tol, size_t *act,
     memcpy(w, dc->b, J * sizeof *w);
     for (size_t a = 0; a < na; a++) {
       size_t j = act[a], lo = j + 1 > dc->nd ? j + 1 - dc->nd : 0, hi = j + dc->nd < J ? j + dc->nd : J;
-      for (size_t k = lo; k < hi; k++)
-        w[k] -= dc->R[k > j ? k - j : j - k] * qa[a];
+      deconv_sub_scaled(w + lo, dc->R + 1, j - lo, true, qa[a]);
+      deconv_sub_scaled(w + j, dc->R, hi - j, false, qa[a]);
     }
   }
   return na;
@@ -889,13 +922,7 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   dc->Y = x->yf;
   size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
          e = w1 + pad < n ? w1 + pad : n;
-  for (size_t q = 0; q < nh; q++) {
-    double *yf = x->yf + chs[q] * n;
-    memcpy(yf + a, x->y + chs[q] * n + a, (e - a) * sizeof *yf);
-    sw_status_t st = sw_filter_apply(ctx, dc->lp, yf + a, e - a);
-    if (st != SW_OK) return st;
-  }
-  return SW_OK;
+  return feat_lowpass_yf(ctx, x, dc->lp, chs, nh, n, a, e);
 }
 
 /* How far past the window [.., w1) of a record of n samples the kernels with the
@@ -960,7 +987,9 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
   sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
   if (st == SW_OK) {
-    deconv_normal(chs, nh, n, w0, w1, c, &dc, line, NULL);
+    st = deconv_normal(ctx, x, chs, nh, n, w0, w1, c, &dc, line, NULL);
+  }
+  if (st == SW_OK) {
     double bmax = 0;
     for (size_t j = 0; j < dc.J; j++)
       bmax = fmax(bmax, dc.b[j]);
@@ -1024,10 +1053,14 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * 114 m/s without noise, combined 6 % low), while the deconvolution takes that mode
  * out of the strain and its kernels. Its residual share (feat_deconv_axles) is scanned at
  * 2 DECONV_SPEED_N + 1 speeds over ±3u (within DECONV_SPEED_MIN and DECONV_SPEED_MAX
- * of the lags' speed), then at DECONV_SPEED_N + 1 speeds over a step of that scan
- * either side of the parabola through the best and its neighbours; the speed is the
- * vertex of the least-squares parabola through the points within a step of the
- * first vertex. Its uncertainty: the residual's rise, u² = r_min / (m_eff c) for
+ * of the lags' speed), then at 2 ⌊DECONV_SPEED_N / 2⌋ + 1 speeds over a step of that
+ * scan either side of the parabola through the best and its neighbours; the speed is
+ * the vertex of the least-squares parabola through the points within a step of the
+ * first vertex. Where the pairs' spread puts the modes in the kernels the first scan
+ * is without them and the last parabola through the second scan's points alone: the
+ * first scan only finds where the least is, and the kernels with the modes cost
+ * several times as much (seconds long, their normal equations' band full); the
+ * second scan, with them, places it. Its uncertainty: the residual's rise, u² = r_min / (m_eff c) for
  * r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
  * period of the low-pass, every channel), and in quadrature the fit's own bias
  * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
@@ -1040,8 +1073,8 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * 0.39 u for the freight train and 0.63 u for the railcar). The
  * threshold: lags less certain than that bias, by their u (combine_pair_speeds) or by
  * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
- * search costs 15 deconvolutions (9 where the lags' u alone asks for it:
- * DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
+ * search costs 10 deconvolutions, 3 of them with the modes (8 where the lags' u
+ * alone asks for it: DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
  * on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
  * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
  * the search's speed 0.2 % rms (bench_assess's freight train at 40 m/s: not
@@ -1066,7 +1099,18 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
 #define DECONV_SPEED_BIAS 0.002
 #define DECONV_SPEED_MIN 0.02
 #define DECONV_SPEED_MAX 0.10
-#define DECONV_SPEED_N 4
+/* Over 768 passages of tests/test_unknown_train.c's span at 40 and 80 m/s (both
+ * trains, seeds 100-131, 200-231, 300-363 and 400-463, both ways) and 256 of the
+ * railcars on the preset's girder (20 and 40 m/s, seeds 500-531) three (7 + 3
+ * deconvolutions) did as well as four (9 + 5, all with the modes before the first
+ * scan went without them): the speeds' rms 0.082 and 0.203 % either way, the
+ * spacings' rms the same to 0.001 m, the same axle counts and vehicles, on the span
+ * at 80 m/s two freight passages of 128 beyond 0.2 m (0.212 m) either way. The
+ * railcar's passage at 40 m/s on the span (bench_assess): 1.5 times a known train's;
+ * 2.2 with the first scan with the modes, 3.1 with four, 9.7 before the normal
+ * equations' correlations were by FFT (deconv_normal). Two (5 + 3) had the speed
+ * 0.63 % off and a spacing 0.26 m off at 80 m/s. */
+#define DECONV_SPEED_N 3
 /* ... and where the lags' u alone asks for it (the pairs' spread within
  * DECONV_SPEED_REL: the modes stay out of the kernels): the first scan at five speeds
  * over ±3 u, the second at three, 8 deconvolutions instead of 14. On 256 railcar
@@ -1165,8 +1209,8 @@ static sw_status_t deconv_held_share(sw_ctx_t *ctx, sw_extractor_t *x, const sw_
       for (long j = (long)floor(pos[a]) - 1; j <= (long)floor(pos[a]) + 2; j++)
         if (j >= 0 && j < (long)dc.J) need[j] = true;
     }
-    deconv_normal(chs, nh, n, w0, w1, c, &dc, line, need);
-    if (deconv_loads(&dc, na, pos, P, M))
+    st = deconv_normal(ctx, x, chs, nh, n, w0, w1, c, &dc, line, need);
+    if (st == SW_OK && deconv_loads(&dc, na, pos, P, M))
       *share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, na, pos, P, line, NULL, NULL);
   }
   free(c);
@@ -1235,9 +1279,26 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
  * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
  * when the lags are precise enough (and at least DECONV_SPEED_FEW pairs) or the
  * residual shows no minimum. */
+static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
+                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v);
+
+/* The search's deconvolutions low-pass the same strain at every speed (deconv_band):
+ * it is filtered once (x->yf_is; a third of the deconvolution's filtering with the
+ * modes in the kernels, where the window runs seconds past the train). */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
                               size_t *np_v, double *t_v, double *P_v) {
+  x->yf_is.keep = true;
+  x->yf_is.valid = false;
+  sw_status_t st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, dyn, lag, np_v, t_v, P_v);
+  x->yf_is.keep = x->yf_is.valid = false;
+  return st;
+}
+
+static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
+                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
   *np_v = 0;
   if (!lag->ok) return SW_OK;
   bool uncertain = feat_lags_uncertain(lag);
@@ -1255,10 +1316,11 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   int nn = uncertain ? DECONV_SPEED_N : DECONV_SPEED_N_U;
   double step = hw / nn;
   size_t best = 0;
+  /* the first scan without the modes in the kernels (see above) */
   for (int k = -nn; k <= nn; k++, m++) {
     vs[m] = lag->v + (double)k * step;
     sw_status_t st =
-        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
     if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
@@ -1268,7 +1330,7 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
     /* the least at an end of what was scanned: one step further that way */
     vs[m] = vs[best] == lo ? (lo -= step) : (hi += step);
     sw_status_t st =
-        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
+        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &na, t_d, P_d, &rs[m]);
     if (st != SW_OK) return st;
     if (na < 2) rs[m] = NAN;
     bool lower = isfinite(rs[m]) && rs[m] < rs[best];
@@ -1280,6 +1342,7 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
   bool v1_ok = isfinite(v1);
   if (!v1_ok) v1 = vs[best];
+  size_t m0 = dyn ? m : 0; /* the second scan's own points where it has the modes */
   for (int k = -nn / 2; k <= nn / 2; k++, m++) {
     vs[m] = v1 + (double)k * (2 * step / nn);
     sw_status_t st =
@@ -1292,7 +1355,7 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
    * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
    * m/s on the test span one of eight seeds of the freight train, whose lags' speed
    * was 1.0 % off for u 0.5 % */
-  double v2 = parabola_vertex(vs, rs, m, v1, step, &c, &rmin);
+  double v2 = parabola_vertex(vs + m0, rs + m0, m - m0, v1, step, &c, &rmin);
   if (!isfinite(v2) && v1_ok) v2 = v1;
   if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
   double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;

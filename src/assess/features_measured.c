@@ -1224,13 +1224,7 @@ static sw_status_t layout_band(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, d
   lf->wide = true;
   size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
          e = w1 + pad < lf->n ? w1 + pad : lf->n;
-  for (size_t q = 0; q < lf->nc; q++) {
-    double *yf = x->yf + lf->ch[q] * lf->n;
-    memcpy(yf + a, x->y + lf->ch[q] * lf->n + a, (e - a) * sizeof *yf);
-    sw_status_t st = sw_filter_apply(ctx, lf->lp, yf + a, e - a);
-    if (st != SW_OK) return st;
-  }
-  return SW_OK;
+  return feat_lowpass_yf(ctx, x, lf->lp, lf->ch, lf->nc, lf->n, a, e);
 }
 
 /* Axles of the fit th (τ, P kN, v; na of them) heavier than LAYOUT_MAX_AXLE_KN
