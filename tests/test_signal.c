@@ -218,6 +218,10 @@ static void test_corr(void) {
   sw_corr_destroy(NULL);
   sw_ctx_init(&ctx);
   CHECK(sw_corr_create(&ctx, 1, &w) == SW_EDATA && w == NULL);
+  sw_ctx_init(&ctx);
+  /* a transform past FFTW's INT_MAX: 2^30 + 1 would round up to 2^31 */
+  CHECK(sw_corr_create(&ctx, ((size_t)1 << 30) + 1, &w) == SW_EDATA && w == NULL);
+  CHECK_CONTAINS(ctx.msg, "expected 2 to 1073741824");
 }
 
 static void test_amplitude_scaling(void) {

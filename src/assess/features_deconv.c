@@ -1060,8 +1060,8 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * is without them and the last parabola through the second scan's points alone: the
  * first scan only finds where the least is, and the kernels with the modes cost
  * several times as much (seconds long, their normal equations' band full); the
- * second scan, with them, places it. Its uncertainty: the residual's rise, u² = r_min / (m_eff c) for
- * r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
+ * second scan, with them, places it. Its uncertainty: the residual's rise, u² =
+ * r_min / (m_eff c) for r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
  * period of the low-pass, every channel), and in quadrature the fit's own bias
  * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
  * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (+0.3 to
@@ -1074,8 +1074,8 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * threshold: lags less certain than that bias, by their u (combine_pair_speeds) or by
  * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
  * search costs 10 deconvolutions, 3 of them with the modes (8 where the lags' u
- * alone asks for it: DECONV_SPEED_N_U); on the preset's 32 m girder the railcars' lags' u is over 0.5 %
- * on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
+ * alone asks for it: DECONV_SPEED_N_U); on the preset's 32 m girder the railcars'
+ * lags' u is over 0.5 % on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
  * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
  * the search's speed 0.2 % rms (bench_assess's freight train at 40 m/s: not
  * searched). */
@@ -1104,8 +1104,10 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * railcars on the preset's girder (20 and 40 m/s, seeds 500-531) three (7 + 3
  * deconvolutions) did as well as four (9 + 5, all with the modes before the first
  * scan went without them): the speeds' rms 0.082 and 0.203 % either way, the
- * spacings' rms the same to 0.001 m, the same axle counts and vehicles, on the span
- * at 80 m/s two freight passages of 128 beyond 0.2 m (0.212 m) either way. The
+ * spacings' rms the same to 0.001 m, the same axle counts and vehicles; beyond 0.2 m
+ * on the span at 80 m/s three freight passages of 192 with three (0.21-0.26 m: one
+ * 0.14 m with four, its speed 0.02 % apart, a wagon's four axles 0.15-0.2 m back
+ * together), two with four (0.20-0.21 m). The
  * railcar's passage at 40 m/s on the span (bench_assess): 1.5 times a known train's;
  * 2.2 with the first scan with the modes, 3.1 with four, 9.7 before the normal
  * equations' correlations were by FFT (deconv_normal). Two (5 + 3) had the speed
@@ -1275,17 +1277,17 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
   return SW_OK;
 }
 
-/* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
- * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
- * when the lags are precise enough (and at least DECONV_SPEED_FEW pairs) or the
- * residual shows no minimum. */
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
                                 lag_result_t *lag, size_t *np_v, double *t_v, double *P_v);
 
-/* The search's deconvolutions low-pass the same strain at every speed (deconv_band):
- * it is filtered once (x->yf_is; a third of the deconvolution's filtering with the
- * modes in the kernels, where the window runs seconds past the train). */
+/* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
+ * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
+ * when the lags are precise enough (and at least DECONV_SPEED_FEW pairs) or the
+ * residual shows no minimum. The search's deconvolutions low-pass the same strain
+ * at every speed (deconv_band): it is filtered once (x->yf_is; a third of the
+ * deconvolution's filtering with the modes in the kernels, where the window runs
+ * seconds past the train). */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
                               size_t *np_v, double *t_v, double *P_v) {

@@ -46,6 +46,10 @@ sw_status_t sw_corr_create(sw_ctx_t *ctx, size_t n_max, sw_corr_t **out) {
   size_t n = (size_t)1 << CORR_MIN_LOG2;
   while (n < n_max)
     n *= 2;
+  if (n > INT_MAX) {
+    free(w);
+    return sw_fail(ctx, SW_EDATA, "correlation length %zu: expected 2 to %d", n_max, INT_MAX / 2 + 1);
+  }
   w->n_max = n;
   size_t nb = n / 2 + 1;
   w->in = fftw_malloc(n * sizeof *w->in);

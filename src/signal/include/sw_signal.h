@@ -78,7 +78,8 @@ sw_status_t sw_fft_amplitude(sw_ctx_t *ctx, sw_fft_t *fft, const double *x, size
 typedef struct sw_corr sw_corr_t;
 
 /* Creates a workspace for transforms of up to the least power of two ≥ n_max (n_max ≥
- * 2, ≤ INT_MAX). Caller destroys with sw_corr_destroy. */
+ * 2, ≤ 2^30, so that power is within FFTW's INT_MAX). Caller destroys with
+ * sw_corr_destroy. */
 sw_status_t sw_corr_create(sw_ctx_t *ctx, size_t n_max, sw_corr_t **out);
 /* Frees a workspace; accepts NULL. */
 void sw_corr_destroy(sw_corr_t *w);
