@@ -162,12 +162,17 @@ double feat_kink_sign(const sw_span_model_t *sp, const sw_sensor_model_t *sm);
 bool feat_modal_proj_init(modal_proj_t *p, const double *Psi, size_t nc, size_t nm);
 void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride);
 double feat_dot4(const double *a, const double *b, size_t m);
-/* The strain x->y of the channels ch (nc) of a record of n samples over [a, e)
- * low-passed by lp into x->yf. While x->yf_is.keep (a speed search, whose
- * deconvolutions low-pass the same strain at every speed) a call like the last is
- * not filtered again. */
+/* The strain x->y of the channels ch (nc) of a record of n samples over [w0, w1) and
+ * LAYOUT_PAD_S either side (within the record) low-passed by lp into x->yf. While
+ * x->yf_is.keep (a speed search, whose deconvolutions low-pass the same strain at
+ * every speed) a call like the last is not filtered again. */
 sw_status_t feat_lowpass_yf(sw_ctx_t *ctx, sw_extractor_t *x, sw_filter_t *lp, const size_t *ch, size_t nc,
-                            size_t n, size_t a, size_t e);
+                            size_t n, size_t w0, size_t w1);
+/* The layout fit's low-pass (x->fit_lp) for a measured train at v (m/s): the
+ * narrowest that reaches v / axle_min_gap_m (the widest when none does); -1 where
+ * lowpass_hz keeps axles axle_min_gap_m apart within twice its band, or there are
+ * none. Shared by the layout fit (layout_band) and the deconvolution (deconv_band). */
+int feat_fit_band(const sw_extractor_t *x, double v);
 double feat_load_median(size_t na, const double *P, double *tmp);
 void feat_travel_distances(sw_extractor_t *x, const sw_span_model_t *sp, size_t nch, int dir);
 

@@ -530,8 +530,19 @@ void feat_modal_proj_apply(const modal_proj_t *p, double *v, size_t stride) {
   }
 }
 
+int feat_fit_band(const sw_extractor_t *x, double v) {
+  double want = v / x->opt.axle_min_gap_m;
+  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return -1;
+  size_t b = 0;
+  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
+    b++;
+  return (int)b;
+}
+
 sw_status_t feat_lowpass_yf(sw_ctx_t *ctx, sw_extractor_t *x, sw_filter_t *lp, const size_t *ch, size_t nc,
-                            size_t n, size_t a, size_t e) {
+                            size_t n, size_t w0, size_t w1) {
+  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
+         e = w1 + pad < n ? w1 + pad : n;
   if (x->yf_is.keep && x->yf_is.valid && x->yf_is.lp == lp && x->yf_is.ch == ch && x->yf_is.nc == nc &&
       x->yf_is.n == n && x->yf_is.a == a && x->yf_is.e == e)
     return SW_OK;

@@ -903,26 +903,20 @@ static size_t deconv_line_room(const deconv_t *dc, size_t nh) {
  * short), at 67.5 Hz 0.12-0.29 m (0.07 m); the railcar's 0.10-0.25 m, 0.07-0.20 m. */
 static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *chs, size_t nh, size_t n,
                                size_t w0, size_t w1, double v, deconv_t *dc) {
-  double want = v / x->opt.axle_min_gap_m;
+  int b = feat_fit_band(x, v);
   dc->lp = x->lp;
   dc->Y = x->yl;
   dc->lp_hz = x->opt.lowpass_hz;
-  bool wide = x->n_fit_bands && want > 2 * x->opt.lowpass_hz;
   /* x->yl ends LP_AFTER_S after the passage: the kernels with the modes reach further
    * (feat_deconv_axles), their strain is low-passed here */
-  if (!wide && !dc->dyn) return SW_OK;
-  size_t b = 0;
-  while (wide && b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
-    b++;
-  if (wide) {
+  if (b < 0 && !dc->dyn) return SW_OK;
+  if (b >= 0) {
     dc->lp = x->fit_lp[b];
     dc->lp_hz = x->fit_hz[b];
     dc->cubic = true;
   }
   dc->Y = x->yf;
-  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
-         e = w1 + pad < n ? w1 + pad : n;
-  return feat_lowpass_yf(ctx, x, dc->lp, chs, nh, n, a, e);
+  return feat_lowpass_yf(ctx, x, dc->lp, chs, nh, n, w0, w1);
 }
 
 /* How far past the window [.., w1) of a record of n samples the kernels with the
@@ -986,9 +980,7 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   dc.b = dc.R + dc.nd;
   double *qa = dc.b + dc.J, *work = qa + DECONV_MAX_ACTIVE;
   sw_status_t st = deconv_kernels(ctx, x, sp, chs, nh, dir, v, &dc, c, line);
-  if (st == SW_OK) {
-    st = deconv_normal(ctx, x, chs, nh, n, w0, w1, c, &dc, line, NULL);
-  }
+  if (st == SW_OK) st = deconv_normal(ctx, x, chs, nh, n, w0, w1, c, &dc, line, NULL);
   if (st == SW_OK) {
     double bmax = 0;
     for (size_t j = 0; j < dc.J; j++)
@@ -1060,9 +1052,10 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * is without them and the last parabola through the second scan's points alone: the
  * first scan only finds where the least is, and the kernels with the modes cost
  * several times as much (seconds long, their normal equations' band full); the
- * second scan, with them, places it. Its uncertainty: the residual's rise, u² =
- * r_min / (m_eff c) for r(v) ≈ r_min + c (v − v̂)², m_eff the independent samples of the strain (two per
- * period of the low-pass, every channel), and in quadrature the fit's own bias
+ * second scan, with them, places it. Its uncertainty (deconv_speed_u): the
+ * residual's rise, u² = r_min / (m_eff c) for r(v) ≈ r_min + c (v − v̂)², m_eff the
+ * independent samples of the strain (two per period of the low-pass, every
+ * channel), and in quadrature the fit's own bias
  * taken as uniform within ±DECONV_SPEED_BIAS: without noise on that span it was
  * +0.2 % at 20 m/s, +0.15 to +0.4 % at 40 m/s and 0 to +0.6 % at 80 m/s (+0.3 to
  * +0.4 % with the wider low-pass there, deconv_band; the residual's rise alone gave
@@ -1075,8 +1068,8 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * the pairs' spread alone (u_pairs, which also puts the modes in the kernels). The
  * search costs 10 deconvolutions, 3 of them with the modes (8 where the lags' u
  * alone asks for it: DECONV_SPEED_N_U); on the preset's 32 m girder the railcars'
- * lags' u is over 0.5 % on nearly every passage (by the pairs' spread on a third): the lags alone were 0.6
- * % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
+ * lags' u is over 0.5 % on nearly every passage (by the pairs' spread on a third):
+ * the lags alone were 0.6 % off rms there, 11 of 1280 passages at 20 and 40 m/s beyond 2 % (up to 3.15 %),
  * the search's speed 0.2 % rms (bench_assess's freight train at 40 m/s: not
  * searched). */
 #define DECONV_SPEED_REL 0.005
@@ -1178,6 +1171,30 @@ static double parabola_vertex(const double *vs, const double *rs, size_t n, doub
   return vc + dv * hw;
 }
 
+/* The speed's uncertainty (m/s) from a residual share r(v) ≈ rmin + (c / h2) (v −
+ * v̂)² over samples [w0, w1) of nh channels, v̂ = v (the search's, above): the
+ * residual's rise with m_eff independent samples, and DECONV_SPEED_BIAS as uniform.
+ * The curvature in two parts, c per step² and h2 the step² (1 where c is per
+ * (m/s)²), as the search and the probe each have it. */
+static double deconv_speed_u(const sw_extractor_t *x, size_t nh, size_t w0, size_t w1, double v, double rmin,
+                             double c, double h2) {
+  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
+  double bias = DECONV_SPEED_BIAS * v / sqrt(3.0);
+  return sqrt(rmin / (m_eff * c / h2) + bias * bias);
+}
+
+/* The residual share of the axles feat_deconv_axles finds at speed v (with the modes
+ * in the kernels when dyn) into *r: NAN with fewer than two. */
+static sw_status_t deconv_share_at(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                   const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                   double v, bool dyn, double *r) {
+  size_t na;
+  double t[SW_MAX_AXLES], P[SW_MAX_AXLES];
+  sw_status_t st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, &na, t, P, r);
+  if (na < 2) *r = NAN;
+  return st;
+}
+
 /* The residual share (deconv_residual) at speed v of the na axles held at the times
  * tc (s) at which they pass the travel p_c past the entry bearing, their loads by
  * least squares (deconv_loads): the kernels at v, b only about the axles. NAN into
@@ -1269,17 +1286,73 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
   for (size_t a = 0; a < na; a++)
     t_v[a] = tc[a] - p_c / v1;
   *np_v = na;
-  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
-  double bias = DECONV_SPEED_BIAS * v1 / sqrt(3.0);
   lag->v = v1;
-  lag->u = sqrt(rmin / (m_eff * c2 / (h * h)) + bias * bias);
+  lag->u = deconv_speed_u(x, nh, w0, w1, v1, rmin, c2, h * h);
   lag->fit = true;
   return SW_OK;
 }
 
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
-                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v);
+                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
+  *np_v = 0;
+  if (!lag->ok) return SW_OK;
+  bool uncertain = feat_lags_uncertain(lag);
+  if (!uncertain && !(lag->u > DECONV_SPEED_REL * lag->v)) {
+    if (!(lag->n_pairs < DECONV_SPEED_FEW)) return SW_OK;
+    sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v);
+    if (st != SW_OK || *np_v) return st;
+  }
+  double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS];
+  size_t m = 0;
+  /* the scan's width from the pairs' spread where that asked for the search (as it was
+   * tuned on the short span), else from the lags' u */
+  double u_scan = uncertain ? lag->u_pairs : lag->u;
+  double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
+  int nn = uncertain ? DECONV_SPEED_N : DECONV_SPEED_N_U;
+  double step = hw / nn;
+  size_t best = 0;
+  /* the first scan without the modes in the kernels (see above) */
+  for (int k = -nn; k <= nn; k++, m++) {
+    vs[m] = lag->v + (double)k * step;
+    sw_status_t st = deconv_share_at(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &rs[m]);
+    if (st != SW_OK) return st;
+    if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
+  }
+  double lo = vs[0], hi = vs[m - 1];
+  for (size_t e = 0; e < DECONV_SPEED_MORE && isfinite(rs[best]) && (vs[best] == lo || vs[best] == hi); e++) {
+    /* the least at an end of what was scanned: one step further that way */
+    vs[m] = vs[best] == lo ? (lo -= step) : (hi += step);
+    sw_status_t st = deconv_share_at(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &rs[m]);
+    if (st != SW_OK) return st;
+    bool lower = isfinite(rs[m]) && rs[m] < rs[best];
+    if (lower) best = m;
+    m++;
+    if (!lower) break;
+  }
+  if (!isfinite(rs[best])) return SW_OK;
+  double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
+  bool v1_ok = isfinite(v1);
+  if (!v1_ok) v1 = vs[best];
+  size_t m0 = dyn ? m : 0; /* the second scan's own points where it has the modes */
+  for (int k = -nn / 2; k <= nn / 2; k++, m++) {
+    vs[m] = v1 + (double)k * (2 * step / nn);
+    sw_status_t st = deconv_share_at(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &rs[m]);
+    if (st != SW_OK) return st;
+  }
+  /* the residual is rough at the scale of the second scan's steps (the axles move in
+   * steps of DECONV_FINE_M) and may show it no minimum: then the first scan's vertex
+   * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
+   * m/s on the test span one of eight seeds of the freight train, whose lags' speed
+   * was 1.0 % off for u 0.5 % */
+  double v2 = parabola_vertex(vs + m0, rs + m0, m - m0, v1, step, &c, &rmin);
+  if (!isfinite(v2) && v1_ok) v2 = v1;
+  if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
+  lag->v = v2;
+  lag->u = deconv_speed_u(x, nh, w0, w1, v2, rmin, c, 1);
+  lag->fit = true;
+  return SW_OK;
+}
 
 /* The lags' speed lag->v and its uncertainty lag->u refined by the deconvolution
  * (see above) over samples [w0, w1) of the channels chs, lag->fit set; left alone
@@ -1296,74 +1369,4 @@ sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   sw_status_t st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, dyn, lag, np_v, t_v, P_v);
   x->yf_is.keep = x->yf_is.valid = false;
   return st;
-}
-
-static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
-                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
-                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
-  *np_v = 0;
-  if (!lag->ok) return SW_OK;
-  bool uncertain = feat_lags_uncertain(lag);
-  if (!uncertain && !(lag->u > DECONV_SPEED_REL * lag->v)) {
-    if (!(lag->n_pairs < DECONV_SPEED_FEW)) return SW_OK;
-    sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v);
-    if (st != SW_OK || *np_v) return st;
-  }
-  double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS], t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
-  size_t m = 0, na;
-  /* the scan's width from the pairs' spread where that asked for the search (as it was
-   * tuned on the short span), else from the lags' u */
-  double u_scan = uncertain ? lag->u_pairs : lag->u;
-  double hw = fmin(fmax(3 * u_scan / lag->v, DECONV_SPEED_MIN), DECONV_SPEED_MAX) * lag->v;
-  int nn = uncertain ? DECONV_SPEED_N : DECONV_SPEED_N_U;
-  double step = hw / nn;
-  size_t best = 0;
-  /* the first scan without the modes in the kernels (see above) */
-  for (int k = -nn; k <= nn; k++, m++) {
-    vs[m] = lag->v + (double)k * step;
-    sw_status_t st =
-        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &na, t_d, P_d, &rs[m]);
-    if (st != SW_OK) return st;
-    if (na < 2) rs[m] = NAN;
-    if (isfinite(rs[m]) && !(rs[m] >= rs[best])) best = m;
-  }
-  double lo = vs[0], hi = vs[m - 1];
-  for (size_t e = 0; e < DECONV_SPEED_MORE && isfinite(rs[best]) && (vs[best] == lo || vs[best] == hi); e++) {
-    /* the least at an end of what was scanned: one step further that way */
-    vs[m] = vs[best] == lo ? (lo -= step) : (hi += step);
-    sw_status_t st =
-        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], false, &na, t_d, P_d, &rs[m]);
-    if (st != SW_OK) return st;
-    if (na < 2) rs[m] = NAN;
-    bool lower = isfinite(rs[m]) && rs[m] < rs[best];
-    if (lower) best = m;
-    m++;
-    if (!lower) break;
-  }
-  if (!isfinite(rs[best])) return SW_OK;
-  double c, rmin, v1 = parabola_vertex(vs, rs, m, vs[best], step, &c, &rmin);
-  bool v1_ok = isfinite(v1);
-  if (!v1_ok) v1 = vs[best];
-  size_t m0 = dyn ? m : 0; /* the second scan's own points where it has the modes */
-  for (int k = -nn / 2; k <= nn / 2; k++, m++) {
-    vs[m] = v1 + (double)k * (2 * step / nn);
-    sw_status_t st =
-        feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, vs[m], dyn, &na, t_d, P_d, &rs[m]);
-    if (st != SW_OK) return st;
-    if (na < 2) rs[m] = NAN;
-  }
-  /* the residual is rough at the scale of the second scan's steps (the axles move in
-   * steps of DECONV_FINE_M) and may show it no minimum: then the first scan's vertex
-   * and curvature (parabola_vertex leaves c and rmin alone when it finds none); at 80
-   * m/s on the test span one of eight seeds of the freight train, whose lags' speed
-   * was 1.0 % off for u 0.5 % */
-  double v2 = parabola_vertex(vs + m0, rs + m0, m - m0, v1, step, &c, &rmin);
-  if (!isfinite(v2) && v1_ok) v2 = v1;
-  if (!isfinite(v2) || !(rmin > 0)) return SW_OK;
-  double m_eff = (double)nh * (double)(w1 - w0) / x->rate_hz * 2 * x->opt.lowpass_hz;
-  lag->v = v2;
-  double bias = DECONV_SPEED_BIAS * v2 / sqrt(3.0);
-  lag->u = sqrt(rmin / (m_eff * c) + bias * bias);
-  lag->fit = true;
-  return SW_OK;
 }

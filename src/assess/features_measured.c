@@ -1212,19 +1212,14 @@ static sw_status_t layout_vibration(sw_ctx_t *ctx, layout_t *lf, double *ssr) {
  * gained nothing measurable (spacings 0.20 and 0.26 m against 0.22 and 0.24 m). */
 static sw_status_t layout_band(sw_ctx_t *ctx, sw_extractor_t *x, layout_t *lf, double v, size_t w0,
                                size_t w1) {
-  double want = v / x->opt.axle_min_gap_m;
+  int b = feat_fit_band(x, v);
   lf->lp = x->lp;
   lf->Y = x->yl;
-  if (!x->n_fit_bands || !(want > 2 * x->opt.lowpass_hz)) return SW_OK;
-  size_t b = 0;
-  while (b + 1 < x->n_fit_bands && x->fit_hz[b] < want)
-    b++;
+  if (b < 0) return SW_OK;
   lf->lp = x->fit_lp[b];
   lf->Y = x->yf;
   lf->wide = true;
-  size_t pad = (size_t)(LAYOUT_PAD_S * x->rate_hz), a = w0 > pad ? w0 - pad : 0,
-         e = w1 + pad < lf->n ? w1 + pad : lf->n;
-  return feat_lowpass_yf(ctx, x, lf->lp, lf->ch, lf->nc, lf->n, a, e);
+  return feat_lowpass_yf(ctx, x, lf->lp, lf->ch, lf->nc, lf->n, w0, w1);
 }
 
 /* Axles of the fit th (τ, P kN, v; na of them) heavier than LAYOUT_MAX_AXLE_KN
