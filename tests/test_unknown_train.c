@@ -155,15 +155,18 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
   /* The axles are all found up to 80 m/s, by deconvolution of the strain of all ten
    * gauges (the layout fit of four gauges found the railcar's 4 of 8 at 80 m/s). The
    * spacings within the issue's 0.2 m at every speed (measured on these seeds: at 10,
-   * 20 and 40 m/s the freight train's 0.070, 0.094 and 0.066 m, the railcar's 0.030,
-   * 0.033 and 0.030 m; at 80 m/s 0.085-0.161 m and 0.038-0.169 m, their rms over
-   * eight seeds 0.045 and 0.041 m, checked within 0.06 m). Measured with this file's
-   * arguments over 32 other seeds each (100-131 and 200-231, both ways): at 80 m/s
-   * the worst 0.180 and 0.156 m (freight), 0.157 and 0.186 m (railcar), rms
-   * 0.044-0.045 m and 0.042-0.044 m; at 10-40 m/s the freight train's within 0.16 m,
-   * the railcar's within 0.13 m (rms 0.024-0.036 m), where two passages of 192 were
-   * at 0.214 and 0.201 m before the speed of lags of few pairs was probed (below,
-   * main). What took them there from 0.27-0.29 m at 80 m/s (32 seeds,
+   * 20 and 40 m/s the freight train's 0.033, 0.083 and 0.072 m, the railcar's 0.030,
+   * 0.044 and 0.038 m; at 80 m/s 0.076-0.103 m and 0.021-0.134 m, their rms over
+   * eight seeds 0.037 and 0.032 m, checked within 0.06 m; 0.161 and 0.168 m, 0.045
+   * and 0.040 m before the axles were polished together, deconv_polish). Measured
+   * with this file's arguments over 32 other seeds each (100-131 and 200-231, both
+   * ways): at 80 m/s the worst 0.115 and 0.117 m (freight), 0.111 and 0.168 m
+   * (railcar), rms 0.035-0.038 m, and over 64 more each (300-363, 400-463)
+   * 0.116-0.140 m and 0.126-0.129 m (before the polish 3 freight passages of 192 at
+   * 0.21-0.26 m); at 10-40 m/s the freight train's within 0.151 m, the railcar's
+   * within 0.172 m (rms 0.019-0.038 m), where two passages of 192 were at 0.214 and
+   * 0.201 m before the speed of lags of few pairs was probed (below, main). What
+   * took them there from 0.27-0.29 m at 80 m/s (32 seeds,
    * rms 0.071 and 0.076 m; checked within 0.3 m before): the kernels' rail load
    * spreading at the girder's ends (the speed had been fitted +0.25 to +0.34 % fast
    * without noise, the freight train's wheelbases 0.02 m short; worst 0.22 and 0.25
@@ -251,9 +254,9 @@ int main(int argc, char **argv) {
     check_passage(unknown_dmu2(), speeds[i], i == 1 ? -1 : 1, 20 + i);
   }
   /* eight more seeds at 80 m/s, both ways: every check above, and the spacings' rms
-   * (measured 0.045 and 0.041 m; 0.075 and 0.077 m before the kernels had the rail's
-   * load spreading and the modes). The reduced mode (SW_VALGRIND=1) leaves them out:
-   * the same code paths as the four speeds above, statistics only. */
+   * (measured 0.037 and 0.032 m; 0.075 and 0.077 m before the kernels had the rail's
+   * load spreading and the modes, 0.045 and 0.040 m before the polish). The reduced mode (SW_VALGRIND=1)
+   * leaves them out: the same code paths as the four speeds above, statistics only. */
   if (!check_reduced()) eight_more_seeds();
   /* two passages whose lags' speed was off by 0.60 and 0.98 % (u 0.50 and 0.22 %),
    * their spacings 0.214 and 0.201 m before the deconvolution probed the speed of
@@ -261,6 +264,11 @@ int main(int argc, char **argv) {
   if (!check_reduced()) {
     check_passage(unknown_dmu2(), 40, 1, 220);
     check_passage(unknown_dmu2(), 20, 1, 212);
+    /* a freight passage at 80 m/s whose front bogie of a wagon the refinement left
+     * 0.2-0.26 m back (a spacing 0.262 m off, its squared residual more than at the
+     * true places) before the axles were moved together at the end (deconv_polish):
+     * 0.116 m */
+    check_passage(unknown_freight_short(), 80, -1, 101);
   }
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);

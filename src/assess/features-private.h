@@ -219,7 +219,7 @@ sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_spa
 /* ---- features_deconv.c ---- */
 sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
-                              size_t *np, double *peak_t, double *load, double *ssr);
+                              size_t *np, double *peak_t, double *load);
 bool feat_lags_uncertain(const lag_result_t *lag);
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,

@@ -1458,7 +1458,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
   if (!have_t && lag.ok && !nd_ax)
-    st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d, NULL);
+    st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;
   if (!have_t && !deconv) {

@@ -8,6 +8,7 @@
 
 #include "features-private.h"
 #include <lapacke.h>
+#include <nlopt.h>
 
 /* A measured train's axles by deconvolution (bridge weigh-in-motion after Moses,
  * with the axle positions free): with the speed v known, the quasi-static strain of
@@ -20,12 +21,12 @@
  * the influence lines are taken less their part in the strain shapes of the modes
  * under the low-pass at every instant (then so is the strain, in their
  * correlation). The axles are the clusters of the non-zero loads, refined off the
- * grid. On the preset (32 gauges, 0.5 µε noise, a 32 m span) this found every axle
- * of two- and three-car railcars at 10-40 m/s (four seeds each) where the kinks and
- * the layout fit found 1-5 of 8 and 1-8 of 12, and all 62 of a freight train where
- * they found 12-15: a kink of a 15 t axle is 0.3 µε/m, its stack over the gauges
- * under the noise, while the least squares weighs all of each axle's strain at
- * every gauge. */
+ * grid and, last, polished together (deconv_polish). On the preset (32 gauges, 0.5
+ * µε noise, a 32 m span) this found every axle of two- and three-car railcars at
+ * 10-40 m/s (four seeds each) where the kinks and the layout fit found 1-5 of 8 and
+ * 1-8 of 12, and all 62 of a freight train where they found 12-15: a kink of a 15 t
+ * axle is 0.3 µε/m, its stack over the gauges under the noise, while the least
+ * squares weighs all of each axle's strain at every gauge. */
 #define DECONV_STEP_M 0.2
 /* the influence lines padded by the low-pass's reach either side (s) */
 #define DECONV_PAD_S 0.1
@@ -44,6 +45,10 @@
 #define DECONV_SCAN_M 0.1
 #define DECONV_FINE_M 0.02
 #define DECONV_SWEEPS 10
+/* the polish (deconv_polish): places to DECONV_POLISH_TOL_M, at most
+ * DECONV_POLISH_EVALS evaluations */
+#define DECONV_POLISH_TOL_M 1e-3
+#define DECONV_POLISH_EVALS 200
 /* two neighbours within a bogie carrying less than this many typical loads between
  * them are one axle (deconv_merge_split) */
 #define DECONV_PAIR_LOAD 1.4
@@ -593,6 +598,156 @@ static void deconv_refine(const deconv_t *dc, size_t na, double *pos, double *P,
   }
 }
 
+/* The weights w (as deconv_weights) and their derivatives dw in the place of a load
+ * at the fractional grid place pos: 4 of each (cubic) or 2 (linear, j = ⌊pos⌋ on).
+ * Returns the grid index of w[0]. */
+static long deconv_weights_d(const deconv_t *dc, double pos, double *w, double *dw) {
+  if (!dc->cubic) {
+    double j = floor(pos), t = pos - j;
+    w[0] = 1 - t, w[1] = t, dw[0] = -1, dw[1] = 1;
+    return (long)j;
+  }
+  double t = pos - floor(pos);
+  dw[0] = -(3 * t * t - 6 * t + 2) / 6;
+  dw[1] = (3 * t * t - 4 * t - 1) / 2;
+  dw[2] = -(3 * t * t - 2 * t - 2) / 2;
+  dw[3] = (3 * t * t - 1) / 6;
+  return deconv_weights(pos, w);
+}
+
+/* What deconv_polish_f needs: the grid, and room (deconv_polish) for each axle's
+ * weights, the band of the normal equations and of their derivatives, the loads z
+ * and b. */
+typedef struct {
+  const deconv_t *dc;
+  size_t nw;           /* weights a load: 4 (cubic) or 2 */
+  long *j;             /* na: the grid index of each axle's first weight */
+  double *w, *dw;      /* na × 4: the weights and their derivatives */
+  double *L, *D1, *D2; /* na × (kd + 1) at most: Q's band, ∂Q_ae/∂p_a, ∂Q_ae/∂p_e */
+  double *z, *bz, *db; /* na: the loads, b and ∂b_a/∂p_a at the axles */
+} deconv_polish_t;
+
+/* The squared residual the loads by least squares leave at the grid places p (n of
+ * them, ascending), less the strain's own square: −bᵀ Q⁻¹ b (the loads projected
+ * out; Golub and Pereyra 1973), and its gradient g: ∂/∂p_a = 2 z_a (Σ_e z_e ∂Q_ae/∂p_a
+ * − ∂b_a/∂p_a) with z = Q⁻¹ b, Q banded (the axles a kernel's length apart do not
+ * meet) and factored by LAPACK's dpbtrf. HUGE_VAL when Q is not positive definite. */
+static double deconv_polish_f(unsigned n, const double *p, double *g, void *data) {
+  deconv_polish_t *d = data;
+  const deconv_t *dc = d->dc;
+  size_t na = n, nw = d->nw, kd = 0;
+  for (size_t a = 0; a < na; a++) {
+    d->j[a] = deconv_weights_d(dc, p[a], d->w + 4 * a, d->dw + 4 * a);
+    double b = 0, db = 0;
+    for (size_t i = 0; i < nw; i++) {
+      double bi = dc->b[(size_t)(d->j[a] + (long)i)];
+      b += d->w[4 * a + i] * bi;
+      db += d->dw[4 * a + i] * bi;
+    }
+    d->z[a] = d->bz[a] = b;
+    d->db[a] = db;
+    for (size_t e = a + 1; e < na && p[e] - p[a] < (double)dc->nd; e++)
+      if (e - a > kd) kd = e - a;
+  }
+  size_t ld = kd + 1;
+  for (size_t a = 0; a < na; a++) {
+    const double *wa = d->w + 4 * a, *dwa = d->dw + 4 * a;
+    for (size_t e = a; e < na && e <= a + kd; e++) {
+      const double *we = d->w + 4 * e, *dwe = d->dw + 4 * e;
+      double q = 0, qa = 0, qe = 0;
+      if (p[e] - p[a] < (double)dc->nd)
+        for (size_t i = 0; i < nw; i++)
+          for (size_t k = 0; k < nw; k++) {
+            long l = labs((d->j[a] + (long)i) - (d->j[e] + (long)k));
+            if (l >= (long)dc->nd) continue;
+            double r = dc->R[l];
+            q += wa[i] * we[k] * r;
+            qa += dwa[i] * we[k] * r;
+            qe += wa[i] * dwe[k] * r;
+          }
+      d->L[(e - a) + a * ld] = q;
+      d->D1[(e - a) + a * ld] = qa;
+      d->D2[(e - a) + a * ld] = qe;
+    }
+  }
+  if (LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, d->L, (lapack_int)ld) != 0 ||
+      LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, 1, d->L, (lapack_int)ld,
+                          d->z, (lapack_int)na) != 0)
+    return HUGE_VAL;
+  double f = 0;
+  for (size_t a = 0; a < na; a++)
+    f -= d->bz[a] * d->z[a];
+  if (!g) return f;
+  for (size_t a = 0; a < na; a++)
+    g[a] = -d->db[a];
+  for (size_t a = 0; a < na; a++)
+    for (size_t e = a; e < na && e <= a + kd; e++) {
+      g[a] += d->z[e] * d->D1[(e - a) + a * ld];
+      if (e > a) g[e] += d->z[a] * d->D2[(e - a) + a * ld];
+    }
+  for (size_t a = 0; a < na; a++)
+    g[a] *= 2 * d->z[a];
+  return f;
+}
+
+/* The na refined axles' places pos (grid units, ascending) moved together to the
+ * least squared residual (deconv_polish_f, by L-BFGS; Nocedal 1980, NLopt), each
+ * within ±DECONV_MOVE_M, neighbours kept gap apart (each within its side of their
+ * midpoint), loads P by least squares; left alone when the optimiser fails or
+ * leaves more residual. W: room 3 na² + 11 na. The refinement (deconv_refine) moves
+ * one axle at a time and stops where every single move costs more than it takes off,
+ * though the axles of a bogie or a wagon moved together would take more: on the 16 m
+ * span of tests/test_unknown_train.c at 80 m/s (freight, seed 101 down) it left a
+ * wagon's front bogie 0.2-0.26 m back, a spacing 0.262 m off, with more residual than
+ * the true places; polished, 0.116 m and less residual than those. Over 1024
+ * passages of that span (both trains, 10-80 m/s, seeds 100-131, 200-231 and at 40
+ * and 80 m/s 300-363 and 400-463, both ways) the worst spacing at 80 m/s 0.262 ->
+ * 0.140 m (freight; 3 of 192 beyond 0.2 m before, none now) and 0.185 -> 0.168 m
+ * (railcar), the spacings' rms there 0.045 -> 0.036 m; at 10-40 m/s the same or
+ * better (rms 0.024-0.040 -> 0.019-0.038 m); the speeds, axle counts and vehicles
+ * alike. On the 32 m girder (192 passages of both railcars and the freight train at
+ * 20 and 40 m/s, seeds 500-515 both ways) a passage's worst spacing 1-10 % lower in
+ * rms. A gradient-free search (BOBYQA) found the same places at 25 times the
+ * evaluations; to DECONV_POLISH_TOL_M it takes 8-30 (bench_assess: 0.2-0.8 ms of the
+ * preset's freight passage). Only the axles a deconvolution returns are polished,
+ * not those of each speed the search tries (deconv_axles): polishing those too moved
+ * a passage's worst spacing by 0.012 m at most and its speed by 0.09 % at most over
+ * the 1024, the worst and rms no better. */
+static void deconv_polish(const deconv_t *dc, size_t na, double *pos, double *P, double gap, double *W) {
+  if (na < 2 || na > SW_MAX_AXLES) return;
+  double lb[SW_MAX_AXLES], ub[SW_MAX_AXLES], p[SW_MAX_AXLES], move = DECONV_MOVE_M / dc->h;
+  double lo_g = dc->cubic ? 1 : 0, hi_g = (double)dc->J - (dc->cubic ? 2 : 1) - 1e-6;
+  for (size_t a = 0; a < na; a++) {
+    lb[a] = fmax(lo_g, pos[a] - move);
+    ub[a] = fmin(hi_g, pos[a] + move);
+    if (a > 0) lb[a] = fmax(lb[a], 0.5 * (pos[a - 1] + pos[a] + gap));
+    if (a + 1 < na) ub[a] = fmin(ub[a], 0.5 * (pos[a] + pos[a + 1] - gap));
+    if (!(lb[a] <= pos[a] && pos[a] <= ub[a])) return;
+    p[a] = pos[a];
+  }
+  long j[SW_MAX_AXLES];
+  deconv_polish_t d = {dc, dc->cubic ? 4 : 2, j, W, W + 4 * na, NULL, NULL, NULL, NULL, NULL, NULL};
+  d.L = d.dw + 4 * na;
+  d.D1 = d.L + na * na;
+  d.D2 = d.D1 + na * na;
+  d.z = d.D2 + na * na;
+  d.bz = d.z + na;
+  d.db = d.bz + na;
+  double f0 = deconv_polish_f((unsigned)na, pos, NULL, &d), f = f0;
+  nlopt_opt o = nlopt_create(NLOPT_LD_LBFGS, (unsigned)na);
+  if (!o) return;
+  nlopt_result r = NLOPT_FAILURE;
+  if (nlopt_set_lower_bounds(o, lb) >= 0 && nlopt_set_upper_bounds(o, ub) >= 0 &&
+      nlopt_set_min_objective(o, deconv_polish_f, &d) >= 0 &&
+      nlopt_set_xtol_abs1(o, DECONV_POLISH_TOL_M / dc->h) >= 0 &&
+      nlopt_set_maxeval(o, DECONV_POLISH_EVALS) >= 0)
+    r = nlopt_optimize(o, p, &f);
+  nlopt_destroy(o);
+  if (r < 0 || !(f < f0) || !isfinite(deconv_polish_f((unsigned)na, p, NULL, &d))) return;
+  memcpy(pos, p, na * sizeof *pos);
+  memcpy(P, d.z, na * sizeof *P);
+}
+
 /* Of the na refined axles (grid places pos, loads P) the neighbours closer than
  * bogie (grid units) that carry less than DECONV_PAIR_LOAD median loads between them
  * are one axle split (a load that changed while it crossed, or the noise, took a
@@ -940,22 +1095,24 @@ static double deconv_dyn_seconds(const sw_extractor_t *x, const sw_span_model_t 
  * number (*np; 0 when none, or the girder does not fit the workspace), passage times
  * at the entry bearing (peak_t), loads (load, kN) and, when ssr is not NULL, the
  * share of the strain they leave unexplained (*ssr, deconv_residual; NAN without
- * axles). With dyn the kernels hold the response of the modes under the low-pass
- * instead of having them projected out (deconv_kernels) and reach
- * deconv_dyn_seconds past w1: taking the modes out at every instant also takes out
- * most of the quasi-static strain (a wheel's bending of the girder is mostly its
- * first mode's shape) and with it the best part of what places the axles. On the
- * 16 m span of tests/test_unknown_train.c at 80 m/s, where the girder's dynamic
- * strain is half the strain (1.7 of 3.5 µε rms for the railcar), over 32 seeds: the
- * worst spacing 0.22 -> 0.18 m (freight) and 0.25 -> 0.16 m (railcar), their rms
- * 0.062 -> 0.044 m and 0.069 -> 0.042 m, the speed's rms 0.12 -> 0.03 % and 0.32 ->
- * 0.10 %. It costs: the kernels are seconds long, the bands of the normal equations
- * wider (on bench_assess's freight train it made the passage 3.5 times a known
- * train's, not under twice); so only where the lags leave the speed uncertain
- * (feat_lags_uncertain: short spans, high speeds), where the records are short. */
-sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
-                              size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
-                              size_t *np, double *peak_t, double *load, double *ssr) {
+ * axles); with polish their places are polished last (deconv_polish). With dyn the
+ * kernels hold the response of the modes under the low-pass instead of having them
+ * projected out (deconv_kernels) and reach deconv_dyn_seconds past w1: taking the
+ * modes out at every instant also takes out most of the quasi-static strain (a
+ * wheel's bending of the girder is mostly its first mode's shape) and with it the
+ * best part of what places the axles. On the 16 m span of tests/test_unknown_train.c
+ * at 80 m/s, where the girder's dynamic strain is half the strain (1.7 of 3.5 µε rms
+ * for the railcar), over 32 seeds: the worst spacing 0.22 -> 0.18 m (freight) and
+ * 0.25 -> 0.16 m (railcar), their rms 0.062 -> 0.044 m and 0.069 -> 0.042 m, the
+ * speed's rms 0.12 -> 0.03 % and 0.32 -> 0.10 %. It costs: the kernels are seconds
+ * long, the bands of the normal equations wider (on bench_assess's freight train it
+ * made the passage 3.5 times a known train's, not under twice); so only where the
+ * lags leave the speed uncertain (feat_lags_uncertain: short spans, high speeds),
+ * where the records are short. */
+static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
+                                const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
+                                double v, bool dyn, bool polish, size_t *np, double *peak_t, double *load,
+                                double *ssr) {
   *np = 0;
   if (ssr) *ssr = NAN;
   double ext = dyn ? deconv_dyn_seconds(x, sp, n, w1) : 0;
@@ -1023,6 +1180,10 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
         if (s3 < ns) share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, s3, pos, load, line, NULL, NULL);
         ns = s3;
       }
+      if (polish) {
+        deconv_polish(&dc, ns, pos, load, gap, work);
+        share = NAN;
+      }
       if (ssr && isnan(share))
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
       *np = ns;
@@ -1038,12 +1199,20 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
   return st;
 }
 
+/* Stage 11's axles at speed v (deconv_axles, above): their number *np, entry times
+ * peak_t and loads (kN), their places polished (deconv_polish). */
+sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
+                              size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
+                              size_t *np, double *peak_t, double *load) {
+  return deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, true, np, peak_t, load, NULL);
+}
+
 /* The deconvolution's own speed, for a train in no library whose lags leave the
  * speed uncertain by more than DECONV_SPEED_REL (the lags' u): on a short span at
  * high speed the lags are few samples and the girder's first mode, near resonance,
  * is in them (the railcar of tests/test_unknown_train.c at 80 m/s: pairs from 63 to
  * 114 m/s without noise, combined 6 % low), while the deconvolution takes that mode
- * out of the strain and its kernels. Its residual share (feat_deconv_axles) is scanned at
+ * out of the strain and its kernels. Its residual share (deconv_axles) is scanned at
  * 2 DECONV_SPEED_N + 1 speeds over ±3u (within DECONV_SPEED_MIN and DECONV_SPEED_MAX
  * of the lags' speed), then at 2 ⌊DECONV_SPEED_N / 2⌋ + 1 speeds over a step of that
  * scan either side of the parabola through the best and its neighbours; the speed is
@@ -1100,9 +1269,9 @@ sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_mo
  * spacings' rms the same to 0.001 m, the same axle counts and vehicles; beyond 0.2 m
  * on the span at 80 m/s three freight passages of 192 with three (0.21-0.26 m: one
  * 0.14 m with four, its speed 0.02 % apart, a wagon's four axles 0.15-0.2 m back
- * together), two with four (0.20-0.21 m). The
- * railcar's passage at 40 m/s on the span (bench_assess): 1.5 times a known train's;
- * 2.2 with the first scan with the modes, 3.1 with four, 9.7 before the normal
+ * together), two with four (0.20-0.21 m), none since the axles are polished at the
+ * end (deconv_polish: the worst 0.14 m). The railcar's passage at 40 m/s on the span (bench_assess): 1.5
+ * times a known train's; 2.2 with the first scan with the modes, 3.1 with four, 9.7 before the normal
  * equations' correlations were by FFT (deconv_normal). Two (5 + 3) had the speed
  * 0.63 % off and a spacing 0.26 m off at 80 m/s. */
 #define DECONV_SPEED_N 3
@@ -1190,7 +1359,7 @@ static sw_status_t deconv_share_at(sw_ctx_t *ctx, sw_extractor_t *x, const sw_sp
                                    double v, bool dyn, double *r) {
   size_t na;
   double t[SW_MAX_AXLES], P[SW_MAX_AXLES];
-  sw_status_t st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, &na, t, P, r);
+  sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, false, &na, t, P, r);
   if (na < 2) *r = NAN;
   return st;
 }
@@ -1258,8 +1427,7 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
                                       const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
                                       lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
   size_t na = 0;
-  sw_status_t st =
-      feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, lag->v, false, &na, t_v, P_v, NULL);
+  sw_status_t st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, lag->v, false, &na, t_v, P_v);
   if (st != SW_OK || na < 2) {
     *np_v = na;
     return st;
