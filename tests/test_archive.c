@@ -125,6 +125,8 @@ static sw_passage_features_t *make_passage(const char *id, unsigned span, long l
   f->axle_load_N[6] = -0.0;
   for (unsigned k = 0; k < f->n_axles; k++)
     f->axle_load_u_N[k] = k == 5 ? NAN : 2e3 + 10.0 * k;
+  for (unsigned k = 1; k < f->n_axles; k++)
+    f->axle_spacing_u_m[k] = k == 7 ? NAN : 0.01 + 1e-3 * k;
   f->train_mass_kg = 450e3 + 1e3 * sw_rng_normal(&r);
   f->train_mass_u_kg = 1.5e3;
   f->weigh_bogies_joined = 15;
@@ -223,6 +225,7 @@ static void check_same_passage(const sw_passage_features_t *got, const sw_passag
     CHECK(got->axle_vehicle[k] == want->axle_vehicle[k]);
     CHECK(same(got->axle_load_N[k], want->axle_load_N[k]));
     CHECK(same(got->axle_load_u_N[k], want->axle_load_u_N[k]));
+    CHECK(same(got->axle_spacing_u_m[k], want->axle_spacing_u_m[k]));
   }
   CHECK(same(got->train_mass_kg, want->train_mass_kg));
   CHECK(same(got->train_mass_u_kg, want->train_mass_u_kg));
@@ -273,7 +276,8 @@ static int passage_equal(const sw_passage_features_t *g, const sw_passage_featur
        g->n_vehicles == w->n_vehicles && g->n_aux == w->n_aux;
   for (unsigned k = 0; ok && k < w->n_axles; k++)
     ok = g->axle_bogie[k] == w->axle_bogie[k] && g->axle_vehicle[k] == w->axle_vehicle[k] &&
-         same(g->axle_load_N[k], w->axle_load_N[k]) && same(g->axle_load_u_N[k], w->axle_load_u_N[k]);
+         same(g->axle_load_N[k], w->axle_load_N[k]) && same(g->axle_load_u_N[k], w->axle_load_u_N[k]) &&
+         same(g->axle_spacing_u_m[k], w->axle_spacing_u_m[k]);
   ok = ok && same(g->train_mass_kg, w->train_mass_kg) && same(g->train_mass_u_kg, w->train_mass_u_kg) &&
        g->weigh_bogies_joined == w->weigh_bogies_joined;
   for (unsigned k = 0; ok && k < w->n_vehicles; k++)

@@ -75,6 +75,29 @@ static void test_unknown_trains(void) {
   CHECK(sw_match_same_layout(c[1], b[4], 0.3));
   CHECK(!sw_match_same_layout(c[3], b[0], 0.3));
   CHECK(!sw_match_same_layout(c[6], c[6], 0.3));
+  /* with the spacings' uncertainties: c1's 0.4 m longer spacing (9) is within four of
+   * the difference's where each passage's is 0.08 m (4 · 0.113 = 0.45 m), not where
+   * they are 0.06 m (0.34 m), nor when only one of them measured its own; a spacing
+   * 0.25 m off stays within the 0.3 m where the uncertainties are smaller */
+  sw_passage_features_t *u0 = freight(&ctx, 5, 20.0, 0, 0), *u1 = freight(&ctx, 5, 20.0, 9, 0.4),
+                        *u2 = freight(&ctx, 5, 20.0, 13, -0.25);
+  CHECK(u0 && u1 && u2);
+  if (u0 && u1 && u2) {
+    for (unsigned k = 1; k < u0->n_axles; k++)
+      u0->axle_spacing_u_m[k] = u1->axle_spacing_u_m[k] = u2->axle_spacing_u_m[k] = 0.08;
+    CHECK(sw_match_same_layout(u1, u0, 0.3));
+    CHECK(sw_match_same_layout(u0, u1, 0.3));
+    u1->axle_spacing_u_m[9] = NAN;
+    CHECK(!sw_match_same_layout(u1, u0, 0.3));
+    u1->axle_spacing_u_m[9] = u0->axle_spacing_u_m[9] = 0.06;
+    CHECK(!sw_match_same_layout(u1, u0, 0.3));
+    u2->axle_spacing_u_m[13] = u0->axle_spacing_u_m[13] = 0.01;
+    CHECK(sw_match_same_layout(u2, u0, 0.3));
+    CHECK(!sw_match_same_layout(u2, u0, 0.2));
+  }
+  sw_features_destroy(u0);
+  sw_features_destroy(u1);
+  sw_features_destroy(u2);
   CHECK(sw_match_is_unknown(c[0]) && !sw_match_is_unknown(c[4]));
 
   bool m[C * B];

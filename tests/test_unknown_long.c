@@ -94,6 +94,14 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
   return r;
 }
 
+/* Each measured spacing's error over its standard uncertainty (axle_spacing_u_m):
+ * their squares' sum and count; and the freight train's passages at 40 m/s kept
+ * (their layouts compared in main). */
+static double z_ss;
+static size_t z_n;
+static sw_passage_features_t *kept[16];
+static size_t n_kept;
+
 /* One passage measured and checked against the train's definition, its spacings
  * within max_sp (m). */
 static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed, double max_sp) {
@@ -113,6 +121,13 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     e_sp = 0;
     for (size_t a = 0; a < na; a++) {
       if (a) e_sp = fmax(e_sp, fabs((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])));
+      /* every deconvolved spacing has its uncertainty */
+      if (a) CHECK(f->axle_spacing_u_m[a] > 0 && f->axle_spacing_u_m[a] < 1);
+      if (a && f->axle_spacing_u_m[a] > 0) {
+        double z = ((f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1])) / f->axle_spacing_u_m[a];
+        z_ss += z * z;
+        z_n++;
+      }
       if (a && verbose)
         printf("  spacing %2zu: true %6.2f m, err %+.3f m, at the true speed %+.3f m\n", a, ax[a] - ax[a - 1],
                (f->axle_m[a] - f->axle_m[a - 1]) - (ax[a] - ax[a - 1]),
@@ -166,7 +181,10 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == tt->n_cars);
   }
-  sw_features_destroy(f);
+  if (tt == unknown_freight_long() && v == 40 && f->n_axles == na && n_kept < sizeof kept / sizeof *kept)
+    kept[n_kept++] = f;
+  else
+    sw_features_destroy(f);
   sw_record_destroy(r);
 }
 
@@ -260,6 +278,25 @@ int main(int argc, char **argv) {
       check_passage(unknown_freight_long(), 40, -1, 114, 0.75);
     }
   }
+  /* The spacings' uncertainties are their errors' scale: the errors over them an rms
+   * of about 1 (measured on these passages 1.05, over 2528 spacings of 96 passages
+   * of the three trains at 20 and 40 m/s, seeds 500-507 both ways, 0.92-1.14 a train
+   * and speed); a σ² or a Fisher matrix wrong by a factor would move it by its root. */
+  double z_rms = z_n ? sqrt(z_ss / (double)z_n) : NAN;
+  printf("spacings: error / uncertainty rms %.2f over %zu\n", z_rms, z_n);
+  CHECK(z_rms >= 0.75 && z_rms <= 1.35);
+  /* The freight train's passages at 40 m/s have one layout (sw_match_same_layout):
+   * every spacing within 0.3 m of the other's on none of 120 pairs of 16 seeds, within
+   * four of the difference's uncertainty on all (its spacings scatter 0.15 m, a
+   * standard uncertainty, here; KNOWN GAP above) */
+  size_t same = 0, pairs = 0;
+  for (size_t i = 0; i < n_kept; i++)
+    for (size_t k = i + 1; k < n_kept; k++, pairs++)
+      same += sw_match_same_layout(kept[i], kept[k], SW_MATCH_LAYOUT_TOL_M);
+  printf("the freight train at 40 m/s: %zu of %zu pairs of passages the same layout\n", same, pairs);
+  CHECK(same == pairs);
+  for (size_t i = 0; i < n_kept; i++)
+    sw_features_destroy(kept[i]);
   sw_extractor_destroy(ex);
   sw_bridge_model_destroy(model);
   sw_train_library_destroy(lib);

@@ -78,9 +78,10 @@ static sw_record_t *passage(const train_t *tt, double v, int dir, unsigned long 
 }
 
 /* The spacing errors of the passages checked: their squares' sum and count, the
- * worst (index 0 the freight train, 1 the railcar). */
-static double sp_ss[2], sp_worst[2];
-static size_t sp_n[2];
+ * worst (index 0 the freight train, 1 the railcar); and of each error over its
+ * standard uncertainty (axle_spacing_u_m). */
+static double sp_ss[2], sp_worst[2], z_ss;
+static size_t sp_n[2], z_n;
 
 /* One passage measured and checked against the train's definition. */
 static void check_passage(const train_t *tt, double v, int dir, unsigned long long seed) {
@@ -111,6 +112,11 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
         e_sp = fmax(e_sp, fabs(e));
         sp_ss[it] += e * e;
         sp_n[it]++;
+        CHECK(f->axle_spacing_u_m[a] > 0 && f->axle_spacing_u_m[a] < 1);
+        if (f->axle_spacing_u_m[a] > 0) {
+          z_ss += e * e / (f->axle_spacing_u_m[a] * f->axle_spacing_u_m[a]);
+          z_n++;
+        }
         if (verbose)
           printf("  spacing %2zu: true %6.2f m, err %+.3f m, at the true speed %+.3f m\n", a,
                  ax[a] - ax[a - 1], e,
@@ -270,6 +276,12 @@ int main(int argc, char **argv) {
      * 0.116 m */
     check_passage(unknown_freight_short(), 80, -1, 101);
   }
+  /* the spacings' uncertainties are their errors' scale (see tests/test_unknown_long.c):
+   * the errors over them an rms of about 1 (measured here 1.13; over 2560 spacings of
+   * 128 other passages 1.02-1.27 a train and speed, the railcar's at 40 m/s 1.61) */
+  double z_rms = z_n ? sqrt(z_ss / (double)z_n) : NAN;
+  printf("spacings: error / uncertainty rms %.2f over %zu\n", z_rms, z_n);
+  CHECK(z_rms >= 0.75 && z_rms <= 1.5);
   sw_extractor_destroy(ex);
   sw_profile_destroy(prof);
   sw_bridge_model_destroy(model);

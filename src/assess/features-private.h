@@ -193,7 +193,8 @@ size_t feat_axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const
                              size_t n, size_t w0, size_t w1, double *v, double noise,
                              sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
 size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
-                              double *v, sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
+                              const double *u_d, double *v, sw_passage_features_t *f, double *peak_t,
+                              const pattern_t **bp);
 sw_status_t feat_lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                            size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res);
 sw_status_t feat_scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
@@ -219,10 +220,10 @@ sw_status_t feat_layout_ssr(sw_ctx_t *ctx, const sw_extractor_t *x, const sw_spa
 /* ---- features_deconv.c ---- */
 sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
-                              size_t *np, double *peak_t, double *load);
+                              size_t *np, double *peak_t, double *load, double *tu);
 bool feat_lags_uncertain(const lag_result_t *lag);
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
-                              size_t *np_v, double *t_v, double *P_v);
+                              size_t *np_v, double *t_v, double *P_v, double *u_v);
 
 #endif

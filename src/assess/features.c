@@ -1448,17 +1448,17 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
    * deconvolved at it already) the axles by deconvolution (feat_deconv_axles); else,
    * or when that finds fewer than two, kinks */
   size_t nd_ax = 0;
-  double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES];
+  double t_d[SW_MAX_AXLES], P_d[SW_MAX_AXLES], u_d[SW_MAX_AXLES];
   if (!have_t) {
     st = feat_lag_speed(ctx, x, sp, chs, nh, n, w0, w1, &lag);
     deconv_dyn = feat_lags_uncertain(&lag);
     if (st == SW_OK)
-      st = feat_deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, deconv_dyn, &lag, &nd_ax, t_d, P_d);
+      st = feat_deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, deconv_dyn, &lag, &nd_ax, t_d, P_d, u_d);
     if (st != SW_OK) return discard(f, chs, st);
     if (lag.ok) v = lag.v, dir = lag.dir;
   }
   if (!have_t && lag.ok && !nd_ax)
-    st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d);
+    st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, deconv_dyn, &nd_ax, t_d, P_d, u_d);
   if (st != SW_OK) return discard(f, chs, st);
   bool deconv = nd_ax >= 2;
   if (!have_t && !deconv) {
@@ -1486,7 +1486,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
   size_t np = have_t   ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
-              : deconv ? feat_axles_from_deconv(x, nd_ax, t_d, P_d, &v, f, peak_t, &bp)
+              : deconv ? feat_axles_from_deconv(x, nd_ax, t_d, P_d, u_d, &v, f, peak_t, &bp)
                        : feat_axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f,
                                                peak_t, &bp);
   free(kchs);
@@ -1500,6 +1500,9 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
   if (measured) feat_measured_train(x, &lag, deconv ? "deconvolved" : fitted ? "fitted" : "from kinks", f);
+  /* the spacings' uncertainties are a measured layout's (a known train's spacings are its own) */
+  for (size_t a = 0; !measured && a < SW_MAX_AXLES; a++)
+    f->axle_spacing_u_m[a] = NAN;
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);

@@ -615,6 +615,25 @@ static long deconv_weights_d(const deconv_t *dc, double pos, double *w, double *
   return deconv_weights(pos, w);
 }
 
+/* The kernels' products between loads a and e at their places (the weights w and
+ * their derivatives dw from deconv_weights_d, nw of each, the first at grid index
+ * j): s[0] = ⟨g_a, g_e⟩ = Q_ae, s[1] = ⟨g′_a, g_e⟩ (∂Q_ae/∂p_a), s[2] = ⟨g_a, g′_e⟩
+ * (∂Q_ae/∂p_e), s[3] = ⟨g′_a, g′_e⟩. */
+static void deconv_pair(const deconv_t *dc, size_t nw, long ja, const double *wa, const double *dwa, long je,
+                        const double *we, const double *dwe, double *s) {
+  s[0] = s[1] = s[2] = s[3] = 0;
+  for (size_t i = 0; i < nw; i++)
+    for (size_t k = 0; k < nw; k++) {
+      long l = labs((ja + (long)i) - (je + (long)k));
+      if (l >= (long)dc->nd) continue;
+      double r = dc->R[l];
+      s[0] += wa[i] * we[k] * r;
+      s[1] += dwa[i] * we[k] * r;
+      s[2] += wa[i] * dwe[k] * r;
+      s[3] += dwa[i] * dwe[k] * r;
+    }
+}
+
 /* What deconv_polish_f needs: the grid, and room (deconv_polish) for each axle's
  * weights, the band of the normal equations and of their derivatives, the loads z
  * and b. */
@@ -653,21 +672,12 @@ static double deconv_polish_f(unsigned n, const double *p, double *g, void *data
   for (size_t a = 0; a < na; a++) {
     const double *wa = d->w + 4 * a, *dwa = d->dw + 4 * a;
     for (size_t e = a; e < na && e <= a + kd; e++) {
-      const double *we = d->w + 4 * e, *dwe = d->dw + 4 * e;
-      double q = 0, qa = 0, qe = 0;
+      double ps[4] = {0, 0, 0, 0};
       if (p[e] - p[a] < (double)dc->nd)
-        for (size_t i = 0; i < nw; i++)
-          for (size_t k = 0; k < nw; k++) {
-            long l = labs((d->j[a] + (long)i) - (d->j[e] + (long)k));
-            if (l >= (long)dc->nd) continue;
-            double r = dc->R[l];
-            q += wa[i] * we[k] * r;
-            qa += dwa[i] * we[k] * r;
-            qe += wa[i] * dwe[k] * r;
-          }
-      d->L[(e - a) + a * ld] = q;
-      d->D1[(e - a) + a * ld] = qa;
-      d->D2[(e - a) + a * ld] = qe;
+        deconv_pair(dc, nw, d->j[a], wa, dwa, d->j[e], d->w + 4 * e, d->dw + 4 * e, ps);
+      d->L[(e - a) + a * ld] = ps[0];
+      d->D1[(e - a) + a * ld] = ps[1];
+      d->D2[(e - a) + a * ld] = ps[2];
     }
   }
   if (LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)na, (lapack_int)kd, d->L, (lapack_int)ld) != 0 ||
@@ -746,6 +756,58 @@ static void deconv_polish(const deconv_t *dc, size_t na, double *pos, double *P,
   if (r < 0 || !(f < f0) || !isfinite(deconv_polish_f((unsigned)na, p, NULL, &d))) return;
   memcpy(pos, p, na * sizeof *pos);
   memcpy(P, d.z, na * sizeof *P);
+}
+
+/* The standard uncertainty of each of the na axles' spacings from the one before
+ * (grid units; du[0] NAN) at the grid places pos with loads P: the Cramér–Rao
+ * covariance of the places with the loads free, C = σ² (A_pp − A_pq Q⁻¹ A_qp)⁻¹,
+ * where A_pp = P_a P_e ⟨g′_a, g′_e⟩, A_qp = P_a ⟨g_e, g′_a⟩ and Q = ⟨g_a, g_e⟩ of
+ * the kernels g interpolated at the places (g′ their derivative in the place, as
+ * deconv_polish_f's), σ² the noise a grid sample and channel (sigma2); du_k² =
+ * C_kk + C_(k−1)(k−1) − 2 C_(k−1)k. All NAN when singular. W: room 4 na² + 8 na. */
+static void deconv_spacing_u(const deconv_t *dc, size_t na, const double *pos, const double *P, double sigma2,
+                             double *W, double *du) {
+  for (size_t a = 0; a < na; a++)
+    du[a] = NAN;
+  if (na < 2 || na > SW_MAX_AXLES || !(sigma2 > 0)) return;
+  double *Q = W, *A = Q + na * na, *X = A + na * na, *S = X + na * na, *w = S + na * na, *dw = w + 4 * na;
+  long j[SW_MAX_AXLES];
+  size_t nw = dc->cubic ? 4 : 2;
+  for (size_t a = 0; a < na; a++)
+    j[a] = deconv_weights_d(dc, pos[a], w + 4 * a, dw + 4 * a);
+  memset(Q, 0, 3 * na * na * sizeof *Q);
+  memset(S, 0, na * na * sizeof *S);
+  /* the places ascending: axle a meets e > a until a kernel's length apart */
+  for (size_t a = 0; a < na; a++)
+    for (size_t e = a; e < na && pos[e] - pos[a] < (double)dc->nd; e++) {
+      double ps[4];
+      deconv_pair(dc, nw, j[a], w + 4 * a, dw + 4 * a, j[e], w + 4 * e, dw + 4 * e, ps);
+      Q[a * na + e] = Q[e * na + a] = ps[0];
+      A[e * na + a] = X[e * na + a] = P[a] * ps[1]; /* A_qp: row e (a load), column a (a place) */
+      A[a * na + e] = X[a * na + e] = P[e] * ps[2];
+      S[a * na + e] = S[e * na + a] = P[a] * P[e] * ps[3];
+    }
+  lapack_int n = (lapack_int)na;
+  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', n, Q, n) != 0 ||
+      LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', n, n, Q, n, X, n) != 0)
+    return;
+  /* S −= A_qpᵀ X, its upper triangle (what dpotrf reads) */
+  for (size_t e = 0; e < na; e++)
+    for (size_t a = 0; a < na; a++) {
+      double t = A[e * na + a];
+      if (t == 0) continue;
+      double *Sa = S + a * na;
+      const double *Xe = X + e * na;
+      for (size_t b = a; b < na; b++)
+        Sa[b] -= t * Xe[b];
+    }
+  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', n, S, n) != 0 ||
+      LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'U', n, S, n) != 0)
+    return;
+  for (size_t k = 1; k < na; k++) {
+    double v = S[k * na + k] + S[(k - 1) * na + k - 1] - 2 * S[(k - 1) * na + k];
+    du[k] = v > 0 ? sqrt(sigma2 * v) : NAN;
+  }
 }
 
 /* Of the na refined axles (grid places pos, loads P) the neighbours closer than
@@ -1074,6 +1136,14 @@ static sw_status_t deconv_band(sw_ctx_t *ctx, sw_extractor_t *x, const size_t *c
   return feat_lowpass_yf(ctx, x, dc->lp, chs, nh, n, w0, w1);
 }
 
+/* The noise a grid sample and channel of deconvolution dc from the squared residual
+ * res over m grid samples and channels: their mean, times the grid samples the
+ * low-pass correlates (0 without residual). */
+static double deconv_noise(const sw_extractor_t *x, const deconv_t *dc, double res, size_t m) {
+  double ell = fmax(1.0, x->rate_hz / (2 * dc->lp_hz) / (double)dc->s);
+  return m && res > 0 ? res / (double)m * ell : 0;
+}
+
 /* How far past the window [.., w1) of a record of n samples the kernels with the
  * modes in them reach (s): the free vibration a wheel leaves, until it has decayed
  * to DECONV_DYN_DECAY (ζω₁t = −ln of it: 2.3 s for a 10 Hz girder damped 2 %), at
@@ -1112,7 +1182,7 @@ static double deconv_dyn_seconds(const sw_extractor_t *x, const sw_span_model_t 
 static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,
                                 double v, bool dyn, bool polish, size_t *np, double *peak_t, double *load,
-                                double *ssr) {
+                                double *tu, double *ssr) {
   *np = 0;
   if (ssr) *ssr = NAN;
   double ext = dyn ? deconv_dyn_seconds(x, sp, n, w1) : 0;
@@ -1160,8 +1230,7 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
            triple = deconv_any_light_triple(ns, pos, load, bogie, line);
       if (heavy || light || triple) {
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &res, &mres);
-        double ell = fmax(1.0, x->rate_hz / (2 * dc.lp_hz) / (double)dc.s);
-        noise = mres && res > 0 ? res / (double)mres * ell : 0;
+        noise = deconv_noise(x, &dc, res, mres);
       }
       size_t s2 = heavy && noise > 0 ? deconv_split_heavy(&dc, ns, pos, load, gap, bogie, noise, line) : ns;
       if (s2 > ns) {
@@ -1184,14 +1253,22 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
         deconv_polish(&dc, ns, pos, load, gap, work);
         share = NAN;
       }
+      if (polish && tu) {
+        double r2 = 0;
+        size_t m2 = 0;
+        deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, &r2, &m2);
+        deconv_spacing_u(&dc, ns, pos, load, deconv_noise(x, &dc, r2, m2), work, tu);
+      }
       if (ssr && isnan(share))
         share = deconv_residual(x, sp, chs, nh, n, w0, w1, &dc, ns, pos, load, line, NULL, NULL);
       *np = ns;
       if (ssr) *ssr = share;
     }
     double dtau = (double)dc.s / x->rate_hz, tau0 = (double)dc.kb / x->rate_hz - dc.p0 / v;
-    for (size_t a = 0; a < *np; a++)
+    for (size_t a = 0; a < *np; a++) {
       peak_t[a] = tau0 + pos[a] * dtau;
+      if (tu) tu[a] *= dtau;
+    }
   }
   free(c);
   free(act);
@@ -1200,11 +1277,13 @@ static sw_status_t deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
 }
 
 /* Stage 11's axles at speed v (deconv_axles, above): their number *np, entry times
- * peak_t and loads (kN), their places polished (deconv_polish). */
+ * peak_t and loads (kN), their places polished (deconv_polish), and the standard
+ * uncertainty of each one's time from the one before (tu, s; deconv_spacing_u; NAN
+ * for the first). */
 sw_status_t feat_deconv_axles(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, int dir, double v, bool dyn,
-                              size_t *np, double *peak_t, double *load) {
-  return deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, true, np, peak_t, load, NULL);
+                              size_t *np, double *peak_t, double *load, double *tu) {
+  return deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, true, np, peak_t, load, tu, NULL);
 }
 
 /* The deconvolution's own speed, for a train in no library whose lags leave the
@@ -1359,7 +1438,7 @@ static sw_status_t deconv_share_at(sw_ctx_t *ctx, sw_extractor_t *x, const sw_sp
                                    double v, bool dyn, double *r) {
   size_t na;
   double t[SW_MAX_AXLES], P[SW_MAX_AXLES];
-  sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, false, &na, t, P, r);
+  sw_status_t st = deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, dir, v, dyn, false, &na, t, P, NULL, r);
   if (na < 2) *r = NAN;
   return st;
 }
@@ -1425,9 +1504,11 @@ static sw_status_t deconv_held_share(sw_ctx_t *ctx, sw_extractor_t *x, const sw_
  * minimum), *np_v is 0 and the speed is searched. */
 static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                       const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1,
-                                      lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
+                                      lag_result_t *lag, size_t *np_v, double *t_v, double *P_v,
+                                      double *u_v) {
   size_t na = 0;
-  sw_status_t st = feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, lag->v, false, &na, t_v, P_v);
+  sw_status_t st =
+      feat_deconv_axles(ctx, x, sp, chs, nh, n, w0, w1, lag->dir, lag->v, false, &na, t_v, P_v, u_v);
   if (st != SW_OK || na < 2) {
     *np_v = na;
     return st;
@@ -1462,13 +1543,13 @@ static sw_status_t deconv_probe_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw
 
 static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                 const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, bool dyn,
-                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v) {
+                                lag_result_t *lag, size_t *np_v, double *t_v, double *P_v, double *u_v) {
   *np_v = 0;
   if (!lag->ok) return SW_OK;
   bool uncertain = feat_lags_uncertain(lag);
   if (!uncertain && !(lag->u > DECONV_SPEED_REL * lag->v)) {
     if (!(lag->n_pairs < DECONV_SPEED_FEW)) return SW_OK;
-    sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v);
+    sw_status_t st = deconv_probe_speed(ctx, x, sp, chs, nh, n, w0, w1, lag, np_v, t_v, P_v, u_v);
     if (st != SW_OK || *np_v) return st;
   }
   double vs[DECONV_SPEED_PTS], rs[DECONV_SPEED_PTS];
@@ -1531,10 +1612,10 @@ static sw_status_t deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
  * seconds past the train). */
 sw_status_t feat_deconv_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                               size_t nh, size_t n, size_t w0, size_t w1, bool dyn, lag_result_t *lag,
-                              size_t *np_v, double *t_v, double *P_v) {
+                              size_t *np_v, double *t_v, double *P_v, double *u_v) {
   x->yf_is.keep = true;
   x->yf_is.valid = false;
-  sw_status_t st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, dyn, lag, np_v, t_v, P_v);
+  sw_status_t st = deconv_speed(ctx, x, sp, chs, nh, n, w0, w1, dyn, lag, np_v, t_v, P_v, u_v);
   x->yf_is.keep = x->yf_is.valid = false;
   return st;
 }

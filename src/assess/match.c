@@ -28,7 +28,10 @@ bool sw_match_same_layout(const sw_passage_features_t *a, const sw_passage_featu
   if (a->n_axles < 2 || a->n_axles != b->n_axles || a->n_axles > SW_MAX_AXLES) return false;
   for (unsigned k = 1; k < a->n_axles; k++) {
     double da = a->axle_m[k] - a->axle_m[k - 1], db = b->axle_m[k] - b->axle_m[k - 1];
-    if (!(fabs(da - db) <= tol_m)) return false; /* NAN: not the same */
+    /* the difference's standard uncertainty where both measured theirs */
+    double u = hypot(a->axle_spacing_u_m[k], b->axle_spacing_u_m[k]);
+    double tol = isfinite(u) ? fmax(tol_m, SW_MATCH_LAYOUT_Z * u) : tol_m;
+    if (!(fabs(da - db) <= tol)) return false; /* NAN: not the same */
   }
   return true;
 }

@@ -345,6 +345,11 @@ static const char *const schema_v10[] = {
     "ALTER TABLE sensor_features ADD COLUMN " F64("offset_ue") " DEFAULT NULL;\n",
     "ALTER TABLE sensor_features ADD COLUMN " F64("noise_ue") " DEFAULT NULL;\n", NULL};
 
+/* version 11 (issue 16): a measured axle's spacing from the one before, its standard
+ * uncertainty; older rows and known trains' NULL (not estimated) */
+static const char *const schema_v11[] = {
+    "ALTER TABLE axles ADD COLUMN " F64("spacing_u_m") " DEFAULT NULL;\n", NULL};
+
 /* Version 3's data step: every passage archived before gets its axle rows from
  * passages.axle_m (no layout, loads not measured), so each passage has n_axles of
  * them whatever version stored it. Inside the migration's transaction. */
@@ -379,6 +384,7 @@ static const migration_t migrations[] = {
     {"influence_sums: each identified train's passage's influence-line normal equations", schema_v8, NULL},
     {"notifications: what run told about (condition changes, gauges needing attention)", schema_v9, NULL},
     {"sensor_features.offset_ue, noise_ue: each gauge's zero level and quiet-record noise", schema_v10, NULL},
+    {"axles.spacing_u_m: a measured axle's spacing uncertainty", schema_v11, NULL},
 };
 
 _Static_assert(sizeof migrations / sizeof migrations[0] == SW_ARCHIVE_SCHEMA_VERSION,
@@ -476,8 +482,8 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_INSERT_PROFILE] =
         "INSERT INTO profiles(passage_id, ref_index, ref_pos, strain_ue) VALUES (?1, ?2, ?3, ?4)",
     [ST_INSERT_AXLE] =
-        "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N, load_u_N) VALUES (?1, ?2, "
-        "?3, ?4, ?5, ?6, ?7)",
+        "INSERT INTO axles(passage_id, idx, position_m, bogie, vehicle, load_N, load_u_N, spacing_u_m) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
     [ST_INSERT_AUX] = "INSERT INTO aux_features(passage_id, idx, channel, kind, peak, mean, quiet_median) "
                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
     [ST_INSERT_FATIGUE] = "INSERT INTO fatigue_counts(passage_id, idx, detail, counted, path, cycles, "
@@ -502,7 +508,8 @@ static const char *const stmt_sql[ST_COUNT] = {
     [ST_INSERT_VEHICLE] = "INSERT INTO vehicles(passage_id, idx, mass_u_kg) VALUES (?1, ?2, ?3)",
     [ST_GET_VEHICLES] = "SELECT idx, mass_u_kg FROM vehicles WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_AXLES] =
-        "SELECT idx, bogie, vehicle, load_N, load_u_N FROM axles WHERE passage_id = ?1 ORDER BY idx",
+        "SELECT idx, bogie, vehicle, load_N, load_u_N, spacing_u_m FROM axles WHERE passage_id = ?1 ORDER BY "
+        "idx",
     [ST_GET_AUX] = "SELECT idx, channel, kind, peak, mean, quiet_median FROM aux_features "
                    "WHERE passage_id = ?1 ORDER BY idx",
     [ST_GET_FATIGUE] = "SELECT idx, detail, counted, path, cycles, max_range_MPa FROM fatigue_counts "
@@ -1196,6 +1203,7 @@ static sw_status_t put_layout(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id,
     sqlite3_bind_int(st, 5, f->axle_vehicle[k]);
     bind_f64(st, 6, f->axle_load_N[k]);
     bind_f64(st, 7, f->axle_load_u_N[k]);
+    bind_f64(st, 8, f->axle_spacing_u_m[k]);
     if ((rc = step_done(st)) != SQLITE_OK) return db_fail(ctx, a, rc, what);
   }
 
@@ -1520,6 +1528,7 @@ static sw_status_t read_axles(sw_ctx_t *ctx, sw_archive_t *a, sqlite3_int64 id, 
     f->axle_vehicle[k] = (unsigned char)vehicle;
     f->axle_load_N[k] = column_f64(q, 3);
     f->axle_load_u_N[k] = column_f64(q, 4);
+    f->axle_spacing_u_m[k] = column_f64(q, 5);
     k++;
   }
   if (!s && rc != SQLITE_DONE) s = db_fail(ctx, a, rc, "reading axles");

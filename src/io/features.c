@@ -39,7 +39,7 @@ sw_status_t sw_features_create(sw_ctx_t *ctx, size_t n_sensors, size_t n_ref, sw
   f->damping_ratio = NAN;
   f->free_snr_db = NAN;
   for (size_t k = 0; k < SW_MAX_AXLES; k++)
-    f->axle_m[k] = f->axle_load_N[k] = f->axle_load_u_N[k] = NAN;
+    f->axle_m[k] = f->axle_load_N[k] = f->axle_load_u_N[k] = f->axle_spacing_u_m[k] = NAN;
   f->train_mass_kg = f->train_mass_u_kg = NAN;
   for (size_t k = 0; k < SW_MAX_VEHICLES; k++)
     f->vehicle_mass_u_kg[k] = NAN;

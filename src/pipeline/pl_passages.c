@@ -198,9 +198,10 @@ static json_t *axles_json(const sw_passage_features_t *f) {
   json_t *a = json_array();
   for (unsigned k = 0; k < f->n_axles && k < SW_MAX_AXLES; k++)
     json_array_append_new(
-        a, json_pack("{s:o, s:i, s:i, s:o, s:o}", "position_m", jnum(f->axle_m[k]), "bogie",
-                     (json_int_t)f->axle_bogie[k], "vehicle", (json_int_t)f->axle_vehicle[k], "load_kN",
-                     jnum(f->axle_load_N[k] / 1000.0), "load_u_kN", jnum(f->axle_load_u_N[k] / 1000.0)));
+        a, json_pack("{s:o, s:o, s:i, s:i, s:o, s:o}", "position_m", jnum(f->axle_m[k]), "spacing_u_m",
+                     jnum(f->axle_spacing_u_m[k]), "bogie", (json_int_t)f->axle_bogie[k], "vehicle",
+                     (json_int_t)f->axle_vehicle[k], "load_kN", jnum(f->axle_load_N[k] / 1000.0), "load_u_kN",
+                     jnum(f->axle_load_u_N[k] / 1000.0)));
   return a;
 }
 

@@ -77,7 +77,9 @@ for pid, o in by_id.items():
         "%s: the vehicles' masses add up to the train's" % pid)
     out(all(set(v) == {"index", "axles", "mass_t", "mass_u_t"} and v["mass_u_t"] > 0 for v in o["vehicles"]),
         "%s: vehicle keys, a positive mass uncertainty" % pid)
-    out(all(set(a) == {"position_m", "bogie", "vehicle", "load_kN", "load_u_kN"} for a in o["axles"]), "%s: axle keys" % pid)
+    out(all(set(a) == {"position_m", "spacing_u_m", "bogie", "vehicle", "load_kN", "load_u_kN"} for a in o["axles"]), "%s: axle keys" % pid)
+    # a library train's spacings are its own: no uncertainty
+    out(o["train"] == "unknown" or all(a["spacing_u_m"] is None for a in o["axles"]), "%s: spacing_u_m null" % pid)
     pos = [float(x) for x in axles_truth]
     out(all(abs(a["position_m"] - p) < 0.5 for a, p in zip(o["axles"], pos)), "%s: axle positions" % pid)
 print("worst %.3f" % (100 * worst))

@@ -178,8 +178,19 @@ size_t sw_code_checks(const sw_code_table_t *t, double span_m, double f1_hz, dou
  * a tenth of a 2.5-3 m bogie wheelbase and a quarter of the 1.2 m under which two
  * axles count as one (sw_feature_options_t.axle_min_gap_m), the order of the 0.25 m
  * RMS mismatch accepted for a library train (train_match_m); wagons of another
- * wheelbase or length differ by more. */
+ * wheelbase or length differ by more. Or, where both passages measured the
+ * spacing's standard uncertainty (axle_spacing_u_m), within SW_MATCH_LAYOUT_Z times
+ * that of their difference when that is wider: on the preset's stiff 32 m girder the
+ * spacings scatter 0.07-0.27 m (a standard uncertainty) about the truth, and two
+ * passages of one freight train at 40 m/s had every spacing within 0.3 m of the
+ * other's on none of 120 pairs (0 %; at 20 m/s 18 %, railcars 27-74 %), within the
+ * uncertainties on all (98-100 %); where they are measured to a few centimetres (the
+ * 16 m span of tests/test_unknown_train.c) the 0.3 m rules. Over 2 500 spacings on
+ * either span the error over its uncertainty had an rms of 0.9-1.3 (1.6 for the
+ * railcar at 40 m/s on the short span), so a 4-sigma difference of 61 spacings
+ * parts a train from itself about once in 50 pairs. */
 #define SW_MATCH_LAYOUT_TOL_M 0.3
+#define SW_MATCH_LAYOUT_Z 4.0
 
 typedef struct sw_match_options {
   double speed_band; /* a baseline passage matches when its speed is within this share (0.05) */

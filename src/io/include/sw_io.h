@@ -321,6 +321,8 @@ typedef struct sw_passage_features {
   int direction;                  /* +1 up (towards the last span), -1 down */
   unsigned n_axles;
   double axle_m[SW_MAX_AXLES];              /* identified axle positions behind the first (m) */
+  double axle_spacing_u_m[SW_MAX_AXLES];    /* a measured axle's spacing from the one before: its standard
+                                               uncertainty (m; NAN: not estimated, and for the first) */
   unsigned n_vehicles;                      /* vehicles of the train (its cars, or of a measured layout); 0:
                                                no layout */
   unsigned char axle_bogie[SW_MAX_AXLES];   /* each axle's bogie, 0-based over the train */
@@ -509,7 +511,7 @@ sw_status_t sw_hdf5_reader_read_mat(sw_ctx_t *ctx, sw_hdf5_reader_t *h, const ch
 typedef struct sw_archive sw_archive_t;
 
 /* Current schema version; sw_archive_open migrates older archives up to it. */
-#define SW_ARCHIVE_SCHEMA_VERSION 10
+#define SW_ARCHIVE_SCHEMA_VERSION 11
 
 /* Opens or creates the archive at path (WAL journal, foreign keys, busy timeout),
  * applying the schema migrations it lacks, each in its own transaction. Errors:
