@@ -276,6 +276,13 @@ int main(int argc, char **argv) {
       check_passage(unknown_rc3(), 40, 1, 210, 0.65);
       check_passage(unknown_rc3(), 40, -1, 300, 0.65);
       check_passage(unknown_freight_long(), 40, -1, 114, 0.75);
+      /* The two-car railcar at 80 m/s whose record held no train (the first look's line
+       * through the record's ends left the quadratic drift's bow above 5 % of the weak
+       * passage's peak all along: no quiet record; ACTIVITY_CORE): found, its 8 axles,
+       * its speed within 0.14 % (spacings measured 0.19 m). (Up, the same seed is found
+       * too but measured 5.9 % fast with 12 axles of 8: the 32 m girder at 80 m/s is not
+       * what these tests claim.) */
+      check_passage(unknown_rc2(), 80, -1, 506, 0.4);
     }
   }
   /* The spacings' uncertainties are their errors' scale: the errors over them an rms

@@ -26,6 +26,15 @@
 #define ACTIVITY_EDGE 0.05
 #define ACTIVITY_GAP_S 0.5
 #define ACTIVITY_MARGIN_S 1.0
+/* The first look at the sign-free activity (passage_by_energy) fits a straight line
+ * through the record's ends; a quadratic drift leaves a bow over the record that can
+ * stand above ACTIVITY_EDGE of a weak passage's peak (a two-car railcar at 80 m/s on
+ * the preset's 32 m girder: 3.2 µε rms at the peak, the drift ±2 µε a record). When
+ * that look leaves less than ACTIVITY_FIRST_QUIET of the record quiet either side, it
+ * takes the passage where the activity exceeds ACTIVITY_CORE of its peak instead, and
+ * the next looks fit the quadratic on what is around it. */
+#define ACTIVITY_FIRST_QUIET 0.05
+#define ACTIVITY_CORE 0.3
 
 void sw_feature_options_default(sw_feature_options_t *o) {
   memset(o, 0, sizeof *o);
@@ -867,14 +876,15 @@ static sw_status_t energy_activity(sw_ctx_t *ctx, sw_extractor_t *x, const size_
 }
 
 /* The passage in R (the activity less its trend, n samples): around the peak, as
- * long as the activity stays above ACTIVITY_EDGE of it somewhere within the next
- * agap samples: [*ka, *kb]. Returns the peak. */
-static double passage_around_peak(const double *R, size_t n, size_t agap, size_t *ka, size_t *kb) {
+ * long as the activity stays above edge (ACTIVITY_EDGE) of it somewhere within the
+ * next agap samples: [*ka, *kb]. Returns the peak. */
+static double passage_around_peak(const double *R, size_t n, size_t agap, double edge, size_t *ka,
+                                  size_t *kb) {
   size_t kmax = 0;
   for (size_t k = 0; k < n; k++)
     if (R[k] > R[kmax]) kmax = k;
   double amax = R[kmax];
-  double thr = ACTIVITY_EDGE * amax;
+  double thr = edge * amax;
   size_t a = kmax, b = kmax;
   for (size_t k = kmax; k-- > 0;) {
     if (R[k] > thr) a = k;
@@ -937,7 +947,10 @@ static sw_status_t passage_by_energy(sw_ctx_t *ctx, sw_extractor_t *x, const siz
     for (size_t k = 0; k < n; k++)
       R[k] = x->stack[k] - level;
     size_t a0 = *ka, b0 = *kb;
-    *amax = passage_around_peak(R, n, agap, ka, kb);
+    *amax = passage_around_peak(R, n, agap, ACTIVITY_EDGE, ka, kb);
+    size_t quiet = (size_t)(ACTIVITY_FIRST_QUIET * (double)n) + margin;
+    if (it == 0 && (*ka < quiet || *kb + quiet >= n))
+      *amax = passage_around_peak(R, n, agap, ACTIVITY_CORE, ka, kb);
     /* the same passage again: the next look would fit the same quiet ranges */
     if (it > 0 && *ka == a0 && *kb == b0) break;
   }
@@ -1063,7 +1076,7 @@ static sw_status_t find_passage(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_
     double coef[SW_DETREND_MAX_ORDER + 1];
     if (nrg) st = sw_detrend_poly(ctx, R, n, nrg == 2 || it == 0 ? 2 : 0, rg, nrg, coef);
     if (st != SW_OK) break;
-    passage_around_peak(R, n, agap, &ka, &kb);
+    passage_around_peak(R, n, agap, ACTIVITY_EDGE, &ka, &kb);
   }
   if (st != SW_OK) return st;
   /* the signed edges stay where the energy put the train: a record too short for them
