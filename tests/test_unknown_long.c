@@ -181,7 +181,8 @@ static void check_passage(const train_t *tt, double v, int dir, unsigned long lo
     CHECK(bad_vehicle == 0);
     CHECK(f->n_vehicles == tt->n_cars);
   }
-  if (tt == unknown_freight_long() && v == 40 && f->n_axles == na && n_kept < sizeof kept / sizeof *kept)
+  if (tt == unknown_freight_long() && v == 40 && noise_ue < 0 && f->n_axles == na &&
+      n_kept < sizeof kept / sizeof *kept)
     kept[n_kept++] = f;
   else
     sw_features_destroy(f);
@@ -283,10 +284,23 @@ int main(int argc, char **argv) {
        * too but measured 5.9 % fast with 12 axles of 8: the 32 m girder at 80 m/s is not
        * what these tests claim.) */
       check_passage(unknown_rc2(), 80, -1, 506, 0.4);
+      /* The issue's 0.2 m where the noise allows it: at 0.15 µε a sample (the bound
+       * asks 0.25-0.38 µε for 9 passages of 10 within it, above) each train at 10, 20
+       * and 40 m/s (measured over 24 passages a train at 20 and 40 m/s, seeds 500-511
+       * both ways: within 0.17 m; at 10 m/s over 8 within 0.08 m) */
+      noise_ue = 0.15;
+      for (size_t i = 0; i < N_TRAINS; i++)
+        for (int k = 0; k < 3; k++)
+          check_passage(test_train(i),
+                        k == 0   ? 10
+                        : k == 1 ? 20
+                                 : 40,
+                        k == 1 ? -1 : 1, 508 + (unsigned)k, 0.2);
+      noise_ue = -1;
     }
   }
   /* The spacings' uncertainties are their errors' scale: the errors over them an rms
-   * of about 1 (measured on these passages 1.05, over 2528 spacings of 96 passages
+   * of about 1 (measured on these passages 1.07, over 2528 spacings of 96 passages
    * of the three trains at 20 and 40 m/s, seeds 500-507 both ways, 0.92-1.14 a train
    * and speed); a σ² or a Fisher matrix wrong by a factor would move it by its root. */
   double z_rms = z_n ? sqrt(z_ss / (double)z_n) : NAN;
