@@ -218,7 +218,7 @@ static void test_round_trip(void) {
   CHECK(json_integer_value(json_object_get(j, "passages_left_out")) == 2);
   const char *why = json_string_value(json_object_get(j, "passages_left_out_reason"));
   CHECK(why != NULL);
-  if (why) CHECK_CONTAINS(why, "within 0.30 m");
+  if (why) CHECK_CONTAINS(why, "within 0.30 m or 4 standard uncertainties of the difference");
   a->n_left_out = 0;
   json_t *j0 = sw_assessment_to_json(a, "2026-10", NULL, 2);
   CHECK(j0 && json_is_null(json_object_get(j0, "passages_left_out_reason")));

@@ -686,6 +686,7 @@ void sw_left_out_reason(const sw_tr_t *tr, char *why, size_t n) {
   snprintf(why, n,
            sw_tr(tr,
                  "train in no library (its layout measured) without %zu baseline passages of the same layout "
-                 "(axle count, every spacing within %.2f m) within %.0f %% of its speed"),
-           mo.min_base, mo.layout_tol_m, 100 * mo.speed_band);
+                 "(axle count, every spacing within %.2f m or %.0f standard uncertainties of the difference) "
+                 "within %.0f %% of its speed"),
+           mo.min_base, mo.layout_tol_m, SW_MATCH_LAYOUT_Z, 100 * mo.speed_band);
 }
