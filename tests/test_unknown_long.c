@@ -288,14 +288,11 @@ int main(int argc, char **argv) {
        * asks 0.25-0.38 µε for 9 passages of 10 within it, above) each train at 10, 20
        * and 40 m/s (measured over 24 passages a train at 20 and 40 m/s, seeds 500-511
        * both ways: within 0.17 m; at 10 m/s over 8 within 0.08 m) */
+      static const double quiet_v[3] = {10, 20, 40};
       noise_ue = 0.15;
       for (size_t i = 0; i < N_TRAINS; i++)
-        for (int k = 0; k < 3; k++)
-          check_passage(test_train(i),
-                        k == 0   ? 10
-                        : k == 1 ? 20
-                                 : 40,
-                        k == 1 ? -1 : 1, 508 + (unsigned)k, 0.2);
+        for (unsigned k = 0; k < 3; k++)
+          check_passage(test_train(i), quiet_v[k], k == 1 ? -1 : 1, 508 + k, 0.2);
       noise_ue = -1;
     }
   }
