@@ -193,14 +193,13 @@ size_t feat_axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const
                              size_t n, size_t w0, size_t w1, double *v, double noise,
                              sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
 size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
-                              const double *u_d, double *v, sw_passage_features_t *f, double *peak_t,
-                              const pattern_t **bp);
+                              double *v, sw_passage_features_t *f, double *peak_t, const pattern_t **bp);
 sw_status_t feat_lag_speed(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp, const size_t *chs,
                            size_t nh, size_t n, size_t w0, size_t w1, lag_result_t *res);
 sw_status_t feat_scale_kink_signals(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                     const size_t *chs, size_t nh, size_t n, double v);
 void feat_group_axles(double bogie_max_m, sw_passage_features_t *f);
-void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how,
+void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how, const double *u_t,
                          sw_passage_features_t *f);
 sw_status_t feat_refit_kink_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_span_model_t *sp,
                                    const size_t *chs, size_t nh, size_t n, size_t w0, size_t w1, int dir,

@@ -1499,7 +1499,7 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   double peak_t[SW_MAX_AXLES * 2];
   const pattern_t *bp = NULL;
   size_t np = have_t   ? axles_from_signature(x, &tr, v, f, peak_t, &bp)
-              : deconv ? feat_axles_from_deconv(x, nd_ax, t_d, P_d, u_d, &v, f, peak_t, &bp)
+              : deconv ? feat_axles_from_deconv(x, nd_ax, t_d, P_d, &v, f, peak_t, &bp)
                        : feat_axles_from_kinks(x, sp, kchs ? kchs : chs, nk, n, w0, w1, &v, kink_noise, f,
                                                peak_t, &bp);
   free(kchs);
@@ -1512,10 +1512,12 @@ sw_status_t sw_extract_features(sw_ctx_t *ctx, sw_extractor_t *x, const sw_recor
   }
   /* a train in no library: its layout measured */
   int measured = !have_t && np && !f->train[0];
-  if (measured) feat_measured_train(x, &lag, deconv ? "deconvolved" : fitted ? "fitted" : "from kinks", f);
-  /* the spacings' uncertainties are a measured layout's (a known train's spacings are its own) */
-  for (size_t a = 0; !measured && a < SW_MAX_AXLES; a++)
-    f->axle_spacing_u_m[a] = NAN;
+  if (measured)
+    feat_measured_train(x, &lag,
+                        deconv   ? "deconvolved"
+                        : fitted ? "fitted"
+                                 : "from kinks",
+                        deconv ? u_d : NULL, f);
   if (have_t) snprintf(f->method, sizeof f->method, "signature");
   if (!have_t && f->train[0] && !measured) snprintf(f->method, sizeof f->method, "axle pattern");
   const double *axles = passage_stages(f, bp, np, ka, kb, Ts, L, &v, peak_t);

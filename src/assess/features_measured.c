@@ -369,20 +369,16 @@ size_t feat_axles_from_kinks(sw_extractor_t *x, const sw_span_model_t *sp, const
 
 /* Stage 11, no train recognised by its signature, axles by deconvolution
  * (feat_deconv_axles): the np axles at passage times t_d with loads P_d (kN) at speed *v
- * into f and peak_t, with the uncertainties u_d (s) of their times from the one before
- * as their spacings' (of the places alone: feat_measured_train adds the speed's); the
- * train recognised by their pattern (closest_pattern, which may correct *v); *bp gets
- * the closest pattern. Returns np. */
+ * into f and peak_t, the train recognised by their pattern (closest_pattern, which
+ * may correct *v); *bp gets the closest pattern. Returns np. */
 size_t feat_axles_from_deconv(const sw_extractor_t *x, size_t np, const double *t_d, const double *P_d,
-                              const double *u_d, double *v, sw_passage_features_t *f, double *peak_t,
-                              const pattern_t **bp) {
+                              double *v, sw_passage_features_t *f, double *peak_t, const pattern_t **bp) {
   f->speed_mps = *v;
   f->n_axles = (unsigned)np;
   for (size_t a = 0; a < np; a++) {
     peak_t[a] = t_d[a];
     f->axle_m[a] = *v * (t_d[a] - t_d[0]);
     f->axle_load_N[a] = 1e3 * P_d[a];
-    f->axle_spacing_u_m[a] = a ? *v * u_d[a] : NAN;
   }
   *bp = closest_pattern(x, np, v, f);
   return np;
@@ -1390,17 +1386,17 @@ static sw_status_t measure_layout(sw_ctx_t *ctx, sw_extractor_t *x, const sw_spa
 /* Stage 11 for a train in no library (closest_pattern named none): its layout
  * grouped (feat_group_axles), the train SW_TRAIN_UNKNOWN, the speed's uncertainty and how
  * it was measured (how: "deconvolved", feat_deconv_axles; "fitted", measure_layout; "from
- * kinks") in f. */
-void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how,
+ * kinks") in f; with the deconvolution's uncertainties u_t (s) of each axle's time from
+ * the one before (NULL: none), the spacings' standard uncertainties. */
+void feat_measured_train(const sw_extractor_t *x, const lag_result_t *lag, const char *how, const double *u_t,
                          sw_passage_features_t *f) {
   feat_group_axles(x->opt.bogie_max_m, f);
   snprintf(f->train, sizeof f->train, "%s", SW_TRAIN_UNKNOWN);
   f->speed_u_mps = lag->ok ? lag->u : NAN;
-  /* a spacing s measured in time scales with the speed: u(s)² = u_places² + (s u_v / v)² */
-  for (unsigned a = 1; a < f->n_axles; a++) {
-    double s = f->axle_m[a] - f->axle_m[a - 1], r = f->speed_u_mps / f->speed_mps;
-    if (isfinite(f->axle_spacing_u_m[a]) && isfinite(r))
-      f->axle_spacing_u_m[a] = hypot(f->axle_spacing_u_m[a], s * r);
+  /* a spacing s measured in time scales with the speed: u(s)² = (v u_t)² + (s u_v / v)² */
+  for (unsigned a = 1; u_t && a < f->n_axles; a++) {
+    double s = f->axle_m[a] - f->axle_m[a - 1], r = f->speed_u_mps / f->speed_mps, u = f->speed_mps * u_t[a];
+    f->axle_spacing_u_m[a] = isfinite(u) && isfinite(r) ? hypot(u, s * r) : u;
   }
   if (lag->ok)
     snprintf(f->method, sizeof f->method, "measured: speed from %zu gauge-pair lags%s, axles %s",
